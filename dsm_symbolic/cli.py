@@ -1,0 +1,80 @@
+"""The ``dsm`` command line.
+
+Each sub-command lives in its own module under :mod:`dsm_symbolic.commands` and exposes
+``register(subparsers)`` (adds its parser, sets ``func``) and ``run(args) -> int``.  Command
+modules import heavy libraries inside ``run`` so that ``dsm --help`` stays fast.
+
+Exit codes: 0 success (VERIFIED / all claims as expected), 1 a claim is refuted or differs from
+its expectation, 2 bad input (one line on stderr, no traceback), 3 undecided.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from .errors import DsmError
+
+#: sub-command name -> module; the order is the order of ``dsm --help``.
+COMMANDS = {
+    "proofs": "dsm_symbolic.commands.proofs",
+    "check": "dsm_symbolic.commands.check",
+    "prove": "dsm_symbolic.commands.prove",
+    "hb": "dsm_symbolic.commands.hb",
+    "cycle": "dsm_symbolic.commands.cycle",
+    "simulate": "dsm_symbolic.commands.simulate",
+    "table": "dsm_symbolic.commands.table",
+    "region": "dsm_symbolic.commands.region",
+    "latex": "dsm_symbolic.commands.latex",
+    "figures": "dsm_symbolic.commands.figures",
+    "report": "dsm_symbolic.commands.report",
+    "coq": "dsm_symbolic.commands.coq",
+    "analyze": "dsm_symbolic.commands.analyze",
+    "mutants": "dsm_symbolic.commands.mutants",
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports usage errors as one line with exit code 2."""
+
+    def error(self, message):  # pragma: no cover - exercised through the CLI tests
+        sys.stderr.write(f"{self.prog}: error: {message}\n")
+        raise SystemExit(2)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="dsm", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name, modname in COMMANDS.items():
+        try:
+            mod = importlib.import_module(modname)
+        except ModuleNotFoundError as exc:
+            if exc.name == modname:
+                continue  # command not installed in this build
+            raise
+        p = mod.register(sub)
+        p.add_argument("--json", action="store_true", help="print machine-readable JSON")
+        p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except DsmError as exc:
+        msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        sys.stderr.write(f"dsm {args.command}: error: {msg}\n")
+        return 2
+    except KeyboardInterrupt:  # pragma: no cover
+        sys.stderr.write("dsm: interrupted\n")
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
