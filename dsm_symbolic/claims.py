@@ -1,0 +1,260 @@
+"""Claims, verdicts and the runner behind ``make proofs``.
+
+A claim is one statement of a paper: a stable id (the paper's ``\\label`` or an id for an
+unlabeled display or a prose claim), where it stands, what it says, its expected verdict with a
+one-line reason (the specification), and a ``decide`` function that *computes* the verdict from
+the derivation.  The expected verdict is never consulted while deciding; the runner compares the
+two afterwards and names every difference.
+
+Verdicts (see DESIGN.md):
+
+VERIFIED       decided true under the stated assumptions by a method that cannot pass a false claim
+REFUTED        decided false; carries an exact counterexample or the differing term
+ERRATUM        the printed text is wrong; carries the corrected form and why
+UNDECIDED      no method decided it (never a pass)
+NOT-CHECKABLE  no mathematical content (reason required)
+
+A theorem lists the claims it rests on (``depends_on``); it is VERIFIED only if its own
+decision is VERIFIED *and* every claim it rests on is VERIFIED.
+"""
+
+from __future__ import annotations
+
+import enum
+import json
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Iterable
+
+import sympy as sp
+
+
+class Verdict(str, enum.Enum):
+    VERIFIED = "VERIFIED"
+    REFUTED = "REFUTED"
+    ERRATUM = "ERRATUM"
+    UNDECIDED = "UNDECIDED"
+    NOT_CHECKABLE = "NOT-CHECKABLE"
+
+    def __str__(self):
+        return self.value
+
+
+VERIFIED = Verdict.VERIFIED
+REFUTED = Verdict.REFUTED
+ERRATUM = Verdict.ERRATUM
+UNDECIDED = Verdict.UNDECIDED
+NOT_CHECKABLE = Verdict.NOT_CHECKABLE
+
+
+@dataclass
+class Outcome:
+    """What a decision produced.  Only ``verdict`` and ``method`` are required."""
+
+    verdict: Verdict
+    method: str
+    paper: object = None          # the paper's side (SymPy), parsed from LaTeX
+    derived: object = None        # the derived side (SymPy)
+    assumptions: tuple = ()       # SymPy relations used
+    counterexample: dict | None = None   # name -> exact rational string
+    differing_term: object = None  # SymPy expression (paper - derived, simplified)
+    corrected: object = None      # corrected form for an ERRATUM (SymPy or str)
+    why: str = ""                 # one line: what was shown
+    certificate: dict | None = None
+    extra: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.verdict = Verdict(self.verdict)
+        if self.verdict is NOT_CHECKABLE and not self.why:
+            raise ValueError("NOT-CHECKABLE needs a reason")
+
+
+@dataclass
+class Claim:
+    """One claim of the paper.
+
+    Parameters
+    ----------
+    id : str
+        Stable id: the paper's label (``eq:...``) or an id such as ``thm1:g-bound``.
+    section : str
+        Paper section (``"II"``, ``"III"``, ...).
+    where : str
+        Where it stands, for a reader (``"eq. (8)"``, ``"proof of Thm 1, prose"``).
+    statement : str
+        One line in words.
+    expected : Verdict
+        The specification; ``reason`` says why in one line.
+    decide : callable
+        ``decide(ctx) -> Outcome``.
+    label : str or None
+        The ``\\label`` or marker id whose LaTeX holds the paper's side.
+    depends_on : tuple of str
+        Claims this one rests on.
+    """
+
+    id: str
+    section: str
+    where: str
+    statement: str
+    expected: Verdict
+    reason: str
+    decide: Callable
+    label: str | None = None
+    depends_on: tuple = ()
+    kind: str = "equation"
+
+
+@dataclass
+class Result:
+    claim: Claim
+    outcome: Outcome
+    verdict: Verdict            # after dependencies
+    seconds: float
+    paper_latex: str | None
+    note: str = ""
+
+    @property
+    def ok(self):
+        return self.verdict is self.claim.expected
+
+    def _latex(self, e):
+        if e is None:
+            return None
+        if isinstance(e, str):
+            return e
+        from .notation import to_latex
+        return to_latex(e)
+
+    def to_json(self):
+        o = self.outcome
+        return {
+            "id": self.claim.id,
+            "label": self.claim.label,
+            "section": self.claim.section,
+            "where": self.claim.where,
+            "kind": self.claim.kind,
+            "statement": self.claim.statement,
+            "paper_latex": self.paper_latex,
+            "paper_expr": None if o.paper is None else sp.srepr(o.paper) if not isinstance(o.paper, str) else o.paper,
+            "derived_latex": self._latex(o.derived),
+            "derived_expr": None if o.derived is None else (o.derived if isinstance(o.derived, str) else sp.srepr(o.derived)),
+            "verdict": str(self.verdict),
+            "decision": str(o.verdict),
+            "expected": str(self.claim.expected),
+            "expected_reason": self.claim.reason,
+            "method": o.method,
+            "why": o.why,
+            "assumptions": [self._latex(a) for a in o.assumptions],
+            "counterexample": o.counterexample,
+            "differing_term": self._latex(o.differing_term),
+            "corrected": self._latex(o.corrected),
+            "certificate": o.certificate,
+            "depends_on": list(self.claim.depends_on),
+            "note": self.note,
+            "seconds": round(self.seconds, 4),
+            **({"extra": o.extra} if o.extra else {}),
+        }
+
+
+class Registry:
+    """Ordered collection of claims; ids are unique."""
+
+    def __init__(self):
+        self._claims: dict[str, Claim] = {}
+
+    def add(self, claim: Claim):
+        if claim.id in self._claims:
+            raise ValueError(f"duplicate claim id {claim.id!r}")
+        self._claims[claim.id] = claim
+        return claim
+
+    def claim(self, id, *, section, where, statement, expected, reason, label=None,
+              depends_on=(), kind="equation"):
+        """Decorator: register ``decide`` as the decision of a claim."""
+
+        def deco(fn):
+            self.add(Claim(id, section, where, statement, Verdict(expected), reason, fn,
+                           label, tuple(depends_on), kind))
+            return fn
+
+        return deco
+
+    def __iter__(self):
+        return iter(self._claims.values())
+
+    def __len__(self):
+        return len(self._claims)
+
+    def __getitem__(self, id):
+        return self._claims[id]
+
+    def __contains__(self, id):
+        return id in self._claims
+
+
+def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None):
+    """Decide every claim (in registry order) and apply the dependency rule.
+
+    A decision that raises is UNDECIDED with the error as its reason, except user errors
+    (:class:`~dsm_symbolic.errors.DsmError` from reading the paper: a printed expression that does
+    not parse), which propagate: an unparsable paper fails the run, it is never skipped.
+    """
+    from .errors import LabelNotFound, ParseError
+
+    skipped = []
+    wanted = set(ids) if ids is not None else None
+    results: dict[str, Result] = {}
+    claims = [c for c in registry if wanted is None or c.id in wanted]
+    for i, c in enumerate(claims):
+        t0 = time.perf_counter()
+        try:
+            out = c.decide(ctx)
+        except LabelNotFound:
+            if getattr(ctx, "allow_absent", False):
+                skipped.append(c.id)
+                continue
+            raise
+        except ParseError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - a failed derivation is UNDECIDED, loudly
+            out = Outcome(UNDECIDED, "error", why=f"{type(exc).__name__}: {exc}".splitlines()[0])
+        dt = time.perf_counter() - t0
+        paper_latex = ctx.paper_latex(c.label) if c.label else None
+        results[c.id] = Result(c, out, out.verdict, dt, paper_latex)
+        if progress:
+            progress(i + 1, len(claims), c.id)
+    # Dependency rule, in order (dependencies are declared on earlier or later claims alike).
+    changed = True
+    while changed:
+        changed = False
+        for r in results.values():
+            if r.verdict is not VERIFIED:
+                continue
+            bad = [d for d in r.claim.depends_on
+                   if d not in results or results[d].verdict is not VERIFIED]
+            if bad:
+                r.verdict = UNDECIDED
+                r.note = "rests on claims that are not VERIFIED: " + ", ".join(
+                    f"{d} ({results[d].verdict if d in results else 'missing'})" for d in bad)
+                changed = True
+    out = list(results.values())
+    if skipped:
+        ctx.skipped = skipped
+    return out
+
+
+def totals(results):
+    out = {"claims": len(results), "as_expected": sum(r.ok for r in results)}
+    for v in Verdict:
+        out[v.value] = sum(r.verdict is v for r in results)
+    out["mismatches"] = [r.claim.id for r in results if not r.ok]
+    return out
+
+
+def to_json(results, *, timings=True):
+    doc = {"claims": [r.to_json() for r in results], "totals": totals(results)}
+    if not timings:
+        for c in doc["claims"]:
+            c.pop("seconds", None)
+    return json.dumps(doc, indent=2, sort_keys=True, default=str)

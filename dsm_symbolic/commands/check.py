@@ -1,0 +1,46 @@
+"""``dsm check FILE.tex``: run the paper's checks on the claims whose labels a LaTeX file holds."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def register(sub):
+    p = sub.add_parser("check", help="check the claims whose labels a LaTeX file holds")
+    p.add_argument("file", help="a .tex file (the full paper, or one holding some of its labels)")
+    p.add_argument("--label", action="append", default=None, metavar="LABEL",
+                   help="check only these labels (each must be in the file)")
+    p.add_argument("--out", default=None, help="also write the JSON here")
+    p.set_defaults(func=run)
+    return p
+
+
+def run(args):
+    from ..context import Context, PaperSource
+    from ..errors import DsmError, LabelNotFound
+    from proofs import load
+
+    path = Path(args.file)
+    if not path.exists():
+        raise DsmError(f"{path}: no such file")
+    src = PaperSource([path])
+    registry = load()
+    if args.label:
+        for lab in args.label:
+            src.display(lab)  # raises LabelNotFound naming file and label
+        ids = [c.id for c in registry if c.label in set(args.label)]
+    else:
+        present = [c for c in registry if c.label and src.has(c.label)]
+        if not present:
+            raise LabelNotFound(f"{path}: none of the paper's labels is in the file")
+        absent = sorted({c.label for c in registry if c.label and not src.has(c.label)})
+        # claims without a label of their own are derived and run as well
+        ids = [c.id for c in registry if not c.label or src.has(c.label)]
+        if absent and not args.quiet and not args.json:
+            print(f"{path}: {len(absent)} label(s) not in this file, their claims are not run: "
+                  + ", ".join(absent))
+    from .proofs import run_with_context
+
+    ctx = Context(src)
+    ctx.allow_absent = not args.label
+    return run_with_context(ctx, args, source=str(path), ids=ids)

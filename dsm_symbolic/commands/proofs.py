@@ -1,0 +1,98 @@
+"""``dsm proofs``: re-derive every claim of the paper and compare with the expected verdicts."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+
+def register(sub):
+    p = sub.add_parser("proofs", help="re-derive and decide every claim of the paper (make proofs)")
+    p.add_argument("--out", default="results/proofs.json", help="where to write the JSON (default %(default)s)")
+    p.add_argument("--only", action="append", default=None, metavar="ID", help="decide only these claim ids")
+    p.add_argument("--no-timings", action="store_true", help="omit timings from the JSON")
+    p.set_defaults(func=run)
+    return p
+
+
+def run(args):
+    from ..context import Context
+
+    ctx = Context()
+    return run_with_context(ctx, args, source="paper/")
+
+
+def run_with_context(ctx, args, *, source, ids=None):
+    from .. import claims as C
+    from proofs import load
+
+    registry = load()
+    only = getattr(args, "only", None)
+    if only:
+        unknown = [i for i in only if i not in registry]
+        if unknown:
+            from ..errors import DsmError
+            raise DsmError(f"unknown claim id {unknown[0]!r}")
+        ids = only
+    results = C.run(registry, ctx, ids=ids, progress=_progress(args))
+    doc = C.to_json(results, timings=not getattr(args, "no_timings", False))
+    out = getattr(args, "out", None)
+    if out:
+        Path(out).parent.mkdir(parents=True, exist_ok=True)
+        Path(out).write_text(doc + "\n")
+    if args.json:
+        print(doc)
+    elif not args.quiet:
+        print(render_table(results, source=source))
+    mism = [r for r in results if not r.ok]
+    if mism and not args.json:
+        for r in mism:
+            sys.stderr.write(f"MISMATCH {r.claim.id}: computed {r.verdict}, expected {r.claim.expected}"
+                             f" ({r.outcome.why or r.note})\n")
+    return 0 if not mism else 1
+
+
+def _progress(args):
+    import os
+
+    if args.quiet or args.json or os.environ.get("CI") or not sys.stderr.isatty():
+        return None
+
+    def show(i, n, cid):
+        sys.stderr.write(f"\r[{i:3d}/{n}] {cid[:60]:<60}")
+        if i == n:
+            sys.stderr.write("\r" + " " * 80 + "\r")
+        sys.stderr.flush()
+
+    return show
+
+
+def render_table(results, *, source=""):
+    from ..claims import totals
+
+    rows = [("id", "where", "verdict", "expected", "method", "s")]
+    for r in results:
+        mark = "" if r.ok else "  <-- expected " + str(r.claim.expected)
+        rows.append((r.claim.id, r.claim.where, str(r.verdict) + mark, "",
+                     _short(r.outcome.method, 38), f"{r.seconds:.3f}"))
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+    widths[1] = min(widths[1], 34)
+    lines = []
+    for k, row in enumerate(rows):
+        cells = [row[0].ljust(widths[0]), _short(row[1], widths[1]).ljust(widths[1]),
+                 row[2].ljust(max(widths[2], 13)), row[4].ljust(widths[4]), row[5].rjust(6)]
+        lines.append("  ".join(cells).rstrip())
+        if k == 0:
+            lines.append("-" * len(lines[0]))
+    t = totals(results)
+    summary = ", ".join(f"{t[v]} {v}" for v in ("VERIFIED", "REFUTED", "ERRATUM", "UNDECIDED", "NOT-CHECKABLE") if t[v])
+    lines.append("")
+    lines.append(f"{t['claims']} claims from {source}: {summary}; {t['as_expected']}/{t['claims']} as expected")
+    if t["mismatches"]:
+        lines.append("differ from expectation: " + ", ".join(t["mismatches"]))
+    return "\n".join(lines)
+
+
+def _short(s, n):
+    s = s or ""
+    return s if len(s) <= n else s[: n - 1] + "…"

@@ -1,0 +1,200 @@
+"""Harmonic balance, derived: describing functions, frequency responses, HB frequency and amplitude.
+
+Sign convention (made explicit, since the paper's is not consistent): the loop is
+
+    w' = A w + B n(sigma),    sigma = C w,    G(s) = C (sI - A)^{-1} B,
+
+with the reaching-law gain ``-K`` *inside* ``B`` (eq:SMC_SOL_partially_closed_loop).  With
+``sigma = a sin(w t)`` the fundamental of ``n(sigma)`` is ``N(a) sigma``, and the linear part
+returns ``sigma = G(i w) N(a) sigma``, so the HB equation of *this* loop is
+
+    G(i w_p) = 1 / N(a)                         ("positive" convention)
+
+while the paper prints ``-1/N(a) = G(i w_p)`` (eq:HB_intersection), which is the HB equation of
+a negative-feedback loop ``n(-sigma)`` ("negative" convention).  :func:`hb_amplitude` solves
+either and says which gives a positive amplitude.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from . import symbols as S
+
+CONVENTIONS = ("positive", "negative")
+
+
+# ------------------------------------------------------------------ describing functions
+
+
+def _fundamental(pieces, theta):
+    """First Fourier coefficients ``(a1, b1)`` of a piecewise n(theta) on ``[0, 2 pi]``.
+
+    ``a1 = (1/pi) int_0^{2 pi} n cos``, ``b1 = (1/pi) int_0^{2 pi} n sin``; ``pieces`` is a list
+    of ``(lo, hi, value)`` covering ``[0, 2 pi]``, each integrated in closed form.
+    """
+    a1 = b1 = sp.Integer(0)
+    for lo, hi, value in pieces:
+        a1 += sp.integrate(value * sp.cos(theta), (theta, lo, hi))
+        b1 += sp.integrate(value * sp.sin(theta), (theta, lo, hi))
+    return a1 / sp.pi, b1 / sp.pi
+
+
+def relay_describing_function(a=S.sigmahat, M=sp.Integer(1)):
+    """Describing function of the ideal relay ``n(e) = M sign(e)``, from its Fourier integral.
+
+    With ``e = a sin(theta)``, ``a > 0``: ``sign(e) = sign(sin theta)`` changes sign only at the
+    zeros of ``sin`` in ``[0, 2 pi]`` (found by ``solveset``), and is constant between them
+    (its value taken at the midpoint); ``N(a) = (b1 + i a1)/a``.  The result is ``4 M/(pi a)``.
+    """
+    theta = sp.Symbol("theta", real=True)
+    zeros = sorted(sp.solveset(sp.sin(theta), theta, sp.Interval(0, 2 * sp.pi)), key=float)
+    pieces = [(lo, hi, M * sp.sign(sp.sin((lo + hi) / 2))) for lo, hi in zip(zeros[:-1], zeros[1:])]
+    a1, b1 = _fundamental(pieces, theta)
+    return sp.cancel((b1 + sp.I * a1) / a)
+
+
+def hysteresis_relay_describing_function(a=S.sigmahat, M=sp.Integer(1), b=sp.Symbol("b", positive=True)):
+    """Relay with hysteresis ``b`` (to +M when e rises through +b, to -M when it falls through
+    -b), for ``a > b``.  With ``e = a sin(theta)`` the output is +M on ``(theta_0, pi + theta_0)``
+    and -M elsewhere, ``theta_0 = asin(b/a)``.  Result: ``4M/(pi a) (sqrt(1 - b^2/a^2) - i b/a)``.
+    """
+    theta = sp.Symbol("theta", real=True)
+    th0 = sp.asin(b / a)
+    pieces = [(0, th0, -M), (th0, sp.pi + th0, M), (sp.pi + th0, 2 * sp.pi, -M)]
+    a1, b1 = _fundamental(pieces, theta)
+    return sp.expand(sp.simplify((b1 + sp.I * a1) / a))
+
+
+def saturation_describing_function(a=S.sigmahat, k=sp.Integer(1), d=sp.Symbol("d", positive=True)):
+    """Saturation ``n(e) = k e`` for ``|e| <= d``, ``k d sign(e)`` beyond, for ``a > d``.
+
+    Odd and single valued, so ``a1 = 0`` and, by quarter-wave symmetry,
+    ``b1 = (4/pi) int_0^{pi/2} n(a sin th) sin th``, split at ``theta_1 = asin(d/a)``.
+    """
+    theta = sp.Symbol("theta", real=True)
+    th1 = sp.asin(d / a)
+    b1 = (4 / sp.pi) * (sp.integrate(k * a * sp.sin(theta) ** 2, (theta, 0, th1))
+                        + sp.integrate(k * d * sp.sin(theta), (theta, th1, sp.pi / 2)))
+    return sp.simplify(b1 / a)
+
+
+# ------------------------------------------------------------------ frequency response
+
+
+def _split_iw(poly_expr, s, w):
+    """Real and imaginary parts of ``p(i w)`` for a polynomial ``p`` with real coefficients.
+
+    ``(i w)^k`` is ``w^k`` times ``1, i, -1, -i`` for ``k = 0, 1, 2, 3 (mod 4)``.
+    """
+    P = sp.Poly(poly_expr, s)
+    re = im = sp.Integer(0)
+    for (k,), c in P.terms():
+        r = k % 4
+        term = c * w**k
+        if r == 0:
+            re += term
+        elif r == 1:
+            im += term
+        elif r == 2:
+            re -= term
+        else:
+            im -= term
+    return sp.expand(re), sp.expand(im)
+
+
+def frequency_response(G, s=S.s, w=S.omega):
+    """``(Re G(i w), Im G(i w))`` as rational functions of ``w`` (parameters real).
+
+    With ``G = N/D``: ``G(i w) = N(i w) conj(D(i w)) / |D(i w)|^2``.
+    """
+    num, den = sp.fraction(sp.cancel(sp.together(G)))
+    Nr, Ni = _split_iw(num, s, w)
+    Dr, Di = _split_iw(den, s, w)
+    mag2 = sp.expand(Dr**2 + Di**2)
+    re = sp.cancel((Nr * Dr + Ni * Di) / mag2)
+    im = sp.cancel((Ni * Dr - Nr * Di) / mag2)
+    return re, im
+
+
+def magnitude_squared(G, s=S.s, w=S.omega):
+    """``|G(i w)|^2`` as a rational function of ``w``."""
+    num, den = sp.fraction(sp.cancel(sp.together(G)))
+    Nr, Ni = _split_iw(num, s, w)
+    Dr, Di = _split_iw(den, s, w)
+    return sp.cancel((Nr**2 + Ni**2) / (Dr**2 + Di**2))
+
+
+def positive_roots(expr, w=S.omega, assumptions=()):
+    """All positive solutions of ``expr(w) = 0`` for a rational function with parameters.
+
+    The numerator is factored; factors that cannot vanish for ``w > 0`` under the symbols'
+    assumptions (a positive constant, a power of ``w``, a sum of positive terms) are dropped,
+    the rest solved in closed form; a candidate root is kept when SymPy's assumptions show it
+    positive.  Returns ``(roots, dropped_factors)``.
+    """
+    num, _ = sp.fraction(sp.together(expr))
+    c, factors = sp.factor_list(num, w)
+    roots, dropped = [], []
+    for fac, _mult in factors:
+        if not fac.has(w):
+            dropped.append(fac)
+            continue
+        if fac.is_positive or (-fac).is_positive or fac == w:
+            dropped.append(fac)
+            continue
+        for r in sp.solve(fac, w):
+            if r.is_positive:
+                roots.append(r)
+            elif r.is_positive is None:
+                roots.append(r)  # sign depends on parameters: caller decides under assumptions
+    return roots, dropped
+
+
+# ------------------------------------------------------------------ scaling and limits
+
+
+def scale(expr, tau=S.tau):
+    """Substitute ``s = s~/tau``, ``f = f~/tau``, ``g = g~/tau``, ``w = w~/tau`` and cancel."""
+    sub = {S.s: S.stilde / tau, S.f: S.ftilde / tau, S.g: S.gtilde / tau, S.omega: S.omegatilde / tau}
+    return sp.cancel(sp.together(expr.subs(sub, simultaneous=True)))
+
+
+def limit_rational(expr, var, target):
+    """Limit of a rational function as ``var -> target``.
+
+    If the cancelled denominator does not vanish identically at ``target`` the function is
+    continuous there and the limit is the value (method "continuity"); otherwise SymPy's
+    ``limit`` is used.  Returns ``(value, method)``.
+    """
+    e = sp.cancel(sp.together(expr))
+    num, den = sp.fraction(e)
+    d0 = sp.expand(den.subs(var, target))
+    if d0 != 0:
+        return sp.cancel(num.subs(var, target) / d0), "continuity (denominator nonzero at the limit point)"
+    return sp.limit(e, var, target), "sympy.limit"
+
+
+# ------------------------------------------------------------------ the HB equation
+
+
+def hb_amplitude(re_at_wp, convention="positive", N=None, a=S.sigmahat):
+    """Solve the HB equation at ``w_p`` (where ``Im G = 0``) for the amplitude ``a``.
+
+    positive:  ``G(i w_p) = 1/N(a)``   (loop ``w' = A w + B n(sigma)``)
+    negative:  ``G(i w_p) = -1/N(a)``  (the paper's eq:HB_intersection)
+
+    ``N`` defaults to the relay's describing function derived from its Fourier integral.
+    Returns the unique solution ``a`` of the (linear in 1/N) equation, which may be negative.
+    """
+    if convention not in CONVENTIONS:
+        raise ValueError(f"convention={convention!r} must be one of {CONVENTIONS}")
+    if N is None:
+        N = relay_describing_function(a)
+    a_free = sp.Symbol("a_free", real=True)
+    sign = 1 if convention == "positive" else -1
+    eq = sp.Eq(re_at_wp, sign / N.subs(a, a_free))
+    sol = sp.solve(eq, a_free)
+    if len(sol) != 1:
+        raise ValueError(f"HB equation has {len(sol)} solutions for the amplitude, expected 1")
+    return sp.cancel(sol[0])

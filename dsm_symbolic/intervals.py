@@ -1,0 +1,61 @@
+"""Rigorous enclosures of real constants with python-flint ``arb`` balls."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import sympy as sp
+
+
+def to_arb(e):
+    """Evaluate a SymPy real constant as an arb ball (exact rationals stay exact)."""
+    import flint
+
+    if e.is_Rational:
+        return flint.arb(flint.fmpq(int(e.p), int(e.q)))
+    if e is sp.pi:
+        return flint.arb.pi()
+    if e is sp.E:
+        return flint.arb(1).exp()
+    if isinstance(e, sp.Add):
+        acc = flint.arb(0)
+        for a in e.args:
+            acc += to_arb(a)
+        return acc
+    if isinstance(e, sp.Mul):
+        acc = flint.arb(1)
+        for a in e.args:
+            acc *= to_arb(a)
+        return acc
+    if isinstance(e, sp.Pow):
+        b = to_arb(e.base)
+        if e.exp.is_Integer:
+            return b ** int(e.exp)
+        if e.exp == sp.Rational(1, 2):
+            return b.sqrt()
+        if e.exp.is_Rational:
+            return b ** flint.arb(flint.fmpq(int(e.exp.p), int(e.exp.q)))
+    if isinstance(e, sp.Abs):
+        return abs(to_arb(e.args[0]))
+    raise ValueError(f"cannot enclose {e!r}")
+
+
+def enclose(e, prec=128):
+    """Rational lower and upper bounds ``(lo, hi)`` with ``lo <= e <= hi``."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        b = to_arb(sp.sympify(e))
+        lo, hi = b.lower(), b.upper()
+        return _arb_to_fraction(lo), _arb_to_fraction(hi)
+    finally:
+        flint.ctx.prec = old
+
+
+def _arb_to_fraction(x):
+    # An exact arb (radius 0) is a dyadic number m*2^e.
+    m, e = x.mid().man_exp()
+    m, e = int(m), int(e)
+    return Fraction(m) * (Fraction(2) ** e)

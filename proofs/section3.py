@@ -1,0 +1,188 @@
+"""Section III, chattering analysis for the static sliding manifold (SSM)."""
+
+import sympy as sp
+
+from dsm_symbolic import hb
+from dsm_symbolic import symbols as S
+from dsm_symbolic.claims import ERRATUM, VERIFIED, Outcome, REFUTED
+from dsm_symbolic.decide import equal, holds
+from dsm_symbolic.models import integrator_plant, second_order_actuator
+
+from . import REGISTRY as R
+
+POS = (S.K > 0, S.tau > 0)
+
+
+def _rhs(ctx, label):
+    return ctx.paper.chain(label).parts[-1]
+
+
+def _sigma(expr):
+    """sigma_S, sigma_D, sigma -> one symbol ``sigma`` (the loop's sliding variable)."""
+    sigma = sp.Symbol("sigma")
+    return expr.xreplace({s: sigma for s in expr.free_symbols if s.name.startswith("sigma")})
+
+
+@R.claim("eq:SM_static", section="III", where="eq. (4)", label="eq:SM_static", kind="definition",
+         statement="static sliding manifold sigma_S = x",
+         expected=VERIFIED, reason="the static manifold's sliding variable is x")
+def _(ctx):
+    return equal(_rhs(ctx, "eq:SM_static"), ctx.static.sigma)
+
+
+@R.claim("eq:SMC_control_law", section="III", where="eq. (5)", label="eq:SMC_control_law",
+         statement="the reaching law with sigma_S = x gives u = -K sign(sigma_S)",
+         expected=VERIFIED, reason="solving sigma' = x' = u = -K sign(sigma) for u",
+         depends_on=("eq:system", "eq:reaching_law", "eq:SM_static"))
+def _(ctx):
+    return equal(_sigma(_rhs(ctx, "eq:SMC_control_law")), _sigma(ctx.static.control_law))
+
+
+@R.claim("ssm:equivalent-control-vanishes", section="III", where="Sec. III, after eq. (6)",
+         kind="prose",
+         statement="the equivalent control vanishes for the integrator, so Sigma_S is the open loop "
+                   "(plant + actuator) with input gain -K",
+         expected=VERIFIED, reason="u_eq = 0 and (A_S, B_S) = (A_open, -K B_open) exactly")
+def _(ctx):
+    L = ctx.static
+    if sp.cancel(L.equivalent_control) != 0:
+        return Outcome(REFUTED, "exact", None, L.equivalent_control,
+                       why=f"u_eq = {L.equivalent_control} != 0")
+    p, a = integrator_plant(), second_order_actuator()
+    A_open = sp.diag(p.A, a.A)
+    A_open[0:p.order, p.order:] = p.B * a.C
+    B_open = sp.Matrix.vstack(sp.zeros(p.order, 1), a.B)
+    out = equal(sp.Matrix.hstack(L.A, L.B), sp.Matrix.hstack(A_open, -S.K * B_open))
+    out.why = "u_eq = 0; " + out.why
+    return out
+
+
+@R.claim("eq:SMC_SOL_partially_closed_loop", section="III", where="eq. (6)",
+         label="eq:SMC_SOL_partially_closed_loop",
+         statement="Sigma_S: (x, xi1, xi2)' = A_S w + B_S u_HB, sigma_S = C_S w",
+         expected=VERIFIED, reason="composing plant, actuator, SSM and control law gives the printed matrices",
+         depends_on=("eq:SMC_control_law", "eq:actuator_SOL"))
+def _(ctx):
+    A, B, C = ctx.paper.display("eq:SMC_SOL_partially_closed_loop").state_space()
+    L = ctx.static
+    return equal(sp.Matrix.vstack(sp.Matrix.hstack(A, B), sp.Matrix.hstack(C, sp.zeros(1, 1))),
+                 sp.Matrix.vstack(sp.Matrix.hstack(L.A, L.B), sp.Matrix.hstack(L.C, sp.zeros(1, 1))))
+
+
+@R.claim("eq:SMC_SOL_transfer_function", section="III", where="eq. (7)",
+         label="eq:SMC_SOL_transfer_function",
+         statement="G_S(s) = -K / (s (s^2 tau^2 + 2 s tau + 1))",
+         expected=VERIFIED, reason="C_S (sI - A_S)^{-1} B_S of the composed loop",
+         depends_on=("eq:SMC_SOL_partially_closed_loop",))
+def _(ctx):
+    return equal(_rhs(ctx, "eq:SMC_SOL_transfer_function"), ctx.G_S, on_mismatch=ERRATUM)
+
+
+@R.claim("eq:DF_sign", section="III", where="eq. (8)", label="eq:DF_sign",
+         statement="describing function of sign: N(sigma_hat) = 4/(pi sigma_hat)",
+         expected=VERIFIED, reason="the Fourier integral of sign(a sin theta) gives b1 = 4/pi, a1 = 0")
+def _(ctx):
+    paper = _rhs(ctx, "eq:DF_sign")
+    paper = paper.xreplace({s: S.sigmahat for s in paper.free_symbols if s.name.startswith("sigmahat")})
+    return equal(paper, ctx.N_relay, on_mismatch=ERRATUM)
+
+
+@R.claim("hb:convention", section="III", where="eq. (9), the loop of Fig. 1", kind="derived",
+         statement="for w' = A w + B sign(sigma), sigma = C w (B holds -K), the HB equation is "
+                   "G(i w_p) = 1/N(a), and it has a positive amplitude a = 2 K tau/pi for the SSM",
+         expected=VERIFIED,
+         reason="sigma = G(iw) N(a) sigma; at w_p Re G_S = K tau/2 > 0, so a = 4 Re G/pi > 0")
+def _(ctx):
+    re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
+    a_pos = hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
+    a_neg = hb.hb_amplitude(re_wp, "negative", ctx.N_relay)
+    out = holds(sp.And(a_pos > 0, a_neg < 0), POS)
+    out.derived = sp.Eq(S.sigmahat, a_pos)
+    out.extra = {"amplitude_positive_convention": str(a_pos),
+                 "amplitude_negative_convention": str(a_neg)}
+    out.why = (f"positive convention G = 1/N gives a = {a_pos} > 0; the paper's -1/N = G gives "
+               f"a = {a_neg} < 0 (for all K, tau > 0)")
+    return out
+
+
+@R.claim("eq:HB_intersection", section="III", where="eq. (9)", label="eq:HB_intersection",
+         statement="HB equation -1/N(sigma_hat) = G_S(i w_p)",
+         expected=ERRATUM,
+         reason="with the -K inside G_S this sign convention has no positive amplitude "
+                "(sigma_hat = -2 K tau/pi); the loop's HB equation is G_S(i w_p) = 1/N(sigma_hat)",
+         depends_on=("eq:SMC_SOL_transfer_function", "eq:DF_sign"))
+def _(ctx):
+    ch = ctx.paper.chain("eq:HB_intersection")
+    lhs = ch.parts[0]
+    # The printed left side is c / N(sigma_hat); read c from the LaTeX (N is a function there).
+    Ns = [a for a in lhs.atoms(sp.Function) if a.func.__name__ == "N"] or list(lhs.atoms(sp.Symbol))
+    c = sp.cancel(lhs * Ns[0]) if Ns else None
+    convention = "negative" if c == -1 else "positive" if c == 1 else None
+    if convention is None:
+        return Outcome(REFUTED, "parse", lhs, None, why=f"left side {lhs} is not +-1/N")
+    re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
+    a = hb.hb_amplitude(re_wp, convention, ctx.N_relay)
+    out = holds(a > 0, POS, false_verdict=ERRATUM)
+    out.paper = sp.Eq(lhs, ch.parts[-1])
+    out.derived = sp.Eq(S.sigmahat, a)
+    if out.verdict is ERRATUM:
+        out.corrected = sp.Eq(sp.Function("G_S")(sp.I * S.omega), 1 / sp.Function("N")(S.sigmahat))
+        out.why = (f"printed convention ({convention}) gives sigma_hat = {a}, negative for all K, tau > 0; "
+                   "the loop w' = A w + B sign(sigma) balances with G_S(i w_p) = 1/N(sigma_hat); "
+                   "the absolute value in eq:SMC_Amp_sigma hides the sign")
+    return out
+
+
+@R.claim("ssm:imag", section="III", where="display before eq. (10)", label="ssm:imag",
+         statement="Im G_S(i w) = -K (w^2 tau^2 - 1) / (w (4 w^2 tau^2 + (w^2 tau^2 - 1)^2))",
+         expected=VERIFIED, reason="imaginary part of the derived G_S(i w)",
+         depends_on=("eq:SMC_SOL_transfer_function",))
+def _(ctx):
+    ch = ctx.paper.chain("ssm:imag")
+    # parts: Im{...} = expression = 0; the expression is the one before the final 0
+    expr = [p for p in ch.parts[1:] if p != 0][0]
+    return equal(expr, ctx.G_S_iw[1], on_mismatch=ERRATUM)
+
+
+@R.claim("eq:SMC_periodic_frequency", section="III", where="eq. (10)", label="eq:SMC_periodic_frequency",
+         statement="the only positive root of Im G_S(i w) = 0 is w_p,S = 1/tau",
+         expected=VERIFIED, reason="Im G_S numerator K w (1 - tau^2 w^2) has the single positive root 1/tau",
+         depends_on=("ssm:imag",))
+def _(ctx):
+    roots = ctx.omega_pS
+    paper = _rhs(ctx, "eq:SMC_periodic_frequency")
+    if len(roots) != 1:
+        return Outcome(REFUTED, "exact roots", paper, roots, why=f"positive roots: {roots}")
+    out = equal(paper, roots[0], on_mismatch=ERRATUM)
+    out.why = f"positive roots of Im G_S(i w): {roots}; " + out.why
+    return out
+
+
+@R.claim("ssm:real", section="III", where="display after eq. (10)", label="ssm:real",
+         statement="Re G_S(i w) = 2 K tau / (4 w^2 tau^2 + (w^2 tau^2 - 1)^2)",
+         expected=VERIFIED, reason="real part of the derived G_S(i w)",
+         depends_on=("eq:SMC_SOL_transfer_function",))
+def _(ctx):
+    return equal(_rhs(ctx, "ssm:real"), ctx.G_S_iw[0], on_mismatch=ERRATUM)
+
+
+@R.claim("eq:SMC_transfer_function_real_wp", section="III", where="eq. (11)",
+         label="eq:SMC_transfer_function_real_wp",
+         statement="Re G_S(i w_p,S) = K tau / 2",
+         expected=VERIFIED, reason="Re G_S(i w) at w = 1/tau",
+         depends_on=("ssm:real", "eq:SMC_periodic_frequency"))
+def _(ctx):
+    return equal(_rhs(ctx, "eq:SMC_transfer_function_real_wp"),
+                 sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0])), on_mismatch=ERRATUM)
+
+
+@R.claim("eq:SMC_Amp_sigma", section="III", where="eq. (12)", label="eq:SMC_Amp_sigma",
+         statement="sigma_hat_S = |-2 K tau / pi|",
+         expected=VERIFIED,
+         reason="equals the positive solution 2 K tau/pi of the corrected HB equation "
+                "(the |.| absorbs the sign of the printed convention)",
+         depends_on=("eq:SMC_transfer_function_real_wp", "eq:DF_sign", "hb:convention"))
+def _(ctx):
+    re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
+    a = hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
+    return equal(_rhs(ctx, "eq:SMC_Amp_sigma"), a, POS, on_mismatch=ERRATUM)

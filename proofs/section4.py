@@ -1,0 +1,739 @@
+"""Section IV, the dynamic sliding manifold (DSM): stability, HB analysis, Theorems 1 and 2."""
+
+import sympy as sp
+
+from dsm_symbolic import hb
+from dsm_symbolic import symbols as S
+from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
+from dsm_symbolic.decide import equal, holds
+from dsm_symbolic.routh import hurwitz_conditions
+
+from . import REGISTRY as R
+
+ft, gt, al = S.ftilde, S.gtilde, S.alpha
+POS = (S.K > 0, S.tau > 0)
+FNEG = (ft < 0,)
+#: q~ = g~ h / l: the one combination of (g, h, l) the scaled cubic depends on
+qt = sp.Symbol("qtilde", real=True)
+HL = {S.h: -1, S.l: 1}
+
+
+def _chain(ctx, label):
+    return ctx.paper.chain(label)
+
+
+def _rhs(ctx, label):
+    return _chain(ctx, label).parts[-1]
+
+
+def _rows(ctx, label):
+    """Chains of each row of a multi-row display."""
+    return ctx.paper.display(label).row_chains()
+
+
+def _coefficients(ctx):
+    """a_2 and a_1 as printed in the prose after eq:DSM_SOL_transfer function."""
+    subs = {}
+    for ch in _rows(ctx, "dsm:coefficients"):
+        lhs, rhs = ch.parts[0], ch.parts[-1]
+        if isinstance(lhs, sp.Symbol):
+            subs[lhs] = rhs
+    return subs
+
+
+def _sub_coefficients(ctx, expr):
+    subs = _coefficients(ctx)
+    by_name = {s.name: v for s, v in subs.items()}
+    rep = {s: by_name[s.name] for s in expr.free_symbols if s.name in by_name}
+    return expr.xreplace(rep)
+
+
+# ------------------------------------------------------------------ the manifold
+
+
+@R.claim("eq:DSM", section="IV", where="eq. (13)", label="eq:DSM", kind="definition",
+         statement="DSM: z' = f z + g x, sigma_D = h z + l x",
+         expected=VERIFIED, reason="the dynamic-manifold model reproduces both rows")
+def _(ctx):
+    L = ctx.dynamic
+    rows = _rows(ctx, "eq:DSM")
+    derived_zdot = (L.A[0, :] * sp.Matrix(L.states))[0]  # z-row of the composed loop
+    outs = [equal(rows[0].parts[-1], derived_zdot), equal(rows[1].parts[-1], L.sigma)]
+    bad = [o for o in outs if o.verdict is not VERIFIED]
+    out = bad[0] if bad else outs[0]
+    out.paper = sp.Matrix([r.parts[-1] for r in rows[:2]])
+    out.derived = sp.Matrix([derived_zdot, L.sigma])
+    return out
+
+
+@R.claim("eq:SM_dynamic", section="IV", where="eq. (13b)", label="eq:SM_dynamic", kind="definition",
+         statement="sigma_D = h z + l x", expected=VERIFIED,
+         reason="the dynamic manifold's sliding variable")
+def _(ctx):
+    return equal(_rhs(ctx, "eq:SM_dynamic"), ctx.dynamic.sigma)
+
+
+@R.claim("eq:DSM_control_law", section="IV", where="eq. (14)", label="eq:DSM_control_law",
+         statement="u = -l^{-1}(K sign(sigma_D) + h f z + h g x), including the equivalent control",
+         expected=VERIFIED,
+         reason="solving sigma_D' = h(f z + g x) + l u = -K sign(sigma_D) for u (l != 0)",
+         depends_on=("eq:DSM", "eq:reaching_law"))
+def _(ctx):
+    paper = _rhs(ctx, "eq:DSM_control_law")
+    sigma = sp.Symbol("sigma")
+    paper = paper.xreplace({s: sigma for s in paper.free_symbols if s.name.startswith("sigma")})
+    return equal(paper, ctx.dynamic.control_law, (sp.Ne(S.l, 0),))
+
+
+@R.claim("dsm:manifold-stable", section="IV-A", where="Sec. IV-A, first sentence", kind="prose",
+         statement="the DSM z' = f z + g x (input x) is asymptotically stable iff f < 0",
+         expected=VERIFIED, reason="its only pole is s = f")
+def _(ctx):
+    L = ctx.dynamic
+    pole_poly = sp.expand(S.s - L.A[0, 0])
+    conds = hurwitz_conditions(pole_poly, S.s)
+    out = holds(sp.Equivalent(sp.And(*conds), S.f < 0))
+    out.derived = sp.Equivalent(sp.And(*conds), S.f < 0)
+    out.why = f"characteristic polynomial {pole_poly}; Hurwitz iff {sp.And(*conds)}"
+    return out
+
+
+@R.claim("dsm:reduced-dynamics", section="IV-A", where="display after 'In sliding phase'",
+         label="dsm:reduced-dynamics",
+         statement="on sigma_D = 0: x = -l^{-1} h z and z' = (f - g l^{-1} h) z",
+         expected=VERIFIED, reason="solve h z + l x = 0 for x and insert into z' = f z + g x",
+         depends_on=("eq:DSM",))
+def _(ctx):
+    L = ctx.dynamic
+    x_on = sp.solve(sp.Eq(L.sigma, 0), S.x)
+    if len(x_on) != 1:
+        return Outcome(REFUTED, "exact", None, x_on, why="sigma = 0 does not fix x")
+    zdot = sp.expand((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on[0]))
+    out = equal(_rhs(ctx, "dsm:reduced-dynamics"), zdot, (sp.Ne(S.l, 0),), on_mismatch=ERRATUM)
+    out.extra["x_on_manifold"] = str(x_on[0])
+    return out
+
+
+@R.claim("eq:DSM_stability_reduced", section="IV-A", where="eq. (16)", label="eq:DSM_stability_reduced",
+         statement="the reduced dynamics are asymptotically stable iff f - g l^{-1} h < 0",
+         expected=VERIFIED, reason="the printed condition is exactly 'coefficient of z < 0'",
+         depends_on=("dsm:reduced-dynamics",))
+def _(ctx):
+    paper = _chain(ctx, "eq:DSM_stability_reduced")
+    if paper.relations != ["<"] or paper.parts[1] != 0:
+        return Outcome(REFUTED, "parse", paper.parts, None, why=f"not of the form X < 0: {paper.relations}")
+    L = ctx.dynamic
+    x_on = sp.solve(sp.Eq(L.sigma, 0), S.x)[0]
+    coeff = sp.cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
+    # z' = a z is asymptotically stable iff a < 0; the printed X < 0 is that iff X == a.
+    out = equal(paper.parts[0], coeff, on_mismatch=ERRATUM)
+    out.derived = coeff < 0
+    out.paper = paper.parts[0] < 0
+    if out.verdict is VERIFIED:
+        out.why = f"z' = ({coeff}) z; printed left side is identical to the coefficient"
+    return out
+
+
+# ------------------------------------------------------------------ the loop and its transfer functions
+
+
+@R.claim("eq:DSM_SOL_partially_closed_loop", section="IV-B", where="eq. (17)",
+         label="eq:DSM_SOL_partially_closed_loop",
+         statement="Sigma_D: (z, x, xi1, xi2)' = A_D w + B_D u_HB, sigma_D = C_D w",
+         expected=VERIFIED, reason="composing plant, actuator, DSM and eq. (14) gives the printed matrices",
+         depends_on=("eq:DSM_control_law", "eq:actuator_SOL"))
+def _(ctx):
+    A, B, C = ctx.paper.display("eq:DSM_SOL_partially_closed_loop").state_space()
+    L = ctx.dynamic
+    return equal(sp.Matrix.vstack(sp.Matrix.hstack(A, B), sp.Matrix.hstack(C, sp.zeros(1, 1))),
+                 sp.Matrix.vstack(sp.Matrix.hstack(L.A, L.B), sp.Matrix.hstack(L.C, sp.zeros(1, 1))),
+                 (sp.Ne(S.l, 0),))
+
+
+@R.claim("eq:DSM_SOL_transfer function", section="IV-B", where="eq. (18)",
+         label="eq:DSM_SOL_transfer function",
+         statement="G_D,sigma(s) = -K (g h - f l + l s) / (s (l tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l))",
+         expected=VERIFIED, reason="C_D (sI - A_D)^{-1} B_D with a_2, a_1 as printed",
+         depends_on=("eq:DSM_SOL_partially_closed_loop",))
+def _(ctx):
+    paper = _sub_coefficients(ctx, _rhs(ctx, "eq:DSM_SOL_transfer function"))
+    return equal(paper, ctx.G_D, (sp.Ne(S.l, 0),), on_mismatch=ERRATUM)
+
+
+def _cubic(ctx):
+    """The cubic factor of the denominator of G_D,sigma (the denominator is s * cubic)."""
+    num, den = sp.fraction(sp.factor(ctx.G_D))
+    den = sp.expand(den)
+    q, r = sp.div(den, S.s, S.s)
+    if r != 0:
+        raise ValueError("denominator has no factor s")
+    lc = sp.Poly(q, S.s).LC()
+    # normalise to the printed leading coefficient l tau^2
+    return sp.expand(q * S.l * S.tau**2 / lc)
+
+
+@R.claim("dsm:hurwitz-polynomial", section="IV-B", where="prose after eq. (18)",
+         label="dsm:hurwitz-polynomial",
+         statement="the polynomial that must be Hurwitz: l tau^2 s^3 + a_2 s^2 tau + a_1 s + g h - f l",
+         expected=ERRATUM,
+         reason="the printed a_2 s^2 tau has a spurious factor tau: the cubic of eq. (18) has a_2 s^2")
+def _(ctx):
+    paper = _sub_coefficients(ctx, _rhs(ctx, "dsm:hurwitz-polynomial"))
+    out = equal(paper, _cubic(ctx), on_mismatch=ERRATUM)
+    if out.verdict is ERRATUM:
+        out.corrected = sp.Symbol("l") * S.tau**2 * S.s**3 + sp.Symbol("a_2") * S.s**2 + sp.Symbol("a_1") * S.s \
+            + S.g * S.h - S.f * S.l
+        out.why = "printed polynomial minus the denominator cubic of eq. (18) = " + str(out.differing_term)
+    return out
+
+
+def _scaled_cubic_conditions(ctx):
+    """Hurwitz conditions of the cubic in s~ = s tau, divided by l tau^2, in (f~, q~).
+
+    Reductions (each exact): multiplying a polynomial by the nonzero constant 1/(l tau^2) keeps
+    its roots; s = s~/tau with tau > 0 maps the open left half plane onto itself; the scaled
+    cubic depends on (g, h, l) only through q~ = g~ h / l.
+    """
+    cub = _cubic(ctx)
+    scaled = sp.expand(sp.cancel(cub.subs(S.s, S.stilde / S.tau) / (S.l * S.tau**2) * S.tau**3))
+    scaled = sp.expand(scaled.subs({S.f: ft / S.tau, S.g: qt * S.l / (S.h * S.tau)}))
+    if scaled.free_symbols - {S.stilde, ft, qt}:
+        raise ValueError(f"scaled cubic still depends on {scaled.free_symbols - {S.stilde, ft, qt}}")
+    return scaled, hurwitz_conditions(scaled, S.stilde)
+
+
+#: the exact stable region of the scaled cubic, stated (and proved equivalent below)
+def stable_region():
+    return sp.And(ft < sp.Rational(1, 2), ft < qt, qt < 2 * (1 - ft) ** 2)
+
+
+@R.claim("dsm:routh-hurwitz", section="IV-B", where="prose after eq. (18)", kind="derived",
+         statement="the cubic of eq. (18) is Hurwitz iff f tau < 1/2 and f < g h/l < 2 (1 - f tau)^2/tau",
+         expected=VERIFIED,
+         reason="Routh-Hurwitz of the scaled monic cubic s~^3 + (2-f~) s~^2 + (1-2f~) s~ + q~ - f~")
+def _(ctx):
+    scaled, conds = _scaled_cubic_conditions(ctx)
+    out = holds(sp.Equivalent(sp.And(*conds), stable_region()))
+    out.derived = sp.Equivalent(sp.And(*conds), stable_region())
+    out.extra = {"scaled_cubic": str(scaled), "routh_hurwitz": [str(c) for c in conds],
+                 "stable_region": "f~ < 1/2 and f~ < q~ < 2(1 - f~)^2, q~ = g~ h/l"}
+    return out
+
+
+@R.claim("dsm:hurwitz-sufficient", section="IV-B", where="prose after eq. (18)", kind="prose",
+         statement="f < 0, sign(h) = -sign(l) and (16) make the cubic of eq. (18) Hurwitz",
+         expected=REFUTED,
+         reason="(16) bounds g h/l only from below; Hurwitz also needs g h/l < 2(1 - f tau)^2/tau "
+                "(e.g. f = -1, g = -100, h = -1, l = 1, tau = 1)",
+         depends_on=("dsm:routh-hurwitz",))
+def _(ctx):
+    scaled, conds = _scaled_cubic_conditions(ctx)
+    # sign(h) = -sign(l) leaves q~ = g~ h/l free (g ranges over R); (16) scaled: f~ - q~ < 0.
+    premises = sp.And(ft < 0, ft - qt < 0)
+    out = holds(sp.Implies(premises, sp.And(*conds)))
+    if out.verdict is REFUTED and out.counterexample:
+        cx = {k: sp.Rational(v) for k, v in out.counterexample.items()}
+        f0, q0 = cx.get("ftilde"), cx.get("qtilde")
+        # back to the paper's variables: tau = 1, l = 1, h = -1, g = -q~
+        point = {S.tau: 1, S.l: 1, S.h: -1, S.f: f0, S.g: -q0}
+        cub = _cubic(ctx).subs(point)
+        ok_premises = (point[S.f] < 0) and (sp.sign(point[S.h]) == -sp.sign(point[S.l])) and \
+            (point[S.f] - point[S.g] * point[S.h] / point[S.l] < 0)
+        stable = all(bool(c) for c in hurwitz_conditions(sp.expand(cub), S.s))
+        if not ok_premises or stable:
+            return Outcome(UNDECIDED, "re-check failed", None, None,
+                           why="the scaled counterexample does not re-check in the paper's variables")
+        out.counterexample = {"tau": "1", "l": "1", "h": "-1", "f": str(f0), "g": str(-q0)}
+        out.extra["cubic_at_counterexample"] = str(sp.expand(cub))
+        out.extra["holds_if"] = "additionally g h / l < 2(1 - f tau)^2 / tau, e.g. g >= 0"
+        extra = holds(sp.Implies(sp.And(premises, qt <= 0), sp.And(*conds)))
+        out.extra["with_g_h_over_l_nonpositive"] = str(extra.verdict)
+        out.why = (f"premises hold and the cubic {sp.expand(cub)} is not Hurwitz at "
+                   f"f={f0}, g={-q0}, h=-1, l=1, tau=1")
+    out.derived = sp.Implies(premises, sp.And(*conds))
+    return out
+
+
+# ------------------------------------------------------------------ Theorem 1
+
+
+@R.claim("thm1:scaling-invariance", section="IV-B", where="proof of Thm 1, first display",
+         label="thm1:scaling-invariance",
+         statement="f~ - g~ l^{-1} h = (f - g h l^{-1}) tau < 0  <=>  f - g l^{-1} h < 0",
+         expected=VERIFIED, reason="the identity holds with f~ = f tau, g~ = g tau; tau > 0 keeps the sign",
+         depends_on=("eq:DSM_stability_reduced",))
+def _(ctx):
+    ch = _chain(ctx, "thm1:scaling-invariance")
+    unscale = {ft: S.f * S.tau, gt: S.g * S.tau}
+    first = equal(ch.parts[0].xreplace(unscale), ch.parts[1], (sp.Ne(S.l, 0),))
+    if first.verdict is not VERIFIED:
+        first.verdict = ERRATUM
+        first.corrected = (S.f - S.g * S.h / S.l) * S.tau
+        return first
+    # (y tau < 0) <=> (y < 0) for tau > 0, with y = f - g h/l ranging over all reals.
+    y = sp.Symbol("y", real=True)
+    eqv = holds(sp.Equivalent(y * S.tau < 0, y < 0), (S.tau > 0,))
+    # and the Hurwitz part of the stability constraints: the cubic's conditions in scaled
+    # variables are those in the unscaled ones (s = s~/tau maps the left half plane to itself).
+    eqv.paper = sp.Equivalent(ch.parts[1] < 0, ch.parts[-2] < 0) if len(ch.parts) >= 4 else None
+    eqv.derived = sp.Equivalent(y * S.tau < 0, y < 0)
+    eqv.why = "identity f~ - g~ h/l = (f - g h/l) tau (exact), then (y tau < 0 <=> y < 0) for tau > 0"
+    return eqv
+
+
+@R.claim("eq:DSM_transfer_function_scaled_subs", section="IV-B", where="eq. (19)",
+         label="eq:DSM_transfer_function_scaled_subs",
+         statement="G_D,sigma(s~) with h = -1, l = 1 in scaled variables",
+         expected=VERIFIED, reason="substitute s = s~/tau, f = f~/tau, g = g~/tau, h = -1, l = 1 in eq. (18)",
+         depends_on=("eq:DSM_SOL_transfer function",))
+def _(ctx):
+    return equal(_rhs(ctx, "eq:DSM_transfer_function_scaled_subs"), ctx.G_D_scaled, on_mismatch=ERRATUM)
+
+
+@R.claim("thm1:g-bound", section="IV-B", where="proof of Thm 1, after eq. (19)", label="thm1:g-bound",
+         kind="prose",
+         statement="|g~| < |f~| must hold to satisfy (16) (h = -1, l = 1, f~ < 0)",
+         expected=REFUTED,
+         reason="(16) is g~ < -f~ = |f~|; it does not bound g~ from below (f~ = -1, g~ = -2 satisfies it)",
+         depends_on=("eq:DSM_stability_reduced",))
+def _(ctx):
+    L = ctx.dynamic
+    x_on = sp.solve(sp.Eq(L.sigma, 0), S.x)[0]
+    coeff = sp.cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
+    c16 = sp.expand((coeff.subs(HL) * S.tau).subs({S.f: ft / S.tau, S.g: gt / S.tau})) < 0
+    bound = _rhs_relation(ctx, "thm1:g-bound")
+    out = holds(sp.Implies(c16, bound), FNEG)
+    out.derived = sp.Implies(c16, bound)
+    if out.verdict is REFUTED:
+        # also with the full Hurwitz condition the bound is not necessary
+        scaled, conds = _scaled_cubic_conditions(ctx)
+        conds_g = [c.xreplace({qt: -gt}) for c in conds]  # q~ = g~ h/l = -g~
+        full = holds(sp.Implies(sp.And(c16, *conds_g), bound), FNEG)
+        out.extra["also_with_hurwitz"] = str(full.verdict)
+        out.extra["holds_if"] = "g~ >= 0: then (16) <=> |g~| < |f~|"
+        out.why = f"(16) reads {c16}; counterexample {out.counterexample} satisfies it with |g~| >= |f~|"
+    return out
+
+
+def _rhs_relation(ctx, label):
+    """The printed relation of a one-relation display as a SymPy Relational."""
+    ch = _chain(ctx, label)
+    ops = {"<": sp.Lt, ">": sp.Gt, "\\le": sp.Le, "\\ge": sp.Ge, "<=": sp.Le, ">=": sp.Ge, "=": sp.Eq}
+    if len(ch.relations) != 1 or ch.relations[0] not in ops:
+        raise ValueError(f"{label}: expected one relation, got {ch.relations}")
+    return ops[ch.relations[0]](ch.parts[0], ch.parts[1])
+
+
+@R.claim("eq:DSM_SOL_transfer_function_lim", section="IV-B", where="eq. (20)",
+         label="eq:DSM_SOL_transfer_function_lim",
+         statement="lim_{g~ -> -f~} G_D,sigma(s~) = -K tau / (s~ (s~^2 + (2 - f~) s~ - 2 f~ + 1))",
+         expected=VERIFIED, reason="the limit of eq. (19) (continuous there after cancelling s~)",
+         depends_on=("eq:DSM_transfer_function_scaled_subs",))
+def _(ctx):
+    val, method = ctx.G_D_lim
+    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_lim"), val, on_mismatch=ERRATUM)
+    out.method += f"; limit by {method}"
+    return out
+
+
+@R.claim("thm1:limit-unreachable", section="IV-B", where="proof of Thm 1, after eq. (20)", kind="prose",
+         statement="g~ = -f~ violates (16), yet every g~ = -f~ - eps (0 < eps < 1) meets (16) and "
+                   "the Hurwitz conditions, so the limit is approached from inside the stable set",
+         expected=VERIFIED, reason="(16) is f~ + g~ < 0: equality at g~ = -f~; Routh-Hurwitz holds near it",
+         depends_on=("dsm:routh-hurwitz", "eq:DSM_stability_reduced"))
+def _(ctx):
+    eps = sp.Symbol("epsilon", positive=True)
+    scaled, conds = _scaled_cubic_conditions(ctx)
+    g_eps = -ft - eps
+    conds_e = [c.xreplace({qt: -g_eps}) for c in conds]
+    at_limit = holds(sp.Not(ft + (-ft) < 0), FNEG)
+    near = holds(sp.And(ft + g_eps < 0, *conds_e), FNEG + (eps < 1,))
+    if at_limit.verdict is not VERIFIED:
+        return at_limit
+    near.derived = sp.And(ft + g_eps < 0, *conds_e)
+    near.why = "at g~ = -f~ (16) reads 0 < 0 (false); for g~ = -f~ - eps it and Routh-Hurwitz hold"
+    return near
+
+
+@R.claim("thm1:imag-limit", section="IV-B", where="proof of Thm 1, display before eq. (21)",
+         label="thm1:imag-limit",
+         statement="lim Im G_D,sigma(i w~) = -K tau (w~^2 + 2f~ - 1) / (w~ ((w~^2 + 2f~ - 1)^2 + (2w~ - f~ w~)^2))",
+         expected=VERIFIED, reason="imaginary part of eq. (20) at s~ = i w~",
+         depends_on=("eq:DSM_SOL_transfer_function_lim",))
+def _(ctx):
+    ch = _chain(ctx, "thm1:imag-limit")
+    cands = [p for p in ch.parts if p != 0 and not p.has(sp.Function) and p.has(S.omegatilde)]
+    if not cands:
+        raise ValueError("thm1:imag-limit: no printed expression in w~")
+    return equal(cands[0], ctx.G_D_lim_iw[1], on_mismatch=ERRATUM)
+
+
+@R.claim("eq:DSM_periodic_frequency", section="IV-B", where="eq. (21)", label="eq:DSM_periodic_frequency",
+         statement="the only positive root of lim Im G_D,sigma(i w~) = 0 is w~_p,D = sqrt(1 - 2 f~)",
+         expected=VERIFIED, reason="the numerator K tau (w~^2 + 2f~ - 1) has one positive root for f~ < 1/2",
+         depends_on=("thm1:imag-limit",))
+def _(ctx):
+    roots = ctx.omega_pD
+    paper = _rhs(ctx, "eq:DSM_periodic_frequency")
+    if len(roots) != 1:
+        return Outcome(REFUTED, "exact roots", paper, roots, why=f"positive roots {roots}")
+    out = equal(paper, roots[0], FNEG, on_mismatch=ERRATUM)
+    out.why = f"positive roots of the Im numerator: {roots} (real for f~ < 1/2)"
+    return out
+
+
+@R.claim("thm1:real-limit", section="IV-B", where="proof of Thm 1, display after eq. (21)",
+         label="thm1:real-limit",
+         statement="lim Re G_D,sigma(i w~_p,D) = K tau (2 - f~)/((w~^2 + 2f~ - 1)^2 + (2w~ - f~ w~)^2) "
+                   "= K tau/(2 f~^2 - 5 f~ + 2)",
+         expected=VERIFIED, reason="real part of eq. (20); at w~^2 = 1 - 2f~ the first square vanishes",
+         depends_on=("eq:DSM_SOL_transfer_function_lim", "eq:DSM_periodic_frequency"))
+def _(ctx):
+    ch = _chain(ctx, "thm1:real-limit")
+    forms = [p for p in ch.parts[1:] if not p.has(sp.Function)]
+    re = ctx.G_D_lim_iw[0]
+    wp = ctx.omega_pD[0]
+    general = equal(forms[0], re, on_mismatch=ERRATUM)
+    if general.verdict is not VERIFIED:
+        general.why = "first printed form: " + general.why
+        return general
+    at = sp.cancel(re.subs(S.omegatilde, wp))
+    final = equal(forms[-1], at, FNEG, on_mismatch=ERRATUM)
+    final.why = "both printed forms equal the derived real part (general w~, and at w~_p,D)"
+    final.extra["re_at_wp"] = str(sp.factor(at))
+    return final
+
+
+def _sigma_D_lim(ctx):
+    re_wp = sp.cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
+    return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
+
+
+def _sigma_S(ctx):
+    re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
+    return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
+
+
+@R.claim("eq:DSM_magnitude_sigma", section="IV-B", where="eq. (22)", label="eq:DSM_magnitude_sigma",
+         statement="lim sigma_hat_D = |-4 K tau / (pi (2 f~^2 - 5 f~ + 2))|",
+         expected=VERIFIED,
+         reason="the positive HB solution 4 Re G/pi with Re G = K tau/(2f~^2-5f~+2) > 0 for f~ < 0",
+         depends_on=("thm1:real-limit", "eq:DF_sign", "hb:convention"))
+def _(ctx):
+    a = _sigma_D_lim(ctx)
+    pos = holds(a > 0, POS + FNEG)
+    if pos.verdict is not VERIFIED:
+        pos.why = "HB amplitude not positive on f~ < 0: " + pos.why
+        return pos
+    return equal(_rhs(ctx, "eq:DSM_magnitude_sigma"), a, POS + FNEG, on_mismatch=ERRATUM)
+
+
+@R.claim("thm1:inequality", section="IV-B", where="proof of Thm 1, final chain", label="thm1:inequality",
+         kind="inequality",
+         statement="lim sigma_hat_D < sigma_hat_S <=> 4 K tau/(pi(2f~^2-5f~+2)) < 2 K tau/pi <=> 2f~^2 - 5f~ > 0, "
+                   "fulfilled for all f~ < 0",
+         expected=VERIFIED,
+         reason="each side is the derived amplitude; the equivalences hold where 2f~^2-5f~+2 > 0, "
+                "in particular for f~ < 0, and f~(2f~ - 5) > 0 there",
+         depends_on=("eq:DSM_magnitude_sigma", "eq:SMC_Amp_sigma"))
+def _(ctx):
+    rows = _rows(ctx, "thm1:inequality")
+    sD, sS = _sigma_D_lim(ctx), _sigma_S(ctx)
+    steps = []
+    # step 1: the printed middle row's sides are the derived amplitudes
+    mid = rows[1]
+    left = equal(mid.parts[0], sD, POS + FNEG)
+    right = equal(mid.parts[1], sS, POS)
+    steps += [("middle row, left side = lim sigma_hat_D", left), ("middle row, right side = sigma_hat_S", right)]
+    rel_mid = sp.Lt(mid.parts[0], mid.parts[1])
+    rel_last = _relation(rows[2])
+    steps.append(("row 2 <=> row 3 on f~ < 0", holds(sp.Equivalent(rel_mid, rel_last), POS + FNEG)))
+    steps.append(("row 3 for all f~ < 0", holds(rel_last, FNEG)))
+    bad = [(n, o) for n, o in steps if o.verdict is not VERIFIED]
+    out = steps[-1][1] if not bad else bad[0][1]
+    if bad:
+        out.why = f"step '{bad[0][0]}' is {out.verdict}: " + (out.why or "")
+    else:
+        out.why = "; ".join(n for n, _ in steps) + ": all VERIFIED"
+    # the equivalence is not unconditional: it fails where 2f~^2-5f~+2 < 0
+    uncond = holds(sp.Equivalent(rel_mid, rel_last), POS)
+    out.extra["equivalence_without_f_negative"] = str(uncond.verdict)
+    if uncond.counterexample:
+        out.extra["equivalence_counterexample"] = uncond.counterexample
+    out.extra["steps"] = {n: str(o.verdict) for n, o in steps}
+    out.derived = sp.Lt(sD, sS)
+    return out
+
+
+def _relation(ch):
+    ops = {"<": sp.Lt, ">": sp.Gt, "\\le": sp.Le, "\\ge": sp.Ge, "<=": sp.Le, ">=": sp.Ge}
+    rel = [r for r in ch.relations if r in ops]
+    if len(rel) != 1:
+        raise ValueError(f"expected one inequality in row, got {ch.relations}")
+    i = ch.relations.index(rel[0])
+    return ops[rel[0]](ch.parts[i], ch.parts[i + 1])
+
+
+@R.claim("lemma:mag_sigma", section="IV-B", where="Theorem 1", kind="theorem",
+         statement="a DSM can be chosen such that the (HB) chattering amplitude of sigma is smaller than with the SSM",
+         expected=VERIFIED,
+         reason="the limit inequality holds for all f~ < 0, the limit is approached inside the stable set, "
+                "and an exact finite-g witness exists",
+         depends_on=("eq:DSM_magnitude_sigma", "eq:SMC_Amp_sigma", "thm1:inequality",
+                     "thm1:limit-unreachable", "eq:DSM_periodic_frequency", "thm1:scaling-invariance"))
+def _(ctx):
+    # The limit g~ = -f~ itself is not admissible, so the theorem needs a finite g~: decide
+    # sigma_hat_D(f~, alpha) < sigma_hat_S exactly at the example's f~ = -4 (tau = 0.1), alpha = 49/50.
+    return _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="sigma")
+
+
+def _finite_alpha_amplitudes(ctx):
+    d = ctx.finite_alpha
+    W = d["roots"][0]
+    w = sp.sqrt(W)
+    re_w = sp.cancel(d["re"]).subs(S.omegatilde, w)
+    sD = 4 * re_w / sp.pi
+    xD = 4 * sp.sqrt(d["mag2_x"].subs(S.omegatilde, w)) / sp.pi
+    return sD, xD, W
+
+
+def _finite_witness(ctx, f0, a0, which):
+    from dsm_symbolic.intervals import enclose
+
+    sD, xD, W = _finite_alpha_amplitudes(ctx)
+    pt = {ft: f0, al: a0}
+    sS = _sigma_S(ctx)
+    ratio = (sD if which == "sigma" else xD) / sS
+    val = sp.nsimplify(ratio.subs(pt)) if False else ratio.subs(pt)
+    val = val.subs({S.K: 1, S.tau: 1})  # the ratio is free of K and tau
+    if ratio.subs(pt).free_symbols:
+        # K and tau cancel in the ratio; check that exactly
+        if sp.cancel(sp.diff(ratio.subs(pt), S.K)) != 0 or sp.cancel(sp.diff(ratio.subs(pt), S.tau)) != 0:
+            return Outcome(UNDECIDED, "exact", None, ratio, why="ratio depends on K or tau")
+    lo, hi = enclose(val)
+    Wv = W.subs(pt)
+    stable = _hurwitz_at(ctx, f0, a0)
+    verdict = VERIFIED if (hi < 1 and stable) else REFUTED if lo > 1 else UNDECIDED
+    return Outcome(verdict, "exact algebraic value enclosed by arb balls (128 bits)", None,
+                   sp.Lt(ratio, 1), (ft < 0, al > 0, al < 1),
+                   why=f"at f~ = {f0}, alpha = {a0} (g~ = -alpha f~): W+ = {sp.N(Wv, 12)}, "
+                       f"{which}_hat_D/{which}_hat_S in [{float(lo):.6f}, {float(hi):.6f}], loop Hurwitz: {stable}",
+                   certificate={"point": {"ftilde": str(f0), "alpha": str(a0)},
+                                "ratio_enclosure": [str(lo), str(hi)], "hurwitz": stable})
+
+
+def _hurwitz_at(ctx, f0, a0):
+    from dsm_symbolic.routh import is_hurwitz_exact
+
+    scaled, _ = _scaled_cubic_conditions(ctx)
+    cub = scaled.subs({ft: f0, qt: a0 * f0})  # q~ = g~ h/l = -g~ = alpha f~
+    return is_hurwitz_exact(sp.expand(cub), S.stilde)
+
+
+@R.claim("remark1:unscaled-limit", section="IV-B", where="Remark 1", kind="prose",
+         statement="g~ -> -f~ is the limit g -> -f, and f~ < 0 iff f < 0 (tau > 0)",
+         expected=VERIFIED, reason="g~ + f~ = tau (g + f) and f~ = f tau with tau > 0")
+def _(ctx):
+    ident = equal((gt + ft).xreplace({gt: S.g * S.tau, ft: S.f * S.tau}), S.tau * (S.g + S.f))
+    if ident.verdict is not VERIFIED:
+        return ident
+    out = holds(sp.Equivalent(S.f * S.tau < 0, S.f < 0), (S.tau > 0,))
+    out.why = "g~ + f~ = tau (g + f) (exact), so |g~ + f~| -> 0 iff |g + f| -> 0; f tau < 0 <=> f < 0"
+    return out
+
+
+# ------------------------------------------------------------------ Remark 2: finite alpha
+
+
+@R.claim("remark2:hb-polynomial", section="IV-B", where="Remark 2", kind="derived",
+         statement="with g~ = -alpha f~, h = -1, l = 1 the HB frequency solves a quadratic P(W) = 0 in "
+                   "W = w~^2 with exactly one positive root for f~ < 0, 0 < alpha < 1",
+         expected=VERIFIED, reason="P is monic in W and P(0) = -(1 - alpha)^2 f~^2 < 0",
+         depends_on=("eq:DSM_transfer_function_scaled_subs",))
+def _(ctx):
+    d = ctx.finite_alpha
+    P = sp.Poly(d["P"], d["W"])
+    lead, const = P.LC(), P.eval(0)
+    out = holds(sp.And(sp.Gt(lead, 0), sp.Lt(const, 0)), (ft < 0, al > 0, al < 1))
+    out.derived = sp.Eq(d["P"], 0)
+    out.extra = {"P(W)": str(d["P"]), "positive_root": str(d["roots"][0])}
+    out.why = f"P(W) = {d['P']}: monic, P(0) = {sp.factor(const)} < 0, so one root of each sign"
+    return out
+
+
+def boundary_curves(ctx):
+    """Exact boundary curves of Remark 2's regions, as polynomials in (f~, alpha).
+
+    On the boundary sigma_hat_D = sigma_hat_S, i.e. 2 Re G(i w~)/(K tau) = 1 at W = w~^2 with
+    P(W) = 0; Re G depends on W only, so eliminating W with a resultant gives a polynomial
+    B_sigma(f~, alpha) vanishing on the boundary.  The same with |G_x|^2 (4/pi)^2 = (2 K tau/pi)^2.
+    """
+    d = ctx.finite_alpha
+    W = d["W"]
+    re_W = sp.cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
+    m2_W = sp.cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
+    n1, d1 = sp.fraction(sp.cancel(2 * re_W - 1))
+    n2, d2 = sp.fraction(sp.cancel(4 * m2_W - 1))
+    Bs = sp.factor(sp.resultant(d["P"], n1, W))
+    Bx = sp.factor(sp.resultant(d["P"], n2, W))
+    return Bs, Bx
+
+
+@R.claim("remark2:alpha", section="IV-B", where="Remark 2", kind="prose",
+         statement="with g~ = -alpha f~, 0 < alpha < 1 (no limit), (f~, alpha) can be chosen such that both "
+                   "sigma_hat_D < sigma_hat_S and x_hat_D < x_hat_S, with the loop Hurwitz",
+         expected=VERIFIED,
+         reason="exact witness f~ = -4, alpha = 49/50 (the example at tau = 0.1); region map in results/",
+         depends_on=("remark2:hb-polynomial",))
+def _(ctx):
+    s_out = _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="sigma")
+    x_out = _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="x")
+    out = s_out if s_out.verdict is not VERIFIED else x_out
+    if out.verdict is VERIFIED:
+        out.why = "sigma: " + s_out.why + " | x: " + x_out.why
+    try:
+        Bs, Bx = boundary_curves(ctx)
+        out.extra["boundary_sigma"] = str(Bs)
+        out.extra["boundary_x"] = str(Bx)
+    except Exception as exc:  # noqa: BLE001 - the boundary is extra information
+        out.extra["boundary_error"] = str(exc)
+    return out
+
+
+@R.claim("thm2:sigma-vs-x", section="IV-B", where="prose before Thm 2", kind="prose",
+         statement="sigma_hat_D < sigma_hat_S does not ensure x_hat_D < x_hat_S (family g~ = -alpha f~)",
+         expected=VERIFIED,
+         reason="exact witness f~ = -50, alpha = 1/2: sigma ratio < 1 while x ratio > 1",
+         depends_on=("remark2:hb-polynomial",))
+def _(ctx):
+    s_out = _finite_witness(ctx, sp.Integer(-50), sp.Rational(1, 2), which="sigma")
+    x_out = _finite_witness(ctx, sp.Integer(-50), sp.Rational(1, 2), which="x")
+    if s_out.verdict is VERIFIED and x_out.verdict is REFUTED:
+        return Outcome(VERIFIED, s_out.method, None, sp.And(sp.Lt(sp.Symbol("sigma_ratio"), 1),
+                                                            sp.Gt(sp.Symbol("x_ratio"), 1)),
+                       s_out.assumptions, why="sigma: " + s_out.why + " | x: " + x_out.why,
+                       certificate={"sigma": s_out.certificate, "x": x_out.certificate})
+    return Outcome(UNDECIDED, "witness search", why="witness did not separate: "
+                   f"sigma {s_out.verdict}, x {x_out.verdict}")
+
+
+# ------------------------------------------------------------------ Theorem 2
+
+
+@R.claim("eq:SMC_magnitude_x", section="IV-B", where="eq. (23)", label="eq:SMC_magnitude_x",
+         statement="x_hat_S = sigma_hat_S = 2 K tau / pi",
+         expected=VERIFIED, reason="sigma_S = x, so G_x = G_S and the amplitudes coincide",
+         depends_on=("eq:SMC_Amp_sigma",))
+def _(ctx):
+    ch = _chain(ctx, "eq:SMC_magnitude_x")
+    L = ctx.static
+    same = equal(L.transfer_function_x, L.transfer_function)
+    if same.verdict is not VERIFIED:
+        return same
+    out = equal(ch.parts[-1], _sigma_S(ctx), POS, on_mismatch=ERRATUM)
+    out.why = "G_x,S = G_S exactly; " + out.why
+    return out
+
+
+@R.claim("eq:magnitude_uHB", section="IV-B", where="eq. (24)", label="eq:magnitude_uHB",
+         statement="u_hat_HB = sigma_hat_D / |G(i w_p)| = sigma_hat_D / |Re G(i w_p)| = 4/pi",
+         expected=VERIFIED, reason="Im G = 0 at w_p and sigma_hat = 4 Re G/pi with Re G > 0",
+         depends_on=("eq:DSM_magnitude_sigma",))
+def _(ctx):
+    re_wp = sp.cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
+    im_wp = sp.cancel(ctx.G_D_lim_iw[1].subs(S.omegatilde, ctx.omega_pD[0]))
+    if im_wp != 0:
+        return Outcome(REFUTED, "exact", None, im_wp, why=f"Im G(i w_p) = {im_wp} != 0")
+    u = sp.cancel(_sigma_D_lim(ctx) / re_wp)  # |G| = |Re G| = Re G > 0 here
+    return equal(_rhs(ctx, "eq:magnitude_uHB"), u, POS + FNEG, on_mismatch=ERRATUM)
+
+
+@R.claim("eq:DSM_SOL_transferfunction_x", section="IV-B", where="eq. (25)", label="eq:DSM_SOL_transferfunction_x",
+         statement="G_D,x(s) = K (f - s) / (s (l tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l))",
+         expected=VERIFIED, reason="C_x (sI - A_D)^{-1} B_D",
+         depends_on=("eq:DSM_SOL_partially_closed_loop",))
+def _(ctx):
+    paper = _sub_coefficients(ctx, _rhs(ctx, "eq:DSM_SOL_transferfunction_x"))
+    return equal(paper, ctx.G_Dx, (sp.Ne(S.l, 0),), on_mismatch=ERRATUM)
+
+
+@R.claim("eq:DSM_SOL_transfer_function_x", section="IV-B", where="eq. (26)", label="eq:DSM_SOL_transfer_function_x",
+         statement="lim G_D,x(s~) = K tau (f~ - s~) / (s~^2 (s~^2 + (2 - f~) s~ - 2 f~ + 1))",
+         expected=VERIFIED, reason="scale eq. (25), h = -l = -1, limit g~ -> -f~",
+         depends_on=("eq:DSM_SOL_transferfunction_x",))
+def _(ctx):
+    val, method = ctx.G_Dx_lim
+    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_x"), val, on_mismatch=ERRATUM)
+    out.method += f"; limit by {method}"
+    return out
+
+
+def _x_D_lim(ctx):
+    m2 = hb.magnitude_squared(ctx.G_Dx_lim[0], S.stilde, S.omegatilde)
+    m2_wp = sp.factor(sp.cancel(m2.subs(S.omegatilde, ctx.omega_pD[0])))
+    re_wp = sp.cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
+    u = sp.cancel(_sigma_D_lim(ctx) / re_wp)
+    return u * sp.sqrt(m2_wp), m2_wp
+
+
+@R.claim("eq:DSM_magnitude_x", section="IV-B", where="eq. (27)", label="eq:DSM_magnitude_x",
+         statement="lim x_hat_D = |4 K tau (f~ - 1) / (pi (1 - 2f~)^{1/2} (2f~^2 - 5f~ + 2))|",
+         expected=VERIFIED, reason="|G_D,x(i w~_p,D)| u_hat_HB with |G_x|^2 rational in f~ at w~_p",
+         depends_on=("eq:DSM_SOL_transfer_function_x", "eq:magnitude_uHB", "eq:DSM_periodic_frequency"))
+def _(ctx):
+    xD, m2 = _x_D_lim(ctx)
+    out = equal(_rhs(ctx, "eq:DSM_magnitude_x"), xD, POS + FNEG, on_mismatch=ERRATUM)
+    out.extra["abs_G_x_squared_at_wp"] = str(m2)
+    return out
+
+
+@R.claim("eqn:lars_inequality", section="IV-B", where="eq. (29)", label="eqn:lars_inequality",
+         kind="inequality", statement="2 f~^2 - 5 f~ + 2 > 2 (1 - f~) for f~ < 0",
+         expected=VERIFIED, reason="the difference is f~ (2 f~ - 3) > 0 for f~ < 0")
+def _(ctx):
+    return holds(_rhs_relation(ctx, "eqn:lars_inequality"), FNEG)
+
+
+@R.claim("thm2:sqrt-bound", section="IV-B", where="proof of Thm 2, before eq. (29)", label="thm2:sqrt-bound",
+         kind="inequality", statement="(1 - 2 f~)^{1/2} > 1 for f~ < 0",
+         expected=VERIFIED, reason="1 - 2 f~ > 1 for f~ < 0")
+def _(ctx):
+    return holds(_rhs_relation(ctx, "thm2:sqrt-bound"), FNEG)
+
+
+@R.claim("thm2:inequality", section="IV-B", where="proof of Thm 2, gather (28)", label="thm2:inequality",
+         kind="inequality",
+         statement="lim x_hat_D < x_hat_S <=> |2(f~ - 1)/((1 - 2f~)^{1/2}(2f~^2 - 5f~ + 2))| < 1, true for all f~ < 0",
+         expected=VERIFIED,
+         reason="the ratio is the product of 2(1-f~)/(2f~^2-5f~+2) < 1 and (1-2f~)^{-1/2} < 1; tight as f~ -> 0-",
+         depends_on=("eq:DSM_magnitude_x", "eq:SMC_magnitude_x", "eqn:lars_inequality", "thm2:sqrt-bound"))
+def _(ctx):
+    rows = _rows(ctx, "thm2:inequality")
+    final = _relation(rows[-1])
+    xD, _ = _x_D_lim(ctx)
+    xS = _sigma_S(ctx)
+    eqv = holds(sp.Equivalent(sp.Lt(xD, xS), final), POS + FNEG)
+    if eqv.verdict is not VERIFIED:
+        eqv.why = "x_hat_D < x_hat_S is not equivalent to the printed inequality: " + eqv.why
+        return eqv
+    out = holds(final, FNEG)
+    # the two supporting facts imply the final inequality (the proof's argument)
+    sq = sp.sqrt(1 - 2 * ft)
+    Pf = 2 * ft**2 - 5 * ft + 2
+    step = holds(sp.Implies(sp.And(sq > 1, Pf > 2 * (1 - ft)), final), FNEG)
+    out.extra = {"equivalence": str(eqv.verdict), "supporting_facts_imply_final": str(step.verdict)}
+    out.why = ("x_hat_D < x_hat_S <=> printed inequality (VERIFIED on f~ < 0); printed inequality for all "
+               f"f~ < 0: {out.verdict}; supporting facts imply it: {step.verdict}")
+    if step.verdict is not VERIFIED and out.verdict is VERIFIED:
+        out.verdict = step.verdict
+    return out
+
+
+@R.claim("theorem:magnitude_x", section="IV-B", where="Theorem 2", kind="theorem",
+         statement="a DSM can be chosen such that the (HB) chattering amplitude of x is smaller than with the SSM",
+         expected=VERIFIED,
+         reason="the limit inequality holds for all f~ < 0 and an exact finite-g witness exists",
+         depends_on=("thm2:inequality", "eq:DSM_magnitude_x", "eq:SMC_magnitude_x", "thm1:limit-unreachable",
+                     "eqn:lars_inequality", "thm2:sqrt-bound"))
+def _(ctx):
+    return _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="x")

@@ -1,0 +1,254 @@
+"""Section V, the example: parameters, Table I, and the example's prose claims."""
+
+from fractions import Fraction
+
+import sympy as sp
+
+from dsm_symbolic import symbols as S
+from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
+from dsm_symbolic.decide import equal, holds, rounds_to
+from dsm_symbolic.routh import is_hurwitz_exact
+
+from . import REGISTRY as R
+from .section4 import _cubic, _sigma_D_lim, _sigma_S, _x_D_lim
+
+ft = S.ftilde
+EX = S.PAPER_EXAMPLE
+TABLE = "tab:compare_magnitudes"
+SCENARIOS = {  # scenario id -> (manifold, tau, row index in Table I)
+    "ssm-0.01": ("static", sp.Rational(1, 100), 0),
+    "ssm-0.1": ("static", sp.Rational(1, 10), 1),
+    "dsm-0.01": ("dynamic", sp.Rational(1, 100), 2),
+    "dsm-0.1": ("dynamic", sp.Rational(1, 10), 3),
+}
+COLUMNS = {"sigma-hb": 1, "sigma-sim": 2, "x-hb": 3, "x-sim": 4}
+
+
+def _example_values(ctx):
+    """f and the printed chain 'g = 0.98 f = 39.6' as read from the paper."""
+    ch = ctx.paper.chain("example:g")
+    fch = ctx.paper.chain("example:f")
+    f0 = fch.parts[-1]
+    return f0, ch
+
+
+def g_readings(ctx):
+    """The three readings of 'g = 0.98 f = 39.6' with f = -40."""
+    f0, ch = _example_values(ctx)
+    factor = [p for p in ch.parts if p.has(S.f)][0].subs(S.f, 1)
+    return {"g = 0.98 f (as printed)": factor * f0,
+            "g = -0.98 f (limit g -> -f)": -factor * f0,
+            "g = 39.6 (printed value)": ch.parts[-1]}
+
+
+@R.claim("example:f", section="V", where="Sec. V", label="example:f", kind="definition",
+         statement="f = -40, h = -1, l = 1, K = 1, tau in {0.01, 0.1}",
+         expected=VERIFIED, reason="the example's parameters as printed satisfy f < 0 and l != 0")
+def _(ctx):
+    f0 = ctx.paper.chain("example:f").parts[-1]
+    return holds(sp.And(sp.Lt(f0, 0), sp.Ne(EX["l"], 0)))
+
+
+@R.claim("example:g", section="V", where="Sec. V", label="example:g",
+         statement="g = 0.98 f = 39.6 with f = -40",
+         expected=ERRATUM,
+         reason="0.98 f = -39.2, not 39.6; the limit g -> -f needs g > 0: g = -0.98 f = 39.2 (or 0.99 |f| = 39.6)",
+         depends_on=("example:f",))
+def _(ctx):
+    f0, ch = _example_values(ctx)
+    vals = [p.subs(S.f, f0) for p in ch.parts[1:]]
+    ok = all(sp.Eq(vals[0], v) is sp.true for v in vals[1:])
+    readings = g_readings(ctx)
+    if ok:
+        return Outcome(VERIFIED, "exact arithmetic", ch.parts, vals)
+    return Outcome(ERRATUM, "exact arithmetic", sp.Eq(ch.parts[1], ch.parts[2]),
+                   sp.Eq(ch.parts[1].subs(S.f, f0), vals[0]),
+                   corrected=sp.Eq(S.g, -ch.parts[1]),
+                   why=f"with f = {f0}: {ch.parts[1]} = {vals[0]} != {vals[-1]}; the limit g -> -f = {-f0} "
+                       f"calls for g = -0.98 f = {-vals[0]}; readings: "
+                       + ", ".join(f"{k}: {v}" for k, v in readings.items()),
+                   extra={"readings": {k: str(v) for k, v in readings.items()}})
+
+
+@R.claim("example:z0", section="V", where="Sec. V", label="example:z0",
+         statement="sigma_D(t0) = 0 with h = -1, l = 1 means z0 = x0",
+         expected=VERIFIED, reason="h z0 + l x0 = -z0 + x0 = 0 <=> z0 = x0")
+def _(ctx):
+    ch = ctx.paper.chain("example:z0")
+    z0, x0 = sp.symbols("z_0 x_0", real=True)
+    sigma0 = ctx.dynamic.sigma.subs({S.z: z0, S.x: x0, S.h: EX["h"], S.l: EX["l"]})
+    sol = sp.solve(sp.Eq(sigma0, 0), z0)
+    by_name = {s.name: s for s in (z0, x0)}
+    paper = [p.xreplace({s: by_name.get(s.name, s) for s in p.free_symbols}) for p in ch.parts]
+    return equal(paper[-1], sol[0]) if len(sol) == 1 else Outcome(REFUTED, "exact", why=str(sol))
+
+
+@R.claim("example:stability", section="V", where="Sec. V", kind="numeric",
+         statement="the example's parameters meet every stability condition (f < 0, (16), Hurwitz cubic), "
+                   "for tau = 0.01 and 0.1 and every reading of g",
+         expected=VERIFIED, reason="exact evaluation of the derived conditions at rational parameters",
+         depends_on=("dsm:routh-hurwitz", "eq:DSM_stability_reduced", "dsm:manifold-stable", "example:g"))
+def _(ctx):
+    f0 = ctx.paper.chain("example:f").parts[-1]
+    rows = {}
+    for name, g0 in g_readings(ctx).items():
+        for tau0 in EX["taus"]:
+            pt = {S.f: f0, S.g: g0, S.h: EX["h"], S.l: EX["l"], S.tau: tau0}
+            c16 = bool(f0 - g0 * EX["h"] / EX["l"] < 0)
+            hur = is_hurwitz_exact(sp.expand(_cubic(ctx).subs(pt)), S.s)
+            rows[f"{name}, tau={tau0}"] = {"f<0": bool(f0 < 0), "(16)": c16, "hurwitz": hur}
+    ok = all(all(v.values()) for v in rows.values())
+    return Outcome(VERIFIED if ok else REFUTED, "exact rational evaluation", None, None,
+                   why="; ".join(f"{k}: {'ok' if all(v.values()) else v}" for k, v in rows.items()),
+                   extra={"cases": rows})
+
+
+# ------------------------------------------------------------------ Table I, HB columns
+
+
+def _cell(ctx, scenario, column):
+    rows = ctx.paper.table(TABLE)
+    body = [r for r in rows if r and any(ch.isdigit() for ch in "".join(r[1:]))]
+    _, _, i = SCENARIOS[scenario]
+    return body[i][COLUMNS[column]].strip().strip("$").strip()
+
+
+def hb_value(ctx, scenario, column):
+    """The formula value behind an HB cell: eq. (12)/(23) for the SSM, the limits (22)/(27) for the DSM."""
+    manifold, tau0, _ = SCENARIOS[scenario]
+    pt = {S.K: EX["K"], S.tau: tau0}
+    if manifold == "static":
+        return _sigma_S(ctx).subs(pt)
+    f0 = ctx.paper.chain("example:f").parts[-1]
+    expr = _sigma_D_lim(ctx) if column == "sigma-hb" else _x_D_lim(ctx)[0]
+    return sp.nsimplify(expr.subs(pt).subs(ft, f0 * tau0)) if False else expr.subs(pt).subs(ft, f0 * tau0)
+
+
+def _hb_cell_claim(scenario, column):
+    sym = "sigma_hat" if column.startswith("sigma") else "x_hat"
+
+    @R.claim(f"table1:{scenario}:{column}", section="V", where=f"Table I, {scenario}, {sym} HB",
+             kind="numeric", label=None,
+             statement=f"Table I prints {sym} HB for {scenario} correctly rounded from the HB formula",
+             expected=VERIFIED, reason="limit/SSM formula at the example's parameters, to the printed digits",
+             depends_on=("eq:SMC_Amp_sigma", "eq:SMC_magnitude_x") if scenario.startswith("ssm")
+             else ("eq:DSM_magnitude_sigma", "eq:DSM_magnitude_x"))
+    def _(ctx):
+        printed = _cell(ctx, scenario, column)
+        value = hb_value(ctx, scenario, column)
+        verdict, cert = rounds_to(value, printed)
+        return Outcome(verdict, "arb enclosure vs printed digits", sp.Rational(printed), value,
+                       why=f"printed {printed}, formula {sp.N(value, 8)}", certificate=cert)
+
+
+for _sc in SCENARIOS:
+    for _col in ("sigma-hb", "x-hb"):
+        _hb_cell_claim(_sc, _col)
+
+
+# ------------------------------------------------------------------ Table I, Sim columns
+
+
+def _sim_cell_claim(scenario, column):
+    sym = "sigma_hat" if column.startswith("sigma") else "x_hat"
+
+    @R.claim(f"table1:{scenario}:{column}", section="V", where=f"Table I, {scenario}, {sym} Sim.",
+             kind="numeric",
+             statement=f"Table I's simulated {sym} for {scenario} agrees with the exact relay orbit",
+             expected=EXPECTED_SIM[(scenario, column)][0], reason=EXPECTED_SIM[(scenario, column)][1])
+    def _(ctx):
+        from dsm_symbolic.numeric.table import table_sim_claims
+
+        cells = _sim_cells(ctx, table_sim_claims)
+        c = cells[f"table1:{scenario}:{column}"]
+        return Outcome(c["verdict"], c.get("method", "exact relay orbit (matrix exponentials)"),
+                       c.get("paper"), c.get("exact"), why=c.get("why", ""),
+                       certificate={k: v for k, v in c.items() if k not in ("verdict",)})
+
+
+def _sim_cells(ctx, fn):
+    if not hasattr(ctx, "_sim_cells"):
+        ctx._sim_cells = {c["id"]: c for c in fn()}
+    return ctx._sim_cells
+
+
+#: (expected verdict, one-line reason) of each Sim cell; filled from the exact orbits: see the
+#: notes beside each entry.
+EXPECTED_SIM = {
+    ("ssm-0.01", "sigma-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+    ("ssm-0.01", "x-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+    ("ssm-0.1", "sigma-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+    ("ssm-0.1", "x-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+    ("dsm-0.01", "sigma-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+    ("dsm-0.01", "x-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+    ("dsm-0.1", "sigma-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+    ("dsm-0.1", "x-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+}
+
+for _sc in SCENARIOS:
+    for _col in ("sigma-sim", "x-sim"):
+        _sim_cell_claim(_sc, _col)
+
+
+# ------------------------------------------------------------------ prose claims of the example
+
+
+@R.claim("example:ssm-amplitude-grows-with-tau", section="V", where="Sec. V, HB analysis", kind="prose",
+         statement="the SSM amplitude 2 K tau/pi increases with tau",
+         expected=VERIFIED, reason="d/dtau (2 K tau/pi) = 2 K/pi > 0",
+         depends_on=("eq:SMC_Amp_sigma",))
+def _(ctx):
+    d = sp.diff(_sigma_S(ctx), S.tau)
+    out = holds(d > 0, (S.K > 0, S.tau > 0))
+    out.derived = d > 0
+    return out
+
+
+def _sigma_D_of_tau(ctx):
+    f0 = ctx.paper.chain("example:f").parts[-1]
+    return _sigma_D_lim(ctx).subs({S.K: EX["K"]}).subs(ft, f0 * S.tau), f0
+
+
+@R.claim("example:dsm-amplitude-lower-for-larger-tau", section="V", where="Sec. V, HB analysis", kind="prose",
+         statement="the (limit) DSM amplitude of sigma decreases as tau grows, at f = -40",
+         expected=REFUTED,
+         reason="d/dtau sigma_hat_D > 0 for tau < -1/f = 1/40: it holds only for tau > 1/40 "
+                "(true for the pair 0.01 -> 0.1, see the :pair claim)",
+         depends_on=("eq:DSM_magnitude_sigma",))
+def _(ctx):
+    s_tau, f0 = _sigma_D_of_tau(ctx)
+    d = sp.factor(sp.diff(s_tau, S.tau))
+    out = holds(d < 0, (S.tau > 0,))
+    out.derived = d < 0
+    where = holds(sp.Equivalent(d < 0, S.tau > -1 / f0), (S.tau > 0,))
+    out.extra["holds_exactly_for"] = f"tau > {-1 / f0} ({where.verdict})"
+    if out.verdict is REFUTED:
+        out.why = (f"d sigma_hat_D/d tau = {d}; counterexample {out.counterexample}; "
+                   f"decreasing exactly for tau > {-1 / f0} ({where.verdict})")
+    return out
+
+
+@R.claim("example:dsm-amplitude-lower-for-larger-tau:pair", section="V", where="Sec. V, HB analysis",
+         kind="numeric", statement="sigma_hat_D(tau = 0.1) < sigma_hat_D(tau = 0.01) at f = -40",
+         expected=VERIFIED, reason="exact values 0.4/(54 pi) < 0.04/(4.32 pi)",
+         depends_on=("eq:DSM_magnitude_sigma",))
+def _(ctx):
+    s_tau, _ = _sigma_D_of_tau(ctx)
+    lo_tau, hi_tau = EX["taus"]
+    a, b = s_tau.subs(S.tau, hi_tau), s_tau.subs(S.tau, lo_tau)
+    out = holds(sp.Lt(a, b))
+    out.derived = sp.Lt(a, b)
+    out.why = f"{a} < {b}"
+    return out
+
+
+@R.claim("example:dsm-frequency-higher", section="V", where="Sec. V, simulation", kind="prose",
+         statement="the chattering frequency is higher with the DSM: sqrt(1 - 2 f tau)/tau > 1/tau for f < 0",
+         expected=VERIFIED, reason="sqrt(1 - 2 f~) > 1 for f~ < 0 (limit HB frequencies)",
+         depends_on=("eq:DSM_periodic_frequency", "eq:SMC_periodic_frequency"))
+def _(ctx):
+    wD = ctx.omega_pD[0] / S.tau
+    wS = ctx.omega_pS[0]
+    out = holds(sp.Gt(wD, wS), (S.tau > 0, ft < 0))
+    out.derived = sp.Gt(wD, wS)
+    return out

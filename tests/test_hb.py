@@ -1,0 +1,68 @@
+"""Harmonic balance: describing functions from their Fourier integrals, frequency responses."""
+
+import mpmath
+import pytest
+import sympy as sp
+
+from dsm_symbolic import hb
+from dsm_symbolic import symbols as S
+
+
+def test_relay_describing_function_is_four_over_pi_a():
+    assert sp.cancel(hb.relay_describing_function() - 4 / (sp.pi * S.sigmahat)) == 0
+
+
+def test_relay_describing_function_agrees_with_numerical_quadrature():
+    a = 0.37
+    b1 = mpmath.quad(lambda th: mpmath.sign(mpmath.sin(th)) * mpmath.sin(th), [0, mpmath.pi, 2 * mpmath.pi]) / mpmath.pi
+    assert float(hb.relay_describing_function().subs(S.sigmahat, a)) == pytest.approx(float(b1) / a, rel=1e-12)
+
+
+def test_hysteresis_describing_function_matches_the_textbook_form():
+    b = sp.Symbol("b", positive=True)
+    N = hb.hysteresis_relay_describing_function(S.sigmahat, 1, b)
+    ref = 4 / (sp.pi * S.sigmahat) * (sp.sqrt(1 - b**2 / S.sigmahat**2) - sp.I * b / S.sigmahat)
+    val = {S.sigmahat: sp.Rational(3), b: sp.Rational(1)}
+    assert abs(complex(N.subs(val)) - complex(ref.subs(val))) < 1e-14
+
+
+def test_saturation_describing_function_matches_quadrature():
+    d = sp.Symbol("d", positive=True)
+    N = hb.saturation_describing_function(S.sigmahat, 1, d)
+    a, dd = 2.0, 0.5
+    sat = lambda e: max(-dd, min(dd, e))  # noqa: E731
+    t1 = mpmath.asin(dd / a)
+    pts = [0, t1, mpmath.pi - t1, mpmath.pi, mpmath.pi + t1, 2 * mpmath.pi - t1, 2 * mpmath.pi]
+    b1 = mpmath.quad(lambda th: sat(a * mpmath.sin(th)) * mpmath.sin(th), pts) / mpmath.pi
+    assert float(N.subs({S.sigmahat: a, d: dd})) == pytest.approx(float(b1) / a, rel=1e-9)
+
+
+def test_frequency_response_of_the_ssm_loop_matches_direct_complex_evaluation():
+    G = -S.K / (S.s * (S.tau * S.s + 1) ** 2)
+    re, im = hb.frequency_response(G)
+    pt = {S.K: 2, S.tau: sp.Rational(1, 10), S.omega: sp.Rational(7)}
+    direct = complex(G.subs({S.K: 2, S.tau: sp.Rational(1, 10)}).subs(S.s, 7j))
+    assert float(re.subs(pt)) == pytest.approx(direct.real, rel=1e-13)
+    assert float(im.subs(pt)) == pytest.approx(direct.imag, rel=1e-13)
+
+
+def test_hb_frequency_of_the_ssm_is_one_over_tau():
+    _, im = hb.frequency_response(-S.K / (S.s * (S.tau * S.s + 1) ** 2))
+    roots, _ = hb.positive_roots(im, S.omega)
+    assert roots == [1 / S.tau]
+
+
+def test_the_paper_sign_convention_gives_a_negative_amplitude_and_the_loop_convention_a_positive_one():
+    re_wp = S.K * S.tau / 2
+    assert hb.hb_amplitude(re_wp, "positive") == 2 * S.K * S.tau / sp.pi
+    assert hb.hb_amplitude(re_wp, "negative") == -2 * S.K * S.tau / sp.pi
+    with pytest.raises(ValueError, match="convention='sideways'"):
+        hb.hb_amplitude(re_wp, "sideways")
+
+
+def test_limit_by_continuity_and_scaling():
+    scaled = hb.scale(S.s * S.tau - S.f * S.tau)
+    assert sp.expand(scaled - (S.stilde - S.ftilde)) == 0
+    val, how = hb.limit_rational((S.gtilde + S.ftilde - S.stilde) / (S.stilde * (S.gtilde + S.ftilde - S.stilde ** 2)),
+                                 S.gtilde, -S.ftilde)
+    assert sp.cancel(val - 1 / S.stilde ** 2) == 0 and how.startswith("continuity")
