@@ -4,8 +4,9 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+DSM    := $(PY) -m dsm_symbolic.cli
 
-.PHONY: proofs test bench latex figures report coq mutants clean
+.PHONY: proofs test bench latex figures report coq mutants region table clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -13,13 +14,34 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-proofs: $(STAMP)
-	$(PY) -m dsm_symbolic.cli proofs
+proofs: $(STAMP)        ## re-derive and decide every claim; results/proofs.json
+	$(DSM) proofs
 
-test: $(STAMP)
+test: $(STAMP)          ## the test suite
 	$(PY) -m pytest
 
-bench: $(STAMP)
+table: $(STAMP)         ## Table I with exact orbits and simulations
+	$(DSM) table
+
+region: $(STAMP)        ## Remark 2 region map (rigorous boxes); results/region_map.json
+	$(DSM) region
+
+latex: $(STAMP)         ## derived expressions as LaTeX; build/derived.tex
+	$(DSM) latex --out build/derived.tex
+
+figures: $(STAMP)       ## the paper's figures; build/figures/
+	$(DSM) figures --out build/figures
+
+report: $(STAMP)        ## static HTML report; build/report.html
+	$(DSM) report --out build/report.html
+
+coq: $(STAMP)           ## kernel-checked lemmas; build/coq/
+	$(DSM) coq --out build/coq
+
+mutants: $(STAMP)       ## mutation testing of the checker
+	$(DSM) mutants
+
+bench: $(STAMP)         ## benchmarks (ratios against baselines measured in the same run)
 	$(PY) bench/run_all.py
 
 clean:

@@ -125,6 +125,15 @@ def magnitude_squared(G, s=S.s, w=S.omega):
     return sp.cancel((Nr**2 + Ni**2) / (Dr**2 + Di**2))
 
 
+def solve_linear(expr, var):
+    """The solution of ``expr = 0`` for ``var``, ``expr`` affine in ``var`` (no ``solve``)."""
+    e = sp.expand(expr)
+    a = sp.diff(e, var)
+    if a.has(var) or a == 0:
+        raise ValueError(f"{expr} is not affine in {var} with a nonzero slope")
+    return sp.cancel(-e.subs(var, 0) / a)
+
+
 def positive_roots(expr, w=S.omega, assumptions=()):
     """All positive solutions of ``expr(w) = 0`` for a rational function with parameters.
 
@@ -143,11 +152,15 @@ def positive_roots(expr, w=S.omega, assumptions=()):
         if fac.is_positive or (-fac).is_positive or fac == w:
             dropped.append(fac)
             continue
-        for r in sp.solve(fac, w):
-            if r.is_positive:
-                roots.append(r)
-            elif r.is_positive is None:
-                roots.append(r)  # sign depends on parameters: caller decides under assumptions
+        found = sp.roots(sp.Poly(fac, w))
+        if sum(found.values()) != sp.degree(fac, w):
+            raise ValueError(f"cannot solve {fac} = 0 for {w} in closed form")
+        for r in sorted(found, key=sp.default_sort_key):
+            if r.is_positive is False or (r.is_real is False):
+                continue
+            if (-r).is_positive:
+                continue
+            roots.append(r)  # positive, or positive under parameter assumptions the caller states
     return roots, dropped
 
 
@@ -193,8 +206,12 @@ def hb_amplitude(re_at_wp, convention="positive", N=None, a=S.sigmahat):
         N = relay_describing_function(a)
     a_free = sp.Symbol("a_free", real=True)
     sign = 1 if convention == "positive" else -1
-    eq = sp.Eq(re_at_wp, sign / N.subs(a, a_free))
-    sol = sp.solve(eq, a_free)
+    resid = sp.cancel(re_at_wp - sign / N.subs(a, a_free))
+    try:
+        # for the relay 1/N(a) = pi a / 4 is affine in a: one solution
+        return solve_linear(sp.fraction(sp.together(resid))[0], a_free)
+    except ValueError:
+        sol = sp.solve(resid, a_free)
     if len(sol) != 1:
         raise ValueError(f"HB equation has {len(sol)} solutions for the amplitude, expected 1")
     return sp.cancel(sol[0])

@@ -105,9 +105,7 @@ def _(ctx):
          depends_on=("eq:DSM",))
 def _(ctx):
     L = ctx.dynamic
-    x_on = sp.solve(sp.Eq(L.sigma, 0), S.x)
-    if len(x_on) != 1:
-        return Outcome(REFUTED, "exact", None, x_on, why="sigma = 0 does not fix x")
+    x_on = [hb.solve_linear(L.sigma, S.x)]
     zdot = sp.expand((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on[0]))
     out = equal(_rhs(ctx, "dsm:reduced-dynamics"), zdot, (sp.Ne(S.l, 0),), on_mismatch=ERRATUM)
     out.extra["x_on_manifold"] = str(x_on[0])
@@ -123,7 +121,7 @@ def _(ctx):
     if paper.relations != ["<"] or paper.parts[1] != 0:
         return Outcome(REFUTED, "parse", paper.parts, None, why=f"not of the form X < 0: {paper.relations}")
     L = ctx.dynamic
-    x_on = sp.solve(sp.Eq(L.sigma, 0), S.x)[0]
+    x_on = hb.solve_linear(L.sigma, S.x)
     coeff = sp.cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
     # z' = a z is asymptotically stable iff a < 0; the printed X < 0 is that iff X == a.
     out = equal(paper.parts[0], coeff, on_mismatch=ERRATUM)
@@ -298,7 +296,7 @@ def _(ctx):
          depends_on=("eq:DSM_stability_reduced",))
 def _(ctx):
     L = ctx.dynamic
-    x_on = sp.solve(sp.Eq(L.sigma, 0), S.x)[0]
+    x_on = hb.solve_linear(L.sigma, S.x)
     coeff = sp.cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
     c16 = sp.expand((coeff.subs(HL) * S.tau).subs({S.f: ft / S.tau, S.g: gt / S.tau})) < 0
     bound = _rhs_relation(ctx, "thm1:g-bound")

@@ -4,6 +4,7 @@ from fractions import Fraction
 
 import sympy as sp
 
+from dsm_symbolic import hb
 from dsm_symbolic import symbols as S
 from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from dsm_symbolic.decide import equal, holds, rounds_to
@@ -77,7 +78,7 @@ def _(ctx):
     ch = ctx.paper.chain("example:z0")
     z0, x0 = sp.symbols("z_0 x_0", real=True)
     sigma0 = ctx.dynamic.sigma.subs({S.z: z0, S.x: x0, S.h: EX["h"], S.l: EX["l"]})
-    sol = sp.solve(sp.Eq(sigma0, 0), z0)
+    sol = [hb.solve_linear(sigma0, z0)]
     by_name = {s.name: s for s in (z0, x0)}
     paper = [p.xreplace({s: by_name.get(s.name, s) for s in p.free_symbols}) for p in ch.parts]
     return equal(paper[-1], sol[0]) if len(sol) == 1 else Outcome(REFUTED, "exact", why=str(sol))

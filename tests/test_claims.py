@@ -1,0 +1,89 @@
+"""The claims runner: verdicts are computed, dependencies gate theorems, differences are named."""
+
+import json
+
+import pytest
+import sympy as sp
+
+from dsm_symbolic import claims as C
+from dsm_symbolic import symbols as S
+from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome, Registry
+from dsm_symbolic.decide import equal
+
+
+class _Ctx:
+    def paper_latex(self, label):
+        return None
+
+
+def _registry():
+    R = Registry()
+
+    @R.claim("a", section="I", where="x", statement="a", expected=VERIFIED, reason="r")
+    def _(ctx):
+        return equal(S.K * (S.tau + 1), S.K * S.tau + S.K)
+
+    @R.claim("b", section="I", where="x", statement="b", expected=ERRATUM, reason="r")
+    def _(ctx):
+        return equal(S.K * S.tau, S.K * S.tau**2, on_mismatch=ERRATUM)
+
+    @R.claim("thm", section="I", where="x", statement="t", expected=VERIFIED, reason="r", depends_on=("a", "b"))
+    def _(ctx):
+        return Outcome(VERIFIED, "by hand")
+
+    return R
+
+
+def test_a_theorem_resting_on_a_claim_that_is_not_verified_is_not_verified():
+    res = {r.claim.id: r for r in C.run(_registry(), _Ctx())}
+    assert res["a"].verdict is VERIFIED
+    assert res["b"].verdict is ERRATUM
+    assert res["thm"].verdict is UNDECIDED
+    assert "b (ERRATUM)" in res["thm"].note
+
+
+def test_every_difference_from_the_expected_verdict_is_named_in_the_totals():
+    t = C.totals(C.run(_registry(), _Ctx()))
+    assert t["mismatches"] == ["thm"]
+    assert t["VERIFIED"] == 1 and t["ERRATUM"] == 1 and t["UNDECIDED"] == 1
+
+
+def test_the_json_is_deterministic_but_for_timings():
+    reg = _registry()
+    a = C.to_json(C.run(reg, _Ctx()), timings=False)
+    b = C.to_json(C.run(reg, _Ctx()), timings=False)
+    assert a == b
+    doc = json.loads(a)
+    assert set(doc["claims"][0]) >= {"id", "label", "section", "statement", "paper_latex", "derived_latex",
+                                     "verdict", "expected", "method", "assumptions", "counterexample",
+                                     "depends_on"}
+
+
+def test_a_decision_that_raises_is_undecided_with_the_error_as_reason():
+    R = Registry()
+
+    @R.claim("boom", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
+    def _(ctx):
+        raise ZeroDivisionError("nope")
+
+    (r,) = C.run(R, _Ctx())
+    assert r.verdict is UNDECIDED and "ZeroDivisionError" in r.outcome.why
+
+
+def test_not_checkable_needs_a_reason():
+    with pytest.raises(ValueError):
+        Outcome(C.NOT_CHECKABLE, "prose")
+
+
+def test_a_changed_coefficient_sign_or_exponent_is_refuted_with_an_exact_point():
+    G = -S.K / (S.s * (S.s**2 * S.tau**2 + 2 * S.s * S.tau + 1))
+    for mutant in (-S.K / (S.s * (S.s**2 * S.tau**2 + 3 * S.s * S.tau + 1)),
+                   S.K / (S.s * (S.s**2 * S.tau**2 + 2 * S.s * S.tau + 1)),
+                   -S.K / (S.s * (S.s**3 * S.tau**2 + 2 * S.s * S.tau + 1))):
+        out = equal(mutant, G)
+        assert out.verdict is REFUTED
+        pt = {sp.Symbol(k, positive=k in ("K", "tau")) if k in ("K", "tau") else sp.Symbol(k): sp.Rational(v)
+              for k, v in out.counterexample.items()}
+        subs = {S.K: pt.get(S.K, None), S.tau: pt.get(S.tau, None), S.s: pt.get(sp.Symbol("s"), None)}
+        subs = {k: v for k, v in subs.items() if v is not None}
+        assert sp.cancel(mutant.subs(subs) - G.subs(subs)) != 0
