@@ -68,55 +68,154 @@ def find_difference_point(a, b, assumptions=(), symbols=None, tries=4000):
     return None
 
 
-def equal(paper, derived, assumptions=(), *, on_mismatch=REFUTED, corrected=None, why=""):
+def equal(paper, derived, assumptions=(), *, correction=None, why=""):
     """Decide ``paper == derived`` (identically, under the assumptions).
 
     Rational functions: canonical ``cancel``.  Otherwise the prover decides ``Eq``.
-    A mismatch gives ``on_mismatch`` (REFUTED for a claim, ERRATUM for a printed formula whose
-    correct form is the derived one) with the differing term and an exact point where they differ.
+
+    A mismatch is REFUTED, with the differing term and an exact point where the two differ --
+    unless the claim documents a ``correction`` (parsed from LaTeX written in ``proofs/``) and
+    that correction is itself VERIFIED equal to the derived expression: then the printed text is
+    a documented ERRATUM whose corrected form has been checked.  A mutated paper therefore gives
+    REFUTED, and an erratum is never taken on trust.
     """
     if isinstance(paper, sp.MatrixBase) or isinstance(derived, sp.MatrixBase):
-        return _equal_matrix(sp.Matrix(paper), sp.Matrix(derived), assumptions,
-                             on_mismatch=on_mismatch, why=why)
+        return _equal_matrix(sp.Matrix(paper), sp.Matrix(derived), assumptions, why=why)
+    out = _equal_core(paper, derived, assumptions, why)
+    if out.verdict is not REFUTED:
+        return out
+    out.corrected = derived
+    if correction is not None:
+        fix = _equal_core(correction, derived, assumptions, "")
+        if fix.verdict is VERIFIED:
+            out.verdict = ERRATUM
+            out.corrected = correction
+            out.why = (why or "the printed expression differs from the derived one") + \
+                "; the documented correction equals the derived expression (" + fix.method + ")"
+    return out
+
+
+def _equal_core(paper, derived, assumptions, why):
     diff = sp.cancel(sp.together(paper - derived))
     if not _has_radicals(diff):
         if diff == 0:
             return Outcome(VERIFIED, "exact: cancel(paper - derived) = 0", paper, derived,
                            tuple(assumptions), why=why or "identical rational functions")
         point = find_difference_point(paper, derived, assumptions)
-        return Outcome(on_mismatch, "exact: cancel(paper - derived) != 0", paper, derived,
+        return Outcome(REFUTED, "exact: cancel(paper - derived) != 0", paper, derived,
                        tuple(assumptions), counterexample=point, differing_term=sp.factor(diff),
-                       corrected=derived if on_mismatch is ERRATUM and corrected is None else corrected,
                        why=why or "the printed expression differs from the derived one")
+    squared = _equal_by_squares(paper, derived, assumptions, why)
+    if squared is not None:
+        return squared
     res = prove(sp.Eq(paper, derived), assumptions)
-    if res.verdict is VERIFIED:
-        res.paper, res.derived = paper, derived
-        res.why = why or res.why
-        return res
-    if res.verdict is REFUTED:
-        res.verdict = on_mismatch
-        res.paper, res.derived = paper, derived
-        res.differing_term = sp.factor(diff)
-        if on_mismatch is ERRATUM:
-            res.corrected = derived if corrected is None else corrected
-        return res
     res.paper, res.derived = paper, derived
+    if res.verdict is VERIFIED:
+        res.why = why or res.why
+    elif res.verdict is REFUTED:
+        res.differing_term = sp.factor(diff)
     return res
 
 
-def _equal_matrix(paper, derived, assumptions, *, on_mismatch, why):
+def _nonnegative_by_construction(e):
+    """True if ``e`` is a product of factors each >= 0 wherever defined: positive numbers and
+    symbols, ``pi``, ``|.|``, principal square roots, even integer powers, and their powers.
+    A structural rule, so it is sound; it answers False when it cannot tell."""
+    if e.is_Number:
+        return bool(e >= 0)
+    if e is sp.pi or e is sp.E:
+        return True
+    if e.is_Symbol:
+        return bool(e.is_nonnegative)
+    if isinstance(e, sp.Abs):
+        return True
+    if isinstance(e, sp.Pow):
+        if e.exp.is_Rational and e.exp.q == 2:
+            return True  # r^(k/2), k odd: a power of the principal root, >= 0 where real
+        if e.exp.is_Integer and e.exp % 2 == 0:
+            return True
+        if e.exp.is_Integer:
+            return _nonnegative_by_construction(e.base)
+        return False
+    if isinstance(e, sp.Mul):
+        return all(_nonnegative_by_construction(f) for f in e.args)
+    return False
+
+
+def _equal_by_squares(a, b, assumptions, why):
+    """``a == b`` via ``a^2 == b^2`` and equal signs.
+
+    Reduction (each step exact and sound):
+
+    1. every ``|e|`` and every square root ``r^(k/2)`` in ``a`` or ``b`` is replaced by a new
+       symbol: ``|e| -> y`` with ``y^2 = e^2``, ``r^(k/2) -> y^k`` with ``y^2 = r``;
+    2. the numerator of ``a^2 - b^2`` is reduced with ``y^2 -> radicand`` for each ``y``; if it
+       cancels to 0, then ``a^2 = b^2`` wherever both are defined (the relations hold there);
+    3. if moreover ``a, b >= 0`` (or both ``<= 0``) on the domain (the prover), ``a = b`` there.
+
+    Returns None when the reduction does not decide (the caller falls back to the prover).
+    """
+    rel = {}  # atom -> (y, radicand)
+    reps = {}
+    for e in (a, b):
+        for ab in e.atoms(sp.Abs):
+            if ab not in reps:
+                y = sp.Dummy("y")
+                rel[y] = ab.args[0] ** 2
+                reps[ab] = y
+    bases = {}
+    for e in (a, b):
+        for p in e.atoms(sp.Pow):
+            if p.exp.is_Rational and p.exp.q == 2 and p not in reps:
+                if p.base not in bases:
+                    y = sp.Dummy("y")
+                    rel[y] = p.base
+                    bases[p.base] = y
+                reps[p] = bases[p.base] ** int(p.exp * 2)
+    if not reps:
+        return None
+    # radicands may themselves hold radicals: give up on nesting
+    if any(r.atoms(sp.Abs) or any(q.exp.is_Rational and not q.exp.is_Integer for q in r.atoms(sp.Pow))
+           for r in rel.values()):
+        return None
+    a_y, b_y = a.xreplace(reps), b.xreplace(reps)
+    if a_y.atoms(sp.Abs) or b_y.atoms(sp.Abs):
+        return None
+    num, _ = sp.fraction(sp.cancel(sp.together(sp.expand(a_y**2 - b_y**2))))
+    num = sp.expand(num)
+    for y, r in rel.items():
+        if not num.has(y):
+            continue
+        P = sp.Poly(num, y)
+        num = sp.expand(sum(c * r ** (k // 2) * y ** (k % 2) for (k,), c in P.terms()))
+    if sp.cancel(sp.together(num)) != 0:
+        return None
+    if _nonnegative_by_construction(a) and _nonnegative_by_construction(b):
+        return Outcome(VERIFIED, "exact: a^2 - b^2 = 0 modulo y^2 = radicand; both sides products of "
+                       "nonnegative factors", a, b, tuple(assumptions),
+                       why=why or "equal squares (exact, radicals eliminated) and both sides >= 0 by construction")
+    for sgn in (1, -1):
+        res = prove(sp.And(sgn * a >= 0, sgn * b >= 0), assumptions)
+        if res.verdict is VERIFIED:
+            return Outcome(VERIFIED, "exact: a^2 - b^2 = 0 modulo y^2 = radicand; signs by "
+                           + res.method.replace("prover: ", "prover "),
+                           a, b, tuple(assumptions), certificate=res.certificate,
+                           why=why or f"equal squares (exact, radicals eliminated) and both sides "
+                                      f"{'>=' if sgn > 0 else '<='} 0 on the domain")
+    return None
+
+
+def _equal_matrix(paper, derived, assumptions, *, why):
     if paper.shape != derived.shape:
-        return Outcome(on_mismatch, "exact: shapes differ", paper, derived, tuple(assumptions),
-                       corrected=derived if on_mismatch is ERRATUM else None,
-                       why=f"printed shape {paper.shape}, derived shape {derived.shape}")
+        return Outcome(REFUTED, "exact: shapes differ", paper, derived, tuple(assumptions),
+                       corrected=derived, why=f"printed shape {paper.shape}, derived shape {derived.shape}")
     for idx in range(len(paper)):
-        out = equal(paper[idx], derived[idx], assumptions, on_mismatch=on_mismatch)
+        out = equal(paper[idx], derived[idx], assumptions)
         if out.verdict is not VERIFIED:
             i, j = divmod(idx, paper.cols)
             out.paper, out.derived = paper, derived
             out.why = f"entry ({i + 1}, {j + 1}) differs: " + (out.why or "")
-            if on_mismatch is ERRATUM:
-                out.corrected = derived
+            out.corrected = derived
             return out
     return Outcome(VERIFIED, "exact: entrywise cancel(paper - derived) = 0", paper, derived,
                    tuple(assumptions), why=why or f"all {len(paper)} entries identical")

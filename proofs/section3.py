@@ -9,6 +9,7 @@ from dsm_symbolic.decide import equal, holds
 from dsm_symbolic.models import integrator_plant, second_order_actuator
 
 from . import REGISTRY as R
+from ._latex import latex
 
 POS = (S.K > 0, S.tau > 0)
 
@@ -75,7 +76,7 @@ def _(ctx):
          expected=VERIFIED, reason="C_S (sI - A_S)^{-1} B_S of the composed loop",
          depends_on=("eq:SMC_SOL_partially_closed_loop",))
 def _(ctx):
-    return equal(_rhs(ctx, "eq:SMC_SOL_transfer_function"), ctx.G_S, on_mismatch=ERRATUM)
+    return equal(_rhs(ctx, "eq:SMC_SOL_transfer_function"), ctx.G_S)
 
 
 @R.claim("eq:DF_sign", section="III", where="eq. (8)", label="eq:DF_sign",
@@ -84,7 +85,7 @@ def _(ctx):
 def _(ctx):
     paper = _rhs(ctx, "eq:DF_sign")
     paper = paper.xreplace({s: S.sigmahat for s in paper.free_symbols if s.name.startswith("sigmahat")})
-    return equal(paper, ctx.N_relay, on_mismatch=ERRATUM)
+    return equal(paper, ctx.N_relay)
 
 
 @R.claim("hb:convention", section="III", where="eq. (9), the loop of Fig. 1", kind="derived",
@@ -113,24 +114,43 @@ def _(ctx):
          depends_on=("eq:SMC_SOL_transfer_function", "eq:DF_sign"))
 def _(ctx):
     ch = ctx.paper.chain("eq:HB_intersection")
-    lhs = ch.parts[0]
-    # The printed left side is c / N(sigma_hat); read c from the LaTeX (N is a function there).
-    Ns = [a for a in lhs.atoms(sp.Function) if a.func.__name__ == "N"] or list(lhs.atoms(sp.Symbol))
-    c = sp.cancel(lhs * Ns[0]) if Ns else None
-    convention = "negative" if c == -1 else "positive" if c == 1 else None
-    if convention is None:
-        return Outcome(REFUTED, "parse", lhs, None, why=f"left side {lhs} is not +-1/N")
     re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
-    a = hb.hb_amplitude(re_wp, convention, ctx.N_relay)
-    out = holds(a > 0, POS, false_verdict=ERRATUM)
-    out.paper = sp.Eq(lhs, ch.parts[-1])
+    printed = _convention(ch.parts[0])
+    a = hb.hb_amplitude(re_wp, printed, ctx.N_relay)
+    out = holds(a > 0, POS)
+    out.paper = sp.Eq(ch.parts[0], ch.parts[-1])
     out.derived = sp.Eq(S.sigmahat, a)
-    if out.verdict is ERRATUM:
-        out.corrected = sp.Eq(sp.Function("G_S")(sp.I * S.omega), 1 / sp.Function("N")(S.sigmahat))
-        out.why = (f"printed convention ({convention}) gives sigma_hat = {a}, negative for all K, tau > 0; "
-                   "the loop w' = A w + B sign(sigma) balances with G_S(i w_p) = 1/N(sigma_hat); "
-                   "the absolute value in eq:SMC_Amp_sigma hides the sign")
+    if out.verdict is not REFUTED:
+        return out
+    fix = latex(HB_CORRECTION)
+    fixed = _convention(fix.lhs)
+    a_fix = hb.hb_amplitude(re_wp, fixed, ctx.N_relay)
+    fix_ok = holds(a_fix > 0, POS)
+    out.why = (f"printed convention ({printed}) gives sigma_hat = {a} <= 0 at {out.counterexample}: "
+               "no positive amplitude")
+    if fix_ok.verdict is VERIFIED:
+        out.verdict = ERRATUM
+        out.corrected = fix
+        out.why += (f"; the documented correction ({fixed} convention, the loop w' = A w + B sign(sigma)) "
+                    f"gives sigma_hat = {a_fix} > 0 for all K, tau > 0; the |.| in eq:SMC_Amp_sigma hides the sign")
     return out
+
+
+#: documented correction: the HB equation of the loop w' = A w + B sign(sigma), sigma = C w
+HB_CORRECTION = r"\frac{1}{N(\hat{\sigma})} = G_{\mathrm{S}}(\imag \omega_{\mathrm{p}})"
+
+
+def _convention(lhs):
+    """The printed left side is c / N(sigma_hat): c = -1 is the negative-feedback form."""
+    Ns = [a for a in lhs.atoms(sp.Function) if a.func.__name__ == "N"]
+    if not Ns:
+        raise ValueError(f"left side {lhs} has no N(...)")
+    c = sp.cancel(lhs * Ns[0])
+    if c == -1:
+        return "negative"
+    if c == 1:
+        return "positive"
+    raise ValueError(f"left side {lhs} is not +-1/N")
 
 
 @R.claim("ssm:imag", section="III", where="display before eq. (10)", label="ssm:imag",
@@ -141,7 +161,7 @@ def _(ctx):
     ch = ctx.paper.chain("ssm:imag")
     # parts: Im{...} = expression = 0; the expression is the one before the final 0
     expr = [p for p in ch.parts[1:] if p != 0][0]
-    return equal(expr, ctx.G_S_iw[1], on_mismatch=ERRATUM)
+    return equal(expr, ctx.G_S_iw[1])
 
 
 @R.claim("eq:SMC_periodic_frequency", section="III", where="eq. (10)", label="eq:SMC_periodic_frequency",
@@ -153,7 +173,7 @@ def _(ctx):
     paper = _rhs(ctx, "eq:SMC_periodic_frequency")
     if len(roots) != 1:
         return Outcome(REFUTED, "exact roots", paper, roots, why=f"positive roots: {roots}")
-    out = equal(paper, roots[0], on_mismatch=ERRATUM)
+    out = equal(paper, roots[0])
     out.why = f"positive roots of Im G_S(i w): {roots}; " + out.why
     return out
 
@@ -163,7 +183,7 @@ def _(ctx):
          expected=VERIFIED, reason="real part of the derived G_S(i w)",
          depends_on=("eq:SMC_SOL_transfer_function",))
 def _(ctx):
-    return equal(_rhs(ctx, "ssm:real"), ctx.G_S_iw[0], on_mismatch=ERRATUM)
+    return equal(_rhs(ctx, "ssm:real"), ctx.G_S_iw[0])
 
 
 @R.claim("eq:SMC_transfer_function_real_wp", section="III", where="eq. (11)",
@@ -173,7 +193,7 @@ def _(ctx):
          depends_on=("ssm:real", "eq:SMC_periodic_frequency"))
 def _(ctx):
     return equal(_rhs(ctx, "eq:SMC_transfer_function_real_wp"),
-                 sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0])), on_mismatch=ERRATUM)
+                 sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0])))
 
 
 @R.claim("eq:SMC_Amp_sigma", section="III", where="eq. (12)", label="eq:SMC_Amp_sigma",
@@ -185,4 +205,4 @@ def _(ctx):
 def _(ctx):
     re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     a = hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
-    return equal(_rhs(ctx, "eq:SMC_Amp_sigma"), a, POS, on_mismatch=ERRATUM)
+    return equal(_rhs(ctx, "eq:SMC_Amp_sigma"), a, POS)

@@ -8,6 +8,8 @@ from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from dsm_symbolic.decide import equal, holds
 from dsm_symbolic.routh import hurwitz_conditions
 
+from ._latex import latex
+
 from . import REGISTRY as R
 
 ft, gt, al = S.ftilde, S.gtilde, S.alpha
@@ -107,7 +109,7 @@ def _(ctx):
     L = ctx.dynamic
     x_on = [hb.solve_linear(L.sigma, S.x)]
     zdot = sp.expand((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on[0]))
-    out = equal(_rhs(ctx, "dsm:reduced-dynamics"), zdot, (sp.Ne(S.l, 0),), on_mismatch=ERRATUM)
+    out = equal(_rhs(ctx, "dsm:reduced-dynamics"), zdot, (sp.Ne(S.l, 0),))
     out.extra["x_on_manifold"] = str(x_on[0])
     return out
 
@@ -124,7 +126,7 @@ def _(ctx):
     x_on = hb.solve_linear(L.sigma, S.x)
     coeff = sp.cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
     # z' = a z is asymptotically stable iff a < 0; the printed X < 0 is that iff X == a.
-    out = equal(paper.parts[0], coeff, on_mismatch=ERRATUM)
+    out = equal(paper.parts[0], coeff)
     out.derived = coeff < 0
     out.paper = paper.parts[0] < 0
     if out.verdict is VERIFIED:
@@ -155,7 +157,7 @@ def _(ctx):
          depends_on=("eq:DSM_SOL_partially_closed_loop",))
 def _(ctx):
     paper = _sub_coefficients(ctx, _rhs(ctx, "eq:DSM_SOL_transfer function"))
-    return equal(paper, ctx.G_D, (sp.Ne(S.l, 0),), on_mismatch=ERRATUM)
+    return equal(paper, ctx.G_D, (sp.Ne(S.l, 0),))
 
 
 def _cubic(ctx):
@@ -177,12 +179,16 @@ def _cubic(ctx):
          reason="the printed a_2 s^2 tau has a spurious factor tau: the cubic of eq. (18) has a_2 s^2")
 def _(ctx):
     paper = _sub_coefficients(ctx, _rhs(ctx, "dsm:hurwitz-polynomial"))
-    out = equal(paper, _cubic(ctx), on_mismatch=ERRATUM)
-    if out.verdict is ERRATUM:
-        out.corrected = sp.Symbol("l") * S.tau**2 * S.s**3 + sp.Symbol("a_2") * S.s**2 + sp.Symbol("a_1") * S.s \
-            + S.g * S.h - S.f * S.l
-        out.why = "printed polynomial minus the denominator cubic of eq. (18) = " + str(out.differing_term)
+    correction = _sub_coefficients(ctx, latex(HURWITZ_CORRECTION))
+    out = equal(paper, _cubic(ctx), correction=correction,
+                why="printed polynomial differs from the denominator cubic of eq. (18)")
+    if out.differing_term is not None:
+        out.why += f"; printed minus derived = {out.differing_term}"
     return out
+
+
+#: documented correction of the prose polynomial (the spurious factor tau removed)
+HURWITZ_CORRECTION = r"l \tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l"
 
 
 def _scaled_cubic_conditions(ctx):
@@ -285,7 +291,7 @@ def _(ctx):
          expected=VERIFIED, reason="substitute s = s~/tau, f = f~/tau, g = g~/tau, h = -1, l = 1 in eq. (18)",
          depends_on=("eq:DSM_SOL_transfer function",))
 def _(ctx):
-    return equal(_rhs(ctx, "eq:DSM_transfer_function_scaled_subs"), ctx.G_D_scaled, on_mismatch=ERRATUM)
+    return equal(_rhs(ctx, "eq:DSM_transfer_function_scaled_subs"), ctx.G_D_scaled)
 
 
 @R.claim("thm1:g-bound", section="IV-B", where="proof of Thm 1, after eq. (19)", label="thm1:g-bound",
@@ -329,7 +335,7 @@ def _rhs_relation(ctx, label):
          depends_on=("eq:DSM_transfer_function_scaled_subs",))
 def _(ctx):
     val, method = ctx.G_D_lim
-    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_lim"), val, on_mismatch=ERRATUM)
+    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_lim"), val)
     out.method += f"; limit by {method}"
     return out
 
@@ -363,7 +369,7 @@ def _(ctx):
     cands = [p for p in ch.parts if p != 0 and not p.has(sp.Function) and p.has(S.omegatilde)]
     if not cands:
         raise ValueError("thm1:imag-limit: no printed expression in w~")
-    return equal(cands[0], ctx.G_D_lim_iw[1], on_mismatch=ERRATUM)
+    return equal(cands[0], ctx.G_D_lim_iw[1])
 
 
 @R.claim("eq:DSM_periodic_frequency", section="IV-B", where="eq. (21)", label="eq:DSM_periodic_frequency",
@@ -375,7 +381,7 @@ def _(ctx):
     paper = _rhs(ctx, "eq:DSM_periodic_frequency")
     if len(roots) != 1:
         return Outcome(REFUTED, "exact roots", paper, roots, why=f"positive roots {roots}")
-    out = equal(paper, roots[0], FNEG, on_mismatch=ERRATUM)
+    out = equal(paper, roots[0], FNEG)
     out.why = f"positive roots of the Im numerator: {roots} (real for f~ < 1/2)"
     return out
 
@@ -391,12 +397,12 @@ def _(ctx):
     forms = [p for p in ch.parts[1:] if not p.has(sp.Function)]
     re = ctx.G_D_lim_iw[0]
     wp = ctx.omega_pD[0]
-    general = equal(forms[0], re, on_mismatch=ERRATUM)
+    general = equal(forms[0], re)
     if general.verdict is not VERIFIED:
         general.why = "first printed form: " + general.why
         return general
     at = sp.cancel(re.subs(S.omegatilde, wp))
-    final = equal(forms[-1], at, FNEG, on_mismatch=ERRATUM)
+    final = equal(forms[-1], at, FNEG)
     final.why = "both printed forms equal the derived real part (general w~, and at w~_p,D)"
     final.extra["re_at_wp"] = str(sp.factor(at))
     return final
@@ -423,7 +429,7 @@ def _(ctx):
     if pos.verdict is not VERIFIED:
         pos.why = "HB amplitude not positive on f~ < 0: " + pos.why
         return pos
-    return equal(_rhs(ctx, "eq:DSM_magnitude_sigma"), a, POS + FNEG, on_mismatch=ERRATUM)
+    return equal(_rhs(ctx, "eq:DSM_magnitude_sigma"), a, POS + FNEG)
 
 
 @R.claim("thm1:inequality", section="IV-B", where="proof of Thm 1, final chain", label="thm1:inequality",
@@ -485,39 +491,44 @@ def _(ctx):
     return _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="sigma")
 
 
-def _finite_alpha_amplitudes(ctx):
+def _finite_alpha_at(ctx, f0, a0):
+    """Exact sigma and x ratios (D over S) at a rational point (f~, alpha) = (f0, a0).
+
+    The point is substituted first: P(W) then has rational coefficients, its positive root is
+    W+ = (-p1 + sqrt(p1^2 - 4 p0))/2 (P monic), and Re G, |G_x|^2 are rational functions of W
+    evaluated at that algebraic number.  K tau cancels from both ratios.
+    """
     d = ctx.finite_alpha
-    W = d["roots"][0]
-    w = sp.sqrt(W)
-    re_w = sp.cancel(d["re"]).subs(S.omegatilde, w)
-    sD = 4 * re_w / sp.pi
-    xD = 4 * sp.sqrt(d["mag2_x"].subs(S.omegatilde, w)) / sp.pi
-    return sD, xD, W
+    W = d["W"]
+    pt = {S.ftilde: f0, al: a0}
+    P = sp.Poly(d["P"].subs(pt), W)
+    if P.degree() != 2 or P.LC() != 1:
+        raise ValueError(f"P(W) at {pt} is not a monic quadratic: {P}")
+    _, p1, p0 = P.all_coeffs()
+    Wp = (-p1 + sp.sqrt(p1**2 - 4 * p0)) / 2
+    re_W = sp.cancel(d["re"].subs(pt).subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
+    m2_W = sp.cancel(d["mag2_x"].subs(pt).subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
+    if re_W.free_symbols - {W} or m2_W.free_symbols - {W}:
+        raise ValueError("K tau does not cancel from the amplitude ratios")
+    sigma_ratio = 2 * re_W.subs(W, Wp)          # (4 Re G/pi) / (2 K tau/pi)
+    x_ratio = 2 * sp.sqrt(m2_W.subs(W, Wp))      # (4 |G_x|/pi) / (2 K tau/pi)
+    return sigma_ratio, x_ratio, Wp
 
 
 def _finite_witness(ctx, f0, a0, which):
     from dsm_symbolic.intervals import enclose
 
-    sD, xD, W = _finite_alpha_amplitudes(ctx)
-    pt = {ft: f0, al: a0}
-    sS = _sigma_S(ctx)
-    ratio = (sD if which == "sigma" else xD) / sS
-    val = sp.nsimplify(ratio.subs(pt)) if False else ratio.subs(pt)
-    val = val.subs({S.K: 1, S.tau: 1})  # the ratio is free of K and tau
-    if ratio.subs(pt).free_symbols:
-        # K and tau cancel in the ratio; check that exactly
-        if sp.cancel(sp.diff(ratio.subs(pt), S.K)) != 0 or sp.cancel(sp.diff(ratio.subs(pt), S.tau)) != 0:
-            return Outcome(UNDECIDED, "exact", None, ratio, why="ratio depends on K or tau")
+    s_ratio, x_ratio, Wp = _finite_alpha_at(ctx, f0, a0)
+    val = s_ratio if which == "sigma" else x_ratio
     lo, hi = enclose(val)
-    Wv = W.subs(pt)
     stable = _hurwitz_at(ctx, f0, a0)
     verdict = VERIFIED if (hi < 1 and stable) else REFUTED if lo > 1 else UNDECIDED
     return Outcome(verdict, "exact algebraic value enclosed by arb balls (128 bits)", None,
-                   sp.Lt(ratio, 1), (ft < 0, al > 0, al < 1),
-                   why=f"at f~ = {f0}, alpha = {a0} (g~ = -alpha f~): W+ = {sp.N(Wv, 12)}, "
+                   sp.Lt(sp.Symbol(f"{which}_ratio"), 1), (ft < 0, al > 0, al < 1),
+                   why=f"at f~ = {f0}, alpha = {a0} (g~ = -alpha f~): W+ = {sp.N(Wp, 12)}, "
                        f"{which}_hat_D/{which}_hat_S in [{float(lo):.6f}, {float(hi):.6f}], loop Hurwitz: {stable}",
-                   certificate={"point": {"ftilde": str(f0), "alpha": str(a0)},
-                                "ratio_enclosure": [str(lo), str(hi)], "hurwitz": stable})
+                   certificate={"point": {"ftilde": str(f0), "alpha": str(a0)}, "W+": str(Wp),
+                                "ratio": str(val), "ratio_enclosure": [str(lo), str(hi)], "hurwitz": stable})
 
 
 def _hurwitz_at(ctx, f0, a0):
@@ -628,7 +639,7 @@ def _(ctx):
     same = equal(L.transfer_function_x, L.transfer_function)
     if same.verdict is not VERIFIED:
         return same
-    out = equal(ch.parts[-1], _sigma_S(ctx), POS, on_mismatch=ERRATUM)
+    out = equal(ch.parts[-1], _sigma_S(ctx), POS)
     out.why = "G_x,S = G_S exactly; " + out.why
     return out
 
@@ -643,7 +654,7 @@ def _(ctx):
     if im_wp != 0:
         return Outcome(REFUTED, "exact", None, im_wp, why=f"Im G(i w_p) = {im_wp} != 0")
     u = sp.cancel(_sigma_D_lim(ctx) / re_wp)  # |G| = |Re G| = Re G > 0 here
-    return equal(_rhs(ctx, "eq:magnitude_uHB"), u, POS + FNEG, on_mismatch=ERRATUM)
+    return equal(_rhs(ctx, "eq:magnitude_uHB"), u, POS + FNEG)
 
 
 @R.claim("eq:DSM_SOL_transferfunction_x", section="IV-B", where="eq. (25)", label="eq:DSM_SOL_transferfunction_x",
@@ -652,7 +663,7 @@ def _(ctx):
          depends_on=("eq:DSM_SOL_partially_closed_loop",))
 def _(ctx):
     paper = _sub_coefficients(ctx, _rhs(ctx, "eq:DSM_SOL_transferfunction_x"))
-    return equal(paper, ctx.G_Dx, (sp.Ne(S.l, 0),), on_mismatch=ERRATUM)
+    return equal(paper, ctx.G_Dx, (sp.Ne(S.l, 0),))
 
 
 @R.claim("eq:DSM_SOL_transfer_function_x", section="IV-B", where="eq. (26)", label="eq:DSM_SOL_transfer_function_x",
@@ -661,7 +672,7 @@ def _(ctx):
          depends_on=("eq:DSM_SOL_transferfunction_x",))
 def _(ctx):
     val, method = ctx.G_Dx_lim
-    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_x"), val, on_mismatch=ERRATUM)
+    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_x"), val)
     out.method += f"; limit by {method}"
     return out
 
@@ -680,7 +691,7 @@ def _x_D_lim(ctx):
          depends_on=("eq:DSM_SOL_transfer_function_x", "eq:magnitude_uHB", "eq:DSM_periodic_frequency"))
 def _(ctx):
     xD, m2 = _x_D_lim(ctx)
-    out = equal(_rhs(ctx, "eq:DSM_magnitude_x"), xD, POS + FNEG, on_mismatch=ERRATUM)
+    out = equal(_rhs(ctx, "eq:DSM_magnitude_x"), xD, POS + FNEG)
     out.extra["abs_G_x_squared_at_wp"] = str(m2)
     return out
 

@@ -57,18 +57,41 @@ def _(ctx):
          depends_on=("example:f",))
 def _(ctx):
     f0, ch = _example_values(ctx)
-    vals = [p.subs(S.f, f0) for p in ch.parts[1:]]
-    ok = all(sp.Eq(vals[0], v) is sp.true for v in vals[1:])
     readings = g_readings(ctx)
+    ok, vals = _chain_holds(ch, f0)
     if ok:
-        return Outcome(VERIFIED, "exact arithmetic", ch.parts, vals)
-    return Outcome(ERRATUM, "exact arithmetic", sp.Eq(ch.parts[1], ch.parts[2]),
-                   sp.Eq(ch.parts[1].subs(S.f, f0), vals[0]),
-                   corrected=sp.Eq(S.g, -ch.parts[1]),
-                   why=f"with f = {f0}: {ch.parts[1]} = {vals[0]} != {vals[-1]}; the limit g -> -f = {-f0} "
-                       f"calls for g = -0.98 f = {-vals[0]}; readings: "
-                       + ", ".join(f"{k}: {v}" for k, v in readings.items()),
-                   extra={"readings": {k: str(v) for k, v in readings.items()}})
+        return Outcome(VERIFIED, "exact arithmetic", sp.Eq(ch.parts[1], ch.parts[2]), vals[0])
+    fix = _correction_chain()
+    fix_ok, fix_vals = _chain_holds(fix, f0)
+    out = Outcome(REFUTED, "exact arithmetic", sp.Eq(ch.parts[1], ch.parts[2]),
+                  sp.Eq(ch.parts[1].subs(S.f, f0), vals[0]),
+                  why=f"with f = {f0}: {ch.parts[1]} = {vals[0]} != {vals[-1]}",
+                  extra={"readings": {k: str(v) for k, v in readings.items()}})
+    if fix_ok:
+        out.verdict = ERRATUM
+        out.corrected = sp.Eq(fix.parts[0], fix.parts[1])
+        out.why += (f"; documented correction {G_CORRECTION} holds exactly (g = {fix_vals[0]} "
+                    f"approaches -f = {-f0} from the stable side); readings: "
+                    + ", ".join(f"{k}: {v}" for k, v in readings.items()))
+    return out
+
+
+#: documented correction: the limit g -> -f needs g > 0, so the factor is -0.98
+G_CORRECTION = r"g = -0.98 f = 39.2"
+
+
+def _correction_chain():
+    from dsm_symbolic.latex import parse_chain
+
+    ch = parse_chain(G_CORRECTION)
+    from dsm_symbolic.context import canon
+    ch.parts = [canon(p) for p in ch.parts]
+    return ch
+
+
+def _chain_holds(ch, f0):
+    vals = [p.subs(S.f, f0) for p in ch.parts[1:]]
+    return all(sp.Eq(vals[0], v) is sp.true for v in vals[1:]), vals
 
 
 @R.claim("example:z0", section="V", where="Sec. V", label="example:z0",
@@ -158,32 +181,44 @@ def _sim_cell_claim(scenario, column):
              statement=f"Table I's simulated {sym} for {scenario} agrees with the exact relay orbit",
              expected=EXPECTED_SIM[(scenario, column)][0], reason=EXPECTED_SIM[(scenario, column)][1])
     def _(ctx):
-        from dsm_symbolic.numeric.table import table_sim_claims
-
-        cells = _sim_cells(ctx, table_sim_claims)
+        cells = _sim_cells(ctx)
         c = cells[f"table1:{scenario}:{column}"]
         return Outcome(c["verdict"], c.get("method", "exact relay orbit (matrix exponentials)"),
                        c.get("paper"), c.get("exact"), why=c.get("why", ""),
                        certificate={k: v for k, v in c.items() if k not in ("verdict",)})
 
 
-def _sim_cells(ctx, fn):
+def _sim_cells(ctx):
+    """Exact orbits of every scenario and reading of g (orbit-only: no simulation here)."""
     if not hasattr(ctx, "_sim_cells"):
-        ctx._sim_cells = {c["id"]: c for c in fn()}
+        from dsm_symbolic.numeric.table import compute_table, table_sim_claims
+
+        table = compute_table(search=False, simulate=False)
+        ctx._sim_cells = {c["id"]: _jsonable(c) for c in table_sim_claims(table)}
     return ctx._sim_cells
 
 
-#: (expected verdict, one-line reason) of each Sim cell; filled from the exact orbits: see the
-#: notes beside each entry.
+def _jsonable(c):
+    return {k: (float(v) if hasattr(v, "dtype") else v) for k, v in c.items()}
+
+
+#: (expected verdict, one-line reason) of each Sim cell.  The decision: the printed value must
+#: be the exact symmetric relay orbit's peak amplitude (dsm_symbolic.numeric.limit_cycle, the
+#: loop from the symbolic (A, B, C), g = 39.6: the reading the printed DSM cells support best)
+#: rounded to the printed digits, |printed - exact| <= 5 * 10^-(d+1).  Exact-orbit peaks
+#: (rad/s in brackets): SSM 0.01: 0.006583 (97.80); SSM 0.1: 0.065831 (9.780);
+#: DSM 0.01: sigma 0.003052, x 0.003165 (131.28); DSM 0.1: sigma 0.002508, x 0.004310 (28.93).
+#: Euler with the relay held over dt = 1e-4 from the paper's initial state gives the SSM
+#: cells (0.006815, 0.06602); nothing here reproduces DSM 0.1 x = 0.0035.
 EXPECTED_SIM = {
-    ("ssm-0.01", "sigma-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
-    ("ssm-0.01", "x-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
-    ("ssm-0.1", "sigma-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
-    ("ssm-0.1", "x-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
-    ("dsm-0.01", "sigma-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
-    ("dsm-0.01", "x-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
-    ("dsm-0.1", "sigma-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
-    ("dsm-0.1", "x-sim"): (VERIFIED, "exact orbit amplitude rounds to the printed value"),
+    ("ssm-0.01", "sigma-sim"): (REFUTED, "exact orbit 0.006583 rounds to 0.0066, not 0.0068 (Euler dt=1e-4 gives 0.0068)"),
+    ("ssm-0.01", "x-sim"): (REFUTED, "x = sigma for the SSM: 0.006583, not 0.0068 (Euler dt=1e-4 gives 0.0068)"),
+    ("ssm-0.1", "sigma-sim"): (REFUTED, "exact orbit 0.065831 rounds to 0.0658, not 0.0660 (Euler dt=1e-4 gives 0.0660)"),
+    ("ssm-0.1", "x-sim"): (REFUTED, "x = sigma for the SSM: 0.065831, not 0.0660 (Euler dt=1e-4 gives 0.0660)"),
+    ("dsm-0.01", "sigma-sim"): (REFUTED, "exact orbit 0.003052 rounds to 0.0031, not 0.0029 (0.0029 is the HB limit value)"),
+    ("dsm-0.01", "x-sim"): (VERIFIED, "exact orbit 0.003165 rounds to the printed 0.0032"),
+    ("dsm-0.1", "sigma-sim"): (VERIFIED, "exact orbit 0.002508 rounds to the printed 0.0025"),
+    ("dsm-0.1", "x-sim"): (REFUTED, "exact orbit 0.004310 is 23 % above the printed 0.0035; no simulation here gives it"),
 }
 
 for _sc in SCENARIOS:

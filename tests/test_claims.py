@@ -25,7 +25,7 @@ def _registry():
 
     @R.claim("b", section="I", where="x", statement="b", expected=ERRATUM, reason="r")
     def _(ctx):
-        return equal(S.K * S.tau, S.K * S.tau**2, on_mismatch=ERRATUM)
+        return equal(S.K * S.tau, S.K * S.tau**2, correction=S.K * S.tau**2)
 
     @R.claim("thm", section="I", where="x", statement="t", expected=VERIFIED, reason="r", depends_on=("a", "b"))
     def _(ctx):
@@ -87,3 +87,10 @@ def test_a_changed_coefficient_sign_or_exponent_is_refuted_with_an_exact_point()
         subs = {S.K: pt.get(S.K, None), S.tau: pt.get(S.tau, None), S.s: pt.get(sp.Symbol("s"), None)}
         subs = {k: v for k, v in subs.items() if v is not None}
         assert sp.cancel(mutant.subs(subs) - G.subs(subs)) != 0
+
+
+def test_a_mismatch_without_a_documented_correction_is_refuted_and_a_wrong_correction_does_not_help():
+    assert equal(S.K * S.tau, S.K * S.tau**2).verdict is REFUTED
+    assert equal(S.K * S.tau, S.K * S.tau**2, correction=S.K * S.tau**3).verdict is REFUTED
+    out = equal(S.K * S.tau, S.K * S.tau**2, correction=S.tau**2 * S.K)
+    assert out.verdict is ERRATUM and out.corrected == S.K * S.tau**2

@@ -1,0 +1,101 @@
+"""``dsm hb|cycle|simulate|table`` through the command-line entry point."""
+
+import json
+import math
+
+import pytest
+
+from dsm_symbolic.cli import main
+
+
+def _json(capsys, argv):
+    rc = main(argv + ["--json"])
+    out = capsys.readouterr().out
+    data = json.loads(out, parse_constant=lambda c: pytest.fail(f"non-finite number {c} in the output"))
+    return rc, data
+
+
+def test_hb_json_reports_the_paper_example_and_the_limit(capsys):
+    rc, d = _json(capsys, ["hb"])
+    assert rc == 0
+    assert d["parameters"] == {"K": 1.0, "f": -40.0, "g": 39.6, "h": -1.0, "l": 1.0, "tau": 0.01}
+    for key in ("frequency", "period", "amplitude_sigma", "amplitude_x", "limit", "convention"):
+        assert key in d
+    assert d["period"] == pytest.approx(2 * math.pi / d["frequency"])
+    assert d["limit"]["amplitude_sigma"] == pytest.approx(4 * 0.01 / (math.pi * 4.32), rel=1e-12)
+
+
+def test_hb_static_has_the_closed_form_and_no_limit(capsys):
+    rc, d = _json(capsys, ["hb", "--manifold", "static", "--tau", "0.1"])
+    assert rc == 0 and "limit" not in d
+    assert d["amplitude_sigma"] == pytest.approx(0.2 / math.pi, rel=1e-12)
+
+
+def test_cycle_json_has_stability_and_multipliers(capsys):
+    rc, d = _json(capsys, ["cycle", "--tau", "0.1"])
+    assert rc == 0
+    assert d["stable"] is True and len(d["multipliers"]) == 3
+    assert d["frequency"] == pytest.approx(28.9327354270793, rel=1e-9)
+
+
+def test_simulate_json_has_the_measured_amplitudes(capsys):
+    rc, d = _json(capsys, ["simulate", "--manifold", "static", "--t-end", "2"])
+    assert rc == 0
+    for key in ("frequency", "period", "amplitude_sigma", "amplitude_x", "fundamental_sigma", "status"):
+        assert key in d
+    rc, e = _json(capsys, ["simulate", "--manifold", "static", "--t-end", "2", "--method", "euler", "--dt", "1e-4"])
+    assert rc == 0 and e["amplitude_sigma"] > d["amplitude_sigma"]
+
+
+def test_table_text_and_json(capsys):
+    assert main(["table"]) == 0
+    text = capsys.readouterr().out
+    assert "supported" in text and "ssm-0.01" in text
+    rc, d = _json(capsys, ["table"])
+    assert rc == 0 and d["supported_reading"] == "g=39.6"
+
+
+@pytest.mark.parametrize("argv,match", [
+    (["hb", "--tau", "0"], "tau"),
+    (["cycle", "--tau", "-0.01"], "tau"),
+    (["hb", "--K", "0"], "K"),
+    (["cycle", "--l", "0"], "l=0"),
+    (["simulate", "--method", "euler"], "dt"),
+    (["hb", "--g", "nan"], "g=nan"),
+    (["simulate", "--t-end", "-1"], "t_end"),
+])
+def test_bad_input_exits_2_with_one_line(capsys, argv, match):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and match in err and err.startswith(f"dsm {argv[0]}: error:")
+
+
+def test_limit_formulas_outside_their_domain_are_marked_not_applicable(capsys):
+    # f tau = 2 >= 1/2: sqrt(1 - 2 f tau) is not real; the finite-parameter HB still stands
+    rc, d = _json(capsys, ["hb", "--f", "200", "--g", "0"])
+    assert rc == 0 and d["limit"]["applicable"] is False and "f*tau" in d["limit"]["reason"]
+    assert d["frequency"] > 0
+
+
+def test_a_loop_without_oscillation_is_an_error_not_nan(capsys, monkeypatch):
+    # the dynamic loop with h = 0, l = 1 is the static one; make it a first-order loop instead by
+    # asking the command for a loop without any crossing: K > 0 but sigma = x with a pure
+    # integrator and no actuator cannot be built from the CLI, so patch the loop builder.
+    import numpy as np
+
+    from dsm_symbolic.commands import cycle, hb
+
+    loop = (np.array([[-1.0]]), np.array([[-1.0]]), np.array([[1.0]]), np.array([[1.0]]))
+    monkeypatch.setattr(hb, "loop_arrays", lambda args: loop)
+    monkeypatch.setattr(cycle, "loop_arrays", lambda args: loop)
+    assert main(["hb"]) == 2
+    err = capsys.readouterr().err
+    assert "no harmonic-balance solution" in err and "nan" not in err.lower()
+    assert main(["cycle"]) == 2
+    err = capsys.readouterr().err
+    assert "no periodic orbit" in err
+
+
+def test_quiet_prints_nothing(capsys):
+    assert main(["cycle", "--quiet"]) == 0
+    assert capsys.readouterr().out == ""
