@@ -68,6 +68,12 @@ class Outcome:
         if self.verdict is NOT_CHECKABLE and not self.why:
             raise ValueError("NOT-CHECKABLE needs a reason")
 
+    def _repr_latex_(self):
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.repr_latex`)."""
+        from .export.printing import repr_latex
+
+        return repr_latex(self)
+
 
 @dataclass
 class Claim:
@@ -104,6 +110,12 @@ class Claim:
     depends_on: tuple = ()
     kind: str = "equation"
 
+    def _repr_latex_(self):
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.repr_latex`)."""
+        from .export.printing import repr_latex
+
+        return repr_latex(self)
+
 
 @dataclass
 class Result:
@@ -117,6 +129,12 @@ class Result:
     @property
     def ok(self):
         return self.verdict is self.claim.expected
+
+    def _repr_latex_(self):
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.repr_latex`)."""
+        from .export.printing import repr_latex
+
+        return repr_latex(self)
 
     def _latex(self, e):
         if e is None:

@@ -16,6 +16,15 @@ SYMBOL_LATEX = {
     "uhat_HB": r"\hat{u}_{\mathrm{HB}}",
     "xi1": r"\xi_{1}",
     "xi2": r"\xi_{2}",
+    # transfer functions and the describing function as undefined functions (names as the
+    # LaTeX reader builds them: G_{\mathrm{D},\sigma} -> G_Dsigma)
+    "G_S": r"G_{\mathrm{S}}",
+    "G_Dsigma": r"G_{\mathrm{D},\sigma}",
+    "G_Dx": r"G_{\mathrm{D},x}",
+    "sigma_S": r"\sigma_{\mathrm{S}}",
+    "sigma_D": r"\sigma_{\mathrm{D}}",
+    "u_a": r"u_{\mathrm{a}}",
+    "qtilde": r"\tilde{q}",
 }
 
 

@@ -99,7 +99,7 @@ def _chain_holds(ch, f0):
          expected=VERIFIED, reason="h z0 + l x0 = -z0 + x0 = 0 <=> z0 = x0")
 def _(ctx):
     ch = ctx.paper.chain("example:z0")
-    z0, x0 = sp.symbols("z_0 x_0", real=True)
+    z0, x0 = sp.symbols("z0 x0", real=True)  # the reader's names for z_0, x_0
     sigma0 = ctx.dynamic.sigma.subs({S.z: z0, S.x: x0, S.h: EX["h"], S.l: EX["l"]})
     sol = [hb.solve_linear(sigma0, z0)]
     by_name = {s.name: s for s in (z0, x0)}
@@ -111,7 +111,7 @@ def _(ctx):
          statement="the example's parameters meet every stability condition (f < 0, (16), Hurwitz cubic), "
                    "for tau = 0.01 and 0.1 and every reading of g",
          expected=VERIFIED, reason="exact evaluation of the derived conditions at rational parameters",
-         depends_on=("dsm:routh-hurwitz", "eq:DSM_stability_reduced", "dsm:manifold-stable", "example:g"))
+         depends_on=("dsm:routh-hurwitz", "eq:DSM_stability_reduced", "dsm:manifold-stable"))
 def _(ctx):
     f0 = ctx.paper.chain("example:f").parts[-1]
     rows = {}

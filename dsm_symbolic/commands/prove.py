@@ -1,0 +1,96 @@
+"""``dsm prove STATEMENT [--assume CONDITION]...``: decide a statement with both methods.
+
+STATEMENT and each CONDITION are LaTeX math (``2\\tilde{f}^2 - 5\\tilde{f} > 0``,
+``\\tilde{f} < 0``), read by :mod:`dsm_symbolic.latex`.  Exit codes: 0 VERIFIED, 1 REFUTED,
+3 UNDECIDED, 2 bad input (one line on stderr, no traceback).
+"""
+
+from __future__ import annotations
+
+EXIT = {"VERIFIED": 0, "REFUTED": 1, "UNDECIDED": 3}
+
+
+def register(sub):
+    p = sub.add_parser(
+        "prove",
+        help="decide a statement for all points of a domain (exact and interval methods)",
+        description="Decide 'for all points satisfying the assumptions: STATEMENT'. "
+                    "Exit 0 VERIFIED, 1 REFUTED, 3 UNDECIDED, 2 bad input.")
+    p.add_argument("statement", metavar="STATEMENT", help=r"LaTeX math, e.g. '2\tilde{f}^2 - 5\tilde{f} > 0'")
+    p.add_argument("--assume", action="append", default=[], metavar="CONDITION",
+                   help=r"LaTeX condition on the domain, e.g. '\tilde{f} < 0' (repeatable)")
+    p.add_argument("--method", action="append", choices=("exact", "interval"), default=None,
+                   help="run only this method (repeatable; default: both, which must agree)")
+    p.add_argument("--max-depth", type=int, default=None, metavar="N",
+                   help="bisection depth per variable of the interval method")
+    p.add_argument("--timeout", type=float, default=None, metavar="SECONDS",
+                   help="give up (UNDECIDED) after this many seconds")
+    p.set_defaults(func=run)
+    return p
+
+
+def _read(text, what):
+    import sympy as sp
+
+    from ..errors import DsmError, ProverError
+
+    try:
+        from ..latex import parse_math
+    except ImportError as exc:  # pragma: no cover - the reader ships with the package
+        raise DsmError(f"the LaTeX reader is not available ({exc})") from None
+    value = parse_math(text, source=what)
+    if not isinstance(value, sp.logic.boolalg.Boolean):
+        raise ProverError(f"{what} {text!r} is an expression, not a relation or statement")
+    return value
+
+
+def _summary(res) -> list[str]:
+    lines = []
+    for name, m in res.methods.items():
+        cert = m.get("certificate") or {}
+        bits = [f"{m['verdict']}", f"{1e3 * m['seconds']:.1f} ms"]
+        if name == "exact" and "cells" in cert:
+            bits.append(f"{len(cert.get('roots', []))} real roots isolated, {len(cert['cells'])} cells")
+        elif name == "exact" and "x_cells" in cert:
+            n = sum(len(c.get("fiber", [])) for c in cert["x_cells"])
+            bits.append(f"cylindrical decomposition over {cert['order'][0]}: "
+                        f"{len(cert['x_cells'])} cells, {n} fibre cells")
+        if name == "interval" and "boxes" in cert:
+            bits.append(f"{cert['boxes']} boxes, depth {cert['max_depth']}, "
+                        f"smallest width {cert['smallest_box_width_t']} (compactified)")
+            for e in cert.get("ends_closed", []):
+                bits.append(f"end {e['variable']} -> {e['at']} ({e['side']}) closed by derivative "
+                            f"order {e['order']}")
+        if m.get("reason"):
+            bits.append(m["reason"])
+        lines.append(f"  {name}: " + "; ".join(bits))
+    return lines
+
+
+def run(args) -> int:
+    import json
+
+    from ..prover import prove
+
+    statement = _read(args.statement, "STATEMENT")
+    assumptions = [_read(a, "--assume") for a in args.assume]
+    methods = tuple(dict.fromkeys(args.method)) if args.method else ("exact", "interval")
+    res = prove(statement, assumptions, methods=methods, max_depth=args.max_depth, timeout=args.timeout)
+    verdict = str(res.verdict)
+    if args.json:
+        print(json.dumps(res.to_json(), indent=1, sort_keys=True, default=str))
+    elif not args.quiet:
+        dom = f"  for all {', '.join(res.variables) or 'points'}" + (
+            f" with {' and '.join(res.assumptions)}" if res.assumptions else "")
+        print(f"{verdict}: {res.statement}")
+        print(dom)
+        print(f"  method: {res.method} ({1e3 * res.seconds:.1f} ms)")
+        if res.counterexample:
+            print("  counterexample: " + ", ".join(f"{k} = {v}" for k, v in res.counterexample.items()))
+        if res.reason and verdict != "VERIFIED":
+            print(f"  reason: {res.reason}")
+        for r in res.reductions:
+            print(f"  reduction ({r['kind']}): {r['from']}  ->  {r['to']}")
+        for line in _summary(res):
+            print(line)
+    return EXIT.get(verdict, 3)

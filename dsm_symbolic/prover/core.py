@@ -1,0 +1,186 @@
+"""``prove``: reduce, run the requested methods, re-check counterexamples, combine.
+
+Soundness rules:
+
+* VERIFIED only if every requested method verified (an identity, which enclosures cannot
+  prove, may rest on the exact method alone; ``method`` then says so);
+* REFUTED only with a counterexample that re-checks exactly in the *original* statement and
+  assumptions (symbol declarations included); a counterexample that fails the re-check demotes
+  its method to UNDECIDED;
+* a method verifying what another refutes gives UNDECIDED, "methods disagree: ...".
+"""
+
+from __future__ import annotations
+
+import time
+
+import sympy as sp
+
+from ..errors import ProverError
+from .exprs import exact_truth
+from .frontend import build_problem
+from .result import NOT_APPLICABLE, REFUTED, UNDECIDED, VERIFIED, MethodResult, ProofResult
+
+
+def _run_exact(problem, *, max_depth=None, deadline=None):
+    from .exact import ExactMethod
+
+    return ExactMethod(problem, deadline=deadline).run()
+
+
+def _run_interval(problem, *, max_depth=None, deadline=None):
+    from .interval import IntervalMethod
+
+    return IntervalMethod(problem, max_depth=max_depth, deadline=deadline).run()
+
+
+#: method name -> runner(problem, *, max_depth, deadline) -> MethodResult
+METHODS = {"exact": _run_exact, "interval": _run_interval}
+
+
+def _flag_ok(sym, val) -> bool:
+    checks = (("positive", lambda v: v > 0), ("negative", lambda v: v < 0),
+              ("nonnegative", lambda v: v >= 0), ("nonpositive", lambda v: v <= 0),
+              ("nonzero", lambda v: v != 0))
+    for flag, test in checks:
+        if getattr(sym, f"is_{flag}") and not test(val):
+            return False
+    return True
+
+
+def _default_value(sym):
+    if sym.is_positive or (sym.is_nonzero and not sym.is_negative):
+        return sp.Integer(1)
+    if sym.is_negative:
+        return sp.Integer(-1)
+    return sp.Integer(0)
+
+
+def recheck(problem, point: dict):
+    """``(ok, why, point)``: does ``point`` satisfy every original assumption and falsify the original
+    statement, decided in exact arithmetic?"""
+    point = dict(point)
+    syms = set(problem.original_statement.free_symbols)
+    for h in problem.original_assumptions:
+        syms |= h.free_symbols
+    for s in syms:
+        if s not in point:
+            point[s] = _default_value(s)
+    for s in syms:
+        v = point[s]
+        if not v.is_Rational:
+            return False, f"{s}={v} is not rational", point
+        if not _flag_ok(s, v):
+            return False, f"{s}={v} violates the declaration of {s}", point
+    for h in problem.original_assumptions:
+        t = exact_truth(h, point)
+        if t is not True:
+            return False, f"assumption {h} is {'undefined' if t is None else 'false'} there", point
+    t = exact_truth(problem.original_statement, point)
+    if t is None:
+        return False, "the statement is undefined there", point
+    if t:
+        return False, "the statement holds there", point
+    return True, "", point
+
+
+def _summary(res: MethodResult) -> str:
+    return f"{res.name}: {res.reason}" if res.reason else f"{res.name}: {res.verdict}"
+
+
+def prove(statement, assumptions=(), *, methods=("exact", "interval"), max_depth=None,
+          timeout=None) -> ProofResult:
+    """Decide ``for all points of D: statement`` where D is given by ``assumptions``.
+
+    Parameters
+    ----------
+    statement : sympy Boolean
+        Relations (<, <=, >, >=, Eq, Ne) joined by And, Or, Not, Implies, Equivalent, over real
+        symbols; expressions are rational functions with rational powers (sqrt), Abs, Max, Min,
+        and the constants pi and E.
+    assumptions : iterable of sympy Booleans
+        The domain D.  Symbol declarations (``positive=True`` ...) are added.  ``Eq(x, e)`` with a
+        symbol ``x`` is substituted.
+    methods : tuple of str
+        Any of ``"exact"``, ``"interval"``; every requested method must verify.
+    max_depth : int, optional
+        Bisection depth per variable of the interval method.
+    timeout : float, optional
+        Seconds; a method still running then answers UNDECIDED.
+
+    Returns
+    -------
+    ProofResult
+
+    Raises
+    ------
+    ProverError
+        Unsupported function or connective, more than two variables after the reductions,
+        unknown method.
+    """
+    t0 = time.perf_counter()
+    methods = tuple(methods)
+    if not methods:
+        raise ProverError("methods=() must name at least one method")
+    for m in methods:
+        if m not in METHODS:
+            raise ProverError(f"unknown method {m!r}; choose from {', '.join(sorted(METHODS))}")
+    problem = build_problem(statement, assumptions)
+    deadline = None if timeout is None else t0 + float(timeout)
+    results: dict[str, MethodResult] = {}
+    for m in methods:
+        results[m] = METHODS[m](problem, max_depth=max_depth, deadline=deadline)
+
+    full_points = {}
+    for name, r in results.items():
+        if r.verdict == REFUTED:
+            ok, why, full = recheck(problem, problem.witness_point(r.point or {}))
+            if ok:
+                full_points[name] = full
+            else:
+                r.verdict = UNDECIDED
+                r.reason = f"counterexample {_fmt(full)} failed the exact re-check: {why}"
+
+    verdicts = {n: r.verdict for n, r in results.items()}
+    counterexample = None
+    if VERIFIED in verdicts.values() and REFUTED in verdicts.values():
+        verdict = UNDECIDED
+        parts = []
+        for n, r in results.items():
+            extra = f" at {_fmt(full_points[n])}" if n in full_points else ""
+            parts.append(f"{n}={r.verdict}{extra}")
+        reason = "methods disagree: " + ", ".join(parts)
+        method = "+".join(results)
+    elif full_points:
+        verdict = REFUTED
+        first = next(n for n in results if n in full_points)
+        counterexample = {s.name: str(v) for s, v in sorted(full_points[first].items(), key=lambda kv: kv[0].name)}
+        method = "+".join(n for n in results if n in full_points)
+        reason = f"counterexample {_fmt(full_points[first])} (re-checked exactly)"
+    elif all(v in (VERIFIED, NOT_APPLICABLE) for v in verdicts.values()) and VERIFIED in verdicts.values():
+        verdict = VERIFIED
+        ver = [n for n, v in verdicts.items() if v == VERIFIED]
+        na = [n for n, v in verdicts.items() if v == NOT_APPLICABLE]
+        method = "+".join(ver) + (f" ({', '.join(na)} not applicable: identity)" if na else "")
+        reason = "; ".join(_summary(results[n]) for n in ver)
+    else:
+        verdict = UNDECIDED
+        method = "+".join(results)
+        reason = "; ".join(_summary(r) for r in results.values() if r.verdict != VERIFIED) or "undecided"
+
+    return ProofResult(
+        verdict=verdict,
+        method=method,
+        methods={n: r.as_dict() for n, r in results.items()},
+        certificate={n: r.certificate for n, r in results.items()},
+        counterexample=counterexample,
+        steps=list(problem.reductions),
+        reason=reason,
+        seconds=time.perf_counter() - t0,
+        problem=problem,
+        variables=[v.name for v in problem.variables],
+    )
+
+
+def _fmt(point) -> str:
+    return ", ".join(f"{k}={v}" for k, v in sorted(point.items(), key=lambda kv: kv[0].name))

@@ -1,0 +1,719 @@
+"""From a SymPy statement and assumptions to the reduced problem both methods decide.
+
+Steps, each recorded as a reduction ``(kind, from, to, side_conditions)``:
+
+1. ``float-to-rational``: Floats become the Rationals of their decimal text.
+2. ``symbol-assumption``: a symbol declared ``positive=True`` adds ``x > 0`` to the domain, etc.
+3. ``substitute``: an assumption ``Eq(h, -1)`` (a symbol equal to an expression free of it)
+   is substituted everywhere.
+4. ``abs-sign-definite`` / ``max-min-sign-definite``: ``Abs(u)`` with the sign of ``u`` fixed by
+   the bounds of the domain becomes ``u`` or ``-u``; likewise ``Max``/``Min``.
+5. ``sign-definite-factors``: every relation ``lhs op rhs`` becomes ``e op 0`` with
+   ``e = lhs - rhs = c * prod f_i^(n_i) / prod f_i^(d_i)`` (irreducible ``f_i`` over the
+   generators, no cancellation between numerator and denominator).  A factor whose sign is fixed
+   on the domain is dropped (flipping the relation when negative) when it is a constant, a
+   radical or other non-polynomial piece, a pure denominator, an even power, or a lone symbol
+   that appears nowhere else (a parameter such as ``K`` or ``tau``).  Polynomial numerator
+   factors of the remaining variables are kept even when their sign is fixed: deciding them is
+   the methods' job.
+
+Signs are fixed by exact interval bounds (:class:`~dsm_symbolic.prover.numbers.Bound`) derived
+from the symbol assumptions and the one-variable bounds among the assumptions
+(``ft < 0``, ``0 < alpha < 1``), so every side condition is a one-line consequence of them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import sympy as sp
+
+from ..errors import ProverError
+from . import logic as L
+from .exprs import (
+    FLIP,
+    OP_SIGNS,
+    RELATIONS,
+    GenRing,
+    check_expression,
+    collect_generators,
+    rationalize_floats,
+)
+from .numbers import E_BOUND, INF, PI_BOUND, Bound, estr, simplest_between, to_fraction
+
+MAX_VARIABLES = 2
+
+_REL_CLASS = {v: k for k, v in RELATIONS.items()}
+
+
+def make_relation(expr, op):
+    return _REL_CLASS[op](expr, 0)
+
+
+@dataclass
+class Factor:
+    """An irreducible factor over the generators (primitive, positive leading coefficient)."""
+
+    fid: int
+    poly: object  # fmpq_mpoly over the problem's GenRing
+    expr: sp.Expr
+    symbols: frozenset
+    polynomial: bool  # a polynomial in the variables only (no radicals, Abs, pi)
+    sign: int | None  # sign fixed on the domain by the bounds, else None
+
+
+@dataclass
+class Atom:
+    """``const * prod f^num / f^den  op  0``; ``const`` is +1, or 0 for an identically zero
+    numerator (then only the denominators matter, for definedness)."""
+
+    op: str
+    const: int
+    factors: tuple  # ((fid, num, den), ...)
+    expr: sp.Expr  # the reduced left-hand side, for display
+    relation: sp.Basic  # the relation it came from
+    is_bound: bool = False
+
+
+@dataclass
+class Reduction:
+    kind: str
+    source: object
+    target: object
+    side_conditions: tuple = ()
+
+    def as_dict(self):
+        return {
+            "kind": self.kind,
+            "from": estr(self.source),
+            "to": estr(self.target),
+            "side_conditions": [estr(c) for c in self.side_conditions],
+        }
+
+    def as_tuple(self):
+        return (self.kind, self.source, self.target, tuple(self.side_conditions))
+
+
+@dataclass
+class Problem:
+    """The reduced problem: for all points of the domain, the statement holds."""
+
+    variables: tuple
+    ring: GenRing
+    factors: list
+    atoms: list
+    statement: tuple  # formula over statement/hypothesis atoms
+    hypotheses: tuple  # formula: the non-bound assumptions
+    bound_formula: tuple  # formula: the one-variable bounds of the remaining variables
+    bounds: dict  # variable -> Bound
+    nonzero: frozenset
+    reductions: list
+    original_statement: sp.Basic
+    original_assumptions: tuple
+    substitutions: dict  # symbol -> expression (in the other symbols)
+    eliminated: dict  # symbol -> Bound (parameters dropped by the reductions)
+    is_identity: bool = False
+    vacuous: bool = False
+    clamp: frozenset = field(default_factory=frozenset)  # radicands shown >= 0 on the domain
+
+    def atom_sign(self, atom: Atom, fsign) -> int | None:
+        """Sign of an atom's left-hand side from its factors' signs; None if undefined."""
+        s = atom.const
+        for fid, num, den in atom.factors:
+            v = fsign(fid)
+            if v is None:
+                return None
+            if v == 0:
+                if den:
+                    return None
+                s = 0
+            elif (num + den) % 2 == 1:
+                s = -s if v < 0 else s
+        return s
+
+    def atom_truth(self, atom: Atom, fsign):
+        s = self.atom_sign(atom, fsign)
+        if s is None:
+            return None
+        return s in OP_SIGNS[atom.op]
+
+    def _judge_plan(self):
+        plan = getattr(self, "_plan", None)
+        if plan is None:
+            dom = L.AND(self.bound_formula, self.hypotheses)
+            dom_atoms = sorted({leaf[1] for leaf in L.leaves(dom) if leaf[0] == "atom"})
+            st_atoms = sorted({leaf[1] for leaf in L.leaves(self.statement) if leaf[0] == "atom"})
+            plan = (dom, dom_atoms, st_atoms)
+            self._plan = plan
+        return plan
+
+    def judge(self, fsign) -> str:
+        """``'out'`` (not in the domain), ``'undefined'``, ``'false'`` or ``'true'`` at a point
+        where ``fsign(fid)`` gives each factor's sign (None where undefined).
+
+        A point is in the domain when every assumption is defined and true there; the statement
+        must be defined (every relation in it) and true at every point of the domain."""
+        dom, dom_atoms, st_atoms = self._judge_plan()
+        truth = {}
+        for i in dom_atoms:
+            t = self.atom_truth(self.atoms[i], fsign)
+            if t is None:
+                return "out"
+            truth[i] = t
+        if not L.evaluate(dom, lambda n: truth[n[1]]):
+            return "out"
+        for i in st_atoms:
+            if i not in truth:
+                t = self.atom_truth(self.atoms[i], fsign)
+                if t is None:
+                    return "undefined"
+                truth[i] = t
+        return "true" if L.evaluate(self.statement, lambda n: truth[n[1]]) else "false"
+
+    def witness_point(self, values: dict) -> dict:
+        """A full assignment of the ORIGINAL symbols from values of the remaining variables."""
+        point = {v: sp.Rational(values[v]) for v in self.variables if v in values}
+        for s, b in self.eliminated.items():
+            point[s] = _pick(b, s in self.nonzero)
+        free = set().union(*[e.free_symbols for e in self.substitutions.values()]) if self.substitutions else set()
+        for s in free:
+            if s not in point:
+                point[s] = sp.Integer(0)
+        for s, e in self.substitutions.items():
+            point[s] = e.xreplace(point)
+        return point
+
+
+def _pick(b: Bound, nonzero: bool):
+    if b.lo == b.hi and not isinstance(b.lo, float):
+        return sp.Rational(b.lo)
+    lo = b.lo if not isinstance(b.lo, float) else -INF
+    hi = b.hi if not isinstance(b.hi, float) else INF
+    q = simplest_between(lo, hi)
+    if nonzero and q == 0:
+        q = simplest_between(Fraction(0), hi) if (hi == INF or hi > 0) else simplest_between(lo, Fraction(0))
+    return sp.Rational(q.numerator, q.denominator)
+
+
+# ----------------------------------------------------------------------------- bounds
+
+
+class Facts:
+    """Exact bounds of the variables and of expressions built from them."""
+
+    def __init__(self, bounds: dict, nonzero: frozenset):
+        self.bounds = bounds
+        self.nonzero = nonzero
+        self._memo: dict = {}
+
+    def of(self, e) -> Bound:
+        got = self._memo.get(e)
+        if got is None:
+            got = self._of(e)
+            self._memo[e] = got
+        return got
+
+    def _of(self, e) -> Bound:
+        if e.is_Rational:
+            return Bound.point(to_fraction(e))
+        if e.is_Symbol:
+            return self.bounds.get(e, Bound())
+        if e is sp.pi:
+            return PI_BOUND
+        if e is sp.E:
+            return E_BOUND
+        if e.is_Add:
+            b = self.of(e.args[0])
+            for a in e.args[1:]:
+                b = b + self.of(a)
+            return b
+        if e.is_Mul:
+            b = self.of(e.args[0])
+            for a in e.args[1:]:
+                b = b * self.of(a)
+            return b
+        if e.is_Pow:
+            base, x = e.args
+            bb = self.of(base)
+            if x.is_Integer:
+                n = int(x)
+                out = bb.pow(n)
+                if n % 2 == 0 and n > 0 and base in self.nonzero and out.lo == 0:
+                    out = Bound(out.lo, out.hi, True, out.hi_open, out.defined)
+                return out
+            if x.is_Rational:
+                return bb.root(int(x.q)).pow(int(x.p))
+            return Bound.unknown()
+        if isinstance(e, sp.Abs):
+            return self.of(e.args[0]).abs()
+        if isinstance(e, (sp.Max, sp.Min)):
+            bs = [self.of(a) for a in e.args]
+            out = bs[0]
+            for b in bs[1:]:
+                out = _bmax(out, b) if isinstance(e, sp.Max) else -_bmax(-out, -b)
+            return out
+        return Bound.unknown()
+
+    def sign(self, e):
+        return self.of(e).sign()
+
+    def poly_bound(self, ring: GenRing, poly) -> Bound:
+        """Bound of a polynomial over the generators, term by term."""
+        gb = {}
+        total = Bound.point(0)
+        for exps, c in poly.to_dict().items():
+            term = Bound.point(Fraction(int(c.p), int(c.q)))
+            for i, k in enumerate(exps):
+                k = int(k)
+                if k:
+                    if i not in gb:
+                        gb[i] = self.of(ring.gens[i])
+                    p = gb[i].pow(k)
+                    if k % 2 == 0 and ring.gens[i] in self.nonzero and p.lo == 0:
+                        p = Bound(p.lo, p.hi, True, p.hi_open, p.defined)
+                    term = term * p
+            total = total + term
+        return total
+
+
+def _bmax(a: Bound, b: Bound) -> Bound:
+    if a.lo > b.lo or (a.lo == b.lo and not a.lo_open):
+        lo, lo_open = a.lo, a.lo_open
+    else:
+        lo, lo_open = b.lo, b.lo_open
+    if a.hi > b.hi or (a.hi == b.hi and not a.hi_open):
+        hi, hi_open = a.hi, a.hi_open
+    else:
+        hi, hi_open = b.hi, b.hi_open
+    return Bound(lo, hi, lo_open, hi_open, a.defined and b.defined)
+
+
+def relation_of_sign(e, s):
+    if s > 0:
+        return sp.StrictGreaterThan(e, 0, evaluate=False)
+    return sp.StrictLessThan(e, 0, evaluate=False)
+
+
+# ----------------------------------------------------------------------------- the pipeline
+
+
+def _flatten_assumptions(assumptions):
+    out = []
+    for a in assumptions:
+        if a is True or a is sp.true:
+            continue
+        if isinstance(a, sp.And):
+            out.extend(_flatten_assumptions(a.args))
+        elif isinstance(a, bool) or isinstance(a, sp.logic.boolalg.Boolean):
+            out.append(sp.false if a is False else a)
+        else:
+            raise ProverError(f"assumption {a!r} is not a SymPy relation or Boolean")
+    return out
+
+
+def _relations(b):
+    if isinstance(b, sp.core.relational.Relational):
+        yield b
+    elif isinstance(b, sp.logic.boolalg.Boolean) and b.args:
+        for a in b.args:
+            if isinstance(a, sp.logic.boolalg.Boolean):
+                yield from _relations(a)
+
+
+def _check_boolean(b, where):
+    if isinstance(b, sp.core.relational.Relational):
+        if type(b) not in RELATIONS:
+            raise ProverError(f"unsupported relation {type(b).__name__} in {where}")
+        check_expression(b.lhs, where)
+        check_expression(b.rhs, where)
+        return
+    if b in (sp.true, sp.false):
+        return
+    if isinstance(b, (sp.And, sp.Or, sp.Not, sp.Implies, sp.Equivalent, sp.Xor, sp.ITE)):
+        for a in b.args:
+            _check_boolean(a, where)
+        return
+    if isinstance(b, sp.Symbol):
+        raise ProverError(f"Boolean symbol {b} in {where}: the prover needs relations between real expressions")
+    name = getattr(getattr(b, "func", None), "__name__", type(b).__name__)
+    raise ProverError(f"unsupported function {name} in {where}")
+
+
+def _symbol_assumptions(symbols):
+    out = []
+    for s in sorted(symbols, key=lambda x: x.name):
+        if s.is_integer or s.is_rational:
+            kind = "integer" if s.is_integer else "rational"
+            raise ProverError(f"symbol {s} is declared {kind}; the prover decides real variables only")
+        if s.is_real is False:
+            raise ProverError(f"symbol {s} is declared non-real; the prover decides real variables only")
+        kw = {"evaluate": False}
+        if s.is_positive:
+            out.append(sp.StrictGreaterThan(s, 0, **kw))
+        elif s.is_negative:
+            out.append(sp.StrictLessThan(s, 0, **kw))
+        else:
+            if s.is_nonnegative:
+                out.append(sp.GreaterThan(s, 0, **kw))
+            elif s.is_nonpositive:
+                out.append(sp.LessThan(s, 0, **kw))
+            if s.is_nonzero:
+                out.append(sp.Unequality(s, 0, **kw))
+    return out
+
+
+def _simple_bound(rel):
+    """``(symbol, Bound or 'nonzero')`` for a one-variable linear relation with rational data."""
+    op = RELATIONS.get(type(rel))
+    if op is None or op == "==":
+        return None
+    e = rel.lhs - rel.rhs
+    syms = e.free_symbols
+    if len(syms) != 1:
+        return None
+    (s,) = syms
+    if e.has(sp.pi, sp.E):
+        return None
+    try:
+        p = sp.Poly(e, s, domain="QQ")
+    except (sp.PolynomialError, sp.CoercionFailed, sp.GeneratorsNeeded):
+        return None
+    if p.degree() != 1:
+        return None
+    a, b = p.all_coeffs()
+    c = to_fraction(-b / a)
+    if a < 0:
+        op = FLIP[op]
+    if op == "!=":
+        return (s, "nonzero") if c == 0 else None
+    if op == "<":
+        return s, Bound(-INF, c, True, True)
+    if op == "<=":
+        return s, Bound(-INF, c, True, False)
+    if op == ">":
+        return s, Bound(c, INF, True, True)
+    return s, Bound(c, INF, False, True)
+
+
+def _reduce_piecewise(e, facts: Facts, reductions, where):
+    """Replace Abs/Max/Min whose branch is fixed by the bounds (innermost first)."""
+    if e.is_Atom:
+        return e
+    args = [_reduce_piecewise(a, facts, reductions, where) for a in e.args]
+    if any(a is not b for a, b in zip(args, e.args)):
+        e = e.func(*args)
+    if isinstance(e, sp.Abs):
+        u = e.args[0]
+        s = facts.sign(u)
+        if s is not None:
+            new = u if s > 0 else -u
+            reductions.append(Reduction("abs-sign-definite", e, new, (relation_of_sign(u, s),)))
+            return new
+        return e
+    if isinstance(e, (sp.Max, sp.Min)) and len(e.args) == 2:
+        a, b = e.args
+        s = facts.sign(a - b)
+        if s is not None:
+            bigger, smaller = (a, b) if s > 0 else (b, a)
+            new = bigger if isinstance(e, sp.Max) else smaller
+            reductions.append(Reduction("max-min-sign-definite", e, new,
+                                        (relation_of_sign(a - b, s),)))
+            return new
+    return e
+
+
+class _Builder:
+    def __init__(self, ring: GenRing, facts: Facts, variables):
+        self.ring = ring
+        self.facts = facts
+        self.variables = variables
+        self.var_index = frozenset(range(len(variables)))
+        self.factors: list[Factor] = []
+        self.by_key: dict = {}
+        self.raw_atoms: list = []  # (relation, op, const, {fid: [num, den]}, is_bound)
+
+    def factor_id(self, poly) -> int:
+        key = str(poly)
+        fid = self.by_key.get(key)
+        if fid is not None:
+            return fid
+        expr = self.ring.to_sympy(poly)
+        used = self.ring.used(poly)
+        polynomial = used <= self.var_index
+        b = self.facts.poly_bound(self.ring, poly)
+        if not polynomial:
+            b2 = self.facts.of(expr)
+            if b2.sign() is not None:
+                b = b2
+        fid = len(self.factors)
+        self.factors.append(Factor(fid, poly, expr, frozenset(expr.free_symbols), polynomial, b.sign()))
+        self.by_key[key] = fid
+        return fid
+
+    def raw_atom(self, rel, is_bound=False):
+        op = RELATIONS[type(rel)]
+        e = rel.lhs - rel.rhs
+        n, d = self.ring.to_ratfunc(e)
+        mults: dict[int, list] = {}
+        if n.is_zero():
+            const = 0
+        else:
+            cn, fn = n.factor()
+            const = 1 if cn > 0 else -1
+            for f, m in fn:
+                mults.setdefault(self.factor_id(f), [0, 0])[0] += int(m)
+        cd, fd = d.factor()
+        if cd < 0:
+            const = -const
+        for f, m in fd:
+            mults.setdefault(self.factor_id(f), [0, 0])[1] += int(m)
+        self.raw_atoms.append((rel, op, const, mults, is_bound))
+        return len(self.raw_atoms) - 1
+
+
+def build_problem(statement, assumptions=()) -> Problem:
+    """Validate, reduce and factor ``statement`` under ``assumptions``."""
+    if isinstance(statement, bool):
+        statement = sp.true if statement else sp.false
+    if not isinstance(statement, sp.logic.boolalg.Boolean):
+        raise ProverError(f"statement {statement!r} is not a SymPy relation or Boolean")
+    if isinstance(assumptions, sp.Basic):
+        assumptions = (assumptions,)
+    original_statement = statement
+    hyps = _flatten_assumptions(list(assumptions))
+    original_assumptions = tuple(hyps)
+    reductions: list[Reduction] = []
+
+    # 1. floats
+    new_st = rationalize_floats(statement)
+    if new_st != statement:
+        reductions.append(Reduction("float-to-rational", statement, new_st))
+        statement = new_st
+    new_h = []
+    for h in hyps:
+        h2 = rationalize_floats(h)
+        if h2 != h:
+            reductions.append(Reduction("float-to-rational", h, h2))
+        new_h.append(h2)
+    hyps = new_h
+
+    _check_boolean(statement, "the statement")
+    for h in hyps:
+        _check_boolean(h, f"the assumption {h}")
+
+    # 2. symbol assumptions
+    symbols = set(statement.free_symbols).union(*[h.free_symbols for h in hyps]) if hyps else set(statement.free_symbols)
+    sym_hyps = _symbol_assumptions(symbols)
+    for h in sym_hyps:
+        reductions.append(Reduction("symbol-assumption", h.lhs, h))
+    hyps = sym_hyps + hyps
+
+    # 3. substitutions Eq(symbol, expression free of it)
+    substitutions: dict = {}
+    changed = True
+    while changed:
+        changed = False
+        for h in hyps:
+            if isinstance(h, sp.Equality):
+                for s, v in ((h.lhs, h.rhs), (h.rhs, h.lhs)):
+                    if s.is_Symbol and s not in v.free_symbols and s not in substitutions:
+                        rep = {s: v}
+                        new_statement = statement.xreplace(rep)
+                        reductions.append(Reduction("substitute", statement, new_statement, (h,)))
+                        statement = new_statement
+                        hyps = [x.xreplace(rep) for x in hyps if x is not h]
+                        substitutions = {k: e.xreplace(rep) for k, e in substitutions.items()}
+                        substitutions[s] = v
+                        changed = True
+                        break
+                if changed:
+                    break
+    hyps = [h for h in hyps if h is not sp.true]
+    vacuous = any(h is sp.false for h in hyps)
+
+    # simple bounds
+    bounds: dict = {}
+    nonzero = set()
+    bound_rels = []
+    other_hyps = []
+    for h in hyps:
+        sb = _simple_bound(h) if isinstance(h, sp.core.relational.Relational) else None
+        if sb is None:
+            other_hyps.append(h)
+            continue
+        s, b = sb
+        bound_rels.append((s, h))
+        if b == "nonzero":
+            nonzero.add(s)
+        else:
+            bounds[s] = bounds[s].intersect(b) if s in bounds else b
+    nonzero = frozenset(nonzero)
+    facts = Facts(bounds, nonzero)
+    if any(b.is_empty() for b in bounds.values()):
+        vacuous = True
+
+    # 4. Abs / Max / Min with a fixed branch
+    statement = _map_relations(statement, lambda r: _reduce_relation(r, facts, reductions))
+    other_hyps = [_map_relations(h, lambda r: _reduce_relation(r, facts, reductions)) for h in other_hyps]
+
+    # 5. the generator ring over every relation
+    all_rels = list(_relations(statement))
+    for h in other_hyps:
+        all_rels.extend(_relations(h))
+    all_rels.extend(h for _, h in bound_rels)
+    all_syms = sorted(set().union(*[r.free_symbols for r in all_rels]) if all_rels else set(),
+                      key=lambda x: x.name)
+    gens = collect_generators([r.lhs - r.rhs for r in all_rels], all_syms)
+    ring = GenRing(gens)
+    builder = _Builder(ring, facts, all_syms)
+
+    st_raw = {}
+    st_formula = L.from_sympy(statement, lambda r: ("raw", st_raw.setdefault(r, builder.raw_atom(r))))
+    hy_formulas = [L.from_sympy(h, lambda r: ("raw", st_raw.setdefault(r, builder.raw_atom(r)))) for h in other_hyps]
+    bound_ids = {}
+    for s, h in bound_rels:
+        bound_ids[h] = builder.raw_atom(h, is_bound=True)
+
+    # 6. which sign-fixed factors to drop
+    factors = builder.factors
+
+    def base_droppable(f: Factor, num, den):
+        if f.sign is None:
+            return False
+        return (not f.symbols) or (not f.polynomial) or num == 0 or (num + den) % 2 == 0
+
+    def lone_symbol(f: Factor):
+        return f.polynomial and f.expr.is_Symbol
+
+    core = set()
+    for rel, op, const, mults, is_bound in builder.raw_atoms:
+        if is_bound:
+            continue
+        for fid, (num, den) in mults.items():
+            f = factors[fid]
+            if base_droppable(f, num, den):
+                continue
+            if lone_symbol(f) and f.sign is not None:
+                continue
+            core |= f.symbols
+
+    def droppable(f, num, den):
+        if base_droppable(f, num, den):
+            return True
+        return lone_symbol(f) and f.sign is not None and not (f.symbols & core)
+
+    atoms: list[Atom] = []
+    atom_formula: dict[int, tuple] = {}
+    for i, (rel, op, const, mults, is_bound) in enumerate(builder.raw_atoms):
+        kept = []
+        side = []
+        for fid in sorted(mults):
+            num, den = mults[fid]
+            f = factors[fid]
+            if not is_bound and droppable(f, num, den):
+                if (num + den) % 2 == 1 and f.sign < 0:
+                    const = -const
+                if f.symbols or f.expr.has(sp.pi, sp.E) or not f.expr.is_Rational:
+                    side.append(relation_of_sign(f.expr, f.sign))
+                continue
+            kept.append((fid, num, den))
+        if const < 0:
+            op = FLIP[op]
+            const = 1
+        red_expr = sp.Mul(*[factors[fid].expr ** (num - den) for fid, num, den in kept]) if const else sp.Integer(0)
+        if not kept and const != 0:
+            value = const in OP_SIGNS[op]
+            formula = L.TRUE if value else L.FALSE
+            reductions.append(Reduction("sign-definite-factors", rel, sp.true if value else sp.false, tuple(side)))
+        elif not kept and const == 0:
+            value = 0 in OP_SIGNS[op]
+            formula = L.TRUE if value else L.FALSE
+            reductions.append(Reduction("identically-zero", rel, sp.true if value else sp.false, tuple(side)))
+        else:
+            atoms.append(Atom(op, const, tuple(kept), red_expr, rel, is_bound))
+            formula = ("atom", len(atoms) - 1)
+            if side:
+                reductions.append(Reduction("sign-definite-factors", rel, make_relation(red_expr, op), tuple(side)))
+        atom_formula[i] = formula
+
+    def resolve(leaf):
+        return atom_formula[leaf[1]]
+
+    st_formula = L.substitute(st_formula, resolve)
+    hyp_formula = L.AND(*[L.substitute(h, resolve) for h in hy_formulas])
+
+    # 7. the remaining variables
+    used = set()
+    for a in _atoms_in(st_formula) | _atoms_in(hyp_formula):
+        for fid, _, _ in atoms[a].factors:
+            used |= factors[fid].symbols
+    variables = tuple(sorted(used, key=lambda x: x.name))
+    if len(variables) > MAX_VARIABLES:
+        names = ", ".join(v.name for v in variables)
+        raise ProverError(f"after the reductions the statement has {len(variables)} free variables "
+                          f"({names}); the prover decides at most {MAX_VARIABLES}")
+    bound_parts = []
+    for s, h in bound_rels:
+        if s in used:
+            bound_parts.append(atom_formula[bound_ids[h]])
+    eliminated = {}
+    for s in all_syms:
+        if s not in used and s not in substitutions:
+            eliminated[s] = bounds.get(s, Bound())
+            if s in bounds and bounds[s].is_empty():
+                vacuous = True
+    var_bounds = {v: bounds.get(v, Bound()) for v in variables}
+    for s in eliminated:
+        if s in nonzero and s in bounds:
+            pass
+    if eliminated:
+        elim = tuple(sorted(eliminated, key=lambda x: x.name))
+        reductions.append(Reduction("eliminate-parameters", sp.Tuple(*elim), sp.Tuple(*variables),
+                                    tuple(h for s, h in bound_rels if s in eliminated)))
+
+    # radicands shown >= 0 on the domain (the interval evaluator may clamp them)
+    clamp = set()
+    for f in factors:
+        for p in f.expr.atoms(sp.Pow):
+            if not p.exp.is_Integer and facts.of(p.base).nonnegative():
+                clamp.add(p.base)
+    is_identity = _is_identity(st_formula, atoms)
+    return Problem(
+        variables=variables, ring=ring, factors=factors, atoms=atoms, statement=st_formula,
+        hypotheses=hyp_formula, bound_formula=L.AND(*bound_parts), bounds=var_bounds,
+        nonzero=nonzero, reductions=reductions, original_statement=original_statement,
+        original_assumptions=original_assumptions, substitutions=substitutions,
+        eliminated=eliminated, is_identity=is_identity, vacuous=vacuous, clamp=frozenset(clamp))
+
+
+def _atoms_in(f) -> set:
+    return {leaf[1] for leaf in L.leaves(f) if leaf[0] == "atom"}
+
+
+def _is_identity(f, atoms) -> bool:
+    if f[0] == "atom":
+        return atoms[f[1]].op == "=="
+    if f[0] == "and":
+        return all(_is_identity(p, atoms) for p in f[1])
+    return False
+
+
+def _map_relations(b, fn):
+    if isinstance(b, sp.core.relational.Relational):
+        return fn(b)
+    if isinstance(b, sp.logic.boolalg.Boolean) and b.args and not isinstance(b, sp.Symbol):
+        args = [_map_relations(a, fn) for a in b.args]
+        if any(x is not y for x, y in zip(args, b.args)):
+            return b.func(*args)
+    return b
+
+
+def _reduce_relation(rel, facts, reductions):
+    if not rel.has(sp.Abs, sp.Max, sp.Min):
+        return rel
+    lhs = _reduce_piecewise(rel.lhs, facts, reductions, rel)
+    rhs = _reduce_piecewise(rel.rhs, facts, reductions, rel)
+    if lhs is rel.lhs and rhs is rel.rhs:
+        return rel
+    return type(rel)(lhs, rhs)

@@ -1,0 +1,218 @@
+"""Hostile text ends in a ParseError or a SymPy object, promptly, and never reaches an evaluator."""
+
+import builtins
+import signal
+import time
+from pathlib import Path
+
+import pytest
+import sympy as sp
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import dsm_symbolic.latex.convert as convert
+from dsm_symbolic.errors import ParseError
+from dsm_symbolic.latex import LatexDocument, parse_chain, parse_math
+
+ROOT = Path(__file__).resolve().parents[1]
+
+HOSTILE = [
+    "__import__('os').system('x')", "__import__", "__class__.__mro__", "().__class__", "eval(x)",
+    "exec('1')", "lambda: 0", "import os", "os.system", "\\variable{__import__}", "\\variable{x}",
+    "Symbol('x')", "x.__dict__", "getattr(x, 'y')", "\x00", "x\x00y", "\\frac{1}{\x00}",
+    "10^{99999999}", "10^{999999}", "2^{2^{2^{2^{2^{2}}}}}", "9^{9^{9^{9}}}", "(10^{30000})^{3}",
+    "\\frac{1}{0}", "0^{-1}", "\\frac{0}{0}", "{", "}", "}{", "\\frac{1}{", "\\frac{", "\\frac",
+    "\\sqrt", "\\sqrt[", "\\left(", "\\right)", "\\left( x \\right]", "\\begin{pmatrix}", "\\end{pmatrix}",
+    "\\begin{pmatrix} 1 & \\\\ \\end{pmatrix}", "\\begin{align} x \\end{align}", "\\begin{x}\\end{x}",
+    "|", "||", "|||", "|a|b|", "a=", "=a", "==", "<>", "a < < b", "\\lim", "\\lim_{x}", "\\lim_{x \\to}",
+    "\\lim_{1 \\to 2} x", "x \\lim_{x \\to 0} y", "^", "_", "x^", "x_", "x^^2", "x__1", "x_1_2", "x^2^3",
+    "\\tilde", "\\tilde{}", "\\hat{1}", "\\dot{\\frac{1}{2}}", "G(", "G()", "G(,)", "N(x,", "\\Imag",
+    "\\Imag\\lbrace\\rbrace", "\\sign", "\\sin^{}", "1 2", "1.2.3", ".5", "5.", "x'", "x!", "\\text{x}",
+    "\\label{x}", "\\label", "&&&", "\\\\", "\\quad", "~", "\\SI{x}{s}", "\\SI{1}{2}", "\\in", "x \\in",
+    "\\lbrace 1, 2 \\rbrace", "\\{ \\}", "a \\land", "\\Rightarrow", "a \\Leftrightarrow b",
+    "\u00e9", "\u03c3", "\u2212x", "\ufeffx", "x\u200by", "\U0001f600", "\r\n", "\t", " " * 30000,
+    "x" * 20001, "a+" * 2500 + "a", "-" * 3000 + "x", "{" * 150 + "x" + "}" * 150,
+    "(" * 150 + "x" + ")" * 150, "\\frac{1}{" * 60 + "x" + "}" * 60, "\\left(" * 120 + "x" + "\\right)" * 120,
+    "\\sqrt{" * 99 + "2" + "}" * 99, "|" * 99 + "x" + "|" * 99, "|-" * 99 + "x" + "|" * 99,
+    "\\begin{pmatrix}" * 60 + "1" + "\\end{pmatrix}" * 60, "G(" * 99 + "x" + ")" * 99,
+    "9" * 41, "0." + "0" * 60 + "1", "x^{" + "9" * 7 + "}",
+]
+
+#: LaTeX-ish tokens for random token soup
+TOKENS = [
+    "x", "y", "f", "g", "K", "\\tau", "\\tilde{f}", "\\hat{\\sigma}_{\\mathrm{D}}", "0", "1", "2", "0.98",
+    "39.6", "+", "-", "*", "/", "=", "<", ">", "\\le", "\\Leftrightarrow", "\\Rightarrow", "\\land",
+    "^", "_", "{", "}", "(", ")", "[", "]", "|", "\\left(", "\\right)", "\\left|", "\\right|", "\\frac",
+    "\\sqrt", "\\lim\\limits_{\\tilde{g} \\rightarrow -\\tilde{f}}", "\\Imag", "\\Real", "\\lbrace",
+    "\\rbrace", "\\sign", "\\sin", "\\imag", "\\pi", "G_{\\mathrm{S}}", "(t)", "&", "\\\\", ",", ".",
+    "\\begin{pmatrix}", "\\end{pmatrix}", "\\cdot", "\\,", "\\quad", "\\nonumber", "\\label{a}", "~",
+    "10^{99999999}", "__import__", "'", "\x00", "\\dot", "\\mathrm{p}", "\\SI{0.01}{s}", ":=", "\\in",
+]
+
+
+def _paper_rows():
+    rows = []
+    for p in sorted((ROOT / "paper").glob("*.tex")):
+        doc = LatexDocument.from_file(p)
+        for d in doc.displays():
+            rows.extend(d.environment.rows)
+        rows.extend(m[0] for m in doc.inline_math())
+    return rows
+
+
+PAPER_ROWS = _paper_rows()
+
+
+@st.composite
+def mutated_paper_row(draw):
+    row = draw(st.sampled_from(PAPER_ROWS))
+    for _ in range(draw(st.integers(1, 3))):
+        i = draw(st.integers(0, len(row)))
+        op = draw(st.sampled_from(["delete", "insert", "duplicate"]))
+        if op == "delete" and row:
+            row = row[:max(i - 1, 0)] + row[i:]
+        elif op == "insert":
+            row = row[:i] + draw(st.sampled_from(TOKENS + list("{}()[]|^_&$\\"))) + row[i:]
+        else:
+            row = row[:i] + row[i:i + draw(st.integers(1, 20))] + row[i:]
+    return row
+
+
+@st.composite
+def deep_nesting(draw):
+    n = draw(st.integers(1, 160))
+    left, right = draw(st.sampled_from([("{", "}"), ("(", ")"), ("\\left(", "\\right)"), ("\\frac{1}{", "}"),
+                                        ("\\sqrt{", "}"), ("|", "|"), ("2^{", "}"), ("G(", ")"),
+                                        ("\\Imag\\lbrace", "\\rbrace")]))
+    extra = draw(st.sampled_from(["", "}", "{", ")", "("]))
+    return left * n + "x" + right * n + extra
+
+
+HOSTILE_TEXT = st.one_of(
+    st.sampled_from(HOSTILE),
+    st.text(max_size=200),
+    st.text(alphabet=st.characters(min_codepoint=0, max_codepoint=127), max_size=200),
+    st.lists(st.sampled_from(TOKENS), max_size=60).map(" ".join),
+    st.lists(st.sampled_from(TOKENS), max_size=60).map("".join),
+    mutated_paper_row(),
+    deep_nesting(),
+    st.from_regex(r"\A[0-9]{1,12}(\^\{[0-9]{1,12}\})+\Z"),
+)
+
+
+class _Hang(Exception):
+    pass
+
+
+def _alarm(signum, frame):  # pragma: no cover - only on a hang
+    raise _Hang()
+
+
+def _reference_time():
+    """Seconds for a cold parse of a long display of the paper, measured in this run."""
+    text = [r for r in PAPER_ROWS if "\\pi \\left(1-2" in r][0]
+    parse_chain(text)  # warm the ANTLR parser
+    convert._skeleton.cache_clear()
+    t0 = time.perf_counter()
+    parse_chain(text)
+    return time.perf_counter() - t0
+
+
+def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time():
+    # the bound is relative to a real display parsed in this run (no absolute time)
+    bound = 200 * max(_reference_time(), 1e-3)
+    seen, slow = [], []
+    old = signal.signal(signal.SIGALRM, _alarm)
+
+    @settings(max_examples=2000, deadline=None, database=None,
+              suppress_health_check=list(HealthCheck))
+    @given(HOSTILE_TEXT)
+    def check(text):
+        seen.append(text)
+        signal.setitimer(signal.ITIMER_REAL, 60.0)
+        t0 = time.perf_counter()
+        try:
+            out = parse_math(text)
+        except ParseError as exc:
+            assert str(exc)
+        else:
+            assert isinstance(out, (sp.Basic, sp.MatrixBase)), type(out)
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+        dt = time.perf_counter() - t0
+        if dt > bound:
+            slow.append((dt, text[:80]))
+
+    try:
+        check()
+        for text in HOSTILE:  # every listed case, not only those hypothesis drew
+            check.hypothesis.inner_test(text)
+    finally:
+        signal.signal(signal.SIGALRM, old)
+    assert len(seen) >= 2000
+    assert not slow, f"slower than {bound:.3f}s: {slow[:3]}"
+
+
+def test_python_code_is_rejected_with_a_position():
+    with pytest.raises(ParseError, match=r"<math>:1:12: character \"'\" is not allowed"):
+        parse_math("__import__('os').system('x')")
+    with pytest.raises(ParseError, match=r"<math>:1:2: unexpected '\.'"):
+        parse_math("x.__class__")
+    with pytest.raises(ParseError, match=r"unknown control sequence \\variable"):
+        parse_math(r"\variable{__import__}")
+
+
+def test_huge_numbers_are_refused_before_they_are_computed():
+    with pytest.raises(ParseError, match="more than 6 digits"):
+        parse_math("10^{99999999}")
+    with pytest.raises(ParseError, match="number too large"):
+        parse_math("9^{9^{9^{9}}}")
+    with pytest.raises(ParseError, match="more than 20000"):
+        parse_math("x" * 20001)
+
+
+def test_deep_nesting_is_refused_with_a_position():
+    with pytest.raises(ParseError, match=r"<math>:1:101: nesting deeper than 100"):
+        parse_math("{" * 101 + "x" + "}" * 101)
+
+
+def test_the_whole_paper_reaches_no_evaluator(monkeypatch):
+    calls = []
+
+    def forbidden(name):
+        def fail(*args, **kwargs):
+            if args and isinstance(args[0], str):
+                calls.append((name, args[0]))
+                raise AssertionError(f"{name} called on text {args[0]!r}")
+            return original[name](*args, **kwargs)
+        return fail
+
+    import latex2sympy2_extended.latex2sympy2 as l2s
+    import sympy.parsing.sympy_parser as spp
+    original = {"eval": builtins.eval, "exec": builtins.exec, "parse_expr": spp.parse_expr,
+                "l2s.parse_expr": l2s.parse_expr}
+    skeletons = []
+    real_skeleton = convert._skeleton.__wrapped__
+
+    def record(src):
+        skeletons.append(src)
+        return real_skeleton(src)
+
+    convert._skeleton.cache_clear()
+    monkeypatch.setattr(builtins, "eval", forbidden("eval"))
+    monkeypatch.setattr(builtins, "exec", forbidden("exec"))
+    monkeypatch.setattr(spp, "parse_expr", forbidden("parse_expr"))
+    monkeypatch.setattr(l2s, "parse_expr", forbidden("l2s.parse_expr"))
+    monkeypatch.setattr(convert, "_skeleton", record)
+    for p in sorted((ROOT / "paper").glob("*.tex")):
+        doc = LatexDocument.from_file(p)
+        for id in doc.ids():
+            if id.startswith("tab:"):
+                continue
+            for ch in doc.display(id).row_chains():
+                assert ch.parts
+    assert calls == []
+    # latex2sympy only ever sees placeholders and operators, never text from the file
+    import re
+    allowed = re.compile(r"^(?:\\variable\{a[0-9]+\}|\\frac|\\sqrt|\\cdot|[-+/^{}\[\] ])+$")
+    assert skeletons and all(allowed.match(s) for s in skeletons)
