@@ -125,6 +125,7 @@ class Result:
     seconds: float
     paper_latex: str | None
     note: str = ""
+    kernel: dict | None = None
 
     @property
     def ok(self):
@@ -170,6 +171,7 @@ class Result:
             "certificate": o.certificate,
             "depends_on": list(self.claim.depends_on),
             "note": self.note,
+            "kernel": self.kernel,
             "seconds": round(self.seconds, 4),
             **({"extra": o.extra} if o.extra else {}),
         }
@@ -211,6 +213,69 @@ class Registry:
         return id in self._claims
 
 
+_FORK_STATE = None  # (registry, make_ctx), inherited by forked workers (nothing is pickled in)
+
+
+def _decide_chunk(ids):
+    """Worker: decide a contiguous chunk of claims with a fresh context (fork start method)."""
+    registry, make_ctx = _FORK_STATE
+    ctx = make_ctx()
+    out = []
+    for cid in ids:
+        c = registry[cid]
+        t0 = time.perf_counter()
+        try:
+            o = c.decide(ctx)
+        except Exception as exc:  # noqa: BLE001 - re-raised in the parent, in claim order
+            out.append((cid, exc, time.perf_counter() - t0))
+            continue
+        out.append((cid, o, time.perf_counter() - t0))
+    return out
+
+
+def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=None):
+    """Decide the claims in ``workers`` processes (contiguous chunks), then apply the dependency
+    rule exactly as :func:`run` does.  Falls back to :func:`run` where ``fork`` is unavailable.
+    Each worker derives what its claims need from the models itself; nothing is shared but the
+    registry, so the verdicts cannot depend on the split (a test checks this)."""
+    import multiprocessing as mp
+
+    claims = [c.id for c in registry if ids is None or c.id in set(ids)]
+    if workers < 2 or len(claims) < 2 or "fork" not in mp.get_all_start_methods():
+        return run(registry, make_ctx(), ids=ids, progress=progress)
+    k = (len(claims) + workers - 1) // workers
+    chunks = [claims[i:i + k] for i in range(0, len(claims), k)]
+    global _FORK_STATE
+    _FORK_STATE = (registry, make_ctx)
+    try:
+        with mp.get_context("fork").Pool(len(chunks)) as pool:
+            parts = pool.map(_decide_chunk, chunks)
+    finally:
+        _FORK_STATE = None
+    decided = {cid: (o, dt) for part in parts for cid, o, dt in part}
+    return run(registry, _Replay(decided, make_ctx), ids=claims, progress=progress)
+
+
+class _Replay:
+    """A context whose claims have already been decided (by workers)."""
+
+    def __init__(self, decided, make_ctx):
+        self._decided = decided
+        self._make_ctx = make_ctx
+        self._ctx = None
+
+    def _real(self):
+        if self._ctx is None:
+            self._ctx = self._make_ctx()
+        return self._ctx
+
+    def paper_latex(self, label):
+        return self._real().paper_latex(label)
+
+    def __getattr__(self, name):
+        return getattr(self._real(), name)
+
+
 def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None):
     """Decide every claim (in registry order) and apply the dependency rule.
 
@@ -226,8 +291,14 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
     claims = [c for c in registry if wanted is None or c.id in wanted]
     for i, c in enumerate(claims):
         t0 = time.perf_counter()
+        replay = isinstance(ctx, _Replay)
         try:
-            out = c.decide(ctx)
+            if replay:
+                out, dt_replay = ctx._decided[c.id]
+                if isinstance(out, BaseException):
+                    raise out
+            else:
+                out = c.decide(ctx)
         except LabelNotFound:
             if getattr(ctx, "allow_absent", False):
                 skipped.append(c.id)
@@ -237,7 +308,8 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
             raise
         except Exception as exc:  # noqa: BLE001 - a failed derivation is UNDECIDED, loudly
             out = Outcome(UNDECIDED, "error", why=f"{type(exc).__name__}: {exc}".splitlines()[0])
-        dt = time.perf_counter() - t0
+        dt = dt_replay if replay and c.id in ctx._decided and not isinstance(ctx._decided[c.id][0], BaseException) \
+            else time.perf_counter() - t0
         paper_latex = ctx.paper_latex(c.label) if c.label else None
         results[c.id] = Result(c, out, out.verdict, dt, paper_latex)
         if progress:

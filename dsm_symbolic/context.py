@@ -99,6 +99,13 @@ class Context:
     def __init__(self, paper: PaperSource | None = None):
         self.paper = paper if paper is not None else PaperSource.default()
 
+    def memo(self, key, compute):
+        """Compute a derived quantity once per run."""
+        store = self.__dict__.setdefault("_memo", {})
+        if key not in store:
+            store[key] = compute()
+        return store[key]
+
     def paper_latex(self, label):
         try:
             return self.paper.latex(label)

@@ -162,6 +162,10 @@ def _(ctx):
 
 def _cubic(ctx):
     """The cubic factor of the denominator of G_D,sigma (the denominator is s * cubic)."""
+    return ctx.memo("cubic", lambda: _cubic_uncached(ctx))
+
+
+def _cubic_uncached(ctx):
     num, den = sp.fraction(sp.factor(ctx.G_D))
     den = sp.expand(den)
     q, r = sp.div(den, S.s, S.s)
@@ -192,6 +196,10 @@ HURWITZ_CORRECTION = r"l \tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l"
 
 
 def _scaled_cubic_conditions(ctx):
+    return ctx.memo("scaled_cubic", lambda: _scaled_cubic_conditions_uncached(ctx))
+
+
+def _scaled_cubic_conditions_uncached(ctx):
     """Hurwitz conditions of the cubic in s~ = s tau, divided by l tau^2, in (f~, q~).
 
     Reductions (each exact): multiplying a polynomial by the nonzero constant 1/(l tau^2) keeps
@@ -506,8 +514,11 @@ def _finite_alpha_at(ctx, f0, a0):
         raise ValueError(f"P(W) at {pt} is not a monic quadratic: {P}")
     _, p1, p0 = P.all_coeffs()
     Wp = (-p1 + sp.sqrt(p1**2 - 4 * p0)) / 2
-    re_W = sp.cancel(d["re"].subs(pt).subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
-    m2_W = sp.cancel(d["mag2_x"].subs(pt).subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
+    re_W0, m2_W0 = ctx.memo("finite_alpha_W", lambda: (
+        sp.cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau)),
+        sp.cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)))
+    re_W = sp.cancel(re_W0.subs(pt))
+    m2_W = sp.cancel(m2_W0.subs(pt))
     if re_W.free_symbols - {W} or m2_W.free_symbols - {W}:
         raise ValueError("K tau does not cancel from the amplitude ratios")
     sigma_ratio = 2 * re_W.subs(W, Wp)          # (4 Re G/pi) / (2 K tau/pi)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -11,6 +12,7 @@ def register(sub):
     p.add_argument("--out", default="results/proofs.json", help="where to write the JSON (default %(default)s)")
     p.add_argument("--only", action="append", default=None, metavar="ID", help="decide only these claim ids")
     p.add_argument("--no-timings", action="store_true", help="omit timings from the JSON")
+    p.add_argument("--workers", type=int, default=None, help="processes (default 1; 2 helps on an idle 2-core machine)")
     p.set_defaults(func=run)
     return p
 
@@ -18,8 +20,7 @@ def register(sub):
 def run(args):
     from ..context import Context
 
-    ctx = Context()
-    return run_with_context(ctx, args, source="paper/")
+    return run_with_context(Context, args, source="paper/")
 
 
 def run_with_context(ctx, args, *, source, ids=None):
@@ -34,7 +35,12 @@ def run_with_context(ctx, args, *, source, ids=None):
             from ..errors import DsmError
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = only
-    results = C.run(registry, ctx, ids=ids, progress=_progress(args))
+    workers = getattr(args, "workers", None) or 1
+    if callable(ctx):
+        results = C.run_parallel(registry, ctx, ids=ids, workers=workers, progress=_progress(args))
+    else:
+        results = C.run(registry, ctx, ids=ids, progress=_progress(args))
+    attach_kernel(results)
     doc = C.to_json(results, timings=not getattr(args, "no_timings", False))
     out = getattr(args, "out", None)
     if out:
@@ -50,6 +56,36 @@ def run_with_context(ctx, args, *, source, ids=None):
             sys.stderr.write(f"MISMATCH {r.claim.id}: computed {r.verdict}, expected {r.claim.expected}"
                              f" ({r.outcome.why or r.note})\n")
     return 0 if not mism else 1
+
+
+COQ_RESULTS = Path("build/coq/results.json")
+
+
+def attach_kernel(results, path=COQ_RESULTS):
+    """Record, per claim, whether Coq's kernel checked it (from the last ``make coq``).
+
+    ``make coq`` runs coqc (tens of seconds), so ``make proofs`` reads its results rather than
+    re-running it; a claim's entry says which file and lemma, and whether coqc accepted it.  A
+    kernel result counts only for a claim whose computed verdict is VERIFIED or REFUTED (a
+    counterexample lemma); others say why they have none.
+    """
+    import json
+
+    data = {}
+    if path.exists():
+        try:
+            data = json.loads(path.read_text()).get("items", {})
+        except (OSError, ValueError):
+            data = {}
+    for r in results:
+        k = data.get(r.claim.id)
+        if k is None:
+            r.kernel = {"kernel": None, "reason": ("no Coq lemma for this claim (numeric, transcendental "
+                                                    "or describing-function content)") if data else
+                        "make coq has not been run"}
+        else:
+            r.kernel = {"kernel": "coq", "accepted": bool(k.get("accepted")), "file": k.get("file"),
+                        "lemma": k.get("lemma"), "coq_version": k.get("coq_version")}
 
 
 def _progress(args):

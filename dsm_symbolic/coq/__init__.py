@@ -1,0 +1,30 @@
+"""Export verified claims to Coq and check them with coqc (issue 7).
+
+SymPy and interval arithmetic are not trusted kernels; Coq is.  For every claim that is an
+algebraic identity or a polynomial/rational inequality over the reals, :func:`export` writes a
+Coq file with a lemma of the same id, its hypotheses and a proof (``field`` for identities,
+``lra``/``nra``/positivity or a Positivstellensatz certificate for inequalities), plus one lemma
+per reduction step of the chain from the paper's statement to the checked fact.  :func:`check`
+runs ``coqc`` on the files.
+
+>>> from dsm_symbolic.coq import CoqItem, export, check           # doctest: +SKIP
+>>> item = CoqItem(id="thm1:step", statement=2*ft**2 - 5*ft > 0, hypotheses=[ft < 0])
+>>> export([item], "build/coq"); check("build/coq")["thm1:step"]["accepted"]
+True
+"""
+
+from .items import REDUCTION_KINDS, CoqCounterexample, CoqItem
+from .printer import CoqPrinter, NotExportable, coq_ident, coq_names, exportable, lemma_ident
+from .runner import check, coq_version, export, find_coqc, require_coqc
+
+__all__ = [
+    "CoqItem", "CoqCounterexample", "REDUCTION_KINDS", "export", "check", "exportable",
+    "CoqPrinter", "NotExportable", "coq_ident", "coq_names", "lemma_ident", "coq_version",
+    "find_coqc", "require_coqc", "verify",
+]
+
+
+def verify(items, outdir, timeout=60, jobs=None):
+    """``export`` then ``check``: ``{id: result}`` for every item (see :func:`check`)."""
+    export(items, outdir)
+    return check(outdir, timeout=timeout, jobs=jobs)
