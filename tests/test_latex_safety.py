@@ -137,6 +137,7 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
             assert str(exc)
         else:
             assert isinstance(out, (sp.Basic, sp.MatrixBase)), type(out)
+            assert str(out) and sp.srepr(out)  # a well-formed object prints
         finally:
             signal.setitimer(signal.ITIMER_REAL, 0)
         dt = time.perf_counter() - t0
@@ -216,3 +217,73 @@ def test_the_whole_paper_reaches_no_evaluator(monkeypatch):
     import re
     allowed = re.compile(r"^(?:\\variable\{a[0-9]+\}|\\frac|\\sqrt|\\cdot|[-+/^{}\[\] ])+$")
     assert skeletons and all(allowed.match(s) for s in skeletons)
+
+
+# ------------------------------------------------------------------ the two-stage parse
+
+
+def _paper_skeletons(monkeypatch):
+    seen = []
+    real = convert._skeleton.__wrapped__
+
+    def record(src):
+        seen.append(src)
+        return real(src)
+
+    monkeypatch.setattr(convert, "_skeleton", record)
+    for p in sorted((ROOT / "paper").glob("*.tex")):
+        doc = LatexDocument.from_file(p)
+        for id in doc.ids():
+            if not id.startswith("tab:"):
+                doc.display(id).row_chains()
+    return sorted(set(seen))
+
+
+def _sll_tree(src):
+    try:
+        return convert._SLL(None, None, False, config=convert._CONFIG).parse(src)
+    except Exception:
+        return None
+
+
+def test_the_fast_sll_parse_gives_the_full_ll_tree_for_every_skeleton_of_the_paper(monkeypatch):
+    if convert._SLL is None:
+        pytest.skip("latex2sympy without the SLL hook")
+    skeletons = _paper_skeletons(monkeypatch)
+    assert len(skeletons) > 20
+    decided = 0
+    for src in skeletons:
+        tree = _sll_tree(src)
+        if tree is not None:
+            decided += 1
+            assert sp.srepr(tree) == sp.srepr(convert._skeleton_ll(src)), src
+    assert decided >= len(skeletons) // 2
+
+
+_ATOM = st.integers(0, 5).map(lambda k: "\\variable{a%d}" % k)
+
+
+def _skeleton_text():
+    expr = st.deferred(lambda: st.one_of(
+        _ATOM,
+        st.tuples(expr, st.sampled_from([" + ", " - ", " \\cdot ", " / ", " "]), expr).map("".join),
+        expr.map(lambda e: "- " + e),
+        st.tuples(expr, expr).map(lambda p: "\\frac{%s}{%s}" % p),
+        expr.map(lambda e: "\\sqrt{%s}" % e),
+        st.tuples(_ATOM, expr).map(lambda p: "%s ^{%s}" % p),
+    ))
+    return expr
+
+
+@settings(max_examples=300, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+@given(_skeleton_text())
+def test_the_fast_sll_parse_never_differs_from_the_full_ll_parse(src):
+    if convert._SLL is None:
+        return
+    tree = _sll_tree(src)
+    try:
+        full = convert._skeleton_ll(src)
+    except Exception:
+        assert tree is None
+        return
+    assert tree is None or sp.srepr(tree) == sp.srepr(full)

@@ -9,8 +9,10 @@ How it works
    ``\\Imag\\lbrace..\\rbrace``, ``\\sign``, a ``pmatrix``, a number) is converted on its own
    (recursively) and replaced by a placeholder ``\\variable{vN}``.  What is left, the arithmetic
    skeleton (``+ - \\cdot /``, implicit products, ``\\frac``, ``\\sqrt``, ``^``), is parsed by
-   ``latex2sympy2_extended.latex2sympy`` with lower-casing and mixed fractions switched off and
-   without its normalisation pass.
+   ``latex2sympy2_extended`` with lower-casing and mixed fractions switched off and without its
+   normalisation pass: first with ANTLR's SLL prediction, which either returns the full LL tree
+   or fails, then (if it failed) by the public ``latex2sympy`` with full LL prediction.  The
+   trees of skeleton shapes are kept in memory (never on disk), keyed by the skeleton alone.
 4. The unevaluated tree ``latex2sympy`` returns is rebuilt with SymPy's evaluation, placeholders
    replaced by their objects; only ``Add``, ``Mul``, ``Pow``, integers and placeholders may occur
    in it, anything else is an error.
@@ -106,9 +108,12 @@ _DELIMS = {"(": ")", "[": "]", "|": "|", "\\vert": "\\vert", "\\lvert": "\\rvert
 _RIGHT_DELIMS = frozenset(_DELIMS.values())
 _MATRIX_ENVS = frozenset({"pmatrix", "bmatrix", "matrix"})
 
-#: size guards for exact arithmetic on literal numbers
-MAX_POWER_BITS = 1 << 17
-MAX_TOTAL_BITS = 1 << 19
+#: size guards for exact arithmetic on literal numbers: a power is refused before it is computed
+#: if its result would exceed MAX_POWER_BITS, and no number in a result may exceed MAX_NUMBER_BITS
+#: (about 2500 decimal digits, well inside what Python will still print)
+MAX_POWER_BITS = 1 << 13
+MAX_TOTAL_BITS = 1 << 16
+MAX_NUMBER_BITS = 1 << 13
 MAX_MATRIX_POWER = 16
 MAX_TERMS = 1000
 
@@ -534,7 +539,11 @@ class _Conv:
     # ---------------------------------------------------------------- rebuilding
     def rebuild(self, e, at, local):
         try:
-            return self._rebuild(e, at, local)
+            out = self._rebuild(e, at, local)
+            for num in (out.atoms(sp.Rational) if isinstance(out, sp.Basic) else ()):
+                if max(int(num.p).bit_length(), int(num.q).bit_length()) > MAX_NUMBER_BITS:
+                    raise self.err(f"number too large: {_short(num)}", at)
+            return out
         except ParseError:
             raise
         except RecursionError:
@@ -554,14 +563,14 @@ class _Conv:
         if isinstance(e, sp.Rational):
             return e
         if isinstance(e, sp.Add):
-            args = [self._rebuild(a, at, local) for a in e.args]
+            args = self._operands(e, at, local)
             if any(isinstance(a, sp.MatrixBase) for a in args):
                 if not all(isinstance(a, sp.MatrixBase) for a in args):
                     raise self.err("cannot add a matrix and a scalar", at)
                 return sp.ImmutableMatrix(reduce(operator.add, args))
             return sp.Add(*args)
         if isinstance(e, sp.Mul):
-            args = [self._rebuild(a, at, local) for a in e.args]
+            args = self._operands(e, at, local)
             mats = sum(isinstance(a, sp.MatrixBase) for a in args)
             if mats:
                 prod = sp.ImmutableMatrix(reduce(operator.mul, args))
@@ -569,14 +578,23 @@ class _Conv:
                 return prod[0, 0] if mats > 1 and prod.shape == (1, 1) else prod
             return sp.Mul(*args)
         if isinstance(e, sp.Pow):
-            base = self._rebuild(e.args[0], at, local)
+            base = self._operands(sp.Tuple(e.args[0]), at, local)[0]
             if isinstance(e.args[1], sp.Symbol) and self.ph.get(local.get(e.args[1].name)) is _TOP:
                 if isinstance(base, sp.MatrixBase):
                     return sp.ImmutableMatrix(base.T)
                 return base
-            ex = self._rebuild(e.args[1], at, local)
+            ex = self._operands(sp.Tuple(e.args[1]), at, local)[0]
             return self.power(base, ex, at)
         raise self.err(f"unsupported construct {type(e).__name__} from the parser", at)
+
+    def _operands(self, e, at, local):
+        """Rebuilt arguments of an arithmetic node; sets and truth values are not numbers."""
+        args = [self._rebuild(a, at, local) for a in e.args]
+        for a in args:
+            if not isinstance(a, (sp.Expr, sp.MatrixBase)) or a is _TOP:
+                what = "a set" if isinstance(a, sp.Set) else f"a {type(a).__name__}"
+                raise self.err(f"{what} cannot be used in arithmetic", at)
+        return args
 
     def power(self, base, ex, at):
         if isinstance(ex, sp.MatrixBase):
@@ -1011,13 +1029,52 @@ class _Conv:
 _PLACEHOLDER = re.compile(r"\\variable\{(v[0-9]+)\}")
 
 
+def _make_sll():
+    """latex2sympy's converter with ANTLR's fast SLL prediction (None if unavailable).
+
+    ANTLR guarantees that an SLL parse either returns the tree the full LL parse would return
+    or fails with a syntax error (then :func:`_skeleton` parses again with the full LL parser,
+    the public :func:`latex2sympy`).  The hook is latex2sympy's own ``create_parser``.
+    """
+    try:
+        from antlr4.atn.PredictionMode import PredictionMode
+        from antlr4.error.ErrorStrategy import BailErrorStrategy
+        from latex2sympy2_extended.latex2sympy2 import _Latex2Sympy
+    except ImportError:  # pragma: no cover - other latex2sympy versions: LL only
+        return None
+
+    class _SLL(_Latex2Sympy):
+        def create_parser(self, latex_str):
+            parser = super().create_parser(latex_str)
+            parser._interp.predictionMode = PredictionMode.SLL
+            parser._errHandler = BailErrorStrategy()
+            return parser
+
+    return _SLL
+
+
+_SLL = _make_sll()
+
+
+def _skeleton_ll(src: str):
+    return _latex2sympy(src, normalization_config=None, conversion_config=_CONFIG)
+
+
 @lru_cache(maxsize=4096)
 def _skeleton(src: str):
     """latex2sympy's unevaluated tree of a flat skeleton (placeholders ``a0 a1 ...``).
 
-    Kept in memory only; the key holds no user text, just placeholders and operators.
+    Two-stage ANTLR parse: SLL first, the full LL parse if SLL cannot decide.  Kept in memory
+    only; the key holds no user text, just placeholders and operators.
     """
-    return _latex2sympy(src, normalization_config=None, conversion_config=_CONFIG)
+    if _SLL is not None:
+        try:
+            return _SLL(None, None, False, config=_CONFIG).parse(src)
+        except RecursionError:
+            raise
+        except Exception:  # noqa: BLE001 - SLL gave up; the LL parse decides (and reports)
+            pass
+    return _skeleton_ll(src)
 
 
 def _short(num):

@@ -237,7 +237,7 @@ def compile_poly_dict(terms: dict, nvars: int):
         x = v[k]
         acc = coeffs[top](v)
         for d in range(top - 1, -1, -1):
-            acc = imul(acc, x)
+            acc = acc * x
             if coeffs[d] is not None:
                 acc = acc + coeffs[d](v)
         return acc

@@ -633,8 +633,14 @@ def build_problem(statement, assumptions=()) -> Problem:
         else:
             atoms.append(Atom(op, const, tuple(kept), red_expr, rel, is_bound))
             formula = ("atom", len(atoms) - 1)
-            if side:
-                reductions.append(Reduction("sign-definite-factors", rel, make_relation(red_expr, op), tuple(side)))
+            if not is_bound:
+                target = make_relation(red_expr, op)
+                if side:
+                    reductions.append(Reduction("sign-definite-factors", rel, target, tuple(side)))
+                elif target != rel and not (isinstance(rel.rhs, sp.Number) and rel.rhs == 0
+                                            and target.lhs == rel.lhs and type(target) is type(rel)):
+                    # lhs - rhs, factored, positive constants dropped: an equivalence on its own
+                    reductions.append(Reduction("normalize", rel, target, ()))
         atom_formula[i] = formula
 
     def resolve(leaf):

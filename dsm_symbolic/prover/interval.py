@@ -387,7 +387,30 @@ class IntervalMethod:
         keeps exact zeros and open ends: ``x - 1/3`` on ``(1/3, 1/2]`` is positive."""
         poly = self._poly_for(key, cfg)
         d = {tuple(int(k) for k in e): _frac(c) for e, c in poly.to_dict().items()}
-        b = _horner_bound(d, exact)
+        out = self._bound_signs(_horner_bound(d, exact))
+        if len(out) > 1 and self.nv == 2:
+            # the other Horner order: x (a + b y) + c y^2 is decided where y (c y + d x) + a x is not
+            sw = {(e[1], e[0]): c for e, c in d.items()}
+            other = self._bound_signs(_horner_bound(sw, exact[::-1]))
+            out = tuple(v for v in out if v in other) or out
+        return out
+
+    def _exact_expr_set(self, key, cfg, exact):
+        """Sign set of a non-polynomial factor from exact interval arithmetic with open ends
+        (at an end of the domain, e.g. a corner at infinity, the ball cannot see that the
+        end itself is excluded)."""
+        try:
+            g, args = self._expr_for(key, cfg)
+        except (Undefined, ProverError):
+            return None
+        b = Facts(dict(zip(args, exact)), frozenset()).of(g)
+        if not b.defined:
+            return None
+        out = self._bound_signs(b)
+        return out if len(out) < 3 else None
+
+    @staticmethod
+    def _bound_signs(b):
         if b.lo > 0 or (b.lo == 0 and b.lo_open):
             return (1,)
         if b.hi < 0 or (b.hi == 0 and b.hi_open):
@@ -432,22 +455,22 @@ class IntervalMethod:
 
     def _undefined_on(self, fid, balls) -> bool:
         """Is the factor undefined at every point of the box (a radicand negative on all of it)?"""
-        ring = self.p.ring
-        for g in ring.used(self.p.factors[fid].poly):
-            gen = ring.gens[g]
-            if gen.is_Pow and not gen.exp.is_Integer:
-                key = ("radicand", g)
-                ev = self._poly_eval_cache.get(key)
-                if ev is None:
+        evs = self._poly_eval_cache.get(("radicands", fid))
+        if evs is None:
+            ring = self.p.ring
+            evs = []
+            for g in ring.used(self.p.factors[fid].poly):
+                gen = ring.gens[g]
+                if gen.is_Pow and not gen.exp.is_Integer:
                     try:
-                        ev = compile_expr(gen.base, list(self.p.variables))
+                        evs.append(compile_expr(gen.base, list(self.p.variables)))
                     except ProverError:
-                        ev = False
-                    self._poly_eval_cache[key] = ev
-                if ev is not False:
-                    r = ev(balls)
-                    if r.is_finite() and r < 0:
-                        return True
+                        pass
+            self._poly_eval_cache[("radicands", fid)] = evs
+        for ev in evs:
+            r = ev(balls)
+            if r.is_finite() and r < 0:
+                return True
         return False
 
     def _centered(self, poly, xr):
@@ -680,6 +703,8 @@ class IntervalMethod:
         if len(s) > 1 and key in self.vpolys and None not in s \
                 and self._zero_at_corner(key, cfg, exact):
             s = self._exact_set(key, cfg, exact)
+        elif len(s) > 1 and key not in self.vpolys and specials:
+            s = self._exact_expr_set(key, cfg, exact) or s
         if len(s) > 1 and specials and self.closing:
             for sp_ in specials:
                 r = self._close(key, cfg, balls, sp_)
@@ -956,7 +981,7 @@ class IntervalMethod:
             "ends_closed": sorted(self.closings.values(), key=lambda d: (d["variable"], d["at"], d["factor"])),
             "point_checks": self.point_checks[:20],
             "split_points": self.splits[:20],
-            "precision_bits": 64,
+            "precision_bits": st.get("precision_bits", 64),
         }
         if undecided:
             cert["undecided_boxes"] = [[[qstr(a), qstr(b)] for a, b in bx.t] for bx in undecided[:10]]
@@ -1024,6 +1049,7 @@ class IntervalMethod:
             prec = 64 if d < 48 else min(64 * (1 + d // 48), 1024)
             if ctx.prec != prec:
                 ctx.prec = prec
+                st["precision_bits"] = max(st.get("precision_bits", 64), prec)
             verdict, has_false, data = self._classify(box)
             if verdict == "T":
                 st["proved"] += 1

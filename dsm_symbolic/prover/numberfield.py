@@ -130,9 +130,11 @@ def _deriv(nf, a):
 
 
 def evaluate(nf, a, r: fmpq) -> fmpq_poly:
+    if not isinstance(r, fmpq):
+        r = fmpq(r)
     acc = fmpq_poly([])
     for c in reversed(a):
-        acc = acc * fmpq_poly([r]) + c
+        acc = acc * r + c
     return nf.reduce(acc)
 
 
@@ -205,6 +207,8 @@ def fiber_cells(nf: NumberField, polys):
         stack.append((lo, mid, left))
         stack.append((mid, hi, n - left))
     intervals.sort()
+    if not intervals:
+        return [("open", fmpq(0), signs_at(fmpq(0)))]
     seqs = [sturm_sequence(nf, g) if len(g) >= 2 else None for g in gs]
     cells = []
     prev_hi = None

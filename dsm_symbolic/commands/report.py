@@ -1,0 +1,71 @@
+"""``dsm report``: one static HTML page of the run, and its Markdown twin (make report)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+
+def register(sub):
+    p = sub.add_parser("report", help="static HTML report with verdicts, math, Table I and figures (make report)")
+    p.add_argument("--out", default="build/report.html", help="HTML file (default %(default)s)")
+    p.add_argument("--md", default=None, metavar="FILE", help="Markdown file (default: beside --out, .md)")
+    from ..export.options import add_source_arguments
+
+    add_source_arguments(p)
+    p.add_argument("--figures", default=None, metavar="DIR",
+                   help="figures directory (default: figures/ beside --out; made there if it has none)")
+    p.add_argument("--no-figures", action="store_true", help="leave the figures out")
+    p.add_argument("--table", default=None, metavar="FILE",
+                   help="Table I as computed by `dsm table --json` (default: results/table.json if it exists, "
+                        "else the numeric layer's compute_table() when available)")
+    p.add_argument("--no-table", action="store_true", help="Table I from the claims only (no numeric table)")
+    p.set_defaults(func=run)
+    return p
+
+
+def run(args):
+    from ..errors import DsmError
+    from ..export import figdata, report
+    from ..export.figures import read_manifest, write_all
+    from ..export.progress import bar
+    from ..export.source import load_for_command
+
+    loaded = load_for_command(args, what="report")
+    out = Path(args.out)
+    figures = []
+    if not args.no_figures:
+        fig_dir = Path(args.figures) if args.figures else out.parent / "figures"
+        figures = read_manifest(fig_dir)
+        if figures is None:
+            if not (args.quiet or args.json):
+                sys.stderr.write(f"dsm report: no figures in {fig_dir}; making them\n")
+            figures = write_all(fig_dir, progress=bar(args, label="figures "))
+    if args.no_table:
+        table = None
+    elif args.table:
+        p = Path(args.table)
+        if not p.exists():
+            raise DsmError(f"{p}: no such table file")
+        try:
+            table = json.loads(p.read_text())
+        except json.JSONDecodeError as exc:
+            raise DsmError(f"{p}: not JSON ({exc.msg} at line {exc.lineno})") from None
+    else:
+        try:
+            table = figdata.table_data()
+        except Exception as exc:  # noqa: BLE001 - the numeric table is optional in the report
+            table = None
+            if not (args.quiet or args.json):
+                sys.stderr.write(f"dsm report: numeric Table I not available ({type(exc).__name__}: {exc})\n")
+    html_path, md_path = report.write(loaded.entries, out, out_md=args.md, source=loaded.source,
+                                      figures=figures, table=table)
+    doc = {"html": str(html_path), "md": str(md_path), "source": loaded.source, "claims": len(loaded.entries),
+           "figures": [f["id"] for f in figures], "table": table is not None}
+    if args.json:
+        print(json.dumps(doc, indent=2, sort_keys=True))
+    elif not args.quiet:
+        print(f"wrote {html_path} and {md_path}: {len(loaded.entries)} claims, {len(figures)} figures"
+              + ("" if table is not None else ", Table I from the claims only"))
+    return 0

@@ -1,0 +1,433 @@
+"""``dsm figures``: the paper's figures, re-made from the derivations and the numeric layer.
+
+=========================  =================================================================
+id                         content
+=========================  =================================================================
+fig:harmonic_balance       Nyquist curves of G_S and G_D,sigma for tau = 0.01 s and 0.1 s,
+                           the HB locus 1/N(a) = pi a/4 and the intersections (omega, amplitude)
+fig:Simulation_tau_001     sigma(t), x(t) of SSM and DSM (event-driven), tau = 0.01 s, with
+                           the exact orbit's amplitude as a band
+fig:Simulation_tau_010     the same for tau = 0.1 s
+fig:remark2_region_map     Remark 2: boxes proved true / proved false / undecided
+fig:amplitude_vs_tau       sigma_hat and x_hat against tau (closed forms, finite-g HB, orbits)
+=========================  =================================================================
+
+All figures: matplotlib's Agg backend (no display), one IEEE column wide (3.5 in), black and
+greys only with distinct line styles, markers and hatches (readable in grey print), PNG and SVG.
+:func:`write_all` also writes ``figures.json``: per figure its files, caption and the numbers
+it shows (the report and the tests read it).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+
+
+#: one IEEE column
+WIDTH = 3.5
+
+STYLE = {
+    "font.size": 8, "axes.labelsize": 8, "axes.titlesize": 8, "legend.fontsize": 6.5,
+    "xtick.labelsize": 7, "ytick.labelsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6,
+    "grid.linewidth": 0.4, "grid.color": "0.85", "legend.frameon": True, "legend.framealpha": 0.9,
+    "legend.edgecolor": "0.7", "savefig.dpi": 300, "figure.dpi": 100, "mathtext.fontset": "cm",
+    "font.family": "serif", "svg.hashsalt": "dsm-symbolic", "path.simplify": True,
+    "axes.prop_cycle": None,
+}
+
+#: line styles per loop: black solid for the SSM, dark grey dashed for the DSM
+LOOK = {
+    "static": {"color": "0.0", "linestyle": "-", "label": "SSM"},
+    "dynamic": {"color": "0.35", "linestyle": (0, (4, 1.5)), "label": "DSM"},
+}
+MARK = {"static": "o", "dynamic": "s"}
+
+FIGURES = ("fig:harmonic_balance", "fig:Simulation_tau_001", "fig:Simulation_tau_010",
+           "fig:remark2_region_map", "fig:amplitude_vs_tau")
+
+
+def _mpl():
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+    from cycler import cycler
+
+    style = dict(STYLE)
+    style["axes.prop_cycle"] = cycler(color=["0.0", "0.35", "0.55"])
+    plt.rcParams.update(style)
+    return plt
+
+
+def file_stem(fig_id):
+    """``fig:Simulation_tau_001`` -> ``Simulation_tau_001`` (file names without the colon)."""
+    return fig_id.split(":", 1)[-1]
+
+
+# --------------------------------------------------------------------------- fig:harmonic_balance
+
+
+def harmonic_balance_figure(data):
+    """Nyquist plot with the HB locus in the loop's sign convention; returns ``(fig, caption)``.
+
+    One panel per ``tau``; the window is scaled to the SSM's crossing ``X = Re G_S(i w_p)``, an
+    inset zooms on the DSM's crossing, and the legend carries ``(w_p, sigma_hat)`` of each one.
+    """
+    plt = _mpl()
+    panels = data["panels"]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(WIDTH, 2.45 * len(panels)), squeeze=False)
+    for ax, p in zip(axes[:, 0], panels):
+        tau = p["tau"]
+        s_int = p["intersections"].get("static")
+        d_int = p["intersections"].get("dynamic")
+        X = s_int["re_G"] if s_int else 0.5 * tau
+        inset = ax.inset_axes([0.56, 0.05, 0.41, 0.29])
+        r = d_int["re_G"] if d_int else 0.1 * X
+        for a, (xlo, xhi, ylo, yhi) in ((ax, (-0.3 * X, 1.45 * X, -1.05 * X, 1.0 * X)),
+                                        (inset, (-0.25 * r, 1.9 * r, -0.7 * r, 0.7 * r))):
+            a.axhline(0, color="0.6", lw=0.5)
+            a.axvline(0, color="0.6", lw=0.5)
+            # HB locus 1/N(a) = pi a / 4, a > 0: the positive real axis
+            a.plot([0, xhi], [0, 0], color="0.75", lw=3.2, solid_capstyle="butt", zorder=1,
+                   label=r"$1/N(\hat\sigma)=\pi\hat\sigma/4$, $\hat\sigma>0$")
+            for manifold in ("static", "dynamic"):
+                c = p["curves"][manifold]
+                lk = LOOK[manifold]
+                name = r"$G_{\mathrm{S}}(\mathrm{i}\omega)$" if manifold == "static" else \
+                    r"$G_{\mathrm{D},\sigma}(\mathrm{i}\omega)$"
+                a.plot(c["re"], c["im"], color=lk["color"], linestyle=lk["linestyle"], label=name, zorder=3)
+            for manifold in ("static", "dynamic"):
+                it = p["intersections"].get(manifold)
+                if not it:
+                    continue
+                lab = (rf"{LOOK[manifold]['label']}: $\omega_{{\mathrm{{p}}}}={it['frequency']:.4g}\,$rad/s, "
+                       rf"$\hat\sigma={it['amplitude_sigma']:.3g}$")
+                a.plot([it["re_G"]], [0], marker=MARK[manifold], ms=4.5 if a is ax else 3.5,
+                       mfc="white" if manifold == "static" else "0.35", mec="black", mew=0.8, ls="none",
+                       zorder=5, label=lab)
+            a.set_xlim(xlo, xhi)
+            a.set_ylim(ylo, yhi)
+        from matplotlib.ticker import MaxNLocator
+
+        inset.xaxis.set_major_locator(MaxNLocator(3))
+        inset.yaxis.set_major_locator(MaxNLocator(3))
+        inset.tick_params(labelsize=5, length=2, pad=1)
+        inset.set_title("DSM crossing", fontsize=5.5, pad=1.5)
+        for sp_ in inset.spines.values():
+            sp_.set_linewidth(0.5)
+        inset.xaxis.get_offset_text().set_fontsize(5)
+        inset.yaxis.get_offset_text().set_fontsize(5)
+        ax.set_xlabel(r"$\mathrm{Re}\,G(\mathrm{i}\omega)$ (a.u.)")
+        ax.set_ylabel(r"$\mathrm{Im}\,G(\mathrm{i}\omega)$ (a.u.)")
+        ax.set_title(rf"$\tau={tau:g}\,$s", loc="left")
+        ax.grid(True)
+        ax.legend(loc="upper left", handlelength=2.4, fontsize=5.6, borderaxespad=0.3)
+    fig.tight_layout()
+    caption = ("Nyquist curves of G_S and G_D,sigma (K = 1, f = -40, g = 39.6, h = -1, l = 1) and the HB "
+               "locus. The loop is w' = A w + B sign(sigma) with -K inside B, so the HB equation is "
+               "G(i omega) = 1/N(sigma_hat) and the locus 1/N = pi sigma_hat/4 lies on the positive real axis "
+               "(the paper writes -1/N(sigma_hat) = G(i omega), which with this G has no positive amplitude). "
+               "Markers: the intersections, with omega_p and sigma_hat in the legend; the inset zooms on the "
+               f"DSM's. For both tau the DSM's intersection lies closer to the origin. Crossings: {data['source']}.")
+    return fig, caption
+
+
+def harmonic_balance_numbers(data):
+    out = []
+    for p in data["panels"]:
+        row = {"tau": p["tau"]}
+        for m, it in p["intersections"].items():
+            row[m] = None if it is None else {k: it[k] for k in ("frequency", "re_G", "amplitude_sigma",
+                                                                "amplitude_x") if k in it}
+        out.append(row)
+    return out
+
+
+# --------------------------------------------------------------------------- fig:Simulation_tau_*
+
+
+def _needs_zoom(data, key):
+    a_d = (data["runs"]["dynamic"].get("band") or {}).get(key)
+    a_s = (data["runs"]["static"].get("band") or {}).get(key)
+    return bool(a_d and a_s and a_s > 4 * a_d)
+
+
+def simulation_figure(data):
+    """sigma(t) and x(t), SSM against DSM, with the exact orbit amplitude as bands.
+
+    Where the DSM's amplitude is under a quarter of the SSM's (tau = 0.1 s), a row with the DSM
+    alone on its own scale follows each signal's row.
+    """
+    plt = _mpl()
+    hatches = {"static": "////", "dynamic": "\\\\\\\\"}
+    shades = {"static": "0.88", "dynamic": "0.70"}
+    rows = []
+    for key, ylabel in (("sigma", r"$\sigma$ (a.u.)"), ("x", r"$x$ (a.u.)")):
+        rows.append((key, ylabel, ("static", "dynamic")))
+        if _needs_zoom(data, key):
+            rows.append((key, ylabel, ("dynamic",)))
+    ratios = [1.0 if len(m) == 2 else 0.62 for _, _, m in rows]
+    fig, axes = plt.subplots(len(rows), 1, figsize=(WIDTH, 1.05 + 1.2 * sum(ratios)), sharex=True,
+                             gridspec_kw={"height_ratios": ratios}, squeeze=False)
+    axes = axes[:, 0]
+    for ax, (key, ylabel, manifolds) in zip(axes, rows):
+        for manifold in manifolds:
+            band = data["runs"][manifold].get("band") or {}
+            a = band.get(key)
+            if a:
+                ax.axhspan(-a, a, facecolor=shades[manifold], edgecolor="0.5", hatch=hatches[manifold],
+                           lw=0.0, alpha=0.6, zorder=0,
+                           label=rf"{LOOK[manifold]['label']} orbit $\pm${a:.3g}")
+        for manifold in manifolds:
+            run = data["runs"][manifold]
+            lk = LOOK[manifold]
+            ax.plot(run["t"], run[key], color=lk["color"], linestyle=lk["linestyle"], label=lk["label"], zorder=3)
+        ax.set_ylabel(ylabel)
+        ax.grid(True)
+        if len(manifolds) == 2:
+            ax.legend(loc="upper right", ncol=2, handlelength=2.4, fontsize=5.8)
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(lo, hi + 0.45 * (hi - lo))  # room for the legend
+        else:
+            a = (data["runs"]["dynamic"].get("band") or {}).get(key, 1.0)
+            ax.set_ylim(-1.75 * a, 1.75 * a)
+            ax.text(0.01, 0.96, "DSM alone, enlarged", transform=ax.transAxes, fontsize=5.8, va="top",
+                    ha="left", bbox={"facecolor": "white", "edgecolor": "none", "pad": 0.6})
+    axes[-1].set_xlabel(r"$t$ (s)")
+    axes[0].set_title(rf"$\tau={data['tau']:g}\,$s, steady state", loc="left")
+    fig.tight_layout(h_pad=0.4)
+    bands = {m: (r.get("band") or {}).get("source", "none") for m, r in data["runs"].items()}
+    zoom = " The rows 'DSM alone' repeat the DSM on its own scale." if len(rows) > 2 else ""
+    caption = (f"Simulation with tau = {data['tau']:g} s (K = 1, f = -40, g = 39.6, h = -1, l = 1), "
+               f"from x0 = {data['x0']:g}, z0 = x0 and the actuator at rest, over {data['t_end']:.3g} s; "
+               "shown: the last periods. Solid: SSM, dashed: DSM. Bands: +- the amplitude of the "
+               f"exact periodic orbit ({bands['static']}).{zoom} Simulation: {data['source']}.")
+    return fig, caption
+
+
+def simulation_numbers(data):
+    out = {"tau": data["tau"], "t_end": data["t_end"], "x0": data["x0"]}
+    for m, r in data["runs"].items():
+        out[m] = {"band": r.get("band"), "simulated": r.get("simulated"),
+                  "window_peak_sigma": max((abs(v) for v in r["sigma"]), default=None),
+                  "window_peak_x": max((abs(v) for v in r["x"]), default=None)}
+    return out
+
+
+# --------------------------------------------------------------------------- Remark 2 map
+
+
+def region_map_figure(data):
+    plt = _mpl()
+    from matplotlib.patches import Patch, Rectangle
+
+    style = {"true": {"facecolor": "0.80", "hatch": "", "edgecolor": "0.80"},
+             "false": {"facecolor": "white", "hatch": "////", "edgecolor": "0.45"},
+             "undecided": {"facecolor": "0.15", "hatch": "", "edgecolor": "0.15"},
+             "undefined": {"facecolor": "white", "hatch": "....", "edgecolor": "0.6"}}
+    names = {"hurwitz": "loop Hurwitz", "sigma_lower": r"$\hat\sigma_{\mathrm{D}}<\hat\sigma_{\mathrm{S}}$",
+             "x_lower": r"$\hat x_{\mathrm{D}}<\hat x_{\mathrm{S}}$"}
+    if data is None or not data.get("maps"):
+        fig, ax = plt.subplots(figsize=(WIDTH, 1.6))
+        ax.axis("off")
+        ax.text(0.5, 0.5, "Remark 2 region map not computed:\nrun `dsm region` (results/region_map.json)",
+                ha="center", va="center", fontsize=8)
+        return fig, "The Remark 2 region map was not available (results/region_map.json is missing)."
+    maps = data["maps"]
+    fig, axes = plt.subplots(len(maps), 1, figsize=(WIDTH, 1.55 * len(maps) + 0.5), sharex=True, squeeze=False)
+    from matplotlib.collections import PatchCollection
+
+    for ax, (name, m) in zip(axes[:, 0], maps.items()):
+        # one collection per kind (a map has up to ~10^5 boxes); raster inside the SVG
+        for kind in ("true", "false", "undecided", "undefined"):
+            rects = [Rectangle((fl, al), fh - fl, ah - al) for fl, fh, al, ah, st in m["boxes"] if st == kind]
+            if rects:
+                ax.add_collection(PatchCollection(rects, lw=0.1, rasterized=len(rects) > 2000,
+                                                  label=kind, **style[kind]))
+        if m["boxes"]:
+            ax.set_xlim(min(b[0] for b in m["boxes"]), max(b[1] for b in m["boxes"]))
+            ax.set_ylim(min(b[2] for b in m["boxes"]), max(b[3] for b in m["boxes"]))
+        # the example of Section V: g = 39.6 = -alpha f with f = -40 (alpha = 0.99), f~ = f tau
+        for k, tau in enumerate((0.01, 0.1)):
+            ax.plot([-40 * tau], [0.99], marker="*" if k else "P", ms=5, mfc="white", mec="black", mew=0.6,
+                    ls="none", zorder=5, clip_on=False,
+                    label=rf"example, $\tau={tau:g}\,$s")
+        ax.set_ylabel(r"$\alpha$ (–)")
+        ax.set_title(names.get(name, name), loc="left")
+    axes[-1, 0].set_xlabel(r"$\tilde f = f\tau$ (–)")
+    handles = [Patch(label="proved true", **style["true"]), Patch(label="proved false", **style["false"]),
+               Patch(label="undecided", **style["undecided"])]
+    if any(b[4] == "undefined" for m in maps.values() for b in m["boxes"]):
+        handles.append(Patch(label="undefined", **style["undefined"]))
+    handles += axes[0, 0].get_lines()[-2:]
+    fig.legend(handles=handles, loc="lower center", ncol=3, bbox_to_anchor=(0.5, 0.0), fontsize=6)
+    fig.tight_layout(rect=(0, 0.075 if len(handles) > 3 else 0.05, 1, 1))
+    caption = ("Remark 2 without the limit: g~ = -alpha f~, h = -1, l = 1. Boxes of the (f~, alpha) plane in "
+               "which each predicate is proved true (grey), proved false (hatched) or undecided (black) by "
+               "rigorous interval evaluation (dotted: the predicate has no value there); markers: the example "
+               "of Section V (f = -40, g = 39.6, alpha = 0.99) at tau = 0.01 s and 0.1 s. "
+               f"Source: {data['source']}.")
+    return fig, caption
+
+
+def region_map_numbers(data):
+    if data is None:
+        return None
+    out = {}
+    for name, m in data["maps"].items():
+        counts = {"true": 0, "false": 0, "undecided": 0, "undefined": 0}
+        for *_, st in m["boxes"]:
+            counts[st] += 1
+        out[name] = {"boxes": counts, **m.get("areas", {})}
+    return out
+
+
+# --------------------------------------------------------------------------- amplitudes vs tau
+
+
+def amplitude_figure(data):
+    plt = _mpl()
+    fig, axes = plt.subplots(2, 1, figsize=(WIDTH, 3.6), sharex=True)
+    tau = data["tau"]
+    for ax, key, ylabel in ((axes[0], "sigma", r"$\hat\sigma$ (a.u.)"), (axes[1], "x", r"$\hat x$ (a.u.)")):
+        ax.loglog(tau, data["ssm"], color="0.0", ls="-", label=r"SSM $2K\tau/\pi$")
+        ax.loglog(tau, data[f"dsm_limit_{key}"], color="0.35", ls=(0, (4, 1.5)),
+                  label=r"DSM, limit $g\to-f$")
+        ax.loglog(tau, data[f"dsm_hb_{key}"], color="0.55", ls=(0, (1, 1.2)), lw=1.3,
+                  label=r"DSM HB, $g=39.6$")
+        for row in data.get("orbits", []):
+            for manifold in ("static", "dynamic"):
+                o = row.get(manifold)
+                if o:
+                    ax.plot([row["tau"]], [o[key]], marker=MARK[manifold], ms=4, ls="none",
+                            mfc="white" if manifold == "static" else "0.35", mec="black", mew=0.7,
+                            label=f"{LOOK[manifold]['label']} exact orbit" if row is data["orbits"][0] else None)
+        ax.set_ylabel(ylabel)
+        ax.grid(True, which="major")
+        ax.grid(True, which="minor", color="0.93", lw=0.3)
+        if key == "sigma":
+            ax.legend(loc="upper left", fontsize=5.8, handlelength=2.6)
+    axes[1].set_xlabel(r"$\tau$ (s)")
+    axes[0].set_title(r"$K=1$, $f=-40$, $h=-1$, $l=1$", loc="left")
+    fig.tight_layout()
+    caption = ("Chattering amplitudes against tau: the SSM's 2 K tau/pi, the DSM's limit formulas (22) and (27) "
+               "at f = -40, the finite-g HB (g = 39.6) and the exact orbits at tau = 0.01 s and 0.1 s. "
+               f"Source: {data['source']}.")
+    return fig, caption
+
+
+def amplitude_numbers(data):
+    return {"orbits": data.get("orbits"), "hb_source": data.get("hb_source")}
+
+
+# --------------------------------------------------------------------------- writing
+
+
+def _save(fig, out_dir, stem, formats):
+    import matplotlib.pyplot as plt
+
+    paths = {}
+    for fmt in formats:
+        p = Path(out_dir) / f"{stem}.{fmt}"
+        kw = {"metadata": {"Date": None}} if fmt == "svg" else {"metadata": {"Software": None}}
+        fig.savefig(p, format=fmt, bbox_inches="tight", pad_inches=0.02, **kw)
+        paths[fmt] = str(p)
+    plt.close(fig)
+    return paths
+
+
+#: figure id -> (data function, figure function, numbers function)
+def _registry():
+    from . import figdata
+
+    return {
+        "fig:harmonic_balance": (figdata.nyquist, harmonic_balance_figure, harmonic_balance_numbers),
+        "fig:Simulation_tau_001": (lambda: figdata.simulation(figdata.TAUS[0]), simulation_figure, simulation_numbers),
+        "fig:Simulation_tau_010": (lambda: figdata.simulation(figdata.TAUS[1]), simulation_figure, simulation_numbers),
+        "fig:remark2_region_map": (figdata.region_map, region_map_figure, region_map_numbers),
+        "fig:amplitude_vs_tau": (figdata.amplitudes_vs_tau, amplitude_figure, amplitude_numbers),
+    }
+
+
+TITLES = {
+    "fig:harmonic_balance": "Harmonic balance: Nyquist curves and the HB locus",
+    "fig:Simulation_tau_001": "Simulation, tau = 0.01 s",
+    "fig:Simulation_tau_010": "Simulation, tau = 0.1 s",
+    "fig:remark2_region_map": "Remark 2 region map",
+    "fig:amplitude_vs_tau": "Amplitudes against tau",
+}
+
+
+def write_all(out_dir, *, only=None, formats=("png", "svg"), progress=None, sources=None):
+    """Make the figures; returns the manifest (also written to ``out_dir/figures.json``).
+
+    Parameters
+    ----------
+    only : iterable of str, optional
+        Figure ids to make (default: all of :data:`FIGURES`).
+    sources : dict, optional
+        Figure id -> data function, replacing the default source (tests use small data).
+    """
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    reg = _registry()
+    ids = list(only) if only else list(FIGURES)
+    unknown = [i for i in ids if i not in reg]
+    if unknown:
+        from ..errors import DsmError
+
+        raise DsmError(f"unknown figure id {unknown[0]!r} (known: {', '.join(FIGURES)})")
+    manifest = []
+    for k, fid in enumerate(ids):
+        data_fn, fig_fn, num_fn = reg[fid]
+        if sources and fid in sources:
+            data_fn = sources[fid]
+        data = data_fn()
+        fig, caption = fig_fn(data)
+        paths = _save(fig, out_dir, file_stem(fid), formats)
+        manifest.append({"id": fid, "title": TITLES[fid], "caption": caption, **paths,
+                         "numbers": _jsonable(num_fn(data))})
+        if progress:
+            progress(k + 1, len(ids), fid)
+    if only:
+        # keep the other figures of an earlier run in the manifest
+        old = read_manifest(out_dir) or []
+        made = {m["id"] for m in manifest}
+        kept = [m for m in old if m["id"] not in made and m.get("png") and Path(m["png"]).exists()]
+        manifest = sorted(kept + manifest, key=lambda m: FIGURES.index(m["id"]) if m["id"] in FIGURES else 99)
+    (out_dir / "figures.json").write_text(json.dumps(manifest, indent=1, sort_keys=True, default=str) + "\n")
+    return manifest
+
+
+def _jsonable(obj):
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if hasattr(obj, "item") and not isinstance(obj, (str, bytes)):
+        try:
+            return _jsonable(obj.item())
+        except Exception:  # noqa: BLE001
+            return str(obj)
+    return obj
+
+
+def read_manifest(out_dir):
+    """The manifest of a figures directory, or ``None`` if there is none."""
+    p = Path(out_dir) / "figures.json"
+    if not p.exists():
+        return None
+    man = json.loads(p.read_text())
+    base = Path(out_dir)
+    for f in man:
+        for key in ("png", "svg"):
+            if f.get(key) and not os.path.isabs(f[key]) and not Path(f[key]).exists():
+                cand = base / Path(f[key]).name
+                if cand.exists():
+                    f[key] = str(cand)
+    return man

@@ -1,0 +1,121 @@
+"""The export commands: ``dsm latex``, ``dsm report``, ``dsm figures`` from the command line;
+``--json``/``--quiet``; progress bars; a claim added to ``proofs/`` reaches every output."""
+
+import io
+import json
+
+import pytest
+
+from dsm_symbolic import cli
+from dsm_symbolic.claims import to_json
+from dsm_symbolic.export import progress
+from dsm_symbolic.export.samples import SampleContext, sample_registry, sample_results
+
+
+@pytest.fixture
+def results_file(tmp_path):
+    p = tmp_path / "proofs.json"
+    p.write_text(to_json(sample_results()) + "\n")
+    return p
+
+
+def test_dsm_latex_writes_both_files_and_reports_them_as_json(tmp_path, results_file, capsys):
+    out = tmp_path / "b" / "derived.tex"
+    assert cli.main(["latex", "--results", str(results_file), "--out", str(out), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["out"] == str(out) and doc["standalone"] == str(tmp_path / "b" / "derived-standalone.tex")
+    assert doc["claims"] == 7 and doc["displays"] >= 6
+    assert out.exists() and (tmp_path / "b" / "derived-standalone.tex").exists()
+
+
+def test_quiet_commands_print_nothing(tmp_path, results_file, capsys):
+    assert cli.main(["latex", "--results", str(results_file), "--out", str(tmp_path / "d.tex"), "--quiet"]) == 0
+    assert cli.main(["report", "--results", str(results_file), "--out", str(tmp_path / "r.html"),
+                     "--no-figures", "--no-table", "--quiet"]) == 0
+    cap = capsys.readouterr()
+    assert cap.out == "" and cap.err == ""
+
+
+def test_dsm_latex_check_reads_every_display_back(tmp_path, results_file, capsys):
+    pytest.importorskip("dsm_symbolic.latex", reason="the LaTeX reader is not available")
+    code = cli.main(["latex", "--results", str(results_file), "--out", str(tmp_path / "d.tex"), "--check", "--json"])
+    doc = json.loads(capsys.readouterr().out)
+    assert code == 0, doc["roundtrip"]["failed"]
+    assert doc["roundtrip"]["checked"] == doc["displays"]
+
+
+def test_a_missing_results_file_is_a_one_line_error_with_exit_code_2(tmp_path, capsys):
+    code = cli.main(["report", "--results", str(tmp_path / "nope.json"), "--out", str(tmp_path / "r.html")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.startswith("dsm report: error: ") and "nope.json" in err and err.count("\n") == 1
+
+
+def test_dsm_report_writes_html_and_markdown(tmp_path, results_file, capsys):
+    out = tmp_path / "r" / "report.html"
+    assert cli.main(["report", "--results", str(results_file), "--out", str(out), "--no-figures", "--no-table", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["html"] == str(out) and doc["md"] == str(out.with_suffix(".md"))
+    assert "<math" in out.read_text()
+
+
+def test_dsm_figures_makes_the_chosen_figure(tmp_path, capsys):
+    assert cli.main(["figures", "--out", str(tmp_path), "--only", "fig:remark2_region_map", "--json"]) == 0
+    man = json.loads(capsys.readouterr().out)
+    assert [m["id"] for m in man] == ["fig:remark2_region_map"]
+    assert (tmp_path / "remark2_region_map.png").exists() and (tmp_path / "remark2_region_map.svg").exists()
+
+
+def test_a_claim_added_to_proofs_appears_in_the_json_the_export_and_the_report(tmp_path, monkeypatch, capsys):
+    import proofs
+
+    import dsm_symbolic.context
+
+    monkeypatch.setattr(proofs, "load", lambda: sample_registry(extra=True))
+    monkeypatch.setattr(dsm_symbolic.context, "Context", SampleContext)
+    res = tmp_path / "proofs.json"
+    assert cli.main(["proofs", "--out", str(res), "--quiet"]) == 0
+    ids = [c["id"] for c in json.loads(res.read_text())["claims"]]
+    assert "sample:extra" in ids
+    for args in (["latex", "--run", "--out", str(tmp_path / "d.tex")],
+                 ["report", "--run", "--out", str(tmp_path / "r.html"), "--no-figures", "--no-table"]):
+        assert cli.main(args + ["--quiet"]) == 0
+    assert r"\label{sample:extra}" in (tmp_path / "d.tex").read_text()
+    page = (tmp_path / "r.html").read_text()
+    assert "id='claim-sample:extra'" in page and "<code>sample:extra</code>" in page
+    assert "`sample:extra`" in (tmp_path / "r.md").read_text()
+    # and from the JSON as well
+    assert cli.main(["report", "--results", str(res), "--out", str(tmp_path / "r2.html"), "--no-figures", "--no-table", "--quiet"]) == 0
+    assert "id='claim-sample:extra'" in (tmp_path / "r2.html").read_text()
+
+
+class _Tty(io.StringIO):
+    def isatty(self):
+        return True
+
+
+class _Args:
+    quiet = False
+    json = False
+
+
+def test_the_progress_bar_shows_on_a_terminal_and_erases_itself(monkeypatch):
+    monkeypatch.delenv("CI", raising=False)
+    s = _Tty()
+    show = progress.bar(_Args(), stream=s, label="x ")
+    assert show is not None
+    show(1, 2, "a")
+    assert "[" in s.getvalue() and "1/2" in s.getvalue()
+    show(2, 2, "b")
+    assert s.getvalue().endswith("\r")
+
+
+def test_the_progress_bar_stays_quiet_under_ci_a_pipe_quiet_or_json(monkeypatch):
+    monkeypatch.setenv("CI", "true")
+    assert progress.bar(_Args(), stream=_Tty()) is None
+    monkeypatch.delenv("CI")
+    assert progress.bar(_Args(), stream=io.StringIO()) is None   # a pipe
+    for flag in ("quiet", "json"):
+        a = _Args()
+        setattr(a, flag, True)
+        assert progress.bar(a, stream=_Tty()) is None
