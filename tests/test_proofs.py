@@ -1,0 +1,122 @@
+"""The paper's claims end to end: every id decided, mutated displays refuted, dsm check's errors."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from dsm_symbolic import claims as C
+from dsm_symbolic.claims import REFUTED, UNDECIDED, VERIFIED
+from dsm_symbolic.context import Context, PaperSource
+from proofs import load
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED_PAPER = ROOT.parent / "shared" / "paper.tex"
+
+LABELS = ["eq:system", "eq:reaching_law", "eq:actuator_SOL", "eq:SM_static", "eq:SMC_control_law",
+          "eq:SMC_SOL_partially_closed_loop", "eq:SMC_SOL_transfer_function", "eq:DF_sign",
+          "eq:HB_intersection", "eq:SMC_periodic_frequency", "eq:SMC_transfer_function_real_wp",
+          "eq:SMC_Amp_sigma", "eq:DSM", "eq:SM_dynamic", "eq:DSM_control_law", "eq:DSM_stability_reduced",
+          "eq:DSM_SOL_partially_closed_loop", "eq:DSM_SOL_transfer function",
+          "eq:DSM_transfer_function_scaled_subs", "eq:DSM_SOL_transfer_function_lim",
+          "eq:DSM_periodic_frequency", "eq:DSM_magnitude_sigma", "eq:SMC_magnitude_x", "eq:magnitude_uHB",
+          "eq:DSM_SOL_transferfunction_x", "eq:DSM_SOL_transfer_function_x", "eq:DSM_magnitude_x",
+          "eqn:lars_inequality", "lemma:mag_sigma", "theorem:magnitude_x"]
+PROSE = ["ssm:imag", "ssm:real", "ssm:equivalent-control-vanishes", "dsm:manifold-stable",
+         "dsm:reduced-dynamics", "dsm:hurwitz-polynomial", "dsm:hurwitz-sufficient", "thm1:scaling-invariance",
+         "thm1:g-bound", "thm1:limit-unreachable", "thm1:imag-limit", "thm1:real-limit", "thm1:inequality",
+         "remark1:unscaled-limit", "thm2:inequality", "example:g", "example:z0", "example:stability",
+         "example:ssm-amplitude-grows-with-tau", "example:dsm-amplitude-lower-for-larger-tau",
+         "example:dsm-frequency-higher", "remark2:alpha", "thm2:sigma-vs-x"]
+TABLE = [f"table1:{s}:{c}" for s in ("ssm-0.01", "ssm-0.1", "dsm-0.01", "dsm-0.1")
+         for c in ("sigma-hb", "x-hb", "sigma-sim", "x-sim")]
+
+
+@pytest.fixture(scope="module")
+def results():
+    return {r.claim.id: r for r in C.run(load(), Context())}
+
+
+def test_every_claim_of_the_issue_is_decided_and_none_is_undecided(results):
+    missing = [i for i in LABELS + PROSE + TABLE if i not in results]
+    assert missing == []
+    assert [i for i, r in results.items() if r.verdict is UNDECIDED] == []
+
+
+def test_every_computed_verdict_equals_its_expected_verdict(results):
+    assert {i: str(r.verdict) for i, r in results.items() if not r.ok} == {}
+
+
+def test_theorems_list_the_claims_they_rest_on(results):
+    for tid in ("lemma:mag_sigma", "theorem:magnitude_x"):
+        assert len(results[tid].claim.depends_on) >= 4
+
+
+def _mutated_context(tmp_path, old, new, name="section3.tex"):
+    text = (ROOT / "paper" / name).read_text()
+    assert old in text, old
+    files = []
+    for f in sorted((ROOT / "paper").glob("*.tex")):
+        t = f.read_text()
+        if f.name == name:
+            t = t.replace(old, new, 1)
+        (tmp_path / f.name).write_text(t)
+        files.append(tmp_path / f.name)
+    return Context(PaperSource(files))
+
+
+@pytest.mark.parametrize("old,new", [
+    (r"2 s \tau +1\right)}}", r"3 s \tau +1\right)}}"),          # a changed coefficient
+    (r"G_{\mathrm{S}}(s) &= -\frac{K}", r"G_{\mathrm{S}}(s) &= \frac{K}"),  # a flipped sign
+    (r"s^2 \tau^2 +2 s \tau", r"s^3 \tau^2 +2 s \tau"),          # a changed exponent
+])
+def test_a_transfer_function_with_one_changed_coefficient_sign_or_exponent_is_refuted(tmp_path, old, new):
+    ctx = _mutated_context(tmp_path, old, new)
+    (r,) = C.run(load(), ctx, ids=["eq:SMC_SOL_transfer_function"])
+    assert r.verdict is REFUTED
+    assert r.outcome.counterexample and r.outcome.differing_term is not None
+
+
+def test_a_wrong_inequality_direction_is_refuted(tmp_path):
+    ctx = _mutated_context(tmp_path, r"> 2 (1-\tilde{f})", r"< 2 (1-\tilde{f})", "section4.tex")
+    (r,) = C.run(load(), ctx, ids=["eqn:lars_inequality"])
+    assert r.verdict is REFUTED and r.outcome.counterexample
+
+
+def _dsm(*args):
+    return subprocess.run([sys.executable, "-m", "dsm_symbolic.cli", *args], cwd=ROOT,
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_dsm_check_on_a_missing_file_is_one_line_and_exit_2(tmp_path):
+    p = _dsm("check", str(tmp_path / "nope.tex"))
+    assert p.returncode == 2 and "nope.tex" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert "Traceback" not in p.stderr
+
+
+def test_dsm_check_on_a_missing_label_names_file_and_label(tmp_path):
+    f = tmp_path / "one.tex"
+    f.write_text("\\begin{align} x &= 1 \\label{eq:other} \\end{align}\n")
+    p = _dsm("check", str(f), "--label", "eq:system")
+    assert p.returncode == 2 and "eq:system" in p.stderr and "one.tex" in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+
+
+def test_dsm_check_on_latex_that_does_not_parse_names_the_position(tmp_path):
+    f = tmp_path / "bad.tex"
+    f.write_text("\\begin{align}\n \\dot x (t) &= \\frac{u(t)}{ \\label{eq:system}\n\\end{align}\n")
+    p = _dsm("check", str(f), "--label", "eq:system")
+    assert p.returncode == 2 and "bad.tex" in p.stderr and "eq:system" in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
+
+
+@pytest.mark.skipif(not SHARED_PAPER.exists(), reason="../shared/paper.tex is not beside the repository")
+def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path):
+    out = tmp_path / "check.json"
+    p = _dsm("check", str(SHARED_PAPER), "--out", str(out), "--quiet")
+    assert p.returncode == 0, p.stderr
+    doc = json.loads(out.read_text())
+    assert doc["totals"]["mismatches"] == []
+    assert doc["totals"]["claims"] >= 60
