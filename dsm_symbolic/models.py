@@ -266,12 +266,20 @@ class Loop:
             raise ModelError("l=0: the dynamic manifold needs l != 0")
         fn = self._lambdified()
         args = [float(values[p.name]) for p in params]
-        A, B, C, Cx = (np.array(m, dtype=float) for m in fn(*args))
-        return A, B, C, Cx
+        flat = fn(*args)
+        out, k = [], 0
+        for M in (self.A, self.B, self.C, self.C_x):
+            n = M.rows * M.cols
+            out.append(np.array(flat[k:k + n], dtype=float).reshape(M.rows, M.cols))
+            k += n
+        return tuple(out)
 
     def _lambdified(self):
+        # Entry by entry with the "math" module: lambdify's "numpy" namespace star-imports numpy,
+        # which loads numpy.f2py (~0.1 s) for nothing.
         if getattr(self, "_fn", None) is None:
-            self._fn = sp.lambdify(self.parameters(), [self.A, self.B, self.C, self.C_x], "numpy")
+            entries = [e for M in (self.A, self.B, self.C, self.C_x) for e in M]
+            self._fn = sp.lambdify(self.parameters(), entries, "math")
         return self._fn
 
 

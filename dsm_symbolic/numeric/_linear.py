@@ -22,7 +22,6 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-import scipy.linalg as sla
 
 from ..errors import NumericError
 
@@ -122,6 +121,8 @@ class RelayLoop:
     @cached_property
     def _balanced(self):
         """``(Mb, d)`` with ``M_1 = diag(d) Mb diag(d)^-1`` (``d`` powers of two)."""
+        import scipy.linalg as sla  # deferred: importing scipy.linalg costs ~0.3 s
+
         Mb, (d, _) = sla.matrix_balance(self.augmented(1.0), permute=False, separate=True)
         return Mb, d
 
