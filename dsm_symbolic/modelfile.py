@@ -1085,6 +1085,156 @@ def _check_hysteresis_orbit(loop, T, b, w0_of):
     }
 
 
+def saturation_cycle(A, B, C, C_x=None, *, limit, relay_amplitude=1.0, hb=()):
+    """The exact symmetric orbit of ``w' = A w + B M sat(sigma/d)`` (unit saturation, zone ``d``).
+
+    Derivation.  The loop is linear in each zone: ``w' = A_L w`` with ``A_L = A + (M/d) B C`` for
+    ``|sigma| < d`` and ``w' = A w + M B`` above ``+d``.  A unimodal symmetric orbit crosses the
+    zone upwards from ``sigma = -d`` to ``+d`` (time ``t1``), stays above ``+d`` (time ``t2``)
+    and, by the symmetry ``w(t + T) = -w(t)``, ``T = t1 + t2``, repeats negated.  With exact flows
+    ``w1 = e^{A_L t1} w0`` and ``w2 = e^{A t2} w1 + Gamma(t2)`` the orbit solves the shooting
+    system
+
+        w2 + w0 = 0,   C w0 = -d (phase condition),   C w1 = +d,
+
+    (``n + 2`` equations in ``w0, t1, t2``).  The vector field is continuous across
+    ``sigma = +-d`` (no saltation), so the half-period map has the Jacobian ``J = -e^{A t2}
+    e^{A_L t1}`` with the eigenvalue 1 along the flow -- which is also why ``w0`` cannot be
+    eliminated through ``(I + e^{A t2} e^{A_L t1})^{-1}`` as for the relay: that matrix is
+    singular on the orbit.  The orbit is found by iterating the exact half-period map (each
+    crossing located on the exact flow) from the ideal relay's orbit, then polished by Newton on
+    the shooting system; it is stable iff the eigenvalues of ``J`` other than 1 lie inside the
+    unit circle.
+    """
+    import numpy as np
+    from scipy.optimize import brentq, fsolve
+
+    from .errors import NumericError
+    from .numeric._linear import RelayLoop, as_loop
+    from .numeric.orbit import limit_cycle
+
+    base = as_loop(A, B, C, C_x)
+    Mf, d = float(relay_amplitude), float(limit)
+    sat = RelayLoop(base.A, base.B * Mf, base.C, base.C_x)
+    lin = RelayLoop(base.A + np.outer(base.B * Mf / d, base.C), base.B * Mf, base.C, base.C_x)
+    n = base.n
+
+    def lin_flow(w, t):
+        return lin.exp_parts(t)[0] @ w
+
+    def sat_flow(w, t):
+        return sat.flow(w, 1.0, t)
+
+    def crossing(flow, w, level, rising, horizon, inside):
+        """First t > 0 where C flow(w, t) crosses ``level`` (rising or falling), and the state;
+        ``None`` if sigma leaves through the other side first (``inside``: the zone |sigma| < d)."""
+        steps = 400
+        h = horizon / steps
+        prev_t, prev = 0.0, float(sat.C @ w)
+        for k in range(1, 4 * steps):
+            t = k * h
+            v = float(sat.C @ flow(w, t))
+            if inside and v <= -d and prev > -d:
+                return None
+            if rising and prev < level <= v or (not rising and prev > level >= v):
+                if k == 1 and abs(prev - level) <= 1e-12 * d:
+                    prev_t, prev = t, v
+                    continue
+                tc = brentq(lambda x: float(sat.C @ flow(w, x)) - level, prev_t, t, xtol=1e-15 * t)
+                return tc, flow(w, tc)
+            prev_t, prev = t, v
+        return None
+
+    def half_map(w0, horizon):
+        c1 = crossing(lin_flow, w0, d, True, horizon, True)
+        if c1 is None:
+            return None
+        t1, w1 = c1
+        c2 = crossing(sat_flow, w1, d, False, horizon, False)
+        if c2 is None:
+            return None
+        t2, w2 = c2
+        return t1, t2, w1, w2
+
+    try:
+        rc = limit_cycle(A, B, C, C_x, relay_amplitude=Mf)
+    except NumericError as exc:
+        raise NumericError(f"no periodic orbit of the saturation loop (no relay orbit to start "
+                           f"from: {str(exc).splitlines()[0]})") from None
+    # start: the relay orbit's state where sigma rises through -d (or its switch state)
+    wf = rc.waveform(2048)
+    sig = wf["sigma"]
+    k = next((i for i in range(1, len(sig)) if sig[i - 1] < -d <= sig[i]), None)
+    w = rc.state(wf["times"][k]) if k is not None else rc.initial_state.copy()
+    if abs(float(sat.C @ w) + d) > 1e-9 * d:  # move onto sigma = -d along the relay orbit's state
+        w = w + (-d - float(sat.C @ w)) * sat.C / float(sat.C @ sat.C)
+    horizon = rc.half_period
+    res = None
+    for _ in range(300):
+        res = half_map(w, horizon)
+        if res is None:
+            break
+        t1, t2, w1, w2 = res
+        new = -w2
+        if np.max(np.abs(new - w)) <= 1e-13 * max(1.0, float(np.max(np.abs(w)))):
+            w = new
+            break
+        w = new
+    if res is None:
+        raise NumericError("no periodic orbit of the saturation loop: the crossing sequence "
+                           "-d -> +d -> +d (a unimodal symmetric orbit) does not occur")
+    t1, t2, _, _ = res
+
+    def shoot(x):
+        w0, a, b = x[:n], abs(x[n]), abs(x[n + 1])
+        w1 = lin_flow(w0, a)
+        w2 = sat_flow(w1, b)
+        scale = max(d, 1e-300)
+        return list((w2 + w0) / scale) + [(float(sat.C @ w0) + d) / scale, (float(sat.C @ w1) - d) / scale]
+
+    x, info, ier, msg = fsolve(shoot, list(w) + [t1, t2], full_output=True, xtol=1e-14)
+    if ier != 1 or max(abs(v) for v in shoot(x)) > 1e-9:
+        raise NumericError(f"no periodic orbit of the saturation loop: Newton on the shooting system "
+                           f"did not converge ({msg.strip()[:60]})")
+    w0, t1, t2 = np.array(x[:n]), abs(float(x[n])), abs(float(x[n + 1]))
+    check = half_map(w0, t1 + t2)
+    if check is None or abs(check[0] - t1) > 1e-8 * (t1 + t2) or abs(check[1] - t2) > 1e-8 * (t1 + t2):
+        raise NumericError("no periodic orbit of the saturation loop: the Newton solution crosses "
+                           "sigma = +-d at other times (not a unimodal orbit)")
+    E_L = lin.exp_parts(t1)[0]
+    E, _ = sat.exp_parts(t2)
+    ev = np.linalg.eigvals(-E @ E_L)
+    j = int(np.argmin(np.abs(ev - 1.0)))
+    if abs(ev[j] - 1.0) > 1e-6:
+        raise NumericError(f"saturation orbit: trivial multiplier {ev[j]:.6g} != 1")
+    rest = np.delete(ev, j)
+    T = t1 + t2
+
+    def peak(row):
+        """max |row . w| over the half period: grid maximum, refined where the exact derivative
+        row . w' (w' = A_L w in the zone, A w + M B above it) changes sign."""
+        best = 0.0
+        for flow, rhs, start, dur in ((lin_flow, lambda v: lin.A @ v, w0, t1),
+                                      (sat_flow, lambda v: sat.rhs(v, 1.0), lin_flow(w0, t1), t2)):
+            ts = np.linspace(0.0, dur, 400)
+            vals = [float(row @ flow(start, t)) for t in ts]
+            i = int(np.argmax(np.abs(vals)))
+            best = max(best, abs(vals[i]))
+            sgn = 1.0 if vals[i] >= 0 else -1.0
+            der = lambda t: sgn * float(row @ rhs(flow(start, t)))  # noqa: E731
+            for lo, hi in ((ts[max(i - 1, 0)], ts[i]), (ts[i], ts[min(i + 1, len(ts) - 1)])):
+                if lo < hi and der(lo) > 0 > der(hi):
+                    tm = brentq(der, lo, hi, xtol=1e-14 * T)
+                    best = max(best, abs(float(row @ flow(start, tm))))
+        return best
+
+    return {"frequency": math.pi / T, "period": 2 * T, "half_period": T,
+            "time_in_linear_zone": t1, "amplitude": peak(sat.C), "amplitude_x": peak(sat.C_x),
+            "stable": bool(np.all(np.abs(rest) < 1.0)),
+            "multipliers_abs": sorted((float(abs(m)) for m in rest), reverse=True),
+            "method": "shooting: w(T) = -w0, C w0 = -d, C e^{A_L t1} w0 = d (piecewise linear, exact flows)"}
+
+
 # --------------------------------------------------------------------------- stability
 
 
@@ -1287,10 +1437,10 @@ def _cycles(model, sols):
     nl = model.nonlinearity
     A, B, C, Cx = numeric_matrices(model)
     M = float(nl.amplitude)
-    if nl.kind == "saturation":
-        return [], ("no exact orbit for the saturation: the switching-time method needs a relay "
-                    "(the loop is piecewise linear with a linear zone)")
     try:
+        if nl.kind == "saturation":
+            data = saturation_cycle(A, B, C, Cx, limit=float(nl.limit), relay_amplitude=M, hb=sols)
+            return [data], ""
         if nl.kind == "relay":
             from .numeric.orbit import limit_cycle
 

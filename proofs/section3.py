@@ -119,7 +119,8 @@ def _(ctx):
     a = hb.hb_amplitude(re_wp, printed, ctx.N_relay)
     out = holds(a > 0, POS)
     out.paper = sp.Eq(ch.parts[0], ch.parts[-1])
-    out.derived = sp.Eq(S.sigmahat, a)
+    # a real (not positive) symbol: the point is that the solution is negative
+    out.derived = sp.Eq(sp.Symbol("sigmahat_HB", real=True), a)
     if out.verdict is not REFUTED:
         return out
     fix = latex(HB_CORRECTION)

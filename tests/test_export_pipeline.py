@@ -64,6 +64,7 @@ def test_the_json_of_the_real_claims_gives_the_same_exported_latex(entries):
 
 
 def test_the_report_of_the_real_claims_shows_the_paper_side_as_mathml(entries):
+    pytest.importorskip("latex2mathml", reason="latex2mathml (a dependency of the report) is not installed")
     es, _ = entries
     page = R.render_html(es)
     for e in es:

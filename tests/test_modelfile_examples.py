@@ -222,7 +222,32 @@ def test_saturation_hb_solves_the_describing_function_equation_by_mpmath():
     (h,) = r["hb"]
     assert h["frequency"] == pytest.approx(float(mpmath.sqrt(2)), rel=1e-15)
     assert h["amplitude"] == pytest.approx(float(a), rel=1e-12)
-    assert r["cycle"] == [] and "saturation" in r["cycle_note"]
+
+
+
+def test_saturation_exact_orbit_matches_an_independent_simulation():
+    # y = P u, P = 4/(s(s+1)(s+2)) in controllable form, u = -M sat(y/d); integrated by scipy to
+    # steady state, crossings of y = +-d located by events
+    from scipy.integrate import solve_ivp
+
+    M, d = 2.0, 0.5
+
+    def rhs(t, x):
+        u = -M * max(-1.0, min(1.0, 4 * x[0] / d))
+        return [x[1], x[2], -2 * x[1] - 3 * x[2] + u]
+
+    up = lambda t, x: 4 * x[0] - d  # noqa: E731
+    sol = solve_ivp(rhs, (0, 250), [0.1, 0, 0], rtol=1e-12, atol=1e-14, max_step=0.01,
+                    events=[up], dense_output=True)
+    crossings = sol.t_events[0]
+    t_up = [t for t in crossings if sol.sol(t)[1] > 0][-2:]   # y rising through +d
+    T_sim = t_up[1] - t_up[0]                                # full period
+    ts = [t_up[0] + T_sim * k / 4000 for k in range(4001)]
+    amp_sim = max(abs(4 * sol.sol(t)[0]) for t in ts)
+    (c,) = analyzed("saturation.toml")["cycle"]
+    assert c["period"] == pytest.approx(T_sim, rel=1e-7)
+    assert c["amplitude"] == pytest.approx(amp_sim, rel=1e-6)
+    assert c["stable"] is True
 
 
 # --------------------------------------------------------------------------- every file

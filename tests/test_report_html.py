@@ -104,6 +104,7 @@ def test_a_computed_table_is_shown_with_all_its_columns(entries):
 
 
 def test_the_paper_macros_and_alignment_become_mathml():
+    pytest.importorskip("latex2mathml", reason="latex2mathml (a dependency of the report) is not installed")
     tex = r"\Real \lbrace G_{\mathrm{S}}(\imag \omega_{\mathrm{p,S}}) \rbrace &= \frac{K \tau}{2}.\label{eq:x}"
     assert "\\label" not in normalize_tex(tex) and "\\Real" not in normalize_tex(tex)
     m = tex_to_mathml(tex)

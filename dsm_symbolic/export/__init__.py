@@ -15,4 +15,10 @@ report    ``report.html`` (static, no network) and ``report.md``
 figdata   the figures' data sources, each one function (numeric layer when present)
 figures   the figures (matplotlib, Agg)
 progress  a progress bar on a terminal, silent under CI, a pipe, ``--quiet`` or ``--json``
+options   the ``--results`` / ``--run`` options of the commands (no heavy imports)
+browser   headless Chromium: load a page offline, collect console messages and its self-check
+samples   a small registry with one claim of each verdict (tests, demos)
+
+Notebooks: :class:`~dsm_symbolic.claims.Claim`, ``Outcome`` and ``Result`` have ``_repr_latex_``
+(:func:`dsm_symbolic.export.printing.repr_latex`).
 """

@@ -183,16 +183,6 @@ class Entry:
         """An HTML id made of the claim id (letters, digits, ``-``, ``_``, ``.``, ``:``)."""
         return "claim-" + "".join(ch if ch.isalnum() or ch in "-_.:" else "_" for ch in self.id)
 
-    def to_json(self):
-        """The JSON view of the entry: the run's fields, nothing the run did not produce."""
-        return {
-            "id": self.id, "label": self.label, "section": self.section, "where": self.where,
-            "kind": self.kind, "statement": self.statement, "verdict": self.verdict,
-            "decision": self.decision, "expected": self.expected, "method": self.method,
-            "why": self.why, "note": self.note, "paper_latex": self.paper_latex,
-            "derived_latex": self.derived_latex, "corrected_latex": self.corrected_latex,
-        }
-
 
 def _maybe_basic(obj):
     """Lists and tuples of SymPy objects become a ``Tuple``; everything else is kept."""

@@ -15,7 +15,12 @@ Steps, each recorded as a reduction ``(kind, from, to, side_conditions)``:
    radical or other non-polynomial piece, a pure denominator, an even power, or a lone symbol
    that appears nowhere else (a parameter such as ``K`` or ``tau``).  Polynomial numerator
    factors of the remaining variables are kept even when their sign is fixed: deciding them is
-   the methods' job.
+   the methods' job.  A relation whose factors are all dropped is decided (``True``/``False``);
+   one that changed only by ``lhs - rhs``, factoring and positive rational constants is recorded
+   as ``normalize``; a numerator that is identically 0 (``identically-zero``) leaves the
+   relation decided where it is defined.
+6. ``eliminate-parameters``: symbols left in no relation (``K``, ``tau``) leave the problem, with
+   their one-variable bounds; at most two variables may remain.
 
 Signs are fixed by exact interval bounds (:class:`~dsm_symbolic.prover.numbers.Bound`) derived
 from the symbol assumptions and the one-variable bounds among the assumptions
@@ -40,7 +45,7 @@ from .exprs import (
     collect_generators,
     rationalize_floats,
 )
-from .numbers import E_BOUND, INF, PI_BOUND, Bound, estr, simplest_between, to_fraction
+from .numbers import E_BOUND, INF, PI_BOUND, Bound, Undefined, constant_sign, estr, simplest_between, to_fraction
 
 MAX_VARIABLES = 2
 
@@ -48,7 +53,7 @@ _REL_CLASS = {v: k for k, v in RELATIONS.items()}
 
 
 def make_relation(expr, op):
-    return _REL_CLASS[op](expr, 0)
+    return _REL_CLASS[op](expr, 0, evaluate=False)
 
 
 @dataclass
@@ -442,12 +447,17 @@ class _Builder:
         used = self.ring.used(poly)
         polynomial = used <= self.var_index
         b = self.facts.poly_bound(self.ring, poly)
-        if not polynomial:
-            b2 = self.facts.of(expr)
-            if b2.sign() is not None:
-                b = b2
+        sign = b.sign()
+        if not polynomial and sign is None:
+            sign = self.facts.of(expr).sign()
+        if sign is None and not expr.free_symbols:
+            # a constant such as 1 + sqrt(2) - sqrt(3 + 2 sqrt(2)): decided exactly (it may be 0)
+            try:
+                sign = constant_sign(expr)
+            except Undefined:
+                sign = None
         fid = len(self.factors)
-        self.factors.append(Factor(fid, poly, expr, frozenset(expr.free_symbols), polynomial, b.sign()))
+        self.factors.append(Factor(fid, poly, expr, frozenset(expr.free_symbols), polynomial, sign))
         self.by_key[key] = fid
         return fid
 
@@ -456,13 +466,16 @@ class _Builder:
         e = rel.lhs - rel.rhs
         n, d = self.ring.to_ratfunc(e)
         mults: dict[int, list] = {}
-        if n.is_zero():
-            const = 0
-        else:
+        const = 0
+        if not n.is_zero():
             cn, fn = n.factor()
             const = 1 if cn > 0 else -1
-            for f, m in fn:
-                mults.setdefault(self.factor_id(f), [0, 0])[0] += int(m)
+            fids = [(self.factor_id(f), int(m)) for f, m in fn]
+            if any(self.factors[fid].sign == 0 for fid, _m in fids):
+                const = 0  # a factor that is the constant 0: the numerator vanishes identically
+            else:
+                for fid, m in fids:
+                    mults.setdefault(fid, [0, 0])[0] += m
         cd, fd = d.factor()
         if cd < 0:
             const = -const
@@ -579,7 +592,7 @@ def build_problem(statement, assumptions=()) -> Problem:
     factors = builder.factors
 
     def base_droppable(f: Factor, num, den):
-        if f.sign is None:
+        if not f.sign:  # unknown, or the constant 0 (in a denominator: undefined everywhere)
             return False
         return (not f.symbols) or (not f.polynomial) or num == 0 or (num + den) % 2 == 0
 
@@ -601,7 +614,7 @@ def build_problem(statement, assumptions=()) -> Problem:
     def droppable(f, num, den):
         if base_droppable(f, num, den):
             return True
-        return lone_symbol(f) and f.sign is not None and not (f.symbols & core)
+        return lone_symbol(f) and bool(f.sign) and not (f.symbols & core)
 
     atoms: list[Atom] = []
     atom_formula: dict[int, tuple] = {}
@@ -670,9 +683,6 @@ def build_problem(statement, assumptions=()) -> Problem:
             if s in bounds and bounds[s].is_empty():
                 vacuous = True
     var_bounds = {v: bounds.get(v, Bound()) for v in variables}
-    for s in eliminated:
-        if s in nonzero and s in bounds:
-            pass
     if eliminated:
         elim = tuple(sorted(eliminated, key=lambda x: x.name))
         reductions.append(Reduction("eliminate-parameters", sp.Tuple(*elim), sp.Tuple(*variables),
@@ -684,7 +694,7 @@ def build_problem(statement, assumptions=()) -> Problem:
         for p in f.expr.atoms(sp.Pow):
             if not p.exp.is_Integer and facts.of(p.base).nonnegative():
                 clamp.add(p.base)
-    is_identity = _is_identity(st_formula, atoms)
+    is_identity = _is_identity_statement(statement)
     return Problem(
         variables=variables, ring=ring, factors=factors, atoms=atoms, statement=st_formula,
         hypotheses=hyp_formula, bound_formula=L.AND(*bound_parts), bounds=var_bounds,
@@ -697,11 +707,12 @@ def _atoms_in(f) -> set:
     return {leaf[1] for leaf in L.leaves(f) if leaf[0] == "atom"}
 
 
-def _is_identity(f, atoms) -> bool:
-    if f[0] == "atom":
-        return atoms[f[1]].op == "=="
-    if f[0] == "and":
-        return all(_is_identity(p, atoms) for p in f[1])
+def _is_identity_statement(b) -> bool:
+    """An equality (or a conjunction of equalities): enclosures cannot prove it."""
+    if isinstance(b, sp.Equality):
+        return True
+    if isinstance(b, sp.And):
+        return all(_is_identity_statement(a) for a in b.args)
     return False
 
 
