@@ -218,8 +218,7 @@ _FORK_STATE = None  # (registry, make_ctx), inherited by forked workers (nothing
 
 def _decide_chunk(ids):
     """Worker: decide a contiguous chunk of claims with a fresh context (fork start method)."""
-    registry, make_ctx = _FORK_STATE
-    ctx = make_ctx()
+    registry, ctx = _FORK_STATE
     out = []
     for cid in ids:
         c = registry[cid]
@@ -236,8 +235,9 @@ def _decide_chunk(ids):
 def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=None):
     """Decide the claims in ``workers`` processes (contiguous chunks), then apply the dependency
     rule exactly as :func:`run` does.  Falls back to :func:`run` where ``fork`` is unavailable.
-    Each worker derives what its claims need from the models itself; nothing is shared but the
-    registry, so the verdicts cannot depend on the split (a test checks this)."""
+    The parent derives the quantities most claims share (``ctx.warm()``) and forks; each worker
+    derives the rest itself.  The decisions are the same functions on the same inputs, so the
+    verdicts cannot depend on the split (a test checks this)."""
     import multiprocessing as mp
 
     claims = [c.id for c in registry if ids is None or c.id in set(ids)]
@@ -245,15 +245,18 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
         return run(registry, make_ctx(), ids=ids, progress=progress)
     k = (len(claims) + workers - 1) // workers
     chunks = [claims[i:i + k] for i in range(0, len(claims), k)]
+    ctx = make_ctx()
+    if hasattr(ctx, "warm"):
+        ctx.warm()  # derive what most claims share once, before the fork
     global _FORK_STATE
-    _FORK_STATE = (registry, make_ctx)
+    _FORK_STATE = (registry, ctx)
     try:
         with mp.get_context("fork").Pool(len(chunks)) as pool:
             parts = pool.map(_decide_chunk, chunks)
     finally:
         _FORK_STATE = None
     decided = {cid: (o, dt) for part in parts for cid, o, dt in part}
-    return run(registry, _Replay(decided, make_ctx), ids=claims, progress=progress)
+    return run(registry, _Replay(decided, lambda: ctx), ids=claims, progress=progress)
 
 
 class _Replay:

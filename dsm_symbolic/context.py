@@ -99,6 +99,13 @@ class Context:
     def __init__(self, paper: PaperSource | None = None):
         self.paper = paper if paper is not None else PaperSource.default()
 
+    def warm(self):
+        """Derive the quantities most claims share (before a fork, so workers inherit them)."""
+        for name in ("static", "dynamic", "dynamic_hl", "G_S", "G_S_iw", "omega_pS", "N_relay", "G_D",
+                     "G_Dx", "G_D_scaled", "G_Dx_scaled", "G_D_lim", "G_Dx_lim", "G_D_lim_iw", "omega_pD"):
+            getattr(self, name)
+        return self
+
     def memo(self, key, compute):
         """Compute a derived quantity once per run."""
         store = self.__dict__.setdefault("_memo", {})

@@ -46,10 +46,19 @@ The nonlinearities (all odd):
 * ``relay_hysteresis``: ``n`` switches to ``+M`` when ``e`` rises through ``+b`` and to ``-M``
   when it falls through ``-b``;
 * ``saturation``: ``n(e) = M e/d`` for ``|e| <= d``, ``M sign(e)`` beyond.
+
+:func:`analyze` reports the transfer function, the Routh-Hurwitz conditions (of the sliding
+dynamics for ``[smc]``, and of the linear part with its integrators set aside), the
+harmonic-balance solutions with each nonlinearity's describing function
+(:mod:`dsm_symbolic.hb`) and the exact symmetric periodic orbit: the ideal relay's from
+:func:`dsm_symbolic.numeric.orbit.limit_cycle` (the numbers of ``dsm cycle``), the relay with
+hysteresis from :func:`hysteresis_cycle` (switching at ``+-b``) and the saturation from
+:func:`saturation_cycle` (piecewise-linear shooting), all with matrix exponentials.
 """
 
 from __future__ import annotations
 
+import keyword
 import math
 import re
 import tomllib
@@ -410,7 +419,7 @@ class Model:
         if self.form != "smc":
             raise ModelError(f"{self.source}: a [loop] model has no sliding-mode composition")
         if self._composed is None:
-            from .models import ReachingLaw, compose
+            from .models import compose
 
             if self.K.is_number and not self.K > 0:
                 raise ModelError(f"{self.source}: smc.K={self.K} must be positive")
@@ -555,10 +564,12 @@ def _read_symbols(table):
     out = {}
     for name, kind in table.items():
         where = f"symbols.{_show(name)}"
-        if not _NAME.match(name):
+        if not isinstance(name, str) or not _NAME.match(name):
             _fail(where, "a symbol name is a letter followed by letters, digits or _ (at most 32)")
         if name in RESERVED:
             _fail(where, f"{name} is reserved ({RESERVED[name]})")
+        if keyword.iskeyword(name):
+            _fail(where, f"{name} is a reserved word")
         if not isinstance(kind, str):
             _fail(where, f"expected one of {', '.join(ASSUMPTIONS)}, got {_type_name(kind)}")
         if kind not in ASSUMPTIONS:
@@ -572,7 +583,7 @@ def _read_values(table, symbols):
     out = {}
     for name, v in table.items():
         where = f"values.{_show(name)}"
-        if name not in symbols:
+        if not isinstance(name, str) or name not in symbols:
             raise ModelError(f"{where}: unknown symbol {_show(name)} (declare it in [symbols])")
         q = exact_number(v, where)
         sym = symbols[name]
@@ -848,6 +859,17 @@ def _eval(expr, w0):
     return sp.radsimp(sp.cancel(v)) if v.has(sp.Pow) else sp.cancel(v)
 
 
+def _mp_ratfun(expr, w=_W):
+    """A rational function of ``w`` (coefficients exact: rationals and pi) as an mpmath function:
+    numerator and denominator coefficients evaluated once, then Horner (no code generation)."""
+    import mpmath
+
+    num, den = sp.fraction(sp.cancel(sp.together(expr)))
+    cn = [mpmath.mpf(sp.N(c, mpmath.mp.dps + 10)) for c in sp.Poly(num, w).all_coeffs()]
+    cd = [mpmath.mpf(sp.N(c, mpmath.mp.dps + 10)) for c in sp.Poly(den, w).all_coeffs()]
+    return lambda x: mpmath.polyval(cn, x) / mpmath.polyval(cd, x)
+
+
 def hb_solutions(Geff_v, Gx_v, nl):
     """Harmonic-balance solutions of ``w' = A w + B n(sigma)`` with the nonlinearity ``nl``.
 
@@ -918,11 +940,11 @@ def hb_solutions(Geff_v, Gx_v, nl):
         while coeffs and coeffs[0] == 0:
             coeffs.pop(0)
         roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=200) if len(coeffs) > 1 else []
-        im_f = sp.lambdify(_W, fr.im - sp.pi * b / (4 * M), "mpmath")
-        re_f = sp.lambdify(_W, fr.re, "mpmath")
-        dim_f = sp.lambdify(_W, dim, "mpmath")
-        m2x_f = sp.lambdify(_W, fr.mag2_x, "mpmath")
-        m2_f = sp.lambdify(_W, fr.mag2, "mpmath")
+        im_f = _mp_ratfun(fr.im - sp.pi * b / (4 * M))
+        re_f = _mp_ratfun(fr.re)
+        dim_f = _mp_ratfun(dim)
+        m2x_f = _mp_ratfun(fr.mag2_x)
+        m2_f = _mp_ratfun(fr.mag2)
         seen = []
         for r in roots:
             r = mpmath.mpc(r)
@@ -1390,6 +1412,10 @@ def analyze(model, *, orbit=True):
 
     model.check_values()
     A, B, C, Cx = model.linear_part()
+    for mname, M in (("A", A), ("B", B), ("C", C), ("C_x", Cx)):
+        if any(e.xreplace(model.values).has(sp.zoo, sp.nan, sp.oo, -sp.oo) for e in M):
+            raise ModelError(f"{model.source}: matrix {mname} of the loop divides by zero at the "
+                             "given values (a leading coefficient or a manifold parameter is 0)")
     if model.form == "smc":
         G = model.composed().transfer_function
         Gx = model.composed().transfer_function_x

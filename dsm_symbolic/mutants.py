@@ -370,10 +370,7 @@ def sample_points(symbols, assumptions, n, seed=0, tries=4000):
 
 
 def _value(e, pt):
-    v = e.xreplace(pt)
-    if isinstance(v, sp.MatrixBase):
-        return v
-    return v
+    return e.xreplace(pt)
 
 
 def _bad(v):

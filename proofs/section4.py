@@ -514,16 +514,27 @@ def _finite_alpha_at(ctx, f0, a0):
         raise ValueError(f"P(W) at {pt} is not a monic quadratic: {P}")
     _, p1, p0 = P.all_coeffs()
     Wp = (-p1 + sp.sqrt(p1**2 - 4 * p0)) / 2
-    re_W0, m2_W0 = ctx.memo("finite_alpha_W", lambda: (
-        sp.cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau)),
-        sp.cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)))
-    re_W = sp.cancel(re_W0.subs(pt))
-    m2_W = sp.cancel(m2_W0.subs(pt))
-    if re_W.free_symbols - {W} or m2_W.free_symbols - {W}:
-        raise ValueError("K tau does not cancel from the amplitude ratios")
-    sigma_ratio = 2 * re_W.subs(W, Wp)          # (4 Re G/pi) / (2 K tau/pi)
-    x_ratio = 2 * sp.sqrt(m2_W.subs(W, Wp))      # (4 |G_x|/pi) / (2 K tau/pi)
+    polys = ctx.memo("finite_alpha_W", lambda: _ratio_polys(d))
+    for p_ in polys:
+        if p_.free_symbols - {W, S.ftilde, al}:
+            raise ValueError("K tau does not cancel from the amplitude ratios")
+    # numerator and denominator as polynomials in W with rational coefficients at the point
+    nre, dre, nm2, dm2 = (sp.Poly(p_, W, S.ftilde, al) for p_ in polys)
+    at = [sp.Poly(q.as_expr().subs(pt), W) for q in (nre, dre, nm2, dm2)]
+    vals = [q.as_expr().subs(W, Wp) for q in at]
+    sigma_ratio = 2 * vals[0] / vals[1]           # (4 Re G/pi) / (2 K tau/pi)
+    x_ratio = 2 * sp.sqrt(vals[2] / vals[3])      # (4 |G_x|/pi) / (2 K tau/pi)
     return sigma_ratio, x_ratio, Wp
+
+
+def _ratio_polys(d):
+    """Re G/(K tau) and |G_x|^2/(K tau)^2 at w~^2 = W, as (numerator, denominator) polynomials."""
+    W = d["W"]
+    re_W = sp.cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
+    m2_W = sp.cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
+    n1, d1 = sp.fraction(re_W)
+    n2, d2 = sp.fraction(m2_W)
+    return sp.expand(n1), sp.expand(d1), sp.expand(n2), sp.expand(d2)
 
 
 def _finite_witness(ctx, f0, a0, which):

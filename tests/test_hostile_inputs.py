@@ -133,7 +133,7 @@ def _parse(text):
 
 def test_the_latex_reader_survives_hostile_math(sandbox):
     n, seconds = _run(4000, expr_text, _parse)
-    assert n >= 3500
+    assert n == 4000
     assert seconds < 60, f"{seconds:.1f} CPU s"
 
 
@@ -221,7 +221,7 @@ def _load_dict(doc):
 
 def test_the_model_loader_survives_hostile_tables(sandbox):
     n, seconds = _run(3000, mutated_model, _load_dict)
-    assert n >= 2500
+    assert n == 3000
     assert seconds < 90, f"{seconds:.1f} CPU s"
 
 
@@ -272,7 +272,7 @@ def _load_text(text):
 
 def test_the_model_loader_survives_hostile_toml_text(sandbox):
     n, seconds = _run(3000, toml_text, _load_text)
-    assert n >= 2500
+    assert n == 3000
     assert seconds < 60, f"{seconds:.1f} CPU s"
 
 

@@ -96,6 +96,43 @@ def _array(name, value, ndim_shape):
     return arr
 
 
+def balance(M, radix=2.0):
+    """Diagonal balancing ``Mb = D^-1 M D`` with ``D = diag(d)``, ``d`` powers of ``radix``.
+
+    The Parlett-Reinsch iteration (as in LAPACK's gebal without permutation): scale row and
+    column ``i`` until their off-diagonal 1-norms are within a factor ``radix``.  Powers of two
+    make the scaling exact, so ``expm(M t) = D expm(Mb t) D^-1`` loses nothing.  Written here
+    rather than imported because importing scipy.linalg costs ~0.3 s, more than all the orbits.
+    """
+    Mb = np.array(M, dtype=float, copy=True)
+    n = Mb.shape[0]
+    d = np.ones(n)
+    sq = radix * radix
+    for _ in range(100):
+        done = True
+        for i in range(n):
+            c = float(np.sum(np.abs(Mb[:, i])) - abs(Mb[i, i]))
+            r = float(np.sum(np.abs(Mb[i, :])) - abs(Mb[i, i]))
+            if c == 0.0 or r == 0.0:
+                continue
+            g, f, s0 = r / radix, 1.0, c + r
+            while c < g:
+                f *= radix
+                c *= sq
+            g = r * radix
+            while c > g:
+                f /= radix
+                c /= sq
+            if (c + r / f) < 0.95 * s0 * 1.0 and f != 1.0:
+                done = False
+                d[i] *= f
+                Mb[i, :] /= f
+                Mb[:, i] *= f
+        if done:
+            break
+    return Mb, d
+
+
 @dataclass(frozen=True)
 class RelayLoop:
     """A validated SISO relay loop ``w' = A w + B sign(C w)`` with an extra output ``x = C_x w``.
@@ -121,10 +158,7 @@ class RelayLoop:
     @cached_property
     def _balanced(self):
         """``(Mb, d)`` with ``M_1 = diag(d) Mb diag(d)^-1`` (``d`` powers of two)."""
-        import scipy.linalg as sla  # deferred: importing scipy.linalg costs ~0.3 s
-
-        Mb, (d, _) = sla.matrix_balance(self.augmented(1.0), permute=False, separate=True)
-        return Mb, d
+        return balance(self.augmented(1.0))
 
     def exp_aug(self, t: float) -> np.ndarray:
         """``expm(M_1 t)``: ``[[e^{At}, Gamma(t)], [0, 1]]``."""

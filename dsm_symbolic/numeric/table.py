@@ -465,8 +465,9 @@ def _compute(x0, sim_t_max, sim_rtol, search, with_sim=True):
         else:
             for name, g in G_READINGS.items():
                 rows.append(_row(sid, name, g, x0, sim_t_max, sim_rtol, printed, with_sim))
-    for r in rows:
-        _orbit_fundamentals(r)
+    if with_sim:  # the fundamentals are table columns, not needed to decide the Sim cells
+        for r in rows:
+            _orbit_fundamentals(r)
     # readings: distance of the printed DSM Sim cells to the exact orbit of each reading
     readings = {}
     for name, g in G_READINGS.items():
