@@ -105,6 +105,10 @@ def _equal_core(paper, derived, assumptions, why):
         return Outcome(REFUTED, "exact: cancel(paper - derived) != 0", paper, derived,
                        tuple(assumptions), counterexample=point, differing_term=sp.factor(diff),
                        why=why or "the printed expression differs from the derived one")
+    if diff.has(sp.sign):
+        opaque = _equal_with_opaque_sign(paper, derived, diff, assumptions, why)
+        if opaque is not None:
+            return opaque
     squared = _equal_by_squares(paper, derived, assumptions, why)
     if squared is not None:
         return squared
@@ -115,6 +119,26 @@ def _equal_core(paper, derived, assumptions, why):
     elif res.verdict is REFUTED:
         res.differing_term = sp.factor(diff)
     return res
+
+
+def _equal_with_opaque_sign(paper, derived, diff, assumptions, why):
+    """Identities with ``sign(.)``: each ``sign(e)`` becomes a new symbol (a function of ``e``
+    alone, so equal arguments give equal values).  If the difference cancels to 0 the sides are
+    identical; otherwise an exact point where they differ (``sign`` evaluated exactly) refutes.
+    Returns None if neither is shown (no point found, or radicals remain)."""
+    reps = {a: sp.Dummy("sgn") for a in diff.atoms(sp.sign)}
+    d = sp.cancel(sp.together(diff.xreplace(reps)))
+    if _has_radicals(d):
+        return None
+    if d == 0:
+        return Outcome(VERIFIED, "exact: cancel(paper - derived) = 0 with sign(.) kept as a function",
+                       paper, derived, tuple(assumptions), why=why or "identical expressions")
+    point = find_difference_point(paper, derived, assumptions)
+    if point is None:
+        return None
+    return Outcome(REFUTED, "exact: differ at a rational point (sign evaluated exactly)", paper, derived,
+                   tuple(assumptions), counterexample=point, differing_term=sp.factor(diff),
+                   why=why or "the printed expression differs from the derived one")
 
 
 def _nonnegative_by_construction(e):

@@ -270,10 +270,8 @@ def parse_expression(value, where, symbols, *, allow_s=False):
 def _latex(text, where, symbols=None):
     """The LaTeX reader, with the declared symbols as its name table (so the file's
     assumptions win over the paper's) and its errors labelled by the entry's path."""
-    try:
-        from .latex import parse_math
-    except ImportError:
-        from .latex.convert import parse_math
+    from .latex import parse_math
+
     try:
         return parse_math(text, source=where, symbols=dict(symbols or {}))
     except DsmError as exc:
@@ -1214,8 +1212,12 @@ def saturation_cycle(A, B, C, C_x=None, *, limit, relay_amplitude=1.0, hb=()):
         scale = max(d, 1e-300)
         return list((w2 + w0) / scale) + [(float(sat.C @ w0) + d) / scale, (float(sat.C @ w1) - d) / scale]
 
-    x, info, ier, msg = fsolve(shoot, list(w) + [t1, t2], full_output=True, xtol=1e-14)
-    if ier != 1 or max(abs(v) for v in shoot(x)) > 1e-9:
+    x0 = list(w) + [t1, t2]
+    x, info, ier, msg = fsolve(shoot, x0, full_output=True, xtol=1e-14)
+    # the residual decides (fsolve reports "no further improvement" from an already-converged start)
+    if max(abs(v) for v in shoot(x)) > max(abs(v) for v in shoot(x0)):
+        x = x0
+    if max(abs(v) for v in shoot(x)) > 1e-9:
         raise NumericError(f"no periodic orbit of the saturation loop: Newton on the shooting system "
                            f"did not converge ({msg.strip()[:60]})")
     w0, t1, t2 = np.array(x[:n]), abs(float(x[n])), abs(float(x[n + 1]))

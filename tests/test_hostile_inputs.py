@@ -125,7 +125,7 @@ def _run(examples, strategy, fn):
 
 
 def _parse(text):
-    from dsm_symbolic.latex.convert import parse_math
+    from dsm_symbolic.latex import parse_math
 
     out = _check_outcome(lambda t: parse_math(t, source="hostile"), text)
     assert out is None or isinstance(out, (sp.Basic, sp.MatrixBase))

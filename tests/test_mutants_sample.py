@@ -1,9 +1,7 @@
 """A sample of 30 mutants of the paper's printed claims on every CI run (``make mutants`` runs all).
 
 The sample is deterministic (seed 0, or ``DSM_MUTANT_SEED`` to rotate it); no mutant in it may be
-falsely VERIFIED, every true (equivalent) one must be accepted, and every false one refuted --
-except the one documented gap below, which ``make mutants`` reports as survivors (and exits 1
-for) until the checker closes it.
+falsely VERIFIED, every true (equivalent) one must be accepted, and every false one refuted.
 """
 
 import os
@@ -13,11 +11,8 @@ import pytest
 from dsm_symbolic import mutants as MU
 
 #: survivors the checker is known to leave, matched on its method text, with the reason.
-KNOWN_GAPS = {
-    "unsupported function sign": (
-        "decide.equal passes a difference containing sign(sigma) to the prover, which rejects "
-        "sign: a wrong printed control law or reaching law is UNDECIDED, not REFUTED"),
-}
+#: (Empty: the one gap, differences holding sign(sigma), is closed in decide._equal_with_opaque_sign.)
+KNOWN_GAPS = {}
 
 
 @pytest.fixture(scope="module")
