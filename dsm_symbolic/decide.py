@@ -41,31 +41,52 @@ def _domain_ok(point, assumptions):
     return True
 
 
-_CANDIDATES = [sp.Rational(p, q) for q in (1, 2, 3, 7) for p in (1, -1, 2, -2, 3, -3, 5, -5, 11, -13)]
-
-
-def find_difference_point(a, b, assumptions=(), symbols=None, tries=4000):
+def find_difference_point(a, b, assumptions=(), symbols=None, tries=400):
     """An exact rational point (satisfying the assumptions) where ``a != b``, both defined.
 
-    Deterministic search over small rationals; exact evaluation, so a returned point is a proof
+    Points are drawn from a fixed pseudo-random sequence (seeded, so runs repeat) of small
+    rationals, distinct per variable so that swapped variables are told apart; positive and
+    negative symbols get values of their sign.  Exact evaluation, so a returned point proves
     that ``a`` and ``b`` differ.  Returns ``None`` if none was found.
     """
+    import random
+
     syms = sorted(symbols or (a.free_symbols | b.free_symbols), key=lambda s: s.name)
-    n = 0
-    for combo in itertools.product(_CANDIDATES, repeat=len(syms)):
-        n += 1
-        if n > tries:
-            break
-        point = dict(zip(syms, combo))
+    rng = random.Random(20261212)
+    for k in range(tries):
+        point = {}
+        for sym in syms:
+            v = sp.Rational(rng.randint(1, 60), rng.choice((1, 2, 3, 5, 7, 11, 13)))
+            if sym.is_positive:
+                pass
+            elif sym.is_negative:
+                v = -v
+            elif rng.random() < 0.5:
+                v = -v
+            point[sym] = v
         if not _domain_ok(point, assumptions):
             continue
         va, vb = a.subs(point), b.subs(point)
         if va.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or vb.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
             continue
-        d = sp.nsimplify(sp.radsimp(va - vb)) if _has_radicals(va - vb) else sp.cancel(va - vb)
-        if d.is_zero is False:
+        if _differs(va - vb):
             return {s.name: str(v) for s, v in point.items()}
     return None
+
+
+def _differs(d):
+    """Is the real constant ``d`` certainly nonzero?  Rationals exactly; radicals by an arb
+    enclosure that excludes 0 (rigorous); anything else is not claimed."""
+    d = sp.cancel(d) if not _has_radicals(d) else d
+    if d.is_Rational:
+        return d != 0
+    try:
+        from .intervals import enclose
+
+        lo, hi = enclose(d)
+    except (ValueError, TypeError):
+        return False
+    return lo > 0 or hi < 0
 
 
 def equal(paper, derived, assumptions=(), *, correction=None, why=""):
