@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import enum
 import json
+import os
 import time
 from dataclasses import dataclass, field
 from typing import Callable, Iterable
@@ -246,7 +247,7 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     k = (len(claims) + workers - 1) // workers
     chunks = [claims[i:i + k] for i in range(0, len(claims), k)]
     ctx = make_ctx()
-    if hasattr(ctx, "warm"):
+    if hasattr(ctx, "warm") and not os.environ.get("DSM_NO_WARM"):
         ctx.warm()  # derive what most claims share once, before the fork
     global _FORK_STATE
     _FORK_STATE = (registry, ctx)

@@ -120,3 +120,8 @@ def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path):
     doc = json.loads(out.read_text())
     assert doc["totals"]["mismatches"] == []
     assert doc["totals"]["claims"] >= 60
+
+
+def test_two_processes_give_the_same_verdicts_as_one(results):
+    par = {r.claim.id: r for r in C.run_parallel(load(), Context, workers=2)}
+    assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in results.items()}

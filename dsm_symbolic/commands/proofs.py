@@ -12,7 +12,7 @@ def register(sub):
     p.add_argument("--out", default="results/proofs.json", help="where to write the JSON (default %(default)s)")
     p.add_argument("--only", action="append", default=None, metavar="ID", help="decide only these claim ids")
     p.add_argument("--no-timings", action="store_true", help="omit timings from the JSON")
-    p.add_argument("--workers", type=int, default=None, help="processes (default 1; 2 helps on an idle 2-core machine)")
+    p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores)); the verdicts do not depend on it")
     p.set_defaults(func=run)
     return p
 
@@ -35,7 +35,7 @@ def run_with_context(ctx, args, *, source, ids=None):
             from ..errors import DsmError
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = only
-    workers = getattr(args, "workers", None) or 1
+    workers = getattr(args, "workers", None) or min(2, os.cpu_count() or 1)
     if callable(ctx):
         results = C.run_parallel(registry, ctx, ids=ids, workers=workers, progress=_progress(args))
     else:
