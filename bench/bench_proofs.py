@@ -17,8 +17,11 @@ def _time(cmd, n):
     ts = []
     for _ in range(n):
         t0 = time.perf_counter()
-        subprocess.run(cmd, cwd=ROOT, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        p = subprocess.run(cmd, cwd=ROOT, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         ts.append(time.perf_counter() - t0)
+        if p.returncode != 0:  # a failing run is not a fast run
+            raise SystemExit(f"{' '.join(cmd)} failed with exit code {p.returncode}: "
+                             f"{p.stderr.decode()[-300:]}")
     return statistics.median(ts), ts
 
 

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import enum
 import json
-import os
 import time
 from dataclasses import dataclass, field
 from typing import Callable, Iterable
@@ -214,11 +213,12 @@ class Registry:
         return id in self._claims
 
 
-_FORK_STATE = None  # (registry, make_ctx), inherited by forked workers (nothing is pickled in)
+_FORK_STATE = None  # (registry, ctx), inherited by forked workers (nothing is pickled in)
+SPLIT_2 = 0.56  # share of the claims the first of two workers takes
 
 
 def _decide_chunk(ids):
-    """Worker: decide a contiguous chunk of claims with a fresh context (fork start method)."""
+    """Worker: decide a contiguous chunk of claims with the inherited context (fork)."""
     registry, ctx = _FORK_STATE
     out = []
     for cid in ids:
@@ -244,10 +244,16 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     claims = [c.id for c in registry if ids is None or c.id in set(ids)]
     if workers < 2 or len(claims) < 2 or "fork" not in mp.get_all_start_methods():
         return run(registry, make_ctx(), ids=ids, progress=progress)
-    k = (len(claims) + workers - 1) // workers
-    chunks = [claims[i:i + k] for i in range(0, len(claims), k)]
+    if workers == 2:
+        # the later claims (Section V, Table I) are cheaper per claim: a 56/44 split by count
+        # balances the two processes on the paper (measured with fresh forks per chunk)
+        k = max(1, min(len(claims) - 1, round(len(claims) * SPLIT_2)))
+        chunks = [claims[:k], claims[k:]]
+    else:
+        k = (len(claims) + workers - 1) // workers
+        chunks = [claims[i:i + k] for i in range(0, len(claims), k)]
     ctx = make_ctx()
-    if hasattr(ctx, "warm") and not os.environ.get("DSM_NO_WARM"):
+    if hasattr(ctx, "warm"):
         ctx.warm()  # derive what most claims share once, before the fork
     global _FORK_STATE
     _FORK_STATE = (registry, ctx)

@@ -20,11 +20,23 @@ MANIFOLDS = ("static", "dynamic")
 EXAMPLE = {"tau": 0.01, "K": 1.0, "f": -40.0, "g": 39.6, "h": -1.0, "l": 1.0}
 
 
+_COMPOSED = {}
+
+
+def register(manifold: str, loop) -> None:
+    """Use an already composed paper loop (``Context`` composes them once for ``make proofs``)."""
+    if manifold not in MANIFOLDS:
+        raise ModelError(f"manifold={manifold!r} must be 'static' or 'dynamic'")
+    _COMPOSED[manifold] = loop
+
+
 @lru_cache(maxsize=None)
 def symbolic_loop(manifold: str):
     """The composed symbolic loop (cached: composing is symbolic work)."""
     from ..models import paper_dynamic_loop, paper_static_loop
 
+    if manifold in _COMPOSED:
+        return _COMPOSED[manifold]
     if manifold == "static":
         return paper_static_loop()
     if manifold == "dynamic":
