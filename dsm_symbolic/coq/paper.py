@@ -2,7 +2,10 @@
 
 :func:`paper_items` is the single place that states them; until the claims registry exists,
 ``dsm coq`` exports exactly this list.  Every statement is written from the paper's displays in
-SymPy with the canonical symbols of :mod:`dsm_symbolic.symbols`; nothing is read from a file.
+SymPy with the canonical symbols of :mod:`dsm_symbolic.symbols`.  The state-space matrices come from
+the composed models (:mod:`dsm_symbolic.models`) and the printed transfer functions and the
+Re/Im displays from the paper through the LaTeX reader, so neither side of those lemmas is
+typed in.
 
 Conventions used below
 ----------------------
@@ -77,19 +80,21 @@ def smc_items():
     """Section III: the static sliding manifold."""
     items = []
     # eq:SMC_SOL_partially_closed_loop -> eq:SMC_SOL_transfer_function
-    A = sp.Matrix([[0, 1, 0], [0, 0, 1], [0, -1 / tau ** 2, -2 / tau]])
-    B = sp.Matrix([0, 0, -K / tau ** 2])
-    C = sp.Matrix([[1, 0, 0]])
-    GS = -K / (s * (s ** 2 * tau ** 2 + 2 * s * tau + 1))
+    # the composed loop (models.compose) and the paper's printed formula (the LaTeX reader):
+    # neither side is typed in here
+    loop = _ctx().static
+    A, B, C = loop.A, loop.B, loop.C
+    GS = _printed("eq:SMC_SOL_transfer_function")
     stmt, _ = _resolvent_statement(A, B, C, GS)
     items.append(CoqItem(
         id="eq:SMC_SOL_transfer_function", statement=stmt, kind="identity",
         hypotheses=[sp.Ne(s, 0), sp.Ne(tau * s + 1, 0)],
         note="G_S(s) = C (sI - A)^{-1} B for the partially closed loop eq:SMC_SOL_partially_closed_loop"))
     # Im and Re of G_S(i w) (the two displays after eq:HB_intersection)
-    X = 2 * K * tau / (4 * w ** 2 * tau ** 2 + (w ** 2 * tau ** 2 - 1) ** 2)
-    Y = -K * (w ** 2 * tau ** 2 - 1) / (w * (4 * w ** 2 * tau ** 2 + (w ** 2 * tau ** 2 - 1) ** 2))
-    pair = _re_im_statement(X, Y, -K, s * (s ** 2 * tau ** 2 + 2 * s * tau + 1), s, w)
+    X = _printed("ssm:real").subs(S.omega, w)
+    Y = [p for p in _ctx().paper.chain("ssm:imag").parts[1:] if p != 0][0].subs(S.omega, w)
+    num, den = sp.fraction(sp.cancel(loop.transfer_function))
+    pair = _re_im_statement(X, Y, num, den, s, w)
     for cid, part in (("ssm:imag", "Im"), ("ssm:real", "Re")):
         items.append(CoqItem(
             id=cid, kind="identity", statement=pair,
@@ -130,10 +135,28 @@ def _amplitude_item(cid, re_g, printed, hyps, note):
 
 
 def _dsm_matrices():
-    A = sp.Matrix([[f, g, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1],
-                   [-h * f / (l * tau ** 2), -h * g / (l * tau ** 2), -1 / tau ** 2, -2 / tau]])
-    B = sp.Matrix([0, 0, 0, -K / (l * tau ** 2)])
-    return A, B
+    loop = _ctx().dynamic
+    return loop.A, loop.B
+
+
+_CTX = []
+
+
+def _ctx():
+    """The shared context: composed models and the paper's LaTeX (read once)."""
+    if not _CTX:
+        from ..context import Context
+
+        _CTX.append(Context())
+    return _CTX[0]
+
+
+def _printed(label):
+    """The right-hand side of a paper display, read by the LaTeX reader (a_2, a_1 substituted)."""
+    from proofs.section4 import _sub_coefficients
+
+    ctx = _ctx()
+    return _sub_coefficients(ctx, ctx.paper.chain(label).parts[-1])
 
 
 def dsm_items():
@@ -142,15 +165,15 @@ def dsm_items():
     a2 = 2 * l * tau - f * l * tau ** 2
     a1 = l - 2 * f * l * tau
     cubic = l * tau ** 2 * s ** 3 + a2 * s ** 2 + a1 * s + g * h - f * l
-    G_sigma = -K * (g * h - f * l + l * s) / (s * cubic)
-    G_x = K * (f - s) / (s * cubic)
+    G_sigma = _printed("eq:DSM_SOL_transfer function")
+    G_x = _printed("eq:DSM_SOL_transferfunction_x")
     A, B = _dsm_matrices()
-    stmt, _ = _resolvent_statement(A, B, sp.Matrix([[h, l, 0, 0]]), G_sigma)
+    stmt, _ = _resolvent_statement(A, B, _ctx().dynamic.C, G_sigma)
     hyps = [sp.Ne(s, 0), sp.Ne(l, 0), sp.Ne(cubic, 0)]
     items.append(CoqItem(
         id="eq:DSM_SOL_transfer function", statement=stmt, kind="identity", hypotheses=hyps,
         note="G_D,sigma(s) = C (sI - A)^{-1} B for eq:DSM_SOL_partially_closed_loop, C = (h l 0 0)"))
-    stmt, _ = _resolvent_statement(A, B, sp.Matrix([[0, 1, 0, 0]]), G_x)
+    stmt, _ = _resolvent_statement(A, B, _ctx().dynamic.C_x, G_x)
     items.append(CoqItem(
         id="eq:DSM_SOL_transferfunction_x", statement=stmt, kind="identity", hypotheses=hyps,
         note="G_D,x(s) = C (sI - A)^{-1} B with the output x, C = (0 1 0 0)"))
