@@ -417,11 +417,19 @@ def _(ctx):
 
 
 def _sigma_D_lim(ctx):
+    return ctx.memo('_sigma_D_lim', lambda: _sigma_D_lim_uncached(ctx))
+
+
+def _sigma_D_lim_uncached(ctx):
     re_wp = sp.cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
 
 
 def _sigma_S(ctx):
+    return ctx.memo('_sigma_S', lambda: _sigma_S_uncached(ctx))
+
+
+def _sigma_S_uncached(ctx):
     re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
 
@@ -530,11 +538,20 @@ def _finite_alpha_at(ctx, f0, a0):
 def _ratio_polys(d):
     """Re G/(K tau) and |G_x|^2/(K tau)^2 at w~^2 = W, as (numerator, denominator) polynomials."""
     W = d["W"]
-    re_W = sp.cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
-    m2_W = sp.cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
-    n1, d1 = sp.fraction(re_W)
-    n2, d2 = sp.fraction(m2_W)
+    n1, d1 = (_even_in_w(e, W) for e in sp.fraction(sp.cancel(d["re"])))
+    n2, d2 = (_even_in_w(e, W) for e in sp.fraction(sp.cancel(d["mag2_x"])))
+    # K tau (resp. (K tau)^2) divides out exactly; cancel checks it
+    n1, d1 = sp.fraction(sp.cancel(n1 / (d1 * S.K * S.tau)))
+    n2, d2 = sp.fraction(sp.cancel(n2 / (d2 * (S.K * S.tau) ** 2)))
     return sp.expand(n1), sp.expand(d1), sp.expand(n2), sp.expand(d2)
+
+
+def _even_in_w(poly_expr, W):
+    """A polynomial in w~ with even powers only, rewritten in W = w~^2 (exponent k -> k/2)."""
+    P = sp.Poly(poly_expr, S.omegatilde)
+    if any(k % 2 for (k,) in P.monoms()):
+        raise ValueError("expected a polynomial even in w~")
+    return sp.Add(*[c * W ** (k // 2) for (k,), c in P.terms()])
 
 
 def _finite_witness(ctx, f0, a0, which):
@@ -700,6 +717,10 @@ def _(ctx):
 
 
 def _x_D_lim(ctx):
+    return ctx.memo('_x_D_lim', lambda: _x_D_lim_uncached(ctx))
+
+
+def _x_D_lim_uncached(ctx):
     m2 = hb.magnitude_squared(ctx.G_Dx_lim[0], S.stilde, S.omegatilde)
     m2_wp = sp.factor(sp.cancel(m2.subs(S.omegatilde, ctx.omega_pD[0])))
     re_wp = sp.cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
