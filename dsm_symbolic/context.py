@@ -104,12 +104,14 @@ class Context:
         for name in ("static", "dynamic", "dynamic_hl", "G_S", "G_S_iw", "omega_pS", "N_relay", "G_D",
                      "G_Dx", "G_D_scaled", "G_Dx_scaled", "G_D_lim", "G_Dx_lim", "G_D_lim_iw", "omega_pD"):
             getattr(self, name)
-        # the numeric layer takes the same composed loops (one source of truth, composed once)
+        return self
+
+    def share_loops_with_numeric(self):
+        """Hand the composed loops to the numeric layer (one source of truth, composed once)."""
         from .numeric import paper as numeric_paper
 
         numeric_paper.register("static", self.static)
         numeric_paper.register("dynamic", self.dynamic)
-        return self
 
     def memo(self, key, compute):
         """Compute a derived quantity once per run."""

@@ -193,6 +193,7 @@ def _sim_cells(ctx):
     if not hasattr(ctx, "_sim_cells"):
         from dsm_symbolic.numeric.table import compute_table, table_sim_claims
 
+        ctx.share_loops_with_numeric()
         table = compute_table(search=False, simulate=False)
         ctx._sim_cells = {c["id"]: _jsonable(c) for c in table_sim_claims(table)}
     return ctx._sim_cells
