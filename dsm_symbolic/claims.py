@@ -301,10 +301,10 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
     claims = [c for c in registry if wanted is None or c.id in wanted]
     for i, c in enumerate(claims):
         t0 = time.perf_counter()
-        replay = isinstance(ctx, _Replay)
+        dt = None
         try:
-            if replay:
-                out, dt_replay = ctx._decided[c.id]
+            if isinstance(ctx, _Replay):  # decided by a worker: its outcome and its time
+                out, dt = ctx._decided[c.id]
                 if isinstance(out, BaseException):
                     raise out
             else:
@@ -318,8 +318,8 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
             raise
         except Exception as exc:  # noqa: BLE001 - a failed derivation is UNDECIDED, loudly
             out = Outcome(UNDECIDED, "error", why=f"{type(exc).__name__}: {exc}".splitlines()[0])
-        dt = dt_replay if replay and c.id in ctx._decided and not isinstance(ctx._decided[c.id][0], BaseException) \
-            else time.perf_counter() - t0
+        if dt is None:
+            dt = time.perf_counter() - t0
         paper_latex = ctx.paper_latex(c.label) if c.label else None
         results[c.id] = Result(c, out, out.verdict, dt, paper_latex)
         if progress:

@@ -134,7 +134,7 @@ def solve_linear(expr, var):
     return sp.cancel(-e.subs(var, 0) / a)
 
 
-def positive_roots(expr, w=S.omega, assumptions=()):
+def positive_roots(expr, w=S.omega):
     """All positive solutions of ``expr(w) = 0`` for a rational function with parameters.
 
     The numerator is factored; factors that cannot vanish for ``w > 0`` under the symbols'

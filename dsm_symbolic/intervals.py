@@ -47,7 +47,7 @@ def enclose(e, prec=128):
     old = flint.ctx.prec
     flint.ctx.prec = prec
     try:
-        b = to_arb(sp.sympify(e))
+        b = to_arb(sp.sympify(e, strict=True))  # strict: never parses a string
         lo, hi = b.lower(), b.upper()
         return _arb_to_fraction(lo), _arb_to_fraction(hi)
     finally:

@@ -1,13 +1,12 @@
 """Section V, the example: parameters, Table I, and the example's prose claims."""
 
-from fractions import Fraction
-
 import sympy as sp
 
 from dsm_symbolic import hb
 from dsm_symbolic import symbols as S
 from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from dsm_symbolic.decide import equal, holds, rounds_to
+from dsm_symbolic.latex import read_rational
 from dsm_symbolic.routh import is_hurwitz_exact
 
 from . import REGISTRY as R
@@ -145,7 +144,7 @@ def hb_value(ctx, scenario, column):
         return _sigma_S(ctx).subs(pt)
     f0 = ctx.paper.chain("example:f").parts[-1]
     expr = _sigma_D_lim(ctx) if column == "sigma-hb" else _x_D_lim(ctx)[0]
-    return sp.nsimplify(expr.subs(pt).subs(ft, f0 * tau0)) if False else expr.subs(pt).subs(ft, f0 * tau0)
+    return expr.subs(pt).subs(ft, f0 * tau0)
 
 
 def _hb_cell_claim(scenario, column):
@@ -161,7 +160,7 @@ def _hb_cell_claim(scenario, column):
         printed = _cell(ctx, scenario, column)
         value = hb_value(ctx, scenario, column)
         verdict, cert = rounds_to(value, printed)
-        return Outcome(verdict, "arb enclosure vs printed digits", sp.Rational(printed), value,
+        return Outcome(verdict, "arb enclosure vs printed digits", read_rational(printed), value,
                        why=f"printed {printed}, formula {sp.N(value, 8)}", certificate=cert)
 
 

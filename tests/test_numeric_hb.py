@@ -5,6 +5,7 @@ import math
 import mpmath as mp
 import numpy as np
 import pytest
+from _loops import companion as _companion
 
 from dsm_symbolic.errors import NumericError
 from dsm_symbolic.numeric import (
@@ -13,18 +14,6 @@ from dsm_symbolic.numeric import (
 )
 
 
-def _companion(den, num=(1.0,), sign=-1.0):
-    """Controllable canonical form of num(s)/den(s), den monic given by a0..a_{n-1} (ascending);
-    sign=-1 puts the relay in negative feedback (u_plant = -sign(sigma))."""
-    n = len(den)
-    A = np.zeros((n, n))
-    A[:-1, 1:] = np.eye(n - 1)
-    A[-1, :] = -np.asarray(den, dtype=float)
-    B = np.zeros((n, 1))
-    B[-1, 0] = sign
-    C = np.zeros((1, n))
-    C[0, :len(num)] = num
-    return A, B, C
 
 
 @pytest.mark.parametrize("tau,K", [(0.01, 1.0), (0.1, 1.0), (0.05, 2.5), (1.0, 0.3)])

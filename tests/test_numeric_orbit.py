@@ -5,22 +5,13 @@ import math
 import mpmath as mp
 import numpy as np
 import pytest
+from _loops import companion as _companion
 from scipy.integrate import solve_ivp
 
 from dsm_symbolic.errors import NumericError
 from dsm_symbolic.numeric import NoPeriodicOrbit, limit_cycle, paper_initial_state, paper_loop, simulate, switching_function
 
 
-def _companion(den, num=(1.0,), sign=-1.0):
-    n = len(den)
-    A = np.zeros((n, n))
-    A[:-1, 1:] = np.eye(n - 1)
-    A[-1, :] = -np.asarray(den, dtype=float)
-    B = np.zeros((n, 1))
-    B[-1, 0] = sign
-    C = np.zeros((1, n))
-    C[0, :len(num)] = num
-    return A, B, C
 
 
 def _modal_orbit(poles, residues):

@@ -111,7 +111,7 @@ def factor_parts(e):
 
 
 def _value(e, point):
-    v = sp.sympify(e).xreplace(point)
+    v = sp.sympify(e, strict=True).xreplace(point)
     try:
         return complex(sp.N(v, 40))
     except (TypeError, ValueError):
@@ -254,7 +254,7 @@ def find_sample(symbols, conditions, defs=(), tries=600):
             break
         point = dict(zip(free, combo))
         for d, e in defs:
-            point[d] = sp.sympify(e).xreplace(point)
+            point[d] = sp.sympify(e, strict=True).xreplace(point)
         if all(_holds(c, point) for c in conditions):
             return point
     return None
@@ -476,7 +476,7 @@ def _exact_solution(eqs, unknowns, guess):
     if not sol:
         return None
     (vec,) = list(sol)
-    free = set().union(*[sp.sympify(v).free_symbols for v in vec]) & set(unknowns)
+    free = set().union(*[sp.sympify(v, strict=True).free_symbols for v in vec]) & set(unknowns)
     pick = {u: guess[u] for u in free}
-    out = {u: sp.nsimplify(sp.sympify(v).xreplace(pick)) for u, v in zip(unknowns, vec)}
+    out = {u: sp.nsimplify(sp.sympify(v, strict=True).xreplace(pick)) for u, v in zip(unknowns, vec)}
     return out

@@ -168,7 +168,7 @@ class ItemWriter:
     # -- working forms -------------------------------------------------------------------------
     def W(self, e):
         """Abstracted expression with the definitions substituted (mirrors Coq after subst)."""
-        a = self.abst(sp.sympify(e))
+        a = self.abst(sp.sympify(e, strict=True))
         for _ in range(len(self.defs) + 1):
             rep = {x: self.abst(v) for x, v in self.defs if x in a.free_symbols}
             if not rep:
@@ -819,13 +819,13 @@ class CounterexampleWriter:
         if missing:
             raise NotExportable(f"counterexample gives no value for {missing[0]}")
         for s, v in cex.values.items():
-            v = sp.sympify(v)
+            v = sp.sympify(v, strict=True)
             if not v.is_Rational:
                 raise NotExportable(f"counterexample value {s} = {v} is not an exact rational")
         self.vars = order
         self.names = coq_names(order)
         self.P = CoqPrinter(self.names)
-        self.PV = self.P.with_subs({s: sp.sympify(cex.values[s]) for s in order})
+        self.PV = self.P.with_subs({s: _value(cex.values[s]) for s in order})
         hyps = []
         for v in order:
             hyps.extend(_assumption_hyps(v))
@@ -840,7 +840,7 @@ class CounterexampleWriter:
         if premise is not None:
             given.append(self.PV.boolean(premise))
         given_txt = " /\\ ".join(f"({g})" for g in given) if given else "True"
-        vals = ", ".join(f"{s} = {sp.sympify(cex.values[s])}" for s in self.vars)
+        vals = ", ".join(f"{s} = {_value(cex.values[s])}" for s in self.vars)
         cex_name, ref_name = f"{name}_cex", f"{name}_refuted"
         lines = [f"(* dsm-symbolic: Coq export of the counterexample to claim {cex.id} *)"]
         if cex.note:
@@ -858,7 +858,7 @@ class CounterexampleWriter:
         binders = ("forall " + " ".join(self.names[v] for v in self.vars) + " : R, ") if self.vars else ""
         hyp_txt = " -> ".join(f"({self.P.boolean(h)})" for h in self.hyps)
         claim = binders + (hyp_txt + " -> " if hyp_txt else "") + f"({self.P.boolean(st)})"
-        args = " ".join(self.PV.expr(sp.sympify(cex.values[s])) for s in self.vars)
+        args = " ".join(self.PV.expr(_value(cex.values[s])) for s in self.vars)
         lines.append(f"(* so the claim {cex.id} is false *)")
         lines.append(f"Lemma {ref_name} : ~ ({claim}).")
         lines.append("Proof.")
@@ -877,3 +877,14 @@ def item_text(item, name):
     if isinstance(item, CoqItem):
         return ItemWriter(item, name).text()
     raise NotExportable(f"cannot export a {type(item).__name__}")
+
+
+def _value(v):
+    """A counterexample value as an exact SymPy number: strings only as decimal/fraction
+    literals (read by ``fractions.Fraction``), never parsed as Python."""
+    if isinstance(v, str):
+        from fractions import Fraction
+
+        f = Fraction(v)
+        return sp.Rational(f.numerator, f.denominator)
+    return sp.sympify(v, strict=True)

@@ -69,7 +69,7 @@ def _resolvent_statement(A, B, C, G, var=s):
 
 def _re_im_statement(X, Y, num, den, var, omega):
     """``X + iY = num(i omega)/den(i omega)`` as two real identities (see module doc)."""
-    n = sp.expand(sp.sympify(num).subs(var, sp.I * omega))
+    n = sp.expand(sp.sympify(num, strict=True).subs(var, sp.I * omega))
     d = sp.expand(den.subs(var, sp.I * omega))
     Nr, Ni = n.as_real_imag()
     Dr, Di = d.as_real_imag()

@@ -137,7 +137,7 @@ class CoqPrinter:
 
     # -- expressions -------------------------------------------------------------------------
     def expr(self, e) -> str:
-        e = sp.sympify(e) if isinstance(e, (int,)) else e
+        e = sp.Integer(e) if isinstance(e, int) and not isinstance(e, bool) else e
         if isinstance(e, bool) or isinstance(e, (BooleanTrue, BooleanFalse)):
             raise NotExportable(f"boolean {e} where a real expression was expected")
         if isinstance(e, sp.Float):

@@ -370,7 +370,7 @@ def _same(a, b):
         return True, "operands equal"
     # expressions
     try:
-        a = sp.sympify(a) if isinstance(a, (int, float)) else a
+        a = sp.sympify(a, strict=True) if isinstance(a, (int, float)) else a
         if not isinstance(a, sp.Expr) or not isinstance(b, sp.Expr):
             return (a == b), "structural"
     except Exception:  # noqa: BLE001
