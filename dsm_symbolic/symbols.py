@@ -37,12 +37,3 @@ u_HB = sp.Symbol("u_HB", real=True)
 #: states
 x, z = sp.symbols("x z", real=True)
 xi1, xi2 = sp.symbols("xi1 xi2", real=True)
-
-#: the paper's example
-PAPER_EXAMPLE = {
-    "K": sp.Integer(1),
-    "f": sp.Integer(-40),
-    "h": sp.Integer(-1),
-    "l": sp.Integer(1),
-    "taus": (sp.Rational(1, 100), sp.Rational(1, 10)),
-}

@@ -13,15 +13,28 @@ from . import REGISTRY as R
 from .section4 import _cubic, _sigma_D_lim, _sigma_S, _x_D_lim
 
 ft = S.ftilde
-EX = S.PAPER_EXAMPLE
 TABLE = "tab:compare_magnitudes"
-SCENARIOS = {  # scenario id -> (manifold, tau, row index in Table I)
-    "ssm-0.01": ("static", sp.Rational(1, 100), 0),
-    "ssm-0.1": ("static", sp.Rational(1, 10), 1),
-    "dsm-0.01": ("dynamic", sp.Rational(1, 100), 2),
-    "dsm-0.1": ("dynamic", sp.Rational(1, 10), 3),
+SCENARIOS = {  # scenario id -> (manifold, index of tau in the printed set (ascending), row in Table I)
+    "ssm-0.01": ("static", 0, 0),
+    "ssm-0.1": ("static", 1, 1),
+    "dsm-0.01": ("dynamic", 0, 2),
+    "dsm-0.1": ("dynamic", 1, 3),
 }
 COLUMNS = {"sigma-hb": 1, "sigma-sim": 2, "x-hb": 3, "x-sim": 4}
+
+
+def example(ctx):
+    """The example's parameters as printed (Section V), read from the paper's LaTeX:
+    ``tau in {0.01, 0.1}``, ``K = 1``, ``h = -1``, ``l = 1``, ``f = -40``."""
+    def read():
+        taus = ctx.paper.chain("example:tau").parts[-1]
+        if not isinstance(taus, sp.FiniteSet) or len(taus) != 2:
+            raise ValueError(f"example:tau: expected two values, got {taus}")
+        sel = {str(ch.parts[0]): ch.parts[-1] for ch in ctx.paper.display("example:selection").row_chains()}
+        return {"taus": tuple(sorted(taus)), "K": ctx.paper.chain("example:K").parts[-1],
+                "h": sel["h"], "l": sel["l"], "f": ctx.paper.chain("example:f").parts[-1]}
+
+    return ctx.memo("example", read)
 
 
 def _example_values(ctx):
@@ -46,7 +59,7 @@ def g_readings(ctx):
          expected=VERIFIED, reason="the example's parameters as printed satisfy f < 0 and l != 0")
 def _(ctx):
     f0 = ctx.paper.chain("example:f").parts[-1]
-    return holds(sp.And(sp.Lt(f0, 0), sp.Ne(EX["l"], 0)))
+    return holds(sp.And(sp.Lt(f0, 0), sp.Ne(example(ctx)["l"], 0)))
 
 
 @R.claim("example:g", section="V", where="Sec. V", label="example:g",
@@ -99,7 +112,8 @@ def _chain_holds(ch, f0):
 def _(ctx):
     ch = ctx.paper.chain("example:z0")
     z0, x0 = sp.symbols("z0 x0", real=True)  # the reader's names for z_0, x_0
-    sigma0 = ctx.dynamic.sigma.subs({S.z: z0, S.x: x0, S.h: EX["h"], S.l: EX["l"]})
+    ex = example(ctx)
+    sigma0 = ctx.dynamic.sigma.subs({S.z: z0, S.x: x0, S.h: ex["h"], S.l: ex["l"]})
     sol = [hb.solve_linear(sigma0, z0)]
     by_name = {s.name: s for s in (z0, x0)}
     paper = [p.xreplace({s: by_name.get(s.name, s) for s in p.free_symbols}) for p in ch.parts]
@@ -115,9 +129,10 @@ def _(ctx):
     f0 = ctx.paper.chain("example:f").parts[-1]
     rows = {}
     for name, g0 in g_readings(ctx).items():
-        for tau0 in EX["taus"]:
-            pt = {S.f: f0, S.g: g0, S.h: EX["h"], S.l: EX["l"], S.tau: tau0}
-            c16 = bool(f0 - g0 * EX["h"] / EX["l"] < 0)
+        ex = example(ctx)
+        for tau0 in ex["taus"]:
+            pt = {S.f: f0, S.g: g0, S.h: ex["h"], S.l: ex["l"], S.tau: tau0}
+            c16 = bool(f0 - g0 * ex["h"] / ex["l"] < 0)
             hur = is_hurwitz_exact(sp.expand(_cubic(ctx).subs(pt)), S.s)
             rows[f"{name}, tau={tau0}"] = {"f<0": bool(f0 < 0), "(16)": c16, "hurwitz": hur}
     ok = all(all(v.values()) for v in rows.values())
@@ -138,8 +153,10 @@ def _cell(ctx, scenario, column):
 
 def hb_value(ctx, scenario, column):
     """The formula value behind an HB cell: eq. (12)/(23) for the SSM, the limits (22)/(27) for the DSM."""
-    manifold, tau0, _ = SCENARIOS[scenario]
-    pt = {S.K: EX["K"], S.tau: tau0}
+    manifold, k, _ = SCENARIOS[scenario]
+    ex = example(ctx)
+    tau0 = ex["taus"][k]
+    pt = {S.K: ex["K"], S.tau: tau0}
     if manifold == "static":
         return _sigma_S(ctx).subs(pt)
     f0 = ctx.paper.chain("example:f").parts[-1]
@@ -242,7 +259,7 @@ def _(ctx):
 
 def _sigma_D_of_tau(ctx):
     f0 = ctx.paper.chain("example:f").parts[-1]
-    return _sigma_D_lim(ctx).subs({S.K: EX["K"]}).subs(ft, f0 * S.tau), f0
+    return _sigma_D_lim(ctx).subs({S.K: example(ctx)["K"]}).subs(ft, f0 * S.tau), f0
 
 
 @R.claim("example:dsm-amplitude-lower-for-larger-tau", section="V", where="Sec. V, HB analysis", kind="prose",
@@ -270,7 +287,7 @@ def _(ctx):
          depends_on=("eq:DSM_magnitude_sigma",))
 def _(ctx):
     s_tau, _ = _sigma_D_of_tau(ctx)
-    lo_tau, hi_tau = EX["taus"]
+    lo_tau, hi_tau = example(ctx)["taus"]
     a, b = s_tau.subs(S.tau, hi_tau), s_tau.subs(S.tau, lo_tau)
     out = holds(sp.Lt(a, b))
     out.derived = sp.Lt(a, b)
