@@ -108,7 +108,10 @@ def test_univariate_claims_built_from_known_factors_get_their_known_truth(claim)
     assert verdicts == {"exact": expected, "interval": expected}, (stmt, dom, res.reason)
     assert res.verdict == expected
     if not truth:
-        t = Fraction(res.counterexample["x"])
+        # a constant statement (no roots, no quadratic factor) is false at every x: its
+        # counterexample need not name x, and then any x shows it
+        assert "x" in res.counterexample or not stmt.free_symbols, res.counterexample
+        t = Fraction(res.counterexample.get("x", "0"))
         assert not _holds(op, _value_1d(roots, mults, quad, c, t))
 
 
