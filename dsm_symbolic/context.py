@@ -15,6 +15,7 @@ from . import hb
 from . import symbols as S
 from .errors import LabelNotFound, ParseError
 from .models import paper_dynamic_loop, paper_static_loop
+from .ratfunc import cancel, factor
 
 #: the paper's displays, shipped with the project
 PAPER_DIR = Path(__file__).resolve().parent.parent / "paper"
@@ -206,11 +207,11 @@ class Context:
         """
         ft, al, w = S.ftilde, S.alpha, S.omegatilde
         W = sp.Symbol("W", positive=True)
-        Ga = sp.cancel(self.G_D_scaled.subs(S.gtilde, -al * ft))
-        Gxa = sp.cancel(self.G_Dx_scaled.subs(S.gtilde, -al * ft))
+        Ga = cancel(self.G_D_scaled.subs(S.gtilde, -al * ft))
+        Gxa = cancel(self.G_Dx_scaled.subs(S.gtilde, -al * ft))
         re, im = hb.frequency_response(Ga, S.stilde, w)
         m2x = hb.magnitude_squared(Gxa, S.stilde, w)
-        num_im = sp.fraction(sp.factor(im))[0]
+        num_im = sp.fraction(factor(im))[0]
         _, factors = sp.factor_list(num_im, w)
         quartic = [fa for fa, _ in factors if sp.degree(fa, w) == 4]
         if len(quartic) != 1:
@@ -220,7 +221,7 @@ class Context:
             raise ValueError("Im numerator is not even in w~")
         P = sp.Poly(sp.expand(quartic[0]).subs(w**2, W), W)
         a2, a1, a0 = P.all_coeffs()
-        disc = sp.factor(a1**2 - 4 * a2 * a0)
-        roots = [sp.cancel((-a1 + sgn * sp.sqrt(disc)) / (2 * a2)) for sgn in (1, -1)]
+        disc = factor(a1**2 - 4 * a2 * a0)
+        roots = [cancel((-a1 + sgn * sp.sqrt(disc)) / (2 * a2)) for sgn in (1, -1)]
         return {"G": Ga, "G_x": Gxa, "re": re, "im": im, "mag2_x": m2x, "P": P.as_expr(), "W": W,
                 "roots": roots, "disc": disc, "lead": a2}

@@ -19,6 +19,7 @@ from fractions import Fraction
 import sympy as sp
 
 from .claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
+from .ratfunc import cancel, factor
 
 
 def _has_radicals(e):
@@ -77,7 +78,7 @@ def find_difference_point(a, b, assumptions=(), symbols=None, tries=400):
 def _differs(d):
     """Is the real constant ``d`` certainly nonzero?  Rationals exactly; radicals by an arb
     enclosure that excludes 0 (rigorous); anything else is not claimed."""
-    d = sp.cancel(d) if not _has_radicals(d) else d
+    d = cancel(d) if not _has_radicals(d) else d
     if d.is_Rational:
         return d != 0
     try:
@@ -117,14 +118,14 @@ def equal(paper, derived, assumptions=(), *, correction=None, why=""):
 
 
 def _equal_core(paper, derived, assumptions, why):
-    diff = sp.cancel(sp.together(paper - derived))
+    diff = cancel(paper - derived)
     if not _has_radicals(diff):
         if diff == 0:
             return Outcome(VERIFIED, "exact: cancel(paper - derived) = 0", paper, derived,
                            tuple(assumptions), why=why or "identical rational functions")
         point = find_difference_point(paper, derived, assumptions)
         return Outcome(REFUTED, "exact: cancel(paper - derived) != 0", paper, derived,
-                       tuple(assumptions), counterexample=point, differing_term=sp.factor(diff),
+                       tuple(assumptions), counterexample=point, differing_term=factor(diff),
                        why=why or "the printed expression differs from the derived one")
     if diff.has(sp.sign):
         opaque = _equal_with_opaque_sign(paper, derived, diff, assumptions, why)
@@ -138,7 +139,7 @@ def _equal_core(paper, derived, assumptions, why):
     if res.verdict is VERIFIED:
         res.why = why or res.why
     elif res.verdict is REFUTED:
-        res.differing_term = sp.factor(diff)
+        res.differing_term = factor(diff)
     return res
 
 
@@ -148,7 +149,7 @@ def _equal_with_opaque_sign(paper, derived, diff, assumptions, why):
     identical; otherwise an exact point where they differ (``sign`` evaluated exactly) refutes.
     Returns None if neither is shown (no point found, or radicals remain)."""
     reps = {a: sp.Dummy("sgn") for a in diff.atoms(sp.sign)}
-    d = sp.cancel(sp.together(diff.xreplace(reps)))
+    d = cancel(diff.xreplace(reps))
     if _has_radicals(d):
         return None
     if d == 0:
@@ -158,7 +159,7 @@ def _equal_with_opaque_sign(paper, derived, diff, assumptions, why):
     if point is None:
         return None
     return Outcome(REFUTED, "exact: differ at a rational point (sign evaluated exactly)", paper, derived,
-                   tuple(assumptions), counterexample=point, differing_term=sp.factor(diff),
+                   tuple(assumptions), counterexample=point, differing_term=factor(diff),
                    why=why or "the printed expression differs from the derived one")
 
 
@@ -226,14 +227,14 @@ def _equal_by_squares(a, b, assumptions, why):
     a_y, b_y = a.xreplace(reps), b.xreplace(reps)
     if a_y.atoms(sp.Abs) or b_y.atoms(sp.Abs):
         return None
-    num, _ = sp.fraction(sp.cancel(sp.together(sp.expand(a_y**2 - b_y**2))))
+    num, _ = sp.fraction(cancel(sp.expand(a_y**2 - b_y**2)))
     num = sp.expand(num)
     for y, r in rel.items():
         if not num.has(y):
             continue
         P = sp.Poly(num, y)
         num = sp.expand(sum(c * r ** (k // 2) * y ** (k % 2) for (k,), c in P.terms()))
-    if sp.cancel(sp.together(num)) != 0:
+    if cancel(num) != 0:
         return None
     if _nonnegative_by_construction(a) and _nonnegative_by_construction(b):
         return Outcome(VERIFIED, "exact: a^2 - b^2 = 0 modulo y^2 = radicand; both sides products of "

@@ -30,8 +30,10 @@ from functools import cached_property
 
 import sympy as sp
 
+from . import ratfunc
 from . import symbols as S
 from .errors import ModelError
+from .ratfunc import cancel
 
 
 def _matrix(name, value, shape=None):
@@ -85,9 +87,20 @@ class StateSpace:
 
 
 def resolvent_tf(A, B, C, s=S.s):
-    """Transfer function ``C (sI - A)^{-1} B`` of a SISO triple, cancelled."""
+    """Transfer function ``C (sI - A)^{-1} B`` of a SISO triple, cancelled.
+
+    ``(sI - A) W = B`` is solved by LU in the field of rational functions over Q of the
+    entries' symbols (exact; every element kept as a coprime numerator/denominator pair), and
+    ``C W`` is formed there.  Entries that are not rational functions of their symbols
+    (radicals, functions) fall back to Cramer's rule with Berkowitz determinants.
+    """
     n = A.rows
     M = s * sp.eye(n) - A
+    got = ratfunc.matrices_in_field([M, B, C])
+    if got is not None:
+        (DM, DB, DC), K = got
+        r = (DC * DM.lu_solve(DB)).to_list()[0][0]
+        return ratfunc.to_expr(r)
     # Cramer: (sI - A)^{-1} B = adj(sI - A) B / det(sI - A).  The Berkowitz determinant and the
     # column-replacement numerators stay polynomial, so no intermediate fractions appear.
     den = sp.expand(M.det(method="berkowitz"))
@@ -98,7 +111,7 @@ def resolvent_tf(A, B, C, s=S.s):
         Mj = M.copy()
         Mj[:, j] = B[:, 0]
         num += C[0, j] * Mj.det(method="berkowitz")
-    return sp.cancel(sp.together(num / den))
+    return cancel(num / den)
 
 
 # --------------------------------------------------------------------------- parts
@@ -324,7 +337,7 @@ def compose(plant_block, actuator, manifold, reaching_law):
     drift = sp.expand(sigma_dot.subs(u, 0))
     law = sp.expand((-reaching_law.K * sgn - drift) / SG)
     check = sp.expand(sigma_dot.subs(u, law) + reaching_law.K * sgn)
-    if sp.cancel(check) != 0:
+    if cancel(check) != 0:
         raise ModelError("the reaching law cannot be solved for the control input")
     u_eq = law.subs(sgn, 0)
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import symbols as S
+from .ratfunc import cancel
 
 #: the plane of Remark 2 as the issue states it
 DOMAIN = {S.ftilde: (sp.Integer(-50), sp.Integer(0)), S.alpha: (sp.Integer(0), sp.Integer(1))}
@@ -24,8 +25,8 @@ def predicates(ctx):
     W = d["W"]
     Wp = d["roots"][0]
     ft, al = S.ftilde, S.alpha
-    re_W = sp.cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
-    m2_W = sp.cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
+    re_W = cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
+    m2_W = cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
     # sigma_hat_D / sigma_hat_S = (4 Re G/pi) / (2 K tau/pi) = 2 Re G/(K tau)
     sigma_ratio = (2 * re_W).subs(W, Wp)
     # (x_hat_D / x_hat_S)^2 = (4/pi)^2 |G_x|^2 / (2 K tau/pi)^2 = 4 |G_x|^2/(K tau)^2

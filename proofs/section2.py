@@ -10,6 +10,7 @@ from dsm_symbolic import symbols as S
 from dsm_symbolic.claims import VERIFIED
 from dsm_symbolic.decide import equal
 from dsm_symbolic.models import ReachingLaw, integrator_plant, second_order_actuator
+from dsm_symbolic.ratfunc import factor
 
 from . import REGISTRY as R
 
@@ -49,7 +50,7 @@ def _(ctx):
     paper = sp.Matrix(_rhs(ctx, "eq:actuator_SOL"))
     paper = paper.xreplace({s: ua for s in paper.free_symbols if s.name.startswith("u_")})
     out = equal(paper, derived)
-    tf = sp.factor(act.transfer_function())
+    tf = factor(act.transfer_function())
     out.extra["transfer_function"] = str(tf)
     if out.verdict is VERIFIED:
         out.why = f"row by row identical; actuator transfer function {tf}"

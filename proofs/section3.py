@@ -7,6 +7,7 @@ from dsm_symbolic import symbols as S
 from dsm_symbolic.claims import ERRATUM, VERIFIED, Outcome, REFUTED
 from dsm_symbolic.decide import equal, holds
 from dsm_symbolic.models import integrator_plant, second_order_actuator
+from dsm_symbolic.ratfunc import cancel
 
 from . import REGISTRY as R
 from ._latex import latex
@@ -46,7 +47,7 @@ def _(ctx):
          expected=VERIFIED, reason="u_eq = 0 and (A_S, B_S) = (A_open, -K B_open) exactly")
 def _(ctx):
     L = ctx.static
-    if sp.cancel(L.equivalent_control) != 0:
+    if cancel(L.equivalent_control) != 0:
         return Outcome(REFUTED, "exact", None, L.equivalent_control,
                        why=f"u_eq = {L.equivalent_control} != 0")
     p, a = integrator_plant(), second_order_actuator()
@@ -94,7 +95,7 @@ def _(ctx):
          expected=VERIFIED,
          reason="sigma = G(iw) N(a) sigma; at w_p Re G_S = K tau/2 > 0, so a = 4 Re G/pi > 0")
 def _(ctx):
-    re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
+    re_wp = cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     a_pos = hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
     a_neg = hb.hb_amplitude(re_wp, "negative", ctx.N_relay)
     out = holds(sp.And(a_pos > 0, a_neg < 0), POS)
@@ -114,7 +115,7 @@ def _(ctx):
          depends_on=("eq:SMC_SOL_transfer_function", "eq:DF_sign"))
 def _(ctx):
     ch = ctx.paper.chain("eq:HB_intersection")
-    re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
+    re_wp = cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     printed = _convention(ch.parts[0])
     a = hb.hb_amplitude(re_wp, printed, ctx.N_relay)
     out = holds(a > 0, POS)
@@ -146,7 +147,7 @@ def _convention(lhs):
     Ns = [a for a in lhs.atoms(sp.Function) if a.func.__name__ == "N"]
     if not Ns:
         raise ValueError(f"left side {lhs} has no N(...)")
-    c = sp.cancel(lhs * Ns[0])
+    c = cancel(lhs * Ns[0])
     if c == -1:
         return "negative"
     if c == 1:
@@ -194,7 +195,7 @@ def _(ctx):
          depends_on=("ssm:real", "eq:SMC_periodic_frequency"))
 def _(ctx):
     return equal(_rhs(ctx, "eq:SMC_transfer_function_real_wp"),
-                 sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0])))
+                 cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0])))
 
 
 @R.claim("eq:SMC_Amp_sigma", section="III", where="eq. (12)", label="eq:SMC_Amp_sigma",
@@ -204,6 +205,6 @@ def _(ctx):
                 "(the |.| absorbs the sign of the printed convention)",
          depends_on=("eq:SMC_transfer_function_real_wp", "eq:DF_sign", "hb:convention"))
 def _(ctx):
-    re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
+    re_wp = cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     a = hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
     return equal(_rhs(ctx, "eq:SMC_Amp_sigma"), a, POS)

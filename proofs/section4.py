@@ -6,6 +6,7 @@ from dsm_symbolic import hb
 from dsm_symbolic import symbols as S
 from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from dsm_symbolic.decide import equal, holds
+from dsm_symbolic.ratfunc import cancel, factor
 from dsm_symbolic.routh import hurwitz_conditions
 
 from ._latex import latex
@@ -124,7 +125,7 @@ def _(ctx):
         return Outcome(REFUTED, "parse", paper.parts, None, why=f"not of the form X < 0: {paper.relations}")
     L = ctx.dynamic
     x_on = hb.solve_linear(L.sigma, S.x)
-    coeff = sp.cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
+    coeff = cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
     # z' = a z is asymptotically stable iff a < 0; the printed X < 0 is that iff X == a.
     out = equal(paper.parts[0], coeff)
     out.derived = coeff < 0
@@ -166,7 +167,7 @@ def _cubic(ctx):
 
 
 def _cubic_uncached(ctx):
-    num, den = sp.fraction(sp.factor(ctx.G_D))
+    num, den = sp.fraction(factor(ctx.G_D))
     den = sp.expand(den)
     q, r = sp.div(den, S.s, S.s)
     if r != 0:
@@ -207,7 +208,7 @@ def _scaled_cubic_conditions_uncached(ctx):
     cubic depends on (g, h, l) only through q~ = g~ h / l.
     """
     cub = _cubic(ctx)
-    scaled = sp.expand(sp.cancel(cub.subs(S.s, S.stilde / S.tau) / (S.l * S.tau**2) * S.tau**3))
+    scaled = sp.expand(cancel(cub.subs(S.s, S.stilde / S.tau) / (S.l * S.tau**2) * S.tau**3))
     scaled = sp.expand(scaled.subs({S.f: ft / S.tau, S.g: qt * S.l / (S.h * S.tau)}))
     if scaled.free_symbols - {S.stilde, ft, qt}:
         raise ValueError(f"scaled cubic still depends on {scaled.free_symbols - {S.stilde, ft, qt}}")
@@ -311,7 +312,7 @@ def _(ctx):
 def _(ctx):
     L = ctx.dynamic
     x_on = hb.solve_linear(L.sigma, S.x)
-    coeff = sp.cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
+    coeff = cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
     c16 = sp.expand((coeff.subs(HL) * S.tau).subs({S.f: ft / S.tau, S.g: gt / S.tau})) < 0
     bound = _rhs_relation(ctx, "thm1:g-bound")
     out = holds(sp.Implies(c16, bound), FNEG)
@@ -409,10 +410,10 @@ def _(ctx):
     if general.verdict is not VERIFIED:
         general.why = "first printed form: " + general.why
         return general
-    at = sp.cancel(re.subs(S.omegatilde, wp))
+    at = cancel(re.subs(S.omegatilde, wp))
     final = equal(forms[-1], at, FNEG)
     final.why = "both printed forms equal the derived real part (general w~, and at w~_p,D)"
-    final.extra["re_at_wp"] = str(sp.factor(at))
+    final.extra["re_at_wp"] = str(factor(at))
     return final
 
 
@@ -421,7 +422,7 @@ def _sigma_D_lim(ctx):
 
 
 def _sigma_D_lim_uncached(ctx):
-    re_wp = sp.cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
+    re_wp = cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
 
 
@@ -430,7 +431,7 @@ def _sigma_S(ctx):
 
 
 def _sigma_S_uncached(ctx):
-    re_wp = sp.cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
+    re_wp = cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
 
 
@@ -538,11 +539,11 @@ def _finite_alpha_at(ctx, f0, a0):
 def _ratio_polys(d):
     """Re G/(K tau) and |G_x|^2/(K tau)^2 at w~^2 = W, as (numerator, denominator) polynomials."""
     W = d["W"]
-    n1, d1 = (_even_in_w(e, W) for e in sp.fraction(sp.cancel(d["re"])))
-    n2, d2 = (_even_in_w(e, W) for e in sp.fraction(sp.cancel(d["mag2_x"])))
+    n1, d1 = (_even_in_w(e, W) for e in sp.fraction(cancel(d["re"])))
+    n2, d2 = (_even_in_w(e, W) for e in sp.fraction(cancel(d["mag2_x"])))
     # K tau (resp. (K tau)^2) divides out exactly; cancel checks it
-    n1, d1 = sp.fraction(sp.cancel(n1 / (d1 * S.K * S.tau)))
-    n2, d2 = sp.fraction(sp.cancel(n2 / (d2 * (S.K * S.tau) ** 2)))
+    n1, d1 = sp.fraction(cancel(n1 / (d1 * S.K * S.tau)))
+    n2, d2 = sp.fraction(cancel(n2 / (d2 * (S.K * S.tau) ** 2)))
     return sp.expand(n1), sp.expand(d1), sp.expand(n2), sp.expand(d2)
 
 
@@ -605,7 +606,7 @@ def _(ctx):
     out = holds(sp.And(sp.Gt(lead, 0), sp.Lt(const, 0)), (ft < 0, al > 0, al < 1))
     out.derived = sp.Eq(d["P"], 0)
     out.extra = {"P(W)": str(d["P"]), "positive_root": str(d["roots"][0])}
-    out.why = f"P(W) = {d['P']}: monic, P(0) = {sp.factor(const)} < 0, so one root of each sign"
+    out.why = f"P(W) = {d['P']}: monic, P(0) = {factor(const)} < 0, so one root of each sign"
     return out
 
 
@@ -618,12 +619,12 @@ def boundary_curves(ctx):
     """
     d = ctx.finite_alpha
     W = d["W"]
-    re_W = sp.cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
-    m2_W = sp.cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
-    n1, d1 = sp.fraction(sp.cancel(2 * re_W - 1))
-    n2, d2 = sp.fraction(sp.cancel(4 * m2_W - 1))
-    Bs = sp.factor(sp.resultant(d["P"], n1, W))
-    Bx = sp.factor(sp.resultant(d["P"], n2, W))
+    re_W = cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
+    m2_W = cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
+    n1, d1 = sp.fraction(cancel(2 * re_W - 1))
+    n2, d2 = sp.fraction(cancel(4 * m2_W - 1))
+    Bs = factor(sp.resultant(d["P"], n1, W))
+    Bx = factor(sp.resultant(d["P"], n2, W))
     return Bs, Bx
 
 
@@ -688,11 +689,11 @@ def _(ctx):
          expected=VERIFIED, reason="Im G = 0 at w_p and sigma_hat = 4 Re G/pi with Re G > 0",
          depends_on=("eq:DSM_magnitude_sigma",))
 def _(ctx):
-    re_wp = sp.cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
-    im_wp = sp.cancel(ctx.G_D_lim_iw[1].subs(S.omegatilde, ctx.omega_pD[0]))
+    re_wp = cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
+    im_wp = cancel(ctx.G_D_lim_iw[1].subs(S.omegatilde, ctx.omega_pD[0]))
     if im_wp != 0:
         return Outcome(REFUTED, "exact", None, im_wp, why=f"Im G(i w_p) = {im_wp} != 0")
-    u = sp.cancel(_sigma_D_lim(ctx) / re_wp)  # |G| = |Re G| = Re G > 0 here
+    u = cancel(_sigma_D_lim(ctx) / re_wp)  # |G| = |Re G| = Re G > 0 here
     return equal(_rhs(ctx, "eq:magnitude_uHB"), u, POS + FNEG)
 
 
@@ -722,9 +723,9 @@ def _x_D_lim(ctx):
 
 def _x_D_lim_uncached(ctx):
     m2 = hb.magnitude_squared(ctx.G_Dx_lim[0], S.stilde, S.omegatilde)
-    m2_wp = sp.factor(sp.cancel(m2.subs(S.omegatilde, ctx.omega_pD[0])))
-    re_wp = sp.cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
-    u = sp.cancel(_sigma_D_lim(ctx) / re_wp)
+    m2_wp = factor(cancel(m2.subs(S.omegatilde, ctx.omega_pD[0])))
+    re_wp = cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
+    u = cancel(_sigma_D_lim(ctx) / re_wp)
     return u * sp.sqrt(m2_wp), m2_wp
 
 

@@ -7,6 +7,7 @@ from dsm_symbolic import symbols as S
 from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from dsm_symbolic.decide import equal, holds, rounds_to
 from dsm_symbolic.latex import read_rational
+from dsm_symbolic.ratfunc import factor
 from dsm_symbolic.routh import is_hurwitz_exact
 
 from . import REGISTRY as R
@@ -270,7 +271,7 @@ def _sigma_D_of_tau(ctx):
          depends_on=("eq:DSM_magnitude_sigma",))
 def _(ctx):
     s_tau, f0 = _sigma_D_of_tau(ctx)
-    d = sp.factor(sp.diff(s_tau, S.tau))
+    d = factor(sp.diff(s_tau, S.tau))
     out = holds(d < 0, (S.tau > 0,))
     out.derived = d < 0
     where = holds(sp.Equivalent(d < 0, S.tau > -1 / f0), (S.tau > 0,))

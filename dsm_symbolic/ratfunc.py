@@ -1,0 +1,217 @@
+"""Rational functions in the sparse field Q(x1, ..., xn): a fast, exact ``cancel``.
+
+``sympy.cancel`` first runs ``factor_terms``/``together`` on the expression tree, which costs
+most of its time on the transfer functions of this project.  An expression built from symbols
+and rational numbers with ``+``, ``*`` and integer powers is a rational function; here it is
+rebuilt directly in SymPy's sparse rational-function field over ``QQ`` (generators: its
+symbols), whose elements are kept as coprime numerator/denominator pairs.  That is a canonical
+form, so ``is_zero`` decides ``expr == 0`` identically (as rational functions), exactly as
+``cancel(expr) == 0`` does.
+
+Anything else (a radical, ``I``, ``sign``, ``Abs``, a float, a function) is not a rational
+function of its symbols in this sense; then these functions fall back to ``sympy.cancel`` (and
+:func:`is_zero` answers ``None`` for "not a rational function"), so the result is never
+weaker than SymPy's own.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+from sympy.polys.fields import field as _field
+
+
+class _NotRational(Exception):
+    pass
+
+
+def _symbols(expr):
+    """The symbols of ``expr`` if it is a rational function of them over Q, else raise."""
+    out = set()
+    stack = [expr]
+    while stack:
+        e = stack.pop()
+        if e.is_Symbol:
+            out.add(e)
+        elif e.is_Rational:
+            continue
+        elif e.is_Add or e.is_Mul:
+            stack.extend(e.args)
+        elif e.is_Pow and e.exp.is_Integer:
+            stack.append(e.base)
+        else:
+            raise _NotRational(e)
+    return tuple(sorted(out, key=sp.default_sort_key))
+
+
+@lru_cache(maxsize=64)
+def _field_of(gens):
+    K, *_ = _field(gens, sp.QQ)
+    return K
+
+
+def _rebuild(expr, K, mapping):
+    """``expr`` as a pair (numerator, denominator) of polynomials of ``K.ring``, not yet coprime.
+
+    Sums and products are formed without a gcd at each step (equal denominators are added
+    directly); the single gcd is taken by the caller.  Raises ZeroDivisionError for a
+    division by the zero polynomial.
+    """
+    R = K.ring
+    one = R.one
+
+    def rec(e):
+        g = mapping.get(e)
+        if g is not None:
+            return g, one
+        if e.is_Rational:
+            return R(K.domain.convert(e)), one
+        if e.is_Add:
+            num, den = R.zero, one
+            for a in e.args:
+                n, d = rec(a)
+                if d == den:
+                    num += n
+                elif den == one:
+                    num, den = num * d + n, d
+                elif d == one:
+                    num += n * den
+                else:
+                    num, den = num * d + n * den, den * d
+            return num, den
+        if e.is_Mul:
+            num, den = one, one
+            for a in e.args:
+                n, d = rec(a)
+                num *= n
+                if d != one:
+                    den *= d
+            return num, den
+        if e.is_Pow and e.exp.is_Integer:
+            n, d = rec(e.base)
+            k = int(e.exp)
+            if k < 0:
+                if not n:
+                    raise ZeroDivisionError(e)
+                n, d, k = d, n, -k
+            return n**k, d**k
+        raise _NotRational(e)  # pragma: no cover - _symbols has screened the expression
+
+    return rec(expr)
+
+
+def fraction_field_element(expr):
+    """``expr`` as an element of Q(symbols), or None if it is not a rational function of them."""
+    expr = sp.sympify(expr, strict=True)
+    try:
+        gens = _symbols(expr)
+    except _NotRational:
+        return None
+    if not gens:
+        return None if not expr.is_Rational else (expr, None)
+    K = _field_of(gens)
+    mapping = dict(zip(gens, K.ring.gens))
+    try:
+        num, den = _rebuild(expr, K, mapping)
+        if not den:
+            raise ZeroDivisionError(expr)
+    except ZeroDivisionError:
+        raise ZeroDivisionError(f"division by an expression that is identically 0 in {expr}") from None
+    return K.new(num, den), K
+
+
+def cancel(expr):
+    """Numerator over denominator, coprime, expanded (like ``sympy.cancel(together(expr))``)."""
+    expr = sp.sympify(expr, strict=True)
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(cancel)
+    got = fraction_field_element(expr)
+    if got is None:
+        return sp.cancel(sp.together(expr))
+    el, K = got
+    if K is None:
+        return el
+    return to_expr(el)
+
+
+def numer_denom(expr):
+    """``(numerator, denominator)`` of the cancelled form, both expanded polynomials."""
+    got = fraction_field_element(expr)
+    if got is None:
+        return sp.fraction(sp.cancel(sp.together(expr)))
+    el, K = got
+    if K is None:
+        return sp.fraction(el)
+    return el.numer.as_expr(), el.denom.as_expr()
+
+
+def is_zero(expr):
+    """Is ``expr`` identically 0 as a rational function?  None if it is not a rational function
+    of its symbols over Q (radicals, ``I``, functions, floats)."""
+    got = fraction_field_element(expr)
+    if got is None:
+        return None
+    el, K = got
+    if K is None:
+        return el == 0
+    return not el
+
+
+def to_expr(el):
+    """A field element back as a SymPy expression ``numerator/denominator``."""
+    num, den = el.numer.as_expr(), el.denom.as_expr()
+    return num if den == 1 else num / den
+
+
+def matrices_in_field(mats):
+    """SymPy matrices as DomainMatrices over one field Q(symbols of all entries), or None if
+    some entry is not a rational function of its symbols."""
+    from sympy.polys.matrices import DomainMatrix
+
+    gens = set()
+    try:
+        for M in mats:
+            for e in M:
+                gens.update(_symbols(sp.sympify(e, strict=True)))
+    except _NotRational:
+        return None
+    gens = tuple(sorted(gens, key=sp.default_sort_key))
+    if not gens:
+        return None
+    K = _field_of(gens)
+    mapping = dict(zip(gens, K.ring.gens))
+    dom = K.to_domain()
+    out = []
+    for M in mats:
+        rows = []
+        for i in range(M.rows):
+            row = []
+            for j in range(M.cols):
+                num, den = _rebuild(M[i, j], K, mapping)
+                row.append(K.new(num, den))
+            rows.append(row)
+        out.append(DomainMatrix(rows, M.shape, dom))
+    return out, K
+
+
+def _factor_poly(p, gens):
+    if not gens or p.is_Number:
+        return p
+    coeff, facs = sp.Poly(p, *gens, domain=sp.QQ).factor_list()
+    return sp.Mul(coeff.as_expr() if hasattr(coeff, "as_expr") else coeff,
+                  *[f.as_expr() ** k for f, k in facs])
+
+
+def factor(expr):
+    """Irreducible factorisation over Q of a rational function: numerator and denominator
+    factored as polynomials (``Poly.factor_list``), which skips the expression-level
+    preprocessing that makes ``sympy.factor`` slow on large polynomials.  Anything that is not
+    a rational function of its symbols goes to ``sympy.factor``."""
+    expr = sp.sympify(expr, strict=True)
+    try:
+        gens = _symbols(expr)
+    except _NotRational:
+        return sp.factor(expr)
+    num, den = numer_denom(expr)
+    return _factor_poly(num, gens) / _factor_poly(den, gens)
