@@ -20,6 +20,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import symbols as S
+from .ratfunc import cancel
 
 CONVENTIONS = ("positive", "negative")
 
@@ -35,9 +36,22 @@ def _fundamental(pieces, theta):
     """
     a1 = b1 = sp.Integer(0)
     for lo, hi, value in pieces:
-        a1 += sp.integrate(value * sp.cos(theta), (theta, lo, hi))
-        b1 += sp.integrate(value * sp.sin(theta), (theta, lo, hi))
+        value = sp.sympify(value, strict=True)
+        if value.has(theta):
+            a1 += sp.integrate(value * sp.cos(theta), (theta, lo, hi))
+            b1 += sp.integrate(value * sp.sin(theta), (theta, lo, hi))
+        else:  # constant piece: antiderivatives c sin and -c cos (checked by differentiation)
+            a1 += _definite(value * sp.cos(theta), value * sp.sin(theta), theta, lo, hi)
+            b1 += _definite(value * sp.sin(theta), -value * sp.cos(theta), theta, lo, hi)
     return a1 / sp.pi, b1 / sp.pi
+
+
+def _definite(integrand, antiderivative, theta, lo, hi):
+    """``int_lo^hi integrand`` by the fundamental theorem of calculus; the antiderivative is
+    checked (its derivative must equal the integrand identically) before it is used."""
+    if sp.expand(sp.diff(antiderivative, theta) - integrand) != 0:
+        raise ValueError(f"{antiderivative} is not an antiderivative of {integrand}")
+    return antiderivative.subs(theta, hi) - antiderivative.subs(theta, lo)
 
 
 def relay_describing_function(a=S.sigmahat, M=sp.Integer(1)):
@@ -51,7 +65,7 @@ def relay_describing_function(a=S.sigmahat, M=sp.Integer(1)):
     zeros = sorted(sp.solveset(sp.sin(theta), theta, sp.Interval(0, 2 * sp.pi)), key=float)
     pieces = [(lo, hi, M * sp.sign(sp.sin((lo + hi) / 2))) for lo, hi in zip(zeros[:-1], zeros[1:])]
     a1, b1 = _fundamental(pieces, theta)
-    return sp.cancel((b1 + sp.I * a1) / a)
+    return cancel((b1 + sp.I * a1) / a)
 
 
 def hysteresis_relay_describing_function(a=S.sigmahat, M=sp.Integer(1), b=sp.Symbol("b", positive=True)):
@@ -108,21 +122,21 @@ def frequency_response(G, s=S.s, w=S.omega):
 
     With ``G = N/D``: ``G(i w) = N(i w) conj(D(i w)) / |D(i w)|^2``.
     """
-    num, den = sp.fraction(sp.cancel(sp.together(G)))
+    num, den = sp.fraction(cancel(G))
     Nr, Ni = _split_iw(num, s, w)
     Dr, Di = _split_iw(den, s, w)
     mag2 = sp.expand(Dr**2 + Di**2)
-    re = sp.cancel((Nr * Dr + Ni * Di) / mag2)
-    im = sp.cancel((Ni * Dr - Nr * Di) / mag2)
+    re = cancel((Nr * Dr + Ni * Di) / mag2)
+    im = cancel((Ni * Dr - Nr * Di) / mag2)
     return re, im
 
 
 def magnitude_squared(G, s=S.s, w=S.omega):
     """``|G(i w)|^2`` as a rational function of ``w``."""
-    num, den = sp.fraction(sp.cancel(sp.together(G)))
+    num, den = sp.fraction(cancel(G))
     Nr, Ni = _split_iw(num, s, w)
     Dr, Di = _split_iw(den, s, w)
-    return sp.cancel((Nr**2 + Ni**2) / (Dr**2 + Di**2))
+    return cancel((Nr**2 + Ni**2) / (Dr**2 + Di**2))
 
 
 def solve_linear(expr, var):
@@ -131,7 +145,7 @@ def solve_linear(expr, var):
     a = sp.diff(e, var)
     if a.has(var) or a == 0:
         raise ValueError(f"{expr} is not affine in {var} with a nonzero slope")
-    return sp.cancel(-e.subs(var, 0) / a)
+    return cancel(-e.subs(var, 0) / a)
 
 
 def positive_roots(expr, w=S.omega):
@@ -170,7 +184,7 @@ def positive_roots(expr, w=S.omega):
 def scale(expr, tau=S.tau):
     """Substitute ``s = s~/tau``, ``f = f~/tau``, ``g = g~/tau``, ``w = w~/tau`` and cancel."""
     sub = {S.s: S.stilde / tau, S.f: S.ftilde / tau, S.g: S.gtilde / tau, S.omega: S.omegatilde / tau}
-    return sp.cancel(sp.together(expr.subs(sub, simultaneous=True)))
+    return cancel(expr.subs(sub, simultaneous=True))
 
 
 def limit_rational(expr, var, target):
@@ -180,11 +194,11 @@ def limit_rational(expr, var, target):
     continuous there and the limit is the value (method "continuity"); otherwise SymPy's
     ``limit`` is used.  Returns ``(value, method)``.
     """
-    e = sp.cancel(sp.together(expr))
+    e = cancel(expr)
     num, den = sp.fraction(e)
     d0 = sp.expand(den.subs(var, target))
     if d0 != 0:
-        return sp.cancel(num.subs(var, target) / d0), "continuity (denominator nonzero at the limit point)"
+        return cancel(num.subs(var, target) / d0), "continuity (denominator nonzero at the limit point)"
     return sp.limit(e, var, target), "sympy.limit"
 
 
@@ -206,7 +220,7 @@ def hb_amplitude(re_at_wp, convention="positive", N=None, a=S.sigmahat):
         N = relay_describing_function(a)
     a_free = sp.Symbol("a_free", real=True)
     sign = 1 if convention == "positive" else -1
-    resid = sp.cancel(re_at_wp - sign / N.subs(a, a_free))
+    resid = cancel(re_at_wp - sign / N.subs(a, a_free))
     try:
         # for the relay 1/N(a) = pi a / 4 is affine in a: one solution
         return solve_linear(sp.fraction(sp.together(resid))[0], a_free)
@@ -214,4 +228,4 @@ def hb_amplitude(re_at_wp, convention="positive", N=None, a=S.sigmahat):
         sol = sp.solve(resid, a_free)
     if len(sol) != 1:
         raise ValueError(f"HB equation has {len(sol)} solutions for the amplitude, expected 1")
-    return sp.cancel(sol[0])
+    return cancel(sol[0])
