@@ -21,6 +21,7 @@ decision is VERIFIED *and* every claim it rests on is VERIFIED.
 from __future__ import annotations
 
 import enum
+import gc
 import json
 import time
 from dataclasses import dataclass, field
@@ -62,6 +63,7 @@ class Outcome:
     why: str = ""                 # one line: what was shown
     certificate: dict | None = None
     extra: dict = field(default_factory=dict)
+    rendered: dict | None = field(default=None, repr=False, compare=False)  # see render()
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -73,6 +75,31 @@ class Outcome:
         from .export.printing import repr_latex
 
         return repr_latex(self)
+
+    def render(self):
+        """The JSON fields printed from SymPy objects (LaTeX, srepr), computed once."""
+        if self.rendered is None:
+            self.rendered = {
+                "paper_expr": None if self.paper is None else
+                self.paper if isinstance(self.paper, str) else sp.srepr(self.paper),
+                "derived_latex": _latex(self.derived),
+                "derived_expr": None if self.derived is None else
+                self.derived if isinstance(self.derived, str) else sp.srepr(self.derived),
+                "assumptions": [_latex(a) for a in self.assumptions],
+                "differing_term": _latex(self.differing_term),
+                "corrected": _latex(self.corrected),
+            }
+        return self.rendered
+
+
+def _latex(e):
+    if e is None:
+        return None
+    if isinstance(e, str):
+        return e
+    from .notation import to_latex
+
+    return to_latex(e)
 
 
 @dataclass
@@ -147,6 +174,7 @@ class Result:
 
     def to_json(self):
         o = self.outcome
+        rend = o.render()
         return {
             "id": self.claim.id,
             "label": self.claim.label,
@@ -155,19 +183,19 @@ class Result:
             "kind": self.claim.kind,
             "statement": self.claim.statement,
             "paper_latex": self.paper_latex,
-            "paper_expr": None if o.paper is None else sp.srepr(o.paper) if not isinstance(o.paper, str) else o.paper,
-            "derived_latex": self._latex(o.derived),
-            "derived_expr": None if o.derived is None else (o.derived if isinstance(o.derived, str) else sp.srepr(o.derived)),
+            "paper_expr": rend["paper_expr"],
+            "derived_latex": rend["derived_latex"],
+            "derived_expr": rend["derived_expr"],
             "verdict": str(self.verdict),
             "decision": str(o.verdict),
             "expected": str(self.claim.expected),
             "expected_reason": self.claim.reason,
             "method": o.method,
             "why": o.why,
-            "assumptions": [self._latex(a) for a in o.assumptions],
+            "assumptions": rend["assumptions"],
             "counterexample": o.counterexample,
-            "differing_term": self._latex(o.differing_term),
-            "corrected": self._latex(o.corrected),
+            "differing_term": rend["differing_term"],
+            "corrected": rend["corrected"],
             "certificate": o.certificate,
             "depends_on": list(self.claim.depends_on),
             "note": self.note,
@@ -213,56 +241,143 @@ class Registry:
         return id in self._claims
 
 
-_FORK_STATE = None  # (registry, ctx), inherited by forked workers (nothing is pickled in)
-SPLIT_2 = 0.56  # share of the claims the first of two workers takes
+def _decide_one(registry, ctx, cid):
+    """Decide one claim; an exception is returned (re-raised later in the parent, in claim
+    order) rather than raised.  The outcome's LaTeX/srepr rendering is done here, in the worker."""
+    t0 = time.perf_counter()
+    try:
+        o = registry[cid].decide(ctx)
+        if isinstance(o, Outcome):
+            o.render()
+    except Exception as exc:  # noqa: BLE001 - re-raised by run() in the parent
+        o = exc
+    return cid, o, time.perf_counter() - t0
 
 
-def _decide_chunk(ids):
-    """Worker: decide a contiguous chunk of claims with the inherited context (fork)."""
-    registry, ctx = _FORK_STATE
+class _TwoEnded:
+    """A queue of claim indices ``0..n-1`` shared by forked processes: one end is taken from the
+    front, the others from the back.  Neighbouring claims share derivations (a section's loop, a
+    cached limit), so each process works through a contiguous run of claims, and the runs meet
+    wherever the work balances, whatever the claims cost.  A lock and two counters in shared
+    memory (inherited through ``fork``)."""
+
+    def __init__(self, n):
+        import mmap
+        import multiprocessing as mp
+
+        self._mem = mmap.mmap(-1, 16)
+        self._lock = mp.get_context("fork").Lock()
+        self._set(0, n)
+
+    def _get(self):
+        return (int.from_bytes(self._mem[0:8], "little", signed=True),
+                int.from_bytes(self._mem[8:16], "little", signed=True))
+
+    def _set(self, lo, hi):
+        self._mem[0:16] = lo.to_bytes(8, "little", signed=True) + hi.to_bytes(8, "little", signed=True)
+
+    def take(self, front):
+        """The next index from the front (or the back), or None when the queue is empty."""
+        with self._lock:
+            lo, hi = self._get()
+            if lo >= hi:
+                return None
+            if front:
+                self._set(lo + 1, hi)
+                return lo
+            self._set(lo, hi - 1)
+            return hi - 1
+
+
+def _drain(queue, front, claims, registry, ctx):
     out = []
-    for cid in ids:
-        c = registry[cid]
-        t0 = time.perf_counter()
-        try:
-            o = c.decide(ctx)
-        except Exception as exc:  # noqa: BLE001 - re-raised in the parent, in claim order
-            out.append((cid, exc, time.perf_counter() - t0))
-            continue
-        out.append((cid, o, time.perf_counter() - t0))
+    while (i := queue.take(front)) is not None:
+        out.append(_decide_one(registry, ctx, claims[i]))
     return out
 
 
+def _portable(part):
+    """``part`` as bytes for the pipe; an outcome or exception that cannot be pickled becomes
+    an error naming the claim (so the parent reports it, never hangs)."""
+    import pickle
+
+    try:
+        return pickle.dumps(part, protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception:  # noqa: BLE001 - decided per item below
+        safe = []
+        for cid, o, dt in part:
+            try:
+                pickle.dumps(o, protocol=pickle.HIGHEST_PROTOCOL)
+            except Exception as exc:  # noqa: BLE001
+                o = RuntimeError(f"result of {cid} could not be sent back from the worker: {exc}")
+            safe.append((cid, o, dt))
+        return pickle.dumps(safe, protocol=pickle.HIGHEST_PROTOCOL)
+
+
+def _fork_worker(queue, claims, registry, ctx):
+    """Fork a process that drains ``queue`` from the front and sends its results through a
+    pipe; returns ``(pid, read_fd)``."""
+    import os
+
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # child: never returns
+        code = 0
+        try:
+            os.close(r)
+            data = _portable(_drain(queue, True, claims, registry, ctx))
+            with os.fdopen(w, "wb") as fh:
+                fh.write(data)
+        except BaseException:  # noqa: BLE001 - reported by the parent as a failed worker
+            code = 1
+        finally:
+            os._exit(code)  # no atexit handlers, no flushing of the parent's inherited buffers
+    os.close(w)
+    return pid, r
+
+
+def _collect(pid, fd):
+    import os
+    import pickle
+
+    with os.fdopen(fd, "rb") as fh:
+        data = fh.read()
+    _, status = os.waitpid(pid, 0)
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0 or not data:
+        raise RuntimeError(f"a worker process failed (exit code {code}); run with --workers 1 to see why")
+    return pickle.loads(data)
+
+
 def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=None):
-    """Decide the claims in ``workers`` processes (contiguous chunks), then apply the dependency
-    rule exactly as :func:`run` does.  Falls back to :func:`run` where ``fork`` is unavailable.
-    The parent derives the quantities most claims share (``ctx.warm()``) and forks; each worker
-    derives the rest itself.  The decisions are the same functions on the same inputs, so the
-    verdicts cannot depend on the split (a test checks this)."""
+    """Decide the claims in ``workers`` processes, then apply the dependency rule exactly as
+    :func:`run` does.  Falls back to :func:`run` where ``fork`` is unavailable.
+
+    The parent derives the quantities most claims share (``ctx.warm()``) and forks; the workers
+    inherit them.  The parent is itself a worker: it takes claims from the back of a shared
+    queue while the forked workers take them from the front (:class:`_TwoEnded`), so the load
+    balances itself.  The decisions are the same functions on the same inputs, so the verdicts
+    cannot depend on the split (a test checks this).
+    """
     import multiprocessing as mp
 
     claims = [c.id for c in registry if ids is None or c.id in set(ids)]
     if workers < 2 or len(claims) < 2 or "fork" not in mp.get_all_start_methods():
         return run(registry, make_ctx(), ids=ids, progress=progress)
-    if workers == 2:
-        # the later claims (Section V, Table I) are cheaper per claim: a 56/44 split by count
-        # balances the two processes on the paper (measured with fresh forks per chunk)
-        k = max(1, min(len(claims) - 1, round(len(claims) * SPLIT_2)))
-        chunks = [claims[:k], claims[k:]]
-    else:
-        k = (len(claims) + workers - 1) // workers
-        chunks = [claims[i:i + k] for i in range(0, len(claims), k)]
     ctx = make_ctx()
     if hasattr(ctx, "warm"):
         ctx.warm()  # derive what most claims share once, before the fork
-    global _FORK_STATE
-    _FORK_STATE = (registry, ctx)
+    # What exists now is shared with the workers copy-on-write; frozen, the cyclic garbage
+    # collector never walks it, so a worker's collections do not touch (and copy) those pages.
+    gc.freeze()
+    queue = _TwoEnded(len(claims))
+    children = [_fork_worker(queue, claims, registry, ctx) for _ in range(min(workers, len(claims)) - 1)]
     try:
-        with mp.get_context("fork").Pool(len(chunks)) as pool:
-            parts = pool.map(_decide_chunk, chunks)
+        mine = _drain(queue, False, claims, registry, ctx)
     finally:
-        _FORK_STATE = None
-    decided = {cid: (o, dt) for part in parts for cid, o, dt in part}
+        parts = [_collect(pid, fd) for pid, fd in children]
+        gc.unfreeze()
+    decided = {cid: (o, dt) for part in parts + [mine] for cid, o, dt in part}
     return run(registry, _Replay(decided, lambda: ctx), ids=claims, progress=progress)
 
 

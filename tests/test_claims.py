@@ -94,3 +94,63 @@ def test_a_mismatch_without_a_documented_correction_is_refuted_and_a_wrong_corre
     assert equal(S.K * S.tau, S.K * S.tau**2, correction=S.K * S.tau**3).verdict is REFUTED
     out = equal(S.K * S.tau, S.K * S.tau**2, correction=S.tau**2 * S.K)
     assert out.verdict is ERRATUM and out.corrected == S.K * S.tau**2
+
+
+# ----------------------------------------------------------------------------- two processes
+
+def _timed_registry(n, seconds, extra=None):
+    import os
+    import time
+
+    R = Registry()
+    for i in range(n):
+        @R.claim(f"c{i:02d}", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
+        def _(ctx, i=i):
+            time.sleep(seconds(i) if callable(seconds) else seconds)
+            return Outcome(VERIFIED, "test", extra={"pid": os.getpid(), **(extra(i) if extra else {})})
+    return R
+
+
+def test_the_two_ended_queue_gives_each_process_a_contiguous_run_and_every_claim_once():
+    import os
+
+    n = 30
+    res = C.run_parallel(_timed_registry(n, 0.02), _Ctx, workers=2)
+    assert [r.claim.id for r in res] == [f"c{i:02d}" for i in range(n)]
+    pids = [r.outcome.extra["pid"] for r in res]
+    parent = os.getpid()
+    assert len(set(pids)) == 2 and parent in pids
+    # the forked worker took a prefix, the parent a suffix: one switch, from child to parent
+    k = pids.index(parent)
+    assert all(p != parent for p in pids[:k]) and all(p == parent for p in pids[k:])
+
+
+def test_an_outcome_that_cannot_be_sent_back_is_undecided_and_named():
+    # claim 0 goes to the forked worker (front of the queue) while the parent sleeps on claim 1
+    R = _timed_registry(2, lambda i: 0.0 if i == 0 else 0.5,
+                        extra=lambda i: {"f": (lambda: None)} if i == 0 else {})
+    res = {r.claim.id: r for r in C.run_parallel(R, _Ctx, workers=2)}
+    assert res["c00"].verdict is UNDECIDED and "could not be sent back" in res["c00"].outcome.why
+    assert res["c01"].verdict is VERIFIED
+
+
+def test_a_worker_that_dies_fails_the_run_with_a_message():
+    import os
+
+    parent = os.getpid()
+    R = Registry()
+
+    @R.claim("dies", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
+    def _(ctx):
+        if os.getpid() != parent:
+            os._exit(7)
+        return Outcome(VERIFIED, "test")
+
+    @R.claim("slow", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
+    def _(ctx):
+        import time
+        time.sleep(0.5)
+        return Outcome(VERIFIED, "test")
+
+    with pytest.raises(RuntimeError, match="worker process failed .exit code 7"):
+        C.run_parallel(R, _Ctx, workers=2)
