@@ -76,5 +76,23 @@ def main(argv=None) -> int:
         return 130
 
 
+def entry():
+    """The ``dsm`` program: :func:`main`, then exit without tearing the interpreter down.
+
+    A run leaves about a million SymPy objects (expressions, caches) behind; freeing them one
+    by one at exit takes a tenth of a second or more and serves nothing, since every file has
+    been written and closed by then.  Standard streams are flushed first.
+    """
+    import os
+
+    code = main()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):  # a closed pipe: the exit code still stands
+        code = code or 1
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()
