@@ -241,14 +241,18 @@ class Registry:
         return id in self._claims
 
 
-def _decide_one(registry, ctx, cid):
+def _decide_one(registry, ctx, cid, keep_expressions):
     """Decide one claim; an exception is returned (re-raised later in the parent, in claim
-    order) rather than raised.  The outcome's LaTeX/srepr rendering is done here, in the worker."""
+    order) rather than raised.  The outcome's LaTeX/srepr rendering is done here, in the worker,
+    and unless ``keep_expressions`` its SymPy objects are then dropped (see :func:`run_parallel`)."""
     t0 = time.perf_counter()
     try:
         o = registry[cid].decide(ctx)
         if isinstance(o, Outcome):
             o.render()
+            if not keep_expressions:
+                o.paper = o.derived = o.differing_term = o.corrected = None
+                o.assumptions = ()
     except Exception as exc:  # noqa: BLE001 - re-raised by run() in the parent
         o = exc
     return cid, o, time.perf_counter() - t0
@@ -289,10 +293,10 @@ class _TwoEnded:
             return hi - 1
 
 
-def _drain(queue, front, claims, registry, ctx):
+def _drain(queue, front, claims, registry, ctx, keep):
     out = []
     while (i := queue.take(front)) is not None:
-        out.append(_decide_one(registry, ctx, claims[i]))
+        out.append(_decide_one(registry, ctx, claims[i], keep))
     return out
 
 
@@ -314,7 +318,7 @@ def _portable(part):
         return pickle.dumps(safe, protocol=pickle.HIGHEST_PROTOCOL)
 
 
-def _fork_worker(queue, claims, registry, ctx):
+def _fork_worker(queue, claims, registry, ctx, keep):
     """Fork a process that drains ``queue`` from the front and sends its results through a
     pipe; returns ``(pid, read_fd)``."""
     import os
@@ -325,7 +329,7 @@ def _fork_worker(queue, claims, registry, ctx):
         code = 0
         try:
             os.close(r)
-            data = _portable(_drain(queue, True, claims, registry, ctx))
+            data = _portable(_drain(queue, True, claims, registry, ctx, keep))
             with os.fdopen(w, "wb") as fh:
                 fh.write(data)
         except BaseException:  # noqa: BLE001 - reported by the parent as a failed worker
@@ -349,9 +353,16 @@ def _collect(pid, fd):
     return pickle.loads(data)
 
 
-def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=None):
+def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=None,
+                 keep_expressions=False):
     """Decide the claims in ``workers`` processes, then apply the dependency rule exactly as
     :func:`run` does.  Falls back to :func:`run` where ``fork`` is unavailable.
+
+    Each outcome comes back rendered (``Outcome.rendered``: the LaTeX and srepr strings the
+    JSON holds).  Its SymPy objects (``paper``, ``derived``, ``assumptions``,
+    ``differing_term``, ``corrected``) are dropped unless ``keep_expressions``: rebuilding them
+    from a pickle in the parent costs more than deciding a dozen claims, and the proofs table
+    and JSON need only the strings.  :func:`run` keeps everything.
 
     The parent derives the quantities most claims share (``ctx.warm()``) and forks; the workers
     inherit them.  The parent is itself a worker: it takes claims from the back of a shared
@@ -371,9 +382,10 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     # collector never walks it, so a worker's collections do not touch (and copy) those pages.
     gc.freeze()
     queue = _TwoEnded(len(claims))
-    children = [_fork_worker(queue, claims, registry, ctx) for _ in range(min(workers, len(claims)) - 1)]
+    keep = keep_expressions
+    children = [_fork_worker(queue, claims, registry, ctx, keep) for _ in range(min(workers, len(claims)) - 1)]
     try:
-        mine = _drain(queue, False, claims, registry, ctx)
+        mine = _drain(queue, False, claims, registry, ctx, keep)
     finally:
         parts = [_collect(pid, fd) for pid, fd in children]
         gc.unfreeze()

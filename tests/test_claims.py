@@ -154,3 +154,13 @@ def test_a_worker_that_dies_fails_the_run_with_a_message():
 
     with pytest.raises(RuntimeError, match="worker process failed .exit code 7"):
         C.run_parallel(R, _Ctx, workers=2)
+
+
+def test_parallel_outcomes_come_back_rendered_and_keep_expressions_on_request():
+    seq = {r.claim.id: r for r in C.run(_registry(), _Ctx())}
+    lean = {r.claim.id: r for r in C.run_parallel(_registry(), _Ctx, workers=2)}
+    full = {r.claim.id: r for r in C.run_parallel(_registry(), _Ctx, workers=2, keep_expressions=True)}
+    assert lean["b"].outcome.derived is None and full["b"].outcome.derived is not None
+    # the JSON is the same either way: it is written from the rendered strings
+    assert C.to_json(list(lean.values()), timings=False) == C.to_json(list(seq.values()), timings=False)
+    assert C.to_json(list(full.values()), timings=False) == C.to_json(list(seq.values()), timings=False)
