@@ -6,6 +6,10 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 DSM    := $(PY) -m dsm_symbolic.cli
 
+# Python's bytecode cache (__pycache__/, git-ignored) is kept even where the environment turns
+# it off: without it every run recompiles the project's ~60 modules from source (0.1-0.2 s).
+unexport PYTHONDONTWRITEBYTECODE
+
 .PHONY: proofs test bench latex figures report coq mutants region table clean
 
 $(STAMP): pyproject.toml
