@@ -80,7 +80,7 @@ class StateSpace:
 
         Derivation: with ``w(0) = 0`` the Laplace transform of ``w' = A w + B u`` is
         ``(sI - A) W = B U``, so ``W = (sI - A)^{-1} B U`` and ``Y = C W``.  The linear system
-        is solved by fraction-free elimination, then numerator and denominator are cancelled.
+        is solved exactly in the field of rational functions (see :func:`resolvent_tf`).
         """
         C = self.C if output is None else _matrix("C_out", output, (1, self.order))
         return resolvent_tf(self.A, self.B, C, s)
