@@ -198,9 +198,8 @@ def matrices_in_field(mats):
 def _factor_poly(p, gens):
     if not gens or p.is_Number:
         return p
-    coeff, facs = sp.Poly(p, *gens, domain=sp.QQ).factor_list()
-    return sp.Mul(coeff.as_expr() if hasattr(coeff, "as_expr") else coeff,
-                  *[f.as_expr() ** k for f, k in facs])
+    coeff, facs = sp.Poly(p, *gens, domain=sp.QQ).factor_list()  # coeff: a SymPy Rational
+    return sp.Mul(coeff, *[f.as_expr() ** k for f, k in facs])
 
 
 def factor(expr):
