@@ -353,6 +353,18 @@ def _collect(pid, fd):
     return pickle.loads(data)
 
 
+def _stop(pid, fd):
+    import os
+    import signal
+
+    try:
+        os.kill(pid, signal.SIGTERM)
+    except ProcessLookupError:
+        pass
+    os.close(fd)
+    os.waitpid(pid, 0)
+
+
 def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=None,
                  keep_expressions=False):
     """Decide the claims in ``workers`` processes, then apply the dependency rule exactly as
@@ -386,9 +398,13 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     children = [_fork_worker(queue, claims, registry, ctx, keep) for _ in range(min(workers, len(claims)) - 1)]
     try:
         mine = _drain(queue, False, claims, registry, ctx, keep)
+    except BaseException:  # interrupted: stop the workers, then let the interruption through
+        for pid, fd in children:
+            _stop(pid, fd)
+        raise
     finally:
-        parts = [_collect(pid, fd) for pid, fd in children]
         gc.unfreeze()
+    parts = [_collect(pid, fd) for pid, fd in children]
     decided = {cid: (o, dt) for part in parts + [mine] for cid, o, dt in part}
     return run(registry, _Replay(decided, lambda: ctx), ids=claims, progress=progress)
 

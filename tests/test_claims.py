@@ -164,3 +164,30 @@ def test_parallel_outcomes_come_back_rendered_and_keep_expressions_on_request():
     # the JSON is the same either way: it is written from the rendered strings
     assert C.to_json(list(lean.values()), timings=False) == C.to_json(list(seq.values()), timings=False)
     assert C.to_json(list(full.values()), timings=False) == C.to_json(list(seq.values()), timings=False)
+
+
+def test_an_interrupted_parent_stops_its_worker_and_lets_the_interruption_through():
+    import os
+
+    parent = os.getpid()
+    R = Registry()
+
+    @R.claim("long", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
+    def _(ctx):
+        import time
+        time.sleep(30)  # the worker's claim: it is stopped, not waited for
+        return Outcome(VERIFIED, "test")
+
+    @R.claim("interrupt", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
+    def _(ctx):
+        if os.getpid() == parent:
+            import time
+            time.sleep(0.3)  # let the worker take "long" first
+            raise KeyboardInterrupt
+        return Outcome(VERIFIED, "test")
+
+    import time
+    t0 = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        C.run_parallel(R, _Ctx, workers=2)
+    assert time.perf_counter() - t0 < 10
