@@ -259,8 +259,8 @@ def _decide_one(registry, ctx, cid, keep_expressions):
 
 
 class _TwoEnded:
-    """A queue of claim indices ``0..n-1`` shared by forked processes: one end is taken from the
-    front, the others from the back.  Neighbouring claims share derivations (a section's loop, a
+    """A queue of claim indices ``0..n-1`` shared by forked processes: the forked workers take
+    from the front, the parent from the back.  Neighbouring claims share derivations (a section's loop, a
     cached limit), so each process works through a contiguous run of claims, and the runs meet
     wherever the work balances, whatever the claims cost.  A lock and two counters in shared
     memory (inherited through ``fork``)."""
