@@ -30,13 +30,11 @@ def _random_rational(rng, depth=3):
 @pytest.mark.parametrize("seed", range(40))
 def test_cancel_is_the_canonical_form_sympy_gives(seed):
     rng = random.Random(seed)
-    e = _random_rational(rng)
-    try:
-        ref = sp.cancel(sp.together(e))
-    except ZeroDivisionError:
-        pytest.skip("the random expression divides by zero")
-    if ref.has(sp.zoo, sp.nan):
-        pytest.skip("the random expression is undefined")
+    while True:  # draw until the expression is defined (no division by an identical 0)
+        e = _random_rational(rng)
+        if not e.has(sp.zoo, sp.nan):
+            break
+    ref = sp.cancel(sp.together(e))
     got = ratfunc.cancel(e)
     # same rational function, and in lowest terms: numerator and denominator coprime
     assert sp.expand(sp.cancel(got - ref)) == 0
