@@ -80,16 +80,18 @@ class Outcome:
         """The JSON fields printed from SymPy objects (LaTeX, srepr), computed once."""
         if self.rendered is None:
             self.rendered = {
-                "paper_expr": None if self.paper is None else
-                self.paper if isinstance(self.paper, str) else sp.srepr(self.paper),
+                "paper_expr": _srepr(self.paper),
                 "derived_latex": _latex(self.derived),
-                "derived_expr": None if self.derived is None else
-                self.derived if isinstance(self.derived, str) else sp.srepr(self.derived),
+                "derived_expr": _srepr(self.derived),
                 "assumptions": [_latex(a) for a in self.assumptions],
                 "differing_term": _latex(self.differing_term),
                 "corrected": _latex(self.corrected),
             }
         return self.rendered
+
+
+def _srepr(e):
+    return e if e is None or isinstance(e, str) else sp.srepr(e)
 
 
 def _latex(e):
@@ -260,36 +262,28 @@ def _decide_one(registry, ctx, cid, keep_expressions):
 
 class _TwoEnded:
     """A queue of claim indices ``0..n-1`` shared by forked processes: the forked workers take
-    from the front, the parent from the back.  Neighbouring claims share derivations (a section's loop, a
-    cached limit), so each process works through a contiguous run of claims, and the runs meet
-    wherever the work balances, whatever the claims cost.  A lock and two counters in shared
-    memory (inherited through ``fork``)."""
+    from the front, the parent from the back.  Neighbouring claims share derivations (a
+    section's loop, a cached limit), so each process works through a contiguous run of claims,
+    and the runs meet wherever the work balances, whatever the claims cost.  A lock and two
+    counters in shared memory (inherited through ``fork``): ``[lo, hi)`` is what is left."""
 
     def __init__(self, n):
-        import mmap
         import multiprocessing as mp
 
-        self._mem = mmap.mmap(-1, 16)
-        self._lock = mp.get_context("fork").Lock()
-        self._set(0, n)
-
-    def _get(self):
-        return (int.from_bytes(self._mem[0:8], "little", signed=True),
-                int.from_bytes(self._mem[8:16], "little", signed=True))
-
-    def _set(self, lo, hi):
-        self._mem[0:16] = lo.to_bytes(8, "little", signed=True) + hi.to_bytes(8, "little", signed=True)
+        fork = mp.get_context("fork")
+        self._ends = fork.RawArray("q", [0, n])
+        self._lock = fork.Lock()
 
     def take(self, front):
         """The next index from the front (or the back), or None when the queue is empty."""
         with self._lock:
-            lo, hi = self._get()
+            lo, hi = self._ends
             if lo >= hi:
                 return None
             if front:
-                self._set(lo + 1, hi)
+                self._ends[0] = lo + 1
                 return lo
-            self._set(lo, hi - 1)
+            self._ends[1] = hi - 1
             return hi - 1
 
 
@@ -395,7 +389,8 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     gc.freeze()
     queue = _TwoEnded(len(claims))
     keep = keep_expressions
-    children = [_fork_worker(queue, claims, registry, ctx, keep) for _ in range(min(workers, len(claims)) - 1)]
+    n_children = min(workers, len(claims)) - 1
+    children = [_fork_worker(queue, claims, registry, ctx, keep) for _ in range(n_children)]
     try:
         mine = _drain(queue, False, claims, registry, ctx, keep)
     except BaseException:  # interrupted: stop the workers, then let the interruption through

@@ -15,7 +15,7 @@ from . import hb
 from . import symbols as S
 from .errors import LabelNotFound, ParseError
 from .models import paper_dynamic_loop, paper_static_loop
-from .ratfunc import cancel, factor
+from .ratfunc import cancel, factor, numer_denom
 
 #: the paper's displays, shipped with the project
 PAPER_DIR = Path(__file__).resolve().parent.parent / "paper"
@@ -211,7 +211,7 @@ class Context:
         Gxa = cancel(self.G_Dx_scaled.subs(S.gtilde, -al * ft))
         re, im = hb.frequency_response(Ga, S.stilde, w)
         m2x = hb.magnitude_squared(Gxa, S.stilde, w)
-        num_im = sp.fraction(factor(im))[0]
+        num_im, _ = numer_denom(im)
         _, factors = sp.factor_list(num_im, w)
         quartic = [fa for fa, _ in factors if sp.degree(fa, w) == 4]
         if len(quartic) != 1:

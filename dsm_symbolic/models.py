@@ -96,9 +96,9 @@ def resolvent_tf(A, B, C, s=S.s):
     """
     n = A.rows
     M = s * sp.eye(n) - A
-    got = ratfunc.matrices_in_field([M, B, C])
-    if got is not None:
-        (DM, DB, DC), K = got
+    in_field = ratfunc.matrices_in_field([M, B, C])
+    if in_field is not None:
+        DM, DB, DC = in_field
         r = (DC * DM.lu_solve(DB)).to_list()[0][0]
         return ratfunc.to_expr(r)
     # Cramer: (sI - A)^{-1} B = adj(sI - A) B / det(sI - A).  The Berkowitz determinant and the

@@ -102,14 +102,15 @@ def _rebuild(expr, K, mapping):
 
 
 def fraction_field_element(expr):
-    """``expr`` as an element of Q(symbols), or None if it is not a rational function of them."""
+    """``expr`` as an element of Q(symbols), or None if it is not a rational function of its
+    symbols or has none (a number)."""
     expr = sp.sympify(expr, strict=True)
     try:
         gens = _symbols(expr)
     except _NotRational:
         return None
     if not gens:
-        return None if not expr.is_Rational else (expr, None)
+        return None  # a number: SymPy's own arithmetic has it in lowest terms already
     K = _field_of(gens)
     mapping = dict(zip(gens, K.ring.gens))
     try:
@@ -118,7 +119,7 @@ def fraction_field_element(expr):
             raise ZeroDivisionError(expr)
     except ZeroDivisionError:
         raise ZeroDivisionError(f"division by an expression that is identically 0 in {expr}") from None
-    return K.new(num, den), K
+    return K.new(num, den)
 
 
 def cancel(expr):
@@ -126,36 +127,26 @@ def cancel(expr):
     expr = sp.sympify(expr, strict=True)
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(cancel)
-    got = fraction_field_element(expr)
-    if got is None:
-        return sp.cancel(sp.together(expr))
-    el, K = got
-    if K is None:
-        return el
-    return to_expr(el)
+    el = fraction_field_element(expr)
+    return sp.cancel(sp.together(expr)) if el is None else to_expr(el)
 
 
 def numer_denom(expr):
     """``(numerator, denominator)`` of the cancelled form, both expanded polynomials."""
-    got = fraction_field_element(expr)
-    if got is None:
+    el = fraction_field_element(expr)
+    if el is None:
         return sp.fraction(sp.cancel(sp.together(expr)))
-    el, K = got
-    if K is None:
-        return sp.fraction(el)
     return el.numer.as_expr(), el.denom.as_expr()
 
 
 def is_zero(expr):
     """Is ``expr`` identically 0 as a rational function?  None if it is not a rational function
     of its symbols over Q (radicals, ``I``, functions, floats)."""
-    got = fraction_field_element(expr)
-    if got is None:
-        return None
-    el, K = got
-    if K is None:
-        return el == 0
-    return not el
+    expr = sp.sympify(expr, strict=True)
+    if expr.is_Rational:
+        return expr == 0
+    el = fraction_field_element(expr)
+    return None if el is None else not el
 
 
 def to_expr(el):
@@ -166,7 +157,7 @@ def to_expr(el):
 
 def matrices_in_field(mats):
     """SymPy matrices as DomainMatrices over one field Q(symbols of all entries), or None if
-    some entry is not a rational function of its symbols."""
+    some entry is not a rational function of its symbols (or no entry has a symbol)."""
     from sympy.polys.matrices import DomainMatrix
 
     gens = set()
@@ -192,25 +183,21 @@ def matrices_in_field(mats):
                 row.append(K.new(num, den))
             rows.append(row)
         out.append(DomainMatrix(rows, M.shape, dom))
-    return out, K
+    return out
 
 
-def _factor_poly(p, gens):
-    if not gens or p.is_Number:
-        return p
-    coeff, facs = sp.Poly(p, *gens, domain=sp.QQ).factor_list()  # coeff: a SymPy Rational
-    return sp.Mul(coeff, *[f.as_expr() ** k for f, k in facs])
+def _factored(p):
+    """A polynomial of the field's ring as ``c * f1**k1 * ...`` (irreducible over Q)."""
+    coeff, facs = p.factor_list()
+    return sp.Mul(p.ring.domain.to_sympy(coeff), *[f.as_expr() ** k for f, k in facs])
 
 
 def factor(expr):
     """Irreducible factorisation over Q of a rational function: numerator and denominator
-    factored as polynomials (``Poly.factor_list``), which skips the expression-level
-    preprocessing that makes ``sympy.factor`` slow on large polynomials.  Anything that is not
-    a rational function of its symbols goes to ``sympy.factor``."""
-    expr = sp.sympify(expr, strict=True)
-    try:
-        gens = _symbols(expr)
-    except _NotRational:
+    factored in the field's polynomial ring, which skips the expression-level preprocessing
+    that makes ``sympy.factor`` slow on large polynomials.  Anything that is not a rational
+    function of its symbols (or a plain number) goes to ``sympy.factor``."""
+    el = fraction_field_element(expr)
+    if el is None:
         return sp.factor(expr)
-    num, den = numer_denom(expr)
-    return _factor_poly(num, gens) / _factor_poly(den, gens)
+    return _factored(el.numer) / _factored(el.denom)

@@ -16,6 +16,8 @@ from __future__ import annotations
 import sympy as sp
 
 from .ratfunc import cancel
+
+
 def hurwitz_matrix(coeffs):
     """Hurwitz matrix of ``c_n s^n + ... + c_0`` given ``coeffs = [c_n, ..., c_0]``."""
     n = len(coeffs) - 1
@@ -43,7 +45,7 @@ def hurwitz_conditions(poly_expr, s):
     a = P.all_coeffs()
     lead = a[0]
     c = [cancel(x / lead) for x in a]  # c[0] = 1
-    conds = [cancel(c[k]) > 0 for k in range(1, n + 1)]  # c_{n-1}, ..., c_0
+    conds = [c[k] > 0 for k in range(1, n + 1)]  # c_{n-1}, ..., c_0
     H = hurwitz_matrix(c)
     for k in range(n - 1, 0, -2):
         conds.append(sp.factor(H[:k, :k].det()) > 0)

@@ -723,7 +723,7 @@ def _x_D_lim(ctx):
 
 def _x_D_lim_uncached(ctx):
     m2 = hb.magnitude_squared(ctx.G_Dx_lim[0], S.stilde, S.omegatilde)
-    m2_wp = factor(cancel(m2.subs(S.omegatilde, ctx.omega_pD[0])))
+    m2_wp = factor(m2.subs(S.omegatilde, ctx.omega_pD[0]))
     re_wp = cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
     u = cancel(_sigma_D_lim(ctx) / re_wp)
     return u * sp.sqrt(m2_wp), m2_wp
