@@ -18,7 +18,7 @@ from .models import paper_dynamic_loop, paper_static_loop
 from .ratfunc import cancel, factor, numer_denom
 
 #: the paper's displays, shipped with the project
-PAPER_DIR = Path(__file__).resolve().parent.parent / "paper"
+PAPER_DIR = Path(__file__).resolve().parent.parent / "proofs" / "paper" / "displays"
 
 _CANON = {sym.name: sym for sym in (
     S.s, S.stilde, S.t, S.tau, S.K, S.f, S.g, S.h, S.l, S.ftilde, S.gtilde, S.alpha, S.omega,

@@ -9,8 +9,8 @@ from dsm_symbolic.errors import LabelNotFound, ParseError
 from dsm_symbolic.latex import PAPER_ANCHORS, LatexDocument, read_rational
 
 ROOT = Path(__file__).resolve().parents[1]
-PAPER_DIR = ROOT / "paper"
-FULL_PAPER = Path(__file__).resolve().parents[2] / "shared" / "paper.tex"
+PAPER_DIR = ROOT / "proofs" / "paper" / "displays"
+FULL_PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
 
 LABELS = [
     "eq:system", "eq:reaching_law", "eq:actuator_SOL", "eq:SM_static", "eq:SMC_control_law",
@@ -33,7 +33,6 @@ REQUIRED_MARKERS = [
 ]
 MARKERS = sorted(PAPER_ANCHORS)
 
-needs_full_paper = pytest.mark.skipif(not FULL_PAPER.exists(), reason=f"{FULL_PAPER} not present")
 
 
 @pytest.fixture(scope="module")
@@ -94,13 +93,11 @@ def test_each_marker_is_in_paper_dir_and_parses(paper_docs, id):
     assert all(ch.parts for ch in d.row_chains())
 
 
-@needs_full_paper
 @pytest.mark.parametrize("label", LABELS)
 def test_each_label_is_in_the_full_paper_and_reads_as_in_paper_dir(paper_docs, full, label):
     same_chains(chains_of(full.display(label)), chains_of(in_paper_dir(paper_docs, label)))
 
 
-@needs_full_paper
 @pytest.mark.parametrize("id", MARKERS)
 def test_each_marker_id_is_anchored_in_the_full_paper_and_reads_as_in_paper_dir(paper_docs, full, id):
     a, b = full.display(id), in_paper_dir(paper_docs, id)
@@ -127,7 +124,6 @@ def test_every_math_item_of_the_paper_files_is_labeled_or_marked_and_parses(pape
             assert all(ch.parts for ch in d.row_chains())
 
 
-@needs_full_paper
 def test_every_display_of_the_full_paper_parses(full):
     displays = full.displays()
     assert len(displays) >= 30
@@ -194,7 +190,6 @@ def test_display_positions_point_into_the_file(paper_docs):
     assert line[d.column - 1:].startswith(r"\hat \sigma_{\mathrm{S}}")
 
 
-@needs_full_paper
 def test_anchors_point_to_the_displays_the_brief_describes(full):
     imag = full.display("ssm:imag")
     freq = full.display("eq:SMC_periodic_frequency")
@@ -216,7 +211,6 @@ def test_table_one_reads_as_rows_of_cells(paper_docs):
     assert doc.table_rational(TABLE, 4, 4) == sp.Rational("0.0035")
 
 
-@needs_full_paper
 def test_table_one_is_the_same_in_the_full_paper(paper_docs, full):
     doc = [d for d in paper_docs if TABLE in d.labels][0]
     assert full.table(TABLE) == doc.table(TABLE)

@@ -10,7 +10,7 @@ from dsm_symbolic.errors import LabelNotFound, ParseError
 from dsm_symbolic.latex import LatexDocument, parse_chain, parse_math, symbol_for
 
 ROOT = Path(__file__).resolve().parents[1]
-FULL_PAPER = Path(__file__).resolve().parents[2] / "shared" / "paper.tex"
+FULL_PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
 
 K, tau, f, g, h, l, s = S.K, S.tau, S.f, S.g, S.h, S.l, S.s
 ft, gt, st, w, wt = S.ftilde, S.gtilde, S.stilde, S.omega, S.omegatilde
@@ -83,10 +83,8 @@ def _same(a, b):
 @pytest.fixture(scope="module", params=["paper", "full"])
 def source(request):
     if request.param == "paper":
-        docs = [LatexDocument.from_file(p) for p in sorted((ROOT / "paper").glob("*.tex"))]
+        docs = [LatexDocument.from_file(p) for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex"))]
     else:
-        if not FULL_PAPER.exists():
-            pytest.skip(f"{FULL_PAPER} not present")
         docs = [LatexDocument.from_file(FULL_PAPER)]
 
     def display(id):

@@ -52,7 +52,7 @@ TOKENS = [
 
 def _paper_rows():
     rows = []
-    for p in sorted((ROOT / "paper").glob("*.tex")):
+    for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
         doc = LatexDocument.from_file(p)
         for d in doc.displays():
             rows.extend(d.environment.rows)
@@ -205,7 +205,7 @@ def test_the_whole_paper_reaches_no_evaluator(monkeypatch):
     monkeypatch.setattr(spp, "parse_expr", forbidden("parse_expr"))
     monkeypatch.setattr(l2s, "parse_expr", forbidden("l2s.parse_expr"))
     monkeypatch.setattr(convert, "_skeleton", record)
-    for p in sorted((ROOT / "paper").glob("*.tex")):
+    for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
         doc = LatexDocument.from_file(p)
         for id in doc.ids():
             if id.startswith("tab:"):
@@ -231,7 +231,7 @@ def _paper_skeletons(monkeypatch):
         return real(src)
 
     monkeypatch.setattr(convert, "_skeleton", record)
-    for p in sorted((ROOT / "paper").glob("*.tex")):
+    for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
         doc = LatexDocument.from_file(p)
         for id in doc.ids():
             if not id.startswith("tab:"):

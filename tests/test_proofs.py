@@ -13,7 +13,7 @@ from dsm_symbolic.context import Context, PaperSource
 from proofs import load
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED_PAPER = ROOT.parent / "shared" / "paper.tex"
+SHARED_PAPER = ROOT / "proofs" / "paper" / "paper.tex"
 
 LABELS = ["eq:system", "eq:reaching_law", "eq:actuator_SOL", "eq:SM_static", "eq:SMC_control_law",
           "eq:SMC_SOL_partially_closed_loop", "eq:SMC_SOL_transfer_function", "eq:DF_sign",
@@ -55,10 +55,10 @@ def test_theorems_list_the_claims_they_rest_on(results):
 
 
 def _mutated_context(tmp_path, old, new, name="section3.tex"):
-    text = (ROOT / "paper" / name).read_text()
+    text = (ROOT / "proofs" / "paper" / "displays" / name).read_text()
     assert old in text, old
     files = []
-    for f in sorted((ROOT / "paper").glob("*.tex")):
+    for f in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
         t = f.read_text()
         if f.name == name:
             t = t.replace(old, new, 1)
@@ -112,7 +112,6 @@ def test_dsm_check_on_latex_that_does_not_parse_names_the_position(tmp_path):
     assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
 
 
-@pytest.mark.skipif(not SHARED_PAPER.exists(), reason="../shared/paper.tex is not beside the repository")
 def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path):
     out = tmp_path / "check.json"
     p = _dsm("check", str(SHARED_PAPER), "--out", str(out), "--quiet")

@@ -50,7 +50,7 @@ PAPER_TABLE_I = {
 }
 
 #: where the paper's section V lives in the repository
-PAPER_SECTION5 = Path(__file__).resolve().parents[2] / "paper" / "section5.tex"
+PAPER_SECTION5 = Path(__file__).resolve().parents[2] / "proofs" / "paper" / "displays" / "section5.tex"
 TABLE_LABEL = "tab:compare_magnitudes"
 
 #: scenario id -> (manifold, tau as an exact decimal)
