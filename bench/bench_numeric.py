@@ -29,7 +29,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-from dsm_symbolic.numeric import limit_cycle, paper_initial_state, paper_loop, simulate  # noqa: E402
+from dsm_symbolic.numeric import limit_cycle, simulate  # noqa: E402
+from proofs.numeric import paper_initial_state, paper_loop  # noqa: E402
 from dsm_symbolic.numeric._linear import as_loop, expm_small  # noqa: E402
 
 
@@ -142,7 +143,7 @@ def bench_simulation(t_end=10.0):
 
 
 def bench_table():
-    from dsm_symbolic.numeric.table import compute_table
+    from proofs.table import compute_table
 
     with _Clock() as c:
         compute_table()

@@ -19,7 +19,7 @@ import time
 import sympy as sp
 from sympy.core.cache import clear_cache
 
-from dsm_symbolic import symbols as S
+from proofs import symbols as S
 from dsm_symbolic.prover import prove
 
 ft, K, tau = S.ftilde, S.K, S.tau

@@ -1,16 +1,16 @@
 """Harmonic balance, derived: describing functions, frequency responses, HB frequency and amplitude.
 
-Sign convention (made explicit, since the paper's is not consistent): the loop is
+Sign convention (made explicit, since papers differ): the loop is
 
     w' = A w + B n(sigma),    sigma = C w,    G(s) = C (sI - A)^{-1} B,
 
-with the reaching-law gain ``-K`` *inside* ``B`` (eq:SMC_SOL_partially_closed_loop).  With
+with the reaching-law gain ``-K`` *inside* ``B``.  With
 ``sigma = a sin(w t)`` the fundamental of ``n(sigma)`` is ``N(a) sigma``, and the linear part
 returns ``sigma = G(i w) N(a) sigma``, so the HB equation of *this* loop is
 
     G(i w_p) = 1 / N(a)                         ("positive" convention)
 
-while the paper prints ``-1/N(a) = G(i w_p)`` (eq:HB_intersection), which is the HB equation of
+while a paper may print ``-1/N(a) = G(i w_p)``, which is the HB equation of
 a negative-feedback loop ``n(-sigma)`` ("negative" convention).  :func:`hb_amplitude` solves
 either and says which gives a positive amplitude.
 """
@@ -181,9 +181,11 @@ def positive_roots(expr, w=S.omega):
 # ------------------------------------------------------------------ scaling and limits
 
 
-def scale(expr, tau=S.tau):
-    """Substitute ``s = s~/tau``, ``f = f~/tau``, ``g = g~/tau``, ``w = w~/tau`` and cancel."""
-    sub = {S.s: S.stilde / tau, S.f: S.ftilde / tau, S.g: S.gtilde / tau, S.omega: S.omegatilde / tau}
+def scale(expr, tau=S.tau, params=None):
+    """Substitute ``s = s~/tau``, ``w = w~/tau`` and ``p = p~/tau`` for each ``p -> p~`` of
+    ``params`` (rates scaled by the time constant, as a paper defines them), then cancel."""
+    sub = {S.s: S.stilde / tau, S.omega: S.omegatilde / tau}
+    sub.update({p: q / tau for p, q in (params or {}).items()})
     return cancel(expr.subs(sub, simultaneous=True))
 
 
@@ -209,7 +211,7 @@ def hb_amplitude(re_at_wp, convention="positive", N=None, a=S.sigmahat):
     """Solve the HB equation at ``w_p`` (where ``Im G = 0``) for the amplitude ``a``.
 
     positive:  ``G(i w_p) = 1/N(a)``   (loop ``w' = A w + B n(sigma)``)
-    negative:  ``G(i w_p) = -1/N(a)``  (the paper's eq:HB_intersection)
+    negative:  ``G(i w_p) = -1/N(a)``  (the negative-feedback form)
 
     ``N`` defaults to the relay's describing function derived from its Fourier integral.
     Returns the unique solution ``a`` of the (linear in 1/N) equation, which may be negative.

@@ -1,19 +1,19 @@
 """Models composed from their parts: plant, actuator, sliding manifold, reaching law.
 
-The paper's loops are never typed in.  :func:`compose` takes
+A loop is never typed in.  :func:`compose` takes
 
-* a plant ``x' = A_p x + B_p u`` (the paper: ``x' = u``),
-* an actuator ``xi' = A_a xi + B_a u_a``, ``u = C_a xi`` (the paper: second order with ``tau``),
+* a plant ``x' = A_p x + B_p u`` (e.g. the integrator ``x' = u``),
+* an actuator ``xi' = A_a xi + B_a u_a``, ``u = C_a xi`` (e.g. second order with ``tau``),
 * a sliding manifold, static ``sigma = c x`` or dynamic ``z' = f z + g y``, ``sigma = h z + l y``
   with ``y = C_p x``,
 * the reaching law ``sigma' = -K sign(sigma)``,
 
 derives the control law from the reaching law for the plant *without* the actuator (the
-equivalent control plus the switching term, as the paper does), then inserts that law as the
+equivalent control plus the switching term), then inserts that law as the
 actuator input and replaces ``sign(sigma)`` by the auxiliary input ``u_HB``.  The result is the
 partially closed loop ``Sigma: w' = A w + B u_HB, sigma = C w`` with ``w = (z, x, xi)``.
 
-Derivation of the control law (Section IV of the paper): with ``w_m = (z, x)`` the manifold and
+Derivation of the control law: with ``w_m = (z, x)`` the manifold and
 plant states, ``sigma = S w_m`` and ``w_m' = F w_m + G u`` (no actuator),
 
     sigma' = S F w_m + S G u  =  -K sign(sigma)
@@ -118,7 +118,7 @@ def resolvent_tf(A, B, C, s=S.s):
 
 
 def integrator_plant():
-    """The paper's plant (eq:system): ``x' = u``."""
+    """The integrator plant ``x' = u``."""
     return StateSpace(sp.Matrix([[0]]), sp.Matrix([[1]]), sp.Matrix([[1]]), (S.x,), "plant")
 
 
@@ -132,7 +132,7 @@ def plant(A, B, C=None, states=None, name="plant"):
 
 
 def second_order_actuator(tau=S.tau):
-    """The paper's actuator (eq:actuator_SOL): ``1/(tau s + 1)^2`` in the given realization."""
+    """The second-order actuator ``1/(tau s + 1)^2`` in the given realization."""
     _check_tau(tau)
     A = sp.Matrix([[0, 1], [-1 / tau**2, -2 / tau]])
     B = sp.Matrix([[0], [1 / tau**2]])
@@ -173,7 +173,7 @@ def _check_tau(tau):
 
 @dataclass(frozen=True)
 class StaticManifold:
-    """``sigma = c x`` (the paper: ``sigma_S = x``, eq:SM_static)."""
+    """``sigma = c x`` (default ``c = 1``: ``sigma = x``)."""
 
     c: sp.Matrix = field(default_factory=lambda: sp.Matrix([[1]]))
     kind: str = "static"
@@ -181,7 +181,7 @@ class StaticManifold:
 
 @dataclass(frozen=True)
 class DynamicManifold:
-    """``z' = f z + g y``, ``sigma = h z + l y`` with ``y`` the plant output (eq:DSM)."""
+    """``z' = f z + g y``, ``sigma = h z + l y`` with ``y`` the plant output."""
 
     f: sp.Expr = S.f
     g: sp.Expr = S.g
@@ -196,7 +196,7 @@ class DynamicManifold:
 
 @dataclass(frozen=True)
 class ReachingLaw:
-    """``sigma' = -K sign(sigma)`` (eq:reaching_law)."""
+    """The reaching law ``sigma' = -K sign(sigma)``."""
 
     K: sp.Expr = S.K
 
@@ -366,14 +366,3 @@ def compose(plant_block, actuator, manifold, reaching_law):
     Cx = sp.Matrix([[sp.diff((plant_block.C * xp)[0, 0], w) for w in states]])
     return Loop(plant_block, actuator, manifold, reaching_law, A, B, Cs, Cx, states,
                 law.subs(sgn, sp.sign(sp.Symbol("sigma"))), u_eq, sigma, sp.Symbol("sigma"))
-
-
-def paper_static_loop(tau=S.tau, K=S.K):
-    """``Sigma_S`` of the paper, composed from its parts."""
-    return compose(integrator_plant(), second_order_actuator(tau), StaticManifold(), ReachingLaw(K))
-
-
-def paper_dynamic_loop(tau=S.tau, K=S.K, f=S.f, g=S.g, h=S.h, l=S.l):
-    """``Sigma_D`` of the paper, composed from its parts."""
-    return compose(integrator_plant(), second_order_actuator(tau), DynamicManifold(f, g, h, l),
-                   ReachingLaw(K))

@@ -122,7 +122,10 @@ _OPS = {"<": sp.Lt, ">": sp.Gt, "\\le": sp.Le, "\\ge": sp.Ge}
 
 def _printed(ctx, label, rel):
     """Is ``rel`` one of the order relations printed in the display ``label``?"""
-    from .context import canon
+    from .context import canon as _canon
+
+    def canon(e):
+        return _canon(e, getattr(ctx.paper, "notation", None))
 
     try:
         disp = ctx.paper.display(label)
@@ -146,14 +149,16 @@ def _norm(v):
     return "false" if v in (REFUTED, ERRATUM) else str(v)
 
 
-def paper_targets(ctx=None):
-    """The targets of the paper's claims (decides the claims with a label once)."""
-    from . import claims as C
-    from .context import Context
-    from proofs import load
+def paper_targets(ctx=None, client=None):
+    """The targets of a paper's claims (decides the claims with a label once).
 
-    ctx = ctx or Context()
-    registry = load()
+    The claims and the context are the client's (default: :func:`dsm_symbolic.client.default_client`)."""
+    from . import claims as C
+    from .client import default_client
+
+    client = client or default_client()
+    ctx = ctx or client.context()
+    registry = client.registry()
     wanted = [c.id for c in registry if c.label and c.kind in ("equation", "definition", "inequality")]
     ids, todo = set(), list(wanted)
     while todo:  # the claims they rest on, so the dependency rule sees every verdict

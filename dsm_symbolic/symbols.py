@@ -1,11 +1,13 @@
-"""Canonical symbols of the paper, with their assumptions.
+"""The library's symbols, with their assumptions.
 
-One place for every symbol, so the LaTeX reader, the models and the proofs talk about the same
-objects.  Names use SymPy's modifier suffixes (``ftilde`` prints as ``\\tilde{f}``).
+One place for every symbol the library's models and harmonic balance use by default, so the
+LaTeX reader, the models and a paper's claims talk about the same objects.  Names use SymPy's
+modifier suffixes (``omegatilde`` prints as ``\\tilde{\\omega}``).
 
-Assumptions are the paper's: ``tau > 0`` (time constant), ``K > 0`` (reaching-law gain); the
-manifold parameters ``f, g, h, l`` are real and carry no sign, since the sign conditions are the
-claims under test.
+Assumptions: ``tau > 0`` (actuator time constant), ``K > 0`` (reaching-law gain); the dynamic
+manifold's parameters ``f, g, h, l`` are real and carry no sign, since sign conditions are what a
+paper claims.  A paper's own symbols (scaled parameters, a family parameter) live with the paper:
+the first paper's are in ``proofs/symbols.py``.
 """
 
 import sympy as sp
@@ -19,10 +21,8 @@ t = sp.Symbol("t", real=True)
 tau = sp.Symbol("tau", positive=True)
 K = sp.Symbol("K", positive=True)
 
+#: parameters of the dynamic manifold z' = f z + g y, sigma = h z + l y (models.DynamicManifold)
 f, g, h, l = sp.symbols("f g h l", real=True)
-#: scaled manifold parameters f~ = f*tau, g~ = g*tau
-ftilde, gtilde = sp.symbols("ftilde gtilde", real=True)
-alpha = sp.Symbol("alpha", real=True)
 
 #: frequency (rad/s) and scaled frequency omega~ = omega*tau
 omega = sp.Symbol("omega", positive=True)
@@ -37,3 +37,6 @@ u_HB = sp.Symbol("u_HB", real=True)
 #: states
 x, z = sp.symbols("x z", real=True)
 xi1, xi2 = sp.symbols("xi1 xi2", real=True)
+
+#: every symbol above, in one tuple (the LaTeX reader's default table)
+ALL = (s, stilde, t, tau, K, f, g, h, l, omega, omegatilde, sigmahat, u_HB, x, z, xi1, xi2)

@@ -1,7 +1,16 @@
-"""The paper's claims, one module per section.
+"""The first paper (arXiv 2603.14990) as a client of the library: its claims, one module per
+section, and everything else specific to it.
 
 Each claim carries its expected verdict and a one-line reason: that is the claim's
 specification.  The computed verdict comes from the decision function alone.
+
+Besides the sections, the package holds the paper's canonical symbols (:mod:`.symbols`), its
+notation for the LaTeX reader (:mod:`.notation`), its two loops (:mod:`.models`), the context of
+derived quantities (:mod:`.context`), the anchors of its unlabeled claims in the full LaTeX
+(:mod:`.anchors`), its example as NumPy loops (:mod:`.numeric`), Table I (:mod:`.table`), the
+spot checks (:mod:`.spot`), the data of its figures (:mod:`.figdata`), Remark 2's region map
+(:mod:`.remark2`) and its Coq statements (:mod:`.coq`).  :func:`client` hands those pieces to
+the library's commands (:mod:`dsm_symbolic.client`).
 """
 
 from dsm_symbolic.claims import Registry
@@ -18,3 +27,63 @@ def load():
     for name in SECTIONS:
         importlib.import_module(name)
     return REGISTRY
+
+
+def _context(paths=None):
+    from .context import PaperContext, paper_source
+
+    return PaperContext(paper_source(paths))
+
+
+def _table(x0=0.1, search=True):
+    from .table import compute_table
+
+    return compute_table(x0, search=search)
+
+
+def _table_data():
+    from .figdata import table_data
+
+    return table_data()
+
+
+def _region():
+    from .context import PaperContext
+    from .remark2 import DOMAIN, predicates
+
+    ctx = PaperContext.__new__(PaperContext)  # derived quantities only; no paper needed
+    return predicates(ctx), dict(DOMAIN)
+
+
+def _figures():
+    from .figures import figures
+
+    return figures()
+
+
+def _coq_items():
+    from .coq import paper_items
+
+    return paper_items()
+
+
+def _loops():
+    from . import numeric
+
+    return numeric
+
+
+class _Lazy:
+    """The numeric loops module, imported on first attribute access (``dsm --help`` stays fast)."""
+
+    def __getattr__(self, name):
+        return getattr(_loops(), name)
+
+
+def client():
+    """The first paper as a :class:`dsm_symbolic.client.Client`."""
+    from dsm_symbolic.client import Client
+
+    return Client(name="proofs", registry=load, context=_context, source="paper/", loops=_Lazy(),
+                  table=_table, table_data=_table_data, region=_region, figures=_figures,
+                  coq_items=_coq_items)

@@ -1,10 +1,10 @@
 """LaTeX written in proofs/ (documented corrections), read by the same reader as the paper."""
 
-from dsm_symbolic.context import canon
+from .notation import NOTATION, canon
 
 
 def latex(text):
     """Parse a LaTeX expression written in this package (never Python text)."""
     from dsm_symbolic.latex import parse_math
 
-    return canon(parse_math(text, source="proofs/"))
+    return canon(parse_math(text, source="proofs/", symbols=NOTATION))

@@ -6,7 +6,7 @@ reproduces the printed display.
 
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from . import symbols as S
 from dsm_symbolic.claims import VERIFIED
 from dsm_symbolic.decide import equal
 from dsm_symbolic.models import ReachingLaw, integrator_plant, second_order_actuator

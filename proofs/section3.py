@@ -3,7 +3,7 @@
 import sympy as sp
 
 from dsm_symbolic import hb
-from dsm_symbolic import symbols as S
+from . import symbols as S
 from dsm_symbolic.claims import ERRATUM, VERIFIED, Outcome, REFUTED
 from dsm_symbolic.decide import equal, holds
 from dsm_symbolic.models import integrator_plant, second_order_actuator

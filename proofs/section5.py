@@ -3,7 +3,7 @@
 import sympy as sp
 
 from dsm_symbolic import hb
-from dsm_symbolic import symbols as S
+from . import symbols as S
 from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from dsm_symbolic.decide import equal, holds, rounds_to
 from dsm_symbolic.latex import read_rational
@@ -96,8 +96,9 @@ G_CORRECTION = r"g = -0.98 f = 39.2"
 def _correction_chain():
     from dsm_symbolic.latex import parse_chain
 
-    ch = parse_chain(G_CORRECTION)
-    from dsm_symbolic.context import canon
+    from .notation import NOTATION, canon
+
+    ch = parse_chain(G_CORRECTION, symbols=NOTATION)
     ch.parts = [canon(p) for p in ch.parts]
     return ch
 
@@ -208,7 +209,7 @@ def _sim_cell_claim(scenario, column):
 def _sim_cells(ctx):
     """Exact orbits of every scenario and reading of g (orbit-only: no simulation here)."""
     if not hasattr(ctx, "_sim_cells"):
-        from dsm_symbolic.numeric.table import compute_table, table_sim_claims
+        from .table import compute_table, table_sim_claims
 
         ctx.share_loops_with_numeric()
         table = compute_table(search=False, simulate=False)

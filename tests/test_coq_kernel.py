@@ -13,8 +13,8 @@ import sympy as sp
 
 from dsm_symbolic.cli import main
 from dsm_symbolic.coq import CoqCounterexample, CoqItem, check, export, find_coqc
-from dsm_symbolic.coq.paper import paper_items
-from dsm_symbolic.symbols import K, f, ftilde, g, h, l, s, tau
+from proofs.coq import paper_items
+from proofs.symbols import K, f, ftilde, g, h, l, s, tau
 
 ft = ftilde
 D = 2 * ft ** 2 - 5 * ft + 2

@@ -5,7 +5,7 @@ import sympy as sp
 
 from dsm_symbolic.coq import CoqItem, CoqPrinter, NotExportable, coq_ident, coq_names, exportable, lemma_ident
 from dsm_symbolic.coq.emit import ItemWriter
-from dsm_symbolic.symbols import K, ftilde, s, tau
+from proofs.symbols import K, ftilde, s, tau
 
 ft = ftilde
 D = 2 * ft ** 2 - 5 * ft + 2
@@ -137,7 +137,7 @@ def test_symbol_assumptions_become_hypotheses_of_the_lemma():
 
 
 def test_the_state_space_rows_reach_coq_unsimplified():
-    from dsm_symbolic.coq.paper import paper_items
+    from proofs.coq import paper_items
     item = next(i for i in paper_items() if i.id == "eq:SMC_SOL_transfer_function")
     assert len(item.statement.args) == 4          # three rows of (sI - A) W = B, and C W = G_S
     text, _, _ = ItemWriter(item, "eq_SMC_SOL_transfer_function").text()
@@ -147,7 +147,7 @@ def test_the_state_space_rows_reach_coq_unsimplified():
 
 def test_export_is_deterministic(tmp_path):
     from dsm_symbolic.coq import export
-    from dsm_symbolic.coq.paper import paper_items
+    from proofs.coq import paper_items
     items = [i for i in paper_items() if i.id in ("thm2:inequality", "dsm:hurwitz-sufficient")]
     a, b = tmp_path / "a", tmp_path / "b"
     export(items, a)

@@ -9,7 +9,7 @@ import pytest
 from dsm_symbolic import cli
 from dsm_symbolic.claims import to_json
 from dsm_symbolic.export import progress
-from dsm_symbolic.export.samples import SampleContext, sample_registry, sample_results
+from _samples import sample_results
 
 
 @pytest.fixture
@@ -67,12 +67,11 @@ def test_dsm_figures_makes_the_chosen_figure(tmp_path, capsys):
 
 
 def test_a_claim_added_to_proofs_appears_in_the_json_the_export_and_the_report(tmp_path, monkeypatch, capsys):
-    import proofs
+    import dsm_symbolic.client
 
-    import dsm_symbolic.context
-
-    monkeypatch.setattr(proofs, "load", lambda: sample_registry(extra=True))
-    monkeypatch.setattr(dsm_symbolic.context, "Context", SampleContext)
+    # a client of its own: the sample claims (with the extra one) and a context without a paper
+    monkeypatch.setenv("DSM_CLIENT", "_samples")
+    monkeypatch.setattr(dsm_symbolic.client, "_LOADED", {})
     res = tmp_path / "proofs.json"
     assert cli.main(["proofs", "--out", str(res), "--quiet"]) == 0
     ids = [c["id"] for c in json.loads(res.read_text())["claims"]]

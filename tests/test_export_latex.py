@@ -8,10 +8,10 @@ import sys
 import pytest
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from proofs import symbols as S
 from dsm_symbolic.export import latex as L
 from dsm_symbolic.export.printing import escape_text, paper_latex
-from dsm_symbolic.export.samples import sample_results
+from _samples import sample_results
 from dsm_symbolic.export.source import entries_from_results
 
 

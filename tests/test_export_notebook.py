@@ -2,7 +2,7 @@
 
 import pytest
 
-from dsm_symbolic.export.samples import sample_results
+from _samples import sample_results
 
 
 @pytest.fixture(scope="module")

@@ -23,7 +23,7 @@ IDS = ("eq:SMC_control_law", "eq:SMC_SOL_partially_closed_loop", "eq:SMC_SOL_tra
 def entries():
     from proofs import load
 
-    from dsm_symbolic.context import Context
+    from proofs.context import PaperContext as Context
     from dsm_symbolic.errors import DsmError
 
     try:

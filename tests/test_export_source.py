@@ -5,9 +5,9 @@ import json
 import pytest
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from proofs import symbols as S
 from dsm_symbolic.claims import to_json
-from dsm_symbolic.export.samples import sample_results
+from _samples import sample_results
 from dsm_symbolic.export.source import SreprError, entries_from_json, entries_from_results, from_srepr
 
 OBJECTS = [

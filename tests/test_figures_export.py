@@ -7,13 +7,14 @@ import matplotlib
 import pytest
 from matplotlib.colors import to_rgba
 
-from dsm_symbolic.export import figdata
 from dsm_symbolic.export import figures as F
+from proofs import figdata
+from proofs import figures as PF
 
 
 @pytest.fixture(scope="module")
 def nyquist():
-    return figdata.nyquist(n=600)
+    return PF.nyquist(n=600)
 
 
 def test_the_dsm_intersection_is_closer_to_the_origin_than_the_ssm_one_for_both_tau(nyquist):
@@ -40,7 +41,7 @@ def test_the_curves_come_from_the_composed_loops_not_from_retyped_formulas():
     import sympy as sp
 
     from dsm_symbolic import symbols as S
-    from dsm_symbolic.models import paper_static_loop
+    from proofs.models import paper_static_loop
 
     G = figdata.transfer_function("static", sp.Rational(1, 100))
     expected = paper_static_loop().transfer_function.subs({S.tau: sp.Rational(1, 100), S.K: 1})
@@ -77,7 +78,7 @@ def test_the_harmonic_balance_figure_is_one_column_wide_grey_and_captioned_with_
 
 
 def test_the_simulation_figure_draws_the_exact_orbit_amplitude_as_a_band():
-    data = figdata.simulation(figdata.TAUS[0], t_end=0.8)
+    data = PF.simulation(0, t_end=0.8)
     for manifold, run in data["runs"].items():
         band = run["band"]
         assert band and band["sigma"] > 0
@@ -124,7 +125,7 @@ def test_a_region_map_file_of_dsm_region_is_read_box_by_box(tmp_path):
 
 
 def test_the_amplitude_figure_puts_both_amplitudes_against_tau():
-    data = figdata.amplitudes_vs_tau([0.003, 0.01, 0.1, 0.5])
+    data = PF.amplitudes_vs_tau([0.003, 0.01, 0.1, 0.5])
     # the SSM's 2 K tau / pi
     assert data["ssm"][1] == pytest.approx(2 * 0.01 / math.pi)
     # Theorem 1 in the limit: the DSM's sigma amplitude is below the SSM's at every tau
@@ -158,7 +159,7 @@ def test_an_unknown_figure_id_is_a_one_line_error(tmp_path):
 
 
 def test_where_the_dsm_amplitude_is_tiny_its_traces_get_rows_of_their_own():
-    data = figdata.simulation(figdata.TAUS[1], t_end=8.0)
+    data = PF.simulation(1, t_end=8.0)
     fig, caption = F.simulation_figure(data)
     assert len(fig.axes) == 4, "sigma, sigma of the DSM alone, x, x of the DSM alone"
     a = data["runs"]["dynamic"]["band"]["sigma"]
@@ -174,7 +175,7 @@ def test_the_region_map_of_the_prover_is_read_by_kind(tmp_path):
         "undecided_boxes": [[["-25", "0"], ["1/2", "3/4"]]], "undefined_boxes": [[["-25", "0"], ["3/4", "1"]]]}}}
     p = tmp_path / "region_map.json"
     p.write_text(json.dumps(doc))
-    data = figdata.region_map(p)
+    data = PF.region_map(p)
     kinds = [b[4] for b in data["maps"]["sigma_lower"]["boxes"]]
     assert kinds == ["true", "false", "undecided", "undefined"]
     assert data["maps"]["sigma_lower"]["boxes"][2][:4] == (-25.0, 0.0, 0.5, 0.75)

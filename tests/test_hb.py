@@ -5,7 +5,7 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic import hb
-from dsm_symbolic import symbols as S
+from proofs import symbols as S
 
 
 def test_relay_describing_function_is_four_over_pi_a():
@@ -61,7 +61,8 @@ def test_the_paper_sign_convention_gives_a_negative_amplitude_and_the_loop_conve
 
 
 def test_limit_by_continuity_and_scaling():
-    scaled = hb.scale(S.s * S.tau - S.f * S.tau)
+    scaled = hb.scale(S.s * S.tau - S.f * S.tau, params={S.f: S.ftilde})
+    assert sp.expand(hb.scale(S.s * S.tau) - S.stilde) == 0
     assert sp.expand(scaled - (S.stilde - S.ftilde)) == 0
     val, how = hb.limit_rational((S.gtilde + S.ftilde - S.stilde) / (S.stilde * (S.gtilde + S.ftilde - S.stilde ** 2)),
                                  S.gtilde, -S.ftilde)

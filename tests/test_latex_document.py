@@ -6,7 +6,9 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.errors import LabelNotFound, ParseError
-from dsm_symbolic.latex import PAPER_ANCHORS, LatexDocument, read_rational
+from dsm_symbolic.latex import LatexDocument, read_rational
+from proofs.anchors import PAPER_ANCHORS
+from proofs.notation import NOTATION
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER_DIR = ROOT / "proofs" / "paper" / "displays"
@@ -39,12 +41,12 @@ MARKERS = sorted(PAPER_ANCHORS)
 def paper_docs():
     files = sorted(PAPER_DIR.glob("*.tex"))
     assert [f.name for f in files] == ["section2.tex", "section3.tex", "section4.tex", "section5.tex"]
-    return [LatexDocument.from_file(f) for f in files]
+    return [LatexDocument.from_file(f, anchors=PAPER_ANCHORS, notation=NOTATION) for f in files]
 
 
 @pytest.fixture(scope="module")
 def full():
-    return LatexDocument.from_file(FULL_PAPER)
+    return LatexDocument.from_file(FULL_PAPER, anchors=PAPER_ANCHORS, notation=NOTATION)
 
 
 def in_paper_dir(docs, id):

@@ -5,9 +5,29 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from dsm_symbolic import latex as L
 from dsm_symbolic.errors import LabelNotFound, ParseError
-from dsm_symbolic.latex import LatexDocument, parse_chain, parse_math, symbol_for
+from proofs import symbols as S
+from proofs.anchors import PAPER_ANCHORS
+from proofs.notation import NOTATION
+
+
+# the paper's displays are read with the paper's notation (the library's reader, the paper's table)
+def parse_math(text, **kw):
+    return L.parse_math(text, symbols=NOTATION, **kw)
+
+
+def parse_chain(text, **kw):
+    return L.parse_chain(text, symbols=NOTATION, **kw)
+
+
+def symbol_for(name):
+    return NOTATION.symbol_for(name)
+
+
+def _doc(path):
+    return L.LatexDocument.from_file(path, anchors=PAPER_ANCHORS, notation=NOTATION)
+
 
 ROOT = Path(__file__).resolve().parents[1]
 FULL_PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
@@ -83,9 +103,9 @@ def _same(a, b):
 @pytest.fixture(scope="module", params=["paper", "full"])
 def source(request):
     if request.param == "paper":
-        docs = [LatexDocument.from_file(p) for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex"))]
+        docs = [_doc(p) for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex"))]
     else:
-        docs = [LatexDocument.from_file(FULL_PAPER)]
+        docs = [_doc(FULL_PAPER)]
 
     def display(id):
         for d in docs:
@@ -267,8 +287,9 @@ def test_parse_errors_name_the_source_and_the_position():
 
 def test_the_mapping_table_is_produced_by_the_reader_itself():
     from dsm_symbolic.latex.names import mapping_table
+    from proofs.notation import EXAMPLES
 
-    rows = {tex: (name, flags) for tex, name, flags in mapping_table()}
+    rows = {tex: (name, flags) for tex, name, flags in mapping_table(EXAMPLES, NOTATION)}
     assert rows[r"\dot \xi_1"] == ("xi1dot", "real")
     assert rows[r"\hat{\sigma}_{\mathrm{D}}"] == ("sigmahat_D", "positive")
     assert rows[r"\tilde{\omega}_{\mathrm{p,D}}"] == ("omegatilde", "positive")

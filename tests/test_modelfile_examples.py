@@ -13,7 +13,7 @@ import sympy as sp
 
 from dsm_symbolic import modelfile as MF
 from dsm_symbolic import symbols as S
-from dsm_symbolic.models import paper_dynamic_loop, paper_static_loop
+from proofs.models import paper_dynamic_loop, paper_static_loop
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
@@ -51,7 +51,7 @@ def test_paper_dsm_file_composes_the_same_loop_as_the_proofs():
 def test_paper_files_give_the_numbers_of_the_numeric_layer(manifold, name):
     from dsm_symbolic.numeric.hb import harmonic_balance
     from dsm_symbolic.numeric.orbit import limit_cycle
-    from dsm_symbolic.numeric.paper import paper_loop
+    from proofs.numeric import paper_loop
 
     r = analyzed(name)
     mats = paper_loop(manifold, tau=0.01, K=1.0, f=-40.0, g=39.6, h=-1.0, l=1.0)

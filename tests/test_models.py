@@ -8,8 +8,8 @@ import sympy as sp
 from dsm_symbolic import symbols as S
 from dsm_symbolic.errors import ModelError
 from dsm_symbolic.models import (DynamicManifold, ReachingLaw, StaticManifold, actuator_from_tf,
-                                 compose, integrator_plant, paper_dynamic_loop, paper_static_loop,
-                                 plant, second_order_actuator)
+                                 compose, integrator_plant, plant, second_order_actuator)
+from proofs.models import paper_dynamic_loop, paper_static_loop
 
 
 def laplace_tf_by_elimination(A, B, C):

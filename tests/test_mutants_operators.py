@@ -3,7 +3,7 @@
 import sympy as sp
 
 from dsm_symbolic import mutants as MU
-from dsm_symbolic import symbols as S
+from proofs import symbols as S
 
 K, tau, s, w, ft = S.K, S.tau, S.s, S.omega, S.ftilde
 G_S = -K / (s * (tau * s + 1) ** 2)

@@ -9,9 +9,9 @@ from _loops import companion as _companion
 
 from dsm_symbolic.errors import NumericError
 from dsm_symbolic.numeric import (
-    CONVENTION, dsm_limit, frequency_response, harmonic_balance, imag_numerator, paper_loop,
-    principal_solution, ssm_formulas,
+    CONVENTION, frequency_response, harmonic_balance, imag_numerator, principal_solution,
 )
+from proofs.numeric import dsm_limit, paper_loop, ssm_formulas
 
 
 

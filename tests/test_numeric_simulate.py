@@ -9,7 +9,8 @@ from _loops import companion as _companion
 from scipy.integrate import solve_ivp
 
 from dsm_symbolic.errors import NumericError
-from dsm_symbolic.numeric import fundamental, limit_cycle, paper_initial_state, paper_loop, simulate
+from dsm_symbolic.numeric import fundamental, limit_cycle, simulate
+from proofs.numeric import paper_initial_state, paper_loop
 
 
 

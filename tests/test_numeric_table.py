@@ -4,8 +4,9 @@ from fractions import Fraction
 
 import pytest
 
-from dsm_symbolic.numeric import compute_table, spot_checks, table_sim_claims
-from dsm_symbolic.numeric.table import PAPER_TABLE_I, half_unit, rounds_to
+from proofs.spot import spot_checks
+from proofs.table import compute_table, table_sim_claims
+from proofs.table import PAPER_TABLE_I, half_unit, rounds_to
 
 
 @pytest.fixture(scope="module")
@@ -101,7 +102,7 @@ def test_spot_checks_all_pass():
 
 
 def test_the_printed_values_are_read_from_the_papers_latex_and_match_the_built_in_copy(table):
-    from dsm_symbolic.numeric.table import PAPER_SECTION5, read_paper_table
+    from proofs.table import PAPER_SECTION5, read_paper_table
 
     assert PAPER_SECTION5.exists()
     assert read_paper_table() == PAPER_TABLE_I

@@ -9,7 +9,8 @@ import pytest
 
 from dsm_symbolic import claims as C
 from dsm_symbolic.claims import REFUTED, UNDECIDED, VERIFIED
-from dsm_symbolic.context import Context, PaperSource
+from proofs.context import PaperContext as Context
+from proofs.context import paper_source
 from proofs import load
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -64,7 +65,7 @@ def _mutated_context(tmp_path, old, new, name="section3.tex"):
             t = t.replace(old, new, 1)
         (tmp_path / f.name).write_text(t)
         files.append(tmp_path / f.name)
-    return Context(PaperSource(files))
+    return Context(paper_source(files))
 
 
 @pytest.mark.parametrize("old,new", [

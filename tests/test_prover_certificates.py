@@ -4,7 +4,7 @@ from fractions import Fraction
 
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from proofs import symbols as S
 from dsm_symbolic.prover import prove
 
 ft = S.ftilde

@@ -5,7 +5,7 @@ from fractions import Fraction
 import pytest
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from proofs import symbols as S
 from dsm_symbolic.prover import prove
 
 ft, K, tau = S.ftilde, S.K, S.tau

@@ -6,6 +6,7 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic import models, ratfunc
+from proofs import models as paper_models
 from dsm_symbolic import symbols as S
 
 x, y, z = sp.symbols("x y z")
@@ -94,7 +95,7 @@ def _monic_factors(v):
 
 
 def test_resolvent_in_the_field_equals_cramers_rule():
-    for L in (models.paper_static_loop(), models.paper_dynamic_loop()):
+    for L in (paper_models.paper_static_loop(), paper_models.paper_dynamic_loop()):
         for C in (L.C, L.C_x):
             fast = models.resolvent_tf(L.A, L.B, C)
             n = L.A.rows

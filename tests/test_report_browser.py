@@ -6,11 +6,11 @@ import sys
 
 import pytest
 
-from dsm_symbolic.export import figdata
+from proofs import figdata
 from dsm_symbolic.export import report as R
 from dsm_symbolic.export.browser import find_chromium, load_page
 from dsm_symbolic.export.figures import write_all
-from dsm_symbolic.export.samples import sample_results
+from _samples import sample_results
 from dsm_symbolic.export.source import entries_from_results
 
 

@@ -9,7 +9,7 @@ import sympy as sp
 from dsm_symbolic.claims import to_json
 from dsm_symbolic.export import report as R
 from dsm_symbolic.export.mathml import normalize_tex, tex_to_mathml
-from dsm_symbolic.export.samples import sample_results
+from _samples import sample_results
 from dsm_symbolic.export.source import entries_from_json, entries_from_results
 
 

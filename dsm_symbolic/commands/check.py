@@ -16,15 +16,16 @@ def register(sub):
 
 
 def run(args):
-    from ..context import Context, PaperSource
+    from ..client import default_client
     from ..errors import DsmError, LabelNotFound
-    from proofs import load
 
     path = Path(args.file)
     if not path.exists():
         raise DsmError(f"{path}: no such file")
-    src = PaperSource([path])
-    registry = load()
+    client = default_client()
+    ctx = client.context([path])
+    src = ctx.paper
+    registry = client.registry()
     if args.label:
         for lab in args.label:
             src.display(lab)  # raises LabelNotFound naming file and label
@@ -41,6 +42,5 @@ def run(args):
                   + ", ".join(absent))
     from .proofs import run_with_context
 
-    ctx = Context(src)
     ctx.allow_absent = not args.label
-    return run_with_context(ctx, args, source=str(path), ids=ids)
+    return run_with_context(ctx, args, source=str(path), ids=ids, client=client)

@@ -27,12 +27,11 @@ def register(subparsers):
 
 
 def _items(only):
-    # The claims registry will replace this list; until then the paper's claims are stated in
-    # dsm_symbolic.coq.paper (one function).
-    from ..coq.paper import paper_items
+    # The paper's Coq statements come from its client (the first paper's: proofs/coq.py).
+    from ..client import default_client
     from ..errors import ModelError
 
-    items = paper_items()
+    items = default_client().need("coq_items")()
     if only:
         known = {i.id for i in items}
         missing = [o for o in only if o not in known]

@@ -6,12 +6,10 @@ import json
 
 
 def register(sub):
-    from ..export.figures import FIGURES
-
     p = sub.add_parser("figures", help="the paper's figures as PNG and SVG (make figures)")
     p.add_argument("--out", default="build/figures", help="output directory (default %(default)s)")
-    p.add_argument("--only", action="append", default=None, metavar="ID", choices=FIGURES,
-                   help="make only this figure (repeatable): " + ", ".join(FIGURES))
+    p.add_argument("--only", action="append", default=None, metavar="ID",
+                   help="make only this figure id (repeatable; an unknown id is an error naming the known ones)")
     p.add_argument("--format", action="append", default=None, choices=("png", "svg", "pdf"),
                    help="file formats (repeatable; default png and svg)")
     p.set_defaults(func=run)

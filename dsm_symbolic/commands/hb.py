@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from ..numeric._cli import add_loop_arguments, describe, emit, fmt, loop_arrays, parameters
+from ..numeric._cli import add_loop_arguments, describe, emit, fmt, loop_arrays, loops, parameters
 
 
 def register(subparsers):
     p = subparsers.add_parser(
         "hb", help="harmonic balance (describing function) at finite parameters",
         description="Every positive root of Im G(iw) = 0 with Re G > 0, the amplitudes of sigma and "
-                    "x, Loeb's stability indication, and the paper's limit formulas (DSM).")
+                    "x, Loeb's stability indication, and the paper's closed forms beside them.")
     add_loop_arguments(p)
     p.set_defaults(func=run)
     return p
@@ -17,7 +17,7 @@ def register(subparsers):
 
 def run(args) -> int:
     from ..errors import NumericError
-    from ..numeric.hb import CONVENTION, STABILITY_CRITERION, dsm_limit, harmonic_balance, principal_solution, ssm_formulas
+    from ..numeric.hb import CONVENTION, STABILITY_CRITERION, harmonic_balance, principal_solution
 
     A, B, C, Cx = loop_arrays(args)
     sols = harmonic_balance(A, B, C, Cx)
@@ -41,23 +41,10 @@ def run(args) -> int:
         lines.append(f"  w = {s.frequency:.10g} rad/s  period = {s.period:.6g} s  sigma_hat = {s.amplitude_sigma:.6g}"
                      f"  x_hat = {s.amplitude_x:.6g}  Re G = {s.re_G:.6g}  "
                      f"{'stable' if s.stable else 'unstable'} (dIm/dw = {s.dim_dw:.3g}){mark}")
-    if args.manifold == "dynamic":
-        try:
-            lim = dict(dsm_limit(args.tau, args.K, args.f), applicable=True)
-        except NumericError as exc:  # e.g. f tau >= 1/2: the formulas do not apply, the HB above stands
-            lim = {"applicable": False, "reason": str(exc)}
-        payload["limit"] = lim
-        if lim["applicable"]:
-            lines.append(f"limit g -> -f ({lim['assumes']}): w = {lim['frequency']:.10g} rad/s  "
-                         f"sigma_hat = {lim['amplitude_sigma']:.6g}  x_hat = {lim['amplitude_x']:.6g}")
-        else:
-            lines.append(f"limit g -> -f: not applicable ({lim['reason']})")
-        if not (args.h == -1 and args.l == 1):
-            lines.append("  note: the limit formulas assume h = -1, l = 1")
-    else:
-        cf = ssm_formulas(args.tau, args.K)
-        payload["closed_form"] = cf
-        lines.append(f"closed form: w = 1/tau = {cf['frequency']:.10g} rad/s  "
-                     f"sigma_hat = x_hat = 2 K tau/pi = {cf['amplitude_sigma']:.6g}")
+    reference = getattr(loops(), "reference", None)
+    if reference is not None:  # the paper's closed forms beside the numeric HB
+        extra, more = reference(args.manifold, parameters(args))
+        payload.update(extra)
+        lines.extend(more)
     emit(args, payload, "\n".join(lines))
     return 0

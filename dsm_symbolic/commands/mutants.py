@@ -1,4 +1,4 @@
-"""``dsm mutants``: mutation testing of the checker on the paper's printed claims (make mutants).
+"""``dsm mutants``: mutation testing of the checker on a paper's printed claims (make mutants).
 
 Generates mutants of every printed side the claims compare with a derived side, decides each
 mutant's truth independently (exact evaluation at rational points; SymPy's inequality solver),

@@ -1,4 +1,5 @@
-"""``dsm proofs``: re-derive every claim of the paper and compare with the expected verdicts."""
+"""``dsm proofs``: re-derive every claim of the paper (the default client) and compare with the
+expected verdicts."""
 
 from __future__ import annotations
 
@@ -18,16 +19,18 @@ def register(sub):
 
 
 def run(args):
-    from ..context import Context
+    from ..client import default_client
 
-    return run_with_context(Context, args, source="paper/")
+    client = default_client()
+    return run_with_context(client.context, args, source=client.source, client=client)
 
 
-def run_with_context(ctx, args, *, source, ids=None):
+def run_with_context(ctx, args, *, source, ids=None, client=None):
+    """Decide the client's claims with ``ctx`` (a context, or a factory of contexts)."""
     from .. import claims as C
-    from proofs import load
+    from ..client import default_client
 
-    registry = load()
+    registry = (client or default_client()).registry()
     only = getattr(args, "only", None)
     if only:
         unknown = [i for i in only if i not in registry]

@@ -1,4 +1,9 @@
-"""``dsm region``: Remark 2 at finite alpha, the rigorous region map of the (f~, alpha) plane."""
+"""``dsm region``: the rigorous region map of a two-parameter family (the paper's, by default).
+
+The predicates and the box come from the client (``region()``, :mod:`dsm_symbolic.client`): for
+the first paper, Remark 2 at finite alpha over the (f~, alpha) plane.  ``--domain NAME=LO:HI``
+replaces one side of the box (exact numbers).
+"""
 
 from __future__ import annotations
 
@@ -9,37 +14,60 @@ from pathlib import Path
 
 
 def register(sub):
-    p = sub.add_parser("region", help="classify the (f~, alpha) plane of Remark 2 into proved boxes")
+    p = sub.add_parser("region", help="classify a two-parameter plane of the paper into proved boxes")
     p.add_argument("--depth", type=int, default=None, help="bisection depth (default: the classifier's)")
     p.add_argument("--out", default="results/region_map.json", help="output JSON (default %(default)s)")
-    p.add_argument("--f-min", default="-50", help="left end of f~ (default %(default)s)")
+    p.add_argument("--domain", action="append", default=None, metavar="NAME=LO:HI",
+                   help="the range of one parameter (repeatable; default: the paper's box)")
     p.set_defaults(func=run)
     return p
 
 
-def run(args):
+def _number(text, what):
     import sympy as sp
 
-    from .. import symbols as S
-    from ..context import Context
     from ..errors import DsmError
-    from ..prover import classify_region
-    from ..remark2 import predicates
 
     try:
-        fmin = sp.Rational(args.f_min)
+        return sp.Rational(text)
     except (TypeError, ValueError):
-        raise DsmError(f"--f-min={args.f_min!r} is not a number") from None
-    if not fmin < 0:
-        raise DsmError(f"--f-min={args.f_min!r} must be negative")
+        raise DsmError(f"--domain {what}: {text!r} is not a number") from None
+
+
+def _domain(box, specs):
+    """The client's box with the ``--domain`` ranges applied (each parameter of the box only)."""
+    from ..errors import DsmError
+
+    by_name = {s.name: s for s in box}
+    box = dict(box)
+    for spec in specs or ():
+        name, sep, rng = spec.partition("=")
+        lo, sep2, hi = rng.partition(":")
+        if not (sep and sep2):
+            raise DsmError(f"--domain={spec!r} must be NAME=LO:HI")
+        if name not in by_name:
+            raise DsmError(f"--domain={spec!r}: {name!r} is not a parameter of the map "
+                           f"({', '.join(sorted(by_name))})")
+        lo_v, hi_v = _number(lo, spec), _number(hi, spec)
+        if not lo_v < hi_v:
+            raise DsmError(f"--domain={spec!r}: the range is empty (LO must be below HI)")
+        box[by_name[name]] = (lo_v, hi_v)
+    return box
+
+
+def run(args):
+    from ..client import default_client
+    from ..errors import DsmError
+    from ..prover import classify_region
+
     if args.depth is not None and not 1 <= args.depth <= 30:
         raise DsmError(f"--depth={args.depth} must be between 1 and 30")
-    ctx = Context.__new__(Context)  # derived quantities only; no paper needed
-    box = {S.ftilde: (fmin, sp.Integer(0)), S.alpha: (sp.Integer(0), sp.Integer(1))}
+    predicates, box = default_client().need("region")()
+    box = _domain(box, args.domain)
     show = not (args.quiet or args.json or os.environ.get("CI")) and sys.stderr.isatty()
-    out = {"domain": {"ftilde": [str(fmin), "0"], "alpha": ["0", "1"]}, "maps": {}}
+    out = {"domain": {s.name: [str(lo), str(hi)] for s, (lo, hi) in box.items()}, "maps": {}}
     kw = {} if args.depth is None else {"depth": args.depth}
-    for name, pred in predicates(ctx).items():
+    for name, pred in predicates.items():
         rm = classify_region(pred, box, progress=True if show else None, **kw)
         out["maps"][name] = rm.to_json()
         if not args.quiet and not args.json:

@@ -8,7 +8,7 @@ from pathlib import Path
 
 
 def register(sub):
-    p = sub.add_parser("report", help="static HTML report with verdicts, math, Table I and figures (make report)")
+    p = sub.add_parser("report", help="static HTML report with verdicts, math, the paper's table and figures (make report)")
     p.add_argument("--out", default="build/report.html", help="HTML file (default %(default)s)")
     p.add_argument("--md", default=None, metavar="FILE", help="Markdown file (default: beside --out, .md)")
     from ..export.options import add_source_arguments
@@ -18,16 +18,17 @@ def register(sub):
                    help="figures directory (default: figures/ beside --out; made there if it has none)")
     p.add_argument("--no-figures", action="store_true", help="leave the figures out")
     p.add_argument("--table", default=None, metavar="FILE",
-                   help="Table I as computed by `dsm table --json` (default: results/table.json if it exists, "
-                        "else the numeric layer's compute_table() when available)")
-    p.add_argument("--no-table", action="store_true", help="Table I from the claims only (no numeric table)")
+                   help="the table as computed by `dsm table --json` (default: results/table.json if it exists, "
+                        "else the client's table when available)")
+    p.add_argument("--no-table", action="store_true", help="the table from the claims only (no numeric table)")
     p.set_defaults(func=run)
     return p
 
 
 def run(args):
     from ..errors import DsmError
-    from ..export import figdata, report
+    from ..client import default_client
+    from ..export import report
     from ..export.figures import read_manifest, write_all
     from ..export.progress import bar
     from ..export.source import load_for_command
@@ -54,11 +55,11 @@ def run(args):
             raise DsmError(f"{p}: not JSON ({exc.msg} at line {exc.lineno})") from None
     else:
         try:
-            table = figdata.table_data()
+            table = default_client().need("table_data")()
         except Exception as exc:  # noqa: BLE001 - the numeric table is optional in the report
             table = None
             if not (args.quiet or args.json):
-                sys.stderr.write(f"dsm report: numeric Table I not available ({type(exc).__name__}: {exc})\n")
+                sys.stderr.write(f"dsm report: numeric table not available ({type(exc).__name__}: {exc})\n")
     html_path, md_path = report.write(loaded.entries, out, out_md=args.md, source=loaded.source,
                                       figures=figures, table=table)
     doc = {"html": str(html_path), "md": str(md_path), "source": loaded.source, "claims": len(loaded.entries),
@@ -67,5 +68,5 @@ def run(args):
         print(json.dumps(doc, indent=2, sort_keys=True))
     elif not args.quiet:
         print(f"wrote {html_path} and {md_path}: {len(loaded.entries)} claims, {len(figures)} figures"
-              + ("" if table is not None else ", Table I from the claims only"))
+              + ("" if table is not None else ", the table from the claims only"))
     return 0

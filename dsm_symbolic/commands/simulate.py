@@ -26,13 +26,13 @@ def run(args) -> int:
     import math
 
     from ..errors import NumericError
-    from ..numeric.paper import paper_initial_state
+    from ..numeric._cli import loops
     from ..numeric.simulation import simulate
 
     if not math.isfinite(args.x0):
         raise NumericError(f"x0={args.x0!r} must be finite")
     A, B, C, Cx = loop_arrays(args)
-    res = simulate(A, B, C, Cx, w0=paper_initial_state(args.manifold, args.x0), t_end=args.t_end,
+    res = simulate(A, B, C, Cx, w0=loops().paper_initial_state(args.manifold, args.x0), t_end=args.t_end,
                    method=args.method, dt=args.dt)
     payload = res.to_json(samples=args.samples)
     payload.update({"command": "simulate", "manifold": args.manifold, "parameters": parameters(args),

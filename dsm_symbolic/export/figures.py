@@ -1,16 +1,21 @@
-"""``dsm figures``: the paper's figures, re-made from the derivations and the numeric layer.
+"""``dsm figures``: a paper's figures, re-made from the derivations and the numeric layer.
 
-=========================  =================================================================
-id                         content
-=========================  =================================================================
-fig:harmonic_balance       Nyquist curves of G_S and G_D,sigma for tau = 0.01 s and 0.1 s,
-                           the HB locus 1/N(a) = pi a/4 and the intersections (omega, amplitude)
-fig:Simulation_tau_001     sigma(t), x(t) of SSM and DSM (event-driven), tau = 0.01 s, with
-                           the exact orbit's amplitude as a band
-fig:Simulation_tau_010     the same for tau = 0.1 s
-fig:remark2_region_map     Remark 2: boxes proved true / proved false / undecided
-fig:amplitude_vs_tau       sigma_hat and x_hat against tau (closed forms, finite-g HB, orbits)
-=========================  =================================================================
+The builders here are generic; which figures a paper has, their data and the words of their
+captions are the paper's (its client's ``figures()``, :mod:`dsm_symbolic.client`):
+
+==========================  ================================================================
+builder                     content
+==========================  ================================================================
+harmonic_balance_figure     Nyquist curves of a static- and a dynamic-manifold loop per time
+                            constant, the HB locus 1/N(a) = pi a/4 and the intersections
+simulation_figure           sigma(t), x(t) of both loops (event-driven) with the exact orbit's
+                            amplitude as a band
+region_map_figure           a region map of two parameters: boxes proved true / false / undecided
+amplitude_figure            sigma_hat and x_hat against tau (closed forms, HB, orbits)
+==========================  ================================================================
+
+Each data dict may carry the paper's words: ``names`` (curve or predicate -> label),
+``params`` (the example's parameters as text), ``markers``, ``xlabel``, ``ylabel``, ``what``.
 
 All figures: matplotlib's Agg backend (no display), one IEEE column wide (3.5 in), black and
 greys only with distinct line styles, markers and hatches (readable in grey print), PNG and SVG.
@@ -45,10 +50,6 @@ LOOK = {
 }
 MARK = {"static": "o", "dynamic": "s"}
 
-FIGURES = ("fig:harmonic_balance", "fig:Simulation_tau_001", "fig:Simulation_tau_010",
-           "fig:remark2_region_map", "fig:amplitude_vs_tau")
-
-
 def _mpl():
     import matplotlib
 
@@ -63,11 +64,21 @@ def _mpl():
 
 
 def file_stem(fig_id):
-    """``fig:Simulation_tau_001`` -> ``Simulation_tau_001`` (file names without the colon)."""
+    """``fig:name`` -> ``name`` (file names without the colon)."""
     return fig_id.split(":", 1)[-1]
 
 
-# --------------------------------------------------------------------------- fig:harmonic_balance
+def _params(data):
+    """`` (K = 1, ...)`` from the data's ``params`` text, or nothing."""
+    return f" ({data['params']})" if data.get("params") else ""
+
+
+def _note(data, sep=" "):
+    """The paper's remark on the figure (``note``), or nothing."""
+    return f"{sep}{data['note']}" if data.get("note") else ""
+
+
+# --------------------------------------------------------------------------- HB crossings
 
 
 def harmonic_balance_figure(data):
@@ -96,8 +107,7 @@ def harmonic_balance_figure(data):
             for manifold in ("static", "dynamic"):
                 c = p["curves"][manifold]
                 lk = LOOK[manifold]
-                name = r"$G_{\mathrm{S}}(\mathrm{i}\omega)$" if manifold == "static" else \
-                    r"$G_{\mathrm{D},\sigma}(\mathrm{i}\omega)$"
+                name = data.get("names", {}).get(manifold, rf"$G(\mathrm{{i}}\omega)$, {lk['label']}")
                 a.plot(c["re"], c["im"], color=lk["color"], linestyle=lk["linestyle"], label=name, zorder=3)
             for manifold in ("static", "dynamic"):
                 it = p["intersections"].get(manifold)
@@ -126,12 +136,13 @@ def harmonic_balance_figure(data):
         ax.grid(True)
         ax.legend(loc="upper left", handlelength=2.4, fontsize=5.6, borderaxespad=0.3)
     fig.tight_layout()
-    caption = ("Nyquist curves of G_S and G_D,sigma (K = 1, f = -40, g = 39.6, h = -1, l = 1) and the HB "
+    caption = (f"Nyquist curves of {data.get('what', 'the static and the dynamic loop')}"
+               f"{_params(data)} and the HB "
                "locus. The loop is w' = A w + B sign(sigma) with -K inside B, so the HB equation is "
                "G(i omega) = 1/N(sigma_hat) and the locus 1/N = pi sigma_hat/4 lies on the positive real axis "
-               "(the paper writes -1/N(sigma_hat) = G(i omega), which with this G has no positive amplitude). "
+               "(the form -1/N(sigma_hat) = G(i omega) has no positive amplitude with this G). "
                "Markers: the intersections, with omega_p and sigma_hat in the legend; the inset zooms on the "
-               f"DSM's. For both tau the DSM's intersection lies closer to the origin. Crossings: {data['source']}.")
+               f"DSM's.{_note(data)} Crossings: {data['source']}.")
     return fig, caption
 
 
@@ -146,7 +157,7 @@ def harmonic_balance_numbers(data):
     return out
 
 
-# --------------------------------------------------------------------------- fig:Simulation_tau_*
+# --------------------------------------------------------------------------- simulations
 
 
 def _needs_zoom(data, key):
@@ -158,7 +169,7 @@ def _needs_zoom(data, key):
 def simulation_figure(data):
     """sigma(t) and x(t), SSM against DSM, with the exact orbit amplitude as bands.
 
-    Where the DSM's amplitude is under a quarter of the SSM's (tau = 0.1 s), a row with the DSM
+    Where the DSM's amplitude is under a quarter of the SSM's, a row with the DSM
     alone on its own scale follows each signal's row.
     """
     plt = _mpl()
@@ -201,7 +212,7 @@ def simulation_figure(data):
     fig.tight_layout(h_pad=0.4)
     bands = {m: (r.get("band") or {}).get("source", "none") for m, r in data["runs"].items()}
     zoom = " The rows 'DSM alone' repeat the DSM on its own scale." if len(rows) > 2 else ""
-    caption = (f"Simulation with tau = {data['tau']:g} s (K = 1, f = -40, g = 39.6, h = -1, l = 1), "
+    caption = (f"Simulation with tau = {data['tau']:g} s{_params(data)}, "
                f"from x0 = {data['x0']:g}, z0 = x0 and the actuator at rest, over {data['t_end']:.3g} s; "
                "shown: the last periods. Solid: SSM, dashed: DSM. Bands: +- the amplitude of the "
                f"exact periodic orbit ({bands['static']}).{zoom} Simulation: {data['source']}.")
@@ -217,7 +228,7 @@ def simulation_numbers(data):
     return out
 
 
-# --------------------------------------------------------------------------- Remark 2 map
+# --------------------------------------------------------------------------- region maps
 
 
 def region_map_figure(data):
@@ -228,14 +239,13 @@ def region_map_figure(data):
              "false": {"facecolor": "white", "hatch": "////", "edgecolor": "0.45"},
              "undecided": {"facecolor": "0.15", "hatch": "", "edgecolor": "0.15"},
              "undefined": {"facecolor": "white", "hatch": "....", "edgecolor": "0.6"}}
-    names = {"hurwitz": "loop Hurwitz", "sigma_lower": r"$\hat\sigma_{\mathrm{D}}<\hat\sigma_{\mathrm{S}}$",
-             "x_lower": r"$\hat x_{\mathrm{D}}<\hat x_{\mathrm{S}}$"}
     if data is None or not data.get("maps"):
         fig, ax = plt.subplots(figsize=(WIDTH, 1.6))
         ax.axis("off")
-        ax.text(0.5, 0.5, "Remark 2 region map not computed:\nrun `dsm region` (results/region_map.json)",
+        ax.text(0.5, 0.5, "region map not computed:\nrun `dsm region` (results/region_map.json)",
                 ha="center", va="center", fontsize=8)
-        return fig, "The Remark 2 region map was not available (results/region_map.json is missing)."
+        return fig, "The region map was not available (results/region_map.json is missing)."
+    names = data.get("names", {})
     maps = data["maps"]
     fig, axes = plt.subplots(len(maps), 1, figsize=(WIDTH, 1.55 * len(maps) + 0.5), sharex=True, squeeze=False)
     from matplotlib.collections import PatchCollection
@@ -250,26 +260,24 @@ def region_map_figure(data):
         if m["boxes"]:
             ax.set_xlim(min(b[0] for b in m["boxes"]), max(b[1] for b in m["boxes"]))
             ax.set_ylim(min(b[2] for b in m["boxes"]), max(b[3] for b in m["boxes"]))
-        # the example of Section V: g = 39.6 = -alpha f with f = -40 (alpha = 0.99), f~ = f tau
-        for k, tau in enumerate((0.01, 0.1)):
-            ax.plot([-40 * tau], [0.99], marker="*" if k else "P", ms=5, mfc="white", mec="black", mew=0.6,
-                    ls="none", zorder=5, clip_on=False,
-                    label=rf"example, $\tau={tau:g}\,$s")
-        ax.set_ylabel(r"$\alpha$ (–)")
+        # the paper's example points, if it marks any: (x, y, label)
+        for k, (mx, my, mlabel) in enumerate(data.get("markers", ())):
+            ax.plot([mx], [my], marker="*" if k else "P", ms=5, mfc="white", mec="black", mew=0.6,
+                    ls="none", zorder=5, clip_on=False, label=mlabel)
+        ax.set_ylabel(data.get("ylabel", "second parameter"))
         ax.set_title(names.get(name, name), loc="left")
-    axes[-1, 0].set_xlabel(r"$\tilde f = f\tau$ (–)")
+    axes[-1, 0].set_xlabel(data.get("xlabel", "first parameter"))
     handles = [Patch(label="proved true", **style["true"]), Patch(label="proved false", **style["false"]),
                Patch(label="undecided", **style["undecided"])]
     if any(b[4] == "undefined" for m in maps.values() for b in m["boxes"]):
         handles.append(Patch(label="undefined", **style["undefined"]))
-    handles += axes[0, 0].get_lines()[-2:]
+    handles += axes[0, 0].get_lines()[-len(data.get("markers", ())):] if data.get("markers") else []
     fig.legend(handles=handles, loc="lower center", ncol=3, bbox_to_anchor=(0.5, 0.0), fontsize=6)
     fig.tight_layout(rect=(0, 0.075 if len(handles) > 3 else 0.05, 1, 1))
-    caption = ("Remark 2 without the limit: g~ = -alpha f~, h = -1, l = 1. Boxes of the (f~, alpha) plane in "
+    caption = (f"{data.get('what', 'Region map')}. Boxes of the plane in "
                "which each predicate is proved true (grey), proved false (hatched) or undecided (black) by "
-               "rigorous interval evaluation (dotted: the predicate has no value there); markers: the example "
-               "of Section V (f = -40, g = 39.6, alpha = 0.99) at tau = 0.01 s and 0.1 s. "
-               f"Source: {data['source']}.")
+               "rigorous interval evaluation (dotted: the predicate has no value there)"
+               f"{_note(data, '; ')}. Source: {data['source']}.")
     return fig, caption
 
 
@@ -297,7 +305,7 @@ def amplitude_figure(data):
         ax.loglog(tau, data[f"dsm_limit_{key}"], color="0.35", ls=(0, (4, 1.5)),
                   label=r"DSM, limit $g\to-f$")
         ax.loglog(tau, data[f"dsm_hb_{key}"], color="0.55", ls=(0, (1, 1.2)), lw=1.3,
-                  label=r"DSM HB, $g=39.6$")
+                  label=data.get("names", {}).get("dsm_hb", "DSM HB"))
         for row in data.get("orbits", []):
             for manifold in ("static", "dynamic"):
                 o = row.get(manifold)
@@ -311,10 +319,10 @@ def amplitude_figure(data):
         if key == "sigma":
             ax.legend(loc="upper left", fontsize=5.8, handlelength=2.6)
     axes[1].set_xlabel(r"$\tau$ (s)")
-    axes[0].set_title(r"$K=1$, $f=-40$, $h=-1$, $l=1$", loc="left")
+    if data.get("title"):
+        axes[0].set_title(data["title"], loc="left")
     fig.tight_layout()
-    caption = ("Chattering amplitudes against tau: the SSM's 2 K tau/pi, the DSM's limit formulas (22) and (27) "
-               "at f = -40, the finite-g HB (g = 39.6) and the exact orbits at tau = 0.01 s and 0.1 s. "
+    caption = (f"Chattering amplitudes against tau: {data.get('what', 'closed forms, HB and exact orbits')}. "
                f"Source: {data['source']}.")
     return fig, caption
 
@@ -339,56 +347,45 @@ def _save(fig, out_dir, stem, formats):
     return paths
 
 
-#: figure id -> (data function, figure function, numbers function)
-def _registry():
-    from . import figdata
+def default_figures():
+    """The default client's figures: ``{id: (data(), figure(data), numbers(data), title)}``."""
+    from ..client import default_client
 
-    return {
-        "fig:harmonic_balance": (figdata.nyquist, harmonic_balance_figure, harmonic_balance_numbers),
-        "fig:Simulation_tau_001": (lambda: figdata.simulation(figdata.TAUS[0]), simulation_figure, simulation_numbers),
-        "fig:Simulation_tau_010": (lambda: figdata.simulation(figdata.TAUS[1]), simulation_figure, simulation_numbers),
-        "fig:remark2_region_map": (figdata.region_map, region_map_figure, region_map_numbers),
-        "fig:amplitude_vs_tau": (figdata.amplitudes_vs_tau, amplitude_figure, amplitude_numbers),
-    }
+    return default_client().need("figures")()
 
 
-TITLES = {
-    "fig:harmonic_balance": "Harmonic balance: Nyquist curves and the HB locus",
-    "fig:Simulation_tau_001": "Simulation, tau = 0.01 s",
-    "fig:Simulation_tau_010": "Simulation, tau = 0.1 s",
-    "fig:remark2_region_map": "Remark 2 region map",
-    "fig:amplitude_vs_tau": "Amplitudes against tau",
-}
-
-
-def write_all(out_dir, *, only=None, formats=("png", "svg"), progress=None, sources=None):
+def write_all(out_dir, *, only=None, formats=("png", "svg"), progress=None, sources=None, figures=None):
     """Make the figures; returns the manifest (also written to ``out_dir/figures.json``).
 
     Parameters
     ----------
     only : iterable of str, optional
-        Figure ids to make (default: all of :data:`FIGURES`).
+        Figure ids to make (default: all of ``figures``).
     sources : dict, optional
         Figure id -> data function, replacing the default source (tests use small data).
+    figures : dict, optional
+        ``{id: (data function, figure function, numbers function, title)}`` in order (default:
+        :func:`default_figures`, the paper's).
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    reg = _registry()
-    ids = list(only) if only else list(FIGURES)
+    reg = default_figures() if figures is None else figures
+    order = list(reg)
+    ids = list(only) if only else order
     unknown = [i for i in ids if i not in reg]
     if unknown:
         from ..errors import DsmError
 
-        raise DsmError(f"unknown figure id {unknown[0]!r} (known: {', '.join(FIGURES)})")
+        raise DsmError(f"unknown figure id {unknown[0]!r} (known: {', '.join(order)})")
     manifest = []
     for k, fid in enumerate(ids):
-        data_fn, fig_fn, num_fn = reg[fid]
+        data_fn, fig_fn, num_fn, title = reg[fid]
         if sources and fid in sources:
             data_fn = sources[fid]
         data = data_fn()
         fig, caption = fig_fn(data)
         paths = _save(fig, out_dir, file_stem(fid), formats)
-        manifest.append({"id": fid, "title": TITLES[fid], "caption": caption, **paths,
+        manifest.append({"id": fid, "title": title, "caption": caption, **paths,
                          "numbers": _jsonable(num_fn(data))})
         if progress:
             progress(k + 1, len(ids), fid)
@@ -397,7 +394,7 @@ def write_all(out_dir, *, only=None, formats=("png", "svg"), progress=None, sour
         old = read_manifest(out_dir) or []
         made = {m["id"] for m in manifest}
         kept = [m for m in old if m["id"] not in made and m.get("png") and Path(m["png"]).exists()]
-        manifest = sorted(kept + manifest, key=lambda m: FIGURES.index(m["id"]) if m["id"] in FIGURES else 99)
+        manifest = sorted(kept + manifest, key=lambda m: order.index(m["id"]) if m["id"] in order else 99)
     (out_dir / "figures.json").write_text(json.dumps(manifest, indent=1, sort_keys=True, default=str) + "\n")
     return manifest
 

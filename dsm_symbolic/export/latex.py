@@ -267,7 +267,7 @@ def roundtrip(exports, parse=None):
 
 
 # Comparison.  The reader builds symbols from names, so both sides are first brought to the
-# same symbols: the canonical symbol of a name (dsm_symbolic.context._CANON) where there is one,
+# same symbols: the library's canonical symbol of a name (dsm_symbolic.latex.names.DEFAULT) where there is one,
 # else the symbol of that name in the reference object.  Then
 #   expressions   cancel(together(a - b)) == 0 (a canonical form of rational functions); with
 #                 radicals or |.|, structural equality or the project's decision (decide.equal);
@@ -277,7 +277,9 @@ def roundtrip(exports, parse=None):
 
 
 def _unify_symbols(a, b):
-    from ..context import _CANON
+    from ..latex.names import DEFAULT
+
+    _CANON = DEFAULT.symbols
 
     ref = {s.name: s for s in getattr(b, "free_symbols", ())}
     # the reader names a_{2} "a2"; the proofs may have written Symbol("a_2")

@@ -12,7 +12,7 @@ Two sources give the same records:
   ``Entry.corrected_latex`` carries it.
 
 :func:`load_entries` picks the source for the commands: a JSON file if one is given or present,
-otherwise a fresh run of ``proofs.load()``.
+otherwise a fresh run of the default client's claims (:mod:`dsm_symbolic.client`).
 """
 
 from __future__ import annotations
@@ -264,14 +264,12 @@ def run_pipeline(progress=None, registry=None, ctx=None):
     """Decide every claim in process; returns the runner's results."""
     from .. import claims as C
 
-    if registry is None:
-        from proofs import load
+    if registry is None or ctx is None:
+        from ..client import default_client
 
-        registry = load()
-    if ctx is None:
-        from ..context import Context
-
-        ctx = Context()
+        client = default_client()
+        registry = client.registry() if registry is None else registry
+        ctx = client.context() if ctx is None else ctx
     return C.run(registry, ctx, progress=progress)
 
 
@@ -298,7 +296,10 @@ def load_entries(results_path=None, *, run=False, progress=None):
         if results_path is not None:
             raise DsmError(f"{path}: no such results file (run `dsm proofs` first, or pass --run)")
     results = run_pipeline(progress)
-    return Loaded(entries_from_results(results), "in-process run of proofs/", results, totals(results))
+    from ..client import default_client
+
+    return Loaded(entries_from_results(results), f"in-process run of {default_client().name}/", results,
+                  totals(results))
 
 
 def totals_of(entries):

@@ -1,15 +1,15 @@
-"""The paper's side: math read from LaTeX into SymPy.
+"""A paper's side: math read from LaTeX into SymPy.
 
 >>> from dsm_symbolic.latex import parse_math
->>> parse_math(r"\\tilde{f} - 2 < 0")
-ftilde - 2 < 0
+>>> parse_math(r"\\tilde{s} - 2 < 0")
+stilde - 2 < 0
 
 Public API
 ----------
 :class:`LatexDocument`
     ``from_file(path)`` / ``from_string(text, name=...)``; ``display(id)`` finds a labeled row,
     a ``subequations`` group, the math after a ``% dsm:claim <id>`` marker, or an anchored display
-    of the full paper; ``table(label)`` reads a ``tabular``.
+    of a paper without markers (``anchors=``, :mod:`dsm_symbolic.latex.anchors`); ``table(label)`` reads a ``tabular``.
 :class:`Display`
     ``id file line column kind rows latex``; ``parts()`` (one chain), ``chains()`` (one per
     equation), ``row_chains()`` (one per row), ``statement()``, ``state_space()``.
@@ -25,13 +25,14 @@ See :mod:`dsm_symbolic.latex.convert` for the conventions and :mod:`dsm_symbolic
 for the symbol table.
 """
 
-from .anchors import PAPER_ANCHORS, Anchor
+from .anchors import Anchor
 from .convert import CONNECTIVES, RELATIONS, Chain, parse_chain, parse_math, parse_terms
 from .document import Display, LatexDocument, StateSpace, read_rational
-from .names import function_for, symbol_for
+from .names import DEFAULT as DEFAULT_NOTATION
+from .names import Notation, function_for, symbol_for
 
 __all__ = [
-    "Anchor", "CONNECTIVES", "Chain", "Display", "LatexDocument", "PAPER_ANCHORS", "RELATIONS",
+    "Anchor", "CONNECTIVES", "Chain", "DEFAULT_NOTATION", "Display", "LatexDocument", "Notation", "RELATIONS",
     "StateSpace", "function_for", "parse_chain", "parse_math", "parse_terms", "read_rational",
     "symbol_for",
 ]

@@ -1,8 +1,7 @@
-"""Where the unlabeled claims sit in the full paper, which has no ``% dsm:claim`` markers.
+"""Anchors: where a claim's math sits in a paper that has no ``% dsm:claim`` markers.
 
-The files in ``paper/`` carry a marker before every unlabeled claim-bearing display.  The full
-paper (``paper.tex`` as submitted) does not, so each marker id also has an :class:`Anchor` here
-that finds the same math in the original text:
+A file of displays may carry a marker before every unlabeled claim-bearing display; a paper as
+submitted does not.  An :class:`Anchor` finds the same math in the original text, by one of
 
 - ``before_label``: the display environment immediately before the one carrying ``label``;
 - ``containing_label``: the whole display environment carrying ``label`` (all rows);
@@ -11,12 +10,16 @@ that finds the same math in the original text:
   after the prose ``text``; several snippets give a display with one row each.
 
 Prose and snippets are matched with every run of whitespace optional, so line breaks and
-indentation in the source do not matter; the prose must occur exactly once.
+indentation in the source do not matter; the prose must occur exactly once.  A paper's table of
+anchors (marker id -> :class:`Anchor`) lives with the paper and is passed to
+:class:`~dsm_symbolic.latex.LatexDocument` as ``anchors=``; :class:`LatexDocument` resolves them.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+KINDS = ("before_label", "containing_label", "after_text", "inline")
 
 
 @dataclass(frozen=True)
@@ -27,75 +30,21 @@ class Anchor:
     math: tuple[str, ...] = ()
 
 
-def _before(label):
+def before(label):
+    """The display environment immediately before the one carrying ``label``."""
     return Anchor("before_label", label=label)
 
 
-def _containing(label):
+def containing(label):
+    """The whole display environment carrying ``label``."""
     return Anchor("containing_label", label=label)
 
 
-def _after(text):
+def after(text):
+    """The first display environment after the prose ``text``."""
     return Anchor("after_text", text=text)
 
 
-def _inline(*math, after=None):
+def inline(*math, after=None):
+    """Each LaTeX snippet of ``math`` inside math after the prose ``after``."""
     return Anchor("inline", text=after, math=tuple(math))
-
-
-#: marker id -> anchor in the full paper
-PAPER_ANCHORS: dict[str, Anchor] = {
-    # Section II
-    "problem:K-positive": _inline(r"K >0", after="with control gain"),
-    "problem:actuator-output": _inline(r"u(t) = \xi_1(t)", after="The actuator output"),
-    # Section III
-    "ssm:fundamental": _after("Their fundamental oscillation is"),
-    "ssm:no-phase-shift": _after("Assume that there is no phase shift"),
-    "ssm:imag": _before("eq:SMC_periodic_frequency"),
-    "ssm:real": _before("eq:SMC_transfer_function_real_wp"),
-    # Section IV
-    "dsm:l-nonzero": _inline(r"l \neq 0", after="and design parameters"),
-    "dsm:f-negative": _inline(r"f < 0", after="must be asymptotically stable, so we need"),
-    "dsm:sliding-relation": _inline(r"x(t) = - l^{-1} h  z(t)", after="the reduced system with"),
-    "dsm:reduced-dynamics": _before("eq:DSM_stability_reduced"),
-    "dsm:coefficients": _inline(r"a_2 = (2l\tau -f l \tau^2)", r"a_1 = l -2 f l\tau",
-                                after="with parameters"),
-    "dsm:hurwitz-polynomial": _inline(r"l \tau^2  s^3 +a_2  s^2 \tau +a_1 s + g h - f l",
-                                      after="have to be selected such that"),
-    "dsm:hurwitz-f": _inline(r"f<0", after="This is especially fulfilled if"),
-    "dsm:hurwitz-sign": _inline(r"\sign(h) = -\sign(l)", after="This is especially fulfilled if"),
-    # Theorem 1
-    "thm1:scaling": _inline(r"\tilde{s}:= s \tau", r"\tilde{f} := f \tau", r"\tilde{g} := g \tau",
-                            after="We choose scaled variables"),
-    "thm1:scaling-invariance": _after("does not influence the stability constraints"),
-    "thm1:selection": _inline(r"h=-1", r"l=1", after="Additionally, we set"),
-    "thm1:g-bound": _inline(r"|\tilde{g}| < |\tilde{f}|", after="Then we analyze the limit"),
-    "thm1:imag-limit": _containing("eq:DSM_periodic_frequency"),
-    "thm1:real-limit": _after("into the real part of the limit"),
-    "thm1:inequality": _after("Eventually, observe that"),
-    "thm1:f-negative": _inline(r"\tilde{f} < 0", after="which is fulfilled for all"),
-    "remark2:alpha": _inline(r"g =-\alpha \tilde{f}, 0<\alpha<1", after="it is also feasible to set"),
-    "thm2:sigma-vs-x": _inline(r"\hat{\sigma}_\mathrm{D} <\hat{\sigma}_\mathrm{S}",
-                               r"\hat{x}_\mathrm{D} <\hat{x}_\mathrm{S}",
-                               after="does not guarantee the reduction"),
-    # Theorem 2
-    "thm2:x-amplitude": _containing("eq:DSM_magnitude_x"),
-    "thm2:coefficients": _inline(r"a_2 = (2l\tau-fl\tau^2)", r"a_1 = (l-2fl\tau)",
-                                 after=r"\label{eq:DSM_SOL_transferfunction_x}"),
-    "thm2:selection": _inline(r"h = -l = -1", after="as well as the same selection"),
-    "thm2:inequality": _after("Eventually, we have to show that"),
-    "thm2:f-negative": _inline(r"\tilde{f} <0", after="Eventually, we have to show that"),
-    "thm2:sqrt-bound": _inline(r"\left(1-2\tilde{f}\right)^{\frac{1}{2}}>1",
-                               after="Eventually, we have to show that"),
-    "thm2:conclusion": _inline(r"\hat{x}_{\mathrm{D}} < \hat{x}_{\mathrm{S}}",
-                               after=r"\label{eqn:lars_inequality}"),
-    "thm2:conditions": _inline(r"f<0", r"h = -1", r"l=1", after=r"\label{eqn:lars_inequality}"),
-    # Section V
-    "example:tau": _inline(r"\tau \in \lbrace 0.01\, , 0.1 \rbrace", after="on two examples with"),
-    "example:K": _inline(r"K=1", after="on two examples with"),
-    "example:selection": _inline(r"h= -1", r"l = 1", after=r"As in the proof of \autoref{lemma:mag_sigma} we choose"),
-    "example:f": _inline(r"f = -40", after="in the sliding phase we set"),
-    "example:g": _inline(r"g = 0.98 f = 39.6", after="in the sliding phase we set"),
-    "example:sigma0": _inline(r"\sigma_\mathrm{D}(t_0) = 0", after="on the sliding manifold"),
-    "example:z0": _inline(r"z_0 = x_0", after="on the sliding manifold"),
-}

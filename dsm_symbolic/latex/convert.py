@@ -225,7 +225,7 @@ class _Conv:
     def __init__(self, toks: list[Tok], where: Where, table=None):
         self.t = toks
         self.w = where
-        self.table = table
+        self.notation, self.table = N._notation(table)
         self.ph: dict[str, object] = {}
         self.sup = 0
         self.depth = 0
@@ -676,7 +676,7 @@ class _Conv:
         return tk.text if tk.kind == "letter" else tk.text[1:]
 
     def name_symbol(self, name):
-        return N.symbol_for(name, self.table)
+        return self.notation.symbol_for(name, self.table)
 
     def atom(self, i, j):
         """Read one atom of notation; returns ([base, num, accents, text], next index)."""
@@ -789,11 +789,11 @@ class _Conv:
         base, num, acc, text = parts
         name = base + num + acc + (("_" + text) if text else "")
         if i < j and self._is_open_paren(i):
-            if base in N.FUNCTION_BASES and not acc and not num:
+            if base in self.notation.function_bases and not acc and not num:
                 k, inner = self._paren_range(i)
                 args = self.arguments(inner[0], inner[1], name)
                 return N.function_for(name)(*args), k + 1
-            if N.canonical_name(name) not in N.PARAMETERS:
+            if self.notation.canonical_name(name) not in self.notation.parameters:
                 suffix, k = self._time_argument(i, j)
                 if suffix is not None:
                     return self.name_symbol(name + suffix), k
@@ -1139,8 +1139,9 @@ def parse_chain(latex: str, *, source=None, label=None, symbols=None, where=None
         ``.``/``,`` are ignored).
     source, label : str, optional
         Named in error messages (file and label).
-    symbols : dict, optional
-        Extra name -> SymPy object entries for the symbol table.
+    symbols : Notation or dict, optional
+        The paper's notation (:class:`~dsm_symbolic.latex.names.Notation`), or extra name ->
+        SymPy object entries for the library's default one.
     where : Where, optional
         Position mapping into a file (used by :class:`~dsm_symbolic.latex.Display`).
 

@@ -10,7 +10,7 @@ import sympy as sp
 
 from ..errors import LabelNotFound, ParseError
 from . import names as N
-from .anchors import PAPER_ANCHORS, Anchor
+from .anchors import Anchor
 from .convert import Chain, parse_chain, parse_terms
 from .source import MATH_ENVS, NESTED_ENVS, scan, split_rows
 from .tokens import Where
@@ -128,7 +128,7 @@ class Display:
         out = []
         for k in range(len(self._spans)):
             text, base = self._text(k, k)
-            out.append(parse_chain(text, where=self._where(base)))
+            out.append(parse_chain(text, where=self._where(base), symbols=self._doc.notation))
         return out
 
     def _equations(self):
@@ -148,7 +148,7 @@ class Display:
         out = []
         for first, last in self._equations():
             text, base = self._text(first, last)
-            out.append(parse_chain(text, where=self._where(base)))
+            out.append(parse_chain(text, where=self._where(base), symbols=self._doc.notation))
         return out
 
     def parts(self) -> Chain:
@@ -180,7 +180,7 @@ class Display:
         eqs = []
         for first, last in self._equations():
             text, base = self._text(first, last)
-            eqs.append((parse_terms(text, where=self._where(base)), base))
+            eqs.append((parse_terms(text, where=self._where(base), symbols=self._doc.notation), base))
         state = None
         A = B = C = D = None
         inputs, output = [], None
@@ -190,7 +190,7 @@ class Display:
                     isinstance(e, sp.Symbol) and e.name.endswith("dot") for e in lhs):
                 if state is not None:
                     raise where.error("two state equations in one display", 0)
-                state = sp.ImmutableMatrix([N.symbol_for(e.name[:-3]) for e in lhs])
+                state = sp.ImmutableMatrix([N.symbol_for(e.name[:-3], self._doc.notation) for e in lhs])
                 A, B, inputs = self._split_terms(terms, state, where, "state")
             elif isinstance(lhs, sp.Symbol) or (isinstance(lhs, sp.MatrixBase) and lhs.cols == 1):
                 if output is not None:
@@ -296,11 +296,12 @@ class LatexDocument:
 
     Use :meth:`from_file` or :meth:`from_string`; then :meth:`display` finds a labeled row, a
     ``subequations`` group, the math after a ``% dsm:claim <id>`` marker, or (for a file without
-    markers, such as the full paper) the math an :mod:`~dsm_symbolic.latex.anchors` entry points
-    to.
+    markers, such as a paper as submitted) the math an :class:`~dsm_symbolic.latex.anchors.Anchor`
+    of ``anchors`` (marker id -> anchor) points to.  ``notation`` (a
+    :class:`~dsm_symbolic.latex.names.Notation`) is the paper's; default the library's.
     """
 
-    def __init__(self, text: str, name: str = "<string>", anchors=None):
+    def __init__(self, text: str, name: str = "<string>", anchors=None, notation=None):
         if not isinstance(text, str):
             raise ParseError(f"LaTeX text must be a string, got {type(text).__name__}", file=name)
         self.name = str(name)
@@ -309,7 +310,8 @@ class LatexDocument:
         nul = text.find("\x00")
         if nul >= 0:
             raise self.where.error("NUL byte: not a text file", nul)
-        self.anchors = PAPER_ANCHORS if anchors is None else anchors
+        self.anchors = {} if anchors is None else anchors
+        self.notation = notation
         sc = scan(text, self.where)
         self.clean = sc.clean
         self._envs = sc.envs
@@ -321,12 +323,12 @@ class LatexDocument:
 
     # ---------------------------------------------------------------- construction
     @classmethod
-    def from_string(cls, text: str, name: str = "<string>", *, anchors=None) -> "LatexDocument":
+    def from_string(cls, text: str, name: str = "<string>", *, anchors=None, notation=None) -> "LatexDocument":
         """Read LaTeX from a string; ``name`` is used in error messages."""
-        return cls(text, name, anchors)
+        return cls(text, name, anchors, notation)
 
     @classmethod
-    def from_file(cls, path, *, anchors=None) -> "LatexDocument":
+    def from_file(cls, path, *, anchors=None, notation=None) -> "LatexDocument":
         """Read a LaTeX file (UTF-8).
 
         Raises
@@ -360,7 +362,7 @@ class LatexDocument:
             raise ParseError(f"not UTF-8 text (byte {data[exc.start]:#04x} at offset {exc.start})",
                              file=name, line=line,
                              column=exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1) from None
-        return cls(text, name, anchors)
+        return cls(text, name, anchors, notation)
 
     # ---------------------------------------------------------------- queries
     def ids(self) -> list[str]:

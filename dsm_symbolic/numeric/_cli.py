@@ -1,27 +1,50 @@
-"""Shared command-line pieces of ``dsm hb|cycle|simulate|table`` (cheap to import)."""
+"""Shared command-line pieces of ``dsm hb|cycle|simulate`` (cheap to import).
+
+The loop and its default parameters are the paper's: the ``loops`` piece of the client
+(:mod:`dsm_symbolic.client`), asked for only when a command runs, so ``dsm --help`` stays fast.
+An option left out takes the paper's example value.
+"""
 
 from __future__ import annotations
 
 import sys
 
-#: defaults: the paper's example (Section V), dynamic manifold
-DEFAULTS = {"manifold": "dynamic", "tau": 0.01, "K": 1.0, "f": -40.0, "g": 39.6, "h": -1.0, "l": 1.0}
+#: the loop's parameters, as options (the dynamic manifold's f g h l are ignored for the static one)
+PARAMETERS = ("tau", "K", "f", "g", "h", "l")
 
 
 def add_loop_arguments(p):
-    p.add_argument("--manifold", choices=("static", "dynamic"), default=DEFAULTS["manifold"],
+    p.add_argument("--manifold", choices=("static", "dynamic"), default="dynamic",
                    help="sliding manifold (default: dynamic)")
-    p.add_argument("--tau", type=float, default=DEFAULTS["tau"], help="actuator time constant (default 0.01)")
-    p.add_argument("--K", type=float, default=DEFAULTS["K"], help="reaching-law gain (default 1)")
-    p.add_argument("--f", type=float, default=DEFAULTS["f"], help="DSM parameter f (default -40)")
-    p.add_argument("--g", type=float, default=DEFAULTS["g"], help="DSM parameter g (default 39.6)")
-    p.add_argument("--h", type=float, default=DEFAULTS["h"], help="DSM parameter h (default -1)")
-    p.add_argument("--l", type=float, default=DEFAULTS["l"], help="DSM parameter l (default 1)")
+    p.add_argument("--tau", type=float, default=None, help="actuator time constant (default: the paper's example)")
+    p.add_argument("--K", type=float, default=None, help="reaching-law gain (default: the paper's example)")
+    for name in ("f", "g", "h", "l"):
+        p.add_argument(f"--{name}", type=float, default=None,
+                       help=f"dynamic-manifold parameter {name} (default: the paper's example)")
+
+
+def loops():
+    """The client's ``loops`` piece (see :mod:`dsm_symbolic.client`)."""
+    from ..client import default_client
+
+    return default_client().need("loops")
+
+
+def _fill(args):
+    """Fill the options left out with the paper's example values (once)."""
+    if getattr(args, "_filled", False):
+        return
+    example = loops().EXAMPLE
+    for k in PARAMETERS:
+        if getattr(args, k, None) is None and k in example:
+            setattr(args, k, float(example[k]))
+    args._filled = True
 
 
 def parameters(args):
     """The parameters the chosen manifold uses, as a dict (for the output)."""
-    keys = ("tau", "K") if args.manifold == "static" else ("tau", "K", "f", "g", "h", "l")
+    _fill(args)
+    keys = ("tau", "K") if args.manifold == "static" else PARAMETERS
     return {k: getattr(args, k) for k in keys}
 
 
@@ -30,13 +53,12 @@ def loop_arrays(args):
     import math
 
     from ..errors import ModelError
-    from .paper import paper_loop
 
     params = parameters(args)
     for k, v in params.items():
         if not math.isfinite(v):
             raise ModelError(f"{k}={v!r} must be finite")
-    return paper_loop(args.manifold, **params)
+    return loops().paper_loop(args.manifold, **params)
 
 
 def describe(args):

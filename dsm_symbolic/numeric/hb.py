@@ -8,8 +8,8 @@ so ``sigma = G(i w) N(a) sigma`` and the harmonic-balance equation reads
 
     G(i w) = +1 / N(a) = pi a / 4.
 
-The paper writes ``-1/N(a) = G(i w)`` (its block diagram adds a second minus sign to a ``G``
-that already contains ``-K``), which gives a negative amplitude; it then takes ``|.|``.  Both
+A paper may write ``-1/N(a) = G(i w)`` (a block diagram that adds a second minus sign to a ``G``
+that already contains ``-K``), which gives a negative amplitude, and then take ``|.|``.  Both
 readings give the same ``|a|``; here ``a = 4 Re G(i w) / pi`` must come out positive, otherwise
 the equation has no solution at that frequency.
 
@@ -50,7 +50,7 @@ from ._json import clean
 from ._linear import as_loop
 
 CONVENTION = ("G(iw) = +1/N(a) with N(a) = 4/(pi a): the relay enters as u = +sign(sigma) because "
-              "-K is inside B (the paper writes -1/N(a) = G(iw) and takes |a|)")
+              "-K is inside B (the negative-feedback form -1/N(a) = G(iw) gives -a)")
 STABILITY_CRITERION = "Loeb: stable iff d Im G(iw)/dw < 0 at the crossing"
 
 
@@ -295,49 +295,3 @@ def principal_solution(solutions):
         if s.stable:
             return s
     return solutions[0]
-
-
-# --------------------------------------------------------------------------- paper formulas
-
-
-def ssm_formulas(tau, K):
-    """The paper's closed forms for the static manifold (eq:SMC_periodic_frequency,
-    eq:SMC_Amp_sigma, eq:SMC_magnitude_x): ``w_p = 1/tau``, ``sigma_hat = x_hat = 2 K tau/pi``."""
-    tau, K = float(tau), float(K)
-    if not tau > 0:
-        raise NumericError(f"tau={tau!r} must be positive")
-    if not K > 0:
-        raise NumericError(f"K={K!r} must be positive")
-    a = 2 * K * tau / math.pi
-    return {"frequency": 1 / tau, "period": 2 * math.pi * tau, "amplitude_sigma": a, "amplitude_x": a,
-            "source": "eq:SMC_periodic_frequency, eq:SMC_Amp_sigma, eq:SMC_magnitude_x"}
-
-
-def dsm_limit(tau, K, f):
-    """The paper's limit formulas for ``g -> -f`` with ``h = -1``, ``l = 1`` (ft = f tau):
-
-    ``w_lim = sqrt(1 - 2 ft)/tau`` (eq:DSM_periodic_frequency),
-    ``sigma_lim = 4 K tau / (pi (2 ft^2 - 5 ft + 2))`` (eq:DSM_magnitude_sigma),
-    ``x_lim = 4 K tau (1 - ft) / (pi (1 - 2 ft)^{3/2} (2 - ft))`` (eq:DSM_magnitude_x; the paper's
-    ``|4 K tau (ft - 1) / (pi (1 - 2 ft)^{1/2} (2 ft^2 - 5 ft + 2))|`` with
-    ``2 ft^2 - 5 ft + 2 = (1 - 2 ft)(2 - ft)``).
-    """
-    tau, K, f = float(tau), float(K), float(f)
-    if not tau > 0:
-        raise NumericError(f"tau={tau!r} must be positive")
-    if not K > 0:
-        raise NumericError(f"K={K!r} must be positive")
-    ft = f * tau
-    if not ft < 0.5:
-        raise NumericError(f"f*tau={ft!r} must be below 1/2 for the limit formulas (1 - 2 f tau > 0)")
-    q = 2 * ft * ft - 5 * ft + 2
-    if ft >= 0 and abs(2 - ft) < 1e-300:
-        raise NumericError(f"f*tau={ft!r}: the limit formulas divide by zero")
-    w = math.sqrt(1 - 2 * ft) / tau
-    return {
-        "ftilde": ft, "frequency": w, "period": 2 * math.pi / w,
-        "amplitude_sigma": 4 * K * tau / (math.pi * q),
-        "amplitude_x": 4 * K * tau * (1 - ft) / (math.pi * (1 - 2 * ft) ** 1.5 * (2 - ft)),
-        "assumes": "h = -1, l = 1, g -> -f",
-        "source": "eq:DSM_periodic_frequency, eq:DSM_magnitude_sigma, eq:DSM_magnitude_x",
-    }

@@ -30,13 +30,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import NumericError
-from ._json import clean
-from .hb import dsm_limit, harmonic_balance, principal_solution, ssm_formulas
-from .orbit import limit_cycle
-from .paper import EXAMPLE, paper_initial_state, paper_loop
-from .simulation import fundamental, simulate
-from ._linear import segment_extrema
+from dsm_symbolic.errors import NumericError
+from dsm_symbolic.numeric._json import clean
+from dsm_symbolic.numeric._linear import segment_extrema
+from dsm_symbolic.numeric.hb import harmonic_balance, principal_solution
+from dsm_symbolic.numeric.orbit import limit_cycle
+from dsm_symbolic.numeric.simulation import fundamental, simulate
+
+from .numeric import EXAMPLE, dsm_limit, paper_initial_state, paper_loop, ssm_formulas
 
 # The paper's Table I as printed: a built-in copy, used only when the paper's LaTeX
 # (paper/section5.tex, read by dsm_symbolic.latex) is not available, e.g. in an installed
@@ -50,7 +51,7 @@ PAPER_TABLE_I = {
 }
 
 #: where the paper's section V lives in the repository
-PAPER_SECTION5 = Path(__file__).resolve().parents[2] / "proofs" / "paper" / "displays" / "section5.tex"
+PAPER_SECTION5 = Path(__file__).resolve().parent / "paper" / "displays" / "section5.tex"
 TABLE_LABEL = "tab:compare_magnitudes"
 
 #: scenario id -> (manifold, tau as an exact decimal)
@@ -91,8 +92,8 @@ def read_paper_table(path=PAPER_SECTION5):
     cell, columns by the header (``sigma``/``x`` and ``HB``/``Sim``); cells must be plain
     decimals (regular expression, nothing is evaluated).  Returns ``{scenario: {cell: str}}``.
     """
-    from ..errors import ParseError
-    from ..latex import LatexDocument
+    from dsm_symbolic.errors import ParseError
+    from dsm_symbolic.latex import LatexDocument
 
     rows = LatexDocument.from_file(path).table(TABLE_LABEL)
     header, body = rows[0], rows[1:]
@@ -126,7 +127,7 @@ def paper_values():
         vals = read_paper_table(PAPER_SECTION5)
         missing = set(SCENARIOS) - set(vals)
         if missing:
-            from ..errors import ParseError
+            from dsm_symbolic.errors import ParseError
 
             raise ParseError(f"Table I lacks the scenarios {sorted(missing)}", file=str(PAPER_SECTION5),
                              label=TABLE_LABEL)

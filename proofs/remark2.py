@@ -13,7 +13,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import symbols as S
-from .ratfunc import cancel
+from dsm_symbolic.ratfunc import cancel
 
 #: the plane of Remark 2 as the issue states it
 DOMAIN = {S.ftilde: (sp.Integer(-50), sp.Integer(0)), S.alpha: (sp.Integer(0), sp.Integer(1))}

@@ -28,9 +28,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .. import symbols as S
-from .algebra import half_pow
-from .items import CoqCounterexample, CoqItem
+from dsm_symbolic.coq.algebra import half_pow
+from dsm_symbolic.coq.items import CoqCounterexample, CoqItem
+
+from . import symbols as S
 
 ft, gt, st = S.ftilde, S.gtilde, S.stilde
 K, tau, s, w, wt = S.K, S.tau, S.s, S.omega, S.omegatilde
@@ -145,7 +146,7 @@ _CTX = []
 def _ctx():
     """The shared context: composed models and the paper's LaTeX (read once)."""
     if not _CTX:
-        from ..context import Context
+        from .context import PaperContext as Context
 
         _CTX.append(Context())
     return _CTX[0]

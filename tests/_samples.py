@@ -1,16 +1,18 @@
-"""A small registry with one claim of each verdict and shape, for the exports' tests and demos.
+"""A small registry with one claim of each verdict and shape, for the exports' tests.
 
-It is built from the paper's own models (the static loop), so its expressions look like the
+It is built from the first paper's models (the static loop), so its expressions look like the
 paper's, but it needs neither the paper's LaTeX nor the prover: every decision is an exact
-rational identity (:func:`dsm_symbolic.decide.equal`) or a fixed outcome.
+rational identity (:func:`dsm_symbolic.decide.equal`) or a fixed outcome.  :func:`client` makes
+it a client of its own (``DSM_CLIENT=_samples``): the claims with ``sample:extra`` and a context
+without a paper.
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-from .. import symbols as S
-from ..claims import ERRATUM, NOT_CHECKABLE, REFUTED, UNDECIDED, VERIFIED, Outcome, Registry
+from dsm_symbolic.claims import ERRATUM, NOT_CHECKABLE, REFUTED, UNDECIDED, VERIFIED, Outcome, Registry
+from proofs import symbols as S
 
 
 class SampleContext:
@@ -39,8 +41,8 @@ def sample_registry(extra=False):
     extra : bool
         Add the claim ``sample:extra`` (a test that a new claim reaches every export).
     """
-    from ..decide import equal
-    from ..models import paper_static_loop
+    from dsm_symbolic.decide import equal
+    from proofs.models import paper_static_loop
 
     R = Registry()
     G = -S.K / (S.s * (S.s**2 * S.tau**2 + 2 * S.s * S.tau + 1))
@@ -111,6 +113,14 @@ def sample_registry(extra=False):
 
 def sample_results(extra=False):
     """The sample registry decided (no paper, no prover)."""
-    from ..claims import run
+    from dsm_symbolic.claims import run
 
     return run(sample_registry(extra), SampleContext())
+
+
+def client():
+    """The sample claims (``sample:extra`` included) as a client of the library."""
+    from dsm_symbolic.client import Client
+
+    return Client(name="samples", registry=lambda: sample_registry(extra=True),
+                  context=lambda paths=None: SampleContext(), source="samples/")

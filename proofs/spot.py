@@ -26,10 +26,11 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from .hb import dsm_limit, harmonic_balance, principal_solution
-from .orbit import limit_cycle
-from .paper import EXAMPLE, paper_initial_state, paper_loop, symbolic_loop
-from .simulation import simulate
+from dsm_symbolic.numeric.hb import harmonic_balance, principal_solution
+from dsm_symbolic.numeric.orbit import limit_cycle
+from dsm_symbolic.numeric.simulation import simulate
+
+from .numeric import EXAMPLE, dsm_limit, paper_initial_state, paper_loop, symbolic_loop
 
 HB_RTOL = 1e-10
 ORBIT_SIM_RTOL = 1e-6
@@ -68,7 +69,7 @@ def _symbolic_hb(manifold, params):
     Picks the lowest positive crossing with ``Re G > 0`` and ``d Im G/dw < 0`` (the same rule
     as :func:`principal_solution`, decided here on the SymPy expressions).
     """
-    from .. import symbols as S
+    from dsm_symbolic import symbols as S
 
     loop = symbolic_loop(manifold)
     subs = {p: _rational(params[p.name]) for p in loop.parameters()}

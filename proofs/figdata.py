@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from .. import symbols as S
+from . import symbols as S
 
 #: the example of Section V; g = 39.6 as printed ("g = 0.98 f = 39.6", see claim example:g)
 EXAMPLE = {"K": 1, "f": -40, "g": sp.Rational("39.6"), "h": -1, "l": 1}
@@ -42,8 +42,7 @@ REGION_MAP = Path("results/region_map.json")
 def _numeric(name):
     """A function of the numeric layer, wherever it lives (package or submodule), else None."""
     for modname in ("dsm_symbolic.numeric", "dsm_symbolic.numeric.hb", "dsm_symbolic.numeric.orbit",
-                    "dsm_symbolic.numeric.simulate", "dsm_symbolic.numeric.paper",
-                    "dsm_symbolic.numeric.table"):
+                    "dsm_symbolic.numeric.simulate", "proofs.numeric", "proofs.table"):
         try:
             mod = importlib.import_module(modname)
         except Exception:  # noqa: BLE001 - a module in progress may fail to import
@@ -59,7 +58,7 @@ def _numeric(name):
 
 @lru_cache(maxsize=None)
 def _symbolic(manifold):
-    from ..models import paper_dynamic_loop, paper_static_loop
+    from .models import paper_dynamic_loop, paper_static_loop
 
     return paper_static_loop() if manifold == "static" else paper_dynamic_loop()
 
@@ -327,7 +326,7 @@ def _formulas():
     """Closed forms of the proofs: SSM amplitude, DSM limit amplitudes (sigma, x) in (K, tau, f~)."""
     from proofs.section4 import _sigma_D_lim, _sigma_S, _x_D_lim  # the proofs' own derivations
 
-    from ..context import Context
+    from .context import PaperContext as Context
 
     ctx = Context.__new__(Context)  # derived quantities only; no paper needed
     return _sigma_S(ctx), _sigma_D_lim(ctx), _x_D_lim(ctx)[0]

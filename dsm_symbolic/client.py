@@ -1,0 +1,106 @@
+"""A paper, as the library sees it: the client interface.
+
+The library knows no paper.  A paper that the ``dsm`` commands check (its claims, its LaTeX,
+its notation, its example and the tables and figures it prints) is a *client*: a package that
+exposes ``client() -> Client``.  The commands that run a paper's claims or re-make its table,
+figures, region map or Coq lemmas ask :func:`default_client` for it; every piece but the claims
+and the context is optional, and a command whose piece is missing says so (:class:`ClientError`).
+
+The first paper is the default client, the package ``proofs`` (``proofs/__init__.py``).
+Another client is chosen with the environment variable ``DSM_CLIENT`` (a module name).  This
+module is the only place in the library that imports a client.
+
+Pieces (all callables, so that nothing heavy is imported before a command needs it):
+
+``registry()``
+    The :class:`~dsm_symbolic.claims.Registry` of the paper's claims.
+``context(paths=None)``
+    A fresh :class:`~dsm_symbolic.context.Context` (the paper's subclass) reading ``paths`` (LaTeX
+    files; default the paper's own files).
+``source``
+    How the proofs table names the default source (``"paper/"``).
+``loops``
+    For ``dsm hb|cycle|simulate``: an object with ``MANIFOLDS``, ``EXAMPLE`` (parameter ->
+    float), ``paper_loop(manifold, **params) -> (A, B, C, C_x)``,
+    ``paper_initial_state(manifold, x0)`` and ``reference(manifold, params) -> (dict, [lines])``
+    (the paper's closed forms beside the numeric HB; may return ``({}, [])``).
+``table(x0, search)``
+    For ``dsm table``: an object with ``to_json()`` and ``render_text()``.
+``table_data()``
+    For ``dsm report``: the computed table as JSON, or ``None``.
+``region()``
+    For ``dsm region``: ``(predicates, domain)``, ``{name: SymPy Boolean}`` in two parameters and
+    ``{symbol: (lo, hi)}`` (exact), the box the region classifier covers.
+``figures()``
+    For ``dsm figures``/``dsm report``: ``{figure id: (data(), figure(data), numbers(data), title)}``
+    in the order the figures are made; the figure builders are generic
+    (:mod:`dsm_symbolic.export.figures`), the data and captions the paper's.
+``coq_items()``
+    For ``dsm coq``: the list of :class:`~dsm_symbolic.coq.CoqItem` statements.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+from dataclasses import dataclass
+from typing import Callable
+
+from .errors import DsmError
+
+#: the module imported when ``DSM_CLIENT`` is not set
+DEFAULT_CLIENT = "proofs"
+
+
+class ClientError(DsmError):
+    """The client is missing, or lacks the piece a command needs."""
+
+
+@dataclass(frozen=True)
+class Client:
+    """The pieces of one paper the commands use (see the module docstring)."""
+
+    name: str
+    registry: Callable
+    context: Callable
+    source: str = ""
+    loops: object = None
+    table: Callable | None = None
+    table_data: Callable | None = None
+    region: Callable | None = None
+    figures: Callable | None = None
+    coq_items: Callable | None = None
+
+    def need(self, piece: str):
+        """The piece ``piece``, or :class:`ClientError` naming the client and the piece."""
+        value = getattr(self, piece, None)
+        if value is None:
+            raise ClientError(f"client {self.name!r} provides no {piece!r}")
+        return value
+
+
+_LOADED: dict[str, Client] = {}
+
+
+def load_client(module: str) -> Client:
+    """Import ``module`` and return its ``client()`` (once per process)."""
+    if module not in _LOADED:
+        try:
+            mod = importlib.import_module(module)
+        except ModuleNotFoundError as exc:
+            if exc.name == module:
+                raise ClientError(f"client module {module!r} is not installed") from None
+            raise
+        make = getattr(mod, "client", None)
+        if not callable(make):
+            raise ClientError(f"client module {module!r} has no client() function")
+        cl = make()
+        if not isinstance(cl, Client):
+            raise ClientError(f"client module {module!r}: client() returned {type(cl).__name__}, not a Client")
+        _LOADED[module] = cl
+    return _LOADED[module]
+
+
+def default_client() -> Client:
+    """The client named by ``DSM_CLIENT``, default :data:`DEFAULT_CLIENT` (the first paper)."""
+    return load_client(os.environ.get("DSM_CLIENT") or DEFAULT_CLIENT)
