@@ -28,6 +28,11 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     For ``dsm table``: an object with ``to_json()`` and ``render_text()``.
 ``table_data()``
     For ``dsm report``: the computed table as JSON, or ``None``.
+``table_layout()``
+    For ``dsm report``: where the printed table's cells are among the claims, a
+    :class:`~dsm_symbolic.export.report.TableLayout`.
+``table_html(doc)``
+    For ``dsm report``: the paper's own HTML of its computed table (``""`` if it has none).
 ``region()``
     For ``dsm region``: ``(predicates, domain)``, ``{name: SymPy Boolean}`` in two parameters and
     ``{symbol: (lo, hi)}`` (exact), the box the region classifier covers.
@@ -37,6 +42,9 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     (:mod:`dsm_symbolic.export.figures`), the data and captions the paper's.
 ``coq_items()``
     For ``dsm coq``: the list of :class:`~dsm_symbolic.coq.CoqItem` statements.
+``latex_names``
+    A dict symbol or function name -> LaTeX, the paper's way of printing its own names
+    (:func:`dsm_symbolic.notation.symbol_latex`).
 """
 
 from __future__ import annotations
@@ -67,9 +75,12 @@ class Client:
     loops: object = None
     table: Callable | None = None
     table_data: Callable | None = None
+    table_layout: Callable | None = None
+    table_html: Callable | None = None
     region: Callable | None = None
     figures: Callable | None = None
     coq_items: Callable | None = None
+    latex_names: dict | None = None
 
     def need(self, piece: str):
         """The piece ``piece``, or :class:`ClientError` naming the client and the piece."""

@@ -1,8 +1,8 @@
-"""Model files: a user's loop described in TOML, read safely and analysed like the paper's loops.
+"""Model files: a user's loop described in TOML, read safely and analysed like a paper's loops.
 
 A model file has one of two forms.
 
-``[smc]``: a sliding-mode design composed from its parts exactly as the paper's loops are
+``[smc]``: a sliding-mode design composed from its parts exactly as a paper's loops are
 (:func:`dsm_symbolic.models.compose`): a plant, an optional actuator, a static manifold
 (``sigma = c x``) or a dynamic one (``z' = f z + g y``, ``sigma = h z + l y``) and the reaching
 law ``sigma' = -K sign(sigma)``.  The switching element is ``sign(sigma)`` (or the
@@ -269,7 +269,7 @@ def parse_expression(value, where, symbols, *, allow_s=False):
 
 def _latex(text, where, symbols=None):
     """The LaTeX reader, with the declared symbols as its name table (so the file's
-    assumptions win over the paper's) and its errors labelled by the entry's path."""
+    assumptions win over the library's) and its errors labelled by the entry's path."""
     from .latex import parse_math
 
     try:
@@ -774,7 +774,7 @@ def _read_loop(table, m):
 
 #: sign convention, printed with every analysis
 CONVENTION = {
-    "smc": "w' = A w + B n1(sigma), sigma = C w, with -K inside B (the paper's partially closed "
+    "smc": "w' = A w + B n1(sigma), sigma = C w, with -K inside B (the partially closed "
            "loop); n1 = n/M; HB equation M G(i w) = 1/N1(a)",
     "loop": "the file gives P with the loop closed u = -n(y) (negative feedback); as "
             "w' = A w + B_eff n1(sigma) with B_eff = -B, n1 = n/M: G_eff = -P, HB equation "
@@ -1335,7 +1335,7 @@ def sliding_dynamics_polynomial(model):
     ``u_eq = -(S G)^{-1} S F w_m`` gives ``w_m' = F_eq w_m`` with ``F_eq = (I - G (SG)^{-1} S) F``.
     ``S F_eq = 0``, so ``ker S`` is invariant, ``im F_eq`` lies in it and
     ``det(sI - F_eq) = s p(s)`` with ``p`` the characteristic polynomial of the motion on
-    ``sigma = 0`` (for the paper's DSM ``p = s - (f - g h/l)``, eq:DSM_stability_reduced).
+    ``sigma = 0`` (for the integrator with a dynamic manifold ``p = s - (f - g h/l)``).
     """
     from .models import DynamicManifold
 

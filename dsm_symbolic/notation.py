@@ -1,37 +1,45 @@
-"""LaTeX in the paper's notation, printed from the same expression trees the proofs use."""
+"""LaTeX in a paper's notation, printed from the same expression trees the claims use.
+
+:data:`SYMBOL_LATEX` names the library's symbols where SymPy's own modifier rules
+(``omegatilde`` -> ``\\tilde{\\omega}``) are not enough; a paper adds its own names (its client's
+``latex_names``, :mod:`dsm_symbolic.client`), read once from the default client by
+:func:`symbol_latex`.
+"""
 
 import sympy as sp
 
-#: symbol name -> LaTeX, where SymPy's own modifier rules (``ftilde`` -> ``\\tilde{f}``) are not
-#: enough or not the paper's.
+#: symbol name -> LaTeX for the library's symbols and signals
 SYMBOL_LATEX = {
-    "omega_pS": r"\omega_{\mathrm{p,S}}",
-    "omegatilde": r"\tilde{\omega}_{\mathrm{p}}",
     "sigmahat": r"\hat{\sigma}",
-    "sigmahat_S": r"\hat{\sigma}_{\mathrm{S}}",
-    "sigmahat_D": r"\hat{\sigma}_{\mathrm{D}}",
-    "xhat_S": r"\hat{x}_{\mathrm{S}}",
-    "xhat_D": r"\hat{x}_{\mathrm{D}}",
     "u_HB": r"u_{\mathrm{HB}}",
     "uhat_HB": r"\hat{u}_{\mathrm{HB}}",
     "xi1": r"\xi_{1}",
     "xi2": r"\xi_{2}",
-    # transfer functions and the describing function as undefined functions (names as the
-    # LaTeX reader builds them: G_{\mathrm{D},\sigma} -> G_Dsigma)
-    "G_S": r"G_{\mathrm{S}}",
-    "G_Dsigma": r"G_{\mathrm{D},\sigma}",
-    "G_Dx": r"G_{\mathrm{D},x}",
-    "sigma_S": r"\sigma_{\mathrm{S}}",
-    "sigma_D": r"\sigma_{\mathrm{D}}",
     "u_a": r"u_{\mathrm{a}}",
-    "qtilde": r"\tilde{q}",
 }
+
+_NAMES = []
+
+
+def symbol_latex():
+    """:data:`SYMBOL_LATEX` with the default client's ``latex_names`` (looked up once)."""
+    if not _NAMES:
+        names = dict(SYMBOL_LATEX)
+        try:
+            from .client import default_client
+
+            names.update(default_client().latex_names or {})
+        except ImportError:  # no client installed: the library's names alone
+            pass
+        _NAMES.append(names)
+    return _NAMES[0]
 
 
 def to_latex(expr, **kw):
     """LaTeX of a SymPy object in the paper's notation."""
+    table = symbol_latex()
     names = {}
     for sym in getattr(expr, "free_symbols", ()):
-        if sym.name in SYMBOL_LATEX:
-            names[sym] = SYMBOL_LATEX[sym.name]
+        if sym.name in table:
+            names[sym] = table[sym.name]
     return sp.latex(expr, symbol_names=names, **kw)

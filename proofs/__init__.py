@@ -47,6 +47,18 @@ def _table_data():
     return table_data()
 
 
+def _table_layout():
+    from .table import report_layout
+
+    return report_layout()
+
+
+def _table_html(doc):
+    from .table import report_html
+
+    return report_html(doc)
+
+
 def _region():
     from .context import PaperContext
     from .remark2 import DOMAIN, predicates
@@ -84,6 +96,9 @@ def client():
     """The first paper as a :class:`dsm_symbolic.client.Client`."""
     from dsm_symbolic.client import Client
 
+    from .notation import LATEX_NAMES
+
     return Client(name="proofs", registry=load, context=_context, source="paper/", loops=_Lazy(),
-                  table=_table, table_data=_table_data, region=_region, figures=_figures,
-                  coq_items=_coq_items)
+                  table=_table, table_data=_table_data, table_layout=_table_layout, table_html=_table_html,
+                  region=_region, figures=_figures,
+                  coq_items=_coq_items, latex_names=LATEX_NAMES)

@@ -30,6 +30,25 @@ NOTATION = DEFAULT.extend(
 )
 
 
+#: how the paper prints its own names (beside the library's, dsm_symbolic.notation.SYMBOL_LATEX):
+#: symbol or undefined-function name (as the reader builds it) -> LaTeX
+LATEX_NAMES = {
+    "omega_pS": r"\omega_{\mathrm{p,S}}",
+    "omegatilde": r"\tilde{\omega}_{\mathrm{p}}",
+    "sigmahat_S": r"\hat{\sigma}_{\mathrm{S}}",
+    "sigmahat_D": r"\hat{\sigma}_{\mathrm{D}}",
+    "xhat_S": r"\hat{x}_{\mathrm{S}}",
+    "xhat_D": r"\hat{x}_{\mathrm{D}}",
+    # transfer functions as undefined functions (G_{\mathrm{D},\sigma} -> G_Dsigma)
+    "G_S": r"G_{\mathrm{S}}",
+    "G_Dsigma": r"G_{\mathrm{D},\sigma}",
+    "G_Dx": r"G_{\mathrm{D},x}",
+    "sigma_S": r"\sigma_{\mathrm{S}}",
+    "sigma_D": r"\sigma_{\mathrm{D}}",
+    "qtilde": r"\tilde{q}",
+}
+
+
 def canon(expr):
     """Replace symbols by the paper's canonical ones of the same name (assumptions included)."""
     return NOTATION.canon(expr)

@@ -568,3 +568,83 @@ def table_sim_claims(table: Table | None = None):
             c["why"] = (f"printed {printed}, exact orbit {exact:.6f} ({c['deviation_percent']:+.2f} %, "
                         f"bound {float(hu):g}); " + (c["explanation"] or ""))
     return out
+
+
+# --------------------------------------------------------------------------- in the report
+
+
+def report_layout():
+    """Where Table I is among the claims (``table1:<scenario>:<column>``), for ``dsm report``."""
+    from dsm_symbolic.export.report import TableLayout
+
+    return TableLayout(
+        prefix="table1", title="Table I",
+        rows=(("ssm-0.01", "SSM, τ = 0.01 s"), ("ssm-0.1", "SSM, τ = 0.1 s"),
+              ("dsm-0.01", "DSM, τ = 0.01 s"), ("dsm-0.1", "DSM, τ = 0.1 s")),
+        columns=(("sigma-hb", "σ̂ HB"), ("sigma-sim", "σ̂ Sim."), ("x-hb", "x̂ HB"), ("x-sim", "x̂ Sim.")))
+
+
+def _e(x):
+    import html
+
+    return html.escape("" if x is None else str(x), quote=True)
+
+
+def _fmt(v, digits=6):
+    if isinstance(v, bool) or v is None:
+        return "" if v is None else str(v)
+    if isinstance(v, (int, float)):
+        return f"{v:.{digits}g}"
+    return str(v)
+
+
+def report_html(doc):
+    """HTML of :meth:`Table.to_json` for ``dsm report`` ("" for any other computed table)."""
+    if not (isinstance(doc, dict) and doc.get("table") == TABLE_LABEL):
+        return ""
+    return _paper_table_html(doc)
+
+
+def _paper_table_html(doc):
+    """The numeric layer's Table I (``Table.to_json()``): per scenario and amplitude the printed HB
+    value, the limit formula, the finite-g HB, the printed Sim value, the exact orbit, the
+    simulation and the deviation of the printed Sim value from the orbit."""
+    supported = doc.get("supported_reading")
+    rows = [r for r in doc.get("rows", []) if r.get("reading") in (None, supported)]
+    if not rows:
+        return ""
+    cols = ("paper HB", "formula", "HB(g)", "paper Sim", "exact orbit", "simulation", "dev % (Sim/orbit)")
+    head = "".join(f"<th>{_e(k)} {_e(c)}</th>" for k in ("σ̂", "x̂") for c in cols)
+    body = []
+    for r in rows:
+        tds = [f"<th>{_e(r.get('scenario'))}</th><td class='num'>{_e(_fmt(r.get('g')))}</td>"]
+        for key in ("sigma", "x"):
+            paper = r.get("paper", {})
+            vals = (paper.get(f"{key}-hb"), r.get("formula", {}).get(f"amplitude_{key}"),
+                    r.get("hb", {}).get(f"amplitude_{key}"), paper.get(f"{key}-sim"),
+                    r.get("orbit", {}).get(f"amplitude_{key}"), r.get("sim", {}).get(f"amplitude_{key}"),
+                    r.get("deviation_percent", {}).get(f"{key}-sim/orbit"))
+            tds += [f"<td class='num'>{_e(_fmt(v))}</td>" for v in vals]
+        tds += [f"<td class='num'>{_e(_fmt(r.get(k, {}).get('frequency'), 5))}</td>" for k in ("formula", "hb", "orbit")]
+        body.append("<tr>" + "".join(tds) + "</tr>")
+    out = [f"<h3>Table I recomputed by the numeric layer (reading of g: {_e(supported)})</h3>",
+           "<div class='wide'><table id='table-one-numeric'><thead><tr><th>Scenario</th><th>g</th>" + head
+           + "<th>ω formula (rad/s)</th><th>ω HB(g) (rad/s)</th><th>ω exact orbit (rad/s)</th></tr></thead><tbody>"
+           + "".join(body) + "</tbody></table></div>"]
+    readings = doc.get("readings") or {}
+    if readings:
+        out.append("<h4>Readings of “g = 0.98 f = 39.6”</h4><table id='table-one-readings'><thead><tr>"
+                   "<th>reading</th><th>g</th><th>rms deviation %</th><th>max deviation %</th>"
+                   "<th>cells reproduced</th></tr></thead><tbody>")
+        for name, d in readings.items():
+            mark = " (supported)" if name == supported else ""
+            out.append(f"<tr><td>{_e(name)}{mark}</td><td class='num'>{_e(_fmt(d.get('g')))}</td>"
+                       f"<td class='num'>{_e(_fmt(d.get('rms_percent'), 4))}</td>"
+                       f"<td class='num'>{_e(_fmt(d.get('max_abs_percent'), 4))}</td>"
+                       f"<td class='num'>{_e(d.get('cells_reproduced'))}/4</td></tr>")
+        out.append("</tbody></table>")
+    summary = doc.get("summary") or {}
+    if summary:
+        out.append("<h4>Printed values the exact orbit does not reproduce</h4><ul>"
+                   + "".join(f"<li><code>{_e(k)}</code>: {_e(v)}</li>" for k, v in summary.items()) + "</ul>")
+    return "\n".join(out)

@@ -82,13 +82,16 @@ def test_table_one_has_every_column_from_the_table_claims():
             return None
 
     es = entries_from_results(run(reg, Ctx()))
-    rows = R.table_one(es)
+    from proofs.table import report_layout
+
+    layout = report_layout()
+    rows = R.table_one(es, layout)
     assert [t for t, _ in rows] == ["SSM, τ = 0.01 s", "DSM, τ = 0.1 s"]
     for _, cells in rows:
         assert set(cells) == {"sigma-hb", "sigma-sim", "x-hb", "x-sim"}
         assert cells["sigma-hb"]["printed"] == "0.0064"
         assert cells["sigma-hb"]["value"] == "0.0063662"  # 2/(100 pi), 6 digits
-    html_ = R.render_html(es)
+    html_ = R.render_html(es, layout=layout)
     head = html_[html_.index("id='table-one'"):html_.index("</thead>", html_.index("id='table-one'"))]
     for title in ("σ̂ HB", "σ̂ Sim.", "x̂ HB", "x̂ Sim."):
         assert f"{title} printed" in head and f"{title} derived" in head

@@ -34,6 +34,7 @@ def run(args):
     from ..export.source import load_for_command
 
     loaded = load_for_command(args, what="report")
+    client = default_client()
     out = Path(args.out)
     figures = []
     if not args.no_figures:
@@ -55,13 +56,14 @@ def run(args):
             raise DsmError(f"{p}: not JSON ({exc.msg} at line {exc.lineno})") from None
     else:
         try:
-            table = default_client().need("table_data")()
+            table = client.need("table_data")()
         except Exception as exc:  # noqa: BLE001 - the numeric table is optional in the report
             table = None
             if not (args.quiet or args.json):
                 sys.stderr.write(f"dsm report: numeric table not available ({type(exc).__name__}: {exc})\n")
+    layout = client.table_layout() if client.table_layout else None
     html_path, md_path = report.write(loaded.entries, out, out_md=args.md, source=loaded.source,
-                                      figures=figures, table=table)
+                                      figures=figures, table=table, layout=layout, table_html=client.table_html)
     doc = {"html": str(html_path), "md": str(md_path), "source": loaded.source, "claims": len(loaded.entries),
            "figures": [f["id"] for f in figures], "table": table is not None}
     if args.json:

@@ -8,7 +8,7 @@ the paper's macros, which the exported files define in their preamble (:data:`MA
 * ``sign(X)`` -> ``\\sign\\left(X\\right)``;
 * the imaginary unit -> ``\\imag``;
 * matrices as ``pmatrix``;
-* undefined functions with a name in :data:`dsm_symbolic.notation.SYMBOL_LATEX`
+* undefined functions with a name in :func:`dsm_symbolic.notation.symbol_latex`
   (``G_S`` -> ``G_{\\mathrm{S}}``) under that name.
 
 The printer is a :class:`sympy.printing.latex.LatexPrinter`, so every other node prints as
@@ -20,7 +20,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-from ..notation import SYMBOL_LATEX
+from ..notation import symbol_latex
 
 #: the paper's macros (its preamble uses ``\DeclareMathOperator``); ``\providecommand`` keeps a
 #: host document's own definitions.  Needs amsmath.
@@ -43,7 +43,7 @@ class PaperLatexPrinter(LatexPrinter):
         self._settings["imaginary_unit_latex"] = r"\imag"
 
     def _print_Symbol(self, expr, style="plain"):
-        name = SYMBOL_LATEX.get(expr.name)
+        name = symbol_latex().get(expr.name)
         if name is not None:
             return name
         return super()._print_Symbol(expr, style=style)
@@ -67,7 +67,7 @@ class PaperLatexPrinter(LatexPrinter):
         # N{\left(x\right)}, which reads as a product.
         name = getattr(expr.func, "__name__", None)
         if isinstance(expr.func, sp.core.function.UndefinedFunction):
-            head = SYMBOL_LATEX.get(name) or self._deal_with_super_sub(name)
+            head = symbol_latex().get(name) or self._deal_with_super_sub(name)
             args = ", ".join(self._print(a) for a in expr.args)
             tex = r"%s\left(%s\right)" % (head, args)
             return self._do_exponent(tex, exp)

@@ -7,8 +7,8 @@ embedded as ``data:`` URIs, styles and the small filter script are inline.  It h
 * the errata with their corrected forms;
 * for every claim: the paper's expression and the derived one side by side, the method, the
   certificate, counterexamples, the corrected form, the claims it rests on;
-* Table I of the paper with every column: the printed values, the derived HB values, the exact
-  orbit's values and the verdict of each cell (plus the numeric layer's table when available);
+* the paper's table (its client's :class:`TableLayout`) with every column: the printed values, the
+  derived values and the verdict of each cell (plus the computed table when available);
 * the figures.
 
 A self-check script at the end of the page writes what it found (MathML elements and their
@@ -20,6 +20,7 @@ from __future__ import annotations
 import base64
 import html
 import json
+from dataclasses import dataclass
 from pathlib import Path
 
 import sympy as sp
@@ -173,11 +174,21 @@ def _json_block(obj):
     return "<pre>" + _e(json.dumps(obj, indent=2, sort_keys=True, default=str)) + "</pre>"
 
 
-# --------------------------------------------------------------------------- Table I
+# --------------------------------------------------------------------------- the paper's table
 
-SCENARIOS = (("ssm-0.01", "SSM, τ = 0.01 s"), ("ssm-0.1", "SSM, τ = 0.1 s"),
-             ("dsm-0.01", "DSM, τ = 0.01 s"), ("dsm-0.1", "DSM, τ = 0.1 s"))
-COLUMNS = (("sigma-hb", "σ̂ HB"), ("sigma-sim", "σ̂ Sim."), ("x-hb", "x̂ HB"), ("x-sim", "x̂ Sim."))
+
+@dataclass(frozen=True)
+class TableLayout:
+    """Where a paper's printed table is among its claims.
+
+    A cell's claim has the id ``<prefix>:<row>:<column>``; ``rows`` and ``columns`` are
+    ``(key, title)`` pairs in print order.  The paper's layout comes from its client
+    (``table_layout``, :mod:`dsm_symbolic.client`)."""
+
+    prefix: str
+    title: str
+    rows: tuple
+    columns: tuple
 
 
 def _decimal(value):
@@ -208,18 +219,20 @@ def _number(value):
         return str(value)
 
 
-def table_one(entries):
-    """Table I from the ``table1:<scenario>:<column>`` claims: ``[(scenario, {column: cell})]``.
+def table_one(entries, layout=None):
+    """The paper's table from its cell claims (``layout``): ``[(row title, {column: cell})]``.
 
     A cell is ``{"printed", "value", "exact", "verdict", "id"}``; columns without a claim are
-    absent.  Returns an empty list if the run has no Table I claims.
+    absent.  Returns an empty list without a layout or if the run has no cell claims.
     """
+    if layout is None:
+        return []
     by_id = {e.id: e for e in entries}
     rows = []
-    for sc, title in SCENARIOS:
+    for sc, title in layout.rows:
         cells = {}
-        for col, _ in COLUMNS:
-            e = by_id.get(f"table1:{sc}:{col}")
+        for col, _ in layout.columns:
+            e = by_id.get(f"{layout.prefix}:{sc}:{col}")
             if e is None:
                 continue
             exact = e.derived if e.derived is not None and not isinstance(e.derived, str) else None
@@ -231,18 +244,20 @@ def table_one(entries):
     return rows
 
 
-def _table_one_html(entries, computed=None):
-    rows = table_one(entries)
-    out = ["<h2 id='table-1'>Table I</h2>"]
+def _table_one_html(entries, computed=None, layout=None, table_html=None):
+    rows = table_one(entries, layout)
+    name = layout.title if layout else "Table"
+    columns = layout.columns if layout else ()
+    out = [f"<h2 id='table-1'>{_e(name)}</h2>"]
     if rows:
         out.append("<p class='meta'>Each cell: the value the paper prints, the value derived here "
                    "(HB columns: the closed-form HB amplitude; Sim. columns: the exact relay orbit), and "
                    "the verdict of the claim behind the cell.</p>")
-        head = "".join(f"<th>{_e(t)} printed</th><th>{_e(t)} derived</th><th>verdict</th>" for _, t in COLUMNS)
+        head = "".join(f"<th>{_e(t)} printed</th><th>{_e(t)} derived</th><th>verdict</th>" for _, t in columns)
         out.append(f"<div class='wide'><table id='table-one'><thead><tr><th>Scenario</th>{head}</tr></thead><tbody>")
         for title, cells in rows:
             tds = []
-            for col, _ in COLUMNS:
+            for col, _ in columns:
                 c = cells.get(col)
                 if c is None:
                     tds.append("<td></td><td></td><td></td>")
@@ -253,9 +268,9 @@ def _table_one_html(entries, computed=None):
             out.append(f"<tr><th>{_e(title)}</th>{''.join(tds)}</tr>")
         out.append("</tbody></table></div>")
     else:
-        out.append("<p class='meta'>The run has no Table I claims.</p>")
+        out.append(f"<p class='meta'>The run has no claims for the cells of {_e(name)}.</p>")
     if computed:
-        out.append(_computed_table_html(computed))
+        out.append(_computed_table_html(computed, name, table_html))
     return "\n".join(out)
 
 
@@ -291,55 +306,10 @@ def _fmt(v, digits=6):
     return str(v)
 
 
-def _paper_table_html(doc):
-    """The numeric layer's Table I (``Table.to_json()``): per scenario and amplitude the printed HB
-    value, the limit formula, the finite-g HB, the printed Sim value, the exact orbit, the
-    simulation and the deviation of the printed Sim value from the orbit."""
-    supported = doc.get("supported_reading")
-    rows = [r for r in doc.get("rows", []) if r.get("reading") in (None, supported)]
-    if not rows:
-        return ""
-    cols = ("paper HB", "formula", "HB(g)", "paper Sim", "exact orbit", "simulation", "dev % (Sim/orbit)")
-    head = "".join(f"<th>{_e(k)} {_e(c)}</th>" for k in ("σ̂", "x̂") for c in cols)
-    body = []
-    for r in rows:
-        tds = [f"<th>{_e(r.get('scenario'))}</th><td class='num'>{_e(_fmt(r.get('g')))}</td>"]
-        for key in ("sigma", "x"):
-            paper = r.get("paper", {})
-            vals = (paper.get(f"{key}-hb"), r.get("formula", {}).get(f"amplitude_{key}"),
-                    r.get("hb", {}).get(f"amplitude_{key}"), paper.get(f"{key}-sim"),
-                    r.get("orbit", {}).get(f"amplitude_{key}"), r.get("sim", {}).get(f"amplitude_{key}"),
-                    r.get("deviation_percent", {}).get(f"{key}-sim/orbit"))
-            tds += [f"<td class='num'>{_e(_fmt(v))}</td>" for v in vals]
-        tds += [f"<td class='num'>{_e(_fmt(r.get(k, {}).get('frequency'), 5))}</td>" for k in ("formula", "hb", "orbit")]
-        body.append("<tr>" + "".join(tds) + "</tr>")
-    out = [f"<h3>Table I recomputed by the numeric layer (reading of g: {_e(supported)})</h3>",
-           "<div class='wide'><table id='table-one-numeric'><thead><tr><th>Scenario</th><th>g</th>" + head
-           + "<th>ω formula (rad/s)</th><th>ω HB(g) (rad/s)</th><th>ω exact orbit (rad/s)</th></tr></thead><tbody>"
-           + "".join(body) + "</tbody></table></div>"]
-    readings = doc.get("readings") or {}
-    if readings:
-        out.append("<h4>Readings of “g = 0.98 f = 39.6”</h4><table id='table-one-readings'><thead><tr>"
-                   "<th>reading</th><th>g</th><th>rms deviation %</th><th>max deviation %</th>"
-                   "<th>cells reproduced</th></tr></thead><tbody>")
-        for name, d in readings.items():
-            mark = " (supported)" if name == supported else ""
-            out.append(f"<tr><td>{_e(name)}{mark}</td><td class='num'>{_e(_fmt(d.get('g')))}</td>"
-                       f"<td class='num'>{_e(_fmt(d.get('rms_percent'), 4))}</td>"
-                       f"<td class='num'>{_e(_fmt(d.get('max_abs_percent'), 4))}</td>"
-                       f"<td class='num'>{_e(d.get('cells_reproduced'))}/4</td></tr>")
-        out.append("</tbody></table>")
-    summary = doc.get("summary") or {}
-    if summary:
-        out.append("<h4>Printed values the exact orbit does not reproduce</h4><ul>"
-                   + "".join(f"<li><code>{_e(k)}</code>: {_e(v)}</li>" for k, v in summary.items()) + "</ul>")
-    return "\n".join(out)
-
-
-def _computed_table_html(computed):
-    special = ""
-    if isinstance(computed, dict) and computed.get("table") == "tab:compare_magnitudes":
-        special = _paper_table_html(computed)
+def _computed_table_html(computed, name="Table", table_html=None):
+    """The computed table: every column of every row, after the paper's own rendering of it
+    (``table_html(computed)``, HTML from the client) when there is one."""
+    special = table_html(computed) if table_html is not None else ""
     rows = [_flat(r) for r in _table_rows(computed)]
     if not rows:
         return ""
@@ -364,7 +334,7 @@ def _computed_table_html(computed):
     full = f"<div class='wide'><table id='table-one-computed'><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table></div>"
     if special:
         return special + f"<details><summary>Every column of every computed row</summary>{full}</details>"
-    return "<h3>Table I, computed by the numeric layer</h3>" + full
+    return f"<h3>{_e(name)}, computed by the numeric layer</h3>" + full
 
 
 # --------------------------------------------------------------------------- figures
@@ -486,8 +456,10 @@ def _errata_html(entries):
     return "\n".join(out)
 
 
-def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbolic report"):
-    """The report page as one string."""
+def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbolic report", layout=None,
+                table_html=None):
+    """The report page as one string (``layout``, ``table_html``: the paper's table, see
+    :class:`TableLayout` and :func:`_computed_table_html`)."""
     t = totals_of(entries)
     by_id = {e.id: e for e in entries}
     summary = ", ".join(f"{t[v]} {v}" for v in VERDICTS if t[v])
@@ -498,12 +470,13 @@ def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbol
         + (f" Differ from the expected verdict: {_e(', '.join(t['mismatches']))}." if t["mismatches"] else "")
         + "</p>",
         "<nav class='meta'><a href='#verdicts'>Verdicts</a> · <a href='#errata'>Errata</a> · "
-        "<a href='#claims'>Claims</a> · <a href='#table-1'>Table I</a> · <a href='#figures'>Figures</a></nav>",
+        f"<a href='#claims'>Claims</a> · <a href='#table-1'>{_e(layout.title if layout else 'Table')}</a> · "
+        "<a href='#figures'>Figures</a></nav>",
         _verdict_table(entries),
         _errata_html(entries),
         "<h2 id='claims'>Claims</h2>",
         *(_claim_html(e, by_id) for e in entries),
-        _table_one_html(entries, table),
+        _table_one_html(entries, table, layout, table_html),
         _figures_html(list(figures)),
         "<footer><p id='dsm-selfcheck' class='meta' data-status=''>Self-check did not run.</p></footer>",
     ]
@@ -541,7 +514,8 @@ def _md_math(tex):
     return f"$$\n{t}\n$$"
 
 
-def render_markdown(entries, *, source="", figures=(), table=None, base=None, title="dsm-symbolic report"):
+def render_markdown(entries, *, source="", figures=(), table=None, base=None, title="dsm-symbolic report",
+                    layout=None):
     """The report as Markdown (math as ``$$ ... $$`` LaTeX; figures as relative links)."""
     t = totals_of(entries)
     lines = [f"# {title}", ""]
@@ -584,20 +558,22 @@ def render_markdown(entries, *, source="", figures=(), table=None, base=None, ti
             lines += ["", "<details><summary>certificate</summary>", "", "```json",
                       json.dumps(e.certificate, indent=2, sort_keys=True, default=str), "```", "", "</details>"]
         lines.append("")
-    lines += ["## Table I", ""]
-    rows = table_one(entries)
+    name = layout.title if layout else "Table"
+    lines += [f"## {name}", ""]
+    rows = table_one(entries, layout)
     if rows:
-        head = " | ".join(f"{t_} printed | {t_} derived | verdict" for _, t_ in COLUMNS)
+        columns = layout.columns
+        head = " | ".join(f"{t_} printed | {t_} derived | verdict" for _, t_ in columns)
         lines.append(f"| Scenario | {head} |")
-        lines.append("|---" * (1 + 3 * len(COLUMNS)) + "|")
+        lines.append("|---" * (1 + 3 * len(columns)) + "|")
         for title_, cells in rows:
             cs = []
-            for col, _ in COLUMNS:
+            for col, _ in columns:
                 c = cells.get(col)
                 cs += ["", "", ""] if c is None else [c["printed"], c["value"], c["verdict"]]
             lines.append(f"| {title_} | " + " | ".join(cs) + " |")
     else:
-        lines.append("The run has no Table I claims.")
+        lines.append(f"The run has no claims for the cells of {name}.")
     crow = [_flat(r) for r in _table_rows(table)] if table else []
     if crow:
         cols = list(dict.fromkeys(k for r in crow for k in r))
@@ -613,7 +589,7 @@ def render_markdown(entries, *, source="", figures=(), table=None, base=None, ti
     return "\n".join(lines) + "\n"
 
 
-def write(entries, out_html, *, out_md=None, source="", figures=(), table=None):
+def write(entries, out_html, *, out_md=None, source="", figures=(), table=None, layout=None, table_html=None):
     """Write the HTML page and its Markdown twin; returns both paths."""
     out_html = Path(out_html)
     out_html.parent.mkdir(parents=True, exist_ok=True)
@@ -627,7 +603,8 @@ def write(entries, out_html, *, out_md=None, source="", figures=(), table=None):
                 except ValueError:
                     g[key + "_rel"] = str(Path(g[key]).resolve())
         figs.append(g)
-    out_html.write_text(render_html(entries, source=source, figures=figs, table=table))
+    out_html.write_text(render_html(entries, source=source, figures=figs, table=table, layout=layout,
+                                    table_html=table_html))
     out_md = Path(out_md) if out_md else out_html.with_suffix(".md")
-    out_md.write_text(render_markdown(entries, source=source, figures=figs, table=table))
+    out_md.write_text(render_markdown(entries, source=source, figures=figs, table=table, layout=layout))
     return out_html, out_md
