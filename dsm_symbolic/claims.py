@@ -111,7 +111,7 @@ class Claim:
     Parameters
     ----------
     id : str
-        Stable id: the paper's label (``eq:...``) or an id such as ``thm1:g-bound``.
+        Stable id: the paper's label (``eq:...``) or an id such as ``thm:bound``.
     section : str
         Paper section (``"II"``, ``"III"``, ...).
     where : str

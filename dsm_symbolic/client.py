@@ -21,11 +21,12 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     How the proofs table names the default source (``"paper/"``).
 ``loops``
     For ``dsm hb|cycle|simulate``: an object with ``MANIFOLDS``, ``EXAMPLE`` (parameter ->
-    float), ``paper_loop(manifold, **params) -> (A, B, C, C_x)``,
+    float), ``X0`` (the initial x = z), ``paper_loop(manifold, **params) -> (A, B, C, C_x)``,
     ``paper_initial_state(manifold, x0)`` and ``reference(manifold, params) -> (dict, [lines])``
     (the paper's closed forms beside the numeric HB; may return ``({}, [])``).
 ``table(x0, search)``
-    For ``dsm table``: an object with ``to_json()`` and ``render_text()``.
+    For ``dsm table``: an object with ``to_json()`` and ``render_text()`` (``x0=None``: the
+    paper's initial state).
 ``table_data()``
     For ``dsm report``: the computed table as JSON, or ``None``.
 ``table_layout()``

@@ -19,7 +19,7 @@ plant states, ``sigma = S w_m`` and ``w_m' = F w_m + G u`` (no actuator),
     sigma' = S F w_m + S G u  =  -K sign(sigma)
     =>  u = -(S G)^{-1} (K sign(sigma) + S F w_m),
 
-valid only when ``S G != 0`` (relative degree one; for the DSM ``S G = l``, so ``l = 0`` is
+valid only when ``S G != 0`` (relative degree one; for a dynamic manifold ``S G = l``, so ``l = 0`` is
 rejected).  ``u_eq = -(S G)^{-1} S F w_m`` is the equivalent control.
 """
 

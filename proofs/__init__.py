@@ -35,10 +35,11 @@ def _context(paths=None):
     return PaperContext(paper_source(paths))
 
 
-def _table(x0=0.1, search=True):
+def _table(x0=None, search=True):
+    from .numeric import X0
     from .table import compute_table
 
-    return compute_table(x0, search=search)
+    return compute_table(X0 if x0 is None else x0, search=search)
 
 
 def _table_data():

@@ -75,7 +75,8 @@ def amplitudes_vs_tau(*args):
     from . import figdata
 
     return _words(figdata.amplitudes_vs_tau(*args), title=r"$K=1$, $f=-40$, $h=-1$, $l=1$",
-                  names={"dsm_hb": r"DSM HB, $g=39.6$"},
+                  names={"ssm": r"SSM $2K\tau/\pi$", "dsm_limit": r"DSM, limit $g\to-f$",
+                         "dsm_hb": r"DSM HB, $g=39.6$"},
                   what="the SSM's 2 K tau/pi, the DSM's limit formulas (22) and (27) at f = -40, the "
                        "finite-g HB (g = 39.6) and the exact orbits at tau = 0.01 s and 0.1 s")
 

@@ -22,6 +22,9 @@ MANIFOLDS = ("static", "dynamic")
 EXAMPLE = {"tau": 0.01, "K": 1.0, "f": -40.0, "g": 39.6, "h": -1.0, "l": 1.0}
 
 
+#: the paper's initial state x0 = z0 (Section V)
+X0 = 0.1
+
 _COMPOSED = {}
 
 

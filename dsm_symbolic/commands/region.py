@@ -1,8 +1,7 @@
 """``dsm region``: the rigorous region map of a two-parameter family (the paper's, by default).
 
-The predicates and the box come from the client (``region()``, :mod:`dsm_symbolic.client`): for
-the first paper, Remark 2 at finite alpha over the (f~, alpha) plane.  ``--domain NAME=LO:HI``
-replaces one side of the box (exact numbers).
+The predicates and the box come from the client (``region()``, :mod:`dsm_symbolic.client`).
+``--domain NAME=LO:HI`` replaces the range of one parameter of the box (exact numbers).
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ from ..numeric._cli import add_loop_arguments, describe, emit, fmt, loop_arrays,
 def register(subparsers):
     p = subparsers.add_parser(
         "simulate", help="event-driven (exact) or fixed-step simulation of the relay loop",
-        description="Simulate w' = A w + B sign(C w) from the paper's initial state (z0 = x0, actuator "
+        description="Simulate w' = A w + B sign(C w) from the paper's initial state (its x0, actuator "
                     "at rest); amplitudes as peak and as fundamental over the last periods.")
     add_loop_arguments(p)
     p.add_argument("--t-end", type=float, default=10.0, help="final time in s (default 10)")
@@ -16,7 +16,7 @@ def register(subparsers):
                    help="exact event-driven integration or a fixed step with the relay held (default event)")
     p.add_argument("--dt", type=float, default=None,
                    help="step of euler/rk4 (required there); event: spacing of the samples")
-    p.add_argument("--x0", type=float, default=0.1, help="initial x = z (default 0.1)")
+    p.add_argument("--x0", type=float, default=None, help="initial x = z (default: the paper's)")
     p.add_argument("--samples", action="store_true", help="include the samples in the JSON output")
     p.set_defaults(func=run)
     return p
@@ -29,6 +29,8 @@ def run(args) -> int:
     from ..numeric._cli import loops
     from ..numeric.simulation import simulate
 
+    if args.x0 is None:
+        args.x0 = float(loops().X0)
     if not math.isfinite(args.x0):
         raise NumericError(f"x0={args.x0!r} must be finite")
     A, B, C, Cx = loop_arrays(args)

@@ -8,8 +8,8 @@ per reduction step of the chain from the paper's statement to the checked fact. 
 runs ``coqc`` on the files.
 
 >>> from dsm_symbolic.coq import CoqItem, export, check           # doctest: +SKIP
->>> item = CoqItem(id="thm1:step", statement=2*ft**2 - 5*ft > 0, hypotheses=[ft < 0])
->>> export([item], "build/coq"); check("build/coq")["thm1:step"]["accepted"]
+>>> item = CoqItem(id="thm:step", statement=2*q**2 - 5*q > 0, hypotheses=[q < 0])
+>>> export([item], "build/coq"); check("build/coq")["thm:step"]["accepted"]
 True
 """
 

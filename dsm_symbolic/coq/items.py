@@ -30,11 +30,11 @@ class CoqItem:
     Parameters
     ----------
     id : str
-        The claim id (``"thm1:inequality"``); the lemma is named after it (``thm1_inequality``).
+        The claim id (``"thm:inequality"``); the lemma is named after it (``thm_inequality``).
     statement : sympy Boolean
         A relation, or ``And``/``Or``/``Not``/``Implies``/``Equivalent`` of relations.
     hypotheses : sequence of sympy Boolean
-        Assumptions (``ftilde < 0``, ``Ne(s, 0)``).  A hypothesis ``Eq(x, expr)`` with ``x`` a
+        Assumptions (``q < 0``, ``Ne(s, 0)``).  A hypothesis ``Eq(x, expr)`` with ``x`` a
         symbol not in ``expr`` *defines* ``x``: the proofs ``subst`` it.  Symbol assumptions
         (``positive=True`` ...) are added as hypotheses (``0 < tau``).
     variables : sequence of Symbol, optional

@@ -15,7 +15,7 @@ Everything else (``sin``, ``exp``, ``I``, ``re``, limits, symbolic exponents, ..
 
 Compound sub-terms are always parenthesised, so the printed text never depends on Coq's
 precedence table.  Symbol names are mapped to Coq identifiers by :func:`coq_names`
-(``ftilde -> ft``, keywords and library names get a trailing ``_``).
+(``qtilde -> qt``, keywords and library names get a trailing ``_``).
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ def _strip_suffix(name: str) -> str:
 
 
 def coq_ident(name: str) -> str:
-    """A valid Coq identifier for a SymPy symbol name (``ftilde -> ft``, ``tau -> tau``)."""
+    """A valid Coq identifier for a SymPy symbol name (``qtilde -> qt``, ``tau -> tau``)."""
     base = _strip_suffix(str(name))
     base = re.sub(r"[^A-Za-z0-9_']", "_", base)
     if not base or not (base[0].isalpha()):
@@ -82,7 +82,7 @@ def coq_names(symbols) -> dict:
 
 
 def lemma_ident(claim_id: str) -> str:
-    """A Coq lemma (and file) name for a claim id: ``thm1:inequality -> thm1_inequality``."""
+    """A Coq lemma (and file) name for a claim id: ``thm:inequality -> thm_inequality``."""
     base = re.sub(r"[^A-Za-z0-9_]+", "_", str(claim_id)).strip("_")
     if not base or not base[0].isalpha():
         base = "c_" + base

@@ -84,7 +84,7 @@ def _note(data, sep=" "):
 def harmonic_balance_figure(data):
     """Nyquist plot with the HB locus in the loop's sign convention; returns ``(fig, caption)``.
 
-    One panel per ``tau``; the window is scaled to the SSM's crossing ``X = Re G_S(i w_p)``, an
+    One panel per ``tau``; the window is scaled to the static loop's crossing ``X = Re G(i w_p)``, an
     inset zooms on the DSM's crossing, and the legend carries ``(w_p, sigma_hat)`` of each one.
     """
     plt = _mpl()
@@ -301,9 +301,10 @@ def amplitude_figure(data):
     fig, axes = plt.subplots(2, 1, figsize=(WIDTH, 3.6), sharex=True)
     tau = data["tau"]
     for ax, key, ylabel in ((axes[0], "sigma", r"$\hat\sigma$ (a.u.)"), (axes[1], "x", r"$\hat x$ (a.u.)")):
-        ax.loglog(tau, data["ssm"], color="0.0", ls="-", label=r"SSM $2K\tau/\pi$")
+        names = data.get("names", {})
+        ax.loglog(tau, data["ssm"], color="0.0", ls="-", label=names.get("ssm", "SSM, closed form"))
         ax.loglog(tau, data[f"dsm_limit_{key}"], color="0.35", ls=(0, (4, 1.5)),
-                  label=r"DSM, limit $g\to-f$")
+                  label=names.get("dsm_limit", "DSM, closed form"))
         ax.loglog(tau, data[f"dsm_hb_{key}"], color="0.55", ls=(0, (1, 1.2)), lw=1.3,
                   label=data.get("names", {}).get("dsm_hb", "DSM HB"))
         for row in data.get("orbits", []):

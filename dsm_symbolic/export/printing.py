@@ -4,12 +4,12 @@
 the paper's macros, which the exported files define in their preamble (:data:`MACROS`):
 
 * ``re(X)`` -> ``\\Real\\lbrace X \\rbrace``, ``im(X)`` -> ``\\Imag\\lbrace X \\rbrace``
-  (the paper's ``\\DeclareMathOperator{\\Real}{Re}`` etc.);
+  (a paper's ``\\DeclareMathOperator{\\Real}{Re}`` etc.);
 * ``sign(X)`` -> ``\\sign\\left(X\\right)``;
 * the imaginary unit -> ``\\imag``;
 * matrices as ``pmatrix``;
 * undefined functions with a name in :func:`dsm_symbolic.notation.symbol_latex`
-  (``G_S`` -> ``G_{\\mathrm{S}}``) under that name.
+  (a paper's ``G_c`` -> ``G_{\\mathrm{c}}``) under that name.
 
 The printer is a :class:`sympy.printing.latex.LatexPrinter`, so every other node prints as
 SymPy prints it.
@@ -63,7 +63,7 @@ class PaperLatexPrinter(LatexPrinter):
         return self._do_exponent(tex, exp)
 
     def _print_Function(self, expr, exp=None):
-        # Undefined functions (G_S, N, ...) as name(args): SymPy writes a one-letter name as
+        # Undefined functions (G_c, N, ...) as name(args): SymPy writes a one-letter name as
         # N{\left(x\right)}, which reads as a product.
         name = getattr(expr.func, "__name__", None)
         if isinstance(expr.func, sp.core.function.UndefinedFunction):

@@ -101,7 +101,7 @@ def _build(node):
                 raise SreprError("**kwargs are not allowed")
             kwargs[kw.arg] = _build(kw.value)
         if isinstance(node.func, ast.Call):
-            # Function('G_S')(...): an applied undefined function
+            # Function('G_c')(...): an applied undefined function
             inner = node.func
             if not (isinstance(inner.func, ast.Name) and inner.func.id == "Function"):
                 raise SreprError("only Function('name')(...) may be called on a call")

@@ -5,7 +5,7 @@ How it works
 1. :func:`~dsm_symbolic.latex.tokens.tokenize` checks the text against the allow-list.
 2. A chain is split at its top-level relation symbols (``=``, ``<``, ``\\Leftrightarrow`` ...).
 3. Each side is *flattened*: every construct with a meaning specific to this project (an atom of
-   the paper's notation, a group ``(..)`` ``{..}``, ``|..|``, a function application ``G_S(s)``,
+   the paper's notation, a group ``(..)`` ``{..}``, ``|..|``, a function application ``G_c(s)``,
    ``\\Imag\\lbrace..\\rbrace``, ``\\sign``, a ``pmatrix``, a number) is converted on its own
    (recursively) and replaced by a placeholder ``\\variable{vN}``.  What is left, the arithmetic
    skeleton (``+ - \\cdot /``, implicit products, ``\\frac``, ``\\sqrt``, ``^``), is parsed by
@@ -27,15 +27,15 @@ Conventions
 -----------
 - ``\\Imag\\lbrace X \\rbrace`` / ``\\Real\\lbrace X \\rbrace`` are ``sympy.im(X, evaluate=False)``
   and ``sympy.re(X, evaluate=False)``: SymPy's own functions, left unevaluated as printed (an
-  undefined ``G_S(I*omega)`` stays ``im(G_S(I*omega))``; ``.doit()`` evaluates).
+  undefined ``G_c(I*omega)`` stays ``im(G_c(I*omega))``; ``.doit()`` evaluates).
 - ``\\lim\\limits_{a \\rightarrow b} X`` at the start of a side keeps ``X`` as the part and records
   ``(a, b)`` in :attr:`Chain.limits` / :attr:`Chain.part_limits`; :meth:`Chain.statement` and
   :func:`parse_math` wrap such sides in an unevaluated ``sympy.Limit(X, a, b, "+-")``.
-- Decimals are exact: ``0.98`` is ``Rational(98, 100)``.  ``\\SI{0.01}{s}`` is the number.
+- Decimals are exact: ``0.75`` is ``Rational(75, 100)``.  ``\\SI{0.5}{s}`` is the number.
 - ``^{1/2}`` and ``\\sqrt`` are ``sqrt``; ``l^{-1}`` is ``1/l``; ``^\\top`` transposes a matrix.
 - ``\\log`` and ``\\ln`` are the natural logarithm.
 - ``x(t)``, ``z(t)``, ``\\xi_1(t)`` ... are the signals ``x``, ``z``, ``xi1`` (no time argument);
-  ``\\sigma_\\mathrm{D}(t_0)`` is ``sigma_D0`` (like ``x_0`` -> ``x0``).
+  ``\\sigma_\\mathrm{m}(t_0)`` is ``sigma_m0`` (like ``x_0`` -> ``x0``).
 - ``pmatrix`` / ``bmatrix`` are ``ImmutableMatrix``; products and sums of matrices are evaluated.
 """
 

@@ -5,9 +5,9 @@ built from the atom's parts, in this order::
 
     base + numeric subscript + accents + "_" + text subscript
 
-so ``\\dot \\xi_1`` is ``xi1dot``, ``\\hat{\\sigma}_{\\mathrm{D}}`` is ``sigmahat_D``,
-``\\tilde{\\omega}_{\\mathrm{p,D}}`` is ``omegatilde_pD`` and ``G_{\\mathrm{D},\\sigma}`` is
-``G_Dsigma``.  A :class:`Notation` then folds names a paper uses for one quantity onto one
+so ``\\dot \\xi_1`` is ``xi1dot``, ``\\hat{\\sigma}_{\\mathrm{m}}`` is ``sigmahat_m``,
+``\\tilde{\\omega}_{\\mathrm{p,c}}`` is ``omegatilde_pc`` and ``G_{\\mathrm{c},\\sigma}`` is
+``G_csigma``.  A :class:`Notation` then folds names a paper uses for one quantity onto one
 canonical name (its ``aliases``) and gives the SymPy object with its assumptions (its
 ``symbols``).  A name that is in neither table becomes ``sympy.Symbol(name)`` without
 assumptions, so an unknown symbol can never make a false claim provable.
@@ -69,11 +69,11 @@ class Notation:
     symbols : dict
         Canonical name -> SymPy object (with its assumptions).
     aliases : dict
-        Name the paper writes -> canonical name (``omega_pS`` -> ``omega``).
+        Name the paper writes -> canonical name (``omega_p`` -> ``omega``).
     parameters : frozenset
         Names that are never signals: ``f (t)`` is ``f*t`` while ``x(t)`` is the signal ``x``.
     function_bases : frozenset
-        Atom bases that are functions when followed by an argument list (``G_S(s)``, ``N(a)``).
+        Atom bases that are functions when followed by an argument list (``G_c(s)``, ``N(a)``).
     """
 
     symbols: dict = field(default_factory=dict)
@@ -153,7 +153,7 @@ def symbol_for(name: str, table=None) -> sp.Basic:
     Parameters
     ----------
     name : str
-        A name as built by the reader (``"sigmahat_D"``, ``"omega_p"``).
+        A name as built by the reader (``"sigmahat_m"``, ``"omega_p"``).
     table : dict or Notation, optional
         Extra name -> object entries consulted first, or the notation to use.
 
@@ -167,7 +167,7 @@ def symbol_for(name: str, table=None) -> sp.Basic:
 
 
 def function_for(name: str) -> sp.FunctionClass:
-    """The undefined SymPy function ``name`` (``G_S``, ``N``): equal names, equal functions."""
+    """The undefined SymPy function ``name`` (``G_c``, ``N``): equal names, equal functions."""
     return sp.Function(name)
 
 

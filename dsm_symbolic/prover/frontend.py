@@ -24,7 +24,7 @@ Steps, each recorded as a reduction ``(kind, from, to, side_conditions)``:
 
 Signs are fixed by exact interval bounds (:class:`~dsm_symbolic.prover.numbers.Bound`) derived
 from the symbol assumptions and the one-variable bounds among the assumptions
-(``ft < 0``, ``0 < alpha < 1``), so every side condition is a one-line consequence of them.
+(``q < 0``, ``0 < r < 1``), so every side condition is a one-line consequence of them.
 """
 
 from __future__ import annotations
