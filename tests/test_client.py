@@ -1,0 +1,90 @@
+"""The library knows no paper: a paper reaches the commands only through its client."""
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+
+from dsm_symbolic import client as CL
+from dsm_symbolic.cli import main
+
+LIBRARY = Path(__file__).resolve().parents[1] / "dsm_symbolic"
+
+
+def _sources():
+    return sorted(LIBRARY.rglob("*.py"))
+
+
+def test_no_library_module_imports_the_first_paper_and_only_the_loader_imports_a_client():
+    offenders = []
+    for path in _sources():
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = []
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                names = [node.module or ""]
+            if any(n == "proofs" or n.startswith("proofs.") for n in names):
+                offenders.append(str(path.relative_to(LIBRARY)))
+    assert offenders == []
+    loaders = [str(p.relative_to(LIBRARY)) for p in _sources() if "import_module(module" in p.read_text()]
+    assert loaders == ["client.py"]
+
+
+def test_no_label_claim_id_or_anchor_of_the_first_paper_occurs_in_the_library():
+    from proofs import load
+    from proofs.anchors import PAPER_ANCHORS
+
+    reg = load()
+    names = {c.id for c in reg} | {c.label for c in reg if c.label} | set(PAPER_ANCHORS)
+    names |= {"tab:compare_magnitudes", "remark2", "39.6", "ftilde", "gtilde"}
+    text = {str(p.relative_to(LIBRARY)): p.read_text() for p in _sources()}
+    found = sorted((n, f) for n in names for f, t in text.items()
+                   if re.search(r"(?<![\w:])" + re.escape(n) + r"(?![\w:])", t))
+    assert found == []
+
+
+def test_the_default_client_is_the_first_paper_with_every_piece():
+    cl = CL.default_client()
+    assert cl.name == "proofs" and cl.source == "paper/"
+    for piece in ("registry", "context", "loops", "table", "table_data", "table_layout", "table_html",
+                  "region", "figures", "coq_items"):
+        assert callable(cl.need(piece)) or piece == "loops", piece
+    assert len(cl.registry()) == 75
+    preds, box = cl.region()
+    assert set(preds) == {"hurwitz", "sigma_lower", "x_lower"} and len(box) == 2
+
+
+def test_a_missing_client_module_is_an_error_naming_it(monkeypatch, capsys):
+    monkeypatch.setenv("DSM_CLIENT", "no_such_client_module")
+    monkeypatch.setattr(CL, "_LOADED", {})
+    assert main(["proofs", "--quiet", "--out", ""]) == 2
+    assert "client module 'no_such_client_module' is not installed" in capsys.readouterr().err
+
+
+def test_a_module_without_a_client_function_is_rejected(monkeypatch):
+    monkeypatch.setattr(CL, "_LOADED", {})
+    with pytest.raises(CL.ClientError, match="has no client"):
+        CL.load_client("json")
+
+
+def test_a_client_without_a_table_makes_dsm_table_fail_with_one_line(monkeypatch, capsys):
+    monkeypatch.setenv("DSM_CLIENT", "_samples")
+    monkeypatch.setattr(CL, "_LOADED", {})
+    assert main(["table"]) == 2
+    err = capsys.readouterr().err
+    assert err.strip() == "dsm table: error: client 'samples' provides no 'table'"
+
+
+def test_another_client_runs_its_own_claims(monkeypatch, tmp_path, capsys):
+    import json
+
+    monkeypatch.setenv("DSM_CLIENT", "_samples")
+    monkeypatch.setattr(CL, "_LOADED", {})
+    out = tmp_path / "r.json"
+    assert main(["proofs", "--quiet", "--workers", "1", "--out", str(out)]) == 0
+    from _samples import sample_registry
+
+    ids = [c["id"] for c in json.loads(out.read_text())["claims"]]
+    assert ids == [c.id for c in sample_registry(extra=True)] and "sample:extra" in ids
