@@ -30,7 +30,8 @@ from dsm_symbolic.numeric.hb import harmonic_balance, principal_solution
 from dsm_symbolic.numeric.orbit import limit_cycle
 from dsm_symbolic.numeric.simulation import simulate
 
-from .numeric import EXAMPLE, dsm_limit, paper_initial_state, paper_loop, symbolic_loop
+from .formulas import dsm_limit
+from .numeric import EXAMPLE, paper_initial_state, paper_loop, symbolic_loop
 
 HB_RTOL = 1e-10
 ORBIT_SIM_RTOL = 1e-6

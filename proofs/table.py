@@ -37,7 +37,8 @@ from dsm_symbolic.numeric.hb import harmonic_balance, principal_solution
 from dsm_symbolic.numeric.orbit import limit_cycle
 from dsm_symbolic.numeric.simulation import fundamental, simulate
 
-from .numeric import EXAMPLE, dsm_limit, paper_initial_state, paper_loop, ssm_formulas
+from .formulas import dsm_limit, ssm_formulas
+from .numeric import EXAMPLE, paper_initial_state, paper_loop
 
 # The paper's Table I as printed: a built-in copy, used only when the paper's LaTeX
 # (paper/section5.tex, read by dsm_symbolic.latex) is not available, e.g. in an installed

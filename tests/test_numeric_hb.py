@@ -11,7 +11,8 @@ from dsm_symbolic.errors import NumericError
 from dsm_symbolic.numeric import (
     CONVENTION, frequency_response, harmonic_balance, imag_numerator, principal_solution,
 )
-from proofs.numeric import dsm_limit, paper_loop, ssm_formulas
+from proofs.formulas import dsm_limit, ssm_formulas
+from proofs.numeric import paper_loop
 
 
 
