@@ -1,0 +1,276 @@
+"""``dsm lint``: check every relation a paper prints, with no claims file.
+
+>>> from dsm_symbolic.lint import lint_file          # doctest: +SKIP
+>>> report = lint_file("paper.tex")                  # doctest: +SKIP
+>>> report.counts                                    # doctest: +SKIP
+{'NOT-CHECKABLE': 130, 'REFUTED': 1, 'VERIFIED': 9}
+
+Every display equation and every inline math region with a relation is read
+(:mod:`~dsm_symbolic.lint.reader`), split into steps -- one per relation of a chain
+``a = b = c < d`` and one per connective ``A \\Leftrightarrow B`` between the formulas on
+either side -- and each step is decided (:mod:`~dsm_symbolic.lint.judge`) with the paper's
+definitions in force at that point: VERIFIED, REFUTED (with an exact counterexample) or
+NOT-CHECKABLE (with the reason).  A definition itself (``\\tilde f := f\\tau``, ``we set
+$f = -40$``) is reported as NOT-CHECKABLE, "definition", and used from there on.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..latex.convert import CONNECTIVES
+from . import judge as J
+from . import reader as R
+
+__all__ = ["LintReport", "Step", "lint_file", "VERIFIED", "REFUTED", "NOT_CHECKABLE"]
+
+VERIFIED, REFUTED, NOT_CHECKABLE = J.VERIFIED, J.REFUTED, J.NOT_CHECKABLE
+
+_BUILD = {"<": sp.StrictLessThan, ">": sp.StrictGreaterThan, "\\le": sp.LessThan,
+          "\\ge": sp.GreaterThan, "\\neq": sp.Ne, "=": sp.Eq}
+_NOT_READ = {"\\equiv": "\\equiv (identically equal) is not read as a step",
+             "\\in": "set membership", ":=": "a definition inside a chain",
+             "\\land": "a logical combination, not a step", "\\lor": "a logical combination, not a step"}
+
+
+@dataclass
+class Step:
+    """One decided step."""
+
+    line: int
+    label: str
+    kind: str          # display / inline
+    latex: str
+    relation: str
+    verdict: str
+    reason: str
+    method: str = ""
+    counterexample: dict | None = None
+    definitions: list = field(default_factory=list)
+
+    def to_json(self):
+        return {"line": self.line, "label": self.label, "kind": self.kind, "latex": self.latex,
+                "relation": self.relation, "verdict": self.verdict, "reason": self.reason,
+                "method": self.method, "counterexample": self.counterexample,
+                "definitions": list(self.definitions)}
+
+
+@dataclass
+class LintReport:
+    file: str
+    steps: list
+    definitions: list
+    facts: list
+    macros: list
+
+    @property
+    def counts(self):
+        out = {VERIFIED: 0, REFUTED: 0, NOT_CHECKABLE: 0}
+        for s in self.steps:
+            out[s.verdict] += 1
+        return out
+
+    def to_json(self):
+        return {"file": self.file, "counts": self.counts,
+                "steps": [s.to_json() for s in self.steps],
+                "definitions": self.definitions, "sign_facts": self.facts, "macros": self.macros}
+
+
+def lint_file(path) -> LintReport:
+    """Lint one LaTeX file.
+
+    Raises
+    ------
+    ParseError
+        The file is missing, unreadable, not text, or does not balance.
+    """
+    paper = R.read_paper(path)
+    defs: dict = {}          # Symbol -> Definition
+    steps: list = []
+    for item in paper.items:
+        steps.extend(_item_steps(item, paper, defs))
+    return LintReport(
+        file=paper.file, steps=steps,
+        definitions=[d.describe() for d in _all_definitions(steps, defs)],
+        facts=[sp.sstr(f) for f in paper.facts], macros=paper.macros.describe())
+
+
+def _all_definitions(steps, defs):
+    return sorted(defs.values(), key=lambda d: (d.line, d.name))
+
+
+def _item_steps(item, paper, defs):
+    label = ", ".join(item.labels)
+    base = dict(line=item.line, label=label, kind=item.kind)
+    if item.chain is None:
+        return [Step(**base, latex=item.latex, relation="", verdict=NOT_CHECKABLE, reason=item.problem)]
+    ch = item.chain
+    out = []
+    first = 0
+    if _defines(item, ch):
+        sym, value_raw = ch.parts[0], ch.parts[1]
+        value = _subs(value_raw, defs)
+        text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
+        why = J.kind_problem(value) if not isinstance(value, sp.MatrixBase) else "a matrix"
+        if not why and sym in value.free_symbols:
+            why = f"{sym.name} occurs on its own right side"
+        if why:
+            out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
+                            reason=f"definition of {sym.name} not used: {why}"))
+        else:
+            defs[sym] = R.Definition(sym.name, sym, value, item.line, text)
+            out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
+                            reason=f"definition of {sym.name} = {sp.sstr(value)}, used from here on",
+                            method="definition"))
+        first = 1
+    segs = R.segments(ch)
+    ctx = {"functions": paper.functions, "facts": paper.facts}
+    for k in range(first, len(ch.relations)):
+        rel = ch.relations[k]
+        if rel in CONNECTIVES:
+            out.append(_connective(ch, k, segs, defs, ctx, base))
+        else:
+            out.append(_relation(ch, k, segs, defs, ctx, base, item.fact))
+    return out
+
+
+def _defines(item, ch):
+    """Is the chain's first step a definition of a plain name?"""
+    if not ch.relations or ch.relations[0] not in (":=", "=") or 0 in ch.part_limits:
+        return False
+    if not isinstance(ch.parts[0], sp.Symbol) or "(" in R.part_latex(ch, 0):
+        return False
+    if len(ch.parts) > 1 and isinstance(ch.parts[1], sp.Symbol) and ch.relations[0] == "=":
+        return False  # a = b between two names says nothing definite
+    return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining)
+
+
+def _subs(e, defs):
+    if not defs or not isinstance(e, sp.Basic):
+        return e
+    return e.xreplace({s: d.value for s, d in defs.items()})
+
+
+def _used(exprs, defs):
+    syms = set()
+    for e in exprs:
+        if isinstance(e, sp.Basic):
+            syms |= e.free_symbols
+    return [defs[s].describe() for s in sorted(syms & set(defs), key=lambda s: s.name)]
+
+
+def _segment_of(segs, k):
+    for a, b in segs:
+        if a <= k <= b:
+            return a, b
+    return k, k
+
+
+def _decide_statement(make, raw_parts, subd_parts, latex, ctx):
+    """An inequality or connective step, ``make(parts)`` building the statement from its sides.
+
+    First in the printed names under the paper's sign facts (a statement true for all values
+    of a name is true for the value the paper defines), then with the definitions substituted.
+    The method of a verdict reached in the printed names ends in ``:raw``.
+    """
+    for obj in tuple(raw_parts) + tuple(subd_parts):
+        why = J.kind_problem(obj)
+        if why:
+            return J.nc(why)
+    v = J.statement(make(raw_parts), raw_parts, latex, ctx)
+    if v.verdict == VERIFIED or list(raw_parts) == list(subd_parts):
+        v.method += ":raw"
+        return v
+    return J.statement(make(subd_parts), subd_parts, latex, ctx)
+
+
+def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
+    rel = ch.relations[k]
+    la, lb = R.part_latex(ch, k), R.part_latex(ch, k + 1)
+    a_raw, b_raw = ch.parts[k], ch.parts[k + 1]
+    step = dict(base, latex=f"{la} {rel} {lb}", relation=rel)
+    used = _used((a_raw, b_raw), defs)
+    if rel in _NOT_READ:
+        v = J.nc(_NOT_READ[rel])
+    elif k in ch.part_limits or k + 1 in ch.part_limits:
+        v = J.nc("a limit (lint does not evaluate limits)")
+    else:
+        a, b = _subs(a_raw, defs), _subs(b_raw, defs)
+        s0, s1 = _segment_of(segs, k)
+        parts = ch.parts[s0:s1 + 1]
+        sctx = dict(ctx, derivation=len(parts) >= 3,
+                    constant_side=any(isinstance(p, sp.Expr) and p.is_number for p in parts)
+                    and any(isinstance(p, sp.Basic) and p.free_symbols for p in parts))
+        v = None
+        if item_fact:
+            v = J.nc("a sign condition the paper states; used as an assumption for inequalities")
+        elif rel == "=":
+            if used:  # an identity in the printed names holds for any values they are given
+                v = J.equality(a_raw, b_raw, a_raw, b_raw, la, lb, sctx)
+                used = [] if v.verdict == VERIFIED else used
+            if v is None or v.verdict != VERIFIED:
+                v = J.equality(a_raw, b_raw, a, b, la, lb, sctx)
+        else:
+            build = _BUILD[rel]
+            v = _decide_statement(lambda ps: build(ps[0], ps[1], evaluate=False), (a_raw, b_raw),
+                                  (a, b), la + " " + lb, sctx)
+            used = [] if v.method.endswith(":raw") else used
+            v.method = v.method.removesuffix(":raw")
+    return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
+                counterexample=v.counterexample, definitions=used)
+
+
+def _formula(ch, seg):
+    """(relations, LaTeX, parts, problem) of the formula on parts seg[0]..seg[1]."""
+    a, b = seg
+    texts = [R.part_latex(ch, a)]
+    rels, parts = [], [ch.parts[a]]
+    for j in range(a, b):
+        rels.append(ch.relations[j])
+        texts += [ch.relations[j], R.part_latex(ch, j + 1)]
+        parts.append(ch.parts[j + 1])
+    text = " ".join(texts)
+    if not rels:
+        return rels, text, parts, "a side of the connective has no relation"
+    if any(j in ch.part_limits for j in range(a, b + 1)):
+        return rels, text, parts, "a limit (lint does not evaluate limits)"
+    bad = [r for r in rels if r not in _BUILD]
+    if bad:
+        return rels, text, parts, _NOT_READ.get(bad[0], f"the relation {bad[0]}")
+    return rels, text, parts, ""
+
+
+def _conj(rels, parts):
+    return sp.And(*[_BUILD[r](x, y, evaluate=False) for r, x, y in zip(rels, parts, parts[1:])])
+
+
+def _connective(ch, k, segs, defs, ctx, base):
+    rel = ch.relations[k]
+    left = _segment_of(segs, k)[0], k
+    right = k + 1, _segment_of(segs, k + 1)[1]
+    rl, tl, pl, wl = _formula(ch, left)
+    rr, tr, pr, wr = _formula(ch, right)
+    step = dict(base, latex=f"{tl} {rel} {tr}", relation=rel)
+    used = _used(pl + pr, defs)
+    if rel in _NOT_READ:
+        v = J.nc(_NOT_READ[rel])
+    elif wl or wr:
+        v = J.nc(wl or wr)
+    elif "=" in rl + rr and rel == "\\Rightarrow":
+        v = J.nc("an implication between equations (solving an equation)")
+    else:
+        n = len(pl)
+        join = sp.Equivalent if rel == "\\Leftrightarrow" else sp.Implies
+
+        def make(ps):
+            return join(_conj(rl, list(ps[:n])), _conj(rr, list(ps[n:])))
+
+        raw = pl + pr
+        v = _decide_statement(make, raw, [_subs(p, defs) for p in raw], tl + " " + tr, ctx)
+        if v.method.endswith(":raw"):
+            used = []
+            v.method = v.method.removesuffix(":raw")
+    return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
+                counterexample=v.counterexample, definitions=used)

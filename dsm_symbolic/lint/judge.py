@@ -1,0 +1,308 @@
+"""Deciding one step of a relation chain: VERIFIED, REFUTED or NOT-CHECKABLE.
+
+VERIFIED needs a proof: a rational-function identity (canonical form in the field of rational
+functions over Q, :mod:`dsm_symbolic.ratfunc`), an exact comparison of numbers, a rigorous
+rounding check of a printed decimal (:func:`dsm_symbolic.decide.rounds_to`), or the prover
+(:mod:`dsm_symbolic.prover`, exact and interval methods that must agree).  An identity in the
+paper's names holds whatever values they stand for, so VERIFIED does not depend on reading a
+name's meaning -- only on reading the structure: an atom printed before a parenthesis is read as
+a product, unless the paper uses it as a function or it is a multi-letter name.
+
+REFUTED is sound only where a misreading cannot produce it.  A step is refuted only if
+
+* it is a comparison of numbers (after the paper's definitions), exactly false, and not a
+  printed decimal that the other side rounds to; or
+* it is an equality of two rational functions that is not an identity, both sides in the same
+  names, in a derivation (a chain of three or more sides), no side of the formula a bare
+  constant (``0 = ... = ...`` is an equation being solved), no name possibly the imaginary unit
+  (``i``, ``j``), no atom before a parenthesis that is not also used as a value in the step.
+  A nonzero rational function is nonzero on a dense open set, so no sign condition the paper
+  may assume can make such a step true; the refutation names an exact rational point (chosen
+  inside the paper's stated sign facts when one is found) where both sides are defined and
+  differ, re-checked exactly.
+
+An inequality or implication with names in it is never refuted: it may hold under conditions
+lint cannot read.  It is VERIFIED when the prover shows it over the reals, or under the paper's
+stated sign facts (named in the reason).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import sympy as sp
+from sympy.core.function import AppliedUndef
+
+from .. import ratfunc
+from ..decide import _differs, rounds_to
+from . import reader as R
+
+VERIFIED, REFUTED, NOT_CHECKABLE = "VERIFIED", "REFUTED", "NOT-CHECKABLE"
+
+#: seconds the prover may spend on one step
+PROVER_TIMEOUT = 2.0
+
+_DECIMAL = re.compile(r"^\s*-?\s*[0-9]+\.[0-9]+\s*$")
+_IMAG_NAMES = frozenset({"i", "j"})
+_CALL = re.compile(
+    r"(?<![A-Za-z\\])((?:\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)\s*)*"
+    r"(?:\{\s*)?(?:[A-Za-z]|\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]+\}|\\[A-Za-z]+)(?:\s*\})?"
+    r"(?:\s*_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\mathrm\s*\{[^{}]*\}|[A-Za-z0-9]))?)"
+    r"\s*(?=\(|\\left\s*\()")
+
+
+@dataclass
+class Verdict:
+    verdict: str
+    reason: str
+    method: str = ""
+    counterexample: dict | None = None
+    definitions: list = field(default_factory=list)
+
+
+def nc(reason):
+    return Verdict(NOT_CHECKABLE, reason)
+
+
+# ------------------------------------------------------------------ what kind of object
+
+
+def kind_problem(obj):
+    """Why ``obj`` is not a scalar expression lint can decide, or ''."""
+    if isinstance(obj, sp.MatrixBase):
+        return "a matrix/vector relation"
+    if not isinstance(obj, sp.Expr):
+        return f"a relation between different kinds of objects ({type(obj).__name__})"
+    funcs = sorted({type(f).__name__ for f in obj.atoms(AppliedUndef)})
+    if funcs:
+        return f"function {', '.join(funcs)}(...): lint does not read function definitions"
+    if obj.has(sp.re, sp.im):
+        return "real/imaginary part of an expression"
+    if obj.has(sp.Limit):
+        return "a limit"
+    if obj.has(sp.oo, -sp.oo, sp.zoo, sp.nan):
+        return "an infinite value"
+    other = [a for a in sp.preorder_traversal(obj)
+             if isinstance(a, sp.Function) and not isinstance(a, (sp.Abs, sp.sign))]
+    if other:
+        return f"the function {type(other[0]).__name__}"
+    return ""
+
+
+def calls(latex):
+    """Printed atoms directly followed by a parenthesis: list of (atom text, normalised)."""
+    out = []
+    for m in _CALL.finditer(latex):
+        text = m.group(1)
+        base = re.sub(r"\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)|[{}\s]", "",
+                      text)
+        if base.startswith("\\") and not re.match(r"\\(?:mathrm|mathit|rm)", base):
+            name = re.match(r"\\([A-Za-z]+)", base).group(1)
+            from ..latex.names import GREEK
+            if name not in GREEK:
+                continue  # \left, \frac, \sin ...: not a name
+        out.append((text, R.atom_key(text)))
+    return out
+
+
+def paren_problem(latex, functions):
+    """(blocks every verdict, blocks refutation) reasons for atoms printed before '('."""
+    hard, soft = "", ""
+    for text, key in calls(latex):
+        multi = re.search(r"\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]{2,}\}", text)
+        if key in functions or multi:
+            hard = hard or f"{text.strip()}(...) may be a function application"
+            continue
+        plain = re.compile(r"(?<![A-Za-z\\])" + re.escape(text.strip()) +
+                           r"(?![A-Za-z0-9_]|\s*\(|\s*\\left\s*\()")
+        if not plain.search(latex):
+            soft = soft or f"{text.strip()}(...) may be a function application, not a product"
+    return hard, soft
+
+
+# ------------------------------------------------------------------ helpers
+
+
+def _real(exprs):
+    """The same expressions over real symbols (for the prover)."""
+    syms = set().union(*[e.free_symbols for e in exprs])
+    reps = {s: sp.Symbol(s.name, real=True) for s in syms}
+    return [e.xreplace(reps) for e in exprs], reps
+
+
+def _is_rational_function(e):
+    try:
+        R_ = e.xreplace({sp.pi: sp.Dummy("pi")})
+        ratfunc._symbols(R_)
+        return True
+    except ratfunc._NotRational:
+        return False
+
+
+def _zero(e):
+    """Is ``e`` identically 0 as a rational function (pi an indeterminate)?"""
+    return ratfunc.cancel(e.xreplace({sp.pi: sp.Dummy("pi")})) == 0
+
+
+def _prove(statement, facts):
+    """The prover's verdict on ``statement`` over the reals and under ``facts``."""
+    from ..errors import DsmError
+    from ..prover import prove
+
+    exprs, _ = _real([statement, *facts])
+    try:
+        res = prove(exprs[0], tuple(exprs[1:]), timeout=PROVER_TIMEOUT)
+    except (DsmError, ValueError, TypeError, NotImplementedError, RecursionError) as exc:
+        return "ERROR", str(exc).splitlines()[0] if str(exc) else type(exc).__name__, None
+    return str(res.verdict), res.method, res.counterexample
+
+
+def _point(a, b, facts):
+    """An exact rational point where ``a != b``, both defined, inside ``facts`` if possible.
+
+    Returns (point, inside_facts) or (None, False).  Values are small integers and halves,
+    in a fixed order, so runs repeat; every returned point has been re-checked exactly.
+    """
+    import itertools
+
+    syms = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
+    values = [sp.Integer(v) for v in (2, 3, -1, -2, 5, 1, -3, 7)] + \
+             [sp.Rational(p, 2) for p in (1, 3, -1, -5)]
+    relevant = [f for f in facts if f.free_symbols <= set(syms)]
+    for use_facts in ((True, False) if relevant else (False,)):
+        count = 0
+        for combo in itertools.product(values, repeat=len(syms)):
+            count += 1
+            if count > 4000:
+                break
+            point = dict(zip(syms, combo))
+            if use_facts and not all(bool(f.subs(point)) for f in relevant):
+                continue
+            va, vb = a.xreplace(point), b.xreplace(point)
+            if any(v.has(sp.zoo, sp.nan, sp.oo, -sp.oo) for v in (va, vb)):
+                continue
+            if _differs(va - vb):
+                return {s.name: str(v) for s, v in point.items()}, use_facts
+    return None, False
+
+
+def _rounds(printed, value):
+    """VERIFIED/REFUTED/UNDECIDED: does the exact ``value`` round to the printed decimal?"""
+    try:
+        verdict, _ = rounds_to(value, printed.replace(" ", ""))
+    except (ValueError, TypeError, ArithmeticError):
+        return "UNDECIDED"
+    return str(verdict)
+
+
+# ------------------------------------------------------------------ steps
+
+
+def equality(a_raw, b_raw, a, b, la, lb, ctx):
+    """Decide ``a = b`` (sides after the paper's definitions; ``la lb`` their LaTeX)."""
+    for obj in (a, b):
+        why = kind_problem(obj)
+        if why:
+            return nc(why)
+    hard, soft = paren_problem(la + " " + lb, ctx["functions"])
+    if hard:
+        return nc(hard)
+    d = a - b
+    syms = d.free_symbols | a.free_symbols | b.free_symbols
+    if not syms:
+        return _numbers(a, b, la, lb, soft)
+    if _is_rational_function(a) and _is_rational_function(b):
+        if _zero(d):
+            return Verdict(VERIFIED, "identical rational functions", "exact: rational-function identity")
+        return _nonidentity(a_raw, b_raw, a, b, ctx, soft)
+    (ra, rb), _ = _real([a, b])
+    if len(syms) <= 2:
+        v, method, _ = _prove(sp.Eq(ra, rb), [])
+        if v == VERIFIED:
+            return Verdict(VERIFIED, "equal for all real values where defined", f"prover: {method}")
+    why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
+    return nc("not a rational function (|.|, sign or radicals): its truth may depend on signs "
+              "lint does not know" + (f"; {why}" if why else ""))
+
+
+def _numbers(a, b, la, lb, soft):
+    d = a - b
+    if _is_rational_function(d) and _zero(d):
+        return Verdict(VERIFIED, "equal numbers", "exact arithmetic")
+    for printed, other in ((lb, a), (la, b)):
+        if _DECIMAL.match(printed):
+            r = _rounds(printed, other)
+            if r == VERIFIED:
+                return Verdict(VERIFIED, f"{sp.sstr(other)} rounds to the printed {printed.strip()}",
+                               "exact rounding check (arb enclosure)")
+            if r != REFUTED:
+                return nc(f"cannot decide whether {sp.sstr(other)} rounds to {printed.strip()}")
+    if not _differs(d):
+        v, method, _ = _prove(sp.Eq(a, b), [])
+        if v == VERIFIED:
+            return Verdict(VERIFIED, "equal numbers", f"prover: {method}")
+        return nc("cannot decide whether these numbers are equal")
+    if soft:
+        return nc(soft)
+    return Verdict(REFUTED, f"{sp.sstr(a)} != {sp.sstr(b)}", "exact arithmetic")
+
+
+def _why_not_refutable(a_raw, b_raw, a, b, ctx, soft):
+    """Why a false-looking equality may be a misreading (then it is not refuted), or ''."""
+    if isinstance(a_raw, sp.Symbol) or isinstance(b_raw, sp.Symbol):
+        return "a side is a bare name: a definition or a result stated elsewhere"
+    if not ctx["derivation"]:
+        return "an equation, not a derivation step: it may be a condition to be solved"
+    if ctx["constant_side"]:
+        return "a step of an equation being solved (a side of the formula is a constant)"
+    if a.free_symbols != b.free_symbols:
+        only = sorted(s.name for s in a.free_symbols ^ b.free_symbols)
+        return f"the sides are in different names ({', '.join(only)}): a quantity fixed elsewhere"
+    if {s.name for s in a.free_symbols} & _IMAG_NAMES:
+        return "i or j may be the imaginary unit"
+    return soft
+
+
+def _nonidentity(a_raw, b_raw, a, b, ctx, soft):
+    """A false rational identity: REFUTED only in a derivation that cannot be misread."""
+    why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
+    if why:
+        return nc("not an identity over the rational functions; " + why)
+    point, inside = _point(a, b, ctx["facts"])
+    if point is None:
+        return nc("not an identity, but no exact point where both sides are defined was found")
+    where = "inside the paper's sign facts" if inside else "(no point inside the paper's sign facts found)"
+    diff = ratfunc.factor(a - b) if _is_rational_function(a - b) else a - b
+    return Verdict(REFUTED, f"left - right = {sp.sstr(diff)}; differs at "
+                   + ", ".join(f"{k} = {v}" for k, v in sorted(point.items())) + f" {where}",
+                   "exact: rational functions differ", counterexample=point)
+
+
+def statement(stmt, parts, la_lb, ctx):
+    """Decide an inequality, ``\\neq`` or a connective step (``A \\Leftrightarrow B``)."""
+    for obj in parts:
+        why = kind_problem(obj)
+        if why:
+            return nc(why)
+    hard, soft = paren_problem(la_lb, ctx["functions"])
+    if hard:
+        return nc(hard)
+    syms = stmt.free_symbols
+    v, method, cex = _prove(stmt, [])
+    if v == VERIFIED:
+        return Verdict(VERIFIED, "holds for all real values" if syms else "true", f"prover: {method}")
+    if not syms:
+        if v == REFUTED and not soft:
+            return Verdict(REFUTED, "false", f"prover: {method}")
+        return nc(soft or f"the prover does not decide it ({method})")
+    facts = [f for f in ctx["facts"] if f.free_symbols <= syms]
+    if facts:
+        v2, method2, _ = _prove(stmt, facts)
+        if v2 == VERIFIED:
+            return Verdict(VERIFIED, "holds under the paper's sign facts "
+                           + ", ".join(sp.sstr(f) for f in facts), f"prover: {method2}")
+    if v == REFUTED:
+        at = ", ".join(f"{k} = {val}" for k, val in sorted((cex or {}).items()))
+        return nc(f"false for some real values ({at}): it may hold under conditions lint cannot read")
+    return nc(f"the prover does not decide it ({method})")

@@ -1,0 +1,131 @@
+"""The paper's own macros: ``\\newcommand`` without arguments and ``\\DeclareMathOperator``.
+
+A macro without arguments is expanded textually in math before the reader sees it; its body is
+then checked by the reader's allow-list like any other math, so a macro can never smuggle in
+anything the reader would refuse.  ``\\DeclareMathOperator{\\X}{name}`` is understood only when
+``name`` is an operator the reader knows (``sign``, ``Im``, ``Re``, the imaginary unit ``i``);
+any other declared operator, and any macro with arguments, stays unknown notation.
+
+Commands the reader knows but LaTeX does not define (``\\imag``, ``\\Imag``, ``\\Real``,
+``\\sign``, ``\\sgn``) mean something only where the paper declares them; used without a
+declaration they are unknown notation too.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+#: commands the reader knows that LaTeX itself does not define: they need the paper's declaration
+NONSTANDARD = frozenset({"imag", "Imag", "Real", "sign", "sgn"})
+
+#: operator text of ``\DeclareMathOperator`` -> the reader's command for that operator
+OPERATORS = {"sign": "\\sign", "sgn": "\\sign", "Im": "\\Imag", "Re": "\\Real",
+             "i": "\\imag", "j": "\\imag"}
+
+#: most expansion passes, longest expanded math text
+MAX_PASSES = 8
+MAX_EXPANDED = 20_000
+
+_DEFINE = re.compile(
+    r"\\(?P<cmd>newcommand|renewcommand|providecommand|DeclareMathOperator)\*?\s*"
+    r"(?:\{\s*\\(?P<n1>[A-Za-z]+)\s*\}|\\(?P<n2>[A-Za-z]+))\s*(?P<args>\[\s*[0-9]\s*\])?\s*\{")
+_DEF = re.compile(r"\\def\s*\\(?P<name>[A-Za-z]+)\s*(?P<params>[^{]*)\{")
+_WORD = re.compile(r"\\([A-Za-z]+)")
+
+
+@dataclass
+class Macros:
+    """What the paper defines: ``expand`` (name -> body), ``unknown`` (name -> why)."""
+
+    expand: dict = field(default_factory=dict)
+    unknown: dict = field(default_factory=dict)
+    declared: set = field(default_factory=set)
+
+    def describe(self) -> list[str]:
+        out = [f"\\{k} -> {v.strip()}" for k, v in sorted(self.expand.items())]
+        out += [f"\\{k}: {v}" for k, v in sorted(self.unknown.items())]
+        return out
+
+
+def _braced(text, i):
+    """Contents of the brace group opening at text[i] == '{' and the index after it, or None."""
+    depth = 0
+    for k in range(i, min(len(text), i + MAX_EXPANDED)):
+        ch = text[k]
+        if ch == "\\":
+            continue
+        if ch == "{" and (k == 0 or text[k - 1] != "\\"):
+            depth += 1
+        elif ch == "}" and text[k - 1] != "\\":
+            depth -= 1
+            if depth == 0:
+                return text[i + 1:k], k + 1
+    return None
+
+
+def collect(clean: str) -> Macros:
+    """Read the definitions of a comment-free LaTeX source."""
+    m = Macros()
+    for hit in _DEFINE.finditer(clean):
+        name = hit.group("n1") or hit.group("n2")
+        got = _braced(clean, hit.end() - 1)
+        if got is None:
+            m.unknown[name] = "its definition does not close"
+            continue
+        body = got[0]
+        if hit.group("cmd") == "DeclareMathOperator":
+            op = OPERATORS.get(body.strip())
+            if op is None:
+                m.unknown[name] = f"an operator ({body.strip()!r}) lint does not know"
+            else:
+                m.declared.add(name)
+                if op != "\\" + name:
+                    m.expand[name] = op
+            continue
+        if hit.group("args"):
+            m.unknown[name] = "a macro with arguments"
+            continue
+        m.expand[name] = body
+        m.unknown.pop(name, None)
+    for hit in _DEF.finditer(clean):
+        name = hit.group("name")
+        if hit.group("params").strip():
+            m.unknown[name] = "a \\def with parameters"
+            continue
+        got = _braced(clean, hit.end() - 1)
+        if got is None:
+            m.unknown[name] = "its definition does not close"
+            continue
+        m.expand[name] = got[0]
+    return m
+
+
+class NotationError(Exception):
+    """Math that uses notation lint does not understand; the message is the reason."""
+
+
+def expand(text: str, macros: Macros) -> str:
+    """``text`` with the paper's argument-free macros expanded.
+
+    Raises
+    ------
+    NotationError
+        A macro with arguments, an undeclared non-standard command, an expansion that does not
+        end or grows too large.
+    """
+    for _ in range(MAX_PASSES):
+        words = set(_WORD.findall(text))
+        for w in words:
+            if w in macros.unknown:
+                raise NotationError(f"\\{w} is {macros.unknown[w]}")
+            if w in NONSTANDARD and w not in macros.declared and w not in macros.expand:
+                raise NotationError(f"\\{w} is not defined in the paper")
+        todo = words & set(macros.expand)
+        if not todo:
+            return text
+        text = _WORD.sub(lambda mm: (macros.expand[mm.group(1)] + " ")
+                         if mm.group(1) in todo else mm.group(0), text)
+        if len(text) > MAX_EXPANDED:
+            raise NotationError(f"macro expansion grows beyond {MAX_EXPANDED} characters")
+    raise NotationError(f"macro expansion does not end after {MAX_PASSES} passes")

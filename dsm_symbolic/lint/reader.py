@@ -1,0 +1,250 @@
+"""What ``dsm lint`` reads from a paper: math items, relation chains, definitions, sign facts.
+
+Every display equation (continuation rows ``&= ...`` joined to the row before, as
+:meth:`dsm_symbolic.latex.Display.chains` joins them) and every inline math region is an
+*item*.  Items are read in the order of the file, by :func:`dsm_symbolic.latex.parse_chain`
+with a symbol table that keeps every name apart and gives it no assumptions (the paper's own
+names, not those of any other paper), after the paper's argument-free macros are expanded.
+
+Definitions are what the paper defines, in force from where it defines them:
+
+* ``x := e`` and ``x \\coloneqq e`` anywhere (``\\tilde f := f\\tau``);
+* ``x = e`` (the first step of an inline chain) when the sentence before it says ``with``,
+  ``where``, ``set``, ``let``, ``define``, ``denote`` or ``choose`` (``we set $f = -40$``), and
+  the left side is a plain name (no argument: ``x(t) = ...`` is an equation, not a definition).
+
+Sign facts are inline statements of one name against numbers (``$K > 0$``, ``$\\tilde f < 0$``,
+``$0 < \\alpha < 1$``).  A name whose stated facts contradict each other gets none.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..errors import ParseError
+from ..latex import LatexDocument, parse_chain
+from ..latex.convert import CONNECTIVES
+from . import macros as M
+
+#: words that make an equation of the sentence's math a definition
+DEFINING = re.compile(r"\b(?:with|where|set|let|define[sd]?|denote[sd]?|choose|chosen)\b", re.I)
+#: a relation anywhere in the text (so that math without one is not an item)
+_HAS_RELATION = re.compile(
+    r"(?<!\\)[=<>]|\\(?:le|leq|ge|geq|neq|ne|lt|gt|approx|simeq|sim|propto|equiv|coloneqq|"
+    r"Leftrightarrow|Rightarrow|Longleftrightarrow|Longrightarrow|iff|implies|in|subset|"
+    r"subseteq|to|rightarrow|mapsto)(?![A-Za-z])")
+_APPROX = re.compile(r"\\(approx|simeq|sim|propto|cong)(?![A-Za-z])")
+_LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
+_SENTENCE_END = re.compile(r"[.!?](?=\s)|\n\s*\n")
+
+
+class _PlainNames(dict):
+    """Symbol table for the reader: every name is its own symbol, without assumptions.
+
+    The reader's default table folds names of the first paper onto one symbol and gives some
+    of them signs; a paper that lint reads has its own names, so none of that applies.
+    """
+
+    def __contains__(self, key):
+        return True
+
+    def __missing__(self, key):
+        sym = sp.Symbol(key)
+        self[key] = sym
+        return sym
+
+    def __bool__(self):
+        return True
+
+
+@dataclass
+class Item:
+    """One piece of math: a display equation or an inline region."""
+
+    kind: str                 # "display" or "inline"
+    line: int
+    offset: int               # position in the file, for the order of definitions
+    latex: str                # as read (macros expanded)
+    labels: tuple = ()
+    defining: bool = False    # the sentence before it defines (inline only)
+    chain: object = None      # dsm_symbolic.latex.Chain, or None
+    problem: str = ""         # why it could not be read (then chain is None)
+    fact: bool = False        # a sign condition the paper states (``$K > 0$``)
+
+
+@dataclass
+class Definition:
+    name: str
+    symbol: sp.Symbol
+    value: sp.Expr            # with earlier definitions substituted
+    line: int
+    latex: str
+
+    def describe(self):
+        return f"{self.name} = {sp.sstr(self.value)} (line {self.line})"
+
+
+@dataclass
+class Paper:
+    """Everything read from one file."""
+
+    file: str
+    items: list = field(default_factory=list)
+    macros: M.Macros = None
+    facts: list = field(default_factory=list)         # SymPy relations (plain symbols)
+    functions: set = field(default_factory=set)       # atoms printed as f(...) on a left side
+
+
+def _strip_error(exc):
+    msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+    return re.sub(r"^(?:[^:]*:\d+:\d+: |[^:]*: )?(?:label '[^']*': )?", "", msg, count=1)
+
+
+def _prose_before(clean, inlines, start):
+    """The sentence before offset ``start``, with the math in it blanked."""
+    lo = max(0, start - 600)
+    text = list(clean[lo:start])
+    for r in inlines:
+        if r.stop <= lo or r.start >= start:
+            continue
+        for k in range(max(r.start, lo), min(r.stop, start)):
+            text[k - lo] = " "
+    text = "".join(text)
+    ends = list(_SENTENCE_END.finditer(text))
+    return text[ends[-1].end():] if ends else text
+
+
+def _read(latex, where_line):
+    """(chain, problem) for one math text."""
+    if _APPROX.search(latex):
+        return None, f"an approximation ({_APPROX.search(latex).group(0)}) is not an exact relation"
+    text = re.sub(r"\\coloneqq(?![A-Za-z])", ":=", latex)
+    try:
+        return parse_chain(text, symbols=_PlainNames()), ""
+    except ParseError as exc:
+        return None, "cannot read: " + _strip_error(exc)
+
+
+_ATOM_CALL = re.compile(
+    r"^\s*((?:\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)\s*)*"
+    r"(?:\{\s*)?(?:[A-Za-z]|\\[A-Za-z]+)(?:\s*\})?"
+    r"(?:\s*_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\mathrm\s*\{[^{}]*\}|[A-Za-z0-9]))?)"
+    r"\s*(?:\(|\\left\s*\()")
+
+
+def atom_key(text):
+    """A printed atom normalised for comparison (braces, spaces and ``\\mathrm`` dropped)."""
+    return re.sub(r"\\mathrm|\\rm|[{}\s]", "", text)
+
+
+def read_paper(path) -> Paper:
+    """Read ``path``: its items in file order, macros, sign facts and function names.
+
+    Raises
+    ------
+    ParseError
+        The file is missing, not text, or its braces and environments do not balance.
+    """
+    doc = LatexDocument.from_file(path, anchors={})
+    paper = Paper(file=str(path), macros=M.collect(doc.clean))
+    raw = []  # (offset, kind, line, text, labels, defining)
+    for d in doc.displays():
+        for first, last in d._equations():
+            text, base = d._text(first, last)
+            labels = tuple(l for k in range(first, last + 1) for l in _LABEL.findall(d.rows[k]))
+            raw.append((base, "display", d.positions[first][0], text, labels, False))
+    inlines = doc._inlines
+    for r in inlines:
+        text = doc.clean[r.start:r.stop]
+        if not _HAS_RELATION.search(text):
+            continue
+        line, _ = doc.where.line_col(r.start)
+        defining = bool(DEFINING.search(_prose_before(doc.clean, inlines, r.start)))
+        raw.append((r.start, "inline", line, text, (), defining))
+    raw.sort(key=lambda t: t[0])
+    for off, kind, line, text, labels, defining in raw:
+        try:
+            latex = M.expand(text, paper.macros)
+        except M.NotationError as exc:
+            paper.items.append(Item(kind, line, off, " ".join(text.split()), labels, defining,
+                                    None, f"unknown notation: {exc}"))
+            continue
+        chain, problem = _read(latex, line)
+        if chain is not None and not chain.relations:
+            continue  # an expression, not a statement
+        item = Item(kind, line, off, " ".join(_LABEL.sub(" ", latex).split()), labels, defining,
+                    chain, problem)
+        paper.items.append(item)
+        if chain is not None:
+            _note_function(paper, chain)
+            facts = _sign_facts(chain) if kind == "inline" else []
+            paper.facts.extend(facts)
+            item.fact = bool(facts)
+    paper.facts = _consistent(paper.facts)
+    return paper
+
+
+def _note_function(paper, chain):
+    """Record the atom of a left side printed as ``name(...)`` (``G(s) = ...``, ``x(t_0) = ...``)."""
+    m = _ATOM_CALL.match(part_latex(chain, 0))
+    if m:
+        paper.functions.add(atom_key(m.group(1)))
+
+
+def _sign_facts(chain):
+    """Relations of one name against numbers, e.g. ``0 < alpha < 1`` -> [0 < alpha, alpha < 1]."""
+    if any(r not in ("<", ">", "\\le", "\\ge", "\\neq") for r in chain.relations) or chain.part_limits:
+        return []
+    parts = chain.parts
+    syms = [p for p in parts if isinstance(p, sp.Symbol)]
+    if len(syms) != 1 or not all(isinstance(p, sp.Symbol) or (isinstance(p, sp.Expr) and p.is_Rational)
+                                 for p in parts):
+        return []
+    build = {"<": sp.Lt, ">": sp.Gt, "\\le": sp.Le, "\\ge": sp.Ge, "\\neq": sp.Ne}
+    return [build[r](a, b) for r, a, b in zip(chain.relations, parts, parts[1:])]
+
+
+def _consistent(facts):
+    """Facts without the names whose facts contradict each other (``f > 0`` and ``f < 0``)."""
+    by_name = {}
+    for f in facts:
+        (sym,) = f.free_symbols
+        by_name.setdefault(sym, []).append(f)
+    out = []
+    for sym, fs in sorted(by_name.items(), key=lambda kv: kv[0].name):
+        bounds = sorted({b for f in fs for b in (f.lhs, f.rhs) if b != sym})
+        probes = set(bounds)
+        for b in bounds:
+            probes |= {b - sp.Rational(1, 2), b + sp.Rational(1, 2)}
+        for a, b in zip(bounds, bounds[1:]):
+            probes.add((a + b) / 2)
+        if any(all(bool(f.subs(sym, p)) for f in fs) for p in probes):
+            out.extend(dict.fromkeys(fs))
+    return out
+
+
+def part_latex(chain, k):
+    """The printed text of side ``k`` of a chain (up to the next relation)."""
+    text = chain.latex
+    start = chain.offsets[k]
+    stop = chain.offsets[k + 1] if k + 1 < len(chain.offsets) else len(text)
+    piece = text[start:stop]
+    if k + 1 < len(chain.offsets):
+        piece = re.sub(r"(?:\s|&|\\quad|\\qquad|\\[,;:!])*(?::=|[=<>]|\\[A-Za-z]+)\s*(?:&|\\quad|\\qquad|\s)*$",
+                       "", piece)
+    piece = re.sub(r"\\(?:nonumber|notag)(?![A-Za-z])", " ", piece)
+    piece = re.sub(r"(?:\s|&)+", " ", piece).strip().rstrip(".,").strip()
+    return piece
+
+
+def segments(chain):
+    """The formulas of a chain between connectives: list of (first part, last part)."""
+    out, start = [], 0
+    for k, rel in enumerate(chain.relations + [None]):
+        if rel is None or rel in CONNECTIVES:
+            out.append((start, k))
+            start = k + 1
+    return out
