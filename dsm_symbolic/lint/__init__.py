@@ -120,13 +120,14 @@ def _item_steps(item, paper, defs):
             out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
                             reason=f"definition of {sym.name} not used: {why}"))
         else:
-            defs[sym] = R.Definition(sym.name, sym, value, item.line, text)
+            defs[sym] = R.Definition(sym.name, sym, value, item.line, text, item.paragraph)
             out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
                             reason=f"definition of {sym.name} = {sp.sstr(value)}, used from here on",
                             method="definition"))
         first = 1
     segs = R.segments(ch)
-    ctx = {"functions": paper.functions, "facts": paper.facts}
+    ctx = {"functions": paper.functions, "facts": paper.facts,
+           "point_facts": [_subs(f, defs) for f in paper.facts], "paragraph": item.paragraph}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         if rel in CONNECTIVES:
@@ -218,8 +219,23 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                                   (a, b), la + " " + lb, sctx)
             used = [] if v.method.endswith(":raw") else used
             v.method = v.method.removesuffix(":raw")
+    v = _stale(v, (a_raw, b_raw), defs, ctx["paragraph"])
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used)
+
+
+def _stale(v, raw, defs, paragraph):
+    """A refutation that rests on a value defined in another paragraph is not issued: the
+    paper may mean another value there (``for tau = 0.1`` written without a definition)."""
+    if v.verdict != REFUTED:
+        return v
+    syms = set().union(*[e.free_symbols for e in raw if isinstance(e, sp.Basic)])
+    far = [defs[s] for s in sorted(syms & set(defs), key=lambda s: s.name)
+           if defs[s].paragraph != paragraph and not defs[s].value.free_symbols]
+    if not far:
+        return v
+    return J.nc(f"false with {far[0].describe()}, defined in another paragraph: the paper may "
+                "mean another value here")
 
 
 def _formula(ch, seg):
@@ -272,5 +288,6 @@ def _connective(ch, k, segs, defs, ctx, base):
         if v.method.endswith(":raw"):
             used = []
             v.method = v.method.removesuffix(":raw")
+        v = _stale(v, pl + pr, defs, ctx["paragraph"])
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used)

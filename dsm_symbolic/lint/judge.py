@@ -269,7 +269,7 @@ def _nonidentity(a_raw, b_raw, a, b, ctx, soft):
     why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
     if why:
         return nc("not an identity over the rational functions; " + why)
-    point, inside = _point(a, b, ctx["facts"])
+    point, inside = _point(a, b, ctx.get("point_facts", ctx["facts"]))
     if point is None:
         return nc("not an identity, but no exact point where both sides are defined was found")
     where = "inside the paper's sign facts" if inside else "(no point inside the paper's sign facts found)"

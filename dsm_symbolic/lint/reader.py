@@ -39,6 +39,11 @@ _HAS_RELATION = re.compile(
 _APPROX = re.compile(r"\\(approx|simeq|sim|propto|cong)(?![A-Za-z])")
 _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SENTENCE_END = re.compile(r"[.!?](?=\s)|\n\s*\n")
+_PARAGRAPH = re.compile(r"\n[ \t]*\n")
+_DIFFERENTIAL = re.compile(r"\\[dt]?frac\s*\{\s*(?:\\mathrm\s*\{\s*)?d(?![A-Za-z])|\\mathrm\s*\{\s*d\s*\}")
+_REL_TOKEN = r"(?:[=<>]|\\[A-Za-z]+)"
+_MATRIX = re.compile(r"\\begin\s*\{([pbvBV]?matrix|cases|array)\}(?:(?!\\begin\s*\{).)*?\\end\s*\{\1\}",
+                     re.S)
 
 
 class _PlainNames(dict):
@@ -73,6 +78,7 @@ class Item:
     chain: object = None      # dsm_symbolic.latex.Chain, or None
     problem: str = ""         # why it could not be read (then chain is None)
     fact: bool = False        # a sign condition the paper states (``$K > 0$``)
+    paragraph: int = 0        # index of its paragraph (blank lines separate paragraphs)
 
 
 @dataclass
@@ -82,6 +88,7 @@ class Definition:
     value: sp.Expr            # with earlier definitions substituted
     line: int
     latex: str
+    paragraph: int = 0
 
     def describe(self):
         return f"{self.name} = {sp.sstr(self.value)} (line {self.line})"
@@ -165,18 +172,25 @@ def read_paper(path) -> Paper:
         defining = bool(DEFINING.search(_prose_before(doc.clean, inlines, r.start)))
         raw.append((r.start, "inline", line, text, (), defining))
     raw.sort(key=lambda t: t[0])
+    breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
+    import bisect
     for off, kind, line, text, labels, defining in raw:
+        para = bisect.bisect_left(breaks, off)
         try:
             latex = M.expand(text, paper.macros)
         except M.NotationError as exc:
             paper.items.append(Item(kind, line, off, " ".join(text.split()), labels, defining,
-                                    None, f"unknown notation: {exc}"))
+                                    None, f"unknown notation: {exc}", paragraph=para))
             continue
         chain, problem = _read(latex, line)
+        if chain is not None and _DIFFERENTIAL.search(latex):
+            chain, problem = None, "derivative notation (d/dt): lint reads d as a name"
+        if chain is not None and kind == "display" and _columns(latex):
+            chain, problem = None, "several alignment columns: the row may hold several equations"
         if chain is not None and not chain.relations:
             continue  # an expression, not a statement
         item = Item(kind, line, off, " ".join(_LABEL.sub(" ", latex).split()), labels, defining,
-                    chain, problem)
+                    chain, problem, paragraph=para)
         paper.items.append(item)
         if chain is not None:
             _note_function(paper, chain)
@@ -185,6 +199,27 @@ def read_paper(path) -> Paper:
             item.fact = bool(facts)
     paper.facts = _consistent(paper.facts)
     return paper
+
+
+def _columns(latex):
+    """Does an ``&`` stand where it cannot be the alignment point of one equation?
+
+    In ``a &= b`` or ``&\\Leftrightarrow& c &< d`` every ``&`` is at the start of a row, after
+    another ``&`` or next to a relation; ``a = b & c = d`` puts two equations on one row."""
+    for _ in range(10):  # matrices (nested ones from the inside out) hold their own '&'
+        latex, n = _MATRIX.subn(" M ", latex)
+        if not n:
+            break
+    for row in re.split(r"\\\\", latex):
+        for m in re.finditer(r"&", row):
+            before = row[:m.start()].rstrip()
+            after = row[m.end():].lstrip()
+            if not before or before.endswith("&") or re.search(_REL_TOKEN + r"$", before):
+                continue
+            if after.startswith("&") or re.match(_REL_TOKEN, after) or not after:
+                continue
+            return True
+    return False
 
 
 def _note_function(paper, chain):
