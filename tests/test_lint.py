@@ -104,7 +104,8 @@ def test_unknown_notation_is_never_refuted():
     assert any("imaginary unit" in r for r in reasons.values())
     assert any("approximation" in r for r in reasons.values())
     assert any("function application" in r for r in reasons.values())
-    assert any("another paragraph" in r for r in reasons.values())
+    later = [s for s in rep.steps if s.latex == r"2\tau/\pi = 0.0637"]
+    assert later and later[0].verdict == NOT_CHECKABLE and not later[0].definitions
     assert any("derivative" in r for r in reasons.values())
     assert any("several alignment columns" in r for r in reasons.values())
 

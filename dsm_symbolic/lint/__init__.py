@@ -89,21 +89,57 @@ def lint_file(path) -> LintReport:
     paper = R.read_paper(path)
     defs: dict = {}          # Symbol -> Definition
     steps: list = []
+    results = _results(paper)
     for item in paper.items:
-        steps.extend(_item_steps(item, paper, defs))
+        steps.extend(_item_steps(item, paper, defs, results))
     return LintReport(
         file=paper.file, steps=steps,
-        definitions=[d.describe() for d in _all_definitions(steps, defs)],
+        definitions=[s.reason.removeprefix("definition of ").split(", used ")[0]
+                     + f" (line {s.line})" for s in steps if s.method == "definition"],
         facts=[sp.sstr(f) for f in paper.facts], macros=paper.macros.describe())
 
 
-def _all_definitions(steps, defs):
-    return sorted(defs.values(), key=lambda d: (d.line, d.name))
+def _results(paper):
+    """Names the paper gives a value by an equation that is not a definition (``\\omega_p =
+    1/\\tau``): Symbol -> list of (item, value).  A step in such a name may use that value, so
+    it is not refuted as an identity."""
+    out = {}
+    for item in paper.items:
+        ch = item.chain
+        if ch is None:
+            continue
+        skip_first = _defines(item, ch)
+        for k, rel in enumerate(ch.relations):
+            if rel not in ("=", ":=") or (k == 0 and skip_first):
+                continue
+            for name, value in ((ch.parts[k], ch.parts[k + 1]), (ch.parts[k + 1], ch.parts[k])):
+                if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) \
+                        and name not in value.free_symbols:
+                    out.setdefault(name, []).append((item, value))
+    return out
 
 
-def _item_steps(item, paper, defs):
+def _known(results, syms, item):
+    """{name: line} of the names of a step that an equation of the paper fixes: any equation
+    with a symbolic value, one with a number only earlier in the same paragraph."""
+    out = {}
+    for s in sorted(syms, key=lambda s: s.name):
+        for it, value in results.get(s, ()):
+            if it is item:
+                continue
+            if value.free_symbols or (it.paragraph == item.paragraph and it.offset < item.offset):
+                out[s.name] = it.line
+                break
+    return out
+
+
+def _item_steps(item, paper, defs, results):
     label = ", ".join(item.labels)
     base = dict(line=item.line, label=label, kind=item.kind)
+    # a number given to a name holds in its paragraph ("we set f = -40"); the paper may mean
+    # other values elsewhere ("for tau = 0.1 ..." written without a definition)
+    for sym in [s for s, d in defs.items() if not d.value.free_symbols and d.paragraph != item.paragraph]:
+        del defs[sym]
     if item.chain is None:
         return [Step(**base, latex=item.latex, relation="", verdict=NOT_CHECKABLE, reason=item.problem)]
     ch = item.chain
@@ -122,12 +158,14 @@ def _item_steps(item, paper, defs):
         else:
             defs[sym] = R.Definition(sym.name, sym, value, item.line, text, item.paragraph)
             out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
-                            reason=f"definition of {sym.name} = {sp.sstr(value)}, used from here on",
+                            reason=f"definition of {sym.name} = {sp.sstr(value)}, used "
+                            + ("from here on" if value.free_symbols else "in the rest of its paragraph"),
                             method="definition"))
         first = 1
     segs = R.segments(ch)
     ctx = {"functions": paper.functions, "facts": paper.facts,
-           "point_facts": [_subs(f, defs) for f in paper.facts], "paragraph": item.paragraph}
+           "point_facts": [_subs(f, defs) for f in paper.facts], "paragraph": item.paragraph,
+           "results": results, "item": item, "real": paper.real}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         if rel in CONNECTIVES:
@@ -201,7 +239,8 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
         a, b = _subs(a_raw, defs), _subs(b_raw, defs)
         s0, s1 = _segment_of(segs, k)
         parts = ch.parts[s0:s1 + 1]
-        sctx = dict(ctx, derivation=len(parts) >= 3,
+        syms = set().union(*[p.free_symbols for p in (a_raw, b_raw, a, b) if isinstance(p, sp.Basic)])
+        sctx = dict(ctx, derivation=len(parts) >= 3, known=_known(ctx["results"], syms, ctx["item"]),
                     constant_side=any(isinstance(p, sp.Expr) and p.is_number for p in parts)
                     and any(isinstance(p, sp.Basic) and p.free_symbols for p in parts))
         v = None
@@ -219,23 +258,8 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                                   (a, b), la + " " + lb, sctx)
             used = [] if v.method.endswith(":raw") else used
             v.method = v.method.removesuffix(":raw")
-    v = _stale(v, (a_raw, b_raw), defs, ctx["paragraph"])
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used)
-
-
-def _stale(v, raw, defs, paragraph):
-    """A refutation that rests on a value defined in another paragraph is not issued: the
-    paper may mean another value there (``for tau = 0.1`` written without a definition)."""
-    if v.verdict != REFUTED:
-        return v
-    syms = set().union(*[e.free_symbols for e in raw if isinstance(e, sp.Basic)])
-    far = [defs[s] for s in sorted(syms & set(defs), key=lambda s: s.name)
-           if defs[s].paragraph != paragraph and not defs[s].value.free_symbols]
-    if not far:
-        return v
-    return J.nc(f"false with {far[0].describe()}, defined in another paragraph: the paper may "
-                "mean another value here")
 
 
 def _formula(ch, seg):
@@ -288,6 +312,5 @@ def _connective(ch, k, segs, defs, ctx, base):
         if v.method.endswith(":raw"):
             used = []
             v.method = v.method.removesuffix(":raw")
-        v = _stale(v, pl + pr, defs, ctx["paragraph"])
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used)

@@ -217,13 +217,19 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
             return Verdict(VERIFIED, "identical rational functions", "exact: rational-function identity")
         return _nonidentity(a_raw, b_raw, a, b, ctx, soft)
     (ra, rb), _ = _real([a, b])
+    unreal = sorted(s.name for s in syms - ctx.get("real", set()))
+    if unreal:
+        why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
+        return nc((f"{why}; " if why else "") + "with |.|, sign or radicals its truth depends on "
+                  f"whether {', '.join(unreal)} {'is' if len(unreal) == 1 else 'are'} real, which "
+                  "the paper does not state")
     if len(syms) <= 2:
         v, method, _ = _prove(sp.Eq(ra, rb), [])
         if v == VERIFIED:
             return Verdict(VERIFIED, "equal for all real values where defined", f"prover: {method}")
     why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
-    return nc("not a rational function (|.|, sign or radicals): its truth may depend on signs "
-              "lint does not know" + (f"; {why}" if why else ""))
+    return nc((f"{why}; " if why else "") + "with |.|, sign or radicals its truth may depend on "
+              "signs lint does not know")
 
 
 def _numbers(a, b, la, lb, soft):
@@ -250,12 +256,16 @@ def _numbers(a, b, la, lb, soft):
 
 def _why_not_refutable(a_raw, b_raw, a, b, ctx, soft):
     """Why a false-looking equality may be a misreading (then it is not refuted), or ''."""
-    if isinstance(a_raw, sp.Symbol) or isinstance(b_raw, sp.Symbol):
-        return "a side is a bare name: a definition or a result stated elsewhere"
+    for side in (a_raw, b_raw):
+        if isinstance(side, sp.Symbol):
+            return f"an equation for {side.name}: a definition or a result stated elsewhere"
     if not ctx["derivation"]:
         return "an equation, not a derivation step: it may be a condition to be solved"
     if ctx["constant_side"]:
         return "a step of an equation being solved (a side of the formula is a constant)"
+    if ctx.get("known"):
+        name, line = next(iter(ctx["known"].items()))
+        return f"{name} is given by an equation at line {line}: the step may use it"
     if a.free_symbols != b.free_symbols:
         only = sorted(s.name for s in a.free_symbols ^ b.free_symbols)
         return f"the sides are in different names ({', '.join(only)}): a quantity fixed elsewhere"
@@ -268,7 +278,7 @@ def _nonidentity(a_raw, b_raw, a, b, ctx, soft):
     """A false rational identity: REFUTED only in a derivation that cannot be misread."""
     why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
     if why:
-        return nc("not an identity over the rational functions; " + why)
+        return nc(why + " (the sides are not identical rational functions)")
     point, inside = _point(a, b, ctx.get("point_facts", ctx["facts"]))
     if point is None:
         return nc("not an identity, but no exact point where both sides are defined was found")

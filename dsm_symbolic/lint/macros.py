@@ -44,6 +44,7 @@ class Macros:
 
     def describe(self) -> list[str]:
         out = [f"\\{k} -> {v.strip()}" for k, v in sorted(self.expand.items())]
+        out += [f"\\{k}: declared operator" for k in sorted(self.declared - set(self.expand))]
         out += [f"\\{k}: {v}" for k, v in sorted(self.unknown.items())]
         return out
 

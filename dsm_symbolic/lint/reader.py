@@ -10,8 +10,14 @@ Definitions are what the paper defines, in force from where it defines them:
 
 * ``x := e`` and ``x \\coloneqq e`` anywhere (``\\tilde f := f\\tau``);
 * ``x = e`` (the first step of an inline chain) when the sentence before it says ``with``,
-  ``where``, ``set``, ``let``, ``define``, ``denote`` or ``choose`` (``we set $f = -40$``), and
-  the left side is a plain name (no argument: ``x(t) = ...`` is an equation, not a definition).
+  ``where``, ``set``, ``let``, ``define``, ``denote``, ``choose``, ``for``, ``if``, ``when``,
+  ``substituting``, ``inserting``, ``assume`` or ``given`` (``we set $f = -40$``), and the left
+  side is a plain name (no argument: ``x(t) = ...`` is an equation, not a definition).  A
+  condition read as a definition is harmless for refutation: a step true for all values of a
+  name is true for the one given.
+
+A definition with a symbolic value (``\tilde f := f\tau``) holds from where it is made; one
+that gives a name a number holds in its paragraph only.
 
 Sign facts are inline statements of one name against numbers (``$K > 0$``, ``$\\tilde f < 0$``,
 ``$0 < \\alpha < 1$``).  A name whose stated facts contradict each other gets none.
@@ -30,7 +36,8 @@ from ..latex.convert import CONNECTIVES
 from . import macros as M
 
 #: words that make an equation of the sentence's math a definition
-DEFINING = re.compile(r"\b(?:with|where|set|let|define[sd]?|denote[sd]?|choose|chosen)\b", re.I)
+DEFINING = re.compile(r"\b(?:with|where|set|setting|let|define[sd]?|denote[sd]?|choose|chosen|for|if|"
+                      r"when|substituting|inserting|assume|assuming|given)\b", re.I)
 #: a relation anywhere in the text (so that math without one is not an item)
 _HAS_RELATION = re.compile(
     r"(?<!\\)[=<>]|\\(?:le|leq|ge|geq|neq|ne|lt|gt|approx|simeq|sim|propto|equiv|coloneqq|"
@@ -103,6 +110,7 @@ class Paper:
     macros: M.Macros = None
     facts: list = field(default_factory=list)         # SymPy relations (plain symbols)
     functions: set = field(default_factory=set)       # atoms printed as f(...) on a left side
+    real: set = field(default_factory=set)            # names the paper states are real
 
 
 def _strip_error(exc):
@@ -182,6 +190,8 @@ def read_paper(path) -> Paper:
             paper.items.append(Item(kind, line, off, " ".join(text.split()), labels, defining,
                                     None, f"unknown notation: {exc}", paragraph=para))
             continue
+        if kind == "inline":
+            paper.real |= _real_names(latex)
         chain, problem = _read(latex, line)
         if chain is not None and _DIFFERENTIAL.search(latex):
             chain, problem = None, "derivative notation (d/dt): lint reads d as a name"
@@ -198,7 +208,28 @@ def read_paper(path) -> Paper:
             paper.facts.extend(facts)
             item.fact = bool(facts)
     paper.facts = _consistent(paper.facts)
+    paper.real |= {s for f in paper.facts if not isinstance(f, sp.Ne) for s in f.free_symbols}
     return paper
+
+
+_IN_REALS = re.compile(r"^(?P<names>.*?)\\in\s*\\mathbb\s*(?:\{\s*R\s*\}|R)\s*[.,]?\s*$", re.S)
+
+
+def _real_names(latex):
+    """Names stated real: ``$f, g \\in \\mathbb{R}$``, ``$x(t) \\in \\mathbb{R}$`` (not R^n)."""
+    m = _IN_REALS.match(latex)
+    if not m:
+        return set()
+    out = set()
+    for name in m.group("names").split(","):
+        try:
+            obj = parse_chain(name, symbols=_PlainNames())
+        except ParseError:
+            return set()
+        if obj.relations or not isinstance(obj.parts[0], sp.Symbol):
+            return set()
+        out.add(obj.parts[0])
+    return out
 
 
 def _columns(latex):
