@@ -244,8 +244,13 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                     constant_side=any(isinstance(p, sp.Expr) and p.is_number for p in parts)
                     and any(isinstance(p, sp.Basic) and p.free_symbols for p in parts))
         v = None
+        one_name = rel != "=" and any(
+            isinstance(x, sp.Symbol) for x in (a_raw, b_raw)) and any(
+            isinstance(x, sp.Expr) and x.is_Rational for x in (a_raw, b_raw))
         if item_fact:
             v = J.nc("a sign condition the paper states; used as an assumption for inequalities")
+        elif one_name:
+            v = J.nc("a condition on one name: an assumption or requirement, not a derivation")
         elif rel == "=":
             if used:  # an identity in the printed names holds for any values they are given
                 v = J.equality(a_raw, b_raw, a_raw, b_raw, la, lb, sctx)
