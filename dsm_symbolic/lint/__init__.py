@@ -222,7 +222,11 @@ def _decide_statement(make, raw_parts, subd_parts, latex, ctx):
     if v.verdict == VERIFIED or list(raw_parts) == list(subd_parts):
         v.method += ":raw"
         return v
-    return J.statement(make(subd_parts), subd_parts, latex, ctx)
+    sub = J.statement(make(subd_parts), subd_parts, latex, ctx)
+    if sub.verdict != VERIFIED and v.reason.startswith("false for some"):
+        v.method += ":raw"  # the printed names' counterexample says more than "undecided"
+        return v
+    return sub
 
 
 def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
