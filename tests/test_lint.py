@@ -161,3 +161,34 @@ def test_the_json_is_deterministic():
     a = lint_file(DATA / "wrong_factor.tex").to_json()
     b = lint_file(DATA / "wrong_factor.tex").to_json()
     assert a == b and a["counts"][REFUTED] == 2
+
+
+def test_random_true_chains_are_verified_and_a_doubled_last_form_is_refuted(tmp_path):
+    """Printed by SymPy's LaTeX printer: a rational function, its expansion and its factored
+    form (all equal), then the same function against twice its factored form (false)."""
+    import random
+
+    x, y, tau = sp.symbols("x y tau")
+    rng = random.Random(20261217)
+
+    def poly():
+        return 1 + sum(rng.randint(-3, 3) * x ** rng.randint(0, 2) * y ** rng.randint(0, 2)
+                       * tau ** rng.randint(0, 1) for _ in range(3))
+
+    for k in range(12):
+        e = poly() * poly() / (poly() ** 2 + 1)
+        forms = [sp.latex(e), sp.latex(sp.expand(e)), sp.latex(sp.factor(e))]
+        body = ("\\begin{align}\n a &= " + " \\\\\n &= ".join(forms) + "\n\\end{align}\n"
+                "\\begin{align}\n b &= " + forms[0] + " \\\\\n &= " + sp.latex(2 * sp.factor(e))
+                + "\n\\end{align}")
+        (tmp_path / f"{k}").mkdir()
+        f = tmp_path / f"{k}" / "p.tex"
+        f.write_text("\\begin{document}\n" + body + "\n\\end{document}\n")
+        steps = lint_file(f).steps
+        assert [s.verdict for s in steps] == [NOT_CHECKABLE, VERIFIED, VERIFIED, NOT_CHECKABLE,
+                                              REFUTED], body
+        point = {sp.Symbol(n): sp.Rational(v) for n, v in steps[-1].counterexample.items()}
+        plain = {s: sp.Symbol(s.name) for s in e.free_symbols}
+        e_plain = e.xreplace(plain)
+        value = e_plain.subs(point)  # an exact rational: the two sides are value and 2 value
+        assert value.is_Rational and value != 0
