@@ -117,6 +117,11 @@ def test_unknown_notation_is_never_refuted():
     (r"$0 = x^2 - 1 = (x - 1)^2$", "equation being solved"),
     (r"$x = \frac{1}{s} + 1 = G(s) + 1 = \frac{2}{s}$", "function"),
     (r"$y = \tau(x + 1) = \tau(x) + 2 \tau(1)$", "function application"),
+    (r"$y = \Gamma(2) = 2 \Gamma(1)$", "function application"),
+    (r"$y = x[1] + x[2] = x[3]$", "index"),
+    (r"$y = (sI - A)^{-1} B = B (sI - A)^{-1}$", "capital-letter names"),
+    (r"$y = x^\top P x = P x^2$", "transpose"),
+    (r"since~$1/3 + 1/6 + 1/2 = 0$ in~$\mathbb{Q}/\mathbb{Z}$", "another structure"),
 ])
 def test_steps_that_may_be_misread_are_not_checkable(tmp_path, body, why):
     rep = lint_text(tmp_path, body)
@@ -124,7 +129,8 @@ def test_steps_that_may_be_misread_are_not_checkable(tmp_path, body, why):
         assert rep.steps[-1].verdict == REFUTED
         return
     assert REFUTED not in {s.verdict for s in rep.steps}
-    assert any(s.verdict == NOT_CHECKABLE and why in s.reason for s in rep.steps)
+    last = rep.steps[-1]  # each case ends in the step that may be misread
+    assert last.verdict == NOT_CHECKABLE and why in last.reason, last
 
 
 def test_hostile_latex_gives_not_checkable_steps_and_nothing_else():

@@ -165,13 +165,19 @@ def _item_steps(item, paper, defs, results):
     segs = R.segments(ch)
     ctx = {"functions": paper.functions, "facts": paper.facts,
            "point_facts": [_subs(f, defs) for f in paper.facts], "paragraph": item.paragraph,
-           "results": results, "item": item, "real": paper.real}
+           "results": results, "item": item, "real": paper.real, "vectors": paper.vectors}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
-        if rel in CONNECTIVES:
-            out.append(_connective(ch, k, segs, defs, ctx, base))
-        else:
-            out.append(_relation(ch, k, segs, defs, ctx, base, item.fact))
+        try:
+            if rel in CONNECTIVES:
+                out.append(_connective(ch, k, segs, defs, ctx, base))
+            else:
+                out.append(_relation(ch, k, segs, defs, ctx, base, item.fact))
+        except (ArithmeticError, TypeError, ValueError, AttributeError, RecursionError,
+                NotImplementedError) as exc:  # SymPy gave up on this step: say so, go on
+            out.append(Step(**base, latex=f"{R.part_latex(ch, k)} {rel} {R.part_latex(ch, k + 1)}",
+                            relation=rel, verdict=NOT_CHECKABLE,
+                            reason=f"not decided: {type(exc).__name__} while computing"))
     return out
 
 

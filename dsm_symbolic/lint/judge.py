@@ -49,7 +49,7 @@ _CALL = re.compile(
     r"(?<![A-Za-z\\])((?:\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)\s*)*"
     r"(?:\{\s*)?(?:[A-Za-z]|\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]+\}|\\[A-Za-z]+)(?:\s*\})?"
     r"(?:\s*_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\mathrm\s*\{[^{}]*\}|[A-Za-z0-9]))?)"
-    r"\s*(?=\(|\\left\s*\()")
+    r"\s*(?=[(\[]|\\left\s*[(\[])")
 
 
 @dataclass
@@ -107,7 +107,11 @@ def calls(latex):
 
 
 def paren_problem(latex, functions):
-    """(blocks every verdict, blocks refutation) reasons for atoms printed before '('."""
+    """Why an atom printed before ``(`` or ``[`` may not be a factor (then no verdict), or ''.
+
+    ``\\tau(x + 1)`` is a product only if ``\\tau`` also stands alone in the step, is not a
+    name the paper uses as a function (``G(s) = ...``) and is not a multi-letter name; otherwise
+    ``\\Gamma(2) = 2\\Gamma(1)`` would be an identity.  Returns (reason, "")."""
     hard, soft = "", ""
     for text, key in calls(latex):
         multi = re.search(r"\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]{2,}\}", text)
@@ -115,10 +119,30 @@ def paren_problem(latex, functions):
             hard = hard or f"{text.strip()}(...) may be a function application"
             continue
         plain = re.compile(r"(?<![A-Za-z\\])" + re.escape(text.strip()) +
-                           r"(?![A-Za-z0-9_]|\s*\(|\s*\\left\s*\()")
+                           r"(?![A-Za-z0-9_]|\s*[(\[]|\s*\\left\s*[(\[])")
         if not plain.search(latex):
-            soft = soft or f"{text.strip()}(...) may be a function application, not a product"
-    return hard, soft
+            soft = soft or f"{text.strip()}(...) may be a function application or an index, not a product"
+    # read as a product only where the name is also used as a value in the step
+    return hard or soft, ""
+
+
+_TRANSPOSE = re.compile(r"\^\s*\{?\s*(?:\\top|T|\\mathsf\s*\{?\s*T|\\intercal)(?![A-Za-z])")
+_UPPER = re.compile(r"^(?:[A-Z]|Gamma|Delta|Theta|Lambda|Xi|Pi|Sigma|Upsilon|Phi|Psi|Omega)")
+
+
+def structure_problem(latex, objs, ctx):
+    """Why the step may be about matrices or vectors (then no verdict), or ''."""
+    if _TRANSPOSE.search(latex):
+        return "a transpose: the step is about vectors or matrices"
+    syms = set().union(*[o.free_symbols for o in objs if isinstance(o, sp.Basic)])
+    vec = sorted(s.name for s in syms & ctx.get("vectors", set()))
+    if vec:
+        return f"{vec[0]} is a vector or matrix (the paper says so)"
+    caps = sorted(s.name for s in syms - ctx.get("real", set()) if _UPPER.match(s.name))
+    if len(caps) >= 2:
+        return (f"several capital-letter names ({', '.join(caps)}): matrices need not commute, "
+                "and the paper does not state them real")
+    return ""
 
 
 # ------------------------------------------------------------------ helpers
@@ -206,6 +230,7 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
         if why:
             return nc(why)
     hard, soft = paren_problem(la + " " + lb, ctx["functions"])
+    hard = hard or structure_problem(la + " " + lb, (a_raw, b_raw, a, b), ctx)
     if hard:
         return nc(hard)
     d = a - b
@@ -296,6 +321,7 @@ def statement(stmt, parts, la_lb, ctx):
         if why:
             return nc(why)
     hard, soft = paren_problem(la_lb, ctx["functions"])
+    hard = hard or structure_problem(la_lb, parts, ctx)
     if hard:
         return nc(hard)
     syms = stmt.free_symbols

@@ -111,6 +111,7 @@ class Paper:
     facts: list = field(default_factory=list)         # SymPy relations (plain symbols)
     functions: set = field(default_factory=set)       # atoms printed as f(...) on a left side
     real: set = field(default_factory=set)            # names the paper states are real
+    vectors: set = field(default_factory=set)         # names stated in R^n, R^{n x m}, C^n
 
 
 def _strip_error(exc):
@@ -191,8 +192,14 @@ def read_paper(path) -> Paper:
                                     None, f"unknown notation: {exc}", paragraph=para))
             continue
         if kind == "inline":
-            paper.real |= _real_names(latex)
+            what, names = _stated_kind(latex)
+            if what == "real":
+                paper.real |= names
+            elif what == "vector":
+                paper.vectors |= names
         chain, problem = _read(latex, line)
+        if chain is not None and kind == "inline" and _ELSEWHERE.match(doc.clean[off + len(text):off + len(text) + 40].lstrip("$")):
+            chain, problem = None, "the prose after it puts the relation in another structure (in ..., modulo ...)"
         if chain is not None and _DIFFERENTIAL.search(latex):
             chain, problem = None, "derivative notation (d/dt): lint reads d as a name"
         if chain is not None and kind == "display" and _columns(latex):
@@ -212,14 +219,23 @@ def read_paper(path) -> Paper:
     return paper
 
 
-_IN_REALS = re.compile(r"^(?P<names>.*?)\\in\s*\\mathbb\s*(?:\{\s*R\s*\}|R)\s*[.,]?\s*$", re.S)
+_IN_REALS = re.compile(r"^(?P<names>.*?)\\in\s*\\mathbb\s*(?:\{\s*(?P<field>[RC])\s*\}|(?P<f2>[RC]))"
+                       r"\s*(?P<power>\^.*?)?\s*[.,]?\s*$", re.S)
+#: what may follow a relation in prose and change its meaning ("$1/3 + 2/3 = 0$ in $\\Q/\\Z$")
+_ELSEWHERE = re.compile(r"^[\s~]*(?:\\,)?[\s~]*(?:in|over|modulo|mod)[\s~]*(?:\$|\\\(|[A-Za-z]*[\s~]*\$)|"
+                        r"^[\s~]*(?:\(\s*)?(?:mod|modulo)\b", re.I)
 
 
-def _real_names(latex):
-    """Names stated real: ``$f, g \\in \\mathbb{R}$``, ``$x(t) \\in \\mathbb{R}$`` (not R^n)."""
+def _stated_kind(latex):
+    """("real" | "vector" | "", names) of ``$f, g \\in \\mathbb{R}$``, ``$\\xi \\in \\mathbb{R}^2$``."""
     m = _IN_REALS.match(latex)
     if not m:
-        return set()
+        return "", set()
+    kind = "vector" if m.group("power") else ("real" if "R" in (m.group("field") or m.group("f2")) else "")
+    return kind, _names(m)
+
+
+def _names(m):
     out = set()
     for name in m.group("names").split(","):
         try:
