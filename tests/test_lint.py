@@ -133,6 +133,17 @@ def test_steps_that_may_be_misread_are_not_checkable(tmp_path, body, why):
     assert last.verdict == NOT_CHECKABLE and why in last.reason, last
 
 
+def test_a_paper_in_the_style_of_sliding_mode_control_has_nothing_refuted():
+    rep = lint_file(DATA / "smc_style.tex")
+    assert rep.counts[REFUTED] == 0
+    by_latex = {s.latex: s for s in rep.steps}
+    assert by_latex["(T s + 1)^2 s + k = T^2 s^3 + 2 T s^2 + s + k"].verdict == VERIFIED
+    assert by_latex["2T/\\pi = 0.0064"].verdict == VERIFIED  # 0.00636... rounds to 0.0064
+    ts = by_latex["t_\\mathrm{r} \\le \\frac{|\\sigma(0)|}{K - D}"]
+    assert ts.verdict == NOT_CHECKABLE
+    assert not any(f.startswith("t_r") for f in rep.facts)  # sigma(0) is not the number 0
+
+
 def test_hostile_latex_gives_not_checkable_steps_and_nothing_else():
     rep = lint_file(DATA / "hostile.tex")
     assert rep.steps and all(s.verdict == NOT_CHECKABLE for s in rep.steps)

@@ -150,6 +150,7 @@ def _item_steps(item, paper, defs, results):
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
         why = J.kind_problem(value) if not isinstance(value, sp.MatrixBase) else "a matrix"
+        why = why or J.paren_problem(R.part_latex(ch, 1), paper.functions)[0]
         if not why and sym in value.free_symbols:
             why = f"{sym.name} occurs on its own right side"
         if why:
@@ -254,7 +255,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                     constant_side=any(isinstance(p, sp.Expr) and p.is_number for p in parts)
                     and any(isinstance(p, sp.Basic) and p.free_symbols for p in parts))
         v = None
-        one_name = rel != "=" and any(
+        one_name = rel != "=" and not J.paren_problem(la + " " + lb, ctx["functions"])[0] and any(
             isinstance(x, sp.Symbol) for x in (a_raw, b_raw)) and any(
             isinstance(x, sp.Expr) and x.is_Rational for x in (a_raw, b_raw))
         if item_fact:

@@ -46,8 +46,8 @@ PROVER_TIMEOUT = 2.0
 _DECIMAL = re.compile(r"^\s*-?\s*[0-9]+\.[0-9]+\s*$")
 _IMAG_NAMES = frozenset({"i", "j"})
 _CALL = re.compile(
-    r"(?<![A-Za-z\\])((?:\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)\s*)*"
-    r"(?:\{\s*)?(?:[A-Za-z]|\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]+\}|\\[A-Za-z]+)(?:\s*\})?"
+    r"(?<![A-Za-z\\])((?:\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)\s*\{?\s*)*"
+    r"(?:[A-Za-z]|\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]+\}|\\[A-Za-z]+)(?:\s*\})?"
     r"(?:\s*_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\mathrm\s*\{[^{}]*\}|[A-Za-z0-9]))?)"
     r"\s*(?=[(\[]|\\left\s*[(\[])")
 

@@ -46,6 +46,7 @@ _HAS_RELATION = re.compile(
 _APPROX = re.compile(r"\\(approx|simeq|sim|propto|cong)(?![A-Za-z])")
 _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SENTENCE_END = re.compile(r"[.!?](?=\s)|\n\s*\n")
+_BEFORE_PAREN = re.compile(r"[A-Za-z}]\s*(?:[(\[]|\\left\s*[(\[])")
 _PARAGRAPH = re.compile(r"\n[ \t]*\n")
 _DIFFERENTIAL = re.compile(r"\\[dt]?frac\s*\{\s*(?:\\mathrm\s*\{\s*)?d(?![A-Za-z])|\\mathrm\s*\{\s*d\s*\}")
 _REL_TOKEN = r"(?:[=<>]|\\[A-Za-z]+)"
@@ -200,7 +201,7 @@ def read_paper(path) -> Paper:
         chain, problem = _read(latex, line)
         if chain is not None and kind == "inline" and _ELSEWHERE.match(doc.clean[off + len(text):off + len(text) + 40].lstrip("$")):
             chain, problem = None, "the prose after it puts the relation in another structure (in ..., modulo ...)"
-        if chain is not None and _DIFFERENTIAL.search(latex):
+        if chain is not None and _DIFFERENTIAL.search(re.sub(r"_\s*\\mathrm\s*\{[^{}]*\}", " ", latex)):
             chain, problem = None, "derivative notation (d/dt): lint reads d as a name"
         if chain is not None and kind == "display" and _columns(latex):
             chain, problem = None, "several alignment columns: the row may hold several equations"
@@ -277,7 +278,12 @@ def _note_function(paper, chain):
 
 
 def _sign_facts(chain):
-    """Relations of one name against numbers, e.g. ``0 < alpha < 1`` -> [0 < alpha, alpha < 1]."""
+    """Relations of one name against numbers, e.g. ``0 < alpha < 1`` -> [0 < alpha, alpha < 1].
+
+    Nothing printed before a parenthesis may take part (``\\sigma(0)`` would read as
+    ``sigma*0``, a number)."""
+    if _BEFORE_PAREN.search(chain.latex):
+        return []
     if any(r not in ("<", ">", "\\le", "\\ge", "\\neq") for r in chain.relations) or chain.part_limits:
         return []
     parts = chain.parts
