@@ -89,13 +89,13 @@ def lint_file(path) -> LintReport:
     paper = R.read_paper(path)
     defs: dict = {}          # Symbol -> Definition
     steps: list = []
+    made: list = []          # every Definition, in order
     results = _results(paper)
     for item in paper.items:
-        steps.extend(_item_steps(item, paper, defs, results))
+        steps.extend(_item_steps(item, paper, defs, results, made))
     return LintReport(
         file=paper.file, steps=steps,
-        definitions=[s.reason.removeprefix("definition of ").split(", used ")[0]
-                     + f" (line {s.line})" for s in steps if s.method == "definition"],
+        definitions=[d.describe() for d in made],
         facts=[sp.sstr(f) for f in paper.facts], macros=paper.macros.describe())
 
 
@@ -133,7 +133,7 @@ def _known(results, syms, item):
     return out
 
 
-def _item_steps(item, paper, defs, results):
+def _item_steps(item, paper, defs, results, made):
     label = ", ".join(item.labels)
     base = dict(line=item.line, label=label, kind=item.kind)
     # a number given to a name holds in its paragraph ("we set f = -40"); the paper may mean
@@ -158,6 +158,7 @@ def _item_steps(item, paper, defs, results):
                             reason=f"definition of {sym.name} not used: {why}"))
         else:
             defs[sym] = R.Definition(sym.name, sym, value, item.line, text, item.paragraph)
+            made.append(defs[sym])
             out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
                             reason=f"definition of {sym.name} = {sp.sstr(value)}, used "
                             + ("from here on" if value.free_symbols else "in the rest of its paragraph"),

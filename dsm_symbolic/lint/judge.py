@@ -259,7 +259,8 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
 
 def _numbers(a, b, la, lb, soft):
     d = a - b
-    if _is_rational_function(d) and _zero(d):
+    if (_is_rational_function(d) and _zero(d)) or (d.has(sp.I) and sp.expand(d) == 0):
+        # exact: rational arithmetic, or Gaussian-rational arithmetic expanded
         return Verdict(VERIFIED, "equal numbers", "exact arithmetic")
     for printed, other in ((lb, a), (la, b)):
         if _DECIMAL.match(printed):
