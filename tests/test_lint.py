@@ -121,6 +121,7 @@ def test_unknown_notation_is_never_refuted():
     (r"$y = x[1] + x[2] = x[3]$", "index"),
     (r"$y = (sI - A)^{-1} B = B (sI - A)^{-1}$", "capital-letter names"),
     (r"$y = x^\top P x = P x^2$", "transpose"),
+    (r"$y = 1/2\pi = \pi/2$", "grouping is ambiguous"),
     (r"since~$1/3 + 1/6 + 1/2 = 0$ in~$\mathbb{Q}/\mathbb{Z}$", "another structure"),
 ])
 def test_steps_that_may_be_misread_are_not_checkable(tmp_path, body, why):

@@ -256,7 +256,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                     constant_side=any(isinstance(p, sp.Expr) and p.is_number for p in parts)
                     and any(isinstance(p, sp.Basic) and p.free_symbols for p in parts))
         v = None
-        one_name = rel != "=" and not J.paren_problem(la + " " + lb, ctx["functions"])[0] and any(
+        one_name = rel != "=" and not J.paren_problem(la + " ; " + lb, ctx["functions"])[0] and any(
             isinstance(x, sp.Symbol) for x in (a_raw, b_raw)) and any(
             isinstance(x, sp.Expr) and x.is_Rational for x in (a_raw, b_raw))
         if item_fact:
@@ -272,7 +272,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
         else:
             build = _BUILD[rel]
             v = _decide_statement(lambda ps: build(ps[0], ps[1], evaluate=False), (a_raw, b_raw),
-                                  (a, b), la + " " + lb, sctx)
+                                  (a, b), la + " ; " + lb, sctx)
             used = [] if v.method.endswith(":raw") else used
             v.method = v.method.removesuffix(":raw")
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
@@ -325,7 +325,7 @@ def _connective(ch, k, segs, defs, ctx, base):
             return join(_conj(rl, list(ps[:n])), _conj(rr, list(ps[n:])))
 
         raw = pl + pr
-        v = _decide_statement(make, raw, [_subs(p, defs) for p in raw], tl + " " + tr, ctx)
+        v = _decide_statement(make, raw, [_subs(p, defs) for p in raw], tl + " ; " + tr, ctx)
         if v.method.endswith(":raw"):
             used = []
             v.method = v.method.removesuffix(":raw")

@@ -130,8 +130,18 @@ _TRANSPOSE = re.compile(r"\^\s*\{?\s*(?:\\top|T|\\mathsf\s*\{?\s*T|\\intercal)(?
 _UPPER = re.compile(r"^(?:[A-Z]|Gamma|Delta|Theta|Lambda|Xi|Pi|Sigma|Upsilon|Phi|Psi|Omega)")
 
 
+#: ``a / b c``: is it ``(a/b) c`` or ``a/(b c)``?  (``1/2\\pi`` is often meant as 1/(2 pi))
+_SLASH = re.compile(
+    r"/\s*(?:[0-9.]+(?![0-9.])|[A-Za-z]|\\[A-Za-z]+(?![A-Za-z])\s*(?:\{[^{}]*\})?|\{[^{}]*\})"
+    r"(?:\s*[\^_]\s*(?:\{[^{}]*\}|[A-Za-z0-9]))*"
+    r"\s*(?=[A-Za-z0-9({]|\\left|\\(?!right|cdot|times|le|ge|leq|geq|neq|lt|gt|quad|qquad)[A-Za-z])")
+
+
 def structure_problem(latex, objs, ctx):
-    """Why the step may be about matrices or vectors (then no verdict), or ''."""
+    """Why the step may be about matrices or vectors, or be read in the wrong grouping (then no
+    verdict), or ''."""
+    if _SLASH.search(latex):
+        return "a / followed by a product (a/b c): the grouping is ambiguous"
     if _TRANSPOSE.search(latex):
         return "a transpose: the step is about vectors or matrices"
     syms = set().union(*[o.free_symbols for o in objs if isinstance(o, sp.Basic)])
@@ -229,8 +239,8 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
         why = kind_problem(obj)
         if why:
             return nc(why)
-    hard, soft = paren_problem(la + " " + lb, ctx["functions"])
-    hard = hard or structure_problem(la + " " + lb, (a_raw, b_raw, a, b), ctx)
+    hard, soft = paren_problem(la + " ; " + lb, ctx["functions"])
+    hard = hard or structure_problem(la + " ; " + lb, (a_raw, b_raw, a, b), ctx)
     if hard:
         return nc(hard)
     d = a - b
