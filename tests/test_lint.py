@@ -61,6 +61,13 @@ def test_the_fixture_paper_with_a_wrong_factor_is_caught(tmp_path):
     assert by_label.get("eq:ineq") == VERIFIED
 
 
+def test_a_value_with_a_unit_is_not_taken_as_a_definition(tmp_path):
+    rep = lint_text(tmp_path, r"With $\tau = 0.01\,\mathrm{s}$ we get $\tau s + 1 = 0.01 s + 1 = s/100 + 1$.")
+    d, first, second = rep.steps
+    assert d.verdict == NOT_CHECKABLE and "unit" in d.reason
+    assert first.verdict == NOT_CHECKABLE and second.verdict == VERIFIED
+
+
 def test_a_definition_is_used_from_where_it_is_made(tmp_path):
     rep = lint_text(tmp_path, r"""
 We choose $\tilde{f} := f \tau$, so that
@@ -122,6 +129,8 @@ def test_unknown_notation_is_never_refuted():
     (r"$y = (sI - A)^{-1} B = B (sI - A)^{-1}$", "capital-letter names"),
     (r"$y = x^\top P x = P x^2$", "transpose"),
     (r"$y = 1/2\pi = \pi/2$", "grouping is ambiguous"),
+    (r"$y = 1\frac{1}{2} = 1.5$", "mixed number"),
+    (r"$y = 2 \tau \mathrm{s} = 2 s \tau + 1$", "unit"),
     (r"since~$1/3 + 1/6 + 1/2 = 0$ in~$\mathbb{Q}/\mathbb{Z}$", "another structure"),
 ])
 def test_steps_that_may_be_misread_are_not_checkable(tmp_path, body, why):

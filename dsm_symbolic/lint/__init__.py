@@ -150,7 +150,8 @@ def _item_steps(item, paper, defs, results, made):
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
         why = J.kind_problem(value) if not isinstance(value, sp.MatrixBase) else "a matrix"
-        why = why or J.paren_problem(R.part_latex(ch, 1), paper.functions)[0]
+        why = why or J.paren_problem(R.part_latex(ch, 1), paper.functions)[0] \
+            or J.upright_problem(R.part_latex(ch, 1))
         if not why and sym in value.free_symbols:
             why = f"{sym.name} occurs on its own right side"
         if why:

@@ -137,11 +137,29 @@ _SLASH = re.compile(
     r"\s*(?=[A-Za-z0-9({]|\\left|\\(?!right|cdot|times|le|ge|leq|geq|neq|lt|gt|quad|qquad)[A-Za-z])")
 
 
+_SUBSCRIPT = re.compile(r"_\s*(?:\{(?:[^{}]|\{[^{}]*\})*\}|\\mathrm\s*\{[^{}]*\}|\\?[A-Za-z0-9])")
+_UPRIGHT = re.compile(r"\\(?:mathrm|rm|text|textrm|operatorname)(?![A-Za-z])")
+_MIXED = re.compile(r"[0-9]\s*\\[dt]?frac\s*\{\s*[0-9]+\s*\}\s*\{\s*[0-9]+\s*\}")
+
+
+def upright_problem(latex):
+    """Why upright text outside a subscript may be a unit (``0.01\\,\\mathrm{s}`` reads as the
+    name ``s``), or ''."""
+    if _UPRIGHT.search(_SUBSCRIPT.sub(" ", latex)):
+        return "upright text outside a subscript (a unit such as \\mathrm{s}?) reads as a name"
+    return ""
+
+
 def structure_problem(latex, objs, ctx):
     """Why the step may be about matrices or vectors, or be read in the wrong grouping (then no
     verdict), or ''."""
     if _SLASH.search(latex):
         return "a / followed by a product (a/b c): the grouping is ambiguous"
+    if _MIXED.search(latex):
+        return "a number before a numeric fraction (1\\frac{1}{2}): a mixed number or a product?"
+    why = upright_problem(latex)
+    if why:
+        return why
     if _TRANSPOSE.search(latex):
         return "a transpose: the step is about vectors or matrices"
     syms = set().union(*[o.free_symbols for o in objs if isinstance(o, sp.Basic)])
