@@ -3,7 +3,7 @@
 >>> from dsm_symbolic.lint import lint_file          # doctest: +SKIP
 >>> report = lint_file("paper.tex")                  # doctest: +SKIP
 >>> report.counts                                    # doctest: +SKIP
-{'NOT-CHECKABLE': 130, 'REFUTED': 1, 'VERIFIED': 9}
+{'VERIFIED': 5, 'REFUTED': 1, 'NOT-CHECKABLE': 122}
 
 Every display equation and every inline math region with a relation is read
 (:mod:`~dsm_symbolic.lint.reader`), split into steps -- one per relation of a chain
@@ -11,7 +11,8 @@ Every display equation and every inline math region with a relation is read
 either side -- and each step is decided (:mod:`~dsm_symbolic.lint.judge`) with the paper's
 definitions in force at that point: VERIFIED, REFUTED (with an exact counterexample) or
 NOT-CHECKABLE (with the reason).  A definition itself (``\\tilde f := f\\tau``, ``we set
-$f = -40$``) is reported as NOT-CHECKABLE, "definition", and used from there on.
+$f = -40$``) is reported as NOT-CHECKABLE with method "definition", and used from there on
+(a number given to a name: in the rest of its paragraph).
 """
 
 from __future__ import annotations

@@ -5,8 +5,11 @@ functions over Q, :mod:`dsm_symbolic.ratfunc`), an exact comparison of numbers, 
 rounding check of a printed decimal (:func:`dsm_symbolic.decide.rounds_to`), or the prover
 (:mod:`dsm_symbolic.prover`, exact and interval methods that must agree).  An identity in the
 paper's names holds whatever values they stand for, so VERIFIED does not depend on reading a
-name's meaning -- only on reading the structure: an atom printed before a parenthesis is read as
-a product, unless the paper uses it as a function or it is a multi-letter name.
+name's meaning -- only on reading the structure, and a step whose structure may be misread gets
+no verdict at all: an atom printed before ``(`` or ``[`` that does not also stand alone in the
+step, or that the paper uses as a function (``\\Gamma(2)``, ``x[i]``); a slash before a product
+(``1/2\\pi``); a mixed number; upright text outside subscripts (units); a transpose, a name
+stated in ``R^n``, or two capital-letter names (matrices need not commute).
 
 REFUTED is sound only where a misreading cannot produce it.  A step is refuted only if
 
@@ -15,8 +18,8 @@ REFUTED is sound only where a misreading cannot produce it.  A step is refuted o
 * it is an equality of two rational functions that is not an identity, both sides in the same
   names, in a derivation (a chain of three or more sides), no side of the formula a bare
   constant (``0 = ... = ...`` is an equation being solved), no name possibly the imaginary unit
-  (``i``, ``j``), no atom before a parenthesis that is not also used as a value in the step.
-  A nonzero rational function is nonzero on a dense open set, so no sign condition the paper
+  (``i``, ``j``), no name given a value by another equation of the paper (``\\omega_p = 1/\\tau``
+  may be used in the step).  A nonzero rational function is nonzero on a dense open set, so no sign condition the paper
   may assume can make such a step true; the refutation names an exact rational point (chosen
   inside the paper's stated sign facts when one is found) where both sides are defined and
   differ, re-checked exactly.
