@@ -50,6 +50,15 @@ def test_a_wrong_step_in_a_chain_is_refuted_and_named_with_an_exact_counterexamp
     assert lhs.subs(point) != rhs.subs(point)
 
 
+def test_a_display_that_continues_the_one_before_is_named_not_decided(tmp_path):
+    rep = lint_text(tmp_path, r"""
+\begin{equation} a = (x + 1)^2 \end{equation}
+\begin{equation} = x^2 + 2 x + 1 = x^2 + 2 x + 1 \end{equation}""")
+    lead = [s for s in rep.steps if s.reason.startswith("continues")]
+    assert len(lead) == 1 and lead[0].verdict == NOT_CHECKABLE
+    assert rep.steps[-1].verdict == VERIFIED
+
+
 def test_the_fixture_paper_with_a_wrong_factor_is_caught(tmp_path):
     rep = lint_file(DATA / "wrong_factor.tex")
     refuted = [s for s in rep.steps if s.verdict == REFUTED]

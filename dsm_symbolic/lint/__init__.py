@@ -146,6 +146,10 @@ def _item_steps(item, paper, defs, results, made):
     ch = item.chain
     out = []
     first = 0
+    if ch.leading is not None:
+        out.append(Step(**base, latex=f"{ch.leading} {R.part_latex(ch, 0)}", relation=ch.leading,
+                        verdict=NOT_CHECKABLE,
+                        reason=f"continues the math before it (starts with {ch.leading})"))
     if _defines(item, ch):
         sym, value_raw = ch.parts[0], ch.parts[1]
         value = _subs(value_raw, defs)
