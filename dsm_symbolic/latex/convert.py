@@ -99,6 +99,9 @@ _FUNCS = {
     "\\Imag": lambda a: sp.im(a, evaluate=False), "\\Im": lambda a: sp.im(a, evaluate=False),
     "\\Real": lambda a: sp.re(a, evaluate=False), "\\Re": lambda a: sp.re(a, evaluate=False),
 }
+#: names that are a function only when an argument in parentheses follows (``\Gamma(5/4)``;
+#: ``\Gamma`` alone stays a symbol)
+_CALL_FUNCS = {"\\Gamma": sp.gamma}
 _FRACS = frozenset({"\\frac", "\\dfrac", "\\tfrac"})
 _OPENERS = {"{": "}", "(": ")", "[": "]", "\\left": "\\right", "\\begin": "\\end",
             "\\lbrace": "\\rbrace", "\\{": "\\}", "\\lvert": "\\rvert"}
@@ -382,6 +385,8 @@ class _Conv:
                     raise self.err("'|' is never closed", i)
                 obj = self.abs_(inner, i)
                 i = k + 1
+            elif tx in _CALL_FUNCS and i + 1 < j and t[i + 1].text in ("(", "\\left"):
+                obj, i = self.function(i, j)
             elif kind in ("letter",) or tx in ("\\mathrm", "\\mathit", "\\rm") or tx[1:] in N.GREEK \
                     or tx[1:] in N.ACCENTS:
                 obj, i = self.atom_operand(i, j)
@@ -873,7 +878,7 @@ class _Conv:
     def function(self, i, j):
         t = self.t
         tx = t[i].text
-        fn = _FUNCS[tx]
+        fn = _FUNCS[tx] if tx in _FUNCS else _CALL_FUNCS[tx]
         i += 1
         power = None
         if i < j and t[i].text == "^":

@@ -132,6 +132,9 @@ def compile_expr(expr: sp.Expr, variables, clamp=frozenset()):
             return lambda v: arb.pi()
         if e is sp.E:
             return lambda v: arb.const_e()
+        if isinstance(e, sp.gamma) and e.args[0].is_Rational:
+            r = e.args[0]
+            return lambda v: arb(fmpq(int(r.p), int(r.q))).gamma()
         if (e.is_Add or e.is_Pow) and len(e.args) > 1 and len(index) and e.free_symbols <= set(index):
             horner = _as_horner(e, variables)
             if horner is not None:
@@ -199,7 +202,7 @@ def compile_expr(expr: sp.Expr, variables, clamp=frozenset()):
 def _as_horner(e, variables):
     """Horner evaluator of ``e`` if it is a polynomial in ``variables`` with rational
     coefficients (the expanded form overestimates far more under cancellation)."""
-    if any(not p.exp.is_Integer or p.exp < 0 for p in e.atoms(sp.Pow)) or e.has(sp.Abs, sp.Max, sp.Min, sp.pi, sp.E, sp.sign):
+    if any(not p.exp.is_Integer or p.exp < 0 for p in e.atoms(sp.Pow)) or e.has(sp.Abs, sp.Max, sp.Min, sp.pi, sp.E, sp.sign, sp.gamma):
         return None
     try:
         poly = sp.Poly(e, *variables, domain="QQ")

@@ -37,6 +37,7 @@ import sympy as sp
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from . import logic as L
+from .exprs import is_named_constant
 from .numberfield import NumberField, fiber_cells
 from .numbers import estr, qstr
 from .result import NOT_APPLICABLE, REFUTED, UNDECIDED, VERIFIED, MethodResult
@@ -137,7 +138,7 @@ class _RadRing:
                 self.bindex[e.base] = len(self.bases)
                 self.bases.append(e.base)
             return
-        if e is sp.pi or e is sp.E:
+        if is_named_constant(e):
             raise _Unsupported(f"the transcendental constant {e} is not eliminated")
         if isinstance(e, (sp.Abs, sp.Max, sp.Min)):
             raise _Unsupported(f"internal: unsplit {e}")

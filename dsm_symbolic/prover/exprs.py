@@ -55,9 +55,15 @@ def rationalize_floats(expr):
     return expr.xreplace({f: sp.Rational(str(f)) for f in floats})
 
 
+def is_named_constant(e) -> bool:
+    """``pi``, ``E`` or ``gamma(r)`` at a rational ``r``: a transcendental constant the prover
+    treats as a generator (its value enclosed by arb where a sign depends on it)."""
+    return e is sp.pi or e is sp.E or (isinstance(e, sp.gamma) and e.args[0].is_Rational)
+
+
 def check_expression(e: sp.Expr, where) -> None:
     """Raise :class:`ProverError` naming the first unsupported piece of ``e``."""
-    if e.is_Symbol or e.is_Rational or e is sp.pi or e is sp.E:
+    if e.is_Symbol or e.is_Rational or is_named_constant(e):
         return
     if e.is_Number:
         raise ProverError(f"number {e} in {where} is not an exact rational")
@@ -91,7 +97,7 @@ def generator_of(e: sp.Expr):
             q = int(x.q)
             return sp.Pow(b, sp.Rational(1, q)), int(x.p)
         return None
-    if isinstance(e, (sp.Abs, sp.Max, sp.Min)) or e is sp.pi or e is sp.E:
+    if isinstance(e, (sp.Abs, sp.Max, sp.Min)) or is_named_constant(e):
         return e, 1
     return None
 
@@ -234,7 +240,7 @@ def exact_value(e: sp.Expr, point: dict) -> sp.Expr:
             if x not in point:
                 raise Undefined(f"no value for {x}")
             return point[x]
-        if x.is_Number or x is sp.pi or x is sp.E:
+        if x.is_Number or is_named_constant(x):
             return x
         if x.is_Add:
             return sp.Add(*[ev(a) for a in x.args])

@@ -228,6 +228,13 @@ class Facts:
             return PI_BOUND
         if e is sp.E:
             return E_BOUND
+        if isinstance(e, sp.gamma) and e.args[0].is_Rational:
+            from flint import arb, fmpq
+
+            from .numbers import ball_bounds
+
+            lo, hi = ball_bounds(arb(fmpq(int(e.args[0].p), int(e.args[0].q))).gamma())
+            return Bound(to_fraction(lo), to_fraction(hi), False, False)
         if e.is_Add:
             b = self.of(e.args[0])
             for a in e.args[1:]:
@@ -378,7 +385,7 @@ def _simple_bound(rel):
     if len(syms) != 1:
         return None
     (s,) = syms
-    if e.has(sp.pi, sp.E):
+    if e.has(sp.pi, sp.E, sp.gamma):
         return None
     try:
         p = sp.Poly(e, s, domain="QQ")
@@ -485,8 +492,9 @@ class _Builder:
         return len(self.raw_atoms) - 1
 
 
-def build_problem(statement, assumptions=()) -> Problem:
-    """Validate, reduce and factor ``statement`` under ``assumptions``."""
+def build_problem(statement, assumptions=(), max_variables=MAX_VARIABLES) -> Problem:
+    """Validate, reduce and factor ``statement`` under ``assumptions``; more than
+    ``max_variables`` remaining variables (None: any number) raise :class:`ProverError`."""
     if isinstance(statement, bool):
         statement = sp.true if statement else sp.false
     if not isinstance(statement, sp.logic.boolalg.Boolean):
@@ -627,7 +635,7 @@ def build_problem(statement, assumptions=()) -> Problem:
             if not is_bound and droppable(f, num, den):
                 if (num + den) % 2 == 1 and f.sign < 0:
                     const = -const
-                if f.symbols or f.expr.has(sp.pi, sp.E) or not f.expr.is_Rational:
+                if f.symbols or f.expr.has(sp.pi, sp.E, sp.gamma) or not f.expr.is_Rational:
                     side.append(relation_of_sign(f.expr, f.sign))
                 continue
             kept.append((fid, num, den))
@@ -668,10 +676,10 @@ def build_problem(statement, assumptions=()) -> Problem:
         for fid, _, _ in atoms[a].factors:
             used |= factors[fid].symbols
     variables = tuple(sorted(used, key=lambda x: x.name))
-    if len(variables) > MAX_VARIABLES:
+    if max_variables is not None and len(variables) > max_variables:
         names = ", ".join(v.name for v in variables)
         raise ProverError(f"after the reductions the statement has {len(variables)} free variables "
-                          f"({names}); the prover decides at most {MAX_VARIABLES}")
+                          f"({names}); the methods exact and interval decide at most {max_variables}")
     bound_parts = []
     for s, h in bound_rels:
         if s in used:

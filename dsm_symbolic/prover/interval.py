@@ -39,7 +39,7 @@ from flint import arb, ctx, fmpq, fmpq_poly
 from ..errors import ProverError
 from . import logic as L
 from .arbeval import compile_expr, compile_poly_dict
-from .exprs import exact_value
+from .exprs import exact_value, is_named_constant
 from .frontend import Facts
 from .numbers import (Bound, Undefined, ball, ball_bounds, constant_sign, estr, qstr,
                       simplest_between, to_fmpq)
@@ -137,7 +137,7 @@ def _normalize_at_infinity(e, inf):
             sigma, w = inf[e]
             return {e: sp.Integer(-1)}, sp.Integer(sigma)
         return {}, e
-    if e.is_Number or e is sp.pi or e is sp.E:
+    if e.is_Number or is_named_constant(e):
         return {}, e
     if e.is_Mul:
         exps, g = {}, sp.Integer(1)

@@ -367,6 +367,7 @@ def constant_sign(value: sp.Expr):
 def _is_exact_zero(value: sp.Expr) -> bool:
     X = sp.Dummy("X")
     consts = [c for c in (sp.pi, sp.E) if value.has(c)]
+    consts += sorted((g for g in value.atoms(sp.gamma) if g.args[0].is_Rational), key=sp.default_sort_key)
     if consts:
         reps = {c: sp.Dummy(f"c{i}", positive=True) for i, c in enumerate(consts)}
         v = sp.together(value.xreplace(reps))

@@ -1,0 +1,383 @@
+"""The reduced problem in polynomial form, for the quantifier-elimination procedures.
+
+:func:`polynomial_form` turns a :class:`~dsm_symbolic.prover.frontend.Problem` (atoms
+``prod f_i^(n_i - d_i) op 0`` over generators: variables, radicals, ``Abs``/``Max``/``Min``,
+``pi``/``E``/``gamma(r)``) into polynomial sign conditions over real variables only, in any number
+of variables.  Each step is recorded (``steps``) for the certificate.
+
+* ``clear-denominator``: ``prod f^(n - d) op 0`` has the sign of ``prod f^(n + d)`` wherever
+  every ``f`` with ``d > 0`` is non-zero (multiplying by ``f^(2d)``, a positive number there);
+  the exponent only matters through its parity, so ``f^(n + d)`` becomes ``f`` (odd) or ``f^2``
+  (even).  ``f != 0`` is the atom's definedness condition.
+* ``square-radical``: a generator ``y = b^(1/q)`` with ``b = N/D`` becomes a fresh variable with
+  the graph ``(def /\\ y^q D - N = 0 [/\\ y >= 0 for even q]) \\/ (~def /\\ y = 0)``, where
+  ``def = (D != 0 [/\\ N D >= 0 for even q])`` plus the definedness of ``b``'s own generators:
+  for every point there is exactly one such ``y`` (the root where ``b`` is defined), so
+  quantifying over ``y`` changes nothing, and ``def`` is stated explicitly where it matters.
+* ``split-abs``/``split-max-min``: ``a = |u|`` is ``(u >= 0 /\\ a = u) \\/ (u < 0 /\\ a = -u)``;
+  ``m = max(u_1..u_k)`` is ``\\/_i (m = u_i /\\ u_i >= u_j for all j)``; again one value per point.
+* ``name-constant``: ``pi``, ``E``, ``gamma(r)`` become fresh variables ``c`` with a rigorous
+  rational enclosure ``lo <= c <= hi`` (rounded outward from an arb ball), so a verdict for every
+  ``c`` in the enclosure holds for the constant; a verdict that differs inside the enclosure is
+  reported as depending on it (the caller tightens the enclosure).
+
+The question for a universal statement is then: for all values of every variable,
+``G /\\ DefDom /\\ Dom  ==>  DefSt /\\ St`` (``G`` the graphs and enclosures, ``Def*`` the
+definedness conditions of the atoms; an undefined statement on the domain is not verified).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import sympy as sp
+from flint import fmpq, fmpq_mpoly_ctx
+
+from ..errors import ProverError
+from . import logic as L
+from .exprs import GenRing, generator_of, is_named_constant
+from .numbers import estr, qstr, to_fraction
+
+#: enclosure widths tried for the named constants, coarse to fine (decimal digits)
+ENCLOSURE_DIGITS = (6, 15, 40)
+
+
+def constant_enclosure(c, digits: int) -> tuple[Fraction, Fraction]:
+    """Rational ``lo < c < hi`` with ``hi - lo <= 2 * 10**-digits``, rigorous (arb ball rounded
+    outward to ``digits`` decimals)."""
+    import math
+
+    from flint import arb, ctx, fmpq
+
+    from .numbers import ball_bounds
+
+    old = ctx.prec
+    try:
+        ctx.prec = int(digits * 3.33) + 64
+        if c is sp.pi:
+            b = arb.pi()
+        elif c is sp.E:
+            b = arb.const_e()
+        elif isinstance(c, sp.gamma) and c.args[0].is_Rational:
+            b = arb(fmpq(int(c.args[0].p), int(c.args[0].q))).gamma()
+        else:
+            raise ProverError(f"internal: {c} is not a named constant")
+        lo, hi = ball_bounds(b)
+    finally:
+        ctx.prec = old
+    scale = 10 ** digits
+    lo, hi = to_fraction(lo), to_fraction(hi)
+    return (Fraction(math.floor(lo * scale) - 1, scale), Fraction(math.ceil(hi * scale) + 1, scale))
+
+
+def _all_generators(exprs, variables) -> list:
+    """The variables, then every non-polynomial leaf at any depth (inner ones first)."""
+    seen: dict = {v: None for v in variables}
+    order: list = []
+
+    def walk(e):
+        if e.is_Symbol:
+            if e not in seen:
+                seen[e] = None
+            return
+        if e.is_Number:
+            return
+        g = generator_of(e)
+        if g is not None:
+            gen = g[0]
+            if gen in seen:
+                return
+            for a in (gen.args if not is_named_constant(gen) else ()):
+                walk(a)
+            seen[gen] = None
+            order.append(gen)
+            return
+        for a in e.args:
+            walk(a)
+
+    for e in exprs:
+        walk(e)
+    syms = sorted((s for s in seen if s.is_Symbol and s not in set(variables)), key=lambda s: s.name)
+    return list(variables) + syms + order
+
+
+_NAME_OK = re.compile(r"^[A-Za-z][A-Za-z0-9]*$")
+
+
+@dataclass
+class PolyForm:
+    """Polynomial sign conditions over real variables.
+
+    Leaves of the formulas are ``("r", i)``: ``polys[i] ops[i] 0``; polynomials are
+    ``fmpq_mpoly`` in :attr:`ctx` (variables named :attr:`names`).
+    """
+
+    names: list  # variable names, in order (original variables first, then fresh ones)
+    origin: dict  # name -> the SymPy object it stands for (a symbol, radical, |u|, constant)
+    kinds: dict  # name -> "variable" | "radical" | "abs" | "max-min" | "constant"
+    ctx: object
+    polys: list = field(default_factory=list)
+    ops: list = field(default_factory=list)
+    graphs: tuple = L.TRUE  # the fresh variables' graphs
+    enclosures: dict = field(default_factory=dict)  # constant name -> (lo, hi)
+    domain: tuple = L.TRUE  # DefDom /\ Dom
+    statement: tuple = L.TRUE  # DefSt /\ St
+    defined: tuple = L.TRUE  # DefSt alone
+    steps: list = field(default_factory=list)
+    vacuous: bool = False
+    _index: dict = field(default_factory=dict, repr=False)
+
+    def enclosure_formula(self):
+        parts = []
+        for name, (lo, hi) in self.enclosures.items():
+            x = self.ctx.gens()[self.names.index(name)]
+            for bound, op in ((lo, ">="), (hi, "<=")):
+                c = self.ctx.from_dict({(0,) * len(self.names): fmpq(bound.numerator, bound.denominator)})
+                parts.append(self.leaf(x - c, op))
+        return L.AND(*parts)
+
+    def leaf(self, poly, op):
+        """The leaf ``poly op 0`` (constants folded to TRUE/FALSE)."""
+        if poly.is_constant():
+            vals = list(poly.to_dict().values())
+            c = to_fraction(vals[0]) if vals else Fraction(0)
+            s = (c > 0) - (c < 0)
+            return L.TRUE if s in _SIGNS[op] else L.FALSE
+        key = (str(poly), op)
+        i = self._index.get(key)
+        if i is None:
+            i = len(self.polys)
+            self.polys.append(poly)
+            self.ops.append(op)
+            self._index[key] = i
+        return ("r", i)
+
+    def poly_str(self, i, names=None) -> str:
+        return poly_text(self.polys[i], names or self.names)
+
+
+_SIGNS = {"<": {-1}, "<=": {-1, 0}, ">": {1}, ">=": {0, 1}, "==": {0}, "!=": {-1, 1}}
+
+
+def poly_text(poly, names, mul=" ") -> str:
+    """``poly`` as text with integer-free rational coefficients written ``p/q``."""
+    terms = []
+    for exps, c in sorted(poly.to_dict().items(), reverse=True):
+        c = Fraction(int(c.p), int(c.q))
+        mono = mul.join(f"{names[i]}" + (f"^{k}" if k > 1 else "") for i, k in enumerate(exps) if k)
+        coef = qstr(abs(c))
+        body = mono if (mono and abs(c) == 1) else (f"{coef}{mul}{mono}" if mono else coef)
+        terms.append(("- " if c < 0 else "+ ") + body)
+    if not terms:
+        return "0"
+    s = " ".join(terms)
+    return s[2:] if s.startswith("+ ") else "-" + s[2:]
+
+
+def _safe_names(objs) -> list:
+    out, used = [], set()
+    for o in objs:
+        base = o.name.replace("_", "") if isinstance(o, sp.Symbol) else None
+        if not base or not _NAME_OK.match(base) or base in used:
+            base = None
+        out.append(base)
+        if base:
+            used.add(base)
+    return out, used
+
+
+def polynomial_form(problem, digits: int = ENCLOSURE_DIGITS[0]) -> PolyForm:
+    """The polynomial form of ``problem`` with the named constants enclosed to ``digits``."""
+    factors = problem.factors
+    atoms = problem.atoms
+    dom = L.AND(problem.bound_formula, problem.hypotheses)
+    used_atoms = sorted({leaf[1] for leaf in L.leaves(L.AND(dom, problem.statement)) if leaf[0] == "atom"}
+                        | {leaf[1] for leaf in L.leaves(problem.statement) if leaf[0] == "atom"})
+    used_fids = sorted({fid for a in used_atoms for fid, _n, _d in atoms[a].factors})
+    gens = _all_generators([factors[fid].expr for fid in used_fids], list(problem.variables))
+    ring = GenRing(gens)
+
+    symbols = [g for g in gens if g.is_Symbol]
+    sym_names, used = _safe_names(symbols)
+    names, kinds, origin = [], {}, {}
+    counters = {"variable": 0, "radical": 0, "abs": 0, "max-min": 0, "constant": 0}
+    prefix = {"variable": "v", "radical": "r", "abs": "a", "max-min": "m", "constant": "c"}
+
+    def fresh(kind, hint=None):
+        if hint and _NAME_OK.match(hint) and hint not in used:
+            used.add(hint)
+            return hint
+        while True:
+            counters[kind] += 1
+            n = f"{prefix[kind]}{counters[kind]}"
+            if n not in used:
+                used.add(n)
+                return n
+
+    gen_name = {}
+    for g in gens:
+        if g.is_Symbol:
+            n = sym_names[symbols.index(g)] or fresh("variable")
+            kinds[n] = "variable"
+        elif is_named_constant(g):
+            hint = {sp.pi: "pi", sp.E: "e"}.get(g)
+            n = fresh("constant", hint)
+            kinds[n] = "constant"
+        elif isinstance(g, sp.Abs):
+            n = fresh("abs")
+            kinds[n] = "abs"
+        elif isinstance(g, (sp.Max, sp.Min)):
+            n = fresh("max-min")
+            kinds[n] = "max-min"
+        else:
+            n = fresh("radical")
+            kinds[n] = "radical"
+        gen_name[g] = n
+        names.append(n)
+        origin[n] = g
+    ctx = fmpq_mpoly_ctx.get(tuple(names) if names else ("x",), "lex")
+    # the generator ring and the polynomial ring have the same variables in the same order
+    pf = PolyForm(names=names, origin=origin, kinds=kinds, ctx=ctx, vacuous=problem.vacuous)
+    X = ctx.gens()
+    nv = len(names)
+
+    def conv(poly):
+        return ctx.from_dict({tuple(int(k) for k in exps): c for exps, c in poly.to_dict().items()}) \
+            if poly.to_dict() else ctx.from_dict({})
+
+    def one():
+        return ctx.from_dict({(0,) * nv: 1})
+
+    gen_def: dict = {}
+    ratfunc = {}
+
+    def rf(e):
+        got = ratfunc.get(e)
+        if got is None:
+            n, d = ring.to_ratfunc(e)
+            got = (conv(n), conv(d))
+            ratfunc[e] = got
+        return got
+
+    def def_of_poly(poly) -> tuple:
+        parts = []
+        for exps in poly.to_dict():
+            for i, k in enumerate(exps):
+                if k and gens[i] in gen_def:
+                    parts.append(gen_def[gens[i]])
+        return L.AND(*parts)
+
+    def def_of_expr(e):
+        n, d = rf(e)
+        return L.AND(def_of_poly(n), def_of_poly(d), pf.leaf(d, "!=") if not d.is_constant() else L.TRUE)
+
+    graphs = []
+    for g in gens:
+        if g.is_Symbol:
+            continue
+        y = X[names.index(gen_name[g])]
+        name = gen_name[g]
+        if is_named_constant(g):
+            lo, hi = constant_enclosure(g, digits)
+            pf.enclosures[name] = (lo, hi)
+            pf.steps.append({"kind": "name-constant", "from": estr(g), "to": name,
+                             "side_conditions": [f"{qstr(lo)} <= {name} <= {qstr(hi)}"]})
+            continue
+        if isinstance(g, sp.Abs):
+            u = g.args[0]
+            n, d = rf(u)
+            du = def_of_expr(u)
+            nd = n * d
+            graph = L.OR(L.AND(du, pf.leaf(nd, ">="), pf.leaf(y * d - n, "==")),
+                         L.AND(du, pf.leaf(nd, "<"), pf.leaf(y * d + n, "==")),
+                         L.AND(L.NOT(du), pf.leaf(y, "==")))
+            gen_def[g] = du
+            pf.steps.append({"kind": "split-abs", "from": estr(g), "to": name,
+                             "side_conditions": [f"{name} = {estr(u)} if {estr(u)} >= 0 else -({estr(u)})"]})
+        elif isinstance(g, (sp.Max, sp.Min)):
+            sgn = 1 if isinstance(g, sp.Max) else -1
+            args = [rf(a) for a in g.args]
+            da = L.AND(*[def_of_expr(a) for a in g.args])
+            cases = []
+            for i, (ni, di) in enumerate(args):
+                conds = [pf.leaf(y * di - ni, "==")]
+                for j, (nj, dj) in enumerate(args):
+                    if j != i:
+                        # u_i - u_j = (ni dj - nj di)/(di dj): its sign times di dj's
+                        conds.append(pf.leaf((ni * dj - nj * di) * di * dj * sgn, ">="))
+                cases.append(L.AND(da, *conds))
+            graph = L.OR(*cases, L.AND(L.NOT(da), pf.leaf(y, "==")))
+            gen_def[g] = da
+            pf.steps.append({"kind": "split-max-min", "from": estr(g), "to": name, "side_conditions": []})
+        else:  # b**(1/q)
+            b, x = g.args
+            q = int(x.q)
+            n, d = rf(b)
+            db = def_of_expr(b)
+            clamp = b in problem.clamp
+            if q % 2 == 0:
+                dg = L.AND(db, L.TRUE if clamp else pf.leaf(n * d, ">="))
+                graph = L.OR(L.AND(dg, pf.leaf(y, ">="), pf.leaf(y ** q * d - n, "==")),
+                             L.AND(L.NOT(dg), pf.leaf(y, "==")))
+                side = [f"{name} >= 0", f"{name}^{q} = {estr(b)}"] + ([] if clamp else [f"{estr(b)} >= 0"])
+            else:
+                dg = db
+                graph = L.OR(L.AND(dg, pf.leaf(y ** q * d - n, "==")), L.AND(L.NOT(dg), pf.leaf(y, "==")))
+                side = [f"{name}^{q} = {estr(b)}"]
+            gen_def[g] = dg
+            pf.steps.append({"kind": "square-radical", "from": estr(g), "to": name, "side_conditions": side})
+        graphs.append(graph)
+    pf.graphs = L.AND(*graphs)
+
+    # the atoms: clear denominators, keep the definedness conditions
+    atom_truth, atom_def = {}, {}
+    cleared = []
+    for a in used_atoms:
+        atom = atoms[a]
+        defs, poly = [], one()
+        for fid, num, den in atom.factors:
+            fp, fd = rf(factors[fid].expr)
+            if not fd.is_constant():
+                raise ProverError(f"internal: factor {factors[fid].expr} is not a polynomial in the generators")
+            defs.append(def_of_poly(fp))
+            if den:
+                defs.append(L.TRUE if factors[fid].sign else pf.leaf(fp, "!="))
+                cleared.append(factors[fid].expr)
+            e = num + den
+            if e:
+                poly = poly * (fp if e % 2 else fp * fp)
+        atom_def[a] = L.AND(*defs)
+        if atom.const == 0:
+            atom_truth[a] = L.TRUE if 0 in _SIGNS[atom.op] else L.FALSE
+        else:
+            atom_truth[a] = pf.leaf(poly, atom.op)
+    if cleared:
+        pf.steps.append({"kind": "clear-denominator", "from": ", ".join(dict.fromkeys(estr(c) for c in cleared)),
+                         "to": "multiplied by the square of each",
+                         "side_conditions": [f"{estr(c)} != 0" for c in dict.fromkeys(cleared)]})
+
+    def resolve(leaf):
+        return atom_truth[leaf[1]]
+
+    dom_atoms = sorted({leaf[1] for leaf in L.leaves(dom) if leaf[0] == "atom"})
+    st_atoms = sorted({leaf[1] for leaf in L.leaves(problem.statement) if leaf[0] == "atom"})
+    pf.domain = L.AND(*[atom_def[a] for a in dom_atoms], L.substitute(dom, resolve))
+    pf.defined = L.AND(*[atom_def[a] for a in st_atoms])
+    pf.statement = L.AND(pf.defined, L.substitute(problem.statement, resolve))
+    return pf
+
+
+def formula_text(pf: PolyForm, f, leaf_fmt) -> str:
+    """A formula as text with ``leaf_fmt(poly_index) -> str`` for the leaves."""
+    return L.to_str(f, lambda leaf: leaf_fmt(leaf[1]))
+
+
+def to_sympy_poly(pf: PolyForm, i) -> sp.Expr:
+    """Polynomial ``i`` as a SymPy expression in the ORIGINAL objects (symbols, radicals, pi)."""
+    terms = []
+    for exps, c in pf.polys[i].to_dict().items():
+        mono = [pf.origin[pf.names[j]] ** int(k) for j, k in enumerate(exps) if k]
+        terms.append(sp.Mul(sp.Rational(int(c.p), int(c.q)), *mono))
+    return sp.Add(*terms)

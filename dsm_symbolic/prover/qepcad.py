@@ -1,0 +1,334 @@
+"""QEPCAD B (cylindrical algebraic decomposition) on the polynomial form, by subprocess.
+
+QEPCAD B reads an informal description, the variable list (free variables first), the number of
+free variables and a prenex formula; ``assume [ ... ].`` (a formula in the free variables) is
+given before normalization, ``finish`` runs to the end and prints "An equivalent
+quantifier-free formula:" followed by the formula.  For a sentence that formula is ``TRUE`` or
+``FALSE``: a decision.  Polynomials are written with integer coefficients (each relation
+multiplied by the positive lcm of its denominators, which keeps its truth) and products by
+juxtaposition (``2 x y``); connectives ``/\\``, ``\\/``, ``~``, ``==>``.
+
+The quantifier-free output is parsed by a small recursive-descent reader (never ``eval``) into
+SymPy, in the original objects (symbols, ``pi``...), for ``dsm prove --region`` and certificates.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import subprocess
+import time
+from fractions import Fraction
+
+import sympy as sp
+
+from ..errors import ProverError
+from . import logic as L
+from .polyform import poly_text
+
+INSTALL = "apt-get install -y qepcad"
+#: cells of QEPCAD's garbage-collected memory (+N); 8 bytes each
+CELLS = 20_000_000
+_OPS = {"<": "<", "<=": "<=", ">": ">", ">=": ">=", "==": "=", "!=": "/="}
+_RESERVED = {"A", "E", "TRUE", "FALSE", "F", "G", "X"}
+
+
+def qepcad_path() -> str:
+    """The ``qepcad`` executable, or a one-line :class:`ProverError` saying how to install it."""
+    exe = shutil.which("qepcad")
+    if exe is None:
+        raise ProverError(f"the decision procedure qepcad (QEPCAD B) is not on PATH; install it "
+                          f"with {INSTALL} (Debian package qepcad)")
+    return exe
+
+
+def _int_poly(poly):
+    """``poly`` times the positive lcm of its coefficients' denominators (integer coefficients)."""
+    den = 1
+    for c in poly.to_dict().values():
+        den = den * int(c.q) // math.gcd(den, int(c.q))
+    return poly * den if den != 1 else poly
+
+
+class QepcadInput:
+    """QEPCAD's input for a polyform ``pf``: names, formula text and variable order."""
+
+    def __init__(self, pf):
+        self.pf = pf
+        used = set()
+        self.qname = {}
+        for i, n in enumerate(pf.names):
+            q = n if n not in _RESERVED and n not in used else f"w{i}"
+            used.add(q)
+            self.qname[n] = q
+        self.names = [self.qname[n] for n in pf.names]
+
+    def leaf(self, i):
+        return f"{poly_text(_int_poly(self.pf.polys[i]), self.names)} {_OPS[self.pf.ops[i]]} 0"
+
+    def formula(self, f) -> str:
+        tag = f[0]
+        if tag == "T":
+            return "0 = 0"
+        if tag == "F":
+            return "1 = 0"
+        if tag in ("and", "or"):
+            j = " /\\ " if tag == "and" else " \\/ "
+            return "[ " + j.join(self.formula(p) for p in f[1]) + " ]"
+        if tag == "not":
+            return "[ ~" + self.formula(f[1]) + " ]"
+        return "[ " + self.leaf(f[1]) + " ]"
+
+    def order(self, free=()):
+        """Free variables first, then constants, original variables, fresh (defined) ones."""
+        rank = {"constant": 0, "variable": 1, "abs": 2, "max-min": 2, "radical": 2}
+        rest = [n for n in self.pf.names if n not in free]
+        rest.sort(key=lambda n: rank[self.pf.kinds[n]])
+        return list(free) + rest
+
+    def text(self, quantifiers, body, free=(), assume=None) -> str:
+        order = self.order(free)
+        qs = "".join(f"({q} {self.qname[n]})" for n, q in quantifiers)
+        lines = ["[ dsm prove ]", "(" + ",".join(self.qname[n] for n in order) + ")", str(len(free)),
+                 f"{qs}{body}."]
+        if assume:
+            lines.append(f"assume {assume}.")
+        lines.append("finish")
+        return "\n".join(lines) + "\n"
+
+
+def run_qepcad(text: str, timeout=None, cells=CELLS):
+    """``(status, formula_text, raw)`` with status ``"ok"``, ``"timeout"`` or ``"error"``."""
+    exe = qepcad_path()
+    env = dict(os.environ)
+    try:
+        p = subprocess.run([exe, f"+N{int(cells)}"], input=text, capture_output=True, text=True,
+                           timeout=timeout, env=env, check=False)
+    except subprocess.TimeoutExpired:
+        return "timeout", None, ""
+    out = p.stdout
+    m = re.search(r"An equivalent quantifier-free formula:\s*\n(.*?)\n\s*\n\s*=+\s*The End", out, re.S)
+    if not m:
+        err = re.search(r"(Error[^\n]*|Too few cells[^\n]*|Failure[^\n]*)", out + p.stderr)
+        return "error", None, (err.group(1) if err else f"exit code {p.returncode}, no formula")[:300]
+    return "ok", " ".join(m.group(1).split()), out
+
+
+def decide_sentence(qi: QepcadInput, body_formula, quant="A", timeout=None, prefix=()):
+    """Run the closed formula ``(Q v)... body``; returns ``(status, "TRUE"/"FALSE"/text, input)``."""
+    quantifiers = list(prefix) + [(n, quant) for n in qi.order() if n not in {p for p, _q in prefix}]
+    text = qi.text(quantifiers, qi.formula(body_formula))
+    status, formula, raw = run_qepcad(text, timeout)
+    return status, (formula if status == "ok" else raw), text
+
+
+def decide(pf, timeout=None):
+    """Decide the universal statement of ``pf`` by QEPCAD B.
+
+    Returns
+    -------
+    dict
+        ``{"verdict": "VERIFIED"|"REFUTED"|"UNDEFINED"|"DEPENDS"|"UNKNOWN", "sentences":
+        [{"input", "output"}], "seconds"}``.  ``REFUTED`` means: for every value of the constants
+        in their enclosures a counterexample exists (so for the constants themselves);
+        ``DEPENDS``: false for some values in the enclosures, true for others possibly.
+    """
+    t0 = time.perf_counter()
+    sentences = []
+    if pf.vacuous:
+        return {"verdict": "VERIFIED", "sentences": [], "seconds": 0.0, "reason": "the domain is empty"}
+    qi = QepcadInput(pf)
+    hyp = L.AND(pf.graphs, pf.enclosure_formula(), pf.domain)
+
+    def left():
+        return None if timeout is None else max(0.01, timeout - (time.perf_counter() - t0))
+
+    def ask(body, quant="A", prefix=()):
+        if body in (L.TRUE, L.FALSE):  # folded already: nothing to ask
+            return "ok", "TRUE" if body == L.TRUE else "FALSE"
+        status, out, text = decide_sentence(qi, body, quant, left(), prefix)
+        sentences.append({"input": text, "output": out if status == "ok" else f"{status}: {out}"})
+        return status, out
+
+    def done(verdict, **kw):
+        return {"verdict": verdict, "sentences": sentences, "seconds": time.perf_counter() - t0, **kw}
+
+    status, out = ask(L.IMPLIES(hyp, pf.statement))
+    if status != "ok":
+        return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
+    if out == "TRUE":
+        return done("VERIFIED")
+    if out != "FALSE":
+        return done("UNKNOWN", reason=f"qepcad answered {out[:200]!r} for a sentence")
+    if pf.defined != L.TRUE:
+        status, out = ask(L.IMPLIES(hyp, pf.defined))
+        if status != "ok":
+            return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
+        if out == "FALSE":
+            return done("UNDEFINED")
+    if not pf.enclosures:
+        return done("REFUTED")
+    # for every value of the constants in their enclosures: does a counterexample exist?
+    consts = [n for n in qi.order() if pf.kinds[n] == "constant"]
+    body = L.IMPLIES(pf.enclosure_formula(),
+                     L.AND(pf.graphs, pf.domain, pf.defined, L.NOT(pf.statement)))
+    status, out = ask(body, "E", prefix=[(c, "A") for c in consts])
+    if status != "ok":
+        return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
+    if out == "TRUE":
+        return done("REFUTED")
+    return done("DEPENDS", reason="false for some values of the constants in their enclosures, "
+                                  "true for others")
+
+
+def region(pf, free, timeout=None):
+    """The quantifier-free formula, in the ``free`` variables, of the set where the statement holds
+    for all values of the other variables; constants are free too, with their enclosures assumed,
+    and so are the domain conditions on the free variables alone.
+
+    Returns ``(status, text, sympy_boolean_or_None, input)``.
+    """
+    qi = QepcadInput(pf)
+    consts = [n for n in pf.names if pf.kinds[n] == "constant" and n not in free]
+    free = list(free) + consts
+    free_set = set(free)
+    # split the domain into conditions on the free variables alone and the rest
+    parts = list(pf.domain[1]) if pf.domain[0] == "and" else [pf.domain]
+    on_free, rest = [], []
+    for p in parts:
+        vs = set()
+        for leaf in L.leaves(p):
+            if leaf[0] == "r":
+                for exps in pf.polys[leaf[1]].to_dict():
+                    vs |= {pf.names[j] for j, k in enumerate(exps) if k}
+        (on_free if vs <= free_set else rest).append(p)
+    assume = L.AND(pf.enclosure_formula(), *on_free)
+    body = L.IMPLIES(L.AND(pf.graphs, *rest), pf.statement)
+    quantifiers = [(n, "A") for n in qi.order(free) if n not in free_set]
+    text = qi.text(quantifiers, qi.formula(body), free=free,
+                   assume=None if assume == L.TRUE else qi.formula(assume))
+    status, formula, raw = run_qepcad(text, timeout)
+    if status != "ok":
+        return status, raw, None, text
+    origin = {qi.qname[n]: pf.origin[n] for n in pf.names}
+    try:
+        parsed = parse_formula(formula, origin)
+    except ProverError:
+        parsed = None
+    return status, formula, parsed, text
+
+
+# ----------------------------------------------------------------------------- output reader
+
+_TOKEN = re.compile(r"\s*(<==>|==>|<==|/\\|\\/|/=|<=|>=|[<>=~\[\]\(\)\+\-\^]|\d+(?:/\d+)?|[A-Za-z_][A-Za-z0-9_]*)")
+
+
+def _tokens(text):
+    pos, out = 0, []
+    text = text.strip()
+    while pos < len(text):
+        m = _TOKEN.match(text, pos)
+        if not m or m.end() == pos:
+            raise ProverError(f"qepcad output {text[pos:pos + 20]!r} is not a formula this reader knows")
+        out.append(m.group(1))
+        pos = m.end()
+    return out
+
+
+def parse_formula(text: str, names: dict):
+    """QEPCAD's quantifier-free formula as a SymPy Boolean; ``names`` maps QEPCAD names to
+    SymPy objects.  Extended atoms (``_root_``) raise :class:`ProverError`."""
+    toks = _tokens(text)
+    pos = [0]
+
+    def peek():
+        return toks[pos[0]] if pos[0] < len(toks) else None
+
+    def take(expect=None):
+        t = peek()
+        if t is None or (expect is not None and t != expect):
+            raise ProverError(f"qepcad output {text[:80]!r}: expected {expect or 'more'}, found {t!r}")
+        pos[0] += 1
+        return t
+
+    def formula():
+        a = conj()
+        while peek() in ("\\/", "==>", "<==", "<==>"):
+            op = take()
+            b = conj()
+            a = {"\\/": sp.Or, "==>": sp.Implies, "<==": lambda x, y: sp.Implies(y, x),
+                 "<==>": sp.Equivalent}[op](a, b)
+        return a
+
+    def conj():
+        a = unary()
+        while peek() == "/\\":
+            take()
+            a = sp.And(a, unary())
+        return a
+
+    def unary():
+        t = peek()
+        if t == "~":
+            take()
+            return sp.Not(unary())
+        if t == "[":
+            take()
+            f = formula()
+            take("]")
+            return f
+        if t == "TRUE":
+            take()
+            return sp.true
+        if t == "FALSE":
+            take()
+            return sp.false
+        lhs = poly()
+        op = take()
+        rel = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "=": sp.Eq, "/=": sp.Ne}.get(op)
+        if rel is None:
+            raise ProverError(f"qepcad output {text[:80]!r}: {op!r} is not a relation")
+        return rel(lhs, poly())
+
+    def poly():
+        terms = []
+        sign = 1
+        if peek() in ("+", "-"):
+            sign = -1 if take() == "-" else 1
+        terms.append(sign * term())
+        while peek() in ("+", "-"):
+            sign = -1 if take() == "-" else 1
+            terms.append(sign * term())
+        return sp.Add(*terms)
+
+    def term():
+        fs = [factor()]
+        while peek() is not None and (re.match(r"\d|[A-Za-z_]", peek()) or peek() == "(") \
+                and peek() not in ("TRUE", "FALSE"):
+            fs.append(factor())
+        return sp.Mul(*fs)
+
+    def factor():
+        t = take()
+        if re.match(r"\d", t):
+            base = sp.Rational(Fraction(t))
+        elif t == "(":
+            base = poly()
+            take(")")
+        elif t.startswith("_root_"):
+            raise ProverError(f"qepcad output {text[:80]!r} uses an extended atom ({t})")
+        elif t in names:
+            base = names[t]
+        else:
+            raise ProverError(f"qepcad output {text[:80]!r}: unknown name {t!r}")
+        if peek() == "^":
+            take()
+            base = base ** int(take())
+        return base
+
+    out = formula()
+    if peek() is not None:
+        raise ProverError(f"qepcad output {text[:80]!r}: unexpected {peek()!r}")
+    return out
