@@ -23,9 +23,9 @@ def test_an_unsupported_function_is_named(statement, name):
     assert "\n" not in str(exc.value)
 
 
-def test_more_than_two_variables_after_the_reductions_name_them():
+def test_exact_and_interval_refuse_more_than_two_variables_and_name_them():
     with pytest.raises(ProverError, match=r"3 free variables \(x, y, z\)"):
-        prove(x + y + z > 0)
+        prove(x + y + z > 0, methods=("exact", "interval"))
 
 
 def test_positive_parameters_do_not_count_as_variables():

@@ -1,8 +1,13 @@
-"""``dsm prove STATEMENT [--assume CONDITION]...``: decide a statement with both methods.
+"""``dsm prove STATEMENT [--assume CONDITION]... [--region PARAMS]``: decide a statement.
 
 STATEMENT and each CONDITION are LaTeX math (``2\\tilde{f}^2 - 5\\tilde{f} > 0``,
-``\\tilde{f} < 0``), read by :mod:`dsm_symbolic.latex`.  Exit codes: 0 VERIFIED, 1 REFUTED,
-3 UNDECIDED, 2 bad input (one line on stderr, no traceback).
+``\\tilde{f} < 0``), read by :mod:`dsm_symbolic.latex`.  By default the exact and interval
+methods decide statements in at most two variables (after the reductions), QEPCAD B and Z3 nlsat
+those in more; ``--method`` names the methods (repeatable; all must agree).  ``--region a,b``
+prints the exact quantifier-free region in the parameters ``a, b`` where the statement holds for
+all values of the other variables (QEPCAD B).  Exit codes: 0 VERIFIED, 1 REFUTED, 3 UNDECIDED
+(with ``--region``: 0 when a region was computed, 3 otherwise), 2 bad input (one line on stderr,
+no traceback).
 """
 
 from __future__ import annotations
@@ -19,8 +24,12 @@ def register(sub):
     p.add_argument("statement", metavar="STATEMENT", help=r"LaTeX math, e.g. '2\tilde{f}^2 - 5\tilde{f} > 0'")
     p.add_argument("--assume", action="append", default=[], metavar="CONDITION",
                    help=r"LaTeX condition on the domain, e.g. '\tilde{f} < 0' (repeatable)")
-    p.add_argument("--method", action="append", choices=("exact", "interval"), default=None,
-                   help="run only this method (repeatable; default: both, which must agree)")
+    p.add_argument("--method", action="append", choices=("exact", "interval", "qepcad", "z3"), default=None,
+                   help="run this method (repeatable; all must agree; default: exact and interval "
+                        "in at most two variables, qepcad and z3 beyond)")
+    p.add_argument("--region", default=None, metavar="PARAMS",
+                   help=r"comma-separated LaTeX parameters, e.g. '\mu,M': print the exact region in "
+                        "them where the statement holds for all values of the other variables (QEPCAD B)")
     p.add_argument("--max-depth", type=int, default=None, metavar="N",
                    help="bisection depth per variable of the interval method")
     p.add_argument("--timeout", type=float, default=None, metavar="SECONDS",
@@ -55,6 +64,11 @@ def _summary(res) -> list[str]:
             n = sum(len(c.get("fiber", [])) for c in cert["x_cells"])
             bits.append(f"cylindrical decomposition over {cert['order'][0]}: "
                         f"{len(cert['x_cells'])} cells, {n} fibre cells")
+        if name == "z3" and "answer" in cert:
+            bits.append(f"nlsat: {cert['answer']}" + (
+                " model " + ", ".join(f"{k}={v}" for k, v in cert["model"].items()) if cert.get("model") else ""))
+        if name == "qepcad" and "formula" in cert:
+            bits.append(f"CAD: {len(cert.get('sentences', []))} sentence(s), first {cert['formula']}")
         if name == "interval" and "boxes" in cert:
             bits.append(f"{cert['boxes']} boxes, depth {cert['max_depth']}, "
                         f"smallest width {cert['smallest_box_width_t']} (compactified)")
@@ -67,6 +81,40 @@ def _summary(res) -> list[str]:
     return lines
 
 
+def _run_region(args, statement, assumptions) -> int:
+    import json
+
+    import sympy as sp
+
+    from ..errors import ProverError
+    from ..latex import parse_math
+    from ..prover.frontend import build_problem
+    from ..prover.qe import region
+
+    params = []
+    for part in args.region.split(","):
+        v = parse_math(part.strip(), source="--region") if part.strip() else None
+        if not isinstance(v, sp.Symbol):
+            raise ProverError(f"--region {args.region!r}: {part.strip()!r} is not a variable name")
+        params.append(v)
+    problem = build_problem(statement, assumptions, max_variables=None)
+    out = region(problem, params, timeout=args.timeout)
+    if args.json:
+        print(json.dumps(out, indent=1, sort_keys=True, default=str))
+    elif not args.quiet:
+        names = ", ".join(out["parameters"])
+        if out["formula"] is None:
+            print(f"UNDECIDED: no region in {names}: {out['reason']}")
+        else:
+            print(f"REGION in {names} where {problem.original_statement} holds:")
+            print(f"  {out['formula']}")
+            print(f"  qepcad: {out['qepcad_formula']}")
+            for r in out["reductions"]:
+                print(f"  reduction ({r['kind']}): {r['from']} -> {r['to']}"
+                      + (f"  [{'; '.join(r['side_conditions'])}]" if r["side_conditions"] else ""))
+    return 0 if out["formula"] is not None else 3
+
+
 def run(args) -> int:
     import json
 
@@ -74,7 +122,9 @@ def run(args) -> int:
 
     statement = _read(args.statement, "STATEMENT")
     assumptions = [_read(a, "--assume") for a in args.assume]
-    methods = tuple(dict.fromkeys(args.method)) if args.method else ("exact", "interval")
+    if args.region is not None:
+        return _run_region(args, statement, assumptions)
+    methods = tuple(dict.fromkeys(args.method)) if args.method else None
     res = prove(statement, assumptions, methods=methods, max_depth=args.max_depth, timeout=args.timeout)
     verdict = str(res.verdict)
     if args.json:

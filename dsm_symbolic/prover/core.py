@@ -18,7 +18,7 @@ import sympy as sp
 
 from ..errors import ProverError
 from .exprs import exact_truth
-from .frontend import build_problem
+from .frontend import MAX_VARIABLES, build_problem
 from .result import NOT_APPLICABLE, REFUTED, UNDECIDED, VERIFIED, MethodResult, ProofResult
 
 
@@ -34,8 +34,24 @@ def _run_interval(problem, *, max_depth=None, deadline=None):
     return IntervalMethod(problem, max_depth=max_depth, deadline=deadline).run()
 
 
+def _run_qepcad(problem, *, max_depth=None, deadline=None):
+    from .qe import run_qepcad_method
+
+    return run_qepcad_method(problem, deadline=deadline)
+
+
+def _run_z3(problem, *, max_depth=None, deadline=None):
+    from .qe import run_z3_method
+
+    return run_z3_method(problem, deadline=deadline)
+
+
 #: method name -> runner(problem, *, max_depth, deadline) -> MethodResult
-METHODS = {"exact": _run_exact, "interval": _run_interval}
+METHODS = {"exact": _run_exact, "interval": _run_interval, "qepcad": _run_qepcad, "z3": _run_z3}
+#: the methods limited to at most two variables after the reductions
+TWO_VARIABLE_METHODS = ("exact", "interval")
+#: the decision procedures in any number of variables
+QE_METHODS = ("qepcad", "z3")
 
 
 def _flag_ok(sym, val) -> bool:
@@ -88,7 +104,13 @@ def _summary(res: MethodResult) -> str:
     return f"{res.name}: {res.reason}" if res.reason else f"{res.name}: {res.verdict}"
 
 
-def prove(statement, assumptions=(), *, methods=("exact", "interval"), max_depth=None,
+def default_methods(nvars: int) -> tuple:
+    """The methods run when none are named: exact and interval in at most two variables (fast,
+    and what the paper's claims use), QEPCAD B and Z3 nlsat beyond."""
+    return TWO_VARIABLE_METHODS if nvars <= MAX_VARIABLES else QE_METHODS
+
+
+def prove(statement, assumptions=(), *, methods=None, max_depth=None,
           timeout=None) -> ProofResult:
     """Decide ``for all points of D: statement`` where D is given by ``assumptions``.
 
@@ -101,8 +123,10 @@ def prove(statement, assumptions=(), *, methods=("exact", "interval"), max_depth
     assumptions : iterable of sympy Booleans
         The domain D.  Symbol declarations (``positive=True`` ...) are added.  ``Eq(x, e)`` with a
         symbol ``x`` is substituted.
-    methods : tuple of str
-        Any of ``"exact"``, ``"interval"``; every requested method must verify.
+    methods : tuple of str, optional
+        Any of ``"exact"``, ``"interval"`` (at most two variables after the reductions),
+        ``"qepcad"``, ``"z3"`` (any number); every requested method must verify.  Default:
+        :func:`default_methods` of the number of variables.
     max_depth : int, optional
         Bisection depth per variable of the interval method.
     timeout : float, optional
@@ -115,17 +139,21 @@ def prove(statement, assumptions=(), *, methods=("exact", "interval"), max_depth
     Raises
     ------
     ProverError
-        Unsupported function or connective, more than two variables after the reductions,
-        unknown method.
+        Unsupported function or connective, more than two variables after the reductions for
+        exact or interval, unknown method, a decision procedure that is not installed.
     """
     t0 = time.perf_counter()
-    methods = tuple(methods)
-    if not methods:
-        raise ProverError("methods=() must name at least one method")
-    for m in methods:
-        if m not in METHODS:
-            raise ProverError(f"unknown method {m!r}; choose from {', '.join(sorted(METHODS))}")
-    problem = build_problem(statement, assumptions)
+    if methods is not None:
+        methods = tuple(methods)
+        if not methods:
+            raise ProverError("methods=() must name at least one method")
+        for m in methods:
+            if m not in METHODS:
+                raise ProverError(f"unknown method {m!r}; choose from {', '.join(sorted(METHODS))}")
+    limited = methods is not None and any(m in TWO_VARIABLE_METHODS for m in methods)
+    problem = build_problem(statement, assumptions, max_variables=MAX_VARIABLES if limited else None)
+    if methods is None:
+        methods = default_methods(len(problem.variables))
     deadline = None if timeout is None else t0 + float(timeout)
     results: dict[str, MethodResult] = {}
     for m in methods:
@@ -133,6 +161,8 @@ def prove(statement, assumptions=(), *, methods=("exact", "interval"), max_depth
 
     full_points = {}
     for name, r in results.items():
+        if r.verdict == REFUTED and r.point is None and r.certificate.get("counterexample_exists"):
+            continue  # a decision without a point (QEPCAD): it needs another method's witness
         if r.verdict == REFUTED:
             ok, why, full = recheck(problem, problem.witness_point(r.point or {}))
             if ok:
@@ -151,11 +181,16 @@ def prove(statement, assumptions=(), *, methods=("exact", "interval"), max_depth
             parts.append(f"{n}={r.verdict}{extra}")
         reason = "methods disagree: " + ", ".join(parts)
         method = "+".join(results)
+    elif REFUTED in verdicts.values() and not full_points:
+        verdict = UNDECIDED
+        method = "+".join(results)
+        reason = ("a counterexample exists, but no method found a rational one that re-checks: "
+                  + "; ".join(_summary(r) for r in results.values()))
     elif full_points:
         verdict = REFUTED
         first = next(n for n in results if n in full_points)
         counterexample = {s.name: str(v) for s, v in sorted(full_points[first].items(), key=lambda kv: kv[0].name)}
-        method = "+".join(n for n in results if n in full_points)
+        method = "+".join(n for n, r in results.items() if r.verdict == REFUTED)
         reason = f"counterexample {_fmt(full_points[first])} (re-checked exactly)"
     elif all(v in (VERIFIED, NOT_APPLICABLE) for v in verdicts.values()) and VERIFIED in verdicts.values():
         verdict = VERIFIED
