@@ -66,7 +66,7 @@ def test_one_method_can_be_chosen(capsys):
 @pytest.mark.parametrize("argv, needle", [
     ([r"x <"], "without a right-hand side"),
     ([r"\sin(x) < 1"], "sin"),
-    ([r"x + y + z < 1"], "x, y, z"),
+    ([r"x + y + z < 1", "--method", "exact"], "x, y, z"),
     ([r"x + 1"], "not a relation"),
     ([r"x > 0", "--assume", r"\frac{1}{"], "--assume"),
 ])

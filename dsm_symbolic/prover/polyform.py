@@ -366,7 +366,146 @@ def polynomial_form(problem, digits: int = ENCLOSURE_DIGITS[0]) -> PolyForm:
     pf.domain = L.AND(*[atom_def[a] for a in dom_atoms], L.substitute(dom, resolve))
     pf.defined = L.AND(*[atom_def[a] for a in st_atoms])
     pf.statement = L.AND(pf.defined, L.substitute(problem.statement, resolve))
+    if any(_is_transcendental_constant(pf.origin[n]) for n in pf.names):
+        pf = _collapse_constants(pf, digits, used)
     return pf
+
+
+def _is_transcendental_constant(e) -> bool:
+    """Free of symbols and built from pi, E or Gamma values."""
+    return not e.free_symbols and (e.has(sp.pi, sp.E) or any(g.args[0].is_Rational for g in e.atoms(sp.gamma)))
+
+
+def expression_enclosure(e, digits: int) -> tuple[Fraction, Fraction]:
+    """Rational ``lo <= e <= hi`` for a real constant expression, rounded outward to ``digits``
+    decimals from an arb ball at a precision above that."""
+    import math
+
+    from flint import ctx
+
+    from .arbeval import compile_expr
+    from .numbers import ball_bounds
+
+    old = ctx.prec
+    try:
+        ctx.prec = int(digits * 3.33) + 64
+        b = compile_expr(e, ())(())
+        if not b.is_finite():
+            raise ProverError(f"constant {e} has no finite enclosure")
+        lo, hi = ball_bounds(b)
+    finally:
+        ctx.prec = old
+    scale = 10 ** digits
+    lo, hi = to_fraction(lo), to_fraction(hi)
+    return Fraction(math.floor(lo * scale) - 1, scale), Fraction(math.ceil(hi * scale) + 1, scale)
+
+
+def _collapse_constants(pf: PolyForm, digits: int, used: set) -> PolyForm:
+    """Each polynomial as a polynomial in the non-constant variables whose coefficients are
+    constant expressions (pi, Gamma values, radicals of them); a leaf ``sum c_m m op 0`` is
+    divided by its leading coefficient when that is transcendental (its sign decided by arb: the
+    relation flips when it is negative).  When what is left is ONE transcendental coefficient
+    (say ``-2 sqrt(pi) Gamma(5/4)/Gamma(7/4)``), it becomes one enclosed constant in place of
+    pi, sqrt(pi), Gamma(5/4), Gamma(7/4) and their graphs (leaves in constants alone decided by
+    their exact sign): fewer variables for the decision procedures, and exact, since one
+    constant has no relation to lose.  With two or more the exact constants stay (``pf``
+    unchanged): ``1/sqrt(pi)`` and ``1/pi`` named apart would lose ``c1^2 = c2``."""
+    from .numbers import constant_sign
+
+    const_idx = {j for j, n in enumerate(pf.names) if _is_transcendental_constant(pf.origin[n])}
+    keep = [n for j, n in enumerate(pf.names) if j not in const_idx]
+    used = set(used) - {pf.names[j] for j in const_idx}  # the names of the replaced constants are free
+    named: dict = {}  # coefficient expression -> new name
+    leaves = []  # (kept-variable monomial coefficient dict, op) per old leaf, or TRUE/FALSE
+
+    def origin_power(j, k):
+        return pf.origin[pf.names[j]] ** k
+
+    flip = {"<": ">", ">": "<", "<=": ">=", ">=": "<=", "==": "==", "!=": "!="}
+    for i, poly in enumerate(pf.polys):
+        op = pf.ops[i]
+        groups: dict = {}
+        for exps, c in poly.to_dict().items():
+            key = tuple(int(k) for j, k in enumerate(exps) if j not in const_idx)
+            coef = sp.Rational(int(c.p), int(c.q)) * sp.Mul(*[origin_power(j, int(k)) for j, k in enumerate(exps)
+                                                                if j in const_idx and k])
+            groups[key] = groups.get(key, 0) + coef
+        groups = {k: v for k, v in groups.items() if v != 0}
+        nonconst = {k: v for k, v in groups.items() if any(k)}
+        if not nonconst:
+            try:
+                sgn = constant_sign(sp.Add(*groups.values())) if groups else 0
+            except Exception:  # noqa: BLE001 - undecidable sign: keep the leaf with its constants
+                sgn = None
+            if sgn is not None:
+                leaves.append(L.TRUE if sgn in _SIGNS[op] else L.FALSE)
+                continue
+        lead = groups[max(groups)]
+        if not lead.is_Rational:
+            s = constant_sign(lead)
+            if s:
+                groups = {k: v / lead for k, v in groups.items()}
+                if s < 0:
+                    op = flip[op]
+        leaves.append((groups, op))
+    for item in leaves:
+        if isinstance(item, tuple) and item[0] != "T" and item[0] != "F":
+            for v in item[0].values():
+                if not v.is_Rational and v not in named:
+                    hint = {sp.pi: "pi", sp.E: "e"}.get(v)
+                    name = hint if hint and hint not in used else None
+                    k = 0
+                    while name is None:
+                        k += 1
+                        cand = f"c{k}"
+                        if cand not in used:
+                            name = cand
+                    used.add(name)
+                    named[v] = name
+    if len(named) > 1:
+        # two named coefficients may be related (1/sqrt(pi) and 1/pi): keep the exact constants
+        return pf
+    names = keep + list(named.values())
+    ctx = fmpq_mpoly_ctx.get(tuple(names) if names else ("x",), "lex")
+    out = PolyForm(names=names, origin={n: pf.origin[n] for n in keep}, kinds={n: pf.kinds[n] for n in keep},
+                   ctx=ctx, vacuous=pf.vacuous)
+    nk = len(keep)
+    X = ctx.gens()
+    zero = (0,) * len(names)
+    for v, n in named.items():
+        out.origin[n] = v
+        out.kinds[n] = "constant"
+        lo, hi = expression_enclosure(v, digits)
+        out.enclosures[n] = (lo, hi)
+    new_leaf = []
+    for item in leaves:
+        if not isinstance(item, tuple) or item[0] in ("T", "F"):
+            new_leaf.append(item)
+            continue
+        groups, op = item
+        poly = ctx.from_dict({})
+        for key, v in groups.items():
+            mono = ctx.from_dict({tuple(key) + (0,) * (len(names) - nk): 1})
+            if v.is_Rational:
+                poly = poly + mono * ctx.from_dict({zero: fmpq(int(v.p), int(v.q))})
+            else:
+                poly = poly + mono * X[names.index(named[v])]
+        new_leaf.append(out.leaf(poly, op))
+
+    def sub(f):
+        return L.substitute(f, lambda leaf: new_leaf[leaf[1]])
+
+    out.graphs = sub(pf.graphs)
+    out.domain = sub(pf.domain)
+    out.defined = sub(pf.defined)
+    out.statement = sub(pf.statement)
+    gone = {n for j, n in enumerate(pf.names) if j in const_idx}
+    out.steps = [st for st in pf.steps if st["to"] not in gone]
+    for v, n in named.items():
+        lo, hi = out.enclosures[n]
+        out.steps.append({"kind": "name-constant", "from": estr(v), "to": n,
+                          "side_conditions": [f"{qstr(lo)} <= {n} <= {qstr(hi)}"]})
+    return out
 
 
 def formula_text(pf: PolyForm, f, leaf_fmt) -> str:

@@ -1,0 +1,196 @@
+"""QEPCAD B and Z3 nlsat: statements in three and four variables, constants, thin sets, regions."""
+
+import json
+
+import pytest
+import sympy as sp
+
+from dsm_symbolic.cli import main
+from dsm_symbolic.errors import ProverError
+from dsm_symbolic.latex import parse_math
+from dsm_symbolic.prover import prove
+
+QE = ("qepcad", "z3")
+x, y, z, w = sp.symbols("x y z w", real=True)
+a, b, c = sp.symbols("a b c", positive=True)
+
+STW_FREQ = r"\frac{1}{\mu}\sqrt{\frac{\pi c^2 k_1^2}{\pi c^2 k_1^2 + 16 k_2}} < \frac{1}{\mu}"
+STW_AMP = r"6.3137 \mu^2 L < \frac{2 M \mu}{\pi}"
+GAMMA = r"\frac{2\Gamma(5/4)}{\sqrt{\pi}\Gamma(7/4)}"  # about 1.1128
+
+
+def _latex(statement, *assume):
+    return parse_math(statement, source="statement"), [parse_math(h, source="--assume") for h in assume]
+
+
+def _falsified(statement, assumptions, point):
+    """An independent spot check at a reported counterexample: SymPy substitution at 60 digits."""
+    vals = {s: sp.Rational(point[s.name]) for s in statement.free_symbols | set().union(
+        *[h.free_symbols for h in assumptions]) if s.name in point}
+    for h in assumptions:
+        assert bool(h.subs(vals).n(60)) if not isinstance(h.subs(vals), sp.logic.boolalg.BooleanAtom) else h.subs(vals)
+    got = statement.subs(vals)
+    if not isinstance(got, sp.logic.boolalg.BooleanAtom):
+        got = type(got)(got.lhs.n(60), got.rhs.n(60))
+    return got == sp.false
+
+
+def test_the_super_twisting_frequency_is_below_one_over_mu_for_all_positive_gains():
+    st, hyps = _latex(STW_FREQ, r"\mu > 0", "c > 0", "k_1 > 0", "k_2 > 0")
+    res = prove(st, hyps)
+    assert res.verdict == "VERIFIED"
+    assert res.method == "qepcad+z3"
+    assert res.methods["z3"]["certificate"]["answer"] == "unsat"
+    assert res.methods["qepcad"]["certificate"]["formula"] == "TRUE"
+    kinds = [s["kind"] for s in res.methods["z3"]["certificate"]["reductions"]]
+    assert "name-constant" in kinds and "square-radical" in kinds
+
+
+def test_the_tuned_super_twisting_amplitude_is_not_below_the_first_order_one():
+    st, hyps = _latex(STW_AMP, r"\mu < 0.2 M/L", r"\mu > 0", "M > 0", "L > 0")
+    res = prove(st, hyps)
+    assert res.verdict == "REFUTED"
+    assert res.method == "qepcad+z3"
+    assert _falsified(st, hyps, res.counterexample)
+    assert set(res.counterexample) == {"L", "M", "mu"}
+
+
+def test_the_frequency_bound_without_a_sign_on_k2_is_not_verified():
+    # k2 < 0 makes the radicand's denominator vanish or the radicand exceed 1
+    st, hyps = _latex(STW_FREQ, r"\mu > 0", "c > 0", "k_1 > 0")
+    res = prove(st, hyps)
+    assert res.verdict != "VERIFIED"
+
+
+def test_a_tight_three_variable_inequality_is_verified():
+    res = prove(x**2 + y**2 + z**2 >= x * y + y * z + z * x)
+    assert res.verdict == "VERIFIED"
+    res = prove(a**3 + b**3 + c**3 >= 3 * a * b * c)
+    assert res.verdict == "VERIFIED"
+
+
+def test_a_statement_false_only_at_one_point_is_refuted_there():
+    res = prove((x - y) ** 2 + (y - z) ** 2 + sp.Abs(z - sp.Rational(1, 3)) > 0)
+    assert res.verdict == "REFUTED"
+    assert res.counterexample == {"x": "1/3", "y": "1/3", "z": "1/3"}
+
+
+def test_a_statement_false_only_on_a_plane_through_pi_is_never_verified():
+    # x + y + z = pi has no rational point: no counterexample re-checks, so not REFUTED either
+    res = prove(sp.Ne(x + y + z, sp.pi), (x > 0, y > 0, z > 0))
+    assert res.verdict == "UNDECIDED"
+    assert "re-check" in res.reason
+
+
+def test_four_variables_with_pi_and_gamma_true_and_false():
+    g = parse_math(GAMMA, source="gamma")
+    assert isinstance(g, sp.Expr) and g.has(sp.gamma)
+    # on the simplex x + y + z + w < 2 the sup of x y + z w is 1 (x = y = 1); g = 1.1128
+    box = (x > 0, y > 0, z > 0, w > 0, x + y + z + w < 2)
+    true_st = x * y + z * w < sp.pi * g / 3  # 1.165
+    res = prove(true_st, box)
+    assert res.verdict == "VERIFIED" and res.method == "qepcad+z3"
+    false_st = x * y + z * w < g * sp.pi / 4  # 0.874
+    res = prove(false_st, box)
+    assert res.verdict == "REFUTED"
+    assert _falsified(false_st, list(box), res.counterexample)
+
+
+def test_a_verdict_that_depends_on_the_enclosure_is_decided_after_tightening():
+    # 3 * 1.0471975 = 3.1415925 < pi = 3.14159265..., inside the first enclosure's width
+    bound = sp.Rational("1.0471975")
+    res = prove(x + y + z < sp.pi, (x > 0, y > 0, z > 0, x < bound, y < bound, z < bound))
+    assert res.verdict == "VERIFIED"
+    (enc,) = res.methods["z3"]["certificate"]["system"]["enclosures"].values()
+    lo, hi = (sp.Rational(v) for v in enc)
+    assert hi - lo < sp.Rational(1, 10**12)
+    assert lo < -sp.pi < hi  # the constant named is the coefficient -pi of x + y + z - pi < 0
+
+
+def test_a_verdict_finer_than_every_enclosure_is_undecided():
+    third = sp.Rational(str(sp.pi.n(60))[:52]) / 3  # pi/3 to 50 digits, below pi/3
+    res = prove(x + y + z < sp.pi, (x > 0, y > 0, z > 0, x < third, y < third, z < third))
+    assert res.verdict == "UNDECIDED"
+    assert "depends on where the constants lie" in res.reason
+
+
+def test_methods_that_disagree_give_undecided(monkeypatch):
+    from dsm_symbolic.prover import core
+    from dsm_symbolic.prover.result import VERIFIED, MethodResult
+
+    monkeypatch.setitem(core.METHODS, "z3", lambda p, **kw: MethodResult("z3", VERIFIED, {}))
+    res = prove(x**2 + y**2 + z**2 > 0, methods=QE)
+    assert res.verdict == "UNDECIDED"
+    assert "disagree" in res.reason
+
+
+def test_a_qepcad_time_out_gives_undecided(monkeypatch):
+    from dsm_symbolic.prover import qepcad
+
+    monkeypatch.setattr(qepcad, "run_qepcad", lambda text, timeout=None, cells=0: ("timeout", None, ""))
+    res = prove(x**2 + y**2 + z**2 >= x * y + y * z + z * x, methods=QE)
+    assert res.verdict == "UNDECIDED"
+    assert "timeout" in res.methods["qepcad"]["reason"]
+
+
+def test_the_certificate_holds_the_qepcad_formula_the_z3_answer_and_the_reductions(capsys):
+    code = main(["prove", r"\frac{x}{x y - z} + \sqrt{z^2 + 1} > 0", "--assume", "x y > z",
+                 "--assume", "x > 0", "--method", "qepcad", "--method", "z3", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0 and out["verdict"] == "VERIFIED"
+    q, z3c = out["certificate"]["qepcad"], out["certificate"]["z3"]
+    assert q["formula"] == "TRUE" and q["sentences"][0]["input"].startswith("[ dsm prove ]")
+    assert z3c["answer"] == "unsat"
+    kinds = {r["kind"] for r in z3c["reductions"]}
+    assert {"square-radical", "clear-denominator"} <= kinds
+
+
+def test_the_refuted_certificate_holds_the_z3_model(capsys):
+    code = main(["prove", STW_AMP, "--assume", r"\mu < 0.2 M/L", "--assume", r"\mu > 0",
+                 "--assume", "M > 0", "--assume", "L > 0", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 1
+    model = out["certificate"]["z3"]["model"]
+    assert {"L", "M", "mu"} < set(model)  # and the one named constant 20000/(63137 pi)
+    assert out["certificate"]["qepcad"]["counterexample_exists"] is True
+
+
+def test_dsm_prove_region_prints_the_exact_discriminant_region(capsys):
+    code = main(["prove", r"x^2 + p x + q > 0", "--region", "p,q", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0
+    from dsm_symbolic.prover.qepcad import parse_formula
+
+    p, q = sp.symbols("p q")
+    region = parse_formula(out["qepcad_formula"], {"p": p, "q": q})
+    for pv in range(-4, 5):
+        for qv in (sp.Rational(k, 2) for k in range(-6, 12)):
+            inside = bool(region.subs({p: pv, q: qv}))
+            assert inside == (pv**2 - 4 * qv < 0), (pv, qv)
+
+
+def test_dsm_prove_region_prints_the_amplitude_region_in_words(capsys):
+    code = main(["prove", STW_AMP, "--assume", r"\mu > 0", "--assume", "M > 0", "--assume", "L > 0",
+                 "--region", r"\mu,M,L"])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert out.startswith("REGION in mu, M, L")
+    assert "63137" in out and "pi" in out
+
+
+def test_a_region_parameter_that_is_not_a_variable_is_named():
+    with pytest.raises(ProverError, match="--region parameter w"):
+        from dsm_symbolic.prover.frontend import build_problem
+        from dsm_symbolic.prover.qe import region
+
+        region(build_problem(x**2 + y**2 + z**2 >= 0, (), max_variables=None), [w])
+
+
+def test_the_paper_prover_calls_get_the_same_verdicts_through_qepcad_and_z3():
+    from dsm_symbolic.prover.replay import paper_prover_calls
+
+    calls = paper_prover_calls()
+    assert len(calls) >= 25
+    for call in calls:
+        res = prove(call.statement, call.assumptions, methods=QE)
+        assert str(res.verdict) == call.verdict, (call.claim, call.statement, res.reason)
