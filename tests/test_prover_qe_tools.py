@@ -1,0 +1,51 @@
+"""A missing decision procedure is one line naming the tool and how to install it (exit 2)."""
+
+import sys
+
+import pytest
+import sympy as sp
+
+from dsm_symbolic.cli import main
+from dsm_symbolic.errors import ProverError
+from dsm_symbolic.prover import prove
+
+x, y, z = sp.symbols("x y z", real=True)
+STATEMENT = x**2 + y**2 + z**2 >= x * y + y * z + z * x
+
+
+def test_qepcad_and_z3_are_installed_where_the_tests_run():
+    import shutil
+
+    import z3  # noqa: F401 - the package the pyproject names
+
+    assert shutil.which("qepcad"), "qepcad is not on PATH: apt-get install -y qepcad"
+
+
+def test_qepcad_missing_from_path_is_one_line_naming_it_and_its_package(monkeypatch, tmp_path):
+    monkeypatch.setenv("PATH", str(tmp_path))
+    with pytest.raises(ProverError) as exc:
+        prove(STATEMENT, methods=("qepcad",))
+    msg = str(exc.value)
+    assert "qepcad" in msg and "apt-get install -y qepcad" in msg and "\n" not in msg
+
+
+def test_z3_missing_is_one_line_naming_the_pip_package(monkeypatch):
+    monkeypatch.setitem(sys.modules, "z3", None)  # import z3 raises ImportError
+    with pytest.raises(ProverError) as exc:
+        prove(STATEMENT, methods=("z3",))
+    msg = str(exc.value)
+    assert "z3-solver" in msg and "pip install" in msg and "\n" not in msg
+
+
+def test_the_cli_without_qepcad_exits_2_with_that_line(monkeypatch, tmp_path, capsys):
+    monkeypatch.setenv("PATH", str(tmp_path))
+    code = main(["prove", r"x^2 + y^2 + z^2 \ge x y + y z + z x"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2
+    assert len(err) == 1 and err[0].startswith("dsm prove: error:") and "apt-get install -y qepcad" in err[0]
+
+
+def test_the_two_variable_methods_need_neither_tool(monkeypatch, tmp_path):
+    monkeypatch.setenv("PATH", str(tmp_path))
+    monkeypatch.setitem(sys.modules, "z3", None)
+    assert prove(x**2 + y**2 >= 2 * x * y).verdict == "VERIFIED"
