@@ -29,8 +29,11 @@ from . import logic as L
 from .polyform import poly_text
 
 INSTALL = "apt-get install -y qepcad"
-#: cells of QEPCAD's garbage-collected memory (+N); 8 bytes each
-CELLS = 20_000_000
+#: cells of QEPCAD's garbage-collected memory (+N), about 8 bytes each: small, since QEPCAD
+#: initializes all of it at start (20M cells cost 0.3 s per run); a run that runs out is repeated
+#: with :data:`MAX_CELLS`
+CELLS = 2_000_000
+MAX_CELLS = 100_000_000
 _OPS = {"<": "<", "<=": "<=", ">": ">", ">=": ">=", "==": "=", "!=": "/="}
 _RESERVED = {"A", "E", "TRUE", "FALSE", "F", "G", "X"}
 
@@ -100,7 +103,18 @@ class QepcadInput:
 
 
 def run_qepcad(text: str, timeout=None, cells=CELLS):
-    """``(status, formula_text, raw)`` with status ``"ok"``, ``"timeout"`` or ``"error"``."""
+    """``(status, formula_text, raw)`` with status ``"ok"``, ``"timeout"`` or ``"error"``; a run
+    out of memory is repeated once with :data:`MAX_CELLS` in the time left."""
+    t0 = time.perf_counter()
+    got = _run_qepcad_once(text, timeout, cells)
+    if got[0] == "error" and "cells" in got[2].lower() and cells < MAX_CELLS:
+        left = None if timeout is None else timeout - (time.perf_counter() - t0)
+        if left is None or left > 0.05:
+            got = _run_qepcad_once(text, left, MAX_CELLS)
+    return got
+
+
+def _run_qepcad_once(text, timeout, cells):
     exe = qepcad_path()
     env = dict(os.environ)
     try:

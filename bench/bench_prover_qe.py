@@ -1,0 +1,87 @@
+"""QEPCAD B and Z3 nlsat on the paper's prover claims, beside the methods that decide them today.
+
+Every prover call the paper's claims make (recorded while ``dsm proofs`` decides them in this
+process) is replayed through ``qepcad`` and ``z3``; the table prints, per call, the verdict and
+the time of the current methods (exact + interval) and of each decision procedure, and the ratio
+of each procedure's time to the current methods' (the baseline, measured here, now).  Then the
+statements in three and four variables of the prover's tests, where only the procedures apply.
+The floor: every verdict equal to the current one, and each procedure <= 1 s per claim.  Exits 1
+otherwise.
+
+Run: ``.venv/bin/python bench/bench_prover_qe.py``
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import sympy as sp
+
+from dsm_symbolic.latex import parse_math
+from dsm_symbolic.prover import prove
+from dsm_symbolic.prover.replay import paper_prover_calls
+
+FLOOR = 1.0
+QE = ("qepcad", "z3")
+
+#: name -> (LaTeX statement, LaTeX assumptions, expected verdict)
+BEYOND_TWO = {
+    "super-twisting frequency < 1/mu": (
+        r"\frac{1}{\mu}\sqrt{\frac{\pi c^2 k_1^2}{\pi c^2 k_1^2 + 16 k_2}} < \frac{1}{\mu}",
+        [r"\mu > 0", "c > 0", "k_1 > 0", "k_2 > 0"], "VERIFIED"),
+    "tuned amplitude < 2 M mu / pi": (
+        r"6.3137 \mu^2 L < \frac{2 M \mu}{\pi}", [r"\mu < 0.2 M/L", r"\mu > 0", "M > 0", "L > 0"], "REFUTED"),
+    "x y + z w < pi gamma / 3 (4 vars)": (
+        r"x y + z w < \frac{2\pi\Gamma(5/4)}{3\sqrt{\pi}\Gamma(7/4)}",
+        ["x > 0", "y > 0", "z > 0", "w > 0", "x + y + z + w < 2"], "VERIFIED"),
+    "AM-GM, three variables": (r"a^3 + b^3 + c^3 \ge 3 a b c", ["a > 0", "b > 0", "c > 0"], "VERIFIED"),
+    "thin: (x-y)^2+(y-z)^2+|z-1| > 0": (r"(x - y)^2 + (y - z)^2 + |z - 1| > 0", [], "REFUTED"),
+}
+
+
+def _short(s, n=44):
+    s = str(s)
+    return s if len(s) <= n else s[: n - 1] + "…"
+
+
+def main() -> int:
+    prove(sp.Symbol("x") ** 2 >= 0, methods=QE)  # import z3 and start qepcad once, not counted
+    status = 0
+    t0 = time.perf_counter()
+    calls = paper_prover_calls()
+    print(f"{len(calls)} prover calls recorded from the paper's claims in {time.perf_counter() - t0:.2f} s")
+    head = f"{'claim':44s} {'vars':>4s} {'current':>9s} {'ms':>7s} {'qepcad ms':>9s} {'z3 ms':>7s} " \
+           f"{'qe/cur':>7s} {'z3/cur':>7s}  verdict"
+    print(head)
+    tq = tz = tc = 0.0
+    worst = 0.0
+    for c in calls:
+        res = prove(c.statement, c.assumptions, methods=QE)
+        q = res.methods["qepcad"]["seconds"]
+        zz = res.methods["z3"]["seconds"]
+        cur = c.seconds
+        ok = str(res.verdict) == c.verdict and q <= FLOOR and zz <= FLOOR
+        status |= 0 if ok else 1
+        tq, tz, tc = tq + q, tz + zz, tc + cur
+        worst = max(worst, q, zz)
+        print(f"{_short(c.claim):44s} {c.nvars:4d} {c.method:>9.9s} {1e3 * cur:7.1f} {1e3 * q:9.1f} "
+              f"{1e3 * zz:7.1f} {q / max(cur, 1e-6):7.1f} {zz / max(cur, 1e-6):7.1f}  {res.verdict}"
+              + ("" if str(res.verdict) == c.verdict else f"  <-- current {c.verdict}"))
+    print(f"totals: current {1e3 * tc:.0f} ms, qepcad {1e3 * tq:.0f} ms ({tq / tc:.1f}x), "
+          f"z3 {1e3 * tz:.0f} ms ({tz / tc:.1f}x); slowest procedure call {1e3 * worst:.0f} ms (floor {FLOOR:g} s)")
+    print()
+    print(f"{'beyond two variables':44s} {'qepcad ms':>9s} {'z3 ms':>7s}  verdict")
+    for name, (st, hyps, expected) in BEYOND_TWO.items():
+        res = prove(parse_math(st, source=name), [parse_math(h, source=name) for h in hyps])
+        q = res.methods["qepcad"]["seconds"]
+        zz = res.methods["z3"]["seconds"]
+        ok = str(res.verdict) == expected and q <= FLOOR and zz <= FLOOR
+        status |= 0 if ok else 1
+        print(f"{name:44s} {1e3 * q:9.1f} {1e3 * zz:7.1f}  {res.verdict}"
+              + ("" if ok else f"  <-- expected {expected}, each <= {FLOOR:g} s"))
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
