@@ -194,3 +194,18 @@ def test_the_paper_prover_calls_get_the_same_verdicts_through_qepcad_and_z3():
     for call in calls:
         res = prove(call.statement, call.assumptions, methods=QE)
         assert str(res.verdict) == call.verdict, (call.claim, call.statement, res.reason)
+
+
+def test_an_existential_statement_gets_a_witness_that_satisfies_it(capsys):
+    code = main(["prove", "--exists", r"x^2 + y^2 + z^2 < 1", "--assume", "x + y + z > 1.5", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0 and out["verdict"] == "VERIFIED" and out["quantifier"] == "exists"
+    v = {k: sp.Rational(s) for k, s in out["witness"].items()}
+    assert v["x"] ** 2 + v["y"] ** 2 + v["z"] ** 2 < 1 and v["x"] + v["y"] + v["z"] > sp.Rational(3, 2)
+
+
+def test_an_existential_statement_with_no_point_is_refuted(capsys):
+    code = main(["prove", "--exists", r"x^2 + y^2 + z^2 < 1", "--assume", "x + y + z > 2"])
+    out = capsys.readouterr().out
+    assert code == 1
+    assert out.startswith("REFUTED: x**2 + y**2 + z**2 < 1")

@@ -30,6 +30,9 @@ def register(sub):
     p.add_argument("--region", default=None, metavar="PARAMS",
                    help=r"comma-separated LaTeX parameters, e.g. '\mu,M': print the exact region in "
                         "them where the statement holds for all values of the other variables (QEPCAD B)")
+    p.add_argument("--exists", action="store_true",
+                   help="decide 'some point satisfying the assumptions satisfies STATEMENT' (a witness "
+                        "is printed, re-checked exactly) instead of 'every point does'")
     p.add_argument("--max-depth", type=int, default=None, metavar="N",
                    help="bisection depth per variable of the interval method")
     p.add_argument("--timeout", type=float, default=None, metavar="SECONDS",
@@ -119,28 +122,39 @@ def run(args) -> int:
     import json
 
     from ..prover import prove
+    from ..prover.core import prove_exists
 
     statement = _read(args.statement, "STATEMENT")
     assumptions = [_read(a, "--assume") for a in args.assume]
     if args.region is not None:
         return _run_region(args, statement, assumptions)
     methods = tuple(dict.fromkeys(args.method)) if args.method else None
-    res = prove(statement, assumptions, methods=methods, max_depth=args.max_depth, timeout=args.timeout)
+    decide = prove_exists if args.exists else prove
+    res = decide(statement, assumptions, methods=methods, max_depth=args.max_depth, timeout=args.timeout)
     verdict = str(res.verdict)
+    witness = res.__dict__.get("witness") if args.exists else None
     if args.json:
-        print(json.dumps(res.to_json(), indent=1, sort_keys=True, default=str))
+        doc = res.to_json()
+        if args.exists:
+            doc["quantifier"] = "exists"
+            doc["witness"] = witness
+        print(json.dumps(doc, indent=1, sort_keys=True, default=str))
     elif not args.quiet:
-        dom = f"  for all {', '.join(res.variables) or 'points'}" + (
+        dom = f"  {'for some' if args.exists else 'for all'} {', '.join(res.variables) or 'points'}" + (
             f" with {' and '.join(res.assumptions)}" if res.assumptions else "")
-        print(f"{verdict}: {res.statement}")
+        print(f"{verdict}: {statement if args.exists else res.statement}")
         print(dom)
         print(f"  method: {res.method} ({1e3 * res.seconds:.1f} ms)")
+        if witness:
+            print("  witness: " + ", ".join(f"{k} = {v}" for k, v in witness.items()))
         if res.counterexample:
             print("  counterexample: " + ", ".join(f"{k} = {v}" for k, v in res.counterexample.items()))
         if res.reason and verdict != "VERIFIED":
             print(f"  reason: {res.reason}")
         for r in res.reductions:
             print(f"  reduction ({r['kind']}): {r['from']}  ->  {r['to']}")
+        if args.exists:
+            print("  the methods decided the negation for all points:")
         for line in _summary(res):
             print(line)
     return EXIT.get(verdict, 3)

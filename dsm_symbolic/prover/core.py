@@ -217,5 +217,30 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
     )
 
 
+def prove_exists(statement, assumptions=(), **kw) -> ProofResult:
+    """Decide ``there is a point of D where statement holds`` (D given by ``assumptions``).
+
+    It is the negation of ``for all points of D: not statement``: that universal statement
+    REFUTED (a point re-checked exactly to satisfy the assumptions and make ``not statement``
+    false, so ``statement`` defined and true there) gives VERIFIED with the point as
+    ``witness``; VERIFIED gives REFUTED (no such point); UNDECIDED stays.  Keywords as
+    :func:`prove`.
+    """
+    res = prove(sp.Not(statement), assumptions, **kw)
+    flipped = {VERIFIED: REFUTED, REFUTED: VERIFIED}.get(res.verdict, UNDECIDED)
+    witness = res.counterexample
+    if flipped == VERIFIED:
+        reason = f"witness {', '.join(f'{k}={v}' for k, v in witness.items())} (re-checked exactly)"
+    elif flipped == REFUTED:
+        reason = "no point of the domain satisfies the statement: " + res.reason
+    else:
+        reason = res.reason
+    out = ProofResult(verdict=flipped, method=res.method, methods=res.methods, certificate=res.certificate,
+                      counterexample=None, steps=res.steps, reason=reason, seconds=res.seconds,
+                      problem=res.problem, variables=res.variables)
+    out.__dict__["witness"] = witness
+    return out
+
+
 def _fmt(point) -> str:
     return ", ".join(f"{k}={v}" for k, v in sorted(point.items(), key=lambda kv: kv[0].name))
