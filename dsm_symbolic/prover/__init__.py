@@ -1,6 +1,7 @@
-"""The prover: decide ``for all x in D: P(x)`` in one or two real variables.
+"""The prover: decide ``for all x in D: P(x)`` over the reals.
 
-Two independent methods that must agree:
+In one or two variables (after the reductions), by default, two independent methods that must
+agree:
 
 * ``exact`` -- reduction to polynomial sign conditions (denominators with their signs, ``|.|``
   split into cases, square roots eliminated with side conditions), decided by exact real-root
@@ -8,10 +9,14 @@ Two independent methods that must agree:
 * ``interval`` -- rigorous ``arb`` branch and bound over a compactified domain, with ends where
   both sides meet closed by an exact local argument.
 
+In any number of variables (the default beyond two), two decision procedures on the polynomial
+form (:mod:`.polyform`), which must agree as well: ``qepcad`` (QEPCAD B, :mod:`.qepcad`) and
+``z3`` (nlsat, :mod:`.z3nlsat`); :mod:`.qe` runs them as methods and computes regions.
+
 Public API::
 
     from dsm_symbolic.prover import prove, ProofResult, classify_region, RegionMap
-    res = prove(statement, assumptions=(), methods=("exact", "interval"), max_depth=None, timeout=None)
+    res = prove(statement, assumptions=(), methods=None, max_depth=None, timeout=None)
 
 The submodules are imported on first use, so ``import dsm_symbolic.prover`` stays light.
 """
