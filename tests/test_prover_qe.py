@@ -209,3 +209,24 @@ def test_an_existential_statement_with_no_point_is_refuted(capsys):
     out = capsys.readouterr().out
     assert code == 1
     assert out.startswith("REFUTED: x**2 + y**2 + z**2 < 1")
+
+
+@pytest.mark.parametrize("statement, assumptions, verdict", [
+    (sp.sqrt(x) + y**2 + z**2 > -1, (), "UNDECIDED"),  # undefined for x < 0
+    (sp.Max(x, y, z) >= (x + y + z) / 3, (), "VERIFIED"),
+    (sp.Max(x, y, z) > (x + y + z) / 3, (), "REFUTED"),  # equal where x = y = z
+    (sp.Min(x, y) + z <= sp.Max(x, z) + y, (), "VERIFIED"),
+    (sp.Abs(x - y) + sp.Abs(y - z) >= sp.Abs(x - z), (), "VERIFIED"),
+    (sp.Abs(x - y) + sp.Abs(y - z) > sp.Abs(x - z), (), "REFUTED"),
+    (1 / (x - y) + z**2 > -100, (), "REFUTED"),  # x - y = -1/128
+    (x / (x**2 + y**2 + z**2 + 1) <= sp.Rational(1, 2), (), "VERIFIED"),
+    (x / (x**2 + y**2 + z**2 + 1) < sp.Rational(1, 2), (), "REFUTED"),  # equal at x = 1
+    (sp.cbrt(x * y * z) <= (x + y + z) / 3, (x > 0, y > 0, z > 0), "VERIFIED"),
+    (sp.cbrt(x * y * z) < (x + y + z) / 3, (x > 0, y > 0, z > 0), "REFUTED"),
+])
+def test_abs_max_min_radicals_and_denominators_in_three_variables(statement, assumptions, verdict):
+    res = prove(statement, assumptions, methods=QE)
+    assert res.verdict == verdict, res.reason
+    if verdict == "REFUTED":
+        pt = {s: sp.Rational(v) for s, v in zip((x, y, z), (res.counterexample[n] for n in "xyz"))}
+        assert statement.xreplace(pt) == sp.false

@@ -169,19 +169,20 @@ def decide(pf, timeout=None):
     def done(verdict, **kw):
         return {"verdict": verdict, "sentences": sentences, "seconds": time.perf_counter() - t0, **kw}
 
-    status, out = ask(L.IMPLIES(hyp, pf.statement))
+    # false where defined (as Z3's first query), then undefined somewhere
+    status, out = ask(L.IMPLIES(L.AND(hyp, pf.defined), pf.statement))
     if status != "ok":
         return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
-    if out == "TRUE":
-        return done("VERIFIED")
-    if out != "FALSE":
+    if out not in ("TRUE", "FALSE"):
         return done("UNKNOWN", reason=f"qepcad answered {out[:200]!r} for a sentence")
-    if pf.defined != L.TRUE:
-        status, out = ask(L.IMPLIES(hyp, pf.defined))
-        if status != "ok":
-            return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
-        if out == "FALSE":
-            return done("UNDEFINED")
+    if out == "TRUE":
+        if pf.defined != L.TRUE:
+            status, out = ask(L.IMPLIES(hyp, pf.defined))
+            if status != "ok":
+                return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
+            if out != "TRUE":
+                return done("UNDEFINED" if out == "FALSE" else "UNKNOWN")
+        return done("VERIFIED")
     if not pf.enclosures:
         return done("REFUTED")
     # for every value of the constants in their enclosures: does a counterexample exist?
