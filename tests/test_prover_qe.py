@@ -230,3 +230,27 @@ def test_abs_max_min_radicals_and_denominators_in_three_variables(statement, ass
     if verdict == "REFUTED":
         pt = {s: sp.Rational(v) for s, v in zip((x, y, z), (res.counterexample[n] for n in "xyz"))}
         assert statement.xreplace(pt) == sp.false
+
+
+def test_dsm_proofs_can_run_every_prover_claim_through_all_four_methods(tmp_path, capsys):
+    from dsm_symbolic.prover import core
+
+    out = tmp_path / "proofs.json"
+    try:
+        code = main(["proofs", "--only", "dsm:routh-hurwitz", "--only", "thm1:g-bound", "--workers", "1",
+                     "--prover-methods", "exact,interval,qepcad,z3", "--out", str(out)])
+    finally:
+        core.set_default_methods(None)
+    capsys.readouterr()
+    assert code == 0
+    claims = {c["id"]: c for c in json.loads(out.read_text())["claims"]}
+    assert claims["dsm:routh-hurwitz"]["method"] == "prover: exact+interval+qepcad+z3"
+    assert claims["dsm:routh-hurwitz"]["verdict"] == "VERIFIED"
+    assert claims["thm1:g-bound"]["verdict"] == "REFUTED"
+
+
+def test_an_unknown_prover_method_for_dsm_proofs_is_named():
+    from dsm_symbolic.prover import core
+
+    with pytest.raises(ProverError, match="unknown method 'cad'"):
+        core.set_default_methods(["exact", "cad"])

@@ -13,6 +13,10 @@ def register(sub):
     p.add_argument("--only", action="append", default=None, metavar="ID", help="decide only these claim ids")
     p.add_argument("--no-timings", action="store_true", help="omit timings from the JSON")
     p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores)); the verdicts do not depend on it")
+    p.add_argument("--prover-methods", default=None, metavar="M,M",
+                   help="the prover's methods for every claim that does not name its own, e.g. "
+                        "'exact,interval,qepcad,z3' (default: exact,interval in <= 2 variables, "
+                        "qepcad,z3 beyond)")
     p.set_defaults(func=run)
     return p
 
@@ -26,6 +30,11 @@ def run(args):
 def run_with_context(ctx, args, *, source, ids=None):
     from .. import claims as C
     from proofs import load
+
+    if getattr(args, "prover_methods", None):
+        from ..prover import core
+
+        core.set_default_methods(args.prover_methods.split(","))
 
     registry = load()
     only = getattr(args, "only", None)

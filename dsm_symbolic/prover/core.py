@@ -104,9 +104,30 @@ def _summary(res: MethodResult) -> str:
     return f"{res.name}: {res.reason}" if res.reason else f"{res.name}: {res.verdict}"
 
 
+#: methods set by :func:`set_default_methods` (``dsm proofs --prover-methods``), else None
+_DEFAULT_OVERRIDE = None
+
+
+def set_default_methods(methods) -> None:
+    """Run ``methods`` wherever a caller names none (exact and interval are left out beyond two
+    variables, where they do not apply); ``None`` restores :func:`default_methods`."""
+    global _DEFAULT_OVERRIDE
+    if methods is not None:
+        methods = tuple(m.strip() for m in methods)
+        bad = [m for m in methods if m not in METHODS]
+        if bad or not methods:
+            raise ProverError(f"prover methods {','.join(methods)!r}: unknown method {bad[0] if bad else ''!r}; "
+                              f"choose from {', '.join(sorted(METHODS))}")
+    _DEFAULT_OVERRIDE = methods
+
+
 def default_methods(nvars: int) -> tuple:
     """The methods run when none are named: exact and interval in at most two variables (fast,
     and what the paper's claims use), QEPCAD B and Z3 nlsat beyond."""
+    if _DEFAULT_OVERRIDE is not None:
+        chosen = tuple(m for m in _DEFAULT_OVERRIDE if nvars <= MAX_VARIABLES or m not in TWO_VARIABLE_METHODS)
+        if chosen:
+            return chosen
     return TWO_VARIABLE_METHODS if nvars <= MAX_VARIABLES else QE_METHODS
 
 
