@@ -84,4 +84,10 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from dsm_symbolic.errors import ProverError
+
+    try:
+        sys.exit(main())
+    except ProverError as exc:  # a decision procedure is not installed: one line, no traceback
+        print(f"bench_prover_qe: {exc}")
+        sys.exit(2)

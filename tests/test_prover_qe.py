@@ -23,16 +23,20 @@ def _latex(statement, *assume):
     return parse_math(statement, source="statement"), [parse_math(h, source="--assume") for h in assume]
 
 
-def _falsified(statement, assumptions, point):
-    """An independent spot check at a reported counterexample: SymPy substitution at 60 digits."""
-    vals = {s: sp.Rational(point[s.name]) for s in statement.free_symbols | set().union(
-        *[h.free_symbols for h in assumptions]) if s.name in point}
-    for h in assumptions:
-        assert bool(h.subs(vals).n(60)) if not isinstance(h.subs(vals), sp.logic.boolalg.BooleanAtom) else h.subs(vals)
-    got = statement.subs(vals)
+def _truth(relation, vals):
+    """A relation at a rational point: exact where SymPy decides it, else at 60 digits."""
+    got = relation.subs(vals)
     if not isinstance(got, sp.logic.boolalg.BooleanAtom):
         got = type(got)(got.lhs.n(60), got.rhs.n(60))
-    return got == sp.false
+    return bool(got)
+
+
+def _falsified(statement, assumptions, point):
+    """An independent spot check at a reported counterexample: the assumptions hold there and
+    the statement does not (SymPy substitution, apart from the prover's re-check)."""
+    names = statement.free_symbols.union(*[h.free_symbols for h in assumptions])
+    vals = {s: sp.Rational(point[s.name]) for s in names if s.name in point}
+    return all(_truth(h, vals) for h in assumptions) and not _truth(statement, vals)
 
 
 def test_the_super_twisting_frequency_is_below_one_over_mu_for_all_positive_gains():
