@@ -170,7 +170,7 @@ def region(problem, parameters, timeout=None) -> dict:
             raise ProverError(f"--region parameter {p} is not a variable of the reduced statement "
                               f"(variables: {known or 'none'})")
         free.append(by_origin[p])
-    status, text, parsed, qin = qepcad.region(pf, free, timeout=timeout)
+    status, text, parsed, qin = qepcad.region(pf, free, timeout=DEFAULT_TIMEOUT if timeout is None else timeout)
     out = {"status": status, "parameters": [str(p) for p in parameters], "input": qin,
            "reductions": pf.steps, "system": system_text(pf)}
     if status != "ok":
