@@ -258,3 +258,11 @@ def test_an_unknown_prover_method_for_dsm_proofs_is_named():
 
     with pytest.raises(ProverError, match="unknown method 'cad'"):
         core.set_default_methods(["exact", "cad"])
+
+
+def test_a_sphere_with_rational_points_is_refuted_at_one_of_them():
+    # nlsat's first model is algebraic, (0, 0, -sqrt(3)); a short search finds a rational one
+    res = prove(sp.Ne(x**2 + y**2 + z**2, 3), methods=QE)
+    assert res.verdict == "REFUTED"
+    v = [sp.Rational(res.counterexample[n]) for n in "xyz"]
+    assert sum(t**2 for t in v) == 3

@@ -88,18 +88,75 @@ def _value(z3, v) -> Fraction:
     raise ProverError(f"internal: z3 model value {v} is not a number")
 
 
-def check(pf, formula, timeout=None):
+def _candidates(v: Fraction) -> list:
+    """Simple rationals to try for a variable whose model value is ``v`` (irrational, or the
+    first choice failed): nearby integers, a nearby simple fraction, small numbers."""
+    import math
+
+    from .numbers import simplest_between
+
+    out = [Fraction(round(v)), Fraction(math.floor(v)), Fraction(math.ceil(v)),
+           simplest_between(v - Fraction(1, 8), v + Fraction(1, 8)), Fraction(0), Fraction(1), Fraction(-1)]
+    return list(dict.fromkeys(out))[:6]
+
+
+#: solver calls allowed in the search for a model with rational values of the variables
+RATIONAL_BUDGET = 40
+
+
+def _rational_model(z3, solver, enc, pf, m, deadline):
+    """A model whose original variables are all rational, searched depth first: each variable
+    fixed to its model value when that is rational, else to simple rationals near it (an
+    irrational value on a thin set: (0, 0, -sqrt(3)) on x^2 + y^2 + z^2 = 3 gives (1, 1, 1)).
+    Returns the model, or None within :data:`RATIONAL_BUDGET` solver calls."""
+    names = [n for n in pf.names if pf.kinds[n] == "variable"]
+    calls = [0]
+
+    def value(model, n):
+        return model.eval(enc.vars[pf.names.index(n)], model_completion=True)
+
+    def dfs(k, model):
+        if k == len(names):
+            return model
+        n = names[k]
+        v = value(model, n)
+        tries = [_value(z3, v)] if z3.is_rational_value(v) else []
+        tries += [c for c in _candidates(_value(z3, v)) if c not in tries]
+        for q in tries:
+            if calls[0] >= RATIONAL_BUDGET or time.perf_counter() > deadline:
+                return None
+            calls[0] += 1
+            solver.push()
+            solver.add(enc.vars[pf.names.index(n)] == z3.RealVal(f"{q.numerator}/{q.denominator}"))
+            if solver.check() == z3.sat:
+                got = dfs(k + 1, solver.model())
+                if got is not None:
+                    return got
+            solver.pop()
+        return None
+
+    return dfs(0, m)
+
+
+def check(pf, formula, timeout=None, rational=False):
     """``("sat", model)``, ``("unsat", None)`` or ``("unknown", reason)`` for ``formula`` (a
-    polyform formula) together with the graphs and enclosures of ``pf``."""
+    polyform formula) together with the graphs and enclosures of ``pf``; with ``rational``, a
+    model with irrational values of the variables is replaced by a rational one where a short
+    search finds it."""
     z3 = load_z3()
     enc = Z3Encoder(pf, z3)
     solver = z3.Then("simplify", "qfnra-nlsat").solver()
+    t0 = time.perf_counter()
     if timeout is not None:
         solver.set("timeout", max(1, int(1000 * timeout)))
     solver.add(enc.formula(L.AND(pf.graphs, pf.enclosure_formula(), formula)))
     r = solver.check()
     if r == z3.sat:
         m = solver.model()
+        if rational and any(not z3.is_rational_value(m.eval(v, model_completion=True))
+                            for n, v in zip(pf.names, enc.vars) if pf.kinds[n] == "variable"):
+            deadline = t0 + (timeout if timeout is not None else 60.0)
+            m = _rational_model(z3, solver, enc, pf, m, deadline) or m
         model = {}
         exact = True
         for name, v in zip(pf.names, enc.vars):
@@ -131,7 +188,7 @@ def decide(pf, timeout=None):
     def left():
         return None if timeout is None else max(0.001, timeout - (time.perf_counter() - t0))
 
-    r, m = check(pf, L.AND(pf.domain, pf.defined, L.NOT(pf.statement)), left())
+    r, m = check(pf, L.AND(pf.domain, pf.defined, L.NOT(pf.statement)), left(), rational=True)
     queries.append({"query": "domain /\\ defined /\\ ~statement", "answer": r})
     if r == "sat":
         return {"verdict": "REFUTED", "model": m, "queries": queries, "seconds": time.perf_counter() - t0}
