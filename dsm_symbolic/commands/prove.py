@@ -153,6 +153,11 @@ def run(args) -> int:
             print(f"  reason: {res.reason}")
         for r in res.reductions:
             print(f"  reduction ({r['kind']}): {r['from']}  ->  {r['to']}")
+        qe = next((m["certificate"] for n, m in res.methods.items() if n in ("z3", "qepcad")
+                   and m.get("certificate", {}).get("reductions")), None)
+        for r in (qe or {}).get("reductions", []):
+            side = f"  [{'; '.join(r['side_conditions'])}]" if r["side_conditions"] else ""
+            print(f"  polynomial form ({r['kind']}): {r['from']}  ->  {r['to']}{side}")
         if args.exists:
             print("  the methods decided the negation for all points:")
         for line in _summary(res):
