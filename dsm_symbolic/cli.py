@@ -32,6 +32,7 @@ COMMANDS = {
     "coq": "dsm_symbolic.commands.coq",
     "analyze": "dsm_symbolic.commands.analyze",
     "mutants": "dsm_symbolic.commands.mutants",
+    "explain": "dsm_symbolic.commands.explain",
 }
 
 

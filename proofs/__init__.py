@@ -10,6 +10,9 @@ REGISTRY = Registry()
 
 SECTIONS = ("proofs.section2", "proofs.section3", "proofs.section4", "proofs.section5")
 
+#: modules declaring the numeric cells `dsm explain` searches (each has setup())
+EXPLAIN = ("proofs.explain_table1",)
+
 
 def load():
     """Import every section module (registering its claims) and return the registry."""

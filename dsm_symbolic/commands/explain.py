@@ -1,0 +1,86 @@
+"""``dsm explain CLAIM_ID``: which small change of the stated setup reproduces a printed number.
+
+The cells, their stated setups and the hypothesis space come from the client package's
+``proofs.EXPLAIN`` modules (each exposes ``setup() -> (cells, scenarios, space)``); the search
+is :func:`dsm_symbolic.numeric.explain.explain`.
+"""
+
+from __future__ import annotations
+
+import sys
+
+
+def register(sub):
+    p = sub.add_parser("explain", help="search the setups that reproduce a printed simulated value",
+                       description="Ranks the hypotheses (parameter readings, integrators and steps, "
+                                   "amplitude measures, windows, signals, model variants) whose value "
+                                   "rounds to the printed digits, fewest changes first.")
+    p.add_argument("claim_ids", nargs="*", metavar="CLAIM_ID", help="a numeric table cell, e.g. a Sim cell")
+    p.add_argument("--all", action="store_true", help="every numeric cell the client declares")
+    p.add_argument("--limit", type=int, default=10, help="hypotheses listed per cell (default 10)")
+    p.add_argument("--out", default=None, metavar="FILE", help="also write the JSON here (the report reads it)")
+    p.set_defaults(func=run)
+    return p
+
+
+def client_setups():
+    """``[(cells, scenarios, space)]`` of every module listed in ``proofs.EXPLAIN``."""
+    import importlib
+
+    try:
+        import proofs
+    except ImportError:
+        return []
+    return [importlib.import_module(name).setup() for name in getattr(proofs, "EXPLAIN", ())]
+
+
+def run(args) -> int:
+    import json
+    from pathlib import Path
+
+    from ..errors import DsmError
+    from ..numeric._json import dumps
+    from ..numeric.explain import explain
+
+    if args.limit < 1:
+        raise DsmError(f"--limit={args.limit!r} must be at least 1")
+    setups = client_setups()
+    known = {c.claim_id: k for k, (cells, _, _) in enumerate(setups) for c in cells}
+    ids = sorted(known) if args.all else list(args.claim_ids)
+    if not ids:
+        raise DsmError("give a CLAIM_ID or --all")
+    for cid in ids:
+        if cid not in known:
+            raise DsmError(f"claim {cid!r} is not a numeric cell any client declares (known: {len(known)} cells)")
+    results = {}
+    for k, (cells, scenarios, space) in enumerate(setups):
+        mine = [c for c in ids if known[c] == k]
+        if mine:
+            results.update(explain(cells, scenarios, space, claim_ids=mine, limit=args.limit))
+    doc = {"command": "explain", "explain": results}
+    if args.out:
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.out).write_text(dumps(doc) + "\n")
+    if args.quiet:
+        return 0
+    if args.json:
+        sys.stdout.write(dumps(doc) + "\n")
+        return 0
+    sys.stdout.write(render_text(results) + "\n")
+    return 0
+
+
+def render_text(results):
+    lines = []
+    for cid, r in results.items():
+        st = r["stated"]["value"]
+        lines.append(f"{cid}: printed {r['printed']} ({r['signal']}, {r['measure']}); stated setup gives "
+                     + ("n/a" if st is None else f"{st:.6g}") + f"; {r['verdict']}")
+        for i, h in enumerate(r["hypotheses"], 1):
+            also = [c for c in h["reproduces"] if c != cid]
+            lines.append(f"  {i:>2}. {h['value']:.6g}  " + "; ".join(h["changes"] or ["(no change)"])
+                         + (f"  [also: {', '.join(also)}]" if also else ""))
+        if r["reproducing"] > len(r["hypotheses"]):
+            lines.append(f"      ... {r['reproducing'] - len(r['hypotheses'])} more ({r['searched']} evaluated)")
+        lines.append("")
+    return "\n".join(lines).rstrip()
