@@ -204,7 +204,8 @@ def _solvers(space):
 
 def _runs(scenario, space):
     """Every run (variant, parameter setting, solver) with at most ``max_run_changes`` changes."""
-    variants = loop_variants(scenario.loop) if space.variants else {STATED: None}
+    loop = scenario.loop
+    variants = loop_variants(loop) if space.variants else {STATED: (loop.A, loop.B, loop.C, loop.C_x)}
     variants.update(scenario.variants)
     out = []
     for vname in variants:
@@ -464,6 +465,8 @@ def _explain_cell(cell, cells, evaluated, space, limit):
             continue
         for s in sig_idx:
             name, _, al = sigs[s]
+            if cell.signal in al:
+                name = cell.signal  # an equal row (sigma = x on a static manifold) keeps the cell's name
             for q, meas in enumerate(MEASURES):
                 if meas not in space.measures:
                     continue
