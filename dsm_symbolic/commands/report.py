@@ -21,6 +21,9 @@ def register(sub):
                    help="Table I as computed by `dsm table --json` (default: results/table.json if it exists, "
                         "else the numeric layer's compute_table() when available)")
     p.add_argument("--no-table", action="store_true", help="Table I from the claims only (no numeric table)")
+    p.add_argument("--explain", default="results/explain.json", metavar="FILE",
+                   help="hypotheses for the refuted numeric cells, from `dsm explain --all --out FILE` "
+                        "(default %(default)s, used if it exists)")
     p.set_defaults(func=run)
     return p
 
@@ -59,8 +62,14 @@ def run(args):
             table = None
             if not (args.quiet or args.json):
                 sys.stderr.write(f"dsm report: numeric Table I not available ({type(exc).__name__}: {exc})\n")
+    explain = None
+    if args.explain and Path(args.explain).exists():
+        try:
+            explain = json.loads(Path(args.explain).read_text()).get("explain")
+        except (json.JSONDecodeError, AttributeError) as exc:
+            raise DsmError(f"{args.explain}: not the JSON of dsm explain ({exc})") from None
     html_path, md_path = report.write(loaded.entries, out, out_md=args.md, source=loaded.source,
-                                      figures=figures, table=table)
+                                      figures=figures, table=table, explain=explain)
     doc = {"html": str(html_path), "md": str(md_path), "source": loaded.source, "claims": len(loaded.entries),
            "figures": [f["id"] for f in figures], "table": table is not None}
     if args.json:

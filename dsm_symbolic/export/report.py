@@ -259,6 +259,32 @@ def _table_one_html(entries, computed=None):
     return "\n".join(out)
 
 
+def _explain_html(entries, explain, top=5):
+    """For each refuted claim with ``dsm explain`` data: its ranked hypotheses (the first
+    ``top``), or that none in the searched space reproduces the printed digits."""
+    refuted = [e.id for e in entries if e.verdict == "REFUTED" and e.id in explain]
+    if not refuted:
+        return ""
+    out = ["<h3 id='explain'>Which setups reproduce the refuted printed values</h3>",
+           "<p class='meta'>From <code>dsm explain</code>: hypotheses (changes of the stated setup) whose value "
+           "rounds to the printed digits, fewest changes first; “also” lists the other printed cells the same "
+           "changes reproduce.</p>"]
+    for cid in refuted:
+        r = explain[cid]
+        st = r.get("stated", {}).get("value")
+        out.append(f"<h4 id='explain-{_e(cid)}'>{_e(cid)}: printed {_e(r.get('printed'))}"
+                   f"{'' if st is None else f', stated setup {st:.6g}'}</h4><p>{_e(r.get('verdict'))}</p>")
+        hyps = r.get("hypotheses", [])[:top]
+        if hyps:
+            rows = "".join(
+                f"<tr><td>{i}</td><td class='num'>{h['value']:.6g}</td><td>{_e('; '.join(h['changes']))}</td>"
+                f"<td>{_e(', '.join(c for c in h['reproduces'] if c != cid))}</td></tr>"
+                for i, h in enumerate(hyps, 1))
+            out.append("<table class='explain'><thead><tr><th>#</th><th>value</th><th>changes</th><th>also</th>"
+                       f"</tr></thead><tbody>{rows}</tbody></table>")
+    return "\n".join(out)
+
+
 def _table_rows(computed):
     if isinstance(computed, dict):
         for key in ("rows", "table", "scenarios"):
@@ -486,7 +512,7 @@ def _errata_html(entries):
     return "\n".join(out)
 
 
-def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbolic report"):
+def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbolic report", explain=None):
     """The report page as one string."""
     t = totals_of(entries)
     by_id = {e.id: e for e in entries}
@@ -504,6 +530,7 @@ def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbol
         "<h2 id='claims'>Claims</h2>",
         *(_claim_html(e, by_id) for e in entries),
         _table_one_html(entries, table),
+        _explain_html(entries, explain) if explain else "",
         _figures_html(list(figures)),
         "<footer><p id='dsm-selfcheck' class='meta' data-status=''>Self-check did not run.</p></footer>",
     ]
@@ -613,7 +640,7 @@ def render_markdown(entries, *, source="", figures=(), table=None, base=None, ti
     return "\n".join(lines) + "\n"
 
 
-def write(entries, out_html, *, out_md=None, source="", figures=(), table=None):
+def write(entries, out_html, *, out_md=None, source="", figures=(), table=None, explain=None):
     """Write the HTML page and its Markdown twin; returns both paths."""
     out_html = Path(out_html)
     out_html.parent.mkdir(parents=True, exist_ok=True)
@@ -627,7 +654,7 @@ def write(entries, out_html, *, out_md=None, source="", figures=(), table=None):
                 except ValueError:
                     g[key + "_rel"] = str(Path(g[key]).resolve())
         figs.append(g)
-    out_html.write_text(render_html(entries, source=source, figures=figs, table=table))
+    out_html.write_text(render_html(entries, source=source, figures=figs, table=table, explain=explain))
     out_md = Path(out_md) if out_md else out_html.with_suffix(".md")
     out_md.write_text(render_markdown(entries, source=source, figures=figs, table=table))
     return out_html, out_md
