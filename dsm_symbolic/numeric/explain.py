@@ -415,18 +415,21 @@ def explain(cells, scenarios, space, claim_ids=None, limit=25):
     for cid in want:
         if cid not in by_id:
             raise DsmError(f"claim {cid!r} is not a numeric cell of the table")
-    need = {by_id[c].scenario for c in want} | {c.scenario for c in cells}
+    evaluated = evaluate_all(cells, scenarios, space)
+    return {cid: _explain_cell(by_id[cid], cells, evaluated, space, limit) for cid in want}
+
+
+def evaluate_all(cells, scenarios, space):
+    """:func:`evaluate` for the scenario of every cell: ``{name: (runs by key, signals,
+    window labels, parameter names, variant names)}``."""
     evaluated = {}
-    for name in sorted(need):
+    for name in sorted({c.scenario for c in cells}):
         if name not in scenarios:
             raise DsmError(f"cell scenario {name!r} is not declared")
         runs, sigs, labels = evaluate(scenarios[name], space)
         evaluated[name] = ({_run_key(r): r for r in runs}, sigs, labels, set(scenarios[name].parameters),
                            {r["variant"] for r in runs})
-    out = {}
-    for cid in want:
-        out[cid] = _explain_cell(by_id[cid], cells, evaluated, space, limit)
-    return out
+    return evaluated
 
 
 def _lookup(evaluated, cell, run_key, sig_name, changed_signal, q, j):
