@@ -10,7 +10,7 @@ DSM    := $(PY) -m dsm_symbolic.cli
 # it off: without it every run recompiles the project's ~60 modules from source (0.1-0.2 s).
 unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: proofs test bench latex figures report coq mutants region table clean
+.PHONY: proofs test bench latex figures report coq mutants region table explain clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -38,6 +38,9 @@ figures: $(STAMP)       ## the paper's figures; build/figures/
 
 report: $(STAMP)        ## static HTML report; build/report.html
 	$(DSM) report --out build/report.html
+
+explain: $(STAMP)       ## setups that reproduce the refuted printed numbers; results/explain.json
+	$(DSM) explain --all --out results/explain.json
 
 coq: $(STAMP)           ## kernel-checked lemmas; build/coq/
 	$(DSM) coq --out build/coq
