@@ -68,6 +68,9 @@ def run(args):
             explain = json.loads(Path(args.explain).read_text()).get("explain")
         except (json.JSONDecodeError, AttributeError) as exc:
             raise DsmError(f"{args.explain}: not the JSON of dsm explain ({exc})") from None
+        if not (isinstance(explain, dict) and all(isinstance(v, dict) and isinstance(v.get("hypotheses"), list)
+                                                  for v in explain.values())):
+            raise DsmError(f"{args.explain}: not the JSON of dsm explain (no 'explain' map of cells)")
     html_path, md_path = report.write(loaded.entries, out, out_md=args.md, source=loaded.source,
                                       figures=figures, table=table, explain=explain)
     doc = {"html": str(html_path), "md": str(md_path), "source": loaded.source, "claims": len(loaded.entries),
