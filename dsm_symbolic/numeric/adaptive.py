@@ -67,8 +67,8 @@ def _rhs(A, B, C, w, u, stage, out):
 
 @njit(cache=True)
 def _dp_step(A, B, C, w, u, stage, h, K, wn, tmp, TA, TB, TE):
-    """One Dormand-Prince step of length ``h``: ``wn`` the 5th-order result, returns the
-    error vector's scaled RMS norm is left to the caller (``K[6]`` holds ``f(wn)``)."""
+    """One Dormand-Prince step of length ``h``: ``wn`` the 5th-order result, ``K`` the seven
+    stages (``K[6] = f(wn)``, used by the error estimate)."""
     n = w.shape[0]
     _rhs(A, B, C, w, u, stage, K[0])
     for s in range(1, 6):

@@ -237,18 +237,15 @@ def _exact_values(A, B, C, Cx, rows, w0, marks, mark_periods, orbit):
         try:
             r = simulate(A, B, C, Cx, w0=w0, t_end=t_run, fundamentals=False)
             st, sw, su = r.switch_times, r.switch_states, r.switch_inputs
+            rises = np.nonzero(su > 0)[0]  # periods start where the relay output rises to +1
             for j in finite:
-                # periods start at a rise of the relay output to +1
-                rises = [i for i in range(len(st)) if su[i] > 0 and st[i] <= marks[j]]
-                ok = [i for i in rises if any(st[i2] <= marks[j] for i2 in range(i + 1, len(st)) if su[i2] > 0)]
-                if ok:
-                    want = mark_periods[j]
-                    starts = ok[-want:]
-                    segs = []
-                    for i in starts:
-                        nxt = next(i2 for i2 in range(i + 1, len(st)) if su[i2] > 0)
-                        segs += [(sw[q], su[q], st[q + 1] - st[q]) for q in range(i, nxt)]
-                    segs_by_mark[j] = (segs, len(starts))
+                if marks[j] > r.t_stop:  # the run stopped early (a sliding mode): no window there
+                    continue
+                before = rises[st[rises] <= marks[j]]
+                if len(before) >= 2:  # complete periods: from one rise to the next, both before the mark
+                    pairs = list(zip(before[:-1], before[1:]))[-mark_periods[j]:]
+                    segs = [(sw[q], su[q], st[q + 1] - st[q]) for a, b in pairs for q in range(a, b)]
+                    segs_by_mark[j] = (segs, len(pairs))
         except NumericError:
             pass
     if orbit is not None:
