@@ -58,12 +58,15 @@ def _load():
 
 
 def main():
+    from fractions import Fraction
+
     from dsm_symbolic.numeric.fixedstep import held_step_matrices, run_held
     from dsm_symbolic.numeric.orbit import limit_cycle
-    from dsm_symbolic.numeric.paper import paper_loop
     from dsm_symbolic.numeric.simulation import simulate
+    from proofs.explain_table1 import scenarios
 
-    A, B, C, Cx = (np.asarray(M, dtype=float) for M in paper_loop("dynamic", tau=0.01))
+    sc = scenarios()["dsm-0.01"]
+    A, B, C, Cx = sc.loop.numeric(**{k: float(Fraction(v)) for k, v in sc.parameters.items()})
     B, C, Cx = B.reshape(-1), C.reshape(-1), Cx.reshape(-1)
     lc = limit_cycle(A, B, C, Cx)
     w0 = lc.initial_state  # on the exact orbit: every window of a run sees the same steady oscillation

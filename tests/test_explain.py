@@ -165,3 +165,17 @@ def test_a_cell_that_is_not_declared_is_an_error():
     with pytest.raises(DsmError, match="not a numeric cell"):
         explain([Cell("c", "a", "x", "0.1")], {"a": _scenario(loop, T="0.02", K="1")}, Space(**SMALL),
                 claim_ids=["nope"])
+
+
+def test_a_value_from_a_declared_actuator_variant_is_traced_back_to_that_variant():
+    loop = _third_order_static()
+    other = compose(integrator_plant(), actuator_from_tf(sp.Integer(1), (T * s + 1) ** 2 * (2 * T * s + 1), s=s),
+                    StaticManifold(), ReachingLaw(K))
+    assert other.states == loop.states  # a variant keeps the state vector
+    v, _ = _exact_peak(other, np.array([1.0, 0, 0, 0]), T=0.02, K=1.0)
+    printed = _printed(v)
+    sc = Scenario("a", loop, {"T": "0.02", "K": "1"}, {"x": 0.1},
+                  variants={"actuator 1/((T s + 1)^2 (2 T s + 1))": (other.A, other.B, other.C, other.C_x)})
+    res = explain([Cell("c", "a", "x", printed)], {"a": sc}, Space(**SMALL))["c"]
+    assert res["hypotheses"][0]["changes"] == ["model: actuator 1/((T s + 1)^2 (2 T s + 1))"]
+    assert res["hypotheses"][0]["model"] == "actuator 1/((T s + 1)^2 (2 T s + 1))"

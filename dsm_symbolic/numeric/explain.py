@@ -59,7 +59,9 @@ class Scenario:
     parameters: dict
     initial_state: dict
     output: str = "x"
-    variants: dict = field(default_factory=dict)  # extra name -> (A, B, C, C_x) symbolic
+    #: further model variants the loop description allows: name -> symbolic (A, B, C, C_x) on
+    #: the same state vector (e.g. the actuator realised differently)
+    variants: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -206,6 +208,10 @@ def _runs(scenario, space):
     """Every run (variant, parameter setting, solver) with at most ``max_run_changes`` changes."""
     loop = scenario.loop
     variants = loop_variants(loop) if space.variants else {STATED: (loop.A, loop.B, loop.C, loop.C_x)}
+    for name, mats in scenario.variants.items():
+        if len(mats) != 4 or mats[0].shape != loop.A.shape:
+            raise DsmError(f"variant {name!r} of {scenario.name!r} must be (A, B, C, C_x) on the loop's "
+                           f"{len(loop.states)} states")
     variants.update(scenario.variants)
     out = []
     for vname in variants:
