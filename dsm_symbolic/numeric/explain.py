@@ -12,8 +12,9 @@ this module searches a declared space of hypotheses, each a few changes of the s
   Dormand-Prince with and without located switches (:mod:`.adaptive`);
 * measure: ``max |.|`` (peak), half the peak-to-peak value, ``RMS sqrt 2``, first harmonic;
 * window: steady state (the last ``steady_periods`` periods once the slowest Floquet
-  multiplier of the exact orbit has decayed by ``1e-5``), or the last ``window_periods``
-  periods before each time of ``windows`` during the decay from the stated initial state;
+  multiplier of the exact orbit has decayed by ``1e-5``; for the exact solver the symmetric
+  orbit itself, when it is stable), or the last ``window_periods`` periods before each time of
+  ``windows`` during the decay from the stated initial state;
 * signal: every state and output of the loop, not only the one the cell names;
 * model variant: the equivalent control dropped or with its sign flipped
   (:func:`loop_variants`), plus variants the client declares.
@@ -328,7 +329,9 @@ def evaluate(scenario, space):
         if run["solver"] is None:
             ex_marks = [None] + [windows[i] for i in run["marks"][:-1]]
             ex_p = [1] + periods[:-1]
-            vals = _exact_values(nc["A"], nc["B"], nc["C"], nc["Cx"], nc["R"], w0, ex_marks, ex_p, nc["orbit"])
+            # the symmetric orbit is the steady state only when it attracts
+            orbit = nc["orbit"] if nc["orbit"] is not None and nc["orbit"].stable else None
+            vals = _exact_values(nc["A"], nc["B"], nc["C"], nc["Cx"], nc["R"], w0, ex_marks, ex_p, orbit)
             run["values"] = _place(vals, [0] + run["marks"][:-1], len(windows))
         elif run["solver"][0] == "held":
             _, meth, dt = run["solver"]
