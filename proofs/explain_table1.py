@@ -54,7 +54,14 @@ def cells():
 
 
 def space():
-    """The hypotheses searched for Table I."""
+    """The hypotheses searched for Table I.
+
+    Only ``g`` is a rounded decimal (a product printed to one decimal); ``tau``, ``K``, ``f``,
+    ``h``, ``l`` are stated exactly.  No actuator variant is declared: eq. (3) fixes the
+    actuator's matrices and its output ``u = xi_1``, and every integrator searched is
+    invariant under a change of state coordinates, so another realisation of the same
+    ``1/(tau s + 1)^2`` gives the same numbers.
+    """
     return Space(readings=READINGS, rounded=("g",))
 
 
