@@ -58,9 +58,10 @@ def space():
 
     Only ``g`` is a rounded decimal (a product printed to one decimal); ``tau``, ``K``, ``f``,
     ``h``, ``l`` are stated exactly.  No actuator variant is declared: eq. (3) fixes the
-    actuator's matrices and its output ``u = xi_1``, and every integrator searched is
-    invariant under a change of state coordinates, so another realisation of the same
-    ``1/(tau s + 1)^2`` gives the same numbers.
+    actuator's matrices and its output ``u = xi_1``; the exact and the fixed-step integrators
+    are invariant under a change of state coordinates (``T (I + dt A) T^-1`` is the Euler step
+    of ``T A T^-1``), so another realisation of the same ``1/(tau s + 1)^2`` changes only the
+    adaptive runs, through their componentwise error norm.
     """
     return Space(readings=READINGS, rounded=("g",))
 
