@@ -33,6 +33,7 @@ COMMANDS = {
     "analyze": "dsm_symbolic.commands.analyze",
     "mutants": "dsm_symbolic.commands.mutants",
     "lint": "dsm_symbolic.commands.lint",
+    "explain": "dsm_symbolic.commands.explain",
 }
 
 

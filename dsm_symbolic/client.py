@@ -43,6 +43,9 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     (:mod:`dsm_symbolic.export.figures`), the data and captions the paper's.
 ``coq_items()``
     For ``dsm coq``: the list of :class:`~dsm_symbolic.coq.CoqItem` statements.
+``explain()``
+    For ``dsm explain``/``dsm report``: a list of ``(cells, scenarios, space)`` setups
+    (:mod:`dsm_symbolic.numeric.explain`), the printed numeric cells the forensics search covers.
 ``latex_names``
     A dict symbol or function name -> LaTeX, the paper's way of printing its own names
     (:func:`dsm_symbolic.notation.symbol_latex`).
@@ -81,6 +84,7 @@ class Client:
     region: Callable | None = None
     figures: Callable | None = None
     coq_items: Callable | None = None
+    explain: Callable | None = None
     latex_names: dict | None = None
 
     def need(self, piece: str):

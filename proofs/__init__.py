@@ -19,6 +19,9 @@ REGISTRY = Registry()
 
 SECTIONS = ("proofs.section2", "proofs.section3", "proofs.section4", "proofs.section5")
 
+#: modules declaring the numeric cells `dsm explain` searches (each has setup())
+EXPLAIN = ("proofs.explain_table1",)
+
 
 def load():
     """Import every section module (registering its claims) and return the registry."""
@@ -80,6 +83,12 @@ def _coq_items():
     return paper_items()
 
 
+def _explain():
+    import importlib
+
+    return [importlib.import_module(name).setup() for name in EXPLAIN]
+
+
 def _loops():
     from . import numeric
 
@@ -102,4 +111,4 @@ def client():
     return Client(name="proofs", registry=load, context=_context, source="paper/", loops=_Lazy(),
                   table=_table, table_data=_table_data, table_layout=_table_layout, table_html=_table_html,
                   region=_region, figures=_figures,
-                  coq_items=_coq_items, latex_names=LATEX_NAMES)
+                  coq_items=_coq_items, explain=_explain, latex_names=LATEX_NAMES)

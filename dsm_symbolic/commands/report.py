@@ -21,6 +21,9 @@ def register(sub):
                    help="the table as computed by `dsm table --json` (default: results/table.json if it exists, "
                         "else the client's table when available)")
     p.add_argument("--no-table", action="store_true", help="the table from the claims only (no numeric table)")
+    p.add_argument("--explain", default="results/explain.json", metavar="FILE",
+                   help="hypotheses for the refuted numeric cells, from `dsm explain --all --out FILE` "
+                        "(default %(default)s, used if it exists)")
     p.set_defaults(func=run)
     return p
 
@@ -61,9 +64,19 @@ def run(args):
             table = None
             if not (args.quiet or args.json):
                 sys.stderr.write(f"dsm report: numeric table not available ({type(exc).__name__}: {exc})\n")
+    explain = None
+    if args.explain and Path(args.explain).exists():
+        try:
+            explain = json.loads(Path(args.explain).read_text()).get("explain")
+        except (json.JSONDecodeError, AttributeError) as exc:
+            raise DsmError(f"{args.explain}: not the JSON of dsm explain ({exc})") from None
+        if not (isinstance(explain, dict) and all(isinstance(v, dict) and isinstance(v.get("hypotheses"), list)
+                                                  for v in explain.values())):
+            raise DsmError(f"{args.explain}: not the JSON of dsm explain (no 'explain' map of cells)")
     layout = client.table_layout() if client.table_layout else None
     html_path, md_path = report.write(loaded.entries, out, out_md=args.md, source=loaded.source,
-                                      figures=figures, table=table, layout=layout, table_html=client.table_html)
+                                      figures=figures, table=table, layout=layout, table_html=client.table_html,
+                                      explain=explain)
     doc = {"html": str(html_path), "md": str(md_path), "source": loaded.source, "claims": len(loaded.entries),
            "figures": [f["id"] for f in figures], "table": table is not None}
     if args.json:

@@ -569,7 +569,7 @@ def simulate(A, B, C, C_x=None, w0=None, t_end=None, method="event", dt=None, *,
         The loop; ``C_x`` the plant-output row (default ``C``).
     w0 : array_like
         Initial state (the paper: ``z0 = x0``, actuator at rest; see
-        :func:`dsm_symbolic.numeric.paper.paper_initial_state`).
+        a client's initial state, e.g. :func:`proofs.numeric.paper_initial_state`).
     t_end : float
         Final time (> 0).
     method : {"event", "euler", "rk4"}
