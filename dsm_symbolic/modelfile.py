@@ -36,24 +36,32 @@ Reference (keys marked * are required)::
       actuator      same forms (omitted: no actuator)
       manifold*     {kind = "static", c = [...]}  or  {kind = "dynamic", f, g, h, l}
       K*            reaching-law gain (expression)
-    [loop]          transfer_function = "..."  or  A, B, C (and optionally C_x, the output x)
-    [nonlinearity]  kind = "relay" | "relay_hysteresis" | "saturation",
-                    amplitude (M, default 1), hysteresis (b), limit (d)
+    [loop]          transfer_function = "..."  or  A, B, C (and optionally C_x, the output x);
+                    delay (theta >= 0: the input delay e^{-theta s})
+    [nonlinearity]  kind = "relay" | "relay_hysteresis" | "saturation" | "dead_zone_relay" |
+                    "power_relay" | "super_twisting" | "twisting",
+                    amplitude (M, default 1; not for super_twisting and twisting),
+                    hysteresis (b), limit (d), dead_zone (delta), exponent (rho, 0 < rho < 1),
+                    k1, k2 (super_twisting), c1 > c2 (twisting)
 
-The nonlinearities (all odd):
+The nonlinearities (:mod:`dsm_symbolic.nonlinear`, one module per family, each with its
+definition and its describing function derived from the Fourier integral):
 
 * ``relay``: ``n(e) = M sign(e)``;
 * ``relay_hysteresis``: ``n`` switches to ``+M`` when ``e`` rises through ``+b`` and to ``-M``
   when it falls through ``-b``;
-* ``saturation``: ``n(e) = M e/d`` for ``|e| <= d``, ``M sign(e)`` beyond.
+* ``saturation``: ``n(e) = M e/d`` for ``|e| <= d``, ``M sign(e)`` beyond;
+* ``dead_zone_relay``: ``M sign(e)`` for ``|e| > delta``, ``0`` inside;
+* ``power_relay``: ``M |e|^rho sign(e)``;
+* ``super_twisting``: ``n = k1 |e|^{1/2} sign(e) + v``, ``v' = k2 sign(e)`` (so ``u = -n`` is
+  the super-twisting algorithm);
+* ``twisting``: ``n = c1 sign(e) + c2 sign(e')``; needs a linear part of relative degree >= 2.
 
-:func:`analyze` reports the transfer function, the Routh-Hurwitz conditions (of the sliding
-dynamics for ``[smc]``, and of the linear part with its integrators set aside), the
-harmonic-balance solutions with each nonlinearity's describing function
-(:mod:`dsm_symbolic.hb`) and the exact symmetric periodic orbit: the ideal relay's from
-:func:`dsm_symbolic.numeric.orbit.limit_cycle` (the numbers of ``dsm cycle``), the relay with
-hysteresis from :func:`hysteresis_cycle` (switching at ``+-b``) and the saturation from
-:func:`saturation_cycle` (piecewise-linear shooting), all with matrix exponentials.
+This module reads and validates only.  :func:`analyze` and :func:`render` (re-exported from
+:mod:`dsm_symbolic.nonlinear.analysis`) report the transfer function, the Routh-Hurwitz
+conditions (:mod:`dsm_symbolic.stability`), the harmonic-balance solutions
+(:mod:`dsm_symbolic.nonlinear.balance`) and the periodic orbit (:mod:`dsm_symbolic.numeric`:
+``orbit``, ``pwl``, ``switching``, ``shooting``).
 """
 
 from __future__ import annotations
@@ -70,6 +78,7 @@ import sympy as sp
 
 from . import symbols as S
 from .errors import DsmError, ModelError, ParseError
+from .nonlinear.base import Nonlinearity
 
 #: limits that keep every model small enough to analyse exactly (and every hostile file cheap)
 MAX_FILE_BYTES = 256 * 1024
@@ -96,14 +105,20 @@ TOP_KEYS = {"model", "symbols", "values", "smc", "loop", "nonlinearity"}
 MODEL_KEYS = {"name", "description"}
 SMC_KEYS = {"plant", "actuator", "manifold", "K"}
 BLOCK_KEYS = {"A", "B", "C", "transfer_function"}
-LOOP_KEYS = {"A", "B", "C", "C_x", "transfer_function"}
+LOOP_KEYS = {"A", "B", "C", "C_x", "transfer_function", "delay"}
 STATIC_KEYS = {"kind", "c"}
 DYNAMIC_KEYS = {"kind", "f", "g", "h", "l"}
 NONLIN_KINDS = {
     "relay": {"kind", "amplitude"},
     "relay_hysteresis": {"kind", "amplitude", "hysteresis"},
     "saturation": {"kind", "amplitude", "limit"},
+    "dead_zone_relay": {"kind", "amplitude", "dead_zone"},
+    "power_relay": {"kind", "amplitude", "exponent"},
+    "super_twisting": {"kind", "k1", "k2"},
+    "twisting": {"kind", "c1", "c2"},
 }
+#: kinds whose harmonic balance with an input delay is implemented (real or hysteresis DF)
+DELAY_KINDS = ("relay", "relay_hysteresis", "dead_zone_relay", "saturation", "power_relay")
 
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}\Z")
 # an exact number: optional sign, decimal (with optional exponent), optional /denominator
@@ -342,47 +357,6 @@ def read_transfer_function(value, where, symbols):
 # --------------------------------------------------------------------------- the model
 
 
-@dataclass(frozen=True)
-class Nonlinearity:
-    """The switching element ``n`` (see the module docstring).
-
-    Attributes
-    ----------
-    kind : str
-        ``"relay"``, ``"relay_hysteresis"`` or ``"saturation"``.
-    amplitude : sympy.Rational
-        ``M > 0``, the output level.
-    hysteresis : sympy.Rational or None
-        ``b > 0`` (``relay_hysteresis``).
-    limit : sympy.Rational or None
-        ``d > 0``, the end of the linear zone (``saturation``).
-    """
-
-    kind: str = "relay"
-    amplitude: sp.Expr = sp.Integer(1)
-    hysteresis: sp.Expr | None = None
-    limit: sp.Expr | None = None
-
-    def describing_function(self, a=S.sigmahat):
-        """``N(a)`` of the unit nonlinearity ``n / M`` (derived in :mod:`dsm_symbolic.hb`)."""
-        from . import hb
-
-        if self.kind == "relay":
-            return hb.relay_describing_function(a)
-        if self.kind == "relay_hysteresis":
-            return hb.hysteresis_relay_describing_function(a, sp.Integer(1), self.hysteresis)
-        # n/M = e/d on |e| <= d: slope 1/d, level 1
-        return hb.saturation_describing_function(a, 1 / self.limit, self.limit)
-
-    def to_json(self):
-        d = {"kind": self.kind, "amplitude": str(self.amplitude)}
-        if self.hysteresis is not None:
-            d["hysteresis"] = str(self.hysteresis)
-        if self.limit is not None:
-            d["limit"] = str(self.limit)
-        return d
-
-
 @dataclass
 class Model:
     """A model read from a file: its parts, symbols, values and nonlinearity.
@@ -409,6 +383,7 @@ class Model:
     loop_C: sp.Matrix | None = None
     loop_C_x: sp.Matrix | None = None
     loop_tf: sp.Expr | None = None
+    delay: sp.Expr | None = None
     _composed: object = field(default=None, repr=False)
 
     # ------------------------------------------------------------------ composition
@@ -552,6 +527,7 @@ def _model_from_dict(data, source):
         _read_smc(data["smc"], m)
     else:
         _read_loop(data["loop"], m)
+    _check_relative_degree(m)
     return m
 
 
@@ -626,13 +602,48 @@ def _read_nonlinearity(table, values, symbols):
     if not isinstance(kind, str) or kind not in NONLIN_KINDS:
         _fail(f"{where}.kind", f"unknown kind {str(kind)[:30]!r} (one of {', '.join(NONLIN_KINDS)})")
     _check_keys(table, NONLIN_KINDS[kind], where)
-    M = _positive_parameter(table, "amplitude", where, symbols, values, default=sp.Integer(1))
-    b = d = None
+
+    def pos(key, default=None):
+        return _positive_parameter(table, key, where, symbols, values, default=default)
+
+    one = sp.Integer(1)
+    if kind in ("super_twisting", "twisting"):
+        M = one
+    else:
+        M = pos("amplitude", one)
     if kind == "relay_hysteresis":
-        b = _positive_parameter(table, "hysteresis", where, symbols, values)
+        return Nonlinearity(kind, M, hysteresis=pos("hysteresis"))
     if kind == "saturation":
-        d = _positive_parameter(table, "limit", where, symbols, values)
-    return Nonlinearity(kind, M, b, d)
+        return Nonlinearity(kind, M, limit=pos("limit"))
+    if kind == "dead_zone_relay":
+        return Nonlinearity(kind, M, dead_zone=pos("dead_zone"))
+    if kind == "power_relay":
+        rho = pos("exponent")
+        if not rho < 1:
+            _fail(f"{where}.exponent", f"exponent={rho} must be below 1 (0 < rho < 1; rho = 1 is "
+                                       "linear, use a [loop] gain)")
+        return Nonlinearity(kind, M, exponent=rho)
+    if kind == "super_twisting":
+        return Nonlinearity(kind, M, k1=pos("k1"), k2=pos("k2"))
+    if kind == "twisting":
+        c1, c2 = pos("c1"), pos("c2")
+        if not c1 > c2:
+            _fail(f"{where}.c2", f"twisting needs c1 > c2 > 0, got c1={c1}, c2={c2}")
+        return Nonlinearity(kind, M, c1=c1, c2=c2)
+    return Nonlinearity(kind, M)
+
+
+def _check_relative_degree(m):
+    """Twisting switches on ``sigma' = C A w``, which is a function of the state only when
+    ``C B = 0``: the linear part needs relative degree >= 2."""
+    if m.nonlinearity.kind != "twisting":
+        return
+    G = m.composed().transfer_function if m.form == "smc" else m.loop_tf
+    num, den = sp.fraction(sp.cancel(sp.together(G.xreplace(m.values))))
+    rd = sp.degree(den, S.s) - sp.degree(num, S.s)
+    if rd < 2:
+        raise ModelError(f"{m.source}: nonlinearity.kind twisting switches on sigma' and needs a "
+                         f"linear part of relative degree >= 2, got {rd} ({sp.factor(G)})")
 
 
 def _read_block(value, where, symbols, role):
@@ -730,6 +741,17 @@ def _read_smc(table, m):
 def _read_loop(table, m):
     where = "loop"
     _check_keys(table, LOOP_KEYS, where)
+    if "delay" in table:
+        th = parse_expression(table["delay"], "loop.delay", m.symbols).xreplace(m.values)
+        if th.free_symbols:
+            raise ModelError(f"loop.delay: parameter without a value: "
+                             f"{', '.join(sorted(s.name for s in th.free_symbols))}")
+        if not th >= 0:
+            _fail("loop.delay", f"delay={th} must be nonnegative")
+        if th > 0 and m.nonlinearity.kind not in DELAY_KINDS:
+            _fail("loop.delay", f"an input delay with kind {m.nonlinearity.kind} is not supported "
+                                f"(supported: {', '.join(DELAY_KINDS)})")
+        m.delay = th if th > 0 else None
     if "transfer_function" in table:
         extra = sorted(set(table) & {"A", "B", "C", "C_x"})
         if extra:
@@ -770,753 +792,11 @@ def _read_loop(table, m):
                      "does not see its own output")
 
 
-# =========================================================================== analysis
-
-#: sign convention, printed with every analysis
-CONVENTION = {
-    "smc": "w' = A w + B n1(sigma), sigma = C w, with -K inside B (the paper's partially closed "
-           "loop); n1 = n/M; HB equation M G(i w) = 1/N1(a)",
-    "loop": "the file gives P with the loop closed u = -n(y) (negative feedback); as "
-            "w' = A w + B_eff n1(sigma) with B_eff = -B, n1 = n/M: G_eff = -P, HB equation "
-            "M G_eff(i w) = 1/N1(a), i.e. P(i w) = -1/N(a)",
-}
-LOEB = ("Loeb: stable iff d Im G_eff(i w)/dw < 0 at the solution (d(1/N1)/da is real and positive "
-        "for all three nonlinearities)")
-
-_W = sp.Symbol("omega", positive=True)
-_DPS = 30  # decimal digits of the high-precision evaluations
-
-
-def _ratfun_at_values(expr, values, where):
-    v = sp.cancel(sp.together(expr.xreplace(values)))
-    if v.free_symbols - {S.s}:
-        missing = sorted(x.name for x in v.free_symbols - {S.s})
-        raise ModelError(f"{where}: parameter without a value: {', '.join(missing)}")
-    return v
-
-
-def _num(e, dps=_DPS):
-    """A real number from an exact expression (mpmath at ``dps`` digits, then float)."""
-    return float(sp.N(e, dps))
-
-
-def _exact_str(e):
-    """String of an exact value if it is a closed form (no RootOf), else None."""
-    if e is None or e.has(sp.CRootOf) or e.has(sp.RootOf):
-        return None
-    return str(e)
-
-
-def _positive_real_roots(poly_expr, w=_W):
-    """Exact positive real roots of a polynomial in ``w`` with rational coefficients.
-
-    Each irreducible factor over Q is solved in radicals when it has degree <= 2 in ``w`` or
-    ``w^2`` (a biquadratic), otherwise its real roots are isolated exactly (``CRootOf``).
-    """
-    P = sp.Poly(poly_expr, w)
-    if P.is_zero:
-        return []
-    out = []
-    _, factors = sp.factor_list(P.as_expr(), w)
-    for fac, _mult in factors:
-        F = sp.Poly(fac, w)
-        if F.degree() < 1 or F.as_expr() == w:
-            continue
-        even = all(k % 2 == 0 for (k,) in F.monoms())
-        if F.degree() <= 2 or (even and F.degree() <= 4):
-            rs = [r for r in sp.roots(F, w) if r.is_real]
-        else:
-            rs = F.real_roots()
-        for r in rs:
-            if _num(r) > 0:
-                out.append(r)
-    out.sort(key=_num)
-    return out
-
-
-@dataclass
-class _Frequency:
-    re: sp.Expr      # Re G_eff(i w) (rational in w)
-    im: sp.Expr      # Im G_eff(i w)
-    mag2_x: sp.Expr  # |G_x,eff(i w)|^2
-    mag2: sp.Expr    # |G_eff(i w)|^2
-
-
-def _frequency(Geff_v, Gx_v):
-    from . import hb
-
-    re, im = hb.frequency_response(Geff_v, S.s, _W)
-    return _Frequency(re, im, hb.magnitude_squared(Gx_v, S.s, _W), hb.magnitude_squared(Geff_v, S.s, _W))
-
-
-def _eval(expr, w0):
-    """Exact value of a rational function of w at a root (radicals simplified when possible)."""
-    v = expr.subs(_W, w0)
-    if w0.has(sp.CRootOf):
-        return v
-    return sp.radsimp(sp.cancel(v)) if v.has(sp.Pow) else sp.cancel(v)
-
-
-def _mp_ratfun(expr, w=_W):
-    """A rational function of ``w`` (coefficients exact: rationals and pi) as an mpmath function:
-    numerator and denominator coefficients evaluated once, then Horner (no code generation)."""
-    import mpmath
-
-    num, den = sp.fraction(sp.cancel(sp.together(expr)))
-    cn = [mpmath.mpf(sp.N(c, mpmath.mp.dps + 10)) for c in sp.Poly(num, w).all_coeffs()]
-    cd = [mpmath.mpf(sp.N(c, mpmath.mp.dps + 10)) for c in sp.Poly(den, w).all_coeffs()]
-    return lambda x: mpmath.polyval(cn, x) / mpmath.polyval(cd, x)
-
-
-def hb_solutions(Geff_v, Gx_v, nl):
-    """Harmonic-balance solutions of ``w' = A w + B n(sigma)`` with the nonlinearity ``nl``.
-
-    Derivation (positive convention, module docstring): ``sigma = a sin(w t)`` gives
-    ``sigma = M G_eff(i w) N1(a) sigma``, so ``M G_eff(i w) = 1/N1(a)``.
-
-    * relay, ``N1 = 4/(pi a)`` real: ``Im G_eff(i w) = 0`` and ``a = 4 M Re G_eff(i w)/pi > 0``;
-    * saturation, ``N1`` real and decreasing from ``1/d`` (at ``a = d``) to ``0``: the same
-      frequencies, and ``N1(a) = 1/(M Re G_eff)`` has one root ``a > d`` iff ``M Re G_eff > d``
-      (bracketed by ``[d, 4 M Re G_eff/pi]`` since ``N1(a) <= 4/(pi a)``);
-    * relay with hysteresis, ``1/N1(a) = (pi/4)(sqrt(a^2 - b^2) + i b)``: the imaginary part
-      gives ``Im G_eff(i w) = pi b/(4 M)``, the real part ``a = sqrt((4 M Re G_eff/pi)^2 + b^2)``
-      with ``Re G_eff > 0``.
-
-    The output amplitude of ``x`` is ``a |G_x(i w)| / |G_eff(i w)|`` (the same fundamental drives
-    both).  Returns a list of dicts sorted by frequency.
-    """
-    import mpmath
-
-    fr = _frequency(Geff_v, Gx_v)
-    M = nl.amplitude
-    dim = sp.cancel(sp.diff(fr.im, _W))
-    sols = []
-    if nl.kind in ("relay", "saturation"):
-        num_im = sp.fraction(sp.cancel(fr.im))[0]
-        for r in _positive_real_roots(num_im):
-            reG = _eval(fr.re, r)
-            reG_n = _num(reG)
-            d_im = _num(_eval(dim, r))
-            m2x = _eval(fr.mag2_x, r)
-            entry = {"frequency": _num(r), "frequency_exact": _exact_str(r),
-                     "re_G": reG_n, "d_im_G_dw": d_im, "stable": bool(d_im < 0),
-                     "criterion": LOEB}
-            if nl.kind == "relay":
-                if not reG_n > 0:
-                    continue
-                a = sp.radsimp(4 * M * reG / sp.pi) if not r.has(sp.CRootOf) else 4 * M * reG / sp.pi
-                ax = 4 * M * sp.sqrt(m2x) / sp.pi
-                entry.update(amplitude=_num(a), amplitude_exact=_exact_str(a),
-                             amplitude_x=_num(ax), amplitude_x_exact=_exact_str(sp.radsimp(ax)
-                                                                               if not r.has(sp.CRootOf) else ax))
-            else:
-                d = nl.limit
-                if not _num(M * reG) > _num(d):
-                    continue
-                with mpmath.workdps(_DPS):
-                    target = 1 / (mpmath.mpf(_num(M * reG, _DPS + 5)))
-                    dd = mpmath.mpf(sp.N(d, _DPS + 5))
-
-                    def N1(a):
-                        q = dd / a
-                        return (2 / (mpmath.pi * dd)) * (mpmath.asin(q) + q * mpmath.sqrt(1 - q * q))
-
-                    hi = max(dd * (1 + mpmath.mpf(10) ** -20), 4 * mpmath.mpf(_num(M * reG, _DPS + 5)) / mpmath.pi)
-                    a = mpmath.findroot(lambda a: N1(a) - target, (dd, hi), solver="anderson")
-                    ax = a * mpmath.sqrt(mpmath.mpf(_num(m2x, _DPS + 5)) / mpmath.mpf(_num(_eval(fr.mag2, r), _DPS + 5)))
-                entry.update(amplitude=float(a), amplitude_exact=None, amplitude_x=float(ax),
-                             amplitude_x_exact=None)
-            entry["period"] = 2 * math.pi / entry["frequency"]
-            sols.append(entry)
-        return sols
-    # relay with hysteresis: Im G_eff(i w) = pi b/(4 M)
-    b = nl.hysteresis
-    num_im, den_im = sp.fraction(sp.cancel(fr.im))
-    with mpmath.workdps(_DPS + 10):
-        P = sp.Poly(sp.expand(num_im - sp.pi * b / (4 * M) * den_im), _W)
-        coeffs = [mpmath.mpf(sp.N(c, _DPS + 10)) for c in P.all_coeffs()]
-        while coeffs and coeffs[0] == 0:
-            coeffs.pop(0)
-        roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=200) if len(coeffs) > 1 else []
-        im_f = _mp_ratfun(fr.im - sp.pi * b / (4 * M))
-        re_f = _mp_ratfun(fr.re)
-        dim_f = _mp_ratfun(dim)
-        m2x_f = _mp_ratfun(fr.mag2_x)
-        m2_f = _mp_ratfun(fr.mag2)
-        seen = []
-        for r in roots:
-            r = mpmath.mpc(r)
-            if not (r.real > 0 and abs(r.imag) <= mpmath.mpf(10) ** -(_DPS // 2) * abs(r)):
-                continue
-            w = mpmath.findroot(im_f, r.real)
-            if any(abs(w - v) <= mpmath.mpf(10) ** -(_DPS // 2) * w for v in seen):
-                continue
-            seen.append(w)
-            reG = re_f(w)
-            if not reG > 0:
-                continue
-            a = mpmath.sqrt((4 * mpmath.mpf(sp.N(M, _DPS)) * reG / mpmath.pi) ** 2
-                            + mpmath.mpf(sp.N(b, _DPS)) ** 2)
-            ax = a * mpmath.sqrt(m2x_f(w) / m2_f(w))
-            d_im = dim_f(w)
-            sols.append({"frequency": float(w), "frequency_exact": None, "re_G": float(reG),
-                         "d_im_G_dw": float(d_im), "stable": bool(d_im < 0), "criterion": LOEB,
-                         "amplitude": float(a), "amplitude_exact": None, "amplitude_x": float(ax),
-                         "amplitude_x_exact": None, "period": float(2 * mpmath.pi / w)})
-    sols.sort(key=lambda e: e["frequency"])
-    return sols
-
-
-# --------------------------------------------------------------------------- exact orbits
-
-
-def hysteresis_cycle(A, B, C, C_x=None, *, hysteresis, relay_amplitude=1.0, hb_frequencies=()):
-    """The exact symmetric orbit of ``w' = A w + B M h_b(sigma)`` (relay with hysteresis ``b``).
-
-    Derivation (Tsypkin's switching condition with thresholds ``+-b``).  Put the switch to
-    ``u = +1`` at ``t = 0``, where ``sigma`` rises through ``+b``; the next switch is where
-    ``sigma`` first falls through ``-b``, at the half period ``T``, and the symmetric orbit has
-    ``w(T) = -w(0)``.  With ``E = e^{A T}``, ``Gamma = int_0^T e^{A s} B ds`` (one augmented
-    matrix exponential, :class:`~dsm_symbolic.numeric._linear.RelayLoop`):
-
-        E w0 + Gamma = -w0   =>   w0 = -(I + E)^{-1} Gamma,   and   C w0 = b
-
-    is the scalar condition ``phi(T) = C w0(T) - b = 0``.  A root is an orbit if ``sigma > -b``
-    on ``(0, T)`` and the crossing at ``T`` is transversal (``sigma'(T-) < 0``).  Stability: the
-    saltation matrix at the switch, ``S = I + (f+ - f-) C / (C f-)`` with ``f-+ = A w(T) +- B``
-    (the surface ``C w = -b`` has the normal ``C``), and the half-period map with the symmetry
-    ``w -> -w`` has the Jacobian ``J = -S E``; the flow direction gives the trivial multiplier 1,
-    the orbit is stable iff the others lie inside the unit circle.  With ``b = 0`` this is the
-    ideal relay's orbit (:func:`dsm_symbolic.numeric.orbit.limit_cycle`).
-
-    Returns a dict with ``frequency``, ``period``, ``half_period``, ``amplitude`` (max
-    ``|sigma|``), ``amplitude_x`` (max ``|x|``), ``stable`` and ``multipliers_abs``.
-    """
-    import numpy as np
-    from scipy.optimize import brentq
-
-    from .errors import NumericError
-    from .numeric._linear import RelayLoop, as_loop
-
-    loop = as_loop(A, B, C, C_x)
-    Mf = float(relay_amplitude)
-    loop = RelayLoop(loop.A, loop.B * Mf, loop.C, loop.C_x)
-    b = float(hysteresis)
-    n = loop.n
-
-    def w0_of(T):
-        E, G = loop.exp_parts(T)
-        return -np.linalg.solve(np.eye(n) + E, G), E
-
-    def phi(T):
-        try:
-            w0, _ = w0_of(T)
-        except np.linalg.LinAlgError:
-            return math.nan
-        return float(loop.C @ w0) - b
-
-    ev = np.abs(np.linalg.eigvals(loop.A))
-    nz = ev[ev > 1e-12 * max(float(ev.max()) if ev.size else 1.0, 1e-300)]
-    rho = float(nz.max()) if nz.size else 1.0
-    rmin = float(nz.min()) if nz.size else 1.0
-    centres = [math.pi / w for w in hb_frequencies if w > 0]
-    grids = [[T0 * 1.1**k for k in range(-30, 31)] for T0 in centres]
-    grids.append(list(np.geomspace(0.01 / rho, 100.0 / rmin, 400)))
-    tried = []
-    for grid in grids:
-        vals = [phi(T) for T in grid]
-        for a, c, fa, fc in zip(grid[:-1], grid[1:], vals[:-1], vals[1:]):
-            if not (math.isfinite(fa) and math.isfinite(fc)) or fa * fc > 0:
-                continue
-            T = brentq(phi, a, c, xtol=1e-15 * c, rtol=1e-15, maxiter=200)
-            ok, why, data = _check_hysteresis_orbit(loop, T, b, w0_of)
-            tried.append((T, why))
-            if ok:
-                return data
-    why = "; ".join(f"T={T:.6g}: {r}" for T, r in tried[:3]) or "phi(T) = C w0(T) - b has no sign change"
-    raise NumericError(f"no periodic orbit of the relay with hysteresis b={b:g}: {why}")
-
-
-def _check_hysteresis_orbit(loop, T, b, w0_of):
-    import numpy as np
-    from scipy.optimize import brentq
-
-    w0, E = w0_of(T)
-    grid = 512
-    h = T / grid
-    Eh, Gh = loop.exp_parts(h)
-    W = np.empty((grid + 1, loop.n))
-    w = w0.copy()
-    for i in range(grid + 1):
-        W[i] = w
-        w = Eh @ w + Gh
-    sig = W @ loop.C
-    scale = float(np.max(np.abs(sig))) + b
-    if abs(sig[0] - b) > 1e-9 * scale or abs(sig[-1] + b) > 1e-7 * scale:
-        return False, "switching condition not met (a pole of phi)", None
-    if np.any(sig[1:grid] <= -b):
-        return False, "sigma reaches -b inside the half period", None
-    dsig = (W @ loop.A.T + loop.B) @ loop.C
-    if not dsig[-1] < 0:
-        return False, "sigma does not fall through -b at the half period (no transversal switch)", None
-    if not float(loop.C @ (loop.A @ w0 - loop.B)) >= -1e-12 * scale:
-        return False, "sigma does not rise through +b at t = 0", None
-
-    def flow(t):
-        return loop.flow(w0, 1.0, t)
-
-    for i in range(grid):  # local minima of sigma between samples
-        if dsig[i] < 0 < dsig[i + 1]:
-            der = lambda t: float(loop.C @ loop.rhs(flow(t), 1.0))  # noqa: E731
-            tm = brentq(der, i * h, (i + 1) * h, xtol=1e-15 * T)
-            if float(loop.C @ flow(tm)) <= -b:
-                return False, "sigma touches -b inside the half period", None
-
-    def peak(row):
-        vals = W @ row
-        i = int(np.argmax(np.abs(vals)))
-        sgn = 1.0 if vals[i] >= 0 else -1.0
-        best = abs(vals[i])
-        for lo, hi in ((i - 1, i), (i, i + 1)):
-            if lo < 0 or hi > grid:
-                continue
-            der = lambda t: sgn * float(row @ loop.rhs(flow(t), 1.0))  # noqa: E731
-            if der(lo * h) * der(hi * h) < 0:
-                t = brentq(der, lo * h, hi * h, xtol=1e-15 * T)
-                best = max(best, sgn * float(row @ flow(t)))
-        return best
-
-    wT = -w0
-    fm, fp = loop.rhs(wT, 1.0), loop.rhs(wT, -1.0)
-    cf = float(loop.C @ fm)
-    Smat = np.eye(loop.n) + np.outer(fp - fm, loop.C) / cf
-    ev = np.linalg.eigvals(-Smat @ E)
-    k = int(np.argmin(np.abs(ev - 1.0)))
-    if abs(ev[k] - 1.0) > 1e-6:
-        return False, f"trivial multiplier {ev[k]:.6g} != 1", None
-    rest = np.delete(ev, k)
-    rest = rest[np.argsort(-np.abs(rest), kind="stable")]
-    return True, "", {
-        "frequency": math.pi / T, "period": 2 * T, "half_period": T,
-        "amplitude": peak(loop.C), "amplitude_x": peak(loop.C_x),
-        "stable": bool(np.all(np.abs(rest) < 1.0)),
-        "multipliers_abs": [float(abs(m)) for m in rest],
-        "method": "switching condition C w0(T) = b, w0 = -(I + e^{AT})^{-1} Gamma(T)",
-    }
-
-
-def saturation_cycle(A, B, C, C_x=None, *, limit, relay_amplitude=1.0, hb=()):
-    """The exact symmetric orbit of ``w' = A w + B M sat(sigma/d)`` (unit saturation, zone ``d``).
-
-    Derivation.  The loop is linear in each zone: ``w' = A_L w`` with ``A_L = A + (M/d) B C`` for
-    ``|sigma| < d`` and ``w' = A w + M B`` above ``+d``.  A unimodal symmetric orbit crosses the
-    zone upwards from ``sigma = -d`` to ``+d`` (time ``t1``), stays above ``+d`` (time ``t2``)
-    and, by the symmetry ``w(t + T) = -w(t)``, ``T = t1 + t2``, repeats negated.  With exact flows
-    ``w1 = e^{A_L t1} w0`` and ``w2 = e^{A t2} w1 + Gamma(t2)`` the orbit solves the shooting
-    system
-
-        w2 + w0 = 0,   C w0 = -d (phase condition),   C w1 = +d,
-
-    (``n + 2`` equations in ``w0, t1, t2``).  The vector field is continuous across
-    ``sigma = +-d`` (no saltation), so the half-period map has the Jacobian ``J = -e^{A t2}
-    e^{A_L t1}`` with the eigenvalue 1 along the flow -- which is also why ``w0`` cannot be
-    eliminated through ``(I + e^{A t2} e^{A_L t1})^{-1}`` as for the relay: that matrix is
-    singular on the orbit.  The orbit is found by iterating the exact half-period map (each
-    crossing located on the exact flow) from the ideal relay's orbit, then polished by Newton on
-    the shooting system; it is stable iff the eigenvalues of ``J`` other than 1 lie inside the
-    unit circle.
-    """
-    import numpy as np
-    from scipy.optimize import brentq, fsolve
-
-    from .errors import NumericError
-    from .numeric._linear import RelayLoop, as_loop
-    from .numeric.orbit import limit_cycle
-
-    base = as_loop(A, B, C, C_x)
-    Mf, d = float(relay_amplitude), float(limit)
-    sat = RelayLoop(base.A, base.B * Mf, base.C, base.C_x)
-    lin = RelayLoop(base.A + np.outer(base.B * Mf / d, base.C), base.B * Mf, base.C, base.C_x)
-    n = base.n
-
-    def lin_flow(w, t):
-        return lin.exp_parts(t)[0] @ w
-
-    def sat_flow(w, t):
-        return sat.flow(w, 1.0, t)
-
-    def crossing(flow, w, level, rising, horizon, inside):
-        """First t > 0 where C flow(w, t) crosses ``level`` (rising or falling), and the state;
-        ``None`` if sigma leaves through the other side first (``inside``: the zone |sigma| < d)."""
-        steps = 400
-        h = horizon / steps
-        prev_t, prev = 0.0, float(sat.C @ w)
-        for k in range(1, 4 * steps):
-            t = k * h
-            v = float(sat.C @ flow(w, t))
-            if inside and v <= -d and prev > -d:
-                return None
-            if rising and prev < level <= v or (not rising and prev > level >= v):
-                if k == 1 and abs(prev - level) <= 1e-12 * d:
-                    prev_t, prev = t, v
-                    continue
-                tc = brentq(lambda x: float(sat.C @ flow(w, x)) - level, prev_t, t, xtol=1e-15 * t)
-                return tc, flow(w, tc)
-            prev_t, prev = t, v
-        return None
-
-    def half_map(w0, horizon):
-        c1 = crossing(lin_flow, w0, d, True, horizon, True)
-        if c1 is None:
-            return None
-        t1, w1 = c1
-        c2 = crossing(sat_flow, w1, d, False, horizon, False)
-        if c2 is None:
-            return None
-        t2, w2 = c2
-        return t1, t2, w1, w2
-
-    try:
-        rc = limit_cycle(A, B, C, C_x, relay_amplitude=Mf)
-    except NumericError as exc:
-        raise NumericError(f"no periodic orbit of the saturation loop (no relay orbit to start "
-                           f"from: {str(exc).splitlines()[0]})") from None
-    # start: the relay orbit's state where sigma rises through -d (or its switch state)
-    wf = rc.waveform(2048)
-    sig = wf["sigma"]
-    k = next((i for i in range(1, len(sig)) if sig[i - 1] < -d <= sig[i]), None)
-    w = rc.state(wf["times"][k]) if k is not None else rc.initial_state.copy()
-    if abs(float(sat.C @ w) + d) > 1e-9 * d:  # move onto sigma = -d along the relay orbit's state
-        w = w + (-d - float(sat.C @ w)) * sat.C / float(sat.C @ sat.C)
-    horizon = rc.half_period
-    res = None
-    for _ in range(300):
-        res = half_map(w, horizon)
-        if res is None:
-            break
-        t1, t2, w1, w2 = res
-        new = -w2
-        if np.max(np.abs(new - w)) <= 1e-13 * max(1.0, float(np.max(np.abs(w)))):
-            w = new
-            break
-        w = new
-    if res is None:
-        raise NumericError("no periodic orbit of the saturation loop: the crossing sequence "
-                           "-d -> +d -> +d (a unimodal symmetric orbit) does not occur")
-    t1, t2, _, _ = res
-
-    def shoot(x):
-        w0, a, b = x[:n], abs(x[n]), abs(x[n + 1])
-        w1 = lin_flow(w0, a)
-        w2 = sat_flow(w1, b)
-        scale = max(d, 1e-300)
-        return list((w2 + w0) / scale) + [(float(sat.C @ w0) + d) / scale, (float(sat.C @ w1) - d) / scale]
-
-    x0 = list(w) + [t1, t2]
-    x, info, ier, msg = fsolve(shoot, x0, full_output=True, xtol=1e-14)
-    # the residual decides (fsolve reports "no further improvement" from an already-converged start)
-    if max(abs(v) for v in shoot(x)) > max(abs(v) for v in shoot(x0)):
-        x = x0
-    if max(abs(v) for v in shoot(x)) > 1e-9:
-        raise NumericError(f"no periodic orbit of the saturation loop: Newton on the shooting system "
-                           f"did not converge ({msg.strip()[:60]})")
-    w0, t1, t2 = np.array(x[:n]), abs(float(x[n])), abs(float(x[n + 1]))
-    check = half_map(w0, t1 + t2)
-    if check is None or abs(check[0] - t1) > 1e-8 * (t1 + t2) or abs(check[1] - t2) > 1e-8 * (t1 + t2):
-        raise NumericError("no periodic orbit of the saturation loop: the Newton solution crosses "
-                           "sigma = +-d at other times (not a unimodal orbit)")
-    E_L = lin.exp_parts(t1)[0]
-    E, _ = sat.exp_parts(t2)
-    ev = np.linalg.eigvals(-E @ E_L)
-    j = int(np.argmin(np.abs(ev - 1.0)))
-    if abs(ev[j] - 1.0) > 1e-6:
-        raise NumericError(f"saturation orbit: trivial multiplier {ev[j]:.6g} != 1")
-    rest = np.delete(ev, j)
-    T = t1 + t2
-
-    def peak(row):
-        """max |row . w| over the half period: grid maximum, refined where the exact derivative
-        row . w' (w' = A_L w in the zone, A w + M B above it) changes sign."""
-        best = 0.0
-        for flow, rhs, start, dur in ((lin_flow, lambda v: lin.A @ v, w0, t1),
-                                      (sat_flow, lambda v: sat.rhs(v, 1.0), lin_flow(w0, t1), t2)):
-            ts = np.linspace(0.0, dur, 400)
-            vals = [float(row @ flow(start, t)) for t in ts]
-            i = int(np.argmax(np.abs(vals)))
-            best = max(best, abs(vals[i]))
-            sgn = 1.0 if vals[i] >= 0 else -1.0
-            der = lambda t: sgn * float(row @ rhs(flow(start, t)))  # noqa: E731
-            for lo, hi in ((ts[max(i - 1, 0)], ts[i]), (ts[i], ts[min(i + 1, len(ts) - 1)])):
-                if lo < hi and der(lo) > 0 > der(hi):
-                    tm = brentq(der, lo, hi, xtol=1e-14 * T)
-                    best = max(best, abs(float(row @ flow(start, tm))))
-        return best
-
-    return {"frequency": math.pi / T, "period": 2 * T, "half_period": T,
-            "time_in_linear_zone": t1, "amplitude": peak(sat.C), "amplitude_x": peak(sat.C_x),
-            "stable": bool(np.all(np.abs(rest) < 1.0)),
-            "multipliers_abs": sorted((float(abs(m)) for m in rest), reverse=True),
-            "method": "shooting: w(T) = -w0, C w0 = -d, C e^{A_L t1} w0 = d (piecewise linear, exact flows)"}
-
-
-# --------------------------------------------------------------------------- stability
-
-
-def _zero_roots(P):
-    """Multiplicity of the root ``s = 0`` of a Poly (lowest exponent with a nonzero coefficient)."""
-    k = 0
-    coeffs = list(reversed(P.all_coeffs()))
-    while k < len(coeffs) and sp.cancel(coeffs[k]) == 0:
-        k += 1
-    return k
-
-
-def hurwitz_expressions(q, s=S.s):
-    """``[(name, expr)]``: the monic polynomial ``q`` is Hurwitz iff every ``expr > 0``.
-
-    Lienard-Chipart (as :mod:`dsm_symbolic.routh`): the coefficients ``c_0 .. c_{n-1}`` of the
-    monic polynomial and the Hurwitz minors ``Delta_{n-1}, Delta_{n-3}, ...``
-    (:func:`dsm_symbolic.routh.hurwitz_matrix`).  Conditions SymPy shows positive under the
-    symbols' assumptions are dropped.
-    """
-    from .routh import hurwitz_matrix
-
-    P = sp.Poly(q, s)
-    n = P.degree()
-    c = [sp.cancel(x / P.LC()) for x in P.all_coeffs()]
-    out = [(f"c_{n - k}", sp.factor(c[k])) for k in range(1, n + 1)]
-    H = hurwitz_matrix(c)
-    for k in range(n - 1, 0, -2):
-        out.append((f"Delta_{k}", sp.factor(H[:k, :k].det())))
-    return [(name, e) for name, e in out if e.is_positive is not True]
-
-
-def _hurwitz_report(poly, values, label):
-    """Routh-Hurwitz conditions of ``poly`` (roots at 0 set aside) symbolic and at the values.
-
-    The conditions are derived once with the parameters symbolic (:func:`hurwitz_expressions`)
-    and evaluated exactly at the rational values; a condition whose expression is not positive
-    there fails.
-    """
-    from .notation import to_latex
-
-    P = sp.Poly(sp.expand(poly), S.s)
-    k = _zero_roots(P)
-    q = sp.Poly(sp.cancel(P.as_expr() / S.s**k), S.s) if k else P
-    report = {"label": label, "polynomial": str(sp.factor(P.as_expr())), "roots_at_zero": k,
-              "hurwitz_part": str(q.as_expr()), "conditions": [], "conditions_latex": [],
-              "failed": []}
-    qv = sp.Poly(sp.expand(q.as_expr().xreplace(values)), S.s)
-    kv = _zero_roots(qv)
-    if kv:
-        report["failed"].append(f"{kv} more root(s) at s = 0 at the given values")
-    if q.degree() >= 1:
-        conds = hurwitz_expressions(q.as_expr())
-        report["conditions"] = [str(e > 0) if not e.is_number else f"{name} = {e} > 0"
-                                for name, e in conds]
-        report["conditions_latex"] = [to_latex(sp.StrictGreaterThan(e, 0, evaluate=False))
-                                      for _, e in conds]
-        for name, e in conds:
-            v = sp.cancel(e.xreplace(values))
-            if not v.is_number:
-                raise ModelError(f"{label}: condition {e} > 0 has no value (parameters "
-                                 f"{', '.join(sorted(x.name for x in v.free_symbols))})")
-            if not v > 0:
-                report["failed"].append(f"{name}: {e} > 0 ({v} at the values)" if not e.is_number
-                                        else f"{name} = {e} > 0")
-    report["at_values"] = not report["failed"]
-    return report
-
-
-def sliding_dynamics_polynomial(model):
-    """Characteristic polynomial of the ideal sliding dynamics of an ``[smc]`` model.
-
-    Derivation: without actuator ``w_m' = F w_m + G u``, ``sigma = S w_m``; the equivalent control
-    ``u_eq = -(S G)^{-1} S F w_m`` gives ``w_m' = F_eq w_m`` with ``F_eq = (I - G (SG)^{-1} S) F``.
-    ``S F_eq = 0``, so ``ker S`` is invariant, ``im F_eq`` lies in it and
-    ``det(sI - F_eq) = s p(s)`` with ``p`` the characteristic polynomial of the motion on
-    ``sigma = 0`` (for the paper's DSM ``p = s - (f - g h/l)``, eq:DSM_stability_reduced).
-    """
-    from .models import DynamicManifold
-
-    pl = model.plant
-    man = model.manifold
-    if isinstance(man, DynamicManifold):
-        n = pl.order
-        F = sp.zeros(n + 1, n + 1)
-        F[0, 0] = man.f
-        F[0, 1:] = man.g * pl.C
-        F[1:, 1:] = pl.A
-        G = sp.zeros(n + 1, 1)
-        G[1:, 0] = pl.B
-        Srow = sp.Matrix([[man.h] + list(man.l * pl.C)])
-    else:
-        F, G, Srow = pl.A, pl.B, sp.Matrix(man.c)
-    SG = sp.cancel((Srow * G)[0, 0])
-    Feq = ((sp.eye(F.rows) - G * Srow / SG) * F).applyfunc(sp.cancel)
-    char = sp.expand(sp.cancel((S.s * sp.eye(F.rows) - Feq).det(method="berkowitz")))
-    q, r = sp.div(sp.Poly(char, S.s), sp.Poly(S.s, S.s))
-    if not r.is_zero:
-        raise ModelError(f"{model.source}: det(sI - F_eq) has no root at 0 (S F_eq != 0)")
-    return sp.expand(q.as_expr())
-
-
-def stability(model):
-    """Routh-Hurwitz reports; raises :class:`ModelError` where a polynomial must be Hurwitz.
-
-    * ``[smc]``: the sliding dynamics (roots of ``p``, :func:`sliding_dynamics_polynomial`) must
-      be Hurwitz, or the sliding mode is unstable;
-    * both forms: the linear part's characteristic polynomial ``det(sI - A)``, with its roots at
-      ``s = 0`` (integrators, closed by the switching element) set aside, must be Hurwitz, or
-      the linear part has modes that grow whatever the switching does.
-    """
-    A = model.linear_part()[0]
-    out = {}
-    if model.form == "smc":
-        p = sliding_dynamics_polynomial(model)
-        out["sliding_dynamics"] = _hurwitz_report(p, model.values, "sliding dynamics")
-    char = sp.expand((S.s * sp.eye(A.rows) - A).det(method="berkowitz"))
-    out["linear_part"] = _hurwitz_report(char, model.values, "linear part")
-    for key, rep in out.items():
-        if not rep["at_values"]:
-            name = rep["label"]
-            raise ModelError(f"{model.source}: {name} not Hurwitz at the given values: "
-                             f"{rep['hurwitz_part']} fails {rep['failed'][0]}")
-    return out
-
-
-# --------------------------------------------------------------------------- analyze
-
-
-def numeric_matrices(model):
-    """Float ``(A, B_eff, C, C_x)`` at the values (for the ``[smc]`` form through
-    :meth:`Loop.numeric`, the same path as ``dsm cycle``)."""
-    import numpy as np
-
-    if model.form == "smc":
-        L = model.composed()
-        vals = {p.name: model.values[p] for p in L.parameters()}
-        return L.numeric(**vals)
-    A, B, C, Cx = (M.xreplace(model.values) for M in model.linear_part())
-    return tuple(np.array(M.evalf(30).tolist(), dtype=float) for M in (A, B, C, Cx))
-
-
-def analyze(model, *, orbit=True):
-    """Everything ``dsm analyze`` reports, as a JSON-ready dict (sorted keys when dumped).
-
-    Keys: ``model``, ``convention``, ``transfer_function`` (the file's convention),
-    ``transfer_function_effective`` (``G_eff`` of ``w' = A w + B_eff n1``), ``stability``,
-    ``nonlinearity``, ``hb`` and ``cycle`` (lists of solutions with ``frequency`` and
-    ``amplitude``).
-    """
-    from .models import resolvent_tf
-    from .notation import to_latex
-
-    model.check_values()
-    A, B, C, Cx = model.linear_part()
-    for mname, M in (("A", A), ("B", B), ("C", C), ("C_x", Cx)):
-        if any(e.xreplace(model.values).has(sp.zoo, sp.nan, sp.oo, -sp.oo) for e in M):
-            raise ModelError(f"{model.source}: matrix {mname} of the loop divides by zero at the "
-                             "given values (a leading coefficient or a manifold parameter is 0)")
-    if model.form == "smc":
-        G = model.composed().transfer_function
-        Gx = model.composed().transfer_function_x
-        Geff = G
-    else:
-        G = model.loop_tf
-        Geff = sp.cancel(-G)
-        Gx = resolvent_tf(A, B, Cx)
-    Gv = _ratfun_at_values(G, model.values, model.source)
-    Geff_v = _ratfun_at_values(Geff, model.values, model.source)
-    Gx_v = _ratfun_at_values(Gx, model.values, model.source)
-    if Geff_v == 0:
-        raise ModelError(f"{model.source}: the transfer function is zero at the given values")
-    stab = stability(model)
-    nl = model.nonlinearity
-    out = {
-        "model": {"name": model.name, "form": model.form, "source": model.source,
-                  "description": model.description,
-                  "symbols": dict(sorted(model.assumptions.items())),
-                  "values": {k.name: str(v) for k, v in sorted(model.values.items(), key=lambda kv: kv[0].name)},
-                  "order": A.rows},
-        "convention": CONVENTION[model.form],
-        "transfer_function": {"expr": str(sp.factor(G)), "latex": to_latex(sp.factor(G)),
-                              "at_values": str(sp.factor(Gv))},
-        "transfer_function_x": {"expr": str(sp.factor(Gx)), "at_values": str(sp.factor(Gx_v))},
-        "transfer_function_effective": {"expr": str(sp.factor(Geff)), "at_values": str(sp.factor(Geff_v))},
-        "matrices": {"A": str(A.tolist()), "B_eff": str(B.tolist()), "C": str(C.tolist()),
-                     "C_x": str(Cx.tolist())},
-        "stability": stab,
-        "nonlinearity": {**nl.to_json(), "describing_function": str(nl.describing_function()),
-                         "describing_function_latex": to_latex(nl.describing_function())},
-    }
-    sols = hb_solutions(Geff_v, Gx_v, nl)
-    out["hb"] = sols
-    out["cycle"] = []
-    out["cycle_note"] = ""
-    if orbit:
-        out["cycle"], out["cycle_note"] = _cycles(model, sols)
-    return out
-
-
-def _cycles(model, sols):
-    from .errors import NumericError
-
-    nl = model.nonlinearity
-    A, B, C, Cx = numeric_matrices(model)
-    M = float(nl.amplitude)
-    try:
-        if nl.kind == "saturation":
-            data = saturation_cycle(A, B, C, Cx, limit=float(nl.limit), relay_amplitude=M, hb=sols)
-            return [data], ""
-        if nl.kind == "relay":
-            from .numeric.orbit import limit_cycle
-
-            lc = limit_cycle(A, B, C, Cx, relay_amplitude=M)
-            return [{"frequency": lc.frequency, "period": lc.period, "half_period": lc.half_period,
-                     "amplitude": lc.amplitude_sigma, "amplitude_x": lc.amplitude_x,
-                     "stable": lc.stable,
-                     "multipliers_abs": [float(abs(m)) for m in lc.multipliers],
-                     "method": "exact symmetric orbit (switching condition, matrix exponentials)"}], ""
-        data = hysteresis_cycle(A, B, C, Cx, hysteresis=float(nl.hysteresis), relay_amplitude=M,
-                                hb_frequencies=[s["frequency"] for s in sols])
-        return [data], ""
-    except NumericError as exc:
-        return [], str(exc).splitlines()[0]
-
-
-def render(result):
-    """Human-readable report of :func:`analyze`."""
-    lines = []
-    m = result["model"]
-    lines.append(f"{m['name']} ({m['form']}, {m['order']} states) from {m['source']}")
-    if m["values"]:
-        lines.append("  values: " + ", ".join(f"{k} = {v}" for k, v in m["values"].items()))
-    lines.append(f"  convention: {result['convention']}")
-    tf = result["transfer_function"]
-    lines.append(f"  G(s) = {tf['expr']}")
-    if tf["at_values"] != tf["expr"]:
-        lines.append(f"       = {tf['at_values']}  (at the values)")
-    for key, rep in result["stability"].items():
-        conds = "; ".join(rep["conditions"]) or "always (under the symbols' assumptions)"
-        zero = f", {rep['roots_at_zero']} root(s) at s = 0 set aside" if rep["roots_at_zero"] else ""
-        lines.append(f"  {rep['label']}: {rep['polynomial']}{zero}")
-        lines.append(f"    Hurwitz iff {conds}  [{'holds' if rep['at_values'] else 'FAILS'} at the values]")
-    nl = result["nonlinearity"]
-    lines.append(f"  nonlinearity: {nl['kind']} (M = {nl['amplitude']}"
-                 + (f", b = {nl['hysteresis']}" if "hysteresis" in nl else "")
-                 + (f", d = {nl['limit']}" if "limit" in nl else "") + f"), N1(a) = {nl['describing_function']}")
-    if not result["hb"]:
-        lines.append("  harmonic balance: no solution")
-    for s in result["hb"]:
-        ex = f" = {s['frequency_exact']}" if s.get("frequency_exact") else ""
-        ax = f" = {s['amplitude_exact']}" if s.get("amplitude_exact") else ""
-        lines.append(f"  HB: w = {s['frequency']:.10g}{ex} rad/s, a = {s['amplitude']:.10g}{ax}, "
-                     f"a_x = {s['amplitude_x']:.10g}, {'stable' if s['stable'] else 'unstable'} (Loeb)")
-    for c in result["cycle"]:
-        lines.append(f"  exact orbit: w = {c['frequency']:.10g} rad/s (T = {c['period']:.10g} s), "
-                     f"max|sigma| = {c['amplitude']:.10g}, max|x| = {c['amplitude_x']:.10g}, "
-                     f"{'stable' if c['stable'] else 'unstable'}")
-    if result.get("cycle_note"):
-        lines.append(f"  exact orbit: {result['cycle_note']}")
-    return "\n".join(lines)
+# --------------------------------------------------------------------------- analysis (moved)
+# Re-exported so that ``modelfile.analyze`` and friends keep working; the analysis lives in
+# the modules named in the module docstring.
+from .nonlinear.analysis import CONVENTION, analyze, numeric_matrices, render  # noqa: E402
+from .nonlinear.balance import hb_solutions  # noqa: E402
+from .numeric.pwl import hysteresis_cycle, saturation_cycle  # noqa: E402
+from .stability import (hurwitz_expressions, sliding_dynamics_polynomial,  # noqa: E402
+                        stability)
