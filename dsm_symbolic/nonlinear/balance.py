@@ -270,10 +270,13 @@ def loeb(nl, L_re, L_im, a, w):
     evaluated at 30 digits.
     """
     inv = 1 / nl.describing_function(_A, _W)
-    U = L_re - sp.re(inv)
-    V = L_im - sp.im(inv)
     sub = {_A: a, _W: w}
-    Ua, Uw, Va, Vw = (sp.N(sp.diff(F, x).subs(sub), _DPS) for F in (U, V) for x in (_A, _W))
+    # derivatives exact, then evaluated (Re and Im commute with d/da and d/dw for real a, w)
+    ia, iw = (complex(sp.N(sp.diff(inv, x).subs(sub), _DPS)) for x in (_A, _W))
+    Lrw = float(sp.N(sp.diff(L_re, _W).subs(sub), _DPS))
+    Liw = float(sp.N(sp.diff(L_im, _W).subs(sub), _DPS))
+    Ua, Va = -ia.real, -ia.imag
+    Uw, Vw = Lrw - iw.real, Liw - iw.imag
     return float(Ua * Vw - Uw * Va)
 
 
