@@ -431,7 +431,7 @@ def sta_closed_form(k1, k2, kappa, mu):
         "frequency_formula": str(w), "amplitude_formula": str(a)}
 
 
-def _hb_super_twisting(Geff_v, Gx_v, nl):
+def _hb_super_twisting(Geff_v, Gx_v, nl, closed_form=True):
     """Super-twisting: ``1/L(i w) = N1 = alpha a^{-1/2} - i beta/(a w)``.
 
     With ``L = X + i Y`` and ``m = |L|^2``: ``alpha a^{-1/2} = X/m`` (``X > 0``) and
@@ -442,7 +442,7 @@ def _hb_super_twisting(Geff_v, Gx_v, nl):
     """
     fr = _frequency(Geff_v, Gx_v)
     k1, k2 = nl.k1, nl.k2
-    cf = _pattern(Geff_v, 1)
+    cf = _pattern(Geff_v, 1) if closed_form else None
     if cf is not None:
         w, a, extra = sta_closed_form(k1, k2, *cf)
         return [_entry(fr, nl, 1, w, a, "closed form (P = kappa/(s (mu s + 1)^2))", extra)]
@@ -453,8 +453,14 @@ def _hb_super_twisting(Geff_v, Gx_v, nl):
     X, Y, m = fr.re, fr.im, fr.mag2
     P1 = sp.fraction(sp.cancel(_W * Y * m))  # alpha^2 P1 - beta P2 over a common denominator
     P2 = sp.fraction(sp.cancel(X**2))
-    p1 = sp.Poly(sp.expand(P1[0] * P2[1]), _W).all_coeffs()[::-1]
-    p2 = sp.Poly(sp.expand(P2[0] * P1[1]), _W).all_coeffs()[::-1]
+    q1 = sp.Poly(sp.expand(P1[0] * P2[1]), _W)
+    q2 = sp.Poly(sp.expand(P2[0] * P1[1]), _W)
+    # the common factor (exact gcd over Q) vanishes whatever alpha, beta: its roots are
+    # candidates checked exactly; the cofactor alpha^2 q1/g - beta q2/g is squarefree in general
+    g = sp.gcd(q1, q2)
+    common = _positive_real_roots(g.as_expr()) if g.degree() > 0 else []
+    p1 = sp.quo(q1, g).all_coeffs()[::-1]
+    p2 = sp.quo(q2, g).all_coeffs()[::-1]
     old = flint.ctx.prec
     flint.ctx.prec = PREC
     try:
@@ -470,8 +476,9 @@ def _hb_super_twisting(Geff_v, Gx_v, nl):
     finally:
         flint.ctx.prec = old
     sols = []
-    for lo, hi in brackets:
-        wv = sp.Float(((lo + hi) / 2).mid().str(_DPS, radius=False), _DPS)
+    cands = [(sp.Float(((lo + hi) / 2).mid().str(_DPS, radius=False), _DPS), (lo, hi))
+             for lo, hi in brackets] + [(r, None) for r in common]
+    for wv, enc in cands:
         if not wv > 0:
             continue
         Xv, Yv, mv = (sp.N(F.subs(_W, wv), _DPS) for F in (X, Y, m))
@@ -480,7 +487,10 @@ def _hb_super_twisting(Geff_v, Gx_v, nl):
         a = sp.N(4 * k2 / sp.pi * mv / (wv * Yv), _DPS)
         e = _entry(fr, nl, 1, wv, a, "alpha^2 w Im L |L|^2 = beta (Re L)^2: real roots enclosed "
                    "in arb balls")
-        e.update(frequency_exact=None, amplitude_exact=None,
-                 frequency_enclosure=[lo.mid().str(20, radius=False), hi.mid().str(20, radius=False)])
+        e.update(amplitude_exact=None)
+        if enc is not None:
+            e.update(frequency_exact=None, frequency_enclosure=[
+                enc[0].mid().str(20, radius=False), enc[1].mid().str(20, radius=False)])
         sols.append(e)
+    sols.sort(key=lambda e: e["frequency"])
     return sols
