@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .. import symbols as S
 from ..errors import ModelError
 from .balance import CONVENTION, _ratfun_at_values, hb_solutions
 
