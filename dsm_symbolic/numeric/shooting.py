@@ -18,7 +18,9 @@ The integrator.  ``x(T)`` is integrated in the variable ``s in [0, 1]`` with
 ``dt/ds = T s^{q-1} (1 - s)^{q-1} / B(q, q)``.  With ``sigma ~ c t`` near the ends,
 ``sigma^rho ~ c^rho s^{q rho}`` is smooth in ``s`` when ``q rho`` is an integer, so classical
 RK4 with uniform steps in ``s`` keeps its fourth order: ``q = 2`` for ``rho = 1/2``
-(super-twisting), ``q`` = the denominator of ``rho`` in general (at most 12).  The error
+(super-twisting), ``q`` = the denominator of ``rho`` when it is at most 4; otherwise ``q = 4``
+(``s^{4 rho}``: not smooth, but steeper gradings leave too few steps in the middle of the
+half period; the error estimate shows what is reached).  The error
 estimate is the difference to a second solve with twice the steps, reported beside the value.
 
 Multipliers.  The Newton Jacobian gives ``Phi Q = d x(T)/d x0`` along the section at fixed
@@ -61,7 +63,7 @@ class _Loop:
         self.n = A.shape[0]
         self.dim = self.n + (1 if kind == "super_twisting" else 0)
         q = Fraction(rho).limit_denominator(1000).denominator
-        self.q = max(2, min(q, 12))
+        self.q = max(2, min(q, 4))
         self.g, self.dg = _grading(self.q)
 
     def n1(self, X):

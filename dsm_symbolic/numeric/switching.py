@@ -104,6 +104,8 @@ def symmetric_orbit(loop: RelayLoop, segments, guesses, *, what="orbit"):
 
     if segments[-1].end[0] != "state":
         raise NumericError(f"{what}: the half period must end on a switching surface")
+    if not guesses:
+        raise NumericError(f"no periodic {what}: no harmonic-balance solution to start from")
     reasons = []
     for g in guesses:
         g = [float(v) for v in g]
