@@ -144,3 +144,13 @@ def test_every_new_example_analyses_with_a_balance_and_an_orbit(name):
     assert any(h["stable"] for h in r["hb"])
     text = MF.render(r)
     assert "HB: w =" in text and "orbit" in text
+
+
+@pytest.mark.parametrize("name", ["super_twisting.toml", "relay_delay.toml", "saturation.toml"])
+def test_cli_figure_writes_a_png_with_the_nyquist_plot_and_the_orbit(name, tmp_path, capsys):
+    from dsm_symbolic.cli import main
+
+    out = tmp_path / "fig" / "nyquist.png"
+    assert main(["analyze", str(EXAMPLES / name), "--figure", str(out), "--quiet"]) == 0
+    data = out.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000

@@ -12,6 +12,8 @@ def register(sub):
                    help="override a parameter value of [values] (exact, e.g. tau=0.1); repeatable")
     p.add_argument("--no-orbit", action="store_true", help="skip the exact periodic orbit")
     p.add_argument("--out", default=None, help="also write the JSON here")
+    p.add_argument("--figure", default=None, metavar="OUT.png",
+                   help="write the Nyquist plot with the -1/N locus and the orbit here")
     p.set_defaults(func=run)
     return p
 
@@ -24,6 +26,11 @@ def run(args):
 
     model = load_model(args.model, overrides=parse_overrides(args.set))
     result = analyze(model, orbit=not args.no_orbit)
+    if args.figure:
+        from ..nonlinear.figure import write_figure
+
+        Path(args.figure).parent.mkdir(parents=True, exist_ok=True)
+        write_figure(model, result, args.figure)
     doc = json.dumps(result, indent=2, sort_keys=True, default=str)
     if args.out:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)

@@ -110,7 +110,12 @@ def _cycles(model, sols):
             from ..numeric.orbit import limit_cycle
 
             lc = limit_cycle(A, B, C, Cx, relay_amplitude=M)
+            wf = lc.waveform(128)
+            half = len(wf["times"]) // 2 + 1
+            wave = {"t": [float(v) for v in wf["times"][:half]],
+                    "sigma": [float(v) for v in wf["sigma"][:half]]}
             return [{"frequency": lc.frequency, "period": lc.period, "half_period": lc.half_period,
+                     "waveform": wave,
                      "amplitude": lc.amplitude_sigma, "amplitude_x": lc.amplitude_x,
                      "stable": lc.stable,
                      "multipliers_abs": [float(abs(m)) for m in lc.multipliers],

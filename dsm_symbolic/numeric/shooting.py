@@ -185,7 +185,9 @@ def _orbit(L, x0, T0, steps):
     f = L.f(XT)[:, 0]
     P = np.eye(L.dim) - np.outer(f, row) / float(row @ f)
     mult = np.linalg.eigvals(Q.T @ (-P @ PhiQ)) if m else np.array([])
-    return {"T": T, "amp": amp, "mult": mult, "x0": x0, "iterations": iters}
+    pick = np.unique(np.linspace(0, len(ts) - 1, 65).astype(int))
+    wave = {"t": [float(ts[i]) for i in pick], "sigma": [float(sig[i]) for i in pick]}
+    return {"T": T, "amp": amp, "mult": mult, "x0": x0, "iterations": iters, "wave": wave}
 
 
 def shooting_cycle(A, B, C, C_x=None, *, kind, k1=0.0, k2=0.0, exponent=0.5, gain=1.0,
@@ -235,7 +237,7 @@ def shooting_cycle(A, B, C, C_x=None, *, kind, k1=0.0, k2=0.0, exponent=0.5, gai
                 "amplitude_error": abs(r2["amp"]["sigma"] - r1["amp"]["sigma"]),
                 "stable": bool(np.all(np.abs(mult) < 1.0)),
                 "multipliers_abs": sorted((float(abs(m)) for m in mult), reverse=True),
-                "steps": 2 * steps,
+                "steps": 2 * steps, "waveform": r2["wave"],
                 "method": (f"shooting: Newton on x(T) = -x0, sigma(x0) = 0; RK4 in s with "
                            f"t = T I_{L.q}(s); error = difference to {steps} steps")}
     raise NumericError(reasons[0] if reasons else f"no periodic orbit of the {kind} loop: no "

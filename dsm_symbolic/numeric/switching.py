@@ -134,9 +134,14 @@ def _check(loop, segments, w0, taus):
     n = loop.n
     w = w0
     peak_s = peak_x = 0.0
+    wave_t, wave_s, t0 = [], [], 0.0
     for j, (seg, tau) in enumerate(zip(segments, taus)):
         h = tau / GRID
         W = loop.grid_states(w, seg.u, h, GRID + 1)
+        pick = np.arange(0, GRID + 1, GRID // 32)
+        wave_t += [t0 + float(i * h) for i in pick]
+        wave_s += [float(v) for v in W[pick] @ loop.C]
+        t0 += tau
         for row, level, sgn in seg.inside:
             v = sgn * (W[1:-1] @ row - level)
             if np.any(v <= 0):
@@ -174,6 +179,7 @@ def _check(loop, segments, w0, taus):
         "stable": bool(np.all(np.abs(mult) < 1.0)),
         "multipliers_abs": sorted((float(abs(m)) for m in mult), reverse=True),
         "durations": [float(t) for t in taus],
+        "waveform": {"t": wave_t, "sigma": wave_s},
         "method": "switching conditions with w0 = -(I + Phi)^{-1} psi (exact flows), "
                   "multipliers from saltation matrices"}
 
