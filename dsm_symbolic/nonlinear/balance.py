@@ -10,8 +10,9 @@ The loop is ``w' = A w + B_eff n1(sigma)`` with ``L(s) = M G_eff(s)`` (``M`` the
 * ``N1`` real (relay, saturation, dead zone, power relay): ``Im L(i w) = 0``, a polynomial in
   ``w`` with rational coefficients whose positive roots are exact (radicals or isolated
   ``CRootOf``), then the amplitude from ``N1(a) = 1/L(i w)`` (closed forms but for saturation);
-* relay with hysteresis: ``Im L(i w) = pi b/4`` (as before: the roots of a polynomial with
-  coefficients in Q(pi), polished at 40 digits);
+* relay with hysteresis: ``Im L(i w) = pi b/4``, a polynomial with coefficients in Q(pi) whose
+  real roots are enclosed in arb balls (:func:`.arbroots.real_roots_poly`), then polished at
+  40 digits;
 * twisting, ``N1 = 4 (c1 + i c2)/(pi a)``: the phase condition ``c1 Im L + c2 Re L = 0`` has
   rational coefficients (exact roots), ``a = 4 c1 |L|^2 / (pi Re L)``;
 * super-twisting, ``N1 = alpha a^{-1/2} - i beta/(a w)``: closed form through
@@ -199,11 +200,10 @@ def _hb_classic(Geff_v, Gx_v, nl):
     b = nl.hysteresis
     num_im, den_im = sp.fraction(sp.cancel(fr.im))
     with mpmath.workdps(_DPS + 10):
-        P = sp.Poly(sp.expand(num_im - sp.pi * b / (4 * M) * den_im), _W)
-        coeffs = [mpmath.mpf(sp.N(c, _DPS + 10)) for c in P.all_coeffs()]
-        while coeffs and coeffs[0] == 0:
-            coeffs.pop(0)
-        roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=200) if len(coeffs) > 1 else []
+        # num_im - (pi b/(4 M)) den_im has coefficients in Q(pi): their real roots are enclosed
+        # in ball arithmetic (arbroots.real_roots_poly) after the exact common factor of
+        # num_im and den_im (where Im G_eff is not defined) is divided out
+        roots = _hysteresis_roots(num_im, den_im, b / (4 * M))
         im_f = _mp_ratfun(fr.im - sp.pi * b / (4 * M))
         re_f = _mp_ratfun(fr.re)
         dim_f = _mp_ratfun(dim)
@@ -211,10 +211,9 @@ def _hb_classic(Geff_v, Gx_v, nl):
         m2_f = _mp_ratfun(fr.mag2)
         seen = []
         for r in roots:
-            r = mpmath.mpc(r)
-            if not (r.real > 0 and abs(r.imag) <= mpmath.mpf(10) ** -(_DPS // 2) * abs(r)):
+            if not r > 0:
                 continue
-            w = mpmath.findroot(im_f, r.real)
+            w = mpmath.findroot(im_f, r)
             if any(abs(w - v) <= mpmath.mpf(10) ** -(_DPS // 2) * w for v in seen):
                 continue
             seen.append(w)
@@ -232,6 +231,32 @@ def _hb_classic(Geff_v, Gx_v, nl):
     sols.sort(key=lambda e: e["frequency"])
     return sols
 
+
+
+def _hysteresis_roots(num_im, den_im, c):
+    """Real roots (as mpmath numbers, enclosure midpoints) of ``num_im - pi c den_im``."""
+    import flint
+    import mpmath
+
+    from .arbroots import PREC, arb_q, real_roots_poly
+
+    n, d = sp.Poly(num_im, _W), sp.Poly(den_im, _W)
+    g = sp.gcd(n, d)
+    if g.degree() > 0:
+        n, d = sp.quo(n, g), sp.quo(d, g)
+    nc, dc = n.all_coeffs()[::-1], d.all_coeffs()[::-1]
+    k = max(len(nc), len(dc))
+    nc += [sp.Integer(0)] * (k - len(nc))
+    dc += [sp.Integer(0)] * (k - len(dc))
+    old = flint.ctx.prec
+    flint.ctx.prec = PREC
+    try:
+        cp = arb_q(sp.Rational(c)) * flint.arb.pi()
+        coeffs = [arb_q(sp.Rational(x)) - cp * arb_q(sp.Rational(y)) for x, y in zip(nc, dc)]
+        brackets = real_roots_poly(coeffs, "hysteresis HB polynomial")
+        return [mpmath.mpf(((lo + hi) / 2).mid().str(_DPS + 10, radius=False)) for lo, hi in brackets]
+    finally:
+        flint.ctx.prec = old
 
 
 # --------------------------------------------------------------------------- every kind
