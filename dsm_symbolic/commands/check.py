@@ -1,4 +1,6 @@
-"""``dsm check FILE.tex``: run the paper's checks on the claims whose labels a LaTeX file holds."""
+"""``dsm check FILE.tex``: check a paper against its claims file (``--claims FILE.toml``, or
+``<stem>.claims.toml`` / ``claims.toml`` beside the paper); without one, the first paper's claims
+whose labels the LaTeX file holds."""
 
 from __future__ import annotations
 
@@ -10,19 +12,26 @@ def register(sub):
     p.add_argument("file", help="a .tex file (the full paper, or one holding some of its labels)")
     p.add_argument("--label", action="append", default=None, metavar="LABEL",
                    help="check only these labels (each must be in the file)")
+    p.add_argument("--claims", default=None, metavar="FILE.toml",
+                   help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
     p.add_argument("--out", default=None, help="also write the JSON here")
+    p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores))")
     p.set_defaults(func=run)
     return p
 
 
 def run(args):
-    from ..context import Context, PaperSource
+    from ..claimsfile import find_claims_file, run_check
     from ..errors import DsmError, LabelNotFound
-    from proofs import load
 
     path = Path(args.file)
     if not path.exists():
         raise DsmError(f"{path}: no such file")
+    claims = Path(args.claims) if args.claims else find_claims_file(path)
+    if claims is not None:
+        return run_check(path, claims, args)
+    from ..context import Context, PaperSource
+    from proofs import load
     src = PaperSource([path])
     registry = load()
     if args.label:

@@ -23,11 +23,15 @@ def run(args):
     return run_with_context(Context, args, source="paper/")
 
 
-def run_with_context(ctx, args, *, source, ids=None):
+def run_with_context(ctx, args, *, source, ids=None, registry=None):
+    """Decide ``registry`` (default: the first paper's, ``proofs.load()``) in ``ctx`` and print
+    the table / JSON; ``ctx`` is a context or a callable making one (then run in parallel)."""
     from .. import claims as C
-    from proofs import load
 
-    registry = load()
+    if registry is None:
+        from proofs import load
+
+        registry = load()
     only = getattr(args, "only", None)
     if only:
         unknown = [i for i in only if i not in registry]

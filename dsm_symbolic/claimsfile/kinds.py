@@ -1,0 +1,306 @@
+"""Claim kinds: each compiles a claim of the file into a decision ``decide(ctx) -> Outcome``.
+
+Compilation reads the paper's side (every location, every LaTeX string) at once, so a label not
+in the paper or malformed LaTeX is an error before anything runs; the decision derives the other
+side and decides with :mod:`dsm_symbolic.decide` (``equal``, ``holds``, ``prove``,
+``rounds_to``).  The kinds of the loops (transfer function, describing function, HB) go through
+the dispatch functions of :mod:`.loops`; tables are in :mod:`.tables`.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
+from .locate import side
+from .loops import NoClosedForm
+from .schema import ClaimsFileError, show
+
+
+class Compiled:
+    """What a kind compiles to: the decision and the claim's one-line statement."""
+
+    def __init__(self, decide, statement, derived=None):
+        self.decide = decide
+        self.statement = statement
+        self.derived = derived  # thunk of the derived quantity (for ``define``), or None
+
+
+def _no_undefined(e, where):
+    fs = sorted({str(f.func) for f in e.atoms(sp.core.function.AppliedUndef)}) if hasattr(e, "atoms") else []
+    if fs:
+        raise ClaimsFileError(f"{where}: {show(fs[0])}(...) is not defined here; pick the side without "
+                              "it (side = ...), or use a kind that derives it (transfer_function, "
+                              "describing_function, hb_equation)")
+    return e
+
+
+def _undecided_on_no_closed_form(fn):
+    def decide(ctx):
+        try:
+            return fn(ctx)
+        except NoClosedForm as exc:
+            return Outcome(UNDECIDED, "no closed form", why=str(exc).splitlines()[0])
+    return decide
+
+
+def _symbol(ctx, name, where):
+    sym = ctx.notation.symbols.get(name)
+    if sym is None:
+        raise ClaimsFileError(f"{where}: {show(name)} is not declared in [symbols]")
+    return sym
+
+
+# ------------------------------------------------------------------ algebra
+
+
+def identity(c, ctx, loc, where, assume):
+    from ..decide import equal
+
+    N = ctx.notation
+    if "equals" in c:
+        paper = _no_undefined(side(loc, c, where), where)
+        derived = _no_undefined(N.expr(c["equals"], f"{where}.equals"), where)
+    else:
+        if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
+            raise ClaimsFileError(f"{where}: an identity is one equation a = b (use kind chain for "
+                                  "a = b = c, or equals = ...)")
+        paper, derived = (_no_undefined(p, where) for p in loc.chains[0].parts)
+
+    def decide(ctx):
+        return equal(N.expand(paper, where), N.expand(derived, where), assume(ctx),
+                     why="both sides equal, given the paper's definitions")
+
+    return Compiled(decide, f"identity: {loc.latex[:120]}")
+
+
+def _steps(chain):
+    """The steps of a chain: (text, SymPy relation or connective step)."""
+    from ..latex import CONNECTIVES
+
+    rels = chain.relations
+    if not any(r in CONNECTIVES for r in rels):
+        return [(f"{r}", chain.relation(k), k) for k, r in enumerate(rels)]
+    groups, ops, start = [], [], 0
+    for k, r in enumerate(rels + [None]):
+        if r is None or r in CONNECTIVES:
+            groups.append(sp.And(*[chain.relation(j) for j in range(start, k)]))
+            if r is not None:
+                ops.append((r, k))
+            start = k + 1
+    out = []
+    for (op, k), a, b in zip(ops, groups, groups[1:]):
+        step = sp.Implies(a, b) if op == "\\Rightarrow" else sp.Equivalent(a, b)
+        out.append((op, step, k))
+    return out
+
+
+def chain(c, ctx, loc, where, assume):
+    from ..decide import equal, holds
+
+    N = ctx.notation
+    if len(loc.chains) != 1:
+        raise ClaimsFileError(f"{where}: the location holds {len(loc.chains)} equations; pick one with at.row")
+    ch = loc.chains[0]
+    if not ch.relations:
+        raise ClaimsFileError(f"{where}: no relation in {show(loc.latex)}")
+    for p in ch.parts:
+        _no_undefined(p, where)
+    steps = _steps(ch)
+
+    def decide(ctx):
+        A = assume(ctx)
+        done = []
+        for n, (rel, st, k) in enumerate(steps, 1):
+            st = N.expand(st, where)
+            if isinstance(st, sp.Equality):
+                out = equal(st.lhs, st.rhs, A)
+            else:
+                out = holds(st, A)
+            done.append(out)
+            if out.verdict is not VERIFIED:
+                a, b = sp.sstr(ch.parts[k])[:60], sp.sstr(ch.parts[k + 1])[:60]
+                out.why = (f"step {n} of {len(steps)} ({a} {rel} {b}) is {out.verdict}: "
+                           + (out.why or "")).strip()
+                out.extra = {"step": n, "steps": len(steps)}
+                return out
+        return Outcome(VERIFIED, "every step: " + "; ".join(sorted({o.method for o in done}))[:200],
+                       sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1], None,
+                       tuple(A), why=f"all {len(steps)} steps hold")
+
+    return Compiled(decide, f"chain of {len(steps)} steps: {loc.latex[:100]}")
+
+
+def statement(c, ctx, loc, where, assume):
+    from ..decide import holds, prove
+    from ..modelfile import exact_number
+
+    N = ctx.notation
+    if len(loc.chains) == 1:
+        st = loc.chains[0].statement()
+    else:
+        st = sp.And(*[ch.statement() for ch in loc.chains])
+    _no_undefined(st, where)
+    q = c.get("quantifier", "forall")
+    if q not in ("forall", "exists"):
+        raise ClaimsFileError(f"{where}.quantifier: {show(q)} is not forall or exists")
+    wit = c.get("witness")
+    point = {}
+    if wit is not None:
+        if q != "exists" or not isinstance(wit, dict):
+            raise ClaimsFileError(f"{where}.witness: a table of values, for quantifier = exists")
+        for name, v in wit.items():
+            point[_symbol(ctx, name, f"{where}.witness")] = exact_number(v, f"{where}.witness.{name}")
+
+    def decide(ctx):
+        A = assume(ctx)
+        S = N.expand(st, where)
+        if q == "forall":
+            return holds(S, A)
+        if point:
+            # a witness: the statement and the assumptions at the point, decided exactly
+            at = sp.And(*(list(A) + [S])).xreplace(point) if A else S.xreplace(point)
+            out = holds(at, ())
+            out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
+            out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
+            return out
+        neg = prove(sp.Not(S), A)
+        if neg.verdict is REFUTED:
+            return Outcome(VERIFIED, "prover: witness (the negation is refuted)", None, S, tuple(A),
+                           why=f"witness {neg.counterexample} (re-checked exactly)",
+                           extra={"witness": neg.counterexample}, certificate=neg.certificate)
+        if neg.verdict is VERIFIED:
+            return Outcome(REFUTED, "prover: the negation holds everywhere", None, S, tuple(A),
+                           why="no point of the domain satisfies the statement",
+                           certificate=neg.certificate)
+        return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
+
+    return Compiled(decide, f"{q}: {loc.latex[:110]}")
+
+
+def extremum(c, ctx, loc, where, assume):
+    from ..decide import equal, holds
+
+    N = ctx.notation
+    of = _no_undefined(N.expr(c["of"], f"{where}.of"), where)
+    x = _symbol(ctx, c["over"], f"{where}.over")
+    find = c.get("find", "argmin")
+    if find not in ("argmin", "argmax", "min", "max"):
+        raise ClaimsFileError(f"{where}.find: {show(find)} is not argmin, argmax, min or max")
+    printed = _no_undefined(side(loc, c, where), where)
+
+    def decide(ctx):
+        A = assume(ctx)
+        f = N.expand(of, where)
+        p = N.expand(printed, where)
+        sgn = 1 if find in ("argmin", "min") else -1
+        if find.startswith("arg"):
+            # x0 is an extremum point: x0 in the domain, and f(x) - f(x0) has one sign on it
+            inside = holds(sp.And(*[a.xreplace({x: p}) for a in A]) if A else sp.true, ())
+            if inside.verdict is not VERIFIED and A:
+                inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
+                return inside
+            out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
+            out.why = f"{find} of {sp.sstr(of)[:60]} over {x}: " + (out.why or "")
+            return out
+        # a value m: f >= m on the domain, and m attained at a point of the domain
+        out = holds(sgn * (f - p) >= 0, A)
+        if out.verdict is not VERIFIED:
+            return out
+        for r in sp.solve(sp.Eq(f, p), x):
+            if r.is_real is False:
+                continue
+            inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ()) if A else None
+            if inside is None or inside.verdict is VERIFIED:
+                return Outcome(VERIFIED, out.method + "; attained (exact root)", p, f, tuple(A),
+                               why=f"{find} {p} attained at {x} = {r}", certificate=out.certificate)
+        return Outcome(UNDECIDED, out.method, p, f, tuple(A),
+                       why=f"bound {p} holds but no point of the domain attaining it was found")
+
+    return Compiled(decide, f"{find} over {c['over']}: {loc.latex[:100]}")
+
+
+def limit(c, ctx, loc, where, assume):
+    from .. import hb
+    from ..decide import equal
+
+    N = ctx.notation
+    if "of" in c:
+        for k in ("var", "to"):
+            if k not in c:
+                raise ClaimsFileError(f"{where}: of needs var and to")
+        expr = _no_undefined(N.expr(c["of"], f"{where}.of"), where)
+        var = _symbol(ctx, c["var"], f"{where}.var")
+        to = N.expr(c["to"], f"{where}.to")
+        printed = _no_undefined(side(loc, c, where), where)
+    else:
+        if len(loc.chains) != 1:
+            raise ClaimsFileError(f"{where}: pick one equation with at.row")
+        ch = loc.chains[0]
+        lims = [k for k in range(len(ch.parts)) if k in ch.part_limits]
+        if len(lims) != 1 or len(ch.parts) != 2 or len(ch.part_limits[lims[0]]) != 1:
+            raise ClaimsFileError(f"{where}: expected \\lim_{{v \\to t}} X = value (or give of, var, to)")
+        k = lims[0]
+        expr = _no_undefined(ch.parts[k], where)
+        var, to = ch.part_limits[k][0]
+        printed = _no_undefined(ch.parts[1 - k], where)
+
+    def decide(ctx):
+        e = N.expand(expr, where)
+        if e.is_rational_function(var) if hasattr(e, "is_rational_function") else False:
+            val, how = hb.limit_rational(e, var, to)
+        else:
+            val, how = sp.limit(e, var, to), "sympy.limit"
+        out = equal(N.expand(printed, where), val, assume(ctx))
+        out.method = f"limit by {how}; {out.method}"
+        return out
+
+    return Compiled(decide, f"limit as {var} -> {to}: {loc.latex[:100]}")
+
+
+_DECIMAL = re.compile(r"(?<![\w.])[-+]?\d+(?:\.\d+)?(?![\w.])")
+
+
+def printed_decimal(text, value, where, last=True):
+    """The printed digits of the number ``value`` in ``text`` (trailing zeros matter)."""
+    from fractions import Fraction
+
+    nums = _DECIMAL.findall(text.replace("{,}", "."))
+    nums = [n for n in nums if Fraction(n) == Fraction(int(value.p), int(value.q))]
+    if not nums:
+        raise ClaimsFileError(f"{where}: the printed number {value} is not a plain decimal in the LaTeX")
+    return nums[-1] if last else nums[0]
+
+
+def value(c, ctx, loc, where, assume):
+    from ..decide import rounds_to
+    from ..modelfile import exact_number
+
+    N = ctx.notation
+    printed = side(loc, c, where)
+    if not (isinstance(printed, sp.Rational) or (printed.is_number and printed.is_Rational)):
+        raise ClaimsFileError(f"{where}: the printed side {show(printed)} is not a number")
+    digits = printed_decimal(loc.latex, printed, where, last=c.get("side", "rhs") != "lhs")
+    exact = _no_undefined(N.expr(c["exact"], f"{where}.exact"), where)
+    vals = {}
+    for name, v in (c.get("values") or {}).items():
+        vals[_symbol(ctx, name, f"{where}.values")] = exact_number(v, f"{where}.values.{name}")
+
+    def decide(ctx):
+        e = N.expand(exact, where).xreplace(vals)
+        e = N.expand(e, where).xreplace(vals)
+        if e.free_symbols:
+            raise ClaimsFileError(f"{where}: the exact value still holds "
+                                  f"{', '.join(sorted(s.name for s in e.free_symbols))} (give values)")
+        verdict, cert = rounds_to(e, digits)
+        return Outcome(verdict, "arb enclosure vs printed digits", printed, e, certificate=cert,
+                       why=f"exact value in [{cert['enclosure'][0][:14]}, {cert['enclosure'][1][:14]}]"
+                           f", printed {digits}")
+
+    return Compiled(decide, f"printed {digits} = {c['exact'][:80]}")
+
+
+ALGEBRA = {"identity": identity, "chain": chain, "statement": statement, "extremum": extremum,
+           "limit": limit, "value": value}

@@ -1,0 +1,135 @@
+"""Where a claim stands in the paper's unmarked LaTeX.
+
+A location (``at`` in the claims file) is one of
+
+* ``{label = "eq:x"}``: the labelled display, or the labelled row of a multi-row display;
+  ``row = k`` picks the k-th row (1-based, -1 the last) of the display the label is on;
+* ``{after = "a phrase"}``: the first display after the phrase (whitespace-insensitive, it must
+  occur exactly once); with ``math = "\\omega_p = ..."`` the snippet inside math after the phrase
+  (inline math included);
+* ``{before = "eq:x"}``: the display just before the one carrying the label;
+* ``{sentence = "...", latex = "..."}``: a prose claim, the statement written in LaTeX, the
+  sentence it comes from checked to be in the paper.
+
+The displays are found by :class:`dsm_symbolic.latex.LatexDocument` (labels and its anchors:
+``after_text``, ``inline``, ``before_label``); the rows are read with the paper's notation
+(:class:`~.mathtext.Notation`).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from ..errors import LabelNotFound
+from .schema import ClaimsFileError, show
+
+
+@dataclass(frozen=True)
+class AnchorSpec:
+    """An anchor in the form :class:`~dsm_symbolic.latex.LatexDocument` resolves
+    (``kind`` is ``after_text``, ``inline`` or ``before_label``)."""
+
+    kind: str
+    label: str | None = None
+    text: str | None = None
+    math: tuple = ()
+
+
+def anchor_for(at):
+    """The document anchor of a location, or None for a label or a sentence."""
+    if "after" in at:
+        if "math" in at:
+            return AnchorSpec("inline", text=at["after"], math=(at["math"],))
+        return AnchorSpec("after_text", text=at["after"])
+    if "before" in at:
+        return AnchorSpec("before_label", label=at["before"])
+    return None
+
+
+@dataclass
+class Located:
+    """The math at a location: its chains (continuation rows joined), LaTeX and position."""
+
+    chains: list
+    latex: str
+    where: str
+    line: int
+
+
+def _flex(snippet):
+    return re.compile(r"\s*".join(re.escape(c) for c in snippet.split()))
+
+
+def sentence_line(doc, sentence, where):
+    """Line of the unique occurrence of ``sentence`` in the paper (whitespace-insensitive)."""
+    hits = list(_flex(sentence).finditer(doc.clean))
+    if not hits:
+        raise LabelNotFound(f"{where}: sentence {show(sentence)} is not in the paper")
+    if len(hits) > 1:
+        raise ClaimsFileError(f"{where}: sentence {show(sentence)} occurs {len(hits)} times in the paper")
+    return doc.where.line_col(hits[0].start())[0]
+
+
+def read_rows(notation, rows, where):
+    """Chains of the given row texts; a row starting with a relation continues the one before."""
+    chains = []
+    for k, text in enumerate(rows):
+        ch = notation.chain(text, f"{where}, row {k + 1}")
+        if ch.leading is not None:
+            if not chains:
+                raise ClaimsFileError(f"{where}: the first row starts with {ch.leading}")
+            prev = chains[-1]
+            prev.parts = list(prev.parts) + list(ch.parts)
+            prev.relations = list(prev.relations) + [ch.leading] + list(ch.relations)
+            continue
+        chains.append(ch)
+    return chains
+
+
+def locate(doc, notation, cid, at):
+    """Resolve a claim's location into :class:`Located` (errors name the claim and location)."""
+    where = f"claim {cid}"
+    if "sentence" in at:
+        line = sentence_line(doc, at["sentence"], where)
+        ch = notation.chain(at["latex"], f"{where}.at.latex")
+        return Located([ch], at["latex"], f"prose, line {line}", line)
+    key = at.get("label") or cid
+    try:
+        disp = doc.display(key)
+    except LabelNotFound:
+        if "label" in at:
+            raise LabelNotFound(f"{where}: label {show(at['label'])} is not in the paper") from None
+        what = at.get("math") or at.get("after") or at.get("before")
+        raise LabelNotFound(f"{where}: {show(what)} ({'after' if 'after' in at else 'before'}) "
+                            "is not in the paper") from None
+    rows = list(disp.rows)
+    if "row" in at:
+        rows = list(disp.environment.rows)
+        k = at["row"]
+        if not (1 <= k <= len(rows) or -len(rows) <= k <= -1):
+            raise ClaimsFileError(f"{where}.at.row: {k} is not a row of {show(key)} "
+                                  f"({len(rows)} rows)")
+        rows = [rows[k - 1 if k > 0 else k]]
+    chains = read_rows(notation, rows, where)
+    if "label" in at:
+        pos = f"{at['label']}" + (f", row {at['row']}" if "row" in at else "")
+    else:
+        pos = f"line {disp.line}"
+    return Located(chains, " \\\\\n".join(rows), pos, disp.line)
+
+
+def side(located, spec, where, default="rhs"):
+    """One side of the (single) chain of a location: ``side = "lhs" | "rhs" | "2"``."""
+    if len(located.chains) != 1:
+        raise ClaimsFileError(f"{where}: the location holds {len(located.chains)} equations; "
+                              "pick one with at.row")
+    parts = located.chains[0].parts
+    s = spec.get("side", default)
+    if s == "lhs":
+        return parts[0]
+    if s == "rhs":
+        return parts[-1]
+    if s.isdigit() and 1 <= int(s) <= len(parts):
+        return parts[int(s) - 1]
+    raise ClaimsFileError(f"{where}.side: {show(s)} is not lhs, rhs or a part number 1..{len(parts)}")

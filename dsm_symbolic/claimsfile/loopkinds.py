@@ -1,0 +1,229 @@
+"""Claim kinds of a model's loop: transfer function, describing function, HB equation,
+HB frequency and HB amplitude (derived through the dispatch functions of :mod:`.loops`)."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..claims import REFUTED, VERIFIED, Outcome
+from . import loops as L
+from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form
+from .locate import side
+from .schema import ClaimsFileError, show
+
+
+def _model(ctx, c, where):
+    return ctx.models[c["model"]]
+
+
+def _printed(loc, c, where):
+    return _no_undefined(side(loc, c, where), where)
+
+
+def transfer_function(c, ctx, loc, where, assume):
+    from ..decide import equal
+
+    N = ctx.notation
+    printed = _printed(loc, c, where)
+    inp, out = c.get("input", "switch"), c.get("output", "sigma")
+    if inp not in L.INPUTS or out not in L.OUTPUTS:
+        raise ClaimsFileError(f"{where}: input must be one of {', '.join(L.INPUTS)} and output one of "
+                              f"{', '.join(L.OUTPUTS)}, got {show(inp)}, {show(out)}")
+    pm = _model(ctx, c, where)
+
+    def derived():
+        return L.transfer_function(pm, inp, out)
+
+    def decide(ctx):
+        return equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
+                     why=f"the transfer function of model {pm.name} from the switching element "
+                         f"({inp} form) to {out}")
+
+    return Compiled(decide, f"transfer function of {pm.name} ({inp} -> {out})", derived)
+
+
+def describing_function(c, ctx, loc, where, assume):
+    from ..decide import equal
+
+    N = ctx.notation
+    printed = _printed(loc, c, where)
+    pm = _model(ctx, c, where)
+    a = _amplitude_symbol(c, ctx, loc, where)
+
+    def derived():
+        return L.describing_function(pm, a)
+
+    def decide(ctx):
+        return equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
+                     why=f"the describing function of the {pm.nonlinearity.kind} of model {pm.name}, "
+                         "from its Fourier integral")
+
+    return Compiled(_undecided_on_no_closed_form(decide),
+                    f"describing function of {pm.name} ({pm.nonlinearity.kind})", derived)
+
+
+def _amplitude_symbol(c, ctx, loc, where):
+    """The amplitude variable: ``amplitude = "a"``, or the argument of ``N(a)`` as printed."""
+    if "amplitude" in c:
+        sym = ctx.notation.symbols.get(c["amplitude"])
+        if sym is None:
+            raise ClaimsFileError(f"{where}.amplitude: {show(c['amplitude'])} is not declared in [symbols]")
+        return sym
+    lhs = loc.chains[0].parts[0] if len(loc.chains) == 1 else None
+    if lhs is not None and isinstance(lhs, sp.core.function.AppliedUndef) and len(lhs.args) == 1 \
+            and isinstance(lhs.args[0], sp.Symbol):
+        return lhs.args[0]
+    raise ClaimsFileError(f"{where}: give amplitude = the symbol of the amplitude (no N(a) on the left)")
+
+
+def hb_equation(c, ctx, loc, where, assume):
+    """The printed HB equation ``G(i w) = c / N(a)``: which constant ``c`` it prints, against
+    the loop's (``+1`` for the switch form ``G_sw``, ``-1`` for the feedback form ``P``)."""
+    if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
+        raise ClaimsFileError(f"{where}: an HB equation is one equation G(i w) = c/N(a)")
+    transfer = c.get("transfer", "feedback")
+    if transfer not in L.INPUTS:
+        raise ClaimsFileError(f"{where}.transfer: {show(transfer)} is not one of {', '.join(L.INPUTS)}")
+    lhs, rhs = loc.chains[0].parts
+    eq = lhs - rhs
+    funcs = sorted(eq.atoms(sp.core.function.AppliedUndef), key=str)
+    g_app = [f for f in funcs if f.has(sp.I)]
+    n_app = [f for f in funcs if not f.has(sp.I)]
+    if len(g_app) != 1 or len(n_app) != 1:
+        raise ClaimsFileError(f"{where}: expected one transfer function at i omega (G(i\\omega)) and "
+                              f"one describing function N(a), found {', '.join(map(str, funcs)) or 'none'}")
+    gs, ns = sp.Dummy("G"), sp.Dummy("N")
+    e = sp.expand(eq.xreplace({g_app[0]: gs, n_app[0]: ns}))
+    slope = sp.diff(e, gs)
+    if slope == 0 or slope.has(gs):
+        raise ClaimsFileError(f"{where}: the equation is not linear in {g_app[0]}")
+    printed_c = sp.cancel(-(e.subs(gs, 0) / slope) * ns)
+    if printed_c.has(ns) or printed_c.free_symbols:
+        raise ClaimsFileError(f"{where}: expected G = c/N with a constant c, got G = {printed_c}/N")
+    pm = _model(ctx, c, where)
+    want = 1 if transfer == "switch" else -1
+
+    def decide(ctx):
+        form = "G_sw(i w) = 1/N(a)" if want == 1 else "P(i w) = -1/N(a)"
+        if sp.cancel(printed_c - want) == 0:
+            return Outcome(VERIFIED, "exact: the printed constant equals the loop's", printed_c, sp.Integer(want),
+                           why=f"the loop of model {pm.name} balances with {form} ({transfer} form)")
+        return Outcome(REFUTED, "exact: the printed constant differs from the loop's", printed_c,
+                       sp.Integer(want), differing_term=sp.cancel(printed_c - want), corrected=sp.Integer(want),
+                       why=f"printed G = {printed_c}/N; the loop of model {pm.name} ({transfer} form of G) "
+                           f"balances with {form}" + ("; the printed sign gives a negative amplitude"
+                                                       if sp.cancel(printed_c + want) == 0 else ""))
+
+    return Compiled(decide, f"HB equation of {pm.name} ({transfer} form)")
+
+
+def hb_frequency(c, ctx, loc, where, assume):
+    from ..decide import equal, holds
+
+    N = ctx.notation
+    printed = _printed(loc, c, where)
+    pm = _model(ctx, c, where)
+
+    def derived():
+        w = sp.Dummy("w", positive=True)
+        roots = L.frequencies(pm, w)
+        if len(roots) != 1:
+            raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
+        return roots[0]
+
+    def decide(ctx):
+        # w_p is an HB frequency iff it is positive and a zero of the frequency equation
+        A = assume(ctx)
+        wp = N.expand(printed, where)
+        w = sp.Dummy("w", positive=True)
+        E = L.frequency_equation(pm, w)
+        num, den = sp.fraction(sp.cancel(sp.together(E)))
+        out = equal(sp.expand(num.subs(w, wp)), sp.Integer(0), A,
+                    why=f"the printed frequency is a zero of model {pm.name}'s HB frequency equation")
+        out.paper, out.derived = wp, None
+        try:
+            out.derived = derived()
+        except L.NoClosedForm:
+            pass
+        if out.verdict is not VERIFIED:
+            out.why = f"the printed frequency is not a zero of the HB frequency equation ({sp.sstr(E)[:80]} = 0)"
+            out.corrected = out.derived
+            return out
+        pos = holds(wp > 0, A)
+        if pos.verdict is not VERIFIED:
+            pos.why = "the printed frequency is not positive: " + (pos.why or "")
+            return pos
+        return out
+
+    return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}", derived)
+
+
+def hb_amplitude(c, ctx, loc, where, assume, frequency_of=None):
+    from ..decide import equal
+
+    N = ctx.notation
+    printed = _printed(loc, c, where)
+    pm = _model(ctx, c, where)
+    output = c.get("output", "sigma")
+    if output not in L.OUTPUTS:
+        raise ClaimsFileError(f"{where}.output: {show(output)} is not one of {', '.join(L.OUTPUTS)}")
+    freq = None
+    if "frequency" in c:
+        freq = N.expr(c["frequency"], f"{where}.frequency")
+
+    def w0():
+        if freq is not None:
+            return N.expand(freq, where)
+        w = sp.Dummy("w", positive=True)
+        roots = L.frequencies(pm, w)
+        if len(roots) != 1:
+            raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies "
+                                 "(give frequency = ...)")
+        return roots[0]
+
+    def derived():
+        return L.amplitude(pm, w0(), output)
+
+    def decide(ctx):
+        A = assume(ctx)
+        d = N.expand(derived(), where)
+        p = N.expand(printed, where)
+        wsym = N.expand(freq, where) if freq is not None else None
+        if isinstance(wsym, sp.Symbol):
+            # the frequency is a symbol standing for a zero of the frequency equation E(w) = 0:
+            # solve E's numerator for a parameter it holds linearly (exactly), substitute, and
+            # decide the identity on that variety (the parameter's sign kept as an assumption)
+            p, d, A = _on_frequency_variety(pm, wsym, p, d, A, where)
+        out = equal(p, d, A, why=f"the HB amplitude of {output} of model {pm.name}")
+        if out.verdict is REFUTED:
+            flip = equal(p, -d, A)
+            if flip.verdict is VERIFIED:
+                out.why = "the printed amplitude is the negative of the loop's: the opposite HB sign convention"
+        return out
+
+    return Compiled(_undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",
+                    derived)
+
+
+def _on_frequency_variety(pm, wsym, p, d, A, where):
+    num, _ = sp.fraction(sp.cancel(sp.together(L.frequency_equation(pm, wsym))))
+    num = sp.expand(num)
+    for par in sorted(num.free_symbols - {wsym}, key=lambda x: x.name):
+        P = sp.Poly(num, par)
+        if P.degree() == 1:
+            c1, c0 = P.all_coeffs()
+            val = sp.cancel(-c0 / c1)
+            extra = []
+            if par.is_positive:
+                extra.append(val > 0)
+            elif par.is_negative:
+                extra.append(val < 0)
+            sub = {par: val}
+            return (sp.cancel(p.xreplace(sub)) if not p.has(sp.Pow) else p.xreplace(sub),
+                    d.xreplace(sub), tuple(a.xreplace(sub) for a in A) + tuple(extra))
+    raise L.NoClosedForm(f"{where}: the frequency equation holds no parameter linearly; give the "
+                         "frequency as an expression")
+
+
+LOOP_KINDS = {"transfer_function": transfer_function, "describing_function": describing_function,
+              "hb_equation": hb_equation, "hb_frequency": hb_frequency, "hb_amplitude": hb_amplitude}

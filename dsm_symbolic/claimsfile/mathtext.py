@@ -1,0 +1,215 @@
+"""The paper's notation: declared symbols, the paper's definitions, and math read from LaTeX.
+
+Every piece of math of a claims file or of the paper goes through :func:`dsm_symbolic.latex.
+parse_chain` with the declared symbols as its name table; nothing reaches ``eval``, ``sympify``
+or ``parse_expr``.  Two rules keep the reading sound:
+
+* every symbol of a parsed expression must be declared in ``[symbols]`` (or be the Laplace
+  variable ``s``, or the left side of a definition): an undeclared name is an error, so a symbol
+  can never pick up assumptions the paper did not state;
+* ``\\Gamma(...)`` is Euler's Gamma function.  The reader takes a Greek capital followed by a
+  parenthesis as a product (``\\Gamma (5/4) / \\Gamma (7/4)`` would cancel to ``5/7``), so each
+  ``\\Gamma(x)`` is replaced by a placeholder symbol before reading and by ``gamma(x)`` after.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+from ..errors import DsmError, ParseError
+from .schema import ClaimsFileError, show
+
+_GAMMA = re.compile(r"\\Gamma(?![A-Za-z])\s*(\\left\s*)?\(")
+_PLACEHOLDER = "dsmgamma"
+
+
+def _letters(k):
+    out = ""
+    k += 1
+    while k:
+        k, r = divmod(k - 1, 26)
+        out = chr(65 + r) + out
+    return out
+
+
+def _close(text, i, left):
+    """Index of the ``)`` (or ``\\right)``) that closes the ``(`` just before ``i``."""
+    depth = 1
+    j = i
+    while j < len(text):
+        if text.startswith("\\right", j):
+            k = j + 6
+            while k < len(text) and text[k].isspace():
+                k += 1
+            if k < len(text) and text[k] == ")" and left and depth == 1:
+                return j, k + 1
+            j = k
+            continue
+        ch = text[j]
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+            if depth == 0:
+                return j, j + 1
+        j += 1
+    return None
+
+
+class Notation:
+    """Declared symbols, definitions and a reader bound to them.
+
+    Parameters
+    ----------
+    spec : Spec
+        The validated claims file (:mod:`.schema`).
+    """
+
+    def __init__(self, spec):
+        from ..latex import parse_math
+        from ..modelfile import ASSUMPTIONS, RESERVED
+
+        self.symbols = {}
+        self.table = {}
+        for name, sy in spec.symbols.items():
+            if name in RESERVED:
+                raise ClaimsFileError(f"symbols.{name}: {name} is reserved ({RESERVED[name]})")
+            sym = sp.Symbol(name, **ASSUMPTIONS[sy.assume])
+            self.symbols[name] = sym
+            self.table[name] = sym
+        # the paper's spellings: each is read with the reader's own table for its name
+        for name, sy in spec.symbols.items():
+            for k, tex in enumerate(sy.latex):
+                where = f"symbols.{name}.latex[{k}]"
+                try:
+                    obj = parse_math(tex, source=where, symbols={})
+                except ParseError as exc:
+                    raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
+                if not isinstance(obj, sp.Symbol):
+                    raise ClaimsFileError(f"{where}: {show(tex)} is not a single symbol")
+                self.table[obj.name] = self.symbols[name]
+        self.laplace = parse_math("s", symbols={})
+        self.table["s"] = self.laplace
+        if spec.imaginary_unit != "none":
+            self.table[spec.imaginary_unit] = sp.I
+        self.allowed = set(self.symbols.values()) | {self.laplace}
+        self.definitions = {}   # Symbol -> expression (from the paper's definitions)
+        self.derived = {}       # Symbol -> expression (a claim's derived quantity, ``define``)
+        self.lazy = {}          # Symbol -> thunk computing a claim's derived quantity
+
+    # ------------------------------------------------------------------ reading
+    def _rewrite(self, text, where):
+        """``\\Gamma(x)`` -> placeholder symbols; returns (text, {placeholder name: x text})."""
+        found = {}
+        out = text
+        k = 0
+        while True:
+            m = _GAMMA.search(out)
+            if m is None:
+                return out, found
+            end = _close(out, m.end(), bool(m.group(1)))
+            if end is None:
+                raise ClaimsFileError(f"{where}: \\Gamma( without its closing parenthesis")
+            inner = out[m.end():end[0]]
+            name = f"{_PLACEHOLDER}{_letters(k)}"
+            found[f"Gamma_{name}"] = inner
+            out = out[:m.start()] + f"\\Gamma_{{\\mathrm{{{name}}}}}" + out[end[1]:]
+            k += 1
+            if k > 50:
+                raise ClaimsFileError(f"{where}: more than 50 Gamma functions")
+
+    def chain(self, text, where, *, check=True):
+        """One relation chain (:class:`~dsm_symbolic.latex.Chain`), symbols checked."""
+        from ..latex import parse_chain
+
+        text, gammas = self._rewrite(text, where)
+        try:
+            ch = parse_chain(text, source=where, symbols=self.table)
+        except DsmError as exc:
+            raise ParseError(str(exc).splitlines()[0]) from None
+        if gammas:
+            reps = {}
+            for pname, inner in gammas.items():
+                reps[sp.Symbol(pname)] = sp.gamma(self.expr(inner, where, check=False))
+            ch.parts = [p.xreplace(reps) for p in ch.parts]
+        if check:
+            for p in ch.parts:
+                self.check(p, where)
+        return ch
+
+    def expr(self, text, where, *, check=True):
+        """One expression or statement (relations joined as :meth:`Chain.statement` does)."""
+        ch = self.chain(text, where, check=check)
+        if ch.leading is not None:
+            raise ClaimsFileError(f"{where}: math starts with the relation {ch.leading}")
+        if not ch.relations:
+            return ch._side(0)
+        return ch.statement()
+
+    def check(self, e, where):
+        """Every symbol of ``e`` is declared (or defined, or ``s``)."""
+        if not hasattr(e, "free_symbols"):
+            return e
+        bad = sorted((x.name for x in e.free_symbols
+                      if x not in self.allowed and not x.name.startswith(f"Gamma_{_PLACEHOLDER}")),
+                     key=str)
+        if bad:
+            raise ClaimsFileError(f"{where}: symbol {show(bad[0])} is not declared in [symbols]")
+        return e
+
+    # ------------------------------------------------------------------ definitions
+    def define(self, sym, value, where, *, derived=False):
+        """Record ``sym := value`` (a paper definition, or a claim's derived quantity)."""
+        if not isinstance(sym, sp.Symbol):
+            raise ClaimsFileError(f"{where}: the left side of a definition must be a symbol, got "
+                                  f"{show(sym)}")
+        if sym in self.definitions or sym in self.derived or sym in self.lazy:
+            raise ClaimsFileError(f"{where}: {sym.name} is defined twice")
+        target = self.derived if derived else self.definitions
+        target[sym] = value
+        self.allowed.add(sym)
+
+    def define_lazy(self, name, thunk, where):
+        """``name`` stands for a claim's derived quantity, computed by ``thunk()`` when first
+        used (in whichever process decides a claim that needs it)."""
+        sym = self.symbols.get(name)
+        if sym is None:
+            raise ClaimsFileError(f"{where}.define: {show(name)} is not declared in [symbols]")
+        if sym in self.definitions or sym in self.lazy:
+            raise ClaimsFileError(f"{where}.define: {name} is defined twice")
+        self.lazy[sym] = thunk
+
+    def add_definition(self, text, where):
+        """``A := B`` or ``A = B`` read from LaTeX; ``A`` may be a new name."""
+        from ..latex import parse_chain
+
+        try:
+            head = parse_chain(self._rewrite(text, where)[0], source=where, symbols=self.table)
+        except DsmError as exc:
+            raise ParseError(str(exc).splitlines()[0]) from None
+        if len(head.parts) != 2 or head.relations[0] not in (":=", "=", "\\equiv"):
+            raise ClaimsFileError(f"{where}: a definition is NAME := expression, got {show(text)}")
+        lhs = head.parts[0]
+        if isinstance(lhs, sp.Symbol) and lhs not in self.allowed:
+            self.table[lhs.name] = lhs
+            self.allowed.add(lhs)
+        ch = self.chain(text, where)
+        self.define(ch.parts[0], ch.parts[1], where)
+        self.expand(ch.parts[1], where)  # a cycle is an error now, not at decision time
+
+    def expand(self, e, where="expression"):
+        """``e`` with every defined symbol replaced by its definition (to a fixed point)."""
+        if not hasattr(e, "xreplace"):
+            return e
+        for _ in range(len(self.definitions) + len(self.lazy) + 1):
+            free = getattr(e, "free_symbols", set())
+            for sym in free & set(self.lazy):
+                if sym not in self.derived:
+                    self.derived[sym] = self.lazy[sym]()
+            reps = {k: v for k, v in {**self.definitions, **self.derived}.items() if k in free}
+            if not reps:
+                return e
+            e = e.xreplace(reps)
+        raise ClaimsFileError(f"{where}: the definitions refer to each other in a cycle")

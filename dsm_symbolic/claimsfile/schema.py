@@ -1,0 +1,281 @@
+"""The claims file: TOML read with :mod:`tomllib`, every key and type checked.
+
+The schema (documented with a full example in ``docs/CLAIMS_FILE.md``)::
+
+    [paper]            title, imaginary_unit ("i" | "j" | "none")            (optional)
+    [symbols]          NAME = "positive" | {assume = "positive", latex = ['\\hat\\sigma'],
+                                            example = "0.01"}
+    [[definitions]]    latex = '\\tilde f := f\\tau'   or   at = {label | after | ...}
+    [models.NAME]      the model-file schema of ``dsm analyze`` ([smc] or [loop], [nonlinearity])
+                       without [symbols] (the paper's are used); values = {...} overrides examples
+    [[claims]]         id, kind, at, where, statement, model, expected, reason, depends_on,
+                       assume, and the keys of the kind (:data:`KINDS`)
+
+This module only reads and validates: strings stay strings (LaTeX is read later by
+:mod:`dsm_symbolic.claimsfile.mathtext` through :mod:`dsm_symbolic.latex`).  Every error is one
+line naming the key and its value (:class:`ClaimsFileError`, exit code 2 in the CLI).
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import DsmError
+
+MAX_FILE_BYTES = 512 * 1024
+MAX_CLAIMS = 500
+MAX_TEXT = 4000
+
+VERDICTS = ("VERIFIED", "REFUTED", "ERRATUM", "UNDECIDED", "NOT-CHECKABLE")
+ASSUME = ("positive", "negative", "real", "nonzero", "nonnegative", "nonpositive")
+
+#: keys every claim may carry
+COMMON = {"id", "kind", "at", "where", "statement", "expected", "reason", "depends_on", "assume",
+          "section"}
+#: kind -> (required keys, optional keys) beyond COMMON
+KINDS = {
+    "identity": ({"at"}, {"side", "equals"}),
+    "chain": ({"at"}, {"row"}),
+    "transfer_function": ({"at", "model"}, {"input", "output", "side", "define"}),
+    "describing_function": ({"at", "model"}, {"amplitude", "side", "define"}),
+    "hb_equation": ({"at", "model"}, {"transfer"}),
+    "hb_frequency": ({"at", "model"}, {"side", "define", "frequency"}),
+    "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
+    "statement": ({"at"}, {"quantifier", "witness"}),
+    "extremum": ({"at", "of", "over"}, {"find", "side"}),
+    "limit": ({"at"}, {"of", "var", "to", "side"}),
+    "value": ({"at", "exact"}, {"side", "values"}),
+    "table": ({"table", "rows", "columns"}, {"model", "cells"}),
+}
+#: location keys (one of the first group, the rest refine it)
+AT_MAIN = ("label", "after", "before", "sentence")
+AT_KEYS = set(AT_MAIN) | {"row", "math", "latex"}
+ID_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.:\-+]{0,79}\Z")
+NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}\Z")
+
+
+class ClaimsFileError(DsmError, ValueError):
+    """A claims file that cannot be read or does not fit the schema (one line)."""
+
+
+def show(value, n=50):
+    """A value for a one-line message: short, control characters escaped."""
+    t = str(value)
+    out = t[:n].encode("unicode_escape").decode("ascii")
+    return out + ("..." if len(t) > n else "")
+
+
+def _type(v):
+    return {str: "string", int: "integer", float: "float", bool: "boolean", list: "array",
+            dict: "table"}.get(type(v), type(v).__name__)
+
+
+def fail(where, msg):
+    raise ClaimsFileError(f"{where}: {msg}" if where else msg)
+
+
+def expect(value, types, where):
+    if isinstance(value, bool) and bool not in types:
+        fail(where, f"expected {' or '.join(_type(t()) for t in types)}, got boolean")
+    if not isinstance(value, types):
+        fail(where, f"expected {' or '.join(_type(t()) for t in types)}, got {_type(value)}")
+    if isinstance(value, str) and len(value) > MAX_TEXT:
+        fail(where, f"text longer than {MAX_TEXT} characters")
+    return value
+
+
+def check_keys(table, allowed, where):
+    expect(table, (dict,), where)
+    unknown = sorted(k for k in table if k not in allowed)
+    if unknown:
+        fail(where, f"unknown key {show(unknown[0])} (allowed: {', '.join(sorted(allowed))})")
+
+
+@dataclass
+class SymbolSpec:
+    name: str
+    assume: str
+    latex: tuple = ()
+    example: object = None       # the TOML value (read exactly later)
+
+
+@dataclass
+class Spec:
+    """A validated claims file (strings not yet read as math)."""
+
+    source: str
+    title: str = ""
+    imaginary_unit: str = "i"
+    symbols: dict = field(default_factory=dict)      # name -> SymbolSpec
+    definitions: list = field(default_factory=list)  # (where, {"latex"| "at"})
+    models: dict = field(default_factory=dict)       # name -> raw table
+    claims: list = field(default_factory=list)       # raw tables, validated
+
+
+def load(path):
+    """Read and validate a claims file; raises :class:`ClaimsFileError` (one line)."""
+    p = Path(path)
+    if not p.is_file():
+        fail(str(path), "no such claims file")
+    if p.stat().st_size > MAX_FILE_BYTES:
+        fail(str(path), f"file larger than {MAX_FILE_BYTES} bytes")
+    try:
+        text = p.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as exc:
+        fail(str(path), f"not UTF-8 (byte {exc.start})")
+    return loads(text, source=str(path))
+
+
+def loads(text, *, source="<claims>"):
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        fail(source, f"malformed TOML: {str(exc).splitlines()[0] if str(exc) else 'syntax error'}")
+    except RecursionError:
+        fail(source, "malformed TOML: nested too deeply")
+    return validate(data, source)
+
+
+def validate(data, source):
+    check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
+    spec = Spec(source)
+    paper = data.get("paper", {})
+    check_keys(paper, {"title", "imaginary_unit"}, "paper")
+    spec.title = expect(paper.get("title", ""), (str,), "paper.title")
+    spec.imaginary_unit = expect(paper.get("imaginary_unit", "i"), (str,), "paper.imaginary_unit")
+    if spec.imaginary_unit not in ("i", "j", "none"):
+        fail("paper.imaginary_unit", f"{show(spec.imaginary_unit)} is not one of i, j, none")
+    syms = data.get("symbols", {})
+    expect(syms, (dict,), "symbols")
+    for name, v in syms.items():
+        where = f"symbols.{show(name)}"
+        if not NAME_RE.match(name):
+            fail(where, "a symbol name is a letter followed by letters, digits or _ (at most 32)")
+        if isinstance(v, str):
+            v = {"assume": v}
+        check_keys(v, {"assume", "latex", "example"}, where)
+        assume = expect(v.get("assume", "real"), (str,), f"{where}.assume")
+        if assume not in ASSUME:
+            fail(f"{where}.assume", f"unknown assumption {show(assume)} (one of {', '.join(ASSUME)})")
+        latex = v.get("latex", ())
+        if isinstance(latex, str):
+            latex = (latex,)
+        expect(latex, (list, tuple), f"{where}.latex")
+        for k, t in enumerate(latex):
+            expect(t, (str,), f"{where}.latex[{k}]")
+        ex = v.get("example")
+        if ex is not None:
+            expect(ex, (str, int, float), f"{where}.example")
+        spec.symbols[name] = SymbolSpec(name, assume, tuple(latex), ex)
+    defs = data.get("definitions", [])
+    expect(defs, (list,), "definitions")
+    for k, d in enumerate(defs):
+        where = f"definitions[{k}]"
+        if isinstance(d, str):
+            d = {"latex": d}
+        check_keys(d, {"latex", "at"}, where)
+        if ("latex" in d) == ("at" in d):
+            fail(where, "give exactly one of latex or at")
+        if "latex" in d:
+            expect(d["latex"], (str,), f"{where}.latex")
+        else:
+            check_location(d["at"], f"{where}.at")
+        spec.definitions.append((where, d))
+    models = data.get("models", {})
+    expect(models, (dict,), "models")
+    for name, m in models.items():
+        if not NAME_RE.match(name):
+            fail(f"models.{show(name)}", "a model name is a letter followed by letters, digits or _")
+        check_keys(m, {"model", "smc", "loop", "nonlinearity", "values"}, f"models.{name}")
+        spec.models[name] = m
+    claims = data.get("claims", [])
+    expect(claims, (list,), "claims")
+    if len(claims) > MAX_CLAIMS:
+        fail("claims", f"more than {MAX_CLAIMS} claims")
+    seen = set()
+    for k, c in enumerate(claims):
+        spec.claims.append(validate_claim(c, k, spec, seen))
+    if not spec.claims:
+        fail(source, "no [[claims]]")
+    return spec
+
+
+def check_location(at, where):
+    if isinstance(at, str):
+        at = {"label": at}
+    check_keys(at, AT_KEYS, where)
+    main = [k for k in AT_MAIN if k in at]
+    if len(main) != 1:
+        fail(where, f"give exactly one of {', '.join(AT_MAIN)}")
+    for k, v in at.items():
+        if k == "row":
+            expect(v, (int,), f"{where}.{k}")
+            if v == 0 or abs(v) > 100:
+                fail(f"{where}.{k}", f"{v} is not a position (1, 2, ... or -1 for the last)")
+        else:
+            expect(v, (str,), f"{where}.{k}")
+            if not v.strip():
+                fail(f"{where}.{k}", "empty")
+    if "sentence" in at and "latex" not in at:
+        fail(where, "a sentence needs latex = the statement it makes")
+    if "latex" in at and "sentence" not in at:
+        fail(where, "latex is the statement of a sentence: give sentence too")
+    if "math" in at and "after" not in at:
+        fail(where, "math is searched after a phrase: give after too")
+    return at
+
+
+def validate_claim(c, k, spec, seen):
+    where = f"claims[{k}]"
+    expect(c, (dict,), where)
+    cid = c.get("id")
+    if cid is None:
+        fail(where, "missing key id")
+    expect(cid, (str,), f"{where}.id")
+    if not ID_RE.match(cid):
+        fail(f"{where}.id", f"{show(cid)} is not an id (letters, digits and _ . : - +, at most 80)")
+    if cid in seen:
+        fail(f"{where}.id", f"duplicate claim id {show(cid)}")
+    seen.add(cid)
+    where = f"claim {cid}"
+    kind = c.get("kind")
+    if kind is None:
+        fail(where, f"missing key kind (one of {', '.join(KINDS)})")
+    expect(kind, (str,), f"{where}.kind")
+    if kind not in KINDS:
+        fail(f"{where}.kind", f"unknown kind {show(kind)} (one of {', '.join(KINDS)})")
+    required, optional = KINDS[kind]
+    check_keys(c, COMMON | required | optional, where)
+    for key in sorted(required):
+        if key not in c:
+            fail(where, f"missing key {key} (kind {kind})")
+    if "at" in c:
+        c = dict(c, at=check_location(c["at"], f"{where}.at"))
+    for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
+                "amplitude", "transfer", "define", "frequency", "quantifier", "latex",
+                "of", "over", "find", "var", "to", "exact", "table"):
+        if key in c:
+            expect(c[key], (str,), f"{where}.{key}")
+    exp = c.get("expected", "VERIFIED")
+    expect(exp, (str,), f"{where}.expected")
+    if exp not in VERDICTS:
+        fail(f"{where}.expected", f"unknown verdict {show(exp)} (one of {', '.join(VERDICTS)})")
+    if exp != "VERIFIED" and not c.get("reason"):
+        fail(where, f"expected = {exp} needs a reason")
+    if "model" in c and c["model"] not in spec.models:
+        fail(f"{where}.model", f"no model named {show(c['model'])} (models: "
+                               f"{', '.join(sorted(spec.models)) or 'none'})")
+    dep = c.get("depends_on", [])
+    expect(dep, (list,), f"{where}.depends_on")
+    for j, d in enumerate(dep):
+        expect(d, (str,), f"{where}.depends_on[{j}]")
+    assume = c.get("assume", [])
+    if isinstance(assume, str):
+        assume = [assume]
+    expect(assume, (list,), f"{where}.assume")
+    for j, a in enumerate(assume):
+        expect(a, (str,), f"{where}.assume[{j}]")
+    return dict(c, assume=assume, depends_on=dep, expected=exp)

@@ -1,0 +1,175 @@
+"""Table claims: every printed cell of a ``tabular`` against the HB value or the exact orbit of
+a model at the row's parameter values.
+
+``rows = [{row = 1, name = "tau=0.01", values = {tau = "0.01"}, model = "m"}]`` and
+``columns = [{column = 2, name = "sigma-hb", quantity = "hb_amplitude", output = "sigma"}]``
+(rows and columns 1-based, the header row included); each cell is its own claim
+``<id>:<row name>:<column name>``; ``cells = {"<row name>:<column name>" = {expected, reason}}``
+states the cells expected to be wrong.  Quantities:
+
+* ``hb_frequency``, ``hb_amplitude``: exact closed form at the values (:mod:`.loops`), enclosed
+  by arb; without a closed form, :func:`dsm_symbolic.modelfile.hb_solutions` (30-digit mpmath,
+  returned as a double) with a relative error bound of 1e-12;
+* ``orbit_frequency``, ``orbit_amplitude``: the exact symmetric periodic orbit of
+  :func:`dsm_symbolic.modelfile.analyze` (switching conditions with matrix exponentials, roots to
+  double precision), with a relative error bound of 1e-9.
+
+A cell is VERIFIED if the value's enclosure lies within the printed digits (printed +- half a
+unit of the last digit), REFUTED if it lies outside, UNDECIDED if it straddles an end.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import sympy as sp
+
+from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
+from . import loops as L
+from .schema import ClaimsFileError, VERDICTS, check_keys, expect, show
+
+QUANTITIES = ("hb_frequency", "hb_amplitude", "orbit_frequency", "orbit_amplitude")
+HB_RTOL = Fraction(1, 10**12)
+ORBIT_RTOL = Fraction(1, 10**9)
+
+
+def _cell_digits(cell, where):
+    from ..latex import read_rational
+
+    text = cell.strip().strip("$").strip()
+    read_rational(text, source=where)  # a plain decimal, or a one-line error
+    return text
+
+
+def enclosure_verdict(lo, hi, printed):
+    """Verdict of a value known to lie in ``[lo, hi]`` against printed digits."""
+    from ..decide import decimal_places
+
+    d = decimal_places(printed)
+    p, half = Fraction(printed), Fraction(5, 10 ** (d + 1))
+    cert = {"printed": printed, "decimals": d, "enclosure": [str(float(lo)), str(float(hi))],
+            "accepted_interval": [str(p - half), str(p + half)]}
+    if lo >= p - half and hi <= p + half:
+        return VERIFIED, cert
+    if hi < p - half or lo > p + half:
+        return REFUTED, cert
+    return UNDECIDED, cert
+
+
+def compile_table(c, ctx, where, add):
+    """Register one claim per cell through ``add(id, decide, statement, where, expected, reason)``."""
+    label = c["table"]
+    try:
+        rows_tex = ctx.doc.table(label)
+    except Exception as exc:  # LabelNotFound / ParseError: one line naming the label
+        raise type(exc)(f"{where}: table {show(label)}: {str(exc).splitlines()[0]}") from None
+    expect(c["rows"], (list,), f"{where}.rows")
+    expect(c["columns"], (list,), f"{where}.columns")
+    overrides = c.get("cells", {})
+    expect(overrides, (dict,), f"{where}.cells")
+    used = set()
+    for i, r in enumerate(c["rows"]):
+        rw = f"{where}.rows[{i}]"
+        check_keys(r, {"row", "name", "values", "model"}, rw)
+        k = expect(r.get("row"), (int,), f"{rw}.row")
+        if not 1 <= k <= len(rows_tex):
+            raise ClaimsFileError(f"{rw}.row: {k} is not a row of table {label} ({len(rows_tex)} rows)")
+        rname = expect(r.get("name", f"r{k}"), (str,), f"{rw}.name")
+        mname = r.get("model", c.get("model"))
+        if mname not in ctx.spec.models:
+            raise ClaimsFileError(f"{rw}.model: no model named {show(mname)}")
+        vals = expect(r.get("values", {}), (dict,), f"{rw}.values")
+        pm = ctx.model_at(mname, vals, rw)
+        for j, col in enumerate(c["columns"]):
+            cw = f"{where}.columns[{j}]"
+            check_keys(col, {"column", "name", "quantity", "output"}, cw)
+            q = col.get("quantity")
+            if q not in QUANTITIES:
+                raise ClaimsFileError(f"{cw}.quantity: {show(q)} is not one of {', '.join(QUANTITIES)}")
+            kc = expect(col.get("column"), (int,), f"{cw}.column")
+            if not 1 <= kc <= len(rows_tex[k - 1]):
+                raise ClaimsFileError(f"{cw}.column: {kc} is not a column of row {k} of table {label}")
+            cname = expect(col.get("name", f"c{kc}"), (str,), f"{cw}.name")
+            output = col.get("output", "sigma")
+            if output not in L.OUTPUTS:
+                raise ClaimsFileError(f"{cw}.output: {show(output)} is not one of {', '.join(L.OUTPUTS)}")
+            digits = _cell_digits(rows_tex[k - 1][kc - 1], f"{where}, cell ({k}, {kc})")
+            key = f"{rname}:{cname}"
+            ov = overrides.get(key, {})
+            check_keys(ov, {"expected", "reason"}, f"{where}.cells.{key}")
+            used.add(key)
+            exp = ov.get("expected", "VERIFIED")
+            if exp not in VERDICTS:
+                raise ClaimsFileError(f"{where}.cells.{key}.expected: unknown verdict {show(exp)}")
+            if exp != "VERIFIED" and not ov.get("reason"):
+                raise ClaimsFileError(f"{where}.cells.{key}: expected = {exp} needs a reason")
+            add(f"{c['id']}:{key}", _cell_decision(pm, q, output, digits),
+                f"table {label}, row {rname}, {cname}: printed {digits} is the {q.replace('_', ' ')} of "
+                f"{output}", f"table {label}, {rname}, {cname}", exp, ov.get("reason", ""))
+    extra = sorted(set(overrides) - used)
+    if extra:
+        raise ClaimsFileError(f"{where}.cells: {show(extra[0])} is not a cell of the table claim")
+
+
+def _cell_decision(pm, quantity, output, digits):
+    def decide(ctx):
+        if quantity.startswith("hb_"):
+            return _hb_cell(pm, quantity, output, digits)
+        return _orbit_cell(pm, quantity, output, digits)
+    return decide
+
+
+def _hb_cell(pm, quantity, output, digits):
+    from ..decide import rounds_to
+
+    vals = pm.model.values
+    try:
+        w = sp.Dummy("w", positive=True)
+        roots = L.frequencies(pm, w)
+        if len(roots) != 1:
+            raise L.NoClosedForm(f"{len(roots)} closed-form frequencies")
+        w0 = roots[0]
+        e = w0 if quantity == "hb_frequency" else L.amplitude(pm, w0, output)
+        e = e.xreplace(vals)
+        verdict, cert = rounds_to(e, digits)
+        return Outcome(verdict, "exact HB value enclosed by arb vs printed digits", sp.Rational(Fraction(digits)),
+                       e, certificate=cert, why=f"exact HB value in [{cert['enclosure'][0][:12]}, "
+                                                 f"{cert['enclosure'][1][:12]}], printed {digits}")
+    except L.NoClosedForm:
+        pass
+    res = _analysis(pm, orbit=False)
+    stable = [s for s in res["hb"] if s.get("stable")] or res["hb"]
+    if len(stable) != 1:
+        return Outcome(UNDECIDED, "modelfile.hb_solutions", why=f"{len(res['hb'])} HB solutions "
+                       f"({len(stable)} stable): name the one the cell means")
+    key = {"hb_frequency": "frequency", "hb_amplitude": "amplitude" if output == "sigma" else "amplitude_x"}[quantity]
+    v = Fraction(stable[0][key])
+    verdict, cert = enclosure_verdict(v * (1 - HB_RTOL), v * (1 + HB_RTOL), digits)
+    return Outcome(verdict, "HB solution (mpmath, 30 digits) +-1e-12 rel. vs printed digits",
+                   sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
+                   why=f"HB value {float(v):.10g}, printed {digits}")
+
+
+def _analysis(pm, orbit):
+    """:func:`dsm_symbolic.modelfile.analyze` of the model at the row's values, once per row."""
+    from ..modelfile import analyze
+
+    cache = pm.__dict__.setdefault("_analysis", {})
+    if orbit not in cache:
+        cache[orbit] = analyze(pm.model, orbit=orbit)
+    return cache[orbit]
+
+
+def _orbit_cell(pm, quantity, output, digits):
+    res = _analysis(pm, orbit=True)
+    if not res["cycle"]:
+        return Outcome(UNDECIDED, "exact orbit", why=res.get("cycle_note") or "no periodic orbit found")
+    cyc = res["cycle"][0]
+    key = {"orbit_frequency": "frequency",
+           "orbit_amplitude": "amplitude" if output == "sigma" else "amplitude_x"}[quantity]
+    v = Fraction(cyc[key])
+    verdict, cert = enclosure_verdict(v * (1 - ORBIT_RTOL), v * (1 + ORBIT_RTOL), digits)
+    return Outcome(verdict, "exact symmetric orbit (matrix exponentials) +-1e-9 rel. vs printed digits",
+                   sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
+                   why=f"exact orbit {float(v):.8g}, printed {digits}",
+                   extra={"stable": bool(cyc.get("stable"))})
