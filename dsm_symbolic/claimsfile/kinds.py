@@ -198,8 +198,17 @@ def extremum(c, ctx, loc, where, assume):
         sgn = 1 if find in ("argmin", "min") else -1
         if find.startswith("arg"):
             # x0 is an extremum point: x0 in the domain, and f(x) - f(x0) has one sign on it
-            inside = holds(sp.And(*[a.xreplace({x: p}) for a in A]) if A else sp.true, ())
-            if inside.verdict is not VERIFIED and A:
+            # the point must satisfy the symbol's declaration too (x0 = 0 for a positive x is out)
+            decl = [c for c in (sp.Gt(p, 0) if x.is_positive else None, sp.Lt(p, 0) if x.is_negative else None,
+                                sp.Ge(p, 0) if x.is_nonnegative else None, sp.Le(p, 0) if x.is_nonpositive else None)
+                    if c is not None]
+            dom = [a.xreplace({x: p}) for a in A] + decl
+            if any(d is sp.false for d in dom):
+                return Outcome(REFUTED, "exact: the point is outside the domain", p, None, tuple(A),
+                               why=f"{x} = {p} violates the declaration or assumptions of {x}: the "
+                                   f"{find} is not attained in the domain")
+            inside = holds(sp.And(*dom), ()) if dom else None
+            if inside is not None and inside.verdict is not VERIFIED:
                 inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
                 return inside
             out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)

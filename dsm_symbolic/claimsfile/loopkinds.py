@@ -121,8 +121,10 @@ def hb_frequency(c, ctx, loc, where, assume):
     from ..decide import equal, holds
 
     N = ctx.notation
-    printed = _printed(loc, c, where)
     pm = _model(ctx, c, where)
+    if "variable" in c:
+        return _frequency_equation_claim(c, ctx, loc, where, assume, pm)
+    printed = _printed(loc, c, where)
 
     def derived():
         w = sp.Dummy("w", positive=True)
@@ -203,6 +205,47 @@ def hb_amplitude(c, ctx, loc, where, assume, frequency_of=None):
 
     return Compiled(_undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",
                     derived)
+
+
+def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
+    """A printed frequency *equation* ``lhs = rhs`` in the frequency symbol ``variable``.
+
+    Both it and the derived equation ``E(w) = 0`` are solved for a parameter ``q`` they hold
+    linearly: ``q = q_p(w, ...)`` and ``q = q_d(w, ...)``.  If ``q_p = q_d`` identically, the two
+    equations have the same zeros for every choice of parameters (VERIFIED).  If not, at a
+    point where they differ with ``q_d`` admissible, ``w`` is an HB frequency of the loop with
+    ``q = q_d`` that the printed equation misses (REFUTED, the point is the counterexample).
+    """
+    from ..decide import equal
+
+    N = ctx.notation
+    wsym = N.symbols.get(c["variable"])
+    if wsym is None:
+        raise ClaimsFileError(f"{where}.variable: {show(c['variable'])} is not declared in [symbols]")
+    if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
+        raise ClaimsFileError(f"{where}: a frequency equation is one equation lhs = rhs")
+    lhs, rhs = (_no_undefined(p, where) for p in loc.chains[0].parts)
+
+    def decide(ctx):
+        A = assume(ctx)
+        printed = sp.expand(sp.fraction(sp.cancel(sp.together(N.expand(lhs - rhs, where))))[0])
+        derived = sp.expand(sp.fraction(sp.cancel(sp.together(L.frequency_equation(pm, wsym))))[0])
+        for par in sorted((derived.free_symbols & printed.free_symbols) - {wsym}, key=lambda x: x.name):
+            Pd, Pp = sp.Poly(derived, par), sp.Poly(printed, par)
+            if Pd.degree() == 1 and Pp.degree() == 1:
+                qd = sp.cancel(-Pd.all_coeffs()[1] / Pd.all_coeffs()[0])
+                qp = sp.cancel(-Pp.all_coeffs()[1] / Pp.all_coeffs()[0])
+                extra = (qd > 0,) if par.is_positive else (qd < 0,) if par.is_negative else ()
+                out = equal(qp, qd, tuple(A) + extra,
+                            why=f"the printed and the derived frequency equations give the same {par}")
+                if out.verdict is REFUTED:
+                    out.why = (f"the printed frequency equation differs from the loop's "
+                               f"({sp.sstr(derived)[:80]} = 0): solved for {par}, {sp.sstr(qp)[:50]} "
+                               f"!= {sp.sstr(qd)[:50]}")
+                return out
+        raise L.NoClosedForm(f"{where}: no parameter occurs linearly in both frequency equations")
+
+    return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency equation of {pm.name}")
 
 
 def _on_frequency_variety(pm, wsym, p, d, A, where):

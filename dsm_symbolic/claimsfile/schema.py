@@ -42,7 +42,7 @@ KINDS = {
     "transfer_function": ({"at", "model"}, {"input", "output", "side", "define"}),
     "describing_function": ({"at", "model"}, {"amplitude", "side", "define"}),
     "hb_equation": ({"at", "model"}, {"transfer"}),
-    "hb_frequency": ({"at", "model"}, {"side", "define", "frequency"}),
+    "hb_frequency": ({"at", "model"}, {"side", "define", "variable"}),
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
     "statement": ({"at"}, {"quantifier", "witness"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
@@ -255,7 +255,7 @@ def validate_claim(c, k, spec, seen):
     if "at" in c:
         c = dict(c, at=check_location(c["at"], f"{where}.at"))
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
-                "amplitude", "transfer", "define", "frequency", "quantifier", "latex",
+                "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
                 "of", "over", "find", "var", "to", "exact", "table"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
