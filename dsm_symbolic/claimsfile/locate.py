@@ -100,9 +100,10 @@ def locate(doc, notation, cid, at):
     except LabelNotFound:
         if "label" in at:
             raise LabelNotFound(f"{where}: label {show(at['label'])} is not in the paper") from None
-        what = at.get("math") or at.get("after") or at.get("before")
-        raise LabelNotFound(f"{where}: {show(what)} ({'after' if 'after' in at else 'before'}) "
-                            "is not in the paper") from None
+        if "before" in at:
+            raise LabelNotFound(f"{where}: label {show(at['before'])} (before) is not in the paper") from None
+        what = (f"math {show(at['math'])} after " if "math" in at else "a display after ")
+        raise LabelNotFound(f"{where}: {what}{show(at['after'])} is not in the paper") from None
     rows = list(disp.rows)
     if "row" in at:
         rows = list(disp.environment.rows)
