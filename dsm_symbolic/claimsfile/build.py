@@ -36,7 +36,15 @@ class ClaimsContext:
         return self.latex.get(label)
 
     def warm(self):
-        """Nothing to derive ahead: the models are composed while compiling."""
+        """Derive what claims share before the runner forks: each model's transfer function
+        and frequency response (the models are composed while compiling)."""
+        from . import loops as L
+
+        for pm in self.models.values():
+            try:
+                L.frequency_equation(pm, L._W)
+            except L.NoClosedForm:
+                pass
 
     def model_at(self, name, values, where):
         """The model ``name`` with some example values replaced (tables), built once."""
@@ -47,9 +55,11 @@ class ClaimsContext:
             table = dict(self.spec.models[name])
             table["values"] = {**(table.get("values") or {}), **values}
             try:
-                self._at_values[key] = build_model(name, table, self.notation, self.examples)
+                pm = build_model(name, table, self.notation, self.examples)
             except ClaimsFileError as exc:
                 raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
+            pm.store = self.models[name].store  # the symbolic derivations do not depend on values
+            self._at_values[key] = pm
         return self._at_values[key]
 
 

@@ -39,9 +39,21 @@ class PaperModel:
     name: str
     model: object
     nonlinearity: object  # Nonlinearity with the parameters as printed (symbols allowed)
+    store: dict = dataclasses.field(default_factory=dict, repr=False)
 
     def linear_part(self):
         return self.model.linear_part()
+
+    def memo(self, key, fn):
+        """``fn()`` once per key.  The symbolic derivations do not depend on the example values,
+        so a model rebuilt at other values (a table row) shares the store of its base model."""
+        if key not in self.store:
+            self.store[key] = fn()
+        return self.store[key]
+
+    def at_values(self, expr):
+        """``expr`` at this model's (example or row) values."""
+        return expr.xreplace(self.model.values)
 
 
 def build_model(name, table, notation, examples):
@@ -95,8 +107,11 @@ def transfer_function(pm, input="switch", output="sigma"):
         raise ClaimsFileError(f"input={show(input)} is not one of {', '.join(INPUTS)}")
     if output not in OUTPUTS:
         raise ClaimsFileError(f"output={show(output)} is not one of {', '.join(OUTPUTS)}")
-    A, B, C, Cx = pm.linear_part()
-    G = resolvent_tf(A, B, C if output == "sigma" else Cx)
+    def tf():
+        A, B, C, Cx = pm.linear_part()
+        return resolvent_tf(A, B, C if output == "sigma" else Cx)
+
+    G = pm.memo(("tf", output), tf)
     return G if input == "switch" else -G
 
 
@@ -106,7 +121,7 @@ def transfer_function(pm, input="switch", output="sigma"):
 def describing_function(pm, a):
     """``N(a)`` of the nonlinearity ``n`` itself (amplitude ``M`` included), symbolic."""
     nl = pm.nonlinearity
-    return nl.amplitude * nl.describing_function(a)
+    return pm.memo(("df", a), lambda: nl.amplitude * nl.describing_function(a))
 
 
 # ------------------------------------------------------------------ dispatch: harmonic balance
@@ -122,11 +137,8 @@ def frequency_equation(pm, w):
       ``4M/(pi a) (sqrt(1 - b^2/a^2) - i b/a)``, a unit complex number times ``pi a/(4M)``), so
       the imaginary part gives ``E = J - pi b/(4M)``.
     """
-    from .. import hb
-
     kind = pm.nonlinearity.kind
-    s = _laplace(pm)
-    re, im = hb.frequency_response(transfer_function(pm), s, w)
+    re, im = _response(pm, w)
     if kind in ("relay", "saturation"):
         return im
     if kind == "relay_hysteresis":
@@ -160,22 +172,99 @@ def amplitude(pm, w0, output="sigma"):
     from .. import hb
 
     nl = pm.nonlinearity
-    s = _laplace(pm)
     w = sp.Dummy("w", positive=True)
-    re, _ = hb.frequency_response(transfer_function(pm), s, w)
+    re, _ = _response(pm, w)
     R = sp.cancel(re.subs(w, w0))
     if nl.kind == "relay":
-        a_sym = sp.Dummy("a", positive=True)
-        a = hb.hb_amplitude(R, "positive", N=describing_function(pm, a_sym), a=a_sym)
+        a = hb.hb_amplitude(R, "positive", N=describing_function(pm, _A), a=_A)
     elif nl.kind == "relay_hysteresis":
         a = sp.sqrt((4 * nl.amplitude * R / sp.pi) ** 2 + nl.hysteresis ** 2)
     else:
         raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
     if output == "sigma":
         return a
+    s = _laplace(pm)
     m2 = hb.magnitude_squared(transfer_function(pm), s, w).subs(w, w0)
     m2x = hb.magnitude_squared(transfer_function(pm, output="x"), s, w).subs(w, w0)
     return a * sp.sqrt(sp.cancel(m2x / m2))
+
+
+_W = sp.Dummy("w", positive=True)
+_A = sp.Dummy("a", positive=True)
+
+
+def _response(pm, w):
+    """``(Re, Im)`` of ``G_sw(i w)`` (:func:`dsm_symbolic.hb.frequency_response`), derived once
+    per model with a fixed frequency symbol and renamed to ``w``."""
+    from .. import hb
+
+    re, im = pm.memo("response", lambda: hb.frequency_response(transfer_function(pm), _laplace(pm), _W))
+    return (re.xreplace({_W: w}), im.xreplace({_W: w})) if w != _W else (re, im)
+
+
+def hb_values(pm):
+    """``(w0, amplitude of sigma, amplitude of x)`` in closed form, symbolic in the parameters
+    (:class:`NoClosedForm` unless there is exactly one closed-form HB frequency)."""
+    def derive():
+        roots = frequencies(pm, _W)
+        if len(roots) != 1:
+            raise NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
+        return roots[0], amplitude(pm, roots[0], "sigma"), amplitude(pm, roots[0], "x")
+
+    try:
+        got = pm.memo("hb_values", derive)
+    except NoClosedForm as exc:  # remembered: the next cell does not derive it again
+        got = pm.store["hb_values"] = exc
+    if isinstance(got, NoClosedForm):
+        raise got
+    return got
+
+
+# ------------------------------------------------------------------ dispatch: exact orbit
+
+
+def orbit(pm):
+    """The exact symmetric periodic orbit of the model at its values, as a dict with
+    ``frequency``, ``amplitude``, ``amplitude_x``, ``stable`` (the routines of ``dsm analyze``:
+    :func:`dsm_symbolic.numeric.orbit.limit_cycle` for the relay, the model file's
+    ``hysteresis_cycle`` and ``saturation_cycle``)."""
+    from .. import modelfile as MF
+
+    def derive():
+        nl = pm.model.nonlinearity
+        A, B, C, Cx = MF.numeric_matrices(pm.model)
+        M = float(nl.amplitude)
+        if nl.kind == "relay":
+            from ..numeric.orbit import limit_cycle
+
+            lc = limit_cycle(A, B, C, Cx, relay_amplitude=M)
+            return {"frequency": lc.frequency, "amplitude": lc.amplitude_sigma,
+                    "amplitude_x": lc.amplitude_x, "stable": bool(lc.stable)}
+        sols = hb_numeric(pm)
+        if nl.kind == "relay_hysteresis":
+            return MF.hysteresis_cycle(A, B, C, Cx, hysteresis=float(nl.hysteresis), relay_amplitude=M,
+                                       hb_frequencies=[x["frequency"] for x in sols])
+        if nl.kind == "saturation":
+            return MF.saturation_cycle(A, B, C, Cx, limit=float(nl.limit), relay_amplitude=M, hb=sols)
+        raise NoClosedForm(f"no exact-orbit routine for the nonlinearity kind {nl.kind!r}")
+
+    return pm.memo(("orbit", tuple(sorted(pm.model.values.items(), key=str))), derive)
+
+
+def hb_numeric(pm):
+    """HB solutions at the model's values (:func:`dsm_symbolic.modelfile.hb_solutions`:
+    30-digit mpmath, reported as doubles)."""
+    from .. import modelfile as MF
+    from ..models import resolvent_tf
+
+    def derive():
+        A, B, C, Cx = pm.linear_part()
+        v = pm.model.values
+        G = sp.cancel(resolvent_tf(A, B, C).xreplace(v))
+        Gx = sp.cancel(resolvent_tf(A, B, Cx).xreplace(v))
+        return MF.hb_solutions(G, Gx, pm.model.nonlinearity)
+
+    return pm.memo(("hb_numeric", tuple(sorted(pm.model.values.items(), key=str))), derive)
 
 
 def _laplace(pm):

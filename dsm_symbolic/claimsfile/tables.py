@@ -10,9 +10,9 @@ states the cells expected to be wrong.  Quantities:
 * ``hb_frequency``, ``hb_amplitude``: exact closed form at the values (:mod:`.loops`), enclosed
   by arb; without a closed form, :func:`dsm_symbolic.modelfile.hb_solutions` (30-digit mpmath,
   returned as a double) with a relative error bound of 1e-12;
-* ``orbit_frequency``, ``orbit_amplitude``: the exact symmetric periodic orbit of
-  :func:`dsm_symbolic.modelfile.analyze` (switching conditions with matrix exponentials, roots to
-  double precision), with a relative error bound of 1e-9.
+* ``orbit_frequency``, ``orbit_amplitude``: the exact symmetric periodic orbit
+  (:func:`.loops.orbit`, the routines of ``dsm analyze``: switching conditions with matrix
+  exponentials, roots to double precision), with a relative error bound of 1e-9.
 
 A cell is VERIFIED if the value's enclosure lies within the printed digits (printed +- half a
 unit of the last digit), REFUTED if it lies outside, UNDECIDED if it straddles an end.
@@ -122,26 +122,20 @@ def _cell_decision(pm, quantity, output, digits):
 def _hb_cell(pm, quantity, output, digits):
     from ..decide import rounds_to
 
-    vals = pm.model.values
     try:
-        w = sp.Dummy("w", positive=True)
-        roots = L.frequencies(pm, w)
-        if len(roots) != 1:
-            raise L.NoClosedForm(f"{len(roots)} closed-form frequencies")
-        w0 = roots[0]
-        e = w0 if quantity == "hb_frequency" else L.amplitude(pm, w0, output)
-        e = e.xreplace(vals)
+        w0, a, ax = L.hb_values(pm)
+        e = pm.at_values({"hb_frequency": w0, "hb_amplitude": a if output == "sigma" else ax}[quantity])
         verdict, cert = rounds_to(e, digits)
         return Outcome(verdict, "exact HB value enclosed by arb vs printed digits", sp.Rational(Fraction(digits)),
                        e, certificate=cert, why=f"exact HB value in [{cert['enclosure'][0][:12]}, "
                                                  f"{cert['enclosure'][1][:12]}], printed {digits}")
     except L.NoClosedForm:
         pass
-    res = _analysis(pm, orbit=False)
-    stable = [s for s in res["hb"] if s.get("stable")] or res["hb"]
+    sols = L.hb_numeric(pm)
+    stable = [x for x in sols if x.get("stable")] or sols
     if len(stable) != 1:
-        return Outcome(UNDECIDED, "modelfile.hb_solutions", why=f"{len(res['hb'])} HB solutions "
-                       f"({len(stable)} stable): name the one the cell means")
+        return Outcome(UNDECIDED, "modelfile.hb_solutions", why=f"{len(sols)} HB solutions "
+                       f"({len(stable)} stable): the cell does not say which")
     key = {"hb_frequency": "frequency", "hb_amplitude": "amplitude" if output == "sigma" else "amplitude_x"}[quantity]
     v = Fraction(stable[0][key])
     verdict, cert = enclosure_verdict(v * (1 - HB_RTOL), v * (1 + HB_RTOL), digits)
@@ -150,21 +144,13 @@ def _hb_cell(pm, quantity, output, digits):
                    why=f"HB value {float(v):.10g}, printed {digits}")
 
 
-def _analysis(pm, orbit):
-    """:func:`dsm_symbolic.modelfile.analyze` of the model at the row's values, once per row."""
-    from ..modelfile import analyze
-
-    cache = pm.__dict__.setdefault("_analysis", {})
-    if orbit not in cache:
-        cache[orbit] = analyze(pm.model, orbit=orbit)
-    return cache[orbit]
-
-
 def _orbit_cell(pm, quantity, output, digits):
-    res = _analysis(pm, orbit=True)
-    if not res["cycle"]:
-        return Outcome(UNDECIDED, "exact orbit", why=res.get("cycle_note") or "no periodic orbit found")
-    cyc = res["cycle"][0]
+    from ..errors import NumericError
+
+    try:
+        cyc = L.orbit(pm)
+    except (NumericError, L.NoClosedForm) as exc:
+        return Outcome(UNDECIDED, "exact orbit", why=str(exc).splitlines()[0])
     key = {"orbit_frequency": "frequency",
            "orbit_amplitude": "amplitude" if output == "sigma" else "amplitude_x"}[quantity]
     v = Fraction(cyc[key])
