@@ -37,6 +37,13 @@ def _no_undefined(e, where):
     return e
 
 
+def explain(out, what):
+    """A refutation's one line: the printed and the derived expression."""
+    if str(out.verdict) == "REFUTED" and out.paper is not None and out.derived is not None:
+        out.why = (f"{what}: printed {sp.sstr(out.paper)[:70]}, derived {sp.sstr(out.derived)[:70]}")
+    return out
+
+
 def _undecided_on_no_closed_form(fn):
     def decide(ctx):
         try:
@@ -70,8 +77,8 @@ def identity(c, ctx, loc, where, assume):
         paper, derived = (_no_undefined(p, where) for p in loc.chains[0].parts)
 
     def decide(ctx):
-        return equal(N.expand(paper, where), N.expand(derived, where), assume(ctx),
-                     why="both sides equal, given the paper's definitions")
+        return explain(equal(N.expand(paper, where), N.expand(derived, where), assume(ctx),
+                             why="both sides equal, given the paper's definitions"), "the sides differ")
 
     return Compiled(decide, f"identity: {loc.latex[:120]}")
 
@@ -116,7 +123,8 @@ def chain(c, ctx, loc, where, assume):
         for n, (rel, st, k) in enumerate(steps, 1):
             st = N.expand(st, where)
             if isinstance(st, sp.Equality):
-                out = equal(st.lhs, st.rhs, A)
+                # the later side is the claim, the earlier one what the chain has so far
+                out = equal(st.rhs, st.lhs, A)
             else:
                 out = holds(st, A)
             done.append(out)
@@ -272,6 +280,13 @@ def limit(c, ctx, loc, where, assume):
 _DECIMAL = re.compile(r"(?<![\w.])[-+]?\d+(?:\.\d+)?(?![\w.])")
 
 
+def _dec(text):
+    """A rational enclosure end (``p/q``) as a short decimal for a message."""
+    from fractions import Fraction
+
+    return f"{float(Fraction(text)):.10g}"
+
+
 def printed_decimal(text, value, where, last=True):
     """The printed digits of the number ``value`` in ``text`` (trailing zeros matter)."""
     from fractions import Fraction
@@ -305,8 +320,7 @@ def value(c, ctx, loc, where, assume):
                                   f"{', '.join(sorted(s.name for s in e.free_symbols))} (give values)")
         verdict, cert = rounds_to(e, digits)
         return Outcome(verdict, "arb enclosure vs printed digits", printed, e, certificate=cert,
-                       why=f"exact value in [{cert['enclosure'][0][:14]}, {cert['enclosure'][1][:14]}]"
-                           f", printed {digits}")
+                       why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
 
     return Compiled(decide, f"printed {digits} = {c['exact'][:80]}")
 

@@ -7,7 +7,7 @@ import sympy as sp
 
 from ..claims import REFUTED, VERIFIED, Outcome
 from . import loops as L
-from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form
+from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form, explain
 from .locate import side
 from .schema import ClaimsFileError, show
 
@@ -35,9 +35,9 @@ def transfer_function(c, ctx, loc, where, assume):
         return L.transfer_function(pm, inp, out)
 
     def decide(ctx):
-        return equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
-                     why=f"the transfer function of model {pm.name} from the switching element "
-                         f"({inp} form) to {out}")
+        return explain(equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
+                             why=f"the transfer function of model {pm.name} from the switching element "
+                                 f"({inp} form) to {out}"), f"not the {inp}-form transfer function of {pm.name}")
 
     return Compiled(decide, f"transfer function of {pm.name} ({inp} -> {out})", derived)
 
@@ -54,9 +54,9 @@ def describing_function(c, ctx, loc, where, assume):
         return L.describing_function(pm, a)
 
     def decide(ctx):
-        return equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
-                     why=f"the describing function of the {pm.nonlinearity.kind} of model {pm.name}, "
-                         "from its Fourier integral")
+        return explain(equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
+                             why=f"the describing function of the {pm.nonlinearity.kind} of model {pm.name}, "
+                                 "from its Fourier integral"), "not the describing function")
 
     return Compiled(_undecided_on_no_closed_form(decide),
                     f"describing function of {pm.name} ({pm.nonlinearity.kind})", derived)
@@ -196,7 +196,8 @@ def hb_amplitude(c, ctx, loc, where, assume, frequency_of=None):
             # solve E's numerator for a parameter it holds linearly (exactly), substitute, and
             # decide the identity on that variety (the parameter's sign kept as an assumption)
             p, d, A = _on_frequency_variety(pm, wsym, p, d, A, where)
-        out = equal(p, d, A, why=f"the HB amplitude of {output} of model {pm.name}")
+        out = explain(equal(p, d, A, why=f"the HB amplitude of {output} of model {pm.name}"),
+                      f"not the HB amplitude of {output} of model {pm.name}")
         if out.verdict is REFUTED:
             flip = equal(p, -d, A)
             if flip.verdict is VERIFIED:

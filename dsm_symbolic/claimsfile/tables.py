@@ -33,6 +33,11 @@ HB_RTOL = Fraction(1, 10**12)
 ORBIT_RTOL = Fraction(1, 10**9)
 
 
+def _dec(text):
+    """A rational enclosure end (``p/q``) as a short decimal for a message."""
+    return f"{float(Fraction(text)):.10g}"
+
+
 def _cell_digits(cell, where):
     from ..latex import read_rational
 
@@ -127,8 +132,7 @@ def _hb_cell(pm, quantity, output, digits):
         e = pm.at_values({"hb_frequency": w0, "hb_amplitude": a if output == "sigma" else ax}[quantity])
         verdict, cert = rounds_to(e, digits)
         return Outcome(verdict, "exact HB value enclosed by arb vs printed digits", sp.Rational(Fraction(digits)),
-                       e, certificate=cert, why=f"exact HB value in [{cert['enclosure'][0][:12]}, "
-                                                 f"{cert['enclosure'][1][:12]}], printed {digits}")
+                       e, certificate=cert, why=f"exact HB value {_dec(cert['enclosure'][0])}, printed {digits}")
     except L.NoClosedForm:
         pass
     sols = L.hb_numeric(pm)
