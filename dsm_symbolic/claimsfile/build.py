@@ -12,7 +12,7 @@ from .kinds import ALGEBRA
 from .locate import AnchorSpec, anchor_for, locate
 from .loopkinds import LOOP_KINDS
 from .mathtext import Notation
-from .schema import ClaimsFileError, show
+from .schema import ClaimsFileError, expect, show
 
 
 class ClaimsContext:
@@ -38,29 +38,76 @@ class ClaimsContext:
     def warm(self):
         """Derive what claims share before the runner forks: each model's transfer function
         and frequency response (the models are composed while compiling)."""
+        import importlib
+
         from . import loops as L
 
-        for pm in self.models.values():
+        # modules most decisions import: once here, shared by the forked worker, rather than
+        # imported again in each process (numpy and the orbit code for the tables, flint and the
+        # prover for statements and printed values)
+        for mod in ("flint", "dsm_symbolic.prover.core", "dsm_symbolic.intervals"):
+            importlib.import_module(mod)
+        if any(c["kind"] == "table" for c in self.spec.claims):
+            for mod in ("numpy", "dsm_symbolic.numeric.orbit"):
+                importlib.import_module(mod)
+        for name, pm in self.models.items():
+            used = {c["kind"] for c in self.spec.claims if c.get("model") == name}
+            L.transfer_function(pm)
             try:
-                L.frequency_equation(pm, L._W)
-            except L.NoClosedForm:
-                pass
+                if used & {"describing_function", "hb_amplitude", "table"}:
+                    L.describing_function(pm, L._A)
+                if used & {"hb_frequency", "hb_amplitude", "table"}:
+                    L.frequency_equation(pm, L._W)
+                if "table" in used:
+                    L.hb_values(pm)
+            except (L.NoClosedForm, ValueError):
+                pass  # decided (UNDECIDED, or an error) by the claims that need it
 
     def model_at(self, name, values, where):
-        """The model ``name`` with some example values replaced (tables), built once."""
-        from .loops import build_model
+        """The model ``name`` at other values (a table row), built once per row.
 
+        Only the values change: the composed loop, its symbolic derivations (``store``) and the
+        nonlinearity's printed parameters are the base model's; each value is read exactly and
+        checked against its symbol's declaration, and the nonlinearity's parameters are
+        evaluated at the new values and must stay positive, as the model file requires."""
+        import dataclasses
+
+        import sympy as sp
+
+        from ..modelfile import exact_number
+        from .loops import PaperModel
+
+        expect(values, (dict,), f"{where}.values")
         key = (name, tuple(sorted((k, str(v)) for k, v in values.items())))
-        if key not in self._at_values:
-            table = dict(self.spec.models[name])
-            table["values"] = {**(table.get("values") or {}), **values}
-            try:
-                pm = build_model(name, table, self.notation, self.examples)
-            except ClaimsFileError as exc:
-                raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
-            pm.store = self.models[name].store  # the symbolic derivations do not depend on values
-            self._at_values[key] = pm
-        return self._at_values[key]
+        if key in self._at_values:
+            return self._at_values[key]
+        base = self.models[name]
+        vals = dict(base.model.values)
+        for k, v in values.items():
+            sym = self.notation.symbols.get(k)
+            if sym is None:
+                raise ClaimsFileError(f"{where}.values: {show(k)} is not declared in [symbols]")
+            q = exact_number(v, f"{where}.values.{k}")
+            for flag, ok in (("positive", q > 0), ("negative", q < 0), ("nonnegative", q >= 0),
+                             ("nonpositive", q <= 0), ("nonzero", q != 0)):
+                if getattr(sym, f"is_{flag}") and not ok:
+                    raise ClaimsFileError(f"{where}.values.{k}: {k}={q} must be {flag}")
+            vals[sym] = q
+        nl_num = {}
+        for f in dataclasses.fields(base.nonlinearity):
+            v = getattr(base.nonlinearity, f.name)
+            if isinstance(v, sp.Expr):
+                v = v.xreplace(vals)
+                if v.free_symbols or not v > 0:
+                    raise ClaimsFileError(f"{where}: nonlinearity.{f.name}={v} at the row's values "
+                                          "must be a positive number")
+                nl_num[f.name] = v
+        model = dataclasses.replace(base.model, values=vals,
+                                    nonlinearity=dataclasses.replace(base.model.nonlinearity, **nl_num))
+        model._composed = base.model._composed
+        pm = PaperModel(name, model, base.nonlinearity, store=base.store)
+        self._at_values[key] = pm
+        return pm
 
 
 def find_claims_file(tex):

@@ -121,7 +121,8 @@ def transfer_function(pm, input="switch", output="sigma"):
 def describing_function(pm, a):
     """``N(a)`` of the nonlinearity ``n`` itself (amplitude ``M`` included), symbolic."""
     nl = pm.nonlinearity
-    return pm.memo(("df", a), lambda: nl.amplitude * nl.describing_function(a))
+    N = pm.memo("df", lambda: nl.amplitude * nl.describing_function(_A))
+    return N if a == _A else N.xreplace({_A: a})
 
 
 # ------------------------------------------------------------------ dispatch: harmonic balance
@@ -211,6 +212,9 @@ def hb_values(pm):
             raise NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
         return roots[0], amplitude(pm, roots[0], "sigma"), amplitude(pm, roots[0], "x")
 
+    got = pm.store.get("hb_values")
+    if isinstance(got, tuple):
+        return got
     try:
         got = pm.memo("hb_values", derive)
     except NoClosedForm as exc:  # remembered: the next cell does not derive it again
