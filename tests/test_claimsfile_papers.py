@@ -99,7 +99,7 @@ def test_the_third_order_table_against_independent_numbers(tau, row):
 
 
 def test_every_claim_of_the_hysteresis_paper_gets_its_expected_verdict(hysteresis):
-    assert len(hysteresis) == 15
+    assert len(hysteresis) == 17
     assert [i for i, r in hysteresis.items() if not r.ok] == []
     refuted = sorted(i for i, r in hysteresis.items() if str(r.verdict) == "REFUTED")
     assert refuted == ["frequency-equation", "minimum-at-ideal-actuator", "table:tau=0.05:sigma-orbit"]
