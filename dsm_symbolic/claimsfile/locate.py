@@ -71,11 +71,52 @@ def sentence_line(doc, sentence, where):
     return doc.where.line_col(hits[0].start())[0]
 
 
+def _top_level_commas(text):
+    """Pieces of ``text`` split at commas outside every group (``{}``, ``()``, ``[]``)."""
+    pieces, depth, start, i = [], 0, 0, 0
+    while i < len(text):
+        ch = text[i]
+        if ch == "\\":
+            i += 2
+            continue
+        if ch in "{([":
+            depth += 1
+        elif ch in "})]":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            pieces.append(text[start:i])
+            start = i + 1
+        i += 1
+    pieces.append(text[start:])
+    return [p for p in pieces if p.strip(" \t\n.~") and p.replace("\\qquad", "").replace("\\quad", "").strip(" \t\n.~")]
+
+
+def _row_chains(notation, text, where):
+    """The equations of one row: the row itself, or (if it does not read as one chain) its
+    pieces between top-level commas, such as ``a = b , \\qquad c = d``."""
+    from ..errors import ParseError
+
+    try:
+        return [notation.chain(text, where)]
+    except ParseError as first:
+        pieces = _top_level_commas(text)
+        if len(pieces) < 2:
+            raise
+        try:
+            return [notation.chain(p, f"{where}, equation {j + 1}") for j, p in enumerate(pieces)]
+        except ParseError:
+            raise first from None
+
+
 def read_rows(notation, rows, where):
     """Chains of the given row texts; a row starting with a relation continues the one before."""
     chains = []
     for k, text in enumerate(rows):
-        ch = notation.chain(text, f"{where}, row {k + 1}")
+        row = _row_chains(notation, text, f"{where}, row {k + 1}")
+        ch = row[0]
+        if len(row) > 1:
+            chains.extend(row)
+            continue
         if ch.leading is not None:
             if not chains:
                 raise ClaimsFileError(f"{where}: the first row starts with {ch.leading}")
@@ -113,8 +154,14 @@ def locate(doc, notation, cid, at):
                                   f"({len(rows)} rows)")
         rows = [rows[k - 1 if k > 0 else k]]
     chains = read_rows(notation, rows, where)
+    if "equation" in at:
+        k = at["equation"]
+        if not (1 <= abs(k) <= len(chains)):
+            raise ClaimsFileError(f"{where}.at.equation: {k} is not one of the {len(chains)} equations")
+        chains = [chains[k - 1 if k > 0 else k]]
     if "label" in at:
-        pos = f"{at['label']}" + (f", row {at['row']}" if "row" in at else "")
+        pos = (f"{at['label']}" + (f", row {at['row']}" if "row" in at else "")
+               + (f", eq. {at['equation']}" if "equation" in at else ""))
     else:
         pos = f"line {disp.line}"
     return Located(chains, " \\\\\n".join(rows), pos, disp.line)
@@ -124,7 +171,7 @@ def side(located, spec, where, default="rhs"):
     """One side of the (single) chain of a location: ``side = "lhs" | "rhs" | "2"``."""
     if len(located.chains) != 1:
         raise ClaimsFileError(f"{where}: the location holds {len(located.chains)} equations; "
-                              "pick one with at.row")
+                              "pick one with at.row or at.equation")
     parts = located.chains[0].parts
     s = spec.get("side", default)
     if s == "lhs":

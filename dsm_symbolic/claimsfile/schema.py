@@ -52,7 +52,7 @@ KINDS = {
 }
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
-AT_KEYS = set(AT_MAIN) | {"row", "math", "latex"}
+AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex"}
 ID_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.:\-+]{0,79}\Z")
 NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}\Z")
 
@@ -211,7 +211,7 @@ def check_location(at, where):
     if len(main) != 1:
         fail(where, f"give exactly one of {', '.join(AT_MAIN)}")
     for k, v in at.items():
-        if k == "row":
+        if k in ("row", "equation"):
             expect(v, (int,), f"{where}.{k}")
             if v == 0 or abs(v) > 100:
                 fail(f"{where}.{k}", f"{v} is not a position (1, 2, ... or -1 for the last)")
