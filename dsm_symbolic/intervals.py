@@ -7,6 +7,9 @@ from fractions import Fraction
 import sympy as sp
 
 
+_FUNCTIONS = {sp.gamma: "gamma", sp.exp: "exp", sp.log: "log", sp.asin: "asin", sp.atan: "atan"}
+
+
 def to_arb(e):
     """Evaluate a SymPy real constant as an arb ball (exact rationals stay exact)."""
     import flint
@@ -37,6 +40,11 @@ def to_arb(e):
             return b ** flint.arb(flint.fmpq(int(e.exp.p), int(e.exp.q)))
     if isinstance(e, sp.Abs):
         return abs(to_arb(e.args[0]))
+    # functions arb evaluates rigorously (the ball contains the exact value); gamma for the
+    # describing-function constants of power relays, 2 Gamma(5/4)/(sqrt(pi) Gamma(7/4))
+    fn = _FUNCTIONS.get(type(e))
+    if fn is not None and len(e.args) == 1:
+        return getattr(to_arb(e.args[0]), fn)()
     raise ValueError(f"cannot enclose {e!r}")
 
 

@@ -1,0 +1,220 @@
+"""Each claim kind on a small paper written here: true claims VERIFIED, false ones REFUTED
+with the failing step or point named (the numbers checked here by hand)."""
+
+import textwrap
+
+import pytest
+import sympy as sp
+
+from dsm_symbolic import claims as C
+from dsm_symbolic.claimsfile import compile_file
+from dsm_symbolic.errors import DsmError
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+We scale with $\tilde f := f\tau$ and find
+\begin{equation}
+  \tilde f^2 + 2\tilde f = f\tau(f\tau + 2) \label{eq:id}
+\end{equation}
+and, wrongly,
+\begin{equation}
+  (f + 1)^2 = f^2 + 2f + 1 = f^2 + 1 \label{eq:chain}
+\end{equation}
+\begin{align}
+  x &= 1 \label{eq:rows} \\
+  y &= 2
+\end{align}
+The constant of the power relay is $\gamma = 1.113$.
+\begin{equation}
+  q^2 - 2 q + 1 \ge 0
+\end{equation}
+\begin{equation}
+  K \tau < 1 \label{eq:after}
+\end{equation}
+The function $\tau^2 - 2\tau$ has its minimum at $\tau = 1$ and its value there is $-1$.
+Its limit is $\lim_{\tau \to 2} \frac{\tau^2 - 4}{\tau - 2} = 4$.
+Some $\tau$ has $\tau^2 = 2\tau$, and a plant with $-2$ as pole gives
+\begin{equation}
+  G(s) = \frac{K}{s + 2} . \label{eq:tf}
+\end{equation}
+\end{document}
+"""
+
+HEAD = r"""
+[symbols]
+f = "real"
+tau = { assume = "positive", example = "1" }
+K = { assume = "positive", example = "3" }
+q = "real"
+x = "real"
+y = "real"
+gamma = "positive"
+[[definitions]]
+at = { after = "We scale with", math = '\tilde f := f\tau' }
+[[definitions]]
+latex = '\gamma := \frac{2\Gamma(5/4)}{\sqrt{\pi}\,\Gamma(7/4)}'
+[models.lag]
+loop = { transfer_function = '\frac{K}{s + 2}' }
+"""
+
+
+def _run(tmp_path, claims):
+    (tmp_path / "p.tex").write_text(PAPER)
+    (tmp_path / "p.claims.toml").write_text(HEAD + textwrap.dedent(claims))
+    reg, ctx = compile_file(tmp_path / "p.tex", tmp_path / "p.claims.toml")
+    return {r.claim.id: r for r in C.run(reg, ctx)}
+
+
+def test_an_identity_holds_through_the_papers_definition(tmp_path):
+    r = _run(tmp_path, '[[claims]]\nid = "i"\nkind = "identity"\nat = "eq:id"\n')["i"]
+    assert str(r.verdict) == "VERIFIED"
+
+
+def test_a_chain_names_its_failing_step_and_a_point_where_it_fails(tmp_path):
+    r = _run(tmp_path, '[[claims]]\nid = "c"\nkind = "chain"\nat = "eq:chain"\nexpected = "REFUTED"\nreason = "2f"\n')["c"]
+    assert str(r.verdict) == "REFUTED" and r.outcome.extra["step"] == 2
+    f = sp.Rational(r.outcome.counterexample["f"])
+    assert f**2 + 2 * f + 1 != f**2 + 1
+
+
+def test_one_row_of_a_labelled_display(tmp_path):
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "r2"
+        kind = "value"
+        at = { label = "eq:rows", row = 2 }
+        exact = "2"
+        [[claims]]
+        id = "r2-wrong"
+        kind = "value"
+        at = { label = "eq:rows", row = 2 }
+        exact = "3"
+        expected = "REFUTED"
+        reason = "the row says 2"
+    ''')
+    assert str(out["r2"].verdict) == "VERIFIED" and str(out["r2-wrong"].verdict) == "REFUTED"
+
+
+def test_a_gamma_constant_is_checked_to_its_printed_digits(tmp_path):
+    import math
+
+    g = 2 * math.gamma(1.25) / (math.sqrt(math.pi) * math.gamma(1.75))
+    assert f"{g:.3f}" == "1.113"
+    r = _run(tmp_path, '''
+        [[claims]]
+        id = "g"
+        kind = "value"
+        at = { after = "constant of the power relay is", math = '\\gamma = 1.113' }
+        exact = '\\gamma'
+    ''')["g"]
+    assert str(r.verdict) == "VERIFIED"
+
+
+def test_an_unlabelled_display_before_a_label_and_a_forall_statement(tmp_path):
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "sq"
+        kind = "statement"
+        at = { before = "eq:after" }
+        [[claims]]
+        id = "kt"
+        kind = "statement"
+        at = "eq:after"
+        expected = "REFUTED"
+        reason = "K tau can be large"
+    ''')
+    assert str(out["sq"].verdict) == "VERIFIED"
+    ce = out["kt"].outcome.counterexample
+    assert sp.Rational(ce["K"]) * sp.Rational(ce["tau"]) >= 1
+
+
+def test_exists_with_a_witness_and_without(tmp_path):
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "w"
+        kind = "statement"
+        at = { sentence = 'Some $\\tau$ has', latex = '\\tau^2 = 2\\tau' }
+        quantifier = "exists"
+        witness = { tau = "2" }
+        [[claims]]
+        id = "found"
+        kind = "statement"
+        at = { sentence = 'Some $\\tau$ has', latex = '\\tau^2 = 2\\tau' }
+        quantifier = "exists"
+        [[claims]]
+        id = "bad-witness"
+        kind = "statement"
+        at = { sentence = 'Some $\\tau$ has', latex = '\\tau^2 = 2\\tau' }
+        quantifier = "exists"
+        witness = { tau = "3" }
+        expected = "REFUTED"
+        reason = "9 != 6"
+    ''')
+    assert str(out["w"].verdict) == "VERIFIED"
+    assert str(out["found"].verdict) == "VERIFIED" and out["found"].outcome.extra["witness"]["tau"] == "2"
+    assert str(out["bad-witness"].verdict) == "REFUTED"
+
+
+def test_an_extremum_and_its_value(tmp_path):
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "argmin"
+        kind = "extremum"
+        at = { after = "has its minimum at", math = '\\tau = 1' }
+        of = '\\tau^2 - 2\\tau'
+        over = "tau"
+        [[claims]]
+        id = "min"
+        kind = "extremum"
+        at = { after = "its value there is", math = '-1' }
+        of = '\\tau^2 - 2\\tau'
+        over = "tau"
+        find = "min"
+        side = "lhs"
+        [[claims]]
+        id = "argmax"
+        kind = "extremum"
+        at = { after = "has its minimum at", math = '\\tau = 1' }
+        of = '\\tau^2 - 2\\tau'
+        over = "tau"
+        find = "argmax"
+        expected = "REFUTED"
+        reason = "a minimum"
+    ''')
+    assert [str(out[k].verdict) for k in ("argmin", "min", "argmax")] == ["VERIFIED", "VERIFIED", "REFUTED"]
+
+
+def test_a_printed_limit(tmp_path):
+    r = _run(tmp_path, '''
+        [[claims]]
+        id = "lim"
+        kind = "limit"
+        at = { after = "Its limit is", math = '\\lim_{\\tau \\to 2} \\frac{\\tau^2 - 4}{\\tau - 2} = 4' }
+    ''')["lim"]
+    assert str(r.verdict) == "VERIFIED"
+
+
+def test_transfer_function_forms_of_a_loop_model(tmp_path):
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "feedback"
+        kind = "transfer_function"
+        at = "eq:tf"
+        model = "lag"
+        input = "feedback"
+        [[claims]]
+        id = "switch"
+        kind = "transfer_function"
+        at = "eq:tf"
+        model = "lag"
+        input = "switch"
+        expected = "REFUTED"
+        reason = "the switch form is -P"
+    ''')
+    assert str(out["feedback"].verdict) == "VERIFIED" and str(out["switch"].verdict) == "REFUTED"
+
+
+def test_an_identity_over_an_undefined_function_is_refused_not_refuted(tmp_path):
+    with pytest.raises(DsmError, match="G.*not defined here"):
+        _run(tmp_path, '[[claims]]\nid = "i"\nkind = "identity"\nat = "eq:tf"\n')
