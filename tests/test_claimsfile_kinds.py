@@ -38,6 +38,9 @@ Some $\tau$ has $\tau^2 = 2\tau$, and a plant with $-2$ as pole gives
 \begin{equation}
   G(s) = \frac{K}{s + 2} . \label{eq:tf}
 \end{equation}
+\begin{equation}
+  \omega_p = \frac{1}{\sqrt{3}} \label{eq:wp}
+\end{equation}
 \end{document}
 """
 
@@ -50,12 +53,17 @@ q = "real"
 x = "real"
 y = "real"
 gamma = "positive"
+omegap = { assume = "positive", latex = '\omega_p' }
 [[definitions]]
 at = { after = "We scale with", math = '\tilde f := f\tau' }
 [[definitions]]
 latex = '\gamma := \frac{2\Gamma(5/4)}{\sqrt{\pi}\,\Gamma(7/4)}'
 [models.lag]
 loop = { transfer_function = '\frac{K}{s + 2}' }
+[models.lag3]
+loop = { transfer_function = '\frac{1}{s(s + 1)^3}' }
+[models.flipped]
+loop = { transfer_function = '\frac{-1}{s(s + 1)^3}' }
 """
 
 
@@ -218,3 +226,24 @@ def test_transfer_function_forms_of_a_loop_model(tmp_path):
 def test_an_identity_over_an_undefined_function_is_refused_not_refuted(tmp_path):
     with pytest.raises(DsmError, match="G.*not defined here"):
         _run(tmp_path, '[[claims]]\nid = "i"\nkind = "identity"\nat = "eq:tf"\n')
+
+
+def test_an_hb_frequency_needs_a_positive_amplitude_too(tmp_path):
+    # P = 1/(s (s+1)^3): Im P(i w) = 0 at w = 1/sqrt(3), where P = -9/8, so -1/N = -pi a/4 gives
+    # a = 9/(2 pi) > 0; with P of the opposite sign the same w gives no positive amplitude
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "ok"
+        kind = "hb_frequency"
+        at = "eq:wp"
+        model = "lag3"
+        [[claims]]
+        id = "flipped"
+        kind = "hb_frequency"
+        at = "eq:wp"
+        model = "flipped"
+        expected = "REFUTED"
+        reason = "Re G_sw < 0 there"
+    ''')
+    assert str(out["ok"].verdict) == "VERIFIED"
+    assert str(out["flipped"].verdict) == "REFUTED" and "positive amplitude" in out["flipped"].outcome.why

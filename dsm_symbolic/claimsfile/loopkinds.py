@@ -155,6 +155,15 @@ def hb_frequency(c, ctx, loc, where, assume):
         if pos.verdict is not VERIFIED:
             pos.why = "the printed frequency is not positive: " + (pos.why or "")
             return pos
+        # a zero of the frequency equation is an HB frequency only if the real part balances
+        # with a positive amplitude
+        cond = L.balance_condition(pm, w)
+        bal = holds(cond.func(sp.cancel(cond.lhs.subs(w, wp)), 0), A)
+        if bal.verdict is not VERIFIED:
+            bal.why = ("at the printed frequency the real part of the HB equation has no positive "
+                       "amplitude (the opposite sign convention?): " + (bal.why or ""))
+            return bal
+        out.method += "; positive amplitude: " + bal.method
         return out
 
     return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}", derived)

@@ -148,6 +148,25 @@ def frequency_equation(pm, w):
     raise NoClosedForm(f"no HB frequency equation for the nonlinearity kind {kind!r}")
 
 
+def balance_condition(pm, w):
+    """The relation in ``w`` under which a zero of the frequency equation has an amplitude.
+
+    From the real part of the HB equation, ``R = Re G_sw(i w)``: the relay's ``a = 4MR/pi``
+    needs ``R > 0``; the hysteresis relay's ``sqrt(a^2 - b^2) = 4MR/pi`` needs ``R >= 0``
+    (``a = b`` at ``R = 0``); the saturation's ``N1(a) = 1/(M R)`` has a root ``a > d`` iff
+    ``M R > d`` (``N1`` falls from ``1/d`` towards 0)."""
+    kind = pm.nonlinearity.kind
+    re, _ = _response(pm, w)
+    if kind == "relay":
+        return sp.StrictGreaterThan(re, 0, evaluate=False)
+    if kind == "relay_hysteresis":
+        return sp.GreaterThan(re, 0, evaluate=False)
+    if kind == "saturation":
+        nl = pm.nonlinearity
+        return sp.StrictGreaterThan(nl.amplitude * re - nl.limit, 0, evaluate=False)
+    raise NoClosedForm(f"no HB balance condition for the nonlinearity kind {kind!r}")
+
+
 def frequencies(pm, w):
     """The closed-form positive zeros of :func:`frequency_equation` (may be empty)."""
     from .. import hb
