@@ -99,7 +99,7 @@ def test_the_third_order_table_against_independent_numbers(tau, row):
 
 
 def test_every_claim_of_the_hysteresis_paper_gets_its_expected_verdict(hysteresis):
-    assert len(hysteresis) == 17
+    assert len(hysteresis) == 19
     assert [i for i, r in hysteresis.items() if not r.ok] == []
     refuted = sorted(i for i, r in hysteresis.items() if str(r.verdict) == "REFUTED")
     assert refuted == ["frequency-equation", "minimum-at-ideal-actuator", "table:tau=0.05:sigma-orbit"]
@@ -120,3 +120,4 @@ def test_the_hysteresis_table_hb_cells_against_numpy_roots(tau, row):
     assert abs(a - b * np.sqrt(1 + w**2 * tau**2)) < 1e-12     # the paper's eq:amp
     assert float(cells[1]) == pytest.approx(w, rel=5e-4)
     assert float(cells[2]) == pytest.approx(a, rel=5e-4)
+    assert cells[5] == f"{4 * K / (np.pi * b):.0f}"              # omega_0 = 4K/(pi b), no actuator

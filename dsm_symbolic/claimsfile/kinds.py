@@ -266,7 +266,7 @@ def limit(c, ctx, loc, where, assume):
 
     def decide(ctx):
         e = N.expand(expr, where)
-        if e.is_rational_function(var) if hasattr(e, "is_rational_function") else False:
+        if isinstance(e, sp.Expr) and e.is_rational_function(var):
             val, how = hb.limit_rational(e, var, to)
         else:
             val, how = sp.limit(e, var, to), "sympy.limit"

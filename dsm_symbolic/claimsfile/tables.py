@@ -10,6 +10,8 @@ states the cells expected to be wrong.  Quantities:
 * ``hb_frequency``, ``hb_amplitude``: exact closed form at the values (:mod:`.loops`), enclosed
   by arb; without a closed form, :func:`dsm_symbolic.modelfile.hb_solutions` (30-digit mpmath,
   returned as a double) with a relative error bound of 1e-12;
+* ``exact`` (with ``exact = "LaTeX"``): a formula of the paper's symbols (definitions and
+  ``define``d quantities included) at the row's values, enclosed by arb;
 * ``orbit_frequency``, ``orbit_amplitude``: the exact symmetric periodic orbit
   (:func:`.loops.orbit`, the routines of ``dsm analyze``: switching conditions with matrix
   exponentials, roots to double precision), with a relative error bound of 1e-9.
@@ -28,7 +30,7 @@ from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
 from . import loops as L
 from .schema import ClaimsFileError, VERDICTS, check_keys, expect, show
 
-QUANTITIES = ("hb_frequency", "hb_amplitude", "orbit_frequency", "orbit_amplitude")
+QUANTITIES = ("hb_frequency", "hb_amplitude", "orbit_frequency", "orbit_amplitude", "exact")
 HB_RTOL = Fraction(1, 10**12)
 ORBIT_RTOL = Fraction(1, 10**9)
 
@@ -87,10 +89,15 @@ def compile_table(c, ctx, where, add):
         pm = ctx.model_at(mname, vals, rw)
         for j, col in enumerate(c["columns"]):
             cw = f"{where}.columns[{j}]"
-            check_keys(col, {"column", "name", "quantity", "output"}, cw)
+            check_keys(col, {"column", "name", "quantity", "output", "exact"}, cw)
             q = col.get("quantity")
             if q not in QUANTITIES:
                 raise ClaimsFileError(f"{cw}.quantity: {show(q)} is not one of {', '.join(QUANTITIES)}")
+            formula = None
+            if (q == "exact") != ("exact" in col):
+                raise ClaimsFileError(f"{cw}: quantity = \"exact\" goes with exact = \"LaTeX\"")
+            if q == "exact":
+                formula = ctx.notation.expr(expect(col["exact"], (str,), f"{cw}.exact"), f"{cw}.exact")
             kc = expect(col.get("column"), (int,), f"{cw}.column")
             if not 1 <= kc <= len(rows_tex[k - 1]):
                 raise ClaimsFileError(f"{cw}.column: {kc} is not a column of row {k} of table {label}")
@@ -108,7 +115,7 @@ def compile_table(c, ctx, where, add):
                 raise ClaimsFileError(f"{where}.cells.{key}.expected: unknown verdict {show(exp)}")
             if exp != "VERIFIED" and not ov.get("reason"):
                 raise ClaimsFileError(f"{where}.cells.{key}: expected = {exp} needs a reason")
-            add(f"{c['id']}:{key}", _cell_decision(pm, q, output, digits),
+            add(f"{c['id']}:{key}", _cell_decision(pm, q, output, digits, formula, ctx.notation),
                 f"table {label}, row {rname}, {cname}: printed {digits} is the {q.replace('_', ' ')} of "
                 f"{output}", f"table {label}, {rname}, {cname}", exp, ov.get("reason", ""))
     extra = sorted(set(overrides) - used)
@@ -116,12 +123,26 @@ def compile_table(c, ctx, where, add):
         raise ClaimsFileError(f"{where}.cells: {show(extra[0])} is not a cell of the table claim")
 
 
-def _cell_decision(pm, quantity, output, digits):
+def _cell_decision(pm, quantity, output, digits, formula=None, notation=None):
     def decide(ctx):
+        if quantity == "exact":
+            return _exact_cell(pm, formula, notation, digits)
         if quantity.startswith("hb_"):
             return _hb_cell(pm, quantity, output, digits)
         return _orbit_cell(pm, quantity, output, digits)
     return decide
+
+
+def _exact_cell(pm, formula, notation, digits):
+    from ..decide import rounds_to
+
+    e = pm.at_values(notation.expand(formula, "table cell"))
+    if e.free_symbols:
+        return Outcome(UNDECIDED, "exact formula", why="the formula still holds "
+                       f"{', '.join(sorted(x.name for x in e.free_symbols))} at the row's values")
+    verdict, cert = rounds_to(e, digits)
+    return Outcome(verdict, "exact value enclosed by arb vs printed digits", sp.Rational(Fraction(digits)), e,
+                   certificate=cert, why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
 
 
 def _hb_cell(pm, quantity, output, digits):

@@ -11,7 +11,7 @@ def register(sub):
     p = sub.add_parser("check", help="check the claims whose labels a LaTeX file holds")
     p.add_argument("file", help="a .tex file (the full paper, or one holding some of its labels)")
     p.add_argument("--label", action="append", default=None, metavar="LABEL",
-                   help="check only these labels (each must be in the file)")
+                   help="check only these labels (each must be in the file); with a claims file, these claim ids")
     p.add_argument("--claims", default=None, metavar="FILE.toml",
                    help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
     p.add_argument("--out", default=None, help="also write the JSON here")
