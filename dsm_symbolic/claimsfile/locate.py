@@ -21,7 +21,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from ..errors import LabelNotFound
+from ..errors import LabelNotFound, ParseError
 from .schema import ClaimsFileError, show
 
 
@@ -128,6 +128,15 @@ def read_rows(notation, rows, where):
     return chains
 
 
+def _not_found(where, at):
+    if "label" in at:
+        return LabelNotFound(f"{where}: label {show(at['label'])} is not in the paper")
+    if "before" in at:
+        return LabelNotFound(f"{where}: label {show(at['before'])} (before) is not in the paper")
+    what = (f"math {show(at['math'])} after " if "math" in at else "a display after ")
+    return LabelNotFound(f"{where}: {what}{show(at['after'])} is not in the paper")
+
+
 def locate(doc, notation, cid, at):
     """Resolve a claim's location into :class:`Located` (errors name the claim and location)."""
     where = f"claim {cid}"
@@ -138,13 +147,12 @@ def locate(doc, notation, cid, at):
     key = at.get("label") or cid
     try:
         disp = doc.display(key)
-    except LabelNotFound:
-        if "label" in at:
-            raise LabelNotFound(f"{where}: label {show(at['label'])} is not in the paper") from None
-        if "before" in at:
-            raise LabelNotFound(f"{where}: label {show(at['before'])} (before) is not in the paper") from None
-        what = (f"math {show(at['math'])} after " if "math" in at else "a display after ")
-        raise LabelNotFound(f"{where}: {what}{show(at['after'])} is not in the paper") from None
+    except ParseError as exc:
+        if isinstance(exc, LabelNotFound):
+            raise _not_found(where, at) from None
+        if "on a table" in str(exc):
+            raise ClaimsFileError(f"{where}: label {show(key)} is on a table: use kind = \"table\"") from None
+        raise
     rows = list(disp.rows)
     if "row" in at:
         rows = list(disp.environment.rows)
