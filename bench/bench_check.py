@@ -1,6 +1,6 @@
-"""`dsm check` of a 20-claim paper against `python -c "import sympy"`, both measured here, now.
+"""`dsm check` of a 22-claim paper against `python -c "import sympy"`, both measured here, now.
 
-The paper is ``examples/papers/smc_third_order`` (20 claims of every kind: transfer and
+The paper is ``examples/papers/smc_third_order`` (22 claims of every kind: transfer and
 describing functions, HB equation, frequency and amplitude, chains, a limit, a statement,
 printed values and eight table cells against exact HB values and exact orbits), checked through
 its claims file exactly as a user runs it.  The floor: at most 3 times the import of SymPy.  Both

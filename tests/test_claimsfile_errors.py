@@ -79,7 +79,7 @@ def test_the_claims_file_beside_the_paper_is_found(tmp_path, capsys):
 
     doc = json.loads(capsys.readouterr().out)
     assert code == 0
-    assert doc["totals"]["claims"] == 20 and doc["totals"]["as_expected"] == 20
+    assert doc["totals"]["claims"] == 22 and doc["totals"]["as_expected"] == 22
 
 
 def test_gamma_is_the_gamma_function_not_a_product(tmp_path):

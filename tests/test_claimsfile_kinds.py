@@ -34,6 +34,7 @@ The constant of the power relay is $\gamma = 1.113$.
 \end{equation}
 The function $\tau^2 - 2\tau$ has its minimum at $\tau = 1$ and its value there is $-1$.
 Its limit is $\lim_{\tau \to 2} \frac{\tau^2 - 4}{\tau - 2} = 4$.
+With $\tilde m := K\tau m$ we have $\tilde m^2 < 4 \iff \tilde m < 2$.
 Some $\tau$ has $\tau^2 = 2\tau$, and a plant with $-2$ as pole gives
 \begin{equation}
   G(s) = \frac{K}{s + 2} . \label{eq:tf}
@@ -41,6 +42,10 @@ Some $\tau$ has $\tau^2 = 2\tau$, and a plant with $-2$ as pole gives
 \begin{equation}
   \omega_p = \frac{1}{\sqrt{3}} \label{eq:wp}
 \end{equation}
+\begin{align}
+  \Re\{G(i\omega)\} &= \frac{2K}{\omega^2 + 4} \label{eq:re} \\
+  \Im\{G(i\omega)\} &= \frac{K\omega}{\omega^2 + 4} \label{eq:im}
+\end{align}
 \end{document}
 """
 
@@ -54,8 +59,13 @@ x = "real"
 y = "real"
 gamma = "positive"
 omegap = { assume = "positive", latex = '\omega_p' }
+omega = "positive"
+m = "positive"
+mtilde = "positive"
 [[definitions]]
 at = { after = "We scale with", math = '\tilde f := f\tau' }
+[[definitions]]
+at = { after = "With", math = '\tilde m := K\tau m' }
 [[definitions]]
 latex = '\gamma := \frac{2\Gamma(5/4)}{\sqrt{\pi}\,\Gamma(7/4)}'
 [models.lag]
@@ -247,3 +257,54 @@ def test_an_hb_frequency_needs_a_positive_amplitude_too(tmp_path):
     ''')
     assert str(out["ok"].verdict) == "VERIFIED"
     assert str(out["flipped"].verdict) == "REFUTED" and "positive amplitude" in out["flipped"].outcome.why
+
+
+def test_a_defined_transfer_function_in_later_identities(tmp_path):
+    # P(i w) = K/(2 + i w) = K (2 - i w)/(w^2 + 4): the real part as printed, the imaginary part
+    # with the wrong sign
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "tf"
+        kind = "transfer_function"
+        at = "eq:tf"
+        model = "lag"
+        input = "feedback"
+        define = "G"
+        [[claims]]
+        id = "re"
+        kind = "identity"
+        at = "eq:re"
+        [[claims]]
+        id = "im"
+        kind = "identity"
+        at = "eq:im"
+        expected = "REFUTED"
+        reason = "Im is -K w/(w^2 + 4)"
+    ''')
+    assert [str(out[k].verdict) for k in ("tf", "re", "im")] == ["VERIFIED", "VERIFIED", "REFUTED"]
+    ce = {k: sp.Rational(v) for k, v in out["im"].outcome.counterexample.items()}
+    assert set(ce) == {"K", "omega"} and ce["K"] * ce["omega"] != 0
+
+
+def test_a_subscripted_omega_is_not_silently_omega(tmp_path):
+    from dsm_symbolic.claimsfile.mathtext import Notation
+    from dsm_symbolic.claimsfile.schema import loads
+
+    n = Notation(loads('[symbols]\nomega = "positive"\nomegap = { assume = "positive", latex = \'\\omega_p\' }\n'
+                       '[[claims]]\nid = "c"\nkind = "identity"\nat = "e"\n'))
+    assert {x.name for x in n.expr(r"\omega_p - \omega", "t").free_symbols} == {"omega", "omegap"}
+    with pytest.raises(DsmError, match="omega_pS is not declared"):
+        n.expr(r"\omega_{pS}", "t")
+
+
+def test_a_chain_in_three_parameters_is_decided_in_its_scaled_variable(tmp_path):
+    # tilde m := K tau m > 0: in K, tau, m the prover (two variables at most) cannot decide the
+    # step; in tilde m alone it can, and the definition stays in tilde m's declared domain
+    r = _run(tmp_path, '''
+        [[claims]]
+        id = "scaled"
+        kind = "chain"
+        at = { after = "we have", math = '\\tilde m^2 < 4 \\iff \\tilde m < 2' }
+    ''')["scaled"]
+    assert str(r.verdict) == "VERIFIED" and "scaled variable" in r.outcome.method
+

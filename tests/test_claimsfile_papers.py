@@ -29,7 +29,7 @@ def hysteresis():
 
 
 def test_every_claim_of_the_third_order_paper_gets_its_expected_verdict(third_order):
-    assert len(third_order) == 20
+    assert len(third_order) == 22
     assert [i for i, r in third_order.items() if not r.ok] == []
 
 

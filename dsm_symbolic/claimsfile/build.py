@@ -221,7 +221,15 @@ def _compile_claim(c, ctx, reg):
     if "define" in c:
         if compiled.derived is None:
             raise ClaimsFileError(f"{where}.define: kind {kind} derives no quantity to name")
-        ctx.notation.define_lazy(c["define"], compiled.derived, where)
+        name = c["define"]
+        if name in ctx.notation.symbols:
+            ctx.notation.define_lazy(name, compiled.derived, where)
+        elif kind in ("transfer_function", "describing_function") and schema.NAME_RE.match(name):
+            var = ctx.notation.laplace if kind == "transfer_function" else compiled.variable
+            ctx.notation.define_function(name, compiled.derived, var, where)
+        else:
+            raise ClaimsFileError(f"{where}.define: {show(name)} is not declared in [symbols] "
+                                  "(a function name, such as G, is for transfer and describing functions)")
     add(cid, compiled.decide, compiled.statement, c.get("where", loc.where), c["expected"],
         c.get("reason", ""), label=cid)
 

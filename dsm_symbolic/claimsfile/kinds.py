@@ -22,14 +22,17 @@ from .schema import ClaimsFileError, show
 class Compiled:
     """What a kind compiles to: the decision and the claim's one-line statement."""
 
-    def __init__(self, decide, statement, derived=None):
+    def __init__(self, decide, statement, derived=None, variable=None):
         self.decide = decide
         self.statement = statement
-        self.derived = derived  # thunk of the derived quantity (for ``define``), or None
+        self.derived = derived    # thunk of the derived quantity (for ``define``), or None
+        self.variable = variable  # the variable of a derived function (a describing function's a)
 
 
-def _no_undefined(e, where):
-    fs = sorted({str(f.func) for f in e.atoms(sp.core.function.AppliedUndef)}) if hasattr(e, "atoms") else []
+def _no_undefined(e, where, defined=()):
+    """``e`` holds no undefined function but those ``defined`` (a claim's ``define``)."""
+    fs = sorted({str(f.func) for f in e.atoms(sp.core.function.AppliedUndef)} - set(defined)) \
+        if hasattr(e, "atoms") else []
     if fs:
         raise ClaimsFileError(f"{where}: {show(fs[0])}(...) is not defined here; pick the side without "
                               "it (side = ...), or use a kind that derives it (transfer_function, "
@@ -68,13 +71,13 @@ def identity(c, ctx, loc, where, assume):
 
     N = ctx.notation
     if "equals" in c:
-        paper = _no_undefined(side(loc, c, where), where)
-        derived = _no_undefined(N.expr(c["equals"], f"{where}.equals"), where)
+        paper = _no_undefined(side(loc, c, where), where, N.functions)
+        derived = _no_undefined(N.expr(c["equals"], f"{where}.equals"), where, N.functions)
     else:
         if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
             raise ClaimsFileError(f"{where}: an identity is one equation a = b (use kind chain for "
                                   "a = b = c, or equals = ...)")
-        paper, derived = (_no_undefined(p, where) for p in loc.chains[0].parts)
+        paper, derived = (_no_undefined(p, where, N.functions) for p in loc.chains[0].parts)
 
     def decide(ctx):
         return explain(equal(N.expand(paper, where), N.expand(derived, where), assume(ctx),
@@ -104,6 +107,56 @@ def _steps(chain):
     return out
 
 
+def _in_scaled_variables(N, st, A, undecided, one, where):
+    """A step the prover leaves open in the original parameters, decided in the paper's scaled
+    variables instead (``\\tilde\\omega := \\omega\\tau`` kept as one variable).
+
+    Sound for VERIFIED only: if the step holds for every value of the scaled variable allowed by
+    its declaration, and the definition always lands in that set (checked by the prover), then it
+    holds for every value of the original parameters.  A refutation in the scaled variable is not
+    carried over (the definition may not reach that value): the step stays UNDECIDED."""
+    from ..decide import holds
+
+    from ..errors import ProverError
+
+    keep = N.scaled(st)
+    if not keep:
+        return None
+    try:
+        out = one(st, tuple(A) + tuple(_declaration(k) for k in keep), keep)
+    except ProverError:
+        return None
+    if out.verdict is not VERIFIED:
+        return None
+    for k in keep:
+        rel = _declaration(k, N.expand(N.definitions[k], where))
+        if rel.func(*rel.args) is sp.true:  # SymPy's assumptions: a product of positive symbols
+            continue
+        try:
+            dom = holds(rel, A)
+        except ProverError:
+            return None
+        if dom.verdict is not VERIFIED:
+            return None
+    out.method = (f"{out.method}; in the scaled variable(s) {', '.join(sorted(x.name for x in keep))}, "
+                  "whose definitions stay in their declared domain")[:200]
+    return out
+
+
+def _declaration(sym, value=None):
+    """The declared sign of ``sym`` as a relation (of ``value``, default ``sym``)."""
+    v = sym if value is None else value
+    if sym.is_positive:
+        return sp.StrictGreaterThan(v, 0, evaluate=False)
+    if sym.is_negative:
+        return sp.StrictLessThan(v, 0, evaluate=False)
+    if sym.is_nonnegative:
+        return sp.GreaterThan(v, 0, evaluate=False)
+    if sym.is_nonpositive:
+        return sp.LessThan(v, 0, evaluate=False)
+    return sp.Ne(v, 0, evaluate=False)
+
+
 def chain(c, ctx, loc, where, assume):
     from ..decide import equal, holds
 
@@ -114,19 +167,28 @@ def chain(c, ctx, loc, where, assume):
     if not ch.relations:
         raise ClaimsFileError(f"{where}: no relation in {show(loc.latex)}")
     for p in ch.parts:
-        _no_undefined(p, where)
+        _no_undefined(p, where, N.functions)
     steps = _steps(ch)
+
+    def one(st, A, keep=()):
+        st = N.expand(st, where, keep=keep)
+        if isinstance(st, sp.Equality):
+            # the later side is the claim, the earlier one what the chain has so far
+            return equal(st.rhs, st.lhs, A)
+        return holds(st, A)
 
     def decide(ctx):
         A = assume(ctx)
         done = []
+        from ..errors import ProverError
+
         for n, (rel, st, k) in enumerate(steps, 1):
-            st = N.expand(st, where)
-            if isinstance(st, sp.Equality):
-                # the later side is the claim, the earlier one what the chain has so far
-                out = equal(st.rhs, st.lhs, A)
-            else:
-                out = holds(st, A)
+            try:
+                out = one(st, A)
+            except ProverError as exc:  # e.g. three parameters: the scaled variables may do
+                out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
+            if out.verdict is UNDECIDED:
+                out = _in_scaled_variables(N, st, A, out, one, where) or out
             done.append(out)
             if out.verdict is not VERIFIED:
                 a, b = sp.sstr(ch.parts[k])[:60], sp.sstr(ch.parts[k + 1])[:60]
@@ -150,7 +212,7 @@ def statement(c, ctx, loc, where, assume):
         st = loc.chains[0].statement()
     else:
         st = sp.And(*[ch.statement() for ch in loc.chains])
-    _no_undefined(st, where)
+    _no_undefined(st, where, N.functions)
     q = c.get("quantifier", "forall")
     if q not in ("forall", "exists"):
         raise ClaimsFileError(f"{where}.quantifier: {show(q)} is not forall or exists")
@@ -162,11 +224,22 @@ def statement(c, ctx, loc, where, assume):
         for name, v in wit.items():
             point[_symbol(ctx, name, f"{where}.witness")] = exact_number(v, f"{where}.witness.{name}")
 
+    def one(stmt, A_, keep=()):
+        return holds(N.expand(stmt, where, keep=keep), A_)
+
     def decide(ctx):
+        from ..errors import ProverError
+
         A = assume(ctx)
         S = N.expand(st, where)
         if q == "forall":
-            return holds(S, A)
+            try:
+                out = holds(S, A)
+            except ProverError as exc:
+                out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
+            if out.verdict is UNDECIDED:
+                out = _in_scaled_variables(N, st, A, out, one, where) or out
+            return out
         if point:
             # a witness: the statement and the assumptions at the point, decided exactly
             at = sp.And(*(list(A) + [S])).xreplace(point) if A else S.xreplace(point)
@@ -192,12 +265,12 @@ def extremum(c, ctx, loc, where, assume):
     from ..decide import equal, holds
 
     N = ctx.notation
-    of = _no_undefined(N.expr(c["of"], f"{where}.of"), where)
+    of = _no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
     x = _symbol(ctx, c["over"], f"{where}.over")
     find = c.get("find", "argmin")
     if find not in ("argmin", "argmax", "min", "max"):
         raise ClaimsFileError(f"{where}.find: {show(find)} is not argmin, argmax, min or max")
-    printed = _no_undefined(side(loc, c, where), where)
+    printed = _no_undefined(side(loc, c, where), where, N.functions)
 
     def decide(ctx):
         A = assume(ctx)
@@ -248,10 +321,10 @@ def limit(c, ctx, loc, where, assume):
         for k in ("var", "to"):
             if k not in c:
                 raise ClaimsFileError(f"{where}: of needs var and to")
-        expr = _no_undefined(N.expr(c["of"], f"{where}.of"), where)
+        expr = _no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
         var = _symbol(ctx, c["var"], f"{where}.var")
         to = N.expr(c["to"], f"{where}.to")
-        printed = _no_undefined(side(loc, c, where), where)
+        printed = _no_undefined(side(loc, c, where), where, N.functions)
     else:
         if len(loc.chains) != 1:
             raise ClaimsFileError(f"{where}: pick one equation with at.row")
@@ -260,9 +333,9 @@ def limit(c, ctx, loc, where, assume):
         if len(lims) != 1 or len(ch.parts) != 2 or len(ch.part_limits[lims[0]]) != 1:
             raise ClaimsFileError(f"{where}: expected \\lim_{{v \\to t}} X = value (or give of, var, to)")
         k = lims[0]
-        expr = _no_undefined(ch.parts[k], where)
+        expr = _no_undefined(ch.parts[k], where, N.functions)
         var, to = ch.part_limits[k][0]
-        printed = _no_undefined(ch.parts[1 - k], where)
+        printed = _no_undefined(ch.parts[1 - k], where, N.functions)
 
     def decide(ctx):
         e = N.expand(expr, where)
@@ -307,7 +380,7 @@ def value(c, ctx, loc, where, assume):
     if not (isinstance(printed, sp.Rational) or (printed.is_number and printed.is_Rational)):
         raise ClaimsFileError(f"{where}: the printed side {show(printed)} is not a number")
     digits = printed_decimal(loc.latex, printed, where, last=c.get("side", "rhs") != "lhs")
-    exact = _no_undefined(N.expr(c["exact"], f"{where}.exact"), where)
+    exact = _no_undefined(N.expr(c["exact"], f"{where}.exact"), where, N.functions)
     vals = {}
     for name, v in (c.get("values") or {}).items():
         vals[_symbol(ctx, name, f"{where}.values")] = exact_number(v, f"{where}.values.{name}")

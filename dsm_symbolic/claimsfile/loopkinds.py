@@ -16,15 +16,15 @@ def _model(ctx, c, where):
     return ctx.models[c["model"]]
 
 
-def _printed(loc, c, where):
-    return _no_undefined(side(loc, c, where), where)
+def _printed(ctx, loc, c, where):
+    return _no_undefined(side(loc, c, where), where, ctx.notation.functions)
 
 
 def transfer_function(c, ctx, loc, where, assume):
     from ..decide import equal
 
     N = ctx.notation
-    printed = _printed(loc, c, where)
+    printed = _printed(ctx, loc, c, where)
     inp, out = c.get("input", "switch"), c.get("output", "sigma")
     if inp not in L.INPUTS or out not in L.OUTPUTS:
         raise ClaimsFileError(f"{where}: input must be one of {', '.join(L.INPUTS)} and output one of "
@@ -46,7 +46,7 @@ def describing_function(c, ctx, loc, where, assume):
     from ..decide import equal
 
     N = ctx.notation
-    printed = _printed(loc, c, where)
+    printed = _printed(ctx, loc, c, where)
     pm = _model(ctx, c, where)
     a = _amplitude_symbol(c, ctx, loc, where)
 
@@ -59,7 +59,7 @@ def describing_function(c, ctx, loc, where, assume):
                                  "from its Fourier integral"), "not the describing function")
 
     return Compiled(_undecided_on_no_closed_form(decide),
-                    f"describing function of {pm.name} ({pm.nonlinearity.kind})", derived)
+                    f"describing function of {pm.name} ({pm.nonlinearity.kind})", derived, variable=a)
 
 
 def _amplitude_symbol(c, ctx, loc, where):
@@ -124,7 +124,7 @@ def hb_frequency(c, ctx, loc, where, assume):
     pm = _model(ctx, c, where)
     if "variable" in c:
         return _frequency_equation_claim(c, ctx, loc, where, assume, pm)
-    printed = _printed(loc, c, where)
+    printed = _printed(ctx, loc, c, where)
 
     def derived():
         w = sp.Dummy("w", positive=True)
@@ -173,7 +173,7 @@ def hb_amplitude(c, ctx, loc, where, assume, frequency_of=None):
     from ..decide import equal
 
     N = ctx.notation
-    printed = _printed(loc, c, where)
+    printed = _printed(ctx, loc, c, where)
     pm = _model(ctx, c, where)
     output = c.get("output", "sigma")
     if output not in L.OUTPUTS:
@@ -234,7 +234,7 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
         raise ClaimsFileError(f"{where}.variable: {show(c['variable'])} is not declared in [symbols]")
     if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
         raise ClaimsFileError(f"{where}: a frequency equation is one equation lhs = rhs")
-    lhs, rhs = (_no_undefined(p, where) for p in loc.chains[0].parts)
+    lhs, rhs = (_no_undefined(p, where, N.functions) for p in loc.chains[0].parts)
 
     def decide(ctx):
         A = assume(ctx)

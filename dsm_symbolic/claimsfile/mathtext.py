@@ -58,6 +58,18 @@ def _close(text, i, left):
     return None
 
 
+class _Probe(dict):
+    """A name table that records the names the reader looks up and holds none of them."""
+
+    def __init__(self):
+        super().__init__({"\x00": None})  # not empty, so that the reader consults it
+        self.asked = []
+
+    def __contains__(self, key):
+        self.asked.append(key)
+        return False
+
+
 class Notation:
     """Declared symbols, definitions and a reader bound to them.
 
@@ -79,17 +91,26 @@ class Notation:
             sym = sp.Symbol(name, **ASSUMPTIONS[sy.assume])
             self.symbols[name] = sym
             self.table[name] = sym
-        # the paper's spellings: each is read with the reader's own table for its name
+        # The reader folds some names onto one (its alias table: every omega_... is omega).
+        # Here a name means only what the file declares: each alias is its own, undeclared
+        # symbol unless a declaration's latex spells it.
+        from ..latex import names as reader_names
+
+        for alias in getattr(reader_names, "ALIASES", {}):
+            if alias not in self.table:
+                self.table[alias] = sp.Symbol(alias)
+        # the paper's spellings: the name the reader builds for each (before any alias)
         for name, sy in spec.symbols.items():
             for k, tex in enumerate(sy.latex):
                 where = f"symbols.{name}.latex[{k}]"
+                probe = _Probe()
                 try:
-                    obj = parse_math(tex, source=where, symbols={})
+                    obj = parse_math(tex, source=where, symbols=probe)
                 except ParseError as exc:
                     raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
-                if not isinstance(obj, sp.Symbol):
+                if not isinstance(obj, sp.Symbol) or len(probe.asked) < 1:
                     raise ClaimsFileError(f"{where}: {show(tex)} is not a single symbol")
-                self.table[obj.name] = self.symbols[name]
+                self.table[probe.asked[0]] = self.symbols[name]
         self.laplace = parse_math("s", symbols={})
         self.table["s"] = self.laplace
         if spec.imaginary_unit != "none":
@@ -98,6 +119,8 @@ class Notation:
         self.definitions = {}   # Symbol -> expression (from the paper's definitions)
         self.derived = {}       # Symbol -> expression (a claim's derived quantity, ``define``)
         self.lazy = {}          # Symbol -> thunk computing a claim's derived quantity
+        self.functions = {}     # name -> (thunk, variable): a claim's derived function, G(s)
+        self._function_values = {}
 
     # ------------------------------------------------------------------ reading
     def _rewrite(self, text, where):
@@ -181,6 +204,54 @@ class Notation:
             raise ClaimsFileError(f"{where}.define: {name} is defined twice")
         self.lazy[sym] = thunk
 
+    def define_function(self, name, thunk, var, where):
+        """``name(x)`` stands for a claim's derived function of ``var`` (``G(s)`` from a transfer
+        function claim, ``N(a)`` from a describing function claim), substituted by
+        :meth:`expand`; ``Re``/``Im`` of ``G(i w)``, ``w`` real, by the exact frequency response."""
+        if name in self.functions or name in self.symbols:
+            raise ClaimsFileError(f"{where}.define: {show(name)} is defined twice")
+        self.functions[name] = (thunk, var)
+
+    def scaled(self, e):
+        """The paper's defined symbols (``\\tilde f := f\\tau``) that ``e`` holds, directly or
+        through other definitions, and that carry a declaration of their own (a sign): a
+        statement in them may be decided with them as variables (see ``kinds.chain``)."""
+        out = set()
+        for sym in getattr(e, "free_symbols", set()):
+            if sym in self.definitions and any(sym.assumptions0.get(k) for k in
+                                               ("positive", "negative", "nonzero", "nonnegative",
+                                                "nonpositive")):
+                out.add(sym)
+        return out
+
+    def _function(self, name):
+        if name not in self._function_values:
+            self._function_values[name] = self.functions[name][0]()
+        return self._function_values[name]
+
+    def _apply_functions(self, e):
+        """``e`` with every defined function applied (see :meth:`define_function`)."""
+        from .. import hb
+
+        undef = sp.core.function.AppliedUndef
+        reps = {}
+        for node in e.atoms(sp.re, sp.im):
+            arg = node.args[0]
+            if isinstance(arg, undef) and str(arg.func) in self.functions and len(arg.args) == 1 \
+                    and self.functions[str(arg.func)][1] == self.laplace:
+                x = sp.cancel(arg.args[0] / sp.I)
+                if x.is_real:
+                    # G(i x) = R(x) + i J(x) with R, J real rational functions of x (hb.py)
+                    w = sp.Dummy("w", real=True)
+                    re_, im_ = hb.frequency_response(self._function(str(arg.func)), self.laplace, w)
+                    reps[node] = (re_ if isinstance(node, sp.re) else im_).xreplace({w: x})
+        e = e.xreplace(reps)
+        apps = {a: self._function(str(a.func)).xreplace({self.functions[str(a.func)][1]: a.args[0]})
+                for a in e.atoms(undef) if str(a.func) in self.functions and len(a.args) == 1}
+        e = e.xreplace(apps)
+        # what is left of Re/Im is over explicit expressions now: let SymPy evaluate it
+        return e.replace(lambda n: isinstance(n, (sp.re, sp.im)), lambda n: n.func(n.args[0]))
+
     def add_definition(self, text, where):
         """``A := B`` or ``A = B`` read from LaTeX; ``A`` may be a new name."""
         from ..latex import parse_chain
@@ -193,22 +264,28 @@ class Notation:
             raise ClaimsFileError(f"{where}: a definition is NAME := expression, got {show(text)}")
         lhs = head.parts[0]
         if isinstance(lhs, sp.Symbol) and lhs not in self.allowed:
+            # a new name, without assumptions (declare it in [symbols] to give it some)
+            lhs = sp.Symbol(lhs.name)
             self.table[lhs.name] = lhs
             self.allowed.add(lhs)
         ch = self.chain(text, where)
         self.define(ch.parts[0], ch.parts[1], where)
         self.expand(ch.parts[1], where)  # a cycle is an error now, not at decision time
 
-    def expand(self, e, where="expression"):
-        """``e`` with every defined symbol replaced by its definition (to a fixed point)."""
+    def expand(self, e, where="expression", *, keep=()):
+        """``e`` with every defined symbol replaced by its definition (to a fixed point); the
+        paper's definitions of the symbols in ``keep`` are left in place."""
         if not hasattr(e, "xreplace"):
             return e
+        if self.functions or e.has(sp.re, sp.im):
+            e = self._apply_functions(e)
+        defs = {k: v for k, v in self.definitions.items() if k not in keep}
         for _ in range(len(self.definitions) + len(self.lazy) + 1):
             free = getattr(e, "free_symbols", set())
             for sym in free & set(self.lazy):
                 if sym not in self.derived:
                     self.derived[sym] = self.lazy[sym]()
-            reps = {k: v for k, v in {**self.definitions, **self.derived}.items() if k in free}
+            reps = {k: v for k, v in {**defs, **self.derived}.items() if k in free}
             if not reps:
                 return e
             e = e.xreplace(reps)
