@@ -13,7 +13,7 @@ PAPER = Path(__file__).resolve().parent.parent / "examples" / "papers" / "smc_th
 
 HEAD = """
 [symbols]
-tau = { assume = "positive", example = "0.01" }
+tau = { assume = "positive" }
 K = { assume = "positive", example = "1" }
 [models.smc]
 smc = { plant = '\\frac{1}{s}', actuator = '\\frac{1}{(\\tau s+1)^3}', manifold = { kind = "static", c = ["1"] }, K = "K" }
@@ -43,6 +43,9 @@ BAD = {
     "phrase not in the paper": ('[[claims]]\nid = "x"\nkind = "value"\nat = { after = "no such phrase", math = "1" }\nexact = "1"\n',
                                 "no such phrase"),
     "malformed TOML": ('[[claims]\nid = \n', "malformed TOML"),
+    "table row without a value": ('[[claims]]\nid = "t"\nkind = "table"\ntable = "tab:values"\nmodel = "smc"\n'
+                                  'rows = [{ row = 2, values = { K = "2" } }]\ncolumns = []\n',
+                                  "parameter without a value: tau"),
     "nonpositive example": ('[symbols.z]\nassume = "positive"\nexample = "-1"\n[[claims]]\nid = "x"\nkind = "table"\n'
                             'table = "tab:values"\nrows = [{row = 2, values = {z = "-1"}}]\ncolumns = []\nmodel = "smc"\n',
                             "z=-1 must be positive"),

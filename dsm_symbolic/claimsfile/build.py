@@ -105,6 +105,12 @@ class ClaimsContext:
         model = dataclasses.replace(base.model, values=vals,
                                     nonlinearity=dataclasses.replace(base.model.nonlinearity, **nl_num))
         model._composed = base.model._composed
+        try:
+            model.check_values()  # a table cell is a number: every parameter needs a value
+        except DsmError as exc:
+            msg = str(exc).splitlines()[0].replace("(give it in [values])", "(give it an example in "
+                                                      "[symbols] or a value in the row)")
+            raise ClaimsFileError(f"{where}: {msg}") from None
         pm = PaperModel(name, model, base.nonlinearity, store=base.store)
         self._at_values[key] = pm
         return pm

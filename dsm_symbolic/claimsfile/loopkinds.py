@@ -169,7 +169,7 @@ def hb_frequency(c, ctx, loc, where, assume):
     return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}", derived)
 
 
-def hb_amplitude(c, ctx, loc, where, assume, frequency_of=None):
+def hb_amplitude(c, ctx, loc, where, assume):
     from ..decide import equal
 
     N = ctx.notation
