@@ -121,3 +121,14 @@ def test_the_hysteresis_table_hb_cells_against_numpy_roots(tau, row):
     assert float(cells[1]) == pytest.approx(w, rel=5e-4)
     assert float(cells[2]) == pytest.approx(a, rel=5e-4)
     assert cells[5] == f"{4 * K / (np.pi * b):.0f}"              # omega_0 = 4K/(pi b), no actuator
+
+
+def test_two_processes_give_the_verdicts_of_one(third_order, capsys):
+    import json
+
+    from dsm_symbolic.cli import main
+
+    code = main(["check", str(PAPERS / "smc_third_order" / "paper.tex"), "--json", "--workers", "2"])
+    doc = json.loads(capsys.readouterr().out)
+    assert code == 0
+    assert {c["id"]: c["verdict"] for c in doc["claims"]} == {i: str(r.verdict) for i, r in third_order.items()}
