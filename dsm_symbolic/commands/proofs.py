@@ -29,8 +29,10 @@ def run(args):
     return run_with_context(client.context, args, source=client.source, client=client)
 
 
-def run_with_context(ctx, args, *, source, ids=None, client=None):
-    """Decide the client's claims with ``ctx`` (a context, or a factory of contexts)."""
+def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None):
+    """Decide ``registry`` (default: the client's, by default the default client's) in ``ctx``
+    and print the table / JSON; ``ctx`` is a context or a callable making one (then run in
+    parallel)."""
     from .. import claims as C
     from ..client import default_client
 
@@ -39,7 +41,8 @@ def run_with_context(ctx, args, *, source, ids=None, client=None):
 
         core.set_default_methods(args.prover_methods.split(","))
 
-    registry = (client or default_client()).registry()
+    if registry is None:
+        registry = (client or default_client()).registry()
     only = getattr(args, "only", None)
     if only:
         unknown = [i for i in only if i not in registry]
