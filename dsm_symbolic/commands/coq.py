@@ -26,20 +26,44 @@ def register(subparsers):
     return p
 
 
+def _source():
+    """``(coq_items, PART, coverage)``: a paper's ``proofs.coq_items`` when that module exists
+    (the claims of the paper in ``proofs/``), else the items of :mod:`dsm_symbolic.coq.paper`."""
+    try:
+        from proofs import coq_items as mod
+    except ImportError:
+        from ..coq.paper import paper_items
+
+        return (lambda ids=None: paper_items()), "#", None
+    return mod.coq_items, mod.PART, getattr(mod, "coverage", None)
+
+
 def _items(only):
-    # The claims registry will replace this list; until then the paper's claims are stated in
-    # dsm_symbolic.coq.paper (one function).
-    from ..coq.paper import paper_items
     from ..errors import ModelError
 
-    items = paper_items()
+    coq_items, part, _ = _source()
+    items = coq_items(ids=only or None)
     if only:
-        known = {i.id for i in items}
+        known = {i.id for i in items} | {i.id.split(part)[0] for i in items}
         missing = [o for o in only if o not in known]
         if missing:
             raise ModelError(f"unknown claim id {missing[0]!r}")
-        items = [i for i in items if i.id in only]
+        items = [i for i in items if i.id in only or i.id.split(part)[0] in only]
     return items
+
+
+def _coverage_line(results):
+    """One line of kernel coverage, or None (no coverage function, or a partial export)."""
+    _, _, coverage = _source()
+    if coverage is None:
+        return None, None
+    c = coverage(results)
+    n_v, a_v = len(c["verified"]), len(c["verified_accepted"])
+    n_r, a_r = len(c["refuted"]), len(c["refuted_accepted"])
+    line = (f"kernel coverage: {a_v}/{n_v} VERIFIED claims not decided by orbit or simulation"
+            f" ({100 * a_v / max(n_v, 1):.1f} %), {a_r}/{n_r} REFUTED/ERRATUM claims with their"
+            " counterexample or correction")
+    return line, c
 
 
 def run(args) -> int:
@@ -68,6 +92,13 @@ def run(args) -> int:
     results = check(args.out, timeout=args.timeout, jobs=args.jobs)
     t_check = time.perf_counter() - t1
     rejected = [i for i, r in results.items() if r["exportable"] and not r["accepted"]]
+    cov_line, cov = _coverage_line(results) if not args.only else (None, None)
+    if cov is not None:
+        path = Path(args.out) / "results.json"
+        doc = json.loads(path.read_text())
+        doc["coverage"] = {k: (sorted(v) if isinstance(v, list) else dict(sorted(v.items())))
+                           for k, v in cov.items()}
+        path.write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n")
     if args.json:
         print(json.dumps({"kernel": "coq", "coq_version": coq_version(), "export_seconds":
                           round(t_export, 3), "check_seconds": round(t_check, 3),
@@ -75,7 +106,7 @@ def run(args) -> int:
     elif not args.quiet:
         for i, r in results.items():
             if not r["exportable"]:
-                print(f"NOT EXPORTABLE  {i}: {r['reason']}")
+                print(f"NO LEMMA  {i}: {r['reason']}")
                 continue
             status = "ACCEPTED" if r["accepted"] else "REJECTED"
             f = Path(r["file"]).name
@@ -93,4 +124,6 @@ def run(args) -> int:
         n_ok = sum(1 for r in results.values() if r["accepted"])
         print(f"{n_ok}/{n_exp} exported claims accepted by coqc {coq_version()}"
               f" (export {t_export:.1f} s, check {t_check:.1f} s)")
+        if cov_line:
+            print(cov_line)
     return 1 if rejected else 0

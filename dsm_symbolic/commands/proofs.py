@@ -78,14 +78,32 @@ def attach_kernel(results, path=COQ_RESULTS):
         except (OSError, ValueError):
             data = {}
     for r in results:
-        k = data.get(r.claim.id)
-        if k is None:
-            r.kernel = {"kernel": None, "reason": ("no Coq lemma for this claim (numeric, transcendental "
-                                                    "or describing-function content)") if data else
-                        "make coq has not been run"}
-        else:
-            r.kernel = {"kernel": "coq", "accepted": bool(k.get("accepted")), "file": k.get("file"),
-                        "lemma": k.get("lemma"), "coq_version": k.get("coq_version")}
+        r.kernel = kernel_entry(r.claim.id, data)
+
+
+def kernel_entry(cid, data):
+    """The kernel record of one claim from ``results.json``'s items.
+
+    A claim exported in parts (``<id>#corrected`` and ``<id>#printed`` for an ERRATUM) is
+    accepted only if every part is; a claim with no lemma carries the reason ``make coq``
+    recorded for it."""
+    if not data:
+        return {"kernel": None, "reason": "make coq has not been run"}
+    parts = {k: v for k, v in data.items() if k == cid or k.startswith(cid + "#")}
+    if not parts:
+        return {"kernel": None, "reason": "no Coq lemma for this claim (not in the export)"}
+    if all(not v.get("exportable", True) for v in parts.values()):
+        return {"kernel": None, "reason": "; ".join(v.get("reason", "") for v in parts.values())}
+    first = parts.get(cid) or next(iter(parts.values()))
+    out = {"kernel": "coq", "accepted": all(bool(v.get("accepted")) for v in parts.values()),
+           "file": first.get("file"), "lemma": first.get("lemma"),
+           "coq_version": first.get("coq_version")}
+    if len(parts) > 1 or cid not in parts:
+        out["parts"] = {k: {"accepted": bool(v.get("accepted")), "file": v.get("file"),
+                            "lemma": v.get("lemma")} for k, v in sorted(parts.items())}
+    if first.get("print_assumptions"):
+        out["print_assumptions"] = first["print_assumptions"]
+    return out
 
 
 def _progress(args):

@@ -13,12 +13,13 @@ runs ``coqc`` on the files.
 True
 """
 
-from .items import REDUCTION_KINDS, CoqCounterexample, CoqItem
+from .items import REDUCTION_KINDS, CoqCounterexample, CoqItem, NoLemma
+from .numbers import CoqRounding
 from .printer import CoqPrinter, NotExportable, coq_ident, coq_names, exportable, lemma_ident
 from .runner import check, coq_version, export, find_coqc, require_coqc
 
 __all__ = [
-    "CoqItem", "CoqCounterexample", "REDUCTION_KINDS", "export", "check", "exportable",
+    "CoqItem", "CoqCounterexample", "CoqRounding", "NoLemma", "REDUCTION_KINDS", "export", "check", "exportable",
     "CoqPrinter", "NotExportable", "coq_ident", "coq_names", "lemma_ident", "coq_version",
     "find_coqc", "require_coqc", "verify",
 ]

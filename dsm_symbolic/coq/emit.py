@@ -23,6 +23,7 @@ from sympy.core.relational import Relational
 
 from . import algebra as A
 from .items import REDUCTION_KINDS, CoqCounterexample, CoqItem
+from .numbers import INTERVAL_REQUIRE, CoqNumeric, CoqRounding, numeric_text, rounding_text
 from .prelude import PRELUDE
 from .printer import CoqPrinter, NotExportable, coq_names, exportable, factored_mul, norm_rel
 
@@ -847,12 +848,22 @@ class CounterexampleWriter:
             lines += [f"(* {line} *)" for line in cex.note.replace("*)", "* )").splitlines()]
         lines.append(f"(* at {vals} *)")
         lines.append("")
-        lines.append(PRELUDE)
+        # a value with pi or a square root: the Interval library encloses it (see numbers.py)
+        numeric = st.has(sp.pi) or any(p.exp.is_Rational and not p.exp.is_Integer
+                                       for p in st.atoms(sp.Pow))
+        prelude = PRELUDE
+        if numeric:
+            first, rest = PRELUDE.split("\n", 1)
+            prelude = first + "\n" + INTERVAL_REQUIRE + "\n" + rest
+        lines.append(prelude)
         lines.append("(* the hypotheses and premises hold at the values, the conclusion fails *)")
         lines.append(f"Lemma {cex_name} : ({given_txt}) /\\ ~ ({self.PV.boolean(conclusion)}).")
         lines.append("Proof.")
         lines.append("  first [ (dsm_sgn_cases; intuition lra)")
-        lines.append(f"        | (dsm_sgn_cases; intuition (timeout {NRA_TIMEOUT} nra)) ].")
+        lines.append(f"        | (dsm_sgn_cases; intuition (timeout {NRA_TIMEOUT} nra))" + (" ]." if not numeric else ""))
+        if numeric:
+            lines.append("        | (repeat split; first [lra | (apply Rle_not_lt; interval)"
+                         " | (apply Rlt_not_le; interval) | interval]) ].")
         lines.append("Qed.")
         lines.append("")
         binders = ("forall " + " ".join(self.names[v] for v in self.vars) + " : R, ") if self.vars else ""
@@ -876,6 +887,14 @@ def item_text(item, name):
         return CounterexampleWriter(item, name).text()
     if isinstance(item, CoqItem):
         return ItemWriter(item, name).text()
+    if isinstance(item, CoqRounding):
+        return rounding_text(item, name, PRELUDE.splitlines()[0])
+    if isinstance(item, CoqNumeric):
+        return numeric_text(item, name, PRELUDE.splitlines()[0])
+    from .theorems import CoqTheorem, theorem_text   # theorems builds on ItemWriter
+
+    if isinstance(item, CoqTheorem):
+        return theorem_text(item, name)
     raise NotExportable(f"cannot export a {type(item).__name__}")
 
 

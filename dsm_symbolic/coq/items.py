@@ -81,3 +81,11 @@ class CoqCounterexample:
     values: dict = field(default_factory=dict)
     variables: Optional[Sequence] = None
     note: str = ""
+
+
+@dataclass(frozen=True)
+class NoLemma:
+    """A claim that gets no Coq lemma, and why (recorded in the manifest and ``results.json``)."""
+
+    id: str
+    reason: str

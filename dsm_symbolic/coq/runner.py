@@ -28,6 +28,8 @@ from pathlib import Path
 
 from ..errors import ProverError
 from .emit import item_text
+from .items import NoLemma
+from .numbers import INTERVAL_REQUIRE, interval_axiom
 from .printer import NotExportable, exportable, lemma_ident
 from .prelude import ALLOWED_AXIOMS, PRELUDE
 
@@ -132,8 +134,11 @@ def export(items, outdir):
         name = cand
         used.add(name.lower())
         entry = {"id": item.id, "lemma": None, "file": None, "exportable": True, "reason": "",
-                 "kind": "counterexample" if type(item).__name__ == "CoqCounterexample"
-                 else (item.kind or "auto")}
+                 "kind": _kind(item)}
+        if isinstance(item, NoLemma):
+            entry.update(exportable=False, reason=item.reason)
+            manifest["items"][item.id] = entry
+            continue
         ok, why = exportable(item.statement)
         if not ok:
             entry.update(exportable=False, reason=why)
@@ -149,11 +154,29 @@ def export(items, outdir):
         path.write_text(text)
         paths.append(path)
         entry.update(lemma=main, file=path.name, lemmas=lemmas)
+        for key in ("chain", "uses"):
+            if getattr(item, key, None):
+                entry[key] = list(getattr(item, key))
         manifest["items"][item.id] = entry
     (outdir / MANIFEST).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     files = sorted(e["file"] for e in manifest["items"].values() if e["file"])
     (outdir / "_CoqProject").write_text("-R . DsmSymbolic\n" + "".join(f + "\n" for f in files))
     return paths
+
+
+def _kind(item):
+    name = type(item).__name__
+    return {"CoqCounterexample": "counterexample", "CoqRounding": "rounding", "NoLemma": "none",
+            "CoqTheorem": "theorem", "CoqNumeric": "numeric", "CoqLimit": "limit"}.get(name) or (getattr(item, "kind", None) or "auto")
+
+
+def _unexpected(axioms, text):
+    """The axioms in ``axioms`` that a file with this text may not rest on: beyond those of R,
+    only an ``interval`` proof (a file loading the Interval library) may use the
+    primitive-float specifications (see :mod:`.numbers`)."""
+    uses_interval = INTERVAL_REQUIRE in text
+    return sorted(a for a in axioms if a not in ALLOWED_AXIOMS
+                  and not (uses_interval and interval_axiom(a)))
 
 
 def _first_error(stderr, stdout, source_lines):
@@ -254,7 +277,7 @@ def _audit(coqc, outdir, accepted, timeout):
     axioms = _axioms(out)
     if axioms is None:
         return {i: (None, "axiom audit: no Print Assumptions output") for i in accepted}
-    if set(axioms) <= ALLOWED_AXIOMS:
+    if not _unexpected(axioms, ""):
         return {i: (sorted(axioms), "") for i in accepted}
     # something unexpected: print each claim's assumptions separately
     out, log = run("".join(f"Print Assumptions {n}.\n" for n in names))
@@ -269,6 +292,19 @@ def _audit(coqc, outdir, accepted, timeout):
 
 
 _REQUIRE = PRELUDE.splitlines()[0]   # "Require Import Reals Lra Psatz Setoid."
+#: the library lines a batched file may start with (the prelude's first, then libraries)
+HEADERS = (_REQUIRE, INTERVAL_REQUIRE, "From Coquelicot Require Import Coquelicot.")
+
+
+def _header(text):
+    """The file's ``Require`` lines as a tuple in :data:`HEADERS` order, or None if it has one
+    outside that list (such a file is checked on its own)."""
+    lines = [ln.strip() for ln in text.splitlines()]
+    req = [ln for ln in lines if ln.startswith(("Require", "From "))]
+    if _REQUIRE not in req or any(r not in HEADERS for r in req) or \
+            _strip_comments(text).count("Require") != len(req):
+        return None
+    return tuple(h for h in HEADERS if h in req)
 _CHARS_RE = re.compile(r"^Chars (\d+) - (\d+) \[.*\] ([0-9.]+) secs")
 
 
@@ -280,16 +316,18 @@ def _run_batch(coqc, outdir, group, timeout, tag):
     ``(results, failed_id)``: the results of every item when the batch compiled (failed_id
     None), else ``({}, id of the item whose module failed)``.  Only files in the exported form
     (exactly one ``Require``, the prelude's) are batched; others return ``(None, None)``."""
-    out_parts = [_REQUIRE, "Open Scope R_scope.", ""]
+    texts = {i: (outdir / e["file"]).read_text() for i, e in group}
+    header = _header(next(iter(texts.values()))) if texts else None
+    if header is None or any(_header(t) != header for t in texts.values()):
+        return None, None
+    out_parts = list(header) + ["Open Scope R_scope.", ""]
     spans, mods = [], []
     size = len("\n".join(out_parts).encode())
     for i, e in group:
-        text = (outdir / e["file"]).read_text()
+        text = texts[i]
         lines = text.splitlines()
-        if text.count("Require") != 1 or _REQUIRE not in [ln.strip() for ln in lines]:
-            return None, None
         mod = "DsmItem_" + Path(e["file"]).stem
-        block = f"Module {mod}.\n" + "\n".join(ln for ln in lines if ln.strip() != _REQUIRE) + \
+        block = f"Module {mod}.\n" + "\n".join(ln for ln in lines if ln.strip() not in header) + \
             f"\nEnd {mod}.\n"
         start = size + 1
         out_parts.append(block)
@@ -347,7 +385,7 @@ def _run_batch(coqc, outdir, group, timeout, tag):
                "axioms": sorted(axioms or []), "exportable": True, "reason": ""}
         if axioms is None:
             res["accepted"], res["log"] = False, "axiom audit: no Print Assumptions output"
-        elif set(axioms) - ALLOWED_AXIOMS:
+        elif _unexpected(axioms, "\n".join(header)):
             # something unexpected: the per-file path says which claim
             return None, None
         res["_audited"] = True
@@ -368,12 +406,19 @@ def _check_batched(coqc, outdir, todo, timeout, workers):
             results[i] = _check_one(coqc, outdir, e, timeout)   # refuses it, with the reason
         else:
             queue.append((i, e, len(text)))
-    groups = [[] for _ in range(max(1, min(workers, len(queue))))]
-    loads = [0] * len(groups)
-    for i, e, n in sorted(queue, key=lambda x: (-x[2], x[0])):
-        k = loads.index(min(loads))
-        groups[k].append((i, e))
-        loads[k] += n
+    # files loading the same libraries share a batch (a library is loaded once per batch)
+    by_header = {}
+    for i, e, n in queue:
+        by_header.setdefault(_header((outdir / e["file"]).read_text()), []).append((i, e, n))
+    groups = []
+    for hdr, members in sorted(by_header.items(), key=lambda kv: str(kv[0])):
+        k_groups = [[] for _ in range(max(1, min(workers if hdr == (_REQUIRE,) else 1, len(members))))]
+        loads = [0] * len(k_groups)
+        for i, e, n in sorted(members, key=lambda x: (-x[2], x[0])):
+            k = loads.index(min(loads))
+            k_groups[k].append((i, e))
+            loads[k] += n
+        groups.extend(k_groups)
     fallback = []
 
     def work(k, group):
@@ -395,11 +440,33 @@ def _check_batched(coqc, outdir, todo, timeout, workers):
             group = [g for g in group if g[0] != failed]
         return local, []
 
-    with ThreadPoolExecutor(max_workers=len(groups)) as pool:
+    with ThreadPoolExecutor(max_workers=max(1, min(workers, len(groups)))) as pool:
         for local, rest in pool.map(lambda kg: work(*kg), enumerate(groups)):
             results.update(local)
             fallback.extend(rest)
     return results, fallback
+
+
+def _print_assumptions(coqc, outdir, entry, timeout):
+    """The output of ``Print Assumptions`` of the entry's main lemma (its file checked alone,
+    the command appended), or the error."""
+    src = (outdir / entry["file"]).read_text()
+    name = "DsmPrint_" + Path(entry["file"]).stem + ".v"
+    (outdir / name).write_text(src + f"\nPrint Assumptions {entry['lemma']}.\n")
+    try:
+        proc = subprocess.run([coqc, "-q", "-noglob", name], cwd=outdir, capture_output=True,
+                              text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return f"timeout after {timeout} s"
+    finally:
+        for ext in (".v", ".vo", ".vok", ".vos", ".glob"):
+            p = outdir / (Path(name).stem + ext)
+            if p.exists():
+                p.unlink()
+    if proc.returncode != 0:
+        return "error: " + _first_error(proc.stderr, proc.stdout, [])
+    out = [ln for ln in proc.stdout.splitlines() if not ln.startswith("dsm-method")]
+    return "\n".join(out).strip()
 
 
 def check(outdir, timeout=60, jobs=None, batch=True):
@@ -451,11 +518,17 @@ def check(outdir, timeout=60, jobs=None, batch=True):
             r["accepted"], r["log"] = False, log
             continue
         r["axioms"] = axioms
-        extra = sorted(set(axioms) - ALLOWED_AXIOMS)
+        extra = _unexpected(axioms, Path(r["file"]).read_text())
         if extra:
             r["accepted"], r["log"] = False, "unexpected axioms: " + ", ".join(extra)
-    for r in results.values():
+    for i, r in results.items():
         r["coq_version"] = version
+        e = entries.get(i, {})
+        if e.get("kind") == "theorem" and r["accepted"]:
+            r["print_assumptions"] = _print_assumptions(coqc, outdir, e, timeout)
+        for key in ("chain", "uses"):
+            if e.get(key):
+                r[key] = e[key]
     results = dict(sorted(results.items()))
     (outdir / RESULTS).write_text(json.dumps({"kernel": "coq", "coq_version": version,
                                               "items": results}, indent=2, sort_keys=True) + "\n")
