@@ -12,6 +12,7 @@ decision become the Coq statement and its hypotheses.  Three groups need more th
   ``<id>#printed`` (the printed form, refuted at an exact point or shown to fail);
 * the two theorems (:mod:`.coq_theorems`) and the finite-alpha witnesses (``interval``).
 
+Limits g~ -> -f~ are Coquelicot ``is_lim`` lemmas (``<id>#limit``, :func:`limit_items`).
 A claim that gets no lemma is a :class:`~dsm_symbolic.coq.items.NoLemma` with the reason.
 The items of :mod:`dsm_symbolic.coq.paper` (transfer functions by the resolvent, Re/Im split,
 reduction chains) come first; a claim they cover is not exported twice.
@@ -24,6 +25,7 @@ import sympy as sp
 from dsm_symbolic import symbols as S
 from dsm_symbolic.coq.bridge import item_from_outcome, item_from_record
 from dsm_symbolic.coq.items import CoqCounterexample, CoqItem, NoLemma
+from dsm_symbolic.coq.limits import CoqLimit, limit_hypotheses
 from dsm_symbolic.coq.numbers import CoqNumeric
 from dsm_symbolic.coq.printer import NotExportable
 
@@ -145,6 +147,21 @@ def _special(ctx, cid, outcome):
     return None
 
 
+def limit_items(ctx):
+    """The limits g~ -> -f~ of the scaled transfer functions (eqs. (20), (26)) as Coquelicot
+    ``is_lim`` lemmas: parts ``<id>#limit`` beside the value identities of
+    :mod:`dsm_symbolic.coq.paper`."""
+    out = []
+    for cid, F, lim in (("eq:DSM_SOL_transfer_function_lim", ctx.G_D_scaled, ctx.G_D_lim),
+                        ("eq:DSM_SOL_transfer_function_x", ctx.G_Dx_scaled, ctx.G_Dx_lim)):
+        hyps = limit_hypotheses(F, S.gtilde, -S.ftilde)
+        out.append(CoqLimit(id=cid + PART + "limit", function=F, var=S.gtilde, point=-S.ftilde,
+                            value=lim[0], hypotheses=hyps,
+                            note="the scaled transfer function (h = -1, l = 1) tends to its value"
+                                 " at g~ = -f~: it is continuous there off the poles"))
+    return out
+
+
 #: verdict and method of every claim decided by the last :func:`coq_items` call
 DECIDED = {}
 
@@ -173,7 +190,7 @@ def coq_items(ids=None):
     DECIDED.clear()
     DECIDED.update({r.claim.id: (str(r.verdict), r.outcome.method or "") for r in results})
     have = {i.id for i in base} | {i.id for i in theorems}
-    out = list(base) + list(theorems)
+    out = list(base) + list(theorems) + [i for i in limit_items(ctx) if wanted(i.id)]
     for r in results:
         cid, o = r.claim.id, r.outcome
         if cid in have:

@@ -891,8 +891,11 @@ def item_text(item, name):
         return rounding_text(item, name, PRELUDE.splitlines()[0])
     if isinstance(item, CoqNumeric):
         return numeric_text(item, name, PRELUDE.splitlines()[0])
-    from .theorems import CoqTheorem, theorem_text   # theorems builds on ItemWriter
+    from .limits import CoqLimit, limit_text          # both build on this module
+    from .theorems import CoqTheorem, theorem_text
 
+    if isinstance(item, CoqLimit):
+        return limit_text(item, name)
     if isinstance(item, CoqTheorem):
         return theorem_text(item, name)
     raise NotExportable(f"cannot export a {type(item).__name__}")
