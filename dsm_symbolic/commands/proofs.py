@@ -124,17 +124,20 @@ def _progress(args):
 def render_table(results, *, source=""):
     from ..claims import totals
 
-    rows = [("id", "where", "verdict", "expected", "method", "s")]
+    rows = [("id", "where", "verdict", "coq", "method", "s")]
     for r in results:
         mark = "" if r.ok else "  <-- expected " + str(r.claim.expected)
-        rows.append((r.claim.id, r.claim.where, str(r.verdict) + mark, "",
+        k = r.kernel or {}
+        coq = "-" if k.get("kernel") != "coq" else ("accepted" if k.get("accepted") else "REJECTED")
+        rows.append((r.claim.id, r.claim.where, str(r.verdict) + mark, coq,
                      _short(r.outcome.method, 38), f"{r.seconds:.3f}"))
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     widths[1] = min(widths[1], 34)
     lines = []
     for k, row in enumerate(rows):
         cells = [row[0].ljust(widths[0]), _short(row[1], widths[1]).ljust(widths[1]),
-                 row[2].ljust(max(widths[2], 13)), row[4].ljust(widths[4]), row[5].rjust(6)]
+                 row[2].ljust(max(widths[2], 13)), row[3].ljust(widths[3]), row[4].ljust(widths[4]),
+                 row[5].rjust(6)]
         lines.append("  ".join(cells).rstrip())
         if k == 0:
             lines.append("-" * len(lines[0]))
@@ -144,6 +147,10 @@ def render_table(results, *, source=""):
     lines.append(f"{t['claims']} claims from {source}: {summary}; {t['as_expected']}/{t['claims']} as expected")
     if t["mismatches"]:
         lines.append("differ from expectation: " + ", ".join(t["mismatches"]))
+    kern = [r.kernel for r in results if r.kernel and r.kernel.get("kernel") == "coq"]
+    if kern:
+        lines.append(f"Coq kernel (make coq): {sum(1 for k in kern if k.get('accepted'))} of"
+                     f" {len(results)} claims have a lemma accepted by coqc")
     return "\n".join(lines)
 
 
