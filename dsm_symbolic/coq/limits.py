@@ -117,9 +117,11 @@ def limit_text(item: CoqLimit, name: str):
              + "\n".join(nz) + ("\n" if nz else "")
              + f"  pose (dsm_F := {fun}).\n"
              + f"  change (is_lim dsm_F ({P.expr(c)}) ({P.expr(v)})).\n"
-             + f"  replace ({P.expr(v)}) with (dsm_F ({P.expr(c)})).\n"
-             + "  - apply is_lim_continuity. unfold dsm_F. reg; try assumption.\n"
-             + "  - unfold dsm_F. field. repeat split; first [assumption | dsm_nz].\n"
+             + f"  replace ({P.expr(v)}) with (dsm_F ({P.expr(c)})) by (unfold dsm_F; field;"
+             + " repeat split; repeat apply Rmult_integral_contrapositive_currified;"
+             + " first [assumption | dsm_nz]).\n"
+             + "  apply is_lim_continuity. unfold dsm_F.\n"
+             + "  reg; repeat apply Rmult_integral_contrapositive_currified; first [assumption | dsm_nz].\n"
              + "Qed.")
     header = [f"(* dsm-symbolic: Coq export of claim {item.id} (limit) *)",
               f"(* lim_{{{x} -> {c}}} of the rational function is its value there: continuity *)"]

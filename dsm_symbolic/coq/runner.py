@@ -353,12 +353,15 @@ def _run_batch(coqc, outdir, group, timeout, tag):
         return None
 
     if proc.returncode != 0:
-        m = re.search(r'File "[^"]*", line (\d+), characters (\d+)-', proc.stderr + proc.stdout)
+        # the error's location (a library's warning, also located, is not it)
+        m = re.search(r'File "[^"]*", line (\d+), characters (\d+)-\d+:\s*\nError',
+                      proc.stderr + proc.stdout)
         if not m:
             return None, None
         line = int(m.group(1))
         pos = len("\n".join("\n".join(out_parts).split("\n")[: line - 1]).encode()) + 1
-        return {}, owner(pos)
+        who = owner(pos)
+        return ({}, who) if who is not None else (None, None)
     secs = {i: 0.0 for i, *_ in spans}
     methods = {i: {} for i, *_ in spans}
     pending = []
