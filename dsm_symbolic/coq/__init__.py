@@ -7,6 +7,17 @@ Coq file with a lemma of the same id, its hypotheses and a proof (``field`` for 
 per reduction step of the chain from the paper's statement to the checked fact.  :func:`check`
 runs ``coqc`` on the files.
 
+Beyond identities and inequalities (:class:`CoqItem`, :class:`CoqCounterexample`):
+
+* :mod:`.bridge` -- items from a claim's decision or a ``(id, statement, hypotheses, kind)``
+  record (a claims file), so no Coq text is written per claim;
+* :mod:`.numbers` -- :class:`CoqRounding` (a printed decimal against an exact value) and
+  :class:`~.numbers.CoqNumeric`, proved by the Interval library;
+* :mod:`.limits` -- :class:`~.limits.CoqLimit`, ``is_lim`` through Coquelicot;
+* :mod:`.theorems`, :mod:`.hbchain` -- :class:`~.theorems.CoqTheorem`, a theorem composed from
+  step lemmas in one file (``Print Assumptions`` recorded), and the harmonic-balance steps;
+* :class:`NoLemma` -- a claim without a lemma, with the reason.
+
 >>> from dsm_symbolic.coq import CoqItem, export, check           # doctest: +SKIP
 >>> item = CoqItem(id="thm1:step", statement=2*ft**2 - 5*ft > 0, hypotheses=[ft < 0])
 >>> export([item], "build/coq"); check("build/coq")["thm1:step"]["accepted"]
