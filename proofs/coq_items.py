@@ -10,7 +10,9 @@ decision become the Coq statement and its hypotheses.  Three groups need more th
   same derived expressions with ``evaluate=False``, so Coq re-checks the arithmetic;
 * ERRATUM claims: two items, ``<id>#corrected`` (the documented correction, proved) and
   ``<id>#printed`` (the printed form, refuted at an exact point or shown to fail);
-* the two theorems (:mod:`.coq_theorems`) and the finite-alpha witnesses (``interval``).
+* the two theorems (:mod:`.coq_theorems`), each with its finite witness ``<id>#witness``
+  (f~ = -4, alpha = 49/50, the example at tau = 0.1), and the finite-alpha witnesses of
+  Remark 2 (``interval``).
 
 Limits g~ -> -f~ are Coquelicot ``is_lim`` lemmas (``<id>#limit``, :func:`limit_items`).
 A claim that gets no lemma is a :class:`~dsm_symbolic.coq.items.NoLemma` with the reason.
@@ -137,14 +139,25 @@ def _special(ctx, cid, outcome):
     if cid in ("remark2:alpha", "thm2:sigma-vs-x"):
         pt = (sp.Integer(-4), sp.Rational(49, 50)) if cid == "remark2:alpha" else \
             (sp.Integer(-50), sp.Rational(1, 2))
-        s_ratio, x_ratio, _ = s4._finite_alpha_at(ctx, *pt)
-        scaled, _ = s4._scaled_cubic_conditions(ctx)
-        cub = sp.Poly(sp.expand(scaled.subs({S.ftilde: pt[0], s4.qt: pt[1] * pt[0]})), S.stilde)
-        x_rel = _lt(x_ratio, 1) if cid == "remark2:alpha" else _lt(1, x_ratio)
-        return [CoqNumeric(id=cid, statement=_and(_lt(s_ratio, 1), x_rel, *_hurwitz3(cub.all_coeffs())),
-                           note=f"at f~ = {pt[0]}, alpha = {pt[1]}: the exact amplitude ratios (D over S) "
-                                "and the Routh-Hurwitz conditions of the loop")]
+        return [witness_item(ctx, cid, pt, "both" if cid == "remark2:alpha" else "sigma-not-x")]
     return None
+
+
+def witness_item(ctx, cid, pt, which):
+    """The exact amplitude ratios (DSM over SSM) at the finite point (f~, alpha) = ``pt``
+    (g~ = -alpha f~, no limit) against 1, with the Routh-Hurwitz conditions of the loop there:
+    ``which`` is ``"sigma"``, ``"x"``, ``"both"`` (both below 1) or ``"sigma-not-x"``."""
+    from proofs import section4 as s4
+
+    s_ratio, x_ratio, _ = s4._finite_alpha_at(ctx, *pt)
+    scaled, _ = s4._scaled_cubic_conditions(ctx)
+    cub = sp.Poly(sp.expand(scaled.subs({S.ftilde: pt[0], s4.qt: pt[1] * pt[0]})), S.stilde)
+    rel = {"sigma": [_lt(s_ratio, 1)], "x": [_lt(x_ratio, 1)],
+           "both": [_lt(s_ratio, 1), _lt(x_ratio, 1)],
+           "sigma-not-x": [_lt(s_ratio, 1), _lt(1, x_ratio)]}[which]
+    return CoqNumeric(id=cid, statement=_and(*rel, *_hurwitz3(cub.all_coeffs())),
+                      note=f"at f~ = {pt[0]}, alpha = {pt[1]}: the exact amplitude ratios (D over S) "
+                           "and the Routh-Hurwitz conditions of the loop")
 
 
 def limit_items(ctx):
@@ -191,6 +204,10 @@ def coq_items(ids=None):
     DECIDED.update({r.claim.id: (str(r.verdict), r.outcome.method or "") for r in results})
     have = {i.id for i in base} | {i.id for i in theorems}
     out = list(base) + list(theorems) + [i for i in limit_items(ctx) if wanted(i.id)]
+    # the theorems' finite witnesses (the limit itself is not admissible): f~ = -4, alpha = 49/50
+    for t, which in (("lemma:mag_sigma", "sigma"), ("theorem:magnitude_x", "x")):
+        if wanted(t):
+            out.append(witness_item(ctx, t + PART + "witness", (sp.Integer(-4), sp.Rational(49, 50)), which))
     for r in results:
         cid, o = r.claim.id, r.outcome
         if cid in have:
