@@ -41,8 +41,14 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     For ``dsm figures``/``dsm report``: ``{figure id: (data(), figure(data), numbers(data), title)}``
     in the order the figures are made; the figure builders are generic
     (:mod:`dsm_symbolic.export.figures`), the data and captions the paper's.
-``coq_items()``
-    For ``dsm coq``: the list of :class:`~dsm_symbolic.coq.CoqItem` statements.
+``coq_items(ids=None)``
+    For ``dsm coq``: the list of export items (:class:`~dsm_symbolic.coq.CoqItem` and the other
+    kinds of :mod:`dsm_symbolic.coq`), restricted to the claims ``ids`` (and their parts, named
+    ``id + coq_part + part``) when given.
+``coq_part``
+    The separator of a claim id and the name of one of its lemmas (default ``"#"``).
+``coq_coverage(results)``
+    For ``dsm coq``: the kernel coverage of coqc's results ``{id: result}`` as a dict, or None.
 ``explain()``
     For ``dsm explain``/``dsm report``: a list of ``(cells, scenarios, space)`` setups
     (:mod:`dsm_symbolic.numeric.explain`), the printed numeric cells the forensics search covers.
@@ -84,6 +90,8 @@ class Client:
     region: Callable | None = None
     figures: Callable | None = None
     coq_items: Callable | None = None
+    coq_part: str = "#"
+    coq_coverage: Callable | None = None
     explain: Callable | None = None
     latex_names: dict | None = None
 

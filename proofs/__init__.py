@@ -77,10 +77,16 @@ def _figures():
     return figures()
 
 
-def _coq_items():
-    from .coq import paper_items
+def _coq_items(ids=None):
+    from .coq_items import coq_items
 
-    return paper_items()
+    return coq_items(ids)
+
+
+def _coq_coverage(results):
+    from .coq_items import coverage
+
+    return coverage(results)
 
 
 def _explain():
@@ -111,4 +117,4 @@ def client():
     return Client(name="proofs", registry=load, context=_context, source="paper/", loops=_Lazy(),
                   table=_table, table_data=_table_data, table_layout=_table_layout, table_html=_table_html,
                   region=_region, figures=_figures,
-                  coq_items=_coq_items, explain=_explain, latex_names=LATEX_NAMES)
+                  coq_items=_coq_items, coq_coverage=_coq_coverage, explain=_explain, latex_names=LATEX_NAMES)

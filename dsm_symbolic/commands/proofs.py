@@ -93,14 +93,32 @@ def attach_kernel(results, path=COQ_RESULTS):
         except (OSError, ValueError):
             data = {}
     for r in results:
-        k = data.get(r.claim.id)
-        if k is None:
-            r.kernel = {"kernel": None, "reason": ("no Coq lemma for this claim (numeric, transcendental "
-                                                    "or describing-function content)") if data else
-                        "make coq has not been run"}
-        else:
-            r.kernel = {"kernel": "coq", "accepted": bool(k.get("accepted")), "file": k.get("file"),
-                        "lemma": k.get("lemma"), "coq_version": k.get("coq_version")}
+        r.kernel = kernel_entry(r.claim.id, data)
+
+
+def kernel_entry(cid, data):
+    """The kernel record of one claim from ``results.json``'s items.
+
+    A claim exported in parts (``<id>#corrected`` and ``<id>#printed`` for an ERRATUM) is
+    accepted only if every part is; a claim with no lemma carries the reason ``make coq``
+    recorded for it."""
+    if not data:
+        return {"kernel": None, "reason": "make coq has not been run"}
+    parts = {k: v for k, v in data.items() if k == cid or k.startswith(cid + "#")}
+    if not parts:
+        return {"kernel": None, "reason": "no Coq lemma for this claim (not in the export)"}
+    if all(not v.get("exportable", True) for v in parts.values()):
+        return {"kernel": None, "reason": "; ".join(v.get("reason", "") for v in parts.values())}
+    first = parts.get(cid) or next(iter(parts.values()))
+    out = {"kernel": "coq", "accepted": all(bool(v.get("accepted")) for v in parts.values()),
+           "file": first.get("file"), "lemma": first.get("lemma"),
+           "coq_version": first.get("coq_version")}
+    if len(parts) > 1 or cid not in parts:
+        out["parts"] = {k: {"accepted": bool(v.get("accepted")), "file": v.get("file"),
+                            "lemma": v.get("lemma")} for k, v in sorted(parts.items())}
+    if first.get("print_assumptions"):
+        out["print_assumptions"] = first["print_assumptions"]
+    return out
 
 
 def _progress(args):
@@ -121,17 +139,20 @@ def _progress(args):
 def render_table(results, *, source=""):
     from ..claims import totals
 
-    rows = [("id", "where", "verdict", "expected", "method", "s")]
+    rows = [("id", "where", "verdict", "coq", "method", "s")]
     for r in results:
         mark = "" if r.ok else "  <-- expected " + str(r.claim.expected)
-        rows.append((r.claim.id, r.claim.where, str(r.verdict) + mark, "",
+        k = r.kernel or {}
+        coq = "-" if k.get("kernel") != "coq" else ("accepted" if k.get("accepted") else "REJECTED")
+        rows.append((r.claim.id, r.claim.where, str(r.verdict) + mark, coq,
                      _short(r.outcome.method, 38), f"{r.seconds:.3f}"))
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     widths[1] = min(widths[1], 34)
     lines = []
     for k, row in enumerate(rows):
         cells = [row[0].ljust(widths[0]), _short(row[1], widths[1]).ljust(widths[1]),
-                 row[2].ljust(max(widths[2], 13)), row[4].ljust(widths[4]), row[5].rjust(6)]
+                 row[2].ljust(max(widths[2], 13)), row[3].ljust(widths[3]), row[4].ljust(widths[4]),
+                 row[5].rjust(6)]
         lines.append("  ".join(cells).rstrip())
         if k == 0:
             lines.append("-" * len(lines[0]))
@@ -141,6 +162,10 @@ def render_table(results, *, source=""):
     lines.append(f"{t['claims']} claims from {source}: {summary}; {t['as_expected']}/{t['claims']} as expected")
     if t["mismatches"]:
         lines.append("differ from expectation: " + ", ".join(t["mismatches"]))
+    kern = [r.kernel for r in results if r.kernel and r.kernel.get("kernel") == "coq"]
+    if kern:
+        lines.append(f"Coq kernel (make coq): {sum(1 for k in kern if k.get('accepted'))} of"
+                     f" {len(results)} claims have a lemma accepted by coqc")
     return "\n".join(lines)
 
 
