@@ -48,10 +48,10 @@ def describing_function(c, ctx, loc, where, assume):
     N = ctx.notation
     printed = _printed(ctx, loc, c, where)
     pm = _model(ctx, c, where)
-    a = _amplitude_symbol(c, ctx, loc, where)
+    a, omega = _amplitude_symbol(c, ctx, loc, where)
 
     def derived():
-        return L.describing_function(pm, a)
+        return L.describing_function(pm, a, omega)
 
     def decide(ctx):
         return explain(equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
@@ -63,17 +63,24 @@ def describing_function(c, ctx, loc, where, assume):
 
 
 def _amplitude_symbol(c, ctx, loc, where):
-    """The amplitude variable: ``amplitude = "a"``, or the argument of ``N(a)`` as printed."""
-    if "amplitude" in c:
-        sym = ctx.notation.symbols.get(c["amplitude"])
+    """The amplitude variable and the frequency variable (or ``None``): ``amplitude = "a"``,
+    ``frequency = "omega"``, or the arguments of ``N(a)`` / ``N(a, omega)`` as printed."""
+    def declared(key):
+        sym = ctx.notation.symbols.get(c[key])
         if sym is None:
-            raise ClaimsFileError(f"{where}.amplitude: {show(c['amplitude'])} is not declared in [symbols]")
+            raise ClaimsFileError(f"{where}.{key}: {show(c[key])} is not declared in [symbols]")
         return sym
+
     lhs = loc.chains[0].parts[0] if len(loc.chains) == 1 else None
-    if lhs is not None and isinstance(lhs, sp.core.function.AppliedUndef) and len(lhs.args) == 1 \
-            and isinstance(lhs.args[0], sp.Symbol):
-        return lhs.args[0]
-    raise ClaimsFileError(f"{where}: give amplitude = the symbol of the amplitude (no N(a) on the left)")
+    args = ()
+    if lhs is not None and isinstance(lhs, sp.core.function.AppliedUndef) and len(lhs.args) in (1, 2) \
+            and all(isinstance(x, sp.Symbol) for x in lhs.args):
+        args = lhs.args
+    a = declared("amplitude") if "amplitude" in c else args[0] if args else None
+    if a is None:
+        raise ClaimsFileError(f"{where}: give amplitude = the symbol of the amplitude (no N(a) on the left)")
+    omega = declared("frequency") if "frequency" in c else args[1] if len(args) == 2 else None
+    return a, omega
 
 
 def hb_equation(c, ctx, loc, where, assume):
@@ -157,13 +164,14 @@ def hb_frequency(c, ctx, loc, where, assume):
             return pos
         # a zero of the frequency equation is an HB frequency only if the real part balances
         # with a positive amplitude
-        cond = L.balance_condition(pm, w)
-        bal = holds(cond.func(sp.cancel(cond.lhs.subs(w, wp)), 0), A)
-        if bal.verdict is not VERIFIED:
-            bal.why = ("at the printed frequency the real part of the HB equation has no positive "
-                       "amplitude (the opposite sign convention?): " + (bal.why or ""))
-            return bal
-        out.method += "; positive amplitude: " + bal.method
+        for cond in L.balance_conditions(pm, w):
+            lhs = cond.lhs.subs(w, wp)
+            bal = holds(cond.func(sp.cancel(lhs) if not lhs.has(sp.Pow) else lhs, 0), A)
+            if bal.verdict is not VERIFIED:
+                bal.why = ("at the printed frequency the HB equation has no positive amplitude "
+                           "(the opposite sign convention?): " + (bal.why or ""))
+                return bal
+            out.method += "; positive amplitude: " + bal.method
         return out
 
     return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}", derived)

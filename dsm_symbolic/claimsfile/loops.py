@@ -13,8 +13,13 @@ the negative-feedback form ``P = -G_sw`` (``input = "feedback"``) is the textboo
 
 Each concern has one dispatch function, keyed by the nonlinearity's kind, built on
 ``Model.nonlinearity.describing_function`` and :mod:`dsm_symbolic.hb`:
-:func:`describing_function`, :func:`frequency_equation` and :func:`amplitude`.  A kind they do
-not know raises :class:`NoClosedForm` (the claim is then UNDECIDED, never passed).
+:func:`describing_function`, :func:`frequency_equation`, :func:`balance_conditions`,
+:func:`amplitude`, :func:`orbit` and :func:`hb_numeric`, each delegating to
+:mod:`dsm_symbolic.nonlinear` (:mod:`~dsm_symbolic.nonlinear.hbforms` for the symbolic HB
+forms of every kind, :mod:`~dsm_symbolic.nonlinear.balance` for closed forms and solutions at
+values, :mod:`~dsm_symbolic.nonlinear.analysis` for periodic orbits).  What a kind lacks (a
+closed-form amplitude for saturation) raises :class:`NoClosedForm` (the claim is then
+UNDECIDED, never passed).
 """
 
 from __future__ import annotations
@@ -118,59 +123,74 @@ def transfer_function(pm, input="switch", output="sigma"):
 # ------------------------------------------------------------------ dispatch: describing function
 
 
-def describing_function(pm, a):
-    """``N(a)`` of the nonlinearity ``n`` itself (amplitude ``M`` included), symbolic."""
+def describing_function(pm, a, omega=None):
+    """``N(a)`` (``N(a, omega)`` for super-twisting) of the nonlinearity ``n`` itself
+    (amplitude ``M`` included), symbolic: ``M N1`` of :mod:`dsm_symbolic.nonlinear`."""
     nl = pm.nonlinearity
-    N = pm.memo("df", lambda: nl.amplitude * nl.describing_function(_A))
-    return N if a == _A else N.xreplace({_A: a})
+    N = pm.memo("df", lambda: nl.amplitude * nl.describing_function(_A, _W))
+    sub = {_A: a}
+    if omega is not None:
+        sub[_W] = omega
+    elif N.has(_W):
+        raise NoClosedForm(f"the describing function of the {nl.kind} depends on the frequency: "
+                           "give frequency = the symbol of the frequency (or write N(a, omega))")
+    return N.xreplace(sub)
 
 
 # ------------------------------------------------------------------ dispatch: harmonic balance
 
 
-def frequency_equation(pm, w):
-    """``E(w)``: the HB frequencies are the positive zeros of ``E`` (a rational function of ``w``).
-
-    Derivation from ``G_sw(i w) N(a) = 1`` (module docstring), ``G_sw(i w) = R + i J``:
-
-    * ``N`` real (relay, saturation): ``J = 0``, so ``E = J``;
-    * relay with hysteresis ``b``: ``1/N = (pi/(4M)) (sqrt(a^2 - b^2) + i b)`` (the inverse of
-      ``4M/(pi a) (sqrt(1 - b^2/a^2) - i b/a)``, a unit complex number times ``pi a/(4M)``), so
-      the imaginary part gives ``E = J - pi b/(4M)``.
-    """
-    kind = pm.nonlinearity.kind
+def _forms(pm, fn, w):
+    """``fn(nl, X, Y, m, w)`` of :mod:`dsm_symbolic.nonlinear.hbforms` with ``X + i Y =
+    G_sw(i w)``, ``m = X^2 + Y^2``."""
+    nl = pm.nonlinearity
+    if pm.model.delay is not None:
+        raise NoClosedForm("the loop has an input delay: its HB equation is transcendental "
+                           "(table cells are checked against the numeric HB solutions)")
     re, im = _response(pm, w)
-    if kind in ("relay", "saturation"):
-        return im
-    if kind == "relay_hysteresis":
-        nl = pm.nonlinearity
-        return im - sp.pi * nl.hysteresis / (4 * nl.amplitude)
-    raise NoClosedForm(f"no HB frequency equation for the nonlinearity kind {kind!r}")
+    try:
+        return fn(nl, re, im, sp.cancel(re**2 + im**2), w)
+    except KeyError:
+        raise NoClosedForm(f"no HB equation for the nonlinearity kind {nl.kind!r}") from None
 
 
-def balance_condition(pm, w):
-    """The relation in ``w`` under which a zero of the frequency equation has an amplitude.
+def frequency_equation(pm, w):
+    """``E(w)``: the HB frequencies are positive zeros of ``E`` (a rational function of ``w``),
+    from :func:`dsm_symbolic.nonlinear.hbforms.frequency_equation` (the amplitude eliminated
+    from the real and imaginary parts of ``G_sw(i w) N(a, w) = 1``)."""
+    from ..nonlinear import hbforms
 
-    From the real part of the HB equation, ``R = Re G_sw(i w)``: the relay's ``a = 4MR/pi``
-    needs ``R > 0``; the hysteresis relay's ``sqrt(a^2 - b^2) = 4MR/pi`` needs ``R >= 0``
-    (``a = b`` at ``R = 0``); the saturation's ``N1(a) = 1/(M R)`` has a root ``a > d`` iff
-    ``M R > d`` (``N1`` falls from ``1/d`` towards 0)."""
-    kind = pm.nonlinearity.kind
-    re, _ = _response(pm, w)
-    if kind == "relay":
-        return sp.StrictGreaterThan(re, 0, evaluate=False)
-    if kind == "relay_hysteresis":
-        return sp.GreaterThan(re, 0, evaluate=False)
-    if kind == "saturation":
-        nl = pm.nonlinearity
-        return sp.StrictGreaterThan(nl.amplitude * re - nl.limit, 0, evaluate=False)
-    raise NoClosedForm(f"no HB balance condition for the nonlinearity kind {kind!r}")
+    return _forms(pm, hbforms.frequency_equation, w)
+
+
+def balance_conditions(pm, w):
+    """The relations in ``w`` (``expr > 0`` or ``expr >= 0``) under which a zero of the
+    frequency equation has a positive amplitude
+    (:func:`dsm_symbolic.nonlinear.hbforms.balance_conditions`)."""
+    from ..nonlinear import hbforms
+
+    return _forms(pm, hbforms.balance_conditions, w)
+
+
+def _closed_form(pm):
+    """``(w0, a)`` of :func:`dsm_symbolic.nonlinear.hbforms.closed_form` (or ``None``)."""
+    from ..nonlinear import hbforms
+
+    if pm.model.delay is not None:
+        return None
+    return pm.memo("closed_form", lambda: hbforms.closed_form(pm.nonlinearity, transfer_function(pm),
+                                                              _laplace(pm)))
 
 
 def frequencies(pm, w):
-    """The closed-form positive zeros of :func:`frequency_equation` (may be empty)."""
+    """The closed-form positive HB frequencies (may be empty): the closed form of
+    :mod:`dsm_symbolic.nonlinear.balance` where the loop has one, else the positive zeros of
+    :func:`frequency_equation` (:func:`dsm_symbolic.hb.positive_roots`)."""
     from .. import hb
 
+    cf = _closed_form(pm)
+    if cf is not None:
+        return [cf[0]]
     try:
         roots, _ = hb.positive_roots(frequency_equation(pm, w), w)
     except ValueError as exc:
@@ -179,30 +199,30 @@ def frequencies(pm, w):
 
 
 def amplitude(pm, w0, output="sigma"):
-    """The HB amplitude of ``sigma`` (or ``x``) at the HB frequency ``w0``, symbolic.
-
-    * relay: ``N(a) = 4M/(pi a)`` and ``R = 1/N`` give ``a = 4 M R/pi``
-      (:func:`dsm_symbolic.hb.hb_amplitude`, positive convention);
-    * relay with hysteresis: the real part ``R = (pi/(4M)) sqrt(a^2 - b^2)`` gives
-      ``a = sqrt((4 M R/pi)^2 + b^2)``;
-    * saturation: ``N(a) = 1/R`` has no closed form (:class:`NoClosedForm`).
+    """The HB amplitude of ``sigma`` (or ``x``) at the HB frequency ``w0``, symbolic:
+    :func:`dsm_symbolic.nonlinear.hbforms.amplitude` at ``w0`` (the closed form of
+    :mod:`dsm_symbolic.nonlinear.balance` at its own frequency); :class:`NoClosedForm` for
+    saturation and the dead-zone relay.
 
     The amplitude of ``x`` is ``a |G_x(i w0)| / |G_sw(i w0)|`` (the same fundamental drives both).
     """
     from .. import hb
+    from ..nonlinear import hbforms
 
     nl = pm.nonlinearity
-    w = sp.Dummy("w", positive=True)
-    re, _ = _response(pm, w)
-    R = sp.cancel(re.subs(w, w0))
-    if nl.kind == "relay":
-        a = hb.hb_amplitude(R, "positive", N=describing_function(pm, _A), a=_A)
-    elif nl.kind == "relay_hysteresis":
-        a = sp.sqrt((4 * nl.amplitude * R / sp.pi) ** 2 + nl.hysteresis ** 2)
+    cf = _closed_form(pm)
+    if cf is not None and w0 == cf[0]:
+        a = cf[1]
     else:
-        raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
+        w = sp.Dummy("w", positive=True)
+        a = _forms(pm, hbforms.amplitude, w)
+        if a is None:
+            raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
+        a = a.xreplace({w: w0})
+        a = sp.cancel(a) if not a.has(sp.Pow) else a
     if output == "sigma":
         return a
+    w = sp.Dummy("w", positive=True)
     s = _laplace(pm)
     m2 = hb.magnitude_squared(transfer_function(pm), s, w).subs(w, w0)
     m2x = hb.magnitude_squared(transfer_function(pm, output="x"), s, w).subs(w, w0)
@@ -247,45 +267,36 @@ def hb_values(pm):
 
 
 def orbit(pm):
-    """The exact symmetric periodic orbit of the model at its values, as a dict with
-    ``frequency``, ``amplitude``, ``amplitude_x``, ``stable`` (the routines of ``dsm analyze``:
-    :func:`dsm_symbolic.numeric.orbit.limit_cycle` for the relay, the model file's
-    ``hysteresis_cycle`` and ``saturation_cycle``)."""
-    from .. import modelfile as MF
+    """The periodic orbit of the model at its values, as a dict with ``frequency``,
+    ``amplitude``, ``amplitude_x``, ``stable`` (and ``frequency_error``, ``amplitude_error``
+    for a shooting orbit): :func:`dsm_symbolic.nonlinear.analysis.periodic_orbits`, the
+    routines of ``dsm analyze`` for every kind (exact switching orbits for the
+    piecewise-linear loops, shooting with an error estimate for the others)."""
+    from ..nonlinear.analysis import periodic_orbits
 
     def derive():
-        nl = pm.model.nonlinearity
-        A, B, C, Cx = MF.numeric_matrices(pm.model)
-        M = float(nl.amplitude)
-        if nl.kind == "relay":
-            from ..numeric.orbit import limit_cycle
-
-            lc = limit_cycle(A, B, C, Cx, relay_amplitude=M)
-            return {"frequency": lc.frequency, "amplitude": lc.amplitude_sigma,
-                    "amplitude_x": lc.amplitude_x, "stable": bool(lc.stable)}
-        sols = hb_numeric(pm)
-        if nl.kind == "relay_hysteresis":
-            return MF.hysteresis_cycle(A, B, C, Cx, hysteresis=float(nl.hysteresis), relay_amplitude=M,
-                                       hb_frequencies=[x["frequency"] for x in sols])
-        if nl.kind == "saturation":
-            return MF.saturation_cycle(A, B, C, Cx, limit=float(nl.limit), relay_amplitude=M, hb=sols)
-        raise NoClosedForm(f"no exact-orbit routine for the nonlinearity kind {nl.kind!r}")
+        cycles, note = periodic_orbits(pm.model, hb_numeric(pm))
+        if len(cycles) != 1:
+            raise NoClosedForm(note or f"{len(cycles)} periodic orbits: the cell does not say which")
+        return cycles[0]
 
     return pm.memo(("orbit", tuple(sorted(pm.model.values.items(), key=str))), derive)
 
 
 def hb_numeric(pm):
-    """HB solutions at the model's values (:func:`dsm_symbolic.modelfile.hb_solutions`:
-    30-digit mpmath, reported as doubles)."""
-    from .. import modelfile as MF
+    """HB solutions at the model's values (:func:`dsm_symbolic.nonlinear.balance.hb_solutions`,
+    every kind and the input delay: exact roots, arb enclosures or 30-digit mpmath, reported as
+    doubles)."""
     from ..models import resolvent_tf
+    from ..nonlinear.balance import hb_solutions
 
     def derive():
         A, B, C, Cx = pm.linear_part()
         v = pm.model.values
         G = sp.cancel(resolvent_tf(A, B, C).xreplace(v))
         Gx = sp.cancel(resolvent_tf(A, B, Cx).xreplace(v))
-        return MF.hb_solutions(G, Gx, pm.model.nonlinearity)
+        delay = pm.model.delay.xreplace(v) if pm.model.delay is not None else None
+        return hb_solutions(G, Gx, pm.model.nonlinearity, delay=delay)
 
     return pm.memo(("hb_numeric", tuple(sorted(pm.model.values.items(), key=str))), derive)
 

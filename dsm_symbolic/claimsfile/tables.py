@@ -12,9 +12,11 @@ states the cells expected to be wrong.  Quantities:
   returned as a double) with a relative error bound of 1e-12;
 * ``exact`` (with ``exact = "LaTeX"``): a formula of the paper's symbols (definitions and
   ``define``d quantities included) at the row's values, enclosed by arb;
-* ``orbit_frequency``, ``orbit_amplitude``: the exact symmetric periodic orbit
-  (:func:`.loops.orbit`, the routines of ``dsm analyze``: switching conditions with matrix
-  exponentials, roots to double precision), with a relative error bound of 1e-9.
+* ``orbit_frequency``, ``orbit_amplitude``: the periodic orbit (:func:`.loops.orbit`, the
+  routines of ``dsm analyze``): exact for piecewise-linear loops (switching conditions with
+  matrix exponentials, roots to double precision) with a relative error bound of 1e-9; by
+  shooting for super-twisting and the power relay, with the shooting's error estimate
+  (at least 1e-9 relative) as the half-width.
 
 A cell is VERIFIED if the value's enclosure lies within the printed digits (printed +- half a
 unit of the last digit), REFUTED if it lies outside, UNDECIDED if it straddles an end.
@@ -179,8 +181,22 @@ def _orbit_cell(pm, quantity, output, digits):
     key = {"orbit_frequency": "frequency",
            "orbit_amplitude": "amplitude" if output == "sigma" else "amplitude_x"}[quantity]
     v = Fraction(cyc[key])
-    verdict, cert = enclosure_verdict(v * (1 - ORBIT_RTOL), v * (1 + ORBIT_RTOL), digits)
-    return Outcome(verdict, "exact symmetric orbit (matrix exponentials) +-1e-9 rel. vs printed digits",
+    if "frequency_error" not in cyc:
+        verdict, cert = enclosure_verdict(v * (1 - ORBIT_RTOL), v * (1 + ORBIT_RTOL), digits)
+        return Outcome(verdict, "exact symmetric orbit (matrix exponentials) +-1e-9 rel. vs printed digits",
+                       sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
+                       why=f"exact orbit {float(v):.8g}, printed {digits}",
+                       extra={"stable": bool(cyc.get("stable"))})
+    # a shooting orbit (a loop that is not piecewise linear): the value is known to within its
+    # error estimate (the difference to a run with twice the steps), never better than the
+    # Newton tolerance; the cell is decided on [v - err, v + err]
+    ekey = {"frequency": "frequency_error", "amplitude": "amplitude_error"}.get(key)
+    if ekey is None:
+        return Outcome(UNDECIDED, "shooting orbit", why=f"the shooting orbit gives no error estimate "
+                       f"for {key}")
+    err = max(Fraction(cyc[ekey]), abs(v) * ORBIT_RTOL)
+    verdict, cert = enclosure_verdict(v - err, v + err, digits)
+    return Outcome(verdict, "shooting orbit +- its error estimate vs printed digits",
                    sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
-                   why=f"exact orbit {float(v):.8g}, printed {digits}",
-                   extra={"stable": bool(cyc.get("stable"))})
+                   why=f"shooting orbit {float(v):.8g} +- {float(err):.2g}, printed {digits}",
+                   extra={"stable": bool(cyc.get("stable")), "error_estimate": float(err)})

@@ -83,12 +83,13 @@ def analyze(model, *, orbit=True):
     out["cycle"] = []
     out["cycle_note"] = ""
     if orbit:
-        out["cycle"], out["cycle_note"] = _cycles(model, sols)
+        out["cycle"], out["cycle_note"] = periodic_orbits(model, sols)
     return out
 
 
-def _cycles(model, sols):
-    """The periodic orbit in the time domain for each kind (module docstring)."""
+def periodic_orbits(model, sols):
+    """The periodic orbit in the time domain for each kind (module docstring), as
+    ``(list of dicts, note)``; the list is empty (and the note says why) without one."""
     from ..errors import NumericError
     from ..numeric import switching
     from ..numeric.pwl import hysteresis_cycle, saturation_cycle

@@ -409,6 +409,12 @@ def _pattern(Geff_v, r):
 _k1, _k2, _c1, _c2, _mu, _kap = sp.symbols("k1 k2 c1 c2 mu kappa", positive=True)
 
 
+def twisting_closed_form_exprs(c1, c2, kappa, mu):
+    """``(w, a)`` of :func:`twisting_closed_form` as SymPy expressions of its arguments."""
+    w = (sp.sqrt(c1**2 + c2**2) - c1) / (c2 * mu)
+    return w, 4 * kappa * sp.sqrt(c1**2 + c2**2) / (sp.pi * w**2 * (1 + mu**2 * w**2))
+
+
 def twisting_closed_form(c1, c2, kappa, mu):
     """HB of twisting through ``P = kappa/(s^2 (mu s + 1)^2)`` in closed form.
 
@@ -419,8 +425,7 @@ def twisting_closed_form(c1, c2, kappa, mu):
     ``4 sqrt(c1^2 + c2^2)/(pi a) = w^2 (1 + mu^2 w^2)/kappa``, so
     ``a = 4 kappa sqrt(c1^2 + c2^2) / (pi w^2 (1 + mu^2 w^2))``.
     """
-    w = (sp.sqrt(_c1**2 + _c2**2) - _c1) / (_c2 * _mu)
-    a = 4 * _kap * sp.sqrt(_c1**2 + _c2**2) / (sp.pi * w**2 * (1 + _mu**2 * w**2))
+    w, a = twisting_closed_form_exprs(_c1, _c2, _kap, _mu)
     sub = {_c1: c1, _c2: c2, _kap: kappa, _mu: mu}
     return {"closed_form": f"P = kappa/(s^2 (mu s + 1)^2), kappa = {kappa}, mu = {mu}",
             "frequency_formula": str(w),
