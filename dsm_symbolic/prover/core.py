@@ -131,6 +131,11 @@ def default_methods(nvars: int) -> tuple:
     return TWO_VARIABLE_METHODS if nvars <= MAX_VARIABLES else QE_METHODS
 
 
+def _has_gamma_constant(problem) -> bool:
+    return problem.original_statement.has(sp.gamma) or any(
+        getattr(a, "has", lambda *_: False)(sp.gamma) for a in problem.original_assumptions)
+
+
 def prove(statement, assumptions=(), *, methods=None, max_depth=None,
           timeout=None) -> ProofResult:
     """Decide ``for all points of D: statement`` where D is given by ``assumptions``.
@@ -175,6 +180,11 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
     problem = build_problem(statement, assumptions, max_variables=MAX_VARIABLES if limited else None)
     if methods is None:
         methods = default_methods(len(problem.variables))
+        if methods == TWO_VARIABLE_METHODS and _has_gamma_constant(problem):
+            # the exact method eliminates pi but not Gamma values (2 Gamma(5/4)/(sqrt(pi)
+            # Gamma(7/4)) of the power relays): the decision procedures treat every named
+            # constant as a variable inside its rational enclosure (.qe), in any dimension
+            methods = QE_METHODS
     deadline = None if timeout is None else t0 + float(timeout)
     results: dict[str, MethodResult] = {}
     for m in methods:
