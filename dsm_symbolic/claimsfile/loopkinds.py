@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..claims import REFUTED, VERIFIED, Outcome
+from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
 from . import loops as L
 from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form, explain
 from .locate import side
@@ -167,6 +167,10 @@ def hb_frequency(c, ctx, loc, where, assume):
         for cond in L.balance_conditions(pm, w):
             lhs = cond.lhs.subs(w, wp)
             bal = holds(cond.func(sp.cancel(lhs) if not lhs.has(sp.Pow) else lhs, 0), A)
+            if bal.verdict is UNDECIDED and lhs.has(sp.Pow):
+                # the same sign, factored (an identity): radicals in a product the prover
+                # splits, where the expanded form leaves boxes open near the origin
+                bal = holds(cond.func(sp.factor(lhs), 0), A)
             if bal.verdict is not VERIFIED:
                 bal.why = ("at the printed frequency the HB equation has no positive amplitude "
                            "(the opposite sign convention?): " + (bal.why or ""))
