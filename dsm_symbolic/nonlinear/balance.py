@@ -327,14 +327,15 @@ def _hb_real(Geff_v, Gx_v, nl):
     ``c = (4 R/pi)^2``, ``u = 1/a^2``: ``delta^2 c u^2 - c u + 1 = 0``, so
     ``u = (1 +- sqrt(1 - 4 delta^2/c)) / (2 delta^2)``: two amplitudes when ``4R/pi > 2 delta``
     (the larger one is the stable one where ``d Im L/dw < 0``), none below.
-    Power relay: ``kappa a^(rho-1) = 1/R`` gives ``a = (kappa R)^(1/(1-rho))``.
+    Power relay: ``kappa a^(rho-1) = 1/R`` gives ``a = (kappa R)^(1/(1-rho))``.  The frequency
+    equation and the power relay's amplitude are those of :mod:`.hbforms`.
     """
-    from .power import power_gain
+    from . import hbforms
 
     fr = _frequency(Geff_v, Gx_v)
     M = nl.amplitude
     sols = []
-    num_im = sp.fraction(sp.cancel(fr.im))[0]
+    num_im = sp.fraction(sp.cancel(hbforms.frequency_equation(nl, fr.re, fr.im, fr.mag2, _W)))[0]
     for r in _positive_real_roots(num_im):
         R = M * _eval(fr.re, r)
         if not _num(R) > 0:
@@ -353,8 +354,7 @@ def _hb_real(Geff_v, Gx_v, nl):
                 if disc == 0:
                     break
         else:
-            rho = nl.exponent
-            a = (power_gain(rho) * R) ** (1 / (1 - rho))
+            a = hbforms.amplitude(nl, R / M, None, None, r)
             sols.append(_entry(fr, nl, M, r, a, "Im L(i w) = 0; kappa(rho) a^(rho-1) = 1/Re L"))
     sols.sort(key=lambda e: (e["frequency"], e["amplitude"]))
     return sols
@@ -366,18 +366,20 @@ def _hb_twisting(Geff_v, Gx_v, nl):
     With ``L = X + i Y``, ``1/L = (X - i Y)/|L|^2``: the phases agree iff ``c1 Y + c2 X = 0``
     with ``X > 0`` (a polynomial in ``w`` with rational coefficients: exact roots), and the
     moduli give ``a = 4 c1 |L|^2 / (pi X)``.  Closed form through ``kappa/(s^2 (mu s + 1)^2)``
-    (:func:`twisting_closed_form`).
+    (:func:`twisting_closed_form`).  Phase condition and amplitude are those of :mod:`.hbforms`.
     """
+    from . import hbforms
+
     fr = _frequency(Geff_v, Gx_v)
     c1, c2 = nl.c1, nl.c2
     cf = _pattern(Geff_v, 2)
-    num = sp.fraction(sp.cancel(c1 * fr.im + c2 * fr.re))[0]
+    num = sp.fraction(sp.cancel(hbforms.frequency_equation(nl, fr.re, fr.im, fr.mag2, _W)))[0]
     sols = []
     for r in _positive_real_roots(num):
         X = _eval(fr.re, r)
         if not _num(X) > 0:
             continue
-        a = 4 * c1 * _eval(fr.mag2, r) / (sp.pi * X)
+        a = hbforms.amplitude(nl, X, None, _eval(fr.mag2, r), r)
         a = sp.radsimp(a) if not r.has(sp.CRootOf) else a
         extra = {}
         if cf is not None:
