@@ -166,23 +166,28 @@ def test_parallel_outcomes_come_back_rendered_and_keep_expressions_on_request():
     assert C.to_json(list(full.values()), timings=False) == C.to_json(list(seq.values()), timings=False)
 
 
-def test_an_interrupted_parent_stops_its_worker_and_lets_the_interruption_through():
+def test_an_interrupted_parent_stops_its_worker_and_lets_the_interruption_through(tmp_path):
     import os
 
     parent = os.getpid()
+    pidfile = tmp_path / "worker.pid"
     R = Registry()
 
     @R.claim("long", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
     def _(ctx):
         import time
-        time.sleep(30)  # the worker's claim: it is stopped, not waited for
+        pidfile.write_text(str(os.getpid()))
+        time.sleep(120)  # the worker's claim: it is stopped, not waited for
         return Outcome(VERIFIED, "test")
 
     @R.claim("interrupt", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
     def _(ctx):
         if os.getpid() == parent:
             import time
-            time.sleep(0.3)  # let the worker take "long" first
+            for _ in range(200):  # let the worker take "long" first (up to 10 s on a loaded machine)
+                if pidfile.exists():
+                    break
+                time.sleep(0.05)
             raise KeyboardInterrupt
         return Outcome(VERIFIED, "test")
 
@@ -190,4 +195,9 @@ def test_an_interrupted_parent_stops_its_worker_and_lets_the_interruption_throug
     t0 = time.perf_counter()
     with pytest.raises(KeyboardInterrupt):
         C.run_parallel(R, _Ctx, workers=2)
-    assert time.perf_counter() - t0 < 10
+    elapsed = time.perf_counter() - t0
+    # waiting for the worker would take its whole 120 s sleep; the bound is far from both ends
+    assert elapsed < 90, f"{elapsed:.1f} s: the parent waited for its worker's 120 s claim"
+    if pidfile.exists():  # the worker took "long": it is gone (stopped and reaped), not sleeping on
+        with pytest.raises(ProcessLookupError):
+            os.kill(int(pidfile.read_text()), 0)

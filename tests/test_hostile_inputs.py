@@ -8,9 +8,13 @@ create sentinel files (shell, Python, TeX ``\\write18``/``\\openout``), and the 
 
 Runtime is kept modest: examples are generated without shrinking or a database
 (``derandomize=True``, deterministic across runs), and each test asserts its own total.  The
-bounds are on process CPU time (``time.process_time``), so a loaded machine does not fail them.
+bounds are on process CPU time (``time.process_time``), so a loaded machine does not fail them,
+and in units of a reference workload measured in the same run (a cold parse of a long display of
+the paper), so a slower machine does not either.  An input over its bound is run again (cold) and
+fails only if it stays over; the message records both timings and the reference.
 """
 
+import functools
 import json
 import os
 import string
@@ -25,8 +29,9 @@ from hypothesis import strategies as st
 from dsm_symbolic import modelfile as MF
 from dsm_symbolic.errors import DsmError
 
-#: per-input CPU-time bound (generous) and per-test totals below, all in CPU seconds
-PER_INPUT_SECONDS = 5.0
+#: per-input CPU-time bound (generous) and per-test totals below, in units of the reference
+#: (about 5.5 ms on the 2-core development machine: 900 units ~ 5 s, 11000 units ~ 60 s)
+PER_INPUT_UNITS = 900
 SENTINEL = "PWNED_SENTINEL"
 ABS_SENTINEL = f"/tmp/dsm_hostile_sentinel_{os.getpid()}"
 
@@ -80,8 +85,31 @@ expr_text = st.one_of(
 )
 
 
-def _check_outcome(fn, arg):
-    """``fn(arg)`` returns or raises a DsmError with a one-line message, within the bound."""
+@functools.cache
+def _reference():
+    """CPU seconds of a cold parse of the paper's longest-parsing display, best of five."""
+    from dsm_symbolic.latex import LatexDocument, parse_chain
+    import dsm_symbolic.latex.convert as convert
+
+    root = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "displays"
+    rows = [r for p in sorted(root.glob("*.tex")) for d in LatexDocument.from_file(p).displays()
+            for r in d.environment.rows]
+    text = [r for r in rows if "\\pi \\left(1-2" in r][0]
+    parse_chain(text)  # warm the ANTLR parser
+    best = float("inf")
+    for _ in range(5):
+        convert._skeleton.cache_clear()
+        t0 = time.process_time()
+        parse_chain(text)
+        best = min(best, time.process_time() - t0)
+    return max(best, 1e-4)
+
+
+def _timed_outcome(fn, arg, cold=False):
+    if cold:  # as the first time this input was seen: nothing of it in the skeleton cache
+        import dsm_symbolic.latex.convert as convert
+
+        convert._skeleton.cache_clear()
     t0 = time.process_time()
     try:
         out = fn(arg)
@@ -89,9 +117,25 @@ def _check_outcome(fn, arg):
         msg = str(exc)
         assert msg and "\n" not in msg, f"message is not one line: {msg!r}"
         out = None
-    dt = time.process_time() - t0
-    assert dt < PER_INPUT_SECONDS, f"{dt:.2f} s for {str(arg)[:80]!r}"
+    return out, time.process_time() - t0
+
+
+def _check_outcome(fn, arg):
+    """``fn(arg)`` returns or raises a DsmError with a one-line message, within the bound."""
+    out, dt = _timed_outcome(fn, arg)
+    bound = PER_INPUT_UNITS * _reference()
+    if dt >= bound:  # run it again, cold: a collector pause inflates one run, not two
+        _, dt2 = _timed_outcome(fn, arg, cold=True)
+        assert dt2 < bound, (f"{dt:.2f} s, again {dt2:.2f} s (bound {bound:.2f} s = "
+                             f"{PER_INPUT_UNITS} x reference {_reference() * 1e3:.1f} ms) for {str(arg)[:80]!r}")
     return out
+
+
+def _within(seconds, units):
+    """The total bound of a test: ``units`` reference workloads measured in this run."""
+    ref = _reference()
+    assert seconds < units * ref, (f"{seconds:.1f} CPU s, over {units} x reference "
+                                   f"{ref * 1e3:.1f} ms = {units * ref:.1f} s")
 
 
 @pytest.fixture
@@ -116,6 +160,7 @@ def _run(examples, strategy, fn):
         count[0] += 1
         fn(x)
 
+    _reference()  # measured once, outside the total
     t0 = time.process_time()
     inner()
     return count[0], time.process_time() - t0
@@ -134,7 +179,7 @@ def _parse(text):
 def test_the_latex_reader_survives_hostile_math(sandbox):
     n, seconds = _run(4000, expr_text, _parse)
     assert n == 4000
-    assert seconds < 60, f"{seconds:.1f} CPU s"
+    _within(seconds, 11000)
 
 
 # --------------------------------------------------------------------------- the model loader
@@ -222,7 +267,7 @@ def _load_dict(doc):
 def test_the_model_loader_survives_hostile_tables(sandbox):
     n, seconds = _run(3000, mutated_model, _load_dict)
     assert n == 3000
-    assert seconds < 90, f"{seconds:.1f} CPU s"
+    _within(seconds, 16000)
 
 
 def test_self_referencing_and_deep_tables_are_errors(sandbox):
@@ -273,7 +318,7 @@ def _load_text(text):
 def test_the_model_loader_survives_hostile_toml_text(sandbox):
     n, seconds = _run(3000, toml_text, _load_text)
     assert n == 3000
-    assert seconds < 60, f"{seconds:.1f} CPU s"
+    _within(seconds, 11000)
 
 
 def test_a_model_file_with_hostile_entries_is_read_without_side_effects(sandbox, tmp_path_factory):

@@ -108,19 +108,38 @@ def _alarm(signum, frame):  # pragma: no cover - only on a hang
     raise _Hang()
 
 
+def _cpu_seconds(fn, *args):
+    """CPU seconds of this process for a cold ``fn(*args)`` (the skeleton cache cleared first):
+    another process's load does not count."""
+    convert._skeleton.cache_clear()
+    t0 = time.process_time()
+    try:
+        fn(*args)
+    except ParseError:
+        pass
+    return time.process_time() - t0
+
+
 def _reference_time():
-    """Seconds for a cold parse of a long display of the paper, measured in this run."""
+    """CPU seconds for a cold parse of a long display of the paper, measured in this run."""
     text = [r for r in PAPER_ROWS if "\\pi \\left(1-2" in r][0]
     parse_chain(text)  # warm the ANTLR parser
-    convert._skeleton.cache_clear()
-    t0 = time.perf_counter()
-    parse_chain(text)
-    return time.perf_counter() - t0
+    return _cpu_seconds(parse_chain, text)
+
+
+def _still_slow(text, factor):
+    """Re-time a text found slow against a fresh reference, best of three each (a collector pause
+    or a descheduled process inflates one timing, not three); (slow?, text seconds, reference)."""
+    ref = min(_reference_time() for _ in range(3))
+    dt = min(_cpu_seconds(parse_math, text) for _ in range(3))
+    return dt > factor * max(ref, 1e-3), dt, ref
 
 
 def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time():
     # the bound is relative to a real display parsed in this run (no absolute time)
-    bound = 200 * max(_reference_time(), 1e-3)
+    factor = 200
+    ref = _reference_time()
+    bound = factor * max(ref, 1e-3)
     seen, slow = [], []
     old = signal.signal(signal.SIGALRM, _alarm)
 
@@ -130,7 +149,7 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
     def check(text):
         seen.append(text)
         signal.setitimer(signal.ITIMER_REAL, 60.0)
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         try:
             out = parse_math(text)
         except ParseError as exc:
@@ -140,9 +159,9 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
             assert str(out) and sp.srepr(out)  # a well-formed object prints
         finally:
             signal.setitimer(signal.ITIMER_REAL, 0)
-        dt = time.perf_counter() - t0
+        dt = time.process_time() - t0
         if dt > bound:
-            slow.append((dt, text[:80]))
+            slow.append((dt, text))
 
     try:
         check()
@@ -151,7 +170,15 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
     finally:
         signal.signal(signal.SIGALRM, old)
     assert len(seen) >= 2000
-    assert not slow, f"slower than {bound:.3f}s: {slow[:3]}"
+    # a text over the bound is timed again (best of three, fresh reference): it fails only if it
+    # stays slow, and the message records the first and the repeated timings
+    confirmed = []
+    for dt, text in slow:
+        again, dt2, ref2 = _still_slow(text, factor)
+        if again:
+            confirmed.append(f"{text!r}: {dt:.3f} s (reference {ref:.4f} s), again {dt2:.3f} s "
+                             f"(reference {ref2:.4f} s)")
+    assert not confirmed, f"slower than {factor}x the reference parse: {confirmed[:3]}"
 
 
 def test_python_code_is_rejected_with_a_position():
