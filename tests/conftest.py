@@ -1,0 +1,58 @@
+"""Suite-wide pytest configuration.
+
+Skips under CI.  CI (``.ci/run``) installs every tool a test needs, so with ``CI`` set (``true``,
+``1``, ``yes``) a skipped test fails instead, unless its reason names a tool on
+:data:`CI_CANNOT_HAVE` (a tool that no CI image can install).  Outside CI a skip stays a skip, and
+``-rs`` (in ``addopts``) lists each with its reason.
+"""
+
+import os
+
+import pytest
+
+#: tools CI cannot have; a skip whose reason names one of them is allowed under CI.  Every tool
+#: the suite uses today (pdflatex, Chromium, coqc) is installed by ``.ci/run``, so none is listed.
+CI_CANNOT_HAVE: tuple[str, ...] = ()
+
+
+def _under_ci():
+    return os.environ.get("CI", "").strip().lower() in {"1", "true", "yes"}
+
+
+def _skip_reason(report):
+    longrepr = report.longrepr
+    if isinstance(longrepr, tuple) and len(longrepr) == 3:
+        return str(longrepr[2])
+    return str(longrepr)
+
+
+def skip_allowed_under_ci(reason):
+    """True when a skip with this reason may stand under CI (it names a tool CI cannot have)."""
+    return any(tool.lower() in reason.lower() for tool in CI_CANNOT_HAVE)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    if not (report.skipped and _under_ci()) or hasattr(report, "wasxfail"):
+        return
+    reason = _skip_reason(report)
+    if not skip_allowed_under_ci(reason):
+        report.outcome = "failed"
+        report.longrepr = (f"skipped under CI, where every tool a test needs is installed: {reason} "
+                           f"(install the tool in .ci/run, or name a tool CI cannot have in "
+                           f"tests/conftest.py CI_CANNOT_HAVE)")
+
+
+def pytest_sessionfinish(session, exitstatus):
+    # a skip at collection (a module-level skip) has no test report to turn into a failure
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    if reporter is None or not _under_ci():
+        return
+    bad = [r for r in reporter.stats.get("skipped", []) if not skip_allowed_under_ci(_skip_reason(r))
+           and not hasattr(r, "wasxfail")]
+    if bad and session.exitstatus == 0:
+        reporter.write_line(f"CI: {len(bad)} skipped (not allowed under CI): "
+                            + "; ".join(_skip_reason(r) for r in bad[:5]), red=True)
+        session.exitstatus = 1
