@@ -48,3 +48,41 @@ def ratio_functions(ctx):
     fs = sp.lambdify((ft, al), preds["sigma_lower"].lhs, "math")
     fx = sp.lambdify((ft, al), sp.sqrt(preds["x_lower"].lhs), "math")
     return fs, fx
+
+
+def region_document(fmin=-50, depth=None, *, progress=None, report=None):
+    """The region map of Remark 2 on ``f~ in [fmin, 0], alpha in [0, 1]``, as ``dsm region`` writes it.
+
+    Parameters
+    ----------
+    fmin : rational-like
+        Left end of ``f~`` (negative).
+    depth : int, optional
+        Bisection depth (default: the classifier's); every box of the map is proved at any depth,
+        a coarser map only leaves more area undecided.
+    progress : None, bool or callable
+        Passed to :func:`~dsm_symbolic.prover.classify_region`.
+    report : callable, optional
+        Receives ``(name, map_json)`` after each predicate.
+
+    Returns
+    -------
+    dict
+        ``{"domain": ..., "maps": {name: RegionMap.to_json()}, "depth": depth}``.
+    """
+    from .context import Context
+    from .prover import classify_region
+
+    fmin = sp.Rational(fmin)
+    ctx = Context.__new__(Context)  # derived quantities only; no paper needed
+    box = {S.ftilde: (fmin, sp.Integer(0)), S.alpha: (sp.Integer(0), sp.Integer(1))}
+    out = {"domain": {"ftilde": [str(fmin), "0"], "alpha": ["0", "1"]}, "maps": {}}
+    if depth is not None:
+        out["depth"] = depth
+    kw = {} if depth is None else {"depth": depth}
+    for name, pred in predicates(ctx).items():
+        rm = classify_region(pred, box, progress=progress, **kw)
+        out["maps"][name] = rm.to_json()
+        if report:
+            report(name, out["maps"][name])
+    return out

@@ -120,7 +120,23 @@ def test_a_region_map_file_of_dsm_region_is_read_box_by_box(tmp_path):
     p.write_text(json.dumps(doc))
     data = figdata.region_map(p)
     assert data["maps"]["hurwitz"]["boxes"] == [(-50.0, -25.0, 0.0, 0.5, "true"), (-25.0, 0.0, 0.5, 1.0, "undecided")]
-    assert figdata.region_map(tmp_path / "absent.json") is None
+
+
+def test_without_a_region_map_file_the_figure_data_are_computed_at_a_coarse_rigorous_depth(tmp_path):
+    data = figdata.region_map(tmp_path / "absent.json", depth=6)
+    assert "computed" in data["source"] and "depth 6" in data["source"]
+    assert set(data["maps"]) == {"hurwitz", "sigma_lower", "x_lower"}
+    for name, m in data["maps"].items():
+        # the boxes tile the plane f~ in [-50, 0], alpha in [0, 1]: areas add up to the whole
+        area = sum((fh - fl) * (ah - al) for fl, fh, al, ah, _ in m["boxes"])
+        assert area == pytest.approx(50.0), name
+        assert min(b[0] for b in m["boxes"]) == -50.0 and max(b[3] for b in m["boxes"]) == 1.0
+    # even this coarse, the loop is proved Hurwitz on part of the plane, and sigma_D < sigma_S too
+    assert any(b[4] == "true" for b in data["maps"]["hurwitz"]["boxes"])
+    assert any(b[4] == "true" for b in data["maps"]["sigma_lower"]["boxes"])
+    fig, caption = F.region_map_figure(data)
+    assert "computed for this figure" in caption and len(fig.axes) == 3
+    matplotlib.pyplot.close(fig)
 
 
 def test_the_amplitude_figure_puts_both_amplitudes_against_tau():

@@ -20,11 +20,7 @@ def register(sub):
 def run(args):
     import sympy as sp
 
-    from .. import symbols as S
-    from ..context import Context
     from ..errors import DsmError
-    from ..prover import classify_region
-    from ..remark2 import predicates
 
     try:
         fmin = sp.Rational(args.f_min)
@@ -34,18 +30,16 @@ def run(args):
         raise DsmError(f"--f-min={args.f_min!r} must be negative")
     if args.depth is not None and not 1 <= args.depth <= 30:
         raise DsmError(f"--depth={args.depth} must be between 1 and 30")
-    ctx = Context.__new__(Context)  # derived quantities only; no paper needed
-    box = {S.ftilde: (fmin, sp.Integer(0)), S.alpha: (sp.Integer(0), sp.Integer(1))}
     show = not (args.quiet or args.json or os.environ.get("CI")) and sys.stderr.isatty()
-    out = {"domain": {"ftilde": [str(fmin), "0"], "alpha": ["0", "1"]}, "maps": {}}
-    kw = {} if args.depth is None else {"depth": args.depth}
-    for name, pred in predicates(ctx).items():
-        rm = classify_region(pred, box, progress=True if show else None, **kw)
-        out["maps"][name] = rm.to_json()
+
+    def report(name, j):
         if not args.quiet and not args.json:
-            j = out["maps"][name]
             print(f"{name:12s} true {j.get('true_area', 0):.4f}  false {j.get('false_area', 0):.4f}  "
                   f"undecided {j.get('undecided_area', 0):.4f} (fractions of the box)")
+
+    from ..remark2 import region_document
+
+    out = region_document(fmin, args.depth, progress=True if show else None, report=report)
     text = json.dumps(out, indent=1, sort_keys=True, default=str)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(text + "\n")

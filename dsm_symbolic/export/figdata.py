@@ -10,8 +10,9 @@ function                   source
 :func:`simulation`         the numeric layer's event-driven ``simulate`` and exact
                            ``limit_cycle`` (fallback: ``scipy`` with sign-change events, and
                            the HB amplitude as the band)
-:func:`region_map`         ``results/region_map.json`` of ``dsm region`` (fallback: ``None``;
-                           the figure then says the map was not computed)
+:func:`region_map`         ``results/region_map.json`` of ``dsm region`` (fallback: the same
+                           rigorous classification computed now at the coarse depth
+                           :data:`COARSE_DEPTH`, more area left undecided)
 :func:`amplitudes_vs_tau`  the closed forms of the proofs (lambdified) and the numeric layer's
                            HB and orbits at the example's parameters
 =========================  ==============================================================
@@ -37,6 +38,9 @@ from .. import symbols as S
 EXAMPLE = {"K": 1, "f": -40, "g": sp.Rational("39.6"), "h": -1, "l": 1}
 TAUS = (sp.Rational(1, 100), sp.Rational(1, 10))
 REGION_MAP = Path("results/region_map.json")
+#: bisection depth of the region map computed when no ``dsm region`` map is present: sides of
+#: 2^-5 of the box (a few CPU seconds; ``dsm region`` defaults to depth 20, sides of 2^-10)
+COARSE_DEPTH = 10
 
 
 def _numeric(name):
@@ -289,14 +293,20 @@ def _box_of(b, names):
             float(sp.Rational(str(al[0]))), float(sp.Rational(str(al[1]))), status)
 
 
-def region_map(path=REGION_MAP):
-    """Boxes of the Remark 2 map per predicate, from ``dsm region``'s JSON; ``None`` if absent."""
+def region_map(path=REGION_MAP, *, depth=COARSE_DEPTH):
+    """Boxes of the Remark 2 map per predicate, from ``dsm region``'s JSON at ``path``; if there
+    is none, the same classification computed now at bisection ``depth`` (every box proved)."""
     path = Path(path)
-    if not path.exists():
-        return None
-    doc = json.loads(path.read_text())
+    if path.exists():
+        doc = json.loads(path.read_text())
+        source = f"{path} (dsm region)"
+    else:
+        from ..remark2 import region_document
+
+        doc = region_document(depth=depth)
+        source = f"dsm region at depth {depth}, computed for this figure (no {path})"
     maps = doc.get("maps", doc)
-    out = {"domain": doc.get("domain"), "maps": {}, "source": f"{path} (dsm region)"}
+    out = {"domain": doc.get("domain"), "maps": {}, "source": source}
     for name, m in maps.items():
         if not isinstance(m, dict):
             continue

@@ -231,11 +231,9 @@ def region_map_figure(data):
     names = {"hurwitz": "loop Hurwitz", "sigma_lower": r"$\hat\sigma_{\mathrm{D}}<\hat\sigma_{\mathrm{S}}$",
              "x_lower": r"$\hat x_{\mathrm{D}}<\hat x_{\mathrm{S}}$"}
     if data is None or not data.get("maps"):
-        fig, ax = plt.subplots(figsize=(WIDTH, 1.6))
-        ax.axis("off")
-        ax.text(0.5, 0.5, "Remark 2 region map not computed:\nrun `dsm region` (results/region_map.json)",
-                ha="center", va="center", fontsize=8)
-        return fig, "The Remark 2 region map was not available (results/region_map.json is missing)."
+        from . import figdata
+
+        data = figdata.region_map()  # no map given: results/region_map.json, else computed (coarse)
     maps = data["maps"]
     fig, axes = plt.subplots(len(maps), 1, figsize=(WIDTH, 1.55 * len(maps) + 0.5), sharex=True, squeeze=False)
     from matplotlib.collections import PatchCollection
