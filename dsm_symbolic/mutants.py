@@ -146,8 +146,11 @@ def _norm(v):
     return "false" if v in (REFUTED, ERRATUM) else str(v)
 
 
-def paper_targets(ctx=None):
-    """The targets of the paper's claims (decides the claims with a label once)."""
+def paper_targets(ctx=None, *, results=None):
+    """The targets of the paper's claims (decides the claims with a label once).
+
+    ``results`` (of :func:`dsm_symbolic.claims.run` on the whole registry, with ``ctx``) are
+    used instead of deciding the claims again."""
     from . import claims as C
     from .context import Context
     from proofs import load
@@ -162,7 +165,8 @@ def paper_targets(ctx=None):
             continue
         ids.add(i)
         todo.extend(registry[i].depends_on)
-    results = C.run(registry, ctx, ids=[c.id for c in registry if c.id in ids])
+    if results is None:
+        results = C.run(registry, ctx, ids=[c.id for c in registry if c.id in ids])
     return targets_from_results([r for r in results if r.claim.id in set(wanted)], ctx)
 
 

@@ -56,3 +56,26 @@ def pytest_sessionfinish(session, exitstatus):
         reporter.write_line(f"CI: {len(bad)} skipped (not allowed under CI): "
                             + "; ".join(_skip_reason(r) for r in bad[:5]), red=True)
         session.exitstatus = 1
+
+
+# --------------------------------------------------------------------------- shared derivations
+# Session scope: each test process (each xdist worker) derives these once, for every module
+# that asks.  Tests read them and never change them.
+
+
+@pytest.fixture(scope="session")
+def paper_context():
+    """The first paper's context (its displays parsed, the loops' derived quantities cached)."""
+    from dsm_symbolic.context import Context
+
+    return Context()
+
+
+@pytest.fixture(scope="session")
+def paper_results(paper_context):
+    """Every claim of the paper decided as ``make proofs`` does (one process): ``{id: Result}``."""
+    from proofs import load
+
+    from dsm_symbolic import claims as C
+
+    return {r.claim.id: r for r in C.run(load(), paper_context)}

@@ -35,8 +35,8 @@ TABLE = [f"table1:{s}:{c}" for s in ("ssm-0.01", "ssm-0.1", "dsm-0.01", "dsm-0.1
 
 
 @pytest.fixture(scope="module")
-def results():
-    return {r.claim.id: r for r in C.run(load(), Context())}
+def results(paper_results):
+    return paper_results  # every claim decided once per test process (tests/conftest.py)
 
 
 def test_every_claim_of_the_issue_is_decided_and_none_is_undecided(results):

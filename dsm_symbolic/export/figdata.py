@@ -293,10 +293,12 @@ def _box_of(b, names):
             float(sp.Rational(str(al[0]))), float(sp.Rational(str(al[1]))), status)
 
 
-def region_map(path=REGION_MAP, *, depth=COARSE_DEPTH):
-    """Boxes of the Remark 2 map per predicate, from ``dsm region``'s JSON at ``path``; if there
-    is none, the same classification computed now at bisection ``depth`` (every box proved)."""
-    path = Path(path)
+def region_map(path=None, *, depth=None):
+    """Boxes of the Remark 2 map per predicate, from ``dsm region``'s JSON at ``path`` (default
+    :data:`REGION_MAP`); if there is none, the same classification computed now at bisection
+    ``depth`` (default :data:`COARSE_DEPTH`; every box proved)."""
+    path = Path(REGION_MAP if path is None else path)
+    depth = COARSE_DEPTH if depth is None else depth
     if path.exists():
         doc = json.loads(path.read_text())
         source = f"{path} (dsm region)"
