@@ -48,3 +48,14 @@ def ratio_functions(ctx):
     fs = sp.lambdify((ft, al), preds["sigma_lower"].lhs, "math")
     fx = sp.lambdify((ft, al), sp.sqrt(preds["x_lower"].lhs), "math")
     return fs, fx
+
+
+def region_document(depth=None, *, progress=None, report=None):
+    """Remark 2's region map on the client's box (:data:`DOMAIN`), as ``dsm region`` writes it;
+    see :func:`dsm_symbolic.prover.region.region_document`."""
+    from dsm_symbolic.prover.region import region_document as document
+
+    from .context import PaperContext
+
+    ctx = PaperContext.__new__(PaperContext)  # derived quantities only; no paper needed
+    return document(predicates(ctx), dict(DOMAIN), depth=depth, progress=progress, report=report)

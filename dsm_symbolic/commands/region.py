@@ -57,22 +57,20 @@ def _domain(box, specs):
 def run(args):
     from ..client import default_client
     from ..errors import DsmError
-    from ..prover import classify_region
+    from ..prover.region import region_document
 
     if args.depth is not None and not 1 <= args.depth <= 30:
         raise DsmError(f"--depth={args.depth} must be between 1 and 30")
     predicates, box = default_client().need("region")()
     box = _domain(box, args.domain)
     show = not (args.quiet or args.json or os.environ.get("CI")) and sys.stderr.isatty()
-    out = {"domain": {s.name: [str(lo), str(hi)] for s, (lo, hi) in box.items()}, "maps": {}}
-    kw = {} if args.depth is None else {"depth": args.depth}
-    for name, pred in predicates.items():
-        rm = classify_region(pred, box, progress=True if show else None, **kw)
-        out["maps"][name] = rm.to_json()
+
+    def report(name, j):
         if not args.quiet and not args.json:
-            j = out["maps"][name]
             print(f"{name:12s} true {j.get('true_area', 0):.4f}  false {j.get('false_area', 0):.4f}  "
                   f"undecided {j.get('undecided_area', 0):.4f} (fractions of the box)")
+
+    out = region_document(predicates, box, depth=args.depth, progress=True if show else None, report=report)
     text = json.dumps(out, indent=1, sort_keys=True, default=str)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(text + "\n")

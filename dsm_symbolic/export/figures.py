@@ -240,11 +240,9 @@ def region_map_figure(data):
              "undecided": {"facecolor": "0.15", "hatch": "", "edgecolor": "0.15"},
              "undefined": {"facecolor": "white", "hatch": "....", "edgecolor": "0.6"}}
     if data is None or not data.get("maps"):
-        fig, ax = plt.subplots(figsize=(WIDTH, 1.6))
-        ax.axis("off")
-        ax.text(0.5, 0.5, "region map not computed:\nrun `dsm region` (results/region_map.json)",
-                ha="center", va="center", fontsize=8)
-        return fig, "The region map was not available (results/region_map.json is missing)."
+        # a figure is drawn from a computed map, never a placeholder: the client's data
+        # function computes one when no file holds it (e.g. proofs.figdata.region_map)
+        raise ValueError("region_map_figure: no region map given (compute one with dsm region)")
     names = data.get("names", {})
     maps = data["maps"]
     fig, axes = plt.subplots(len(maps), 1, figsize=(WIDTH, 1.55 * len(maps) + 0.5), sharex=True, squeeze=False)

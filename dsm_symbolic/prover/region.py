@@ -252,6 +252,41 @@ _KIND = {"T": "true", "F": "false", "N": "undefined", "U": "undecided"}
 _WORKER_JOB = None
 
 
+def region_document(predicates, box, *, depth=None, progress=None, report=None):
+    """The region maps of several predicates on one box, as ``dsm region`` writes them.
+
+    Parameters
+    ----------
+    predicates : dict
+        Name -> SymPy Boolean in the two parameters of ``box``.
+    box : dict
+        Symbol -> ``(lo, hi)`` (exact), the box to classify.
+    depth : int, optional
+        Bisection depth (default: the classifier's); every box of a map is proved at any
+        depth, a coarser map only leaves more area undecided.
+    progress : None, bool or callable
+        Passed to :func:`classify_region`.
+    report : callable, optional
+        Receives ``(name, map_json)`` after each predicate.
+
+    Returns
+    -------
+    dict
+        ``{"domain": {name: [lo, hi]}, "maps": {name: RegionMap.to_json()}}``, plus ``"depth"``
+        when a depth is given.
+    """
+    out = {"domain": {s.name: [str(lo), str(hi)] for s, (lo, hi) in box.items()}, "maps": {}}
+    if depth is not None:
+        out["depth"] = depth
+    kw = {} if depth is None else {"depth": depth}
+    for name, pred in predicates.items():
+        rm = classify_region(pred, box, progress=progress, **kw)
+        out["maps"][name] = rm.to_json()
+        if report:
+            report(name, out["maps"][name])
+    return out
+
+
 def _worker_run(args):
     tb, d0, depth, max_boxes, deadline = args
     return _WORKER_JOB.run(tb, d0, depth, max_boxes, deadline, None)
