@@ -242,6 +242,27 @@ class Registry:
     def __contains__(self, id):
         return id in self._claims
 
+    def merged(self, other, order=()):
+        """A new registry with the claims of both (ids must stay unique).
+
+        Claims whose ids are in ``order`` come first, in that order; the others follow, this
+        registry's before ``other``'s, each in its own order.  An id of ``order`` in neither
+        registry is an error (a claim was lost)."""
+        both = {**self._claims}
+        for c in other:
+            if c.id in both:
+                raise ValueError(f"duplicate claim id {c.id!r}")
+            both[c.id] = c
+        missing = [i for i in order if i not in both]
+        if missing:
+            raise ValueError(f"claim {missing[0]!r} is in the order but in neither registry")
+        out = Registry()
+        for i in order:
+            out.add(both.pop(i))
+        for c in both.values():
+            out.add(c)
+        return out
+
 
 def _decide_one(registry, ctx, cid, keep_expressions):
     """Decide one claim; an exception is returned (re-raised later in the parent, in claim

@@ -49,6 +49,9 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
 ``latex_names``
     A dict symbol or function name -> LaTeX, the paper's way of printing its own names
     (:func:`dsm_symbolic.notation.symbol_latex`).
+``claims_file``
+    The path of the paper's own claims file, whose claims ``registry()`` already holds (merged
+    with the Python ones): ``dsm check`` on the paper beside it then runs the client's registry.
 """
 
 from __future__ import annotations
@@ -86,6 +89,7 @@ class Client:
     coq_items: Callable | None = None
     explain: Callable | None = None
     latex_names: dict | None = None
+    claims_file: object = None
 
     def need(self, piece: str):
         """The piece ``piece``, or :class:`ClientError` naming the client and the piece."""

@@ -13,6 +13,8 @@ spot checks (:mod:`.spot`), the data of its figures (:mod:`.figdata`), Remark 2'
 the library's commands (:mod:`dsm_symbolic.client`).
 """
 
+from pathlib import Path
+
 from dsm_symbolic.claims import Registry
 
 REGISTRY = Registry()
@@ -23,13 +25,54 @@ SECTIONS = ("proofs.section2", "proofs.section3", "proofs.section4", "proofs.sec
 EXPLAIN = ("proofs.explain_table1",)
 
 
-def load():
-    """Import every section module (registering its claims) and return the registry."""
+#: the paper as submitted, and its claims file (the claims a claims-file kind expresses)
+PAPER_TEX = Path(__file__).resolve().parent / "paper" / "paper.tex"
+CLAIMS_TOML = Path(__file__).resolve().parent / "paper" / "claims.toml"
+
+_MERGED = {}
+
+
+def claims_file():
+    """``(registry, context)`` of the claims file, compiled against the full paper once."""
+    if "file" not in _MERGED:
+        from dsm_symbolic.claimsfile import compile_file
+
+        _python()
+        _MERGED["file"] = compile_file(PAPER_TEX, CLAIMS_TOML, external=[c.id for c in REGISTRY])
+    return _MERGED["file"]
+
+
+def _python():
     import importlib
 
     for name in SECTIONS:
         importlib.import_module(name)
     return REGISTRY
+
+
+def _in_claims_context(claim, cf_ctx):
+    """``claim`` deciding in the claims file's context, whatever context the runner passes (the
+    merged run passes the paper's :class:`~proofs.context.PaperContext`)."""
+    import dataclasses
+
+    decide = claim.decide
+    return dataclasses.replace(claim, decide=lambda _ctx: decide(cf_ctx))
+
+
+def load():
+    """The paper's registry: the claims file's claims and the Python sections' claims, merged in
+    the paper's order (:data:`proofs.order.ORDER`)."""
+    if "merged" not in _MERGED:
+        from dsm_symbolic.claims import Registry as _R
+
+        from .order import ORDER
+
+        reg, cf_ctx = claims_file()
+        wrapped = _R()
+        for c in reg:
+            wrapped.add(_in_claims_context(c, cf_ctx))
+        _MERGED["merged"] = _python().merged(wrapped, order=ORDER)
+    return _MERGED["merged"]
 
 
 def _context(paths=None):
@@ -111,4 +154,5 @@ def client():
     return Client(name="proofs", registry=load, context=_context, source="paper/", loops=_Lazy(),
                   table=_table, table_data=_table_data, table_layout=_table_layout, table_html=_table_html,
                   region=_region, figures=_figures,
-                  coq_items=_coq_items, explain=_explain, latex_names=LATEX_NAMES)
+                  coq_items=_coq_items, explain=_explain, latex_names=LATEX_NAMES,
+                  claims_file=CLAIMS_TOML)

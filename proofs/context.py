@@ -43,8 +43,23 @@ class PaperContext(Context):
     def __init__(self, paper: PaperSource | None = None):
         super().__init__(paper if paper is not None else paper_source())
 
+    @property
+    def claims_file(self):
+        """The claims file's context (:func:`proofs.claims_file`): its claims decide there."""
+        from . import claims_file
+
+        return claims_file()[1]
+
+    def paper_latex(self, label):
+        """The LaTeX of ``label``: read by the claims file for its claims, else from the source."""
+        cf = self.claims_file
+        if cf.paper_latex(label) is not None:
+            return cf.paper_latex(label)
+        return super().paper_latex(label)
+
     def warm(self):
         """Derive the quantities most claims share (before a fork, so workers inherit them)."""
+        self.claims_file.warm()
         for name in ("static", "dynamic", "dynamic_hl", "G_S", "G_S_iw", "omega_pS", "N_relay", "G_D",
                      "G_Dx", "G_D_scaled", "G_Dx_scaled", "G_D_lim", "G_Dx_lim", "G_D_lim_iw", "omega_pD"):
             getattr(self, name)

@@ -71,24 +71,6 @@ def _(ctx):
                  sp.Matrix.vstack(sp.Matrix.hstack(L.A, L.B), sp.Matrix.hstack(L.C, sp.zeros(1, 1))))
 
 
-@R.claim("eq:SMC_SOL_transfer_function", section="III", where="eq. (7)",
-         label="eq:SMC_SOL_transfer_function",
-         statement="G_S(s) = -K / (s (s^2 tau^2 + 2 s tau + 1))",
-         expected=VERIFIED, reason="C_S (sI - A_S)^{-1} B_S of the composed loop",
-         depends_on=("eq:SMC_SOL_partially_closed_loop",))
-def _(ctx):
-    return equal(_rhs(ctx, "eq:SMC_SOL_transfer_function"), ctx.G_S)
-
-
-@R.claim("eq:DF_sign", section="III", where="eq. (8)", label="eq:DF_sign",
-         statement="describing function of sign: N(sigma_hat) = 4/(pi sigma_hat)",
-         expected=VERIFIED, reason="the Fourier integral of sign(a sin theta) gives b1 = 4/pi, a1 = 0")
-def _(ctx):
-    paper = _rhs(ctx, "eq:DF_sign")
-    paper = paper.xreplace({s: S.sigmahat for s in paper.free_symbols if s.name.startswith("sigmahat")})
-    return equal(paper, ctx.N_relay)
-
-
 @R.claim("hb:convention", section="III", where="eq. (9), the loop of Fig. 1", kind="derived",
          statement="for w' = A w + B sign(sigma), sigma = C w (B holds -K), the HB equation is "
                    "G(i w_p) = 1/N(a), and it has a positive amplitude a = 2 K tau/pi for the SSM",
@@ -166,20 +148,6 @@ def _(ctx):
     return equal(expr, ctx.G_S_iw[1])
 
 
-@R.claim("eq:SMC_periodic_frequency", section="III", where="eq. (10)", label="eq:SMC_periodic_frequency",
-         statement="the only positive root of Im G_S(i w) = 0 is w_p,S = 1/tau",
-         expected=VERIFIED, reason="Im G_S numerator K w (1 - tau^2 w^2) has the single positive root 1/tau",
-         depends_on=("ssm:imag",))
-def _(ctx):
-    roots = ctx.omega_pS
-    paper = _rhs(ctx, "eq:SMC_periodic_frequency")
-    if len(roots) != 1:
-        return Outcome(REFUTED, "exact roots", paper, roots, why=f"positive roots: {roots}")
-    out = equal(paper, roots[0])
-    out.why = f"positive roots of Im G_S(i w): {roots}; " + out.why
-    return out
-
-
 @R.claim("ssm:real", section="III", where="display after eq. (10)", label="ssm:real",
          statement="Re G_S(i w) = 2 K tau / (4 w^2 tau^2 + (w^2 tau^2 - 1)^2)",
          expected=VERIFIED, reason="real part of the derived G_S(i w)",
@@ -196,15 +164,3 @@ def _(ctx):
 def _(ctx):
     return equal(_rhs(ctx, "eq:SMC_transfer_function_real_wp"),
                  cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0])))
-
-
-@R.claim("eq:SMC_Amp_sigma", section="III", where="eq. (12)", label="eq:SMC_Amp_sigma",
-         statement="sigma_hat_S = |-2 K tau / pi|",
-         expected=VERIFIED,
-         reason="equals the positive solution 2 K tau/pi of the corrected HB equation "
-                "(the |.| absorbs the sign of the printed convention)",
-         depends_on=("eq:SMC_transfer_function_real_wp", "eq:DF_sign", "hb:convention"))
-def _(ctx):
-    re_wp = cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
-    a = hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
-    return equal(_rhs(ctx, "eq:SMC_Amp_sigma"), a, POS)

@@ -74,6 +74,8 @@ loop = { transfer_function = '\frac{K}{s + 2}' }
 loop = { transfer_function = '\frac{1}{s(s + 1)^3}' }
 [models.flipped]
 loop = { transfer_function = '\frac{-1}{s(s + 1)^3}' }
+[models.twice]
+loop = { transfer_function = '\frac{s^2 + 1}{s(s + 1)^3}' }
 """
 
 
@@ -257,6 +259,35 @@ def test_an_hb_frequency_needs_a_positive_amplitude_too(tmp_path):
     ''')
     assert str(out["ok"].verdict) == "VERIFIED"
     assert str(out["flipped"].verdict) == "REFUTED" and "positive amplitude" in out["flipped"].outcome.why
+
+
+def test_only_one_positive_hb_frequency_is_refuted_when_there_are_two(tmp_path):
+    # (s^2 + 1)/(s (s+1)^3) is lag3 times the factor 1 - w^2, real on s = i w: Im = 0 at
+    # w = 1/sqrt(3) (where the real part is 2/3 of lag3's, the same sign) and at w = 1
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "one-of-two"
+        kind = "hb_frequency"
+        at = "eq:wp"
+        model = "twice"
+        [[claims]]
+        id = "only"
+        kind = "hb_frequency"
+        at = "eq:wp"
+        model = "twice"
+        only = true
+        expected = "REFUTED"
+        reason = "w = 1 is a second positive zero"
+        [[claims]]
+        id = "only-lag3"
+        kind = "hb_frequency"
+        at = "eq:wp"
+        model = "lag3"
+        only = true
+    ''')
+    assert str(out["one-of-two"].verdict) == "VERIFIED"
+    assert str(out["only"].verdict) == "REFUTED" and "2 positive zeros" in out["only"].outcome.why
+    assert str(out["only-lag3"].verdict) == "VERIFIED" and "the only positive zero" in out["only-lag3"].outcome.why
 
 
 def test_a_defined_transfer_function_in_later_identities(tmp_path):

@@ -74,8 +74,16 @@ def _mutated_context(tmp_path, old, new, name="section3.tex"):
     (r"s^2 \tau^2 +2 s \tau", r"s^3 \tau^2 +2 s \tau"),          # a changed exponent
 ])
 def test_a_transfer_function_with_one_changed_coefficient_sign_or_exponent_is_refuted(tmp_path, old, new):
-    ctx = _mutated_context(tmp_path, old, new)
-    (r,) = C.run(load(), ctx, ids=["eq:SMC_SOL_transfer_function"])
+    # the claim is in the claims file: it is compiled against a mutated copy of the full paper
+    from dsm_symbolic.claimsfile import compile_file
+    from proofs import CLAIMS_TOML
+
+    text = SHARED_PAPER.read_text()
+    assert old in text, old
+    tex = tmp_path / "paper.tex"
+    tex.write_text(text.replace(old, new, 1))
+    reg, ctx = compile_file(tex, CLAIMS_TOML, external=[c.id for c in load()])
+    (r,) = C.run(reg, ctx, ids=["eq:SMC_SOL_transfer_function"])
     assert r.verdict is REFUTED
     assert r.outcome.counterexample and r.outcome.differing_term is not None
 
@@ -125,3 +133,31 @@ def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path):
 def test_two_processes_give_the_same_verdicts_as_one(results):
     par = {r.claim.id: r for r in C.run_parallel(load(), Context, workers=2)}
     assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in results.items()}
+
+
+def test_merging_registries_keeps_the_given_order_and_refuses_duplicate_or_lost_ids():
+    def claim(i):
+        return C.Claim(i, "I", "", "", VERIFIED, "", lambda ctx: None)
+
+    a, b = C.Registry(), C.Registry()
+    a.add(claim("x"))
+    a.add(claim("z"))
+    b.add(claim("y"))
+    assert [c.id for c in a.merged(b, order=["y", "x"])] == ["y", "x", "z"]
+    assert [c.id for c in a.merged(b)] == ["x", "z", "y"]
+    with pytest.raises(ValueError, match="'w'"):
+        a.merged(b, order=["w"])
+    with pytest.raises(ValueError, match="duplicate claim id 'x'"):
+        a.merged(a)
+
+
+def test_the_papers_registry_holds_its_claims_file_and_its_python_claims_once_in_paper_order():
+    from proofs import claims_file
+    from proofs.order import ORDER
+
+    reg = load()
+    from_file = {c.id for c in claims_file()[0]}
+    assert [c.id for c in reg] == list(ORDER) and len(reg) == 75
+    assert {"eq:SMC_SOL_transfer_function", "eq:DF_sign"} <= from_file
+    python = {c.id for c in __import__("proofs").REGISTRY}
+    assert python.isdisjoint(from_file) and python | from_file == set(ORDER)

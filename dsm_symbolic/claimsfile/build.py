@@ -125,8 +125,12 @@ def find_claims_file(tex):
     return None
 
 
-def compile_file(tex, claims_path):
-    """``(registry, context)`` for a paper and its claims file; every error is one line."""
+def compile_file(tex, claims_path, external=()):
+    """``(registry, context)`` for a paper and its claims file; every error is one line.
+
+    ``external``: ids of claims decided elsewhere (a paper's remaining Python claims) that a
+    claim of the file may name in ``depends_on``; the runner of the merged registry applies the
+    dependency rule to them."""
     from ..latex import LatexDocument
 
     spec = schema.load(claims_path)
@@ -160,7 +164,7 @@ def compile_file(tex, claims_path):
         _compile_claim(c, ctx, reg)
     for c in reg:
         for d in c.depends_on:
-            if d not in reg:
+            if d not in reg and d not in external:
                 raise ClaimsFileError(f"claim {c.id}.depends_on: no claim {show(d)}")
     return reg, ctx
 

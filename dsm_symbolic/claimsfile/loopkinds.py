@@ -164,6 +164,14 @@ def hb_frequency(c, ctx, loc, where, assume):
                        "amplitude (the opposite sign convention?): " + (bal.why or ""))
             return bal
         out.method += "; positive amplitude: " + bal.method
+        if c.get("only"):
+            # "the only positive root": every positive zero in closed form (a factor without
+            # one is NoClosedForm, so UNDECIDED), and exactly one of them
+            roots = L.frequencies(pm, w)
+            if len(roots) != 1:
+                return Outcome(REFUTED, "exact roots", wp, roots,
+                               why=f"the frequency equation has {len(roots)} positive zeros: {roots}")
+            out.why = f"the only positive zero of the frequency equation ({roots[0]}); " + out.why
         return out
 
     return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}", derived)

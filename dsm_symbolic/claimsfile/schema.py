@@ -42,7 +42,7 @@ KINDS = {
     "transfer_function": ({"at", "model"}, {"input", "output", "side", "define"}),
     "describing_function": ({"at", "model"}, {"amplitude", "side", "define"}),
     "hb_equation": ({"at", "model"}, {"transfer"}),
-    "hb_frequency": ({"at", "model"}, {"side", "define", "variable"}),
+    "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only"}),
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
     "statement": ({"at"}, {"quantifier", "witness"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
@@ -259,6 +259,8 @@ def validate_claim(c, k, spec, seen):
                 "of", "over", "find", "var", "to", "exact", "table"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
+    if "only" in c:
+        expect(c["only"], (bool,), f"{where}.only")
     exp = c.get("expected", "VERIFIED")
     expect(exp, (str,), f"{where}.expected")
     if exp not in VERDICTS:

@@ -29,9 +29,12 @@ def run(args):
     if not path.exists():
         raise DsmError(f"{path}: no such file")
     claims = Path(args.claims) if args.claims else find_claims_file(path)
-    if claims is not None:
-        return run_check(path, claims, args)
     client = default_client()
+    own = client.claims_file
+    if claims is not None and not (args.claims is None and own is not None
+                                   and claims.resolve() == Path(own).resolve()):
+        return run_check(path, claims, args)
+    # the default client's paper: its registry holds its claims file's claims and the rest
     ctx = client.context([path])
     src = ctx.paper
     registry = client.registry()
