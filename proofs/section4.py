@@ -151,16 +151,6 @@ def _(ctx):
                  (sp.Ne(S.l, 0),))
 
 
-@R.claim("eq:DSM_SOL_transfer function", section="IV-B", where="eq. (18)",
-         label="eq:DSM_SOL_transfer function",
-         statement="G_D,sigma(s) = -K (g h - f l + l s) / (s (l tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l))",
-         expected=VERIFIED, reason="C_D (sI - A_D)^{-1} B_D with a_2, a_1 as printed",
-         depends_on=("eq:DSM_SOL_partially_closed_loop",))
-def _(ctx):
-    paper = _sub_coefficients(ctx, _rhs(ctx, "eq:DSM_SOL_transfer function"))
-    return equal(paper, ctx.G_D, (sp.Ne(S.l, 0),))
-
-
 def _cubic(ctx):
     """The cubic factor of the denominator of G_D,sigma (the denominator is s * cubic)."""
     return ctx.memo("cubic", lambda: _cubic_uncached(ctx))
@@ -695,15 +685,6 @@ def _(ctx):
         return Outcome(REFUTED, "exact", None, im_wp, why=f"Im G(i w_p) = {im_wp} != 0")
     u = cancel(_sigma_D_lim(ctx) / re_wp)  # |G| = |Re G| = Re G > 0 here
     return equal(_rhs(ctx, "eq:magnitude_uHB"), u, POS + FNEG)
-
-
-@R.claim("eq:DSM_SOL_transferfunction_x", section="IV-B", where="eq. (25)", label="eq:DSM_SOL_transferfunction_x",
-         statement="G_D,x(s) = K (f - s) / (s (l tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l))",
-         expected=VERIFIED, reason="C_x (sI - A_D)^{-1} B_D",
-         depends_on=("eq:DSM_SOL_partially_closed_loop",))
-def _(ctx):
-    paper = _sub_coefficients(ctx, _rhs(ctx, "eq:DSM_SOL_transferfunction_x"))
-    return equal(paper, ctx.G_Dx, (sp.Ne(S.l, 0),))
 
 
 @R.claim("eq:DSM_SOL_transfer_function_x", section="IV-B", where="eq. (26)", label="eq:DSM_SOL_transfer_function_x",

@@ -53,7 +53,9 @@ KINDS = {
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
 AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex"}
-ID_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.:\-+]{0,79}\Z")
+#: a claim id: a paper's \label may hold single spaces (``eq:transfer function``), so an id may too,
+#: between other characters
+ID_RE = re.compile(r"(?=.{1,80}\Z)[A-Za-z0-9](?: ?[A-Za-z0-9_.:\-+])*\Z")
 NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}\Z")
 
 
@@ -236,7 +238,7 @@ def validate_claim(c, k, spec, seen):
         fail(where, "missing key id")
     expect(cid, (str,), f"{where}.id")
     if not ID_RE.match(cid):
-        fail(f"{where}.id", f"{show(cid)} is not an id (letters, digits and _ . : - +, at most 80)")
+        fail(f"{where}.id", f"{show(cid)} is not an id (letters, digits and _ . : - +, single spaces inside, at most 80)")
     if cid in seen:
         fail(f"{where}.id", f"duplicate claim id {show(cid)}")
     seen.add(cid)
