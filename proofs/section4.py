@@ -721,20 +721,6 @@ def _(ctx):
     return out
 
 
-@R.claim("eqn:lars_inequality", section="IV-B", where="eq. (29)", label="eqn:lars_inequality",
-         kind="inequality", statement="2 f~^2 - 5 f~ + 2 > 2 (1 - f~) for f~ < 0",
-         expected=VERIFIED, reason="the difference is f~ (2 f~ - 3) > 0 for f~ < 0")
-def _(ctx):
-    return holds(_rhs_relation(ctx, "eqn:lars_inequality"), FNEG)
-
-
-@R.claim("thm2:sqrt-bound", section="IV-B", where="proof of Thm 2, before eq. (29)", label="thm2:sqrt-bound",
-         kind="inequality", statement="(1 - 2 f~)^{1/2} > 1 for f~ < 0",
-         expected=VERIFIED, reason="1 - 2 f~ > 1 for f~ < 0")
-def _(ctx):
-    return holds(_rhs_relation(ctx, "thm2:sqrt-bound"), FNEG)
-
-
 @R.claim("thm2:inequality", section="IV-B", where="proof of Thm 2, gather (28)", label="thm2:inequality",
          kind="inequality",
          statement="lim x_hat_D < x_hat_S <=> |2(f~ - 1)/((1 - 2f~)^{1/2}(2f~^2 - 5f~ + 2))| < 1, true for all f~ < 0",

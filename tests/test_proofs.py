@@ -1,4 +1,4 @@
-"""The paper's claims end to end: every id decided, mutated displays refuted, dsm check's errors."""
+"""The paper's claims end to end: every id decided, a mutated paper refuted, dsm check's errors."""
 
 import json
 import subprocess
@@ -10,7 +10,6 @@ import pytest
 from dsm_symbolic import claims as C
 from dsm_symbolic.claims import REFUTED, UNDECIDED, VERIFIED
 from proofs.context import PaperContext as Context
-from proofs.context import paper_source
 from proofs import load
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -55,26 +54,20 @@ def test_theorems_list_the_claims_they_rest_on(results):
         assert len(results[tid].claim.depends_on) >= 4
 
 
-def _mutated_context(tmp_path, old, new, name="section3.tex"):
-    text = (ROOT / "proofs" / "paper" / "displays" / name).read_text()
-    assert old in text, old
-    files = []
-    for f in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
-        t = f.read_text()
-        if f.name == name:
-            t = t.replace(old, new, 1)
-        (tmp_path / f.name).write_text(t)
-        files.append(tmp_path / f.name)
-    return Context(paper_source(files))
-
-
 @pytest.mark.parametrize("old,new", [
     (r"2 s \tau +1\right)}}", r"3 s \tau +1\right)}}"),          # a changed coefficient
     (r"G_{\mathrm{S}}(s) &= -\frac{K}", r"G_{\mathrm{S}}(s) &= \frac{K}"),  # a flipped sign
     (r"s^2 \tau^2 +2 s \tau", r"s^3 \tau^2 +2 s \tau"),          # a changed exponent
 ])
 def test_a_transfer_function_with_one_changed_coefficient_sign_or_exponent_is_refuted(tmp_path, old, new):
-    # the claim is in the claims file: it is compiled against a mutated copy of the full paper
+    (r,) = _run_mutated_claims_file(tmp_path, old, new, "eq:SMC_SOL_transfer_function")
+    assert r.verdict is REFUTED
+    assert r.outcome.counterexample and r.outcome.differing_term is not None
+
+
+def _run_mutated_claims_file(tmp_path, old, new, cid):
+    """A claim of the claims file, compiled against a copy of the full paper with ``old`` (its
+    first occurrence) replaced by ``new``."""
     from dsm_symbolic.claimsfile import compile_file
     from proofs import CLAIMS_TOML
 
@@ -83,14 +76,12 @@ def test_a_transfer_function_with_one_changed_coefficient_sign_or_exponent_is_re
     tex = tmp_path / "paper.tex"
     tex.write_text(text.replace(old, new, 1))
     reg, ctx = compile_file(tex, CLAIMS_TOML, external=[c.id for c in load()])
-    (r,) = C.run(reg, ctx, ids=["eq:SMC_SOL_transfer_function"])
-    assert r.verdict is REFUTED
-    assert r.outcome.counterexample and r.outcome.differing_term is not None
+    return C.run(reg, ctx, ids=[cid])
 
 
 def test_a_wrong_inequality_direction_is_refuted(tmp_path):
-    ctx = _mutated_context(tmp_path, r"> 2 (1-\tilde{f})", r"< 2 (1-\tilde{f})", "section4.tex")
-    (r,) = C.run(load(), ctx, ids=["eqn:lars_inequality"])
+    (r,) = _run_mutated_claims_file(tmp_path, r"&> 2 (1-\tilde{f})", r"&< 2 (1-\tilde{f})",
+                                    "eqn:lars_inequality")
     assert r.verdict is REFUTED and r.outcome.counterexample
 
 
