@@ -1,27 +1,18 @@
-"""Section V, the example: parameters, Table I, and the example's prose claims."""
+"""Section V, the example: parameters and the example's prose claims (Table I is in the claims file)."""
 
 import sympy as sp
 
 from dsm_symbolic import hb
 from . import symbols as S
-from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
-from dsm_symbolic.decide import equal, holds, rounds_to
-from dsm_symbolic.latex import read_rational
+from dsm_symbolic.claims import ERRATUM, REFUTED, VERIFIED, Outcome
+from dsm_symbolic.decide import equal, holds
 from dsm_symbolic.ratfunc import factor
 from dsm_symbolic.routh import is_hurwitz_exact
 
 from . import REGISTRY as R
-from .section4 import _cubic, _sigma_D_lim, _sigma_S, _x_D_lim
+from .section4 import _cubic, _sigma_D_lim, _sigma_S
 
 ft = S.ftilde
-TABLE = "tab:compare_magnitudes"
-SCENARIOS = {  # scenario id -> (manifold, index of tau in the printed set (ascending), row in Table I)
-    "ssm-0.01": ("static", 0, 0),
-    "ssm-0.1": ("static", 1, 1),
-    "dsm-0.01": ("dynamic", 0, 2),
-    "dsm-0.1": ("dynamic", 1, 3),
-}
-COLUMNS = {"sigma-hb": 1, "sigma-sim": 2, "x-hb": 3, "x-sim": 4}
 
 
 def example(ctx):
@@ -143,106 +134,8 @@ def _(ctx):
                    extra={"cases": rows})
 
 
-# ------------------------------------------------------------------ Table I, HB columns
-
-
-def _cell(ctx, scenario, column):
-    rows = ctx.paper.table(TABLE)
-    body = [r for r in rows if r and any(ch.isdigit() for ch in "".join(r[1:]))]
-    _, _, i = SCENARIOS[scenario]
-    return body[i][COLUMNS[column]].strip().strip("$").strip()
-
-
-def hb_value(ctx, scenario, column):
-    """The formula value behind an HB cell: eq. (12)/(23) for the SSM, the limits (22)/(27) for the DSM."""
-    manifold, k, _ = SCENARIOS[scenario]
-    ex = example(ctx)
-    tau0 = ex["taus"][k]
-    pt = {S.K: ex["K"], S.tau: tau0}
-    if manifold == "static":
-        return _sigma_S(ctx).subs(pt)
-    f0 = ctx.paper.chain("example:f").parts[-1]
-    expr = _sigma_D_lim(ctx) if column == "sigma-hb" else _x_D_lim(ctx)[0]
-    return expr.subs(pt).subs(ft, f0 * tau0)
-
-
-def _hb_cell_claim(scenario, column):
-    sym = "sigma_hat" if column.startswith("sigma") else "x_hat"
-
-    @R.claim(f"table1:{scenario}:{column}", section="V", where=f"Table I, {scenario}, {sym} HB",
-             kind="numeric", label=None,
-             statement=f"Table I prints {sym} HB for {scenario} correctly rounded from the HB formula",
-             expected=VERIFIED, reason="limit/SSM formula at the example's parameters, to the printed digits",
-             depends_on=("eq:SMC_Amp_sigma", "eq:SMC_magnitude_x") if scenario.startswith("ssm")
-             else ("eq:DSM_magnitude_sigma", "eq:DSM_magnitude_x"))
-    def _(ctx):
-        printed = _cell(ctx, scenario, column)
-        value = hb_value(ctx, scenario, column)
-        verdict, cert = rounds_to(value, printed)
-        return Outcome(verdict, "arb enclosure vs printed digits", read_rational(printed), value,
-                       why=f"printed {printed}, formula {sp.N(value, 8)}", certificate=cert)
-
-
-for _sc in SCENARIOS:
-    for _col in ("sigma-hb", "x-hb"):
-        _hb_cell_claim(_sc, _col)
-
-
-# ------------------------------------------------------------------ Table I, Sim columns
-
-
-def _sim_cell_claim(scenario, column):
-    sym = "sigma_hat" if column.startswith("sigma") else "x_hat"
-
-    @R.claim(f"table1:{scenario}:{column}", section="V", where=f"Table I, {scenario}, {sym} Sim.",
-             kind="numeric",
-             statement=f"Table I's simulated {sym} for {scenario} agrees with the exact relay orbit",
-             expected=EXPECTED_SIM[(scenario, column)][0], reason=EXPECTED_SIM[(scenario, column)][1])
-    def _(ctx):
-        cells = _sim_cells(ctx)
-        c = cells[f"table1:{scenario}:{column}"]
-        return Outcome(c["verdict"], c.get("method", "exact relay orbit (matrix exponentials)"),
-                       c.get("paper"), c.get("exact"), why=c.get("why", ""),
-                       certificate={k: v for k, v in c.items() if k not in ("verdict",)})
-
-
-def _sim_cells(ctx):
-    """Exact orbits of every scenario and reading of g (orbit-only: no simulation here)."""
-    if not hasattr(ctx, "_sim_cells"):
-        from .table import compute_table, table_sim_claims
-
-        ctx.share_loops_with_numeric()
-        table = compute_table(search=False, simulate=False)
-        ctx._sim_cells = {c["id"]: _jsonable(c) for c in table_sim_claims(table)}
-    return ctx._sim_cells
-
-
-def _jsonable(c):
-    return {k: (float(v) if hasattr(v, "dtype") else v) for k, v in c.items()}
-
-
-#: (expected verdict, one-line reason) of each Sim cell.  The decision: the printed value must
-#: be the exact symmetric relay orbit's peak amplitude (dsm_symbolic.numeric.limit_cycle, the
-#: loop from the symbolic (A, B, C), g = 39.6: the reading the printed DSM cells support best)
-#: rounded to the printed digits, |printed - exact| <= 5 * 10^-(d+1).  Exact-orbit peaks
-#: (rad/s in brackets): SSM 0.01: 0.006583 (97.80); SSM 0.1: 0.065831 (9.780);
-#: DSM 0.01: sigma 0.003052, x 0.003165 (131.28); DSM 0.1: sigma 0.002508, x 0.004310 (28.93).
-#: Euler with the relay held over dt = 1e-4 from the paper's initial state gives the SSM
-#: cells (0.006815, 0.06602); nothing here reproduces DSM 0.1 x = 0.0035.
-EXPECTED_SIM = {
-    ("ssm-0.01", "sigma-sim"): (REFUTED, "exact orbit 0.006583 rounds to 0.0066, not 0.0068 (Euler dt=1e-4 gives 0.0068)"),
-    ("ssm-0.01", "x-sim"): (REFUTED, "x = sigma for the SSM: 0.006583, not 0.0068 (Euler dt=1e-4 gives 0.0068)"),
-    ("ssm-0.1", "sigma-sim"): (REFUTED, "exact orbit 0.065831 rounds to 0.0658, not 0.0660 (Euler dt=1e-4 gives 0.0660)"),
-    ("ssm-0.1", "x-sim"): (REFUTED, "x = sigma for the SSM: 0.065831, not 0.0660 (Euler dt=1e-4 gives 0.0660)"),
-    ("dsm-0.01", "sigma-sim"): (REFUTED, "exact orbit 0.003052 rounds to 0.0031, not 0.0029 (0.0029 is the HB limit value)"),
-    ("dsm-0.01", "x-sim"): (VERIFIED, "exact orbit 0.003165 rounds to the printed 0.0032"),
-    ("dsm-0.1", "sigma-sim"): (VERIFIED, "exact orbit 0.002508 rounds to the printed 0.0025"),
-    ("dsm-0.1", "x-sim"): (REFUTED, "exact orbit 0.004310 is 23 % above the printed 0.0035; no simulation here gives it"),
-}
-
-for _sc in SCENARIOS:
-    for _col in ("sigma-sim", "x-sim"):
-        _sim_cell_claim(_sc, _col)
+# Table I (tab:compare_magnitudes): its 16 cells are claims of the claims file
+# (proofs/paper/claims.toml, ids table1:<scenario>:<column>).
 
 
 # ------------------------------------------------------------------ prose claims of the example

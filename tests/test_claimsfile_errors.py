@@ -49,6 +49,13 @@ BAD = {
     "nonpositive example": ('[symbols.z]\nassume = "positive"\nexample = "-1"\n[[claims]]\nid = "x"\nkind = "table"\n'
                             'table = "tab:values"\nrows = [{row = 2, values = {z = "-1"}}]\ncolumns = []\nmodel = "smc"\n',
                             "z=-1 must be positive"),
+    "two table claims with the same cell ids": (
+        ''.join(f'[[claims]]\nid = "t{k}"\nprefix = "t"\nkind = "table"\ntable = "tab:values"\nmodel = "smc"\n'
+                'rows = [{ row = 2, name = "r", values = { tau = "1/100" } }]\n'
+                'columns = [{ column = 3, name = "a", quantity = "hb_amplitude" }]\n' for k in (1, 2)),
+        "claim t2: claim id t:r:a is given twice"),
+    "a table prefix that is not an id": ('[[claims]]\nid = "t"\nprefix = "t t  t"\nkind = "table"\ntable = "tab:values"\n'
+                                         'model = "smc"\nrows = []\ncolumns = []\n', "prefix: 't t  t' is not an id"),
 }
 
 

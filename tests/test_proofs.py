@@ -149,6 +149,10 @@ def test_the_papers_registry_holds_its_claims_file_and_its_python_claims_once_in
     reg = load()
     from_file = {c.id for c in claims_file()[0]}
     assert [c.id for c in reg] == list(ORDER) and len(reg) == 75
-    assert {"eq:SMC_SOL_transfer_function", "eq:DF_sign"} <= from_file
+    assert {"eq:SMC_SOL_transfer_function", "eq:DF_sign", "table1:ssm-0.01:sigma-hb", "table1:dsm-0.1:x-sim"} <= from_file
+    # three table claims share the prefix table1, each cell with its own dependencies and reason
+    assert reg["table1:dsm-0.1:x-hb"].depends_on == ("eq:DSM_magnitude_sigma", "eq:DSM_magnitude_x")
+    assert reg["table1:ssm-0.1:x-sim"].depends_on == ()
+    assert reg["table1:ssm-0.1:sigma-hb"].reason.startswith("limit/SSM formula")
     python = {c.id for c in __import__("proofs").REGISTRY}
     assert python.isdisjoint(from_file) and python | from_file == set(ORDER)

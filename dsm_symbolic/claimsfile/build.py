@@ -216,6 +216,8 @@ def _compile_claim(c, ctx, reg):
     assume = _assumptions(c, ctx, where)
 
     def add(id_, decide, statement, place, expected, reason, label=None):
+        if id_ in reg:
+            raise ClaimsFileError(f"{where}: claim id {show(id_)} is given twice")
         reg.add(Claim(id_, c.get("section", ""), place, c.get("statement", statement), Verdict(expected),
                       reason or "as printed", decide, label, tuple(c["depends_on"]), kind))
 

@@ -48,7 +48,7 @@ KINDS = {
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at", "exact"}, {"side", "values"}),
-    "table": ({"table", "rows", "columns"}, {"model", "cells"}),
+    "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
 }
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
@@ -258,9 +258,11 @@ def validate_claim(c, k, spec, seen):
         c = dict(c, at=check_location(c["at"], f"{where}.at"))
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
-                "of", "over", "find", "var", "to", "exact", "table"):
+                "of", "over", "find", "var", "to", "exact", "table", "prefix"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
+    if "prefix" in c and not ID_RE.match(c["prefix"]):
+        fail(f"{where}.prefix", f"{show(c['prefix'])} is not an id")
     if "only" in c:
         expect(c["only"], (bool,), f"{where}.only")
     exp = c.get("expected", "VERIFIED")

@@ -4,8 +4,10 @@ a model at the row's parameter values.
 ``rows = [{row = 1, name = "tau=0.01", values = {tau = "0.01"}, model = "m"}]`` and
 ``columns = [{column = 2, name = "sigma-hb", quantity = "hb_amplitude", output = "sigma"}]``
 (rows and columns 1-based, the header row included); each cell is its own claim
-``<id>:<row name>:<column name>``; ``cells = {"<row name>:<column name>" = {expected, reason}}``
-states the cells expected to be wrong.  Quantities:
+``<id>:<row name>:<column name>`` (``<prefix>:...`` with ``prefix = "..."``: several table claims,
+each with its own ``depends_on``, may then share the cells' ids of one table);
+``cells = {"<row name>:<column name>" = {expected, reason}}`` states the cells expected to be
+wrong (the claim's ``reason``, if any, is every other cell's).  Quantities:
 
 * ``hb_frequency``, ``hb_amplitude``: exact closed form at the values (:mod:`.loops`), enclosed
   by arb; without a closed form, :func:`dsm_symbolic.modelfile.hb_solutions` (30-digit mpmath,
@@ -115,9 +117,9 @@ def compile_table(c, ctx, where, add):
                 raise ClaimsFileError(f"{where}.cells.{key}.expected: unknown verdict {show(exp)}")
             if exp != "VERIFIED" and not ov.get("reason"):
                 raise ClaimsFileError(f"{where}.cells.{key}: expected = {exp} needs a reason")
-            add(f"{c['id']}:{key}", _cell_decision(pm, q, output, digits, formula, ctx.notation),
+            add(f"{c.get('prefix', c['id'])}:{key}", _cell_decision(pm, q, output, digits, formula, ctx.notation),
                 f"table {label}, row {rname}, {cname}: printed {digits} is the {q.replace('_', ' ')} of "
-                f"{output}", f"table {label}, {rname}, {cname}", exp, ov.get("reason", ""))
+                f"{output}", f"table {label}, {rname}, {cname}", exp, ov.get("reason") or c.get("reason", ""))
     extra = sorted(set(overrides) - used)
     if extra:
         raise ClaimsFileError(f"{where}.cells: {show(extra[0])} is not a cell of the table claim")
