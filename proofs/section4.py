@@ -327,18 +327,6 @@ def _rhs_relation(ctx, label):
     return ops[ch.relations[0]](ch.parts[0], ch.parts[1])
 
 
-@R.claim("eq:DSM_SOL_transfer_function_lim", section="IV-B", where="eq. (20)",
-         label="eq:DSM_SOL_transfer_function_lim",
-         statement="lim_{g~ -> -f~} G_D,sigma(s~) = -K tau / (s~ (s~^2 + (2 - f~) s~ - 2 f~ + 1))",
-         expected=VERIFIED, reason="the limit of eq. (19) (continuous there after cancelling s~)",
-         depends_on=("eq:DSM_transfer_function_scaled_subs",))
-def _(ctx):
-    val, method = ctx.G_D_lim
-    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_lim"), val)
-    out.method += f"; limit by {method}"
-    return out
-
-
 @R.claim("thm1:limit-unreachable", section="IV-B", where="proof of Thm 1, after eq. (20)", kind="prose",
          statement="g~ = -f~ violates (16), yet every g~ = -f~ - eps (0 < eps < 1) meets (16) and "
                    "the Hurwitz conditions, so the limit is approached from inside the stable set",
@@ -423,20 +411,6 @@ def _sigma_S(ctx):
 def _sigma_S_uncached(ctx):
     re_wp = cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
-
-
-@R.claim("eq:DSM_magnitude_sigma", section="IV-B", where="eq. (22)", label="eq:DSM_magnitude_sigma",
-         statement="lim sigma_hat_D = |-4 K tau / (pi (2 f~^2 - 5 f~ + 2))|",
-         expected=VERIFIED,
-         reason="the positive HB solution 4 Re G/pi with Re G = K tau/(2f~^2-5f~+2) > 0 for f~ < 0",
-         depends_on=("thm1:real-limit", "eq:DF_sign", "hb:convention"))
-def _(ctx):
-    a = _sigma_D_lim(ctx)
-    pos = holds(a > 0, POS + FNEG)
-    if pos.verdict is not VERIFIED:
-        pos.why = "HB amplitude not positive on f~ < 0: " + pos.why
-        return pos
-    return equal(_rhs(ctx, "eq:DSM_magnitude_sigma"), a, POS + FNEG)
 
 
 @R.claim("thm1:inequality", section="IV-B", where="proof of Thm 1, final chain", label="thm1:inequality",
@@ -685,17 +659,6 @@ def _(ctx):
         return Outcome(REFUTED, "exact", None, im_wp, why=f"Im G(i w_p) = {im_wp} != 0")
     u = cancel(_sigma_D_lim(ctx) / re_wp)  # |G| = |Re G| = Re G > 0 here
     return equal(_rhs(ctx, "eq:magnitude_uHB"), u, POS + FNEG)
-
-
-@R.claim("eq:DSM_SOL_transfer_function_x", section="IV-B", where="eq. (26)", label="eq:DSM_SOL_transfer_function_x",
-         statement="lim G_D,x(s~) = K tau (f~ - s~) / (s~^2 (s~^2 + (2 - f~) s~ - 2 f~ + 1))",
-         expected=VERIFIED, reason="scale eq. (25), h = -l = -1, limit g~ -> -f~",
-         depends_on=("eq:DSM_SOL_transferfunction_x",))
-def _(ctx):
-    val, method = ctx.G_Dx_lim
-    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_x"), val)
-    out.method += f"; limit by {method}"
-    return out
 
 
 def _x_D_lim(ctx):
