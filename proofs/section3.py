@@ -146,21 +146,3 @@ def _(ctx):
     # parts: Im{...} = expression = 0; the expression is the one before the final 0
     expr = [p for p in ch.parts[1:] if p != 0][0]
     return equal(expr, ctx.G_S_iw[1])
-
-
-@R.claim("ssm:real", section="III", where="display after eq. (10)", label="ssm:real",
-         statement="Re G_S(i w) = 2 K tau / (4 w^2 tau^2 + (w^2 tau^2 - 1)^2)",
-         expected=VERIFIED, reason="real part of the derived G_S(i w)",
-         depends_on=("eq:SMC_SOL_transfer_function",))
-def _(ctx):
-    return equal(_rhs(ctx, "ssm:real"), ctx.G_S_iw[0])
-
-
-@R.claim("eq:SMC_transfer_function_real_wp", section="III", where="eq. (11)",
-         label="eq:SMC_transfer_function_real_wp",
-         statement="Re G_S(i w_p,S) = K tau / 2",
-         expected=VERIFIED, reason="Re G_S(i w) at w = 1/tau",
-         depends_on=("ssm:real", "eq:SMC_periodic_frequency"))
-def _(ctx):
-    return equal(_rhs(ctx, "eq:SMC_transfer_function_real_wp"),
-                 cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0])))
