@@ -684,6 +684,16 @@ def _(ctx):
     return out
 
 
+# (1 - 2 f~)^{1/2} > 1 stays here: in the claims file the paper's definition f~ := f tau is in
+# force, and the prover's interval method exhausts its budget on it in (f, tau) before the
+# chain's scaled fallback decides it (about 10 s instead of milliseconds here, in f~ alone).
+@R.claim("thm2:sqrt-bound", section="IV-B", where="proof of Thm 2, before eq. (29)", label="thm2:sqrt-bound",
+         kind="inequality", statement="(1 - 2 f~)^{1/2} > 1 for f~ < 0",
+         expected=VERIFIED, reason="1 - 2 f~ > 1 for f~ < 0")
+def _(ctx):
+    return holds(_rhs_relation(ctx, "thm2:sqrt-bound"), FNEG)
+
+
 @R.claim("thm2:inequality", section="IV-B", where="proof of Thm 2, gather (28)", label="thm2:inequality",
          kind="inequality",
          statement="lim x_hat_D < x_hat_S <=> |2(f~ - 1)/((1 - 2f~)^{1/2}(2f~^2 - 5f~ + 2))| < 1, true for all f~ < 0",
