@@ -151,16 +151,6 @@ def _(ctx):
                  (sp.Ne(S.l, 0),))
 
 
-@R.claim("eq:DSM_SOL_transfer function", section="IV-B", where="eq. (18)",
-         label="eq:DSM_SOL_transfer function",
-         statement="G_D,sigma(s) = -K (g h - f l + l s) / (s (l tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l))",
-         expected=VERIFIED, reason="C_D (sI - A_D)^{-1} B_D with a_2, a_1 as printed",
-         depends_on=("eq:DSM_SOL_partially_closed_loop",))
-def _(ctx):
-    paper = _sub_coefficients(ctx, _rhs(ctx, "eq:DSM_SOL_transfer function"))
-    return equal(paper, ctx.G_D, (sp.Ne(S.l, 0),))
-
-
 def _cubic(ctx):
     """The cubic factor of the denominator of G_D,sigma (the denominator is s * cubic)."""
     return ctx.memo("cubic", lambda: _cubic_uncached(ctx))
@@ -337,18 +327,6 @@ def _rhs_relation(ctx, label):
     return ops[ch.relations[0]](ch.parts[0], ch.parts[1])
 
 
-@R.claim("eq:DSM_SOL_transfer_function_lim", section="IV-B", where="eq. (20)",
-         label="eq:DSM_SOL_transfer_function_lim",
-         statement="lim_{g~ -> -f~} G_D,sigma(s~) = -K tau / (s~ (s~^2 + (2 - f~) s~ - 2 f~ + 1))",
-         expected=VERIFIED, reason="the limit of eq. (19) (continuous there after cancelling s~)",
-         depends_on=("eq:DSM_transfer_function_scaled_subs",))
-def _(ctx):
-    val, method = ctx.G_D_lim
-    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_lim"), val)
-    out.method += f"; limit by {method}"
-    return out
-
-
 @R.claim("thm1:limit-unreachable", section="IV-B", where="proof of Thm 1, after eq. (20)", kind="prose",
          statement="g~ = -f~ violates (16), yet every g~ = -f~ - eps (0 < eps < 1) meets (16) and "
                    "the Hurwitz conditions, so the limit is approached from inside the stable set",
@@ -433,20 +411,6 @@ def _sigma_S(ctx):
 def _sigma_S_uncached(ctx):
     re_wp = cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
-
-
-@R.claim("eq:DSM_magnitude_sigma", section="IV-B", where="eq. (22)", label="eq:DSM_magnitude_sigma",
-         statement="lim sigma_hat_D = |-4 K tau / (pi (2 f~^2 - 5 f~ + 2))|",
-         expected=VERIFIED,
-         reason="the positive HB solution 4 Re G/pi with Re G = K tau/(2f~^2-5f~+2) > 0 for f~ < 0",
-         depends_on=("thm1:real-limit", "eq:DF_sign", "hb:convention"))
-def _(ctx):
-    a = _sigma_D_lim(ctx)
-    pos = holds(a > 0, POS + FNEG)
-    if pos.verdict is not VERIFIED:
-        pos.why = "HB amplitude not positive on f~ < 0: " + pos.why
-        return pos
-    return equal(_rhs(ctx, "eq:DSM_magnitude_sigma"), a, POS + FNEG)
 
 
 @R.claim("thm1:inequality", section="IV-B", where="proof of Thm 1, final chain", label="thm1:inequality",
@@ -697,26 +661,6 @@ def _(ctx):
     return equal(_rhs(ctx, "eq:magnitude_uHB"), u, POS + FNEG)
 
 
-@R.claim("eq:DSM_SOL_transferfunction_x", section="IV-B", where="eq. (25)", label="eq:DSM_SOL_transferfunction_x",
-         statement="G_D,x(s) = K (f - s) / (s (l tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l))",
-         expected=VERIFIED, reason="C_x (sI - A_D)^{-1} B_D",
-         depends_on=("eq:DSM_SOL_partially_closed_loop",))
-def _(ctx):
-    paper = _sub_coefficients(ctx, _rhs(ctx, "eq:DSM_SOL_transferfunction_x"))
-    return equal(paper, ctx.G_Dx, (sp.Ne(S.l, 0),))
-
-
-@R.claim("eq:DSM_SOL_transfer_function_x", section="IV-B", where="eq. (26)", label="eq:DSM_SOL_transfer_function_x",
-         statement="lim G_D,x(s~) = K tau (f~ - s~) / (s~^2 (s~^2 + (2 - f~) s~ - 2 f~ + 1))",
-         expected=VERIFIED, reason="scale eq. (25), h = -l = -1, limit g~ -> -f~",
-         depends_on=("eq:DSM_SOL_transferfunction_x",))
-def _(ctx):
-    val, method = ctx.G_Dx_lim
-    out = equal(_rhs(ctx, "eq:DSM_SOL_transfer_function_x"), val)
-    out.method += f"; limit by {method}"
-    return out
-
-
 def _x_D_lim(ctx):
     return ctx.memo('_x_D_lim', lambda: _x_D_lim_uncached(ctx))
 
@@ -740,13 +684,9 @@ def _(ctx):
     return out
 
 
-@R.claim("eqn:lars_inequality", section="IV-B", where="eq. (29)", label="eqn:lars_inequality",
-         kind="inequality", statement="2 f~^2 - 5 f~ + 2 > 2 (1 - f~) for f~ < 0",
-         expected=VERIFIED, reason="the difference is f~ (2 f~ - 3) > 0 for f~ < 0")
-def _(ctx):
-    return holds(_rhs_relation(ctx, "eqn:lars_inequality"), FNEG)
-
-
+# (1 - 2 f~)^{1/2} > 1 stays here: in the claims file the paper's definition f~ := f tau is in
+# force, and the prover's interval method exhausts its budget on it in (f, tau) before the
+# chain's scaled fallback decides it (about 10 s instead of milliseconds here, in f~ alone).
 @R.claim("thm2:sqrt-bound", section="IV-B", where="proof of Thm 2, before eq. (29)", label="thm2:sqrt-bound",
          kind="inequality", statement="(1 - 2 f~)^{1/2} > 1 for f~ < 0",
          expected=VERIFIED, reason="1 - 2 f~ > 1 for f~ < 0")

@@ -1,4 +1,4 @@
-"""The paper's claims end to end: every id decided, mutated displays refuted, dsm check's errors."""
+"""The paper's claims end to end: every id decided, a mutated paper refuted, dsm check's errors."""
 
 import json
 import subprocess
@@ -10,7 +10,6 @@ import pytest
 from dsm_symbolic import claims as C
 from dsm_symbolic.claims import REFUTED, UNDECIDED, VERIFIED
 from proofs.context import PaperContext as Context
-from proofs.context import paper_source
 from proofs import load
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -55,34 +54,34 @@ def test_theorems_list_the_claims_they_rest_on(results):
         assert len(results[tid].claim.depends_on) >= 4
 
 
-def _mutated_context(tmp_path, old, new, name="section3.tex"):
-    text = (ROOT / "proofs" / "paper" / "displays" / name).read_text()
-    assert old in text, old
-    files = []
-    for f in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
-        t = f.read_text()
-        if f.name == name:
-            t = t.replace(old, new, 1)
-        (tmp_path / f.name).write_text(t)
-        files.append(tmp_path / f.name)
-    return Context(paper_source(files))
-
-
 @pytest.mark.parametrize("old,new", [
     (r"2 s \tau +1\right)}}", r"3 s \tau +1\right)}}"),          # a changed coefficient
     (r"G_{\mathrm{S}}(s) &= -\frac{K}", r"G_{\mathrm{S}}(s) &= \frac{K}"),  # a flipped sign
     (r"s^2 \tau^2 +2 s \tau", r"s^3 \tau^2 +2 s \tau"),          # a changed exponent
 ])
 def test_a_transfer_function_with_one_changed_coefficient_sign_or_exponent_is_refuted(tmp_path, old, new):
-    ctx = _mutated_context(tmp_path, old, new)
-    (r,) = C.run(load(), ctx, ids=["eq:SMC_SOL_transfer_function"])
+    (r,) = _run_mutated_claims_file(tmp_path, old, new, "eq:SMC_SOL_transfer_function")
     assert r.verdict is REFUTED
     assert r.outcome.counterexample and r.outcome.differing_term is not None
 
 
+def _run_mutated_claims_file(tmp_path, old, new, cid):
+    """A claim of the claims file, compiled against a copy of the full paper with ``old`` (its
+    first occurrence) replaced by ``new``."""
+    from dsm_symbolic.claimsfile import compile_file
+    from proofs import CLAIMS_TOML
+
+    text = SHARED_PAPER.read_text()
+    assert old in text, old
+    tex = tmp_path / "paper.tex"
+    tex.write_text(text.replace(old, new, 1))
+    reg, ctx = compile_file(tex, CLAIMS_TOML, external=[c.id for c in load()])
+    return C.run(reg, ctx, ids=[cid])
+
+
 def test_a_wrong_inequality_direction_is_refuted(tmp_path):
-    ctx = _mutated_context(tmp_path, r"> 2 (1-\tilde{f})", r"< 2 (1-\tilde{f})", "section4.tex")
-    (r,) = C.run(load(), ctx, ids=["eqn:lars_inequality"])
+    (r,) = _run_mutated_claims_file(tmp_path, r"&> 2 (1-\tilde{f})", r"&< 2 (1-\tilde{f})",
+                                    "eqn:lars_inequality")
     assert r.verdict is REFUTED and r.outcome.counterexample
 
 
@@ -125,3 +124,35 @@ def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path):
 def test_two_processes_give_the_same_verdicts_as_one(results):
     par = {r.claim.id: r for r in C.run_parallel(load(), Context, workers=2)}
     assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in results.items()}
+
+
+def test_merging_registries_keeps_the_given_order_and_refuses_duplicate_or_lost_ids():
+    def claim(i):
+        return C.Claim(i, "I", "", "", VERIFIED, "", lambda ctx: None)
+
+    a, b = C.Registry(), C.Registry()
+    a.add(claim("x"))
+    a.add(claim("z"))
+    b.add(claim("y"))
+    assert [c.id for c in a.merged(b, order=["y", "x"])] == ["y", "x", "z"]
+    assert [c.id for c in a.merged(b)] == ["x", "z", "y"]
+    with pytest.raises(ValueError, match="'w'"):
+        a.merged(b, order=["w"])
+    with pytest.raises(ValueError, match="duplicate claim id 'x'"):
+        a.merged(a)
+
+
+def test_the_papers_registry_holds_its_claims_file_and_its_python_claims_once_in_paper_order():
+    from proofs import claims_file
+    from proofs.order import ORDER
+
+    reg = load()
+    from_file = {c.id for c in claims_file()[0]}
+    assert [c.id for c in reg] == list(ORDER) and len(reg) == 75
+    assert {"eq:SMC_SOL_transfer_function", "eq:DF_sign", "table1:ssm-0.01:sigma-hb", "table1:dsm-0.1:x-sim"} <= from_file
+    # three table claims share the prefix table1, each cell with its own dependencies and reason
+    assert reg["table1:dsm-0.1:x-hb"].depends_on == ("eq:DSM_magnitude_sigma", "eq:DSM_magnitude_x")
+    assert reg["table1:ssm-0.1:x-sim"].depends_on == ()
+    assert reg["table1:ssm-0.1:sigma-hb"].reason.startswith("limit/SSM formula")
+    python = {c.id for c in __import__("proofs").REGISTRY}
+    assert python.isdisjoint(from_file) and python | from_file == set(ORDER)

@@ -42,18 +42,20 @@ KINDS = {
     "transfer_function": ({"at", "model"}, {"input", "output", "side", "define"}),
     "describing_function": ({"at", "model"}, {"amplitude", "side", "define"}),
     "hb_equation": ({"at", "model"}, {"transfer"}),
-    "hb_frequency": ({"at", "model"}, {"side", "define", "variable"}),
+    "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only"}),
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
     "statement": ({"at"}, {"quantifier", "witness"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at", "exact"}, {"side", "values"}),
-    "table": ({"table", "rows", "columns"}, {"model", "cells"}),
+    "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
 }
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
 AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex"}
-ID_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.:\-+]{0,79}\Z")
+#: a claim id: a paper's \label may hold single spaces (``eq:transfer function``), so an id may too,
+#: between other characters
+ID_RE = re.compile(r"(?=.{1,80}\Z)[A-Za-z0-9](?: ?[A-Za-z0-9_.:\-+])*\Z")
 NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}\Z")
 
 
@@ -236,7 +238,7 @@ def validate_claim(c, k, spec, seen):
         fail(where, "missing key id")
     expect(cid, (str,), f"{where}.id")
     if not ID_RE.match(cid):
-        fail(f"{where}.id", f"{show(cid)} is not an id (letters, digits and _ . : - +, at most 80)")
+        fail(f"{where}.id", f"{show(cid)} is not an id (letters, digits and _ . : - +, single spaces inside, at most 80)")
     if cid in seen:
         fail(f"{where}.id", f"duplicate claim id {show(cid)}")
     seen.add(cid)
@@ -256,9 +258,13 @@ def validate_claim(c, k, spec, seen):
         c = dict(c, at=check_location(c["at"], f"{where}.at"))
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
-                "of", "over", "find", "var", "to", "exact", "table"):
+                "of", "over", "find", "var", "to", "exact", "table", "prefix"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
+    if "prefix" in c and not ID_RE.match(c["prefix"]):
+        fail(f"{where}.prefix", f"{show(c['prefix'])} is not an id")
+    if "only" in c:
+        expect(c["only"], (bool,), f"{where}.only")
     exp = c.get("expected", "VERIFIED")
     expect(exp, (str,), f"{where}.expected")
     if exp not in VERDICTS:
