@@ -217,6 +217,9 @@ def coq_items(ids=None):
             if special is not None:
                 out.extend(special)
                 continue
+            if _numeric_orbit(o):
+                out.append(NoLemma(cid, _reason(o, "")))
+                continue
             out.append(item_from_outcome(cid, o))
         except NotExportable as exc:
             out.append(NoLemma(cid, _reason(o, str(exc))))
@@ -247,9 +250,15 @@ def coverage(results):
     return rows
 
 
-def _reason(outcome, why):
+def _numeric_orbit(outcome):
+    """Decided by a periodic orbit of the numeric layer (a floating-point value, whether from
+    the Python claims or the claims file): such a value has no algebraic statement."""
     meth = outcome.method or ""
-    if meth.startswith("exact symmetric orbit"):
+    return meth.startswith("exact symmetric orbit") or meth.startswith("shooting orbit")
+
+
+def _reason(outcome, why):
+    if _numeric_orbit(outcome):
         return ("decided by the exact relay orbit and the simulation (floating-point numeric layer), "
                 "not by an algebraic statement")
     return why
