@@ -1,0 +1,372 @@
+"""The constructs of the paper's notation, each converted on its own to a SymPy object.
+
+Atoms and subscripts, function applications, groups and delimiters, ``|..|``, set literals,
+matrices and ``\\SI``: :class:`_Constructs` holds these converter steps;
+:class:`~.convert._Conv` inherits them.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from . import names as N
+from .tables import _CALL_FUNCS, _DELIMS, _FUNCS, _MATRIX_ENVS, _NOISE, _TOP
+from .tokens import MAX_EXPONENT_DIGITS
+
+
+class _Constructs:
+    """Converter steps for single constructs (mixed into :class:`~.convert._Conv`)."""
+
+    # ---------------------------------------------------------------- constructs
+    def postfix(self, i, j, out):
+        t = self.t
+        if i < j and t[i].text == "^":
+            if i + 1 < j and t[i + 1].text == "\\top":
+                out.append(("^{" + self.placeholder(_TOP) + "}", i))
+                i += 2
+            elif i + 2 < j and t[i + 1].text == "{" and t[i + 2].text == "\\top" \
+                    and self.close_of(i + 1) == i + 3:
+                out.append(("^{" + self.placeholder(_TOP) + "}", i))
+                i += 4
+            else:
+                self.sup += 1
+                try:
+                    ex, i = self.arg(i + 1, j, "^")
+                finally:
+                    self.sup -= 1
+                out.append(("^{" + self.placeholder(ex) + "}", i))
+            if i < j and t[i].text == "^":
+                raise self.err("double superscript", i)
+        if i < j and t[i].text == "_":
+            raise self.err("subscript on something that is not a symbol", i)
+        return i
+
+    def arg(self, i, j, what):
+        """A macro argument: a braced group or a single token (TeX rules)."""
+        t = self.t
+        while i < j and t[i].text in _NOISE:
+            i += 1
+        if i >= j:
+            raise self.err(f"{what} is missing an argument", i - 1 if i else 0)
+        tk = t[i]
+        if tk.text == "{":
+            k = self.close_of(i)
+            return self.sub(i + 1, k, f"argument of {what}"), k + 1
+        if tk.kind == "num":
+            if len(tk.text) > 1:
+                raise self.err(f"ambiguous argument {tk.text!r} of {what}: TeX takes one digit; "
+                               "use braces", i)
+            return self.number(i), i + 1
+        if tk.kind == "letter" or tk.text[1:] in N.GREEK:
+            return self.name_symbol(self.base_name(i)), i + 1
+        if tk.text == "\\pi":
+            return sp.pi, i + 1
+        raise self.err(f"{what} is missing an argument", i)
+
+    def number(self, i):
+        tx = self.t[i].text
+        if self.sup and len(tx.replace(".", "")) > MAX_EXPONENT_DIGITS:
+            raise self.err(f"exponent {tx} has more than {MAX_EXPONENT_DIGITS} digits", i)
+        if "." in tx:
+            a, b = tx.split(".")
+            return sp.Rational(int(a + b), 10 ** len(b))
+        return sp.Integer(int(tx))
+
+    def base_name(self, i):
+        tk = self.t[i]
+        return tk.text if tk.kind == "letter" else tk.text[1:]
+
+    def name_symbol(self, name):
+        return self.notation.symbol_for(name, self.table)
+
+    def atom(self, i, j):
+        """Read one atom of notation; returns ([base, num, accents, text], next index)."""
+        t = self.t
+        tk = t[i]
+        tx = tk.text
+        if tk.kind == "letter" or tx[1:] in N.GREEK:
+            parts = [self.base_name(i), "", "", ""]
+            i += 1
+        elif tx in ("\\mathrm", "\\mathit", "\\rm"):
+            if i + 1 >= j or t[i + 1].text != "{":
+                raise self.err(f"{tx} needs a braced argument", i)
+            k = self.close_of(i + 1)
+            letters = [x.text for x in t[i + 2:k]]
+            if not letters or not all(x.kind in ("letter", "num") for x in t[i + 2:k]) \
+                    or t[i + 2].kind != "letter":
+                raise self.err(f"{tx}{{...}} must contain a name", i)
+            parts = ["".join(letters), "", "", ""]
+            i = k + 1
+        elif tx[1:] in N.ACCENTS:
+            acc = N.ACCENTS[tx[1:]]
+            i += 1
+            while i < j and t[i].text in _NOISE:
+                i += 1
+            if i >= j:
+                raise self.err(f"{tx} is missing an argument", i - 1)
+            if t[i].text == "{":
+                k = self.close_of(i)
+                if k == i + 1:
+                    raise self.err(f"{tx} of an empty group", i)
+                parts, end = self.atom(i + 1, k)
+                if end != k:
+                    raise self.err(f"{tx}{{...}} must contain a single symbol", end)
+                i = k + 1
+            elif t[i].kind == "letter" or t[i].text[1:] in N.GREEK or t[i].text[1:] in N.ACCENTS:
+                parts, i = self.atom(i, j) if t[i].text[1:] in N.ACCENTS else \
+                    ([self.base_name(i), "", "", ""], i + 1)
+            else:
+                raise self.err(f"{tx} must be applied to a symbol", i)
+            parts = list(parts)
+            parts[2] += acc
+        else:  # e.g. \hat{1}
+            raise self.err(f"not a symbol: {tx!r}", i)
+        if i < j and t[i].text == "_":
+            if parts[1] or parts[3]:
+                raise self.err("double subscript", i)
+            sub, i = self.subscript(i + 1, j)
+            if sub.isdigit():
+                parts[1] = sub
+            else:
+                parts[3] = sub
+            if i < j and t[i].text == "_":
+                raise self.err("double subscript", i)
+        return parts, i
+
+    def subscript(self, i, j):
+        """Text of a subscript: letters, digits and Greek names, ``\\mathrm`` and commas dropped."""
+        t = self.t
+        if i >= j:
+            raise self.err("subscript is missing", i - 1)
+        tk = t[i]
+        if tk.text == "{":
+            k = self.close_of(i)
+            text = self._subscript_text(i + 1, k)
+            return text, k + 1
+        if tk.text in ("\\mathrm", "\\mathit", "\\rm", "\\text"):
+            if i + 1 >= j or t[i + 1].text != "{":
+                raise self.err(f"{tk.text} needs a braced argument", i)
+            k = self.close_of(i + 1)
+            return self._subscript_text(i + 2, k), k + 1
+        if tk.kind == "num":
+            if len(tk.text) > 1:
+                raise self.err(f"ambiguous subscript {tk.text!r}: TeX takes one digit; use braces", i)
+            return tk.text, i + 1
+        if tk.kind == "letter" or tk.text[1:] in N.GREEK:
+            return self.base_name(i), i + 1
+        raise self.err("unsupported subscript", i)
+
+    def _subscript_text(self, i, k):
+        t = self.t
+        out = []
+        while i < k:
+            tk = t[i]
+            if tk.text in ("\\mathrm", "\\mathit", "\\rm", "\\text"):
+                if i + 1 >= k or t[i + 1].text != "{":
+                    raise self.err(f"{tk.text} needs a braced argument", i)
+                kk = self.close_of(i + 1)
+                out.append(self._subscript_text(i + 2, kk))
+                i = kk + 1
+                continue
+            if tk.kind in ("letter", "num"):
+                if "." in tk.text:
+                    raise self.err("decimal number in a subscript", i)
+                out.append(tk.text)
+            elif tk.text[1:] in N.GREEK:
+                out.append(tk.text[1:])
+            elif tk.text in (",",) or tk.text in _NOISE:
+                pass
+            else:
+                raise self.err(f"unsupported {tk.text!r} in a subscript", i)
+            i += 1
+        text = "".join(out)
+        if not text:
+            raise self.err("empty subscript", i)
+        return text
+
+    def atom_operand(self, i, j):
+        """An atom as an operand: the symbol, a signal without ``(t)``, or a function call."""
+        parts, i = self.atom(i, j)
+        base, num, acc, text = parts
+        name = base + num + acc + (("_" + text) if text else "")
+        if i < j and self._is_open_paren(i):
+            if base in self.notation.function_bases and not acc and not num:
+                k, inner = self._paren_range(i)
+                args = self.arguments(inner[0], inner[1], name)
+                return N.function_for(name)(*args), k + 1
+            if self.notation.canonical_name(name) not in self.notation.parameters:
+                suffix, k = self._time_argument(i, j)
+                if suffix is not None:
+                    return self.name_symbol(name + suffix), k
+        return self.name_symbol(name), i
+
+    def _is_open_paren(self, i):
+        t = self.t
+        return t[i].text == "(" or (t[i].text == "\\left" and i + 1 < len(t) and t[i + 1].text == "(")
+
+    def _paren_range(self, i):
+        """For ``(`` or ``\\left(`` at i: (index of the last closing token, (start, end) inside)."""
+        t = self.t
+        if t[i].text == "(":
+            k = self.close_of(i)
+            return k, (i + 1, k)
+        k = self.close_of(i)  # the \right
+        if t[k + 1].text != ")":
+            raise self.err("\\left( closed by a different delimiter", k)
+        return k + 1, (i + 2, k)
+
+    def _time_argument(self, i, j):
+        """``(t)`` -> "" and ``(t_0)`` -> "0" after a signal; (None, i) if it is something else."""
+        t = self.t
+        end, (a, b) = self._paren_range(i)
+        inner = [x.text for x in t[a:b]]
+        if inner == ["t"]:
+            return "", end + 1
+        if inner in (["t", "_", "0"], ["t", "_", "{", "0", "}"]):
+            return "0", end + 1
+        return None, i
+
+    def arguments(self, a, b, what):
+        """Comma-separated arguments in [a, b)."""
+        if a >= b:
+            raise self.err(f"{what}() without arguments", a - 1)
+        args, start = [], a
+        i = a
+        while i <= b:
+            if i == b or self.t[i].text == ",":
+                args.append(self.sub(start, i, f"argument of {what}"))
+                start = i + 1
+                i += 1
+                continue
+            i = self.skip(i)
+        return args
+
+    def delimited(self, i):
+        """``\\left<d> ... \\right<d>`` at i."""
+        t = self.t
+        k = self.close_of(i)
+        open_d, close_d = t[i + 1].text, t[k + 1].text
+        inside = (i + 2, k)
+        if open_d == ".":
+            raise self.err("\\left. is only allowed around a system of equations", i)
+        if _DELIMS[open_d] != close_d and not (open_d == "|" and close_d in ("|", "\\vert")):
+            raise self.err(f"\\left{open_d} closed by \\right{close_d}", k)
+        if open_d in ("(", "["):
+            obj = self.sub(*inside, "group")
+        elif open_d in ("|", "\\vert", "\\lvert"):
+            obj = self.abs_(self.sub(*inside, "absolute value"), i)
+        else:
+            obj = self.set_literal(*inside)
+        return obj, k + 2
+
+    def abs_(self, inner, i):
+        if isinstance(inner, sp.MatrixBase):
+            raise self.err("absolute value of a matrix", i)
+        if not isinstance(inner, sp.Expr):
+            raise self.err("absolute value of something that is not an expression", i)
+        return sp.Abs(inner)
+
+    def set_literal(self, a, b):
+        if a >= b:
+            return sp.S.EmptySet
+        return sp.FiniteSet(*self.arguments(a, b, "set"))
+
+    def function(self, i, j):
+        t = self.t
+        tx = t[i].text
+        fn = _FUNCS[tx] if tx in _FUNCS else _CALL_FUNCS[tx]
+        i += 1
+        power = None
+        if i < j and t[i].text == "^":
+            self.sup += 1
+            try:
+                power, i = self.arg(i + 1, j, "^")
+            finally:
+                self.sup -= 1
+        while i < j and t[i].text in _NOISE:
+            i += 1
+        if i >= j:
+            raise self.err(f"{tx} is missing its argument", i - 1)
+        a = t[i].text
+        if a in ("(", "[", "{", "\\lbrace", "\\{"):
+            k = self.close_of(i)
+            arg = self.sub(i + 1, k, f"argument of {tx}")
+            i = k + 1
+        elif a == "\\left":
+            arg, i = self.delimited(i)
+            if isinstance(arg, sp.FiniteSet):  # \Imag\left\lbrace X \right\rbrace
+                if len(arg) != 1:
+                    raise self.err(f"{tx} takes one argument", i)
+                arg = next(iter(arg))
+        elif t[i].kind in ("letter", "num") or a[1:] in N.GREEK or a[1:] in N.ACCENTS:
+            if t[i].kind == "num":
+                arg = self.number(i)
+                i += 1
+            else:
+                arg, i = self.atom_operand(i, j)
+            if i < j and t[i].text == "^":
+                raise self.err(f"ambiguous: write {tx}(x^n) or {tx}^n x", i)
+        else:
+            raise self.err(f"{tx} is missing its argument", i)
+        if isinstance(arg, sp.MatrixBase):
+            raise self.err(f"{tx} of a matrix", i - 1)
+        if not isinstance(arg, sp.Expr):
+            raise self.err(f"{tx} of something that is not an expression", i - 1)
+        obj = fn(arg)
+        if power is not None:
+            obj = self.power(obj, power, i - 1)
+        return obj, i
+
+    def matrix(self, i):
+        t = self.t
+        name, body = self._env_name(i)
+        k = self.close_of(i)
+        if name not in _MATRIX_ENVS:
+            raise self.err(f"environment {name!r} is not allowed in an expression "
+                           f"(only {', '.join(sorted(_MATRIX_ENVS))})", i)
+        rows, row, start = [], [], body
+        p = body
+        while p <= k:
+            tx = t[p].text if p < k else None
+            if p == k or tx in ("&", "\\\\"):
+                if p > start:
+                    row.append(self.sub(start, p, "matrix entry"))
+                elif tx == "&" or row:
+                    raise self.err("empty matrix entry", p)
+                if tx != "&":
+                    if row:
+                        rows.append(row)
+                    row = []
+                start = p + 1
+                p += 1
+                continue
+            p = self.skip(p)
+        if not rows:
+            raise self.err("empty matrix", i)
+        if len({len(r) for r in rows}) != 1:
+            raise self.err("matrix rows have different lengths", i)
+        for r in rows:
+            for e in r:
+                if isinstance(e, sp.MatrixBase) or not isinstance(e, sp.Expr):
+                    raise self.err("matrix entries must be expressions", i)
+        _, after = self._env_name(k)
+        return sp.ImmutableMatrix(rows), after
+
+    def si(self, i, j):
+        t = self.t
+        if i + 1 >= j or t[i + 1].text != "{":
+            raise self.err("\\SI needs {number}{unit}", i)
+        k = self.close_of(i + 1)
+        inner = t[i + 2:k]
+        sign = 1
+        if inner and inner[0].text == "-":
+            sign, inner = -1, inner[1:]
+        if len(inner) != 1 or inner[0].kind != "num":
+            raise self.err("\\SI{...} must contain a plain number", i)
+        value = sign * self.number(i + 2 + (sign == -1))
+        if k + 1 >= j or t[k + 1].text != "{":
+            raise self.err("\\SI needs {number}{unit}", k)
+        k2 = self.close_of(k + 1)
+        if not all(x.kind == "letter" for x in t[k + 2:k2]):
+            raise self.err("\\SI unit must be letters", k + 1)
+        return value, k2 + 1

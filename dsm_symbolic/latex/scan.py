@@ -1,0 +1,292 @@
+"""Token walking for the converter: bracket pairs, sub-ranges and the flattening of a sequence.
+
+:class:`_Scan` holds the converter's state (tokens, bracket pairs, placeholders) and the walk
+that replaces each construct by a placeholder ``\\variable{vN}``; :class:`~.convert._Conv`
+inherits it.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from . import names as N
+from .tables import (_CALL_FUNCS, _CLOSERS, _DELIMS, _FRACS, _FUNCS, _NOISE, _OPENERS,
+                     _RIGHT_DELIMS, MAX_TERMS, SPLITTERS)
+from .tokens import MAX_DEPTH, Tok, Where
+
+
+class _Scan:
+    """Converter state and token walking (mixed into :class:`~.convert._Conv`)."""
+
+    def __init__(self, toks: list[Tok], where: Where, table=None):
+        self.t = toks
+        self.w = where
+        self.notation, self.table = N._notation(table)
+        self.ph: dict[str, object] = {}
+        self.sup = 0
+        self.depth = 0
+        self.bits = 0
+        self.pairs = self._pairs()
+
+    # ---------------------------------------------------------------- helpers
+    def err(self, msg, i=None):
+        if i is None:
+            return self.w.error(msg)
+        pos = self.t[i].pos if i < len(self.t) else (self.t[-1].pos + len(self.t[-1].text)
+                                                     if self.t else 0)
+        return self.w.error(msg, pos)
+
+    def _env_name(self, i):
+        """Name of ``\\begin{name}`` / ``\\end{name}`` at token i and the index after it."""
+        t = self.t
+        if i + 1 >= len(t) or t[i + 1].text != "{":
+            raise self.err(f"{t[i].text} needs an environment name in braces", i)
+        j, name = i + 2, []
+        while j < len(t) and t[j].text != "}":
+            if t[j].kind != "letter" and t[j].text != "*":
+                raise self.err(f"bad environment name after {t[i].text}", j)
+            name.append(t[j].text)
+            j += 1
+        if j >= len(t):
+            raise self.err(f"unclosed environment name after {t[i].text}", i)
+        return "".join(name), j + 1
+
+    def _pairs(self):
+        """Index of the closing token of every opener, checked for balance."""
+        t, pairs, stack = self.t, {}, []
+        i, n = 0, len(t)
+        while i < n:
+            tx = t[i].text
+            if tx == "\\begin" or tx == "\\end":
+                name, after = self._env_name(i)
+                if tx == "\\begin":
+                    stack.append((i, "\\begin", name))
+                    if len(stack) > MAX_DEPTH:
+                        raise self.err(f"nesting deeper than {MAX_DEPTH}", i)
+                else:
+                    if not stack or stack[-1][1] != "\\begin" or stack[-1][2] != name:
+                        raise self.err(f"\\end{{{name}}} does not match "
+                                       + (f"'{self._opener_text(stack[-1])}'" if stack else
+                                          "any \\begin"), i)
+                    pairs[stack.pop()[0]] = i
+                i = after
+                continue
+            if tx in ("\\left", "\\right"):
+                if i + 1 >= n or t[i + 1].text not in (_DELIMS if tx == "\\left" else _RIGHT_DELIMS):
+                    raise self.err(f"{tx} must be followed by a delimiter", i)
+                if tx == "\\left":
+                    stack.append((i, "\\left", t[i + 1].text))
+                else:
+                    if not stack or stack[-1][1] != "\\left":
+                        raise self.err("\\right without matching \\left"
+                                       + (f" (open '{self._opener_text(stack[-1])}')" if stack else ""), i)
+                    pairs[stack.pop()[0]] = i
+                i += 2
+                continue
+            if tx in _OPENERS:
+                stack.append((i, tx, None))
+                if len(stack) > MAX_DEPTH:
+                    raise self.err(f"nesting deeper than {MAX_DEPTH}", i)
+            elif tx in _CLOSERS:
+                if not stack or stack[-1][1] != _CLOSERS[tx]:
+                    want = f" (open '{self._opener_text(stack[-1])}')" if stack else ""
+                    raise self.err(f"unbalanced '{tx}'{want}", i)
+                pairs[stack.pop()[0]] = i
+            i += 1
+        if stack:
+            j, kind, _ = stack[-1]
+            raise self.err(f"'{self._opener_text(stack[-1])}' is never closed", j)
+        return pairs
+
+    def _opener_text(self, entry):
+        _, kind, extra = entry
+        if kind == "\\begin":
+            return f"\\begin{{{extra}}}"
+        if kind == "\\left":
+            return f"\\left{extra}"
+        return kind
+
+    def close_of(self, i):
+        return self.pairs[i]
+
+    def skip(self, i):
+        """Index just after the bracketed construct opened at i (or i + 1 for a plain token)."""
+        tx = self.t[i].text
+        if tx not in _OPENERS:
+            return i + 1
+        k = self.pairs[i]
+        if tx == "\\left":
+            return k + 2
+        if tx == "\\begin":
+            return self._env_name(k)[1]
+        return k + 1
+
+    def placeholder(self, obj):
+        name = f"v{len(self.ph)}"
+        self.ph[name] = obj
+        return "\\variable{" + name + "}"
+
+    # ---------------------------------------------------------------- sequences
+    def sub(self, i, j, what="expression"):
+        """Convert the whole token range [i, j) to one SymPy object."""
+        if i >= j:
+            raise self.err(f"empty {what}", i)
+        self.depth += 1
+        if self.depth > MAX_DEPTH + 20:
+            raise self.err(f"nesting deeper than {MAX_DEPTH}", i)
+        try:
+            obj, k = self.seq(i, j)
+        finally:
+            self.depth -= 1
+        if k != j:  # pragma: no cover - seq only stops early on a closing bar
+            raise self.err("unexpected '|'", k)
+        return obj
+
+    def raw(self, i, j):
+        """The unevaluated skeleton of [i, j) (placeholders kept) for structural reading."""
+        if i >= j:
+            raise self.err("empty expression", i)
+        obj, _ = self.seq(i, j, raw=True)
+        return obj
+
+    def seq(self, i, j, bar=False, raw=False):
+        """Convert tokens from i up to j (or a closing ``|`` if ``bar``); returns (obj, stop)."""
+        t = self.t
+        out: list[tuple[str, int]] = []  # (latex2sympy text, token index)
+        expect = True
+        start = i
+        while i < j:
+            i0 = i
+            tk = t[i]
+            tx = tk.text
+            kind = tk.kind
+            if tx in _NOISE:
+                i += 1
+                continue
+            if tx == "\\label":
+                if i + 1 < j and t[i + 1].text == "{":
+                    i = self.close_of(i + 1) + 1
+                    continue
+                raise self.err("\\label needs a braced argument", i)
+            if tx in ("|", "\\vert"):
+                if not expect:
+                    if bar:
+                        return self.finish(out, start), i
+                    raise self.err("unexpected '|' (absolute value bars do not pair up)", i)
+                inner, k = self.seq_bar(i + 1, j)
+                if k >= j:
+                    raise self.err("'|' is never closed", i)
+                obj = self.abs_(inner, i)
+                i = k + 1
+            elif tx in _CALL_FUNCS and i + 1 < j and t[i + 1].text in ("(", "\\left"):
+                obj, i = self.function(i, j)
+            elif kind in ("letter",) or tx in ("\\mathrm", "\\mathit", "\\rm") or tx[1:] in N.GREEK \
+                    or tx[1:] in N.ACCENTS:
+                obj, i = self.atom_operand(i, j)
+            elif kind == "num":
+                obj = self.number(i)
+                if i + 1 < j and t[i + 1].kind == "num":
+                    raise self.err("two numbers in a row", i + 1)
+                i += 1
+            elif tx in ("{", "(", "["):
+                k = self.close_of(i)
+                if k >= j:  # pragma: no cover - ranges are always closed
+                    raise self.err(f"'{tx}' is never closed", i)
+                obj = self.sub(i + 1, k, "group")
+                i = k + 1
+            elif tx == "\\left":
+                obj, i = self.delimited(i)
+            elif tx in ("\\lbrace", "\\{"):
+                k = self.close_of(i)
+                obj = self.set_literal(i + 1, k)
+                i = k + 1
+            elif tx == "\\lvert":
+                k = self.close_of(i)
+                obj = self.abs_(self.sub(i + 1, k, "absolute value"), i)
+                i = k + 1
+            elif tx in _FRACS:
+                a, i2 = self.arg(i + 1, j, tx)
+                b, i3 = self.arg(i2, j, tx)
+                self.push(out, f"\\frac{{{self.placeholder(a)}}}{{{self.placeholder(b)}}}", i,
+                          expect)
+                expect = False
+                i = self.postfix(i3, j, out)
+                continue
+            elif tx == "\\sqrt":
+                idx = None
+                i2 = i + 1
+                if i2 < j and t[i2].text == "[":
+                    k = self.close_of(i2)
+                    idx = self.sub(i2 + 1, k, "root index")
+                    i2 = k + 1
+                a, i3 = self.arg(i2, j, tx)
+                text = "\\sqrt" + (f"[{self.placeholder(idx)}]" if idx is not None else "") + \
+                       f"{{{self.placeholder(a)}}}"
+                self.push(out, text, i, expect)
+                expect = False
+                i = self.postfix(i3, j, out)
+                continue
+            elif tx in _FUNCS:
+                obj, i = self.function(i, j)
+            elif tx == "\\begin":
+                obj, i = self.matrix(i)
+            elif tx == "\\SI":
+                obj, i = self.si(i, j)
+            elif tx == "\\pi":
+                obj, i = sp.pi, i + 1
+            elif tx == "\\imag":
+                obj, i = sp.I, i + 1
+            elif tx == "\\infty":
+                obj, i = sp.oo, i + 1
+            elif tx in ("+", "-", "*", "/", "\\cdot", "\\times"):
+                text = {"*": "\\cdot", "\\times": "\\cdot"}.get(tx, tx)
+                if expect and tx not in ("+", "-"):
+                    raise self.err(f"'{tx}' without a left operand", i)
+                out.append((text, i))
+                expect = True
+                i += 1
+                continue
+            else:
+                raise self.err(self._unexpected(tk), i)
+            self.push(out, self.placeholder(obj), i0, expect)
+            expect = False
+            i = self.postfix(i, j, out)
+        if bar:
+            return None, j
+        return self.finish(out, start, raw), i
+
+    def seq_bar(self, i, j):
+        """Contents of ``| ... |`` starting at i: (object, index of the closing bar)."""
+        obj, k = self.seq(i, j, bar=True)
+        if k >= j:
+            return None, k
+        if obj is None:
+            raise self.err("empty absolute value", i)
+        return obj, k
+
+    def _unexpected(self, tk):
+        tx = tk.text
+        if tx in SPLITTERS or tx in (":",):
+            return f"relation {tx} inside a group (relations may only separate the sides of a chain)"
+        if tx in ("\\lim",):
+            return "\\lim must begin a side of a relation"
+        if tx in ("\\limits", "\\nolimits", "\\to", "\\rightarrow"):
+            return f"{tx} outside the subscript of \\lim"
+        if tx == "\\\\":
+            return "line break '\\\\' inside an expression"
+        if tx in ("\\text",):
+            return "\\text{...} (prose) inside math is not supported"
+        if tx == "^":
+            return "superscript without a base"
+        if tx == "_":
+            return "subscript on something that is not a symbol"
+        if tx in (",", ".", ";"):
+            return f"unexpected '{tx}'"
+        if tx == "\\top":
+            return "\\top outside a superscript"
+        return f"unexpected {tx!r}"
+
+    def push(self, out, text, i, expect):
+        if len(out) > 2 * MAX_TERMS:
+            raise self.err(f"more than {MAX_TERMS} terms in one group; use parentheses", i)
+        out.append((text, i))
