@@ -31,7 +31,7 @@ import math
 import numpy as np
 
 from ..errors import NumericError
-from .fixedstep import aggregate, close_period, njit, prange
+from .fixedstep import aggregate, close_period, empty_result, njit, packed_common, prange
 
 SWITCHES = ("stage", "located")
 
@@ -252,17 +252,11 @@ def run_adaptive(systems, *, mark_times, periods, max_points_per_period=200_000,
     as :func:`.fixedstep.run_held`, with ``switches`` (:data:`SWITCHES`), ``rtol`` and ``atol``
     in each system instead of ``method`` and ``dt``.  ``status`` 3: more than ``max_steps``
     steps; 4: the step size fell below ``1e-14 (1 + t)``."""
-    H = len(systems)
-    if H == 0:
-        return np.zeros((0, 0, 0, 5)), np.zeros((0, 0), int), np.zeros(0, int)
-    n = np.asarray(systems[0]["A"]).shape[0]
-    m = np.asarray(systems[0]["R"]).shape[0]
-    nm = max(len(t) for t in mark_times)
+    if not systems:
+        return empty_result()
+    H, n, nm, Cs, R, W0, P, out, nper, status = packed_common(systems, mark_times, periods)
     As = np.empty((H, n, n))
     Bs = np.empty((H, n))
-    Cs = np.empty((H, n))
-    R = np.empty((H, m, n))
-    W0 = np.empty((H, n))
     mode = np.empty(H, dtype=np.int64)
     rt = np.empty(H)
     at = np.empty(H)
@@ -275,17 +269,10 @@ def run_adaptive(systems, *, mark_times, periods, max_points_per_period=200_000,
             raise NumericError(f"rtol={sy['rtol']!r}, atol={sy['atol']!r} must be positive")
         As[h] = np.asarray(sy["A"], dtype=float)
         Bs[h] = np.asarray(sy["B"], dtype=float).reshape(-1)
-        Cs[h] = np.asarray(sy["C"], dtype=float).reshape(-1)
-        R[h] = np.asarray(sy["R"], dtype=float)
-        W0[h] = np.asarray(sy["w0"], dtype=float).reshape(-1)
         mode[h] = 1 if sy["switches"] == "stage" else 0
         rt[h], at[h] = float(sy["rtol"]), float(sy["atol"])
         marks[h, :len(mark_times[h])] = mark_times[h]
         mark_p[h, :len(mark_times[h])] = [int(p) for p in periods[h]]
-    P = int(max(max(p) for p in periods))
-    out = np.full((H, nm, m, 5), np.nan)
-    nper = np.zeros((H, nm), dtype=np.int64)
-    status = np.zeros(H, dtype=np.int64)
     _dp_kernel(As, Bs, Cs, R, W0, mode, rt, at, int(max_steps), marks, mark_p, P,
                int(max_points_per_period), out, nper, status, _A, _B, _E)
     return out, nper, status

@@ -214,6 +214,33 @@ def _held_kernel(Phi, Gam, Csig, R, W0, dts, nsteps, marks, mark_p, rec_from, P,
 # --------------------------------------------------------------------------- API
 
 
+def empty_result():
+    """The ``(values, nper, status)`` of a run of no systems."""
+    return np.zeros((0, 0, 0, 5)), np.zeros((0, 0), int), np.zeros(0, int)
+
+
+def packed_common(systems, mark_times, periods):
+    """What every kernel of many runs takes alike: ``H, n, nm`` (runs, states, most marks), the
+    stacked ``C``, ``R``, ``w0``, the most periods ``P`` and the output arrays ``out, nper,
+    status`` (``out`` NaN until a kernel fills it)."""
+    H = len(systems)
+    n = np.asarray(systems[0]["A"]).shape[0]
+    m = np.asarray(systems[0]["R"]).shape[0]
+    nm = max(len(t) for t in mark_times)
+    Cs = np.empty((H, n))
+    R = np.empty((H, m, n))
+    W0 = np.empty((H, n))
+    for h, sy in enumerate(systems):
+        Cs[h] = np.asarray(sy["C"], dtype=float).reshape(-1)
+        R[h] = np.asarray(sy["R"], dtype=float)
+        W0[h] = np.asarray(sy["w0"], dtype=float).reshape(-1)
+    P = int(max(max(p) for p in periods))
+    out = np.full((H, nm, m, 5), np.nan)
+    nper = np.zeros((H, nm), dtype=np.int64)
+    status = np.zeros(H, dtype=np.int64)
+    return H, n, nm, Cs, R, W0, P, out, nper, status
+
+
 def run_held(systems, *, mark_times, periods, expected_period):
     """Run fixed-step simulations (relay held over each step) of many loops in one call.
 
@@ -239,17 +266,11 @@ def run_held(systems, *, mark_times, periods, expected_period):
         ``s`` at mark ``j`` of run ``h`` (NaN without a complete period); ``nper[h, j]`` the
         periods it combines; ``status[h]``: 0 ok, 1 diverged, 2 a stretch without a rise dropped.
     """
-    H = len(systems)
-    if H == 0:
-        return np.zeros((0, 0, 0, 5)), np.zeros((0, 0), int), np.zeros(0, int)
-    n = np.asarray(systems[0]["A"]).shape[0]
-    m = np.asarray(systems[0]["R"]).shape[0]
-    nm = max(len(t) for t in mark_times)
+    if not systems:
+        return empty_result()
+    H, n, nm, Cs, R, W0, P, out, nper, status = packed_common(systems, mark_times, periods)
     Phi = np.empty((H, n, n))
     Gam = np.empty((H, n))
-    Cs = np.empty((H, n))
-    R = np.empty((H, m, n))
-    W0 = np.empty((H, n))
     dts = np.empty(H)
     nsteps = np.empty(H, dtype=np.int64)
     marks = -np.ones((H, nm), dtype=np.int64)
@@ -261,9 +282,6 @@ def run_held(systems, *, mark_times, periods, expected_period):
         if not dt > 0:
             raise NumericError(f"dt={dt!r} must be positive")
         Phi[h], Gam[h] = held_step_matrices(sy["A"], sy["B"], dt, sy["method"])
-        Cs[h] = np.asarray(sy["C"], dtype=float).reshape(-1)
-        R[h] = np.asarray(sy["R"], dtype=float)
-        W0[h] = np.asarray(sy["w0"], dtype=float).reshape(-1)
         dts[h] = dt
         ks = [max(1, int(round(t / dt))) for t in mark_times[h]]
         if any(b < a for a, b in zip(ks, ks[1:])):
@@ -276,9 +294,5 @@ def run_held(systems, *, mark_times, periods, expected_period):
         rec_from[h, :len(ks)] = [max(0, k - sp) for k, sp in zip(ks, span)]
         nsteps[h] = max(ks)
         caps[h] = min(int(8 * expected_period[h] / dt) + 16, MAX_PERIOD_SAMPLES)
-    P = int(max(max(p) for p in periods))
-    out = np.full((H, nm, m, 5), np.nan)
-    nper = np.zeros((H, nm), dtype=np.int64)
-    status = np.zeros(H, dtype=np.int64)
     _held_kernel(Phi, Gam, Cs, R, W0, dts, nsteps, marks, mark_p, rec_from, P, caps, out, nper, status)
     return out, nper, status
