@@ -275,7 +275,7 @@ def orbit(pm):
     from ..nonlinear.analysis import periodic_orbits
 
     def derive():
-        cycles, note = periodic_orbits(pm.model, hb_numeric(pm))
+        cycles, note = periodic_orbits(pm.model, lambda: hb_numeric(pm))
         if len(cycles) != 1:
             raise NoClosedForm(note or f"{len(cycles)} periodic orbits: the cell does not say which")
         return cycles[0]

@@ -89,7 +89,11 @@ def analyze(model, *, orbit=True):
 
 def periodic_orbits(model, sols):
     """The periodic orbit in the time domain for each kind (module docstring), as
-    ``(list of dicts, note)``; the list is empty (and the note says why) without one."""
+    ``(list of dicts, note)``; the list is empty (and the note says why) without one.
+
+    ``sols``: the HB solutions that seed the searches, or a function returning them, called
+    only by the kinds that use a seed (the ideal relay's exact orbit needs none, and deriving
+    HB in closed form can cost more than the orbit)."""
     from ..errors import NumericError
     from ..numeric import switching
     from ..numeric.pwl import hysteresis_cycle, saturation_cycle
@@ -97,6 +101,8 @@ def periodic_orbits(model, sols):
     nl = model.nonlinearity
     A, B, C, Cx = numeric_matrices(model)
     M = float(nl.amplitude)
+    if callable(sols) and (nl.kind != "relay" or model.delay is not None):
+        sols = sols()
     try:
         if model.delay is not None:
             if nl.kind != "relay":
