@@ -147,11 +147,35 @@ def _forms(pm, fn, w):
     if pm.model.delay is not None:
         raise NoClosedForm("the loop has an input delay: its HB equation is transcendental "
                            "(table cells are checked against the numeric HB solutions)")
-    re, im = _response(pm, w)
-    try:
-        return fn(nl, re, im, sp.cancel(re**2 + im**2), w)
-    except KeyError:
-        raise NoClosedForm(f"no HB equation for the nonlinearity kind {nl.kind!r}") from None
+    def derive():
+        re, im = _response(pm, _W)
+        try:
+            return fn(nl, re, im, _magnitude2(pm), _W)
+        except KeyError:
+            raise NoClosedForm(f"no HB equation for the nonlinearity kind {nl.kind!r}") from None
+
+    got = pm.memo(("forms", fn.__module__, fn.__name__), derive)
+    return _at_frequency(got, w)
+
+
+def _at_frequency(got, w):
+    """A form derived at the fixed frequency symbol, renamed to ``w`` (lists elementwise)."""
+    if w == _W or got is None:
+        return got
+    if isinstance(got, (list, tuple)):
+        return type(got)(_at_frequency(g, w) for g in got)
+    if isinstance(got, sp.core.relational.Relational):  # kept unevaluated, as the forms build it
+        return type(got)(got.lhs.xreplace({_W: w}), got.rhs.xreplace({_W: w}), evaluate=False)
+    return got.xreplace({_W: w})
+
+
+def _magnitude2(pm, output="sigma"):
+    """``|G(i w)|^2`` (of ``G_sw``, or of ``G_x``) at the fixed frequency symbol, derived once
+    per model: :func:`dsm_symbolic.hb.magnitude_squared`, equal to ``Re^2 + Im^2``."""
+    from .. import hb
+
+    return pm.memo(("mag2", output), lambda: hb.magnitude_squared(transfer_function(pm, output=output),
+                                                                  _laplace(pm), _W))
 
 
 def frequency_equation(pm, w):
@@ -188,14 +212,20 @@ def frequencies(pm, w):
     :func:`frequency_equation` (:func:`dsm_symbolic.hb.positive_roots`)."""
     from .. import hb
 
-    cf = _closed_form(pm)
-    if cf is not None:
-        return [cf[0]]
-    try:
-        roots, _ = hb.positive_roots(frequency_equation(pm, w), w)
-    except ValueError as exc:
-        raise NoClosedForm(str(exc).splitlines()[0]) from None
-    return roots
+    def derive():
+        cf = _closed_form(pm)
+        if cf is not None:
+            return [cf[0]]
+        try:
+            roots, _ = hb.positive_roots(frequency_equation(pm, _W), _W)
+        except ValueError as exc:
+            return NoClosedForm(str(exc).splitlines()[0])  # remembered, raised at each call
+        return roots
+
+    got = pm.memo("frequencies", derive)
+    if isinstance(got, NoClosedForm):
+        raise got
+    return _at_frequency(list(got), w)
 
 
 def amplitude(pm, w0, output="sigma"):
@@ -206,7 +236,6 @@ def amplitude(pm, w0, output="sigma"):
 
     The amplitude of ``x`` is ``a |G_x(i w0)| / |G_sw(i w0)|`` (the same fundamental drives both).
     """
-    from .. import hb
     from ..nonlinear import hbforms
 
     nl = pm.nonlinearity
@@ -214,19 +243,21 @@ def amplitude(pm, w0, output="sigma"):
     if cf is not None and w0 == cf[0]:
         a = cf[1]
     else:
-        w = sp.Dummy("w", positive=True)
-        a = _forms(pm, hbforms.amplitude, w)
+        a = _forms(pm, hbforms.amplitude, _W)
         if a is None:
             raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
-        a = a.xreplace({w: w0})
+        a = a.xreplace({_W: w0})
         a = sp.cancel(a) if not a.has(sp.Pow) else a
     if output == "sigma":
         return a
-    w = sp.Dummy("w", positive=True)
-    s = _laplace(pm)
-    m2 = hb.magnitude_squared(transfer_function(pm), s, w).subs(w, w0)
-    m2x = hb.magnitude_squared(transfer_function(pm, output="x"), s, w).subs(w, w0)
-    return a * sp.sqrt(sp.cancel(m2x / m2))
+    ratio = pm.memo(("mag2_ratio", output), lambda: _ratio(_magnitude2(pm, "x"), _magnitude2(pm)))
+    return a * sp.sqrt(sp.cancel(ratio.xreplace({_W: w0})))
+
+
+def _ratio(num, den):
+    from ..ratfunc import cancel
+
+    return cancel(num / den)
 
 
 _W = sp.Dummy("w", positive=True)
