@@ -19,7 +19,7 @@ from fractions import Fraction
 import sympy as sp
 
 from .claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
-from .ratfunc import cancel, factor
+from .ratfunc import cancel, factor, numer_denom
 
 
 def _has_radicals(e):
@@ -227,8 +227,7 @@ def _equal_by_squares(a, b, assumptions, why):
     a_y, b_y = a.xreplace(reps), b.xreplace(reps)
     if a_y.atoms(sp.Abs) or b_y.atoms(sp.Abs):
         return None
-    num, _ = sp.fraction(cancel(sp.expand(a_y**2 - b_y**2)))
-    num = sp.expand(num)
+    num, _ = numer_denom(a_y**2 - b_y**2)
     for y, r in rel.items():
         if not num.has(y):
             continue
@@ -236,12 +235,16 @@ def _equal_by_squares(a, b, assumptions, why):
         num = sp.expand(sum(c * r ** (k // 2) * y ** (k % 2) for (k,), c in P.terms()))
     if cancel(num) != 0:
         return None
-    if _nonnegative_by_construction(a) and _nonnegative_by_construction(b):
+    by_construction = [_nonnegative_by_construction(e) for e in (a, b)]
+    if all(by_construction):
         return Outcome(VERIFIED, "exact: a^2 - b^2 = 0 modulo y^2 = radicand; both sides products of "
                        "nonnegative factors", a, b, tuple(assumptions),
                        why=why or "equal squares (exact, radicals eliminated) and both sides >= 0 by construction")
-    for sgn in (1, -1):
-        res = prove(sp.And(sgn * a >= 0, sgn * b >= 0), assumptions)
+    # a side that is >= 0 by construction needs no proof, and then only ">= 0" can hold for both
+    # (both <= 0 would make that side 0, a case the ">= 0" branch covers as well)
+    for sgn in ((1,) if any(by_construction) else (1, -1)):
+        res = prove(sp.And(*[sgn * e >= 0 for e, known in zip((a, b), by_construction) if not known]),
+                    assumptions)
         if res.verdict is VERIFIED:
             return Outcome(VERIFIED, "exact: a^2 - b^2 = 0 modulo y^2 = radicand; signs by "
                            + res.method.replace("prover: ", "prover "),
