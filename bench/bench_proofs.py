@@ -1,7 +1,7 @@
 """`make proofs` against `python -c "import sympy"`, both measured here, now.
 
-The issue's floor: the proofs take at most 6 times as long as importing SymPy on the same
-machine.  Both are fresh processes; the runs alternate (baseline, proofs, baseline, ...) so that
+The floor: the proofs take at most 4 times as long as importing SymPy on the same machine (it
+was 6 before the first paper's claims moved into its claims file).  Both are fresh processes; the runs alternate (baseline, proofs, baseline, ...) so that
 a burst of load on a shared machine falls on both, and the medians are compared.  What is timed
 is the main job exactly as a user runs it, ``make proofs`` (table printed, results/proofs.json
 written), with the virtual environment already built.
@@ -10,6 +10,7 @@ written), with the virtual environment already built.
 """
 
 import argparse
+import resource
 import shutil
 import statistics
 import subprocess
@@ -18,13 +19,23 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-FLOOR = 6.0
+FLOOR = 4.0
+
+
+_CPU = []  # (command kind, CPU seconds of the run's processes): user + system of the children
+
+
+def _children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def _once(cmd):
+    c0 = _children_cpu()
     t0 = time.perf_counter()
     p = subprocess.run(cmd, cwd=ROOT, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     dt = time.perf_counter() - t0
+    _CPU.append((cmd[-1], _children_cpu() - c0))
     if p.returncode != 0:  # a failing run is not a fast run
         raise SystemExit(f"{' '.join(cmd)} failed with exit code {p.returncode}: {p.stderr.decode()[-300:]}")
     return dt
@@ -47,6 +58,10 @@ def main(runs=7):
     print(f"import sympy   median {b:.3f} s  ({', '.join(f'{t:.2f}' for t in base)})")
     print(f"{'make proofs' if make else 'dsm proofs':<14} median {p:.3f} s  "
           f"({', '.join(f'{t:.2f}' for t in proofs)})")
+    cpu_b = statistics.median(c for k, c in _CPU[1:] if k == base_cmd[-1])
+    cpu_p = statistics.median(c for k, c in _CPU[1:] if k != base_cmd[-1])
+    print(f"CPU (user + system, all processes): import sympy {cpu_b:.2f} s, proofs {cpu_p:.2f} s "
+          f"(ratio {cpu_p / cpu_b:.2f}; the proofs run on two processes)")
     print(f"ratio proofs / import sympy = {ratio:.2f}  (floor: <= {FLOOR:g})")
     return ratio
 
