@@ -76,6 +76,14 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:  # pragma: no cover
         sys.stderr.write("dsm: interrupted\n")
         return 130
+    except BrokenPipeError:
+        # the reader stopped early (``dsm proofs --json | head``): no traceback, and the exit
+        # status of a process ended by SIGPIPE; what is left unwritten goes to /dev/null
+        import os
+
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
 
 
 def entry():

@@ -88,3 +88,17 @@ def test_another_client_runs_its_own_claims(monkeypatch, tmp_path, capsys):
 
     ids = [c["id"] for c in json.loads(out.read_text())["claims"]]
     assert ids == [c.id for c in sample_registry(extra=True)] and "sample:extra" in ids
+
+
+def test_a_reader_that_stops_early_gets_no_traceback_and_the_sigpipe_status():
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[1]
+    p = subprocess.Popen([sys.executable, "-m", "dsm_symbolic.cli", "lint", "--json",
+                          str(root / "examples" / "papers" / "smc_third_order" / "paper.tex")],
+                         cwd=root, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdout.close()  # like `| head -0`: the JSON (about 10 kB) meets a closed pipe
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=120) == 141
+    assert "Traceback" not in err and "BrokenPipe" not in err
