@@ -18,7 +18,7 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     A fresh :class:`~dsm_symbolic.context.Context` (the paper's subclass) reading ``paths`` (LaTeX
     files; default the paper's own files).
 ``source``
-    How the proofs table names the default source (``"paper/"``).
+    How the proofs table names the default source (``"proofs/paper/paper.tex"``).
 ``loops``
     For ``dsm hb|cycle|simulate``: an object with ``MANIFOLDS``, ``EXAMPLE`` (parameter ->
     float), ``X0`` (the initial x = z), ``paper_loop(manifold, **params) -> (A, B, C, C_x)``,

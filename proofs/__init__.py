@@ -164,7 +164,7 @@ def client():
 
     from .notation import LATEX_NAMES
 
-    return Client(name="proofs", registry=load, context=_context, source="paper/", loops=_Lazy(),
+    return Client(name="proofs", registry=load, context=_context, source="proofs/paper/paper.tex", loops=_Lazy(),
                   table=_table, table_data=_table_data, table_layout=_table_layout, table_html=_table_html,
                   region=_region, figures=_figures,
                   coq_items=_coq_items, coq_coverage=_coq_coverage, explain=_explain, latex_names=LATEX_NAMES,

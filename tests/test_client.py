@@ -47,7 +47,7 @@ def test_no_label_claim_id_or_anchor_of_the_first_paper_occurs_in_the_library():
 
 def test_the_default_client_is_the_first_paper_with_every_piece():
     cl = CL.default_client()
-    assert cl.name == "proofs" and cl.source == "paper/"
+    assert cl.name == "proofs" and cl.source == "proofs/paper/paper.tex"
     for piece in ("registry", "context", "loops", "table", "table_data", "table_layout", "table_html",
                   "region", "figures", "coq_items"):
         assert callable(cl.need(piece)) or piece == "loops", piece
