@@ -135,14 +135,3 @@ def _convention(lhs):
     if c == 1:
         return "positive"
     raise ValueError(f"left side {lhs} is not +-1/N")
-
-
-@R.claim("ssm:imag", section="III", where="display before eq. (10)", label="ssm:imag",
-         statement="Im G_S(i w) = -K (w^2 tau^2 - 1) / (w (4 w^2 tau^2 + (w^2 tau^2 - 1)^2))",
-         expected=VERIFIED, reason="imaginary part of the derived G_S(i w)",
-         depends_on=("eq:SMC_SOL_transfer_function",))
-def _(ctx):
-    ch = ctx.paper.chain("ssm:imag")
-    # parts: Im{...} = expression = 0; the expression is the one before the final 0
-    expr = [p for p in ch.parts[1:] if p != 0][0]
-    return equal(expr, ctx.G_S_iw[1])

@@ -284,15 +284,6 @@ def _(ctx):
     return eqv
 
 
-@R.claim("eq:DSM_transfer_function_scaled_subs", section="IV-B", where="eq. (19)",
-         label="eq:DSM_transfer_function_scaled_subs",
-         statement="G_D,sigma(s~) with h = -1, l = 1 in scaled variables",
-         expected=VERIFIED, reason="substitute s = s~/tau, f = f~/tau, g = g~/tau, h = -1, l = 1 in eq. (18)",
-         depends_on=("eq:DSM_SOL_transfer function",))
-def _(ctx):
-    return equal(_rhs(ctx, "eq:DSM_transfer_function_scaled_subs"), ctx.G_D_scaled)
-
-
 @R.claim("thm1:g-bound", section="IV-B", where="proof of Thm 1, after eq. (19)", label="thm1:g-bound",
          kind="prose",
          statement="|g~| < |f~| must hold to satisfy (16) (h = -1, l = 1, f~ < 0)",
@@ -344,55 +335,6 @@ def _(ctx):
     near.derived = sp.And(ft + g_eps < 0, *conds_e)
     near.why = "at g~ = -f~ (16) reads 0 < 0 (false); for g~ = -f~ - eps it and Routh-Hurwitz hold"
     return near
-
-
-@R.claim("thm1:imag-limit", section="IV-B", where="proof of Thm 1, display before eq. (21)",
-         label="thm1:imag-limit",
-         statement="lim Im G_D,sigma(i w~) = -K tau (w~^2 + 2f~ - 1) / (w~ ((w~^2 + 2f~ - 1)^2 + (2w~ - f~ w~)^2))",
-         expected=VERIFIED, reason="imaginary part of eq. (20) at s~ = i w~",
-         depends_on=("eq:DSM_SOL_transfer_function_lim",))
-def _(ctx):
-    ch = _chain(ctx, "thm1:imag-limit")
-    cands = [p for p in ch.parts if p != 0 and not p.has(sp.Function) and p.has(S.omegatilde)]
-    if not cands:
-        raise ValueError("thm1:imag-limit: no printed expression in w~")
-    return equal(cands[0], ctx.G_D_lim_iw[1])
-
-
-@R.claim("eq:DSM_periodic_frequency", section="IV-B", where="eq. (21)", label="eq:DSM_periodic_frequency",
-         statement="the only positive root of lim Im G_D,sigma(i w~) = 0 is w~_p,D = sqrt(1 - 2 f~)",
-         expected=VERIFIED, reason="the numerator K tau (w~^2 + 2f~ - 1) has one positive root for f~ < 1/2",
-         depends_on=("thm1:imag-limit",))
-def _(ctx):
-    roots = ctx.omega_pD
-    paper = _rhs(ctx, "eq:DSM_periodic_frequency")
-    if len(roots) != 1:
-        return Outcome(REFUTED, "exact roots", paper, roots, why=f"positive roots {roots}")
-    out = equal(paper, roots[0], FNEG)
-    out.why = f"positive roots of the Im numerator: {roots} (real for f~ < 1/2)"
-    return out
-
-
-@R.claim("thm1:real-limit", section="IV-B", where="proof of Thm 1, display after eq. (21)",
-         label="thm1:real-limit",
-         statement="lim Re G_D,sigma(i w~_p,D) = K tau (2 - f~)/((w~^2 + 2f~ - 1)^2 + (2w~ - f~ w~)^2) "
-                   "= K tau/(2 f~^2 - 5 f~ + 2)",
-         expected=VERIFIED, reason="real part of eq. (20); at w~^2 = 1 - 2f~ the first square vanishes",
-         depends_on=("eq:DSM_SOL_transfer_function_lim", "eq:DSM_periodic_frequency"))
-def _(ctx):
-    ch = _chain(ctx, "thm1:real-limit")
-    forms = [p for p in ch.parts[1:] if not p.has(sp.Function)]
-    re = ctx.G_D_lim_iw[0]
-    wp = ctx.omega_pD[0]
-    general = equal(forms[0], re)
-    if general.verdict is not VERIFIED:
-        general.why = "first printed form: " + general.why
-        return general
-    at = cancel(re.subs(S.omegatilde, wp))
-    final = equal(forms[-1], at, FNEG)
-    final.why = "both printed forms equal the derived real part (general w~, and at w~_p,D)"
-    final.extra["re_at_wp"] = str(factor(at))
-    return final
 
 
 def _sigma_D_lim(ctx):
@@ -633,34 +575,6 @@ def _(ctx):
 # ------------------------------------------------------------------ Theorem 2
 
 
-@R.claim("eq:SMC_magnitude_x", section="IV-B", where="eq. (23)", label="eq:SMC_magnitude_x",
-         statement="x_hat_S = sigma_hat_S = 2 K tau / pi",
-         expected=VERIFIED, reason="sigma_S = x, so G_x = G_S and the amplitudes coincide",
-         depends_on=("eq:SMC_Amp_sigma",))
-def _(ctx):
-    ch = _chain(ctx, "eq:SMC_magnitude_x")
-    L = ctx.static
-    same = equal(L.transfer_function_x, L.transfer_function)
-    if same.verdict is not VERIFIED:
-        return same
-    out = equal(ch.parts[-1], _sigma_S(ctx), POS)
-    out.why = "G_x,S = G_S exactly; " + out.why
-    return out
-
-
-@R.claim("eq:magnitude_uHB", section="IV-B", where="eq. (24)", label="eq:magnitude_uHB",
-         statement="u_hat_HB = sigma_hat_D / |G(i w_p)| = sigma_hat_D / |Re G(i w_p)| = 4/pi",
-         expected=VERIFIED, reason="Im G = 0 at w_p and sigma_hat = 4 Re G/pi with Re G > 0",
-         depends_on=("eq:DSM_magnitude_sigma",))
-def _(ctx):
-    re_wp = cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
-    im_wp = cancel(ctx.G_D_lim_iw[1].subs(S.omegatilde, ctx.omega_pD[0]))
-    if im_wp != 0:
-        return Outcome(REFUTED, "exact", None, im_wp, why=f"Im G(i w_p) = {im_wp} != 0")
-    u = cancel(_sigma_D_lim(ctx) / re_wp)  # |G| = |Re G| = Re G > 0 here
-    return equal(_rhs(ctx, "eq:magnitude_uHB"), u, POS + FNEG)
-
-
 def _x_D_lim(ctx):
     return ctx.memo('_x_D_lim', lambda: _x_D_lim_uncached(ctx))
 
@@ -671,17 +585,6 @@ def _x_D_lim_uncached(ctx):
     re_wp = cancel(ctx.G_D_lim_iw[0].subs(S.omegatilde, ctx.omega_pD[0]))
     u = cancel(_sigma_D_lim(ctx) / re_wp)
     return u * sp.sqrt(m2_wp), m2_wp
-
-
-@R.claim("eq:DSM_magnitude_x", section="IV-B", where="eq. (27)", label="eq:DSM_magnitude_x",
-         statement="lim x_hat_D = |4 K tau (f~ - 1) / (pi (1 - 2f~)^{1/2} (2f~^2 - 5f~ + 2))|",
-         expected=VERIFIED, reason="|G_D,x(i w~_p,D)| u_hat_HB with |G_x|^2 rational in f~ at w~_p",
-         depends_on=("eq:DSM_SOL_transfer_function_x", "eq:magnitude_uHB", "eq:DSM_periodic_frequency"))
-def _(ctx):
-    xD, m2 = _x_D_lim(ctx)
-    out = equal(_rhs(ctx, "eq:DSM_magnitude_x"), xD, POS + FNEG)
-    out.extra["abs_G_x_squared_at_wp"] = str(m2)
-    return out
 
 
 # (1 - 2 f~)^{1/2} > 1 stays here: in the claims file the paper's definition f~ := f tau is in

@@ -128,6 +128,25 @@ def read_rows(notation, rows, where):
     return chains
 
 
+def _with_continued(notation, env, k, where):
+    """Row ``k`` of a display and, if it continues the rows before it (``&= ...``), those rows
+    back to the one that starts its equation: the row ``&= X`` of ``a &= b \\ &= X`` is the
+    chain ``a = b = X``."""
+    first = k
+    while first > 0 and _starts_with_relation(notation, env[first], where):
+        first -= 1
+    return env[first:k + 1]
+
+
+def _starts_with_relation(notation, text, where):
+    from ..errors import ParseError
+
+    try:
+        return notation.chain(text, where, check=False).leading is not None
+    except ParseError:
+        return False
+
+
 def _not_found(where, at):
     if "label" in at:
         return LabelNotFound(f"{where}: label {show(at['label'])} is not in the paper")
@@ -154,13 +173,15 @@ def locate(doc, notation, cid, at):
             raise ClaimsFileError(f"{where}: label {show(key)} is on a table: use kind = \"table\"") from None
         raise
     rows = list(disp.rows)
+    env = list(disp.environment.rows)
     if "row" in at:
-        rows = list(disp.environment.rows)
         k = at["row"]
-        if not (1 <= k <= len(rows) or -len(rows) <= k <= -1):
+        if not (1 <= k <= len(env) or -len(env) <= k <= -1):
             raise ClaimsFileError(f"{where}.at.row: {k} is not a row of {show(key)} "
-                                  f"({len(rows)} rows)")
-        rows = [rows[k - 1 if k > 0 else k]]
+                                  f"({len(env)} rows)")
+        rows = [env[k - 1 if k > 0 else k]]
+    if len(rows) == 1 and len(env) > 1 and rows[0] in env:
+        rows = _with_continued(notation, env, env.index(rows[0]), where)
     chains = read_rows(notation, rows, where)
     if "equation" in at:
         k = at["equation"]

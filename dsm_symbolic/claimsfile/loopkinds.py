@@ -9,6 +9,7 @@ from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
 from . import loops as L
 from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form, explain
 from .locate import side
+from .responsekinds import RESPONSE_KINDS, frequency_scale
 from .schema import ClaimsFileError, show
 
 
@@ -130,15 +131,20 @@ def hb_frequency(c, ctx, loc, where, assume):
     N = ctx.notation
     pm = _model(ctx, c, where)
     if "variable" in c:
+        if "scale" in c:
+            raise ClaimsFileError(f"{where}.scale: scales a printed frequency, not a frequency equation")
         return _frequency_equation_claim(c, ctx, loc, where, assume, pm)
-    printed = _printed(ctx, loc, c, where)
+    # a frequency printed in a scaled variable (scale = '\tau' for w~ = w tau) is the loop's
+    # frequency times the scale: the printed value over the scale is decided, the scaled one defined
+    k = frequency_scale(c, ctx, where)
+    printed = _printed(ctx, loc, c, where) / k
 
     def derived():
         w = sp.Dummy("w", positive=True)
         roots = L.frequencies(pm, w)
         if len(roots) != 1:
             raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
-        return roots[0]
+        return roots[0] * k
 
     def decide(ctx):
         # w_p is an HB frequency iff it is positive and a zero of the frequency equation
@@ -149,7 +155,7 @@ def hb_frequency(c, ctx, loc, where, assume):
         num, den = sp.fraction(sp.cancel(sp.together(E)))
         out = equal(sp.expand(num.subs(w, wp)), sp.Integer(0), A,
                     why=f"the printed frequency is a zero of model {pm.name}'s HB frequency equation")
-        out.paper, out.derived = wp, None
+        out.paper, out.derived = wp * k, None  # both in the printed (scaled) variable
         try:
             out.derived = derived()
         except L.NoClosedForm:
@@ -196,8 +202,9 @@ def hb_amplitude(c, ctx, loc, where, assume):
     printed = _printed(ctx, loc, c, where)
     pm = _model(ctx, c, where)
     output = c.get("output", "sigma")
-    if output not in L.OUTPUTS:
-        raise ClaimsFileError(f"{where}.output: {show(output)} is not one of {', '.join(L.OUTPUTS)}")
+    if output not in L.OUTPUTS + ("switch",):
+        raise ClaimsFileError(f"{where}.output: {show(output)} is not one of "
+                              f"{', '.join(L.OUTPUTS + ('switch',))}")
     freq = None
     if "frequency" in c:
         freq = N.expr(c["frequency"], f"{where}.frequency")
@@ -299,4 +306,5 @@ def _on_frequency_variety(pm, wsym, p, d, A, where):
 
 
 LOOP_KINDS = {"transfer_function": transfer_function, "describing_function": describing_function,
-              "hb_equation": hb_equation, "hb_frequency": hb_frequency, "hb_amplitude": hb_amplitude}
+              "hb_equation": hb_equation, "hb_frequency": hb_frequency, "hb_amplitude": hb_amplitude,
+              **RESPONSE_KINDS}

@@ -204,7 +204,9 @@ def amplitude(pm, w0, output="sigma"):
     :mod:`dsm_symbolic.nonlinear.balance` at its own frequency); :class:`NoClosedForm` for
     saturation and the dead-zone relay.
 
-    The amplitude of ``x`` is ``a |G_x(i w0)| / |G_sw(i w0)|`` (the same fundamental drives both).
+    The amplitude of ``x`` is ``a |G_x(i w0)| / |G_sw(i w0)|`` (the same fundamental drives both);
+    ``output = "switch"``: that fundamental itself, the input of ``G_sw`` (``n1 = n/M``), of
+    amplitude ``a / |G_sw(i w0)|``.
     """
     from .. import hb
     from ..nonlinear import hbforms
@@ -225,8 +227,13 @@ def amplitude(pm, w0, output="sigma"):
     w = sp.Dummy("w", positive=True)
     s = _laplace(pm)
     m2 = hb.magnitude_squared(transfer_function(pm), s, w).subs(w, w0)
+    # the fundamental u = sigma_1 / G_sw(i w0) of amplitude |a| / |G_sw|, and x_1 = G_x(i w0) u of
+    # amplitude |a| |G_x| / |G_sw|: each the principal root of one function, sqrt(a^2 m2x / m2),
+    # rational when a^2 is (a > 0 on an HB solution, so |a| = a)
+    if output == "switch":
+        return sp.sqrt(sp.cancel(a**2 / m2))
     m2x = hb.magnitude_squared(transfer_function(pm, output="x"), s, w).subs(w, w0)
-    return a * sp.sqrt(sp.cancel(m2x / m2))
+    return sp.sqrt(sp.cancel(a**2 * m2x / m2))
 
 
 _W = sp.Dummy("w", positive=True)

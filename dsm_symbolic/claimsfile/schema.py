@@ -42,8 +42,9 @@ KINDS = {
     "transfer_function": ({"at", "model"}, {"input", "output", "side", "define"}),
     "describing_function": ({"at", "model"}, {"amplitude", "side", "define"}),
     "hb_equation": ({"at", "model"}, {"transfer"}),
-    "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only"}),
+    "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only", "scale"}),
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
+    "frequency_response": ({"at", "model"}, {"input", "output", "scale"}),
     "statement": ({"at"}, {"quantifier", "witness"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
@@ -258,7 +259,7 @@ def validate_claim(c, k, spec, seen):
         c = dict(c, at=check_location(c["at"], f"{where}.at"))
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
-                "of", "over", "find", "var", "to", "exact", "table", "prefix"):
+                "of", "over", "find", "var", "to", "exact", "table", "prefix", "scale"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):
