@@ -160,7 +160,9 @@ def frequency_equation(pm, w):
     from the real and imaginary parts of ``G_sw(i w) N(a, w) = 1``)."""
     from ..nonlinear import hbforms
 
-    return _forms(pm, hbforms.frequency_equation, w)
+    # derived once per model in the fixed symbol _W, renamed to w
+    E = pm.memo("frequency_equation", lambda: _forms(pm, hbforms.frequency_equation, _W))
+    return E.xreplace({_W: w}) if w != _W else E
 
 
 def balance_conditions(pm, w):
@@ -191,11 +193,14 @@ def frequencies(pm, w):
     cf = _closed_form(pm)
     if cf is not None:
         return [cf[0]]
-    try:
-        roots, _ = hb.positive_roots(frequency_equation(pm, w), w)
-    except ValueError as exc:
-        raise NoClosedForm(str(exc).splitlines()[0]) from None
-    return roots
+    def roots():
+        try:
+            return hb.positive_roots(frequency_equation(pm, _W), _W)[0]
+        except ValueError as exc:
+            raise NoClosedForm(str(exc).splitlines()[0]) from None
+
+    # the roots do not hold the frequency symbol: derived once per model
+    return list(pm.memo("frequencies", roots))
 
 
 def amplitude(pm, w0, output="sigma"):

@@ -53,8 +53,13 @@ def _part(pm, inp, out, part, w):
     frequency response of :func:`dsm_symbolic.hb.frequency_response`, derived once per model)."""
     from .. import hb
 
-    re, im = pm.memo(("response", inp, out), lambda: hb.frequency_response(
-        L.transfer_function(pm, inp, out), L._laplace(pm), L._W))
+    if out == "sigma":
+        # the loop's own response (shared with the HB kinds); the feedback form is P = -G_sw
+        re, im = L._response(pm, L._W)
+        re, im = (re, im) if inp == "switch" else (-re, -im)
+    else:
+        re, im = pm.memo(("response", inp, out), lambda: hb.frequency_response(
+            L.transfer_function(pm, inp, out), L._laplace(pm), L._W))
     e = {"Re": re, "Im": im, "|.|": sp.sqrt(sp.cancel(re**2 + im**2))}[part]
     return e.xreplace({L._W: w})
 
