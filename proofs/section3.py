@@ -15,31 +15,6 @@ from ._latex import latex
 POS = (S.K > 0, S.tau > 0)
 
 
-def _rhs(ctx, label):
-    return ctx.paper.chain(label).parts[-1]
-
-
-def _sigma(expr):
-    """sigma_S, sigma_D, sigma -> one symbol ``sigma`` (the loop's sliding variable)."""
-    sigma = sp.Symbol("sigma")
-    return expr.xreplace({s: sigma for s in expr.free_symbols if s.name.startswith("sigma")})
-
-
-@R.claim("eq:SM_static", section="III", where="eq. (4)", label="eq:SM_static", kind="definition",
-         statement="static sliding manifold sigma_S = x",
-         expected=VERIFIED, reason="the static manifold's sliding variable is x")
-def _(ctx):
-    return equal(_rhs(ctx, "eq:SM_static"), ctx.static.sigma)
-
-
-@R.claim("eq:SMC_control_law", section="III", where="eq. (5)", label="eq:SMC_control_law",
-         statement="the reaching law with sigma_S = x gives u = -K sign(sigma_S)",
-         expected=VERIFIED, reason="solving sigma' = x' = u = -K sign(sigma) for u",
-         depends_on=("eq:system", "eq:reaching_law", "eq:SM_static"))
-def _(ctx):
-    return equal(_sigma(_rhs(ctx, "eq:SMC_control_law")), _sigma(ctx.static.control_law))
-
-
 @R.claim("ssm:equivalent-control-vanishes", section="III", where="Sec. III, after eq. (6)",
          kind="prose",
          statement="the equivalent control vanishes for the integrator, so Sigma_S is the open loop "

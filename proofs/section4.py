@@ -69,25 +69,6 @@ def _(ctx):
     return out
 
 
-@R.claim("eq:SM_dynamic", section="IV", where="eq. (13b)", label="eq:SM_dynamic", kind="definition",
-         statement="sigma_D = h z + l x", expected=VERIFIED,
-         reason="the dynamic manifold's sliding variable")
-def _(ctx):
-    return equal(_rhs(ctx, "eq:SM_dynamic"), ctx.dynamic.sigma)
-
-
-@R.claim("eq:DSM_control_law", section="IV", where="eq. (14)", label="eq:DSM_control_law",
-         statement="u = -l^{-1}(K sign(sigma_D) + h f z + h g x), including the equivalent control",
-         expected=VERIFIED,
-         reason="solving sigma_D' = h(f z + g x) + l u = -K sign(sigma_D) for u (l != 0)",
-         depends_on=("eq:DSM", "eq:reaching_law"))
-def _(ctx):
-    paper = _rhs(ctx, "eq:DSM_control_law")
-    sigma = sp.Symbol("sigma")
-    paper = paper.xreplace({s: sigma for s in paper.free_symbols if s.name.startswith("sigma")})
-    return equal(paper, ctx.dynamic.control_law, (sp.Ne(S.l, 0),))
-
-
 @R.claim("dsm:manifold-stable", section="IV-A", where="Sec. IV-A, first sentence", kind="prose",
          statement="the DSM z' = f z + g x (input x) is asymptotically stable iff f < 0",
          expected=VERIFIED, reason="its only pole is s = f")

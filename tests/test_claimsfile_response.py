@@ -50,6 +50,13 @@ because
   \hat x &= \frac{\hat\sigma}{2} \nonumber \\
          &= \frac{2 K\tau}{\pi} \label{eq:x-wrong}
 \end{align}
+The design: $\sigma = 2x$ and the reaching law $\dot\sigma = -K\sign(\sigma)$ give
+\begin{align}
+  \sigma &= 2 x \label{eq:sigma} \\
+  \sigma &= x \label{eq:sigma-wrong} \\
+  u &= -\frac{K}{2}\sign(\sigma) \label{eq:law} \\
+  u &= -K\sign(\sigma) \label{eq:law-wrong}
+\end{align}
 \end{document}
 """
 
@@ -63,10 +70,16 @@ omegatp = { assume = "positive", latex = '\tilde\omega_p' }
 sigmahat = "positive"
 uhat = "positive"
 xhat = "positive"
+sigma = "real"
+x = "real"
+u = "real"
 [[definitions]]
 at = { after = "We scale with", math = '\tilde s := s\tau' }
 [models.smc]
 smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{(\tau s + 1)^2}', manifold = { kind = "static", c = ["2"] }, K = "K" }
+nonlinearity = { kind = "relay" }
+[models.lag]
+loop = { transfer_function = '\frac{K}{s(\tau s + 1)^2}' }
 nonlinearity = { kind = "relay" }
 """
 
@@ -151,6 +164,19 @@ def test_a_label_on_a_continuation_row_reads_the_rows_it_continues(tmp_path):
     assert len(loc.chains[0].parts) == 3 and loc.chains[0].parts[0] == 0
 
 
+def test_the_sliding_variable_and_the_control_law_against_the_composed_loop(tmp_path):
+    # sigma = 2 x and sigma' = 2 u = -K sign(sigma): u = -(K/2) sign(sigma)
+    law = {"quantity": '"control_law"', "sliding": '"sigma"'}
+    out = _run(tmp_path, _claim("sigma", "model_equation", '"eq:sigma"', quantity='"sliding_variable"')
+               + _claim("sigma-wrong", "model_equation", '"eq:sigma-wrong"', "REFUTED",
+                        quantity='"sliding_variable"')
+               + _claim("law", "model_equation", '"eq:law"', **law)
+               + _claim("law-wrong", "model_equation", '"eq:law-wrong"', "REFUTED", **law))
+    assert _verdicts(out) == {"sigma": "VERIFIED", "sigma-wrong": "REFUTED", "law": "VERIFIED",
+                              "law-wrong": "REFUTED"}
+    assert set(out["law-wrong"].outcome.counterexample) >= {"K"}
+
+
 @pytest.mark.parametrize("keys, message", [
     ({"kind": '"hb_frequency"', "at": '"eq:wtp"', "scale": "'f'"}, "scale: f = f is not positive"),
     ({"kind": '"hb_frequency"', "at": '"eq:wtp"', "scale": "'s'"}, "scale: s is not a factor"),
@@ -162,6 +188,12 @@ def test_a_label_on_a_continuation_row_reads_the_rows_it_continues(tmp_path):
     ({"kind": '"frequency_response"', "at": '"eq:re"', "output": '"z"'}, "output one of sigma, x"),
     ({"kind": '"frequency_response"', "at": '"eq:missing"'}, "label eq:missing is not in the paper"),
     ({"kind": '"frequency_response"', "at": '"eq:re"', "model": '"none"'}, "no model named none"),
+    ({"kind": '"model_equation"', "at": '"eq:law"', "quantity": '"gain"'}, "quantity: gain is not one of"),
+    ({"kind": '"model_equation"', "at": '"eq:law"'}, "missing key quantity"),
+    ({"kind": '"model_equation"', "at": '"eq:law"', "quantity": '"control_law"', "model": '"lag"'},
+     "model: .*no sliding-mode composition"),
+    ({"kind": '"model_equation"', "at": '"eq:law"', "quantity": '"control_law"', "sliding": '"nu"'},
+     "nu is not declared"),
 ])
 def test_bad_keys_of_the_scaled_and_response_claims_are_one_line_errors(tmp_path, keys, message):
     body = "[[claims]]\nid = \"c\"\n" + "".join(f"{k} = {v}\n" for k, v in {"model": '"smc"', **keys}.items())

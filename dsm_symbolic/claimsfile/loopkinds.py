@@ -9,6 +9,7 @@ from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
 from . import loops as L
 from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form, explain
 from .locate import side
+from .lawkinds import LAW_KINDS
 from .responsekinds import RESPONSE_KINDS, frequency_scale
 from .schema import ClaimsFileError, show
 
@@ -307,4 +308,4 @@ def _on_frequency_variety(pm, wsym, p, d, A, where):
 
 LOOP_KINDS = {"transfer_function": transfer_function, "describing_function": describing_function,
               "hb_equation": hb_equation, "hb_frequency": hb_frequency, "hb_amplitude": hb_amplitude,
-              **RESPONSE_KINDS}
+              **RESPONSE_KINDS, **LAW_KINDS}
