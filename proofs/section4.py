@@ -54,21 +54,6 @@ def _sub_coefficients(ctx, expr):
 # ------------------------------------------------------------------ the manifold
 
 
-@R.claim("eq:DSM", section="IV", where="eq. (13)", label="eq:DSM", kind="definition",
-         statement="DSM: z' = f z + g x, sigma_D = h z + l x",
-         expected=VERIFIED, reason="the dynamic-manifold model reproduces both rows")
-def _(ctx):
-    L = ctx.dynamic
-    rows = _rows(ctx, "eq:DSM")
-    derived_zdot = (L.A[0, :] * sp.Matrix(L.states))[0]  # z-row of the composed loop
-    outs = [equal(rows[0].parts[-1], derived_zdot), equal(rows[1].parts[-1], L.sigma)]
-    bad = [o for o in outs if o.verdict is not VERIFIED]
-    out = bad[0] if bad else outs[0]
-    out.paper = sp.Matrix([r.parts[-1] for r in rows[:2]])
-    out.derived = sp.Matrix([derived_zdot, L.sigma])
-    return out
-
-
 @R.claim("dsm:manifold-stable", section="IV-A", where="Sec. IV-A, first sentence", kind="prose",
          statement="the DSM z' = f z + g x (input x) is asymptotically stable iff f < 0",
          expected=VERIFIED, reason="its only pole is s = f")

@@ -57,6 +57,20 @@ The design: $\sigma = 2x$ and the reaching law $\dot\sigma = -K\sign(\sigma)$ gi
   u &= -\frac{K}{2}\sign(\sigma) \label{eq:law} \\
   u &= -K\sign(\sigma) \label{eq:law-wrong}
 \end{align}
+and with the dynamic manifold $\dot z = -z + x$, $\sigma = z + x$ (the row of $z$ and the
+sliding variable, then a misprinted row of $z$):
+\begin{subequations}
+\begin{align}
+  \dot z &= -z + x \\
+  \sigma &= z + x
+\end{align} \label{eq:dsm}
+\end{subequations}
+\begin{subequations}
+\begin{align}
+  \dot z &= -z - x \\
+  \sigma &= z + x
+\end{align} \label{eq:dsm-wrong}
+\end{subequations}
 \end{document}
 """
 
@@ -73,10 +87,15 @@ xhat = "positive"
 sigma = "real"
 x = "real"
 u = "real"
+z = "real"
+zdot = { assume = "real", latex = '\dot z' }
 [[definitions]]
 at = { after = "We scale with", math = '\tilde s := s\tau' }
 [models.smc]
 smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{(\tau s + 1)^2}', manifold = { kind = "static", c = ["2"] }, K = "K" }
+nonlinearity = { kind = "relay" }
+[models.dyn]
+smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{(\tau s + 1)^2}', manifold = { kind = "dynamic", f = "-1", g = "1", h = "1", l = "1" }, K = "K" }
 nonlinearity = { kind = "relay" }
 [models.lag]
 loop = { transfer_function = '\frac{K}{s(\tau s + 1)^2}' }
@@ -177,6 +196,14 @@ def test_the_sliding_variable_and_the_control_law_against_the_composed_loop(tmp_
     assert set(out["law-wrong"].outcome.counterexample) >= {"K"}
 
 
+def test_a_state_derivative_and_a_sliding_variable_as_rows_of_one_display(tmp_path):
+    # z' = f z + g x with f = -1, g = 1: the row of z in the composed loop; sigma = h z + l x
+    both = {"quantity": '["derivative", "sliding_variable"]', "state": '"z"'}
+    out = _run(tmp_path, _claim("dsm", "model_equation", '"eq:dsm"', **both).replace('"smc"', '"dyn"')
+               + _claim("dsm-wrong", "model_equation", '"eq:dsm-wrong"', "REFUTED", **both).replace('"smc"', '"dyn"'))
+    assert _verdicts(out) == {"dsm": "VERIFIED", "dsm-wrong": "REFUTED"}
+
+
 @pytest.mark.parametrize("keys, message", [
     ({"kind": '"hb_frequency"', "at": '"eq:wtp"', "scale": "'f'"}, "scale: f = f is not positive"),
     ({"kind": '"hb_frequency"', "at": '"eq:wtp"', "scale": "'s'"}, "scale: s is not a factor"),
@@ -194,6 +221,14 @@ def test_the_sliding_variable_and_the_control_law_against_the_composed_loop(tmp_
      "model: .*no sliding-mode composition"),
     ({"kind": '"model_equation"', "at": '"eq:law"', "quantity": '"control_law"', "sliding": '"nu"'},
      "nu is not declared"),
+    ({"kind": '"model_equation"', "at": '"eq:dsm"', "model": '"dyn"', "state": '"z"',
+      "quantity": '["derivative", "sliding_variable", "control_law"]'}, "3 quantities for the 2 equations"),
+    ({"kind": '"model_equation"', "at": '"eq:dsm"', "model": '"dyn"', "quantity": '["derivative", "sliding_variable"]'},
+     "needs state"),
+    ({"kind": '"model_equation"', "at": '"eq:dsm"', "model": '"dyn"', "state": '"w"',
+      "quantity": '["derivative", "sliding_variable"]'}, "state: w is not a state of the model"),
+    ({"kind": '"model_equation"', "at": '"eq:dsm"', "model": '"dyn"', "state": '"xi2"',
+      "quantity": '["derivative", "sliding_variable"]'}, "holds the switching input"),
 ])
 def test_bad_keys_of_the_scaled_and_response_claims_are_one_line_errors(tmp_path, keys, message):
     body = "[[claims]]\nid = \"c\"\n" + "".join(f"{k} = {v}\n" for k, v in {"model": '"smc"', **keys}.items())

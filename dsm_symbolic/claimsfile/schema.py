@@ -45,7 +45,7 @@ KINDS = {
     "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only", "scale"}),
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
     "frequency_response": ({"at", "model"}, {"input", "output", "scale"}),
-    "model_equation": ({"at", "model", "quantity"}, {"sliding", "side"}),
+    "model_equation": ({"at", "model", "quantity"}, {"sliding", "side", "state"}),
     "statement": ({"at"}, {"quantifier", "witness"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
@@ -260,8 +260,8 @@ def validate_claim(c, k, spec, seen):
         c = dict(c, at=check_location(c["at"], f"{where}.at"))
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
-                "of", "over", "find", "var", "to", "exact", "table", "prefix", "scale", "quantity",
-                "sliding"):
+                "of", "over", "find", "var", "to", "exact", "table", "prefix", "scale", "sliding",
+                "state"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):
