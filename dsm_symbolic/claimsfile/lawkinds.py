@@ -1,5 +1,5 @@
 """The equations of a sliding-mode design as a paper prints them (kind ``model_equation``): the
-sliding variable and the control law of an ``[smc]`` model, against the loop
+sliding variable, the control law and a state's derivative of an ``[smc]`` model, against the loop
 :func:`dsm_symbolic.models.compose` builds from the model's plant, actuator, manifold and reaching
 law (the one whose transfer functions and harmonic balance the other kinds derive).
 
