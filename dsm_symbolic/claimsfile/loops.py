@@ -184,7 +184,7 @@ def frequency_equation(pm, w):
     from the real and imaginary parts of ``G_sw(i w) N(a, w) = 1``)."""
     from ..nonlinear import hbforms
 
-    return _forms(pm, hbforms.frequency_equation, w)
+    return _forms(pm, hbforms.frequency_equation, w)  # derived once per model (_forms)
 
 
 def balance_conditions(pm, w):
@@ -234,7 +234,9 @@ def amplitude(pm, w0, output="sigma"):
     :mod:`dsm_symbolic.nonlinear.balance` at its own frequency); :class:`NoClosedForm` for
     saturation and the dead-zone relay.
 
-    The amplitude of ``x`` is ``a |G_x(i w0)| / |G_sw(i w0)|`` (the same fundamental drives both).
+    The amplitude of ``x`` is ``a |G_x(i w0)| / |G_sw(i w0)|`` (the same fundamental drives both);
+    ``output = "switch"``: that fundamental itself, the input of ``G_sw`` (``n1 = n/M``), of
+    amplitude ``a / |G_sw(i w0)|``.
     """
     from ..nonlinear import hbforms
 
@@ -250,14 +252,14 @@ def amplitude(pm, w0, output="sigma"):
         a = sp.cancel(a) if not a.has(sp.Pow) else a
     if output == "sigma":
         return a
-    ratio = pm.memo(("mag2_ratio", output), lambda: _ratio(_magnitude2(pm, "x"), _magnitude2(pm)))
-    return a * sp.sqrt(sp.cancel(ratio.xreplace({_W: w0})))
-
-
-def _ratio(num, den):
-    from ..ratfunc import cancel
-
-    return cancel(num / den)
+    m2 = _magnitude2(pm).xreplace({_W: w0})
+    # the fundamental u = sigma_1 / G_sw(i w0) of amplitude |a| / |G_sw|, and x_1 = G_x(i w0) u of
+    # amplitude |a| |G_x| / |G_sw|: each the principal root of one function, sqrt(a^2 m2x / m2),
+    # rational when a^2 is (a > 0 on an HB solution, so |a| = a)
+    if output == "switch":
+        return sp.sqrt(sp.cancel(a**2 / m2))
+    m2x = _magnitude2(pm, "x").xreplace({_W: w0})
+    return sp.sqrt(sp.cancel(a**2 * m2x / m2))
 
 
 _W = sp.Dummy("w", positive=True)
