@@ -413,52 +413,6 @@ def _sigma_S_uncached(ctx):
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
 
 
-@R.claim("thm1:inequality", section="IV-B", where="proof of Thm 1, final chain", label="thm1:inequality",
-         kind="inequality",
-         statement="lim sigma_hat_D < sigma_hat_S <=> 4 K tau/(pi(2f~^2-5f~+2)) < 2 K tau/pi <=> 2f~^2 - 5f~ > 0, "
-                   "fulfilled for all f~ < 0",
-         expected=VERIFIED,
-         reason="each side is the derived amplitude; the equivalences hold where 2f~^2-5f~+2 > 0, "
-                "in particular for f~ < 0, and f~(2f~ - 5) > 0 there",
-         depends_on=("eq:DSM_magnitude_sigma", "eq:SMC_Amp_sigma"))
-def _(ctx):
-    rows = _rows(ctx, "thm1:inequality")
-    sD, sS = _sigma_D_lim(ctx), _sigma_S(ctx)
-    steps = []
-    # step 1: the printed middle row's sides are the derived amplitudes
-    mid = rows[1]
-    left = equal(mid.parts[0], sD, POS + FNEG)
-    right = equal(mid.parts[1], sS, POS)
-    steps += [("middle row, left side = lim sigma_hat_D", left), ("middle row, right side = sigma_hat_S", right)]
-    rel_mid = sp.Lt(mid.parts[0], mid.parts[1])
-    rel_last = _relation(rows[2])
-    steps.append(("row 2 <=> row 3 on f~ < 0", holds(sp.Equivalent(rel_mid, rel_last), POS + FNEG)))
-    steps.append(("row 3 for all f~ < 0", holds(rel_last, FNEG)))
-    bad = [(n, o) for n, o in steps if o.verdict is not VERIFIED]
-    out = steps[-1][1] if not bad else bad[0][1]
-    if bad:
-        out.why = f"step '{bad[0][0]}' is {out.verdict}: " + (out.why or "")
-    else:
-        out.why = "; ".join(n for n, _ in steps) + ": all VERIFIED"
-    # the equivalence is not unconditional: it fails where 2f~^2-5f~+2 < 0
-    uncond = holds(sp.Equivalent(rel_mid, rel_last), POS)
-    out.extra["equivalence_without_f_negative"] = str(uncond.verdict)
-    if uncond.counterexample:
-        out.extra["equivalence_counterexample"] = uncond.counterexample
-    out.extra["steps"] = {n: str(o.verdict) for n, o in steps}
-    out.derived = sp.Lt(sD, sS)
-    return out
-
-
-def _relation(ch):
-    ops = {"<": sp.Lt, ">": sp.Gt, "\\le": sp.Le, "\\ge": sp.Ge, "<=": sp.Le, ">=": sp.Ge}
-    rel = [r for r in ch.relations if r in ops]
-    if len(rel) != 1:
-        raise ValueError(f"expected one inequality in row, got {ch.relations}")
-    i = ch.relations.index(rel[0])
-    return ops[rel[0]](ch.parts[i], ch.parts[i + 1])
-
-
 @R.claim("lemma:mag_sigma", section="IV-B", where="Theorem 1", kind="theorem",
          statement="a DSM can be chosen such that the (HB) chattering amplitude of sigma is smaller than with the SSM",
          expected=VERIFIED,
@@ -681,44 +635,6 @@ def _(ctx):
     xD, m2 = _x_D_lim(ctx)
     out = equal(_rhs(ctx, "eq:DSM_magnitude_x"), xD, POS + FNEG)
     out.extra["abs_G_x_squared_at_wp"] = str(m2)
-    return out
-
-
-# (1 - 2 f~)^{1/2} > 1 stays here: in the claims file the paper's definition f~ := f tau is in
-# force, and the prover's interval method exhausts its budget on it in (f, tau) before the
-# chain's scaled fallback decides it (about 10 s instead of milliseconds here, in f~ alone).
-@R.claim("thm2:sqrt-bound", section="IV-B", where="proof of Thm 2, before eq. (29)", label="thm2:sqrt-bound",
-         kind="inequality", statement="(1 - 2 f~)^{1/2} > 1 for f~ < 0",
-         expected=VERIFIED, reason="1 - 2 f~ > 1 for f~ < 0")
-def _(ctx):
-    return holds(_rhs_relation(ctx, "thm2:sqrt-bound"), FNEG)
-
-
-@R.claim("thm2:inequality", section="IV-B", where="proof of Thm 2, gather (28)", label="thm2:inequality",
-         kind="inequality",
-         statement="lim x_hat_D < x_hat_S <=> |2(f~ - 1)/((1 - 2f~)^{1/2}(2f~^2 - 5f~ + 2))| < 1, true for all f~ < 0",
-         expected=VERIFIED,
-         reason="the ratio is the product of 2(1-f~)/(2f~^2-5f~+2) < 1 and (1-2f~)^{-1/2} < 1; tight as f~ -> 0-",
-         depends_on=("eq:DSM_magnitude_x", "eq:SMC_magnitude_x", "eqn:lars_inequality", "thm2:sqrt-bound"))
-def _(ctx):
-    rows = _rows(ctx, "thm2:inequality")
-    final = _relation(rows[-1])
-    xD, _ = _x_D_lim(ctx)
-    xS = _sigma_S(ctx)
-    eqv = holds(sp.Equivalent(sp.Lt(xD, xS), final), POS + FNEG)
-    if eqv.verdict is not VERIFIED:
-        eqv.why = "x_hat_D < x_hat_S is not equivalent to the printed inequality: " + eqv.why
-        return eqv
-    out = holds(final, FNEG)
-    # the two supporting facts imply the final inequality (the proof's argument)
-    sq = sp.sqrt(1 - 2 * ft)
-    Pf = 2 * ft**2 - 5 * ft + 2
-    step = holds(sp.Implies(sp.And(sq > 1, Pf > 2 * (1 - ft)), final), FNEG)
-    out.extra = {"equivalence": str(eqv.verdict), "supporting_facts_imply_final": str(step.verdict)}
-    out.why = ("x_hat_D < x_hat_S <=> printed inequality (VERIFIED on f~ < 0); printed inequality for all "
-               f"f~ < 0: {out.verdict}; supporting facts imply it: {step.verdict}")
-    if step.verdict is not VERIFIED and out.verdict is VERIFIED:
-        out.verdict = step.verdict
     return out
 
 

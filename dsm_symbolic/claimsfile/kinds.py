@@ -159,6 +159,8 @@ def _declaration(sym, value=None):
 
 def chain(c, ctx, loc, where, assume):
     from ..decide import equal, holds
+    from .charts import conclusion_step, decide as in_chart, limits
+    from .quantities import compile_derive
 
     N = ctx.notation
     if len(loc.chains) != 1:
@@ -168,10 +170,11 @@ def chain(c, ctx, loc, where, assume):
         raise ClaimsFileError(f"{where}: no relation in {show(loc.latex)}")
     for p in ch.parts:
         _no_undefined(p, where, N.functions)
-    steps = _steps(ch)
+    steps = _steps(ch) + conclusion_step(c, ch, where)
+    local = compile_derive(c, ctx, where)
 
     def one(st, A, keep=()):
-        st = N.expand(st, where, keep=keep)
+        st = N.expand(limits(N, st, where), where, keep=keep)
         if isinstance(st, sp.Equality):
             # the later side is the claim, the earlier one what the chain has so far
             return equal(st.rhs, st.lhs, A)
@@ -182,9 +185,11 @@ def chain(c, ctx, loc, where, assume):
         done = []
         from ..errors import ProverError
 
-        for n, (rel, st, k) in enumerate(steps, 1):
+        for n, (rel, printed, k) in enumerate(steps, 1):
+            st = local(printed)
             try:
-                out = one(st, A)
+                out = (None if isinstance(st, sp.Equality) else
+                       in_chart(N, N.expand(limits(N, st, where), where), A, printed, holds)) or one(st, A)
             except ProverError as exc:  # e.g. three parameters: the scaled variables may do
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
@@ -200,11 +205,13 @@ def chain(c, ctx, loc, where, assume):
                        sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1], None,
                        tuple(A), why=f"all {len(steps)} steps hold")
 
-    return Compiled(decide, f"chain of {len(steps)} steps: {loc.latex[:100]}")
+    return Compiled(_undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 
 
 def statement(c, ctx, loc, where, assume):
     from ..decide import holds, prove
+    from .charts import decide as in_chart, limits
+    from .quantities import compile_derive
     from ..modelfile import exact_number
 
     N = ctx.notation
@@ -213,6 +220,7 @@ def statement(c, ctx, loc, where, assume):
     else:
         st = sp.And(*[ch.statement() for ch in loc.chains])
     _no_undefined(st, where, N.functions)
+    local = compile_derive(c, ctx, where)
     q = c.get("quantifier", "forall")
     if q not in ("forall", "exists"):
         raise ClaimsFileError(f"{where}.quantifier: {show(q)} is not forall or exists")
@@ -231,14 +239,15 @@ def statement(c, ctx, loc, where, assume):
         from ..errors import ProverError
 
         A = assume(ctx)
-        S = N.expand(st, where)
+        st_ = limits(N, local(st), where)
+        S = N.expand(st_, where)
         if q == "forall":
             try:
-                out = holds(S, A)
+                out = in_chart(N, S, A, st, holds) or holds(S, A)
             except ProverError as exc:
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st, A, out, one, where) or out
+                out = _in_scaled_variables(N, st_, A, out, one, where) or out
             return out
         if point:
             # a witness: the statement and the assumptions at the point, decided exactly
@@ -258,7 +267,7 @@ def statement(c, ctx, loc, where, assume):
                            certificate=neg.certificate)
         return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
 
-    return Compiled(decide, f"{q}: {loc.latex[:110]}")
+    return Compiled(_undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
 
 
 def extremum(c, ctx, loc, where, assume):

@@ -38,13 +38,13 @@ COMMON = {"id", "kind", "at", "where", "statement", "expected", "reason", "depen
 #: kind -> (required keys, optional keys) beyond COMMON
 KINDS = {
     "identity": ({"at"}, {"side", "equals"}),
-    "chain": ({"at"}, {"row"}),
+    "chain": ({"at"}, {"row", "derive", "conclusion"}),
     "transfer_function": ({"at", "model"}, {"input", "output", "side", "define"}),
     "describing_function": ({"at", "model"}, {"amplitude", "side", "define"}),
     "hb_equation": ({"at", "model"}, {"transfer"}),
     "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only"}),
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
-    "statement": ({"at"}, {"quantifier", "witness"}),
+    "statement": ({"at"}, {"quantifier", "witness", "derive"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at", "exact"}, {"side", "values"}),
