@@ -337,9 +337,10 @@ _SCALED_CHAIN = '''
 
 
 def test_a_chain_in_three_parameters_is_decided(tmp_path):
-    # tilde m := K tau m > 0, a step in three parameters: decided by QEPCAD B and Z3 nlsat (more
+    # tilde m := K tau m > 0, a step in three parameters: decided in the paper's variable tilde m
+    # (K = tilde m/(tau m), a bijective change of variables), by QEPCAD B and Z3 nlsat (more
     # than two variables), or in the scaled variable tilde m alone when those leave it open
     r = _run(tmp_path, _SCALED_CHAIN)["scaled"]
     assert str(r.verdict) == "VERIFIED"
-    assert "qepcad+z3" in r.outcome.method or "scaled variable" in r.outcome.method
+    assert any(m in r.outcome.method for m in ("paper's variable", "qepcad+z3", "scaled variable"))
 

@@ -1,0 +1,196 @@
+"""Statements in a paper's scaled variables, limits of them, chain conclusions and claim-local
+derived quantities, on a small paper written here (not the first paper): two relay loops through
+a second- and a third-order actuator, whose HB amplitudes are 2 K tau/pi and 9 K tau/(2 pi)
+(at w = 1/tau, G_sw = K tau/2; at w = 1/(sqrt(3) tau), G_sw = 9 K tau/8; a = 4 G_sw/pi)."""
+
+import textwrap
+
+import pytest
+
+from dsm_symbolic import claims as C
+from dsm_symbolic.claimsfile import compile_file
+from dsm_symbolic.errors import DsmError
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+We scale the manifold's pole, $\tilde{c} := c\tau$.  For $\tilde c < 0$ the root
+$\left(1-2\tilde{c}\right)^{\frac{1}{2}}>1$ grows, and wrongly $\left(1+2\tilde{c}\right)^{\frac{1}{2}}>1$.
+The gain tends to $\lim_{\tilde{c} \to 0} \frac{K\tau}{1 - \tilde{c}} < 2 K\tau$ and, wrongly,
+$\lim_{\tilde{c} \to 0} \frac{K\tau}{1 - \tilde{c}} > 2 K\tau$.
+Comparing the two actuators,
+\begin{align}
+  &&\hat{a}_{2} &< \hat{a}_{3}\\
+  &\Leftrightarrow& \frac{2 K \tau}{\pi} &< \frac{9 K \tau}{2\pi}\\
+  &\Leftrightarrow& 4 &< 9, \label{eq:cmp}
+\end{align}
+and, with a slip in the middle row,
+\begin{align}
+  &&\hat{a}_{2} &< \hat{a}_{3}\\
+  &\Leftrightarrow& \frac{5 K \tau}{\pi} &< \frac{9 K \tau}{2\pi} \label{eq:slip}
+\end{align}
+while the reverse order is equivalent to a false conclusion:
+\begin{equation}
+  \hat{a}_{3} < \hat{a}_{2} \Leftrightarrow 9 < 4 . \label{eq:reverse}
+\end{equation}
+In the scaled variable, $\tilde{c}^2 - 3\tilde{c} > 0 \Leftrightarrow \tilde{c}(\tilde{c} - 3) > 0$.
+\end{document}
+"""
+
+HEAD = r"""
+[symbols]
+tau = { assume = "positive", example = "1/10" }
+K = { assume = "positive", example = "1" }
+c = "real"
+ctilde = { assume = "real", latex = '\tilde{c}' }
+a2 = { assume = "positive", latex = '\hat{a}_{2}' }
+a3 = { assume = "positive", latex = '\hat{a}_{3}' }
+[[definitions]]
+at = { after = "the manifold's pole", math = '\tilde{c} := c\tau' }
+[models.second]
+smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{(\tau s + 1)^2}', manifold = { kind = "static", c = ["1"] }, K = "K" }
+nonlinearity = { kind = "relay" }
+[models.third]
+smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{(\tau s + 1)^3}', manifold = { kind = "static", c = ["1"] }, K = "K" }
+nonlinearity = { kind = "relay" }
+"""
+
+DERIVE = ('derive = { a2 = { model = "second", quantity = "hb_amplitude" }, '
+          'a3 = { model = "third", quantity = "hb_amplitude" } }')
+
+
+def _run(tmp_path, claims):
+    (tmp_path / "p.tex").write_text(PAPER)
+    (tmp_path / "p.claims.toml").write_text(HEAD + textwrap.dedent(claims))
+    reg, ctx = compile_file(tmp_path / "p.tex", tmp_path / "p.claims.toml")
+    return {r.claim.id: r for r in C.run(reg, ctx)}
+
+
+def _statement(math, assume=r"'\tilde{c} < 0'"):
+    return f'''
+        [[claims]]
+        id = "s"
+        kind = "statement"
+        at = {{ after = "the manifold's pole", math = '{math}' }}
+        assume = [{assume}]
+        expected = "UNDECIDED"
+        reason = "the test reads the computed verdict"
+    '''
+
+
+def test_a_radical_in_the_scaled_variable_is_verified_in_that_variable(tmp_path):
+    r = _run(tmp_path, _statement(r"\left(1-2\tilde{c}\right)^{\frac{1}{2}}>1"))["s"]
+    assert str(r.verdict) == "VERIFIED"
+    assert "in the paper's variable(s) ctilde" in r.outcome.method
+
+
+def test_a_false_radical_bound_is_refuted_at_a_point_of_the_original_parameters(tmp_path):
+    r = _run(tmp_path, _statement(r"\left(1+2\tilde{c}\right)^{\frac{1}{2}}>1"))["s"]
+    assert str(r.verdict) == "REFUTED"
+    pt = r.outcome.counterexample
+    from fractions import Fraction
+    # the point is in c and tau (mapped back from the chart), c tau < 0 there
+    assert set(pt) >= {"c", "tau"} and Fraction(pt["c"]) * Fraction(pt["tau"]) < 0
+    assert Fraction(pt["tau"]) > 0
+
+
+def test_a_limit_in_the_scaled_variable_is_its_value_by_continuity(tmp_path):
+    math = r"\lim_{\tilde{c} \to 0} \frac{K\tau}{1 - \tilde{c}} < 2 K\tau"
+    assert str(_run(tmp_path, _statement(math, assume=""))["s"].verdict) == "VERIFIED"
+    wrong = r"\lim_{\tilde{c} \to 0} \frac{K\tau}{1 - \tilde{c}} > 2 K\tau"
+    assert str(_run(tmp_path, _statement(wrong, assume=""))["s"].verdict) == "REFUTED"
+
+
+CMP = '{ after = "Comparing the two actuators" }'
+SLIP = '{ after = "with a slip in the middle row" }'
+
+
+def _chain(label, extra=""):
+    return f'''
+        [[claims]]
+        id = "c"
+        kind = "chain"
+        at = {label}
+        {DERIVE}
+        {extra}
+        expected = "UNDECIDED"
+        reason = "the test reads the computed verdict"
+    '''
+
+
+def test_a_chain_of_equivalences_between_derived_amplitudes_and_its_conclusion_is_verified(tmp_path):
+    r = _run(tmp_path, _chain(CMP, "conclusion = true"))["c"]
+    assert str(r.verdict) == "VERIFIED", r.outcome.why
+    assert r.outcome.why == "all 3 steps hold"
+
+
+def test_a_wrong_middle_row_is_refuted_at_the_step_that_fails(tmp_path):
+    r = _run(tmp_path, _chain(SLIP))["c"]
+    assert str(r.verdict) == "REFUTED"
+    assert r.outcome.why.startswith("step 1 of 1")
+
+
+def test_a_false_conclusion_is_refuted_though_every_equivalence_holds(tmp_path):
+    r = _run(tmp_path, _chain('"eq:reverse"', "conclusion = true"))["c"]
+    assert str(r.verdict) == "REFUTED"
+    assert r.outcome.why.startswith("step 2 of 2 (") and r.outcome.extra["step"] == 2
+    # without conclusion the same chain is only its (true) equivalence
+    assert str(_run(tmp_path, _chain('"eq:reverse"'))["c"].verdict) == "VERIFIED"
+
+
+def test_without_derive_the_amplitude_symbols_stay_symbols_and_the_step_is_not_verified(tmp_path):
+    claims = '''
+        [[claims]]
+        id = "c"
+        kind = "chain"
+        at = { after = "Comparing the two actuators" }
+        expected = "UNDECIDED"
+        reason = "the test reads the computed verdict"
+    '''
+    assert str(_run(tmp_path, claims)["c"].verdict) != "VERIFIED"
+
+
+def test_an_equivalence_in_the_scaled_variable_needs_no_sign_declaration(tmp_path):
+    claims = '''
+        [[claims]]
+        id = "c"
+        kind = "chain"
+        at = { after = "In the scaled variable", math = '\\tilde{c}^2 - 3\\tilde{c} > 0 \\Leftrightarrow \\tilde{c}(\\tilde{c} - 3) > 0' }
+    '''
+    r = _run(tmp_path, claims)["c"]
+    assert str(r.verdict) == "VERIFIED"
+    assert "paper's variable" in r.outcome.method
+
+
+@pytest.mark.parametrize("bad, message", [
+    ('derive = { a2 = { model = "fourth", quantity = "hb_amplitude" } }', "derive.a2.model: no model named fourth"),
+    ('derive = { a2 = { model = "second", quantity = "orbit" } }', "derive.a2.quantity: orbit is not one of"),
+    ('derive = { b = { model = "second", quantity = "hb_amplitude" } }', "derive.b: b is not declared"),
+    ('derive = { a2 = { model = "second", quantity = "hb_amplitude", output = "y" } }', "derive.a2.output: y is not one of"),
+    ('derive = { a2 = { model = "second", quantity = "hb_amplitude", what = "x" } }', "unknown key what"),
+    ('derive = { a2 = "second" }', "derive.a2"),
+    ('conclusion = "yes"', "conclusion"),
+])
+def test_bad_derive_or_conclusion_keys_are_one_line_errors(tmp_path, bad, message):
+    claims = f'''
+        [[claims]]
+        id = "c"
+        kind = "chain"
+        at = {{ after = "Comparing the two actuators" }}
+        {bad}
+    '''
+    with pytest.raises(DsmError) as exc:
+        _run(tmp_path, claims)
+    assert message in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_a_conclusion_needs_a_connective(tmp_path):
+    claims = '''
+        [[claims]]
+        id = "c"
+        kind = "chain"
+        at = { after = "the manifold's pole", math = '\\left(1-2\\tilde{c}\\right)^{\\frac{1}{2}}>1' }
+        conclusion = true
+    '''
+    with pytest.raises(DsmError, match="conclusion: the chain has no connective"):
+        _run(tmp_path, claims)
