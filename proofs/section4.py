@@ -413,19 +413,6 @@ def _sigma_S_uncached(ctx):
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
 
 
-@R.claim("lemma:mag_sigma", section="IV-B", where="Theorem 1", kind="theorem",
-         statement="a DSM can be chosen such that the (HB) chattering amplitude of sigma is smaller than with the SSM",
-         expected=VERIFIED,
-         reason="the limit inequality holds for all f~ < 0, the limit is approached inside the stable set, "
-                "and an exact finite-g witness exists",
-         depends_on=("eq:DSM_magnitude_sigma", "eq:SMC_Amp_sigma", "thm1:inequality",
-                     "thm1:limit-unreachable", "eq:DSM_periodic_frequency", "thm1:scaling-invariance"))
-def _(ctx):
-    # The limit g~ = -f~ itself is not admissible, so the theorem needs a finite g~: decide
-    # sigma_hat_D(f~, alpha) < sigma_hat_S exactly at the example's f~ = -4 (tau = 0.1), alpha = 49/50.
-    return _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="sigma")
-
-
 def _finite_alpha_at(ctx, f0, a0):
     """Exact sigma and x ratios (D over S) at a rational point (f~, alpha) = (f0, a0).
 
@@ -473,30 +460,6 @@ def _even_in_w(poly_expr, W):
     return sp.Add(*[c * W ** (k // 2) for (k,), c in P.terms()])
 
 
-def _finite_witness(ctx, f0, a0, which):
-    from dsm_symbolic.intervals import enclose
-
-    s_ratio, x_ratio, Wp = _finite_alpha_at(ctx, f0, a0)
-    val = s_ratio if which == "sigma" else x_ratio
-    lo, hi = enclose(val)
-    stable = _hurwitz_at(ctx, f0, a0)
-    verdict = VERIFIED if (hi < 1 and stable) else REFUTED if lo > 1 else UNDECIDED
-    return Outcome(verdict, "exact algebraic value enclosed by arb balls (128 bits)", None,
-                   sp.Lt(sp.Symbol(f"{which}_ratio"), 1), (ft < 0, al > 0, al < 1),
-                   why=f"at f~ = {f0}, alpha = {a0} (g~ = -alpha f~): W+ = {sp.N(Wp, 12)}, "
-                       f"{which}_hat_D/{which}_hat_S in [{float(lo):.6f}, {float(hi):.6f}], loop Hurwitz: {stable}",
-                   certificate={"point": {"ftilde": str(f0), "alpha": str(a0)}, "W+": str(Wp),
-                                "ratio": str(val), "ratio_enclosure": [str(lo), str(hi)], "hurwitz": stable})
-
-
-def _hurwitz_at(ctx, f0, a0):
-    from dsm_symbolic.routh import is_hurwitz_exact
-
-    scaled, _ = _scaled_cubic_conditions(ctx)
-    cub = scaled.subs({ft: f0, qt: a0 * f0})  # q~ = g~ h/l = -g~ = alpha f~
-    return is_hurwitz_exact(sp.expand(cub), S.stilde)
-
-
 @R.claim("remark1:unscaled-limit", section="IV-B", where="Remark 1", kind="prose",
          statement="g~ -> -f~ is the limit g -> -f, and f~ < 0 iff f < 0 (tau > 0)",
          expected=VERIFIED, reason="g~ + f~ = tau (g + f) and f~ = f tau with tau > 0")
@@ -526,62 +489,6 @@ def _(ctx):
     out.extra = {"P(W)": str(d["P"]), "positive_root": str(d["roots"][0])}
     out.why = f"P(W) = {d['P']}: monic, P(0) = {factor(const)} < 0, so one root of each sign"
     return out
-
-
-def boundary_curves(ctx):
-    """Exact boundary curves of Remark 2's regions, as polynomials in (f~, alpha).
-
-    On the boundary sigma_hat_D = sigma_hat_S, i.e. 2 Re G(i w~)/(K tau) = 1 at W = w~^2 with
-    P(W) = 0; Re G depends on W only, so eliminating W with a resultant gives a polynomial
-    B_sigma(f~, alpha) vanishing on the boundary.  The same with |G_x|^2 (4/pi)^2 = (2 K tau/pi)^2.
-    """
-    d = ctx.finite_alpha
-    W = d["W"]
-    re_W = cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
-    m2_W = cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
-    n1, d1 = sp.fraction(cancel(2 * re_W - 1))
-    n2, d2 = sp.fraction(cancel(4 * m2_W - 1))
-    Bs = factor(sp.resultant(d["P"], n1, W))
-    Bx = factor(sp.resultant(d["P"], n2, W))
-    return Bs, Bx
-
-
-@R.claim("remark2:alpha", section="IV-B", where="Remark 2", kind="prose",
-         statement="with g~ = -alpha f~, 0 < alpha < 1 (no limit), (f~, alpha) can be chosen such that both "
-                   "sigma_hat_D < sigma_hat_S and x_hat_D < x_hat_S, with the loop Hurwitz",
-         expected=VERIFIED,
-         reason="exact witness f~ = -4, alpha = 49/50 (the example at tau = 0.1); region map in results/",
-         depends_on=("remark2:hb-polynomial",))
-def _(ctx):
-    s_out = _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="sigma")
-    x_out = _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="x")
-    out = s_out if s_out.verdict is not VERIFIED else x_out
-    if out.verdict is VERIFIED:
-        out.why = "sigma: " + s_out.why + " | x: " + x_out.why
-    try:
-        Bs, Bx = boundary_curves(ctx)
-        out.extra["boundary_sigma"] = str(Bs)
-        out.extra["boundary_x"] = str(Bx)
-    except Exception as exc:  # noqa: BLE001 - the boundary is extra information
-        out.extra["boundary_error"] = str(exc)
-    return out
-
-
-@R.claim("thm2:sigma-vs-x", section="IV-B", where="prose before Thm 2", kind="prose",
-         statement="sigma_hat_D < sigma_hat_S does not ensure x_hat_D < x_hat_S (family g~ = -alpha f~)",
-         expected=VERIFIED,
-         reason="exact witness f~ = -50, alpha = 1/2: sigma ratio < 1 while x ratio > 1",
-         depends_on=("remark2:hb-polynomial",))
-def _(ctx):
-    s_out = _finite_witness(ctx, sp.Integer(-50), sp.Rational(1, 2), which="sigma")
-    x_out = _finite_witness(ctx, sp.Integer(-50), sp.Rational(1, 2), which="x")
-    if s_out.verdict is VERIFIED and x_out.verdict is REFUTED:
-        return Outcome(VERIFIED, s_out.method, None, sp.And(sp.Lt(sp.Symbol("sigma_ratio"), 1),
-                                                            sp.Gt(sp.Symbol("x_ratio"), 1)),
-                       s_out.assumptions, why="sigma: " + s_out.why + " | x: " + x_out.why,
-                       certificate={"sigma": s_out.certificate, "x": x_out.certificate})
-    return Outcome(UNDECIDED, "witness search", why="witness did not separate: "
-                   f"sigma {s_out.verdict}, x {x_out.verdict}")
 
 
 # ------------------------------------------------------------------ Theorem 2
@@ -636,13 +543,3 @@ def _(ctx):
     out = equal(_rhs(ctx, "eq:DSM_magnitude_x"), xD, POS + FNEG)
     out.extra["abs_G_x_squared_at_wp"] = str(m2)
     return out
-
-
-@R.claim("theorem:magnitude_x", section="IV-B", where="Theorem 2", kind="theorem",
-         statement="a DSM can be chosen such that the (HB) chattering amplitude of x is smaller than with the SSM",
-         expected=VERIFIED,
-         reason="the limit inequality holds for all f~ < 0 and an exact finite-g witness exists",
-         depends_on=("thm2:inequality", "eq:DSM_magnitude_x", "eq:SMC_magnitude_x", "thm1:limit-unreachable",
-                     "eqn:lars_inequality", "thm2:sqrt-bound"))
-def _(ctx):
-    return _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="x")

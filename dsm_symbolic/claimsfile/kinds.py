@@ -211,7 +211,7 @@ def chain(c, ctx, loc, where, assume):
 def statement(c, ctx, loc, where, assume):
     from ..decide import holds, prove
     from .charts import decide as in_chart, limits
-    from .quantities import compile_derive
+    from .quantities import compile_derive, compile_hurwitz
     from ..modelfile import exact_number
 
     N = ctx.notation
@@ -221,6 +221,9 @@ def statement(c, ctx, loc, where, assume):
         st = sp.And(*[ch.statement() for ch in loc.chains])
     _no_undefined(st, where, N.functions)
     local = compile_derive(c, ctx, where)
+    stable = compile_hurwitz(c, ctx, where)
+    if "hurwitz" in c and "witness" not in c:
+        raise ClaimsFileError(f"{where}.hurwitz: the conditions are checked at a witness (give witness)")
     q = c.get("quantifier", "forall")
     if q not in ("forall", "exists"):
         raise ClaimsFileError(f"{where}.quantifier: {show(q)} is not forall or exists")
@@ -239,6 +242,14 @@ def statement(c, ctx, loc, where, assume):
         from ..errors import ProverError
 
         A = assume(ctx)
+        if point:
+            # a witness: the statement and the assumptions at the point, decided exactly
+            S = N.expand(limits(N, local(st, point), where), where)
+            at = sp.And(*(list(A) + [S] + stable(point))).xreplace(point)
+            out = holds(at, ())
+            out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
+            out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
+            return out
         st_ = limits(N, local(st), where)
         S = N.expand(st_, where)
         if q == "forall":
@@ -248,13 +259,6 @@ def statement(c, ctx, loc, where, assume):
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
                 out = _in_scaled_variables(N, st_, A, out, one, where) or out
-            return out
-        if point:
-            # a witness: the statement and the assumptions at the point, decided exactly
-            at = sp.And(*(list(A) + [S])).xreplace(point) if A else S.xreplace(point)
-            out = holds(at, ())
-            out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
-            out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
             return out
         neg = prove(sp.Not(S), A)
         if neg.verdict is REFUTED:

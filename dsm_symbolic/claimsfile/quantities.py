@@ -15,6 +15,14 @@ Quantities (of the model's loop, in its parameters, exact):
 
 A loop with no or several closed-form frequencies raises :class:`.loops.NoClosedForm` when the
 claim is decided (the claim is UNDECIDED).
+
+At a point (an existential statement's ``witness``) the quantities are derived at the point's
+exact values: the loop's transfer function there (rational coefficients), its frequency response,
+the positive zeros of the frequency equation in closed form (algebraic numbers), kept where every
+balance condition holds (decided exactly by the prover); exactly one must remain.  ``hurwitz =
+[models]`` adds, at the point, the Routh-Hurwitz conditions of the loop's denominator with its
+poles at ``s = 0`` divided out (the loop is stable but for its integrators), so that a witness is
+also an admissible design.
 """
 
 from __future__ import annotations
@@ -61,18 +69,59 @@ def compile_derive(c, ctx, where):
         thunks[sym] = _thunk(ctx.models[q["model"]], q["quantity"], output)
     values = {}
 
-    def substitute(e):
+    def substitute(e, point=None):
         if not hasattr(e, "free_symbols"):
             return e
         need = e.free_symbols & set(thunks)
-        for sym in need - set(values):
-            values[sym] = thunks[sym]()
-        return e.xreplace({s: values[s] for s in need}) if need else e
+        key = tuple(sorted((k.name, str(v)) for k, v in (point or {}).items()))
+        for sym in need:
+            if (sym, key) not in values:
+                values[(sym, key)] = thunks[sym](point)
+        return e.xreplace({s: values[(s, key)] for s in need}) if need else e
 
     return substitute
 
 
+def compile_hurwitz(c, ctx, where):
+    """``conditions(point)``: the Routh-Hurwitz conditions of the models named in ``hurwitz``
+    at the point (a list of exact relations, see the module docstring)."""
+    names = c.get("hurwitz")
+    if names is None:
+        return lambda point: []
+    expect(names, (list,), f"{where}.hurwitz")
+    pms = []
+    for k, name in enumerate(names):
+        expect(name, (str,), f"{where}.hurwitz[{k}]")
+        if name not in ctx.models:
+            raise ClaimsFileError(f"{where}.hurwitz[{k}]: no model named {show(name)} (models: "
+                                  f"{', '.join(sorted(ctx.models)) or 'none'})")
+        pms.append(ctx.models[name])
+
+    def conditions(point):
+        from ..routh import hurwitz_conditions
+        from . import loops as L
+
+        out = []
+        for pm in pms:
+            s = L._laplace(pm)
+            _, den = sp.fraction(tf_at(pm, point))
+            P = sp.Poly(den, s)
+            while P.degree() > 0 and P.eval(0) == 0:
+                P = sp.Poly(sp.cancel(P.as_expr() / s), s)
+            if P.free_symbols - {s}:
+                raise ClaimsFileError(f"{where}.hurwitz: model {pm.name} still holds "
+                                      f"{', '.join(sorted(x.name for x in P.free_symbols - {s}))} "
+                                      "at the witness (give it a value)")
+            if P.degree() > 0:
+                out += hurwitz_conditions(P.as_expr(), s)
+        return out
+
+    return conditions
+
+
 def _thunk(pm, quantity, output):
+    """``at(point)``: the quantity, symbolic (``point`` None, derived once per model) or at the
+    point's values."""
     from . import loops as L
 
     def frequency():
@@ -82,6 +131,81 @@ def _thunk(pm, quantity, output):
             raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
         return roots[0]
 
+    def at(point):
+        if point:
+            return _at_point(pm, quantity, output, point)
+        if quantity == "hb_frequency":
+            return pm.memo(("derive", quantity), frequency)
+        return pm.memo(("derive", quantity, output), lambda: L.amplitude(pm, frequency(), output))
+
+    return at
+
+
+def _at_point(pm, quantity, output, point):
+    """The quantity of the loop at the exact values ``point`` (module docstring); the frequency
+    and the amplitude of sigma are derived once per model and point."""
+    key = ("point", tuple(sorted((k.name, str(v)) for k, v in point.items())))
+    w0, a, ratio = pm.memo(key, lambda: _hb_at_point(pm, point))
     if quantity == "hb_frequency":
-        return lambda: pm.memo(("derive", quantity), frequency)
-    return lambda: pm.memo(("derive", quantity, output), lambda: L.amplitude(pm, frequency(), output))
+        return w0
+    if output == "sigma":
+        return a
+    return a * pm.memo(key + ("x",), ratio)
+
+
+def tf_at(pm, point, output="sigma"):
+    """The loop's transfer function (switch form) to ``output`` at the exact values ``point``:
+    its matrices at the point, then the resolvent in rational coefficients (the same function as
+    the symbolic one at the point, derived faster), once per model, point and output."""
+    from ..models import resolvent_tf
+
+    def derive():
+        A, B, C, Cx = (M.xreplace(point) for M in pm.linear_part())
+        return sp.cancel(resolvent_tf(A, B, C if output == "sigma" else Cx))
+
+    return pm.memo(("tf at", tuple(sorted((k.name, str(v)) for k, v in point.items())), output), derive)
+
+
+def _hb_at_point(pm, point):
+    """``(w0, amplitude of sigma, thunk of |G_x/G_sw|(i w0))`` of the loop at ``point``."""
+    import dataclasses
+
+    from .. import hb
+    from ..claims import VERIFIED
+    from ..decide import holds
+    from ..nonlinear import hbforms
+    from . import loops as L
+
+    s, w = L._laplace(pm), sp.Dummy("w", positive=True)
+    nl = pm.nonlinearity
+    nl = dataclasses.replace(nl, **{f.name: getattr(nl, f.name).xreplace(point)
+                                    for f in dataclasses.fields(nl)
+                                    if isinstance(getattr(nl, f.name), sp.Expr)})
+    G = tf_at(pm, point)
+    if G.free_symbols - {s}:
+        raise ClaimsFileError(f"model {pm.name} still holds "
+                              f"{', '.join(sorted(x.name for x in G.free_symbols - {s}))} at the witness "
+                              "(give it a value)")
+    X, Y = hb.frequency_response(G, s, w)
+    m = sp.cancel(X**2 + Y**2)
+    try:
+        E = hbforms.frequency_equation(nl, X, Y, m, w)
+        conds = hbforms.balance_conditions(nl, X, Y, m, w)
+        roots, _ = hb.positive_roots(E, w)
+    except (KeyError, ValueError) as exc:
+        raise L.NoClosedForm(f"model {pm.name} at the witness: {str(exc).splitlines()[0]}") from None
+    keep = [r for r in roots
+            if all(holds(cd.xreplace({w: r}), ()).verdict is VERIFIED for cd in conds)]
+    if len(keep) != 1:
+        raise L.NoClosedForm(f"model {pm.name} has {len(keep)} HB frequencies at the witness")
+    w0 = keep[0]
+    a = hbforms.amplitude(nl, X, Y, m, w)
+    if a is None:
+        raise L.NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
+
+    def ratio():
+        # the same fundamental drives x: |G_x(i w0)| / |G_sw(i w0)|
+        Gx = tf_at(pm, point, "x")
+        return sp.sqrt(sp.cancel(hb.magnitude_squared(Gx, s, w) / m).xreplace({w: w0}))
+
+    return w0, a.xreplace({w: w0}), ratio

@@ -44,7 +44,7 @@ KINDS = {
     "hb_equation": ({"at", "model"}, {"transfer"}),
     "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only"}),
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
-    "statement": ({"at"}, {"quantifier", "witness", "derive"}),
+    "statement": ({"at"}, {"quantifier", "witness", "derive", "hurwitz"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at", "exact"}, {"side", "values"}),
