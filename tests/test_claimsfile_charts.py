@@ -33,6 +33,7 @@ while the reverse order is equivalent to a false conclusion:
 \begin{equation}
   \hat{a}_{3} < \hat{a}_{2} \Leftrightarrow 9 < 4 . \label{eq:reverse}
 \end{equation}
+A dynamic manifold can be chosen with a smaller amplitude than the third-order loop's.
 In the scaled variable, $\tilde{c}^2 - 3\tilde{c} > 0 \Leftrightarrow \tilde{c}(\tilde{c} - 3) > 0$.
 \end{document}
 """
@@ -45,10 +46,15 @@ c = "real"
 ctilde = { assume = "real", latex = '\tilde{c}' }
 a2 = { assume = "positive", latex = '\hat{a}_{2}' }
 a3 = { assume = "positive", latex = '\hat{a}_{3}' }
+aD = { assume = "positive", latex = '\hat{a}_{\mathrm{D}}' }
+d = "real"
 [[definitions]]
 at = { after = "the manifold's pole", math = '\tilde{c} := c\tau' }
 [models.second]
 smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{(\tau s + 1)^2}', manifold = { kind = "static", c = ["1"] }, K = "K" }
+nonlinearity = { kind = "relay" }
+[models.dyn]
+smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{(\tau s + 1)^3}', manifold = { kind = "dynamic", f = "c", g = "d", h = "-1", l = "1" }, K = "K" }
 nonlinearity = { kind = "relay" }
 [models.third]
 smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{(\tau s + 1)^3}', manifold = { kind = "static", c = ["1"] }, K = "K" }
@@ -182,6 +188,66 @@ def test_bad_derive_or_conclusion_keys_are_one_line_errors(tmp_path, bad, messag
     with pytest.raises(DsmError) as exc:
         _run(tmp_path, claims)
     assert message in str(exc.value) and "\n" not in str(exc.value)
+
+
+def _exists(math, witness, hurwitz='hurwitz = ["dyn"]'):
+    return f'''
+        [[claims]]
+        id = "e"
+        kind = "statement"
+        at = {{ sentence = "A dynamic manifold can be chosen", latex = '{math}' }}
+        quantifier = "exists"
+        witness = {witness}
+        derive = {{ aD = {{ model = "dyn", quantity = "hb_amplitude" }}, a3 = {{ model = "third", quantity = "hb_amplitude" }} }}
+        {hurwitz}
+        expected = "UNDECIDED"
+        reason = "the test reads the computed verdict"
+    '''
+
+
+STABLE = '{ tau = "1/10", K = "1", c = "-40", d = "39" }'     # ratio 0.040, the loop Hurwitz
+UNSTABLE = '{ tau = "1/10", K = "1", c = "-40", d = "45" }'   # ratio 0.026, c - d h/l = 5 > 0
+
+
+def test_an_existence_is_verified_at_a_witness_with_the_amplitudes_derived_there(tmp_path):
+    r = _run(tmp_path, _exists(r"\hat{a}_{\mathrm{D}} < \hat{a}_{3}", STABLE))["e"]
+    assert str(r.verdict) == "VERIFIED", r.outcome.why
+    assert r.outcome.extra["witness"]["d"] == "39"
+
+
+def test_a_false_comparison_at_the_witness_is_refuted(tmp_path):
+    r = _run(tmp_path, _exists(r"\hat{a}_{\mathrm{D}} > \hat{a}_{3}", STABLE))["e"]
+    assert str(r.verdict) == "REFUTED"
+
+
+def test_a_witness_whose_loop_is_not_hurwitz_does_not_verify_the_existence(tmp_path):
+    math = r"\hat{a}_{\mathrm{D}} < \hat{a}_{3}"
+    assert str(_run(tmp_path, _exists(math, UNSTABLE))["e"].verdict) == "REFUTED"
+    # the amplitudes alone compare as claimed there: only the stability check rejects it
+    assert str(_run(tmp_path, _exists(math, UNSTABLE, hurwitz=""))["e"].verdict) == "VERIFIED"
+
+
+@pytest.mark.parametrize("bad, message", [
+    ('hurwitz = ["nine"]', "hurwitz[0]: no model named nine"),
+    ('hurwitz = "dyn"', "hurwitz"),
+])
+def test_bad_hurwitz_keys_are_one_line_errors(tmp_path, bad, message):
+    with pytest.raises(DsmError) as exc:
+        _run(tmp_path, _exists(r"\hat{a}_{\mathrm{D}} < \hat{a}_{3}", STABLE, hurwitz=bad))
+    assert message in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_hurwitz_needs_a_witness(tmp_path):
+    claims = '''
+        [[claims]]
+        id = "e"
+        kind = "statement"
+        at = { sentence = "A dynamic manifold can be chosen", latex = '\\hat{a}_{3} > 0' }
+        quantifier = "exists"
+        hurwitz = ["dyn"]
+    '''
+    with pytest.raises(DsmError, match="hurwitz: the conditions are checked at a witness"):
+        _run(tmp_path, claims)
 
 
 def test_a_conclusion_needs_a_connective(tmp_path):
