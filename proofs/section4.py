@@ -260,30 +260,6 @@ def _(ctx):
 # ------------------------------------------------------------------ Theorem 1
 
 
-@R.claim("thm1:scaling-invariance", section="IV-B", where="proof of Thm 1, first display",
-         label="thm1:scaling-invariance",
-         statement="f~ - g~ l^{-1} h = (f - g h l^{-1}) tau < 0  <=>  f - g l^{-1} h < 0",
-         expected=VERIFIED, reason="the identity holds with f~ = f tau, g~ = g tau; tau > 0 keeps the sign",
-         depends_on=("eq:DSM_stability_reduced",))
-def _(ctx):
-    ch = _chain(ctx, "thm1:scaling-invariance")
-    unscale = {ft: S.f * S.tau, gt: S.g * S.tau}
-    first = equal(ch.parts[0].xreplace(unscale), ch.parts[1], (sp.Ne(S.l, 0),))
-    if first.verdict is not VERIFIED:
-        first.verdict = ERRATUM
-        first.corrected = (S.f - S.g * S.h / S.l) * S.tau
-        return first
-    # (y tau < 0) <=> (y < 0) for tau > 0, with y = f - g h/l ranging over all reals.
-    y = sp.Symbol("y", real=True)
-    eqv = holds(sp.Equivalent(y * S.tau < 0, y < 0), (S.tau > 0,))
-    # and the Hurwitz part of the stability constraints: the cubic's conditions in scaled
-    # variables are those in the unscaled ones (s = s~/tau maps the left half plane to itself).
-    eqv.paper = sp.Equivalent(ch.parts[1] < 0, ch.parts[-2] < 0) if len(ch.parts) >= 4 else None
-    eqv.derived = sp.Equivalent(y * S.tau < 0, y < 0)
-    eqv.why = "identity f~ - g~ h/l = (f - g h/l) tau (exact), then (y tau < 0 <=> y < 0) for tau > 0"
-    return eqv
-
-
 @R.claim("eq:DSM_transfer_function_scaled_subs", section="IV-B", where="eq. (19)",
          label="eq:DSM_transfer_function_scaled_subs",
          statement="G_D,sigma(s~) with h = -1, l = 1 in scaled variables",

@@ -10,7 +10,7 @@ from dsm_symbolic.ratfunc import factor
 from dsm_symbolic.routh import is_hurwitz_exact
 
 from . import REGISTRY as R
-from .section4 import _cubic, _sigma_D_lim, _sigma_S
+from .section4 import _cubic, _sigma_D_lim
 
 ft = S.ftilde
 
@@ -139,64 +139,10 @@ def _(ctx):
 
 
 # ------------------------------------------------------------------ prose claims of the example
-
-
-@R.claim("example:ssm-amplitude-grows-with-tau", section="V", where="Sec. V, HB analysis", kind="prose",
-         statement="the SSM amplitude 2 K tau/pi increases with tau",
-         expected=VERIFIED, reason="d/dtau (2 K tau/pi) = 2 K/pi > 0",
-         depends_on=("eq:SMC_Amp_sigma",))
-def _(ctx):
-    d = sp.diff(_sigma_S(ctx), S.tau)
-    out = holds(d > 0, (S.K > 0, S.tau > 0))
-    out.derived = d > 0
-    return out
+# (monotone in tau, the frequencies compared) are claims of the claims file; the Coq export
+# rebuilds the pair comparison from this helper.
 
 
 def _sigma_D_of_tau(ctx):
     f0 = ctx.paper.chain("example:f").parts[-1]
     return _sigma_D_lim(ctx).subs({S.K: example(ctx)["K"]}).subs(ft, f0 * S.tau), f0
-
-
-@R.claim("example:dsm-amplitude-lower-for-larger-tau", section="V", where="Sec. V, HB analysis", kind="prose",
-         statement="the (limit) DSM amplitude of sigma decreases as tau grows, at f = -40",
-         expected=REFUTED,
-         reason="d/dtau sigma_hat_D > 0 for tau < -1/f = 1/40: it holds only for tau > 1/40 "
-                "(true for the pair 0.01 -> 0.1, see the :pair claim)",
-         depends_on=("eq:DSM_magnitude_sigma",))
-def _(ctx):
-    s_tau, f0 = _sigma_D_of_tau(ctx)
-    d = factor(sp.diff(s_tau, S.tau))
-    out = holds(d < 0, (S.tau > 0,))
-    out.derived = d < 0
-    where = holds(sp.Equivalent(d < 0, S.tau > -1 / f0), (S.tau > 0,))
-    out.extra["holds_exactly_for"] = f"tau > {-1 / f0} ({where.verdict})"
-    if out.verdict is REFUTED:
-        out.why = (f"d sigma_hat_D/d tau = {d}; counterexample {out.counterexample}; "
-                   f"decreasing exactly for tau > {-1 / f0} ({where.verdict})")
-    return out
-
-
-@R.claim("example:dsm-amplitude-lower-for-larger-tau:pair", section="V", where="Sec. V, HB analysis",
-         kind="numeric", statement="sigma_hat_D(tau = 0.1) < sigma_hat_D(tau = 0.01) at f = -40",
-         expected=VERIFIED, reason="exact values 0.4/(54 pi) < 0.04/(4.32 pi)",
-         depends_on=("eq:DSM_magnitude_sigma",))
-def _(ctx):
-    s_tau, _ = _sigma_D_of_tau(ctx)
-    lo_tau, hi_tau = example(ctx)["taus"]
-    a, b = s_tau.subs(S.tau, hi_tau), s_tau.subs(S.tau, lo_tau)
-    out = holds(sp.Lt(a, b))
-    out.derived = sp.Lt(a, b)
-    out.why = f"{a} < {b}"
-    return out
-
-
-@R.claim("example:dsm-frequency-higher", section="V", where="Sec. V, simulation", kind="prose",
-         statement="the chattering frequency is higher with the DSM: sqrt(1 - 2 f tau)/tau > 1/tau for f < 0",
-         expected=VERIFIED, reason="sqrt(1 - 2 f~) > 1 for f~ < 0 (limit HB frequencies)",
-         depends_on=("eq:DSM_periodic_frequency", "eq:SMC_periodic_frequency"))
-def _(ctx):
-    wD = ctx.omega_pD[0] / S.tau
-    wS = ctx.omega_pS[0]
-    out = holds(sp.Gt(wD, wS), (S.tau > 0, ft < 0))
-    out.derived = sp.Gt(wD, wS)
-    return out

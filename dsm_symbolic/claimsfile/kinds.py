@@ -222,6 +222,8 @@ def statement(c, ctx, loc, where, assume):
     _no_undefined(st, where, N.functions)
     local = compile_derive(c, ctx, where)
     stable = compile_hurwitz(c, ctx, where)
+    # the variables the claim is written in: the statement's and its assumptions' (as printed)
+    written = sp.And(st, *[N.expr(t, f"{where}.assume") for t in c.get("assume", [])])
     if "hurwitz" in c and "witness" not in c:
         raise ClaimsFileError(f"{where}.hurwitz: the conditions are checked at a witness (give witness)")
     q = c.get("quantifier", "forall")
@@ -254,7 +256,7 @@ def statement(c, ctx, loc, where, assume):
         S = N.expand(st_, where)
         if q == "forall":
             try:
-                out = in_chart(N, S, A, st, holds) or holds(S, A)
+                out = in_chart(N, S, A, written, holds) or holds(S, A)
             except ProverError as exc:
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
@@ -411,5 +413,7 @@ def value(c, ctx, loc, where, assume):
     return Compiled(decide, f"printed {digits} = {c['exact'][:80]}")
 
 
+from .monotone import monotone  # noqa: E402 (it reads this module's helpers when it compiles)
+
 ALGEBRA = {"identity": identity, "chain": chain, "statement": statement, "extremum": extremum,
-           "limit": limit, "value": value}
+           "limit": limit, "value": value, "monotone": monotone}

@@ -48,6 +48,7 @@ KINDS = {
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at", "exact"}, {"side", "values"}),
+    "monotone": ({"at", "over"}, {"direction", "derive", "values", "between"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
 }
 #: location keys (one of the first group, the rest refine it)
@@ -258,7 +259,7 @@ def validate_claim(c, k, spec, seen):
         c = dict(c, at=check_location(c["at"], f"{where}.at"))
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
-                "of", "over", "find", "var", "to", "exact", "table", "prefix"):
+                "of", "over", "find", "var", "to", "exact", "table", "prefix", "direction"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):

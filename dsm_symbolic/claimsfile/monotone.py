@@ -1,0 +1,90 @@
+"""The ``monotone`` kind: "the amplitude increases with tau", "... is lower for larger tau".
+
+```toml
+[[claims]]
+id = "grows"
+kind = "monotone"
+at = { sentence = "The amplitude increases with", latex = '\\hat{\\sigma}' }   # the quantity, as printed
+over = "tau"                        # the variable it changes with
+direction = "increasing"            # or "decreasing"
+derive = { sigmahat = { model = "smc", quantity = "hb_amplitude" } }
+values = { K = "1" }                # optional: the other parameters fixed at exact values
+between = ["1/100", "1/10"]         # optional: only the comparison of these two points
+```
+
+Decided from the quantity ``q(x)`` (the printed expression with the claim's ``derive`` and the
+file's definitions substituted, then ``values``):
+
+* over the domain (the variable's declaration and the claim's assumptions): ``dq/dx > 0``
+  (increasing) or ``< 0`` (decreasing) for every point, by the prover.  A positive derivative on
+  an interval makes ``q`` strictly increasing there; a counterexample is a point where the
+  derivative has the wrong sign (or vanishes), so ``q`` is not strictly monotone near it in the
+  stated direction (REFUTED with that point; the derivative is exact and its sign re-checked at
+  the point by the prover);
+* with ``between = [a, b]`` (``a < b``, both in the domain): ``q(b) > q(a)`` (increasing) or
+  ``q(b) < q(a)``, decided exactly at the two points.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .schema import ClaimsFileError, expect, show
+
+DIRECTIONS = ("increasing", "decreasing")
+
+
+def monotone(c, ctx, loc, where, assume):
+    from ..decide import holds
+    from ..modelfile import exact_number
+    from .kinds import Compiled, _no_undefined, _symbol, _undecided_on_no_closed_form
+    from .quantities import compile_derive
+
+    N = ctx.notation
+    if len(loc.chains) != 1 or loc.chains[0].relations:
+        raise ClaimsFileError(f"{where}: the location {show(loc.latex[:60])} is not one quantity; point "
+                              "it at the quantity that changes (latex = ...)")
+    printed = _no_undefined(loc.chains[0].parts[0], where, N.functions)
+    x = _symbol(ctx, c["over"], f"{where}.over")
+    direction = c.get("direction", "increasing")
+    if direction not in DIRECTIONS:
+        raise ClaimsFileError(f"{where}.direction: {show(direction)} is not increasing or decreasing")
+    vals = {}
+    values = c.get("values") or {}
+    expect(values, (dict,), f"{where}.values")
+    for name, v in values.items():
+        sym = _symbol(ctx, name, f"{where}.values")
+        if sym == x:
+            raise ClaimsFileError(f"{where}.values: {name} is the variable over which it changes")
+        vals[sym] = exact_number(v, f"{where}.values.{name}")
+    pair = None
+    if "between" in c:
+        b = c["between"]
+        expect(b, (list,), f"{where}.between")
+        if len(b) != 2:
+            raise ClaimsFileError(f"{where}.between: two values [a, b], got {len(b)}")
+        pair = [exact_number(v, f"{where}.between[{k}]") for k, v in enumerate(b)]
+        if not pair[0] < pair[1]:
+            raise ClaimsFileError(f"{where}.between: {pair[0]} is not below {pair[1]}")
+    local = compile_derive(c, ctx, where)
+    sign = 1 if direction == "increasing" else -1
+
+    def decide(ctx):
+        q = N.expand(local(printed), where).xreplace(vals)
+        A = tuple(a.xreplace(vals) for a in assume(ctx))
+        if pair is not None:
+            lo, hi = (q.xreplace({x: p}) for p in pair)
+            rel = sp.StrictGreaterThan(sign * (hi - lo), 0)
+            dom = [a.xreplace({x: p}) for a in A for p in pair]
+            out = holds(sp.And(rel, *dom) if dom else rel, ())
+            out.derived = sp.Gt(hi, lo) if sign > 0 else sp.Lt(hi, lo)
+            out.why = f"{x} = {pair[0]}: {sp.sstr(lo)[:50]}, {x} = {pair[1]}: {sp.sstr(hi)[:50]}; " + (out.why or "")
+            return out
+        d = sp.factor(sp.diff(q, x))
+        rel = sp.StrictGreaterThan(d, 0) if sign > 0 else sp.StrictLessThan(d, 0)
+        out = holds(rel, A)
+        out.derived = rel
+        out.why = f"d/d{x} = {sp.sstr(d)[:80]}: " + (out.why or "")
+        return out
+
+    return Compiled(_undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
