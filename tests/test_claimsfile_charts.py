@@ -33,6 +33,7 @@ while the reverse order is equivalent to a false conclusion:
 \begin{equation}
   \hat{a}_{3} < \hat{a}_{2} \Leftrightarrow 9 < 4 . \label{eq:reverse}
 \end{equation}
+The amplitude of the second-order loop grows with the lag $\tau$.
 A dynamic manifold can be chosen with a smaller amplitude than the third-order loop's.
 In the scaled variable, $\tilde{c}^2 - 3\tilde{c} > 0 \Leftrightarrow \tilde{c}(\tilde{c} - 3) > 0$.
 \end{document}
@@ -259,4 +260,95 @@ def test_a_conclusion_needs_a_connective(tmp_path):
         conclusion = true
     '''
     with pytest.raises(DsmError, match="conclusion: the chain has no connective"):
+        _run(tmp_path, claims)
+
+
+def _monotone(direction, extra=""):
+    return f'''
+        [[claims]]
+        id = "m"
+        kind = "monotone"
+        at = {{ sentence = "grows with the lag", latex = '\\hat{{a}}_{{2}}' }}
+        over = "tau"
+        direction = "{direction}"
+        values = {{ K = "2" }}
+        derive = {{ a2 = {{ model = "second", quantity = "hb_amplitude" }} }}
+        {extra}
+        expected = "UNDECIDED"
+        reason = "the test reads the computed verdict"
+    '''
+
+
+def test_an_amplitude_growing_with_the_lag_is_verified_by_its_derivative(tmp_path):
+    r = _run(tmp_path, _monotone("increasing"))["m"]
+    assert str(r.verdict) == "VERIFIED", r.outcome.why
+    assert "d/dtau = 4/pi" in r.outcome.why   # 2 K tau/pi at K = 2
+
+
+def test_the_opposite_direction_is_refuted(tmp_path):
+    r = _run(tmp_path, _monotone("decreasing"))["m"]
+    assert str(r.verdict) == "REFUTED"
+    assert "d/dtau = 4/pi" in r.outcome.why   # positive everywhere: no point decreases
+
+
+def test_a_quantity_monotone_only_on_part_of_the_domain_is_refuted_at_a_point_of_the_rest(tmp_path):
+    # a_2 tau - tau^2 at K = 2: (4/pi - 1) tau^2, increasing; with tau^3 instead its derivative
+    # 8 tau/pi - 3 tau^2 is negative for tau > 8/(3 pi): a point there is reported
+    claims = '''
+        [[claims]]
+        id = "m"
+        kind = "monotone"
+        at = { sentence = "grows with the lag", latex = '\\hat{a}_{2} \\tau - \\tau^2' }
+        over = "tau"
+        direction = "increasing"
+        values = { K = "2" }
+        derive = { a2 = { model = "second", quantity = "hb_amplitude" } }
+        expected = "UNDECIDED"
+        reason = "the test reads the computed verdict"
+    '''
+    r = _run(tmp_path, claims)["m"]
+    # 4 tau^2/pi - tau^2 = (4/pi - 1) tau^2 grows: VERIFIED; the same minus tau^3 does not
+    assert str(r.verdict) == "VERIFIED"
+    r = _run(tmp_path, claims.replace("- \\tau^2", "- \\tau^3"))["m"]
+    assert str(r.verdict) == "REFUTED"
+    from fractions import Fraction
+    t = Fraction(r.outcome.counterexample["tau"])
+    assert 8 * t / sp_pi() - 3 * t**2 <= 0   # the derivative 8 tau/pi - 3 tau^2 is not positive there
+
+
+def sp_pi():
+    import math
+    return math.pi
+
+
+def test_two_points_are_compared_exactly(tmp_path):
+    pair = 'between = ["1/100", "1/10"]'
+    assert str(_run(tmp_path, _monotone("increasing", pair))["m"].verdict) == "VERIFIED"
+    assert str(_run(tmp_path, _monotone("decreasing", pair))["m"].verdict) == "REFUTED"
+
+
+@pytest.mark.parametrize("bad, message", [
+    ('between = ["1/10", "1/100"]', "between: 1/10 is not below 1/100"),
+    ('between = ["1/10"]', "between: two values"),
+])
+def test_bad_monotone_keys_are_one_line_errors(tmp_path, bad, message):
+    with pytest.raises(DsmError) as exc:
+        _run(tmp_path, _monotone("increasing", bad))
+    assert message in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_a_monotone_direction_must_be_named(tmp_path):
+    with pytest.raises(DsmError, match="direction: upwards is not increasing or decreasing"):
+        _run(tmp_path, _monotone("upwards"))
+
+
+def test_a_monotone_claim_points_at_a_quantity_not_a_relation(tmp_path):
+    claims = '''
+        [[claims]]
+        id = "m"
+        kind = "monotone"
+        at = { sentence = "grows with the lag", latex = '\\hat{a}_{2} > 0' }
+        over = "tau"
+    '''
+    with pytest.raises(DsmError, match="is not one quantity"):
         _run(tmp_path, claims)
