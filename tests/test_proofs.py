@@ -156,3 +156,17 @@ def test_the_papers_registry_holds_its_claims_file_and_its_python_claims_once_in
     assert reg["table1:ssm-0.1:sigma-hb"].reason.startswith("limit/SSM formula")
     python = {c.id for c in __import__("proofs").REGISTRY}
     assert python.isdisjoint(from_file) and python | from_file == set(ORDER)
+
+
+def test_a_wrong_sign_in_the_final_row_of_theorem_1s_chain_is_refuted_at_that_step(tmp_path):
+    (r,) = _run_mutated_claims_file(tmp_path, r"2 \tilde{f}^2 -5 \tilde{f} &> 0",
+                                    r"2 \tilde{f}^2 +5 \tilde{f} &> 0", "thm1:inequality")
+    assert r.verdict is REFUTED
+    assert r.outcome.why.startswith("step 2 of 3") and r.outcome.counterexample
+
+
+def test_a_wrong_factor_in_theorem_2s_inequality_is_refuted_at_its_first_step(tmp_path):
+    (r,) = _run_mutated_claims_file(tmp_path, r"\left|\frac{2  \left(\tilde{f}-1\right)}",
+                                    r"\left|\frac{3  \left(\tilde{f}-1\right)}", "thm2:inequality")
+    assert r.verdict is REFUTED
+    assert r.outcome.why.startswith("step 1 of 2")
