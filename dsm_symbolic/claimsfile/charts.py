@@ -7,9 +7,9 @@ point.  The change of variables here decides them in the paper's coordinates ins
 
 The chart
 ---------
-A definition ``k := c x y_1^{e_1} ... y_m^{e_m}`` (``c`` a nonzero rational, ``x`` a symbol to the
-first power that the printed statement does not use, each ``y_j`` declared with a sign, so
-nonzero) is inverted as ``x = k / (c y_1^{e_1} ... y_m^{e_m})``.  With ``k`` a new real variable,
+A definition ``k := c x y_1^{e_1} ... y_m^{e_m}`` (``c`` a nonzero rational, ``x`` a real symbol
+to the first power that the printed statement does not use, each ``y_j`` declared with a sign,
+so nonzero) is inverted as ``x = k / (c y_1^{e_1} ... y_m^{e_m})``.  With ``k`` a new real variable,
 the map ``(x, y) -> (k, y)`` is a bijection between the original domain and the chart's domain
 (``y`` keeps its declaration, ``x``'s declaration is carried over as a condition on
 ``k / (c y...)``), and every formula ``F(x, y)`` equals ``F(k/(c y...), y)`` on it.  Hence:
@@ -74,6 +74,7 @@ class Chart:
         self.coords = {}   # eliminated symbol x -> its value k/(c y...) in the chart
         self.back = {}     # chart variable k -> its definition in the original symbols
         self.conditions = []
+        kept = set()       # the symbols the inverses divide by
         for k, value in N.definitions.items():
             if k not in used:
                 continue
@@ -84,13 +85,18 @@ class Chart:
             powers = [f.as_base_exp() for f in factors]
             if any(not isinstance(b, sp.Symbol) or not e.is_Integer for b, e in powers):
                 continue
-            firsts = [b for b, e in powers if e == 1 and b not in used and b not in self.coords]
+            # only a real symbol is eliminated: the chart's variable is real (the Laplace
+            # variable of \tilde s := s\tau ranges over C and is never replaced)
+            firsts = [b for b, e in powers if e == 1 and b not in used and b not in self.coords
+                      and b not in kept and b.is_real]
             if not firsts:
                 continue
             x = firsts[0]
             rest = [(b, e) for b, e in powers if b is not x]
-            if not all(_nonzero(b) for b, _ in rest):
+            # the inverses are applied at once: none may use a symbol another one eliminates
+            if not all(_nonzero(b) and b not in self.coords for b, _ in rest):
                 continue
+            kept |= {b for b, _ in rest}
             kr = sp.Symbol(k.name, real=True)
             self.coords[x] = kr / (c * sp.Mul(*[b ** e for b, e in rest]))
             self.back[kr] = value
@@ -142,9 +148,14 @@ def decide(N, statement, assumptions, printed, holds):
         pt = chart.point_back(out.counterexample)
         if pt is None:
             return None
-        at = sp.And(*assumptions).xreplace(pt) if assumptions else sp.true
-        val = statement.xreplace(pt)
-        if at is sp.true and val is sp.false:
+        # the assumptions hold and the statement fails at the original point: decided exactly
+        # (the prover on a constant statement), not by SymPy's numerical comparison
+        check = sp.And(*[a.xreplace(pt) for a in assumptions], sp.Not(statement.xreplace(pt)))
+        try:
+            confirmed = check is sp.true or (check is not sp.false and holds(check, ()).verdict is VERIFIED)
+        except ProverError:
+            confirmed = False
+        if confirmed:
             shown = {s.name: str(v) for s, v in sorted(pt.items(), key=lambda kv: kv[0].name)}
             return Outcome(REFUTED, f"{out.method}; counterexample found in {names}, mapped back",
                            out.paper, out.derived, tuple(assumptions), counterexample=shown,

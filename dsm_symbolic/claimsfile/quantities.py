@@ -39,7 +39,7 @@ def compile_derive(c, ctx, where):
     """``substitute(e)``: ``e`` with the claim's derived quantities in place of their symbols."""
     spec = c.get("derive")
     if spec is None:
-        return lambda e: e
+        return lambda e, point=None: e
     expect(spec, (dict,), f"{where}.derive")
     thunks = {}
     for name, q in spec.items():
