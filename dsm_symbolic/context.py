@@ -76,6 +76,10 @@ class PaperSource:
             return True
         except LabelNotFound:
             return False
+        except ParseError as exc:
+            if "not on a display" in str(exc):  # a theorem's label: it is in the file, no display
+                return True
+            raise
 
     def chain(self, label):
         """The display's parts (SymPy, canonical symbols) and relations."""

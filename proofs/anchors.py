@@ -65,4 +65,9 @@ PAPER_ANCHORS = {
     "example:g": _inline(r"g = 0.98 f = 39.6", after="in the sliding phase we set"),
     "example:sigma0": _inline(r"\sigma_\mathrm{D}(t_0) = 0", after="on the sliding manifold"),
     "example:z0": _inline(r"z_0 = x_0", after="on the sliding manifold"),
+    "example:ssm-amplitude-grows-with-tau": _inline(r"\tau", after="The amplitude increases with"),
+    "example:dsm-amplitude-lower-for-larger-tau": _inline(r"\tau", after="is lower for larger values of"),
+    "example:dsm-amplitude-lower-for-larger-tau:pair": _inline(r"\tau",
+                                                               after="is lower for larger values of"),
+    "example:dsm-frequency-higher": _inline(r"\tau", after="the frequency in each scenario is higher"),
 }

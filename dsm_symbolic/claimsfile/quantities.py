@@ -124,19 +124,12 @@ def _thunk(pm, quantity, output):
     point's values."""
     from . import loops as L
 
-    def frequency():
-        w = sp.Dummy("w", positive=True)
-        roots = L.frequencies(pm, w)
-        if len(roots) != 1:
-            raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
-        return roots[0]
-
     def at(point):
         if point:
             return _at_point(pm, quantity, output, point)
-        if quantity == "hb_frequency":
-            return pm.memo(("derive", quantity), frequency)
-        return pm.memo(("derive", quantity, output), lambda: L.amplitude(pm, frequency(), output))
+        # the closed forms the table cells of the same model use, derived once per model
+        w0, a, ax = L.hb_values(pm)
+        return w0 if quantity == "hb_frequency" else a if output == "sigma" else ax
 
     return at
 
