@@ -124,12 +124,25 @@ def _thunk(pm, quantity, output):
     point's values."""
     from . import loops as L
 
+    def frequency():
+        w = sp.Dummy("w", positive=True)
+        roots = L.frequencies(pm, w)
+        if len(roots) != 1:
+            raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
+        return roots[0]
+
     def at(point):
         if point:
             return _at_point(pm, quantity, output, point)
-        # the closed forms the table cells of the same model use, derived once per model
-        w0, a, ax = L.hb_values(pm)
-        return w0 if quantity == "hb_frequency" else a if output == "sigma" else ax
+        got = pm.store.get("hb_values")
+        if isinstance(got, tuple):  # the closed forms a table cell of this model derived already
+            w0, a, ax = got
+            return w0 if quantity == "hb_frequency" else a if output == "sigma" else ax
+        # only what is asked (the amplitude of x costs more than the rest), once per model
+        w0 = pm.memo(("derive", "hb_frequency"), frequency)
+        if quantity == "hb_frequency":
+            return w0
+        return pm.memo(("derive", quantity, output), lambda: L.amplitude(pm, w0, output))
 
     return at
 
