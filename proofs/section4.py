@@ -226,30 +226,6 @@ def _(ctx):
 # ------------------------------------------------------------------ Theorem 1
 
 
-@R.claim("thm1:scaling-invariance", section="IV-B", where="proof of Thm 1, first display",
-         label="thm1:scaling-invariance",
-         statement="f~ - g~ l^{-1} h = (f - g h l^{-1}) tau < 0  <=>  f - g l^{-1} h < 0",
-         expected=VERIFIED, reason="the identity holds with f~ = f tau, g~ = g tau; tau > 0 keeps the sign",
-         depends_on=("eq:DSM_stability_reduced",))
-def _(ctx):
-    ch = _chain(ctx, "thm1:scaling-invariance")
-    unscale = {ft: S.f * S.tau, gt: S.g * S.tau}
-    first = equal(ch.parts[0].xreplace(unscale), ch.parts[1], (sp.Ne(S.l, 0),))
-    if first.verdict is not VERIFIED:
-        first.verdict = ERRATUM
-        first.corrected = (S.f - S.g * S.h / S.l) * S.tau
-        return first
-    # (y tau < 0) <=> (y < 0) for tau > 0, with y = f - g h/l ranging over all reals.
-    y = sp.Symbol("y", real=True)
-    eqv = holds(sp.Equivalent(y * S.tau < 0, y < 0), (S.tau > 0,))
-    # and the Hurwitz part of the stability constraints: the cubic's conditions in scaled
-    # variables are those in the unscaled ones (s = s~/tau maps the left half plane to itself).
-    eqv.paper = sp.Equivalent(ch.parts[1] < 0, ch.parts[-2] < 0) if len(ch.parts) >= 4 else None
-    eqv.derived = sp.Equivalent(y * S.tau < 0, y < 0)
-    eqv.why = "identity f~ - g~ h/l = (f - g h/l) tau (exact), then (y tau < 0 <=> y < 0) for tau > 0"
-    return eqv
-
-
 @R.claim("thm1:g-bound", section="IV-B", where="proof of Thm 1, after eq. (19)", label="thm1:g-bound",
          kind="prose",
          statement="|g~| < |f~| must hold to satisfy (16) (h = -1, l = 1, f~ < 0)",
@@ -321,65 +297,6 @@ def _sigma_S_uncached(ctx):
     return hb.hb_amplitude(re_wp, "positive", ctx.N_relay)
 
 
-@R.claim("thm1:inequality", section="IV-B", where="proof of Thm 1, final chain", label="thm1:inequality",
-         kind="inequality",
-         statement="lim sigma_hat_D < sigma_hat_S <=> 4 K tau/(pi(2f~^2-5f~+2)) < 2 K tau/pi <=> 2f~^2 - 5f~ > 0, "
-                   "fulfilled for all f~ < 0",
-         expected=VERIFIED,
-         reason="each side is the derived amplitude; the equivalences hold where 2f~^2-5f~+2 > 0, "
-                "in particular for f~ < 0, and f~(2f~ - 5) > 0 there",
-         depends_on=("eq:DSM_magnitude_sigma", "eq:SMC_Amp_sigma"))
-def _(ctx):
-    rows = _rows(ctx, "thm1:inequality")
-    sD, sS = _sigma_D_lim(ctx), _sigma_S(ctx)
-    steps = []
-    # step 1: the printed middle row's sides are the derived amplitudes
-    mid = rows[1]
-    left = equal(mid.parts[0], sD, POS + FNEG)
-    right = equal(mid.parts[1], sS, POS)
-    steps += [("middle row, left side = lim sigma_hat_D", left), ("middle row, right side = sigma_hat_S", right)]
-    rel_mid = sp.Lt(mid.parts[0], mid.parts[1])
-    rel_last = _relation(rows[2])
-    steps.append(("row 2 <=> row 3 on f~ < 0", holds(sp.Equivalent(rel_mid, rel_last), POS + FNEG)))
-    steps.append(("row 3 for all f~ < 0", holds(rel_last, FNEG)))
-    bad = [(n, o) for n, o in steps if o.verdict is not VERIFIED]
-    out = steps[-1][1] if not bad else bad[0][1]
-    if bad:
-        out.why = f"step '{bad[0][0]}' is {out.verdict}: " + (out.why or "")
-    else:
-        out.why = "; ".join(n for n, _ in steps) + ": all VERIFIED"
-    # the equivalence is not unconditional: it fails where 2f~^2-5f~+2 < 0
-    uncond = holds(sp.Equivalent(rel_mid, rel_last), POS)
-    out.extra["equivalence_without_f_negative"] = str(uncond.verdict)
-    if uncond.counterexample:
-        out.extra["equivalence_counterexample"] = uncond.counterexample
-    out.extra["steps"] = {n: str(o.verdict) for n, o in steps}
-    out.derived = sp.Lt(sD, sS)
-    return out
-
-
-def _relation(ch):
-    ops = {"<": sp.Lt, ">": sp.Gt, "\\le": sp.Le, "\\ge": sp.Ge, "<=": sp.Le, ">=": sp.Ge}
-    rel = [r for r in ch.relations if r in ops]
-    if len(rel) != 1:
-        raise ValueError(f"expected one inequality in row, got {ch.relations}")
-    i = ch.relations.index(rel[0])
-    return ops[rel[0]](ch.parts[i], ch.parts[i + 1])
-
-
-@R.claim("lemma:mag_sigma", section="IV-B", where="Theorem 1", kind="theorem",
-         statement="a DSM can be chosen such that the (HB) chattering amplitude of sigma is smaller than with the SSM",
-         expected=VERIFIED,
-         reason="the limit inequality holds for all f~ < 0, the limit is approached inside the stable set, "
-                "and an exact finite-g witness exists",
-         depends_on=("eq:DSM_magnitude_sigma", "eq:SMC_Amp_sigma", "thm1:inequality",
-                     "thm1:limit-unreachable", "eq:DSM_periodic_frequency", "thm1:scaling-invariance"))
-def _(ctx):
-    # The limit g~ = -f~ itself is not admissible, so the theorem needs a finite g~: decide
-    # sigma_hat_D(f~, alpha) < sigma_hat_S exactly at the example's f~ = -4 (tau = 0.1), alpha = 49/50.
-    return _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="sigma")
-
-
 def _finite_alpha_at(ctx, f0, a0):
     """Exact sigma and x ratios (D over S) at a rational point (f~, alpha) = (f0, a0).
 
@@ -427,30 +344,6 @@ def _even_in_w(poly_expr, W):
     return sp.Add(*[c * W ** (k // 2) for (k,), c in P.terms()])
 
 
-def _finite_witness(ctx, f0, a0, which):
-    from dsm_symbolic.intervals import enclose
-
-    s_ratio, x_ratio, Wp = _finite_alpha_at(ctx, f0, a0)
-    val = s_ratio if which == "sigma" else x_ratio
-    lo, hi = enclose(val)
-    stable = _hurwitz_at(ctx, f0, a0)
-    verdict = VERIFIED if (hi < 1 and stable) else REFUTED if lo > 1 else UNDECIDED
-    return Outcome(verdict, "exact algebraic value enclosed by arb balls (128 bits)", None,
-                   sp.Lt(sp.Symbol(f"{which}_ratio"), 1), (ft < 0, al > 0, al < 1),
-                   why=f"at f~ = {f0}, alpha = {a0} (g~ = -alpha f~): W+ = {sp.N(Wp, 12)}, "
-                       f"{which}_hat_D/{which}_hat_S in [{float(lo):.6f}, {float(hi):.6f}], loop Hurwitz: {stable}",
-                   certificate={"point": {"ftilde": str(f0), "alpha": str(a0)}, "W+": str(Wp),
-                                "ratio": str(val), "ratio_enclosure": [str(lo), str(hi)], "hurwitz": stable})
-
-
-def _hurwitz_at(ctx, f0, a0):
-    from dsm_symbolic.routh import is_hurwitz_exact
-
-    scaled, _ = _scaled_cubic_conditions(ctx)
-    cub = scaled.subs({ft: f0, qt: a0 * f0})  # q~ = g~ h/l = -g~ = alpha f~
-    return is_hurwitz_exact(sp.expand(cub), S.stilde)
-
-
 @R.claim("remark1:unscaled-limit", section="IV-B", where="Remark 1", kind="prose",
          statement="g~ -> -f~ is the limit g -> -f, and f~ < 0 iff f < 0 (tau > 0)",
          expected=VERIFIED, reason="g~ + f~ = tau (g + f) and f~ = f tau with tau > 0")
@@ -482,62 +375,6 @@ def _(ctx):
     return out
 
 
-def boundary_curves(ctx):
-    """Exact boundary curves of Remark 2's regions, as polynomials in (f~, alpha).
-
-    On the boundary sigma_hat_D = sigma_hat_S, i.e. 2 Re G(i w~)/(K tau) = 1 at W = w~^2 with
-    P(W) = 0; Re G depends on W only, so eliminating W with a resultant gives a polynomial
-    B_sigma(f~, alpha) vanishing on the boundary.  The same with |G_x|^2 (4/pi)^2 = (2 K tau/pi)^2.
-    """
-    d = ctx.finite_alpha
-    W = d["W"]
-    re_W = cancel(d["re"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau))
-    m2_W = cancel(d["mag2_x"].subs(S.omegatilde, sp.sqrt(W)) / (S.K * S.tau) ** 2)
-    n1, d1 = sp.fraction(cancel(2 * re_W - 1))
-    n2, d2 = sp.fraction(cancel(4 * m2_W - 1))
-    Bs = factor(sp.resultant(d["P"], n1, W))
-    Bx = factor(sp.resultant(d["P"], n2, W))
-    return Bs, Bx
-
-
-@R.claim("remark2:alpha", section="IV-B", where="Remark 2", kind="prose",
-         statement="with g~ = -alpha f~, 0 < alpha < 1 (no limit), (f~, alpha) can be chosen such that both "
-                   "sigma_hat_D < sigma_hat_S and x_hat_D < x_hat_S, with the loop Hurwitz",
-         expected=VERIFIED,
-         reason="exact witness f~ = -4, alpha = 49/50 (the example at tau = 0.1); region map in results/",
-         depends_on=("remark2:hb-polynomial",))
-def _(ctx):
-    s_out = _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="sigma")
-    x_out = _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="x")
-    out = s_out if s_out.verdict is not VERIFIED else x_out
-    if out.verdict is VERIFIED:
-        out.why = "sigma: " + s_out.why + " | x: " + x_out.why
-    try:
-        Bs, Bx = boundary_curves(ctx)
-        out.extra["boundary_sigma"] = str(Bs)
-        out.extra["boundary_x"] = str(Bx)
-    except Exception as exc:  # noqa: BLE001 - the boundary is extra information
-        out.extra["boundary_error"] = str(exc)
-    return out
-
-
-@R.claim("thm2:sigma-vs-x", section="IV-B", where="prose before Thm 2", kind="prose",
-         statement="sigma_hat_D < sigma_hat_S does not ensure x_hat_D < x_hat_S (family g~ = -alpha f~)",
-         expected=VERIFIED,
-         reason="exact witness f~ = -50, alpha = 1/2: sigma ratio < 1 while x ratio > 1",
-         depends_on=("remark2:hb-polynomial",))
-def _(ctx):
-    s_out = _finite_witness(ctx, sp.Integer(-50), sp.Rational(1, 2), which="sigma")
-    x_out = _finite_witness(ctx, sp.Integer(-50), sp.Rational(1, 2), which="x")
-    if s_out.verdict is VERIFIED and x_out.verdict is REFUTED:
-        return Outcome(VERIFIED, s_out.method, None, sp.And(sp.Lt(sp.Symbol("sigma_ratio"), 1),
-                                                            sp.Gt(sp.Symbol("x_ratio"), 1)),
-                       s_out.assumptions, why="sigma: " + s_out.why + " | x: " + x_out.why,
-                       certificate={"sigma": s_out.certificate, "x": x_out.certificate})
-    return Outcome(UNDECIDED, "witness search", why="witness did not separate: "
-                   f"sigma {s_out.verdict}, x {x_out.verdict}")
-
-
 # ------------------------------------------------------------------ Theorem 2
 
 
@@ -553,49 +390,3 @@ def _x_D_lim_uncached(ctx):
     return u * sp.sqrt(m2_wp), m2_wp
 
 
-# (1 - 2 f~)^{1/2} > 1 stays here: in the claims file the paper's definition f~ := f tau is in
-# force, and the prover's interval method exhausts its budget on it in (f, tau) before the
-# chain's scaled fallback decides it (about 10 s instead of milliseconds here, in f~ alone).
-@R.claim("thm2:sqrt-bound", section="IV-B", where="proof of Thm 2, before eq. (29)", label="thm2:sqrt-bound",
-         kind="inequality", statement="(1 - 2 f~)^{1/2} > 1 for f~ < 0",
-         expected=VERIFIED, reason="1 - 2 f~ > 1 for f~ < 0")
-def _(ctx):
-    return holds(_rhs_relation(ctx, "thm2:sqrt-bound"), FNEG)
-
-
-@R.claim("thm2:inequality", section="IV-B", where="proof of Thm 2, gather (28)", label="thm2:inequality",
-         kind="inequality",
-         statement="lim x_hat_D < x_hat_S <=> |2(f~ - 1)/((1 - 2f~)^{1/2}(2f~^2 - 5f~ + 2))| < 1, true for all f~ < 0",
-         expected=VERIFIED,
-         reason="the ratio is the product of 2(1-f~)/(2f~^2-5f~+2) < 1 and (1-2f~)^{-1/2} < 1; tight as f~ -> 0-",
-         depends_on=("eq:DSM_magnitude_x", "eq:SMC_magnitude_x", "eqn:lars_inequality", "thm2:sqrt-bound"))
-def _(ctx):
-    rows = _rows(ctx, "thm2:inequality")
-    final = _relation(rows[-1])
-    xD, _ = _x_D_lim(ctx)
-    xS = _sigma_S(ctx)
-    eqv = holds(sp.Equivalent(sp.Lt(xD, xS), final), POS + FNEG)
-    if eqv.verdict is not VERIFIED:
-        eqv.why = "x_hat_D < x_hat_S is not equivalent to the printed inequality: " + eqv.why
-        return eqv
-    out = holds(final, FNEG)
-    # the two supporting facts imply the final inequality (the proof's argument)
-    sq = sp.sqrt(1 - 2 * ft)
-    Pf = 2 * ft**2 - 5 * ft + 2
-    step = holds(sp.Implies(sp.And(sq > 1, Pf > 2 * (1 - ft)), final), FNEG)
-    out.extra = {"equivalence": str(eqv.verdict), "supporting_facts_imply_final": str(step.verdict)}
-    out.why = ("x_hat_D < x_hat_S <=> printed inequality (VERIFIED on f~ < 0); printed inequality for all "
-               f"f~ < 0: {out.verdict}; supporting facts imply it: {step.verdict}")
-    if step.verdict is not VERIFIED and out.verdict is VERIFIED:
-        out.verdict = step.verdict
-    return out
-
-
-@R.claim("theorem:magnitude_x", section="IV-B", where="Theorem 2", kind="theorem",
-         statement="a DSM can be chosen such that the (HB) chattering amplitude of x is smaller than with the SSM",
-         expected=VERIFIED,
-         reason="the limit inequality holds for all f~ < 0 and an exact finite-g witness exists",
-         depends_on=("thm2:inequality", "eq:DSM_magnitude_x", "eq:SMC_magnitude_x", "thm1:limit-unreachable",
-                     "eqn:lars_inequality", "thm2:sqrt-bound"))
-def _(ctx):
-    return _finite_witness(ctx, sp.Integer(-4), sp.Rational(49, 50), which="x")

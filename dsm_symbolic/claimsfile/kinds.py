@@ -159,6 +159,8 @@ def _declaration(sym, value=None):
 
 def chain(c, ctx, loc, where, assume):
     from ..decide import equal, holds
+    from .charts import conclusion_step, decide as in_chart, limits
+    from .quantities import compile_derive
 
     N = ctx.notation
     if len(loc.chains) != 1:
@@ -168,10 +170,11 @@ def chain(c, ctx, loc, where, assume):
         raise ClaimsFileError(f"{where}: no relation in {show(loc.latex)}")
     for p in ch.parts:
         _no_undefined(p, where, N.functions)
-    steps = _steps(ch)
+    steps = _steps(ch) + conclusion_step(c, ch, where)
+    local = compile_derive(c, ctx, where)
 
     def one(st, A, keep=()):
-        st = N.expand(st, where, keep=keep)
+        st = N.expand(limits(N, st, where), where, keep=keep)
         if isinstance(st, sp.Equality):
             # the later side is the claim, the earlier one what the chain has so far
             return equal(st.rhs, st.lhs, A)
@@ -182,9 +185,11 @@ def chain(c, ctx, loc, where, assume):
         done = []
         from ..errors import ProverError
 
-        for n, (rel, st, k) in enumerate(steps, 1):
+        for n, (rel, printed, k) in enumerate(steps, 1):
+            st = local(printed)
             try:
-                out = one(st, A)
+                out = (None if isinstance(st, sp.Equality) else
+                       in_chart(N, N.expand(limits(N, st, where), where), A, printed, holds)) or one(st, A)
             except ProverError as exc:  # e.g. three parameters: the scaled variables may do
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
@@ -200,11 +205,13 @@ def chain(c, ctx, loc, where, assume):
                        sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1], None,
                        tuple(A), why=f"all {len(steps)} steps hold")
 
-    return Compiled(decide, f"chain of {len(steps)} steps: {loc.latex[:100]}")
+    return Compiled(_undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 
 
 def statement(c, ctx, loc, where, assume):
     from ..decide import holds, prove
+    from .charts import decide as in_chart, limits
+    from .quantities import compile_derive, compile_hurwitz
     from ..modelfile import exact_number
 
     N = ctx.notation
@@ -213,6 +220,12 @@ def statement(c, ctx, loc, where, assume):
     else:
         st = sp.And(*[ch.statement() for ch in loc.chains])
     _no_undefined(st, where, N.functions)
+    local = compile_derive(c, ctx, where)
+    stable = compile_hurwitz(c, ctx, where)
+    # the variables the claim is written in: the statement's and its assumptions' (as printed)
+    written = sp.And(st, *[N.expr(t, f"{where}.assume") for t in c.get("assume", [])])
+    if "hurwitz" in c and "witness" not in c:
+        raise ClaimsFileError(f"{where}.hurwitz: the conditions are checked at a witness (give witness)")
     q = c.get("quantifier", "forall")
     if q not in ("forall", "exists"):
         raise ClaimsFileError(f"{where}.quantifier: {show(q)} is not forall or exists")
@@ -231,21 +244,23 @@ def statement(c, ctx, loc, where, assume):
         from ..errors import ProverError
 
         A = assume(ctx)
-        S = N.expand(st, where)
-        if q == "forall":
-            try:
-                out = holds(S, A)
-            except ProverError as exc:
-                out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
-            if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st, A, out, one, where) or out
-            return out
         if point:
             # a witness: the statement and the assumptions at the point, decided exactly
-            at = sp.And(*(list(A) + [S])).xreplace(point) if A else S.xreplace(point)
+            S = N.expand(limits(N, local(st, point), where), where)
+            at = sp.And(*(list(A) + [S] + stable(point))).xreplace(point)
             out = holds(at, ())
             out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
             out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
+            return out
+        st_ = limits(N, local(st), where)
+        S = N.expand(st_, where)
+        if q == "forall":
+            try:
+                out = in_chart(N, S, A, written, holds) or holds(S, A)
+            except ProverError as exc:
+                out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
+            if out.verdict is UNDECIDED:
+                out = _in_scaled_variables(N, st_, A, out, one, where) or out
             return out
         neg = prove(sp.Not(S), A)
         if neg.verdict is REFUTED:
@@ -258,7 +273,7 @@ def statement(c, ctx, loc, where, assume):
                            certificate=neg.certificate)
         return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
 
-    return Compiled(decide, f"{q}: {loc.latex[:110]}")
+    return Compiled(_undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
 
 
 def extremum(c, ctx, loc, where, assume):
@@ -398,5 +413,7 @@ def value(c, ctx, loc, where, assume):
     return Compiled(decide, f"printed {digits} = {c['exact'][:80]}")
 
 
+from .monotone import monotone  # noqa: E402 (it reads this module's helpers when it compiles)
+
 ALGEBRA = {"identity": identity, "chain": chain, "statement": statement, "extremum": extremum,
-           "limit": limit, "value": value}
+           "limit": limit, "value": value, "monotone": monotone}

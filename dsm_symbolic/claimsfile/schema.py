@@ -38,7 +38,7 @@ COMMON = {"id", "kind", "at", "where", "statement", "expected", "reason", "depen
 #: kind -> (required keys, optional keys) beyond COMMON
 KINDS = {
     "identity": ({"at"}, {"side", "equals"}),
-    "chain": ({"at"}, {"row"}),
+    "chain": ({"at"}, {"row", "derive", "conclusion"}),
     "transfer_function": ({"at", "model"}, {"input", "output", "side", "define"}),
     "describing_function": ({"at", "model"}, {"amplitude", "side", "define"}),
     "hb_equation": ({"at", "model"}, {"transfer"}),
@@ -46,10 +46,11 @@ KINDS = {
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
     "frequency_response": ({"at", "model"}, {"input", "output", "scale"}),
     "model_equation": ({"at", "model", "quantity"}, {"sliding", "side", "state"}),
-    "statement": ({"at"}, {"quantifier", "witness"}),
+    "statement": ({"at"}, {"quantifier", "witness", "derive", "hurwitz"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at", "exact"}, {"side", "values"}),
+    "monotone": ({"at", "over"}, {"direction", "derive", "values", "between"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
 }
 #: location keys (one of the first group, the rest refine it)
@@ -261,7 +262,7 @@ def validate_claim(c, k, spec, seen):
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
                 "of", "over", "find", "var", "to", "exact", "table", "prefix", "scale", "sliding",
-                "state"):
+                "state", "direction"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):
