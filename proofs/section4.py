@@ -9,7 +9,6 @@ from dsm_symbolic.decide import equal, holds
 from dsm_symbolic.ratfunc import cancel, factor
 from dsm_symbolic.routh import hurwitz_conditions
 
-from ._latex import latex
 
 from . import REGISTRY as R
 
@@ -88,19 +87,6 @@ def _(ctx):
     return equal(paper, ctx.dynamic.control_law, (sp.Ne(S.l, 0),))
 
 
-@R.claim("dsm:manifold-stable", section="IV-A", where="Sec. IV-A, first sentence", kind="prose",
-         statement="the DSM z' = f z + g x (input x) is asymptotically stable iff f < 0",
-         expected=VERIFIED, reason="its only pole is s = f")
-def _(ctx):
-    L = ctx.dynamic
-    pole_poly = sp.expand(S.s - L.A[0, 0])
-    conds = hurwitz_conditions(pole_poly, S.s)
-    out = holds(sp.Equivalent(sp.And(*conds), S.f < 0))
-    out.derived = sp.Equivalent(sp.And(*conds), S.f < 0)
-    out.why = f"characteristic polynomial {pole_poly}; Hurwitz iff {sp.And(*conds)}"
-    return out
-
-
 @R.claim("dsm:reduced-dynamics", section="IV-A", where="display after 'In sliding phase'",
          label="dsm:reduced-dynamics",
          statement="on sigma_D = 0: x = -l^{-1} h z and z' = (f - g l^{-1} h) z",
@@ -112,26 +98,6 @@ def _(ctx):
     zdot = sp.expand((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on[0]))
     out = equal(_rhs(ctx, "dsm:reduced-dynamics"), zdot, (sp.Ne(S.l, 0),))
     out.extra["x_on_manifold"] = str(x_on[0])
-    return out
-
-
-@R.claim("eq:DSM_stability_reduced", section="IV-A", where="eq. (16)", label="eq:DSM_stability_reduced",
-         statement="the reduced dynamics are asymptotically stable iff f - g l^{-1} h < 0",
-         expected=VERIFIED, reason="the printed condition is exactly 'coefficient of z < 0'",
-         depends_on=("dsm:reduced-dynamics",))
-def _(ctx):
-    paper = _chain(ctx, "eq:DSM_stability_reduced")
-    if paper.relations != ["<"] or paper.parts[1] != 0:
-        return Outcome(REFUTED, "parse", paper.parts, None, why=f"not of the form X < 0: {paper.relations}")
-    L = ctx.dynamic
-    x_on = hb.solve_linear(L.sigma, S.x)
-    coeff = cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
-    # z' = a z is asymptotically stable iff a < 0; the printed X < 0 is that iff X == a.
-    out = equal(paper.parts[0], coeff)
-    out.derived = coeff < 0
-    out.paper = paper.parts[0] < 0
-    if out.verdict is VERIFIED:
-        out.why = f"z' = ({coeff}) z; printed left side is identical to the coefficient"
     return out
 
 
@@ -167,25 +133,6 @@ def _cubic_uncached(ctx):
     return sp.expand(q * S.l * S.tau**2 / lc)
 
 
-@R.claim("dsm:hurwitz-polynomial", section="IV-B", where="prose after eq. (18)",
-         label="dsm:hurwitz-polynomial",
-         statement="the polynomial that must be Hurwitz: l tau^2 s^3 + a_2 s^2 tau + a_1 s + g h - f l",
-         expected=ERRATUM,
-         reason="the printed a_2 s^2 tau has a spurious factor tau: the cubic of eq. (18) has a_2 s^2")
-def _(ctx):
-    paper = _sub_coefficients(ctx, _rhs(ctx, "dsm:hurwitz-polynomial"))
-    correction = _sub_coefficients(ctx, latex(HURWITZ_CORRECTION))
-    out = equal(paper, _cubic(ctx), correction=correction,
-                why="printed polynomial differs from the denominator cubic of eq. (18)")
-    if out.differing_term is not None:
-        out.why += f"; printed minus derived = {out.differing_term}"
-    return out
-
-
-#: documented correction of the prose polynomial (the spurious factor tau removed)
-HURWITZ_CORRECTION = r"l \tau^2 s^3 + a_2 s^2 + a_1 s + g h - f l"
-
-
 def _scaled_cubic_conditions(ctx):
     return ctx.memo("scaled_cubic", lambda: _scaled_cubic_conditions_uncached(ctx))
 
@@ -203,58 +150,6 @@ def _scaled_cubic_conditions_uncached(ctx):
     if scaled.free_symbols - {S.stilde, ft, qt}:
         raise ValueError(f"scaled cubic still depends on {scaled.free_symbols - {S.stilde, ft, qt}}")
     return scaled, hurwitz_conditions(scaled, S.stilde)
-
-
-#: the exact stable region of the scaled cubic, stated (and proved equivalent below)
-def stable_region():
-    return sp.And(ft < sp.Rational(1, 2), ft < qt, qt < 2 * (1 - ft) ** 2)
-
-
-@R.claim("dsm:routh-hurwitz", section="IV-B", where="prose after eq. (18)", kind="derived",
-         statement="the cubic of eq. (18) is Hurwitz iff f tau < 1/2 and f < g h/l < 2 (1 - f tau)^2/tau",
-         expected=VERIFIED,
-         reason="Routh-Hurwitz of the scaled monic cubic s~^3 + (2-f~) s~^2 + (1-2f~) s~ + q~ - f~")
-def _(ctx):
-    scaled, conds = _scaled_cubic_conditions(ctx)
-    out = holds(sp.Equivalent(sp.And(*conds), stable_region()))
-    out.derived = sp.Equivalent(sp.And(*conds), stable_region())
-    out.extra = {"scaled_cubic": str(scaled), "routh_hurwitz": [str(c) for c in conds],
-                 "stable_region": "f~ < 1/2 and f~ < q~ < 2(1 - f~)^2, q~ = g~ h/l"}
-    return out
-
-
-@R.claim("dsm:hurwitz-sufficient", section="IV-B", where="prose after eq. (18)", kind="prose",
-         statement="f < 0, sign(h) = -sign(l) and (16) make the cubic of eq. (18) Hurwitz",
-         expected=REFUTED,
-         reason="(16) bounds g h/l only from below; Hurwitz also needs g h/l < 2(1 - f tau)^2/tau "
-                "(e.g. f = -1, g = -100, h = -1, l = 1, tau = 1)",
-         depends_on=("dsm:routh-hurwitz",))
-def _(ctx):
-    scaled, conds = _scaled_cubic_conditions(ctx)
-    # sign(h) = -sign(l) leaves q~ = g~ h/l free (g ranges over R); (16) scaled: f~ - q~ < 0.
-    premises = sp.And(ft < 0, ft - qt < 0)
-    out = holds(sp.Implies(premises, sp.And(*conds)))
-    if out.verdict is REFUTED and out.counterexample:
-        cx = {k: sp.Rational(v) for k, v in out.counterexample.items()}
-        f0, q0 = cx.get("ftilde"), cx.get("qtilde")
-        # back to the paper's variables: tau = 1, l = 1, h = -1, g = -q~
-        point = {S.tau: 1, S.l: 1, S.h: -1, S.f: f0, S.g: -q0}
-        cub = _cubic(ctx).subs(point)
-        ok_premises = (point[S.f] < 0) and (sp.sign(point[S.h]) == -sp.sign(point[S.l])) and \
-            (point[S.f] - point[S.g] * point[S.h] / point[S.l] < 0)
-        stable = all(bool(c) for c in hurwitz_conditions(sp.expand(cub), S.s))
-        if not ok_premises or stable:
-            return Outcome(UNDECIDED, "re-check failed", None, None,
-                           why="the scaled counterexample does not re-check in the paper's variables")
-        out.counterexample = {"tau": "1", "l": "1", "h": "-1", "f": str(f0), "g": str(-q0)}
-        out.extra["cubic_at_counterexample"] = str(sp.expand(cub))
-        out.extra["holds_if"] = "additionally g h / l < 2(1 - f tau)^2 / tau, e.g. g >= 0"
-        extra = holds(sp.Implies(sp.And(premises, qt <= 0), sp.And(*conds)))
-        out.extra["with_g_h_over_l_nonpositive"] = str(extra.verdict)
-        out.why = (f"premises hold and the cubic {sp.expand(cub)} is not Hurwitz at "
-                   f"f={f0}, g={-q0}, h=-1, l=1, tau=1")
-    out.derived = sp.Implies(premises, sp.And(*conds))
-    return out
 
 
 # ------------------------------------------------------------------ Theorem 1

@@ -11,6 +11,8 @@ from . import schema
 from .kinds import ALGEBRA
 from .locate import AnchorSpec, anchor_for, locate
 from .loopkinds import LOOP_KINDS
+from .errata import with_correction
+from .hurwitz import hurwitz
 from .mathtext import Notation
 from .schema import ClaimsFileError, expect, show
 
@@ -228,8 +230,8 @@ def _compile_claim(c, ctx, reg):
         return
     loc = locate(ctx.doc, ctx.notation, cid, c["at"])
     ctx.latex[cid] = loc.latex
-    fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind)
-    compiled = fn(c, ctx, loc, where, assume)
+    fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or {"hurwitz": hurwitz}[kind]
+    compiled = with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
     if "define" in c:
         if compiled.derived is None:
             raise ClaimsFileError(f"{where}.define: kind {kind} derives no quantity to name")

@@ -49,7 +49,10 @@ KINDS = {
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at", "exact"}, {"side", "values"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
+    "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),
 }
+#: kinds that take ``corrected`` (an erratum's corrected LaTeX, :mod:`.errata`)
+CORRECTABLE = set(KINDS) - {"table"}
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
 AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex"}
@@ -250,7 +253,7 @@ def validate_claim(c, k, spec, seen):
     if kind not in KINDS:
         fail(f"{where}.kind", f"unknown kind {show(kind)} (one of {', '.join(KINDS)})")
     required, optional = KINDS[kind]
-    check_keys(c, COMMON | required | optional, where)
+    check_keys(c, COMMON | required | optional | ({"corrected"} if kind in CORRECTABLE else set()), where)
     for key in sorted(required):
         if key not in c:
             fail(where, f"missing key {key} (kind {kind})")
@@ -258,7 +261,8 @@ def validate_claim(c, k, spec, seen):
         c = dict(c, at=check_location(c["at"], f"{where}.at"))
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
-                "of", "over", "find", "var", "to", "exact", "table", "prefix"):
+                "of", "over", "find", "var", "to", "exact", "table", "prefix", "polynomial",
+                "condition", "corrected"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):

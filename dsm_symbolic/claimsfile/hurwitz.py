@@ -1,0 +1,205 @@
+"""The ``hurwitz`` claim kind: Routh-Hurwitz stability of a polynomial of a model.
+
+A claim names a model and one of its polynomials (``polynomial``):
+
+* ``loop``: the characteristic polynomial ``det(sI - A)`` of the model's linear part
+  ``w' = A w + B n1(sigma)`` with its roots at ``s = 0`` set aside (the integrators the switching
+  element closes); for an ``[smc]`` loop with an integrator plant this is the denominator of the
+  transfer function divided by ``s``;
+* ``sliding``: the motion on ``sigma = 0`` (``[smc]`` only,
+  :func:`dsm_symbolic.stability.sliding_dynamics_polynomial`);
+* ``manifold``: the dynamic manifold's own filter ``z' = f z + g y`` (``[smc]`` with a dynamic
+  manifold), whose characteristic polynomial is ``s - f``.
+
+What the paper prints at the location is either the polynomial itself (no relation: it is
+checked to be the model's up to a nonzero constant factor, so it has the same roots), or a
+condition (a relation or a formula) that the claim says is equivalent to the polynomial being
+Hurwitz (``condition = "iff"``, the default), sufficient for it (``"sufficient"``: printed
+implies Hurwitz) or necessary (``"necessary"``: Hurwitz implies printed).  The Hurwitz
+conditions are those of :func:`dsm_symbolic.routh.hurwitz_conditions` (Lienard-Chipart), derived
+from the model, never read from the paper; the statement is decided by the prover under the
+claim's assumptions and the symbols' declarations.  ``\\sign(x)`` in a printed condition is
+removed by an exact case split on the sign of each ``x`` (the prover knows no ``sign``).
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import sympy as sp
+
+from ..claims import UNDECIDED, VERIFIED, Outcome
+from ..errors import DsmError
+from .kinds import Compiled, _no_undefined, explain
+from .locate import side
+from .schema import ClaimsFileError, show
+
+POLYNOMIALS = ("loop", "sliding", "manifold")
+CONDITIONS = ("iff", "sufficient", "necessary")
+
+
+def model_polynomial(pm, which, s):
+    """The model's polynomial ``which`` (:data:`POLYNOMIALS`) in the variable ``s``, expanded.
+
+    ``loop``: ``det(sI - A)`` (Berkowitz, exact) divided by ``s^k``, ``k`` the number of its
+    vanishing lowest coefficients (each shown zero by ``cancel``), so that the integrators the
+    switching element closes do not count as unstable roots."""
+    from ..models import DynamicManifold
+    from ..stability import sliding_dynamics_polynomial
+
+    model = pm.model
+    if which == "loop":
+        A = pm.linear_part()[0]
+        char = sp.expand(sp.cancel((s * sp.eye(A.rows) - A).det(method="berkowitz")))
+        coeffs = list(reversed(sp.Poly(char, s).all_coeffs()))
+        k = 0
+        while k < len(coeffs) - 1 and sp.cancel(coeffs[k]) == 0:
+            k += 1
+        return sp.expand(sp.cancel(char / s**k))
+    if model.form != "smc":
+        raise ClaimsFileError(f"model {pm.name}: polynomial = {which!r} needs an [smc] model")
+    if which == "sliding":
+        p = sliding_dynamics_polynomial(model)
+        return sp.expand(p.xreplace({x: s for x in p.free_symbols if x.name == "s"}))
+    if not isinstance(model.manifold, DynamicManifold):
+        raise ClaimsFileError(f"model {pm.name}: polynomial = \"manifold\" needs a dynamic manifold")
+    # z' = f z + g y: the filter from y to z has the single pole s = f
+    return sp.expand(s - model.manifold.f)
+
+
+def hurwitz_condition(poly, s):
+    """``(conditions, formula)``: the Hurwitz conditions of ``poly`` in ``s`` as a list of
+    relations and as one formula.  A first-degree ``a1 s + a0`` has the single root
+    ``-a0/a1``: Hurwitz iff ``-a0/a1 < 0``, the same condition as Routh-Hurwitz's
+    ``a0/a1 > 0`` written as "the pole is negative" (the form a paper prints)."""
+    from ..routh import hurwitz_conditions
+
+    P = sp.Poly(poly, s)
+    if P.degree() < 1:
+        raise ClaimsFileError(f"polynomial {show(poly)} has degree {P.degree()} < 1 in {s}")
+    if P.degree() == 1:
+        a1, a0 = P.all_coeffs()
+        root = sp.expand(sp.cancel(-a0 / a1))
+        conds = [sp.StrictLessThan(root, 0)]
+    else:
+        conds = hurwitz_conditions(poly, s)
+    return conds, sp.And(*conds)
+
+
+def without_sign(statement):
+    """``statement`` with every ``sign(x)`` removed by an exact case split.
+
+    For each argument ``x`` of a ``sign``, one of ``x > 0`` (``sign = 1``), ``x = 0`` (``0``),
+    ``x < 0`` (``-1``) holds; so ``S`` is equivalent to the conjunction over all combinations of
+    ``case -> S[sign values of the case]``, a formula without ``sign``."""
+    args = sorted({a.args[0] for a in statement.atoms(sp.sign)}, key=sp.default_sort_key)
+    if not args:
+        return statement
+    if len(args) > 3:
+        raise ClaimsFileError(f"more than three \\sign(...) in {show(statement)}")
+    cases = []
+    for signs in itertools.product((1, 0, -1), repeat=len(args)):
+        case, rep = [], {}
+        for x, sg in zip(args, signs):
+            case.append(sp.Gt(x, 0) if sg == 1 else sp.Lt(x, 0) if sg == -1 else sp.Eq(x, 0))
+            rep[sp.sign(x)] = sp.Integer(sg)
+        body = statement.xreplace(rep)
+        if body is sp.true:
+            continue
+        cases.append(sp.Implies(sp.And(*case), body))
+    return sp.And(*cases)
+
+
+def hurwitz(c, ctx, loc, where, assume):
+    """Compile a ``hurwitz`` claim (see the module docstring)."""
+    from ..decide import equal, holds
+    from ..errors import ProverError
+
+    N = ctx.notation
+    pm = ctx.models[c["model"]]
+    which = c.get("polynomial", "loop")
+    if which not in POLYNOMIALS:
+        raise ClaimsFileError(f"{where}.polynomial: {show(which)} is not one of {', '.join(POLYNOMIALS)}")
+    mode = c.get("condition", "iff")
+    if mode not in CONDITIONS:
+        raise ClaimsFileError(f"{where}.condition: {show(mode)} is not one of {', '.join(CONDITIONS)}")
+    s = N.laplace
+    if len(loc.chains) != 1 and any(not ch.relations for ch in loc.chains):
+        raise ClaimsFileError(f"{where}: the location holds {len(loc.chains)} equations; pick one with "
+                              "at.row or at.equation")
+    printed_poly = None
+    if not loc.chains[0].relations:
+        if "condition" in c:
+            raise ClaimsFileError(f"{where}.condition: the location prints a polynomial, not a condition")
+        printed_poly = _no_undefined(side(loc, c, where), where, N.functions)
+        e = N.expand(printed_poly, where)
+        if not (isinstance(e, sp.Expr) and e.has(s) and e.is_polynomial(s)):
+            raise ClaimsFileError(f"{where}: the printed {show(printed_poly)} is not a polynomial in {s}")
+        printed = None
+    else:
+        printed = sp.And(*[ch.statement() for ch in loc.chains])
+        _no_undefined(printed, where, N.functions)
+    if which != "loop" and pm.model.form != "smc":
+        raise ClaimsFileError(f"{where}.polynomial: {which!r} needs an [smc] model, {pm.name} is a [loop]")
+    name = {"loop": "characteristic polynomial", "sliding": "sliding-dynamics polynomial",
+            "manifold": "manifold polynomial"}[which]
+
+    def derived():
+        try:
+            return pm.memo(("hurwitz", which), lambda: model_polynomial(pm, which, s))
+        except DsmError as exc:
+            raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
+
+    def decide_polynomial(ctx_):
+        A = assume(ctx_)
+        p = sp.expand(N.expand(printed_poly, where))
+        d = derived()
+        # same roots iff proportional: p = (lc_p/lc_d) d with lc_p != 0 on the domain
+        lc_p, lc_d = sp.Poly(p, s).LC(), sp.Poly(d, s).LC()
+        scaled = sp.expand(sp.cancel(d * lc_p / lc_d))
+        out = explain(equal(p, scaled, A, why=f"the printed polynomial is the {name} of model {pm.name} "
+                                               "(times its printed leading coefficient)"),
+                      f"not the {name} of model {pm.name}")
+        if out.verdict is VERIFIED and lc_p.is_nonzero is not True:
+            nz = holds(sp.Ne(lc_p, 0), A)
+            if nz.verdict is not VERIFIED:
+                return Outcome(UNDECIDED if nz.verdict is UNDECIDED else nz.verdict, nz.method, p, scaled,
+                               tuple(A), counterexample=nz.counterexample,
+                               why=f"the printed leading coefficient {sp.sstr(lc_p)} may vanish: {nz.why}")
+        if out.differing_term is not None:
+            out.why = (f"the printed polynomial differs from the {name} of model {pm.name}; "
+                       f"printed minus derived = {sp.sstr(out.differing_term)[:80]}")
+        return out
+
+    def decide_condition(ctx_):
+        A = assume(ctx_)
+        d = derived()
+        conds, H = hurwitz_condition(d, s)
+        P = N.expand(printed, where)
+        stmt = {"iff": lambda: sp.Equivalent(H, P), "sufficient": lambda: sp.Implies(P, H),
+                "necessary": lambda: sp.Implies(H, P)}[mode]()
+        extra = {"polynomial": str(d), "hurwitz_conditions": [str(x) for x in conds]}
+        if mode == "iff" and len(conds) == 1 and isinstance(P, sp.core.relational.Relational) \
+                and type(P) is type(conds[0]) and sp.cancel((P.lhs - P.rhs) - (conds[0].lhs - conds[0].rhs)) == 0:
+            # the printed relation compares the same difference with 0 as the Hurwitz condition
+            return Outcome(VERIFIED, "exact: the printed relation is the Hurwitz condition", P, conds[0],
+                           tuple(A), why=f"the {name} {sp.sstr(d)} of model {pm.name} is Hurwitz iff "
+                                         f"{sp.sstr(conds[0])}, as printed", extra=extra)
+        try:
+            out = holds(without_sign(stmt), A)
+        except ProverError as exc:
+            return Outcome(UNDECIDED, "prover", None, stmt, tuple(A), why=str(exc).splitlines()[0], extra=extra)
+        out.derived = stmt
+        out.extra.update(extra)
+        rel = {"iff": "equivalent to", "sufficient": "sufficient for", "necessary": "necessary for"}[mode]
+        if out.verdict is VERIFIED:
+            out.why = f"the printed condition is {rel} the Routh-Hurwitz conditions of the {name} of {pm.name}"
+        elif out.counterexample:
+            out.why = (f"the printed condition is not {rel} the Routh-Hurwitz conditions of the {name} "
+                       f"{sp.sstr(d)[:60]} of {pm.name}: counterexample {out.counterexample}")
+        return out
+
+    decide = decide_polynomial if printed_poly is not None else decide_condition
+    what = "the printed polynomial" if printed_poly is not None else f"printed condition ({mode})"
+    return Compiled(decide, f"Hurwitz, {name} of {pm.name}: {what}", derived)
+
