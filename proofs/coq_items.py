@@ -114,13 +114,16 @@ def _special(ctx, cid, outcome):
                                   note="the derivative of the limit amplitude in tau is positive here")]
     if cid == "example:g":
         f0, ch = s5._example_values(ctx)
-        fix = s5._correction_chain()
+        # the claims file's corrected chain g = -0.98 f = 39.2: its last equation, at f = f0
+        last = [e for e in sp.And.make_args(outcome.corrected) if isinstance(e, sp.Eq)
+                and e.rhs.is_number and not e.lhs.is_Symbol][-1]
+        fixed = sp.Eq(last.lhs.xreplace({x: f0 for x in last.lhs.free_symbols if x.name == "f"}),
+                      last.rhs, evaluate=False)
         printed = sp.Unequality(ch.parts[1].subs(S.f, f0), ch.parts[-1], evaluate=False)
-        fixed = sp.Eq(fix.parts[1].subs(S.f, f0), fix.parts[-1], evaluate=False)
         return [CoqItem(id=cid + PART + "printed", statement=printed, kind="inequality",
                         note=f"with f = {f0} the printed 0.98 f is not the printed {ch.parts[-1]}"),
                 CoqItem(id=cid + PART + "corrected", statement=fixed, kind="identity",
-                        note=f"with f = {f0} the corrected -0.98 f is {fix.parts[-1]}")]
+                        note=f"with f = {f0} the corrected {sp.sstr(last.lhs)} is {last.rhs}")]
     if cid == "dsm:hurwitz-polynomial":
         names = {v.name: v for v in outcome.paper.free_symbols | outcome.derived.free_symbols}
         vals = {names[k]: sp.Rational(v) for k, v in outcome.counterexample.items()}

@@ -4,7 +4,7 @@ import sympy as sp
 
 from dsm_symbolic import hb
 from . import symbols as S
-from dsm_symbolic.claims import ERRATUM, REFUTED, VERIFIED, Outcome
+from dsm_symbolic.claims import REFUTED, VERIFIED, Outcome
 from dsm_symbolic.decide import equal, holds
 from dsm_symbolic.ratfunc import factor
 from dsm_symbolic.routh import is_hurwitz_exact
@@ -52,51 +52,6 @@ def g_readings(ctx):
 def _(ctx):
     f0 = ctx.paper.chain("example:f").parts[-1]
     return holds(sp.And(sp.Lt(f0, 0), sp.Ne(example(ctx)["l"], 0)))
-
-
-@R.claim("example:g", section="V", where="Sec. V", label="example:g",
-         statement="g = 0.98 f = 39.6 with f = -40",
-         expected=ERRATUM,
-         reason="0.98 f = -39.2, not 39.6; the limit g -> -f needs g > 0: g = -0.98 f = 39.2 (or 0.99 |f| = 39.6)",
-         depends_on=("example:f",))
-def _(ctx):
-    f0, ch = _example_values(ctx)
-    readings = g_readings(ctx)
-    ok, vals = _chain_holds(ch, f0)
-    if ok:
-        return Outcome(VERIFIED, "exact arithmetic", sp.Eq(ch.parts[1], ch.parts[2]), vals[0])
-    fix = _correction_chain()
-    fix_ok, fix_vals = _chain_holds(fix, f0)
-    out = Outcome(REFUTED, "exact arithmetic", sp.Eq(ch.parts[1], ch.parts[2]),
-                  sp.Eq(ch.parts[1].subs(S.f, f0), vals[0]),
-                  why=f"with f = {f0}: {ch.parts[1]} = {vals[0]} != {vals[-1]}",
-                  extra={"readings": {k: str(v) for k, v in readings.items()}})
-    if fix_ok:
-        out.verdict = ERRATUM
-        out.corrected = sp.Eq(fix.parts[0], fix.parts[1])
-        out.why += (f"; documented correction {G_CORRECTION} holds exactly (g = {fix_vals[0]} "
-                    f"approaches -f = {-f0} from the stable side); readings: "
-                    + ", ".join(f"{k}: {v}" for k, v in readings.items()))
-    return out
-
-
-#: documented correction: the limit g -> -f needs g > 0, so the factor is -0.98
-G_CORRECTION = r"g = -0.98 f = 39.2"
-
-
-def _correction_chain():
-    from dsm_symbolic.latex import parse_chain
-
-    from .notation import NOTATION, canon
-
-    ch = parse_chain(G_CORRECTION, symbols=NOTATION)
-    ch.parts = [canon(p) for p in ch.parts]
-    return ch
-
-
-def _chain_holds(ch, f0):
-    vals = [p.subs(S.f, f0) for p in ch.parts[1:]]
-    return all(sp.Eq(vals[0], v) is sp.true for v in vals[1:]), vals
 
 
 @R.claim("example:z0", section="V", where="Sec. V", label="example:z0",

@@ -39,6 +39,7 @@ or, forgetting the sign of $d$,
   a T < 1 \land b c > a d \label{eq:rh-wrong}
 \end{equation}
 It suffices that $\sign(b) = \sign(c) \land a < 0 \land d > 0$.
+The gain is set to $k = 0.5 m = 2.5$ for the example.
 The actuator alone gives the polynomial $(T s + 1)^2$ of the open loop.
 We also find
 \begin{equation}
@@ -55,6 +56,8 @@ c = { assume = "real", example = "-1" }
 d = { assume = "nonzero", example = "1" }
 T = { assume = "positive", example = "1/10" }
 K = { assume = "positive", example = "1" }
+k = "real"
+m = "real"
 
 [models.dsm]
 smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{T s + 1}', manifold = { kind = "dynamic", f = "a", g = "b", h = "c", l = "d" }, K = "K" }
@@ -186,6 +189,26 @@ def test_the_corrected_field_turns_a_refuted_identity_into_an_erratum(tmp_path):
     '''
     r = _run(tmp_path, claims)["sq"]
     assert str(r.verdict) == "ERRATUM" and r.outcome.corrected is not None
+
+
+def _gain(values, extra=""):
+    return ('[[claims]]\nid = "k"\nkind = "value"\n'
+            "at = { after = \"The gain is set to\", math = 'k = 0.5 m = 2.5' }\n"
+            f"values = {values}\n{extra}\n")
+
+
+def test_a_printed_number_ending_a_chain_is_the_value_of_the_part_before_it(tmp_path):
+    assert str(_run(tmp_path, _gain('{ m = "5" }'))["k"].verdict) == "VERIFIED"
+    bad = _run(tmp_path, _gain('{ m = "-5" }', 'expected = "REFUTED"\nreason = "-2.5"'))["k"]
+    assert str(bad.verdict) == "REFUTED" and bad.outcome.derived == sp.Rational(-5, 2)
+
+
+def test_a_wrong_number_with_a_correction_that_evaluates_right_is_an_erratum(tmp_path):
+    fix = "corrected = 'k = -0.5 m = 2.5'\nexpected = \"ERRATUM\"\nreason = \"the sign\""
+    r = _run(tmp_path, _gain('{ m = "-5" }', fix))["k"]
+    assert str(r.verdict) == "ERRATUM"
+    eqs = sp.And.make_args(r.outcome.corrected)
+    assert any(isinstance(e, sp.Eq) and e.rhs == sp.Rational(5, 2) for e in eqs)
 
 
 @pytest.mark.parametrize("extra,msg", [

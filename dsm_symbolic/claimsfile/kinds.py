@@ -380,7 +380,13 @@ def value(c, ctx, loc, where, assume):
     if not (isinstance(printed, sp.Rational) or (printed.is_number and printed.is_Rational)):
         raise ClaimsFileError(f"{where}: the printed side {show(printed)} is not a number")
     digits = printed_decimal(loc.latex, printed, where, last=c.get("side", "rhs") != "lhs")
-    exact = _no_undefined(N.expr(c["exact"], f"{where}.exact"), where, N.functions)
+    if "exact" in c:
+        exact = _no_undefined(N.expr(c["exact"], f"{where}.exact"), where, N.functions)
+    else:  # a printed chain "k = 0.5 m = 2.5": the number is the value of the part before it
+        parts = loc.chains[0].parts
+        if c.get("side", "rhs") != "rhs" or len(parts) < 2:
+            raise ClaimsFileError(f"{where}: without exact, the number must end a chain (x = ... = 1.5)")
+        exact = _no_undefined(parts[-2], where, N.functions)
     vals = {}
     for name, v in (c.get("values") or {}).items():
         vals[_symbol(ctx, name, f"{where}.values")] = exact_number(v, f"{where}.values.{name}")
@@ -395,7 +401,7 @@ def value(c, ctx, loc, where, assume):
         return Outcome(verdict, "arb enclosure vs printed digits", printed, e, certificate=cert,
                        why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
 
-    return Compiled(decide, f"printed {digits} = {c['exact'][:80]}")
+    return Compiled(decide, f"printed {digits} = {c.get('exact', sp.sstr(exact))[:80]}")
 
 
 ALGEBRA = {"identity": identity, "chain": chain, "statement": statement, "extremum": extremum,

@@ -47,7 +47,7 @@ KINDS = {
     "statement": ({"at"}, {"quantifier", "witness"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
-    "value": ({"at", "exact"}, {"side", "values"}),
+    "value": ({"at"}, {"exact", "side", "values"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
     "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),
 }
