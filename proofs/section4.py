@@ -17,7 +17,6 @@ POS = (S.K > 0, S.tau > 0)
 FNEG = (ft < 0,)
 #: q~ = g~ h / l: the one combination of (g, h, l) the scaled cubic depends on
 qt = sp.Symbol("qtilde", real=True)
-HL = {S.h: -1, S.l: 1}
 
 
 def _chain(ctx, label):
@@ -186,31 +185,6 @@ def _(ctx):
          depends_on=("eq:DSM_SOL_transfer function",))
 def _(ctx):
     return equal(_rhs(ctx, "eq:DSM_transfer_function_scaled_subs"), ctx.G_D_scaled)
-
-
-@R.claim("thm1:g-bound", section="IV-B", where="proof of Thm 1, after eq. (19)", label="thm1:g-bound",
-         kind="prose",
-         statement="|g~| < |f~| must hold to satisfy (16) (h = -1, l = 1, f~ < 0)",
-         expected=REFUTED,
-         reason="(16) is g~ < -f~ = |f~|; it does not bound g~ from below (f~ = -1, g~ = -2 satisfies it)",
-         depends_on=("eq:DSM_stability_reduced",))
-def _(ctx):
-    L = ctx.dynamic
-    x_on = hb.solve_linear(L.sigma, S.x)
-    coeff = cancel(sp.diff((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on), S.z))
-    c16 = sp.expand((coeff.subs(HL) * S.tau).subs({S.f: ft / S.tau, S.g: gt / S.tau})) < 0
-    bound = _rhs_relation(ctx, "thm1:g-bound")
-    out = holds(sp.Implies(c16, bound), FNEG)
-    out.derived = sp.Implies(c16, bound)
-    if out.verdict is REFUTED:
-        # also with the full Hurwitz condition the bound is not necessary
-        scaled, conds = _scaled_cubic_conditions(ctx)
-        conds_g = [c.xreplace({qt: -gt}) for c in conds]  # q~ = g~ h/l = -g~
-        full = holds(sp.Implies(sp.And(c16, *conds_g), bound), FNEG)
-        out.extra["also_with_hurwitz"] = str(full.verdict)
-        out.extra["holds_if"] = "g~ >= 0: then (16) <=> |g~| < |f~|"
-        out.why = f"(16) reads {c16}; counterexample {out.counterexample} satisfies it with |g~| >= |f~|"
-    return out
 
 
 def _rhs_relation(ctx, label):

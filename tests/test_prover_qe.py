@@ -248,8 +248,11 @@ def test_dsm_proofs_can_run_every_prover_claim_through_all_four_methods(tmp_path
     capsys.readouterr()
     assert code == 0
     claims = {c["id"]: c for c in json.loads(out.read_text())["claims"]}
-    assert claims["dsm:routh-hurwitz"]["method"] == "prover: exact+interval+qepcad+z3"
+    # the Routh-Hurwitz equivalence is stated in the loop's five parameters: beyond the two
+    # variables of the exact and interval methods, QEPCAD B and Z3 decide it
+    assert claims["dsm:routh-hurwitz"]["method"] == "prover: qepcad+z3"
     assert claims["dsm:routh-hurwitz"]["verdict"] == "VERIFIED"
+    assert claims["thm1:g-bound"]["method"] == "prover: exact+interval+qepcad+z3"
     assert claims["thm1:g-bound"]["verdict"] == "REFUTED"
 
 
