@@ -41,21 +41,24 @@ CONDITIONS = ("iff", "sufficient", "necessary")
 def model_polynomial(pm, which, s):
     """The model's polynomial ``which`` (:data:`POLYNOMIALS`) in the variable ``s``, expanded.
 
-    ``loop``: ``det(sI - A)`` (Berkowitz, exact) divided by ``s^k``, ``k`` the number of its
-    vanishing lowest coefficients (each shown zero by ``cancel``), so that the integrators the
-    switching element closes do not count as unstable roots."""
+    ``loop``: ``det(sI - A)`` divided by ``s^k``, ``k`` the number of its vanishing lowest
+    coefficients, so that the integrators the switching element closes do not count as unstable
+    roots.  The characteristic polynomial is computed over the field of rational functions of
+    the parameters (``DomainMatrix.charpoly``, exact: its coefficients are canonical, a zero is
+    the zero of the field)."""
     from ..models import DynamicManifold
     from ..stability import sliding_dynamics_polynomial
 
     model = pm.model
     if which == "loop":
-        A = pm.linear_part()[0]
-        char = sp.expand(sp.cancel((s * sp.eye(A.rows) - A).det(method="berkowitz")))
-        coeffs = list(reversed(sp.Poly(char, s).all_coeffs()))
+        from sympy.polys.matrices import DomainMatrix
+
+        dM = DomainMatrix.from_Matrix(pm.linear_part()[0]).to_field()
+        coeffs = [dM.domain.to_sympy(x) for x in reversed(dM.charpoly())]  # c_0, c_1, ..., c_n
         k = 0
-        while k < len(coeffs) - 1 and sp.cancel(coeffs[k]) == 0:
+        while k < len(coeffs) - 1 and coeffs[k] == 0:
             k += 1
-        return sp.expand(sp.cancel(char / s**k))
+        return sp.Add(*[cf * s**(j - k) for j, cf in enumerate(coeffs) if j >= k])
     if model.form != "smc":
         raise ClaimsFileError(f"model {pm.name}: polynomial = {which!r} needs an [smc] model")
     if which == "sliding":
