@@ -86,20 +86,6 @@ def _(ctx):
     return equal(paper, ctx.dynamic.control_law, (sp.Ne(S.l, 0),))
 
 
-@R.claim("dsm:reduced-dynamics", section="IV-A", where="display after 'In sliding phase'",
-         label="dsm:reduced-dynamics",
-         statement="on sigma_D = 0: x = -l^{-1} h z and z' = (f - g l^{-1} h) z",
-         expected=VERIFIED, reason="solve h z + l x = 0 for x and insert into z' = f z + g x",
-         depends_on=("eq:DSM",))
-def _(ctx):
-    L = ctx.dynamic
-    x_on = [hb.solve_linear(L.sigma, S.x)]
-    zdot = sp.expand((L.A[0, :] * sp.Matrix(L.states))[0].subs(S.x, x_on[0]))
-    out = equal(_rhs(ctx, "dsm:reduced-dynamics"), zdot, (sp.Ne(S.l, 0),))
-    out.extra["x_on_manifold"] = str(x_on[0])
-    return out
-
-
 # ------------------------------------------------------------------ the loop and its transfer functions
 
 

@@ -20,7 +20,15 @@ PAPER = r"""
 \documentclass{article}
 \begin{document}
 The filter of the manifold is stable since $a < 0$.
-On the manifold the motion obeys
+On the manifold $x = -c z/d$, so
+\begin{equation}
+  \dot z = \left(a - \frac{b c}{d}\right) z \label{eq:motion}
+\end{equation}
+and not
+\begin{equation}
+  \dot z = \left(a - \frac{b d}{c}\right) z \label{eq:motion-wrong}
+\end{equation}
+and the motion obeys
 \begin{equation}
   a - \frac{b c}{d} < 0 \label{eq:reduced}
 \end{equation}
@@ -58,6 +66,8 @@ T = { assume = "positive", example = "1/10" }
 K = { assume = "positive", example = "1" }
 k = "real"
 m = "real"
+z = "real"
+zdot = { assume = "real", latex = ['\dot z'] }
 
 [models.dsm]
 smc = { plant = '\frac{1}{s}', actuator = '\frac{1}{T s + 1}', manifold = { kind = "dynamic", f = "a", g = "b", h = "c", l = "d" }, K = "K" }
@@ -209,6 +219,29 @@ def test_a_wrong_number_with_a_correction_that_evaluates_right_is_an_erratum(tmp
     assert str(r.verdict) == "ERRATUM"
     eqs = sp.And.make_args(r.outcome.corrected)
     assert any(isinstance(e, sp.Eq) and e.rhs == sp.Rational(5, 2) for e in eqs)
+
+
+def _motion(cid, label, extra=""):
+    return f'[[claims]]\nid = "{cid}"\nkind = "sliding_dynamics"\nmodel = "dsm"\nat = "{label}"\nstate = "z"\n{extra}\n'
+
+
+def test_the_printed_sliding_motion_is_the_pole_of_the_sliding_dynamics_and_a_swapped_ratio_is_refuted(tmp_path):
+    out = _run(tmp_path, _motion("ok", "eq:motion")
+               + _motion("bad", "eq:motion-wrong", 'expected = "REFUTED"\nreason = "d/c"'))
+    assert str(out["ok"].verdict) == "VERIFIED" and out["ok"].outcome.extra["pole"] == "a - b*c/d"
+    bad = out["bad"]
+    assert str(bad.verdict) == "REFUTED"
+    pt = {k: sp.Rational(v) for k, v in bad.outcome.counterexample.items()}
+    assert pt["b"] * pt["c"] / pt["d"] != pt["b"] * pt["d"] / pt["c"]
+
+
+def test_a_sliding_motion_needs_a_declared_state_it_is_linear_in_and_an_smc_model(tmp_path):
+    with pytest.raises(DsmError, match="state: w is not declared"):
+        _compile(tmp_path, _motion("m", "eq:motion").replace('state = "z"', 'state = "w"'))
+    with pytest.raises(DsmError, match="is not c a with c free of a"):
+        _compile(tmp_path, _motion("m", "eq:motion").replace('state = "z"', 'state = "a"'))
+    with pytest.raises(DsmError, match="sliding dynamics need an \\[smc\\] model"):
+        _compile(tmp_path, _motion("m", "eq:motion").replace('"dsm"', '"open"'))
 
 
 @pytest.mark.parametrize("extra,msg", [

@@ -12,7 +12,7 @@ from .kinds import ALGEBRA
 from .locate import AnchorSpec, anchor_for, locate
 from .loopkinds import LOOP_KINDS
 from .errata import with_correction
-from .hurwitz import hurwitz
+from .hurwitz import hurwitz, sliding_dynamics
 from .mathtext import Notation
 from .schema import ClaimsFileError, expect, show
 
@@ -230,7 +230,7 @@ def _compile_claim(c, ctx, reg):
         return
     loc = locate(ctx.doc, ctx.notation, cid, c["at"])
     ctx.latex[cid] = loc.latex
-    fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or {"hurwitz": hurwitz}[kind]
+    fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or {"hurwitz": hurwitz, "sliding_dynamics": sliding_dynamics}[kind]
     compiled = with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
     if "define" in c:
         if compiled.derived is None:

@@ -1,4 +1,5 @@
-"""The ``hurwitz`` claim kind: Routh-Hurwitz stability of a polynomial of a model.
+"""The ``hurwitz`` claim kind: Routh-Hurwitz stability of a polynomial of a model; and the
+``sliding_dynamics`` kind: a printed first-order motion on ``sigma = 0`` against the model's.
 
 A claim names a model and one of its polynomials (``polynomial``):
 
@@ -20,6 +21,10 @@ conditions are those of :func:`dsm_symbolic.routh.hurwitz_conditions` (Lienard-C
 from the model, never read from the paper; the statement is decided by the prover under the
 claim's assumptions and the symbols' declarations.  ``\\sign(x)`` in a printed condition is
 removed by an exact case split on the sign of each ``x`` (the prover knows no ``sign``).
+
+``sliding_dynamics`` reads a printed ``y' = c y`` (``state = "y"``, a declared symbol): a scalar
+linear motion ``y' = c y`` is the model's sliding motion iff ``c`` is the single root of the
+sliding-dynamics polynomial (whatever coordinate ``y`` is), so ``c`` is decided equal to it.
 """
 
 from __future__ import annotations
@@ -206,3 +211,42 @@ def hurwitz(c, ctx, loc, where, assume):
     what = "the printed polynomial" if printed_poly is not None else f"printed condition ({mode})"
     return Compiled(decide, f"Hurwitz, {name} of {pm.name}: {what}", derived)
 
+
+
+def sliding_dynamics(c, ctx, loc, where, assume):
+    """Compile a ``sliding_dynamics`` claim (see the module docstring)."""
+    from ..decide import equal
+
+    N = ctx.notation
+    pm = ctx.models[c["model"]]
+    if pm.model.form != "smc":
+        raise ClaimsFileError(f"{where}.model: {pm.name} is a [loop]: sliding dynamics need an [smc] model")
+    y = N.symbols.get(c["state"])
+    if y is None:
+        raise ClaimsFileError(f"{where}.state: {show(c['state'])} is not declared in [symbols]")
+    rhs = _no_undefined(side(loc, c, where), where, N.functions)
+    coeff = sp.cancel(N.expand(rhs, where) / y)
+    if coeff.has(y) or not rhs.has(y):
+        raise ClaimsFileError(f"{where}: the printed {show(rhs)} is not c {y} with c free of {y}")
+    s = N.laplace
+
+    def derived():
+        try:
+            return pm.memo(("hurwitz", "sliding"), lambda: model_polynomial(pm, "sliding", s))
+        except DsmError as exc:
+            raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
+
+    def decide(ctx_):
+        P = sp.Poly(derived(), s)
+        if P.degree() != 1:
+            return Outcome(UNDECIDED, "order of the sliding motion", why=f"the sliding motion of {pm.name} has "
+                           f"order {P.degree()}: a printed y' = c y describes only a first-order one")
+        a1, a0 = P.all_coeffs()
+        pole = sp.expand(sp.cancel(-a0 / a1))
+        out = explain(equal(sp.expand(N.expand(rhs, where)), sp.expand(pole * y), assume(ctx_),
+                            why=f"the printed coefficient is the pole {sp.sstr(pole)} of the sliding motion "
+                                f"of {pm.name}"), f"not the sliding motion of {pm.name}")
+        out.extra["pole"] = str(pole)
+        return out
+
+    return Compiled(decide, f"sliding dynamics of {pm.name} in {y}", derived)

@@ -50,6 +50,7 @@ KINDS = {
     "value": ({"at"}, {"exact", "side", "values"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
     "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),
+    "sliding_dynamics": ({"at", "model", "state"}, {"side"}),
 }
 #: kinds that take ``corrected`` (an erratum's corrected LaTeX, :mod:`.errata`)
 CORRECTABLE = set(KINDS) - {"table"}
@@ -262,7 +263,7 @@ def validate_claim(c, k, spec, seen):
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
                 "of", "over", "find", "var", "to", "exact", "table", "prefix", "polynomial",
-                "condition", "corrected"):
+                "condition", "corrected", "state"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):
