@@ -59,11 +59,21 @@ def _python():
 
 def _in_claims_context(claim, cf_ctx):
     """``claim`` deciding in the claims file's context, whatever context the runner passes (the
-    merged run passes the paper's :class:`~proofs.context.PaperContext`)."""
+    merged run passes the paper's :class:`~proofs.context.PaperContext`).
+
+    A claim the file locates by a sentence or by math after a phrase keeps its id as label only
+    if the paper's source knows it (a ``\label`` or an anchor of :mod:`.anchors`): ``dsm check``
+    runs the labelled claims whose label the checked file holds, and the claims without a label."""
     import dataclasses
 
+    from .anchors import PAPER_ANCHORS
+
     decide = claim.decide
-    return dataclasses.replace(claim, decide=lambda _ctx: decide(cf_ctx))
+    at = {c["id"]: c.get("at") for c in cf_ctx.spec.claims}.get(claim.id)
+    label = claim.label
+    if isinstance(at, dict) and "label" not in at and label not in PAPER_ANCHORS:
+        label = None
+    return dataclasses.replace(claim, decide=lambda _ctx: decide(cf_ctx), label=label)
 
 
 def load():
