@@ -10,8 +10,8 @@ same kind, in place of the printed math (the same model, options and assumptions
   form's counterexample kept;
 * otherwise the printed form's verdict, with what the corrected form gave in ``why``.
 
-So an erratum is never taken on trust: a mutated paper is still REFUTED (its printed form is
-wrong and so is nothing else), and a wrong correction leaves the claim REFUTED.
+So an erratum is never taken on trust: a correction that does not check leaves the claim
+REFUTED, and a printed form that checks is VERIFIED whatever the correction says.
 """
 
 from __future__ import annotations
