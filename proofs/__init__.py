@@ -62,7 +62,7 @@ def _in_claims_context(claim, cf_ctx):
     merged run passes the paper's :class:`~proofs.context.PaperContext`).
 
     A claim the file locates by a sentence or by math after a phrase keeps its id as label only
-    if the paper's source knows it (a ``\label`` or an anchor of :mod:`.anchors`): ``dsm check``
+    if the paper's source knows it (a ``\\label`` or an anchor of :mod:`.anchors`): ``dsm check``
     runs the labelled claims whose label the checked file holds, and the claims without a label."""
     import dataclasses
 
