@@ -49,10 +49,14 @@ KINDS = {
     "statement": ({"at"}, {"quantifier", "witness", "derive", "hurwitz"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
-    "value": ({"at", "exact"}, {"side", "values"}),
+    "value": ({"at"}, {"exact", "side", "values"}),
     "monotone": ({"at", "over"}, {"direction", "derive", "values", "between"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
+    "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),
+    "sliding_dynamics": ({"at", "model", "state"}, {"side"}),
 }
+#: kinds that take ``corrected`` (an erratum's corrected LaTeX, :mod:`.errata`)
+CORRECTABLE = set(KINDS) - {"table"}
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
 AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex"}
@@ -253,7 +257,7 @@ def validate_claim(c, k, spec, seen):
     if kind not in KINDS:
         fail(f"{where}.kind", f"unknown kind {show(kind)} (one of {', '.join(KINDS)})")
     required, optional = KINDS[kind]
-    check_keys(c, COMMON | required | optional, where)
+    check_keys(c, COMMON | required | optional | ({"corrected"} if kind in CORRECTABLE else set()), where)
     for key in sorted(required):
         if key not in c:
             fail(where, f"missing key {key} (kind {kind})")
@@ -262,7 +266,7 @@ def validate_claim(c, k, spec, seen):
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
                 "of", "over", "find", "var", "to", "exact", "table", "prefix", "scale", "sliding",
-                "state", "direction"):
+                "state", "direction", "polynomial", "condition", "corrected"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):
