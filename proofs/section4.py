@@ -4,16 +4,14 @@ import sympy as sp
 
 from dsm_symbolic import hb
 from . import symbols as S
-from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
+from dsm_symbolic.claims import VERIFIED
 from dsm_symbolic.decide import equal, holds
 from dsm_symbolic.ratfunc import cancel, factor
 from dsm_symbolic.routh import hurwitz_conditions
 
-
 from . import REGISTRY as R
 
 ft, gt, al = S.ftilde, S.gtilde, S.alpha
-POS = (S.K > 0, S.tau > 0)
 FNEG = (ft < 0,)
 #: q~ = g~ h / l: the one combination of (g, h, l) the scaled cubic depends on
 qt = sp.Symbol("qtilde", real=True)
@@ -104,15 +102,6 @@ def _scaled_cubic_conditions_uncached(ctx):
 
 
 # ------------------------------------------------------------------ Theorem 1
-
-
-def _rhs_relation(ctx, label):
-    """The printed relation of a one-relation display as a SymPy Relational."""
-    ch = _chain(ctx, label)
-    ops = {"<": sp.Lt, ">": sp.Gt, "\\le": sp.Le, "\\ge": sp.Ge, "<=": sp.Le, ">=": sp.Ge, "=": sp.Eq}
-    if len(ch.relations) != 1 or ch.relations[0] not in ops:
-        raise ValueError(f"{label}: expected one relation, got {ch.relations}")
-    return ops[ch.relations[0]](ch.parts[0], ch.parts[1])
 
 
 @R.claim("thm1:limit-unreachable", section="IV-B", where="proof of Thm 1, after eq. (20)", kind="prose",
