@@ -63,8 +63,9 @@ class PaperContext(Context):
         The claims file's own derivations are left to the process that decides its claims: warmed
         here they ran serially before the fork (about 0.5 s of the run), and its claims sit
         together in the queue, so one process mostly derives them once anyway."""
+        # what the Python claims still read (the claims file derives the rest from its models)
         for name in ("static", "dynamic", "dynamic_hl", "G_S", "G_S_iw", "omega_pS", "N_relay", "G_D",
-                     "G_Dx", "G_D_scaled", "G_Dx_scaled", "G_D_lim", "G_Dx_lim", "G_D_lim_iw", "omega_pD"):
+                     "G_D_scaled", "G_Dx_scaled"):
             getattr(self, name)
         return self
 
