@@ -27,12 +27,16 @@ class _NotRational(Exception):
 
 
 def _symbols(expr):
-    """The symbols of ``expr`` if it is a rational function of them over Q, else raise."""
+    """The symbols of ``expr`` if it is a rational function of them over Q, else raise.
+
+    ``pi`` counts as one more indeterminate (as in ``sympy.cancel``): it is transcendental over
+    Q(symbols), so a rational function of it and the symbols vanishes at ``pi`` exactly when it
+    vanishes identically, and canonical forms in Q(symbols, pi) decide identities soundly."""
     out = set()
     stack = [expr]
     while stack:
         e = stack.pop()
-        if e.is_Symbol:
+        if e.is_Symbol or e is sp.pi:
             out.add(e)
         elif e.is_Rational:
             continue

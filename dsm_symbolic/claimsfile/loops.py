@@ -249,7 +249,7 @@ def amplitude(pm, w0, output="sigma"):
         if a is None:
             raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
         a = a.xreplace({_W: w0})
-        a = sp.cancel(a) if not a.has(sp.Pow) else a
+        a = _cancel(a) if not a.has(sp.Pow) else a
     if output == "sigma":
         return a
     m2 = _magnitude2(pm).xreplace({_W: w0})
@@ -257,9 +257,17 @@ def amplitude(pm, w0, output="sigma"):
     # amplitude |a| |G_x| / |G_sw|: each the principal root of one function, sqrt(a^2 m2x / m2),
     # rational when a^2 is (a > 0 on an HB solution, so |a| = a)
     if output == "switch":
-        return sp.sqrt(sp.cancel(a**2 / m2))
+        return sp.sqrt(_cancel(a**2 / m2))
     m2x = _magnitude2(pm, "x").xreplace({_W: w0})
-    return sp.sqrt(sp.cancel(a**2 * m2x / m2))
+    return sp.sqrt(_cancel(a**2 * m2x / m2))
+
+
+def _cancel(e):
+    """Numerator over denominator in lowest terms (:func:`dsm_symbolic.ratfunc.cancel`: the
+    exact field of rational functions, ``pi`` an indeterminate; ``sympy.cancel`` otherwise)."""
+    from ..ratfunc import cancel
+
+    return cancel(e)
 
 
 _W = sp.Dummy("w", positive=True)
