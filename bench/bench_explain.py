@@ -63,9 +63,10 @@ def main():
     from dsm_symbolic.numeric.fixedstep import held_step_matrices, run_held
     from dsm_symbolic.numeric.orbit import limit_cycle
     from dsm_symbolic.numeric.simulation import simulate
-    from proofs.explain_table1 import scenarios
+    from proofs import client
 
-    sc = scenarios()["dsm-0.01"]
+    (cells, scenarios, space), = client().explain()  # Table I's Sim cells, from the claims file
+    sc = scenarios["dsm-0.01"]
     A, B, C, Cx = sc.loop.numeric(**{k: float(Fraction(v)) for k, v in sc.parameters.items()})
     B, C, Cx = B.reshape(-1), C.reshape(-1), Cx.reshape(-1)
     lc = limit_cycle(A, B, C, Cx)
@@ -118,9 +119,6 @@ def main():
 
     # 3. the whole Table I search
     from dsm_symbolic.numeric.explain import _explain_cell, evaluate_all
-    from proofs.explain_table1 import setup
-
-    cells, scenarios, space = setup()
     six = ["table1:ssm-0.01:sigma-sim", "table1:ssm-0.01:x-sim", "table1:ssm-0.1:sigma-sim",
            "table1:ssm-0.1:x-sim", "table1:dsm-0.01:sigma-sim", "table1:dsm-0.1:x-sim"]
     with _Clock() as whole:

@@ -28,10 +28,6 @@ REGISTRY = Registry()
 
 SECTIONS = ("proofs.section2", "proofs.section3", "proofs.section4", "proofs.section5")
 
-#: modules declaring the numeric cells `dsm explain` searches (each has setup())
-EXPLAIN = ("proofs.explain_table1",)
-
-
 #: the paper as submitted, and its claims file (the claims a claims-file kind expresses)
 PAPER_TEX = Path(__file__).resolve().parent / "paper" / "paper.tex"
 CLAIMS_TOML = Path(__file__).resolve().parent / "paper" / "claims.toml"
@@ -140,9 +136,10 @@ def _coq_coverage(results):
 
 
 def _explain():
-    import importlib
+    """The forensics setups of the claims file's tables (Table I's Sim cells: ``table1-sim``)."""
+    from dsm_symbolic.claimsfile.forensics import setups
 
-    return [importlib.import_module(name).setup() for name in EXPLAIN]
+    return setups(claims_file()[1])
 
 
 def _loops():

@@ -15,9 +15,9 @@ EULER_1E4 = "integrator: euler, dt = 0.0001, relay held over the step"
 
 @pytest.fixture(scope="module")
 def results():
-    from proofs.explain_table1 import setup
+    from proofs import client
 
-    cells, scenarios, space = setup()
+    (cells, scenarios, space), = client().explain()  # the claims file's table1-sim declaration
     return explain(cells, scenarios, space, claim_ids=list(REFUTED), limit=1000)
 
 

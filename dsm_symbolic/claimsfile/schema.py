@@ -48,7 +48,7 @@ KINDS = {
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at", "exact"}, {"side", "values"}),
-    "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
+    "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix", "forensics"}),
 }
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")

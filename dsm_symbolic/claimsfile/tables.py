@@ -125,6 +125,9 @@ def compile_table(c, ctx, where, add):
     extra = sorted(set(overrides) - used)
     if extra:
         raise ClaimsFileError(f"{where}.cells: {show(extra[0])} is not a cell of the table claim")
+    from .forensics import check as check_forensics
+
+    check_forensics(c, ctx, where)  # the search space of the simulated cells (dsm explain)
 
 
 def _cell_decision(pm, quantity, output, digits, formula=None, notation=None):

@@ -1,8 +1,10 @@
 """``dsm explain CLAIM_ID``: which small change of the stated setup reproduces a printed number.
 
 The cells, their stated setups and the hypothesis space come from the default client's
-``explain()`` setups (``[(cells, scenarios, space)]``); the search
-is :func:`dsm_symbolic.numeric.explain.explain`.
+``explain()`` setups (``[(cells, scenarios, space)]``), or with ``--paper PAPER.tex`` from the
+simulated table cells of the paper's claims file (``--claims FILE``, else the file beside the
+paper as ``dsm check`` finds it; :mod:`dsm_symbolic.claimsfile.forensics`); the search is
+:func:`dsm_symbolic.numeric.explain.explain`.
 """
 
 from __future__ import annotations
@@ -19,6 +21,10 @@ def register(sub):
     p.add_argument("--all", action="store_true", help="every numeric cell the client declares")
     p.add_argument("--limit", type=int, default=10, help="hypotheses listed per cell (default 10)")
     p.add_argument("--out", default=None, metavar="FILE", help="also write the JSON here (the report reads it)")
+    p.add_argument("--paper", default=None, metavar="PAPER.tex",
+                   help="the simulated table cells of this paper's claims file (default: the client's cells)")
+    p.add_argument("--claims", default=None, metavar="FILE.toml",
+                   help="with --paper: its claims file (default: <stem>.claims.toml or claims.toml beside it)")
     p.set_defaults(func=run)
     return p
 
@@ -31,6 +37,40 @@ def client_setups():
     return setups() if setups else []
 
 
+def paper_setups(paper, claims=None):
+    """``[(cells, scenarios, space)]`` of the tables of a paper's claims file (the client's
+    own setups when the file is the default client's claims file)."""
+    from pathlib import Path
+
+    from ..claimsfile import compile_file, find_claims_file
+    from ..claimsfile.forensics import setups
+    from ..client import default_client
+    from ..errors import DsmError
+
+    tex = Path(paper)
+    if not tex.is_file():
+        raise DsmError(f"{tex}: no such file")
+    path = Path(claims) if claims else find_claims_file(tex)
+    if path is None:
+        raise DsmError(f"{tex}: no claims file beside it (give --claims FILE.toml)")
+    own = default_client().claims_file
+    if own is not None and path.resolve() == Path(own).resolve():
+        return client_setups()
+    _, ctx = compile_file(tex, path)
+    return setups(ctx)
+
+
+def setups_for(args):
+    """The setups ``args`` names: ``--paper`` (and ``--claims``), else the client's."""
+    from ..errors import DsmError
+
+    if getattr(args, "paper", None):
+        return paper_setups(args.paper, args.claims)
+    if getattr(args, "claims", None):
+        raise DsmError(f"--claims={args.claims!r} needs --paper PAPER.tex")
+    return client_setups()
+
+
 def run(args) -> int:
     import json
     from pathlib import Path
@@ -41,7 +81,7 @@ def run(args) -> int:
 
     if args.limit < 1:
         raise DsmError(f"--limit={args.limit!r} must be at least 1")
-    setups = client_setups()
+    setups = setups_for(args)
     known = {c.claim_id: k for k, (cells, _, _) in enumerate(setups) for c in cells}
     ids = sorted(known) if args.all else list(args.claim_ids)
     if not ids:
