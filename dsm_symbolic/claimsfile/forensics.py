@@ -38,7 +38,7 @@ MIN_STEP, MAX_T, MAX_STEPS, MAX_WINDOWS, MAX_CHANGES = 1e-7, 1000.0, 40, 40, 6
 
 
 def decimal_text(q):
-    """An exact rational as the decimal it is (``198/5`` -> ``"39.6"``), else ``"p/q"``."""
+    """An exact rational as the decimal it is (``7/4`` -> ``"1.75"``), else ``"p/q"``."""
     q = Fraction(q)
     for k in range(0, 19):
         n = q * 10**k
