@@ -124,12 +124,28 @@ def _eval(expr, w0):
     return sp.radsimp(sp.cancel(v)) if v.has(sp.Pow) else sp.cancel(v)
 
 
-def _mp_ratfun(expr, w=_W):
+def _d_dw(expr, w=_W, reduce=True):
+    """``d expr/dw``, exact.  A rational function ``p/q`` of ``w`` is differentiated as
+    ``(p' q - p q')/q^2`` on its polynomials (``sp.diff`` of the quotient spends most of its
+    time in assumption queries on the sum it builds); anything else (``cos``, ``sin`` of a
+    delay) by ``sp.diff``.  ``reduce=False`` leaves the quotient uncancelled (to be evaluated
+    at a number only)."""
+    num, den = sp.fraction(expr)
+    try:
+        P, Q = sp.Poly(num, w), sp.Poly(den, w)
+    except sp.PolynomialError:
+        return sp.diff(expr, w)
+    d = (P.diff(w) * Q - P * Q.diff(w)).as_expr() / (Q**2).as_expr()
+    return sp.cancel(d) if reduce else d
+
+
+def _mp_ratfun(expr, w=_W, reduced=False):
     """A rational function of ``w`` (coefficients exact: rationals and pi) as an mpmath function:
-    numerator and denominator coefficients evaluated once, then Horner (no code generation)."""
+    numerator and denominator coefficients evaluated once, then Horner (no code generation).
+    ``reduced``: ``expr`` is already a quotient of polynomials (as ``cancel`` returns it)."""
     import mpmath
 
-    num, den = sp.fraction(sp.cancel(sp.together(expr)))
+    num, den = sp.fraction(expr if reduced else sp.cancel(sp.together(expr)))
     cn = [mpmath.mpf(sp.N(c, mpmath.mp.dps + 10)) for c in sp.Poly(num, w).all_coeffs()]
     cd = [mpmath.mpf(sp.N(c, mpmath.mp.dps + 10)) for c in sp.Poly(den, w).all_coeffs()]
     return lambda x: mpmath.polyval(cn, x) / mpmath.polyval(cd, x)
@@ -156,7 +172,7 @@ def _hb_classic(Geff_v, Gx_v, nl):
 
     fr = _frequency(Geff_v, Gx_v)
     M = nl.amplitude
-    dim = sp.cancel(sp.diff(fr.im, _W))
+    dim = _d_dw(fr.im)
     sols = []
     if nl.kind in ("relay", "saturation"):
         num_im = sp.fraction(sp.cancel(fr.im))[0]
@@ -298,22 +314,42 @@ def loeb(nl, L_re, L_im, a, w):
     sub = {_A: a, _W: w}
     # derivatives exact, then evaluated (Re and Im commute with d/da and d/dw for real a, w)
     ia, iw = (complex(sp.N(sp.diff(inv, x).subs(sub), _DPS)) for x in (_A, _W))
-    Lrw = float(sp.N(sp.diff(L_re, _W).subs(sub), _DPS))
-    Liw = float(sp.N(sp.diff(L_im, _W).subs(sub), _DPS))
+    Lrw = float(sp.N(_d_dw(L_re, reduce=False).subs(sub), _DPS))
+    Liw = float(sp.N(_d_dw(L_im, reduce=False).subs(sub), _DPS))
     Ua, Va = -ia.real, -ia.imag
     Uw, Vw = Lrw - iw.real, Liw - iw.imag
     return float(Ua * Vw - Uw * Va)
 
 
+#: digits of the root at which :func:`_entry` evaluates the rational functions of ``w``
+_ENTRY_DPS = _DPS + 20
+
+
 def _entry(fr, nl, M, w, a, method, extra=None):
-    """One solution: numbers, exact forms (when closed), output amplitude, Loeb's test."""
+    """One solution: numbers, exact forms (when closed), output amplitude, Loeb's test.
+
+    The exact forms are those of ``w`` and ``a`` as solved.  The numbers (doubles) are the
+    rational functions of ``w`` (``Re L``, ``d Im L/dw``, ``|G_x|^2/|G|^2``) and Loeb's
+    derivatives evaluated at ``w`` and ``a`` to :data:`_ENTRY_DPS` digits (:func:`_mp_ratfun`,
+    Horner on exactly computed coefficients), not simplified exactly at the root first: a root
+    such as the super-twisting closed form holds radicals of Gamma values, whose exact
+    ``cancel``/``radsimp`` inside a rational function costs seconds and changes no digit of a
+    double (the evaluation error is below 1e-40 relative).
+    """
+    import mpmath
+
     reL, imL = M * fr.re, M * fr.im
     wn, an = _num(w), _num(a)
-    ax = a * sp.sqrt(_eval(fr.mag2_x, w) / _eval(fr.mag2, w))
-    D = loeb(nl, reL, imL, a, w)
+    with mpmath.workdps(_ENTRY_DPS):
+        wm = mpmath.mpf(sp.N(w, _ENTRY_DPS))
+        am = mpmath.mpf(sp.N(a, _ENTRY_DPS))
+        ax = am * mpmath.sqrt(_mp_ratfun(fr.mag2_x, reduced=True)(wm) / _mp_ratfun(fr.mag2, reduced=True)(wm))
+        re_g = _mp_ratfun(fr.re, reduced=True)(wm)
+        dim = _mp_ratfun(_d_dw(fr.im, reduce=False), reduced=True)(wm)
+        D = loeb(nl, reL, imL, sp.Float(am, _ENTRY_DPS), sp.Float(wm, _ENTRY_DPS))
     e = {"frequency": wn, "frequency_exact": _exact_str(w), "amplitude": an,
-         "amplitude_exact": _exact_str(a), "amplitude_x": _num(ax), "amplitude_x_exact": None,
-         "re_G": _num(_eval(fr.re, w)), "d_im_G_dw": _num(_eval(sp.diff(fr.im, _W), w)),
+         "amplitude_exact": _exact_str(a), "amplitude_x": float(ax), "amplitude_x_exact": None,
+         "re_G": float(re_g), "d_im_G_dw": float(dim),
          "loeb": D, "stable": bool(D > 0), "criterion": LOEB_GENERAL, "period": 2 * math.pi / wn,
          "method": method}
     e.update(extra or {})
