@@ -66,6 +66,21 @@ class _Loop:
         self.q = max(2, min(q, 4))
         self.g, self.dg = _grading(self.q)
 
+        # the field as one affine map and one column: x' = M x + e + bb phi(sigma), with
+        # phi = k1 |sigma|^{1/2} sign(sigma) (super-twisting: M = [[A, b], [0, 0]] carries
+        # the integral term z into w', e = (0, k2)) or |sigma|^rho sign(sigma) (M = A, e = 0)
+        d = self.dim
+        self.M = np.zeros((d, d))
+        self.M[: self.n, : self.n] = A
+        self.bb = np.zeros((d, 1))
+        self.bb[: self.n, 0] = b
+        self.e = np.zeros((d, 1))
+        self.crow = np.zeros(d)
+        self.crow[: self.n] = C
+        if kind == "super_twisting":
+            self.M[: self.n, self.n] = b
+            self.e[self.n, 0] = k2
+
     def n1(self, X):
         w = X[: self.n]
         sig = self.C @ w
@@ -73,13 +88,14 @@ class _Loop:
             return self.k1 * np.sign(sig) * np.sqrt(np.abs(sig)) + X[self.n]
         return np.sign(sig) * np.abs(sig) ** self.rho
 
+    def _phi(self, sig):
+        if self.kind == "super_twisting":
+            return self.k1 * np.sign(sig) * np.sqrt(np.abs(sig))
+        return np.sign(sig) * np.abs(sig) ** self.rho
+
     def f(self, X):
         """``x'`` for the columns of ``X`` (``sign(sigma)`` held at ``+1`` for ``z``)."""
-        out = np.empty_like(X)
-        out[: self.n] = self.A @ X[: self.n] + np.outer(self.b, self.n1(X))
-        if self.kind == "super_twisting":
-            out[self.n] = self.k2
-        return out
+        return self.M @ X + self.e + self.bb * self._phi(self.crow @ X)
 
     def integrate(self, X0, T, steps, keep=False):
         """``x(T)`` for each column of ``X0`` (its own ``T``), RK4 in ``s`` (module docstring);
