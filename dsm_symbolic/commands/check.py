@@ -15,12 +15,59 @@ def register(sub):
     p.add_argument("--claims", default=None, metavar="FILE.toml",
                    help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
     p.add_argument("--out", default=None, help="also write the JSON here")
+    p.add_argument("--report", default=None, metavar="FILE.html",
+                   help="also write the HTML report (and its Markdown twin), with the setups that reproduce "
+                        "each refuted simulated table cell (dsm explain) beside the table")
     p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores))")
     p.set_defaults(func=run)
     return p
 
 
 def run(args):
+    if not getattr(args, "report", None):
+        return _run(args)
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        if not args.out:
+            args.out = str(Path(tmp) / "check.json")
+        rc = _run(args)
+        _report(args)
+    return rc
+
+
+def _report(args):
+    """The report of the run just written to ``args.out`` (:mod:`dsm_symbolic.export.check_report`)."""
+    import sys
+
+    from ..client import default_client
+    from ..export.check_report import table_layout, write_check_report
+    from .explain import client_setups, paper_setups
+
+    client = default_client()
+    claims = Path(args.claims) if args.claims else _claims_beside(args.file)
+    own = client.claims_file is not None and claims is not None and claims.resolve() == Path(client.claims_file).resolve()
+    if claims is None or own:
+        layout = client.table_layout() if client.table_layout else None
+    else:
+        from ..claimsfile import schema
+
+        layout = table_layout(schema.load(claims))
+    setups = paper_setups(args.file, claims) if claims is not None else client_setups()
+    say = None if (args.quiet or args.json) else (lambda m: sys.stderr.write(m + "\n"))
+    html, found = write_check_report(args.report, args.out, setups, source=str(args.file), layout=layout,
+                                     progress=say)
+    if say:
+        say(f"wrote {html} ({len(found)} refuted simulated cell(s) searched)")
+
+
+def _claims_beside(tex):
+    from ..claimsfile import find_claims_file
+
+    return find_claims_file(Path(tex))
+
+
+def _run(args):
     from ..claimsfile import find_claims_file, run_check
     from ..client import default_client
     from ..errors import DsmError, LabelNotFound

@@ -175,7 +175,7 @@ def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbol
         _errata_html(entries),
         "<h2 id='claims'>Claims</h2>",
         *(_claim_html(e, by_id) for e in entries),
-        _table_one_html(entries, table, layout, table_html),
+        _table_one_html(entries, table, layout, table_html, explain),
         _explain_html(entries, explain) if explain else "",
         _figures_html(list(figures)),
         "<footer><p id='dsm-selfcheck' class='meta' data-status=''>Self-check did not run.</p></footer>",

@@ -79,7 +79,7 @@ def table_one(entries, layout=None):
     return rows
 
 
-def _table_one_html(entries, computed=None, layout=None, table_html=None):
+def _table_one_html(entries, computed=None, layout=None, table_html=None, explain=None):
     rows = table_one(entries, layout)
     name = layout.title if layout else "Table"
     columns = layout.columns if layout else ()
@@ -97,9 +97,12 @@ def _table_one_html(entries, computed=None, layout=None, table_html=None):
                 if c is None:
                     tds.append("<td></td><td></td><td></td>")
                     continue
+                # a refuted cell the forensics search covered links to its hypotheses
+                why = (f" <a class='meta' href='#explain-{_e(c['id'])}'>setups</a>"
+                       if explain and c["verdict"] == "REFUTED" and c["id"] in explain else "")
                 tds.append(f"<td class='num'>{_e(c['printed'])}</td>"
                            f"<td class='num' title='{_e(c['exact'])}'>{_e(c['value'])}</td>"
-                           f"<td><a href='#{_e(c['anchor'])}'>{_badge(c['verdict'])}</a></td>")
+                           f"<td><a href='#{_e(c['anchor'])}'>{_badge(c['verdict'])}</a>{why}</td>")
             out.append(f"<tr><th>{_e(title)}</th>{''.join(tds)}</tr>")
         out.append("</tbody></table></div>")
     else:
