@@ -90,7 +90,7 @@ class _Loop:
 
     def _phi(self, sig):
         if self.kind == "super_twisting":
-            return self.k1 * np.sign(sig) * np.sqrt(np.abs(sig))
+            return self.k1 * np.copysign(np.sqrt(np.abs(sig)), sig)  # = k1 sign(sig) |sig|^(1/2)
         return np.sign(sig) * np.abs(sig) ** self.rho
 
     def f(self, X):
@@ -103,16 +103,21 @@ class _Loop:
         h = 1.0 / steps
         X = X0.copy()
         traj = [(0.0, X[:, 0].copy())] if keep else None
+        # dt/ds at the step's start, middle and end for every step and column, made at once
+        T = np.atleast_1d(np.asarray(T, dtype=float))
+        grid = h * np.arange(steps + 1)
+        D = np.array([self.dg(x) for x in grid])[:, None] * T
+        Dm = np.array([self.dg(x + h / 2) for x in grid[:-1]])[:, None] * T
+        f = self.f
         for k in range(steps):
-            s = k * h
-            d0, dm, d1 = self.dg(s) * T, self.dg(s + h / 2) * T, self.dg(s + h) * T
-            k1_ = d0 * self.f(X)
-            k2_ = dm * self.f(X + (h / 2) * k1_)
-            k3_ = dm * self.f(X + (h / 2) * k2_)
-            k4_ = d1 * self.f(X + h * k3_)
+            d0, dm, d1 = D[k], Dm[k], D[k + 1]
+            k1_ = d0 * f(X)
+            k2_ = dm * f(X + (h / 2) * k1_)
+            k3_ = dm * f(X + (h / 2) * k2_)
+            k4_ = d1 * f(X + h * k3_)
             X = X + (h / 6) * (k1_ + 2 * k2_ + 2 * k3_ + k4_)
             if keep:
-                traj.append((self.g(s + h) * float(np.atleast_1d(T)[0]), X[:, 0].copy()))
+                traj.append((self.g(grid[k + 1]) * float(T[0]), X[:, 0].copy()))
         return (X, traj) if keep else X
 
 
@@ -130,16 +135,22 @@ def _solve(L, x0, T0, steps, tol=1e-13, maxiter=40):
     T = T0
     m = c.size
     for it in range(maxiter):
-        eps_c = 1e-7 * max(1.0, float(np.max(np.abs(c)))) if m else 0.0
+        # forward differences relative to each unknown (at least 1e-3 of the largest): a step
+        # of 1e-7 where the orbit's coordinates are 1e-5 (a fast actuator) made the Jacobian a
+        # poor one, Newton converge only linearly (21 iterations instead of 5) and the
+        # multipliers taken from it wrong in the second digit (they must not depend on mu for
+        # kappa/(s (mu s + 1)^2), a time scaling; now equal to 1e-2)
+        scale_c = float(np.max(np.abs(c))) or 1.0
+        eps_v = 1e-7 * np.maximum(np.abs(c), 1e-3 * scale_c) if m else np.zeros(0)
         eps_T = 1e-7 * T
-        cols = [Q @ c] + [Q @ (c + eps_c * e) for e in np.eye(m)] + [Q @ c]
+        cols = [Q @ c] + [Q @ (c + ev * e) for ev, e in zip(eps_v, np.eye(m))] + [Q @ c]
         Ts = np.array([T] * (m + 1) + [T + eps_T])
         X0 = np.array(cols).T
         XT = L.integrate(X0, Ts, steps)
         R = XT + X0
         r0 = R[:, 0]
         Jm = np.empty((L.dim, m + 1))
-        Jm[:, :m] = (R[:, 1:m + 1] - r0[:, None]) / eps_c if m else Jm[:, :m]
+        Jm[:, :m] = (R[:, 1:m + 1] - r0[:, None]) / eps_v[None, :] if m else Jm[:, :m]
         Jm[:, m] = (R[:, m + 1] - r0) / eps_T
         scale = max(1e-300, float(np.max(np.abs(X0[:, 0]))))
         if float(np.max(np.abs(r0))) <= tol * scale:
