@@ -8,7 +8,10 @@ are fresh processes; the runs alternate so that a burst of load on a shared mach
 both, and the medians are compared.  CPU times (user + system, children included) are printed
 beside the wall-clock times: on a loaded machine they show what the programs themselves cost.
 
-    python bench/bench_check.py [--runs N]
+    python bench/bench_check.py [--runs N] [--paper PAPER.tex]
+
+``--paper`` measures another paper the same way (``examples/papers/super_twisting/paper.tex``:
+29 claims, four of them shooting orbits of super-twisting).
 """
 
 import argparse
@@ -35,10 +38,10 @@ def _once(cmd):
     return dt, (c1.children_user - c0.children_user) + (c1.children_system - c0.children_system)
 
 
-def main(runs=7):
+def main(runs=7, paper=PAPER):
     py = sys.executable
     base_cmd = [py, "-c", "import sympy"]
-    check_cmd = [py, "-m", "dsm_symbolic.cli", "check", str(PAPER), "--quiet"]
+    check_cmd = [py, "-m", "dsm_symbolic.cli", "check", str(paper), "--quiet"]
     _once(check_cmd)  # settles the file cache and the bytecode; not counted
     base, check = [], []
     for _ in range(runs):
@@ -57,5 +60,7 @@ def main(runs=7):
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=7, help="timed runs of each (default %(default)s)")
-    r = main(ap.parse_args().runs)
+    ap.add_argument("--paper", default=str(PAPER), help="the paper to check, relative to the repository (default %(default)s)")
+    a = ap.parse_args()
+    r = main(a.runs, a.paper)  # relative to the repository (the runs start there)
     sys.exit(0 if r <= FLOOR else 1)
