@@ -34,7 +34,7 @@ KEYS = {"readings", "rounded", "initial_state", "actuator", "measure", "methods"
 #: the column quantity whose cells are simulated values
 SIMULATED = ("orbit_amplitude",)
 #: bounds that keep a declared space finite (a step below 1e-7 s over 80 s is 8e8 steps a run)
-MIN_STEP, MAX_T, MAX_STEPS, MAX_WINDOWS, MAX_CHANGES = 1e-7, 1000.0, 40, 40, 6
+MIN_STEP, MAX_T, MAX_STEPS, MAX_WINDOWS, MAX_CHANGES, MAX_READINGS = 1e-7, 1000.0, 40, 40, 6, 20
 
 
 def decimal_text(q):
@@ -99,7 +99,9 @@ def check(c, ctx, where):
         models[mname] = pm
     for name, readings in expect(decl.get("readings", {}), (dict,), f"{w}.readings").items():
         _declared(ctx, name, f"{w}.readings")
-        for label, v in expect(readings, (dict,), f"{w}.readings.{name}").items():
+        if len(expect(readings, (dict,), f"{w}.readings.{name}")) > MAX_READINGS:
+            raise ClaimsFileError(f"{w}.readings.{name}: {len(readings)} readings, more than {MAX_READINGS}")
+        for label, v in readings.items():
             expect(label, (str,), f"{w}.readings.{name}")
             _exact(v, f"{w}.readings.{name}.{label}")
     for k, name in enumerate(expect(decl.get("rounded", []), (list,), f"{w}.rounded")):
