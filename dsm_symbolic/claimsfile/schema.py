@@ -51,7 +51,7 @@ KINDS = {
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at"}, {"exact", "side", "values"}),
     "monotone": ({"at", "over"}, {"direction", "derive", "values", "between"}),
-    "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix"}),
+    "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix", "forensics"}),
     "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),
     "sliding_dynamics": ({"at", "model", "state"}, {"side"}),
 }
