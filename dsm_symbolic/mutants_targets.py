@@ -73,7 +73,7 @@ def targets_from_results(results, ctx=None):
                 continue
             out.append(Target(c.id, c.label, "equal", o.paper, o.derived, tuple(o.assumptions),
                               str(o.verdict)))
-        elif (c.kind == "inequality" and o.paper is None and isinstance(o.derived, sp.core.relational.Relational)
+        elif (c.kind in ("inequality", "statement") and o.paper is None and isinstance(o.derived, sp.core.relational.Relational)
               and not isinstance(o.derived, (sp.Eq, sp.Ne)) and _is_plain(o.derived.lhs)
               and _is_plain(o.derived.rhs) and c.label):
             if ctx is not None and not _printed(ctx, c.label, o.derived):
@@ -118,6 +118,11 @@ def _norm(v):
     return "false" if v in (REFUTED, ERRATUM) else str(v)
 
 
+#: claim kinds that are no target: prose, theorems and derived statements (compound, nothing
+#: printed to mutate), and table cells (printed numbers, checked by their own digits)
+NOT_TARGET_KINDS = ("prose", "theorem", "derived", "table")
+
+
 def paper_targets(ctx=None, client=None, *, results=None):
     """The targets of a paper's claims (decides the claims with a label once).
 
@@ -130,7 +135,7 @@ def paper_targets(ctx=None, client=None, *, results=None):
     client = client or default_client()
     ctx = ctx or client.context()
     registry = client.registry()
-    wanted = [c.id for c in registry if c.label and c.kind in ("equation", "definition", "inequality")]
+    wanted = [c.id for c in registry if c.label and c.kind not in NOT_TARGET_KINDS]
     ids, todo = set(), list(wanted)
     while todo:  # the claims they rest on, so the dependency rule sees every verdict
         i = todo.pop()
