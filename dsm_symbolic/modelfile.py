@@ -78,8 +78,8 @@ from . import symbols as S
 from .errors import ModelError, ParseError
 from .modelgrammar import (MAX_BITS, MAX_DEGREE, MAX_DIGITS, MAX_EXPONENT,  # noqa: F401
                            MAX_FILE_BYTES, MAX_ORDER, MAX_SYMBOLS, MAX_TEXT, _NUMBER,
-                           _check_keys, _fail, _latex, _shape_error, _show, _type_name,
-                           _walk_check, degree_bound, exact_number, parse_expression,
+                           _check_keys, _fail, _latex, _prefix, _shape_error, _show,
+                           _type_name, _walk_check, degree_bound, exact_number, parse_expression,
                            read_matrix, read_transfer_function)
 from .nonlinear.base import Nonlinearity
 
@@ -363,7 +363,7 @@ def _read_nonlinearity(table, values, symbols):
     if kind is None:
         _fail(where, f"missing key kind (one of {', '.join(NONLIN_KINDS)})")
     if not isinstance(kind, str) or kind not in NONLIN_KINDS:
-        _fail(f"{where}.kind", f"unknown kind {str(kind)[:30]!r} (one of {', '.join(NONLIN_KINDS)})")
+        _fail(f"{where}.kind", f"unknown kind {_prefix(kind, 30)!r} (one of {', '.join(NONLIN_KINDS)})")
     _check_keys(table, NONLIN_KINDS[kind], where)
 
     def pos(key, default=None):
@@ -493,7 +493,7 @@ def _read_smc(table, m):
                              "(relative degree one from x to sigma)")
         m.manifold = DynamicManifold(f, g, h, l)
     else:
-        _fail("smc.manifold.kind", f"unknown kind {str(kind)[:30]!r} (static or dynamic)")
+        _fail("smc.manifold.kind", f"unknown kind {_prefix(kind, 30)!r} (static or dynamic)")
     m.K = parse_expression(table["K"], "smc.K", m.symbols)
     Kv = m.K.xreplace(m.values)
     if Kv.is_number and not Kv > 0:

@@ -40,13 +40,52 @@ def _type_name(v):
             dict: "table"}.get(type(v), type(v).__name__)
 
 
+def _prefix(value, n):
+    """``str(value)[:n]`` without building all of ``str(value)``: a hostile value may be an
+    array of millions of entries, whose full text costs seconds for the 30 characters a message
+    shows.  Containers are written piece by piece as ``str`` writes them (elements by ``repr``,
+    a container met again inside itself as ``[...]`` / ``{...}``) until ``n`` characters exist."""
+    if not isinstance(value, (list, tuple, dict)):
+        return str(value)[:n]
+    out, size = [], 0
+    for piece in _pieces(value, ()):
+        out.append(piece)
+        size += len(piece)
+        if size >= n:
+            break
+    return "".join(out)[:n]
+
+
+def _pieces(v, path):
+    # the fragments of repr(v), lazily; ``path``: ids of the containers v lies inside
+    if not isinstance(v, (list, tuple, dict)):
+        yield repr(v)
+        return
+    if id(v) in path:
+        yield {list: "[...]", dict: "{...}"}.get(type(v), "(...)")
+        return
+    path = path + (id(v),)
+    if isinstance(v, dict):
+        yield "{"
+        for i, (k, x) in enumerate(v.items()):
+            yield (", " if i else "") + repr(k) + ": "
+            yield from _pieces(x, path)
+        yield "}"
+        return
+    yield "[" if isinstance(v, list) else "("
+    for i, x in enumerate(v):
+        if i:
+            yield ", "
+        yield from _pieces(x, path)
+    yield "]" if isinstance(v, list) else ("," if len(v) == 1 else "") + ")"
+
+
 def _show(text, n=40):
     """A key or name for a one-line message: at most ``n`` characters, control characters
     escaped (a hostile key cannot break the line)."""
-    t = str(text)
-    short = t[:n]
-    out = short.encode("unicode_escape").decode("ascii")
-    return out + ("..." if len(t) > n else "")
+    short = _prefix(text, n + 1)
+    out = short[:n].encode("unicode_escape").decode("ascii")
+    return out + ("..." if len(short) > n else "")
 
 
 def _fail(where, msg):

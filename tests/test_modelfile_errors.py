@@ -225,3 +225,20 @@ def test_cli_rejects_a_bad_set_option(capsys):
 
     assert main(["analyze", "examples/paper_ssm.toml", "--set", "tau"]) == 2
     assert "expected NAME=VALUE" in capsys.readouterr().err
+
+
+def test_an_unknown_kind_given_as_a_huge_array_is_named_by_its_first_characters_as_str_writes_them():
+    from dsm_symbolic.modelgrammar import _prefix
+
+    row = ["1"] * 2000
+    huge = [row] * 2000
+    with pytest.raises(ModelError) as exc:
+        MF.model_from_dict({"loop": {"transfer_function": "\\frac{1}{s}"}, "nonlinearity": {"kind": huge}})
+    assert f"unknown kind {str(huge)[:30]!r}" in str(exc.value)
+    own = {}
+    own["a"] = own
+    loop = []
+    loop.append(loop)
+    for value in (own, loop, (1,), (), [1.5, None, ("x", 2)], {"k": [{"j": 0}]}, "text", 7, huge):
+        for n in (1, 6, 30, 300):
+            assert _prefix(value, n) == str(value)[:n], (value, n)
