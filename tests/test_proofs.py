@@ -91,31 +91,41 @@ def _dsm(*args):
 
 
 def test_dsm_check_on_a_missing_file_is_one_line_and_exit_2(tmp_path):
+    # the program as a user runs it, in its own process: exit code 2, one line, no traceback
     p = _dsm("check", str(tmp_path / "nope.tex"))
     assert p.returncode == 2 and "nope.tex" in p.stderr and len(p.stderr.strip().splitlines()) == 1
     assert "Traceback" not in p.stderr
 
 
-def test_dsm_check_on_a_missing_label_names_file_and_label(tmp_path):
+def _check(capsys, *args):
+    """``dsm check ARGS`` in this process (the same code path as the program, without another
+    SymPy import): (exit code, stderr)."""
+    from dsm_symbolic.cli import main
+
+    code = main(["check", *args])
+    return code, capsys.readouterr().err
+
+
+def test_dsm_check_on_a_missing_label_names_file_and_label(tmp_path, capsys):
     f = tmp_path / "one.tex"
     f.write_text("\\begin{align} x &= 1 \\label{eq:other} \\end{align}\n")
-    p = _dsm("check", str(f), "--label", "eq:system")
-    assert p.returncode == 2 and "eq:system" in p.stderr and "one.tex" in p.stderr
-    assert len(p.stderr.strip().splitlines()) == 1
+    code, err = _check(capsys, str(f), "--label", "eq:system")
+    assert code == 2 and "eq:system" in err and "one.tex" in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
 
 
-def test_dsm_check_on_latex_that_does_not_parse_names_the_position(tmp_path):
+def test_dsm_check_on_latex_that_does_not_parse_names_the_position(tmp_path, capsys):
     f = tmp_path / "bad.tex"
     f.write_text("\\begin{align}\n \\dot x (t) &= \\frac{u(t)}{ \\label{eq:system}\n\\end{align}\n")
-    p = _dsm("check", str(f), "--label", "eq:system")
-    assert p.returncode == 2 and "bad.tex" in p.stderr and "eq:system" in p.stderr
-    assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
+    code, err = _check(capsys, str(f), "--label", "eq:system")
+    assert code == 2 and "bad.tex" in err and "eq:system" in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
 
 
-def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path):
+def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path, capsys):
     out = tmp_path / "check.json"
-    p = _dsm("check", str(SHARED_PAPER), "--out", str(out), "--quiet")
-    assert p.returncode == 0, p.stderr
+    code, err = _check(capsys, str(SHARED_PAPER), "--out", str(out), "--quiet")
+    assert code == 0, err
     doc = json.loads(out.read_text())
     assert doc["totals"]["mismatches"] == []
     assert doc["totals"]["claims"] >= 60
