@@ -40,8 +40,10 @@ def test_no_label_claim_id_or_anchor_of_the_first_paper_occurs_in_the_library():
     names = {c.id for c in reg} | {c.label for c in reg if c.label} | set(PAPER_ANCHORS)
     names |= {"tab:compare_magnitudes", "remark2", "39.6", "ftilde", "gtilde"}
     text = {str(p.relative_to(LIBRARY)): p.read_text() for p in _sources()}
+    # the plain substring test first: the pattern (a look-behind before the name) gives the
+    # regex engine no literal to skip to, so it would try every offset of every file
     found = sorted((n, f) for n in names for f, t in text.items()
-                   if re.search(r"(?<![\w:])" + re.escape(n) + r"(?![\w:])", t))
+                   if n in t and re.search(r"(?<![\w:])" + re.escape(n) + r"(?![\w:])", t))
     assert found == []
 
 
