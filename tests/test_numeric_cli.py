@@ -47,7 +47,16 @@ def test_simulate_json_has_the_measured_amplitudes(capsys):
     assert rc == 0 and e["amplitude_sigma"] > d["amplitude_sigma"]
 
 
-def test_table_text_and_json(capsys):
+def test_table_text_and_json(capsys, monkeypatch):
+    # both outputs are written from one computation of the table (the second command would
+    # recompute the same deterministic table): the text and the JSON paths of `dsm table` run
+    import dataclasses
+    import functools
+
+    from dsm_symbolic import client as CL
+
+    once = dataclasses.replace(CL.default_client(), table=functools.cache(CL.default_client().table))
+    monkeypatch.setattr(CL, "default_client", lambda: once)
     assert main(["table"]) == 0
     text = capsys.readouterr().out
     assert "supported" in text and "ssm-0.01" in text
