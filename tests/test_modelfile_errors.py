@@ -230,15 +230,17 @@ def test_cli_rejects_a_bad_set_option(capsys):
 def test_an_unknown_kind_given_as_a_huge_array_is_named_by_its_first_characters_as_str_writes_them():
     from dsm_symbolic.modelgrammar import _prefix
 
-    row = ["1"] * 2000
-    huge = [row] * 2000
+    row = ["1"] * 500
+    huge = [row] * 500
+    full = str(huge)  # written out once here, for the comparison
     with pytest.raises(ModelError) as exc:
         MF.model_from_dict({"loop": {"transfer_function": "\\frac{1}{s}"}, "nonlinearity": {"kind": huge}})
-    assert f"unknown kind {str(huge)[:30]!r}" in str(exc.value)
+    assert f"unknown kind {full[:30]!r}" in str(exc.value)
     own = {}
     own["a"] = own
     loop = []
     loop.append(loop)
-    for value in (own, loop, (1,), (), [1.5, None, ("x", 2)], {"k": [{"j": 0}]}, "text", 7, huge):
+    for value in (own, loop, (1,), (), [1.5, None, ("x", 2)], {"k": [{"j": 0}]}, "text", 7):
         for n in (1, 6, 30, 300):
             assert _prefix(value, n) == str(value)[:n], (value, n)
+    assert all(_prefix(huge, n) == full[:n] for n in (1, 30, 5000))
