@@ -3,13 +3,10 @@ derived quantities, on a small paper written here (not the first paper): two rel
 a second- and a third-order actuator, whose HB amplitudes are 2 K tau/pi and 9 K tau/(2 pi)
 (at w = 1/tau, G_sw = K tau/2; at w = 1/(sqrt(3) tau), G_sw = 9 K tau/8; a = 4 G_sw/pi)."""
 
-import textwrap
-
 import pytest
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
 from dsm_symbolic.errors import DsmError
+from _claimsfile import run_paper
 
 PAPER = r"""
 \documentclass{article}
@@ -67,10 +64,7 @@ DERIVE = ('derive = { a2 = { model = "second", quantity = "hb_amplitude" }, '
 
 
 def _run(tmp_path, claims):
-    (tmp_path / "p.tex").write_text(PAPER)
-    (tmp_path / "p.claims.toml").write_text(HEAD + textwrap.dedent(claims))
-    reg, ctx = compile_file(tmp_path / "p.tex", tmp_path / "p.claims.toml")
-    return {r.claim.id: r for r in C.run(reg, ctx)}
+    return run_paper(tmp_path, PAPER, HEAD, claims)
 
 
 def _statement(math, assume=r"'\tilde{c} < 0'"):

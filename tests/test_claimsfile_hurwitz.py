@@ -7,14 +7,11 @@ d T s^2 + d (1 - a T) s + b c - a d, Hurwitz iff a T < 1 and (b c - a d)/d > 0; 
 x = -c z/d and z' = (a - b c/d) z; the manifold's own pole is s = a.
 """
 
-import textwrap
-
 import pytest
 import sympy as sp
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
 from dsm_symbolic.errors import DsmError
+from _claimsfile import compile_paper, run_paper
 
 PAPER = r"""
 \documentclass{article}
@@ -80,14 +77,11 @@ nonlinearity = { kind = "relay" }
 
 
 def _compile(tmp_path, claims):
-    (tmp_path / "p.tex").write_text(PAPER)
-    (tmp_path / "p.claims.toml").write_text(HEAD + textwrap.dedent(claims))
-    return compile_file(tmp_path / "p.tex", tmp_path / "p.claims.toml")
+    return compile_paper(tmp_path, PAPER, HEAD, claims)
 
 
 def _run(tmp_path, claims):
-    reg, ctx = _compile(tmp_path, claims)
-    return {r.claim.id: r for r in C.run(reg, ctx)}
+    return run_paper(tmp_path, PAPER, HEAD, claims)
 
 
 def _claim(cid, at, extra=""):

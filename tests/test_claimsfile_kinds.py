@@ -1,14 +1,11 @@
 """Each claim kind on a small paper written here: true claims VERIFIED, false ones REFUTED
 with the failing step or point named (the numbers checked here by hand)."""
 
-import textwrap
-
 import pytest
 import sympy as sp
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
 from dsm_symbolic.errors import DsmError
+from _claimsfile import run_paper
 
 PAPER = r"""
 \documentclass{article}
@@ -80,10 +77,7 @@ loop = { transfer_function = '\frac{s^2 + 1}{s(s + 1)^3}' }
 
 
 def _run(tmp_path, claims):
-    (tmp_path / "p.tex").write_text(PAPER)
-    (tmp_path / "p.claims.toml").write_text(HEAD + textwrap.dedent(claims))
-    reg, ctx = compile_file(tmp_path / "p.tex", tmp_path / "p.claims.toml")
-    return {r.claim.id: r for r in C.run(reg, ctx)}
+    return run_paper(tmp_path, PAPER, HEAD, claims)
 
 
 def test_an_identity_holds_through_the_papers_definition(tmp_path):

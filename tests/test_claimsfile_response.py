@@ -3,13 +3,10 @@ G(i w), the amplitudes of x and of the switch's output, and a label on a continu
 small paper written here: first-order SMC of an integrator through 1/(tau s + 1)^2 with the
 static manifold sigma = 2 x (numbers checked by hand below)."""
 
-import textwrap
-
 import pytest
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
 from dsm_symbolic.errors import DsmError
+from _claimsfile import run_paper
 
 # P(s) = K/(s (tau s + 1)^2) from u = -sign(sigma) to sigma (x' = u', sigma = 2 x, u' = -K/2 sign):
 # P(i w) = K (-2 w tau - i (1 - w^2 tau^2)) / (w (4 w^2 tau^2 + (1 - w^2 tau^2)^2)); with
@@ -104,10 +101,7 @@ nonlinearity = { kind = "relay" }
 
 
 def _run(tmp_path, claims):
-    (tmp_path / "p.tex").write_text(PAPER)
-    (tmp_path / "p.claims.toml").write_text(HEAD + textwrap.dedent(claims))
-    reg, ctx = compile_file(tmp_path / "p.tex", tmp_path / "p.claims.toml")
-    return {r.claim.id: r for r in C.run(reg, ctx)}
+    return run_paper(tmp_path, PAPER, HEAD, claims)
 
 
 def _claim(cid, kind, at, expected="VERIFIED", **keys):
