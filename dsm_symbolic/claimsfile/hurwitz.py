@@ -43,6 +43,21 @@ POLYNOMIALS = ("loop", "sliding", "manifold")
 CONDITIONS = ("iff", "sufficient", "necessary")
 
 
+def loop_polynomial(A, s):
+    """``det(sI - A)`` divided by ``s^k``, ``k`` the number of its vanishing lowest coefficients
+    (the integrators the switching element closes), computed over the field of rational
+    functions of the parameters (``DomainMatrix.charpoly``, exact: its coefficients are
+    canonical, a zero is the zero of the field); ``A`` symbolic or at exact values."""
+    from sympy.polys.matrices import DomainMatrix
+
+    dM = DomainMatrix.from_Matrix(A).to_field()
+    coeffs = [dM.domain.to_sympy(x) for x in reversed(dM.charpoly())]  # c_0, c_1, ..., c_n
+    k = 0
+    while k < len(coeffs) - 1 and coeffs[k] == 0:
+        k += 1
+    return sp.Add(*[cf * s**(j - k) for j, cf in enumerate(coeffs) if j >= k])
+
+
 def model_polynomial(pm, which, s):
     """The model's polynomial ``which`` (:data:`POLYNOMIALS`) in the variable ``s``, expanded.
 
@@ -56,14 +71,7 @@ def model_polynomial(pm, which, s):
 
     model = pm.model
     if which == "loop":
-        from sympy.polys.matrices import DomainMatrix
-
-        dM = DomainMatrix.from_Matrix(pm.linear_part()[0]).to_field()
-        coeffs = [dM.domain.to_sympy(x) for x in reversed(dM.charpoly())]  # c_0, c_1, ..., c_n
-        k = 0
-        while k < len(coeffs) - 1 and coeffs[k] == 0:
-            k += 1
-        return sp.Add(*[cf * s**(j - k) for j, cf in enumerate(coeffs) if j >= k])
+        return loop_polynomial(pm.linear_part()[0], s)
     if model.form != "smc":
         raise ClaimsFileError(f"model {pm.name}: polynomial = {which!r} needs an [smc] model")
     if which == "sliding":

@@ -20,9 +20,10 @@ At a point (an existential statement's ``witness``) the quantities are derived a
 exact values: the loop's transfer function there (rational coefficients), its frequency response,
 the positive zeros of the frequency equation in closed form (algebraic numbers), kept where every
 balance condition holds (decided exactly by the prover); exactly one must remain.  ``hurwitz =
-[models]`` adds, at the point, the Routh-Hurwitz conditions of the loop's denominator with its
-poles at ``s = 0`` divided out (the loop is stable but for its integrators), so that a witness is
-also an admissible design.
+[models]`` adds, at the point, the Routh-Hurwitz conditions of the loop's characteristic
+polynomial ``det(sI - A)`` with its roots at ``s = 0`` divided out
+(:func:`.hurwitz.loop_polynomial`, the ``hurwitz`` kind's ``loop``: a mode the transfer function
+cancels is still a mode), so that a witness is also an admissible design.
 """
 
 from __future__ import annotations
@@ -100,14 +101,12 @@ def compile_hurwitz(c, ctx, where):
     def conditions(point):
         from ..routh import hurwitz_conditions
         from . import loops as L
+        from .hurwitz import loop_polynomial
 
         out = []
         for pm in pms:
             s = L._laplace(pm)
-            _, den = sp.fraction(tf_at(pm, point))
-            P = sp.Poly(den, s)
-            while P.degree() > 0 and P.eval(0) == 0:
-                P = sp.Poly(sp.cancel(P.as_expr() / s), s)
+            P = sp.Poly(loop_polynomial(pm.linear_part()[0].xreplace(point), s), s)
             if P.free_symbols - {s}:
                 raise ClaimsFileError(f"{where}.hurwitz: model {pm.name} still holds "
                                       f"{', '.join(sorted(x.name for x in P.free_symbols - {s}))} "
