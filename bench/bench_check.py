@@ -15,12 +15,11 @@ beside the wall-clock times: on a loaded machine they show what the programs the
 """
 
 import argparse
-import os
 import statistics
-import subprocess
 import sys
-import time
 from pathlib import Path
+
+from _timing import once
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "examples" / "papers" / "smc_third_order" / "paper.tex"
@@ -28,14 +27,8 @@ FLOOR = 3.0
 
 
 def _once(cmd):
-    c0 = os.times()
-    t0 = time.perf_counter()
-    p = subprocess.run(cmd, cwd=ROOT, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    dt = time.perf_counter() - t0
-    c1 = os.times()
-    if p.returncode != 0:  # a failing run is not a fast run
-        raise SystemExit(f"{' '.join(cmd)} failed with exit code {p.returncode}: {p.stderr.decode()[-300:]}")
-    return dt, (c1.children_user - c0.children_user) + (c1.children_system - c0.children_system)
+    dt, cpu, _ = once(cmd)
+    return dt, cpu
 
 
 def main(runs=7, paper=PAPER):

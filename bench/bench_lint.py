@@ -10,10 +10,10 @@ exits 1 since the paper has a refuted step), with the virtual environment alread
 
 import argparse
 import statistics
-import subprocess
 import sys
-import time
 from pathlib import Path
+
+from _timing import once
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "proofs" / "paper" / "paper.tex"
@@ -22,13 +22,7 @@ FLOOR = 6.0
 
 
 def _once(cmd, ok=(0,)):
-    t0 = time.perf_counter()
-    p = subprocess.run(cmd, cwd=ROOT, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    dt = time.perf_counter() - t0
-    if p.returncode not in ok:  # a failing run is not a fast run
-        raise SystemExit(f"{' '.join(map(str, cmd))} failed with exit code {p.returncode}: "
-                         f"{p.stderr.decode()[-300:]}")
-    return dt
+    return once(cmd, ok)[0]
 
 
 def main(runs=5):

@@ -10,35 +10,18 @@ written), with the virtual environment already built.
 """
 
 import argparse
-import resource
 import shutil
 import statistics
-import subprocess
 import sys
-import time
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from _timing import once
+
 FLOOR = 4.0
 
 
-_CPU = []  # (command kind, CPU seconds of the run's processes): user + system of the children
-
-
-def _children_cpu():
-    r = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return r.ru_utime + r.ru_stime
-
-
 def _once(cmd):
-    c0 = _children_cpu()
-    t0 = time.perf_counter()
-    p = subprocess.run(cmd, cwd=ROOT, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    dt = time.perf_counter() - t0
-    _CPU.append((cmd[-1], _children_cpu() - c0))
-    if p.returncode != 0:  # a failing run is not a fast run
-        raise SystemExit(f"{' '.join(cmd)} failed with exit code {p.returncode}: {p.stderr.decode()[-300:]}")
-    return dt
+    dt, cpu, _ = once(cmd)
+    return dt, cpu
 
 
 def main(runs=7):
@@ -53,13 +36,12 @@ def main(runs=7):
         base.append(_once(base_cmd))
         proofs.append(_once(proofs_cmd))
     base.append(_once(base_cmd))
-    b, p = statistics.median(base), statistics.median(proofs)
+    b, p = statistics.median(t for t, _ in base), statistics.median(t for t, _ in proofs)
+    cpu_b, cpu_p = statistics.median(c for _, c in base), statistics.median(c for _, c in proofs)
     ratio = p / b
-    print(f"import sympy   median {b:.3f} s  ({', '.join(f'{t:.2f}' for t in base)})")
+    print(f"import sympy   median {b:.3f} s  ({', '.join(f'{t:.2f}' for t, _ in base)})")
     print(f"{'make proofs' if make else 'dsm proofs':<14} median {p:.3f} s  "
-          f"({', '.join(f'{t:.2f}' for t in proofs)})")
-    cpu_b = statistics.median(c for k, c in _CPU[1:] if k == base_cmd[-1])
-    cpu_p = statistics.median(c for k, c in _CPU[1:] if k != base_cmd[-1])
+          f"({', '.join(f'{t:.2f}' for t, _ in proofs)})")
     print(f"CPU (user + system, all processes): import sympy {cpu_b:.2f} s, proofs {cpu_p:.2f} s "
           f"(ratio {cpu_p / cpu_b:.2f}; the proofs run on two processes)")
     print(f"ratio proofs / import sympy = {ratio:.2f}  (floor: <= {FLOOR:g})")

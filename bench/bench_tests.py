@@ -16,30 +16,18 @@ wall-time ratio's, as the issue asks; the CPU ratio says what a quiet machine wo
 
 import argparse
 import os
-import resource
 import shutil
 import statistics
-import subprocess
 import sys
-import time
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from _timing import once
+
 CEILING = 300.0  # 2 min / 0.40 s
 
 
-def _children_cpu():
-    r = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return r.ru_utime + r.ru_stime
-
-
 def _once(cmd):
-    cpu0, t0 = _children_cpu(), time.perf_counter()
-    p = subprocess.run(cmd, cwd=ROOT, check=False, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    dt, cpu = time.perf_counter() - t0, _children_cpu() - cpu0
-    if p.returncode != 0:  # a failing run is not a fast run
-        raise SystemExit(f"{' '.join(cmd)} failed with exit code {p.returncode}: {p.stdout.decode()[-600:]}")
-    return dt, cpu, p.stdout.decode().strip().splitlines()[-1:]
+    dt, cpu, out = once(cmd, keep_output=True)
+    return dt, cpu, out.strip().splitlines()[-1:]
 
 
 def main(runs=1):

@@ -31,6 +31,8 @@ from pathlib import Path
 import numpy as np
 
 from dsm_symbolic.errors import NumericError
+from dsm_symbolic.export.report_sides import _e
+from dsm_symbolic.export.report_table import _fmt
 from dsm_symbolic.numeric._json import clean
 from dsm_symbolic.numeric._linear import segment_extrema
 from dsm_symbolic.numeric.hb import harmonic_balance, principal_solution
@@ -583,20 +585,6 @@ def report_layout():
         rows=(("ssm-0.01", "SSM, τ = 0.01 s"), ("ssm-0.1", "SSM, τ = 0.1 s"),
               ("dsm-0.01", "DSM, τ = 0.01 s"), ("dsm-0.1", "DSM, τ = 0.1 s")),
         columns=(("sigma-hb", "σ̂ HB"), ("sigma-sim", "σ̂ Sim."), ("x-hb", "x̂ HB"), ("x-sim", "x̂ Sim.")))
-
-
-def _e(x):
-    import html
-
-    return html.escape("" if x is None else str(x), quote=True)
-
-
-def _fmt(v, digits=6):
-    if isinstance(v, bool) or v is None:
-        return "" if v is None else str(v)
-    if isinstance(v, (int, float)):
-        return f"{v:.{digits}g}"
-    return str(v)
 
 
 def report_html(doc):

@@ -72,23 +72,13 @@ def sentence_line(doc, sentence, where):
 
 
 def _top_level_commas(text):
-    """Pieces of ``text`` split at commas outside every group (``{}``, ``()``, ``[]``)."""
-    pieces, depth, start, i = [], 0, 0, 0
-    while i < len(text):
-        ch = text[i]
-        if ch == "\\":
-            i += 2
-            continue
-        if ch in "{([":
-            depth += 1
-        elif ch in "})]":
-            depth -= 1
-        elif ch == "," and depth == 0:
-            pieces.append(text[start:i])
-            start = i + 1
-        i += 1
-    pieces.append(text[start:])
-    return [p for p in pieces if p.strip(" \t\n.~") and p.replace("\\qquad", "").replace("\\quad", "").strip(" \t\n.~")]
+    """Pieces of ``text`` split at commas outside every group (``{}``, ``()``, ``[]``,
+    ``\\left..\\right``, ``\\{..\\}``): the splitter of inline math
+    (:func:`dsm_symbolic.latex.display._split_commas`), without the empty pieces and spacing."""
+    from ..latex.display import _split_commas
+
+    pieces = [text[a:b] for a, b in _split_commas(text, 0, len(text))]
+    return [p for p in pieces if p.replace("\\qquad", "").replace("\\quad", "").strip(" \t\n.~")]
 
 
 def _row_chains(notation, text, where):

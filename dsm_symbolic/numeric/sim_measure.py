@@ -52,6 +52,20 @@ def _window(switch_times, H, k_steady, window_periods):
     return b - m, b
 
 
+def _measure_window(res, st, H, k, window_periods):
+    """Record on ``res`` whether the run is steady from half period ``k`` on (at least four
+    agreeing half periods), the measuring window of :func:`_window` and its period and
+    frequency; returns the window's switch indices ``(a, b)``."""
+    res.steady = k < len(H) and (len(H) - k) >= 4
+    res.steady_from = float(st[k]) if res.steady else None
+    a, b = _window(st, H, k if res.steady else len(H), window_periods)
+    periods = (b - a) // 2
+    res.window = (float(st[a]), float(st[b]))
+    res.period = float((st[b] - st[a]) / periods)
+    res.frequency = 2 * math.pi / res.period
+    return a, b
+
+
 def _event_measure(res, window_periods, steady_rtol, fundamentals=True):
     loop = res.loop
     st = res.switch_times
@@ -73,13 +87,8 @@ def _event_measure(res, window_periods, steady_rtol, fundamentals=True):
             k = j
         else:
             break
-    res.steady = k < len(H) and (len(H) - k) >= 4
-    res.steady_from = float(st[k]) if res.steady else None
-    a, b = _window(st, H, k if res.steady else len(H), window_periods)
+    a, b = _measure_window(res, st, H, k, window_periods)
     periods = (b - a) // 2
-    res.window = (float(st[a]), float(st[b]))
-    res.period = float((st[b] - st[a]) / periods)
-    res.frequency = 2 * math.pi / res.period
     smax, smin, xmax, xmin = -math.inf, math.inf, -math.inf, math.inf
     for j in range(a, b):
         (ts1, s1, ts2, s2), (tx1, x1, tx2, x2) = segment_extrema(
@@ -122,13 +131,8 @@ def _fixed_measure(res, sw_idx, window_periods, steady_rtol, fundamentals=True):
     H = np.diff(st)
     dt = res.dt
     k = _steady_index(H, lambda v: max(steady_rtol * v, 1.5 * dt))
-    res.steady = k < len(H) and (len(H) - k) >= 4
-    res.steady_from = float(st[k]) if res.steady else None
-    a, b = _window(st, H, k if res.steady else len(H), window_periods)
+    a, b = _measure_window(res, st, H, k, window_periods)
     periods = (b - a) // 2
-    res.window = (float(st[a]), float(st[b]))
-    res.period = float((st[b] - st[a]) / periods)
-    res.frequency = 2 * math.pi / res.period
     ia, ib = sw_idx[a] - res.extra["first_stored_step"], sw_idx[b] - res.extra["first_stored_step"]
     if ia < 0:
         raise NumericError("store_from is later than the measuring window: shorten it or lengthen t_end")
