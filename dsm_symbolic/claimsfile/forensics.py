@@ -119,7 +119,7 @@ def check(c, ctx, where):
             raise ClaimsFileError(f"{w}.initial_state: {show(name)} is not a state of the rows' loops "
                                   f"({', '.join(sorted(states))})")
         _exact(v, f"{w}.initial_state.{name}")
-    from ..numeric.fixedstep import MEASURES, METHODS
+    from ..numeric.searchspace import MEASURES, METHODS
 
     m = expect(decl.get("measure", "peak"), (str,), f"{w}.measure")
     if m not in MEASURES:

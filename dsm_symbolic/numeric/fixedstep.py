@@ -35,6 +35,7 @@ import math
 import numpy as np
 
 from ..errors import NumericError
+from .searchspace import MEASURES, METHODS  # noqa: F401 - re-exported
 
 try:  # a compiled kernel when Numba is there; the same code in Python otherwise (slow)
     from numba import njit, prange
@@ -48,10 +49,8 @@ except ImportError:  # pragma: no cover - numba is a declared dependency
             return args[0]
         return lambda f: f
 
-METHODS = ("euler", "heun", "rk4")
 #: longest period buffer of one run (samples; 5 signals -> 80 MB)
 MAX_PERIOD_SAMPLES = 2_000_000
-MEASURES = ("peak", "half-p2p", "rms-sqrt2", "first-harmonic")
 
 
 def held_step_matrices(A, B, dt, method):
