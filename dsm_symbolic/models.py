@@ -114,6 +114,30 @@ def resolvent_tf(A, B, C, s=S.s):
     return cancel(num / den)
 
 
+def same_transfer_function(sys1, sys2):
+    """Whether two SISO triples ``(A, B, C)`` (no feedthrough) have the same transfer function.
+
+    ``G1 - G2`` is strictly proper with a denominator of degree at most ``n = n1 + n2``, so
+    ``P = D1 D2 (G1 - G2)`` is a polynomial; with the expansion ``G_i = sum_k C_i A_i^k B_i
+    s^{-k-1}`` at infinity, equal Markov parameters for ``k < n`` make ``G1 - G2 = O(s^{-n-1})``
+    and ``P = O(s^{-1})``, hence ``P = 0``.  So ``n`` matrix-vector products per system decide it
+    exactly (in the field of the entries' symbols; no resolvent in ``s`` is formed).
+    """
+    (A1, B1, C1), (A2, B2, C2) = sys1, sys2
+    n = A1.rows + A2.rows
+    in_field = ratfunc.matrices_in_field([A1, B1, C1, A2, B2, C2])
+    if in_field is None:  # numbers only, or entries outside Q(symbols): the resolvents decide
+        s = sp.Dummy("s")
+        return cancel(resolvent_tf(A1, B1, C1, s) - resolvent_tf(A2, B2, C2, s)) == 0
+    a1, b1, c1, a2, b2, c2 = in_field
+    v1, v2 = b1, b2
+    for _ in range(n):
+        if (c1 * v1).to_list()[0][0] != (c2 * v2).to_list()[0][0]:
+            return False
+        v1, v2 = a1 * v1, a2 * v2
+    return True
+
+
 # --------------------------------------------------------------------------- parts
 
 

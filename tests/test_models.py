@@ -104,3 +104,28 @@ def test_numeric_matrices_come_from_the_symbolic_loop():
 def test_dimension_mismatch_names_the_matrix_and_both_shapes():
     with pytest.raises(ModelError, match=r"B_plant has shape \(1, 1\), expected \(2, 1\)"):
         plant([[0, 1], [0, 0]], [[1]])
+
+
+def test_two_realisations_have_the_same_transfer_function_exactly_when_the_resolvents_agree():
+    from dsm_symbolic.models import same_transfer_function
+
+    tau, K, a = sp.symbols("tau K a", positive=True)
+    A = sp.Matrix([[0, 1, 0], [0, 0, 1], [-1 / tau**3, -3 / tau**2, -3 / tau]])
+    B, C = sp.Matrix([0, 0, K / tau**3]), sp.Matrix([[1, 0, 0]])
+    T = sp.Matrix([[1, a, 0], [0, 1, 2], [tau, 0, 1]])  # any invertible change of state
+    Ti = T.inv()
+    same = (Ti * A * T, Ti * B, C * T)
+    # a minimal and a non-minimal realisation of the same function (an unobservable mode added)
+    bigger = (sp.diag(A, -a), B.col_join(sp.Matrix([1])), C.row_join(sp.Matrix([[0]])))
+    assert same_transfer_function((A, B, C), tuple(sp.simplify(M) for M in same))
+    assert same_transfer_function((A, B, C), bigger)
+    for k, (i, j) in enumerate([(2, 0), (2, 2), (1, 2)]):
+        A2 = A.copy()
+        A2[i, j] += a ** (k + 1)
+        assert not same_transfer_function((A, B, C), (A2, B, C))
+        assert laplace_tf_by_elimination(A, B, C) != laplace_tf_by_elimination(A2, B, C)
+    # numbers only: the resolvents decide
+    assert same_transfer_function((sp.Matrix([[-2]]), sp.Matrix([3]), sp.Matrix([[1]])),
+                                  (sp.Matrix([[-2]]), sp.Matrix([1]), sp.Matrix([[3]])))
+    assert not same_transfer_function((sp.Matrix([[-2]]), sp.Matrix([3]), sp.Matrix([[1]])),
+                                      (sp.Matrix([[-1]]), sp.Matrix([3]), sp.Matrix([[1]])))

@@ -177,9 +177,7 @@ def _loop(ctx, c, mname, where):
     if "actuator" not in decl:
         store[key] = base.model.composed()
         return store[key]
-    import sympy as sp
-
-    from ..models import resolvent_tf
+    from ..models import same_transfer_function
     from .loops import build_model
 
     raw = dict(ctx.spec.models[mname])
@@ -192,8 +190,7 @@ def _loop(ctx, c, mname, where):
         raise ClaimsFileError(f"{where}.forensics.actuator: {str(exc).splitlines()[0]}") from None
     ref = base.model.composed()
     for row, name in ((lambda L: L.C, "sigma"), (lambda L: L.C_x, "x")):
-        d = sp.cancel(resolvent_tf(alt.A, alt.B, row(alt)) - resolvent_tf(ref.A, ref.B, row(ref)))
-        if d != 0:
+        if not same_transfer_function((alt.A, alt.B, row(alt)), (ref.A, ref.B, row(ref))):
             raise ClaimsFileError(f"{where}.forensics.actuator: the loop of model {show(mname)} with this "
                                   f"actuator has another transfer function to {name} (not a realisation)")
     store[key] = alt
