@@ -267,10 +267,16 @@ class Registry:
 def _decide_one(registry, ctx, cid, keep_expressions):
     """Decide one claim; an exception is returned (re-raised later in the parent, in claim
     order) rather than raised.  The outcome's LaTeX/srepr rendering is done here, in the worker,
-    and unless ``keep_expressions`` its SymPy objects are then dropped (see :func:`run_parallel`)."""
+    and unless ``keep_expressions`` its SymPy objects are then dropped (see :func:`run_parallel`).
+
+    Returns ``(id, outcome or exception, seconds, latex)``: ``latex`` is the paper's LaTeX of the
+    claim's label as the deciding context read it (a context may locate a claim only when it
+    decides it, so the parent, which did not, takes it from here)."""
     t0 = time.perf_counter()
+    claim = registry[cid]
+    latex = None
     try:
-        o = registry[cid].decide(ctx)
+        o = claim.decide(ctx)
         if isinstance(o, Outcome):
             o.render()
             if not keep_expressions:
@@ -278,7 +284,13 @@ def _decide_one(registry, ctx, cid, keep_expressions):
                 o.assumptions = ()
     except Exception as exc:  # noqa: BLE001 - re-raised by run() in the parent
         o = exc
-    return cid, o, time.perf_counter() - t0
+    dt = time.perf_counter() - t0
+    if claim.label:
+        try:
+            latex = ctx.paper_latex(claim.label)
+        except Exception:  # noqa: BLE001 - the parent's run reports the claim's own error
+            latex = None
+    return cid, o, dt, latex
 
 
 class _TwoEnded:
@@ -324,12 +336,12 @@ def _portable(part):
         return pickle.dumps(part, protocol=pickle.HIGHEST_PROTOCOL)
     except Exception:  # noqa: BLE001 - decided per item below
         safe = []
-        for cid, o, dt in part:
+        for cid, o, dt, latex in part:
             try:
                 pickle.dumps(o, protocol=pickle.HIGHEST_PROTOCOL)
             except Exception as exc:  # noqa: BLE001
                 o = RuntimeError(f"result of {cid} could not be sent back from the worker: {exc}")
-            safe.append((cid, o, dt))
+            safe.append((cid, o, dt, latex))
         return pickle.dumps(safe, protocol=pickle.HIGHEST_PROTOCOL)
 
 
@@ -421,7 +433,7 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     finally:
         gc.unfreeze()
     parts = [_collect(pid, fd) for pid, fd in children]
-    decided = {cid: (o, dt) for part in parts + [mine] for cid, o, dt in part}
+    decided = {cid: (o, dt, latex) for part in parts + [mine] for cid, o, dt, latex in part}
     return run(registry, _Replay(decided, lambda: ctx), ids=claims, progress=progress)
 
 
@@ -463,7 +475,7 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
         dt = None
         try:
             if isinstance(ctx, _Replay):  # decided by a worker: its outcome and its time
-                out, dt = ctx._decided[c.id]
+                out, dt, latex = ctx._decided[c.id]
                 if isinstance(out, BaseException):
                     raise out
             else:
@@ -479,8 +491,9 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
             out = Outcome(UNDECIDED, "error", why=f"{type(exc).__name__}: {exc}".splitlines()[0])
         if dt is None:
             dt = time.perf_counter() - t0
-        paper_latex = ctx.paper_latex(c.label) if c.label else None
-        results[c.id] = Result(c, out, out.verdict, dt, paper_latex)
+        if not isinstance(ctx, _Replay):
+            latex = ctx.paper_latex(c.label) if c.label else None
+        results[c.id] = Result(c, out, out.verdict, dt, latex)
         if progress:
             progress(i + 1, len(claims), c.id)
     # Dependency rule, in order (dependencies are declared on earlier or later claims alike).

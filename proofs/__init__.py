@@ -36,12 +36,18 @@ _MERGED = {}
 
 
 def claims_file():
-    """``(registry, context)`` of the claims file, compiled against the full paper once."""
+    """``(registry, context)`` of the claims file, compiled against the full paper once.
+
+    Lazily (``compile_file(..., lazy=True)``): a claim is read from the LaTeX by the process that
+    decides it, so the two processes of ``make proofs`` share that work instead of the parent
+    doing it all before the fork.  The file is the project's own and compiles (a test compiles
+    it eagerly, where every error would surface at once)."""
     if "file" not in _MERGED:
         from dsm_symbolic.claimsfile import compile_file
 
         _python()
-        _MERGED["file"] = compile_file(PAPER_TEX, CLAIMS_TOML, external=[c.id for c in REGISTRY])
+        _MERGED["file"] = compile_file(PAPER_TEX, CLAIMS_TOML, external=[c.id for c in REGISTRY],
+                                       lazy=True)
     return _MERGED["file"]
 
 

@@ -104,3 +104,34 @@ def test_gamma_is_the_gamma_function_not_a_product(tmp_path):
     import math
 
     assert abs(float(g) - 2 * math.gamma(1.25) / (math.sqrt(math.pi) * math.gamma(1.75))) < 1e-12
+
+
+LAZY = """
+[[claims]]
+id = "x"
+kind = "identity"
+at = { label = "eq:G", row = 9 }
+equals = "1"
+statement = "a row the display does not have"
+where = "eq. (1)"
+"""
+
+
+def test_a_lazily_compiled_claim_fails_the_run_with_its_error_and_never_gets_a_verdict(tmp_path):
+    from dsm_symbolic import claims as C
+    from dsm_symbolic.claimsfile import ClaimsFileError, compile_file
+    from dsm_symbolic.errors import ParseError
+
+    shutil.copy(PAPER, tmp_path / "paper.tex")
+    (tmp_path / "claims.toml").write_text(HEAD + LAZY)
+    with pytest.raises(ClaimsFileError, match="at.row: 9 is not a row"):
+        compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml")
+    # lazily, the claim is read when it is decided: the same error then, in one or two processes
+    reg, ctx = compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml", lazy=True)
+    assert [c.id for c in reg] == ["x"]
+    with pytest.raises(ParseError, match="at.row: 9 is not a row"):
+        C.run(reg, ctx)
+    (tmp_path / "claims.toml").write_text(HEAD + LAZY + LAZY.replace('id = "x"', 'id = "y"'))
+    reg2, ctx2 = compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml", lazy=True)
+    with pytest.raises(ParseError, match="claim x.at.row: 9 is not a row"):
+        C.run_parallel(reg2, lambda: ctx2, workers=2)

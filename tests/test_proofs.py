@@ -136,6 +136,23 @@ def test_two_processes_give_the_same_verdicts_as_one(results):
     assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in results.items()}
 
 
+def test_claims_read_lazily_by_two_processes_show_the_latex_an_eager_reading_shows():
+    from dsm_symbolic.claimsfile import compile_file
+    from proofs import CLAIMS_TOML, PAPER_TEX
+
+    ids = ["eq:DF_sign", "eq:DSM_SOL_transfer function", "eq:DSM_SOL_transferfunction_x", "thm1:imag-limit"]
+    external = [c.id for c in load()]
+    reg, ctx = compile_file(PAPER_TEX, CLAIMS_TOML, external=external)
+    eager = {r.claim.id: r for r in C.run(reg, ctx, ids=ids)}
+    reg2, ctx2 = compile_file(PAPER_TEX, CLAIMS_TOML, external=external, lazy=True)
+    assert not set(ids) & set(ctx2.latex)  # nothing read yet
+    par = {r.claim.id: r for r in C.run_parallel(reg2, lambda: ctx2, ids=ids, workers=2)}
+    assert set(ids) - set(ctx2.latex), "the forked process read none of the claims"
+    assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in eager.items()}
+    assert {i: r.paper_latex for i, r in par.items()} == {i: r.paper_latex for i, r in eager.items()}
+    assert all(r.paper_latex for r in par.values())
+
+
 def test_merging_registries_keeps_the_given_order_and_refuses_duplicate_or_lost_ids():
     def claim(i):
         return C.Claim(i, "I", "", "", VERIFIED, "", lambda ctx: None)

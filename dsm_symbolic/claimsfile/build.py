@@ -127,12 +127,19 @@ def find_claims_file(tex):
     return None
 
 
-def compile_file(tex, claims_path, external=()):
+def compile_file(tex, claims_path, external=(), lazy=False):
     """``(registry, context)`` for a paper and its claims file; every error is one line.
 
     ``external``: ids of claims decided elsewhere (a paper's remaining Python claims) that a
     claim of the file may name in ``depends_on``; the runner of the merged registry applies the
-    dependency rule to them."""
+    dependency rule to them.
+
+    ``lazy``: a claim that gives its own ``statement`` and ``where`` and defines nothing is
+    located and read (its LaTeX parsed) only when it is decided, in whichever process decides
+    it, rather than here before the runner forks.  Its errors then surface when it is decided
+    (as :class:`~dsm_symbolic.errors.ParseError`, which the runner never turns into a verdict),
+    so ``lazy`` is for a claims file known to compile (a paper's own, as ``make proofs`` runs
+    it); ``dsm check`` reads a user's file eagerly, every error before any decision."""
     from ..latex import LatexDocument
 
     spec = schema.load(claims_path)
@@ -163,7 +170,7 @@ def compile_file(tex, claims_path, external=()):
         ctx.models[name] = build_model(name, table, notation, ctx.examples)
     reg = Registry()
     for c in spec.claims:
-        _compile_claim(c, ctx, reg)
+        _compile_claim(c, ctx, reg, lazy)
     for c in reg:
         for d in c.depends_on:
             if d not in reg and d not in external:
@@ -212,7 +219,30 @@ def _assumptions(c, ctx, where):
     return assume
 
 
-def _compile_claim(c, ctx, reg):
+class _Deferred:
+    """A claim compiled when it is first decided (``compile_file(..., lazy=True)``)."""
+
+    def __init__(self, make, where):
+        self._make = make
+        self._where = where
+        self._compiled = None
+
+    def decide(self, ctx):
+        from ..errors import ParseError
+
+        if self._compiled is None:
+            try:
+                self._compiled = self._make()
+            except ParseError:
+                raise
+            except DsmError as exc:  # never a verdict: the file does not compile
+                raise ParseError(str(exc).splitlines()[0]) from None
+            except RecursionError:
+                raise ParseError(f"{self._where}: nested too deeply") from None
+        return self._compiled.decide(ctx)
+
+
+def _compile_claim(c, ctx, reg, lazy=False):
     cid, kind = c["id"], c["kind"]
     where = f"claim {cid}"
     assume = _assumptions(c, ctx, where)
@@ -228,10 +258,18 @@ def _compile_claim(c, ctx, reg):
 
         compile_table(c, ctx, where, add)
         return
-    loc = locate(ctx.doc, ctx.notation, cid, c["at"])
-    ctx.latex[cid] = loc.latex
     fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or {"hurwitz": hurwitz, "sliding_dynamics": sliding_dynamics}[kind]
-    compiled = with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
+
+    def make():
+        loc = locate(ctx.doc, ctx.notation, cid, c["at"])
+        ctx.latex[cid] = loc.latex
+        return loc, with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
+
+    if lazy and "define" not in c and "statement" in c and "where" in c:
+        add(cid, _Deferred(lambda: make()[1], where).decide, c["statement"], c["where"], c["expected"],
+            c.get("reason", ""), label=cid)
+        return
+    loc, compiled = make()
     if "define" in c:
         if compiled.derived is None:
             raise ClaimsFileError(f"{where}.define: kind {kind} derives no quantity to name")
