@@ -63,9 +63,11 @@ class PaperContext(Context):
         The claims file's own derivations are left to the process that decides its claims: warmed
         here they ran serially before the fork (about 0.5 s of the run), and its claims sit
         together in the queue, so one process mostly derives them once anyway."""
-        # what the Python claims still read (the claims file derives the rest from its models)
-        for name in ("static", "dynamic", "dynamic_hl", "G_S", "G_S_iw", "omega_pS", "N_relay", "G_D",
-                     "G_D_scaled", "G_Dx_scaled"):
+        # What Python claims at both ends of the paper read (the runner's two processes start
+        # from the two ends): Sigma_D and G_D (Theorem 1, the example).  The static loop's
+        # quantities (Sec. II-III only) and Remark 2's (one claim) are derived by the one process
+        # that needs them, not serially before the fork.
+        for name in ("dynamic", "G_D"):
             getattr(self, name)
         return self
 
