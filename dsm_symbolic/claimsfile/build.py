@@ -24,6 +24,7 @@ class ClaimsContext:
     """
 
     allow_absent = False
+    lazy = False  # compiled with ``compile_file(..., lazy=True)``
 
     def __init__(self, spec, doc, notation):
         self.spec = spec
@@ -139,7 +140,8 @@ def compile_file(tex, claims_path, external=(), lazy=False):
     it, rather than here before the runner forks.  Its errors then surface when it is decided
     (as :class:`~dsm_symbolic.errors.ParseError`, which the runner never turns into a verdict),
     so ``lazy`` is for a claims file known to compile (a paper's own, as ``make proofs`` runs
-    it); ``dsm check`` reads a user's file eagerly, every error before any decision."""
+    it); ``dsm check`` reads a user's file eagerly, every error before any decision.  A table's
+    ``forensics`` declaration is then checked when the search is set up (``dsm explain``)."""
     from ..latex import LatexDocument
 
     spec = schema.load(claims_path)
@@ -156,6 +158,7 @@ def compile_file(tex, claims_path, external=(), lazy=False):
     doc = LatexDocument.from_file(tex, anchors=anchors)
     notation = Notation(spec)
     ctx = ClaimsContext(spec, doc, notation)
+    ctx.lazy = lazy
     for where, d in spec.definitions:
         if "latex" in d:
             notation.add_definition(d["latex"], where)
