@@ -135,3 +135,19 @@ def test_a_lazily_compiled_claim_fails_the_run_with_its_error_and_never_gets_a_v
     reg2, ctx2 = compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml", lazy=True)
     with pytest.raises(ParseError, match="claim x.at.row: 9 is not a row"):
         C.run_parallel(reg2, lambda: ctx2, workers=2)
+
+
+def test_a_lazily_compiled_file_checks_a_forensics_declaration_when_the_search_is_set_up(tmp_path):
+    from dsm_symbolic.claimsfile import ClaimsFileError, compile_file
+    from dsm_symbolic.claimsfile.forensics import setups
+
+    src = Path(__file__).resolve().parent / "data" / "papers" / "sim_forensics"
+    shutil.copy(src / "paper.tex", tmp_path / "paper.tex")
+    text = (src / "claims.toml").read_text()
+    bad = text[:text.index("[claims.forensics]")] + '[claims.forensics]\nmeasure = "mean"\n'
+    (tmp_path / "claims.toml").write_text(bad)
+    with pytest.raises(ClaimsFileError, match="forensics.measure: mean is not one of"):
+        compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml")
+    _, ctx = compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml", lazy=True)
+    with pytest.raises(ClaimsFileError, match="forensics.measure: mean is not one of"):
+        setups(ctx)
