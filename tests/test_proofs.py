@@ -75,7 +75,8 @@ def _run_mutated_claims_file(tmp_path, old, new, cid):
     assert old in text, old
     tex = tmp_path / "paper.tex"
     tex.write_text(text.replace(old, new, 1))
-    reg, ctx = compile_file(tex, CLAIMS_TOML, external=[c.id for c in load()])
+    # lazily: only the claim under test is read from the mutated paper
+    reg, ctx = compile_file(tex, CLAIMS_TOML, external=[c.id for c in load()], lazy=True)
     return C.run(reg, ctx, ids=[cid])
 
 
@@ -136,20 +137,20 @@ def test_two_processes_give_the_same_verdicts_as_one(results):
     assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in results.items()}
 
 
-def test_claims_read_lazily_by_two_processes_show_the_latex_an_eager_reading_shows():
+def test_claims_read_lazily_by_two_processes_show_the_latex_one_process_shows(results):
     from dsm_symbolic.claimsfile import compile_file
     from proofs import CLAIMS_TOML, PAPER_TEX
 
     ids = ["eq:DF_sign", "eq:DSM_SOL_transfer function", "eq:DSM_SOL_transferfunction_x", "thm1:imag-limit"]
     external = [c.id for c in load()]
-    reg, ctx = compile_file(PAPER_TEX, CLAIMS_TOML, external=external)
-    eager = {r.claim.id: r for r in C.run(reg, ctx, ids=ids)}
+    one = {i: results[i] for i in ids}  # every claim read and decided in this process
     reg2, ctx2 = compile_file(PAPER_TEX, CLAIMS_TOML, external=external, lazy=True)
     assert not set(ids) & set(ctx2.latex)  # nothing read yet
     par = {r.claim.id: r for r in C.run_parallel(reg2, lambda: ctx2, ids=ids, workers=2)}
     assert set(ids) - set(ctx2.latex), "the forked process read none of the claims"
-    assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in eager.items()}
-    assert {i: r.paper_latex for i, r in par.items()} == {i: r.paper_latex for i, r in eager.items()}
+    # (the decisions' own verdicts: the dependency rule sees only ``ids`` in the second run)
+    assert {i: str(r.outcome.verdict) for i, r in par.items()} == {i: str(r.outcome.verdict) for i, r in one.items()}
+    assert {i: r.paper_latex for i, r in par.items()} == {i: r.paper_latex for i, r in one.items()}
     assert all(r.paper_latex for r in par.values())
 
 
