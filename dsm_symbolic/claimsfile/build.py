@@ -248,7 +248,6 @@ class _Deferred:
 def _compile_claim(c, ctx, reg, lazy=False):
     cid, kind = c["id"], c["kind"]
     where = f"claim {cid}"
-    assume = _assumptions(c, ctx, where)
 
     def add(id_, decide, statement, place, expected, reason, label=None):
         if id_ in reg:
@@ -264,6 +263,7 @@ def _compile_claim(c, ctx, reg, lazy=False):
     fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or {"hurwitz": hurwitz, "sliding_dynamics": sliding_dynamics}[kind]
 
     def make():
+        assume = _assumptions(c, ctx, where)
         loc = locate(ctx.doc, ctx.notation, cid, c["at"])
         ctx.latex[cid] = loc.latex
         return loc, with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
