@@ -1,5 +1,6 @@
-"""Hostile input: >= 10,000 generated malformed and malicious inputs to the model loader and the
-LaTeX reader.
+"""Hostile input: 10,000 generated malformed and malicious inputs to the model loader and the
+LaTeX reader (the ``full`` profile of ``tests/_examples.py``, as under CI; a contributor's run
+generates a quarter of them), and every listed payload to the LaTeX reader.
 
 Every input must end in a valid result or a one-line :class:`~dsm_symbolic.errors.DsmError`,
 within a time bound per input, and nothing outside the process may change: the payloads try to
@@ -8,7 +9,7 @@ create sentinel files (shell, Python, TeX ``\\write18``/``\\openout``), and the 
 
 Runtime is kept modest: examples are generated without shrinking or a database
 (``derandomize=True``, deterministic across runs), and each test asserts its own total.  The
-bounds are on process CPU time (``time.process_time``), so a loaded machine does not fail them,
+bounds (scaled with the number of inputs generated) are on process CPU time (``time.process_time``), so a loaded machine does not fail them,
 and in units of a reference workload measured in the same run (a cold parse of a long display of
 the paper), so a slower machine does not either.  An input over its bound is run again (cold) and
 fails only if it stays over; the message records both timings and the reference.
@@ -26,6 +27,7 @@ import sympy as sp
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
+import _examples as EX
 from dsm_symbolic import modelfile as MF
 from dsm_symbolic.errors import DsmError
 
@@ -177,9 +179,12 @@ def _parse(text):
 
 
 def test_the_latex_reader_survives_hostile_math(sandbox):
-    n, seconds = _run(4000, expr_text, _parse)
-    assert n == 4000
-    _within(seconds, 11000)
+    want = EX.examples(4000)
+    n, seconds = _run(want, expr_text, _parse)
+    assert n == want
+    _within(seconds, 11000 * want / 4000)
+    for text in PAYLOADS:  # every listed payload, not only those the generator drew
+        _parse(text)
 
 
 # --------------------------------------------------------------------------- the model loader
@@ -265,9 +270,10 @@ def _load_dict(doc):
 
 
 def test_the_model_loader_survives_hostile_tables(sandbox):
-    n, seconds = _run(3000, mutated_model, _load_dict)
-    assert n == 3000
-    _within(seconds, 16000)
+    want = EX.examples(3000)
+    n, seconds = _run(want, mutated_model, _load_dict)
+    assert n == want
+    _within(seconds, 16000 * want / 3000)
 
 
 def test_self_referencing_and_deep_tables_are_errors(sandbox):
@@ -316,9 +322,10 @@ def _load_text(text):
 
 
 def test_the_model_loader_survives_hostile_toml_text(sandbox):
-    n, seconds = _run(3000, toml_text, _load_text)
-    assert n == 3000
-    _within(seconds, 11000)
+    want = EX.examples(3000)
+    n, seconds = _run(want, toml_text, _load_text)
+    assert n == want
+    _within(seconds, 11000 * want / 3000)
 
 
 def test_a_model_file_with_hostile_entries_is_read_without_side_effects(sandbox, tmp_path_factory):

@@ -10,6 +10,7 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import _examples as EX
 import dsm_symbolic.latex.convert as convert
 from dsm_symbolic.errors import ParseError
 from dsm_symbolic.latex import LatexDocument, parse_chain, parse_math
@@ -143,7 +144,11 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
     seen, slow = [], []
     old = signal.signal(signal.SIGALRM, _alarm)
 
-    @settings(max_examples=2000, deadline=None, database=None,
+    # deterministic (derandomize): the same texts on every run of a profile, so a slow text
+    # found once is found again, never a failure of one unlucky run
+    want = EX.examples(2000)
+
+    @settings(max_examples=want, deadline=None, database=None, derandomize=True,
               suppress_health_check=list(HealthCheck))
     @given(HOSTILE_TEXT)
     def check(text):
@@ -169,7 +174,7 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
             check.hypothesis.inner_test(text)
     finally:
         signal.signal(signal.SIGALRM, old)
-    assert len(seen) >= 2000
+    assert len(seen) >= want
     # a text over the bound is timed again (best of three, fresh reference): it fails only if it
     # stays slow, and the message records the first and the repeated timings
     confirmed = []
@@ -302,7 +307,8 @@ def _skeleton_text():
     return expr
 
 
-@settings(max_examples=300, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=EX.examples(300), deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
 @given(_skeleton_text())
 def test_the_fast_sll_parse_never_differs_from_the_full_ll_parse(src):
     if convert._SLL is None:

@@ -12,12 +12,13 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import _examples as EX
 from dsm_symbolic.prover import prove
 
 x, y = sp.symbols("x y", real=True)
 OPS = {">": sp.StrictGreaterThan, ">=": sp.GreaterThan, "<": sp.StrictLessThan,
        "<=": sp.LessThan, "!=": sp.Unequality}
-SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,
+SETTINGS = settings(max_examples=EX.examples(60), deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow])
 
 small = st.fractions(min_value=-5, max_value=5, max_denominator=8)
@@ -182,7 +183,7 @@ def _build_2d(box, squares, misses, crossing, quad, c, op):
     return stmt, dom
 
 
-@settings(max_examples=40, deadline=None, derandomize=True,
+@settings(max_examples=EX.examples(40), deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow])
 @given(bivariate_claims())
 def test_bivariate_claims_built_from_known_factors_get_their_known_truth(claim):
