@@ -320,3 +320,24 @@ def test_the_fast_sll_parse_never_differs_from_the_full_ll_parse(src):
         assert tree is None
         return
     assert tree is None or sp.srepr(tree) == sp.srepr(full)
+
+
+# ------------------------------------------------------------------ the one-pass flat sum
+
+_SUMMAND = st.sampled_from(["\\variable{a0}", "\\variable{a1}", "2", "3.5", "0", "\\frac{\\variable{a0}}{2}",
+                            "(\\variable{a0} + \\variable{a1})", "(\\variable{a1} - 2)",
+                            "\\variable{a0} \\cdot \\variable{a1}", "\\sqrt{2}", "\\variable{a0} ^{2}",
+                            "- \\variable{a1}", "\\frac{1}{\\variable{a0} - \\variable{a1}}"])
+
+
+@settings(max_examples=EX.examples(200), deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(_SUMMAND, st.lists(st.tuples(st.sampled_from([" + ", " - "]), _SUMMAND), max_size=120))
+def test_a_flat_sum_folded_in_one_pass_is_latex2sympys_own_tree(first, rest):
+    from latex2sympy2_extended import latex2sympy
+
+    src = first + "".join(op + term for op, term in rest)
+    own = latex2sympy(src, normalization_config=None, conversion_config=convert._CONFIG)
+    assert sp.srepr(convert._skeleton_ll(src)) == sp.srepr(own), src
+    tree = _sll_tree(src)
+    assert tree is None or sp.srepr(tree) == sp.srepr(own), src

@@ -11,8 +11,9 @@ How it works
    skeleton (``+ - \\cdot /``, implicit products, ``\\frac``, ``\\sqrt``, ``^``), is parsed by
    ``latex2sympy2_extended`` with lower-casing and mixed fractions switched off and without its
    normalisation pass: first with ANTLR's SLL prediction, which either returns the full LL tree
-   or fails, then (if it failed) by the public ``latex2sympy`` with full LL prediction.  The
-   trees of skeleton shapes are kept in memory (never on disk), keyed by the skeleton alone.
+   or fails, then (if it failed) with full LL prediction, as the public ``latex2sympy`` parses
+   (a flat sum folded in one pass, the same tree).  The trees of skeleton shapes are kept in
+   memory (never on disk), keyed by the skeleton alone.
 4. The unevaluated tree ``latex2sympy`` returns is rebuilt with SymPy's evaluation, placeholders
    replaced by their objects; only ``Add``, ``Mul``, ``Pow``, integers and placeholders may occur
    in it, anything else is an error.
@@ -198,35 +199,75 @@ class _Conv(_ChainSplit, _Constructs, _Scan):
 _PLACEHOLDER = re.compile(r"\\variable\{(v[0-9]+)\}")
 
 
-def _make_sll():
-    """latex2sympy's converter with ANTLR's fast SLL prediction (None if unavailable).
+def _is_matrix(obj):
+    return bool(getattr(obj, "is_Matrix", False)) or isinstance(obj, sp.MatrixExpr)
 
-    ANTLR guarantees that an SLL parse either returns the tree the full LL parse would return
-    or fails with a syntax error (then :func:`_skeleton` parses again with the full LL parser,
-    the public :func:`latex2sympy`).  The hook is latex2sympy's own ``create_parser``.
+
+def _make_converters():
+    """latex2sympy's converter with a linear-time flat sum, in two prediction modes (``(None,
+    None)`` if latex2sympy lacks the hooks).
+
+    A flat sum: ``a + b - c + ...`` is the left-recursive tree ``((a + b) - c) + ...``, which
+    latex2sympy's ``convert_add`` folds pairwise, rebuilding a longer unevaluated ``Add`` at each
+    of the n levels (n^2 / 2 arguments sympified: 1000 terms took seconds).  Derivation of the
+    one-pass fold: ``add_flat(l, r)`` is ``Add(*flat(l), *flat(r), evaluate=False)`` with
+    ``flat(e)`` the arguments of ``e`` if ``e`` is an ``Add``, else ``[e]``; an unevaluated
+    ``Add`` of two or more arguments keeps them as given, so the fold's result is one
+    ``Add(*flat(a), *flat(b'), *flat(c'), ...)``, ``b'`` each right operand as latex2sympy turns
+    it (``-c`` for a subtracted number, ``mul_flat(-1, c)`` otherwise).  A matrix operand (whose
+    sum latex2sympy builds differently) takes latex2sympy's own path.
+
+    The SLL converter uses ANTLR's fast SLL prediction: ANTLR guarantees that an SLL parse
+    either returns the tree the full LL parse would return or fails with a syntax error (then
+    :func:`_skeleton` parses again with the full LL converter).  The hook is latex2sympy's own
+    ``create_parser``.
     """
     try:
         from antlr4.atn.PredictionMode import PredictionMode
         from antlr4.error.ErrorStrategy import BailErrorStrategy
         from latex2sympy2_extended.latex2sympy2 import _Latex2Sympy
     except ImportError:  # pragma: no cover - other latex2sympy versions: LL only
-        return None
+        return None, None
 
-    class _SLL(_Latex2Sympy):
+    class _LL(_Latex2Sympy):
+        def convert_add(self, add):
+            spine = []  # the ADD/SUB nodes of the left spine, outermost first
+            node = add
+            while node.ADD() or node.SUB():
+                spine.append(node)
+                node = node.additive(0)
+            if len(spine) < 2:
+                return super().convert_add(add)
+            first = super().convert_add(node)
+            args = list(first.args) if getattr(first, "is_Add", False) else [first]
+            for n in reversed(spine):
+                rh = super().convert_add(n.additive(1))
+                if _is_matrix(first) or _is_matrix(rh):
+                    return super().convert_add(add)
+                if n.SUB():
+                    rh = -rh if getattr(rh, "func", None) is not None and rh.func.is_Number \
+                        else self.mul_flat(-1, rh)
+                args.extend(rh.args if getattr(rh, "is_Add", False) else [rh])
+            return sp.Add(*args, evaluate=False)
+
+    class _SLL(_LL):
         def create_parser(self, latex_str):
             parser = super().create_parser(latex_str)
             parser._interp.predictionMode = PredictionMode.SLL
             parser._errHandler = BailErrorStrategy()
             return parser
 
-    return _SLL
+    return _LL, _SLL
 
 
-_SLL = _make_sll()
+_LL, _SLL = _make_converters()
 
 
 def _skeleton_ll(src: str):
-    return _latex2sympy(src, normalization_config=None, conversion_config=_CONFIG)
+    if _LL is None:  # pragma: no cover - other latex2sympy versions
+        return _latex2sympy(src, normalization_config=None, conversion_config=_CONFIG)
+    # latex2sympy(src, normalization_config=None) is this converter's parse (no normalisation)
+    return _LL(None, None, False, config=_CONFIG).parse(src)
 
 
 @lru_cache(maxsize=4096)
