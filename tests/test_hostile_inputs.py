@@ -1,6 +1,6 @@
 """Hostile input: 10,000 generated malformed and malicious inputs to the model loader and the
 LaTeX reader (the ``full`` profile of ``tests/_examples.py``, as under CI; a contributor's run
-generates a quarter of them), and every listed payload to the LaTeX reader.
+generates a fifth of them), and every listed payload to the LaTeX reader.
 
 Every input must end in a valid result or a one-line :class:`~dsm_symbolic.errors.DsmError`,
 within a time bound per input, and nothing outside the process may change: the payloads try to
