@@ -6,9 +6,9 @@ Profiles (the environment chooses one; each is deterministic, ``derandomize=True
 * ``full``: each test generates its full count (the number in the test, e.g. 4000 hostile math
   texts).  Chosen when ``CI`` is ``true``, ``1`` or ``yes`` (``.ci/run`` calls ``CI=true make
   test``) or ``DSM_EXAMPLES=full``.
-* ``quick`` (otherwise): each test generates :data:`QUICK_SHARE` (a fifth) of its full count, at least
-  :data:`QUICK_FLOOR` (or the full count when that is smaller).  Every listed hostile case of a
-  test still runs in both profiles; only the number of generated inputs changes.
+* ``quick`` (otherwise): each test generates :data:`QUICK_SHARE` (a fifth) of its full count,
+  at least :data:`QUICK_FLOOR` (or the full count when that is smaller).  Every listed hostile
+  case of a test still runs in both profiles; only the number of generated inputs changes.
 
 ``DSM_EXAMPLES=quick`` forces the quick profile under CI as well.
 """
