@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 import sympy as sp
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import _examples as EX
@@ -324,15 +324,19 @@ def test_the_fast_sll_parse_never_differs_from_the_full_ll_parse(src):
 
 # ------------------------------------------------------------------ the one-pass flat sum
 
-_SUMMAND = st.sampled_from(["\\variable{a0}", "\\variable{a1}", "2", "3.5", "0", "\\frac{\\variable{a0}}{2}",
-                            "(\\variable{a0} + \\variable{a1})", "(\\variable{a1} - 2)",
-                            "\\variable{a0} \\cdot \\variable{a1}", "\\sqrt{2}", "\\variable{a0} ^{2}",
-                            "- \\variable{a1}", "\\frac{1}{\\variable{a0} - \\variable{a1}}"])
+_SUMMAND_TEXTS = ["\\variable{a0}", "\\variable{a1}", "2", "3.5", "0", "\\frac{\\variable{a0}}{2}",
+                  "(\\variable{a0} + \\variable{a1})", "(\\variable{a1} - 2)",
+                  "\\variable{a0} \\cdot \\variable{a1}", "\\sqrt{2}", "\\variable{a0} ^{2}",
+                  "- \\variable{a1}", "\\frac{1}{\\variable{a0} - \\variable{a1}}"]
+_SUMMAND = st.sampled_from(_SUMMAND_TEXTS)
 
 
-@settings(max_examples=EX.examples(200), deadline=None, database=None, derandomize=True,
+# the fold is the same at every length past two terms: short sums exercise it, one long one
+# (104 terms, each summand with each sign) shows it where the pairwise fold was slow
+@settings(max_examples=EX.examples(100), deadline=None, database=None, derandomize=True,
           suppress_health_check=list(HealthCheck))
-@given(_SUMMAND, st.lists(st.tuples(st.sampled_from([" + ", " - "]), _SUMMAND), max_size=120))
+@given(_SUMMAND, st.lists(st.tuples(st.sampled_from([" + ", " - "]), _SUMMAND), max_size=40))
+@example("1", [(op, term) for term in _SUMMAND_TEXTS for op in (" + ", " - ")] * 4)
 def test_a_flat_sum_folded_in_one_pass_is_latex2sympys_own_tree(first, rest):
     from latex2sympy2_extended import latex2sympy
 
