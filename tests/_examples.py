@@ -32,8 +32,12 @@ def profile() -> str:
     return "full" if os.environ.get("CI", "").strip().lower() in {"1", "true", "yes"} else "quick"
 
 
-def examples(full: int) -> int:
-    """The number of inputs a test whose full count is ``full`` generates in this profile."""
+def examples(full: int, floor: int = QUICK_FLOOR) -> int:
+    """The number of inputs a test whose full count is ``full`` generates in this profile.
+
+    ``floor``: the fewest a quick run takes (a loop of whole random cases, each as strong as any
+    other, may name a lower one than a Hypothesis test, whose first inputs are its simplest).
+    """
     if profile() == "full":
         return full
-    return min(full, max(QUICK_FLOOR, round(full * QUICK_SHARE)))
+    return min(full, max(floor, round(full * QUICK_SHARE)))

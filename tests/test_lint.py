@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
+import _examples as EX
 from dsm_symbolic.errors import ParseError
 from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
 
@@ -211,7 +212,9 @@ def test_random_true_chains_are_verified_and_a_doubled_last_form_is_refuted(tmp_
         return 1 + sum(rng.randint(-3, 3) * x ** rng.randint(0, 2) * y ** rng.randint(0, 2)
                        * tau ** rng.randint(0, 1) for _ in range(3))
 
-    for k in range(12):
+    # 12 random functions in the full profile (tests/_examples.py), 3 in a quick run: every one
+    # takes the same path (print, expand, factor, lint), a fresh function each time
+    for k in range(EX.examples(12, floor=3)):
         e = poly() * poly() / (poly() ** 2 + 1)
         forms = [sp.latex(e), sp.latex(sp.expand(e)), sp.latex(sp.factor(e))]
         body = ("\\begin{align}\n a &= " + " \\\\\n &= ".join(forms) + "\n\\end{align}\n"
