@@ -7,9 +7,10 @@ from pathlib import Path
 
 import pytest
 import sympy as sp
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
+import _examples as EX
 import dsm_symbolic.latex.convert as convert
 from dsm_symbolic.errors import ParseError
 from dsm_symbolic.latex import LatexDocument, parse_chain, parse_math
@@ -143,7 +144,11 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
     seen, slow = [], []
     old = signal.signal(signal.SIGALRM, _alarm)
 
-    @settings(max_examples=2000, deadline=None, database=None,
+    # deterministic (derandomize): the same texts on every run of a profile, so a slow text
+    # found once is found again, never a failure of one unlucky run
+    want = EX.examples(2000)
+
+    @settings(max_examples=want, deadline=None, database=None, derandomize=True,
               suppress_health_check=list(HealthCheck))
     @given(HOSTILE_TEXT)
     def check(text):
@@ -169,7 +174,7 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
             check.hypothesis.inner_test(text)
     finally:
         signal.signal(signal.SIGALRM, old)
-    assert len(seen) >= 2000
+    assert len(seen) >= want
     # a text over the bound is timed again (best of three, fresh reference): it fails only if it
     # stays slow, and the message records the first and the repeated timings
     confirmed = []
@@ -302,7 +307,8 @@ def _skeleton_text():
     return expr
 
 
-@settings(max_examples=300, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=EX.examples(300), deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
 @given(_skeleton_text())
 def test_the_fast_sll_parse_never_differs_from_the_full_ll_parse(src):
     if convert._SLL is None:
@@ -314,3 +320,28 @@ def test_the_fast_sll_parse_never_differs_from_the_full_ll_parse(src):
         assert tree is None
         return
     assert tree is None or sp.srepr(tree) == sp.srepr(full)
+
+
+# ------------------------------------------------------------------ the one-pass flat sum
+
+_SUMMAND_TEXTS = ["\\variable{a0}", "\\variable{a1}", "2", "3.5", "0", "\\frac{\\variable{a0}}{2}",
+                  "(\\variable{a0} + \\variable{a1})", "(\\variable{a1} - 2)",
+                  "\\variable{a0} \\cdot \\variable{a1}", "\\sqrt{2}", "\\variable{a0} ^{2}",
+                  "- \\variable{a1}", "\\frac{1}{\\variable{a0} - \\variable{a1}}"]
+_SUMMAND = st.sampled_from(_SUMMAND_TEXTS)
+
+
+# the fold is the same at every length past two terms: short sums exercise it, one long one
+# (104 terms, each summand with each sign) shows it where the pairwise fold was slow
+@settings(max_examples=EX.examples(100), deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(_SUMMAND, st.lists(st.tuples(st.sampled_from([" + ", " - "]), _SUMMAND), max_size=40))
+@example("1", [(op, term) for term in _SUMMAND_TEXTS for op in (" + ", " - ")] * 4)
+def test_a_flat_sum_folded_in_one_pass_is_latex2sympys_own_tree(first, rest):
+    from latex2sympy2_extended import latex2sympy
+
+    src = first + "".join(op + term for op, term in rest)
+    own = latex2sympy(src, normalization_config=None, conversion_config=convert._CONFIG)
+    assert sp.srepr(convert._skeleton_ll(src)) == sp.srepr(own), src
+    tree = _sll_tree(src)
+    assert tree is None or sp.srepr(tree) == sp.srepr(own), src
