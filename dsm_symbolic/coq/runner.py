@@ -277,7 +277,8 @@ def _audit(coqc, outdir, accepted, timeout):
     axioms = _axioms(out)
     if axioms is None:
         return {i: (None, "axiom audit: no Print Assumptions output") for i in accepted}
-    if not _unexpected(axioms, ""):
+    if not _unexpected(axioms, "") or len(accepted) == 1:
+        # expected axioms only, or a single lemma: the list is each claim's own
         return {i: (sorted(axioms), "") for i in accepted}
     # something unexpected: print each claim's assumptions separately
     out, log = run("".join(f"Print Assumptions {n}.\n" for n in names))
@@ -292,6 +293,8 @@ def _audit(coqc, outdir, accepted, timeout):
 
 
 _REQUIRE = PRELUDE.splitlines()[0]   # "Require Import Reals Lra Psatz Setoid."
+#: the prelude after its ``Require`` line (starts with ``Open Scope R_scope.``)
+_PRELUDE_BODY = PRELUDE.split("\n", 1)[1].strip()
 #: the library lines a batched file may start with (the prelude's first, then libraries)
 HEADERS = (_REQUIRE, INTERVAL_REQUIRE, "From Coquelicot Require Import Coquelicot.")
 
@@ -312,7 +315,8 @@ def _run_batch(coqc, outdir, group, timeout, tag):
     """Check the files of ``group`` in one coqc process (``DsmBatch<tag>.v``).
 
     Each file becomes ``Module DsmItem_<stem>. <file without its Require line> End ...``; the
-    library is loaded once and ``Print Assumptions`` runs once for all main lemmas.  Returns
+    library is loaded once, the prelude checked once (before the modules, when the files hold it
+    verbatim), and ``Print Assumptions`` runs once for all main lemmas.  Returns
     ``(results, failed_id)``: the results of every item when the batch compiled (failed_id
     None), else ``({}, id of the item whose module failed)``.  Only files in the exported form
     (exactly one ``Require``, the prelude's) are batched; others return ``(None, None)``."""
@@ -320,15 +324,20 @@ def _run_batch(coqc, outdir, group, timeout, tag):
     header = _header(next(iter(texts.values()))) if texts else None
     if header is None or any(_header(t) != header for t in texts.values()):
         return None, None
-    out_parts = list(header) + ["Open Scope R_scope.", ""]
+    bodies = {i: "\n".join(ln for ln in t.splitlines() if ln.strip() not in header)
+              for i, t in texts.items()}
+    # the prelude's lemmas and tactics once, before the modules, instead of once per module (a
+    # module whose file holds the exact prelude uses these; any other text is kept as it is)
+    hoist = any(b.count(_PRELUDE_BODY) == 1 for b in bodies.values())
+    out_parts = list(header) + ([_PRELUDE_BODY] if hoist else ["Open Scope R_scope."]) + [""]
     spans, mods = [], []
     size = len("\n".join(out_parts).encode())
     for i, e in group:
-        text = texts[i]
-        lines = text.splitlines()
+        body = bodies[i]
+        if hoist and body.count(_PRELUDE_BODY) == 1:
+            body = body.replace(_PRELUDE_BODY, "(* prelude: at the top of the batch *)")
         mod = "DsmItem_" + Path(e["file"]).stem
-        block = f"Module {mod}.\n" + "\n".join(ln for ln in lines if ln.strip() not in header) + \
-            f"\nEnd {mod}.\n"
+        block = f"Module {mod}.\n" + body + f"\nEnd {mod}.\n"
         start = size + 1
         out_parts.append(block)
         size = len("\n".join(out_parts).encode())
@@ -427,9 +436,8 @@ def _check_batched(coqc, outdir, todo, timeout, workers):
     def work(k, group):
         group = sorted(group)
         local, rounds = {}, 0
-        while group:
-            rounds += 1
-            res, failed = _run_batch(coqc, outdir, group, timeout, f"{k}_{rounds}")
+        res, failed = _run_batch(coqc, outdir, group, timeout, f"{k}_1")
+        while True:
             if res is None:
                 return local, group          # not batchable: check these file by file
             if failed is None:
@@ -437,11 +445,23 @@ def _check_batched(coqc, outdir, todo, timeout, workers):
                 local.update(res)
                 return local, []
             entry = dict(group)[failed]
-            local[failed] = _check_one(coqc, outdir, entry, timeout)
+            rest = [g for g in group if g[0] != failed]
+            # the failed item alone (for its error) and the batch without it, side by side; the
+            # batch's result is used only if the item fails alone too (as when run one after
+            # the other)
+            rounds += 1
+            with ThreadPoolExecutor(max_workers=2) as pair:
+                alone = pair.submit(_check_one, coqc, outdir, entry, timeout)
+                again = pair.submit(_run_batch, coqc, outdir, rest, timeout, f"{k}_{rounds + 1}") \
+                    if rest else None
+                local[failed] = alone.result()
+                nxt = again.result() if again is not None else ({}, None)
             if local[failed]["accepted"]:      # fine alone: the batch failed for another reason
-                return local, [g for g in group if g[0] != failed]
-            group = [g for g in group if g[0] != failed]
-        return local, []
+                return local, rest
+            group = rest
+            if not group:
+                return local, []
+            res, failed = nxt
 
     with ThreadPoolExecutor(max_workers=max(1, min(workers, len(groups)))) as pool:
         for local, rest in pool.map(lambda kg: work(*kg), enumerate(groups)):
