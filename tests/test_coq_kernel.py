@@ -93,98 +93,123 @@ def test_the_counterexample_lemma_is_accepted_and_refutes_the_universal_claim(pa
     assert "Lemma dsm_hurwitz_sufficient_refuted : ~ (forall f g h l tau : R," in text
 
 
-def test_a_false_inequality_is_rejected(coq, tmp_path):
-    items = [CoqItem(id="false:quadratic", statement=2 * ft ** 2 - 5 * ft < 0, hypotheses=[ft < 0])]
-    r = _verify(items, tmp_path)["false:quadratic"]
+# --------------------------------------------------------------------------- small items
+# The small tests' items are exported into one directory and judged by one ``check`` (the
+# library batches them: coqc loads the library and prints the assumptions once for all, and an
+# item that fails is taken out and checked alone, so each verdict is still the item's own).
+# Each test reads its own items' results.
+
+A3, A2, A1, A0 = l * tau ** 2, 2 * l * tau - f * l * tau ** 2, l - 2 * f * l * tau, g * h - f * l
+CEX_CLAIM = sp.Implies(sp.And(f < 0, sp.Eq(sp.sign(h), -sp.sign(l)), f - g * h / l < 0), A2 * A1 > A3 * A0)
+GS = -K / (s * (s ** 2 * tau ** 2 + 2 * s * tau + 1))
+TF_HYPS = [sp.Ne(s, 0), sp.Ne(tau * s + 1, 0)]
+T1 = 4 * K * tau / (sp.pi * D) < 2 * K * tau / sp.pi
+# x y (z - 1) + (w - 1) > 0: irreducible, so no factor-by-factor positivity, and nra only
+# multiplies pairs of hypotheses, so it never sees the product x * y * (z - 1)
+CERT_STMT, CERT_HYPS = x * y * (z - 1) + (w - 1) > 0, [x > 0, y > 0, z > 1, w > 1]
+#: the items of test_batched_and_file_by_file_checking_give_the_same_verdicts
+SAME_VERDICT_ITEMS = [
+    CoqItem(id="true:quadratic", statement=2 * ft ** 2 - 5 * ft > 0, hypotheses=[ft < 0]),
+    CoqItem(id="false:quadratic", statement=2 * ft ** 2 - 5 * ft < 0, hypotheses=[ft < 0]),
+    CoqItem(id="true:lars", statement=D > 2 * (1 - ft), hypotheses=[ft < 0])]
+
+
+def _small_items():
+    return SAME_VERDICT_ITEMS + [
+        # 2 ft^2 - 5 ft > 0 fails for 0 < ft < 5/2
+        CoqItem(id="false:quadratic_pos", statement=2 * ft ** 2 - 5 * ft > 0, hypotheses=[ft > 0]),
+        CoqItem(id="good", statement=sp.Eq(GS, (-K / tau ** 2) / (s ** 3 + 2 * s ** 2 / tau + s / tau ** 2),
+                                           evaluate=False), hypotheses=TF_HYPS),
+        CoqItem(id="bad", statement=sp.Eq(GS, (K / tau ** 2) / (s ** 3 + 2 * s ** 2 / tau + s / tau ** 2),
+                                          evaluate=False), hypotheses=TF_HYPS),
+        CoqItem(id="thm1:wrong_chain", statement=T1, hypotheses=[ft < 0],
+                reductions=[("clear_denominator", T1, D < 2, [])]),
+        # g = +100 breaks f - g h/l < 0; and at these values the conclusion holds anyway
+        CoqCounterexample(id="cex:bad", statement=CEX_CLAIM, values={tau: 1, l: 1, h: -1, f: -1, g: 100}),
+        CoqCounterexample(id="cex:good", statement=CEX_CLAIM, values={tau: 1, l: 1, h: -1, f: -1, g: -100}),
+        CoqItem(id="cert:auto", statement=CERT_STMT, hypotheses=CERT_HYPS),
+        CoqItem(id="cert:tactics_only", statement=CERT_STMT, hypotheses=CERT_HYPS, proof="tactic"),
+        # 4 (1 - ft)^2 < (1 - 2 ft) D^2 for ft < 0; with t = -ft the difference is
+        # 20 t + 69 t^2 + 86 t^3 + 44 t^4 + 8 t^5: a Handelman certificate in powers of -ft
+        CoqItem(id="thm2:poly", statement=4 * (1 - ft) ** 2 < (1 - 2 * ft) * D ** 2, hypotheses=[ft < 0],
+                proof="certificate"),
+        # both rewritten below, before the check
+        CoqItem(id="tampered", statement=2 * ft ** 2 - 5 * ft > 0, hypotheses=[ft > 0]),
+        CoqItem(id="extra_axiom", statement=2 * ft ** 2 - 5 * ft > 0, hypotheses=[ft < 0])]
+
+
+@pytest.fixture(scope="module")
+def small(coq, tmp_path_factory):
+    """``(directory, {id: result})`` of every small item, exported and checked together."""
+    out = tmp_path_factory.mktemp("coq_small")
+    export(_small_items(), out)
+    # a file that admits its lemma
+    path = out / "tampered.v"
+    text = path.read_text()
+    head = text[: text.index("Lemma tampered :")]
+    path.write_text(head + "Lemma tampered : forall ft : R, 0 < ft -> 0 < 2 * ft ^ 2 - 5 * ft.\nAdmitted.\n")
+    # a proof that uses excluded middle
+    (out / "extra_axiom.v").write_text(
+        "Require Import Reals Classical Lra Psatz.\nOpen Scope R_scope.\n"
+        "Lemma extra_axiom : forall ft : R, ft < 0 -> 0 < 2 * ft ^ 2 - 5 * ft.\n"
+        "Proof. intros ft H. destruct (classic (0 <= ft)); nra. Qed.\n")
+    return out, check(out, timeout=120)
+
+
+def test_a_false_inequality_is_rejected(small):
+    r = small[1]["false:quadratic"]
     assert r["exportable"] is True
     assert r["accepted"] is False
     assert r["log"]
 
 
-def test_the_quadratic_with_the_wrong_sign_hypothesis_is_rejected(coq, tmp_path):
-    # 2 ft^2 - 5 ft > 0 fails for 0 < ft < 5/2
-    items = [CoqItem(id="false:quadratic_pos", statement=2 * ft ** 2 - 5 * ft > 0, hypotheses=[ft > 0])]
-    assert _verify(items, tmp_path)["false:quadratic_pos"]["accepted"] is False
+def test_the_quadratic_with_the_wrong_sign_hypothesis_is_rejected(small):
+    assert small[1]["false:quadratic_pos"]["accepted"] is False
 
 
-def test_a_sign_flipped_transfer_function_identity_is_rejected(coq, tmp_path):
-    GS = -K / (s * (s ** 2 * tau ** 2 + 2 * s * tau + 1))
-    good = sp.Eq(GS, (-K / tau ** 2) / (s ** 3 + 2 * s ** 2 / tau + s / tau ** 2), evaluate=False)
-    bad = sp.Eq(GS, (K / tau ** 2) / (s ** 3 + 2 * s ** 2 / tau + s / tau ** 2), evaluate=False)
-    hyps = [sp.Ne(s, 0), sp.Ne(tau * s + 1, 0)]
-    res = _verify([CoqItem(id="good", statement=good, hypotheses=hyps),
-                   CoqItem(id="bad", statement=bad, hypotheses=hyps)], tmp_path)
+def test_a_sign_flipped_transfer_function_identity_is_rejected(small):
+    res = small[1]
     assert res["good"]["accepted"] is True
     assert res["bad"]["accepted"] is False
 
 
-def test_a_wrong_reduction_step_is_rejected_even_if_the_claim_is_true(coq, tmp_path):
-    t1 = 4 * K * tau / (sp.pi * D) < 2 * K * tau / sp.pi
-    wrong = CoqItem(id="thm1:wrong_chain", statement=t1, hypotheses=[ft < 0],
-                    reductions=[("clear_denominator", t1, D < 2, [])])
-    r = _verify([wrong], tmp_path)["thm1:wrong_chain"]
+def test_a_wrong_reduction_step_is_rejected_even_if_the_claim_is_true(small):
+    r = small[1]["thm1:wrong_chain"]
     assert r["accepted"] is False
 
 
-def test_a_counterexample_whose_premises_fail_at_the_values_is_rejected(coq, tmp_path):
-    a3, a2, a1, a0 = l * tau ** 2, 2 * l * tau - f * l * tau ** 2, l - 2 * f * l * tau, g * h - f * l
-    premise = sp.And(f < 0, sp.Eq(sp.sign(h), -sp.sign(l)), f - g * h / l < 0)
-    claim = sp.Implies(premise, a2 * a1 > a3 * a0)
-    # g = +100 breaks f - g h/l < 0; and at these values the conclusion holds anyway
-    bad = CoqCounterexample(id="cex:bad", statement=claim,
-                            values={tau: 1, l: 1, h: -1, f: -1, g: 100})
-    good = CoqCounterexample(id="cex:good", statement=claim,
-                             values={tau: 1, l: 1, h: -1, f: -1, g: -100})
-    res = _verify([bad, good], tmp_path)
+def test_a_counterexample_whose_premises_fail_at_the_values_is_rejected(small):
+    res = small[1]
     assert res["cex:bad"]["accepted"] is False
     assert res["cex:good"]["accepted"] is True
 
 
-def test_a_degree_three_positivstellensatz_fact_needs_a_certificate_and_gets_one(coq, tmp_path):
-    # x y (z - 1) + (w - 1) > 0: irreducible, so no factor-by-factor positivity, and nra only
-    # multiplies pairs of hypotheses, so it never sees the product x * y * (z - 1)
-    stmt = x * y * (z - 1) + (w - 1) > 0
-    hyps = [x > 0, y > 0, z > 1, w > 1]
-    res = _verify([CoqItem(id="cert:auto", statement=stmt, hypotheses=hyps),
-                   CoqItem(id="cert:tactics_only", statement=stmt, hypotheses=hyps, proof="tactic")],
-                  tmp_path)
+def test_a_degree_three_positivstellensatz_fact_needs_a_certificate_and_gets_one(small):
+    out, res = small
     assert res["cert:tactics_only"]["accepted"] is False
     assert res["cert:auto"]["accepted"] is True, res["cert:auto"]["log"]
     assert res["cert:auto"]["certificates"] == ["cert_auto"]
-    text = (tmp_path / "cert_auto.v").read_text()
+    text = (out / "cert_auto.v").read_text()
     assert "Hcert1" in text and "by (field)" in text
 
 
-def test_the_squared_theorem2_polynomial_is_also_checked_by_an_explicit_certificate(coq, tmp_path):
-    # 4 (1 - ft)^2 < (1 - 2 ft) D^2 for ft < 0; with t = -ft the difference is
-    # 20 t + 69 t^2 + 86 t^3 + 44 t^4 + 8 t^5: a Handelman certificate in powers of -ft
-    stmt = 4 * (1 - ft) ** 2 < (1 - 2 * ft) * D ** 2
-    r = _verify([CoqItem(id="thm2:poly", statement=stmt, hypotheses=[ft < 0], proof="certificate")],
-                tmp_path)["thm2:poly"]
+def test_the_squared_theorem2_polynomial_is_also_checked_by_an_explicit_certificate(small):
+    out, res = small
+    r = res["thm2:poly"]
     assert r["accepted"] is True, r["log"]
     assert r["methods"] == {"thm2_poly": "certificate"}
-    text = (tmp_path / "thm2_poly.v").read_text()
+    text = (out / "thm2_poly.v").read_text()
     assert "(0 - ft) * (0 - ft) * (0 - ft) * (0 - ft) * (0 - ft)" in text
 
 
-def test_a_file_with_admitted_is_refused_without_running_coqc(coq, tmp_path):
-    export([CoqItem(id="tampered", statement=2 * ft ** 2 - 5 * ft > 0, hypotheses=[ft > 0])], tmp_path)
-    path = tmp_path / "tampered.v"
-    text = path.read_text()
-    head = text[: text.index("Lemma tampered :")]
-    path.write_text(head + "Lemma tampered : forall ft : R, 0 < ft -> 0 < 2 * ft ^ 2 - 5 * ft.\nAdmitted.\n")
-    r = check(tmp_path)["tampered"]
+def test_a_file_with_admitted_is_refused_without_running_coqc(small):
+    r = small[1]["tampered"]
     assert r["accepted"] is False
     assert "Admitted" in r["log"]
 
 
-def test_a_proof_that_uses_an_extra_axiom_is_refused_by_the_audit(coq, tmp_path):
-    export([CoqItem(id="extra_axiom", statement=2 * ft ** 2 - 5 * ft > 0, hypotheses=[ft < 0])], tmp_path)
-    path = tmp_path / "extra_axiom.v"
-    path.write_text("Require Import Reals Classical Lra Psatz.\nOpen Scope R_scope.\n"
-                    "Lemma extra_axiom : forall ft : R, ft < 0 -> 0 < 2 * ft ^ 2 - 5 * ft.\n"
-                    "Proof. intros ft H. destruct (classic (0 <= ft)); nra. Qed.\n")
-    r = check(tmp_path)["extra_axiom"]
+def test_a_proof_that_uses_an_extra_axiom_is_refused_by_the_audit(small):
+    r = small[1]["extra_axiom"]
     assert r["accepted"] is False
     assert "Classical_Prop.classic" in r["log"]
 
@@ -215,12 +240,11 @@ def test_the_coq_command_rejects_an_unknown_claim_id_in_one_line(tmp_path, capsy
     assert err.strip() == "dsm coq: error: unknown claim id 'no:such-claim'"
 
 
-def test_batched_and_file_by_file_checking_give_the_same_verdicts(coq, tmp_path):
-    items = [CoqItem(id="true:quadratic", statement=2 * ft ** 2 - 5 * ft > 0, hypotheses=[ft < 0]),
-             CoqItem(id="false:quadratic", statement=2 * ft ** 2 - 5 * ft < 0, hypotheses=[ft < 0]),
-             CoqItem(id="true:lars", statement=D > 2 * (1 - ft), hypotheses=[ft < 0])]
-    export(items, tmp_path)
-    batched = check(tmp_path, batch=True)
+def test_batched_and_file_by_file_checking_give_the_same_verdicts(small, tmp_path):
+    # batched: the shared check (its items among the others); file by file: these items alone
+    ids = [i.id for i in SAME_VERDICT_ITEMS]
+    batched = {i: small[1][i] for i in ids}
+    export(SAME_VERDICT_ITEMS, tmp_path)
     single = check(tmp_path, batch=False)
     verdicts = {i: r["accepted"] for i, r in batched.items()}
     assert verdicts == {"true:quadratic": True, "false:quadratic": False, "true:lars": True}
