@@ -345,6 +345,17 @@ def _run_batch(coqc, outdir, group, timeout, tag):
         mods.append(f"{mod}.{e['lemma']}")
     out_parts.append("Definition dsm_audit := (" + ", ".join(mods) + ").\n"
                      "Print Assumptions dsm_audit.\n")
+    # a theorem's own assumptions (recorded in its result), after the audit: {offset: id}
+    prints, cmds = {}, []
+    pos = len("\n".join(out_parts).encode()) + 1
+    for i, e, mod, _a, _b in spans:
+        if e.get("kind") == "theorem":
+            cmd = f"Print Assumptions {mod}.{e['lemma']}."
+            prints[pos] = i
+            cmds.append(cmd)
+            pos += len(cmd.encode()) + 1
+    if cmds:
+        out_parts.append("\n".join(cmds) + "\n")
     name = f"DsmBatch{tag}.v"
     (outdir / name).write_text("\n".join(out_parts))
     t0 = time.perf_counter()
@@ -373,21 +384,30 @@ def _run_batch(coqc, outdir, group, timeout, tag):
         return ({}, who) if who is not None else (None, None)
     secs = {i: 0.0 for i, *_ in spans}
     methods = {i: {} for i, *_ in spans}
-    pending = []
+    pending, chunk, printed, audit_out, in_audit = [], [], {}, [], True
     for ln in proc.stdout.splitlines():
         mm = _METHOD_RE.match(ln.strip())
         if mm:
             pending.append((mm.group(1), mm.group(2)))
             continue
         mc = _CHARS_RE.match(ln)
-        if mc:
-            who = owner(int(mc.group(1)))
-            if who is not None:
-                secs[who] += float(mc.group(3))
-                for k, v in pending:
-                    methods[who][k] = v
-            pending = []
-    axioms = _axioms("\n".join(ln for ln in proc.stdout.splitlines() if not _CHARS_RE.match(ln)))
+        if not mc:
+            chunk.append(ln)
+            if in_audit:
+                audit_out.append(ln)
+            continue
+        start = int(mc.group(1))
+        who = owner(start)
+        if who is not None:
+            secs[who] += float(mc.group(3))
+            for k, v in pending:
+                methods[who][k] = v
+        if start in prints:       # the output since the previous sentence is this command's
+            printed[prints[start]] = "\n".join(chunk).strip()
+            in_audit = False
+        pending, chunk = [], []
+    # the audit's output: everything before the theorems' own prints (the audit is last before them)
+    axioms = _axioms("\n".join(audit_out))
     results = {}
     for i, e, _mod, _a, _b in spans:
         res = {"kernel": "coq", "accepted": True, "file": str(outdir / e["file"]),
@@ -401,6 +421,8 @@ def _run_batch(coqc, outdir, group, timeout, tag):
             # something unexpected: the per-file path says which claim
             return None, None
         res["_audited"] = True
+        if i in printed:
+            res["_print_assumptions"] = printed[i]
         results[i] = res
     results["__wall__"] = wall
     return results, None
@@ -547,8 +569,9 @@ def check(outdir, timeout=60, jobs=None, batch=True):
     for i, r in results.items():
         r["coq_version"] = version
         e = entries.get(i, {})
+        batch_printed = r.pop("_print_assumptions", None)
         if e.get("kind") == "theorem" and r["accepted"]:
-            r["print_assumptions"] = _print_assumptions(coqc, outdir, e, timeout)
+            r["print_assumptions"] = batch_printed or _print_assumptions(coqc, outdir, e, timeout)
         for key in ("chain", "uses"):
             if e.get(key):
                 r[key] = e[key]
