@@ -7,10 +7,26 @@ from dsm_symbolic.coq import CoqCounterexample, NoLemma
 
 
 @pytest.fixture(scope="module")
-def exported():
+def exported(paper_context, paper_results):
+    """``coq_items()`` and the decisions it records.  It decides every claim of the paper
+    (``claims.run`` on the registry, with a new context); here it gets the session's decisions
+    instead (the same run on the same registry, in the session's context, shared with the other
+    modules that need them), so the paper is not decided twice in one process."""
+    import proofs.context
     from proofs import coq_items as M
 
-    items = M.coq_items()
+    from dsm_symbolic import claims as C
+
+    def decided(registry, ctx, ids=None, progress=None):
+        assert ctx is paper_context
+        wanted = None if ids is None else set(ids)
+        assert {c.id for c in registry} == set(paper_results)
+        return [r for cid, r in paper_results.items() if wanted is None or cid in wanted]
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(proofs.context, "PaperContext", lambda: paper_context)
+        mp.setattr(C, "run", decided)
+        items = M.coq_items()
     return items, dict(M.DECIDED)
 
 
