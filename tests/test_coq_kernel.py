@@ -42,13 +42,15 @@ def _verify(items, outdir):
     return check(outdir, timeout=120)
 
 
+#: built once, at collection (the parametrized ids) and for the export (the items are frozen)
+PAPER_ITEMS = paper_items()
+PAPER_IDS = [i.id for i in PAPER_ITEMS]
+
+
 @pytest.fixture(scope="module")
 def paper_results(coq, tmp_path_factory):
     out = tmp_path_factory.mktemp("coq_paper")
-    return out, _verify(paper_items(), out)
-
-
-PAPER_IDS = [i.id for i in paper_items()]
+    return out, _verify(PAPER_ITEMS, out)
 
 
 @pytest.mark.parametrize("claim_id", PAPER_IDS)
