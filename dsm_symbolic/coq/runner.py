@@ -277,7 +277,8 @@ def _audit(coqc, outdir, accepted, timeout):
     axioms = _axioms(out)
     if axioms is None:
         return {i: (None, "axiom audit: no Print Assumptions output") for i in accepted}
-    if not _unexpected(axioms, ""):
+    if not _unexpected(axioms, "") or len(accepted) == 1:
+        # expected axioms only, or a single lemma: the list is each claim's own
         return {i: (sorted(axioms), "") for i in accepted}
     # something unexpected: print each claim's assumptions separately
     out, log = run("".join(f"Print Assumptions {n}.\n" for n in names))
@@ -292,6 +293,8 @@ def _audit(coqc, outdir, accepted, timeout):
 
 
 _REQUIRE = PRELUDE.splitlines()[0]   # "Require Import Reals Lra Psatz Setoid."
+#: the prelude after its ``Require`` line (starts with ``Open Scope R_scope.``)
+_PRELUDE_BODY = PRELUDE.split("\n", 1)[1].strip()
 #: the library lines a batched file may start with (the prelude's first, then libraries)
 HEADERS = (_REQUIRE, INTERVAL_REQUIRE, "From Coquelicot Require Import Coquelicot.")
 
@@ -312,7 +315,8 @@ def _run_batch(coqc, outdir, group, timeout, tag):
     """Check the files of ``group`` in one coqc process (``DsmBatch<tag>.v``).
 
     Each file becomes ``Module DsmItem_<stem>. <file without its Require line> End ...``; the
-    library is loaded once and ``Print Assumptions`` runs once for all main lemmas.  Returns
+    library is loaded once, the prelude checked once (before the modules, when the files hold it
+    verbatim), and ``Print Assumptions`` runs once for all main lemmas.  Returns
     ``(results, failed_id)``: the results of every item when the batch compiled (failed_id
     None), else ``({}, id of the item whose module failed)``.  Only files in the exported form
     (exactly one ``Require``, the prelude's) are batched; others return ``(None, None)``."""
@@ -320,15 +324,20 @@ def _run_batch(coqc, outdir, group, timeout, tag):
     header = _header(next(iter(texts.values()))) if texts else None
     if header is None or any(_header(t) != header for t in texts.values()):
         return None, None
-    out_parts = list(header) + ["Open Scope R_scope.", ""]
+    bodies = {i: "\n".join(ln for ln in t.splitlines() if ln.strip() not in header)
+              for i, t in texts.items()}
+    # the prelude's lemmas and tactics once, before the modules, instead of once per module (a
+    # module whose file holds the exact prelude uses these; any other text is kept as it is)
+    hoist = any(b.count(_PRELUDE_BODY) == 1 for b in bodies.values())
+    out_parts = list(header) + ([_PRELUDE_BODY] if hoist else ["Open Scope R_scope."]) + [""]
     spans, mods = [], []
     size = len("\n".join(out_parts).encode())
     for i, e in group:
-        text = texts[i]
-        lines = text.splitlines()
+        body = bodies[i]
+        if hoist and body.count(_PRELUDE_BODY) == 1:
+            body = body.replace(_PRELUDE_BODY, "(* prelude: at the top of the batch *)")
         mod = "DsmItem_" + Path(e["file"]).stem
-        block = f"Module {mod}.\n" + "\n".join(ln for ln in lines if ln.strip() not in header) + \
-            f"\nEnd {mod}.\n"
+        block = f"Module {mod}.\n" + body + f"\nEnd {mod}.\n"
         start = size + 1
         out_parts.append(block)
         size = len("\n".join(out_parts).encode())
@@ -336,6 +345,17 @@ def _run_batch(coqc, outdir, group, timeout, tag):
         mods.append(f"{mod}.{e['lemma']}")
     out_parts.append("Definition dsm_audit := (" + ", ".join(mods) + ").\n"
                      "Print Assumptions dsm_audit.\n")
+    # a theorem's own assumptions (recorded in its result), after the audit: {offset: id}
+    prints, cmds = {}, []
+    pos = len("\n".join(out_parts).encode()) + 1
+    for i, e, mod, _a, _b in spans:
+        if e.get("kind") == "theorem":
+            cmd = f"Print Assumptions {mod}.{e['lemma']}."
+            prints[pos] = i
+            cmds.append(cmd)
+            pos += len(cmd.encode()) + 1
+    if cmds:
+        out_parts.append("\n".join(cmds) + "\n")
     name = f"DsmBatch{tag}.v"
     (outdir / name).write_text("\n".join(out_parts))
     t0 = time.perf_counter()
@@ -364,21 +384,30 @@ def _run_batch(coqc, outdir, group, timeout, tag):
         return ({}, who) if who is not None else (None, None)
     secs = {i: 0.0 for i, *_ in spans}
     methods = {i: {} for i, *_ in spans}
-    pending = []
+    pending, chunk, printed, audit_out, in_audit = [], [], {}, [], True
     for ln in proc.stdout.splitlines():
         mm = _METHOD_RE.match(ln.strip())
         if mm:
             pending.append((mm.group(1), mm.group(2)))
             continue
         mc = _CHARS_RE.match(ln)
-        if mc:
-            who = owner(int(mc.group(1)))
-            if who is not None:
-                secs[who] += float(mc.group(3))
-                for k, v in pending:
-                    methods[who][k] = v
-            pending = []
-    axioms = _axioms("\n".join(ln for ln in proc.stdout.splitlines() if not _CHARS_RE.match(ln)))
+        if not mc:
+            chunk.append(ln)
+            if in_audit:
+                audit_out.append(ln)
+            continue
+        start = int(mc.group(1))
+        who = owner(start)
+        if who is not None:
+            secs[who] += float(mc.group(3))
+            for k, v in pending:
+                methods[who][k] = v
+        if start in prints:       # the output since the previous sentence is this command's
+            printed[prints[start]] = "\n".join(chunk).strip()
+            in_audit = False
+        pending, chunk = [], []
+    # the audit's output: everything before the theorems' own prints (the audit is last before them)
+    axioms = _axioms("\n".join(audit_out))
     results = {}
     for i, e, _mod, _a, _b in spans:
         res = {"kernel": "coq", "accepted": True, "file": str(outdir / e["file"]),
@@ -392,6 +421,8 @@ def _run_batch(coqc, outdir, group, timeout, tag):
             # something unexpected: the per-file path says which claim
             return None, None
         res["_audited"] = True
+        if i in printed:
+            res["_print_assumptions"] = printed[i]
         results[i] = res
     results["__wall__"] = wall
     return results, None
@@ -427,9 +458,8 @@ def _check_batched(coqc, outdir, todo, timeout, workers):
     def work(k, group):
         group = sorted(group)
         local, rounds = {}, 0
-        while group:
-            rounds += 1
-            res, failed = _run_batch(coqc, outdir, group, timeout, f"{k}_{rounds}")
+        res, failed = _run_batch(coqc, outdir, group, timeout, f"{k}_1")
+        while True:
             if res is None:
                 return local, group          # not batchable: check these file by file
             if failed is None:
@@ -437,11 +467,23 @@ def _check_batched(coqc, outdir, todo, timeout, workers):
                 local.update(res)
                 return local, []
             entry = dict(group)[failed]
-            local[failed] = _check_one(coqc, outdir, entry, timeout)
+            rest = [g for g in group if g[0] != failed]
+            # the failed item alone (for its error) and the batch without it, side by side; the
+            # batch's result is used only if the item fails alone too (as when run one after
+            # the other)
+            rounds += 1
+            with ThreadPoolExecutor(max_workers=2) as pair:
+                alone = pair.submit(_check_one, coqc, outdir, entry, timeout)
+                again = pair.submit(_run_batch, coqc, outdir, rest, timeout, f"{k}_{rounds + 1}") \
+                    if rest else None
+                local[failed] = alone.result()
+                nxt = again.result() if again is not None else ({}, None)
             if local[failed]["accepted"]:      # fine alone: the batch failed for another reason
-                return local, [g for g in group if g[0] != failed]
-            group = [g for g in group if g[0] != failed]
-        return local, []
+                return local, rest
+            group = rest
+            if not group:
+                return local, []
+            res, failed = nxt
 
     with ThreadPoolExecutor(max_workers=max(1, min(workers, len(groups)))) as pool:
         for local, rest in pool.map(lambda kg: work(*kg), enumerate(groups)):
@@ -527,8 +569,9 @@ def check(outdir, timeout=60, jobs=None, batch=True):
     for i, r in results.items():
         r["coq_version"] = version
         e = entries.get(i, {})
+        batch_printed = r.pop("_print_assumptions", None)
         if e.get("kind") == "theorem" and r["accepted"]:
-            r["print_assumptions"] = _print_assumptions(coqc, outdir, e, timeout)
+            r["print_assumptions"] = batch_printed or _print_assumptions(coqc, outdir, e, timeout)
         for key in ("chain", "uses"):
             if e.get(key):
                 r[key] = e[key]
