@@ -50,12 +50,22 @@ def _printed(v, digits=3):
     return f"{v:.{d}f}"
 
 
+def _orbit_samples(lc, n):
+    """The exact states of the orbit at ``t_k = k P / n``, ``k < n`` (``n`` even), as rows.
+
+    The first half period from the orbit's exact flow on the grid ``k h``, ``h = T / (n/2)``
+    (one exponential of the step, applied repeatedly), the second by the orbit's symmetry
+    ``w(t + T) = -w(t)``: the states ``lc.state(t_k)`` gives one by one, without an exponential
+    per sample."""
+    half = lc.loop.grid_states(lc.initial_state, 1.0, lc.half_period / (n // 2), n // 2)
+    return np.vstack([half, -half])
+
+
 def _exact_peak(loop, row, **vals):
     """Peak of ``row . w`` on the exact orbit, from 20000 samples of a period."""
     A, B, C, Cx = _arrays(loop, **vals)
     lc = limit_cycle(A, B, C, Cx)
-    ts = np.linspace(0, lc.period, 20000, endpoint=False)
-    return float(np.max(np.abs([row @ lc.state(t) for t in ts]))), lc
+    return float(np.max(np.abs(_orbit_samples(lc, 20000) @ row))), lc
 
 
 def _first(result, pred):
@@ -115,8 +125,7 @@ def test_a_first_harmonic_is_traced_back_to_that_measure():
     loop = _third_order_static()
     A, B, C, Cx = _arrays(loop, T=0.02, K=1.0)
     lc = limit_cycle(A, B, C, Cx)
-    ts = np.linspace(0, lc.period, 4096, endpoint=False)
-    v = fundamental([Cx @ lc.state(t) for t in ts], 1)
+    v = fundamental(_orbit_samples(lc, 4096) @ Cx, 1)
     printed = _printed(v, 4)
     res = explain([Cell("c", "a", "x", printed)], {"a": _scenario(loop, T="0.02", K="1")},
                   Space(**SMALL, variants=False))["c"]
