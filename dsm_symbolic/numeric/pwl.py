@@ -186,25 +186,39 @@ def saturation_cycle(A, B, C, C_x=None, *, limit, relay_amplitude=1.0, hb=()):
     def sat_flow(w, t):
         return sat.flow(w, 1.0, t)
 
+    # the grid of a crossing search: the states at k h (k < 4 steps) of the zone's flow, by
+    # repeated doubling of one exponential (RelayLoop.grid_states; lin has the input 0)
+    grid_of = {lin_flow: lambda w, h, count: lin.grid_states(w, 0.0, h, count),
+               sat_flow: lambda w, h, count: sat.grid_states(w, 1.0, h, count)}
+
     def crossing(flow, w, level, rising, horizon, inside):
         """First t > 0 where C flow(w, t) crosses ``level`` (rising or falling), and the state;
-        ``None`` if sigma leaves through the other side first (``inside``: the zone |sigma| < d)."""
+        ``None`` if sigma leaves through the other side first (``inside``: the zone |sigma| < d).
+
+        ``sigma`` is sampled at ``t = k h`` (one exponential for all samples), the first sample
+        interval where it crosses is refined by ``brentq`` on the exact flow."""
         steps = 400
         h = horizon / steps
-        prev_t, prev = 0.0, float(sat.C @ w)
-        for k in range(1, 4 * steps):
-            t = k * h
-            v = float(sat.C @ flow(w, t))
-            if inside and v <= -d and prev > -d:
-                return None
-            if rising and prev < level <= v or (not rising and prev > level >= v):
-                if k == 1 and abs(prev - level) <= 1e-12 * d:
-                    prev_t, prev = t, v
-                    continue
-                tc = brentq(lambda x: float(sat.C @ flow(w, x)) - level, prev_t, t, xtol=1e-15 * t)
-                return tc, flow(w, tc)
-            prev_t, prev = t, v
-        return None
+        v = grid_of[flow](w, h, 4 * steps) @ sat.C
+        v[0] = float(sat.C @ w)
+        prev, cur = v[:-1], v[1:]
+        if rising:
+            cross = (prev < level) & (level <= cur)
+        else:
+            cross = (prev > level) & (level >= cur)
+        # a start on the level itself is no crossing (the first interval is skipped)
+        if abs(v[0] - level) <= 1e-12 * d:
+            cross[0] = False
+        leave = (cur <= -d) & (prev > -d) if inside else np.zeros_like(cross)
+        hits = np.nonzero(cross | leave)[0]
+        if not hits.size:
+            return None
+        k = int(hits[0]) + 1
+        if leave[k - 1]:
+            return None
+        prev_t, t = (k - 1) * h, k * h
+        tc = brentq(lambda x: float(sat.C @ flow(w, x)) - level, prev_t, t, xtol=1e-15 * t)
+        return tc, flow(w, tc)
 
     def half_map(w0, horizon):
         c1 = crossing(lin_flow, w0, d, True, horizon, True)
