@@ -27,6 +27,7 @@ and its switching surfaces.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
+from functools import lru_cache
 
 import sympy as sp
 
@@ -129,7 +130,7 @@ class Nonlinearity:
         ``omega`` defaults to the symbol ``omega``; only ``super_twisting`` depends on it.
         """
         w = S.omega if omega is None else omega
-        return self.family.describing_function(self, a, w)
+        return _describing_function(self, a, w)
 
     def definition(self, e=sp.Symbol("e", real=True)):
         """``n1(e)`` as a SymPy expression."""
@@ -161,6 +162,15 @@ class Nonlinearity:
                  depends_on_frequency=fam.depends_on_frequency,
                  piecewise_linear=fam.piecewise_linear, switching_surfaces=fam.switching_surfaces)
         return d
+
+
+@lru_cache(maxsize=256, typed=True)
+def _describing_function(nl, a, w):
+    # N1 is a pure function of the element and the symbols (or values) a, w, and SymPy
+    # expressions are immutable: one derivation (a Fourier integral and a simplify, up to a
+    # second each) serves every later call with the same arguments (``dsm analyze`` asks for
+    # it in the report, its LaTeX and the harmonic balance's Loeb test).
+    return nl.family.describing_function(nl, a, w)
 
 
 def _load():
