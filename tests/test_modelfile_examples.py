@@ -5,9 +5,11 @@ mpmath root finding on the harmonic-balance equation written out by hand, and Ts
 periodic solutions built from the partial fractions of the transfer function.
 """
 
+import functools
 from pathlib import Path
 
 import mpmath
+import numpy as np
 import pytest
 import sympy as sp
 
@@ -19,7 +21,14 @@ EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 
 def analyzed(name, **overrides):
-    return MF.analyze(MF.load_model(EXAMPLES / name, overrides=overrides or None))
+    return _analyzed(name, tuple(sorted(overrides.items())))
+
+
+@functools.lru_cache(maxsize=None)
+def _analyzed(name, overrides):
+    # one analysis per file and overrides for the whole module: several tests check different
+    # numbers of the same deterministic report (they read it and never change it)
+    return MF.analyze(MF.load_model(EXAMPLES / name, overrides=dict(overrides) or None))
 
 
 def _zero_matrix(M):
@@ -227,7 +236,12 @@ def test_saturation_hb_solves_the_describing_function_equation_by_mpmath():
 
 def test_saturation_exact_orbit_matches_an_independent_simulation():
     # y = P u, P = 4/(s(s+1)(s+2)) in controllable form, u = -M sat(y/d); integrated by scipy to
-    # steady state, crossings of y = +-d located by events
+    # steady state, crossings of y = +-d located by events.  Steady state: from x = (0.1, 0, 0)
+    # successive periods agree to 4e-6 after 6 periods (t ~ 27) and to 1e-10 after 12 (t ~ 55),
+    # then stay there (the orbit's multipliers are 0.40 and 0.003 a half period), so the last
+    # period before t = 120 (26 periods) is the settled orbit, 1e3 below the tolerances.
+    # DOP853 (8th order) reaches rtol 1e-12 in a sixth of the steps of RK45; its steps stay at
+    # most 0.1, a 45th of the period, so no crossing of y = d is stepped over.
     from scipy.integrate import solve_ivp
 
     M, d = 2.0, 0.5
@@ -237,13 +251,14 @@ def test_saturation_exact_orbit_matches_an_independent_simulation():
         return [x[1], x[2], -2 * x[1] - 3 * x[2] + u]
 
     up = lambda t, x: 4 * x[0] - d  # noqa: E731
-    sol = solve_ivp(rhs, (0, 250), [0.1, 0, 0], rtol=1e-12, atol=1e-14, max_step=0.01,
-                    events=[up], dense_output=True)
+    sol = solve_ivp(rhs, (0, 120), [0.1, 0, 0], method="DOP853", rtol=1e-12, atol=1e-14,
+                    max_step=0.1, events=[up], dense_output=True)
     crossings = sol.t_events[0]
     t_up = [t for t in crossings if sol.sol(t)[1] > 0][-2:]   # y rising through +d
+    assert len(t_up) == 2 and t_up[0] > 100                  # inside the settled stretch
     T_sim = t_up[1] - t_up[0]                                # full period
-    ts = [t_up[0] + T_sim * k / 4000 for k in range(4001)]
-    amp_sim = max(abs(4 * sol.sol(t)[0]) for t in ts)
+    ts = t_up[0] + T_sim * np.arange(4001) / 4000
+    amp_sim = float(np.max(np.abs(4 * sol.sol(ts)[0])))
     (c,) = analyzed("saturation.toml")["cycle"]
     assert c["period"] == pytest.approx(T_sim, rel=1e-7)
     assert c["amplitude"] == pytest.approx(amp_sim, rel=1e-6)
@@ -255,7 +270,7 @@ def test_saturation_exact_orbit_matches_an_independent_simulation():
 
 @pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
 def test_every_example_file_analyzes_with_hb_and_cycle_keys(path):
-    r = MF.analyze(MF.load_model(path))
+    r = analyzed(path.name)
     assert r["hb"], f"{path.name}: no HB solution"
     for key in ("hb", "cycle"):
         for sol in r[key]:
