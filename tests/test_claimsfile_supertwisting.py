@@ -101,11 +101,17 @@ def test_the_printed_closed_forms_against_findroot_frequency_right_amplitude_off
     assert abs(mu**2 * q**2 / (2 * g**2 * K1**2) - 2 * a) < 1e-9 * a   # eq:aST: twice it
 
 
-def _simulated_orbit(mu, kind, periods=60):
+def _simulated_orbit(mu, kind, periods=20):
     """x' = v, mu^2 v'' + 2 mu v' + v = u; relay u = -M sign x, or super-twisting
     u = -k1 |x|^{1/2} sign x + z, z' = -k2 sign x.  Integrated between sign changes of x
     (events), with the sign held fixed on each piece; returns (omega, max |x|) over the last
-    periods."""
+    periods.
+
+    ``periods`` scales the run (71 to 78 sign changes at 20, about 230 at 60).  From x = mu
+    the frequency and the peaks agree with their settled values to 5e-8 after 20 sign
+    changes and to 1e-11 after 30, in each of the three runs the tests make; the measure
+    reads the last 21 sign changes (from the 50th on), and the results at 20 and at 60
+    differ by below 1e-12 relative, far below the printed 4 digits."""
     from scipy.integrate import solve_ivp
 
     def rhs(t, y, sg):
