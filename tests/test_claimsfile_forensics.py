@@ -7,6 +7,7 @@ exact orbit's RMS sqrt 2 instead of its peak.  Both values are recomputed here i
 each cell back to that choice.
 """
 
+import functools
 import json
 import shutil
 from fractions import Fraction
@@ -30,6 +31,9 @@ def _loop(tau, K=1.0):
     return A, np.array([0, 0, -K / tau**2]), np.array([1.0, 0, 0])
 
 
+# The two references below are deterministic and each is asked for by two tests: computed once
+# per module (functools.cache), read by both.
+@functools.cache
 def _euler_peak(tau, dt, t_end=60.0, t_from=50.0):
     A, B, C = _loop(tau)
     w, peak = np.array([0.1, 0, 0]), 0.0
@@ -40,6 +44,7 @@ def _euler_peak(tau, dt, t_end=60.0, t_from=50.0):
     return peak
 
 
+@functools.cache
 def _orbit(tau):
     """``(peak, RMS sqrt 2)`` of sigma on the symmetric orbit: ``w0 = -(I + Phi)^-1 psi`` at the
     half period ``T`` where ``C w0 = 0`` (Phi, psi of a constant relay output, by ``expm``)."""
@@ -47,22 +52,26 @@ def _orbit(tau):
     from scipy.optimize import brentq
 
     A, B, C = _loop(tau)
+    M = np.zeros((4, 4))
+    M[:3, :3], M[:3, 3] = A, B
 
-    def flow(t):
-        M = np.zeros((4, 4))
-        M[:3, :3], M[:3, 3] = A, B
-        E = expm(M * t)
-        return E[:3, :3], E[:3, 3]
+    def flows(ts):
+        # expm of the stack M t, one call for all times (the same numbers as one call a time,
+        # which costs milliseconds of BLAS thread hand-off on a busy machine)
+        E = expm(np.asarray(ts, float)[:, None, None] * M)
+        return E[:, :3, :3], E[:, :3, 3]
 
-    def w0(T):
-        P, g = flow(T)
-        return -np.linalg.solve(np.eye(3) + P, g)
+    def w0s(Ts):
+        P, g = flows(Ts)
+        return -np.linalg.solve(np.eye(3) + P, g[..., None])[..., 0]
 
     Ts = np.linspace(0.05 * tau, 20 * tau, 400)
-    v = [C @ w0(T) for T in Ts]
-    T = next(brentq(lambda T: C @ w0(T), Ts[i], Ts[i + 1]) for i in range(len(Ts) - 1) if v[i] * v[i + 1] < 0)
-    x0 = w0(T)
-    ys = np.array([C @ (flow(t)[0] @ x0 + flow(t)[1]) for t in np.linspace(0, T, 2001)])
+    v = w0s(Ts) @ C
+    T = next(brentq(lambda T: C @ w0s([T])[0], Ts[i], Ts[i + 1]) for i in range(len(Ts) - 1)
+             if v[i] * v[i + 1] < 0)
+    x0 = w0s([T])[0]
+    P, g = flows(np.linspace(0, T, 2001))
+    ys = (P @ x0 + g) @ C
     return float(np.max(np.abs(ys))), float(np.sqrt(2 * np.mean(ys[:-1] ** 2)))
 
 
