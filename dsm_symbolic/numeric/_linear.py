@@ -55,7 +55,9 @@ def expm_small(X):
     """``e^X`` for a small dense matrix (module comment above)."""
     n = X.shape[0]
     ident = np.eye(n)
-    norm = float(np.max(np.sum(np.abs(X), axis=0))) if n else 0.0
+    # the array methods, not np.max/np.sum: the same reductions without NumPy's Python-level
+    # dispatch, which costs more than the 5x5 arithmetic (expm_small runs once per flow)
+    norm = float(np.abs(X).sum(axis=0).max()) if n else 0.0
     if norm == 0.0:
         return ident.copy()
     X2 = X @ X

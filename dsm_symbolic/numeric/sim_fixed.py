@@ -42,10 +42,12 @@ def _fixed(loop, w0, t_end, dt, method, block=2048, store_from=0.0):
         for j in range(block):
             Sj = Phi @ Sj + Gam
             Pj = Phi @ Pj
-            if not (np.all(np.isfinite(Pj)) and np.all(np.isfinite(Sj))):
-                block = max(j, 1)  # an unstable step matrix: keep the finite powers only
-                break
             P[j], S[j] = Pj, Sj
+    # an unstable step matrix: keep the powers before the first non-finite one (checked once
+    # for the whole stack, not twice per power: the same block, a third of the time)
+    finite = np.isfinite(P).all(axis=(1, 2)) & np.isfinite(S).all(axis=1)
+    if not finite.all():
+        block = max(int(np.argmin(finite)), 1)
     P, S = P[:block], S[:block]
     Rs, cs = P.transpose(0, 2, 1) @ loop.C, S @ loop.C
     Rx, cx = P.transpose(0, 2, 1) @ loop.C_x, S @ loop.C_x
