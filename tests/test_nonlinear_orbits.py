@@ -47,6 +47,13 @@ def measure(ts, sig, periods=3):
     return P, float(np.max(np.abs(sig[k:])))
 
 
+#: length of the piecewise-constant runs, in periods of the orbit.  From the starts below the
+#: runs lock onto their periodic pattern within 10 periods: the period and the peak measured over
+#: the last 3 periods of 10 equal those of 14 to 4e-10 (relative, each run of the twisting,
+#: dead-zone and delay tests), far below the 5e-4 of the checks.
+PERIODS_PWL = 10
+
+
 def simulate_pwl(A, B, C, u_of, h, t_end, w0, hist=0):
     """``w' = A w + B u`` with ``u = u_of(w, w_delayed)`` held over each step of length ``h``;
     ``hist`` steps of delay (the input uses the state ``hist`` steps back)."""
@@ -95,7 +102,7 @@ def test_twisting_orbit_matches_a_fixed_step_simulation_and_attracts_it():
     w0 = 0.01 * C / (C @ C)  # sigma(0) = 0.01, twice the orbit's amplitude
     runs = []
     for h in (orbit["period"] / 2000, orbit["period"] / 4000):
-        ts, sig = simulate_pwl(A, B, C, u, h, 14 * orbit["period"], w0)
+        ts, sig = simulate_pwl(A, B, C, u, h, PERIODS_PWL * orbit["period"], w0)
         runs.append(measure(ts, sig))
     check(orbit, runs, 5e-4)
 
@@ -108,7 +115,7 @@ def test_dead_zone_orbit_matches_a_fixed_step_simulation():
     w0 = 0.008 * C / (C @ C)
     runs = []
     for h in (orbit["period"] / 2000, orbit["period"] / 4000):
-        ts, sig = simulate_pwl(A, B, C, u, h, 14 * orbit["period"], w0)
+        ts, sig = simulate_pwl(A, B, C, u, h, PERIODS_PWL * orbit["period"], w0)
         runs.append(measure(ts, sig))
     check(orbit, runs, 5e-4)
 
@@ -122,7 +129,7 @@ def test_relay_with_delay_orbit_matches_a_fixed_step_simulation_with_a_delay_lin
     for steps in (100, 200):  # steps per delay: h divides theta exactly
         h = theta / steps
         u = lambda w, past: float(np.sign(C @ past))  # noqa: E731
-        ts, sig = simulate_pwl(A, B, C, u, h, 14 * orbit["period"], 0.003 * C / (C @ C), hist=steps)
+        ts, sig = simulate_pwl(A, B, C, u, h, PERIODS_PWL * orbit["period"], 0.003 * C / (C @ C), hist=steps)
         runs.append(measure(ts, sig))
     check(orbit, runs, 5e-4)
 
