@@ -23,6 +23,7 @@ naming what produced the numbers; the figures print it in their captions.
 
 from __future__ import annotations
 
+import copy
 import importlib
 import json
 import math
@@ -302,9 +303,7 @@ def region_map(path=None, *, depth=None):
         doc = json.loads(path.read_text())
         source = f"{path} (dsm region)"
     else:
-        from .remark2 import region_document
-
-        doc = region_document(depth=depth)
+        doc = copy.deepcopy(_computed_region_document(depth))
         source = f"dsm region at depth {depth}, computed for this figure (no {path})"
     maps = doc.get("maps", doc)
     out = {"domain": doc.get("domain"), "maps": {}, "source": source}
@@ -329,6 +328,15 @@ def region_map(path=None, *, depth=None):
             "areas": {k: m[k] for k in ("true_area", "false_area", "undecided_area", "undefined_area") if k in m},
         }
     return out
+
+
+@lru_cache(maxsize=None)
+def _computed_region_document(depth):
+    # the classification is deterministic in the depth: one bisection per depth and process
+    # serves every figure that asks (the callers get a copy)
+    from .remark2 import region_document
+
+    return region_document(depth=depth)
 
 
 # --------------------------------------------------------------------------- amplitudes vs tau
