@@ -5,13 +5,13 @@ mpmath root finding on the harmonic-balance equation written out by hand, and Ts
 periodic solutions built from the partial fractions of the transfer function.
 """
 
-import functools
 from pathlib import Path
 
 import mpmath
 import numpy as np
 import pytest
 import sympy as sp
+from _examples import analysis
 
 from dsm_symbolic import modelfile as MF
 from dsm_symbolic import symbols as S
@@ -21,14 +21,9 @@ EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 
 def analyzed(name, **overrides):
-    return _analyzed(name, tuple(sorted(overrides.items())))
-
-
-@functools.lru_cache(maxsize=None)
-def _analyzed(name, overrides):
-    # one analysis per file and overrides for the whole module: several tests check different
-    # numbers of the same deterministic report (they read it and never change it)
-    return MF.analyze(MF.load_model(EXAMPLES / name, overrides=dict(overrides) or None))
+    # one analysis per file and overrides for the test process (tests/_examples.py): several
+    # tests here and in other files check different numbers of the same report
+    return analysis(name, tuple(sorted(overrides.items())))[1]
 
 
 def _zero_matrix(M):

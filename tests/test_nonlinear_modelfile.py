@@ -7,6 +7,7 @@ from pathlib import Path
 
 import mpmath
 import pytest
+from _examples import analysis
 
 from dsm_symbolic import modelfile as MF
 from dsm_symbolic.errors import DsmError, ModelError
@@ -139,7 +140,7 @@ def test_cli_json_on_twisting_prints_hb_closed_form_and_the_exact_orbit(capsys):
 
 @pytest.mark.parametrize("name", ["dead_zone_relay.toml", "power_relay.toml", "relay_delay.toml"])
 def test_every_new_example_analyses_with_a_balance_and_an_orbit(name):
-    r = MF.analyze(MF.load_model(EXAMPLES / name))
+    _, r = analysis(name)  # analysed once per test process (tests/_examples.py)
     assert r["hb"] and r["cycle"] and not r["cycle_note"]
     assert any(h["stable"] for h in r["hb"])
     text = MF.render(r)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _examples import analysis
 from scipy.linalg import expm
 
 from dsm_symbolic import modelfile as MF
@@ -21,8 +22,8 @@ EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 
 def analyzed(name):
-    m = MF.load_model(EXAMPLES / name)
-    return m, MF.analyze(m)
+    # (model, report), analysed once per test process (tests/_examples.py)
+    return analysis(name)
 
 
 def matrices(m):
