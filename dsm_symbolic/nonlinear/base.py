@@ -130,6 +130,10 @@ class Nonlinearity:
         ``omega`` defaults to the symbol ``omega``; only ``super_twisting`` depends on it.
         """
         w = S.omega if omega is None else omega
+        try:
+            hash((a, w))
+        except TypeError:  # an array of amplitudes or frequencies: derived for this call alone
+            return self.family.describing_function(self, a, w)
         return _describing_function(self, a, w)
 
     def definition(self, e=sp.Symbol("e", real=True)):
