@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _example_models import analysis
 from scipy.linalg import expm
 
 from dsm_symbolic import modelfile as MF
@@ -21,8 +22,8 @@ EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 
 def analyzed(name):
-    m = MF.load_model(EXAMPLES / name)
-    return m, MF.analyze(m)
+    # (model, report), analysed once per test process (tests/_example_models.py)
+    return analysis(name)
 
 
 def matrices(m):
@@ -45,6 +46,13 @@ def measure(ts, sig, periods=3):
     P = (up[-1] - up[-1 - periods]) / periods
     k = np.searchsorted(ts, up[-1 - periods])
     return P, float(np.max(np.abs(sig[k:])))
+
+
+#: length of the piecewise-constant runs, in periods of the orbit.  From the starts below the
+#: runs lock onto their periodic pattern within 10 periods: the period and the peak measured over
+#: the last 3 periods of 10 equal those of 14 to 4e-10 (relative, each run of the twisting,
+#: dead-zone and delay tests), far below the 5e-4 of the checks.
+PERIODS_PWL = 10
 
 
 def simulate_pwl(A, B, C, u_of, h, t_end, w0, hist=0):
@@ -95,7 +103,7 @@ def test_twisting_orbit_matches_a_fixed_step_simulation_and_attracts_it():
     w0 = 0.01 * C / (C @ C)  # sigma(0) = 0.01, twice the orbit's amplitude
     runs = []
     for h in (orbit["period"] / 2000, orbit["period"] / 4000):
-        ts, sig = simulate_pwl(A, B, C, u, h, 14 * orbit["period"], w0)
+        ts, sig = simulate_pwl(A, B, C, u, h, PERIODS_PWL * orbit["period"], w0)
         runs.append(measure(ts, sig))
     check(orbit, runs, 5e-4)
 
@@ -108,7 +116,7 @@ def test_dead_zone_orbit_matches_a_fixed_step_simulation():
     w0 = 0.008 * C / (C @ C)
     runs = []
     for h in (orbit["period"] / 2000, orbit["period"] / 4000):
-        ts, sig = simulate_pwl(A, B, C, u, h, 14 * orbit["period"], w0)
+        ts, sig = simulate_pwl(A, B, C, u, h, PERIODS_PWL * orbit["period"], w0)
         runs.append(measure(ts, sig))
     check(orbit, runs, 5e-4)
 
@@ -122,7 +130,7 @@ def test_relay_with_delay_orbit_matches_a_fixed_step_simulation_with_a_delay_lin
     for steps in (100, 200):  # steps per delay: h divides theta exactly
         h = theta / steps
         u = lambda w, past: float(np.sign(C @ past))  # noqa: E731
-        ts, sig = simulate_pwl(A, B, C, u, h, 14 * orbit["period"], 0.003 * C / (C @ C), hist=steps)
+        ts, sig = simulate_pwl(A, B, C, u, h, PERIODS_PWL * orbit["period"], 0.003 * C / (C @ C), hist=steps)
         runs.append(measure(ts, sig))
     check(orbit, runs, 5e-4)
 
