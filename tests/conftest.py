@@ -7,8 +7,16 @@ Skips under CI.  CI (``.ci/run``) installs every tool a test needs, so with ``CI
 """
 
 import os
+import sys
 
-import pytest
+# One test process per core (pytest-xdist): a BLAS thread pool inside each would only compete
+# for the same cores (OpenBLAS spins while it waits: one 4x4 scipy expm took ~15 ms instead of
+# 0.02 ms on a loaded machine).  Set before NumPy is first imported; the environment may override.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+NUMPY_BEFORE_CONFTEST = "numpy" in sys.modules  # tests/test_ci_skips.py checks it stays False
+
+import pytest  # noqa: E402
 
 #: tools CI cannot have; a skip whose reason names one of them is allowed under CI.  Every tool
 #: the suite uses today (pdflatex, Chromium, coqc) is installed by ``.ci/run``, so none is listed.

@@ -65,3 +65,11 @@ def test_no_tool_that_ci_installs_is_allowed_to_skip():
     for reason in ("SKIPPED LOUDLY: pdflatex is not installed", "Chromium is not installed",
                    "DSM_ALLOW_NO_COQ=1 and coqc not found"):
         assert not skip_allowed_under_ci(reason), (reason, CI_CANNOT_HAVE)
+
+
+def test_the_blas_thread_setting_is_made_before_numpy_is_imported():
+    # tests/conftest.py sets OPENBLAS_NUM_THREADS & co. (one thread per test process); the
+    # setting counts only if NumPy was not loaded before it
+    import conftest
+
+    assert conftest.NUMPY_BEFORE_CONFTEST is False
