@@ -22,7 +22,7 @@ proofs: $(STAMP)        ## re-derive and decide every claim; results/proofs.json
 	$(DSM) proofs
 
 test: $(STAMP)          ## the test suite
-	$(PY) -m pytest -n auto --dist loadfile
+	$(PY) -m pytest -n auto --dist loadgroup
 
 table: $(STAMP)         ## Table I with exact orbits and simulations
 	$(DSM) table

@@ -66,6 +66,22 @@ def pytest_sessionfinish(session, exitstatus):
         session.exitstatus = 1
 
 
+# --------------------------------------------------------------------------- one worker per file
+#: files that read the same session-scoped derivations (below) run in one worker, so each is
+#: derived once per run rather than once per worker that runs one of them
+SHARED_SESSION = {"paper": ("test_proofs.py", "test_coq_kernel.py", "test_coq_coverage.py",
+                            "test_mutants_sample.py")}
+_GROUP_OF = {name: group for group, names in SHARED_SESSION.items() for name in names}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Every test's ``xdist_group`` is its file (or its file's group in :data:`SHARED_SESSION`):
+    with ``--dist loadgroup`` (``make test``) a file's tests run in one worker, as with
+    ``--dist loadfile``, and the files of a group in the same worker (one derivation each)."""
+    for item in items:
+        item.add_marker(pytest.mark.xdist_group(_GROUP_OF.get(item.path.name, item.path.name)))
+
+
 # --------------------------------------------------------------------------- shared derivations
 # Session scope: each test process (each xdist worker) derives these once, for every module
 # that asks.  Tests read them and never change them.
