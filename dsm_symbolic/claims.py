@@ -438,7 +438,8 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
 
 
 class _Replay:
-    """A context whose claims have already been decided (by workers)."""
+    """A context whose claims have already been decided (by workers): ``run`` reads each
+    outcome, its time and the LaTeX the worker read from ``_decided``."""
 
     def __init__(self, decided, make_ctx):
         self._decided = decided
@@ -449,9 +450,6 @@ class _Replay:
         if self._ctx is None:
             self._ctx = self._make_ctx()
         return self._ctx
-
-    def paper_latex(self, label):
-        return self._real().paper_latex(label)
 
     def __getattr__(self, name):
         return getattr(self._real(), name)

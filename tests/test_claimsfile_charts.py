@@ -3,6 +3,9 @@ derived quantities, on a small paper written here (not the first paper): two rel
 a second- and a third-order actuator, whose HB amplitudes are 2 K tau/pi and 9 K tau/(2 pi)
 (at w = 1/tau, G_sw = K tau/2; at w = 1/(sqrt(3) tau), G_sw = 9 K tau/8; a = 4 G_sw/pi)."""
 
+import math
+from fractions import Fraction
+
 import pytest
 
 from dsm_symbolic.errors import DsmError
@@ -305,14 +308,8 @@ def test_a_quantity_monotone_only_on_part_of_the_domain_is_refuted_at_a_point_of
     assert str(r.verdict) == "VERIFIED"
     r = _run(tmp_path, claims.replace("- \\tau^2", "- \\tau^3"))["m"]
     assert str(r.verdict) == "REFUTED"
-    from fractions import Fraction
     t = Fraction(r.outcome.counterexample["tau"])
-    assert 8 * t / sp_pi() - 3 * t**2 <= 0   # the derivative 8 tau/pi - 3 tau^2 is not positive there
-
-
-def sp_pi():
-    import math
-    return math.pi
+    assert 8 * t / math.pi - 3 * t**2 <= 0   # the derivative 8 tau/pi - 3 tau^2 is not positive there
 
 
 def test_two_points_are_compared_exactly(tmp_path):

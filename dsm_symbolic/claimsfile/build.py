@@ -173,7 +173,7 @@ def compile_file(tex, claims_path, external=(), lazy=False):
         ctx.models[name] = build_model(name, table, notation, ctx.examples)
     reg = Registry()
     for c in spec.claims:
-        _compile_claim(c, ctx, reg, lazy)
+        _compile_claim(c, ctx, reg)
     for c in reg:
         for d in c.depends_on:
             if d not in reg and d not in external:
@@ -245,7 +245,7 @@ class _Deferred:
         return self._compiled.decide(ctx)
 
 
-def _compile_claim(c, ctx, reg, lazy=False):
+def _compile_claim(c, ctx, reg):
     cid, kind = c["id"], c["kind"]
     where = f"claim {cid}"
 
@@ -268,7 +268,7 @@ def _compile_claim(c, ctx, reg, lazy=False):
         ctx.latex[cid] = loc.latex
         return loc, with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
 
-    if lazy and "define" not in c and "statement" in c and "where" in c:
+    if ctx.lazy and "define" not in c and "statement" in c and "where" in c:
         add(cid, _Deferred(lambda: make()[1], where).decide, c["statement"], c["where"], c["expected"],
             c.get("reason", ""), label=cid)
         return

@@ -219,7 +219,7 @@ def _setup(c, ctx):
     from .tables import _cell_digits
 
     where = f"claim {c['id']}"
-    if getattr(ctx, "lazy", False):  # a lazily compiled file has not checked the declaration yet
+    if ctx.lazy:  # a lazily compiled file has not checked the declaration yet
         check(c, ctx, where)
     decl = c.get("forensics") or {}
     rows_tex = ctx.doc.table(c["table"])

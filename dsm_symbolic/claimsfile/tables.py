@@ -125,7 +125,7 @@ def compile_table(c, ctx, where, add):
     extra = sorted(set(overrides) - used)
     if extra:
         raise ClaimsFileError(f"{where}.cells: {show(extra[0])} is not a cell of the table claim")
-    if not getattr(ctx, "lazy", False):  # lazily: checked when the search is set up (dsm explain)
+    if not ctx.lazy:  # lazily: checked when the search is set up (dsm explain)
         from .forensics import check as check_forensics
 
         check_forensics(c, ctx, where)  # the search space of the simulated cells
