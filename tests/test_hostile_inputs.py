@@ -88,7 +88,10 @@ expr_text = st.one_of(
 
 
 def _measure_reference():
-    """CPU seconds of a cold parse of the paper's longest-parsing display, best of five."""
+    """CPU seconds of a cold parse of the paper's longest-parsing display, best of five, with
+    every skeleton parsed by latex2sympy (ANTLR), as all of them were before the converter read
+    its skeletons itself: that reader made the reference about 5x cheaper, and the bounds are
+    meant in units of the same workload as before, not tightened 5x with it."""
     from dsm_symbolic.latex import LatexDocument, parse_chain
     import dsm_symbolic.latex.convert as convert
 
@@ -96,13 +99,19 @@ def _measure_reference():
     rows = [r for p in sorted(root.glob("*.tex")) for d in LatexDocument.from_file(p).displays()
             for r in d.environment.rows]
     text = [r for r in rows if "\\pi \\left(1-2" in r][0]
-    parse_chain(text)  # warm the ANTLR parser
-    best = float("inf")
-    for _ in range(5):
+    own = convert.read_skeleton
+    convert.read_skeleton = lambda src: None
+    try:
+        parse_chain(text)  # warm the ANTLR parser
+        best = float("inf")
+        for _ in range(5):
+            convert._skeleton.cache_clear()
+            t0 = time.process_time()
+            parse_chain(text)
+            best = min(best, time.process_time() - t0)
+    finally:
+        convert.read_skeleton = own
         convert._skeleton.cache_clear()
-        t0 = time.process_time()
-        parse_chain(text)
-        best = min(best, time.process_time() - t0)
     return max(best, 1e-4)
 
 

@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 import _examples as EX
 import dsm_symbolic.latex.convert as convert
+from dsm_symbolic.latex import l2s, skeleton
 from dsm_symbolic.errors import ParseError
 from dsm_symbolic.latex import LatexDocument, parse_chain, parse_math
 
@@ -272,14 +273,15 @@ def _paper_skeletons(monkeypatch):
 
 
 def _sll_tree(src):
-    try:
-        return convert._SLL(None, None, False, config=convert._CONFIG).parse(src)
-    except Exception:
-        return None
+    return l2s.parse_sll(src)
+
+
+def _has_sll():
+    return l2s._loaded()[3] is not None
 
 
 def test_the_fast_sll_parse_gives_the_full_ll_tree_for_every_skeleton_of_the_paper(monkeypatch):
-    if convert._SLL is None:
+    if not _has_sll():
         pytest.skip("latex2sympy without the SLL hook")
     skeletons = _paper_skeletons(monkeypatch)
     assert len(skeletons) > 20
@@ -288,7 +290,7 @@ def test_the_fast_sll_parse_gives_the_full_ll_tree_for_every_skeleton_of_the_pap
         tree = _sll_tree(src)
         if tree is not None:
             decided += 1
-            assert sp.srepr(tree) == sp.srepr(convert._skeleton_ll(src)), src
+            assert sp.srepr(tree) == sp.srepr(l2s.parse_ll(src)), src
     assert decided >= len(skeletons) // 2
 
 
@@ -311,15 +313,94 @@ def _skeleton_text():
           suppress_health_check=list(HealthCheck))
 @given(_skeleton_text())
 def test_the_fast_sll_parse_never_differs_from_the_full_ll_parse(src):
-    if convert._SLL is None:
+    if not _has_sll():
         return
     tree = _sll_tree(src)
     try:
-        full = convert._skeleton_ll(src)
+        full = l2s.parse_ll(src)
     except Exception:
         assert tree is None
         return
     assert tree is None or sp.srepr(tree) == sp.srepr(full)
+
+
+# ------------------------------------------------------------------ the skeleton reader
+
+
+def _ll_or_none(src):
+    try:
+        return l2s.parse_ll(src)
+    except Exception:  # noqa: BLE001 - latex2sympy rejects the string
+        return None
+
+
+def test_the_skeleton_reader_gives_latex2sympys_tree_for_every_skeleton_of_the_paper(monkeypatch):
+    skeletons = _paper_skeletons(monkeypatch)
+    assert len(skeletons) > 20
+    for src in skeletons:
+        mine = skeleton.read(src)
+        assert mine is not None, src  # every skeleton the converter writes is in the fragment
+        assert sp.srepr(mine) == sp.srepr(l2s.parse_ll(src)), src
+
+
+# the fragment and a little beyond it: unary plus, root indices, signs after operators, implicit
+# products of every operand kind, and strings outside it (double superscripts, stray brackets,
+# dangling operators) which the reader must hand to latex2sympy
+_PIECES = ["\\variable{a0}", "\\variable{a1}", "\\variable{a12}", "+", "-", "\\cdot", "/", "^",
+           "{", "}", "[", "]", "\\frac", "\\sqrt"]
+
+
+def _wide_skeleton_text():
+    def extend(expr):
+        return st.one_of(
+            st.tuples(expr, st.sampled_from([" + ", " - ", " \\cdot ", " / ", " ", " + - ", " \\cdot - ",
+                                             " / + ", " - - "]), expr).map("".join),
+            expr.map(lambda e: "- " + e),
+            expr.map(lambda e: "+ " + e),
+            st.tuples(expr, expr).map(lambda p: "\\frac{%s}{%s}" % p),
+            expr.map(lambda e: "\\sqrt{%s}" % e),
+            st.tuples(expr, expr).map(lambda p: "\\sqrt[%s]{%s}" % p),
+            st.tuples(_ATOM, expr).map(lambda p: "%s ^{%s}" % p),
+            st.tuples(expr, expr).map(lambda p: "\\frac{%s}{%s} ^{\\variable{a2}}" % p),
+            expr.map(lambda e: "\\sqrt{%s}^{\\variable{a3}}" % e),
+        )
+
+    expr = st.recursive(_ATOM, extend, max_leaves=10)
+    noise = st.lists(st.sampled_from(_PIECES), min_size=1, max_size=6).map(" ".join)
+    return st.one_of(expr, st.tuples(expr, noise).map(" ".join), st.tuples(noise, expr).map(" ".join))
+
+
+@settings(max_examples=EX.examples(300), deadline=None, database=None, derandomize=True,
+          suppress_health_check=list(HealthCheck))
+@given(_wide_skeleton_text())
+@example("\\variable{a0} ^{\\variable{a1}} ^{\\variable{a2}}")
+@example("\\variable{a0} \\cdot")
+@example("- - \\variable{a0} \\variable{a1} / \\variable{a2} \\variable{a3} \\cdot - \\variable{a4}")
+@example("\\variable{a0} - \\variable{a1} + \\variable{a2} - \\frac{\\variable{a3}}{\\variable{a4}}")
+def test_the_skeleton_reader_is_latex2sympys_tree_or_hands_the_string_on(src):
+    mine = skeleton.read(src)
+    if mine is None:
+        return  # latex2sympy decides (and reports): the converter's path for such strings
+    full = _ll_or_none(src)
+    assert full is not None, src  # the reader never accepts what latex2sympy rejects
+    assert sp.srepr(mine) == sp.srepr(full), src
+
+
+def test_the_converter_hands_a_string_outside_the_fragment_to_latex2sympy(monkeypatch):
+    asked = []
+    real = l2s.parse
+    monkeypatch.setattr(l2s, "parse", lambda src: asked.append(src) or real(src))
+    convert._skeleton.cache_clear()
+    try:
+        src = "\\variable{a0} ^{\\variable{a1}} ^{\\variable{a2}}"
+        assert skeleton.read(src) is None
+        assert sp.srepr(convert._skeleton(src)) == sp.srepr(l2s.parse_ll(src))
+        assert asked == [src]
+        asked.clear()
+        convert._skeleton("\\variable{a0} + \\variable{a1}")
+        assert asked == []
+    finally:
+        convert._skeleton.cache_clear()
 
 
 # ------------------------------------------------------------------ the one-pass flat sum
@@ -341,7 +422,7 @@ def test_a_flat_sum_folded_in_one_pass_is_latex2sympys_own_tree(first, rest):
     from latex2sympy2_extended import latex2sympy
 
     src = first + "".join(op + term for op, term in rest)
-    own = latex2sympy(src, normalization_config=None, conversion_config=convert._CONFIG)
-    assert sp.srepr(convert._skeleton_ll(src)) == sp.srepr(own), src
+    own = latex2sympy(src, normalization_config=None, conversion_config=l2s.config())
+    assert sp.srepr(l2s.parse_ll(src)) == sp.srepr(own), src
     tree = _sll_tree(src)
     assert tree is None or sp.srepr(tree) == sp.srepr(own), src

@@ -1,4 +1,4 @@
-"""From math text to SymPy: a thin mapping layer over ``latex2sympy2_extended``.
+"""From math text to SymPy: a thin mapping layer over ``latex2sympy2_extended``'s trees.
 
 How it works
 ------------
@@ -8,17 +8,19 @@ How it works
    the paper's notation, a group ``(..)`` ``{..}``, ``|..|``, a function application ``G_c(s)``,
    ``\\Imag\\lbrace..\\rbrace``, ``\\sign``, a ``pmatrix``, a number) is converted on its own
    (recursively) and replaced by a placeholder ``\\variable{vN}``.  What is left, the arithmetic
-   skeleton (``+ - \\cdot /``, implicit products, ``\\frac``, ``\\sqrt``, ``^``), is parsed by
-   ``latex2sympy2_extended`` with lower-casing and mixed fractions switched off and without its
-   normalisation pass: first with ANTLR's SLL prediction, which either returns the full LL tree
-   or fails, then (if it failed) with full LL prediction, as the public ``latex2sympy`` parses
-   (a flat sum folded in one pass, the same tree).  The trees of skeleton shapes are kept in
-   memory (never on disk), keyed by the skeleton alone.
-4. The unevaluated tree ``latex2sympy`` returns is rebuilt with SymPy's evaluation, placeholders
+   skeleton (``+ - \\cdot /``, implicit products, ``\\frac``, ``\\sqrt``, ``^``), is given the
+   tree ``latex2sympy2_extended`` builds for it (lower-casing and mixed fractions switched off, no
+   normalisation pass): read by :mod:`.skeleton`, which knows just this fragment of latex2sympy's
+   grammar and gives its tree without ANTLR (equality tested on every skeleton of the first paper
+   and on generated ones), or, for a string outside the fragment, parsed by latex2sympy itself
+   (:mod:`.l2s`: ANTLR's SLL prediction, which either returns the full LL tree or fails, then
+   full LL prediction, as the public ``latex2sympy`` parses, a flat sum folded in one pass).
+   The trees of skeleton shapes are kept in memory (never on disk), keyed by the skeleton alone.
+4. The unevaluated tree is rebuilt with SymPy's evaluation, placeholders
    replaced by their objects; only ``Add``, ``Mul``, ``Pow``, integers and placeholders may occur
    in it, anything else is an error.
 
-Because every group is its own ``latex2sympy`` call, each call sees a short flat string: parsing is
+Because every group is its own skeleton, each parse sees a short flat string: parsing is
 fast and nesting never reaches the ANTLR parser.  No text reaches ``eval``, ``exec``, ``sympify``
 or ``parse_expr``: numbers are built with ``int()`` and ``Rational(p, q)``, names only from
 letters, and ``latex2sympy`` only ever sees placeholders and operators (its ``variable_values``
@@ -56,18 +58,9 @@ from .tables import (_CALL_FUNCS, _CLOSERS, _DELIMS, _FRACS, _FUNCS, _MATRIX_ENV
                      _NOISE, _OPENERS, _REL_BUILD, _RIGHT_DELIMS, _TOP, CONNECTIVES,
                      MAX_MATRIX_POWER, MAX_NUMBER_BITS, MAX_POWER_BITS, MAX_TERMS,
                      MAX_TOTAL_BITS, RELATIONS, SPLITTERS)
+from . import l2s
+from .skeleton import read as read_skeleton
 from .tokens import Where, tokenize
-
-try:  # the well-kept parser underneath
-    from latex2sympy2_extended import latex2sympy as _latex2sympy
-    from latex2sympy2_extended.latex2sympy2 import ConversionConfig as _ConversionConfig
-except ImportError as _exc:  # pragma: no cover - a declared dependency
-    raise ImportError("dsm_symbolic.latex needs latex2sympy2_extended>=1.10") from _exc
-
-_CONFIG = _ConversionConfig(lowercase_symbols=False, interpret_as_mixed_fractions=False,
-                            interpret_simple_eq_as_assignment=False,
-                            interpret_contains_as_eq=False)
-
 
 class _Conv(_ChainSplit, _Constructs, _Scan):
     """Converter state for one math text: tokens, bracket pairs, placeholders."""
@@ -199,92 +192,15 @@ class _Conv(_ChainSplit, _Constructs, _Scan):
 _PLACEHOLDER = re.compile(r"\\variable\{(v[0-9]+)\}")
 
 
-def _is_matrix(obj):
-    return bool(getattr(obj, "is_Matrix", False)) or isinstance(obj, sp.MatrixExpr)
-
-
-def _make_converters():
-    """latex2sympy's converter with a linear-time flat sum, in two prediction modes (``(None,
-    None)`` if latex2sympy lacks the hooks).
-
-    A flat sum: ``a + b - c + ...`` is the left-recursive tree ``((a + b) - c) + ...``, which
-    latex2sympy's ``convert_add`` folds pairwise, rebuilding a longer unevaluated ``Add`` at each
-    of the n levels (n^2 / 2 arguments sympified: 1000 terms took seconds).  Derivation of the
-    one-pass fold: ``add_flat(l, r)`` is ``Add(*flat(l), *flat(r), evaluate=False)`` with
-    ``flat(e)`` the arguments of ``e`` if ``e`` is an ``Add``, else ``[e]``; an unevaluated
-    ``Add`` of two or more arguments keeps them as given, so the fold's result is one
-    ``Add(*flat(a), *flat(b'), *flat(c'), ...)``, ``b'`` each right operand as latex2sympy turns
-    it (``-c`` for a subtracted number, ``mul_flat(-1, c)`` otherwise).  A matrix operand (whose
-    sum latex2sympy builds differently) takes latex2sympy's own path.
-
-    The SLL converter uses ANTLR's fast SLL prediction: ANTLR guarantees that an SLL parse
-    either returns the tree the full LL parse would return or fails with a syntax error (then
-    :func:`_skeleton` parses again with the full LL converter).  The hook is latex2sympy's own
-    ``create_parser``.
-    """
-    try:
-        from antlr4.atn.PredictionMode import PredictionMode
-        from antlr4.error.ErrorStrategy import BailErrorStrategy
-        from latex2sympy2_extended.latex2sympy2 import _Latex2Sympy
-    except ImportError:  # pragma: no cover - other latex2sympy versions: LL only
-        return None, None
-
-    class _LL(_Latex2Sympy):
-        def convert_add(self, add):
-            spine = []  # the ADD/SUB nodes of the left spine, outermost first
-            node = add
-            while node.ADD() or node.SUB():
-                spine.append(node)
-                node = node.additive(0)
-            if len(spine) < 2:
-                return super().convert_add(add)
-            first = super().convert_add(node)
-            args = list(first.args) if getattr(first, "is_Add", False) else [first]
-            for n in reversed(spine):
-                rh = super().convert_add(n.additive(1))
-                if _is_matrix(first) or _is_matrix(rh):
-                    return super().convert_add(add)
-                if n.SUB():
-                    rh = -rh if getattr(rh, "func", None) is not None and rh.func.is_Number \
-                        else self.mul_flat(-1, rh)
-                args.extend(rh.args if getattr(rh, "is_Add", False) else [rh])
-            return sp.Add(*args, evaluate=False)
-
-    class _SLL(_LL):
-        def create_parser(self, latex_str):
-            parser = super().create_parser(latex_str)
-            parser._interp.predictionMode = PredictionMode.SLL
-            parser._errHandler = BailErrorStrategy()
-            return parser
-
-    return _LL, _SLL
-
-
-_LL, _SLL = _make_converters()
-
-
-def _skeleton_ll(src: str):
-    if _LL is None:  # pragma: no cover - other latex2sympy versions
-        return _latex2sympy(src, normalization_config=None, conversion_config=_CONFIG)
-    # latex2sympy(src, normalization_config=None) is this converter's parse (no normalisation)
-    return _LL(None, None, False, config=_CONFIG).parse(src)
-
-
 @lru_cache(maxsize=4096)
 def _skeleton(src: str):
-    """latex2sympy's unevaluated tree of a flat skeleton (placeholders ``a0 a1 ...``).
-
-    Two-stage ANTLR parse: SLL first, the full LL parse if SLL cannot decide.  Kept in memory
+    """latex2sympy's unevaluated tree of a flat skeleton (placeholders ``a0 a1 ...``): read by
+    :mod:`.skeleton` (the same tree, without ANTLR), or, for a string outside its fragment,
+    by latex2sympy itself (:func:`.l2s.parse`, which also reports the errors).  Kept in memory
     only; the key holds no user text, just placeholders and operators.
     """
-    if _SLL is not None:
-        try:
-            return _SLL(None, None, False, config=_CONFIG).parse(src)
-        except RecursionError:
-            raise
-        except Exception:  # noqa: BLE001 - SLL gave up; the LL parse decides (and reports)
-            pass
-    return _skeleton_ll(src)
+    tree = read_skeleton(src)
+    return tree if tree is not None else l2s.parse(src)
 
 
 def _short(num):
