@@ -60,7 +60,7 @@ def _part(pm, inp, out, part, w):
     else:
         re, im = pm.memo(("response", inp, out), lambda: hb.frequency_response(
             L.transfer_function(pm, inp, out), L._laplace(pm), L._W))
-    e = {"Re": re, "Im": im, "|.|": sp.sqrt(sp.cancel(re**2 + im**2))}[part]
+    e = re if part == "Re" else im if part == "Im" else sp.sqrt(sp.cancel(re**2 + im**2))
     return e.xreplace({L._W: w})
 
 
