@@ -156,6 +156,9 @@ def positive_roots(expr, w=S.omega):
     the rest solved in closed form; a candidate root is kept when SymPy's assumptions show it
     positive.  Returns ``(roots, dropped_factors)``.
     """
+    fast = _positive_roots_rational(expr, w)
+    if fast is not None:
+        return fast
     num, _ = sp.fraction(sp.together(expr))
     c, factors = sp.factor_list(num, w)
     roots, dropped = [], []
@@ -175,6 +178,57 @@ def positive_roots(expr, w=S.omega):
             if (-r).is_positive:
                 continue
             roots.append(r)  # positive, or positive under parameter assumptions the caller states
+    return roots, dropped
+
+
+def _positive_roots_rational(expr, w):
+    """:func:`positive_roots` of a rational function of ``w`` alone with rational coefficients
+    (a loop at exact parameter values), decided exactly and without SymPy's assumptions: the
+    numerator's irreducible factors over Q (the primitive integer factors ``sympy.factor_list``
+    gives); a factor's number of positive roots counted by Sturm's theorem (an irreducible
+    factor other than ``w`` has no root at 0 and only simple roots); a factor with none dropped;
+    the closed-form roots of the others kept where an arb enclosure shows them real and
+    positive (a real ball: every radicand enclosed as nonnegative).  The kept roots must be as
+    many as the Sturm count, else None (and :func:`positive_roots` decides as for any
+    expression).  Also None for anything but such a function."""
+    from .intervals import to_arb
+    from .ratfunc import numer_denom
+
+    if expr.free_symbols != {w}:
+        return None
+    try:
+        num, _ = numer_denom(expr)
+        P = sp.Poly(num, w)
+    except (sp.PolynomialError, ZeroDivisionError):
+        return None
+    if P.domain not in (sp.ZZ, sp.QQ):
+        return None
+    _, Z = P.clear_denoms()
+    _, factors = Z.factor_list()
+    roots, dropped = [], []
+    for fac, _mult in factors:
+        fe = fac.as_expr()
+        if fac.degree() == 0 or fe == w:
+            dropped.append(fe)
+            continue
+        count = fac.count_roots(0, None)
+        if count == 0:
+            dropped.append(fe)  # no positive real root (Sturm)
+            continue
+        found = sp.roots(fac)
+        if sum(found.values()) != fac.degree():
+            return None
+        keep = []
+        for r in sorted(found, key=sp.default_sort_key):
+            try:
+                b = to_arb(r)
+            except (ValueError, TypeError):
+                continue  # not a real radical expression (I, an unknown function): not kept
+            if b.is_finite() and b > 0:
+                keep.append(r)
+        if len(keep) != count:
+            return None
+        roots += keep
     return roots, dropped
 
 

@@ -52,6 +52,50 @@ def test_hb_frequency_of_the_ssm_is_one_over_tau():
     assert roots == [1 / S.tau]
 
 
+def _numeric_roots(expr, w):
+    """The positive roots of ``expr`` computed in floating point (numpy), for comparison."""
+    import numpy as np
+
+    num, _ = sp.fraction(sp.cancel(expr))
+    coeffs = [float(c) for c in sp.Poly(sp.sqf_part(num), w).all_coeffs()]  # simple roots
+    return sorted(r.real for r in np.roots(coeffs) if abs(r.imag) < 1e-9 and r.real > 1e-12)
+
+
+_W = sp.Symbol("w", positive=True)
+
+
+@pytest.mark.parametrize("expr", [
+    _W**4 - 852 * _W**2 - 64, _W**4 + 119900 * _W**2 - 6250000, (_W - 10) * (_W + 10),
+    (_W**2 - 2) * (_W**3 + _W + 1) / (_W**2 + 1), (3 * _W**2 - sp.Rational(1, 7)) * (_W**2 + 5),
+    _W * (_W - 1) ** 2 * (2 * _W + 3), _W**4 - 3 * _W**2 + 1,
+    -5 * _W**3 + 25 * _W**2 + 10 * _W + 25,  # one real root of three: the others are complex
+    -12 * _W**3 + 15 * _W**2 - 3 * _W - 6,   # no positive root at all
+    sp.Rational(7, 3) * (_W**2 + 1) * (_W**2 - sp.Rational(9, 4)) / (_W + 5) ** 3,
+])
+def test_positive_roots_at_exact_values_are_the_real_positive_roots_and_no_others(expr):
+    fast = hb._positive_roots_rational(expr, _W)
+    assert fast is not None
+    roots, _ = fast
+    assert all(r.is_real is not False and float(r) > 0 for r in roots)
+    assert sorted(float(r) for r in roots) == pytest.approx(_numeric_roots(expr, _W), rel=1e-9)
+    assert hb.positive_roots(expr, _W)[0] == roots
+
+
+def test_positive_roots_at_exact_values_agree_with_the_general_path_where_that_decides():
+    # the general path keeps every root SymPy cannot show non-positive; where it shows each
+    # root's sign (real radicals), both give the same closed forms in the same order
+    for expr in [_W**4 - 852 * _W**2 - 64, (_W - 10) * (_W + 10), _W**4 - 3 * _W**2 + 1,
+                 (2 * _W**2 - 3) * (_W + 4)]:
+        general = hb.positive_roots(sp.Mul(expr, sp.Symbol("k", positive=True)), _W)[0]
+        assert hb._positive_roots_rational(expr, _W)[0] == general
+
+
+def test_the_exact_value_path_leaves_parameters_and_irrational_coefficients_to_the_general_one():
+    assert hb._positive_roots_rational(_W**2 - S.tau, _W) is None
+    assert hb._positive_roots_rational(_W**2 - sp.sqrt(2), _W) is None
+    assert hb._positive_roots_rational(_W**2 - sp.pi, _W) is None
+
+
 def test_the_paper_sign_convention_gives_a_negative_amplitude_and_the_loop_convention_a_positive_one():
     re_wp = S.K * S.tau / 2
     assert hb.hb_amplitude(re_wp, "positive") == 2 * S.K * S.tau / sp.pi

@@ -163,10 +163,11 @@ def tf_at(pm, point, output="sigma"):
     its matrices at the point, then the resolvent in rational coefficients (the same function as
     the symbolic one at the point, derived faster), once per model, point and output."""
     from ..models import resolvent_tf
+    from ..ratfunc import cancel
 
     def derive():
         A, B, C, Cx = (M.xreplace(point) for M in pm.linear_part())
-        return sp.cancel(resolvent_tf(A, B, C if output == "sigma" else Cx))
+        return cancel(resolvent_tf(A, B, C if output == "sigma" else Cx))
 
     return pm.memo(("tf at", tuple(sorted((k.name, str(v)) for k, v in point.items())), output), derive)
 
@@ -179,6 +180,7 @@ def _hb_at_point(pm, point):
     from ..claims import VERIFIED
     from ..decide import holds
     from ..nonlinear import hbforms
+    from ..ratfunc import cancel
     from . import loops as L
 
     s, w = L._laplace(pm), sp.Dummy("w", positive=True)
@@ -192,7 +194,7 @@ def _hb_at_point(pm, point):
                               f"{', '.join(sorted(x.name for x in G.free_symbols - {s}))} at the witness "
                               "(give it a value)")
     X, Y = hb.frequency_response(G, s, w)
-    m = sp.cancel(X**2 + Y**2)
+    m = cancel(X**2 + Y**2)
     try:
         E = hbforms.frequency_equation(nl, X, Y, m, w)
         conds = hbforms.balance_conditions(nl, X, Y, m, w)
@@ -211,6 +213,6 @@ def _hb_at_point(pm, point):
     def ratio():
         # the same fundamental drives x: |G_x(i w0)| / |G_sw(i w0)|
         Gx = tf_at(pm, point, "x")
-        return sp.sqrt(sp.cancel(hb.magnitude_squared(Gx, s, w) / m).xreplace({w: w0}))
+        return sp.sqrt(cancel(hb.magnitude_squared(Gx, s, w) / m).xreplace({w: w0}))
 
     return w0, a.xreplace({w: w0}), ratio
