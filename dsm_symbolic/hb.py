@@ -17,6 +17,8 @@ either and says which gives a positive amplitude.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from . import symbols as S
@@ -54,12 +56,15 @@ def _definite(integrand, antiderivative, theta, lo, hi):
     return antiderivative.subs(theta, hi) - antiderivative.subs(theta, lo)
 
 
+@lru_cache(maxsize=64)
 def relay_describing_function(a=S.sigmahat, M=sp.Integer(1)):
     """Describing function of the ideal relay ``n(e) = M sign(e)``, from its Fourier integral.
 
     With ``e = a sin(theta)``, ``a > 0``: ``sign(e) = sign(sin theta)`` changes sign only at the
     zeros of ``sin`` in ``[0, 2 pi]`` (found by ``solveset``), and is constant between them
     (its value taken at the midpoint); ``N(a) = (b1 + i a1)/a``.  The result is ``4 M/(pi a)``.
+    A pure function of immutable arguments, so derived once per process and arguments
+    (``solveset`` and the integrals take a tenth of a second).
     """
     theta = sp.Symbol("theta", real=True)
     zeros = sorted(sp.solveset(sp.sin(theta), theta, sp.Interval(0, 2 * sp.pi)), key=float)
@@ -240,7 +245,7 @@ def scale(expr, tau=S.tau, params=None):
     ``params`` (rates scaled by the time constant, as a paper defines them), then cancel."""
     sub = {S.s: S.stilde / tau, S.omega: S.omegatilde / tau}
     sub.update({p: q / tau for p, q in (params or {}).items()})
-    return cancel(expr.subs(sub, simultaneous=True))
+    return cancel(expr.xreplace(sub))  # symbols for expressions: one simultaneous replacement
 
 
 def limit_rational(expr, var, target):

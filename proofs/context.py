@@ -158,8 +158,8 @@ class PaperContext(Context):
         """
         ft, al, w = S.ftilde, S.alpha, S.omegatilde
         W = sp.Symbol("W", positive=True)
-        Ga = cancel(self.G_D_scaled.subs(S.gtilde, -al * ft))
-        Gxa = cancel(self.G_Dx_scaled.subs(S.gtilde, -al * ft))
+        Ga = cancel(self.G_D_scaled.xreplace({S.gtilde: -al * ft}))
+        Gxa = cancel(self.G_Dx_scaled.xreplace({S.gtilde: -al * ft}))
         re, im = hb.frequency_response(Ga, S.stilde, w)
         m2x = hb.magnitude_squared(Gxa, S.stilde, w)
         num_im, _ = numer_denom(im)
