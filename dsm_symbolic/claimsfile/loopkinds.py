@@ -6,6 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
+from ..ratfunc import numer_denom
 from . import loops as L
 from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form, explain
 from .locate import side
@@ -153,7 +154,7 @@ def hb_frequency(c, ctx, loc, where, assume):
         wp = N.expand(printed, where)
         w = sp.Dummy("w", positive=True)
         E = L.frequency_equation(pm, w)
-        num, den = sp.fraction(sp.cancel(sp.together(E)))
+        num, den = numer_denom(E)
         out = equal(sp.expand(num.subs(w, wp)), sp.Integer(0), A,
                     why=f"the printed frequency is a zero of model {pm.name}'s HB frequency equation")
         out.paper, out.derived = wp * k, None  # both in the printed (scaled) variable
@@ -266,8 +267,8 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
 
     def decide(ctx):
         A = assume(ctx)
-        printed = sp.expand(sp.fraction(sp.cancel(sp.together(N.expand(lhs - rhs, where))))[0])
-        derived = sp.expand(sp.fraction(sp.cancel(sp.together(L.frequency_equation(pm, wsym))))[0])
+        printed = sp.expand(numer_denom(N.expand(lhs - rhs, where))[0])
+        derived = sp.expand(numer_denom(L.frequency_equation(pm, wsym))[0])
         for par in sorted((derived.free_symbols & printed.free_symbols) - {wsym}, key=lambda x: x.name):
             Pd, Pp = sp.Poly(derived, par), sp.Poly(printed, par)
             if Pd.degree() == 1 and Pp.degree() == 1:
@@ -287,8 +288,7 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
 
 
 def _on_frequency_variety(pm, wsym, p, d, A, where):
-    num, _ = sp.fraction(sp.cancel(sp.together(L.frequency_equation(pm, wsym))))
-    num = sp.expand(num)
+    num = sp.expand(numer_denom(L.frequency_equation(pm, wsym))[0])
     for par in sorted(num.free_symbols - {wsym}, key=lambda x: x.name):
         P = sp.Poly(num, par)
         if P.degree() == 1:
