@@ -17,6 +17,7 @@ import sympy as sp
 
 from . import symbols as S
 from .errors import DsmError, ModelError, ParseError
+from .ratfunc import numer_denom
 
 #: limits that keep every model small enough to analyse exactly (and every hostile file cheap)
 MAX_FILE_BYTES = 256 * 1024
@@ -284,8 +285,11 @@ def read_transfer_function(value, where, symbols):
     G = parse_expression(value, where, symbols, allow_s=True)
     if not G.has(S.s):
         _fail(where, f"transfer function {G} does not depend on s")
-    G = sp.cancel(sp.together(G))
-    num, den = sp.fraction(G)
+    try:
+        num, den = numer_denom(G)  # lowest terms (the sparse field; sympy.cancel for the rest)
+    except ZeroDivisionError:
+        _fail(where, f"transfer function {G} divides by zero")
+    G = num / den
     try:
         pn, pd = sp.Poly(num, S.s), sp.Poly(den, S.s)
     except sp.PolynomialError:

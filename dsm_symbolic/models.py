@@ -384,8 +384,8 @@ def compose(plant_block, actuator, manifold, reaching_law):
     rest = sp.expand(rhs - A * wvec - B * S.u_HB)
     if any(e != 0 for e in rest):
         raise ModelError("the composed loop is not linear in its states and u_HB")
-    A = A.applyfunc(sp.cancel)
-    B = B.applyfunc(sp.cancel)
+    A = A.applyfunc(cancel)
+    B = B.applyfunc(cancel)
     Cs = sp.Matrix([[sp.diff(sigma, w) for w in states]])
     Cx = sp.Matrix([[sp.diff((plant_block.C * xp)[0, 0], w) for w in states]])
     return Loop(plant_block, actuator, manifold, reaching_law, A, B, Cs, Cx, states,
