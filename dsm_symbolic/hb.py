@@ -220,7 +220,7 @@ def _positive_roots_rational(expr, w):
         if count == 0:
             dropped.append(fe)  # no positive real root (Sturm)
             continue
-        found = sp.roots(fac)
+        found = _roots_of_even(fac, w) or sp.roots(fac)
         if sum(found.values()) != fac.degree():
             return None
         keep = []
@@ -235,6 +235,28 @@ def _positive_roots_rational(expr, w):
             return None
         roots += keep
     return roots, dropped
+
+
+def _roots_of_even(fac, w):
+    """The roots ``{r: multiplicity}`` of a polynomial in ``w^2`` alone (the frequency equation of
+    a loop whose phase crossing is at ``Im G = 0`` often is), as the square roots ``+-sqrt(u)`` of
+    the roots ``u`` of the polynomial in ``u = w^2`` (half the degree, so ``sympy.roots`` solves
+    a quadratic instead of decomposing a quartic); None if it is not such a polynomial, or if
+    the roots in ``u`` are not all found."""
+    if fac.degree() < 4 or any(k % 2 for (k,) in fac.monoms()):
+        return None
+    u = sp.Dummy("u")
+    g = sp.Poly.from_dict({(k // 2,): c for (k,), c in fac.terms()}, u, domain=fac.domain)
+    found_u = sp.roots(g)
+    if sum(found_u.values()) != g.degree():
+        return None
+    out = {}
+    for r, m in found_u.items():
+        if r == 0:
+            return None  # w = 0 a double root: left to sympy.roots
+        for x in (sp.sqrt(r), -sp.sqrt(r)):
+            out[x] = out.get(x, 0) + m
+    return out
 
 
 # ------------------------------------------------------------------ scaling and limits

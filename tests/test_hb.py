@@ -83,11 +83,25 @@ def test_positive_roots_at_exact_values_are_the_real_positive_roots_and_no_other
 
 def test_positive_roots_at_exact_values_agree_with_the_general_path_where_that_decides():
     # the general path keeps every root SymPy cannot show non-positive; where it shows each
-    # root's sign (real radicals), both give the same closed forms in the same order
+    # root's sign (real radicals), both give the same roots (a polynomial in w^2 solved in u =
+    # w^2 may print them differently: sqrt(426 + 2 sqrt(45385)) = 2 sqrt(213/2 + sqrt(45385)/2))
     for expr in [_W**4 - 852 * _W**2 - 64, (_W - 10) * (_W + 10), _W**4 - 3 * _W**2 + 1,
-                 (2 * _W**2 - 3) * (_W + 4)]:
+                 (2 * _W**2 - 3) * (_W + 4), (_W**4 - 10 * _W**2 + 1) * (_W**2 + 5)]:
         general = hb.positive_roots(sp.Mul(expr, sp.Symbol("k", positive=True)), _W)[0]
-        assert hb._positive_roots_rational(expr, _W)[0] == general
+        fast = hb._positive_roots_rational(expr, _W)[0]
+        assert len(fast) == len(general)
+        for a, b in zip(sorted(fast, key=float), sorted(general, key=float)):
+            assert sp.simplify(sp.sqrtdenest(a - b)) == 0 or abs(sp.N(a - b, 50)) < 1e-40
+
+
+def test_a_polynomial_in_w_squared_is_solved_in_w_squared():
+    f = sp.Poly(_W**4 + 119900 * _W**2 - 6250000, _W)
+    got = hb._roots_of_even(f, _W)
+    assert sum(got.values()) == 4
+    for r in got:
+        assert sp.expand(f.as_expr().xreplace({_W: r})) == 0
+    assert hb._roots_of_even(sp.Poly(_W**3 + _W, _W), _W) is None
+    assert hb._roots_of_even(sp.Poly(_W**2 - 2, _W), _W) is None  # degree 2: sympy.roots directly
 
 
 def test_the_exact_value_path_leaves_parameters_and_irrational_coefficients_to_the_general_one():
