@@ -49,3 +49,25 @@ def test_the_two_variable_methods_need_neither_tool(monkeypatch, tmp_path):
     monkeypatch.setenv("PATH", str(tmp_path))
     monkeypatch.setitem(sys.modules, "z3", None)
     assert prove(x**2 + y**2 >= 2 * x * y).verdict == "VERIFIED"
+
+
+def test_a_qepcad_run_out_of_cells_is_repeated_with_more(monkeypatch):
+    from dsm_symbolic.prover import qepcad
+
+    text = ("[ t ]\n(x,y,z)\n0\n(A x)(A y)(A z)[ x^4 y^2 + z^3 x - 3 x y z + 1 > 0 \\/ "
+            "x^2 + y^2 + z^2 - 1 < 0 ].\nfinish\n")
+    sizes = []
+    real = qepcad._run_qepcad_once
+
+    def once(text, timeout, cells):
+        sizes.append(cells)
+        return real(text, timeout, cells)
+
+    monkeypatch.setattr(qepcad, "_run_qepcad_once", once)
+    monkeypatch.setattr(qepcad, "CELL_LADDER", (20_000, 40_000, 2_000_000))
+    status, formula, _ = qepcad.run_qepcad(text, cells=20_000)
+    # 20000 cells (QEPCAD's least) are too few for this sentence, 2M are plenty
+    assert status == "ok" and formula == "FALSE"
+    assert sizes[0] == 20_000 and sizes[-1] in (40_000, 2_000_000) and sizes == sorted(sizes)
+    sizes.clear()
+    assert qepcad.run_qepcad(text)[0] == "ok" and sizes == [qepcad.CELLS]  # enough at the default

@@ -30,10 +30,11 @@ from .polyform import poly_text
 
 INSTALL = "apt-get install -y qepcad"
 #: cells of QEPCAD's garbage-collected memory (+N), about 8 bytes each: small, since QEPCAD
-#: initializes all of it at start (20M cells cost 0.3 s per run); a run that runs out is repeated
-#: with :data:`MAX_CELLS`
-CELLS = 2_000_000
+#: initializes all of it at start (a run takes 11 ms with 200k cells, 13 ms with 500k, 19 ms with
+#: 2M, 0.3 s with 20M); a run that runs out is repeated with the next size of :data:`CELL_LADDER`
+CELLS = 500_000
 MAX_CELLS = 100_000_000
+CELL_LADDER = (CELLS, 8_000_000, MAX_CELLS)
 _OPS = {"<": "<", "<=": "<=", ">": ">", ">=": ">=", "==": "=", "!=": "/="}
 _RESERVED = {"A", "E", "TRUE", "FALSE", "F", "G", "X"}
 
@@ -104,13 +105,17 @@ class QepcadInput:
 
 def run_qepcad(text: str, timeout=None, cells=CELLS):
     """``(status, formula_text, raw)`` with status ``"ok"``, ``"timeout"`` or ``"error"``; a run
-    out of memory is repeated once with :data:`MAX_CELLS` in the time left."""
+    out of memory is repeated with the next larger size of :data:`CELL_LADDER` (up to
+    :data:`MAX_CELLS`) in the time left."""
     t0 = time.perf_counter()
     got = _run_qepcad_once(text, timeout, cells)
-    if got[0] == "error" and "cells" in got[2].lower() and cells < MAX_CELLS:
+    for larger in (c for c in CELL_LADDER if c > cells):
+        if not (got[0] == "error" and "cells" in got[2].lower()):
+            break
         left = None if timeout is None else timeout - (time.perf_counter() - t0)
-        if left is None or left > 0.05:
-            got = _run_qepcad_once(text, left, MAX_CELLS)
+        if left is not None and left <= 0.05:
+            break
+        got = _run_qepcad_once(text, left, larger)
     return got
 
 
@@ -125,8 +130,11 @@ def _run_qepcad_once(text, timeout, cells):
     out = p.stdout
     m = re.search(r"An equivalent quantifier-free formula:\s*\n(.*?)\n\s*\n\s*=+\s*The End", out, re.S)
     if not m:
-        err = re.search(r"(Error[^\n]*|Too few cells[^\n]*|Failure[^\n]*)", out + p.stderr)
-        return "error", None, (err.group(1) if err else f"exit code {p.returncode}, no formula")[:300]
+        # "Too few cells" first: QEPCAD prints it after "Failure occurred in: GCSI", and it is
+        # what run_qepcad repeats with more memory
+        err = (re.search(r"Too few cells[^\n]*", out + p.stderr)
+               or re.search(r"(Error[^\n]*|Failure[^\n]*)", out + p.stderr))
+        return "error", None, (err.group(0) if err else f"exit code {p.returncode}, no formula")[:300]
     return "ok", " ".join(m.group(1).split()), out
 
 
