@@ -92,9 +92,15 @@ def entry():
     A run leaves about a million SymPy objects (expressions, caches) behind; freeing them one
     by one at exit takes a tenth of a second or more and serves nothing, since every file has
     been written and closed by then.  Standard streams are flushed first.
+
+    One BLAS thread unless the environment says otherwise: the matrices here are a loop's
+    state matrices (a few rows), where OpenBLAS's threads only compete for the cores with the
+    processes that decide the claims (``dsm proofs`` on two cores: a tenth of a second of CPU).
     """
     import os
 
+    for var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")  # read when NumPy loads, which no module here does yet
     code = main()
     try:
         sys.stdout.flush()
