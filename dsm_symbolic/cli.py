@@ -96,11 +96,15 @@ def entry():
     One BLAS thread unless the environment says otherwise: the matrices here are a loop's
     state matrices (a few rows), where OpenBLAS's threads only compete for the cores with the
     processes that decide the claims (``dsm proofs`` on two cores: a tenth of a second of CPU).
+    SymPy's cache is made 10x its default size (``SYMPY_CACHE_SIZE``), unless set.
     """
     import os
 
     for var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")  # read when NumPy loads, which no module here does yet
+    # SymPy's cache of each cached function holds 1000 results by default; a run re-derives
+    # the same subexpressions across claims (3% of make proofs' decisions, for about 1 MB)
+    os.environ.setdefault("SYMPY_CACHE_SIZE", "10000")  # read when SymPy loads, likewise
     code = main()
     try:
         sys.stdout.flush()

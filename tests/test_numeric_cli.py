@@ -110,10 +110,11 @@ def test_quiet_prints_nothing(capsys):
     assert capsys.readouterr().out == ""
 
 
-def test_the_dsm_program_runs_one_blas_thread_unless_told_otherwise():
+def test_the_dsm_program_runs_one_blas_thread_and_a_larger_sympy_cache_unless_told_otherwise():
     """``entry`` (the ``dsm`` program) sets OpenBLAS to one thread before NumPy loads (a loop's
-    matrices are a few rows: threads only compete for the cores), and keeps a value the
-    environment gives; no module the program imports at start loads NumPy before that."""
+    matrices are a few rows: threads only compete for the cores) and SymPy's cache size before
+    SymPy loads, and keeps a value the environment gives; no module the program imports at
+    start loads NumPy or SymPy before that."""
     import os
     import subprocess
     import sys
@@ -121,13 +122,15 @@ def test_the_dsm_program_runs_one_blas_thread_unless_told_otherwise():
     script = ("import sys, os\n"
               "import dsm_symbolic.cli as c\n"
               "assert 'numpy' not in sys.modules\n"
+              "assert 'sympy' not in sys.modules\n"
               "c.main = lambda argv=None: print(os.environ.get('OPENBLAS_NUM_THREADS'), "
-              "os.environ.get('MKL_NUM_THREADS')) or 0\n"
+              "os.environ.get('MKL_NUM_THREADS'), os.environ.get('SYMPY_CACHE_SIZE')) or 0\n"
               "c.entry()\n")
-    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "SYMPY_CACHE_SIZE")}
     out = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.split() == ["1", "1"]
+    assert out.stdout.split() == ["1", "1", "10000"]
     out = subprocess.run([sys.executable, "-c", script], env={**env, "OPENBLAS_NUM_THREADS": "4"},
                          capture_output=True, text=True)
-    assert out.stdout.split() == ["4", "1"]
+    assert out.stdout.split() == ["4", "1", "10000"]
