@@ -135,6 +135,21 @@ def cancel(expr):
     return sp.cancel(sp.together(expr)) if el is None else to_expr(el)
 
 
+def diff(expr, x):
+    """``d expr/dx``, exact: a rational function ``n/d`` of its symbols is differentiated in the
+    field, ``(n' d - n d')/d^2`` on its polynomials, in lowest terms (``sympy.diff`` of a
+    quotient builds the product-rule sum and spends most of its time in assumption queries on
+    it); anything else, or ``x`` not among its symbols, by ``sympy.diff``."""
+    expr = sp.sympify(expr, strict=True)
+    el = fraction_field_element(expr)
+    if el is None or x not in _symbols(expr):
+        return sp.diff(expr, x)
+    K = el.field
+    g = K.ring.gens[_symbols(expr).index(x)]
+    n, d = el.numer, el.denom
+    return to_expr(K.new(n.diff(g) * d - n * d.diff(g), d * d))
+
+
 def numer_denom(expr):
     """``(numerator, denominator)`` of the cancelled form, both expanded polynomials."""
     el = fraction_field_element(expr)

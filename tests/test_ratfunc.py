@@ -114,3 +114,23 @@ def test_matrices_in_field_refuses_radicals():
     assert ratfunc.matrices_in_field([M]) is None
     got = ratfunc.matrices_in_field([sp.Matrix([[x, 1 / y]])])
     assert got is not None
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_diff_in_the_field_is_sympys_derivative(seed):
+    rng = random.Random(100 + seed)
+    while True:
+        e = _random_rational(rng) * rng.choice([1, sp.pi])
+        if not e.has(sp.zoo, sp.nan):
+            break
+    for v in (x, p):
+        got = ratfunc.diff(e, v)
+        assert sp.cancel(got - sp.diff(e, v)) == 0
+        num, den = sp.fraction(got)
+        assert sp.gcd(num, den).is_number  # in lowest terms
+
+
+def test_diff_falls_back_to_sympy_outside_the_field():
+    e = sp.sqrt(x) / (x + 1)
+    assert ratfunc.diff(e, x) == sp.diff(e, x)
+    assert ratfunc.diff(x * y / (y + 1), z) == 0

@@ -35,6 +35,7 @@ DIRECTIONS = ("increasing", "decreasing")
 
 
 def monotone(c, ctx, loc, where, assume):
+    from .. import ratfunc
     from ..decide import holds
     from ..modelfile import exact_number
     from .kinds import Compiled, _no_undefined, _symbol, _undecided_on_no_closed_form
@@ -80,7 +81,7 @@ def monotone(c, ctx, loc, where, assume):
             out.derived = sp.Gt(hi, lo) if sign > 0 else sp.Lt(hi, lo)
             out.why = f"{x} = {pair[0]}: {sp.sstr(lo)[:50]}, {x} = {pair[1]}: {sp.sstr(hi)[:50]}; " + (out.why or "")
             return out
-        d = sp.factor(sp.diff(q, x))
+        d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
         rel = sp.StrictGreaterThan(d, 0) if sign > 0 else sp.StrictLessThan(d, 0)
         out = holds(rel, A)
         out.derived = rel
