@@ -320,6 +320,21 @@ class Loop:
         return self._fn
 
 
+def _linear_coefficients(rows, states, *inputs):
+    """``(C, D)``: the coefficients of ``states`` and of ``inputs`` in the entries of ``rows``
+    (``sympy.linear_eq_to_matrix``, which reads them off the expanded sums; the jacobian's
+    symbolic derivatives cost four times as much).  The caller checks that ``rows`` is exactly
+    ``C w + D u``; a term nonlinear in them is an error here already."""
+    from sympy.solvers.solveset import NonlinearError
+
+    try:
+        M, _ = sp.linear_eq_to_matrix(list(rows), list(states) + list(inputs))
+    except NonlinearError:
+        raise ModelError("the composed loop is not linear in its states and u_HB") from None
+    n = len(states)
+    return M[:, :n], M[:, n:]
+
+
 def compose(plant_block, actuator, manifold, reaching_law):
     """Build the partially closed loop from its parts (see the module docstring).
 
@@ -379,14 +394,13 @@ def compose(plant_block, actuator, manifold, reaching_law):
         rhs_a = actuator.A * xi + actuator.B * law_hb
         rhs = sp.Matrix.vstack(rhs_m, rhs_a)
     wvec = sp.Matrix(states)
-    A = rhs.jacobian(wvec)
-    B = rhs.jacobian(sp.Matrix([S.u_HB]))
+    A, B = _linear_coefficients(rhs, states, S.u_HB)
     rest = sp.expand(rhs - A * wvec - B * S.u_HB)
     if any(e != 0 for e in rest):
         raise ModelError("the composed loop is not linear in its states and u_HB")
     A = A.applyfunc(cancel)
     B = B.applyfunc(cancel)
-    Cs = sp.Matrix([[sp.diff(sigma, w) for w in states]])
-    Cx = sp.Matrix([[sp.diff((plant_block.C * xp)[0, 0], w) for w in states]])
+    Cs, _ = _linear_coefficients(sp.Matrix([sigma]), states)
+    Cx, _ = _linear_coefficients(plant_block.C * xp, states)
     return Loop(plant_block, actuator, manifold, reaching_law, A, B, Cs, Cx, states,
                 law.subs(sgn, sp.sign(sp.Symbol("sigma"))), u_eq, sigma, sp.Symbol("sigma"))
