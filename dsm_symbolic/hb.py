@@ -63,14 +63,21 @@ def relay_describing_function(a=S.sigmahat, M=sp.Integer(1)):
     With ``e = a sin(theta)``, ``a > 0``: ``sign(e) = sign(sin theta)`` changes sign only at the
     zeros of ``sin`` in ``[0, 2 pi]`` (found by ``solveset``), and is constant between them
     (its value taken at the midpoint); ``N(a) = (b1 + i a1)/a``.  The result is ``4 M/(pi a)``.
-    A pure function of immutable arguments, so derived once per process and arguments
-    (``solveset`` and the integrals take a tenth of a second).
+    A pure function of immutable arguments, so derived once per process and arguments.
     """
+    a1, b1 = _unit_relay_harmonic()
+    return cancel(M * (b1 + sp.I * a1) / a)
+
+
+@lru_cache(maxsize=1)
+def _unit_relay_harmonic():
+    """``(a1, b1)`` of ``sign(sin theta)``: they do not depend on ``a``, and ``M`` scales them
+    (the integrals are linear), so ``solveset`` and the integrals (a tenth of a second) run
+    once per process, whichever amplitude symbol and gain a caller names."""
     theta = sp.Symbol("theta", real=True)
     zeros = sorted(sp.solveset(sp.sin(theta), theta, sp.Interval(0, 2 * sp.pi)), key=float)
-    pieces = [(lo, hi, M * sp.sign(sp.sin((lo + hi) / 2))) for lo, hi in zip(zeros[:-1], zeros[1:])]
-    a1, b1 = _fundamental(pieces, theta)
-    return cancel((b1 + sp.I * a1) / a)
+    pieces = [(lo, hi, sp.sign(sp.sin((lo + hi) / 2))) for lo, hi in zip(zeros[:-1], zeros[1:])]
+    return _fundamental(pieces, theta)
 
 
 def hysteresis_relay_describing_function(a=S.sigmahat, M=sp.Integer(1), b=sp.Symbol("b", positive=True)):

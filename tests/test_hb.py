@@ -12,6 +12,12 @@ def test_relay_describing_function_is_four_over_pi_a():
     assert sp.cancel(hb.relay_describing_function() - 4 / (sp.pi * S.sigmahat)) == 0
 
 
+def test_relay_describing_function_scales_with_the_gain_for_any_amplitude_symbol():
+    a, M = sp.Symbol("a", positive=True), sp.Symbol("M", positive=True)
+    assert sp.cancel(hb.relay_describing_function(a, M) - 4 * M / (sp.pi * a)) == 0
+    assert sp.cancel(hb.relay_describing_function(a, sp.Integer(3)) - 12 / (sp.pi * a)) == 0
+
+
 def test_relay_describing_function_agrees_with_numerical_quadrature():
     a = 0.37
     b1 = mpmath.quad(lambda th: mpmath.sign(mpmath.sin(th)) * mpmath.sin(th), [0, mpmath.pi, 2 * mpmath.pi]) / mpmath.pi
