@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .ratfunc import cancel
+from .ratfunc import cancel, factor, matrices_in_field, to_expr
 
 
 def hurwitz_matrix(coeffs):
@@ -30,6 +30,15 @@ def hurwitz_matrix(coeffs):
         for j in range(1, n + 1):
             H[i - 1, j - 1] = c(n - (2 * j - i))
     return H
+
+
+def _det(M):
+    """``det M``, exact: in the field of its entries' symbols when they are rational functions
+    (fraction-free elimination on polynomials, no expression trees), else by SymPy."""
+    dm = matrices_in_field([M])
+    if dm is None:
+        return M.det()
+    return to_expr(dm[0].det())
 
 
 def hurwitz_conditions(poly_expr, s):
@@ -48,7 +57,7 @@ def hurwitz_conditions(poly_expr, s):
     conds = [c[k] > 0 for k in range(1, n + 1)]  # c_{n-1}, ..., c_0
     H = hurwitz_matrix(c)
     for k in range(n - 1, 0, -2):
-        conds.append(sp.factor(H[:k, :k].det()) > 0)
+        conds.append(factor(_det(H[:k, :k])) > 0)
     # drop conditions that are trivially true
     return [cd for cd in conds if cd is not sp.true]
 
