@@ -138,10 +138,15 @@ def _run_qepcad_once(text, timeout, cells):
     return "ok", " ".join(m.group(1).split()), out
 
 
+def sentence_text(qi: QepcadInput, body_formula, quant="A", prefix=()):
+    """QEPCAD's input for the closed formula ``(Q v)... body``."""
+    quantifiers = list(prefix) + [(n, quant) for n in qi.order() if n not in {p for p, _q in prefix}]
+    return qi.text(quantifiers, qi.formula(body_formula))
+
+
 def decide_sentence(qi: QepcadInput, body_formula, quant="A", timeout=None, prefix=()):
     """Run the closed formula ``(Q v)... body``; returns ``(status, "TRUE"/"FALSE"/text, input)``."""
-    quantifiers = list(prefix) + [(n, quant) for n in qi.order() if n not in {p for p, _q in prefix}]
-    text = qi.text(quantifiers, qi.formula(body_formula))
+    text = sentence_text(qi, body_formula, quant, prefix)
     status, formula, raw = run_qepcad(text, timeout)
     return status, (formula if status == "ok" else raw), text
 
@@ -167,16 +172,31 @@ def decide(pf, timeout=None):
     def left():
         return None if timeout is None else max(0.01, timeout - (time.perf_counter() - t0))
 
+    answered = {}  # input text -> (status, output): a sentence that prints alike is asked once
+
     def ask(body, quant="A", prefix=()):
         if body in (L.TRUE, L.FALSE):  # folded already: nothing to ask
             return "ok", "TRUE" if body == L.TRUE else "FALSE"
-        status, out, text = decide_sentence(qi, body, quant, left(), prefix)
-        sentences.append({"input": text, "output": out if status == "ok" else f"{status}: {out}"})
-        return status, out
+        text = sentence_text(qi, body, quant, prefix)
+        if text not in answered:
+            status, formula, raw = run_qepcad(text, left())
+            answered[text] = status, (formula if status == "ok" else raw)
+            out = answered[text][1]
+            sentences.append({"input": text, "output": out if status == "ok" else f"{status}: {out}"})
+        return answered[text]
 
     def done(verdict, **kw):
         return {"verdict": verdict, "sentences": sentences, "seconds": time.perf_counter() - t0, **kw}
 
+    # Defined and true everywhere: one sentence, hyp -> (defined and statement), which holds iff
+    # both questions below answer TRUE; its polynomials are the first question's, so it costs
+    # one QEPCAD run where the two questions cost two.  Any other answer: ask them in turn.
+    both_false = False  # the combined sentence answered FALSE
+    if pf.defined != L.TRUE:
+        status, out = ask(L.IMPLIES(hyp, L.AND(pf.defined, pf.statement)))
+        if status == "ok" and out == "TRUE":
+            return done("VERIFIED")
+        both_false = status == "ok" and out == "FALSE"
     # false where defined (as Z3's first query), then undefined somewhere
     status, out = ask(L.IMPLIES(L.AND(hyp, pf.defined), pf.statement))
     if status != "ok":
@@ -184,6 +204,8 @@ def decide(pf, timeout=None):
     if out not in ("TRUE", "FALSE"):
         return done("UNKNOWN", reason=f"qepcad answered {out[:200]!r} for a sentence")
     if out == "TRUE":
+        if both_false:  # true where defined, not (defined and true) everywhere: undefined somewhere
+            return done("UNDEFINED")
         if pf.defined != L.TRUE:
             status, out = ask(L.IMPLIES(hyp, pf.defined))
             if status != "ok":
