@@ -29,6 +29,22 @@ PAPER_TEX = Path(__file__).resolve().parent / "paper" / "paper.tex"
 SCALED = {S.f: S.ftilde, S.g: S.gtilde}
 
 
+class _LazyEntries(dict):
+    """A dict some of whose entries are derived on first access: ``thunks[key]()`` (or
+    ``thunks[key](self)``, for an entry derived from others), then kept."""
+
+    def __init__(self, entries, **thunks):
+        super().__init__(entries)
+        self._thunks = thunks
+
+    def __missing__(self, key):
+        if key not in self._thunks:
+            raise KeyError(key)
+        fn = self._thunks.pop(key)
+        self[key] = value = fn(self) if fn.__code__.co_argcount else fn()
+        return value
+
+
 def paper_source(paths=None):
     """A :class:`PaperSource` of the paper's notation and anchors: ``paths`` (LaTeX files), or
     the shipped displays."""
@@ -159,9 +175,7 @@ class PaperContext(Context):
         ft, al, w = S.ftilde, S.alpha, S.omegatilde
         W = sp.Symbol("W", positive=True)
         Ga = cancel(self.G_D_scaled.xreplace({S.gtilde: -al * ft}))
-        Gxa = cancel(self.G_Dx_scaled.xreplace({S.gtilde: -al * ft}))
         re, im = hb.frequency_response(Ga, S.stilde, w)
-        m2x = hb.magnitude_squared(Gxa, S.stilde, w)
         num_im, _ = numer_denom(im)
         _, factors = sp.factor_list(num_im, w)
         quartic = [fa for fa, _ in factors if sp.degree(fa, w) == 4]
@@ -173,6 +187,14 @@ class PaperContext(Context):
         P = sp.Poly(sp.expand(quartic[0]).subs(w**2, W), W)
         a2, a1, a0 = P.all_coeffs()
         disc = factor(a1**2 - 4 * a2 * a0)
-        roots = [cancel((-a1 + sgn * sp.sqrt(disc)) / (2 * a2)) for sgn in (1, -1)]
-        return {"G": Ga, "G_x": Gxa, "re": re, "im": im, "mag2_x": m2x, "P": P.as_expr(), "W": W,
-                "roots": roots, "disc": disc, "lead": a2}
+        # a number a2 divides term by term: expand gives cancel's form without its generators
+        roots = [(sp.expand if a2.is_Rational else cancel)((-a1 + sgn * sp.sqrt(disc)) / (2 * a2))
+                 for sgn in (1, -1)]
+
+        def G_x():
+            return cancel(self.G_Dx_scaled.xreplace({S.gtilde: -al * ft}))
+
+        # the x channel (the amplitude of x, region maps and Coq witnesses) is derived on first use
+        return _LazyEntries({"G": Ga, "re": re, "im": im, "P": P.as_expr(), "W": W,
+                             "roots": roots, "disc": disc, "lead": a2},
+                            G_x=G_x, mag2_x=lambda d: hb.magnitude_squared(d["G_x"], S.stilde, w))
