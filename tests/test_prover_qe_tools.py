@@ -71,3 +71,47 @@ def test_a_qepcad_run_out_of_cells_is_repeated_with_more(monkeypatch):
     assert sizes[0] == 20_000 and sizes[-1] in (40_000, 2_000_000) and sizes == sorted(sizes)
     sizes.clear()
     assert qepcad.run_qepcad(text)[0] == "ok" and sizes == [qepcad.CELLS]  # enough at the default
+
+
+def test_qepcad_runs_without_singular_unless_asked(tmp_path, monkeypatch):
+    from dsm_symbolic.prover import qepcad
+
+    qe = tmp_path / "qe"
+    (qe / "bin").mkdir(parents=True)
+    (qe / "bin" / "qepcad.help").write_text("help\n")
+    (qe / "default.qepcadrc").write_text("SINGULAR /usr/bin\n")
+    monkeypatch.setenv("qe", str(qe))
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.delenv(qepcad.SINGULAR_ENV, raising=False)
+    env = qepcad.qepcad_env()
+    home = env["qe"]
+    assert home.startswith(str(tmp_path / "cache"))
+    assert "SINGULAR" not in (tmp_path / home / "default.qepcadrc").read_text()
+    assert (tmp_path / home / "bin" / "qepcad.help").read_text() == "help\n"
+    monkeypatch.setenv(qepcad.SINGULAR_ENV, "1")
+    assert qepcad.qepcad_env()["qe"] == str(qe)  # the installation's own setting
+
+
+def test_qepcad_without_its_help_text_is_left_as_installed(tmp_path, monkeypatch):
+    from dsm_symbolic.prover import qepcad
+
+    monkeypatch.setenv("qe", str(tmp_path / "nowhere"))
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.delenv(qepcad.SINGULAR_ENV, raising=False)
+    assert qepcad.qepcad_env()["qe"] == str(tmp_path / "nowhere")
+
+
+def test_a_qepcad_home_open_to_others_is_not_used(tmp_path, monkeypatch):
+    from dsm_symbolic.prover import qepcad
+
+    qe = tmp_path / "qe"
+    (qe / "bin").mkdir(parents=True)
+    (qe / "bin" / "qepcad.help").write_text("help\n")
+    monkeypatch.setenv("qe", str(qe))
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.delenv(qepcad.SINGULAR_ENV, raising=False)
+    qepcad._QE_HOMES.clear()
+    home = qepcad.qepcad_env()["qe"]
+    (tmp_path / home).chmod(0o777)  # another user could replace its rc file
+    qepcad._QE_HOMES.clear()
+    assert qepcad.qepcad_env()["qe"] == str(qe)

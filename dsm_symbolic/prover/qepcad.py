@@ -39,6 +39,70 @@ _OPS = {"<": "<", "<=": "<=", ">": ">", ">=": ">=", "==": "=", "!=": "/="}
 _RESERVED = {"A", "E", "TRUE", "FALSE", "F", "G", "X"}
 
 
+#: QEPCAD B starts the Singular computer-algebra system at every run when its rc file names it
+#: (Debian's does); the decision is QEPCAD's own either way, and Singular only speeds up large
+#: projections: set DSM_QEPCAD_SINGULAR=1 to keep it
+SINGULAR_ENV = "DSM_QEPCAD_SINGULAR"
+
+
+def qepcad_env() -> dict:
+    """The environment of a QEPCAD run: without Singular unless :data:`SINGULAR_ENV` is set.
+
+    QEPCAD B reads ``$qe/default.qepcadrc`` (whose one setting is the path to Singular) and its
+    help text ``$qe/bin/qepcad.help`` (``$qe`` unset: Debian's ``/usr/lib/qepcad``).  Here ``qe``
+    points at a directory with an empty rc file and the installation's help text; starting
+    Singular took 10 of the 17 ms of a small run.  Where the help text is not found, the
+    installation's own setting is kept."""
+    env = dict(os.environ)
+    if not env.get(SINGULAR_ENV):
+        home = _qe_without_singular(env.get("qe") or "/usr/lib/qepcad")
+        if home is not None:
+            env["qe"] = home
+    return env
+
+
+_QE_HOMES: dict = {}
+_RC = "# written by dsm-symbolic: QEPCAD B without Singular\n"
+
+
+def _qe_without_singular(qe):
+    """A ``qe`` directory holding ``qe``'s help text and an rc file that names no Singular, in
+    the user's cache directory (``$XDG_CACHE_HOME`` or ``~/.cache``); None where it cannot be
+    made, or is not the user's own and closed to others (then QEPCAD runs as installed)."""
+    if qe in _QE_HOMES:
+        return _QE_HOMES[qe]
+    import hashlib
+    import stat
+
+    help_file = os.path.join(qe, "bin", "qepcad.help")
+    home = None
+    if os.path.isfile(help_file):
+        cache = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+        tag = hashlib.sha256(os.path.abspath(qe).encode()).hexdigest()[:12]
+        home = os.path.join(cache, "dsm-symbolic", f"qepcad-{tag}")
+        try:
+            os.makedirs(os.path.join(home, "bin"), mode=0o700, exist_ok=True)
+            for d in (home, os.path.join(home, "bin")):
+                st = os.lstat(d)
+                if not stat.S_ISDIR(st.st_mode) or st.st_uid != os.getuid() or st.st_mode & 0o022:
+                    raise OSError(f"{d} is not the user's own directory")
+            link = os.path.join(home, "bin", "qepcad.help")
+            if os.path.realpath(link) != os.path.realpath(help_file):
+                tmp = f"{link}.{os.getpid()}"
+                os.symlink(os.path.abspath(help_file), tmp)
+                os.replace(tmp, link)
+            rc = os.path.join(home, "default.qepcadrc")
+            if not os.path.isfile(rc) or open(rc).read() != _RC:
+                tmp = f"{rc}.{os.getpid()}"
+                with open(tmp, "w") as fh:
+                    fh.write(_RC)
+                os.replace(tmp, rc)
+        except OSError:
+            home = None  # QEPCAD as installed
+    _QE_HOMES[qe] = home
+    return home
+
+
 def qepcad_path() -> str:
     """The ``qepcad`` executable, or a one-line :class:`ProverError` saying how to install it."""
     exe = shutil.which("qepcad")
@@ -121,7 +185,7 @@ def run_qepcad(text: str, timeout=None, cells=CELLS):
 
 def _run_qepcad_once(text, timeout, cells):
     exe = qepcad_path()
-    env = dict(os.environ)
+    env = qepcad_env()
     try:
         p = subprocess.run([exe, f"+N{int(cells)}"], input=text, capture_output=True, text=True,
                            timeout=timeout, env=env, check=False)
