@@ -22,7 +22,7 @@ from functools import lru_cache
 import sympy as sp
 
 from . import symbols as S
-from .ratfunc import cancel
+from .ratfunc import cancel, imaginary_axis_parts, to_expr
 
 CONVENTIONS = ("positive", "negative")
 
@@ -132,8 +132,15 @@ def _split_iw(poly_expr, s, w):
 def frequency_response(G, s=S.s, w=S.omega):
     """``(Re G(i w), Im G(i w))`` as rational functions of ``w`` (parameters real).
 
-    With ``G = N/D``: ``G(i w) = N(i w) conj(D(i w)) / |D(i w)|^2``.
+    With ``G = N/D``: ``G(i w) = N(i w) conj(D(i w)) / |D(i w)|^2``, formed on the polynomials
+    of the field of ``w`` and the parameters when ``G`` is rational in its symbols
+    (:func:`dsm_symbolic.ratfunc.imaginary_axis_parts`), else on SymPy expressions.
     """
+    parts = imaginary_axis_parts(G, s, w)
+    if parts is not None:
+        Nr, Ni, Dr, Di, K = parts
+        mag2 = Dr**2 + Di**2
+        return to_expr(K.new(Nr * Dr + Ni * Di, mag2)), to_expr(K.new(Ni * Dr - Nr * Di, mag2))
     num, den = sp.fraction(cancel(G))
     Nr, Ni = _split_iw(num, s, w)
     Dr, Di = _split_iw(den, s, w)
@@ -145,6 +152,10 @@ def frequency_response(G, s=S.s, w=S.omega):
 
 def magnitude_squared(G, s=S.s, w=S.omega):
     """``|G(i w)|^2`` as a rational function of ``w``."""
+    parts = imaginary_axis_parts(G, s, w)
+    if parts is not None:
+        Nr, Ni, Dr, Di, K = parts
+        return to_expr(K.new(Nr**2 + Ni**2, Dr**2 + Di**2))
     num, den = sp.fraction(cancel(G))
     Nr, Ni = _split_iw(num, s, w)
     Dr, Di = _split_iw(den, s, w)

@@ -150,6 +150,46 @@ def diff(expr, x):
     return to_expr(K.new(n.diff(g) * d - n * d.diff(g), d * d))
 
 
+def imaginary_axis_parts(expr, s, w):
+    """``expr`` at ``s = i w`` for a rational function with real parameters: ``(Nr, Ni, Dr, Di,
+    K)`` with ``expr(i w) = (Nr + i Ni)/(Dr + i Di)``, polynomials of the field ``K`` of ``w`` and
+    the other symbols (ordered as :func:`cancel` orders them, so quotients formed in ``K`` print
+    as ``cancel`` would print them); None if ``expr`` is not such a function, has no ``s`` or
+    already holds ``w``.
+
+    ``(i w)^k`` is ``w^k`` times ``1, i, -1, -i`` for ``k = 0, 1, 2, 3 (mod 4)``: each term of
+    the numerator and denominator goes, with its sign, to the real or the imaginary part."""
+    expr = sp.sympify(expr, strict=True)
+    el = fraction_field_element(expr)
+    if el is None:
+        return None
+    gens = _symbols(expr)
+    if s not in gens or w in gens:
+        return None
+    j = gens.index(s)
+    new_gens = tuple(sorted((set(gens) - {s}) | {w}, key=sp.default_sort_key))
+    K = _field_of(new_gens)
+    R = K.ring
+    where = [new_gens.index(w if g == s else g) for g in gens]
+    dom = R.domain
+
+    def parts(p):
+        re, im = {}, {}
+        for monom, c in p.terms():
+            k = monom[j]
+            m = [0] * len(new_gens)
+            for e, t in zip(monom, where):
+                m[t] = e
+            c = dom.convert_from(c, p.ring.domain)
+            target, sign = ((re, 1), (im, 1), (re, -1), (im, -1))[k % 4]
+            target[tuple(m)] = c if sign > 0 else -c
+        return R.from_dict(re) if re else R.zero, R.from_dict(im) if im else R.zero
+
+    Nr, Ni = parts(el.numer)
+    Dr, Di = parts(el.denom)
+    return Nr, Ni, Dr, Di, K
+
+
 def numer_denom(expr):
     """``(numerator, denominator)`` of the cancelled form, both expanded polynomials."""
     el = fraction_field_element(expr)

@@ -131,3 +131,29 @@ def test_limit_by_continuity_and_scaling():
     val, how = hb.limit_rational((S.gtilde + S.ftilde - S.stilde) / (S.stilde * (S.gtilde + S.ftilde - S.stilde ** 2)),
                                  S.gtilde, -S.ftilde)
     assert sp.cancel(val - 1 / S.stilde ** 2) == 0 and how.startswith("continuity")
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_the_frequency_response_in_the_field_is_the_expression_path(seed, monkeypatch):
+    """Random transfer functions with parameters: Re, Im and |G|^2 at s = i w formed on the
+    field's polynomials equal (as expressions, not only in value) the expression path."""
+    import random
+
+    rng = random.Random(seed)
+    s, w = sp.Symbol("s"), sp.Symbol("omega", positive=True)
+    k, tau, f = sp.Symbol("k", positive=True), sp.Symbol("tau", positive=True), sp.Symbol("f", real=True)
+    atoms = [k, tau, f, sp.Rational(rng.randint(1, 5), rng.randint(1, 3)), -1]
+
+    def poly(deg):
+        return sum(rng.choice(atoms) * rng.choice(atoms) * s**j for j in range(deg + 1))
+
+    G = poly(rng.randint(0, 2)) / (s ** rng.randint(0, 1) * poly(rng.randint(1, 3)) + 1)
+    fast = hb.frequency_response(G, s, w), hb.magnitude_squared(G, s, w)
+    monkeypatch.setattr(hb, "imaginary_axis_parts", lambda *a: None)
+    slow = hb.frequency_response(G, s, w), hb.magnitude_squared(G, s, w)
+    assert fast == slow
+    x = sp.Rational(3, 7)
+    vals = {w: x, k: 2, tau: sp.Rational(1, 3), f: -5}
+    z = G.subs(s, sp.I * x).subs(vals)
+    assert sp.simplify(fast[0][0].subs(vals) - sp.re(z)) == 0
+    assert sp.simplify(fast[0][1].subs(vals) - sp.im(z)) == 0
