@@ -89,18 +89,16 @@ class StateSpace:
 def resolvent_tf(A, B, C, s=S.s):
     """Transfer function ``C (sI - A)^{-1} B`` of a SISO triple, cancelled.
 
-    ``(sI - A) W = B`` is solved by LU in the field of rational functions over Q of the
-    entries' symbols (exact; every element kept as a coprime numerator/denominator pair), and
-    ``C W`` is formed there.  Entries that are not rational functions of their symbols
-    (radicals, functions) fall back to Cramer's rule with Berkowitz determinants.
+    Entries that are rational functions of their symbols: two fraction-free determinants on
+    polynomial matrices (the determinant lemma, :func:`dsm_symbolic.ratfunc.siso_resolvent`),
+    exact, one gcd at the end.  Others (radicals, functions) fall back to Cramer's rule with
+    Berkowitz determinants.
     """
     n = A.rows
     M = s * sp.eye(n) - A
-    in_field = ratfunc.matrices_in_field([M, B, C])
-    if in_field is not None:
-        DM, DB, DC = in_field
-        r = (DC * DM.lu_solve(DB)).to_list()[0][0]
-        return ratfunc.to_expr(r)
+    G = ratfunc.siso_resolvent(A, B, C, s)
+    if G is not None:
+        return G
     # Cramer: (sI - A)^{-1} B = adj(sI - A) B / det(sI - A).  The Berkowitz determinant and the
     # column-replacement numerators stay polynomial, so no intermediate fractions appear.
     den = sp.expand(M.det(method="berkowitz"))

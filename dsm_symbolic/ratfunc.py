@@ -214,11 +214,10 @@ def to_expr(el):
     return num if den == 1 else num / den
 
 
-def matrices_in_field(mats):
-    """SymPy matrices as DomainMatrices over one field Q(symbols of all entries), or None if
-    some entry is not a rational function of its symbols (or no entry has a symbol)."""
-    from sympy.polys.matrices import DomainMatrix
-
+def _entry_pairs(mats):
+    """``(K, pairs)``: the field Q(symbols of all entries) and, per matrix, its rows of
+    ``(numerator, denominator)`` polynomials of ``K.ring`` (not yet coprime); None if some entry
+    is not a rational function of its symbols, or no entry has a symbol."""
     gens = set()
     try:
         for M in mats:
@@ -231,18 +230,71 @@ def matrices_in_field(mats):
         return None
     K = _field_of(gens)
     mapping = dict(zip(gens, K.ring.gens))
-    dom = K.to_domain()
-    out = []
+    pairs = []
     for M in mats:
         rows = []
         for i in range(M.rows):
             row = []
             for j in range(M.cols):
                 num, den = _rebuild(M[i, j], K, mapping)
-                row.append(K.new(num, den))
+                if not den:
+                    raise ZeroDivisionError(f"division by an expression that is identically 0 in {M[i, j]}")
+                row.append((num, den))
             rows.append(row)
-        out.append(DomainMatrix(rows, M.shape, dom))
-    return out
+        pairs.append(rows)
+    return K, pairs
+
+
+def matrices_in_field(mats):
+    """SymPy matrices as DomainMatrices over one field Q(symbols of all entries), or None if
+    some entry is not a rational function of its symbols (or no entry has a symbol)."""
+    from sympy.polys.matrices import DomainMatrix
+
+    got = _entry_pairs(mats)
+    if got is None:
+        return None
+    K, pairs = got
+    dom = K.to_domain()
+    return [DomainMatrix([[K.new(n, d) for n, d in row] for row in rows], M.shape, dom)
+            for M, rows in zip(mats, pairs)]
+
+
+def siso_resolvent(A, B, C, s):
+    """``C (sI - A)^{-1} B`` in lowest terms, by the determinant lemma on polynomial matrices,
+    or None if an entry is not a rational function of its symbols.
+
+    ``C M^{-1} B = det(M + B C)/det(M) - 1`` for ``M = sI - A`` (a rank-one update).  Each row
+    of ``[M | B]`` is multiplied by the product of its distinct denominators and ``C`` by that of
+    its own (``c``), which leaves ``M^{-1} B`` unchanged and scales the result by ``c``: then
+    every entry is a polynomial, both determinants are fraction free (Bareiss, exact
+    divisions), and the one quotient ``(det(M' + B'C') - det(M'))/(c det(M'))`` is brought to
+    lowest terms at the end, where LU in the field takes a gcd at every step."""
+    from sympy.polys.matrices import DomainMatrix
+
+    n = A.rows
+    got = _entry_pairs([s * sp.eye(n) - A, B, C])
+    if got is None:
+        return None
+    K, (M, Bp, Cp) = got
+    R = K.ring
+
+    def cleared(pairs):
+        scale = R.one
+        for d in {d for _, d in pairs if d != R.one}:
+            scale *= d
+        return scale, [num * scale.exquo(den) for num, den in pairs]
+
+    rows_m, rows_b = [], []
+    for i in range(n):
+        _, row = cleared(M[i] + Bp[i])
+        rows_m.append(row[:n])
+        rows_b.append([row[n]])
+    c, row_c = cleared(Cp[0])
+    dom = R.to_domain()
+    Mp = DomainMatrix(rows_m, (n, n), dom)
+    d0 = Mp.det()
+    d1 = (Mp + DomainMatrix(rows_b, (n, 1), dom) * DomainMatrix([row_c], (1, n), dom)).det()
+    return to_expr(K.new(d1 - d0, d0 * c))
 
 
 def _factored(p):

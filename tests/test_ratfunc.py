@@ -109,6 +109,27 @@ def test_resolvent_in_the_field_equals_cramers_rule():
             assert sp.cancel(sp.together(fast - cramer)) == 0
 
 
+@pytest.mark.parametrize("seed", range(15))
+def test_the_determinant_lemma_resolvent_is_lu_in_the_field(seed):
+    """Random triples with parameters and denominators (1/p, 1/(x + 2)): the fraction-free
+    resolvent is the same expression as LU in the field (both canonical in one field)."""
+    rng = random.Random(500 + seed)
+    s = S.s
+    n = rng.randint(1, 4)
+    atoms = [0, 0, 1, -2, sp.Rational(1, 3), x, p, 1 / p, x * y, 1 / (x + 2)]
+    A = sp.Matrix(n, n, lambda i, j: rng.choice(atoms))
+    B = sp.Matrix(n, 1, lambda i, j: rng.choice(atoms[2:]))
+    C = sp.Matrix(1, n, lambda i, j: rng.choice(atoms[2:]))
+    got = ratfunc.siso_resolvent(A, B, C, s)
+    DM, DB, DC = ratfunc.matrices_in_field([s * sp.eye(n) - A, B, C])
+    lu = ratfunc.to_expr((DC * DM.lu_solve(DB)).to_list()[0][0])
+    assert got == lu
+    pt = {x: sp.Rational(3, 5), y: -2, p: sp.Rational(7, 2), s: sp.Rational(11, 13)}
+    M = (s * sp.eye(n) - A).subs(pt)
+    if M.det() != 0:  # the value at a rational point, by SymPy's exact linear algebra
+        assert got.subs(pt) == (C.subs(pt) * M.LUsolve(B.subs(pt)))[0, 0]
+
+
 def test_matrices_in_field_refuses_radicals():
     M = sp.Matrix([[sp.sqrt(x), 1], [0, x]])
     assert ratfunc.matrices_in_field([M]) is None
