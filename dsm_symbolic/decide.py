@@ -5,8 +5,11 @@ Every route here is exact or rigorous:
 * rational identities: ``cancel(paper - derived) == 0`` (a canonical form of rational
   functions, so this is a decision, not a heuristic); a nonzero difference is refuted at an exact
   rational point where both sides are defined and differ;
-* expressions with radicals or absolute values and statements (inequalities, implications):
-  the prover (:mod:`dsm_symbolic.prover`, two independent methods that must agree);
+* expressions with radicals or absolute values: zero with every radical taken as a new symbol,
+  else equal squares with the radicals eliminated and equal signs, else SymPy's ``cancel``
+  (radicals as generators), else the prover;
+* statements (inequalities, implications): the prover (:mod:`dsm_symbolic.prover`, two
+  independent methods that must agree);
 * printed decimals: rigorous interval enclosures (python-flint ``arb``) of the formula decide
   whether the printed digits are the correctly rounded value.
 """
@@ -118,7 +121,19 @@ def equal(paper, derived, assumptions=(), *, correction=None, why=""):
 
 
 def _equal_core(paper, derived, assumptions, why):
-    diff = cancel(paper - derived)
+    raw = paper - derived
+    squared_tried = False
+    if _has_radicals(raw) and not raw.has(sp.sign):
+        # SymPy's cancel of an expression with radicals is the slow step of such an identity
+        # (a tenth of a second): first the cheap decisions that do not need it
+        if _zero_with_opaque_radicals(raw):
+            return Outcome(VERIFIED, "exact: cancel(paper - derived) = 0", paper, derived,
+                           tuple(assumptions), why=why or "identical expressions")
+        squared = _equal_by_squares(paper, derived, assumptions, why)
+        if squared is not None:
+            return squared
+        squared_tried = True
+    diff = cancel(raw)
     if not _has_radicals(diff):
         if diff == 0:
             return Outcome(VERIFIED, "exact: cancel(paper - derived) = 0", paper, derived,
@@ -131,7 +146,7 @@ def _equal_core(paper, derived, assumptions, why):
         opaque = _equal_with_opaque_sign(paper, derived, diff, assumptions, why)
         if opaque is not None:
             return opaque
-    squared = _equal_by_squares(paper, derived, assumptions, why)
+    squared = None if squared_tried else _equal_by_squares(paper, derived, assumptions, why)
     if squared is not None:
         return squared
     res = prove(sp.Eq(paper, derived), assumptions)
@@ -141,6 +156,18 @@ def _equal_core(paper, derived, assumptions, why):
     elif res.verdict is REFUTED:
         res.differing_term = factor(diff)
     return res
+
+
+def _zero_with_opaque_radicals(e):
+    """True if ``e`` is identically 0 with every ``|.|`` and every radical (a power with a
+    non-integer exponent) taken as a new symbol: a rational function of independent symbols
+    that vanishes identically vanishes at any values of them, these included.  False means
+    only "not shown" (relations such as ``sqrt(x)^2 = x`` are not used)."""
+    from .ratfunc import is_zero
+
+    reps = {a: sp.Dummy("r") for a in e.atoms(sp.Abs)}
+    reps.update({p: sp.Dummy("r") for p in e.atoms(sp.Pow) if not p.exp.is_Integer})
+    return is_zero(e.xreplace(reps)) is True
 
 
 def _equal_with_opaque_sign(paper, derived, diff, assumptions, why):

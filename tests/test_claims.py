@@ -201,3 +201,16 @@ def test_an_interrupted_parent_stops_its_worker_and_lets_the_interruption_throug
     if pidfile.exists():  # the worker took "long": it is gone (stopped and reaped), not sleeping on
         with pytest.raises(ProcessLookupError):
             os.kill(int(pidfile.read_text()), 0)
+
+
+def test_identities_with_radicals_are_decided_without_and_with_sympys_cancel():
+    x, y = sp.Symbol("x", positive=True), sp.Symbol("y", real=True)
+    # the same expression rearranged: zero with the radical as an opaque symbol
+    a = sp.sqrt(x + 1) * (y**2 - 1) / (y - 1)
+    b = sp.sqrt(x + 1) * (y + 1)
+    assert equal(a, b).verdict is VERIFIED
+    # equal only through sqrt(x^2) = x (x > 0): the squares decide it
+    assert equal(x * sp.sqrt(1 + y**2), sp.sqrt(x**2 + x**2 * y**2)).verdict is VERIFIED
+    # a wrong radical is never verified
+    assert equal(sp.sqrt(x + 1) * (y + 1), sp.sqrt(x + 2) * (y + 1)).verdict is not VERIFIED
+    assert equal(sp.sqrt(x + 1), -sp.sqrt(x + 1)).verdict is REFUTED
