@@ -215,12 +215,14 @@ def _error_with_label(sc, stack, message, at):
     return ParseError(message, file=sc.where.file or "<string>", label=label, line=line, column=col)
 
 
+_KINDS = frozenset(("verb", "begin", "end", "label", "linebreak", "dmath_open", "dmath_close",
+                    "imath_open", "imath_close", "cmd", "esc", "open", "close", "ddollar", "dollar"))
+
+
 def _kind(m):
-    for k in ("verb", "begin", "end", "label", "linebreak", "dmath_open", "dmath_close", "imath_open",
-              "imath_close", "cmd", "esc", "open", "close", "ddollar", "dollar"):
-        if m.group(k) is not None:
-            return k
-    return None  # pragma: no cover
+    # each alternative of _SCAN is one outer named group, which closes last: m.lastgroup
+    k = m.lastgroup
+    return k if k in _KINDS else None  # pragma: no cover
 
 
 def _innermost_env(stack):
