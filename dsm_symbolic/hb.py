@@ -22,7 +22,7 @@ from functools import lru_cache
 import sympy as sp
 
 from . import symbols as S
-from .ratfunc import cancel, imaginary_axis_parts, to_expr
+from .ratfunc import cancel, imaginary_axis_parts, numer_denom, to_expr
 
 CONVENTIONS = ("positive", "negative")
 
@@ -182,7 +182,7 @@ def positive_roots(expr, w=S.omega):
     fast = _positive_roots_rational(expr, w)
     if fast is not None:
         return fast
-    num, _ = sp.fraction(sp.together(expr))
+    num, _ = numer_denom(expr)  # in lowest terms: a factor shared with the denominator is no root
     c, factors = sp.factor_list(num, w)
     roots, dropped = [], []
     for fac, _mult in factors:
@@ -215,7 +215,6 @@ def _positive_roots_rational(expr, w):
     many as the Sturm count, else None (and :func:`positive_roots` decides as for any
     expression).  Also None for anything but such a function."""
     from .intervals import to_arb
-    from .ratfunc import numer_denom
 
     if expr.free_symbols != {w}:
         return None
