@@ -188,6 +188,13 @@ def decide(pf, timeout=None):
     def left():
         return None if timeout is None else max(0.001, timeout - (time.perf_counter() - t0))
 
+    if pf.defined != L.TRUE:
+        # defined and true everywhere in one query: unsat iff both queries below are
+        r, _ = check(pf, L.AND(pf.domain, L.NOT(L.AND(pf.defined, pf.statement))), left())
+        queries.append({"query": "domain /\\ ~(defined /\\ statement)", "answer": r})
+        if r == "unsat":
+            return {"verdict": "VERIFIED", "model": None, "queries": queries,
+                    "seconds": time.perf_counter() - t0}
     r, m = check(pf, L.AND(pf.domain, pf.defined, L.NOT(pf.statement)), left(), rational=True)
     queries.append({"query": "domain /\\ defined /\\ ~statement", "answer": r})
     if r == "sat":
