@@ -35,6 +35,7 @@ import sympy as sp
 
 from ..claims import UNDECIDED, VERIFIED, Outcome
 from ..errors import DsmError
+from ..ratfunc import cancel
 from .kinds import Compiled, _no_undefined, explain
 from .locate import side
 from .schema import ClaimsFileError, show
@@ -172,7 +173,7 @@ def hurwitz(c, ctx, loc, where, assume):
         d = derived()
         # same roots iff proportional: p = (lc_p/lc_d) d with lc_p != 0 on the domain
         lc_p, lc_d = sp.Poly(p, s).LC(), sp.Poly(d, s).LC()
-        scaled = sp.expand(sp.cancel(d * lc_p / lc_d))
+        scaled = sp.expand(cancel(d * lc_p / lc_d))
         out = explain(equal(p, scaled, A, why=f"the printed polynomial is the {name} of model {pm.name} "
                                                "(times its printed leading coefficient)"),
                       f"not the {name} of model {pm.name}")
