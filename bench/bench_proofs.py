@@ -1,7 +1,9 @@
 """`make proofs` against `python -c "import sympy"`, both measured here, now.
 
 The floor: the proofs take at most 4 times as long as importing SymPy on the same machine (it
-was 6 before the first paper's claims moved into its claims file).  Both are fresh processes; the runs alternate (baseline, proofs, baseline, ...) so that
+was 6 before the first paper's claims moved into its claims file, 3.3 to 3.8 since the
+decisions' exact algebra moved into the rational-function field).  Both are fresh processes;
+the runs alternate (baseline, proofs, baseline, ...) so that
 a burst of load on a shared machine falls on both, and the medians are compared.  What is timed
 is the main job exactly as a user runs it, ``make proofs`` (table printed, results/proofs.json
 written), with the virtual environment already built.
