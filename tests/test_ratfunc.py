@@ -155,3 +155,21 @@ def test_diff_falls_back_to_sympy_outside_the_field():
     e = sp.sqrt(x) / (x + 1)
     assert ratfunc.diff(e, x) == sp.diff(e, x)
     assert ratfunc.diff(x * y / (y + 1), z) == 0
+
+
+def test_the_field_paths_refuse_what_is_not_rational_and_the_callers_fall_back():
+    s, w = S.s, sp.Symbol("omega", positive=True)
+    A = sp.Matrix([[0, 1], [-sp.sqrt(2), -x]])
+    B, C = sp.Matrix([0, 1]), sp.Matrix([[1, 0]])
+    assert ratfunc.siso_resolvent(A, B, C, s) is None
+    G = models.resolvent_tf(A, B, C)  # Cramer's rule with Berkowitz determinants
+    assert sp.simplify(G - 1 / (s**2 + x * s + sp.sqrt(2))) == 0
+    assert ratfunc.imaginary_axis_parts(G, s, w) is None
+    assert ratfunc.imaginary_axis_parts(1 / (s + w), s, w) is None  # already holds w
+    assert ratfunc.imaginary_axis_parts(x / (x + 1), s, w) is None  # no s
+    from dsm_symbolic import hb
+
+    re, im = hb.frequency_response(G, s, w)
+    z = G.subs({s: sp.I * 3, x: 2})
+    assert sp.simplify(re.subs({w: 3, x: 2}) - sp.re(z)) == 0
+    assert sp.simplify(im.subs({w: 3, x: 2}) - sp.im(z)) == 0
