@@ -115,3 +115,18 @@ def test_a_qepcad_home_open_to_others_is_not_used(tmp_path, monkeypatch):
     (tmp_path / home).chmod(0o777)  # another user could replace its rc file
     qepcad._QE_HOMES.clear()
     assert qepcad.qepcad_env()["qe"] == str(qe)
+
+
+def test_without_a_home_directory_qepcad_runs_as_installed(tmp_path, monkeypatch):
+    from dsm_symbolic.prover import qepcad
+
+    qe = tmp_path / "qe"
+    (qe / "bin").mkdir(parents=True)
+    (qe / "bin" / "qepcad.help").write_text("help\n")
+    monkeypatch.setenv("qe", str(qe))
+    monkeypatch.setenv("XDG_CACHE_HOME", "relative/cache")
+    monkeypatch.delenv(qepcad.SINGULAR_ENV, raising=False)
+    monkeypatch.chdir(tmp_path)
+    qepcad._QE_HOMES.clear()
+    assert qepcad.qepcad_env()["qe"] == str(qe)
+    assert not (tmp_path / "relative").exists()

@@ -78,6 +78,9 @@ def _qe_without_singular(qe):
     home = None
     if os.path.isfile(help_file):
         cache = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+        if not os.path.isabs(cache):  # no home directory: never a directory relative to the cwd
+            _QE_HOMES[qe] = None
+            return None
         tag = hashlib.sha256(os.path.abspath(qe).encode()).hexdigest()[:12]
         home = os.path.join(cache, "dsm-symbolic", f"qepcad-{tag}")
         try:
