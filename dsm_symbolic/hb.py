@@ -56,14 +56,13 @@ def _definite(integrand, antiderivative, theta, lo, hi):
     return antiderivative.subs(theta, hi) - antiderivative.subs(theta, lo)
 
 
-@lru_cache(maxsize=64)
 def relay_describing_function(a=S.sigmahat, M=sp.Integer(1)):
     """Describing function of the ideal relay ``n(e) = M sign(e)``, from its Fourier integral.
 
     With ``e = a sin(theta)``, ``a > 0``: ``sign(e) = sign(sin theta)`` changes sign only at the
     zeros of ``sin`` in ``[0, 2 pi]`` (found by ``solveset``), and is constant between them
-    (its value taken at the midpoint); ``N(a) = (b1 + i a1)/a``.  The result is ``4 M/(pi a)``.
-    A pure function of immutable arguments, so derived once per process and arguments.
+    (its value taken at the midpoint); ``N(a) = (b1 + i a1)/a``.  The result is ``4 M/(pi a)``;
+    the integrals are taken once per process (:func:`_unit_relay_harmonic`).
     """
     a1, b1 = _unit_relay_harmonic()
     return cancel(M * (b1 + sp.I * a1) / a)

@@ -259,6 +259,35 @@ def matrices_in_field(mats):
             for M, rows in zip(mats, pairs)]
 
 
+def _cleared(R, pairs):
+    """``(scale, numerators)``: a row of ``(numerator, denominator)`` pairs times the product of
+    its distinct denominators, every entry then a polynomial of ``R``."""
+    scale = R.one
+    for d in {d for _, d in pairs if d != R.one}:
+        scale *= d
+    return scale, [num * scale.exquo(den) for num, den in pairs]
+
+
+def det(M):
+    """``det M`` in lowest terms, or None if an entry is not a rational function of its symbols
+    (or none has a symbol).  Each row is cleared of its denominators (the determinant scales by
+    their product) and the polynomial matrix's determinant is taken fraction free (Bareiss, exact
+    divisions), one gcd at the end."""
+    from sympy.polys.matrices import DomainMatrix
+
+    got = _entry_pairs([M])
+    if got is None:
+        return None
+    K, (rows,) = got
+    R = K.ring
+    scale, cleared = R.one, []
+    for row in rows:
+        sc, polys = _cleared(R, row)
+        scale *= sc
+        cleared.append(polys)
+    return to_expr(K.new(DomainMatrix(cleared, M.shape, R.to_domain()).det(), scale))
+
+
 def siso_resolvent(A, B, C, s):
     """``C (sI - A)^{-1} B`` in lowest terms, by the determinant lemma on polynomial matrices,
     or None if an entry is not a rational function of its symbols.
@@ -277,19 +306,12 @@ def siso_resolvent(A, B, C, s):
         return None
     K, (M, Bp, Cp) = got
     R = K.ring
-
-    def cleared(pairs):
-        scale = R.one
-        for d in {d for _, d in pairs if d != R.one}:
-            scale *= d
-        return scale, [num * scale.exquo(den) for num, den in pairs]
-
     rows_m, rows_b = [], []
     for i in range(n):
-        _, row = cleared(M[i] + Bp[i])
+        _, row = _cleared(R, M[i] + Bp[i])
         rows_m.append(row[:n])
         rows_b.append([row[n]])
-    c, row_c = cleared(Cp[0])
+    c, row_c = _cleared(R, Cp[0])
     dom = R.to_domain()
     Mp = DomainMatrix(rows_m, (n, n), dom)
     d0 = Mp.det()

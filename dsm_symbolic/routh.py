@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .ratfunc import cancel, factor, matrices_in_field, to_expr
+from .ratfunc import cancel, factor
+from .ratfunc import det as ratfunc_det
 
 
 def hurwitz_matrix(coeffs):
@@ -33,12 +34,10 @@ def hurwitz_matrix(coeffs):
 
 
 def _det(M):
-    """``det M``, exact: in the field of its entries' symbols when they are rational functions
-    (fraction-free elimination on polynomials, no expression trees), else by SymPy."""
-    dm = matrices_in_field([M])
-    if dm is None:
-        return M.det()
-    return to_expr(dm[0].det())
+    """``det M``, exact: fraction free on polynomials when the entries are rational functions
+    of their symbols (:func:`dsm_symbolic.ratfunc.det`), else by SymPy."""
+    d = ratfunc_det(M)
+    return M.det() if d is None else d
 
 
 def hurwitz_conditions(poly_expr, s):

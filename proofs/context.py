@@ -30,8 +30,8 @@ SCALED = {S.f: S.ftilde, S.g: S.gtilde}
 
 
 class _LazyEntries(dict):
-    """A dict some of whose entries are derived on first access: ``thunks[key]()`` (or
-    ``thunks[key](self)``, for an entry derived from others), then kept."""
+    """A dict some of whose entries are derived on first access, ``thunks[key](self)`` (the
+    dict itself, for an entry derived from others), then kept."""
 
     def __init__(self, entries, **thunks):
         super().__init__(entries)
@@ -41,7 +41,7 @@ class _LazyEntries(dict):
         if key not in self._thunks:
             raise KeyError(key)
         fn = self._thunks.pop(key)
-        self[key] = value = fn(self) if fn.__code__.co_argcount else fn()
+        self[key] = value = fn(self)
         return value
 
 
@@ -191,10 +191,8 @@ class PaperContext(Context):
         roots = [(sp.expand if a2.is_Rational else cancel)((-a1 + sgn * sp.sqrt(disc)) / (2 * a2))
                  for sgn in (1, -1)]
 
-        def G_x():
-            return cancel(self.G_Dx_scaled.xreplace({S.gtilde: -al * ft}))
-
         # the x channel (the amplitude of x, region maps and Coq witnesses) is derived on first use
         return _LazyEntries({"G": Ga, "re": re, "im": im, "P": P.as_expr(), "W": W,
                              "roots": roots, "disc": disc, "lead": a2},
-                            G_x=G_x, mag2_x=lambda d: hb.magnitude_squared(d["G_x"], S.stilde, w))
+                            G_x=lambda d: cancel(self.G_Dx_scaled.xreplace({S.gtilde: -al * ft})),
+                            mag2_x=lambda d: hb.magnitude_squared(d["G_x"], S.stilde, w))

@@ -103,3 +103,19 @@ def paper_results(paper_context):
     from dsm_symbolic import claims as C
 
     return {r.claim.id: r for r in C.run(load(), paper_context)}
+
+
+@pytest.fixture
+def qepcad_runs(monkeypatch):
+    """Every QEPCAD process the test starts, as ``(input text, cells)``, in order."""
+    from dsm_symbolic.prover import qepcad
+
+    runs = []
+    real = qepcad._run_qepcad_once
+
+    def counted(text, timeout, cells):
+        runs.append((text, cells))
+        return real(text, timeout, cells)
+
+    monkeypatch.setattr(qepcad, "_run_qepcad_once", counted)
+    return runs

@@ -271,37 +271,23 @@ def test_a_sphere_with_rational_points_is_refuted_at_one_of_them():
     assert sum(t**2 for t in v) == 3
 
 
-def _counting_qepcad_runs(monkeypatch):
-    from dsm_symbolic.prover import qepcad
-
-    runs = []
-    real = qepcad._run_qepcad_once
-
-    def counted(text, timeout, cells):
-        runs.append(text)
-        return real(text, timeout, cells)
-
-    monkeypatch.setattr(qepcad, "_run_qepcad_once", counted)
-    return runs
-
-
-def test_a_statement_defined_and_true_everywhere_takes_one_qepcad_run(monkeypatch):
-    runs = _counting_qepcad_runs(monkeypatch)
+def test_a_statement_defined_and_true_everywhere_takes_one_qepcad_run(qepcad_runs):
+    runs = qepcad_runs
     res = prove(x / (x * y - z) + sp.sqrt(z**2 + 1) > 0, [x * y > z, x > 0], methods=("qepcad",))
     assert res.verdict == "VERIFIED" and len(runs) == 1
-    assert "/=" in runs[0]  # the one sentence holds the definedness conditions
+    assert "/=" in runs[0][0]  # the one sentence holds the definedness conditions
 
 
-def test_true_where_defined_but_undefined_somewhere_is_never_verified(monkeypatch):
-    runs = _counting_qepcad_runs(monkeypatch)
+def test_true_where_defined_but_undefined_somewhere_is_never_verified(qepcad_runs):
+    runs = qepcad_runs
     res = prove(sp.sqrt(x - y) + z**2 >= 0, methods=("qepcad",))
     assert res.methods["qepcad"]["verdict"] != "VERIFIED" and res.verdict == "UNDECIDED"
     assert "undefined" in res.methods["qepcad"]["reason"]
     assert len(runs) == len(set(runs)) == 2  # the combined sentence, then "true where defined"
 
 
-def test_a_false_statement_with_a_denominator_is_refuted_by_qepcad(monkeypatch):
-    runs = _counting_qepcad_runs(monkeypatch)
+def test_a_false_statement_with_a_denominator_is_refuted_by_qepcad(qepcad_runs):
+    runs = qepcad_runs
     res = prove(x * y / (x - z) > 0, methods=("qepcad",))
     assert res.methods["qepcad"]["verdict"] == "REFUTED"
     assert len(runs) == len(set(runs))  # no sentence is sent twice

@@ -51,29 +51,25 @@ def test_the_two_variable_methods_need_neither_tool(monkeypatch, tmp_path):
     assert prove(x**2 + y**2 >= 2 * x * y).verdict == "VERIFIED"
 
 
-def test_a_qepcad_run_out_of_cells_is_repeated_with_more(monkeypatch):
+def test_a_qepcad_run_out_of_cells_is_repeated_with_more(monkeypatch, qepcad_runs):
     from dsm_symbolic.prover import qepcad
 
     text = ("[ t ]\n(x,y,z)\n0\n(A x)(A y)(A z)[ x^4 y^2 + z^3 x - 3 x y z + 1 > 0 \\/ "
             "x^2 + y^2 + z^2 - 1 < 0 ].\nfinish\n")
-    sizes = []
-    real = qepcad._run_qepcad_once
-
-    def once(text, timeout, cells):
-        sizes.append(cells)
-        return real(text, timeout, cells)
-
-    monkeypatch.setattr(qepcad, "_run_qepcad_once", once)
     monkeypatch.setattr(qepcad, "CELL_LADDER", (20_000, 40_000, 2_000_000))
     status, formula, _ = qepcad.run_qepcad(text, cells=20_000)
+    sizes = [cells for _, cells in qepcad_runs]
     # 20000 cells (QEPCAD's least) are too few for this sentence, 2M are plenty
     assert status == "ok" and formula == "FALSE"
     assert sizes[0] == 20_000 and sizes[-1] in (40_000, 2_000_000) and sizes == sorted(sizes)
-    sizes.clear()
-    assert qepcad.run_qepcad(text)[0] == "ok" and sizes == [qepcad.CELLS]  # enough at the default
+    qepcad_runs.clear()
+    assert qepcad.run_qepcad(text)[0] == "ok" and qepcad_runs == [(text, qepcad.CELLS)]  # enough at the default
 
 
-def test_qepcad_runs_without_singular_unless_asked(tmp_path, monkeypatch):
+@pytest.fixture
+def qe_install(tmp_path, monkeypatch):
+    """A QEPCAD installation directory (``$qe``) with its help text and Debian's rc file naming
+    Singular, the user's cache under ``tmp_path``, Singular not asked for, no cached home."""
     from dsm_symbolic.prover import qepcad
 
     qe = tmp_path / "qe"
@@ -83,50 +79,41 @@ def test_qepcad_runs_without_singular_unless_asked(tmp_path, monkeypatch):
     monkeypatch.setenv("qe", str(qe))
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
     monkeypatch.delenv(qepcad.SINGULAR_ENV, raising=False)
-    env = qepcad.qepcad_env()
-    home = env["qe"]
+    monkeypatch.setattr(qepcad, "_QE_HOMES", {})
+    return qe
+
+
+def test_qepcad_runs_without_singular_unless_asked(tmp_path, monkeypatch, qe_install):
+    from dsm_symbolic.prover import qepcad
+
+    home = qepcad.qepcad_env()["qe"]
     assert home.startswith(str(tmp_path / "cache"))
     assert "SINGULAR" not in (tmp_path / home / "default.qepcadrc").read_text()
     assert (tmp_path / home / "bin" / "qepcad.help").read_text() == "help\n"
     monkeypatch.setenv(qepcad.SINGULAR_ENV, "1")
-    assert qepcad.qepcad_env()["qe"] == str(qe)  # the installation's own setting
+    assert qepcad.qepcad_env()["qe"] == str(qe_install)  # the installation's own setting
 
 
-def test_qepcad_without_its_help_text_is_left_as_installed(tmp_path, monkeypatch):
+def test_qepcad_without_its_help_text_is_left_as_installed(tmp_path, monkeypatch, qe_install):
     from dsm_symbolic.prover import qepcad
 
     monkeypatch.setenv("qe", str(tmp_path / "nowhere"))
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
-    monkeypatch.delenv(qepcad.SINGULAR_ENV, raising=False)
     assert qepcad.qepcad_env()["qe"] == str(tmp_path / "nowhere")
 
 
-def test_a_qepcad_home_open_to_others_is_not_used(tmp_path, monkeypatch):
+def test_a_qepcad_home_open_to_others_is_not_used(tmp_path, monkeypatch, qe_install):
     from dsm_symbolic.prover import qepcad
 
-    qe = tmp_path / "qe"
-    (qe / "bin").mkdir(parents=True)
-    (qe / "bin" / "qepcad.help").write_text("help\n")
-    monkeypatch.setenv("qe", str(qe))
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
-    monkeypatch.delenv(qepcad.SINGULAR_ENV, raising=False)
-    qepcad._QE_HOMES.clear()
     home = qepcad.qepcad_env()["qe"]
     (tmp_path / home).chmod(0o777)  # another user could replace its rc file
     qepcad._QE_HOMES.clear()
-    assert qepcad.qepcad_env()["qe"] == str(qe)
+    assert qepcad.qepcad_env()["qe"] == str(qe_install)
 
 
-def test_without_a_home_directory_qepcad_runs_as_installed(tmp_path, monkeypatch):
+def test_without_a_home_directory_qepcad_runs_as_installed(tmp_path, monkeypatch, qe_install):
     from dsm_symbolic.prover import qepcad
 
-    qe = tmp_path / "qe"
-    (qe / "bin").mkdir(parents=True)
-    (qe / "bin" / "qepcad.help").write_text("help\n")
-    monkeypatch.setenv("qe", str(qe))
     monkeypatch.setenv("XDG_CACHE_HOME", "relative/cache")
-    monkeypatch.delenv(qepcad.SINGULAR_ENV, raising=False)
     monkeypatch.chdir(tmp_path)
-    qepcad._QE_HOMES.clear()
-    assert qepcad.qepcad_env()["qe"] == str(qe)
+    assert qepcad.qepcad_env()["qe"] == str(qe_install)
     assert not (tmp_path / "relative").exists()

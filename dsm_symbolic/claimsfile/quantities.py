@@ -163,11 +163,10 @@ def tf_at(pm, point, output="sigma"):
     its matrices at the point, then the resolvent in rational coefficients (the same function as
     the symbolic one at the point, derived faster), once per model, point and output."""
     from ..models import resolvent_tf
-    from ..ratfunc import cancel
 
-    def derive():
+    def derive():  # resolvent_tf's result is in lowest terms already
         A, B, C, Cx = (M.xreplace(point) for M in pm.linear_part())
-        return cancel(resolvent_tf(A, B, C if output == "sigma" else Cx))
+        return resolvent_tf(A, B, C if output == "sigma" else Cx)
 
     return pm.memo(("tf at", tuple(sorted((k.name, str(v)) for k, v in point.items())), output), derive)
 

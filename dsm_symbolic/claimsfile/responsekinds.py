@@ -53,6 +53,8 @@ def _part(pm, inp, out, part, w):
     frequency response of :func:`dsm_symbolic.hb.frequency_response`, derived once per model)."""
     from .. import hb
 
+    if part == "|.|":  # |P(i w)| = |G_sw(i w)|: the model's |G|^2 (hb.magnitude_squared, once)
+        return sp.sqrt(L._magnitude2(pm, out)).xreplace({L._W: w})
     if out == "sigma":
         # the loop's own response (shared with the HB kinds); the feedback form is P = -G_sw
         re, im = L._response(pm, L._W)
@@ -60,8 +62,7 @@ def _part(pm, inp, out, part, w):
     else:
         re, im = pm.memo(("response", inp, out), lambda: hb.frequency_response(
             L.transfer_function(pm, inp, out), L._laplace(pm), L._W))
-    e = re if part == "Re" else im if part == "Im" else sp.sqrt(sp.cancel(re**2 + im**2))
-    return e.xreplace({L._W: w})
+    return (re if part == "Re" else im).xreplace({L._W: w})
 
 
 def frequency_response(c, ctx, loc, where, assume):

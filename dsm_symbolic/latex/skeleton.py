@@ -85,7 +85,7 @@ class _Reader:
         if len(terms) == 1:
             return terms[0]
         # no term is an Add (a group is a placeholder), so latex2sympy's add_flat and its
-        # one-pass fold of a longer sum (convert._make_converters) both give one flat Add
+        # one-pass fold of a longer sum (l2s._make_converters) both give one flat Add
         return sp.Add(*terms, evaluate=False)
 
     def mp(self):

@@ -211,13 +211,6 @@ def sentence_text(qi: QepcadInput, body_formula, quant="A", prefix=()):
     return qi.text(quantifiers, qi.formula(body_formula))
 
 
-def decide_sentence(qi: QepcadInput, body_formula, quant="A", timeout=None, prefix=()):
-    """Run the closed formula ``(Q v)... body``; returns ``(status, "TRUE"/"FALSE"/text, input)``."""
-    text = sentence_text(qi, body_formula, quant, prefix)
-    status, formula, raw = run_qepcad(text, timeout)
-    return status, (formula if status == "ok" else raw), text
-
-
 def decide(pf, timeout=None):
     """Decide the universal statement of ``pf`` by QEPCAD B.
 
