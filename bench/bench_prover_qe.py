@@ -1,12 +1,12 @@
-"""QEPCAD B and Z3 nlsat on the paper's prover claims, beside the methods that decide them today.
+"""The decision procedures (Z3 nlsat, cvc5, and QEPCAD B where it is on PATH) on the paper's
+prover claims, beside the methods that decide them today.
 
 Every prover call the paper's claims make (recorded while ``dsm proofs`` decides them in this
-process) is replayed through ``qepcad`` and ``z3``; the table prints, per call, the verdict and
-the time of the current methods (exact + interval) and of each decision procedure, and the ratio
-of each procedure's time to the current methods' (the baseline, measured here, now).  Then the
-statements in three and four variables of the prover's tests, where only the procedures apply.
-The floor: every verdict equal to the current one, and each procedure <= 1 s per claim.  Exits 1
-otherwise.
+process) is replayed through each decision procedure; the table prints, per call, the verdict and
+the time of the current methods (exact + interval) and of each procedure, and the ratio of each
+procedure's time to the current methods' (the baseline, measured here, now).  Then the statements
+in three and four variables of the prover's tests, where only the procedures apply.  The floor:
+every verdict equal to the current one, and each procedure <= 1 s per claim.  Exits 1 otherwise.
 
 Run: ``.venv/bin/python bench/bench_prover_qe.py``
 """
@@ -20,10 +20,10 @@ import sympy as sp
 
 from dsm_symbolic.latex import parse_math
 from dsm_symbolic.prover import prove
+from dsm_symbolic.prover.core import qe_methods
 from dsm_symbolic.prover.replay import paper_prover_calls
 
 FLOOR = 1.0
-QE = ("qepcad", "z3")
 
 #: name -> (LaTeX statement, LaTeX assumptions, expected verdict)
 BEYOND_TWO = {
@@ -46,39 +46,42 @@ def _short(s, n=44):
 
 
 def main() -> int:
-    prove(sp.Symbol("x") ** 2 >= 0, methods=QE)  # import z3 and start qepcad once, not counted
+    qe = qe_methods()
+    prove(sp.Symbol("x") ** 2 >= 0, methods=qe)  # import the solvers (and start qepcad) once, not counted
     status = 0
     t0 = time.perf_counter()
     calls = paper_prover_calls()
-    print(f"{len(calls)} prover calls recorded from the paper's claims in {time.perf_counter() - t0:.2f} s")
-    head = f"{'claim':44s} {'vars':>4s} {'current':>9s} {'ms':>7s} {'qepcad ms':>9s} {'z3 ms':>7s} " \
-           f"{'qe/cur':>7s} {'z3/cur':>7s}  verdict"
-    print(head)
-    tq = tz = tc = 0.0
-    worst = 0.0
+    print(f"{len(calls)} prover calls recorded from the paper's claims in {time.perf_counter() - t0:.2f} s; "
+          f"procedures: {', '.join(qe)}")
+    cols = "".join(f" {m + ' ms':>10s}" for m in qe) + "".join(f" {m + '/cur':>10s}" for m in qe)
+    print(f"{'claim':44s} {'vars':>4s} {'current':>9s} {'ms':>7s}{cols}  verdict")
+    totals = dict.fromkeys(qe, 0.0)
+    tc = worst = 0.0
     for c in calls:
-        res = prove(c.statement, c.assumptions, methods=QE)
-        q = res.methods["qepcad"]["seconds"]
-        zz = res.methods["z3"]["seconds"]
+        res = prove(c.statement, c.assumptions, methods=qe)
+        secs = {m: res.methods[m]["seconds"] for m in qe}
         cur = c.seconds
-        ok = str(res.verdict) == c.verdict and q <= FLOOR and zz <= FLOOR
+        ok = str(res.verdict) == c.verdict and max(secs.values()) <= FLOOR
         status |= 0 if ok else 1
-        tq, tz, tc = tq + q, tz + zz, tc + cur
-        worst = max(worst, q, zz)
-        print(f"{_short(c.claim):44s} {c.nvars:4d} {c.method:>9.9s} {1e3 * cur:7.1f} {1e3 * q:9.1f} "
-              f"{1e3 * zz:7.1f} {q / max(cur, 1e-6):7.1f} {zz / max(cur, 1e-6):7.1f}  {res.verdict}"
+        tc += cur
+        for m in qe:
+            totals[m] += secs[m]
+        worst = max(worst, *secs.values())
+        print(f"{_short(c.claim):44s} {c.nvars:4d} {c.method:>9.9s} {1e3 * cur:7.1f}"
+              + "".join(f" {1e3 * secs[m]:10.1f}" for m in qe)
+              + "".join(f" {secs[m] / max(cur, 1e-6):10.1f}" for m in qe) + f"  {res.verdict}"
               + ("" if str(res.verdict) == c.verdict else f"  <-- current {c.verdict}"))
-    print(f"totals: current {1e3 * tc:.0f} ms, qepcad {1e3 * tq:.0f} ms ({tq / tc:.1f}x), "
-          f"z3 {1e3 * tz:.0f} ms ({tz / tc:.1f}x); slowest procedure call {1e3 * worst:.0f} ms (floor {FLOOR:g} s)")
+    print(f"totals: current {1e3 * tc:.0f} ms, "
+          + ", ".join(f"{m} {1e3 * t:.0f} ms ({t / tc:.1f}x)" for m, t in totals.items())
+          + f"; slowest procedure call {1e3 * worst:.0f} ms (floor {FLOOR:g} s)")
     print()
-    print(f"{'beyond two variables':44s} {'qepcad ms':>9s} {'z3 ms':>7s}  verdict")
+    print(f"{'beyond two variables':44s}" + "".join(f" {m + ' ms':>10s}" for m in qe) + "  verdict")
     for name, (st, hyps, expected) in BEYOND_TWO.items():
-        res = prove(parse_math(st, source=name), [parse_math(h, source=name) for h in hyps])
-        q = res.methods["qepcad"]["seconds"]
-        zz = res.methods["z3"]["seconds"]
-        ok = str(res.verdict) == expected and q <= FLOOR and zz <= FLOOR
+        res = prove(parse_math(st, source=name), [parse_math(h, source=name) for h in hyps], methods=qe)
+        secs = {m: res.methods[m]["seconds"] for m in qe}
+        ok = str(res.verdict) == expected and max(secs.values()) <= FLOOR
         status |= 0 if ok else 1
-        print(f"{name:44s} {1e3 * q:9.1f} {1e3 * zz:7.1f}  {res.verdict}"
+        print(f"{name:44s}" + "".join(f" {1e3 * secs[m]:10.1f}" for m in qe) + f"  {res.verdict}"
               + ("" if ok else f"  <-- expected {expected}, each <= {FLOOR:g} s"))
     return status
 

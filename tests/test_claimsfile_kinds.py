@@ -336,5 +336,5 @@ def test_a_chain_in_three_parameters_is_decided(tmp_path):
     # than two variables), or in the scaled variable tilde m alone when those leave it open
     r = _run(tmp_path, _SCALED_CHAIN)["scaled"]
     assert str(r.verdict) == "VERIFIED"
-    assert any(m in r.outcome.method for m in ("paper's variable", "qepcad+z3", "scaled variable"))
+    assert any(m in r.outcome.method for m in ("paper's variable", "z3+cvc5", "scaled variable"))
 

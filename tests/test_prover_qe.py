@@ -1,4 +1,7 @@
-"""QEPCAD B and Z3 nlsat: statements in three and four variables, constants, thin sets, regions."""
+"""QEPCAD B, Z3 nlsat and cvc5: statements in three and four variables, constants, thin sets, regions.
+
+This file runs QEPCAD B (CI installs it); tests/test_prover_without_qepcad.py runs the same kinds of
+statement with QEPCAD hidden from PATH."""
 
 import json
 
@@ -9,8 +12,9 @@ from dsm_symbolic.cli import main
 from dsm_symbolic.errors import ProverError
 from dsm_symbolic.latex import parse_math
 from dsm_symbolic.prover import prove
+from dsm_symbolic.prover.core import qe_methods
 
-QE = ("qepcad", "z3")
+QE = ("qepcad", "z3", "cvc5")
 x, y, z, w = sp.symbols("x y z w", real=True)
 a, b, c = sp.symbols("a b c", positive=True)
 
@@ -43,7 +47,7 @@ def test_the_super_twisting_frequency_is_below_one_over_mu_for_all_positive_gain
     st, hyps = _latex(STW_FREQ, r"\mu > 0", "c > 0", "k_1 > 0", "k_2 > 0")
     res = prove(st, hyps)
     assert res.verdict == "VERIFIED"
-    assert res.method == "qepcad+z3"
+    assert res.method == "+".join(qe_methods()) == "qepcad+z3+cvc5"
     assert res.methods["z3"]["certificate"]["answer"] == "unsat"
     assert res.methods["qepcad"]["certificate"]["formula"] == "TRUE"
     kinds = [s["kind"] for s in res.methods["z3"]["certificate"]["reductions"]]
@@ -54,7 +58,7 @@ def test_the_tuned_super_twisting_amplitude_is_not_below_the_first_order_one():
     st, hyps = _latex(STW_AMP, r"\mu < 0.2 M/L", r"\mu > 0", "M > 0", "L > 0")
     res = prove(st, hyps)
     assert res.verdict == "REFUTED"
-    assert res.method == "qepcad+z3"
+    assert res.method == "+".join(qe_methods()) == "qepcad+z3+cvc5"
     assert _falsified(st, hyps, res.counterexample)
     assert set(res.counterexample) == {"L", "M", "mu"}
 
@@ -93,7 +97,7 @@ def test_four_variables_with_pi_and_gamma_true_and_false():
     box = (x > 0, y > 0, z > 0, w > 0, x + y + z + w < 2)
     true_st = x * y + z * w < sp.pi * g / 3  # 1.165
     res = prove(true_st, box)
-    assert res.verdict == "VERIFIED" and res.method == "qepcad+z3"
+    assert res.verdict == "VERIFIED" and res.method == "qepcad+z3+cvc5"
     false_st = x * y + z * w < g * sp.pi / 4  # 0.874
     res = prove(false_st, box)
     assert res.verdict == "REFUTED"
@@ -236,23 +240,23 @@ def test_abs_max_min_radicals_and_denominators_in_three_variables(statement, ass
         assert statement.xreplace(pt) == sp.false
 
 
-def test_dsm_proofs_can_run_every_prover_claim_through_all_four_methods(tmp_path, capsys):
+def test_dsm_proofs_can_run_every_prover_claim_through_all_five_methods(tmp_path, capsys):
     from dsm_symbolic.prover import core
 
     out = tmp_path / "proofs.json"
     try:
         code = main(["proofs", "--only", "dsm:routh-hurwitz", "--only", "thm1:g-bound", "--workers", "1",
-                     "--prover-methods", "exact,interval,qepcad,z3", "--out", str(out)])
+                     "--prover-methods", "exact,interval,qepcad,z3,cvc5", "--out", str(out)])
     finally:
         core.set_default_methods(None)
     capsys.readouterr()
     assert code == 0
     claims = {c["id"]: c for c in json.loads(out.read_text())["claims"]}
     # the Routh-Hurwitz equivalence is stated in the loop's five parameters: beyond the two
-    # variables of the exact and interval methods, QEPCAD B and Z3 decide it
-    assert claims["dsm:routh-hurwitz"]["method"] == "prover: qepcad+z3"
+    # variables of the exact and interval methods, QEPCAD B, Z3 and cvc5 decide it
+    assert claims["dsm:routh-hurwitz"]["method"] == "prover: qepcad+z3+cvc5"
     assert claims["dsm:routh-hurwitz"]["verdict"] == "VERIFIED"
-    assert claims["thm1:g-bound"]["method"] == "prover: exact+interval+qepcad+z3"
+    assert claims["thm1:g-bound"]["method"] == "prover: exact+interval+qepcad+z3+cvc5"
     assert claims["thm1:g-bound"]["verdict"] == "REFUTED"
 
 

@@ -1,4 +1,4 @@
-"""Property tests of QEPCAD B and Z3 nlsat: families of statements in three variables whose truth
+"""Property tests of QEPCAD B, Z3 nlsat and cvc5: families of statements in three variables whose truth
 is known from how they were built (computed here in exact rationals, apart from the prover).
 
 * weighted sums of squares ``a x^2 + b y^2 + c z^2 + d > 0`` (or ``>= 0``) for all x, y, z: true
@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 from dsm_symbolic.prover import prove
 
 x, y, z = sp.symbols("x y z", real=True)
-QE = ("qepcad", "z3")
+QE = ("qepcad", "z3", "cvc5")
 SETTINGS = settings(max_examples=12, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow])
 small = st.fractions(min_value=-3, max_value=3, max_denominator=4)

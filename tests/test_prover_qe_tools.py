@@ -13,10 +13,11 @@ x, y, z = sp.symbols("x y z", real=True)
 STATEMENT = x**2 + y**2 + z**2 >= x * y + y * z + z * x
 
 
-def test_qepcad_and_z3_are_installed_where_the_tests_run():
+def test_qepcad_z3_and_cvc5_are_installed_where_the_tests_run():
     import shutil
 
-    import z3  # noqa: F401 - the package the pyproject names
+    import cvc5  # noqa: F401 - the packages the pyproject names
+    import z3  # noqa: F401
 
     assert shutil.which("qepcad"), "qepcad is not on PATH: apt-get install -y qepcad"
 
@@ -37,9 +38,9 @@ def test_z3_missing_is_one_line_naming_the_pip_package(monkeypatch):
     assert "z3-solver" in msg and "pip install" in msg and "\n" not in msg
 
 
-def test_the_cli_without_qepcad_exits_2_with_that_line(monkeypatch, tmp_path, capsys):
+def test_the_cli_asked_for_qepcad_without_it_exits_2_with_that_line(monkeypatch, tmp_path, capsys):
     monkeypatch.setenv("PATH", str(tmp_path))
-    code = main(["prove", r"x^2 + y^2 + z^2 \ge x y + y z + z x"])
+    code = main(["prove", r"x^2 + y^2 + z^2 \ge x y + y z + z x", "--method", "qepcad"])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2
     assert len(err) == 1 and err[0].startswith("dsm prove: error:") and "apt-get install -y qepcad" in err[0]

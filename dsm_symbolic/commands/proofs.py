@@ -16,8 +16,8 @@ def register(sub):
     p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores)); the verdicts do not depend on it")
     p.add_argument("--prover-methods", default=None, metavar="M,M",
                    help="the prover's methods for every claim that does not name its own, e.g. "
-                        "'exact,interval,qepcad,z3' (default: exact,interval in <= 2 variables, "
-                        "qepcad,z3 beyond)")
+                        "'exact,interval,z3,cvc5' (default: exact,interval in <= 2 variables, "
+                        "z3,cvc5 beyond, and qepcad where it is on PATH)")
     p.set_defaults(func=run)
     return p
 

@@ -24,9 +24,10 @@ def register(sub):
     p.add_argument("statement", metavar="STATEMENT", help=r"LaTeX math, e.g. '2\tilde{f}^2 - 5\tilde{f} > 0'")
     p.add_argument("--assume", action="append", default=[], metavar="CONDITION",
                    help=r"LaTeX condition on the domain, e.g. '\tilde{f} < 0' (repeatable)")
-    p.add_argument("--method", action="append", choices=("exact", "interval", "qepcad", "z3"), default=None,
+    p.add_argument("--method", action="append", choices=("exact", "interval", "qepcad", "z3", "cvc5"),
+                   default=None,
                    help="run this method (repeatable; all must agree; default: exact and interval "
-                        "in at most two variables, qepcad and z3 beyond)")
+                        "in at most two variables, z3 and cvc5 beyond, and qepcad where it is on PATH)")
     p.add_argument("--region", default=None, metavar="PARAMS",
                    help=r"comma-separated LaTeX parameters, e.g. '\mu,M': print the exact region in "
                         "them where the statement holds for all values of the other variables (QEPCAD B)")
@@ -67,8 +68,8 @@ def _summary(res) -> list[str]:
             n = sum(len(c.get("fiber", [])) for c in cert["x_cells"])
             bits.append(f"cylindrical decomposition over {cert['order'][0]}: "
                         f"{len(cert['x_cells'])} cells, {n} fibre cells")
-        if name == "z3" and "answer" in cert:
-            bits.append(f"nlsat: {cert['answer']}" + (
+        if name in ("z3", "cvc5") and "answer" in cert:
+            bits.append(f"{'nlsat' if name == 'z3' else 'coverings'}: {cert['answer']}" + (
                 " model " + ", ".join(f"{k}={v}" for k, v in cert["model"].items()) if cert.get("model") else ""))
         if name == "qepcad" and "formula" in cert:
             bits.append(f"CAD: {len(cert.get('sentences', []))} sentence(s), first {cert['formula']}")
@@ -153,7 +154,7 @@ def run(args) -> int:
             print(f"  reason: {res.reason}")
         for r in res.reductions:
             print(f"  reduction ({r['kind']}): {r['from']}  ->  {r['to']}")
-        qe = next((m["certificate"] for n, m in res.methods.items() if n in ("z3", "qepcad")
+        qe = next((m["certificate"] for n, m in res.methods.items() if n in ("z3", "cvc5", "qepcad")
                    and m.get("certificate", {}).get("reductions")), None)
         for r in (qe or {}).get("reductions", []):
             side = f"  [{'; '.join(r['side_conditions'])}]" if r["side_conditions"] else ""

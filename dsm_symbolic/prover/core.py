@@ -46,12 +46,29 @@ def _run_z3(problem, *, max_depth=None, deadline=None):
     return run_z3_method(problem, deadline=deadline)
 
 
+def _run_cvc5(problem, *, max_depth=None, deadline=None):
+    from .qe import run_cvc5_method
+
+    return run_cvc5_method(problem, deadline=deadline)
+
+
 #: method name -> runner(problem, *, max_depth, deadline) -> MethodResult
-METHODS = {"exact": _run_exact, "interval": _run_interval, "qepcad": _run_qepcad, "z3": _run_z3}
+METHODS = {"exact": _run_exact, "interval": _run_interval, "qepcad": _run_qepcad, "z3": _run_z3,
+           "cvc5": _run_cvc5}
 #: the methods limited to at most two variables after the reductions
 TWO_VARIABLE_METHODS = ("exact", "interval")
-#: the decision procedures in any number of variables
-QE_METHODS = ("qepcad", "z3")
+#: the decision procedures in any number of variables that the project's own dependencies install
+#: (Z3's nlsat and cvc5's cylindrical algebraic coverings: two code bases, both from PyPI)
+PIP_QE_METHODS = ("z3", "cvc5")
+
+
+def qe_methods() -> tuple:
+    """The decision procedures run by default beyond two variables: QEPCAD B as well where it is
+    on PATH (a third, independent procedure; looked up at each call, so hiding it from PATH
+    takes it out), then Z3 and cvc5, which every installation has."""
+    from .qepcad import qepcad_available
+
+    return (("qepcad",) if qepcad_available() else ()) + PIP_QE_METHODS
 
 
 def _flag_ok(sym, val) -> bool:
@@ -123,12 +140,13 @@ def set_default_methods(methods) -> None:
 
 def default_methods(nvars: int) -> tuple:
     """The methods run when none are named: exact and interval in at most two variables (fast,
-    and what the paper's claims use), QEPCAD B and Z3 nlsat beyond."""
+    and what the paper's claims use), Z3 nlsat and cvc5 beyond, with QEPCAD B where it is on
+    PATH (:func:`qe_methods`)."""
     if _DEFAULT_OVERRIDE is not None:
         chosen = tuple(m for m in _DEFAULT_OVERRIDE if nvars <= MAX_VARIABLES or m not in TWO_VARIABLE_METHODS)
         if chosen:
             return chosen
-    return TWO_VARIABLE_METHODS if nvars <= MAX_VARIABLES else QE_METHODS
+    return TWO_VARIABLE_METHODS if nvars <= MAX_VARIABLES else qe_methods()
 
 
 def _has_gamma_constant(problem) -> bool:
@@ -151,7 +169,7 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
         symbol ``x`` is substituted.
     methods : tuple of str, optional
         Any of ``"exact"``, ``"interval"`` (at most two variables after the reductions),
-        ``"qepcad"``, ``"z3"`` (any number); every requested method must verify.  Default:
+        ``"qepcad"``, ``"z3"``, ``"cvc5"`` (any number); every requested method must verify.  Default:
         :func:`default_methods` of the number of variables.
     max_depth : int, optional
         Bisection depth per variable of the interval method.
@@ -184,7 +202,7 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
             # the exact method eliminates pi but not Gamma values (2 Gamma(5/4)/(sqrt(pi)
             # Gamma(7/4)) of the power relays): the decision procedures treat every named
             # constant as a variable inside its rational enclosure (.qe), in any dimension
-            methods = QE_METHODS
+            methods = qe_methods()
     deadline = None if timeout is None else t0 + float(timeout)
     results: dict[str, MethodResult] = {}
     for m in methods:

@@ -1,7 +1,8 @@
-"""The two decision procedures in any number of variables as prover methods, and the region.
+"""The decision procedures in any number of variables as prover methods, and the region.
 
-``qepcad`` (cylindrical algebraic decomposition, QEPCAD B) and ``z3`` (nlsat) each decide the
-polynomial form (:mod:`~dsm_symbolic.prover.polyform`) of the reduced problem.  Named constants
+``z3`` (nlsat), ``cvc5`` (cylindrical algebraic coverings) and, where it is installed, ``qepcad``
+(cylindrical algebraic decomposition, QEPCAD B) each decide the polynomial form
+(:mod:`~dsm_symbolic.prover.polyform`) of the reduced problem.  Named constants
 (pi, E, Gamma values) are variables inside rational enclosures; each method starts with the
 coarsest enclosure of :data:`~dsm_symbolic.prover.polyform.ENCLOSURE_DIGITS` and tightens it
 while its answer depends on where the constant lies:
@@ -10,7 +11,7 @@ while its answer depends on where the constant lies:
   the enclosure there is a counterexample`` TRUE is REFUTED (a counterexample exists for the
   constants themselves; QEPCAD gives no point, so the combined verdict takes a re-checked point
   from another method); neither: tighten, and at the finest enclosure UNDECIDED;
-* Z3: ``unsat`` is VERIFIED; a model is re-checked exactly in the ORIGINAL statement (constants
+* Z3 and cvc5: ``unsat`` is VERIFIED; a model is re-checked exactly in the ORIGINAL statement (constants
   evaluated by arb); a model that fails the re-check with constants in the problem means the
   answer depends on the enclosure: tighten, then UNDECIDED.
 """
@@ -68,40 +69,54 @@ def _enclosure_text(pf) -> str:
 def run_z3_method(problem, deadline=None) -> MethodResult:
     """Z3 nlsat on the polynomial form; see the module docstring."""
     from . import z3nlsat
+
+    z3nlsat.load_z3()
+    return _run_nra_method("z3", z3nlsat.decide, problem, deadline)
+
+
+def run_cvc5_method(problem, deadline=None) -> MethodResult:
+    """cvc5 (cylindrical algebraic coverings) on the polynomial form; see the module docstring."""
+    from . import cvc5nra
+
+    cvc5nra.load_cvc5()
+    return _run_nra_method("cvc5", cvc5nra.decide, problem, deadline)
+
+
+def _run_nra_method(name, decide, problem, deadline) -> MethodResult:
+    """A satisfiability solver (``decide(pf, timeout)`` of :mod:`.nra`) as a prover method."""
     from .core import recheck
 
     t0 = time.perf_counter()
-    z3nlsat.load_z3()
     tried = []
     reason = ""
     levels = _levels(problem)
     for k, digits in enumerate(levels):
         pf = polyform_of(problem, digits)
-        r = z3nlsat.decide(pf, timeout=_remaining(deadline, t0))
+        r = decide(pf, timeout=_remaining(deadline, t0))
         cert = {"answer": {"VERIFIED": "unsat"}.get(r["verdict"], r["verdict"].lower()),
                 "queries": r["queries"], "reductions": pf.steps, "system": system_text(pf)}
         tried.append(digits)
         if r["verdict"] == "VERIFIED":
             cert["answer"] = "unsat"
-            return MethodResult("z3", VERIFIED, cert, time.perf_counter() - t0,
+            return MethodResult(name, VERIFIED, cert, time.perf_counter() - t0,
                                 reason="unsat: no point of the domain falsifies the statement"
                                 + (f" ({_enclosure_text(pf)})" if pf.enclosures else ""))
         if r["verdict"] == "UNKNOWN":
-            return MethodResult("z3", UNDECIDED, cert, time.perf_counter() - t0,
-                                reason=r.get("reason", "z3 answered unknown (time-out)"))
+            return MethodResult(name, UNDECIDED, cert, time.perf_counter() - t0,
+                                reason=r.get("reason", f"{name} answered unknown (time-out)"))
         model = r["model"]
         cert["model"] = {n: qstr(v) for n, v in sorted(model["values"].items())}
         cert["model_exact"] = model["exact"]
         values = {pf.origin[n]: sp.Rational(v.numerator, v.denominator)
                   for n, v in model["values"].items() if pf.kinds[n] == "variable"}
         if r["verdict"] == "UNDEFINED":
-            return MethodResult("z3", UNDECIDED, cert, time.perf_counter() - t0,
+            return MethodResult(name, UNDECIDED, cert, time.perf_counter() - t0,
                                 reason="the statement is undefined on the domain at "
                                 + ", ".join(f"{s}={v}" for s, v in values.items()))
         cert["answer"] = "sat"
         ok, why, full = recheck(problem, problem.witness_point(values))
         if ok:
-            return MethodResult("z3", REFUTED, cert, time.perf_counter() - t0, point=values,
+            return MethodResult(name, REFUTED, cert, time.perf_counter() - t0, point=values,
                                 reason="sat: model " + ", ".join(f"{s}={v}" for s, v in values.items()))
         reason = f"the model {', '.join(f'{s}={v}' for s, v in values.items())} failed the exact re-check: {why}"
         if not pf.enclosures:
@@ -110,7 +125,7 @@ def run_z3_method(problem, deadline=None) -> MethodResult:
             continue
         reason = (f"the answer depends on where the constants lie in their enclosures "
                   f"({_enclosure_text(pf)}): {reason}")
-    return MethodResult("z3", UNDECIDED, cert, time.perf_counter() - t0, reason=reason)
+    return MethodResult(name, UNDECIDED, cert, time.perf_counter() - t0, reason=reason)
 
 
 def run_qepcad_method(problem, deadline=None) -> MethodResult:

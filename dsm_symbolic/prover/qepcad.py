@@ -106,6 +106,11 @@ def _qe_without_singular(qe):
     return home
 
 
+def qepcad_available() -> bool:
+    """Is ``qepcad`` on PATH (looked up now, not cached)?"""
+    return shutil.which("qepcad") is not None
+
+
 def qepcad_path() -> str:
     """The ``qepcad`` executable, or a one-line :class:`ProverError` saying how to install it."""
     exe = shutil.which("qepcad")

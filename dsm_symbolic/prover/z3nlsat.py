@@ -1,9 +1,6 @@
 """Z3's nlsat on the polynomial form: a decision procedure for nonlinear real arithmetic.
 
-The universal statement ``for all v: G /\\ Dom ==> DefSt /\\ St`` is valid iff
-``G /\\ Dom /\\ ~(DefSt /\\ St)`` is unsatisfiable.  Two queries tell a false statement from an
-undefined one: ``G /\\ Dom /\\ DefSt /\\ ~St`` (a model is a counterexample) and
-``G /\\ Dom /\\ ~DefSt`` (the statement is undefined somewhere on the domain).  Every term is built
+The queries (:mod:`.nra`) are asked of a :class:`Z3Session`.  Every term is built
 from exact rationals (``RealVal("p/q")``), never from floats; the solver is the ``qfnra-nlsat``
 tactic (complete for quantifier-free nonlinear real arithmetic).  Models are read exactly:
 rationals as they are, algebraic numbers by a rational in their isolating interval, which the
@@ -12,11 +9,10 @@ caller re-checks in the original statement.
 
 from __future__ import annotations
 
-import time
 from fractions import Fraction
 
 from ..errors import ProverError
-from . import logic as L
+from . import nra
 
 INSTALL = "pip install 'z3-solver>=4.12'"
 
@@ -88,129 +84,56 @@ def _value(z3, v) -> Fraction:
     raise ProverError(f"internal: z3 model value {v} is not a number")
 
 
-def _candidates(v: Fraction) -> list:
-    """Simple rationals to try for a variable whose model value is ``v`` (irrational, or the
-    first choice failed): nearby integers, a nearby simple fraction, small numbers."""
-    import math
+class Z3Session:
+    """A :class:`~dsm_symbolic.prover.nra.Session` on Z3: the ``qfnra-nlsat`` tactic after
+    ``simplify``, one solver with the formula asserted."""
 
-    from .numbers import simplest_between
+    def __init__(self, pf, formula, timeout):
+        z3 = load_z3()
+        self.z3, self.pf = z3, pf
+        self.enc = Z3Encoder(pf, z3)
+        self.solver = z3.Then("simplify", "qfnra-nlsat").solver()
+        if timeout is not None:
+            self.solver.set("timeout", max(1, int(1000 * timeout)))
+        self.solver.add(self.enc.formula(formula))
+        self._model = None
 
-    out = [Fraction(round(v)), Fraction(math.floor(v)), Fraction(math.ceil(v)),
-           simplest_between(v - Fraction(1, 8), v + Fraction(1, 8)), Fraction(0), Fraction(1), Fraction(-1)]
-    return list(dict.fromkeys(out))[:6]
+    def check(self) -> str:
+        r = self.solver.check()
+        self._model = self.solver.model() if r == self.z3.sat else None
+        return "sat" if r == self.z3.sat else "unsat" if r == self.z3.unsat else "unknown"
 
+    def value(self, name):
+        v = self._model.eval(self.enc.vars[self.pf.names.index(name)], model_completion=True)
+        return _value(self.z3, v), bool(self.z3.is_rational_value(v))
 
-#: solver calls allowed in the search for a model with rational values of the variables
-RATIONAL_BUDGET = 40
+    def push(self):
+        self.solver.push()
 
+    def pop(self):
+        self.solver.pop()
 
-def _rational_model(z3, solver, enc, pf, m, deadline):
-    """A model whose original variables are all rational, searched depth first: each variable
-    fixed to its model value when that is rational, else to simple rationals near it (an
-    irrational value on a thin set: (0, 0, -sqrt(3)) on x^2 + y^2 + z^2 = 3 gives (1, 1, 1)).
-    Returns the model, or None within :data:`RATIONAL_BUDGET` solver calls."""
-    names = [n for n in pf.names if pf.kinds[n] == "variable"]
-    calls = [0]
+    def fix(self, name, q: Fraction):
+        self.solver.add(self.enc.vars[self.pf.names.index(name)] == self.z3.RealVal(f"{q.numerator}/{q.denominator}"))
 
-    def value(model, n):
-        return model.eval(enc.vars[pf.names.index(n)], model_completion=True)
+    def reason_unknown(self) -> str:
+        return self.solver.reason_unknown()
 
-    def dfs(k, model):
-        if k == len(names):
-            return model
-        n = names[k]
-        v = value(model, n)
-        tries = [_value(z3, v)] if z3.is_rational_value(v) else []
-        tries += [c for c in _candidates(_value(z3, v)) if c not in tries]
-        for q in tries:
-            if calls[0] >= RATIONAL_BUDGET or time.perf_counter() > deadline:
-                return None
-            calls[0] += 1
-            solver.push()
-            solver.add(enc.vars[pf.names.index(n)] == z3.RealVal(f"{q.numerator}/{q.denominator}"))
-            if solver.check() == z3.sat:
-                got = dfs(k + 1, solver.model())
-                if got is not None:
-                    return got
-            solver.pop()
-        return None
-
-    return dfs(0, m)
+    def model_text(self) -> str:
+        return str(self._model)
 
 
 def check(pf, formula, timeout=None, rational=False):
     """``("sat", model)``, ``("unsat", None)`` or ``("unknown", reason)`` for ``formula`` (a
     polyform formula) together with the graphs and enclosures of ``pf``; with ``rational``, a
     model with irrational values of the variables is replaced by a rational one where a short
-    search finds it."""
-    z3 = load_z3()
-    enc = Z3Encoder(pf, z3)
-    solver = z3.Then("simplify", "qfnra-nlsat").solver()
-    t0 = time.perf_counter()
-    if timeout is not None:
-        solver.set("timeout", max(1, int(1000 * timeout)))
-    solver.add(enc.formula(L.AND(pf.graphs, pf.enclosure_formula(), formula)))
-    r = solver.check()
-    if r == z3.sat:
-        m = solver.model()
-        if rational and any(not z3.is_rational_value(m.eval(v, model_completion=True))
-                            for n, v in zip(pf.names, enc.vars) if pf.kinds[n] == "variable"):
-            deadline = t0 + (timeout if timeout is not None else 60.0)
-            m = _rational_model(z3, solver, enc, pf, m, deadline) or m
-        model = {}
-        exact = True
-        for name, v in zip(pf.names, enc.vars):
-            val = m.eval(v, model_completion=True)
-            if not z3.is_rational_value(val):
-                exact = False
-            model[name] = _value(z3, val)
-        return "sat", {"values": model, "exact": exact, "sexpr": str(m)}
-    if r == z3.unsat:
-        return "unsat", None
-    return "unknown", solver.reason_unknown()
+    search finds it (:func:`~dsm_symbolic.prover.nra.check`)."""
+    return nra.check(Z3Session, pf, formula, timeout, rational)
 
 
 def decide(pf, timeout=None):
-    """Decide the universal statement of ``pf``.
-
-    Returns
-    -------
-    dict
-        ``{"verdict": "VERIFIED"|"REFUTED"|"UNDEFINED"|"UNKNOWN", "model": {...}|None,
-        "queries": [...], "seconds": s}``; ``REFUTED`` carries a model of
-        ``G /\\ Dom /\\ DefSt /\\ ~St``.
-    """
-    t0 = time.perf_counter()
-    queries = []
-    if pf.vacuous:
-        return {"verdict": "VERIFIED", "model": None, "queries": ["domain empty"], "seconds": 0.0}
-
-    def left():
-        return None if timeout is None else max(0.001, timeout - (time.perf_counter() - t0))
-
-    if pf.defined != L.TRUE:
-        # defined and true everywhere in one query: unsat iff both queries below are
-        r, _ = check(pf, L.AND(pf.domain, L.NOT(L.AND(pf.defined, pf.statement))), left())
-        queries.append({"query": "domain /\\ ~(defined /\\ statement)", "answer": r})
-        if r == "unsat":
-            return {"verdict": "VERIFIED", "model": None, "queries": queries,
-                    "seconds": time.perf_counter() - t0}
-    r, m = check(pf, L.AND(pf.domain, pf.defined, L.NOT(pf.statement)), left(), rational=True)
-    queries.append({"query": "domain /\\ defined /\\ ~statement", "answer": r})
-    if r == "sat":
-        return {"verdict": "REFUTED", "model": m, "queries": queries, "seconds": time.perf_counter() - t0}
-    if r == "unknown":
-        return {"verdict": "UNKNOWN", "model": None, "queries": queries, "reason": f"z3: {m}",
-                "seconds": time.perf_counter() - t0}
-    if pf.defined != L.TRUE:
-        r2, m2 = check(pf, L.AND(pf.domain, L.NOT(pf.defined)), left())
-        queries.append({"query": "domain /\\ ~defined", "answer": r2})
-        if r2 == "sat":
-            return {"verdict": "UNDEFINED", "model": m2, "queries": queries, "seconds": time.perf_counter() - t0}
-        if r2 == "unknown":
-            return {"verdict": "UNKNOWN", "model": None, "queries": queries, "reason": f"z3: {m2}",
-                    "seconds": time.perf_counter() - t0}
-    return {"verdict": "VERIFIED", "model": None, "queries": queries, "seconds": time.perf_counter() - t0}
+    """Decide the universal statement of ``pf`` (:func:`~dsm_symbolic.prover.nra.decide`)."""
+    return nra.decide(Z3Session, pf, timeout, solver="z3")
 
 
 def witness(pf, formula, timeout=None):
