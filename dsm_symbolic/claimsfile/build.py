@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ..claims import Claim, Registry, Verdict
 from ..errors import DsmError
-from . import schema
+from . import readings, schema
 from .kinds import ALGEBRA
 from .locate import AnchorSpec, anchor_for, locate
 from .loopkinds import LOOP_KINDS
@@ -266,7 +266,9 @@ def _compile_claim(c, ctx, reg):
         assume = _assumptions(c, ctx, where)
         loc = locate(ctx.doc, ctx.notation, cid, c["at"])
         ctx.latex[cid] = loc.latex
-        return loc, with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
+        compiled = with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
+        compiled.decide = readings.guard(compiled.decide, lambda: loc.latex, ctx)
+        return loc, compiled
 
     if ctx.lazy and "define" not in c and "statement" in c and "where" in c:
         add(cid, _Deferred(lambda: make()[1], where).decide, c["statement"], c["where"], c["expected"],

@@ -120,6 +120,12 @@ class Notation:
         self.derived = {}       # Symbol -> expression (a claim's derived quantity, ``define``)
         self.lazy = {}          # Symbol -> thunk computing a claim's derived quantity
         self.functions = {}     # name -> (thunk, variable): a claim's derived function, G(s)
+        # names that a transfer or describing function claim defines (define = "W"): the reader
+        # takes them as functions from the start, the defining display included
+        self.function_names = frozenset(
+            c["define"] for c in spec.claims
+            if c.get("kind") in ("transfer_function", "describing_function")
+            and isinstance(c.get("define"), str) and c["define"] not in spec.symbols)
         self._function_values = {}
 
     # ------------------------------------------------------------------ reading
@@ -149,7 +155,7 @@ class Notation:
 
         text, gammas = self._rewrite(text, where)
         try:
-            ch = parse_chain(text, source=where, symbols=self.table)
+            ch = parse_chain(text, source=where, symbols=self.reader_notation())
         except DsmError as exc:
             raise ParseError(str(exc).splitlines()[0]) from None
         if gammas:
@@ -161,6 +167,15 @@ class Notation:
             for p in ch.parts:
                 self.check(p, where)
         return ch
+
+    def reader_notation(self):
+        """The reader's notation: the declared names (each alias its own name, as in
+        ``table``), and as functions the reader's own (``G``, ``N``) and every name a claim has
+        ``define``-d as a transfer or describing function (``W``, ``P``, ``N_1``)."""
+        from ..latex.names import DEFAULT, Notation as ReaderNotation
+
+        return ReaderNotation({**DEFAULT.symbols, **self.table}, {}, DEFAULT.parameters,
+                              DEFAULT.function_bases | self.function_names | frozenset(self.functions))
 
     def expr(self, text, where, *, check=True):
         """One expression or statement (relations joined as :meth:`Chain.statement` does)."""
@@ -257,7 +272,7 @@ class Notation:
         from ..latex import parse_chain
 
         try:
-            head = parse_chain(self._rewrite(text, where)[0], source=where, symbols=self.table)
+            head = parse_chain(self._rewrite(text, where)[0], source=where, symbols=self.reader_notation())
         except DsmError as exc:
             raise ParseError(str(exc).splitlines()[0]) from None
         if len(head.parts) != 2 or head.relations[0] not in (":=", "=", "\\equiv"):

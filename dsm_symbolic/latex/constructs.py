@@ -190,7 +190,8 @@ class _Constructs:
         base, num, acc, text = parts
         name = base + num + acc + (("_" + text) if text else "")
         if i < j and self._is_open_paren(i):
-            if base in self.notation.function_bases and not acc and not num:
+            fb = self.notation.function_bases
+            if (base in fb and not acc and not num) or name in fb:
                 k, inner = self._paren_range(i)
                 args = self.arguments(inner[0], inner[1], name)
                 return N.function_for(name)(*args), k + 1

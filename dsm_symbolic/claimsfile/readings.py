@@ -1,0 +1,164 @@
+"""Readings of the printed LaTeX that the reader cannot settle, and the rule that a claim is
+refuted only under every plausible reading.
+
+The reader takes a name before parentheses as a product unless the name is a function it knows
+(``G``, ``N`` and the functions a claim ``define``), and a declared letter ``i`` or ``j`` as a
+real symbol.  Papers write both ways: ``K(\\tau s + 1)`` is a product and ``W(j\\omega)``,
+``N_1(A)``, ``\\sigma(0)`` are applications; ``j`` is an index in one paper and the imaginary unit
+in the next.  A refutation under one reading says nothing about the other, so a REFUTED (or an
+ERRATUM, which refutes the printed form) whose printed LaTeX holds such a construct becomes
+UNDECIDED, with the construct, both readings and what settles it in the claims file.  Settled,
+and left alone:
+
+* a parenthesis whose content is a sum or difference at its top level (``k(1 + s)``: a function
+  of a sum is written, but a product is what the reader takes, and a function of it would have
+  to be declared), or exactly ``t`` / ``t_0`` (a signal at time t, as the reader reads it);
+* a name that is a function for the reader (``G``, ``N``, without a numeric subscript or an
+  accent, and every name ``define``-d by a transfer or describing function claim);
+* a letter ``i``/``j`` that the file names as the imaginary unit (``[paper] imaginary_unit``), or
+  a declared letter that the paper never uses as the imaginary unit (no ``j\\omega``,
+  ``\\mathrm{j}``, ``s = j...``, ``j^2 = -1``).
+
+A VERIFIED is not touched: a product reading cannot verify an identity that needs the function
+(the name stays a free symbol), and the imaginary reading of a real letter is caught here only
+when the claim is refuted.
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..claims import ERRATUM, REFUTED, UNDECIDED
+from ..latex.names import GREEK
+
+_GREEK = "|".join(sorted(GREEK, key=len, reverse=True))
+#: a name: a letter or Greek letter, with accents, sub- and superscripts and primes
+_NAME = re.compile(
+    r"(?P<name>(?:\\(?:hat|tilde|bar|dot|ddot|check|vec|widehat|widetilde|overline)\s*"
+    r"(?:\{\s*)?)?(?:(?<![\\A-Za-z])[A-Za-z]|\\(?:" + _GREEK + r")(?![A-Za-z]))\s*\}?"
+    r"(?:\s*(?:_|\^)\s*(?:\{[^{}]*\}|\\?[A-Za-z0-9]+))*'*)"
+    r"\s*(?P<open>\\(?:left|bigl|Bigl|biggl|Biggl|big|Big)\s*)?\(")
+_SIZES = re.compile(r"\\(?:right|bigr|Bigr|biggr|Biggr|big|Big)\s*\)")
+
+
+def _close(text, start):
+    """Index just after the ``)`` matching the ``(`` that ends at ``start``, or None."""
+    depth, i = 1, start
+    while i < len(text):
+        ch = text[i]
+        if ch in "({[":
+            depth += 1
+        elif ch in ")}]":
+            depth -= 1
+            if depth == 0:
+                return i
+        i += 1
+    return None
+
+
+def _top_level(content, chars):
+    depth = 0
+    for k, ch in enumerate(content):
+        if ch in "({[":
+            depth += 1
+        elif ch in ")}]":
+            depth -= 1
+        elif depth == 0 and ch in chars and (ch not in "+-" or content[:k].strip()):
+            return True
+    return False
+
+
+def _base(name):
+    """The reader's function test: the base letter, and whether a numeric subscript or an
+    accent keeps it from being a function (``N_1``, ``\\hat G``)."""
+    accent = name.lstrip().startswith("\\") and re.match(r"\\(hat|tilde|bar|dot|ddot|check|vec|wide|over)", name)
+    letter = re.search(r"(?<![\\A-Za-z])[A-Za-z]|\\[A-Za-z]+", re.sub(r"^\\[A-Za-z]+\s*\{?", "", name)
+                       if accent else name)
+    numeric = re.search(r"_\s*\{?\s*\d", name) is not None
+    return (letter.group(0) if letter else ""), bool(accent) or numeric
+
+
+def applications(latex, functions=frozenset({"G", "N"}), defined=frozenset()):
+    """The constructs ``name(content)`` of ``latex`` that may be applications read as products.
+
+    Returns a list of ``"name(content)"`` strings, in order."""
+    text = _SIZES.sub(")", latex)
+    found = []
+    for m in _NAME.finditer(text):
+        name = m.group("name").strip()
+        end = _close(text, m.end())
+        if end is None:
+            continue
+        content = text[m.end():end].strip()
+        letter, decorated = _base(name)
+        plain = re.sub(r"[\s{}]", "", name)
+        if plain in defined or re.sub(r"\\", "", plain) in defined:
+            continue
+        if letter in functions and not decorated:
+            continue
+        if letter == "\\Gamma" or not content:
+            continue
+        if re.fullmatch(r"t(\s*_\s*\{?\s*0\s*\}?)?", content):
+            continue
+        if _top_level(content, "+-") and not _top_level(content, ","):
+            continue
+        found.append(f"{name}({content})")
+    return found
+
+
+_UNIT_USE = r"(?:(?<![\\A-Za-z]){u}\s*\\omega|\\mathrm\s*\{{\s*{u}\s*\}}|(?<![\\A-Za-z])s\s*=\s*{u}(?![A-Za-z])" \
+            r"|(?<![\\A-Za-z]){u}\s*\^\s*\{{?\s*2\s*\}}?\s*=\s*-\s*1)"
+
+
+def imaginary_letters(latex, paper_text, declared, unit):
+    """Declared real letters ``i``/``j`` of ``latex`` that the paper uses as the imaginary unit."""
+    bare = re.sub(r"[_^]\s*(\{[^{}]*\}|\\?[A-Za-z0-9]+)", " ", latex)
+    bare = re.sub(r"\\(text|mathrm|operatorname|label)\s*\{[^{}]*\}", " ", bare)
+    out = []
+    for u in ("i", "j"):
+        if u == unit or u not in declared:
+            continue
+        if re.search(rf"(?<![\\A-Za-z]){u}(?![A-Za-z])", bare) and re.search(_UNIT_USE.format(u=u), paper_text):
+            out.append(u)
+    return out
+
+
+def doubts(latex, ctx):
+    """One line per unsettled reading of ``latex`` (the claim's printed LaTeX), or []."""
+    if not latex:
+        return []
+    notes = []
+    defined = frozenset(ctx.notation.functions) | ctx.notation.function_names
+    for app in applications(latex, defined=defined):
+        notes.append(f"{app} is read as a product; it may be a function applied to its argument "
+                     "(declare the function: define it by a transfer_function or describing_function "
+                     "claim with define = \"NAME\")")
+    paper = getattr(ctx.doc, "clean", "") or ""
+    for u in imaginary_letters(latex, paper, set(ctx.notation.symbols), ctx.spec.imaginary_unit):
+        notes.append(f"{u} is read as the declared real symbol {u}, and the paper uses {u} as the "
+                     f"imaginary unit (set [paper] imaginary_unit = \"{u}\" if it is)")
+    return notes
+
+
+def guard(compiled_decide, latex_of, ctx):
+    """``compiled_decide`` whose REFUTED or ERRATUM becomes UNDECIDED while a reading of the
+    printed LaTeX (``latex_of()``) is unsettled (see the module docstring)."""
+
+    def decide(ctx_):
+        out = compiled_decide(ctx_)
+        if out.verdict is not REFUTED and out.verdict is not ERRATUM:
+            return out
+        notes = doubts(latex_of(), ctx)
+        if not notes:
+            return out
+        was = str(out.verdict)
+        out.verdict = UNDECIDED
+        out.why = (f"{was} as read, but not under every reading: " + "; ".join(notes)
+                   + (f" [as read: {out.why}]" if out.why else ""))
+        out.extra = dict(out.extra or {}, readings=notes, as_read=was,
+                         **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
+        out.counterexample = None
+        out.corrected = None
+        return out
+
+    return decide
