@@ -84,6 +84,13 @@ def _differs(d):
     d = cancel(d) if not _has_radicals(d) else d
     if d.is_Rational:
         return d != 0
+    if d.is_number and d.has(sp.I):
+        # a complex constant (a frequency response at a point): nonzero iff its real or its
+        # imaginary part is, each decided as a real constant
+        re_, im_ = (sp.expand(p) for p in d.as_real_imag())
+        if not (re_.has(sp.I) or im_.has(sp.I)):
+            return _differs(re_) or _differs(im_)
+        return False
     try:
         from .intervals import enclose
 

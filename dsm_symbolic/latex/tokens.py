@@ -40,6 +40,9 @@ land wedge lor vee neg lnot in equiv
 quad qquad displaystyle textstyle nonumber notag label SI top
 """.split())
 
+#: delimiter sizes (``\\bigl(`` ... ``\\Biggr]``), dropped: the delimiter they size is read
+SIZING = frozenset(f"\\{b}{s}" for b in ("big", "Big", "bigg", "Bigg") for s in ("", "l", "r", "m"))
+
 #: control symbols: backslash followed by one non-letter
 KNOWN_SYMBOLS = frozenset({"\\\\", "\\,", "\\;", "\\:", "\\!", "\\ ", "\\{", "\\}", "\\|"})
 
@@ -129,6 +132,9 @@ def tokenize(text: str, where: Where) -> list[Tok]:
         tx = m.group()
         if kind == "ws":
             pos = m.end()
+            continue
+        if kind == "cmd" and tx in SIZING:
+            pos = m.end()  # \bigl( is (: a size, not a construct of its own
             continue
         if kind == "cmd":
             if tx[1:] not in KNOWN_COMMANDS:
