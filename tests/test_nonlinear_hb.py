@@ -139,7 +139,8 @@ def test_relay_with_delay_balances_where_the_delayed_phase_is_minus_pi():
     assert h["amplitude"] == pytest.approx(float(-4 * re / mpmath.pi), rel=1e-12)
     lo, hi = (float(x) for x in h["frequency_enclosure"])
     assert lo <= float(w) <= hi
-    assert h["searched"][0] > 0
+    # the searched range is (0, w_hi]: the zero of the equation at w = 0 is bounded away exactly
+    assert h["searched"][0] == 0 and h["searched"][1] > 4 * float(mpmath.pi) / th
 
 
 def test_hysteresis_with_delay_lowers_the_frequency():
@@ -148,3 +149,83 @@ def test_hysteresis_with_delay_lowers_the_frequency():
     text = text.replace("[loop]", "[loop]\ndelay = \"0.05\"")
     delayed = MF.analyze(MF.loads_model(text), orbit=False)["hb"][0]
     assert delayed["frequency"] < base["frequency"]
+
+
+TEXTBOOK_DELAYED = """
+[model]
+name = "textbook relay loop with delay"
+[symbols]
+theta = "positive"
+[values]
+theta = "1/2000"
+[loop]
+transfer_function = '\\frac{1}{s(s+1)(s+2)}'
+delay = "\\\\theta"
+[nonlinearity]
+kind = "relay"
+"""
+
+
+def textbook_im_re(theta):
+    """``Im``, ``Re`` of ``G_eff(i w) e^{-i w theta}`` with ``G_eff = -1/(s (s+1) (s+2))``, by
+    mpmath (complex arithmetic, not the library's polynomials)."""
+    def L(w):
+        z = 1j * w
+        return -mpmath.exp(-z * theta) / (z * (z + 1) * (z + 2))
+
+    return (lambda w: mpmath.im(L(w))), (lambda w: mpmath.re(L(w)))
+
+
+def test_small_delay_finds_the_slow_balance_near_the_delay_free_one():
+    # delay-free: Im P(i w) = 0 at w = sqrt 2, P(i sqrt 2) = -1/6, so a = 4 (1/6)/pi = 2/(3 pi);
+    # theta = 5e-4 puts the slow root at w theta = 7e-4, below the old search start of 1e-3
+    m = MF.loads_model(TEXTBOOK_DELAYED)
+    hb = MF.analyze(m, orbit=False)["hb"]
+    im, re = textbook_im_re(mpmath.mpf(1) / 2000)
+    with mpmath.workdps(40):
+        w = mpmath.findroot(im, mpmath.sqrt(2))
+        a = 4 * re(w) / mpmath.pi
+    slow = hb[0]
+    assert slow["frequency"] == pytest.approx(float(w), rel=1e-13)
+    assert slow["amplitude"] == pytest.approx(float(a), rel=1e-12)
+    assert (round(slow["frequency"], 6), round(slow["amplitude"], 6)) == (1.413154, 0.212525)
+    with mpmath.workdps(40):
+        lo, hi = (mpmath.mpf(x) for x in slow["frequency_enclosure"])
+        assert lo <= w <= hi and hi - lo < 1e-18 * w
+    # no verdict from Loeb's test with a delay: undecided until an exact orbit decides
+    assert all(h["stable"] is None and h["criterion"].startswith("undecided") for h in hb)
+
+
+@pytest.mark.parametrize("theta", [R(1, 10**6), R(1, 10**9)])
+def test_tiny_delays_converge_to_the_delay_free_balance_and_label_no_fast_branch_stable(theta):
+    text = TEXTBOOK_DELAYED.replace('theta = "1/2000"', f'theta = "{theta}"')
+    hb = MF.analyze(MF.loads_model(text), orbit=False)["hb"]
+    slow, fast = hb[0], hb[1:]
+    # the slow root moves by O(theta) from the delay-free w = sqrt 2, a = 2/(3 pi)
+    assert slow["frequency"] == pytest.approx(2**0.5, rel=10 * float(theta))
+    assert slow["amplitude"] == pytest.approx(2 / (3 * float(mpmath.pi)), rel=10 * float(theta))
+    # the search covers (0, w_hi]: no lower cut such as w theta >= 1e-3 (near 0 by Cauchy's bound)
+    assert slow["searched"][0] == 0 and slow["root_free_below"] * float(theta) < 1e-3
+    # the fast branches: one per turn of the delay's phase, w theta near 3 pi/2 + 2 pi k
+    turns = [h["frequency"] * float(theta) for h in fast]
+    assert turns == pytest.approx([1.5 * float(mpmath.pi), 3.5 * float(mpmath.pi)], rel=1e-6)
+    assert all(h["amplitude"] < 1e-19 and h["stable"] is not True for h in fast)
+
+
+@pytest.mark.parametrize("theta", [R(1, 2000), R(1, 20), R(1)])
+def test_delay_roots_are_every_sign_change_of_an_independent_scan(theta):
+    """The certified roots of ``Im L`` on the searched range against a dense log-grid scan of
+    the sign of ``Im L`` in mpmath (each root simple: one sign change each)."""
+    import numpy as np
+
+    from dsm_symbolic.nonlinear.delay import delay_roots
+
+    brackets, (_, hi), lo = delay_roots(-1 / (s * (s + 1) * (s + 2)), 1, theta)
+    im, _ = textbook_im_re(mpmath.mpf(theta.p) / theta.q)
+    grid = np.geomspace(max(lo, 1e-3), hi, 20000)
+    vals = [im(mpmath.mpf(float(w))) for w in grid]
+    changes = [float(grid[i]) for i in range(len(grid) - 1) if vals[i] * vals[i + 1] < 0]
+    roots = [float(((a + b) / 2).mid()) for a, b in brackets]
+    assert len(roots) == len(changes)
+    for r, c in zip(roots, changes):
+        assert r == pytest.approx(c, rel=2e-3)

@@ -148,6 +148,16 @@ def periodic_orbits(model, sols):
         return [], str(exc).splitlines()[0]
 
 
+def _stability_label(s):
+    """``stable (Loeb)``, ``unstable (exact orbit's multipliers)``, ``stability undecided ...``:
+    the verdict with the criterion that gave it (``criterion`` of the solution)."""
+    crit = s.get("criterion") or ""
+    if s.get("stable") is None:
+        return "stability undecided (with a delay Loeb's test is no criterion)"
+    word = "stable" if s["stable"] else "unstable"
+    return f"{word} ({'Loeb' if crit.startswith('Loeb') else 'exact orbit multipliers'})"
+
+
 def render(result):
     """Human-readable report of :func:`analyze`."""
     lines = []
@@ -182,7 +192,7 @@ def render(result):
         ex = f" = {s['frequency_exact']}" if s.get("frequency_exact") else ""
         ax = f" = {s['amplitude_exact']}" if s.get("amplitude_exact") else ""
         lines.append(f"  HB: w = {s['frequency']:.10g}{ex} rad/s, a = {s['amplitude']:.10g}{ax}, "
-                     f"a_x = {s['amplitude_x']:.10g}, {'stable' if s['stable'] else 'unstable'} (Loeb)")
+                     f"a_x = {s['amplitude_x']:.10g}, {_stability_label(s)}")
         if s.get("closed_form"):
             lines.append(f"    closed form for {s['closed_form']}:")
             lines.append(f"      w = {s['frequency_formula']}")

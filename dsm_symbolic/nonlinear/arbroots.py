@@ -75,12 +75,14 @@ def real_roots_poly(coeffs, what="polynomial"):
         flint.ctx.prec = old
 
 
-def real_roots_function(f, df, lo, hi, what="equation", max_depth=60, tol=1e-25):
+def real_roots_function(f, df, lo, hi, what="equation", max_depth=60, tol=1e-25, geometric=False):
     """Enclosures ``[(lo, hi)]`` of every root of ``f`` on ``[lo, hi]`` (module docstring).
 
     ``f``, ``df``: arb-ball functions (an arb interval in, an enclosure of the image out).
     Each returned bracket has a certified sign change and a derivative excluding 0, so it holds
     exactly one (simple) root; it is narrowed by bisection to a relative width ``tol``.
+    ``geometric`` (``0 < lo``): a piece ``[a, b]`` with ``b > 4 a`` is split at ``sqrt(a b)``
+    rather than at its midpoint, so that a range of many decades is halved in ``log`` first.
     """
     old = flint.ctx.prec
     flint.ctx.prec = PREC
@@ -99,7 +101,8 @@ def real_roots_function(f, df, lo, hi, what="equation", max_depth=60, tol=1e-25)
             if depth >= max_depth:
                 raise NumericError(f"{what}: cannot isolate the roots near {float(a.mid()):.6g} "
                                    "(double root or tangency?)")
-            m = (a + b) / 2
+            m = (a * b).sqrt() if geometric and b > 4 * a else (a + b) / 2
+            m = flint.arb(m.mid())  # an exact point strictly inside (a, b)
             stack.append((m, b, depth + 1))
             stack.append((a, m, depth + 1))
         out.sort(key=lambda iv: float(iv[0].mid()))

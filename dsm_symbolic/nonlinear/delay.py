@@ -8,12 +8,51 @@ With the delay the loop's frequency response is ``L(i w) = M G_eff(i w) e^{-i w 
 * relay with hysteresis, ``1/N1 = (pi/4)(sqrt(a^2 - b^2) + i b)``: ``Im L(i w) = pi b/4`` and
   ``a = sqrt((4 Re L/pi)^2 + b^2)``.
 
-``Im L(i w) - c`` is not a polynomial: it has infinitely many roots (one per turn of the
-delay's phase).  Its roots on ``[w_lo, w_hi] = [10^-3/theta, 4 pi/theta]`` (the first two
-turns of ``w theta``) are enclosed rigorously by ball arithmetic
-(:func:`.arbroots.real_roots_function`: interval evaluations of the function and of its
-derivative ``Im (M (i G'(i w) - i theta G(i w)) e^{-i w theta})``); the searched range is
-reported with every result.
+The equation as an entire function.  With ``G_eff = N/D`` (cancelled) write
+``N(i w) conj(D(i w)) = R(w) + i I(w)`` and ``|D(i w)|^2 = Q(w)`` (polynomials with rational
+coefficients).  Then ``L = M (R + i I)(cos w theta - i sin w theta)/Q``, so
+
+    Re L = M (R cos + I sin)/Q,     Im L = M (I cos - R sin)/Q,
+
+and off the imaginary-axis poles (``Q > 0``) ``Im L = c`` iff
+
+    F(w) := M (I cos w theta - R sin w theta) - c Q = 0.                               (F)
+
+``F`` vanishes wherever ``N(i w) conj D(i w) = 0`` (``G = 0`` or a pole on the axis, never a
+balance): the exact common factor ``g = gcd(R, I)`` (with ``Q`` too when ``c != 0``) is divided
+out, ``F^ = F/g`` (still entire).  Its zero at ``w = 0`` has an exact multiplicity ``m``: the
+Taylor coefficients ``a_k`` of ``F^`` are rationals plus rationals times ``pi`` (``cos``,
+``sin`` of ``w theta`` with ``theta`` rational), computed exactly; ``m`` is the first ``k`` with
+``a_k != 0``.  The search runs on ``h(w) = F^(w)/w^m``:
+
+* ``(0, eps]`` holds no root: by Cauchy's estimate on the circle ``|z| = r``,
+  ``|a_k| <= B(r)/r^k`` with ``B(r) = M (sum |I^_j| r^j + sum |R^_j| r^j) cosh(theta r) +
+  |c| sum |Q^_j| r^j`` (``|cos z|, |sin z| <= cosh |z|``), so for ``0 < w <= eps = t r``
+
+      |h(w) - a_m| <= sum_{k>m} |a_k| w^{k-m} <= (B(r)/r^m) t/(1 - t) < |a_m|
+
+  once ``t/(1 - t) < |a_m| r^m/B(r)`` (checked in ball arithmetic; several ``r`` are tried and
+  the largest ``eps`` kept; reported as ``root_free_below``).  So the search reaches down to ``w theta`` as small as the loop
+  needs (no fixed lower bound such as ``w theta >= 10^-3``: the slow balance of a loop with a
+  small delay sits at ``w theta`` of the order of ``theta`` times the delay-free crossing);
+* ``[eps, w_hi]``: interval bisection (:func:`.arbroots.real_roots_function`, split
+  geometrically, so that twenty decades cost no more than a few dozen levels): a piece whose
+  enclosure of ``h`` excludes 0 has no root; one where ``h'`` excludes 0 and ``h`` changes sign
+  (certified) has exactly one.
+
+The search bound is ``w_hi = 4 pi/theta + 2 rho`` with ``rho`` the largest modulus of a pole or
+zero of ``G_eff``: past the plant's corner frequencies every turn of ``e^{-i w theta}`` adds a
+pair of roots of (F), one of them with ``Re L > 0``; the bound takes the first two turns (the
+fast branches nearest the slow ones).  Beyond it lie infinitely many more; ``searched`` reports
+``(0, w_hi]`` with every solution.
+
+Stability.  Loeb's test (:func:`.balance.loeb`) is not a criterion here: on the fast branches
+of a delayed relay loop it says stable where the exact orbit is unstable (the relay with delay
+on ``K e^{-theta s}/(T s + 1)``: every branch has ``d arg L/dw < 0``, only the slowest orbit is
+stable).  Each solution carries ``stable = None`` with that reason; ``dsm analyze`` decides the
+ideal relay's branches by the Poincare multipliers of the exact orbits
+(:mod:`dsm_symbolic.numeric.delay_orbit`) and says so in ``criterion``.  ``loeb`` keeps Loeb's
+number for reference.
 """
 
 from __future__ import annotations
@@ -23,22 +62,154 @@ import math
 import flint
 import sympy as sp
 
-from .. import symbols as S
-from ..errors import ModelError
+from ..errors import ModelError, NumericError
 from .arbroots import PREC, arb_q, real_roots_function
-from .balance import _DPS, _W, LOEB_GENERAL, _frequency, _num, loeb
+from .balance import _DPS, _W, _frequency, _num, loeb
+
+#: the stability label of a harmonic-balance solution with a delay before an orbit decides it
+DELAY_UNDECIDED = ("undecided: with an input delay Loeb's test is not a criterion (it calls the "
+                   "fast branches stable, their exact orbits are unstable); the ideal relay's "
+                   "exact orbits decide by their Poincare multipliers")
 
 
-def _acb_poly(expr):
-    """Coefficients of a polynomial in ``s`` (exact rationals) as acb, lowest degree first."""
-    return [flint.acb(arb_q(sp.Rational(c))) for c in sp.Poly(expr, S.s).all_coeffs()[::-1]]
+def _split_iw(coeffs):
+    """``p(i w) = re(w) + i im(w)`` for ``p`` with ascending rational coefficients."""
+    re = sp.Poly(sum((c * (1, 0, -1, 0)[k % 4]) * _W**k for k, c in enumerate(coeffs)), _W)
+    im = sp.Poly(sum((c * (0, 1, 0, -1)[k % 4]) * _W**k for k, c in enumerate(coeffs)), _W)
+    return re, im
 
 
-def _horner(coeffs, z):
-    acc = flint.acb(0)
-    for c in reversed(coeffs):
-        acc = acc * z + c
-    return acc
+def delay_equation(Geff_v, M, c_over_pi):
+    """``(Ip, Rp, Qp)``: the polynomials of ``F^ = M (Ip cos - Rp sin) - c Qp`` with
+    ``c = c_over_pi pi`` (module docstring, (F) divided by the common factor)."""
+    from .. import symbols as S
+
+    num, den = sp.fraction(sp.cancel(Geff_v))
+    Nr, Ni = _split_iw(sp.Poly(num, S.s).all_coeffs()[::-1])
+    Dr, Di = _split_iw(sp.Poly(den, S.s).all_coeffs()[::-1])
+    R, I = Nr * Dr + Ni * Di, Ni * Dr - Nr * Di
+    Q = Dr * Dr + Di * Di
+    g = sp.gcd(R, I)
+    if c_over_pi != 0:
+        g = sp.gcd(g, Q)
+    return sp.quo(I, g), sp.quo(R, g), sp.quo(Q, g)
+
+
+def _taylor(Ip, Rp, Qp, M, theta, c_over_pi, k):
+    """``(A_k, B_k)``, rationals, with the ``k``-th Taylor coefficient of ``F^`` at 0 equal to
+    ``A_k + B_k pi``: ``cos(w theta) = sum (-1)^i (theta w)^{2i}/(2i)!``, ``sin`` likewise."""
+    def co(p, j):
+        return p.coeff_monomial(_W**j) if 0 <= j <= p.degree() else 0
+
+    def cos_k(i):
+        return 0 if i % 2 else (-1) ** (i // 2) * theta**i / sp.factorial(i)
+
+    def sin_k(i):
+        return 0 if i % 2 == 0 else (-1) ** (i // 2) * theta**i / sp.factorial(i)
+
+    A = M * sum(co(Ip, j) * cos_k(k - j) - co(Rp, j) * sin_k(k - j) for j in range(k + 1))
+    return sp.Rational(A), sp.Rational(-c_over_pi * co(Qp, k))
+
+
+def _arb_coeffs(p):
+    return [arb_q(sp.Rational(c)) for c in p.all_coeffs()[::-1]]
+
+
+def _origin(Ip, Rp, Qp, M, theta, c_over_pi):
+    """``(m, eps)``: the multiplicity of the zero of ``F^`` at 0 and an ``eps > 0`` (exact
+    rational) with no root of ``F^`` on ``(0, eps]`` (module docstring, Cauchy's estimate)."""
+    top = max(Ip.degree(), Rp.degree(), Qp.degree()) + 64
+    for m in range(top):
+        A, Bp = _taylor(Ip, Rp, Qp, M, theta, c_over_pi, m)
+        if A != 0 or Bp != 0:
+            break
+    else:
+        raise NumericError(f"delay HB equation: no nonzero Taylor coefficient at w = 0 up to order {top}")
+    pi = flint.arb.pi()
+    am = abs(arb_q(A) + arb_q(Bp) * pi)
+    th, Ma, c = arb_q(theta), arb_q(M), abs(arb_q(c_over_pi) * pi)
+    absc = [[abs(x) for x in _arb_coeffs(p)] for p in (Ip, Rp, Qp)]
+    best = None
+    for e in range(-80, 81, 4):
+        r = flint.arb(2) ** e / th
+        pw = lambda cs: sum((cj * r**j for j, cj in enumerate(cs)), flint.arb(0))  # noqa: E731
+        B = Ma * (pw(absc[0]) + pw(absc[1])) * (th * r).cosh() + c * pw(absc[2])
+        q = am * r**m / B
+        t = min(flint.arb(1) / 2, q / 4)
+        eps = sp.Rational(str(float((t * r).lower()) * (1 - 1e-6)))
+        if not eps > 0:
+            continue
+        tt = arb_q(eps) / r
+        if tt / (1 - tt) < q and (best is None or eps > best):  # certified in balls
+            best = eps
+    if best is None:
+        raise NumericError("delay HB equation: cannot certify a root-free neighbourhood of w = 0")
+    return m, best
+
+
+def _search_bound(Geff_v, theta):
+    """``w_hi = 4 pi/theta + 2 rho`` (module docstring), as an exact rational above it."""
+    import numpy as np
+
+    from .. import symbols as S
+
+    num, den = sp.fraction(sp.cancel(Geff_v))
+    rho = 0.0
+    for p in (num, den):
+        cs = [float(c) for c in sp.Poly(p, S.s).all_coeffs()]
+        if len(cs) > 1:
+            rho = max(rho, float(np.max(np.abs(np.roots(cs)))))
+    return sp.Rational(str(float(4 * math.pi / float(theta) + 2 * rho))) * sp.Rational(1000001, 1000000)
+
+
+def delay_roots(Geff_v, M, theta, c_over_pi=0):
+    """Enclosures ``[(lo, hi)]`` (arb) of every root of ``Im L(i w) = c`` on ``(0, w_hi]``, the
+    searched range ``(0, w_hi]`` and ``eps``: ``(0, eps]`` is root-free by Cauchy's estimate,
+    ``[eps, w_hi]`` is bisected (module docstring)."""
+    Ip, Rp, Qp = delay_equation(Geff_v, M, c_over_pi)
+    theta, M = sp.Rational(theta), sp.Rational(M)
+    old = flint.ctx.prec
+    flint.ctx.prec = PREC
+    try:
+        m, eps = _origin(Ip, Rp, Qp, M, theta, c_over_pi)
+        w_hi = _search_bound(Geff_v, theta)
+        I0, R0, Q0 = (_arb_coeffs(p) for p in (Ip, Rp, Qp))
+        I1, R1, Q1 = (_arb_coeffs(p.diff(_W)) for p in (Ip, Rp, Qp))
+        th, Ma = arb_q(theta), arb_q(M)
+        c = arb_q(c_over_pi) * flint.arb.pi()
+
+        def ev(cs, w):
+            acc = flint.arb(0)
+            for x in reversed(cs):
+                acc = acc * w + x
+            return acc
+
+        def F(w):
+            cs, sn = (w * th).cos(), (w * th).sin()
+            return Ma * (ev(I0, w) * cs - ev(R0, w) * sn) - c * ev(Q0, w), cs, sn
+
+        def h(w):
+            return F(w)[0] / w**m
+
+        def dh(w):
+            f, cs, sn = F(w)
+            df = Ma * ((ev(I1, w) - th * ev(R0, w)) * cs - (ev(R1, w) + th * ev(I0, w)) * sn) - c * ev(Q1, w)
+            return df / w**m - m * f / w ** (m + 1)
+
+        brackets = real_roots_function(h, dh, arb_q(eps), arb_q(w_hi), what="delay HB equation",
+                                       max_depth=160, geometric=True)
+    finally:
+        flint.ctx.prec = old
+    return brackets, (0.0, float(w_hi)), float(eps)
+
+
+def _outward(lo, hi):
+    """20-digit strings of ``[lo, hi]`` (``0 < lo``), widened by ``10^-19`` relative first, so
+    that rounding to 20 digits (at most ``5 10^-20`` relative) keeps the enclosure."""
+    with flint.ctx.workprec(PREC):
+        f = flint.arb(1) / 10**19
+        return [(lo.lower() * (1 - f)).mid().str(20, radius=False),
+                (hi.upper() * (1 + f)).mid().str(20, radius=False)]
 
 
 def hb_delay_solutions(Geff_v, Gx_v, nl, delay):
@@ -47,46 +218,17 @@ def hb_delay_solutions(Geff_v, Gx_v, nl, delay):
 
     if nl.kind not in ("relay", "relay_hysteresis", "dead_zone_relay", "saturation", "power_relay"):
         raise ModelError(f"loop.delay: no harmonic balance with a delay for kind {nl.kind}")
+    if not sp.Rational(delay) > 0:
+        raise ModelError(f"loop.delay: delay={delay} must be positive")
     M = nl.amplitude
-    num, den = sp.fraction(sp.cancel(Geff_v))
-    dnum = sp.diff(num, S.s)
-    dden = sp.diff(den, S.s)
-    old = flint.ctx.prec
-    flint.ctx.prec = PREC
-    try:
-        pn, pd, pdn, pdd = (_acb_poly(e) for e in (num, den, dnum, dden))
-        th = arb_q(sp.Rational(delay))
-        Ma = arb_q(sp.Rational(M))
-        ct = arb_q(nl.hysteresis) * flint.arb.pi() / 4 if nl.kind == "relay_hysteresis" else flint.arb(0)
-
-        def parts(w):
-            z = flint.acb(0, w)
-            N, D = _horner(pn, z), _horner(pd, z)
-            G = N / D
-            e = (-(flint.acb(0, w * th))).exp()
-            return z, N, D, G, e
-
-        def f(w):
-            _, _, _, G, e = parts(w)
-            return (Ma * G * e).imag - ct
-
-        def df(w):
-            z, N, D, G, e = parts(w)
-            dG = (_horner(pdn, z) * D - N * _horner(pdd, z)) / (D * D)
-            return (Ma * (flint.acb(0, 1) * dG - flint.acb(0, th) * G) * e).imag
-
-        w_lo = arb_q(sp.Rational(1, 1000) / sp.Rational(delay))
-        w_hi = 4 * flint.arb.pi() / th
-        brackets = real_roots_function(f, df, w_lo, w_hi, what="delay HB equation")
-    finally:
-        flint.ctx.prec = old
+    c_over_pi = sp.Rational(nl.hysteresis) / 4 if nl.kind == "relay_hysteresis" else sp.Integer(0)
+    brackets, searched, eps = delay_roots(Geff_v, M, delay, c_over_pi)
     fr = _frequency(Geff_v, Gx_v)
     cos, sin = sp.cos(_W * delay), sp.sin(_W * delay)
     L_re = M * (fr.re * cos + fr.im * sin)
     L_im = M * (fr.im * cos - fr.re * sin)
-    searched = [float(w_lo.mid()), float(w_hi.mid())]
     sols = []
-    for lo, hi in brackets:
+    for branch, (lo, hi) in enumerate(brackets):
         wv = sp.Float(((lo + hi) / 2).mid().str(_DPS, radius=False), _DPS)
         R = sp.N(L_re.subs(_W, wv), _DPS)
         if not R > 0:
@@ -99,15 +241,18 @@ def hb_delay_solutions(Geff_v, Gx_v, nl, delay):
             D = loeb(nl, L_re, L_im, av, wv)
             wn = _num(wv)
             sols.append({"frequency": wn, "frequency_exact": None,
-                         "frequency_enclosure": [lo.mid().str(20, radius=False),
-                                                 hi.mid().str(20, radius=False)],
+                         "frequency_enclosure": _outward(lo, hi),
                          "amplitude": _num(av), "amplitude_exact": None,
                          "amplitude_x": _num(av * ratio), "amplitude_x_exact": None,
                          "re_G": _num(R / M), "d_im_G_dw": _num(sp.diff(L_im / M, _W).subs(_W, wv)),
-                         "loeb": D, "stable": bool(D > 0), "criterion": LOEB_GENERAL,
-                         "period": 2 * math.pi / wn, "searched": searched,
-                         "method": "Im(M G_eff(i w) e^{-i w theta}) = c: roots enclosed by ball "
-                                   "arithmetic (sign change, derivative excludes 0)"})
+                         "loeb": D, "stable": None, "criterion": DELAY_UNDECIDED,
+                         "delay_turns": wn * float(delay) / (2 * math.pi),
+                         "period": 2 * math.pi / wn, "searched": list(searched),
+                         "root_free_below": eps,
+                         "method": "Im(M G_eff(i w) e^{-i w theta}) = c as an entire function: "
+                                   "zero at w = 0 bounded away by Cauchy's estimate, roots "
+                                   "enclosed by ball arithmetic (sign change, derivative "
+                                   "excludes 0)"})
     sols.sort(key=lambda e: (e["frequency"], e["amplitude"]))
     return sols
 
