@@ -123,7 +123,7 @@ def test_dead_zone_orbit_matches_a_fixed_step_simulation():
 
 def test_relay_with_delay_orbit_matches_a_fixed_step_simulation_with_a_delay_line():
     m, r = analyzed("relay_delay.toml")
-    (orbit,) = r["cycle"]
+    (orbit,) = [c for c in r["cycle"] if c["stable"]]  # the slow branch; the fast ones are unstable
     A, B, C, _ = matrices(m)
     theta = 0.002
     runs = []

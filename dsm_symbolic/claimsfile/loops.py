@@ -317,6 +317,9 @@ def orbit(pm):
 
     def derive():
         cycles, note = periodic_orbits(pm.model, lambda: hb_numeric(pm))
+        if len(cycles) > 1:  # a delayed relay's branches: the one stable orbit is the observed one
+            stable = [c for c in cycles if c.get("stable")]
+            cycles = stable if len(stable) == 1 else cycles
         if len(cycles) != 1:
             raise NoClosedForm(note or f"{len(cycles)} periodic orbits: the cell does not say which")
         return cycles[0]

@@ -108,8 +108,7 @@ def periodic_orbits(model, sols):
             if nl.kind != "relay":
                 return [], (f"no time-domain orbit for kind {nl.kind} with an input delay "
                             "(implemented for the ideal relay)")
-            return [switching.delay_relay_cycle(A, B, C, Cx, delay=float(model.delay),
-                                                relay_amplitude=M, hb=sols)], ""
+            return _delay_orbits(A, B, C, Cx, float(model.delay), M, sols)
         if nl.kind == "saturation":
             data = saturation_cycle(A, B, C, Cx, limit=float(nl.limit), relay_amplitude=M, hb=sols)
             return [data], ""
@@ -146,6 +145,22 @@ def periodic_orbits(model, sols):
                                gain=M, hb=sols)], ""
     except NumericError as exc:
         return [], str(exc).splitlines()[0]
+
+
+def _delay_orbits(A, B, C, Cx, theta, M, sols):
+    """The ideal relay with a delay: the exact orbit of every HB branch
+    (:func:`dsm_symbolic.numeric.delay_orbit.delay_relay_orbits`), and each balance's
+    ``stable`` and ``criterion`` set in place from its orbit's multipliers (Loeb's test is no
+    criterion with a delay, :mod:`.delay`); a balance without an orbit stays undecided."""
+    from ..numeric.delay_orbit import CRITERION, delay_relay_orbits
+
+    orbits, notes = delay_relay_orbits(A, B, C, Cx, delay=theta, relay_amplitude=M, hb=sols)
+    for s, o in zip(sols, orbits):
+        if o is not None:
+            s.update(stable=o["stable"], criterion=f"{CRITERION} (orbit at w = {o['frequency']:.10g})")
+    cycles = [o for o in orbits if o is not None]
+    note = "" if cycles else (notes[0] if notes else "no harmonic-balance solution to start from")
+    return cycles, note
 
 
 def _stability_label(s):

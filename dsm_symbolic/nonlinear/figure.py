@@ -58,7 +58,8 @@ def write_figure(model, result, path):
     ax1.set_ylabel("Im")
     ax1.legend(fontsize=6)
     ax1.set_title("Nyquist and -1/N", fontsize=8)
-    for c in result.get("cycle", []):
+    cycles = result.get("cycle", [])
+    for c in [c for c in cycles if c.get("stable")] or cycles:  # the observed orbit(s)
         wf = c.get("waveform")
         if not wf:
             continue

@@ -1,4 +1,5 @@
-"""Exact symmetric orbits of piecewise-constant-input loops: dead zone, twisting, relay with delay.
+"""Exact symmetric orbits of piecewise-constant-input loops: dead zone, twisting (and, through
+:mod:`.delay_orbit`, the relay with delay).
 
 Derivation (Tsypkin/Hamel-type switching conditions in the time domain).  On a symmetric
 orbit ``w(t + T) = -w(t)`` of ``w' = A w + B u`` the half period ``(0, T)`` splits into
@@ -262,19 +263,3 @@ def twisting_cycle(A, B, C, C_x=None, *, c1, c2, hb=()):
             for g in (1.0, 0.8, 1.25):
                 guesses.append([f * g * T, (1 - f) * g * T])
     return symmetric_orbit(loop, segs, guesses, what="orbit of the twisting loop")
-
-
-def delay_relay_cycle(A, B, C, C_x=None, *, delay, relay_amplitude=1.0, hb=()):
-    """Relay with input delay ``theta``: ``sigma`` rises through 0 at ``t = 0``, the input
-    (still ``-1``) switches to ``+1`` at ``t = theta``, and ``sigma`` falls through 0 at ``T``
-    (``theta < T``: one pending switch at a time).  Unknown: ``T - theta``."""
-    loop = _loop(A, B, C, C_x, relay_amplitude)
-    th = float(delay)
-    segs = [Segment(-1.0, ("time", th), [(loop.C, 0.0, 1)]),
-            Segment(1.0, ("state", loop.C, 0.0), [(loop.C, 0.0, 1)])]
-    guesses = []
-    for s in hb:
-        T = math.pi / s["frequency"]
-        if T > th:
-            guesses += [[T - th], [1.2 * (T - th)], [0.8 * (T - th)]]
-    return symmetric_orbit(loop, segs, guesses, what="orbit of the relay loop with delay")
