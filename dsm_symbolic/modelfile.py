@@ -61,7 +61,16 @@ This module reads and validates only.  :func:`analyze` and :func:`render` (re-ex
 :mod:`dsm_symbolic.nonlinear.analysis`) report the transfer function, the Routh-Hurwitz
 conditions (:mod:`dsm_symbolic.stability`), the harmonic-balance solutions
 (:mod:`dsm_symbolic.nonlinear.balance`) and the periodic orbit (:mod:`dsm_symbolic.numeric`:
-``orbit``, ``pwl``, ``switching``, ``shooting``).
+``orbit``, ``pwl``, ``switching``, ``delay_orbit``, ``shooting``).
+
+With ``[loop] delay`` the HB equation is transcendental (:mod:`dsm_symbolic.nonlinear.delay`):
+every root on ``(0, 4 pi/theta + 2 rho]`` (``rho`` the largest modulus of a pole or zero) is
+enclosed, the slow branch near the delay-free crossing and the fast branches, one per turn of
+``e^{-i w theta}``.  Loeb's test is no stability criterion there (it calls the fast branches
+stable); each balance's ``criterion`` says what decided it: for the ideal relay the Poincare
+multipliers of its exact orbit, on the state and the crossings still pending at the input
+(:mod:`dsm_symbolic.numeric.delay_orbit`); for the other kinds ``stable`` is ``None``
+(undecided).
 """
 
 from __future__ import annotations

@@ -192,3 +192,51 @@ def test_the_fast_orbit_departs_at_the_rate_of_its_largest_multiplier(K, T, thet
     k9, k12 = departure(1e-9 * h), departure(1e-12 * h)
     assert abs((k12 - k9) - math.log(1000) / math.log(lam)) <= 3
     assert 0.8 < k9 / (math.log(1e6) / math.log(lam)) < 1.1
+
+
+CLAIMS_PAPER = r"""\documentclass{article}
+\begin{document}
+\begin{table}
+\begin{tabular}{lcccc}
+ & $\omega$ HB & $\hat\sigma$ HB & $\omega$ orbit & $\hat\sigma$ orbit \\
+delay & 216.4 & 0.002468 & 205.1 & 0.002683 \\
+\end{tabular}
+\label{tab:d}
+\end{table}
+\end{document}
+"""
+
+CLAIMS_FILE = r"""
+[symbols]
+T = { assume = "positive", example = "0.01" }
+
+[models.d]
+loop = { transfer_function = '\frac{1}{s(T s + 1)}', delay = "0.002" }
+nonlinearity = { kind = "relay" }
+
+[[claims]]
+id = "t"
+kind = "table"
+table = "tab:d"
+rows = [ { row = 2, name = "d", model = "d" } ]
+columns = [
+  { column = 2, name = "w-hb", quantity = "hb_frequency" },
+  { column = 3, name = "a-hb", quantity = "hb_amplitude" },
+  { column = 4, name = "w-orbit", quantity = "orbit_frequency" },
+  { column = 5, name = "a-orbit", quantity = "orbit_amplitude" },
+]
+"""
+
+
+def test_table_cells_of_a_delayed_relay_take_the_one_stable_branch(tmp_path):
+    """Three HB branches and three orbits; the cells are decided on the stable one (the
+    numbers of examples/relay_delay.toml, the same loop)."""
+    from dsm_symbolic import claims as C
+    from dsm_symbolic.claimsfile import compile_file
+
+    (tmp_path / "paper.tex").write_text(CLAIMS_PAPER)
+    (tmp_path / "claims.toml").write_text(CLAIMS_FILE)
+    reg, ctx = compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml")
+    got = {r.claim.id: str(r.verdict) for r in C.run(reg, ctx)}
+    assert got == {"t:d:w-hb": "VERIFIED", "t:d:a-hb": "VERIFIED", "t:d:w-orbit": "VERIFIED",
+                   "t:d:a-orbit": "VERIFIED"}

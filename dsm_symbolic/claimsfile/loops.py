@@ -340,7 +340,12 @@ def hb_numeric(pm):
         G = sp.cancel(resolvent_tf(A, B, C).xreplace(v))
         Gx = sp.cancel(resolvent_tf(A, B, Cx).xreplace(v))
         delay = pm.model.delay.xreplace(v) if pm.model.delay is not None else None
-        return hb_solutions(G, Gx, pm.model.nonlinearity, delay=delay)
+        sols = hb_solutions(G, Gx, pm.model.nonlinearity, delay=delay)
+        if delay is not None and pm.model.nonlinearity.kind == "relay":
+            from ..nonlinear.analysis import periodic_orbits
+
+            periodic_orbits(pm.model, sols)  # labels each branch by its exact orbit, in place
+        return sols
 
     return pm.memo(("hb_numeric", tuple(sorted(pm.model.values.items(), key=str))), derive)
 

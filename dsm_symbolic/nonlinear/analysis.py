@@ -93,7 +93,9 @@ def periodic_orbits(model, sols):
 
     ``sols``: the HB solutions that seed the searches, or a function returning them, called
     only by the kinds that use a seed (the ideal relay's exact orbit needs none, and deriving
-    HB in closed form can cost more than the orbit)."""
+    HB in closed form can cost more than the orbit).  With a delay the ideal relay has one
+    orbit per HB branch, and each balance in ``sols`` gets its ``stable`` and ``criterion``
+    from its orbit, in place (:func:`_delay_orbits`)."""
     from ..errors import NumericError
     from ..numeric import switching
     from ..numeric.pwl import hysteresis_cycle, saturation_cycle
