@@ -240,3 +240,26 @@ def test_table_cells_of_a_delayed_relay_take_the_one_stable_branch(tmp_path):
     got = {r.claim.id: str(r.verdict) for r in C.run(reg, ctx)}
     assert got == {"t:d:w-hb": "VERIFIED", "t:d:a-hb": "VERIFIED", "t:d:w-orbit": "VERIFIED",
                    "t:d:a-orbit": "VERIFIED"}
+
+
+def test_other_kinds_with_a_delay_are_undecided_and_say_why():
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parent.parent / "examples" / "relay_hysteresis.toml").read_text()
+    r = MF.analyze(MF.loads_model(text.replace("[loop]", '[loop]\ndelay = "0.05"')))
+    assert r["hb"] and all(h["stable"] is None and "Loeb's test is not a criterion" in h["criterion"]
+                           for h in r["hb"])
+    assert "stability undecided" in MF.render(r) and "(Loeb)" not in MF.render(r)
+
+
+@pytest.mark.parametrize("value, message", [("-0.001", "values.theta: theta=-1/1000 must be positive"),
+                                            ("0", "values.theta: theta=0 must be positive")])
+def test_a_nonpositive_delay_is_a_one_line_error_with_exit_code_2(value, message, tmp_path, capsys):
+    from dsm_symbolic.cli import main
+
+    f = tmp_path / "m.toml"
+    f.write_text(TEXTBOOK.format(theta="\\\\theta").replace("[loop]", '[symbols]\ntheta = "positive"\n'
+                                                              '[values]\ntheta = "1/2000"\n[loop]'))
+    rc = main(["analyze", str(f), "--set", f"theta={value}"])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and err.endswith(message) and "\n" not in err
