@@ -263,3 +263,28 @@ def test_a_nonpositive_delay_is_a_one_line_error_with_exit_code_2(value, message
     rc = main(["analyze", str(f), "--set", f"theta={value}"])
     err = capsys.readouterr().err.strip()
     assert rc == 2 and err.endswith(message) and "\n" not in err
+
+
+def test_a_tiny_fast_orbit_agrees_with_a_60_digit_computation():
+    """theta = 1e-9 on 1/(s (s+1) (s+2)): the first fast orbit (one pending crossing, sigma of
+    order 1e-29) in floats against the same switching condition in mpmath at 60 digits
+    (mpmath's expm of the augmented matrix, its LU solve and findroot)."""
+    r = MF.analyze(MF.loads_model(TEXTBOOK.format(theta="1/1000000000")))
+    fast = r["cycle"][1]
+    assert fast["pending_crossings"] == 1 and fast["stable"] is False
+    assert r["hb"][1]["stable"] is False
+    with mpmath.workdps(60):
+        A = mpmath.matrix([[0, 1, 0, 0], [0, 0, 1, 0], [0, -2, -3, -1], [0, 0, 0, 0]])  # [[A, B], [0, 0]]
+        th = mpmath.mpf(1) / 10**9
+
+        def parts(t):
+            E = mpmath.expm(A * t)
+            return E[0:3, 0:3], E[0:3, 3]
+
+        def sigma0(h):  # C w0 with w0 = -(I + E2 E1)^{-1} (-s E2 G1 + s G2), s = -1, phi = theta - h
+            E1, G1 = parts(th - h)
+            E2, G2 = parts(2 * h - th)
+            return mpmath.lu_solve(mpmath.eye(3) + E2 * E1, -(E2 * G1 - G2))[0]
+
+        h = mpmath.findroot(sigma0, mpmath.mpf(fast["half_period"]))
+    assert fast["half_period"] == pytest.approx(float(h), rel=1e-13)

@@ -90,8 +90,9 @@ def delay_equation(Geff_v, M, c_over_pi):
     R, I = Nr * Dr + Ni * Di, Ni * Dr - Nr * Di
     Q = Dr * Dr + Di * Di
     g = sp.gcd(R, I)
-    if c_over_pi != 0:
-        g = sp.gcd(g, Q)
+    if c_over_pi == 0:  # Q does not enter F
+        return sp.quo(I, g), sp.quo(R, g), sp.Poly(0, _W)
+    g = sp.gcd(g, Q)
     return sp.quo(I, g), sp.quo(R, g), sp.quo(Q, g)
 
 

@@ -123,8 +123,10 @@ def _orbit(loop, theta, h, j):
     if not ok:
         return None, why
     # relative checks (the generic ones are absolute): the switching residual against the
-    # orbit's sigma, and sigma far above the rounding of C w (a tiny fast orbit of a plant of
-    # high relative degree has sigma below the rounding of the other state components)
+    # orbit's sigma, and sigma far above the rounding of C w0 taken componentwise,
+    # eps |C| |w0| cond(I + Phi) (the flows are balanced exponentials, accurate per component:
+    # a fast orbit at theta = 1e-9 with sigma ~ 1e-29 agrees with a 60-digit computation to
+    # 3e-16, tests/test_delay_orbits.py; a normwise bound would reject it)
     size = max(float(np.max(np.abs(data["waveform"]["sigma"]))), data["amplitude"])
     rounding = 1e-16 * float(np.abs(loop.C) @ np.abs(w0)) * np.linalg.cond(np.eye(loop.n) + E2 @ E1)
     if not size > 1e8 * rounding:
