@@ -128,7 +128,7 @@ def _origin(Ip, Rp, Qp, M, theta, c_over_pi):
         raise NumericError(f"delay HB equation: no nonzero Taylor coefficient at w = 0 up to order {top}")
     pi = flint.arb.pi()
     am = abs(arb_q(A) + arb_q(Bp) * pi)
-    th, Ma, c = arb_q(theta), arb_q(M), abs(arb_q(c_over_pi) * pi)
+    th, Ma, c = arb_q(theta), abs(arb_q(M)), abs(arb_q(c_over_pi) * pi)
     absc = [[abs(x) for x in _arb_coeffs(p)] for p in (Ip, Rp, Qp)]
     best = None
     for e in range(-80, 81, 4):
