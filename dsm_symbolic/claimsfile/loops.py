@@ -317,6 +317,9 @@ def orbit(pm):
 
     def derive():
         cycles, note = periodic_orbits(pm.model, lambda: hb_numeric(pm))
+        if len(cycles) > 1:  # a delayed relay's branches: the one stable orbit is the observed one
+            stable = [c for c in cycles if c.get("stable")]
+            cycles = stable if len(stable) == 1 else cycles
         if len(cycles) != 1:
             raise NoClosedForm(note or f"{len(cycles)} periodic orbits: the cell does not say which")
         return cycles[0]
@@ -337,7 +340,12 @@ def hb_numeric(pm):
         G = sp.cancel(resolvent_tf(A, B, C).xreplace(v))
         Gx = sp.cancel(resolvent_tf(A, B, Cx).xreplace(v))
         delay = pm.model.delay.xreplace(v) if pm.model.delay is not None else None
-        return hb_solutions(G, Gx, pm.model.nonlinearity, delay=delay)
+        sols = hb_solutions(G, Gx, pm.model.nonlinearity, delay=delay)
+        if delay is not None and pm.model.nonlinearity.kind == "relay":
+            from ..nonlinear.analysis import periodic_orbits
+
+            periodic_orbits(pm.model, sols)  # labels each branch by its exact orbit, in place
+        return sols
 
     return pm.memo(("hb_numeric", tuple(sorted(pm.model.values.items(), key=str))), derive)
 

@@ -93,7 +93,9 @@ def periodic_orbits(model, sols):
 
     ``sols``: the HB solutions that seed the searches, or a function returning them, called
     only by the kinds that use a seed (the ideal relay's exact orbit needs none, and deriving
-    HB in closed form can cost more than the orbit)."""
+    HB in closed form can cost more than the orbit).  With a delay the ideal relay has one
+    orbit per HB branch, and each balance in ``sols`` gets its ``stable`` and ``criterion``
+    from its orbit, in place (:func:`_delay_orbits`)."""
     from ..errors import NumericError
     from ..numeric import switching
     from ..numeric.pwl import hysteresis_cycle, saturation_cycle
@@ -108,8 +110,7 @@ def periodic_orbits(model, sols):
             if nl.kind != "relay":
                 return [], (f"no time-domain orbit for kind {nl.kind} with an input delay "
                             "(implemented for the ideal relay)")
-            return [switching.delay_relay_cycle(A, B, C, Cx, delay=float(model.delay),
-                                                relay_amplitude=M, hb=sols)], ""
+            return _delay_orbits(A, B, C, Cx, float(model.delay), M, sols)
         if nl.kind == "saturation":
             data = saturation_cycle(A, B, C, Cx, limit=float(nl.limit), relay_amplitude=M, hb=sols)
             return [data], ""
@@ -148,6 +149,32 @@ def periodic_orbits(model, sols):
         return [], str(exc).splitlines()[0]
 
 
+def _delay_orbits(A, B, C, Cx, theta, M, sols):
+    """The ideal relay with a delay: the exact orbit of every HB branch
+    (:func:`dsm_symbolic.numeric.delay_orbit.delay_relay_orbits`), and each balance's
+    ``stable`` and ``criterion`` set in place from its orbit's multipliers (Loeb's test is no
+    criterion with a delay, :mod:`.delay`); a balance without an orbit stays undecided."""
+    from ..numeric.delay_orbit import CRITERION, delay_relay_orbits
+
+    orbits, notes = delay_relay_orbits(A, B, C, Cx, delay=theta, relay_amplitude=M, hb=sols)
+    for s, o in zip(sols, orbits):
+        if o is not None:
+            s.update(stable=o["stable"], criterion=f"{CRITERION} (orbit at w = {o['frequency']:.10g})")
+    cycles = [o for o in orbits if o is not None]
+    note = "" if cycles else (notes[0] if notes else "no harmonic-balance solution to start from")
+    return cycles, note
+
+
+def _stability_label(s):
+    """``stable (Loeb)``, ``unstable (exact orbit's multipliers)``, ``stability undecided ...``:
+    the verdict with the criterion that gave it (``criterion`` of the solution)."""
+    crit = s.get("criterion") or ""
+    if s.get("stable") is None:
+        return "stability undecided (with a delay Loeb's test is no criterion)"
+    word = "stable" if s["stable"] else "unstable"
+    return f"{word} ({'Loeb' if crit.startswith('Loeb') else 'exact orbit multipliers'})"
+
+
 def render(result):
     """Human-readable report of :func:`analyze`."""
     lines = []
@@ -182,7 +209,7 @@ def render(result):
         ex = f" = {s['frequency_exact']}" if s.get("frequency_exact") else ""
         ax = f" = {s['amplitude_exact']}" if s.get("amplitude_exact") else ""
         lines.append(f"  HB: w = {s['frequency']:.10g}{ex} rad/s, a = {s['amplitude']:.10g}{ax}, "
-                     f"a_x = {s['amplitude_x']:.10g}, {'stable' if s['stable'] else 'unstable'} (Loeb)")
+                     f"a_x = {s['amplitude_x']:.10g}, {_stability_label(s)}")
         if s.get("closed_form"):
             lines.append(f"    closed form for {s['closed_form']}:")
             lines.append(f"      w = {s['frequency_formula']}")
