@@ -155,6 +155,7 @@ class Result:
     paper_latex: str | None
     note: str = ""
     kernel: dict | None = None
+    source_file: str | None = None  # the LaTeX file the claim was read from
 
     @property
     def ok(self):
@@ -185,6 +186,7 @@ class Result:
             "kind": self.claim.kind,
             "statement": self.claim.statement,
             "paper_latex": self.paper_latex,
+            "source_file": self.source_file,
             "paper_expr": rend["paper_expr"],
             "derived_latex": rend["derived_latex"],
             "derived_expr": rend["derived_expr"],
@@ -460,11 +462,15 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
 
     A decision that raises is UNDECIDED with the error as its reason, except user errors
     (:class:`~dsm_symbolic.errors.DsmError` from reading the paper: a printed expression that does
-    not parse), which propagate: an unparsable paper fails the run, it is never skipped.
+    not parse), which propagate: an unparsable paper fails the run, it is never skipped.  A claim
+    whose LaTeX is not in the paper (:class:`~dsm_symbolic.errors.LabelNotFound`) fails the run
+    too, unless ``ctx.allow_absent``: it is then UNDECIDED, ``not located``, with the reason.
+
+    Each result names the file it was read from (``source_file``) when the context says
+    (``ctx.source_file(claim)``).
     """
     from .errors import LabelNotFound, ParseError
 
-    skipped = []
     wanted = set(ids) if ids is not None else None
     results: dict[str, Result] = {}
     claims = [c for c in registry if wanted is None or c.id in wanted]
@@ -478,11 +484,10 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
                     raise out
             else:
                 out = c.decide(ctx)
-        except LabelNotFound:
-            if getattr(ctx, "allow_absent", False):
-                skipped.append(c.id)
-                continue
-            raise
+        except LabelNotFound as exc:
+            if not getattr(ctx, "allow_absent", False):
+                raise
+            out = not_located(exc)
         except ParseError:
             raise
         except Exception as exc:  # noqa: BLE001 - a failed derivation is UNDECIDED, loudly
@@ -491,7 +496,8 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
             dt = time.perf_counter() - t0
         if not isinstance(ctx, _Replay):
             latex = ctx.paper_latex(c.label) if c.label else None
-        results[c.id] = Result(c, out, out.verdict, dt, latex)
+        source = ctx.source_file(c) if hasattr(ctx, "source_file") else None
+        results[c.id] = Result(c, out, out.verdict, dt, latex, source_file=source)
         if progress:
             progress(i + 1, len(claims), c.id)
     # Dependency rule, in order (dependencies are declared on earlier or later claims alike).
@@ -508,10 +514,12 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
                 r.note = "rests on claims that are not VERIFIED: " + ", ".join(
                     f"{d} ({results[d].verdict if d in results else 'missing'})" for d in bad)
                 changed = True
-    out = list(results.values())
-    if skipped:
-        ctx.skipped = skipped
-    return out
+    return list(results.values())
+
+
+def not_located(reason):
+    """The outcome of a claim whose LaTeX the paper does not hold: UNDECIDED, with the reason."""
+    return Outcome(UNDECIDED, "not located", why=f"not located in the paper: {str(reason).splitlines()[0]}")
 
 
 def totals(results):

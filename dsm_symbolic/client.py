@@ -13,10 +13,17 @@ module is the only place in the library that imports a client.
 Pieces (all callables, so that nothing heavy is imported before a command needs it):
 
 ``registry()``
-    The :class:`~dsm_symbolic.claims.Registry` of the paper's claims.
+    The :class:`~dsm_symbolic.claims.Registry` of the paper's claims.  A client with a
+    ``claims_file`` takes ``registry(paper=None, claims=None)``: its claims file's claims read
+    from the LaTeX file ``paper`` (default the paper's own), with the claims file ``claims``
+    (default its own, ``claims_file``), so that ``dsm check COPY.tex`` reads every claim from
+    the copy.
 ``context(paths=None)``
     A fresh :class:`~dsm_symbolic.context.Context` (the paper's subclass) reading ``paths`` (LaTeX
-    files; default the paper's own files).
+    files; default the paper's own files).  A client with a ``claims_file`` takes
+    ``context(paths=None, claims=None)``, the context ``registry(paper, claims)``'s claims decide
+    in when ``paths`` is ``[paper]``.  ``source_file(claim)``, if the context has it, names the
+    file each claim was read from (the JSON's ``source_file``).
 ``source``
     How the proofs table names the default source (``"proofs/paper/paper.tex"``).
 ``loops``
@@ -51,7 +58,9 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     For ``dsm coq``: the kernel coverage of coqc's results ``{id: result}`` as a dict, or None.
 ``explain()``
     For ``dsm explain``/``dsm report``: a list of ``(cells, scenarios, space)`` setups
-    (:mod:`dsm_symbolic.numeric.explain`), the printed numeric cells the forensics search covers.
+    (:mod:`dsm_symbolic.numeric.explain`), the printed numeric cells the forensics search covers;
+    a client with a ``claims_file`` takes ``explain(paper=None)``, the cells as ``paper`` prints
+    them.
 ``latex_names``
     A dict symbol or function name -> LaTeX, the paper's way of printing its own names
     (:func:`dsm_symbolic.notation.symbol_latex`).

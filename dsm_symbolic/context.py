@@ -70,6 +70,18 @@ class PaperSource:
         where = ", ".join(str(p) for p in self.paths)
         raise LabelNotFound(f"label {label!r} not found in {where}")
 
+    def file_of(self, label=None):
+        """The file the LaTeX of ``label`` is read from; without a label, or for one no file
+        holds, the source's files (one path, or the paths joined by ``", "``)."""
+        if label is not None:
+            for path, doc in zip(self.paths, self.docs):
+                try:
+                    doc.display(label)
+                except (LabelNotFound, ParseError):
+                    continue
+                return str(path)
+        return ", ".join(str(p) for p in self.paths)
+
     def has(self, label):
         try:
             self.display(label)
@@ -124,3 +136,7 @@ class Context:
             return self.paper.latex(label)
         except LabelNotFound:
             return None
+
+    def source_file(self, claim):
+        """The LaTeX file ``claim`` is read from (the JSON's ``source_file``)."""
+        return self.paper.file_of(claim.label)

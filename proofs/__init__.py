@@ -32,23 +32,78 @@ SECTIONS = ("proofs.section2", "proofs.section3", "proofs.section4", "proofs.sec
 PAPER_TEX = Path(__file__).resolve().parent / "paper" / "paper.tex"
 CLAIMS_TOML = Path(__file__).resolve().parent / "paper" / "claims.toml"
 
-_MERGED = {}
+_COMPILED = {}  # (paper, claims file) -> (registry, context) of the claims file
+_MERGED = {}    # (paper, claims file) -> the merged registry
 
 
-def claims_file():
-    """``(registry, context)`` of the claims file, compiled against the full paper once.
+def _key(paper=None, claims=None):
+    """``(paper, claims file)`` as resolved paths, the shipped ones by default."""
+    return (Path(paper).resolve() if paper is not None else PAPER_TEX,
+            Path(claims).resolve() if claims is not None else CLAIMS_TOML)
 
-    Lazily (``compile_file(..., lazy=True)``): a claim is read from the LaTeX by the process that
-    decides it, so the two processes of ``make proofs`` share that work instead of the parent
-    doing it all before the fork.  The file is the project's own and compiles (a test compiles
-    it eagerly, where every error would surface at once)."""
-    if "file" not in _MERGED:
+
+def claims_file(paper=None, claims=None):
+    """``(registry, context)`` of a claims file (default :data:`CLAIMS_TOML`), compiled against
+    the LaTeX file ``paper`` (default :data:`PAPER_TEX`), once per pair.
+
+    The project's own claims file is compiled lazily (``compile_file(..., lazy=True)``): a claim
+    is read from the LaTeX by the process that decides it, so the two processes of ``make
+    proofs`` share that work instead of the parent doing it all before the fork.  The file
+    compiles against the shipped paper (a test compiles it eagerly, where every error would
+    surface at once); against an edited copy, a claim the copy no longer holds raises
+    :class:`~dsm_symbolic.errors.LabelNotFound` when it is decided.  Any other claims file (a
+    user's copy of it) is compiled eagerly, every error before any decision."""
+    key = _key(paper, claims)
+    if key not in _COMPILED:
         from dsm_symbolic.claimsfile import compile_file
+        from dsm_symbolic.errors import LabelNotFound
 
         _python()
-        _MERGED["file"] = compile_file(PAPER_TEX, CLAIMS_TOML, external=[c.id for c in REGISTRY],
-                                       lazy=True)
-    return _MERGED["file"]
+        try:
+            _COMPILED[key] = compile_file(key[0], key[1], external=[c.id for c in REGISTRY],
+                                          lazy=key[1] == CLAIMS_TOML)
+        except LabelNotFound as exc:
+            if key[1] != CLAIMS_TOML or key[0] == PAPER_TEX:
+                raise
+            _COMPILED[key] = _unread(key[0], exc)
+    return _COMPILED[key]
+
+
+class _Unread:
+    """The context of the paper's claims file where a LaTeX file does not hold what it defines
+    (a file with some of the paper's displays): no claim is read, none is decided."""
+
+    def __init__(self, spec, tex):
+        self.spec = spec
+        self.tex = tex
+        self.latex = {}
+
+    def paper_latex(self, label):
+        return None
+
+    def source_file(self, claim=None):
+        return str(self.tex)
+
+
+def _unread(paper, exc):
+    """``(registry, context)`` of the claims file for a LaTeX file it does not compile against:
+    its claims (ids and expectations as the shipped paper compiles them), each raising
+    :class:`~dsm_symbolic.errors.LabelNotFound` with the reason when decided."""
+    import dataclasses
+
+    from dsm_symbolic.claims import Registry as _R
+    from dsm_symbolic.errors import LabelNotFound
+
+    reason = f"the claims file does not compile against {paper}: {str(exc).splitlines()[0]}"
+
+    def unread(_ctx):
+        raise LabelNotFound(reason)
+
+    base, base_ctx = claims_file()
+    reg = _R()
+    for c in base:
+        reg.add(dataclasses.replace(c, decide=unread))
+    return reg, _Unread(base_ctx.spec, paper)
 
 
 def _python():
@@ -60,8 +115,9 @@ def _python():
 
 
 def _in_claims_context(claim, cf_ctx):
-    """``claim`` deciding in the claims file's context, whatever context the runner passes (the
-    merged run passes the paper's :class:`~proofs.context.PaperContext`).
+    """``claim`` deciding in the claims file's context ``cf_ctx``, the one the paper's
+    :class:`~proofs.context.PaperContext` the runner passes reads its claims file in (the same
+    paper and claims file); a context of another paper is refused, never decided in.
 
     A claim the file locates by a sentence or by math after a phrase keeps its id as label only
     if the paper's source knows it (a ``\\label`` or an anchor of :mod:`.anchors`): ``dsm check``
@@ -75,29 +131,53 @@ def _in_claims_context(claim, cf_ctx):
     label = claim.label
     if isinstance(at, dict) and "label" not in at and label not in PAPER_ANCHORS:
         label = None
-    return dataclasses.replace(claim, decide=lambda _ctx: decide(cf_ctx), label=label)
+
+    def in_file(ctx):
+        theirs = getattr(ctx, "claims_file", cf_ctx)
+        if theirs is not cf_ctx:
+            raise RuntimeError(f"claim {claim.id} is read from {cf_ctx.tex}, the run reads "
+                               f"{getattr(theirs, 'tex', None)}")
+        return decide(cf_ctx)
+
+    return dataclasses.replace(claim, decide=in_file, label=label)
 
 
-def load():
-    """The paper's registry: the claims file's claims and the Python sections' claims, merged in
-    the paper's order (:data:`proofs.order.ORDER`)."""
-    if "merged" not in _MERGED:
+def load(paper=None, claims=None):
+    """The paper's registry: the claims of the claims file ``claims`` (default
+    :data:`CLAIMS_TOML`) read from the LaTeX file ``paper`` (default :data:`PAPER_TEX`), and the
+    Python sections' claims, merged in the paper's order (:data:`proofs.order.ORDER`).
+
+    Its claims decide in a :class:`~proofs.context.PaperContext` of the same paper and claims
+    file (:func:`_context` with ``paths=[paper]``); a claim of another claims file replaces the
+    Python claim of its id."""
+    key = _key(paper, claims)
+    if key not in _MERGED:
         from dsm_symbolic.claims import Registry as _R
 
         from .order import ORDER
 
-        reg, cf_ctx = claims_file()
+        reg, cf_ctx = claims_file(*key)
         wrapped = _R()
         for c in reg:
             wrapped.add(_in_claims_context(c, cf_ctx))
-        _MERGED["merged"] = _python().merged(wrapped, order=ORDER)
-    return _MERGED["merged"]
+        python = _R()
+        for c in _python():
+            if c.id not in reg:
+                python.add(c)
+        order = [i for i in ORDER if i in python or i in wrapped]
+        _MERGED[key] = python.merged(wrapped, order=order)
+    return _MERGED[key]
 
 
-def _context(paths=None):
+def _context(paths=None, claims=None):
+    """A :class:`~proofs.context.PaperContext` reading ``paths`` (default the shipped displays);
+    the claims file ``claims`` (default :data:`CLAIMS_TOML`) is read from the one file of
+    ``paths`` (default :data:`PAPER_TEX`)."""
     from .context import PaperContext, paper_source
 
-    return PaperContext(paper_source(paths))
+    paths = None if paths is None else list(paths)
+    tex = PAPER_TEX if paths is None else (paths[0] if len(paths) == 1 else None)
+    return PaperContext(paper_source(paths), tex=tex, claims=claims)
 
 
 def _table(x0=None, search=True):
@@ -151,11 +231,12 @@ def _coq_coverage(results):
     return coverage(results)
 
 
-def _explain():
-    """The forensics setups of the claims file's tables (Table I's Sim cells: ``table1-sim``)."""
+def _explain(paper=None):
+    """The forensics setups of the claims file's tables (Table I's Sim cells: ``table1-sim``),
+    read from ``paper`` (default :data:`PAPER_TEX`)."""
     from dsm_symbolic.claimsfile.forensics import setups
 
-    return setups(claims_file()[1])
+    return setups(claims_file(paper)[1])
 
 
 def _loops():

@@ -54,17 +54,39 @@ def paper_source(paths=None):
 
 
 class PaperContext(Context):
-    """Shared state of one run of the paper's claims: the source and the derived quantities."""
+    """Shared state of one run of the paper's claims: the source and the derived quantities.
 
-    def __init__(self, paper: PaperSource | None = None):
+    Parameters
+    ----------
+    paper : PaperSource, optional
+        What the Python claims read (default: the shipped displays, :func:`paper_source`).
+    tex : path, optional
+        The full paper the claims file's claims are read from (default :data:`PAPER_TEX`;
+        ``None``: a source of several files, where the claims file cannot be read).
+    claims : path, optional
+        The claims file (default: the paper's own, ``proofs/paper/claims.toml``).
+    """
+
+    def __init__(self, paper: PaperSource | None = None, *, tex=PAPER_TEX, claims=None):
         super().__init__(paper if paper is not None else paper_source())
+        self.tex = None if tex is None else Path(tex)
+        self.claims = claims
 
     @property
     def claims_file(self):
-        """The claims file's context (:func:`proofs.claims_file`): its claims decide there."""
+        """The claims file's context (:func:`proofs.claims_file` of this paper and claims file):
+        its claims decide there."""
+        return self._compiled()[1]
+
+    def _compiled(self):
+        from dsm_symbolic.errors import DsmError
+
         from . import claims_file
 
-        return claims_file()[1]
+        if self.tex is None:
+            raise DsmError("the claims file's claims are read from one full paper, not from "
+                           + ", ".join(str(p) for p in self.paper.paths))
+        return claims_file(self.tex, self.claims)
 
     def paper_latex(self, label):
         """The LaTeX of ``label``: read by the claims file for its claims, else from the source."""
@@ -72,6 +94,14 @@ class PaperContext(Context):
         if cf.paper_latex(label) is not None:
             return cf.paper_latex(label)
         return super().paper_latex(label)
+
+    def source_file(self, claim):
+        """The file ``claim`` is read from: the claims file's paper for its claims, else the
+        source's file holding the claim's label."""
+        reg, cf = self._compiled()
+        if claim.id in reg:
+            return cf.source_file(claim)
+        return super().source_file(claim)
 
     def warm(self):
         """Derive the quantities most claims share (before a fork, so workers inherit them).

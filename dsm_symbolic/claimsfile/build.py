@@ -20,15 +20,17 @@ from .schema import ClaimsFileError, expect, show
 class ClaimsContext:
     """What the decisions of a claims file read: the paper, its notation and its models.
 
-    ``paper_latex(id)`` gives the LaTeX a claim was read from (the runner's JSON and report).
+    ``paper_latex(id)`` gives the LaTeX a claim was read from and ``source_file(claim)`` the
+    file (``tex``, the paper the file was compiled against) for the runner's JSON and report.
     """
 
     allow_absent = False
     lazy = False  # compiled with ``compile_file(..., lazy=True)``
 
-    def __init__(self, spec, doc, notation):
+    def __init__(self, spec, doc, notation, tex=None):
         self.spec = spec
         self.doc = doc
+        self.tex = None if tex is None else Path(tex)
         self.notation = notation
         self.models = {}
         self.latex = {}
@@ -37,6 +39,10 @@ class ClaimsContext:
 
     def paper_latex(self, label):
         return self.latex.get(label)
+
+    def source_file(self, claim=None):
+        """The LaTeX file every claim of the file is read from."""
+        return None if self.tex is None else str(self.tex)
 
     def warm(self):
         """Derive what claims share before the runner forks: each model's transfer function
@@ -157,7 +163,7 @@ def compile_file(tex, claims_path, external=(), lazy=False):
                 anchors[where] = a
     doc = LatexDocument.from_file(tex, anchors=anchors)
     notation = Notation(spec)
-    ctx = ClaimsContext(spec, doc, notation)
+    ctx = ClaimsContext(spec, doc, notation, tex=tex)
     ctx.lazy = lazy
     for where, d in spec.definitions:
         if "latex" in d:

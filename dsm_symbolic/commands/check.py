@@ -1,6 +1,7 @@
 """``dsm check FILE.tex``: check a paper against its claims file (``--claims FILE.toml``, or
-``<stem>.claims.toml`` / ``claims.toml`` beside the paper); without one, the first paper's claims
-whose labels the LaTeX file holds."""
+``<stem>.claims.toml`` / ``claims.toml`` beside the paper); without one, the default client's
+claims.  Every claim is read from FILE (the JSON's ``source_file``), never from another copy of
+the paper; a claim FILE does not hold is UNDECIDED, not located."""
 
 from __future__ import annotations
 
@@ -46,14 +47,19 @@ def _report(args):
 
     client = default_client()
     claims = Path(args.claims) if args.claims else _claims_beside(args.file)
-    own = client.claims_file is not None and claims is not None and claims.resolve() == Path(client.claims_file).resolve()
-    if claims is None or own:
+    via_client, theirs = whose_claims(claims, client)
+    if via_client and theirs is None:
         layout = client.table_layout() if client.table_layout else None
     else:
         from ..claimsfile import schema
 
         layout = table_layout(schema.load(claims))
-    setups = paper_setups(args.file, claims) if claims is not None else client_setups()
+    if claims is not None:
+        setups = paper_setups(args.file, claims)
+    elif client.claims_file is not None:  # the client's own claims file, read from the file given
+        setups = client.explain(paper=args.file) if client.explain else []
+    else:
+        setups = client_setups()
     say = None if (args.quiet or args.json) else (lambda m: sys.stderr.write(m + "\n"))
     html, found = write_check_report(args.report, args.out, setups, source=str(args.file), layout=layout,
                                      progress=say)
@@ -67,39 +73,100 @@ def _claims_beside(tex):
     return find_claims_file(Path(tex))
 
 
+def whose_claims(claims, client):
+    """``(via_client, claims_file)``: whether the client decides the paper's claims, and the
+    claims file it reads (``None``: its own).
+
+    The client decides them when there is no claims file (``claims`` is None), when ``claims``
+    is the client's own claims file, or when ``claims`` rests (``depends_on``) on claims it does
+    not hold that the client's registry does (a copy of the client's claims file, beside a copy
+    of its paper); any other claims file is checked on its own (:func:`run_check`)."""
+    own = client.claims_file
+    if claims is None:
+        return True, None
+    if own is not None and Path(claims).resolve() == Path(own).resolve():
+        return True, None
+    if own is None:
+        return False, None
+    from ..claimsfile import schema
+
+    spec = schema.load(claims)
+    held = {c["id"] for c in spec.claims}
+    outside = {d for c in spec.claims for d in c.get("depends_on", ()) if d not in held}
+    if outside and outside <= {c.id for c in client.registry()}:
+        return True, Path(claims)
+    return False, None
+
+
 def _run(args):
     from ..claimsfile import find_claims_file, run_check
     from ..client import default_client
-    from ..errors import DsmError, LabelNotFound
+    from ..errors import DsmError
 
     path = Path(args.file)
-    if not path.exists():
+    if not path.is_file():
         raise DsmError(f"{path}: no such file")
     claims = Path(args.claims) if args.claims else find_claims_file(path)
     client = default_client()
-    own = client.claims_file
-    if claims is not None and not (args.claims is None and own is not None
-                                   and claims.resolve() == Path(own).resolve()):
+    via_client, theirs = whose_claims(claims, client)
+    if not via_client:
         return run_check(path, claims, args)
-    # the default client's paper: its registry holds its claims file's claims and the rest
-    ctx = client.context([path])
-    src = ctx.paper
-    registry = client.registry()
-    if args.label:
-        for lab in args.label:
-            src.display(lab)  # raises LabelNotFound naming file and label
-        ids = [c.id for c in registry if c.label in set(args.label)]
-    else:
-        present = [c for c in registry if c.label and src.has(c.label)]
-        if not present:
-            raise LabelNotFound(f"{path}: none of the paper's labels is in the file")
-        absent = sorted({c.label for c in registry if c.label and not src.has(c.label)})
-        # claims without a label of their own are derived and run as well
-        ids = [c.id for c in registry if not c.label or src.has(c.label)]
-        if absent and not args.quiet and not args.json:
-            print(f"{path}: {len(absent)} label(s) not in this file, their claims are not run: "
-                  + ", ".join(absent))
+    return _run_client(path, theirs, args, client)
+
+
+def _run_client(path, claims, args, client):
+    """The client's claims, every one read from ``path`` (its claims file's claims too, from
+    ``claims`` or the client's own claims file); a claim ``path`` does not hold is UNDECIDED
+    (not located), with the reason."""
+    from ..errors import LabelNotFound
     from .proofs import run_with_context
 
-    ctx.allow_absent = not args.label
-    return run_with_context(ctx, args, source=str(path), ids=ids, client=client)
+    if client.claims_file is not None:
+        ctx = client.context([path], claims=claims)
+        registry = client.registry(paper=path, claims=claims)
+    else:
+        ctx, registry = client.context([path]), client.registry()
+    src = ctx.paper
+    if args.label:
+        ids = _selected(args.label, registry, src)
+    else:
+        if not any(c.label and src.has(c.label) for c in registry):
+            raise LabelNotFound(f"{path}: none of the paper's labels is in the file")
+        ids = None
+    registry = _absent_not_located(registry, src, path)
+    ctx.allow_absent = True
+    return run_with_context(lambda: ctx, args, source=str(path), ids=ids, client=client, registry=registry)
+
+
+def _selected(labels, registry, src):
+    """The ids of the claims ``--label`` names: a claim id, or a label of the file (every claim
+    with that label)."""
+    from ..errors import DsmError
+
+    ids = []
+    for lab in labels:
+        if lab in registry and (registry[lab].label is None or registry[lab].label != lab):
+            ids.append(lab)  # a claim without a label of its own (a table cell, a theorem)
+            continue
+        src.display(lab)  # raises LabelNotFound naming file and label
+        found = [c.id for c in registry if c.label == lab]
+        if not found:
+            raise DsmError(f"label {lab!r}: no claim of the paper is read from it")
+        ids += [i for i in found if i not in ids]
+    return ids
+
+
+def _absent_not_located(registry, src, path):
+    """``registry`` with every claim whose label the file does not hold UNDECIDED, not located
+    (never decided from another file)."""
+    import dataclasses
+
+    from ..claims import Registry, not_located
+
+    out = Registry()
+    for c in registry:
+        if c.label and not src.has(c.label):
+            why = not_located(f"label {c.label!r} is not in {path}")
+            c = dataclasses.replace(c, decide=lambda _ctx, o=why: o)
+        out.add(c)
+    return out

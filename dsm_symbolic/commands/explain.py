@@ -46,6 +46,7 @@ def paper_setups(paper, claims=None):
     from ..claimsfile.forensics import setups
     from ..client import default_client
     from ..errors import DsmError
+    from .check import whose_claims
 
     tex = Path(paper)
     if not tex.is_file():
@@ -53,10 +54,13 @@ def paper_setups(paper, claims=None):
     path = Path(claims) if claims else find_claims_file(tex)
     if path is None:
         raise DsmError(f"{tex}: no claims file beside it (give --claims FILE.toml)")
-    own = default_client().claims_file
-    if own is not None and path.resolve() == Path(own).resolve():
-        return client_setups()
-    _, ctx = compile_file(tex, path)
+    client = default_client()
+    via_client, theirs = whose_claims(path, client)
+    if via_client and theirs is None:  # the client's own claims file, read from ``tex``
+        return client.explain(paper=tex) if client.explain else []
+    # a copy of the client's claims file rests on the client's Python claims
+    external = [c.id for c in client.registry()] if via_client else ()
+    _, ctx = compile_file(tex, path, external=external)
     return setups(ctx)
 
 
