@@ -138,5 +138,6 @@ class Context:
             return None
 
     def source_file(self, claim):
-        """The LaTeX file ``claim`` is read from (the JSON's ``source_file``)."""
-        return self.paper.file_of(claim.label)
+        """The LaTeX file ``claim`` is read from (the JSON's ``source_file``; None without a
+        paper)."""
+        return None if self.paper is None else self.paper.file_of(claim.label)

@@ -59,13 +59,14 @@ def claims_file(paper=None, claims=None):
         from dsm_symbolic.errors import LabelNotFound
 
         _python()
+        tex = key[0] if paper is None else Path(paper)  # named as given (the JSON's source_file)
         try:
-            _COMPILED[key] = compile_file(key[0], key[1], external=[c.id for c in REGISTRY],
+            _COMPILED[key] = compile_file(tex, key[1], external=[c.id for c in REGISTRY],
                                           lazy=key[1] == CLAIMS_TOML)
         except LabelNotFound as exc:
             if key[1] != CLAIMS_TOML or key[0] == PAPER_TEX:
                 raise
-            _COMPILED[key] = _unread(key[0], exc)
+            _COMPILED[key] = _unread(tex, exc)
     return _COMPILED[key]
 
 
@@ -156,7 +157,7 @@ def load(paper=None, claims=None):
 
         from .order import ORDER
 
-        reg, cf_ctx = claims_file(*key)
+        reg, cf_ctx = claims_file(paper, claims)
         wrapped = _R()
         for c in reg:
             wrapped.add(_in_claims_context(c, cf_ctx))

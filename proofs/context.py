@@ -98,6 +98,8 @@ class PaperContext(Context):
     def source_file(self, claim):
         """The file ``claim`` is read from: the claims file's paper for its claims, else the
         source's file holding the claim's label."""
+        if self.tex is None:
+            return super().source_file(claim)
         reg, cf = self._compiled()
         if claim.id in reg:
             return cf.source_file(claim)
