@@ -57,7 +57,8 @@ FALSE = {
     "super twisting/table cell": (PAPERS / "super_twisting", "table:sta:mu=0.01:sigma-hb",
                                   "57.63 & 0.0006314", "57.63 & 0.0006414"),
     "hysteresis/hb amplitude": (PAPERS / "hysteresis_first_order", "amplitude",
-                                r"\hat\sigma = b\sqrt{1 + \omega_p^2\tau^2}", r"\hat\sigma = 2b\sqrt{1 + \omega_p^2\tau^2}"),
+                                r"\hat\sigma = b\sqrt{1 + \omega_p^2\tau^2}",
+                                r"\hat\sigma = 2b\sqrt{1 + \omega_p^2\tau^2}"),
     "hysteresis/hb frequency": (PAPERS / "hysteresis_first_order", "switch-alone",
                                 r"\omega_0 = \frac{4K}{\pi b}", r"\omega_0 = \frac{2K}{\pi b}"),
     "hysteresis/identity": (PAPERS / "hysteresis_first_order", "scaled-amplitude",
@@ -153,9 +154,14 @@ def test_unedited_copies_decide_the_claims_verified(capsys, tmp_path):
 @pytest.mark.parametrize("how", [{"claims_beside": True}, {"args": ("--claims", str(FIRST / "claims.toml"))}],
                          ids=["claims file copied beside", "--claims the shipped file"])
 def test_the_first_papers_claims_file_runs_beside_a_copy(how, capsys, tmp_path):
-    code, claim = _one(capsys, tmp_path, FALSE["first/hb frequency"], claims_beside=False, **how) \
-        if "args" in how else _one(capsys, tmp_path, FALSE["first/hb frequency"], **how)
+    """A copy of the claims file rests on the paper's Python claims, which complete it."""
+    code, claim = _one(capsys, tmp_path, FALSE["first/hb frequency"], **{"claims_beside": False, **how})
     assert claim["decision"] == "REFUTED" and code == 1
+    if how.get("claims_beside"):  # the copied file's claims run with the Python claims they rest on
+        _, doc, _ = _check(capsys, tmp_path / "paper.tex", "--label", "eq:SMC_control_law",
+                           "--label", "eq:system")
+        assert {c["id"]: c["decision"] for c in doc["claims"]} == {"eq:SMC_control_law": "VERIFIED",
+                                                                  "eq:system": "VERIFIED"}
 
 
 def test_an_edit_that_unlocates_a_claim_is_named_never_read_elsewhere(capsys, tmp_path):
