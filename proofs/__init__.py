@@ -6,10 +6,12 @@ specification.  The computed verdict comes from the decision function alone.
 
 The claims a claims-file kind expresses (transfer and describing functions, HB frequency and
 amplitude, the inequalities of Theorem 2's proof, Table I, ...) are stated in
-``paper/claims.toml`` and compiled against the full, unmarked ``paper/paper.tex``
-(:func:`claims_file`); the others are Python functions in the section modules.  :func:`load`
-merges the two registries in the paper's order (:data:`proofs.order.ORDER`), so ``make proofs``,
-its JSON, the report and the Coq records see one registry with the same ids.
+``paper/claims.toml`` and compiled against the full, unmarked ``paper/paper.tex``, or against
+the file ``dsm check`` is given (:func:`claims_file`, once per paper and claims file); the others
+are Python functions in the section modules, which read the same file through the context
+(:func:`_context`).  :func:`load` merges the two registries in the paper's order
+(:data:`proofs.order.ORDER`), so ``make proofs``, its JSON, the report and the Coq records see
+one registry with the same ids.
 
 Besides the sections, the package holds the paper's canonical symbols (:mod:`.symbols`), its
 notation for the LaTeX reader (:mod:`.notation`), its two loops (:mod:`.models`), the context of
