@@ -15,6 +15,11 @@ class ModelError(DsmError, ValueError):
     """A model is inconsistent: wrong shape, impossible parameter, missing value."""
 
 
+class DomainError(ModelError):
+    """A value lies outside the domain of what was asked (a describing function at an amplitude
+    where it is undefined, a negative amplitude)."""
+
+
 class ParseError(DsmError, ValueError):
     """Text (LaTeX, a model file) could not be read.  Carries file, label and position."""
 

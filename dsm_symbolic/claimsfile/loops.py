@@ -127,7 +127,9 @@ def describing_function(pm, a, omega=None):
     """``N(a)`` (``N(a, omega)`` for super-twisting) of the nonlinearity ``n`` itself
     (amplitude ``M`` included), symbolic: ``M N1`` of :mod:`dsm_symbolic.nonlinear`."""
     nl = pm.nonlinearity
-    N = pm.memo("df", lambda: nl.amplitude * nl.describing_function(_A, _W))
+    # the formula where it holds (a > delta, a > d, a >= b, a > 0; Nonlinearity.formula): a
+    # paper prints N(a) for the amplitudes where the element switches
+    N = pm.memo("df", lambda: nl.amplitude * nl.formula(_A, _W))
     sub = {_A: a}
     if omega is not None:
         sub[_W] = omega

@@ -75,8 +75,10 @@ def analyze(model, *, orbit=True):
         "matrices": {"A": str(A.tolist()), "B_eff": str(B.tolist()), "C": str(C.tolist()),
                      "C_x": str(Cx.tolist())},
         "stability": stab,
-        "nonlinearity": {**nl.to_json(), "describing_function": str(nl.describing_function()),
-                         "describing_function_latex": to_latex(nl.describing_function())},
+        # the formula where it holds, and the domain in words (0, the linear gain, undefined)
+        "nonlinearity": {**nl.to_json(), "describing_function": str(nl.formula()),
+                         "describing_function_latex": to_latex(nl.formula()),
+                         "describing_function_domain": nl.domain()},
     }
     sols = hb_solutions(Geff_v, Gx_v, nl, delay=model.delay)
     out["hb"] = sols
@@ -174,6 +176,8 @@ def render(result):
     arg = "a, w" if nl.get("depends_on_frequency") else "a"
     lines.append(f"  nonlinearity: {nl['kind']} ({', '.join(params)}), N1({arg}) = "
                  f"{nl['describing_function']}")
+    if nl.get("describing_function_domain"):
+        lines.append(f"    for {nl['describing_function_domain']}")
     if result["model"].get("delay"):
         lines.append(f"  input delay: theta = {result['model']['delay']} (e^(-theta s))")
     if not result["hb"]:

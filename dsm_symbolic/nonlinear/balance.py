@@ -291,16 +291,30 @@ def hb_solutions(Geff_v, Gx_v, nl, delay=None):
     if delay:
         from .delay import hb_delay_solutions
 
-        return hb_delay_solutions(Geff_v, Gx_v, nl, delay)
-    if nl.kind in ("relay", "saturation", "relay_hysteresis"):
-        return _hb_classic(Geff_v, Gx_v, nl)
-    if nl.kind in ("dead_zone_relay", "power_relay"):
-        return _hb_real(Geff_v, Gx_v, nl)
-    if nl.kind == "twisting":
-        return _hb_twisting(Geff_v, Gx_v, nl)
-    if nl.kind == "super_twisting":
-        return _hb_super_twisting(Geff_v, Gx_v, nl)
-    raise ModelError(f"nonlinearity.kind={nl.kind!r}: no harmonic balance for this kind")
+        sols = hb_delay_solutions(Geff_v, Gx_v, nl, delay)
+    elif nl.kind in ("relay", "saturation", "relay_hysteresis"):
+        sols = _hb_classic(Geff_v, Gx_v, nl)
+    elif nl.kind in ("dead_zone_relay", "power_relay"):
+        sols = _hb_real(Geff_v, Gx_v, nl)
+    elif nl.kind == "twisting":
+        sols = _hb_twisting(Geff_v, Gx_v, nl)
+    elif nl.kind == "super_twisting":
+        sols = _hb_super_twisting(Geff_v, Gx_v, nl)
+    else:
+        raise ModelError(f"nonlinearity.kind={nl.kind!r}: no harmonic balance for this kind")
+    return [e for e in sols if _in_domain(nl, e)]
+
+
+def _in_domain(nl, e):
+    """A solution's amplitude lies where the formula of ``N1`` holds (:mod:`.domain`): below
+    the threshold ``N1`` is ``0`` (dead zone: no balance with a finite ``L``), the linear gain
+    (saturation: a linear loop, whose balance ``M L(i w) = d`` holds for every ``a <= d`` and
+    is no isolated solution) or undefined (hysteresis: no switching).  The solvers keep to
+    ``a > a0`` by construction (the hysteresis solver needs ``Re L > 0``, so ``a > b``); this
+    is the check, on the reported double compared by its exact binary value."""
+    from .domain import oscillates
+
+    return oscillates(nl, e["amplitude"])
 
 
 def loeb(nl, L_re, L_im, a, w):
@@ -310,7 +324,8 @@ def loeb(nl, L_re, L_im, a, w):
     (rational, or with ``cos``/``sin`` for a delay); derivatives are exact, the value is
     evaluated at 30 digits.
     """
-    inv = 1 / nl.describing_function(_A, _W)
+    # the formula of N1 (a solution lies where it holds: hb_solutions keeps no other)
+    inv = 1 / nl.formula(_A, _W)
     sub = {_A: a, _W: w}
     # derivatives exact, then evaluated (Re and Im commute with d/da and d/dw for real a, w)
     ia, iw = (complex(sp.N(sp.diff(inv, x).subs(sub), _DPS)) for x in (_A, _W))

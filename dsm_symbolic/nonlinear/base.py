@@ -60,6 +60,15 @@ class Family:
         (orbit by shooting with an integrator).
     switching_surfaces : str
         The surfaces where ``n1`` switches, for the report.
+    threshold_key : str or None
+        The attribute holding the threshold ``a0`` below which ``describing_function`` does
+        not hold (:mod:`.domain`); ``None``: ``a0 = 0``.
+    threshold_closed : bool
+        The formula holds at ``a = a0`` too (hysteresis).
+    below : str
+        ``N1`` for ``a < a0``: ``"zero"``, ``"linear"`` (``linear_gain``) or ``"undefined"``.
+    linear_gain : callable or None
+        ``nl -> N1`` below the threshold when ``below == "linear"``.
     """
 
     kind: str
@@ -73,6 +82,10 @@ class Family:
     piecewise_linear: bool
     switching_surfaces: str
     requires: str = ""
+    threshold_key: str | None = None
+    threshold_closed: bool = False
+    below: str = "undefined"
+    linear_gain: object = None
 
 
 FAMILIES: dict = {}
@@ -125,16 +138,36 @@ class Nonlinearity:
         return FAMILIES[self.kind]
 
     def describing_function(self, a=S.sigmahat, omega=None):
-        """``N1(a, w)`` of the unit element ``n1 = n/M``, derived from its Fourier integral.
+        """``N1(a, w)`` of the unit element ``n1 = n/M`` over its whole domain.
 
+        The family's formula (:meth:`formula`) where it holds; below the kind's threshold
+        ``0``, the linear gain, or a one-line :class:`~dsm_symbolic.errors.DomainError` where
+        ``N1`` is undefined (:mod:`.domain`); a ``Piecewise`` for a symbolic amplitude whose
+        region the assumptions leave open.  ``a`` and ``omega`` may be SymPy expressions,
+        Python or NumPy numbers, or NumPy arrays (then a complex array of the values).
         ``omega`` defaults to the symbol ``omega``; only ``super_twisting`` depends on it.
         """
+        from . import domain
+
+        if _is_array(a) or _is_array(omega):
+            return _elementwise(self, a, omega)
+        a = domain.as_number(a, "amplitude")
+        w = S.omega if omega is None else domain.as_number(omega, "frequency")
+        return domain.over_domain(self, a, w, self.formula)
+
+    def formula(self, a=S.sigmahat, omega=None):
+        """The family's formula of ``N1(a, w)``, derived from the Fourier integral for the
+        amplitudes where the input crosses every switching level (``a > delta``, ``a > d``,
+        ``a >= b``, ``a > 0``: :func:`.domain.formula_condition`); outside them it is not the
+        describing function (:meth:`describing_function` is)."""
         w = S.omega if omega is None else omega
-        try:
-            hash((a, w))
-        except TypeError:  # an array of amplitudes or frequencies: derived for this call alone
-            return self.family.describing_function(self, a, w)
         return _describing_function(self, a, w)
+
+    def domain(self):
+        """Where :meth:`formula` holds and what ``N1`` is elsewhere, in words."""
+        from . import domain
+
+        return domain.describe(self)
 
     def definition(self, e=sp.Symbol("e", real=True)):
         """``n1(e)`` as a SymPy expression."""
@@ -175,6 +208,25 @@ def _describing_function(nl, a, w):
     # second each) serves every later call with the same arguments (``dsm analyze`` asks for
     # it in the report, its LaTeX and the harmonic balance's Loeb test).
     return nl.family.describing_function(nl, a, w)
+
+
+def _is_array(x):
+    # a NumPy array of one or more dimensions (a NumPy scalar is a number)
+    return getattr(x, "ndim", 0) > 0 and not isinstance(x, sp.Basic)
+
+
+def _elementwise(nl, a, omega):
+    """``N1`` at every entry of the arrays ``a``, ``omega`` (broadcast), as complex doubles;
+    each entry decided exactly as a scalar would be."""
+    import numpy as np
+
+    A, W = np.broadcast_arrays(np.asarray(a, dtype=object),
+                               np.asarray(0 if omega is None else omega, dtype=object))
+    out = np.empty(A.shape, dtype=complex)
+    for idx in np.ndindex(A.shape):
+        w = None if omega is None else W[idx]
+        out[idx] = complex(sp.N(nl.describing_function(A[idx], w), 20))
+    return out
 
 
 def _load():

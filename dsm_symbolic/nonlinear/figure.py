@@ -36,7 +36,8 @@ def write_figure(model, result, path):
     P = -M * f(1j * ws) * np.exp(-1j * ws * theta)
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(7.0, 3.0))
     ax1.plot(P.real, P.imag, "k-", lw=1, label="P(iw)")
-    N = sp.lambdify((_A, _W), nl.describing_function(_A, _W), "numpy")
+    # the locus is drawn over amplitudes above the threshold, where the formula holds
+    N = sp.lambdify((_A, _W), nl.formula(_A, _W), "numpy")
     a_c = hb[0]["amplitude"] if hb else 1.0
     lo = 1.0001 * float(nl.hysteresis or nl.limit or nl.dead_zone or 0) or a_c / 30
     amps = np.geomspace(max(lo, a_c / 30), max(a_c * 30, 2 * lo), 800)

@@ -36,8 +36,11 @@ def dead_zone_describing_function(a, delta):
            = (4/pi) cos(theta0) = (4/pi) sqrt(1 - delta^2/a^2),
 
     ``N1 = b1/a = 4/(pi a) sqrt(1 - delta^2/a^2)`` (each piece integrated by
-    :func:`dsm_symbolic.hb._fundamental`, antiderivatives checked).  For ``a <= delta`` the
-    output is zero and ``N1 = 0``.
+    :func:`dsm_symbolic.hb._fundamental`, antiderivatives checked).  This is the formula for
+    ``a > delta`` only (for ``a < delta``, ``asin(delta/a)`` is not real and the expression is
+    imaginary); for ``a <= delta`` the output is zero and ``N1 = 0``, which
+    :meth:`~dsm_symbolic.nonlinear.base.Nonlinearity.describing_function` returns there
+    (:mod:`dsm_symbolic.nonlinear.domain`).
     """
     theta = sp.Symbol("theta", real=True)
     th0 = sp.asin(delta / a)
@@ -77,7 +80,8 @@ RELAY_HYSTERESIS = register(Family(
     latex=(r"n(\sigma) = M \text{ after } \sigma \uparrow b,\; -M \text{ after } "
            r"\sigma \downarrow -b"),
     depends_on_amplitude=True, depends_on_frequency=False, piecewise_linear=True,
-    switching_surfaces="sigma = b (rising), sigma = -b (falling)"))
+    switching_surfaces="sigma = b (rising), sigma = -b (falling)",
+    threshold_key="hysteresis", threshold_closed=True, below="undefined"))
 
 DEAD_ZONE_RELAY = register(Family(
     kind="dead_zone_relay", keys=(("dead_zone", "dead_zone"),), has_amplitude=True,
@@ -85,4 +89,4 @@ DEAD_ZONE_RELAY = register(Family(
     latex=(r"n(\sigma) = \begin{cases} M \operatorname{sign}\sigma & |\sigma| > \delta \\ "
            r"0 & |\sigma| \le \delta \end{cases}"),
     depends_on_amplitude=True, depends_on_frequency=False, piecewise_linear=True,
-    switching_surfaces="sigma = +-delta"))
+    switching_surfaces="sigma = +-delta", threshold_key="dead_zone", below="zero"))

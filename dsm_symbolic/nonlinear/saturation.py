@@ -18,6 +18,11 @@ def _saturation_df(nl, a, w):
     return hb.saturation_describing_function(a, 1 / nl.limit, nl.limit)
 
 
+def _linear_gain(nl):
+    # for a <= d the input stays in the linear zone, n1(a sin th) = (a/d) sin th: N1 = 1/d
+    return 1 / nl.limit
+
+
 def _saturation_def(nl, e):
     d = nl.limit
     return sp.Piecewise((e / d, sp.Abs(e) <= d), (sp.sign(e), True))
@@ -29,4 +34,5 @@ SATURATION = register(Family(
     latex=(r"n(\sigma) = \begin{cases} M \sigma/d & |\sigma| \le d \\ "
            r"M \operatorname{sign}\sigma & |\sigma| > d \end{cases}"),
     depends_on_amplitude=True, depends_on_frequency=False, piecewise_linear=True,
-    switching_surfaces="sigma = +-d (continuous vector field)"))
+    switching_surfaces="sigma = +-d (continuous vector field)",
+    threshold_key="limit", below="linear", linear_gain=_linear_gain))
