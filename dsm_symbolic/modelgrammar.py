@@ -206,6 +206,9 @@ def parse_expression(value, where, symbols, *, allow_s=False):
         _fail(where, "empty expression")
     if _NUMBER.match(value.strip()):
         return exact_number(value, where)
+    word = _whole_name(value, where, symbols)
+    if word is not None:
+        return word
     expr = _latex(value, where, symbols)
     if isinstance(expr, sp.MatrixBase) or not isinstance(expr, sp.Expr):
         _fail(where, f"expected an expression, got {type(expr).__name__}")
@@ -216,7 +219,8 @@ def parse_expression(value, where, symbols, *, allow_s=False):
     if floats:
         expr = expr.xreplace({f: exact_number(str(f), where) for f in floats})
     rep = {}
-    for sym in expr.free_symbols:
+    # by name: a set's order follows the hash seed, and the first unknown name is the message
+    for sym in sorted(expr.free_symbols, key=lambda x: x.name):
         name = sym.name
         if name == "s":
             if not allow_s:
@@ -224,9 +228,54 @@ def parse_expression(value, where, symbols, *, allow_s=False):
             rep[sym] = S.s
             continue
         if name not in symbols:
-            raise ModelError(f"{where}: unknown symbol {_show(name)} (declare it in [symbols])")
+            _unknown_symbol(value, name, where, symbols)
         rep[sym] = symbols[name]
     return expr.xreplace(rep) if rep else expr
+
+
+#: a plain name of several letters (no backslash): LaTeX reads ``theta`` as ``t h e t a``
+_WORD = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
+
+
+def _whole_name(value, where, symbols):
+    """The symbol an entry names when the entry is one plain word of several characters.
+
+    In LaTeX ``theta`` is the product ``t h e t a``; a model file that declares ``theta``
+    means the one symbol (``delay = "theta"``), and one that does not has an unknown symbol
+    named ``theta``, not ``t``.  A word whose letters are all declared one-letter symbols
+    (``ab`` with ``a`` and ``b`` declared) and the reserved names (``pi``) keep their LaTeX
+    reading; ``None`` then (and for anything that is not one plain word)."""
+    w = value.strip()
+    if len(w) < 2 or not _WORD.fullmatch(w):
+        return None
+    if w in symbols:
+        return symbols[w]
+    if w in _RESERVED_WORDS or all(ch in symbols or ch == "s" for ch in w if ch.isalpha()):
+        return None
+    raise ModelError(f"{where}: unknown symbol {_show(w)} (declare it in [symbols])")
+
+
+_RESERVED_WORDS = {"pi"}
+
+
+def _unknown_symbol(value, name, where, symbols):
+    """The one-line error for the unknown symbol ``name`` read from the entry ``value``.
+
+    When a plain word of several letters in the entry holds the letter (``2 theta`` read as
+    ``2 t h e t a``), the word is named: declared, it is read letter by letter inside an
+    expression (``\\theta`` is the one symbol); undeclared, it is the unknown symbol."""
+    for m in re.finditer(r"(?<![\\A-Za-z0-9_])[A-Za-z][A-Za-z0-9_]+", value):
+        w = m.group(0)
+        if name not in w or w in _RESERVED_WORDS:
+            continue
+        if w in symbols:
+            from .latex.names import GREEK
+
+            how = f"write \\{w}" if w in GREEK else f"give {_show(w)} as the whole entry"
+            raise ModelError(f"{where}: {_show(w)} inside an expression is read letter by letter "
+                             f"(unknown symbol {_show(name)}); {how}")
+        raise ModelError(f"{where}: unknown symbol {_show(w)} (declare it in [symbols])")
+    raise ModelError(f"{where}: unknown symbol {_show(name)} (declare it in [symbols])")
 
 
 def _latex(text, where, symbols=None):

@@ -153,7 +153,15 @@ class Nonlinearity:
             return _elementwise(self, a, omega)
         a = domain.as_number(a, "amplitude")
         w = S.omega if omega is None else domain.as_number(omega, "frequency")
-        return domain.over_domain(self, a, w, self.formula)
+        return domain.over_domain(self, a, w, self._formula_at)
+
+    def _formula_at(self, a, w):
+        # at numbers: the formula derived once at the symbols (positive, as every amplitude
+        # and frequency where it holds), then evaluated; SymPy's Fourier integrals and
+        # simplify at each number would cost a quarter of a second per amplitude
+        if a.is_number and (w.is_number or not self.family.depends_on_frequency):
+            return self.formula().xreplace({S.sigmahat: a, S.omega: w})
+        return self.formula(a, w)
 
     def formula(self, a=S.sigmahat, omega=None):
         """The family's formula of ``N1(a, w)``, derived from the Fourier integral for the
