@@ -234,19 +234,20 @@ def parse_expression(value, where, symbols, *, allow_s=False):
 
 
 #: a plain name of several letters (no backslash): LaTeX reads ``theta`` as ``t h e t a``
-_WORD = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
+_WORD = re.compile(r"[A-Za-z]{2,}")
 
 
 def _whole_name(value, where, symbols):
-    """The symbol an entry names when the entry is one plain word of several characters.
+    """The symbol an entry names when the entry is one plain word of several letters.
 
     In LaTeX ``theta`` is the product ``t h e t a``; a model file that declares ``theta``
     means the one symbol (``delay = "theta"``), and one that does not has an unknown symbol
     named ``theta``, not ``t``.  A word whose letters are all declared one-letter symbols
     (``ab`` with ``a`` and ``b`` declared) and the reserved names (``pi``) keep their LaTeX
-    reading; ``None`` then (and for anything that is not one plain word)."""
+    reading; ``None`` then (and for anything that is not one plain word of letters: ``c_1``
+    and ``K1`` are the LaTeX reader's)."""
     w = value.strip()
-    if len(w) < 2 or not _WORD.fullmatch(w):
+    if not _WORD.fullmatch(w):
         return None
     if w in symbols:
         return symbols[w]
@@ -264,7 +265,7 @@ def _unknown_symbol(value, name, where, symbols):
     When a plain word of several letters in the entry holds the letter (``2 theta`` read as
     ``2 t h e t a``), the word is named: declared, it is read letter by letter inside an
     expression (``\\theta`` is the one symbol); undeclared, it is the unknown symbol."""
-    for m in re.finditer(r"(?<![\\A-Za-z0-9_])[A-Za-z][A-Za-z0-9_]+", value):
+    for m in re.finditer(r"(?<![\\A-Za-z0-9_])[A-Za-z]{2,}(?![A-Za-z0-9_])", value):
         w = m.group(0)
         if name not in w or w in _RESERVED_WORDS:
             continue

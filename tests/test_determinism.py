@@ -1,0 +1,97 @@
+"""The CLI's output does not depend on PYTHONHASHSEED.
+
+``dsm analyze`` runs (a subprocess each, ``python -m dsm_symbolic.cli``) on example model files
+and on bad model files whose error names one of several candidates (unknown symbols and keys,
+where an unordered set would pick a different one per seed), under several hash seeds; the
+bytes of stdout and stderr and the exit code must be the same for every seed.
+"""
+
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+SEEDS = ("0", "1", "2", "12345")
+
+HEAD = '[symbols]\nmu = "positive"\n\n[values]\nmu = "1/100"\n\n'
+TF = 'transfer_function = "\\\\frac{1}{s (\\\\mu s + 1)^2}"\n'
+
+BAD = {
+    # docs/CLAIMS_FILE.md writes delay = "theta": undeclared, the error names theta whole
+    "delay_undeclared.toml": HEAD + "[loop]\n" + TF + 'delay = "theta"\n',
+    # several unknown letters: the message names the first by name
+    "unknown_letters.toml": HEAD + "[loop]\n" + TF + 'delay = "x y z w q"\n',
+    # a declared multi-letter name inside an expression is read letter by letter
+    "delay_product.toml": HEAD.replace('mu = "positive"', 'mu = "positive"\ntheta = "positive"')
+    .replace('mu = "1/100"', 'mu = "1/100"\ntheta = "1/1000"') + "[loop]\n" + TF
+    + 'delay = "2 theta"\n',
+    # several unknown keys, in a table and at the top
+    "unknown_keys.toml": HEAD + "[loop]\n" + TF + 'zeta = 1\nalpha = 2\nomega = 3\n\n[extra]\n',
+    "unknown_nonlinearity_key.toml": HEAD + "[loop]\n" + TF
+    + '\n[nonlinearity]\nkind = "saturation"\nlimit = "1/2"\nzz = 1\nbb = 2\ncc = 3\n',
+}
+
+# a declared theta is the one symbol theta, the delay of the loop
+GOOD = {"delay_declared.toml": BAD["delay_product.toml"].replace('delay = "2 theta"',
+                                                                 'delay = "theta"')}
+
+RUNS = ([("examples/double_integrator.toml", "--json"), ("examples/dead_zone_relay.toml", "--json"),
+         ("examples/textbook_relay.toml", "")]
+        + [(name, "") for name in BAD] + [(name, "--no-orbit") for name in GOOD])
+
+
+def run_cli(path, flag, seed):
+    env = dict(os.environ, PYTHONHASHSEED=seed)
+    args = [sys.executable, "-m", "dsm_symbolic.cli", "analyze", str(path)] + ([flag] if flag else [])
+    p = subprocess.run(args, cwd=ROOT, env=env, capture_output=True, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+@pytest.fixture(scope="module")
+def outputs(tmp_path_factory):
+    d = tmp_path_factory.mktemp("determinism")
+    for name, text in {**BAD, **GOOD}.items():
+        (d / name).write_text(text)
+    jobs = [((ROOT / f) if f.startswith("examples/") else d / f, flag, seed)
+            for f, flag in RUNS for seed in SEEDS]
+    with ThreadPoolExecutor(max_workers=2) as pool:  # the subprocesses run two at a time
+        results = list(pool.map(lambda j: run_cli(*j), jobs))
+    out = {}
+    for (path, flag, seed), res in zip(jobs, results):
+        out.setdefault((path.name, flag), {})[seed] = res
+    return out
+
+
+@pytest.mark.parametrize("name,flag", [(Path(f).name, flag) for f, flag in RUNS])
+def test_output_is_the_same_bytes_under_every_hash_seed(outputs, name, flag):
+    by_seed = outputs[(name, flag)]
+    first = by_seed[SEEDS[0]]
+    for seed in SEEDS[1:]:
+        assert by_seed[seed] == first, f"{name} {flag}: output differs between seeds 0 and {seed}"
+
+
+def test_the_bad_inputs_fail_with_one_line_naming_the_thing(outputs):
+    msgs = {}
+    for name in BAD:
+        rc, out, err = outputs[(name, "")]["0"]
+        assert rc == 2 and out == b""
+        lines = err.decode().splitlines()
+        assert len(lines) == 1 and "Traceback" not in lines[0]
+        msgs[name] = lines[0]
+    assert msgs["delay_undeclared.toml"].endswith("loop.delay: unknown symbol theta "
+                                                  "(declare it in [symbols])")
+    assert "loop.delay: unknown symbol q " in msgs["unknown_letters.toml"]  # q < w < x < y < z
+    assert "theta inside an expression is read letter by letter" in msgs["delay_product.toml"]
+    assert "write \\theta" in msgs["delay_product.toml"]
+    assert "unknown key extra " in msgs["unknown_keys.toml"]  # the top level is read first
+    assert "unknown key nonlinearity.bb " in msgs["unknown_nonlinearity_key.toml"]
+
+
+def test_a_declared_theta_is_the_delay(outputs):
+    rc, out, err = outputs[("delay_declared.toml", "--no-orbit")]["0"]
+    assert rc == 0, err.decode()
+    assert "input delay: theta = 1/1000" in out.decode()
