@@ -180,3 +180,24 @@ def test_the_printed_power_relay_amplitude_against_the_fourier_integral():
     a = mpmath.findroot(lambda a: N1(a) * mu / 2 - 1, (mpmath.mpf("1e-5"), mpmath.mpf("1e-4")),
                         solver="anderson")
     assert abs(a - 0.00003096) <= 5e-9
+
+
+@pytest.mark.parametrize("assume,verdict", [
+    ("", "UNDECIDED"), ("assume = ['a > \\delta']\n", "VERIFIED"),
+    ("assume = ['\\delta < a']\n", "VERIFIED"), ("assume = ['a \\ge \\delta']\n", "UNDECIDED"),
+    # implied, but not stated as c (a - delta) > 0: the conservative side
+    ("assume = ['a > 2\\delta']\n", "UNDECIDED"),
+])
+def test_a_dead_zone_formula_is_verified_only_on_the_domain_the_claim_states(tmp_path, assume, verdict):
+    # for a <= delta the describing function is 0 (the formula is imaginary below delta)
+    paper = PAPER.split(r"\begin{table}")[0] + "\\end{document}\n"
+    claims = CLAIMS.split("[[claims]]")[0] + (
+        '[[claims]]\nid = "dz-df"\nkind = "describing_function"\nat = "eq:Ndz"\nmodel = "dz"\n'
+        + assume)
+    (tmp_path / "paper.tex").write_text(paper)
+    (tmp_path / "claims.toml").write_text(claims)
+    reg, ctx = compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml")
+    (r,) = [r for r in C.run(reg, ctx) if r.claim.id == "dz-df"]
+    assert str(r.verdict) == verdict
+    if verdict == "UNDECIDED":
+        assert "a > delta" in r.outcome.why and "dead_zone_relay" in r.outcome.why

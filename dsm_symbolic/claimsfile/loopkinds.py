@@ -57,12 +57,55 @@ def describing_function(c, ctx, loc, where, assume):
         return L.describing_function(pm, a, omega)
 
     def decide(ctx):
-        return explain(equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
-                             why=f"the describing function of the {pm.nonlinearity.kind} of model {pm.name}, "
-                                 "from its Fourier integral"), "not the describing function")
+        out = explain(equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
+                            why=f"the describing function of the {pm.nonlinearity.kind} of model {pm.name}, "
+                                "from its Fourier integral"), "not the describing function")
+        return _within_domain(out, pm.nonlinearity, a, assume(ctx))
 
     return Compiled(_undecided_on_no_closed_form(decide),
                     f"describing function of {pm.name} ({pm.nonlinearity.kind})", derived, variable=a)
+
+
+def _within_domain(out, nl, a, assumptions):
+    """A describing function is the family's formula only above the kind's threshold
+    (:mod:`dsm_symbolic.nonlinear.domain`: ``0`` in a dead zone, ``1/d`` inside saturation,
+    undefined below a hysteresis): a printed formula equal to it is VERIFIED when the claim's
+    assumptions state that domain (``assume = ['a > \\delta']``), else UNDECIDED naming it.
+    The implication is read off the assumptions: one of them says ``c (a - a0) > 0`` (or
+    ``>= 0`` for a closed domain) with a positive number ``c``."""
+    from ..nonlinear.domain import formula_condition
+
+    if out.verdict is not VERIFIED or nl.family.threshold_key is None:
+        return out
+    cond = formula_condition(nl, a)
+    if cond is sp.true or _states(assumptions, cond):
+        return out
+    out.verdict = UNDECIDED
+    out.why = (f"the printed formula equals the derived one, but it is the describing function "
+               f"only for {sp.sstr(cond)} ({nl.kind}: {nl.domain()}); state the domain "
+               f"(assume = ['{sp.latex(cond)}'])")
+    return out
+
+
+def _positive_part(rel):
+    """``(e, strict)`` with ``rel`` equivalent to ``e > 0`` (strict) or ``e >= 0``, or None."""
+    if isinstance(rel, (sp.StrictGreaterThan, sp.GreaterThan)):
+        return rel.lhs - rel.rhs, isinstance(rel, sp.StrictGreaterThan)
+    if isinstance(rel, (sp.StrictLessThan, sp.LessThan)):
+        return rel.rhs - rel.lhs, isinstance(rel, sp.StrictLessThan)
+    return None
+
+
+def _states(assumptions, cond):
+    want = _positive_part(cond)
+    for h in assumptions:
+        got = _positive_part(h)
+        if got is None or (want[1] and not got[1]):
+            continue
+        ratio = sp.cancel(got[0] / want[0])
+        if ratio.is_number and ratio.is_positive:
+            return True
+    return False
 
 
 def _amplitude_symbol(c, ctx, loc, where):
