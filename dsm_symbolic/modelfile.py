@@ -20,8 +20,10 @@ numeric layer): the loop is rewritten as ``w' = A w + B_eff n1(sigma)``, ``sigma
 unit nonlinearity ``n1 = n / M`` and ``B_eff = -M B``; then the harmonic-balance equation is
 ``G_eff(i w) = 1/N1(a)`` with ``G_eff = -M P``, i.e. the textbook ``P(i w) = -1/N(a)``.
 
-Every expression goes through the LaTeX reader (:func:`dsm_symbolic.latex.parse_math`); numbers
-in ``[values]`` are read by a strict decimal/rational grammar (:func:`exact_number`).  Nothing
+Every expression goes through the LaTeX reader (:func:`dsm_symbolic.latex.parse_math`), except
+an entry that is one plain word of several letters naming a declared symbol (``delay =
+"theta"``: LaTeX would read ``t h e t a``; :func:`~dsm_symbolic.modelgrammar.parse_expression`);
+numbers in ``[values]`` are read by a strict decimal/rational grammar (:func:`exact_number`).  Nothing
 reaches ``eval``, ``exec``, ``sympify`` or ``parse_expr``.  Unknown keys are errors naming the
 key; every error is a one-line :class:`~dsm_symbolic.errors.ModelError` or
 :class:`~dsm_symbolic.errors.ParseError`.
@@ -37,7 +39,7 @@ Reference (keys marked * are required)::
       manifold*     {kind = "static", c = [...]}  or  {kind = "dynamic", f, g, h, l}
       K*            reaching-law gain (expression)
     [loop]          transfer_function = "..."  or  A, B, C (and optionally C_x, the output x);
-                    delay (theta >= 0: the input delay e^{-theta s})
+                    delay (theta >= 0: the input delay e^{-theta s}; "theta" or "\\theta")
     [nonlinearity]  kind = "relay" | "relay_hysteresis" | "saturation" | "dead_zone_relay" |
                     "power_relay" | "super_twisting" | "twisting",
                     amplitude (M, default 1; not for super_twisting and twisting),
