@@ -83,6 +83,9 @@ def hysteresis_relay_describing_function(a=S.sigmahat, M=sp.Integer(1), b=sp.Sym
     """Relay with hysteresis ``b`` (to +M when e rises through +b, to -M when it falls through
     -b), for ``a > b``.  With ``e = a sin(theta)`` the output is +M on ``(theta_0, pi + theta_0)``
     and -M elsewhere, ``theta_0 = asin(b/a)``.  Result: ``4M/(pi a) (sqrt(1 - b^2/a^2) - i b/a)``.
+
+    The formula only (for ``a >= b``); below ``b`` the describing function is undefined, which
+    :meth:`dsm_symbolic.nonlinear.Nonlinearity.describing_function` says (a one-line error).
     """
     theta = sp.Symbol("theta", real=True)
     th0 = sp.asin(b / a)
@@ -96,6 +99,9 @@ def saturation_describing_function(a=S.sigmahat, k=sp.Integer(1), d=sp.Symbol("d
 
     Odd and single valued, so ``a1 = 0`` and, by quarter-wave symmetry,
     ``b1 = (4/pi) int_0^{pi/2} n(a sin th) sin th``, split at ``theta_1 = asin(d/a)``.
+
+    The formula only (for ``a > d``); for ``a <= d`` the describing function is the slope ``k``,
+    which :meth:`dsm_symbolic.nonlinear.Nonlinearity.describing_function` returns there.
     """
     theta = sp.Symbol("theta", real=True)
     th1 = sp.asin(d / a)
