@@ -285,3 +285,22 @@ def test_no_solution_outside_the_domain_survives_the_check():
     nl = Nonlinearity("dead_zone_relay", dead_zone=R(1, 2))
     fake = [{"amplitude": 0.25}, {"amplitude": 0.5}, {"amplitude": 0.75}]
     assert [e for e in fake if BAL._in_domain(nl, e)] == [{"amplitude": 0.75}]
+
+
+@pytest.mark.parametrize("kind,params,lo", [
+    ("dead_zone_relay", {"dead_zone": R(1, 2)}, 0.5), ("saturation", {"limit": R(1, 2)}, 0.5),
+    ("relay_hysteresis", {"hysteresis": R(1, 10)}, 0.1),
+])
+def test_with_an_input_delay_every_balance_lies_where_the_formula_holds(kind, params, lo):
+    nl = Nonlinearity(kind, **params)
+    s = S.s
+    for k in (R(1, 2), R(3)):
+        G = sp.cancel(-k / (s * (s + 1)))
+        sols = BAL.hb_solutions(G, G, nl, delay=R(1, 2))
+        assert sols or k < 1  # the larger gain balances for every kind
+        for h in sols:
+            assert h["amplitude"] > lo or (kind == "relay_hysteresis" and h["amplitude"] >= lo)
+            # the balance itself: M G_eff(i w) e^{-i w theta} N1(a) = 1 (M = 1)
+            w = h["frequency"]
+            L = complex(sp.N(G.subs(s, sp.I * w))) * np.exp(-0.5j * w)
+            assert L * num(nl.describing_function(h["amplitude"])) == pytest.approx(1, rel=1e-8)
