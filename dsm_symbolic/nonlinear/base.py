@@ -159,8 +159,9 @@ class Nonlinearity:
         # at numbers: the formula derived once at the symbols (positive, as every amplitude
         # and frequency where it holds), then evaluated; SymPy's Fourier integrals and
         # simplify at each number would cost a quarter of a second per amplitude
+        # (private symbols: a parameter of the element may be named like the default ones)
         if a.is_number and (w.is_number or not self.family.depends_on_frequency):
-            return self.formula().xreplace({S.sigmahat: a, S.omega: w})
+            return self.formula(_AMP, _FREQ).xreplace({_AMP: a, _FREQ: w})
         return self.formula(a, w)
 
     def formula(self, a=S.sigmahat, omega=None):
@@ -216,6 +217,10 @@ def _describing_function(nl, a, w):
     # second each) serves every later call with the same arguments (``dsm analyze`` asks for
     # it in the report, its LaTeX and the harmonic balance's Loeb test).
     return nl.family.describing_function(nl, a, w)
+
+
+_AMP = sp.Dummy("a", positive=True)
+_FREQ = sp.Dummy("omega", positive=True)
 
 
 def _is_array(x):
