@@ -22,6 +22,7 @@ from fractions import Fraction
 import sympy as sp
 
 from .claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
+from .exponentials import has_transcendental
 from .ratfunc import cancel, factor, numer_denom
 
 
@@ -122,6 +123,8 @@ def equal(paper, derived, assumptions=(), *, correction=None, why=""):
 
 def _equal_core(paper, derived, assumptions, why):
     raw = paper - derived
+    if has_transcendental(raw):
+        return _equal_in_exponentials(paper, derived, assumptions, why)
     squared_tried = False
     if _has_radicals(raw) and not raw.has(sp.sign):
         # SymPy's cancel of an expression with radicals is the slow step of such an identity
@@ -156,6 +159,27 @@ def _equal_core(paper, derived, assumptions, why):
     elif res.verdict is REFUTED:
         res.differing_term = factor(diff)
     return res
+
+
+def _equal_in_exponentials(paper, derived, assumptions, why):
+    """Sides with exponentials or trigonometric functions of the parameters (a delay's
+    ``e^{-theta s}``, ``cos(w theta)``): VERIFIED if the difference is zero as a rational function
+    of the exponentials (:func:`dsm_symbolic.exponentials.zero_in_exponentials`, exact); REFUTED
+    only at an exact rational point where the two sides differ (the functions enclosed by arb),
+    else UNDECIDED.  ``cancel`` alone would take ``cos(2u)`` and ``cos(u)`` for unrelated."""
+    from .exponentials import zero_in_exponentials
+
+    if zero_in_exponentials(paper - derived):
+        return Outcome(VERIFIED, "exact: paper - derived = 0 in the exponentials e^(i u)", paper, derived,
+                       tuple(assumptions), why=why or "identical expressions in the exponentials")
+    point = find_difference_point(paper, derived, assumptions)
+    if point is None:
+        return Outcome(UNDECIDED, "exponentials: not identical, no point found", paper, derived,
+                       tuple(assumptions), why="the difference is not zero as a rational function of the "
+                       "exponentials, and no exact point where the sides differ was found")
+    return Outcome(REFUTED, "exact: differ at a rational point (functions enclosed by arb)", paper, derived,
+                   tuple(assumptions), counterexample=point, differing_term=paper - derived,
+                   why=why or "the printed expression differs from the derived one")
 
 
 def _zero_with_opaque_radicals(e):

@@ -128,6 +128,19 @@ def _split_iw(poly_expr, s, w):
     return sp.expand(re), sp.expand(im)
 
 
+def _delay_factor(G, s):
+    """``(R, theta)`` with ``G = R e^{-theta s}`` (:func:`dsm_symbolic.exponentials.split_delay`),
+    ``theta`` real; ``(G, 0)`` for a ``G`` without exponentials of ``s``."""
+    if not isinstance(G, sp.Basic) or not G.has(sp.exp):
+        return G, sp.Integer(0)
+    from .exponentials import split_delay
+
+    R, theta = split_delay(G, s)
+    if theta != 0 and theta.is_real is not True:
+        raise ValueError(f"the delay {theta} of {G} is not real")
+    return R, theta
+
+
 def frequency_response(G, s=S.s, w=S.omega):
     """``(Re G(i w), Im G(i w))`` as rational functions of ``w`` (parameters real).
 
@@ -135,6 +148,11 @@ def frequency_response(G, s=S.s, w=S.omega):
     of the field of ``w`` and the parameters when ``G`` is rational in its symbols
     (:func:`dsm_symbolic.ratfunc.imaginary_axis_parts`), else on SymPy expressions.
     """
+    G, theta = _delay_factor(G, s)
+    if theta != 0:  # G = R(s) e^{-theta s}: R(i w) turned by e^{-i w theta}
+        from .exponentials import delayed
+
+        return delayed(*frequency_response(G, s, w), w * theta)
     parts = imaginary_axis_parts(G, s, w)
     if parts is not None:
         Nr, Ni, Dr, Di, K = parts
@@ -150,7 +168,8 @@ def frequency_response(G, s=S.s, w=S.omega):
 
 
 def magnitude_squared(G, s=S.s, w=S.omega):
-    """``|G(i w)|^2`` as a rational function of ``w``."""
+    """``|G(i w)|^2`` as a rational function of ``w`` (a delay ``e^{-theta s}`` has modulus 1)."""
+    G, _ = _delay_factor(G, s)
     parts = imaginary_axis_parts(G, s, w)
     if parts is not None:
         Nr, Ni, Dr, Di, K = parts

@@ -7,7 +7,8 @@ from fractions import Fraction
 import sympy as sp
 
 
-_FUNCTIONS = {sp.gamma: "gamma", sp.exp: "exp", sp.log: "log", sp.asin: "asin", sp.atan: "atan"}
+_FUNCTIONS = {sp.gamma: "gamma", sp.exp: "exp", sp.log: "log", sp.asin: "asin", sp.atan: "atan",
+              sp.sin: "sin", sp.cos: "cos", sp.tan: "tan"}
 
 
 def to_arb(e):

@@ -105,7 +105,14 @@ class ClaimsContext:
                     raise ClaimsFileError(f"{where}: nonlinearity.{f.name}={v} at the row's values "
                                           "must be a positive number")
                 nl_num[f.name] = v
-        model = dataclasses.replace(base.model, values=vals,
+        delay = base.model.delay
+        if base.delay is not None:  # the delay at the row's values, as the model file checks it
+            delay = base.delay.xreplace(vals)
+            if delay.free_symbols or not delay >= 0:
+                raise ClaimsFileError(f"{where}: loop.delay={delay} at the row's values must be a "
+                                      "nonnegative number")
+            delay = delay if delay > 0 else None
+        model = dataclasses.replace(base.model, values=vals, delay=delay,
                                     nonlinearity=dataclasses.replace(base.model.nonlinearity, **nl_num))
         model._composed = base.model._composed
         try:
@@ -114,7 +121,7 @@ class ClaimsContext:
             msg = str(exc).splitlines()[0].replace("(give it in [values])", "(give it an example in "
                                                       "[symbols] or a value in the row)")
             raise ClaimsFileError(f"{where}: {msg}") from None
-        pm = PaperModel(name, model, base.nonlinearity, store=base.store)
+        pm = PaperModel(name, model, base.nonlinearity, store=base.store, delay=base.delay)
         self._at_values[key] = pm
         return pm
 

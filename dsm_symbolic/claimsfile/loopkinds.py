@@ -6,6 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
+from ..errors import ProverError
 from ..ratfunc import numer_denom
 from . import loops as L
 from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form, explain
@@ -34,8 +35,8 @@ def transfer_function(c, ctx, loc, where, assume):
                               f"{', '.join(L.OUTPUTS)}, got {show(inp)}, {show(out)}")
     pm = _model(ctx, c, where)
 
-    def derived():
-        return L.transfer_function(pm, inp, out)
+    def derived():  # the whole loop: its input delay's e^{-theta s} included
+        return L.loop_transfer_function(pm, inp, out)
 
     def decide(ctx):
         return explain(equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
@@ -108,9 +109,13 @@ def hb_equation(c, ctx, loc, where, assume):
     if slope == 0 or slope.has(gs):
         raise ClaimsFileError(f"{where}: the equation is not linear in {g_app[0]}")
     printed_c = sp.cancel(-(e.subs(gs, 0) / slope) * ns)
+    pm = _model(ctx, c, where)
+    if pm.delay is not None and not printed_c.has(ns):
+        printed_c = _delay_read(ctx, pm, g_app[0], printed_c, where)
+        if isinstance(printed_c, Outcome):
+            return Compiled(lambda ctx, out=printed_c: out, f"HB equation of {pm.name} ({transfer} form)")
     if printed_c.has(ns) or printed_c.free_symbols:
         raise ClaimsFileError(f"{where}: expected G = c/N with a constant c, got G = {printed_c}/N")
-    pm = _model(ctx, c, where)
     want = 1 if transfer == "switch" else -1
 
     def decide(ctx):
@@ -125,6 +130,38 @@ def hb_equation(c, ctx, loc, where, assume):
                                                        if sp.cancel(printed_c + want) == 0 else ""))
 
     return Compiled(decide, f"HB equation of {pm.name} ({transfer} form)")
+
+
+def _delay_read(ctx, pm, g, printed_c, where):
+    """The constant ``c`` of a delayed loop's printed ``G(i w) D = c/N(a)`` (``printed_c`` is
+    ``c/D``): ``D`` must be the part of the delay ``e^{-i w theta}`` that ``G`` lacks.  ``G``
+    defined by a claim (``define``) is known, with or without the delay; an undefined ``G`` with
+    ``D = e^{-i w theta}`` is the delay-free part, with ``D = 1`` it may be either (UNDECIDED).
+    Any other ``D`` is REFUTED (an Outcome is returned in place of ``c``)."""
+    from ..exponentials import in_exponentials, split_delay
+
+    w = sp.cancel(g.args[0] / sp.I)
+    name = str(g.func)
+    known = None  # the delay G holds, when a claim defines G
+    if name in ctx.notation.functions:
+        _, known = split_delay(ctx.notation._function(name), ctx.notation.laplace)
+
+    def constant(theta_g):  # c = printed_c D with D = e^{-i w (theta - theta_G)}
+        k = in_exponentials(printed_c * sp.exp(-sp.I * w * (pm.delay - theta_g)))
+        k = sp.cancel(sp.together(k)) if k is not None else None
+        return k if k is not None and not k.free_symbols else None
+
+    k = constant(known if known is not None else sp.Integer(0))
+    if k is not None:
+        return k
+    if known is None and constant(pm.delay) is not None:
+        return Outcome(UNDECIDED, "the printed G's delay is not known", why=(
+            f"model {pm.name} has the input delay {pm.delay}: {name}(i w) is printed without "
+            f"e^(-i w {pm.delay}); define {name} by a transfer_function claim to say whether it "
+            "holds the delay"))
+    return Outcome(REFUTED, "exact: the printed delay factor is not the loop's", printed_c, None,
+                   why=f"model {pm.name} has the input delay e^(-{pm.delay} s): the factor of the printed "
+                       f"{name}(i w) is not the part of e^(-i w {pm.delay}) that {name} lacks")
 
 
 def hb_frequency(c, ctx, loc, where, assume):
@@ -174,11 +211,15 @@ def hb_frequency(c, ctx, loc, where, assume):
         # with a positive amplitude
         for cond in L.balance_conditions(pm, w):
             lhs = cond.lhs.subs(w, wp)
-            bal = holds(cond.func(sp.cancel(lhs) if not lhs.has(sp.Pow) else lhs, 0), A)
-            if bal.verdict is UNDECIDED and lhs.has(sp.Pow):
-                # the same sign, factored (an identity): radicals in a product the prover
-                # splits, where the expanded form leaves boxes open near the origin
-                bal = holds(cond.func(sp.factor(lhs), 0), A)
+            try:
+                bal = holds(cond.func(sp.cancel(lhs) if not lhs.has(sp.Pow) else lhs, 0), A)
+                if bal.verdict is UNDECIDED and lhs.has(sp.Pow):
+                    # the same sign, factored (an identity): radicals in a product the prover
+                    # splits, where the expanded form leaves boxes open near the origin
+                    bal = holds(cond.func(sp.factor(lhs), 0), A)
+            except ProverError as exc:  # cos(w theta) of a delay: no polynomial statement
+                bal = Outcome(UNDECIDED, "prover", why=f"the balance condition {sp.sstr(cond)[:60]} at "
+                              f"the printed frequency is beyond the prover ({str(exc).splitlines()[0]})")
             if bal.verdict is not VERIFIED:
                 bal.why = ("at the printed frequency the HB equation has no positive amplitude "
                            "(the opposite sign convention?): " + (bal.why or ""))
@@ -269,12 +310,10 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
         A = assume(ctx)
         printed = sp.expand(numer_denom(N.expand(lhs - rhs, where))[0])
         derived = sp.expand(numer_denom(L.frequency_equation(pm, wsym))[0])
-        for par in sorted((derived.free_symbols & printed.free_symbols) - {wsym}, key=lambda x: x.name):
-            Pd, Pp = sp.Poly(derived, par), sp.Poly(printed, par)
-            if Pd.degree() == 1 and Pp.degree() == 1:
-                qd = sp.cancel(-Pd.all_coeffs()[1] / Pd.all_coeffs()[0])
-                qp = sp.cancel(-Pp.all_coeffs()[1] / Pp.all_coeffs()[0])
-                extra = (qd > 0,) if par.is_positive else (qd < 0,) if par.is_negative else ()
+        mine = {par: val for par, val, _ in linear_parameters(printed, wsym)}
+        for par, qd, extra in linear_parameters(derived, wsym):
+            if par in mine:
+                qp = mine[par]
                 out = equal(qp, qd, tuple(A) + extra,
                             why=f"the printed and the derived frequency equations give the same {par}")
                 if out.verdict is REFUTED:
@@ -287,21 +326,42 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
     return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency equation of {pm.name}")
 
 
-def _on_frequency_variety(pm, wsym, p, d, A, where):
-    num = sp.expand(numer_denom(L.frequency_equation(pm, wsym))[0])
-    for par in sorted(num.free_symbols - {wsym}, key=lambda x: x.name):
+def _essential(num, wsym):
+    """``num`` without its factors that hold no ``wsym`` and are nonzero by the declarations
+    (a gain ``K > 0`` multiplying the frequency equation): solving ``num = 0`` for a parameter
+    must not pick such a factor (``K = 0`` is no loop)."""
+    c, factors = sp.factor_list(num)
+    keep = [f**k for f, k in factors if f.has(wsym) or f.is_nonzero is not True]
+    return sp.expand(sp.Mul(*keep)) if keep else sp.sympify(c)
+
+
+def linear_parameters(num, wsym):
+    """``(par, value)`` for each parameter the frequency equation ``num = 0`` holds linearly
+    (by name): ``num = c1 par + c0``, ``value = -c0/c1``; a parameter inside a function (the
+    delay in ``cos(w theta)``) is not linear, and a value that contradicts the parameter's
+    declared sign identically is skipped."""
+    num = _essential(sp.expand(num), wsym)
+    inside = set()
+    for f in num.atoms(sp.Function):
+        inside |= f.free_symbols
+    for par in sorted(num.free_symbols - {wsym} - inside, key=lambda x: x.name):
         P = sp.Poly(num, par)
-        if P.degree() == 1:
-            c1, c0 = P.all_coeffs()
-            val = sp.cancel(-c0 / c1)
-            extra = []
-            if par.is_positive:
-                extra.append(val > 0)
-            elif par.is_negative:
-                extra.append(val < 0)
-            sub = {par: val}
-            return (sp.cancel(p.xreplace(sub)) if not p.has(sp.Pow) else p.xreplace(sub),
-                    d.xreplace(sub), tuple(a.xreplace(sub) for a in A) + tuple(extra))
+        if P.degree() != 1:
+            continue
+        c1, c0 = P.all_coeffs()
+        val = sp.cancel(-c0 / c1)
+        extra = (val > 0,) if par.is_positive else (val < 0,) if par.is_negative else ()
+        if any(x is sp.false for x in extra) or (par.is_nonzero and val == 0):
+            continue
+        yield par, val, tuple(x for x in extra if x is not sp.true)
+
+
+def _on_frequency_variety(pm, wsym, p, d, A, where):
+    num = numer_denom(L.frequency_equation(pm, wsym))[0]
+    for par, val, extra in linear_parameters(num, wsym):
+        sub = {par: val}
+        return (sp.cancel(p.xreplace(sub)) if not p.has(sp.Pow) else p.xreplace(sub),
+                d.xreplace(sub), tuple(a.xreplace(sub) for a in A) + extra)
     raise L.NoClosedForm(f"{where}: the frequency equation holds no parameter linearly; give the "
                          "frequency as an expression")
 

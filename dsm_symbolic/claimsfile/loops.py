@@ -45,6 +45,7 @@ class PaperModel:
     model: object
     nonlinearity: object  # Nonlinearity with the parameters as printed (symbols allowed)
     store: dict = dataclasses.field(default_factory=dict, repr=False)
+    delay: object = None  # the input delay theta as printed (symbols allowed), or None
 
     def linear_part(self):
         return self.model.linear_part()
@@ -95,7 +96,17 @@ def build_model(name, table, notation, examples):
                 sym[key] = parse_expression(value, f"{where}.nonlinearity.{key}", model.symbols)
             except DsmError as exc:
                 raise ClaimsFileError(str(exc).splitlines()[0]) from None
-    return PaperModel(name, model, dataclasses.replace(nl, **sym))
+    delay = None
+    loop = table.get("loop")
+    if isinstance(loop, dict) and "delay" in loop:
+        # the model file keeps the delay at the example values; the claims read it as printed
+        delay = parse_expression(loop["delay"], f"{where}.loop.delay", model.symbols)
+        if delay.is_real is not True:
+            raise ClaimsFileError(f"{where}.loop.delay: {show(loop['delay'])} is not real by the "
+                                  "declarations of its symbols")
+        if delay == 0:
+            delay = None
+    return PaperModel(name, model, dataclasses.replace(nl, **sym), delay=delay)
 
 
 # ------------------------------------------------------------------ transfer functions
@@ -118,6 +129,36 @@ def transfer_function(pm, input="switch", output="sigma"):
 
     G = pm.memo(("tf", output), tf)
     return G if input == "switch" else -G
+
+
+def loop_transfer_function(pm, input="switch", output="sigma"):
+    """The loop's whole transfer function: :func:`transfer_function` times the input delay's
+    ``e^{-theta s}`` (exactly, ``theta`` as printed) when the model has one."""
+    G = transfer_function(pm, input, output)
+    return G if pm.delay is None else G * sp.exp(-pm.delay * _laplace(pm))
+
+
+def response(pm, input="switch", output="sigma", w=None):
+    """``(Re, Im)`` of the loop's whole frequency response from ``input`` to ``output`` at ``w``
+    (default the fixed frequency symbol): that of the rational part
+    (:func:`dsm_symbolic.hb.frequency_response`, derived once per model) times the delay's
+    ``e^{-i w theta} = cos(w theta) - i sin(w theta)``."""
+    from .. import hb
+
+    if output == "sigma":
+        re, im = _response(pm, _W)
+    else:
+        re, im = pm.memo(("response", "switch", output), lambda: _delayed(pm, *hb.frequency_response(
+            transfer_function(pm, "switch", output), _laplace(pm), _W)))
+    if input == "feedback":
+        re, im = -re, -im
+    return (re, im) if w is None or w == _W else (re.xreplace({_W: w}), im.xreplace({_W: w}))
+
+
+def _delayed(pm, re, im):
+    from ..exponentials import delayed
+
+    return (re, im) if pm.delay is None else delayed(re, im, _W * pm.delay)
 
 
 # ------------------------------------------------------------------ dispatch: describing function
@@ -144,9 +185,7 @@ def _forms(pm, fn, w):
     """``fn(nl, X, Y, m, w)`` of :mod:`dsm_symbolic.nonlinear.hbforms` with ``X + i Y =
     G_sw(i w)``, ``m = X^2 + Y^2``."""
     nl = pm.nonlinearity
-    if pm.model.delay is not None:
-        raise NoClosedForm("the loop has an input delay: its HB equation is transcendental "
-                           "(table cells are checked against the numeric HB solutions)")
+
     def derive():
         re, im = _response(pm, _W)
         try:
@@ -171,7 +210,8 @@ def _at_frequency(got, w):
 
 def _magnitude2(pm, output="sigma"):
     """``|G(i w)|^2`` (of ``G_sw``, or of ``G_x``) at the fixed frequency symbol, derived once
-    per model: :func:`dsm_symbolic.hb.magnitude_squared`, equal to ``Re^2 + Im^2``."""
+    per model: :func:`dsm_symbolic.hb.magnitude_squared`, equal to ``Re^2 + Im^2`` (a delay's
+    ``e^{-i w theta}`` has modulus 1)."""
     from .. import hb
 
     return pm.memo(("mag2", output), lambda: hb.magnitude_squared(transfer_function(pm, output=output),
@@ -200,7 +240,7 @@ def _closed_form(pm):
     """``(w0, a)`` of :func:`dsm_symbolic.nonlinear.hbforms.closed_form` (or ``None``)."""
     from ..nonlinear import hbforms
 
-    if pm.model.delay is not None:
+    if pm.delay is not None:
         return None
     return pm.memo("closed_form", lambda: hbforms.closed_form(pm.nonlinearity, transfer_function(pm),
                                                               _laplace(pm)))
@@ -216,6 +256,10 @@ def frequencies(pm, w):
         cf = _closed_form(pm)
         if cf is not None:
             return [cf[0]]
+        if pm.delay is not None:
+            return NoClosedForm(f"model {pm.name} has an input delay: its frequency equation is "
+                                "transcendental (no closed-form frequencies; give frequency = the "
+                                "symbol of the HB frequency, or check a printed equation)")
         try:
             roots, _ = hb.positive_roots(frequency_equation(pm, _W), _W)
         except ValueError as exc:
@@ -275,11 +319,13 @@ _A = sp.Dummy("a", positive=True)
 
 
 def _response(pm, w):
-    """``(Re, Im)`` of ``G_sw(i w)`` (:func:`dsm_symbolic.hb.frequency_response`), derived once
-    per model with a fixed frequency symbol and renamed to ``w``."""
+    """``(Re, Im)`` of ``G_sw(i w)`` (:func:`dsm_symbolic.hb.frequency_response`) times the
+    delay's ``e^{-i w theta}``, derived once per model with a fixed frequency symbol and renamed
+    to ``w``."""
     from .. import hb
 
-    re, im = pm.memo("response", lambda: hb.frequency_response(transfer_function(pm), _laplace(pm), _W))
+    re, im = pm.memo("response", lambda: _delayed(pm, *hb.frequency_response(transfer_function(pm),
+                                                                              _laplace(pm), _W)))
     return (re.xreplace({_W: w}), im.xreplace({_W: w})) if w != _W else (re, im)
 
 

@@ -115,6 +115,8 @@ class Notation:
         self.table["s"] = self.laplace
         if spec.imaginary_unit != "none":
             self.table[spec.imaginary_unit] = sp.I
+        if "e" not in self.table:  # e^{-\theta s}, \mathrm{e}^{x}: Euler's number, unless declared
+            self.table["e"] = sp.E
         self.allowed = set(self.symbols.values()) | {self.laplace}
         self.definitions = {}   # Symbol -> expression (from the paper's definitions)
         self.derived = {}       # Symbol -> expression (a claim's derived quantity, ``define``)

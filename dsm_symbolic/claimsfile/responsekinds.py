@@ -49,20 +49,14 @@ def _head(e):
 
 
 def _part(pm, inp, out, part, w):
-    """``Re``, ``Im`` or ``|.|`` of the model's ``G(i w)`` from ``inp`` to ``out`` (the exact
-    frequency response of :func:`dsm_symbolic.hb.frequency_response`, derived once per model)."""
-    from .. import hb
-
+    """``Re``, ``Im`` or ``|.|`` of the model's whole ``G(i w)`` from ``inp`` to ``out``: the
+    exact frequency response of :func:`dsm_symbolic.hb.frequency_response`, times the input
+    delay's ``e^{-i w theta}`` when the model has one (:func:`.loops.response`, derived once per
+    model)."""
     if part == "|.|":  # |P(i w)| = |G_sw(i w)|: the model's |G|^2 (hb.magnitude_squared, once)
         return sp.sqrt(L._magnitude2(pm, out)).xreplace({L._W: w})
-    if out == "sigma":
-        # the loop's own response (shared with the HB kinds); the feedback form is P = -G_sw
-        re, im = L._response(pm, L._W)
-        re, im = (re, im) if inp == "switch" else (-re, -im)
-    else:
-        re, im = pm.memo(("response", inp, out), lambda: hb.frequency_response(
-            L.transfer_function(pm, inp, out), L._laplace(pm), L._W))
-    return (re if part == "Re" else im).xreplace({L._W: w})
+    re, im = L.response(pm, inp, out, w)
+    return re if part == "Re" else im
 
 
 def frequency_response(c, ctx, loc, where, assume):
