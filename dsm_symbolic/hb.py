@@ -189,13 +189,20 @@ def solve_linear(expr, var):
     return cancel(-e.subs(var, 0) / a)
 
 
-def positive_roots(expr, w=S.omega):
+def positive_roots(expr, w=S.omega, *, exact=False, assumptions=()):
     """All positive solutions of ``expr(w) = 0`` for a rational function with parameters.
 
     The numerator is factored; factors that cannot vanish for ``w > 0`` under the symbols'
     assumptions (a positive constant, a power of ``w``, a sum of positive terms) are dropped,
-    the rest solved in closed form; a candidate root is kept when SymPy's assumptions show it
-    positive.  Returns ``(roots, dropped_factors)``.
+    the rest solved in closed form.  A candidate root is dropped when SymPy's assumptions show
+    it not positive.  With ``exact`` the positive roots of each factor are counted and found
+    under the symbols' declarations (:func:`dsm_symbolic.rootsigns.positive_roots_of`: Descartes'
+    rule with the coefficients' signs, the quadratic's positive root by its formula, else each
+    root's sign by the prover), and a factor whose positive roots the declarations do not
+    settle (with ``assumptions``, relations of the parameters) is a ValueError, never a guess.
+    Without ``exact`` a root of unknown sign is kept:
+    positive under assumptions the caller states.
+    Returns ``(roots, dropped_factors)``.
     """
     fast = _positive_roots_rational(expr, w)
     if fast is not None:
@@ -210,6 +217,11 @@ def positive_roots(expr, w=S.omega):
         if fac.is_positive or (-fac).is_positive or fac == w:
             dropped.append(fac)
             continue
+        if exact:
+            from .rootsigns import positive_roots_of
+
+            roots += positive_roots_of(fac, w, assumptions)
+            continue
         found = sp.roots(sp.Poly(fac, w))
         if sum(found.values()) != sp.degree(fac, w):
             raise ValueError(f"cannot solve {fac} = 0 for {w} in closed form")
@@ -218,7 +230,7 @@ def positive_roots(expr, w=S.omega):
                 continue
             if (-r).is_positive:
                 continue
-            roots.append(r)  # positive, or positive under parameter assumptions the caller states
+            roots.append(r)
     return roots, dropped
 
 

@@ -132,6 +132,22 @@ def hb_equation(c, ctx, loc, where, assume):
     return Compiled(decide, f"HB equation of {pm.name} ({transfer} form)")
 
 
+def _positive_parts(e):
+    """A statement that implies ``e > 0``: each factor of a product with a positive coefficient
+    ``> 0``, the base of each power with a rational exponent ``> 0`` (the principal root of a
+    positive number is positive), recursively; ``e > 0`` itself otherwise.  The prover then
+    meets the radicand of ``sqrt(x)``, not the nested radical."""
+    if isinstance(e, sp.Mul):
+        coeff, rest = e.as_coeff_Mul()
+        if coeff > 0:
+            return sp.And(*[_positive_parts(f) for f in sp.Mul.make_args(rest)])
+    if isinstance(e, sp.Pow) and e.exp.is_Rational:
+        return _positive_parts(e.base)
+    if e.is_positive:
+        return sp.true
+    return sp.StrictGreaterThan(e, 0)
+
+
 def _delay_read(ctx, pm, g, printed_c, where):
     """The constant ``c`` of a delayed loop's printed ``G(i w) D = c/N(a)`` (``printed_c`` is
     ``c/D``): ``D`` must be the part of the delay ``e^{-i w theta}`` that ``G`` lacks.  ``G``
@@ -180,7 +196,7 @@ def hb_frequency(c, ctx, loc, where, assume):
 
     def derived():
         w = sp.Dummy("w", positive=True)
-        roots = L.frequencies(pm, w)
+        roots = L.frequencies(pm, w, assume(ctx))
         if len(roots) != 1:
             raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
         return roots[0] * k
@@ -203,7 +219,9 @@ def hb_frequency(c, ctx, loc, where, assume):
             out.why = f"the printed frequency is not a zero of the HB frequency equation ({sp.sstr(E)[:80]} = 0)"
             out.corrected = out.derived
             return out
-        pos = holds(wp > 0, A)
+        pos = holds(_positive_parts(wp), A)  # sufficient: the factors and radicands > 0
+        if pos.verdict is not VERIFIED:
+            pos = holds(wp > 0, A)
         if pos.verdict is not VERIFIED:
             pos.why = "the printed frequency is not positive: " + (pos.why or "")
             return pos
@@ -228,7 +246,7 @@ def hb_frequency(c, ctx, loc, where, assume):
         if c.get("only"):
             # "the only positive root": every positive zero in closed form (a factor without
             # one is NoClosedForm, so UNDECIDED), and exactly one of them
-            roots = L.frequencies(pm, w)
+            roots = L.frequencies(pm, w, A)
             if len(roots) != 1:
                 return Outcome(REFUTED, "exact roots", wp, roots,
                                why=f"the frequency equation has {len(roots)} positive zeros: {roots}")
@@ -256,7 +274,7 @@ def hb_amplitude(c, ctx, loc, where, assume):
         if freq is not None:
             return N.expand(freq, where)
         w = sp.Dummy("w", positive=True)
-        roots = L.frequencies(pm, w)
+        roots = L.frequencies(pm, w, assume(ctx))
         if len(roots) != 1:
             raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies "
                                  "(give frequency = ...)")

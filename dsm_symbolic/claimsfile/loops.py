@@ -246,10 +246,12 @@ def _closed_form(pm):
                                                               _laplace(pm)))
 
 
-def frequencies(pm, w):
+def frequencies(pm, w, assumptions=()):
     """The closed-form positive HB frequencies (may be empty): the closed form of
     :mod:`dsm_symbolic.nonlinear.balance` where the loop has one, else the positive zeros of
-    :func:`frequency_equation` (:func:`dsm_symbolic.hb.positive_roots`)."""
+    :func:`frequency_equation` (:func:`dsm_symbolic.hb.positive_roots`), counted and found
+    exactly under the declarations and ``assumptions`` (a claim's ``assume``): a root whose sign
+    they do not settle is :class:`NoClosedForm`, never counted on a guess."""
     from .. import hb
 
     def derive():
@@ -261,12 +263,13 @@ def frequencies(pm, w):
                                 "transcendental (no closed-form frequencies; give frequency = the "
                                 "symbol of the HB frequency, or check a printed equation)")
         try:
-            roots, _ = hb.positive_roots(frequency_equation(pm, _W), _W)
+            roots, _ = hb.positive_roots(frequency_equation(pm, _W), _W, exact=True,
+                                         assumptions=tuple(assumptions))
         except ValueError as exc:
             return NoClosedForm(str(exc).splitlines()[0])  # remembered, raised at each call
         return roots
 
-    got = pm.memo("frequencies", derive)
+    got = pm.memo(("frequencies", tuple(sorted(map(str, assumptions)))), derive)
     if isinstance(got, NoClosedForm):
         raise got
     return _at_frequency(list(got), w)

@@ -67,7 +67,8 @@ def compile_derive(c, ctx, where):
 
         if output not in L.OUTPUTS:
             raise ClaimsFileError(f"{w}.output: {show(output)} is not one of {', '.join(L.OUTPUTS)}")
-        thunks[sym] = _thunk(ctx.models[q["model"]], q["quantity"], output)
+        thunks[sym] = _thunk(ctx.models[q["model"]], q["quantity"], output, lambda: context)
+    context = _context(c, ctx, where)
     values = {}
 
     def substitute(e, point=None):
@@ -81,6 +82,23 @@ def compile_derive(c, ctx, where):
         return e.xreplace({s: values[(s, key)] for s in need}) if need else e
 
     return substitute
+
+
+def _context(c, ctx, where):
+    """The claim's assumptions (``assume``) and its ``values`` as equations: the relations under
+    which the sign of a derived frequency is decided (a root's sign the declarations alone may
+    not settle, ``1 - 2 f tau`` for ``f < 0``)."""
+    from ..modelfile import exact_number
+
+    N = ctx.notation
+    out = [N.expand(N.expr(t, f"{where}.assume[{k}]"), where) for k, t in enumerate(c.get("assume", []))]
+    vals = c.get("values")
+    if isinstance(vals, dict):
+        for name, v in vals.items():
+            sym = N.symbols.get(name)
+            if sym is not None:
+                out.append(sp.Eq(sym, exact_number(v, f"{where}.values.{name}")))
+    return tuple(out)
 
 
 def compile_hurwitz(c, ctx, where):
@@ -118,14 +136,14 @@ def compile_hurwitz(c, ctx, where):
     return conditions
 
 
-def _thunk(pm, quantity, output):
-    """``at(point)``: the quantity, symbolic (``point`` None, derived once per model) or at the
-    point's values."""
+def _thunk(pm, quantity, output, context):
+    """``at(point)``: the quantity, symbolic (``point`` None, derived once per model and
+    ``context()``, the relations a root's sign is decided under) or at the point's values."""
     from . import loops as L
 
     def frequency():
         w = sp.Dummy("w", positive=True)
-        roots = L.frequencies(pm, w)
+        roots = L.frequencies(pm, w, context())
         if len(roots) != 1:
             raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
         return roots[0]
@@ -138,10 +156,11 @@ def _thunk(pm, quantity, output):
             w0, a, ax = got
             return w0 if quantity == "hb_frequency" else a if output == "sigma" else ax
         # only what is asked (the amplitude of x costs more than the rest), once per model
-        w0 = pm.memo(("derive", "hb_frequency"), frequency)
+        key = tuple(sorted(map(str, context())))
+        w0 = pm.memo(("derive", "hb_frequency", key), frequency)
         if quantity == "hb_frequency":
             return w0
-        return pm.memo(("derive", quantity, output), lambda: L.amplitude(pm, w0, output))
+        return pm.memo(("derive", quantity, output, key), lambda: L.amplitude(pm, w0, output))
 
     return at
 

@@ -1,0 +1,86 @@
+"""Kinds that fit the display they are applied to: positive roots counted after exact sign
+determination, amplitudes and frequencies compared as printed (``\\sqrt{A}``, ``A^2``,
+``\\omega^2``), options honoured or refused, implicitly defined quantities not taken as free."""
+
+import pytest
+import sympy as sp
+
+from _claimsfile import run_paper
+from dsm_symbolic import hb
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+The only positive HB frequency of the lead loop is
+\begin{equation}
+  \omega_p = \sqrt{\frac{3 - 3a + \sqrt{9a^2 - 14a + 9}}{2}} \label{eq:wp}
+\end{equation}
+and not
+\begin{equation}
+  \omega_p = \sqrt{\frac{3 - 3a - \sqrt{9a^2 - 14a + 9}}{2}} \label{eq:wm}
+\end{equation}
+\end{document}
+"""
+
+HEAD = r"""
+[symbols]
+K = { assume = "positive", example = "1" }
+a = { assume = "positive", example = "2" }
+r = { assume = "real", example = "1" }
+omegap = { assume = "positive", latex = '\omega_p' }
+[models.lead]
+loop = { transfer_function = '\frac{K(s + a)}{s(s + 1)^3}' }
+nonlinearity = { kind = "relay" }
+[models.leadr]
+loop = { transfer_function = '\frac{K(s + r)}{s(s + 1)^3}' }
+nonlinearity = { kind = "relay" }
+"""
+
+
+def _claim(id_, kind, at, model, extra=""):
+    return f'[[claims]]\nid = "{id_}"\nkind = "{kind}"\nat = "{at}"\nmodel = "{model}"\n{extra}'
+
+
+# ------------------------------------------------------------------ 2: positive roots, exactly
+
+
+def _lead_response():
+    s, w = sp.Symbol("s"), sp.Symbol("w", positive=True)
+    K, a = sp.symbols("K a", positive=True)
+    return hb.frequency_response(K * (s + a) / (s * (s + 1)**3), s, w), w, a
+
+
+def test_one_positive_and_one_negative_root_in_w2_count_as_one():
+    """Im = K(w^4 + (3a - 3) w^2 - a): in W = w^2 the roots have the product -a < 0, so exactly
+    one w > 0, for every a > 0; the other closed form is not real."""
+    (_, Y), w, a = _lead_response()
+    roots, _ = hb.positive_roots(Y, w, exact=True)
+    assert len(roots) == 1
+    for av in (sp.Rational(1, 10), 1, 2, 50):  # a spot check of the proof, at a few a
+        r = roots[0].subs(a, av)
+        K = next(x for x in Y.free_symbols if x.name == "K")
+        assert r.is_real and float(r) > 0 and abs(Y.subs({a: av, w: r, K: 1}).evalf(60)) < 1e-40
+
+
+def test_a_root_whose_sign_depends_on_the_parameters_is_no_guess():
+    s, w = sp.Symbol("s"), sp.Symbol("w", positive=True)
+    K, r = sp.Symbol("K", positive=True), sp.Symbol("r", real=True)
+    _, Y = hb.frequency_response(K * (s + r) / (s * (s + 1)**2), s, w)  # Im: r w^2 - r - 2 w^2
+    with pytest.raises(ValueError, match="sign"):
+        hb.positive_roots(Y, w, exact=True)
+    # under r < 0 the one root w^2 = r/(r - 2) is positive
+    roots, _ = hb.positive_roots(Y, w, exact=True, assumptions=(r < 0,))
+    assert len(roots) == 1 and float(roots[0].subs(r, -3)) > 0
+
+
+def test_the_only_positive_frequency_with_a_parameter(tmp_path):
+    out = run_paper(tmp_path, PAPER, HEAD,
+                    _claim("only", "hb_frequency", "eq:wp", "lead", "only = true\n")
+                    + _claim("other", "hb_frequency", "eq:wm", "lead",
+                             'expected = "REFUTED"\nreason = "not real"\n')
+                    + _claim("only-r", "hb_frequency", "eq:wp", "leadr",
+                             'only = true\nexpected = "UNDECIDED"\nreason = "r of either sign"\n'))
+    assert str(out["only"].verdict) == "VERIFIED", out["only"].outcome.why
+    assert "the only positive zero" in out["only"].outcome.why
+    assert str(out["other"].verdict) != "VERIFIED"
+    assert str(out["only-r"].verdict) != "VERIFIED"
