@@ -84,3 +84,86 @@ def test_the_only_positive_frequency_with_a_parameter(tmp_path):
     assert "the only positive zero" in out["only"].outcome.why
     assert str(out["other"].verdict) != "VERIFIED"
     assert str(out["only-r"].verdict) != "VERIFIED"
+
+
+# ------------------------------------------------------------------ 3: equations for a quantity
+
+AMP_PAPER = r"""
+\documentclass{article}
+\begin{document}
+\begin{align}
+  \sqrt{A} &= \frac{3\sqrt{K\tau}}{\sqrt{2\pi}} \label{eq:sqrt} \\
+  \sqrt{A} &= \frac{9K\tau}{2\pi} \label{eq:sqrt-bare} \\
+  A^2 &= \frac{81K^2\tau^2}{4\pi^2} \label{eq:sq} \\
+  A^2 &= \frac{9K\tau}{2\pi} \label{eq:sq-bare} \\
+  A^2 - \frac{9K\tau}{2\pi} A &= 0 \label{eq:implicit} \\
+  A \hat\sigma &= 1 \label{eq:two} \\
+  \hat\sigma &= \frac{9K\tau}{2\pi} \label{eq:bare} \\
+  \omega_p^2 &= \frac{1}{3\tau^2} \label{eq:w2} \\
+  \omega_p^2 \tau^2 &= \frac{1}{3} \label{eq:w2t} \\
+  \omega_p^2 &= \frac{1}{\sqrt{3}\tau} \label{eq:w2-bare} \\
+  \omega_p + \omega_p^3 &= 1 \label{eq:wimplicit}
+\end{align}
+\end{document}
+"""
+
+AMP_HEAD = r"""
+[symbols]
+K = { assume = "positive", example = "1" }
+tau = { assume = "positive", example = "1/10" }
+A = "positive"
+sigmahat = "positive"
+omegap = { assume = "positive", latex = '\omega_p' }
+[models.smc]
+loop = { transfer_function = '\frac{K}{s(\tau s + 1)^3}' }
+nonlinearity = { kind = "relay" }
+"""
+
+
+def _amp(tmp_path, claims):
+    return run_paper(tmp_path, AMP_PAPER, AMP_HEAD, claims)
+
+
+BARE = 'expected = "REFUTED"\nreason = "the bare amplitude under the printed function"\n'
+
+
+def test_an_amplitude_printed_under_a_function_is_compared_as_printed(tmp_path):
+    out = _amp(tmp_path, _claim("sqrt", "hb_amplitude", "eq:sqrt", "smc")
+               + _claim("sqrt-bare", "hb_amplitude", "eq:sqrt-bare", "smc", BARE)
+               + _claim("sq", "hb_amplitude", "eq:sq", "smc")
+               + _claim("sq-bare", "hb_amplitude", "eq:sq-bare", "smc", BARE)
+               + _claim("implicit", "hb_amplitude", "eq:implicit", "smc", 'define = "A"\n')
+               + _claim("implicit-read", "hb_amplitude", "eq:implicit", "smc")
+               + _claim("bare", "hb_amplitude", "eq:bare", "smc"))
+    for i in ("sqrt", "sq", "implicit", "implicit-read", "bare"):
+        assert str(out[i].verdict) == "VERIFIED", (i, out[i].outcome.why)
+    for i in ("sqrt-bare", "sq-bare"):
+        assert str(out[i].verdict) == "REFUTED", (i, out[i].outcome.why)
+        assert "in the printed" in out[i].outcome.why
+
+
+def test_an_amplitude_equation_in_two_symbols_needs_define(tmp_path):
+    from dsm_symbolic.claimsfile.schema import ClaimsFileError
+
+    with pytest.raises(ClaimsFileError, match="claim two.*define = the symbol"):
+        _amp(tmp_path, _claim("two", "hb_amplitude", "eq:two", "smc"))
+    out = _amp(tmp_path, _claim("two", "hb_amplitude", "eq:two", "smc",
+                                'define = "A"\nexpected = "REFUTED"\nreason = "1/sigmahat"\n'))
+    assert str(out["two"].verdict) != "VERIFIED"
+
+
+def test_a_frequency_printed_as_a_power_is_its_positive_root(tmp_path):
+    out = _amp(tmp_path, _claim("w2", "hb_frequency", "eq:w2", "smc")
+               + _claim("w2t", "hb_frequency", "eq:w2t", "smc")
+               + _claim("w2-bare", "hb_frequency", "eq:w2-bare", "smc",
+                        'expected = "REFUTED"\nreason = "the frequency, not its square"\n'))
+    assert str(out["w2"].verdict) == "VERIFIED", out["w2"].outcome.why
+    assert str(out["w2t"].verdict) == "VERIFIED", out["w2t"].outcome.why
+    assert str(out["w2-bare"].verdict) == "REFUTED"
+
+
+def test_another_equation_for_the_frequency_is_refused(tmp_path):
+    from dsm_symbolic.claimsfile.schema import ClaimsFileError
+
+    with pytest.raises(ClaimsFileError, match="wimplicit.*variable ="):
+        _amp(tmp_path, _claim("wimplicit", "hb_frequency", "eq:wimplicit", "smc"))

@@ -11,6 +11,7 @@ from ..ratfunc import numer_denom
 from . import loops as L
 from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form, explain
 from .locate import side
+from .printed import amplitude_sides, frequency_value, solved_for
 from .lawkinds import LAW_KINDS
 from .responsekinds import RESPONSE_KINDS, frequency_scale
 from .schema import ClaimsFileError, show
@@ -192,7 +193,9 @@ def hb_frequency(c, ctx, loc, where, assume):
     # a frequency printed in a scaled variable (scale = '\tau' for w~ = w tau) is the loop's
     # frequency times the scale: the printed value over the scale is decided, the scaled one defined
     k = frequency_scale(c, ctx, where)
-    printed = _printed(ctx, loc, c, where) / k
+    # w_p = F, or m w_p^n = F (the positive root); other equations are the equation form
+    printed = frequency_value(*solved_for(c, ctx, loc, where, "frequency", L.parameters(pm)), where)
+    printed = _no_undefined(printed, where, N.functions) / k
 
     def derived():
         w = sp.Dummy("w", positive=True)
@@ -260,8 +263,12 @@ def hb_amplitude(c, ctx, loc, where, assume):
     from ..decide import equal
 
     N = ctx.notation
-    printed = _printed(ctx, loc, c, where)
+    # the display as an equation for the amplitude: \hat\sigma = F, \sqrt{A} = F, A^2 = F, ...
     pm = _model(ctx, c, where)
+    printed, other, sym = solved_for(c, ctx, loc, where, "amplitude", L.parameters(pm))
+    for e in (printed, other):
+        if e is not None:
+            _no_undefined(e, where, N.functions)
     output = c.get("output", "sigma")
     if output not in L.OUTPUTS + ("switch",):
         raise ClaimsFileError(f"{where}.output: {show(output)} is not one of "
@@ -285,17 +292,19 @@ def hb_amplitude(c, ctx, loc, where, assume):
 
     def decide(ctx):
         A = assume(ctx)
-        d = N.expand(derived(), where)
-        p = N.expand(printed, where)
+        a = N.expand(derived(), where)
+        p, d = (N.expand(e, where) for e in amplitude_sides(printed, other, sym, a))
         wsym = N.expand(freq, where) if freq is not None else None
         if isinstance(wsym, sp.Symbol):
             # the frequency is a symbol standing for a zero of the frequency equation E(w) = 0:
             # solve E's numerator for a parameter it holds linearly (exactly), substitute, and
             # decide the identity on that variety (the parameter's sign kept as an assumption)
             p, d, A = _on_frequency_variety(pm, wsym, p, d, A, where)
-        out = explain(equal(p, d, A, why=f"the HB amplitude of {output} of model {pm.name}"),
-                      f"not the HB amplitude of {output} of model {pm.name}")
-        if out.verdict is REFUTED:
+        bare = other is None or other == sym
+        what = f"the HB amplitude of {output} of model {pm.name}" + (
+            "" if bare else f", in the printed {sp.sstr(other)[:40]} = ...")
+        out = explain(equal(p, d, A, why=what), "not " + what)
+        if out.verdict is REFUTED and bare:
             flip = equal(p, -d, A)
             if flip.verdict is VERIFIED:
                 out.why = "the printed amplitude is the negative of the loop's: the opposite HB sign convention"

@@ -109,6 +109,19 @@ def build_model(name, table, notation, examples):
     return PaperModel(name, model, dataclasses.replace(nl, **sym), delay=delay)
 
 
+def parameters(pm):
+    """The symbols of the model: its loop's matrices or transfer function, the nonlinearity's
+    printed parameters and the delay."""
+    out = set()
+    for M in pm.linear_part():
+        out |= M.free_symbols
+    for f in dataclasses.fields(pm.nonlinearity):
+        v = getattr(pm.nonlinearity, f.name)
+        out |= getattr(v, "free_symbols", set())
+    out |= getattr(pm.delay, "free_symbols", set())
+    return frozenset(out - {_laplace(pm)})
+
+
 # ------------------------------------------------------------------ transfer functions
 
 OUTPUTS = ("sigma", "x")
