@@ -51,6 +51,22 @@ def positive_roots_of(fac, w, assumptions=()):
     return _each_root(P, w, assumptions)
 
 
+def count_positive_roots(num, w, assumptions=()):
+    """The number of distinct positive roots of the polynomial ``num`` in ``w`` for every value
+    of the parameters (declarations and ``assumptions``): per irreducible factor, Descartes'
+    count when it is 0 or 1 whatever the unknown signs, else the closed-form roots of
+    :func:`positive_roots_of`; ValueError when the count is not settled."""
+    _, factors = sp.factor_list(sp.expand(num), w)
+    total = 0
+    for fac, _mult in factors:
+        if not fac.has(w) or fac == w:
+            continue
+        P = sp.Poly(fac, w)
+        low, high = _descartes([_sign(c, assumptions) for c in P.all_coeffs()])
+        total += high if low == high and high <= 1 else len(positive_roots_of(fac, w, assumptions))
+    return total
+
+
 def _sign(c, assumptions):
     """``1``, ``-1`` or ``0`` when the declarations (and assumptions) settle the sign of ``c``,
     else None."""

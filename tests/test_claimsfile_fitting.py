@@ -167,3 +167,55 @@ def test_another_equation_for_the_frequency_is_refused(tmp_path):
 
     with pytest.raises(ClaimsFileError, match="wimplicit.*variable ="):
         _amp(tmp_path, _claim("wimplicit", "hb_frequency", "eq:wimplicit", "smc"))
+
+
+# ------------------------------------------------------------------ 4: only = true on an equation
+
+ONLY_PAPER = r"""
+\documentclass{article}
+\begin{document}
+\begin{align}
+  \tau^2 \omega_p^3 + \omega_p &= \frac{4K}{\pi b} \label{eq:cubic} \\
+  \frac{K\omega_p}{1 + \omega_p^2} &= 1 \label{eq:two} \\
+  \omega_p \tan(\omega_p\theta) &= \frac{1}{T} \label{eq:delay}
+\end{align}
+\end{document}
+"""
+
+ONLY_HEAD = r"""
+[symbols]
+K = { assume = "positive", example = "1" }
+tau = { assume = "positive", example = "1/10" }
+b = { assume = "positive", example = "1/10" }
+T = { assume = "positive", example = "1" }
+theta = { assume = "positive", example = "1/10" }
+omegap = { assume = "positive", latex = '\omega_p' }
+[models.hyst]
+loop = { transfer_function = '\frac{K}{s(\tau s + 1)}' }
+nonlinearity = { kind = "relay_hysteresis", hysteresis = "b" }
+[models.lag]
+loop = { transfer_function = '\frac{K}{s + 1}' }
+nonlinearity = { kind = "relay_hysteresis", hysteresis = '\frac{4}{\pi}' }
+[models.delayed]
+loop = { transfer_function = '\frac{K}{s(T s + 1)}', delay = '\theta' }
+nonlinearity = { kind = "relay" }
+"""
+
+
+def test_only_on_a_frequency_equation_is_honoured(tmp_path):
+    eq = 'variable = "omegap"\n'
+    out = run_paper(tmp_path, ONLY_PAPER, ONLY_HEAD,
+                    _claim("cubic", "hb_frequency", "eq:cubic", "hyst", eq + "only = true\n")
+                    + _claim("two", "hb_frequency", "eq:two", "lag", eq)
+                    + _claim("two-only", "hb_frequency", "eq:two", "lag",
+                             eq + "only = true\nassume = ['K > 2']\n"
+                             'expected = "REFUTED"\nreason = "two positive roots"\n')
+                    + _claim("two-open", "hb_frequency", "eq:two", "lag",
+                             eq + 'only = true\nexpected = "UNDECIDED"\nreason = "K against 2"\n')
+                    + _claim("delay-only", "hb_frequency", "eq:delay", "delayed",
+                             eq + 'only = true\nexpected = "UNDECIDED"\nreason = "transcendental"\n'))
+    assert str(out["cubic"].verdict) == "VERIFIED" and "only positive root" in out["cubic"].outcome.why
+    assert str(out["two"].verdict) == "VERIFIED"  # the same equation as the loop's
+    assert str(out["two-only"].verdict) == "REFUTED" and "2 positive roots" in out["two-only"].outcome.why
+    for i in ("two-open", "delay-only"):  # not ignored: the count is not settled
+        assert str(out[i].verdict) == "UNDECIDED", (i, out[i].outcome.why)

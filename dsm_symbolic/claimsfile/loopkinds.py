@@ -347,7 +347,7 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
                     out.why = (f"the printed frequency equation differs from the loop's "
                                f"({sp.sstr(derived)[:80]} = 0): solved for {par}, {sp.sstr(qp)[:50]} "
                                f"!= {sp.sstr(qd)[:50]}")
-                return out
+                return _only_root(out, derived, wsym, A) if c.get("only") else out
         raise L.NoClosedForm(f"{where}: no parameter occurs linearly in both frequency equations")
 
     return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency equation of {pm.name}")
@@ -381,6 +381,29 @@ def linear_parameters(num, wsym):
         if any(x is sp.false for x in extra) or (par.is_nonzero and val == 0):
             continue
         yield par, val, tuple(x for x in extra if x is not sp.true)
+
+
+def _only_root(out, num, wsym, A):
+    """``only = true`` on a frequency equation: the equation (VERIFIED the same as the loop's)
+    has exactly one positive root in ``wsym``, counted exactly (:mod:`dsm_symbolic.rootsigns`)
+    under the declarations and assumptions; another count REFUTED, an unsettled one UNDECIDED."""
+    from ..rootsigns import count_positive_roots
+
+    if out.verdict is not VERIFIED:
+        return out
+    try:
+        if any(f.has(wsym) for f in num.atoms(sp.Function)):
+            raise ValueError("the equation is transcendental in the frequency (an input delay)")
+        n = count_positive_roots(num, wsym, tuple(A))
+    except (ValueError, sp.PolynomialError) as exc:
+        return Outcome(UNDECIDED, "positive roots not counted", why=(
+            f"the equation is the loop's, but its positive roots are not counted: {exc}"))
+    if n != 1:
+        return Outcome(REFUTED, "exact count of positive roots", None, None, tuple(A),
+                       why=f"the frequency equation has {n} positive roots in {wsym}, not exactly one")
+    out.method += "; exactly one positive root (Descartes / exact roots)"
+    out.why = f"the only positive root in {wsym}; " + (out.why or "")
+    return out
 
 
 def _on_frequency_variety(pm, wsym, p, d, A, where):
