@@ -123,6 +123,12 @@ def equal(paper, derived, assumptions=(), *, correction=None, why=""):
 
 def _equal_core(paper, derived, assumptions, why):
     raw = paper - derived
+    if isinstance(raw, sp.Basic) and raw.has(sp.Limit, sp.Derivative, sp.Integral):
+        # an operation left unevaluated (a limit of an implicitly defined quantity): ``cancel``
+        # would take it for one more variable and refute a true identity
+        return Outcome(UNDECIDED, "unevaluated operation", paper, derived, tuple(assumptions),
+                       why="the expression holds a limit, derivative or integral that was not "
+                           "evaluated")
     if has_transcendental(raw):
         return _equal_in_exponentials(paper, derived, assumptions, why)
     squared_tried = False

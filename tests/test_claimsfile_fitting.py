@@ -219,3 +219,40 @@ def test_only_on_a_frequency_equation_is_honoured(tmp_path):
     assert str(out["two-only"].verdict) == "REFUTED" and "2 positive roots" in out["two-only"].outcome.why
     for i in ("two-open", "delay-only"):  # not ignored: the count is not settled
         assert str(out[i].verdict) == "UNDECIDED", (i, out[i].outcome.why)
+
+
+# ------------------------------------------------------------------ 5: implicitly defined quantities
+
+LIM_PAPER = r"""
+\documentclass{article}
+\begin{document}
+The HB frequency solves
+\begin{equation}
+  \tau^2 \omega_p^3 + \omega_p = \frac{4K}{\pi b} \label{eq:freq}
+\end{equation}
+so that, without the lag, $\lim_{\tau \to 0} \omega_p = \frac{4K}{\pi b}$ and
+\begin{equation}
+  \lim_{\tau \to 0} \omega_p = \frac{4K}{\pi b} \label{eq:lim}
+\end{equation}
+while a scaled frequency obeys $\lim_{\tau \to 0} \tau^2 = 0$.
+\end{document}
+"""
+
+
+def test_a_limit_of_an_implicitly_defined_frequency_is_not_taken_over_a_free_symbol(tmp_path):
+    """omega_p -> 4K/(pi b) as tau -> 0 (true): over a free omega_p it would read omega_p =
+    4K/(pi b) and be refuted."""
+    sentence = "at = { after = 'so that, without the lag', math = '\\lim_{\\tau \\to 0} \\omega_p = \\frac{4K}{\\pi b}' }\n"
+    claims = (_claim("freq", "hb_frequency", "eq:freq", "hyst", 'variable = "omegap"\n')
+              + '[[claims]]\nid = "lim"\nkind = "limit"\nat = "eq:lim"\n'
+              'expected = "UNDECIDED"\nreason = "implicit"\n'
+              + '[[claims]]\nid = "lim-chain"\nkind = "chain"\n' + sentence
+              + 'expected = "UNDECIDED"\nreason = "implicit"\n'
+              + '[[claims]]\nid = "plain"\nkind = "limit"\n'
+              "at = { after = 'a scaled frequency obeys', math = '\\lim_{\\tau \\to 0} \\tau^2 = 0' }\n")
+    out = run_paper(tmp_path, LIM_PAPER, ONLY_HEAD, claims)
+    assert str(out["freq"].verdict) == "VERIFIED"
+    for i in ("lim", "lim-chain"):
+        assert str(out[i].verdict) == "UNDECIDED", (i, out[i].outcome.why)
+    assert "omegap" in out["lim"].outcome.why and "implicitly" in out["lim"].outcome.why
+    assert str(out["plain"].verdict) == "VERIFIED"  # a limit without such a quantity as before

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import sympy as sp
+
 from ..claims import Claim, Registry, Verdict
 from ..errors import DsmError
 from . import schema
@@ -178,6 +180,7 @@ def compile_file(tex, claims_path, external=(), lazy=False):
 
     for name, table in spec.models.items():
         ctx.models[name] = build_model(name, table, notation, ctx.examples)
+    _implicit_quantities(spec, notation)
     reg = Registry()
     for c in spec.claims:
         _compile_claim(c, ctx, reg)
@@ -186,6 +189,23 @@ def compile_file(tex, claims_path, external=(), lazy=False):
             if d not in reg and d not in external:
                 raise ClaimsFileError(f"claim {c.id}.depends_on: no claim {show(d)}")
     return reg, ctx
+
+
+def _implicit_quantities(spec, notation):
+    """The symbols the file uses for a root of an HB frequency equation without a closed form:
+    an equation claim's ``variable``, an amplitude claim's ``frequency`` symbol.  A limit of an
+    expression that still holds one (no ``define`` gave it a value) is not taken over a free
+    symbol (:meth:`.mathtext.Notation.implicit_in`)."""
+    for k, c in enumerate(spec.claims):
+        where = f"claim {c['id']}"
+        sym = None
+        if c.get("kind") == "hb_frequency" and isinstance(c.get("variable"), str):
+            sym = notation.symbols.get(c["variable"])
+        elif c.get("kind") == "hb_amplitude" and isinstance(c.get("frequency"), str):
+            sym = notation.expr(c["frequency"], f"{where}.frequency")
+        if isinstance(sym, sp.Symbol):
+            notation.implicit.setdefault(sym, f"a root of model {c.get('model')}'s HB frequency "
+                                              f"equation, {where}")
 
 
 def _definition_rows(doc, where, at):

@@ -183,6 +183,8 @@ def limits(N, e, where):
         else:
             chart = None
             Xc, tc, vc = N.expand(X, where), N.expand(t, where), v
+        if N.implicit_in(Xc):
+            continue  # a root of an HB equation varies with the parameters: left unevaluated
         if vc not in getattr(Xc, "free_symbols", set()):
             val = Xc
         elif isinstance(Xc, sp.Expr) and Xc.is_rational_function(vc):

@@ -354,6 +354,11 @@ def limit(c, ctx, loc, where, assume):
 
     def decide(ctx):
         e = N.expand(expr, where)
+        held = N.implicit_in(e) + N.implicit_in(N.expand(printed, where))
+        if held:  # a root of an HB equation is a function of the parameters, not a constant
+            return Outcome(UNDECIDED, "implicitly defined quantity", why=(
+                f"the limit holds {held[0]}: a quantity defined implicitly, not a free symbol "
+                "(give it a closed form with define, or state the limit of its equation)"))
         if isinstance(e, sp.Expr) and e.is_rational_function(var):
             val, how = hb.limit_rational(e, var, to)
         else:
@@ -362,7 +367,7 @@ def limit(c, ctx, loc, where, assume):
         out.method = f"limit by {how}; {out.method}"
         return out
 
-    return Compiled(decide, f"limit as {var} -> {to}: {loc.latex[:100]}")
+    return Compiled(_undecided_on_no_closed_form(decide), f"limit as {var} -> {to}: {loc.latex[:100]}")
 
 
 _DECIMAL = re.compile(r"(?<![\w.])[-+]?\d+(?:\.\d+)?(?![\w.])")

@@ -122,6 +122,7 @@ class Notation:
         self.derived = {}       # Symbol -> expression (a claim's derived quantity, ``define``)
         self.lazy = {}          # Symbol -> thunk computing a claim's derived quantity
         self.functions = {}     # name -> (thunk, variable): a claim's derived function, G(s)
+        self.implicit = {}      # Symbol -> what it stands for: a root of an HB equation
         self._function_values = {}
 
     # ------------------------------------------------------------------ reading
@@ -213,6 +214,12 @@ class Notation:
         if name in self.functions or name in self.symbols:
             raise ClaimsFileError(f"{where}.define: {show(name)} is defined twice")
         self.functions[name] = (thunk, var)
+
+    def implicit_in(self, e):
+        """The implicitly defined quantities ``e`` holds (symbols standing for a root of an HB
+        frequency equation, :attr:`implicit`), as ``"name (what)"`` strings."""
+        free = getattr(e, "free_symbols", set())
+        return sorted(f"{k.name} ({v})" for k, v in self.implicit.items() if k in free)
 
     def scaled(self, e):
         """The paper's defined symbols (``\\tilde f := f\\tau``) that ``e`` holds, directly or
