@@ -196,3 +196,23 @@ def test_a_table_row_reads_the_delay_at_its_values(tmp_path):
     # omega T tan(omega theta) = 1 at each delay (T = 1)
     for w, th in ((w_row, 0.2), (w_ex, 0.1)):
         assert abs(w * float(sp.tan(w * th)) - 1) < 1e-9
+
+
+def test_a_defined_delayed_function_in_later_claims(tmp_path):
+    """define = "G" on the delayed transfer function: Re{G(i w)} in an identity holds the delay,
+    and a transfer function claim at G(i w) is refused (it is a frequency response)."""
+    from dsm_symbolic.claimsfile.schema import ClaimsFileError
+
+    paper = PAPER.replace(r"\end{document}", r"""
+\begin{equation}
+  \Re\{G(i\omega)\} = -\frac{K(\omega T\cos(\omega\theta) + \sin(\omega\theta))}{\omega(1 + \omega^2 T^2)} \label{eq:id}
+\end{equation}
+\begin{equation}
+  G(i\omega) = \frac{K}{i\omega(1 + i\omega T)} \label{eq:Giw}
+\end{equation}
+\end{document}""")
+    tf = _claim("tf", "transfer_function", "eq:G", input='"feedback"') + 'define = "G"\n'
+    out = run_paper(tmp_path, paper, HEAD, tf + '[[claims]]\nid = "id"\nkind = "identity"\nat = "eq:id"\n')
+    assert str(out["id"].verdict) == "VERIFIED", out["id"].outcome.why
+    with pytest.raises(ClaimsFileError, match="claim giw.*frequency_response"):
+        run_paper(tmp_path, paper, HEAD, _claim("giw", "transfer_function", "eq:Giw", input='"feedback"'))

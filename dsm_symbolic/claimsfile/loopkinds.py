@@ -35,6 +35,11 @@ def transfer_function(c, ctx, loc, where, assume):
         raise ClaimsFileError(f"{where}: input must be one of {', '.join(L.INPUTS)} and output one of "
                               f"{', '.join(L.OUTPUTS)}, got {show(inp)}, {show(out)}")
     pm = _model(ctx, c, where)
+    head = loc.chains[0].parts[0]
+    if printed.has(sp.I) or (head is not printed and head.has(sp.I)):
+        # G(i w) = ...: a frequency response, not a function of s
+        raise ClaimsFileError(f"{where}: the display {show(loc.latex[:60])} is at s = i omega, not a "
+                              "transfer function of s; use kind frequency_response")
 
     def derived():  # the whole loop: its input delay's e^{-theta s} included
         return L.loop_transfer_function(pm, inp, out)
