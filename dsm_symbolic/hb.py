@@ -134,6 +134,19 @@ def _split_iw(poly_expr, s, w):
     return sp.expand(re), sp.expand(im)
 
 
+def _delay_factor(G, s):
+    """``(R, theta)`` with ``G = R e^{-theta s}`` (:func:`dsm_symbolic.exponentials.split_delay`),
+    ``theta`` real; ``(G, 0)`` for a ``G`` without exponentials of ``s``."""
+    if not isinstance(G, sp.Basic) or not G.has(sp.exp):
+        return G, sp.Integer(0)
+    from .exponentials import split_delay
+
+    R, theta = split_delay(G, s)
+    if theta != 0 and theta.is_real is not True:
+        raise ValueError(f"the delay {theta} of {G} is not real")
+    return R, theta
+
+
 def frequency_response(G, s=S.s, w=S.omega):
     """``(Re G(i w), Im G(i w))`` as rational functions of ``w`` (parameters real).
 
@@ -141,6 +154,11 @@ def frequency_response(G, s=S.s, w=S.omega):
     of the field of ``w`` and the parameters when ``G`` is rational in its symbols
     (:func:`dsm_symbolic.ratfunc.imaginary_axis_parts`), else on SymPy expressions.
     """
+    G, theta = _delay_factor(G, s)
+    if theta != 0:  # G = R(s) e^{-theta s}: R(i w) turned by e^{-i w theta}
+        from .exponentials import delayed
+
+        return delayed(*frequency_response(G, s, w), w * theta)
     parts = imaginary_axis_parts(G, s, w)
     if parts is not None:
         Nr, Ni, Dr, Di, K = parts
@@ -156,7 +174,8 @@ def frequency_response(G, s=S.s, w=S.omega):
 
 
 def magnitude_squared(G, s=S.s, w=S.omega):
-    """``|G(i w)|^2`` as a rational function of ``w``."""
+    """``|G(i w)|^2`` as a rational function of ``w`` (a delay ``e^{-theta s}`` has modulus 1)."""
+    G, _ = _delay_factor(G, s)
     parts = imaginary_axis_parts(G, s, w)
     if parts is not None:
         Nr, Ni, Dr, Di, K = parts
@@ -176,13 +195,20 @@ def solve_linear(expr, var):
     return cancel(-e.subs(var, 0) / a)
 
 
-def positive_roots(expr, w=S.omega):
+def positive_roots(expr, w=S.omega, *, exact=False, assumptions=()):
     """All positive solutions of ``expr(w) = 0`` for a rational function with parameters.
 
     The numerator is factored; factors that cannot vanish for ``w > 0`` under the symbols'
     assumptions (a positive constant, a power of ``w``, a sum of positive terms) are dropped,
-    the rest solved in closed form; a candidate root is kept when SymPy's assumptions show it
-    positive.  Returns ``(roots, dropped_factors)``.
+    the rest solved in closed form.  A candidate root is dropped when SymPy's assumptions show
+    it not positive.  With ``exact`` the positive roots of each factor are counted and found
+    under the symbols' declarations (:func:`dsm_symbolic.rootsigns.positive_roots_of`: Descartes'
+    rule with the coefficients' signs, the quadratic's positive root by its formula, else each
+    root's sign by the prover), and a factor whose positive roots the declarations do not
+    settle (with ``assumptions``, relations of the parameters) is a ValueError, never a guess.
+    Without ``exact`` a root of unknown sign is kept:
+    positive under assumptions the caller states.
+    Returns ``(roots, dropped_factors)``.
     """
     fast = _positive_roots_rational(expr, w)
     if fast is not None:
@@ -197,6 +223,11 @@ def positive_roots(expr, w=S.omega):
         if fac.is_positive or (-fac).is_positive or fac == w:
             dropped.append(fac)
             continue
+        if exact:
+            from .rootsigns import positive_roots_of
+
+            roots += positive_roots_of(fac, w, assumptions)
+            continue
         found = sp.roots(sp.Poly(fac, w))
         if sum(found.values()) != sp.degree(fac, w):
             raise ValueError(f"cannot solve {fac} = 0 for {w} in closed form")
@@ -205,7 +236,7 @@ def positive_roots(expr, w=S.omega):
                 continue
             if (-r).is_positive:
                 continue
-            roots.append(r)  # positive, or positive under parameter assumptions the caller states
+            roots.append(r)
     return roots, dropped
 
 

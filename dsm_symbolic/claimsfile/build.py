@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import sympy as sp
+
 from ..claims import Claim, Registry, Verdict
 from ..errors import DsmError
 from . import readings, schema
@@ -111,7 +113,14 @@ class ClaimsContext:
                     raise ClaimsFileError(f"{where}: nonlinearity.{f.name}={v} at the row's values "
                                           "must be a positive number")
                 nl_num[f.name] = v
-        model = dataclasses.replace(base.model, values=vals,
+        delay = base.model.delay
+        if base.delay is not None:  # the delay at the row's values, as the model file checks it
+            delay = base.delay.xreplace(vals)
+            if delay.free_symbols or not delay >= 0:
+                raise ClaimsFileError(f"{where}: loop.delay={delay} at the row's values must be a "
+                                      "nonnegative number")
+            delay = delay if delay > 0 else None
+        model = dataclasses.replace(base.model, values=vals, delay=delay,
                                     nonlinearity=dataclasses.replace(base.model.nonlinearity, **nl_num))
         model._composed = base.model._composed
         try:
@@ -120,7 +129,7 @@ class ClaimsContext:
             msg = str(exc).splitlines()[0].replace("(give it in [values])", "(give it an example in "
                                                       "[symbols] or a value in the row)")
             raise ClaimsFileError(f"{where}: {msg}") from None
-        pm = PaperModel(name, model, base.nonlinearity, store=base.store)
+        pm = PaperModel(name, model, base.nonlinearity, store=base.store, delay=base.delay)
         self._at_values[key] = pm
         return pm
 
@@ -177,6 +186,7 @@ def compile_file(tex, claims_path, external=(), lazy=False):
 
     for name, table in spec.models.items():
         ctx.models[name] = build_model(name, table, notation, ctx.examples)
+    _implicit_quantities(spec, notation)
     reg = Registry()
     for c in spec.claims:
         _compile_claim(c, ctx, reg)
@@ -185,6 +195,23 @@ def compile_file(tex, claims_path, external=(), lazy=False):
             if d not in reg and d not in external:
                 raise ClaimsFileError(f"claim {c.id}.depends_on: no claim {show(d)}")
     return reg, ctx
+
+
+def _implicit_quantities(spec, notation):
+    """The symbols the file uses for a root of an HB frequency equation without a closed form:
+    an equation claim's ``variable``, an amplitude claim's ``frequency`` symbol.  A limit of an
+    expression that still holds one (no ``define`` gave it a value) is not taken over a free
+    symbol (:meth:`.mathtext.Notation.implicit_in`)."""
+    for k, c in enumerate(spec.claims):
+        where = f"claim {c['id']}"
+        sym = None
+        if c.get("kind") == "hb_frequency" and isinstance(c.get("variable"), str):
+            sym = notation.symbols.get(c["variable"])
+        elif c.get("kind") == "hb_amplitude" and isinstance(c.get("frequency"), str):
+            sym = notation.expr(c["frequency"], f"{where}.frequency")
+        if isinstance(sym, sp.Symbol):
+            notation.implicit.setdefault(sym, f"a root of model {c.get('model')}'s HB frequency "
+                                              f"equation, {where}")
 
 
 def _definition_rows(doc, where, at):

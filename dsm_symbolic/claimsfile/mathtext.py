@@ -115,6 +115,8 @@ class Notation:
         self.table["s"] = self.laplace
         if spec.imaginary_unit != "none":
             self.table[spec.imaginary_unit] = sp.I
+        if "e" not in self.table:  # e^{-\theta s}, \mathrm{e}^{x}: Euler's number, unless declared
+            self.table["e"] = sp.E
         self.allowed = set(self.symbols.values()) | {self.laplace}
         self.definitions = {}   # Symbol -> expression (from the paper's definitions)
         self.derived = {}       # Symbol -> expression (a claim's derived quantity, ``define``)
@@ -126,6 +128,7 @@ class Notation:
             c["define"] for c in spec.claims
             if c.get("kind") in ("transfer_function", "describing_function")
             and isinstance(c.get("define"), str) and c["define"] not in spec.symbols)
+        self.implicit = {}      # Symbol -> what it stands for: a root of an HB equation
         self._function_values = {}
 
     # ------------------------------------------------------------------ reading
@@ -226,6 +229,12 @@ class Notation:
         if name in self.functions or name in self.symbols:
             raise ClaimsFileError(f"{where}.define: {show(name)} is defined twice")
         self.functions[name] = (thunk, var)
+
+    def implicit_in(self, e):
+        """The implicitly defined quantities ``e`` holds (symbols standing for a root of an HB
+        frequency equation, :attr:`implicit`), as ``"name (what)"`` strings."""
+        free = getattr(e, "free_symbols", set())
+        return sorted(f"{k.name} ({v})" for k, v in self.implicit.items() if k in free)
 
     def scaled(self, e):
         """The paper's defined symbols (``\\tilde f := f\\tau``) that ``e`` holds, directly or
