@@ -292,10 +292,16 @@ def _powe(x, n):
     return x ** n
 
 
+#: largest root index computed to ``bits`` bits; a larger one gets the crude bounds 1 and x
+MAX_ROOT_INDEX = 1000
+
+
 def _root_floor(x: Fraction, q: int, bits: int = 40) -> Fraction:
     """A rational <= x^(1/q) (exact when x is a perfect power)."""
     if x == 0:
         return Fraction(0)
+    if q > MAX_ROOT_INDEX:  # x^(1/q) lies between x and 1
+        return min(x, Fraction(1))
     scale = 1 << bits
     num = x.numerator * scale ** q // x.denominator
     r = _iroot(num, q)
@@ -305,6 +311,8 @@ def _root_floor(x: Fraction, q: int, bits: int = 40) -> Fraction:
 def _root_ceil(x: Fraction, q: int, bits: int = 40) -> Fraction:
     if x == 0:
         return Fraction(0)
+    if q > MAX_ROOT_INDEX:
+        return max(x, Fraction(1))
     lo = _root_floor(x, q, bits)
     if lo ** q == x:
         return lo
@@ -312,17 +320,20 @@ def _root_ceil(x: Fraction, q: int, bits: int = 40) -> Fraction:
 
 
 def _iroot(n: int, q: int) -> int:
-    """floor(n^(1/q)) for n >= 0."""
+    """floor(n^(1/q)) for n >= 0, by Newton's method from above (a number of steps logarithmic
+    in n: a start near the root no longer walks to it one unit at a time)."""
     if n < 2:
+        return n
+    if q == 1:
         return n
     if q == 2:
         return math.isqrt(n)
-    r = int(round(n ** (1.0 / q))) if n < (1 << 1000) else 1 << (n.bit_length() // q)
-    while r ** q > n:
-        r -= 1
-    while (r + 1) ** q <= n:
-        r += 1
-    return r
+    r = 1 << -(-n.bit_length() // q)  # 2^ceil(bits/q) > n^(1/q)
+    while True:
+        s = ((q - 1) * r + n // r ** (q - 1)) // q
+        if s >= r:
+            return r
+        r = s
 
 
 PI_BOUND = Bound(Fraction(314159, 100000), Fraction(314160, 100000), False, False)
