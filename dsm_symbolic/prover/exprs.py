@@ -26,6 +26,10 @@ RELATIONS = {
     sp.Unequality: "!=",
 }
 
+#: largest numerator and denominator of a rational exponent: ``b**(p/q)`` becomes the p-th
+#: power of a generator, a polynomial of degree p to factor
+MAX_EXPONENT = 1000
+
 FLIP = {"<": ">", ">": "<", "<=": ">=", ">=": "<=", "==": "==", "!=": "!="}
 
 #: sign sets satisfying ``e op 0``
@@ -77,6 +81,9 @@ def check_expression(e: sp.Expr, where) -> None:
         b, x = e.args
         if not x.is_Rational:
             raise ProverError(f"unsupported power {e} in {where}: the exponent must be a rational number")
+        if abs(int(x.p)) > MAX_EXPONENT or int(x.q) > MAX_EXPONENT:
+            raise ProverError(f"power {e} in {where}: its exponent has a numerator or denominator "
+                              f"beyond {MAX_EXPONENT}")
         check_expression(b, where)
         return
     if e in (sp.zoo, sp.oo, -sp.oo, sp.nan) or e.has(sp.I):
