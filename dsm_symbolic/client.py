@@ -52,6 +52,10 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     For ``dsm coq``: the list of export items (:class:`~dsm_symbolic.coq.CoqItem` and the other
     kinds of :mod:`dsm_symbolic.coq`), restricted to the claims ``ids`` (and their parts, named
     ``id + coq_part + part``) when given.
+``coq_digests()``
+    For ``dsm coq``: ``{claim id: digest}`` of the decisions the last ``coq_items`` call exported
+    (:func:`dsm_symbolic.coq.digest.claim_digest`); recorded beside coqc's results so that a
+    later check shows a kernel result only for the statement it was about.
 ``coq_part``
     The separator of a claim id and the name of one of its lemmas (default ``"#"``).
 ``coq_coverage(results)``
@@ -102,6 +106,7 @@ class Client:
     region: Callable | None = None
     figures: Callable | None = None
     coq_items: Callable | None = None
+    coq_digests: Callable | None = None
     coq_part: str = "#"
     coq_coverage: Callable | None = None
     explain: Callable | None = None

@@ -228,6 +228,12 @@ def _coq_items(ids=None):
     return coq_items(ids)
 
 
+def _coq_digests():
+    from .coq_items import DIGESTS
+
+    return dict(DIGESTS)
+
+
 def _coq_coverage(results):
     from .coq_items import coverage
 
@@ -264,5 +270,5 @@ def client():
     return Client(name="proofs", registry=load, context=_context, source="proofs/paper/paper.tex", loops=_Lazy(),
                   table=_table, table_data=_table_data, table_layout=_table_layout, table_html=_table_html,
                   region=_region, figures=_figures,
-                  coq_items=_coq_items, coq_coverage=_coq_coverage, explain=_explain, latex_names=LATEX_NAMES,
+                  coq_items=_coq_items, coq_digests=_coq_digests, coq_coverage=_coq_coverage, explain=_explain, latex_names=LATEX_NAMES,
                   claims_file=CLAIMS_TOML)

@@ -26,6 +26,7 @@ import sympy as sp
 
 from proofs import symbols as S
 from dsm_symbolic.coq.bridge import item_from_outcome, item_from_record
+from dsm_symbolic.coq.digest import digests
 from dsm_symbolic.coq.items import CoqCounterexample, CoqItem, NoLemma
 from dsm_symbolic.coq.limits import CoqLimit, limit_hypotheses
 from dsm_symbolic.coq.numbers import CoqNumeric
@@ -180,6 +181,8 @@ def limit_items(ctx):
 
 #: verdict and method of every claim decided by the last :func:`coq_items` call
 DECIDED = {}
+#: claim id -> digest of its decision in the last :func:`coq_items` (see dsm_symbolic.coq.digest)
+DIGESTS = {}
 
 
 def coq_items(ids=None):
@@ -205,6 +208,8 @@ def coq_items(ids=None):
     results = C.run(registry, ctx, ids=decide)
     DECIDED.clear()
     DECIDED.update({r.claim.id: (str(r.verdict), r.outcome.method or "") for r in results})
+    DIGESTS.clear()
+    DIGESTS.update(digests(results))
     have = {i.id for i in base} | {i.id for i in theorems}
     out = list(base) + list(theorems) + [i for i in limit_items(ctx) if wanted(i.id)]
     # the theorems' finite witnesses (the limit itself is not admissible): f~ = -4, alpha = 49/50

@@ -50,6 +50,21 @@ def _items(only):
     return items
 
 
+def _record_digests(path):
+    """Write the digests of the decisions just exported beside coqc's results, so that a later
+    ``dsm proofs`` shows a kernel result only for the statement coqc checked."""
+    import json
+
+    from ..client import default_client
+
+    get = getattr(default_client(), "coq_digests", None)
+    if get is None or not path.exists():
+        return
+    doc = json.loads(path.read_text())
+    doc["digests"] = dict(sorted(get().items()))
+    path.write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n")
+
+
 def _coverage_line(results):
     """One line of kernel coverage, or None (no coverage function, or a partial export)."""
     _, _, coverage = _source()
@@ -90,6 +105,7 @@ def run(args) -> int:
     results = check(args.out, timeout=args.timeout, jobs=args.jobs)
     t_check = time.perf_counter() - t1
     rejected = [i for i, r in results.items() if r["exportable"] and not r["accepted"]]
+    _record_digests(Path(args.out) / "results.json")
     cov_line, cov = _coverage_line(results) if not args.only else (None, None)
     if cov is not None:
         path = Path(args.out) / "results.json"

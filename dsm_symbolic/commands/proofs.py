@@ -82,18 +82,30 @@ def attach_kernel(results, path=COQ_RESULTS):
     ``make coq`` runs coqc (tens of seconds), so ``make proofs`` reads its results rather than
     re-running it; a claim's entry says which file and lemma, and whether coqc accepted it.  A
     kernel result counts only for a claim whose computed verdict is VERIFIED or REFUTED (a
-    counterexample lemma); others say why they have none.
+    counterexample lemma); others say why they have none.  It counts only for the statement
+    coqc checked: a claim whose decision's digest (:mod:`dsm_symbolic.coq.digest`) differs from
+    the one ``make coq`` recorded is ``stale``.
     """
     import json
 
-    data = {}
+    from ..coq.digest import claim_digest
+
+    data, recorded = {}, {}
     if path.exists():
         try:
-            data = json.loads(path.read_text()).get("items", {})
-        except (OSError, ValueError):
-            data = {}
+            doc = json.loads(path.read_text())
+            data, recorded = doc.get("items", {}), doc.get("digests", {})
+        except (OSError, ValueError, AttributeError):
+            data, recorded = {}, {}
     for r in results:
         r.kernel = kernel_entry(r.claim.id, data)
+        if r.kernel.get("kernel") == "coq" and recorded.get(r.claim.id) != claim_digest(r):
+            # coqc checked the statement of another decision (the paper, the derivation or the
+            # verdict changed since): its result is not this claim's
+            r.kernel = {"kernel": "coq", "accepted": False, "stale": True,
+                        "file": r.kernel.get("file"), "lemma": r.kernel.get("lemma"),
+                        "reason": "stale: the claim's printed form, derived form or verdict changed"
+                                  " since make coq checked it; run make coq again"}
 
 
 def kernel_entry(cid, data):
@@ -143,7 +155,8 @@ def render_table(results, *, source=""):
     for r in results:
         mark = "" if r.ok else "  <-- expected " + str(r.claim.expected)
         k = r.kernel or {}
-        coq = "-" if k.get("kernel") != "coq" else ("accepted" if k.get("accepted") else "REJECTED")
+        coq = ("-" if k.get("kernel") != "coq" else "stale" if k.get("stale")
+               else "accepted" if k.get("accepted") else "REJECTED")
         rows.append((r.claim.id, r.claim.where, str(r.verdict) + mark, coq,
                      _short(r.outcome.method, 38), f"{r.seconds:.3f}"))
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
@@ -164,8 +177,10 @@ def render_table(results, *, source=""):
         lines.append("differ from expectation: " + ", ".join(t["mismatches"]))
     kern = [r.kernel for r in results if r.kernel and r.kernel.get("kernel") == "coq"]
     if kern:
+        stale = sum(1 for k in kern if k.get("stale"))
         lines.append(f"Coq kernel (make coq): {sum(1 for k in kern if k.get('accepted'))} of"
-                     f" {len(results)} claims have a lemma accepted by coqc")
+                     f" {len(results)} claims have a lemma accepted by coqc"
+                     + (f"; {stale} stale (decided otherwise since: run make coq again)" if stale else ""))
     return "\n".join(lines)
 
 
