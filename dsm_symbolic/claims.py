@@ -533,6 +533,16 @@ def totals(results):
 def to_json(results, *, timings=True):
     doc = {"claims": [r.to_json() for r in results], "totals": totals(results)}
     if not timings:
-        for c in doc["claims"]:
-            c.pop("seconds", None)
+        doc = _without_timings(doc)
     return json.dumps(doc, indent=2, sort_keys=True, default=str)
+
+
+def _without_timings(x):
+    """``x`` without its timings (``seconds``, ``*_seconds``, at any depth: the prover's methods
+    and certificates time themselves too), so that the same decisions give the same bytes."""
+    if isinstance(x, dict):
+        return {k: _without_timings(v) for k, v in x.items()
+                if not (isinstance(k, str) and (k == "seconds" or k.endswith("_seconds")))}
+    if isinstance(x, list):
+        return [_without_timings(v) for v in x]
+    return x

@@ -2,8 +2,9 @@
 
 ``dsm analyze`` runs (a subprocess each, ``python -m dsm_symbolic.cli``) on example model files
 and on bad model files whose error names one of several candidates (unknown symbols and keys,
-where an unordered set would pick a different one per seed), under several hash seeds; the
-bytes of stdout and stderr and the exit code must be the same for every seed.
+where an unordered set would pick a different one per seed), and ``dsm check`` on every example
+paper (its table and its JSON, without timings) and on bad claims files, under several hash
+seeds; the bytes of stdout and stderr and the exit code must be the same for every seed.
 """
 
 import os
@@ -39,34 +40,61 @@ BAD = {
 GOOD = {"delay_declared.toml": BAD["delay_product.toml"].replace('delay = "2 theta"',
                                                                  'delay = "theta"')}
 
+PAPERS = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "examples" / "papers").glob("*/paper.tex"))
+
+# claims files with several faults: the first refusal named must not depend on the seed
+BAD_CLAIMS = {
+    "bad_symbols.claims.toml": '[symbols]\nqq = "positive"\nzz = "wobbly"\naa = "sometimes"\n\n'
+                               '[[claims]]\nid = "c"\nkind = "identity"\nat = "eq:x"\n',
+    "bad_keys.claims.toml": '[symbols]\nmu = "positive"\n\n[[claims]]\nid = "c"\nkind = "identity"\n'
+                            'at = "eq:x"\nzeta = 1\nalpha = 2\nomega = 3\n',
+}
+BAD_PAPER = "\\begin{equation}\\label{eq:x} \\mu = \\mu \\end{equation}\n"
+
 RUNS = ([("examples/double_integrator.toml", "--json"), ("examples/dead_zone_relay.toml", "--json"),
-         ("examples/textbook_relay.toml", "")]
-        + [(name, "") for name in BAD] + [(name, "--no-orbit") for name in GOOD])
+         ("examples/textbook_relay.toml", ""), ("examples/relay_hysteresis.toml", "--json"),
+         ("examples/saturation.toml", "--json")]
+        + [(name, "") for name in BAD] + [(name, "--no-orbit") for name in GOOD]
+        + [(p, "check") for p in PAPERS] + [(p, "check --json") for p in PAPERS]
+        + [(name, "check bad") for name in BAD_CLAIMS])
 
 
 def run_cli(path, flag, seed):
     env = dict(os.environ, PYTHONHASHSEED=seed)
-    args = [sys.executable, "-m", "dsm_symbolic.cli", "analyze", str(path)] + ([flag] if flag else [])
-    p = subprocess.run(args, cwd=ROOT, env=env, capture_output=True, timeout=120)
+    if flag.startswith("check"):
+        args = [sys.executable, "-m", "dsm_symbolic.cli", "check", "--no-timings", "--workers", "1"]
+        if flag == "check bad":
+            args += [str(path.with_name("bad.tex")), "--claims", str(path)]
+        else:
+            args += [str(path)] + (["--json"] if flag.endswith("--json") else [])
+    else:
+        args = [sys.executable, "-m", "dsm_symbolic.cli", "analyze", str(path)] + ([flag] if flag else [])
+    p = subprocess.run(args, cwd=ROOT, env=env, capture_output=True, timeout=300)
     return p.returncode, p.stdout, p.stderr
 
 
 @pytest.fixture(scope="module")
 def outputs(tmp_path_factory):
     d = tmp_path_factory.mktemp("determinism")
-    for name, text in {**BAD, **GOOD}.items():
+    for name, text in {**BAD, **GOOD, **BAD_CLAIMS}.items():
         (d / name).write_text(text)
+    (d / "bad.tex").write_text(BAD_PAPER)
     jobs = [((ROOT / f) if f.startswith("examples/") else d / f, flag, seed)
             for f, flag in RUNS for seed in SEEDS]
     with ThreadPoolExecutor(max_workers=2) as pool:  # the subprocesses run two at a time
         results = list(pool.map(lambda j: run_cli(*j), jobs))
     out = {}
     for (path, flag, seed), res in zip(jobs, results):
-        out.setdefault((path.name, flag), {})[seed] = res
+        out.setdefault((_name(path), flag), {})[seed] = res
     return out
 
 
-@pytest.mark.parametrize("name,flag", [(Path(f).name, flag) for f, flag in RUNS])
+def _name(path):
+    path = Path(path)
+    return f"{path.parent.name}/{path.name}" if path.name == "paper.tex" else path.name
+
+
+@pytest.mark.parametrize("name,flag", [(_name(f), flag) for f, flag in RUNS])
 def test_output_is_the_same_bytes_under_every_hash_seed(outputs, name, flag):
     by_seed = outputs[(name, flag)]
     first = by_seed[SEEDS[0]]
@@ -89,6 +117,17 @@ def test_the_bad_inputs_fail_with_one_line_naming_the_thing(outputs):
     assert "write \\theta" in msgs["delay_product.toml"]
     assert "unknown key extra " in msgs["unknown_keys.toml"]  # the top level is read first
     assert "unknown key nonlinearity.bb " in msgs["unknown_nonlinearity_key.toml"]
+
+
+def test_the_example_papers_and_bad_claims_files_ran(outputs):
+    for p in PAPERS:
+        rc, out, err = outputs[(_name(p), "check")]["0"]
+        assert rc == 0 and b"as expected" in out, err.decode()
+        rc, out, _ = outputs[(_name(p), "check --json")]["0"]
+        assert rc == 0 and b'"seconds"' not in out
+    for name in BAD_CLAIMS:
+        rc, out, err = outputs[(name, "check bad")]["0"]
+        assert rc == 2 and "Traceback" not in err.decode(), err.decode()
 
 
 def test_a_declared_theta_is_the_delay(outputs):

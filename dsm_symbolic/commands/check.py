@@ -20,6 +20,9 @@ def register(sub):
                    help="also write the HTML report (and its Markdown twin), with the setups that reproduce "
                         "each refuted simulated table cell (dsm explain) beside the table")
     p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores))")
+    p.add_argument("--no-timings", action="store_true",
+                   help="omit timings from the JSON and the table (the output is then the same bytes "
+                        "on every run)")
     p.set_defaults(func=run)
     return p
 

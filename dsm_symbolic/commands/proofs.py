@@ -12,7 +12,7 @@ def register(sub):
     p = sub.add_parser("proofs", help="re-derive and decide every claim of the paper (make proofs)")
     p.add_argument("--out", default="results/proofs.json", help="where to write the JSON (default %(default)s)")
     p.add_argument("--only", action="append", default=None, metavar="ID", help="decide only these claim ids")
-    p.add_argument("--no-timings", action="store_true", help="omit timings from the JSON")
+    p.add_argument("--no-timings", action="store_true", help="omit timings from the JSON and the table")
     p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores)); the verdicts do not depend on it")
     p.add_argument("--prover-methods", default=None, metavar="M,M",
                    help="the prover's methods for every claim that does not name its own, e.g. "
@@ -64,7 +64,7 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None)
     if args.json:
         print(doc)
     elif not args.quiet:
-        print(render_table(results, source=source))
+        print(render_table(results, source=source, timings=not getattr(args, "no_timings", False)))
     mism = [r for r in results if not r.ok]
     if mism and not args.json:
         for r in mism:
@@ -148,17 +148,17 @@ def _progress(args):
     return show
 
 
-def render_table(results, *, source=""):
+def render_table(results, *, source="", timings=True):
     from ..claims import totals
 
-    rows = [("id", "where", "verdict", "coq", "method", "s")]
+    rows = [("id", "where", "verdict", "coq", "method", "s" if timings else "")]
     for r in results:
         mark = "" if r.ok else "  <-- expected " + str(r.claim.expected)
         k = r.kernel or {}
         coq = ("-" if k.get("kernel") != "coq" else "stale" if k.get("stale")
                else "accepted" if k.get("accepted") else "REJECTED")
         rows.append((r.claim.id, r.claim.where, str(r.verdict) + mark, coq,
-                     _short(r.outcome.method, 38), f"{r.seconds:.3f}"))
+                     _short(r.outcome.method, 38), f"{r.seconds:.3f}" if timings else ""))
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     widths[1] = min(widths[1], 34)
     lines = []
