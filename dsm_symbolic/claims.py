@@ -29,6 +29,8 @@ from typing import Callable, Iterable
 
 import sympy as sp
 
+from .budget import DEFAULT_SECONDS, OutOfTime, claim_budget
+
 
 class Verdict(str, enum.Enum):
     VERIFIED = "VERIFIED"
@@ -266,7 +268,7 @@ class Registry:
         return out
 
 
-def _decide_one(registry, ctx, cid, keep_expressions):
+def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
     """Decide one claim; an exception is returned (re-raised later in the parent, in claim
     order) rather than raised.  The outcome's LaTeX/srepr rendering is done here, in the worker,
     and unless ``keep_expressions`` its SymPy objects are then dropped (see :func:`run_parallel`).
@@ -278,7 +280,11 @@ def _decide_one(registry, ctx, cid, keep_expressions):
     claim = registry[cid]
     latex = None
     try:
-        o = claim.decide(ctx)
+        try:
+            with claim_budget(budget):
+                o = claim.decide(ctx)
+        except OutOfTime as exc:
+            o = out_of_time(exc)
         if isinstance(o, Outcome):
             o.render()
             if not keep_expressions:
@@ -322,10 +328,10 @@ class _TwoEnded:
             return hi - 1
 
 
-def _drain(queue, front, claims, registry, ctx, keep):
+def _drain(queue, front, claims, registry, ctx, keep, budget=None):
     out = []
     while (i := queue.take(front)) is not None:
-        out.append(_decide_one(registry, ctx, claims[i], keep))
+        out.append(_decide_one(registry, ctx, claims[i], keep, budget))
     return out
 
 
@@ -347,7 +353,7 @@ def _portable(part):
         return pickle.dumps(safe, protocol=pickle.HIGHEST_PROTOCOL)
 
 
-def _fork_worker(queue, claims, registry, ctx, keep):
+def _fork_worker(queue, claims, registry, ctx, keep, budget=None):
     """Fork a process that drains ``queue`` from the front and sends its results through a
     pipe; returns ``(pid, read_fd)``."""
     import os
@@ -358,7 +364,7 @@ def _fork_worker(queue, claims, registry, ctx, keep):
         code = 0
         try:
             os.close(r)
-            data = _portable(_drain(queue, True, claims, registry, ctx, keep))
+            data = _portable(_drain(queue, True, claims, registry, ctx, keep, budget))
             with os.fdopen(w, "wb") as fh:
                 fh.write(data)
         except BaseException:  # noqa: BLE001 - reported by the parent as a failed worker
@@ -395,7 +401,7 @@ def _stop(pid, fd):
 
 
 def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=None,
-                 keep_expressions=False):
+                 keep_expressions=False, budget=DEFAULT_SECONDS):
     """Decide the claims in ``workers`` processes, then apply the dependency rule exactly as
     :func:`run` does.  Falls back to :func:`run` where ``fork`` is unavailable.
 
@@ -415,7 +421,7 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
 
     claims = [c.id for c in registry if ids is None or c.id in set(ids)]
     if workers < 2 or len(claims) < 2 or "fork" not in mp.get_all_start_methods():
-        return run(registry, make_ctx(), ids=ids, progress=progress)
+        return run(registry, make_ctx(), ids=ids, progress=progress, budget=budget)
     ctx = make_ctx()
     if hasattr(ctx, "warm"):
         ctx.warm()  # derive what most claims share once, before the fork
@@ -425,9 +431,9 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     queue = _TwoEnded(len(claims))
     keep = keep_expressions
     n_children = min(workers, len(claims)) - 1
-    children = [_fork_worker(queue, claims, registry, ctx, keep) for _ in range(n_children)]
+    children = [_fork_worker(queue, claims, registry, ctx, keep, budget) for _ in range(n_children)]
     try:
-        mine = _drain(queue, False, claims, registry, ctx, keep)
+        mine = _drain(queue, False, claims, registry, ctx, keep, budget)
     except BaseException:  # interrupted: stop the workers, then let the interruption through
         for pid, fd in children:
             _stop(pid, fd)
@@ -457,8 +463,12 @@ class _Replay:
         return getattr(self._real(), name)
 
 
-def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None):
+def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None,
+        budget=DEFAULT_SECONDS):
     """Decide every claim (in registry order) and apply the dependency rule.
+
+    Each decision runs within ``budget`` seconds (:mod:`.budget`; ``None`` or ``0``: none): a
+    claim out of time is UNDECIDED, naming the budget.
 
     A decision that raises is UNDECIDED with the error as its reason, except user errors
     (:class:`~dsm_symbolic.errors.DsmError` from reading the paper: a printed expression that does
@@ -483,7 +493,11 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
                 if isinstance(out, BaseException):
                     raise out
             else:
-                out = c.decide(ctx)
+                try:
+                    with claim_budget(budget):
+                        out = c.decide(ctx)
+                except OutOfTime as exc:
+                    out = out_of_time(exc)
         except LabelNotFound as exc:
             if not getattr(ctx, "allow_absent", False):
                 raise
@@ -515,6 +529,12 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
                     f"{d} ({results[d].verdict if d in results else 'missing'})" for d in bad)
                 changed = True
     return list(results.values())
+
+
+def out_of_time(exc):
+    """The outcome of a claim whose time budget ran out (:mod:`.budget`): UNDECIDED, with it."""
+    return Outcome(UNDECIDED, "out of time",
+                   why=f"{exc}: nothing was shown (raise it with --claim-timeout, 0 for none)")
 
 
 def not_located(reason):

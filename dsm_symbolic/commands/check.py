@@ -23,6 +23,9 @@ def register(sub):
     p.add_argument("--no-timings", action="store_true",
                    help="omit timings from the JSON and the table (the output is then the same bytes "
                         "on every run)")
+    from .proofs import add_budget
+
+    add_budget(p)
     p.set_defaults(func=run)
     return p
 

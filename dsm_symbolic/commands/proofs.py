@@ -7,6 +7,8 @@ import os
 import sys
 from pathlib import Path
 
+from ..budget import DEFAULT_SECONDS
+
 
 def register(sub):
     p = sub.add_parser("proofs", help="re-derive and decide every claim of the paper (make proofs)")
@@ -18,8 +20,16 @@ def register(sub):
                    help="the prover's methods for every claim that does not name its own, e.g. "
                         "'exact,interval,z3,cvc5' (default: exact,interval in <= 2 variables, "
                         "z3,cvc5 beyond, and qepcad where it is on PATH)")
+    add_budget(p)
     p.set_defaults(func=run)
     return p
+
+
+def add_budget(p):
+    """``--claim-timeout``: the time budget of one claim (:mod:`dsm_symbolic.budget`)."""
+    p.add_argument("--claim-timeout", type=float, default=None, metavar="SECONDS",
+                   help=f"time budget of one claim; a claim out of time is UNDECIDED with the reason "
+                        f"(default: {DEFAULT_SECONDS:g}; 0: none)")
 
 
 def run(args):
@@ -51,10 +61,16 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None)
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = only
     workers = getattr(args, "workers", None) or min(2, os.cpu_count() or 1)
+    budget = getattr(args, "claim_timeout", None)
+    budget = DEFAULT_SECONDS if budget is None else budget
+    if budget < 0:
+        from ..errors import DsmError
+        raise DsmError(f"claim-timeout={budget!r} must be positive (or 0 for no budget)")
     if callable(ctx):
-        results = C.run_parallel(registry, ctx, ids=ids, workers=workers, progress=_progress(args))
+        results = C.run_parallel(registry, ctx, ids=ids, workers=workers, progress=_progress(args),
+                                 budget=budget)
     else:
-        results = C.run(registry, ctx, ids=ids, progress=_progress(args))
+        results = C.run(registry, ctx, ids=ids, progress=_progress(args), budget=budget)
     attach_kernel(results)
     doc = C.to_json(results, timings=not getattr(args, "no_timings", False))
     out = getattr(args, "out", None)
