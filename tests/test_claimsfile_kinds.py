@@ -30,6 +30,7 @@ The constant of the power relay is $\gamma = 1.113$.
   K \tau < 1 \label{eq:after}
 \end{equation}
 The function $\tau^2 - 2\tau$ has its minimum at $\tau = 1$ and its value there is $-1$.
+Over $m$, $K m + K/m$ has the smallest value $K$ (wrongly) or, rightly, the least value $2K$.
 Its limit is $\lim_{\tau \to 2} \frac{\tau^2 - 4}{\tau - 2} = 4$.
 With $\tilde m := K\tau m$ we have $\tilde m^2 < 4 \iff \tilde m < 2$.
 Some $\tau$ has $\tau^2 = 2\tau$, and a plant with $-2$ as pole gives
@@ -197,6 +198,33 @@ def test_an_extremum_and_its_value(tmp_path):
         reason = "a minimum"
     ''')
     assert [str(out[k].verdict) for k in ("argmin", "min", "argmax")] == ["VERIFIED", "VERIFIED", "REFUTED"]
+
+
+def test_a_printed_value_that_is_a_bound_but_not_the_minimum_is_refuted_with_the_true_one(tmp_path):
+    # K m + K/m >= 2K > K on m > 0 (AM-GM), equality at m = 1: the printed K is a bound that
+    # is never attained; the true minimum 2K (at m = 1) is named
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "wrong-min"
+        kind = "extremum"
+        at = { after = "has the smallest value", math = 'K' }
+        of = 'K m + K/m'
+        over = "m"
+        find = "min"
+        expected = "REFUTED"
+        reason = "the minimum is 2K"
+        [[claims]]
+        id = "right-min"
+        kind = "extremum"
+        at = { after = "the least value", math = '2K' }
+        of = 'K m + K/m'
+        over = "m"
+        find = "min"
+    ''')
+    wrong = out["wrong-min"]
+    assert str(wrong.verdict) == "REFUTED", wrong.outcome.why
+    assert wrong.outcome.extra["true_value"] == "2*K" and wrong.outcome.extra["argument"] == {"m": "1"}
+    assert str(out["right-min"].verdict) == "VERIFIED"
 
 
 def test_a_printed_limit(tmp_path):

@@ -321,10 +321,44 @@ def extremum(c, ctx, loc, where, assume):
             if inside is None or inside.verdict is VERIFIED:
                 return Outcome(VERIFIED, out.method + "; attained (exact root)", p, f, tuple(A),
                                why=f"{find} {p} attained at {x} = {r}", certificate=out.certificate)
+        true = _true_extremum(f, x, A, sgn, holds)
+        if true is not None:
+            m, r, cert = true
+            gap = holds(sgn * (m - p) > 0, A)
+            if gap.verdict is VERIFIED:
+                return Outcome(REFUTED, out.method + "; the true " + find + " attained (exact root)",
+                               p, m, tuple(A), why=f"{p} is a bound but not the {find}: the {find} is"
+                               f" {m}, attained at {x} = {r} (and {sgn * (m - p)} > 0 on the domain)",
+                               certificate=cert, corrected=m,
+                               extra={"true_value": sp.sstr(m), "argument": {x.name: sp.sstr(r)}})
         return Outcome(UNDECIDED, out.method, p, f, tuple(A),
                        why=f"bound {p} holds but no point of the domain attaining it was found")
 
     return Compiled(decide, f"{find} over {c['over']}: {loc.latex[:100]}")
+
+
+def _true_extremum(f, x, A, sgn, holds):
+    """``(m, x0, certificate)``: the minimum (``sgn = 1``) or maximum of ``f`` over ``x`` in the
+    domain, attained at a closed-form critical point ``x0`` of the domain where ``sgn (f - m) >= 0``
+    is proved on the whole domain; or None (no critical point in closed form, none proved)."""
+    try:
+        roots = sp.solve(sp.Eq(sp.diff(f, x), 0), x)
+    except (NotImplementedError, ValueError, TypeError):
+        return None
+    for r in roots[:8]:
+        if r.is_real is False or r.has(sp.I):
+            continue
+        if A:
+            inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ())
+            if inside.verdict is not VERIFIED:
+                continue
+        if (x.is_positive and r.is_positive is not True) or (x.is_negative and r.is_negative is not True):
+            continue
+        m = sp.simplify(f.xreplace({x: r}))
+        bound = holds(sgn * (f - m) >= 0, A)
+        if bound.verdict is VERIFIED:
+            return m, r, bound.certificate
+    return None
 
 
 def limit(c, ctx, loc, where, assume):
