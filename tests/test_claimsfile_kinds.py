@@ -30,6 +30,7 @@ The constant of the power relay is $\gamma = 1.113$.
   K \tau < 1 \label{eq:after}
 \end{equation}
 The function $\tau^2 - 2\tau$ has its minimum at $\tau = 1$ and its value there is $-1$.
+The ratio $\frac{K\tau}{K}$ does not depend on $K$; wrongly, $K\tau^2$ does not depend on $\tau$.
 Over $m$, $K m + K/m$ has the smallest value $K$ (wrongly) or, rightly, the least value $2K$.
 Its limit is $\lim_{\tau \to 2} \frac{\tau^2 - 4}{\tau - 2} = 4$.
 With $\tilde m := K\tau m$ we have $\tilde m^2 < 4 \iff \tilde m < 2$.
@@ -225,6 +226,31 @@ def test_a_printed_value_that_is_a_bound_but_not_the_minimum_is_refuted_with_the
     assert str(wrong.verdict) == "REFUTED", wrong.outcome.why
     assert wrong.outcome.extra["true_value"] == "2*K" and wrong.outcome.extra["argument"] == {"m": "1"}
     assert str(out["right-min"].verdict) == "VERIFIED"
+
+
+def test_a_quantity_that_does_not_depend_on_a_parameter(tmp_path):
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "indep"
+        kind = "monotone"
+        at = { sentence = "The ratio", latex = '\\frac{K\\tau}{K}' }
+        over = "K"
+        direction = "independent"
+        [[claims]]
+        id = "dep"
+        kind = "monotone"
+        at = { sentence = "The ratio", latex = 'K\\tau^2' }
+        over = "tau"
+        direction = "independent"
+        expected = "REFUTED"
+        reason = "K tau^2 changes with tau"
+    ''')
+    assert str(out["indep"].verdict) == "VERIFIED", out["indep"].outcome.why
+    dep = out["dep"]
+    assert str(dep.verdict) == "REFUTED", dep.outcome.why
+    cx = {k: sp.Rational(v) for k, v in dep.outcome.counterexample.items()}
+    assert cx["tau"] != cx["tau'"] and cx["tau"] > 0 and cx["tau'"] > 0
+    assert cx["K"] * cx["tau"] ** 2 != cx["K"] * cx["tau'"] ** 2
 
 
 def test_a_printed_limit(tmp_path):

@@ -6,7 +6,7 @@ id = "grows"
 kind = "monotone"
 at = { sentence = "The amplitude increases with", latex = '\\hat{\\sigma}' }   # the quantity, as printed
 over = "tau"                        # the variable it changes with
-direction = "increasing"            # or "decreasing"
+direction = "increasing"            # or "decreasing", or "independent" ("does not depend on")
 derive = { sigmahat = { model = "smc", quantity = "hb_amplitude" } }
 values = { K = "1" }                # optional: the other parameters fixed at exact values
 between = ["1/100", "1/10"]         # optional: only the comparison of these two points
@@ -21,6 +21,10 @@ file's definitions substituted, then ``values``):
   derivative has the wrong sign (or vanishes), so ``q`` is not strictly monotone near it in the
   stated direction (REFUTED with that point; the derivative is exact and its sign re-checked at
   the point by the prover);
+* ``direction = "independent"`` ("the frequency does not depend on M"): ``q(x) = q(x')`` for
+  every two points ``x, x'`` of the domain, decided as an identity in ``x`` and a fresh ``x'``
+  with the same declaration and assumptions; a counterexample is a pair of points where the two
+  values differ (exact);
 * with ``between = [a, b]`` (``a < b``, both in the domain): ``q(b) > q(a)`` (increasing) or
   ``q(b) < q(a)``, decided exactly at the two points.
 """
@@ -31,7 +35,7 @@ import sympy as sp
 
 from .schema import ClaimsFileError, expect, show
 
-DIRECTIONS = ("increasing", "decreasing")
+DIRECTIONS = ("increasing", "decreasing", "independent")
 
 
 def monotone(c, ctx, loc, where, assume):
@@ -49,7 +53,8 @@ def monotone(c, ctx, loc, where, assume):
     x = _symbol(ctx, c["over"], f"{where}.over")
     direction = c.get("direction", "increasing")
     if direction not in DIRECTIONS:
-        raise ClaimsFileError(f"{where}.direction: {show(direction)} is not increasing or decreasing")
+        raise ClaimsFileError(f"{where}.direction: {show(direction)} is not increasing, decreasing or "
+                              "independent")
     vals = {}
     values = c.get("values") or {}
     expect(values, (dict,), f"{where}.values")
@@ -67,12 +72,17 @@ def monotone(c, ctx, loc, where, assume):
         pair = [exact_number(v, f"{where}.between[{k}]") for k, v in enumerate(b)]
         if not pair[0] < pair[1]:
             raise ClaimsFileError(f"{where}.between: {pair[0]} is not below {pair[1]}")
+    if pair is not None and direction == "independent":
+        raise ClaimsFileError(f"{where}.between: not with direction = 'independent' (it compares every "
+                              "two points)")
     local = compile_derive(c, ctx, where)
     sign = 1 if direction == "increasing" else -1
 
     def decide(ctx):
         q = N.expand(local(printed), where).xreplace(vals)
         A = tuple(a.xreplace(vals) for a in assume(ctx))
+        if direction == "independent":
+            return _independent(q, x, A)
         if pair is not None:
             lo, hi = (q.xreplace({x: p}) for p in pair)
             rel = sp.StrictGreaterThan(sign * (hi - lo), 0)
@@ -89,3 +99,21 @@ def monotone(c, ctx, loc, where, assume):
         return out
 
     return Compiled(_undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
+
+
+def _independent(q, x, A):
+    """``q`` takes one value over the domain of ``x``: ``q(x) = q(x')`` identically."""
+    from ..claims import VERIFIED, Outcome
+    from ..decide import equal
+
+    if x not in q.free_symbols:
+        return Outcome(VERIFIED, "exact: no occurrence", q, q, A,
+                       why=f"{sp.sstr(q)[:80]} holds no {x} once the definitions are substituted")
+    x2 = sp.Dummy(f"{x.name}_2", **x.assumptions0)
+    other = q.xreplace({x: x2})
+    out = equal(q, other, tuple(A) + tuple(a.xreplace({x: x2}) for a in A),
+                why=f"{sp.sstr(q)[:60]} changes with {x}")
+    if out.counterexample:
+        out.counterexample = {(x.name + "'" if k == x2.name else k): v for k, v in out.counterexample.items()}
+    out.why = f"q = {sp.sstr(q)[:70]} at {x} and at another {x}': " + (out.why or "")
+    return out
