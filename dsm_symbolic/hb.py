@@ -207,7 +207,9 @@ def positive_roots(expr, w=S.omega, *, exact=False, assumptions=()):
     root's sign by the prover), and a factor whose positive roots the declarations do not
     settle (with ``assumptions``, relations of the parameters) is a ValueError, never a guess.
     Without ``exact`` a root of unknown sign is kept:
-    positive under assumptions the caller states.
+    positive under assumptions the caller states.  A factor with constant coefficients and no
+    solution in radicals gives its positive real roots as exact algebraic or certified numbers
+    (:func:`_positive_numeric_roots`).
     Returns ``(roots, dropped_factors)``.
     """
     fast = _positive_roots_rational(expr, w)
@@ -230,6 +232,9 @@ def positive_roots(expr, w=S.omega, *, exact=False, assumptions=()):
             continue
         found = sp.roots(sp.Poly(fac, w))
         if sum(found.values()) != sp.degree(fac, w):
+            if fac.free_symbols == {w}:
+                roots += _positive_numeric_roots(fac, w)
+                continue
             raise ValueError(f"cannot solve {fac} = 0 for {w} in closed form")
         for r in sorted(found, key=sp.default_sort_key):
             if r.is_positive is False or (r.is_real is False):
@@ -238,6 +243,33 @@ def positive_roots(expr, w=S.omega, *, exact=False, assumptions=()):
                 continue
             roots.append(r)
     return roots, dropped
+
+
+def _positive_numeric_roots(fac, w):
+    """The positive roots of a factor with constant coefficients and no roots in radicals (the
+    loop at numbers): with rational coefficients exact algebraic numbers (``CRootOf``: an
+    isolating interval refined exactly on demand), else certified numbers
+    (:class:`.certroot.CertifiedRoot`: isolated and proved real in ball arithmetic, the
+    coefficients ``pi``, ``Gamma`` values ... enclosed); each sign decided from its interval, a
+    root whose sign stays open a ValueError."""
+    P = sp.Poly(fac, w)
+    if P.domain in (sp.ZZ, sp.QQ):
+        found = P.real_roots()
+    else:
+        from .certroot import real_roots
+        from .errors import NumericError
+
+        try:
+            found = real_roots(fac, w)
+        except NumericError as exc:
+            raise ValueError(f"cannot isolate the roots of {fac} = 0: {exc}") from None
+    out = []
+    for r in found:
+        if r.is_positive is None:
+            raise ValueError(f"cannot decide the sign of a root of {fac} = 0")
+        if r.is_positive:
+            out.append(r)
+    return out
 
 
 def _positive_roots_rational(expr, w):

@@ -41,12 +41,30 @@ def to_arb(e):
             return b ** flint.arb(flint.fmpq(int(e.exp.p), int(e.exp.q)))
     if isinstance(e, sp.Abs):
         return abs(to_arb(e.args[0]))
+    if isinstance(e, sp.CRootOf) and e.is_real:
+        return _root_ball(e)
+    from .certroot import CertifiedRoot
+
+    if isinstance(e, CertifiedRoot):
+        return e.ball(flint.ctx.prec)
     # functions arb evaluates rigorously (the ball contains the exact value); gamma for the
     # describing-function constants of power relays, 2 Gamma(5/4)/(sqrt(pi) Gamma(7/4))
     fn = _FUNCTIONS.get(type(e))
     if fn is not None and len(e.args) == 1:
         return getattr(to_arb(e.args[0]), fn)()
     raise ValueError(f"cannot enclose {e!r}")
+
+
+def _root_ball(r):
+    """A real algebraic number (``CRootOf``, rational coefficients) as a ball: SymPy refines its
+    isolating interval exactly until it is narrower than ``dx`` and returns the midpoint, so the
+    root lies within ``dx`` of it; the ball is the hull of ``mid -+ dx``."""
+    import flint
+
+    dx = sp.Rational(1, 2 ** (flint.ctx.prec + 8))
+    mid = r.eval_rational(dx=dx, dy=dx)
+    lo, hi = mid - dx, mid + dx
+    return flint.arb(flint.fmpq(int(lo.p), int(lo.q))).union(flint.arb(flint.fmpq(int(hi.p), int(hi.q))))
 
 
 def enclose(e, prec=128):

@@ -329,7 +329,7 @@ def test_bad_monotone_keys_are_one_line_errors(tmp_path, bad, message):
 
 
 def test_a_monotone_direction_must_be_named(tmp_path):
-    with pytest.raises(DsmError, match="direction: upwards is not increasing or decreasing"):
+    with pytest.raises(DsmError, match="direction: upwards is not increasing, decreasing or independent"):
         _run(tmp_path, _monotone("upwards"))
 
 

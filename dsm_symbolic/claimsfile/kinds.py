@@ -444,9 +444,14 @@ def value(c, ctx, loc, where, assume):
     vals = {}
     for name, v in (c.get("values") or {}).items():
         vals[_symbol(ctx, name, f"{where}.values")] = exact_number(v, f"{where}.values.{name}")
+    from .quantities import compile_derive
+
+    # derived quantities at the values: the loop at numbers, an HB frequency without a closed
+    # form in the parameters then a positive root in radicals or an exact algebraic number
+    local = compile_derive(c, ctx, where)
 
     def decide(ctx):
-        e = N.expand(exact, where).xreplace(vals)
+        e = N.expand(local(N.expand(exact, where), point=vals or None), where).xreplace(vals)
         e = N.expand(e, where).xreplace(vals)
         if e.free_symbols:
             raise ClaimsFileError(f"{where}: the exact value still holds "
@@ -455,7 +460,8 @@ def value(c, ctx, loc, where, assume):
         return Outcome(verdict, "arb enclosure vs printed digits", printed, e, certificate=cert,
                        why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
 
-    return Compiled(decide, f"printed {digits} = {c.get('exact', sp.sstr(exact))[:80]}")
+    return Compiled(_undecided_on_no_closed_form(decide),
+                    f"printed {digits} = {c.get('exact', sp.sstr(exact))[:80]}")
 
 
 from .monotone import monotone  # noqa: E402 (it reads this module's helpers when it compiles)

@@ -18,8 +18,10 @@ claim is decided (the claim is UNDECIDED).
 
 At a point (an existential statement's ``witness``) the quantities are derived at the point's
 exact values: the loop's transfer function there (rational coefficients), its frequency response,
-the positive zeros of the frequency equation in closed form (algebraic numbers), kept where every
-balance condition holds (decided exactly by the prover); exactly one must remain.  ``hurwitz =
+the positive zeros of the frequency equation (in radicals, else exact algebraic numbers, else --
+``pi`` in the coefficients -- certified numbers, :mod:`dsm_symbolic.certroot`), kept where every
+balance condition holds (decided by the prover at the number; a condition left open leaves the
+count open); exactly one must remain.  ``hurwitz =
 [models]`` adds, at the point, the Routh-Hurwitz conditions of the loop's characteristic
 polynomial ``det(sI - A)`` with its roots at ``s = 0`` divided out
 (:func:`.hurwitz.loop_polynomial`, the ``hurwitz`` kind's ``loop``: a mode the transfer function
@@ -195,7 +197,7 @@ def _hb_at_point(pm, point):
     import dataclasses
 
     from .. import hb
-    from ..claims import VERIFIED
+    from ..claims import REFUTED, VERIFIED
     from ..decide import holds
     from ..nonlinear import hbforms
     from ..ratfunc import cancel
@@ -219,8 +221,16 @@ def _hb_at_point(pm, point):
         roots, _ = hb.positive_roots(E, w)
     except (KeyError, ValueError) as exc:
         raise L.NoClosedForm(f"model {pm.name} at the witness: {str(exc).splitlines()[0]}") from None
-    keep = [r for r in roots
-            if all(holds(cd.xreplace({w: r}), ()).verdict is VERIFIED for cd in conds)]
+    keep = []
+    for r in roots:
+        # each balance condition decided at the root (a number): a root is kept when every one
+        # holds, dropped when one fails; one left open leaves the count open
+        verdicts = [holds(cd.xreplace({w: r}), ()).verdict for cd in conds]
+        if all(v is VERIFIED for v in verdicts):
+            keep.append(r)
+        elif REFUTED not in verdicts:
+            raise L.NoClosedForm(f"model {pm.name} at the witness: a balance condition at the root "
+                                 f"{sp.N(r, 12)} is not decided")
     if len(keep) != 1:
         raise L.NoClosedForm(f"model {pm.name} has {len(keep)} HB frequencies at the witness")
     w0 = keep[0]

@@ -49,7 +49,7 @@ KINDS = {
     "statement": ({"at"}, {"quantifier", "witness", "derive", "hurwitz"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
-    "value": ({"at"}, {"exact", "side", "values"}),
+    "value": ({"at"}, {"exact", "side", "values", "derive"}),
     "monotone": ({"at", "over"}, {"direction", "derive", "values", "between"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix", "forensics"}),
     "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),

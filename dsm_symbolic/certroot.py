@@ -1,0 +1,156 @@
+"""Real roots of polynomials with transcendental coefficients, as certified numbers.
+
+At a paper's example values an HB frequency equation is a polynomial in ``w`` whose
+coefficients are numbers such as ``4 pi - 3`` (the describing functions carry ``pi``): SymPy's
+``CRootOf`` needs rational coefficients, and a quintic has no radicals.  :class:`CertifiedRoot`
+is the ``k``-th real root (ascending) of such a polynomial as a SymPy number:
+
+* its enclosure comes from :func:`.nonlinear.arbroots.real_roots_poly` (acb's root finder
+  isolates every complex root of the polynomial whose coefficients are arb balls; a real root is
+  proved by a certified sign change at the two ends of its real segment), then narrowed by
+  bisection with certified signs; it is recomputed at a higher working precision whenever a
+  narrower enclosure is asked for (``ball(prec)``);
+* it has no free symbols, ``is_real`` and a sign decided from its enclosure (``is_positive`` is
+  None while the enclosure straddles 0), and ``evalf`` gives digits of the enclosure's midpoint
+  with an enclosure narrower than the precision asked for, so SymPy's comparisons of numbers,
+  and :func:`.intervals.enclose` (which reads the ball itself), are as sound as for ``sqrt(2)``.
+
+Nothing here guesses: a polynomial whose roots cannot be isolated, or a root whose reality cannot
+be certified, raises :class:`~dsm_symbolic.errors.NumericError`.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .errors import NumericError
+
+
+class CertifiedRoot(sp.Expr):
+    """The ``index``-th real root, in ascending order, of ``poly`` (a polynomial in ``var`` with
+    real constant coefficients, squarefree)."""
+
+    is_number = True
+    is_real = True
+    is_extended_real = True
+    is_commutative = True
+    is_finite = True
+
+    def __new__(cls, poly, var, index):
+        obj = sp.Expr.__new__(cls, sp.sympify(poly), var, sp.Integer(index))
+        return obj
+
+    @property
+    def poly(self):
+        return self.args[0]
+
+    @property
+    def var(self):
+        return self.args[1]
+
+    @property
+    def index(self):
+        return int(self.args[2])
+
+    @property
+    def free_symbols(self):
+        return set()
+
+    def _eval_subs(self, old, new):
+        return self
+
+    def xreplace(self, rule, hack2=False):
+        return rule.get(self, self) if isinstance(rule, dict) else self
+
+    def ball(self, prec=128):
+        """An arb ball holding the root, narrower than ``2^-prec`` relative to it."""
+        return _enclosure(self.poly, self.var, self.index, max(int(prec), 64))
+
+    def _eval_is_positive(self):
+        b = self.ball(64)
+        return True if b > 0 else False if b <= 0 else None
+
+    def _eval_is_negative(self):
+        b = self.ball(64)
+        return True if b < 0 else False if b >= 0 else None
+
+    def _eval_is_zero(self):
+        b = self.ball(64)
+        return False if 0 not in b else None
+
+    def _eval_evalf(self, prec):
+        b = self.ball(prec + 16)
+        return sp.Float(b.mid().str(int(prec * 0.302) + 8, radius=False), precision=prec)
+
+    def _sympystr(self, printer):
+        return f"root{self.index}({printer.doprint(self.poly)}, {printer.doprint(self.var)})"
+
+    def _latex(self, printer):
+        return (r"\operatorname{root}_{" + str(self.index) + "}\\left(" + printer.doprint(self.poly)
+                + "\\right)")
+
+
+_CACHE: dict = {}
+
+
+def _coeffs(poly, var, prec):
+    import flint
+
+    from .intervals import to_arb
+
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        return [to_arb(c) for c in reversed(sp.Poly(poly, var).all_coeffs())]
+    finally:
+        flint.ctx.prec = old
+
+
+def _enclosure(poly, var, index, prec):
+    import flint
+
+    from .nonlinear.arbroots import _certain_sign, _narrow, real_roots_poly
+
+    key = (poly, var, index)
+    have = _CACHE.get(key)
+    if have is not None and have[0] >= prec:
+        return have[1]
+    work = prec + 64
+    old = flint.ctx.prec
+    flint.ctx.prec = work
+    try:
+        cs = _coeffs(poly, var, work)
+        roots = real_roots_poly(cs, f"the polynomial {sp.sstr(poly)[:60]}")
+        if index >= len(roots):
+            raise NumericError(f"the polynomial {sp.sstr(poly)[:60]} has {len(roots)} real roots, "
+                               f"not {index + 1}")
+        lo, hi = roots[index]
+        p = flint.arb_poly(cs)
+        s_lo = _certain_sign(p(lo))
+        if s_lo != 0:
+            lo, hi = _narrow(p, lo, hi, s_lo, 2.0 ** -(prec + 4))
+        ball = flint.arb(lo.lower()).union(flint.arb(hi.upper()))
+    finally:
+        flint.ctx.prec = old
+    _CACHE[key] = (prec, ball)
+    return ball
+
+
+def real_roots(poly, var):
+    """Every real root of ``poly`` (a squarefree polynomial in ``var`` with real constant
+    coefficients) as :class:`CertifiedRoot`, ascending."""
+    import flint
+
+    from .nonlinear.arbroots import PREC, real_roots_poly
+
+    old = flint.ctx.prec
+    flint.ctx.prec = PREC
+    try:
+        n = len(real_roots_poly(_coeffs(poly, var, PREC), f"the polynomial {sp.sstr(poly)[:60]}"))
+    finally:
+        flint.ctx.prec = old
+    poly = sp.sympify(poly).xreplace({var: _X})
+    return [CertifiedRoot(poly, _X, k) for k in range(n)]
+
+
+_X = sp.Dummy("x", real=True)
