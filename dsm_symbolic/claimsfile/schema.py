@@ -40,7 +40,7 @@ KINDS = {
     "identity": ({"at"}, {"side", "equals"}),
     "chain": ({"at"}, {"row", "derive", "conclusion"}),
     "transfer_function": ({"at", "model"}, {"input", "output", "side", "define"}),
-    "describing_function": ({"at", "model"}, {"amplitude", "side", "define"}),
+    "describing_function": ({"at", "model"}, {"amplitude", "frequency", "side", "define"}),
     "hb_equation": ({"at", "model"}, {"transfer"}),
     "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only", "scale"}),
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
