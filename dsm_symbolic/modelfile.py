@@ -316,7 +316,7 @@ def _read_symbols(table):
             _fail(where, "a symbol name is a letter followed by letters, digits or _ (at most 32)")
         if name in RESERVED:
             _fail(where, f"{name} is reserved ({RESERVED[name]})")
-        if keyword.iskeyword(name):
+        if keyword.iskeyword(name) and name != "lambda":  # lambda is the Greek letter \lambda
             _fail(where, f"{name} is a reserved word")
         if not isinstance(kind, str):
             _fail(where, f"expected one of {', '.join(ASSUMPTIONS)}, got {_type_name(kind)}")

@@ -188,8 +188,12 @@ def test_hostile_strings_end_in_a_parse_error_or_a_sympy_object_in_bounded_time(
 
 
 def test_python_code_is_rejected_with_a_position():
-    with pytest.raises(ParseError, match=r"<math>:1:12: character \"'\" is not allowed"):
+    with pytest.raises(ParseError, match=r"<math>:1:1: subscript on something that is not a symbol"):
         parse_math("__import__('os').system('x')")
+    with pytest.raises(ParseError, match=r"<math>:1:2: unexpected \"'\""):
+        parse_math("('os')")
+    with pytest.raises(ParseError, match=r"<math>:1:2: character '\"' is not allowed"):
+        parse_math('("os")')
     with pytest.raises(ParseError, match=r"<math>:1:2: unexpected '\.'"):
         parse_math("x.__class__")
     with pytest.raises(ParseError, match=r"unknown control sequence \\variable"):

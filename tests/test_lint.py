@@ -168,7 +168,7 @@ def test_hostile_latex_gives_not_checkable_steps_and_nothing_else():
     rep = lint_file(DATA / "hostile.tex")
     assert rep.steps and all(s.verdict == NOT_CHECKABLE for s in rep.steps)
     reasons = " ".join(s.reason for s in rep.steps)
-    for word in ("\\write", "\\input", "not allowed", "more than 6 digits", "number too large",
+    for word in ("\\write", "\\input", "subscript on something that is not a symbol", "more than 6 digits", "number too large",
                  "nesting deeper", "does not end"):
         assert word in reasons
 

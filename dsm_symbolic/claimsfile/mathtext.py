@@ -128,6 +128,9 @@ class Notation:
             c["define"] for c in spec.claims
             if c.get("kind") in ("transfer_function", "describing_function")
             and isinstance(c.get("define"), str) and c["define"] not in spec.symbols)
+        # declared names of several plain letters (eps): printed as adjacent letters they are
+        # the one symbol, never the product e*p*s
+        self.words = frozenset(n for n in spec.symbols if len(n) > 1 and n.isascii() and n.isalpha())
         self.implicit = {}      # Symbol -> what it stands for: a root of an HB equation
         self._function_values = {}
 
@@ -178,7 +181,8 @@ class Notation:
         from ..latex.names import DEFAULT, Notation as ReaderNotation
 
         return ReaderNotation({**DEFAULT.symbols, **self.table}, {}, DEFAULT.parameters,
-                              DEFAULT.function_bases | self.function_names | frozenset(self.functions))
+                              DEFAULT.function_bases | self.function_names | frozenset(self.functions),
+                              self.words)
 
     def expr(self, text, where, *, check=True):
         """One expression or statement (relations joined as :meth:`Chain.statement` does)."""

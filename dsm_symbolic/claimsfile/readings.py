@@ -19,7 +19,8 @@ and left alone:
   a declared letter that the paper never uses as the imaginary unit (no ``j\\omega``,
   ``\\mathrm{j}``, ``s = j...``, ``j^2 = -1``).
 
-A VERIFIED is not touched: a product reading cannot verify an identity that needs the function
+A VERIFIED is not touched (but for bars that pair two ways, ``|a|b|c|``, where either reading may
+be the false one: then both verdicts become UNDECIDED): a product reading cannot verify an identity that needs the function
 (the name stays a free symbol), and the imaginary reading of a real letter is caught here only
 when the claim is refuted.
 """
@@ -28,7 +29,7 @@ from __future__ import annotations
 
 import re
 
-from ..claims import ERRATUM, REFUTED, UNDECIDED
+from ..claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED
 from ..latex.names import GREEK
 
 _GREEK = "|".join(sorted(GREEK, key=len, reverse=True))
@@ -123,6 +124,36 @@ def imaginary_letters(latex, paper_text, declared, unit):
     return out
 
 
+_OPERAND_END = re.compile(r"[A-Za-z0-9})\]]$")
+_OPERAND_START = re.compile(r"^[A-Za-z0-9\\({]")
+_SIZED_BAR = re.compile(r"\\(?:left|right|bigl|bigr|Bigl|Bigr|biggl|biggr|Biggl|Biggr)\s*(?:\||\\vert)"
+                        r"|\\lvert|\\rvert")
+
+
+def bar_pairings(latex):
+    """Is the pairing of plain bars ``|`` in ``latex`` open to a second reading?  The reader
+    closes a bar inside bars and opens one after an operand outside them, so ``|a|b|c|`` is
+    ``|a| b |c|``; it may also be ``|a |b| c|``.  That needs four bars or more and one bar
+    between two operands; ``\\left|..\\right|`` and ``\\lvert..\\rvert`` pair as printed."""
+    text = _SIZED_BAR.sub(" ", latex).replace("\\vert", "|")
+    text = re.sub(r"\\[,;:! ]", " ", text)
+    pieces = [p.strip() for p in text.split("|")]
+    # bar k (of n) opens a pair nested in another when the piece before it ends in an operand,
+    # the piece after it (the nested contents, up to bar k + 1) is an operand, and a bar after
+    # bar k + 1 can close the outer pair
+    return any(_OPERAND_END.search(pieces[k - 1]) and _OPERAND_START.search(pieces[k])
+               and _OPERAND_END.search(pieces[k]) for k in range(2, len(pieces) - 2))
+
+
+def both_ways(latex):
+    """Doubts that cut both ways: a claim VERIFIED as read may be false under the other reading
+    (the bars of ``|a|b|c|``), so neither verdict stands."""
+    if latex and bar_pairings(latex):
+        return ["the bars | of the printed text pair in more than one way (|a|b|c| is |a| b |c| "
+                "or |a |b| c|); write \\lvert..\\rvert or \\left|..\\right| for the inner pair"]
+    return []
+
+
 def doubts(latex, ctx):
     """One line per unsettled reading of ``latex`` (the claim's printed LaTeX), or []."""
     if not latex:
@@ -133,6 +164,7 @@ def doubts(latex, ctx):
         notes.append(f"{app} is read as a product; it may be a function applied to its argument "
                      "(declare the function: define it by a transfer_function or describing_function "
                      "claim with define = \"NAME\")")
+    notes += both_ways(latex)
     paper = getattr(ctx.doc, "clean", "") or ""
     for u in imaginary_letters(latex, paper, set(ctx.notation.symbols), ctx.spec.imaginary_unit):
         notes.append(f"{u} is read as the declared real symbol {u}, and the paper uses {u} as the "
@@ -146,9 +178,12 @@ def guard(compiled_decide, latex_of, ctx):
 
     def decide(ctx_):
         out = compiled_decide(ctx_)
-        if out.verdict is not REFUTED and out.verdict is not ERRATUM:
+        if out.verdict is VERIFIED:
+            notes = both_ways(latex_of())
+        elif out.verdict is not REFUTED and out.verdict is not ERRATUM:
             return out
-        notes = doubts(latex_of(), ctx)
+        else:
+            notes = doubts(latex_of(), ctx)
         if not notes:
             return out
         was = str(out.verdict)

@@ -61,6 +61,9 @@ class Chain:
         a, b = self._side(k), self._side(k + 1)
         if rel in CONNECTIVES:
             raise self._error(f"relation {k} is the connective {rel}, not a relation")
+        if rel == "\\approx":
+            raise self._error("\\approx states an approximate value, not an equation: check it "
+                              "as a value claim (kind = \"value\", to its printed digits)", k)
         return _REL_BUILD[rel](a, b)
 
     def statement(self):
@@ -164,6 +167,10 @@ class _ChainSplit:
                 continue
             if tx == ":" and i + 1 < j and t[i + 1].text == "=":
                 out.append((i, 2, ":="))
+                i += 2
+                continue
+            if tx == "=" and i + 1 < j and t[i + 1].text == ":":
+                out.append((i, 2, "=:"))
                 i += 2
                 continue
             if tx in SPLITTERS:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import names as N
-from .tables import _CALL_FUNCS, _DELIMS, _FUNCS, _MATRIX_ENVS, _NOISE, _TOP
+from .tables import _CALL_FUNCS, _DELIMS, _FUNCS, _MATRIX_ENVS, _MULTI_FUNCS, _NOISE, _TOP
 from .tokens import MAX_EXPONENT_DIGITS
 
 
@@ -85,8 +85,8 @@ class _Constructs:
         tk = t[i]
         tx = tk.text
         if tk.kind == "letter" or tx[1:] in N.GREEK:
-            parts = [self.base_name(i), "", "", ""]
-            i += 1
+            word, i = self.word(i, j)
+            parts = [word, "", "", ""]
         elif tx in ("\\mathrm", "\\mathit", "\\rm"):
             if i + 1 >= j or t[i + 1].text != "{":
                 raise self.err(f"{tx} needs a braced argument", i)
@@ -121,6 +121,8 @@ class _Constructs:
             parts[2] += acc
         else:  # e.g. \hat{1}
             raise self.err(f"not a symbol: {tx!r}", i)
+        deco, i = self.decorations(i, j)
+        parts[2] += deco
         if i < j and t[i].text == "_":
             if parts[1] or parts[3]:
                 raise self.err("double subscript", i)
@@ -131,7 +133,64 @@ class _Constructs:
                 parts[3] = sub
             if i < j and t[i].text == "_":
                 raise self.err("double subscript", i)
+        deco, i = self.decorations(i, j)
+        parts[2] += deco
         return parts, i
+
+    def word(self, i, j):
+        """The base name at letter or Greek token i: a multi-letter name of the notation's
+        ``words`` written as adjacent plain letters (``eps``) is that name, else one letter."""
+        t = self.t
+        words = getattr(self.notation, "words", ())
+        if t[i].kind == "letter" and words:
+            k = i + 1
+            while k < j and t[k].kind == "letter" and t[k].pos == t[k - 1].pos + 1:
+                k += 1
+            run = "".join(x.text for x in t[i:k])
+            if k - i > 1 and run in words:
+                return run, k
+        return self.base_name(i), i + 1
+
+    def decorations(self, i, j):
+        """A superscript that names rather than raises (``^\\star``, ``^*``, ``^{\\min}``,
+        ``^{\\mathrm{T}}``, ``^\\prime``) and primes ``'``: (suffix for the name, next index);
+        ("", i) when what follows is a power or nothing."""
+        t = self.t
+        out = ""
+        while i < j:
+            if t[i].text == "'":
+                out, i = out + "prime", i + 1
+                continue
+            if t[i].text != "^" or i + 1 >= j:
+                break
+            a, b = i + 1, i + 2
+            if t[a].text == "{":
+                a, b = a + 1, self.close_of(a)
+            name = self._decoration(a, b)
+            if name is None:
+                break
+            out += name
+            i = b + 1 if t[i + 1].text == "{" else b
+        return out, i
+
+    _DECORATIONS = {"\\star": "star", "*": "star", "\\prime": "prime", "\\min": "min",
+                    "\\max": "max"}
+
+    def _decoration(self, a, b):
+        """The name of the decoration in tokens [a, b) or None (a power)."""
+        t = self.t
+        if b == a + 1 and t[a].text in self._DECORATIONS:
+            return self._DECORATIONS[t[a].text]
+        if t[a].text in ("\\mathrm", "\\rm") and a + 1 < b and t[a + 1].text == "{" \
+                and self.close_of(a + 1) == b - 1:
+            inner = t[a + 2:b - 1]
+            text = "".join(x.text for x in inner)
+            # an upright word labels (A^{\mathrm{T}}, x^{\mathrm{ref}}); an upright digit
+            # (x^{\mathrm{2}}) and the upright constants e, i, j are powers
+            if inner and inner[0].kind == "letter" and all(x.kind in ("letter", "num") for x in inner) \
+                    and text not in ("i", "j", "e"):
+                return text
+        return None
 
     def subscript(self, i, j):
         """Text of a subscript: letters, digits and Greek names, ``\\mathrm`` and commas dropped."""
@@ -154,7 +213,10 @@ class _Constructs:
             return tk.text, i + 1
         if tk.kind == "letter" or tk.text[1:] in N.GREEK:
             return self.base_name(i), i + 1
-        raise self.err("unsupported subscript", i)
+        if tk.text in ("\\min", "\\max"):
+            return tk.text[1:], i + 1
+        raise self.err(f"unsupported subscript {tk.text!r} (write a letter, a digit or a braced "
+                       "name such as _{\\mathrm{p}})", i)
 
     def _subscript_text(self, i, k):
         t = self.t
@@ -172,7 +234,7 @@ class _Constructs:
                 if "." in tk.text:
                     raise self.err("decimal number in a subscript", i)
                 out.append(tk.text)
-            elif tk.text[1:] in N.GREEK:
+            elif tk.text[1:] in N.GREEK or tk.text in ("\\min", "\\max"):
                 out.append(tk.text[1:])
             elif tk.text in (",",) or tk.text in _NOISE:
                 pass
@@ -317,6 +379,30 @@ class _Constructs:
         if power is not None:
             obj = self.power(obj, power, i - 1)
         return obj, i
+
+    def multi_function(self, i, j):
+        """``\\max(a, b)``, ``\\min\\{a, b\\}``, ``\\max\\left(a, b\\right)``: SymPy's Min/Max."""
+        t = self.t
+        tx = t[i].text
+        k = i + 1
+        while k < j and t[k].text in _NOISE:
+            k += 1
+        if k < j and t[k].text == "_":
+            raise self.err(f"{tx} with a subscript (an extremum over a set) is no expression; "
+                           "state it as a claim of kind extremum", k)
+        if k >= j or t[k].text not in ("(", "\\{", "\\lbrace", "\\left"):
+            raise self.err(f"{tx} needs its arguments in parentheses: {tx}(a, b)", i)
+        if t[k].text == "\\left":
+            end = self.close_of(k)
+            a, b, after = k + 2, end, end + 2
+        else:
+            end = self.close_of(k)
+            a, b, after = k + 1, end, end + 1
+        args = self.arguments(a, b, tx)
+        for x in args:
+            if isinstance(x, sp.MatrixBase) or not isinstance(x, sp.Expr):
+                raise self.err(f"{tx} of something that is not an expression", i)
+        return _MULTI_FUNCS[tx](*args), after
 
     def matrix(self, i):
         t = self.t

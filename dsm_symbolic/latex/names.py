@@ -80,6 +80,9 @@ class Notation:
     aliases: dict = field(default_factory=dict)
     parameters: frozenset = frozenset()
     function_bases: frozenset = frozenset()
+    #: multi-letter names read whole when printed as adjacent plain letters (``eps``), never as
+    #: a product of letters; empty in the library's notation
+    words: frozenset = frozenset()
 
     def extend(self, *, symbols=(), aliases=None, parameters=(), function_bases=()) -> "Notation":
         """A new notation: this one plus the given entries (the new ones win).
@@ -89,7 +92,7 @@ class Notation:
         table = dict(self.symbols)
         table.update(symbols if isinstance(symbols, dict) else {s.name: s for s in symbols})
         return Notation(table, {**self.aliases, **(aliases or {})}, self.parameters | frozenset(parameters),
-                        self.function_bases | frozenset(function_bases))
+                        self.function_bases | frozenset(function_bases), self.words)
 
     def canonical_name(self, name: str) -> str:
         """The canonical name of ``name`` (after :attr:`aliases`)."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import names as N
-from .tables import (_CALL_FUNCS, _CLOSERS, _DELIMS, _FRACS, _FUNCS, _NOISE, _OPENERS,
+from .tables import (_CALL_FUNCS, _CLOSERS, _DELIMS, _FRACS, _FUNCS, _MULTI_FUNCS, _NOISE, _OPENERS,
                      _RIGHT_DELIMS, MAX_TERMS, SPLITTERS)
 from .tokens import MAX_DEPTH, Tok, Where
 
@@ -169,10 +169,9 @@ class _Scan:
                     continue
                 raise self.err("\\label needs a braced argument", i)
             if tx in ("|", "\\vert"):
-                if not expect:
-                    if bar:
-                        return self.finish(out, start), i
-                    raise self.err("unexpected '|' (absolute value bars do not pair up)", i)
+                if not expect and bar:
+                    return self.finish(out, start), i
+                # after an operand outside bars, a bar opens a factor: k_1|\sigma|^{1/2}
                 inner, k = self.seq_bar(i + 1, j)
                 if k >= j:
                     raise self.err("'|' is never closed", i)
@@ -184,10 +183,18 @@ class _Scan:
                     or tx[1:] in N.ACCENTS:
                 obj, i = self.atom_operand(i, j)
             elif kind == "num":
-                obj = self.number(i)
-                if i + 1 < j and t[i + 1].kind == "num":
-                    raise self.err("two numbers in a row", i + 1)
-                i += 1
+                obj, i = self.printed_number(i, j)
+                if i < j and t[i].kind == "num":
+                    raise self.err("two numbers in a row", i)
+            elif tx == "\\num":
+                if i + 1 >= j or t[i + 1].text != "{":
+                    raise self.err("\\num needs a braced number: \\num{6.31e-4}", i)
+                k = self.close_of(i + 1)
+                obj, end = self.printed_number(i + 2, k) if i + 2 < k and t[i + 2].kind == "num" \
+                    else (None, i + 2)
+                if end != k:
+                    raise self.err("\\num{...} must hold one number such as 6.31e-4", i)
+                i = k + 1
             elif tx in ("{", "(", "["):
                 k = self.close_of(i)
                 if k >= j:  # pragma: no cover - ranges are always closed
@@ -228,6 +235,8 @@ class _Scan:
                 continue
             elif tx in _FUNCS:
                 obj, i = self.function(i, j)
+            elif tx in _MULTI_FUNCS:
+                obj, i = self.multi_function(i, j)
             elif tx == "\\begin":
                 obj, i = self.matrix(i)
             elif tx == "\\SI":
@@ -255,6 +264,31 @@ class _Scan:
             return None, j
         return self.finish(out, start, raw), i
 
+    def printed_number(self, i, j):
+        """The number at token i with what prints it whole: ``6.31e-4`` written without spaces
+        (an exponent), ``12\\%`` (a percentage); (value, next index)."""
+        t = self.t
+        obj = self.number(i)
+        k = i + 1
+        if k + 1 < j and t[k].text in ("e", "E") and t[k].pos == t[i].pos + len(t[i].text):
+            m = k + 1
+            sign = 1
+            if t[m].text in ("-", "+") and t[m].pos == t[k].pos + 1 and m + 1 < j:
+                sign = -1 if t[m].text == "-" else 1
+                m += 1
+            if t[m].kind == "num" and "." not in t[m].text and t[m].pos == t[m - 1].pos + len(t[m - 1].text):
+                if self.name_symbol(t[k].text) is not sp.E:
+                    raise self.err(f"{t[i].text}{t[k].text}... is ambiguous while e is a symbol "
+                                   f"(a product with e, or a power of ten): write "
+                                   f"{t[i].text}\\cdot10^{{{'-' if sign < 0 else ''}{t[m].text}}}", i)
+                if len(t[m].text) > 3:
+                    raise self.err(f"exponent {t[m].text} is out of range", m)
+                obj = obj * sp.Integer(10) ** (sign * int(t[m].text))
+                k = m + 1
+        if k < j and t[k].text == "\\%":
+            obj, k = obj / 100, k + 1
+        return obj, k
+
     def seq_bar(self, i, j):
         """Contents of ``| ... |`` starting at i: (object, index of the closing bar)."""
         obj, k = self.seq(i, j, bar=True)
@@ -281,7 +315,8 @@ class _Scan:
         if tx == "_":
             return "subscript on something that is not a symbol"
         if tx in (",", ".", ";"):
-            return f"unexpected '{tx}'"
+            return (f"unexpected '{tx}' (several equations in one row are read when each piece "
+                    "between the separators is a relation; a list of values is no expression)")
         if tx == "\\top":
             return "\\top outside a superscript"
         return f"unexpected {tx!r}"

@@ -13,6 +13,8 @@ RELATIONS = {
     "=": "=", "<": "<", ">": ">", "\\lt": "<", "\\gt": ">",
     "\\le": "\\le", "\\leq": "\\le", "\\ge": "\\ge", "\\geq": "\\ge",
     "\\neq": "\\neq", "\\ne": "\\neq", "\\equiv": "\\equiv", "\\in": "\\in", ":=": ":=",
+    "\\triangleq": ":=", "\\coloneqq": ":=", "\\eqqcolon": "=:", "=:": "=:",
+    "\\approx": "\\approx",
 }
 #: logical connectives -> normalised string; they split a chain like relations do
 CONNECTIVES = {
@@ -26,6 +28,7 @@ SPLITTERS = {**RELATIONS, **CONNECTIVES}
 _REL_BUILD = {
     "=": lambda a, b: sp.Eq(a, b, evaluate=False),
     ":=": lambda a, b: sp.Eq(a, b, evaluate=False),
+    "=:": lambda a, b: sp.Eq(a, b, evaluate=False),
     "\\equiv": lambda a, b: sp.Eq(a, b, evaluate=False),
     "<": lambda a, b: sp.StrictLessThan(a, b, evaluate=False),
     ">": lambda a, b: sp.StrictGreaterThan(a, b, evaluate=False),
@@ -44,7 +47,16 @@ _FUNCS = {
     "\\log": sp.log, "\\ln": sp.log, "\\sign": sp.sign, "\\sgn": sp.sign,
     "\\Imag": lambda a: sp.im(a, evaluate=False), "\\Im": lambda a: sp.im(a, evaluate=False),
     "\\Real": lambda a: sp.re(a, evaluate=False), "\\Re": lambda a: sp.re(a, evaluate=False),
+    "\\arctan": sp.atan, "\\arcsin": sp.asin, "\\arccos": sp.acos, "\\cot": sp.cot,
+    "\\arg": sp.arg, "\\sat": lambda a: sp.Max(-1, sp.Min(1, a)),
 }
+#: functions of several arguments: ``\max(a, b)``, ``\min\{a, b\}``
+_MULTI_FUNCS = {"\\min": sp.Min, "\\max": sp.Max}
+#: ``\operatorname{name}`` -> the control word it reads as
+OPERATOR_NAMES = {"Re": "\\Re", "Im": "\\Im", "sign": "\\sign", "sgn": "\\sgn", "sat": "\\sat",
+                  "arg": "\\arg", "sin": "\\sin", "cos": "\\cos", "tan": "\\tan", "cot": "\\cot",
+                  "arctan": "\\arctan", "atan": "\\arctan", "exp": "\\exp", "log": "\\log",
+                  "ln": "\\ln", "min": "\\min", "max": "\\max"}
 #: names that are a function only when an argument in parentheses follows (``\Gamma(5/4)``;
 #: ``\Gamma`` alone stays a symbol)
 _CALL_FUNCS = {"\\Gamma": sp.gamma}

@@ -38,13 +38,15 @@ cdot times
 le leq ge geq neq ne lt gt Leftrightarrow Rightarrow Longleftrightarrow Longrightarrow iff implies
 land wedge lor vee neg lnot in equiv
 quad qquad displaystyle textstyle nonumber notag label SI top
+arctan arcsin arccos cot arg sat min max star prime operatorname num approx triangleq coloneqq
+eqqcolon
 """.split())
 
 #: delimiter sizes (``\\bigl(`` ... ``\\Biggr]``), dropped: the delimiter they size is read
 SIZING = frozenset(f"\\{b}{s}" for b in ("big", "Big", "bigg", "Bigg") for s in ("", "l", "r", "m"))
 
 #: control symbols: backslash followed by one non-letter
-KNOWN_SYMBOLS = frozenset({"\\\\", "\\,", "\\;", "\\:", "\\!", "\\ ", "\\{", "\\}", "\\|"})
+KNOWN_SYMBOLS = frozenset({"\\\\", "\\,", "\\;", "\\:", "\\!", "\\ ", "\\{", "\\}", "\\|", "\\%"})
 
 _TOKEN = re.compile(r"""
   (?P<cmd>\\[A-Za-z]+)
@@ -52,7 +54,7 @@ _TOKEN = re.compile(r"""
 | (?P<num>[0-9]+(?:\.[0-9]+)?)
 | (?P<letter>[A-Za-z])
 | (?P<ws>[ \t\r\n\f]+)
-| (?P<char>[-+*/=<>()\[\]{}|^_&,.;:~])
+| (?P<char>[-+*/=<>()\[\]{}|^_&,.;:~'])
 """, re.VERBOSE)
 
 _OPEN = {"{": "}", "(": ")", "[": "]"}
@@ -171,4 +173,30 @@ def tokenize(text: str, where: Where) -> list[Tok]:
     for opener, at in stack:
         if opener == "{":
             raise where.error("unbalanced '{' (no closing '}')", at)
-    return toks
+    return _operator_names(toks, where) if any(t.text == "\\operatorname" for t in toks) else toks
+
+
+def _operator_names(toks, where):
+    """``\\operatorname{Im}`` is ``\\Im``, ``\\operatorname{sgn}`` is ``\\sgn`` ...: one token for
+    each of :data:`~.tables.OPERATOR_NAMES`; any other name is refused, naming it."""
+    from .tables import OPERATOR_NAMES
+
+    out, i, n = [], 0, len(toks)
+    while i < n:
+        tk = toks[i]
+        if tk.text != "\\operatorname":
+            out.append(tk)
+            i += 1
+            continue
+        k = i + 2
+        while k < n and toks[k].kind == "letter":
+            k += 1
+        name = "".join(t.text for t in toks[i + 2:k])
+        if i + 1 >= n or toks[i + 1].text != "{" or k >= n or toks[k].text != "}" or not name:
+            raise where.error("\\operatorname needs a name in braces, such as \\operatorname{Im}", tk.pos)
+        if name not in OPERATOR_NAMES:
+            raise where.error(f"\\operatorname{{{name}}} is no function the reader knows (write one of "
+                              f"{', '.join(sorted(OPERATOR_NAMES))})", tk.pos)
+        out.append(Tok("cmd", OPERATOR_NAMES[name], tk.pos))
+        i = k + 1
+    return out
