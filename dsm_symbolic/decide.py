@@ -128,7 +128,30 @@ def equal(paper, derived, assumptions=(), *, correction=None, why=""):
     return out
 
 
+def _min_max_as_abs(e):
+    """``Max(a, b) = (a + b + |a - b|)/2`` and ``Min(a, b) = (a + b - |a - b|)/2`` (nested for
+    more arguments): ``cancel`` takes a Min or Max for an unrelated variable, so that
+    ``Max(a, b) + Min(a, b) = a + b`` would look false."""
+    if not isinstance(e, sp.Basic) or not e.has(sp.Min, sp.Max):
+        return e
+
+    def pair(cls, args):
+        a = args[0]
+        for b in args[1:]:
+            a = (a + b + (1 if cls is sp.Max else -1) * sp.Abs(a - b)) / 2
+        return a
+
+    return e.replace(lambda x: isinstance(x, (sp.Min, sp.Max)), lambda x: pair(type(x), x.args))
+
+
+def _opaque(e):
+    """Does ``e`` hold a function that ``cancel`` treats as an unrelated variable (``|x|``,
+    ``sign(x)``, an undefined function)?  A nonzero ``cancel`` then proves nothing by itself."""
+    return bool(e.atoms(sp.Function))
+
+
 def _equal_core(paper, derived, assumptions, why):
+    paper, derived = _min_max_as_abs(paper), _min_max_as_abs(derived)
     raw = paper - derived
     if isinstance(raw, sp.Basic) and raw.has(sp.Limit, sp.Derivative, sp.Integral):
         # an operation left unevaluated (a limit of an implicitly defined quantity): ``cancel``
@@ -155,6 +178,13 @@ def _equal_core(paper, derived, assumptions, why):
             return Outcome(VERIFIED, "exact: cancel(paper - derived) = 0", paper, derived,
                            tuple(assumptions), why=why or "identical rational functions")
         point = find_difference_point(paper, derived, assumptions)
+        if point is None and _opaque(diff):
+            return Outcome(UNDECIDED, "cancel(paper - derived) != 0, no differing point", paper,
+                           derived, tuple(assumptions),
+                           why="the sides differ as rational functions of " + ", ".join(
+                               sorted(sp.sstr(f) for f in diff.atoms(sp.Function))[:3])
+                           + ", but no point where they differ was found (those functions are "
+                           "related, so a different form proves nothing)")
         return Outcome(REFUTED, "exact: cancel(paper - derived) != 0", paper, derived,
                        tuple(assumptions), counterexample=point, differing_term=factor(diff),
                        why=why or "the printed expression differs from the derived one")
@@ -356,8 +386,10 @@ def holds(statement, assumptions=(), *, false_verdict=REFUTED, **kw):
 
 
 def decimal_places(text):
-    t = text.strip()
-    return len(t.split(".")[1]) if "." in t else 0
+    """Decimals of a printed number's resolution (``6.31e-4``: 6; see :mod:`.latex.printed`)."""
+    from .latex.printed import decimal_places as places
+
+    return places(text)
 
 
 def rounds_to(expr, printed: str, *, prec=128):
@@ -369,9 +401,10 @@ def rounds_to(expr, printed: str, *, prec=128):
     """
     from .intervals import enclose
 
+    from .latex.printed import accepted
+
     d = decimal_places(printed)
-    p = Fraction(printed)
-    half = Fraction(5, 10 ** (d + 1))
+    p, half = accepted(printed)
     lo, hi = enclose(expr, prec=prec)
     v_lo, v_hi = p - half, p + half
     cert = {"printed": printed, "decimals": d, "enclosure": [str(lo), str(hi)],

@@ -384,10 +384,12 @@ def printed_decimal(text, value, where, last=True):
     """The printed digits of the number ``value`` in ``text`` (trailing zeros matter)."""
     from fractions import Fraction
 
-    nums = _DECIMAL.findall(text.replace("{,}", "."))
-    nums = [n for n in nums if Fraction(n) == Fraction(int(value.p), int(value.q))]
+    from ..latex.printed import printed_numbers
+
+    nums = [n for n in printed_numbers(text) if Fraction(n) == Fraction(int(value.p), int(value.q))]
     if not nums:
-        raise ClaimsFileError(f"{where}: the printed number {value} is not a plain decimal in the LaTeX")
+        raise ClaimsFileError(f"{where}: the printed number {value} is not a printed number in the LaTeX "
+                              "(write a decimal such as 57.7, 6.31\\cdot10^{-4} or \\num{6.31e-4})")
     return nums[-1] if last else nums[0]
 
 

@@ -45,19 +45,22 @@ def _dec(text):
 
 
 def _cell_digits(cell, where):
-    from ..latex import read_rational
+    """The cell's printed number (canonical text, :func:`~dsm_symbolic.latex.printed.read_printed`:
+    ``0.0064``, ``6.31\\cdot10^{-4}``, ``\\num{..}``, ``12\\%``, ``\\SI{3}{\\milli\\second}``), or a
+    one-line error naming the cell and what to print instead."""
+    from ..latex.printed import read_printed
 
-    text = cell.strip().strip("$").strip()
-    read_rational(text, source=where)  # a plain decimal, or a one-line error
-    return text
+    return read_printed(cell, source=where)
 
 
 def enclosure_verdict(lo, hi, printed):
     """Verdict of a value known to lie in ``[lo, hi]`` against printed digits."""
     from ..decide import decimal_places
 
+    from ..latex.printed import accepted
+
     d = decimal_places(printed)
-    p, half = Fraction(printed), Fraction(5, 10 ** (d + 1))
+    p, half = accepted(printed)
     cert = {"printed": printed, "decimals": d, "enclosure": [str(float(lo)), str(float(hi))],
             "accepted_interval": [str(p - half), str(p + half)]}
     if lo >= p - half and hi <= p + half:

@@ -102,8 +102,9 @@ class Space:
 
 def half_unit(printed: str) -> Fraction:
     """Half a unit in the last printed digit (``"0.0068"`` -> 1/20000, ``"-40"`` -> 1/2)."""
-    digits = len(printed.split(".")[1]) if "." in printed else 0
-    return Fraction(1, 2 * 10**digits)
+    from ..latex.printed import half_unit
+
+    return half_unit(printed)
 
 
 def rounds_to(value, printed: str) -> bool:

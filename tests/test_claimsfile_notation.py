@@ -1,0 +1,158 @@
+"""The notation papers print, read in a claims file: decorated names, multi-letter names,
+``\\operatorname``, ``\\min``/``\\max``, ``\\arctan``, ``\\cot``, bars after a factor, and numbers
+in scientific notation, ``\\num``, ``\\SI`` and percentages checked to their printed digits.
+Each true claim is VERIFIED and its false twin (one edit of a copy) REFUTED."""
+
+import pytest
+
+from _claimsfile import run_paper
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+\begin{equation}
+  (k_1^\star + a^{*})(k_1^\star - a^{*}) = k_1^\star k_1^\star - a^{*} a^{*} \label{eq:star}
+\end{equation}
+\begin{equation}
+  A_2^{\min} + 2A_2^{\mathrm{T}} + x' + \hat x_{\mathrm{D}} + \sigma_{\max}
+  = \sigma_{\max} + \hat x_{\mathrm{D}} + x' + A_2^{\mathrm{T}} + A_2^{\mathrm{T}} + A_2^{\min} \label{eq:deco}
+\end{equation}
+\begin{equation}
+  eps(1 + \lambda) = eps + eps\,\lambda \label{eq:eps}
+\end{equation}
+\begin{equation}
+  \operatorname{Im}\{(1 + i\omega)^2\} = 2\omega \label{eq:im}
+\end{equation}
+\begin{equation}
+  \max(\mu, \omega) + \min(\mu, \omega) = \mu + \omega \label{eq:minmax}
+\end{equation}
+\begin{equation}
+  \tan(\arctan(\mu)) = \mu \label{eq:tan}
+\end{equation}
+\begin{equation}
+  \left|\sigma\right| \lvert\mu\rvert = |\sigma\mu| \label{eq:bars}
+\end{equation}
+\begin{equation}
+  |\mu|\sigma|\omega| = \mu\sigma\omega \label{eq:twoways}
+\end{equation}
+\begin{equation}
+  \frac{2}{\pi} \approx 0.637 \label{eq:approx}
+\end{equation}
+\begin{equation}
+  \frac{1}{1600} = 6.25\cdot10^{-4} \label{eq:sci}
+\end{equation}
+\begin{equation}
+  \frac{1}{1600} = \num{6.25e-4} \label{eq:num}
+\end{equation}
+\begin{equation}
+  \frac{1}{8} = 12.5\% \label{eq:pct}
+\end{equation}
+\begin{table}
+\begin{tabular}{ccccc}
+$\mu$ & $1/\mu$ & $\mu^2$ & share & time \\
+2 & $5\times 10^{-1}$ & \num{4.0} & $25\%$ & \SI{2}{\milli\second} \\
+40 & $2.5\cdot10^{-2}$ & \num{1.6e3} & $1\%$ & \SI{40}{\milli\second} \\
+\end{tabular}
+\label{tab:sci}
+\end{table}
+\end{document}
+"""
+
+HEAD = r"""
+[symbols]
+k1star = { assume = "real", latex = 'k_1^\star' }
+astar = "real"
+A2min = { assume = "real", latex = 'A_2^{\min}' }
+A2T = { assume = "real", latex = 'A_2^{\mathrm{T}}' }
+xprime = { assume = "real", latex = "x'" }
+xhat_D = "real"
+sigma_max = "real"
+eps = "positive"
+lambda = "positive"
+sigma = "real"
+omega = "positive"
+mu = "positive"
+[models.lag]
+loop = { transfer_function = '\frac{1}{s + 1}' }
+"""
+
+#: claim id -> (kind, the edit that makes the printed claim false)
+CASES = {
+    "star": ("identity", (r"k_1^\star k_1^\star - a^{*} a^{*}", r"k_1^\star k_1^\star + a^{*} a^{*}")),
+    "deco": ("identity", (r"+ A_2^{\mathrm{T}} + A_2^{\min} \label", r"+ A_2^{\min} \label")),
+    "eps": ("identity", (r"= eps + eps\,\lambda", r"= eps + 2eps\,\lambda")),
+    "im": ("identity", (r"= 2\omega \label", r"= \omega \label")),
+    "minmax": ("identity", (r"= \mu + \omega \label{eq:minmax}", r"= 2\mu \label{eq:minmax}")),
+    "tan": ("identity", (r"\tan(\arctan(\mu)) = \mu", r"\tan(\arctan(\mu)) = 2\mu")),
+    "bars": ("identity", (r"= |\sigma\mu|", r"= |\sigma + \mu|")),
+    "approx": ("value", ("0.637", "0.636")),
+    "sci": ("value", (r"6.25\cdot10^{-4}", r"6.26\cdot10^{-4}")),
+    "num": ("value", (r"\num{6.25e-4}", r"\num{6.4e-4}")),
+    "pct": ("value", (r"12.5\%", r"12.4\%")),
+}
+
+
+def _claims(ids):
+    return "".join(f'[[claims]]\nid = "{i}"\nkind = "{CASES[i][0]}"\nat = "eq:{i}"\n' for i in ids)
+
+
+def test_every_construct_reads_and_its_true_claim_is_verified(tmp_path):
+    out = run_paper(tmp_path, PAPER, HEAD, _claims(CASES))
+    assert {k: str(r.verdict) for k, r in out.items()} == {k: "VERIFIED" for k in CASES}
+
+
+@pytest.mark.parametrize("cid", sorted(CASES))
+def test_the_false_twin_is_refuted(tmp_path, cid):
+    old, new = CASES[cid][1]
+    assert PAPER.count(old) == 1
+    out = run_paper(tmp_path, PAPER.replace(old, new), HEAD, _claims([cid]))
+    assert str(out[cid].verdict) == "REFUTED", out[cid].outcome.why
+
+
+def test_bars_that_pair_two_ways_decide_nothing(tmp_path):
+    # |mu| sigma |omega| = mu sigma omega holds; |mu |sigma| omega| = mu sigma omega does not
+    claim = '[[claims]]\nid = "w"\nkind = "identity"\nat = "eq:twoways"\nexpected = "UNDECIDED"\nreason = "r"\n'
+    out = run_paper(tmp_path, PAPER, HEAD, claim)["w"]
+    assert str(out.verdict) == "UNDECIDED" and out.outcome.extra["as_read"] == "VERIFIED"
+    assert "pair in more than one way" in out.outcome.why
+    fixed = PAPER.replace(r"|\mu|\sigma|\omega|", r"|\mu|\sigma\lvert\omega\rvert")
+    assert str(run_paper(tmp_path, fixed, HEAD, claim)["w"].verdict) == "VERIFIED"
+
+
+def test_a_printed_number_that_rounds_either_way_is_undecided(tmp_path):
+    # 6.25e-4 printed to two digits: 6.3e-4 or 6.2e-4 depending on the rounding rule
+    out = run_paper(tmp_path, PAPER.replace(r"\num{6.25e-4}", r"\num{6.3e-4}"), HEAD, _claims(["num"]))
+    assert str(out["num"].verdict) == "UNDECIDED"
+
+
+TABLE = """
+[[claims]]
+id = "t"
+kind = "table"
+table = "tab:sci"
+model = "lag"
+rows = [ { row = 2, name = "a", values = { mu = "2" } }, { row = 3, name = "b", values = { mu = "40" } } ]
+columns = [ { column = 2, name = "inv", quantity = "exact", exact = '1/\\mu' },
+            { column = 3, name = "sq", quantity = "exact", exact = '\\mu^2' },
+            { column = 4, name = "share", quantity = "exact", exact = '1/(2\\mu)' },
+            { column = 5, name = "time", quantity = "exact", exact = '\\mu/1000' } ]
+"""
+
+
+def test_table_cells_in_scientific_notation_num_si_and_percent(tmp_path):
+    out = run_paper(tmp_path, PAPER, HEAD, TABLE)
+    assert {k: str(r.verdict) for k, r in out.items()} == {
+        f"t:{r}:{c}": "VERIFIED" for r in "ab" for c in ("inv", "sq", "share", "time")}
+
+
+@pytest.mark.parametrize("old, new, cell", [
+    (r"$2.5\cdot10^{-2}$", r"$2.6\cdot10^{-2}$", "t:b:inv"),
+    (r"\num{1.6e3}", r"\num{1.7e3}", "t:b:sq"),
+    (r"\num{4.0}", r"\num{4.1}", "t:a:sq"),
+    (r"$25\%$", r"$24\%$", "t:a:share"),
+    (r"\SI{40}{\milli\second}", r"\SI{41}{\milli\second}", "t:b:time"),
+])
+def test_a_wrong_cell_in_those_notations_is_refuted(tmp_path, old, new, cell):
+    out = run_paper(tmp_path, PAPER.replace(old, new), HEAD, TABLE)
+    assert str(out[cell].verdict) == "REFUTED"
+    assert [k for k, r in out.items() if str(r.verdict) != "VERIFIED"] == [cell]
