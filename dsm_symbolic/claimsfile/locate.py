@@ -71,31 +71,77 @@ def sentence_line(doc, sentence, where):
     return doc.where.line_col(hits[0].start())[0]
 
 
-def _top_level_commas(text):
-    """Pieces of ``text`` split at commas outside every group (``{}``, ``()``, ``[]``,
-    ``\\left..\\right``, ``\\{..\\}``): the splitter of inline math
-    (:func:`dsm_symbolic.latex.display._split_commas`), without the empty pieces and spacing."""
-    from ..latex.display import _split_commas
+#: what joins several relations in one row: ``,``, ``;``, ``\quad``, ``\qquad``, ``\text{and}``
+_SEPARATOR = re.compile(r"[,;]|\\q?quad(?![A-Za-z])|\\(?:text|textrm|mathrm|mbox)\s*\{\s*and\s*\}")
+_WORD = re.compile(r"\\(?:[A-Za-z]+|.)")
+#: a relation or connective at the start or the end of a piece: the piece is part of its
+#: neighbour's chain (``x > 0 \quad\Rightarrow\quad y > 0``)
+_REL_START = re.compile(r"^(?:=|<|>|:=|\\(?:le|leq|ge|geq|lt|gt|ne|neq|equiv|approx|in|triangleq|coloneqq"
+                        r"|Rightarrow|Longrightarrow|Leftrightarrow|Longleftrightarrow|iff|implies|land"
+                        r"|wedge|lor|vee)(?![A-Za-z]))")
+_REL_END = re.compile(r"(?:=|<|>|\\(?:le|leq|ge|geq|lt|gt|ne|neq|equiv|approx|in|triangleq|coloneqq"
+                      r"|Rightarrow|Longrightarrow|Leftrightarrow|Longleftrightarrow|iff|implies|land"
+                      r"|wedge|lor|vee))$")
+_CLOSING = " \t\n.,;~"
 
-    pieces = [text[a:b] for a, b in _split_commas(text, 0, len(text))]
-    return [p for p in pieces if p.replace("\\qquad", "").replace("\\quad", "").strip(" \t\n.~")]
+
+def _top_level_pieces(text):
+    """Pieces of ``text`` between separators outside every group (``{}``, ``()``, ``[]``,
+    ``\\left..\\right``, ``\\{..\\}``), closing punctuation and spacing stripped, a piece that
+    starts or ends with a relation or connective joined to its neighbour."""
+    text = re.sub(r"\\label\s*\{[^{}]*\}|\\(?:nonumber|notag)(?![A-Za-z])", " ", text)
+    depth, cuts, i = 0, [], 0
+    while i < len(text):
+        m = _SEPARATOR.match(text, i) if depth == 0 else None
+        if m is not None:
+            cuts.append((m.start(), m.end()))
+            i = m.end()
+            continue
+        ch = text[i]
+        if ch == "\\":
+            w = _WORD.match(text, i).group()
+            depth += w in ("\\left", "\\lbrace", "\\{")
+            depth -= w in ("\\right", "\\rbrace", "\\}")
+            i += len(w)
+            continue
+        depth += ch in "{(["
+        depth -= ch in "})]"
+        i += 1
+    pieces, a = [], 0
+    for s0, e0 in cuts + [(len(text), len(text))]:
+        piece = re.sub(r"\\[,;!: ]", " ", text[a:s0]).strip(_CLOSING)
+        a = e0
+        if not piece:
+            continue
+        if pieces and (_REL_START.match(piece) or _REL_END.search(pieces[-1])):
+            pieces[-1] = f"{pieces[-1]} {piece}"
+        else:
+            pieces.append(piece)
+    return pieces
 
 
 def _row_chains(notation, text, where):
-    """The equations of one row: the row itself, or (if it does not read as one chain) its
-    pieces between top-level commas, such as ``a = b , \\qquad c = d``."""
+    """The equations of one row: its pieces between top-level separators when each is a
+    relation (``a = b ,\\qquad c = d.``, ``a = b \\quad\\text{and}\\quad c = d``), else the row
+    itself read as one chain."""
     from ..errors import ParseError
 
+    pieces = _top_level_pieces(text)
+    first = None
+    if len(pieces) > 1:
+        try:
+            chains = [notation.chain(p, f"{where}, equation {j + 1}") for j, p in enumerate(pieces)]
+        except ParseError as exc:
+            first = exc
+        else:
+            if all(ch.relations and ch.leading is None for ch in chains):
+                return chains
     try:
         return [notation.chain(text, where)]
-    except ParseError as first:
-        pieces = _top_level_commas(text)
-        if len(pieces) < 2:
-            raise
-        try:
-            return [notation.chain(p, f"{where}, equation {j + 1}") for j, p in enumerate(pieces)]
-        except ParseError:
+    except ParseError:
+        if first is not None:
             raise first from None
+        raise
 
 
 def read_rows(notation, rows, where):
