@@ -156,3 +156,61 @@ def test_a_wrong_cell_in_those_notations_is_refuted(tmp_path, old, new, cell):
     out = run_paper(tmp_path, PAPER.replace(old, new), HEAD, TABLE)
     assert str(out[cell].verdict) == "REFUTED"
     assert [k for k, r in out.items() if str(r.verdict) != "VERIFIED"] == [cell]
+
+
+ROWS = r"""
+\documentclass{article}
+\begin{document}
+\begin{equation}
+  (\mu + 1)^2 = \mu^2 + 2\mu + 1,\qquad (\mu - 1)^2 = \mu^2 - 2\mu + 1. \label{eq:comma}
+\end{equation}
+\begin{equation}
+  \mu(\mu + 1) = \mu^2 + \mu \quad \mu(\mu - 1) = \mu^2 - \mu \label{eq:quad}
+\end{equation}
+\begin{equation}
+  \mu(\mu + 2) = \mu^2 + 2\mu; \; \mu(\mu - 2) = \mu^2 - 2\mu; \label{eq:semi}
+\end{equation}
+\begin{equation}
+  \mu(\mu + 3) = \mu^2 + 3\mu \quad\text{and}\quad \mu(\mu - 3) = \mu^2 - 3\mu\,. \label{eq:and}
+\end{equation}
+\begin{equation}
+  \mu > 1 \quad\Rightarrow\quad \mu^2 > 1 \label{eq:implies}
+\end{equation}
+\end{document}
+"""
+
+ROWS_HEAD = '[symbols]\nmu = "positive"\n'
+
+
+def _eq(cid, label, k, kind="identity"):
+    return f'[[claims]]\nid = "{cid}"\nkind = "{kind}"\nat = {{ label = "{label}", equation = {k} }}\n'
+
+
+@pytest.mark.parametrize("label", ["eq:comma", "eq:quad", "eq:semi", "eq:and"])
+def test_each_relation_of_a_row_is_its_own_equation(tmp_path, label):
+    out = run_paper(tmp_path, ROWS, ROWS_HEAD, _eq("one", label, 1) + _eq("two", label, 2))
+    assert str(out["one"].verdict) == "VERIFIED" and str(out["two"].verdict) == "VERIFIED"
+
+
+@pytest.mark.parametrize("label, old, new", [
+    ("eq:comma", r"(\mu - 1)^2 = \mu^2 - 2\mu + 1", r"(\mu - 1)^2 = \mu^2 - \mu + 1"),
+    ("eq:quad", r"\mu(\mu - 1) = \mu^2 - \mu", r"\mu(\mu - 1) = \mu^2 + \mu"),
+    ("eq:semi", r"\mu(\mu - 2) = \mu^2 - 2\mu", r"\mu(\mu - 2) = \mu^2 - \mu"),
+    ("eq:and", r"\mu(\mu - 3) = \mu^2 - 3\mu", r"\mu(\mu - 3) = \mu^2 - \mu"),
+])
+def test_a_wrong_second_relation_is_refuted_and_the_first_still_holds(tmp_path, label, old, new):
+    out = run_paper(tmp_path, ROWS.replace(old, new), ROWS_HEAD, _eq("one", label, 1) + _eq("two", label, 2))
+    assert str(out["one"].verdict) == "VERIFIED" and str(out["two"].verdict) == "REFUTED"
+
+
+def test_a_row_of_several_relations_needs_the_equation_picked(tmp_path):
+    from dsm_symbolic.errors import DsmError
+
+    claim = '[[claims]]\nid = "x"\nkind = "identity"\nat = "eq:quad"\n'
+    with pytest.raises(DsmError, match="one equation a = b|pick one with at.row or at.equation"):
+        run_paper(tmp_path, ROWS, ROWS_HEAD, claim)
+
+
+def test_a_connective_between_spaced_formulas_stays_one_chain(tmp_path):
+    claim = '[[claims]]\nid = "i"\nkind = "chain"\nat = "eq:implies"\n'
+    assert str(run_paper(tmp_path, ROWS, ROWS_HEAD, claim)["i"].verdict) == "VERIFIED"
