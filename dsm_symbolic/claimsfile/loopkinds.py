@@ -137,8 +137,10 @@ def _amplitude_symbol(c, ctx, loc, where):
 
 
 def hb_equation(c, ctx, loc, where, assume):
-    """The printed HB equation ``G(i w) = c / N(a)``: which constant ``c`` it prints, against
-    the loop's (``+1`` for the switch form ``G_sw``, ``-1`` for the feedback form ``P``)."""
+    """The printed HB equation ``G(i w) = c / N(a)``, or any equation linear in ``G(i w)`` that
+    papers print (``1 + N(a, w) W(j w) = 0``, ``N(a) W(j w) = -1``): which constant ``c`` it
+    prints, against the loop's (``+1`` for the switch form ``G_sw``, ``-1`` for the feedback
+    form ``P``)."""
     if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
         raise ClaimsFileError(f"{where}: an HB equation is one equation G(i w) = c/N(a)")
     transfer = c.get("transfer", "feedback")
@@ -151,7 +153,10 @@ def hb_equation(c, ctx, loc, where, assume):
     n_app = [f for f in funcs if not f.has(sp.I)]
     if len(g_app) != 1 or len(n_app) != 1:
         raise ClaimsFileError(f"{where}: expected one transfer function at i omega (G(i\\omega)) and "
-                              f"one describing function N(a), found {', '.join(map(str, funcs)) or 'none'}")
+                              f"one describing function N(a), found {', '.join(map(str, funcs)) or 'none'} "
+                              "(a name the paper applies, W(j\\omega), is a function when [paper] "
+                              "functions lists it or a transfer_function claim defines it; j is the "
+                              "imaginary unit with [paper] imaginary_unit = \"j\")")
     gs, ns = sp.Dummy("G"), sp.Dummy("N")
     e = sp.expand(eq.xreplace({g_app[0]: gs, n_app[0]: ns}))
     slope = sp.diff(e, gs)

@@ -127,12 +127,29 @@ class Notation:
         self.function_names = frozenset(
             c["define"] for c in spec.claims
             if c.get("kind") in ("transfer_function", "describing_function")
-            and isinstance(c.get("define"), str) and c["define"] not in spec.symbols)
+            and isinstance(c.get("define"), str) and c["define"] not in spec.symbols) \
+            | frozenset(self._function_name(tex, f"paper.functions[{k}]")
+                        for k, tex in enumerate(getattr(spec, "functions", ())))
         # declared names of several plain letters (eps): printed as adjacent letters they are
         # the one symbol, never the product e*p*s
         self.words = frozenset(n for n in spec.symbols if len(n) > 1 and n.isascii() and n.isalpha())
         self.implicit = {}      # Symbol -> what it stands for: a root of an HB equation
         self._function_values = {}
+
+    @staticmethod
+    def _function_name(tex, where):
+        """The reader's name of a function the paper applies (``[paper] functions``): ``W``,
+        ``N_1`` (read ``N1``), ``\\hat G``."""
+        from ..latex import parse_math
+
+        probe = _Probe()
+        try:
+            obj = parse_math(tex, source=where, symbols=probe)
+        except ParseError as exc:
+            raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
+        if not isinstance(obj, sp.Symbol) or len(probe.asked) < 1:
+            raise ClaimsFileError(f"{where}: {show(tex)} is not a single name (write W or N_1)")
+        return probe.asked[0]
 
     # ------------------------------------------------------------------ reading
     def _rewrite(self, text, where):
@@ -201,7 +218,9 @@ class Notation:
                       if x not in self.allowed and not x.name.startswith(f"Gamma_{_PLACEHOLDER}")),
                      key=str)
         if bad:
-            raise ClaimsFileError(f"{where}: symbol {show(bad[0])} is not declared in [symbols]")
+            hint = (f" (or, if the paper applies {bad[0]} as a function, {bad[0]}(j\\omega), list "
+                    "it in [paper] functions)") if bad[0][:1].isupper() else ""
+            raise ClaimsFileError(f"{where}: symbol {show(bad[0])} is not declared in [symbols]{hint}")
         return e
 
     # ------------------------------------------------------------------ definitions

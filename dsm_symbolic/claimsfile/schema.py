@@ -2,7 +2,7 @@
 
 The schema (documented with a full example in ``docs/CLAIMS_FILE.md``)::
 
-    [paper]            title, imaginary_unit ("i" | "j" | "none")            (optional)
+    [paper]            title, imaginary_unit ("i" | "j" | "none"), functions   (optional)
     [symbols]          NAME = "positive" | {assume = "positive", latex = ['\\hat\\sigma'],
                                             example = "0.01"}
     [[definitions]]    latex = '\\tilde f := f\\tau'   or   at = {label | after | ...}
@@ -118,6 +118,8 @@ class Spec:
     source: str
     title: str = ""
     imaginary_unit: str = "i"
+    #: LaTeX names the paper applies as functions (``W``, ``N_1``): ``W(j\omega)`` is W applied
+    functions: list = field(default_factory=list)
     symbols: dict = field(default_factory=dict)      # name -> SymbolSpec
     definitions: list = field(default_factory=list)  # (where, {"latex"| "at"})
     models: dict = field(default_factory=dict)       # name -> raw table
@@ -152,7 +154,10 @@ def validate(data, source):
     check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
     spec = Spec(source)
     paper = data.get("paper", {})
-    check_keys(paper, {"title", "imaginary_unit"}, "paper")
+    check_keys(paper, {"title", "imaginary_unit", "functions"}, "paper")
+    spec.functions = expect(paper.get("functions", []), (list,), "paper.functions")
+    for k, f in enumerate(spec.functions):
+        expect(f, (str,), f"paper.functions[{k}]")
     spec.title = expect(paper.get("title", ""), (str,), "paper.title")
     spec.imaginary_unit = expect(paper.get("imaginary_unit", "i"), (str,), "paper.imaginary_unit")
     if spec.imaginary_unit not in ("i", "j", "none"):
