@@ -71,7 +71,11 @@ def main(argv=None) -> int:
         return int(args.func(args) or 0)
     except DsmError as exc:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        sys.stderr.write(f"dsm {args.command}: error: {msg}\n")
+        lines = getattr(exc, "messages", None) or [msg]  # every refusal of a claims file
+        for line in lines:
+            sys.stderr.write(f"dsm {args.command}: error: {line}\n")
+        if len(lines) > 1:
+            sys.stderr.write(f"dsm {args.command}: {len(lines)} refusals\n")
         return 2
     except KeyboardInterrupt:  # pragma: no cover
         sys.stderr.write("dsm: interrupted\n")

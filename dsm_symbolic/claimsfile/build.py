@@ -174,26 +174,38 @@ def compile_file(tex, claims_path, external=(), lazy=False):
     notation = Notation(spec)
     ctx = ClaimsContext(spec, doc, notation, tex=tex)
     ctx.lazy = lazy
+    # every refusal of the file at once, as a compiler lists its errors: each definition, model
+    # and claim is read on its own and what it refuses is collected
+    refusals = schema.Collect()
     for where, d in spec.definitions:
-        if "latex" in d:
-            notation.add_definition(d["latex"], where)
-        else:
-            rows = _definition_rows(doc, where, schema.check_location(d["at"], where))
-            for k, row in enumerate(rows):
-                notation.add_definition(row, f"{where}, row {k + 1}")
+        with refusals.part():
+            if "latex" in d:
+                notation.add_definition(d["latex"], where)
+            else:
+                rows = _definition_rows(doc, where, schema.check_location(d["at"], where))
+                for k, row in enumerate(rows):
+                    notation.add_definition(row, f"{where}, row {k + 1}")
     ctx.examples = _examples(spec, notation)
     from .loops import build_model
 
     for name, table in spec.models.items():
-        ctx.models[name] = build_model(name, table, notation, ctx.examples)
-    _implicit_quantities(spec, notation)
+        with refusals.part():
+            ctx.models[name] = build_model(name, table, notation, ctx.examples)
+    failed_models = set(spec.models) - set(ctx.models)
+    with refusals.part():
+        _implicit_quantities(spec, notation)
     reg = Registry()
     for c in spec.claims:
-        _compile_claim(c, ctx, reg)
-    for c in reg:
-        for d in c.depends_on:
-            if d not in reg and d not in external:
-                raise ClaimsFileError(f"claim {c.id}.depends_on: no claim {show(d)}")
+        if c.get("model") in failed_models:
+            continue  # its model's refusal is listed
+        with refusals.part():
+            _compile_claim(c, ctx, reg)
+    if not refusals.messages:
+        for c in reg:
+            for d in c.depends_on:
+                if d not in reg and d not in external:
+                    refusals.messages.append(f"claim {c.id}.depends_on: no claim {show(d)}")
+    refusals.done()
     return reg, ctx
 
 

@@ -70,6 +70,52 @@ class ClaimsFileError(DsmError, ValueError):
     """A claims file that cannot be read or does not fit the schema (one line)."""
 
 
+class Refusals(ClaimsFileError):
+    """Every refusal of one claims file, one line each (``messages``), as a compiler lists its
+    errors; its text is the first line and the count of the others."""
+
+    def __init__(self, messages):
+        self.messages = list(messages)
+        more = len(self.messages) - 1
+        super().__init__(self.messages[0] + (f" (and {more} more refusal{'s' * (more > 1)})" if more else ""))
+
+
+class Collect:
+    """Gathers the one-line refusals of independent parts of a file (``with collect.part():``)
+    and raises them together (:meth:`done`)."""
+
+    def __init__(self):
+        self.messages = []
+
+    def part(self):
+        return _Part(self)
+
+    def done(self):
+        if self.messages:
+            raise Refusals(self.messages)
+
+
+class _Part:
+    def __init__(self, collect):
+        self.collect = collect
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        if exc is None:
+            return False
+        if isinstance(exc, Refusals):
+            self.collect.messages.extend(exc.messages)
+        elif isinstance(exc, DsmError):
+            self.collect.messages.append(str(exc).splitlines()[0] if str(exc) else type(exc).__name__)
+        elif isinstance(exc, RecursionError):
+            self.collect.messages.append("nested too deeply")
+        else:
+            return False
+        return True
+
+
 def show(value, n=50):
     """A value for a one-line message: short, control characters escaped."""
     t = str(value)
@@ -164,57 +210,75 @@ def validate(data, source):
         fail("paper.imaginary_unit", f"{show(spec.imaginary_unit)} is not one of i, j, none")
     syms = data.get("symbols", {})
     expect(syms, (dict,), "symbols")
+    refusals = Collect()
     for name, v in syms.items():
-        where = f"symbols.{show(name)}"
-        if not NAME_RE.match(name):
-            fail(where, "a symbol name is a letter followed by letters, digits or _ (at most 32)")
-        if isinstance(v, str):
-            v = {"assume": v}
-        check_keys(v, {"assume", "latex", "example"}, where)
-        assume = expect(v.get("assume", "real"), (str,), f"{where}.assume")
-        if assume not in ASSUME:
-            fail(f"{where}.assume", f"unknown assumption {show(assume)} (one of {', '.join(ASSUME)})")
-        latex = v.get("latex", ())
-        if isinstance(latex, str):
-            latex = (latex,)
-        expect(latex, (list, tuple), f"{where}.latex")
-        for k, t in enumerate(latex):
-            expect(t, (str,), f"{where}.latex[{k}]")
-        ex = v.get("example")
-        if ex is not None:
-            expect(ex, (str, int, float), f"{where}.example")
-        spec.symbols[name] = SymbolSpec(name, assume, tuple(latex), ex)
-    defs = data.get("definitions", [])
-    expect(defs, (list,), "definitions")
-    for k, d in enumerate(defs):
-        where = f"definitions[{k}]"
-        if isinstance(d, str):
-            d = {"latex": d}
-        check_keys(d, {"latex", "at"}, where)
-        if ("latex" in d) == ("at" in d):
-            fail(where, "give exactly one of latex or at")
-        if "latex" in d:
-            expect(d["latex"], (str,), f"{where}.latex")
-        else:
-            check_location(d["at"], f"{where}.at")
-        spec.definitions.append((where, d))
-    models = data.get("models", {})
-    expect(models, (dict,), "models")
-    for name, m in models.items():
-        if not NAME_RE.match(name):
-            fail(f"models.{show(name)}", "a model name is a letter followed by letters, digits or _")
-        check_keys(m, {"model", "smc", "loop", "nonlinearity", "values"}, f"models.{name}")
-        spec.models[name] = m
+        with refusals.part():
+            _symbol(spec, name, v)
+    _definitions_and_models(data, spec, refusals)
     claims = data.get("claims", [])
     expect(claims, (list,), "claims")
     if len(claims) > MAX_CLAIMS:
         fail("claims", f"more than {MAX_CLAIMS} claims")
     seen = set()
     for k, c in enumerate(claims):
-        spec.claims.append(validate_claim(c, k, spec, seen))
+        with refusals.part():
+            spec.claims.append(validate_claim(c, k, spec, seen))
+    refusals.done()
     if not spec.claims:
         fail(source, "no [[claims]]")
     return spec
+
+
+def _symbol(spec, name, v):
+    where = f"symbols.{show(name)}"
+    if not NAME_RE.match(name):
+        fail(where, "a symbol name is a letter followed by letters, digits or _ (at most 32)")
+    if isinstance(v, str):
+        v = {"assume": v}
+    check_keys(v, {"assume", "latex", "example"}, where)
+    assume = expect(v.get("assume", "real"), (str,), f"{where}.assume")
+    if assume not in ASSUME:
+        fail(f"{where}.assume", f"unknown assumption {show(assume)} (one of {', '.join(ASSUME)})")
+    latex = v.get("latex", ())
+    if isinstance(latex, str):
+        latex = (latex,)
+    expect(latex, (list, tuple), f"{where}.latex")
+    for k, t in enumerate(latex):
+        expect(t, (str,), f"{where}.latex[{k}]")
+    ex = v.get("example")
+    if ex is not None:
+        expect(ex, (str, int, float), f"{where}.example")
+    spec.symbols[name] = SymbolSpec(name, assume, tuple(latex), ex)
+
+
+def _definitions_and_models(data, spec, refusals):
+    defs = data.get("definitions", [])
+    expect(defs, (list,), "definitions")
+    for k, d in enumerate(defs):
+        with refusals.part():
+            _definition(spec, k, d)
+    models = data.get("models", {})
+    expect(models, (dict,), "models")
+    for name, m in models.items():
+        with refusals.part():
+            if not NAME_RE.match(name):
+                fail(f"models.{show(name)}", "a model name is a letter followed by letters, digits or _")
+            check_keys(m, {"model", "smc", "loop", "nonlinearity", "values"}, f"models.{name}")
+            spec.models[name] = m
+
+
+def _definition(spec, k, d):
+    where = f"definitions[{k}]"
+    if isinstance(d, str):
+        d = {"latex": d}
+    check_keys(d, {"latex", "at"}, where)
+    if ("latex" in d) == ("at" in d):
+        fail(where, "give exactly one of latex or at")
+    if "latex" in d:
+        expect(d["latex"], (str,), f"{where}.latex")
+    else:
+        check_location(d["at"], f"{where}.at")
+    spec.definitions.append((where, d))
 
 
 def check_location(at, where):
