@@ -142,6 +142,16 @@ def _walk_check(e, where, allow_s, symbols):
             continue
         if isinstance(node, sp.Pow):
             ex = node.exp
+            if ex.is_Rational and not ex.is_Integer:
+                # a gain with a radical (k_1 = 1.5\sqrt{L}): a root of a positive parameter,
+                # a real constant of the rational function in s
+                if int(ex.q) > 4 or any(x.name == "s" for x in node.base.free_symbols):
+                    _fail(where, f"exponent {ex} is not an integer (a root is allowed of a positive "
+                                 "parameter, square to fourth, not of s)")
+                if node.base.is_positive is not True:
+                    _fail(where, f"the root of {node.base} is not known to be real: declare its "
+                                 "symbols positive")
+                continue
             if not ex.is_Integer:
                 _fail(where, f"exponent {ex} is not an integer (only rational functions are allowed)")
             if abs(int(ex)) > MAX_EXPONENT:

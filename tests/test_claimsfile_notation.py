@@ -214,3 +214,44 @@ def test_a_row_of_several_relations_needs_the_equation_picked(tmp_path):
 def test_a_connective_between_spaced_formulas_stays_one_chain(tmp_path):
     claim = '[[claims]]\nid = "i"\nkind = "chain"\nat = "eq:implies"\n'
     assert str(run_paper(tmp_path, ROWS, ROWS_HEAD, claim)["i"].verdict) == "VERIFIED"
+
+
+RADICAL = r"""
+\documentclass{article}
+\begin{document}
+\begin{equation}
+  \hat\sigma = \frac{3\sqrt{L}\,\mu}{\pi} \label{eq:amp}
+\end{equation}
+\end{document}
+"""
+
+RADICAL_HEAD = r"""
+[symbols]
+mu = { assume = "positive", example = "1/100" }
+L = { assume = "positive", example = "4" }
+sigmahat = "positive"
+[models.relay]
+loop = { transfer_function = '\frac{1}{s(\mu s + 1)^2}' }
+nonlinearity = { kind = "relay", amplitude = '1.5\sqrt{L}' }
+"""
+
+AMP = '[[claims]]\nid = "amp"\nkind = "hb_amplitude"\nat = "eq:amp"\nmodel = "relay"\n'
+
+
+def test_a_model_gain_with_a_radical_is_read_and_decides(tmp_path):
+    assert str(run_paper(tmp_path, RADICAL, RADICAL_HEAD, AMP)["amp"].verdict) == "VERIFIED"
+    wrong = RADICAL.replace(r"3\sqrt{L}", r"2\sqrt{L}")
+    assert str(run_paper(tmp_path, wrong, RADICAL_HEAD, AMP)["amp"].verdict) == "REFUTED"
+
+
+@pytest.mark.parametrize("gain, why", [
+    (r"1.5\sqrt{s}", "not of s"),
+    (r"1.5\sqrt{\mu - 1}", "not known to be real"),
+    (r"L^{1/5}", "square to fourth"),
+])
+def test_a_root_the_model_cannot_hold_is_refused(tmp_path, gain, why):
+    from dsm_symbolic.errors import DsmError
+
+    head = RADICAL_HEAD.replace(r"'1.5\sqrt{L}'", f"'{gain}'")
+    with pytest.raises(DsmError, match=why):
+        run_paper(tmp_path, RADICAL, head, AMP)
