@@ -114,7 +114,16 @@ def equal(paper, derived, assumptions=(), *, correction=None, why=""):
     """
     if isinstance(paper, sp.MatrixBase) or isinstance(derived, sp.MatrixBase):
         return _equal_matrix(sp.Matrix(paper), sp.Matrix(derived), assumptions, why=why)
-    out = _equal_core(paper, derived, assumptions, why)
+    from .errors import ProverError
+
+    try:
+        out = _equal_core(paper, derived, assumptions, why)
+    except ProverError:  # the prover takes no sign(x): the cases of x's sign may settle it
+        out = _equal_by_sign_cases(paper, derived, assumptions, why)
+        if out is None:
+            raise
+    if out.verdict is UNDECIDED:
+        out = _equal_by_sign_cases(paper, derived, assumptions, why) or out
     if out.verdict is not REFUTED:
         return out
     out.corrected = derived
@@ -126,6 +135,53 @@ def equal(paper, derived, assumptions=(), *, correction=None, why=""):
             out.why = (why or "the printed expression differs from the derived one") + \
                 "; the documented correction equals the derived expression (" + fix.method + ")"
     return out
+
+
+def _equal_by_sign_cases(paper, derived, assumptions, why):
+    """``|x|`` and ``sign(x)`` of one real symbol of unknown sign, decided case by case: ``x = t``
+    and ``x = -t`` with ``t > 0``, and ``x = 0`` (``|\\sigma|^{1/2}\\sign(\\sigma)|\\sigma|^{1/2} =
+    \\sigma``).  VERIFIED when every case is; REFUTED only with a point of some case where the
+    sides differ, mapped back to ``x``; None otherwise (the caller keeps its verdict)."""
+    both = sp.Add(paper, derived) if not isinstance(paper, sp.MatrixBase) else None
+    if both is None:
+        return None
+    from .errors import ProverError
+
+    xs = sorted({f.args[0] for f in both.atoms(sp.Abs, sp.sign)
+                 if isinstance(f.args[0], sp.Symbol) and f.args[0].is_real
+                 and f.args[0].is_positive is None and f.args[0].is_negative is None}, key=str)
+    if len(xs) != 1:
+        return None
+    x = xs[0]
+    t = sp.Symbol(f"{x.name}_case", positive=True)
+    outs = []
+    for value, back in ((t, 1), (-t, -1), (sp.Integer(0), 0)):
+        a, b = paper.xreplace({x: value}), derived.xreplace({x: value})
+        A = tuple(c.xreplace({x: value}) if isinstance(c, sp.Basic) else c for c in assumptions)
+        if any(c is sp.false for c in A):
+            outs.append(VERIFIED)  # no point of the domain in this case
+            continue
+        try:
+            r = _equal_core(a, b, tuple(c for c in A if c is not sp.true), why)
+        except ProverError:
+            return None
+        if r.verdict is REFUTED:
+            if not r.counterexample:
+                return None
+            point = dict(r.counterexample)
+            tv = point.pop(t.name, None)
+            if back and tv is None:
+                return None
+            point[x.name] = "0" if not back else (tv if back > 0 else str(-sp.Rational(tv)))
+            return Outcome(REFUTED, "exact, by the sign of " + x.name, paper, derived, tuple(assumptions),
+                           counterexample=point, differing_term=r.differing_term,
+                           why=why or "the printed expression differs from the derived one")
+        outs.append(r.verdict)
+    if all(v is VERIFIED for v in outs):
+        return Outcome(VERIFIED, f"exact, case by case: {x.name} > 0, < 0, = 0", paper, derived,
+                       tuple(assumptions),
+                       why=why or "equal in each case")
+    return None
 
 
 def _min_max_as_abs(e):

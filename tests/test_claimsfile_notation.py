@@ -33,6 +33,15 @@ PAPER = r"""
   \left|\sigma\right| \lvert\mu\rvert = |\sigma\mu| \label{eq:bars}
 \end{equation}
 \begin{equation}
+  |\sigma|^{1/2}\sign(\sigma)\,|\sigma|^{1/2} = \sigma \label{eq:abs}
+\end{equation}
+\begin{equation}
+  \sgn(\sigma)\,\sigma = |\sigma| \label{eq:sgn}
+\end{equation}
+\begin{equation}
+  \mu|\sigma|^{1/2}\sign(\sigma)\,\mu|\sigma|^{1/2}\sign(\sigma) = \mu^2|\sigma| \label{eq:sq}
+\end{equation}
+\begin{equation}
   |\mu|\sigma|\omega| = \mu\sigma\omega \label{eq:twoways}
 \end{equation}
 \begin{equation}
@@ -85,6 +94,9 @@ CASES = {
     "minmax": ("identity", (r"= \mu + \omega \label{eq:minmax}", r"= 2\mu \label{eq:minmax}")),
     "tan": ("identity", (r"\tan(\arctan(\mu)) = \mu", r"\tan(\arctan(\mu)) = 2\mu")),
     "bars": ("identity", (r"= |\sigma\mu|", r"= |\sigma + \mu|")),
+    "abs": ("identity", (r"= \sigma \label{eq:abs}", r"= |\sigma| \label{eq:abs}")),
+    "sgn": ("identity", (r"= |\sigma| \label{eq:sgn}", r"= \sigma \label{eq:sgn}")),
+    "sq": ("identity", (r"= \mu^2|\sigma|", r"= \mu^2\sigma")),
     "approx": ("value", ("0.637", "0.636")),
     "sci": ("value", (r"6.25\cdot10^{-4}", r"6.26\cdot10^{-4}")),
     "num": ("value", (r"\num{6.25e-4}", r"\num{6.4e-4}")),

@@ -138,11 +138,21 @@ def bar_pairings(latex):
     text = _SIZED_BAR.sub(" ", latex).replace("\\vert", "|")
     text = re.sub(r"\\[,;:! ]", " ", text)
     pieces = [p.strip() for p in text.split("|")]
-    # bar k (of n) opens a pair nested in another when the piece before it ends in an operand,
-    # the piece after it (the nested contents, up to bar k + 1) is an operand, and a bar after
-    # bar k + 1 can close the outer pair
-    return any(_OPERAND_END.search(pieces[k - 1]) and _OPERAND_START.search(pieces[k])
-               and _OPERAND_END.search(pieces[k]) for k in range(2, len(pieces) - 2))
+    # the reader's pairing: outside bars a bar opens; inside, a bar after an operand closes and
+    # any other opens a nested pair.  A bar it closes could open a nested pair instead when the
+    # piece after it is an operand (the nested contents) and two bars or more follow
+    n, depth = len(pieces) - 1, 0
+    for k in range(1, n + 1):
+        before, after = pieces[k - 1], pieces[k]
+        if depth == 0:
+            depth = 1
+        elif _OPERAND_END.search(before):
+            if _OPERAND_START.search(after) and _OPERAND_END.search(after) and n - k >= 2:
+                return True
+            depth -= 1
+        else:
+            depth += 1
+    return False
 
 
 def both_ways(latex):
