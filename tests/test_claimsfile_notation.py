@@ -267,3 +267,34 @@ def test_a_root_the_model_cannot_hold_is_refused(tmp_path, gain, why):
     head = RADICAL_HEAD.replace(r"'1.5\sqrt{L}'", f"'{gain}'")
     with pytest.raises(DsmError, match=why):
         run_paper(tmp_path, RADICAL, head, AMP)
+
+
+DEFS = r"""
+\documentclass{article}
+\begin{document}
+We scale with
+\begin{equation}
+  \tilde\omega \triangleq \omega\mu , \qquad \tilde k \coloneqq k\mu . \label{eq:def}
+\end{equation}
+\begin{equation}
+  \tilde\omega\tilde k = \omega k\mu^2 \label{eq:use}
+\end{equation}
+\end{document}
+"""
+
+DEFS_HEAD = """
+[symbols]
+mu = "positive"
+omega = "positive"
+k = "positive"
+[[definitions]]
+at = { label = "eq:def" }
+"""
+
+USE = '[[claims]]\nid = "use"\nkind = "identity"\nat = "eq:use"\n'
+
+
+def test_a_row_of_definitions_with_triangleq_and_coloneqq(tmp_path):
+    assert str(run_paper(tmp_path, DEFS, DEFS_HEAD, USE)["use"].verdict) == "VERIFIED"
+    wrong = DEFS.replace(r"= \omega k\mu^2", r"= \omega k\mu")
+    assert str(run_paper(tmp_path, wrong, DEFS_HEAD, USE)["use"].verdict) == "REFUTED"
