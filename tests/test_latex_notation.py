@@ -61,6 +61,12 @@ def test_numbers_as_printed():
     assert parse_math("2 e-4", symbols=EULER) == 2 * sp.E - 4  # spaced: a product with e
 
 
+@pytest.mark.parametrize("tex", [r"\num{}", r"\num{abc}", r"\num{1 + 2}"])
+def test_num_holds_one_number(tex):
+    with pytest.raises(ParseError, match=r"\\num\{...\} must hold one number"):
+        parse_math(tex, symbols=EULER)
+
+
 def test_an_exponent_letter_that_is_a_symbol_is_refused():
     with pytest.raises(ParseError, match=r"ambiguous while e is a symbol.*6.31\\cdot10\^\{-4\}"):
         parse_math("6.31e-4")

@@ -191,8 +191,8 @@ class _Scan:
                     raise self.err("\\num needs a braced number: \\num{6.31e-4}", i)
                 k = self.close_of(i + 1)
                 obj, end = self.printed_number(i + 2, k) if i + 2 < k and t[i + 2].kind == "num" \
-                    else (None, i + 2)
-                if end != k:
+                    else (None, None)
+                if end != k or obj is None:
                     raise self.err("\\num{...} must hold one number such as 6.31e-4", i)
                 i = k + 1
             elif tx in ("{", "(", "["):
