@@ -56,6 +56,12 @@ PAPER = r"""
 \begin{equation}
   \frac{1}{8} = 12.5\% \label{eq:pct}
 \end{equation}
+\begin{equation}
+  \frac{3}{1000} = \SI{3}{\milli\second} \label{eq:si}
+\end{equation}
+\begin{equation}
+  \frac{1}{8} = 1.25\times 10^{-1} \label{eq:times}
+\end{equation}
 \begin{table}
 \begin{tabular}{ccccc}
 $\mu$ & $1/\mu$ & $\mu^2$ & share & time \\
@@ -101,6 +107,8 @@ CASES = {
     "sci": ("value", (r"6.25\cdot10^{-4}", r"6.26\cdot10^{-4}")),
     "num": ("value", (r"\num{6.25e-4}", r"\num{6.4e-4}")),
     "pct": ("value", (r"12.5\%", r"12.4\%")),
+    "si": ("value", (r"\SI{3}{\milli\second}", r"\SI{4}{\milli\second}")),
+    "times": ("value", (r"1.25\times 10^{-1}", r"1.24\times 10^{-1}")),
 }
 
 

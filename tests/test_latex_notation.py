@@ -67,6 +67,13 @@ def test_num_holds_one_number(tex):
         parse_math(tex, symbols=EULER)
 
 
+def test_si_quantities_in_math():
+    assert parse_math(r"\SI{3}{\milli\second}") == sp.Rational(3, 1000)
+    assert parse_math(r"2\SI{1.5}{\micro\second}") == sp.Rational(3, 10**6)
+    with pytest.raises(ParseError, match="rad/s"):
+        parse_math(r"\SI{3}{\kilo\hertz}")
+
+
 def test_an_exponent_letter_that_is_a_symbol_is_refused():
     with pytest.raises(ParseError, match=r"ambiguous while e is a symbol.*6.31\\cdot10\^\{-4\}"):
         parse_math("6.31e-4")

@@ -42,7 +42,7 @@ _MACRO = re.compile(r"^\s*\\(?P<cmd>num|SI|qty)\s*\{(?P<num>[^{}]*(?:\{[^{}]*\}[
                     r"(?:\s*\{(?P<unit>[^{}]*)\})?\s*$")
 _UNIT_WORD = re.compile(r"\\([A-Za-z]+)|([A-Za-z]+)|(\S)")
 #: a number as it may stand inside math, for finding the printed digits of a value
-NUMBER_IN_TEXT = re.compile(r"(?<![\w.])(?:\\num\s*\{[^{}]*\}|" + r"[-+]?[0-9]+(?:(?:\.|\{,\})[0-9]+)?"
+NUMBER_IN_TEXT = re.compile(r"(?<![\w.])(?:\\num\s*\{[^{}]*\}|\\(?:SI|qty)\s*\{[^{}]*\}\s*\{[^{}]*\}|" + r"[-+]?[0-9]+(?:(?:\.|\{,\})[0-9]+)?"
                             r"(?:\s*(?:[eE][-+]?[0-9]+(?![\w.])|(?:\\cdot|\\times)\s*10\s*\^\s*"
                             r"(?:\{\s*[-+]?\s*[0-9]+\s*\}|[0-9])))?(?:\s*\\%)?)(?![\w.])")
 

@@ -138,6 +138,12 @@ def tokenize(text: str, where: Where) -> list[Tok]:
         if kind == "cmd" and tx in SIZING:
             pos = m.end()  # \bigl( is (: a size, not a construct of its own
             continue
+        if kind == "cmd" and tx in ("\\SI", "\\qty"):
+            unit = _SI_UNIT.match(text, pos)
+            if unit is not None:  # \SI{3}{\milli\second}: {3 \cdot 10^{-3}}
+                toks.extend(_si_tokens(unit, where))
+                pos = unit.end()
+                continue
         if kind == "cmd":
             if tx[1:] not in KNOWN_COMMANDS:
                 raise where.error(f"unknown control sequence {tx}", pos)
@@ -174,6 +180,31 @@ def tokenize(text: str, where: Where) -> list[Tok]:
         if opener == "{":
             raise where.error("unbalanced '{' (no closing '}')", at)
     return _operator_names(toks, where) if any(t.text == "\\operatorname" for t in toks) else toks
+
+
+#: ``\SI{number}{unit}`` whose unit holds siunitx macros (``\milli\second``)
+_SI_UNIT = re.compile(r"\\(?:SI|qty)\s*\{([^{}\\]*)\}\s*\{([^{}]*\\[^{}]*)\}")
+
+
+def _si_tokens(m, where):
+    """The tokens of ``{number \\cdot 10^{scale}}`` for a quantity with siunitx units, the
+    value in the unit without its prefixes (:func:`~.printed.read_printed`)."""
+    from ..errors import ParseError
+    from .printed import read_printed
+
+    try:
+        canonical = read_printed(m.group())
+    except ParseError as exc:
+        why = str(exc).splitlines()[0].split("(", 1)[-1].rstrip(")")
+        raise where.error(f"{m.group()[:60]} is no quantity the reader takes ({why})", m.start()) from None
+    mant, _, exp = str(canonical).partition("e")
+    at = m.start()
+    out = [Tok("char", "{", at)] + [Tok(t.kind, t.text, at) for t in tokenize(mant, where)]
+    if exp:
+        out += [Tok("cmd", "\\cdot", at), Tok("num", "10", at), Tok("char", "^", at), Tok("char", "{", at)]
+        out += [Tok("char", "-", at)] if exp.startswith("-") else []
+        out += [Tok("num", exp.lstrip("-"), at), Tok("char", "}", at)]
+    return out + [Tok("char", "}", at)]
 
 
 def _operator_names(toks, where):
