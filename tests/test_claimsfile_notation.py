@@ -306,3 +306,44 @@ def test_a_row_of_definitions_with_triangleq_and_coloneqq(tmp_path):
     assert str(run_paper(tmp_path, DEFS, DEFS_HEAD, USE)["use"].verdict) == "VERIFIED"
     wrong = DEFS.replace(r"= \omega k\mu^2", r"= \omega k\mu")
     assert str(run_paper(tmp_path, wrong, DEFS_HEAD, USE)["use"].verdict) == "REFUTED"
+
+
+FUNCTION = r"""
+\documentclass{article}
+\begin{document}
+The actuator is
+\begin{equation}
+  W(s) = \frac{1}{s(\mu s + 1)} \label{eq:W}
+\end{equation}
+With $s = j\omega$,
+\begin{equation}
+  \operatorname{Im} W(j\omega) = -\frac{1}{\omega(1 + \mu^2\omega^2)} \label{eq:imW}
+\end{equation}
+\end{document}
+"""
+
+FUNCTION_HEAD = r"""
+[paper]
+imaginary_unit = "j"
+[symbols]
+mu = { assume = "positive", example = "1/100" }
+omega = "positive"
+[models.act]
+loop = { transfer_function = '\frac{1}{s(\mu s + 1)}' }
+nonlinearity = { kind = "relay", amplitude = "1" }
+[[claims]]
+id = "W"
+kind = "transfer_function"
+at = "eq:W"
+model = "act"
+input = "feedback"
+define = "W"
+"""
+
+IMW = '[[claims]]\nid = "imW"\nkind = "identity"\nat = "eq:imW"\n'
+
+
+def test_operatorname_im_of_the_papers_own_function(tmp_path):
+    assert str(run_paper(tmp_path, FUNCTION, FUNCTION_HEAD, IMW)["imW"].verdict) == "VERIFIED"
+    wrong = FUNCTION.replace(r"\mu^2\omega^2)}", r"\mu\omega^2)}")
+    assert str(run_paper(tmp_path, wrong, FUNCTION_HEAD, IMW)["imW"].verdict) == "REFUTED"
