@@ -279,7 +279,8 @@ def test_a_continuation_row_cannot_stand_alone_as_a_statement():
 
 
 def test_parse_errors_name_the_source_and_the_position():
-    with pytest.raises(ParseError, match=r"^model\.toml:1:3: unknown control sequence \\bogus$"):
+    with pytest.raises(ParseError, match=r"^model\.toml:1:3: unknown control sequence \\bogus \(not in the "
+                                         r"reader's notation, see docs/CLAIMS_FILE\.md, 'The notation the reader takes'\)$"):
         parse_math(r"x \bogus", source="model.toml")
     with pytest.raises(ParseError, match=r"label 'eq:q'"):
         parse_math(r"\frac{1}{", source="f.tex", label="eq:q")

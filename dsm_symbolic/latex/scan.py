@@ -309,7 +309,8 @@ class _Scan:
         if tx == "\\\\":
             return "line break '\\\\' inside an expression"
         if tx in ("\\text",):
-            return "\\text{...} (prose) inside math is not supported"
+            return ("\\text{...} (prose) inside math is not supported (between relations write "
+                    "\\quad or a comma; a claim in words is at = { sentence = ..., latex = ... })")
         if tx == "^":
             return "superscript without a base"
         if tx == "_":

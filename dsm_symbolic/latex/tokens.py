@@ -108,6 +108,18 @@ class Where:
         return cls(message, file=file, label=self.label, line=line, column=col)
 
 
+#: what to write instead of a control sequence the reader does not take
+_UNKNOWN = "not in the reader's notation, see docs/CLAIMS_FILE.md, 'The notation the reader takes'"
+_UNKNOWN_HINTS = {
+    **{w: "bold or a font is not read: write the name without it" for w in
+       ("mathbf", "boldsymbol", "bm", "mathcal", "mathbb", "mathsf", "mathtt")},
+    **{w: "a quantifier: state it as a claim of kind statement (quantifier = \"forall\" or \"exists\")"
+       for w in ("forall", "exists")},
+    **{w: "a list or a series is no expression: state each term" for w in ("dots", "ldots", "cdots")},
+    **{w: "sums, products and integrals are not read: state the closed form" for w in ("sum", "prod", "int")},
+}
+
+
 def _show(ch):
     return repr(ch) if ch.isprintable() else f"U+{ord(ch):04X}"
 
@@ -146,7 +158,7 @@ def tokenize(text: str, where: Where) -> list[Tok]:
                 continue
         if kind == "cmd":
             if tx[1:] not in KNOWN_COMMANDS:
-                raise where.error(f"unknown control sequence {tx}", pos)
+                raise where.error(f"unknown control sequence {tx} ({_UNKNOWN_HINTS.get(tx[1:], _UNKNOWN)})", pos)
         elif kind == "csym":
             if tx not in KNOWN_SYMBOLS:
                 raise where.error(f"unknown control sequence {tx!r}", pos)
