@@ -11,7 +11,7 @@ from ..claims import Claim, Registry, Verdict
 from ..errors import DsmError
 from . import readings, schema
 from .kinds import ALGEBRA
-from .locate import AnchorSpec, _top_level_pieces, anchor_for, locate
+from .locate import AnchorSpec, anchor_for, locate, row_pieces
 from .loopkinds import LOOP_KINDS
 from .errata import with_correction
 from .hurwitz import hurwitz, sliding_dynamics
@@ -185,7 +185,7 @@ def compile_file(tex, claims_path, external=(), lazy=False):
                 rows = _definition_rows(doc, where, schema.check_location(d["at"], where))
                 for k, row in enumerate(rows):
                     # a row of several definitions: \tilde\omega := \omega\mu, \qquad \tilde k := k\mu.
-                    pieces = _top_level_pieces(row)
+                    pieces = row_pieces(row)
                     for j, piece in enumerate(pieces if len(pieces) > 1 else [row]):
                         notation.add_definition(piece, f"{where}, row {k + 1}"
                                                 + (f", equation {j + 1}" if len(pieces) > 1 else ""))

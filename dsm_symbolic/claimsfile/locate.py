@@ -85,7 +85,7 @@ _REL_END = re.compile(r"(?:=|<|>|\\(?:le|leq|ge|geq|lt|gt|ne|neq|equiv|approx|in
 _CLOSING = " \t\n.,;~"
 
 
-def _top_level_pieces(text):
+def row_pieces(text):
     """Pieces of ``text`` between separators outside every group (``{}``, ``()``, ``[]``,
     ``\\left..\\right``, ``\\{..\\}``), closing punctuation and spacing stripped, a piece that
     starts or ends with a relation or connective joined to its neighbour."""
@@ -126,7 +126,7 @@ def _row_chains(notation, text, where):
     itself read as one chain."""
     from ..errors import ParseError
 
-    pieces = _top_level_pieces(text)
+    pieces = row_pieces(text)
     first = None
     if len(pieces) > 1:
         try:
