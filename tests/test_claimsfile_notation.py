@@ -347,3 +347,36 @@ def test_operatorname_im_of_the_papers_own_function(tmp_path):
     assert str(run_paper(tmp_path, FUNCTION, FUNCTION_HEAD, IMW)["imW"].verdict) == "VERIFIED"
     wrong = FUNCTION.replace(r"\mu^2\omega^2)}", r"\mu\omega^2)}")
     assert str(run_paper(tmp_path, wrong, FUNCTION_HEAD, IMW)["imW"].verdict) == "REFUTED"
+
+
+APPROX = r"""
+\documentclass{article}
+\begin{document}
+\begin{equation}
+  \frac{2}{\pi}\cdot\frac{1}{2} = \frac{1}{\pi} \approx 0.318 \label{eq:ap}
+\end{equation}
+\begin{equation}
+  \hat\sigma = \frac{2\mu}{\pi} \approx 0.637\mu \label{eq:apmu}
+\end{equation}
+\end{document}
+"""
+
+APPROX_HEAD = '[symbols]\nmu = "positive"\nsigmahat = "positive"\n'
+AP = '[[claims]]\nid = "ap"\nkind = "chain"\nat = "eq:ap"\n'
+
+
+def test_a_chain_ending_in_approx_checks_the_number_to_its_digits(tmp_path):
+    assert str(run_paper(tmp_path, APPROX, APPROX_HEAD, AP)["ap"].verdict) == "VERIFIED"
+    out = run_paper(tmp_path, APPROX.replace("0.318", "0.319"), APPROX_HEAD, AP)["ap"]
+    assert str(out.verdict) == "REFUTED" and "step 2 of 2" in out.outcome.why
+    out = run_paper(tmp_path, APPROX.replace(r"= \frac{1}{\pi} \approx", r"= \frac{2}{\pi} \approx"),
+                    APPROX_HEAD, AP)["ap"]
+    assert str(out.verdict) == "REFUTED" and "step 1 of 2" in out.outcome.why
+
+
+def test_approx_of_something_not_a_number_is_refused(tmp_path):
+    from dsm_symbolic.errors import DsmError
+
+    claim = '[[claims]]\nid = "m"\nkind = "chain"\nat = "eq:apmu"\n'
+    with pytest.raises(DsmError, match=r"right side of \\approx, .* is not a printed number"):
+        run_paper(tmp_path, APPROX, APPROX_HEAD, claim)

@@ -91,6 +91,15 @@ def _steps(chain):
     from ..latex import CONNECTIVES
 
     rels = chain.relations
+    if "\\approx" in rels:
+        # an approximate value ends the chain: x = \frac{2}{\pi} \approx 0.637
+        if rels.index("\\approx") != len(rels) - 1 or any(r in CONNECTIVES for r in rels):
+            raise ClaimsFileError("\\approx stands only as the last relation of a chain of equations "
+                                  "(x = ... \\approx 0.637): its number is checked to its printed digits")
+        if not chain.parts[-1].is_Rational:
+            raise ClaimsFileError(f"the right side of \\approx, {show(chain.parts[-1])}, is not a printed number")
+        return [(f"{r}", chain.relation(k) if r != "\\approx" else
+                 sp.Eq(chain.parts[k], chain.parts[k + 1], evaluate=False), k) for k, r in enumerate(rels)]
     if not any(r in CONNECTIVES for r in rels):
         return [(f"{r}", chain.relation(k), k) for k, r in enumerate(rels)]
     groups, ops, start = [], [], 0
@@ -170,8 +179,12 @@ def chain(c, ctx, loc, where, assume):
         raise ClaimsFileError(f"{where}: no relation in {show(loc.latex)}")
     for p in ch.parts:
         _no_undefined(p, where, N.functions)
-    steps = _steps(ch) + conclusion_step(c, ch, where)
+    try:
+        steps = _steps(ch) + conclusion_step(c, ch, where)
+    except ClaimsFileError as exc:
+        raise ClaimsFileError(f"{where}: {exc}") from None
     local = compile_derive(c, ctx, where)
+    approx = printed_decimal(loc.latex, ch.parts[-1], where) if ch.relations[-1] == "\\approx" else None
 
     def one(st, A, keep=()):
         st = N.expand(limits(N, st, where), where, keep=keep)
@@ -187,6 +200,14 @@ def chain(c, ctx, loc, where, assume):
 
         for n, (rel, printed, k) in enumerate(steps, 1):
             st = local(printed)
+            if rel == "\\approx":
+                out = _approx_step(N, st.lhs, approx, where)
+                done.append(out)
+                if out.verdict is not VERIFIED:
+                    out.why = f"step {n} of {len(steps)} (\\approx {approx}) is {out.verdict}: {out.why}"
+                    out.extra = {"step": n, "steps": len(steps)}
+                    return out
+                continue
             try:
                 out = (None if isinstance(st, sp.Equality) else
                        in_chart(N, N.expand(limits(N, st, where), where), A, printed, holds)) or one(st, A)
@@ -206,6 +227,22 @@ def chain(c, ctx, loc, where, assume):
                        tuple(A), why=f"all {len(steps)} steps hold")
 
     return Compiled(_undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
+
+
+def _approx_step(N, e, digits, where):
+    """``e \\approx digits``: the exact value of ``e`` rounds to the printed digits (arb)."""
+    from fractions import Fraction
+
+    from ..decide import rounds_to
+
+    e = N.expand(e, where)
+    if getattr(e, "free_symbols", None):
+        return Outcome(UNDECIDED, "approximate value of an expression", why=(
+            f"the value before \\approx still holds {', '.join(sorted(x.name for x in e.free_symbols))}; "
+            "check it at values with a value claim (values = {...})"))
+    verdict, cert = rounds_to(e, digits)
+    return Outcome(verdict, "arb enclosure vs printed digits", sp.Rational(Fraction(str(digits))), e,
+                   certificate=cert, why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
 
 
 def statement(c, ctx, loc, where, assume):
