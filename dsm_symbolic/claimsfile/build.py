@@ -11,7 +11,7 @@ from ..claims import Claim, Registry, Verdict
 from ..errors import DsmError
 from . import readings, schema
 from .kinds import ALGEBRA
-from .locate import AnchorSpec, anchor_for, locate
+from .locate import AnchorSpec, anchor_for, locate, row_pieces
 from .loopkinds import LOOP_KINDS
 from .errata import with_correction
 from .hurwitz import hurwitz, sliding_dynamics
@@ -174,26 +174,42 @@ def compile_file(tex, claims_path, external=(), lazy=False):
     notation = Notation(spec)
     ctx = ClaimsContext(spec, doc, notation, tex=tex)
     ctx.lazy = lazy
+    # every refusal of the file at once, as a compiler lists its errors: each definition, model
+    # and claim is read on its own and what it refuses is collected
+    refusals = schema.Collect()
     for where, d in spec.definitions:
-        if "latex" in d:
-            notation.add_definition(d["latex"], where)
-        else:
-            rows = _definition_rows(doc, where, schema.check_location(d["at"], where))
-            for k, row in enumerate(rows):
-                notation.add_definition(row, f"{where}, row {k + 1}")
+        with refusals.part():
+            if "latex" in d:
+                notation.add_definition(d["latex"], where)
+            else:
+                rows = _definition_rows(doc, where, schema.check_location(d["at"], where))
+                for k, row in enumerate(rows):
+                    # a row of several definitions: \tilde\omega := \omega\mu, \qquad \tilde k := k\mu.
+                    pieces = row_pieces(row)
+                    for j, piece in enumerate(pieces if len(pieces) > 1 else [row]):
+                        notation.add_definition(piece, f"{where}, row {k + 1}"
+                                                + (f", equation {j + 1}" if len(pieces) > 1 else ""))
     ctx.examples = _examples(spec, notation)
     from .loops import build_model
 
     for name, table in spec.models.items():
-        ctx.models[name] = build_model(name, table, notation, ctx.examples)
-    _implicit_quantities(spec, notation)
+        with refusals.part():
+            ctx.models[name] = build_model(name, table, notation, ctx.examples)
+    failed_models = set(spec.models) - set(ctx.models)
+    with refusals.part():
+        _implicit_quantities(spec, notation)
     reg = Registry()
     for c in spec.claims:
-        _compile_claim(c, ctx, reg)
-    for c in reg:
-        for d in c.depends_on:
-            if d not in reg and d not in external:
-                raise ClaimsFileError(f"claim {c.id}.depends_on: no claim {show(d)}")
+        if c.get("model") in failed_models:
+            continue  # its model's refusal is listed
+        with refusals.part():
+            _compile_claim(c, ctx, reg)
+    if not refusals.messages:
+        for c in reg:
+            for d in c.depends_on:
+                if d not in reg and d not in external:
+                    refusals.messages.append(f"claim {c.id}.depends_on: no claim {show(d)}")
+    refusals.done()
     return reg, ctx
 
 

@@ -38,13 +38,15 @@ cdot times
 le leq ge geq neq ne lt gt Leftrightarrow Rightarrow Longleftrightarrow Longrightarrow iff implies
 land wedge lor vee neg lnot in equiv
 quad qquad displaystyle textstyle nonumber notag label SI top
+arctan arcsin arccos cot arg sat min max star prime operatorname num approx triangleq coloneqq
+eqqcolon
 """.split())
 
 #: delimiter sizes (``\\bigl(`` ... ``\\Biggr]``), dropped: the delimiter they size is read
 SIZING = frozenset(f"\\{b}{s}" for b in ("big", "Big", "bigg", "Bigg") for s in ("", "l", "r", "m"))
 
 #: control symbols: backslash followed by one non-letter
-KNOWN_SYMBOLS = frozenset({"\\\\", "\\,", "\\;", "\\:", "\\!", "\\ ", "\\{", "\\}", "\\|"})
+KNOWN_SYMBOLS = frozenset({"\\\\", "\\,", "\\;", "\\:", "\\!", "\\ ", "\\{", "\\}", "\\|", "\\%"})
 
 _TOKEN = re.compile(r"""
   (?P<cmd>\\[A-Za-z]+)
@@ -52,7 +54,7 @@ _TOKEN = re.compile(r"""
 | (?P<num>[0-9]+(?:\.[0-9]+)?)
 | (?P<letter>[A-Za-z])
 | (?P<ws>[ \t\r\n\f]+)
-| (?P<char>[-+*/=<>()\[\]{}|^_&,.;:~])
+| (?P<char>[-+*/=<>()\[\]{}|^_&,.;:~'])
 """, re.VERBOSE)
 
 _OPEN = {"{": "}", "(": ")", "[": "]"}
@@ -106,6 +108,18 @@ class Where:
         return cls(message, file=file, label=self.label, line=line, column=col)
 
 
+#: what to write instead of a control sequence the reader does not take
+_UNKNOWN = "not in the reader's notation, see docs/CLAIMS_FILE.md, 'The notation the reader takes'"
+_UNKNOWN_HINTS = {
+    **{w: "bold or a font is not read: write the name without it" for w in
+       ("mathbf", "boldsymbol", "bm", "mathcal", "mathbb", "mathsf", "mathtt")},
+    **{w: "a quantifier: state it as a claim of kind statement (quantifier = \"forall\" or \"exists\")"
+       for w in ("forall", "exists")},
+    **{w: "a list or a series is no expression: state each term" for w in ("dots", "ldots", "cdots")},
+    **{w: "sums, products and integrals are not read: state the closed form" for w in ("sum", "prod", "int")},
+}
+
+
 def _show(ch):
     return repr(ch) if ch.isprintable() else f"U+{ord(ch):04X}"
 
@@ -136,9 +150,15 @@ def tokenize(text: str, where: Where) -> list[Tok]:
         if kind == "cmd" and tx in SIZING:
             pos = m.end()  # \bigl( is (: a size, not a construct of its own
             continue
+        if kind == "cmd" and tx in ("\\SI", "\\qty"):
+            unit = _SI_UNIT.match(text, pos)
+            if unit is not None:  # \SI{3}{\milli\second}: {3 \cdot 10^{-3}}
+                toks.extend(_si_tokens(unit, where))
+                pos = unit.end()
+                continue
         if kind == "cmd":
             if tx[1:] not in KNOWN_COMMANDS:
-                raise where.error(f"unknown control sequence {tx}", pos)
+                raise where.error(f"unknown control sequence {tx} ({_UNKNOWN_HINTS.get(tx[1:], _UNKNOWN)})", pos)
         elif kind == "csym":
             if tx not in KNOWN_SYMBOLS:
                 raise where.error(f"unknown control sequence {tx!r}", pos)
@@ -171,4 +191,55 @@ def tokenize(text: str, where: Where) -> list[Tok]:
     for opener, at in stack:
         if opener == "{":
             raise where.error("unbalanced '{' (no closing '}')", at)
-    return toks
+    return _operator_names(toks, where) if any(t.text == "\\operatorname" for t in toks) else toks
+
+
+#: ``\SI{number}{unit}`` whose unit holds siunitx macros (``\milli\second``)
+_SI_UNIT = re.compile(r"\\(?:SI|qty)\s*\{([^{}\\]*)\}\s*\{([^{}]*\\[^{}]*)\}")
+
+
+def _si_tokens(m, where):
+    """The tokens of ``{number \\cdot 10^{scale}}`` for a quantity with siunitx units, the
+    value in the unit without its prefixes (:func:`~.printed.read_printed`)."""
+    from ..errors import ParseError
+    from .printed import read_printed
+
+    try:
+        canonical = read_printed(m.group())
+    except ParseError as exc:
+        why = str(exc).splitlines()[0].split("(", 1)[-1].rstrip(")")
+        raise where.error(f"{m.group()[:60]} is no quantity the reader takes ({why})", m.start()) from None
+    mant, _, exp = str(canonical).partition("e")
+    at = m.start()
+    out = [Tok("char", "{", at)] + [Tok(t.kind, t.text, at) for t in tokenize(mant, where)]
+    if exp:
+        out += [Tok("cmd", "\\cdot", at), Tok("num", "10", at), Tok("char", "^", at), Tok("char", "{", at)]
+        out += [Tok("char", "-", at)] if exp.startswith("-") else []
+        out += [Tok("num", exp.lstrip("-"), at), Tok("char", "}", at)]
+    return out + [Tok("char", "}", at)]
+
+
+def _operator_names(toks, where):
+    """``\\operatorname{Im}`` is ``\\Im``, ``\\operatorname{sgn}`` is ``\\sgn`` ...: one token for
+    each of :data:`~.tables.OPERATOR_NAMES`; any other name is refused, naming it."""
+    from .tables import OPERATOR_NAMES
+
+    out, i, n = [], 0, len(toks)
+    while i < n:
+        tk = toks[i]
+        if tk.text != "\\operatorname":
+            out.append(tk)
+            i += 1
+            continue
+        k = i + 2
+        while k < n and toks[k].kind == "letter":
+            k += 1
+        name = "".join(t.text for t in toks[i + 2:k])
+        if i + 1 >= n or toks[i + 1].text != "{" or k >= n or toks[k].text != "}" or not name:
+            raise where.error("\\operatorname needs a name in braces, such as \\operatorname{Im}", tk.pos)
+        if name not in OPERATOR_NAMES:
+            raise where.error(f"\\operatorname{{{name}}} is no function the reader knows (write one of "
+                              f"{', '.join(sorted(OPERATOR_NAMES))})", tk.pos)
+        out.append(Tok("cmd", OPERATOR_NAMES[name], tk.pos))
+        i = k + 1
+    return out
