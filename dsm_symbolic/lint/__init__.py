@@ -12,7 +12,12 @@ either side -- and each step is decided (:mod:`~dsm_symbolic.lint.judge`) with t
 definitions in force at that point: VERIFIED, REFUTED (with an exact counterexample) or
 NOT-CHECKABLE (with the reason).  A definition itself (``\\tilde f := f\\tau``, ``we set
 $f = -40$``) is reported as NOT-CHECKABLE with method "definition", and used from there on
-(a number given to a name: in the rest of its paragraph).
+to the end of its section (a number given to a name: in the rest of its paragraph; a new
+value for the name, "now take $n = 3$", replaces it).  Notation that plain algebra misreads
+(:mod:`~dsm_symbolic.lint.notation`) and prose that changes what the math means
+(:mod:`~dsm_symbolic.lint.scope`: other arithmetic, proofs by contradiction, ``\\iffalse``,
+``\\pi`` as a name) give NOT-CHECKABLE with the reason; a refutation in an equation being
+solved for a name given an example value is withheld.
 """
 
 from __future__ import annotations
@@ -92,18 +97,52 @@ def lint_file(path) -> LintReport:
     steps: list = []
     made: list = []          # every Definition, in order
     results = _results(paper)
+    by_name: dict = {}       # Symbol -> the sign facts on it
+    for f in paper.facts:
+        for s in f.free_symbols:
+            by_name.setdefault(s, []).append(f)
+    where = {"paragraph": None, "section": None, "facts": by_name}
     for item in paper.items:
-        steps.extend(_item_steps(item, paper, defs, results, made))
+        _scope(item, defs, where)
+        steps.extend(_withheld(item, _item_steps(item, paper, defs, results, made, where)))
     return LintReport(
         file=paper.file, steps=steps,
         definitions=[d.describe() for d in made],
         facts=[sp.sstr(f) for f in paper.facts], macros=paper.macros.describe())
 
 
+def _scope(item, defs, where):
+    """Drop the definitions that do not reach ``item``: numbers outside their paragraph, any
+    definition outside its section.  Looked at only where the paragraph or section changes."""
+    if item.section != where["section"]:
+        defs.clear()
+    elif item.paragraph != where["paragraph"]:
+        for sym in [s for s, d in defs.items() if not d.value.free_symbols]:
+            del defs[sym]
+    where["section"], where["paragraph"] = item.section, item.paragraph
+
+
+def _withheld(item, steps):
+    """The steps of ``item`` with a refutation withheld where the prose says it would not stand:
+    in a proof by contradiction, or in an equation being solved for a name that an example value
+    was given to."""
+    for s in steps:
+        if s.verdict != REFUTED:
+            continue
+        why = item.no_refute or ("an equation being solved: the value given to "
+                                 + ", ".join(d.split(" = ")[0] for d in s.definitions)
+                                 + " need not hold in it" if item.solving and s.definitions else "")
+        if why:
+            s.verdict, s.reason = NOT_CHECKABLE, f"{why} (read as plain algebra: {s.reason})"
+            s.counterexample = None
+    return steps
+
+
 def _results(paper):
     """Names the paper gives a value by an equation that is not a definition (``\\omega_p =
-    1/\\tau``): Symbol -> list of (item, value).  A step in such a name may use that value, so
-    it is not refuted as an identity."""
+    1/\\tau``): Symbol -> {"symbolic": [(item, value)] (the first two), paragraph: [(item,
+    value)] (the first two with a number)}.  A step in such a name may use that value, so it
+    is not refuted as an identity."""
     out = {}
     for item in paper.items:
         ch = item.chain
@@ -116,7 +155,10 @@ def _results(paper):
             for name, value in ((ch.parts[k], ch.parts[k + 1]), (ch.parts[k + 1], ch.parts[k])):
                 if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) \
                         and name not in value.free_symbols:
-                    out.setdefault(name, []).append((item, value))
+                    key = "symbolic" if value.free_symbols else item.paragraph
+                    got = out.setdefault(name, {}).setdefault(key, [])
+                    if len(got) < 2:
+                        got.append((item, value))
     return out
 
 
@@ -125,22 +167,17 @@ def _known(results, syms, item):
     with a symbolic value, one with a number only earlier in the same paragraph."""
     out = {}
     for s in sorted(syms, key=lambda s: s.name):
-        for it, value in results.get(s, ()):
-            if it is item:
-                continue
-            if value.free_symbols or (it.paragraph == item.paragraph and it.offset < item.offset):
-                out[s.name] = it.line
-                break
+        got = results.get(s, {})
+        hits = [it for it, _ in got.get("symbolic", ()) if it is not item]
+        hits += [it for it, _ in got.get(item.paragraph, ())[:1] if it.offset < item.offset]
+        if hits:
+            out[s.name] = min(hits, key=lambda it: it.offset).line
     return out
 
 
-def _item_steps(item, paper, defs, results, made):
+def _item_steps(item, paper, defs, results, made, where):
     label = ", ".join(item.labels)
     base = dict(line=item.line, label=label, kind=item.kind)
-    # a number given to a name holds in its paragraph ("we set f = -40"); the paper may mean
-    # other values elsewhere ("for tau = 0.1 ..." written without a definition)
-    for sym in [s for s, d in defs.items() if not d.value.free_symbols and d.paragraph != item.paragraph]:
-        del defs[sym]
     if item.chain is None:
         return [Step(**base, latex=item.latex, relation="", verdict=NOT_CHECKABLE, reason=item.problem)]
     ch = item.chain
@@ -150,7 +187,7 @@ def _item_steps(item, paper, defs, results, made):
         out.append(Step(**base, latex=f"{ch.leading} {R.part_latex(ch, 0)}", relation=ch.leading,
                         verdict=NOT_CHECKABLE,
                         reason=f"continues the math before it (starts with {ch.leading})"))
-    if _defines(item, ch):
+    if _defines(item, ch, defs):
         sym, value_raw = ch.parts[0], ch.parts[1]
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
@@ -167,13 +204,18 @@ def _item_steps(item, paper, defs, results, made):
             made.append(defs[sym])
             out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
                             reason=f"definition of {sym.name} = {sp.sstr(value)}, used "
-                            + ("from here on" if value.free_symbols else "in the rest of its paragraph"),
+                            + ("in the rest of its section" if value.free_symbols else "in the rest of its paragraph"),
                             method="definition"))
         first = 1
     segs = R.segments(ch)
-    ctx = {"functions": paper.functions, "facts": paper.facts,
-           "point_facts": [_subs(f, defs) for f in paper.facts], "paragraph": item.paragraph,
-           "results": results, "item": item, "real": paper.real, "vectors": paper.vectors}
+    names = set().union(*[p.free_symbols for p in ch.parts if isinstance(p, sp.Basic)])
+    names |= set().union(*[defs[s].value.free_symbols for s in names if s in defs])
+    facts = list(dict.fromkeys(f for s in sorted(names, key=lambda s: s.name)
+                               for f in where["facts"].get(s, ())))
+    ctx = {"functions": paper.functions, "facts": facts,
+           "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
+           "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
+           "defs": defs}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         try:
@@ -189,15 +231,16 @@ def _item_steps(item, paper, defs, results, made):
     return out
 
 
-def _defines(item, ch):
-    """Is the chain's first step a definition of a plain name?"""
+def _defines(item, ch, defs=()):
+    """Is the chain's first step a definition of a plain name (or a new value for a name that
+    has one: "now take $n = 3$")?"""
     if not ch.relations or ch.relations[0] not in (":=", "=") or 0 in ch.part_limits:
         return False
     if not isinstance(ch.parts[0], sp.Symbol) or "(" in R.part_latex(ch, 0):
         return False
     if len(ch.parts) > 1 and isinstance(ch.parts[1], sp.Symbol) and ch.relations[0] == "=":
         return False  # a = b between two names says nothing definite
-    return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining)
+    return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining) or ch.parts[0] in defs
 
 
 def _subs(e, defs):
@@ -211,7 +254,7 @@ def _used(exprs, defs):
     for e in exprs:
         if isinstance(e, sp.Basic):
             syms |= e.free_symbols
-    return [defs[s].describe() for s in sorted(syms & set(defs), key=lambda s: s.name)]
+    return [defs[s].describe() for s in sorted((s for s in syms if s in defs), key=lambda s: s.name)]
 
 
 def _segment_of(segs, k):

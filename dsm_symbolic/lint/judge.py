@@ -39,14 +39,15 @@ from sympy.core.function import AppliedUndef
 
 from .. import ratfunc
 from ..decide import _differs, rounds_to
+from . import notation as N
 from . import reader as R
+from . import rounding as RD
 
 VERIFIED, REFUTED, NOT_CHECKABLE = "VERIFIED", "REFUTED", "NOT-CHECKABLE"
 
 #: seconds the prover may spend on one step
 PROVER_TIMEOUT = 2.0
 
-_DECIMAL = re.compile(r"^\s*-?\s*[0-9]+\.[0-9]+\s*$")
 _IMAG_NAMES = frozenset({"i", "j"})
 _CALL = re.compile(
     r"(?<![A-Za-z\\])((?:\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)\s*\{?\s*)*"
@@ -261,6 +262,7 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
         if why:
             return nc(why)
     hard, soft = paren_problem(la + " ; " + lb, ctx["functions"])
+    soft = soft or _rounded_inside(la, lb, ctx)
     hard = hard or structure_problem(la + " ; " + lb, (a_raw, b_raw, a, b), ctx)
     if hard:
         return nc(hard)
@@ -288,14 +290,24 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
               "signs lint does not know")
 
 
+def _rounded_inside(la, lb, ctx):
+    """Why a decimal inside an expression keeps the step from being refuted, or '' (none, or
+    the sides differ for every value the printed decimals may have been rounded from)."""
+    why = N.inner_decimal(la, lb)
+    if why and RD.apart(la, lb, {s: d.value for s, d in ctx.get("defs", {}).items()}):
+        return ""
+    return why
+
+
 def _numbers(a, b, la, lb, soft):
     d = a - b
     if (_is_rational_function(d) and _zero(d)) or (d.has(sp.I) and sp.expand(d) == 0):
         # exact: rational arithmetic, or Gaussian-rational arithmetic expanded
         return Verdict(VERIFIED, "equal numbers", "exact arithmetic")
     for printed, other in ((lb, a), (la, b)):
-        if _DECIMAL.match(printed):
-            r = _rounds(printed, other)
+        dec = N.printed_decimal(printed)  # 0.333 or 3.33 \times 10^{-1}: rounded as printed
+        if dec is not None:
+            r = _rounds(dec[0], other / sp.Integer(10) ** dec[1])
             if r == VERIFIED:
                 return Verdict(VERIFIED, f"{sp.sstr(other)} rounds to the printed {printed.strip()}",
                                "exact rounding check (arb enclosure)")
@@ -353,6 +365,7 @@ def statement(stmt, parts, la_lb, ctx):
         if why:
             return nc(why)
     hard, soft = paren_problem(la_lb, ctx["functions"])
+    soft = soft or N.inner_decimal(*la_lb.split(" ; "))
     hard = hard or structure_problem(la_lb, parts, ctx)
     if hard:
         return nc(hard)

@@ -65,40 +65,66 @@ def _braced(text, i):
     return None
 
 
-def collect(clean: str) -> Macros:
-    """Read the definitions of a comment-free LaTeX source."""
-    m = Macros()
+def events(clean: str) -> list:
+    """The definitions of a comment-free LaTeX source in file order: (offset, name, kind, value),
+    kind "expand" (value the body), "unknown" (value why) or "declared"."""
+    out = []
     for hit in _DEFINE.finditer(clean):
         name = hit.group("n1") or hit.group("n2")
         got = _braced(clean, hit.end() - 1)
         if got is None:
-            m.unknown[name] = "its definition does not close"
+            out.append((hit.start(), name, "unknown", "its definition does not close"))
             continue
         body = got[0]
         if hit.group("cmd") == "DeclareMathOperator":
             op = OPERATORS.get(body.strip())
             if op is None:
-                m.unknown[name] = f"an operator ({body.strip()!r}) lint does not know"
+                out.append((hit.start(), name, "unknown", f"an operator ({body.strip()!r}) lint does not know"))
             else:
-                m.declared.add(name)
-                if op != "\\" + name:
-                    m.expand[name] = op
+                out.append((hit.start(), name, "declared", op))
             continue
         if hit.group("args"):
-            m.unknown[name] = "a macro with arguments"
+            out.append((hit.start(), name, "unknown", "a macro with arguments"))
             continue
-        m.expand[name] = body
-        m.unknown.pop(name, None)
+        out.append((hit.start(), name, "expand", body))
     for hit in _DEF.finditer(clean):
         name = hit.group("name")
         if hit.group("params").strip():
-            m.unknown[name] = "a \\def with parameters"
+            out.append((hit.start(), name, "unknown", "a \\def with parameters"))
             continue
         got = _braced(clean, hit.end() - 1)
         if got is None:
-            m.unknown[name] = "its definition does not close"
+            out.append((hit.start(), name, "unknown", "its definition does not close"))
             continue
-        m.expand[name] = got[0]
+        out.append((hit.start(), name, "expand", got[0]))
+    out.sort(key=lambda e: e[0])
+    return out
+
+
+def apply(m: Macros, event) -> None:
+    """Put one definition of :func:`events` in force in ``m`` (a later one replaces it)."""
+    _, name, kind, value = event
+    if kind == "declared":
+        m.declared.add(name)
+        m.unknown.pop(name, None)
+        if value != "\\" + name:
+            m.expand[name] = value
+        else:
+            m.expand.pop(name, None)
+    elif kind == "unknown":
+        m.unknown[name] = value
+        m.expand.pop(name, None)
+    else:
+        m.expand[name] = value
+        m.unknown.pop(name, None)
+
+
+def collect(clean: str) -> Macros:
+    """Read the definitions of a comment-free LaTeX source (the last definition of a name wins;
+    :func:`events` gives them in order, for a reading at each point of the file)."""
+    m = Macros()
+    for e in events(clean):
+        apply(m, e)
     return m
 
 

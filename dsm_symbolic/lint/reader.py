@@ -16,8 +16,10 @@ Definitions are what the paper defines, in force from where it defines them:
   condition read as a definition is harmless for refutation: a step true for all values of a
   name is true for the one given.
 
-A definition with a symbolic value (``\tilde f := f\tau``) holds from where it is made; one
-that gives a name a number holds in its paragraph only.
+A definition with a symbolic value (``\tilde f := f\tau``) holds from where it is made to
+the end of its section; one that gives a name a number holds in its paragraph only.  Macros
+hold from where the file defines them (a ``\renewcommand`` replaces a macro from there on);
+text inside ``\iffalse ... \fi`` is not read.
 
 Sign facts are inline statements of one name against numbers (``$K > 0$``, ``$\\tilde f < 0$``,
 ``$0 < \\alpha < 1$``).  A name whose stated facts contradict each other gets none.
@@ -25,6 +27,7 @@ Sign facts are inline statements of one name against numbers (``$K > 0$``, ``$\\
 
 from __future__ import annotations
 
+import bisect
 import re
 from dataclasses import dataclass, field
 
@@ -34,6 +37,8 @@ from ..errors import ParseError
 from ..latex import LatexDocument, parse_chain
 from ..latex.convert import CONNECTIVES
 from . import macros as M
+from . import notation as N
+from . import scope as S
 
 #: words that make an equation of the sentence's math a definition
 DEFINING = re.compile(r"\b(?:with|where|set|setting|let|define[sd]?|denote[sd]?|choose|chosen|for|if|"
@@ -87,6 +92,9 @@ class Item:
     problem: str = ""         # why it could not be read (then chain is None)
     fact: bool = False        # a sign condition the paper states (``$K > 0$``)
     paragraph: int = 0        # index of its paragraph (blank lines separate paragraphs)
+    section: int = 0          # index of its section (definitions do not cross sections)
+    no_refute: str = ""       # why a refutation of its steps would not stand (a proof by contradiction)
+    solving: bool = False     # the sentence before it speaks of solving an equation
 
 
 @dataclass
@@ -120,15 +128,17 @@ def _strip_error(exc):
     return re.sub(r"^(?:[^:]*:\d+:\d+: |[^:]*: )?(?:label '[^']*': )?", "", msg, count=1)
 
 
-def _prose_before(clean, inlines, start):
-    """The sentence before offset ``start``, with the math in it blanked."""
+def _prose_before(clean, inlines, starts, start):
+    """The sentence before offset ``start``, with the math in it blanked (``starts``: the sorted
+    starts of ``inlines``, so that only the regions near ``start`` are looked at)."""
     lo = max(0, start - 600)
     text = list(clean[lo:start])
-    for r in inlines:
-        if r.stop <= lo or r.start >= start:
-            continue
+    j = bisect.bisect_left(starts, start) - 1
+    while j >= 0 and inlines[j].stop > lo:
+        r = inlines[j]
         for k in range(max(r.start, lo), min(r.stop, start)):
             text[k - lo] = " "
+        j -= 1
     text = "".join(text)
     ends = list(_SENTENCE_END.finditer(text))
     return text[ends[-1].end():] if ends else text
@@ -166,31 +176,41 @@ def read_paper(path) -> Paper:
         The file is missing, not text, or its braces and environments do not balance.
     """
     doc = LatexDocument.from_file(path, anchors={})
-    paper = Paper(file=str(path), macros=M.collect(doc.clean))
+    hidden = S.hidden(doc.clean)
+    clean = S.blank(doc.clean, hidden)
+    paper = Paper(file=str(path), macros=M.collect(clean))
+    hidden = S.Ranges([(a, b, "\\iffalse") for a, b in hidden])
     raw = []  # (offset, kind, line, text, labels, defining)
     for d in doc.displays():
         for first, last in d._equations():
             text, base = d._text(first, last)
             labels = tuple(l for k in range(first, last + 1) for l in _LABEL.findall(d.rows[k]))
             raw.append((base, "display", d.positions[first][0], text, labels, False))
-    inlines = doc._inlines
+    inlines = sorted(doc._inlines, key=lambda r: r.start)
+    starts = [r.start for r in inlines]
     for r in inlines:
         text = doc.clean[r.start:r.stop]
         if not _HAS_RELATION.search(text):
             continue
         line, _ = doc.where.line_col(r.start)
-        defining = bool(DEFINING.search(_prose_before(doc.clean, inlines, r.start)))
-        raw.append((r.start, "inline", line, text, (), defining))
-    raw.sort(key=lambda t: t[0])
+        raw.append((r.start, "inline", line, text, (), False))
+    raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
-    import bisect
+    where = _Where(clean)
+    events, state, done = M.events(clean), M.Macros(), 0
     for off, kind, line, text, labels, defining in raw:
-        para = bisect.bisect_left(breaks, off)
+        while done < len(events) and events[done][0] < off:  # \renewcommand holds from where it is
+            M.apply(state, events[done])
+            done += 1
+        prose = _prose_before(clean, inlines, starts, off)
+        defining = kind == "inline" and bool(DEFINING.search(prose))
+        place = dict(paragraph=bisect.bisect_left(breaks, off), section=S.section_of(where.sections, off),
+                     no_refute=where.contradiction.find(off), solving=S.solving(prose))
         try:
-            latex = M.expand(text, paper.macros)
+            latex = M.expand(text, state)
         except M.NotationError as exc:
             paper.items.append(Item(kind, line, off, " ".join(text.split()), labels, defining,
-                                    None, f"unknown notation: {exc}", paragraph=para))
+                                    None, f"unknown notation: {exc}", **place))
             continue
         if kind == "inline":
             what, names = _stated_kind(latex)
@@ -198,7 +218,14 @@ def read_paper(path) -> Paper:
                 paper.real |= names
             elif what == "vector":
                 paper.vectors |= names
-        chain, problem = _read(latex, line)
+        latex, problem = N.rewrite(latex)
+        problem = where.arithmetic.find(off) or problem or (
+            where.pi if where.pi and S.BARE_PI.search(latex) else "")
+        chain, problem = (None, problem) if problem else _read(latex, line)
+        if chain is not None and N.operators(latex):
+            chain, problem = None, N.operators(latex)
+        if chain is not None and where.noncommuting and _name_products(chain.parts):
+            chain, problem = None, where.noncommuting
         if chain is not None and kind == "inline" and _ELSEWHERE.match(doc.clean[off + len(text):off + len(text) + 40].lstrip("$")):
             chain, problem = None, "the prose after it puts the relation in another structure (in ..., modulo ...)"
         if chain is not None and _DIFFERENTIAL.search(re.sub(r"_\s*\\mathrm\s*\{[^{}]*\}", " ", latex)):
@@ -208,7 +235,7 @@ def read_paper(path) -> Paper:
         if chain is not None and not chain.relations:
             continue  # an expression, not a statement
         item = Item(kind, line, off, " ".join(_LABEL.sub(" ", latex).split()), labels, defining,
-                    chain, problem, paragraph=para)
+                    chain, problem, **place)
         paper.items.append(item)
         if chain is not None:
             _note_function(paper, chain)
@@ -218,6 +245,27 @@ def read_paper(path) -> Paper:
     paper.facts = _consistent(paper.facts)
     paper.real |= {s for f in paper.facts if not isinstance(f, sp.Ne) for s in f.free_symbols}
     return paper
+
+
+class _Where:
+    """What the prose of the whole paper says about where its math holds (:mod:`.scope`)."""
+
+    def __init__(self, clean):
+        self.sections = S.sections(clean)
+        self.arithmetic = S.arithmetic(clean, self.sections)
+        self.contradiction = S.contradictions(clean)
+        self.pi = S.pi_name(clean)
+        self.noncommuting = S.noncommuting(clean)
+
+
+def _name_products(parts):
+    """Does a side multiply two different names (``\\sigma_x \\sigma_y``)?"""
+    for p in parts:
+        if isinstance(p, sp.Expr):
+            for m in p.atoms(sp.Mul):
+                if sum(1 for a in m.args if a.free_symbols) >= 2:
+                    return True
+    return False
 
 
 _IN_REALS = re.compile(r"^(?P<names>.*?)\\in\s*\\mathbb\s*(?:\{\s*(?P<field>[RC])\s*\}|(?P<f2>[RC]))"

@@ -1,0 +1,227 @@
+"""Classes of notation that read wrongly as plain algebra, found in one math text.
+
+:func:`rewrite` takes the math of one item (macros expanded) and returns the text the reader
+should parse, or the reason the item is not checkable; :func:`operators` names an operator in
+text the reader has read.  Each class either gets a reading that
+is right or is named:
+
+* siunitx: ``\\num{65 536}``, ``\\num{3.3e-1}`` become plain numbers; ``\\SI{3}{\\milli\\second}``
+  and ``\\qty{...}{...}`` become numbers in the base unit when every side of the relation is one
+  quantity in the same base unit (``\\SI{3}{\\milli\\second} = \\SI{0.003}{\\second}``);
+  anything else with a unit is named;
+* digit groups with thin spaces (``65\\,536``, ``1\\,000\\,000``) are joined into one number;
+  other spaces between digits and mixed numbers (``1\\,\\frac{1}{2}``) are named;
+* inverse functions (``\\cos^{-1}``, ``f^{-1}(x)``), Leibniz derivatives (``\\frac{dy}{dx}``,
+  ``dy/dx``), iterates and derivatives as superscripts (``x^{(k)}``, ``f^{[2]}``,
+  ``x^{\\prime}``), a ``\\times`` between two non-numbers (a cross product), difference
+  operators (``\\Delta x``, ``\\Delta(x y)``, ``\\nabla``) are named.
+
+Only regular expressions over the text are used; nothing is evaluated.
+"""
+
+from __future__ import annotations
+
+import re
+
+#: siunitx prefixes and their powers of ten
+PREFIXES = {"quecto": -30, "ronto": -27, "yocto": -24, "zepto": -21, "atto": -18, "femto": -15,
+            "pico": -12, "nano": -9, "micro": -6, "milli": -3, "centi": -2, "deci": -1,
+            "deca": 1, "deka": 1, "hecto": 2, "kilo": 3, "mega": 6, "giga": 9, "tera": 12,
+            "peta": 15, "exa": 18, "zetta": 21, "yotta": 24}
+#: siunitx unit commands -> their symbol
+UNITS = {"second": "s", "meter": "m", "metre": "m", "gram": "g", "hertz": "Hz", "volt": "V",
+         "ampere": "A", "watt": "W", "newton": "N", "joule": "J", "farad": "F", "henry": "H",
+         "pascal": "Pa", "radian": "rad", "kelvin": "K", "ohm": "Ohm", "coulomb": "C",
+         "tesla": "T", "weber": "Wb", "siemens": "S", "mole": "mol", "candela": "cd",
+         "litre": "L", "liter": "L"}
+_PREFIX_LETTERS = {"q": -30, "r": -27, "y": -24, "z": -21, "a": -18, "f": -15, "p": -12, "n": -9,
+                   "u": -6, "\\mu": -6, "m": -3, "c": -2, "d": -1, "h": 2, "k": 3, "M": 6,
+                   "G": 9, "T": 12, "P": 15, "E": 18, "Z": 21, "Y": 24}
+
+_GROUP = r"\{((?:[^{}]|\{[^{}]*\})*)\}"
+_QTY = re.compile(r"\\(?P<cmd>SI|qty|num|si|unit|ang|SIrange|qtyrange|numrange|SIlist|qtylist|"
+                  r"numlist|SIproduct|qtyproduct|numproduct|complexnum|complexqty)(?![A-Za-z])"
+                  r"\s*(?P<opt>\[[^\]]*\])?\s*" + _GROUP + r"(?:\s*" + _GROUP + r")?")
+_NUMBER = re.compile(r"^(?P<sign>[+-]?)(?P<int>\d*)(?:[.,](?P<frac>\d+))?"
+                     r"(?:[eE](?P<exp>[+-]?\d+))?$")
+_REL = r"(?:=|<|>|\\(?:le|leq|ge|geq|neq|ne|lt|gt)(?![A-Za-z]))"
+
+_SEP = r"(?:\\[,;: ]|~|\\thinspace(?![A-Za-z])\s*)"
+_DIGIT_GROUPS = re.compile(r"(?<![\d.^_])(\d{1,3})((?:" + _SEP + r"\d{3}(?!\d))+)(?![\d.]|" + _SEP + r"\d)")
+_FRACTION_GROUPS = re.compile(r"(\.\d{3})((?:" + _SEP + r"\d{1,3}(?!\d))+)")
+_SPACED_DIGITS = re.compile(r"\d\s*" + _SEP + r"\s*(?:\d|\.\d)")
+_MIXED = re.compile(r"(?<![\^_])\d(?:\s|" + _SEP + r"|\{\})*\\[dt]?frac\s*(?:\{\s*\d+\s*\}|\d)\s*"
+                    r"(?:\{\s*\d+\s*\}|\d)")
+_TRIG = r"(?:sin|cos|tan|cot|sec|csc|sinh|cosh|tanh|coth|log|ln|exp)"
+_INVERSE_TRIG = re.compile(r"\\" + _TRIG + r"\s*\^\s*(?:\{\s*-\s*1\s*\}|-\s*1)")
+_INVERSE_CALL = re.compile(r"(?:[A-Za-z]|\\[A-Za-z]+|\})\s*\^\s*\{\s*-\s*1\s*\}\s*(?:\(|\\left\s*\()")
+_D = r"(?:\\mathrm\s*\{\s*d\s*\}|\\mathrm\s*d|\\partial|\\delta|\\Delta|d)"
+_LEIBNIZ = re.compile(r"\\[dt]?frac\s*\{\s*" + _D + r"(?:[\s^}\\{]|[A-Za-z(])(?:[^{}]|\{[^{}]*\})*\}\s*"
+                      r"\{\s*" + _D + r"\s*(?:[A-Za-z\\(]|\^)")
+_SLASH_D = re.compile(r"(?<![A-Za-z\\])d\s*[A-Za-z]\s*/\s*d\s*[A-Za-z]")
+_ITERATE = re.compile(r"\^\s*(?:\{\s*(?:[(\[]|\\left|\\circ|\\prime|\\langle)|[(\[]|\\prime)|(?<=[A-Za-z}])'")
+_TIMES = re.compile(r"\\times(?![A-Za-z])")
+_NUM_BEFORE = re.compile(r"(?:(?<![A-Za-z_^\\{])\d+(?:\.\d+)?|\d+\s*\^\s*(?:\{\s*[-+]?\s*\d+\s*\}|\d))\s*$")
+_NUM_AFTER = re.compile(r"^\s*-?\s*\d")
+_DIFFERENCE = re.compile(
+    r"\\(?:Delta|nabla)\s*(?:[A-Za-z(\[{^]|\\left|\\(?!(?:right|cdot|times|quad|qquad|le|leq|ge|geq|ne|neq|"
+    r"lt|gt|to|in|iff|implies|Rightarrow|Leftrightarrow|Longrightarrow|Longleftrightarrow|coloneqq|"
+    r"equiv|approx|sim|simeq|end|label|nonumber|notag)(?![A-Za-z]))[A-Za-z])|\\delta\s*(?:\(|\\left)")
+
+
+def _number(text):
+    """(mantissa LaTeX, power of ten) of a siunitx number, or None."""
+    t = re.sub(r"\s|\\[,;:!]|~|\{\}|\\thinspace", "", text)
+    m = _NUMBER.match(t)
+    if not m or not (m.group("int") or m.group("frac")):
+        return None
+    mant = (m.group("sign") if m.group("sign") == "-" else "") + (m.group("int") or "0")
+    if m.group("frac"):
+        mant += "." + m.group("frac")
+    return mant, int(m.group("exp") or 0)
+
+
+def _unit(text):
+    """(power of ten, base symbol) of a unit that is one prefix and one unit, or None."""
+    t = text.strip()
+    cmds = re.findall(r"\\([A-Za-z]+)", t)
+    if cmds and not re.sub(r"\\[A-Za-z]+|\s", "", t):
+        if len(cmds) == 1 and cmds[0] in UNITS:
+            return 0, UNITS[cmds[0]]
+        if len(cmds) == 2 and cmds[0] in PREFIXES and cmds[1] in UNITS:
+            return PREFIXES[cmds[0]], UNITS[cmds[1]]
+        if len(cmds) == 2 and cmds[0] == "micro" and cmds[1] in UNITS:
+            return -6, UNITS[cmds[1]]
+        return None
+    literal = set(UNITS.values())
+    t = re.sub(r"\s", "", t)
+    if t in literal:
+        return 0, t
+    for p in sorted(_PREFIX_LETTERS, key=len, reverse=True):
+        if t.startswith(p) and t[len(p):] in literal:
+            return _PREFIX_LETTERS[p], t[len(p):]
+    return None
+
+
+def _scaled(mant, power):
+    return mant if power == 0 else f"{mant} \\times 10^{{{power}}}"
+
+
+def _siunitx(latex):
+    """(text with numbers and quantities rewritten, problem)."""
+    if not _QTY.search(latex):
+        return latex, ""
+    found = []
+    for m in _QTY.finditer(latex):
+        cmd = m.group("cmd")
+        if m.group("opt"):
+            return latex, f"\\{cmd} with options: lint does not read siunitx options"
+        if cmd not in ("num", "SI", "qty"):
+            return latex, f"\\{cmd}: units lint does not carry through a relation"
+        num = _number(m.group(3))
+        if num is None:
+            return latex, f"\\{cmd}{{{m.group(3)}}}: a number lint does not read"
+        if cmd == "num":
+            found.append((m, _scaled(*num), None))
+            continue
+        if m.group(4) is None:
+            return latex, f"\\{cmd} without a unit"
+        unit = _unit(m.group(4))
+        if unit is None:
+            return latex, f"the unit {m.group(4).strip()}: lint reads one prefix and one unit only"
+        found.append((m, _scaled(num[0], num[1] + unit[0]), unit[1]))
+    units = {u for _, _, u in found if u is not None}
+    if units:
+        rest = latex
+        for m, _, _ in reversed(found):
+            rest = rest[:m.start()] + " Q " + rest[m.end():]
+        bare = re.sub(_REL + r"|\bQ\b|[\s.,;&]|\\\\|\\(?:quad|qquad)(?![A-Za-z])", "", rest)
+        if len(units) > 1:
+            return latex, f"quantities in different units ({', '.join(sorted(units))})"
+        if bare:
+            return latex, ("a quantity with a unit inside an expression: lint compares only "
+                           "relations between single quantities")
+    out = latex
+    for m, text, _ in reversed(found):
+        out = out[:m.start()] + " " + text + " " + out[m.end():]
+    return out, ""
+
+
+def _digits(latex):
+    """(text with thin-space digit groups joined, problem)."""
+    out = _FRACTION_GROUPS.sub(lambda m: m.group(1) + re.sub(r"\D", "", m.group(2)), latex)
+    out = _DIGIT_GROUPS.sub(lambda m: m.group(1) + re.sub(r"\D", "", m.group(2)), out)
+    if _MIXED.search(out):
+        return out, "a number before a numeric fraction (1\\,\\frac{1}{2}): a mixed number or a product?"
+    if _SPACED_DIGITS.search(out):
+        return out, "a space between digits that is not a group of three: one number or a product?"
+    return out, ""
+
+
+def _cross(latex):
+    """Is there a ``\\times`` with a non-number on both sides?"""
+    latex = re.sub(r"\^\s*\{(?:[^{}]|\{[^{}]*\})*\}", " X ", latex)  # R^{n \times m}
+    for m in _TIMES.finditer(latex):
+        before, after = latex[:m.start()], latex[m.end():]
+        if not (_NUM_BEFORE.search(before) or _NUM_AFTER.match(after)):
+            return True
+    return False
+
+
+def operators(latex):
+    """Why ``latex`` uses an operator that plain algebra misreads, or ''."""
+    if _INVERSE_TRIG.search(latex):
+        return f"an inverse function ({_INVERSE_TRIG.search(latex).group(0)}), not a reciprocal"
+    if _INVERSE_CALL.search(latex):
+        return "f^{-1}(...) may be an inverse function, not a reciprocal"
+    if _LEIBNIZ.search(latex) or _SLASH_D.search(latex):
+        return "a derivative (Leibniz notation dy/dx): lint would read d as a name"
+    if _ITERATE.search(latex):
+        return "a superscript in parentheses, brackets or a prime (x^{(k)}, f'): an iterate, " \
+               "derivative or index, not a power"
+    if _DIFFERENCE.search(latex):
+        return f"{_DIFFERENCE.search(latex).group(0).strip()}: a difference operator or an " \
+               "increment, not a product"
+    if _cross(latex):
+        return "\\times between two non-numbers: a cross product need not commute"
+    return ""
+
+
+def rewrite(latex):
+    """(text for the reader, problem): siunitx numbers and quantities, digit groups rewritten,
+    or why they are not checkable."""
+    latex, why = _siunitx(latex)
+    if why:
+        return latex, why
+    return _digits(latex)
+
+
+# ------------------------------------------------------------------ printed numbers
+
+_SCI = re.compile(r"^\s*(?P<m>-?\s*\d+\.\d+)\s*(?:\\times|\\cdot)\s*10\s*\^\s*"
+                  r"(?:\{\s*(?P<e1>[-+]?\s*\d+)\s*\}|(?P<e2>\d))\s*$")
+_PLAIN = re.compile(r"^\s*-?\s*[0-9]+\.[0-9]+\s*$")
+_INNER_DECIMAL = re.compile(r"(?<![\d^_{])\d+\.\d+")
+
+
+def printed_decimal(text):
+    """(mantissa, power of ten) of a side printed as a rounded decimal (``0.333``,
+    ``3.33 \\times 10^{-1}``), or None."""
+    if _PLAIN.match(text):
+        return text.replace(" ", ""), 0
+    m = _SCI.match(text)
+    if m:
+        e = (m.group("e1") or m.group("e2")).replace(" ", "")
+        return m.group("m").replace(" ", ""), int(e)
+    return None
+
+
+def inner_decimal(*sides):
+    """Why a printed decimal inside an expression may be rounded (``2\\pi f = 6.28 f``), or ''."""
+    for side in sides:
+        if printed_decimal(side) is None:
+            m = _INNER_DECIMAL.search(side)
+            if m:
+                return (f"a decimal inside an expression ({m.group(0)}) may be rounded: "
+                        "lint checks rounding only of a whole side")
+    return ""
