@@ -18,8 +18,8 @@ Definitions are what the paper defines, in force from where it defines them:
 
 A definition with a symbolic value (``\tilde f := f\tau``) holds from where it is made to
 the end of its section; one that gives a name a number holds in its paragraph only.  Macros
-hold from where the file defines them (a ``\renewcommand`` replaces a macro from there on);
-text inside ``\iffalse ... \fi`` is not read.
+hold from where the file defines them (a ``\\renewcommand`` replaces a macro from there on);
+text inside ``\\iffalse ... \\fi`` is not read.
 
 Sign facts are inline statements of one name against numbers (``$K > 0$``, ``$\\tilde f < 0$``,
 ``$0 < \\alpha < 1$``).  A name whose stated facts contradict each other gets none.
