@@ -139,7 +139,7 @@ def _siunitx(latex):
         if len(units) > 1:
             return latex, f"quantities in different units ({', '.join(sorted(units))})"
         if bare:
-            return latex, ("a quantity with a unit inside an expression: lint compares only "
+            return latex, ("a quantity with a unit beside a name or inside an expression: lint compares only "
                            "relations between single quantities")
     out = latex
     for m, text, _ in reversed(found):

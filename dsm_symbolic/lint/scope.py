@@ -29,7 +29,7 @@ _ARITHMETIC = re.compile(
     r"double\s+precision|single\s+precision|characteristic\s+(?:\$?\s*)?\d|"
     r"two's\s+complement|wrap[- ]around|tropical|max-plus|min-plus)\b|"
     r"\bGF\s*(?:\(|\\left\s*\()|\\mathbb\s*\{?\s*F\s*\}?|\\mathbb\s*\{?\s*Z\s*\}?\s*(?:/|_\s*\{?\s*\d)|"
-    r"\\(?:pmod|bmod|mod|oplus|veebar|boxplus|odot|otimes|wedge|vee|lor|land)(?![A-Za-z])", re.I)
+    r"\\(?:pmod|bmod|mod|oplus|veebar|boxplus)(?![A-Za-z])", re.I)
 _CONTRADICTION = re.compile(r"\b(?:contradict\w*|contrary|absurd\w*|reductio)\b|\\lightning(?![A-Za-z])", re.I)
 _PROOF = re.compile(r"\\begin\s*\{proof\}(.*?)\\end\s*\{proof\}", re.S)
 _PARAGRAPH = re.compile(r"\n[ \t]*\n")
@@ -52,6 +52,8 @@ def hidden(clean):
     out, depth, start = [], 0, None
     for m in _IF.finditer(clean):
         word = m.group(0)
+        if word in ("\\iff", "\\ifthenelse"):  # a relation and a command, not conditionals
+            continue
         if start is None:
             if word in ("\\iffalse", "\\if0"):
                 start, depth = m.start(), 1
@@ -113,12 +115,14 @@ def _sentence_start(clean, offset):
 
 def arithmetic(clean, starts):
     """Ranges (start, stop, reason) where the paper announces arithmetic other than the rationals'."""
-    out = []
+    out, newlines = [], None
     for m in _ARITHMETIC.finditer(clean):
         a = _sentence_start(clean, m.start())
         k = bisect.bisect_right(starts, m.start())
         b = starts[k] if k < len(starts) else len(clean)
-        line = clean.count("\n", 0, m.start()) + 1
+        if newlines is None:
+            newlines = [i for i, ch in enumerate(clean) if ch == "\n"]
+        line = bisect.bisect_left(newlines, m.start()) + 1
         out.append((a, b, f"the paper announces other arithmetic ({m.group(0).strip()}, line {line}): "
                     "lint decides over the rationals"))
     return _merge(out)
