@@ -72,6 +72,9 @@ CASES = [
      r"The Pauli matrices satisfy $\sigma_x \sigma_y = \sigma_y \sigma_x$."),
     ("quantum operators", r"For the quantum operators, $p q - q p = -i \hbar$.",
      r"For the quantum operators, $p q = q p$."),
+    ("matrices in the sentence", r"For the anticommuting matrices $a$ and $b$, "
+     r"$(a + b)^2 = a^2 + a b + b a + b^2 = a^2 + b^2$.",
+     r"For square matrices $a$ and $b$, $(a + b)^2 = a^2 + 2 a b + b^2$."),
     ("difference operator", r"$\Delta(x^2) = (x + 1)^2 - x^2 = 2 x + 1$ and "
      r"$\Delta(x y) = x \Delta y + y \Delta x + \Delta x \Delta y$.", r"$\Delta(x y) = x \Delta y$."),
     ("second difference", r"$\Delta^2 x^2 = 2$.", r"$(\Delta x)^2 = \Delta^2 x^2$."),
@@ -89,6 +92,7 @@ CASES = [
      r"All arithmetic is modulo 4. Then $2 \cdot 2 = 4$."),
     ("GF(2)", r"Over GF(2) we have $(a + b)^2 = a^2 + b^2$ and $1 + 1 = 0$.",
      r"Over $\mathbb{F}_2$ we have $(a + b)^2 = a^2 + 2 a b + b^2$."),
+    ("ring Z_p", r"In $\mathbb{Z}_p$ with $p = 5$, $2 \cdot 3 = 1$.", r"In $\mathbb{Z}_p$, $2 \cdot 3 = 6$."),
     ("Boolean", r"In Boolean algebra, $1 + 1 = 1$ and $x + x = x$.", r"In Boolean algebra, $x + x = 2 x$."),
     ("floating point", r"In floating point, $0.1 + 0.2 = 0.30000000000000004$.",
      r"In floating point arithmetic, $(a + b) + c = a + (b + c)$."),
@@ -99,6 +103,7 @@ CASES = [
      "\\iffalse\nWe set $x = 2$.\n\\ifdraft x \\fi\n\\fi\nThen $x + x = 4$."),
     ("contradiction", r"Suppose $x$ is a solution. Then $x = x + 1$, so $0 = 1$, a contradiction.",
      r"Suppose $x$ is a solution. Then $1 + 1 = 3$, a contradiction."),
+    ("impossible", r"Then $2 = 3$, which is impossible.", r"Then $2 + 2 = 5$, which is impossible."),
     ("proof by contradiction", "\\begin{proof}\nAssume the contrary.\n\nThen $2 = 3 = 2 + 1$.\n\\end{proof}",
      "\\begin{proof}\nAssume the contrary.\n\nThen $2 + 2 = 5$.\n\\end{proof}"),
 ]

@@ -42,6 +42,7 @@ from . import scope as S
 
 #: words that make an equation of the sentence's math a definition
 DEFINING = re.compile(r"\b(?:with|where|set|setting|let|define[sd]?|denote[sd]?|choose|chosen|for|if|"
+                      r"take|taking|put|putting|"
                       r"when|substituting|inserting|assume|assuming|given)\b", re.I)
 #: a relation anywhere in the text (so that math without one is not an item)
 _HAS_RELATION = re.compile(
@@ -224,8 +225,9 @@ def read_paper(path) -> Paper:
         chain, problem = (None, problem) if problem else _read(latex, line)
         if chain is not None and N.operators(latex):
             chain, problem = None, N.operators(latex)
-        if chain is not None and where.noncommuting and _name_products(chain.parts):
-            chain, problem = None, where.noncommuting
+        near = where.noncommuting or S.noncommuting_near(prose)
+        if chain is not None and near and _name_products(chain.parts):
+            chain, problem = None, near
         if chain is not None and kind == "inline" and _ELSEWHERE.match(doc.clean[off + len(text):off + len(text) + 40].lstrip("$")):
             chain, problem = None, "the prose after it puts the relation in another structure (in ..., modulo ...)"
         if chain is not None and _DIFFERENTIAL.search(re.sub(r"_\s*\\mathrm\s*\{[^{}]*\}", " ", latex)):

@@ -27,10 +27,12 @@ _ARITHMETIC = re.compile(
     r"\b(?:modulo|mod\s+\d|finite\s+fields?|Galois\s+fields?|Boolean|XOR|exclusive[- ]or|"
     r"floating[- ]point|machine\s+(?:arithmetic|precision|numbers?)|IEEE|binary(?:32|64)|"
     r"double\s+precision|single\s+precision|characteristic\s+(?:\$?\s*)?\d|"
-    r"two's\s+complement|wrap[- ]around|tropical|max-plus|min-plus)\b|"
-    r"\bGF\s*(?:\(|\\left\s*\()|\\mathbb\s*\{?\s*F\s*\}?|\\mathbb\s*\{?\s*Z\s*\}?\s*(?:/|_\s*\{?\s*\d)|"
+    r"two's\s+complement|wrap[- ]around|tropical|max-plus|min-plus|machine\s+epsilon|"
+    r"fixed[- ]point\s+(?:arithmetic|numbers?|format)|fields?\s+with\s+(?:two|\d+)\s+elements)\b|"
+    r"\bGF\s*(?:\(|\\left\s*\()|\\mathbb\s*\{?\s*F\s*\}?|\\mathbb\s*\{?\s*Z\s*\}?\s*(?:/|_\s*\{?\s*[A-Za-z0-9])|"
     r"\\(?:pmod|bmod|mod|oplus|veebar|boxplus)(?![A-Za-z])", re.I)
-_CONTRADICTION = re.compile(r"\b(?:contradict\w*|contrary|absurd\w*|reductio)\b|\\lightning(?![A-Za-z])", re.I)
+_CONTRADICTION = re.compile(r"\b(?:contradict\w*|contrary|absurd\w*|reductio|impossible|which\s+is\s+false)\b|"
+                            r"\\lightning(?![A-Za-z])", re.I)
 _PROOF = re.compile(r"\\begin\s*\{proof\}(.*?)\\end\s*\{proof\}", re.S)
 _PARAGRAPH = re.compile(r"\n[ \t]*\n")
 _SENTENCE_END = re.compile(r"[.!?](?=\s)|\n[ \t]*\n")
@@ -172,6 +174,19 @@ def noncommuting(clean):
     if m:
         return (f"the paper speaks of non-commuting quantities ({m.group(0)}): a product of names "
                 "is not read as commutative")
+    return ""
+
+
+#: words in the sentence before a relation that make its names matrices, operators or vectors
+_NONCOMMUTING_NEAR = re.compile(r"\b(?:matri(?:x|ces)|tensors?|quaternions?|group\s+elements?|"
+                                r"permutations?|linear\s+maps?)\b", re.I)
+
+
+def noncommuting_near(prose):
+    """Why the sentence before a relation makes its names possibly non-commuting, or ''."""
+    m = _NONCOMMUTING_NEAR.search(prose)
+    if m:
+        return f"the sentence speaks of {m.group(0)}: a product of names is not read as commutative"
     return ""
 
 
