@@ -53,6 +53,7 @@ CASES = [
     ("siunitx exponent", r"$\num{6.67e-1} = \frac{2}{3}$.", r"$\num{6.68e-1} = \frac{2}{3}$."),
     ("rounded coefficient", r"We have $a = 2\pi f = 6.28 f$.", r"We have $b = 2\pi f = 6.38 f$."),
     ("rounded coefficient in numbers", r"$2\pi \cdot 3 = 6.28 \cdot 3$.", r"$2.5 \cdot 4 = 11$."),
+    ("rounded coefficient in a fraction", r"$\frac{6.28}{2} = \pi$.", r"$\frac{6.28}{2} = 3$."),
     ("inverse trigonometric", r"$\cos^{-1}(1) = 0$ and $\tan^{-1} 1 = \frac{\pi}{4}$.",
      r"$\cos^{-1}(0) = 1$."),
     ("inverse function", r"$f^{-1}(f(x)) = x$.", r"$f^{-1}(x) f(x) = 1$."),
@@ -125,6 +126,7 @@ EXACT = {
     "scientific notation": (VERIFIED, REFUTED), "siunitx exponent": (VERIFIED, REFUTED),
     "paragraph reassigns": (VERIFIED, REFUTED), "renewcommand": (VERIFIED, REFUTED),
     "another section": (NOT_CHECKABLE, REFUTED), "rounded coefficient in numbers": (NOT_CHECKABLE, REFUTED),
+    "rounded coefficient in a fraction": (NOT_CHECKABLE, REFUTED),
 }
 
 

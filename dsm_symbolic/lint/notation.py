@@ -201,7 +201,7 @@ def rewrite(latex):
 _SCI = re.compile(r"^\s*(?P<m>-?\s*\d+\.\d+)\s*(?:\\times|\\cdot)\s*10\s*\^\s*"
                   r"(?:\{\s*(?P<e1>[-+]?\s*\d+)\s*\}|(?P<e2>\d))\s*$")
 _PLAIN = re.compile(r"^\s*-?\s*[0-9]+\.[0-9]+\s*$")
-_INNER_DECIMAL = re.compile(r"(?<![\d^_{])\d+\.\d+")
+_INNER_DECIMAL = re.compile(r"(?<![\d.^_])(?<![_^]\{)(?<![_^]\{\s)\d+\.\d+")
 
 
 def printed_decimal(text):

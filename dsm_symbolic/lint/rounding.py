@@ -20,7 +20,7 @@ from ..errors import DsmError
 from ..latex import parse_chain
 from . import reader as R
 
-_DECIMAL = re.compile(r"(?<![\d^_{.])(\d+)\.(\d+)(?![\d.])")
+_DECIMAL = re.compile(r"(?<![\d.^_])(?<![_^]\{)(?<![_^]\{\s)(\d+)\.(\d+)(?![\d.])")
 _NAME = "\\zeta_{{90{}}}"   # a name no paper prints; the reader keeps it apart
 
 
