@@ -89,6 +89,8 @@ CASES = [
      r"Define $u := 2v$. Then $v^2 + v = (v + 1) v = u v$."),
     ("renewcommand", "\\newcommand{\\K}{2}\n$\\K + \\K = 4$.\n\\renewcommand{\\K}{3}\n$\\K + \\K = 6$.",
      "\\newcommand{\\K}{2}\n$\\K + \\K = 4$.\n\\renewcommand{\\K}{3}\n$\\K + \\K = 4$."),
+    ("renewcommand in a group", "\\newcommand{\\K}{2}\n{\\renewcommand{\\K}{3} $\\K = 3$} and $\\K + \\K = 4$.",
+     "\\newcommand{\\K}{2}\n\\begin{proof}\\renewcommand{\\K}{3} $\\K = 3$\\end{proof} Then $\\K + \\K = 6$."),
     ("modular", r"Working modulo 7, $3 \cdot 5 = 1$ and $2 \cdot 4 = 1$.",
      r"All arithmetic is modulo 4. Then $2 \cdot 2 = 4$."),
     ("GF(2)", r"Over GF(2) we have $(a + b)^2 = a^2 + b^2$ and $1 + 1 = 0$.",
@@ -125,6 +127,7 @@ EXACT = {
     "digit group after the point": (VERIFIED, REFUTED), "siunitx number": (VERIFIED, REFUTED),
     "scientific notation": (VERIFIED, REFUTED), "siunitx exponent": (VERIFIED, REFUTED),
     "paragraph reassigns": (VERIFIED, REFUTED), "renewcommand": (VERIFIED, REFUTED),
+    "renewcommand in a group": (VERIFIED, REFUTED),
     "another section": (NOT_CHECKABLE, REFUTED), "rounded coefficient in numbers": (NOT_CHECKABLE, REFUTED),
     "rounded coefficient in a fraction": (NOT_CHECKABLE, REFUTED),
 }

@@ -119,6 +119,65 @@ def apply(m: Macros, event) -> None:
         m.unknown.pop(name, None)
 
 
+_GROUPING = re.compile(r"\\begin\s*\{(?P<b>[^{}]*)\}|\\end\s*\{(?P<e>[^{}]*)\}|\\[{}]|(?P<o>\{)|(?P<c>\})")
+
+
+def _group_ends(clean: str, offsets: list) -> list:
+    """For each offset (sorted), where the innermost brace group or environment holding it ends
+    (``document`` not counted), or None at the top level.  One pass over the text."""
+    out = [None] * len(offsets)
+    stack = []          # [start, indices of the offsets inside, is environment]
+    k = 0
+    for m in _GROUPING.finditer(clean):
+        while k < len(offsets) and offsets[k] < m.start():
+            if stack:
+                stack[-1][1].append(k)
+            k += 1
+        if m.group("o") is not None or (m.group("b") is not None and m.group("b").strip() != "document"):
+            stack.append([m.start(), []])
+        elif (m.group("c") is not None or (m.group("e") is not None and m.group("e").strip() != "document")) \
+                and stack:
+            _, inside = stack.pop()
+            for i in inside:
+                out[i] = m.end()
+    return out
+
+
+class Timeline:
+    """The macros in force at each point of a file, read in file order (:meth:`at`): a definition
+    holds from where it stands to the end of the group or environment it stands in."""
+
+    def __init__(self, clean: str):
+        evs = events(clean)
+        ends = _group_ends(clean, [e[0] for e in evs])
+        self._events = evs
+        self._todo = sorted([(e[0], 0, i) for i, e in enumerate(evs)]
+                            + [(end, 1, i) for i, end in enumerate(ends) if end is not None])
+        self._done = 0
+        self._saved: dict = {}
+        self.state = Macros()
+
+    def at(self, offset: int) -> Macros:
+        """The macros in force at ``offset`` (offsets must not decrease between calls)."""
+        st = self.state
+        while self._done < len(self._todo) and self._todo[self._done][0] < offset:
+            _, end, i = self._todo[self._done]
+            self._done += 1
+            name = self._events[i][1]
+            if not end:
+                self._saved[i] = (st.expand.get(name), st.unknown.get(name), name in st.declared)
+                apply(st, self._events[i])
+                continue
+            body, why, declared = self._saved.pop(i)
+            for table, value in ((st.expand, body), (st.unknown, why)):
+                if value is None:
+                    table.pop(name, None)
+                else:
+                    table[name] = value
+            (st.declared.add if declared else st.declared.discard)(name)
+        return st
+
+
 def collect(clean: str) -> Macros:
     """Read the definitions of a comment-free LaTeX source (the last definition of a name wins;
     :func:`events` gives them in order, for a reading at each point of the file)."""

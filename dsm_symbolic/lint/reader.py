@@ -18,7 +18,8 @@ Definitions are what the paper defines, in force from where it defines them:
 
 A definition with a symbolic value (``\tilde f := f\tau``) holds from where it is made to
 the end of its section; one that gives a name a number holds in its paragraph only.  Macros
-hold from where the file defines them (a ``\\renewcommand`` replaces a macro from there on);
+hold from where the file defines them to the end of their group or environment (a
+``\\renewcommand`` replaces a macro from there on);
 text inside ``\\iffalse ... \\fi`` is not read.
 
 Sign facts are inline statements of one name against numbers (``$K > 0$``, ``$\\tilde f < 0$``,
@@ -198,11 +199,9 @@ def read_paper(path) -> Paper:
     raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
     where = _Where(clean)
-    events, state, done = M.events(clean), M.Macros(), 0
+    macros = M.Timeline(clean)  # \renewcommand holds from where it stands, in its group
     for off, kind, line, text, labels, defining in raw:
-        while done < len(events) and events[done][0] < off:  # \renewcommand holds from where it is
-            M.apply(state, events[done])
-            done += 1
+        state = macros.at(off)
         prose = _prose_before(clean, inlines, starts, off)
         defining = kind == "inline" and bool(DEFINING.search(prose))
         place = dict(paragraph=bisect.bisect_left(breaks, off), section=S.section_of(where.sections, off),
