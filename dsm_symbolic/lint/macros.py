@@ -65,40 +65,125 @@ def _braced(text, i):
     return None
 
 
-def collect(clean: str) -> Macros:
-    """Read the definitions of a comment-free LaTeX source."""
-    m = Macros()
+def events(clean: str) -> list:
+    """The definitions of a comment-free LaTeX source in file order: (offset, name, kind, value),
+    kind "expand" (value the body), "unknown" (value why) or "declared"."""
+    out = []
     for hit in _DEFINE.finditer(clean):
         name = hit.group("n1") or hit.group("n2")
         got = _braced(clean, hit.end() - 1)
         if got is None:
-            m.unknown[name] = "its definition does not close"
+            out.append((hit.start(), name, "unknown", "its definition does not close"))
             continue
         body = got[0]
         if hit.group("cmd") == "DeclareMathOperator":
             op = OPERATORS.get(body.strip())
             if op is None:
-                m.unknown[name] = f"an operator ({body.strip()!r}) lint does not know"
+                out.append((hit.start(), name, "unknown", f"an operator ({body.strip()!r}) lint does not know"))
             else:
-                m.declared.add(name)
-                if op != "\\" + name:
-                    m.expand[name] = op
+                out.append((hit.start(), name, "declared", op))
             continue
         if hit.group("args"):
-            m.unknown[name] = "a macro with arguments"
+            out.append((hit.start(), name, "unknown", "a macro with arguments"))
             continue
-        m.expand[name] = body
-        m.unknown.pop(name, None)
+        out.append((hit.start(), name, "expand", body))
     for hit in _DEF.finditer(clean):
         name = hit.group("name")
         if hit.group("params").strip():
-            m.unknown[name] = "a \\def with parameters"
+            out.append((hit.start(), name, "unknown", "a \\def with parameters"))
             continue
         got = _braced(clean, hit.end() - 1)
         if got is None:
-            m.unknown[name] = "its definition does not close"
+            out.append((hit.start(), name, "unknown", "its definition does not close"))
             continue
-        m.expand[name] = got[0]
+        out.append((hit.start(), name, "expand", got[0]))
+    out.sort(key=lambda e: e[0])
+    return out
+
+
+def apply(m: Macros, event) -> None:
+    """Put one definition of :func:`events` in force in ``m`` (a later one replaces it)."""
+    _, name, kind, value = event
+    if kind == "declared":
+        m.declared.add(name)
+        m.unknown.pop(name, None)
+        if value != "\\" + name:
+            m.expand[name] = value
+        else:
+            m.expand.pop(name, None)
+    elif kind == "unknown":
+        m.unknown[name] = value
+        m.expand.pop(name, None)
+    else:
+        m.expand[name] = value
+        m.unknown.pop(name, None)
+
+
+_GROUPING = re.compile(r"\\begin\s*\{(?P<b>[^{}]*)\}|\\end\s*\{(?P<e>[^{}]*)\}|\\[{}]|(?P<o>\{)|(?P<c>\})")
+
+
+def _group_ends(clean: str, offsets: list) -> list:
+    """For each offset (sorted), where the innermost brace group or environment holding it ends
+    (``document`` not counted), or None at the top level.  One pass over the text."""
+    out = [None] * len(offsets)
+    stack = []          # [start, indices of the offsets inside, is environment]
+    k = 0
+    for m in _GROUPING.finditer(clean):
+        while k < len(offsets) and offsets[k] < m.start():
+            if stack:
+                stack[-1][1].append(k)
+            k += 1
+        if m.group("o") is not None or (m.group("b") is not None and m.group("b").strip() != "document"):
+            stack.append([m.start(), []])
+        elif (m.group("c") is not None or (m.group("e") is not None and m.group("e").strip() != "document")) \
+                and stack:
+            _, inside = stack.pop()
+            for i in inside:
+                out[i] = m.end()
+    return out
+
+
+class Timeline:
+    """The macros in force at each point of a file, read in file order (:meth:`at`): a definition
+    holds from where it stands to the end of the group or environment it stands in."""
+
+    def __init__(self, clean: str):
+        evs = events(clean)
+        ends = _group_ends(clean, [e[0] for e in evs])
+        self._events = evs
+        self._todo = sorted([(e[0], 0, i) for i, e in enumerate(evs)]
+                            + [(end, 1, i) for i, end in enumerate(ends) if end is not None])
+        self._done = 0
+        self._saved: dict = {}
+        self.state = Macros()
+
+    def at(self, offset: int) -> Macros:
+        """The macros in force at ``offset`` (offsets must not decrease between calls)."""
+        st = self.state
+        while self._done < len(self._todo) and self._todo[self._done][0] < offset:
+            _, end, i = self._todo[self._done]
+            self._done += 1
+            name = self._events[i][1]
+            if not end:
+                self._saved[i] = (st.expand.get(name), st.unknown.get(name), name in st.declared)
+                apply(st, self._events[i])
+                continue
+            body, why, declared = self._saved.pop(i)
+            for table, value in ((st.expand, body), (st.unknown, why)):
+                if value is None:
+                    table.pop(name, None)
+                else:
+                    table[name] = value
+            (st.declared.add if declared else st.declared.discard)(name)
+        return st
+
+
+def collect(clean: str) -> Macros:
+    """Read the definitions of a comment-free LaTeX source (the last definition of a name wins;
+    :func:`events` gives them in order, for a reading at each point of the file)."""
+    m = Macros()
+    for e in events(clean):
+        apply(m, e)
     return m
 
 
