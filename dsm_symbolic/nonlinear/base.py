@@ -69,6 +69,13 @@ class Family:
         ``N1`` for ``a < a0``: ``"zero"``, ``"linear"`` (``linear_gain``) or ``"undefined"``.
     linear_gain : callable or None
         ``nl -> N1`` below the threshold when ``below == "linear"``.
+    threshold_of : callable or None
+        ``nl -> a0`` when the threshold is no single attribute (backlash: ``b/2``; the
+        three-level relay: ``delta + h``); takes precedence over ``threshold_key``.
+    threshold_name : str
+        ``a0`` in words for the messages (``"b/2"``); empty: from ``threshold_key``.
+    zero_reason : str
+        Why ``N1`` is undefined at ``a = 0`` when ``a0 = 0`` (the report's words).
     """
 
     kind: str
@@ -86,6 +93,9 @@ class Family:
     threshold_closed: bool = False
     below: str = "undefined"
     linear_gain: object = None
+    threshold_of: object = None
+    threshold_name: str = ""
+    zero_reason: str = "the element has infinite gain at the origin"
 
 
 FAMILIES: dict = {}
@@ -118,6 +128,9 @@ class Nonlinearity:
         Gains of ``super_twisting``.
     c1, c2 : sympy.Rational or None
         Gains of ``twisting``.
+    slope, width, upper, lower, pieces : sympy.Rational, tuple or None
+        Parameters of the kinds of :mod:`.piecewise_kinds` and :mod:`.hysteretic` (``k``,
+        ``b``, the saturation limits, the ``(lo, hi, polynomial)`` pieces of ``static``).
     """
 
     kind: str = "relay"
@@ -130,6 +143,11 @@ class Nonlinearity:
     k2: sp.Expr | None = None
     c1: sp.Expr | None = None
     c2: sp.Expr | None = None
+    slope: sp.Expr | None = None
+    width: sp.Expr | None = None
+    upper: sp.Expr | None = None
+    lower: sp.Expr | None = None
+    pieces: tuple | None = None
     _extra: dict = field(default_factory=dict, repr=False, compare=False)
 
     @property
@@ -246,6 +264,8 @@ def _load():
     """Import the family modules (each registers its kinds)."""
     if len(FAMILIES) < 7:
         from . import power, relays, saturation, twisting  # noqa: F401
+    if "backlash" not in FAMILIES:
+        from . import hysteretic, piecewise_kinds  # noqa: F401  (the kinds of issue 24)
 
 
 def kinds():

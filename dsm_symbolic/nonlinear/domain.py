@@ -56,7 +56,10 @@ FORMULA, ZERO, LINEAR, UNDEFINED = "formula", "zero", "linear", "undefined"
 
 def threshold(nl):
     """``a0`` of the module docstring (exact): the kind's largest switching level, or ``0``."""
-    key = nl.family.threshold_key
+    fam = nl.family
+    if fam.threshold_of is not None:
+        return fam.threshold_of(nl)
+    key = fam.threshold_key
     return sp.Integer(0) if key is None else getattr(nl, key)
 
 
@@ -130,9 +133,9 @@ def region(nl, a, w=None):
     if c > 0 or (c == 0 and fam.threshold_closed):
         return FORMULA
     if fam.below == UNDEFINED:
-        if fam.threshold_key is None:
-            raise DomainError(f"describing function of {kind} undefined at a = 0 (the element "
-                              "has infinite gain at the origin)")
+        if fam.threshold_key is None and fam.threshold_of is None:
+            raise DomainError(f"describing function of {kind} undefined at a = 0 "
+                              f"({fam.zero_reason})")
         name = _name(nl)
         raise DomainError(f"describing function of {kind} undefined below a = {name} = {a0} "
                           f"(got a = {a}): the input never reaches +-{name}, the output stays "
@@ -141,6 +144,8 @@ def region(nl, a, w=None):
 
 
 def _name(nl):
+    if nl.family.threshold_name:
+        return nl.family.threshold_name
     return {"hysteresis": "b", "limit": "d", "dead_zone": "delta"}.get(nl.family.threshold_key, "a0")
 
 
@@ -182,7 +187,7 @@ def describe(nl):
     """The domain in words, for the report: ``"a > 1/10; N1 = 0 for 0 <= a <= 1/10"``."""
     fam, a0 = nl.family, threshold(nl)
     freq = ", omega > 0" if fam.depends_on_frequency else ""
-    if fam.threshold_key is None:
+    if fam.threshold_key is None and fam.threshold_of is None:
         return f"a > 0{freq} (undefined at a = 0)"
     if fam.below == UNDEFINED:
         return f"a >= {a0} (undefined for a < {a0}: the output does not switch)"
