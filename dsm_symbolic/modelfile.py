@@ -41,10 +41,15 @@ Reference (keys marked * are required)::
     [loop]          transfer_function = "..."  or  A, B, C (and optionally C_x, the output x);
                     delay (theta >= 0: the input delay e^{-theta s}; "theta" or "\\theta")
     [nonlinearity]  kind = "relay" | "relay_hysteresis" | "saturation" | "dead_zone_relay" |
-                    "power_relay" | "super_twisting" | "twisting",
-                    amplitude (M, default 1; not for super_twisting and twisting),
+                    "power_relay" | "super_twisting" | "twisting" | "backlash" |
+                    "three_level_relay" | "dead_zone" | "asymmetric_saturation" | "static",
+                    amplitude (M, default 1; for the relays, saturation and power_relay),
                     hysteresis (b), limit (d), dead_zone (delta), exponent (rho, 0 < rho < 1),
-                    k1, k2 (super_twisting), c1 > c2 (twisting)
+                    k1, k2 (super_twisting), c1 > c2 (twisting), width (b) and slope (k)
+                    (backlash), dead_zone and hysteresis (0 < h < delta, three_level_relay),
+                    slope and dead_zone (dead_zone), slope, lower < 0 < upper
+                    (asymmetric_saturation), y = '\\begin{cases} ... \\end{cases}' and
+                    input (default x) (static; :mod:`dsm_symbolic.modelnonlin`)
 
 The nonlinearities (:mod:`dsm_symbolic.nonlinear`, one module per family, each with its
 definition and its describing function derived from the Fourier integral):
@@ -57,7 +62,18 @@ definition and its describing function derived from the Fourier integral):
 * ``power_relay``: ``M |e|^rho sign(e)``;
 * ``super_twisting``: ``n = k1 |e|^{1/2} sign(e) + v``, ``v' = k2 sign(e)`` (so ``u = -n`` is
   the super-twisting algorithm);
-* ``twisting``: ``n = c1 sign(e) + c2 sign(e')``; needs a linear part of relative degree >= 2.
+* ``twisting``: ``n = c1 sign(e) + c2 sign(e')``; needs a linear part of relative degree >= 2;
+* ``backlash``: ``n = k c`` with ``c`` the centre of a gap of total width ``b``
+  (:mod:`dsm_symbolic.nonlinear.hysteretic`, python-control's ``friction_backlash_nonlinearity``
+  for ``k = 1``);
+* ``three_level_relay``: ``0, +-M``; ``+-M`` once ``+-e >= delta + h``, ``0`` once
+  ``+-e < delta - h``;
+* ``dead_zone``: ``k (e - delta sign(e))`` for ``|e| > delta``, ``0`` inside;
+* ``asymmetric_saturation``: ``k e`` clipped to ``[lower, upper]``;
+* ``static``: the user's piecewise polynomial ``y`` (:mod:`dsm_symbolic.nonlinear.fourier`).
+
+The new kinds have a harmonic balance (:mod:`dsm_symbolic.nonlinear.balance_more`) but no
+time-domain orbit (the report says so) and no input delay.
 
 This module reads and validates only.  :func:`analyze` and :func:`render` (re-exported from
 :mod:`dsm_symbolic.nonlinear.analysis`) report the transfer function, the Routh-Hurwitz
@@ -92,7 +108,10 @@ from .modelgrammar import (MAX_BITS, MAX_DEGREE, MAX_DIGITS, MAX_EXPONENT,  # no
                            _check_keys, _fail, _latex, _prefix, _shape_error, _show,
                            _type_name, _walk_check, degree_bound, exact_number, parse_expression,
                            read_matrix, read_transfer_function)
-from .nonlinear.base import Nonlinearity
+from .modelnonlin import NONLIN_KINDS  # noqa: F401  (re-exported)
+from .modelnonlin import positive_parameter as _positive_parameter  # noqa: F401
+from .modelnonlin import read_nonlinearity as _read_nonlinearity
+from .nonlinear.base import Nonlinearity  # noqa: F401
 
 
 ASSUMPTIONS = {
@@ -113,15 +132,6 @@ BLOCK_KEYS = {"A", "B", "C", "transfer_function"}
 LOOP_KEYS = {"A", "B", "C", "C_x", "transfer_function", "delay"}
 STATIC_KEYS = {"kind", "c"}
 DYNAMIC_KEYS = {"kind", "f", "g", "h", "l"}
-NONLIN_KINDS = {
-    "relay": {"kind", "amplitude"},
-    "relay_hysteresis": {"kind", "amplitude", "hysteresis"},
-    "saturation": {"kind", "amplitude", "limit"},
-    "dead_zone_relay": {"kind", "amplitude", "dead_zone"},
-    "power_relay": {"kind", "amplitude", "exponent"},
-    "super_twisting": {"kind", "k1", "k2"},
-    "twisting": {"kind", "c1", "c2"},
-}
 #: kinds whose harmonic balance with an input delay is implemented (real or hysteresis DF)
 DELAY_KINDS = ("relay", "relay_hysteresis", "dead_zone_relay", "saturation", "power_relay")
 
@@ -347,64 +357,6 @@ def _read_values(table, symbols):
             _fail(where, f"{name}={q} must be nonzero")
         out[sym] = q
     return out
-
-
-def _positive_parameter(table, key, where, symbols, values, default=None):
-    if key not in table:
-        if default is None:
-            _fail(where, f"missing key {key}")
-        return default
-    e = parse_expression(table[key], f"{where}.{key}", symbols)
-    v = e.xreplace(values)
-    if v.free_symbols:
-        raise ModelError(f"{where}.{key}: parameter without a value: "
-                         f"{', '.join(sorted(s.name for s in v.free_symbols))}")
-    if not v > 0:
-        _fail(f"{where}.{key}", f"{key}={v} must be positive")
-    return v
-
-
-def _read_nonlinearity(table, values, symbols):
-    if table is None:
-        return Nonlinearity()
-    where = "nonlinearity"
-    if not isinstance(table, dict):
-        _fail(where, f"expected a table, got {_type_name(table)}")
-    kind = table.get("kind")
-    if kind is None:
-        _fail(where, f"missing key kind (one of {', '.join(NONLIN_KINDS)})")
-    if not isinstance(kind, str) or kind not in NONLIN_KINDS:
-        _fail(f"{where}.kind", f"unknown kind {_prefix(kind, 30)!r} (one of {', '.join(NONLIN_KINDS)})")
-    _check_keys(table, NONLIN_KINDS[kind], where)
-
-    def pos(key, default=None):
-        return _positive_parameter(table, key, where, symbols, values, default=default)
-
-    one = sp.Integer(1)
-    if kind in ("super_twisting", "twisting"):
-        M = one
-    else:
-        M = pos("amplitude", one)
-    if kind == "relay_hysteresis":
-        return Nonlinearity(kind, M, hysteresis=pos("hysteresis"))
-    if kind == "saturation":
-        return Nonlinearity(kind, M, limit=pos("limit"))
-    if kind == "dead_zone_relay":
-        return Nonlinearity(kind, M, dead_zone=pos("dead_zone"))
-    if kind == "power_relay":
-        rho = pos("exponent")
-        if not rho < 1:
-            _fail(f"{where}.exponent", f"exponent={rho} must be below 1 (0 < rho < 1; rho = 1 is "
-                                       "linear, use a [loop] gain)")
-        return Nonlinearity(kind, M, exponent=rho)
-    if kind == "super_twisting":
-        return Nonlinearity(kind, M, k1=pos("k1"), k2=pos("k2"))
-    if kind == "twisting":
-        c1, c2 = pos("c1"), pos("c2")
-        if not c1 > c2:
-            _fail(f"{where}.c2", f"twisting needs c1 > c2 > 0, got c1={c1}, c2={c2}")
-        return Nonlinearity(kind, M, c1=c1, c2=c2)
-    return Nonlinearity(kind, M)
 
 
 def _check_relative_degree(m):

@@ -14,6 +14,10 @@ import sympy as sp
 from ..errors import ModelError
 from .balance import CONVENTION, _ratfun_at_values, hb_solutions
 
+#: kinds without a time-domain orbit (harmonic balance only: :mod:`.balance_more`)
+NO_ORBIT_KINDS = ("backlash", "three_level_relay", "dead_zone", "asymmetric_saturation", "static")
+
+
 def numeric_matrices(model):
     """Float ``(A, B_eff, C, C_x)`` at the values (for the ``[smc]`` form through
     :meth:`Loop.numeric`, the same path as ``dsm cycle``)."""
@@ -78,7 +82,7 @@ def analyze(model, *, orbit=True):
         # the formula where it holds, and the domain in words (0, the linear gain, undefined)
         "nonlinearity": {**nl.to_json(), "describing_function": str(nl.formula()),
                          "describing_function_latex": to_latex(nl.formula()),
-                         "describing_function_domain": nl.domain()},
+                         "describing_function_domain": nl.domain(), **_bias(nl)},
     }
     sols = hb_solutions(Geff_v, Gx_v, nl, delay=model.delay)
     out["hb"] = sols
@@ -87,6 +91,16 @@ def analyze(model, *, orbit=True):
     if orbit:
         out["cycle"], out["cycle_note"] = periodic_orbits(model, sols)
     return out
+
+
+def _bias(nl):
+    """``{"bias": a0(a)}`` for a single-valued element that is not odd, else ``{}``."""
+    if nl.kind not in ("asymmetric_saturation", "static"):
+        return {}
+    from . import piecewise_kinds as P
+    from .. import symbols as S
+
+    return {} if P.is_odd(nl) else {"bias": str(P.bias(nl, S.sigmahat))}
 
 
 def periodic_orbits(model, sols):
@@ -103,6 +117,11 @@ def periodic_orbits(model, sols):
     from ..numeric.pwl import hysteresis_cycle, saturation_cycle
 
     nl = model.nonlinearity
+    if nl.kind in NO_ORBIT_KINDS:
+        return [], (f"not available: no exact orbit or simulation for kind {nl.kind} (implemented "
+                    "for relay, relay_hysteresis, saturation, dead_zone_relay, power_relay, "
+                    "super_twisting, twisting); the harmonic balance above is not checked in "
+                    "the time domain")
     A, B, C, Cx = numeric_matrices(model)
     M = float(nl.amplitude)
     if callable(sols) and (nl.kind != "relay" or model.delay is not None):
@@ -195,9 +214,13 @@ def render(result):
         lines.append(f"  {rep['label']}: {rep['polynomial']}{zero}")
         lines.append(f"    Hurwitz iff {conds}  [{'holds' if rep['at_values'] else 'FAILS'} at the values]")
     nl = result["nonlinearity"]
-    params = [f"M = {nl['amplitude']}"] if nl["kind"] not in ("super_twisting", "twisting") else []
-    for key, name in (("hysteresis", "b"), ("limit", "d"), ("dead_zone", "delta"),
-                      ("exponent", "rho"), ("k1", "k1"), ("k2", "k2"), ("c1", "c1"), ("c2", "c2")):
+    no_m = ("super_twisting", "twisting", "backlash", "dead_zone", "asymmetric_saturation", "static")
+    params = [f"M = {nl['amplitude']}"] if nl["kind"] not in no_m else []
+    hyst = "h" if nl["kind"] == "three_level_relay" else "b"
+    for key, name in (("hysteresis", hyst), ("limit", "d"), ("dead_zone", "delta"),
+                      ("exponent", "rho"), ("k1", "k1"), ("k2", "k2"), ("c1", "c1"), ("c2", "c2"),
+                      ("width", "b"), ("slope", "k"), ("lower", "lower"), ("upper", "upper"),
+                      ("pieces", "pieces")):
         if key in nl:
             params.append(f"{name} = {nl[key]}")
     arg = "a, w" if nl.get("depends_on_frequency") else "a"
@@ -205,6 +228,8 @@ def render(result):
                  f"{nl['describing_function']}")
     if nl.get("describing_function_domain"):
         lines.append(f"    for {nl['describing_function_domain']}")
+    if nl.get("bias"):
+        lines.append(f"    bias of the output (not odd): a0(a) = {nl['bias']}")
     if result["model"].get("delay"):
         lines.append(f"  input delay: theta = {result['model']['delay']} (e^(-theta s))")
     if not result["hb"]:
@@ -214,6 +239,8 @@ def render(result):
         ax = f" = {s['amplitude_exact']}" if s.get("amplitude_exact") else ""
         lines.append(f"  HB: w = {s['frequency']:.10g}{ex} rad/s, a = {s['amplitude']:.10g}{ax}, "
                      f"a_x = {s['amplitude_x']:.10g}, {_stability_label(s)}")
+        if s.get("note"):
+            lines.append(f"    note: {s['note']}")
         if s.get("closed_form"):
             lines.append(f"    closed form for {s['closed_form']}:")
             lines.append(f"      w = {s['frequency_formula']}")

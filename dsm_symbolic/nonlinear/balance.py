@@ -300,6 +300,11 @@ def hb_solutions(Geff_v, Gx_v, nl, delay=None):
         sols = _hb_twisting(Geff_v, Gx_v, nl)
     elif nl.kind == "super_twisting":
         sols = _hb_super_twisting(Geff_v, Gx_v, nl)
+    elif nl.kind in ("backlash", "three_level_relay", "dead_zone", "asymmetric_saturation",
+                     "static"):
+        from .balance_more import hb_more
+
+        sols = hb_more(Geff_v, Gx_v, nl)
     else:
         raise ModelError(f"nonlinearity.kind={nl.kind!r}: no harmonic balance for this kind")
     return [e for e in sols if _in_domain(nl, e)]

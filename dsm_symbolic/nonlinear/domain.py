@@ -192,4 +192,6 @@ def describe(nl):
     if fam.below == UNDEFINED:
         return f"a >= {a0} (undefined for a < {a0}: the output does not switch)"
     what = "0" if fam.below == ZERO else f"{below_value(nl)} (the linear gain)"
+    if fam.threshold_closed:
+        return f"a >= {a0}; N1 = {what} for 0 <= a < {a0}"
     return f"a > {a0}; N1 = {what} for 0 <= a <= {a0}"
