@@ -116,6 +116,11 @@ def _three_level_def(nl, e):
     return sp.Piecewise((1, e >= d + h), (-1, e <= -(d + h)), (0, sp.Abs(e) < d - h), (prev, True))
 
 
+def _checked(_, value):
+    # the threshold, after the parameters' check (a bad parameter is never a region)
+    return value
+
+
 BACKLASH = register(Family(
     kind="backlash", keys=(("width", "width"), ("slope", "slope")), has_amplitude=False,
     describing_function=_backlash_df, definition=_backlash_def,
@@ -123,7 +128,8 @@ BACKLASH = register(Family(
            r"\text{ once } |\sigma - c| > b/2"),
     depends_on_amplitude=True, depends_on_frequency=False, piecewise_linear=False,
     switching_surfaces="sigma - c = +-b/2 (the gap's ends)",
-    threshold_of=lambda nl: nl.width / 2, threshold_name="b/2", below="zero"))
+    threshold_of=lambda nl: _checked(check_backlash(nl.width, nl.slope), nl.width / 2),
+    threshold_name="b/2", below="zero"))
 
 THREE_LEVEL_RELAY = register(Family(
     kind="three_level_relay", keys=(("dead_zone", "dead_zone"), ("hysteresis", "hysteresis")),
@@ -132,5 +138,7 @@ THREE_LEVEL_RELAY = register(Family(
            r"\text{ once } \pm\sigma < \delta - h"),
     depends_on_amplitude=True, depends_on_frequency=False, piecewise_linear=True,
     switching_surfaces="sigma = +-(delta + h) (on), +-(delta - h) (off)",
-    threshold_of=lambda nl: nl.dead_zone + nl.hysteresis, threshold_name="delta + h",
+    threshold_of=lambda nl: _checked(check_three_level(nl.dead_zone, nl.hysteresis),
+                                     nl.dead_zone + nl.hysteresis),
+    threshold_name="delta + h",
     threshold_closed=True, below="zero"))

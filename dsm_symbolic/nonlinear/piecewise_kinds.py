@@ -78,6 +78,7 @@ def pieces_of(nl):
 
 
 def _threshold(nl):
+    pieces_of(nl)  # the parameters checked before any region is decided
     if nl.kind == "dead_zone":
         return nl.dead_zone
     if nl.kind == "asymmetric_saturation":
