@@ -118,6 +118,8 @@ def read_nonlinearity(table, values, symbols):
         if not c1 > c2:
             _fail(f"{where}.c2", f"twisting needs c1 > c2 > 0, got c1={c1}, c2={c2}")
         return Nonlinearity(kind, M, c1=c1, c2=c2)
+    if kind == "relay":
+        return Nonlinearity(kind, M)
     return _read_new_kind(kind, table, where, symbols, values, M)
 
 

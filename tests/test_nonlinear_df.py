@@ -43,7 +43,8 @@ def sgn(x):
 def test_every_kind_is_registered_with_its_latex_and_solver_needs():
     ks = kinds()
     assert set(ks) == {"relay", "relay_hysteresis", "saturation", "dead_zone_relay",
-                       "power_relay", "super_twisting", "twisting"}
+                       "power_relay", "super_twisting", "twisting", "backlash",
+                       "three_level_relay", "dead_zone", "asymmetric_saturation", "static"}
     assert ks["super_twisting"].depends_on_frequency and not ks["twisting"].depends_on_frequency
     assert not ks["super_twisting"].piecewise_linear and ks["twisting"].piecewise_linear
     assert all(f.latex.startswith("n(") for f in ks.values())
