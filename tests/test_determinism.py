@@ -40,7 +40,8 @@ GOOD = {"delay_declared.toml": BAD["delay_product.toml"].replace('delay = "2 the
                                                                  'delay = "theta"')}
 
 RUNS = ([("examples/double_integrator.toml", "--json"), ("examples/dead_zone_relay.toml", "--json"),
-         ("examples/textbook_relay.toml", "")]
+         ("examples/textbook_relay.toml", ""), ("examples/static_piecewise.toml", "--json"),
+         ("examples/backlash.toml", "--json")]
         + [(name, "") for name in BAD] + [(name, "--no-orbit") for name in GOOD])
 
 

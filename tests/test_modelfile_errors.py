@@ -200,6 +200,8 @@ def test_a_nonlinearity_needs_its_parameter():
     with pytest.raises(ModelError, match="missing key hysteresis"):
         load(SSM + "\n[nonlinearity]\nkind = \"relay_hysteresis\"\n")
     with pytest.raises(ModelError, match="unknown kind"):
+        load(SSM + "\n[nonlinearity]\nkind = \"dead_band\"\n")
+    with pytest.raises(ModelError, match="missing key slope"):  # a kind since issue 24
         load(SSM + "\n[nonlinearity]\nkind = \"dead_zone\"\n")
 
 

@@ -52,21 +52,23 @@ _THETA = sp.Symbol("theta", real=True)
 
 
 def check_backlash(b, k):
-    """One-line :class:`ModelError` unless ``b > 0`` and ``k > 0`` (exact numbers)."""
-    if not (b.is_number and b > 0):
+    """One-line :class:`ModelError` unless ``b > 0`` and ``k > 0``."""
+    # numbers, or symbols declared positive (a claims file's printed parameters)
+    if b.is_positive is not True:
         raise ModelError(f"nonlinearity.width: backlash width b={b} must be positive")
-    if not (k.is_number and k > 0):
+    if k.is_positive is not True:
         raise ModelError(f"nonlinearity.slope: backlash slope k={k} must be positive")
 
 
 def check_three_level(delta, h):
-    """One-line :class:`ModelError` unless ``0 < h < delta`` (exact numbers)."""
-    if not (delta.is_number and delta > 0):
+    """One-line :class:`ModelError` unless ``0 < h < delta`` (numbers, or symbols whose
+    assumptions give it)."""
+    if delta.is_positive is not True:
         raise ModelError(f"nonlinearity.dead_zone: dead_zone={delta} must be positive")
-    if not (h.is_number and h > 0):
+    if h.is_positive is not True:
         raise ModelError(f"nonlinearity.hysteresis: hysteresis={h} must be positive "
                          "(h = 0 is kind dead_zone_relay)")
-    if not h < delta:
+    if (delta - h).is_positive is not True:
         raise ModelError(f"nonlinearity.hysteresis: hysteresis={h} must be below "
                          f"dead_zone={delta} (0 < h < delta: the switch-off level delta - h > 0)")
 
@@ -124,7 +126,7 @@ def _checked(_, value):
 BACKLASH = register(Family(
     kind="backlash", keys=(("width", "width"), ("slope", "slope")), has_amplitude=False,
     describing_function=_backlash_df, definition=_backlash_def,
-    latex=(r"n = k c,\ c \text{ the centre of a gap of width } b:\ c = \sigma \mp b/2 "
+    latex=(r"n(\sigma) = k c,\ c \text{ the centre of a gap of width } b:\ c = \sigma \mp b/2 "
            r"\text{ once } |\sigma - c| > b/2"),
     depends_on_amplitude=True, depends_on_frequency=False, piecewise_linear=False,
     switching_surfaces="sigma - c = +-b/2 (the gap's ends)",
@@ -134,7 +136,7 @@ BACKLASH = register(Family(
 THREE_LEVEL_RELAY = register(Family(
     kind="three_level_relay", keys=(("dead_zone", "dead_zone"), ("hysteresis", "hysteresis")),
     has_amplitude=True, describing_function=_three_level_df, definition=_three_level_def,
-    latex=(r"n \in \{0, \pm M\}:\ \pm M \text{ once } \pm\sigma \ge \delta + h,\ 0 "
+    latex=(r"n(\sigma) \in \{0, \pm M\}:\ \pm M \text{ once } \pm\sigma \ge \delta + h,\ 0 "
            r"\text{ once } \pm\sigma < \delta - h"),
     depends_on_amplitude=True, depends_on_frequency=False, piecewise_linear=True,
     switching_surfaces="sigma = +-(delta + h) (on), +-(delta - h) (off)",

@@ -66,8 +66,20 @@ def saturation_pieces(k, lower, upper):
     return ((-oo, lower / k, lower), (lower / k, upper / k, k * x), (upper / k, oo, upper))
 
 
+def _numbers(nl, *names):
+    for name in names:
+        v = getattr(nl, name)
+        if not (isinstance(v, sp.Basic) and v.is_number):
+            raise ModelError(f"nonlinearity.{name}: {nl.kind} needs a number, got {v} (its "
+                             "describing function is derived at numbers: give the value)")
+
+
 def pieces_of(nl):
     """The ``(lo, hi, p)`` pieces of a kind of this module (parameters checked)."""
+    if nl.kind == "dead_zone":
+        _numbers(nl, "slope", "dead_zone")
+    elif nl.kind == "asymmetric_saturation":
+        _numbers(nl, "slope", "lower", "upper")
     if nl.kind == "dead_zone":
         check_dead_zone(nl.slope, nl.dead_zone)
         return dead_zone_pieces(nl.slope, nl.dead_zone)
