@@ -82,7 +82,8 @@ def _within_domain(out, nl, a, assumptions):
     ``>= 0`` for a closed domain) with a positive number ``c``."""
     from ..nonlinear.domain import formula_condition
 
-    if out.verdict is not VERIFIED or nl.family.threshold_key is None:
+    fam = nl.family
+    if out.verdict is not VERIFIED or (fam.threshold_key is None and fam.threshold_of is None):
         return out
     cond = formula_condition(nl, a)
     if cond is sp.true or _states(assumptions, cond):
