@@ -29,7 +29,7 @@ import re
 import sympy as sp
 
 from .errors import ModelError
-from .modelgrammar import _check_keys, _fail, _latex, _prefix, _type_name, parse_expression
+from .modelgrammar import MAX_TEXT, _check_keys, _fail, _latex, _prefix, _type_name, parse_expression
 from .nonlinear.base import Nonlinearity
 
 NONLIN_KINDS = {
@@ -249,6 +249,8 @@ def read_pieces(table, symbols, values):
     text = table["y"]
     if not isinstance(text, str):
         _fail(where, f"expected a string, got {_type_name(text)}")
+    if len(text) > MAX_PIECES * MAX_TEXT:
+        _fail(where, f"longer than {MAX_PIECES * MAX_TEXT} characters")
     x = _input_symbol(table, symbols)
     syms = {**symbols, x.name: x}
     pieces = []

@@ -39,11 +39,14 @@ def write_figure(model, result, path):
     # the locus is drawn over amplitudes above the threshold, where the formula holds
     N = sp.lambdify((_A, _W), nl.formula(_A, _W), "numpy")
     a_c = hb[0]["amplitude"] if hb else 1.0
-    lo = 1.0001 * float(nl.hysteresis or nl.limit or nl.dead_zone or 0) or a_c / 30
+    from .domain import threshold
+
+    lo = 1.0001 * float(threshold(nl)) or a_c / 30
     amps = np.geomspace(max(lo, a_c / 30), max(a_c * 30, 2 * lo), 800)
     freqs = [w_c / 2, w_c, 2 * w_c] if nl.family.depends_on_frequency else [w_c]
     for k, w in enumerate(freqs):
-        loc = -1 / np.asarray(N(amps, w) * np.ones_like(amps), dtype=complex)
+        with np.errstate(invalid="ignore", divide="ignore"):  # a Piecewise's unused branches
+            loc = -1 / np.asarray(N(amps, w) * np.ones_like(amps), dtype=complex)
         lab = "-1/N(a)" if len(freqs) == 1 else f"-1/N(a, {w:.3g})"
         ax1.plot(loc.real, loc.imag, ["b--", "r-", "g:"][k % 3] if len(freqs) > 1 else "r-",
                  lw=1, label=lab)
