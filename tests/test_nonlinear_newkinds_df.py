@@ -307,3 +307,18 @@ def test_static_forms_are_continuous_across_breakpoints():
     for r in fourier.thresholds(STATICS[1]):
         lo, hi = num(nl.describing_function(r - R(1, 10**24))), num(nl.describing_function(r + R(1, 10**24)))
         assert abs(lo - hi) < 1e-10
+
+
+def test_static_elements_equal_to_existing_kinds_have_their_describing_functions():
+    a = sp.Symbol("a", positive=True)
+    sign = Nonlinearity("static", pieces=((-oo, R(0), R(-1)), (R(0), oo, R(1))))
+    for v in (R(1, 10), R(3), R(50)):
+        assert sp.simplify(sign.describing_function(v) - 4 / (sp.pi * v)) == 0
+    d = R(1, 4)
+    dzr = Nonlinearity("static", pieces=((-oo, -d, R(-1)), (-d, d, R(0)), (d, oo, R(1))))
+    ref = Nonlinearity("dead_zone_relay", R(1), dead_zone=d)
+    for v in (R(1, 5), d, R(1, 2), R(7)):
+        assert sp.simplify(dzr.describing_function(v) - ref.describing_function(v)) == 0
+    lin = Nonlinearity("dead_zone", slope=R(3), dead_zone=d)
+    as_static = Nonlinearity("static", pieces=pieces_of(lin))
+    assert sp.simplify(lin.formula(a) - as_static.formula(a).args[-1][0]) == 0
