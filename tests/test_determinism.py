@@ -53,7 +53,8 @@ BAD_PAPER = "\\begin{equation}\\label{eq:x} \\mu = \\mu \\end{equation}\n"
 
 RUNS = ([("examples/double_integrator.toml", "--json"), ("examples/dead_zone_relay.toml", "--json"),
          ("examples/textbook_relay.toml", ""), ("examples/relay_hysteresis.toml", "--json"),
-         ("examples/saturation.toml", "--json")]
+         ("examples/saturation.toml", "--json"), ("examples/static_piecewise.toml", "--json"),
+         ("examples/backlash.toml", "--json")]
         + [(name, "") for name in BAD] + [(name, "--no-orbit") for name in GOOD]
         + [(p, "check") for p in PAPERS] + [(p, "check --json") for p in PAPERS]
         + [(name, "check bad") for name in BAD_CLAIMS])
