@@ -300,7 +300,7 @@ def _compile_claim(c, ctx, reg):
         loc = locate(ctx.doc, ctx.notation, cid, c["at"])
         ctx.latex[cid] = loc.latex
         compiled = with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
-        compiled.decide = readings.guard(compiled.decide, lambda: loc.latex, ctx)
+        compiled.decide = readings.guard(compiled.decide, lambda: loc.latex, ctx, lambda: loc.chains)
         return loc, compiled
 
     if ctx.lazy and "define" not in c and "statement" in c and "where" in c:

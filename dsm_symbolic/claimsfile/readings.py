@@ -140,9 +140,11 @@ def doubts(latex, ctx):
     return notes
 
 
-def guard(compiled_decide, latex_of, ctx):
+def guard(compiled_decide, latex_of, ctx, chains_of=None):
     """``compiled_decide`` whose REFUTED or ERRATUM becomes UNDECIDED while a reading of the
-    printed LaTeX (``latex_of()``) is unsettled (see the module docstring)."""
+    printed LaTeX (``latex_of()``) is unsettled (see the module docstring), and, when the
+    project's chains of that text are given (``chains_of()``), whose counterexample is
+    re-evaluated on a second reading of it (:mod:`.second`)."""
 
     def decide(ctx_):
         out = compiled_decide(ctx_)
@@ -150,6 +152,10 @@ def guard(compiled_decide, latex_of, ctx):
             return out
         notes = doubts(latex_of(), ctx)
         if not notes:
+            if chains_of is not None:
+                from .second import apply
+
+                out = apply(out, latex_of(), chains_of(), ctx)
             return out
         was = str(out.verdict)
         out.verdict = UNDECIDED

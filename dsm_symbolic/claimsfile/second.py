@@ -1,0 +1,161 @@
+"""A counterexample re-evaluated on a second, independent reading of the printed LaTeX.
+
+A REFUTED or ERRATUM of a claims-file claim comes with a point (the counterexample) at which the
+project's reading of the printed relation fails.  The printed text is read again by SymPy's own
+LaTeX parser (:mod:`dsm_symbolic.latex.second_reader`), each printed part is evaluated at that
+point under both readings (the paper's definitions and the file's functions substituted alike),
+and:
+
+* every part has the same value under both readings (or is the same expression): the
+  refutation holds for the second reading too; the verdict stands and
+  ``extra.second_reading`` is ``"confirmed (sympy lark)"``;
+* a part differs, and the refuted relation is an equation between printed parts whose sides
+  still differ under the second reading: confirmed as well, the part named;
+* a part differs otherwise (the second reading makes the sides equal there, or the relation is
+  not one of printed parts): UNDECIDED, with both readings of the part; the verdict as read and
+  its counterexample are kept (``extra.as_read``, ``extra.counterexample_as_read``);
+* the second parser cannot read the text, or the point does not fix every symbol: the verdict
+  stands and ``extra.second_reading`` is ``"second reading unavailable: <reason>"``.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+from ..claims import UNDECIDED
+from ..latex import second_reader as R
+
+CONFIRMED = f"confirmed ({R.READER})"
+
+
+def _default_spelling(sym):
+    tex = sp.latex(sym)
+    return None if re.fullmatch(r"[A-Za-z]{2,}", tex) else tex
+
+
+def tables(ctx):
+    """``(spellings, functions)`` for :func:`~dsm_symbolic.latex.second_reader.normalise` from the
+    claims file: every declared spelling (and the name's own), the definitions' symbols, ``s``,
+    the imaginary unit, ``e`` and ``\\pi``; the functions the file defines, ``\\Gamma`` and the
+    sign."""
+    N, spec = ctx.notation, ctx.spec
+    spellings = {}
+    for name, sy in spec.symbols.items():
+        sym = N.symbols[name]
+        for tex in tuple(sy.latex) + ((_default_spelling(sym),) if not sy.latex else ()):
+            if tex:
+                spellings[tex] = sym
+    for sym in list(N.definitions) + list(N.derived) + list(N.lazy):
+        tex = _default_spelling(sym)
+        if tex and tex not in spellings:
+            spellings[tex] = sym
+    spellings.setdefault("s", N.laplace)
+    unit = spec.imaginary_unit
+    if unit != "none":
+        spellings[unit] = sp.I
+        spellings[f"\\mathrm{{{unit}}}"] = sp.I
+    if "e" not in spec.symbols:
+        spellings.setdefault("e", sp.E)
+        spellings.setdefault("\\mathrm{e}", sp.E)
+    if "pi" not in spec.symbols:
+        spellings.setdefault("\\pi", sp.pi)
+    functions = {"\\Gamma": sp.gamma, "\\sign": sp.sign, "\\operatorname{sign}": sp.sign,
+                 "\\mathrm{sign}": sp.sign, "\\operatorname{sgn}": sp.sign}
+    for name in set(N.functions) | set(N.function_names):
+        tex = sp.latex(sp.Symbol(name))
+        functions[tex] = sp.Function(name)
+    return spellings, functions
+
+
+def _show(e):
+    return sp.sstr(e)[:80]
+
+
+def reread(out, latex, chains, ctx):
+    """What the second reading says of ``out`` (a REFUTED or ERRATUM with a counterexample):
+    ``("confirmed", note)``, ``("disagree", note)`` or ``("unavailable", reason)``."""
+    N = ctx.notation
+    point = out.counterexample
+    if not point:
+        return "unavailable", "the refutation has no counterexample point"
+    if len(chains) != 1:
+        return "unavailable", f"the location holds {len(chains)} equations"
+    first = chains[0]
+    if first.part_limits or first.limits:
+        return "unavailable", "the printed relation holds a limit"
+    spellings, functions = tables(ctx)
+    try:
+        text, names, calls = R.normalise(latex, spellings, functions)
+        texts = R.split_parts(text)
+        if len(texts) != len(first.parts):
+            return "unavailable", (f"the second reader splits the relation into {len(texts)} parts, "
+                                   f"the project into {len(first.parts)}")
+        second = [[N.expand(e) for e in R.read(t, names, calls)] for t in texts]
+    except R.Unavailable as exc:
+        return "unavailable", str(exc)
+    ones = [N.expand(p) for p in first.parts]
+    differ, unknown = [], []
+    for k, (one, alts) in enumerate(zip(ones, second)):
+        for alt in alts:
+            same = R.agree_at(one, alt, point)
+            if same is False:
+                differ.append((k, alt))
+            elif same is None:
+                unknown.append(k)
+    if not differ and not unknown:
+        return "confirmed", CONFIRMED
+    if not differ:
+        free = sorted({x.name for k in unknown for x in getattr(ones[k], "free_symbols", ())
+                       if x.name not in point})
+        return "unavailable", ("the counterexample does not fix " + ", ".join(free) if free else
+                               "a part is not finite at the counterexample")
+    k, alt = differ[0]
+    note = (f"the project reads part {k + 1} as {_show(ones[k])}, the second reader ({R.READER}) "
+            f"as {_show(alt)}, and they differ at the counterexample")
+    held = _sides_under_second(out, ones, second, first.relations, point)
+    if held is True:
+        return "confirmed", f"{CONFIRMED}; {note}, but the sides differ under both readings"
+    return "disagree", note + ("; under the second reading the sides are equal there" if held is False else "")
+
+
+def _sides_under_second(out, ones, second, relations, point):
+    """For an equation between printed parts ``i`` and ``j`` (the outcome's two sides): True if
+    the sides differ at the point under every second reading, False if some reading makes them
+    equal, None if the relation is not one of printed parts."""
+    idx = []
+    for side in (out.paper, out.derived):
+        hit = [k for k, one in enumerate(ones) if side is not None and R._same(one, side)]
+        if not hit:
+            return None
+        idx.append(hit[0])
+    i, j = sorted(idx)
+    if i == j or any(r != "=" for r in relations[i:j]):
+        return None
+    for a in second[i]:
+        for b in second[j]:
+            same = R.agree_at(a, b, point)
+            if same is not False:
+                return False
+    return True
+
+
+def apply(out, latex, chains, ctx):
+    """``out`` with the second reading recorded, or turned UNDECIDED when the readers disagree."""
+    status, note = reread(out, latex, chains, ctx)
+    if status == "confirmed":
+        out.extra = dict(out.extra or {}, second_reading=note)
+        return out
+    if status == "unavailable":
+        out.extra = dict(out.extra or {}, second_reading=f"second reading unavailable: {note}")
+        return out
+    was = str(out.verdict)
+    out.verdict = UNDECIDED
+    out.why = (f"{was} as read by the project, but not under the second reading: {note}"
+               + (f" [as read: {out.why}]" if out.why else ""))
+    out.extra = dict(out.extra or {}, second_reading=f"disagree: {note}", as_read=was,
+                     **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
+    out.counterexample = None
+    out.corrected = None
+    return out
