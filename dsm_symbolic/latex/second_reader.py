@@ -145,7 +145,7 @@ def normalise(latex, spellings, functions=None):
     entries = [e for e in entries if e[0]]
     entries.sort(key=lambda e: -len(e[0]))
     names, calls, ids = {}, {}, {}
-    out = []
+    out, brackets = [], []
     i, n = 0, len(toks)
     while i < n:
         t = toks[i]
@@ -166,7 +166,24 @@ def normalise(latex, spellings, functions=None):
             out.append(f" {ids[key]} ")
             i = end
             continue
-        if t.isspace() or t in "{}()[]|+-*/^_=<>.,0123456789!&":
+        if t == "[":  # a bracket groups as a parenthesis does, but after \sqrt it is the index
+            prev = "".join(out).rstrip()
+            index = prev.endswith("\\sqrt") or prev.endswith("\\sqrt ")
+            brackets.append(index)
+            out.append("[" if index else "(")
+            i += 1
+            continue
+        if t == "]":
+            if not brackets:
+                raise Unavailable("a ] without its [")
+            out.append("]" if brackets.pop() else ")")
+            i += 1
+            continue
+        if t == "&":  # an alignment point
+            out.append(" ")
+            i += 1
+            continue
+        if t.isspace() or t in "{}()|+-*/^_=<>.,0123456789!":
             out.append(t)
             i += 1
             continue
@@ -416,10 +433,10 @@ def value_at(e, point):
 
 
 def agree_at(a, b, point):
-    """``True`` if ``a`` and ``b`` are the same value at ``point`` (or the same expression; a
-    difference below 1e-40 of the value at 60 digits counts as the same), ``False`` if they
-    differ there, ``None`` if it cannot be told (a symbol the point does not fix, a value that
-    is not finite)."""
+    """``True`` if ``a`` and ``b`` are the same value at ``point`` (or the same expression),
+    ``False`` if they differ there (exactly, or by more than 1e-40 of the value at 60 digits),
+    ``None`` if it cannot be told (a symbol the point does not fix, a value that is not finite,
+    a difference within the margin that SymPy does not show to be 0)."""
     if _same(a, b) or a - b == 0:
         return True
     va, vb = value_at(a, point), value_at(b, point)
@@ -439,4 +456,9 @@ def agree_at(a, b, point):
     ref = max(1.0, abs(complex(scale))) if scale.is_number and not scale.has(sp.zoo, sp.nan) else 1.0
     if size > 1e-40 * ref:
         return False
-    return True
+    try:  # zero to 60 digits: the same value only if SymPy shows it exactly
+        if sp.count_ops(diff) <= 400 and sp.simplify(sp.expand(diff)) == 0:
+            return True
+    except Exception:  # noqa: BLE001
+        pass
+    return None

@@ -1,0 +1,141 @@
+"""A counterexample is re-evaluated on a second, independent parse of the printed LaTeX (SymPy's
+Lark grammar), so one reader's bug cannot make a REFUTED alone: confirmed, the verdict stands and
+says so; the readers disagree, UNDECIDED; the second parser cannot read the text, the verdict
+stands with the reason.  The second parser only ever sees normalised text."""
+
+import re
+
+import pytest
+import sympy as sp
+
+from _claimsfile import run_paper
+from dsm_symbolic.claimsfile import mathtext
+from dsm_symbolic.claimsfile.second import CONFIRMED
+from dsm_symbolic.latex import second_reader as R
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+\begin{equation}
+  K(\mu + 1) = K\mu + 2K \label{eq:false}
+\end{equation}
+\begin{equation}
+  K(\mu + 1) = K\mu + K \label{eq:true}
+\end{equation}
+\begin{equation}
+  \lvert K\mu \rvert = 2 K \mu \label{eq:bars}
+\end{equation}
+\begin{equation}
+  \left(\tilde\omega + \omega_{\mathrm{p}}\right)^{2} \Big/ K = \frac{\tilde\omega^2 + \omega_{\mathrm{p}}^2}{K} \label{eq:names}
+\end{equation}
+\end{document}
+"""
+
+HEAD = r"""
+[symbols]
+mu = "positive"
+K = "positive"
+omegat = { assume = "positive", latex = '\tilde\omega' }
+omegap = { assume = "positive", latex = '\omega_{\mathrm{p}}' }
+"""
+
+
+def _claim(cid, at, expected):
+    return f'[[claims]]\nid = "{cid}"\nkind = "identity"\nat = "{at}"\nexpected = "{expected}"\nreason = "r"\n'
+
+
+def test_a_refuted_identity_is_confirmed_by_the_second_reading(tmp_path):
+    r = run_paper(tmp_path, PAPER, HEAD, _claim("f", "eq:false", "REFUTED"))["f"]
+    assert str(r.verdict) == "REFUTED" and r.outcome.counterexample
+    assert r.outcome.extra["second_reading"] == CONFIRMED == "confirmed (sympy lark)"
+
+
+def test_a_misreading_of_the_project_alone_cannot_refute(tmp_path, monkeypatch):
+    # the project's reader is made to misread the right side of a true identity (K mu + 2K for
+    # K mu + K): it refutes, the second reading makes the sides equal at its counterexample
+    chain = mathtext.Notation.chain
+
+    def misread(self, text, where, *, check=True):
+        ch = chain(self, text, where, check=check)
+        if r"K\mu + K" in text:
+            K, mu = self.symbols["K"], self.symbols["mu"]
+            ch.parts = list(ch.parts[:-1]) + [K * mu + 2 * K]
+        return ch
+
+    monkeypatch.setattr(mathtext.Notation, "chain", misread)
+    r = run_paper(tmp_path, PAPER, HEAD, _claim("t", "eq:true", "UNDECIDED"))["t"]
+    assert str(r.verdict) == "UNDECIDED"
+    assert r.outcome.extra["as_read"] == "REFUTED" and r.outcome.extra["counterexample_as_read"]
+    assert r.outcome.counterexample is None
+    assert r.outcome.extra["second_reading"].startswith("disagree: the project reads part 2 as")
+    assert "sides are equal there" in r.outcome.why
+
+
+def test_text_the_second_parser_cannot_read_keeps_the_verdict_with_the_reason(tmp_path):
+    r = run_paper(tmp_path, PAPER, HEAD, _claim("b", "eq:bars", "REFUTED"))["b"]
+    assert str(r.verdict) == "REFUTED"
+    assert r.outcome.extra["second_reading"].startswith("second reading unavailable: \\lvert")
+
+
+def test_the_second_parser_sees_only_normalised_text(tmp_path, monkeypatch):
+    seen = []
+    parser, tr = R._parser()
+
+    class Spy:
+        def parse(self, text):
+            seen.append(text)
+            return parser.parse(text)
+
+    monkeypatch.setattr(R, "_PARSER", [(Spy(), tr)])
+    wrong = PAPER.replace(r"{\tilde\omega^2 + \omega_{\mathrm{p}}^2}{K}", r"{\tilde\omega^2 + 3\omega_{\mathrm{p}}^2}{K}")
+    r = run_paper(tmp_path, wrong, HEAD, _claim("n", "eq:names", "REFUTED"))["n"]
+    assert str(r.verdict) == "REFUTED" and r.outcome.extra["second_reading"] == CONFIRMED
+    assert len(seen) == 2
+    for text in seen:
+        commands = set(re.findall(r"\\([A-Za-z]+)", text))
+        assert commands <= R._KEEP, commands   # no \tilde, \mathrm, \left, \Big, \label
+        assert not re.search(r"(?<![\\A-Za-z])[A-Za-z](?![_A-Za-z{])", text.replace("frac", ""))
+
+
+@pytest.mark.parametrize("latex, why", [
+    (r"\myop{K} + 1", r"\myop"),               # a paper's macro: never guessed at
+    (r"\hat K + 1", r"\hat"),                   # an accent outside a declared name
+    (r"K + x", "'x'"),                          # a letter no declaration spells
+    (r"\text{for all } K", r"\text"),
+])
+def test_normalise_refuses_what_it_does_not_know(latex, why):
+    with pytest.raises(R.Unavailable, match=re.escape(why)):
+        R.normalise(latex, {"K": sp.Symbol("K")})
+
+
+def test_a_symbol_before_parentheses_is_a_factor_and_a_defined_function_is_applied():
+    K, x = sp.symbols("K x")
+    W = sp.Function("W")
+    text, names, calls = R.normalise(r"K(x + 1) + W(x)", {"K": K, "x": x}, {"W": W})
+    assert R.read(text, names, calls) == [K * (x + 1) + W(x)]
+    text, names, calls = R.normalise(r"\frac{\Gamma(5/4)}{\Gamma(7/4)}", {}, {r"\Gamma": sp.gamma})
+    assert R.read(text, names, calls) == [sp.gamma(sp.Rational(5, 4)) / sp.gamma(sp.Rational(7, 4))]
+
+
+def test_spellings_match_as_the_paper_writes_them():
+    w, wp, k1 = sp.symbols("omegat omegap k_1")
+    spell = {r"\tilde\omega": w, r"\omega_p": wp, "k_1": k1}
+    for latex in (r"\tilde{\omega} + \omega_{\mathrm{p}} k_{1}", r"\tilde \omega+\omega_p k_1"):
+        text, names, calls = R.normalise(latex, spell)
+        assert R.read(text, names, calls) == [w + wp * k1]
+    with pytest.raises(R.Unavailable):       # k_{12} is not k_1 followed by 2
+        R.normalise(r"k_{12}", spell)
+
+
+def test_values_are_compared_exactly_or_with_a_margin():
+    x = sp.Symbol("x")
+    assert R.agree_at(x + 1, x + 1, {}) is True
+    assert R.agree_at(x**2, x, {"x": "1"}) is True
+    assert R.agree_at(x**2, x, {"x": "2"}) is False
+    assert R.agree_at(sp.sqrt(x) * sp.sqrt(x), x, {"x": "3"}) is True
+    assert R.agree_at((1 + sp.sqrt(x))**2, 3 + 2 * sp.sqrt(x), {"x": "2"}) is True
+    assert R.agree_at(sp.sqrt(x) + sp.Rational(1, 10**50), sp.sqrt(x), {"x": "2"}) is False  # exact
+    close = sp.Rational(int(sp.sqrt(2).evalf(80) * 10**70), 10**70)
+    assert R.agree_at(sp.sqrt(x), close, {"x": "2"}) is None      # within the margin, not shown equal
+    assert R.agree_at(sp.sqrt(x), close + sp.Rational(1, 10**20), {"x": "2"}) is False
+    assert R.agree_at(x, x + 1, {}) is None       # the point does not fix x
