@@ -139,3 +139,39 @@ def test_values_are_compared_exactly_or_with_a_margin():
     assert R.agree_at(sp.sqrt(x), close, {"x": "2"}) is None      # within the margin, not shown equal
     assert R.agree_at(sp.sqrt(x), close + sp.Rational(1, 10**20), {"x": "2"}) is False
     assert R.agree_at(x, x + 1, {}) is None       # the point does not fix x
+
+
+LINT_PAPER = r"""
+\documentclass{article}
+\begin{document}
+\begin{equation}
+\frac{\tilde\omega_{\mathrm{p}}}{k_1} (x + 1) = \frac{\tilde\omega_{\mathrm{p}} x}{k_1} + \frac{\tilde\omega_{\mathrm{p}}}{k_1} = \frac{2\tilde\omega_{\mathrm{p}} x}{k_1}
+\end{equation}
+\end{document}
+"""
+
+
+def test_a_refuted_lint_step_is_confirmed_by_the_second_reading(tmp_path):
+    from dsm_symbolic.lint import REFUTED, lint_file
+
+    (tmp_path / "p.tex").write_text(LINT_PAPER)
+    steps = lint_file(tmp_path / "p.tex").steps
+    refuted = [s for s in steps if s.verdict == REFUTED]
+    assert len(refuted) == 1 and "confirmed by a second reading (sympy lark)" in refuted[0].method
+
+
+def test_a_lint_step_the_readers_read_differently_is_not_checkable():
+    from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED
+    from dsm_symbolic.lint.judge import Verdict
+    from dsm_symbolic.lint.second import checked
+
+    a = sp.Symbol("a")
+    # lint's reader made to read "a + 2a" as 2a: refuted at a = 2; the second reading, 3a, is
+    # the right side there
+    v = checked(Verdict(REFUTED, "r", "exact", {"a": "2"}), "a + 2a", "3a", 2 * a, 3 * a, lambda e: e)
+    assert v.verdict == NOT_CHECKABLE and "readers disagree" in v.reason
+    # a misreading under which the step is still false keeps it refuted
+    v = checked(Verdict(REFUTED, "r", "exact", {"a": "2"}), "a + a", "3a", a, 3 * a, lambda e: e)
+    assert v.verdict == REFUTED and "sides differ under both" in v.method
+    v = checked(Verdict(REFUTED, "r", "exact", {"a": "2"}), r"\lvert a\rvert", "3a", a, 3 * a, lambda e: e)
+    assert v.verdict == REFUTED and "second reading unavailable: \\lvert" in v.method
