@@ -25,6 +25,7 @@ import re
 import sympy as sp
 
 from ..claims import UNDECIDED
+from ..errors import DsmError
 from ..latex import second_reader as R
 
 CONFIRMED = f"confirmed ({R.READER})"
@@ -143,7 +144,11 @@ def _sides_under_second(out, ones, second, relations, point):
 
 def apply(out, latex, chains, ctx):
     """``out`` with the second reading recorded, or turned UNDECIDED when the readers disagree."""
-    status, note = reread(out, latex, chains, ctx)
+    try:
+        status, note = reread(out, latex, chains, ctx)
+    except (ArithmeticError, TypeError, ValueError, AttributeError, RecursionError,
+            NotImplementedError, DsmError) as exc:  # SymPy gave up on the second reading
+        status, note = "unavailable", f"{type(exc).__name__} while evaluating it"
     if status == "confirmed":
         out.extra = dict(out.extra or {}, second_reading=note)
         return out

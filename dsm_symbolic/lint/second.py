@@ -74,7 +74,11 @@ def reread(la, lb, a_raw, b_raw, point, subs):
 def checked(v, la, lb, a_raw, b_raw, subs):
     """The REFUTED verdict ``v`` kept (its method saying what the second reading found), or a
     NOT-CHECKABLE one when the two readers disagree."""
-    status, note = reread(la, lb, a_raw, b_raw, v.counterexample, subs)
+    try:
+        status, note = reread(la, lb, a_raw, b_raw, v.counterexample, subs)
+    except (ArithmeticError, TypeError, ValueError, AttributeError, RecursionError,
+            NotImplementedError) as exc:  # SymPy gave up on the second reading
+        status, note = "unavailable", f"{type(exc).__name__} while evaluating it"
     if status == "confirmed":
         v.method = f"{v.method}; confirmed by a second reading ({R.READER}){note}"
         return v
