@@ -19,6 +19,9 @@ and left alone:
   a declared letter that the paper never uses as the imaginary unit (no ``j\\omega``,
   ``\\mathrm{j}``, ``s = j...``, ``j^2 = -1``).
 
+A refutation that passes these checks is re-evaluated at its counterexample on a second,
+independent reading of the printed LaTeX (:mod:`.second`).
+
 A VERIFIED is not touched: a product reading cannot verify an identity that needs the function
 (the name stays a free symbol), and the imaginary reading of a real letter is caught here only
 when the claim is refuted.

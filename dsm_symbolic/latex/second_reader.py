@@ -16,7 +16,11 @@ project declares them; nothing else changes:
 * a function the file defines (``W``, ``G``) and ``\\Gamma``, ``\\operatorname{sign}`` become
   fresh function names; the second parser's readings that take a function for a factor, or a
   symbol for a function, are dropped;
-* sizing (``\\left``, ``\\bigl`` ...), spacing, ``\\label``, ``&`` and row breaks are dropped.
+* sizing (``\\left``, ``\\bigl`` ...), spacing, ``\\label``, ``&`` and row breaks are dropped;
+  a bracket that groups becomes a parenthesis (the grammar has no bracket groups).
+
+SymPy's grammar is used with one rule widened (:data:`_ADJACENT`): a product by juxtaposition
+may start with a power, a group, ``|...|`` or a root (``x^2 y``), which the grammar refuses.
 
 Any other command (a paper's macro, ``\\text``, an accent outside a declared name) and any
 letter that no declaration spells stops the reading: the second parser is never given text it
