@@ -23,7 +23,7 @@ PAPER = r"""
   K(\mu + 1) = K\mu + K \label{eq:true}
 \end{equation}
 \begin{equation}
-  \lvert K\mu \rvert = 2 K \mu \label{eq:bars}
+  K\mu^{\top} = 2 K \mu \label{eq:bars}
 \end{equation}
 \begin{equation}
   \left(\tilde\omega + \omega_{\mathrm{p}}\right)^{2} \Big/ K = \frac{\tilde\omega^2 + \omega_{\mathrm{p}}^2}{K} \label{eq:names}
@@ -83,7 +83,7 @@ def test_a_function_of_a_product_read_as_a_factor_is_not_refuted(tmp_path):
 def test_text_the_second_parser_cannot_read_keeps_the_verdict_with_the_reason(tmp_path):
     r = run_paper(tmp_path, PAPER, HEAD, _claim("b", "eq:bars", "REFUTED"))["b"]
     assert str(r.verdict) == "REFUTED"
-    assert r.outcome.extra["second_reading"].startswith("second reading unavailable: \\lvert")
+    assert r.outcome.extra["second_reading"].startswith("second reading unavailable: \\top")
 
 
 def test_the_second_parser_sees_only_normalised_text(tmp_path, monkeypatch):
@@ -182,5 +182,17 @@ def test_a_lint_step_the_readers_read_differently_is_not_checkable():
     # a misreading under which the step is still false keeps it refuted
     v = checked(Verdict(REFUTED, "r", "exact", {"a": "2"}), "a + a", "3a", a, 3 * a, lambda e: e)
     assert v.verdict == REFUTED and "sides differ under both" in v.method
-    v = checked(Verdict(REFUTED, "r", "exact", {"a": "2"}), r"\lvert a\rvert", "3a", a, 3 * a, lambda e: e)
-    assert v.verdict == REFUTED and "second reading unavailable: \\lvert" in v.method
+    v = checked(Verdict(REFUTED, "r", "exact", {"a": "2"}), r"a^{\top}", "3a", a, 3 * a, lambda e: e)
+    assert v.verdict == REFUTED and "second reading unavailable: \\top" in v.method
+
+
+def test_real_parts_brace_groups_and_rows_of_equations():
+    w = sp.Symbol("omega", positive=True)
+    G = sp.Function("G")
+    re_ = lambda a: sp.re(a, evaluate=False)  # noqa: E731
+    text, names, calls = R.normalise(r"\Re\{G(i\omega)\} + \left\lvert \omega \right\rvert",
+                                     {r"\omega": w, "i": sp.I}, {r"\Re": re_, "G": G})
+    assert R.read(text, names, calls) == [re_(G(sp.I * w)) + w]
+    text, names, calls = R.normalise(r"\omega = 1 , \qquad \omega^2 = 1 .", {r"\omega": w})
+    rows = [[R.read(t, names, calls) for t in R.split_parts(p)] for p in R.split_equations(text)]
+    assert rows == [[[w], [1]], [[w**2], [1]]]

@@ -39,8 +39,8 @@ def _default_spelling(sym):
 def tables(ctx):
     """``(spellings, functions)`` for :func:`~dsm_symbolic.latex.second_reader.normalise` from the
     claims file: every declared spelling (and the name's own), the definitions' symbols, ``s``,
-    the imaginary unit, ``e`` and ``\\pi``; the functions the file defines, ``\\Gamma`` and the
-    sign."""
+    the imaginary unit, ``e`` and ``\\pi``; the reader's functions and those the file defines,
+    ``\\Gamma``, the sign, ``\\Re`` and ``\\Im``."""
     N, spec = ctx.notation, ctx.spec
     spellings = {}
     for name, sy in spec.symbols.items():
@@ -63,8 +63,16 @@ def tables(ctx):
     if "pi" not in spec.symbols:
         spellings.setdefault("\\pi", sp.pi)
     functions = {"\\Gamma": sp.gamma, "\\sign": sp.sign, "\\operatorname{sign}": sp.sign,
-                 "\\mathrm{sign}": sp.sign, "\\operatorname{sgn}": sp.sign}
-    for name in set(N.functions) | set(N.function_names):
+                 "\\mathrm{sign}": sp.sign, "\\operatorname{sgn}": sp.sign, "\\sgn": sp.sign}
+    for tex in ("\\Re", "\\Real", "\\operatorname{Re}", "\\mathrm{Re}"):
+        functions[tex] = lambda a: sp.re(a, evaluate=False)
+    for tex in ("\\Im", "\\Imag", "\\operatorname{Im}", "\\mathrm{Im}"):
+        functions[tex] = lambda a: sp.im(a, evaluate=False)
+    from ..latex.names import DEFAULT
+
+    # the reader's own functions (G, N) and every function the file defines
+    bases = {b for b in DEFAULT.function_bases if b not in spec.symbols}
+    for name in set(N.functions) | set(N.function_names) | bases:
         tex = sp.latex(sp.Symbol(name))
         functions[tex] = sp.Function(name)
     return spellings, functions
@@ -81,22 +89,24 @@ def reread(out, latex, chains, ctx):
     point = out.counterexample
     if not point:
         return "unavailable", "the refutation has no counterexample point"
-    if len(chains) != 1:
-        return "unavailable", f"the location holds {len(chains)} equations"
-    first = chains[0]
-    if first.part_limits or first.limits:
+    if any(ch.part_limits or ch.limits for ch in chains):
         return "unavailable", "the printed relation holds a limit"
     spellings, functions = tables(ctx)
+    printed = [p for ch in chains for p in ch.parts]
     try:
         text, names, calls = R.normalise(latex, spellings, functions)
-        texts = R.split_parts(text)
-        if len(texts) != len(first.parts):
+        pieces = R.split_equations(text) if len(chains) > 1 else [text]
+        if len(pieces) != len(chains):
+            return "unavailable", (f"the second reader finds {len(pieces)} equations, the project "
+                                   f"{len(chains)}")
+        texts = [t for piece in pieces for t in R.split_parts(piece)]
+        if len(texts) != len(printed):
             return "unavailable", (f"the second reader splits the relation into {len(texts)} parts, "
-                                   f"the project into {len(first.parts)}")
+                                   f"the project into {len(printed)}")
         second = [[N.expand(e) for e in R.read(t, names, calls)] for t in texts]
     except R.Unavailable as exc:
         return "unavailable", str(exc)
-    ones = [N.expand(p) for p in first.parts]
+    ones = [N.expand(p) for p in printed]
     differ, unknown = [], []
     for k, (one, alts) in enumerate(zip(ones, second)):
         for alt in alts:
@@ -115,7 +125,7 @@ def reread(out, latex, chains, ctx):
     k, alt = differ[0]
     note = (f"the project reads part {k + 1} as {_show(ones[k])}, the second reader ({R.READER}) "
             f"as {_show(alt)}, and they differ at the counterexample")
-    held = _sides_under_second(out, ones, second, first.relations, point)
+    held = _sides_under_second(out, ones, second, chains[0].relations, point) if len(chains) == 1 else None
     if held is True:
         return "confirmed", f"{CONFIRMED}; {note}, but the sides differ under both readings"
     return "disagree", note + ("; under the second reading the sides are equal there" if held is False else "")

@@ -58,6 +58,9 @@ _DROP = {"left", "right", "bigl", "bigr", "Bigl", "Bigr", "biggl", "biggr", "Big
 #: dropped with their braced argument
 _DROP_ARG = {"label", "tag"}
 _FONTS = {"mathrm", "text", "textrm", "mathit", "rm", "operatorname"}
+#: delimiters in the spelling the second parser knows: a brace group is a parenthesis
+_DELIMS = {"\\{": "(", "\\}": ")", "\\lbrace": "(", "\\rbrace": ")", "\\lvert": "|",
+           "\\rvert": "|", "\\vert": "|"}
 _TOKEN = re.compile(r"\\[A-Za-z]+|\\.|\s+|.", re.S)
 MAX_READINGS = 16
 
@@ -191,6 +194,10 @@ def normalise(latex, spellings, functions=None):
             out.append(t)
             i += 1
             continue
+        if t in _DELIMS:
+            out.append(f" {_DELIMS[t]} ")
+            i += 1
+            continue
         if t.startswith("\\"):
             cmd = t[1:]
             if cmd in _DROP or t == "\\\\":
@@ -250,6 +257,23 @@ def split_parts(text):
     return [p.strip() for p in parts]
 
 
+def split_equations(text):
+    """The pieces of a normalised row between its top-level commas (``a = b , \\qquad c = d``),
+    a comma that ends the row dropped."""
+    pieces, cur, depth = [], [], 0
+    for t in _tokens(text):
+        depth += 1 if t in "{([" else -1 if t in "})]" else 0
+        if depth == 0 and t == ",":
+            pieces.append("".join(cur))
+            cur = []
+        else:
+            cur.append(t)
+    pieces.append("".join(cur))
+    while pieces and not pieces[-1].strip(" ."):
+        pieces.pop()
+    return pieces
+
+
 # ------------------------------------------------------------------ parsing
 
 
@@ -285,7 +309,7 @@ def _parser():
 #: ``|x| y``, which every paper writes (a product, as SymPy's own transformer builds it)
 _ADJACENT = "adjacent_expressions: (_one_letter_symbol | number) _expression_mul"
 _WIDER = (_ADJACENT + "\n    | (superscript | group_round_parentheses | group_curly_parentheses"
-          " | abs | square_root) _expression_mul")
+          " | abs | square_root | function_applied) _expression_mul")
 
 
 def _widened(cls):
