@@ -130,8 +130,9 @@ def test_spellings_match_as_the_paper_writes_them():
     w, wp, k1 = sp.symbols("omegat omegap k_1")
     spell = {r"\tilde\omega": w, r"\omega_p": wp, "k_1": k1}
     for latex in (r"\tilde{\omega} + \omega_{\mathrm{p}} k_{1}", r"\tilde \omega+\omega_p k_1"):
-        text, names, calls = R.normalise(latex, spell)
-        assert R.read(text, names, calls) == [w + wp * k1]
+        for sp_ in (spell, {r"\tilde{\omega}": w, r"\omega_{\mathrm{p}}": wp, "k_{1}": k1}):
+            text, names, calls = R.normalise(latex, sp_)
+            assert R.read(text, names, calls) == [w + wp * k1]
     with pytest.raises(R.Unavailable):       # k_{12} is not k_1 followed by 2
         R.normalise(r"k_{12}", spell)
 

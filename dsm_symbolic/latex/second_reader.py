@@ -81,7 +81,15 @@ def _significant(toks):
 
 
 def _spelling_tokens(spelling):
-    return [t for t in _significant(_tokens(spelling)) if t not in "{}"]
+    """The tokens of a spelling that a match compares: no braces, no font command in a
+    subscript (``\\omega_{\\mathrm{p}}`` and ``\\omega_p`` are one spelling)."""
+    out, sub = [], False
+    for t in _significant(_tokens(spelling)):
+        if t in "{}" or (sub and t[1:] in _FONTS):
+            continue
+        sub = sub or t == "_"
+        out.append(t)
+    return out
 
 
 def _match(toks, i, want):
@@ -186,11 +194,11 @@ def normalise(latex, spellings, functions=None):
             out.append("]" if brackets.pop() else ")")
             i += 1
             continue
-        if t == "&":  # an alignment point
+        if t in "&~":  # an alignment point, a tie
             out.append(" ")
             i += 1
             continue
-        if t.isspace() or t in "{}()|+-*/^_=<>.,0123456789!":
+        if t.isspace() or t in "{}()|+-*/^_=<>.,:0123456789!":
             out.append(t)
             i += 1
             continue
