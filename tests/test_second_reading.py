@@ -197,3 +197,11 @@ def test_real_parts_brace_groups_and_rows_of_equations():
     text, names, calls = R.normalise(r"\omega = 1 , \qquad \omega^2 = 1 .", {r"\omega": w})
     rows = [[R.read(t, names, calls) for t in R.split_parts(p)] for p in R.split_equations(text)]
     assert rows == [[[w], [1]], [[w**2], [1]]]
+
+
+def test_a_spelling_of_two_symbols_is_not_read():
+    a, b = sp.symbols("k1 k_1")
+    table = R.spelling_table([("k_{1}", a), ("k_{1}", b), ("x", a)])
+    assert table == {"x": a}
+    with pytest.raises(R.Unavailable):
+        R.normalise("k_1 + x", table)

@@ -42,26 +42,22 @@ def tables(ctx):
     the imaginary unit, ``e`` and ``\\pi``; the reader's functions and those the file defines,
     ``\\Gamma``, the sign, ``\\Re`` and ``\\Im``."""
     N, spec = ctx.notation, ctx.spec
-    spellings = {}
+    pairs = []
+    unit = spec.imaginary_unit
+    if unit != "none":  # as the project's table: the unit's letter is the unit
+        pairs += [(unit, sp.I), (f"\\mathrm{{{unit}}}", sp.I)]
     for name, sy in spec.symbols.items():
         sym = N.symbols[name]
-        for tex in tuple(sy.latex) + ((_default_spelling(sym),) if not sy.latex else ()):
-            if tex:
-                spellings[tex] = sym
-    for sym in list(N.definitions) + list(N.derived) + list(N.lazy):
-        tex = _default_spelling(sym)
-        if tex and tex not in spellings:
-            spellings[tex] = sym
-    spellings.setdefault("s", N.laplace)
-    unit = spec.imaginary_unit
-    if unit != "none":
-        spellings[unit] = sp.I
-        spellings[f"\\mathrm{{{unit}}}"] = sp.I
+        pairs += [(tex, sym) for tex in tuple(sy.latex) + ((_default_spelling(sym),) if not sy.latex else ())]
+    defined = sorted(set(N.definitions) | set(N.derived) | set(N.lazy), key=lambda x: x.name)
+    taken = {tex for tex, _ in pairs}
+    pairs += [(tex, sym) for sym in defined for tex in (_default_spelling(sym),) if tex not in taken]
+    pairs.append(("s", N.laplace))
     if "e" not in spec.symbols:
-        spellings.setdefault("e", sp.E)
-        spellings.setdefault("\\mathrm{e}", sp.E)
+        pairs += [("e", sp.E), ("\\mathrm{e}", sp.E)]
     if "pi" not in spec.symbols:
-        spellings.setdefault("\\pi", sp.pi)
+        pairs.append(("\\pi", sp.pi))
+    spellings = R.spelling_table(pairs)
     functions = {"\\Gamma": sp.gamma, "\\sign": sp.sign, "\\operatorname{sign}": sp.sign,
                  "\\mathrm{sign}": sp.sign, "\\operatorname{sgn}": sp.sign, "\\sgn": sp.sign}
     for tex in ("\\Re", "\\Real", "\\operatorname{Re}", "\\mathrm{Re}"):
@@ -72,7 +68,7 @@ def tables(ctx):
 
     # the reader's own functions (G, N) and every function the file defines
     bases = {b for b in DEFAULT.function_bases if b not in spec.symbols}
-    for name in set(N.functions) | set(N.function_names) | bases:
+    for name in sorted(set(N.functions) | set(N.function_names) | bases):
         tex = sp.latex(sp.Symbol(name))
         functions[tex] = sp.Function(name)
     return spellings, functions

@@ -133,6 +133,22 @@ def _match(toks, i, want):
     return j
 
 
+def spelling_table(pairs):
+    """``{spelling: object}`` from ``(spelling, object)`` pairs, the first pair of a spelling
+    kept; a spelling given for two different objects is left out (the text cannot say which,
+    and a part that holds it is not read)."""
+    out, clash = {}, set()
+    for tex, obj in pairs:
+        if not tex or tex in clash:
+            continue
+        if tex in out and out[tex] != obj:
+            clash.add(tex)
+            del out[tex]
+            continue
+        out.setdefault(tex, obj)
+    return out
+
+
 def _ident(k, base="Q"):
     letters = ""
     k += 1

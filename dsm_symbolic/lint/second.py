@@ -25,19 +25,15 @@ from . import judge as J
 
 
 def _spellings(exprs):
-    out = {}
-    for e in exprs:
-        for x in getattr(e, "free_symbols", ()):
-            tex = sp.latex(x)
-            if not re.fullmatch(r"[A-Za-z]{2,}", tex):  # a word is no spelling of a name
-                out.setdefault(tex, x)
-    names = {x.name for e in exprs for x in getattr(e, "free_symbols", ())}
+    syms = sorted({x for e in exprs for x in getattr(e, "free_symbols", ())}, key=lambda x: x.name)
+    pairs = [(sp.latex(x), x) for x in syms
+             if not re.fullmatch(r"[A-Za-z]{2,}", sp.latex(x))]  # a word is no spelling of a name
+    names = {x.name for x in syms}
     if "pi" not in names:
-        out.setdefault("\\pi", sp.pi)
+        pairs.append(("\\pi", sp.pi))
     if "e" not in names:
-        out.setdefault("e", sp.E)
-        out.setdefault("\\mathrm{e}", sp.E)
-    return out
+        pairs += [("e", sp.E), ("\\mathrm{e}", sp.E)]
+    return R.spelling_table(pairs)
 
 
 def reread(la, lb, a_raw, b_raw, point, subs):
