@@ -130,7 +130,7 @@ def reread(out, latex, chains, ctx):
 def _sides_under_second(out, ones, second, relations, point):
     """For an equation between printed parts ``i`` and ``j`` (the outcome's two sides): True if
     the sides differ at the point under every second reading, False if some reading makes them
-    equal, None if the relation is not one of printed parts."""
+    equal, None if the relation is not one of printed parts or a reading cannot be told."""
     idx = []
     for side in (out.paper, out.derived):
         hit = [k for k, one in enumerate(ones) if side is not None and R._same(one, side)]
@@ -140,12 +140,10 @@ def _sides_under_second(out, ones, second, relations, point):
     i, j = sorted(idx)
     if i == j or any(r != "=" for r in relations[i:j]):
         return None
-    for a in second[i]:
-        for b in second[j]:
-            same = R.agree_at(a, b, point)
-            if same is not False:
-                return False
-    return True
+    told = [R.agree_at(a, b, point) for a in second[i] for b in second[j]]
+    if True in told:
+        return False
+    return None if None in told else True
 
 
 def apply(out, latex, chains, ctx):
