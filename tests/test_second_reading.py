@@ -103,7 +103,8 @@ def test_the_second_parser_sees_only_normalised_text(tmp_path, monkeypatch):
     for text in seen:
         commands = set(re.findall(r"\\([A-Za-z]+)", text))
         assert commands <= R._KEEP, commands   # no \tilde, \mathrm, \left, \Big, \label
-        assert not re.search(r"(?<![\\A-Za-z])[A-Za-z](?![_A-Za-z{])", text.replace("frac", ""))
+        bare = re.sub(r"\\[A-Za-z]+", "", re.sub(r"[QF]_\{[a-z]+\}", "", text))
+        assert not re.search(r"[A-Za-z]", bare), text  # every letter is a fresh name's
 
 
 @pytest.mark.parametrize("latex, why", [

@@ -10,9 +10,9 @@ The text is normalised first, and only so far that the second parser reads names
 project declares them; nothing else changes:
 
 * every declared spelling (``\\tilde\\omega``, ``k_1``, ``\\omega_{\\mathrm{p}}``; braces and
-  spaces as the paper writes them) becomes a fresh identifier ``Q_{dsmva}`` that stands for the
-  declared SymPy symbol; the Laplace variable, Euler's ``e``, ``\\pi`` and the imaginary unit
-  likewise;
+  spaces as the paper writes them) becomes a fresh identifier ``Q_{a}`` that stands for the
+  declared SymPy symbol (fresh: every letter of the text is replaced so, or the text is
+  refused); the Laplace variable, Euler's ``e``, ``\\pi`` and the imaginary unit likewise;
 * a function the file defines (``W``, ``G``) and ``\\Gamma``, ``\\operatorname{sign}`` become
   fresh function names; the second parser's readings that take a function for a factor, or a
   symbol for a function, are dropped;
@@ -63,6 +63,9 @@ _DELIMS = {"\\{": "(", "\\}": ")", "\\lbrace": "(", "\\rbrace": ")", "\\lvert": 
            "\\rvert": "|", "\\vert": "|"}
 _TOKEN = re.compile(r"\\[A-Za-z]+|\\.|\s+|.", re.S)
 MAX_READINGS = 16
+#: the longest normalised side handed to the second parser (its Earley parse takes about 4 s
+#: per 1000 characters)
+MAX_CHARS = 1500
 
 
 class Unavailable(Exception):
@@ -155,7 +158,7 @@ def _ident(k, base="Q"):
     while k:
         k, r = divmod(k - 1, 26)
         letters = chr(97 + r) + letters
-    return f"{base}_{{dsmv{letters}}}"
+    return f"{base}_{{{letters}}}"
 
 
 def normalise(latex, spellings, functions=None):
@@ -420,6 +423,8 @@ def read(text, names, calls):
 
     if not text.strip():
         raise Unavailable("an empty side")
+    if len(text) > MAX_CHARS:  # the Earley parser's time grows fast with the length
+        raise Unavailable(f"a side longer than {MAX_CHARS} characters")
     parser, tr = _parser()
     try:
         tree = parser.parse(text)
