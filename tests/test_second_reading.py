@@ -206,3 +206,19 @@ def test_a_spelling_of_two_symbols_is_not_read():
     assert table == {"x": a}
     with pytest.raises(R.Unavailable):
         R.normalise("k_1 + x", table)
+
+
+def test_digits_apart_are_not_read():
+    # 65\,536 is a digit group to one reader and a product to another
+    with pytest.raises(R.Unavailable, match="digits separated"):
+        R.normalise(r"65\,536 = 2^{16}", {})
+
+
+def test_a_refuted_comparison_of_numbers_is_re_read_in_lint(tmp_path):
+    from dsm_symbolic.lint import REFUTED, lint_file
+
+    (tmp_path / "p.tex").write_text("\\documentclass{article}\\begin{document}\n"
+                                    "\\begin{equation} \\frac{1}{3} + \\frac{1}{6} = \\frac{2}{3} \\end{equation}\n"
+                                    "\\end{document}\n")
+    steps = [s for s in lint_file(tmp_path / "p.tex").steps if s.verdict == REFUTED]
+    assert len(steps) == 1 and "confirmed by a second reading (sympy lark)" in steps[0].method

@@ -252,7 +252,10 @@ def normalise(latex, spellings, functions=None):
                 continue
             raise Unavailable(f"{t} is a command the second reader does not take as the project does")
         raise Unavailable(f"{t!r} is not spelled by a declaration")
-    return "".join(out), names, calls
+    text = "".join(out)
+    if re.search(r"\d\s+\.?\d", text):  # 65\,536: a digit group or a product, as one reads it
+        raise Unavailable("digits separated by a space (a digit group or a product)")
+    return text, names, calls
 
 
 # ------------------------------------------------------------------ splitting into parts

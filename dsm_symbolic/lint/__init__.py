@@ -275,7 +275,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                 used = [] if v.verdict == VERIFIED else used
             if v is None or v.verdict != VERIFIED:
                 v = J.equality(a_raw, b_raw, a, b, la, lb, sctx)
-            if v.verdict == REFUTED and v.counterexample:  # one reader's bug cannot refute alone
+            if v.verdict == REFUTED:  # one reader's bug cannot refute alone
                 from .second import checked
 
                 v = checked(v, la, lb, a_raw, b_raw, lambda e: _subs(e, defs))

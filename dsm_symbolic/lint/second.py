@@ -1,7 +1,7 @@
 """A refuted lint step re-evaluated on a second, independent reading of its printed sides.
 
 Lint's reader builds each side of a step from the printed LaTeX; a REFUTED step comes with an
-exact point where the sides differ.  Both printed sides are read again by SymPy's own LaTeX
+exact point where the sides differ (none for a comparison of numbers).  Both printed sides are read again by SymPy's own LaTeX
 parser (:mod:`dsm_symbolic.latex.second_reader`), every name spelled as lint's reader names it
 (``\\omega_{\\mathrm{p}}`` for ``omega_p``), and evaluated at that point:
 
@@ -71,7 +71,7 @@ def checked(v, la, lb, a_raw, b_raw, subs):
     """The REFUTED verdict ``v`` kept (its method saying what the second reading found), or a
     NOT-CHECKABLE one when the two readers disagree."""
     try:
-        status, note = reread(la, lb, a_raw, b_raw, v.counterexample, subs)
+        status, note = reread(la, lb, a_raw, b_raw, v.counterexample or {}, subs)
     except (ArithmeticError, TypeError, ValueError, AttributeError, RecursionError,
             NotImplementedError) as exc:  # SymPy gave up on the second reading
         status, note = "unavailable", f"{type(exc).__name__} while evaluating it"
