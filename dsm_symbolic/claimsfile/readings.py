@@ -19,6 +19,9 @@ and left alone:
   a declared letter that the paper never uses as the imaginary unit (no ``j\\omega``,
   ``\\mathrm{j}``, ``s = j...``, ``j^2 = -1``).
 
+A refutation that passes these checks is re-evaluated at its counterexample on a second,
+independent reading of the printed LaTeX (:mod:`.second`).
+
 A VERIFIED is not touched (but for bars that pair two ways, ``|a|b|c|``, where either reading may
 be the false one: then both verdicts become UNDECIDED): a product reading cannot verify an identity that needs the function
 (the name stays a free symbol), and the imaginary reading of a real letter is caught here only
@@ -182,9 +185,11 @@ def doubts(latex, ctx):
     return notes
 
 
-def guard(compiled_decide, latex_of, ctx):
+def guard(compiled_decide, latex_of, ctx, chains_of=None):
     """``compiled_decide`` whose REFUTED or ERRATUM becomes UNDECIDED while a reading of the
-    printed LaTeX (``latex_of()``) is unsettled (see the module docstring)."""
+    printed LaTeX (``latex_of()``) is unsettled (see the module docstring), and, when the
+    project's chains of that text are given (``chains_of()``), whose counterexample is
+    re-evaluated on a second reading of it (:mod:`.second`)."""
 
     def decide(ctx_):
         out = compiled_decide(ctx_)
@@ -195,6 +200,10 @@ def guard(compiled_decide, latex_of, ctx):
         else:
             notes = doubts(latex_of(), ctx)
         if not notes:
+            if chains_of is not None and out.verdict is not VERIFIED:
+                from .second import apply
+
+                out = apply(out, latex_of(), chains_of(), ctx)
             return out
         was = str(out.verdict)
         out.verdict = UNDECIDED
