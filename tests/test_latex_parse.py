@@ -131,7 +131,10 @@ def test_key_display_reads_as_printed(source, id):
 def test_the_parts_use_the_canonical_symbols_with_their_assumptions(source):
     rhs = source("eq:DSM_SOL_transfer_function_lim").parts().rhs
     assert rhs.free_symbols == {K, tau, ft, st}
-    assert all(x is y for x, y in zip(sorted(rhs.free_symbols, key=str), sorted([K, tau, ft, st], key=str)))
+    # SymPy's symbols are equal when name and assumptions are; identity is only its LRU cache
+    # (evicted after a thousand others), so compare what equality means, assumptions included
+    for x, y in zip(sorted(rhs.free_symbols, key=str), sorted([K, tau, ft, st], key=str)):
+        assert (x.name, x.assumptions0) == (y.name, y.assumptions0)
     assert K.is_positive and tau.is_positive and ft.is_real
 
 
