@@ -1,7 +1,7 @@
 """Printed decimals as rounded numbers: does a numeric equation fail for every value they round?
 
-``g = 0.98 f = 39.6`` with ``f = -40``: if ``0.98`` stands for any number in [0.975, 0.985]
-and ``39.6`` for any in [39.55, 39.65], the left side lies in [-39.4, -39.0] and cannot equal
+``y = 0.72 x = 21.9`` with ``x = -30``: if ``0.72`` stands for any number in [0.715, 0.725]
+and ``21.9`` for any in [21.85, 21.95], the left side lies in [-21.75, -21.45] and cannot equal
 the right: the step is false however the paper rounded.  ``2\\pi \\cdot 3 = 18.8 \\cdot 1`` is
 not refuted: the coefficient may be a rounded 6.283...
 
