@@ -58,6 +58,7 @@ def claims_file(paper=None, claims=None):
     key = _key(paper, claims)
     if key not in _COMPILED:
         from dsm_symbolic.claimsfile import compile_file
+        from dsm_symbolic.claimsfile.schema import Refusals
         from dsm_symbolic.errors import LabelNotFound
 
         _python()
@@ -65,8 +66,9 @@ def claims_file(paper=None, claims=None):
         try:
             _COMPILED[key] = compile_file(tex, key[1], external=[c.id for c in REGISTRY],
                                           lazy=key[1] == CLAIMS_TOML)
-        except LabelNotFound as exc:
-            if key[1] != CLAIMS_TOML or key[0] == PAPER_TEX:
+        except (LabelNotFound, Refusals) as exc:
+            if (key[1] != CLAIMS_TOML or key[0] == PAPER_TEX
+                    or not isinstance(exc, LabelNotFound) and not exc.absent):
                 raise
             _COMPILED[key] = _unread(tex, exc)
     return _COMPILED[key]

@@ -23,7 +23,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..errors import DsmError
+from ..errors import DsmError, LabelNotFound
 
 MAX_FILE_BYTES = 512 * 1024
 MAX_CLAIMS = 500
@@ -74,8 +74,11 @@ class Refusals(ClaimsFileError):
     """Every refusal of one claims file, one line each (``messages``), as a compiler lists its
     errors; its text is the first line and the count of the others."""
 
-    def __init__(self, messages):
+    def __init__(self, messages, absent=False):
         self.messages = list(messages)
+        #: whether a part was refused because the paper does not hold what it names (a label,
+        #: a sentence): the file does not compile against this paper, as opposed to being wrong
+        self.absent = absent
         more = len(self.messages) - 1
         super().__init__(self.messages[0] + (f" (and {more} more refusal{'s' * (more > 1)})" if more else ""))
 
@@ -86,13 +89,14 @@ class Collect:
 
     def __init__(self):
         self.messages = []
+        self.absent = False
 
     def part(self):
         return _Part(self)
 
     def done(self):
         if self.messages:
-            raise Refusals(self.messages)
+            raise Refusals(self.messages, absent=self.absent)
 
 
 class _Part:
@@ -107,7 +111,9 @@ class _Part:
             return False
         if isinstance(exc, Refusals):
             self.collect.messages.extend(exc.messages)
+            self.collect.absent |= exc.absent
         elif isinstance(exc, DsmError):
+            self.collect.absent |= isinstance(exc, LabelNotFound)
             self.collect.messages.append(str(exc).splitlines()[0] if str(exc) else type(exc).__name__)
         elif isinstance(exc, RecursionError):
             self.collect.messages.append("nested too deeply")
