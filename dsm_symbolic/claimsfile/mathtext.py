@@ -102,15 +102,8 @@ class Notation:
         # the paper's spellings: the name the reader builds for each (before any alias)
         for name, sy in spec.symbols.items():
             for k, tex in enumerate(sy.latex):
-                where = f"symbols.{name}.latex[{k}]"
-                probe = _Probe()
-                try:
-                    obj = parse_math(tex, source=where, symbols=probe)
-                except ParseError as exc:
-                    raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
-                if not isinstance(obj, sp.Symbol) or len(probe.asked) < 1:
-                    raise ClaimsFileError(f"{where}: {show(tex)} is not a single symbol")
-                self.table[probe.asked[0]] = self.symbols[name]
+                spelled = self._single_name(tex, f"symbols.{name}.latex[{k}]", "a single symbol")
+                self.table[spelled] = self.symbols[name]
         self.laplace = parse_math("s", symbols={})
         self.table["s"] = self.laplace
         if spec.imaginary_unit != "none":
@@ -140,6 +133,11 @@ class Notation:
     def _function_name(tex, where):
         """The reader's name of a function the paper applies (``[paper] functions``): ``W``,
         ``N_1`` (read ``N1``), ``\\hat G``."""
+        return Notation._single_name(tex, where, "a single name (write W or N_1)")
+
+    @staticmethod
+    def _single_name(tex, where, what):
+        """The reader's name for ``tex``, which must read as one symbol (else ``what`` it is not)."""
         from ..latex import parse_math
 
         probe = _Probe()
@@ -148,7 +146,7 @@ class Notation:
         except ParseError as exc:
             raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
         if not isinstance(obj, sp.Symbol) or len(probe.asked) < 1:
-            raise ClaimsFileError(f"{where}: {show(tex)} is not a single name (write W or N_1)")
+            raise ClaimsFileError(f"{where}: {show(tex)} is not {what}")
         return probe.asked[0]
 
     # ------------------------------------------------------------------ reading

@@ -103,14 +103,7 @@ def reread(out, latex, chains, ctx):
     except R.Unavailable as exc:
         return "unavailable", str(exc)
     ones = [N.expand(p) for p in printed]
-    differ, unknown = [], []
-    for k, (one, alts) in enumerate(zip(ones, second)):
-        for alt in alts:
-            same = R.agree_at(one, alt, point)
-            if same is False:
-                differ.append((k, alt))
-            elif same is None:
-                unknown.append(k)
+    differ, unknown = R.compare(ones, second, point)
     if not differ and not unknown:
         return "confirmed", CONFIRMED
     if not differ:

@@ -492,6 +492,21 @@ def value_at(e, point):
     return e.xreplace(vals) if vals else e
 
 
+def compare(ones, seconds, point):
+    """``(differ, unknown)``: each ``(k, alt)`` where a second reading ``alt`` of part ``k``
+    differs from the project's ``ones[k]`` at ``point``, and the parts ``k`` where one cannot
+    be told (:func:`agree_at`)."""
+    differ, unknown = [], []
+    for k, (one, alts) in enumerate(zip(ones, seconds)):
+        for alt in alts:
+            same = agree_at(one, alt, point)
+            if same is False:
+                differ.append((k, alt))
+            elif same is None:
+                unknown.append(k)
+    return differ, unknown
+
+
 def agree_at(a, b, point):
     """``True`` if ``a`` and ``b`` are the same value at ``point`` (or the same expression),
     ``False`` if they differ there (exactly, or by more than 1e-40 of the value at 60 digits),

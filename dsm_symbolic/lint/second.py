@@ -49,14 +49,7 @@ def reread(la, lb, a_raw, b_raw, point, subs):
     except R.Unavailable as exc:
         return "unavailable", str(exc)
     ones = [subs(a_raw), subs(b_raw)]
-    differ, unknown = [], False
-    for k, (one, alts) in enumerate(zip(ones, second)):
-        for alt in alts:
-            same = R.agree_at(one, alt, point)
-            if same is False:
-                differ.append((k, alt))
-            elif same is None:
-                unknown = True
+    differ, unknown = R.compare(ones, second, point)
     if not differ:
         return ("unavailable", "the point does not fix every value") if unknown else ("confirmed", "")
     k, alt = differ[0]
