@@ -66,6 +66,10 @@ class CertifiedRoot(sp.Expr):
         """An arb ball holding the root, narrower than ``2^-prec`` relative to it."""
         return _enclosure(self.poly, self.var, self.index, max(int(prec), 64))
 
+    def _arb_ball_(self, prec):
+        """:func:`~dsm_symbolic.intervals.to_arb`'s protocol: the ball at ``prec`` bits."""
+        return self.ball(prec)
+
     def _eval_is_positive(self):
         b = self.ball(64)
         return True if b > 0 else False if b <= 0 else None

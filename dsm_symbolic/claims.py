@@ -73,10 +73,10 @@ class Outcome:
             raise ValueError("NOT-CHECKABLE needs a reason")
 
     def _repr_latex_(self):
-        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.repr_latex`)."""
-        from .export.printing import repr_latex
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.outcome_latex`)."""
+        from .export.printing import outcome_latex
 
-        return repr_latex(self)
+        return outcome_latex(self)
 
     def render(self):
         """The JSON fields printed from SymPy objects (LaTeX, srepr), computed once."""
@@ -142,10 +142,10 @@ class Claim:
     kind: str = "equation"
 
     def _repr_latex_(self):
-        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.repr_latex`)."""
-        from .export.printing import repr_latex
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.claim_latex`)."""
+        from .export.printing import claim_latex
 
-        return repr_latex(self)
+        return claim_latex(self)
 
 
 @dataclass
@@ -164,10 +164,10 @@ class Result:
         return self.verdict is self.claim.expected
 
     def _repr_latex_(self):
-        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.repr_latex`)."""
-        from .export.printing import repr_latex
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.result_latex`)."""
+        from .export.printing import result_latex
 
-        return repr_latex(self)
+        return result_latex(self)
 
     def _latex(self, e):
         if e is None:

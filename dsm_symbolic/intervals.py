@@ -43,10 +43,9 @@ def to_arb(e):
         return abs(to_arb(e.args[0]))
     if isinstance(e, sp.CRootOf) and e.is_real:
         return _root_ball(e)
-    from .certroot import CertifiedRoot
-
-    if isinstance(e, CertifiedRoot):
-        return e.ball(flint.ctx.prec)
+    own = getattr(e, "_arb_ball_", None)
+    if own is not None:  # a number that encloses itself (:class:`~dsm_symbolic.certroot.CertifiedRoot`)
+        return own(flint.ctx.prec)
     # functions arb evaluates rigorously (the ball contains the exact value); gamma for the
     # describing-function constants of power relays, 2 Gamma(5/4)/(sqrt(pi) Gamma(7/4))
     fn = _FUNCTIONS.get(type(e))

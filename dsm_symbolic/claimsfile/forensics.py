@@ -216,7 +216,7 @@ def _setup(c, ctx):
     import numpy as np
 
     from ..numeric.explain import Cell, Scenario, Space, _numeric
-    from .tables import _cell_digits
+    from ..latex.printed import read_printed
 
     where = f"claim {c['id']}"
     if ctx.lazy:  # a lazily compiled file has not checked the declaration yet
@@ -247,8 +247,8 @@ def _setup(c, ctx):
             w0 = {str(s): float(x) for s, x in zip(loop.states, w)}
         scenarios[rname] = Scenario(rname, loop, vals, w0, output="x")
         for col in _simulated_columns(c):
-            digits = _cell_digits(rows_tex[r["row"] - 1][col["column"] - 1],
-                                  f"{where}, cell ({r['row']}, {col['column']})")
+            digits = read_printed(rows_tex[r["row"] - 1][col["column"] - 1],
+                                  source=f"{where}, cell ({r['row']}, {col['column']})")
             cells.append(Cell(f"{c.get('prefix', c['id'])}:{rname}:{col.get('name', 'c' + str(col['column']))}",
                               rname, col.get("output", "sigma"), digits, decl.get("measure", "peak")))
     space = _space(decl, bool(init))

@@ -47,7 +47,7 @@ def _report(args):
     """The report of the run just written to ``args.out`` (:mod:`dsm_symbolic.export.check_report`)."""
     import sys
 
-    from ..client import default_client
+    from ..client import default_client, whose_claims
     from ..export.check_report import table_layout, write_check_report
     from .explain import client_setups, paper_setups
 
@@ -79,34 +79,9 @@ def _claims_beside(tex):
     return find_claims_file(Path(tex))
 
 
-def whose_claims(claims, client):
-    """``(via_client, claims_file)``: whether the client decides the paper's claims, and the
-    claims file it reads (``None``: its own).
-
-    The client decides them when there is no claims file (``claims`` is None), when ``claims``
-    is the client's own claims file, or when ``claims`` rests (``depends_on``) on claims it does
-    not hold that the client's registry does (a copy of the client's claims file, beside a copy
-    of its paper); any other claims file is checked on its own (:func:`run_check`)."""
-    own = client.claims_file
-    if claims is None:
-        return True, None
-    if own is not None and Path(claims).resolve() == Path(own).resolve():
-        return True, None
-    if own is None:
-        return False, None
-    from ..claimsfile import schema
-
-    spec = schema.load(claims)
-    held = {c["id"] for c in spec.claims}
-    outside = {d for c in spec.claims for d in c.get("depends_on", ()) if d not in held}
-    if outside and outside <= {c.id for c in client.registry()}:
-        return True, Path(claims)
-    return False, None
-
-
 def _run(args):
     from ..claimsfile import find_claims_file, run_check
-    from ..client import default_client
+    from ..client import default_client, whose_claims
     from ..errors import DsmError
 
     path = Path(args.file)

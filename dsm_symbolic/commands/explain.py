@@ -44,9 +44,8 @@ def paper_setups(paper, claims=None):
 
     from ..claimsfile import compile_file, find_claims_file
     from ..claimsfile.forensics import setups
-    from ..client import default_client
+    from ..client import default_client, whose_claims
     from ..errors import DsmError
-    from .check import whose_claims
 
     tex = Path(paper)
     if not tex.is_file():

@@ -20,5 +20,5 @@ browser   headless Chromium: load a page offline, collect console messages and i
 samples   a small registry with one claim of each verdict (tests, demos)
 
 Notebooks: :class:`~dsm_symbolic.claims.Claim`, ``Outcome`` and ``Result`` have ``_repr_latex_``
-(:func:`dsm_symbolic.export.printing.repr_latex`).
+(:func:`dsm_symbolic.export.printing.claim_latex` and its twins).
 """

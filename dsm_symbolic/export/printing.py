@@ -176,28 +176,27 @@ def _mtext(text):
     return r"\text{%s}" % "".join(" " if ch in "{}\\$&#%^~_" else ch for ch in str(text))
 
 
-def repr_latex(obj):
-    """``_repr_latex_`` of a :class:`~dsm_symbolic.claims.Claim`, ``Result`` or ``Outcome``.
+def claim_latex(claim):
+    """``_repr_latex_`` of a :class:`~dsm_symbolic.claims.Claim`: Jupyter renders it with
+    MathJax, the id in typewriter, where it is printed and what is expected."""
+    head = _mathtt(claim.id)
+    where = _mtext(f" ({claim.where}): {claim.statement}; expected {claim.expected}")
+    return r"$\displaystyle %s\;%s$" % (head, where)
 
-    Jupyter renders the string with MathJax: the id in typewriter, the verdict, and the derived
-    expression in the paper's notation.
-    """
-    from ..claims import Claim, Outcome, Result
 
-    if isinstance(obj, Claim):
-        head = _mathtt(obj.id)
-        where = _mtext(f" ({obj.where}): {obj.statement}; expected {obj.expected}")
-        return r"$\displaystyle %s\;%s$" % (head, where)
-    if isinstance(obj, Result):
-        o = obj.outcome
-        head = r"%s\;\mathbf{%s}" % (_mathtt(obj.claim.id), str(obj.verdict).replace("-", r"\text{-}"))
-        body = _outcome_body(o)
-        return r"$\displaystyle %s%s$" % (head, (r"\quad " + body) if body else "")
-    if isinstance(obj, Outcome):
-        head = r"\mathbf{%s}" % str(obj.verdict).replace("-", r"\text{-}")
-        body = _outcome_body(obj)
-        return r"$\displaystyle %s%s$" % (head, (r"\quad " + body) if body else "")
-    raise TypeError(f"no LaTeX form for {type(obj).__name__}")
+def result_latex(result):
+    """``_repr_latex_`` of a ``Result``: the id, the verdict, and the derived expression in the
+    paper's notation."""
+    head = r"%s\;\mathbf{%s}" % (_mathtt(result.claim.id), str(result.verdict).replace("-", r"\text{-}"))
+    body = _outcome_body(result.outcome)
+    return r"$\displaystyle %s%s$" % (head, (r"\quad " + body) if body else "")
+
+
+def outcome_latex(outcome):
+    """``_repr_latex_`` of an ``Outcome``: the verdict and the derived expression."""
+    head = r"\mathbf{%s}" % str(outcome.verdict).replace("-", r"\text{-}")
+    body = _outcome_body(outcome)
+    return r"$\displaystyle %s%s$" % (head, (r"\quad " + body) if body else "")
 
 
 def _outcome_body(o):

@@ -12,7 +12,8 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import ModelError
-from .balance import CONVENTION, _ratfun_at_values, hb_solutions
+from .balance import hb_solutions
+from .hbcore import CONVENTION, _ratfun_at_values
 
 #: kinds without a time-domain orbit (harmonic balance only: :mod:`.balance_more`)
 NO_ORBIT_KINDS = ("backlash", "three_level_relay", "dead_zone", "asymmetric_saturation", "static")

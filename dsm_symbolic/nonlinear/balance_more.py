@@ -26,7 +26,7 @@ miss a solution (it is said in each solution's ``method``) but reports none that
   ``Im L > 0``), and the frequencies are the sign changes of ``Re N1(a(w)) - Re L/|L|^2`` on a
   logarithmic grid with ``a(w) >= delta + h``, refined by bisection.
 
-Stability by Loeb's general test (:func:`.balance.loeb`).  For an element that is not odd
+Stability by Loeb's general test (:func:`.hbcore.loeb`).  For an element that is not odd
 (an asymmetric saturation, a ``static`` element with ``f(-x) != -f(x)``) the output has a
 bias ``a0(a)`` that the single-input describing function ignores; every solution says so in
 its ``note`` with the bias at its amplitude.
@@ -38,7 +38,7 @@ import mpmath
 import sympy as sp
 
 from . import fourier
-from .balance import _DPS, _W, _entry, _frequency, _mp_ratfun, _positive_real_roots
+from .hbcore import _DPS, _entry, _frequency, _mp_ratfun, _positive_real_roots
 
 NEW_KINDS = ("backlash", "three_level_relay", "dead_zone", "asymmetric_saturation", "static")
 _TOL = mpmath.mpf(10) ** -12

@@ -46,7 +46,7 @@ pair of roots of (F), one of them with ``Re L > 0``; the bound takes the first t
 fast branches nearest the slow ones).  Beyond it lie infinitely many more; ``searched`` reports
 ``(0, w_hi]`` with every solution.
 
-Stability.  Loeb's test (:func:`.balance.loeb`) is not a criterion here: on the fast branches
+Stability.  Loeb's test (:func:`.hbcore.loeb`) is not a criterion here: on the fast branches
 of a delayed relay loop it says stable where the exact orbit is unstable (the relay with delay
 on ``K e^{-theta s}/(T s + 1)``: every branch has ``d arg L/dw < 0``, only the slowest orbit is
 stable).  Each solution carries ``stable = None`` with that reason; ``dsm analyze`` decides the
@@ -64,7 +64,7 @@ import sympy as sp
 
 from ..errors import ModelError, NumericError
 from .arbroots import PREC, arb_q, real_roots_function
-from .balance import _DPS, _W, _frequency, _num, loeb
+from .hbcore import _DPS, _W, _frequency, _num, loeb
 
 #: the stability label of a harmonic-balance solution with a delay before an orbit decides it
 DELAY_UNDECIDED = ("undecided: with an input delay Loeb's test is not a criterion (it calls the "

@@ -23,7 +23,7 @@ def write_figure(model, result, path):
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
 
-    from .balance import _A, _W
+    from .hbcore import _A, _W
 
     nl = model.nonlinearity
     G = _geff(model)

@@ -14,7 +14,7 @@ symbols or expressions, so the parameters may stay symbolic):
   of ``E`` has a positive amplitude;
 * :func:`amplitude`: the HB amplitude at a zero of ``E``, or ``None`` without a closed form;
 * :func:`closed_form`: frequency and amplitude through ``kappa/(s^r (mu s + 1)^2)`` from
-  :func:`.balance.sta_closed_form` and :func:`.balance.twisting_closed_form`.
+  :func:`.hbcore.sta_closed_form` and :func:`.hbcore.twisting_closed_form`.
 
 Derivations (one per kind; ``N1`` from its family module):
 
@@ -108,7 +108,7 @@ def closed_form(nl, G, s):
     forms (``G = -kappa/(s (mu s + 1)^2)`` for super-twisting, ``G = -kappa/(s^2 (mu s + 1)^2)``
     for twisting; ``G`` the switch-form transfer function, symbolic or at values), else ``None``.
     """
-    from . import balance as B
+    from . import hbcore as B
 
     if nl.kind not in ("super_twisting", "twisting"):
         return None

@@ -46,7 +46,7 @@ import sympy as sp
 
 from .. import hb
 from ..errors import ModelError
-from .base import Family, register
+from .family import Family, register
 
 _THETA = sp.Symbol("theta", real=True)
 

@@ -30,7 +30,7 @@ import sympy as sp
 
 from ..errors import ModelError
 from . import fourier
-from .base import Family, register
+from .family import Family, register
 
 oo = sp.oo
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .base import Family, register
+from .family import Family, register
 
 # Wallis' integral.  With x = sin^2(theta), d theta = dx / (2 sqrt(x (1 - x))):
 #

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .. import hb
-from .base import Family, register
+from .family import Family, register
 
 
 def _saturation_df(nl, a, w):

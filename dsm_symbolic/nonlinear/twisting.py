@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .base import Family, register
+from .family import Family, register
 
 
 def twisting_describing_function(a, c1, c2):

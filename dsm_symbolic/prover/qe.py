@@ -84,7 +84,7 @@ def run_cvc5_method(problem, deadline=None) -> MethodResult:
 
 def _run_nra_method(name, decide, problem, deadline) -> MethodResult:
     """A satisfiability solver (``decide(pf, timeout)`` of :mod:`.nra`) as a prover method."""
-    from .core import recheck
+    from .witness import recheck
 
     t0 = time.perf_counter()
     tried = []
