@@ -166,6 +166,9 @@ class Model:
     loop_B: sp.Matrix | None = None
     loop_C: sp.Matrix | None = None
     loop_C_x: sp.Matrix | None = None
+    #: whether the file names the output ``x`` (``[smc]``: the plant's output; ``[loop]``: only
+    #: with ``C_x``, else ``x`` would silently be ``sigma``)
+    x_defined: bool = True
     loop_tf: sp.Expr | None = None
     delay: sp.Expr | None = None
     _composed: object = field(default=None, repr=False)
@@ -489,6 +492,7 @@ def _read_loop(table, m):
         blk = actuator_from_tf(num, den, S.s, name="loop")
         m.loop_A, m.loop_B, m.loop_C = blk.A, blk.B, blk.C
         m.loop_C_x = blk.C
+        m.x_defined = False
         m.loop_tf = sp.cancel(num / den)
         return
     for k in ("A", "B", "C"):
@@ -505,6 +509,7 @@ def _read_loop(table, m):
     if C.shape != (1, n):
         _shape_error("loop.C", C.shape, f"(1, {n})", f"loop.A {A.shape}")
     Cx = C
+    m.x_defined = "C_x" in table
     if "C_x" in table:
         Cx = read_matrix(table["C_x"], "loop.C_x", m.symbols, vector="row")
         if Cx.shape != (1, n):

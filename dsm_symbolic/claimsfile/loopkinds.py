@@ -35,6 +35,7 @@ def transfer_function(c, ctx, loc, where, assume):
         raise ClaimsFileError(f"{where}: input must be one of {', '.join(L.INPUTS)} and output one of "
                               f"{', '.join(L.OUTPUTS)}, got {show(inp)}, {show(out)}")
     pm = _model(ctx, c, where)
+    L.check_output(pm, out, f"{where}.output")
     head = loc.chains[0].parts[0]
     if printed.has(sp.I) or (head is not printed and head.has(sp.I)):
         # G(i w) = ...: a frequency response, not a function of s
@@ -324,9 +325,7 @@ def hb_amplitude(c, ctx, loc, where, assume):
         if e is not None:
             _no_undefined(e, where, N.functions)
     output = c.get("output", "sigma")
-    if output not in L.OUTPUTS + ("switch",):
-        raise ClaimsFileError(f"{where}.output: {show(output)} is not one of "
-                              f"{', '.join(L.OUTPUTS + ('switch',))}")
+    L.check_output(pm, output, f"{where}.output", extra=("switch",))
     freq = None
     if "frequency" in c:
         freq = N.expr(c["frequency"], f"{where}.frequency")

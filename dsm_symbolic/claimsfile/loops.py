@@ -128,14 +128,25 @@ OUTPUTS = ("sigma", "x")
 INPUTS = ("switch", "feedback")
 
 
+def check_output(pm, output, where, extra=()):
+    """A one-line error unless ``output`` is one of :data:`OUTPUTS` (or ``extra``) and the model
+    defines it: ``x`` of a ``[loop]`` model is its ``C_x``; without one there is no ``x`` (it is
+    never taken to be ``sigma``)."""
+    allowed = OUTPUTS + tuple(extra)
+    if output not in allowed:
+        raise ClaimsFileError(f"{where}: {show(output)} is not one of {', '.join(allowed)}")
+    if output == "x" and not getattr(pm.model, "x_defined", True):
+        raise ClaimsFileError(f"{where}: model {pm.name} defines no output x (its [loop] gives no C_x; "
+                              "give loop A, B, C and C_x, or state the claim for sigma)")
+
+
 def transfer_function(pm, input="switch", output="sigma"):
     """``G_sw`` or ``P = -G_sw`` from the switching element to ``sigma`` or ``x`` (symbolic)."""
     from ..models import resolvent_tf
 
     if input not in INPUTS:
         raise ClaimsFileError(f"input={show(input)} is not one of {', '.join(INPUTS)}")
-    if output not in OUTPUTS:
-        raise ClaimsFileError(f"output={show(output)} is not one of {', '.join(OUTPUTS)}")
+    check_output(pm, output, "output")
     def tf():
         A, B, C, Cx = pm.linear_part()
         return resolvent_tf(A, B, C if output == "sigma" else Cx)
@@ -349,12 +360,14 @@ def _response(pm, w):
 
 def hb_values(pm):
     """``(w0, amplitude of sigma, amplitude of x)`` in closed form, symbolic in the parameters
+    (``None`` for ``x`` when the model defines no ``x``, :func:`check_output`)
     (:class:`NoClosedForm` unless there is exactly one closed-form HB frequency)."""
     def derive():
         roots = frequencies(pm, _W)
         if len(roots) != 1:
             raise NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
-        return roots[0], amplitude(pm, roots[0], "sigma"), amplitude(pm, roots[0], "x")
+        x = amplitude(pm, roots[0], "x") if getattr(pm.model, "x_defined", True) else None
+        return roots[0], amplitude(pm, roots[0], "sigma"), x
 
     got = pm.store.get("hb_values")
     if isinstance(got, tuple):

@@ -67,8 +67,7 @@ def compile_derive(c, ctx, where):
         expect(output, (str,), f"{w}.output")
         from . import loops as L
 
-        if output not in L.OUTPUTS:
-            raise ClaimsFileError(f"{w}.output: {show(output)} is not one of {', '.join(L.OUTPUTS)}")
+        L.check_output(ctx.models[q["model"]], output, f"{w}.output")
         thunks[sym] = _thunk(ctx.models[q["model"]], q["quantity"], output, lambda: context)
     context = _context(c, ctx, where)
     values = {}
@@ -184,6 +183,10 @@ def tf_at(pm, point, output="sigma"):
     its matrices at the point, then the resolvent in rational coefficients (the same function as
     the symbolic one at the point, derived faster), once per model, point and output."""
     from ..models import resolvent_tf
+
+    from . import loops as L
+
+    L.check_output(pm, output, "output")
 
     def derive():  # resolvent_tf's result is in lowest terms already
         A, B, C, Cx = (M.xreplace(point) for M in pm.linear_part())

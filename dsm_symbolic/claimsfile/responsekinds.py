@@ -77,6 +77,7 @@ def frequency_response(c, ctx, loc, where, assume):
     if inp not in L.INPUTS or out not in L.OUTPUTS:
         raise ClaimsFileError(f"{where}: input must be one of {', '.join(L.INPUTS)} and output one of "
                               f"{', '.join(L.OUTPUTS)}, got {show(inp)}, {show(out)}")
+    L.check_output(pm, out, f"{where}.output")
     k = frequency_scale(c, ctx, where)
     if len(loc.chains) != 1:
         raise ClaimsFileError(f"{where}: the location holds {len(loc.chains)} equations; pick one with "

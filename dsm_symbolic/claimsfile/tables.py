@@ -110,8 +110,7 @@ def compile_table(c, ctx, where, add):
                 raise ClaimsFileError(f"{cw}.column: {kc} is not a column of row {k} of table {label}")
             cname = expect(col.get("name", f"c{kc}"), (str,), f"{cw}.name")
             output = col.get("output", "sigma")
-            if output not in L.OUTPUTS:
-                raise ClaimsFileError(f"{cw}.output: {show(output)} is not one of {', '.join(L.OUTPUTS)}")
+            L.check_output(pm, output, f"{cw}.output")
             digits = _cell_digits(rows_tex[k - 1][kc - 1], f"{where}, cell ({k}, {kc})")
             key = f"{rname}:{cname}"
             ov = overrides.get(key, {})
