@@ -263,3 +263,13 @@ def test_a_method_out_of_time_answers_undecided():
     res = prove(sp.Ne(x**2 + y**2, 3), timeout=0)
     assert res.verdict == "UNDECIDED"
     assert "timeout" in res.reason
+
+
+def test_a_statement_false_by_signs_under_a_hypothesis_is_refuted_not_an_error():
+    # the statement's sign is settled (FALSE) while the hypothesis still has atoms: the
+    # polynomial form once translated the hypothesis from the leaves of AND(hypothesis, FALSE)
+    a, b, c = sp.symbols("a b c", positive=True)
+    res = prove(4 * a**2 * c / (sp.pi * (a + b) ** 2) < 0, [c * a * b - a - b > 0])
+    assert str(res.verdict) == "REFUTED"
+    pt = {k: sp.Rational(v) for k, v in res.counterexample.items()}
+    assert (c * a * b - a - b).subs({a: pt["a"], b: pt["b"], c: pt["c"]}) > 0

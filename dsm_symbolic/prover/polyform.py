@@ -193,8 +193,9 @@ def polynomial_form(problem, digits: int = ENCLOSURE_DIGITS[0]) -> PolyForm:
     factors = problem.factors
     atoms = problem.atoms
     dom = L.AND(problem.bound_formula, problem.hypotheses)
-    used_atoms = sorted({leaf[1] for leaf in L.leaves(L.AND(dom, problem.statement)) if leaf[0] == "atom"}
-                        | {leaf[1] for leaf in L.leaves(problem.statement) if leaf[0] == "atom"})
+    # the leaves of each formula on its own: AND of the two is FALSE (no leaves) when the
+    # statement is FALSE, yet the domain's atoms are still translated below
+    used_atoms = sorted({leaf[1] for f in (dom, problem.statement) for leaf in L.leaves(f) if leaf[0] == "atom"})
     used_fids = sorted({fid for a in used_atoms for fid, _n, _d in atoms[a].factors})
     gens = _all_generators([factors[fid].expr for fid in used_fids], list(problem.variables))
     ring = GenRing(gens)
