@@ -20,6 +20,7 @@ from .errors import DsmError
 COMMANDS = {
     "proofs": "dsm_symbolic.commands.proofs",
     "check": "dsm_symbolic.commands.check",
+    "init": "dsm_symbolic.commands.init",
     "prove": "dsm_symbolic.commands.prove",
     "hb": "dsm_symbolic.commands.hb",
     "cycle": "dsm_symbolic.commands.cycle",

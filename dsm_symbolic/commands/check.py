@@ -16,6 +16,9 @@ def register(sub):
     p.add_argument("--claims", default=None, metavar="FILE.toml",
                    help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
     p.add_argument("--out", default=None, help="also write the JSON here")
+    p.add_argument("--init", action="store_true",
+                   help="draft the claims file first (dsm init), beside the paper unless --claims names it, "
+                        "then check the paper against the draft")
     p.add_argument("--report", default=None, metavar="FILE.html",
                    help="also write the HTML report (and its Markdown twin), with the setups that reproduce "
                         "each refuted simulated table cell (dsm explain) beside the table")
@@ -112,6 +115,10 @@ def _run(args):
     path = Path(args.file)
     if not path.is_file():
         raise DsmError(f"{path}: no such file")
+    if getattr(args, "init", False):
+        from .init import write_draft
+
+        args.claims = str(write_draft(path, args.claims, force=True, quiet=args.quiet or args.json))
     claims = Path(args.claims) if args.claims else find_claims_file(path)
     client = default_client()
     via_client, theirs = whose_claims(claims, client)

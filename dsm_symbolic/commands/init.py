@@ -1,0 +1,54 @@
+"""``dsm init PAPER.tex [--out FILE]``: write a claims-file draft for a paper (beside it,
+``<stem>.claims.draft.toml``, unless ``--out`` says where); ``--check`` then checks the paper
+against the draft, as ``dsm check PAPER.tex --init`` does."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+
+def register(sub):
+    p = sub.add_parser("init", help="draft a claims file from a paper's LaTeX")
+    p.add_argument("file", help="the paper's .tex file")
+    p.add_argument("--out", default=None, metavar="FILE.toml",
+                   help="where to write the draft (default: <stem>.claims.draft.toml beside the paper)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing file")
+    p.add_argument("--check", action="store_true", help="then check the paper against the draft")
+    p.set_defaults(func=run)
+    return p
+
+
+def default_out(tex):
+    t = Path(tex)
+    return t.with_name(t.stem + ".claims.draft.toml")
+
+
+def write_draft(tex, out, *, force=False, quiet=False):
+    """Draft ``tex`` into ``out``; the path written."""
+    from ..draft import draft_file
+    from ..errors import DsmError
+
+    out = Path(out) if out else default_out(tex)
+    if out.exists() and not force and out.resolve() != default_out(tex).resolve():
+        raise DsmError(f"{out}: exists (give --force to overwrite it)")
+    d = draft_file(tex)
+    out.write_text(d.toml())
+    if not quiet:
+        sys.stderr.write(f"wrote {out}: {len(d.symbols)} symbols, {len(d.models)} models, "
+                         f"{len(d.claims)} claims, {len(d.notes)} not placed\n")
+    return out
+
+
+def run(args):
+    out = write_draft(args.file, args.out, force=args.force, quiet=args.quiet or args.json)
+    if not args.check:
+        return 0
+    from .check import run as check_run
+
+    args.claims, args.init, args.out = str(out), False, None
+    for k, v in (("label", None), ("report", None), ("workers", None), ("no_timings", False),
+                 ("claim_timeout", None)):
+        if not hasattr(args, k):
+            setattr(args, k, v)
+    return check_run(args)

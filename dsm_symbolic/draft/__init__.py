@@ -1,0 +1,99 @@
+"""``dsm init``: a claims-file draft from a paper's LaTeX.
+
+>>> from dsm_symbolic.draft import draft_file      # doctest: +SKIP
+>>> text = draft_file("paper.tex").toml()          # doctest: +SKIP
+
+The draft is read by the project's readers (:mod:`.scan`: ``dsm lint``'s reader and the
+document reader), its loops recognised from the paper's equations (:mod:`.models`), its claims
+matched to kinds (:mod:`.claims`, :mod:`.tables`) and written as TOML (:mod:`.writer`).  The
+draft is then compiled as ``dsm check`` compiles a claims file, and an entry the compiler
+refuses is taken out and listed with the refusal (:mod:`.prune`), so the file it writes always
+compiles.  A drafted claim expects VERIFIED: a REFUTED claim of the draft is a finding to read.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import claims as C
+from . import models as M
+from . import scan as SC
+from . import tables as T
+from . import writer as W
+
+__all__ = ["Draft", "draft_file"]
+
+
+@dataclass
+class Draft:
+    file: str
+    title: str = ""
+    symbols: dict = field(default_factory=dict)
+    definitions: list = field(default_factory=list)
+    models: list = field(default_factory=list)
+    claims: list = field(default_factory=list)
+    notes: list = field(default_factory=list)
+
+    def toml(self) -> str:
+        return W.write(self)
+
+
+def draft_file(path, *, prune=True) -> Draft:
+    """The draft of one paper (a one-line :class:`~dsm_symbolic.errors.ParseError` if ``path``
+    is missing or not LaTeX)."""
+    from ..errors import ParseError
+
+    p = Path(path)
+    if not p.is_file():
+        raise ParseError(f"{path}: no such file")
+    sc = SC.read(p)
+    models, notes = M.recognise(sc)
+    found = C.match(sc, models)
+    T.match_tables(sc, models, found)
+    d = Draft(file=str(path), title=_title(sc.doc.clean) or p.stem, definitions=found.definitions,
+              models=models, claims=found.claims,
+              notes=[(0, "loop", n) for n in notes] + found.notes)
+    d.symbols = _symbols(sc, d, found)
+    if prune:
+        from .prune import prune as _prune
+
+        _prune(d, p)
+    return d
+
+
+def _title(text):
+    m = re.search(r"\\title\s*\{([^{}]*)\}", text)
+    return " ".join(m.group(1).split()) if m else ""
+
+
+def _symbols(sc, d, found):
+    """Every name the math uses (the reader's name, which is how the claims file's notation looks
+    a printed name up), with its stated condition and example value."""
+    params = set().union(*(m.params for m in d.models)) if d.models else set()
+    claimed = set(found.defined) | set(found.variables) | {n for _, n, _ in d.definitions}
+    switch = {}
+    for m in d.models:
+        for k, v in list(m.nonlin.items()) + [("gain", m.gain)]:
+            for x in getattr(v, "free_symbols", ()):
+                switch.setdefault(str(x), f"{m.kind} {k}")
+    out = {}
+    for name in sorted((sc.names | {n for n in found.names if SC._NAME_OK.match(n)}) - W._RESERVED - set(found.functions)):
+        spec = {"assume": sc.assume.get(name, "real")}
+        why = sc.why.get(name, "")
+        if name not in sc.assume and name in found.positive:
+            spec["assume"] = "positive"
+            why = found.positive[name] + ", positive by construction"
+        elif name not in sc.assume and name in switch:
+            spec["assume"] = "positive"
+            why = f"a parameter of the switch ({switch[name]}), positive by its kind"
+        v = sc.example(name) if name not in claimed else None
+        if v is not None:
+            spec["example"] = C._exact(v.value)
+            why = (why + "; " if why else "") + f"example from line {v.line}"
+        elif name in params:
+            why = (why + "; " if why else "") + "no example value found"
+        spec["why"] = why
+        out[name] = spec
+    return out

@@ -1,0 +1,463 @@
+"""Claims matched to what the models derive, one per display or inline relation that fits a kind.
+
+Each match says why it was made (``why``); whatever does not fit is a note with the reason.
+Matching is conservative where a claim could refute: an equation becomes an ``identity`` or a
+``chain`` only where it reads as a derivation (three or more sides, a rewrite through a
+definition the paper makes, a part of a transfer function the draft defines), never an equation
+being solved; an HB frequency or amplitude only where its formula names the actuator's
+parameters (a formula without them is about another loop).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..claimsfile.locate import row_pieces
+from ..latex import parse_chain
+from ..latex.convert import CONNECTIVES
+from ..lint import reader as R
+from . import scan as SC
+
+S = sp.Symbol("s")
+_FREQ = re.compile(r"^omega")
+_DECIMAL = re.compile(r"^-?\d+(?:\.\d+)?$")
+
+
+@dataclass
+class Claim:
+    id: str
+    kind: str
+    at: object
+    why: str
+    keys: dict = field(default_factory=dict)
+    line: int = 0
+
+
+@dataclass
+class Matched:
+    claims: list = field(default_factory=list)
+    notes: list = field(default_factory=list)        # (line, latex, reason)
+    definitions: list = field(default_factory=list)  # (at, symbol name, value expr)
+    defined: dict = field(default_factory=dict)      # symbol name -> claim id (define)
+    functions: dict = field(default_factory=dict)    # function name -> claim id
+    positive: dict = field(default_factory=dict)     # name -> why it is positive by construction
+    variables: set = field(default_factory=set)      # frequency-equation variables
+    ids: set = field(default_factory=set)
+    names: set = field(default_factory=set)          # names read here that the scan did not see
+
+    def add(self, c):
+        base, k = c.id, 2
+        while c.id in self.ids:
+            c.id = f"{base}-{k}"
+            k += 1
+        self.ids.add(c.id)
+        self.claims.append(c)
+        return c
+
+
+def _sym(n):
+    return sp.Symbol(n)
+
+
+def match(sc, models) -> Matched:
+    out = Matched()
+    _definitions(sc, out)
+    for it in sc.paper.items:
+        if it.kind == "display":
+            _display(sc, models, it, out)
+        elif it.chain is not None and not it.fact:
+            _inline(sc, models, it, out)
+    return out
+
+
+# ------------------------------------------------------------------ definitions
+def _definitions(sc, out):
+    """``x := e`` anywhere; ``x = c`` for a constant ``c`` after *with*, *where*, ... (not a
+    number: that is an example value)."""
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or len(ch.parts) != 2 or it.kind != "inline":
+            continue
+        lhs, rhs = ch.parts
+        if not isinstance(lhs, sp.Symbol) or not isinstance(rhs, sp.Expr):
+            continue
+        if ch.relations == [":="] or (ch.relations == ["="] and it.defining and not rhs.free_symbols
+                                        and not rhs.is_Rational and rhs.has(sp.gamma, sp.pi)):
+            at = _inline_at(sc, it)
+            if at is None:
+                continue
+            out.definitions.append((at, str(lhs), rhs))
+
+
+def _def_names(out):
+    return {n for _, n, _ in out.definitions}
+
+
+# ------------------------------------------------------------------ locations
+def _inline_at(sc, it):
+    phrase = SC.unique_phrase(sc.doc, it.offset)
+    if phrase is None:
+        return None
+    return {"after": phrase, "math": sc.doc.clean[it.offset:it.offset + _inline_len(sc, it)].strip()}
+
+
+def _inline_len(sc, it):
+    for r in sc.doc._inlines:
+        if r.start == it.offset:
+            return r.stop - r.start
+    return len(it.latex)
+
+
+def _display_at(sc, it, equation=None):
+    label = SC.label_of(it)
+    if label is not None:
+        return label if equation is None else {"label": label, "equation": equation}
+    if equation is not None:
+        return None
+    nxt = [d for d in sc.paper.items if d.kind == "display" and d.offset > it.offset]
+    if nxt and nxt[0].labels:
+        return {"before": nxt[0].labels[0]}
+    return None
+
+
+# ------------------------------------------------------------------ displays
+def _display(sc, models, it, out):
+    if it.chain is None:
+        pieces = row_pieces(it.latex)
+        if len(pieces) > 1 and SC.label_of(it):
+            for k, piece in enumerate(pieces, 1):
+                try:
+                    ch = parse_chain(piece, symbols=R._PlainNames())
+                except Exception:
+                    out.notes.append((it.line, piece, "not read"))
+                    continue
+                out.names |= {str(x) for p in ch.parts if isinstance(p, sp.Basic) for x in p.free_symbols}
+                _equation(sc, models, it, ch, out, equation=k, latex=piece)
+            return
+        out.notes.append((it.line, it.latex, it.problem or "not read"))
+        return
+    _equation(sc, models, it, it.chain, out, latex=it.latex)
+
+
+def _equation(sc, models, it, ch, out, equation=None, latex=""):
+    at = _display_at(sc, it, equation)
+    if at is None:
+        out.notes.append((it.line, latex, "no unique location for an unlabelled display"))
+        return
+    reason = None
+    for fn in (_tf, _df, _hb_equation, _frequency, _amplitude, _frequency_equation, _chain, _identity):
+        reason = fn(sc, models, it, ch, at, out)
+        if reason is True:
+            return
+        if isinstance(reason, str):
+            break
+    out.notes.append((it.line, latex, reason or "matches no kind the draft knows"))
+
+
+def _lhs_rhs(ch):
+    if ch.relations != ["="] or len(ch.parts) != 2:
+        return None, None
+    return ch.parts
+
+
+def _tf(sc, models, it, ch, at, out):
+    lhs, rhs = _lhs_rhs(ch)
+    if not isinstance(lhs, sp.Function) or lhs.args != (S,) or not isinstance(rhs, sp.Expr):
+        return None
+    if not rhs.has(S) or rhs.atoms(sp.Function):
+        return None
+    name = type(lhs).__name__
+    for m in models:
+        want = m.gain * m.loop_tf if m.form == "smc" else m.loop_tf
+        if sp.cancel(rhs - want) == 0:
+            keys = {"model": m.name, "input": "feedback"}
+            if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
+                keys["define"] = name
+                out.functions[name] = None
+            c = out.add(Claim("tf", "transfer_function", at, f"{name}(s) is a rational function of s; "
+                              f"the loop of model {m.name} ({'; '.join(m.sources)})", keys, it.line))
+            out.functions[name] = c.id
+            return True
+    return (f"{name}(s) is a transfer function, but equals no loop read from the paper's equations "
+            "(the draft may misread them): check it by hand")
+
+
+def _nonlin_params(m):
+    return {str(x) for k, v in m.nonlin.items() if k != "kind" for x in getattr(v, "free_symbols", ())} \
+        | ({str(x) for x in m.gain.free_symbols} if m.gain is not None else set())
+
+
+def _pick(models, names, two_args=None):
+    """The model a formula in ``names`` is about: the one whose switch parameters it names most;
+    with none named, the relay (whose HB frequency does not depend on them)."""
+    if not models:
+        return None
+    if two_args is not None:
+        cands = [m for m in models if (m.kind == "super_twisting") == two_args]
+    else:
+        cands = list(models)
+    if not cands:
+        return None
+    score = [(len(_nonlin_params(m) & names), m) for m in cands]
+    best = max(s for s, _ in score)
+    top = [m for s, m in score if s == best]
+    if len(top) == 1:
+        return top[0]
+    if best == 0:
+        relay = [m for m in top if m.kind == "relay"]
+        return relay[0] if len(relay) == 1 else None
+    return None
+
+
+def _df(sc, models, it, ch, at, out):
+    lhs, rhs = _lhs_rhs(ch)
+    if not isinstance(lhs, sp.Function) or not type(lhs).__name__.startswith("N"):
+        return None
+    if not all(isinstance(a, sp.Symbol) for a in lhs.args) or not lhs.args:
+        return None
+    names = {str(x) for x in rhs.free_symbols}
+    m = _pick(models, names, two_args=len(lhs.args) == 2)
+    if m is None:
+        return "a describing function, but no model (or several) fits it"
+    keys = {"model": m.name}
+    amp = str(lhs.args[0])
+    out.positive.setdefault(amp, "the describing function's amplitude")
+    if m.kind == "relay_hysteresis":
+        b = str(m.nonlin["hysteresis"])
+        cond = _stated_before(sc, it, amp, b)
+        if cond is None:
+            return f"the describing function of the hysteresis switch holds for {amp} > {b}, which the text before it does not state"
+        keys["assume"] = [cond]
+    out.add(Claim("df", "describing_function", at, f"N of the argument(s) {', '.join(map(str, lhs.args))}; "
+                  f"the switch of model {m.name} ({m.kind})", keys, it.line))
+    return True
+
+
+def _stated_before(sc, it, a, b):
+    for other in sc.paper.items:
+        if other.kind != "inline" or other.chain is None or not (it.offset - 400 < other.offset < it.offset):
+            continue
+        if other.chain.relations == [">"] and [str(p) for p in other.chain.parts] == [a, b]:
+            return other.latex
+    return None
+
+
+def _hb_equation(sc, models, it, ch, at, out):
+    lhs, rhs = _lhs_rhs(ch)
+    if not isinstance(lhs, sp.Function) or len(lhs.args) != 1 or not lhs.args[0].has(_sym("i")):
+        return None
+    ns = [f for f in rhs.atoms(sp.Function) if type(f).__name__.startswith("N")] if isinstance(rhs, sp.Expr) else []
+    if len(ns) != 1:
+        return None
+    m = _pick(models, set(), two_args=len(ns[0].args) == 2)
+    if m is None:
+        return "a harmonic-balance equation, but no model (or several) fits it"
+    out.add(Claim("hb-equation", "hb_equation", at, f"{type(lhs).__name__}(i w) against 1/{type(ns[0]).__name__}: "
+                  f"the HB equation of model {m.name}", {"model": m.name, "transfer": "feedback"}, it.line))
+    return True
+
+
+def _quantity_ok(m, names):
+    """Does a formula in ``names`` name every parameter of the model's loop (the actuator's)?"""
+    return {str(x) for x in m.loop_tf.free_symbols} - {"s"} <= names
+
+
+def _frequency(sc, models, it, ch, at, out):
+    lhs, rhs = _lhs_rhs(ch)
+    if not isinstance(lhs, sp.Symbol) or not _FREQ.match(str(lhs)) or str(lhs) == "omega":
+        return None
+    if not isinstance(rhs, sp.Expr) or rhs.has(S) or rhs.atoms(sp.Function) - rhs.atoms(sp.gamma):
+        return None
+    names = {str(x) for x in rhs.free_symbols}
+    if any(_FREQ.match(n) for n in names) or not names:
+        return None
+    m = _pick(models, names)
+    if m is None:
+        return "a frequency, but no model (or several) fits it"
+    if not _quantity_ok(m, names | _def_names(out)):
+        return f"a frequency without the parameters of model {m.name}'s actuator: about another loop?"
+    out.positive[str(lhs)] = "an HB frequency"
+    out.defined[str(lhs)] = "frequency"
+    out.add(Claim(f"frequency-{lhs}", "hb_frequency", at, f"{lhs} = a formula in the parameters of model {m.name}",
+                  {"model": m.name, "define": str(lhs)}, it.line))
+    return True
+
+
+def _amplitude(sc, models, it, ch, at, out):
+    lhs, rhs = _lhs_rhs(ch)
+    if not isinstance(lhs, sp.Symbol) or "hat" not in str(lhs) or not isinstance(rhs, sp.Expr):
+        return None
+    if rhs.has(S) or rhs.atoms(sp.Function) - rhs.atoms(sp.gamma) or not rhs.free_symbols:
+        return None
+    names = {str(x) for x in rhs.free_symbols}
+    m = _pick(models, names)
+    if m is None:
+        return "an amplitude, but no model (or several) fits it"
+    freq = [n for n in names if n in out.variables]
+    if any(_FREQ.match(n) and n not in out.variables for n in names):
+        return "an amplitude in a frequency the draft has not placed"
+    if not _quantity_ok(m, names | _def_names(out)):
+        return f"an amplitude without the parameters of model {m.name}'s actuator: about another loop?"
+    keys = {"model": m.name}
+    if str(lhs).startswith("xhat"):
+        keys["output"] = "x"
+    if freq:
+        keys["frequency"] = _latex_of(sc, freq[0])
+    else:
+        keys["define"] = str(lhs)
+        out.defined[str(lhs)] = "amplitude"
+    out.positive[str(lhs)] = "an HB amplitude"
+    out.add(Claim(f"amplitude-{lhs}", "hb_amplitude", at, f"{lhs} = a formula in the parameters of model {m.name}"
+                  + (f", on the frequency equation in {freq[0]}" if freq else ""), keys, it.line))
+    return True
+
+
+def _latex_of(sc, name):
+    """A printed spelling of a symbol name, from the paper's text (e.g. ``\\omega_p``)."""
+    for it in sc.paper.items:
+        if it.chain is None:
+            continue
+        for k, p in enumerate(it.chain.parts):
+            if isinstance(p, sp.Symbol) and str(p) == name:
+                return R.part_latex(it.chain, k)
+    return name
+
+
+def _frequency_equation(sc, models, it, ch, at, out):
+    lhs, rhs = _lhs_rhs(ch)
+    if lhs is None or not isinstance(lhs, sp.Expr) or not isinstance(rhs, sp.Expr):
+        return None
+    e = lhs - rhs
+    if e.atoms(sp.Function) or e.has(S):
+        return None
+    ws = [x for x in e.free_symbols if _FREQ.match(str(x)) and str(x) != "omega"]
+    if len(ws) != 1 or str(ws[0]) in out.defined or str(ws[0]) in _def_names(out):
+        return None
+    w = ws[0]
+    if lhs.has(w) == rhs.has(w):
+        return None
+    names = {str(x) for x in e.free_symbols} - {str(w)}
+    m = _pick(models, names)
+    if m is None or m.kind == "relay":
+        return None
+    if not _quantity_ok(m, names):
+        return None
+    out.variables.add(str(w))
+    out.positive[str(w)] = "an HB frequency"
+    out.add(Claim(f"frequency-equation-{w}", "hb_frequency", at, f"an equation in {w} alone on one side, the "
+                  f"switch's parameters of model {m.name} on the other: its frequency equation",
+                  {"model": m.name, "variable": str(w)}, it.line))
+    return True
+
+
+def _plain(parts):
+    return all(isinstance(p, sp.Expr) for p in parts)
+
+
+def _functions_ok(parts, out):
+    for p in parts:
+        for f in p.atoms(sp.Function):
+            if isinstance(f, (sp.re, sp.im, sp.Abs, sp.sign)) or f.func in (sp.sin, sp.cos, sp.gamma):
+                continue
+            if type(f).__name__ not in out.functions:
+                return False
+    return True
+
+
+def _expanded(p, out):
+    """``p`` with the paper's definitions substituted (their names as the reader reads them)."""
+    return p.subs({sp.Symbol(n): v for _, n, v in out.definitions if isinstance(v, sp.Expr)})
+
+
+def _chain(sc, models, it, ch, at, out):
+    if len(ch.parts) < 3 or not _plain(ch.parts) or ch.part_limits or "\\lim" in it.latex:
+        return None
+    if any(isinstance(p, sp.Symbol) for p in ch.parts):
+        return "a chain naming a quantity (a bare symbol side): not a derivation the draft can place"
+    names = [frozenset(_expanded(p, out).free_symbols) - {sp.Symbol("i")} for p in ch.parts]
+    if len(set(names)) > 1:
+        return "a chain whose sides are not in the same names: an equation, not a derivation?"
+    if any(p.is_Number for p in ch.parts) and not all(not p.free_symbols for p in ch.parts):
+        return "a chain with a constant side: an equation being solved?"
+    if not _functions_ok(ch.parts, out):
+        return "a chain through a function the draft does not define"
+    if any(r not in ("=", "<", ">", "\\le", "\\ge") + tuple(CONNECTIVES) for r in ch.relations):
+        return None
+    out.add(Claim("chain", "chain", at, f"a derivation of {len(ch.parts)} sides: every step decided", {}, it.line))
+    return True
+
+
+def _identity(sc, models, it, ch, at, out):
+    lhs, rhs = _lhs_rhs(ch)
+    if lhs is None or not _plain([lhs, rhs]) or not _functions_ok([lhs, rhs], out):
+        return None
+    if ch.part_limits or "\\lim" in it.latex or isinstance(lhs, sp.Symbol) or isinstance(rhs, sp.Symbol):
+        return None
+    heads = [f for f in lhs.atoms(sp.Function) if type(f).__name__ in out.functions]
+    part = heads and isinstance(lhs, (sp.re, sp.im, sp.Abs)) and not rhs.atoms(sp.Function)
+    defs = _def_names(out)
+    ln, rn = {str(x) for x in lhs.free_symbols}, {str(x) for x in rhs.free_symbols}
+    rewrite = bool((rn & defs) and not (ln & defs)) or bool((ln & defs) and not (rn & defs))
+    if part:
+        why = f"a part of {type(heads[0]).__name__}, which claim {out.functions[type(heads[0]).__name__]} defines"
+    elif rewrite and (ln - defs) & (rn - defs) and \
+            {str(x) for x in _expanded(lhs, out).free_symbols} == {str(x) for x in _expanded(rhs, out).free_symbols}:
+        why = "the same quantity rewritten through the paper's definition of " + ", ".join(sorted((ln | rn) & defs))
+    else:
+        return None
+    out.add(Claim("identity", "identity", at, why, {}, it.line))
+    return True
+
+
+# ------------------------------------------------------------------ inline
+def _inline(sc, models, it, out):
+    ch = it.chain
+    if ch.part_limits or "\\lim" in it.latex:
+        at = _inline_at(sc, it)
+        if at is not None and it.latex.lstrip().startswith("\\lim") and ch.relations == ["="]:
+            out.add(Claim("limit", "limit", at, "a limit, printed with its value", {}, it.line))
+        return
+    if ch.relations and all(r == "=" for r in ch.relations) and isinstance(ch.parts[-1], sp.Expr) \
+            and ch.parts[-1].is_Rational and len(ch.parts) >= 2:
+        _value(sc, it, ch, out)
+        return
+    if any(r in CONNECTIVES for r in ch.relations) and _plain(ch.parts) and not ch.part_limits:
+        at = _inline_at(sc, it)
+        if at is not None:
+            out.add(Claim("chain", "chain", at, "relations joined by connectives: every step decided", {}, it.line))
+
+
+def _value(sc, it, ch, out):
+    lhs = ch.parts[0]
+    if not isinstance(lhs, sp.Expr):
+        return
+    names = {str(x) for x in lhs.free_symbols}
+    printed = R.part_latex(ch, len(ch.parts) - 1)
+    if not _DECIMAL.match(printed.strip()):
+        return
+    derived = set(out.defined) | _def_names(out)
+    near = {n: v for n, v in sc.values_near(it.offset, it.paragraph).items()
+            if n not in names and n not in derived and n not in out.variables}
+    at = _inline_at(sc, it)
+    if at is None:
+        return
+    vals = {n: _exact(v.value) for n, v in near.items()}
+    if len(ch.parts) == 2 and names & derived:
+        keys = {"exact": R.part_latex(ch, 0)}
+        if vals:
+            keys["values"] = vals
+        out.add(Claim("value", "value", at, f"a number printed for {', '.join(sorted(names & derived))}, "
+                      "which an earlier claim derives (or the paper defines)", keys, it.line))
+    elif len(ch.parts) >= 3 and it.defining and vals and not (names - set(vals)) - {str(lhs)}:
+        rest = set().union(*({str(x) for x in p.free_symbols} for p in ch.parts[1:-1]))
+        if rest and rest <= set(vals):
+            out.add(Claim("value", "value", at, f"a chain ending in a number, at the values the paragraph gives "
+                          f"({', '.join(f'{k} = {v}' for k, v in sorted(vals.items()))})", {"values": vals}, it.line))
+
+
+def _exact(q):
+    q = sp.Rational(q)
+    return str(q.p) if q.q == 1 else f"{q.p}/{q.q}"

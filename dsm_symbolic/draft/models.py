@@ -1,0 +1,241 @@
+"""The loops a paper describes, recognised from its equations.
+
+* the plant: ``\\dot x = y`` (an integrator of the actuator's output ``y``);
+* the actuator: a linear differential equation in ``y`` driven by ``u``
+  (``\\tau\\dot\\xi = -\\xi + u``, ``\\mu^2\\ddot v + 2\\mu\\dot v + v = u``: ``d/dt`` read as
+  ``s``), or an inline transfer function near the word *actuator* (``$1/(\\tau s + 1)^3$``);
+* the control law: ``u = -K\\sign(\\sigma)`` (relay), ``u = -k_1|\\sigma|^{1/2}\\sign\\sigma + w``
+  with ``\\dot w = -k_2\\sign\\sigma`` (super-twisting), ``u = -K h_b(\\sigma)`` in a paper
+  about hysteresis (relay with hysteresis ``b``);
+* the printed transfer functions ``G(s) = ...``: the loop is written in the form (``[smc]`` with
+  the gain inside, or ``[loop]`` with the gain as the switch's amplitude) in which the printed
+  one is the loop's; a printed one equal to neither leaves that choice to the reader.
+
+A model is proposed only from equations the paper prints; each records where it came from.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..errors import ParseError
+from ..latex import parse_chain
+from ..lint import reader as R
+
+S = sp.Symbol("s")
+
+
+@dataclass
+class Model:
+    name: str
+    kind: str                 # nonlinearity kind
+    form: str                 # "smc" or "loop"
+    loop_tf: sp.Expr          # plant * actuator (no gain)
+    nonlin: dict              # the nonlinearity table (kind included)
+    smc: dict = field(default_factory=dict)
+    tf_latex: str = ""
+    sources: list = field(default_factory=list)   # "line N: ..." of what it was read from
+    params: set = field(default_factory=set)      # names of its parameters
+    gain: sp.Expr = None
+    keywords: tuple = ()
+
+
+@dataclass
+class Loop:
+    """What the paper says of its loop, before models are formed."""
+
+    plant_state: str = ""
+    actuator_out: str = ""
+    actuator: sp.Expr = None
+    actuator_latex: str = ""
+    laws: list = field(default_factory=list)          # (kind, dict, gain expr, source)
+    printed_tf: list = field(default_factory=list)    # (item, name, expr)
+    sources: list = field(default_factory=list)
+    notes: list = field(default_factory=list)         # what could not be placed
+
+
+def _sym(name):
+    return sp.Symbol(name)
+
+
+def _read(text):
+    try:
+        return parse_chain(text, symbols=R._PlainNames())
+    except ParseError:
+        return None
+
+
+def recognise(sc) -> tuple[list, list]:
+    """``(models, notes)`` for a scanned paper (:mod:`.scan`)."""
+    lp = Loop()
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or ch.relations != ["="] or len(ch.parts) != 2:
+            continue
+        lhs, rhs = ch.parts
+        _plant(lp, it, lhs, rhs)
+        _law(lp, sc, it, lhs, rhs)
+        _printed_tf(lp, it, ch, lhs, rhs)
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is not None and ch.relations == ["="] and len(ch.parts) == 2 and lp.actuator_out:
+            _actuator_ode(lp, it, *ch.parts)
+    if lp.actuator is None:
+        _actuator_inline(lp, sc)
+    return _models(lp), lp.notes
+
+
+def _plant(lp, it, lhs, rhs):
+    if lp.plant_state or not isinstance(lhs, sp.Symbol) or not isinstance(rhs, sp.Symbol):
+        return
+    name = str(lhs)
+    if name.endswith("dot") and not name.endswith("ddot") and str(rhs) != "u" and not str(rhs).endswith("dot"):
+        lp.plant_state, lp.actuator_out = name[:-3], str(rhs)
+        lp.sources.append(f"plant, line {it.line}: ${it.latex}$")
+
+
+def _law(lp, sc, it, lhs, rhs):
+    if lhs != _sym("u"):
+        return
+    sig = _sym("sigma")
+    signs = rhs.atoms(sp.sign)
+    if signs == {sp.sign(sig)}:
+        rest = sp.expand(rhs)
+        root = [t for t in sp.Add.make_args(rest) if t.has(sp.Abs)]
+        if root:
+            k1 = sp.simplify(-root[0] / (sp.sqrt(sp.Abs(sig)) * sp.sign(sig)))
+            others = [t for t in sp.Add.make_args(rest) if not t.has(sig)]
+            if k1.free_symbols and not k1.has(sig) and len(others) == 1 and isinstance(others[0], sp.Symbol):
+                k2 = _integral_gain(sc, str(others[0]))
+                if k2 is not None:
+                    lp.laws.append(("super_twisting", {"k1": k1, "k2": k2}, None,
+                                    f"control law, line {it.line}: ${it.latex}$"))
+            return
+        gain = sp.simplify(-rhs / sp.sign(sig))
+        if gain.free_symbols and not gain.has(sig):
+            lp.laws.append(("relay", {}, gain, f"control law, line {it.line}: ${it.latex}$"))
+        return
+    m = re.search(r"u\s*=\s*-\s*([A-Za-z])\s*(?:\\[,;!]\s*)?h_\{?([A-Za-z])\}?\s*\(\s*\\sigma\s*\)", it.latex)
+    if m and re.search(r"hyster", sc.doc.clean, re.I):
+        lp.laws.append(("relay_hysteresis", {"hysteresis": _sym(m.group(2))}, _sym(m.group(1)),
+                        f"control law, line {it.line}: ${it.latex}$ (a switch with hysteresis {m.group(2)})"))
+
+
+def _integral_gain(sc, w):
+    sig = _sym("sigma")
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or len(ch.parts) != 2 or ch.parts[0] != _sym(w + "dot"):
+            continue
+        k2 = sp.simplify(-ch.parts[1] / sp.sign(sig))
+        if k2.free_symbols and not k2.has(sig):
+            return k2
+    return None
+
+
+def _printed_tf(lp, it, ch, lhs, rhs):
+    if it.kind != "display" or not isinstance(lhs, sp.Function) or lhs.args != (S,):
+        return
+    if not isinstance(rhs, sp.Expr) or not rhs.has(S) or rhs.atoms(sp.Function):
+        return
+    lp.printed_tf.append((it, type(lhs).__name__, rhs))
+
+
+def _actuator_ode(lp, it, lhs, rhs):
+    if lp.actuator is not None:
+        return
+    y = lp.actuator_out
+    u = _sym("u")
+    names = {str(s) for s in (lhs - rhs).free_symbols}
+    if u not in (lhs - rhs).free_symbols or not ({y + "dot", y + "ddot"} & names):
+        return
+    Y = sp.Symbol("Y__")
+    e = sp.expand(lhs - rhs).subs({_sym(y + "ddot"): S**2 * Y, _sym(y + "dot"): S * Y, _sym(y): Y})
+    if e.has(*[_sym(n) for n in names if n.endswith("dot")]):
+        return
+    if not e.is_polynomial(Y, u) or sp.degree(e, Y) != 1 or sp.degree(e, u) != 1:
+        return
+    tf = sp.cancel(-e.coeff(u) / e.coeff(Y))
+    if tf.has(Y) or tf.has(u):
+        return
+    lp.actuator, lp.actuator_latex = tf, _latex(tf)
+    lp.sources.append(f"actuator, line {it.line}: ${it.latex}$")
+
+
+def _actuator_inline(lp, sc):
+    for off, text, e in sc.inline_exprs:
+        if not e.has(S) or e.atoms(sp.Function) or not e.is_rational_function(S):
+            continue
+        before = sc.doc.clean[max(0, off - 300):off].lower()
+        if "actuator" in before or "transfer function" in before:
+            lp.actuator, lp.actuator_latex = e, text
+            lp.sources.append(f"actuator, line {sc.line_of(off)}: ${text}$")
+            return
+
+
+def _latex(e):
+    """LaTeX for a derived expression that the reader reads back as the same expression."""
+    text = sp.latex(e)
+    back = _read(text)
+    if back is None or back.relations or sp.cancel(back.parts[0] - e) != 0:
+        return ""
+    return text
+
+
+_KEYWORDS = {"relay": ("smc", "ssm", "relay", "first-order"), "super_twisting": ("sta", "st", "super"),
+             "relay_hysteresis": ("hyst",)}
+
+
+def _models(lp):
+    if not lp.laws:
+        return []
+    plant = sp.Integer(1) / S if lp.plant_state else None
+    if plant is None or lp.actuator is None or not lp.actuator_latex:
+        if lp.plant_state:
+            lp.notes.append("the actuator: no transfer function or linear equation of it was read")
+        return _printed_only(lp)
+    loop = sp.cancel(plant * lp.actuator)
+    form = _form(lp, loop)
+    out = []
+    for kind, keys, gain, source in lp.laws:
+        m = Model(name=kind, kind=kind, form=form if kind != "super_twisting" else "loop", loop_tf=loop,
+                  nonlin={"kind": kind, **keys}, sources=lp.sources + [source], gain=gain,
+                  keywords=_KEYWORDS.get(kind, ()))
+        if m.form == "smc":
+            m.smc = {"plant": "\\frac{1}{s}", "actuator": lp.actuator_latex,
+                     "manifold": {"kind": "static", "c": ["1"]}, "K": gain}
+        else:
+            m.tf_latex = _latex(loop)
+            if gain is not None:
+                m.nonlin["amplitude"] = gain
+            if not m.tf_latex:
+                continue
+        m.params = {str(x) for x in loop.free_symbols} | {str(x) for v in keys.values() for x in v.free_symbols} \
+            | ({str(x) for x in gain.free_symbols} if gain is not None else set())
+        out.append(m)
+    return out
+
+
+def _form(lp, loop):
+    """``smc`` when a printed transfer function is the gain times the loop, ``loop`` when it is
+    the loop itself (or there is none)."""
+    gains = [g for k, _, g, _ in lp.laws if g is not None]
+    for it, name, rhs in lp.printed_tf:
+        if sp.cancel(rhs - loop) == 0:
+            return "loop"
+        if any(sp.cancel(rhs - g * loop) == 0 for g in gains):
+            return "smc"
+    return "smc" if gains else "loop"
+
+
+def _printed_only(lp):
+    """Without the loop's equations: no model (a model built from the printed transfer function
+    would make its own claim circular)."""
+    if lp.printed_tf:
+        it = lp.printed_tf[0][0]
+        lp.notes.append(f"line {it.line}: ${it.latex}$ is a transfer function, but the loop's equations "
+                        "(plant, actuator) were not read, so no model is proposed")
+    return []

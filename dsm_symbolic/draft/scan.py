@@ -1,0 +1,243 @@
+"""What a draft reads from a paper: its math items, names, stated conditions, example values.
+
+Everything is read by ``dsm lint``'s reader (:func:`dsm_symbolic.lint.reader.read_paper`: every
+display and inline relation, macros expanded, names kept apart) and the document reader
+(:class:`dsm_symbolic.latex.LatexDocument`: inline math without a relation, tables); nothing of
+the paper is evaluated.  A name here is the reader's name for it (``\\omega_p`` is ``omega_p``,
+``\\hat\\sigma_{\\mathrm{ST}}`` is ``sigmahat_ST``), which is also the key under which a claims
+file's notation looks a printed name up, so a draft declares each symbol under that name.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..errors import ParseError
+from ..latex import LatexDocument, parse_chain
+from ..lint import reader as R
+
+#: the assumption a stated condition gives a name
+_SIGN = {(">", 0): "positive", ("<", 0): "negative", ("\\ge", 0): "nonnegative",
+         ("\\le", 0): "nonpositive", ("\\neq", 0): "nonzero"}
+_NAME_OK = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}\Z")
+#: several names sharing one condition: ``M, k_1, k_2 > 0``
+_SHARED = re.compile(r"^(?P<names>[^<>=]+?)\s*(?P<rel>>|<|\\geq?|\\leq?)\s*0\s*[.,]?\s*$")
+_EXAMPLE_SECTION = re.compile(r"\\section\*?\s*\{[^{}]*(?:Example|Simulation|Numerical)[^{}]*\}", re.I)
+_LABEL = re.compile(r"\\label\s*\{[^{}]*\}")
+
+
+@dataclass
+class Value:
+    """A number the paper gives a name (``$K = 1$``), where it gives it."""
+
+    name: str
+    value: sp.Rational
+    printed: str
+    offset: int
+    paragraph: int
+    line: int
+
+
+@dataclass
+class Scan:
+    """One paper as a draft sees it."""
+
+    file: str
+    doc: LatexDocument
+    paper: R.Paper
+    names: set = field(default_factory=set)           # every symbol name the math uses
+    assume: dict = field(default_factory=dict)        # name -> assumption (from stated conditions)
+    why: dict = field(default_factory=dict)           # name -> the condition as printed, with its line
+    values: list = field(default_factory=list)        # Value, in file order
+    inline_exprs: list = field(default_factory=list)  # (offset, latex, expr) of inline math without a relation
+    example_start: int = -1                            # offset of the example section, if any
+
+    def example(self, name):
+        """The value a name is given in the example section (else the first one), or None."""
+        sign = {"positive": lambda q: q > 0, "negative": lambda q: q < 0, "nonnegative": lambda q: q >= 0,
+                "nonpositive": lambda q: q <= 0, "nonzero": lambda q: q != 0}.get(self.assume.get(name), lambda q: True)
+        vals = [v for v in self.values if v.name == name and sign(v.value)]
+        if not vals:
+            return None
+        later = [v for v in vals if self.example_start >= 0 and v.offset >= self.example_start]
+        return (later or vals)[0]
+
+    def values_near(self, offset, paragraph):
+        """The numbers given in the paragraph of ``offset``, before it (the last one per name)."""
+        out = {}
+        for v in self.values:
+            if v.paragraph == paragraph and v.offset < offset:
+                out[v.name] = v
+        return out
+
+    def line_of(self, offset):
+        return self.doc.where.line_col(offset)[0]
+
+
+def read(path) -> Scan:
+    """Read ``path`` (a one-line :class:`~dsm_symbolic.errors.ParseError` if it is not LaTeX)."""
+    paper = R.read_paper(path)
+    doc = LatexDocument.from_file(path, anchors={})
+    if "\\begin" not in doc.clean and "$" not in doc.text:
+        raise ParseError(f"{path}: no LaTeX math in the file")
+    sc = Scan(file=str(path), doc=doc, paper=paper)
+    m = _EXAMPLE_SECTION.search(doc.clean)
+    sc.example_start = m.start() if m else -1
+    for it in paper.items:
+        if it.chain is None and it.problem.startswith("unknown notation"):
+            # lint refuses a macro the paper does not define (``\\sign``); the reader knows it
+            try:
+                it.chain, it.problem = parse_chain(it.latex, symbols=R._PlainNames()), ""
+            except ParseError:
+                pass
+    for it in paper.items:
+        if it.chain is None:
+            continue
+        for p in it.chain.parts:
+            if isinstance(p, sp.Basic):
+                sc.names |= {str(s) for s in p.free_symbols}
+    _conditions(sc)
+    _values(sc)
+    _inline_expressions(sc)
+    sc.names = {n for n in sc.names if _NAME_OK.match(n)}
+    return sc
+
+
+def _conditions(sc):
+    """Assumptions from the stated sign conditions (``$\\mu > 0$``, ``$M, k_1, k_2 > 0$``)."""
+    for f in sc.paper.facts:
+        if isinstance(f, sp.Ne) or len(f.free_symbols) != 1:
+            continue
+        (sym,) = f.free_symbols
+        rel = f.rel_op
+        lhs_sym = f.lhs == sym
+        other = f.rhs if lhs_sym else f.lhs
+        if other != 0:
+            continue
+        op = {">": ">", "<": "<", ">=": "\\ge", "<=": "\\le"}[rel]
+        if not lhs_sym:
+            op = {">": "<", "<": ">", "\\ge": "\\le", "\\le": "\\ge"}[op]
+        sc.assume.setdefault(str(sym), _SIGN[(op, 0)])
+    for f in sc.paper.facts:
+        if isinstance(f, sp.Ne) and f.rhs == 0 and isinstance(f.lhs, sp.Symbol):
+            sc.assume.setdefault(str(f.lhs), "nonzero")
+    for it in sc.paper.items:
+        if it.kind != "inline" or it.chain is not None:
+            continue
+        m = _SHARED.match(it.latex)
+        if not m or "," not in m.group("names"):
+            continue
+        op = {">": ">", "<": "<", "\\ge": "\\ge", "\\geq": "\\ge", "\\le": "\\le", "\\leq": "\\le"}[m.group("rel")]
+        for piece in m.group("names").split(","):
+            sym = _one_symbol(piece)
+            if sym is not None:
+                sc.assume.setdefault(str(sym), _SIGN[(op, 0)])
+                sc.why.setdefault(str(sym), f"${it.latex}$ (line {it.line})")
+    for it in sc.paper.items:
+        if it.fact:
+            for s in sorted({str(x) for p in it.chain.parts if isinstance(p, sp.Basic) for x in p.free_symbols}):
+                sc.why.setdefault(s, f"${it.latex}$ (line {it.line})")
+
+
+def _one_symbol(text):
+    try:
+        ch = parse_chain(text, symbols=R._PlainNames())
+    except ParseError:
+        return None
+    if ch.relations or not isinstance(ch.parts[0], sp.Symbol):
+        return None
+    return ch.parts[0]
+
+
+def _values(sc):
+    """Numbers given to names in inline math: ``$K = 1$``, ``$g = 0.98 f = 39.6$`` (the printed
+    number), ``$\\tau \\in \\{0.01, 0.1\\}$`` (each member)."""
+    for it in sc.paper.items:
+        if it.kind != "inline":
+            continue
+        ch = it.chain
+        if ch is None:
+            _set_values(sc, it)
+            continue
+        if not ch.relations or any(r != "=" for r in ch.relations) or ch.part_limits:
+            continue
+        head = ch.parts[0]
+        last = ch.parts[-1]
+        if not isinstance(head, sp.Symbol) or not (isinstance(last, sp.Expr) and last.is_Rational):
+            continue
+        if len(ch.parts) > 2 and not it.defining:
+            continue
+        printed = R.part_latex(ch, len(ch.parts) - 1)
+        sc.values.append(Value(str(head), last, printed, it.offset, it.paragraph, it.line))
+
+
+_SET = re.compile(r"^\s*(?P<name>\\?[A-Za-z]+(?:_\{?[A-Za-z0-9]+\}?)?)\s*\\in\s*\\(?:lbrace|\{)(?P<items>[^{}]*?)\\(?:rbrace|\})\s*$")
+
+
+def _set_values(sc, it):
+    m = _SET.match(it.latex)
+    if not m:
+        return
+    sym = _one_symbol(m.group("name"))
+    if sym is None:
+        return
+    for piece in m.group("items").split(","):
+        piece = piece.replace("\\,", " ").strip()
+        try:
+            num = parse_chain(piece, symbols=R._PlainNames()).parts[0]
+        except ParseError:
+            return
+        if isinstance(num, sp.Expr) and num.is_Rational:
+            sc.values.append(Value(str(sym), num, piece, it.offset, it.paragraph, it.line))
+
+
+def _inline_expressions(sc):
+    """Inline math without a relation that reads as an expression (``$1/(\\tau s + 1)^3$``)."""
+    for r in sc.doc._inlines:
+        text = sc.doc.clean[r.start:r.stop]
+        if R._HAS_RELATION.search(text) or len(text) > 200:
+            continue
+        try:
+            ch = parse_chain(text, symbols=R._PlainNames())
+        except ParseError:
+            continue
+        if ch.relations or not isinstance(ch.parts[0], sp.Expr):
+            continue
+        sc.inline_exprs.append((r.start, text, ch.parts[0]))
+
+
+def prose_before(doc, offset, words=30):
+    """The text just before ``offset`` (whitespace runs made single spaces)."""
+    lo = max(0, offset - 400)
+    return " ".join(doc.clean[lo:offset].split()[-words:])
+
+
+def unique_phrase(doc, offset):
+    """A phrase of the text just before ``offset`` that occurs once in the paper, ending
+    right before the math there (for ``at = { after = ..., math = ... }``), or None."""
+    toks = doc.clean[max(0, offset - 600):offset].split()
+    if toks and toks[-1] in ("$", "\\(", "\\["):
+        toks = toks[:-1]
+    text = doc.clean
+    flat = re.sub(r"\s+", "", text)
+    for k in range(1, min(14, len(toks)) + 1):
+        cand = toks[-k:]
+        phrase = " ".join(cand)
+        if "%" in phrase or "\\label" in phrase or "\\begin" in phrase:
+            continue
+        if flat.count(re.sub(r"\s+", "", phrase)) == 1 and len(phrase) >= 8:
+            return phrase
+    return None
+
+
+def label_of(item):
+    """The item's one label, or None."""
+    return item.labels[0] if len(item.labels) == 1 else None
+
+
+def display_text(doc, item):
+    """The item's math as printed (labels dropped)."""
+    return " ".join(_LABEL.sub(" ", item.latex).split())

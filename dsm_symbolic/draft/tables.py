@@ -1,0 +1,143 @@
+"""Table claims: each labelled table's rows and columns matched to models and quantities.
+
+A column is an HB or orbit frequency or amplitude by its header (``$\\omega_p$ HB``,
+``$\\hat\\sigma$ orbit``, ``$\\hat x$ Sim.``), or a quantity an earlier claim derives
+(``$\\omega_0$``); a row takes its values from its first cell (a number under a header naming
+one parameter, or ``$\\mu = 0.01$``, ``$\\tau = \\SI{0.01}{s}$`` in the cell) and its model from
+a word of the cell (``SMC``, ``STA``) when there are several.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+from ..latex import parse_chain
+from ..lint import reader as R
+from .claims import Claim
+
+_LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
+_SI = re.compile(r"\\(?:SI|qty)\s*\{([^{}]*)\}\s*\{\s*(?:s|\\second)\s*\}")
+
+
+def match_tables(sc, models, out):
+    for label in sorted(sc.doc.labels):
+        try:
+            rows = sc.doc.table(label)
+        except Exception:
+            continue
+        if len(rows) < 2:
+            continue
+        line = sc.line_of(sc.doc.labels[label])
+        cols, skipped = _columns(rows[0], out)
+        if not cols:
+            out.notes.append((line, f"table {label}", "no column is a quantity the draft knows"))
+            continue
+        table_rows, why_rows = _rows(rows, models, out, line)
+        if not table_rows:
+            out.notes.append((line, f"table {label}", "no row could be given a model and its values"))
+            continue
+        keys = {"table": label, "rows": table_rows, "columns": cols}
+        if len(models) == 1:
+            keys["model"] = models[0].name
+        why = "columns by their headers (" + ", ".join(f"{c['name']}: {c['quantity']}" for c in cols) + "); " + why_rows
+        out.add(Claim(f"table-{label}".replace(":", "-"), "table", None, why, keys, line))
+        for j, h in skipped:
+            out.notes.append((line, f"table {label}, column {j}: {h}", "not a quantity the draft knows"))
+
+
+def _columns(header, out):
+    cols, skipped = [], []
+    for j, h in enumerate(header[1:], 2):
+        text = h.replace("\\textbf", "")
+        amp = "\\hat" in text
+        freq = "\\omega" in text
+        x = bool(re.search(r"\\hat\s*\{?\s*x", text))
+        where = "hb" if re.search(r"\bHB\b", text) else (
+            "orbit" if re.search(r"orbit|Sim|simulation|exact", text, re.I) else None)
+        if where and (amp or freq) and not (amp and freq):
+            q = f"{where}_{'amplitude' if amp else 'frequency'}"
+            col = {"column": j, "name": f"{'x' if x else ('sigma' if amp else 'omega')}-{where}", "quantity": q}
+            if amp:
+                col["output"] = "x" if x else "sigma"
+            cols.append(col)
+            continue
+        name = _symbol_in(text)
+        if name and name in out.defined:
+            cols.append({"column": j, "name": name, "quantity": "exact", "exact": text.strip().strip("$")})
+            continue
+        skipped.append((j, h))
+    names = [c["name"] for c in cols]
+    for c in cols:
+        if names.count(c["name"]) > 1:
+            c["name"] = f"{c['name']}-{c['column']}"
+    return cols, skipped
+
+
+def _symbol_in(text):
+    m = re.fullmatch(r"\s*\$([^$]*)\$\s*", text)
+    if not m:
+        return None
+    try:
+        ch = parse_chain(m.group(1), symbols=R._PlainNames())
+    except Exception:
+        return None
+    p = ch.parts[0]
+    return str(p) if not ch.relations and isinstance(p, sp.Symbol) else None
+
+
+def _rows(rows, models, out, line):
+    head = _symbol_in(rows[0][0]) if rows[0] else None
+    table_rows, why = [], []
+    for k, cells in enumerate(rows[1:], 2):
+        first = cells[0] if cells else ""
+        values = _row_values(head, first)
+        if values is None:
+            out.notes.append((line, f"row {k}: {first}", "its parameter values are not read"))
+            continue
+        row = {"row": k, "name": "r%d" % k, "values": values}
+        if len(models) > 1:
+            m = _row_model(first, models)
+            if m is None:
+                out.notes.append((line, f"row {k}: {first}", "no model's name matches the row"))
+                continue
+            row["model"] = m.name
+        row["name"] = "-".join([row.get("model", "")] + [f"{n}={v}" for n, v in values.items()]).strip("-")
+        table_rows.append(row)
+    if head:
+        why.append(f"rows by the parameter {head} of the first column")
+    else:
+        why.append("rows by the values and names in their first cells")
+    return table_rows, "; ".join(why)
+
+
+def _row_values(head, cell):
+    if head:
+        try:
+            ch = parse_chain(cell.strip().strip("$"), symbols=R._PlainNames())
+        except Exception:
+            return None
+        p = ch.parts[0]
+        return {head: _exact(p)} if not ch.relations and isinstance(p, sp.Expr) and p.is_Rational else None
+    out = {}
+    for m in re.finditer(r"\$([^$]*)\$", cell):
+        text = _SI.sub(lambda mm: mm.group(1), m.group(1))
+        try:
+            ch = parse_chain(text, symbols=R._PlainNames())
+        except Exception:
+            return None
+        if ch.relations == ["="] and isinstance(ch.parts[0], sp.Symbol) and ch.parts[1].is_Rational:
+            out[str(ch.parts[0])] = _exact(ch.parts[1])
+    return out or None
+
+
+def _row_model(cell, models):
+    words = {w.lower() for w in re.findall(r"[A-Za-z][A-Za-z-]*", re.sub(r"\$[^$]*\$", " ", cell))}
+    hits = [m for m in models if words & set(m.keywords)]
+    return hits[0] if len(hits) == 1 else None
+
+
+def _exact(q):
+    q = sp.Rational(q)
+    return str(q.p) if q.q == 1 else f"{q.p}/{q.q}"
