@@ -1,0 +1,68 @@
+"""dsm init: the draft compiles as a claims file, refutes a planted error, refutes nothing in a
+true paper; bad input is one line and exit code 2."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from dsm_symbolic.claimsfile import compile_file, schema
+from dsm_symbolic.cli import main
+from dsm_symbolic.draft import draft_file
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = Path(__file__).parent / "data" / "init"
+EXAMPLES = sorted((ROOT / "examples" / "papers").glob("*/paper.tex"))
+
+
+@pytest.mark.parametrize("tex", EXAMPLES, ids=lambda p: p.parent.name)
+def test_the_draft_of_each_example_parses_and_compiles_as_a_claims_file(tex, tmp_path):
+    out = tmp_path / "draft.toml"
+    out.write_text(draft_file(tex).toml())
+    spec = schema.load(out)
+    assert spec.claims and spec.models
+    reg, _ = compile_file(tex, out)
+    assert len(list(reg)) >= len(spec.claims)
+
+
+def _check(tex, tmp_path, capsys):
+    draft = tmp_path / "draft.toml"
+    json_out = tmp_path / "check.json"
+    rc = main(["check", str(tex), "--init", "--claims", str(draft), "--out", str(json_out),
+               "--no-timings", "--quiet"])
+    capsys.readouterr()
+    return rc, {c["id"]: c for c in json.loads(json_out.read_text())["claims"]}
+
+
+def test_a_planted_error_is_refuted(tmp_path, capsys):
+    rc, claims = _check(DATA / "planted_paper.tex", tmp_path, capsys)
+    assert rc == 1
+    refuted = {i for i, c in claims.items() if c["verdict"] == "REFUTED"}
+    assert refuted == {"amplitude-sigmahat", "chain"}
+    assert claims["tf"]["verdict"] == "VERIFIED" and claims["frequency-omega_p"]["verdict"] == "VERIFIED"
+
+
+def test_a_true_paper_draft_refutes_nothing(tmp_path, capsys):
+    rc, claims = _check(DATA / "true_paper.tex", tmp_path, capsys)
+    assert rc == 0
+    assert {c["verdict"] for c in claims.values()} == {"VERIFIED"}
+    assert {c["kind"] for c in claims.values()} >= {"transfer_function", "describing_function", "hb_frequency",
+                                                    "hb_amplitude", "chain", "value"}
+
+
+def test_the_draft_marks_its_claims_and_lists_what_it_did_not_place(tmp_path):
+    text = draft_file(ROOT / "examples" / "papers" / "hysteresis_first_order" / "paper.tex").toml()
+    assert "where = 'draft, eq:G'" in text
+    assert "# Not placed" in text and "omega_0" in text.split("# Not placed")[1]
+
+
+@pytest.mark.parametrize("name", ["missing.tex", "prose.tex", "binary.tex"])
+def test_bad_input_is_one_line_and_exit_2(name, tmp_path, capsys):
+    tex = DATA / name if name == "prose.tex" else tmp_path / name
+    if name == "binary.tex":
+        tex.write_bytes(b"\x00\x01\x02 binary")
+    assert main(["init", str(tex), "--out", str(tmp_path / "d.toml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("dsm init: error:") and "Traceback" not in err
