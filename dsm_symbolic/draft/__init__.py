@@ -73,13 +73,18 @@ def _symbols(sc, d, found):
     a printed name up), with its stated condition and example value."""
     params = set().union(*(m.params for m in d.models)) if d.models else set()
     claimed = set(found.defined) | set(found.variables) | {n for _, n, _ in d.definitions}
+    lag = {str(x) for m in d.models for x in m.loop_tf.free_symbols} - {"s"}
     switch = {}
     for m in d.models:
         for k, v in list(m.nonlin.items()) + [("gain", m.gain)]:
             for x in getattr(v, "free_symbols", ()):
                 switch.setdefault(str(x), f"{m.kind} {k}")
+    used = set(params) | {n for c in d.claims for n in c.names} | claimed
+    for _, n, v in d.definitions:
+        used |= {str(x) for x in v.free_symbols}
     out = {}
-    for name in sorted((sc.names | {n for n in found.names if SC._NAME_OK.match(n)}) - W._RESERVED - set(found.functions)):
+    every = (sc.names | {n for n in found.names if SC._NAME_OK.match(n)}) - W._RESERVED - set(found.functions)
+    for name in sorted(every & used):
         spec = {"assume": sc.assume.get(name, "real")}
         why = sc.why.get(name, "")
         if name not in sc.assume and name in found.positive:
@@ -88,6 +93,9 @@ def _symbols(sc, d, found):
         elif name not in sc.assume and name in switch:
             spec["assume"] = "positive"
             why = f"a parameter of the switch ({switch[name]}), positive by its kind"
+        elif name not in sc.assume and name in lag and sc.stated(name) and all(v.value > 0 for v in sc.stated(name)):
+            spec["assume"] = "positive"
+            why = "a parameter of the actuator, positive in every value the paper gives it (no condition stated: check)"
         v = sc.example(name) if name not in claimed else None
         if v is not None:
             spec["example"] = C._exact(v.value)

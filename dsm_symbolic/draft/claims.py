@@ -19,6 +19,7 @@ from ..claimsfile.locate import row_pieces
 from ..latex import parse_chain
 from ..latex.convert import CONNECTIVES
 from ..lint import reader as R
+from . import models as M
 from . import scan as SC
 
 S = sp.Symbol("s")
@@ -34,6 +35,7 @@ class Claim:
     why: str
     keys: dict = field(default_factory=dict)
     line: int = 0
+    names: set = field(default_factory=set)          # the names its math uses (declared in [symbols])
 
 
 @dataclass
@@ -47,6 +49,7 @@ class Matched:
     variables: set = field(default_factory=set)      # frequency-equation variables
     ids: set = field(default_factory=set)
     names: set = field(default_factory=set)          # names read here that the scan did not see
+    forms: dict = field(default_factory=dict)        # function name -> "feedback" | "switch"
 
     def add(self, c):
         base, k = c.id, 2
@@ -147,14 +150,22 @@ def _equation(sc, models, it, ch, out, equation=None, latex=""):
     if at is None:
         out.notes.append((it.line, latex, "no unique location for an unlabelled display"))
         return
+    if ch.part_limits or "\\lim" in latex:
+        out.notes.append((it.line, latex, "a limit inside a display: no kind the draft places"))
+        return
     reason = None
     for fn in (_tf, _df, _hb_equation, _frequency, _amplitude, _frequency_equation, _chain, _identity):
         reason = fn(sc, models, it, ch, at, out)
         if reason is True:
+            out.claims[-1].names |= _names_of(ch)
             return
         if isinstance(reason, str):
             break
     out.notes.append((it.line, latex, reason or "matches no kind the draft knows"))
+
+
+def _names_of(ch):
+    return {str(x) for p in ch.parts if isinstance(p, sp.Basic) for x in p.free_symbols}
 
 
 def _lhs_rhs(ch):
@@ -170,10 +181,12 @@ def _tf(sc, models, it, ch, at, out):
     if not rhs.has(S) or rhs.atoms(sp.Function):
         return None
     name = type(lhs).__name__
-    for m in models:
-        want = m.gain * m.loop_tf if m.form == "smc" else m.loop_tf
-        if sp.cancel(rhs - want) == 0:
-            keys = {"model": m.name, "input": "feedback"}
+    for m in _by_suffix(models, name):
+        want = M.feedback_tf(m)
+        form = "feedback" if sp.cancel(rhs - want) == 0 else ("switch" if sp.cancel(rhs + want) == 0 else None)
+        if form:
+            out.forms[name] = form
+            keys = {"model": m.name, "input": form}
             if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
                 keys["define"] = name
                 out.functions[name] = None
@@ -190,7 +203,24 @@ def _nonlin_params(m):
         | ({str(x) for x in m.gain.free_symbols} if m.gain is not None else set())
 
 
-def _pick(models, names, two_args=None):
+def _suffix_of(name):
+    """The subscript a quantity's name ends in (``omega_pS``: "S", ``sigmahat_D``: "D")."""
+    m = re.search(r"_(?:p)?([A-Z][A-Za-z]*)$", name)
+    return m.group(1) if m else ""
+
+
+def _by_suffix(models, name):
+    """The models whose manifold subscript the name carries, when the models differ by it."""
+    suf = _suffix_of(name)
+    if len({m.suffix for m in models}) > 1 and suf:
+        hit = [m for m in models if m.suffix and suf.startswith(m.suffix)]
+        if hit:
+            return hit
+    return models
+
+
+def _pick(models, names, two_args=None, quantity="", same_switch=False):
+    models = _by_suffix(models, quantity) if quantity else models
     """The model a formula in ``names`` is about: the one whose switch parameters it names most;
     with none named, the relay (whose HB frequency does not depend on them)."""
     if not models:
@@ -206,6 +236,8 @@ def _pick(models, names, two_args=None):
     top = [m for s, m in score if s == best]
     if len(top) == 1:
         return top[0]
+    if same_switch and all(m.nonlin == top[0].nonlin and m.gain == top[0].gain for m in top):
+        return top[0]  # a describing function is the switch's alone, whatever the manifold
     if best == 0:
         relay = [m for m in top if m.kind == "relay"]
         return relay[0] if len(relay) == 1 else None
@@ -219,7 +251,7 @@ def _df(sc, models, it, ch, at, out):
     if not all(isinstance(a, sp.Symbol) for a in lhs.args) or not lhs.args:
         return None
     names = {str(x) for x in rhs.free_symbols}
-    m = _pick(models, names, two_args=len(lhs.args) == 2)
+    m = _pick(models, names, two_args=len(lhs.args) == 2, same_switch=True)
     if m is None:
         return "a describing function, but no model (or several) fits it"
     keys = {"model": m.name}
@@ -247,16 +279,23 @@ def _stated_before(sc, it, a, b):
 
 def _hb_equation(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
-    if not isinstance(lhs, sp.Function) or len(lhs.args) != 1 or not lhs.args[0].has(_sym("i")):
+    if lhs is None or not isinstance(lhs, sp.Expr) or not isinstance(rhs, sp.Expr):
         return None
-    ns = [f for f in rhs.atoms(sp.Function) if type(f).__name__.startswith("N")] if isinstance(rhs, sp.Expr) else []
+    if isinstance(rhs, sp.Function) and not isinstance(lhs, sp.Function):
+        lhs, rhs = rhs, lhs
+    if not isinstance(lhs, sp.Function) or len(lhs.args) != 1 or not (lhs.args[0].has(_sym("i")) or lhs.args[0].has(sp.I)):
+        return None
+    ns = [f for f in rhs.atoms(sp.Function) if type(f).__name__.startswith("N")]
     if len(ns) != 1:
         return None
-    m = _pick(models, set(), two_args=len(ns[0].args) == 2)
+    g = type(lhs).__name__
+    m = _pick(_by_suffix(models, g), set(), two_args=len(ns[0].args) == 2)
     if m is None:
         return "a harmonic-balance equation, but no model (or several) fits it"
-    out.add(Claim("hb-equation", "hb_equation", at, f"{type(lhs).__name__}(i w) against 1/{type(ns[0]).__name__}: "
-                  f"the HB equation of model {m.name}", {"model": m.name, "transfer": "feedback"}, it.line))
+    form = out.forms.get(g, "feedback")
+    out.add(Claim("hb-equation", "hb_equation", at, f"{g}(i w) against 1/{type(ns[0]).__name__}: the HB equation "
+                  f"of model {m.name}, {g} in the {form} form" + (" (claim " + out.functions[g] + ")" if g in out.functions else ""),
+                  {"model": m.name, "transfer": form}, it.line))
     return True
 
 
@@ -274,7 +313,7 @@ def _frequency(sc, models, it, ch, at, out):
     names = {str(x) for x in rhs.free_symbols}
     if any(_FREQ.match(n) for n in names) or not names:
         return None
-    m = _pick(models, names)
+    m = _pick(models, names, quantity=str(lhs))
     if m is None:
         return "a frequency, but no model (or several) fits it"
     if not _quantity_ok(m, names | _def_names(out)):
@@ -290,10 +329,10 @@ def _amplitude(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
     if not isinstance(lhs, sp.Symbol) or "hat" not in str(lhs) or not isinstance(rhs, sp.Expr):
         return None
-    if rhs.has(S) or rhs.atoms(sp.Function) - rhs.atoms(sp.gamma) or not rhs.free_symbols:
+    if rhs.has(S) or rhs.atoms(sp.Function) - rhs.atoms(sp.gamma, sp.Abs) or not rhs.free_symbols:
         return None
     names = {str(x) for x in rhs.free_symbols}
-    m = _pick(models, names)
+    m = _pick(models, names, quantity=str(lhs))
     if m is None:
         return "an amplitude, but no model (or several) fits it"
     freq = [n for n in names if n in out.variables]
@@ -414,6 +453,13 @@ def _identity(sc, models, it, ch, at, out):
 
 # ------------------------------------------------------------------ inline
 def _inline(sc, models, it, out):
+    n = len(out.claims)
+    _inline_claim(sc, models, it, out)
+    for c in out.claims[n:]:
+        c.names |= _names_of(it.chain)
+
+
+def _inline_claim(sc, models, it, out):
     ch = it.chain
     if ch.part_limits or "\\lim" in it.latex:
         at = _inline_at(sc, it)

@@ -41,6 +41,8 @@ class Model:
     params: set = field(default_factory=set)      # names of its parameters
     gain: sp.Expr = None
     keywords: tuple = ()
+    manifold: dict = None     # the [smc] manifold table ({"kind": "static", ...} or dynamic f, g, h, l)
+    suffix: str = ""          # the manifold's subscript (sigma_S: "S"), "" for sigma itself
 
 
 @dataclass
@@ -53,6 +55,9 @@ class Loop:
     actuator_latex: str = ""
     laws: list = field(default_factory=list)          # (kind, dict, gain expr, source)
     printed_tf: list = field(default_factory=list)    # (item, name, expr)
+    outputs: dict = field(default_factory=dict)       # y -> state: the actuator's output equation u = xi_1
+    manifolds: list = field(default_factory=list)     # (suffix, table, source)
+    flows: dict = field(default_factory=dict)         # zdot = f z + g x: state -> (item, rhs)
     sources: list = field(default_factory=list)
     notes: list = field(default_factory=list)         # what could not be placed
 
@@ -79,10 +84,13 @@ def recognise(sc) -> tuple[list, list]:
         _plant(lp, it, lhs, rhs)
         _law(lp, sc, it, lhs, rhs)
         _printed_tf(lp, it, ch, lhs, rhs)
+        _notes_of_states(lp, it, lhs, rhs)
     for it in sc.paper.items:
         ch = it.chain
         if ch is not None and ch.relations == ["="] and len(ch.parts) == 2 and lp.actuator_out:
             _actuator_ode(lp, it, *ch.parts)
+            _actuator_state_space(lp, it, *ch.parts)
+    _manifolds(lp, sc)
     if lp.actuator is None:
         _actuator_inline(lp, sc)
     return _models(lp), lp.notes
@@ -92,16 +100,27 @@ def _plant(lp, it, lhs, rhs):
     if lp.plant_state or not isinstance(lhs, sp.Symbol) or not isinstance(rhs, sp.Symbol):
         return
     name = str(lhs)
-    if name.endswith("dot") and not name.endswith("ddot") and str(rhs) != "u" and not str(rhs).endswith("dot"):
+    if name.endswith("dot") and not name.endswith("ddot") and not str(rhs).endswith("dot") \
+            and not name.startswith(("sigma", "z")):
         lp.plant_state, lp.actuator_out = name[:-3], str(rhs)
         lp.sources.append(f"plant, line {it.line}: ${it.latex}$")
 
 
 def _law(lp, sc, it, lhs, rhs):
+    if not isinstance(rhs, sp.Expr):
+        return
+    if isinstance(lhs, sp.Symbol) and str(lhs).startswith("sigma") and str(lhs).endswith("dot"):
+        sig = _sym(str(lhs)[:-3])
+        gain = sp.simplify(-rhs / sp.sign(sig)) if rhs.atoms(sp.sign) == {sp.sign(sig)} else None
+        if gain is not None and gain.free_symbols and not gain.has(sig) and not any(k == "reaching" for k, *_ in lp.laws):
+            lp.laws.insert(0, ("reaching", {}, gain, f"reaching law, line {it.line}: ${it.latex}$"))
+        return
     if lhs != _sym("u"):
         return
-    sig = _sym("sigma")
     signs = rhs.atoms(sp.sign)
+    sig = next(iter(signs)).args[0] if len(signs) == 1 else _sym("sigma")
+    if not (isinstance(sig, sp.Symbol) and str(sig).startswith("sigma")):
+        return
     if signs == {sp.sign(sig)}:
         rest = sp.expand(rhs)
         root = [t for t in sp.Add.make_args(rest) if t.has(sp.Abs)]
@@ -115,7 +134,7 @@ def _law(lp, sc, it, lhs, rhs):
                                     f"control law, line {it.line}: ${it.latex}$"))
             return
         gain = sp.simplify(-rhs / sp.sign(sig))
-        if gain.free_symbols and not gain.has(sig):
+        if gain.free_symbols and not gain.has(sig) and not gain.atoms(sp.Symbol) & {_sym("z"), _sym("x")}:
             lp.laws.append(("relay", {}, gain, f"control law, line {it.line}: ${it.latex}$"))
         return
     m = re.search(r"u\s*=\s*-\s*([A-Za-z])\s*(?:\\[,;!]\s*)?h_\{?([A-Za-z])\}?\s*\(\s*\\sigma\s*\)", it.latex)
@@ -133,6 +152,85 @@ def _integral_gain(sc, w):
         k2 = sp.simplify(-ch.parts[1] / sp.sign(sig))
         if k2.free_symbols and not k2.has(sig):
             return k2
+    return None
+
+
+def _notes_of_states(lp, it, lhs, rhs):
+    """``u = \\xi_1`` (the actuator's output), ``\\dot z = f z + g x`` (a manifold's filter)."""
+    if isinstance(lhs, sp.Symbol) and isinstance(rhs, sp.Symbol) and not str(lhs).endswith("dot"):
+        lp.outputs.setdefault(str(lhs), str(rhs))
+    if isinstance(lhs, sp.Symbol) and str(lhs).endswith("dot") and isinstance(rhs, sp.Expr):
+        lp.flows.setdefault(str(lhs)[:-3], (it, rhs))
+
+
+def _actuator_state_space(lp, it, lhs, rhs):
+    """``\\dot\\xi = A\\xi + B u_a`` printed as a column of derivatives: the transfer function from
+    its one input to the state that drives the plant (``u = \\xi_1``)."""
+    if lp.actuator is not None or not isinstance(lhs, sp.MatrixBase) or lhs.shape[1] != 1:
+        return
+    names = [str(x) for x in lhs]
+    if not all(isinstance(x, sp.Symbol) and n.endswith("dot") for x, n in zip(lhs, names)):
+        return
+    states = [_sym(n[:-3]) for n in names]
+    out = lp.outputs.get(lp.actuator_out, lp.actuator_out)
+    if _sym(out) not in states:
+        return
+    inputs = set().union(*(e.free_symbols for e in rhs)) - set(states)
+    ins = [x for x in inputs if str(x).startswith("u")]
+    if len(ins) != 1:
+        return
+    X = [sp.Symbol(f"X{k}__") for k in range(len(states))]
+    eqs = [S * X[k] - e.subs(dict(zip(states, X))).subs(ins[0], 1) for k, e in enumerate(rhs)]
+    try:
+        sol = sp.solve(eqs, X, dict=True)
+    except Exception:
+        return
+    if len(sol) != 1:
+        return
+    tf = sp.cancel(sol[0][X[states.index(_sym(out))]])
+    if tf.free_symbols - {S} and tf.is_rational_function(S) and tf != 0:
+        lp.actuator, lp.actuator_latex = tf, _latex(tf)
+        lp.sources.append(f"actuator, line {it.line}: the state equations with output {out}")
+
+
+def _manifolds(lp, sc):
+    """``\\sigma_S = x`` (static), ``\\sigma_D = h z + l x`` with ``\\dot z = f z + g x`` (dynamic)."""
+    x = _sym(lp.plant_state) if lp.plant_state else None
+    seen = set()
+    for it in sc.paper.items:
+        ch = it.chain
+        if x is None or ch is None or ch.relations != ["="] or len(ch.parts) != 2:
+            continue
+        lhs, rhs = ch.parts
+        if not isinstance(lhs, sp.Symbol) or not str(lhs).startswith("sigma") or "hat" in str(lhs) \
+                or str(lhs).endswith("dot") or not isinstance(rhs, sp.Expr) or str(lhs) in seen:
+            continue
+        suffix = str(lhs)[len("sigma"):].lstrip("_")
+        if rhs == x:
+            seen.add(str(lhs))
+            lp.manifolds.append((suffix, {"kind": "static", "c": ["1"]}, f"manifold, line {it.line}: ${it.latex}$"))
+            continue
+        dyn = _dynamic(lp, rhs, x)
+        if dyn is not None:
+            seen.add(str(lhs))
+            lp.manifolds.append((suffix, dyn, f"manifold, line {it.line}: ${it.latex}$ with "
+                                              f"${lp.flows[dyn['state']][0].latex}$"))
+
+
+def _dynamic(lp, rhs, x):
+    for z, (it, flow) in lp.flows.items():
+        zs = _sym(z)
+        if z == lp.plant_state or not rhs.has(zs) or not flow.has(zs):
+            continue
+        p = sp.Poly(sp.expand(rhs), zs, x) if rhs.is_polynomial(zs, x) else None
+        q = sp.Poly(sp.expand(flow), zs, x) if flow.is_polynomial(zs, x) else None
+        if p is None or q is None or p.total_degree() != 1 or q.total_degree() != 1:
+            continue
+        h, l = p.coeff_monomial(zs), p.coeff_monomial(x)
+        f, g = q.coeff_monomial(zs), q.coeff_monomial(x)
+        if p.coeff_monomial(1) != 0 or q.coeff_monomial(1) != 0 or 0 in (h, l, f, g):
+            continue
+        return {"kind": "dynamic", "f": f, "g": g, "h": h, "l": l, "state": z}
     return None
 
 
@@ -185,8 +283,22 @@ def _latex(e):
     return text
 
 
-_KEYWORDS = {"relay": ("smc", "ssm", "relay", "first-order"), "super_twisting": ("sta", "st", "super"),
+_KEYWORDS = {"relay": ("smc", "relay", "first-order"), "super_twisting": ("sta", "st", "super"),
              "relay_hysteresis": ("hyst",)}
+_MANIFOLD_WORDS = {"static": ("ssm", "static"), "dynamic": ("dsm", "dynamic")}
+
+
+def feedback_tf(m):
+    """The loop's transfer function in the feedback form (``P = -G_sw``), or None."""
+    if m.form == "loop":
+        return m.loop_tf
+    K = m.gain
+    if m.manifold is None or m.manifold["kind"] == "static":
+        return sp.cancel(K * m.loop_tf)
+    f, g, h, l = (m.manifold[k] for k in "fghl")
+    pa = m.loop_tf
+    x_n = -pa * K / (l + pa * h * g * S / (S - f))
+    return sp.cancel(-(h * g / (S - f) + l) * x_n)
 
 
 def _models(lp):
@@ -199,34 +311,60 @@ def _models(lp):
         return _printed_only(lp)
     loop = sp.cancel(plant * lp.actuator)
     form = _form(lp, loop)
+    manifolds = lp.manifolds or [("", {"kind": "static", "c": ["1"]}, "")]
     out = []
-    for kind, keys, gain, source in lp.laws:
-        m = Model(name=kind, kind=kind, form=form if kind != "super_twisting" else "loop", loop_tf=loop,
-                  nonlin={"kind": kind, **keys}, sources=lp.sources + [source], gain=gain,
-                  keywords=_KEYWORDS.get(kind, ()))
-        if m.form == "smc":
-            m.smc = {"plant": "\\frac{1}{s}", "actuator": lp.actuator_latex,
-                     "manifold": {"kind": "static", "c": ["1"]}, "K": gain}
-        else:
-            m.tf_latex = _latex(loop)
-            if gain is not None:
-                m.nonlin["amplitude"] = gain
-            if not m.tf_latex:
-                continue
-        m.params = {str(x) for x in loop.free_symbols} | {str(x) for v in keys.values() for x in v.free_symbols} \
-            | ({str(x) for x in gain.free_symbols} if gain is not None else set())
-        out.append(m)
+    for kind, keys, gain, source in _laws(lp):
+        per = manifolds if kind != "super_twisting" else manifolds[:1]
+        for suffix, table, msource in per:
+            name = kind if len(per) == 1 else f"{kind}_{table['kind']}"
+            m = Model(name=name, kind=kind, form=form if kind != "super_twisting" else "loop", loop_tf=loop,
+                      nonlin={"kind": kind, **keys}, sources=lp.sources + [source] + ([msource] if msource else []),
+                      gain=gain, keywords=_KEYWORDS.get(kind, ()) + (_MANIFOLD_WORDS[table["kind"]] if len(per) > 1 else ()),
+                      manifold=table, suffix=suffix)
+            if table["kind"] == "dynamic":
+                m.form = "smc"
+            if m.form == "smc":
+                man = {k: v for k, v in table.items() if k != "state"}
+                m.smc = {"plant": "\\frac{1}{s}", "actuator": lp.actuator_latex, "manifold": man, "K": gain}
+            else:
+                m.tf_latex = _latex(loop)
+                if gain is not None:
+                    m.nonlin["amplitude"] = gain
+                if not m.tf_latex:
+                    continue
+            m.params = {str(x) for x in loop.free_symbols} | _names_in(keys.values()) | _names_in([gain]) \
+                | _names_in(v for k, v in table.items() if k in "fghl")
+            out.append(m)
     return out
 
 
+def _names_in(values):
+    return {str(x) for v in values for x in getattr(v, "free_symbols", ())}
+
+
+def _laws(lp):
+    """The switching laws, a control law that restates the reaching law's relay left out."""
+    laws = []
+    for law in lp.laws:
+        kind, keys, gain, source = law
+        if kind == "reaching":
+            law = ("relay", keys, gain, source)
+        elif kind == "relay" and any(k == "reaching" and g == gain for k, _, g, _ in lp.laws):
+            continue
+        if law[0] == "relay" and any(k == "relay" and g == gain for k, _, g, _ in laws):
+            continue
+        laws.append(law)
+    return laws
+
+
 def _form(lp, loop):
-    """``smc`` when a printed transfer function is the gain times the loop, ``loop`` when it is
-    the loop itself (or there is none)."""
+    """``smc`` when a printed transfer function is the gain times the loop (up to its sign),
+    ``loop`` when it is the loop itself (or there is none)."""
     gains = [g for k, _, g, _ in lp.laws if g is not None]
     for it, name, rhs in lp.printed_tf:
-        if sp.cancel(rhs - loop) == 0:
+        if sp.cancel(rhs - loop) == 0 or sp.cancel(rhs + loop) == 0:
             return "loop"
-        if any(sp.cancel(rhs - g * loop) == 0 for g in gains):
+        if any(sp.cancel(rhs - g * loop) == 0 or sp.cancel(rhs + g * loop) == 0 for g in gains):
             return "smc"
     return "smc" if gains else "loop"
 

@@ -65,6 +65,10 @@ class Scan:
         later = [v for v in vals if self.example_start >= 0 and v.offset >= self.example_start]
         return (later or vals)[0]
 
+    def stated(self, name):
+        """Every value the paper gives ``name``."""
+        return [v for v in self.values if v.name == name]
+
     def values_near(self, offset, paragraph):
         """The numbers given in the paragraph of ``offset``, before it (the last one per name)."""
         out = {}
@@ -159,8 +163,10 @@ def _values(sc):
         if it.kind != "inline":
             continue
         ch = it.chain
-        if ch is None:
+        if "\\in" in it.latex:
             _set_values(sc, it)
+            continue
+        if ch is None:
             continue
         if not ch.relations or any(r != "=" for r in ch.relations) or ch.part_limits:
             continue
@@ -184,8 +190,10 @@ def _set_values(sc, it):
     sym = _one_symbol(m.group("name"))
     if sym is None:
         return
-    for piece in m.group("items").split(","):
-        piece = piece.replace("\\,", " ").strip()
+    for piece in m.group("items").replace("\\,", " ").split(","):
+        piece = piece.strip()
+        if not piece:
+            continue
         try:
             num = parse_chain(piece, symbols=R._PlainNames()).parts[0]
         except ParseError:

@@ -23,6 +23,9 @@ _SI = re.compile(r"\\(?:SI|qty)\s*\{([^{}]*)\}\s*\{\s*(?:s|\\second)\s*\}")
 
 def match_tables(sc, models, out):
     for label in sorted(sc.doc.labels):
+        env = sc.doc._label_env.get(label)
+        if env is None or sc.doc._envs[env].name not in ("table", "table*", "tabular", "tabular*", "tabularx"):
+            continue
         try:
             rows = sc.doc.table(label)
         except Exception:
@@ -38,6 +41,24 @@ def match_tables(sc, models, out):
         if not table_rows:
             out.notes.append((line, f"table {label}", "no row could be given a model and its values"))
             continue
+        limits = _limit_models(sc, models)
+        hb = [c for c in cols if c["quantity"].startswith("hb_")]
+        if limits and hb and any(r.get("model") in limits or (len(models) == 1 and models[0].name in limits)
+                                 for r in table_rows):
+            keep = [r for r in table_rows if r.get("model", models[0].name) not in limits]
+            lim_rows = [r for r in table_rows if r not in keep]
+            other = [c for c in cols if c not in hb]
+            for r in lim_rows:
+                out.notes.append((line, f"table {label}, row {r['row']}: HB columns",
+                                  f"the paper states model {r.get('model')}'s HB amplitude as a limit (line "
+                                  f"{limits[r.get('model', models[0].name)]}), so its HB cells may be limit values"))
+            if other and lim_rows:
+                out.add(Claim(f"table-{label}-{'-'.join(sorted(limits))}".replace(":", "-"), "table", None,
+                              "the columns that are no HB values, for the rows whose HB values may be limits",
+                              {"table": label, "rows": lim_rows, "columns": other}, line))
+            table_rows = keep
+            if not table_rows:
+                continue
         keys = {"table": label, "rows": table_rows, "columns": cols}
         if len(models) == 1:
             keys["model"] = models[0].name
@@ -45,6 +66,21 @@ def match_tables(sc, models, out):
         out.add(Claim(f"table-{label}".replace(":", "-"), "table", None, why, keys, line))
         for j, h in skipped:
             out.notes.append((line, f"table {label}, column {j}: {h}", "not a quantity the draft knows"))
+
+
+def _limit_models(sc, models):
+    """Models whose HB amplitude the paper states as a limit (``\\lim ... \\hat\\sigma_D = ...``):
+    name -> line."""
+    out = {}
+    for it in sc.paper.items:
+        if it.chain is None or "\\lim" not in it.latex:
+            continue
+        p = it.chain.parts[0]
+        names = {str(x) for x in p.free_symbols} if isinstance(p, sp.Basic) else set()
+        for m in models:
+            if m.suffix and any("hat" in n and n.endswith("_" + m.suffix) for n in names):
+                out.setdefault(m.name, it.line)
+    return out
 
 
 def _columns(header, out):
