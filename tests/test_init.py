@@ -55,7 +55,11 @@ def test_a_true_paper_draft_refutes_nothing(tmp_path, capsys):
 def test_the_draft_marks_its_claims_and_lists_what_it_did_not_place(tmp_path):
     text = draft_file(ROOT / "examples" / "papers" / "hysteresis_first_order" / "paper.tex").toml()
     assert "where = 'draft, eq:G'" in text
-    assert "# Not placed" in text and "omega_0" in text.split("# Not placed")[1]
+    assert "# model relay_hysteresis_no_actuator:" in text  # the switch alone, for omega_0
+    text = draft_file(DATA / "planted_paper.tex").toml()
+    assert "# line 7: G(s) is a rational function of s; the loop of model relay" in text
+    notes = draft_file(ROOT / "proofs" / "paper" / "paper.tex").notes
+    assert any("limit" in why for _, _, why in notes)
 
 
 @pytest.mark.parametrize("name", ["missing.tex", "prose.tex", "binary.tex"])

@@ -10,6 +10,7 @@ parameters (a formula without them is about another loop).
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from dataclasses import dataclass, field
 
@@ -88,11 +89,30 @@ def _definitions(sc, out):
         if not isinstance(lhs, sp.Symbol) or not isinstance(rhs, sp.Expr):
             continue
         if ch.relations == [":="] or (ch.relations == ["="] and it.defining and not rhs.free_symbols
-                                        and not rhs.is_Rational and rhs.has(sp.gamma, sp.pi)):
+                                        and not rhs.is_Rational and rhs.has(sp.gamma, sp.pi)) \
+                or (ch.relations == ["="] and it.defining and _names_a_coefficient(sc, it, lhs, rhs)):
             at = _inline_at(sc, it)
             if at is None:
                 continue
             out.definitions.append((at, str(lhs), rhs))
+
+
+def _names_a_coefficient(sc, it, lhs, rhs):
+    """``with parameters $a_2 = 2l\\tau - f l\\tau^2$``: a name the display just before uses, given
+    a formula in other names, and never given one elsewhere."""
+    if not rhs.free_symbols or lhs in rhs.free_symbols or rhs.atoms(sp.Function):
+        return False
+    before = [d for d in sc.paper.items if d.kind == "display" and d.offset < it.offset]
+    if not before or it.offset - before[-1].offset > 600:
+        return False
+    d = before[-1]
+    if d.chain is None or lhs not in set().union(*(p.free_symbols for p in d.chain.parts if isinstance(p, sp.Basic))):
+        return False
+    others = [o for o in sc.paper.items if o is not it and o.chain is not None and o.chain.parts
+              and o.chain.parts[0] == lhs and o.chain.relations[:1] in (["="], [":="])]
+    same = all(len(o.chain.parts) == 2 and isinstance(o.chain.parts[1], sp.Expr)
+               and sp.expand(o.chain.parts[1] - rhs) == 0 for o in others)
+    return same and not any(o.offset < it.offset for o in others)  # the first of equal ones
 
 
 def _def_names(out):
@@ -128,6 +148,8 @@ def _display_at(sc, it, equation=None):
 
 # ------------------------------------------------------------------ displays
 def _display(sc, models, it, out):
+    if it.chain is None and SC.label_of(it) and _control_law(sc, models, it, out):
+        return
     if it.chain is None:
         pieces = row_pieces(it.latex)
         if len(pieces) > 1 and SC.label_of(it):
@@ -145,6 +167,33 @@ def _display(sc, models, it, out):
     _equation(sc, models, it, it.chain, out, latex=it.latex)
 
 
+def _control_law(sc, models, it, out):
+    """``u = -l^{-1}(K\\sign(\\sigma_D) + h f z + h g x)``: the control law an ``[smc]`` model
+    composes from its reaching law and manifold (lint withholds such rows for the notation
+    ``l^{-1}(...)``, the claims file's reader takes them)."""
+    try:
+        ch = parse_chain(it.latex, symbols=R._PlainNames())
+    except Exception:
+        return False
+    lhs, rhs = _lhs_rhs(ch)
+    if lhs != _sym("u") or not isinstance(rhs, sp.Expr) or len(rhs.atoms(sp.sign)) != 1:
+        return False
+    (sg,) = rhs.atoms(sp.sign)
+    sig = sg.args[0]
+    if not isinstance(sig, sp.Symbol) or not str(sig).startswith("sigma"):
+        return False
+    suffix = str(sig)[len("sigma"):].lstrip("_")
+    hits = [m for m in models if m.form == "smc" and m.suffix == suffix and m.reaching]
+    if len(hits) != 1:
+        return False
+    m = hits[0]
+    c = out.add(Claim("control-law", "model_equation", SC.label_of(it),
+                      f"u solved from the reaching law through manifold {sig} of model {m.name}",
+                      {"model": m.name, "quantity": "control_law", "sliding": str(sig)}, it.line))
+    c.names |= _names_of(ch)
+    return True
+
+
 def _equation(sc, models, it, ch, out, equation=None, latex=""):
     at = _display_at(sc, it, equation)
     if at is None:
@@ -152,6 +201,8 @@ def _equation(sc, models, it, ch, out, equation=None, latex=""):
         return
     if ch.part_limits or "\\lim" in latex:
         out.notes.append((it.line, latex, "a limit inside a display: no kind the draft places"))
+        return
+    if SC.label_of(it) and equation is None and _control_law(sc, models, it, out):
         return
     reason = None
     for fn in (_tf, _df, _hb_equation, _frequency, _amplitude, _frequency_equation, _chain, _identity):
@@ -181,12 +232,17 @@ def _tf(sc, models, it, ch, at, out):
     if not rhs.has(S) or rhs.atoms(sp.Function):
         return None
     name = type(lhs).__name__
-    for m in _by_suffix(models, name):
-        want = M.feedback_tf(m)
+    rhs = _expanded(rhs, out)
+    for m, output in [(m, o) for m in _by_suffix(models, name) for o in ("sigma", "x")]:
+        want = M.feedback_tf(m, output)
+        if want is None:
+            continue
         form = "feedback" if sp.cancel(rhs - want) == 0 else ("switch" if sp.cancel(rhs + want) == 0 else None)
         if form:
             out.forms[name] = form
             keys = {"model": m.name, "input": form}
+            if output == "x":
+                keys["output"] = "x"
             if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
                 keys["define"] = name
                 out.functions[name] = None
@@ -304,6 +360,27 @@ def _quantity_ok(m, names):
     return {str(x) for x in m.loop_tf.free_symbols} - {"s"} <= names
 
 
+def _without_actuator(sc, models, m, it):
+    """The loop of ``m`` without its actuator, when the sentence before says so ("without
+    actuator the switch alone would oscillate at"), added to ``models``; else None."""
+    prose = SC.prose_before(sc.doc, it.offset, words=25).lower()
+    if not re.search(r"\bwithout\b[^.]*\bactuator", prose) or m.loop_tf.free_symbols - {S} == set():
+        return None
+    name = m.name + "_no_actuator"
+    for other in models:
+        if other.name == name:
+            return other
+    bare = dataclasses.replace(m, name=name, loop_tf=sp.Integer(1) / S, keywords=(), params=m.params - {
+        str(x) for x in m.loop_tf.free_symbols}, sources=[x for x in m.sources if not x.startswith("actuator")]
+        + [f"no actuator, line {it.line}: the sentence before says so"])
+    if m.form == "smc":
+        bare.smc = {k: v for k, v in m.smc.items() if k != "actuator"}
+    else:
+        bare.tf_latex = "\\frac{1}{s}"
+    models.append(bare)
+    return bare
+
+
 def _frequency(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
     if not isinstance(lhs, sp.Symbol) or not _FREQ.match(str(lhs)) or str(lhs) == "omega":
@@ -317,7 +394,10 @@ def _frequency(sc, models, it, ch, at, out):
     if m is None:
         return "a frequency, but no model (or several) fits it"
     if not _quantity_ok(m, names | _def_names(out)):
-        return f"a frequency without the parameters of model {m.name}'s actuator: about another loop?"
+        bare = _without_actuator(sc, models, m, it)
+        if bare is None:
+            return f"a frequency without the parameters of model {m.name}'s actuator: about another loop?"
+        m = bare
     out.positive[str(lhs)] = "an HB frequency"
     out.defined[str(lhs)] = "frequency"
     out.add(Claim(f"frequency-{lhs}", "hb_frequency", at, f"{lhs} = a formula in the parameters of model {m.name}",
@@ -459,8 +539,58 @@ def _inline(sc, models, it, out):
         c.names |= _names_of(it.chain)
 
 
+_EXTREMUM = re.compile(r"\b(minimum|maximum)\s+at\s*\$?\s*$", re.I)
+_ALWAYS = re.compile(r"^\s*(?:for (?:every|all)\b[^.]*)?[.;]", re.I)
+_CONDITIONAL = re.compile(r"\b(?:if|whenever|when|provided|unless|for some|can|cannot|may|not|never|no|fails?|suppose|assume)\b", re.I)
+
+
+def _extremum(sc, it, ch, out):
+    """``the function $F$ has its minimum at $v = c$``: an ``extremum`` claim of F over v."""
+    lhs, rhs = _lhs_rhs(ch)
+    prose = SC.prose_before(sc.doc, it.offset, words=12)
+    m = _EXTREMUM.search(prose)
+    if m is None or not isinstance(lhs, sp.Symbol) or not (isinstance(rhs, sp.Expr) and rhs.is_Rational):
+        return False
+    before = [(o, t, e) for o, t, e in sc.inline_exprs if it.offset - 200 < o < it.offset and e.has(lhs)]
+    at = _inline_at(sc, it)
+    if not before or at is None:
+        return False
+    of = before[-1][1]
+    c = out.add(Claim("extremum", "extremum", at, f"the {m.group(1).lower()} of ${of}$ over {lhs}, at the printed point",
+                      {"of": of, "over": str(lhs), "find": "argmin" if m.group(1).lower() == "minimum" else "argmax"},
+                      it.line))
+    c.names |= {str(x) for x in before[-1][2].free_symbols}
+    return True
+
+
+def _statement(sc, it, ch, out):
+    """``$\\hat\\sigma < 2K\\tau$ for every $K, \\tau > 0$``: an inequality in a quantity an earlier
+    claim derives, stated without a condition (the sentence ends, or says *for every*)."""
+    if len(ch.parts) != 2 or ch.relations[0] not in ("<", ">", "\\le", "\\ge") or not _plain(ch.parts):
+        return False
+    names = _names_of(ch)
+    if not names & set(out.defined) or ch.part_limits:
+        return False
+    end = sc.doc.clean[it.offset:it.offset + 400]
+    after = re.sub(r"\$[^$]*\$", " M ", end[end.find("$") + 1:] if "$" in end else "")
+    prose = SC.prose_before(sc.doc, it.offset, words=20)
+    sentence = re.split(r"[.!?]\s", prose)[-1]
+    if not _ALWAYS.match(after) or _CONDITIONAL.search(sentence):
+        return False
+    at = _inline_at(sc, it)
+    if at is None:
+        return False
+    out.add(Claim("statement", "statement", at, "an inequality in a derived quantity, stated without a condition",
+                  {"quantifier": "forall"}, it.line))
+    return True
+
+
 def _inline_claim(sc, models, it, out):
     ch = it.chain
+    if ch.relations == ["="] and _extremum(sc, it, ch, out):
+        return
+    if _statement(sc, it, ch, out):
+        return
     if ch.part_limits or "\\lim" in it.latex:
         at = _inline_at(sc, it)
         if at is not None and it.latex.lstrip().startswith("\\lim") and ch.relations == ["="]:

@@ -43,6 +43,7 @@ class Model:
     keywords: tuple = ()
     manifold: dict = None     # the [smc] manifold table ({"kind": "static", ...} or dynamic f, g, h, l)
     suffix: str = ""          # the manifold's subscript (sigma_S: "S"), "" for sigma itself
+    reaching: bool = False    # the switch came from a reaching law (the control law is derived)
 
 
 @dataclass
@@ -288,16 +289,19 @@ _KEYWORDS = {"relay": ("smc", "relay", "first-order"), "super_twisting": ("sta",
 _MANIFOLD_WORDS = {"static": ("ssm", "static"), "dynamic": ("dsm", "dynamic")}
 
 
-def feedback_tf(m):
-    """The loop's transfer function in the feedback form (``P = -G_sw``), or None."""
+def feedback_tf(m, output="sigma"):
+    """The loop's transfer function to ``output`` (``sigma`` or ``x``) in the feedback form
+    (``P = -G_sw``): for ``[smc]`` the reaching law's control solved through the manifold."""
     if m.form == "loop":
-        return m.loop_tf
+        return m.loop_tf if output == "sigma" else None
     K = m.gain
     if m.manifold is None or m.manifold["kind"] == "static":
         return sp.cancel(K * m.loop_tf)
     f, g, h, l = (m.manifold[k] for k in "fghl")
     pa = m.loop_tf
-    x_n = -pa * K / (l + pa * h * g * S / (S - f))
+    x_n = -pa * K / (l + pa * h * g * S / (S - f))   # x over the switch's output
+    if output == "x":
+        return sp.cancel(-x_n)
     return sp.cancel(-(h * g / (S - f) + l) * x_n)
 
 
@@ -314,13 +318,15 @@ def _models(lp):
     manifolds = lp.manifolds or [("", {"kind": "static", "c": ["1"]}, "")]
     out = []
     for kind, keys, gain, source in _laws(lp):
+        reaching = keys.pop("reaching", False) if isinstance(keys, dict) else False
+        keys = dict(keys)
         per = manifolds if kind != "super_twisting" else manifolds[:1]
         for suffix, table, msource in per:
             name = kind if len(per) == 1 else f"{kind}_{table['kind']}"
             m = Model(name=name, kind=kind, form=form if kind != "super_twisting" else "loop", loop_tf=loop,
                       nonlin={"kind": kind, **keys}, sources=lp.sources + [source] + ([msource] if msource else []),
                       gain=gain, keywords=_KEYWORDS.get(kind, ()) + (_MANIFOLD_WORDS[table["kind"]] if len(per) > 1 else ()),
-                      manifold=table, suffix=suffix)
+                      manifold=table, suffix=suffix, reaching=reaching)
             if table["kind"] == "dynamic":
                 m.form = "smc"
             if m.form == "smc":
@@ -348,7 +354,7 @@ def _laws(lp):
     for law in lp.laws:
         kind, keys, gain, source = law
         if kind == "reaching":
-            law = ("relay", keys, gain, source)
+            law = ("relay", dict(keys, reaching=True), gain, source)
         elif kind == "relay" and any(k == "reaching" and g == gain for k, _, g, _ in lp.laws):
             continue
         if law[0] == "relay" and any(k == "relay" and g == gain for k, _, g, _ in laws):

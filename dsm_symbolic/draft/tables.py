@@ -169,8 +169,12 @@ def _row_values(head, cell):
 
 
 def _row_model(cell, models):
+    """The model a row names by a word (``SMC``, ``DSM``); without one, the paper's one loop
+    (a loop the draft derived, such as the switch without actuator, does not count)."""
     words = {w.lower() for w in re.findall(r"[A-Za-z][A-Za-z-]*", re.sub(r"\$[^$]*\$", " ", cell))}
     hits = [m for m in models if words & set(m.keywords)]
+    if not hits and not words:
+        hits = [m for m in models if not m.name.endswith("_no_actuator")]
     return hits[0] if len(hits) == 1 else None
 
 
