@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import claims as C
+from . import common as CM
 from . import models as M
 from . import scan as SC
 from . import tables as T
@@ -98,7 +99,7 @@ def _symbols(sc, d, found):
             why = "a parameter of the actuator, positive in every value the paper gives it (no condition stated: check)"
         v = sc.example(name) if name not in claimed else None
         if v is not None:
-            spec["example"] = C._exact(v.value)
+            spec["example"] = CM._exact(v.value)
             why = (why + "; " if why else "") + f"example from line {v.line}"
         elif name in params:
             why = (why + "; " if why else "") + "no example value found"

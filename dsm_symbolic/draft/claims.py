@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import dataclasses
 import re
-from dataclasses import dataclass, field
 
 import sympy as sp
 
@@ -22,49 +21,9 @@ from ..latex.convert import CONNECTIVES
 from ..lint import reader as R
 from . import models as M
 from . import scan as SC
-
-S = sp.Symbol("s")
-_FREQ = re.compile(r"^omega")
-_DECIMAL = re.compile(r"^-?\d+(?:\.\d+)?$")
-
-
-@dataclass
-class Claim:
-    id: str
-    kind: str
-    at: object
-    why: str
-    keys: dict = field(default_factory=dict)
-    line: int = 0
-    names: set = field(default_factory=set)          # the names its math uses (declared in [symbols])
-
-
-@dataclass
-class Matched:
-    claims: list = field(default_factory=list)
-    notes: list = field(default_factory=list)        # (line, latex, reason)
-    definitions: list = field(default_factory=list)  # (at, symbol name, value expr)
-    defined: dict = field(default_factory=dict)      # symbol name -> claim id (define)
-    functions: dict = field(default_factory=dict)    # function name -> claim id
-    positive: dict = field(default_factory=dict)     # name -> why it is positive by construction
-    variables: set = field(default_factory=set)      # frequency-equation variables
-    ids: set = field(default_factory=set)
-    names: set = field(default_factory=set)          # names read here that the scan did not see
-    forms: dict = field(default_factory=dict)        # function name -> "feedback" | "switch"
-
-    def add(self, c):
-        base, k = c.id, 2
-        while c.id in self.ids:
-            c.id = f"{base}-{k}"
-            k += 1
-        self.ids.add(c.id)
-        self.claims.append(c)
-        return c
-
-
-def _sym(n):
-    return sp.Symbol(n)
-
+from .common import (_FREQ, Claim, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
+                     _lhs_rhs, _names_of, _plain, _sym)
+from .inline import _inline
 
 def match(sc, models) -> Matched:
     out = Matched()
@@ -113,25 +72,6 @@ def _names_a_coefficient(sc, it, lhs, rhs):
     same = all(len(o.chain.parts) == 2 and isinstance(o.chain.parts[1], sp.Expr)
                and sp.expand(o.chain.parts[1] - rhs) == 0 for o in others)
     return same and not any(o.offset < it.offset for o in others)  # the first of equal ones
-
-
-def _def_names(out):
-    return {n for _, n, _ in out.definitions}
-
-
-# ------------------------------------------------------------------ locations
-def _inline_at(sc, it):
-    phrase = SC.unique_phrase(sc.doc, it.offset)
-    if phrase is None:
-        return None
-    return {"after": phrase, "math": sc.doc.clean[it.offset:it.offset + _inline_len(sc, it)].strip()}
-
-
-def _inline_len(sc, it):
-    for r in sc.doc._inlines:
-        if r.start == it.offset:
-            return r.stop - r.start
-    return len(it.latex)
 
 
 def _display_at(sc, it, equation=None):
@@ -213,16 +153,6 @@ def _equation(sc, models, it, ch, out, equation=None, latex=""):
         if isinstance(reason, str):
             break
     out.notes.append((it.line, latex, reason or "matches no kind the draft knows"))
-
-
-def _names_of(ch):
-    return {str(x) for p in ch.parts if isinstance(p, sp.Basic) for x in p.free_symbols}
-
-
-def _lhs_rhs(ch):
-    if ch.relations != ["="] or len(ch.parts) != 2:
-        return None, None
-    return ch.parts
 
 
 def _tf(sc, models, it, ch, at, out):
@@ -472,25 +402,6 @@ def _frequency_equation(sc, models, it, ch, at, out):
     return True
 
 
-def _plain(parts):
-    return all(isinstance(p, sp.Expr) for p in parts)
-
-
-def _functions_ok(parts, out):
-    for p in parts:
-        for f in p.atoms(sp.Function):
-            if isinstance(f, (sp.re, sp.im, sp.Abs, sp.sign)) or f.func in (sp.sin, sp.cos, sp.gamma):
-                continue
-            if type(f).__name__ not in out.functions:
-                return False
-    return True
-
-
-def _expanded(p, out):
-    """``p`` with the paper's definitions substituted (their names as the reader reads them)."""
-    return p.subs({sp.Symbol(n): v for _, n, v in out.definitions if isinstance(v, sp.Expr)})
-
-
 def _chain(sc, models, it, ch, at, out):
     if len(ch.parts) < 3 or not _plain(ch.parts) or ch.part_limits or "\\lim" in it.latex:
         return None
@@ -532,108 +443,3 @@ def _identity(sc, models, it, ch, at, out):
 
 
 # ------------------------------------------------------------------ inline
-def _inline(sc, models, it, out):
-    n = len(out.claims)
-    _inline_claim(sc, models, it, out)
-    for c in out.claims[n:]:
-        c.names |= _names_of(it.chain)
-
-
-_EXTREMUM = re.compile(r"\b(minimum|maximum)\s+at\s*\$?\s*$", re.I)
-_ALWAYS = re.compile(r"^\s*(?:for (?:every|all)\b[^.]*)?[.;]", re.I)
-_CONDITIONAL = re.compile(r"\b(?:if|whenever|when|provided|unless|for some|can|cannot|may|not|never|no|fails?|suppose|assume)\b", re.I)
-
-
-def _extremum(sc, it, ch, out):
-    """``the function $F$ has its minimum at $v = c$``: an ``extremum`` claim of F over v."""
-    lhs, rhs = _lhs_rhs(ch)
-    prose = SC.prose_before(sc.doc, it.offset, words=12)
-    m = _EXTREMUM.search(prose)
-    if m is None or not isinstance(lhs, sp.Symbol) or not (isinstance(rhs, sp.Expr) and rhs.is_Rational):
-        return False
-    before = [(o, t, e) for o, t, e in sc.inline_exprs if it.offset - 200 < o < it.offset and e.has(lhs)]
-    at = _inline_at(sc, it)
-    if not before or at is None:
-        return False
-    of = before[-1][1]
-    c = out.add(Claim("extremum", "extremum", at, f"the {m.group(1).lower()} of ${of}$ over {lhs}, at the printed point",
-                      {"of": of, "over": str(lhs), "find": "argmin" if m.group(1).lower() == "minimum" else "argmax"},
-                      it.line))
-    c.names |= {str(x) for x in before[-1][2].free_symbols}
-    return True
-
-
-def _statement(sc, it, ch, out):
-    """``$\\hat\\sigma < 2K\\tau$ for every $K, \\tau > 0$``: an inequality in a quantity an earlier
-    claim derives, stated without a condition (the sentence ends, or says *for every*)."""
-    if len(ch.parts) != 2 or ch.relations[0] not in ("<", ">", "\\le", "\\ge") or not _plain(ch.parts):
-        return False
-    names = _names_of(ch)
-    if not names & set(out.defined) or ch.part_limits:
-        return False
-    end = sc.doc.clean[it.offset:it.offset + 400]
-    after = re.sub(r"\$[^$]*\$", " M ", end[end.find("$") + 1:] if "$" in end else "")
-    prose = SC.prose_before(sc.doc, it.offset, words=20)
-    sentence = re.split(r"[.!?]\s", prose)[-1]
-    if not _ALWAYS.match(after) or _CONDITIONAL.search(sentence):
-        return False
-    at = _inline_at(sc, it)
-    if at is None:
-        return False
-    out.add(Claim("statement", "statement", at, "an inequality in a derived quantity, stated without a condition",
-                  {"quantifier": "forall"}, it.line))
-    return True
-
-
-def _inline_claim(sc, models, it, out):
-    ch = it.chain
-    if ch.relations == ["="] and _extremum(sc, it, ch, out):
-        return
-    if _statement(sc, it, ch, out):
-        return
-    if ch.part_limits or "\\lim" in it.latex:
-        at = _inline_at(sc, it)
-        if at is not None and it.latex.lstrip().startswith("\\lim") and ch.relations == ["="]:
-            out.add(Claim("limit", "limit", at, "a limit, printed with its value", {}, it.line))
-        return
-    if ch.relations and all(r == "=" for r in ch.relations) and isinstance(ch.parts[-1], sp.Expr) \
-            and ch.parts[-1].is_Rational and len(ch.parts) >= 2:
-        _value(sc, it, ch, out)
-        return
-    if any(r in CONNECTIVES for r in ch.relations) and _plain(ch.parts) and not ch.part_limits:
-        at = _inline_at(sc, it)
-        if at is not None:
-            out.add(Claim("chain", "chain", at, "relations joined by connectives: every step decided", {}, it.line))
-
-
-def _value(sc, it, ch, out):
-    lhs = ch.parts[0]
-    if not isinstance(lhs, sp.Expr):
-        return
-    names = {str(x) for x in lhs.free_symbols}
-    printed = R.part_latex(ch, len(ch.parts) - 1)
-    if not _DECIMAL.match(printed.strip()):
-        return
-    derived = set(out.defined) | _def_names(out)
-    near = {n: v for n, v in sc.values_near(it.offset, it.paragraph).items()
-            if n not in names and n not in derived and n not in out.variables}
-    at = _inline_at(sc, it)
-    if at is None:
-        return
-    vals = {n: _exact(v.value) for n, v in near.items()}
-    if len(ch.parts) == 2 and names & derived:
-        keys = {"exact": R.part_latex(ch, 0)}
-        if vals:
-            keys["values"] = vals
-        out.add(Claim("value", "value", at, f"a number printed for {', '.join(sorted(names & derived))}, "
-                      "which an earlier claim derives (or the paper defines)", keys, it.line))
-    elif len(ch.parts) >= 3 and it.defining and vals and not (names - set(vals)) - {str(lhs)}:
-        rest = set().union(*({str(x) for x in p.free_symbols} for p in ch.parts[1:-1]))
-        if rest and rest <= set(vals):
-            out.add(Claim("value", "value", at, f"a chain ending in a number, at the values the paragraph gives "
-                          f"({', '.join(f'{k} = {v}' for k, v in sorted(vals.items()))})", {"values": vals}, it.line))
-
-
-def _exact(q):
-    q = sp.Rational(q)
-    return str(q.p) if q.q == 1 else f"{q.p}/{q.q}"

@@ -15,7 +15,7 @@ import sympy as sp
 
 from ..latex import parse_chain
 from ..lint import reader as R
-from .claims import Claim
+from .common import Claim
 
 _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SI = re.compile(r"\\(?:SI|qty)\s*\{([^{}]*)\}\s*\{\s*(?:s|\\second)\s*\}")

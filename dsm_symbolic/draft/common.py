@@ -1,0 +1,111 @@
+"""What the matchers share: a drafted claim, the matching's state, locations, reading helpers."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from . import scan as SC
+
+S = sp.Symbol("s")
+
+
+_FREQ = re.compile(r"^omega")
+
+
+_DECIMAL = re.compile(r"^-?\d+(?:\.\d+)?$")
+
+
+@dataclass
+class Claim:
+    id: str
+    kind: str
+    at: object
+    why: str
+    keys: dict = field(default_factory=dict)
+    line: int = 0
+    names: set = field(default_factory=set)          # the names its math uses (declared in [symbols])
+
+
+@dataclass
+class Matched:
+    claims: list = field(default_factory=list)
+    notes: list = field(default_factory=list)        # (line, latex, reason)
+    definitions: list = field(default_factory=list)  # (at, symbol name, value expr)
+    defined: dict = field(default_factory=dict)      # symbol name -> claim id (define)
+    functions: dict = field(default_factory=dict)    # function name -> claim id
+    positive: dict = field(default_factory=dict)     # name -> why it is positive by construction
+    variables: set = field(default_factory=set)      # frequency-equation variables
+    ids: set = field(default_factory=set)
+    names: set = field(default_factory=set)          # names read here that the scan did not see
+    forms: dict = field(default_factory=dict)        # function name -> "feedback" | "switch"
+
+    def add(self, c):
+        base, k = c.id, 2
+        while c.id in self.ids:
+            c.id = f"{base}-{k}"
+            k += 1
+        self.ids.add(c.id)
+        self.claims.append(c)
+        return c
+
+
+def _sym(n):
+    return sp.Symbol(n)
+
+
+def _def_names(out):
+    return {n for _, n, _ in out.definitions}
+
+
+# ------------------------------------------------------------------ locations
+
+
+def _inline_at(sc, it):
+    phrase = SC.unique_phrase(sc.doc, it.offset)
+    if phrase is None:
+        return None
+    return {"after": phrase, "math": sc.doc.clean[it.offset:it.offset + _inline_len(sc, it)].strip()}
+
+
+def _inline_len(sc, it):
+    for r in sc.doc._inlines:
+        if r.start == it.offset:
+            return r.stop - r.start
+    return len(it.latex)
+
+
+def _names_of(ch):
+    return {str(x) for p in ch.parts if isinstance(p, sp.Basic) for x in p.free_symbols}
+
+
+def _lhs_rhs(ch):
+    if ch.relations != ["="] or len(ch.parts) != 2:
+        return None, None
+    return ch.parts
+
+
+def _plain(parts):
+    return all(isinstance(p, sp.Expr) for p in parts)
+
+
+def _functions_ok(parts, out):
+    for p in parts:
+        for f in p.atoms(sp.Function):
+            if isinstance(f, (sp.re, sp.im, sp.Abs, sp.sign)) or f.func in (sp.sin, sp.cos, sp.gamma):
+                continue
+            if type(f).__name__ not in out.functions:
+                return False
+    return True
+
+
+def _expanded(p, out):
+    """``p`` with the paper's definitions substituted (their names as the reader reads them)."""
+    return p.subs({sp.Symbol(n): v for _, n, v in out.definitions if isinstance(v, sp.Expr)})
+
+
+def _exact(q):
+    q = sp.Rational(q)
+    return str(q.p) if q.q == 1 else f"{q.p}/{q.q}"

@@ -1,0 +1,118 @@
+"""Claims in inline math: values printed for derived quantities, chains of connectives, limits,
+extrema (``has its minimum at $\\tau = 0$``) and inequalities stated without a condition."""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+from ..latex.convert import CONNECTIVES
+from ..lint import reader as R
+from . import scan as SC
+from .common import _DECIMAL, Claim, _def_names, _exact, _inline_at, _lhs_rhs, _names_of, _plain
+
+def _inline(sc, models, it, out):
+    n = len(out.claims)
+    _inline_claim(sc, models, it, out)
+    for c in out.claims[n:]:
+        c.names |= _names_of(it.chain)
+
+
+_EXTREMUM = re.compile(r"\b(minimum|maximum)\s+at\s*\$?\s*$", re.I)
+
+
+_ALWAYS = re.compile(r"^\s*(?:for (?:every|all)\b[^.]*)?[.;]", re.I)
+
+
+_CONDITIONAL = re.compile(r"\b(?:if|whenever|when|provided|unless|for some|can|cannot|may|not|never|no|fails?|suppose|assume)\b", re.I)
+
+
+def _extremum(sc, it, ch, out):
+    """``the function $F$ has its minimum at $v = c$``: an ``extremum`` claim of F over v."""
+    lhs, rhs = _lhs_rhs(ch)
+    prose = SC.prose_before(sc.doc, it.offset, words=12)
+    m = _EXTREMUM.search(prose)
+    if m is None or not isinstance(lhs, sp.Symbol) or not (isinstance(rhs, sp.Expr) and rhs.is_Rational):
+        return False
+    before = [(o, t, e) for o, t, e in sc.inline_exprs if it.offset - 200 < o < it.offset and e.has(lhs)]
+    at = _inline_at(sc, it)
+    if not before or at is None:
+        return False
+    of = before[-1][1]
+    c = out.add(Claim("extremum", "extremum", at, f"the {m.group(1).lower()} of ${of}$ over {lhs}, at the printed point",
+                      {"of": of, "over": str(lhs), "find": "argmin" if m.group(1).lower() == "minimum" else "argmax"},
+                      it.line))
+    c.names |= {str(x) for x in before[-1][2].free_symbols}
+    return True
+
+
+def _statement(sc, it, ch, out):
+    """``$\\hat\\sigma < 2K\\tau$ for every $K, \\tau > 0$``: an inequality in a quantity an earlier
+    claim derives, stated without a condition (the sentence ends, or says *for every*)."""
+    if len(ch.parts) != 2 or ch.relations[0] not in ("<", ">", "\\le", "\\ge") or not _plain(ch.parts):
+        return False
+    names = _names_of(ch)
+    if not names & set(out.defined) or ch.part_limits:
+        return False
+    end = sc.doc.clean[it.offset:it.offset + 400]
+    after = re.sub(r"\$[^$]*\$", " M ", end[end.find("$") + 1:] if "$" in end else "")
+    prose = SC.prose_before(sc.doc, it.offset, words=20)
+    sentence = re.split(r"[.!?]\s", prose)[-1]
+    if not _ALWAYS.match(after) or _CONDITIONAL.search(sentence):
+        return False
+    at = _inline_at(sc, it)
+    if at is None:
+        return False
+    out.add(Claim("statement", "statement", at, "an inequality in a derived quantity, stated without a condition",
+                  {"quantifier": "forall"}, it.line))
+    return True
+
+
+def _inline_claim(sc, models, it, out):
+    ch = it.chain
+    if ch.relations == ["="] and _extremum(sc, it, ch, out):
+        return
+    if _statement(sc, it, ch, out):
+        return
+    if ch.part_limits or "\\lim" in it.latex:
+        at = _inline_at(sc, it)
+        if at is not None and it.latex.lstrip().startswith("\\lim") and ch.relations == ["="]:
+            out.add(Claim("limit", "limit", at, "a limit, printed with its value", {}, it.line))
+        return
+    if ch.relations and all(r == "=" for r in ch.relations) and isinstance(ch.parts[-1], sp.Expr) \
+            and ch.parts[-1].is_Rational and len(ch.parts) >= 2:
+        _value(sc, it, ch, out)
+        return
+    if any(r in CONNECTIVES for r in ch.relations) and _plain(ch.parts) and not ch.part_limits:
+        at = _inline_at(sc, it)
+        if at is not None:
+            out.add(Claim("chain", "chain", at, "relations joined by connectives: every step decided", {}, it.line))
+
+
+def _value(sc, it, ch, out):
+    lhs = ch.parts[0]
+    if not isinstance(lhs, sp.Expr):
+        return
+    names = {str(x) for x in lhs.free_symbols}
+    printed = R.part_latex(ch, len(ch.parts) - 1)
+    if not _DECIMAL.match(printed.strip()):
+        return
+    derived = set(out.defined) | _def_names(out)
+    near = {n: v for n, v in sc.values_near(it.offset, it.paragraph).items()
+            if n not in names and n not in derived and n not in out.variables}
+    at = _inline_at(sc, it)
+    if at is None:
+        return
+    vals = {n: _exact(v.value) for n, v in near.items()}
+    if len(ch.parts) == 2 and names & derived:
+        keys = {"exact": R.part_latex(ch, 0)}
+        if vals:
+            keys["values"] = vals
+        out.add(Claim("value", "value", at, f"a number printed for {', '.join(sorted(names & derived))}, "
+                      "which an earlier claim derives (or the paper defines)", keys, it.line))
+    elif len(ch.parts) >= 3 and it.defining and vals and not (names - set(vals)) - {str(lhs)}:
+        rest = set().union(*({str(x) for x in p.free_symbols} for p in ch.parts[1:-1]))
+        if rest and rest <= set(vals):
+            out.add(Claim("value", "value", at, f"a chain ending in a number, at the values the paragraph gives "
+                          f"({', '.join(f'{k} = {v}' for k, v in sorted(vals.items()))})", {"values": vals}, it.line))
