@@ -24,6 +24,7 @@ from . import scan as SC
 from .common import (_FREQ, Claim, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
                      _lhs_rhs, _names_of, _plain, _sym)
 from .inline import _inline
+from .stability import hurwitz_claim, hurwitz_polynomials, sliding_claim
 
 def match(sc, models) -> Matched:
     out = Matched()
@@ -31,8 +32,11 @@ def match(sc, models) -> Matched:
     for it in sc.paper.items:
         if it.kind == "display":
             _display(sc, models, it, out)
+        elif it.chain is not None and hurwitz_claim(sc, models, it, it.chain, _inline_at(sc, it), out):
+            continue
         elif it.chain is not None and not it.fact:
             _inline(sc, models, it, out)
+    hurwitz_polynomials(sc, models, out)
     return out
 
 
@@ -145,7 +149,8 @@ def _equation(sc, models, it, ch, out, equation=None, latex=""):
     if SC.label_of(it) and equation is None and _control_law(sc, models, it, out):
         return
     reason = None
-    for fn in (_tf, _df, _hb_equation, _frequency, _amplitude, _frequency_equation, _chain, _identity):
+    for fn in (hurwitz_claim, sliding_claim, _tf, _df, _hb_equation, _frequency, _amplitude, _amplitude_chain,
+               _frequency_equation, _chain, _identity):
         reason = fn(sc, models, it, ch, at, out)
         if reason is True:
             out.claims[-1].names |= _names_of(ch)
@@ -361,6 +366,23 @@ def _amplitude(sc, models, it, ch, at, out):
     out.positive[str(lhs)] = "an HB amplitude"
     out.add(Claim(f"amplitude-{lhs}", "hb_amplitude", at, f"{lhs} = a formula in the parameters of model {m.name}"
                   + (f", on the frequency equation in {freq[0]}" if freq else ""), keys, it.line))
+    return True
+
+
+def _amplitude_chain(sc, models, it, ch, at, out):
+    """``\\hat x_S = \\hat\\sigma_S = F``: the amplitude of x equals one an earlier claim derives and
+    a formula; decided as the HB amplitude of x (the formula, the chain's last side)."""
+    if len(ch.parts) != 3 or ch.relations != ["=", "="] or not all(isinstance(p, sp.Symbol) for p in ch.parts[:2]):
+        return None
+    x, q = map(str, ch.parts[:2])
+    if not x.startswith("xhat") or out.defined.get(q) != "amplitude" or not isinstance(ch.parts[2], sp.Expr):
+        return None
+    names = {str(v) for v in ch.parts[2].free_symbols}
+    m = _pick(models, names, quantity=x)
+    if m is None or not _quantity_ok(m, names | _def_names(out)):
+        return None
+    out.add(Claim(f"amplitude-{x}", "hb_amplitude", at, f"{x} = {q} = a formula: the HB amplitude of x of model {m.name}",
+                  {"model": m.name, "output": "x"}, it.line))
     return True
 
 
