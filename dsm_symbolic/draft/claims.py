@@ -432,6 +432,9 @@ def _chain(sc, models, it, ch, at, out):
     names = [frozenset(_expanded(p, out).free_symbols) - {sp.Symbol("i")} for p in ch.parts]
     if len(set(names)) > 1:
         return "a chain whose sides are not in the same names: an equation, not a derivation?"
+    fixed = {str(x) for p in ch.parts for x in p.free_symbols if _FREQ.match(str(x)) and "_" in str(x)}
+    if fixed - set(out.defined):
+        return "a chain at a frequency the draft has not derived: it may hold there only"
     if any(p.is_Number for p in ch.parts) and not all(not p.free_symbols for p in ch.parts):
         return "a chain with a constant side: an equation being solved?"
     if not _functions_ok(ch.parts, out):
@@ -449,6 +452,9 @@ def _identity(sc, models, it, ch, at, out):
     if ch.part_limits or "\\lim" in it.latex or isinstance(lhs, sp.Symbol) or isinstance(rhs, sp.Symbol):
         return None
     heads = [f for f in lhs.atoms(sp.Function) if type(f).__name__ in out.functions]
+    fixed = [str(x) for x in (lhs - rhs).free_symbols if _FREQ.match(str(x)) and "_" in str(x)]
+    if heads and any(n not in out.defined for n in fixed):
+        return "an equation at a frequency the draft has not derived: it may hold there only"
     part = heads and isinstance(lhs, (sp.re, sp.im, sp.Abs)) and not rhs.atoms(sp.Function)
     defs = _def_names(out)
     ln, rn = {str(x) for x in lhs.free_symbols}, {str(x) for x in rhs.free_symbols}

@@ -38,6 +38,12 @@ def match_tables(sc, models, out):
             out.notes.append((line, f"table {label}", "no column is a quantity the draft knows"))
             continue
         table_rows, why_rows = _rows(rows, models, out, line)
+        stated = _caption_values(sc, label)
+        for r in table_rows:
+            for n, v in stated.items():
+                r["values"].setdefault(n, v)
+        if stated:
+            why_rows += "; the caption's values (" + ", ".join(f"{n} = {v}" for n, v in stated.items()) + ")"
         if not table_rows:
             out.notes.append((line, f"table {label}", "no row could be given a model and its values"))
             continue
@@ -66,6 +72,25 @@ def match_tables(sc, models, out):
         out.add(Claim(f"table-{label}".replace(":", "-"), "table", None, why, keys, line))
         for j, h in skipped:
             out.notes.append((line, f"table {label}, column {j}: {h}", "not a quantity the draft knows"))
+
+
+def _caption_values(sc, label):
+    """``\\caption{..., $K = 1$, $b = 0.001$.}``: the values a table's caption states."""
+    env = sc.doc._envs[sc.doc._label_env[label]]
+    text = sc.doc.clean[env.start:env.stop]
+    m = re.search(r"\\caption\s*\{", text)
+    if not m:
+        return {}
+    out = {}
+    for mm in re.finditer(r"\$([^$]*)\$", text[m.end():m.end() + 400]):
+        try:
+            ch = parse_chain(_SI.sub(lambda q: q.group(1), mm.group(1)), symbols=R._PlainNames())
+        except Exception:
+            continue
+        if ch.relations == ["="] and isinstance(ch.parts[0], sp.Symbol) and isinstance(ch.parts[1], sp.Expr) \
+                and ch.parts[1].is_Rational:
+            out[str(ch.parts[0])] = _exact(ch.parts[1])
+    return out
 
 
 def _limit_models(sc, models):
