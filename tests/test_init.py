@@ -70,3 +70,15 @@ def test_bad_input_is_one_line_and_exit_2(name, tmp_path, capsys):
     assert main(["init", str(tex), "--out", str(tmp_path / "d.toml")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("dsm init: error:") and "Traceback" not in err
+
+
+@pytest.mark.parametrize("tex", sorted((Path(__file__).parent / "data" / "lint").glob("*.tex")), ids=lambda p: p.stem)
+def test_hostile_and_unusual_papers_give_a_draft_that_compiles(tex, tmp_path):
+    d = draft_file(tex)  # every part the draft cannot read is a note, never an exception
+    out = tmp_path / "draft.toml"
+    out.write_text(d.toml())
+    if d.claims:
+        schema.load(out)
+        compile_file(tex, out)
+    else:
+        assert "# Claims-file draft" in out.read_text()

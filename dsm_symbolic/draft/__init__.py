@@ -26,6 +26,9 @@ from . import writer as W
 
 __all__ = ["Draft", "draft_file"]
 
+#: what SymPy raises on math the draft does not expect: the part is left out and listed
+_UNREAD = (ArithmeticError, TypeError, ValueError, AttributeError, NotImplementedError, RecursionError)
+
 
 @dataclass
 class Draft:
@@ -50,7 +53,10 @@ def draft_file(path, *, prune=True) -> Draft:
     if not p.is_file():
         raise ParseError(f"{path}: no such file")
     sc = SC.read(p)
-    models, notes = M.recognise(sc)
+    try:
+        models, notes = M.recognise(sc)
+    except _UNREAD as exc:
+        models, notes = [], [f"the loop's equations could not be read ({type(exc).__name__})"]
     found = C.match(sc, models)
     T.match_tables(sc, models, found)
     d = Draft(file=str(path), title=_title(sc.doc.clean) or p.stem, definitions=found.definitions,

@@ -30,14 +30,25 @@ def match(sc, models) -> Matched:
     out = Matched()
     _definitions(sc, out)
     for it in sc.paper.items:
-        if it.kind == "display":
-            _display(sc, models, it, out)
-        elif it.chain is not None and hurwitz_claim(sc, models, it, it.chain, _inline_at(sc, it), out):
-            continue
-        elif it.chain is not None and not it.fact:
-            _inline(sc, models, it, out)
-    hurwitz_polynomials(sc, models, out)
+        try:
+            _item(sc, models, it, out)
+        except (ArithmeticError, TypeError, ValueError, AttributeError, NotImplementedError, RecursionError) as exc:
+            # SymPy on math no paper of the examples prints: the item is left to the reader
+            out.notes.append((it.line, it.latex, f"the draft could not read it ({type(exc).__name__})"))
+    try:
+        hurwitz_polynomials(sc, models, out)
+    except (ArithmeticError, TypeError, ValueError, AttributeError, NotImplementedError, RecursionError) as exc:
+        out.notes.append((0, "Hurwitz polynomials", f"the draft could not read them ({type(exc).__name__})"))
     return out
+
+
+def _item(sc, models, it, out):
+    if it.kind == "display":
+        _display(sc, models, it, out)
+    elif it.chain is not None and hurwitz_claim(sc, models, it, it.chain, _inline_at(sc, it), out):
+        return
+    elif it.chain is not None and not it.fact:
+        _inline(sc, models, it, out)
 
 
 # ------------------------------------------------------------------ definitions

@@ -23,55 +23,63 @@ _SI = re.compile(r"\\(?:SI|qty)\s*\{([^{}]*)\}\s*\{\s*(?:s|\\second)\s*\}")
 
 def match_tables(sc, models, out):
     for label in sorted(sc.doc.labels):
-        env = sc.doc._label_env.get(label)
-        if env is None or sc.doc._envs[env].name not in ("table", "table*", "tabular", "tabular*", "tabularx"):
-            continue
         try:
-            rows = sc.doc.table(label)
-        except Exception:
-            continue
-        if len(rows) < 2:
-            continue
-        line = sc.line_of(sc.doc.labels[label])
-        cols, skipped = _columns(rows[0], out)
-        if not cols:
-            out.notes.append((line, f"table {label}", "no column is a quantity the draft knows"))
-            continue
-        table_rows, why_rows = _rows(rows, models, out, line)
-        stated = _caption_values(sc, label)
-        for r in table_rows:
-            for n, v in stated.items():
-                r["values"].setdefault(n, v)
-        if stated:
-            why_rows += "; the caption's values (" + ", ".join(f"{n} = {v}" for n, v in stated.items()) + ")"
+            _table(sc, models, out, label)
+        except (ArithmeticError, TypeError, ValueError, AttributeError, NotImplementedError) as exc:
+            out.notes.append((0, f"table {label}", f"the draft could not read it ({type(exc).__name__})"))
+
+
+def _table(sc, models, out, label):
+    """The table claim(s) of one labelled table, or notes why there are none."""
+    env = sc.doc._label_env.get(label)
+    if env is None or sc.doc._envs[env].name not in ("table", "table*", "tabular", "tabular*", "tabularx"):
+        return
+    try:
+        rows = sc.doc.table(label)
+    except Exception:  # not a table the reader takes: nothing to draft
+        return
+    if len(rows) < 2:
+        return
+    line = sc.line_of(sc.doc.labels[label])
+    cols, skipped = _columns(rows[0], out)
+    if not cols:
+        out.notes.append((line, f"table {label}", "no column is a quantity the draft knows"))
+        return
+    table_rows, why_rows = _rows(rows, models, out, line)
+    stated = _caption_values(sc, label)
+    for r in table_rows:
+        for n, v in stated.items():
+            r["values"].setdefault(n, v)
+    if stated:
+        why_rows += "; the caption's values (" + ", ".join(f"{n} = {v}" for n, v in stated.items()) + ")"
+    if not table_rows:
+        out.notes.append((line, f"table {label}", "no row could be given a model and its values"))
+        return
+    limits = _limit_models(sc, models)
+    hb = [c for c in cols if c["quantity"].startswith("hb_")]
+    if limits and hb and any(r.get("model") in limits or (len(models) == 1 and models[0].name in limits)
+                             for r in table_rows):
+        keep = [r for r in table_rows if r.get("model", models[0].name) not in limits]
+        lim_rows = [r for r in table_rows if r not in keep]
+        other = [c for c in cols if c not in hb]
+        for r in lim_rows:
+            out.notes.append((line, f"table {label}, row {r['row']}: HB columns",
+                              f"the paper states model {r.get('model')}'s HB amplitude as a limit (line "
+                              f"{limits[r.get('model', models[0].name)]}), so its HB cells may be limit values"))
+        if other and lim_rows:
+            out.add(Claim(f"table-{label}-{'-'.join(sorted(limits))}".replace(":", "-"), "table", None,
+                          "the columns that are no HB values, for the rows whose HB values may be limits",
+                          {"table": label, "rows": lim_rows, "columns": other}, line))
+        table_rows = keep
         if not table_rows:
-            out.notes.append((line, f"table {label}", "no row could be given a model and its values"))
-            continue
-        limits = _limit_models(sc, models)
-        hb = [c for c in cols if c["quantity"].startswith("hb_")]
-        if limits and hb and any(r.get("model") in limits or (len(models) == 1 and models[0].name in limits)
-                                 for r in table_rows):
-            keep = [r for r in table_rows if r.get("model", models[0].name) not in limits]
-            lim_rows = [r for r in table_rows if r not in keep]
-            other = [c for c in cols if c not in hb]
-            for r in lim_rows:
-                out.notes.append((line, f"table {label}, row {r['row']}: HB columns",
-                                  f"the paper states model {r.get('model')}'s HB amplitude as a limit (line "
-                                  f"{limits[r.get('model', models[0].name)]}), so its HB cells may be limit values"))
-            if other and lim_rows:
-                out.add(Claim(f"table-{label}-{'-'.join(sorted(limits))}".replace(":", "-"), "table", None,
-                              "the columns that are no HB values, for the rows whose HB values may be limits",
-                              {"table": label, "rows": lim_rows, "columns": other}, line))
-            table_rows = keep
-            if not table_rows:
-                continue
-        keys = {"table": label, "rows": table_rows, "columns": cols}
-        if len(models) == 1:
-            keys["model"] = models[0].name
-        why = "columns by their headers (" + ", ".join(f"{c['name']}: {c['quantity']}" for c in cols) + "); " + why_rows
-        out.add(Claim(f"table-{label}".replace(":", "-"), "table", None, why, keys, line))
-        for j, h in skipped:
-            out.notes.append((line, f"table {label}, column {j}: {h}", "not a quantity the draft knows"))
+            return
+    keys = {"table": label, "rows": table_rows, "columns": cols}
+    if len(models) == 1:
+        keys["model"] = models[0].name
+    why = "columns by their headers (" + ", ".join(f"{c['name']}: {c['quantity']}" for c in cols) + "); " + why_rows
+    out.add(Claim(f"table-{label}".replace(":", "-"), "table", None, why, keys, line))
+    for j, h in skipped:
+        out.notes.append((line, f"table {label}, column {j}: {h}", "not a quantity the draft knows"))
 
 
 def _caption_values(sc, label):
