@@ -82,3 +82,13 @@ def test_hostile_and_unusual_papers_give_a_draft_that_compiles(tex, tmp_path):
         compile_file(tex, out)
     else:
         assert "# Claims-file draft" in out.read_text()
+
+
+def test_an_existing_draft_is_not_overwritten_without_force(tmp_path, capsys):
+    out = tmp_path / "d.toml"
+    out.write_text("# edited by hand\n")
+    assert main(["init", str(DATA / "true_paper.tex"), "--out", str(out)]) == 2
+    assert out.read_text() == "# edited by hand\n"
+    assert capsys.readouterr().err.count("\n") == 1
+    assert main(["init", str(DATA / "true_paper.tex"), "--out", str(out), "--force", "--quiet"]) == 0
+    assert "[[claims]]" in out.read_text()

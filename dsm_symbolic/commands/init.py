@@ -13,7 +13,7 @@ def register(sub):
     p.add_argument("file", help="the paper's .tex file")
     p.add_argument("--out", default=None, metavar="FILE.toml",
                    help="where to write the draft (default: <stem>.claims.draft.toml beside the paper)")
-    p.add_argument("--force", action="store_true", help="overwrite an existing file")
+    p.add_argument("--force", action="store_true", help="overwrite an existing draft")
     p.add_argument("--check", action="store_true", help="then check the paper against the draft")
     p.set_defaults(func=run)
     return p
@@ -30,8 +30,8 @@ def write_draft(tex, out, *, force=False, quiet=False):
     from ..errors import DsmError
 
     out = Path(out) if out else default_out(tex)
-    if out.exists() and not force and out.resolve() != default_out(tex).resolve():
-        raise DsmError(f"{out}: exists (give --force to overwrite it)")
+    if out.exists() and not force:
+        raise DsmError(f"{out}: exists, perhaps edited (give --force to overwrite it)")
     d = draft_file(tex)
     out.write_text(d.toml())
     if not quiet:

@@ -35,6 +35,7 @@ def match(sc, models) -> Matched:
         except (ArithmeticError, TypeError, ValueError, AttributeError, NotImplementedError, RecursionError) as exc:
             # SymPy on math no paper of the examples prints: the item is left to the reader
             out.notes.append((it.line, it.latex, f"the draft could not read it ({type(exc).__name__})"))
+    _settle_pending(out)
     try:
         hurwitz_polynomials(sc, models, out)
     except (ArithmeticError, TypeError, ValueError, AttributeError, NotImplementedError, RecursionError) as exc:
@@ -161,7 +162,7 @@ def _equation(sc, models, it, ch, out, equation=None, latex=""):
         return
     reason = None
     for fn in (hurwitz_claim, sliding_claim, _tf, _df, _hb_equation, _frequency, _amplitude, _amplitude_chain,
-               _frequency_equation, _chain, _identity):
+               _frequency_equation, _frequency_response, _chain, _identity):
         reason = fn(sc, models, it, ch, at, out)
         if reason is True:
             out.claims[-1].names |= _names_of(ch)
@@ -433,6 +434,41 @@ def _frequency_equation(sc, models, it, ch, at, out):
                   f"switch's parameters of model {m.name} on the other: its frequency equation",
                   {"model": m.name, "variable": str(w)}, it.line))
     return True
+
+
+def _frequency_response(sc, models, it, ch, at, out):
+    """``\\Im\\{G(i\\omega_p)\\} = F(\\omega_p) = 0``: a part of a drafted transfer function, as a
+    formula and then as its value at a frequency a claim derives (checked when every claim is
+    matched: the frequency may be derived further on)."""
+    if len(ch.parts) < 3 or ch.relations != ["="] * (len(ch.parts) - 1) or not _plain(ch.parts):
+        return None
+    head = ch.parts[0]
+    if not isinstance(head, (sp.re, sp.im, sp.Abs)) or not isinstance(head.args[0], sp.Function):
+        return None
+    g = head.args[0]
+    name = type(g).__name__
+    if name not in out.functions or len(g.args) != 1 or any(p.atoms(sp.Function) for p in ch.parts[1:]):
+        return None
+    w = g.args[0] / (sp.I if g.args[0].has(sp.I) else _sym("i"))
+    if not isinstance(w, sp.Symbol):
+        return None
+    tf = next(c for c in out.claims if c.id == out.functions[name])
+    keys = {"model": tf.keys["model"], "input": tf.keys["input"]}
+    if "output" in tf.keys:
+        keys["output"] = tf.keys["output"]
+    c = out.add(Claim("frequency-response", "frequency_response", at, f"a part of {name} (claim {tf.id}) as a "
+                      f"formula in {w}, then its value there", keys, it.line))
+    if "_" in str(w):
+        c.pending = str(w)
+    return True
+
+
+def _settle_pending(out):
+    """Take out the frequency responses at a frequency no claim derives."""
+    for c in [c for c in out.claims if c.pending]:
+        if c.pending not in out.defined:
+            out.claims.remove(c)
+            out.notes.append((c.line, c.id, f"a frequency response at {c.pending}, which no claim derives"))
 
 
 def _chain(sc, models, it, ch, at, out):

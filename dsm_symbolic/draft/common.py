@@ -27,6 +27,7 @@ class Claim:
     keys: dict = field(default_factory=dict)
     line: int = 0
     names: set = field(default_factory=set)          # the names its math uses (declared in [symbols])
+    pending: str = ""                                # a frequency some claim must derive, else it is taken out
 
 
 @dataclass
