@@ -92,3 +92,10 @@ def test_an_existing_draft_is_not_overwritten_without_force(tmp_path, capsys):
     assert capsys.readouterr().err.count("\n") == 1
     assert main(["init", str(DATA / "true_paper.tex"), "--out", str(out), "--force", "--quiet"]) == 0
     assert "[[claims]]" in out.read_text()
+
+
+def test_the_readme_paper_draft_refutes_its_one_misprinted_value(tmp_path, capsys):
+    rc, claims = _check(DATA / "readme_paper.tex", tmp_path, capsys)  # README, "Check your own paper"
+    assert rc == 1
+    assert {i for i, c in claims.items() if c["verdict"] != "VERIFIED"} == {"value"}
+    assert {c["kind"] for c in claims.values()} >= {"transfer_function", "hb_equation", "describing_function"}

@@ -49,7 +49,22 @@ def _item(sc, models, it, out):
     elif it.chain is not None and hurwitz_claim(sc, models, it, it.chain, _inline_at(sc, it), out):
         return
     elif it.chain is not None and not it.fact:
+        if _inline_switch(sc, models, it, out):
+            return
         _inline(sc, models, it, out)
+
+
+def _inline_switch(sc, models, it, out):
+    """A describing function or an HB equation printed inline (``$N(a) = 4/(\\pi a)$``)."""
+    for fn in (_df, _hb_equation):
+        n = len(out.claims)
+        if fn(sc, models, it, it.chain, _inline_at(sc, it) or None, out) is True:
+            if out.claims[n:] and out.claims[-1].at is None:
+                out.claims.pop()
+                return False
+            out.claims[-1].names |= _names_of(it.chain)
+            return True
+    return False
 
 
 # ------------------------------------------------------------------ definitions

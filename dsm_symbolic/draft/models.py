@@ -120,8 +120,8 @@ def _law(lp, sc, it, lhs, rhs):
         return
     signs = rhs.atoms(sp.sign)
     sig = next(iter(signs)).args[0] if len(signs) == 1 else _sym("sigma")
-    if not (isinstance(sig, sp.Symbol) and str(sig).startswith("sigma")):
-        return
+    if not (isinstance(sig, sp.Symbol) and (str(sig).startswith("sigma") or str(sig) == lp.plant_state)):
+        return  # the switch acts on a sliding variable, or on the plant's state itself
     if signs == {sp.sign(sig)}:
         rest = sp.expand(rhs)
         root = [t for t in sp.Add.make_args(rest) if t.has(sp.Abs)]
