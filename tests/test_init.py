@@ -99,3 +99,15 @@ def test_the_readme_paper_draft_refutes_its_one_misprinted_value(tmp_path, capsy
     assert rc == 1
     assert {i for i, c in claims.items() if c["verdict"] != "VERIFIED"} == {"value"}
     assert {c["kind"] for c in claims.values()} >= {"transfer_function", "hb_equation", "describing_function"}
+
+
+def test_a_frequency_printed_before_the_harmonic_balance_is_not_drafted_as_one(tmp_path, capsys):
+    text = (DATA / "true_paper.tex").read_text().replace(
+        "\\section{Harmonic balance}",
+        "The actuator's corner frequency is\n\\begin{equation}\n  \\omega_c = \\frac{1}{2\\tau} . \\label{eq:corner}\n"
+        "\\end{equation}\n\\section{Harmonic balance}")
+    tex = tmp_path / "paper.tex"
+    tex.write_text(text)
+    rc, claims = _check(tex, tmp_path, capsys)
+    assert rc == 0 and "frequency-omega_c" not in claims
+    assert "eq:corner" not in json.dumps([c["where"] for c in claims.values()])

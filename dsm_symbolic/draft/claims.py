@@ -343,6 +343,16 @@ def _without_actuator(sc, models, m, it):
     return bare
 
 
+_HB_WORDS = re.compile(r"oscillat|periodic|chatter|harmonic|limit cycle|\bHB\b|describing function", re.I)
+
+
+def _in_hb_context(sc, it, out):
+    """After a drafted HB equation, or in a sentence about the oscillation: a frequency printed
+    elsewhere (an actuator's corner frequency) is no HB frequency."""
+    return any(c.kind == "hb_equation" for c in out.claims) or \
+        bool(_HB_WORDS.search(SC.prose_before(sc.doc, it.offset, words=30)))
+
+
 def _frequency(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
     if not isinstance(lhs, sp.Symbol) or not _FREQ.match(str(lhs)) or str(lhs) == "omega":
@@ -352,6 +362,8 @@ def _frequency(sc, models, it, ch, at, out):
     names = {str(x) for x in rhs.free_symbols}
     if any(_FREQ.match(n) for n in names) or not names:
         return None
+    if not _in_hb_context(sc, it, out):
+        return "a frequency printed before any harmonic balance: an HB frequency?"
     m = _pick(models, names, quantity=str(lhs))
     if m is None:
         return "a frequency, but no model (or several) fits it"
@@ -369,8 +381,10 @@ def _frequency(sc, models, it, ch, at, out):
 
 def _amplitude(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
-    if not isinstance(lhs, sp.Symbol) or "hat" not in str(lhs) or not isinstance(rhs, sp.Expr):
-        return None
+    if not isinstance(lhs, sp.Symbol) or not str(lhs).startswith(("sigmahat", "xhat")) or not isinstance(rhs, sp.Expr):
+        return None  # the amplitude of the sliding variable or of the state, not of another signal
+    if not _in_hb_context(sc, it, out):
+        return "an amplitude printed before any harmonic balance: an HB amplitude?"
     if rhs.has(S) or rhs.atoms(sp.Function) - rhs.atoms(sp.gamma, sp.Abs) or not rhs.free_symbols:
         return None
     names = {str(x) for x in rhs.free_symbols}
