@@ -70,6 +70,14 @@ def draft_file(path, *, prune=True) -> Draft:
     return d
 
 
+def _table_value(d, name):
+    """``(value, line)``: the value a drafted table's first row gives ``name``, or None."""
+    for c in d.claims:
+        if c.kind == "table" and c.keys["rows"] and name in c.keys["rows"][0]["values"]:
+            return c.keys["rows"][0]["values"][name], c.line
+    return None
+
+
 def _title(text):
     m = re.search(r"\\title\s*\{([^{}]*)\}", text)
     return " ".join(m.group(1).split()) if m else ""
@@ -104,9 +112,13 @@ def _symbols(sc, d, found):
             spec["assume"] = "positive"
             why = "a parameter of the actuator, positive in every value the paper gives it (no condition stated: check)"
         v = sc.example(name) if name not in claimed else None
+        row = _table_value(d, name) if v is None and name not in claimed else None
         if v is not None:
             spec["example"] = CM._exact(v.value)
             why = (why + "; " if why else "") + f"example from line {v.line}"
+        elif row is not None:
+            spec["example"], line = row
+            why = (why + "; " if why else "") + f"example from the first row of the table at line {line}"
         elif name in params:
             why = (why + "; " if why else "") + "no example value found"
         spec["why"] = why
