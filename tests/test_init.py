@@ -111,3 +111,21 @@ def test_a_frequency_printed_before_the_harmonic_balance_is_not_drafted_as_one(t
     rc, claims = _check(tex, tmp_path, capsys)
     assert rc == 0 and "frequency-omega_c" not in claims
     assert "eq:corner" not in json.dumps([c["where"] for c in claims.values()])
+
+
+ST = ROOT / "examples" / "papers" / "super_twisting" / "paper.tex"
+SLOWER = "The super-twisting loop always oscillates more slowly than the relay loop."
+
+
+@pytest.mark.parametrize("sentence, latex", [
+    (SLOWER, r"\omega_{\mathrm{ST}} < \omega_{\mathrm{S}}"),
+    ("The relay loop oscillates faster than the super-twisting loop.", r"\omega_{\mathrm{S}} > \omega_{\mathrm{ST}}"),
+    ("The super-twisting loop need not oscillate more slowly than the relay loop.", None),
+    ("The super-twisting loop may oscillate more slowly than the relay loop.", None),
+])
+def test_a_comparison_in_words_is_drafted_only_as_stated(sentence, latex, tmp_path):
+    tex = tmp_path / "paper.tex"
+    tex.write_text(ST.read_text().replace(SLOWER, sentence))
+    found = [c.at["latex"] for c in draft_file(tex, prune=False).claims
+             if c.kind == "statement" and c.at["sentence"].startswith(sentence.split(" than")[0][:20])]
+    assert found == ([latex] if latex else [])

@@ -22,8 +22,9 @@ from ..lint import reader as R
 from . import models as M
 from . import scan as SC
 from .common import (_FREQ, Claim, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
-                     _lhs_rhs, _names_of, _plain, _sym)
+                     _latex_of, _lhs_rhs, _names_of, _plain, _sym)
 from .inline import _inline
+from .prose import comparisons
 from .stability import hurwitz_claim, hurwitz_polynomials, sliding_claim
 
 def match(sc, models) -> Matched:
@@ -36,6 +37,10 @@ def match(sc, models) -> Matched:
             # SymPy on math no paper of the examples prints: the item is left to the reader
             out.notes.append((it.line, it.latex, f"the draft could not read it ({type(exc).__name__})"))
     _settle_pending(out)
+    try:
+        comparisons(sc, models, out)
+    except (ArithmeticError, TypeError, ValueError, AttributeError) as exc:
+        out.notes.append((0, "comparisons in words", f"the draft could not read them ({type(exc).__name__})"))
     try:
         hurwitz_polynomials(sc, models, out)
     except (ArithmeticError, TypeError, ValueError, AttributeError, NotImplementedError, RecursionError) as exc:
@@ -374,6 +379,7 @@ def _frequency(sc, models, it, ch, at, out):
         m = bare
     out.positive[str(lhs)] = "an HB frequency"
     out.defined[str(lhs)] = "frequency"
+    out.spellings[str(lhs)] = R.part_latex(ch, 0)
     out.add(Claim(f"frequency-{lhs}", "hb_frequency", at, f"{lhs} = a formula in the parameters of model {m.name}",
                   {"model": m.name, "define": str(lhs)}, it.line))
     return True
@@ -405,6 +411,7 @@ def _amplitude(sc, models, it, ch, at, out):
         keys["define"] = str(lhs)
         out.defined[str(lhs)] = "amplitude"
     out.positive[str(lhs)] = "an HB amplitude"
+    out.spellings[str(lhs)] = R.part_latex(ch, 0)
     out.add(Claim(f"amplitude-{lhs}", "hb_amplitude", at, f"{lhs} = a formula in the parameters of model {m.name}"
                   + (f", on the frequency equation in {freq[0]}" if freq else ""), keys, it.line))
     return True
@@ -425,17 +432,6 @@ def _amplitude_chain(sc, models, it, ch, at, out):
     out.add(Claim(f"amplitude-{x}", "hb_amplitude", at, f"{x} = {q} = a formula: the HB amplitude of x of model {m.name}",
                   {"model": m.name, "output": "x"}, it.line))
     return True
-
-
-def _latex_of(sc, name):
-    """A printed spelling of a symbol name, from the paper's text (e.g. ``\\omega_p``)."""
-    for it in sc.paper.items:
-        if it.chain is None:
-            continue
-        for k, p in enumerate(it.chain.parts):
-            if isinstance(p, sp.Symbol) and str(p) == name:
-                return R.part_latex(it.chain, k)
-    return name
 
 
 def _frequency_equation(sc, models, it, ch, at, out):

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ..lint import reader as R
 from . import scan as SC
 
 S = sp.Symbol("s")
@@ -42,6 +43,7 @@ class Matched:
     ids: set = field(default_factory=set)
     names: set = field(default_factory=set)          # names read here that the scan did not see
     forms: dict = field(default_factory=dict)        # function name -> "feedback" | "switch"
+    spellings: dict = field(default_factory=dict)    # symbol name -> its printed LaTeX
 
     def add(self, c):
         base, k = c.id, 2
@@ -110,3 +112,14 @@ def _expanded(p, out):
 def _exact(q):
     q = sp.Rational(q)
     return str(q.p) if q.q == 1 else f"{q.p}/{q.q}"
+
+
+def _latex_of(sc, name):
+    """A printed spelling of a symbol name, from the paper's text (e.g. ``\\omega_p``)."""
+    for it in sc.paper.items:
+        if it.chain is None:
+            continue
+        for k, p in enumerate(it.chain.parts):
+            if isinstance(p, sp.Symbol) and str(p) == name:
+                return R.part_latex(it.chain, k)
+    return name
