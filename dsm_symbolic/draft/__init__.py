@@ -5,7 +5,9 @@
 
 The draft is read by the project's readers (:mod:`.scan`: ``dsm lint``'s reader and the
 document reader), its loops recognised from the paper's equations (:mod:`.models`), its claims
-matched to kinds (:mod:`.claims`, :mod:`.tables`) and written as TOML (:mod:`.writer`).  The
+matched to kinds (:mod:`.claims` for displays, :mod:`.inline`, :mod:`.stability`,
+:mod:`.prose` for comparisons in words, :mod:`.tables`; shared pieces in :mod:`.common`) and
+written as TOML (:mod:`.writer`).  The
 draft is then compiled as ``dsm check`` compiles a claims file, and an entry the compiler
 refuses is taken out and listed with the refusal (:mod:`.prune`), so the file it writes always
 compiles.  A drafted claim expects VERIFIED: a REFUTED claim of the draft is a finding to read.
