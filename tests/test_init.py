@@ -58,8 +58,11 @@ def test_the_draft_marks_its_claims_and_lists_what_it_did_not_place(tmp_path):
     assert "# model relay_hysteresis_no_actuator:" in text  # the switch alone, for omega_0
     text = draft_file(DATA / "planted_paper.tex").toml()
     assert "# line 7: G(s) is a rational function of s; the loop of model relay" in text
-    notes = draft_file(ROOT / "proofs" / "paper" / "paper.tex").notes
-    assert any("limit" in why for _, _, why in notes)
+    first = draft_file(ROOT / "proofs" / "paper" / "paper.tex")
+    assert any("limit" in why for _, _, why in first.notes)
+    mono = [c for c in first.claims if c.kind == "monotone"]  # "The amplitude increases with $\tau$ for the SSM."
+    assert [(c.keys, c.at["latex"]) for c in mono] == [({"over": "tau", "direction": "increasing"},
+                                                         r"\hat \sigma_{\mathrm{S}}")]
 
 
 @pytest.mark.parametrize("name", ["missing.tex", "prose.tex", "binary.tex"])

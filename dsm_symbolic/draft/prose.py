@@ -25,6 +25,9 @@ _HEDGE = re.compile(r"\b(?:not|never|no|unless|may|might|can|cannot|could|for so
                     re.I)
 _WORDS = {"relay": ("relay",), "super_twisting": ("super-twisting", "super twisting"),
           "relay_hysteresis": ("hysteresis", "hysteretic")}
+_FLOAT = re.compile(r"\\begin\s*\{((?:equation|align|gather|multline|eqnarray|subequations|figure|table|tabular|"
+                    r"tikzpicture|array|[pbvBV]?matrix|cases)\*?)\}(?:(?!\\begin\s*\{).)*?\\end\s*\{\1\}", re.S)
+_MONOTONE = re.compile(r"\b(amplitude|frequency)\s+(increases|grows|decreases|falls)\s+with\s+\$([^$]*)\$", re.I)
 
 
 def comparisons(sc, models, out):
@@ -32,11 +35,12 @@ def comparisons(sc, models, out):
     if len(models) < 2:
         return
     text = re.sub(r"\\(?:sub)*section\*?\s*\{[^{}]*\}(?:\\label\s*\{[^{}]*\})?", "\n\n", sc.doc.clean)
+    for _ in range(4):  # displays, figures and tables are no prose; nested ones from the inside
+        text = _FLOAT.sub("\n\n", text)
     for para in re.split(r"\n\s*\n", text):
-        if "\\begin" in para:
-            continue
         for sentence in _SENTENCE.split(" ".join(para.split())):
-            _sentence(sc, models, out, quantities, sentence)
+            if "\\begin" not in sentence and "\\end" not in sentence:
+                _sentence(sc, models, out, quantities, sentence)
 
 
 def _quantities(out):
@@ -49,11 +53,18 @@ def _quantities(out):
 
 
 def _named(sentence, models):
-    """The models a sentence names, in the order it names them."""
+    """The models a sentence names, in the order it names them (by their kind, or by their
+    manifold's word when several share a kind: ``SSM``, ``DSM``)."""
     text = re.sub(r"\$[^$]*\$", " ", sentence).lower()
     hits = []
     for m in models:
         words = _WORDS.get(m.kind, ())
+        if sum(o.kind == m.kind for o in models) > 1:
+            words = tuple(w for w in m.keywords if w in ("ssm", "dsm", "static", "dynamic"))
+            pos = [mm.start() for w in words for mm in re.finditer(rf"\b{w}\b", text)]
+            if pos:
+                hits.append((min(pos), m))
+            continue
         pos = [text.find(w) for w in words if w in text]
         if pos:
             hits.append((min(pos), m))
@@ -61,6 +72,8 @@ def _named(sentence, models):
 
 
 def _sentence(sc, models, out, quantities, sentence):
+    if _monotone(sc, models, out, quantities, sentence):
+        return
     named = _named(sentence, models)
     rest = [m for m in models if not m.name.endswith("_no_actuator")]
     if len(rest) != 2 or not named or not all(any(m is r for r in rest) for m in named):
@@ -90,6 +103,38 @@ def _sentence(sc, models, out, quantities, sentence):
                           + (f", under ${cond[0]}$" if cond else ""), keys, _line(sc, key)))
         c.names |= {a[0], b[0]}
         return
+
+
+def _monotone(sc, models, out, quantities, sentence):
+    """``The amplitude increases with $\\tau$ for the SSM``: the derived amplitude (or frequency)
+    of the one loop the sentence names (or of the paper's one loop) is monotone in a symbol."""
+    from ..latex import parse_chain
+    from ..lint import reader as R
+
+    m = _MONOTONE.search(sentence)
+    if m is None or _HEDGE.search(re.sub(r"\$[^$]*\$", " ", sentence)):
+        return False
+    rest = [x for x in models if not x.name.endswith("_no_actuator")]
+    named = _named(sentence, rest)
+    if len(named) > 1 or (not named and len(rest) != 1):
+        return False
+    model = named[0] if named else rest[0]
+    q = quantities.get((model.name, m.group(1).lower()))
+    try:
+        ch = parse_chain(m.group(3), symbols=R._PlainNames())
+    except Exception:
+        return False
+    over = ch.parts[0]
+    key = _key(sc, sentence)
+    if q is None or ch.relations or not hasattr(over, "name") or over.name not in model.params or key is None:
+        return False
+    direction = "decreasing" if m.group(2).lower() in ("decreases", "falls") else "increasing"
+    latex = out.spellings.get(q[0]) or _latex_of(sc, q[0])
+    c = out.add(Claim("monotone", "monotone", {"sentence": key, "latex": latex}, f"the {m.group(1).lower()} of "
+                      f"model {model.name} (claim {q[1]}) said to be {direction} in {over.name}",
+                      {"over": over.name, "direction": direction}, _line(sc, key)))
+    c.names |= {q[0], over.name}
+    return True
 
 
 def _line(sc, key):
