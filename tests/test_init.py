@@ -132,3 +132,10 @@ def test_a_comparison_in_words_is_drafted_only_as_stated(sentence, latex, tmp_pa
     found = [c.at["latex"] for c in draft_file(tex, prune=False).claims
              if c.kind == "statement" and c.at["sentence"].startswith(sentence.split(" than")[0][:20])]
     assert found == ([latex] if latex else [])
+
+
+def test_json_lists_the_drafted_claims_and_what_was_not_placed(tmp_path, capsys):
+    assert main(["init", str(DATA / "true_paper.tex"), "--out", str(tmp_path / "d.toml"), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["models"] == ["relay"] and data["not_placed"] == []
+    assert [c["kind"] for c in data["claims"]][:3] == ["transfer_function", "describing_function", "hb_equation"]

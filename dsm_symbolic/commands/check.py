@@ -118,7 +118,7 @@ def _run(args):
     if getattr(args, "init", False):
         from .init import write_draft
 
-        args.claims = str(write_draft(path, args.claims, force=True, quiet=args.quiet or args.json))
+        args.claims = str(write_draft(path, args.claims, force=True, quiet=args.quiet or args.json)[0])
     claims = Path(args.claims) if args.claims else find_claims_file(path)
     client = default_client()
     via_client, theirs = whose_claims(claims, client)

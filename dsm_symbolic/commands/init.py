@@ -25,7 +25,7 @@ def default_out(tex):
 
 
 def write_draft(tex, out, *, force=False, quiet=False):
-    """Draft ``tex`` into ``out``; the path written."""
+    """Draft ``tex`` into ``out``: ``(path written, Draft)``."""
     from ..draft import draft_file
     from ..errors import DsmError
 
@@ -37,11 +37,18 @@ def write_draft(tex, out, *, force=False, quiet=False):
     if not quiet:
         sys.stderr.write(f"wrote {out}: {len(d.symbols)} symbols, {len(d.models)} models, "
                          f"{len(d.claims)} claims, {len(d.notes)} not placed\n")
-    return out
+    return out, d
 
 
 def run(args):
-    out = write_draft(args.file, args.out, force=args.force, quiet=args.quiet or args.json)
+    out, d = write_draft(args.file, args.out, force=args.force, quiet=args.quiet or args.json)
+    if args.json and not args.check:
+        import json
+
+        print(json.dumps({"draft": str(out), "symbols": sorted(d.symbols), "models": [m.name for m in d.models],
+                          "claims": [{"id": c.id, "kind": c.kind, "line": c.line, "why": c.why} for c in d.claims],
+                          "not_placed": [{"line": n, "math": str(t), "why": w} for n, t, w in d.notes]},
+                         indent=1, sort_keys=True))
     if not args.check:
         return 0
     from .check import run as check_run
