@@ -14,7 +14,9 @@ the same derived value.  Printed per paper:
 * ``errors found``: of the hand-written file's expected REFUTED / ERRATUM claims, those the
   draft refutes (REFUTED or ERRATUM at the same math);
 * ``false refutations``: draft refutations of math the hand-written file verifies (must be 0);
-  ``other refutations``: draft refutations of math the hand-written file does not hold (to read).
+  ``other refutations``: draft refutations of math the hand-written file does not hold (to read);
+* ``corrected copy``: the refutations of the draft of the paper with its deliberate errors
+  corrected (must be 0).
 
     python bench/bench_init.py [--runs N]
 """
@@ -37,6 +39,16 @@ PAPERS = [ROOT / "examples" / "papers" / n / "paper.tex" for n in ("smc_third_or
 DECIDED = ("VERIFIED", "REFUTED", "ERRATUM")
 BAD = ("REFUTED", "ERRATUM")
 FLOOR = 10.0
+#: the example papers' deliberate errors, corrected: a draft of the corrected paper must refute nothing
+CORRECTIONS = {
+    "smc_third_order": [(r"= -\frac{9}{8\tau} , \label{eq:real}", r"= -\frac{8}{9\tau} , \label{eq:real}"),
+                        (r"\hat\sigma = \frac{9 K \tau}{\pi} .", r"\hat\sigma = \frac{9 K \tau}{2\pi} ."),
+                        ("0.1532", "0.1432")],
+    "hysteresis_first_order": [(r"= \frac{2K}{\pi b} , \label{eq:freq}", r"= \frac{4K}{\pi b} , \label{eq:freq}"),
+                               ("0.003981", "0.003891"),
+                               (r"has its minimum at $\tau = 0$", r"has its infimum as $\tau \to 0$")],
+    "super_twisting": [(r"{2\gamma^2 k_1^2} .", r"{4\gamma^2 k_1^2} ."), ("517.0", "571.0")],
+}
 
 
 def _dsm(*args):
@@ -89,6 +101,21 @@ def _paper(tex):
             "covered": len(covered), "errors": len(errors), "found": len(found), "false": false, "other": other}
 
 
+def _corrected(tex):
+    """Refutations of the unedited draft of ``tex`` with its deliberate errors corrected."""
+    text = tex.read_text()
+    for old, new in CORRECTIONS[tex.parent.name]:
+        assert old in text, (tex, old)
+        text = text.replace(old, new)
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = Path(tmp) / "paper.tex"
+        copy.write_text(text)
+        draft = Path(tmp) / "draft.toml"
+        once(_dsm("init", copy, "--out", draft, "--quiet"))
+        drafted = _check(copy, draft)
+    return len(drafted), [c["id"] for c in drafted if c["verdict"] in BAD]
+
+
 def _timing(runs):
     tex = PAPERS[-1]
     with tempfile.TemporaryDirectory() as tmp:
@@ -114,6 +141,10 @@ def main(runs=3):
               f"false refutations {len(r['false'])}{' ' + ', '.join(r['false']) if r['false'] else ''}; "
               f"other refutations {len(r['other'])}{' ' + ', '.join(r['other']) if r['other'] else ''}")
         ok &= not r["false"]
+        if tex.parent.name in CORRECTIONS:
+            n, bad = _corrected(tex)
+            print(f"  corrected copy: {n} drafted claims, refutations {len(bad)}{' ' + ', '.join(bad) if bad else ''}")
+            ok &= not bad
     b, t = _timing(runs)
     print(f"dsm init proofs/paper/paper.tex median {t:.3f} s, import sympy median {b:.3f} s: "
           f"ratio {t / b:.2f} (floor: <= {FLOOR:g})")

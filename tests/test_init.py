@@ -139,3 +139,17 @@ def test_json_lists_the_drafted_claims_and_what_was_not_placed(tmp_path, capsys)
     data = json.loads(capsys.readouterr().out)
     assert data["models"] == ["relay"] and data["not_placed"] == []
     assert [c["kind"] for c in data["claims"]][:3] == ["transfer_function", "describing_function", "hb_equation"]
+
+
+def test_the_draft_of_an_example_with_its_errors_corrected_refutes_nothing(tmp_path, capsys):
+    text = (ROOT / "examples" / "papers" / "smc_third_order" / "paper.tex").read_text()
+    for old, new in [(r"= -\frac{9}{8\tau} , \label{eq:real}", r"= -\frac{8}{9\tau} , \label{eq:real}"),
+                     (r"\hat\sigma = \frac{9 K \tau}{\pi} .", r"\hat\sigma = \frac{9 K \tau}{2\pi} ."),
+                     ("0.1532", "0.1432")]:
+        assert old in text
+        text = text.replace(old, new)
+    tex = tmp_path / "paper.tex"
+    tex.write_text(text)
+    rc, claims = _check(tex, tmp_path, capsys)
+    assert rc == 0 and len(claims) == 22
+    assert {c["verdict"] for c in claims.values()} == {"VERIFIED"}
