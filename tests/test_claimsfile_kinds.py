@@ -34,6 +34,8 @@ The ratio $\frac{K\tau}{K}$ does not depend on $K$; wrongly, $K\tau^2$ does not 
 Over $m$, $K m + K/m$ has the smallest value $K$ (wrongly) or, rightly, the least value $2K$.
 Its limit is $\lim_{\tau \to 2} \frac{\tau^2 - 4}{\tau - 2} = 4$.
 With $\tilde m := K\tau m$ we have $\tilde m^2 < 4 \iff \tilde m < 2$.
+In the scaled gain, $\tilde m + 1/\tilde m$ is smallest at $\tilde m = 1$ (wrongly: at $\tilde m = 2$),
+whose minimum is $2$ (wrongly: the floor $1$).
 Some $\tau$ has $\tau^2 = 2\tau$, and a plant with $-2$ as pole gives
 \begin{equation}
   G(s) = \frac{K}{s + 2} . \label{eq:tf}
@@ -226,6 +228,49 @@ def test_a_printed_value_that_is_a_bound_but_not_the_minimum_is_refuted_with_the
     assert str(wrong.verdict) == "REFUTED", wrong.outcome.why
     assert wrong.outcome.extra["true_value"] == "2*K" and wrong.outcome.extra["argument"] == {"m": "1"}
     assert str(out["right-min"].verdict) == "VERIFIED"
+
+
+def test_an_extremum_over_a_defined_symbol_is_decided_in_its_chart(tmp_path):
+    # over \tilde m := K tau m (m eliminated, m = \tilde m/(K tau), K and tau fixed):
+    # \tilde m + 1/\tilde m is smallest at \tilde m = 1, where it is 2.  Expanded into m, the
+    # function no longer holds \tilde m: f(x) - f(x0) = 0 made every point an extremum
+    claims = ""
+    for cid, after, math, find, want in (
+            ("argmin", "is smallest at", "\\tilde m = 1", "argmin", "VERIFIED"),
+            ("wrong-argmin", "(wrongly: at", "\\tilde m = 2", "argmin", "REFUTED"),
+            ("min", "whose minimum is", "2", "min", "VERIFIED"),
+            ("wrong-min", "(wrongly: the floor", "1", "min", "REFUTED")):
+        claims += f"""
+        [[claims]]
+        id = "{cid}"
+        kind = "extremum"
+        at = {{ after = "{after}", math = '{math}' }}
+        of = '\\tilde m + 1/\\tilde m'
+        over = "mtilde"
+        find = "{find}"
+        expected = "{want}"
+        reason = "r"
+        """
+    out = _run(tmp_path, claims)
+    assert {k: str(r.verdict) for k, r in out.items()} == {
+        "argmin": "VERIFIED", "wrong-argmin": "REFUTED", "min": "VERIFIED", "wrong-min": "REFUTED"}
+    assert out["wrong-min"].outcome.extra["true_value"] == "2"
+    assert "in the paper's variable mtilde" in out["argmin"].outcome.method
+
+
+def test_an_extremum_over_a_constant_defined_symbol_is_undecided(tmp_path):
+    # \gamma := 2 Gamma(5/4)/(sqrt(pi) Gamma(7/4)) is a number: there is nothing to vary
+    out = _run(tmp_path, """
+        [[claims]]
+        id = "g"
+        kind = "extremum"
+        at = { after = "The constant of the power relay is", math = '\\gamma = 1.113' }
+        of = '(\\gamma - 2)^2'
+        over = "gamma"
+        expected = "UNDECIDED"
+        reason = "r"
+    """)
+    assert str(out["g"].verdict) == "UNDECIDED" and "is defined" in out["g"].outcome.why
 
 
 def test_a_quantity_that_does_not_depend_on_a_parameter(tmp_path):

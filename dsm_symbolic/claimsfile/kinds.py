@@ -314,8 +314,6 @@ def statement(c, ctx, loc, where, assume):
 
 
 def extremum(c, ctx, loc, where, assume):
-    from ..decide import equal, holds
-
     N = ctx.notation
     of = _no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
     x = _symbol(ctx, c["over"], f"{where}.over")
@@ -325,53 +323,86 @@ def extremum(c, ctx, loc, where, assume):
     printed = _no_undefined(side(loc, c, where), where, N.functions)
 
     def decide(ctx):
-        A = assume(ctx)
-        f = N.expand(of, where)
-        p = N.expand(printed, where)
-        sgn = 1 if find in ("argmin", "min") else -1
-        if find.startswith("arg"):
-            # x0 is an extremum point: x0 in the domain, and f(x) - f(x0) has one sign on it
-            # the point must satisfy the symbol's declaration too (x0 = 0 for a positive x is out)
-            decl = [c for c in (sp.Gt(p, 0) if x.is_positive else None, sp.Lt(p, 0) if x.is_negative else None,
-                                sp.Ge(p, 0) if x.is_nonnegative else None, sp.Le(p, 0) if x.is_nonpositive else None)
-                    if c is not None]
-            dom = [a.xreplace({x: p}) for a in A] + decl
-            if any(d is sp.false for d in dom):
-                return Outcome(REFUTED, "exact: the point is outside the domain", p, None, tuple(A),
-                               why=f"{x} = {p} violates the declaration or assumptions of {x}: the "
-                                   f"{find} is not attained in the domain")
-            inside = holds(sp.And(*dom), ()) if dom else None
-            if inside is not None and inside.verdict is not VERIFIED:
-                inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
-                return inside
-            out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
-            out.why = f"{find} of {sp.sstr(of)[:60]} over {x}: " + (out.why or "")
-            return out
-        # a value m: f >= m on the domain, and m attained at a point of the domain
-        out = holds(sgn * (f - p) >= 0, A)
-        if out.verdict is not VERIFIED:
-            return out
-        for r in sp.solve(sp.Eq(f, p), x):
-            if r.is_real is False:
-                continue
-            inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ()) if A else None
-            if inside is None or inside.verdict is VERIFIED:
-                return Outcome(VERIFIED, out.method + "; attained (exact root)", p, f, tuple(A),
-                               why=f"{find} {p} attained at {x} = {r}", certificate=out.certificate)
-        true = _true_extremum(f, x, A, sgn, holds)
-        if true is not None:
-            m, r, cert = true
-            gap = holds(sgn * (m - p) > 0, A)
-            if gap.verdict is VERIFIED:
-                return Outcome(REFUTED, out.method + "; the true " + find + " attained (exact root)",
-                               p, m, tuple(A), why=f"{p} is a bound but not the {find}: the {find} is"
-                               f" {m}, attained at {x} = {r} (and {sgn * (m - p)} > 0 on the domain)",
-                               certificate=cert, corrected=m,
-                               extra={"true_value": sp.sstr(m), "argument": {x.name: sp.sstr(r)}})
-        return Outcome(UNDECIDED, out.method, p, f, tuple(A),
-                       why=f"bound {p} holds but no point of the domain attaining it was found")
+        over = _over(N, x, of, printed, assume(ctx), where)
+        if over is None:
+            return Outcome(UNDECIDED, "not decided", None, None, (),
+                           why=f"{x} is defined ({x} := {sp.sstr(N.expand(x, where))[:60]}) and no "
+                               f"change of variables to it was found: over {x} the other symbols "
+                               f"of its definition would have to vary with it")
+        f, p, x_, A, chart = over
+        out = _extremum_of(f, p, x_, A, find)
+        if chart:
+            out.method = f"{out.method}; in the paper's variable {x}"[:200]
+            out.why = f"decided in {x} (a bijective change of variables): " + (out.why or "")
+        return out
 
     return Compiled(decide, f"{find} over {c['over']}: {loc.latex[:100]}")
+
+
+def _over(N, x, of, printed, A, where):
+    """``(f, p, x, A, chart)``: the function, the printed side, the variable and the assumptions
+    of an extremum over ``x``, expanded.  A defined ``x`` (``\\rho := \\mu/T``) is substituted
+    by the expansion, so the claim is decided in its chart instead (``x`` a variable, a symbol of
+    its definition eliminated: ``\\mu = \\rho T``, the others fixed); None when it has none."""
+    from .charts import Chart
+
+    f, p = N.expand(of, where), N.expand(printed, where)
+    if N.expand(x, where) == x:
+        return f, p, x, A, False
+    chart = Chart(N, x, extra=(of, printed)) if x in N.definitions else None
+    xc = next((k for k in chart.back if k.name == x.name), None) if chart else None
+    if xc is None:
+        return None
+    A = [chart.forward(a) for a in A] + list(chart.conditions)
+    return chart.forward(f), chart.forward(p), xc, A, True
+
+
+def _extremum_of(f, p, x, A, find):
+    """The extremum claim ``find`` of ``f`` over ``x`` with the printed ``p``, decided under ``A``."""
+    from ..decide import holds
+
+    sgn = 1 if find in ("argmin", "min") else -1
+    if find.startswith("arg"):
+        # x0 is an extremum point: x0 in the domain, and f(x) - f(x0) has one sign on it
+        # the point must satisfy the symbol's declaration too (x0 = 0 for a positive x is out)
+        decl = [c for c in (sp.Gt(p, 0) if x.is_positive else None, sp.Lt(p, 0) if x.is_negative else None,
+                            sp.Ge(p, 0) if x.is_nonnegative else None, sp.Le(p, 0) if x.is_nonpositive else None)
+                if c is not None]
+        dom = [a.xreplace({x: p}) for a in A] + decl
+        if any(d is sp.false for d in dom):
+            return Outcome(REFUTED, "exact: the point is outside the domain", p, None, tuple(A),
+                           why=f"{x} = {p} violates the declaration or assumptions of {x}: the "
+                               f"{find} is not attained in the domain")
+        inside = holds(sp.And(*dom), ()) if dom else None
+        if inside is not None and inside.verdict is not VERIFIED:
+            inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
+            return inside
+        out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
+        out.why = f"{find} of {sp.sstr(f)[:60]} over {x}: " + (out.why or "")
+        return out
+    # a value m: f >= m on the domain, and m attained at a point of the domain
+    out = holds(sgn * (f - p) >= 0, A)
+    if out.verdict is not VERIFIED:
+        return out
+    for r in sp.solve(sp.Eq(f, p), x):
+        if r.is_real is False:
+            continue
+        inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ()) if A else None
+        if inside is None or inside.verdict is VERIFIED:
+            return Outcome(VERIFIED, out.method + "; attained (exact root)", p, f, tuple(A),
+                           why=f"{find} {p} attained at {x} = {r}", certificate=out.certificate)
+    true = _true_extremum(f, x, A, sgn, holds)
+    if true is not None:
+        m, r, cert = true
+        gap = holds(sgn * (m - p) > 0, A)
+        if gap.verdict is VERIFIED:
+            return Outcome(REFUTED, out.method + "; the true " + find + " attained (exact root)",
+                           p, m, tuple(A), why=f"{p} is a bound but not the {find}: the {find} is"
+                           f" {m}, attained at {x} = {r} (and {sgn * (m - p)} > 0 on the domain)",
+                           certificate=cert, corrected=m,
+                           extra={"true_value": sp.sstr(m), "argument": {x.name: sp.sstr(r)}})
+    return Outcome(UNDECIDED, out.method, p, f, tuple(A),
+                   why=f"bound {p} holds but no point of the domain attaining it was found")
 
 
 def _true_extremum(f, x, A, sgn, holds):
