@@ -206,8 +206,59 @@ def _opaque(e):
     return bool(e.atoms(sp.Function))
 
 
+def _real_on_domain(e, assumptions):
+    """True if ``e`` (free of ``I``) is real wherever it is defined on the domain: real symbols,
+    numbers, ``pi``, sums, products, integer powers, ``|.|`` and powers with a rational
+    exponent of bases the prover shows ``>= 0`` under the assumptions.  False means only "not shown"."""
+    if e.is_Number or e is sp.pi or e is sp.E:
+        return e.is_real is True
+    if e.is_Symbol:
+        return e.is_real is True
+    if isinstance(e, (sp.Add, sp.Mul)) or isinstance(e, sp.Abs):
+        return all(_real_on_domain(a, assumptions) for a in e.args)
+    if isinstance(e, sp.Pow):
+        if not _real_on_domain(e.base, assumptions) or not e.exp.is_Rational:
+            return False
+        if e.exp.is_Integer:
+            return True
+        # a principal root of a negative number is complex, odd roots too ((-8)^(1/3))
+        from .errors import ProverError
+        try:
+            return prove(e.base >= 0, assumptions).verdict is VERIFIED
+        except ProverError:
+            return False
+    return False
+
+
+def _complex_moduli(e, assumptions):
+    """``e`` with every ``|u + i v|`` written ``sqrt(u^2 + v^2)``, where ``u`` and ``v`` (free of
+    ``I``) are shown real on the domain (:func:`_real_on_domain`); any other ``|.|`` of a complex
+    expression is left as it is.  ``|z|^2 = z^2`` holds for real ``z`` only, so the decisions
+    after this one may then treat every ``|.|`` as the modulus of a real expression."""
+    if not isinstance(e, sp.Basic) or not any(a.args[0].has(sp.I) for a in e.atoms(sp.Abs)):
+        return e
+    j = sp.Dummy("j")
+    reps = {}
+    for ab in e.atoms(sp.Abs):
+        z = _complex_moduli(ab.args[0], assumptions).xreplace({sp.I: j})
+        if not z.has(j):
+            continue
+        try:
+            poly = sp.Poly(sp.expand(z), j)
+        except sp.PolynomialError:
+            continue
+        parts = [sp.Integer(0), sp.Integer(0)]
+        for (k,), c in poly.terms():
+            parts[k % 2] += (-1) ** (k // 2) * c   # j^k = (-1)^(k//2) j^(k%2)
+        if any(p.has(j) or not _real_on_domain(p, assumptions) for p in parts):
+            continue
+        reps[ab] = sp.sqrt(sp.expand(parts[0] ** 2 + parts[1] ** 2))
+    return e.xreplace(reps)
+
+
 def _equal_core(paper, derived, assumptions, why):
     paper, derived = _min_max_as_abs(paper), _min_max_as_abs(derived)
+    paper, derived = _complex_moduli(paper, assumptions), _complex_moduli(derived, assumptions)
     raw = paper - derived
     if isinstance(raw, sp.Basic) and raw.has(sp.Limit, sp.Derivative, sp.Integral):
         # an operation left unevaluated (a limit of an implicitly defined quantity): ``cancel``

@@ -214,3 +214,25 @@ def test_identities_with_radicals_are_decided_without_and_with_sympys_cancel():
     # a wrong radical is never verified
     assert equal(sp.sqrt(x + 1) * (y + 1), sp.sqrt(x + 2) * (y + 1)).verdict is not VERIFIED
     assert equal(sp.sqrt(x + 1), -sp.sqrt(x + 1)).verdict is REFUTED
+
+
+def test_the_modulus_of_a_complex_expression_is_decided_where_its_parts_are_real():
+    from dsm_symbolic.errors import ProverError
+
+    A, b, M, w = sp.symbols("A b M omega", positive=True)
+    x = sp.Symbol("x", real=True)
+    # |N_h(A)| of the relay with hysteresis: its real part holds sqrt(1 - b^2/A^2), real for A > b
+    N = 4 * M / (sp.pi * A) * (sp.sqrt(1 - b**2 / A**2) - sp.I * b / A)
+    assert equal(sp.Abs(N), 4 * M / (sp.pi * A), (A > b,)).verdict is VERIFIED
+    assert equal(sp.Abs(N), 3 * M / (sp.pi * A), (A > b,)).verdict is REFUTED
+    assert equal(sp.Abs(1 / (1 + sp.I * w)), 1 / sp.sqrt(1 + w**2)).verdict is VERIFIED
+    out = equal(sp.Abs(1 + sp.I * w), 1 + w)
+    assert out.verdict is REFUTED and out.counterexample
+    # |z| is sqrt(u^2 + v^2) only for real u and v: without A > b, or with an odd root of a
+    # negative number (SymPy's principal cube root of -8 is 1 + sqrt(3) i), nothing is decided
+    for z, rhs, assume in ((N, 4 * M / (sp.pi * A), ()),
+                           (sp.cbrt(x) + sp.I, sp.sqrt(x ** sp.Rational(2, 3) + 1), (x < 0,))):
+        try:
+            assert equal(sp.Abs(z), rhs, assume).verdict is not VERIFIED
+        except ProverError:
+            pass
