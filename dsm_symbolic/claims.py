@@ -93,7 +93,16 @@ class Outcome:
 
 
 def _srepr(e):
-    return e if e is None or isinstance(e, str) else sp.srepr(e)
+    """``srepr(e)`` with every Dummy's index numbered in order of appearance: SymPy draws the
+    first index at random when it is imported, so the printed index would change from run to
+    run; distinct Dummies keep distinct numbers (their order, that of creation, is kept)."""
+    if e is None or isinstance(e, str):
+        return e
+    import re
+
+    order = {}
+    return re.sub(r"dummy_index=(\d+)", lambda m: f"dummy_index={order.setdefault(m.group(1), len(order))}",
+                  sp.srepr(e))
 
 
 def _latex(e):

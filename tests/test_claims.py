@@ -236,3 +236,11 @@ def test_the_modulus_of_a_complex_expression_is_decided_where_its_parts_are_real
             assert equal(sp.Abs(z), rhs, assume).verdict is not VERIFIED
         except ProverError:
             pass
+
+
+def test_a_dummy_prints_the_same_index_in_every_run():
+    # SymPy draws the first Dummy index at random on import: the JSON numbers them instead
+    w1, w2 = sp.Dummy("w", positive=True), sp.Dummy("w", positive=True)
+    r = Outcome(VERIFIED, "m", w1 + 2 * w2, w1 * w2).render()
+    assert r["paper_expr"].count("dummy_index=0") == 1 and r["paper_expr"].count("dummy_index=1") == 1
+    assert "dummy_index=0" in r["derived_expr"] and str(w1.dummy_index) not in r["derived_expr"]
