@@ -11,7 +11,8 @@ beside the wall-clock times: on a loaded machine they show what the programs the
     python bench/bench_check.py [--runs N] [--paper PAPER.tex]
 
 ``--paper`` measures another paper the same way (``examples/papers/super_twisting/paper.tex``:
-29 claims, four of them shooting orbits of super-twisting).
+29 claims, four of them shooting orbits of super-twisting; ``examples/papers/servo_relay/paper.tex``:
+40 claims in the notation papers print, with certified roots of a quintic and exact orbits).
 """
 
 import argparse
