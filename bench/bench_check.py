@@ -12,7 +12,7 @@ beside the wall-clock times: on a loaded machine they show what the programs the
 
 ``--paper`` measures another paper the same way (``examples/papers/super_twisting/paper.tex``:
 29 claims, four of them shooting orbits of super-twisting; ``examples/papers/servo_relay/paper.tex``:
-40 claims in the notation papers print, with certified roots of a quintic and exact orbits).
+41 claims in the notation papers print, with certified roots of a quintic and exact orbits).
 """
 
 import argparse

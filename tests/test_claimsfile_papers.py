@@ -142,7 +142,7 @@ def servo():
 
 
 def test_every_claim_of_the_servo_paper_gets_its_expected_verdict(servo):
-    assert len(servo) == 40
+    assert len(servo) == 41
     assert [i for i, r in servo.items() if not r.ok] == []
     refuted = sorted(i for i, r in servo.items() if str(r.verdict) == "REFUTED")
     # the three deliberate errors, each of its own kind; every other claim is VERIFIED
