@@ -75,3 +75,18 @@ def test_a_results_file_without_claims_is_a_one_line_error():
         entries_from_json(json.dumps({"totals": {}}))
     with pytest.raises(DsmError, match="does not parse"):
         entries_from_json("{not json")
+
+
+def test_a_certified_root_is_rebuilt_and_a_malformed_one_refused():
+    from dsm_symbolic.certroot import real_roots
+
+    w = sp.Dummy("w", real=True)
+    (r,) = [x for x in real_roots(w**5 * sp.pi + 5 * w**3 * sp.pi + 40 * w**2 + 4 * w * sp.pi - 80, w)]
+    back = from_srepr(sp.srepr(r))
+    assert type(back).__name__ == "CertifiedRoot" and back.index == r.index
+    assert abs(sp.N(back, 30) - sp.N(r, 30)) < sp.Float("1e-25")
+    for bad in ("CertifiedRoot(Symbol('x'), Symbol('x'))",
+                "CertifiedRoot(Add(Symbol('x'), Symbol('y')), Symbol('x'), Integer(0))",
+                "CertifiedRoot(sin(Symbol('x')), Symbol('x'), Integer(0))"):
+        with pytest.raises(SreprError):
+            from_srepr(bad)

@@ -40,7 +40,7 @@ _CALLABLE = {
     "Union", "Intersection", "Complement", "ImmutableDenseMatrix", "MutableDenseMatrix",
     "ImmutableMatrix", "Matrix", "Function", "Lambda", "Limit", "Derivative", "Integral",
     "conjugate", "arg", "floor", "ceiling", "Mod", "AlgebraicNumber", "CRootOf", "ComplexRootOf",
-    "PurePoly", "Poly", "Order", "Contains", "Reals", "UnevaluatedExpr",
+    "PurePoly", "Poly", "Order", "Contains", "Reals", "UnevaluatedExpr", "CertifiedRoot",
 }
 #: bare names ``srepr`` prints for singletons
 _NAMES = {
@@ -122,6 +122,8 @@ def _build(node):
             kwargs.pop("dummy_index", None)
             # a Dummy comes back as a Symbol of the same name and assumptions
             return sp.Symbol(args[0], **{k: v for k, v in kwargs.items() if isinstance(v, bool)})
+        if name == "CertifiedRoot":
+            return _certified_root(args, kwargs)
         if name == "Float":
             if kwargs.get("precision") is not None:
                 kwargs["precision"] = int(kwargs["precision"])
@@ -133,6 +135,19 @@ def _build(node):
             return ctor(*args)
         return ctor(*args, **kwargs)
     raise SreprError(f"syntax {type(node).__name__} is not allowed")
+
+
+def _certified_root(args, kwargs):
+    """A real root of a polynomial with constant coefficients (:mod:`dsm_symbolic.certroot`),
+    rebuilt from its polynomial, variable and index; anything else is refused."""
+    from ..certroot import CertifiedRoot
+
+    ok = (len(args) == 3 and not kwargs and isinstance(args[1], sp.Symbol)
+          and isinstance(args[2], sp.Integer) and isinstance(args[0], sp.Expr)
+          and args[0].free_symbols <= {args[1]} and args[0].is_polynomial(args[1]))
+    if not ok:
+        raise SreprError("CertifiedRoot takes a polynomial in one variable, the variable and an index")
+    return CertifiedRoot(*args)
 
 
 # --------------------------------------------------------------------------- entries
