@@ -91,7 +91,7 @@ def _run(args):
     if not path.is_file():
         raise DsmError(f"{path}: no such file")
     if getattr(args, "init", False):
-        from .init import write_draft
+        from ..draft import write_draft
 
         args.claims = str(write_draft(path, args.claims, force=True, quiet=args.quiet or args.json)[0])
     claims = Path(args.claims) if args.claims else find_claims_file(path)

@@ -4,9 +4,6 @@ against the draft, as ``dsm check PAPER.tex --init`` does."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 
 def register(sub):
     p = sub.add_parser("init", help="draft a claims file from a paper's LaTeX")
@@ -19,28 +16,9 @@ def register(sub):
     return p
 
 
-def default_out(tex):
-    t = Path(tex)
-    return t.with_name(t.stem + ".claims.draft.toml")
-
-
-def write_draft(tex, out, *, force=False, quiet=False):
-    """Draft ``tex`` into ``out``: ``(path written, Draft)``."""
-    from ..draft import draft_file
-    from ..errors import DsmError
-
-    out = Path(out) if out else default_out(tex)
-    if out.exists() and not force:
-        raise DsmError(f"{out}: exists, perhaps edited (give --force to overwrite it)")
-    d = draft_file(tex)
-    out.write_text(d.toml())
-    if not quiet:
-        sys.stderr.write(f"wrote {out}: {len(d.symbols)} symbols, {len(d.models)} models, "
-                         f"{len(d.claims)} claims, {len(d.notes)} not placed\n")
-    return out, d
-
-
 def run(args):
+    from ..draft import write_draft
+
     out, d = write_draft(args.file, args.out, force=args.force, quiet=args.quiet or args.json)
     if args.json and not args.check:
         import json

@@ -16,6 +16,7 @@ compiles.  A drafted claim expects VERIFIED: a REFUTED claim of the draft is a f
 from __future__ import annotations
 
 import re
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -126,3 +127,23 @@ def _symbols(sc, d, found):
         spec["why"] = why
         out[name] = spec
     return out
+
+
+def default_out(tex):
+    t = Path(tex)
+    return t.with_name(t.stem + ".claims.draft.toml")
+
+
+def write_draft(tex, out, *, force=False, quiet=False):
+    """Draft ``tex`` into ``out``: ``(path written, Draft)``."""
+    from ..errors import DsmError
+
+    out = Path(out) if out else default_out(tex)
+    if out.exists() and not force:
+        raise DsmError(f"{out}: exists, perhaps edited (give --force to overwrite it)")
+    d = draft_file(tex)
+    out.write_text(d.toml())
+    if not quiet:
+        sys.stderr.write(f"wrote {out}: {len(d.symbols)} symbols, {len(d.models)} models, "
+                         f"{len(d.claims)} claims, {len(d.notes)} not placed\n")
+    return out, d
