@@ -433,7 +433,13 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
         return run(registry, make_ctx(), ids=ids, progress=progress, budget=budget)
     ctx = make_ctx()
     if hasattr(ctx, "warm"):
-        ctx.warm()  # derive what most claims share once, before the fork
+        # derive what most claims share once, before the fork; within one claim's budget (past
+        # it the workers derive what they need, each under its own budget: nothing is unbounded)
+        try:
+            with claim_budget(budget):
+                ctx.warm()
+        except OutOfTime:
+            pass
     # What exists now is shared with the workers copy-on-write; frozen, the cyclic garbage
     # collector never walks it, so a worker's collections do not touch (and copy) those pages.
     gc.freeze()

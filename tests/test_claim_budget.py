@@ -77,3 +77,18 @@ def test_a_negative_budget_is_refused_in_one_line(tmp_path):
     assert p.returncode == 2
     assert p.stderr.strip().splitlines() == [p.stderr.strip()]
     assert "claim-timeout=-1.0" in p.stderr and "Traceback" not in p.stderr
+
+
+class _SlowWarm:
+    """A context whose shared derivations before the fork never end."""
+
+    def warm(self):
+        while True:
+            pass
+
+
+def test_the_shared_derivations_before_the_fork_are_bounded_too():
+    t0 = time.perf_counter()
+    results = {r.claim.id: r for r in C.run_parallel(_registry(_quick), _SlowWarm, workers=2, budget=0.5)}
+    assert time.perf_counter() - t0 < 20
+    assert all(r.verdict is VERIFIED for r in results.values())
