@@ -282,15 +282,18 @@ def loads_model(text, *, source="<model>", overrides=None):
     return model_from_dict(data, source=source)
 
 
-def model_from_dict(data, *, source="<model>"):
-    """Build a :class:`Model` from the parsed TOML tables (all checks happen here)."""
+def model_from_dict(data, *, source="<model>", aliases=None):
+    """Build a :class:`Model` from the parsed TOML tables (all checks happen here).
+
+    ``aliases`` maps other spellings of declared symbols to their names (a claims file's
+    ``latex`` spellings: ``T_e`` for the symbol ``Te``); the model's expressions may use either."""
     try:
-        return _model_from_dict(data, source)
+        return _model_from_dict(data, source, aliases or {})
     except RecursionError:
         raise ModelError(f"{source}: model nested too deeply") from None
 
 
-def _model_from_dict(data, source):
+def _model_from_dict(data, source, aliases):
     _check_keys(data, TOP_KEYS, "")
     meta = data.get("model", {})
     _check_keys(meta, MODEL_KEYS, "model")
@@ -301,6 +304,9 @@ def _model_from_dict(data, source):
     description = meta.get("description", "")[:2000]
 
     symbols, assumptions = _read_symbols(data.get("symbols", {}))
+    for spelled, name in sorted(aliases.items()):
+        if name in symbols and spelled not in symbols:
+            symbols[spelled] = symbols[name]
     values = _read_values(data.get("values", {}), symbols)
 
     forms = [k for k in ("smc", "loop") if k in data]

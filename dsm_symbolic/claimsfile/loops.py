@@ -62,6 +62,14 @@ class PaperModel:
         return expr.xreplace(self.model.values)
 
 
+def _spellings(notation):
+    """``{reader's name: symbol name}`` of the declared symbols' ``latex`` spellings, so that a
+    model's expressions may write a symbol as the paper prints it."""
+    declared = {sym: name for name, sym in getattr(notation, "symbols", {}).items()}
+    return {k: declared[v] for k, v in getattr(notation, "table", {}).items()
+            if isinstance(v, sp.Symbol) and v in declared and k != declared[v]}
+
+
 def build_model(name, table, notation, examples):
     """Read ``[models.NAME]`` through :func:`dsm_symbolic.modelfile.model_from_dict`.
 
@@ -82,7 +90,7 @@ def build_model(name, table, notation, examples):
     vals.update(over)
     data["values"] = vals
     try:
-        model = model_from_dict(data, source=where)
+        model = model_from_dict(data, source=where, aliases=_spellings(notation))
     except DsmError as exc:
         msg = str(exc).splitlines()[0]
         raise ClaimsFileError(msg if msg.startswith(where) else f"{where}: {msg}") from None
