@@ -312,13 +312,20 @@ class _TwoEnded:
         import multiprocessing as mp
 
         fork = mp.get_context("fork")
-        self._ends = fork.RawArray("q", [0, n])
+        self._ends = fork.RawArray("q", [0, n, 0])  # lo, hi, claims decided
         self._lock = fork.Lock()
+        self.n = n
+
+    def done(self):
+        """Count one more claim decided (by any process); the count so far."""
+        with self._lock:
+            self._ends[2] += 1
+            return self._ends[2]
 
     def take(self, front):
         """The next index from the front (or the back), or None when the queue is empty."""
         with self._lock:
-            lo, hi = self._ends
+            lo, hi = self._ends[0], self._ends[1]
             if lo >= hi:
                 return None
             if front:
@@ -328,11 +335,23 @@ class _TwoEnded:
             return hi - 1
 
 
-def _drain(queue, front, claims, registry, ctx, keep, budget=None):
+def _drain(queue, front, claims, registry, ctx, keep, budget=None, progress=None):
     out = []
     while (i := queue.take(front)) is not None:
         out.append(_decide_one(registry, ctx, claims[i], keep, budget))
+        if progress:  # in whichever process decided it, as it is decided
+            report(progress, queue.done(), queue.n, claims[i], out[-1][2])
     return out
+
+
+def report(progress, i, n, cid, seconds):
+    """Tell ``progress`` that claim ``cid`` (the ``i``-th of ``n``) took ``seconds``: as
+    ``progress(i, n, cid, seconds)`` when it says it takes the time (``takes_seconds``), else
+    as ``progress(i, n, cid)``."""
+    if getattr(progress, "takes_seconds", False):
+        progress(i, n, cid, seconds)
+    else:
+        progress(i, n, cid)
 
 
 def _portable(part):
@@ -353,7 +372,7 @@ def _portable(part):
         return pickle.dumps(safe, protocol=pickle.HIGHEST_PROTOCOL)
 
 
-def _fork_worker(queue, claims, registry, ctx, keep, budget=None):
+def _fork_worker(queue, claims, registry, ctx, keep, budget=None, progress=None):
     """Fork a process that drains ``queue`` from the front and sends its results through a
     pipe; returns ``(pid, read_fd)``."""
     import os
@@ -364,7 +383,7 @@ def _fork_worker(queue, claims, registry, ctx, keep, budget=None):
         code = 0
         try:
             os.close(r)
-            data = _portable(_drain(queue, True, claims, registry, ctx, keep, budget))
+            data = _portable(_drain(queue, True, claims, registry, ctx, keep, budget, progress))
             with os.fdopen(w, "wb") as fh:
                 fh.write(data)
         except BaseException:  # noqa: BLE001 - reported by the parent as a failed worker
@@ -431,9 +450,9 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     queue = _TwoEnded(len(claims))
     keep = keep_expressions
     n_children = min(workers, len(claims)) - 1
-    children = [_fork_worker(queue, claims, registry, ctx, keep, budget) for _ in range(n_children)]
+    children = [_fork_worker(queue, claims, registry, ctx, keep, budget, progress) for _ in range(n_children)]
     try:
-        mine = _drain(queue, False, claims, registry, ctx, keep, budget)
+        mine = _drain(queue, False, claims, registry, ctx, keep, budget, progress)
     except BaseException:  # interrupted: stop the workers, then let the interruption through
         for pid, fd in children:
             _stop(pid, fd)
@@ -442,7 +461,7 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
         gc.unfreeze()
     parts = [_collect(pid, fd) for pid, fd in children]
     decided = {cid: (o, dt, latex) for part in parts + [mine] for cid, o, dt, latex in part}
-    return run(registry, _Replay(decided, lambda: ctx), ids=claims, progress=progress)
+    return run(registry, _Replay(decided, lambda: ctx), ids=claims)  # progress: told above
 
 
 class _Replay:
@@ -513,7 +532,7 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
         source = ctx.source_file(c) if hasattr(ctx, "source_file") else None
         results[c.id] = Result(c, out, out.verdict, dt, latex, source_file=source)
         if progress:
-            progress(i + 1, len(claims), c.id)
+            report(progress, i + 1, len(claims), c.id, dt)
     # Dependency rule, in order (dependencies are declared on earlier or later claims alike).
     changed = True
     while changed:

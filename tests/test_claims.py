@@ -214,3 +214,27 @@ def test_identities_with_radicals_are_decided_without_and_with_sympys_cancel():
     # a wrong radical is never verified
     assert equal(sp.sqrt(x + 1) * (y + 1), sp.sqrt(x + 2) * (y + 1)).verdict is not VERIFIED
     assert equal(sp.sqrt(x + 1), -sp.sqrt(x + 1)).verdict is REFUTED
+
+
+def test_progress_is_told_as_each_claim_is_decided_in_whichever_process_decides_it(tmp_path):
+    from types import SimpleNamespace
+
+    from dsm_symbolic.export import progress
+
+    n = 12
+    log = tmp_path / "progress.log"
+    with open(log, "a") as stream:  # appended to by the parent and the forked worker alike
+        show = progress.claims(SimpleNamespace(progress=True, quiet=True, json=True), stream=stream)
+        res = C.run_parallel(_timed_registry(n, 0.02), _Ctx, workers=2, progress=show)
+    lines = log.read_text().splitlines()
+    assert len(lines) == n and len(res) == n
+    counts = sorted(int(line[1:line.index("/")]) for line in lines)
+    assert counts == list(range(1, n + 1))  # one count per claim, shared by the processes
+    assert sorted(line.split()[-3] for line in lines) == [f"c{i:02d}" for i in range(n)]
+    assert all(line.endswith(" s") for line in lines)  # each with its time
+
+
+def test_a_progress_callback_of_three_arguments_still_works():
+    seen = []
+    C.run(_registry(), _Ctx(), progress=lambda i, n, cid: seen.append((i, n, cid)))
+    assert seen == [(1, 3, "a"), (2, 3, "b"), (3, 3, "thm")]

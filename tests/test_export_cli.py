@@ -124,3 +124,21 @@ def test_the_progress_bar_stays_quiet_under_ci_a_pipe_quiet_or_json(monkeypatch)
         a = _Args()
         setattr(a, flag, True)
         assert progress.bar(a, stream=_Tty()) is None
+
+
+def test_the_claims_progress_is_a_line_per_claim_when_asked_and_a_counter_on_a_terminal(monkeypatch):
+    monkeypatch.delenv("CI", raising=False)
+    asked = _Args()
+    asked.progress, asked.json = True, True  # asked for: even with --json, on standard error
+    s = io.StringIO()
+    show = progress.claims(asked, stream=s)
+    show(1, 2, "a", 0.5)
+    show(2, 2, "b", 1.25)
+    assert s.getvalue() == "[  1/2] a  0.50 s\n[  2/2] b  1.25 s\n"
+    t = _Tty()
+    show = progress.claims(_Args(), stream=t)
+    show(1, 2, "a", 0.5)
+    assert "1/2" in t.getvalue() and "\n" not in t.getvalue()
+    show(2, 2, "b", 0.5)
+    assert t.getvalue().endswith("\r")  # erased at the end
+    assert progress.claims(_Args(), stream=io.StringIO()) is None  # a pipe, not asked

@@ -26,7 +26,11 @@ def register(sub):
 
 
 def add_budget(p):
-    """``--claim-timeout``: the time budget of one claim (:mod:`dsm_symbolic.budget`)."""
+    """``--claim-timeout``: the time budget of one claim (:mod:`dsm_symbolic.budget`); and
+    ``--progress``, a line per claim decided on standard error (:mod:`..export.progress`)."""
+    p.add_argument("--progress", action="store_true",
+                   help="print a line per claim decided (its id and time) on standard error, even "
+                        "when it is not a terminal (on a terminal a one-line counter is shown anyway)")
     p.add_argument("--claim-timeout", type=float, default=None, metavar="SECONDS",
                    help=f"time budget of one claim; a claim out of time is UNDECIDED with the reason "
                         f"(default: {DEFAULT_SECONDS:g}; 0: none)")
@@ -150,18 +154,9 @@ def kernel_entry(cid, data):
 
 
 def _progress(args):
-    import os
+    from ..export.progress import claims
 
-    if args.quiet or args.json or os.environ.get("CI") or not sys.stderr.isatty():
-        return None
-
-    def show(i, n, cid):
-        sys.stderr.write(f"\r[{i:3d}/{n}] {cid[:60]:<60}")
-        if i == n:
-            sys.stderr.write("\r" + " " * 80 + "\r")
-        sys.stderr.flush()
-
-    return show
+    return claims(args)
 
 
 def render_table(results, *, source="", timings=True):

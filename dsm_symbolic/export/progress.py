@@ -3,6 +3,10 @@
 Silent when ``--quiet`` or ``--json`` is given, when the environment variable ``CI`` is set, or
 when standard error is not a terminal (a pipe, a file, a test runner).  The bar is drawn on
 standard error with ``\\r`` and erased at the end, so standard output stays clean.
+
+:func:`claims` is the progress of deciding claims (``dsm check``, ``dsm proofs``): the bar on a
+terminal, and with ``--progress`` one line per claim decided, its time included, wherever
+standard error goes (a log), whatever else is asked; never on standard output.
 """
 
 from __future__ import annotations
@@ -37,4 +41,28 @@ def bar(args=None, *, label="", stream=None, width=28):
             stream.write("\r" + " " * len(text) + "\r")
         stream.flush()
 
+    return show
+
+
+def claims(args=None, stream=None):
+    """A callable ``progress(i, n, claim_id, seconds)`` for the runner
+    (:func:`dsm_symbolic.claims.report`), or ``None``: with ``args.progress`` a line per claim,
+    else on a terminal (:func:`enabled`) one line redrawn with ``\\r`` and erased at the end."""
+    stream = stream if stream is not None else sys.stderr
+    asked = bool(getattr(args, "progress", False))
+    if not asked and not enabled(args, stream):
+        return None
+    width = [0]
+
+    def show(i, n, cid, seconds=None):
+        took = "" if seconds is None else f"  {seconds:.2f} s"
+        if asked:  # one write per line: the processes deciding claims share the stream
+            stream.write(f"[{i:3d}/{n}] {cid}{took}\n")
+        else:
+            text = f"\r[{i:3d}/{n}] {str(cid)[:60]:<60}{took:>10}"
+            width[0] = max(width[0], len(text))
+            stream.write(text + ("\r" + " " * width[0] + "\r" if i >= n else ""))
+        stream.flush()
+
+    show.takes_seconds = True
     return show
