@@ -222,3 +222,27 @@ def test_a_refuted_comparison_of_numbers_is_re_read_in_lint(tmp_path):
                                     "\\end{document}\n")
     steps = [s for s in lint_file(tmp_path / "p.tex").steps if s.verdict == REFUTED]
     assert len(steps) == 1 and "confirmed by a second reading (sympy lark)" in steps[0].method
+
+
+def test_products_read_alike_without_loading_sympy_physics_quantum():
+    # SymPy's rule for juxtaposition loads sympy.physics.quantum (a third of a second) only to
+    # ask whether a ket stands before a bra; the reader's readings are the same without it
+    import subprocess
+    import sys
+
+    code = r"""
+import sys
+import sympy as sp
+from dsm_symbolic.latex import second_reader as R
+K, x = sp.symbols("K x")
+cases = [r"K(x + 1) + 2x", r"\frac{K x^2 (x + 1)}{2 K}", r"x^2 K \sqrt{2} x"]
+def readings():
+    return [R.read(*R.normalise(t, {"K": K, "x": x})) for t in cases]
+before = readings()
+assert "sympy.physics.quantum" not in sys.modules
+import sympy.physics.quantum
+assert readings() == before, (readings(), before)
+print(before)
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert out.returncode == 0, out.stderr[-2000:]

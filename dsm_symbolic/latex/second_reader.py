@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import itertools
 import re
+import sys
 
 import sympy as sp
 
@@ -326,6 +327,18 @@ def _parser():
                     return sp.I
                 return sp.Rational(str(tokens[0]))
 
+            def adjacent_expressions(self, tokens):
+                """SymPy's rule, without loading ``sympy.physics.quantum`` (a third of a
+                second) to ask whether a ket stands before a bra: none exists unless that
+                module is loaded."""
+                if "sympy.physics.quantum" in sys.modules:
+                    return super().adjacent_expressions(tokens)
+                if tokens[0] == sp.Symbol("d"):
+                    return tokens[0], tokens[1]
+                if isinstance(tokens[0], tuple):
+                    return sp.Derivative(tokens[1], tokens[0][1])
+                return sp.Mul(tokens[0], tokens[1])
+
         try:
             parser = _widened(LarkLaTeXParser)
         except Exception as exc:  # noqa: BLE001 - no lark installed, or another grammar
@@ -349,13 +362,12 @@ def _widened(cls):
 
     import lark
 
-    probe = cls(transform=False)
     sympy_dir = os.path.dirname(__import__("sympy.parsing.latex.lark.latex_parser",
                                            fromlist=["x"]).__file__)
     grammar_dir = os.path.join(sympy_dir, "grammar/")
     text = Path(os.path.join(grammar_dir, "latex.lark")).read_text(encoding="utf-8")
     if _ADJACENT not in text:
-        return probe.parser  # another SymPy's grammar: as it is
+        return cls(transform=False).parser  # another SymPy's grammar: as it is
     return lark.Lark(text.replace(_ADJACENT, _WIDER), source_path=grammar_dir, parser="earley",
                      start="latex_string", lexer="auto", ambiguity="explicit",
                      propagate_positions=False, maybe_placeholders=False, keep_all_tokens=True)
