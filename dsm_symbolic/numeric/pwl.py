@@ -34,10 +34,10 @@ def hysteresis_cycle(A, B, C, C_x=None, *, hysteresis, relay_amplitude=1.0, hb_f
     ``|sigma|``), ``amplitude_x`` (max ``|x|``), ``stable`` and ``multipliers_abs``.
     """
     import numpy as np
-    from scipy.optimize import brentq
 
     from ..errors import NumericError
     from ._linear import RelayLoop, as_loop
+    from .brent import brentq  # scipy.optimize's, without importing it (0.6 s)
 
     loop = as_loop(A, B, C, C_x)
     Mf = float(relay_amplitude)
@@ -80,7 +80,8 @@ def hysteresis_cycle(A, B, C, C_x=None, *, hysteresis, relay_amplitude=1.0, hb_f
 
 def _check_hysteresis_orbit(loop, T, b, w0_of):
     import numpy as np
-    from scipy.optimize import brentq
+
+    from .brent import brentq
 
     w0, E = w0_of(T)
     grid = 512
