@@ -246,3 +246,30 @@ print(before)
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
     assert out.returncode == 0, out.stderr[-2000:]
+
+
+def test_the_transformer_loaded_from_its_file_reads_as_the_one_from_its_package():
+    # the reader executes SymPy's transformer from its file (its package would build SymPy's own
+    # parser, unused, at import); the readings are those of the package's transformer
+    import subprocess
+    import sys
+
+    code = r"""
+import sys
+import sympy as sp
+from dsm_symbolic.latex import second_reader as R
+K, x = sp.symbols("K x")
+W = sp.Function("W")
+cases = [r"K(x + 1) + W(x)", r"\frac{K x^2 (x + 1)}{2 K} - 0.25", r"\sqrt{x} K^{2} |x|", r"\frac{1}{K}(\frac{1}{9} - 1)"]
+def readings():
+    return [R.read(*R.normalise(t, {"K": K, "x": x}, {"W": W})) for t in cases]
+private = readings()
+assert "sympy.parsing.latex" not in sys.modules and "sympy.parsing.latex.errors" not in sys.modules
+import sympy.parsing.latex.lark
+R._PARSER.clear()
+assert readings() == private
+assert R._parser()[1].__class__.__mro__[1] is sympy.parsing.latex.lark.TransformToSymPyExpr
+print(private)
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert out.returncode == 0, out.stderr[-2000:]

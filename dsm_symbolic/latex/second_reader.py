@@ -311,11 +311,50 @@ def split_equations(text):
 _PARSER = []
 
 
+def _sympy_transformer():
+    """SymPy's ``TransformToSymPyExpr`` (``sympy/parsing/latex/lark/transformer.py``).
+
+    Importing it through its package builds SymPy's own Lark parser (``latex_parser`` makes one
+    when it is imported: 0.15 s), which is never used: the reader builds the widened grammar
+    (:func:`_widened`).  So unless that package is loaded already, the module is executed from
+    its file under a private name, the same code; the one module it imports from its package,
+    ``errors`` (an exception class), is loaded from its file for the while and then removed
+    from ``sys.modules`` again, so that a later import of ``sympy.parsing.latex`` is as usual.
+    Any failure: the package's own import."""
+    import importlib.util
+    import os
+
+    if "sympy.parsing.latex.lark" not in sys.modules and "sympy.parsing.latex.errors" not in sys.modules:
+        base = os.path.join(os.path.dirname(sp.__file__), "parsing", "latex")
+        try:
+            errors = _exec_file("sympy.parsing.latex.errors", os.path.join(base, "errors.py"))
+            sys.modules["sympy.parsing.latex.errors"] = errors
+            try:
+                mod = _exec_file("dsm_symbolic._sympy_lark_transformer",
+                                 os.path.join(base, "lark", "transformer.py"))
+            finally:
+                del sys.modules["sympy.parsing.latex.errors"]
+            return mod.TransformToSymPyExpr
+        except Exception:  # noqa: BLE001 - another SymPy's layout: its package's import below
+            pass
+    from sympy.parsing.latex.lark.transformer import TransformToSymPyExpr
+
+    return TransformToSymPyExpr
+
+
+def _exec_file(name, path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
 def _parser():
     if not _PARSER:
         try:
-            from sympy.parsing.latex.lark import LarkLaTeXParser
-            from sympy.parsing.latex.lark.transformer import TransformToSymPyExpr
+            TransformToSymPyExpr = _sympy_transformer()
         except ImportError as exc:  # pragma: no cover - lark is a dependency
             raise Unavailable(f"SymPy's Lark LaTeX parser cannot be loaded ({exc})") from None
 
@@ -340,7 +379,7 @@ def _parser():
                 return sp.Mul(tokens[0], tokens[1])
 
         try:
-            parser = _widened(LarkLaTeXParser)
+            parser = _widened()
         except Exception as exc:  # noqa: BLE001 - no lark installed, or another grammar
             raise Unavailable(f"SymPy's Lark LaTeX parser cannot be built ({exc})") from None
         _PARSER.append((parser, _Exact()))
@@ -355,19 +394,19 @@ _WIDER = (_ADJACENT + "\n    | (superscript | group_round_parentheses | group_cu
           " | abs | square_root | function_applied) _expression_mul")
 
 
-def _widened(cls):
+def _widened():
     """SymPy's Lark parser with :data:`_ADJACENT` widened (the options of its constructor)."""
     import os
     from pathlib import Path
 
     import lark
 
-    sympy_dir = os.path.dirname(__import__("sympy.parsing.latex.lark.latex_parser",
-                                           fromlist=["x"]).__file__)
-    grammar_dir = os.path.join(sympy_dir, "grammar/")
+    grammar_dir = os.path.join(os.path.dirname(sp.__file__), "parsing", "latex", "lark", "grammar/")
     text = Path(os.path.join(grammar_dir, "latex.lark")).read_text(encoding="utf-8")
-    if _ADJACENT not in text:
-        return cls(transform=False).parser  # another SymPy's grammar: as it is
+    if _ADJACENT not in text:  # another SymPy's grammar: as it is
+        from sympy.parsing.latex.lark import LarkLaTeXParser
+
+        return LarkLaTeXParser(transform=False).parser
     return lark.Lark(text.replace(_ADJACENT, _WIDER), source_path=grammar_dir, parser="earley",
                      start="latex_string", lexer="auto", ambiguity="explicit",
                      propagate_positions=False, maybe_placeholders=False, keep_all_tokens=True)
