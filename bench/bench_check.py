@@ -65,6 +65,7 @@ def targets(tmp, only=None):
     for paper in (only or papers()):
         own[Path(paper).resolve()] = doc = _verdicts(paper)
         name = Path(paper).parent.name if Path(paper).name == "paper.tex" else Path(paper).stem
+        name = "proofs/paper (the first paper)" if name == "paper" else name
         out.append((name, paper, len(doc["claims"]), FLOORS.get(name)))
     if only:
         return out
