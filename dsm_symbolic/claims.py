@@ -302,19 +302,20 @@ def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
 
 
 class _TwoEnded:
-    """A queue of claim indices ``0..n-1`` shared by forked processes: the forked workers take
+    """A queue of indices ``0..n-1`` (of claims, or of a table row's cells, :func:`_units`)
+    shared by forked processes: the forked workers take
     from the front, the parent from the back.  Neighbouring claims share derivations (a
     section's loop, a cached limit), so each process works through a contiguous run of claims,
     and the runs meet wherever the work balances, whatever the claims cost.  A lock and two
     counters in shared memory (inherited through ``fork``): ``[lo, hi)`` is what is left."""
 
-    def __init__(self, n):
+    def __init__(self, n, claims=None):
         import multiprocessing as mp
 
         fork = mp.get_context("fork")
         self._ends = fork.RawArray("q", [0, n, 0])  # lo, hi, claims decided
         self._lock = fork.Lock()
-        self.n = n
+        self.n = n if claims is None else claims  # claims, for the progress count
 
     def done(self):
         """Count one more claim decided (by any process); the count so far."""
@@ -335,13 +336,28 @@ class _TwoEnded:
             return hi - 1
 
 
-def _drain(queue, front, claims, registry, ctx, keep, budget=None, progress=None):
+def _drain(queue, front, units, registry, ctx, keep, budget=None, progress=None):
     out = []
     while (i := queue.take(front)) is not None:
-        out.append(_decide_one(registry, ctx, claims[i], keep, budget))
-        if progress:  # in whichever process decided it, as it is decided
-            report(progress, queue.done(), queue.n, claims[i], out[-1][2])
+        for cid in units[i]:
+            out.append(_decide_one(registry, ctx, cid, keep, budget))
+            if progress:  # in whichever process decided it, as it is decided
+                report(progress, queue.done(), queue.n, cid, out[-1][2])
     return out
+
+
+def _units(registry, claims):
+    """``claims`` in the queue's units: each claim alone, but the neighbouring cells of one
+    table row (ids ``<table>:<row>:<column>``) together, since they share the row's orbit or
+    HB solution: a row split between the processes would derive it in both."""
+    units = []
+    for cid in claims:
+        row = cid.rsplit(":", 1)[0] if registry[cid].kind == "table" else None
+        if row is not None and units and units[-1][0] == row:
+            units[-1][1].append(cid)
+        else:
+            units.append((row, [cid]))
+    return [ids for _, ids in units]
 
 
 def report(progress, i, n, cid, seconds):
@@ -372,7 +388,7 @@ def _portable(part):
         return pickle.dumps(safe, protocol=pickle.HIGHEST_PROTOCOL)
 
 
-def _fork_worker(queue, claims, registry, ctx, keep, budget=None, progress=None):
+def _fork_worker(queue, units, registry, ctx, keep, budget=None, progress=None):
     """Fork a process that drains ``queue`` from the front and sends its results through a
     pipe; returns ``(pid, read_fd)``."""
     import os
@@ -383,7 +399,7 @@ def _fork_worker(queue, claims, registry, ctx, keep, budget=None, progress=None)
         code = 0
         try:
             os.close(r)
-            data = _portable(_drain(queue, True, claims, registry, ctx, keep, budget, progress))
+            data = _portable(_drain(queue, True, units, registry, ctx, keep, budget, progress))
             with os.fdopen(w, "wb") as fh:
                 fh.write(data)
         except BaseException:  # noqa: BLE001 - reported by the parent as a failed worker
@@ -447,12 +463,13 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     # What exists now is shared with the workers copy-on-write; frozen, the cyclic garbage
     # collector never walks it, so a worker's collections do not touch (and copy) those pages.
     gc.freeze()
-    queue = _TwoEnded(len(claims))
+    units = _units(registry, claims)
+    queue = _TwoEnded(len(units), len(claims))
     keep = keep_expressions
-    n_children = min(workers, len(claims)) - 1
-    children = [_fork_worker(queue, claims, registry, ctx, keep, budget, progress) for _ in range(n_children)]
+    n_children = min(workers, len(units)) - 1
+    children = [_fork_worker(queue, units, registry, ctx, keep, budget, progress) for _ in range(n_children)]
     try:
-        mine = _drain(queue, False, claims, registry, ctx, keep, budget, progress)
+        mine = _drain(queue, False, units, registry, ctx, keep, budget, progress)
     except BaseException:  # interrupted: stop the workers, then let the interruption through
         for pid, fd in children:
             _stop(pid, fd)

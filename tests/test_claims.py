@@ -238,3 +238,25 @@ def test_a_progress_callback_of_three_arguments_still_works():
     seen = []
     C.run(_registry(), _Ctx(), progress=lambda i, n, cid: seen.append((i, n, cid)))
     assert seen == [(1, 3, "a"), (2, 3, "b"), (3, 3, "thm")]
+
+
+def test_the_cells_of_one_table_row_are_decided_in_one_process():
+    # a row's cells share its orbit or HB solution: the queue hands the row out whole, so the
+    # processes never both derive it (whatever the split, every claim once, in registry order)
+    import os
+    import time
+
+    R = Registry()
+    ids = [f"tab:r{r}:c{c}" for r in range(6) for c in range(4)]
+    for cid in ids:
+        @R.claim(cid, section="I", where="x", statement="s", expected=VERIFIED, reason="r", kind="table")
+        def _(ctx):
+            time.sleep(0.01)
+            return Outcome(VERIFIED, "test", extra={"pid": os.getpid()})
+    res = C.run_parallel(R, _Ctx, workers=2)
+    assert [r.claim.id for r in res] == ids
+    by_row = {}
+    for r in res:
+        by_row.setdefault(r.claim.id.rsplit(":", 1)[0], set()).add(r.outcome.extra["pid"])
+    assert all(len(p) == 1 for p in by_row.values())
+    assert len(set().union(*by_row.values())) == 2  # both processes took rows
