@@ -87,6 +87,11 @@ def _rational_model(session, pf, deadline):
     return dfs(0)
 
 
+#: a query's hard limit: this many times its own time limit (the solver's) plus a margin, or
+#: :data:`DEFAULT_HARD` seconds without one; past it the process solving it is stopped
+HARD_FACTOR, HARD_MARGIN, DEFAULT_HARD = 2.0, 5.0, 120.0
+
+
 def check(open_session, pf, formula, timeout=None, rational=False):
     """``("sat", model)``, ``("unsat", None)`` or ``("unknown", reason)`` for ``formula`` (a
     polyform formula) together with the graphs and enclosures of ``pf``.
@@ -94,8 +99,19 @@ def check(open_session, pf, formula, timeout=None, rational=False):
     ``open_session(pf, formula, timeout)`` returns a :class:`Session` with the formula asserted.
     With ``rational``, a model with irrational values of the variables is replaced by a rational
     one where a short search finds it.  ``model`` is ``{"values": {name: Fraction}, "exact":
-    bool, "sexpr": str}``.
+    bool, "sexpr": str}``.  The query runs in a child process stopped at a hard limit
+    (:mod:`.isolated`): a solver that overruns its own limit gives ``unknown``.
     """
+    from .isolated import HardLimit, call
+
+    limit = DEFAULT_HARD if timeout is None else HARD_FACTOR * timeout + HARD_MARGIN
+    try:
+        return call(lambda: _check(open_session, pf, formula, timeout, rational), limit)
+    except HardLimit as exc:
+        return "unknown", str(exc)
+
+
+def _check(open_session, pf, formula, timeout, rational):
     t0 = time.perf_counter()
     session = open_session(pf, L.AND(pf.graphs, pf.enclosure_formula(), formula), timeout)
     r = session.check()
