@@ -1,31 +1,93 @@
-"""`dsm lint` on the first paper against `python -c "import sympy"`, both measured here, now.
+"""`dsm lint` on every example paper: the share of decided steps, false REFUTED, and the time
+of the first paper's run against `python -c "import sympy"`.
 
-Both are fresh processes; the runs alternate (baseline, lint, baseline, ...) so that a burst of
-load on a shared machine falls on both, and the medians are compared.  What is timed is the
-command as a user runs it, ``dsm lint proofs/paper/paper.tex`` (table printed to a pipe; it
+Shares.  For each example paper (``proofs/paper/paper.tex`` and ``examples/papers/*/paper.tex``,
+found by glob) the steps lint reads are split by their role (:mod:`dsm_symbolic.lint.roles`):
+definitions and stated assumptions, which the paper states by fiat, and the other steps, which
+it claims.  The share is the part of the claimed steps that lint decides (VERIFIED or
+REFUTED).  A REFUTED step is false unless ``bench/lint_errata.toml`` lists it: the example
+papers are ours, written with deliberate errors, and that file says which printed steps are
+wrong.  Floors: at least 50 % decided on every paper, no false REFUTED.
+
+Timing.  Both are fresh processes; the runs alternate (baseline, lint, baseline, ...) so that a
+burst of load on a shared machine falls on both, and the medians are compared.  What is timed is
+the command as a user runs it, ``dsm lint proofs/paper/paper.tex`` (table printed to a pipe; it
 exits 1 since the paper has a refuted step), with the virtual environment already built.
 
-    python bench/bench_lint.py [--runs N]
+    python bench/bench_lint.py [--runs N] [--no-timing]
 """
 
 import argparse
 import statistics
 import sys
+import tomllib
 from pathlib import Path
 
 from _timing import once
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "proofs" / "paper" / "paper.tex"
+ERRATA = Path(__file__).with_name("lint_errata.toml")
 #: a few seconds at most on this machine, where importing SymPy takes about half a second
 FLOOR = 6.0
+#: the least share of claimed steps decided on each paper
+SHARE_FLOOR = 0.5
+
+
+def papers():
+    """The example papers: the first paper, then every ``examples/papers/*/paper.tex``."""
+    return [PAPER] + sorted((ROOT / "examples" / "papers").glob("*/paper.tex"))
+
+
+def _wrong(rel):
+    table = tomllib.loads(ERRATA.read_text())
+    return [w for w in table.get("wrong", []) if w["paper"] == rel]
+
+
+def _known_wrong(step, wrong):
+    return any(step.line == w["line"] and w["step"] in step.latex for w in wrong)
+
+
+def shares():
+    """One row per paper: (name, steps, by fiat, claimed, decided, refuted, false refuted)."""
+    sys.path.insert(0, str(ROOT))
+    from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, lint_file
+
+    rows = []
+    for p in papers():
+        rel = p.relative_to(ROOT).as_posix()
+        rep = lint_file(p)
+        claimed = [s for s in rep.steps if not s.role]
+        decided = [s for s in claimed if s.verdict != NOT_CHECKABLE]
+        refuted = [s for s in rep.steps if s.verdict == REFUTED]
+        wrong = _wrong(rel)
+        false = [s for s in refuted if not _known_wrong(s, wrong)]
+        rows.append((rel, len(rep.steps), len(rep.steps) - len(claimed), len(claimed), len(decided),
+                     refuted, false))
+    return rows
+
+
+def print_shares(rows):
+    ok = True
+    print(f"{'paper':<48} {'steps':>5} {'defs':>5} {'claims':>6} {'decided':>7} {'share':>6} "
+          f"{'REFUTED':>7} {'false':>5}")
+    for rel, n, fiat, claimed, decided, refuted, false in rows:
+        share = decided / claimed if claimed else 1.0
+        ok &= share >= SHARE_FLOOR and not false
+        print(f"{rel:<48} {n:>5} {fiat:>5} {claimed:>6} {decided:>7} {share:>6.0%} "
+              f"{len(refuted):>7} {len(false):>5}")
+        for s in false:
+            print(f"    false REFUTED: line {s.line}: {s.latex}  ({s.reason})")
+    print(f"(defs: definitions and stated assumptions; share: decided / claims, floor "
+          f"{SHARE_FLOOR:.0%} each; false: REFUTED steps not in {ERRATA.name}, floor 0)")
+    return ok
 
 
 def _once(cmd, ok=(0,)):
     return once(cmd, ok)[0]
 
 
-def main(runs=5):
+def timing(runs=5):
     py = sys.executable
     base_cmd = [py, "-c", "import sympy"]
     lint_cmd = [py, "-c", "from dsm_symbolic.cli import entry; entry()", "lint", str(PAPER)]
@@ -43,8 +105,16 @@ def main(runs=5):
     return ratio
 
 
+def main(runs=5, time_it=True):
+    ok = print_shares(shares())
+    if time_it:
+        ok &= timing(runs) <= FLOOR
+    return ok
+
+
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5, help="timed runs of each (default %(default)s)")
-    r = main(ap.parse_args().runs)
-    sys.exit(0 if r <= FLOOR else 1)
+    ap.add_argument("--no-timing", action="store_true", help="print the shares only")
+    a = ap.parse_args()
+    sys.exit(0 if main(a.runs, not a.no_timing) else 1)

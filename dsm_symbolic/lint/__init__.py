@@ -29,6 +29,7 @@ import sympy as sp
 from ..latex.convert import CONNECTIVES
 from . import judge as J
 from . import reader as R
+from . import roles as RL
 
 __all__ = ["LintReport", "Step", "lint_file", "VERIFIED", "REFUTED", "NOT_CHECKABLE"]
 
@@ -55,12 +56,14 @@ class Step:
     method: str = ""
     counterexample: dict | None = None
     definitions: list = field(default_factory=list)
+    #: "definition", "assumption" or "" (a relation the paper claims): :mod:`.roles`
+    role: str = ""
 
     def to_json(self):
         return {"line": self.line, "label": self.label, "kind": self.kind, "latex": self.latex,
                 "relation": self.relation, "verdict": self.verdict, "reason": self.reason,
                 "method": self.method, "counterexample": self.counterexample,
-                "definitions": list(self.definitions)}
+                "definitions": list(self.definitions), "role": self.role}
 
 
 @dataclass
@@ -102,9 +105,15 @@ def lint_file(path) -> LintReport:
         for s in f.free_symbols:
             by_name.setdefault(s, []).append(f)
     where = {"paragraph": None, "section": None, "facts": by_name}
+    seen: set = set()        # names that already had an equation (for the roles)
     for item in paper.items:
         _scope(item, defs, where)
-        steps.extend(_withheld(item, _item_steps(item, paper, defs, results, made, where)))
+        got = _withheld(item, _item_steps(item, paper, defs, results, made, where))
+        lead = 1 if item.chain is not None and item.chain.leading is not None else 0
+        for n, s in enumerate(got):
+            s.role = RL.role(s, item, n == lead, seen)
+        RL.note(item, seen)
+        steps.extend(got)
     return LintReport(
         file=paper.file, steps=steps,
         definitions=[d.describe() for d in made],

@@ -39,12 +39,17 @@ from ..latex import LatexDocument, parse_chain
 from ..latex.convert import CONNECTIVES
 from . import macros as M
 from . import notation as N
+from . import roles as RL
 from . import scope as S
 
 #: words that make an equation of the sentence's math a definition
 DEFINING = re.compile(r"\b(?:with|where|set|setting|let|define[sd]?|denote[sd]?|choose|chosen|for|if|"
                       r"take|taking|put|putting|"
                       r"when|substituting|inserting|assume|assuming|given)\b", re.I)
+#: words after the defining one that announce a result ("For $K = 1$ the frequency is $\omega_p
+#: = 57.7$"): the math after them is a claim to check, not a definition
+RESULT = re.compile(r"\b(?:is|are|numerically|equals?|gives?|giving|yields?|reads?|becomes?|oscillates?|"
+                    r"obtain|obtains|get|gets|find|finds|hence|thus|therefore|then|so)\b", re.I)
 #: a relation anywhere in the text (so that math without one is not an item)
 _HAS_RELATION = re.compile(
     r"(?<!\\)[=<>]|\\(?:le|leq|ge|geq|neq|ne|lt|gt|approx|simeq|sim|propto|equiv|coloneqq|"
@@ -54,6 +59,7 @@ _APPROX = re.compile(r"\\(approx|simeq|sim|propto|cong)(?![A-Za-z])")
 _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SENTENCE_END = re.compile(r"[.!?](?=\s)|\n\s*\n")
 _BEFORE_PAREN = re.compile(r"[A-Za-z}]\s*(?:[(\[]|\\left\s*[(\[])")
+_TABULAR = re.compile(r"\\begin\s*\{(tabular\*?|tabularx|longtable)\}.*?\\end\s*\{\1\}", re.S)
 _PARAGRAPH = re.compile(r"\n[ \t]*\n")
 _DIFFERENTIAL = re.compile(r"\\[dt]?frac\s*\{\s*(?:\\mathrm\s*\{\s*)?d(?![A-Za-z])|\\mathrm\s*\{\s*d\s*\}")
 _REL_TOKEN = r"(?:[=<>]|\\[A-Za-z]+)"
@@ -97,6 +103,9 @@ class Item:
     section: int = 0          # index of its section (definitions do not cross sections)
     no_refute: str = ""       # why a refutation of its steps would not stand (a proof by contradiction)
     solving: bool = False     # the sentence before it speaks of solving an equation
+    derived: bool = False     # the sentence before it announces a result ("which gives")
+    condition: bool = False   # the prose poses it as a condition ("whenever ...")
+    table: bool = False       # inside a tabular environment
 
 
 @dataclass
@@ -144,6 +153,13 @@ def _prose_before(clean, inlines, starts, start):
     text = "".join(text)
     ends = list(_SENTENCE_END.finditer(text))
     return text[ends[-1].end():] if ends else text
+
+
+def _defining(prose):
+    """Does the sentence before an inline relation make it a definition?  A defining word
+    (``with``, ``for``, ``set``...) with no result announced after it (``is``, ``gives``...)."""
+    found = list(DEFINING.finditer(prose))
+    return bool(found) and not RESULT.search(prose[found[-1].end():])
 
 
 def _read(latex, where_line):
@@ -198,14 +214,17 @@ def read_paper(path) -> Paper:
         raw.append((r.start, "inline", line, text, (), False))
     raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
+    tables = [m.span() for m in _TABULAR.finditer(doc.clean)]
     where = _Where(clean)
     macros = M.Timeline(clean)  # \renewcommand holds from where it stands, in its group
     for off, kind, line, text, labels, defining in raw:
         state = macros.at(off)
-        prose = _prose_before(clean, inlines, starts, off)
-        defining = kind == "inline" and bool(DEFINING.search(prose))
+        prose = RL.HEADING.sub(" ", _prose_before(clean, inlines, starts, off))
+        defining = kind == "inline" and _defining(prose)
         place = dict(paragraph=bisect.bisect_left(breaks, off), section=S.section_of(where.sections, off),
-                     no_refute=where.contradiction.find(off), solving=S.solving(prose))
+                     no_refute=where.contradiction.find(off), solving=S.solving(prose),
+                     derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
+                     table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)
         except M.NotationError as exc:

@@ -1,0 +1,89 @@
+"""What a step is in the paper: a definition, a stated assumption, or a relation to decide.
+
+Lint reports every step; the share it decides is measured on the steps that are neither
+definitions nor stated assumptions (``python bench/bench_lint.py``).  The role does not change a
+verdict; it says which steps the paper states by fiat:
+
+* ``definition``: a definition lint reads (``x := e``, "we set $f = -40$", used or not); a
+  function definition ``F(s) = ...`` (the first equation with ``F(...)`` on its left); a model
+  equation (a side with a time derivative ``\\dot x``, ``\\ddot v``); the first equation of a
+  name (``\\sigma = x``, ``u = -K \\sign\\sigma``) when the prose before it announces no result;
+  a parameter value in a table row (``SMC, $\\mu = 0.01$``);
+* ``assumption``: a sign condition the paper states (``$K > 0$``, ``$K, \\tau > 0$``), a
+  condition on one name, a statement of what a name is (``$x \\in \\mathbb{R}$``), a condition
+  the prose poses ("whenever ...", "if ...", "provided ...");
+* ``""``: a relation the paper claims, derived or stated as a result ("which gives",
+  "eliminating $a$", "then") -- these are what lint is to decide.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+DEFINITION, ASSUMPTION = "definition", "assumption"
+
+#: prose that announces a result derived before it (then a first equation is a claim)
+DERIVED = re.compile(r"\b(?:gives?|giving|yields?|hence|thus|therefore|then|so|obtain|obtains|"
+                     r"eliminating|follows?|reads?|becomes?|find|finds|get|gets|fixes|predicts?|"
+                     r"oscillates?|vanish(?:es)?|i\.e)\b", re.I)
+#: a heading is not part of the sentence that follows it
+HEADING = re.compile(r"\\(?:sub)*section\*?\s*\{[^{}]*\}|\\paragraph\s*\{[^{}]*\}")
+#: prose that poses a condition (the relation after it is a hypothesis, not a claim)
+CONDITION = re.compile(r"\b(?:whenever|provided|unless|iff?|as long as)\s*$", re.I)
+_DERIVATIVE = re.compile(r"\\d?dot(?![A-Za-z])")
+_STATED_KIND = re.compile(r"\\in\s*\\mathbb(?![A-Za-z])")
+_CALL_LEFT = re.compile(r"^\s*(?:\\[A-Za-z]+\s*)*\{?[A-Za-z\\]+\}?(?:_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\?[A-Za-z0-9]+))?"
+                        r"\s*(?:\(|\\left\s*\()")
+
+
+def role(step, item, first, seen):
+    """The role of ``step`` (``first``: is it the chain's first relation?); ``seen`` collects
+    the names that already had an equation, in file order."""
+    reason = step.reason
+    if step.method == "definition" or reason.startswith("definition of"):
+        return DEFINITION
+    if item.fact or reason.startswith(("a condition on one name", "a sign condition")):
+        return ASSUMPTION
+    if _STATED_KIND.search(step.latex):
+        return ASSUMPTION
+    if first and item.condition:
+        return ASSUMPTION
+    if item.kind == "inline" and item.defining and step.relation in ("<", ">", "\\le", "\\ge", "\\neq"):
+        return ASSUMPTION  # "for $\sigma = a\sin\omega t$ with $a > b$": a condition posed
+    ch = item.chain
+    if ch is None or not first or step.relation != "=":
+        return ""
+    if _DERIVATIVE.search(step.latex) and len(ch.relations) == 1:
+        return DEFINITION  # a model equation states the dynamics
+    left = ch.parts[0]
+    if item.table and isinstance(left, sp.Symbol) and len(ch.relations) == 1:
+        return DEFINITION
+    if step.method == "function definition" or _function_left(left, step.latex):
+        return DEFINITION
+    if item.derived:
+        return ""
+    if isinstance(left, sp.Symbol) and len(ch.relations) == 1 and left not in seen:
+        return DEFINITION
+    return ""
+
+
+def _function_left(left, latex):
+    """Is the left side ``F(a, b)`` printed as a function of plain names (a definition of F)?"""
+    from sympy.core.function import AppliedUndef
+
+    return isinstance(left, AppliedUndef) and all(isinstance(a, sp.Symbol) for a in left.args) \
+        and bool(_CALL_LEFT.match(latex))
+
+
+def note(item, seen):
+    """Record the names ``item`` gives an equation for (its plain-name sides)."""
+    ch = item.chain
+    if ch is None:
+        return
+    for k, rel in enumerate(ch.relations):
+        if rel in ("=", ":="):
+            for p in (ch.parts[k], ch.parts[k + 1]):
+                if isinstance(p, sp.Symbol):
+                    seen.add(p)
