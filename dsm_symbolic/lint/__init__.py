@@ -22,11 +22,13 @@ solved for a name given an example value is withheld.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from ..latex.convert import CONNECTIVES
+from . import functions as F
 from . import judge as J
 from . import reader as R
 from . import roles as RL
@@ -104,7 +106,7 @@ def lint_file(path) -> LintReport:
     for f in paper.facts:
         for s in f.free_symbols:
             by_name.setdefault(s, []).append(f)
-    where = {"paragraph": None, "section": None, "facts": by_name}
+    where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}}
     seen: set = set()        # names that already had an equation (for the roles)
     for item in paper.items:
         _scope(item, defs, where)
@@ -192,11 +194,22 @@ def _item_steps(item, paper, defs, results, made, where):
     ch = item.chain
     out = []
     first = 0
+    funcs = where["functions"]
+    fdef = _function_definition(ch, defs, funcs)
+    ch.parts = [_prepare(p, funcs) for p in ch.parts]
     if ch.leading is not None:
         out.append(Step(**base, latex=f"{ch.leading} {R.part_latex(ch, 0)}", relation=ch.leading,
                         verdict=NOT_CHECKABLE,
                         reason=f"continues the math before it (starts with {ch.leading})"))
-    if _defines(item, ch, defs):
+    if fdef is not None:
+        name, (params, body) = fdef
+        text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
+        funcs[name] = (params, body)
+        out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
+                        reason=f"definition of the function {name}({', '.join(p.name for p in params)}) "
+                        f"= {sp.sstr(body)}, applied in the rest of the paper", method="function definition"))
+        first = 1
+    elif _defines(item, ch, defs):
         sym, value_raw = ch.parts[0], ch.parts[1]
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
@@ -221,7 +234,7 @@ def _item_steps(item, paper, defs, results, made, where):
     names |= set().union(*[defs[s].value.free_symbols for s in names if s in defs])
     facts = list(dict.fromkeys(f for s in sorted(names, key=lambda s: s.name)
                                for f in where["facts"].get(s, ())))
-    ctx = {"functions": paper.functions, "facts": facts,
+    ctx = {"functions": paper.functions, "applied": _applied_keys(funcs), "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
            "defs": defs}
@@ -238,6 +251,38 @@ def _item_steps(item, paper, defs, results, made, where):
                             relation=rel, verdict=NOT_CHECKABLE,
                             reason=f"not decided: {type(exc).__name__} while computing"))
     return out
+
+
+def _function_definition(ch, defs, funcs):
+    """``(name, (parameters, body))`` if the chain's first step defines a function of the paper
+    (``W(s) = ...``, not yet defined; the body with the definitions in force substituted and the
+    functions defined before applied), else None."""
+    if not ch.relations or ch.relations[0] not in ("=", ":=") or 0 in ch.part_limits or 1 in ch.part_limits:
+        return None
+    got = F.definition(ch.parts[0], ch.parts[1])
+    if got is None or got[0] in funcs:
+        return None
+    name, (params, value) = got
+    body = F.apply(_subs(value, {s: d for s, d in defs.items() if s not in params}), funcs)
+    if J.kind_problem(body) or any(p in defs for p in params):
+        return None
+    return name, (params, body)
+
+
+def _prepare(part, funcs):
+    """A side with the paper's functions applied and ``Re``/``Im`` evaluated (names real) where
+    that can be done exactly; as printed otherwise."""
+    if not isinstance(part, sp.Expr):
+        return part
+    applied = F.apply(part, funcs)
+    evaluated = F.parts_evaluated(applied)
+    return evaluated if evaluated is not None else applied
+
+
+def _applied_keys(funcs):
+    """Printed atom keys (``G_S``) of the functions the paper defines: applications of them are
+    read as such, not as products."""
+    return {name for name in funcs}
 
 
 def _defines(item, ch, defs=()):
@@ -337,8 +382,23 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                                   (a, b), la + " ; " + lb, sctx)
             used = [] if v.method.endswith(":raw") else used
             v.method = v.method.removesuffix(":raw")
+    v = _parts_read_real(v, la + " " + lb)
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used)
+
+
+_PARTS = re.compile(r"\\(?:Im|Re|Imag|Real)(?![A-Za-z])|\\operatorname\s*\{\s*(?:Im|Re)\s*\}")
+
+
+def _parts_read_real(v, latex):
+    """A step with a real or imaginary part was evaluated with the names read as real: say so,
+    and do not refute on that reading."""
+    if not _PARTS.search(latex) or v.verdict == NOT_CHECKABLE:
+        return v
+    if v.verdict == REFUTED:
+        return J.nc(f"a real or imaginary part, read with the names real: {v.reason}")
+    v.reason += " (real and imaginary parts taken with the names read as real)"
+    return v
 
 
 def _formula(ch, seg):

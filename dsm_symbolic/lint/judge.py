@@ -110,7 +110,7 @@ def calls(latex):
     return out
 
 
-def paren_problem(latex, functions):
+def paren_problem(latex, functions, applied=frozenset(), scalars=frozenset()):
     """Why an atom printed before ``(`` or ``[`` may not be a factor (then no verdict), or ''.
 
     ``\\tau(x + 1)`` is a product only if ``\\tau`` also stands alone in the step, is not a
@@ -118,16 +118,24 @@ def paren_problem(latex, functions):
     ``\\Gamma(2) = 2\\Gamma(1)`` would be an identity.  Returns (reason, "")."""
     hard, soft = "", ""
     for text, key in calls(latex):
+        if key in applied:
+            continue  # a function the paper defines: read as its application, body substituted
         multi = re.search(r"\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]{2,}\}", text)
         if key in functions or multi:
             hard = hard or f"{text.strip()}(...) may be a function application"
             continue
         plain = re.compile(r"(?<![A-Za-z\\])" + re.escape(text.strip()) +
                            r"(?![A-Za-z0-9_]|\s*[(\[]|\s*\\left\s*[(\[])")
-        if not plain.search(latex):
+        if not plain.search(latex) and key.lstrip("\\") not in scalars:
+            # (a name the paper states a sign condition on, K > 0, is a number: K(x + 1) a product)
             soft = soft or f"{text.strip()}(...) may be a function application or an index, not a product"
     # read as a product only where the name is also used as a value in the step
     return hard or soft, ""
+
+
+def _scalars(ctx):
+    """Names of the symbols the paper states real or gives a sign condition."""
+    return {s.name for s in ctx.get("real", ())}
 
 
 _TRANSPOSE = re.compile(r"\^\s*\{?\s*(?:\\top|T|\\mathsf\s*\{?\s*T|\\intercal)(?![A-Za-z])")
@@ -146,10 +154,22 @@ _UPRIGHT = re.compile(r"\\(?:mathrm|rm|text|textrm|operatorname)(?![A-Za-z])")
 _MIXED = re.compile(r"[0-9]\s*\\[dt]?frac\s*\{\s*[0-9]+\s*\}\s*\{\s*[0-9]+\s*\}")
 
 
+def _known_upright():
+    from ..latex.tables import OPERATOR_NAMES
+
+    ops = "|".join(sorted(OPERATOR_NAMES))
+    # \operatorname{Re}, \operatorname{sign}: operators the reader knows; \mathrm{j}: the
+    # imaginary unit (no unit is spelled i or j)
+    return re.compile(r"\\operatorname\s*\{\s*(?:" + ops + r")\s*\}|\\mathrm\s*\{\s*[ij]\s*\}")
+
+
+_KNOWN_UPRIGHT = _known_upright()
+
+
 def upright_problem(latex):
     """Why upright text outside a subscript may be a unit (``0.01\\,\\mathrm{s}`` reads as the
     name ``s``), or ''."""
-    if _UPRIGHT.search(_SUBSCRIPT.sub(" ", latex)):
+    if _UPRIGHT.search(_KNOWN_UPRIGHT.sub(" ", _SUBSCRIPT.sub(" ", latex))):
         return "upright text outside a subscript (a unit such as \\mathrm{s}?) reads as a name"
     return ""
 
@@ -261,7 +281,7 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
         why = kind_problem(obj)
         if why:
             return nc(why)
-    hard, soft = paren_problem(la + " ; " + lb, ctx["functions"])
+    hard, soft = paren_problem(la + " ; " + lb, ctx["functions"], ctx.get("applied", ()), _scalars(ctx))
     soft = soft or _rounded_inside(la, lb, ctx)
     hard = hard or structure_problem(la + " ; " + lb, (a_raw, b_raw, a, b), ctx)
     if hard:
@@ -270,6 +290,14 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
     syms = d.free_symbols | a.free_symbols | b.free_symbols
     if not syms:
         return _numbers(a, b, la, lb, soft)
+    if a.has(sp.I) or b.has(sp.I):
+        from .functions import complex_zero
+
+        z = complex_zero(d)
+        if z:
+            return Verdict(VERIFIED, "identical rational functions over Q(i)", "exact: complex rational identity")
+        if z is False:
+            return _nonidentity(a_raw, b_raw, a, b, ctx, soft)
     if _is_rational_function(a) and _is_rational_function(b):
         if _zero(d):
             return Verdict(VERIFIED, "identical rational functions", "exact: rational-function identity")
@@ -364,7 +392,7 @@ def statement(stmt, parts, la_lb, ctx):
         why = kind_problem(obj)
         if why:
             return nc(why)
-    hard, soft = paren_problem(la_lb, ctx["functions"])
+    hard, soft = paren_problem(la_lb, ctx["functions"], ctx.get("applied", ()), _scalars(ctx))
     soft = soft or N.inner_decimal(*la_lb.split(" ; "))
     hard = hard or structure_problem(la_lb, parts, ctx)
     if hard:

@@ -37,6 +37,7 @@ import sympy as sp
 from ..errors import ParseError
 from ..latex import LatexDocument, parse_chain
 from ..latex.convert import CONNECTIVES
+from . import functions as F
 from . import macros as M
 from . import notation as N
 from . import roles as RL
@@ -132,6 +133,8 @@ class Paper:
     functions: set = field(default_factory=set)       # atoms printed as f(...) on a left side
     real: set = field(default_factory=set)            # names the paper states are real
     vectors: set = field(default_factory=set)         # names stated in R^n, R^{n x m}, C^n
+    function_names: set = field(default_factory=set)  # bases read as functions (``W`` of ``W(s) = ...``)
+    imag: str | None = None                           # the letter the paper uses as the imaginary unit
 
 
 def _strip_error(exc):
@@ -162,13 +165,23 @@ def _defining(prose):
     return bool(found) and not RESULT.search(prose[found[-1].end():])
 
 
-def _read(latex, where_line):
+def _notation(function_names):
+    """The reader's notation for a paper: every name its own symbol, without assumptions, and
+    the paper's function names (with the library's ``G``, ``N``) read as functions."""
+    from ..latex.names import DEFAULT, Notation
+
+    if not function_names:
+        return _PlainNames()
+    return Notation(_PlainNames(), {}, DEFAULT.parameters, DEFAULT.function_bases | frozenset(function_names))
+
+
+def _read(latex, where_line, notation=None):
     """(chain, problem) for one math text."""
     if _APPROX.search(latex):
         return None, f"an approximation ({_APPROX.search(latex).group(0)}) is not an exact relation"
     text = re.sub(r"\\coloneqq(?![A-Za-z])", ":=", latex)
     try:
-        return parse_chain(text, symbols=_PlainNames()), ""
+        return parse_chain(text, symbols=notation if notation is not None else _PlainNames()), ""
     except ParseError as exc:
         return None, "cannot read: " + _strip_error(exc)
 
@@ -215,6 +228,10 @@ def read_paper(path) -> Paper:
     raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
     tables = [m.span() for m in _TABULAR.finditer(doc.clean)]
+    texts = [t[3] for t in raw]
+    paper.function_names = F.names(texts)
+    paper.imag = F.imaginary_unit(texts)
+    notation = _notation(paper.function_names)
     where = _Where(clean)
     macros = M.Timeline(clean)  # \renewcommand holds from where it stands, in its group
     for off, kind, line, text, labels, defining in raw:
@@ -240,7 +257,10 @@ def read_paper(path) -> Paper:
         latex, problem = N.rewrite(latex)
         problem = where.arithmetic.find(off) or problem or (
             where.pi if where.pi and S.BARE_PI.search(latex) else "")
-        chain, problem = (None, problem) if problem else _read(latex, line)
+        chain, problem = (None, problem) if problem else _read(latex, line, notation)
+        if chain is not None and paper.imag:
+            chain.parts = [p.xreplace(F.unit_map(paper.imag)) if isinstance(p, sp.Basic) else p
+                           for p in chain.parts]
         if chain is not None and N.operators(latex):
             chain, problem = None, N.operators(latex)
         near = where.noncommuting or S.noncommuting_near(prose)

@@ -31,7 +31,7 @@ DERIVED = re.compile(r"\b(?:gives?|giving|yields?|hence|thus|therefore|then|so|o
 #: a heading is not part of the sentence that follows it
 HEADING = re.compile(r"\\(?:sub)*section\*?\s*\{[^{}]*\}|\\paragraph\s*\{[^{}]*\}")
 #: prose that poses a condition (the relation after it is a hypothesis, not a claim)
-CONDITION = re.compile(r"\b(?:whenever|provided|unless|iff?|as long as)\s*$", re.I)
+CONDITION = re.compile(r"\b(?:whenever|provided(?: that)?|unless|if|as long as)[\s$\\(]*$", re.I)
 _DERIVATIVE = re.compile(r"\\d?dot(?![A-Za-z])")
 _STATED_KIND = re.compile(r"\\in\s*\\mathbb(?![A-Za-z])")
 _CALL_LEFT = re.compile(r"^\s*(?:\\[A-Za-z]+\s*)*\{?[A-Za-z\\]+\}?(?:_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\?[A-Za-z0-9]+))?"
@@ -64,8 +64,10 @@ def role(step, item, first, seen):
         return DEFINITION
     if item.derived:
         return ""
-    if isinstance(left, sp.Symbol) and len(ch.relations) == 1 and left not in seen:
-        return DEFINITION
+    right = ch.parts[1]
+    if isinstance(left, sp.Symbol) and len(ch.relations) == 1 and left not in seen \
+            and not (isinstance(right, sp.Expr) and right.is_number):
+        return DEFINITION  # (a number outside a defining sentence is a value claimed)
     return ""
 
 

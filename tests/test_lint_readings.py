@@ -1,0 +1,130 @@
+"""dsm lint's readings of a paper's own functions, imaginary unit and real/imaginary parts, and
+the roles of its steps: each reading decides a true step and a false one soundly (a true step is
+never REFUTED, a false one never VERIFIED), and equivalent rewrites keep the verdict."""
+
+from __future__ import annotations
+
+import pytest
+
+from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
+
+
+def lint_text(tmp_path, body, preamble=""):
+    f = tmp_path / "p.tex"
+    f.write_text("\\documentclass{article}\n" + preamble + "\\begin{document}\n" + body
+                 + "\n\\end{document}\n")
+    return lint_file(f)
+
+
+def step(rep, piece):
+    got = [s for s in rep.steps if piece in s.latex]
+    assert got, [s.latex for s in rep.steps]
+    return got[-1]
+
+
+_W = r"""The actuator has $\mu > 0$ and the linear part is
+\begin{equation}
+  W(s) = \frac{1}{s(\mu s + 1)^2} .
+\end{equation}
+On the imaginary axis
+\begin{equation}
+  W(j\omega) = \frac{1}{j\omega(1 + j\omega\mu)^2} = \frac{1}{%s} .
+\end{equation}
+"""
+
+
+@pytest.mark.parametrize("den", [r"j\omega(1 - \mu^2\omega^2) - 2\mu\omega^2",
+                                 r"-2\mu\omega^2 + j\omega(1 - \mu^2\omega^2)",
+                                 r"j\omega - j\mu^2\omega^3 - 2\mu\omega^2"])
+def test_a_defined_function_is_applied_and_a_true_complex_chain_verified(tmp_path, den):
+    rep = lint_text(tmp_path, _W % den)
+    d = step(rep, "W(s)")
+    assert d.role == "definition" and d.method == "function definition"
+    first, second = [s for s in rep.steps if "j\\omega" in s.latex]
+    assert first.verdict == VERIFIED and second.verdict == VERIFIED
+    assert "Q(i)" in second.reason
+
+
+@pytest.mark.parametrize("den", [r"j\omega(1 - \mu\omega^2) - 2\mu\omega^2",
+                                 r"-2\mu\omega^2 + j\omega(1 - \mu\omega^2)"])
+def test_a_missing_square_in_a_complex_chain_is_refuted(tmp_path, den):
+    rep = lint_text(tmp_path, _W % den)
+    bad = [s for s in rep.steps if s.verdict == REFUTED]
+    assert len(bad) == 1 and "\\mu\\omega^2)" in bad[0].latex
+    assert rep.counts[VERIFIED] == 1
+
+
+def test_the_imaginary_unit_written_upright_is_read_the_same(tmp_path):
+    body = (_W % r"j\omega(1 - \mu^2\omega^2) - 2\mu\omega^2").replace("j\\omega", "\\mathrm{j}\\omega")
+    rep = lint_text(tmp_path, body)
+    assert [s.verdict for s in rep.steps if "omega" in s.latex] == [VERIFIED, VERIFIED]
+
+
+def test_i_used_as_an_index_is_not_the_imaginary_unit(tmp_path):
+    body = (_W % r"j\omega(1 - \mu\omega^2) - 2\mu\omega^2") + r"For each $x_j$ we have $x_j > 0$."
+    rep = lint_text(tmp_path, body)
+    assert rep.counts[REFUTED] == 0
+    first, second = [s for s in rep.steps if "j\\omega" in s.latex]
+    assert first.verdict == VERIFIED  # the same expression on both sides, whatever j is
+    assert second.verdict == NOT_CHECKABLE
+
+
+_IM = r"""Let $\tau > 0$ and $K > 0$, and
+\begin{equation}
+  G(s) = \frac{K}{s(\tau s + 1)^3} .
+\end{equation}
+On the imaginary axis,
+\begin{equation}
+  \Im\{G(i\omega)\} = %s .
+\end{equation}
+"""
+
+
+@pytest.mark.parametrize("rhs", [r"\frac{K(3\omega^2\tau^2 - 1)}{\omega(1 + \omega^2\tau^2)^3}",
+                                 r"\frac{3K\omega\tau^2}{(1 + \omega^2\tau^2)^3} - \frac{K}{\omega(1 + \omega^2\tau^2)^3}",
+                                 r"-\frac{K(1 - 3\omega^2\tau^2)}{\omega(\omega^2\tau^2 + 1)^3}"])
+def test_an_imaginary_part_of_a_defined_function_is_verified(tmp_path, rhs):
+    rep = lint_text(tmp_path, _IM % rhs)
+    s = step(rep, "\\Im")
+    assert s.verdict == VERIFIED and "names read as real" in s.reason
+
+
+@pytest.mark.parametrize("rhs", [r"\frac{K(3\omega^2\tau^2 + 1)}{\omega(1 + \omega^2\tau^2)^3}",
+                                 r"\frac{K(3\omega^2\tau^2 - 1)}{\omega(1 + \omega^2\tau^2)^2}"])
+def test_a_wrong_imaginary_part_is_never_verified(tmp_path, rhs):
+    rep = lint_text(tmp_path, _IM % rhs)
+    s = step(rep, "\\Im")
+    assert s.verdict == NOT_CHECKABLE
+
+
+def test_the_real_part_in_operatorname_spelling_is_verified(tmp_path):
+    rep = lint_text(tmp_path, r"""Let $\tau > 0$ and $K > 0$ with
+\begin{equation} G(s) = \frac{K}{s(\tau s + 1)} . \end{equation}
+Then
+\begin{equation} \operatorname{Re} G(i\omega) = -\frac{K\tau}{1 + \omega^2\tau^2} . \end{equation}""")
+    assert step(rep, "Re").verdict == VERIFIED
+
+
+def test_a_name_with_a_sign_condition_before_a_parenthesis_is_a_factor(tmp_path):
+    rep = lint_text(tmp_path, r"Let $K > 0$. Then $3K(x + 1) - K(x + 1) = 2K(x + 1)$.")
+    assert rep.steps[-1].verdict == VERIFIED
+    rep = lint_text(tmp_path, r"Then $3K(x + 1) - K(x + 1) = 2K(x + 1)$.")
+    assert rep.steps[-1].verdict == NOT_CHECKABLE  # K may be a function: no verdict
+
+
+def test_roles_definitions_assumptions_and_claims(tmp_path):
+    rep = lint_text(tmp_path, r"""The plant is $\dot x = v$ with $\mu > 0$ and the sliding variable is
+$\sigma = x$. With $k = 2$ the frequency is $\omega_1 = 57.7$. We set $f = -40$.
+Whenever $a^2 < b$, the loop is stable.
+Hence
+\begin{equation} \omega_2 = \frac{1}{\mu} . \end{equation}""")
+    roles = {s.latex: s.role for s in rep.steps}
+    assert roles["\\dot x = v"] == "definition"
+    assert roles["\\mu > 0"] == "assumption"
+    assert roles["\\sigma = x"] == "definition"
+    assert roles["k = 2"] == "definition"
+    assert roles["\\omega_1 = 57.7"] == ""       # a value after "is": a claim, not a definition
+    assert roles["f = -40"] == "definition"
+    assert roles["a^2 < b"] == "assumption"
+    assert roles["\\omega_2 = \\frac{1}{\\mu}"] == ""  # a result after "Hence"
+    assert step(rep, "\\omega_1").method != "definition"
