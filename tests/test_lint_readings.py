@@ -128,3 +128,30 @@ Hence
     assert roles["a^2 < b"] == "assumption"
     assert roles["\\omega_2 = \\frac{1}{\\mu}"] == ""  # a result after "Hence"
     assert step(rep, "\\omega_1").method != "definition"
+
+
+def test_a_list_of_names_with_one_condition_is_a_condition_on_each(tmp_path):
+    rep = lint_text(tmp_path, r"""With gains $K, \tau > 0$,
+\begin{equation} K\tau + K > 0 \end{equation}""")
+    assert [s.latex for s in rep.steps[:2]] == ["K > 0", "\\tau > 0"]
+    assert all(s.role == "assumption" for s in rep.steps[:2])
+    assert rep.steps[-1].verdict == VERIFIED and "K > 0" in rep.steps[-1].reason
+
+
+def test_several_relations_in_one_row_are_steps_each(tmp_path):
+    rep = lint_text(tmp_path, r"""Hence
+\begin{equation} a = (x + 1)^2 - x^2 = 2x + 1 , \qquad b = (x - 1)^2 = x^2 - 2x + 2 . \end{equation}""")
+    verdicts = [(s.latex, s.verdict) for s in rep.steps]
+    assert ("(x + 1)^2 - x^2 = 2x + 1", VERIFIED) in verdicts
+    assert ("(x - 1)^2 = x^2 - 2x + 2", REFUTED) in verdicts
+
+
+def test_a_control_law_and_a_posed_equation_are_not_claims(tmp_path):
+    rep = lint_text(tmp_path, r"""The plant is $\dot x = u$ and the control is $u = -K\operatorname{sign}\sigma$.
+A periodic motion requires
+\begin{equation} G(i\omega) = -\frac{1}{N(a)} . \end{equation}
+In the limit $g \to -f$ the loop is slow.""")
+    roles = {s.latex: s.role for s in rep.steps}
+    assert roles["u = -K\\operatorname{sign}\\sigma"] == "definition"
+    assert roles["G(i\\omega) = -\\frac{1}{N(a)}"] == "assumption"
+    assert roles["g \\to -f"] == "assumption"

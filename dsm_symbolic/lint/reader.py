@@ -107,6 +107,7 @@ class Item:
     derived: bool = False     # the sentence before it announces a result ("which gives")
     condition: bool = False   # the prose poses it as a condition ("whenever ...")
     table: bool = False       # inside a tabular environment
+    posed: bool = False       # the prose poses it as an equation to solve ("requires")
 
 
 @dataclass
@@ -163,6 +164,28 @@ def _defining(prose):
     (``with``, ``for``, ``set``...) with no result announced after it (``is``, ``gives``...)."""
     found = list(DEFINING.finditer(prose))
     return bool(found) and not RESULT.search(prose[found[-1].end():])
+
+
+_NAME = re.compile(r"^\s*(?:\\(?:hat|tilde|bar)\s*)?\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?"
+                   r"(?:\s*_\s*(?:\{[^{}]*\}|[A-Za-z0-9]))?\s*$")
+_LIST_TAIL = re.compile(r"^\s*(?P<name>.*?)\s*(?P<rel>[<>]|\\(?:le|leq|ge|geq|neq|ne|in)(?![A-Za-z]))(?P<rest>.*)$", re.S)
+
+
+def row_relations(text):
+    """The relations of one row of math: several joined by ``,``, ``;``, ``\\quad``,
+    ``\\text{and}`` (``a = b ,\\qquad c = d``) are one text each; a list of names sharing one
+    condition (``K, \\tau > 0``) is one condition per name; anything else is the row itself."""
+    from ..claimsfile.locate import row_pieces
+
+    pieces = row_pieces(text)
+    if len(pieces) < 2:
+        return [text]
+    if all(_HAS_RELATION.search(p) for p in pieces):
+        return pieces
+    tail = _LIST_TAIL.match(pieces[-1])
+    if tail and all(_NAME.match(p) for p in pieces[:-1]) and _NAME.match(tail.group("name")):
+        return [f"{p} {tail.group('rel')}{tail.group('rest')}" for p in pieces[:-1]] + [pieces[-1]]
+    return [text]
 
 
 def _notation(function_names):
@@ -226,6 +249,8 @@ def read_paper(path) -> Paper:
         line, _ = doc.where.line_col(r.start)
         raw.append((r.start, "inline", line, text, (), False))
     raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
+    raw = [(off, kind, line, piece, labels, d) for off, kind, line, text, labels, d in raw
+           for piece in row_relations(text)]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
     tables = [m.span() for m in _TABULAR.finditer(doc.clean)]
     texts = [t[3] for t in raw]
@@ -237,10 +262,12 @@ def read_paper(path) -> Paper:
     for off, kind, line, text, labels, defining in raw:
         state = macros.at(off)
         prose = RL.HEADING.sub(" ", _prose_before(clean, inlines, starts, off))
+        prose = re.sub(r"\\begin\s*\{[^{}]*\}\s*$", " ", prose.rstrip())
         defining = kind == "inline" and _defining(prose)
         place = dict(paragraph=bisect.bisect_left(breaks, off), section=S.section_of(where.sections, off),
                      no_refute=where.contradiction.find(off), solving=S.solving(prose),
                      derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
+                     posed=bool(RL.POSED.search(prose)),
                      table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)

@@ -11,7 +11,9 @@ verdict; it says which steps the paper states by fiat:
   a parameter value in a table row (``SMC, $\\mu = 0.01$``);
 * ``assumption``: a sign condition the paper states (``$K > 0$``, ``$K, \\tau > 0$``), a
   condition on one name, a statement of what a name is (``$x \\in \\mathbb{R}$``), a condition
-  the prose poses ("whenever ...", "if ...", "provided ...");
+  the prose poses ("whenever ...", "if ...", "provided ...", "with $a > b$"), an equation it
+  poses to be solved ("a periodic motion requires $G(i\\omega) = -1/N(a)$"), a limit process
+  (``g \\to -f``);
 * ``""``: a relation the paper claims, derived or stated as a result ("which gives",
   "eliminating $a$", "then") -- these are what lint is to decide.
 """
@@ -32,6 +34,13 @@ DERIVED = re.compile(r"\b(?:gives?|giving|yields?|hence|thus|therefore|then|so|o
 HEADING = re.compile(r"\\(?:sub)*section\*?\s*\{[^{}]*\}|\\paragraph\s*\{[^{}]*\}")
 #: prose that poses a condition (the relation after it is a hypothesis, not a claim)
 CONDITION = re.compile(r"\b(?:whenever|provided(?: that)?|unless|if|as long as)[\s$\\(]*$", re.I)
+_ARROW = re.compile(r"\\(?:to|rightarrow|longrightarrow)(?![A-Za-z])")
+_NAME = r"\s*(?:\\(?:hat|tilde|bar|dot)\s*)?\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?(?:_\s*(?:\{[^{}]*\}|[A-Za-z0-9]))?"
+_NAME_EQ = re.compile("^" + _NAME + r"\s*=")
+_CONTROL_LAW = re.compile("^" + _NAME + r"\s*(?:\(\s*t\s*\))?\s*&?=.*\\(?:sign|sgn|operatorname\s*\{\s*(?:sign|sgn)\s*\})"
+                          r"(?![A-Za-z])", re.S)
+#: prose that poses an equation to be solved for the quantities in it
+POSED = re.compile(r"\b(?:requires?|required|must satisfy|satisf(?:y|ies)|solves?)\b[\s,:$\\(]*$", re.I)
 _DERIVATIVE = re.compile(r"\\d?dot(?![A-Za-z])")
 _STATED_KIND = re.compile(r"\\in\s*\\mathbb(?![A-Za-z])")
 _CALL_LEFT = re.compile(r"^\s*(?:\\[A-Za-z]+\s*)*\{?[A-Za-z\\]+\}?(?:_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\?[A-Za-z0-9]+))?"
@@ -52,9 +61,18 @@ def role(step, item, first, seen):
         return ASSUMPTION
     if item.kind == "inline" and item.defining and step.relation in ("<", ">", "\\le", "\\ge", "\\neq"):
         return ASSUMPTION  # "for $\sigma = a\sin\omega t$ with $a > b$": a condition posed
+    if _ARROW.search(step.latex) and not step.latex.lstrip().startswith("\\lim"):
+        return ASSUMPTION  # "g \to -f": the limit process the prose speaks of, not a relation
     ch = item.chain
-    if ch is None or not first or step.relation != "=":
+    if ch is None:
+        unread = first and item.kind == "inline" and item.defining and _NAME_EQ.match(item.latex)
+        return DEFINITION if unread or (first and _CONTROL_LAW.match(item.latex)) else ""
+    if first and item.posed and len(ch.relations) == 1 and step.relation == "=":
+        return ASSUMPTION  # "a periodic motion requires G(i w) = -1/N(a)": an equation posed
+    if not first or step.relation != "=":
         return ""
+    if _CONTROL_LAW.match(item.latex) and len(ch.relations) == 1:
+        return DEFINITION  # a switching law u = -K sign(sigma) defines the control
     if _DERIVATIVE.search(step.latex) and len(ch.relations) == 1:
         return DEFINITION  # a model equation states the dynamics
     left = ch.parts[0]
