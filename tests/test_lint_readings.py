@@ -155,3 +155,18 @@ In the limit $g \to -f$ the loop is slow.""")
     assert roles["u = -K\\operatorname{sign}\\sigma"] == "definition"
     assert roles["G(i\\omega) = -\\frac{1}{N(a)}"] == "assumption"
     assert roles["g \\to -f"] == "assumption"
+
+
+@pytest.mark.parametrize("rhs, verdict", [(r"b\sqrt{1 + \tilde\omega^2}", VERIFIED),
+                                          (r"b\sqrt{\tilde\omega^2 + 1}", VERIFIED),
+                                          (r"b\sqrt{1 + \tilde\omega}", NOT_CHECKABLE),
+                                          (r"b(1 + \tilde\omega^2)^{1/2}", VERIFIED)])
+def test_a_radical_restated_through_a_definition_is_the_same_expression(tmp_path, rhs, verdict):
+    rep = lint_text(tmp_path, r"""With the scaled frequency $\tilde\omega := \omega\tau$ the amplitude reads
+\begin{equation} b\sqrt{1 + \omega^2\tau^2} = %s . \end{equation}""" % rhs)
+    assert rep.steps[-1].verdict == verdict
+
+
+def test_a_radical_identity_that_needs_a_sign_is_not_verified_by_expansion(tmp_path):
+    rep = lint_text(tmp_path, r"Hence $\sqrt{x^2} = x = \sqrt{x^2}$.")
+    assert rep.steps[0].verdict == NOT_CHECKABLE

@@ -302,6 +302,9 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
         if _zero(d):
             return Verdict(VERIFIED, "identical rational functions", "exact: rational-function identity")
         return _nonidentity(a_raw, b_raw, a, b, ctx, soft)
+    if _expands_to_zero(d):
+        return Verdict(VERIFIED, "the same expression on both sides (expanded)",
+                       "exact: identical after expansion, for all complex values")
     (ra, rb), _ = _real([a, b])
     unreal = sorted(s.name for s in syms - ctx.get("real", set()))
     if unreal:
@@ -316,6 +319,15 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
     why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
     return nc((f"{why}; " if why else "") + "with |.|, sign or radicals its truth may depend on "
               "signs lint does not know")
+
+
+def _expands_to_zero(d):
+    """Is ``d`` 0 after expansion alone (no assumption on any name: sqrt(x**2) stays as it is),
+    so that the step holds for every value of its names?"""
+    try:
+        return sp.expand(d) == 0
+    except (TypeError, ValueError, RecursionError):
+        return False
 
 
 def _rounded_inside(la, lb, ctx):
