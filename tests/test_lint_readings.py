@@ -170,3 +170,24 @@ def test_a_radical_restated_through_a_definition_is_the_same_expression(tmp_path
 def test_a_radical_identity_that_needs_a_sign_is_not_verified_by_expansion(tmp_path):
     rep = lint_text(tmp_path, r"Hence $\sqrt{x^2} = x = \sqrt{x^2}$.")
     assert rep.steps[0].verdict == NOT_CHECKABLE
+
+
+@pytest.mark.parametrize("printed, verdict", [("1.1128", VERIFIED), ("1.113", VERIFIED),
+                                              ("1.1182", NOT_CHECKABLE), ("1.2", NOT_CHECKABLE)])
+def test_a_constant_with_the_gamma_function_and_its_printed_value(tmp_path, printed, verdict):
+    rep = lint_text(tmp_path, r"with the constant $\gamma = 2\Gamma(5/4)/(\sqrt{\pi}\,\Gamma(7/4))$, "
+                              r"numerically $\gamma = %s$." % printed)
+    assert rep.steps[0].method == "definition"
+    assert rep.steps[1].verdict == verdict and rep.steps[1].role == ""
+
+
+def test_a_new_value_for_a_name_stated_as_a_result_is_never_refuted(tmp_path):
+    rep = lint_text(tmp_path, r"We set $f = -40$. The gain then is $f = -30$.")
+    assert rep.steps[1].verdict == NOT_CHECKABLE and "new value" in rep.steps[1].reason
+
+
+@pytest.mark.parametrize("text, verdict", [(r"$\tilde\omega = 1/\sqrt{3} = \sqrt{3}/3$", VERIFIED),
+                                           (r"$x = 1/\sqrt{3} y = y/\sqrt{3}$", NOT_CHECKABLE)])
+def test_a_slash_before_a_radical_alone_is_not_ambiguous(tmp_path, text, verdict):
+    rep = lint_text(tmp_path, "Hence " + text + ".")
+    assert rep.steps[-1].verdict == verdict

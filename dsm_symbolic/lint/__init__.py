@@ -133,6 +133,11 @@ def _scope(item, defs, where):
     where["section"], where["paragraph"] = item.section, item.paragraph
 
 
+def item_defined(step):
+    """The names whose definitions a step used."""
+    return {sp.Symbol(d.split(" = ")[0]) for d in step.definitions}
+
+
 def _withheld(item, steps):
     """The steps of ``item`` with a refutation withheld where the prose says it would not stand:
     in a proof by contradiction, or in an equation being solved for a name that an example value
@@ -140,7 +145,9 @@ def _withheld(item, steps):
     for s in steps:
         if s.verdict != REFUTED:
             continue
-        why = item.no_refute or ("an equation being solved: the value given to "
+        restates = item.restated and item.chain is not None and item.chain.parts[0] in item_defined(s)
+        why = item.no_refute or (f"a new value for {item.chain.parts[0]} or a wrong one (a name with a value "
+                                 "restated)" if restates else "") or ("an equation being solved: the value given to "
                                  + ", ".join(d.split(" = ")[0] for d in s.definitions)
                                  + " need not hold in it" if item.solving and s.definitions else "")
         if why:
@@ -214,7 +221,7 @@ def _item_steps(item, paper, defs, results, made, where):
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
         why = J.kind_problem(value) if not isinstance(value, sp.MatrixBase) else "a matrix"
-        why = why or J.paren_problem(R.part_latex(ch, 1), paper.functions)[0] \
+        why = why or J.paren_problem(_GAMMA_OF_NUMBER.sub(" 1 ", R.part_latex(ch, 1)), paper.functions)[0] \
             or J.upright_problem(R.part_latex(ch, 1))
         if not why and sym in value.free_symbols:
             why = f"{sym.name} occurs on its own right side"
@@ -251,6 +258,10 @@ def _item_steps(item, paper, defs, results, made, where):
                             relation=rel, verdict=NOT_CHECKABLE,
                             reason=f"not decided: {type(exc).__name__} while computing"))
     return out
+
+
+#: ``\Gamma(5/4)``: the Gamma function at a number (in a definition of a constant, read so)
+_GAMMA_OF_NUMBER = re.compile(r"\\Gamma\s*(?:\\left\s*)?\(\s*[0-9]+\s*(?:/\s*[0-9]+\s*)?(?:\\right\s*)?\)")
 
 
 def _function_definition(ch, defs, funcs):
@@ -294,7 +305,8 @@ def _defines(item, ch, defs=()):
         return False
     if len(ch.parts) > 1 and isinstance(ch.parts[1], sp.Symbol) and ch.relations[0] == "=":
         return False  # a = b between two names says nothing definite
-    return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining) or ch.parts[0] in defs
+    return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining) \
+        or (ch.parts[0] in defs and not item.restated)
 
 
 def _subs(e, defs):

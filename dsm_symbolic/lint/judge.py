@@ -88,7 +88,8 @@ def kind_problem(obj):
     if obj.has(sp.oo, -sp.oo, sp.zoo, sp.nan):
         return "an infinite value"
     other = [a for a in sp.preorder_traversal(obj)
-             if isinstance(a, sp.Function) and not isinstance(a, (sp.Abs, sp.sign))]
+             if isinstance(a, sp.Function) and not isinstance(a, (sp.Abs, sp.sign))
+             and not (isinstance(a, sp.gamma) and a.args[0].is_Rational)]  # Gamma(5/4): a constant
     if other:
         return f"the function {type(other[0]).__name__}"
     return ""
@@ -144,7 +145,7 @@ _UPPER = re.compile(r"^(?:[A-Z]|Gamma|Delta|Theta|Lambda|Xi|Pi|Sigma|Upsilon|Phi
 
 #: ``a / b c``: is it ``(a/b) c`` or ``a/(b c)``?  (``1/2\\pi`` is often meant as 1/(2 pi))
 _SLASH = re.compile(
-    r"/\s*(?:[0-9.]+(?![0-9.])|[A-Za-z]|\\[A-Za-z]+(?![A-Za-z])\s*(?:\{[^{}]*\})?|\{[^{}]*\})"
+    r"/\s*(?:[0-9.]+(?![0-9.])|[A-Za-z]|(?>\\[A-Za-z]+(?![A-Za-z])(?:\s*\{[^{}]*\})*)|\{[^{}]*\})"
     r"(?:\s*[\^_]\s*(?:\{[^{}]*\}|[A-Za-z0-9]))*"
     r"\s*(?=[A-Za-z0-9({]|\\left|\\(?!right|cdot|times|le|ge|leq|geq|neq|lt|gt|quad|qquad)[A-Za-z])")
 

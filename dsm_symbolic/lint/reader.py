@@ -108,6 +108,7 @@ class Item:
     condition: bool = False   # the prose poses it as a condition ("whenever ...")
     table: bool = False       # inside a tabular environment
     posed: bool = False       # the prose poses it as an equation to solve ("requires")
+    restated: bool = False    # the prose states a value as a result ("numerically", "is", "gives")
 
 
 @dataclass
@@ -198,6 +199,13 @@ def _notation(function_names):
     return Notation(_PlainNames(), {}, DEFAULT.parameters, DEFAULT.function_bases | frozenset(function_names))
 
 
+def _restated(prose):
+    """Does the sentence state the value after it as a result (``numerically``, ``is``,
+    ``gives`` after any defining word), so that a name with a value is not given a new one?"""
+    found = list(DEFINING.finditer(prose))
+    return bool(RESULT.search(prose[found[-1].end():] if found else prose)) or bool(RL.DERIVED.search(prose))
+
+
 def _read(latex, where_line, notation=None):
     """(chain, problem) for one math text."""
     if _APPROX.search(latex):
@@ -267,7 +275,7 @@ def read_paper(path) -> Paper:
         place = dict(paragraph=bisect.bisect_left(breaks, off), section=S.section_of(where.sections, off),
                      no_refute=where.contradiction.find(off), solving=S.solving(prose),
                      derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
-                     posed=bool(RL.POSED.search(prose)),
+                     posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
                      table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)
