@@ -191,3 +191,35 @@ def test_a_new_value_for_a_name_stated_as_a_result_is_never_refuted(tmp_path):
 def test_a_slash_before_a_radical_alone_is_not_ambiguous(tmp_path, text, verdict):
     rep = lint_text(tmp_path, "Hence " + text + ".")
     assert rep.steps[-1].verdict == verdict
+
+
+_RESULT = r"""Let $K > 0$ and $\tau > 0$. The real part of the balance gives the amplitude
+\begin{equation} \hat\sigma = \frac{9 K \tau}{2\pi} . \end{equation}
+For $K = 1$ and $\tau = 0.01$ the amplitude is $\hat\sigma = %s$."""
+
+
+@pytest.mark.parametrize("printed", ["0.0143", "0.01432", r"1.432\cdot10^{-2}"])
+def test_a_value_that_follows_from_a_stated_result_is_verified_naming_it(tmp_path, printed):
+    rep = lint_text(tmp_path, _RESULT % printed)
+    s = rep.steps[-1]
+    assert s.role == "" and s.verdict == VERIFIED and "following from the paper's" in s.reason
+    assert "line 2" in s.reason or "(line" in s.reason
+
+
+@pytest.mark.parametrize("printed", ["0.0286", "0.0144"])
+def test_a_value_that_does_not_follow_from_a_result_is_never_refuted(tmp_path, printed):
+    rep = lint_text(tmp_path, _RESULT % printed)
+    s = rep.steps[-1]
+    assert s.verdict == NOT_CHECKABLE and "does not follow" in s.reason
+
+
+def test_a_closed_form_constant_holds_in_later_sections(tmp_path):
+    rep = lint_text(tmp_path, r"""\section{A}
+with the constant $\gamma = 2\Gamma(5/4)/(\sqrt{\pi}\,\Gamma(7/4))$.
+\section{B}
+Eliminating $a$,
+\begin{equation} \omega_1 = \frac{\gamma k}{\mu} . \end{equation}
+\section{C}
+With $k = 1.5$ and $\mu = 0.01$ the loop oscillates at $\omega_1 = 166.9$, not at $\omega_1 = 166.0$.""")
+    right, wrong = rep.steps[-2:]
+    assert right.verdict == VERIFIED and wrong.verdict == NOT_CHECKABLE

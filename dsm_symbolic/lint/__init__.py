@@ -31,6 +31,7 @@ from ..latex.convert import CONNECTIVES
 from . import functions as F
 from . import judge as J
 from . import reader as R
+from . import results as RS
 from . import roles as RL
 
 __all__ = ["LintReport", "Step", "lint_file", "VERIFIED", "REFUTED", "NOT_CHECKABLE"]
@@ -106,7 +107,7 @@ def lint_file(path) -> LintReport:
     for f in paper.facts:
         for s in f.free_symbols:
             by_name.setdefault(s, []).append(f)
-    where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}}
+    where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}, "stated": {}}
     seen: set = set()        # names that already had an equation (for the roles)
     for item in paper.items:
         _scope(item, defs, where)
@@ -115,6 +116,8 @@ def lint_file(path) -> LintReport:
         for n, s in enumerate(got):
             s.role = RL.role(s, item, n == lead, seen)
         RL.note(item, seen)
+        if got:
+            RS.record(where["stated"], got[lead] if len(got) > lead else got[0], item)
         steps.extend(got)
     return LintReport(
         file=paper.file, steps=steps,
@@ -244,7 +247,7 @@ def _item_steps(item, paper, defs, results, made, where):
     ctx = {"functions": paper.functions, "applied": _applied_keys(funcs), "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
-           "defs": defs}
+           "defs": defs, "stated": where["stated"]}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         try:
@@ -388,6 +391,8 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                 from .second import checked
 
                 v = checked(v, la, lb, a_raw, b_raw, lambda e: _subs(e, defs))
+            v = RS.retry(v, lambda x, y: J.equality(a_raw, b_raw, x, y, la, lb, dict(sctx, known={})),
+                         a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs))
         else:
             build = _BUILD[rel]
             v = _decide_statement(lambda ps: build(ps[0], ps[1], evaluate=False), (a_raw, b_raw),

@@ -49,7 +49,7 @@ DEFINING = re.compile(r"\b(?:with|where|set|setting|let|define[sd]?|denote[sd]?|
                       r"when|substituting|inserting|assume|assuming|given)\b", re.I)
 #: words after the defining one that announce a result ("For $K = 1$ the frequency is $\omega_p
 #: = 57.7$"): the math after them is a claim to check, not a definition
-RESULT = re.compile(r"\b(?:is|are|numerically|equals?|gives?|giving|yields?|reads?|becomes?|oscillates?|"
+RESULT = re.compile(r"\b(?:is|are|has|have|reach(?:es)?|attains?|numerically|equals?|gives?|giving|yields?|reads?|becomes?|oscillates?|"
                     r"obtain|obtains|get|gets|find|finds|hence|thus|therefore|then|so)\b", re.I)
 #: a relation anywhere in the text (so that math without one is not an item)
 _HAS_RELATION = re.compile(

@@ -1,0 +1,75 @@
+r"""Steps that follow from a result the paper stated before them, or from a constant it defines
+in closed form (``\gamma = 2\Gamma(5/4)/(\sqrt{\pi}\,\Gamma(7/4))``, wherever it is used).
+
+A result is a claimed equation ``X = e`` of a plain name (``\omega^\star = 1/\sqrt{T\mu}``,
+``\hat\sigma = 9K\tau/\pi``), not refuted by lint; a later step in ``X`` that lint cannot
+decide as printed (``A^\star = 1.248\cdot10^{-2}`` for the example's values) is decided again
+with the latest earlier result for each such name substituted, and then the definitions in force:
+
+* VERIFIED when it holds so: a derivation step from the result, which the reason names (the
+  result itself is judged where it is printed; a wrong result does not make a step that follows
+  from it wrong as a step);
+* never REFUTED: a step that does not follow may be right where the result is wrong, so it is
+  NOT-CHECKABLE with the result named ("does not follow from ... (line N): one of the two is
+  wrong").
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+#: substitution rounds (a result may be in other results' names: V = omega A)
+_ROUNDS = 3
+
+
+def record(results, step, item):
+    """Note ``item``'s first step as a result if it is a claimed ``X = e`` that lint did not
+    refute (``e`` not a number: a number is a value to check, not a formula)."""
+    ch = item.chain
+    if ch is not None and step.method == "definition" and ch.relations[0] == "=":
+        value = ch.parts[1]
+        if isinstance(value, sp.Expr) and value.is_number and not value.is_Rational:
+            # a constant in closed form (gamma = 2 Gamma(5/4)/...): the same in the whole paper
+            results[ch.parts[0]] = (value, item.line, step.latex)
+        return
+    if ch is None or step.role or step.relation != "=" or step.verdict == "REFUTED" or len(ch.relations) != 1:
+        return
+    name, value = ch.parts[0], ch.parts[1]
+    if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
+            and name not in value.free_symbols:
+        results[name] = (value, item.line, step.latex)
+
+
+def substituted(exprs, results, subs):
+    """``(exprs with the results and then the definitions substituted, [results used])``."""
+    used = {}
+    out = list(exprs)
+    for _ in range(_ROUNDS):
+        names = set().union(*[e.free_symbols for e in out if isinstance(e, sp.Basic)])
+        hits = {s: results[s] for s in names if s in results}
+        if not hits:
+            break
+        used.update(hits)
+        out = [e.xreplace({s: v for s, (v, _, _) in hits.items()}) if isinstance(e, sp.Basic) else e
+               for e in out]
+    return [subs(e) for e in out], [f"{t} (line {line})" for _, (_, line, t) in sorted(
+        used.items(), key=lambda kv: kv[0].name)]
+
+
+def retry(v, decide, a, b, results, subs):
+    """The verdict ``v`` of ``a = b`` (NOT-CHECKABLE), decided again through the results."""
+    from .judge import NOT_CHECKABLE, REFUTED, VERIFIED, Verdict
+
+    if v.verdict != NOT_CHECKABLE or not results:
+        return v
+    (a2, b2), used = substituted([a, b], results, subs)
+    if not used:
+        return v
+    w = decide(a2, b2)
+    if w.verdict == VERIFIED:
+        return Verdict(VERIFIED, f"{w.reason}, following from the paper's {'; '.join(used)}",
+                       f"{w.method}; from a stated result", w.counterexample)
+    if w.verdict == REFUTED:
+        return Verdict(NOT_CHECKABLE, f"does not follow from the paper's {'; '.join(used)}: one of "
+                       f"the two is wrong ({w.reason})")
+    return v
