@@ -223,3 +223,24 @@ Eliminating $a$,
 With $k = 1.5$ and $\mu = 0.01$ the loop oscillates at $\omega_1 = 166.9$, not at $\omega_1 = 166.0$.""")
     right, wrong = rep.steps[-2:]
     assert right.verdict == VERIFIED and wrong.verdict == NOT_CHECKABLE
+
+
+@pytest.mark.parametrize("text, verdict", [
+    (r"$\lim_{x \to 1} \frac{x^2 - 1}{x - 1} = 2$", VERIFIED),        # removable: reduced first
+    (r"$\lim_{x \to 1} \frac{x^2 - 1}{x - 1} = 3$", NOT_CHECKABLE),   # wrong: never refuted
+    (r"$\lim_{x \to 0} \frac{a x + b}{x + 1} = b$", VERIFIED),
+    (r"$\lim_{x \to 0} \frac{1}{x} = 0$", NOT_CHECKABLE),              # a pole: not by substitution
+    (r"$\lim_{x \to 0} \frac{\sin x}{x} = 1$", NOT_CHECKABLE)])       # not rational
+def test_a_limit_of_a_rational_function_is_its_value_where_it_is_continuous(tmp_path, text, verdict):
+    rep = lint_text(tmp_path, "Hence " + text + ".")
+    assert rep.steps[-1].verdict == verdict
+
+
+def test_a_limit_through_a_stated_result(tmp_path):
+    rep = lint_text(tmp_path, r"""Let $K > 0$. The balance gives
+\begin{equation} \hat\sigma = \frac{9 K \tau}{2\pi} , \end{equation}
+so that $\lim_{\tau \to 0} \hat\sigma = 0$ and not $\lim_{\tau \to 0} \hat\sigma = K$.""")
+    right, wrong = rep.steps[-2:]
+    assert right.verdict == VERIFIED and "following from" in right.reason
+    assert wrong.verdict == NOT_CHECKABLE
+    assert not any(s.role == "assumption" for s in rep.steps[-2:])

@@ -364,7 +364,10 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     if rel in _NOT_READ:
         v = J.nc(_NOT_READ[rel])
     elif k in ch.part_limits or k + 1 in ch.part_limits:
-        v = J.nc("a limit (lint does not evaluate limits)")
+        lctx = dict(ctx, derivation=False, known={}, constant_side=False)
+        v = RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k,
+                          lambda x, y: J.equality(x, y, x, y, la, lb, lctx) if rel == "=" else J.nc("an inequality of limits"),
+                          ctx["stated"], lambda e: _subs(e, defs))
     else:
         a, b = _subs(a_raw, defs), _subs(b_raw, defs)
         s0, s1 = _segment_of(segs, k)

@@ -73,3 +73,48 @@ def retry(v, decide, a, b, results, subs):
         return Verdict(NOT_CHECKABLE, f"does not follow from the paper's {'; '.join(used)}: one of "
                        f"the two is wrong ({w.reason})")
     return v
+
+
+def limit_value(expr, limits):
+    """``expr`` at the limit point(s) ``limits`` ((var, target), innermost last) when it is a
+    rational function whose reduced denominator does not vanish identically there (then the
+    limit is the value, for generic values of the other names); None otherwise."""
+    from .. import ratfunc
+
+    e = expr
+    for var, target in reversed(tuple(limits)):
+        if not isinstance(e, sp.Expr) or not isinstance(target, sp.Expr):
+            return None
+        try:
+            ratfunc._symbols(e.xreplace({sp.pi: sp.Dummy("pi")}))
+            ratfunc._symbols(target.xreplace({sp.pi: sp.Dummy("pi")}))
+        except ratfunc._NotRational:
+            return None
+        num, den = sp.fraction(sp.cancel(sp.together(e)))
+        if sp.expand(den.xreplace({var: target})) == 0:
+            return None
+        e = sp.cancel(num.xreplace({var: target}) / den.xreplace({var: target}))
+    return e
+
+
+def limit_step(a, b, ch, k, decide, results, subs):
+    """The verdict of ``a = b`` (sides ``k``, ``k + 1`` of ``ch``) with its limits evaluated,
+    after the results and definitions: VERIFIED or NOT-CHECKABLE, never REFUTED."""
+    from .judge import NOT_CHECKABLE, VERIFIED, Verdict, nc
+
+    (a2, b2), used = substituted([a, b], results, subs)
+    sides = []
+    for side, j in ((a2, k), (b2, k + 1)):
+        lims = ch.part_limits.get(j, ())
+        val = limit_value(side, lims) if lims else side
+        if val is None:
+            return nc("a limit lint does not evaluate (not a rational function continuous at the point)")
+        sides.append(val)
+    w = decide(*sides)
+    given = f", following from the paper's {'; '.join(used)}" if used else ""
+    if w.verdict == VERIFIED:
+        return Verdict(VERIFIED, f"the limit of a rational function where it is continuous: {w.reason}{given}",
+                       f"{w.method}; limit by substitution")
+    why = "; one of them is wrong" if used else ""
+    return Verdict(NOT_CHECKABLE, f"a limit: the sides differ at the limit point{given}{why} ({w.reason})"
+                   if w.verdict != NOT_CHECKABLE else f"a limit: {w.reason}")

@@ -35,6 +35,7 @@ HEADING = re.compile(r"\\(?:sub)*section\*?\s*\{[^{}]*\}|\\paragraph\s*\{[^{}]*\
 #: prose that poses a condition (the relation after it is a hypothesis, not a claim)
 CONDITION = re.compile(r"\b(?:whenever|provided(?: that)?|unless|if|as long as)[\s$\\(]*$", re.I)
 _ARROW = re.compile(r"\\(?:to|rightarrow|longrightarrow)(?![A-Za-z])")
+_LIM = re.compile(r"\\lim(?:its)?\s*(?:\\limits\s*)?_\s*\{(?:[^{}]|\{[^{}]*\})*\}")
 _NAME = r"\s*(?:\\(?:hat|tilde|bar|dot)\s*)?\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?(?:_\s*(?:\{[^{}]*\}|[A-Za-z0-9]))?"
 _NAME_EQ = re.compile("^" + _NAME + r"\s*=")
 _CONTROL_LAW = re.compile("^" + _NAME + r"\s*(?:\(\s*t\s*\))?\s*&?=.*\\(?:sign|sgn|operatorname\s*\{\s*(?:sign|sgn)\s*\})"
@@ -61,7 +62,7 @@ def role(step, item, first, seen):
         return ASSUMPTION
     if item.kind == "inline" and item.defining and step.relation in ("<", ">", "\\le", "\\ge", "\\neq"):
         return ASSUMPTION  # "for $\sigma = a\sin\omega t$ with $a > b$": a condition posed
-    if _ARROW.search(step.latex) and not step.latex.lstrip().startswith("\\lim"):
+    if _ARROW.search(_LIM.sub(" ", step.latex)):
         return ASSUMPTION  # "g \to -f": the limit process the prose speaks of, not a relation
     ch = item.chain
     if ch is None:
