@@ -229,6 +229,27 @@ def atom_key(text):
     return re.sub(r"\\mathrm|\\rm|[{}\s]", "", text)
 
 
+def _raw_items(doc, hidden):
+    """(offset, kind, line, text, labels, defining) of every display equation and every inline
+    math with a relation, in file order, outside ``\\iffalse``; a row of several relations gives
+    one entry for each (:func:`row_relations`)."""
+    raw = []
+    for d in doc.displays():
+        for first, last in d._equations():
+            text, base = d._text(first, last)
+            labels = tuple(l for k in range(first, last + 1) for l in _LABEL.findall(d.rows[k]))
+            raw.append((base, "display", d.positions[first][0], text, labels, False))
+    for r in sorted(doc._inlines, key=lambda r: r.start):
+        text = doc.clean[r.start:r.stop]
+        if not _HAS_RELATION.search(text):
+            continue
+        line, _ = doc.where.line_col(r.start)
+        raw.append((r.start, "inline", line, text, (), False))
+    raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
+    return [(off, kind, line, piece, labels, d) for off, kind, line, text, labels, d in raw
+            for piece in row_relations(text)]
+
+
 def read_paper(path) -> Paper:
     """Read ``path``: its items in file order, macros, sign facts and function names.
 
@@ -242,23 +263,9 @@ def read_paper(path) -> Paper:
     clean = S.blank(doc.clean, hidden)
     paper = Paper(file=str(path), macros=M.collect(clean))
     hidden = S.Ranges([(a, b, "\\iffalse") for a, b in hidden])
-    raw = []  # (offset, kind, line, text, labels, defining)
-    for d in doc.displays():
-        for first, last in d._equations():
-            text, base = d._text(first, last)
-            labels = tuple(l for k in range(first, last + 1) for l in _LABEL.findall(d.rows[k]))
-            raw.append((base, "display", d.positions[first][0], text, labels, False))
+    raw = _raw_items(doc, hidden)
     inlines = sorted(doc._inlines, key=lambda r: r.start)
     starts = [r.start for r in inlines]
-    for r in inlines:
-        text = doc.clean[r.start:r.stop]
-        if not _HAS_RELATION.search(text):
-            continue
-        line, _ = doc.where.line_col(r.start)
-        raw.append((r.start, "inline", line, text, (), False))
-    raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
-    raw = [(off, kind, line, piece, labels, d) for off, kind, line, text, labels, d in raw
-           for piece in row_relations(text)]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
     tables = [m.span() for m in _TABULAR.finditer(doc.clean)]
     texts = [t[3] for t in raw]
