@@ -206,7 +206,10 @@ def _item_steps(item, paper, defs, results, made, where):
     first = 0
     funcs = where["functions"]
     fdef = _function_definition(ch, defs, funcs)
-    ch.parts = [_prepare(p, funcs) for p in ch.parts]
+    applied = _applied_keys(funcs)
+    blocked = any(key in paper.functions and key not in applied for _, key in J.calls(item.latex))
+    if not blocked:  # (a step with an atom the paper uses as an undefined function gets no verdict)
+        ch.parts = [_prepare(p, funcs) for p in ch.parts]
     if ch.leading is not None:
         out.append(Step(**base, latex=f"{ch.leading} {R.part_latex(ch, 0)}", relation=ch.leading,
                         verdict=NOT_CHECKABLE,
@@ -244,7 +247,7 @@ def _item_steps(item, paper, defs, results, made, where):
     names |= set().union(*[defs[s].value.free_symbols for s in names if s in defs])
     facts = list(dict.fromkeys(f for s in sorted(names, key=lambda s: s.name)
                                for f in where["facts"].get(s, ())))
-    ctx = {"functions": paper.functions, "applied": _applied_keys(funcs), "facts": facts,
+    ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
            "defs": defs, "stated": where["stated"]}
@@ -365,7 +368,8 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
         v = J.nc(_NOT_READ[rel])
     elif k in ch.part_limits or k + 1 in ch.part_limits:
         lctx = dict(ctx, derivation=False, known={}, constant_side=False)
-        v = RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k,
+        v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \
+            RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k,
                           lambda x, y: J.equality(x, y, x, y, la, lb, lctx) if rel == "=" else J.nc("an inequality of limits"),
                           ctx["stated"], lambda e: _subs(e, defs))
     else:

@@ -102,9 +102,10 @@ def apply(expr, functions):
         return value.xreplace(dict(zip(params, x.args)))
 
     for _ in range(4):  # a body may apply another function
-        if not expr.has(AppliedUndef):
+        apps = [x for x in expr.atoms(AppliedUndef) if known(x)]
+        if not apps:
             break
-        expr = expr.replace(known, body)
+        expr = expr.xreplace({x: body(x) for x in apps})
     return expr
 
 

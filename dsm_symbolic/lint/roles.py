@@ -79,7 +79,8 @@ def role(step, item, first, seen):
     left = ch.parts[0]
     if item.table and isinstance(left, sp.Symbol) and len(ch.relations) == 1:
         return DEFINITION
-    if step.method == "function definition" or _function_left(left, step.latex):
+    if step.method == "function definition" or (_function_left(left, step.latex)
+                                                 and left.func.__name__ not in seen):
         return DEFINITION
     if item.derived:
         return ""
@@ -103,6 +104,10 @@ def note(item, seen):
     ch = item.chain
     if ch is None:
         return
+    from sympy.core.function import AppliedUndef
+
+    if ch.parts and isinstance(ch.parts[0], AppliedUndef):
+        seen.add(ch.parts[0].func.__name__)  # F(...) = ...: later equations for F are claims
     for k, rel in enumerate(ch.relations):
         if rel in ("=", ":="):
             for p in (ch.parts[k], ch.parts[k + 1]):
