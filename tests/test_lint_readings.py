@@ -244,3 +244,17 @@ so that $\lim_{\tau \to 0} \hat\sigma = 0$ and not $\lim_{\tau \to 0} \hat\sigma
     assert right.verdict == VERIFIED and "following from" in right.reason
     assert wrong.verdict == NOT_CHECKABLE
     assert not any(s.role == "assumption" for s in rep.steps[-2:])
+
+
+def test_a_function_defined_again_is_the_new_expression_from_there_on(tmp_path):
+    rep = lint_text(tmp_path, r"""The relay has
+\begin{equation} N(a) = \frac{4}{\pi a} . \end{equation}
+With hysteresis the describing function is
+\begin{equation} N(a) = \frac{4}{\pi a} - \frac{4 i b}{\pi a^2} . \end{equation}
+Then
+\begin{equation} a N(a) = \frac{4}{\pi} - \frac{4 i b}{\pi a} = \frac{4(a - i b)}{\pi a} . \end{equation}""",
+                    preamble="")
+    last = [s for s in rep.steps if "a N(a)" in s.latex or "4(a - i b)" in s.latex]
+    assert rep.counts[REFUTED] == 0
+    assert [s.verdict for s in last] == [VERIFIED, VERIFIED]
+    assert "from here on" in step(rep, "4 i b}{\\pi a^2}").reason

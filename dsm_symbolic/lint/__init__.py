@@ -206,6 +206,7 @@ def _item_steps(item, paper, defs, results, made, where):
     first = 0
     funcs = where["functions"]
     fdef = _function_definition(ch, defs, funcs)
+    redef = None if fdef is not None else _function_definition(ch, defs, funcs, again=True)
     applied = _applied_keys(funcs)
     blocked = any(key in paper.functions and key not in applied for _, key in J.calls(item.latex))
     if not blocked:  # (a step with an atom the paper uses as an undefined function gets no verdict)
@@ -263,6 +264,10 @@ def _item_steps(item, paper, defs, results, made, where):
             out.append(Step(**base, latex=f"{R.part_latex(ch, k)} {rel} {R.part_latex(ch, k + 1)}",
                             relation=rel, verdict=NOT_CHECKABLE,
                             reason=f"not decided: {type(exc).__name__} while computing"))
+    if redef is not None:  # a new definition of the function holds from here on
+        funcs[redef[0]] = redef[1]
+        if out and out[-1].verdict != VERIFIED:
+            out[-1].reason += f"; {redef[0]} is this expression from here on"
     return out
 
 
@@ -270,14 +275,15 @@ def _item_steps(item, paper, defs, results, made, where):
 _GAMMA_OF_NUMBER = re.compile(r"\\Gamma\s*(?:\\left\s*)?\(\s*[0-9]+\s*(?:/\s*[0-9]+\s*)?(?:\\right\s*)?\)")
 
 
-def _function_definition(ch, defs, funcs):
+def _function_definition(ch, defs, funcs, again=False):
     """``(name, (parameters, body))`` if the chain's first step defines a function of the paper
     (``W(s) = ...``, not yet defined; the body with the definitions in force substituted and the
-    functions defined before applied), else None."""
+    functions defined before applied), else None.  ``again``: the same for a function that has a
+    definition (a new one from here on: ``N(a)`` of another element, ``G(\\tilde s)`` scaled)."""
     if not ch.relations or ch.relations[0] not in ("=", ":=") or 0 in ch.part_limits or 1 in ch.part_limits:
         return None
     got = F.definition(ch.parts[0], ch.parts[1])
-    if got is None or got[0] in funcs:
+    if got is None or (got[0] in funcs) != again:
         return None
     name, (params, value) = got
     body = F.apply(_subs(value, {s: d for s, d in defs.items() if s not in params}), funcs)
