@@ -207,7 +207,7 @@ def _item_steps(item, paper, defs, results, made, where):
     funcs = where["functions"]
     fdef = _function_definition(ch, defs, funcs)
     redef = None if fdef is not None else _function_definition(ch, defs, funcs, again=True)
-    applied = _applied_keys(funcs)
+    applied = _applied_keys(funcs) | set(where.get("keys", {}).values())
     blocked = any(key in paper.functions and key not in applied for _, key in J.calls(item.latex))
     if not blocked:  # (a step with an atom the paper uses as an undefined function gets no verdict)
         ch.parts = [_prepare(p, funcs) for p in ch.parts]
@@ -219,6 +219,7 @@ def _item_steps(item, paper, defs, results, made, where):
         name, (params, body) = fdef
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
         funcs[name] = (params, body)
+        _note_key(where, name, ch)
         out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
                         reason=f"definition of the function {name}({', '.join(p.name for p in params)}) "
                         f"= {sp.sstr(body)}, applied in the rest of the paper", method="function definition"))
@@ -286,8 +287,8 @@ def _function_definition(ch, defs, funcs, again=False):
     if got is None or (got[0] in funcs) != again:
         return None
     name, (params, value) = got
-    body = F.apply(_subs(value, {s: d for s, d in defs.items() if s not in params}), funcs)
-    if J.kind_problem(body) or any(p in defs for p in params):
+    body = F.apply(value, funcs)  # in the printed names: definitions apply where it is used
+    if J.kind_problem(body):
         return None
     return name, (params, body)
 
@@ -300,6 +301,14 @@ def _prepare(part, funcs):
     applied = F.apply(part, funcs)
     evaluated = F.parts_evaluated(applied)
     return evaluated if evaluated is not None else applied
+
+
+def _note_key(where, name, ch):
+    """Remember how the definition of ``name`` prints its atom (``G_{\\mathrm{D},\\sigma}`` ->
+    ``G_D,\\sigma``), so that applications printed the same way are read as applications."""
+    m = R._ATOM_CALL.match(R.part_latex(ch, 0))
+    if m:
+        where.setdefault("keys", {})[name] = R.atom_key(m.group(1))
 
 
 def _applied_keys(funcs):
@@ -375,9 +384,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     elif k in ch.part_limits or k + 1 in ch.part_limits:
         lctx = dict(ctx, derivation=False, known={}, constant_side=False)
         v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \
-            RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k,
-                          lambda x, y: J.equality(x, y, x, y, la, lb, lctx) if rel == "=" else J.nc("an inequality of limits"),
-                          ctx["stated"], lambda e: _subs(e, defs))
+            _limit(a_raw, b_raw, ch, k, la, lb, defs, dict(ctx, derivation=False, known={}, constant_side=False))
     else:
         a, b = _subs(a_raw, defs), _subs(b_raw, defs)
         s0, s1 = _segment_of(segs, k)
@@ -428,6 +435,22 @@ def _parts_read_real(v, latex):
     if v.verdict == REFUTED:
         return J.nc(f"a real or imaginary part, read with the names real: {v.reason}")
     v.reason += " (real and imaginary parts taken with the names read as real)"
+    return v
+
+
+def _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx):
+    """A step with a limit: evaluated in the printed names (the limit variable may be a defined
+    name), then with the definitions substituted."""
+    rel = ch.relations[k]
+
+    def decide(x, y):
+        return J.equality(x, y, x, y, la, lb, lctx) if rel == "=" else J.nc("an inequality of limits")
+
+    v = RS.limit_step(a_raw, b_raw, ch, k, decide, lctx["stated"], lambda e: e)
+    if v.verdict != VERIFIED and defs:
+        w = RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k, decide, lctx["stated"],
+                          lambda e: _subs(e, defs))
+        v = w if w.verdict == VERIFIED else v
     return v
 
 
