@@ -258,3 +258,10 @@ Then
     assert rep.counts[REFUTED] == 0
     assert [s.verdict for s in last] == [VERIFIED, VERIFIED]
     assert "from here on" in step(rep, "4 i b}{\\pi a^2}").reason
+
+
+def test_a_real_part_of_a_name_is_not_read_with_the_name_real(tmp_path):
+    rep = lint_text(tmp_path, r"Let $G(s) = \frac{1}{s + 1}$. Then $\Im\{z\} = 0$ and "
+                              r"$\Im\{G(i\omega)\} = -\frac{\omega}{1 + \omega^2}$.")
+    assert step(rep, "\\Im\\{z").verdict == NOT_CHECKABLE
+    assert step(rep, "G(i").verdict == VERIFIED

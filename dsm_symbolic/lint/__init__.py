@@ -298,9 +298,8 @@ def _prepare(part, funcs):
     that can be done exactly; as printed otherwise."""
     if not isinstance(part, sp.Expr):
         return part
-    applied = F.apply(part, funcs)
-    evaluated = F.parts_evaluated(applied)
-    return evaluated if evaluated is not None else applied
+    evaluated = F.parts_evaluated(part, funcs)
+    return F.apply(evaluated if evaluated is not None else part, funcs)
 
 
 def _note_key(where, name, ch):

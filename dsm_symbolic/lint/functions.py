@@ -109,27 +109,29 @@ def apply(expr, functions):
     return expr
 
 
-def parts_evaluated(expr):
+def parts_evaluated(expr, functions=None):
     """``expr`` with each ``re(X)``/``im(X)`` evaluated, the names read as real; None if some
-    part cannot be evaluated (X not rational in the names and i)."""
+    part cannot be evaluated (X not rational in the names and i, or X without i: ``\\Im\\{z\\}``
+    of a name z may be of a complex z)."""
     if not isinstance(expr, sp.Expr) or not expr.has(sp.re, sp.im):
         return expr
-    reps = {s: sp.Dummy(s.name, real=True) for s in expr.free_symbols}
-    back = {v: k for k, v in reps.items()}
     bad = []
 
     def part(x):
-        inner = x.args[0]
-        if not _rational_in_i(inner):
+        inner = apply(x.args[0], functions)  # (before SymPy's re/im see it: they split names)
+        if not inner.has(sp.I) or not _rational_in_i(inner):
+            # (no i in it: nothing says its names are real parameters of a frequency response)
             bad.append(inner)
             return x
-        re_, im_ = sp.together(inner).as_real_imag()
-        return sp.cancel(re_ if isinstance(x, sp.re) else im_)
+        reps = {s: sp.Dummy(s.name, real=True) for s in inner.free_symbols}
+        re_, im_ = sp.together(inner.xreplace(reps)).as_real_imag()
+        value = sp.cancel(re_ if isinstance(x, sp.re) else im_)
+        return value.xreplace({v: k for k, v in reps.items()})
 
-    out = expr.xreplace(reps).replace(lambda x: isinstance(x, (sp.re, sp.im)), part)
+    out = expr.replace(lambda x: isinstance(x, (sp.re, sp.im)), part)
     if bad or out.has(sp.re, sp.im, sp.I):
         return None
-    return out.xreplace(back)
+    return out
 
 
 def _rational_in_i(e):
