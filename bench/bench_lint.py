@@ -45,7 +45,7 @@ def _wrong(rel):
 
 
 def _known_wrong(step, wrong):
-    return any(step.line == w["line"] and w["step"] in step.latex for w in wrong)
+    return any(w.get("line", step.line) == step.line and w["step"] in step.latex for w in wrong)
 
 
 def shares():
