@@ -109,6 +109,10 @@ def apply(expr, functions):
     return expr
 
 
+#: largest argument of Re/Im (SymPy operation count) that is split into its parts
+MAX_PART_OPS = 150
+
+
 def parts_evaluated(expr, functions=None):
     """``expr`` with each ``re(X)``/``im(X)`` evaluated, the names read as real; None if some
     part cannot be evaluated (X not rational in the names and i, or X without i: ``\\Im\\{z\\}``
@@ -119,7 +123,7 @@ def parts_evaluated(expr, functions=None):
 
     def part(x):
         inner = apply(x.args[0], functions)  # (before SymPy's re/im see it: they split names)
-        if not inner.has(sp.I) or not _rational_in_i(inner):
+        if not inner.has(sp.I) or not _rational_in_i(inner) or sp.count_ops(inner) > MAX_PART_OPS:
             # (no i in it: nothing says its names are real parameters of a frequency response)
             bad.append(inner)
             return x

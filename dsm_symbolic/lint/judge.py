@@ -322,9 +322,17 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
               "signs lint does not know")
 
 
+#: largest difference (SymPy operation count) that is expanded to look for a 0
+_EXPAND_OPS = 60
+
+
 def _expands_to_zero(d):
     """Is ``d`` 0 after expansion alone (no assumption on any name: sqrt(x**2) stays as it is),
     so that the step holds for every value of its names?"""
+    if d == 0:
+        return True
+    if sp.count_ops(d) > _EXPAND_OPS:  # (expanding a long one is slow and rarely gives 0)
+        return False
     try:
         return sp.expand(d) == 0
     except (TypeError, ValueError, RecursionError):

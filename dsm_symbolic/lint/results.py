@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+#: largest expression (SymPy operation count) whose limit is taken by substitution
+MAX_LIMIT_OPS = 150
 #: substitution rounds (a result may be in other results' names: V = omega A)
 _ROUNDS = 3
 
@@ -89,6 +91,8 @@ def limit_value(expr, limits):
             ratfunc._symbols(e.xreplace({sp.pi: sp.Dummy("pi")}))
             ratfunc._symbols(target.xreplace({sp.pi: sp.Dummy("pi")}))
         except ratfunc._NotRational:
+            return None
+        if sp.count_ops(e) > MAX_LIMIT_OPS:
             return None
         num, den = sp.fraction(sp.cancel(sp.together(e)))
         if sp.expand(den.xreplace({var: target})) == 0:
