@@ -265,3 +265,18 @@ def test_a_real_part_of_a_name_is_not_read_with_the_name_real(tmp_path):
                               r"$\Im\{G(i\omega)\} = -\frac{\omega}{1 + \omega^2}$.")
     assert step(rep, "\\Im\\{z").verdict == NOT_CHECKABLE
     assert step(rep, "G(i").verdict == VERIFIED
+
+
+@pytest.mark.parametrize("bound, verdict", [(r"4kMT/\pi", VERIFIED), (r"4kM\mu/\pi", VERIFIED),
+                                            (r"2kMT\mu/\pi", NOT_CHECKABLE)])
+def test_an_inequality_through_a_stated_result_is_verified_or_left_open(tmp_path, bound, verdict):
+    rep = lint_text(tmp_path, r"""Let $k, M, T, \mu > 0$. The real part then fixes the amplitude
+\begin{equation} A = \frac{4kMT\mu}{\pi(T + \mu)} . \end{equation}
+The position amplitude grows with $\mu$ and stays below the bound $A < %s$.""" % bound)
+    s = rep.steps[-1]
+    assert s.role == "" and s.verdict == verdict
+
+
+def test_a_condition_after_with_far_from_it_is_a_claim(tmp_path):
+    rep = lint_text(tmp_path, r"It vanishes with the lag, and stays below the bound: $x^2 + 1 > 0$.")
+    assert rep.steps[-1].role == "" and rep.steps[-1].verdict == VERIFIED

@@ -252,7 +252,7 @@ def _item_steps(item, paper, defs, results, made, where):
     ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
-           "defs": defs, "stated": where["stated"]}
+           "defs": defs, "stated": where["stated"], "all_facts": where["facts"]}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         try:
@@ -418,6 +418,9 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                                   (a, b), la + " ; " + lb, sctx)
             used = [] if v.method.endswith(":raw") else used
             v.method = v.method.removesuffix(":raw")
+            v = RS.retry(v, lambda x, y: J.statement(build(x, y, evaluate=False), (x, y), la + " ; " + lb,
+                                                     dict(sctx, facts=_facts_on(where_facts(ctx), (x, y)))),
+                         a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs), refute=False)
     v = _parts_read_real(v, la + " " + lb)
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used)
@@ -451,6 +454,16 @@ def _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx):
                           lambda e: _subs(e, defs))
         v = w if w.verdict == VERIFIED else v
     return v
+
+
+def where_facts(ctx):
+    return ctx.get("all_facts", {})
+
+
+def _facts_on(by_name, exprs):
+    """The paper's sign facts on the names of ``exprs`` (after a result brought new names in)."""
+    names = set().union(*[e.free_symbols for e in exprs if isinstance(e, sp.Basic)])
+    return list(dict.fromkeys(f for n in sorted(names, key=lambda s: s.name) for f in by_name.get(n, ())))
 
 
 def _formula(ch, seg):

@@ -109,6 +109,7 @@ class Item:
     table: bool = False       # inside a tabular environment
     posed: bool = False       # the prose poses it as an equation to solve ("requires")
     restated: bool = False    # the prose states a value as a result ("numerically", "is", "gives")
+    posing: bool = False      # right after a defining word ("with $a > b$"): a condition posed
 
 
 @dataclass
@@ -199,6 +200,17 @@ def _notation(function_names):
     return Notation(_PlainNames(), {}, DEFAULT.parameters, DEFAULT.function_bases | frozenset(function_names))
 
 
+_NEAR = re.compile(r"^[\s,~$]*(?:(?:and|the|a|an|all|some|gains?|constants?|parameters?|values?|"
+                   r"that|such)[\s,~$]+)*$", re.I)
+
+
+def _posing(prose):
+    """Does the math follow a defining word with nothing but a list between ("for $\\sigma =
+    a\\sin\\omega t$ with $a > b$")?"""
+    found = list(DEFINING.finditer(prose))
+    return bool(found) and bool(_NEAR.match(prose[found[-1].end():]))
+
+
 def _restated(prose):
     """Does the sentence state the value after it as a result (``numerically``, ``is``,
     ``gives`` after any defining word), so that a name with a value is not given a new one?"""
@@ -283,6 +295,7 @@ def read_paper(path) -> Paper:
                      no_refute=where.contradiction.find(off), solving=S.solving(prose),
                      derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
                      posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
+                     posing=_posing(prose),
                      table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)

@@ -32,23 +32,24 @@ def record(results, step, item):
         value = ch.parts[1]
         if isinstance(value, sp.Expr) and value.is_number and not value.is_Rational:
             # a constant in closed form (gamma = 2 Gamma(5/4)/...): the same in the whole paper
-            results[ch.parts[0]] = (value, item.line, step.latex)
+            results.setdefault(ch.parts[0], []).append((value, item.line, step.latex))
         return
     if ch is None or step.role or step.relation != "=" or step.verdict == "REFUTED" or len(ch.relations) != 1:
         return
     name, value = ch.parts[0], ch.parts[1]
     if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
             and name not in value.free_symbols:
-        results[name] = (value, item.line, step.latex)
+        results.setdefault(name, []).append((value, item.line, step.latex))
 
 
-def substituted(exprs, results, subs):
-    """``(exprs with the results and then the definitions substituted, [results used])``."""
+def substituted(exprs, results, subs, which=-1):
+    """``(exprs with the results and then the definitions substituted, [results used])``;
+    ``which``: the latest (-1) or the first (0) result stated for each name."""
     used = {}
     out = list(exprs)
     for _ in range(_ROUNDS):
         names = set().union(*[e.free_symbols for e in out if isinstance(e, sp.Basic)])
-        hits = {s: results[s] for s in names if s in results}
+        hits = {s: results[s][which] for s in names if s in results}
         if not hits:
             break
         used.update(hits)
@@ -58,8 +59,10 @@ def substituted(exprs, results, subs):
         used.items(), key=lambda kv: kv[0].name)]
 
 
-def retry(v, decide, a, b, results, subs):
-    """The verdict ``v`` of ``a = b`` (NOT-CHECKABLE), decided again through the results."""
+def retry(v, decide, a, b, results, subs, refute=True):
+    """The verdict ``v`` of ``a = b`` or ``a < b`` (NOT-CHECKABLE), decided again through the
+    results (``refute``: say that a refuted equality does not follow; an inequality lint only
+    verifies)."""
     from .judge import NOT_CHECKABLE, REFUTED, VERIFIED, Verdict
 
     if v.verdict != NOT_CHECKABLE or not results:
@@ -68,10 +71,16 @@ def retry(v, decide, a, b, results, subs):
     if not used:
         return v
     w = decide(a2, b2)
+    if w.verdict != VERIFIED:  # a result restated later (A = (4M/pi)|W(j w)|): the first form too
+        (a3, b3), used3 = substituted([a, b], results, subs, which=0)
+        if used3 != used:
+            w3 = decide(a3, b3)
+            if w3.verdict == VERIFIED:
+                w, used = w3, used3
     if w.verdict == VERIFIED:
         return Verdict(VERIFIED, f"{w.reason}, following from the paper's {'; '.join(used)}",
                        f"{w.method}; from a stated result", w.counterexample)
-    if w.verdict == REFUTED:
+    if w.verdict == REFUTED and refute:
         return Verdict(NOT_CHECKABLE, f"does not follow from the paper's {'; '.join(used)}: one of "
                        f"the two is wrong ({w.reason})")
     return v

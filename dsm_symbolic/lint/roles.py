@@ -60,7 +60,7 @@ def role(step, item, first, seen):
         return ASSUMPTION
     if first and item.condition:
         return ASSUMPTION
-    if item.kind == "inline" and item.defining and step.relation in ("<", ">", "\\le", "\\ge", "\\neq"):
+    if item.kind == "inline" and item.posing and step.relation in ("<", ">", "\\le", "\\ge", "\\neq"):
         return ASSUMPTION  # "for $\sigma = a\sin\omega t$ with $a > b$": a condition posed
     if _ARROW.search(_LIM.sub(" ", step.latex)):
         return ASSUMPTION  # "g \to -f": the limit process the prose speaks of, not a relation
