@@ -136,7 +136,7 @@ def _scope(item, defs, where):
     where["section"], where["paragraph"] = item.section, item.paragraph
 
 
-def item_defined(step):
+def _defined_in(step):
     """The names whose definitions a step used."""
     return {sp.Symbol(d.split(" = ")[0]) for d in step.definitions}
 
@@ -148,7 +148,7 @@ def _withheld(item, steps):
     for s in steps:
         if s.verdict != REFUTED:
             continue
-        restates = item.restated and item.chain is not None and item.chain.parts[0] in item_defined(s)
+        restates = item.restated and item.chain is not None and item.chain.parts[0] in _defined_in(s)
         why = item.no_refute or (f"a new value for {item.chain.parts[0]} or a wrong one (a name with a value "
                                  "restated)" if restates else "") or ("an equation being solved: the value given to "
                                  + ", ".join(d.split(" = ")[0] for d in s.definitions)
@@ -419,7 +419,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
             used = [] if v.method.endswith(":raw") else used
             v.method = v.method.removesuffix(":raw")
             v = RS.retry(v, lambda x, y: J.statement(build(x, y, evaluate=False), (x, y), la + " ; " + lb,
-                                                     dict(sctx, facts=_facts_on(where_facts(ctx), (x, y)))),
+                                                     dict(sctx, facts=_facts_on(ctx["all_facts"], (x, y)))),
                          a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs), refute=False)
     v = _parts_read_real(v, la + " " + lb)
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
@@ -454,10 +454,6 @@ def _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx):
                           lambda e: _subs(e, defs))
         v = w if w.verdict == VERIFIED else v
     return v
-
-
-def where_facts(ctx):
-    return ctx.get("all_facts", {})
 
 
 def _facts_on(by_name, exprs):
