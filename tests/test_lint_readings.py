@@ -280,3 +280,12 @@ The position amplitude grows with $\mu$ and stays below the bound $A < %s$.""" %
 def test_a_condition_after_with_far_from_it_is_a_claim(tmp_path):
     rep = lint_text(tmp_path, r"It vanishes with the lag, and stays below the bound: $x^2 + 1 > 0$.")
     assert rep.steps[-1].role == "" and rep.steps[-1].verdict == VERIFIED
+
+
+def test_a_name_taking_a_set_of_numbers_is_a_number(tmp_path):
+    body = r"We take $\tau \in \lbrace 0.01\, , 0.1 \rbrace$. Then $3\tau(x + 1) - \tau(x + 1) = 2\tau(x + 1)$."
+    rep = lint_text(tmp_path, body)
+    assert rep.steps[0].role == "assumption"
+    assert rep.steps[-1].verdict == VERIFIED
+    rep = lint_text(tmp_path, body.replace(r"We take $\tau \in \lbrace 0.01\, , 0.1 \rbrace$. ", ""))
+    assert rep.steps[-1].verdict == NOT_CHECKABLE

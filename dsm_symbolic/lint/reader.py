@@ -365,16 +365,20 @@ def _name_products(parts):
 
 _IN_REALS = re.compile(r"^(?P<names>.*?)\\in\s*\\mathbb\s*(?:\{\s*(?P<field>[RC])\s*\}|(?P<f2>[RC]))"
                        r"\s*(?P<power>\^.*?)?\s*[.,]?\s*$", re.S)
+_IN_NUMBERS = re.compile(r"^(?P<names>[^=<>]*?)\\in\s*(?:\\left\s*)?(?:\\lbrace|\\\{)"
+                         r"(?:\s|\\,|,|[0-9.]|-)+(?:\\right\s*)?(?:\\rbrace|\\\})\s*[.,]?\s*$", re.S)
 #: what may follow a relation in prose and change its meaning ("$1/3 + 2/3 = 0$ in $\\Q/\\Z$")
 _ELSEWHERE = re.compile(r"^[\s~]*(?:\\,)?[\s~]*(?:in|over|modulo|mod)[\s~]*(?:\$|\\\(|[A-Za-z]*[\s~]*\$)|"
                         r"^[\s~]*(?:\(\s*)?(?:mod|modulo)\b", re.I)
 
 
 def _stated_kind(latex):
-    """("real" | "vector" | "", names) of ``$f, g \\in \\mathbb{R}$``, ``$\\xi \\in \\mathbb{R}^2$``."""
+    """("real" | "vector" | "", names) of ``$f, g \\in \\mathbb{R}$``, ``$\\xi \\in \\mathbb{R}^2$``,
+    ``$\\tau \\in \\lbrace 0.01, 0.1 \\rbrace$`` (a set of numbers: real)."""
     m = _IN_REALS.match(latex)
     if not m:
-        return "", set()
+        n = _IN_NUMBERS.match(latex)
+        return ("real", _names(n)) if n else ("", set())
     kind = "vector" if m.group("power") else ("real" if "R" in (m.group("field") or m.group("f2")) else "")
     return kind, _names(m)
 

@@ -56,8 +56,8 @@ def role(step, item, first, seen):
         return DEFINITION
     if item.fact or reason.startswith(("a condition on one name", "a sign condition")):
         return ASSUMPTION
-    if _STATED_KIND.search(step.latex):
-        return ASSUMPTION
+    if _STATED_KIND.search(step.latex) or step.relation == "\\in":
+        return ASSUMPTION  # what a name is, or the values it takes
     if first and item.condition:
         return ASSUMPTION
     if item.kind == "inline" and item.posing and step.relation in ("<", ">", "\\le", "\\ge", "\\neq"):
