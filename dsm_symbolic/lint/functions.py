@@ -109,8 +109,8 @@ def apply(expr, functions):
     return expr
 
 
-#: largest argument of Re/Im (SymPy operation count) that is split into its parts
-MAX_PART_OPS = 150
+#: largest argument of Re/Im (SymPy nodes) that is split into its parts
+MAX_PART_OPS = 300
 
 
 def parts_evaluated(expr, functions=None):
@@ -123,14 +123,11 @@ def parts_evaluated(expr, functions=None):
 
     def part(x):
         inner = apply(x.args[0], functions)  # (before SymPy's re/im see it: they split names)
-        if not inner.has(sp.I) or not _rational_in_i(inner) or sp.count_ops(inner) > MAX_PART_OPS:
+        if not inner.has(sp.I) or not _rational_in_i(inner) or not _small(inner, MAX_PART_OPS):
             # (no i in it: nothing says its names are real parameters of a frequency response)
             bad.append(inner)
             return x
-        reps = {s: sp.Dummy(s.name, real=True) for s in inner.free_symbols}
-        re_, im_ = sp.together(inner.xreplace(reps)).as_real_imag()
-        value = sp.cancel(re_ if isinstance(x, sp.re) else im_)
-        return value.xreplace({v: k for k, v in reps.items()})
+        return _part(inner, isinstance(x, sp.re))
 
     out = expr.replace(lambda x: isinstance(x, (sp.re, sp.im)), part)
     if bad or out.has(sp.re, sp.im, sp.I):
@@ -138,14 +135,40 @@ def parts_evaluated(expr, functions=None):
     return out
 
 
-def _rational_in_i(e):
-    from ..ratfunc import _NotRational, _symbols
+def _small(e, most):
+    from .judge import small
 
-    try:
-        _symbols(e.xreplace({sp.I: sp.Dummy("iu"), sp.pi: sp.Dummy("pi")}))
-        return True
-    except _NotRational:
-        return False
+    return small(e, most)
+
+
+def _part(z, real):
+    """Re z or Im z of a rational function z of real names and i: with the conjugate denominator,
+    (num conj(den) +- conj(num) den) / (2 |den|^2), i^2 = -1 expanded away."""
+    num, den = sp.fraction(sp.together(z))
+
+    def conj(e):
+        return e.xreplace({sp.I: -sp.I})
+
+    mod = sp.expand(den * conj(den))
+    top = sp.expand(num * conj(den) + conj(num) * den) / 2 if real \
+        else sp.expand((num * conj(den) - conj(num) * den) / (2 * sp.I))
+    return sp.cancel(top / mod)
+
+
+def _rational_in_i(e):
+    """Is ``e`` built from names, rationals, pi and i by + * and integer powers only?"""
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        if x.is_Symbol or x.is_Rational or x is sp.I or x is sp.pi:
+            continue
+        if x.is_Add or x.is_Mul:
+            stack.extend(x.args)
+        elif x.is_Pow and x.exp.is_Integer:
+            stack.append(x.base)
+        else:
+            return False
+    return True
 
 
 def complex_zero(d):

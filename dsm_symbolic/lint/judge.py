@@ -322,7 +322,15 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
               "signs lint does not know")
 
 
-#: largest difference (SymPy operation count) that is expanded to look for a 0
+def small(e, most):
+    """Has ``e`` at most ``most`` nodes?  (Counted up to ``most + 1`` only.)"""
+    for n, _ in enumerate(sp.preorder_traversal(e)):
+        if n >= most:
+            return False
+    return True
+
+
+#: largest difference (SymPy nodes) that is expanded to look for a 0
 _EXPAND_OPS = 60
 
 
@@ -331,7 +339,7 @@ def _expands_to_zero(d):
     so that the step holds for every value of its names?"""
     if d == 0:
         return True
-    if sp.count_ops(d) > _EXPAND_OPS:  # (expanding a long one is slow and rarely gives 0)
+    if not small(d, _EXPAND_OPS):  # (expanding a long one is slow and rarely gives 0)
         return False
     try:
         return sp.expand(d) == 0

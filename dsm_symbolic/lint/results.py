@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-#: largest expression (SymPy operation count) whose limit is taken by substitution
-MAX_LIMIT_OPS = 150
+#: largest expression (SymPy nodes) whose limit is taken by substitution
+MAX_LIMIT_OPS = 200
 #: substitution rounds (a result may be in other results' names: V = omega A)
 _ROUNDS = 3
 
@@ -91,6 +91,7 @@ def limit_value(expr, limits):
     rational function whose reduced denominator does not vanish identically there (then the
     limit is the value, for generic values of the other names); None otherwise."""
     from .. import ratfunc
+    from .judge import small
 
     e = expr
     for var, target in reversed(tuple(limits)):
@@ -101,7 +102,7 @@ def limit_value(expr, limits):
             ratfunc._symbols(target.xreplace({sp.pi: sp.Dummy("pi")}))
         except ratfunc._NotRational:
             return None
-        if sp.count_ops(e) > MAX_LIMIT_OPS:
+        if not small(e, MAX_LIMIT_OPS):
             return None
         num, den = sp.fraction(sp.cancel(sp.together(e)))
         if sp.expand(den.xreplace({var: target})) == 0:
