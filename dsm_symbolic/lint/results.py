@@ -19,7 +19,7 @@ from __future__ import annotations
 import sympy as sp
 
 #: largest expression (SymPy nodes) whose limit is taken by substitution
-MAX_LIMIT_OPS = 200
+MAX_LIMIT_OPS = 120
 #: substitution rounds (a result may be in other results' names: V = omega A)
 _ROUNDS = 3
 
