@@ -166,6 +166,9 @@ class Model:
     loop_B: sp.Matrix | None = None
     loop_C: sp.Matrix | None = None
     loop_C_x: sp.Matrix | None = None
+    #: whether the file names the output ``x`` (``[smc]``: the plant's output; ``[loop]``: only
+    #: with ``C_x``, else ``x`` would silently be ``sigma``)
+    x_defined: bool = True
     loop_tf: sp.Expr | None = None
     delay: sp.Expr | None = None
     _composed: object = field(default=None, repr=False)
@@ -279,15 +282,18 @@ def loads_model(text, *, source="<model>", overrides=None):
     return model_from_dict(data, source=source)
 
 
-def model_from_dict(data, *, source="<model>"):
-    """Build a :class:`Model` from the parsed TOML tables (all checks happen here)."""
+def model_from_dict(data, *, source="<model>", aliases=None):
+    """Build a :class:`Model` from the parsed TOML tables (all checks happen here).
+
+    ``aliases`` maps other spellings of declared symbols to their names (a claims file's
+    ``latex`` spellings: ``T_e`` for the symbol ``Te``); the model's expressions may use either."""
     try:
-        return _model_from_dict(data, source)
+        return _model_from_dict(data, source, aliases or {})
     except RecursionError:
         raise ModelError(f"{source}: model nested too deeply") from None
 
 
-def _model_from_dict(data, source):
+def _model_from_dict(data, source, aliases):
     _check_keys(data, TOP_KEYS, "")
     meta = data.get("model", {})
     _check_keys(meta, MODEL_KEYS, "model")
@@ -298,6 +304,9 @@ def _model_from_dict(data, source):
     description = meta.get("description", "")[:2000]
 
     symbols, assumptions = _read_symbols(data.get("symbols", {}))
+    for spelled, name in sorted(aliases.items()):
+        if name in symbols and spelled not in symbols:
+            symbols[spelled] = symbols[name]
     values = _read_values(data.get("values", {}), symbols)
 
     forms = [k for k in ("smc", "loop") if k in data]
@@ -489,6 +498,7 @@ def _read_loop(table, m):
         blk = actuator_from_tf(num, den, S.s, name="loop")
         m.loop_A, m.loop_B, m.loop_C = blk.A, blk.B, blk.C
         m.loop_C_x = blk.C
+        m.x_defined = False
         m.loop_tf = sp.cancel(num / den)
         return
     for k in ("A", "B", "C"):
@@ -505,6 +515,7 @@ def _read_loop(table, m):
     if C.shape != (1, n):
         _shape_error("loop.C", C.shape, f"(1, {n})", f"loop.A {A.shape}")
     Cx = C
+    m.x_defined = "C_x" in table
     if "C_x" in table:
         Cx = read_matrix(table["C_x"], "loop.C_x", m.symbols, vector="row")
         if Cx.shape != (1, n):

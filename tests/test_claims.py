@@ -214,3 +214,79 @@ def test_identities_with_radicals_are_decided_without_and_with_sympys_cancel():
     # a wrong radical is never verified
     assert equal(sp.sqrt(x + 1) * (y + 1), sp.sqrt(x + 2) * (y + 1)).verdict is not VERIFIED
     assert equal(sp.sqrt(x + 1), -sp.sqrt(x + 1)).verdict is REFUTED
+
+
+def test_the_modulus_of_a_complex_expression_is_decided_where_its_parts_are_real():
+    from dsm_symbolic.errors import ProverError
+
+    A, b, M, w = sp.symbols("A b M omega", positive=True)
+    x = sp.Symbol("x", real=True)
+    # |N_h(A)| of the relay with hysteresis: its real part holds sqrt(1 - b^2/A^2), real for A > b
+    N = 4 * M / (sp.pi * A) * (sp.sqrt(1 - b**2 / A**2) - sp.I * b / A)
+    assert equal(sp.Abs(N), 4 * M / (sp.pi * A), (A > b,)).verdict is VERIFIED
+    assert equal(sp.Abs(N), 3 * M / (sp.pi * A), (A > b,)).verdict is REFUTED
+    assert equal(sp.Abs(1 / (1 + sp.I * w)), 1 / sp.sqrt(1 + w**2)).verdict is VERIFIED
+    out = equal(sp.Abs(1 + sp.I * w), 1 + w)
+    assert out.verdict is REFUTED and out.counterexample
+    # |z| is sqrt(u^2 + v^2) only for real u and v: without A > b, or with an odd root of a
+    # negative number (SymPy's principal cube root of -8 is 1 + sqrt(3) i), nothing is decided
+    for z, rhs, assume in ((N, 4 * M / (sp.pi * A), ()),
+                           (sp.cbrt(x) + sp.I, sp.sqrt(x ** sp.Rational(2, 3) + 1), (x < 0,))):
+        try:
+            assert equal(sp.Abs(z), rhs, assume).verdict is not VERIFIED
+        except ProverError:
+            pass
+
+
+def test_a_dummy_prints_the_same_index_in_every_run():
+    # SymPy draws the first Dummy index at random on import: the JSON numbers them instead
+    w1, w2 = sp.Dummy("w", positive=True), sp.Dummy("w", positive=True)
+    r = Outcome(VERIFIED, "m", w1 + 2 * w2, w1 * w2).render()
+    assert r["paper_expr"].count("dummy_index=0") == 1 and r["paper_expr"].count("dummy_index=1") == 1
+    assert "dummy_index=0" in r["derived_expr"] and str(w1.dummy_index) not in r["derived_expr"]
+
+
+def test_progress_is_told_as_each_claim_is_decided_in_whichever_process_decides_it(tmp_path):
+    from types import SimpleNamespace
+
+    from dsm_symbolic.export import progress
+
+    n = 12
+    log = tmp_path / "progress.log"
+    with open(log, "a") as stream:  # appended to by the parent and the forked worker alike
+        show = progress.claims(SimpleNamespace(progress=True, quiet=True, json=True), stream=stream)
+        res = C.run_parallel(_timed_registry(n, 0.02), _Ctx, workers=2, progress=show)
+    lines = log.read_text().splitlines()
+    assert len(lines) == n and len(res) == n
+    counts = sorted(int(line[1:line.index("/")]) for line in lines)
+    assert counts == list(range(1, n + 1))  # one count per claim, shared by the processes
+    assert sorted(line.split()[-3] for line in lines) == [f"c{i:02d}" for i in range(n)]
+    assert all(line.endswith(" s") for line in lines)  # each with its time
+
+
+def test_a_progress_callback_of_three_arguments_still_works():
+    seen = []
+    C.run(_registry(), _Ctx(), progress=lambda i, n, cid: seen.append((i, n, cid)))
+    assert seen == [(1, 3, "a"), (2, 3, "b"), (3, 3, "thm")]
+
+
+def test_the_cells_of_one_table_row_are_decided_in_one_process():
+    # a row's cells share its orbit or HB solution: the queue hands the row out whole, so the
+    # processes never both derive it (whatever the split, every claim once, in registry order)
+    import os
+    import time
+
+    R = Registry()
+    ids = [f"tab:r{r}:c{c}" for r in range(6) for c in range(4)]
+    for cid in ids:
+        @R.claim(cid, section="I", where="x", statement="s", expected=VERIFIED, reason="r", kind="table")
+        def _(ctx):
+            time.sleep(0.01)
+            return Outcome(VERIFIED, "test", extra={"pid": os.getpid()})
+    res = C.run_parallel(R, _Ctx, workers=2)
+    assert [r.claim.id for r in res] == ids
+    by_row = {}
+    for r in res:
+        by_row.setdefault(r.claim.id.rsplit(":", 1)[0], set()).add(r.outcome.extra["pid"])
+    assert all(len(p) == 1 for p in by_row.values())
+    assert len(set().union(*by_row.values())) == 2  # both processes took rows
