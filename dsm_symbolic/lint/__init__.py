@@ -22,13 +22,17 @@ solved for a name given an example value is withheld.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from ..latex.convert import CONNECTIVES
+from . import functions as F
 from . import judge as J
 from . import reader as R
+from . import results as RS
+from . import roles as RL
 
 __all__ = ["LintReport", "Step", "lint_file", "VERIFIED", "REFUTED", "NOT_CHECKABLE"]
 
@@ -55,12 +59,14 @@ class Step:
     method: str = ""
     counterexample: dict | None = None
     definitions: list = field(default_factory=list)
+    #: "definition", "assumption" or "" (a relation the paper claims): :mod:`.roles`
+    role: str = ""
 
     def to_json(self):
         return {"line": self.line, "label": self.label, "kind": self.kind, "latex": self.latex,
                 "relation": self.relation, "verdict": self.verdict, "reason": self.reason,
                 "method": self.method, "counterexample": self.counterexample,
-                "definitions": list(self.definitions)}
+                "definitions": list(self.definitions), "role": self.role}
 
 
 @dataclass
@@ -101,10 +107,18 @@ def lint_file(path) -> LintReport:
     for f in paper.facts:
         for s in f.free_symbols:
             by_name.setdefault(s, []).append(f)
-    where = {"paragraph": None, "section": None, "facts": by_name}
+    where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}, "stated": {}}
+    seen: set = set()        # names that already had an equation (for the roles)
     for item in paper.items:
         _scope(item, defs, where)
-        steps.extend(_withheld(item, _item_steps(item, paper, defs, results, made, where)))
+        got = _withheld(item, _item_steps(item, paper, defs, results, made, where))
+        lead = 1 if item.chain is not None and item.chain.leading is not None else 0
+        for n, s in enumerate(got):
+            s.role = RL.role(s, item, n == lead, seen)
+        RL.note(item, seen)
+        if got:
+            RS.record(where["stated"], got[lead] if len(got) > lead else got[0], item)
+        steps.extend(got)
     return LintReport(
         file=paper.file, steps=steps,
         definitions=[d.describe() for d in made],
@@ -122,6 +136,11 @@ def _scope(item, defs, where):
     where["section"], where["paragraph"] = item.section, item.paragraph
 
 
+def _defined_in(step):
+    """The names whose definitions a step used."""
+    return {sp.Symbol(d.split(" = ")[0]) for d in step.definitions}
+
+
 def _withheld(item, steps):
     """The steps of ``item`` with a refutation withheld where the prose says it would not stand:
     in a proof by contradiction, or in an equation being solved for a name that an example value
@@ -129,7 +148,9 @@ def _withheld(item, steps):
     for s in steps:
         if s.verdict != REFUTED:
             continue
-        why = item.no_refute or ("an equation being solved: the value given to "
+        restates = item.restated and item.chain is not None and item.chain.parts[0] in _defined_in(s)
+        why = item.no_refute or (f"a new value for {item.chain.parts[0]} or a wrong one (a name with a value "
+                                 "restated)" if restates else "") or ("an equation being solved: the value given to "
                                  + ", ".join(d.split(" = ")[0] for d in s.definitions)
                                  + " need not hold in it" if item.solving and s.definitions else "")
         if why:
@@ -183,16 +204,32 @@ def _item_steps(item, paper, defs, results, made, where):
     ch = item.chain
     out = []
     first = 0
+    funcs = where["functions"]
+    fdef = _function_definition(ch, defs, funcs)
+    redef = None if fdef is not None else _function_definition(ch, defs, funcs, again=True)
+    applied = _applied_keys(funcs) | set(where.get("keys", {}).values())
+    blocked = any(key in paper.functions and key not in applied for _, key in J.calls(item.latex))
+    if not blocked:  # (a step with an atom the paper uses as an undefined function gets no verdict)
+        ch.parts = [_prepare(p, funcs) for p in ch.parts]
     if ch.leading is not None:
         out.append(Step(**base, latex=f"{ch.leading} {R.part_latex(ch, 0)}", relation=ch.leading,
                         verdict=NOT_CHECKABLE,
                         reason=f"continues the math before it (starts with {ch.leading})"))
-    if _defines(item, ch, defs):
+    if fdef is not None:
+        name, (params, body) = fdef
+        text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
+        funcs[name] = (params, body)
+        _note_key(where, name, ch)
+        out.append(Step(**base, latex=text, relation=ch.relations[0], verdict=NOT_CHECKABLE,
+                        reason=f"definition of the function {name}({', '.join(p.name for p in params)}) "
+                        f"= {sp.sstr(body)}, applied in the rest of the paper", method="function definition"))
+        first = 1
+    elif _defines(item, ch, defs):
         sym, value_raw = ch.parts[0], ch.parts[1]
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
         why = J.kind_problem(value) if not isinstance(value, sp.MatrixBase) else "a matrix"
-        why = why or J.paren_problem(R.part_latex(ch, 1), paper.functions)[0] \
+        why = why or J.paren_problem(_GAMMA_OF_NUMBER.sub(" 1 ", R.part_latex(ch, 1)), paper.functions)[0] \
             or J.upright_problem(R.part_latex(ch, 1))
         if not why and sym in value.free_symbols:
             why = f"{sym.name} occurs on its own right side"
@@ -212,10 +249,10 @@ def _item_steps(item, paper, defs, results, made, where):
     names |= set().union(*[defs[s].value.free_symbols for s in names if s in defs])
     facts = list(dict.fromkeys(f for s in sorted(names, key=lambda s: s.name)
                                for f in where["facts"].get(s, ())))
-    ctx = {"functions": paper.functions, "facts": facts,
+    ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
-           "defs": defs}
+           "defs": defs, "stated": where["stated"], "all_facts": where["facts"]}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         try:
@@ -228,7 +265,55 @@ def _item_steps(item, paper, defs, results, made, where):
             out.append(Step(**base, latex=f"{R.part_latex(ch, k)} {rel} {R.part_latex(ch, k + 1)}",
                             relation=rel, verdict=NOT_CHECKABLE,
                             reason=f"not decided: {type(exc).__name__} while computing"))
+    if redef is not None:  # a new definition of the function holds from here on
+        funcs[redef[0]] = redef[1]
+        if out and out[-1].verdict != VERIFIED:
+            out[-1].reason += f"; {redef[0]} is this expression from here on"
     return out
+
+
+#: ``\Gamma(5/4)``: the Gamma function at a number (in a definition of a constant, read so)
+_GAMMA_OF_NUMBER = re.compile(r"\\Gamma\s*(?:\\left\s*)?\(\s*[0-9]+\s*(?:/\s*[0-9]+\s*)?(?:\\right\s*)?\)")
+
+
+def _function_definition(ch, defs, funcs, again=False):
+    """``(name, (parameters, body))`` if the chain's first step defines a function of the paper
+    (``W(s) = ...``, not yet defined; the body with the definitions in force substituted and the
+    functions defined before applied), else None.  ``again``: the same for a function that has a
+    definition (a new one from here on: ``N(a)`` of another element, ``G(\\tilde s)`` scaled)."""
+    if not ch.relations or ch.relations[0] not in ("=", ":=") or 0 in ch.part_limits or 1 in ch.part_limits:
+        return None
+    got = F.definition(ch.parts[0], ch.parts[1])
+    if got is None or (got[0] in funcs) != again:
+        return None
+    name, (params, value) = got
+    body = F.apply(value, funcs)  # in the printed names: definitions apply where it is used
+    if J.kind_problem(body):
+        return None
+    return name, (params, body)
+
+
+def _prepare(part, funcs):
+    """A side with the paper's functions applied and ``Re``/``Im`` evaluated (names real) where
+    that can be done exactly; as printed otherwise."""
+    if not isinstance(part, sp.Expr):
+        return part
+    evaluated = F.parts_evaluated(part, funcs)
+    return F.apply(evaluated if evaluated is not None else part, funcs)
+
+
+def _note_key(where, name, ch):
+    """Remember how the definition of ``name`` prints its atom (``G_{\\mathrm{D},\\sigma}`` ->
+    ``G_D,\\sigma``), so that applications printed the same way are read as applications."""
+    m = R._ATOM_CALL.match(R.part_latex(ch, 0))
+    if m:
+        where.setdefault("keys", {})[name] = R.atom_key(m.group(1))
+
+
+def _applied_keys(funcs):
+    """Printed atom keys (``G_S``) of the functions the paper defines: applications of them are
+    read as such, not as products."""
+    return {name for name in funcs}
 
 
 def _defines(item, ch, defs=()):
@@ -240,7 +325,8 @@ def _defines(item, ch, defs=()):
         return False
     if len(ch.parts) > 1 and isinstance(ch.parts[1], sp.Symbol) and ch.relations[0] == "=":
         return False  # a = b between two names says nothing definite
-    return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining) or ch.parts[0] in defs
+    return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining) \
+        or (ch.parts[0] in defs and not item.restated)
 
 
 def _subs(e, defs):
@@ -295,7 +381,9 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     if rel in _NOT_READ:
         v = J.nc(_NOT_READ[rel])
     elif k in ch.part_limits or k + 1 in ch.part_limits:
-        v = J.nc("a limit (lint does not evaluate limits)")
+        lctx = dict(ctx, derivation=False, known={}, constant_side=False)
+        v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \
+            _limit(a_raw, b_raw, ch, k, la, lb, defs, dict(ctx, derivation=False, known={}, constant_side=False))
     else:
         a, b = _subs(a_raw, defs), _subs(b_raw, defs)
         s0, s1 = _segment_of(segs, k)
@@ -322,14 +410,56 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                 from .second import checked
 
                 v = checked(v, la, lb, a_raw, b_raw, lambda e: _subs(e, defs))
+            v = RS.retry(v, lambda x, y: J.equality(a_raw, b_raw, x, y, la, lb, dict(sctx, known={})),
+                         a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs))
         else:
             build = _BUILD[rel]
             v = _decide_statement(lambda ps: build(ps[0], ps[1], evaluate=False), (a_raw, b_raw),
                                   (a, b), la + " ; " + lb, sctx)
             used = [] if v.method.endswith(":raw") else used
             v.method = v.method.removesuffix(":raw")
+            v = RS.retry(v, lambda x, y: J.statement(build(x, y, evaluate=False), (x, y), la + " ; " + lb,
+                                                     dict(sctx, facts=_facts_on(ctx["all_facts"], (x, y)))),
+                         a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs), refute=False)
+    v = _parts_read_real(v, la + " " + lb)
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used)
+
+
+_PARTS = re.compile(r"\\(?:Im|Re|Imag|Real)(?![A-Za-z])|\\operatorname\s*\{\s*(?:Im|Re)\s*\}")
+
+
+def _parts_read_real(v, latex):
+    """A step with a real or imaginary part was evaluated with the names read as real: say so,
+    and do not refute on that reading."""
+    if not _PARTS.search(latex) or v.verdict == NOT_CHECKABLE:
+        return v
+    if v.verdict == REFUTED:
+        return J.nc(f"a real or imaginary part, read with the names real: {v.reason}")
+    v.reason += " (real and imaginary parts taken with the names read as real)"
+    return v
+
+
+def _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx):
+    """A step with a limit: evaluated in the printed names (the limit variable may be a defined
+    name), then with the definitions substituted."""
+    rel = ch.relations[k]
+
+    def decide(x, y):
+        return J.equality(x, y, x, y, la, lb, lctx) if rel == "=" else J.nc("an inequality of limits")
+
+    v = RS.limit_step(a_raw, b_raw, ch, k, decide, lctx["stated"], lambda e: e)
+    if v.verdict != VERIFIED and defs:
+        w = RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k, decide, lctx["stated"],
+                          lambda e: _subs(e, defs))
+        v = w if w.verdict == VERIFIED else v
+    return v
+
+
+def _facts_on(by_name, exprs):
+    """The paper's sign facts on the names of ``exprs`` (after a result brought new names in)."""
+    names = set().union(*[e.free_symbols for e in exprs if isinstance(e, sp.Basic)])
+    return list(dict.fromkeys(f for n in sorted(names, key=lambda s: s.name) for f in by_name.get(n, ())))
 
 
 def _formula(ch, seg):

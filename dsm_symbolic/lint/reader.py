@@ -37,14 +37,20 @@ import sympy as sp
 from ..errors import ParseError
 from ..latex import LatexDocument, parse_chain
 from ..latex.convert import CONNECTIVES
+from . import functions as F
 from . import macros as M
 from . import notation as N
+from . import roles as RL
 from . import scope as S
 
 #: words that make an equation of the sentence's math a definition
 DEFINING = re.compile(r"\b(?:with|where|set|setting|let|define[sd]?|denote[sd]?|choose|chosen|for|if|"
                       r"take|taking|put|putting|"
                       r"when|substituting|inserting|assume|assuming|given)\b", re.I)
+#: words after the defining one that announce a result ("For $K = 1$ the frequency is $\omega_p
+#: = 57.7$"): the math after them is a claim to check, not a definition
+RESULT = re.compile(r"\b(?:is|are|has|have|reach(?:es)?|attains?|numerically|equals?|gives?|giving|yields?|reads?|becomes?|oscillates?|"
+                    r"obtain|obtains|get|gets|find|finds|hence|thus|therefore|then|so)\b", re.I)
 #: a relation anywhere in the text (so that math without one is not an item)
 _HAS_RELATION = re.compile(
     r"(?<!\\)[=<>]|\\(?:le|leq|ge|geq|neq|ne|lt|gt|approx|simeq|sim|propto|equiv|coloneqq|"
@@ -54,6 +60,7 @@ _APPROX = re.compile(r"\\(approx|simeq|sim|propto|cong)(?![A-Za-z])")
 _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SENTENCE_END = re.compile(r"[.!?](?=\s)|\n\s*\n")
 _BEFORE_PAREN = re.compile(r"[A-Za-z}]\s*(?:[(\[]|\\left\s*[(\[])")
+_TABULAR = re.compile(r"\\begin\s*\{(tabular\*?|tabularx|longtable)\}.*?\\end\s*\{\1\}", re.S)
 _PARAGRAPH = re.compile(r"\n[ \t]*\n")
 _DIFFERENTIAL = re.compile(r"\\[dt]?frac\s*\{\s*(?:\\mathrm\s*\{\s*)?d(?![A-Za-z])|\\mathrm\s*\{\s*d\s*\}")
 _REL_TOKEN = r"(?:[=<>]|\\[A-Za-z]+)"
@@ -97,6 +104,12 @@ class Item:
     section: int = 0          # index of its section (definitions do not cross sections)
     no_refute: str = ""       # why a refutation of its steps would not stand (a proof by contradiction)
     solving: bool = False     # the sentence before it speaks of solving an equation
+    derived: bool = False     # the sentence before it announces a result ("which gives")
+    condition: bool = False   # the prose poses it as a condition ("whenever ...")
+    table: bool = False       # inside a tabular environment
+    posed: bool = False       # the prose poses it as an equation to solve ("requires")
+    restated: bool = False    # the prose states a value as a result ("numerically", "is", "gives")
+    posing: bool = False      # right after a defining word ("with $a > b$"): a condition posed
 
 
 @dataclass
@@ -123,6 +136,8 @@ class Paper:
     functions: set = field(default_factory=set)       # atoms printed as f(...) on a left side
     real: set = field(default_factory=set)            # names the paper states are real
     vectors: set = field(default_factory=set)         # names stated in R^n, R^{n x m}, C^n
+    function_names: set = field(default_factory=set)  # bases read as functions (``W`` of ``W(s) = ...``)
+    imag: str | None = None                           # the letter the paper uses as the imaginary unit
 
 
 def _strip_error(exc):
@@ -146,13 +161,70 @@ def _prose_before(clean, inlines, starts, start):
     return text[ends[-1].end():] if ends else text
 
 
-def _read(latex, where_line):
+def _defining(prose):
+    """Does the sentence before an inline relation make it a definition?  A defining word
+    (``with``, ``for``, ``set``...) with no result announced after it (``is``, ``gives``...)."""
+    found = list(DEFINING.finditer(prose))
+    return bool(found) and not RESULT.search(prose[found[-1].end():])
+
+
+_NAME = re.compile(r"^\s*(?:\\(?:hat|tilde|bar)\s*)?\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?"
+                   r"(?:\s*_\s*(?:\{[^{}]*\}|[A-Za-z0-9]))?\s*$")
+_LIST_TAIL = re.compile(r"^\s*(?P<name>.*?)\s*(?P<rel>[<>]|\\(?:le|leq|ge|geq|neq|ne|in)(?![A-Za-z]))(?P<rest>.*)$", re.S)
+
+
+def row_relations(text):
+    """The relations of one row of math: several joined by ``,``, ``;``, ``\\quad``,
+    ``\\text{and}`` (``a = b ,\\qquad c = d``) are one text each; a list of names sharing one
+    condition (``K, \\tau > 0``) is one condition per name; anything else is the row itself."""
+    from ..claimsfile.locate import row_pieces
+
+    pieces = row_pieces(text)
+    if len(pieces) < 2:
+        return [text]
+    if all(_HAS_RELATION.search(p) for p in pieces):
+        return pieces
+    tail = _LIST_TAIL.match(pieces[-1])
+    if tail and all(_NAME.match(p) for p in pieces[:-1]) and _NAME.match(tail.group("name")):
+        return [f"{p} {tail.group('rel')}{tail.group('rest')}" for p in pieces[:-1]] + [pieces[-1]]
+    return [text]
+
+
+def _notation(function_names):
+    """The reader's notation for a paper: every name its own symbol, without assumptions, and
+    the paper's function names (with the library's ``G``, ``N``) read as functions."""
+    from ..latex.names import DEFAULT, Notation
+
+    if not function_names:
+        return _PlainNames()
+    return Notation(_PlainNames(), {}, DEFAULT.parameters, DEFAULT.function_bases | frozenset(function_names))
+
+
+_NEAR = re.compile(r"^[\s,~$]*(?:(?:and|the|a|an|all|some|gains?|constants?|parameters?|values?|"
+                   r"that|such)[\s,~$]+)*$", re.I)
+
+
+def _posing(prose):
+    """Does the math follow a defining word with nothing but a list between ("for $\\sigma =
+    a\\sin\\omega t$ with $a > b$")?"""
+    found = list(DEFINING.finditer(prose))
+    return bool(found) and bool(_NEAR.match(prose[found[-1].end():]))
+
+
+def _restated(prose):
+    """Does the sentence state the value after it as a result (``numerically``, ``is``,
+    ``gives`` after any defining word), so that a name with a value is not given a new one?"""
+    found = list(DEFINING.finditer(prose))
+    return bool(RESULT.search(prose[found[-1].end():] if found else prose)) or bool(RL.DERIVED.search(prose))
+
+
+def _read(latex, where_line, notation=None):
     """(chain, problem) for one math text."""
     if _APPROX.search(latex):
         return None, f"an approximation ({_APPROX.search(latex).group(0)}) is not an exact relation"
     text = re.sub(r"\\coloneqq(?![A-Za-z])", ":=", latex)
     try:
-        return parse_chain(text, symbols=_PlainNames()), ""
+        return parse_chain(text, symbols=notation if notation is not None else _PlainNames()), ""
     except ParseError as exc:
         return None, "cannot read: " + _strip_error(exc)
 
@@ -169,6 +241,27 @@ def atom_key(text):
     return re.sub(r"\\mathrm|\\rm|[{}\s]", "", text)
 
 
+def _raw_items(doc, hidden):
+    """(offset, kind, line, text, labels, defining) of every display equation and every inline
+    math with a relation, in file order, outside ``\\iffalse``; a row of several relations gives
+    one entry for each (:func:`row_relations`)."""
+    raw = []
+    for d in doc.displays():
+        for first, last in d._equations():
+            text, base = d._text(first, last)
+            labels = tuple(l for k in range(first, last + 1) for l in _LABEL.findall(d.rows[k]))
+            raw.append((base, "display", d.positions[first][0], text, labels, False))
+    for r in sorted(doc._inlines, key=lambda r: r.start):
+        text = doc.clean[r.start:r.stop]
+        if not _HAS_RELATION.search(text):
+            continue
+        line, _ = doc.where.line_col(r.start)
+        raw.append((r.start, "inline", line, text, (), False))
+    raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
+    return [(off, kind, line, piece, labels, d) for off, kind, line, text, labels, d in raw
+            for piece in row_relations(text)]
+
+
 def read_paper(path) -> Paper:
     """Read ``path``: its items in file order, macros, sign facts and function names.
 
@@ -182,30 +275,28 @@ def read_paper(path) -> Paper:
     clean = S.blank(doc.clean, hidden)
     paper = Paper(file=str(path), macros=M.collect(clean))
     hidden = S.Ranges([(a, b, "\\iffalse") for a, b in hidden])
-    raw = []  # (offset, kind, line, text, labels, defining)
-    for d in doc.displays():
-        for first, last in d._equations():
-            text, base = d._text(first, last)
-            labels = tuple(l for k in range(first, last + 1) for l in _LABEL.findall(d.rows[k]))
-            raw.append((base, "display", d.positions[first][0], text, labels, False))
+    raw = _raw_items(doc, hidden)
     inlines = sorted(doc._inlines, key=lambda r: r.start)
     starts = [r.start for r in inlines]
-    for r in inlines:
-        text = doc.clean[r.start:r.stop]
-        if not _HAS_RELATION.search(text):
-            continue
-        line, _ = doc.where.line_col(r.start)
-        raw.append((r.start, "inline", line, text, (), False))
-    raw = [t for t in sorted(raw, key=lambda t: t[0]) if not hidden.find(t[0])]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
+    tables = [m.span() for m in _TABULAR.finditer(doc.clean)]
+    texts = [t[3] for t in raw]
+    paper.function_names = F.names(texts)
+    paper.imag = F.imaginary_unit(texts)
+    notation = _notation(paper.function_names)
     where = _Where(clean)
     macros = M.Timeline(clean)  # \renewcommand holds from where it stands, in its group
     for off, kind, line, text, labels, defining in raw:
         state = macros.at(off)
-        prose = _prose_before(clean, inlines, starts, off)
-        defining = kind == "inline" and bool(DEFINING.search(prose))
+        prose = RL.HEADING.sub(" ", _prose_before(clean, inlines, starts, off))
+        prose = re.sub(r"\\begin\s*\{[^{}]*\}\s*$", " ", prose.rstrip())
+        defining = kind == "inline" and _defining(prose)
         place = dict(paragraph=bisect.bisect_left(breaks, off), section=S.section_of(where.sections, off),
-                     no_refute=where.contradiction.find(off), solving=S.solving(prose))
+                     no_refute=where.contradiction.find(off), solving=S.solving(prose),
+                     derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
+                     posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
+                     posing=_posing(prose),
+                     table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)
         except M.NotationError as exc:
@@ -221,7 +312,10 @@ def read_paper(path) -> Paper:
         latex, problem = N.rewrite(latex)
         problem = where.arithmetic.find(off) or problem or (
             where.pi if where.pi and S.BARE_PI.search(latex) else "")
-        chain, problem = (None, problem) if problem else _read(latex, line)
+        chain, problem = (None, problem) if problem else _read(latex, line, notation)
+        if chain is not None and paper.imag:
+            chain.parts = [p.xreplace(F.unit_map(paper.imag)) if isinstance(p, sp.Basic) else p
+                           for p in chain.parts]
         if chain is not None and N.operators(latex):
             chain, problem = None, N.operators(latex)
         near = where.noncommuting or S.noncommuting_near(prose)
@@ -271,16 +365,20 @@ def _name_products(parts):
 
 _IN_REALS = re.compile(r"^(?P<names>.*?)\\in\s*\\mathbb\s*(?:\{\s*(?P<field>[RC])\s*\}|(?P<f2>[RC]))"
                        r"\s*(?P<power>\^.*?)?\s*[.,]?\s*$", re.S)
+_IN_NUMBERS = re.compile(r"^(?P<names>[^=<>]*?)\\in\s*(?:\\left\s*)?(?:\\lbrace|\\\{)"
+                         r"(?:\s|\\,|,|[0-9.]|-)+(?:\\right\s*)?(?:\\rbrace|\\\})\s*[.,]?\s*$", re.S)
 #: what may follow a relation in prose and change its meaning ("$1/3 + 2/3 = 0$ in $\\Q/\\Z$")
 _ELSEWHERE = re.compile(r"^[\s~]*(?:\\,)?[\s~]*(?:in|over|modulo|mod)[\s~]*(?:\$|\\\(|[A-Za-z]*[\s~]*\$)|"
                         r"^[\s~]*(?:\(\s*)?(?:mod|modulo)\b", re.I)
 
 
 def _stated_kind(latex):
-    """("real" | "vector" | "", names) of ``$f, g \\in \\mathbb{R}$``, ``$\\xi \\in \\mathbb{R}^2$``."""
+    """("real" | "vector" | "", names) of ``$f, g \\in \\mathbb{R}$``, ``$\\xi \\in \\mathbb{R}^2$``,
+    ``$\\tau \\in \\lbrace 0.01, 0.1 \\rbrace$`` (a set of numbers: real)."""
     m = _IN_REALS.match(latex)
     if not m:
-        return "", set()
+        n = _IN_NUMBERS.match(latex)
+        return ("real", _names(n)) if n else ("", set())
     kind = "vector" if m.group("power") else ("real" if "R" in (m.group("field") or m.group("f2")) else "")
     return kind, _names(m)
 
