@@ -157,7 +157,7 @@ def _one_symbol(text):
 
 
 def _values(sc):
-    """Numbers given to names in inline math: ``$K = 1$``, ``$g = 0.98 f = 39.6$`` (the printed
+    """Numbers given to names in inline math: ``$K = 1$``, ``$y = 0.72 x = 21.9$`` (the printed
     number), ``$\\tau \\in \\{0.01, 0.1\\}$`` (each member)."""
     for it in sc.paper.items:
         if it.kind != "inline":
