@@ -290,7 +290,7 @@ def test_parse_errors_name_the_source_and_the_position():
 
 
 def test_the_mapping_table_is_produced_by_the_reader_itself():
-    from dsm_symbolic.latex.names import mapping_table
+    from dsm_symbolic.latex.convert import mapping_table
     from proofs.notation import EXAMPLES
 
     rows = {tex: (name, flags) for tex, name, flags in mapping_table(EXAMPLES, NOTATION)}

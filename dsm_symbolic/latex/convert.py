@@ -53,6 +53,7 @@ import sympy as sp
 from ..errors import ParseError
 from .chain import Chain, _ChainSplit
 from .constructs import _Constructs
+from .names import Notation
 from .scan import _Scan
 from .tables import (_CALL_FUNCS, _CLOSERS, _DELIMS, _FRACS, _FUNCS, _MATRIX_ENVS,  # noqa: F401
                      _NOISE, _OPENERS, _REL_BUILD, _RIGHT_DELIMS, _TOP, CONNECTIVES,
@@ -385,3 +386,17 @@ def parse_terms(latex: str, *, where=None, source=None, label=None, symbols=None
         raise w.error("expression nested too deeply") from None
     except Exception as exc:
         raise w.error(f"cannot read the equation ({type(exc).__name__}: {exc})") from None
+
+
+def mapping_table(examples, notation: Notation | None = None) -> list[tuple[str, str, str]]:
+    """(LaTeX, SymPy name, assumptions) for each LaTeX atom of ``examples``, read by the reader
+    itself with ``notation`` (default :data:`DEFAULT`)."""
+    rows = []
+    for tex in examples:
+        obj = parse_math(tex, symbols=notation)
+        if isinstance(obj, sp.Symbol):
+            flags = [k for k in ("positive", "real") if obj.assumptions0.get(k)]
+            rows.append((tex, obj.name, ", ".join(flags[:1]) or "none"))
+        else:
+            rows.append((tex, f"{obj.func.__name__}(...)", "undefined function"))
+    return rows

@@ -172,19 +172,3 @@ def symbol_for(name: str, table=None) -> sp.Basic:
 def function_for(name: str) -> sp.FunctionClass:
     """The undefined SymPy function ``name`` (``G_c``, ``N``): equal names, equal functions."""
     return sp.Function(name)
-
-
-def mapping_table(examples, notation: Notation | None = None) -> list[tuple[str, str, str]]:
-    """(LaTeX, SymPy name, assumptions) for each LaTeX atom of ``examples``, read by the reader
-    itself with ``notation`` (default :data:`DEFAULT`)."""
-    from .convert import parse_math
-
-    rows = []
-    for tex in examples:
-        obj = parse_math(tex, symbols=notation)
-        if isinstance(obj, sp.Symbol):
-            flags = [k for k in ("positive", "real") if obj.assumptions0.get(k)]
-            rows.append((tex, obj.name, ", ".join(flags[:1]) or "none"))
-        else:
-            rows.append((tex, f"{obj.func.__name__}(...)", "undefined function"))
-    return rows

@@ -123,7 +123,7 @@ def parts_evaluated(expr, functions=None):
 
     def part(x):
         inner = apply(x.args[0], functions)  # (before SymPy's re/im see it: they split names)
-        if not inner.has(sp.I) or not _rational_in_i(inner) or not _small(inner, MAX_PART_OPS):
+        if not inner.has(sp.I) or not _rational_in_i(inner) or not small(inner, MAX_PART_OPS):
             # (no i in it: nothing says its names are real parameters of a frequency response)
             bad.append(inner)
             return x
@@ -135,10 +135,12 @@ def parts_evaluated(expr, functions=None):
     return out
 
 
-def _small(e, most):
-    from .judge import small
-
-    return small(e, most)
+def small(e, most):
+    """Has ``e`` at most ``most`` nodes?  (Counted up to ``most + 1`` only.)"""
+    for n, _ in enumerate(sp.preorder_traversal(e)):
+        if n >= most:
+            return False
+    return True
 
 
 def _part(z, real):

@@ -40,6 +40,7 @@ from sympy.core.function import AppliedUndef
 from .. import ratfunc
 from ..decide import _differs, rounds_to
 from . import notation as N
+from .functions import small
 from . import reader as R
 from . import rounding as RD
 
@@ -320,14 +321,6 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
     why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
     return nc((f"{why}; " if why else "") + "with |.|, sign or radicals its truth may depend on "
               "signs lint does not know")
-
-
-def small(e, most):
-    """Has ``e`` at most ``most`` nodes?  (Counted up to ``most + 1`` only.)"""
-    for n, _ in enumerate(sp.preorder_traversal(e)):
-        if n >= most:
-            return False
-    return True
 
 
 #: largest difference (SymPy nodes) that is expanded to look for a 0

@@ -91,7 +91,7 @@ def limit_value(expr, limits):
     rational function whose reduced denominator does not vanish identically there (then the
     limit is the value, for generic values of the other names); None otherwise."""
     from .. import ratfunc
-    from .judge import small
+    from .functions import small
 
     e = expr
     for var, target in reversed(tuple(limits)):
