@@ -22,11 +22,9 @@ import sympy as sp
 from sympy.core.relational import Relational
 
 from . import algebra as A
-from .counterexample import CounterexampleWriter, _value  # noqa: F401
-from .emit_common import (AUDIT_NOTE, NRA_TIMEOUT, _assumption_hyps, _check_exportable, _diff,  # noqa: F401
-                          _flatten_and, _Names, _relations_in, _seq, ctx_has_inequalities)
-from .items import REDUCTION_KINDS, CoqCounterexample, CoqItem
-from .numbers import CoqNumeric, CoqRounding, numeric_text, rounding_text
+from .emit_common import (AUDIT_NOTE, NRA_TIMEOUT, _assumption_hyps, _check_exportable, _diff,
+                          _flatten_and, _Names, _relations_in, _seq)
+from .items import REDUCTION_KINDS, CoqItem
 from .prelude import PRELUDE
 from .printer import CoqPrinter, NotExportable, coq_names, factored_mul, norm_rel
 from .tactics import LeafTactics
@@ -559,23 +557,3 @@ class ItemWriter(LeafTactics):
                           " outside the poles has a zero numerator polynomial, so it holds over C. *)")
         text = "\n".join(header) + "\n\n" + PRELUDE + "\n" + "\n\n".join(blocks) + "\n\n" + AUDIT_NOTE
         return text, name, lemmas
-
-
-def item_text(item, name):
-    """``(text, main_lemma, lemmas)`` of an item or counterexample; raises NotExportable."""
-    if isinstance(item, CoqCounterexample):
-        return CounterexampleWriter(item, name).text()
-    if isinstance(item, CoqItem):
-        return ItemWriter(item, name).text()
-    if isinstance(item, CoqRounding):
-        return rounding_text(item, name, PRELUDE.splitlines()[0])
-    if isinstance(item, CoqNumeric):
-        return numeric_text(item, name, PRELUDE.splitlines()[0])
-    from .limits import CoqLimit, limit_text          # both build on this module
-    from .theorems import CoqTheorem, theorem_text
-
-    if isinstance(item, CoqLimit):
-        return limit_text(item, name)
-    if isinstance(item, CoqTheorem):
-        return theorem_text(item, name)
-    raise NotExportable(f"cannot export a {type(item).__name__}")

@@ -20,7 +20,7 @@ from typing import Any, Sequence
 
 import sympy as sp
 
-from .emit import AUDIT_NOTE, _assumption_hyps
+from .emit_common import AUDIT_NOTE, _assumption_hyps
 from .prelude import PRELUDE
 from .printer import CoqPrinter, NotExportable, coq_names, exportable, factored_mul
 

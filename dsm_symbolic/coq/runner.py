@@ -27,7 +27,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from ..errors import ProverError
-from .emit import item_text
+from .dispatch import item_text
 from .items import NoLemma
 from .numbers import INTERVAL_REQUIRE, interval_axiom
 from .printer import NotExportable, exportable, lemma_ident

@@ -24,7 +24,8 @@ from typing import Any, Optional, Sequence
 import sympy as sp
 from sympy.core.relational import Relational
 
-from .emit import AUDIT_NOTE, ItemWriter, _assumption_hyps
+from .emit import ItemWriter
+from .emit_common import AUDIT_NOTE, _assumption_hyps
 from .items import CoqItem
 from .prelude import PRELUDE
 from .printer import CoqPrinter, NotExportable, coq_names, exportable

@@ -1,0 +1,30 @@
+"""The Coq text of any exported item: the writer of its class (identities and inequalities,
+counterexamples, roundings, numbers, limits, theorems)."""
+
+from __future__ import annotations
+
+from .counterexample import CounterexampleWriter
+from .emit import ItemWriter
+from .items import CoqCounterexample, CoqItem
+from .limits import CoqLimit, limit_text
+from .numbers import CoqNumeric, CoqRounding, numeric_text, rounding_text
+from .prelude import PRELUDE
+from .printer import NotExportable
+from .theorems import CoqTheorem, theorem_text
+
+
+def item_text(item, name):
+    """``(text, main_lemma, lemmas)`` of an item or counterexample; raises NotExportable."""
+    if isinstance(item, CoqCounterexample):
+        return CounterexampleWriter(item, name).text()
+    if isinstance(item, CoqItem):
+        return ItemWriter(item, name).text()
+    if isinstance(item, CoqRounding):
+        return rounding_text(item, name, PRELUDE.splitlines()[0])
+    if isinstance(item, CoqNumeric):
+        return numeric_text(item, name, PRELUDE.splitlines()[0])
+    if isinstance(item, CoqLimit):
+        return limit_text(item, name)
+    if isinstance(item, CoqTheorem):
+        return theorem_text(item, name)
+    raise NotExportable(f"cannot export a {type(item).__name__}")
