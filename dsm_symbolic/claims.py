@@ -27,7 +27,6 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Iterable
 
-import sympy as sp
 
 from .budget import DEFAULT_SECONDS, OutOfTime, claim_budget
 
@@ -81,38 +80,17 @@ class Outcome:
     def render(self):
         """The JSON fields printed from SymPy objects (LaTeX, srepr), computed once."""
         if self.rendered is None:
+            from .export.printing import latex_or_text as tex, portable_srepr as srepr
+
             self.rendered = {
-                "paper_expr": _srepr(self.paper),
-                "derived_latex": _latex(self.derived),
-                "derived_expr": _srepr(self.derived),
-                "assumptions": [_latex(a) for a in self.assumptions],
-                "differing_term": _latex(self.differing_term),
-                "corrected": _latex(self.corrected),
+                "paper_expr": srepr(self.paper),
+                "derived_latex": tex(self.derived),
+                "derived_expr": srepr(self.derived),
+                "assumptions": [tex(a) for a in self.assumptions],
+                "differing_term": tex(self.differing_term),
+                "corrected": tex(self.corrected),
             }
         return self.rendered
-
-
-def _srepr(e):
-    """``srepr(e)`` with every Dummy's index numbered in order of appearance: SymPy draws the
-    first index at random when it is imported, so the printed index would change from run to
-    run; distinct Dummies keep distinct numbers (their order, that of creation, is kept)."""
-    if e is None or isinstance(e, str):
-        return e
-    import re
-
-    order = {}
-    return re.sub(r"dummy_index=(\d+)", lambda m: f"dummy_index={order.setdefault(m.group(1), len(order))}",
-                  sp.srepr(e))
-
-
-def _latex(e):
-    if e is None:
-        return None
-    if isinstance(e, str):
-        return e
-    from .notation import to_latex
-
-    return to_latex(e)
 
 
 @dataclass
@@ -179,12 +157,9 @@ class Result:
         return result_latex(self)
 
     def _latex(self, e):
-        if e is None:
-            return None
-        if isinstance(e, str):
-            return e
-        from .notation import to_latex
-        return to_latex(e)
+        from .export.printing import latex_or_text
+
+        return latex_or_text(e)
 
     def to_json(self):
         o = self.outcome

@@ -17,7 +17,7 @@ REFUTED, and a printed form that checks is VERIFIED whatever the correction says
 from __future__ import annotations
 
 from ..claims import ERRATUM, REFUTED, VERIFIED
-from .kinds import Compiled
+from .compiled import Compiled
 from .locate import Located
 
 

@@ -36,7 +36,7 @@ import sympy as sp
 from ..claims import UNDECIDED, VERIFIED, Outcome
 from ..errors import DsmError
 from ..ratfunc import cancel
-from .kinds import Compiled, _no_undefined, explain
+from .compiled import Compiled, explain, no_undefined
 from .locate import side
 from .schema import ClaimsFileError, show
 
@@ -148,14 +148,14 @@ def hurwitz(c, ctx, loc, where, assume):
     if not loc.chains[0].relations:
         if "condition" in c:
             raise ClaimsFileError(f"{where}.condition: the location prints a polynomial, not a condition")
-        printed_poly = _no_undefined(side(loc, c, where), where, N.functions)
+        printed_poly = no_undefined(side(loc, c, where), where, N.functions)
         e = N.expand(printed_poly, where)
         if not (isinstance(e, sp.Expr) and e.has(s) and e.is_polynomial(s)):
             raise ClaimsFileError(f"{where}: the printed {show(printed_poly)} is not a polynomial in {s}")
         printed = None
     else:
         printed = sp.And(*[ch.statement() for ch in loc.chains])
-        _no_undefined(printed, where, N.functions)
+        no_undefined(printed, where, N.functions)
     if which != "loop" and pm.model.form != "smc":
         raise ClaimsFileError(f"{where}.polynomial: {which!r} needs an [smc] model, {pm.name} is a [loop]")
     name = {"loop": "characteristic polynomial", "sliding": "sliding-dynamics polynomial",
@@ -233,7 +233,7 @@ def sliding_dynamics(c, ctx, loc, where, assume):
     y = N.symbols.get(c["state"])
     if y is None:
         raise ClaimsFileError(f"{where}.state: {show(c['state'])} is not declared in [symbols]")
-    rhs = _no_undefined(side(loc, c, where), where, N.functions)
+    rhs = no_undefined(side(loc, c, where), where, N.functions)
     coeff = sp.cancel(N.expand(rhs, where) / y)
     if coeff.has(y) or not rhs.has(y):
         raise ClaimsFileError(f"{where}: the printed {show(rhs)} is not c {y} with c free of {y}")

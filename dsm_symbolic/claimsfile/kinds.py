@@ -15,52 +15,9 @@ import sympy as sp
 
 from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
 from .locate import side
-from .loops import NoClosedForm
+from .monotone import monotone
+from .compiled import Compiled, declared_symbol, explain, no_undefined, undecided_on_no_closed_form
 from .schema import ClaimsFileError, show
-
-
-class Compiled:
-    """What a kind compiles to: the decision and the claim's one-line statement."""
-
-    def __init__(self, decide, statement, derived=None, variable=None):
-        self.decide = decide
-        self.statement = statement
-        self.derived = derived    # thunk of the derived quantity (for ``define``), or None
-        self.variable = variable  # the variable of a derived function (a describing function's a)
-
-
-def _no_undefined(e, where, defined=()):
-    """``e`` holds no undefined function but those ``defined`` (a claim's ``define``)."""
-    fs = sorted({str(f.func) for f in e.atoms(sp.core.function.AppliedUndef)} - set(defined)) \
-        if hasattr(e, "atoms") else []
-    if fs:
-        raise ClaimsFileError(f"{where}: {show(fs[0])}(...) is not defined here; pick the side without "
-                              "it (side = ...), or use a kind that derives it (transfer_function, "
-                              "describing_function, hb_equation)")
-    return e
-
-
-def explain(out, what):
-    """A refutation's one line: the printed and the derived expression."""
-    if str(out.verdict) == "REFUTED" and out.paper is not None and out.derived is not None:
-        out.why = (f"{what}: printed {sp.sstr(out.paper)[:70]}, derived {sp.sstr(out.derived)[:70]}")
-    return out
-
-
-def _undecided_on_no_closed_form(fn):
-    def decide(ctx):
-        try:
-            return fn(ctx)
-        except NoClosedForm as exc:
-            return Outcome(UNDECIDED, "no closed form", why=str(exc).splitlines()[0])
-    return decide
-
-
-def _symbol(ctx, name, where):
-    sym = ctx.notation.symbols.get(name)
-    if sym is None:
-        raise ClaimsFileError(f"{where}: {show(name)} is not declared in [symbols]")
-    return sym
 
 
 # ------------------------------------------------------------------ algebra
@@ -71,13 +28,13 @@ def identity(c, ctx, loc, where, assume):
 
     N = ctx.notation
     if "equals" in c:
-        paper = _no_undefined(side(loc, c, where), where, N.functions)
-        derived = _no_undefined(N.expr(c["equals"], f"{where}.equals"), where, N.functions)
+        paper = no_undefined(side(loc, c, where), where, N.functions)
+        derived = no_undefined(N.expr(c["equals"], f"{where}.equals"), where, N.functions)
     else:
         if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
             raise ClaimsFileError(f"{where}: an identity is one equation a = b (use kind chain for "
                                   "a = b = c, or equals = ...)")
-        paper, derived = (_no_undefined(p, where, N.functions) for p in loc.chains[0].parts)
+        paper, derived = (no_undefined(p, where, N.functions) for p in loc.chains[0].parts)
 
     def decide(ctx):
         return explain(equal(N.expand(paper, where), N.expand(derived, where), assume(ctx),
@@ -178,7 +135,7 @@ def chain(c, ctx, loc, where, assume):
     if not ch.relations:
         raise ClaimsFileError(f"{where}: no relation in {show(loc.latex)}")
     for p in ch.parts:
-        _no_undefined(p, where, N.functions)
+        no_undefined(p, where, N.functions)
     try:
         steps = _steps(ch) + conclusion_step(c, ch, where)
     except ClaimsFileError as exc:
@@ -226,7 +183,7 @@ def chain(c, ctx, loc, where, assume):
                        sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1], None,
                        tuple(A), why=f"all {len(steps)} steps hold")
 
-    return Compiled(_undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
+    return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 
 
 def _approx_step(N, e, digits, where):
@@ -256,7 +213,7 @@ def statement(c, ctx, loc, where, assume):
         st = loc.chains[0].statement()
     else:
         st = sp.And(*[ch.statement() for ch in loc.chains])
-    _no_undefined(st, where, N.functions)
+    no_undefined(st, where, N.functions)
     local = compile_derive(c, ctx, where)
     stable = compile_hurwitz(c, ctx, where)
     # the variables the claim is written in: the statement's and its assumptions' (as printed)
@@ -272,7 +229,7 @@ def statement(c, ctx, loc, where, assume):
         if q != "exists" or not isinstance(wit, dict):
             raise ClaimsFileError(f"{where}.witness: a table of values, for quantifier = exists")
         for name, v in wit.items():
-            point[_symbol(ctx, name, f"{where}.witness")] = exact_number(v, f"{where}.witness.{name}")
+            point[declared_symbol(ctx, name, f"{where}.witness")] = exact_number(v, f"{where}.witness.{name}")
 
     def one(stmt, A_, keep=()):
         return holds(N.expand(stmt, where, keep=keep), A_)
@@ -310,17 +267,17 @@ def statement(c, ctx, loc, where, assume):
                            certificate=neg.certificate)
         return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
 
-    return Compiled(_undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
+    return Compiled(undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
 
 
 def extremum(c, ctx, loc, where, assume):
     N = ctx.notation
-    of = _no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
-    x = _symbol(ctx, c["over"], f"{where}.over")
+    of = no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
+    x = declared_symbol(ctx, c["over"], f"{where}.over")
     find = c.get("find", "argmin")
     if find not in ("argmin", "argmax", "min", "max"):
         raise ClaimsFileError(f"{where}.find: {show(find)} is not argmin, argmax, min or max")
-    printed = _no_undefined(side(loc, c, where), where, N.functions)
+    printed = no_undefined(side(loc, c, where), where, N.functions)
 
     def decide(ctx):
         over = _over(N, x, of, printed, assume(ctx), where)
@@ -438,10 +395,10 @@ def limit(c, ctx, loc, where, assume):
         for k in ("var", "to"):
             if k not in c:
                 raise ClaimsFileError(f"{where}: of needs var and to")
-        expr = _no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
-        var = _symbol(ctx, c["var"], f"{where}.var")
+        expr = no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
+        var = declared_symbol(ctx, c["var"], f"{where}.var")
         to = N.expr(c["to"], f"{where}.to")
-        printed = _no_undefined(side(loc, c, where), where, N.functions)
+        printed = no_undefined(side(loc, c, where), where, N.functions)
     else:
         if len(loc.chains) != 1:
             raise ClaimsFileError(f"{where}: pick one equation with at.row")
@@ -450,9 +407,9 @@ def limit(c, ctx, loc, where, assume):
         if len(lims) != 1 or len(ch.parts) != 2 or len(ch.part_limits[lims[0]]) != 1:
             raise ClaimsFileError(f"{where}: expected \\lim_{{v \\to t}} X = value (or give of, var, to)")
         k = lims[0]
-        expr = _no_undefined(ch.parts[k], where, N.functions)
+        expr = no_undefined(ch.parts[k], where, N.functions)
         var, to = ch.part_limits[k][0]
-        printed = _no_undefined(ch.parts[1 - k], where, N.functions)
+        printed = no_undefined(ch.parts[1 - k], where, N.functions)
 
     def decide(ctx):
         e = N.expand(expr, where)
@@ -469,7 +426,7 @@ def limit(c, ctx, loc, where, assume):
         out.method = f"limit by {how}; {out.method}"
         return out
 
-    return Compiled(_undecided_on_no_closed_form(decide), f"limit as {var} -> {to}: {loc.latex[:100]}")
+    return Compiled(undecided_on_no_closed_form(decide), f"limit as {var} -> {to}: {loc.latex[:100]}")
 
 
 _DECIMAL = re.compile(r"(?<![\w.])[-+]?\d+(?:\.\d+)?(?![\w.])")
@@ -505,15 +462,15 @@ def value(c, ctx, loc, where, assume):
         raise ClaimsFileError(f"{where}: the printed side {show(printed)} is not a number")
     digits = printed_decimal(loc.latex, printed, where, last=c.get("side", "rhs") != "lhs")
     if "exact" in c:
-        exact = _no_undefined(N.expr(c["exact"], f"{where}.exact"), where, N.functions)
+        exact = no_undefined(N.expr(c["exact"], f"{where}.exact"), where, N.functions)
     else:  # a printed chain "k = 0.5 m = 2.5": the number is the value of the part before it
         parts = loc.chains[0].parts
         if c.get("side", "rhs") != "rhs" or len(parts) < 2:
             raise ClaimsFileError(f"{where}: without exact, the number must end a chain (x = ... = 1.5)")
-        exact = _no_undefined(parts[-2], where, N.functions)
+        exact = no_undefined(parts[-2], where, N.functions)
     vals = {}
     for name, v in (c.get("values") or {}).items():
-        vals[_symbol(ctx, name, f"{where}.values")] = exact_number(v, f"{where}.values.{name}")
+        vals[declared_symbol(ctx, name, f"{where}.values")] = exact_number(v, f"{where}.values.{name}")
     from .quantities import compile_derive
 
     # derived quantities at the values: the loop at numbers, an HB frequency without a closed
@@ -530,11 +487,9 @@ def value(c, ctx, loc, where, assume):
         return Outcome(verdict, "arb enclosure vs printed digits", printed, e, certificate=cert,
                        why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
 
-    return Compiled(_undecided_on_no_closed_form(decide),
+    return Compiled(undecided_on_no_closed_form(decide),
                     f"printed {digits} = {c.get('exact', sp.sstr(exact))[:80]}")
 
-
-from .monotone import monotone  # noqa: E402 (it reads this module's helpers when it compiles)
 
 ALGEBRA = {"identity": identity, "chain": chain, "statement": statement, "extremum": extremum,
            "limit": limit, "value": value, "monotone": monotone}

@@ -13,7 +13,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..errors import DsmError
-from .kinds import Compiled, _no_undefined, _symbol, explain
+from .compiled import Compiled, declared_symbol, explain, no_undefined
 from .locate import side
 from .schema import ClaimsFileError, show
 
@@ -65,13 +65,13 @@ def model_equation(c, ctx, loc, where, assume):
     except DsmError as exc:
         raise ClaimsFileError(f"{where}.model: {str(exc).splitlines()[0]}") from None
     if len(qs) == 1:
-        printed = [_no_undefined(side(loc, c, where), where, N.functions)]
+        printed = [no_undefined(side(loc, c, where), where, N.functions)]
     elif len(loc.chains) != len(qs):
         raise ClaimsFileError(f"{where}.quantity: {len(qs)} quantities for the {len(loc.chains)} "
                               "equations of the location")
     else:
-        printed = [_no_undefined(ch.parts[-1], where, N.functions) for ch in loc.chains]
-    sliding = _symbol(ctx, c["sliding"], f"{where}.sliding") if "sliding" in c else None
+        printed = [no_undefined(ch.parts[-1], where, N.functions) for ch in loc.chains]
+    sliding = declared_symbol(ctx, c["sliding"], f"{where}.sliding") if "sliding" in c else None
     what = " and ".join(QUANTITIES[q] for q in qs)
     derived = [_derived(loop, q, c, where) for q in qs]
 

@@ -9,7 +9,7 @@ from ..claims import REFUTED, UNDECIDED, VERIFIED, Outcome
 from ..errors import ProverError
 from ..ratfunc import numer_denom
 from . import loops as L
-from .kinds import Compiled, _no_undefined, _undecided_on_no_closed_form, explain
+from .compiled import Compiled, explain, no_undefined, undecided_on_no_closed_form
 from .locate import side
 from .printed import amplitude_sides, frequency_value, solved_for
 from .lawkinds import LAW_KINDS
@@ -22,7 +22,7 @@ def _model(ctx, c, where):
 
 
 def _printed(ctx, loc, c, where):
-    return _no_undefined(side(loc, c, where), where, ctx.notation.functions)
+    return no_undefined(side(loc, c, where), where, ctx.notation.functions)
 
 
 def transfer_function(c, ctx, loc, where, assume):
@@ -70,7 +70,7 @@ def describing_function(c, ctx, loc, where, assume):
                                 "from its Fourier integral"), "not the describing function")
         return _within_domain(out, pm.nonlinearity, a, assume(ctx))
 
-    return Compiled(_undecided_on_no_closed_form(decide),
+    return Compiled(undecided_on_no_closed_form(decide),
                     f"describing function of {pm.name} ({pm.nonlinearity.kind})", derived, variable=a)
 
 
@@ -250,7 +250,7 @@ def hb_frequency(c, ctx, loc, where, assume):
     k = frequency_scale(c, ctx, where)
     # w_p = F, or m w_p^n = F (the positive root); other equations are the equation form
     printed = frequency_value(*solved_for(c, ctx, loc, where, "frequency", L.parameters(pm)), where)
-    printed = _no_undefined(printed, where, N.functions) / k
+    printed = no_undefined(printed, where, N.functions) / k
 
     def derived():
         w = sp.Dummy("w", positive=True)
@@ -311,7 +311,7 @@ def hb_frequency(c, ctx, loc, where, assume):
             out.why = f"the only positive zero of the frequency equation ({roots[0]}); " + out.why
         return out
 
-    return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}", derived)
+    return Compiled(undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}", derived)
 
 
 def hb_amplitude(c, ctx, loc, where, assume):
@@ -323,7 +323,7 @@ def hb_amplitude(c, ctx, loc, where, assume):
     printed, other, sym = solved_for(c, ctx, loc, where, "amplitude", L.parameters(pm))
     for e in (printed, other):
         if e is not None:
-            _no_undefined(e, where, N.functions)
+            no_undefined(e, where, N.functions)
     output = c.get("output", "sigma")
     L.check_output(pm, output, f"{where}.output", extra=("switch",))
     freq = None
@@ -363,7 +363,7 @@ def hb_amplitude(c, ctx, loc, where, assume):
                 out.why = "the printed amplitude is the negative of the loop's: the opposite HB sign convention"
         return out
 
-    return Compiled(_undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",
+    return Compiled(undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",
                     derived)
 
 
@@ -384,7 +384,7 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
         raise ClaimsFileError(f"{where}.variable: {show(c['variable'])} is not declared in [symbols]")
     if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
         raise ClaimsFileError(f"{where}: a frequency equation is one equation lhs = rhs")
-    lhs, rhs = (_no_undefined(p, where, N.functions) for p in loc.chains[0].parts)
+    lhs, rhs = (no_undefined(p, where, N.functions) for p in loc.chains[0].parts)
 
     def decide(ctx):
         A = assume(ctx)
@@ -403,7 +403,7 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
                 return _only_root(out, derived, wsym, A) if c.get("only") else out
         raise L.NoClosedForm(f"{where}: no parameter occurs linearly in both frequency equations")
 
-    return Compiled(_undecided_on_no_closed_form(decide), f"HB frequency equation of {pm.name}")
+    return Compiled(undecided_on_no_closed_form(decide), f"HB frequency equation of {pm.name}")
 
 
 def _essential(num, wsym):

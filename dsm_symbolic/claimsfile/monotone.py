@@ -42,15 +42,15 @@ def monotone(c, ctx, loc, where, assume):
     from .. import ratfunc
     from ..decide import holds
     from ..modelfile import exact_number
-    from .kinds import Compiled, _no_undefined, _symbol, _undecided_on_no_closed_form
+    from .compiled import Compiled, declared_symbol, no_undefined, undecided_on_no_closed_form
     from .quantities import compile_derive
 
     N = ctx.notation
     if len(loc.chains) != 1 or loc.chains[0].relations:
         raise ClaimsFileError(f"{where}: the location {show(loc.latex[:60])} is not one quantity; point "
                               "it at the quantity that changes (latex = ...)")
-    printed = _no_undefined(loc.chains[0].parts[0], where, N.functions)
-    x = _symbol(ctx, c["over"], f"{where}.over")
+    printed = no_undefined(loc.chains[0].parts[0], where, N.functions)
+    x = declared_symbol(ctx, c["over"], f"{where}.over")
     direction = c.get("direction", "increasing")
     if direction not in DIRECTIONS:
         raise ClaimsFileError(f"{where}.direction: {show(direction)} is not increasing, decreasing or "
@@ -59,7 +59,7 @@ def monotone(c, ctx, loc, where, assume):
     values = c.get("values") or {}
     expect(values, (dict,), f"{where}.values")
     for name, v in values.items():
-        sym = _symbol(ctx, name, f"{where}.values")
+        sym = declared_symbol(ctx, name, f"{where}.values")
         if sym == x:
             raise ClaimsFileError(f"{where}.values: {name} is the variable over which it changes")
         vals[sym] = exact_number(v, f"{where}.values.{name}")
@@ -98,7 +98,7 @@ def monotone(c, ctx, loc, where, assume):
         out.why = f"d/d{x} = {sp.sstr(d)[:80]}: " + (out.why or "")
         return out
 
-    return Compiled(_undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
+    return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
 
 
 def _independent(q, x, A):

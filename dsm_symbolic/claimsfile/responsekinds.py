@@ -14,7 +14,7 @@ import sympy as sp
 
 from ..claims import VERIFIED, Outcome
 from . import loops as L
-from .kinds import Compiled, _no_undefined, explain
+from .compiled import Compiled, explain, no_undefined
 from .schema import ClaimsFileError, show
 
 #: the parts of ``G(i w)`` a printed head may take, by the reader's SymPy class
@@ -91,7 +91,7 @@ def frequency_response(c, ctx, loc, where, assume):
         raise ClaimsFileError(f"{where}: a frequency response is a chain of equations, got "
                               f"{', '.join(ch.relations)}")
     j0, (part, v) = heads[0]
-    forms = [(j, _no_undefined(p, where, N.functions)) for j, p in enumerate(ch.parts) if j != j0]
+    forms = [(j, no_undefined(p, where, N.functions)) for j, p in enumerate(ch.parts) if j != j0]
     if not forms:
         raise ClaimsFileError(f"{where}: no printed form of {part} G(i{v})")
     free = sp.Dummy(v.name, positive=True)

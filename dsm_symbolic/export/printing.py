@@ -212,3 +212,27 @@ def _outcome_body(o):
         except Exception:  # noqa: BLE001
             pass
     return r",\quad ".join(parts)
+
+
+def portable_srepr(e):
+    """``srepr(e)`` with every Dummy's index numbered in order of appearance: SymPy draws the
+    first index at random when it is imported, so the printed index would change from run to
+    run; distinct Dummies keep distinct numbers (their order, that of creation, is kept)."""
+    if e is None or isinstance(e, str):
+        return e
+    import re
+
+    order = {}
+    return re.sub(r"dummy_index=(\d+)", lambda m: f"dummy_index={order.setdefault(m.group(1), len(order))}",
+                  sp.srepr(e))
+
+
+def latex_or_text(e):
+    """LaTeX of an expression in the paper's notation; a string as it is; ``None`` stays."""
+    if e is None:
+        return None
+    if isinstance(e, str):
+        return e
+    from ..notation import to_latex
+
+    return to_latex(e)
