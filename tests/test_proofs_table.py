@@ -108,3 +108,14 @@ def test_the_printed_values_are_read_from_the_papers_latex_and_match_the_built_i
     assert read_paper_table() == PAPER_TABLE_I
     assert table.settings["paper_values"].startswith("paper/section5.tex")
     assert table.row("ssm-0.1").paper["sigma-sim"] == "0.0660"  # the trailing zero is a printed digit
+
+
+def test_the_hb_cells_are_exact_values_at_the_rows_numbers(paper_results):
+    # the DSM loop's frequency has no closed form the declarations settle symbolically (the sign
+    # of a root depends on f, g, l, tau); at a row's numbers it is an exact algebraic number,
+    # enclosed by arb against the printed digits, not a floating-point HB solution
+    cells = {k: r for k, r in paper_results.items() if k.startswith("table1:") and k.endswith("-hb")}
+    assert len(cells) == 8
+    for cid, r in cells.items():
+        assert r.outcome.method == "exact HB value enclosed by arb vs printed digits", cid
+        assert r.verdict is r.claim.expected

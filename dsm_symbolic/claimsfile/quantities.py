@@ -151,7 +151,7 @@ def _thunk(pm, quantity, output, context):
 
     def at(point):
         if point:
-            return _at_point(pm, quantity, output, point)
+            return hb_at_point(pm, quantity, output, point)
         got = pm.store.get("hb_values")
         if isinstance(got, tuple):  # the closed forms a table cell of this model derived already
             w0, a, ax = got
@@ -166,7 +166,7 @@ def _thunk(pm, quantity, output, context):
     return at
 
 
-def _at_point(pm, quantity, output, point):
+def hb_at_point(pm, quantity, output, point):
     """The quantity of the loop at the exact values ``point`` (module docstring); the frequency
     and the amplitude of sigma are derived once per model and point."""
     key = ("point", tuple(sorted((k.name, str(v)) for k, v in point.items())))

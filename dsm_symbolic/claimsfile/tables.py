@@ -155,17 +155,34 @@ def _exact_cell(pm, formula, notation, digits):
                    certificate=cert, why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
 
 
-def _hb_cell(pm, quantity, output, digits):
-    from ..decide import rounds_to
+def _exact_hb_value(pm, quantity, output):
+    """The cell's HB quantity as an exact number at the row's values, or ``None``: the symbolic
+    closed form at those values, else the loop solved at them (exact roots of the frequency
+    equation with numbers for coefficients, each balance condition decided there:
+    :func:`.quantities.hb_at_point`, where a sign the declarations leave open symbolically is
+    settled by the numbers)."""
+    from .quantities import hb_at_point
 
     try:
         w0, a, ax = L.hb_values(pm)
-        e = pm.at_values({"hb_frequency": w0, "hb_amplitude": a if output == "sigma" else ax}[quantity])
+        return pm.at_values({"hb_frequency": w0, "hb_amplitude": a if output == "sigma" else ax}[quantity])
+    except L.NoClosedForm:
+        pass
+    point = dict(pm.model.values)
+    try:
+        return hb_at_point(pm, quantity, output, point) if point else None
+    except (L.NoClosedForm, ClaimsFileError):
+        return None
+
+
+def _hb_cell(pm, quantity, output, digits):
+    from ..decide import rounds_to
+
+    e = _exact_hb_value(pm, quantity, output)
+    if e is not None:
         verdict, cert = rounds_to(e, digits)
         return Outcome(verdict, "exact HB value enclosed by arb vs printed digits", sp.Rational(Fraction(digits)),
                        e, certificate=cert, why=f"exact HB value {_dec(cert['enclosure'][0])}, printed {digits}")
-    except L.NoClosedForm:
-        pass
     sols = L.hb_numeric(pm)
     stable = [x for x in sols if x.get("stable")] or sols
     if len(stable) != 1:
