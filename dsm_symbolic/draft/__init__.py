@@ -42,6 +42,7 @@ class Draft:
     models: list = field(default_factory=list)
     claims: list = field(default_factory=list)
     notes: list = field(default_factory=list)
+    imaginary_unit: str = "i"
 
     def toml(self) -> str:
         return W.write(self)
@@ -64,7 +65,7 @@ def draft_file(path, *, prune=True) -> Draft:
     T.match_tables(sc, models, found)
     d = Draft(file=str(path), title=_title(sc.doc.clean) or p.stem, definitions=found.definitions,
               models=models, claims=found.claims,
-              notes=[(0, "loop", n) for n in notes] + found.notes)
+              notes=[(0, "loop", n) for n in notes] + found.notes, imaginary_unit=sc.imaginary_unit)
     d.symbols = _symbols(sc, d, found)
     if prune:
         from .prune import prune as _prune

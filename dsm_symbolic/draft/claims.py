@@ -21,7 +21,7 @@ from ..latex.convert import CONNECTIVES
 from ..lint import reader as R
 from . import models as M
 from . import scan as SC
-from .common import (_FREQ, Claim, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
+from .common import (_FIXED_FREQ, _FREQ, Claim, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
                      _latex_of, _lhs_rhs, _names_of, _plain, _sym)
 from .inline import _inline
 from .prose import comparisons
@@ -277,6 +277,10 @@ def _df(sc, models, it, ch, at, out):
     m = _pick(models, names, two_args=len(lhs.args) == 2, same_switch=True)
     if m is None:
         return "a describing function, but no model (or several) fits it"
+    extra = names - {str(a) for a in lhs.args} - _nonlin_params(m) - {"pi", "i"}
+    if extra:
+        return (f"a describing function naming {', '.join(sorted(extra))}, which the switch of model "
+                f"{m.name} ({m.kind}) does not have: another switch's?")
     keys = {"model": m.name}
     amp = str(lhs.args[0])
     out.positive.setdefault(amp, "the describing function's amplitude")
@@ -483,7 +487,7 @@ def _frequency_response(sc, models, it, ch, at, out):
         keys["output"] = tf.keys["output"]
     c = out.add(Claim("frequency-response", "frequency_response", at, f"a part of {name} (claim {tf.id}) as a "
                       f"formula in {w}, then its value there", keys, it.line))
-    if "_" in str(w):
+    if _FIXED_FREQ.match(str(w)) or "_" in str(w):
         c.pending = str(w)
     return True
 
@@ -504,7 +508,7 @@ def _chain(sc, models, it, ch, at, out):
     names = [frozenset(_expanded(p, out).free_symbols) - {sp.Symbol("i")} for p in ch.parts]
     if len(set(names)) > 1:
         return "a chain whose sides are not in the same names: an equation, not a derivation?"
-    fixed = {str(x) for p in ch.parts for x in p.free_symbols if _FREQ.match(str(x)) and "_" in str(x)}
+    fixed = {str(x) for p in ch.parts for x in p.free_symbols if _FIXED_FREQ.match(str(x))}
     if fixed - set(out.defined):
         return "a chain at a frequency the draft has not derived: it may hold there only"
     if any(p.is_Number for p in ch.parts) and not all(not p.free_symbols for p in ch.parts):
@@ -524,7 +528,7 @@ def _identity(sc, models, it, ch, at, out):
     if ch.part_limits or "\\lim" in it.latex or isinstance(lhs, sp.Symbol) or isinstance(rhs, sp.Symbol):
         return None
     heads = [f for f in lhs.atoms(sp.Function) if type(f).__name__ in out.functions]
-    fixed = [str(x) for x in (lhs - rhs).free_symbols if _FREQ.match(str(x)) and "_" in str(x)]
+    fixed = [str(x) for x in (lhs - rhs).free_symbols if _FIXED_FREQ.match(str(x))]
     if heads and any(n not in out.defined for n in fixed):
         return "an equation at a frequency the draft has not derived: it may hold there only"
     part = heads and isinstance(lhs, (sp.re, sp.im, sp.Abs)) and not rhs.atoms(sp.Function)

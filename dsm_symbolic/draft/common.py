@@ -14,6 +14,8 @@ S = sp.Symbol("s")
 
 
 _FREQ = re.compile(r"^omega")
+#: a frequency at one point, not the variable: subscripted (``\\omega_p``) or marked (``\\omega^\\star``)
+_FIXED_FREQ = re.compile(r"^omega(?:_|star\Z|0\Z)")
 
 
 _DECIMAL = re.compile(r"^-?\d+(?:\.\d+)?$")

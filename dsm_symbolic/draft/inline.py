@@ -69,6 +69,19 @@ def _statement(sc, it, ch, out):
     return True
 
 
+def _limit_readable(ch, out):
+    """Does the expression under the limit depend on its variable, through what it prints or a
+    name an earlier claim or definition gives a value?  ``\\lim_{\\mu \\to 0} V^\\star = 0`` with
+    ``V^\\star`` given no value would be decided as the limit of a constant."""
+    lims = ch.part_limits.get(0, ())
+    head = ch.parts[0]
+    if not lims or not isinstance(head, sp.Basic):
+        return False
+    names = {str(x) for x in head.free_symbols}
+    given = set(out.defined) | {n for _, n, _ in out.definitions}
+    return all(str(v) in names or names & given for v, _ in lims)
+
+
 def _inline_claim(sc, models, it, out):
     ch = it.chain
     if ch.relations == ["="] and _extremum(sc, it, ch, out):
@@ -77,7 +90,8 @@ def _inline_claim(sc, models, it, out):
         return
     if ch.part_limits or "\\lim" in it.latex:
         at = _inline_at(sc, it)
-        if at is not None and it.latex.lstrip().startswith("\\lim") and ch.relations == ["="]:
+        if at is not None and it.latex.lstrip().startswith("\\lim") and ch.relations == ["="] \
+                and _limit_readable(ch, out):
             out.add(Claim("limit", "limit", at, "a limit, printed with its value", {}, it.line))
         return
     if ch.relations and all(r == "=" for r in ch.relations) and isinstance(ch.parts[-1], sp.Expr) \

@@ -52,6 +52,7 @@ class Loop:
 
     plant_state: str = ""
     actuator_out: str = ""
+    plant: sp.Expr = None                             # the plant's transfer function (None: 1/s)
     actuator: sp.Expr = None
     actuator_latex: str = ""
     laws: list = field(default_factory=list)          # (kind, dict, gain expr, source)
@@ -83,6 +84,7 @@ def recognise(sc) -> tuple[list, list]:
             continue
         lhs, rhs = ch.parts
         _plant(lp, it, lhs, rhs)
+        _plant_ode(lp, sc, it, lhs, rhs)
         _law(lp, sc, it, lhs, rhs)
         _printed_tf(lp, it, ch, lhs, rhs)
         _notes_of_states(lp, it, lhs, rhs)
@@ -105,6 +107,65 @@ def _plant(lp, it, lhs, rhs):
             and not name.startswith(("sigma", "z")):
         lp.plant_state, lp.actuator_out = name[:-3], str(rhs)
         lp.sources.append(f"plant, line {it.line}: ${it.latex}$")
+
+
+def _dots(y):
+    """The reader's names of ``y``'s first and second derivatives (``\\dot u_a`` is ``udot_a``)."""
+    base, sep, sub = y.partition("_")
+    return (y + "dot", base + "dot" + sep + sub), (y + "ddot", base + "ddot" + sep + sub)
+
+
+def _transfer(e, y, u):
+    """``Y/U`` of the linear equation ``e = 0`` in ``y``, its derivatives and ``u`` (``d/dt`` read
+    as ``s``), or None when ``e`` is not such an equation."""
+    Y, U = sp.Symbol("Y__"), sp.Symbol("U__")
+    (d1, d1b), (d2, d2b) = _dots(y)
+    sub = {_sym(d2): S**2 * Y, _sym(d2b): S**2 * Y, _sym(d1): S * Y, _sym(d1b): S * Y, _sym(y): Y, _sym(u): U}
+    e = sp.expand(e).subs(sub)
+    if any("dot" in str(x) for x in e.free_symbols):
+        return None
+    if not e.is_polynomial(Y, U) or sp.degree(e, Y) != 1 or sp.degree(e, U) != 1 or e.coeff(Y).has(U):
+        return None
+    if sp.expand(e - e.coeff(Y) * Y - e.coeff(U) * U) != 0:
+        return None
+    tf = sp.cancel(-e.coeff(U) / e.coeff(Y))
+    return tf if tf.has(S) and tf.is_rational_function(S) else None
+
+
+def _plant_ode(lp, sc, it, lhs, rhs):
+    """``T\\ddot x + \\dot x = k u_a``: a linear equation of the state ``x`` driven by the output of
+    another linear equation that the control ``u`` drives (the actuator's)."""
+    if lp.plant_state or not isinstance(lhs, sp.Expr) or not isinstance(rhs, sp.Expr):
+        return
+    e = lhs - rhs
+    names = {str(x) for x in e.free_symbols}
+    states = {n[:-3] if n.endswith("dot") and not n.endswith("ddot") else n[:-4] for n in names if n.endswith("dot")}
+    if len(states) != 1 or "u" in names:
+        return
+    (x,) = states
+    if x.startswith(("sigma", "z")):
+        return
+    for y in sorted(names - {x, x + "dot", x + "ddot"}):
+        if not _drives(sc, y):
+            continue
+        tf = _transfer(e, x, y)
+        if tf is not None:
+            lp.plant_state, lp.actuator_out, lp.plant = x, y, tf
+            lp.sources.append(f"plant, line {it.line}: ${it.latex}$")
+            return
+
+
+def _drives(sc, y):
+    """Does some equation of the paper make ``y`` the output of a linear equation driven by ``u``?"""
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or ch.relations != ["="] or len(ch.parts) != 2 or not isinstance(ch.parts[0], sp.Expr) \
+                or not isinstance(ch.parts[1], sp.Expr):
+            continue
+        e = ch.parts[0] - ch.parts[1]
+        if _sym("u") in e.free_symbols and _transfer(e, y, "u") is not None:
+            return True
+    return False
 
 
 def _law(lp, sc, it, lhs, rhs):
@@ -244,21 +305,14 @@ def _printed_tf(lp, it, ch, lhs, rhs):
 
 
 def _actuator_ode(lp, it, lhs, rhs):
-    if lp.actuator is not None:
+    if lp.actuator is not None or not isinstance(lhs, sp.Expr) or not isinstance(rhs, sp.Expr):
         return
-    y = lp.actuator_out
-    u = _sym("u")
-    names = {str(s) for s in (lhs - rhs).free_symbols}
-    if u not in (lhs - rhs).free_symbols or not ({y + "dot", y + "ddot"} & names):
+    e = lhs - rhs
+    names = {str(x) for x in e.free_symbols}
+    if "u" not in names or not (set(sum(_dots(lp.actuator_out), ())) & names):
         return
-    Y = sp.Symbol("Y__")
-    e = sp.expand(lhs - rhs).subs({_sym(y + "ddot"): S**2 * Y, _sym(y + "dot"): S * Y, _sym(y): Y})
-    if e.has(*[_sym(n) for n in names if n.endswith("dot")]):
-        return
-    if not e.is_polynomial(Y, u) or sp.degree(e, Y) != 1 or sp.degree(e, u) != 1:
-        return
-    tf = sp.cancel(-e.coeff(u) / e.coeff(Y))
-    if tf.has(Y) or tf.has(u):
+    tf = _transfer(e, lp.actuator_out, "u")
+    if tf is None:
         return
     lp.actuator, lp.actuator_latex = tf, _latex(tf)
     lp.sources.append(f"actuator, line {it.line}: ${it.latex}$")
@@ -308,7 +362,7 @@ def feedback_tf(m, output="sigma"):
 def _models(lp):
     if not lp.laws:
         return []
-    plant = sp.Integer(1) / S if lp.plant_state else None
+    plant = (lp.plant if lp.plant is not None else sp.Integer(1) / S) if lp.plant_state else None
     if plant is None or lp.actuator is None or not lp.actuator_latex:
         if lp.plant_state:
             lp.notes.append("the actuator: no transfer function or linear equation of it was read")
@@ -331,7 +385,7 @@ def _models(lp):
                 m.form = "smc"
             if m.form == "smc":
                 man = {k: v for k, v in table.items() if k != "state"}
-                m.smc = {"plant": "\\frac{1}{s}", "actuator": lp.actuator_latex, "manifold": man, "K": gain}
+                m.smc = {"plant": _latex(plant) if lp.plant is not None else "\\frac{1}{s}", "actuator": lp.actuator_latex, "manifold": man, "K": gain}
             else:
                 m.tf_latex = _latex(loop)
                 if gain is not None:

@@ -17,6 +17,7 @@ import sympy as sp
 
 from ..errors import ParseError
 from ..latex import LatexDocument, parse_chain
+from ..latex import names as N
 from ..lint import reader as R
 
 #: the assumption a stated condition gives a name
@@ -54,6 +55,8 @@ class Scan:
     values: list = field(default_factory=list)        # Value, in file order
     inline_exprs: list = field(default_factory=list)  # (offset, latex, expr) of inline math without a relation
     example_start: int = -1                            # offset of the example section, if any
+    notation: object = None                            # the reader's notation, when it knows more functions
+    imaginary_unit: str = "i"                          # "j" when the paper says j is the imaginary unit
 
     def example(self, name):
         """The value a name is given in the example section (else the first one), or None."""
@@ -88,6 +91,8 @@ def read(path) -> Scan:
     if "\\begin" not in doc.clean and "$" not in doc.text:
         raise ParseError(f"{path}: no LaTeX math in the file")
     sc = Scan(file=str(path), doc=doc, paper=paper)
+    _reread_with_functions(sc)
+    _imaginary_unit(sc)
     m = _EXAMPLE_SECTION.search(doc.clean)
     sc.example_start = m.start() if m else -1
     for it in paper.items:
@@ -108,6 +113,46 @@ def read(path) -> Scan:
     _inline_expressions(sc)
     sc.names = {n for n in sc.names if _NAME_OK.match(n)}
     return sc
+
+
+#: a display's left side ``P(s) =``, ``W_{\mathrm{a}}(s) =``: a function of the Laplace variable
+_TF_HEAD = re.compile(r"^\s*([A-Z])(?:\s*_\s*\{?\s*(?:\\mathrm\s*\{)?[A-Za-z0-9]+\}?\}?)?\s*\(\s*s\s*\)\s*=")
+
+
+def _reread_with_functions(sc):
+    """Read again, as function calls, the names the paper defines as transfer functions
+    (``P(s) = ...``): the library's notation knows only ``G`` and ``N`` as functions, so
+    ``P(s)`` would read as the product ``P s``, and ``W(j\\omega)`` as ``W j omega``."""
+    bases = {m.group(1) for it in sc.paper.items if it.kind == "display"
+             for m in [_TF_HEAD.match(it.latex)] if m} - N.DEFAULT.function_bases
+    if not bases:
+        return
+    notation = N.Notation({}, {}, N.DEFAULT.parameters, N.DEFAULT.function_bases | frozenset(bases))
+    sc.notation = notation
+    call = re.compile(r"(?<![A-Za-z\\])(?:" + "|".join(sorted(bases)) + r")\s*(?:_\s*\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}\s*|_\s*[A-Za-z0-9]\s*)?(?:\\left\s*)?\(")
+    for it in sc.paper.items:
+        if not call.search(it.latex) or R._APPROX.search(it.latex):
+            continue
+        try:
+            it.chain, it.problem = parse_chain(re.sub(r"\\coloneqq(?![A-Za-z])", ":=", it.latex), symbols=notation), ""
+        except ParseError:
+            pass
+
+
+_J_UNIT = re.compile(r"\$\s*(?:\\mathrm\s*\{\s*j\s*\}|j)\s*\$,?\s*(?:is\s+|denotes\s+|for\s+)?the\s+imaginary\s+unit"
+                     r"|imaginary\s+unit,?\s*\$\s*j\s*\$|\$\s*j\s*=\s*\\sqrt\s*\{\s*-\s*1\s*\}\s*\$")
+
+
+def _imaginary_unit(sc):
+    """``with $j$ the imaginary unit``: ``j`` is read as ``i`` (the unit the draft's matchers know),
+    and the draft declares ``imaginary_unit = "j"`` so that ``dsm check`` reads it so too."""
+    if not _J_UNIT.search(sc.doc.text):
+        return
+    sc.imaginary_unit = "j"
+    j, i = sp.Symbol("j"), sp.Symbol("i")
+    for it in sc.paper.items:
+        if it.chain is not None:
+            it.chain.parts = [p.subs(j, i) if isinstance(p, sp.Basic) else p for p in it.chain.parts]
 
 
 def _conditions(sc):

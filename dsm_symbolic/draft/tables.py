@@ -137,6 +137,11 @@ def _columns(header, out):
             cols.append({"column": j, "name": name, "quantity": "exact", "exact": text.strip().strip("$")})
             continue
         skipped.append((j, h))
+    same = [(c["quantity"], c.get("output")) for c in cols]
+    for c in [c for c in cols if c["quantity"] != "exact" and same.count((c["quantity"], c.get("output"))) > 1]:
+        # two columns of one quantity are two loops' (omega^* and omega_h): which is which is not read
+        cols.remove(c)
+        skipped.append((c["column"], header[c["column"] - 1] + " (another column has the same quantity)"))
     names = [c["name"] for c in cols]
     for c in cols:
         if names.count(c["name"]) > 1:

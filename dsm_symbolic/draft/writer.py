@@ -39,7 +39,8 @@ def write(d) -> str:
     """TOML text of a :class:`~dsm_symbolic.draft.Draft`."""
     out = [f"# Claims-file draft of {d.file} (dsm init): read it, edit it, then `dsm check`.",
            "# Every entry says where it comes from; what the draft could not place is listed at the end.", "",
-           "[paper]", f"title = {lit(d.title)}", ""]
+           "[paper]", f"title = {lit(d.title)}"] + \
+        ([f"imaginary_unit = {lit(d.imaginary_unit)}   # the paper says so"] if d.imaginary_unit != "i" else []) + [""]
     out += ["[symbols]"]
     for name in sorted(d.symbols):
         spec = d.symbols[name]
