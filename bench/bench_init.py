@@ -2,7 +2,7 @@
 `dsm check` with the hand-written file; and `dsm init` on the first paper against
 `python -c "import sympy"`, both measured here, now.
 
-For every paper (the three of ``examples/papers/`` and ``proofs/paper/``) the paper is copied
+For every paper (the four of ``examples/papers/`` and ``proofs/paper/``) the paper is copied
 alone into a fresh directory, drafted (``dsm init``) and checked against the unedited draft
 (``dsm check --claims DRAFT --json``); the hand-written file is checked as it stands.  A claim
 of one run is the same claim as one of the other when both read the same printed math (the
@@ -34,7 +34,7 @@ from _timing import once
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPERS = [ROOT / "examples" / "papers" / n / "paper.tex" for n in ("smc_third_order", "hysteresis_first_order",
-                                                                    "super_twisting")] + \
+                                                                    "super_twisting", "servo_relay")] + \
          [ROOT / "proofs" / "paper" / "paper.tex"]
 DECIDED = ("VERIFIED", "REFUTED", "ERRATUM")
 BAD = ("REFUTED", "ERRATUM")
@@ -48,6 +48,9 @@ CORRECTIONS = {
                                ("0.003981", "0.003891"),
                                (r"has its minimum at $\tau = 0$", r"has its infimum as $\tau \to 0$")],
     "super_twisting": [(r"{2\gamma^2 k_1^2} .", r"{4\gamma^2 k_1^2} ."), ("517.0", "571.0")],
+    "servo_relay": [(r"(1 - \omega^2 T\mu)\right)} ,", r"(1 - \omega^2 T\mu)^2\right)} ,"),
+                    (r"where it reaches $V^{\max} = \frac{4kM}{\pi}$", r"where it reaches $V^{\max} = \frac{2kM}{\pi}$"),
+                    (r"$1.271\cdot10^{-2}$ & $1.462", r"$1.271\cdot10^{-3}$ & $1.462")],
 }
 
 

@@ -261,6 +261,9 @@ def _pick(models, names, two_args=None, quantity="", same_switch=False):
         return top[0]
     if same_switch and all(m.nonlin == top[0].nonlin and m.gain == top[0].gain for m in top):
         return top[0]  # a describing function is the switch's alone, whatever the manifold
+    whole = [m for m in top if _nonlin_params(m) <= names]
+    if best and len(whole) == 1:
+        return whole[0]  # the one switch whose every parameter the formula names
     if best == 0:
         relay = [m for m in top if m.kind == "relay"]
         return relay[0] if len(relay) == 1 else None
@@ -277,7 +280,7 @@ def _df(sc, models, it, ch, at, out):
     m = _pick(models, names, two_args=len(lhs.args) == 2, same_switch=True)
     if m is None:
         return "a describing function, but no model (or several) fits it"
-    extra = names - {str(a) for a in lhs.args} - _nonlin_params(m) - {"pi", "i"}
+    extra = names - {str(a) for a in lhs.args} - _nonlin_params(m) - _def_names(out) - {"pi", "i"}
     if extra:
         return (f"a describing function naming {', '.join(sorted(extra))}, which the switch of model "
                 f"{m.name} ({m.kind}) does not have: another switch's?")
@@ -290,6 +293,7 @@ def _df(sc, models, it, ch, at, out):
         if cond is None:
             return f"the describing function of the hysteresis switch holds for {amp} > {b}, which the text before it does not state"
         keys["assume"] = [cond]
+    out.switches[type(lhs).__name__] = m.name
     out.add(Claim("df", "describing_function", at, f"N of the argument(s) {', '.join(map(str, lhs.args))}; "
                   f"the switch of model {m.name} ({m.kind})", keys, it.line))
     return True
@@ -310,13 +314,16 @@ def _hb_equation(sc, models, it, ch, at, out):
         return None
     if isinstance(rhs, sp.Function) and not isinstance(lhs, sp.Function):
         lhs, rhs = rhs, lhs
+    lhs, rhs = _balance_form(lhs, rhs)
     if not isinstance(lhs, sp.Function) or len(lhs.args) != 1 or not (lhs.args[0].has(_sym("i")) or lhs.args[0].has(sp.I)):
         return None
     ns = [f for f in rhs.atoms(sp.Function) if type(f).__name__.startswith("N")]
     if len(ns) != 1:
         return None
     g = type(lhs).__name__
-    m = _pick(_by_suffix(models, g), set(), two_args=len(ns[0].args) == 2)
+    n = type(ns[0]).__name__
+    m = next((m for m in models if m.name == out.switches[n]), None) if n in out.switches else \
+        _pick(_by_suffix(models, g), set(), two_args=len(ns[0].args) == 2)
     if m is None:
         return "a harmonic-balance equation, but no model (or several) fits it"
     form = out.forms.get(g, "feedback")
@@ -324,6 +331,21 @@ def _hb_equation(sc, models, it, ch, at, out):
                   f"of model {m.name}, {g} in the {form} form" + (" (claim " + out.functions[g] + ")" if g in out.functions else ""),
                   {"model": m.name, "transfer": form}, it.line))
     return True
+
+
+def _balance_form(lhs, rhs):
+    """``1 + N(A) G(i\\omega) = 0`` as ``G(i\\omega) = -1/N(A)`` (else the sides unchanged)."""
+    if rhs != 0 or not isinstance(lhs, sp.Expr):
+        return lhs, rhs
+    rest = sp.expand(lhs - 1)
+    fs = sp.Mul.make_args(rest)
+    if len(fs) != 2 or not all(isinstance(f, sp.Function) for f in fs):
+        return lhs, rhs
+    ns = [f for f in fs if type(f).__name__.startswith("N")]
+    if len(ns) != 1:
+        return lhs, rhs
+    g = fs[0] if fs[1] is ns[0] else fs[1]
+    return g, -1 / ns[0]
 
 
 def _quantity_ok(m, names):
@@ -505,8 +527,10 @@ def _chain(sc, models, it, ch, at, out):
         return None
     if any(isinstance(p, sp.Symbol) for p in ch.parts):
         return "a chain naming a quantity (a bare symbol side): not a derivation the draft can place"
-    names = [frozenset(_expanded(p, out).free_symbols) - {sp.Symbol("i")} for p in ch.parts]
-    if len(set(names)) > 1:
+    # a side through a function a claim defines (W(i omega)) has that function's names
+    names = [frozenset(_expanded(p, out).free_symbols) - {sp.Symbol("i")} for p in ch.parts
+             if not any(type(f).__name__ in out.functions for f in p.atoms(sp.Function))]
+    if len(set(names)) > 1 or len(names) < 2:
         return "a chain whose sides are not in the same names: an equation, not a derivation?"
     fixed = {str(x) for p in ch.parts for x in p.free_symbols if _FIXED_FREQ.match(str(x))}
     if fixed - set(out.defined):

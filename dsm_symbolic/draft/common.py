@@ -46,6 +46,7 @@ class Matched:
     names: set = field(default_factory=set)          # names read here that the scan did not see
     forms: dict = field(default_factory=dict)        # function name -> "feedback" | "switch"
     spellings: dict = field(default_factory=dict)    # symbol name -> its printed LaTeX
+    switches: dict = field(default_factory=dict)     # describing function's name -> its model's name
 
     def add(self, c):
         base, k = c.id, 2

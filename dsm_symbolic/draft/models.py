@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from .. import hb
 from ..errors import ParseError
 from ..latex import parse_chain
 from ..lint import reader as R
@@ -94,6 +95,7 @@ def recognise(sc) -> tuple[list, list]:
             _actuator_ode(lp, it, *ch.parts)
             _actuator_state_space(lp, it, *ch.parts)
     _manifolds(lp, sc)
+    _printed_hysteresis(lp, sc)
     if lp.actuator is None:
         _actuator_inline(lp, sc)
     return _models(lp), lp.notes
@@ -203,6 +205,47 @@ def _law(lp, sc, it, lhs, rhs):
     if m and re.search(r"hyster", sc.doc.clean, re.I):
         lp.laws.append(("relay_hysteresis", {"hysteresis": _sym(m.group(2))}, _sym(m.group(1)),
                         f"control law, line {it.line}: ${it.latex}$ (a switch with hysteresis {m.group(2)})"))
+
+
+def _printed_hysteresis(lp, sc):
+    """``N_h(A) = \\frac{4M}{\\pi A}(\\sqrt{1 - b^2/A^2} - i b/A)``: a describing function the paper
+    prints that is the relay-with-hysteresis one of a relay law's amplitude ``M`` and one more
+    name ``b`` (the switch stated in words, its law in the describing function)."""
+    gains = [g for k, _, g, _ in lp.laws if k == "relay" and g is not None]
+    for it in sc.paper.items:
+        ch = it.chain
+        if not gains or ch is None or ch.relations != ["="] or len(ch.parts) != 2:
+            continue
+        lhs, rhs = ch.parts
+        if not isinstance(lhs, sp.Function) or not type(lhs).__name__.startswith("N") or len(lhs.args) != 1 \
+                or not isinstance(lhs.args[0], sp.Symbol) or not isinstance(rhs, sp.Expr):
+            continue
+        a = lhs.args[0]
+        rhs = rhs.subs(_sym("i"), sp.I)
+        for g in gains:
+            for b in sorted(rhs.free_symbols - g.free_symbols - {a}, key=str):
+                if any(k == "relay_hysteresis" and v.get("hysteresis") == b for k, v, _, _ in lp.laws):
+                    continue
+                if _same_function(rhs, hb.hysteresis_relay_describing_function(a, g, b), a, b):
+                    lp.laws.append(("relay_hysteresis", {"hysteresis": b}, g,
+                                    f"describing function, line {it.line}: ${it.latex}$ (a relay of amplitude {g} "
+                                    f"with hysteresis {b})"))
+
+
+def _same_function(e1, e2, a, b):
+    """Are two expressions in the amplitude ``a > b > 0`` (and positive parameters) equal?  Read
+    at three points, to 30 digits."""
+    names = sorted((e1.free_symbols | e2.free_symbols) - {a, b}, key=str)
+    for k, (av, bv) in enumerate([(sp.Rational(7, 3), sp.Rational(1, 2)), (sp.Rational(11, 5), sp.Rational(3, 2)),
+                                  (sp.Rational(13, 4), sp.Rational(2, 7))]):
+        point = {a: av, b: bv, **{x: sp.Rational(3 + 2 * j + k, 5 + j) for j, x in enumerate(names)}}
+        try:
+            d = sp.N(e1.subs(point) - e2.subs(point), 30)
+        except (TypeError, ValueError, ArithmeticError):
+            return False
+        if not d.is_number or abs(complex(d)) > 1e-20:
+            return False
+    return True
 
 
 def _integral_gain(sc, w):
