@@ -348,9 +348,39 @@ def _balance_form(lhs, rhs):
     return g, -1 / ns[0]
 
 
-def _quantity_ok(m, names):
-    """Does a formula in ``names`` name every parameter of the model's loop (the actuator's)?"""
-    return {str(x) for x in m.loop_tf.free_symbols} - {"s"} <= names
+def _quantity_ok(m, names, frequency=False):
+    """Does a formula in ``names`` name every parameter of the model's loop (the actuator's)?
+    A frequency need not name a gain of the loop (``k`` of ``k/(s(Ts+1))``), on which the phase,
+    and so the HB frequency, does not depend."""
+    want = {str(x) for x in m.loop_tf.free_symbols} - {"s"}
+    if frequency:
+        want -= {str(x) for x in m.loop_tf.free_symbols if x != S and not sp.cancel(m.loop_tf / x).has(x)}
+    return want <= names
+
+
+def _amplitude_bases(sc):
+    """``\\sigma = A\\sin(\\omega t)``: the names the paper gives the amplitude of the sliding
+    variable or of the state (``A``, so that ``A^\\star``, ``A_{\\mathrm{h}}`` are amplitudes too)."""
+    out = set()
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or ch.relations != ["="] or len(ch.parts) != 2 or not isinstance(ch.parts[0], sp.Symbol):
+            continue
+        lhs, rhs = ch.parts
+        if not (str(lhs).startswith("sigma") or str(lhs) == "x") or not isinstance(rhs, sp.Mul):
+            continue
+        trig = [f for f in sp.Mul.make_args(rhs) if isinstance(f, (sp.sin, sp.cos))]
+        amp = [f for f in sp.Mul.make_args(rhs) if isinstance(f, sp.Symbol)]
+        if len(trig) == 1 and len(amp) == 1 and len(sp.Mul.make_args(rhs)) == 2:
+            out.add(str(amp[0]))
+    return out
+
+
+def _is_amplitude_name(sc, name):
+    if name.startswith(("sigmahat", "xhat")):
+        return True
+    return any(name != b and name.startswith(b) and re.fullmatch(r"(?:_?[A-Za-z0-9]+)", name[len(b):])
+               and (name[len(b):] in ("star", "hat", "bar") or name[len(b)] == "_") for b in _amplitude_bases(sc))
 
 
 def _without_actuator(sc, models, m, it):
@@ -398,7 +428,7 @@ def _frequency(sc, models, it, ch, at, out):
     m = _pick(models, names, quantity=str(lhs))
     if m is None:
         return "a frequency, but no model (or several) fits it"
-    if not _quantity_ok(m, names | _def_names(out)):
+    if not _quantity_ok(m, names | _def_names(out), frequency=True):
         bare = _without_actuator(sc, models, m, it)
         if bare is None:
             return f"a frequency without the parameters of model {m.name}'s actuator: about another loop?"
@@ -413,14 +443,19 @@ def _frequency(sc, models, it, ch, at, out):
 
 def _amplitude(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
-    if not isinstance(lhs, sp.Symbol) or not str(lhs).startswith(("sigmahat", "xhat")) or not isinstance(rhs, sp.Expr):
+    if not isinstance(lhs, sp.Symbol) or not _is_amplitude_name(sc, str(lhs)) or not isinstance(rhs, sp.Expr):
         return None  # the amplitude of the sliding variable or of the state, not of another signal
     if not _in_hb_context(sc, it, out):
         return "an amplitude printed before any harmonic balance: an HB amplitude?"
-    if rhs.has(S) or rhs.atoms(sp.Function) - rhs.atoms(sp.gamma, sp.Abs) or not rhs.free_symbols:
+    calls = [f for f in rhs.atoms(sp.Function) - rhs.atoms(sp.gamma, sp.Abs)]
+    if rhs.has(S) or any(type(f).__name__ not in out.functions for f in calls) or not rhs.free_symbols:
         return None
     names = {str(x) for x in rhs.free_symbols}
-    m = _pick(models, names, quantity=str(lhs))
+    through = [c for c in out.claims if calls and c.id in {out.functions[type(f).__name__] for f in calls}]
+    if through:  # |W(i omega_h)|: W's loop, so its parameters
+        names |= {str(x) for c in through for m in models if m.name == c.keys.get("model")
+                  for x in m.loop_tf.free_symbols} - {"s"}
+    m = _frequency_model(models, names, out) or _pick(models, names, quantity=str(lhs))
     if m is None:
         return "an amplitude, but no model (or several) fits it"
     freq = [n for n in names if n in out.variables]
@@ -441,6 +476,14 @@ def _amplitude(sc, models, it, ch, at, out):
     out.add(Claim(f"amplitude-{lhs}", "hb_amplitude", at, f"{lhs} = a formula in the parameters of model {m.name}"
                   + (f", on the frequency equation in {freq[0]}" if freq else ""), keys, it.line))
     return True
+
+
+def _frequency_model(models, names, out):
+    """The model of the frequency equation whose variable the amplitude names, or None."""
+    for c in out.claims:
+        if c.kind == "hb_frequency" and c.keys.get("variable") in names:
+            return next((m for m in models if m.name == c.keys.get("model")), None)
+    return None
 
 
 def _amplitude_chain(sc, models, it, ch, at, out):
