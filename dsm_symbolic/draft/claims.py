@@ -21,7 +21,7 @@ from ..latex.convert import CONNECTIVES
 from ..lint import reader as R
 from . import models as M
 from . import scan as SC
-from .common import (_FIXED_FREQ, _FREQ, Claim, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
+from .common import (_FIXED_FREQ, _FREQ, Claim, _is_amplitude_name, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
                      _latex_of, _lhs_rhs, _names_of, _plain, _sym)
 from .inline import _inline
 from .prose import comparisons
@@ -356,31 +356,6 @@ def _quantity_ok(m, names, frequency=False):
     if frequency:
         want -= {str(x) for x in m.loop_tf.free_symbols if x != S and not sp.cancel(m.loop_tf / x).has(x)}
     return want <= names
-
-
-def _amplitude_bases(sc):
-    """``\\sigma = A\\sin(\\omega t)``: the names the paper gives the amplitude of the sliding
-    variable or of the state (``A``, so that ``A^\\star``, ``A_{\\mathrm{h}}`` are amplitudes too)."""
-    out = set()
-    for it in sc.paper.items:
-        ch = it.chain
-        if ch is None or ch.relations != ["="] or len(ch.parts) != 2 or not isinstance(ch.parts[0], sp.Symbol):
-            continue
-        lhs, rhs = ch.parts
-        if not (str(lhs).startswith("sigma") or str(lhs) == "x") or not isinstance(rhs, sp.Mul):
-            continue
-        trig = [f for f in sp.Mul.make_args(rhs) if isinstance(f, (sp.sin, sp.cos))]
-        amp = [f for f in sp.Mul.make_args(rhs) if isinstance(f, sp.Symbol)]
-        if len(trig) == 1 and len(amp) == 1 and len(sp.Mul.make_args(rhs)) == 2:
-            out.add(str(amp[0]))
-    return out
-
-
-def _is_amplitude_name(sc, name):
-    if name.startswith(("sigmahat", "xhat")):
-        return True
-    return any(name != b and name.startswith(b) and re.fullmatch(r"(?:_?[A-Za-z0-9]+)", name[len(b):])
-               and (name[len(b):] in ("star", "hat", "bar") or name[len(b)] == "_") for b in _amplitude_bases(sc))
 
 
 def _without_actuator(sc, models, m, it):

@@ -126,3 +126,28 @@ def _latex_of(sc, name):
             if isinstance(p, sp.Symbol) and str(p) == name:
                 return R.part_latex(it.chain, k)
     return name
+
+
+def _amplitude_bases(sc):
+    """``\\sigma = A\\sin(\\omega t)``: the names the paper gives the amplitude of the sliding
+    variable or of the state (``A``, so that ``A^\\star``, ``A_{\\mathrm{h}}`` are amplitudes too)."""
+    out = set()
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or ch.relations != ["="] or len(ch.parts) != 2 or not isinstance(ch.parts[0], sp.Symbol):
+            continue
+        lhs, rhs = ch.parts
+        if not (str(lhs).startswith("sigma") or str(lhs) == "x") or not isinstance(rhs, sp.Mul):
+            continue
+        trig = [f for f in sp.Mul.make_args(rhs) if isinstance(f, (sp.sin, sp.cos))]
+        amp = [f for f in sp.Mul.make_args(rhs) if isinstance(f, sp.Symbol)]
+        if len(trig) == 1 and len(amp) == 1 and len(sp.Mul.make_args(rhs)) == 2:
+            out.add(str(amp[0]))
+    return out
+
+
+def _is_amplitude_name(sc, name):
+    if name.startswith(("sigmahat", "xhat")):
+        return True
+    return any(name != b and name.startswith(b) and re.fullmatch(r"(?:_?[A-Za-z0-9]+)", name[len(b):])
+               and (name[len(b):] in ("star", "hat", "bar") or name[len(b)] == "_") for b in _amplitude_bases(sc))

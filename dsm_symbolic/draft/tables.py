@@ -15,7 +15,7 @@ import sympy as sp
 
 from ..latex import parse_chain
 from ..lint import reader as R
-from .common import Claim
+from .common import Claim, _is_amplitude_name
 
 _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SI = re.compile(r"\\(?:SI|qty)\s*\{([^{}]*)\}\s*\{\s*(?:s|\\second)\s*\}")
@@ -41,10 +41,14 @@ def _table(sc, models, out, label):
     if len(rows) < 2:
         return
     line = sc.line_of(sc.doc.labels[label])
-    cols, skipped = _columns(rows[0], out)
+    cols, skipped = _columns(sc, rows[0], out)
+    by_model = _column_models(sc, cols, out) if len(models) > 1 else None
+    _same_quantity(cols, skipped, rows[0], by_model or {})
     if not cols:
         out.notes.append((line, f"table {label}", "no column is a quantity the draft knows"))
         return
+    if by_model and all(c["column"] in by_model for c in cols):
+        models = [m for m in models if m.name in set(by_model.values())][:1]  # the columns name the models
     table_rows, why_rows = _rows(rows, models, out, line)
     stated = _caption_values(sc, label)
     for r in table_rows:
@@ -73,11 +77,17 @@ def _table(sc, models, out, label):
         table_rows = keep
         if not table_rows:
             return
-    keys = {"table": label, "rows": table_rows, "columns": cols}
-    if len(models) == 1:
-        keys["model"] = models[0].name
-    why = "columns by their headers (" + ", ".join(f"{c['name']}: {c['quantity']}" for c in cols) + "); " + why_rows
-    out.add(Claim(f"table-{label}".replace(":", "-"), "table", None, why, keys, line))
+    groups = [(None, cols)] if not by_model or not all(c["column"] in by_model for c in cols) else \
+        [(n, [c for c in cols if by_model[c["column"]] == n]) for n in dict.fromkeys(by_model[c["column"]] for c in cols)]
+    for name, group in groups:
+        keys = {"table": label, "rows": table_rows, "columns": group}
+        if name is not None or len(models) == 1:
+            keys["model"] = name or models[0].name
+        why = "columns by their headers (" + ", ".join(f"{c['name']}: {c['quantity']}" for c in group) + "); " + why_rows
+        if name is not None:
+            why += f"; model {name} by the quantities its claims derive"
+        out.add(Claim(f"table-{label}".replace(":", "-") + (f"-{name}" if name and len(groups) > 1 else ""),
+                      "table", None, why, keys, line))
     for j, h in skipped:
         out.notes.append((line, f"table {label}, column {j}: {h}", "not a quantity the draft knows"))
 
@@ -116,11 +126,12 @@ def _limit_models(sc, models):
     return out
 
 
-def _columns(header, out):
+def _columns(sc, header, out):
     cols, skipped = [], []
     for j, h in enumerate(header[1:], 2):
         text = h.replace("\\textbf", "")
-        amp = "\\hat" in text
+        sym = _header_symbol(text)
+        amp = "\\hat" in text or bool(sym and _is_amplitude_name(sc, sym))
         freq = "\\omega" in text
         x = bool(re.search(r"\\hat\s*\{?\s*x", text))
         where = "hb" if re.search(r"\bHB\b", text) else (
@@ -130,6 +141,8 @@ def _columns(header, out):
             col = {"column": j, "name": f"{'x' if x else ('sigma' if amp else 'omega')}-{where}", "quantity": q}
             if amp:
                 col["output"] = "x" if x else "sigma"
+            if sym:
+                col["symbol"] = sym
             cols.append(col)
             continue
         name = _symbol_in(text)
@@ -137,16 +150,41 @@ def _columns(header, out):
             cols.append({"column": j, "name": name, "quantity": "exact", "exact": text.strip().strip("$")})
             continue
         skipped.append((j, h))
-    same = [(c["quantity"], c.get("output")) for c in cols]
-    for c in [c for c in cols if c["quantity"] != "exact" and same.count((c["quantity"], c.get("output"))) > 1]:
-        # two columns of one quantity are two loops' (omega^* and omega_h): which is which is not read
-        cols.remove(c)
-        skipped.append((c["column"], header[c["column"] - 1] + " (another column has the same quantity)"))
     names = [c["name"] for c in cols]
     for c in cols:
         if names.count(c["name"]) > 1:
             c["name"] = f"{c['name']}-{c['column']}"
     return cols, skipped
+
+
+def _column_models(sc, cols, out):
+    """column -> model name, for the columns whose symbol a drafted claim derives for one model
+    (``$\\omega^\\star$ HB`` after ``\\omega^\\star = ...`` of the relay, ``$A_h$ orbit`` after the
+    hysteresis loop's ``A_h = ...``)."""
+    owner = {}
+    for c in out.claims:
+        if c.kind in ("hb_frequency", "hb_amplitude") and "model" in c.keys:
+            for n in (c.keys.get("define"), c.keys.get("variable"), c.id.partition("-")[2]):
+                if n:
+                    owner.setdefault(n, set()).add(c.keys["model"])
+    return {c["column"]: next(iter(owner[c["symbol"]])) for c in cols
+            if c.get("symbol") in owner and len(owner[c["symbol"]]) == 1}
+
+
+def _same_quantity(cols, skipped, header, by_model):
+    """Two columns of one quantity of one loop: which is which is not read, so neither is kept."""
+    same = [(c["quantity"], c.get("output"), by_model.get(c["column"])) for c in cols]
+    for c in [c for c, k in zip(cols, same) if c["quantity"] != "exact" and same.count(k) > 1]:
+        cols.remove(c)
+        skipped.append((c["column"], header[c["column"] - 1] + " (another column has the same quantity)"))
+    for c in cols:
+        c.pop("symbol", None)
+
+
+def _header_symbol(text):
+    """The one name of a header's math (``$\\omega^\\star$ HB``: ``omegastar``), or None."""
+    found = re.findall(r"\$([^$]*)\$", text)
+    return _symbol_in(f"${found[0]}$") if len(found) == 1 else None
 
 
 def _symbol_in(text):
