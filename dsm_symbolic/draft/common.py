@@ -18,7 +18,8 @@ _FREQ = re.compile(r"^omega")
 _FIXED_FREQ = re.compile(r"^omega(?:_|star\Z|0\Z)")
 
 
-_DECIMAL = re.compile(r"^-?\d+(?:\.\d+)?$")
+#: a printed number: ``0.1432``, ``1.248\\cdot10^{-2}``, ``1.8408 \\times 10^{-2}`` (``\\num{1.8408e-2}`` as read)
+_DECIMAL = re.compile(r"^-?\d+(?:\.\d+)?(?:\s*\\(?:cdot|times)\s*10\s*\^\s*(?:\{\s*-?\d+\s*\}|\d))?$")
 
 
 @dataclass

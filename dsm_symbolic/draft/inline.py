@@ -19,7 +19,10 @@ def _inline(sc, models, it, out):
         c.names |= _names_of(it.chain)
 
 
-_EXTREMUM = re.compile(r"\b(minimum|maximum)\s+at\s*\$?\s*$", re.I)
+_EXTREMUM = re.compile(r"\b(minimum|maximum)\s+at\s*\$?\s*$"
+                       r"|\b(largest|smallest)\b[^.$]{0,80}?\bat\s*\$?\s*$", re.I)
+#: ``where it reaches $V^{\max} = c$``, right after an extremum's point: the extreme value
+_REACHES = re.compile(r"\b(?:where|and)\s+it\s+(?:reaches|attains|takes)\s*\$?\s*$", re.I)
 
 
 _ALWAYS = re.compile(r"^\s*(?:for (?:every|all)\b[^.]*)?[.;]", re.I)
@@ -33,18 +36,58 @@ def _extremum(sc, it, ch, out):
     lhs, rhs = _lhs_rhs(ch)
     prose = SC.prose_before(sc.doc, it.offset, words=12)
     m = _EXTREMUM.search(prose)
+    if m is None and _REACHES.search(prose):
+        return _extreme_value(sc, it, ch, out)
     if m is None or not isinstance(lhs, sp.Symbol) or not (isinstance(rhs, sp.Expr) and rhs.is_Rational):
         return False
     before = [(o, t, e) for o, t, e in sc.inline_exprs if it.offset - 200 < o < it.offset and e.has(lhs)]
+    before = before or _displayed(sc, it, lhs)
     at = _inline_at(sc, it)
     if not before or at is None:
         return False
     of = before[-1][1]
-    c = out.add(Claim("extremum", "extremum", at, f"the {m.group(1).lower()} of ${of}$ over {lhs}, at the printed point",
-                      {"of": of, "over": str(lhs), "find": "argmin" if m.group(1).lower() == "minimum" else "argmax"},
+    word = (m.group(1) or m.group(2)).lower()
+    c = out.add(Claim("extremum", "extremum", at, f"the {word} of ${of}$ over {lhs}, at the printed point",
+                      {"of": of, "over": str(lhs), "find": "argmin" if word in ("minimum", "smallest") else "argmax"},
                       it.line))
     c.names |= {str(x) for x in before[-1][2].free_symbols}
     return True
+
+
+def _displayed(sc, it, v):
+    """``[(offset, latex, expr)]`` of the right side of the last display before ``it`` (within 600
+    characters) that gives a name a formula in ``v`` (``V^\\star = F(\\rho)``: "it is largest at")."""
+    for other in reversed(sc.paper.items):
+        ch = other.chain
+        if other.kind != "display" or not (it.offset - 600 < other.offset < it.offset) or ch is None:
+            continue
+        if ch.relations == ["="] and len(ch.parts) == 2 and isinstance(ch.parts[0], sp.Symbol) \
+                and isinstance(ch.parts[1], sp.Expr) and ch.parts[1].has(v) and not ch.parts[1].atoms(sp.Function):
+            return [(other.offset, R.part_latex(ch, 1), ch.parts[1])]
+        return []
+    return []
+
+
+def _extreme_value(sc, it, ch, out):
+    """``at $\\rho = 1$, where it reaches $V^{\\max} = c$``: the extreme value of the extremum
+    claim drafted just before (its function, over the same variable)."""
+    lhs, rhs = _lhs_rhs(ch)
+    last = out.claims[-1] if out.claims else None
+    if last is None or last.kind != "extremum" or last.keys.get("find") not in ("argmin", "argmax") \
+            or not isinstance(lhs, sp.Symbol) or not isinstance(rhs, sp.Expr) or it.offset - 300 > _offset_of(sc, last):
+        return False
+    at = _inline_at(sc, it)
+    if at is None:
+        return False
+    find = last.keys["find"][3:]
+    c = out.add(Claim("extremum", "extremum", at, f"the {find}imum value of ${last.keys['of']}$ over {last.keys['over']}",
+                      {"of": last.keys["of"], "over": last.keys["over"], "find": find}, it.line))
+    c.names |= set(last.names) | {str(x) for x in rhs.free_symbols}
+    return True
+
+
+def _offset_of(sc, claim):
+    return next((x.offset for x in sc.paper.items if x.line == claim.line and x.kind == "inline"), -10**9)
 
 
 def _statement(sc, it, ch, out):
