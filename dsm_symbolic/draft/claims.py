@@ -23,7 +23,7 @@ from . import models as M
 from . import scan as SC
 from .common import (_FIXED_FREQ, _FREQ, Claim, _is_amplitude_name, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
                      _latex_of, _lhs_rhs, _names_of, _plain, _sym)
-from .inline import _inline
+from .inline import _inline, approximate_value
 from .prose import comparisons
 from .stability import hurwitz_claim, hurwitz_polynomials, sliding_claim
 
@@ -57,6 +57,8 @@ def _item(sc, models, it, out):
         if _inline_switch(sc, models, it, out):
             return
         _inline(sc, models, it, out)
+    elif it.chain is None:
+        approximate_value(sc, it, out)
 
 
 def _inline_switch(sc, models, it, out):

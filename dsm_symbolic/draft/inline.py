@@ -7,6 +7,8 @@ import re
 
 import sympy as sp
 
+from ..errors import ParseError
+from ..latex import parse_chain
 from ..latex.convert import CONNECTIVES
 from ..lint import reader as R
 from . import scan as SC
@@ -17,6 +19,27 @@ def _inline(sc, models, it, out):
     _inline_claim(sc, models, it, out)
     for c in out.claims[n:]:
         c.names |= _names_of(it.chain)
+
+
+_APPROX_VALUE = re.compile(r"^\s*([^=<>]+?)\s*\\approx\s*(-?\d+(?:\.\d+)?)\s*$")
+
+
+def approximate_value(sc, it, out):
+    """``$\\omega^\\star \\approx 14.142$``: a number printed for a derived quantity, to its digits
+    (the reader keeps no chain of an approximation; a value claim compares digits anyway)."""
+    m = _APPROX_VALUE.match(it.latex)
+    if it.kind != "inline" or it.chain is not None or m is None:
+        return
+    try:
+        ch = parse_chain(f"{m.group(1)} = {m.group(2)}", symbols=R._PlainNames())
+    except ParseError:
+        return
+    if ch.relations != ["="] or not isinstance(ch.parts[0], sp.Symbol) or not ch.parts[1].is_Rational:
+        return
+    n = len(out.claims)
+    _value(sc, it, ch, out)
+    for c in out.claims[n:]:
+        c.names |= _names_of(ch)
 
 
 _EXTREMUM = re.compile(r"\b(minimum|maximum)\s+at\s*\$?\s*$"
@@ -147,6 +170,18 @@ def _inline_claim(sc, models, it, out):
             out.add(Claim("chain", "chain", at, "relations joined by connectives: every step decided", {}, it.line))
 
 
+def _solved(out):
+    """name -> (model, quantity) for the quantities drafted claims give only through an equation
+    (a frequency equation's variable, an amplitude on it): a value of one is derived, not read."""
+    got = {}
+    for c in out.claims:
+        if c.kind == "hb_frequency" and c.keys.get("variable"):
+            got.setdefault(c.keys["variable"], (c.keys["model"], "hb_frequency"))
+        elif c.kind == "hb_amplitude" and "define" not in c.keys and c.id.startswith("amplitude-"):
+            got.setdefault(c.id[len("amplitude-"):], (c.keys["model"], "hb_amplitude"))
+    return got
+
+
 def _value(sc, it, ch, out):
     lhs = ch.parts[0]
     if not isinstance(lhs, sp.Expr):
@@ -162,7 +197,13 @@ def _value(sc, it, ch, out):
     if at is None:
         return
     vals = {n: _exact(v.value) for n, v in near.items()}
-    if len(ch.parts) == 2 and names & derived:
+    solved = _solved(out)
+    if len(ch.parts) == 2 and isinstance(lhs, sp.Symbol) and str(lhs) in solved and vals and str(lhs) not in derived:
+        model, quantity = solved[str(lhs)]
+        out.add(Claim("value", "value", at, f"a number printed for {lhs}, the {quantity} of model {model} "
+                      f"at the values the paragraph gives", {"exact": R.part_latex(ch, 0), "derive": {
+                          str(lhs): {"model": model, "quantity": quantity}}, "values": vals}, it.line))
+    elif len(ch.parts) == 2 and names & derived:
         keys = {"exact": R.part_latex(ch, 0)}
         if vals:
             keys["values"] = vals
