@@ -545,12 +545,15 @@ def _settle_pending(out):
 def _chain(sc, models, it, ch, at, out):
     if len(ch.parts) < 3 or not _plain(ch.parts) or ch.part_limits or "\\lim" in it.latex:
         return None
-    if any(isinstance(p, sp.Symbol) for p in ch.parts):
+    named = _names_by_first_step(sc, it, ch, out)
+    if any(isinstance(p, sp.Symbol) for p in ch.parts[1 if named else 0:]):
         return "a chain naming a quantity (a bare symbol side): not a derivation the draft can place"
-    # a side through a function a claim defines (W(i omega)) has that function's names
+    # a side through a function a claim defines (W(i omega)) or a quantity a claim derives
+    # (omega^star A^star) has that function's or quantity's names
     names = [frozenset(_expanded(p, out).free_symbols) - {sp.Symbol("i")} for p in ch.parts
-             if not any(type(f).__name__ in out.functions for f in p.atoms(sp.Function))]
-    if len(set(names)) > 1 or len(names) < 2:
+             if not any(type(f).__name__ in out.functions for f in p.atoms(sp.Function))
+             and not {str(x) for x in p.free_symbols} & (set(out.defined) | ({named} if named else set()))]
+    if len(set(names)) > 1 or len(names) < (1 if named else 2):
         return "a chain whose sides are not in the same names: an equation, not a derivation?"
     fixed = {str(x) for p in ch.parts for x in p.free_symbols if _FIXED_FREQ.match(str(x))}
     if fixed - set(out.defined):
@@ -561,8 +564,26 @@ def _chain(sc, models, it, ch, at, out):
         return "a chain through a function the draft does not define"
     if any(r not in ("=", "<", ">", "\\le", "\\ge") + tuple(CONNECTIVES) for r in ch.relations):
         return None
-    out.add(Claim("chain", "chain", at, f"a derivation of {len(ch.parts)} sides: every step decided", {}, it.line))
+    if named:
+        out.definitions.append(({"latex": f"{R.part_latex(ch, 0)} := {R.part_latex(ch, 1)}"}, named, ch.parts[1]))
+    out.add(Claim("chain", "chain", at, f"a derivation of {len(ch.parts)} sides: every step decided"
+                  + (f" ({named} defined by the first)" if named else ""), {}, it.line))
     return True
+
+
+def _names_by_first_step(sc, it, ch, out):
+    """``V^\\star = \\omega^\\star A^\\star = F``: a new name given by the chain's first step, a
+    product of quantities drafted claims derive; the name, or ""."""
+    head, first = ch.parts[0], ch.parts[1]
+    if not isinstance(head, sp.Symbol) or len(ch.parts) < 3 or ch.relations[0] != "=" or not isinstance(first, sp.Expr):
+        return ""
+    names = {str(x) for x in first.free_symbols}
+    if not names or not names <= set(out.defined) or str(head) in out.defined or str(head) in _def_names(out):
+        return ""
+    if any(o.offset < it.offset and o.chain is not None and head in set().union(
+            *(p.free_symbols for p in o.chain.parts if isinstance(p, sp.Basic))) for o in sc.paper.items):
+        return ""  # the name is used before: it is no new name
+    return str(head)
 
 
 def _identity(sc, models, it, ch, at, out):

@@ -50,7 +50,10 @@ def write(d) -> str:
         out.append(f"{name} = {_value(body)}" + (f"   # {spec['why']}" if spec.get("why") else ""))
     out.append("")
     for at, name, _ in d.definitions:
-        out += ["[[definitions]]", f"at = {_value(at)}   # {name}", ""]
+        if isinstance(at, dict) and set(at) == {"latex"}:  # the first step of a chain, as a definition
+            out += ["[[definitions]]", f"latex = {lit(at['latex'])}   # {name}, as the chain's first step reads", ""]
+        else:
+            out += ["[[definitions]]", f"at = {_value(at)}   # {name}", ""]
     for m in d.models:
         out += [f"# model {m.name}: " + "; ".join(m.sources), f"[models.{m.name}]"]
         if m.form == "smc":
