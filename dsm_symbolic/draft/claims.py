@@ -21,8 +21,9 @@ from ..latex.convert import CONNECTIVES
 from ..lint import reader as R
 from . import models as M
 from . import scan as SC
-from .common import (_FIXED_FREQ, _FREQ, Claim, _is_amplitude_name, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
-                     _latex_of, _lhs_rhs, _names_of, _plain, _sym)
+from .common import (_FIXED_FREQ, _FREQ, Claim, Matched, S, _balance_form, _def_names, _expanded, _functions_ok,
+                     _inline_at, _is_amplitude_name, _latex_of, _lhs_rhs, _names_by_first_step, _names_of, _plain,
+                     _sym)
 from .inline import _inline, approximate_value
 from .prose import comparisons
 from .stability import hurwitz_claim, hurwitz_polynomials, sliding_claim
@@ -335,21 +336,6 @@ def _hb_equation(sc, models, it, ch, at, out):
     return True
 
 
-def _balance_form(lhs, rhs):
-    """``1 + N(A) G(i\\omega) = 0`` as ``G(i\\omega) = -1/N(A)`` (else the sides unchanged)."""
-    if rhs != 0 or not isinstance(lhs, sp.Expr):
-        return lhs, rhs
-    rest = sp.expand(lhs - 1)
-    fs = sp.Mul.make_args(rest)
-    if len(fs) != 2 or not all(isinstance(f, sp.Function) for f in fs):
-        return lhs, rhs
-    ns = [f for f in fs if type(f).__name__.startswith("N")]
-    if len(ns) != 1:
-        return lhs, rhs
-    g = fs[0] if fs[1] is ns[0] else fs[1]
-    return g, -1 / ns[0]
-
-
 def _quantity_ok(m, names, frequency=False):
     """Does a formula in ``names`` name every parameter of the model's loop (the actuator's)?
     A frequency need not name a gain of the loop (``k`` of ``k/(s(Ts+1))``), on which the phase,
@@ -569,21 +555,6 @@ def _chain(sc, models, it, ch, at, out):
     out.add(Claim("chain", "chain", at, f"a derivation of {len(ch.parts)} sides: every step decided"
                   + (f" ({named} defined by the first)" if named else ""), {}, it.line))
     return True
-
-
-def _names_by_first_step(sc, it, ch, out):
-    """``V^\\star = \\omega^\\star A^\\star = F``: a new name given by the chain's first step, a
-    product of quantities drafted claims derive; the name, or ""."""
-    head, first = ch.parts[0], ch.parts[1]
-    if not isinstance(head, sp.Symbol) or len(ch.parts) < 3 or ch.relations[0] != "=" or not isinstance(first, sp.Expr):
-        return ""
-    names = {str(x) for x in first.free_symbols}
-    if not names or not names <= set(out.defined) or str(head) in out.defined or str(head) in _def_names(out):
-        return ""
-    if any(o.offset < it.offset and o.chain is not None and head in set().union(
-            *(p.free_symbols for p in o.chain.parts if isinstance(p, sp.Basic))) for o in sc.paper.items):
-        return ""  # the name is used before: it is no new name
-    return str(head)
 
 
 def _identity(sc, models, it, ch, at, out):

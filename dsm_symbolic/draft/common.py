@@ -152,3 +152,33 @@ def _is_amplitude_name(sc, name):
         return True
     return any(name != b and name.startswith(b) and re.fullmatch(r"(?:_?[A-Za-z0-9]+)", name[len(b):])
                and (name[len(b):] in ("star", "hat", "bar") or name[len(b)] == "_") for b in _amplitude_bases(sc))
+
+
+def _balance_form(lhs, rhs):
+    """``1 + N(A) G(i\\omega) = 0`` as ``G(i\\omega) = -1/N(A)`` (else the sides unchanged)."""
+    if rhs != 0 or not isinstance(lhs, sp.Expr):
+        return lhs, rhs
+    rest = sp.expand(lhs - 1)
+    fs = sp.Mul.make_args(rest)
+    if len(fs) != 2 or not all(isinstance(f, sp.Function) for f in fs):
+        return lhs, rhs
+    ns = [f for f in fs if type(f).__name__.startswith("N")]
+    if len(ns) != 1:
+        return lhs, rhs
+    g = fs[0] if fs[1] is ns[0] else fs[1]
+    return g, -1 / ns[0]
+
+
+def _names_by_first_step(sc, it, ch, out):
+    """``V^\\star = \\omega^\\star A^\\star = F``: a new name given by the chain's first step, a
+    product of quantities drafted claims derive; the name, or ""."""
+    head, first = ch.parts[0], ch.parts[1]
+    if not isinstance(head, sp.Symbol) or len(ch.parts) < 3 or ch.relations[0] != "=" or not isinstance(first, sp.Expr):
+        return ""
+    names = {str(x) for x in first.free_symbols}
+    if not names or not names <= set(out.defined) or str(head) in out.defined or str(head) in _def_names(out):
+        return ""
+    if any(o.offset < it.offset and o.chain is not None and head in set().union(
+            *(p.free_symbols for p in o.chain.parts if isinstance(p, sp.Basic))) for o in sc.paper.items):
+        return ""  # the name is used before: it is no new name
+    return str(head)
