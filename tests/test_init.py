@@ -153,3 +153,22 @@ def test_the_draft_of_an_example_with_its_errors_corrected_refutes_nothing(tmp_p
     rc, claims = _check(tex, tmp_path, capsys)
     assert rc == 0 and len(claims) == 22
     assert {c["verdict"] for c in claims.values()} == {"VERIFIED"}
+
+
+def test_the_servo_loop_is_read_in_another_notation(tmp_path, capsys):
+    """The loop comes from the equations the paper prints, not from its names: the servo paper
+    with its transfer functions called H and L and the actuator's output v drafts the same two
+    loops and refutes exactly its three deliberate errors."""
+    text = (ROOT / "examples" / "papers" / "servo_relay" / "paper.tex").read_text()
+    for old, new in [("P(s)", "H(s)"), ("W(", "L("), ("u_a", "v")]:
+        assert old in text
+        text = text.replace(old, new)
+    tex = tmp_path / "paper.tex"
+    tex.write_text(text)
+    d = draft_file(tex)
+    assert sorted(m.kind for m in d.models) == ["relay", "relay_hysteresis"]
+    rc, claims = _check(tex, tmp_path, capsys)
+    refuted = {c["kind"] for c in claims.values() if c["verdict"] == "REFUTED"}
+    assert rc != 0 and len([c for c in claims.values() if c["verdict"] == "REFUTED"]) == 3
+    assert refuted == {"chain", "extremum", "table"}
+    assert {c["verdict"] for c in claims.values()} <= {"VERIFIED", "REFUTED"}
