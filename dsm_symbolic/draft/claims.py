@@ -21,9 +21,10 @@ from ..latex.convert import CONNECTIVES
 from ..lint import reader as R
 from . import models as M
 from . import scan as SC
-from .common import (_FREQ, Claim, Matched, S, _def_names, _expanded, _functions_ok, _inline_at,
-                     _latex_of, _lhs_rhs, _names_of, _plain, _sym)
-from .inline import _inline
+from .common import (_FIXED_FREQ, _FREQ, Claim, Matched, S, _balance_form, _def_names, _expanded, _functions_ok,
+                     _inline_at, _is_amplitude_name, _latex_of, _lhs_rhs, _names_by_first_step, _names_of, _plain,
+                     _sym)
+from .inline import _inline, approximate_value
 from .prose import comparisons
 from .stability import hurwitz_claim, hurwitz_polynomials, sliding_claim
 
@@ -57,6 +58,8 @@ def _item(sc, models, it, out):
         if _inline_switch(sc, models, it, out):
             return
         _inline(sc, models, it, out)
+    elif it.chain is None:
+        approximate_value(sc, it, out)
 
 
 def _inline_switch(sc, models, it, out):
@@ -261,6 +264,9 @@ def _pick(models, names, two_args=None, quantity="", same_switch=False):
         return top[0]
     if same_switch and all(m.nonlin == top[0].nonlin and m.gain == top[0].gain for m in top):
         return top[0]  # a describing function is the switch's alone, whatever the manifold
+    whole = [m for m in top if _nonlin_params(m) <= names]
+    if best and len(whole) == 1:
+        return whole[0]  # the one switch whose every parameter the formula names
     if best == 0:
         relay = [m for m in top if m.kind == "relay"]
         return relay[0] if len(relay) == 1 else None
@@ -277,6 +283,10 @@ def _df(sc, models, it, ch, at, out):
     m = _pick(models, names, two_args=len(lhs.args) == 2, same_switch=True)
     if m is None:
         return "a describing function, but no model (or several) fits it"
+    extra = names - {str(a) for a in lhs.args} - _nonlin_params(m) - _def_names(out) - {"pi", "i"}
+    if extra:
+        return (f"a describing function naming {', '.join(sorted(extra))}, which the switch of model "
+                f"{m.name} ({m.kind}) does not have: another switch's?")
     keys = {"model": m.name}
     amp = str(lhs.args[0])
     out.positive.setdefault(amp, "the describing function's amplitude")
@@ -286,6 +296,7 @@ def _df(sc, models, it, ch, at, out):
         if cond is None:
             return f"the describing function of the hysteresis switch holds for {amp} > {b}, which the text before it does not state"
         keys["assume"] = [cond]
+    out.switches[type(lhs).__name__] = m.name
     out.add(Claim("df", "describing_function", at, f"N of the argument(s) {', '.join(map(str, lhs.args))}; "
                   f"the switch of model {m.name} ({m.kind})", keys, it.line))
     return True
@@ -306,13 +317,16 @@ def _hb_equation(sc, models, it, ch, at, out):
         return None
     if isinstance(rhs, sp.Function) and not isinstance(lhs, sp.Function):
         lhs, rhs = rhs, lhs
+    lhs, rhs = _balance_form(lhs, rhs)
     if not isinstance(lhs, sp.Function) or len(lhs.args) != 1 or not (lhs.args[0].has(_sym("i")) or lhs.args[0].has(sp.I)):
         return None
     ns = [f for f in rhs.atoms(sp.Function) if type(f).__name__.startswith("N")]
     if len(ns) != 1:
         return None
     g = type(lhs).__name__
-    m = _pick(_by_suffix(models, g), set(), two_args=len(ns[0].args) == 2)
+    n = type(ns[0]).__name__
+    m = next((m for m in models if m.name == out.switches[n]), None) if n in out.switches else \
+        _pick(_by_suffix(models, g), set(), two_args=len(ns[0].args) == 2)
     if m is None:
         return "a harmonic-balance equation, but no model (or several) fits it"
     form = out.forms.get(g, "feedback")
@@ -322,9 +336,14 @@ def _hb_equation(sc, models, it, ch, at, out):
     return True
 
 
-def _quantity_ok(m, names):
-    """Does a formula in ``names`` name every parameter of the model's loop (the actuator's)?"""
-    return {str(x) for x in m.loop_tf.free_symbols} - {"s"} <= names
+def _quantity_ok(m, names, frequency=False):
+    """Does a formula in ``names`` name every parameter of the model's loop (the actuator's)?
+    A frequency need not name a gain of the loop (``k`` of ``k/(s(Ts+1))``), on which the phase,
+    and so the HB frequency, does not depend."""
+    want = {str(x) for x in m.loop_tf.free_symbols} - {"s"}
+    if frequency:
+        want -= {str(x) for x in m.loop_tf.free_symbols if x != S and not sp.cancel(m.loop_tf / x).has(x)}
+    return want <= names
 
 
 def _without_actuator(sc, models, m, it):
@@ -372,7 +391,7 @@ def _frequency(sc, models, it, ch, at, out):
     m = _pick(models, names, quantity=str(lhs))
     if m is None:
         return "a frequency, but no model (or several) fits it"
-    if not _quantity_ok(m, names | _def_names(out)):
+    if not _quantity_ok(m, names | _def_names(out), frequency=True):
         bare = _without_actuator(sc, models, m, it)
         if bare is None:
             return f"a frequency without the parameters of model {m.name}'s actuator: about another loop?"
@@ -387,14 +406,19 @@ def _frequency(sc, models, it, ch, at, out):
 
 def _amplitude(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
-    if not isinstance(lhs, sp.Symbol) or not str(lhs).startswith(("sigmahat", "xhat")) or not isinstance(rhs, sp.Expr):
+    if not isinstance(lhs, sp.Symbol) or not _is_amplitude_name(sc, str(lhs)) or not isinstance(rhs, sp.Expr):
         return None  # the amplitude of the sliding variable or of the state, not of another signal
     if not _in_hb_context(sc, it, out):
         return "an amplitude printed before any harmonic balance: an HB amplitude?"
-    if rhs.has(S) or rhs.atoms(sp.Function) - rhs.atoms(sp.gamma, sp.Abs) or not rhs.free_symbols:
+    calls = [f for f in rhs.atoms(sp.Function) - rhs.atoms(sp.gamma, sp.Abs)]
+    if rhs.has(S) or any(type(f).__name__ not in out.functions for f in calls) or not rhs.free_symbols:
         return None
     names = {str(x) for x in rhs.free_symbols}
-    m = _pick(models, names, quantity=str(lhs))
+    through = [c for c in out.claims if calls and c.id in {out.functions[type(f).__name__] for f in calls}]
+    if through:  # |W(i omega_h)|: W's loop, so its parameters
+        names |= {str(x) for c in through for m in models if m.name == c.keys.get("model")
+                  for x in m.loop_tf.free_symbols} - {"s"}
+    m = _frequency_model(models, names, out) or _pick(models, names, quantity=str(lhs))
     if m is None:
         return "an amplitude, but no model (or several) fits it"
     freq = [n for n in names if n in out.variables]
@@ -415,6 +439,14 @@ def _amplitude(sc, models, it, ch, at, out):
     out.add(Claim(f"amplitude-{lhs}", "hb_amplitude", at, f"{lhs} = a formula in the parameters of model {m.name}"
                   + (f", on the frequency equation in {freq[0]}" if freq else ""), keys, it.line))
     return True
+
+
+def _frequency_model(models, names, out):
+    """The model of the frequency equation whose variable the amplitude names, or None."""
+    for c in out.claims:
+        if c.kind == "hb_frequency" and c.keys.get("variable") in names:
+            return next((m for m in models if m.name == c.keys.get("model")), None)
+    return None
 
 
 def _amplitude_chain(sc, models, it, ch, at, out):
@@ -483,7 +515,7 @@ def _frequency_response(sc, models, it, ch, at, out):
         keys["output"] = tf.keys["output"]
     c = out.add(Claim("frequency-response", "frequency_response", at, f"a part of {name} (claim {tf.id}) as a "
                       f"formula in {w}, then its value there", keys, it.line))
-    if "_" in str(w):
+    if _FIXED_FREQ.match(str(w)) or "_" in str(w):
         c.pending = str(w)
     return True
 
@@ -499,12 +531,17 @@ def _settle_pending(out):
 def _chain(sc, models, it, ch, at, out):
     if len(ch.parts) < 3 or not _plain(ch.parts) or ch.part_limits or "\\lim" in it.latex:
         return None
-    if any(isinstance(p, sp.Symbol) for p in ch.parts):
+    named = _names_by_first_step(sc, it, ch, out)
+    if any(isinstance(p, sp.Symbol) for p in ch.parts[1 if named else 0:]):
         return "a chain naming a quantity (a bare symbol side): not a derivation the draft can place"
-    names = [frozenset(_expanded(p, out).free_symbols) - {sp.Symbol("i")} for p in ch.parts]
-    if len(set(names)) > 1:
+    # a side through a function a claim defines (W(i omega)) or a quantity a claim derives
+    # (omega^star A^star) has that function's or quantity's names
+    names = [frozenset(_expanded(p, out).free_symbols) - {sp.Symbol("i")} for p in ch.parts
+             if not any(type(f).__name__ in out.functions for f in p.atoms(sp.Function))
+             and not {str(x) for x in p.free_symbols} & (set(out.defined) | ({named} if named else set()))]
+    if len(set(names)) > 1 or len(names) < (1 if named else 2):
         return "a chain whose sides are not in the same names: an equation, not a derivation?"
-    fixed = {str(x) for p in ch.parts for x in p.free_symbols if _FREQ.match(str(x)) and "_" in str(x)}
+    fixed = {str(x) for p in ch.parts for x in p.free_symbols if _FIXED_FREQ.match(str(x))}
     if fixed - set(out.defined):
         return "a chain at a frequency the draft has not derived: it may hold there only"
     if any(p.is_Number for p in ch.parts) and not all(not p.free_symbols for p in ch.parts):
@@ -513,7 +550,10 @@ def _chain(sc, models, it, ch, at, out):
         return "a chain through a function the draft does not define"
     if any(r not in ("=", "<", ">", "\\le", "\\ge") + tuple(CONNECTIVES) for r in ch.relations):
         return None
-    out.add(Claim("chain", "chain", at, f"a derivation of {len(ch.parts)} sides: every step decided", {}, it.line))
+    if named:
+        out.definitions.append(({"latex": f"{R.part_latex(ch, 0)} := {R.part_latex(ch, 1)}"}, named, ch.parts[1]))
+    out.add(Claim("chain", "chain", at, f"a derivation of {len(ch.parts)} sides: every step decided"
+                  + (f" ({named} defined by the first)" if named else ""), {}, it.line))
     return True
 
 
@@ -524,7 +564,7 @@ def _identity(sc, models, it, ch, at, out):
     if ch.part_limits or "\\lim" in it.latex or isinstance(lhs, sp.Symbol) or isinstance(rhs, sp.Symbol):
         return None
     heads = [f for f in lhs.atoms(sp.Function) if type(f).__name__ in out.functions]
-    fixed = [str(x) for x in (lhs - rhs).free_symbols if _FREQ.match(str(x)) and "_" in str(x)]
+    fixed = [str(x) for x in (lhs - rhs).free_symbols if _FIXED_FREQ.match(str(x))]
     if heads and any(n not in out.defined for n in fixed):
         return "an equation at a frequency the draft has not derived: it may hold there only"
     part = heads and isinstance(lhs, (sp.re, sp.im, sp.Abs)) and not rhs.atoms(sp.Function)

@@ -14,9 +14,12 @@ S = sp.Symbol("s")
 
 
 _FREQ = re.compile(r"^omega")
+#: a frequency at one point, not the variable: subscripted (``\\omega_p``) or marked (``\\omega^\\star``)
+_FIXED_FREQ = re.compile(r"^omega(?:_|star\Z|0\Z)")
 
 
-_DECIMAL = re.compile(r"^-?\d+(?:\.\d+)?$")
+#: a printed number: ``0.1432``, ``1.248\\cdot10^{-2}``, ``1.8408 \\times 10^{-2}`` (``\\num{1.8408e-2}`` as read)
+_DECIMAL = re.compile(r"^-?\d+(?:\.\d+)?(?:\s*\\(?:cdot|times)\s*10\s*\^\s*(?:\{\s*-?\d+\s*\}|\d))?$")
 
 
 @dataclass
@@ -44,6 +47,7 @@ class Matched:
     names: set = field(default_factory=set)          # names read here that the scan did not see
     forms: dict = field(default_factory=dict)        # function name -> "feedback" | "switch"
     spellings: dict = field(default_factory=dict)    # symbol name -> its printed LaTeX
+    switches: dict = field(default_factory=dict)     # describing function's name -> its model's name
 
     def add(self, c):
         base, k = c.id, 2
@@ -123,3 +127,58 @@ def _latex_of(sc, name):
             if isinstance(p, sp.Symbol) and str(p) == name:
                 return R.part_latex(it.chain, k)
     return name
+
+
+def _amplitude_bases(sc):
+    """``\\sigma = A\\sin(\\omega t)``: the names the paper gives the amplitude of the sliding
+    variable or of the state (``A``, so that ``A^\\star``, ``A_{\\mathrm{h}}`` are amplitudes too)."""
+    out = set()
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or ch.relations != ["="] or len(ch.parts) != 2 or not isinstance(ch.parts[0], sp.Symbol):
+            continue
+        lhs, rhs = ch.parts
+        if not (str(lhs).startswith("sigma") or str(lhs) == "x") or not isinstance(rhs, sp.Mul):
+            continue
+        trig = [f for f in sp.Mul.make_args(rhs) if isinstance(f, (sp.sin, sp.cos))]
+        amp = [f for f in sp.Mul.make_args(rhs) if isinstance(f, sp.Symbol)]
+        if len(trig) == 1 and len(amp) == 1 and len(sp.Mul.make_args(rhs)) == 2:
+            out.add(str(amp[0]))
+    return out
+
+
+def _is_amplitude_name(sc, name):
+    if name.startswith(("sigmahat", "xhat")):
+        return True
+    return any(name != b and name.startswith(b) and re.fullmatch(r"(?:_?[A-Za-z0-9]+)", name[len(b):])
+               and (name[len(b):] in ("star", "hat", "bar") or name[len(b)] == "_") for b in _amplitude_bases(sc))
+
+
+def _balance_form(lhs, rhs):
+    """``1 + N(A) G(i\\omega) = 0`` as ``G(i\\omega) = -1/N(A)`` (else the sides unchanged)."""
+    if rhs != 0 or not isinstance(lhs, sp.Expr):
+        return lhs, rhs
+    rest = sp.expand(lhs - 1)
+    fs = sp.Mul.make_args(rest)
+    if len(fs) != 2 or not all(isinstance(f, sp.Function) for f in fs):
+        return lhs, rhs
+    ns = [f for f in fs if type(f).__name__.startswith("N")]
+    if len(ns) != 1:
+        return lhs, rhs
+    g = fs[0] if fs[1] is ns[0] else fs[1]
+    return g, -1 / ns[0]
+
+
+def _names_by_first_step(sc, it, ch, out):
+    """``V^\\star = \\omega^\\star A^\\star = F``: a new name given by the chain's first step, a
+    product of quantities drafted claims derive; the name, or ""."""
+    head, first = ch.parts[0], ch.parts[1]
+    if not isinstance(head, sp.Symbol) or len(ch.parts) < 3 or ch.relations[0] != "=" or not isinstance(first, sp.Expr):
+        return ""
+    names = {str(x) for x in first.free_symbols}
+    if not names or not names <= set(out.defined) or str(head) in out.defined or str(head) in _def_names(out):
+        return ""
+    if any(o.offset < it.offset and o.chain is not None and head in set().union(
+            *(p.free_symbols for p in o.chain.parts if isinstance(p, sp.Basic))) for o in sc.paper.items):
+        return ""  # the name is used before: it is no new name
+    return str(head)

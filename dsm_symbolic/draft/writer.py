@@ -39,7 +39,8 @@ def write(d) -> str:
     """TOML text of a :class:`~dsm_symbolic.draft.Draft`."""
     out = [f"# Claims-file draft of {d.file} (dsm init): read it, edit it, then `dsm check`.",
            "# Every entry says where it comes from; what the draft could not place is listed at the end.", "",
-           "[paper]", f"title = {lit(d.title)}", ""]
+           "[paper]", f"title = {lit(d.title)}"] + \
+        ([f"imaginary_unit = {lit(d.imaginary_unit)}   # the paper says so"] if d.imaginary_unit != "i" else []) + [""]
     out += ["[symbols]"]
     for name in sorted(d.symbols):
         spec = d.symbols[name]
@@ -49,7 +50,10 @@ def write(d) -> str:
         out.append(f"{name} = {_value(body)}" + (f"   # {spec['why']}" if spec.get("why") else ""))
     out.append("")
     for at, name, _ in d.definitions:
-        out += ["[[definitions]]", f"at = {_value(at)}   # {name}", ""]
+        if isinstance(at, dict) and set(at) == {"latex"}:  # the first step of a chain, as a definition
+            out += ["[[definitions]]", f"latex = {lit(at['latex'])}   # {name}, as the chain's first step reads", ""]
+        else:
+            out += ["[[definitions]]", f"at = {_value(at)}   # {name}", ""]
     for m in d.models:
         out += [f"# model {m.name}: " + "; ".join(m.sources), f"[models.{m.name}]"]
         if m.form == "smc":
