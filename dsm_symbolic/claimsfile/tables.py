@@ -169,9 +169,11 @@ def _exact_hb_value(pm, quantity, output):
     except L.NoClosedForm:
         pass
     point = dict(pm.model.values)
+    from ..errors import DsmError
+
     try:
         return hb_at_point(pm, quantity, output, point) if point else None
-    except (L.NoClosedForm, ClaimsFileError):
+    except (DsmError, ArithmeticError, TypeError, ValueError):  # no exact value: the numeric HB
         return None
 
 
