@@ -143,33 +143,12 @@ def _display(sc, models, it, out):
             return
         out.notes.append((it.line, it.latex, it.problem or "not read"))
         return
-    k = _piece_index(sc, it)
+    k = SC.piece_index(sc, it)
     if k is False:
         out.notes.append((it.line, it.latex, "one of several equations of its row, which the claims "
                                              "file cannot point to"))
         return
     _equation(sc, models, it, it.chain, out, equation=k, latex=it.latex)
-
-
-def _piece_index(sc, it):
-    """``None`` for an item that is its labelled display's only equation; the 1-based index of
-    its text among the display's equations (:func:`~dsm_symbolic.claimsfile.locate.row_pieces`,
-    the claims file's ``at.equation``) when the reader split a row of several; ``False`` when
-    that index cannot be told (the texts do not match)."""
-    label = SC.label_of(it)
-    if label is None:
-        return None
-    same = [d for d in sc.paper.items if d.kind == "display" and SC.label_of(d) == label]
-    if len(same) < 2:
-        return None
-    try:
-        pieces = row_pieces(sc.doc.display(label).latex)
-    except Exception:  # noqa: BLE001 - a display the document reader does not address
-        return False
-    norm = [" ".join(x.split()).rstrip(" .,;") for x in pieces]
-    mine = " ".join(it.latex.split()).rstrip(" .,;")
-    hits = [k for k, x in enumerate(norm, 1) if x == mine]
-    return hits[0] if len(hits) == 1 and len(pieces) == len(same) else False
 
 
 def _control_law(sc, models, it, out):

@@ -107,6 +107,13 @@ def _bisect(g, lo, hi, steps=200):
     return (lo + hi) / 2
 
 
+def _loop_response(fr, nl):
+    """``w -> M G(i w)`` in mpmath at the module's precision."""
+    re_f, im_f = _mp_ratfun(fr.re), _mp_ratfun(fr.im)
+    Mf = mpmath.mpf(sp.N(nl.amplitude, _DPS + 5))
+    return lambda w: Mf * mpmath.mpc(re_f(w), im_f(w))
+
+
 def _verified(L, n1, w, a):
     return abs(L(w) * n1(a) - 1) < _TOL
 
@@ -117,13 +124,7 @@ def _verified(L, n1, w, a):
 def _single_valued(fr, nl):
     from .piecewise_kinds import bias, is_odd
 
-    M = nl.amplitude
-    re_f, im_f = _mp_ratfun(fr.re), _mp_ratfun(fr.im)
-
-    Mf = mpmath.mpf(sp.N(M, _DPS + 5))
-
-    def L(w):
-        return Mf * mpmath.mpc(re_f(w), im_f(w))
+    L = _loop_response(fr, nl)
 
     n1 = _n1_function(nl)
     a0 = _threshold(nl)
@@ -143,7 +144,7 @@ def _single_valued(fr, nl):
             extra = {"method": f"Im L(i w) = 0 (exact roots); N1(a) = 1/Re L: {how}"}
             if not odd:
                 extra["note"] = _bias_note(nl, bias, a)
-            e = _entry(fr, nl, M, r, sp.Float(a, _DPS), extra["method"], extra)
+            e = _entry(fr, nl, nl.amplitude, r, sp.Float(a, _DPS), extra["method"], extra)
             e["amplitude_exact"] = None
             sols.append(e)
     return sols
@@ -190,13 +191,7 @@ def _bias_note(nl, bias, a):
 
 
 def _hysteretic(fr, nl):
-    M = nl.amplitude
-    re_f, im_f = _mp_ratfun(fr.re), _mp_ratfun(fr.im)
-
-    Mf = mpmath.mpf(sp.N(M, _DPS + 5))
-
-    def L(w):
-        return Mf * mpmath.mpc(re_f(w), im_f(w))
+    L = _loop_response(fr, nl)
 
     a0 = _threshold(nl)
     n1, n1_fast = _n1_function(nl), _n1_function(nl, fast=True)
@@ -235,7 +230,7 @@ def _hysteretic(fr, nl):
         w, a = _polish(L, n1, mpmath.mpf(w), mpmath.mpf(a))
         if a is None or not _verified(L, n1, w, a):
             continue  # a pole of L, or the edge of the region where a(w) exists
-        e = _entry(fr, nl, M, sp.Float(w, _DPS), sp.Float(a, _DPS), how, {"method": how})
+        e = _entry(fr, nl, nl.amplitude, sp.Float(w, _DPS), sp.Float(a, _DPS), how, {"method": how})
         e["frequency_exact"] = e["amplitude_exact"] = None
         sols.append(e)
     return sols
