@@ -476,9 +476,28 @@ def prove(statement, assumptions=(), **kw):
     from .prover import prove as _prove
 
     r = _prove(statement, assumptions=tuple(assumptions), **kw)
-    return Outcome(r.verdict, f"prover: {r.method}", None, statement, tuple(assumptions),
-                   counterexample=r.counterexample, certificate=r.to_json(),
-                   why=getattr(r, "reason", "") or "")
+    out = Outcome(r.verdict, f"prover: {r.method}", None, statement, tuple(assumptions),
+                  counterexample=r.counterexample, certificate=r.to_json(),
+                  why=getattr(r, "reason", "") or "")
+    if out.verdict is VERIFIED and assumptions and _no_point(assumptions, kw):
+        out.verdict = UNDECIDED
+        out.why = ("the assumptions and the declarations of the symbols leave no point: the "
+                   "statement holds only vacuously [" + out.why + "]")
+    return out
+
+
+def _no_point(assumptions, kw):
+    """Is the domain the assumptions (and the symbols' declarations) describe empty, proved?
+    (A statement is then VERIFIED vacuously, which says nothing about the paper.)  ``False``
+    where a point is found or the question stays open."""
+    from .errors import ProverError
+    from .prover.core import prove_exists
+
+    try:
+        res = prove_exists(sp.And(*assumptions), (), **{k: v for k, v in kw.items() if k == "timeout"})
+    except (ProverError, ValueError, TypeError):
+        return False
+    return res.verdict is REFUTED
 
 
 def holds(statement, assumptions=(), *, false_verdict=REFUTED, **kw):

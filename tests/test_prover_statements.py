@@ -273,3 +273,18 @@ def test_a_statement_false_by_signs_under_a_hypothesis_is_refuted_not_an_error()
     assert str(res.verdict) == "REFUTED"
     pt = {k: sp.Rational(v) for k, v in res.counterexample.items()}
     assert (c * a * b - a - b).subs({a: pt["a"], b: pt["b"], c: pt["c"]}) > 0
+
+
+def test_a_statement_on_an_empty_domain_is_not_verified():
+    # vacuous truth says nothing about the paper: the claim's assumptions and the symbols'
+    # declarations leave no point, so the statement is UNDECIDED with the reason, never VERIFIED
+    from dsm_symbolic.decide import holds
+
+    t = sp.Symbol("tau", positive=True)
+    a, b = sp.symbols("a b", positive=True)
+    for st, assume in ((1 / t > 2 * t, [t < 0]),
+                       (a**3 * b - a * b**3 + a * b > 7 * a, [a**2 + b**2 < 1, a * b > 1])):
+        out = holds(st, assume)
+        assert str(out.verdict) == "UNDECIDED" and "vacuously" in out.why
+    # a nonempty domain keeps the verdict
+    assert str(holds(1 / t > t, [t < 1]).verdict) == "VERIFIED"
