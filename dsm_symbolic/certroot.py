@@ -37,8 +37,9 @@ class CertifiedRoot(sp.Expr):
     is_finite = True
 
     def __new__(cls, poly, var, index):
-        obj = sp.Expr.__new__(cls, sp.sympify(poly), var, sp.Integer(index))
-        return obj
+        if not isinstance(poly, sp.Expr) or not isinstance(var, sp.Symbol):
+            raise TypeError("CertifiedRoot takes a SymPy polynomial and its variable")
+        return sp.Expr.__new__(cls, poly, var, sp.Integer(index))
 
     @property
     def poly(self):
@@ -153,7 +154,9 @@ def real_roots(poly, var):
         n = len(real_roots_poly(_coeffs(poly, var, PREC), f"the polynomial {sp.sstr(poly)[:60]}"))
     finally:
         flint.ctx.prec = old
-    poly = sp.sympify(poly).xreplace({var: _X})
+    if not isinstance(poly, sp.Expr):
+        raise TypeError("real_roots takes a SymPy polynomial")
+    poly = poly.xreplace({var: _X})
     return [CertifiedRoot(poly, _X, k) for k in range(n)]
 
 

@@ -412,7 +412,7 @@ def _essential(num, wsym):
     must not pick such a factor (``K = 0`` is no loop)."""
     c, factors = sp.factor_list(num)
     keep = [f**k for f, k in factors if f.has(wsym) or f.is_nonzero is not True]
-    return sp.expand(sp.Mul(*keep)) if keep else sp.sympify(c)
+    return sp.expand(sp.Mul(*keep)) if keep else c  # c: factor_list's SymPy number
 
 
 def linear_parameters(num, wsym):
