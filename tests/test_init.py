@@ -172,3 +172,17 @@ def test_the_servo_loop_is_read_in_another_notation(tmp_path, capsys):
     assert rc != 0 and len([c for c in claims.values() if c["verdict"] == "REFUTED"]) == 3
     assert refuted == {"chain", "extremum", "table"}
     assert {c["verdict"] for c in claims.values()} <= {"VERIFIED", "REFUTED"}
+
+
+def test_check_init_keeps_an_existing_claims_file(tmp_path, capsys):
+    tex = tmp_path / "paper.tex"
+    tex.write_text((DATA / "true_paper.tex").read_text())
+    edited = tmp_path / "claims.toml"
+    edited.write_text("# edited by hand\n")
+    rc = main(["check", str(tex), "--init", "--claims", str(edited), "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "exists" in err and "--force" in err
+    assert edited.read_text() == "# edited by hand\n"
+    rc = main(["check", str(tex), "--init", "--force", "--claims", str(edited), "--quiet", "--no-timings"])
+    capsys.readouterr()
+    assert rc == 0 and edited.read_text() != "# edited by hand\n"

@@ -18,7 +18,9 @@ def register(sub):
     p.add_argument("--out", default=None, help="also write the JSON here")
     p.add_argument("--init", action="store_true",
                    help="draft the claims file first (dsm init), beside the paper unless --claims names it, "
-                        "then check the paper against the draft")
+                        "then check the paper against the draft (an existing file is kept: give --force)")
+    p.add_argument("--force", action="store_true",
+                   help="with --init, overwrite an existing claims file")
     p.add_argument("--report", default=None, metavar="FILE.html",
                    help="also write the HTML report (and its Markdown twin), with the setups that reproduce "
                         "each refuted simulated table cell (dsm explain) beside the table")
@@ -93,7 +95,7 @@ def _run(args):
     if getattr(args, "init", False):
         from ..draft import write_draft
 
-        args.claims = str(write_draft(path, args.claims, force=True, quiet=args.quiet or args.json)[0])
+        args.claims = str(write_draft(path, args.claims, force=getattr(args, "force", False), quiet=args.quiet or args.json)[0])
     claims = Path(args.claims) if args.claims else find_claims_file(path)
     client = default_client()
     via_client, theirs = whose_claims(claims, client)
