@@ -27,7 +27,6 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Iterable
 
-
 from .budget import DEFAULT_SECONDS, OutOfTime, claim_budget
 
 
@@ -95,27 +94,11 @@ class Outcome:
 
 @dataclass
 class Claim:
-    """One claim of the paper.
-
-    Parameters
-    ----------
-    id : str
-        Stable id: the paper's label (``eq:...``) or an id such as ``thm:bound``.
-    section : str
-        Paper section (``"II"``, ``"III"``, ...).
-    where : str
-        Where it stands, for a reader (``"eq. (8)"``, ``"proof of Thm 1, prose"``).
-    statement : str
-        One line in words.
-    expected : Verdict
-        The specification; ``reason`` says why in one line.
-    decide : callable
-        ``decide(ctx) -> Outcome``.
-    label : str or None
-        The ``\\label`` or marker id whose LaTeX holds the paper's side.
-    depends_on : tuple of str
-        Claims this one rests on.
-    """
+    """One claim of the paper: a stable ``id`` (the paper's label ``eq:...`` or an id such as
+    ``thm:bound``), its ``section`` (``"II"``), ``where`` it stands for a reader (``"eq. (8)"``),
+    its ``statement`` in one line, the ``expected`` verdict (the specification) with a one-line
+    ``reason``, ``decide(ctx) -> Outcome``, the ``label`` whose LaTeX holds the paper's side (or
+    None), and the claims it rests on (``depends_on``)."""
 
     id: str
     section: str
@@ -438,7 +421,8 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
     """
     import multiprocessing as mp
 
-    claims = [c.id for c in registry if ids is None or c.id in set(ids)]
+    closure = with_dependencies(registry, ids)
+    claims = [c.id for c in registry if closure is None or c.id in closure]
     if workers < 2 or len(claims) < 2 or "fork" not in mp.get_all_start_methods():
         return run(registry, make_ctx(), ids=ids, progress=progress, budget=budget)
     ctx = make_ctx()
@@ -468,7 +452,8 @@ def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=Non
         gc.unfreeze()
     parts = [_collect(pid, fd) for pid, fd in children]
     decided = {cid: (o, dt, latex) for part in parts + [mine] for cid, o, dt, latex in part}
-    return run(registry, _Replay(decided, lambda: ctx), ids=claims)  # progress: told above
+    done = run(registry, _Replay(decided, lambda: ctx), ids=claims)  # progress: told above
+    return [r for r in done if ids is None or r.claim.id in set(ids)]
 
 
 class _Replay:
@@ -491,23 +476,18 @@ class _Replay:
 
 def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None,
         budget=DEFAULT_SECONDS):
-    """Decide every claim (in registry order) and apply the dependency rule.
-
-    Each decision runs within ``budget`` seconds (:mod:`.budget`; ``None`` or ``0``: none): a
-    claim out of time is UNDECIDED, naming the budget.
-
-    A decision that raises is UNDECIDED with the error as its reason, except user errors
-    (:class:`~dsm_symbolic.errors.DsmError` from reading the paper: a printed expression that does
-    not parse), which propagate: an unparsable paper fails the run, it is never skipped.  A claim
-    whose LaTeX is not in the paper (:class:`~dsm_symbolic.errors.LabelNotFound`) fails the run
-    too, unless ``ctx.allow_absent``: it is then UNDECIDED, ``not located``, with the reason.
-
-    Each result names the file it was read from (``source_file``) when the context says
-    (``ctx.source_file(claim)``).
-    """
+    """Decide every claim (in registry order; ``ids``: those and what they rest on) and apply
+    the dependency rule.  Each decision runs within ``budget`` seconds (:mod:`.budget`; ``None``
+    or ``0``: none): a claim out of time is UNDECIDED, naming the budget.  A decision that raises
+    is UNDECIDED with the error, except user errors (:class:`~dsm_symbolic.errors.DsmError`: a
+    printed expression that does not parse), which fail the run; a claim whose LaTeX is not in
+    the paper (:class:`~dsm_symbolic.errors.LabelNotFound`) fails it too, unless
+    ``ctx.allow_absent``: then UNDECIDED, ``not located``.  Each result names the file it was
+    read from (``source_file``) when the context says (``ctx.source_file(claim)``)."""
     from .errors import LabelNotFound, ParseError
 
-    wanted = set(ids) if ids is not None else None
+    asked = set(ids) if ids is not None else None
+    wanted = with_dependencies(registry, ids)
     results: dict[str, Result] = {}
     claims = [c for c in registry if wanted is None or c.id in wanted]
     for i, c in enumerate(claims):
@@ -554,7 +534,22 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
                 r.note = "rests on claims that are not VERIFIED: " + ", ".join(
                     f"{d} ({results[d].verdict if d in results else 'missing'})" for d in bad)
                 changed = True
-    return list(results.values())
+    return [r for r in results.values() if asked is None or r.claim.id in asked]
+
+
+def with_dependencies(registry, ids):
+    """``ids`` and the claims they rest on, transitively (None: all): a claim chosen alone
+    (``--label``) is decided with them, so the dependency rule sees verdicts, not absences."""
+    if ids is None:
+        return None
+    seen, todo = set(), list(ids)
+    while todo:
+        cid = todo.pop()
+        if cid in seen or cid not in registry:
+            continue
+        seen.add(cid)
+        todo.extend(registry[cid].depends_on)
+    return seen | set(ids)
 
 
 def out_of_time(exc):

@@ -73,6 +73,8 @@ def main(argv=None) -> int:
     except DsmError as exc:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         lines = getattr(exc, "messages", None) or [msg]  # every refusal of a claims file
+        if getattr(exc, "paper", None) is not None:  # as a compiler does: the file, then the error
+            lines = [f"{exc.paper}: {line}" for line in lines]
         for line in lines:
             sys.stderr.write(f"dsm {args.command}: error: {line}\n")
         if len(lines) > 1:

@@ -68,6 +68,10 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
 ``latex_names``
     A dict symbol or function name -> LaTeX, the paper's way of printing its own names
     (:func:`dsm_symbolic.notation.symbol_latex`).
+``python_ids()``
+    The ids of the claims the client's Python code decides (those its registry holds beside its
+    claims file's): a claims file naming the client (``[paper] python``) lists the same ids in
+    ``python_claims``, so that a reader of the file sees them without importing anything.
 ``claims_file``
     The path of the paper's own claims file, whose claims ``registry()`` already holds (merged
     with the Python ones): ``dsm check`` on the paper beside it then runs the client's registry.
@@ -113,6 +117,7 @@ class Client:
     explain: Callable | None = None
     latex_names: dict | None = None
     claims_file: object = None
+    python_ids: Callable | None = None
 
     def need(self, piece: str):
         """The piece ``piece``, or :class:`ClientError` naming the client and the piece."""
@@ -147,6 +152,49 @@ def load_client(module: str) -> Client:
 def default_client() -> Client:
     """The client named by ``DSM_CLIENT``, default :data:`DEFAULT_CLIENT` (the first paper)."""
     return load_client(os.environ.get("DSM_CLIENT") or DEFAULT_CLIENT)
+
+
+#: top-level packages shipped with dsm-symbolic: a claims file may name their code without
+#: ``--allow-python`` (a module installed with the toolkit is the toolkit's own)
+SHIPPED = ("dsm_symbolic", "proofs")
+
+
+def python_allowed(module: str, allow: bool) -> bool:
+    """Whether a claims file's ``[paper] python = module`` may be imported: the user said so
+    (``--allow-python``), or the module is one of :data:`SHIPPED`, found where this package is
+    installed (a directory of the same name beside the paper does not count).  Nothing is
+    imported to decide it."""
+    if allow:
+        return True
+    import importlib.util
+
+    top = module.split(".")[0]
+    if top not in SHIPPED:
+        return False
+    spec = importlib.util.find_spec(top)
+    home = Path(__file__).resolve().parents[1]
+    origin = getattr(spec, "origin", None) if spec is not None else None
+    return origin is not None and Path(origin).resolve().parent.parent == home
+
+
+def claims_client(spec, allow: bool):
+    """The client of a claims file that names Python code (``spec.python``), imported only when
+    :func:`python_allowed`; ``None`` when the file names none or it may not be imported.  The
+    module's Python claims must be the ones the file lists (``python_claims``)."""
+    if spec.python is None or not python_allowed(spec.python, allow):
+        return None
+    client = load_client(spec.python)
+    theirs = list(client.need("python_ids")())
+    listed = set(spec.python_claims)
+    extra = [i for i in theirs if i not in listed]
+    if extra:
+        raise ClientError(f"{spec.source}: module {spec.python!r} decides claim {extra[0]!r}, "
+                          "which paper.python_claims does not list")
+    missing = [i for i in spec.python_claims if i not in theirs]
+    if missing:
+        raise ClientError(f"{spec.source}: paper.python_claims lists {missing[0]!r}, which module "
+                          f"{spec.python!r} does not decide")
+    return client
 
 
 def whose_claims(claims, client):

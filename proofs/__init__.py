@@ -256,6 +256,11 @@ def _loops():
     return numeric
 
 
+def _python_ids():
+    """The ids of the claims stated as Python functions (the section modules)."""
+    return [c.id for c in _python()]
+
+
 class _Lazy:
     """The numeric loops module, imported on first attribute access (``dsm --help`` stays fast)."""
 
@@ -273,4 +278,4 @@ def client():
                   table=_table, table_data=_table_data, table_layout=_table_layout, table_html=_table_html,
                   region=_region, figures=_figures,
                   coq_items=_coq_items, coq_digests=_coq_digests, coq_coverage=_coq_coverage, explain=_explain, latex_names=LATEX_NAMES,
-                  claims_file=CLAIMS_TOML)
+                  claims_file=CLAIMS_TOML, python_ids=_python_ids)

@@ -137,7 +137,7 @@ def _bare(latex):
 def _one(capsys, tmp_path, case, edit=True, **how):
     paper_dir, cid, old, new = case
     tex = _copy(tmp_path, paper_dir, *((old, new) if edit else ()),
-                claims_beside=how.get("claims_beside", paper_dir != FIRST))
+                claims_beside=how.get("claims_beside", True))
     code, doc, err = _check(capsys, tex, "--label", cid, *how.get("args", ()))
     assert doc is not None, err
     (claim,) = [c for c in doc["claims"] if c["id"] == cid]
@@ -174,6 +174,7 @@ def test_unedited_copies_decide_the_claims_verified(capsys, tmp_path):
 def test_the_first_papers_claims_file_runs_beside_a_copy(how, capsys, tmp_path):
     """A copy of the claims file rests on the paper's Python claims, which complete it."""
     code, claim = _one(capsys, tmp_path, FALSE["first/hb frequency"], **{"claims_beside": False, **how})
+    # (no claims file beside a copy and none given: nothing to check, see test_proofs.py)
     assert claim["decision"] == "REFUTED" and code == 1
     if how.get("claims_beside"):  # the copied file's claims run with the Python claims they rest on
         _, doc, _ = _check(capsys, tmp_path / "paper.tex", "--label", "eq:SMC_control_law",
@@ -184,7 +185,7 @@ def test_the_first_papers_claims_file_runs_beside_a_copy(how, capsys, tmp_path):
 
 def test_an_edit_that_unlocates_a_claim_is_named_never_read_elsewhere(capsys, tmp_path):
     # example:g is found by its own printed text ('g = 0.98 f = 39.6'): edited, it is not in the copy
-    tex = _copy(tmp_path, FIRST, r"g = 0.98 f = 39.6", r"g = 0.98 f = 38.6", claims_beside=False)
+    tex = _copy(tmp_path, FIRST, r"g = 0.98 f = 39.6", r"g = 0.98 f = 38.6", claims_beside=True)
     code, doc, err = _check(capsys, tex, "--label", "example:g")
     assert code == 2 and doc is None
     assert "example:g" in err and str(tex) in err and len(err.strip().splitlines()) == 1
@@ -199,7 +200,7 @@ def test_every_claim_of_a_copy_is_read_from_the_copy(capsys, tmp_path):
     text = text.replace(old, new).replace("into the real part of the limit", "into the limit's real part")
     tex = tmp_path / "paper.tex"
     tex.write_text(text)
-    code, doc, _ = _check(capsys, tex)
+    code, doc, _ = _check(capsys, tex, "--claims", str(FIRST / "claims.toml"))
     assert code == 1
     by_id = {c["id"]: c for c in doc["claims"]}
     assert {c["source_file"] for c in doc["claims"]} == {str(tex)}

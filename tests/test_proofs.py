@@ -14,6 +14,7 @@ from proofs import load
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED_PAPER = ROOT / "proofs" / "paper" / "paper.tex"
+CLAIMS = ROOT / "proofs" / "paper" / "claims.toml"
 
 LABELS = ["eq:system", "eq:reaching_law", "eq:actuator_SOL", "eq:SM_static", "eq:SMC_control_law",
           "eq:SMC_SOL_partially_closed_loop", "eq:SMC_SOL_transfer_function", "eq:DF_sign",
@@ -110,7 +111,7 @@ def _check(capsys, *args):
 def test_dsm_check_on_a_missing_label_names_file_and_label(tmp_path, capsys):
     f = tmp_path / "one.tex"
     f.write_text("\\begin{align} x &= 1 \\label{eq:other} \\end{align}\n")
-    code, err = _check(capsys, str(f), "--label", "eq:system")
+    code, err = _check(capsys, str(f), "--label", "eq:system", "--claims", str(CLAIMS))
     assert code == 2 and "eq:system" in err and "one.tex" in err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
 
@@ -118,9 +119,19 @@ def test_dsm_check_on_a_missing_label_names_file_and_label(tmp_path, capsys):
 def test_dsm_check_on_latex_that_does_not_parse_names_the_position(tmp_path, capsys):
     f = tmp_path / "bad.tex"
     f.write_text("\\begin{align}\n \\dot x (t) &= \\frac{u(t)}{ \\label{eq:system}\n\\end{align}\n")
-    code, err = _check(capsys, str(f), "--label", "eq:system")
+    code, err = _check(capsys, str(f), "--label", "eq:system", "--claims", str(CLAIMS))
     assert code == 2 and "bad.tex" in err and "eq:system" in err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_dsm_check_on_a_paper_without_a_claims_file_says_how_to_make_one(tmp_path, capsys):
+    # every paper is found by the same rule: no claims file, no claims (the first paper's are
+    # never run on a file by default)
+    f = tmp_path / "one.tex"
+    f.write_text("\\begin{align} x &= 1 \\label{eq:system} \\end{align}\n")
+    code, err = _check(capsys, str(f))
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "one.tex: no claims file beside it" in err and "dsm init" in err
 
 
 def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path, capsys):

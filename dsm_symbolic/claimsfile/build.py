@@ -8,7 +8,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..claims import Claim, Registry, Verdict
-from ..errors import DsmError
+from ..errors import DsmError, LabelNotFound
 from . import readings, schema
 from .kinds import ALGEBRA
 from .locate import AnchorSpec, anchor_for, locate, row_pieces
@@ -157,6 +157,19 @@ def compile_file(tex, claims_path, external=(), lazy=False):
     so ``lazy`` is for a claims file known to compile (a paper's own, as ``make proofs`` runs
     it); ``dsm check`` reads a user's file eagerly, every error before any decision.  A table's
     ``forensics`` declaration is then checked when the search is set up (``dsm explain``)."""
+    try:
+        return _compile(tex, claims_path, external, lazy)
+    except LabelNotFound as exc:  # name the file the claim was looked for in
+        if str(tex) in str(exc):
+            raise
+        raise LabelNotFound(f"{tex}: {exc}") from None
+    except schema.Refusals as exc:
+        if not exc.absent or str(tex) in exc.messages[0]:
+            raise
+        raise schema.Refusals(exc.messages, absent=True, paper=tex) from None
+
+
+def _compile(tex, claims_path, external, lazy):
     from ..latex import LatexDocument
 
     spec = schema.load(claims_path)
@@ -340,14 +353,21 @@ def _compile_claim(c, ctx, reg):
         c.get("reason", ""), label=cid)
 
 
-def run_check(tex, claims_path, args):
-    """``dsm check PAPER --claims FILE``: compile, then the runner and output of ``make proofs``."""
+def run_check(tex, claims_path, args, refused_python=None):
+    """``dsm check PAPER --claims FILE``: compile, then the runner and output of ``make proofs``.
+
+    ``refused_python``: the validated claims file when it names Python code that may not run
+    (:func:`dsm_symbolic.client.python_allowed`): its listed Python claims are NOT-CHECKABLE,
+    with the reason, and the module is never imported."""
     from ..commands.proofs import run_with_context
 
+    external = refused_python.python_claims if refused_python is not None else ()
     try:
-        reg, ctx = compile_file(tex, claims_path)
+        reg, ctx = compile_file(tex, claims_path, external=external)
     except RecursionError:
         raise ClaimsFileError(f"{claims_path}: nested too deeply") from None
+    if refused_python is not None:
+        _python_not_run(reg, refused_python)
     only = getattr(args, "label", None)
     ids = None
     if only:
@@ -356,3 +376,25 @@ def run_check(tex, claims_path, args):
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = list(only)
     return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg)
+
+
+def _not_run(why, ctx):
+    from ..claims import NOT_CHECKABLE, Outcome
+
+    return Outcome(NOT_CHECKABLE, "Python code not run", why=why)
+
+
+def _python_not_run(reg, spec):
+    """Add the claims file's Python claims, each NOT-CHECKABLE: their code was not imported."""
+    import functools
+
+    from ..claims import NOT_CHECKABLE, Claim
+
+    why = (f"decided by Python code of module {spec.python!r}, which the claims file names; "
+           "it is not run without --allow-python")
+    for cid in spec.python_claims:
+        if cid in reg:
+            raise ClaimsFileError(f"{spec.source}: claim {cid!r} is both in [[claims]] and in "
+                                  "paper.python_claims")
+        reg.add(Claim(cid, "", "Python claim", "a claim decided by the paper's Python code", NOT_CHECKABLE,
+                      why, functools.partial(_not_run, why), kind="python"))

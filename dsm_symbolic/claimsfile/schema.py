@@ -2,7 +2,7 @@
 
 The schema (documented with a full example in ``docs/CLAIMS_FILE.md``)::
 
-    [paper]            title, imaginary_unit ("i" | "j" | "none"), functions   (optional)
+    [paper]            title, imaginary_unit ("i" | "j" | "none"), functions, python, python_claims (optional)
     [symbols]          NAME = "positive" | {assume = "positive", latex = ['\\hat\\sigma'],
                                             example = "0.01"}
     [[definitions]]    latex = '\\tilde f := f\\tau'   or   at = {label | after | ...}
@@ -74,13 +74,15 @@ class Refusals(ClaimsFileError):
     """Every refusal of one claims file, one line each (``messages``), as a compiler lists its
     errors; its text is the first line and the count of the others."""
 
-    def __init__(self, messages, absent=False):
+    def __init__(self, messages, absent=False, paper=None):
         self.messages = list(messages)
         #: whether a part was refused because the paper does not hold what it names (a label,
         #: a sentence): the file does not compile against this paper, as opposed to being wrong
         self.absent = absent
+        self.paper = paper
         more = len(self.messages) - 1
-        super().__init__(self.messages[0] + (f" (and {more} more refusal{'s' * (more > 1)})" if more else ""))
+        head = f"{paper}: " if paper is not None else ""  # the paper it was compiled against
+        super().__init__(head + self.messages[0] + (f" (and {more} more refusal{'s' * (more > 1)})" if more else ""))
 
 
 class Collect:
@@ -176,6 +178,10 @@ class Spec:
     definitions: list = field(default_factory=list)  # (where, {"latex"| "at"})
     models: dict = field(default_factory=dict)       # name -> raw table
     claims: list = field(default_factory=list)       # raw tables, validated
+    #: the module whose ``client()`` decides the paper's Python claims (None: no Python), and
+    #: the ids of those claims, listed so that a reader sees them without importing anything
+    python: str | None = None
+    python_claims: list = field(default_factory=list)
 
 
 def load(path):
@@ -206,7 +212,8 @@ def validate(data, source):
     check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
     spec = Spec(source)
     paper = data.get("paper", {})
-    check_keys(paper, {"title", "imaginary_unit", "functions"}, "paper")
+    check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims"}, "paper")
+    _python(spec, paper)
     spec.functions = expect(paper.get("functions", []), (list,), "paper.functions")
     for k, f in enumerate(spec.functions):
         expect(f, (str,), f"paper.functions[{k}]")
@@ -233,6 +240,27 @@ def validate(data, source):
     if not spec.claims:
         fail(source, "no [[claims]]")
     return spec
+
+
+#: a dotted module name (``proofs``, ``mypaper.claims``), nothing else
+MODULE_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*\Z")
+
+
+def _python(spec, paper):
+    """``[paper] python`` (a module name) and ``python_claims`` (the ids its code decides)."""
+    if "python" not in paper:
+        if "python_claims" in paper:
+            fail("paper.python_claims", "needs paper.python, the module that decides them")
+        return
+    mod = expect(paper["python"], (str,), "paper.python")
+    if not MODULE_RE.match(mod):
+        fail("paper.python", f"{show(mod)} is not a dotted module name")
+    ids = expect(paper.get("python_claims", []), (list,), "paper.python_claims")
+    for k, i in enumerate(ids):
+        expect(i, (str,), f"paper.python_claims[{k}]")
+    if not ids:
+        fail("paper.python_claims", "lists no claim id (name the claims the module decides)")
+    spec.python, spec.python_claims = mod, list(ids)
 
 
 def _symbol(spec, name, v):

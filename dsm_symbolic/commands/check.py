@@ -19,6 +19,9 @@ def register(sub):
     p.add_argument("--init", action="store_true",
                    help="draft the claims file first (dsm init), beside the paper unless --claims names it, "
                         "then check the paper against the draft (an existing file is kept: give --force)")
+    p.add_argument("--allow-python", action="store_true",
+                   help="run the Python code the claims file names ([paper] python); without it only "
+                        "code shipped with dsm-symbolic runs, and the file's Python claims are NOT-CHECKABLE")
     p.add_argument("--force", action="store_true",
                    help="with --init, overwrite an existing claims file")
     p.add_argument("--report", default=None, metavar="FILE.html",
@@ -52,25 +55,16 @@ def _report(args):
     """The report of the run just written to ``args.out`` (:mod:`dsm_symbolic.export.check_report`)."""
     import sys
 
-    from ..client import default_client, whose_claims
+    from .paper import for_paper
     from ..export.check_report import table_layout, write_check_report
-    from .explain import client_setups, paper_setups
+    from .explain import paper_setups
 
-    client = default_client()
-    claims = Path(args.claims) if args.claims else _claims_beside(args.file)
-    via_client, theirs = whose_claims(claims, client)
-    if via_client and theirs is None:
-        layout = client.table_layout() if client.table_layout else None
+    pc = for_paper(args.file, args.claims, allow_python=getattr(args, "allow_python", False))
+    if pc.own:
+        layout = pc.client.table_layout() if pc.client.table_layout else None
     else:
-        from ..claimsfile import schema
-
-        layout = table_layout(schema.load(claims))
-    if claims is not None:
-        setups = paper_setups(args.file, claims)
-    elif client.claims_file is not None:  # the client's own claims file, read from the file given
-        setups = client.explain(paper=args.file) if client.explain else []
-    else:
-        setups = client_setups()
+        layout = table_layout(pc.spec)
+    setups = paper_setups(pc)
     say = None if (args.quiet or args.json) else (lambda m: sys.stderr.write(m + "\n"))
     html, found = write_check_report(args.report, args.out, setups, source=str(args.file), layout=layout,
                                      progress=say)
@@ -78,15 +72,10 @@ def _report(args):
         say(f"wrote {html} ({len(found)} refuted simulated cell(s) searched)")
 
 
-def _claims_beside(tex):
-    from ..claimsfile import find_claims_file
-
-    return find_claims_file(Path(tex))
-
 
 def _run(args):
-    from ..claimsfile import find_claims_file, run_check
-    from ..client import default_client, whose_claims
+    from ..claimsfile import run_check
+    from .paper import for_paper
     from ..errors import DsmError
 
     path = Path(args.file)
@@ -96,12 +85,10 @@ def _run(args):
         from ..draft import write_draft
 
         args.claims = str(write_draft(path, args.claims, force=getattr(args, "force", False), quiet=args.quiet or args.json)[0])
-    claims = Path(args.claims) if args.claims else find_claims_file(path)
-    client = default_client()
-    via_client, theirs = whose_claims(claims, client)
-    if not via_client:
-        return run_check(path, claims, args)
-    return _run_client(path, theirs, args, client)
+    pc = for_paper(path, args.claims, allow_python=getattr(args, "allow_python", False))
+    if pc.client is None:
+        return run_check(path, pc.claims, args, refused_python=pc.spec if pc.refused_python else None)
+    return _run_client(path, None if pc.own else pc.claims, args, pc.client)
 
 
 def _run_client(path, claims, args, client):

@@ -25,6 +25,8 @@ def register(sub):
                    help="the simulated table cells of this paper's claims file (default: the client's cells)")
     p.add_argument("--claims", default=None, metavar="FILE.toml",
                    help="with --paper: its claims file (default: <stem>.claims.toml or claims.toml beside it)")
+    p.add_argument("--allow-python", action="store_true",
+                   help="with --paper: run the Python code its claims file names (see dsm check)")
     p.set_defaults(func=run)
     return p
 
@@ -37,29 +39,18 @@ def client_setups():
     return setups() if setups else []
 
 
-def paper_setups(paper, claims=None):
-    """``[(cells, scenarios, space)]`` of the tables of a paper's claims file (the client's
-    own setups when the file is the default client's claims file)."""
-    from pathlib import Path
-
-    from ..claimsfile import compile_file, find_claims_file
+def paper_setups(pc):
+    """``[(cells, scenarios, space)]`` of the tables of a paper's claims file
+    (:class:`~dsm_symbolic.client.PaperClaims`): the client's own setups when the file is its
+    client's own claims file, else the file's, compiled against the paper."""
+    from ..claimsfile import compile_file
     from ..claimsfile.forensics import setups
-    from ..client import default_client, whose_claims
-    from ..errors import DsmError
 
-    tex = Path(paper)
-    if not tex.is_file():
-        raise DsmError(f"{tex}: no such file")
-    path = Path(claims) if claims else find_claims_file(tex)
-    if path is None:
-        raise DsmError(f"{tex}: no claims file beside it (give --claims FILE.toml)")
-    client = default_client()
-    via_client, theirs = whose_claims(path, client)
-    if via_client and theirs is None:  # the client's own claims file, read from ``tex``
-        return client.explain(paper=tex) if client.explain else []
-    # a copy of the client's claims file rests on the client's Python claims
-    external = [c.id for c in client.registry()] if via_client else ()
-    _, ctx = compile_file(tex, path, external=external)
+    if pc.own:  # the client's own claims file, read from the paper given
+        return pc.client.explain(paper=pc.tex) if pc.client.explain else []
+    # a copy of a client's claims file rests on the client's Python claims
+    external = pc.spec.python_claims if pc.spec.python else ()
+    _, ctx = compile_file(pc.tex, pc.claims, external=external)
     return setups(ctx)
 
 
@@ -68,7 +59,10 @@ def setups_for(args):
     from ..errors import DsmError
 
     if getattr(args, "paper", None):
-        return paper_setups(args.paper, args.claims)
+        from .paper import for_paper
+
+        return paper_setups(for_paper(args.paper, args.claims,
+                                      allow_python=getattr(args, "allow_python", False)))
     if getattr(args, "claims", None):
         raise DsmError(f"--claims={args.claims!r} needs --paper PAPER.tex")
     return client_setups()
