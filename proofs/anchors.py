@@ -1,8 +1,7 @@
 """Where the first paper's unlabeled claims sit in its full LaTeX (``proofs/paper/paper.tex``).
 
-The files in ``proofs/paper/displays/`` carry a marker before every unlabeled claim-bearing
-display; the full paper does not, so each marker id also has an anchor here (see
-:mod:`dsm_symbolic.latex.anchors` for the kinds) that finds the same math in the original text.
+The paper has no markers: each unlabeled claim the Python claims read has an anchor here (see
+:mod:`dsm_symbolic.latex.anchors` for the kinds) that finds its math in the original text.
 """
 
 from dsm_symbolic.latex.anchors import after as _after

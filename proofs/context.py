@@ -20,8 +20,6 @@ from .anchors import PAPER_ANCHORS
 from .models import paper_dynamic_loop, paper_static_loop
 from .notation import NOTATION
 
-#: the paper's displays, shipped with the project (one file per section, with markers)
-DISPLAYS = Path(__file__).resolve().parent / "paper" / "displays"
 #: the paper as submitted (no markers; the anchors find its unlabeled claims)
 PAPER_TEX = Path(__file__).resolve().parent / "paper" / "paper.tex"
 
@@ -47,10 +45,8 @@ class _LazyEntries(dict):
 
 def paper_source(paths=None):
     """A :class:`PaperSource` of the paper's notation and anchors: ``paths`` (LaTeX files), or
-    the shipped displays."""
-    if paths is None:
-        return PaperSource.from_dir(DISPLAYS, notation=NOTATION, anchors=PAPER_ANCHORS)
-    return PaperSource(paths, notation=NOTATION, anchors=PAPER_ANCHORS)
+    the paper as submitted (:data:`PAPER_TEX`)."""
+    return PaperSource([PAPER_TEX] if paths is None else paths, notation=NOTATION, anchors=PAPER_ANCHORS)
 
 
 class PaperContext(Context):
@@ -59,7 +55,7 @@ class PaperContext(Context):
     Parameters
     ----------
     paper : PaperSource, optional
-        What the Python claims read (default: the shipped displays, :func:`paper_source`).
+        What the Python claims read (default: the paper as submitted, :func:`paper_source`).
     tex : path, optional
         The full paper the claims file's claims are read from (default :data:`PAPER_TEX`;
         ``None``: a source of several files, where the claims file cannot be read).

@@ -95,9 +95,8 @@ def _measure_reference():
     from dsm_symbolic.latex import LatexDocument, parse_chain
     import dsm_symbolic.latex.convert as convert
 
-    root = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "displays"
-    rows = [r for p in sorted(root.glob("*.tex")) for d in LatexDocument.from_file(p).displays()
-            for r in d.environment.rows]
+    paper = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
+    rows = [r for d in LatexDocument.from_file(paper).displays() for r in d.environment.rows]
     text = [r for r in rows if "\\pi \\left(1-2" in r][0]
     own = convert.read_skeleton
     convert.read_skeleton = lambda src: None

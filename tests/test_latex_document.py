@@ -1,4 +1,5 @@
-"""The LaTeX reader finds every display of the paper, in paper/*.tex and in the full paper."""
+"""The LaTeX reader finds every display of the first paper in its full, unmarked LaTeX: each label, and each
+anchored unlabeled claim."""
 
 from pathlib import Path
 
@@ -11,7 +12,6 @@ from proofs.anchors import PAPER_ANCHORS
 from proofs.notation import NOTATION
 
 ROOT = Path(__file__).resolve().parents[1]
-PAPER_DIR = ROOT / "proofs" / "paper" / "displays"
 FULL_PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
 
 LABELS = [
@@ -38,26 +38,24 @@ MARKERS = sorted(PAPER_ANCHORS)
 
 
 @pytest.fixture(scope="module")
-def paper_docs():
-    files = sorted(PAPER_DIR.glob("*.tex"))
-    assert [f.name for f in files] == ["section2.tex", "section3.tex", "section4.tex", "section5.tex"]
-    return [LatexDocument.from_file(f, anchors=PAPER_ANCHORS, notation=NOTATION) for f in files]
-
-
-@pytest.fixture(scope="module")
 def full():
     return LatexDocument.from_file(FULL_PAPER, anchors=PAPER_ANCHORS, notation=NOTATION)
 
 
+@pytest.fixture(scope="module")
+def paper_docs(full):
+    return [full]
+
+
 def in_paper_dir(docs, id):
-    """The display of id in exactly one of the paper/ files."""
+    """The display of id in the paper."""
     found = []
     for d in docs:
         try:
             found.append(d.display(id))
         except LabelNotFound:
             pass
-    assert len(found) == 1, f"{id!r} found in {len(found)} paper/ files"
+    assert len(found) == 1, f"{id!r} found {len(found)} times"
     return found[0]
 
 
@@ -74,7 +72,7 @@ def same_chains(a, b):
         assert x.part_limits == y.part_limits
 
 
-# ------------------------------------------------------------------ every id, both sources
+# ------------------------------------------------------------------ every id
 
 
 def test_the_brief_s_markers_all_have_anchors():
@@ -93,37 +91,6 @@ def test_each_label_is_in_paper_dir_and_parses(paper_docs, label):
 def test_each_marker_is_in_paper_dir_and_parses(paper_docs, id):
     d = in_paper_dir(paper_docs, id)
     assert all(ch.parts for ch in d.row_chains())
-
-
-@pytest.mark.parametrize("label", LABELS)
-def test_each_label_is_in_the_full_paper_and_reads_as_in_paper_dir(paper_docs, full, label):
-    same_chains(chains_of(full.display(label)), chains_of(in_paper_dir(paper_docs, label)))
-
-
-@pytest.mark.parametrize("id", MARKERS)
-def test_each_marker_id_is_anchored_in_the_full_paper_and_reads_as_in_paper_dir(paper_docs, full, id):
-    a, b = full.display(id), in_paper_dir(paper_docs, id)
-    assert a.rows == b.rows
-    same_chains(a.row_chains(), b.row_chains())
-
-
-def test_every_math_item_of_the_paper_files_is_labeled_or_marked_and_parses(paper_docs):
-    for doc in paper_docs:
-        lines = doc.text.splitlines()
-        for k, line in enumerate(lines):
-            s = line.strip()
-            if s.startswith("$"):
-                assert lines[k - 1].startswith("% dsm:claim "), f"{doc.name}:{k + 1} unmarked"
-            elif s.split("}")[0] in ("\\begin{align", "\\begin{gather", "\\begin{equation",
-                                     "\\begin{subequations") \
-                    and not lines[k - 1].strip().startswith("\\begin{subequations}"):
-                env = s[len("\\begin{"):s.index("}")]
-                body = "\n".join(lines[k:k + 1 + next(j for j, x in enumerate(lines[k:])
-                                                       if x.strip().startswith(f"\\end{{{env}}}"))])
-                assert "\\label{" in body or lines[k - 1].startswith("% dsm:claim "), \
-                    f"{doc.name}:{k + 1} unlabeled and unmarked"
-        for d in doc.displays():
-            assert all(ch.parts for ch in d.row_chains())
 
 
 def test_every_display_of_the_full_paper_parses(full):
@@ -265,7 +232,7 @@ def test_a_file_that_is_not_utf8_is_a_parse_error(tmp_path):
 def test_an_unknown_label_names_the_file_and_the_label(paper_docs):
     with pytest.raises(LabelNotFound) as exc:
         paper_docs[0].display("eq:no_such_thing")
-    assert "section2.tex" in str(exc.value) and "'eq:no_such_thing'" in str(exc.value)
+    assert "paper.tex" in str(exc.value) and "'eq:no_such_thing'" in str(exc.value)
     assert isinstance(exc.value, ParseError) and isinstance(exc.value, ValueError)
 
 
@@ -321,10 +288,12 @@ def test_comments_are_stripped_but_escaped_percent_signs_are_not_comments():
     assert [m[0] for m in doc.inline_math()] == ["x", "x = 2"]
 
 
-def test_an_unknown_id_in_a_file_without_it_falls_through_the_anchors_as_label_not_found(paper_docs):
-    # ssm:imag is anchored to eq:SMC_periodic_frequency, which section2.tex does not contain
+def test_an_anchored_id_in_a_file_without_its_anchor_is_label_not_found():
+    # ssm:imag is anchored to eq:SMC_periodic_frequency, which this file does not contain
+    doc = LatexDocument.from_string("\\begin{equation} x = 1 \\label{eq:other} \\end{equation}\n",
+                                    name="t.tex", anchors=PAPER_ANCHORS)
     with pytest.raises(LabelNotFound):
-        paper_docs[0].display("ssm:imag")
+        doc.display("ssm:imag")
 
 
 def test_a_label_after_a_split_block_gives_the_whole_equation():

@@ -65,14 +65,13 @@ def test_every_non_python_file_inside_a_package_is_listed_as_package_data():
     assert not missed, f"files the wheel would leave out (add them to package-data): {missed}"
 
 
-def test_the_paper_and_its_displays_lie_inside_the_proofs_package():
+def test_the_paper_and_its_claims_file_lie_inside_the_proofs_package():
     # an installed package reads them from site-packages/proofs/paper/, not from a source tree
     import proofs
 
     paper = Path(proofs.__file__).resolve().parent / "paper"
     assert (paper / "paper.tex").stat().st_size > 10_000
-    assert len(list((paper / "displays").glob("*.tex"))) >= 4
-    for p in [paper / "paper.tex", *(paper / "displays").glob("*.tex")]:
+    for p in [paper / "paper.tex", paper / "claims.toml", paper / "LICENSE.md"]:
         assert _matched(*_owner(p)), p
 
 
