@@ -70,7 +70,7 @@ def pytest_sessionfinish(session, exitstatus):
 #: files that read the same session-scoped derivations (below) run in one worker, so each is
 #: derived once per run rather than once per worker that runs one of them
 SHARED_SESSION = {"paper": ("test_proofs.py", "test_coq_kernel.py", "test_coq_coverage.py",
-                            "test_mutants_sample.py")}
+                            "test_mutants_sample.py", "test_docs_proofs.py")}
 _GROUP_OF = {name: group for group, names in SHARED_SESSION.items() for name in names}
 
 
