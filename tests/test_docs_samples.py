@@ -114,7 +114,7 @@ def test_the_draft_of_the_third_order_paper_is_the_sample_of_init(tmp_path, monk
 
 def test_the_lint_run_of_the_first_paper_is_the_sample(capsys, monkeypatch):
     text = (DOCS / "LINT.md").read_text()
-    (block,) = [b for lang, b in blocks_of(text, "") if "133 steps" in b or "steps:" in b]
+    (block,) = [b for lang, b in blocks_of(text, "") if " steps: " in b]
     lines = block.strip("\n").split("\n")
     monkeypatch.chdir(ROOT)
     rc, out, _ = _run(["lint", PAPER], capsys)
