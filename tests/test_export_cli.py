@@ -82,7 +82,7 @@ def test_a_claim_added_to_proofs_appears_in_the_json_the_export_and_the_report(t
     assert cli.main(["proofs", "--out", str(res), "--quiet"]) == 0
     ids = [c["id"] for c in json.loads(res.read_text())["claims"]]
     assert "sample:extra" in ids
-    for args in (["latex", "--run", "--out", str(tmp_path / "d.tex")],
+    for args in (["latex", "--results", str(res), "--out", str(tmp_path / "d.tex")],
                  ["report", "--run", "--out", str(tmp_path / "r.html"), "--no-figures", "--no-table"]):
         assert cli.main(args + ["--quiet"]) == 0
     assert r"\label{sample:extra}" in (tmp_path / "d.tex").read_text()

@@ -1,4 +1,4 @@
-"""``dsm latex``: the derived expressions as LaTeX in the paper's notation (make latex)."""
+"""``dsm latex PAPER``: the derived expressions of a paper's claims as LaTeX in its notation."""
 
 from __future__ import annotations
 
@@ -10,13 +10,19 @@ from pathlib import Path
 
 
 def register(sub):
-    p = sub.add_parser("latex", help="every derived expression as LaTeX in the paper's notation (make latex)")
+    p = sub.add_parser("latex", help="every derived expression of a paper's claims as LaTeX in its notation",
+                       description="Decide the claims of PAPER (its claims file beside it, or --claims) and "
+                                   "write every derived expression as one labelled equation per claim, in "
+                                   "the paper's notation (the claims file's latex spellings of its symbols). "
+                                   "Without PAPER, --results FILE exports a JSON of dsm check or dsm proofs.")
+    from ..export.paper import add_paper_arguments
+
+    add_paper_arguments(p, required=False)
     p.add_argument("--out", default="build/derived.tex", help="body file (default %(default)s)")
     p.add_argument("--standalone", default=None, metavar="FILE",
                    help="standalone document (default: <out>-standalone.tex beside --out)")
-    from ..export.options import add_source_arguments
-
-    add_source_arguments(p)
+    p.add_argument("--results", default=None, metavar="FILE",
+                   help="export this JSON of `dsm check --out` / `dsm proofs` instead of deciding the claims")
     p.add_argument("--check", action="store_true",
                    help="parse every exported expression back with the LaTeX reader and compare (exit 1 on a difference)")
     p.add_argument("--pdf", action="store_true", help="also compile the standalone file with pdflatex")
@@ -24,20 +30,61 @@ def register(sub):
     return p
 
 
+def _load(args):
+    """``(entries, source, names, parse, title)`` of the export: the paper's claims decided now,
+    or the JSON of ``--results``; ``names`` the claims file's spellings (``None``: the default
+    client's paper, named by the client), ``parse`` the reader of ``--check``."""
+    from ..errors import DsmError
+    from ..export.paper import resolve
+    from ..export.progress import bar
+    from ..export.source import entries_from_json, entries_from_results
+
+    if not args.paper:
+        if not args.results:
+            raise DsmError("give the paper: dsm latex PAPER.tex [--claims FILE.toml] "
+                           "(or --results FILE.json to export a saved run)")
+        entries = _from_json(args.results, entries_from_json)
+        return entries, str(args.results), None, None, "Derived expressions"
+    paper = resolve(args, "latex")
+    names = parse = None
+    title = "Derived expressions"
+    if not paper.via_client:
+        names = paper.latex_names()
+        notation = paper.compiled()[1].notation
+        parse = lambda text: notation.expr(text, "round trip")  # noqa: E731 - the paper's reader
+        title = paper.spec.title or f"Derived expressions of {paper.tex.name}"
+    if args.results:
+        entries = _from_json(args.results, entries_from_json)
+    else:
+        entries = entries_from_results(paper.decide(progress=bar(args, label="deciding ")))
+    return entries, str(paper.tex), names, parse, title
+
+
+def _from_json(path, reader):
+    from pathlib import Path as _P
+
+    from ..errors import DsmError
+
+    p = _P(path)
+    if not p.is_file():
+        raise DsmError(f"--results {p}: no such file (write one with dsm check PAPER --out FILE)")
+    return reader(p.read_text())
+
+
 def run(args):
     from ..errors import DsmError
     from ..export import latex as L
-    from ..export.source import load_for_command
 
-    loaded = load_for_command(args, what="latex")
-    out, standalone = L.write(loaded.entries, args.out, standalone_path=args.standalone, source=loaded.source)
-    exports = L.exported_expressions(loaded.entries)
-    doc = {"out": str(out), "standalone": str(standalone), "source": loaded.source,
-           "claims": len(loaded.entries), "displays": len(exports)}
+    entries, source, names, parse, title = _load(args)
+    out, standalone = L.write(entries, args.out, standalone_path=args.standalone, source=source, names=names,
+                              title=title)
+    exports = L.exported_expressions(entries, names)
+    doc = {"out": str(out), "standalone": str(standalone), "source": source,
+           "claims": len(entries), "displays": len(exports)}
     status = 0
     if args.check:
         try:
-            trips = L.roundtrip(exports)
+            trips = L.roundtrip(exports, parse)
         except ImportError as exc:
             raise DsmError(f"--check: {str(exc).splitlines()[0]}") from None
         bad = [t for t in trips if not t.ok]
@@ -53,7 +100,7 @@ def run(args):
     if args.json:
         print(json.dumps(doc, indent=2, sort_keys=True))
     elif not args.quiet:
-        line = f"wrote {out} and {standalone}: {len(exports)} displays for {len(loaded.entries)} claims"
+        line = f"wrote {out} and {standalone}: {len(exports)} displays for {len(entries)} claims"
         if "roundtrip" in doc:
             line += f"; round trip {len(exports) - len(doc['roundtrip']['failed'])}/{len(exports)} equal"
         if args.pdf and doc["pdf"].get("pdf"):

@@ -79,8 +79,9 @@ def _labels(entries):
     return out
 
 
-def exported_expressions(entries):
-    """Every expression the LaTeX export prints, with the label of its display."""
+def exported_expressions(entries, names=None):
+    """Every expression the LaTeX export prints, with the label of its display (``names``: the
+    paper's spellings of its symbols, :func:`~dsm_symbolic.export.printing.paper_latex`)."""
     labels = _labels(entries)
     out = []
     for e in entries:
@@ -89,14 +90,14 @@ def exported_expressions(entries):
             # a list of results (roots, ...): one display each, <label>:1, <label>:2, ...
             parts = [d for d in e.derived if _is_expression(d)]
             for k, d in enumerate(parts, 1):
-                out.append(Exported(e.id, lab if len(parts) == 1 else f"{lab}:{k}", "derived", d, paper_latex(d)))
+                out.append(Exported(e.id, lab if len(parts) == 1 else f"{lab}:{k}", "derived", d, paper_latex(d, names)))
         elif _is_expression(e.derived):
-            out.append(Exported(e.id, lab, "derived", e.derived, paper_latex(e.derived)))
+            out.append(Exported(e.id, lab, "derived", e.derived, paper_latex(e.derived, names)))
         if e.verdict == "ERRATUM" and _is_expression(e.corrected):
-            out.append(Exported(e.id, lab + ":corrected", "corrected", e.corrected, paper_latex(e.corrected)))
+            out.append(Exported(e.id, lab + ":corrected", "corrected", e.corrected, paper_latex(e.corrected, names)))
         diff = getattr(e, "differing_term", None)
         if e.verdict in ("ERRATUM", "REFUTED") and _is_expression(diff):
-            out.append(Exported(e.id, lab + ":difference", "difference", diff, paper_latex(diff)))
+            out.append(Exported(e.id, lab + ":difference", "difference", diff, paper_latex(diff, names)))
     return out
 
 
@@ -117,15 +118,15 @@ def _display(x: Exported):
     return "\\begin{equation}\n\\dsmfit{%s}\n\\label{%s}\n\\end{equation}\n" % (x.latex, x.label)
 
 
-def _counterexample_latex(cx):
+def _counterexample_latex(cx, names=None):
     parts = []
     for k in sorted(cx):
         sym = sp.Symbol(k)
-        parts.append(f"{paper_latex(sym)} = {escape_text(cx[k])}")
+        parts.append(f"{paper_latex(sym, names)} = {escape_text(cx[k])}")
     return ", ".join(parts)
 
 
-def _claim_block(e, exports, labels):
+def _claim_block(e, exports, labels, names=None):
     lines = []
     head = f"\\paragraph{{{escape_text(e.where or e.id)}}} \\dsmid{{{escape_text(e.id)}}}"
     if e.verdict != "VERIFIED":
@@ -155,7 +156,7 @@ def _claim_block(e, exports, labels):
         note.append(escape_text(e.note) + ".")
     lines.append("{\\small " + " ".join(note) + "}")
     if e.counterexample:
-        lines.append(f"{{\\small Counterexample: ${_counterexample_latex(e.counterexample)}$.}}")
+        lines.append(f"{{\\small Counterexample: ${_counterexample_latex(e.counterexample, names)}$.}}")
     diff = [x for x in mine if x.role == "difference"]
     if diff:
         lines.append("Paper minus derived:")
@@ -177,11 +178,11 @@ def _claim_block(e, exports, labels):
     return "\n\n".join(lines) + "\n"
 
 
-def body(entries, *, source=""):
-    """The text of ``derived.tex``."""
+def body(entries, *, source="", names=None):
+    """The text of ``derived.tex`` (``names``: the paper's spellings of its symbols)."""
     from .source import totals_of
 
-    exports = exported_expressions(entries)
+    exports = exported_expressions(entries, names)
     labels = _labels(entries)
     t = totals_of(entries)
     out = [
@@ -197,9 +198,9 @@ def body(entries, *, source=""):
         "",
     ]
     for sec, es in _sections(entries):
-        out.append(f"\\subsection*{{Section {escape_text(sec)}}}")
+        out.append(f"\\subsection*{{Section {escape_text(sec)}}}" if sec else "\\subsection*{Claims}")
         for e in es:
-            out.append(_claim_block(e, exports, labels))
+            out.append(_claim_block(e, exports, labels, names))
     return "\n".join(out) + "\n"
 
 
@@ -209,15 +210,15 @@ def standalone(body_text, *, title="Derived expressions"):
             + f"{{\\Large {escape_text(title)}}}\n\n" + body_text + "\\end{document}\n")
 
 
-def write(entries, out, *, standalone_path=None, source=""):
+def write(entries, out, *, standalone_path=None, source="", names=None, title="Derived expressions"):
     """Write ``derived.tex`` (and the standalone file beside it); returns both paths."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    text = body(entries, source=source)
+    text = body(entries, source=source, names=names)
     out.write_text(text)
     sp_path = Path(standalone_path) if standalone_path else out.with_name(out.stem + "-standalone.tex")
     sp_path.parent.mkdir(parents=True, exist_ok=True)
-    sp_path.write_text(standalone(text))
+    sp_path.write_text(standalone(text, title=title))
     return out, sp_path
 
 
@@ -382,6 +383,11 @@ def _same(a, b):
     d = sp.cancel(sp.together(a - b))
     if d == 0:
         return True, "cancel(a - b) = 0"
+    if d.is_Number and b.has(sp.Float):
+        # a floating-point number printed to its 15 digits reads back within its last digits
+        scale = max(abs(sp.Float(b.evalf(15))), sp.Float(1e-300))
+        if abs(d) <= scale * sp.Float(1e-13):
+            return True, f"floats equal to 13 digits (difference {float(d):.1e})"
     from ..decide import _has_radicals
 
     if not _has_radicals(d):

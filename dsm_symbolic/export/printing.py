@@ -20,7 +20,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-from ..notation import symbol_latex
+from ..notation import SYMBOL_LATEX, symbol_latex
 
 #: the paper's macros (its preamble uses ``\DeclareMathOperator``); ``\providecommand`` keeps a
 #: host document's own definitions.  Needs amsmath.
@@ -35,15 +35,18 @@ MACROS = (
 class PaperLatexPrinter(LatexPrinter):
     """SymPy's LaTeX printer with the paper's symbol names and macros."""
 
-    def __init__(self, settings=None):
+    def __init__(self, settings=None, names=None):
         base = {"mat_str": "pmatrix", "mat_delim": ""}
         base.update(settings or {})
         super().__init__(base)
+        # a claims file's paper: its spellings (the ``latex`` of each symbol) over the library's
+        # own names; otherwise the library's with the default client's (symbol_latex)
+        self._names = symbol_latex() if names is None else {**SYMBOL_LATEX, **names}
         # ImaginaryUnit prints through its own _latex hook, which reads this setting
         self._settings["imaginary_unit_latex"] = r"\imag"
 
     def _print_Symbol(self, expr, style="plain"):
-        name = symbol_latex().get(expr.name)
+        name = self._names.get(expr.name)
         if name is not None:
             return name
         return super()._print_Symbol(expr, style=style)
@@ -67,7 +70,7 @@ class PaperLatexPrinter(LatexPrinter):
         # N{\left(x\right)}, which reads as a product.
         name = getattr(expr.func, "__name__", None)
         if isinstance(expr.func, sp.core.function.UndefinedFunction):
-            head = symbol_latex().get(name) or self._deal_with_super_sub(name)
+            head = self._names.get(name) or self._deal_with_super_sub(name)
             args = ", ".join(self._print(a) for a in expr.args)
             tex = r"%s\left(%s\right)" % (head, args)
             return self._do_exponent(tex, exp)
@@ -102,17 +105,18 @@ class PaperLatexPrinter(LatexPrinter):
         return self._logic_join(expr.args, altchar or r"\Leftrightarrow", 1)
 
 
-def paper_latex(obj, **settings):
-    """LaTeX of a SymPy object (or a list/tuple of them) in the paper's notation."""
+def paper_latex(obj, names=None, **settings):
+    """LaTeX of a SymPy object (or a list/tuple of them) in the paper's notation; ``names``
+    (symbol name -> LaTeX) are the paper's own spellings, over the library's."""
     if obj is None:
         return None
     if isinstance(obj, str):
         return r"\text{%s}" % escape_text(obj)
     if isinstance(obj, (list, tuple)):
-        return r",\quad ".join(paper_latex(o, **settings) for o in obj)
+        return r",\quad ".join(paper_latex(o, names, **settings) for o in obj)
     if isinstance(obj, bool):
         obj = sp.true if obj else sp.false
-    return PaperLatexPrinter(settings).doprint(obj)
+    return PaperLatexPrinter(settings, names).doprint(obj)
 
 
 _TEXT_ESCAPES = {

@@ -1,0 +1,120 @@
+"""The paper an output command is about: ``dsm latex|figures|table PAPER [--claims FILE]``.
+
+:func:`resolve` finds the claims file as ``dsm check`` does (``--claims FILE``, else
+``<stem>.claims.toml`` or ``claims.toml`` beside the paper) and says who decides its claims: a
+paper whose claims file is the default client's own (:func:`dsm_symbolic.client.whose_claims`)
+keeps the client's outputs (its figures, its table); any other paper is compiled from its
+claims file (:func:`dsm_symbolic.claimsfile.compile_file`) and its outputs are built from the
+claims file alone (:mod:`.paper_table`, :mod:`.paper_figures`).  Every bad input (no such
+paper, no claims file, a claims file without models, an unknown model) is a one-line
+:class:`~dsm_symbolic.errors.DsmError`, exit code 2.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import DsmError
+
+
+@dataclass
+class Paper:
+    """A paper and its claims file; ``client`` is set when the default client decides them."""
+
+    tex: Path
+    claims: Path
+    client: object = None
+    _compiled: list = field(default_factory=list, repr=False)
+
+    @property
+    def via_client(self):
+        return self.client is not None
+
+    def compiled(self):
+        """``(registry, context)`` of the claims file read from the paper (compiled once)."""
+        if not self._compiled:
+            from ..claimsfile import compile_file
+
+            try:
+                self._compiled.append(compile_file(self.tex, self.claims))
+            except RecursionError:
+                raise DsmError(f"{self.claims}: nested too deeply") from None
+        return self._compiled[0]
+
+    @property
+    def spec(self):
+        return self.compiled()[1].spec
+
+    def models(self, wanted=None):
+        """``{name: PaperModel}`` of the claims file, or those named in ``wanted``."""
+        ctx = self.compiled()[1]
+        if not ctx.models:
+            raise DsmError(f"{self.claims}: the claims file declares no [models.NAME]")
+        if not wanted:
+            return dict(ctx.models)
+        unknown = [m for m in wanted if m not in ctx.models]
+        if unknown:
+            raise DsmError(f"--model {unknown[0]!r}: no such model in {self.claims} "
+                           f"(models: {', '.join(ctx.models)})")
+        return {m: ctx.models[m] for m in wanted}
+
+    def latex_names(self):
+        """``{symbol name: LaTeX}``: the first ``latex`` spelling of each declared symbol."""
+        spec = schema_load(self.claims)
+        return {name: sy.latex[0] for name, sy in spec.symbols.items() if sy.latex}
+
+    def decide(self, ids=None, progress=None, workers=2):
+        """The runner's results for the paper's claims (``ids``: only those), every claim read
+        from the paper's file, as ``dsm check PAPER`` decides them; with the client, its
+        registry read from the paper (its Python claims too)."""
+        from .. import claims as C
+
+        if self.via_client:
+            reg = self.client.registry(paper=self.tex, claims=self.claims)
+            ctx = self.client.context([self.tex], claims=self.claims)
+        else:
+            reg, ctx = self.compiled()
+        ctx.allow_absent = True
+        return C.run_parallel(reg, lambda: ctx, ids=ids, progress=progress, keep_expressions=True,
+                              workers=workers)
+
+
+def schema_load(path):
+    from ..claimsfile import schema
+
+    return schema.load(path)
+
+
+def add_paper_arguments(p, *, required=True):
+    """The ``PAPER`` argument and ``--claims`` of the output commands."""
+    p.add_argument("paper", nargs=None if required else "?", default=None, metavar="PAPER",
+                   help="the paper's LaTeX file (its claims file beside it, as dsm check finds it)")
+    p.add_argument("--claims", default=None, metavar="FILE.toml",
+                   help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
+
+
+def resolve(args, what):
+    """The :class:`Paper` of ``args.paper`` and ``args.claims`` (one-line errors, exit 2)."""
+    from ..claimsfile import find_claims_file
+    from ..client import default_client, whose_claims
+
+    if not getattr(args, "paper", None):
+        raise DsmError(f"give the paper: dsm {what} PAPER.tex [--claims FILE.toml]")
+    tex = Path(args.paper)
+    if not tex.is_file():
+        raise DsmError(f"{tex}: no such file")
+    if args.claims:
+        claims = Path(args.claims)
+        if not claims.is_file():
+            raise DsmError(f"--claims {claims}: no such file")
+    else:
+        claims = find_claims_file(tex)
+        if claims is None:
+            raise DsmError(f"{tex}: no claims file beside it ({tex.stem}.claims.toml or claims.toml; "
+                           "give --claims FILE.toml, or draft one with dsm init)")
+    client = default_client()
+    via_client, theirs = whose_claims(claims, client)
+    if via_client:
+        return Paper(tex, theirs or claims, client)
+    return Paper(tex, claims)
