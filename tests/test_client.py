@@ -71,12 +71,13 @@ def test_a_module_without_a_client_function_is_rejected(monkeypatch):
         CL.load_client("json")
 
 
-def test_a_client_without_a_table_makes_dsm_table_fail_with_one_line(monkeypatch, capsys):
+def test_dsm_table_without_a_paper_is_a_one_line_usage_error(monkeypatch, capsys):
+    # the table is a paper's (its claims file's table claims), never the default client's
     monkeypatch.setenv("DSM_CLIENT", "_samples")
     monkeypatch.setattr(CL, "_LOADED", {})
     assert main(["table"]) == 2
     err = capsys.readouterr().err
-    assert err.strip() == "dsm table: error: client 'samples' provides no 'table'"
+    assert err.strip() == "dsm table: error: give the paper: dsm table PAPER.tex [--claims FILE.toml]"
 
 
 def test_another_client_runs_its_own_claims(monkeypatch, tmp_path, capsys):

@@ -57,10 +57,10 @@ def test_table_text_and_json(capsys, monkeypatch):
 
     once = dataclasses.replace(CL.default_client(), table=functools.cache(CL.default_client().table))
     monkeypatch.setattr(CL, "default_client", lambda: once)
-    assert main(["table"]) == 0
+    assert main(["table", "proofs/paper/paper.tex"]) == 0
     text = capsys.readouterr().out
     assert "supported" in text and "ssm-0.01" in text
-    rc, d = _json(capsys, ["table"])
+    rc, d = _json(capsys, ["table", "proofs/paper/paper.tex"])
     assert rc == 0 and d["supported_reading"] == "g=39.6"
 
 

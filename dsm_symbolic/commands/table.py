@@ -1,4 +1,4 @@
-"""``dsm table``: the paper's printed table recomputed (HB, exact orbit, simulation, deviations)."""
+"""``dsm table PAPER``: every table of a paper's claims file recomputed, cell by cell."""
 
 from __future__ import annotations
 
@@ -7,15 +7,20 @@ from ..numeric._cli import emit
 
 def register(subparsers):
     p = subparsers.add_parser(
-        "table", help="the paper's table of amplitudes recomputed cell by cell",
-        description="The paper's printed table of HB and simulated values, cell by cell, beside the "
-                    "closed forms, the harmonic balance, the exact orbit and the event-driven "
-                    "simulation, and what explains each value the exact orbit does not reproduce.  "
-                    "Scenarios and printed values are the paper's (its client's table).")
+        "table", help="every table of a paper's claims file recomputed cell by cell",
+        description="Recompute every table claim of PAPER's claims file (beside it, or --claims): per "
+                    "cell the printed number, the exact HB value or the orbit, the verdict and the "
+                    "method.  The default client's paper keeps its own table (HB, exact orbit, "
+                    "event-driven simulation and what explains each value the orbit does not "
+                    "reproduce; --x0 and --no-search are for it).")
+    from ..export.paper import add_paper_arguments
+
+    add_paper_arguments(p, required=False)
+    p.add_argument("--out", default=None, metavar="FILE.json", help="also write the JSON here")
     p.add_argument("--x0", type=float, default=None,
-                   help="initial x = z of the simulation column (default: the paper's)")
+                   help="the default client's paper: initial x = z of the simulation column")
     p.add_argument("--no-search", action="store_true",
-                   help="skip the search for explanations (fixed steps, finite runs)")
+                   help="the default client's paper: skip the search for explanations")
     p.set_defaults(func=run)
     return p
 
@@ -23,11 +28,30 @@ def register(subparsers):
 def run(args) -> int:
     import math
 
-    from ..client import default_client
-    from ..errors import NumericError
+    from ..errors import DsmError, NumericError
+    from ..export.paper import resolve
 
-    if args.x0 is not None and not (math.isfinite(args.x0) and args.x0 != 0):
-        raise NumericError(f"x0={args.x0!r} must be finite and non-zero")
-    table = default_client().need("table")(args.x0, search=not args.no_search)
-    emit(args, table.to_json(), table.render_text())
+    paper = resolve(args, "table")
+    if paper.via_client:
+        if args.x0 is not None and not (math.isfinite(args.x0) and args.x0 != 0):
+            raise NumericError(f"x0={args.x0!r} must be finite and non-zero")
+        table = paper.client.need("table")(args.x0, search=not args.no_search)
+        payload, text = table.to_json(), table.render_text()
+    else:
+        if args.x0 is not None or args.no_search:
+            raise DsmError("--x0 and --no-search are options of the default client's table; "
+                           f"{paper.tex} has its tables in {paper.claims}")
+        from ..export import paper_table
+        from ..export.progress import bar
+
+        payload = paper_table.compute(paper, progress=bar(args, label="table "))
+        text = paper_table.render_text(payload)
+    if args.out:
+        from pathlib import Path
+
+        from ..numeric._json import dumps
+
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.out).write_text(dumps(payload) + "\n")
+    emit(args, payload, text)
     return 0
