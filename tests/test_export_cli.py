@@ -65,7 +65,8 @@ def test_dsm_figures_makes_the_chosen_figure(tmp_path, capsys, monkeypatch):
     # without results/region_map.json the map is computed; coarser here than dsm figures' default
     monkeypatch.setattr(figdata, "REGION_MAP", tmp_path / "absent.json")
     monkeypatch.setattr(figdata, "COARSE_DEPTH", 6)
-    assert cli.main(["figures", "--out", str(tmp_path), "--only", "fig:remark2_region_map", "--json"]) == 0
+    assert cli.main(["figures", "proofs/paper/paper.tex", "--out", str(tmp_path), "--only", "fig:remark2_region_map",
+                     "--json"]) == 0
     man = json.loads(capsys.readouterr().out)
     assert [m["id"] for m in man] == ["fig:remark2_region_map"]
     assert (tmp_path / "remark2_region_map.png").exists() and (tmp_path / "remark2_region_map.svg").exists()

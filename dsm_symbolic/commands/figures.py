@@ -1,4 +1,6 @@
-"""``dsm figures``: the paper's figures from the derivations and the numeric layer (make figures)."""
+"""``dsm figures PAPER``: per model of a paper's claims file, the Nyquist plot with the HB
+solutions, the HB against each swept parameter and the periodic orbit (PNG, SVG and the
+plotted numbers in figures.json); the default client's paper keeps its own figures."""
 
 from __future__ import annotations
 
@@ -6,24 +8,64 @@ import json
 
 
 def register(sub):
-    p = sub.add_parser("figures", help="the paper's figures as PNG and SVG (make figures)")
+    p = sub.add_parser("figures", help="a paper's figures: Nyquist and HB, HB sweeps, the periodic orbit",
+                       description="For each model of PAPER's claims file (beside it, or --claims): the "
+                                   "Nyquist plot in the convention of the paper's HB equation with the HB "
+                                   "solutions marked, the HB frequency and amplitude against each parameter "
+                                   "the claims file varies (or --sweep), and the periodic orbit's time series "
+                                   "and phase portrait; figures.json holds the plotted numbers.")
+    from ..export.paper import add_paper_arguments
+
+    add_paper_arguments(p, required=False)
     p.add_argument("--out", default="build/figures", help="output directory (default %(default)s)")
     p.add_argument("--only", action="append", default=None, metavar="ID",
                    help="make only this figure id (repeatable; an unknown id is an error naming the known ones)")
+    p.add_argument("--model", action="append", default=None, metavar="NAME",
+                   help="only the figures of this model of the claims file (repeatable)")
+    p.add_argument("--sweep", action="append", default=None, metavar="NAME=LO:HI",
+                   help="also sweep this parameter over [LO, HI] (exact numbers; repeatable)")
+    p.add_argument("--points", type=int, default=25, help="points of each sweep (default %(default)s)")
+    p.add_argument("--no-orbits", action="store_true", help="sweeps: the HB alone, no orbit per point")
     p.add_argument("--format", action="append", default=None, choices=("png", "svg", "pdf"),
                    help="file formats (repeatable; default png and svg)")
     p.set_defaults(func=run)
     return p
 
 
+def _registry(args, paper):
+    """The figures of ``paper``: the default client's, or the claims file's models'."""
+    import sys
+
+    from ..errors import DsmError
+
+    if paper.via_client:
+        if args.model or args.sweep or args.no_orbits:
+            raise DsmError("--model, --sweep and --no-orbits are for a claims file's models; "
+                           f"{paper.tex} has the default client's figures (choose them with --only)")
+        return None
+    from ..export import paper_figures as PF
+
+    if args.points < 2:
+        raise DsmError(f"--points {args.points}: a sweep needs at least 2 points")
+    declared = dict(PF.parse_sweep(t) for t in args.sweep or ())
+    reg, notes = PF.figures(paper, args.model, declared, points=args.points, orbits=not args.no_orbits)
+    if not (args.quiet or args.json):
+        for n in notes:
+            sys.stderr.write(f"dsm figures: {n}\n")
+    return reg
+
+
 def run(args):
     from ..export.figures import write_all
+    from ..export.paper import resolve
     from ..export.progress import bar
 
+    paper = resolve(args, "figures")
     formats = tuple(args.format) if args.format else ("png", "svg")
     if "png" not in formats:
         formats = ("png",) + formats  # the report embeds the PNGs
-    manifest = write_all(args.out, only=args.only, formats=formats, progress=bar(args, label="figures "))
+    manifest = write_all(args.out, only=args.only, formats=formats, progress=bar(args, label="figures "),
+                         figures=_registry(args, paper))
     if args.json:
         print(json.dumps(manifest, indent=2, sort_keys=True, default=str))
     elif not args.quiet:

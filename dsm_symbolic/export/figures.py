@@ -50,7 +50,7 @@ LOOK = {
 }
 MARK = {"static": "o", "dynamic": "s"}
 
-def _mpl():
+def pyplot():
     import matplotlib
 
     matplotlib.use("Agg", force=True)
@@ -87,7 +87,7 @@ def harmonic_balance_figure(data):
     One panel per ``tau``; the window is scaled to the static loop's crossing ``X = Re G(i w_p)``, an
     inset zooms on the DSM's crossing, and the legend carries ``(w_p, sigma_hat)`` of each one.
     """
-    plt = _mpl()
+    plt = pyplot()
     panels = data["panels"]
     fig, axes = plt.subplots(len(panels), 1, figsize=(WIDTH, 2.45 * len(panels)), squeeze=False)
     for ax, p in zip(axes[:, 0], panels):
@@ -172,7 +172,7 @@ def simulation_figure(data):
     Where the DSM's amplitude is under a quarter of the SSM's, a row with the DSM
     alone on its own scale follows each signal's row.
     """
-    plt = _mpl()
+    plt = pyplot()
     hatches = {"static": "////", "dynamic": "\\\\\\\\"}
     shades = {"static": "0.88", "dynamic": "0.70"}
     rows = []
@@ -232,7 +232,7 @@ def simulation_numbers(data):
 
 
 def region_map_figure(data):
-    plt = _mpl()
+    plt = pyplot()
     from matplotlib.patches import Patch, Rectangle
 
     style = {"true": {"facecolor": "0.80", "hatch": "", "edgecolor": "0.80"},
@@ -295,7 +295,7 @@ def region_map_numbers(data):
 
 
 def amplitude_figure(data):
-    plt = _mpl()
+    plt = pyplot()
     fig, axes = plt.subplots(2, 1, figsize=(WIDTH, 3.6), sharex=True)
     tau = data["tau"]
     for ax, key, ylabel in ((axes[0], "sigma", r"$\hat\sigma$ (a.u.)"), (axes[1], "x", r"$\hat x$ (a.u.)")):
