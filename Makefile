@@ -24,17 +24,19 @@ proofs: $(STAMP)        ## re-derive and decide every claim; results/proofs.json
 test: $(STAMP)          ## the test suite
 	$(PY) -m pytest -n auto --dist loadgroup
 
-table: $(STAMP)         ## Table I with exact orbits and simulations
-	$(DSM) table
+PAPER  ?= proofs/paper/paper.tex
+
+table: $(STAMP)         ## the paper's tables recomputed (PAPER=..., default the first paper)
+	$(DSM) table $(PAPER)
 
 region: $(STAMP)        ## Remark 2 region map (rigorous boxes); results/region_map.json
 	$(DSM) region
 
 latex: $(STAMP)         ## derived expressions as LaTeX; build/derived.tex
-	$(DSM) latex --out build/derived.tex
+	$(DSM) latex $(PAPER) --out build/derived.tex
 
 figures: $(STAMP)       ## the paper's figures; build/figures/
-	$(DSM) figures --out build/figures
+	$(DSM) figures $(PAPER) --out build/figures
 
 report: $(STAMP)        ## static HTML report; build/report.html
 	$(DSM) report --out build/report.html
