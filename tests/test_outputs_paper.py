@@ -176,3 +176,17 @@ def test_the_hb_residual_is_that_of_the_loop_not_of_its_own_numbers():
     assert abs(_g_switch(w) * 4 / (math.pi * a) - 1) < 1e-12
     assert abs(_g_switch(1.01 * w) * 4 / (math.pi * a) - 1) > 1e-3
     assert abs(cmath.phase(-_g_switch(w))) == pytest.approx(math.pi, abs=1e-9)
+
+
+def test_a_power_of_gamma_prints_as_the_reader_reads_it_back():
+    import sympy as sp
+
+    from dsm_symbolic.export.paper import Paper
+    from dsm_symbolic.export.printing import paper_latex
+
+    st = ROOT / "examples/papers/super_twisting"
+    notation = Paper(st / "paper.tex", st / "claims.toml").compiled()[1].notation
+    e = sp.gamma(sp.Rational(5, 4)) ** 2 / sp.gamma(sp.Rational(7, 4))
+    tex = paper_latex(e)
+    assert r"\Gamma^{" not in tex  # SymPy's \Gamma^{2}(x) reads as a power of a symbol Gamma
+    assert sp.simplify(notation.expr(tex, "test") - e) == 0

@@ -61,6 +61,11 @@ class PaperLatexPrinter(LatexPrinter):
         tex = r"\Imag\lbrace %s \rbrace" % self._print(expr.args[0])
         return self._do_exponent(tex, exp)
 
+    def _print_gamma(self, expr, exp=None):
+        # Gamma(x)^2, not SymPy's \Gamma^{2}(x), which reads as a power of a symbol Gamma
+        tex = r"\Gamma\left(%s\right)" % self._print(expr.args[0])
+        return tex if exp is None else r"%s^{%s}" % (tex, exp)
+
     def _print_sign(self, expr, exp=None):
         tex = r"\sign\left(%s\right)" % self._print(expr.args[0])
         return self._do_exponent(tex, exp)
