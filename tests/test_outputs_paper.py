@@ -52,7 +52,8 @@ def test_latex_of_a_claims_file_paper_is_in_its_notation_reads_back_and_compiles
     assert standalone.with_suffix(".pdf").stat().st_size > 1000
 
 
-def test_table_recomputes_every_cell_and_the_deliberate_error_is_refuted(tmp_path, capsys):
+def test_table_recomputes_every_cell_and_the_deliberate_error_is_refuted(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)  # the paper named as docs/OUTPUTS.md names it
     rc, doc = _json(capsys, ["table", str(THIRD), "--out", str(tmp_path / "t.json")])
     assert rc == 0 and json.loads((tmp_path / "t.json").read_text()) == doc
     (t,) = doc["tables"]
@@ -68,9 +69,13 @@ def test_table_recomputes_every_cell_and_the_deliberate_error_is_refuted(tmp_pat
         assert cells["sigma-orbit"]["value"] > cells["sigma-hb"]["value"]
     wrong = t["rows"][1]["cells"]["sigma-hb"]
     assert wrong["verdict"] == "REFUTED" and wrong["printed"] == "0.1532"
-    cli.main(["table", str(THIRD)])
+    cli.main(["table", str(THIRD.relative_to(ROOT))])
     text = capsys.readouterr().out
     assert "tab:values" in text and "table:tau=0.1:sigma-hb: REFUTED" in text
+    # docs/OUTPUTS.md shows this run as it is
+    doc = (ROOT / "docs/OUTPUTS.md").read_text()
+    shown = doc.split("$ dsm table examples/papers/smc_third_order/paper.tex\n", 1)[1].split("```", 1)[0]
+    assert shown == text
 
 
 @pytest.fixture(scope="module")

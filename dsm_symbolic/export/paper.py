@@ -61,8 +61,7 @@ class Paper:
 
     def latex_names(self):
         """``{symbol name: LaTeX}``: the first ``latex`` spelling of each declared symbol."""
-        spec = schema_load(self.claims)
-        return {name: sy.latex[0] for name, sy in spec.symbols.items() if sy.latex}
+        return {name: sy.latex[0] for name, sy in self.spec.symbols.items() if sy.latex}
 
     def decide(self, ids=None, progress=None, workers=2):
         """The runner's results for the paper's claims (``ids``: only those), every claim read
@@ -78,12 +77,6 @@ class Paper:
         ctx.allow_absent = True
         return C.run_parallel(reg, lambda: ctx, ids=ids, progress=progress, keep_expressions=True,
                               workers=workers)
-
-
-def schema_load(path):
-    from ..claimsfile import schema
-
-    return schema.load(path)
 
 
 def add_paper_arguments(p, *, required=True):
