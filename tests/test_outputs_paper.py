@@ -195,3 +195,19 @@ def test_a_power_of_gamma_prints_as_the_reader_reads_it_back():
     tex = paper_latex(e)
     assert r"\Gamma^{" not in tex  # SymPy's \Gamma^{2}(x) reads as a power of a symbol Gamma
     assert sp.simplify(notation.expr(tex, "test") - e) == 0
+
+
+def test_a_paper_in_the_switch_form_gets_g_sw_against_1_over_n(tmp_path):
+    from dsm_symbolic.export import paper_figures as PF
+    from dsm_symbolic.export.paper import Paper
+
+    shutil.copy(THIRD, tmp_path / "paper.tex")
+    text = (THIRD.parent / "claims.toml").read_text()
+    assert text.count('transfer = "feedback"') == 1
+    (tmp_path / "claims.toml").write_text(text.replace('transfer = "feedback"', 'transfer = "switch"'))
+    paper = Paper(tmp_path / "paper.tex", tmp_path / "claims.toml")
+    data = PF.nyquist(paper.models()["smc"], paper.spec)
+    (p,) = data["intersections"]
+    assert data["convention"] == "switch"
+    assert complex(p["re"], p["im"]) == pytest.approx(_g_switch(p["frequency"]), rel=1e-9)
+    assert p["re"] > 0 and p["locus_re"] == pytest.approx(math.pi * p["amplitude"] / 4, rel=1e-9)
