@@ -211,3 +211,15 @@ def test_a_paper_in_the_switch_form_gets_g_sw_against_1_over_n(tmp_path):
     assert data["convention"] == "switch"
     assert complex(p["re"], p["im"]) == pytest.approx(_g_switch(p["frequency"]), rel=1e-9)
     assert p["re"] > 0 and p["locus_re"] == pytest.approx(math.pi * p["amplitude"] / 4, rel=1e-9)
+
+
+def test_the_first_paper_keeps_its_figures_and_its_models_get_the_generic_ones(tmp_path, capsys):
+    # --model: the figures of a model of proofs/paper/claims.toml (its HB equation is in the
+    # switch form: G_sw(jw) against 1/N(a)); without it, the client's own figures (test_export_cli)
+    rc, man = _json(capsys, ["figures", "proofs/paper/paper.tex", "--model", "ssm", "--only", "fig:nyquist-ssm",
+                             "--out", str(tmp_path), "--format", "png"])
+    assert rc == 0 and [m["id"] for m in man] == ["fig:nyquist-ssm"]
+    num = man[0]["numbers"]
+    (p,) = num["intersections"]
+    assert num["convention"] == "switch" and p["re"] > 0 and p["hb_residual"] < 1e-9
+    assert p["locus_re"] == pytest.approx(math.pi * p["amplitude"] / 4, rel=1e-9)

@@ -33,16 +33,18 @@ def register(sub):
 
 
 def _registry(args, paper):
-    """The figures of ``paper``: the default client's, or the claims file's models'."""
+    """The figures of ``paper``: the default client's (``None``), or those of the claims file's
+    models (every model, or those of ``--model``; for the client's paper, ``--model`` chooses
+    its claims file's models instead of the client's figures)."""
     import sys
 
     from ..errors import DsmError
 
-    if paper.via_client:
-        if args.model or args.sweep or args.no_orbits:
-            raise DsmError("--model, --sweep and --no-orbits are for a claims file's models; "
-                           f"{paper.tex} has the default client's figures (choose them with --only)")
-        return None
+    if paper.via_client and not args.model:
+        if args.sweep or args.no_orbits:
+            raise DsmError(f"--sweep and --no-orbits are for a claims file's models: {paper.tex} has the "
+                           "default client's figures (give --model NAME for the figures of one of its models)")
+        return None  # the client's own figures
     from ..export import paper_figures as PF
 
     if args.points < 2:

@@ -32,12 +32,17 @@ class Paper:
         return self.client is not None
 
     def compiled(self):
-        """``(registry, context)`` of the claims file read from the paper (compiled once)."""
+        """``(registry, context)`` of the claims file read from the paper (compiled once; the
+        default client's claims file lazily, as the client compiles it, its claims read when
+        decided: only its models are used here)."""
         if not self._compiled:
             from ..claimsfile import compile_file
 
+            # the client's claims file may rest on its Python claims (decided by the client)
+            external = [c.id for c in self.client.registry()] if self.via_client else ()
             try:
-                self._compiled.append(compile_file(self.tex, self.claims))
+                self._compiled.append(compile_file(self.tex, self.claims, external=external,
+                                                   lazy=self.via_client))
             except RecursionError:
                 raise DsmError(f"{self.claims}: nested too deeply") from None
         return self._compiled[0]
