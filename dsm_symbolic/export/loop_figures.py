@@ -90,7 +90,7 @@ def sweep_figure(data):
         ax.plot(x, [r[f"hb_{key}"] for r in data["rows"]], color="0.0", marker=".", ms=3, label="HB")
         if any(r.get(f"orbit_{key}") is not None for r in data["rows"]):
             ax.plot(x, [r.get(f"orbit_{key}") for r in data["rows"]], color="0.35", ls=(0, (4, 1.5)),
-                    marker="s", ms=2.5, mfc="white", label="exact orbit")
+                    marker="s", ms=2.5, mfc="white", label="periodic orbit")
         if data["log"]:
             ax.set_xscale("log")
             ys = [r[f"{src}_{key}"] for r in data["rows"] for src in ("hb", "closed", "orbit")
