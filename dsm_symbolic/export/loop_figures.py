@@ -125,8 +125,14 @@ def orbit_figure(data):
     a1.set_xlabel(r"$t$ (s)")
     a1.set_ylabel(r"$\sigma$")
     a1.grid(True)
-    a1.set_title(f"model {data['model']}: period {o['period']:.4g} s, amplitude {o['amplitude']:.3g}", loc="left")
+    a1.set_title(f"model {data['model']}: period {o['period']:.4g} s, amplitude {o['amplitude']:.3g}", loc="left",
+                 pad=11)
     a2.plot(data["sigma"], data["dsigma"], color="0.0")
+    from matplotlib.ticker import MaxNLocator
+
+    for ax in (a1, a2):
+        ax.ticklabel_format(axis="both", style="sci", scilimits=(-3, 4))
+    a2.xaxis.set_major_locator(MaxNLocator(5))
     a2.set_xlabel(r"$\sigma$")
     a2.set_ylabel(r"$\dot\sigma$")
     a2.grid(True)
