@@ -65,7 +65,8 @@ def test_dsm_figures_makes_the_chosen_figure(tmp_path, capsys, monkeypatch):
     # without results/region_map.json the map is computed; coarser here than dsm figures' default
     monkeypatch.setattr(figdata, "REGION_MAP", tmp_path / "absent.json")
     monkeypatch.setattr(figdata, "COARSE_DEPTH", 6)
-    assert cli.main(["figures", "--out", str(tmp_path), "--only", "fig:remark2_region_map", "--json"]) == 0
+    assert cli.main(["figures", "proofs/paper/paper.tex", "--out", str(tmp_path), "--only", "fig:remark2_region_map",
+                     "--json"]) == 0
     man = json.loads(capsys.readouterr().out)
     assert [m["id"] for m in man] == ["fig:remark2_region_map"]
     assert (tmp_path / "remark2_region_map.png").exists() and (tmp_path / "remark2_region_map.svg").exists()
@@ -82,7 +83,7 @@ def test_a_claim_added_to_proofs_appears_in_the_json_the_export_and_the_report(t
     assert cli.main(["proofs", "--out", str(res), "--quiet"]) == 0
     ids = [c["id"] for c in json.loads(res.read_text())["claims"]]
     assert "sample:extra" in ids
-    for args in (["latex", "--run", "--out", str(tmp_path / "d.tex")],
+    for args in (["latex", "--results", str(res), "--out", str(tmp_path / "d.tex")],
                  ["report", "--run", "--out", str(tmp_path / "r.html"), "--no-figures", "--no-table"]):
         assert cli.main(args + ["--quiet"]) == 0
     assert r"\label{sample:extra}" in (tmp_path / "d.tex").read_text()
