@@ -195,28 +195,3 @@ def claims_client(spec, allow: bool):
         raise ClientError(f"{spec.source}: paper.python_claims lists {missing[0]!r}, which module "
                           f"{spec.python!r} does not decide")
     return client
-
-
-def whose_claims(claims, client):
-    """``(via_client, claims_file)``: whether the client decides the paper's claims, and the
-    claims file it reads (``None``: its own).
-
-    The client decides them when there is no claims file (``claims`` is None), when ``claims``
-    is the client's own claims file, or when ``claims`` rests (``depends_on``) on claims it does
-    not hold that the client's registry does (a copy of the client's claims file, beside a copy
-    of its paper); any other claims file is checked on its own (:func:`run_check`)."""
-    own = client.claims_file
-    if claims is None:
-        return True, None
-    if own is not None and Path(claims).resolve() == Path(own).resolve():
-        return True, None
-    if own is None:
-        return False, None
-    from .claimsfile import schema
-
-    spec = schema.load(claims)
-    held = {c["id"] for c in spec.claims}
-    outside = {d for c in spec.claims for d in c.get("depends_on", ()) if d not in held}
-    if outside and outside <= {c.id for c in client.registry()}:
-        return True, Path(claims)
-    return False, None

@@ -55,7 +55,7 @@ def _report(args):
     """The report of the run just written to ``args.out`` (:mod:`dsm_symbolic.export.check_report`)."""
     import sys
 
-    from .paper import for_paper
+    from ..claimsfile.paper import for_paper
     from ..export.check_report import table_layout, write_check_report
     from .explain import paper_setups
 
@@ -75,7 +75,7 @@ def _report(args):
 
 def _run(args):
     from ..claimsfile import run_check
-    from .paper import for_paper
+    from ..claimsfile.paper import for_paper
     from ..errors import DsmError
 
     path = Path(args.file)

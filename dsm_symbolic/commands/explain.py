@@ -59,7 +59,7 @@ def setups_for(args):
     from ..errors import DsmError
 
     if getattr(args, "paper", None):
-        from .paper import for_paper
+        from ..claimsfile.paper import for_paper
 
         return paper_setups(for_paper(args.paper, args.claims,
                                       allow_python=getattr(args, "allow_python", False)))

@@ -2,7 +2,7 @@
 
 :func:`resolve` finds the claims file as ``dsm check`` does (``--claims FILE``, else
 ``<stem>.claims.toml`` or ``claims.toml`` beside the paper) and says who decides its claims: a
-paper whose claims file is the default client's own (:func:`dsm_symbolic.client.whose_claims`)
+paper whose claims file names a client (``[paper] python``, :mod:`dsm_symbolic.claimsfile.paper`)
 keeps the client's outputs (its figures, its table); any other paper is compiled from its
 claims file (:func:`dsm_symbolic.claimsfile.compile_file`) and its outputs are built from the
 claims file alone (:mod:`.paper_table`, :mod:`.paper_figures`).  Every bad input (no such
@@ -20,7 +20,8 @@ from ..errors import DsmError
 
 @dataclass
 class Paper:
-    """A paper and its claims file; ``client`` is set when the default client decides them."""
+    """A paper and its claims file; ``client`` is set when the client its claims file names
+    decides them."""
 
     tex: Path
     claims: Path
@@ -39,7 +40,7 @@ class Paper:
             from ..claimsfile import compile_file
 
             # the client's claims file may rest on its Python claims (decided by the client)
-            external = [c.id for c in self.client.registry()] if self.via_client else ()
+            external = self.client.need("python_ids")() if self.via_client else ()
             try:
                 self._compiled.append(compile_file(self.tex, self.claims, external=external,
                                                    lazy=self.via_client))
@@ -90,29 +91,21 @@ def add_paper_arguments(p, *, required=True):
                    help="the paper's LaTeX file (its claims file beside it, as dsm check finds it)")
     p.add_argument("--claims", default=None, metavar="FILE.toml",
                    help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
+    p.add_argument("--allow-python", action="store_true",
+                   help="run the Python code the claims file names ([paper] python; see dsm check)")
 
 
 def resolve(args, what):
-    """The :class:`Paper` of ``args.paper`` and ``args.claims`` (one-line errors, exit 2)."""
-    from ..claimsfile import find_claims_file
-    from ..client import default_client, whose_claims
+    """The :class:`Paper` of ``args.paper`` and ``args.claims`` (one-line errors, exit 2), found
+    as ``dsm check`` finds it (:func:`dsm_symbolic.claimsfile.paper.for_paper`): the Python
+    code its claims file names runs only with ``--allow-python`` or when shipped."""
+    from ..claimsfile.paper import for_paper
 
     if not getattr(args, "paper", None):
         raise DsmError(f"give the paper: dsm {what} PAPER.tex [--claims FILE.toml]")
-    tex = Path(args.paper)
-    if not tex.is_file():
-        raise DsmError(f"{tex}: no such file")
-    if args.claims:
-        claims = Path(args.claims)
-        if not claims.is_file():
-            raise DsmError(f"--claims {claims}: no such file")
-    else:
-        claims = find_claims_file(tex)
-        if claims is None:
-            raise DsmError(f"{tex}: no claims file beside it ({tex.stem}.claims.toml or claims.toml; "
-                           "give --claims FILE.toml, or draft one with dsm init)")
-    client = default_client()
-    via_client, theirs = whose_claims(claims, client)
-    if via_client:
-        return Paper(tex, theirs or claims, client)
-    return Paper(tex, claims)
+    if args.claims and not Path(args.claims).is_file():
+        raise DsmError(f"--claims {args.claims}: no such file")
+    pc = for_paper(args.paper, args.claims, allow_python=getattr(args, "allow_python", False))
+    if pc.client is not None:
+        return Paper(pc.tex, pc.claims, pc.client)
+    return Paper(pc.tex, pc.claims)

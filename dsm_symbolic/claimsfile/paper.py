@@ -36,7 +36,8 @@ def for_paper(paper, claims=None, *, allow_python=False) -> PaperClaims:
     """The claims of ``paper``: the claims file ``claims``, else the one beside the paper
     (``<stem>.claims.toml``, then ``claims.toml``), and the client of the Python code it names
     (:func:`claims_client`).  Every paper is found by these rules, the first paper too."""
-    from ..claimsfile import find_claims_file, schema
+    from . import schema
+    from .build import find_claims_file
 
     tex = Path(paper)
     if not tex.is_file():
