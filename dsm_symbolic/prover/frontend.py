@@ -255,18 +255,7 @@ def build_problem(statement, assumptions=(), max_variables=MAX_VARIABLES) -> Pro
     reductions: list[Reduction] = []
 
     # 1. floats
-    new_st = rationalize_floats(statement)
-    if new_st != statement:
-        reductions.append(Reduction("float-to-rational", statement, new_st))
-        statement = new_st
-    new_h = []
-    for h in hyps:
-        h2 = rationalize_floats(h)
-        if h2 != h:
-            reductions.append(Reduction("float-to-rational", h, h2))
-        new_h.append(h2)
-    hyps = new_h
-
+    statement, hyps = _rationalize(statement, hyps, reductions)
     _check_boolean(statement, "the statement")
     for h in hyps:
         _check_boolean(h, f"the assumption {h}")
@@ -279,6 +268,72 @@ def build_problem(statement, assumptions=(), max_variables=MAX_VARIABLES) -> Pro
     hyps = sym_hyps + hyps
 
     # 3. substitutions Eq(symbol, expression free of it)
+    statement, hyps, substitutions = _substitute_equalities(statement, hyps, reductions)
+    hyps = [h for h in hyps if h is not sp.true]
+    vacuous = any(h is sp.false for h in hyps)
+
+    # simple bounds
+    bounds, nonzero, bound_rels, other_hyps = _split_bounds(hyps)
+    facts = Facts(bounds, nonzero)
+    if any(b.is_empty() for b in bounds.values()):
+        vacuous = True
+
+    # 4. Abs / Max / Min with a fixed branch
+    statement = _map_relations(statement, lambda r: _reduce_relation(r, facts, reductions))
+    other_hyps = [_map_relations(h, lambda r: _reduce_relation(r, facts, reductions)) for h in other_hyps]
+
+    # 5. the generator ring over every relation
+    all_syms, ring, builder, st_formula, hy_formulas, bound_ids = _raw_formulas(
+        statement, other_hyps, bound_rels, facts)
+
+    # 6. which sign-fixed factors to drop
+    factors = builder.factors
+    atoms, atom_formula = _reduce_atoms(builder, reductions)
+
+    def resolve(leaf):
+        return atom_formula[leaf[1]]
+
+    st_formula = L.substitute(st_formula, resolve)
+    hyp_formula = L.AND(*[L.substitute(h, resolve) for h in hy_formulas])
+
+    # 7. the remaining variables
+    variables, used = _remaining_variables(st_formula, hyp_formula, atoms, factors, max_variables)
+    bound_parts = [atom_formula[bound_ids[h]] for s, h in bound_rels if s in used]
+    eliminated, empty = _eliminated(all_syms, used, substitutions, bounds)
+    vacuous = vacuous or empty
+    var_bounds = {v: bounds.get(v, Bound()) for v in variables}
+    if eliminated:
+        elim = tuple(sorted(eliminated, key=lambda x: x.name))
+        reductions.append(Reduction("eliminate-parameters", sp.Tuple(*elim), sp.Tuple(*variables),
+                                    tuple(h for s, h in bound_rels if s in eliminated)))
+
+    clamp = _clamped_radicands(factors, facts)
+    is_identity = _is_identity_statement(statement)
+    return Problem(
+        variables=variables, ring=ring, factors=factors, atoms=atoms, statement=st_formula,
+        hypotheses=hyp_formula, bound_formula=L.AND(*bound_parts), bounds=var_bounds,
+        nonzero=nonzero, reductions=reductions, original_statement=original_statement,
+        original_assumptions=original_assumptions, substitutions=substitutions,
+        eliminated=eliminated, is_identity=is_identity, vacuous=vacuous, clamp=frozenset(clamp))
+
+
+def _rationalize(statement, hyps, reductions):
+    """Step 1: Floats become the Rationals of their decimal text."""
+    new_st = rationalize_floats(statement)
+    if new_st != statement:
+        reductions.append(Reduction("float-to-rational", statement, new_st))
+        statement = new_st
+    new_h = []
+    for h in hyps:
+        h2 = rationalize_floats(h)
+        if h2 != h:
+            reductions.append(Reduction("float-to-rational", h, h2))
+        new_h.append(h2)
+    return statement, new_h
+
+
+def _substitute_equalities(statement, hyps, reductions):
+    """Step 3: each assumption ``Eq(s, v)`` with ``s`` a symbol free in ``v`` is substituted."""
     substitutions: dict = {}
     changed = True
     while changed:
@@ -298,10 +353,11 @@ def build_problem(statement, assumptions=(), max_variables=MAX_VARIABLES) -> Pro
                         break
                 if changed:
                     break
-    hyps = [h for h in hyps if h is not sp.true]
-    vacuous = any(h is sp.false for h in hyps)
+    return statement, hyps, substitutions
 
-    # simple bounds
+
+def _split_bounds(hyps):
+    """The one-variable bounds among ``hyps`` apart from the other assumptions."""
     bounds: dict = {}
     nonzero = set()
     bound_rels = []
@@ -317,16 +373,11 @@ def build_problem(statement, assumptions=(), max_variables=MAX_VARIABLES) -> Pro
             nonzero.add(s)
         else:
             bounds[s] = bounds[s].intersect(b) if s in bounds else b
-    nonzero = frozenset(nonzero)
-    facts = Facts(bounds, nonzero)
-    if any(b.is_empty() for b in bounds.values()):
-        vacuous = True
+    return bounds, frozenset(nonzero), bound_rels, other_hyps
 
-    # 4. Abs / Max / Min with a fixed branch
-    statement = _map_relations(statement, lambda r: _reduce_relation(r, facts, reductions))
-    other_hyps = [_map_relations(h, lambda r: _reduce_relation(r, facts, reductions)) for h in other_hyps]
 
-    # 5. the generator ring over every relation
+def _raw_formulas(statement, other_hyps, bound_rels, facts):
+    """Step 5: the ring of every relation's generators, and the formulas over raw atoms."""
     all_rels = list(_relations(statement))
     for h in other_hyps:
         all_rels.extend(_relations(h))
@@ -343,82 +394,95 @@ def build_problem(statement, assumptions=(), max_variables=MAX_VARIABLES) -> Pro
     bound_ids = {}
     for s, h in bound_rels:
         bound_ids[h] = builder.raw_atom(h, is_bound=True)
+    return all_syms, ring, builder, st_formula, hy_formulas, bound_ids
 
-    # 6. which sign-fixed factors to drop
+
+def _base_droppable(f: Factor, num, den):
+    if not f.sign:  # unknown, or the constant 0 (in a denominator: undefined everywhere)
+        return False
+    return (not f.symbols) or (not f.polynomial) or num == 0 or (num + den) % 2 == 0
+
+
+def _lone_symbol(f: Factor):
+    return f.polynomial and f.expr.is_Symbol
+
+
+def _core_symbols(builder):
+    """The symbols of the factors that stay in some relation other than a bound."""
     factors = builder.factors
-
-    def base_droppable(f: Factor, num, den):
-        if not f.sign:  # unknown, or the constant 0 (in a denominator: undefined everywhere)
-            return False
-        return (not f.symbols) or (not f.polynomial) or num == 0 or (num + den) % 2 == 0
-
-    def lone_symbol(f: Factor):
-        return f.polynomial and f.expr.is_Symbol
-
     core = set()
     for rel, op, const, mults, is_bound in builder.raw_atoms:
         if is_bound:
             continue
         for fid, (num, den) in mults.items():
             f = factors[fid]
-            if base_droppable(f, num, den):
+            if _base_droppable(f, num, den):
                 continue
-            if lone_symbol(f) and f.sign is not None:
+            if _lone_symbol(f) and f.sign is not None:
                 continue
             core |= f.symbols
+    return core
+
+
+def _reduce_atoms(builder, reductions):
+    """Step 6: each raw atom without its droppable factors: an Atom, or decided."""
+    core = _core_symbols(builder)
 
     def droppable(f, num, den):
-        if base_droppable(f, num, den):
+        if _base_droppable(f, num, den):
             return True
-        return lone_symbol(f) and bool(f.sign) and not (f.symbols & core)
+        return _lone_symbol(f) and bool(f.sign) and not (f.symbols & core)
 
     atoms: list[Atom] = []
     atom_formula: dict[int, tuple] = {}
-    for i, (rel, op, const, mults, is_bound) in enumerate(builder.raw_atoms):
-        kept = []
-        side = []
-        for fid in sorted(mults):
-            num, den = mults[fid]
-            f = factors[fid]
-            if not is_bound and droppable(f, num, den):
-                if (num + den) % 2 == 1 and f.sign < 0:
-                    const = -const
-                if f.symbols or f.expr.has(sp.pi, sp.E, sp.gamma) or not f.expr.is_Rational:
-                    side.append(relation_of_sign(f.expr, f.sign))
-                continue
-            kept.append((fid, num, den))
-        if const < 0:
-            op = FLIP[op]
-            const = 1
-        red_expr = sp.Mul(*[factors[fid].expr ** (num - den) for fid, num, den in kept]) if const else sp.Integer(0)
-        if not kept and const != 0:
-            value = const in OP_SIGNS[op]
-            formula = L.TRUE if value else L.FALSE
-            reductions.append(Reduction("sign-definite-factors", rel, sp.true if value else sp.false, tuple(side)))
-        elif not kept and const == 0:
-            value = 0 in OP_SIGNS[op]
-            formula = L.TRUE if value else L.FALSE
-            reductions.append(Reduction("identically-zero", rel, sp.true if value else sp.false, tuple(side)))
-        else:
-            atoms.append(Atom(op, const, tuple(kept), red_expr, rel, is_bound))
-            formula = ("atom", len(atoms) - 1)
-            if not is_bound:
-                target = make_relation(red_expr, op)
-                if side:
-                    reductions.append(Reduction("sign-definite-factors", rel, target, tuple(side)))
-                elif target != rel and not (isinstance(rel.rhs, sp.Number) and rel.rhs == 0
-                                            and target.lhs == rel.lhs and type(target) is type(rel)):
-                    # lhs - rhs, factored, positive constants dropped: an equivalence on its own
-                    reductions.append(Reduction("normalize", rel, target, ()))
-        atom_formula[i] = formula
+    for i, raw in enumerate(builder.raw_atoms):
+        atom_formula[i] = _reduce_atom(raw, builder.factors, droppable, atoms, reductions)
+    return atoms, atom_formula
 
-    def resolve(leaf):
-        return atom_formula[leaf[1]]
 
-    st_formula = L.substitute(st_formula, resolve)
-    hyp_formula = L.AND(*[L.substitute(h, resolve) for h in hy_formulas])
+def _reduce_atom(raw, factors, droppable, atoms, reductions):
+    """The formula of one raw atom (appending its Atom to ``atoms`` when one is left)."""
+    rel, op, const, mults, is_bound = raw
+    kept = []
+    side = []
+    for fid in sorted(mults):
+        num, den = mults[fid]
+        f = factors[fid]
+        if not is_bound and droppable(f, num, den):
+            if (num + den) % 2 == 1 and f.sign < 0:
+                const = -const
+            if f.symbols or f.expr.has(sp.pi, sp.E, sp.gamma) or not f.expr.is_Rational:
+                side.append(relation_of_sign(f.expr, f.sign))
+            continue
+        kept.append((fid, num, den))
+    if const < 0:
+        op = FLIP[op]
+        const = 1
+    red_expr = sp.Mul(*[factors[fid].expr ** (num - den) for fid, num, den in kept]) if const else sp.Integer(0)
+    if not kept and const != 0:
+        value = const in OP_SIGNS[op]
+        formula = L.TRUE if value else L.FALSE
+        reductions.append(Reduction("sign-definite-factors", rel, sp.true if value else sp.false, tuple(side)))
+    elif not kept and const == 0:
+        value = 0 in OP_SIGNS[op]
+        formula = L.TRUE if value else L.FALSE
+        reductions.append(Reduction("identically-zero", rel, sp.true if value else sp.false, tuple(side)))
+    else:
+        atoms.append(Atom(op, const, tuple(kept), red_expr, rel, is_bound))
+        formula = ("atom", len(atoms) - 1)
+        if not is_bound:
+            target = make_relation(red_expr, op)
+            if side:
+                reductions.append(Reduction("sign-definite-factors", rel, target, tuple(side)))
+            elif target != rel and not (isinstance(rel.rhs, sp.Number) and rel.rhs == 0
+                                        and target.lhs == rel.lhs and type(target) is type(rel)):
+                # lhs - rhs, factored, positive constants dropped: an equivalence on its own
+                reductions.append(Reduction("normalize", rel, target, ()))
+    return formula
 
-    # 7. the remaining variables
+
+def _remaining_variables(st_formula, hyp_formula, atoms, factors, max_variables):
+    """Step 7: the variables left in the reduced formulas (at most ``max_variables``)."""
     used = set()
     for a in _atoms_in(st_formula) | _atoms_in(hyp_formula):
         for fid, _, _ in atoms[a].factors:
@@ -428,35 +492,29 @@ def build_problem(statement, assumptions=(), max_variables=MAX_VARIABLES) -> Pro
         names = ", ".join(v.name for v in variables)
         raise ProverError(f"after the reductions the statement has {len(variables)} free variables "
                           f"({names}); the methods exact and interval decide at most {max_variables}")
-    bound_parts = []
-    for s, h in bound_rels:
-        if s in used:
-            bound_parts.append(atom_formula[bound_ids[h]])
+    return variables, used
+
+
+def _eliminated(all_syms, used, substitutions, bounds):
+    """The parameters in no remaining relation with their bounds, and whether one is empty."""
     eliminated = {}
+    empty = False
     for s in all_syms:
         if s not in used and s not in substitutions:
             eliminated[s] = bounds.get(s, Bound())
             if s in bounds and bounds[s].is_empty():
-                vacuous = True
-    var_bounds = {v: bounds.get(v, Bound()) for v in variables}
-    if eliminated:
-        elim = tuple(sorted(eliminated, key=lambda x: x.name))
-        reductions.append(Reduction("eliminate-parameters", sp.Tuple(*elim), sp.Tuple(*variables),
-                                    tuple(h for s, h in bound_rels if s in eliminated)))
+                empty = True
+    return eliminated, empty
 
-    # radicands shown >= 0 on the domain (the interval evaluator may clamp them)
+
+def _clamped_radicands(factors, facts):
+    """Radicands shown >= 0 on the domain (the interval evaluator may clamp them)."""
     clamp = set()
     for f in factors:
         for p in f.expr.atoms(sp.Pow):
             if not p.exp.is_Integer and facts.of(p.base).nonnegative():
                 clamp.add(p.base)
-    is_identity = _is_identity_statement(statement)
-    return Problem(
-        variables=variables, ring=ring, factors=factors, atoms=atoms, statement=st_formula,
-        hypotheses=hyp_formula, bound_formula=L.AND(*bound_parts), bounds=var_bounds,
-        nonzero=nonzero, reductions=reductions, original_statement=original_statement,
-        original_assumptions=original_assumptions, substitutions=substitutions,
-        eliminated=eliminated, is_identity=is_identity, vacuous=vacuous, clamp=frozenset(clamp))
+    return clamp
 
 
 def _atoms_in(f) -> set:
