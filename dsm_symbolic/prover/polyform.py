@@ -199,12 +199,57 @@ def polynomial_form(problem, digits: int = ENCLOSURE_DIGITS[0]) -> PolyForm:
     used_fids = sorted({fid for a in used_atoms for fid, _n, _d in atoms[a].factors})
     gens = _all_generators([factors[fid].expr for fid in used_fids], list(problem.variables))
     ring = GenRing(gens)
+    names, kinds, origin, gen_name, used = _name_generators(gens)
+    ctx = fmpq_mpoly_ctx.get(tuple(names) if names else ("x",), "lex")
+    # the generator ring and the polynomial ring have the same variables in the same order
+    pf = PolyForm(names=names, origin=origin, kinds=kinds, ctx=ctx, vacuous=problem.vacuous)
+    tr = _Translator(pf, ring, gens)
+    X = ctx.gens()
+    graphs = []
+    for g in gens:
+        if g.is_Symbol:
+            continue
+        y = X[names.index(gen_name[g])]
+        name = gen_name[g]
+        if is_named_constant(g):
+            lo, hi = constant_enclosure(g, digits)
+            pf.enclosures[name] = (lo, hi)
+            pf.steps.append({"kind": "name-constant", "from": estr(g), "to": name,
+                             "side_conditions": [f"{qstr(lo)} <= {name} <= {qstr(hi)}"]})
+            continue
+        if isinstance(g, sp.Abs):
+            graph = tr.abs_graph(g, y, name)
+        elif isinstance(g, (sp.Max, sp.Min)):
+            graph = tr.max_min_graph(g, y, name)
+        else:  # b**(1/q)
+            graph = tr.radical_graph(g, y, name, g.args[0] in problem.clamp)
+        graphs.append(graph)
+    pf.graphs = L.AND(*graphs)
+    atom_truth, atom_def = tr.atom_conditions(atoms, factors, used_atoms)
 
+    def resolve(leaf):
+        return atom_truth[leaf[1]]
+
+    dom_atoms = sorted({leaf[1] for leaf in L.leaves(dom) if leaf[0] == "atom"})
+    st_atoms = sorted({leaf[1] for leaf in L.leaves(problem.statement) if leaf[0] == "atom"})
+    pf.domain = L.AND(*[atom_def[a] for a in dom_atoms], L.substitute(dom, resolve))
+    pf.defined = L.AND(*[atom_def[a] for a in st_atoms])
+    pf.statement = L.AND(pf.defined, L.substitute(problem.statement, resolve))
+    if any(_is_transcendental_constant(pf.origin[n]) for n in pf.names):
+        pf = _collapse_constants(pf, digits, used)
+    return pf
+
+
+_PREFIX = {"variable": "v", "radical": "r", "abs": "a", "max-min": "m", "constant": "c"}
+
+
+def _name_generators(gens):
+    """A variable name for each generator (a symbol keeps its own name where it can), its kind
+    and origin, and the set of names taken."""
     symbols = [g for g in gens if g.is_Symbol]
     sym_names, used = _safe_names(symbols)
     names, kinds, origin = [], {}, {}
-    counters = {"variable": 0, "radical": 0, "abs": 0, "max-min": 0, "constant": 0}
-    prefix = {"variable": "v", "radical": "r", "abs": "a", "max-min": "m", "constant": "c"}
+    counters = dict.fromkeys(_PREFIX, 0)
 
     def fresh(kind, hint=None):
         if hint and _NAME_OK.match(hint) and hint not in used:
@@ -212,7 +257,7 @@ def polynomial_form(problem, digits: int = ENCLOSURE_DIGITS[0]) -> PolyForm:
             return hint
         while True:
             counters[kind] += 1
-            n = f"{prefix[kind]}{counters[kind]}"
+            n = f"{_PREFIX[kind]}{counters[kind]}"
             if n not in used:
                 used.add(n)
                 return n
@@ -238,138 +283,132 @@ def polynomial_form(problem, digits: int = ENCLOSURE_DIGITS[0]) -> PolyForm:
         gen_name[g] = n
         names.append(n)
         origin[n] = g
-    ctx = fmpq_mpoly_ctx.get(tuple(names) if names else ("x",), "lex")
-    # the generator ring and the polynomial ring have the same variables in the same order
-    pf = PolyForm(names=names, origin=origin, kinds=kinds, ctx=ctx, vacuous=problem.vacuous)
-    X = ctx.gens()
-    nv = len(names)
+    return names, kinds, origin, gen_name, used
 
-    def conv(poly):
+
+class _Translator:
+    """Expressions over the generator ring as polynomials of ``pf.ctx``, with the definedness
+    conditions of the generators they use, and the graphs of the fresh variables."""
+
+    def __init__(self, pf: PolyForm, ring: GenRing, gens):
+        self.pf = pf
+        self.ring = ring
+        self.gens = gens
+        self.nv = len(pf.names)
+        self.gen_def: dict = {}
+        self.ratfunc: dict = {}
+
+    def conv(self, poly):
+        ctx = self.pf.ctx
         return ctx.from_dict({tuple(int(k) for k in exps): c for exps, c in poly.to_dict().items()}) \
             if poly.to_dict() else ctx.from_dict({})
 
-    def one():
-        return ctx.from_dict({(0,) * nv: 1})
+    def one(self):
+        return self.pf.ctx.from_dict({(0,) * self.nv: 1})
 
-    gen_def: dict = {}
-    ratfunc = {}
-
-    def rf(e):
-        got = ratfunc.get(e)
+    def rf(self, e):
+        got = self.ratfunc.get(e)
         if got is None:
-            n, d = ring.to_ratfunc(e)
-            got = (conv(n), conv(d))
-            ratfunc[e] = got
+            n, d = self.ring.to_ratfunc(e)
+            got = (self.conv(n), self.conv(d))
+            self.ratfunc[e] = got
         return got
 
-    def def_of_poly(poly) -> tuple:
+    def def_of_poly(self, poly) -> tuple:
         parts = []
         for exps in poly.to_dict():
             for i, k in enumerate(exps):
-                if k and gens[i] in gen_def:
-                    parts.append(gen_def[gens[i]])
+                if k and self.gens[i] in self.gen_def:
+                    parts.append(self.gen_def[self.gens[i]])
         return L.AND(*parts)
 
-    def def_of_expr(e):
-        n, d = rf(e)
-        return L.AND(def_of_poly(n), def_of_poly(d), pf.leaf(d, "!=") if not d.is_constant() else L.TRUE)
+    def def_of_expr(self, e):
+        n, d = self.rf(e)
+        return L.AND(self.def_of_poly(n), self.def_of_poly(d),
+                     self.pf.leaf(d, "!=") if not d.is_constant() else L.TRUE)
 
-    graphs = []
-    for g in gens:
-        if g.is_Symbol:
-            continue
-        y = X[names.index(gen_name[g])]
-        name = gen_name[g]
-        if is_named_constant(g):
-            lo, hi = constant_enclosure(g, digits)
-            pf.enclosures[name] = (lo, hi)
-            pf.steps.append({"kind": "name-constant", "from": estr(g), "to": name,
-                             "side_conditions": [f"{qstr(lo)} <= {name} <= {qstr(hi)}"]})
-            continue
-        if isinstance(g, sp.Abs):
-            u = g.args[0]
-            n, d = rf(u)
-            du = def_of_expr(u)
-            nd = n * d
-            graph = L.OR(L.AND(du, pf.leaf(nd, ">="), pf.leaf(y * d - n, "==")),
-                         L.AND(du, pf.leaf(nd, "<"), pf.leaf(y * d + n, "==")),
-                         L.AND(L.NOT(du), pf.leaf(y, "==")))
-            gen_def[g] = du
-            pf.steps.append({"kind": "split-abs", "from": estr(g), "to": name,
-                             "side_conditions": [f"{name} = {estr(u)} if {estr(u)} >= 0 else -({estr(u)})"]})
-        elif isinstance(g, (sp.Max, sp.Min)):
-            sgn = 1 if isinstance(g, sp.Max) else -1
-            args = [rf(a) for a in g.args]
-            da = L.AND(*[def_of_expr(a) for a in g.args])
-            cases = []
-            for i, (ni, di) in enumerate(args):
-                conds = [pf.leaf(y * di - ni, "==")]
-                for j, (nj, dj) in enumerate(args):
-                    if j != i:
-                        # u_i - u_j = (ni dj - nj di)/(di dj): its sign times di dj's
-                        conds.append(pf.leaf((ni * dj - nj * di) * di * dj * sgn, ">="))
-                cases.append(L.AND(da, *conds))
-            graph = L.OR(*cases, L.AND(L.NOT(da), pf.leaf(y, "==")))
-            gen_def[g] = da
-            pf.steps.append({"kind": "split-max-min", "from": estr(g), "to": name, "side_conditions": []})
-        else:  # b**(1/q)
-            b, x = g.args
-            q = int(x.q)
-            n, d = rf(b)
-            db = def_of_expr(b)
-            clamp = b in problem.clamp
-            if q % 2 == 0:
-                dg = L.AND(db, L.TRUE if clamp else pf.leaf(n * d, ">="))
-                graph = L.OR(L.AND(dg, pf.leaf(y, ">="), pf.leaf(y ** q * d - n, "==")),
-                             L.AND(L.NOT(dg), pf.leaf(y, "==")))
-                side = [f"{name} >= 0", f"{name}^{q} = {estr(b)}"] + ([] if clamp else [f"{estr(b)} >= 0"])
-            else:
-                dg = db
-                graph = L.OR(L.AND(dg, pf.leaf(y ** q * d - n, "==")), L.AND(L.NOT(dg), pf.leaf(y, "==")))
-                side = [f"{name}^{q} = {estr(b)}"]
-            gen_def[g] = dg
-            pf.steps.append({"kind": "square-radical", "from": estr(g), "to": name, "side_conditions": side})
-        graphs.append(graph)
-    pf.graphs = L.AND(*graphs)
+    def abs_graph(self, g, y, name):
+        pf = self.pf
+        u = g.args[0]
+        n, d = self.rf(u)
+        du = self.def_of_expr(u)
+        nd = n * d
+        graph = L.OR(L.AND(du, pf.leaf(nd, ">="), pf.leaf(y * d - n, "==")),
+                     L.AND(du, pf.leaf(nd, "<"), pf.leaf(y * d + n, "==")),
+                     L.AND(L.NOT(du), pf.leaf(y, "==")))
+        self.gen_def[g] = du
+        pf.steps.append({"kind": "split-abs", "from": estr(g), "to": name,
+                         "side_conditions": [f"{name} = {estr(u)} if {estr(u)} >= 0 else -({estr(u)})"]})
+        return graph
 
-    # the atoms: clear denominators, keep the definedness conditions
-    atom_truth, atom_def = {}, {}
-    cleared = []
-    for a in used_atoms:
-        atom = atoms[a]
-        defs, poly = [], one()
-        for fid, num, den in atom.factors:
-            fp, fd = rf(factors[fid].expr)
-            if not fd.is_constant():
-                raise ProverError(f"internal: factor {factors[fid].expr} is not a polynomial in the generators")
-            defs.append(def_of_poly(fp))
-            if den:
-                defs.append(L.TRUE if factors[fid].sign else pf.leaf(fp, "!="))
-                cleared.append(factors[fid].expr)
-            e = num + den
-            if e:
-                poly = poly * (fp if e % 2 else fp * fp)
-        atom_def[a] = L.AND(*defs)
-        if atom.const == 0:
-            atom_truth[a] = L.TRUE if 0 in _SIGNS[atom.op] else L.FALSE
+    def max_min_graph(self, g, y, name):
+        pf = self.pf
+        sgn = 1 if isinstance(g, sp.Max) else -1
+        args = [self.rf(a) for a in g.args]
+        da = L.AND(*[self.def_of_expr(a) for a in g.args])
+        cases = []
+        for i, (ni, di) in enumerate(args):
+            conds = [pf.leaf(y * di - ni, "==")]
+            for j, (nj, dj) in enumerate(args):
+                if j != i:
+                    # u_i - u_j = (ni dj - nj di)/(di dj): its sign times di dj's
+                    conds.append(pf.leaf((ni * dj - nj * di) * di * dj * sgn, ">="))
+            cases.append(L.AND(da, *conds))
+        graph = L.OR(*cases, L.AND(L.NOT(da), pf.leaf(y, "==")))
+        self.gen_def[g] = da
+        pf.steps.append({"kind": "split-max-min", "from": estr(g), "to": name, "side_conditions": []})
+        return graph
+
+    def radical_graph(self, g, y, name, clamp):
+        """The graph of ``y = b**(1/q)``; ``clamp``: ``b >= 0`` is known on the domain."""
+        pf = self.pf
+        b, x = g.args
+        q = int(x.q)
+        n, d = self.rf(b)
+        db = self.def_of_expr(b)
+        if q % 2 == 0:
+            dg = L.AND(db, L.TRUE if clamp else pf.leaf(n * d, ">="))
+            graph = L.OR(L.AND(dg, pf.leaf(y, ">="), pf.leaf(y ** q * d - n, "==")),
+                         L.AND(L.NOT(dg), pf.leaf(y, "==")))
+            side = [f"{name} >= 0", f"{name}^{q} = {estr(b)}"] + ([] if clamp else [f"{estr(b)} >= 0"])
         else:
-            atom_truth[a] = pf.leaf(poly, atom.op)
-    if cleared:
-        pf.steps.append({"kind": "clear-denominator", "from": ", ".join(dict.fromkeys(estr(c) for c in cleared)),
-                         "to": "multiplied by the square of each",
-                         "side_conditions": [f"{estr(c)} != 0" for c in dict.fromkeys(cleared)]})
+            dg = db
+            graph = L.OR(L.AND(dg, pf.leaf(y ** q * d - n, "==")), L.AND(L.NOT(dg), pf.leaf(y, "==")))
+            side = [f"{name}^{q} = {estr(b)}"]
+        self.gen_def[g] = dg
+        pf.steps.append({"kind": "square-radical", "from": estr(g), "to": name, "side_conditions": side})
+        return graph
 
-    def resolve(leaf):
-        return atom_truth[leaf[1]]
-
-    dom_atoms = sorted({leaf[1] for leaf in L.leaves(dom) if leaf[0] == "atom"})
-    st_atoms = sorted({leaf[1] for leaf in L.leaves(problem.statement) if leaf[0] == "atom"})
-    pf.domain = L.AND(*[atom_def[a] for a in dom_atoms], L.substitute(dom, resolve))
-    pf.defined = L.AND(*[atom_def[a] for a in st_atoms])
-    pf.statement = L.AND(pf.defined, L.substitute(problem.statement, resolve))
-    if any(_is_transcendental_constant(pf.origin[n]) for n in pf.names):
-        pf = _collapse_constants(pf, digits, used)
-    return pf
+    def atom_conditions(self, atoms, factors, used_atoms):
+        """The atoms with denominators cleared: each one's truth and definedness condition."""
+        pf = self.pf
+        atom_truth, atom_def = {}, {}
+        cleared = []
+        for a in used_atoms:
+            atom = atoms[a]
+            defs, poly = [], self.one()
+            for fid, num, den in atom.factors:
+                fp, fd = self.rf(factors[fid].expr)
+                if not fd.is_constant():
+                    raise ProverError(f"internal: factor {factors[fid].expr} is not a polynomial in the generators")
+                defs.append(self.def_of_poly(fp))
+                if den:
+                    defs.append(L.TRUE if factors[fid].sign else pf.leaf(fp, "!="))
+                    cleared.append(factors[fid].expr)
+                e = num + den
+                if e:
+                    poly = poly * (fp if e % 2 else fp * fp)
+            atom_def[a] = L.AND(*defs)
+            if atom.const == 0:
+                atom_truth[a] = L.TRUE if 0 in _SIGNS[atom.op] else L.FALSE
+            else:
+                atom_truth[a] = pf.leaf(poly, atom.op)
+        if cleared:
+            pf.steps.append({"kind": "clear-denominator",
+                             "from": ", ".join(dict.fromkeys(estr(c) for c in cleared)),
+                             "to": "multiplied by the square of each",
+                             "side_conditions": [f"{estr(c)} != 0" for c in dict.fromkeys(cleared)]})
+        return atom_truth, atom_def
 
 
 def _is_transcendental_constant(e) -> bool:
@@ -411,58 +450,11 @@ def _collapse_constants(pf: PolyForm, digits: int, used: set) -> PolyForm:
     their exact sign): fewer variables for the decision procedures, and exact, since one
     constant has no relation to lose.  With two or more the exact constants stay (``pf``
     unchanged): ``1/sqrt(pi)`` and ``1/pi`` named apart would lose ``c1^2 = c2``."""
-    from .numbers import constant_sign
-
     const_idx = {j for j, n in enumerate(pf.names) if _is_transcendental_constant(pf.origin[n])}
     keep = [n for j, n in enumerate(pf.names) if j not in const_idx]
     used = set(used) - {pf.names[j] for j in const_idx}  # the names of the replaced constants are free
-    named: dict = {}  # coefficient expression -> new name
-    leaves = []  # (kept-variable monomial coefficient dict, op) per old leaf, or TRUE/FALSE
-
-    def origin_power(j, k):
-        return pf.origin[pf.names[j]] ** k
-
-    flip = {"<": ">", ">": "<", "<=": ">=", ">=": "<=", "==": "==", "!=": "!="}
-    for i, poly in enumerate(pf.polys):
-        op = pf.ops[i]
-        groups: dict = {}
-        for exps, c in poly.to_dict().items():
-            key = tuple(int(k) for j, k in enumerate(exps) if j not in const_idx)
-            coef = sp.Rational(int(c.p), int(c.q)) * sp.Mul(*[origin_power(j, int(k)) for j, k in enumerate(exps)
-                                                                if j in const_idx and k])
-            groups[key] = groups.get(key, 0) + coef
-        groups = {k: v for k, v in groups.items() if v != 0}
-        nonconst = {k: v for k, v in groups.items() if any(k)}
-        if not nonconst:
-            try:
-                sgn = constant_sign(sp.Add(*groups.values())) if groups else 0
-            except Exception:  # noqa: BLE001 - undecidable sign: keep the leaf with its constants
-                sgn = None
-            if sgn is not None:
-                leaves.append(L.TRUE if sgn in _SIGNS[op] else L.FALSE)
-                continue
-        lead = groups[max(groups)]
-        if not lead.is_Rational:
-            s = constant_sign(lead)
-            if s:
-                groups = {k: v / lead for k, v in groups.items()}
-                if s < 0:
-                    op = flip[op]
-        leaves.append((groups, op))
-    for item in leaves:
-        if isinstance(item, tuple) and item[0] != "T" and item[0] != "F":
-            for v in item[0].values():
-                if not v.is_Rational and v not in named:
-                    hint = {sp.pi: "pi", sp.E: "e"}.get(v)
-                    name = hint if hint and hint not in used else None
-                    k = 0
-                    while name is None:
-                        k += 1
-                        cand = f"c{k}"
-                        if cand not in used:
-                            name = cand
-                    used.add(name)
-                    named[v] = name
+    leaves = _constant_coefficient_leaves(pf, const_idx)
+    named = _name_coefficients(leaves, used)
     if len(named) > 1:
         # two named coefficients may be related (1/sqrt(pi) and 1/pi): keep the exact constants
         return pf
@@ -507,6 +499,68 @@ def _collapse_constants(pf: PolyForm, digits: int, used: set) -> PolyForm:
         out.steps.append({"kind": "name-constant", "from": estr(v), "to": n,
                           "side_conditions": [f"{qstr(lo)} <= {n} <= {qstr(hi)}"]})
     return out
+
+
+_FLIP = {"<": ">", ">": "<", "<=": ">=", ">=": "<=", "==": "==", "!=": "!="}
+
+
+def _constant_coefficient_leaves(pf: PolyForm, const_idx) -> list:
+    """Per leaf of ``pf``: ``(coefficients, op)``, the coefficients (constant expressions) of
+    its monomials in the kept variables, or TRUE/FALSE when its sign is decided exactly."""
+    from .numbers import constant_sign
+
+    def origin_power(j, k):
+        return pf.origin[pf.names[j]] ** k
+
+    leaves = []
+    for i, poly in enumerate(pf.polys):
+        op = pf.ops[i]
+        groups: dict = {}
+        for exps, c in poly.to_dict().items():
+            key = tuple(int(k) for j, k in enumerate(exps) if j not in const_idx)
+            coef = sp.Rational(int(c.p), int(c.q)) * sp.Mul(*[origin_power(j, int(k)) for j, k in enumerate(exps)
+                                                                if j in const_idx and k])
+            groups[key] = groups.get(key, 0) + coef
+        groups = {k: v for k, v in groups.items() if v != 0}
+        nonconst = {k: v for k, v in groups.items() if any(k)}
+        if not nonconst:
+            try:
+                sgn = constant_sign(sp.Add(*groups.values())) if groups else 0
+            except Exception:  # noqa: BLE001 - undecidable sign: keep the leaf with its constants
+                sgn = None
+            if sgn is not None:
+                leaves.append(L.TRUE if sgn in _SIGNS[op] else L.FALSE)
+                continue
+        lead = groups[max(groups)]
+        if not lead.is_Rational:
+            s = constant_sign(lead)
+            if s:
+                groups = {k: v / lead for k, v in groups.items()}
+                if s < 0:
+                    op = _FLIP[op]
+        leaves.append((groups, op))
+    return leaves
+
+
+def _name_coefficients(leaves, used: set) -> dict:
+    """A fresh name (``pi``, ``e`` or ``c<k>``, free in ``used``) for each distinct
+    non-rational coefficient of ``leaves``."""
+    named: dict = {}  # coefficient expression -> new name
+    for item in leaves:
+        if isinstance(item, tuple) and item[0] != "T" and item[0] != "F":
+            for v in item[0].values():
+                if not v.is_Rational and v not in named:
+                    hint = {sp.pi: "pi", sp.E: "e"}.get(v)
+                    name = hint if hint and hint not in used else None
+                    k = 0
+                    while name is None:
+                        k += 1
+                        cand = f"c{k}"
+                        if cand not in used:
+                            name = cand
+                    used.add(name)
+                    named[v] = name
+    return named
 
 
 def formula_text(pf: PolyForm, f, leaf_fmt) -> str:
