@@ -169,38 +169,75 @@ def saturation_cycle(A, B, C, C_x=None, *, limit, relay_amplitude=1.0, hb=()):
     unit circle.
     """
     import numpy as np
-    from scipy.optimize import brentq, fsolve
 
     from ..errors import NumericError
-    from ._linear import RelayLoop, as_loop
+    from ._linear import as_loop
     from .orbit import limit_cycle
 
     base = as_loop(A, B, C, C_x)
     Mf, d = float(relay_amplitude), float(limit)
-    sat = RelayLoop(base.A, base.B * Mf, base.C, base.C_x)
-    lin = RelayLoop(base.A + np.outer(base.B * Mf / d, base.C), base.B * Mf, base.C, base.C_x)
-    n = base.n
+    loop = _SaturationLoop(base, Mf, d)
+    sat, lin = loop.sat, loop.lin
 
-    def lin_flow(w, t):
-        return lin.exp_parts(t)[0] @ w
+    try:
+        rc = limit_cycle(A, B, C, C_x, relay_amplitude=Mf)
+    except NumericError as exc:
+        raise NumericError(f"no periodic orbit of the saturation loop (no relay orbit to start "
+                           f"from: {str(exc).splitlines()[0]})") from None
+    w, t1, t2 = loop.iterate_from(rc)
+    w0, t1, t2 = loop.polish(w, t1, t2)
+    E_L = lin.exp_parts(t1)[0]
+    E, _ = sat.exp_parts(t2)
+    ev = np.linalg.eigvals(-E @ E_L)
+    j = int(np.argmin(np.abs(ev - 1.0)))
+    if abs(ev[j] - 1.0) > 1e-6:
+        raise NumericError(f"saturation orbit: trivial multiplier {ev[j]:.6g} != 1")
+    rest = np.delete(ev, j)
+    T = t1 + t2
+    return {"frequency": math.pi / T, "period": 2 * T, "half_period": T,
+            "time_in_linear_zone": t1, "amplitude": loop.peak(sat.C, w0, t1, t2),
+            "amplitude_x": loop.peak(sat.C_x, w0, t1, t2),
+            "stable": bool(np.all(np.abs(rest) < 1.0)),
+            "multipliers_abs": sorted((float(abs(m)) for m in rest), reverse=True),
+            "method": "shooting: w(T) = -w0, C w0 = -d, C e^{A_L t1} w0 = d (piecewise linear, exact flows)"}
 
-    def sat_flow(w, t):
-        return sat.flow(w, 1.0, t)
 
-    # the grid of a crossing search: the states at k h (k < 4 steps) of the zone's flow, by
-    # repeated doubling of one exponential (RelayLoop.grid_states; lin has the input 0)
-    grid_of = {lin_flow: lambda w, h, count: lin.grid_states(w, 0.0, h, count),
-               sat_flow: lambda w, h, count: sat.grid_states(w, 1.0, h, count)}
+class _SaturationLoop:
+    """The saturation loop's two linear zones, their exact flows and the half-period map."""
 
-    def crossing(flow, w, level, rising, horizon, inside):
+    def __init__(self, base, Mf, d):
+        import numpy as np
+
+        from ._linear import RelayLoop
+
+        self.d = d
+        self.n = base.n
+        self.sat = RelayLoop(base.A, base.B * Mf, base.C, base.C_x)
+        self.lin = RelayLoop(base.A + np.outer(base.B * Mf / d, base.C), base.B * Mf, base.C, base.C_x)
+        # the grid of a crossing search: the states at k h (k < 4 steps) of the zone's flow, by
+        # repeated doubling of one exponential (RelayLoop.grid_states; lin has the input 0)
+        self.grid_of = {self.lin_flow: lambda w, h, count: self.lin.grid_states(w, 0.0, h, count),
+                        self.sat_flow: lambda w, h, count: self.sat.grid_states(w, 1.0, h, count)}
+
+    def lin_flow(self, w, t):
+        return self.lin.exp_parts(t)[0] @ w
+
+    def sat_flow(self, w, t):
+        return self.sat.flow(w, 1.0, t)
+
+    def crossing(self, flow, w, level, rising, horizon, inside):
         """First t > 0 where C flow(w, t) crosses ``level`` (rising or falling), and the state;
         ``None`` if sigma leaves through the other side first (``inside``: the zone |sigma| < d).
 
         ``sigma`` is sampled at ``t = k h`` (one exponential for all samples), the first sample
         interval where it crosses is refined by ``brentq`` on the exact flow."""
+        import numpy as np
+        from scipy.optimize import brentq
+
+        d, sat = self.d, self.sat
         steps = 400
         h = horizon / steps
-        v = grid_of[flow](w, h, 4 * steps) @ sat.C
+        v = self.grid_of[flow](w, h, 4 * steps) @ sat.C
         v[0] = float(sat.C @ w)
         prev, cur = v[:-1], v[1:]
         if rising:
@@ -221,78 +258,89 @@ def saturation_cycle(A, B, C, C_x=None, *, limit, relay_amplitude=1.0, hb=()):
         tc = brentq(lambda x: float(sat.C @ flow(w, x)) - level, prev_t, t, xtol=1e-15 * t)
         return tc, flow(w, tc)
 
-    def half_map(w0, horizon):
-        c1 = crossing(lin_flow, w0, d, True, horizon, True)
+    def half_map(self, w0, horizon):
+        d = self.d
+        c1 = self.crossing(self.lin_flow, w0, d, True, horizon, True)
         if c1 is None:
             return None
         t1, w1 = c1
-        c2 = crossing(sat_flow, w1, d, False, horizon, False)
+        c2 = self.crossing(self.sat_flow, w1, d, False, horizon, False)
         if c2 is None:
             return None
         t2, w2 = c2
         return t1, t2, w1, w2
 
-    try:
-        rc = limit_cycle(A, B, C, C_x, relay_amplitude=Mf)
-    except NumericError as exc:
-        raise NumericError(f"no periodic orbit of the saturation loop (no relay orbit to start "
-                           f"from: {str(exc).splitlines()[0]})") from None
-    # start: the relay orbit's state where sigma rises through -d (or its switch state)
-    wf = rc.waveform(2048)
-    sig = wf["sigma"]
-    k = next((i for i in range(1, len(sig)) if sig[i - 1] < -d <= sig[i]), None)
-    w = rc.state(wf["times"][k]) if k is not None else rc.initial_state.copy()
-    if abs(float(sat.C @ w) + d) > 1e-9 * d:  # move onto sigma = -d along the relay orbit's state
-        w = w + (-d - float(sat.C @ w)) * sat.C / float(sat.C @ sat.C)
-    horizon = rc.half_period
-    res = None
-    for _ in range(300):
-        res = half_map(w, horizon)
-        if res is None:
-            break
-        t1, t2, w1, w2 = res
-        new = -w2
-        if np.max(np.abs(new - w)) <= 1e-13 * max(1.0, float(np.max(np.abs(w)))):
+    def iterate_from(self, rc):
+        """The half-period map iterated from the relay orbit ``rc``: the state and the times."""
+        import numpy as np
+
+        from ..errors import NumericError
+
+        d, sat = self.d, self.sat
+        # start: the relay orbit's state where sigma rises through -d (or its switch state)
+        wf = rc.waveform(2048)
+        sig = wf["sigma"]
+        k = next((i for i in range(1, len(sig)) if sig[i - 1] < -d <= sig[i]), None)
+        w = rc.state(wf["times"][k]) if k is not None else rc.initial_state.copy()
+        if abs(float(sat.C @ w) + d) > 1e-9 * d:  # move onto sigma = -d along the relay orbit's state
+            w = w + (-d - float(sat.C @ w)) * sat.C / float(sat.C @ sat.C)
+        horizon = rc.half_period
+        res = None
+        for _ in range(300):
+            res = self.half_map(w, horizon)
+            if res is None:
+                break
+            t1, t2, w1, w2 = res
+            new = -w2
+            if np.max(np.abs(new - w)) <= 1e-13 * max(1.0, float(np.max(np.abs(w)))):
+                w = new
+                break
             w = new
-            break
-        w = new
-    if res is None:
-        raise NumericError("no periodic orbit of the saturation loop: the crossing sequence "
-                           "-d -> +d -> +d (a unimodal symmetric orbit) does not occur")
-    t1, t2, _, _ = res
+        if res is None:
+            raise NumericError("no periodic orbit of the saturation loop: the crossing sequence "
+                               "-d -> +d -> +d (a unimodal symmetric orbit) does not occur")
+        t1, t2, _, _ = res
+        return w, t1, t2
 
-    def shoot(x):
-        w0, a, b = x[:n], abs(x[n]), abs(x[n + 1])
-        w1 = lin_flow(w0, a)
-        w2 = sat_flow(w1, b)
-        scale = max(d, 1e-300)
-        return list((w2 + w0) / scale) + [(float(sat.C @ w0) + d) / scale, (float(sat.C @ w1) - d) / scale]
+    def polish(self, w, t1, t2):
+        """Newton (fsolve) on the shooting system from ``(w, t1, t2)``, checked on the exact map."""
+        import numpy as np
+        from scipy.optimize import fsolve
 
-    x0 = list(w) + [t1, t2]
-    x, info, ier, msg = fsolve(shoot, x0, full_output=True, xtol=1e-14)
-    # the residual decides (fsolve reports "no further improvement" from an already-converged start)
-    if max(abs(v) for v in shoot(x)) > max(abs(v) for v in shoot(x0)):
-        x = x0
-    if max(abs(v) for v in shoot(x)) > 1e-9:
-        raise NumericError(f"no periodic orbit of the saturation loop: Newton on the shooting system "
-                           f"did not converge ({msg.strip()[:60]})")
-    w0, t1, t2 = np.array(x[:n]), abs(float(x[n])), abs(float(x[n + 1]))
-    check = half_map(w0, t1 + t2)
-    if check is None or abs(check[0] - t1) > 1e-8 * (t1 + t2) or abs(check[1] - t2) > 1e-8 * (t1 + t2):
-        raise NumericError("no periodic orbit of the saturation loop: the Newton solution crosses "
-                           "sigma = +-d at other times (not a unimodal orbit)")
-    E_L = lin.exp_parts(t1)[0]
-    E, _ = sat.exp_parts(t2)
-    ev = np.linalg.eigvals(-E @ E_L)
-    j = int(np.argmin(np.abs(ev - 1.0)))
-    if abs(ev[j] - 1.0) > 1e-6:
-        raise NumericError(f"saturation orbit: trivial multiplier {ev[j]:.6g} != 1")
-    rest = np.delete(ev, j)
-    T = t1 + t2
+        from ..errors import NumericError
 
-    def peak(row):
+        n, d, sat = self.n, self.d, self.sat
+
+        def shoot(x):
+            w0, a, b = x[:n], abs(x[n]), abs(x[n + 1])
+            w1 = self.lin_flow(w0, a)
+            w2 = self.sat_flow(w1, b)
+            scale = max(d, 1e-300)
+            return list((w2 + w0) / scale) + [(float(sat.C @ w0) + d) / scale, (float(sat.C @ w1) - d) / scale]
+
+        x0 = list(w) + [t1, t2]
+        x, info, ier, msg = fsolve(shoot, x0, full_output=True, xtol=1e-14)
+        # the residual decides (fsolve reports "no further improvement" from an already-converged start)
+        if max(abs(v) for v in shoot(x)) > max(abs(v) for v in shoot(x0)):
+            x = x0
+        if max(abs(v) for v in shoot(x)) > 1e-9:
+            raise NumericError(f"no periodic orbit of the saturation loop: Newton on the shooting system "
+                               f"did not converge ({msg.strip()[:60]})")
+        w0, t1, t2 = np.array(x[:n]), abs(float(x[n])), abs(float(x[n + 1]))
+        check = self.half_map(w0, t1 + t2)
+        if check is None or abs(check[0] - t1) > 1e-8 * (t1 + t2) or abs(check[1] - t2) > 1e-8 * (t1 + t2):
+            raise NumericError("no periodic orbit of the saturation loop: the Newton solution crosses "
+                               "sigma = +-d at other times (not a unimodal orbit)")
+        return w0, t1, t2
+
+    def peak(self, row, w0, t1, t2):
         """max |row . w| over the half period: grid maximum, refined where the exact derivative
         row . w' (w' = A_L w in the zone, A w + M B above it) changes sign."""
+        import numpy as np
+        from scipy.optimize import brentq
+
+        lin, sat, lin_flow, sat_flow = self.lin, self.sat, self.lin_flow, self.sat_flow
+        T = t1 + t2
         best = 0.0
         for flow, rhs, start, dur in ((lin_flow, lambda v: lin.A @ v, w0, t1),
                                       (sat_flow, lambda v: sat.rhs(v, 1.0), lin_flow(w0, t1), t2)):
@@ -307,10 +355,4 @@ def saturation_cycle(A, B, C, C_x=None, *, limit, relay_amplitude=1.0, hb=()):
                     tm = brentq(der, lo, hi, xtol=1e-14 * T)
                     best = max(best, abs(float(row @ flow(start, tm))))
         return best
-
-    return {"frequency": math.pi / T, "period": 2 * T, "half_period": T,
-            "time_in_linear_zone": t1, "amplitude": peak(sat.C), "amplitude_x": peak(sat.C_x),
-            "stable": bool(np.all(np.abs(rest) < 1.0)),
-            "multipliers_abs": sorted((float(abs(m)) for m in rest), reverse=True),
-            "method": "shooting: w(T) = -w0, C w0 = -d, C e^{A_L t1} w0 = d (piecewise linear, exact flows)"}
 
