@@ -334,11 +334,6 @@ def find_certificate(generators, relations, max_degree=3, max_products=400):
 
     Returns the certificate with exact rational weights, or ``None``.
     """
-    try:
-        import numpy as np
-        from scipy.optimize import linprog
-    except ImportError:  # pragma: no cover - scipy is a dependency
-        return None
     gens_syms = set()
     for g, _ in generators:
         gens_syms |= g.free_symbols
@@ -347,6 +342,40 @@ def find_certificate(generators, relations, max_degree=3, max_products=400):
     syms = sorted(gens_syms, key=lambda s: s.name)
     if not syms or len(syms) > 6:
         return None
+    got = _certificate_products(generators, syms, max_degree, max_products)
+    if got is None:
+        return None
+    prods, polys, strict = got
+    maxdeg = max([p.total_degree() for p in polys] + [1])
+    mults = []
+    for k, r in enumerate(relations):
+        rp = sp.Poly(sp.expand(r), *syms)
+        for m in _monomials(syms, max(0, maxdeg - rp.total_degree())):
+            mults.append((k, m, sp.Poly(m, *syms) * rp))
+    x = _certificate_lp(syms, polys, strict, mults)
+    if x is None:
+        return None
+    cert = _exact_certificate(syms, prods, polys, strict, mults, x)
+    if cert is None:
+        return None
+    # final exact check of the identity
+    total = cert.constant
+    for lam, c in cert.products:
+        total += lam * (c[1] ** 2 if c[0] == "sq" else sp.Mul(*[generators[i][0] for i in c]))
+    for k, t in cert.multipliers:
+        total += t * relations[k]
+    if sp.expand(total) != 0:
+        return None
+    merged = {}
+    for k, t in cert.multipliers:
+        merged[k] = sp.expand(merged.get(k, 0) + t)
+    cert.multipliers = [(k, t) for k, t in sorted(merged.items()) if t != 0]
+    return cert
+
+
+def _certificate_products(generators, syms, max_degree, max_products):
+    """The non-negative products a certificate may weigh: ``(prods, polys, strict)``, or
+    ``None`` past ``max_products``."""
     prods = []
     for d in range(1, max_degree + 1):
         for combo in itertools.combinations_with_replacement(range(len(generators)), d):
@@ -376,12 +405,17 @@ def find_certificate(generators, relations, max_degree=3, max_products=400):
         pm = sp.Poly(m, *syms)
         polys.append(pm * pm)
         strict.append(False)
-    maxdeg = max([p.total_degree() for p in polys] + [1])
-    mults = []
-    for k, r in enumerate(relations):
-        rp = sp.Poly(sp.expand(r), *syms)
-        for m in _monomials(syms, max(0, maxdeg - rp.total_degree())):
-            mults.append((k, m, sp.Poly(m, *syms) * rp))
+    return prods, polys, strict
+
+
+def _certificate_lp(syms, polys, strict, mults):
+    """The floating-point weights of a certificate by linear programming, or ``None``."""
+    try:
+        import numpy as np
+        from scipy.optimize import linprog
+    except ImportError:  # pragma: no cover - scipy is a dependency
+        return None
+
     monos = set()
     for p in polys:
         monos |= set(p.monoms())
@@ -413,9 +447,14 @@ def find_certificate(generators, relations, max_degree=3, max_products=400):
                   method="highs")
     if not res.success:
         return None
-    x = res.x
+    return res.x
+
+
+def _exact_certificate(syms, prods, polys, strict, mults, x):
+    """The certificate with exact rational weights near the LP's ``x`` (re-solved on its
+    support, every multiplier free), or ``None``."""
+    ncols = len(polys) + 1 + len(mults)
     support = [j for j in range(len(polys) + 1) if x[j] > 1e-9]
-    # exact re-solve on the support (lambdas) with all multipliers free
     cols = support + list(range(len(polys) + 1, ncols))
     unknowns = sp.symbols(f"c0:{len(cols)}")
     expr = 0
@@ -453,18 +492,6 @@ def find_certificate(generators, relations, max_degree=3, max_products=400):
                 cert.multipliers.append((k, v * m))
     if strict_weight <= 0:
         return None
-    # final exact check of the identity
-    total = cert.constant
-    for lam, c in cert.products:
-        total += lam * (c[1] ** 2 if c[0] == "sq" else sp.Mul(*[generators[i][0] for i in c]))
-    for k, t in cert.multipliers:
-        total += t * relations[k]
-    if sp.expand(total) != 0:
-        return None
-    merged = {}
-    for k, t in cert.multipliers:
-        merged[k] = sp.expand(merged.get(k, 0) + t)
-    cert.multipliers = [(k, t) for k, t in sorted(merged.items()) if t != 0]
     return cert
 
 
