@@ -27,11 +27,21 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from ..errors import ProverError
+from .coqtext import (
+    METHOD_RE,
+    REQUIRE,
+    batch_source,
+    batch_timings,
+    header,
+    span_owner,
+    strip_comments,
+    strip_strings,
+)
 from .dispatch import item_text
 from .items import NoLemma
 from .numbers import INTERVAL_REQUIRE, interval_axiom
 from .printer import NotExportable, exportable, lemma_ident
-from .prelude import ALLOWED_AXIOMS, PRELUDE
+from .prelude import ALLOWED_AXIOMS
 
 MANIFEST = "manifest.json"
 #: logical name of the export directory (``-R . DsmSymbolic``)
@@ -43,7 +53,6 @@ FORBIDDEN = ("Admitted", "admit", "Axiom", "Axioms", "Parameter", "Parameters", 
              # flags and plugins that could weaken the checker for the rest of a batch
              "Set", "Unset", "Global", "Declare", "Load", "Extraction")
 _FORBIDDEN_RE = re.compile(r"\b(" + "|".join(FORBIDDEN) + r")\b")
-_METHOD_RE = re.compile(r'^dsm-method (\S+) (\S+)\s*$')
 
 
 def find_coqc():
@@ -72,26 +81,6 @@ def coq_version(coqc=None):
         return None
     m = re.search(r"version\s+(\S+)", out)
     return m.group(1) if m else out.strip() or None
-
-
-def _strip_comments(text):
-    out, depth, i = [], 0, 0
-    while i < len(text):
-        if text.startswith("(*", i):
-            depth += 1
-            i += 2
-        elif text.startswith("*)", i) and depth:
-            depth -= 1
-            i += 2
-        else:
-            if depth == 0:
-                out.append(text[i])
-            i += 1
-    return "".join(out)
-
-
-def _strip_strings(text):
-    return re.sub(r'"[^"]*"', '""', text)
 
 
 def export(items, outdir):
@@ -217,7 +206,7 @@ def _check_one(coqc, outdir, entry, timeout):
            "seconds": 0.0, "log": "", "methods": {}, "certificates": [], "axioms": [],
            "exportable": True, "reason": ""}
     text = path.read_text()
-    code = _strip_strings(_strip_comments(text))
+    code = strip_strings(strip_comments(text))
     bad = _FORBIDDEN_RE.search(code)
     if bad:
         res["log"] = f"refused: the file uses {bad.group(1)!r}"
@@ -236,7 +225,7 @@ def _check_one(coqc, outdir, entry, timeout):
     res["seconds"] = round(time.perf_counter() - t0, 3)
     methods = {}
     for ln in proc.stdout.splitlines():
-        m = _METHOD_RE.match(ln.strip())
+        m = METHOD_RE.match(ln.strip())
         if m:
             methods[m.group(1)] = m.group(2)
     if proc.returncode != 0:
@@ -292,25 +281,6 @@ def _audit(coqc, outdir, accepted, timeout):
     return res
 
 
-_REQUIRE = PRELUDE.splitlines()[0]   # "Require Import Reals Lra Psatz Setoid."
-#: the prelude after its ``Require`` line (starts with ``Open Scope R_scope.``)
-_PRELUDE_BODY = PRELUDE.split("\n", 1)[1].strip()
-#: the library lines a batched file may start with (the prelude's first, then libraries)
-HEADERS = (_REQUIRE, INTERVAL_REQUIRE, "From Coquelicot Require Import Coquelicot.")
-
-
-def _header(text):
-    """The file's ``Require`` lines as a tuple in :data:`HEADERS` order, or None if it has one
-    outside that list (such a file is checked on its own)."""
-    lines = [ln.strip() for ln in text.splitlines()]
-    req = [ln for ln in lines if ln.startswith(("Require", "From "))]
-    if _REQUIRE not in req or any(r not in HEADERS for r in req) or \
-            _strip_comments(text).count("Require") != len(req):
-        return None
-    return tuple(h for h in HEADERS if h in req)
-_CHARS_RE = re.compile(r"^Chars (\d+) - (\d+) \[.*\] ([0-9.]+) secs")
-
-
 def _run_batch(coqc, outdir, group, timeout, tag):
     """Check the files of ``group`` in one coqc process (``DsmBatch<tag>.v``).
 
@@ -321,41 +291,10 @@ def _run_batch(coqc, outdir, group, timeout, tag):
     None), else ``({}, id of the item whose module failed)``.  Only files in the exported form
     (exactly one ``Require``, the prelude's) are batched; others return ``(None, None)``."""
     texts = {i: (outdir / e["file"]).read_text() for i, e in group}
-    header = _header(next(iter(texts.values()))) if texts else None
-    if header is None or any(_header(t) != header for t in texts.values()):
+    hdr = header(next(iter(texts.values()))) if texts else None
+    if hdr is None or any(header(t) != hdr for t in texts.values()):
         return None, None
-    bodies = {i: "\n".join(ln for ln in t.splitlines() if ln.strip() not in header)
-              for i, t in texts.items()}
-    # the prelude's lemmas and tactics once, before the modules, instead of once per module (a
-    # module whose file holds the exact prelude uses these; any other text is kept as it is)
-    hoist = any(b.count(_PRELUDE_BODY) == 1 for b in bodies.values())
-    out_parts = list(header) + ([_PRELUDE_BODY] if hoist else ["Open Scope R_scope."]) + [""]
-    spans, mods = [], []
-    size = len("\n".join(out_parts).encode())
-    for i, e in group:
-        body = bodies[i]
-        if hoist and body.count(_PRELUDE_BODY) == 1:
-            body = body.replace(_PRELUDE_BODY, "(* prelude: at the top of the batch *)")
-        mod = "DsmItem_" + Path(e["file"]).stem
-        block = f"Module {mod}.\n" + body + f"\nEnd {mod}.\n"
-        start = size + 1
-        out_parts.append(block)
-        size = len("\n".join(out_parts).encode())
-        spans.append((i, e, mod, start, size))
-        mods.append(f"{mod}.{e['lemma']}")
-    out_parts.append("Definition dsm_audit := (" + ", ".join(mods) + ").\n"
-                     "Print Assumptions dsm_audit.\n")
-    # a theorem's own assumptions (recorded in its result), after the audit: {offset: id}
-    prints, cmds = {}, []
-    pos = len("\n".join(out_parts).encode()) + 1
-    for i, e, mod, _a, _b in spans:
-        if e.get("kind") == "theorem":
-            cmd = f"Print Assumptions {mod}.{e['lemma']}."
-            prints[pos] = i
-            cmds.append(cmd)
-            pos += len(cmd.encode()) + 1
-    if cmds:
-        out_parts.append("\n".join(cmds) + "\n")
+    out_parts, spans, prints = batch_source(hdr, texts, group)
     name = f"DsmBatch{tag}.v"
     (outdir / name).write_text("\n".join(out_parts))
     t0 = time.perf_counter()
@@ -365,13 +304,6 @@ def _run_batch(coqc, outdir, group, timeout, tag):
     except subprocess.TimeoutExpired:
         return None, None
     wall = time.perf_counter() - t0
-
-    def owner(pos):
-        for i, _e, _m, a, b in spans:
-            if a <= pos < b:
-                return i
-        return None
-
     if proc.returncode != 0:
         # the error's location (a library's warning, also located, is not it)
         m = re.search(r'File "[^"]*", line (\d+), characters (\d+)-\d+:\s*\nError',
@@ -380,32 +312,19 @@ def _run_batch(coqc, outdir, group, timeout, tag):
             return None, None
         line = int(m.group(1))
         pos = len("\n".join("\n".join(out_parts).split("\n")[: line - 1]).encode()) + 1
-        who = owner(pos)
+        who = span_owner(spans, pos)
         return ({}, who) if who is not None else (None, None)
-    secs = {i: 0.0 for i, *_ in spans}
-    methods = {i: {} for i, *_ in spans}
-    pending, chunk, printed, audit_out, in_audit = [], [], {}, [], True
-    for ln in proc.stdout.splitlines():
-        mm = _METHOD_RE.match(ln.strip())
-        if mm:
-            pending.append((mm.group(1), mm.group(2)))
-            continue
-        mc = _CHARS_RE.match(ln)
-        if not mc:
-            chunk.append(ln)
-            if in_audit:
-                audit_out.append(ln)
-            continue
-        start = int(mc.group(1))
-        who = owner(start)
-        if who is not None:
-            secs[who] += float(mc.group(3))
-            for k, v in pending:
-                methods[who][k] = v
-        if start in prints:       # the output since the previous sentence is this command's
-            printed[prints[start]] = "\n".join(chunk).strip()
-            in_audit = False
-        pending, chunk = [], []
+    results = _batch_results(outdir, proc.stdout, spans, prints, hdr)
+    if results is None:
+        return None, None
+    results["__wall__"] = wall
+    return results, None
+
+
+def _batch_results(outdir, stdout, spans, prints, hdr):
+    """The result of each item of a batch that compiled, or None when its audit shows an
+    unexpected axiom (the per-file path then says which claim)."""
+    secs, methods, printed, audit_out = batch_timings(stdout, spans, prints)
     # the audit's output: everything before the theorems' own prints (the audit is last before them)
     axioms = _axioms("\n".join(audit_out))
     results = {}
@@ -417,15 +336,14 @@ def _run_batch(coqc, outdir, group, timeout, tag):
                "axioms": sorted(axioms or []), "exportable": True, "reason": ""}
         if axioms is None:
             res["accepted"], res["log"] = False, "axiom audit: no Print Assumptions output"
-        elif _unexpected(axioms, "\n".join(header)):
+        elif _unexpected(axioms, "\n".join(hdr)):
             # something unexpected: the per-file path says which claim
-            return None, None
+            return None
         res["_audited"] = True
         if i in printed:
             res["_print_assumptions"] = printed[i]
         results[i] = res
-    results["__wall__"] = wall
-    return results, None
+    return results
 
 
 def _check_batched(coqc, outdir, todo, timeout, workers):
@@ -435,7 +353,7 @@ def _check_batched(coqc, outdir, todo, timeout, workers):
     queue = []
     for i, e in todo:
         text = (outdir / e["file"]).read_text()
-        bad = _FORBIDDEN_RE.search(_strip_strings(_strip_comments(text)))
+        bad = _FORBIDDEN_RE.search(strip_strings(strip_comments(text)))
         if bad:
             results[i] = _check_one(coqc, outdir, e, timeout)   # refuses it, with the reason
         else:
@@ -443,10 +361,10 @@ def _check_batched(coqc, outdir, todo, timeout, workers):
     # files loading the same libraries share a batch (a library is loaded once per batch)
     by_header = {}
     for i, e, n in queue:
-        by_header.setdefault(_header((outdir / e["file"]).read_text()), []).append((i, e, n))
+        by_header.setdefault(header((outdir / e["file"]).read_text()), []).append((i, e, n))
     groups = []
     for hdr, members in sorted(by_header.items(), key=lambda kv: str(kv[0])):
-        k_groups = [[] for _ in range(max(1, min(workers if hdr == (_REQUIRE,) else 1, len(members))))]
+        k_groups = [[] for _ in range(max(1, min(workers if hdr == (REQUIRE,) else 1, len(members))))]
         loads = [0] * len(k_groups)
         for i, e, n in sorted(members, key=lambda x: (-x[2], x[0])):
             k = loads.index(min(loads))
