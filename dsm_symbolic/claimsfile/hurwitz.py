@@ -129,9 +129,6 @@ def without_sign(statement):
 
 def hurwitz(c, ctx, loc, where, assume):
     """Compile a ``hurwitz`` claim (see the module docstring)."""
-    from ..decide import equal, holds
-    from ..errors import ProverError
-
     N = ctx.notation
     pm = ctx.models[c["model"]]
     which = c.get("polynomial", "loop")
@@ -158,19 +155,37 @@ def hurwitz(c, ctx, loc, where, assume):
         no_undefined(printed, where, N.functions)
     if which != "loop" and pm.model.form != "smc":
         raise ClaimsFileError(f"{where}.polynomial: {which!r} needs an [smc] model, {pm.name} is a [loop]")
-    name = {"loop": "characteristic polynomial", "sliding": "sliding-dynamics polynomial",
-            "manifold": "manifold polynomial"}[which]
+    claim = _HurwitzClaim(N, pm, which, mode, s, where, assume, printed_poly, printed)
+    decide = claim.decide_polynomial if printed_poly is not None else claim.decide_condition
+    what = "the printed polynomial" if printed_poly is not None else f"printed condition ({mode})"
+    return Compiled(decide, f"Hurwitz, {claim.name} of {pm.name}: {what}", claim.derived)
 
-    def derived():
+
+class _HurwitzClaim:
+    """A checked ``hurwitz`` claim: the model's polynomial (derived once) against the printed
+    polynomial or condition."""
+
+    def __init__(self, N, pm, which, mode, s, where, assume, printed_poly, printed):
+        self.N, self.pm, self.which, self.mode, self.s = N, pm, which, mode, s
+        self.where, self.assume = where, assume
+        self.printed_poly, self.printed = printed_poly, printed
+        self.name = {"loop": "characteristic polynomial", "sliding": "sliding-dynamics polynomial",
+                     "manifold": "manifold polynomial"}[which]
+
+    def derived(self):
+        pm, which, s = self.pm, self.which, self.s
         try:
             return pm.memo(("hurwitz", which), lambda: model_polynomial(pm, which, s))
         except DsmError as exc:
-            raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
+            raise ClaimsFileError(f"{self.where}: {str(exc).splitlines()[0]}") from None
 
-    def decide_polynomial(ctx_):
-        A = assume(ctx_)
-        p = sp.expand(N.expand(printed_poly, where))
-        d = derived()
+    def decide_polynomial(self, ctx_):
+        from ..decide import equal, holds
+
+        N, pm, s, name = self.N, self.pm, self.s, self.name
+        A = self.assume(ctx_)
+        p = sp.expand(N.expand(self.printed_poly, self.where))
+        d = self.derived()
         # same roots iff proportional: p = (lc_p/lc_d) d with lc_p != 0 on the domain
         lc_p, lc_d = sp.Poly(p, s).LC(), sp.Poly(d, s).LC()
         scaled = sp.expand(cancel(d * lc_p / lc_d))
@@ -188,11 +203,15 @@ def hurwitz(c, ctx, loc, where, assume):
                        f"printed minus derived = {sp.sstr(out.differing_term)[:80]}")
         return out
 
-    def decide_condition(ctx_):
-        A = assume(ctx_)
-        d = derived()
+    def decide_condition(self, ctx_):
+        from ..decide import holds
+        from ..errors import ProverError
+
+        N, pm, s, name, mode = self.N, self.pm, self.s, self.name, self.mode
+        A = self.assume(ctx_)
+        d = self.derived()
         conds, H = hurwitz_condition(d, s)
-        P = N.expand(printed, where)
+        P = N.expand(self.printed, self.where)
         stmt = {"iff": lambda: sp.Equivalent(H, P), "sufficient": lambda: sp.Implies(P, H),
                 "necessary": lambda: sp.Implies(H, P)}[mode]()
         extra = {"polynomial": str(d), "hurwitz_conditions": [str(x) for x in conds]}
@@ -215,11 +234,6 @@ def hurwitz(c, ctx, loc, where, assume):
             out.why = (f"the printed condition is not {rel} the Routh-Hurwitz conditions of the {name} "
                        f"{sp.sstr(d)[:60]} of {pm.name}: counterexample {out.counterexample}")
         return out
-
-    decide = decide_polynomial if printed_poly is not None else decide_condition
-    what = "the printed polynomial" if printed_poly is not None else f"printed condition ({mode})"
-    return Compiled(decide, f"Hurwitz, {name} of {pm.name}: {what}", derived)
-
 
 
 def sliding_dynamics(c, ctx, loc, where, assume):
