@@ -313,15 +313,7 @@ def same(a, b):
 
 def _same(a, b):
     if isinstance(b, sp.MatrixBase) or isinstance(a, sp.MatrixBase):
-        if not (isinstance(a, sp.MatrixBase) and isinstance(b, sp.MatrixBase)):
-            return False, f"one side is a matrix: {type(a).__name__} vs {type(b).__name__}"
-        if a.shape != b.shape:
-            return False, f"shapes {a.shape} vs {b.shape}"
-        for i in range(len(b)):
-            ok, why = _same(a[i], b[i])
-            if not ok:
-                return False, f"entry {divmod(i, b.cols)}: {why}"
-        return True, "entrywise equal"
+        return _same_matrix(a, b)
     if isinstance(b, sp.Tuple):
         if not isinstance(a, (sp.Tuple, tuple, list)) or len(a) != len(b):
             return False, "not a tuple of the same length"
@@ -331,15 +323,7 @@ def _same(a, b):
                 return False, why
         return True, "elementwise equal"
     if isinstance(b, sp.Equality) or isinstance(a, sp.Equality):
-        if not (isinstance(a, sp.Equality) and isinstance(b, sp.Equality)):
-            return False, f"{type(a).__name__} vs {type(b).__name__}"
-        l1, r1 = _same(a.lhs, b.lhs), _same(a.rhs, b.rhs)
-        if l1[0] and r1[0]:
-            return True, "both sides equal"
-        l2, r2 = _same(a.lhs, b.rhs), _same(a.rhs, b.lhs)
-        if l2[0] and r2[0]:
-            return True, "both sides equal (swapped)"
-        return False, "sides differ: " + (l1[1] if not l1[0] else r1[1])
+        return _same_equality(a, b)
     if isinstance(b, sp.core.relational.Relational) or isinstance(a, sp.core.relational.Relational):
         if not (isinstance(a, sp.core.relational.Relational) and isinstance(b, sp.core.relational.Relational)):
             return False, f"{type(a).__name__} vs {type(b).__name__}"
@@ -351,26 +335,57 @@ def _same(a, b):
         ok2, w2 = _same(ra, rb)
         return (ok1 and ok2), ("sides equal" if ok1 and ok2 else (w1 if not ok1 else w2))
     if isinstance(b, sp.logic.boolalg.Boolean) and not isinstance(b, sp.Expr):
-        if isinstance(b, sp.logic.boolalg.BooleanAtom):
-            return (a is b), "truth values"
-        if type(a) is not type(b):
-            return False, f"connective {type(a).__name__} vs {type(b).__name__}"
-        if isinstance(b, (sp.And, sp.Or, sp.Equivalent, sp.Xor)):
-            left = list(a.args)
-            for y in b.args:
-                hit = next((i for i, x in enumerate(left) if _same(x, y)[0]), None)
-                if hit is None:
-                    return False, f"operand {y} not found"
-                left.pop(hit)
-            return (not left), "operands equal" if not left else "extra operands"
-        if len(a.args) != len(b.args):
-            return False, "operand count differs"
-        for x, y in zip(a.args, b.args):
-            ok, why = _same(x, y)
-            if not ok:
-                return False, why
-        return True, "operands equal"
-    # expressions
+        return _same_boolean(a, b)
+    return _same_expression(a, b)
+
+
+def _same_matrix(a, b):
+    if not (isinstance(a, sp.MatrixBase) and isinstance(b, sp.MatrixBase)):
+        return False, f"one side is a matrix: {type(a).__name__} vs {type(b).__name__}"
+    if a.shape != b.shape:
+        return False, f"shapes {a.shape} vs {b.shape}"
+    for i in range(len(b)):
+        ok, why = _same(a[i], b[i])
+        if not ok:
+            return False, f"entry {divmod(i, b.cols)}: {why}"
+    return True, "entrywise equal"
+
+
+def _same_equality(a, b):
+    if not (isinstance(a, sp.Equality) and isinstance(b, sp.Equality)):
+        return False, f"{type(a).__name__} vs {type(b).__name__}"
+    l1, r1 = _same(a.lhs, b.lhs), _same(a.rhs, b.rhs)
+    if l1[0] and r1[0]:
+        return True, "both sides equal"
+    l2, r2 = _same(a.lhs, b.rhs), _same(a.rhs, b.lhs)
+    if l2[0] and r2[0]:
+        return True, "both sides equal (swapped)"
+    return False, "sides differ: " + (l1[1] if not l1[0] else r1[1])
+
+
+def _same_boolean(a, b):
+    if isinstance(b, sp.logic.boolalg.BooleanAtom):
+        return (a is b), "truth values"
+    if type(a) is not type(b):
+        return False, f"connective {type(a).__name__} vs {type(b).__name__}"
+    if isinstance(b, (sp.And, sp.Or, sp.Equivalent, sp.Xor)):
+        left = list(a.args)
+        for y in b.args:
+            hit = next((i for i, x in enumerate(left) if _same(x, y)[0]), None)
+            if hit is None:
+                return False, f"operand {y} not found"
+            left.pop(hit)
+        return (not left), "operands equal" if not left else "extra operands"
+    if len(a.args) != len(b.args):
+        return False, "operand count differs"
+    for x, y in zip(a.args, b.args):
+        ok, why = _same(x, y)
+        if not ok:
+            return False, why
+    return True, "operands equal"
+
+
+def _same_expression(a, b):
     try:
         a = sp.sympify(a, strict=True) if isinstance(a, (int, float)) else a
         if not isinstance(a, sp.Expr) or not isinstance(b, sp.Expr):
