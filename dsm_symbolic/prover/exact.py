@@ -179,50 +179,14 @@ class ExactMethod:
     # -- two variables --------------------------------------------------------------------------
     def _run_2d(self):
         reg = self.reg
-        ctx = reg.ctx
         names = [v.name for v in self.p.variables]
-        basis, keys, facts = [], {}, []
-        for poly in reg.polys:
-            c, fs = poly.factor()
-            const = sgn(c)
-            out = []
-            for f, m in fs:
-                m = int(m)
-                if f.is_constant():
-                    const *= sgn(next(iter(f.to_dict().values()))) ** m
-                    continue
-                k = str(f)
-                if k not in keys:
-                    keys[k] = len(basis)
-                    basis.append(f)
-                out.append((keys[k], m))
-            facts.append((const, out))
+        basis, facts = _factor_basis(reg.polys)
         degs = [max((f.degrees()[i] for f in basis), default=0) for i in range(2)]
         iy = 0 if degs[0] < degs[1] else 1
         ix = 1 - iy
-        xname, yname = names[ix], names[iy]
+        pl = _Plane(reg.ctx, basis, facts, ix, iy, names[ix], names[iy])
+        xname, yname = pl.xname, pl.yname
         xs, ys = self.p.variables[ix], self.p.variables[iy]
-
-        def to_x(poly):
-            d = poly.to_dict()
-            if not d:
-                return fmpq_poly([])
-            top = int(max(e[ix] for e in d))
-            cs = [fmpq(0)] * (top + 1)
-            for e, c in d.items():
-                cs[int(e[ix])] += c
-            return fmpq_poly(cs)
-
-        def y_coeffs(f):
-            """Coefficients of f in y, as polynomials in x (lowest degree first)."""
-            parts: dict[int, dict] = {}
-            for e, c in f.to_dict().items():
-                rest = list(e)
-                rest[iy] = 0
-                parts.setdefault(int(e[iy]), {})[tuple(rest)] = c
-            top = max(parts)
-            return [ctx.from_dict(parts[k]) if k in parts else ctx.from_dict({}) for k in range(top + 1)]
-
         proj = []
         withy = [f for f in basis if f.degrees()[iy] > 0]
         for f in basis:
@@ -230,82 +194,26 @@ class ExactMethod:
             if dy == 0:
                 proj.append(f)
                 continue
-            proj.append(y_coeffs(f)[-1])
+            proj.append(pl.y_coeffs(f)[-1])
             if dy >= 2:
                 proj.append(f.discriminant(yname))
         for i in range(len(withy)):
             for j in range(i + 1, len(withy)):
                 self._tick()
                 proj.append(withy[i].resultant(withy[j], yname))
-        proj_x = [q for q in (to_x(r) for r in proj) if q.degree() > 0]
+        proj_x = [q for q in (pl.to_x(r) for r in proj) if q.degree() > 0]
         self._tick()
         line = LineDecomposition(proj_x)
         xnames = line.names(xname)
-
-        def fiber_rational(x0):
-            fps = []
-            for f in basis:
-                g = f.subs({xname: x0})
-                d = g.to_dict()
-                top = int(max((e[iy] for e in d), default=0))
-                cs = [fmpq(0)] * (top + 1)
-                for e, c in d.items():
-                    cs[int(e[iy])] += c
-                fps.append(fmpq_poly(cs))
-            fl = LineDecomposition(fps)
-            out = []
-            for yc in fl.cells:
-                sig = tuple(fl.poly_sign(i, yc) for i in range(len(basis)))
-                out.append((yc, sig, fl))
-            return out
-
-        def psign_from(sig):
-            def ps(pid):
-                const, fs = facts[pid]
-                s = const
-                for b, m in fs:
-                    v = sig[b]
-                    if v == 0:
-                        return 0
-                    if m % 2 and v < 0:
-                        s = -s
-                return s
-            return ps
-
         judged, xcells = [], []
         irrational_false = []  # open x-cells whose fibre is false only at irrational y
         for xc in line.cells:
             self._tick()
-            x0 = xc.rational_point
             entry = xc.as_dict(xnames)
-            fiber = []
-            if x0 is not None:
-                xq = sp.Rational(int(x0.p), int(x0.q))
-                for yc, sig, fl in fiber_rational(x0):
-                    status = self._judge(psign_from(sig))
-                    yq = yc.rational_point
-                    if status == "false" and yq is None and xc.root is None:
-                        irrational_false.append(xc)
-                    pt = None if yq is None else {xs: xq, ys: sp.Rational(int(yq.p), int(yq.q))}
-                    desc = (f"{xname}={qstr(x0)}, " +
-                            (f"{yname}={qstr(yq)}" if yq is not None else
-                             f"{yname} in [{qstr(yc.root.lo)}, {qstr(yc.root.hi)}] (algebraic)"))
-                    judged.append((status, pt, desc))
-                    fiber.append(_ycell_dict(yc, sig, status))
+            if xc.rational_point is not None:
+                fiber = self._rational_fiber(pl, xc, xs, ys, judged, irrational_false)
             else:
-                r = xc.root
-                nf = NumberField(line.basis[r.basis], r.lo, r.hi)
-                lists = [[to_x(c) for c in y_coeffs(f)] for f in basis]
-                for kind, data, sig in fiber_cells(nf, lists):
-                    status = self._judge(psign_from(sig))
-                    desc = (f"{xname} = the root of {xnames[r.basis]} in [{qstr(r.lo)}, {qstr(r.hi)}], "
-                            + (f"{yname}={qstr(data)}" if kind == "open" else
-                               f"{yname} in ({qstr(data[0])}, {qstr(data[1])}]"))
-                    judged.append((status, None, desc))
-                    sg = "".join("+" if s > 0 else "-" if s < 0 else "0" for s in sig)
-                    fiber.append({"kind": kind, "signs": sg, "status": status,
-                                  **({"sample": qstr(data)} if kind == "open" else
-                                     {"interval": [qstr(data[0]), qstr(data[1])]})})
+                fiber = self._algebraic_fiber(pl, xc, line, xnames, judged)
             entry["fiber"] = fiber
             xcells.append(entry)
         cert = {"variables": names, "order": [xname, yname],
@@ -315,11 +223,50 @@ class ExactMethod:
         if irrational_false and not any(st == "false" and pt is not None for st, pt, _ in judged):
             # the statement fails on a curve; look for a rational point of it above other
             # rational x in the same open cells (the cell's sign pattern is the same there)
-            found = self._resample(irrational_false, fiber_rational, psign_from, xs, ys)
+            found = self._resample(irrational_false, pl.fiber_rational, pl.psign_from, xs, ys)
             if found is not None:
                 judged.append(("false", found, "resampled"))
                 cert["resampled_counterexample"] = {k.name: str(v) for k, v in found.items()}
         return self._verdict(judged, cert)
+
+    def _rational_fiber(self, pl, xc, xs, ys, judged, irrational_false):
+        """The y-cells above the rational sample of the x-cell ``xc``, judged (appended to
+        ``judged``; an open cell false only at irrational y to ``irrational_false``)."""
+        xname, yname = pl.xname, pl.yname
+        x0 = xc.rational_point
+        fiber = []
+        xq = sp.Rational(int(x0.p), int(x0.q))
+        for yc, sig, fl in pl.fiber_rational(x0):
+            status = self._judge(pl.psign_from(sig))
+            yq = yc.rational_point
+            if status == "false" and yq is None and xc.root is None:
+                irrational_false.append(xc)
+            pt = None if yq is None else {xs: xq, ys: sp.Rational(int(yq.p), int(yq.q))}
+            desc = (f"{xname}={qstr(x0)}, " +
+                    (f"{yname}={qstr(yq)}" if yq is not None else
+                     f"{yname} in [{qstr(yc.root.lo)}, {qstr(yc.root.hi)}] (algebraic)"))
+            judged.append((status, pt, desc))
+            fiber.append(_ycell_dict(yc, sig, status))
+        return fiber
+
+    def _algebraic_fiber(self, pl, xc, line, xnames, judged):
+        """The y-cells above the irrational root of the x-cell ``xc`` (over Q(alpha)), judged."""
+        xname, yname = pl.xname, pl.yname
+        fiber = []
+        r = xc.root
+        nf = NumberField(line.basis[r.basis], r.lo, r.hi)
+        lists = [[pl.to_x(c) for c in pl.y_coeffs(f)] for f in pl.basis]
+        for kind, data, sig in fiber_cells(nf, lists):
+            status = self._judge(pl.psign_from(sig))
+            desc = (f"{xname} = the root of {xnames[r.basis]} in [{qstr(r.lo)}, {qstr(r.hi)}], "
+                    + (f"{yname}={qstr(data)}" if kind == "open" else
+                       f"{yname} in ({qstr(data[0])}, {qstr(data[1])}]"))
+            judged.append((status, None, desc))
+            sg = "".join("+" if s > 0 else "-" if s < 0 else "0" for s in sig)
+            fiber.append({"kind": kind, "signs": sg, "status": status,
+                          **({"sample": qstr(data)} if kind == "open" else
+                             {"interval": [qstr(data[0]), qstr(data[1])]})})
+        return fiber
 
     def _resample(self, cells, fiber_rational, psign_from, xs, ys, per_cell=40):
         for xc in cells:
@@ -332,6 +279,92 @@ class ExactMethod:
                     if self._judge(psign_from(sig)) == "false":
                         return {xs: sp.Rational(int(x0.p), int(x0.q)), ys: sp.Rational(int(yq.p), int(yq.q))}
         return None
+
+
+def _factor_basis(polys):
+    """The distinct irreducible non-constant factors of ``polys`` (the basis), and per
+    polynomial its constant's sign with ``(basis index, multiplicity)`` of its factors."""
+    basis, keys, facts = [], {}, []
+    for poly in polys:
+        c, fs = poly.factor()
+        const = sgn(c)
+        out = []
+        for f, m in fs:
+            m = int(m)
+            if f.is_constant():
+                const *= sgn(next(iter(f.to_dict().values()))) ** m
+                continue
+            k = str(f)
+            if k not in keys:
+                keys[k] = len(basis)
+                basis.append(f)
+            out.append((keys[k], m))
+        facts.append((const, out))
+    return basis, facts
+
+
+class _Plane:
+    """The two variables of a 2-d decomposition: ``x`` (index ``ix``) on the line, ``y`` (index
+    ``iy``) in the fibres, with the factor basis and each polynomial's factors over it."""
+
+    def __init__(self, ctx, basis, facts, ix, iy, xname, yname):
+        self.ctx, self.basis, self.facts = ctx, basis, facts
+        self.ix, self.iy, self.xname, self.yname = ix, iy, xname, yname
+
+    def to_x(self, poly):
+        ix = self.ix
+        d = poly.to_dict()
+        if not d:
+            return fmpq_poly([])
+        top = int(max(e[ix] for e in d))
+        cs = [fmpq(0)] * (top + 1)
+        for e, c in d.items():
+            cs[int(e[ix])] += c
+        return fmpq_poly(cs)
+
+    def y_coeffs(self, f):
+        """Coefficients of f in y, as polynomials in x (lowest degree first)."""
+        iy, ctx = self.iy, self.ctx
+        parts: dict[int, dict] = {}
+        for e, c in f.to_dict().items():
+            rest = list(e)
+            rest[iy] = 0
+            parts.setdefault(int(e[iy]), {})[tuple(rest)] = c
+        top = max(parts)
+        return [ctx.from_dict(parts[k]) if k in parts else ctx.from_dict({}) for k in range(top + 1)]
+
+    def fiber_rational(self, x0):
+        iy = self.iy
+        fps = []
+        for f in self.basis:
+            g = f.subs({self.xname: x0})
+            d = g.to_dict()
+            top = int(max((e[iy] for e in d), default=0))
+            cs = [fmpq(0)] * (top + 1)
+            for e, c in d.items():
+                cs[int(e[iy])] += c
+            fps.append(fmpq_poly(cs))
+        fl = LineDecomposition(fps)
+        out = []
+        for yc in fl.cells:
+            sig = tuple(fl.poly_sign(i, yc) for i in range(len(self.basis)))
+            out.append((yc, sig, fl))
+        return out
+
+    def psign_from(self, sig):
+        facts = self.facts
+
+        def ps(pid):
+            const, fs = facts[pid]
+            s = const
+            for b, m in fs:
+                v = sig[b]
+                if v == 0:
+                    return 0
+                if m % 2 and v < 0:
+                    s = -s
+            return s
+        return ps
 
 
 def _rationals_in(left, right, n):
