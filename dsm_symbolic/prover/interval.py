@@ -279,26 +279,12 @@ class IntervalMethod(_Enclosures, _FactorSigns):
     def _search(self) -> MethodResult:
         nv = self.nv
         if nv == 0:
-            status, _ = self.check_point([])
-            ok = {"true": VERIFIED, "out": VERIFIED}.get(status)
-            if status == "false":
-                return MethodResult(self.name, REFUTED, {"points": 1}, point={}, reason="the constant statement is false")
-            if ok:
-                return MethodResult(self.name, VERIFIED, {"points": 1}, reason="constant statement")
-            return MethodResult(self.name, UNDECIDED, {"points": 1}, reason="the statement is undefined")
+            return self._constant_statement()
         # closed finite ends of the domain are points: check them exactly (one variable)
         if nv == 1:
-            m = self.maps[0]
-            for t in (m.t_min, m.t_max):
-                e = m.end(t)
-                if e and e[0] == "point" and e[2]:
-                    cx = self._try_counterexample([e[1]])
-                    if cx is not None:
-                        return MethodResult(self.name, REFUTED, self._certificate([]), point=cx,
-                                            reason="false at the closed end")
-                    if self.point_checks[-1]["status"] == "undefined":
-                        return MethodResult(self.name, UNDECIDED, self._certificate([]),
-                                            reason=f"the statement is undefined at the closed end {qstr(e[1])}")
+            res = self._closed_ends()
+            if res is not None:
+                return res
         if any(b.is_empty() for b in self.p.bounds.values()):
             return MethodResult(self.name, VERIFIED, {"domain": "empty"}, reason="the domain is empty")
         root = _Box(tuple((m.t_min, m.t_max) for m in self.maps), (0,) * nv)
@@ -314,16 +300,7 @@ class IntervalMethod(_Enclosures, _FactorSigns):
                 return MethodResult(self.name, UNDECIDED, self._certificate(undecided),
                                     reason=f"interval: {reason} with {len(undecided)} boxes open")
             box = stack.popleft()
-            st["boxes"] += 1
-            d = max(box.depth)
-            st["max_depth"] = max(st["max_depth"], d)
-            w = max(th - tl for tl, th in box.t)
-            if st["smallest_width"] is None or w < st["smallest_width"]:
-                st["smallest_width"] = w
-            prec = 64 if d < 48 else min(64 * (1 + d // 48), 1024)
-            if ctx.prec != prec:
-                ctx.prec = prec
-                st["precision_bits"] = max(st.get("precision_bits", 64), prec)
+            d = self._count_box(box)
             verdict, has_false, data = self._classify(box)
             if verdict == "T":
                 st["proved"] += 1
@@ -334,17 +311,9 @@ class IntervalMethod(_Enclosures, _FactorSigns):
                 return MethodResult(self.name, UNDECIDED, self._certificate([box]),
                                     reason=f"the statement is undefined on a box of the domain ({desc})")
             if verdict == "F" or (has_false and data is not None and (self.all_poly or d % 8 == 0)):
-                cx = self._try_counterexample(self._interior_point(data[2]))
-                if cx is None and nv == 2 and verdict != "F" and self._zero_tries < 400:
-                    for pt in self._zero_set_points(data):
-                        self._zero_tries += 1
-                        cx = self._try_counterexample(pt)
-                        if cx is not None:
-                            break
-                if cx is not None:
-                    return MethodResult(self.name, REFUTED, self._certificate([]), point=cx,
-                                        reason="false on a box; exact check at "
-                                               + ", ".join(f"{k}={v}" for k, v in cx.items()))
+                res = self._refute_on_box(verdict, data)
+                if res is not None:
+                    return res
             # split at an exact rational zero of a factor (one variable)
             if nv == 1 and data is not None and min(box.depth) >= 6:
                 child = self._split_at_zero(box, data)
@@ -358,35 +327,10 @@ class IntervalMethod(_Enclosures, _FactorSigns):
             if box.depth[i] >= self.max_depth:
                 undecided.append(box)
                 continue
-            tl, th = box.t[i]
-            mid = (tl + th) / 2
-            dep = list(box.depth)
-            dep[i] += 1
-            t1 = list(box.t)
-            t2 = list(box.t)
-            t1[i] = (tl, mid)
-            t2[i] = (mid, th)
-            m1 = {k: v for k, v in box.marks.items() if k != (i, 1)}
-            m2 = {k: v for k, v in box.marks.items() if k != (i, 0)}
-            if nv == 1:
-                # a factor vanishing exactly at the bisection point: check the point, and let
-                # both halves close their end there
-                xm = self.maps[0].x(mid)
-                cands = ([k for k, st in data[4].items() if 0 in st] if data is not None
-                         else list(self.rel_factors))
-                if xm is not None and any(self._vanishes_at(k, xm) for k in cands):
-                    status, spoint = self.check_point([xm])
-                    self.point_checks.append({"point": {k.name: str(v) for k, v in spoint.items()},
-                                              "status": status})
-                    if status == "false":
-                        return MethodResult(self.name, REFUTED, self._certificate([]), point=spoint,
-                                            reason="false at a rational zero of a factor")
-                    if status != "undefined":
-                        m1 = {**m1, (0, 1): xm}
-                        m2 = {**m2, (0, 0): xm}
-            known = data[5] if data is not None else box.known
-            stack.append(_Box(tuple(t1), tuple(dep), m1, known))
-            stack.append(_Box(tuple(t2), tuple(dep), m2, known))
+            halves = self._bisect(box, i, data)
+            if isinstance(halves, MethodResult):
+                return halves
+            stack.extend(halves)
         if undecided:
             bx = undecided[0]
             desc = ", ".join(f"{v.name} in t[{qstr(a)}, {qstr(b)}]" for v, (a, b) in zip(self.p.variables, bx.t))
@@ -394,6 +338,95 @@ class IntervalMethod(_Enclosures, _FactorSigns):
                                 reason=f"interval: {len(undecided)} boxes undecided at depth {self.max_depth}, e.g. {desc}")
         return MethodResult(self.name, VERIFIED, self._certificate([]),
                             reason=f"{st['proved']} boxes proved")
+
+    def _constant_statement(self) -> MethodResult:
+        """No variable left: the statement decided at the empty point."""
+        status, _ = self.check_point([])
+        ok = {"true": VERIFIED, "out": VERIFIED}.get(status)
+        if status == "false":
+            return MethodResult(self.name, REFUTED, {"points": 1}, point={}, reason="the constant statement is false")
+        if ok:
+            return MethodResult(self.name, VERIFIED, {"points": 1}, reason="constant statement")
+        return MethodResult(self.name, UNDECIDED, {"points": 1}, reason="the statement is undefined")
+
+    def _closed_ends(self):
+        """One variable: the closed finite ends of its domain checked exactly; the verdict they
+        give (false or undefined at an end), else None."""
+        m = self.maps[0]
+        for t in (m.t_min, m.t_max):
+            e = m.end(t)
+            if e and e[0] == "point" and e[2]:
+                cx = self._try_counterexample([e[1]])
+                if cx is not None:
+                    return MethodResult(self.name, REFUTED, self._certificate([]), point=cx,
+                                        reason="false at the closed end")
+                if self.point_checks[-1]["status"] == "undefined":
+                    return MethodResult(self.name, UNDECIDED, self._certificate([]),
+                                        reason=f"the statement is undefined at the closed end {qstr(e[1])}")
+        return None
+
+    def _count_box(self, box):
+        """Record ``box`` in the statistics and set the precision for its depth; its depth."""
+        st = self.stats
+        st["boxes"] += 1
+        d = max(box.depth)
+        st["max_depth"] = max(st["max_depth"], d)
+        w = max(th - tl for tl, th in box.t)
+        if st["smallest_width"] is None or w < st["smallest_width"]:
+            st["smallest_width"] = w
+        prec = 64 if d < 48 else min(64 * (1 + d // 48), 1024)
+        if ctx.prec != prec:
+            ctx.prec = prec
+            st["precision_bits"] = max(st.get("precision_bits", 64), prec)
+        return d
+
+    def _refute_on_box(self, verdict, data):
+        """A counterexample at the box's interior point (or, two variables, on the zero sets of
+        its factors) checked exactly: the REFUTED result, or None."""
+        cx = self._try_counterexample(self._interior_point(data[2]))
+        if cx is None and self.nv == 2 and verdict != "F" and self._zero_tries < 400:
+            for pt in self._zero_set_points(data):
+                self._zero_tries += 1
+                cx = self._try_counterexample(pt)
+                if cx is not None:
+                    break
+        if cx is not None:
+            return MethodResult(self.name, REFUTED, self._certificate([]), point=cx,
+                                reason="false on a box; exact check at "
+                                       + ", ".join(f"{k}={v}" for k, v in cx.items()))
+        return None
+
+    def _bisect(self, box, i, data):
+        """The two halves of ``box`` along variable ``i``, or the REFUTED result when (one
+        variable) a factor vanishing at the midpoint is false there."""
+        tl, th = box.t[i]
+        mid = (tl + th) / 2
+        dep = list(box.depth)
+        dep[i] += 1
+        t1 = list(box.t)
+        t2 = list(box.t)
+        t1[i] = (tl, mid)
+        t2[i] = (mid, th)
+        m1 = {k: v for k, v in box.marks.items() if k != (i, 1)}
+        m2 = {k: v for k, v in box.marks.items() if k != (i, 0)}
+        if self.nv == 1:
+            # a factor vanishing exactly at the bisection point: check the point, and let
+            # both halves close their end there
+            xm = self.maps[0].x(mid)
+            cands = ([k for k, st in data[4].items() if 0 in st] if data is not None
+                     else list(self.rel_factors))
+            if xm is not None and any(self._vanishes_at(k, xm) for k in cands):
+                status, spoint = self.check_point([xm])
+                self.point_checks.append({"point": {k.name: str(v) for k, v in spoint.items()},
+                                          "status": status})
+                if status == "false":
+                    return MethodResult(self.name, REFUTED, self._certificate([]), point=spoint,
+                                        reason="false at a rational zero of a factor")
+                if status != "undefined":
+                    m1 = {**m1, (0, 1): xm}
+                    m2 = {**m2, (0, 0): xm}
+        known = data[5] if data is not None else box.known
+        return [_Box(tuple(t1), tuple(dep), m1, known), _Box(tuple(t2), tuple(dep), m2, known)]
 
     def _zero_set_points(self, data):
         """Rational points of the box on the zero sets of its polynomial factors: fix one
