@@ -142,26 +142,56 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
     """
     t0 = time.perf_counter()
     if methods is not None:
-        methods = tuple(methods)
-        if not methods:
-            raise ProverError("methods=() must name at least one method")
-        for m in methods:
-            if m not in METHODS:
-                raise ProverError(f"unknown method {m!r}; choose from {', '.join(sorted(METHODS))}")
+        methods = _checked_methods(methods)
     limited = methods is not None and any(m in TWO_VARIABLE_METHODS for m in methods)
     problem = build_problem(statement, assumptions, max_variables=MAX_VARIABLES if limited else None)
     if methods is None:
-        methods = default_methods(len(problem.variables))
-        if methods == TWO_VARIABLE_METHODS and _has_gamma_constant(problem):
-            # the exact method eliminates pi but not Gamma values (2 Gamma(5/4)/(sqrt(pi)
-            # Gamma(7/4)) of the power relays): the decision procedures treat every named
-            # constant as a variable inside its rational enclosure (.qe), in any dimension
-            methods = qe_methods()
+        methods = _chosen_methods(problem)
     deadline = None if timeout is None else t0 + float(timeout)
     results: dict[str, MethodResult] = {}
     for m in methods:
         results[m] = METHODS[m](problem, max_depth=max_depth, deadline=deadline)
+    full_points = _recheck_counterexamples(problem, results)
+    verdict, method, reason, counterexample = _combine(results, full_points)
+    return ProofResult(
+        verdict=verdict,
+        method=method,
+        methods={n: r.as_dict() for n, r in results.items()},
+        certificate={n: r.certificate for n, r in results.items()},
+        counterexample=counterexample,
+        steps=list(problem.reductions),
+        reason=reason,
+        seconds=time.perf_counter() - t0,
+        problem=problem,
+        variables=[v.name for v in problem.variables],
+    )
 
+
+def _checked_methods(methods) -> tuple:
+    """``methods`` as a tuple, each a known method (at least one)."""
+    methods = tuple(methods)
+    if not methods:
+        raise ProverError("methods=() must name at least one method")
+    for m in methods:
+        if m not in METHODS:
+            raise ProverError(f"unknown method {m!r}; choose from {', '.join(sorted(METHODS))}")
+    return methods
+
+
+def _chosen_methods(problem) -> tuple:
+    """The methods run on ``problem`` when the caller names none."""
+    methods = default_methods(len(problem.variables))
+    if methods == TWO_VARIABLE_METHODS and _has_gamma_constant(problem):
+        # the exact method eliminates pi but not Gamma values (2 Gamma(5/4)/(sqrt(pi)
+        # Gamma(7/4)) of the power relays): the decision procedures treat every named
+        # constant as a variable inside its rational enclosure (.qe), in any dimension
+        methods = qe_methods()
+    return methods
+
+
+def _recheck_counterexamples(problem, results) -> dict:
+    """Each refuting method's point re-checked exactly in the original statement: ``{method:
+    full point}`` of those that re-check; a method whose point fails is demoted to UNDECIDED."""
     full_points = {}
     for name, r in results.items():
         if r.verdict == REFUTED and r.point is None and r.certificate.get("counterexample_exists"):
@@ -173,7 +203,11 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
             else:
                 r.verdict = UNDECIDED
                 r.reason = f"counterexample {_fmt(full)} failed the exact re-check: {why}"
+    return full_points
 
+
+def _combine(results, full_points):
+    """The combined ``(verdict, method, reason, counterexample)`` of the methods' results."""
     verdicts = {n: r.verdict for n, r in results.items()}
     counterexample = None
     if VERIFIED in verdicts.values() and REFUTED in verdicts.values():
@@ -205,19 +239,7 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
         verdict = UNDECIDED
         method = "+".join(results)
         reason = "; ".join(_summary(r) for r in results.values() if r.verdict != VERIFIED) or "undecided"
-
-    return ProofResult(
-        verdict=verdict,
-        method=method,
-        methods={n: r.as_dict() for n, r in results.items()},
-        certificate={n: r.certificate for n, r in results.items()},
-        counterexample=counterexample,
-        steps=list(problem.reductions),
-        reason=reason,
-        seconds=time.perf_counter() - t0,
-        problem=problem,
-        variables=[v.name for v in problem.variables],
-    )
+    return verdict, method, reason, counterexample
 
 
 def prove_exists(statement, assumptions=(), **kw) -> ProofResult:
