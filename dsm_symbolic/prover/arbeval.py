@@ -118,85 +118,98 @@ def compile_expr(expr: sp.Expr, variables, clamp=frozenset()):
         return f
 
     def _comp(e):
-        if e.is_Symbol or isinstance(e, sp.Dummy):
-            if e not in index:
-                raise ProverError(f"variable {e} has no value in this evaluation")
-            i = index[e]
-            return lambda v: v[i]
-        if e.is_Number:
-            if e.is_Rational:
-                c = _const(e)
-                return lambda v: c
-            raise ProverError(f"inexact number {e}; use Rational")
-        if e is sp.pi:
-            return lambda v: arb.pi()
-        if e is sp.E:
-            return lambda v: arb.const_e()
-        if isinstance(e, sp.gamma) and e.args[0].is_Rational:
-            r = e.args[0]
-            return lambda v: arb(fmpq(int(r.p), int(r.q))).gamma()
+        leaf = _compile_leaf(e, index)
+        if leaf is not None:
+            return leaf
         if (e.is_Add or e.is_Pow) and len(e.args) > 1 and len(index) and e.free_symbols <= set(index):
             horner = _as_horner(e, variables)
             if horner is not None:
                 return horner
-        if e.is_Add:
-            fs = [comp(a) for a in e.args]
-
-            def f_add(v, fs=fs):
-                s = fs[0](v)
-                for g in fs[1:]:
-                    s = s + g(v)
-                return s
-            return f_add
-        if e.is_Mul:
-            fs = [comp(a) for a in e.args]
-
-            def f_mul(v, fs=fs):
-                s = fs[0](v)
-                for g in fs[1:]:
-                    s = imul(s, g(v))
-                return s
-            return f_mul
+        if e.is_Add or e.is_Mul or isinstance(e, (sp.Max, sp.Min)):
+            return _compile_fold(e, [comp(a) for a in e.args])
         if e.is_Pow:
-            b, x = e.args
-            fb = comp(b)
-            if x.is_Integer:
-                n = int(x)
-                return lambda v: ipow(fb(v), n)
-            if x.is_Rational:
-                p, q = int(x.p), int(x.q)
-                clamped = b in clamp
-
-                def f_root(v):
-                    r = fb(v)
-                    if clamped:
-                        r = r.nonnegative_part()
-                    elif not r >= 0:
-                        return nan()
-                    r = r.sqrt() if q == 2 else r.root(q)
-                    return ipow(r, p)
-                return f_root
-            raise ProverError(f"unsupported power {e}: the exponent must be a rational number")
+            return _compile_pow(e, comp(e.args[0]), clamp)
         if isinstance(e, sp.Abs):
             fa = comp(e.args[0])
             return lambda v: abs_ball(fa(v))
         if isinstance(e, sp.sign):
             fa = comp(e.args[0])
             return lambda v: sign_ball(fa(v))
-        if isinstance(e, (sp.Max, sp.Min)):
-            fs = [comp(a) for a in e.args]
-            is_max = isinstance(e, sp.Max)
-
-            def f_mm(v, fs=fs):
-                s = fs[0](v)
-                for g in fs[1:]:
-                    s = s.max(g(v)) if is_max else s.min(g(v))
-                return s
-            return f_mm
         name = getattr(getattr(e, "func", None), "__name__", type(e).__name__)
         raise ProverError(f"unsupported function {name} in {e}")
 
     return comp(expr)
+
+
+def _compile_leaf(e, index):
+    """The evaluator of a variable, rational number or named constant; None for anything else."""
+    if e.is_Symbol or isinstance(e, sp.Dummy):
+        if e not in index:
+            raise ProverError(f"variable {e} has no value in this evaluation")
+        i = index[e]
+        return lambda v: v[i]
+    if e.is_Number:
+        if e.is_Rational:
+            c = _const(e)
+            return lambda v: c
+        raise ProverError(f"inexact number {e}; use Rational")
+    if e is sp.pi:
+        return lambda v: arb.pi()
+    if e is sp.E:
+        return lambda v: arb.const_e()
+    if isinstance(e, sp.gamma) and e.args[0].is_Rational:
+        r = e.args[0]
+        return lambda v: arb(fmpq(int(r.p), int(r.q))).gamma()
+    return None
+
+
+def _compile_fold(e, fs):
+    """The evaluator of a sum, product, Max or Min of the evaluators ``fs``."""
+    if e.is_Add:
+        def f_add(v, fs=fs):
+            s = fs[0](v)
+            for g in fs[1:]:
+                s = s + g(v)
+            return s
+        return f_add
+    if e.is_Mul:
+        def f_mul(v, fs=fs):
+            s = fs[0](v)
+            for g in fs[1:]:
+                s = imul(s, g(v))
+            return s
+        return f_mul
+    is_max = isinstance(e, sp.Max)
+
+    def f_mm(v, fs=fs):
+        s = fs[0](v)
+        for g in fs[1:]:
+            s = s.max(g(v)) if is_max else s.min(g(v))
+        return s
+    return f_mm
+
+
+def _compile_pow(e, fb, clamp):
+    """The evaluator of ``b**x`` (``fb`` the base's): an integer power, or a rational one (a root
+    of a base that is NaN where negative, unless ``b`` is clamped to its non-negative part)."""
+    b, x = e.args
+    if x.is_Integer:
+        n = int(x)
+        return lambda v: ipow(fb(v), n)
+    if x.is_Rational:
+        p, q = int(x.p), int(x.q)
+        clamped = b in clamp
+
+        def f_root(v):
+            r = fb(v)
+            if clamped:
+                r = r.nonnegative_part()
+            elif not r >= 0:
+                return nan()
+            r = r.sqrt() if q == 2 else r.root(q)
+            return ipow(r, p)
+        return f_root
+    raise ProverError(f"unsupported power {e}: the exponent must be a rational number")
 
 
 def _as_horner(e, variables):
