@@ -350,95 +350,103 @@ def _tokens(text):
 def parse_formula(text: str, names: dict):
     """QEPCAD's quantifier-free formula as a SymPy Boolean; ``names`` maps QEPCAD names to
     SymPy objects.  Extended atoms (``_root_``) raise :class:`ProverError`."""
-    toks = _tokens(text)
-    pos = [0]
+    reader = _FormulaReader(text, names)
+    out = reader.formula()
+    if reader.peek() is not None:
+        raise ProverError(f"qepcad output {text[:80]!r}: unexpected {reader.peek()!r}")
+    return out
 
-    def peek():
-        return toks[pos[0]] if pos[0] < len(toks) else None
 
-    def take(expect=None):
-        t = peek()
+class _FormulaReader:
+    """Recursive descent over the tokens of one QEPCAD formula (see :func:`parse_formula`)."""
+
+    def __init__(self, text, names):
+        self.text = text
+        self.names = names
+        self.toks = _tokens(text)
+        self.pos = 0
+
+    def peek(self):
+        return self.toks[self.pos] if self.pos < len(self.toks) else None
+
+    def take(self, expect=None):
+        t = self.peek()
         if t is None or (expect is not None and t != expect):
-            raise ProverError(f"qepcad output {text[:80]!r}: expected {expect or 'more'}, found {t!r}")
-        pos[0] += 1
+            raise ProverError(f"qepcad output {self.text[:80]!r}: expected {expect or 'more'}, found {t!r}")
+        self.pos += 1
         return t
 
-    def formula():
-        a = conj()
-        while peek() in ("\\/", "==>", "<==", "<==>"):
-            op = take()
-            b = conj()
+    def formula(self):
+        a = self.conj()
+        while self.peek() in ("\\/", "==>", "<==", "<==>"):
+            op = self.take()
+            b = self.conj()
             a = {"\\/": sp.Or, "==>": sp.Implies, "<==": lambda x, y: sp.Implies(y, x),
                  "<==>": sp.Equivalent}[op](a, b)
         return a
 
-    def conj():
-        a = unary()
-        while peek() == "/\\":
-            take()
-            a = sp.And(a, unary())
+    def conj(self):
+        a = self.unary()
+        while self.peek() == "/\\":
+            self.take()
+            a = sp.And(a, self.unary())
         return a
 
-    def unary():
-        t = peek()
+    def unary(self):
+        t = self.peek()
         if t == "~":
-            take()
-            return sp.Not(unary())
+            self.take()
+            return sp.Not(self.unary())
         if t == "[":
-            take()
-            f = formula()
-            take("]")
+            self.take()
+            f = self.formula()
+            self.take("]")
             return f
         if t == "TRUE":
-            take()
+            self.take()
             return sp.true
         if t == "FALSE":
-            take()
+            self.take()
             return sp.false
-        lhs = poly()
-        op = take()
+        lhs = self.poly()
+        op = self.take()
         rel = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "=": sp.Eq, "/=": sp.Ne}.get(op)
         if rel is None:
-            raise ProverError(f"qepcad output {text[:80]!r}: {op!r} is not a relation")
-        return rel(lhs, poly())
+            raise ProverError(f"qepcad output {self.text[:80]!r}: {op!r} is not a relation")
+        return rel(lhs, self.poly())
 
-    def poly():
+    def poly(self):
         terms = []
         sign = 1
-        if peek() in ("+", "-"):
-            sign = -1 if take() == "-" else 1
-        terms.append(sign * term())
-        while peek() in ("+", "-"):
-            sign = -1 if take() == "-" else 1
-            terms.append(sign * term())
+        if self.peek() in ("+", "-"):
+            sign = -1 if self.take() == "-" else 1
+        terms.append(sign * self.term())
+        while self.peek() in ("+", "-"):
+            sign = -1 if self.take() == "-" else 1
+            terms.append(sign * self.term())
         return sp.Add(*terms)
 
-    def term():
-        fs = [factor()]
-        while peek() is not None and (re.match(r"\d|[A-Za-z_]", peek()) or peek() == "(") \
-                and peek() not in ("TRUE", "FALSE"):
-            fs.append(factor())
+    def term(self):
+        fs = [self.factor()]
+        while self.peek() is not None and (re.match(r"\d|[A-Za-z_]", self.peek()) or self.peek() == "(") \
+                and self.peek() not in ("TRUE", "FALSE"):
+            fs.append(self.factor())
         return sp.Mul(*fs)
 
-    def factor():
-        t = take()
+    def factor(self):
+        t = self.take()
         if re.match(r"\d", t):
             base = sp.Rational(Fraction(t))
         elif t == "(":
-            base = poly()
-            take(")")
+            base = self.poly()
+            self.take(")")
         elif t.startswith("_root_"):
-            raise ProverError(f"qepcad output {text[:80]!r} uses an extended atom ({t})")
-        elif t in names:
-            base = names[t]
+            raise ProverError(f"qepcad output {self.text[:80]!r} uses an extended atom ({t})")
+        elif t in self.names:
+            base = self.names[t]
         else:
-            raise ProverError(f"qepcad output {text[:80]!r}: unknown name {t!r}")
-        if peek() == "^":
-            take()
-            base = base ** int(take())
+            raise ProverError(f"qepcad output {self.text[:80]!r}: unknown name {t!r}")
+        if self.peek() == "^":
+            self.take()
+            base = base ** int(self.take())
         return base
-
-    out = formula()
-    if peek() is not None:
-        raise ProverError(f"qepcad output {text[:80]!r}: unexpected {peek()!r}")
-    return out
