@@ -57,12 +57,10 @@ def _hermite_root(f0, d0, f1, d1, h):
 
 
 def _event(loop, w0, t_end, scan_step, max_switches, stop_run=None, rtol=1e-6):
-    n = loop.n
     rho = loop.spectral_radius()
     h = float(scan_step) if scan_step else (0.5 / rho if rho > 0 else t_end / 16)
     h = min(h, t_end)
     Eh, Gh = loop.exp_parts(h)
-    C, A, B = loop.C, loop.A, loop.B
 
     u, status = _initial_input(loop, w0)
     u0 = u
@@ -76,69 +74,7 @@ def _event(loop, w0, t_end, scan_step, max_switches, stop_run=None, rtol=1e-6):
     message = ""
     status = "ok"
     while True:
-        theta, w = 0.0, w_s
-        f_prev = u * float(C @ w)
-        df_prev = u * float(C @ (A @ w + B * u))
-        found = None
-        # After fast switching the first steps are short (a quarter of the last interval,
-        # doubling up to h), so a step does not jump over several switches.
-        cur = h if not sw_t or len(sw_t) < 2 else min(h, max(0.25 * (sw_t[-1] - sw_t[-2]), 1e-6 * h))
-        while t_s + theta < t_end:
-            step = min(cur, t_end - (t_s + theta))
-            cur = min(h, 2 * cur)
-            if step == h:
-                w_next = Eh @ w + Gh * u
-            else:
-                w_next = loop.flow(w, u, step)
-            f_next = u * float(C @ w_next)
-            df_next = u * float(C @ (A @ w_next + B * u))
-            bracket = None
-            if f_next <= 0:
-                bracket = (0.0, step, f_next)
-            elif df_prev < 0 < df_next:
-                # sigma dips towards 0 inside the step: cubic Hermite estimate, then exact
-                fa = max(f_prev, 0.0)
-                tt = np.linspace(0, 1, 9)
-                h00, h10 = 2 * tt**3 - 3 * tt**2 + 1, tt**3 - 2 * tt**2 + tt
-                h01, h11 = -2 * tt**3 + 3 * tt**2, tt**3 - tt**2
-                herm = h00 * fa + h10 * step * df_prev + h01 * f_next + h11 * step * df_next
-                if herm.min() < 0.25 * min(fa, f_next):
-                    tm, vm = extremum(loop, w, u, u * C, 0.0, step, want="min")
-                    if vm <= 0:
-                        bracket = (0.0, tm, vm)
-            if bracket is not None:
-                lo, hi, f_hi = bracket
-                f_lo = f_prev
-                if theta == 0.0 or f_lo <= 0:
-                    # right after a switch sigma ~ 0: find a point with the expected sign
-                    lo_ok = None
-                    d = hi
-                    for _ in range(60):
-                        d *= 0.5
-                        v = u * float(C @ loop.flow(w, u, d))
-                        if v > 0:
-                            lo_ok = (d, v)
-                            break
-                        if v < 0:
-                            hi, f_hi = d, v
-                    if lo_ok is None:
-                        found = ("zeno", theta)
-                        break
-                    lo, f_lo = lo_ok
-
-                def fdf(d, w=w):
-                    wd = loop.flow(w, u, d)
-                    return u * float(C @ wd), u * float(C @ (A @ wd + B * u))
-
-                guess = None
-                if bracket[0] == 0.0 and bracket[1] == step and lo == 0.0:
-                    guess = _hermite_root(f_prev, df_prev, f_next, df_next, step)
-                d = safe_newton(fdf, lo, hi, f_lo, f_hi, rtol=0.0, xtol=1e-14 * (theta + hi + h), x0=guess)
-                found = ("switch", theta + d, loop.flow(w, u, d))
-                break
-            theta += step
-            w = w_next
-            f_prev, df_prev = f_next, df_next
+        found, w = _next_switch(loop, w_s, t_s, u, h, Eh, Gh, t_end, sw_t)
         if found is None:
             return u0, sw_t, sw_w, sw_u, t_end, w, status, message
         if found[0] == "zeno":
@@ -178,3 +114,87 @@ def _event(loop, w0, t_end, scan_step, max_switches, stop_run=None, rtol=1e-6):
                 return (u0, sw_t, sw_w, sw_u, t_sw, w_sw, "max_switches",
                         f"stopped after {max_switches} switches at t={t_sw:.12g}")
         u, t_s, w_s = u_new, t_sw, w_sw
+
+
+def _next_switch(loop, w_s, t_s, u, h, Eh, Gh, t_end, sw_t):
+    """Scan the flow with input ``u`` from the state ``w_s`` at ``t_s`` (``Eh, Gh`` the exact
+    step of length ``h``) for the next zero of sigma.  Returns ``(found, w)``: ``found`` None
+    (``t_end`` reached, ``w`` the state there), ``("zeno", theta)`` or ``("switch", dt, state)``."""
+    C, A, B = loop.C, loop.A, loop.B
+    theta, w = 0.0, w_s
+    f_prev = u * float(C @ w)
+    df_prev = u * float(C @ (A @ w + B * u))
+    found = None
+    # After fast switching the first steps are short (a quarter of the last interval,
+    # doubling up to h), so a step does not jump over several switches.
+    cur = h if not sw_t or len(sw_t) < 2 else min(h, max(0.25 * (sw_t[-1] - sw_t[-2]), 1e-6 * h))
+    while t_s + theta < t_end:
+        step = min(cur, t_end - (t_s + theta))
+        cur = min(h, 2 * cur)
+        if step == h:
+            w_next = Eh @ w + Gh * u
+        else:
+            w_next = loop.flow(w, u, step)
+        f_next = u * float(C @ w_next)
+        df_next = u * float(C @ (A @ w_next + B * u))
+        bracket = None
+        if f_next <= 0:
+            bracket = (0.0, step, f_next)
+        elif df_prev < 0 < df_next:
+            bracket = _dip_bracket(loop, w, u, step, f_prev, df_prev, f_next, df_next)
+        if bracket is not None:
+            found = _locate_switch(loop, w, u, theta, step, h, bracket, f_prev, df_prev, f_next, df_next)
+            break
+        theta += step
+        w = w_next
+        f_prev, df_prev = f_next, df_next
+    return found, w
+
+
+def _dip_bracket(loop, w, u, step, f_prev, df_prev, f_next, df_next):
+    """sigma dips towards 0 inside the step: cubic Hermite estimate, then the exact minimum;
+    a bracket ``(0, t_min, value)`` of a zero, or None."""
+    fa = max(f_prev, 0.0)
+    tt = np.linspace(0, 1, 9)
+    h00, h10 = 2 * tt**3 - 3 * tt**2 + 1, tt**3 - 2 * tt**2 + tt
+    h01, h11 = -2 * tt**3 + 3 * tt**2, tt**3 - tt**2
+    herm = h00 * fa + h10 * step * df_prev + h01 * f_next + h11 * step * df_next
+    if herm.min() < 0.25 * min(fa, f_next):
+        tm, vm = extremum(loop, w, u, u * loop.C, 0.0, step, want="min")
+        if vm <= 0:
+            return (0.0, tm, vm)
+    return None
+
+
+def _locate_switch(loop, w, u, theta, step, h, bracket, f_prev, df_prev, f_next, df_next):
+    """The zero of sigma in ``bracket`` (a step from ``w`` at ``theta``), by safeguarded
+    Newton: ``("switch", theta + d, state)``, or ``("zeno", theta)`` when sigma has the
+    wrong sign all the way back to ``theta``."""
+    C, A, B = loop.C, loop.A, loop.B
+    lo, hi, f_hi = bracket
+    f_lo = f_prev
+    if theta == 0.0 or f_lo <= 0:
+        # right after a switch sigma ~ 0: find a point with the expected sign
+        lo_ok = None
+        d = hi
+        for _ in range(60):
+            d *= 0.5
+            v = u * float(C @ loop.flow(w, u, d))
+            if v > 0:
+                lo_ok = (d, v)
+                break
+            if v < 0:
+                hi, f_hi = d, v
+        if lo_ok is None:
+            return ("zeno", theta)
+        lo, f_lo = lo_ok
+
+    def fdf(d, w=w):
+        wd = loop.flow(w, u, d)
+        return u * float(C @ wd), u * float(C @ (A @ wd + B * u))
+
+    guess = None
+    if bracket[0] == 0.0 and bracket[1] == step and lo == 0.0:
+        guess = _hermite_root(f_prev, df_prev, f_next, df_next, step)
+    d = safe_newton(fdf, lo, hi, f_lo, f_hi, rtol=0.0, xtol=1e-14 * (theta + hi + h), x0=guess)
+    return ("switch", theta + d, loop.flow(w, u, d))
