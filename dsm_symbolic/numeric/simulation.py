@@ -102,6 +102,16 @@ def simulate(A, B, C, C_x=None, w0=None, t_end=None, method="event", dt=None, *,
     -------
     SimulationResult
     """
+    loop, w0, t_end = _checked_run(A, B, C, C_x, w0, t_end, method, relay_amplitude, window_periods)
+    if method == "event":
+        return _simulate_event(loop, w0, t_end, dt, scan_step, max_switches, stop_when_steady,
+                               int(window_periods), steady_rtol, fundamentals)
+    return _simulate_fixed(loop, w0, t_end, method, dt, store_from, int(window_periods), steady_rtol,
+                           fundamentals)
+
+
+def _checked_run(A, B, C, C_x, w0, t_end, method, relay_amplitude, window_periods):
+    """The loop (input scaled by the relay amplitude), ``w0`` and ``t_end`` of a run, checked."""
     if method not in METHODS:
         raise NumericError(f"method={method!r} must be one of {', '.join(METHODS)}")
     if w0 is None:
@@ -120,20 +130,27 @@ def simulate(A, B, C, C_x=None, w0=None, t_end=None, method="event", dt=None, *,
         raise NumericError(f"w0 has {w0.size} entries (finite) expected {loop.n}")
     if int(window_periods) < 1:
         raise NumericError(f"window_periods={window_periods!r} must be at least 1")
-    if method == "event":
-        if dt is not None and not float(dt) > 0:
-            raise NumericError(f"dt={dt!r} must be positive")
-        u0, sw_t, sw_w, sw_u, t_stop, w_end, status, message = _event(
-            loop, w0, t_end, scan_step, max_switches,
-            stop_run=(2 * int(window_periods) + 4) if stop_when_steady else None, rtol=steady_rtol)
-        rho = loop.spectral_radius()
-        h = float(scan_step) if scan_step else (0.5 / rho if rho > 0 else t_end / 16)
-        res = SimulationResult(
-            method, t_end, None, status, message, loop, w0,
-            np.array(sw_t), np.array(sw_w).reshape(len(sw_t), loop.n), np.array(sw_u), u0, t_stop, w_end,
-            dense_dt=float(dt) if dt else min(h, t_end) / 4)
-        _event_measure(res, int(window_periods), steady_rtol, fundamentals)
-        return res
+    return loop, w0, t_end
+
+
+def _simulate_event(loop, w0, t_end, dt, scan_step, max_switches, stop_when_steady, window_periods,
+                    steady_rtol, fundamentals):
+    if dt is not None and not float(dt) > 0:
+        raise NumericError(f"dt={dt!r} must be positive")
+    u0, sw_t, sw_w, sw_u, t_stop, w_end, status, message = _event(
+        loop, w0, t_end, scan_step, max_switches,
+        stop_run=(2 * window_periods + 4) if stop_when_steady else None, rtol=steady_rtol)
+    rho = loop.spectral_radius()
+    h = float(scan_step) if scan_step else (0.5 / rho if rho > 0 else t_end / 16)
+    res = SimulationResult(
+        "event", t_end, None, status, message, loop, w0,
+        np.array(sw_t), np.array(sw_w).reshape(len(sw_t), loop.n), np.array(sw_u), u0, t_stop, w_end,
+        dense_dt=float(dt) if dt else min(h, t_end) / 4)
+    _event_measure(res, window_periods, steady_rtol, fundamentals)
+    return res
+
+
+def _simulate_fixed(loop, w0, t_end, method, dt, store_from, window_periods, steady_rtol, fundamentals):
     if dt is None or not float(dt) > 0:
         raise NumericError(f"method={method!r} needs a positive step dt (got {dt!r})")
     dt = float(dt)
@@ -144,5 +161,5 @@ def simulate(A, B, C, C_x=None, w0=None, t_end=None, method="event", dt=None, *,
         method, t_end, dt, "ok", "", loop, w0, sw_idx * dt, np.zeros((0, loop.n)),
         np.array([]), u0, float(times[-1]), w_end, fixed_times=times, fixed_sigma=sig, fixed_x=xs,
         extra={"first_stored_step": int(k0)})
-    _fixed_measure(res, sw_idx, int(window_periods), steady_rtol, fundamentals)
+    _fixed_measure(res, sw_idx, window_periods, steady_rtol, fundamentals)
     return res
