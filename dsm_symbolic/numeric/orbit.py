@@ -372,20 +372,9 @@ def limit_cycle(A, B, C, C_x=None, *, relay_amplitude=1.0, T_max=None, hb=None):
             if any(abs(T - s) <= 1e-12 * T for s in seen):
                 continue
             seen.append(T)
-            ok, reason, data = _check_candidate(loop, T)
-            if not ok:
-                tried.append({"half_period": T, "rejected": reason})
-                continue
-            w0, E, W, h = data
-            ts, vs = _peak(loop, W, h, loop.C)
-            tx, vx = _peak(loop, W, h, loop.C_x)
-            trivial, mult = _multipliers(loop, w0, E)
-            if abs(trivial - 1.0) > 1e-6:
-                tried.append({"half_period": T, "rejected": f"trivial multiplier {trivial:.6g} != 1"})
-                continue
-            tried.append({"half_period": T, "accepted": True})
-            return LimitCycle(loop, T, w0, vs, vx, ts, tx, mult, complex(trivial),
-                              sols[0].frequency if sols else None, tried)
+            lc = _accepted_orbit(loop, T, sols, tried)
+            if lc is not None:
+                return lc
         if tried:
             break  # brackets near the estimates existed but all failed; the fallback below
     if not any_bracket:
@@ -393,3 +382,22 @@ def limit_cycle(A, B, C, C_x=None, *, relay_amplitude=1.0, T_max=None, hb=None):
                               "(no symmetric unimodal orbit)")
     why = "; ".join(f"T={c['half_period']:.6g}: {c['rejected']}" for c in tried[:3])
     raise NoPeriodicOrbit(f"no periodic orbit: every candidate half period was rejected ({why})")
+
+
+def _accepted_orbit(loop, T, sols, tried):
+    """The orbit of the candidate half period ``T`` if it passes every check, else None (the
+    candidate is recorded in ``tried`` either way)."""
+    ok, reason, data = _check_candidate(loop, T)
+    if not ok:
+        tried.append({"half_period": T, "rejected": reason})
+        return None
+    w0, E, W, h = data
+    ts, vs = _peak(loop, W, h, loop.C)
+    tx, vx = _peak(loop, W, h, loop.C_x)
+    trivial, mult = _multipliers(loop, w0, E)
+    if abs(trivial - 1.0) > 1e-6:
+        tried.append({"half_period": T, "rejected": f"trivial multiplier {trivial:.6g} != 1"})
+        return None
+    tried.append({"half_period": T, "accepted": True})
+    return LimitCycle(loop, T, w0, vs, vx, ts, tx, mult, complex(trivial),
+                      sols[0].frequency if sols else None, tried)
