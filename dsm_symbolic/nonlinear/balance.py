@@ -54,51 +54,71 @@ def _hb_classic(Geff_v, Gx_v, nl):
     The output amplitude of ``x`` is ``a |G_x(i w)| / |G_eff(i w)|`` (the same fundamental drives
     both).  Returns a list of dicts sorted by frequency.
     """
+    fr = _frequency(Geff_v, Gx_v)
+    dim = _d_dw(fr.im)
+    if nl.kind in ("relay", "saturation"):
+        return _hb_relay_saturation(fr, dim, nl)
+    return _hb_hysteresis(fr, dim, nl)
+
+
+def _hb_relay_saturation(fr, dim, nl):
+    """The relay's and the saturation's solutions (``N1`` real): ``Im G_eff(i w) = 0``."""
+    M = nl.amplitude
+    sols = []
+    num_im = sp.fraction(sp.cancel(fr.im))[0]
+    for r in _positive_real_roots(num_im):
+        reG = _eval(fr.re, r)
+        reG_n = _num(reG)
+        d_im = _num(_eval(dim, r))
+        m2x = _eval(fr.mag2_x, r)
+        entry = {"frequency": _num(r), "frequency_exact": _exact_str(r),
+                 "re_G": reG_n, "d_im_G_dw": d_im, "stable": bool(d_im < 0),
+                 "criterion": LOEB}
+        if nl.kind == "relay":
+            if not reG_n > 0:
+                continue
+            a = sp.radsimp(4 * M * reG / sp.pi) if not r.has(sp.CRootOf) else 4 * M * reG / sp.pi
+            ax = 4 * M * sp.sqrt(m2x) / sp.pi
+            entry.update(amplitude=_num(a), amplitude_exact=_exact_str(a),
+                         amplitude_x=_num(ax), amplitude_x_exact=_exact_str(sp.radsimp(ax)
+                                                                           if not r.has(sp.CRootOf) else ax))
+        else:
+            d = nl.limit
+            if not _num(M * reG) > _num(d):
+                continue
+            a, ax = _saturation_amplitudes(fr, r, reG, m2x, M, d)
+            entry.update(amplitude=float(a), amplitude_exact=None, amplitude_x=float(ax),
+                         amplitude_x_exact=None)
+        entry["period"] = 2 * math.pi / entry["frequency"]
+        sols.append(entry)
+    return sols
+
+
+def _saturation_amplitudes(fr, r, reG, m2x, M, d):
+    """The root ``a > d`` of ``N1(a) = 1/(M Re G_eff)`` at the frequency ``r`` and the output
+    amplitude, at ``_DPS`` digits."""
     import mpmath
 
-    fr = _frequency(Geff_v, Gx_v)
+    with mpmath.workdps(_DPS):
+        target = 1 / (mpmath.mpf(_num(M * reG, _DPS + 5)))
+        dd = mpmath.mpf(sp.N(d, _DPS + 5))
+
+        def N1(a):
+            q = dd / a
+            return (2 / (mpmath.pi * dd)) * (mpmath.asin(q) + q * mpmath.sqrt(1 - q * q))
+
+        hi = max(dd * (1 + mpmath.mpf(10) ** -20), 4 * mpmath.mpf(_num(M * reG, _DPS + 5)) / mpmath.pi)
+        a = mpmath.findroot(lambda a: N1(a) - target, (dd, hi), solver="anderson")
+        ax = a * mpmath.sqrt(mpmath.mpf(_num(m2x, _DPS + 5)) / mpmath.mpf(_num(_eval(fr.mag2, r), _DPS + 5)))
+    return a, ax
+
+
+def _hb_hysteresis(fr, dim, nl):
+    """The relay with hysteresis' solutions: ``Im G_eff(i w) = pi b/(4 M)``."""
+    import mpmath
+
     M = nl.amplitude
-    dim = _d_dw(fr.im)
     sols = []
-    if nl.kind in ("relay", "saturation"):
-        num_im = sp.fraction(sp.cancel(fr.im))[0]
-        for r in _positive_real_roots(num_im):
-            reG = _eval(fr.re, r)
-            reG_n = _num(reG)
-            d_im = _num(_eval(dim, r))
-            m2x = _eval(fr.mag2_x, r)
-            entry = {"frequency": _num(r), "frequency_exact": _exact_str(r),
-                     "re_G": reG_n, "d_im_G_dw": d_im, "stable": bool(d_im < 0),
-                     "criterion": LOEB}
-            if nl.kind == "relay":
-                if not reG_n > 0:
-                    continue
-                a = sp.radsimp(4 * M * reG / sp.pi) if not r.has(sp.CRootOf) else 4 * M * reG / sp.pi
-                ax = 4 * M * sp.sqrt(m2x) / sp.pi
-                entry.update(amplitude=_num(a), amplitude_exact=_exact_str(a),
-                             amplitude_x=_num(ax), amplitude_x_exact=_exact_str(sp.radsimp(ax)
-                                                                               if not r.has(sp.CRootOf) else ax))
-            else:
-                d = nl.limit
-                if not _num(M * reG) > _num(d):
-                    continue
-                with mpmath.workdps(_DPS):
-                    target = 1 / (mpmath.mpf(_num(M * reG, _DPS + 5)))
-                    dd = mpmath.mpf(sp.N(d, _DPS + 5))
-
-                    def N1(a):
-                        q = dd / a
-                        return (2 / (mpmath.pi * dd)) * (mpmath.asin(q) + q * mpmath.sqrt(1 - q * q))
-
-                    hi = max(dd * (1 + mpmath.mpf(10) ** -20), 4 * mpmath.mpf(_num(M * reG, _DPS + 5)) / mpmath.pi)
-                    a = mpmath.findroot(lambda a: N1(a) - target, (dd, hi), solver="anderson")
-                    ax = a * mpmath.sqrt(mpmath.mpf(_num(m2x, _DPS + 5)) / mpmath.mpf(_num(_eval(fr.mag2, r), _DPS + 5)))
-                entry.update(amplitude=float(a), amplitude_exact=None, amplitude_x=float(ax),
-                             amplitude_x_exact=None)
-            entry["period"] = 2 * math.pi / entry["frequency"]
-            sols.append(entry)
-        return sols
-    # relay with hysteresis: Im G_eff(i w) = pi b/(4 M)
     b = nl.hysteresis
     num_im, den_im = sp.fraction(sp.cancel(fr.im))
     with mpmath.workdps(_DPS + 10):
