@@ -1,6 +1,7 @@
 """The layout keeps the data flow readable: no import cycles among the package's modules (from
 their own import statements, those inside functions included: a lazy import is still a
-dependency), and no module over 600 lines."""
+dependency), no module over 600 lines and no function or method over 80 (counted from its
+``def`` line to its last line, as ast's ``lineno``/``end_lineno`` give them)."""
 
 import ast
 from pathlib import Path
@@ -8,6 +9,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 PKG = "dsm_symbolic"
 MAX_LINES = 600
+MAX_FUNCTION_LINES = 80
+#: functions still over the limit whose split is under way separately; an entry leaves this set
+#: when its function is split (the test below fails on a name that no longer exists)
+NOT_YET_SPLIT = {"dsm_symbolic.latex.scan._Scan.seq", "dsm_symbolic.latex.second_reader.normalise"}
 
 
 def _modules():
@@ -99,4 +104,37 @@ def test_the_package_has_no_import_cycle():
 def test_no_module_is_over_the_size_limit():
     long = sorted((len(p.read_text().splitlines()), m) for m, (p, _) in _modules().items()
                   if len(p.read_text().splitlines()) > MAX_LINES)
+    assert long == []
+
+
+def _function_lengths(module, text):
+    """``(qualified name, lines)`` of every function and method in ``text`` (nested ones too)."""
+    out = []
+
+    def walk(node, prefix):
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                name = f"{prefix}.{child.name}"
+                if not isinstance(child, ast.ClassDef):
+                    out.append((name, child.end_lineno - child.lineno + 1))
+                walk(child, name)
+            else:
+                walk(child, prefix)
+
+    walk(ast.parse(text), module)
+    return out
+
+
+def test_the_function_length_counts_from_def_to_last_line():
+    body = "".join(f"    x{i} = {i}\n" for i in range(79))
+    text = f"class K:\n    def short(self):\n        return 1\n\n\ndef f():\n{body}\n\ndef g():\n{body}    return 0\n"
+    assert _function_lengths("m", text) == [("m.K.short", 2), ("m.f", 80), ("m.g", 81)]
+
+
+def test_no_function_is_over_the_size_limit():
+    lengths = [(name, n) for m, (p, _) in _modules().items() for name, n in _function_lengths(m, p.read_text())]
+    assert len(lengths) > 1000  # the functions were read
+    names = {name for name, _ in lengths}
+    assert NOT_YET_SPLIT <= names, f"no such function (split? remove it here): {sorted(NOT_YET_SPLIT - names)}"
+    long = sorted((n, name) for name, n in lengths if n > MAX_FUNCTION_LINES and name not in NOT_YET_SPLIT)
     assert long == []
