@@ -203,6 +203,9 @@ def _compile(tex, claims_path, external, lazy):
                         notation.add_definition(piece, f"{where}, row {k + 1}"
                                                 + (f", equation {j + 1}" if len(pieces) > 1 else ""))
     ctx.examples = _examples(spec, notation)
+    if spec.assume:
+        refusals.done()  # a standing assumption may use the definitions: they come first
+        _standing_assumptions(spec, notation)
     from .loops import build_model
 
     for name, table in spec.models.items():
@@ -243,6 +246,23 @@ def _implicit_quantities(spec, notation):
                                               f"equation, {where}")
 
 
+def _standing_assumptions(spec, notation):
+    """``[paper] assume``: read once (a refusal here is one line, not one per claim), and refused
+    when, with the declarations of the symbols, it leaves no point at all (every claim would
+    hold vacuously)."""
+    from ..decide import _no_point
+
+    rels = [notation.expand(notation.expr(t, f"paper.assume[{k}]"), f"paper.assume[{k}]")
+            for k, t in enumerate(spec.assume)]
+    for k, r in enumerate(rels):
+        if r is sp.false:
+            raise ClaimsFileError(f"paper.assume[{k}]: {show(spec.assume[k])} is false by the "
+                                  "declarations of its symbols")
+    if _no_point(rels, {"timeout": 20}):
+        raise ClaimsFileError(f"paper.assume: {show(', '.join(spec.assume), 80)} leaves no point with "
+                              "the declarations of the symbols (every claim would hold vacuously)")
+
+
 def _definition_rows(doc, where, at):
     """The LaTeX rows a definition's location points to (read after its new names exist)."""
     from ..errors import LabelNotFound
@@ -276,7 +296,9 @@ def _examples(spec, notation):
 
 def _assumptions(c, ctx, where):
     texts = c.get("assume", [])
-    rels = [ctx.notation.expr(t, f"{where}.assume[{k}]") for k, t in enumerate(texts)]
+    n = len(ctx.spec.assume)  # the paper's standing assumptions come first (schema.validate_claim)
+    rels = [ctx.notation.expr(t, f"paper.assume[{k}]" if k < n else f"{where}.assume[{k - n}]")
+            for k, t in enumerate(texts)]
 
     def assume(ctx_):
         return tuple(ctx.notation.expand(r, where) for r in rels)

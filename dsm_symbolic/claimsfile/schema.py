@@ -2,7 +2,9 @@
 
 The schema (documented with a full example in ``docs/CLAIMS_FILE.md``)::
 
-    [paper]            title, imaginary_unit ("i" | "j" | "none"), functions, python, python_claims (optional)
+    [paper]            title, imaginary_unit ("i" | "j" | "none"), functions, python, python_claims,
+                       assume (optional; assume: standing assumptions, LaTeX, that every claim
+                       inherits)
     [symbols]          NAME = "positive" | {assume = "positive", latex = ['\\hat\\sigma'],
                                             example = "0.01"}
     [[definitions]]    latex = '\\tilde f := f\\tau'   or   at = {label | after | ...}
@@ -174,6 +176,8 @@ class Spec:
     imaginary_unit: str = "i"
     #: LaTeX names the paper applies as functions (``W``, ``N_1``): ``W(j\omega)`` is W applied
     functions: list = field(default_factory=list)
+    #: standing assumptions of the whole paper (LaTeX), put before every claim's own ``assume``
+    assume: list = field(default_factory=list)
     symbols: dict = field(default_factory=dict)      # name -> SymbolSpec
     definitions: list = field(default_factory=list)  # (where, {"latex"| "at"})
     models: dict = field(default_factory=dict)       # name -> raw table
@@ -212,8 +216,9 @@ def validate(data, source):
     check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
     spec = Spec(source)
     paper = data.get("paper", {})
-    check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims"}, "paper")
+    check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims", "assume"}, "paper")
     _python(spec, paper)
+    spec.assume = _texts(paper.get("assume", []), "paper.assume")
     spec.functions = expect(paper.get("functions", []), (list,), "paper.functions")
     for k, f in enumerate(spec.functions):
         expect(f, (str,), f"paper.functions[{k}]")
@@ -389,10 +394,16 @@ def validate_claim(c, k, spec, seen):
     expect(dep, (list,), f"{where}.depends_on")
     for j, d in enumerate(dep):
         expect(d, (str,), f"{where}.depends_on[{j}]")
-    assume = c.get("assume", [])
-    if isinstance(assume, str):
-        assume = [assume]
-    expect(assume, (list,), f"{where}.assume")
-    for j, a in enumerate(assume):
-        expect(a, (str,), f"{where}.assume[{j}]")
+    # the paper's standing assumptions first (``[paper] assume``), then the claim's own
+    assume = list(spec.assume) + _texts(c.get("assume", []), f"{where}.assume")
     return dict(c, assume=assume, depends_on=dep, expected=exp)
+
+
+def _texts(value, where):
+    """A string or an array of strings (LaTeX), as a list."""
+    if isinstance(value, str):
+        value = [value]
+    expect(value, (list,), where)
+    for j, a in enumerate(value):
+        expect(a, (str,), f"{where}[{j}]")
+    return list(value)
