@@ -195,6 +195,8 @@ def _not_found(where, at):
 def locate(doc, notation, cid, at):
     """Resolve a claim's location into :class:`Located` (errors name the claim and location)."""
     where = f"claim {cid}"
+    if "number" in at:
+        return _number_after(doc, notation, at, where)
     if "sentence" in at:
         line = sentence_line(doc, at["sentence"], where)
         ch = notation.chain(at["latex"], f"{where}.at.latex")
@@ -230,6 +232,26 @@ def locate(doc, notation, cid, at):
     else:
         pos = f"line {disp.line}"
     return Located(chains, " \\\\\n".join(rows), pos, disp.line)
+
+
+def _number_after(doc, notation, at, where):
+    """``{sentence = "...", number = k}``: the k-th printed number after the sentence, in its
+    paragraph (prose or math: ``0.012``, ``$1.2\\cdot10^{-2}$``, ``\\num{1.2e-2}``), read from
+    the paper itself, so that an edit of the printed digits is seen."""
+    from ..latex.printed import NUMBER_IN_TEXT
+
+    sentence_line(doc, at["sentence"], where)  # there, once
+    end = _flex(at["sentence"]).search(doc.clean).end()
+    stop = re.search(r"\n\s*\n", doc.clean[end:])
+    tail = doc.clean[end:end + (stop.start() if stop else len(doc.clean))]
+    hits = list(NUMBER_IN_TEXT.finditer(tail))
+    k = at["number"]
+    if len(hits) < k:
+        raise ClaimsFileError(f"{where}.at.number: {len(hits)} printed number(s) after the sentence "
+                              f"{show(at['sentence'])} in its paragraph, not {k}")
+    text = hits[k - 1].group()
+    line = doc.where.line_col(end + hits[k - 1].start())[0]
+    return Located([notation.chain(text, f"{where}.at.number")], text, f"prose, line {line}", line)
 
 
 def side(located, spec, where, default="rhs"):

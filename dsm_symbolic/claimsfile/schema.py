@@ -52,6 +52,7 @@ KINDS = {
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at"}, {"exact", "side", "values", "derive"}),
+    "orbit_value": ({"at", "model", "quantity"}, {"output", "values", "side"}),
     "monotone": ({"at", "over"}, {"direction", "derive", "values", "between"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix", "forensics"}),
     "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),
@@ -61,7 +62,7 @@ KINDS = {
 CORRECTABLE = set(KINDS) - {"table"}
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
-AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex"}
+AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex", "number"}
 #: a claim id: a paper's \label may hold single spaces (``eq:transfer function``), so an id may too,
 #: between other characters
 ID_RE = re.compile(r"(?=.{1,80}\Z)[A-Za-z0-9](?: ?[A-Za-z0-9_.:\-+])*\Z")
@@ -328,7 +329,11 @@ def check_location(at, where):
     if len(main) != 1:
         fail(where, f"give exactly one of {', '.join(AT_MAIN)}")
     for k, v in at.items():
-        if k in ("row", "equation"):
+        if k == "number":
+            expect(v, (int,), f"{where}.number")
+            if not 1 <= v <= 20:
+                fail(f"{where}.number", f"{v} is not a position (1 for the first number after the sentence)")
+        elif k in ("row", "equation"):
             expect(v, (int,), f"{where}.{k}")
             if v == 0 or abs(v) > 100:
                 fail(f"{where}.{k}", f"{v} is not a position (1, 2, ... or -1 for the last)")
@@ -336,8 +341,10 @@ def check_location(at, where):
             expect(v, (str,), f"{where}.{k}")
             if not v.strip():
                 fail(f"{where}.{k}", "empty")
-    if "sentence" in at and "latex" not in at:
-        fail(where, "a sentence needs latex = the statement it makes")
+    if "number" in at and ("sentence" not in at or "latex" in at):
+        fail(where, "number is the k-th printed number after a sentence: give sentence, not latex")
+    if "sentence" in at and "latex" not in at and "number" not in at:
+        fail(where, "a sentence needs latex = the statement it makes (or number = 1: the number printed after it)")
     if "latex" in at and "sentence" not in at:
         fail(where, "latex is the statement of a sentence: give sentence too")
     if "math" in at and "after" not in at:

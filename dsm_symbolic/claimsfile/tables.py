@@ -198,7 +198,10 @@ def _hb_cell(pm, quantity, output, digits):
                    why=f"HB value {float(v):.10g}, printed {digits}")
 
 
-def _orbit_cell(pm, quantity, output, digits):
+def orbit_enclosure(pm, quantity, output):
+    """``(v, err, method, extra)``: the orbit's quantity ``v`` (a Fraction) and its error bound
+    ``err`` (the exact orbit: relative 1e-9; a shooting orbit: its error estimate, at least that),
+    or an UNDECIDED :class:`Outcome` when the orbit or its error bound is not known."""
     from ..errors import NumericError
 
     try:
@@ -209,21 +212,27 @@ def _orbit_cell(pm, quantity, output, digits):
            "orbit_amplitude": "amplitude" if output == "sigma" else "amplitude_x"}[quantity]
     v = Fraction(cyc[key])
     if "frequency_error" not in cyc:
-        verdict, cert = enclosure_verdict(v * (1 - ORBIT_RTOL), v * (1 + ORBIT_RTOL), digits)
-        return Outcome(verdict, "exact symmetric orbit (matrix exponentials) +-1e-9 rel. vs printed digits",
-                       sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
-                       why=f"exact orbit {float(v):.8g}, printed {digits}",
-                       extra={"stable": bool(cyc.get("stable"))})
+        return (v, abs(v) * ORBIT_RTOL, "exact symmetric orbit (matrix exponentials) +-1e-9 rel.",
+                {"stable": bool(cyc.get("stable"))})
     # a shooting orbit (a loop that is not piecewise linear): the value is known to within its
     # error estimate (the difference to a run with twice the steps), never better than the
-    # Newton tolerance; the cell is decided on [v - err, v + err]
+    # Newton tolerance
     ekey = {"frequency": "frequency_error", "amplitude": "amplitude_error"}.get(key)
     if ekey is None:
         return Outcome(UNDECIDED, "shooting orbit", why=f"the shooting orbit gives no error estimate "
                        f"for {key}")
     err = max(Fraction(cyc[ekey]), abs(v) * ORBIT_RTOL)
+    return (v, err, "shooting orbit +- its error estimate",
+            {"stable": bool(cyc.get("stable")), "error_estimate": float(err)})
+
+
+def _orbit_cell(pm, quantity, output, digits):
+    got = orbit_enclosure(pm, quantity, output)
+    if isinstance(got, Outcome):
+        return got
+    v, err, method, extra = got
     verdict, cert = enclosure_verdict(v - err, v + err, digits)
-    return Outcome(verdict, "shooting orbit +- its error estimate vs printed digits",
-                   sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
-                   why=f"shooting orbit {float(v):.8g} +- {float(err):.2g}, printed {digits}",
-                   extra={"stable": bool(cyc.get("stable")), "error_estimate": float(err)})
+    shown = (f"exact orbit {float(v):.8g}" if "error_estimate" not in extra
+             else f"shooting orbit {float(v):.8g} +- {float(err):.2g}")
+    return Outcome(verdict, f"{method} vs printed digits", sp.Rational(Fraction(digits)),
+                   sp.Float(float(v), 15), certificate=cert, why=f"{shown}, printed {digits}", extra=extra)
