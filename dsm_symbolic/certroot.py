@@ -26,15 +26,38 @@ import sympy as sp
 from .errors import NumericError
 
 
-class CertifiedRoot(sp.Expr):
-    """The ``index``-th real root, in ascending order, of ``poly`` (a polynomial in ``var`` with
-    real constant coefficients, squarefree)."""
+class _Certified(sp.Expr):
+    """A real number known by the balls ``ball(prec)`` of a subclass: no free symbols, left alone
+    by substitutions, its digits (``evalf``) those of a ball narrower than asked for."""
 
     is_number = True
     is_real = True
     is_extended_real = True
     is_commutative = True
     is_finite = True
+
+    @property
+    def free_symbols(self):
+        return set()
+
+    def _eval_subs(self, old, new):
+        return self
+
+    def xreplace(self, rule, hack2=False):
+        return rule.get(self, self) if isinstance(rule, dict) else self
+
+    def _arb_ball_(self, prec):
+        """:func:`~dsm_symbolic.intervals.to_arb`'s protocol: the ball at ``prec`` bits."""
+        return self.ball(prec)
+
+    def _eval_evalf(self, prec):
+        b = self.ball(prec + 16)
+        return sp.Float(b.mid().str(int(prec * 0.302) + 8, radius=False), precision=prec)
+
+
+class CertifiedRoot(_Certified):
+    """The ``index``-th real root, in ascending order, of ``poly`` (a polynomial in ``var`` with
+    real constant coefficients, squarefree)."""
 
     def __new__(cls, poly, var, index):
         if not isinstance(poly, sp.Expr) or not isinstance(var, sp.Symbol):
@@ -53,23 +76,9 @@ class CertifiedRoot(sp.Expr):
     def index(self):
         return int(self.args[2])
 
-    @property
-    def free_symbols(self):
-        return set()
-
-    def _eval_subs(self, old, new):
-        return self
-
-    def xreplace(self, rule, hack2=False):
-        return rule.get(self, self) if isinstance(rule, dict) else self
-
     def ball(self, prec=128):
         """An arb ball holding the root, narrower than ``2^-prec`` relative to it."""
         return _enclosure(self.poly, self.var, self.index, max(int(prec), 64))
-
-    def _arb_ball_(self, prec):
-        """:func:`~dsm_symbolic.intervals.to_arb`'s protocol: the ball at ``prec`` bits."""
-        return self.ball(prec)
 
     def _eval_is_positive(self):
         b = self.ball(64)
@@ -82,10 +91,6 @@ class CertifiedRoot(sp.Expr):
     def _eval_is_zero(self):
         b = self.ball(64)
         return False if 0 not in b else None
-
-    def _eval_evalf(self, prec):
-        b = self.ball(prec + 16)
-        return sp.Float(b.mid().str(int(prec * 0.302) + 8, radius=False), precision=prec)
 
     def _sympystr(self, printer):
         return f"root{self.index}({printer.doprint(self.poly)}, {printer.doprint(self.var)})"
@@ -161,3 +166,83 @@ def real_roots(poly, var):
 
 
 _X = sp.Dummy("x", real=True)
+
+
+class CertifiedZero(_Certified):
+    """The one zero of a real analytic function ``f`` of ``var`` (polynomials, ``cos``, ``sin``,
+    ``exp`` with real constant coefficients: a transcendental HB equation, e.g. an input
+    delay's ``M (I(w) cos(w theta) - R(w) sin(w theta)) - c Q(w)``) in the bracket
+    ``[lo, hi]`` (exact rationals, ``0 < lo < hi``).
+
+    The caller certifies that the bracket holds exactly one zero, a simple one
+    (:func:`.nonlinear.arbroots.real_roots_function`: a certified sign change and a derivative
+    excluding 0); here the sign change is certified again at the ends (arb), and ``ball(prec)``
+    narrows the bracket by bisection on certified signs of ``f`` at rational midpoints, each
+    enclosed by :func:`.intervals.to_arb` (a midpoint where the sign is not certain at twice the
+    precision is moved by a quarter of the width).  As :class:`CertifiedRoot` it is a SymPy number
+    with no free symbols whose sign, comparisons and ``evalf`` come from its enclosure."""
+
+    def __new__(cls, f, var, lo, hi):
+        if not isinstance(f, sp.Expr) or not isinstance(var, sp.Symbol):
+            raise TypeError("CertifiedZero takes a SymPy expression and its variable")
+        lo, hi = sp.Rational(lo), sp.Rational(hi)
+        if not 0 < lo < hi:
+            raise ValueError(f"CertifiedZero: the bracket [{lo}, {hi}] is not positive and ordered")
+        return sp.Expr.__new__(cls, f, var, lo, hi)
+
+    def bracket(self):
+        """The bracket as given: ``(lo, hi)``, exact rationals."""
+        return self.args[2], self.args[3]
+
+    def _sign(self, x, prec):
+        import flint
+
+        from .intervals import to_arb
+
+        for p in (prec, 2 * prec):
+            with flint.ctx.workprec(p):
+                b = to_arb(self.args[0].xreplace({self.args[1]: x}))
+            if b > 0 or b < 0:
+                return 1 if b > 0 else -1
+        return 0
+
+    def ball(self, prec=128):
+        """An arb ball holding the zero, narrower than ``2^-prec`` relative to it."""
+        import flint
+
+        prec = max(int(prec), 64)
+        key = ("zero",) + tuple(self.args)
+        have = _CACHE.get(key)
+        if have is not None and have[0] >= prec:
+            return have[1]
+        lo, hi = (have[2], have[3]) if have is not None else self.bracket()
+        s_lo, s_hi = self._sign(lo, prec + 64), self._sign(hi, prec + 64)
+        if s_lo * s_hi != -1:
+            raise NumericError(f"CertifiedZero: no certified sign change on [{float(lo):.6g}, {float(hi):.6g}]")
+        tol = sp.Rational(1, 2 ** (prec + 4)) * lo
+        while hi - lo > tol:
+            m = (lo + hi) / 2
+            s = self._sign(m, prec + 64)
+            if s == 0:
+                m = lo + (hi - lo) / 4
+                s = self._sign(m, prec + 64)
+                if s == 0:
+                    raise NumericError(f"CertifiedZero: the sign near {float(m):.12g} is not certain")
+            lo, hi = (m, hi) if s == s_lo else (lo, m)
+        with flint.ctx.workprec(prec + 64):  # the ends converted exactly enough
+            ball = flint.arb(flint.fmpq(int(lo.p), int(lo.q))).union(flint.arb(flint.fmpq(int(hi.p), int(hi.q))))
+        _CACHE[key] = (prec, ball, lo, hi)
+        return ball
+
+    def _eval_is_positive(self):
+        return True  # its bracket is positive
+
+    def _eval_is_negative(self):
+        return False
+
+    def _eval_is_zero(self):
+        return False
+
+    def _sympystr(self, printer):
+        lo, hi = self.bracket()
+        return f"zero({printer.doprint(self.args[0])}, in [{float(lo):.8g}, {float(hi):.8g}])"

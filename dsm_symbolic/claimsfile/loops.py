@@ -163,6 +163,21 @@ def transfer_function(pm, input="switch", output="sigma"):
     return G if input == "switch" else -G
 
 
+def tf_at(pm, point, output="sigma"):
+    """The loop's transfer function (switch form) to ``output`` at the exact values ``point``:
+    its matrices at the point, then the resolvent in rational coefficients (the same function as
+    the symbolic one at the point, derived faster), once per model, point and output."""
+    from ..models import resolvent_tf
+
+    check_output(pm, output, "output")
+
+    def derive():  # resolvent_tf's result is in lowest terms already
+        A, B, C, Cx = (M.xreplace(point) for M in pm.linear_part())
+        return resolvent_tf(A, B, C if output == "sigma" else Cx)
+
+    return pm.memo(("tf at", tuple(sorted((k.name, str(v)) for k, v in point.items())), output), derive)
+
+
 def loop_transfer_function(pm, input="switch", output="sigma"):
     """The loop's whole transfer function: :func:`transfer_function` times the input delay's
     ``e^{-theta s}`` (exactly, ``theta`` as printed) when the model has one."""

@@ -35,7 +35,7 @@ import sympy as sp
 from .schema import ClaimsFileError, expect, show
 
 QUANTITIES = ("hb_frequency", "hb_amplitude")
-KEYS = {"model", "quantity", "output"}
+KEYS = {"model", "quantity", "output", "branch", "values"}
 
 
 def compile_derive(c, ctx, where):
@@ -68,7 +68,11 @@ def compile_derive(c, ctx, where):
         from . import loops as L
 
         L.check_output(ctx.models[q["model"]], output, f"{w}.output")
-        thunks[sym] = _thunk(ctx.models[q["model"]], q["quantity"], output, lambda: context)
+        pm = ctx.models[q["model"]]
+        if "branch" in q or "values" in q:
+            thunks[sym] = _branch_thunk(pm, q, output, ctx, w)
+        else:
+            thunks[sym] = _thunk(pm, q["quantity"], output, lambda: context)
     context = _context(c, ctx, where)
     values = {}
 
@@ -77,10 +81,13 @@ def compile_derive(c, ctx, where):
             return e
         need = e.free_symbols & set(thunks)
         key = tuple(sorted((k.name, str(v)) for k, v in (point or {}).items()))
+        fixed = {}
         for sym in need:
             if (sym, key) not in values:
                 values[(sym, key)] = thunks[sym](point)
-        return e.xreplace({s: values[(s, key)] for s in need}) if need else e
+            if getattr(thunks[sym], "fixed", None) is not None and not point:
+                fixed.update(thunks[sym].fixed)  # a number at fixed values: the claim is there too
+        return e.xreplace({s: values[(s, key)] for s in need}).xreplace(fixed) if need else e
 
     return substitute
 
@@ -137,6 +144,36 @@ def compile_hurwitz(c, ctx, where):
     return conditions
 
 
+def _branch_thunk(pm, q, output, ctx, where):
+    """``at(point)``: the quantity of the named branch (:mod:`.branches`) at ``point``, or, for a
+    claim without one, at the entry's ``values`` over the model's example values; ``at.fixed``
+    is that point, which :func:`compile_derive` puts into the rest of the claim too (a number
+    derived at values is compared with the claim at the same values, never with its symbols)."""
+    from ..modelfile import exact_number
+    from .branches import BRANCHES, amplitude_at, frequency_at
+
+    branch = q.get("branch", "only")
+    expect(branch, (str,), f"{where}.branch")
+    if branch not in BRANCHES:
+        raise ClaimsFileError(f"{where}.branch: {show(branch)} is not one of {', '.join(BRANCHES)}")
+    vals = expect(q.get("values", {}), (dict,), f"{where}.values")
+    fixed = dict(pm.model.values)
+    for name, v in vals.items():
+        sym = ctx.notation.symbols.get(name)
+        if sym is None:
+            raise ClaimsFileError(f"{where}.values: {show(name)} is not declared in [symbols]")
+        fixed[sym] = exact_number(v, f"{where}.values.{name}")
+
+    def at(point):
+        p = {**fixed, **point} if point else fixed
+        if q["quantity"] == "hb_frequency":
+            return frequency_at(pm, p, branch)
+        return amplitude_at(pm, p, branch, output)
+
+    at.fixed = fixed
+    return at
+
+
 def _thunk(pm, quantity, output, context):
     """``at(point)``: the quantity, symbolic (``point`` None, derived once per model and
     ``context()``, the relations a root's sign is decided under) or at the point's values."""
@@ -178,23 +215,6 @@ def hb_at_point(pm, quantity, output, point):
     return a * pm.memo(key + ("x",), ratio)
 
 
-def tf_at(pm, point, output="sigma"):
-    """The loop's transfer function (switch form) to ``output`` at the exact values ``point``:
-    its matrices at the point, then the resolvent in rational coefficients (the same function as
-    the symbolic one at the point, derived faster), once per model, point and output."""
-    from ..models import resolvent_tf
-
-    from . import loops as L
-
-    L.check_output(pm, output, "output")
-
-    def derive():  # resolvent_tf's result is in lowest terms already
-        A, B, C, Cx = (M.xreplace(point) for M in pm.linear_part())
-        return resolvent_tf(A, B, C if output == "sigma" else Cx)
-
-    return pm.memo(("tf at", tuple(sorted((k.name, str(v)) for k, v in point.items())), output), derive)
-
-
 def _hb_at_point(pm, point):
     """``(w0, amplitude of sigma, thunk of |G_x/G_sw|(i w0))`` of the loop at ``point``."""
     import dataclasses
@@ -211,7 +231,7 @@ def _hb_at_point(pm, point):
     nl = dataclasses.replace(nl, **{f.name: getattr(nl, f.name).xreplace(point)
                                     for f in dataclasses.fields(nl)
                                     if isinstance(getattr(nl, f.name), sp.Expr)})
-    G = tf_at(pm, point)
+    G = L.tf_at(pm, point)
     if G.free_symbols - {s}:
         raise ClaimsFileError(f"model {pm.name} still holds "
                               f"{', '.join(sorted(x.name for x in G.free_symbols - {s}))} at the witness "
@@ -243,7 +263,7 @@ def _hb_at_point(pm, point):
 
     def ratio():
         # the same fundamental drives x: |G_x(i w0)| / |G_sw(i w0)|
-        Gx = tf_at(pm, point, "x")
+        Gx = L.tf_at(pm, point, "x")
         return sp.sqrt(cancel(hb.magnitude_squared(Gx, s, w) / m).xreplace({w: w0}))
 
     return w0, a.xreplace({w: w0}), ratio

@@ -96,7 +96,7 @@ def compile_table(c, ctx, where, add):
         pm = ctx.model_at(mname, vals, rw)
         for j, col in enumerate(c["columns"]):
             cw = f"{where}.columns[{j}]"
-            check_keys(col, {"column", "name", "quantity", "output", "exact"}, cw)
+            check_keys(col, {"column", "name", "quantity", "output", "exact", "branch"}, cw)
             q = col.get("quantity")
             if q not in QUANTITIES:
                 raise ClaimsFileError(f"{cw}.quantity: {show(q)} is not one of {', '.join(QUANTITIES)}")
@@ -105,6 +105,7 @@ def compile_table(c, ctx, where, add):
                 raise ClaimsFileError(f"{cw}: quantity = \"exact\" goes with exact = \"LaTeX\"")
             if q == "exact":
                 formula = ctx.notation.expr(expect(col["exact"], (str,), f"{cw}.exact"), f"{cw}.exact")
+            branch = _branch(col, q, cw)
             kc = expect(col.get("column"), (int,), f"{cw}.column")
             if not 1 <= kc <= len(rows_tex[k - 1]):
                 raise ClaimsFileError(f"{cw}.column: {kc} is not a column of row {k} of table {label}")
@@ -121,7 +122,8 @@ def compile_table(c, ctx, where, add):
                 raise ClaimsFileError(f"{where}.cells.{key}.expected: unknown verdict {show(exp)}")
             if exp != "VERIFIED" and not ov.get("reason"):
                 raise ClaimsFileError(f"{where}.cells.{key}: expected = {exp} needs a reason")
-            add(f"{c.get('prefix', c['id'])}:{key}", _cell_decision(pm, q, output, digits, formula, ctx.notation),
+            add(f"{c.get('prefix', c['id'])}:{key}", _cell_decision(pm, q, output, digits, formula, ctx.notation,
+                                                                    branch),
                 f"table {label}, row {rname}, {cname}: printed {digits} is the {q.replace('_', ' ')} of "
                 f"{output}", f"table {label}, {rname}, {cname}", exp, ov.get("reason") or c.get("reason", ""))
     extra = sorted(set(overrides) - used)
@@ -133,10 +135,25 @@ def compile_table(c, ctx, where, add):
         check_forensics(c, ctx, where)  # the search space of the simulated cells
 
 
-def _cell_decision(pm, quantity, output, digits, formula=None, notation=None):
+def _branch(col, q, where):
+    """A column's ``branch`` (:mod:`.branches`), for the HB quantities only."""
+    from .branches import BRANCHES
+
+    if "branch" not in col:
+        return None
+    b = expect(col["branch"], (str,), f"{where}.branch")
+    if b not in BRANCHES or not q.startswith("hb_"):
+        raise ClaimsFileError(f"{where}.branch: {show(b)} needs quantity hb_frequency or hb_amplitude "
+                              f"and one of {', '.join(BRANCHES)}")
+    return b
+
+
+def _cell_decision(pm, quantity, output, digits, formula=None, notation=None, branch=None):
     def decide(ctx):
         if quantity == "exact":
             return _exact_cell(pm, formula, notation, digits)
+        if branch is not None:
+            return _branch_cell(pm, quantity, output, digits, branch)
         if quantity.startswith("hb_"):
             return _hb_cell(pm, quantity, output, digits)
         return _orbit_cell(pm, quantity, output, digits)
@@ -153,6 +170,23 @@ def _exact_cell(pm, formula, notation, digits):
     verdict, cert = rounds_to(e, digits)
     return Outcome(verdict, "exact value enclosed by arb vs printed digits", sp.Rational(Fraction(digits)), e,
                    certificate=cert, why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
+
+
+def _branch_cell(pm, quantity, output, digits, branch):
+    """The HB quantity of the named branch at the row's values, a certified number."""
+    from ..decide import rounds_to
+    from .branches import amplitude_at, frequency_at
+
+    point = dict(pm.model.values)
+    try:
+        e = (frequency_at(pm, point, branch) if quantity == "hb_frequency"
+             else amplitude_at(pm, point, branch, output))
+    except L.NoClosedForm as exc:
+        return Outcome(UNDECIDED, f"branch {branch}", why=str(exc).splitlines()[0])
+    verdict, cert = rounds_to(e, digits)
+    return Outcome(verdict, f"HB value of branch {branch} (certified root) enclosed by arb vs printed digits",
+                   sp.Rational(Fraction(digits)), e, certificate=cert,
+                   why=f"HB value {_dec(cert['enclosure'][0])} ({branch} root), printed {digits}")
 
 
 def _exact_hb_value(pm, quantity, output):
