@@ -20,7 +20,8 @@ from .schema import ClaimsFileError, show
 #: quantity -> what it is
 QUANTITIES = {"sliding_variable": "the sliding variable",
               "control_law": "the control law (reaching law solved for u, with the equivalent control)",
-              "derivative": "the derivative of a state"}
+              "derivative": "the derivative of a state",
+              "equation": "an equation of the model's signals in the paper's names (signals)"}
 
 
 def _quantities(c, where):
@@ -31,6 +32,8 @@ def _quantities(c, where):
     for x in qs:
         if x not in QUANTITIES:
             raise ClaimsFileError(f"{where}.quantity: {show(x)} is not one of {', '.join(QUANTITIES)}")
+    if "equation" in qs and len(qs) > 1:
+        raise ClaimsFileError(f"{where}.quantity: equation stands alone (it decides every equation of the location)")
     if "derivative" in qs and "state" not in c:
         raise ClaimsFileError(f"{where}: quantity derivative needs state = the state's name")
     return qs
@@ -57,6 +60,10 @@ def model_equation(c, ctx, loc, where, assume):
     """The printed right side against the composed loop's sliding variable or control law."""
     from ..decide import equal
 
+    if c.get("quantity") == "equation":
+        from .signals import signal_equation
+
+        return signal_equation(c, ctx, loc, where, assume)
     N = ctx.notation
     pm = ctx.models[c["model"]]
     qs = _quantities(c, where)

@@ -46,6 +46,7 @@ class PaperModel:
     nonlinearity: object  # Nonlinearity with the parameters as printed (symbols allowed)
     store: dict = dataclasses.field(default_factory=dict, repr=False)
     delay: object = None  # the input delay theta as printed (symbols allowed), or None
+    signals: object = None  # the paper's names for the model's signals (:mod:`.signals`)
 
     def linear_part(self):
         return self.model.linear_part()
@@ -79,7 +80,7 @@ def build_model(name, table, notation, examples):
     from ..modelfile import model_from_dict, parse_expression
 
     where = f"models.{name}"
-    data = {k: v for k, v in table.items() if k != "values"}
+    data = {k: v for k, v in table.items() if k not in ("values", "signals")}
     data.setdefault("model", {})
     data["model"] = {"name": name, **data["model"]} if isinstance(data["model"], dict) else data["model"]
     data["symbols"] = {n: a for n, a in examples["assume"].items()}
@@ -114,7 +115,11 @@ def build_model(name, table, notation, examples):
                                   "declarations of its symbols")
         if delay == 0:
             delay = None
-    return PaperModel(name, model, dataclasses.replace(nl, **sym), delay=delay)
+    pm = PaperModel(name, model, dataclasses.replace(nl, **sym), delay=delay)
+    from .signals import read_signals
+
+    pm.signals = read_signals(pm, table, notation)  # the paper's names for its signals
+    return pm
 
 
 def parameters(pm):

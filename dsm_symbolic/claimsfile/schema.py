@@ -303,7 +303,7 @@ def _definitions_and_models(data, spec, refusals):
         with refusals.part():
             if not NAME_RE.match(name):
                 fail(f"models.{show(name)}", "a model name is a letter followed by letters, digits or _")
-            check_keys(m, {"model", "smc", "loop", "nonlinearity", "values"}, f"models.{name}")
+            check_keys(m, {"model", "smc", "loop", "nonlinearity", "values", "signals"}, f"models.{name}")
             spec.models[name] = m
 
 

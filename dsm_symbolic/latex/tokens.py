@@ -191,7 +191,7 @@ def tokenize(text: str, where: Where) -> list[Tok]:
     for opener, at in stack:
         if opener == "{":
             raise where.error("unbalanced '{' (no closing '}')", at)
-    return _operator_names(toks, where) if any(t.text == "\\operatorname" for t in toks) else toks
+    return _operator_names(toks, where) if any(t.text in ("\\operatorname", "\\mathrm") for t in toks) else toks
 
 
 #: ``\SI{number}{unit}`` whose unit holds siunitx macros (``\milli\second``)
@@ -227,6 +227,11 @@ def _operator_names(toks, where):
     out, i, n = [], 0, len(toks)
     while i < n:
         tk = toks[i]
+        end = _upright_function(toks, i) if tk.text == "\\mathrm" else 0
+        if end:
+            out.append(Tok("cmd", "\\sign", tk.pos))
+            i = end
+            continue
         if tk.text != "\\operatorname":
             out.append(tk)
             i += 1
@@ -243,3 +248,16 @@ def _operator_names(toks, where):
         out.append(Tok("cmd", OPERATOR_NAMES[name], tk.pos))
         i = k + 1
     return out
+
+
+def _upright_function(toks, i):
+    """The end (past ``}``) of ``\\mathrm{sign}`` (or ``sgn``) at ``i`` followed by its argument,
+    the sign function as many papers print it, else 0 (``x_{\\mathrm{sign}}`` is a label)."""
+    k = i + 2
+    while k < len(toks) and toks[k].kind == "letter":
+        k += 1
+    name = "".join(t.text for t in toks[i + 2:k])
+    ok = (i + 1 < len(toks) and toks[i + 1].text == "{" and name in ("sign", "sgn")
+          and k + 1 < len(toks) and toks[k].text == "}"
+          and toks[k + 1].text in ("(", "\\left", "\\bigl", "\\Bigl"))
+    return k + 1 if ok else 0
