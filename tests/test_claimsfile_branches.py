@@ -155,3 +155,11 @@ def test_an_unknown_branch_is_one_line_error(tmp_path):
     assert "\n" not in str(exc.value)
     with pytest.raises(DsmError, match="branch: first needs quantity hb_frequency"):
         _run(tmp_path, _paper(), (TABLE % "").replace('"hb_frequency", branch', '"orbit_frequency", branch'))
+
+
+@pytest.mark.parametrize("latex, expected", [(r"\omega_1 > 31", "VERIFIED"), (r"\omega_1 > 32", "REFUTED"),
+                                             (r"\omega_1\theta > 6.28", "VERIFIED")])
+def test_a_branch_at_the_entrys_own_values_sets_the_claim_there_too(tmp_path, latex, expected):
+    # at theta = 1/5 the first crossing is 10 pi = 31.416, and theta in the claim is 1/5 as well
+    claims = (STATEMENT % (latex, expected, "")).replace('branch = "first" }', 'branch = "first", values = { theta = "1/5" } }')
+    assert _run(tmp_path, _paper(), claims)["st"][0] == expected

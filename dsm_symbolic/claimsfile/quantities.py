@@ -152,9 +152,8 @@ def _branch_thunk(pm, q, output, ctx, where):
     from ..modelfile import exact_number
     from .branches import BRANCHES, amplitude_at, frequency_at
 
-    branch = q.get("branch", "only")
-    expect(branch, (str,), f"{where}.branch")
-    if branch not in BRANCHES:
+    branch = q.get("branch")  # none: the one root that balances, as without values
+    if branch is not None and (expect(branch, (str,), f"{where}.branch") not in BRANCHES):
         raise ClaimsFileError(f"{where}.branch: {show(branch)} is not one of {', '.join(BRANCHES)}")
     vals = expect(q.get("values", {}), (dict,), f"{where}.values")
     fixed = dict(pm.model.values)
@@ -166,6 +165,8 @@ def _branch_thunk(pm, q, output, ctx, where):
 
     def at(point):
         p = {**fixed, **point} if point else fixed
+        if branch is None:
+            return hb_at_point(pm, q["quantity"], output, p)
         if q["quantity"] == "hb_frequency":
             return frequency_at(pm, p, branch)
         return amplitude_at(pm, p, branch, output)
