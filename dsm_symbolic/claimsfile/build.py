@@ -207,10 +207,13 @@ def _compile(tex, claims_path, external, lazy):
         refusals.done()  # a standing assumption may use the definitions: they come first
         _standing_assumptions(spec, notation)
     from .loops import build_model
+    from .signals import read_signals
 
     for name, table in spec.models.items():
         with refusals.part():
-            ctx.models[name] = build_model(name, table, notation, ctx.examples)
+            pm = build_model(name, table, notation, ctx.examples)
+            pm.signals = read_signals(pm, table, notation)  # the paper's names for its signals
+            ctx.models[name] = pm
     failed_models = set(spec.models) - set(ctx.models)
     with refusals.part():
         _implicit_quantities(spec, notation)

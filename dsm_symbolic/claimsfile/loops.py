@@ -115,11 +115,7 @@ def build_model(name, table, notation, examples):
                                   "declarations of its symbols")
         if delay == 0:
             delay = None
-    pm = PaperModel(name, model, dataclasses.replace(nl, **sym), delay=delay)
-    from .signals import read_signals
-
-    pm.signals = read_signals(pm, table, notation)  # the paper's names for its signals
-    return pm
+    return PaperModel(name, model, dataclasses.replace(nl, **sym), delay=delay)
 
 
 def parameters(pm):
