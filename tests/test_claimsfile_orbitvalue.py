@@ -93,3 +93,12 @@ def test_a_quantity_that_is_no_orbit_value_is_refused(tmp_path):
     claims = (CLAIMS % ("VERIFIED", "VERIFIED")).replace('"orbit_amplitude"', '"hb_amplitude"')
     with pytest.raises(DsmError, match="quantity: hb_amplitude is not one of orbit_amplitude"):
         run_paper(tmp_path, PAPER % ("0.658", "9.780"), HEAD, claims)
+
+
+@pytest.mark.parametrize("printed, expected", [("1.414", "VERIFIED"), (r"$\num{1.414}$", "VERIFIED"),
+                                               ("1.441", "REFUTED")])
+def test_a_value_claim_reads_a_prose_number_too(tmp_path, printed, expected):
+    paper = f"The gain is set to {printed} here.\n"
+    claims = ('\n[[claims]]\nid = "g"\nkind = "value"\nat = { sentence = "The gain is set to", number = 1 }\n'
+              f"exact = '\\sqrt{{2}}'\nexpected = \"{expected}\"\nreason = \"as printed\"\n")
+    assert run_paper(tmp_path, paper, HEAD, claims)["g"].verdict.value == expected
