@@ -217,7 +217,8 @@ def validate(data, source):
     check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
     spec = Spec(source)
     paper = data.get("paper", {})
-    check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims", "assume"}, "paper")
+    check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims", "assume"},
+               "paper")
     _python(spec, paper)
     spec.assume = _texts(paper.get("assume", []), "paper.assume")
     spec.functions = expect(paper.get("functions", []), (list,), "paper.functions")
