@@ -2,7 +2,9 @@
 
 The schema (documented with a full example in ``docs/CLAIMS_FILE.md``)::
 
-    [paper]            title, imaginary_unit ("i" | "j" | "none"), functions, python, python_claims (optional)
+    [paper]            title, imaginary_unit ("i" | "j" | "none"), functions, python, python_claims,
+                       assume (optional; assume: standing assumptions, LaTeX, that every claim
+                       inherits)
     [symbols]          NAME = "positive" | {assume = "positive", latex = ['\\hat\\sigma'],
                                             example = "0.01"}
     [[definitions]]    latex = '\\tilde f := f\\tau'   or   at = {label | after | ...}
@@ -50,6 +52,7 @@ KINDS = {
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
     "value": ({"at"}, {"exact", "side", "values", "derive"}),
+    "orbit_value": ({"at", "model", "quantity"}, {"output", "values", "side"}),
     "monotone": ({"at", "over"}, {"direction", "derive", "values", "between"}),
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix", "forensics"}),
     "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),
@@ -59,7 +62,7 @@ KINDS = {
 CORRECTABLE = set(KINDS) - {"table"}
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
-AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex"}
+AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex", "number"}
 #: a claim id: a paper's \label may hold single spaces (``eq:transfer function``), so an id may too,
 #: between other characters
 ID_RE = re.compile(r"(?=.{1,80}\Z)[A-Za-z0-9](?: ?[A-Za-z0-9_.:\-+])*\Z")
@@ -174,6 +177,8 @@ class Spec:
     imaginary_unit: str = "i"
     #: LaTeX names the paper applies as functions (``W``, ``N_1``): ``W(j\omega)`` is W applied
     functions: list = field(default_factory=list)
+    #: standing assumptions of the whole paper (LaTeX), put before every claim's own ``assume``
+    assume: list = field(default_factory=list)
     symbols: dict = field(default_factory=dict)      # name -> SymbolSpec
     definitions: list = field(default_factory=list)  # (where, {"latex"| "at"})
     models: dict = field(default_factory=dict)       # name -> raw table
@@ -212,8 +217,10 @@ def validate(data, source):
     check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
     spec = Spec(source)
     paper = data.get("paper", {})
-    check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims"}, "paper")
+    check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims", "assume"},
+               "paper")
     _python(spec, paper)
+    spec.assume = _texts(paper.get("assume", []), "paper.assume")
     spec.functions = expect(paper.get("functions", []), (list,), "paper.functions")
     for k, f in enumerate(spec.functions):
         expect(f, (str,), f"paper.functions[{k}]")
@@ -297,7 +304,7 @@ def _definitions_and_models(data, spec, refusals):
         with refusals.part():
             if not NAME_RE.match(name):
                 fail(f"models.{show(name)}", "a model name is a letter followed by letters, digits or _")
-            check_keys(m, {"model", "smc", "loop", "nonlinearity", "values"}, f"models.{name}")
+            check_keys(m, {"model", "smc", "loop", "nonlinearity", "values", "signals"}, f"models.{name}")
             spec.models[name] = m
 
 
@@ -323,7 +330,11 @@ def check_location(at, where):
     if len(main) != 1:
         fail(where, f"give exactly one of {', '.join(AT_MAIN)}")
     for k, v in at.items():
-        if k in ("row", "equation"):
+        if k == "number":
+            expect(v, (int,), f"{where}.number")
+            if not 1 <= v <= 20:
+                fail(f"{where}.number", f"{v} is not a position (1 for the first number after the sentence)")
+        elif k in ("row", "equation"):
             expect(v, (int,), f"{where}.{k}")
             if v == 0 or abs(v) > 100:
                 fail(f"{where}.{k}", f"{v} is not a position (1, 2, ... or -1 for the last)")
@@ -331,8 +342,10 @@ def check_location(at, where):
             expect(v, (str,), f"{where}.{k}")
             if not v.strip():
                 fail(f"{where}.{k}", "empty")
-    if "sentence" in at and "latex" not in at:
-        fail(where, "a sentence needs latex = the statement it makes")
+    if "number" in at and ("sentence" not in at or "latex" in at):
+        fail(where, "number is the k-th printed number after a sentence: give sentence, not latex")
+    if "sentence" in at and "latex" not in at and "number" not in at:
+        fail(where, "a sentence needs latex = the statement it makes (or number = 1: the number printed after it)")
     if "latex" in at and "sentence" not in at:
         fail(where, "latex is the statement of a sentence: give sentence too")
     if "math" in at and "after" not in at:
@@ -389,10 +402,16 @@ def validate_claim(c, k, spec, seen):
     expect(dep, (list,), f"{where}.depends_on")
     for j, d in enumerate(dep):
         expect(d, (str,), f"{where}.depends_on[{j}]")
-    assume = c.get("assume", [])
-    if isinstance(assume, str):
-        assume = [assume]
-    expect(assume, (list,), f"{where}.assume")
-    for j, a in enumerate(assume):
-        expect(a, (str,), f"{where}.assume[{j}]")
+    # the paper's standing assumptions first (``[paper] assume``), then the claim's own
+    assume = list(spec.assume) + _texts(c.get("assume", []), f"{where}.assume")
     return dict(c, assume=assume, depends_on=dep, expected=exp)
+
+
+def _texts(value, where):
+    """A string or an array of strings (LaTeX), as a list."""
+    if isinstance(value, str):
+        value = [value]
+    expect(value, (list,), where)
+    for j, a in enumerate(value):
+        expect(a, (str,), f"{where}[{j}]")
+    return list(value)
