@@ -110,6 +110,7 @@ class Claim:
     label: str | None = None
     depends_on: tuple = ()
     kind: str = "equation"
+    uses: tuple = ()  # claims whose derived quantities it uses: REFUTED only if they are VERIFIED
 
     def _repr_latex_(self):
         """LaTeX for Jupyter (see :func:`dsm_symbolic.export.printing.claim_latex`)."""
@@ -525,6 +526,8 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
     while changed:
         changed = False
         for r in results.values():
+            if r.verdict is REFUTED and r.claim.uses:
+                _quantity_rule(r, results)
             if r.verdict is not VERIFIED:
                 continue
             bad = [d for d in r.claim.depends_on
@@ -535,6 +538,14 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
                     f"{d} ({results[d].verdict if d in results else 'missing'})" for d in bad)
                 changed = True
     return [r for r in results.values() if asked is None or r.claim.id in asked]
+
+
+def _quantity_rule(r, results):
+    """A REFUTED claim using a quantity derived by a claim not VERIFIED is UNDECIDED."""
+    bad = [d for d in r.claim.uses if d in results and results[d].verdict is not VERIFIED]
+    if bad:
+        r.verdict, r.note = UNDECIDED, "REFUTED as read, but it uses the quantity of claims that are not " \
+            "VERIFIED: " + ", ".join(f"{d} ({results[d].verdict})" for d in bad)
 
 
 def with_dependencies(registry, ids):
@@ -548,7 +559,7 @@ def with_dependencies(registry, ids):
         if cid in seen or cid not in registry:
             continue
         seen.add(cid)
-        todo.extend(registry[cid].depends_on)
+        todo.extend(registry[cid].depends_on + registry[cid].uses)
     return seen | set(ids)
 
 

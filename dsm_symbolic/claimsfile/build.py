@@ -35,6 +35,7 @@ class ClaimsContext:
         self.tex = None if tex is None else Path(tex)
         self.notation = notation
         self.models = {}
+        self.definers = {}  # a name a claim ``define``s -> that claim's id
         self.latex = {}
         self._at_values = {}
         self._assume = {}
@@ -340,7 +341,8 @@ def _compile_claim(c, ctx, reg):
         if id_ in reg:
             raise ClaimsFileError(f"{where}: claim id {show(id_)} is given twice")
         reg.add(Claim(id_, c.get("section", ""), place, c.get("statement", statement), Verdict(expected),
-                      reason or "as printed", decide, label, tuple(c["depends_on"]), kind))
+                      reason or "as printed", decide, label, tuple(c["depends_on"]), kind,
+                      uses=_uses(c, ctx, id_)))
 
     if kind == "table":
         from .tables import compile_table
@@ -353,8 +355,13 @@ def _compile_claim(c, ctx, reg):
         assume = _assumptions(c, ctx, where)
         loc = locate(ctx.doc, ctx.notation, cid, c["at"])
         ctx.latex[cid] = loc.latex
-        compiled = with_correction(c, ctx, loc, where, assume, fn, fn(c, ctx, loc, where, assume))
+        base = fn(c, ctx, loc, where, assume)
+        if kind in readings.MODEL_KINDS and len(ctx.models) > 1 and readings.drafted(c):
+            base.decide = readings.other_models(base.decide, lambda: _for_other_models(c, ctx, loc, where,
+                                                                                       assume, fn))
+        compiled = with_correction(c, ctx, loc, where, assume, fn, base)
         compiled.decide = readings.guard(compiled.decide, lambda: loc.latex, ctx, lambda: loc.chains)
+        compiled.decide = readings.with_paper_values(compiled.decide, ctx, lambda: loc.line)
         return loc, compiled
 
     if ctx.lazy and "define" not in c and "statement" in c and "where" in c:
@@ -368,6 +375,7 @@ def _compile_claim(c, ctx, reg):
         name = c["define"]
         if name in ctx.notation.symbols:
             ctx.notation.define_lazy(name, compiled.derived, where)
+            ctx.definers[name] = cid
         elif kind in ("transfer_function", "describing_function") and schema.NAME_RE.match(name):
             var = ctx.notation.laplace if kind == "transfer_function" else compiled.variable
             ctx.notation.define_function(name, compiled.derived, var, where)
@@ -423,3 +431,53 @@ def _python_not_run(reg, spec):
                                   "paper.python_claims")
         reg.add(Claim(cid, "", "Python claim", "a claim decided by the paper's Python code", NOT_CHECKABLE,
                       why, functools.partial(_not_run, why), kind="python"))
+
+
+def _for_other_models(c, ctx, loc, where, assume, fn):
+    """``(name, decide)`` of claim ``c`` compiled for each other model of the file (those it
+    cannot be compiled for, an output the model lacks, are left out)."""
+    out = []
+    for name in ctx.models:
+        if name == c.get("model"):
+            continue
+        try:
+            out.append((name, fn(dict(c, model=name), ctx, loc, where, assume).decide))
+        except DsmError:
+            continue
+    return out
+
+
+def _strings(v):
+    if isinstance(v, str):
+        yield v
+    elif isinstance(v, dict):
+        for x in v.values():
+            yield from _strings(x)
+    elif isinstance(v, (list, tuple)):
+        for x in v:
+            yield from _strings(x)
+
+
+def _uses(c, ctx, cid):
+    """The claims whose ``define``d quantities claim ``c`` names (its LaTeX strings read by the
+    file's notation, or a spelling of the name): its refutation means nothing unless they are
+    VERIFIED (the runner's dependency rule)."""
+    import re
+
+    if not ctx.definers:
+        return ()
+    text = list(_strings({k: v for k, v in c.items() if k not in ("id", "reason", "where", "define")}))
+    named = set()
+    for t in text:
+        for piece in re.split(r"=|<|>|\\le|\\ge", t):
+            try:
+                named |= {x.name for x in ctx.notation.expr(piece, "uses", check=False).free_symbols}
+            except (DsmError, RecursionError, ValueError, TypeError, AttributeError):
+                continue
+    out = []
+    for name, definer in ctx.definers.items():
+        sy = ctx.spec.symbols.get(name)
+        spelled = [re.compile(r"(?<![A-Za-z\\])" + re.escape(x) + r"(?![A-Za-z])") for x in (sy.latex if sy else ())]
+        if definer != cid and (name in named or any(p.search(t) for p in spelled for t in text)):
+            out.append(definer)
+    return tuple(out)

@@ -330,7 +330,9 @@ def _extremum_of(f, p, x, A, find):
             return Outcome(REFUTED, "exact: the point is outside the domain", p, None, tuple(A),
                            why=f"{x} = {p} violates the declaration or assumptions of {x}: the "
                                f"{find} is not attained in the domain")
-        inside = holds(sp.And(*dom), ()) if dom else None
+        # for every parameter value the assumptions allow (those not about x are hypotheses)
+        params = [a for a in A if x not in a.free_symbols]
+        inside = holds(sp.And(*dom), params) if dom else None
         if inside is not None and inside.verdict is not VERIFIED:
             inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
             return inside

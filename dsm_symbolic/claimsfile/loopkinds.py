@@ -362,10 +362,41 @@ def hb_amplitude(c, ctx, loc, where, assume):
             flip = equal(p, -d, A)
             if flip.verdict is VERIFIED:
                 out.why = "the printed amplitude is the negative of the loop's: the opposite HB sign convention"
+        if out.verdict is REFUTED and freq is None:
+            out = _at_a_named_frequency(out, p, d, A, pm, sym, w0)
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",
                     derived)
+
+
+def _at_a_named_frequency(out, p, d, A, pm, sym, w0):
+    """A refuted amplitude whose printed side holds a name that is no parameter of the model
+    (``4M/\\pi |W(j\\omega_h)|``): the name may be the loop's HB frequency, which the claim
+    does not say (``frequency``).  Refuted only if it is refuted with the name as that frequency
+    too; otherwise UNDECIDED, naming it."""
+    from ..decide import equal
+
+    foreign = sorted(p.free_symbols - L.parameters(pm) - {sym}, key=lambda x: x.name)
+    if not foreign:
+        return out
+    try:
+        wp = w0()
+    except L.NoClosedForm:
+        wp = None
+    names = ", ".join(x.name for x in foreign)
+    if wp is not None:
+        alt = [equal(p.xreplace({x: wp}), d, A).verdict for x in foreign]
+        if VERIFIED not in alt and len(foreign) == 1:
+            out.why += f"; refuted with {names} as model {pm.name}'s HB frequency too"
+            return out
+    reading = ("it holds with it as the loop's HB frequency" if wp is not None
+               else "the loop's HB frequency has no closed form to try")
+    return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions,
+                   why=f"REFUTED with {names} free, but {names} is no parameter of model {pm.name} and "
+                       f"{reading}: give frequency = '...' if it is that frequency, or name the model "
+                       f"whose amplitude this is [as read: {out.why}]",
+                   extra={"as_read": "REFUTED", "counterexample_as_read": out.counterexample})
 
 
 def _frequency_equation_claim(c, ctx, loc, where, assume, pm):

@@ -22,6 +22,16 @@ and left alone:
 A refutation that passes these checks is re-evaluated at its counterexample on a second,
 independent reading of the printed LaTeX (:mod:`.second`).
 
+A name the claim leaves free may be one the paper gives a value elsewhere (a display or inline
+``\\nu^\\star = 1/T``): a claim refuted with it free, that holds with that value substituted, is
+UNDECIDED naming the equation (:func:`with_paper_values`): declare the value in the claims file
+(``[[definitions]]``, or a ``derive``) and it is decided.
+
+Which loop a printed transfer function, HB frequency or amplitude is about is the claims file's
+to say (``model``); in a drafted claim (``where = 'draft, ...'``, as ``dsm init`` writes it) it is
+the draft's guess, so a drafted claim refuted for the model it names, whose printed form is
+VERIFIED for another model of the same file, is UNDECIDED naming both (:func:`other_models`).
+
 A VERIFIED is not touched (but for bars that pair two ways, ``|a|b|c|``, where either reading may
 be the false one: then both verdicts become UNDECIDED): a product reading cannot verify an identity that needs the function
 (the name stays a free symbol), and the imaginary reading of a real letter is caught here only
@@ -216,3 +226,126 @@ def guard(compiled_decide, latex_of, ctx, chains_of=None):
         return out
 
     return decide
+
+
+#: the kinds whose claim names the loop (``model``) its printed form is about
+MODEL_KINDS = ("transfer_function", "hb_frequency", "hb_amplitude")
+
+
+def drafted(c):
+    """Whether claim ``c`` is as ``dsm init`` drafted it (its ``where`` says so): its model is a guess."""
+    return str(c.get("where", "")).startswith("draft")
+
+
+def other_models(compiled_decide, compile_for):
+    """``compiled_decide`` whose REFUTED becomes UNDECIDED when the same claim compiled for
+    another model of the file (``compile_for(name)``, a decide function or None) is VERIFIED."""
+
+    def decide(ctx_):
+        out = compiled_decide(ctx_)
+        if out.verdict is not REFUTED:
+            return out
+        for name, alt in compile_for():
+            try:
+                other = alt(ctx_)
+            except (ArithmeticError, ValueError, TypeError, NotImplementedError, KeyError):
+                continue  # that loop does not have this quantity in closed form
+            if other.verdict is VERIFIED:
+                out.extra = dict(out.extra or {}, as_read="REFUTED", other_model=name,
+                                 **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
+                out.verdict = UNDECIDED
+                out.why = (f"REFUTED for the model the claim names, but the printed form is model "
+                           f"{name}'s (VERIFIED there): which loop does the paper mean here? (name it "
+                           f"in model) [as read: {out.why}]")
+                out.counterexample = None
+                out.corrected = None
+                return out
+        return out
+
+    return decide
+
+
+#: ``NAME = expression`` (or ``:=``, ``\coloneqq``), one relation, at the top level
+_ASSIGN = re.compile(r"^\s*(?P<lhs>[^=<>]+?)\s*(?::=|\\coloneqq|=)\s*(?P<rhs>[^=<>]+?)\s*[,.;]?\s*$")
+
+
+def _rows(ctx):
+    """The LaTeX of every display row and inline math of the paper, with its line."""
+    from .locate import row_pieces
+
+    doc = ctx.doc
+    out = []
+    for d in doc.displays():
+        for row in d.environment.rows:
+            out += [(piece, d.line) for piece in row_pieces(row.replace("&", " "))]
+    out += [(piece, line) for m, line, _ in doc.inline_math() for piece in row_pieces(m)]
+    return out
+
+
+def paper_values(ctx):
+    """``{symbol: [(expression, line)]}``: the values the paper states for declared names
+    (``NAME = expression`` with the name alone on the left, not in the expression)."""
+    cached = getattr(ctx, "_paper_values", None)
+    if cached is not None:
+        return cached
+    from ..errors import DsmError
+
+    N = ctx.notation
+    found = {}
+    for text, line in _rows(ctx):
+        m = _ASSIGN.match(text)
+        if m is None or "\\\\" in text:  # a row break: not one relation
+            continue
+        try:
+            lhs = N.expr(m["lhs"], "paper value")
+            rhs = N.expr(m["rhs"], "paper value")
+        except (DsmError, RecursionError, ValueError, TypeError):
+            continue
+        if lhs in N.symbols.values() and lhs not in rhs.free_symbols and rhs.free_symbols:
+            found.setdefault(lhs, []).append((rhs, line))
+    ctx._paper_values = found
+    return found
+
+
+def with_paper_values(compiled_decide, ctx, own_line):
+    """``compiled_decide`` whose REFUTED identity (paper and derived sides expressions) becomes
+    UNDECIDED when a value the paper states elsewhere (not on the claim's own line,
+    ``own_line()``) for one of its free names makes it hold."""
+    import sympy as sp
+
+    def decide(ctx_):
+        out = compiled_decide(ctx_)
+        if out.verdict is not REFUTED:
+            return out
+        p, d = out.paper, out.derived
+        if not (isinstance(p, sp.Expr) and isinstance(d, sp.Expr)):
+            return out
+        own = own_line()
+        for sym, values in paper_values(ctx).items():
+            if sym not in (p - d).free_symbols:
+                continue
+            for value, line in values:
+                if line == own or _holds_with(p, d, sym, value, out.assumptions) is not True:
+                    continue
+                out.extra = dict(out.extra or {}, as_read="REFUTED", paper_value={sym.name: str(value)},
+                                 **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
+                out.verdict = UNDECIDED
+                out.why = (f"REFUTED with {sym} free, but it holds with {sym} = {sp.sstr(value)[:60]} as the paper "
+                           f"states at line {line}: declare that value in the claims file ([[definitions]]) "
+                           f"[as read: {out.why}]")
+                out.counterexample = None
+                out.corrected = None
+                return out
+        return out
+
+    return decide
+
+
+def _holds_with(p, d, sym, value, assumptions):
+    """Whether ``p = d`` holds exactly once ``sym`` is ``value`` (None: not decided)."""
+    from ..decide import equal
+
+    try:
+        return equal(p.xreplace({sym: value}), d.xreplace({sym: value}), tuple(assumptions)).verdict is VERIFIED
+    except (ArithmeticError, ValueError, TypeError, NotImplementedError):
+        return None

@@ -228,7 +228,9 @@ def _combine(results, full_points):
         first = next(n for n in results if n in full_points)
         counterexample = {s.name: str(v) for s, v in sorted(full_points[first].items(), key=lambda kv: kv[0].name)}
         method = "+".join(n for n, r in results.items() if r.verdict == REFUTED)
-        reason = f"counterexample {_fmt(full_points[first])} (re-checked exactly)"
+        reason = (f"counterexample {_fmt(full_points[first])} (re-checked exactly)" if full_points[first] else
+                  "false at every point of the domain: the statement is False under the declarations "
+                  "of its symbols, with no variable left to choose (re-checked exactly)")
     elif all(v in (VERIFIED, NOT_APPLICABLE) for v in verdicts.values()) and VERIFIED in verdicts.values():
         verdict = VERIFIED
         ver = [n for n, v in verdicts.items() if v == VERIFIED]
