@@ -232,6 +232,18 @@ def guard(compiled_decide, latex_of, ctx, chains_of=None):
 MODEL_KINDS = ("transfer_function", "hb_frequency", "hb_amplitude")
 
 
+def _undecided(out, why, **extra):
+    """``out`` (REFUTED as read) made UNDECIDED with ``why``; the verdict and counterexample as
+    read kept in ``extra``."""
+    out.extra = dict(out.extra or {}, as_read="REFUTED", **extra,
+                     **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
+    out.verdict = UNDECIDED
+    out.why = f"{why} [as read: {out.why}]"
+    out.counterexample = None
+    out.corrected = None
+    return out
+
+
 def drafted(c):
     """Whether claim ``c`` is as ``dsm init`` drafted it (its ``where`` says so): its model is a guess."""
     return str(c.get("where", "")).startswith("draft")
@@ -251,15 +263,9 @@ def other_models(compiled_decide, compile_for):
             except (ArithmeticError, ValueError, TypeError, NotImplementedError, KeyError):
                 continue  # that loop does not have this quantity in closed form
             if other.verdict is VERIFIED:
-                out.extra = dict(out.extra or {}, as_read="REFUTED", other_model=name,
-                                 **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
-                out.verdict = UNDECIDED
-                out.why = (f"REFUTED for the model the claim names, but the printed form is model "
-                           f"{name}'s (VERIFIED there): which loop does the paper mean here? (name it "
-                           f"in model) [as read: {out.why}]")
-                out.counterexample = None
-                out.corrected = None
-                return out
+                return _undecided(out, f"REFUTED for the model the claim names, but the printed form is model "
+                                       f"{name}'s (VERIFIED there): which loop does the paper mean here? "
+                                       f"(name it in model)", other_model=name)
         return out
 
     return decide
@@ -327,15 +333,10 @@ def with_paper_values(compiled_decide, ctx, own_line):
             for value, line in values:
                 if line == own or _holds_with(p, d, sym, value, out.assumptions) is not True:
                     continue
-                out.extra = dict(out.extra or {}, as_read="REFUTED", paper_value={sym.name: str(value)},
-                                 **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
-                out.verdict = UNDECIDED
-                out.why = (f"REFUTED with {sym} free, but it holds with {sym} = {sp.sstr(value)[:60]} as the paper "
-                           f"states at line {line}: declare that value in the claims file ([[definitions]]) "
-                           f"[as read: {out.why}]")
-                out.counterexample = None
-                out.corrected = None
-                return out
+                return _undecided(out, f"REFUTED with {sym} free, but it holds with {sym} = "
+                                       f"{sp.sstr(value)[:60]} as the paper states at line {line}: declare "
+                                       "that value in the claims file ([[definitions]])",
+                                  paper_value={sym.name: str(value)})
         return out
 
     return decide
