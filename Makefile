@@ -43,7 +43,7 @@ explain: $(STAMP)       ## setups that reproduce the refuted printed numbers; re
 	$(DSM) explain --all --out results/explain.json
 
 coq: $(STAMP)           ## kernel-checked lemmas; build/coq/
-	$(DSM) coq --out build/coq
+	$(DSM) coq proofs/paper/paper.tex --out build/coq
 
 mutants: $(STAMP)       ## mutation testing of the checker
 	$(DSM) mutants

@@ -77,4 +77,4 @@ def test_a_claim_in_parts_is_accepted_only_when_every_part_is():
     data["c#printed"]["accepted"] = True
     assert kernel_entry("c", data)["accepted"] is True
     assert kernel_entry("n", data) == {"kernel": None, "reason": "decided by simulation"}
-    assert kernel_entry("n", {})["reason"] == "make coq has not been run"
+    assert kernel_entry("n", {})["reason"] == "dsm coq has not been run on this paper"

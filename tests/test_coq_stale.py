@@ -50,7 +50,7 @@ def test_a_claim_decided_otherwise_is_stale(tmp_path, change):
              "file": lambda: _result(1 / x, source="copy.tex")}[change]()
     attach_kernel([after], path)
     assert after.kernel["stale"] is True and after.kernel["accepted"] is False
-    assert "make coq again" in after.kernel["reason"]
+    assert "dsm coq again" in after.kernel["reason"]
     assert "stale" in render_table([after], source="paper.tex")
 
 

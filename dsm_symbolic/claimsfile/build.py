@@ -355,4 +355,4 @@ def run_check(tex, claims_path, args):
         if unknown:
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = list(only)
-    return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg)
+    return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg, paper=tex)

@@ -123,7 +123,8 @@ def _run_client(path, claims, args, client):
         ids = None
     registry = _absent_not_located(registry, src, path)
     ctx.allow_absent = True
-    return run_with_context(lambda: ctx, args, source=str(path), ids=ids, client=client, registry=registry)
+    return run_with_context(lambda: ctx, args, source=str(path), ids=ids, client=client, registry=registry,
+                            paper=path)
 
 
 def _selected(labels, registry, src):

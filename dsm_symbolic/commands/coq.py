@@ -1,21 +1,38 @@
-"""``dsm coq``: export the verified identities and inequalities to Coq and check them with coqc.
+"""``dsm coq PAPER.tex``: export a paper's decided claims to Coq and check them with coqc.
 
-Writes one ``.v`` file per claim into ``--out`` (default ``build/coq``), runs coqc on each, and
-prints one line per claim: ``ACCEPTED``/``REJECTED``/``NOT EXPORTABLE``, the file, the seconds
-and the method that closed each leaf.  ``results.json`` next to the files holds the same, per id:
-``{"kernel": "coq", "accepted": bool, "file", "lemma", ...}``.
+The paper's claims file is found as ``dsm check`` finds it (``--claims FILE``, else
+``<stem>.claims.toml`` or ``claims.toml`` beside the paper); its claims are decided as ``dsm
+check`` decides them and every decision becomes Coq lemmas (:mod:`dsm_symbolic.coq.paper`): a
+VERIFIED claim its statement, a REFUTED one its counterexample, an ERRATUM its corrected and its
+printed part.  A paper whose claims are a client's (:mod:`dsm_symbolic.client`: the first
+paper's Python claims) gets the client's items.
+
+Writes one ``.v`` file per claim into ``--out`` (default ``build/coq/<name>``, see
+:func:`default_out`), runs coqc on each, and prints one line per claim: ``ACCEPTED``/``REJECTED``/
+``NO LEMMA``, the file, the seconds and the method that closed each leaf.  ``results.json`` next
+to the files holds the same per id (``{"kernel": "coq", "accepted": bool, "file", "lemma", ...}``),
+the paper and claims file it is about, the digest of every decision exported
+(:mod:`dsm_symbolic.coq.digest`) and the kernel coverage; ``dsm check PAPER`` reads it for its
+``coq`` column.
 
 Exit codes: 0 every exported claim accepted, 1 some rejected, 2 bad input or no coqc.
 """
 
 from __future__ import annotations
 
-HELP = "export verified claims to Coq and check them with coqc"
+from pathlib import Path
+
+HELP = "export a paper's decided claims to Coq and check them with coqc"
 
 
 def register(subparsers):
     p = subparsers.add_parser("coq", help=HELP, description=HELP)
-    p.add_argument("--out", default="build/coq", help="output directory (default: build/coq)")
+    p.add_argument("paper", nargs="?", default=None, metavar="PAPER.tex", help="the paper (LaTeX)")
+    p.add_argument("--claims", default=None, metavar="FILE.toml",
+                   help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
+    p.add_argument("--out", default=None,
+                   help="output directory (default: build/coq/<name>, name the paper's stem, or its"
+                        " directory's name for a paper.tex)")
     p.add_argument("--timeout", type=float, default=60.0,
                    help="seconds allowed for one file (default: 60)")
     p.add_argument("--jobs", type=int, default=None, help="coqc processes in parallel (default: CPUs)")
@@ -26,21 +43,83 @@ def register(subparsers):
     return p
 
 
-def _source():
-    """``(coq_items, PART, coverage)`` of the default client: ``coq_items(ids=None)`` the
-    paper's export items, ``PART`` the separator of a claim id and its parts, ``coverage`` (or
-    None) the kernel coverage of a check's results (the first paper's: proofs/coq_items.py)."""
-    from ..client import default_client
-
-    client = default_client()
-    return client.need("coq_items"), client.coq_part, client.coq_coverage
+def default_out(paper) -> Path:
+    """``build/coq/<name>``: the paper's stem, or for ``.../NAME/paper.tex`` the directory's
+    name (examples keep one paper.tex per directory)."""
+    p = Path(paper)
+    name = p.parent.resolve().name if p.stem == "paper" else p.stem
+    return Path("build") / "coq" / (name or "paper")
 
 
-def _items(only):
+def _own_papers(client):
+    """The client's own paper: its ``source`` as named from here, or beside its claims file."""
+    if not client.source:
+        return set()
+    out = {Path(client.source).resolve()}
+    if client.claims_file is not None:
+        out.add(Path(client.claims_file).resolve().parent / Path(client.source).name)
+    return out
+
+
+class _Source:
+    """Where a paper's items come from: the client's (its Python claims) or the generic export."""
+
+    def __init__(self, paper, claims):
+        from ..client import default_client, whose_claims
+
+        self.paper, self.claims = Path(paper), claims
+        client = default_client()
+        via_client, _theirs = whose_claims(claims, client)
+        self.client = client if via_client else None
+        self.decided, self.digests = {}, {}
+        if self.client is not None and self.paper.resolve() not in _own_papers(client):
+            from ..errors import DsmError
+
+            raise DsmError(f"{paper}: its claims rest on client {client.name!r}'s Python claims,"
+                           f" whose Coq items are made for {client.source} only")
+
+    @property
+    def part(self):
+        return self.client.coq_part if self.client is not None else "#"
+
+    def items(self, only):
+        if self.client is not None:
+            items = self.client.need("coq_items")(ids=only or None)
+            get = getattr(self.client, "coq_digests", None)
+            self.digests = get() if get is not None else {}
+            return items
+        return self._generic(only)
+
+    def _generic(self, only):
+        from .. import claims as C
+        from ..claimsfile import compile_file
+        from ..coq.digest import digests
+        from ..coq.paper import claim_items
+        from ..errors import DsmError
+
+        reg, ctx = compile_file(self.paper, self.claims)
+        unknown = [o for o in only if o.split(self.part)[0] not in reg]
+        if unknown:
+            raise DsmError(f"unknown claim id {unknown[0]!r}")
+        ids = sorted({o.split(self.part)[0] for o in only}) if only else None
+        results = C.run(reg, ctx, ids=ids)
+        self.digests = digests(results)
+        items, self.decided = claim_items(results)
+        return items
+
+    def coverage(self, results):
+        if self.client is not None:
+            return self.client.coq_coverage(results) if self.client.coq_coverage else None
+        from ..coq.paper import coverage
+
+        return coverage(self.decided, results)
+
+
+def _items(source, only):
     from ..errors import ModelError
 
-    coq_items, part, _ = _source()
-    items = coq_items(ids=only or None)
+    part = source.part
+    items = source.items(only)
     if only:
         known = {i.id for i in items} | {i.id.split(part)[0] for i in items}
         missing = [o for o in only if o not in known]
@@ -50,94 +129,116 @@ def _items(only):
     return items
 
 
-def _record_digests(path):
-    """Write the digests of the decisions just exported beside coqc's results, so that a later
-    ``dsm proofs`` shows a kernel result only for the statement coqc checked."""
+def _record(path, source, cov):
+    """Write beside coqc's results what they are about: the paper, its claims file, the digest of
+    every decision exported (so that a later ``dsm check`` shows a kernel result only for the
+    statement coqc checked) and the coverage."""
     import json
 
-    from ..client import default_client
-
-    get = getattr(default_client(), "coq_digests", None)
-    if get is None or not path.exists():
-        return
-    doc = json.loads(path.read_text())
-    doc["digests"] = dict(sorted(get().items()))
+    doc = json.loads(path.read_text()) if path.exists() else {"kernel": "coq", "items": {}}
+    doc["paper"] = str(source.paper.resolve())
+    doc["claims"] = str(Path(source.claims).resolve()) if source.claims else None
+    doc["digests"] = dict(sorted(source.digests.items()))
+    if cov is not None:
+        doc["coverage"] = {k: (sorted(v) if isinstance(v, list) else dict(sorted(v.items())))
+                           for k, v in cov.items()}
     path.write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n")
 
 
-def _coverage_line(results):
-    """One line of kernel coverage, or None (no coverage function, or a partial export)."""
-    _, _, coverage = _source()
-    if coverage is None:
-        return None, None
-    c = coverage(results)
+def coverage_line(c):
+    """One line of kernel coverage from a coverage dict."""
     n_v, a_v = len(c["verified"]), len(c["verified_accepted"])
     n_r, a_r = len(c["refuted"]), len(c["refuted_accepted"])
-    line = (f"kernel coverage: {a_v}/{n_v} VERIFIED claims not decided by orbit or simulation"
+    return (f"kernel coverage: {a_v}/{n_v} VERIFIED claims not decided by orbit or simulation"
             f" ({100 * a_v / max(n_v, 1):.1f} %), {a_r}/{n_r} REFUTED/ERRATUM claims with their"
             " counterexample or correction")
-    return line, c
+
+
+def _paper_and_claims(args):
+    from ..claimsfile import find_claims_file
+    from ..errors import DsmError
+
+    if not args.paper:
+        raise DsmError("name the paper, e.g. dsm coq PAPER.tex [--claims FILE] [--out DIR]")
+    paper = Path(args.paper)
+    if not paper.is_file():
+        raise DsmError(f"{paper}: no such file")
+    claims = Path(args.claims) if args.claims else find_claims_file(paper)
+    if claims is None:
+        raise DsmError(f"{paper}: no claims file beside it (<stem>.claims.toml or claims.toml);"
+                       " name one with --claims")
+    if not claims.is_file():
+        raise DsmError(f"--claims {claims}: no such file")
+    return paper, claims
 
 
 def run(args) -> int:
-    import json
     import time
-    from pathlib import Path
 
-    from ..coq import check, coq_version, export, require_coqc
+    from ..coq import check, export, require_coqc
     from ..errors import ModelError
 
     if args.timeout <= 0:
         raise ModelError(f"timeout={args.timeout!r} must be positive")
     if args.jobs is not None and args.jobs < 1:
         raise ModelError(f"jobs={args.jobs!r} must be at least 1")
-    items = _items(args.only)
+    paper, claims = _paper_and_claims(args)
     if not args.export_only:
         require_coqc()
+    out = Path(args.out) if args.out else default_out(paper)
+    source = _Source(paper, claims)
     t0 = time.perf_counter()
-    paths = export(items, args.out)
+    items = _items(source, args.only)
+    paths = export(items, out)
     t_export = time.perf_counter() - t0
     if args.export_only:
+        _record(out / "export.json", source, None)
         if not args.quiet:
-            print(f"wrote {len(paths)} files to {args.out} in {t_export:.1f} s")
+            n = len(items)
+            print(f"wrote {len(paths)} files for {n} items to {out} in {t_export:.1f} s")
         return 0
     t1 = time.perf_counter()
-    results = check(args.out, timeout=args.timeout, jobs=args.jobs)
+    results = check(out, timeout=args.timeout, jobs=args.jobs)
     t_check = time.perf_counter() - t1
-    rejected = [i for i, r in results.items() if r["exportable"] and not r["accepted"]]
-    _record_digests(Path(args.out) / "results.json")
-    cov_line, cov = _coverage_line(results) if not args.only else (None, None)
-    if cov is not None:
-        path = Path(args.out) / "results.json"
-        doc = json.loads(path.read_text())
-        doc["coverage"] = {k: (sorted(v) if isinstance(v, list) else dict(sorted(v.items())))
-                           for k, v in cov.items()}
-        path.write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n")
+    cov = source.coverage(results) if not args.only else None
+    _record(out / "results.json", source, cov)
+    _print(args, results, cov, t_export, t_check)
+    return 1 if any(r["exportable"] and not r["accepted"] for r in results.values()) else 0
+
+
+def _print(args, results, cov, t_export, t_check):
+    import json
+
+    from ..coq import coq_version
+
     if args.json:
         print(json.dumps({"kernel": "coq", "coq_version": coq_version(), "export_seconds":
                           round(t_export, 3), "check_seconds": round(t_check, 3),
-                          "items": results}, indent=2, sort_keys=True))
-    elif not args.quiet:
-        for i, r in results.items():
-            if not r["exportable"]:
-                print(f"NO LEMMA  {i}: {r['reason']}")
-                continue
-            status = "ACCEPTED" if r["accepted"] else "REJECTED"
-            f = Path(r["file"]).name
-            line = f"{status:8}  {i}  {f}  {r['seconds']:.1f} s"
-            if r["accepted"]:
-                methods = sorted(set(r["methods"].values()))
-                if methods:
-                    line += "  [" + ", ".join(methods) + "]"
-                if r["certificates"]:
-                    line += "  certificate: " + ", ".join(r["certificates"])
-            else:
-                line += f"  {r['log']}"
-            print(line)
-        n_exp = sum(1 for r in results.values() if r["exportable"])
-        n_ok = sum(1 for r in results.values() if r["accepted"])
-        print(f"{n_ok}/{n_exp} exported claims accepted by coqc {coq_version()}"
-              f" (export {t_export:.1f} s, check {t_check:.1f} s)")
-        if cov_line:
-            print(cov_line)
-    return 1 if rejected else 0
+                          "items": results, **({"coverage": cov} if cov else {})},
+                         indent=2, sort_keys=True))
+        return
+    if args.quiet:
+        return
+    for i, r in results.items():
+        print(_line(i, r))
+    n_exp = sum(1 for r in results.values() if r["exportable"])
+    n_ok = sum(1 for r in results.values() if r["accepted"])
+    print(f"{n_ok}/{n_exp} exported claims accepted by coqc {coq_version()}"
+          f" (export {t_export:.1f} s, check {t_check:.1f} s)")
+    if cov is not None:
+        print(coverage_line(cov))
+
+
+def _line(i, r):
+    if not r["exportable"]:
+        return f"NO LEMMA  {i}: {r['reason']}"
+    status = "ACCEPTED" if r["accepted"] else "REJECTED"
+    line = f"{status:8}  {i}  {Path(r['file']).name}  {r['seconds']:.1f} s"
+    if not r["accepted"]:
+        return line + f"  {r['log']}"
+    methods = sorted(set(r["methods"].values()))
+    if methods:
+        line += "  [" + ", ".join(methods) + "]"
+    if r["certificates"]:
+        line += "  certificate: " + ", ".join(r["certificates"])
+    return line

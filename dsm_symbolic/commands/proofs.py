@@ -43,10 +43,11 @@ def run(args):
     return run_with_context(client.context, args, source=client.source, client=client)
 
 
-def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None):
+def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None, paper=None):
     """Decide ``registry`` (default: the client's, by default the default client's) in ``ctx``
     and print the table / JSON; ``ctx`` is a context or a callable making one (then run in
-    parallel)."""
+    parallel).  ``paper``: the LaTeX file checked, whose ``dsm coq`` results give the kernel
+    column (:func:`kernel_results`)."""
     from .. import claims as C
     from ..client import default_client
 
@@ -75,7 +76,7 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None)
                                  budget=budget)
     else:
         results = C.run(registry, ctx, ids=ids, progress=_progress(args), budget=budget)
-    attach_kernel(results)
+    attach_kernel(results, kernel_results(paper))
     doc = C.to_json(results, timings=not getattr(args, "no_timings", False))
     out = getattr(args, "out", None)
     if out:
@@ -96,6 +97,26 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None)
 COQ_RESULTS = Path("build/coq/results.json")
 
 
+def kernel_results(paper=None):
+    """The ``results.json`` of ``dsm coq`` for ``paper``: the first of ``build/coq/<name>/``
+    (:func:`~dsm_symbolic.commands.coq.default_out`) and ``build/coq/`` that records this paper,
+    else None.  Without ``paper`` (``dsm proofs``): ``build/coq/results.json``."""
+    import json
+
+    if paper is None:
+        return COQ_RESULTS
+    from .coq import default_out
+
+    want = str(Path(paper).resolve())
+    for cand in (default_out(paper) / "results.json", COQ_RESULTS):
+        try:
+            if json.loads(cand.read_text()).get("paper") == want:
+                return cand
+        except (OSError, ValueError, AttributeError):
+            continue
+    return None
+
+
 def attach_kernel(results, path=COQ_RESULTS):
     """Record, per claim, whether Coq's kernel checked it (from the last ``make coq``).
 
@@ -111,7 +132,7 @@ def attach_kernel(results, path=COQ_RESULTS):
     from ..coq.digest import claim_digest
 
     data, recorded = {}, {}
-    if path.exists():
+    if path is not None and path.exists():
         try:
             doc = json.loads(path.read_text())
             data, recorded = doc.get("items", {}), doc.get("digests", {})
@@ -125,7 +146,7 @@ def attach_kernel(results, path=COQ_RESULTS):
             r.kernel = {"kernel": "coq", "accepted": False, "stale": True,
                         "file": r.kernel.get("file"), "lemma": r.kernel.get("lemma"),
                         "reason": "stale: the claim's printed form, derived form or verdict changed"
-                                  " since make coq checked it; run make coq again"}
+                                  " since dsm coq checked it; run dsm coq again"}
 
 
 def kernel_entry(cid, data):
@@ -135,7 +156,7 @@ def kernel_entry(cid, data):
     accepted only if every part is; a claim with no lemma carries the reason ``make coq``
     recorded for it."""
     if not data:
-        return {"kernel": None, "reason": "make coq has not been run"}
+        return {"kernel": None, "reason": "dsm coq has not been run on this paper"}
     parts = {k: v for k, v in data.items() if k == cid or k.startswith(cid + "#")}
     if not parts:
         return {"kernel": None, "reason": "no Coq lemma for this claim (not in the export)"}
@@ -189,9 +210,9 @@ def render_table(results, *, source="", timings=True):
     kern = [r.kernel for r in results if r.kernel and r.kernel.get("kernel") == "coq"]
     if kern:
         stale = sum(1 for k in kern if k.get("stale"))
-        lines.append(f"Coq kernel (make coq): {sum(1 for k in kern if k.get('accepted'))} of"
+        lines.append(f"Coq kernel (dsm coq): {sum(1 for k in kern if k.get('accepted'))} of"
                      f" {len(results)} claims have a lemma accepted by coqc"
-                     + (f"; {stale} stale (decided otherwise since: run make coq again)" if stale else ""))
+                     + (f"; {stale} stale (decided otherwise since: run dsm coq again)" if stale else ""))
     return "\n".join(lines)
 
 

@@ -77,7 +77,9 @@ def pole_hypotheses(exprs, known=()):
         e = sp.sympify(e, strict=True)
         for sub in sp.preorder_traversal(e):
             if isinstance(sub, sp.Pow) and sub.exp.is_negative and sub.base.free_symbols:
-                _, fs = sp.factor_list(sub.base)
+                # a base with denominators of its own (``T/mu + 2 + mu/T``): its zeros are
+                # those of its numerator (the inner denominators are visited on their own)
+                _, fs = sp.factor_list(sp.numer(sp.together(sub.base)))
                 for b, _k in fs:
                     if not b.free_symbols or b.is_positive:
                         continue

@@ -1,8 +1,9 @@
 """The Coq text of any exported item: the writer of its class (identities and inequalities,
-counterexamples, roundings, numbers, limits, theorems)."""
+counterexamples, roundings, numbers, limits, theorems, enclosed constants)."""
 
 from __future__ import annotations
 
+from .constants import CoqEnclosed, enclosed_text
 from .counterexample import CounterexampleWriter
 from .emit import ItemWriter
 from .items import CoqCounterexample, CoqItem
@@ -25,6 +26,8 @@ def item_text(item, name):
         return numeric_text(item, name, PRELUDE.splitlines()[0])
     if isinstance(item, CoqLimit):
         return limit_text(item, name)
+    if isinstance(item, CoqEnclosed):
+        return enclosed_text(item, name)
     if isinstance(item, CoqTheorem):
         return theorem_text(item, name)
     raise NotExportable(f"cannot export a {type(item).__name__}")

@@ -1,0 +1,106 @@
+"""Export forms for decisions the bridge (:mod:`.bridge`) has no direct statement for.
+
+:func:`extended_item` is tried after :func:`.bridge.item_from_outcome` refused a VERIFIED
+decision; it returns an item or None (the bridge's reason then stands):
+
+* an exact identity with complex content (a describing function with a phase, a frequency
+  response): over real symbols ``P = Q`` holds iff ``re P = re Q`` and ``im P = im Q``, so the
+  two real identities are exported (SymPy's ``as_real_imag``, which needs every symbol real);
+* a decision on a Gamma value (:mod:`.constants`): the same item with the constant a variable
+  bounded by its enclosure.
+
+Nothing here knows a paper; every statement is built from the decision's own expressions.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .bridge import item_from_record
+from .printer import NotExportable, exportable
+
+
+def extended_item(cid, outcome):
+    """An export item for a VERIFIED ``outcome`` the bridge refused, or None."""
+    from .constants import has_abstractable
+
+    meth = outcome.method or ""
+    if has_abstractable([outcome.paper, outcome.derived, *(outcome.assumptions or ())]):
+        return enclosed_item(cid, outcome)
+    if meth.startswith("exact:") and outcome.paper is not None and outcome.derived is not None:
+        return complex_identity(cid, outcome)
+    return None
+
+
+def enclosed_item(cid, outcome):
+    """The bridge's item for the decision with its certified roots and Gamma values replaced by
+    enclosed variables (:mod:`.constants`), or None."""
+    import dataclasses
+
+    from ..claims import Outcome
+    from .bridge import item_from_outcome
+    from .constants import abstract
+
+    a = abstract([outcome.paper, outcome.derived, *(outcome.assumptions or ())])
+
+    def sub(e):
+        return e.xreplace(a.subs) if isinstance(e, sp.Basic) else e
+
+    o = Outcome(outcome.verdict, outcome.method, paper=sub(outcome.paper), derived=sub(outcome.derived),
+                assumptions=tuple(sub(h) for h in outcome.assumptions or ()) + tuple(a.hypotheses))
+    try:
+        item = item_from_outcome(cid, o)
+    except NotExportable:
+        item = extended_item(cid, o)
+    if item is None or a.sign_changes:
+        return None  # a root of a polynomial in a symbolic statement: not exported
+    note = "; ".join(["constants as enclosed variables", *a.trusted])
+    return dataclasses.replace(item, note=(item.note + "; " if item.note else "") + note)
+
+
+def _real_symbols(exprs):
+    syms = set()
+    for e in exprs:
+        syms |= getattr(e, "free_symbols", set())
+    return all(s.is_real for s in syms)
+
+
+def real_imag(e):
+    """``(re, im)`` of an expression over real symbols, each cancelled; NotExportable if SymPy
+    leaves a complex part unevaluated."""
+    from ..ratfunc import cancel
+
+    re_, im_ = sp.expand_complex(sp.sympify(e, strict=True)).as_real_imag()
+    out = []
+    for part in (re_, im_):
+        part = cancel(part)
+        if part.has(sp.re, sp.im, sp.I):
+            raise NotExportable("the real and imaginary parts are not separable")
+        out.append(part)
+    return tuple(out)
+
+
+def complex_identity(cid, outcome):
+    """``re P = re Q`` and ``im P = im Q`` for an identity ``P = Q`` with ``I`` in it (every
+    symbol real), or None when it has no complex content or a symbol is not real."""
+    P, Q = outcome.paper, outcome.derived
+    if isinstance(P, sp.MatrixBase) or isinstance(Q, sp.MatrixBase):
+        return None
+    if not (getattr(P, "has", None) and (P.has(sp.I) or Q.has(sp.I))):
+        return None
+    if not _real_symbols([P, Q]):
+        return None
+    try:
+        (rp, ip), (rq, iq) = real_imag(P), real_imag(Q)
+    except NotExportable:
+        return None
+    stmt = sp.And(sp.Eq(rp, rq, evaluate=False), sp.Eq(ip, iq, evaluate=False), evaluate=False)
+    ok, _ = exportable(stmt)
+    if not ok:
+        return None
+    item = item_from_record({"id": cid, "kind": "statement", "statement": stmt,
+                             "hypotheses": list(outcome.assumptions or ()), "off_poles": True,
+                             "proof_kind": "identity",
+                             "note": "over real symbols an identity holds iff its real and "
+                                     "imaginary parts do: both are checked"})
+    return item
