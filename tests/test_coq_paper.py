@@ -113,3 +113,72 @@ def test_editing_the_paper_after_dsm_coq_shows_stale(tmp_path):
     tf = _check_json(tmp_path, paper)["tf"]
     assert tf["verdict"] == "REFUTED"
     assert tf["kernel"]["stale"] is True and tf["kernel"]["accepted"] is False
+
+
+def test_the_report_shows_the_kernel_column():
+    from dsm_symbolic.export import report as R
+    from dsm_symbolic.export.source import entries_from_json
+
+    def claim(cid, kernel):
+        return {"id": cid, "verdict": "VERIFIED", "expected": "VERIFIED", "method": "exact",
+                "kernel": kernel}
+
+    doc = {"claims": [claim("a", {"kernel": "coq", "accepted": True}),
+                      claim("b", {"kernel": "coq", "accepted": False}),
+                      claim("c", {"kernel": "coq", "accepted": False, "stale": True}),
+                      claim("d", {"kernel": None, "reason": "dsm coq has not been run on this paper"})]}
+    entries = entries_from_json(doc)
+    assert [e.coq for e in entries] == ["accepted", "rejected", "stale", "none"]
+    md = R.render_markdown(entries, source="sample")
+    assert "| `c` |  |  | **VERIFIED** | VERIFIED | stale | exact |" in md
+    html = R.render_html(entries, source="sample")
+    assert "<th>coq</th>" in html and "<td>stale</td>" in html
+
+
+def _decided(verdict, method, **kw):
+    import sympy as sp
+
+    from dsm_symbolic.claims import Claim, Outcome, Result, Verdict
+
+    v = Verdict(verdict)
+    claim = Claim(id="c", section="1", where="eq. (1)", statement="x", expected=v, reason="a test",
+                  decide=lambda ctx: None)
+    return Result(claim, Outcome(v, method, **kw), v, 0.0, None), sp
+
+
+def test_each_verdict_gets_its_own_kind_of_lemma():
+    import sympy as sp
+
+    from dsm_symbolic.coq import CoqCounterexample, CoqItem, NoLemma
+    from dsm_symbolic.coq.paper import result_items
+
+    x = sp.Symbol("x", positive=True)
+    ok, _ = _decided("VERIFIED", "exact: cancel(paper - derived) = 0", paper=2 / (2 * x), derived=1 / x)
+    assert isinstance(result_items(ok)[0], CoqItem)
+    bad, _ = _decided("REFUTED", "exact: cancel(paper - derived) != 0", paper=2 / x, derived=1 / x,
+                      counterexample={"x": "3"})
+    (cex,) = result_items(bad)
+    assert isinstance(cex, CoqCounterexample) and cex.values == {x: 3}
+    err, _ = _decided("ERRATUM", "exact", paper=2 / x, derived=1 / x, corrected=1 / x,
+                      counterexample={"x": "1/2"})
+    assert [i.id for i in result_items(err)] == ["c#corrected", "c#printed"]
+    orbit, _ = _decided("VERIFIED", "exact symmetric orbit (matrix exponentials) +-1e-9 rel.",
+                        paper=sp.Rational(1, 3), derived=sp.Float(0.333))
+    (none,) = result_items(orbit)
+    assert isinstance(none, NoLemma) and "floating-point" in none.reason
+
+
+def test_coverage_counts_accepted_lemmas_and_leaves_orbits_out():
+    from dsm_symbolic.coq.paper import coverage
+
+    decided = {"a": ("VERIFIED", "exact: x"), "b": ("VERIFIED", "prover: exact"),
+               "c": ("VERIFIED", "shooting orbit +- its error"), "d": ("ERRATUM", "exact"),
+               "e": ("UNDECIDED", "error")}
+    results = {"a": {"accepted": True, "exportable": True},
+               "b": {"accepted": False, "exportable": True, "reason": ""},
+               "d#corrected": {"accepted": True, "exportable": True},
+               "d#printed": {"accepted": False, "exportable": False, "reason": "no point"}}
+    c = coverage(decided, results)
+    assert c["verified"] == ["a", "b"] and c["verified_accepted"] == ["a"]
+    assert c["refuted"] == ["d"] and c["refuted_accepted"] == []
+    assert set(c["without"]) == {"b", "d"}

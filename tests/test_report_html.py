@@ -117,7 +117,7 @@ def test_the_paper_macros_and_alignment_become_mathml():
 
 def test_the_markdown_twin_has_the_table_the_errata_and_every_claim(entries):
     md = R.render_markdown(entries, source="sample")
-    assert "| claim | section | where | verdict | expected | method |" in md
+    assert "| claim | section | where | verdict | expected | coq | method |" in md
     for e in entries:
         assert f"`{e.id}`" in md
     assert "## Errata" in md and "$$" in md

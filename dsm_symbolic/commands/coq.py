@@ -8,7 +8,7 @@ printed part.  A paper whose claims are a client's (:mod:`dsm_symbolic.client`: 
 paper's Python claims) gets the client's items.
 
 Writes one ``.v`` file per claim into ``--out`` (default ``build/coq/<name>``, see
-:func:`default_out`), runs coqc on each, and prints one line per claim: ``ACCEPTED``/``REJECTED``/
+:func:`dsm_symbolic.coq.paper.default_out`), runs coqc on each, and prints one line per claim: ``ACCEPTED``/``REJECTED``/
 ``NO LEMMA``, the file, the seconds and the method that closed each leaf.  ``results.json`` next
 to the files holds the same per id (``{"kernel": "coq", "accepted": bool, "file", "lemma", ...}``),
 the paper and claims file it is about, the digest of every decision exported
@@ -41,14 +41,6 @@ def register(subparsers):
     p.add_argument("--export-only", action="store_true", help="write the files, do not run coqc")
     p.set_defaults(func=run)
     return p
-
-
-def default_out(paper) -> Path:
-    """``build/coq/<name>``: the paper's stem, or for ``.../NAME/paper.tex`` the directory's
-    name (examples keep one paper.tex per directory)."""
-    p = Path(paper)
-    name = p.parent.resolve().name if p.stem == "paper" else p.stem
-    return Path("build") / "coq" / (name or "paper")
 
 
 def _own_papers(client):
@@ -185,6 +177,8 @@ def run(args) -> int:
     paper, claims = _paper_and_claims(args)
     if not args.export_only:
         require_coqc()
+    from ..coq.paper import default_out
+
     out = Path(args.out) if args.out else default_out(paper)
     source = _Source(paper, claims)
     t0 = time.perf_counter()

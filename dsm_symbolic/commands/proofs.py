@@ -99,13 +99,13 @@ COQ_RESULTS = Path("build/coq/results.json")
 
 def kernel_results(paper=None):
     """The ``results.json`` of ``dsm coq`` for ``paper``: the first of ``build/coq/<name>/``
-    (:func:`~dsm_symbolic.commands.coq.default_out`) and ``build/coq/`` that records this paper,
+    (:func:`~dsm_symbolic.coq.paper.default_out`) and ``build/coq/`` that records this paper,
     else None.  Without ``paper`` (``dsm proofs``): ``build/coq/results.json``."""
     import json
 
     if paper is None:
         return COQ_RESULTS
-    from .coq import default_out
+    from ..coq.paper import default_out
 
     want = str(Path(paper).resolve())
     for cand in (default_out(paper) / "results.json", COQ_RESULTS):

@@ -55,7 +55,7 @@ class Abstracted:
 
     subs: dict = field(default_factory=dict)
     hypotheses: list = field(default_factory=list)
-    sign_changes: list = field(default_factory=list)   # (name, p(lo) * p(hi) <= 0)
+    sign_changes: list = field(default_factory=list)   # (name, x, lo, y, hi, p(x) * p(y) <= 0)
     trusted: list = field(default_factory=list)        # enclosures coqc does not check
 
 
@@ -79,8 +79,11 @@ def abstract(exprs):
             continue
         p = sp.expand(c.poly.xreplace({c.var: v}))
         out.hypotheses.append(sp.Eq(p, 0, evaluate=False))
-        at = [sp.expand(c.poly.xreplace({c.var: b})) for b in (lo, hi)]
-        out.sign_changes.append((f"root{k}", sp.LessThan(at[0] * at[1], 0, evaluate=False)))
+        # p(x) p(y) <= 0 at x = lo, y = hi: stated over two variables set to the bounds, so
+        # that the file prints the polynomial, not the exact rationals of its values there
+        x, y = sp.Symbol(f"dsm_lo{k}", real=True), sp.Symbol(f"dsm_hi{k}", real=True)
+        prod = sp.Mul(p.xreplace({v: x}), p.xreplace({v: y}), evaluate=False)
+        out.sign_changes.append((f"root{k}", x, lo, y, hi, sp.LessThan(prod, 0, evaluate=False)))
     return out
 
 
@@ -102,21 +105,33 @@ class CoqEnclosed:
     note: str = ""
 
 
-def enclosed_rounding(cid, value, printed, rounds, note=""):
-    """A printed decimal against an exact value holding abstractable constants."""
-    from .numbers import accepted_interval
-
+def enclosed_rounding(cid, value, interval, printed, rounds, note=""):
+    """A printed decimal against an exact value (with or without abstractable constants):
+    ``lo <= value <= hi`` (``rounds``) or ``value < lo \\/ hi < value``, ``interval = (lo, hi)``
+    the exact interval the decision accepted for the printed text (its certificate's)."""
     a = abstract([value])
     v = sp.sympify(value, strict=True).xreplace(a.subs)
-    lo, hi = accepted_interval(printed)
+    lo, hi = (_exact(x) for x in interval)
     if rounds:
         stmt = sp.And(sp.LessThan(lo, v, evaluate=False), sp.LessThan(v, hi, evaluate=False),
                       evaluate=False)
     else:
         stmt = sp.Or(sp.StrictLessThan(v, lo, evaluate=False), sp.StrictLessThan(hi, v, evaluate=False),
                      evaluate=False)
+    what = "rounds" if rounds else "does not round"
     return CoqEnclosed(cid, stmt, tuple(a.hypotheses), tuple(a.sign_changes), tuple(a.trusted),
-                       note or f"the exact value {'rounds' if rounds else 'does not round'} to {printed}")
+                       note or f"the exact value {what} to the printed {printed}: accepted [{lo}, {hi}]")
+
+
+def _exact(x):
+    """A bound of an accepted interval: a fraction string read by ``Fraction`` (never as Python)."""
+    if isinstance(x, str):
+        try:
+            f = Fraction(x)
+        except (ValueError, ZeroDivisionError):
+            raise NotExportable(f"accepted interval bound {x!r} is not a fraction") from None
+        return sp.Rational(f.numerator, f.denominator)
+    return sp.sympify(x, strict=True)
 
 
 def enclosed_statement(cid, statement, hypotheses=(), note=""):
@@ -140,7 +155,7 @@ def enclosed_text(item: CoqEnclosed, name: str):
     order = sorted(syms, key=lambda s: s.name)
     if any(not s.name.startswith("dsm_c") for s in order):
         raise NotExportable("an enclosed statement has free symbols besides its constants")
-    for what in (item.statement, *item.hypotheses, *(s for _, s in item.sign_changes)):
+    for what in (item.statement, *item.hypotheses, *(sc[-1] for sc in item.sign_changes)):
         ok, why = exportable(what)
         if not ok:
             raise NotExportable(why)
@@ -152,11 +167,15 @@ def enclosed_text(item: CoqEnclosed, name: str):
     lines += [f"(* rests on: {t} *)" for t in item.trusted]
     lines += ["", first, INTERVAL_REQUIRE, rest, ""]
     lemmas = []
-    for tag, st in item.sign_changes:
+    for tag, x, lo, y, hi, st in item.sign_changes:
         lemmas.append(f"{name}_{tag}")
-        lines += [f"(* [lo, hi] holds a root: the polynomial changes sign *)",
-                  f"Lemma {name}_{tag} : {P.boolean(st)}.",
-                  "Proof. first [interval | interval with (i_prec 200)]. Qed.", ""]
+        nm = coq_names([x, y])
+        Q = CoqPrinter(nm)
+        lines += ["(* [lo, hi] holds a root: the polynomial changes sign *)",
+                  f"Lemma {name}_{tag} : forall {nm[x]} {nm[y]} : R, {nm[x]} = {Q.expr(lo)} ->"
+                  f" {nm[y]} = {Q.expr(hi)} -> {Q.boolean(st)}.",
+                  f"Proof. intros {nm[x]} {nm[y]} Hlo Hhi. subst {nm[x]} {nm[y]}."
+                  " first [interval | interval with (i_prec 200)]. Qed.", ""]
     binders = " ".join(names[s] for s in order)
     hyps = " -> ".join(f"({P.boolean(h)})" for h in item.hypotheses)
     goal = f"forall {binders} : R, {hyps} -> {P.boolean(item.statement)}" if order else P.boolean(item.statement)

@@ -66,18 +66,26 @@ def _real_symbols(exprs):
 
 
 def real_imag(e):
-    """``(re, im)`` of an expression over real symbols, each cancelled; NotExportable if SymPy
-    leaves a complex part unevaluated."""
-    from ..ratfunc import cancel
-
-    re_, im_ = sp.expand_complex(sp.sympify(e, strict=True)).as_real_imag()
-    out = []
-    for part in (re_, im_):
-        part = cancel(part)
-        if part.has(sp.re, sp.im, sp.I):
+    """``(re, im)`` of an expression over real symbols, as written (never simplified: the lemma
+    must compare the paper's form, not SymPy's canonical one); NotExportable if ``e`` is not
+    ``p + I q`` with ``p``, ``q`` free of ``I`` once its products are distributed (outermost
+    level only).  A square root of a real radicand stays in ``p`` or ``q``, which is right where
+    the radicand is not negative: coqc proves the radicand's sign where the proof needs it."""
+    ex = sp.expand(sp.sympify(e, strict=True), deep=False)
+    terms = sp.Add.make_args(ex)
+    re_t, im_t = [], []
+    for t in terms:
+        c, rest = t.as_independent(sp.I, as_Add=False)
+        if rest == 1:
+            re_t.append(t)
+        elif rest == sp.I:
+            im_t.append(c)
+        else:
             raise NotExportable("the real and imaginary parts are not separable")
-        out.append(part)
-    return tuple(out)
+    out = (sp.Add(*re_t), sp.Add(*im_t))
+    if any(part.has(sp.I, sp.re, sp.im) for part in out):
+        raise NotExportable("the real and imaginary parts are not separable")
+    return out
 
 
 def complex_identity(cid, outcome):

@@ -34,6 +34,17 @@ PART = "#"
 NUMERIC_METHODS = ("exact symmetric orbit", "shooting orbit", "simulation", "simulated")
 
 
+def default_out(paper):
+    """Where ``dsm coq`` writes a paper's export by default, and where ``dsm check`` looks for
+    it: ``build/coq/<name>``, the paper's stem, or for ``.../NAME/paper.tex`` the directory's
+    name (the examples keep one paper.tex per directory)."""
+    from pathlib import Path
+
+    p = Path(paper)
+    name = p.parent.resolve().name if p.stem == "paper" else p.stem
+    return Path("build") / "coq" / (name or "paper")
+
+
 def numeric_reason(outcome):
     """Why a decision has no algebraic statement (a floating-point orbit or simulation), or None."""
     meth = outcome.method or ""
@@ -63,6 +74,9 @@ def result_items(r):
     why = numeric_reason(o)
     if why is not None:
         return [NoLemma(cid, why)]
+    if isinstance(o.derived, sp.Float):
+        return [NoLemma(cid, f"decided by {(o.method or '').split(' +-')[0]}: a floating-point value,"
+                             " no exact one to state (counted as without a lemma)")]
     if r.verdict is not o.verdict:
         return [NoLemma(cid, f"verdict {r.verdict} after the dependency rule ({r.note})")]
     try:
@@ -95,22 +109,21 @@ def _verified(cid, o):
 def _refuted(cid, o):
     cert = o.certificate or {}
     if "printed" in cert and "accepted_interval" in cert:
-        # the printed decimal does not round from the value
-        return _enclosed_rounding(cid, o) or item_from_outcome(cid, o)
+        return _enclosed_rounding(cid, o)  # the printed decimal does not round from the value
     return counterexample_item(cid, o, o.paper, o.derived)
 
 
 def _enclosed_rounding(cid, o):
-    """A printed decimal against a value with a certified root or a Gamma value, or None."""
+    """A printed decimal against the exact value the decision enclosed, over the interval its
+    certificate accepted (:func:`.constants.enclosed_rounding`), or None (not a rounding)."""
     from ..claims import VERIFIED
-    from .constants import enclosed_rounding, has_abstractable
+    from .constants import enclosed_rounding
 
     cert = o.certificate or {}
     if "printed" not in cert or "accepted_interval" not in cert or o.derived is None:
         return None
-    if not has_abstractable([o.derived]):
-        return None
-    return enclosed_rounding(cid, o.derived, str(cert["printed"]), o.verdict is VERIFIED)
+    return enclosed_rounding(cid, o.derived, cert["accepted_interval"], str(cert["printed"]),
+                             o.verdict is VERIFIED)
 
 
 def counterexample_item(cid, o, paper, derived, note=""):

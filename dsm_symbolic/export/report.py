@@ -125,11 +125,11 @@ def _verdict_table(entries):
             f"<tr data-claim-verdict='{_e(e.verdict)}' data-mismatch='{'0' if e.ok else '1'}'{cls}>"
             f"<td><a href='#{_e(e.anchor)}'><code>{_e(e.id)}</code></a></td><td>{_e(e.section)}</td>"
             f"<td>{_e(e.where)}</td><td>{_badge(e.verdict)}</td><td>{_badge(e.expected)}</td>"
-            f"<td>{_e(e.method)}</td><td class='num'>{secs}</td></tr>")
+            f"<td>{_e(e.coq)}</td><td>{_e(e.method)}</td><td class='num'>{secs}</td></tr>")
     return (f"<h2 id='verdicts'>Verdicts</h2><div class='filters'>{boxes}</div>"
             f"<p class='meta'><span id='shown-count'>{len(entries)}</span> of {len(entries)} claims shown.</p>"
             "<table id='verdict-table'><thead><tr><th>claim</th><th>section</th><th>where</th><th>verdict</th>"
-            "<th>expected</th><th>method</th><th>s</th></tr></thead><tbody>"
+            "<th>expected</th><th>coq</th><th>method</th><th>s</th></tr></thead><tbody>"
             + "".join(rows) + "</tbody></table>")
 
 
@@ -224,11 +224,11 @@ def render_markdown(entries, *, source="", figures=(), table=None, base=None, ti
                  f"{t['as_expected']}/{t['claims']} as expected.")
     if t["mismatches"]:
         lines.append(f"Differ from the expected verdict: {', '.join(t['mismatches'])}.")
-    lines += ["", "## Verdicts", "", "| claim | section | where | verdict | expected | method |",
-              "|---|---|---|---|---|---|"]
+    lines += ["", "## Verdicts", "", "| claim | section | where | verdict | expected | coq | method |",
+              "|---|---|---|---|---|---|---|"]
     for e in entries:
         lines.append(f"| `{_md_cell(e.id)}` | {_md_cell(e.section)} | {_md_cell(e.where)} | **{e.verdict}** | "
-                     f"{e.expected} | {_md_cell(e.method)} |")
+                     f"{e.expected} | {e.coq} | {_md_cell(e.method)} |")
     lines += ["", "## Errata", ""]
     errata = [e for e in entries if e.verdict == "ERRATUM"]
     if not errata:

@@ -188,6 +188,16 @@ class Entry:
     depends_on: list = field(default_factory=list)
     seconds: float | None = None
     extra: dict = field(default_factory=dict)
+    kernel: dict | None = None
+
+    @property
+    def coq(self):
+        """The kernel column: ``accepted``, ``rejected``, ``stale`` (coqc checked another
+        statement: the claim was decided otherwise since ``dsm coq``) or ``none``."""
+        k = self.kernel or {}
+        if k.get("kernel") != "coq":
+            return "none"
+        return "stale" if k.get("stale") else "accepted" if k.get("accepted") else "rejected"
 
     @property
     def ok(self):
@@ -235,7 +245,7 @@ def _entry_from_json(j):
         differing_term_latex=j.get("differing_term"), assumptions=list(j.get("assumptions") or []),
         counterexample=j.get("counterexample"), certificate=j.get("certificate"),
         depends_on=list(j.get("depends_on") or []), seconds=j.get("seconds"),
-        extra=dict(j.get("extra") or {}),
+        extra=dict(j.get("extra") or {}), kernel=j.get("kernel"),
     )
 
 
