@@ -8,8 +8,8 @@ printed part.  A paper whose claims are a client's (:mod:`dsm_symbolic.client`: 
 paper's Python claims) gets the client's items.
 
 Writes one ``.v`` file per claim into ``--out`` (default ``build/coq/<name>``, see
-:func:`dsm_symbolic.coq.paper.default_out`), runs coqc on each, and prints one line per claim: ``ACCEPTED``/``REJECTED``/
-``NO LEMMA``, the file, the seconds and the method that closed each leaf.  ``results.json`` next
+:func:`dsm_symbolic.coq.paper.default_out`), runs coqc on each, and prints one line per claim:
+``ACCEPTED``/``REJECTED``/``NO LEMMA``, the file, the seconds and the method that closed each leaf.  ``results.json`` next
 to the files holds the same per id (``{"kernel": "coq", "accepted": bool, "file", "lemma", ...}``),
 the paper and claims file it is about, the digest of every decision exported
 (:mod:`dsm_symbolic.coq.digest`) and the kernel coverage; ``dsm check PAPER`` reads it for its

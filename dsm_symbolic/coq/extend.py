@@ -6,6 +6,8 @@ decision; it returns an item or None (the bridge's reason then stands):
 * an exact identity with complex content (a describing function with a phase, a frequency
   response): over real symbols ``P = Q`` holds iff ``re P = re Q`` and ``im P = im Q``, so the
   two real identities are exported (SymPy's ``as_real_imag``, which needs every symbol real);
+* a chain of relations the prover decided step by step in the paper's own variables: the
+  conjunction of its steps;
 * a decision on a Gamma value (:mod:`.constants`): the same item with the constant a variable
   bounded by its enclosure.
 
@@ -29,7 +31,27 @@ def extended_item(cid, outcome):
         return enclosed_item(cid, outcome)
     if meth.startswith("exact:") and outcome.paper is not None and outcome.derived is not None:
         return complex_identity(cid, outcome)
+    if meth.startswith("every step: prover:"):
+        return relation_chain(cid, outcome)
     return None
+
+
+def relation_chain(cid, outcome):
+    """A chain of relations each decided by the prover in the paper's own variables: the
+    conjunction of its steps (``paper``), or None when a step is an equation (an identity step
+    may rest on the chain's definitions, which the decision does not carry)."""
+    steps = outcome.paper
+    if steps is None or not isinstance(steps, sp.logic.boolalg.Boolean):
+        return None
+    parts = sp.And.make_args(steps) if isinstance(steps, sp.And) else (steps,)
+    if any(isinstance(p, sp.Equality) or p.atoms(sp.Equality) for p in parts):
+        return None
+    ok, _ = exportable(steps)
+    if not ok:
+        return None
+    return item_from_record({"id": cid, "kind": "statement", "statement": steps,
+                             "hypotheses": list(outcome.assumptions or ()),
+                             "note": "every step of the chain, as the prover decided it"})
 
 
 def enclosed_item(cid, outcome):

@@ -98,12 +98,22 @@ def _verified(cid, o):
     if rounding is not None:
         return rounding
     try:
-        return item_from_outcome(cid, o)
+        item = item_from_outcome(cid, o)
     except NotExportable as first:
         item = extended_item(cid, o)
         if item is None:
             raise first
+    return _squared(item)
+
+
+def _squared(item):
+    """An identity with square roots proved by squaring (:mod:`.squared`), else ``item``."""
+    from .items import CoqItem
+    from .squared import squared_item
+
+    if not isinstance(item, CoqItem) or item.reductions or item.facts or item.kind not in (None, "identity"):
         return item
+    return squared_item(item.id, item.statement, list(item.hypotheses), item.note) or item
 
 
 def _refuted(cid, o):
@@ -132,7 +142,7 @@ def counterexample_item(cid, o, paper, derived, note=""):
         raise NotExportable("REFUTED without an exact counterexample point")
     if paper is None or derived is None:
         raise NotExportable("REFUTED without the printed and the derived side")
-    stmt = identity_statement(paper, derived)
+    stmt = _real_statement(identity_statement(paper, derived))
     syms = {s.name: s for s in stmt.free_symbols}
     for h in o.assumptions or ():
         syms.update({s.name: s for s in getattr(h, "free_symbols", ())})
@@ -144,6 +154,19 @@ def counterexample_item(cid, o, paper, derived, note=""):
     hyps = [h for h in o.assumptions or () if isinstance(h, sp.logic.boolalg.Boolean)]
     return CoqCounterexample(id=cid, statement=stmt, hypotheses=hyps, values=values,
                              note=note or "the printed and the derived side differ at this point")
+
+
+def _real_statement(eq):
+    """An equation with ``I`` over real symbols as the equations of its real and imaginary parts
+    (:func:`.extend.real_imag`), which fail together with it; any other statement as it is."""
+    from .extend import real_imag
+
+    if not isinstance(eq, sp.Equality) or not eq.has(sp.I):
+        return eq
+    if not all(x.is_real for x in eq.free_symbols):
+        raise NotExportable("complex content over symbols that are not all real")
+    (rp, ip), (rq, iq) = real_imag(eq.lhs), real_imag(eq.rhs)
+    return sp.And(sp.Eq(rp, rq, evaluate=False), sp.Eq(ip, iq, evaluate=False), evaluate=False)
 
 
 def _rational(v):
