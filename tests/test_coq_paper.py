@@ -182,3 +182,15 @@ def test_coverage_counts_accepted_lemmas_and_leaves_orbits_out():
     assert c["verified"] == ["a", "b"] and c["verified_accepted"] == ["a"]
     assert c["refuted"] == ["d"] and c["refuted_accepted"] == []
     assert set(c["without"]) == {"b", "d"}
+
+
+def test_without_coqc_the_check_is_a_one_line_error_and_the_export_still_works(tmp_path):
+    paper = _copy(tmp_path)
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "DSM_COQC": str(tmp_path / "no-coqc")}
+    run = [sys.executable, "-m", "dsm_symbolic.cli", "coq", str(paper), "--only", "tf"]
+    r = subprocess.run(run, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "coqc" in r.stderr
+    r = subprocess.run(run + ["--export-only"], cwd=tmp_path, env=env, capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "build" / "coq" / "smc_third_order" / "tf.v").is_file()
