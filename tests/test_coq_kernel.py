@@ -16,6 +16,7 @@ from dsm_symbolic.coq import CoqCounterexample, CoqItem, check, export, find_coq
 from proofs.coq import paper_items
 from proofs.symbols import K, f, ftilde, g, h, l, s, tau
 
+FIRST_PAPER = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "proofs", "paper", "paper.tex")
 ft = ftilde
 D = 2 * ft ** 2 - 5 * ft + 2
 w, x, y, z = sp.symbols("w x y z", real=True)
@@ -226,7 +227,7 @@ def test_claims_that_cannot_be_exported_say_why(coq, tmp_path):
 
 
 def test_the_coq_command_checks_selected_claims_and_prints_json(coq, tmp_path, capsys):
-    code = main(["coq", "--out", str(tmp_path), "--only", "thm1:quadratic",
+    code = main(["coq", FIRST_PAPER, "--out", str(tmp_path), "--only", "thm1:quadratic",
                  "--only", "eqn:lars_inequality", "--json"])
     data = json.loads(capsys.readouterr().out)
     assert code == 0
@@ -236,7 +237,7 @@ def test_the_coq_command_checks_selected_claims_and_prints_json(coq, tmp_path, c
 
 
 def test_the_coq_command_rejects_an_unknown_claim_id_in_one_line(tmp_path, capsys):
-    code = main(["coq", "--out", str(tmp_path), "--only", "no:such-claim"])
+    code = main(["coq", FIRST_PAPER, "--out", str(tmp_path), "--only", "no:such-claim"])
     err = capsys.readouterr().err
     assert code == 2
     assert err.strip() == "dsm coq: error: unknown claim id 'no:such-claim'"

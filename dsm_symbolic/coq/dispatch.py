@@ -1,6 +1,6 @@
 """The Coq text of any exported item: the writer of its class (identities and inequalities,
 counterexamples, roundings, numbers, limits, theorems, enclosed constants,
-identities with square roots)."""
+identities with square roots, relations that need a bound on pi)."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ from .items import CoqCounterexample, CoqItem
 from .limits import CoqLimit, limit_text
 from .numbers import CoqNumeric, CoqRounding, numeric_text, rounding_text
 from .prelude import PRELUDE
+from .pibound import CoqPiBounded, pi_bounded_text
 from .printer import NotExportable
 from .squared import CoqSquared, squared_text
 from .theorems import CoqTheorem, theorem_text
@@ -28,6 +29,8 @@ def item_text(item, name):
         return numeric_text(item, name, PRELUDE.splitlines()[0])
     if isinstance(item, CoqLimit):
         return limit_text(item, name)
+    if isinstance(item, CoqPiBounded):
+        return pi_bounded_text(item, name)
     if isinstance(item, CoqSquared):
         return squared_text(item, name)
     if isinstance(item, CoqEnclosed):

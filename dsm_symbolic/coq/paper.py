@@ -103,6 +103,10 @@ def _verified(cid, o):
         item = extended_item(cid, o)
         if item is None:
             raise first
+    if (o.method or "").startswith("prover:"):
+        from .pibound import pi_bounded
+
+        return pi_bounded(item)
     return _squared(item)
 
 
