@@ -1,5 +1,6 @@
 """Shared pieces of the Coq writers: the ``nra`` timeout, the audit note, exportability checks,
-the assumption hypotheses of a symbol, fresh names and relation-diffing helpers."""
+the assumption hypotheses of a symbol, the head of a quantified lemma, fresh names and
+relation-diffing helpers."""
 
 from __future__ import annotations
 
@@ -12,6 +13,24 @@ from .printer import NotExportable, exportable
 NRA_TIMEOUT = 20
 #: the axioms are audited once for the whole export (DsmAudit.v, see runner.check)
 AUDIT_NOTE = "(* Axioms: checked by DsmAudit.v (Print Assumptions of every claim at once). *)\n"
+
+
+def quantified(statement, hypotheses, variables=None):
+    """``(order, names, printer, goal)`` of a lemma ``forall vars, hyps -> statement``: the
+    variables (``variables``, else the free symbols by name), their Coq names, a printer for
+    them and the goal text, with each symbol's assumptions (:func:`_assumption_hyps`) first."""
+    from .printer import CoqPrinter, coq_names
+
+    syms = set(statement.free_symbols)
+    for h in hypotheses:
+        syms |= h.free_symbols
+    order = list(variables) if variables is not None else sorted(syms, key=lambda s: s.name)
+    names = coq_names(order)
+    P = CoqPrinter(names)
+    hyps = [h for v in order for h in _assumption_hyps(v)] + [h for h in hypotheses if h is not sp.true]
+    binders = f"forall {' '.join(names[v] for v in order)} : R, " if order else ""
+    goal = binders + "".join(f"({P.boolean(h)}) -> " for h in hyps) + f"({P.boolean(statement)})"
+    return order, names, P, hyps, goal
 
 
 def _flatten_and(b):

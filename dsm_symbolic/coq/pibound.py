@@ -17,10 +17,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .emit_common import _assumption_hyps
+from .emit_common import quantified
 from .items import CoqItem
 from .numbers import INTERVAL_REQUIRE
-from .printer import CoqPrinter, coq_names
 
 #: the bounds written for pi
 PI_LO, PI_HI = sp.Rational(314159, 100000), sp.Rational(314160, 100000)
@@ -55,16 +54,7 @@ def pi_bounded_text(b: CoqPiBounded, name: str):
     bound = [sp.StrictLessThan(PI_LO, sp.pi, evaluate=False), sp.StrictLessThan(sp.pi, PI_HI, evaluate=False)]
     inner = dataclasses.replace(b.item, hypotheses=tuple(b.item.hypotheses) + tuple(bound))
     text, main, lemmas = ItemWriter(inner, name).text()
-    it = b.item
-    syms = set(it.statement.free_symbols)
-    for h in it.hypotheses:
-        syms |= h.free_symbols
-    order = list(it.variables) if it.variables is not None else sorted(syms, key=lambda s: s.name)
-    names = coq_names(order)
-    P = CoqPrinter(names)
-    hyps = [h for v in order for h in _assumption_hyps(v)] + [h for h in it.hypotheses if h is not sp.true]
-    binders = f"forall {' '.join(names[v] for v in order)} : R, " if order else ""
-    goal = binders + "".join(f"({P.boolean(h)}) -> " for h in hyps) + f"({P.boolean(it.statement)})"
+    _order, _names, P, _hyps, goal = quantified(b.item.statement, b.item.hypotheses, b.item.variables)
     lines = text.splitlines()
     at = next(k for k, ln in enumerate(lines) if ln.startswith("Require"))
     lines.insert(at + 1, INTERVAL_REQUIRE)

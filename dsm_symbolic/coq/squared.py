@@ -16,9 +16,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .emit_common import AUDIT_NOTE, _assumption_hyps
+from .emit_common import AUDIT_NOTE, quantified
 from .prelude import PRELUDE
-from .printer import CoqPrinter, NotExportable, coq_names, exportable
+from .printer import NotExportable, exportable
 
 
 @dataclass(frozen=True)
@@ -72,15 +72,7 @@ def squared_text(item: CoqSquared, name: str):
     ok, why = exportable(item.statement)
     if not ok:
         raise NotExportable(why)
-    syms = set(item.statement.free_symbols)
-    for h in item.hypotheses:
-        syms |= h.free_symbols
-    order = sorted(syms, key=lambda s: s.name)
-    names = coq_names(order)
-    P = CoqPrinter(names)
-    hyps = [h for v in order for h in _assumption_hyps(v)] + list(item.hypotheses)
-    binders = f"forall {' '.join(names[v] for v in order)} : R, " if order else ""
-    goal = binders + "".join(f"({P.boolean(h)}) -> " for h in hyps) + P.boolean(item.statement)
+    order, names, P, hyps, goal = quantified(item.statement, item.hypotheses)
     body = [f"  intros {' '.join(names[v] for v in order)} "
             + " ".join(f"H{k}" for k in range(len(hyps))) + "." if order or hyps else "  idtac.",
             "  pose proof PI_RGT_0 as Hpi."]
