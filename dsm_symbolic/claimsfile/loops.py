@@ -46,6 +46,7 @@ class PaperModel:
     nonlinearity: object  # Nonlinearity with the parameters as printed (symbols allowed)
     store: dict = dataclasses.field(default_factory=dict, repr=False)
     delay: object = None  # the input delay theta as printed (symbols allowed), or None
+    signals: object = None  # the paper's names for the model's signals (:mod:`.signals`)
 
     def linear_part(self):
         return self.model.linear_part()
@@ -79,7 +80,7 @@ def build_model(name, table, notation, examples):
     from ..modelfile import model_from_dict, parse_expression
 
     where = f"models.{name}"
-    data = {k: v for k, v in table.items() if k != "values"}
+    data = {k: v for k, v in table.items() if k not in ("values", "signals")}
     data.setdefault("model", {})
     data["model"] = {"name": name, **data["model"]} if isinstance(data["model"], dict) else data["model"]
     data["symbols"] = {n: a for n, a in examples["assume"].items()}
@@ -161,6 +162,21 @@ def transfer_function(pm, input="switch", output="sigma"):
 
     G = pm.memo(("tf", output), tf)
     return G if input == "switch" else -G
+
+
+def tf_at(pm, point, output="sigma"):
+    """The loop's transfer function (switch form) to ``output`` at the exact values ``point``:
+    its matrices at the point, then the resolvent in rational coefficients (the same function as
+    the symbolic one at the point, derived faster), once per model, point and output."""
+    from ..models import resolvent_tf
+
+    check_output(pm, output, "output")
+
+    def derive():  # resolvent_tf's result is in lowest terms already
+        A, B, C, Cx = (M.xreplace(point) for M in pm.linear_part())
+        return resolvent_tf(A, B, C if output == "sigma" else Cx)
+
+    return pm.memo(("tf at", tuple(sorted((k.name, str(v)) for k, v in point.items())), output), derive)
 
 
 def loop_transfer_function(pm, input="switch", output="sigma"):

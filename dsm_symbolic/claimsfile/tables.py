@@ -96,7 +96,7 @@ def compile_table(c, ctx, where, add):
         pm = ctx.model_at(mname, vals, rw)
         for j, col in enumerate(c["columns"]):
             cw = f"{where}.columns[{j}]"
-            check_keys(col, {"column", "name", "quantity", "output", "exact"}, cw)
+            check_keys(col, {"column", "name", "quantity", "output", "exact", "branch"}, cw)
             q = col.get("quantity")
             if q not in QUANTITIES:
                 raise ClaimsFileError(f"{cw}.quantity: {show(q)} is not one of {', '.join(QUANTITIES)}")
@@ -105,6 +105,7 @@ def compile_table(c, ctx, where, add):
                 raise ClaimsFileError(f"{cw}: quantity = \"exact\" goes with exact = \"LaTeX\"")
             if q == "exact":
                 formula = ctx.notation.expr(expect(col["exact"], (str,), f"{cw}.exact"), f"{cw}.exact")
+            branch = _branch(col, q, cw)
             kc = expect(col.get("column"), (int,), f"{cw}.column")
             if not 1 <= kc <= len(rows_tex[k - 1]):
                 raise ClaimsFileError(f"{cw}.column: {kc} is not a column of row {k} of table {label}")
@@ -121,7 +122,8 @@ def compile_table(c, ctx, where, add):
                 raise ClaimsFileError(f"{where}.cells.{key}.expected: unknown verdict {show(exp)}")
             if exp != "VERIFIED" and not ov.get("reason"):
                 raise ClaimsFileError(f"{where}.cells.{key}: expected = {exp} needs a reason")
-            add(f"{c.get('prefix', c['id'])}:{key}", _cell_decision(pm, q, output, digits, formula, ctx.notation),
+            add(f"{c.get('prefix', c['id'])}:{key}", _cell_decision(pm, q, output, digits, formula, ctx.notation,
+                                                                    branch),
                 f"table {label}, row {rname}, {cname}: printed {digits} is the {q.replace('_', ' ')} of "
                 f"{output}", f"table {label}, {rname}, {cname}", exp, ov.get("reason") or c.get("reason", ""))
     extra = sorted(set(overrides) - used)
@@ -133,10 +135,25 @@ def compile_table(c, ctx, where, add):
         check_forensics(c, ctx, where)  # the search space of the simulated cells
 
 
-def _cell_decision(pm, quantity, output, digits, formula=None, notation=None):
+def _branch(col, q, where):
+    """A column's ``branch`` (:mod:`.branches`), for the HB quantities only."""
+    from .branches import BRANCHES
+
+    if "branch" not in col:
+        return None
+    b = expect(col["branch"], (str,), f"{where}.branch")
+    if b not in BRANCHES or not q.startswith("hb_"):
+        raise ClaimsFileError(f"{where}.branch: {show(b)} needs quantity hb_frequency or hb_amplitude "
+                              f"and one of {', '.join(BRANCHES)}")
+    return b
+
+
+def _cell_decision(pm, quantity, output, digits, formula=None, notation=None, branch=None):
     def decide(ctx):
         if quantity == "exact":
             return _exact_cell(pm, formula, notation, digits)
+        if branch is not None:
+            return _branch_cell(pm, quantity, output, digits, branch)
         if quantity.startswith("hb_"):
             return _hb_cell(pm, quantity, output, digits)
         return _orbit_cell(pm, quantity, output, digits)
@@ -153,6 +170,23 @@ def _exact_cell(pm, formula, notation, digits):
     verdict, cert = rounds_to(e, digits)
     return Outcome(verdict, "exact value enclosed by arb vs printed digits", sp.Rational(Fraction(digits)), e,
                    certificate=cert, why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
+
+
+def _branch_cell(pm, quantity, output, digits, branch):
+    """The HB quantity of the named branch at the row's values, a certified number."""
+    from ..decide import rounds_to
+    from .branches import amplitude_at, frequency_at
+
+    point = dict(pm.model.values)
+    try:
+        e = (frequency_at(pm, point, branch) if quantity == "hb_frequency"
+             else amplitude_at(pm, point, branch, output))
+    except L.NoClosedForm as exc:
+        return Outcome(UNDECIDED, f"branch {branch}", why=str(exc).splitlines()[0])
+    verdict, cert = rounds_to(e, digits)
+    return Outcome(verdict, f"HB value of branch {branch} (certified root) enclosed by arb vs printed digits",
+                   sp.Rational(Fraction(digits)), e, certificate=cert,
+                   why=f"HB value {_dec(cert['enclosure'][0])} ({branch} root), printed {digits}")
 
 
 def _exact_hb_value(pm, quantity, output):
@@ -198,7 +232,10 @@ def _hb_cell(pm, quantity, output, digits):
                    why=f"HB value {float(v):.10g}, printed {digits}")
 
 
-def _orbit_cell(pm, quantity, output, digits):
+def orbit_enclosure(pm, quantity, output):
+    """``(v, err, method, extra)``: the orbit's quantity ``v`` (a Fraction) and its error bound
+    ``err`` (the exact orbit: relative 1e-9; a shooting orbit: its error estimate, at least that),
+    or an UNDECIDED :class:`Outcome` when the orbit or its error bound is not known."""
     from ..errors import NumericError
 
     try:
@@ -209,21 +246,27 @@ def _orbit_cell(pm, quantity, output, digits):
            "orbit_amplitude": "amplitude" if output == "sigma" else "amplitude_x"}[quantity]
     v = Fraction(cyc[key])
     if "frequency_error" not in cyc:
-        verdict, cert = enclosure_verdict(v * (1 - ORBIT_RTOL), v * (1 + ORBIT_RTOL), digits)
-        return Outcome(verdict, "exact symmetric orbit (matrix exponentials) +-1e-9 rel. vs printed digits",
-                       sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
-                       why=f"exact orbit {float(v):.8g}, printed {digits}",
-                       extra={"stable": bool(cyc.get("stable"))})
+        return (v, abs(v) * ORBIT_RTOL, "exact symmetric orbit (matrix exponentials) +-1e-9 rel.",
+                {"stable": bool(cyc.get("stable"))})
     # a shooting orbit (a loop that is not piecewise linear): the value is known to within its
     # error estimate (the difference to a run with twice the steps), never better than the
-    # Newton tolerance; the cell is decided on [v - err, v + err]
+    # Newton tolerance
     ekey = {"frequency": "frequency_error", "amplitude": "amplitude_error"}.get(key)
     if ekey is None:
         return Outcome(UNDECIDED, "shooting orbit", why=f"the shooting orbit gives no error estimate "
                        f"for {key}")
     err = max(Fraction(cyc[ekey]), abs(v) * ORBIT_RTOL)
+    return (v, err, "shooting orbit +- its error estimate",
+            {"stable": bool(cyc.get("stable")), "error_estimate": float(err)})
+
+
+def _orbit_cell(pm, quantity, output, digits):
+    got = orbit_enclosure(pm, quantity, output)
+    if isinstance(got, Outcome):
+        return got
+    v, err, method, extra = got
     verdict, cert = enclosure_verdict(v - err, v + err, digits)
-    return Outcome(verdict, "shooting orbit +- its error estimate vs printed digits",
-                   sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
-                   why=f"shooting orbit {float(v):.8g} +- {float(err):.2g}, printed {digits}",
-                   extra={"stable": bool(cyc.get("stable")), "error_estimate": float(err)})
+    shown = (f"exact orbit {float(v):.8g}" if "error_estimate" not in extra
+             else f"shooting orbit {float(v):.8g} +- {float(err):.2g}")
+    return Outcome(verdict, f"{method} vs printed digits", sp.Rational(Fraction(digits)),
+                   sp.Float(float(v), 15), certificate=cert, why=f"{shown}, printed {digits}", extra=extra)

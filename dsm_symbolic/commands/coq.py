@@ -30,6 +30,8 @@ def register(subparsers):
     p.add_argument("paper", nargs="?", default=None, metavar="PAPER.tex", help="the paper (LaTeX)")
     p.add_argument("--claims", default=None, metavar="FILE.toml",
                    help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
+    p.add_argument("--allow-python", action="store_true",
+                   help="run the Python code the claims file names (as dsm check --allow-python)")
     p.add_argument("--out", default=None,
                    help="output directory (default: build/coq/<name>, name the paper's stem, or its"
                         " directory's name for a paper.tex)")
@@ -56,19 +58,20 @@ def _own_papers(client):
 class _Source:
     """Where a paper's items come from: the client's (its Python claims) or the generic export."""
 
-    def __init__(self, paper, claims):
-        from ..client import default_client, whose_claims
+    def __init__(self, paper, claims, allow_python=False):
+        from ..claimsfile.paper import for_paper
+        from ..errors import DsmError
 
-        self.paper, self.claims = Path(paper), claims
-        client = default_client()
-        via_client, _theirs = whose_claims(claims, client)
-        self.client = client if via_client else None
+        pc = for_paper(paper, claims, allow_python=allow_python)
+        self.paper, self.claims = pc.tex, pc.claims
+        self.external = tuple(pc.spec.python_claims) if pc.refused_python else ()
+        self.client = pc.client
         self.decided, self.digests = {}, {}
-        if self.client is not None and self.paper.resolve() not in _own_papers(client):
-            from ..errors import DsmError
-
-            raise DsmError(f"{paper}: its claims rest on client {client.name!r}'s Python claims,"
-                           f" whose Coq items are made for {client.source} only")
+        if self.client is None:
+            return
+        if not pc.own or self.paper.resolve() not in _own_papers(self.client):
+            raise DsmError(f"{paper}: its claims rest on client {self.client.name!r}'s Python claims,"
+                           f" whose Coq items are made for {self.client.source} only")
 
     @property
     def part(self):
@@ -89,7 +92,9 @@ class _Source:
         from ..coq.paper import claim_items
         from ..errors import DsmError
 
-        reg, ctx = compile_file(self.paper, self.claims)
+        # a claims file's Python claims that may not run are left out (no lemma), as dsm check
+        # leaves them NOT-CHECKABLE
+        reg, ctx = compile_file(self.paper, self.claims, external=self.external)
         unknown = [o for o in only if o.split(self.part)[0] not in reg]
         if unknown:
             raise DsmError(f"unknown claim id {unknown[0]!r}")
@@ -146,22 +151,13 @@ def coverage_line(c):
             " counterexample or correction")
 
 
-def _paper_and_claims(args):
-    from ..claimsfile import find_claims_file
+def _check_paper(args):
     from ..errors import DsmError
 
     if not args.paper:
         raise DsmError("name the paper, e.g. dsm coq PAPER.tex [--claims FILE] [--out DIR]")
-    paper = Path(args.paper)
-    if not paper.is_file():
-        raise DsmError(f"{paper}: no such file")
-    claims = Path(args.claims) if args.claims else find_claims_file(paper)
-    if claims is None:
-        raise DsmError(f"{paper}: no claims file beside it (<stem>.claims.toml or claims.toml);"
-                       " name one with --claims")
-    if not claims.is_file():
-        raise DsmError(f"--claims {claims}: no such file")
-    return paper, claims
+    if args.claims and not Path(args.claims).is_file():
+        raise DsmError(f"--claims {args.claims}: no such file")
 
 
 def run(args) -> int:
@@ -174,13 +170,13 @@ def run(args) -> int:
         raise ModelError(f"timeout={args.timeout!r} must be positive")
     if args.jobs is not None and args.jobs < 1:
         raise ModelError(f"jobs={args.jobs!r} must be at least 1")
-    paper, claims = _paper_and_claims(args)
+    _check_paper(args)
     if not args.export_only:
         require_coqc()
     from ..coq.paper import default_out
 
-    out = Path(args.out) if args.out else default_out(paper)
-    source = _Source(paper, claims)
+    source = _Source(args.paper, args.claims, allow_python=args.allow_python)
+    out = Path(args.out) if args.out else default_out(source.paper)
     t0 = time.perf_counter()
     items = _items(source, args.only)
     paths = export(items, out)
