@@ -408,7 +408,7 @@ def run_check(tex, claims_path, args, refused_python=None):
         if unknown:
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = list(only)
-    return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg)
+    return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg, paper=tex)
 
 
 def _not_run(why, ctx):
