@@ -18,8 +18,8 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-proofs: $(STAMP)        ## re-derive and decide every claim; results/proofs.json
-	$(DSM) proofs
+proofs: $(STAMP)        ## re-derive and decide every claim of the first paper; results/proofs.json
+	$(DSM) check proofs/paper/paper.tex --out results/proofs.json
 
 test: $(STAMP)          ## the test suite
 	$(PY) -m pytest -n auto --dist loadgroup
@@ -39,7 +39,7 @@ figures: $(STAMP)       ## the paper's figures; build/figures/
 	$(DSM) figures $(PAPER) --out build/figures
 
 report: $(STAMP)        ## static HTML report; build/report.html
-	$(DSM) report --out build/report.html
+	$(DSM) check $(PAPER) --out results/proofs.json --report build/report.html --quiet
 
 explain: $(STAMP)       ## setups that reproduce the refuted printed numbers; results/explain.json
 	$(DSM) explain --all --out results/explain.json
