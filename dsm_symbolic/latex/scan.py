@@ -157,112 +157,129 @@ class _Scan:
         start = i
         while i < j:
             i0 = i
-            tk = t[i]
-            tx = tk.text
-            kind = tk.kind
+            tx = t[i].text
             if tx in _NOISE:
                 i += 1
                 continue
             if tx == "\\label":
-                if i + 1 < j and t[i + 1].text == "{":
-                    i = self.close_of(i + 1) + 1
-                    continue
-                raise self.err("\\label needs a braced argument", i)
-            if tx in ("|", "\\vert"):
-                if not expect and bar:
-                    return self.finish(out, start), i
-                # after an operand outside bars, a bar opens a factor: k_1|\sigma|^{1/2}
-                inner, k = self.seq_bar(i + 1, j)
-                if k >= j:
-                    raise self.err("'|' is never closed", i)
-                obj = self.abs_(inner, i)
-                i = k + 1
-            elif tx in _CALL_FUNCS and i + 1 < j and t[i + 1].text in ("(", "\\left"):
-                obj, i = self.function(i, j)
-            elif kind in ("letter",) or tx in ("\\mathrm", "\\mathit", "\\rm") or tx[1:] in N.GREEK \
-                    or tx[1:] in N.ACCENTS:
-                obj, i = self.atom_operand(i, j)
-            elif kind == "num":
-                obj, i = self.printed_number(i, j)
-                if i < j and t[i].kind == "num":
-                    raise self.err("two numbers in a row", i)
-            elif tx == "\\num":
-                if i + 1 >= j or t[i + 1].text != "{":
-                    raise self.err("\\num needs a braced number: \\num{6.31e-4}", i)
-                k = self.close_of(i + 1)
-                obj, end = self.printed_number(i + 2, k) if i + 2 < k and t[i + 2].kind == "num" \
-                    else (None, None)
-                if end != k or obj is None:
-                    raise self.err("\\num{...} must hold one number such as 6.31e-4", i)
-                i = k + 1
-            elif tx in ("{", "(", "["):
-                k = self.close_of(i)
-                if k >= j:  # pragma: no cover - ranges are always closed
-                    raise self.err(f"'{tx}' is never closed", i)
-                obj = self.sub(i + 1, k, "group")
-                i = k + 1
-            elif tx == "\\left":
-                obj, i = self.delimited(i)
-            elif tx in ("\\lbrace", "\\{"):
-                k = self.close_of(i)
-                obj = self.set_literal(i + 1, k)
-                i = k + 1
-            elif tx == "\\lvert":
-                k = self.close_of(i)
-                obj = self.abs_(self.sub(i + 1, k, "absolute value"), i)
-                i = k + 1
-            elif tx in _FRACS:
-                a, i2 = self.arg(i + 1, j, tx)
-                b, i3 = self.arg(i2, j, tx)
-                self.push(out, f"\\frac{{{self.placeholder(a)}}}{{{self.placeholder(b)}}}", i,
-                          expect)
-                expect = False
-                i = self.postfix(i3, j, out)
+                i = self.skip_label(i, j)
                 continue
-            elif tx == "\\sqrt":
-                idx = None
-                i2 = i + 1
-                if i2 < j and t[i2].text == "[":
-                    k = self.close_of(i2)
-                    idx = self.sub(i2 + 1, k, "root index")
-                    i2 = k + 1
-                a, i3 = self.arg(i2, j, tx)
-                text = "\\sqrt" + (f"[{self.placeholder(idx)}]" if idx is not None else "") + \
-                       f"{{{self.placeholder(a)}}}"
+            if tx in ("|", "\\vert") and not expect and bar:
+                return self.finish(out, start), i
+            if tx in _FRACS or tx == "\\sqrt":
+                text, i3 = self.frac_text(i, j) if tx in _FRACS else self.sqrt_text(i, j)
                 self.push(out, text, i, expect)
                 expect = False
                 i = self.postfix(i3, j, out)
                 continue
-            elif tx in _FUNCS:
-                obj, i = self.function(i, j)
-            elif tx in _MULTI_FUNCS:
-                obj, i = self.multi_function(i, j)
-            elif tx == "\\begin":
-                obj, i = self.matrix(i)
-            elif tx == "\\SI":
-                obj, i = self.si(i, j)
-            elif tx == "\\pi":
-                obj, i = sp.pi, i + 1
-            elif tx == "\\imag":
-                obj, i = sp.I, i + 1
-            elif tx == "\\infty":
-                obj, i = sp.oo, i + 1
-            elif tx in ("+", "-", "*", "/", "\\cdot", "\\times"):
-                text = {"*": "\\cdot", "\\times": "\\cdot"}.get(tx, tx)
+            if tx in ("+", "-", "*", "/", "\\cdot", "\\times"):
                 if expect and tx not in ("+", "-"):
                     raise self.err(f"'{tx}' without a left operand", i)
-                out.append((text, i))
+                out.append(({"*": "\\cdot", "\\times": "\\cdot"}.get(tx, tx), i))
                 expect = True
                 i += 1
                 continue
-            else:
-                raise self.err(self._unexpected(tk), i)
+            obj, i = self.operand(i, j)
             self.push(out, self.placeholder(obj), i0, expect)
             expect = False
             i = self.postfix(i, j, out)
         if bar:
             return None, j
         return self.finish(out, start, raw), i
+
+    def skip_label(self, i, j):
+        """The index after ``\\label{...}`` at token i."""
+        if i + 1 < j and self.t[i + 1].text == "{":
+            return self.close_of(i + 1) + 1
+        raise self.err("\\label needs a braced argument", i)
+
+    def frac_text(self, i, j):
+        """``\\frac{a}{b}`` at token i as latex2sympy text: (text, next index)."""
+        tx = self.t[i].text
+        a, i2 = self.arg(i + 1, j, tx)
+        b, i3 = self.arg(i2, j, tx)
+        return f"\\frac{{{self.placeholder(a)}}}{{{self.placeholder(b)}}}", i3
+
+    def sqrt_text(self, i, j):
+        """``\\sqrt[n]{a}`` at token i as latex2sympy text: (text, next index)."""
+        t = self.t
+        idx = None
+        i2 = i + 1
+        if i2 < j and t[i2].text == "[":
+            k = self.close_of(i2)
+            idx = self.sub(i2 + 1, k, "root index")
+            i2 = k + 1
+        a, i3 = self.arg(i2, j, "\\sqrt")
+        text = "\\sqrt" + (f"[{self.placeholder(idx)}]" if idx is not None else "") + \
+               f"{{{self.placeholder(a)}}}"
+        return text, i3
+
+    def operand(self, i, j):
+        """The operand that starts at token i (a name, number, group, function, ...): (object,
+        next index)."""
+        t = self.t
+        tk = t[i]
+        tx, kind = tk.text, tk.kind
+        if tx in ("|", "\\vert"):
+            # after an operand outside bars, a bar opens a factor: k_1|\sigma|^{1/2}
+            inner, k = self.seq_bar(i + 1, j)
+            if k >= j:
+                raise self.err("'|' is never closed", i)
+            return self.abs_(inner, i), k + 1
+        if tx in _CALL_FUNCS and i + 1 < j and t[i + 1].text in ("(", "\\left"):
+            return self.function(i, j)
+        if kind in ("letter",) or tx in ("\\mathrm", "\\mathit", "\\rm") or tx[1:] in N.GREEK \
+                or tx[1:] in N.ACCENTS:
+            return self.atom_operand(i, j)
+        if kind == "num":
+            obj, i = self.printed_number(i, j)
+            if i < j and t[i].kind == "num":
+                raise self.err("two numbers in a row", i)
+            return obj, i
+        if tx == "\\num":
+            return self.num_macro(i, j)
+        if tx in ("{", "(", "["):
+            k = self.close_of(i)
+            if k >= j:  # pragma: no cover - ranges are always closed
+                raise self.err(f"'{tx}' is never closed", i)
+            return self.sub(i + 1, k, "group"), k + 1
+        return self.operand_macro(i, j)
+
+    def num_macro(self, i, j):
+        """``\\num{6.31e-4}`` at token i: (value, next index)."""
+        t = self.t
+        if i + 1 >= j or t[i + 1].text != "{":
+            raise self.err("\\num needs a braced number: \\num{6.31e-4}", i)
+        k = self.close_of(i + 1)
+        obj, end = self.printed_number(i + 2, k) if i + 2 < k and t[i + 2].kind == "num" \
+            else (None, None)
+        if end != k or obj is None:
+            raise self.err("\\num{...} must hold one number such as 6.31e-4", i)
+        return obj, k + 1
+
+    def operand_macro(self, i, j):
+        """The operand a control word at token i opens: (object, next index)."""
+        tk = self.t[i]
+        tx = tk.text
+        if tx == "\\left":
+            return self.delimited(i)
+        if tx in ("\\lbrace", "\\{", "\\lvert"):
+            k = self.close_of(i)
+            if tx == "\\lvert":
+                return self.abs_(self.sub(i + 1, k, "absolute value"), i), k + 1
+            return self.set_literal(i + 1, k), k + 1
+        if tx in _FUNCS:
+            return self.function(i, j)
+        if tx in _MULTI_FUNCS:
+            return self.multi_function(i, j)
+        if tx == "\\begin":
+            return self.matrix(i)
+        if tx == "\\SI":
+            return self.si(i, j)
+        const = {"\\pi": sp.pi, "\\imag": sp.I, "\\infty": sp.oo}
+        if tx in const:
+            return const[tx], i + 1
+        raise self.err(self._unexpected(tk), i)
 
     def printed_number(self, i, j):
         """The number at token i with what prints it whole: ``6.31e-4`` written without spaces

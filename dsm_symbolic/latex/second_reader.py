@@ -170,28 +170,13 @@ def normalise(latex, spellings, functions=None):
     Returns ``(text, names, calls)``: ``names`` maps each fresh symbol name to its object,
     ``calls`` each fresh function name to its callable.  Raises :class:`Unavailable` on a
     command or a letter the normalisation does not know."""
-    functions = functions or {}
     toks = _tokens(latex)
-    entries = []
-    for tex, obj in spellings.items():
-        entries.append((_spelling_tokens(tex), obj, False))
-    for tex, fn in functions.items():
-        entries.append((_spelling_tokens(tex), fn, True))
-    entries = [e for e in entries if e[0]]
-    entries.sort(key=lambda e: -len(e[0]))
+    entries = _entries(spellings, functions or {})
     names, calls, ids = {}, {}, {}
     out, brackets = [], []
     i, n = 0, len(toks)
     while i < n:
-        t = toks[i]
-        hit = None
-        for want, obj, is_fn in entries:
-            if want[0] != t:
-                continue
-            end = _match(toks, i, want)
-            if end is not None:
-                hit = (end, obj, is_fn)
-                break
+        hit = _spelled(toks, i, entries)
         if hit is not None:
             end, obj, is_fn = hit
             key = (id(obj), is_fn)
@@ -201,62 +186,81 @@ def normalise(latex, spellings, functions=None):
             out.append(f" {ids[key]} ")
             i = end
             continue
-        if t == "[":  # a bracket groups as a parenthesis does, but after \sqrt it is the index
-            prev = "".join(out).rstrip()
-            index = prev.endswith("\\sqrt") or prev.endswith("\\sqrt ")
-            brackets.append(index)
-            out.append("[" if index else "(")
-            i += 1
-            continue
-        if t == "]":
-            if not brackets:
-                raise Unavailable("a ] without its [")
-            out.append("]" if brackets.pop() else ")")
-            i += 1
-            continue
-        if t in "&~":  # an alignment point, a tie
-            out.append(" ")
-            i += 1
-            continue
-        if t.isspace() or t in "{}()|+-*/^_=<>.,:0123456789!":
-            out.append(t)
-            i += 1
-            continue
-        if t in _DELIMS:
-            out.append(f" {_DELIMS[t]} ")
-            i += 1
-            continue
-        if t.startswith("\\"):
-            cmd = t[1:]
-            if cmd in _DROP or t == "\\\\":
-                if cmd in ("left", "right") and i + 1 < n and toks[i + 1] == ".":
-                    i += 1
-                out.append(" ")
-                i += 1
-                continue
-            if cmd in _DROP_ARG:
-                j = i + 1
-                while j < n and toks[j].isspace():
-                    j += 1
-                if j < n and toks[j] == "{":
-                    depth = 0
-                    while j < n:
-                        depth += {"{": 1, "}": -1}.get(toks[j], 0)
-                        j += 1
-                        if depth == 0:
-                            break
-                i = j
-                continue
-            if cmd in _KEEP or cmd in _REL_COMMANDS:
-                out.append(t + " ")
-                i += 1
-                continue
-            raise Unavailable(f"{t} is a command the second reader does not take as the project does")
-        raise Unavailable(f"{t!r} is not spelled by a declaration")
+        text, i = _unspelled(toks, i, out, brackets)
+        out.append(text)
     text = "".join(out)
     if re.search(r"\d\s+\.?\d", text):  # 65\,536: a digit group or a product, as one reads it
         raise Unavailable("digits separated by a space (a digit group or a product)")
     return text, names, calls
+
+
+def _entries(spellings, functions):
+    """(spelling tokens, object, is a function) for every spelling, the longest first."""
+    entries = [(_spelling_tokens(tex), obj, False) for tex, obj in spellings.items()]
+    entries += [(_spelling_tokens(tex), fn, True) for tex, fn in functions.items()]
+    entries = [e for e in entries if e[0]]
+    entries.sort(key=lambda e: -len(e[0]))
+    return entries
+
+
+def _spelled(toks, i, entries):
+    """The longest spelling that starts at token i: (end index, object, is a function) or None."""
+    for want, obj, is_fn in entries:
+        if want[0] != toks[i]:
+            continue
+        end = _match(toks, i, want)
+        if end is not None:
+            return end, obj, is_fn
+    return None
+
+
+def _unspelled(toks, i, out, brackets):
+    """The text for token i that is no spelling (``out``: the text so far; ``brackets``: for each
+    open ``[``, is it a root index?): (text, next index)."""
+    t = toks[i]
+    if t == "[":  # a bracket groups as a parenthesis does, but after \sqrt it is the index
+        prev = "".join(out).rstrip()
+        index = prev.endswith("\\sqrt") or prev.endswith("\\sqrt ")
+        brackets.append(index)
+        return ("[" if index else "("), i + 1
+    if t == "]":
+        if not brackets:
+            raise Unavailable("a ] without its [")
+        return ("]" if brackets.pop() else ")"), i + 1
+    if t in "&~":  # an alignment point, a tie
+        return " ", i + 1
+    if t.isspace() or t in "{}()|+-*/^_=<>.,:0123456789!":
+        return t, i + 1
+    if t in _DELIMS:
+        return f" {_DELIMS[t]} ", i + 1
+    if t.startswith("\\"):
+        return _command(toks, i)
+    raise Unavailable(f"{t!r} is not spelled by a declaration")
+
+
+def _command(toks, i):
+    """The text for the control word at token i: (text, next index)."""
+    t, n = toks[i], len(toks)
+    cmd = t[1:]
+    if cmd in _DROP or t == "\\\\":
+        if cmd in ("left", "right") and i + 1 < n and toks[i + 1] == ".":
+            i += 1
+        return " ", i + 1
+    if cmd in _DROP_ARG:
+        j = i + 1
+        while j < n and toks[j].isspace():
+            j += 1
+        if j < n and toks[j] == "{":
+            depth = 0
+            while j < n:
+                depth += {"{": 1, "}": -1}.get(toks[j], 0)
+                j += 1
+                if depth == 0:
+                    break
+        return "", j
+    if cmd in _KEEP or cmd in _REL_COMMANDS:
+        return t + " ", i + 1
+    raise Unavailable(f"{t} is a command the second reader does not take as the project does")
 
 
 # ------------------------------------------------------------------ splitting into parts
