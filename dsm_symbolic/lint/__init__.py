@@ -117,7 +117,8 @@ def lint_file(path) -> LintReport:
             s.role = RL.role(s, item, n == lead, seen)
         RL.note(item, seen)
         if got:
-            RS.record(where["stated"], got[lead] if len(got) > lead else got[0], item)
+            RS.record(where["stated"], got[lead] if len(got) > lead else got[0], item,
+                      refuted=any(s.verdict == REFUTED for s in got))
         steps.extend(got)
     return LintReport(
         file=paper.file, steps=steps,
@@ -448,10 +449,11 @@ def _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx):
     def decide(x, y):
         return J.equality(x, y, x, y, la, lb, lctx) if rel == "=" else J.nc("an inequality of limits")
 
-    v = RS.limit_step(a_raw, b_raw, ch, k, decide, lctx["stated"], lambda e: e)
+    signs = J.signed_names(None, lctx)
+    v = RS.limit_step(a_raw, b_raw, ch, k, decide, lctx["stated"], lambda e: e, signs)
     if v.verdict != VERIFIED and defs:
         w = RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k, decide, lctx["stated"],
-                          lambda e: _subs(e, defs))
+                          lambda e: _subs(e, defs), signs)
         v = w if w.verdict == VERIFIED else v
     return v
 

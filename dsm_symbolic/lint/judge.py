@@ -307,6 +307,9 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
     if _expands_to_zero(d):
         return Verdict(VERIFIED, "the same expression on both sides (expanded)",
                        "exact: identical after expansion, for all complex values")
+    signed = _under_signs(d, syms, ctx)
+    if signed is not None:
+        return signed
     (ra, rb), _ = _real([a, b])
     unreal = sorted(s.name for s in syms - ctx.get("real", set()))
     if unreal:
@@ -321,6 +324,48 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
     why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
     return nc((f"{why}; " if why else "") + "with |.|, sign or radicals its truth may depend on "
               "signs lint does not know")
+
+
+def signed_names(syms, ctx):
+    """{name: +1 or -1} for the names of ``syms`` (None: any) the paper states positive or
+    negative (a name with both gets neither)."""
+    by_name = ctx.get("all_facts", {})
+    facts = [f for s in (by_name if syms is None else syms) for f in by_name.get(s, ())] \
+        or list(ctx.get("facts", ()))
+    out = {}
+    for f in facts:
+        if isinstance(f, (sp.StrictGreaterThan, sp.StrictLessThan)) and f.rhs == 0 \
+                and isinstance(f.lhs, sp.Symbol) and (syms is None or f.lhs in syms):
+            sign = 1 if isinstance(f, sp.StrictGreaterThan) else -1
+            if out.setdefault(f.lhs, sign) != sign:
+                return {}
+    return out
+
+
+def _under_signs(d, syms, ctx):
+    """VERIFIED if the difference ``d`` of an equality with radicals, ``|.|`` or sign vanishes
+    with each name the paper states positive written ``y**2`` (negative: ``-y**2``), ``y > 0``:
+    then ``sqrt``, ``|.|`` and sign of those names evaluate exactly, and what is left must be
+    the rational function 0 (so the step holds for every value of the other names); None
+    otherwise (never a refutation: a nonzero rest may still vanish where the paper's other
+    conditions hold)."""
+    signs = signed_names(syms, ctx)
+    if not signs or not small(d, 4 * _EXPAND_OPS):
+        return None
+    reps = {s: sign * sp.Symbol(f"{s.name}_sq", positive=True) ** 2 for s, sign in signs.items()}
+    try:
+        rest = d.xreplace(reps)
+        if not _is_rational_function(rest):
+            rest = sp.powsimp(sp.expand(rest), force=False)
+        if not (_is_rational_function(rest) and _zero(rest)):
+            return None
+    except (TypeError, ValueError, ArithmeticError, RecursionError):
+        return None
+    facts = ", ".join(f"{s.name} {'>' if sign > 0 else '<'} 0" for s, sign in
+                      sorted(signs.items(), key=lambda kv: kv[0].name))
+    return Verdict(VERIFIED, f"equal under the paper's sign facts {facts} (each such name the square "
+                   "of a positive one, radicals and |.| taken exactly)",
+                   "exact: rational-function identity after the sign substitution")
 
 
 #: largest difference (SymPy nodes) that is expanded to look for a 0

@@ -24,9 +24,11 @@ MAX_LIMIT_OPS = 120
 _ROUNDS = 3
 
 
-def record(results, step, item):
+def record(results, step, item, refuted=False):
     """Note ``item``'s first step as a result if it is a claimed ``X = e`` that lint did not
-    refute (``e`` not a number: a number is a value to check, not a formula)."""
+    refute (``e`` not a number: a number is a value to check, not a formula).  A chain of
+    equalities ``X = e_1 = ... = e_n`` none of whose steps is refuted (``refuted``: some is)
+    gives ``X = e_n``, its last form."""
     ch = item.chain
     if ch is not None and step.method == "definition" and ch.relations[0] == "=":
         value = ch.parts[1]
@@ -34,9 +36,10 @@ def record(results, step, item):
             # a constant in closed form (gamma = 2 Gamma(5/4)/...): the same in the whole paper
             results.setdefault(ch.parts[0], []).append((value, item.line, step.latex))
         return
-    if ch is None or step.role or step.relation != "=" or step.verdict == "REFUTED" or len(ch.relations) != 1:
+    if ch is None or step.role or step.relation != "=" or step.verdict == "REFUTED" or refuted \
+            or any(r != "=" for r in ch.relations) or ch.part_limits:
         return
-    name, value = ch.parts[0], ch.parts[1]
+    name, value = ch.parts[0], ch.parts[-1]
     if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
             and name not in value.free_symbols:
         results.setdefault(name, []).append((value, item.line, step.latex))
@@ -86,10 +89,55 @@ def retry(v, decide, a, b, results, subs, refute=True):
     return v
 
 
-def limit_value(expr, limits):
+def limit_value(expr, limits, signs=None):
     """``expr`` at the limit point(s) ``limits`` ((var, target), innermost last) when it is a
     rational function whose reduced denominator does not vanish identically there (then the
-    limit is the value, for generic values of the other names); None otherwise."""
+    limit is the value, for generic values of the other names); None otherwise.
+
+    ``signs`` ({name: +1 or -1}, the names the paper states positive or negative): an
+    expression with radicals of those names is read with each written ``s * y**2`` (``y > 0``),
+    which makes ``sqrt`` exact; a limit ``x -> c`` of such a name is then ``y -> sqrt(s c)``
+    (a limit inside the stated sign, from that side), and the value is written back in ``x``."""
+    if signs and not _rational(expr):
+        return _limit_under_signs(expr, limits, signs)
+    return _rational_limit(expr, limits)
+
+
+def _rational(e):
+    from .. import ratfunc
+
+    try:
+        ratfunc._symbols(e.xreplace({sp.pi: sp.Dummy("pi")}))
+        return True
+    except ratfunc._NotRational:
+        return False
+
+
+def _limit_under_signs(expr, limits, signs):
+    """:func:`limit_value` through the substitution ``x = s * y**2`` of the signed names."""
+    if not isinstance(expr, sp.Expr):
+        return None
+    signs = {x: s for x, s in signs.items() if x in expr.free_symbols}
+    ys = {x: sp.Symbol(f"{x.name}_sq", positive=True) for x in signs}
+    new = []
+    for var, target in limits:
+        if var in signs:
+            if not (isinstance(target, sp.Expr) and target.is_Rational and signs[var] * target >= 0):
+                return None
+            root = sp.sqrt(signs[var] * target)
+            if not root.is_Rational:
+                return None
+            var, target = ys[var], root
+        elif isinstance(target, sp.Basic) and target.free_symbols & set(signs):
+            return None
+        new.append((var, target))
+    val = _rational_limit(expr.xreplace({x: signs[x] * y ** 2 for x, y in ys.items()}), new)
+    if val is None:
+        return None
+    return val.xreplace({y: sp.sqrt(signs[x] * x) for x, y in ys.items()})
+
+
+def _rational_limit(expr, limits):
     from .. import ratfunc
     from .functions import small
 
@@ -111,16 +159,17 @@ def limit_value(expr, limits):
     return e
 
 
-def limit_step(a, b, ch, k, decide, results, subs):
+def limit_step(a, b, ch, k, decide, results, subs, signs=None):
     """The verdict of ``a = b`` (sides ``k``, ``k + 1`` of ``ch``) with its limits evaluated,
-    after the results and definitions: VERIFIED or NOT-CHECKABLE, never REFUTED."""
+    after the results and definitions: VERIFIED or NOT-CHECKABLE, never REFUTED (``signs``: the
+    paper's sign facts, for :func:`limit_value`)."""
     from .judge import NOT_CHECKABLE, VERIFIED, Verdict, nc
 
     (a2, b2), used = substituted([a, b], results, subs)
     sides = []
     for side, j in ((a2, k), (b2, k + 1)):
         lims = ch.part_limits.get(j, ())
-        val = limit_value(side, lims) if lims else side
+        val = limit_value(side, lims, signs) if lims else side
         if val is None:
             return nc("a limit lint does not evaluate (not a rational function continuous at the point)")
         sides.append(val)
