@@ -30,6 +30,7 @@ import sympy as sp
 from ..latex.convert import CONNECTIVES
 from . import functions as F
 from . import judge as J
+from . import premises as PR
 from . import reader as R
 from . import results as RS
 from . import roles as RL
@@ -61,6 +62,8 @@ class Step:
     definitions: list = field(default_factory=list)
     #: "definition", "assumption" or "" (a relation the paper claims): :mod:`.roles`
     role: str = ""
+    #: the two sides of an equality as decided (definitions and functions applied), or None
+    sides: tuple | None = field(default=None, repr=False, compare=False)
 
     def to_json(self):
         return {"line": self.line, "label": self.label, "kind": self.kind, "latex": self.latex,
@@ -107,7 +110,9 @@ def lint_file(path) -> LintReport:
     for f in paper.facts:
         for s in f.free_symbols:
             by_name.setdefault(s, []).append(f)
-    where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}, "stated": {}}
+    where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}, "stated": {},
+             "premises": {}}
+    signs = J.signed_names(None, {"all_facts": by_name})
     seen: set = set()        # names that already had an equation (for the roles)
     for item in paper.items:
         _scope(item, defs, where)
@@ -116,6 +121,7 @@ def lint_file(path) -> LintReport:
         for n, s in enumerate(got):
             s.role = RL.role(s, item, n == lead, seen)
         RL.note(item, seen)
+        _restatements(item, got, where["premises"], signs)
         if got:
             RS.record(where["stated"], got[lead] if len(got) > lead else got[0], item,
                       refuted=any(s.verdict == REFUTED for s in got))
@@ -124,6 +130,25 @@ def lint_file(path) -> LintReport:
         file=paper.file, steps=steps,
         definitions=[d.describe() for d in made],
         facts=[sp.sstr(f) for f in paper.facts], macros=paper.macros.describe())
+
+
+def _restatements(item, got, store, signs):
+    """Decide the claimed equalities of ``item`` that restate an earlier equation of its
+    section (:mod:`.premises`), then remember its own equation (first side = last side)."""
+    PR.enter(store, item.section)
+    for s in got:
+        if s.verdict == NOT_CHECKABLE and not s.role and s.relation == "=" and s.sides is not None:
+            hit = PR.restates(*s.sides, store, signs)
+            if hit is not None:
+                line, latex, what = hit
+                s.verdict, s.method = VERIFIED, "exact: the same equation as an earlier one"
+                s.reason = (f"restates {what}the paper's equation {latex} (line {line}): the numerators "
+                            f"differ by a factor that does not vanish (before: {s.reason})")
+    eqs = [s for s in got if s.sides is not None]
+    ch = item.chain
+    if eqs and ch is not None and all(r == "=" for r in ch.relations) and not ch.part_limits \
+            and not any(s.verdict == REFUTED for s in got) and len(eqs) == len(ch.relations):
+        PR.note(store, item.line, item.latex.strip(), eqs[0].sides[0], eqs[-1].sides[1])
 
 
 def _scope(item, defs, where):
@@ -379,9 +404,10 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     a_raw, b_raw = ch.parts[k], ch.parts[k + 1]
     step = dict(base, latex=f"{la} {rel} {lb}", relation=rel)
     used = _used((a_raw, b_raw), defs)
+    lim = k in ch.part_limits or k + 1 in ch.part_limits
     if rel in _NOT_READ:
         v = J.nc(_NOT_READ[rel])
-    elif k in ch.part_limits or k + 1 in ch.part_limits:
+    elif lim:
         lctx = dict(ctx, derivation=False, known={}, constant_side=False)
         v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \
             _limit(a_raw, b_raw, ch, k, la, lb, defs, dict(ctx, derivation=False, known={}, constant_side=False))
@@ -423,8 +449,9 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                                                      dict(sctx, facts=_facts_on(ctx["all_facts"], (x, y)))),
                          a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs), refute=False)
     v = _parts_read_real(v, la + " " + lb)
+    sides = (_subs(a_raw, defs), _subs(b_raw, defs)) if rel == "=" and not lim else None
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
-                counterexample=v.counterexample, definitions=used)
+                counterexample=v.counterexample, definitions=used, sides=sides)
 
 
 _PARTS = re.compile(r"\\(?:Im|Re|Imag|Real)(?![A-Za-z])|\\operatorname\s*\{\s*(?:Im|Re)\s*\}")

@@ -1,0 +1,101 @@
+"""dsm lint: an equation that restates an earlier one of its section, or its real or imaginary
+part (:mod:`dsm_symbolic.lint.premises`).
+
+A true restatement is VERIFIED and names the earlier equation, a false edit of it is never
+VERIFIED and never REFUTED (it may be a new condition), an equivalent rewrite keeps the verdict,
+and a factor that may vanish (a name with no stated sign) keeps it undecided.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from dsm_symbolic.lint import REFUTED, VERIFIED, lint_file
+
+LOOP = r"""\section{Loop}
+The plant has the gain $k > 0$ and the lag $T > 0$, the relay the level $M > 0$:
+\begin{equation}
+  W(s) = \frac{k}{s(Ts + 1)^2} .
+\end{equation}
+The relay has the describing function
+\begin{equation}
+  N(A) = \frac{4M}{\pi A} ,
+\end{equation}
+and a periodic motion requires
+\begin{equation}
+  1 + N(A)\,W(j\omega) = 0 .
+\end{equation}
+Its imaginary part vanishes where
+\begin{equation}
+  %s .
+\end{equation}
+"""
+
+
+def lint_text(tmp_path, body):
+    f = tmp_path / "p.tex"
+    f.write_text("\\documentclass{article}\n\\begin{document}\n" + body + "\n\\end{document}\n")
+    return lint_file(f)
+
+
+def show(rep):
+    return "\n".join(f"{s.line} {s.latex!r}: {s.verdict} [{s.role}] ({s.reason})" for s in rep.steps)
+
+
+def last(rep):
+    return [s for s in rep.steps if not s.role][-1]
+
+
+@pytest.mark.parametrize("step,verdict", [
+    (r"\omega^2 T^2 = 1", VERIFIED),
+    (r"1 = T^2\omega^2", VERIFIED),            # the same equation, sides swapped
+    (r"T^2\omega^2 - 1 = 0", VERIFIED),        # ... and moved to one side
+    (r"\omega^2 T^2 = 2", None),               # a false edit
+    (r"\omega T = 1", None),                   # implied for positive values only: not a restatement
+    (r"\omega^2 T = 1", None),
+])
+def test_the_imaginary_part_of_a_posed_equation(tmp_path, step, verdict):
+    rep = lint_text(tmp_path, LOOP % step)
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+    got = last(rep)
+    if verdict is None:
+        assert got.verdict != VERIFIED, show(rep)
+    else:
+        assert got.verdict == verdict, show(rep)
+        assert "imaginary part" in got.reason and "1 + N(A)" in got.reason
+
+
+def test_a_factor_that_may_vanish_keeps_it_undecided(tmp_path):
+    # without M > 0 the imaginary part also vanishes at M = 0
+    rep = lint_text(tmp_path, (LOOP % r"\omega^2 T^2 = 1").replace(", the relay the level $M > 0$", ""))
+    assert last(rep).verdict != VERIFIED, show(rep)
+
+
+@pytest.mark.parametrize("step,verdict", [
+    (r"x^2 + 2x - 3 = 0", VERIFIED),
+    (r"(x + 1)^2 = 4", VERIFIED),
+    (r"x^2 + 2x - 4 = 0", None),
+    (r"x + 3 = 0", None),                      # one of its roots: a consequence, not a restatement
+])
+def test_a_real_equation_written_again(tmp_path, step, verdict):
+    body = ("\\section{A}\nThe state satisfies\n\\begin{equation}\n  x^2 + 2x = 3 ,\n\\end{equation}\n"
+            "which gives\n\\begin{equation}\n  " + step + " .\n\\end{equation}\n")
+    rep = lint_text(tmp_path, body)
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+    got = last(rep)
+    assert (got.verdict != VERIFIED) if verdict is None else (got.verdict == verdict), show(rep)
+
+
+def test_an_equation_of_another_section_is_not_used(tmp_path):
+    body = ("\\section{A}\nThe state satisfies\n\\begin{equation}\n  x^2 + 2x = 3 ,\n\\end{equation}\n"
+            "\\section{B}\nwhich gives\n\\begin{equation}\n  x^2 + 2x - 3 = 0 .\n\\end{equation}\n")
+    rep = lint_text(tmp_path, body)
+    assert last(rep).verdict != VERIFIED, show(rep)
+
+
+def test_a_refuted_equation_is_no_premise(tmp_path):
+    body = ("\\section{A}\nThen\n\\begin{equation}\n  y = x + x = 3x ,\n\\end{equation}\n"
+            "which gives\n\\begin{equation}\n  y - 3x = 0 .\n\\end{equation}\n")
+    rep = lint_text(tmp_path, body)
+    assert any(s.verdict == REFUTED for s in rep.steps), show(rep)
+    assert last(rep).verdict != VERIFIED, show(rep)
