@@ -99,3 +99,38 @@ def test_a_refuted_equation_is_no_premise(tmp_path):
     rep = lint_text(tmp_path, body)
     assert any(s.verdict == REFUTED for s in rep.steps), show(rep)
     assert last(rep).verdict != VERIFIED, show(rep)
+
+
+RESULTS = (LOOP % r"\omega^2 T^2 = 1") + r"""and its real part then fixes the amplitude:
+\begin{equation}
+  %s , \qquad %s .
+\end{equation}
+"""
+
+
+def _step(rep, name):
+    return next(s for s in rep.steps if s.latex.startswith(name))
+
+
+@pytest.mark.parametrize("omega,amp,verdicts", [
+    (r"\omega^\star = \frac{1}{T}", r"A^\star = \frac{2kMT}{\pi}", (VERIFIED, VERIFIED)),
+    (r"\omega^\star = 1/T", r"A^\star = \frac{2MTk}{\pi}", (VERIFIED, VERIFIED)),   # rewritten
+    (r"\omega^\star = \frac{1}{T}", r"A^\star = \frac{4kMT}{\pi}", (VERIFIED, None)),  # a wrong amplitude
+    (r"\omega^\star = \frac{2}{T}", r"A^\star = \frac{2kMT}{\pi}", (None, None)),      # a wrong frequency
+])
+def test_results_that_solve_the_posed_equation(tmp_path, omega, amp, verdicts):
+    rep = lint_text(tmp_path, RESULTS % (omega, amp))
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+    for name, verdict in zip((r"\omega^\star", "A^\\star"), verdicts):
+        got = _step(rep, name)
+        if verdict is None:
+            assert got.verdict != VERIFIED, show(rep)
+        else:
+            assert got.verdict == verdict, show(rep)
+            assert "solves" in got.reason
+
+
+def test_an_accented_name_is_another_quantity(tmp_path):
+    # \tilde\omega is not the value of omega: no substitution, no verdict from the equation
+    rep = lint_text(tmp_path, RESULTS % (r"\tilde\omega = \frac{1}{T}", r"\tilde A = \frac{2kMT}{\pi}"))
+    assert all(s.verdict != VERIFIED for s in rep.steps if "tilde" in s.latex), show(rep)

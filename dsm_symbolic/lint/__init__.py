@@ -136,6 +136,16 @@ def _restatements(item, got, store, signs):
     """Decide the claimed equalities of ``item`` that restate an earlier equation of its
     section (:mod:`.premises`), then remember its own equation (first side = last side)."""
     PR.enter(store, item.section)
+    results = {s.sides[0]: s.sides[1] for s in got
+               if s.verdict == NOT_CHECKABLE and not s.role and s.relation == "=" and s.sides is not None
+               and isinstance(s.sides[0], sp.Symbol) and isinstance(s.sides[1], sp.Expr)
+               and s.sides[1].free_symbols and s.sides[0] not in s.sides[1].free_symbols}
+    for name, (line, latex, what) in (PR.solved(results, store, signs) if results else {}).items():
+        for s in got:
+            if s.verdict == NOT_CHECKABLE and s.sides is not None and getattr(s.sides[0], "name", None) == name:
+                s.verdict, s.method = VERIFIED, "exact: the results solve an earlier equation"
+                s.reason = (f"solves {what}the paper's equation {latex} (line {line}), {name} for the "
+                            f"unknown it is named after, with the results stated before it in the section (before: {s.reason})")
     for s in got:
         if s.verdict == NOT_CHECKABLE and not s.role and s.relation == "=" and s.sides is not None:
             hit = PR.restates(*s.sides, store, signs)

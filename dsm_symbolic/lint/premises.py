@@ -15,6 +15,11 @@ equations printed before it in the same section (the last :data:`WINDOW`):
   judged where it is printed.
 * never REFUTED: a step that is no such restatement may be a new condition, a result fixed by
   other equations, or the earlier equation evaluated at other values.
+
+A result ``X = e`` of a decorated name (``\\omega^\\star = 1/\\sqrt{T\\mu}``, ``A_h = ...``) is
+the value of the unknown it is named after (``\\omega``, ``A``; an accent, ``\\tilde\\omega``,
+makes another quantity): it is VERIFIED when it solves an earlier equation of the section
+(:func:`solved`), and likewise never REFUTED.
 """
 
 from __future__ import annotations
@@ -82,9 +87,12 @@ def enter(store, section):
 
 def note(store, line, latex, a, b):
     """Remember the equation ``a = b`` printed at ``line``."""
-    got = forms(difference(a, b))
+    diff = difference(a, b)
+    if isinstance(a, sp.Symbol) and diff is not None and a not in b.free_symbols:
+        store.setdefault("results", {})[a] = b  # a result: used with the next ones of the section
+    got = forms(diff)
     if got:
-        store.setdefault("equations", []).append((line, latex, got))
+        store.setdefault("equations", []).append((line, latex, got, diff))
         del store["equations"][:-WINDOW]
 
 
@@ -107,7 +115,7 @@ def restates(a, b, store, signs):
     mine = _numerator(diff) if isinstance(diff, sp.Expr) and not diff.has(sp.I) else None
     if mine is None:
         return None
-    for line, latex, got in reversed(store.get("equations", [])):
+    for line, latex, got, _ in reversed(store.get("equations", [])):
         for what, num in got:
             if not (mine.free_symbols - {_PI}) <= (num.free_symbols | set(signs)):
                 continue
@@ -119,3 +127,84 @@ def restates(a, b, store, signs):
             if ratio != 0 and _nonvanishing(top, signs) and _nonvanishing(bottom, signs):
                 return line, latex, what
     return None
+
+
+def _base(name):
+    """The name a result stands for: ``omegastar`` -> ``omega``, ``A_h`` -> ``A`` (a star or a
+    subscript marks the value of the quantity; an accent makes another quantity)."""
+    base = name.split("_")[0]
+    return base[:-4] if base.endswith("star") and len(base) > 4 else base
+
+
+def solved(values, store, signs):
+    """Which results of one item solve an earlier equation of the section.
+
+    ``values``: {result name: value}.  Each result ``X`` stands for the unknown of the earlier
+    equation named as its base (``omega^\\star`` for ``omega``); the results stated before in
+    the section are substituted with them (``A^\\star`` after ``\\omega^\\star``), each signed
+    name is written ``s * y**2`` (``y > 0``, radicals exact).  A form of the equation (itself,
+    or its real or imaginary part) in no names but the substituted unknowns and the paper's
+    signed parameters that vanishes so, and not without ``X``'s value, credits ``X``.  Returns
+    {result name: (line, latex, what)}."""
+    got = {}
+    together = {**store.get("results", {}), **values}
+    for line, latex, _, diff in reversed(store.get("equations", [])):
+        for name, hit in _solves(together, line, latex, diff, signs).items():
+            if sp.Symbol(name) not in values:
+                continue
+            got.setdefault(name, hit)
+    return got
+
+
+def _solves(values, line, latex, diff, signs):
+    """:func:`solved` for one earlier equation ``diff = 0``: a result is credited by a form
+    that vanishes with it and not without it (its value is what makes the form vanish)."""
+    by_name = {s.name: s for s in diff.free_symbols}
+    unknown = {x: by_name[_base(x.name)] for x in values
+               if _base(x.name) != x.name and _base(x.name) in by_name and x not in diff.free_symbols}
+    if not unknown:
+        return {}
+    subs = {u: values[x] for x, u in unknown.items()}
+    got = {}
+    for what, real in ((("the real part of ", True), ("the imaginary part of ", False))
+                       if diff.has(sp.I) else (("", None),)):
+        form = _form(diff, real)
+        if form is None or not form.free_symbols <= set(subs) | set(signs):
+            continue
+        if not _vanishes(diff, real, subs, signs):
+            continue
+        for x, u in unknown.items():
+            if u in form.free_symbols and x.name not in got and \
+                    _vanishes(diff, real, {k: v for k, v in subs.items() if k != u}, signs) is False:
+                got[x.name] = (line, latex, what)
+    return got
+
+
+def _vanishes(diff, real, subs, signs):
+    """Does the form of ``diff`` (itself, or its real or imaginary part) vanish identically with
+    ``subs`` and each signed name written ``s * y**2``?  True, False, or None (not decided)."""
+    from .judge import _is_rational_function, _zero
+
+    reps = {y: sign * sp.Symbol(f"{y.name}_sq", positive=True) ** 2 for y, sign in signs.items()}
+    try:
+        sub = diff.xreplace({k: v.xreplace(reps) for k, v in subs.items()}).xreplace(reps)
+        if not F.small(sub, MAX_OPS):
+            return None
+        rest = sub if real is None else F._part(sub, real)
+    except (TypeError, ValueError, ArithmeticError, RecursionError, NotImplementedError):
+        return None
+    if not _is_rational_function(rest):
+        return None
+    return _zero(rest)
+
+
+def _form(diff, real):
+    """``diff`` itself (``real`` None) or its real or imaginary part (names real), or None."""
+    if real is None:
+        return diff
+    if not F._rational_in_i(diff):
+        return None
+    try:
+        return F._part(diff, real)
+    except (TypeError, ValueError, ArithmeticError, RecursionError, NotImplementedError):
+        return None
