@@ -460,6 +460,8 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                          a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs), refute=False)
     v = _parts_read_real(v, la + " " + lb)
     sides = (_subs(a_raw, defs), _subs(b_raw, defs)) if rel == "=" and not lim else None
+    if sides is not None and (ctx["blocked"] or J.reading_problem(la, lb, (a_raw, b_raw) + sides, ctx)):
+        sides = None  # (a step that may be misread neither restates an equation nor is one)
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used, sides=sides)
 

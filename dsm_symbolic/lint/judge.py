@@ -199,6 +199,14 @@ def structure_problem(latex, objs, ctx):
     return ""
 
 
+def reading_problem(la, lb, objs, ctx):
+    """Why the sides printed ``la``, ``lb`` (read as ``objs``) may be misread, or '': what keeps
+    an identity from being decided, and a step from restating or being restated."""
+    latex = la + " ; " + lb
+    hard, soft = paren_problem(latex, ctx["functions"], ctx.get("applied", ()), _scalars(ctx))
+    return hard or soft or structure_problem(latex, objs, ctx) or N.inner_decimal(la, lb)
+
+
 # ------------------------------------------------------------------ helpers
 
 
