@@ -134,3 +134,91 @@ def test_an_accented_name_is_another_quantity(tmp_path):
     # \tilde\omega is not the value of omega: no substitution, no verdict from the equation
     rep = lint_text(tmp_path, RESULTS % (r"\tilde\omega = \frac{1}{T}", r"\tilde A = \frac{2kMT}{\pi}"))
     assert all(s.verdict != VERIFIED for s in rep.steps if "tilde" in s.latex), show(rep)
+
+
+HYSTERESIS = r"""\section{Harmonic balance}
+The loop has $\tau > 0$ and
+\begin{equation}
+  G(s) = \frac{K}{s(\tau s + 1)} ,
+\end{equation}
+and for $a > b$ the switch has
+\begin{equation}
+  N(a) = \frac{4}{\pi a}\left(\sqrt{1 - \frac{b^2}{a^2}} - i\,\frac{b}{a}\right) ,
+\end{equation}
+and a periodic motion requires
+\begin{equation}
+  G(i\omega) = -\frac{1}{N(a)} .
+\end{equation}
+The imaginary part balances where
+\begin{equation}
+  %s .
+\end{equation}
+"""
+
+
+@pytest.mark.parametrize("step,verdict", [
+    (r"\frac{K}{\omega_p(1 + \omega_p^2\tau^2)} = \frac{\pi b}{4}", VERIFIED),   # at omega = omega_p
+    (r"\frac{K}{\omega(1 + \omega^2\tau^2)} = \frac{\pi b}{4}", VERIFIED),
+    (r"\tau^2\omega_p^3 + \omega_p = \frac{4K}{\pi b}", VERIFIED),             # rewritten
+    (r"\tau^2\omega_p^3 + \omega_p = \frac{2K}{\pi b}", None),                 # a false edit
+    (r"\frac{K}{\tilde\omega(1 + \tilde\omega^2\tau^2)} = \frac{\pi b}{4}", None),  # another quantity
+])
+def test_the_part_of_an_equation_with_a_radical_and_a_value_name(tmp_path, step, verdict):
+    rep = lint_text(tmp_path, HYSTERESIS % step)
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+    got = last(rep)
+    if verdict is None:
+        assert got.verdict != VERIFIED, show(rep)
+    else:
+        assert got.verdict == verdict, show(rep)
+        assert "imaginary part" in got.reason
+
+
+TWO_ELEMENTS = r"""\section{Describing functions}
+The gains are $M, k_1, k_2 > 0$, the actuator lag $\mu > 0$ and
+\begin{equation}
+  G(s) = \frac{1}{s(\mu s + 1)^2} .
+\end{equation}
+The relay has
+\begin{equation}
+  N_{\mathrm{S}}(a) = \frac{4M}{\pi a} ,
+\end{equation}
+the second element
+\begin{equation}
+  N_{\mathrm{ST}}(a, \omega) = \frac{k_1}{\sqrt{a}} - i\,\frac{4 k_2}{\pi a\omega} .
+\end{equation}
+A periodic motion requires
+\begin{equation}
+  G(i\omega) = -\frac{1}{N(a, \omega)} .
+\end{equation}
+Its real part reads
+\begin{equation}
+  %s .
+\end{equation}
+"""
+
+
+@pytest.mark.parametrize("step,verdict", [
+    (r"2\mu\omega^2 = k_1/\sqrt{a}", VERIFIED),       # the real part of N = -1/G(i w)
+    (r"\frac{k_1}{\sqrt{a}} = 2\mu\omega^2", VERIFIED),
+    (r"\mu\omega^2 = k_1/\sqrt{a}", None),
+    (r"\omega(1 - \mu^2\omega^2) = 4k_2/(\pi a\omega)", VERIFIED),   # the imaginary part
+    (r"\omega(1 - \mu^2\omega^2) = 2k_2/(\pi a\omega)", None),
+])
+def test_the_parts_of_an_equation_solved_for_the_element(tmp_path, step, verdict):
+    rep = lint_text(tmp_path, TWO_ELEMENTS % step)
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+    got = last(rep)
+    assert (got.verdict != VERIFIED) if verdict is None else (got.verdict == verdict), show(rep)
+    if verdict is not None:
+        assert "inverse of both sides" in got.reason
+
+
+def test_an_element_with_two_definitions_of_its_arity_is_not_guessed(tmp_path):
+    two = TWO_ELEMENTS.replace(r"""A periodic motion""", r"""and a third one
+\begin{equation}
+  N_{\mathrm{T}}(a, \omega) = \frac{2 k_1}{\sqrt{a}} .
+\end{equation}
+A periodic motion""")
+    rep = lint_text(tmp_path, two % r"2\mu\omega^2 = k_1/\sqrt{a}")
+    assert last(rep).verdict != VERIFIED, show(rep)

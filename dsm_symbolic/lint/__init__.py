@@ -121,7 +121,7 @@ def lint_file(path) -> LintReport:
         for n, s in enumerate(got):
             s.role = RL.role(s, item, n == lead, seen)
         RL.note(item, seen)
-        _restatements(item, got, where["premises"], signs)
+        _restatements(item, got, where["premises"], signs, where["functions"])
         if got:
             RS.record(where["stated"], got[lead] if len(got) > lead else got[0], item,
                       refuted=any(s.verdict == REFUTED for s in got))
@@ -132,7 +132,7 @@ def lint_file(path) -> LintReport:
         facts=[sp.sstr(f) for f in paper.facts], macros=paper.macros.describe())
 
 
-def _restatements(item, got, store, signs):
+def _restatements(item, got, store, signs, functions):
     """Decide the claimed equalities of ``item`` that restate an earlier equation of its
     section (:mod:`.premises`), then remember its own equation (first side = last side)."""
     PR.enter(store, item.section)
@@ -150,15 +150,15 @@ def _restatements(item, got, store, signs):
         if s.verdict == NOT_CHECKABLE and not s.role and s.relation == "=" and s.sides is not None:
             hit = PR.restates(*s.sides, store, signs)
             if hit is not None:
-                line, latex, what = hit
+                line, latex, what, renamed = hit
                 s.verdict, s.method = VERIFIED, "exact: the same equation as an earlier one"
-                s.reason = (f"restates {what}the paper's equation {latex} (line {line}): the numerators "
+                s.reason = (f"restates {what}the paper's equation {latex} (line {line}{renamed}): the numerators "
                             f"differ by a factor that does not vanish (before: {s.reason})")
     eqs = [s for s in got if s.sides is not None]
     ch = item.chain
     if eqs and ch is not None and all(r == "=" for r in ch.relations) and not ch.part_limits \
             and not any(s.verdict == REFUTED for s in got) and len(eqs) == len(ch.relations):
-        PR.note(store, item.line, item.latex.strip(), eqs[0].sides[0], eqs[-1].sides[1])
+        PR.note(store, item.line, item.latex.strip(), eqs[0].sides[0], eqs[-1].sides[1], functions)
 
 
 def _scope(item, defs, where):
@@ -460,13 +460,25 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                          a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs), refute=False)
     v = _parts_read_real(v, la + " " + lb)
     sides = (_subs(a_raw, defs), _subs(b_raw, defs)) if rel == "=" and not lim else None
-    if sides is not None and (ctx["blocked"] or J.reading_problem(la, lb, (a_raw, b_raw) + sides, ctx)):
+    if sides is not None and J.reading_problem(la, lb, (a_raw, b_raw) + sides, _calls_read(ctx, sides)):
         sides = None  # (a step that may be misread neither restates an equation nor is one)
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used, sides=sides)
 
 
 _PARTS = re.compile(r"\\(?:Im|Re|Imag|Real)(?![A-Za-z])|\\operatorname\s*\{\s*(?:Im|Re)\s*\}")
+
+
+def _calls_read(ctx, sides):
+    """``ctx`` with the applications the sides hold counted as applied where they can be nothing
+    else: a function the paper prints on a left side (``N(A) = ...``), or one of two or more
+    arguments (``N(a, \\omega)``: a list in parentheses is no factor).  For :mod:`.premises`
+    they are applications, mapped to the paper's definitions there."""
+    from sympy.core.function import AppliedUndef
+
+    apps = {f.func.__name__ for o in sides if isinstance(o, sp.Basic) for f in o.atoms(AppliedUndef)
+            if f.func.__name__ in ctx["functions"] or len(f.args) >= 2}
+    return dict(ctx, applied=set(ctx["applied"]) | apps)
 
 
 def _parts_read_real(v, latex):

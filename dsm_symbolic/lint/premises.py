@@ -59,23 +59,57 @@ def _numerator(e):
 
 def forms(diff):
     """The equations ``diff = 0`` stands for: [(what, numerator)] -- itself when real, its
-    real and imaginary parts (names real) when it holds the imaginary unit."""
+    real and imaginary parts (names real, a radical of a real expression real) when it holds
+    the imaginary unit."""
     if not isinstance(diff, sp.Expr):
         return []
     if not diff.has(sp.I):
         num = _numerator(diff)
         return [("", num)] if num is not None else []
-    if not F._rational_in_i(diff) or not F.small(diff, MAX_OPS):
-        return []
     out = []
     for what, real in (("the real part of ", True), ("the imaginary part of ", False)):
-        try:
-            num = _numerator(F._part(diff, real))
-        except (TypeError, ValueError, ArithmeticError, RecursionError, NotImplementedError):
-            num = None
+        num = _numerator(_real_part(diff, real))
         if num is not None:
             out.append((what, num))
     return out
+
+
+def _real_part(z, real):
+    """Re z (``real``) or Im z of ``z``, rational in the names, i and radicals of real
+    expressions (each radical read as a real number), or None."""
+    if not F.small(z, MAX_OPS):
+        return None
+    radicals = {p: sp.Dummy("r", real=True) for p in z.atoms(sp.Pow)
+                if p.exp.is_Rational and not p.exp.is_Integer and not p.base.has(sp.I)}
+    w = z.xreplace(radicals)
+    if not F._rational_in_i(w):
+        return None
+    try:
+        part = F._part(w, real)
+        return part.xreplace({r: p for p, r in radicals.items()}) if radicals else part
+    except (TypeError, ValueError, ArithmeticError, RecursionError, NotImplementedError):
+        return None
+
+
+def _opaque_applied(e, functions):
+    """``e`` with an application of a function the paper does not define, ``N(a, \\omega)``,
+    read as the one function it defines of that base and arity (``N_{\\mathrm{ST}}(a,
+    \\omega)``); as it is where there is none or more than one."""
+    from sympy.core.function import AppliedUndef
+
+    if not isinstance(e, sp.Basic) or not functions:
+        return e
+    reps = {}
+    for app in e.atoms(AppliedUndef):
+        name = app.func.__name__
+        if name in functions:
+            continue
+        same = [f for f, (params, _) in functions.items()
+                if f != name and f.split("_")[0] == name and len(params) == len(app.args)]
+        if len(same) == 1:
+            params, body = functions[same[0]]
+            reps[app] = body.xreplace(dict(zip(params, app.args)))
+    return e.xreplace(reps) if reps else e
 
 
 def enter(store, section):
@@ -85,48 +119,96 @@ def enter(store, section):
         store["section"] = section
 
 
-def note(store, line, latex, a, b):
-    """Remember the equation ``a = b`` printed at ``line``."""
+def note(store, line, latex, a, b, functions=None):
+    """Remember the equation ``a = b`` printed at ``line`` (``functions``: the paper's, for an
+    application of one it does not define).  A complex equation ``L = R`` of two sides that are
+    not 0 also stands for ``1/L = 1/R`` (``G(i\\omega) = -1/N`` read as ``N = -1/G(i\\omega)``,
+    whose parts papers equate)."""
+    a, b = (F.apply(_opaque_applied(x, functions), functions or {}) if isinstance(x, sp.Basic) else x
+            for x in (a, b))
     diff = difference(a, b)
     if isinstance(a, sp.Symbol) and diff is not None and a not in b.free_symbols:
         store.setdefault("results", {})[a] = b  # a result: used with the next ones of the section
     got = forms(diff)
+    if diff is not None and diff.has(sp.I) and _reciprocal(a) and _reciprocal(b):
+        got += [(what + "the inverse of both sides of ", num)
+                for what, num in forms(difference(1 / a, 1 / b))]
     if got:
-        store.setdefault("equations", []).append((line, latex, got, diff))
+        store.setdefault("equations", []).append((line, latex, got, diff, _poles((a, b))))
         del store["equations"][:-WINDOW]
 
 
-def _nonvanishing(factor, signs):
-    """Is ``factor`` (a polynomial) a nonzero number times pi and powers of signed names?"""
+def _reciprocal(x):
+    """Is ``x`` printed as a nonzero number over something (``-1/N(a)``, ``1/(s(s+1))``), so
+    that it is nowhere 0 (then ``L = R`` and ``1/L = 1/R`` hold at the same points)?"""
+    top = sp.fraction(x)[0] if isinstance(x, sp.Expr) else None
+    return top is not None and top.is_number and top != 0
+
+
+def _poles(sides):
+    """The polynomials under a division in ``sides`` (and their factors): where one vanishes the
+    equation is not defined, so a factor among them cannot vanish where it holds."""
+    out = set()
+    for side in sides:
+        if not isinstance(side, sp.Basic):
+            continue
+        for p in side.atoms(sp.Pow):
+            if p.exp.is_Integer and p.exp < 0:
+                base = sp.expand(p.base.xreplace({sp.pi: _PI}))
+                out.add(base)
+                try:
+                    out |= {f for f, _ in sp.factor_list(base)[1]}
+                except (TypeError, ValueError, ArithmeticError, sp.PolynomialError):
+                    pass
+    return out
+
+
+def _nonvanishing(factor, signs, poles=frozenset()):
+    """Is ``factor`` (a polynomial) a nonzero number times pi, powers of signed names and powers
+    of ``poles``?"""
     for f in sp.Mul.make_args(factor):
         base = f.base if f.is_Pow and f.exp.is_Integer else f
         if base.is_Number and base != 0:
             continue
-        if base == _PI or base in signs:
+        if base == _PI or base in signs or base in poles or -base in poles:
             continue
         return False
     return True
 
 
 def restates(a, b, store, signs):
-    """``(line, latex, what)`` of the latest earlier equation that ``a = b`` restates, or
-    None."""
+    """``(line, latex, what, renamed)`` of the latest earlier equation that ``a = b``
+    restates, or None."""
     diff = difference(a, b)
     mine = _numerator(diff) if isinstance(diff, sp.Expr) and not diff.has(sp.I) else None
     if mine is None:
         return None
-    for line, latex, got, _ in reversed(store.get("equations", [])):
+    for line, latex, got, _, poles in reversed(store.get("equations", [])):
         for what, num in got:
-            if not (mine.free_symbols - {_PI}) <= (num.free_symbols | set(signs)):
+            mine_here, renamed = _renamed(mine, num, signs)
+            if not (mine_here.free_symbols - {_PI}) <= (num.free_symbols | set(signs)):
                 continue
             try:
-                ratio = sp.cancel(mine / num)
+                ratio = sp.cancel(mine_here / num)
             except (TypeError, ValueError, ArithmeticError, RecursionError, NotImplementedError):
                 continue
             top, bottom = sp.fraction(sp.factor(ratio))
-            if ratio != 0 and _nonvanishing(top, signs) and _nonvanishing(bottom, signs):
-                return line, latex, what
+            if ratio != 0 and _nonvanishing(top, signs, poles) and _nonvanishing(bottom, signs, poles):
+                return line, latex, what, renamed
     return None
+
+
+def _renamed(mine, num, signs):
+    """``mine`` with its one name that the earlier equation lacks read as the unknown it is
+    named after (``\\omega_p`` for ``\\omega``), when the equation has that unknown and ``mine``
+    does not; (numerator, what was renamed or '')."""
+    extra = mine.free_symbols - num.free_symbols - set(signs) - {_PI}
+    if len(extra) == 1:
+        (x,) = extra
+        named = [y for y in num.free_symbols - mine.free_symbols if y.name == _base(x.name) != x.name]
+        if len(named) == 1:
+            return mine.xreplace({x: named[0]}), f", {x.name} for {named[0].name}"
+    return mine, ""
 
 
 def _base(name):
@@ -148,7 +230,7 @@ def solved(values, store, signs):
     {result name: (line, latex, what)}."""
     got = {}
     together = {**store.get("results", {}), **values}
-    for line, latex, _, diff in reversed(store.get("equations", [])):
+    for line, latex, _, diff, _ in reversed(store.get("equations", [])):
         for name, hit in _solves(together, line, latex, diff, signs).items():
             if sp.Symbol(name) not in values:
                 continue

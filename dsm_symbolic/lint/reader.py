@@ -417,10 +417,18 @@ def _columns(latex):
     return False
 
 
+#: the arguments of a left side's call: plain names (and numbers), separated by commas
+_PLAIN_ARGS = re.compile(r"\s*(?:[A-Za-z0-9]|\\[A-Za-z]+|[_{}\s,])*(?:\)|\\right\s*\))")
+
+
 def _note_function(paper, chain):
-    """Record the atom of a left side printed as ``name(...)`` (``G(s) = ...``, ``x(t_0) = ...``)."""
-    m = _ATOM_CALL.match(part_latex(chain, 0))
-    if m:
+    """Record the atom of a left side printed as ``name(...)`` of plain names (``G(s) = ...``,
+    ``x(t_0) = ...``, ``N(A, \\omega) = ...``).  An atom before a compound argument
+    (``\\omega(1 - \\mu^2\\omega^2) = ...``) is not taken for a function here: such a step is
+    judged by the rules for a call where it is printed (:func:`~dsm_symbolic.lint.judge.paren_problem`)."""
+    text = part_latex(chain, 0)
+    m = _ATOM_CALL.match(text)
+    if m and _PLAIN_ARGS.match(text, m.end()):
         paper.functions.add(atom_key(m.group(1)))
 
 
