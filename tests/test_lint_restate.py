@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import pytest
 
-from dsm_symbolic.lint import REFUTED, VERIFIED, lint_file
+from dsm_symbolic.lint import REFUTED, VERIFIED
+
+from _lint import decided_as, last, lint_text, show
 
 LOOP = r"""\section{Loop}
 The plant has the gain $k > 0$ and the lag $T > 0$, the relay the level $M > 0$:
@@ -32,20 +34,6 @@ Its imaginary part vanishes where
 """
 
 
-def lint_text(tmp_path, body):
-    f = tmp_path / "p.tex"
-    f.write_text("\\documentclass{article}\n\\begin{document}\n" + body + "\n\\end{document}\n")
-    return lint_file(f)
-
-
-def show(rep):
-    return "\n".join(f"{s.line} {s.latex!r}: {s.verdict} [{s.role}] ({s.reason})" for s in rep.steps)
-
-
-def last(rep):
-    return [s for s in rep.steps if not s.role][-1]
-
-
 @pytest.mark.parametrize("step,verdict", [
     (r"\omega^2 T^2 = 1", VERIFIED),
     (r"1 = T^2\omega^2", VERIFIED),            # the same equation, sides swapped
@@ -55,14 +43,7 @@ def last(rep):
     (r"\omega^2 T = 1", None),
 ])
 def test_the_imaginary_part_of_a_posed_equation(tmp_path, step, verdict):
-    rep = lint_text(tmp_path, LOOP % step)
-    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
-    got = last(rep)
-    if verdict is None:
-        assert got.verdict != VERIFIED, show(rep)
-    else:
-        assert got.verdict == verdict, show(rep)
-        assert "imaginary part" in got.reason and "1 + N(A)" in got.reason
+    decided_as(lint_text(tmp_path, LOOP % step), verdict, "imaginary part of the paper's equation 1 + N(A)")
 
 
 def test_a_factor_that_may_vanish_keeps_it_undecided(tmp_path):
@@ -80,10 +61,7 @@ def test_a_factor_that_may_vanish_keeps_it_undecided(tmp_path):
 def test_a_real_equation_written_again(tmp_path, step, verdict):
     body = ("\\section{A}\nThe state satisfies\n\\begin{equation}\n  x^2 + 2x = 3 ,\n\\end{equation}\n"
             "which gives\n\\begin{equation}\n  " + step + " .\n\\end{equation}\n")
-    rep = lint_text(tmp_path, body)
-    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
-    got = last(rep)
-    assert (got.verdict != VERIFIED) if verdict is None else (got.verdict == verdict), show(rep)
+    decided_as(lint_text(tmp_path, body), verdict)
 
 
 def test_an_equation_of_another_section_is_not_used(tmp_path):
@@ -164,14 +142,7 @@ The imaginary part balances where
     (r"\frac{K}{\tilde\omega(1 + \tilde\omega^2\tau^2)} = \frac{\pi b}{4}", None),  # another quantity
 ])
 def test_the_part_of_an_equation_with_a_radical_and_a_value_name(tmp_path, step, verdict):
-    rep = lint_text(tmp_path, HYSTERESIS % step)
-    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
-    got = last(rep)
-    if verdict is None:
-        assert got.verdict != VERIFIED, show(rep)
-    else:
-        assert got.verdict == verdict, show(rep)
-        assert "imaginary part" in got.reason
+    decided_as(lint_text(tmp_path, HYSTERESIS % step), verdict, "imaginary part")
 
 
 TWO_ELEMENTS = r"""\section{Describing functions}
@@ -206,12 +177,7 @@ Its real part reads
     (r"\omega(1 - \mu^2\omega^2) = 2k_2/(\pi a\omega)", None),
 ])
 def test_the_parts_of_an_equation_solved_for_the_element(tmp_path, step, verdict):
-    rep = lint_text(tmp_path, TWO_ELEMENTS % step)
-    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
-    got = last(rep)
-    assert (got.verdict != VERIFIED) if verdict is None else (got.verdict == verdict), show(rep)
-    if verdict is not None:
-        assert "inverse of both sides" in got.reason
+    decided_as(lint_text(tmp_path, TWO_ELEMENTS % step), verdict, "inverse of both sides")
 
 
 def test_an_element_with_two_definitions_of_its_arity_is_not_guessed(tmp_path):

@@ -8,27 +8,11 @@ from __future__ import annotations
 
 import pytest
 
-from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
+from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, VERIFIED
+
+from _lint import decided_as, last, lint_text, show
 
 SIGNS = r"Let $T > 0$, $\mu > 0$, $K > 0$ and $\tau > 0$, and $f < 0$."
-
-
-def lint_text(tmp_path, body):
-    f = tmp_path / "p.tex"
-    f.write_text("\\documentclass{article}\n\\begin{document}\n" + body + "\n\\end{document}\n")
-    return lint_file(f)
-
-
-def claimed(rep):
-    return [s for s in rep.steps if not s.role]
-
-
-def last(rep):
-    return claimed(rep)[-1]
-
-
-def show(rep):
-    return "\n".join(f"{s.latex!r}: {s.verdict} [{s.role}] ({s.reason})" for s in rep.steps)
 
 
 # (class, true display, false edit, equivalent rewrite)
@@ -94,14 +78,7 @@ RESULT = (SIGNS + "\nThe amplitude is\n\\begin{equation}\n  A = \\frac{4K T\\mu}
     (r"V = \frac{2K}{\pi}\,\frac{\sqrt{\rho}}{1 + \rho}", None),
 ])
 def test_the_last_form_of_a_chain_of_results_is_used(tmp_path, step, verdict):
-    rep = lint_text(tmp_path, RESULT % step)
-    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
-    got = last(rep)
-    if verdict is None:
-        assert got.verdict != VERIFIED, show(rep)
-    else:
-        assert got.verdict == verdict, show(rep)
-        assert "V = \\omega A" in got.reason
+    decided_as(lint_text(tmp_path, RESULT % step), verdict, "V = \\omega A")
 
 
 def test_a_refuted_chain_gives_no_result(tmp_path):
