@@ -108,3 +108,23 @@ def test_a_limit_outside_the_stated_sign_is_not_decided(tmp_path):
     rep = lint_text(tmp_path, SIGNS + "\n\\begin{equation}\n\\lim_{\\mu \\to -1} \\frac{\\sqrt{\\mu}\\,K}{1 - \\mu}"
                     " = \\frac{\\sqrt{-1}K}{2}\n\\end{equation}\n")
     assert last(rep).verdict != VERIFIED, show(rep)
+
+
+FIRST = ("Let $\\tau > 0$. The frequency of the oscillation is\n\\begin{equation}\n  \\omega_p = \\frac{1}{\\tau} ,"
+         "\n\\end{equation}\nwhere the real part reads\n\\begin{equation}\n  %s .\n\\end{equation}\n")
+
+
+@pytest.mark.parametrize("step,verdict", [
+    (r"\omega_p^2\tau^2 + 1 = 2", VERIFIED),
+    (r"2 = 1 + \tau^2\omega_p^2", VERIFIED),
+    (r"\omega_p^2\tau^2 + 1 = 3", None),
+])
+def test_the_first_equation_of_a_name_is_a_result_for_later_steps(tmp_path, step, verdict):
+    rep = lint_text(tmp_path, FIRST % step)
+    assert [s.role for s in rep.steps if s.latex.startswith("\\omega_p =")] == ["definition"], show(rep)
+    decided_as(rep, verdict, "following from the paper's \\omega_p")
+
+
+def test_a_first_equation_that_may_be_misread_is_no_result(tmp_path):
+    rep = lint_text(tmp_path, (FIRST % r"\omega_p^2\tau^2 + 1 = 2").replace(r"\frac{1}{\tau}", r"1/2\tau"))
+    assert last(rep).verdict != VERIFIED, show(rep)

@@ -28,7 +28,9 @@ def record(results, step, item, refuted=False):
     """Note ``item``'s first step as a result if it is a claimed ``X = e`` that lint did not
     refute (``e`` not a number: a number is a value to check, not a formula).  A chain of
     equalities ``X = e_1 = ... = e_n`` none of whose steps is refuted (``refuted``: some is)
-    gives ``X = e_n``, its last form."""
+    gives ``X = e_n``, its last form.  The first equation of a name, which :mod:`.roles` counts
+    as a definition (``\\omega_{p} = 1/\\tau`` with no prose announcing a result), is a result
+    too where no part of it may be misread."""
     ch = item.chain
     if ch is not None and step.method == "definition" and ch.relations[0] == "=":
         value = ch.parts[1]
@@ -36,7 +38,9 @@ def record(results, step, item, refuted=False):
             # a constant in closed form (gamma = 2 Gamma(5/4)/...): the same in the whole paper
             results.setdefault(ch.parts[0], []).append((value, item.line, step.latex))
         return
-    if ch is None or step.role or step.relation != "=" or step.verdict == "REFUTED" or refuted \
+    if step.role == "definition" and step.sides is None:
+        return  # (the first equation of a name is a result only where it cannot be misread)
+    if ch is None or step.role == "assumption" or step.relation != "=" or step.verdict == "REFUTED" or refuted \
             or any(r != "=" for r in ch.relations) or ch.part_limits:
         return
     name, value = ch.parts[0], ch.parts[-1]
