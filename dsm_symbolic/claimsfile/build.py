@@ -8,7 +8,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..claims import Claim, Registry, Verdict
-from ..errors import DsmError
+from ..errors import DsmError, LabelNotFound
 from . import readings, schema
 from .kinds import ALGEBRA
 from .locate import AnchorSpec, anchor_for, locate, row_pieces
@@ -157,6 +157,19 @@ def compile_file(tex, claims_path, external=(), lazy=False):
     so ``lazy`` is for a claims file known to compile (a paper's own, as ``make proofs`` runs
     it); ``dsm check`` reads a user's file eagerly, every error before any decision.  A table's
     ``forensics`` declaration is then checked when the search is set up (``dsm explain``)."""
+    try:
+        return _compile(tex, claims_path, external, lazy)
+    except LabelNotFound as exc:  # name the file the claim was looked for in
+        if str(tex) in str(exc):
+            raise
+        raise LabelNotFound(f"{tex}: {exc}") from None
+    except schema.Refusals as exc:
+        if not exc.absent or str(tex) in exc.messages[0]:
+            raise
+        raise schema.Refusals(exc.messages, absent=True, paper=tex) from None
+
+
+def _compile(tex, claims_path, external, lazy):
     from ..latex import LatexDocument
 
     spec = schema.load(claims_path)
@@ -190,11 +203,17 @@ def compile_file(tex, claims_path, external=(), lazy=False):
                         notation.add_definition(piece, f"{where}, row {k + 1}"
                                                 + (f", equation {j + 1}" if len(pieces) > 1 else ""))
     ctx.examples = _examples(spec, notation)
+    if spec.assume:
+        refusals.done()  # a standing assumption may use the definitions: they come first
+        _standing_assumptions(spec, notation)
     from .loops import build_model
+    from .signals import read_signals
 
     for name, table in spec.models.items():
         with refusals.part():
-            ctx.models[name] = build_model(name, table, notation, ctx.examples)
+            pm = build_model(name, table, notation, ctx.examples)
+            pm.signals = read_signals(pm, table, notation)  # the paper's names for its signals
+            ctx.models[name] = pm
     failed_models = set(spec.models) - set(ctx.models)
     with refusals.part():
         _implicit_quantities(spec, notation)
@@ -230,6 +249,23 @@ def _implicit_quantities(spec, notation):
                                               f"equation, {where}")
 
 
+def _standing_assumptions(spec, notation):
+    """``[paper] assume``: read once (a refusal here is one line, not one per claim), and refused
+    when, with the declarations of the symbols, it leaves no point at all (every claim would
+    hold vacuously)."""
+    from ..decide import _no_point
+
+    rels = [notation.expand(notation.expr(t, f"paper.assume[{k}]"), f"paper.assume[{k}]")
+            for k, t in enumerate(spec.assume)]
+    for k, r in enumerate(rels):
+        if r is sp.false:
+            raise ClaimsFileError(f"paper.assume[{k}]: {show(spec.assume[k])} is false by the "
+                                  "declarations of its symbols")
+    if _no_point(rels, {"timeout": 20}):
+        raise ClaimsFileError(f"paper.assume: {show(', '.join(spec.assume), 80)} leaves no point with "
+                              "the declarations of the symbols (every claim would hold vacuously)")
+
+
 def _definition_rows(doc, where, at):
     """The LaTeX rows a definition's location points to (read after its new names exist)."""
     from ..errors import LabelNotFound
@@ -263,7 +299,9 @@ def _examples(spec, notation):
 
 def _assumptions(c, ctx, where):
     texts = c.get("assume", [])
-    rels = [ctx.notation.expr(t, f"{where}.assume[{k}]") for k, t in enumerate(texts)]
+    n = len(ctx.spec.assume)  # the paper's standing assumptions come first (schema.validate_claim)
+    rels = [ctx.notation.expr(t, f"paper.assume[{k}]" if k < n else f"{where}.assume[{k - n}]")
+            for k, t in enumerate(texts)]
 
     def assume(ctx_):
         return tuple(ctx.notation.expand(r, where) for r in rels)
@@ -340,14 +378,21 @@ def _compile_claim(c, ctx, reg):
         c.get("reason", ""), label=cid)
 
 
-def run_check(tex, claims_path, args):
-    """``dsm check PAPER --claims FILE``: compile, then the runner and output of ``make proofs``."""
+def run_check(tex, claims_path, args, refused_python=None):
+    """``dsm check PAPER --claims FILE``: compile, then the runner and output of ``make proofs``.
+
+    ``refused_python``: the validated claims file when it names Python code that may not run
+    (:func:`dsm_symbolic.client.python_allowed`): its listed Python claims are NOT-CHECKABLE,
+    with the reason, and the module is never imported."""
     from ..commands.proofs import run_with_context
 
+    external = refused_python.python_claims if refused_python is not None else ()
     try:
-        reg, ctx = compile_file(tex, claims_path)
+        reg, ctx = compile_file(tex, claims_path, external=external)
     except RecursionError:
         raise ClaimsFileError(f"{claims_path}: nested too deeply") from None
+    if refused_python is not None:
+        _python_not_run(reg, refused_python)
     only = getattr(args, "label", None)
     ids = None
     if only:
@@ -356,3 +401,25 @@ def run_check(tex, claims_path, args):
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = list(only)
     return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg)
+
+
+def _not_run(why, ctx):
+    from ..claims import NOT_CHECKABLE, Outcome
+
+    return Outcome(NOT_CHECKABLE, "Python code not run", why=why)
+
+
+def _python_not_run(reg, spec):
+    """Add the claims file's Python claims, each NOT-CHECKABLE: their code was not imported."""
+    import functools
+
+    from ..claims import NOT_CHECKABLE, Claim
+
+    why = (f"decided by Python code of module {spec.python!r}, which the claims file names; "
+           "it is not run without --allow-python")
+    for cid in spec.python_claims:
+        if cid in reg:
+            raise ClaimsFileError(f"{spec.source}: claim {cid!r} is both in [[claims]] and in "
+                                  "paper.python_claims")
+        reg.add(Claim(cid, "", "Python claim", "a claim decided by the paper's Python code", NOT_CHECKABLE,
+                      why, functools.partial(_not_run, why), kind="python"))

@@ -79,8 +79,9 @@ def _labels(entries):
     return out
 
 
-def exported_expressions(entries):
-    """Every expression the LaTeX export prints, with the label of its display."""
+def exported_expressions(entries, names=None):
+    """Every expression the LaTeX export prints, with the label of its display (``names``: the
+    paper's spellings of its symbols, :func:`~dsm_symbolic.export.printing.paper_latex`)."""
     labels = _labels(entries)
     out = []
     for e in entries:
@@ -89,14 +90,14 @@ def exported_expressions(entries):
             # a list of results (roots, ...): one display each, <label>:1, <label>:2, ...
             parts = [d for d in e.derived if _is_expression(d)]
             for k, d in enumerate(parts, 1):
-                out.append(Exported(e.id, lab if len(parts) == 1 else f"{lab}:{k}", "derived", d, paper_latex(d)))
+                out.append(Exported(e.id, lab if len(parts) == 1 else f"{lab}:{k}", "derived", d, paper_latex(d, names)))
         elif _is_expression(e.derived):
-            out.append(Exported(e.id, lab, "derived", e.derived, paper_latex(e.derived)))
+            out.append(Exported(e.id, lab, "derived", e.derived, paper_latex(e.derived, names)))
         if e.verdict == "ERRATUM" and _is_expression(e.corrected):
-            out.append(Exported(e.id, lab + ":corrected", "corrected", e.corrected, paper_latex(e.corrected)))
+            out.append(Exported(e.id, lab + ":corrected", "corrected", e.corrected, paper_latex(e.corrected, names)))
         diff = getattr(e, "differing_term", None)
         if e.verdict in ("ERRATUM", "REFUTED") and _is_expression(diff):
-            out.append(Exported(e.id, lab + ":difference", "difference", diff, paper_latex(diff)))
+            out.append(Exported(e.id, lab + ":difference", "difference", diff, paper_latex(diff, names)))
     return out
 
 
@@ -117,15 +118,15 @@ def _display(x: Exported):
     return "\\begin{equation}\n\\dsmfit{%s}\n\\label{%s}\n\\end{equation}\n" % (x.latex, x.label)
 
 
-def _counterexample_latex(cx):
+def _counterexample_latex(cx, names=None):
     parts = []
     for k in sorted(cx):
         sym = sp.Symbol(k)
-        parts.append(f"{paper_latex(sym)} = {escape_text(cx[k])}")
+        parts.append(f"{paper_latex(sym, names)} = {escape_text(cx[k])}")
     return ", ".join(parts)
 
 
-def _claim_block(e, exports, labels):
+def _claim_block(e, exports, labels, names=None):
     lines = []
     head = f"\\paragraph{{{escape_text(e.where or e.id)}}} \\dsmid{{{escape_text(e.id)}}}"
     if e.verdict != "VERIFIED":
@@ -155,7 +156,7 @@ def _claim_block(e, exports, labels):
         note.append(escape_text(e.note) + ".")
     lines.append("{\\small " + " ".join(note) + "}")
     if e.counterexample:
-        lines.append(f"{{\\small Counterexample: ${_counterexample_latex(e.counterexample)}$.}}")
+        lines.append(f"{{\\small Counterexample: ${_counterexample_latex(e.counterexample, names)}$.}}")
     diff = [x for x in mine if x.role == "difference"]
     if diff:
         lines.append("Paper minus derived:")
@@ -177,11 +178,11 @@ def _claim_block(e, exports, labels):
     return "\n\n".join(lines) + "\n"
 
 
-def body(entries, *, source=""):
-    """The text of ``derived.tex``."""
+def body(entries, *, source="", names=None):
+    """The text of ``derived.tex`` (``names``: the paper's spellings of its symbols)."""
     from .source import totals_of
 
-    exports = exported_expressions(entries)
+    exports = exported_expressions(entries, names)
     labels = _labels(entries)
     t = totals_of(entries)
     out = [
@@ -197,9 +198,9 @@ def body(entries, *, source=""):
         "",
     ]
     for sec, es in _sections(entries):
-        out.append(f"\\subsection*{{Section {escape_text(sec)}}}")
+        out.append(f"\\subsection*{{Section {escape_text(sec)}}}" if sec else "\\subsection*{Claims}")
         for e in es:
-            out.append(_claim_block(e, exports, labels))
+            out.append(_claim_block(e, exports, labels, names))
     return "\n".join(out) + "\n"
 
 
@@ -209,15 +210,15 @@ def standalone(body_text, *, title="Derived expressions"):
             + f"{{\\Large {escape_text(title)}}}\n\n" + body_text + "\\end{document}\n")
 
 
-def write(entries, out, *, standalone_path=None, source=""):
+def write(entries, out, *, standalone_path=None, source="", names=None, title="Derived expressions"):
     """Write ``derived.tex`` (and the standalone file beside it); returns both paths."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    text = body(entries, source=source)
+    text = body(entries, source=source, names=names)
     out.write_text(text)
     sp_path = Path(standalone_path) if standalone_path else out.with_name(out.stem + "-standalone.tex")
     sp_path.parent.mkdir(parents=True, exist_ok=True)
-    sp_path.write_text(standalone(text))
+    sp_path.write_text(standalone(text, title=title))
     return out, sp_path
 
 
@@ -313,15 +314,7 @@ def same(a, b):
 
 def _same(a, b):
     if isinstance(b, sp.MatrixBase) or isinstance(a, sp.MatrixBase):
-        if not (isinstance(a, sp.MatrixBase) and isinstance(b, sp.MatrixBase)):
-            return False, f"one side is a matrix: {type(a).__name__} vs {type(b).__name__}"
-        if a.shape != b.shape:
-            return False, f"shapes {a.shape} vs {b.shape}"
-        for i in range(len(b)):
-            ok, why = _same(a[i], b[i])
-            if not ok:
-                return False, f"entry {divmod(i, b.cols)}: {why}"
-        return True, "entrywise equal"
+        return _same_matrix(a, b)
     if isinstance(b, sp.Tuple):
         if not isinstance(a, (sp.Tuple, tuple, list)) or len(a) != len(b):
             return False, "not a tuple of the same length"
@@ -331,15 +324,7 @@ def _same(a, b):
                 return False, why
         return True, "elementwise equal"
     if isinstance(b, sp.Equality) or isinstance(a, sp.Equality):
-        if not (isinstance(a, sp.Equality) and isinstance(b, sp.Equality)):
-            return False, f"{type(a).__name__} vs {type(b).__name__}"
-        l1, r1 = _same(a.lhs, b.lhs), _same(a.rhs, b.rhs)
-        if l1[0] and r1[0]:
-            return True, "both sides equal"
-        l2, r2 = _same(a.lhs, b.rhs), _same(a.rhs, b.lhs)
-        if l2[0] and r2[0]:
-            return True, "both sides equal (swapped)"
-        return False, "sides differ: " + (l1[1] if not l1[0] else r1[1])
+        return _same_equality(a, b)
     if isinstance(b, sp.core.relational.Relational) or isinstance(a, sp.core.relational.Relational):
         if not (isinstance(a, sp.core.relational.Relational) and isinstance(b, sp.core.relational.Relational)):
             return False, f"{type(a).__name__} vs {type(b).__name__}"
@@ -351,26 +336,57 @@ def _same(a, b):
         ok2, w2 = _same(ra, rb)
         return (ok1 and ok2), ("sides equal" if ok1 and ok2 else (w1 if not ok1 else w2))
     if isinstance(b, sp.logic.boolalg.Boolean) and not isinstance(b, sp.Expr):
-        if isinstance(b, sp.logic.boolalg.BooleanAtom):
-            return (a is b), "truth values"
-        if type(a) is not type(b):
-            return False, f"connective {type(a).__name__} vs {type(b).__name__}"
-        if isinstance(b, (sp.And, sp.Or, sp.Equivalent, sp.Xor)):
-            left = list(a.args)
-            for y in b.args:
-                hit = next((i for i, x in enumerate(left) if _same(x, y)[0]), None)
-                if hit is None:
-                    return False, f"operand {y} not found"
-                left.pop(hit)
-            return (not left), "operands equal" if not left else "extra operands"
-        if len(a.args) != len(b.args):
-            return False, "operand count differs"
-        for x, y in zip(a.args, b.args):
-            ok, why = _same(x, y)
-            if not ok:
-                return False, why
-        return True, "operands equal"
-    # expressions
+        return _same_boolean(a, b)
+    return _same_expression(a, b)
+
+
+def _same_matrix(a, b):
+    if not (isinstance(a, sp.MatrixBase) and isinstance(b, sp.MatrixBase)):
+        return False, f"one side is a matrix: {type(a).__name__} vs {type(b).__name__}"
+    if a.shape != b.shape:
+        return False, f"shapes {a.shape} vs {b.shape}"
+    for i in range(len(b)):
+        ok, why = _same(a[i], b[i])
+        if not ok:
+            return False, f"entry {divmod(i, b.cols)}: {why}"
+    return True, "entrywise equal"
+
+
+def _same_equality(a, b):
+    if not (isinstance(a, sp.Equality) and isinstance(b, sp.Equality)):
+        return False, f"{type(a).__name__} vs {type(b).__name__}"
+    l1, r1 = _same(a.lhs, b.lhs), _same(a.rhs, b.rhs)
+    if l1[0] and r1[0]:
+        return True, "both sides equal"
+    l2, r2 = _same(a.lhs, b.rhs), _same(a.rhs, b.lhs)
+    if l2[0] and r2[0]:
+        return True, "both sides equal (swapped)"
+    return False, "sides differ: " + (l1[1] if not l1[0] else r1[1])
+
+
+def _same_boolean(a, b):
+    if isinstance(b, sp.logic.boolalg.BooleanAtom):
+        return (a is b), "truth values"
+    if type(a) is not type(b):
+        return False, f"connective {type(a).__name__} vs {type(b).__name__}"
+    if isinstance(b, (sp.And, sp.Or, sp.Equivalent, sp.Xor)):
+        left = list(a.args)
+        for y in b.args:
+            hit = next((i for i, x in enumerate(left) if _same(x, y)[0]), None)
+            if hit is None:
+                return False, f"operand {y} not found"
+            left.pop(hit)
+        return (not left), "operands equal" if not left else "extra operands"
+    if len(a.args) != len(b.args):
+        return False, "operand count differs"
+    for x, y in zip(a.args, b.args):
+        ok, why = _same(x, y)
+        if not ok:
+            return False, why
+    return True, "operands equal"
+
+
+def _same_expression(a, b):
     try:
         a = sp.sympify(a, strict=True) if isinstance(a, (int, float)) else a
         if not isinstance(a, sp.Expr) or not isinstance(b, sp.Expr):
@@ -382,6 +398,11 @@ def _same(a, b):
     d = sp.cancel(sp.together(a - b))
     if d == 0:
         return True, "cancel(a - b) = 0"
+    if d.is_Number and b.has(sp.Float):
+        # a floating-point number printed to its 15 digits reads back within its last digits
+        scale = max(abs(sp.Float(b.evalf(15))), sp.Float(1e-300))
+        if abs(d) <= scale * sp.Float(1e-13):
+            return True, f"floats equal to 13 digits (difference {float(d):.1e})"
     from ..decide import _has_radicals
 
     if not _has_radicals(d):
