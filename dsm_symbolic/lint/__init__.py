@@ -30,6 +30,7 @@ import sympy as sp
 from ..latex.convert import CONNECTIVES
 from . import functions as F
 from . import judge as J
+from . import premises as PR
 from . import reader as R
 from . import results as RS
 from . import roles as RL
@@ -61,6 +62,8 @@ class Step:
     definitions: list = field(default_factory=list)
     #: "definition", "assumption" or "" (a relation the paper claims): :mod:`.roles`
     role: str = ""
+    #: the two sides of an equality as decided (definitions and functions applied), or None
+    sides: tuple | None = field(default=None, repr=False, compare=False)
 
     def to_json(self):
         return {"line": self.line, "label": self.label, "kind": self.kind, "latex": self.latex,
@@ -107,7 +110,9 @@ def lint_file(path) -> LintReport:
     for f in paper.facts:
         for s in f.free_symbols:
             by_name.setdefault(s, []).append(f)
-    where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}, "stated": {}}
+    where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}, "stated": {},
+             "premises": {}}
+    signs = J.signed_names(None, {"all_facts": by_name})
     seen: set = set()        # names that already had an equation (for the roles)
     for item in paper.items:
         _scope(item, defs, where)
@@ -116,13 +121,44 @@ def lint_file(path) -> LintReport:
         for n, s in enumerate(got):
             s.role = RL.role(s, item, n == lead, seen)
         RL.note(item, seen)
+        _restatements(item, got, where["premises"], signs, where["functions"])
         if got:
-            RS.record(where["stated"], got[lead] if len(got) > lead else got[0], item)
+            RS.record(where["stated"], got[lead] if len(got) > lead else got[0], item,
+                      refuted=any(s.verdict == REFUTED for s in got))
         steps.extend(got)
     return LintReport(
         file=paper.file, steps=steps,
         definitions=[d.describe() for d in made],
         facts=[sp.sstr(f) for f in paper.facts], macros=paper.macros.describe())
+
+
+def _restatements(item, got, store, signs, functions):
+    """Decide the claimed equalities of ``item`` that restate an earlier equation of its
+    section (:mod:`.premises`), then remember its own equation (first side = last side)."""
+    PR.enter(store, item.section)
+    results = {s.sides[0]: s.sides[1] for s in got
+               if s.verdict == NOT_CHECKABLE and not s.role and s.relation == "=" and s.sides is not None
+               and isinstance(s.sides[0], sp.Symbol) and isinstance(s.sides[1], sp.Expr)
+               and s.sides[1].free_symbols and s.sides[0] not in s.sides[1].free_symbols}
+    for name, (line, latex, what) in (PR.solved(results, store, signs) if results else {}).items():
+        for s in got:
+            if s.verdict == NOT_CHECKABLE and s.sides is not None and getattr(s.sides[0], "name", None) == name:
+                s.verdict, s.method = VERIFIED, "exact: the results solve an earlier equation"
+                s.reason = (f"solves {what}the paper's equation {latex} (line {line}), {name} for the "
+                            f"unknown it is named after, with the results stated before it in the section (before: {s.reason})")
+    for s in got:
+        if s.verdict == NOT_CHECKABLE and not s.role and s.relation == "=" and s.sides is not None:
+            hit = PR.restates(*s.sides, store, signs)
+            if hit is not None:
+                line, latex, what, renamed = hit
+                s.verdict, s.method = VERIFIED, "exact: the same equation as an earlier one"
+                s.reason = (f"restates {what}the paper's equation {latex} (line {line}{renamed}): the numerators "
+                            f"differ by a factor that does not vanish (before: {s.reason})")
+    eqs = [s for s in got if s.sides is not None]
+    ch = item.chain
+    if eqs and ch is not None and all(r == "=" for r in ch.relations) and not ch.part_limits \
+            and not any(s.verdict == REFUTED for s in got) and len(eqs) == len(ch.relations):
+        PR.note(store, item.line, item.latex.strip(), eqs[0].sides[0], eqs[-1].sides[1], functions)
 
 
 def _scope(item, defs, where):
@@ -378,9 +414,10 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     a_raw, b_raw = ch.parts[k], ch.parts[k + 1]
     step = dict(base, latex=f"{la} {rel} {lb}", relation=rel)
     used = _used((a_raw, b_raw), defs)
+    lim = k in ch.part_limits or k + 1 in ch.part_limits
     if rel in _NOT_READ:
         v = J.nc(_NOT_READ[rel])
-    elif k in ch.part_limits or k + 1 in ch.part_limits:
+    elif lim:
         lctx = dict(ctx, derivation=False, known={}, constant_side=False)
         v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \
             _limit(a_raw, b_raw, ch, k, la, lb, defs, dict(ctx, derivation=False, known={}, constant_side=False))
@@ -422,11 +459,26 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
                                                      dict(sctx, facts=_facts_on(ctx["all_facts"], (x, y)))),
                          a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs), refute=False)
     v = _parts_read_real(v, la + " " + lb)
+    sides = (_subs(a_raw, defs), _subs(b_raw, defs)) if rel == "=" and not lim else None
+    if sides is not None and J.reading_problem(la, lb, (a_raw, b_raw) + sides, _calls_read(ctx, sides)):
+        sides = None  # (a step that may be misread neither restates an equation nor is one)
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
-                counterexample=v.counterexample, definitions=used)
+                counterexample=v.counterexample, definitions=used, sides=sides)
 
 
 _PARTS = re.compile(r"\\(?:Im|Re|Imag|Real)(?![A-Za-z])|\\operatorname\s*\{\s*(?:Im|Re)\s*\}")
+
+
+def _calls_read(ctx, sides):
+    """``ctx`` with the applications the sides hold counted as applied where they can be nothing
+    else: a function the paper prints on a left side (``N(A) = ...``), or one of two or more
+    arguments (``N(a, \\omega)``: a list in parentheses is no factor).  For :mod:`.premises`
+    they are applications, mapped to the paper's definitions there."""
+    from sympy.core.function import AppliedUndef
+
+    apps = {f.func.__name__ for o in sides if isinstance(o, sp.Basic) for f in o.atoms(AppliedUndef)
+            if f.func.__name__ in ctx["functions"] or len(f.args) >= 2}
+    return dict(ctx, applied=set(ctx["applied"]) | apps)
 
 
 def _parts_read_real(v, latex):
@@ -448,10 +500,11 @@ def _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx):
     def decide(x, y):
         return J.equality(x, y, x, y, la, lb, lctx) if rel == "=" else J.nc("an inequality of limits")
 
-    v = RS.limit_step(a_raw, b_raw, ch, k, decide, lctx["stated"], lambda e: e)
+    signs = J.signed_names(None, lctx)
+    v = RS.limit_step(a_raw, b_raw, ch, k, decide, lctx["stated"], lambda e: e, signs)
     if v.verdict != VERIFIED and defs:
         w = RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k, decide, lctx["stated"],
-                          lambda e: _subs(e, defs))
+                          lambda e: _subs(e, defs), signs)
         v = w if w.verdict == VERIFIED else v
     return v
 
