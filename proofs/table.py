@@ -3,7 +3,7 @@
 Per scenario (SSM and DSM, ``tau in {0.01, 0.1}``, ``K = 1``, ``f = -40``, ``h = -1``, ``l = 1``)
 the table holds
 
-* the paper's printed HB and Sim values (exact decimals, read from ``paper/section5.tex`` by
+* the paper's printed HB and Sim values (exact decimals, read from ``paper/paper.tex`` by
   :mod:`dsm_symbolic.latex`),
 * the paper's formulas: the closed forms for the SSM and the limit ``g -> -f`` for the DSM,
 * the harmonic balance at the example's finite ``g`` (:func:`harmonic_balance`),
@@ -42,19 +42,8 @@ from dsm_symbolic.numeric.simulation import fundamental, simulate
 from .formulas import dsm_limit, ssm_formulas
 from .numeric import EXAMPLE, paper_initial_state, paper_loop
 
-# The paper's Table I as printed: a built-in copy, used only when the paper's LaTeX
-# (paper/section5.tex, read by dsm_symbolic.latex) is not available, e.g. in an installed
-# package without the paper/ tree.  tests/test_numeric_table.py checks that it equals what the
-# reader finds.  Strings keep the exact decimals (and the number of printed digits).
-PAPER_TABLE_I = {
-    "ssm-0.01": {"sigma-hb": "0.0064", "sigma-sim": "0.0068", "x-hb": "0.0064", "x-sim": "0.0068"},
-    "ssm-0.1": {"sigma-hb": "0.0637", "sigma-sim": "0.0660", "x-hb": "0.0637", "x-sim": "0.0660"},
-    "dsm-0.01": {"sigma-hb": "0.0029", "sigma-sim": "0.0029", "x-hb": "0.0031", "x-sim": "0.0032"},
-    "dsm-0.1": {"sigma-hb": "0.0024", "sigma-sim": "0.0025", "x-hb": "0.0039", "x-sim": "0.0035"},
-}
-
-#: where the paper's section V lives in the repository
-PAPER_SECTION5 = Path(__file__).resolve().parent / "paper" / "displays" / "section5.tex"
+#: the paper as submitted, whose Table I holds the printed values
+PAPER_TEX = Path(__file__).resolve().parent / "paper" / "paper.tex"
 TABLE_LABEL = "tab:compare_magnitudes"
 
 #: scenario id -> (manifold, tau as an exact decimal)
@@ -88,7 +77,7 @@ _DECIMAL = re.compile(r"^\$?\s*([0-9]+\.[0-9]+)\s*\$?$")
 _TAU = re.compile(r"\\SI\{([0-9.]+)\}")
 
 
-def read_paper_table(path=PAPER_SECTION5):
+def read_paper_table(path=PAPER_TEX):
     """Table I read from the paper's LaTeX with :class:`dsm_symbolic.latex.LatexDocument`.
 
     Rows are matched to scenario ids by ``SSM``/``DSM`` and the ``\\SI{tau}`` of the first
@@ -124,18 +113,14 @@ def read_paper_table(path=PAPER_SECTION5):
 
 
 def paper_values():
-    """``(values, source)``: Table I from the paper's LaTeX (:func:`read_paper_table`), or the
-    built-in :data:`PAPER_TABLE_I` when the file is not there."""
-    if PAPER_SECTION5.exists():
-        vals = read_paper_table(PAPER_SECTION5)
-        missing = set(SCENARIOS) - set(vals)
-        if missing:
-            from dsm_symbolic.errors import ParseError
+    """``(values, source)``: Table I as the paper prints it (:func:`read_paper_table`)."""
+    vals = read_paper_table(PAPER_TEX)
+    missing = set(SCENARIOS) - set(vals)
+    if missing:
+        from dsm_symbolic.errors import ParseError
 
-            raise ParseError(f"Table I lacks the scenarios {sorted(missing)}", file=str(PAPER_SECTION5),
-                             label=TABLE_LABEL)
-        return vals, f"paper/section5.tex ({TABLE_LABEL}, dsm_symbolic.latex)"
-    return PAPER_TABLE_I, "built-in copy (paper/section5.tex not found)"
+        raise ParseError(f"Table I lacks the scenarios {sorted(missing)}", file=str(PAPER_TEX), label=TABLE_LABEL)
+    return vals, f"paper/paper.tex ({TABLE_LABEL}, dsm_symbolic.latex)"
 
 
 def half_unit(printed: str) -> Fraction:

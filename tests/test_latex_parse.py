@@ -100,12 +100,9 @@ def _same(a, b):
     return sp.cancel(a - b) == 0
 
 
-@pytest.fixture(scope="module", params=["paper", "full"])
-def source(request):
-    if request.param == "paper":
-        docs = [_doc(p) for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex"))]
-    else:
-        docs = [_doc(FULL_PAPER)]
+@pytest.fixture(scope="module")
+def source():
+    docs = [_doc(FULL_PAPER)]
 
     def display(id):
         for d in docs:

@@ -54,7 +54,7 @@ TOKENS = [
 
 def _paper_rows():
     rows = []
-    for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
+    for p in [ROOT / "proofs" / "paper" / "paper.tex"]:
         doc = LatexDocument.from_file(p)
         for d in doc.displays():
             rows.extend(d.environment.rows)
@@ -242,10 +242,10 @@ def test_the_whole_paper_reaches_no_evaluator(monkeypatch):
     monkeypatch.setattr(spp, "parse_expr", forbidden("parse_expr"))
     monkeypatch.setattr(l2s, "parse_expr", forbidden("l2s.parse_expr"))
     monkeypatch.setattr(convert, "_skeleton", record)
-    for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
+    for p in [ROOT / "proofs" / "paper" / "paper.tex"]:
         doc = LatexDocument.from_file(p)
         for id in doc.ids():
-            if id.startswith("tab:"):
+            if id.startswith(("tab:", "fig:", "sec:", "thm:", "lem:", "lemma:", "theorem:", "rem:", "remark:")):
                 continue
             for ch in doc.display(id).row_chains():
                 assert ch.parts
@@ -268,11 +268,12 @@ def _paper_skeletons(monkeypatch):
         return real(src)
 
     monkeypatch.setattr(convert, "_skeleton", record)
-    for p in sorted((ROOT / "proofs" / "paper" / "displays").glob("*.tex")):
+    for p in [ROOT / "proofs" / "paper" / "paper.tex"]:
         doc = LatexDocument.from_file(p)
         for id in doc.ids():
-            if not id.startswith("tab:"):
-                doc.display(id).row_chains()
+            if id.startswith(("tab:", "fig:", "sec:", "thm:", "lem:", "lemma:", "theorem:", "rem:", "remark:")):
+                continue
+            doc.display(id).row_chains()
     return sorted(set(seen))
 
 

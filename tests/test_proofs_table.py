@@ -6,7 +6,15 @@ import pytest
 
 from proofs.spot import spot_checks
 from proofs.table import compute_table, table_sim_claims
-from proofs.table import PAPER_TABLE_I, half_unit, rounds_to
+from proofs.table import half_unit, rounds_to
+
+#: Table I as printed (exact decimals, printed digits kept): what the reader must find in paper.tex
+PAPER_TABLE_I = {
+    "ssm-0.01": {"sigma-hb": "0.0064", "sigma-sim": "0.0068", "x-hb": "0.0064", "x-sim": "0.0068"},
+    "ssm-0.1": {"sigma-hb": "0.0637", "sigma-sim": "0.0660", "x-hb": "0.0637", "x-sim": "0.0660"},
+    "dsm-0.01": {"sigma-hb": "0.0029", "sigma-sim": "0.0029", "x-hb": "0.0031", "x-sim": "0.0032"},
+    "dsm-0.1": {"sigma-hb": "0.0024", "sigma-sim": "0.0025", "x-hb": "0.0039", "x-sim": "0.0035"},
+}
 
 
 @pytest.fixture(scope="module")
@@ -102,11 +110,11 @@ def test_spot_checks_all_pass():
 
 
 def test_the_printed_values_are_read_from_the_papers_latex_and_match_the_built_in_copy(table):
-    from proofs.table import PAPER_SECTION5, read_paper_table
+    from proofs.table import PAPER_TEX, read_paper_table
 
-    assert PAPER_SECTION5.exists()
+    assert PAPER_TEX.exists()
     assert read_paper_table() == PAPER_TABLE_I
-    assert table.settings["paper_values"].startswith("paper/section5.tex")
+    assert table.settings["paper_values"].startswith("paper/paper.tex")
     assert table.row("ssm-0.1").paper["sigma-sim"] == "0.0660"  # the trailing zero is a printed digit
 
 
