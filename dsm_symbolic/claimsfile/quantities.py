@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..errors import DsmError
 from .schema import ClaimsFileError, expect, show
 
 QUANTITIES = ("hb_frequency", "hb_amplitude")
@@ -206,9 +207,20 @@ def _thunk(pm, quantity, output, context):
 
 def hb_at_point(pm, quantity, output, point):
     """The quantity of the loop at the exact values ``point`` (module docstring); the frequency
-    and the amplitude of sigma are derived once per model and point."""
+    and the amplitude of sigma are derived once per model and point; so is a failure (no exact
+    value there: the same error again for the next cell, as :func:`.loops.hb_values` does)."""
     key = ("point", tuple(sorted((k.name, str(v)) for k, v in point.items())))
-    w0, a, ratio = pm.memo(key, lambda: _hb_at_point(pm, point))
+
+    def derive():
+        try:
+            return _hb_at_point(pm, point)
+        except (DsmError, ArithmeticError, TypeError, ValueError) as exc:  # never OutOfTime
+            return exc
+
+    got = pm.memo(key, derive)
+    if isinstance(got, Exception):
+        raise got
+    w0, a, ratio = got
     if quantity == "hb_frequency":
         return w0
     if output == "sigma":

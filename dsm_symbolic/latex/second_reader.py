@@ -470,6 +470,21 @@ def _same(a, b):
         return False
 
 
+_TREES: dict = {}  # each part's forest (read-only) or refusal, once: claims repeat a side
+
+
+def _parse(text):
+    parser, tr = _parser()
+    if text not in _TREES:
+        try:
+            _TREES[text] = parser.parse(text)
+        except Exception as exc:  # noqa: BLE001 - lark's errors name a position in the text
+            _TREES[text] = Unavailable(f"the second parser does not read {text.strip()!r} ({type(exc).__name__})")
+    if isinstance(got := _TREES[text], Unavailable):
+        raise Unavailable(str(got))
+    return got, tr
+
+
 def read(text, names, calls):
     """Every reading of one normalised part: a list of SymPy expressions in the declared
     symbols (fresh names replaced).  Raises :class:`Unavailable`."""
@@ -479,12 +494,7 @@ def read(text, names, calls):
         raise Unavailable("an empty side")
     if len(text) > MAX_CHARS:  # the Earley parser's time grows fast with the length
         raise Unavailable(f"a side longer than {MAX_CHARS} characters")
-    parser, tr = _parser()
-    try:
-        tree = parser.parse(text)
-    except Exception as exc:  # noqa: BLE001 - lark's errors name a position in the text
-        raise Unavailable(f"the second parser does not read {text.strip()!r} "
-                          f"({type(exc).__name__})") from None
+    tree, tr = _parse(text)
     out = []
     for v in _values(tree, tr, {}, calls):
         if isinstance(v, Tree) or not isinstance(v, sp.Basic):
