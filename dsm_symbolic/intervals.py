@@ -85,3 +85,40 @@ def _arb_to_fraction(x):
     m, e = x.mid().man_exp()
     m, e = int(m), int(e)
     return Fraction(m) * (Fraction(2) ** e)
+
+
+def _to_acb(e):
+    """A complex constant as an acb ball: rationals, ``I``, ``pi``, ``E``, sums, products and
+    rational powers (the principal branch, as SymPy's ``Pow``); anything else a TypeError."""
+    import flint
+
+    if e.is_Rational:
+        return flint.acb(flint.fmpq(int(e.p), int(e.q)))
+    if e is sp.I:
+        return flint.acb(0, 1)
+    if e is sp.pi or e is sp.E:
+        return flint.acb.pi() if e is sp.pi else flint.acb(1).exp()
+    if isinstance(e, (sp.Add, sp.Mul)):
+        acc = flint.acb(0 if isinstance(e, sp.Add) else 1)
+        for a in e.args:
+            acc = acc + _to_acb(a) if isinstance(e, sp.Add) else acc * _to_acb(a)
+        return acc
+    if isinstance(e, sp.Pow) and e.exp.is_Rational:
+        b = _to_acb(e.base)
+        return b ** int(e.exp) if e.exp.is_Integer else b ** flint.acb(flint.fmpq(int(e.exp.p), int(e.exp.q)))
+    raise TypeError(f"no ball for {type(e).__name__}")
+
+
+def certainly_nonreal(e, prec=128):
+    """Is the constant ``e`` proved not real (its imaginary part's ball excludes 0)?  False
+    where that is not shown (a ball that meets the real axis, or a term with no ball here)."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        return not _to_acb(sp.sympify(e, strict=True)).imag.contains(0)
+    except (TypeError, ValueError, ZeroDivisionError):
+        return False
+    finally:
+        flint.ctx.prec = old

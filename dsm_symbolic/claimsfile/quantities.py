@@ -235,6 +235,7 @@ def _hb_at_point(pm, point):
     from .. import hb
     from ..claims import REFUTED, VERIFIED
     from ..decide import holds
+    from ..intervals import certainly_nonreal
     from ..nonlinear import hbforms
     from ..ratfunc import cancel
     from . import loops as L
@@ -257,6 +258,9 @@ def _hb_at_point(pm, point):
         roots, _ = hb.positive_roots(E, w)
     except (KeyError, ValueError) as exc:
         raise L.NoClosedForm(f"model {pm.name} at the witness: {str(exc).splitlines()[0]}") from None
+    # a root in radicals that a ball proves non-real (a cubic's complex pair, Cardano's form) is
+    # no frequency: dropped before its conditions, whose evaluation SymPy cannot finish
+    roots = [r for r in roots if not (r.has(sp.I) and certainly_nonreal(r))]
     keep = []
     for r in roots:
         # each balance condition decided at the root (a number): a root is kept when every one

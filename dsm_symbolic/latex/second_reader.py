@@ -30,8 +30,7 @@ reason, never a guess.
 :func:`parts` reads a printed chain into its parts, each a list of readings (the second
 parser's grammar is ambiguous: ``K(x + 1)`` is a product and an application; every reading is
 kept, see :func:`read`).  :func:`agree_at` compares two values at a point: exactly where SymPy
-evaluates to a rational, else with mpmath at 60 digits and a margin of 1e-40.
-"""
+evaluates to a rational, else with mpmath at 60 digits and a margin of 1e-40."""
 
 from __future__ import annotations
 
@@ -470,17 +469,18 @@ def _same(a, b):
         return False
 
 
-_TREES: dict = {}  # each part's forest (read-only) or refusal, once: claims repeat a side
+_TREES: dict = {}  # per parser, each part's forest (read-only) or refusal: claims repeat a side
 
 
 def _parse(text):
     parser, tr = _parser()
-    if text not in _TREES:
+    trees = _TREES.setdefault(parser, {})
+    if text not in trees:
         try:
-            _TREES[text] = parser.parse(text)
+            trees[text] = parser.parse(text)
         except Exception as exc:  # noqa: BLE001 - lark's errors name a position in the text
-            _TREES[text] = Unavailable(f"the second parser does not read {text.strip()!r} ({type(exc).__name__})")
-    if isinstance(got := _TREES[text], Unavailable):
+            trees[text] = Unavailable(f"the second parser does not read {text.strip()!r} ({type(exc).__name__})")
+    if isinstance(got := trees[text], Unavailable):
         raise Unavailable(str(got))
     return got, tr
 
