@@ -108,8 +108,6 @@ def attach_kernel(results, path=COQ_RESULTS):
     """
     import json
 
-    from ..coq.digest import claim_digest
-
     data, recorded = {}, {}
     if path.exists():
         try:
@@ -119,7 +117,11 @@ def attach_kernel(results, path=COQ_RESULTS):
             data, recorded = {}, {}
     for r in results:
         r.kernel = kernel_entry(r.claim.id, data)
-        if r.kernel.get("kernel") == "coq" and recorded.get(r.claim.id) != claim_digest(r):
+        if r.kernel.get("kernel") != "coq":
+            continue
+        from ..coq.digest import claim_digest  # the Coq package loads only where coqc checked a claim
+
+        if recorded.get(r.claim.id) != claim_digest(r):
             # coqc checked the statement of another decision (the paper, the derivation or the
             # verdict changed since): its result is not this claim's
             r.kernel = {"kernel": "coq", "accepted": False, "stale": True,
