@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..errors import DsmError
 from .schema import ClaimsFileError, expect, show
 
 QUANTITIES = ("hb_frequency", "hb_amplitude")
@@ -206,9 +207,20 @@ def _thunk(pm, quantity, output, context):
 
 def hb_at_point(pm, quantity, output, point):
     """The quantity of the loop at the exact values ``point`` (module docstring); the frequency
-    and the amplitude of sigma are derived once per model and point."""
+    and the amplitude of sigma are derived once per model and point; so is a failure (no exact
+    value there: the same error again for the next cell, as :func:`.loops.hb_values` does)."""
     key = ("point", tuple(sorted((k.name, str(v)) for k, v in point.items())))
-    w0, a, ratio = pm.memo(key, lambda: _hb_at_point(pm, point))
+
+    def derive():
+        try:
+            return _hb_at_point(pm, point)
+        except (DsmError, ArithmeticError, TypeError, ValueError) as exc:  # never OutOfTime
+            return exc
+
+    got = pm.memo(key, derive)
+    if isinstance(got, Exception):
+        raise got
+    w0, a, ratio = got
     if quantity == "hb_frequency":
         return w0
     if output == "sigma":
@@ -223,6 +235,7 @@ def _hb_at_point(pm, point):
     from .. import hb
     from ..claims import REFUTED, VERIFIED
     from ..decide import holds
+    from ..intervals import certainly_nonreal
     from ..nonlinear import hbforms
     from ..ratfunc import cancel
     from . import loops as L
@@ -245,6 +258,9 @@ def _hb_at_point(pm, point):
         roots, _ = hb.positive_roots(E, w)
     except (KeyError, ValueError) as exc:
         raise L.NoClosedForm(f"model {pm.name} at the witness: {str(exc).splitlines()[0]}") from None
+    # a root in radicals that a ball proves non-real (a cubic's complex pair, Cardano's form) is
+    # no frequency: dropped before its conditions, whose evaluation SymPy cannot finish
+    roots = [r for r in roots if not (r.has(sp.I) and certainly_nonreal(r))]
     keep = []
     for r in roots:
         # each balance condition decided at the root (a number): a root is kept when every one

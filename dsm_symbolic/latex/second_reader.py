@@ -30,8 +30,7 @@ reason, never a guess.
 :func:`parts` reads a printed chain into its parts, each a list of readings (the second
 parser's grammar is ambiguous: ``K(x + 1)`` is a product and an application; every reading is
 kept, see :func:`read`).  :func:`agree_at` compares two values at a point: exactly where SymPy
-evaluates to a rational, else with mpmath at 60 digits and a margin of 1e-40.
-"""
+evaluates to a rational, else with mpmath at 60 digits and a margin of 1e-40."""
 
 from __future__ import annotations
 
@@ -474,6 +473,22 @@ def _same(a, b):
         return False
 
 
+_TREES: dict = {}  # per parser, each part's forest (read-only) or refusal: claims repeat a side
+
+
+def _parse(text):
+    parser, tr = _parser()
+    trees = _TREES.setdefault(parser, {})
+    if text not in trees:
+        try:
+            trees[text] = parser.parse(text)
+        except Exception as exc:  # noqa: BLE001 - lark's errors name a position in the text
+            trees[text] = Unavailable(f"the second parser does not read {text.strip()!r} ({type(exc).__name__})")
+    if isinstance(got := trees[text], Unavailable):
+        raise Unavailable(str(got))
+    return got, tr
+
+
 def read(text, names, calls):
     """Every reading of one normalised part: a list of SymPy expressions in the declared
     symbols (fresh names replaced).  Raises :class:`Unavailable`."""
@@ -483,12 +498,7 @@ def read(text, names, calls):
         raise Unavailable("an empty side")
     if len(text) > MAX_CHARS:  # the Earley parser's time grows fast with the length
         raise Unavailable(f"a side longer than {MAX_CHARS} characters")
-    parser, tr = _parser()
-    try:
-        tree = parser.parse(text)
-    except Exception as exc:  # noqa: BLE001 - lark's errors name a position in the text
-        raise Unavailable(f"the second parser does not read {text.strip()!r} "
-                          f"({type(exc).__name__})") from None
+    tree, tr = _parse(text)
     out = []
     for v in _values(tree, tr, {}, calls):
         if isinstance(v, Tree) or not isinstance(v, sp.Basic):
