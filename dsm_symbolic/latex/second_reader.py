@@ -6,8 +6,7 @@ could make a true claim REFUTED on its own, so a counterexample is re-evaluated 
 grammar that shares no code with it: ``sympy.parsing.latex`` with ``backend="lark"`` (a grammar
 from which a transformer builds SymPy objects; no text is evaluated as Python).
 
-The text is normalised first, and only so far that the second parser reads names as the
-project declares them; nothing else changes:
+The text is normalised only so far that the second parser reads names as the project declares them:
 
 * every declared spelling (``\\tilde\\omega``, ``k_1``, ``\\omega_{\\mathrm{p}}``; braces and
   spaces as the paper writes them) becomes a fresh identifier ``Q_{a}`` that stands for the
@@ -16,16 +15,13 @@ project declares them; nothing else changes:
 * a function the file defines (``W``, ``G``) and ``\\Gamma``, ``\\operatorname{sign}`` become
   fresh function names; the second parser's readings that take a function for a factor, or a
   symbol for a function, are dropped;
-* sizing (``\\left``, ``\\bigl`` ...), spacing, ``\\label``, ``&`` and row breaks are dropped;
-  a bracket that groups becomes a parenthesis (the grammar has no bracket groups).
+* sizing (``\\left``, ``\\bigl`` ...), spacing, ``\\label``, ``&``, row breaks dropped; a grouping bracket a parenthesis.
 
 SymPy's grammar is used with one rule widened (:data:`_ADJACENT`): a product by juxtaposition
 may start with a power, a group, ``|...|`` or a root (``x^2 y``), which the grammar refuses.
 
-Any other command (a paper's macro, ``\\text``, an accent outside a declared name) and any
-letter that no declaration spells stops the reading: the second parser is never given text it
-could take differently from the project without saying so.  The result is "unavailable" with the
-reason, never a guess.
+Any other command (a paper's macro, ``\\text``, an accent outside a declared name) and any letter no
+declaration spells stops the reading ("unavailable", with the reason, never a guess).
 
 :func:`parts` reads a printed chain into its parts, each a list of readings (the second
 parser's grammar is ambiguous: ``K(x + 1)`` is a product and an application; every reading is
