@@ -60,9 +60,9 @@ def _load():
 def main():
     from fractions import Fraction
 
-    from dsm_symbolic.numeric.fixedstep import held_step_matrices, run_held
-    from dsm_symbolic.numeric.orbit import limit_cycle
-    from dsm_symbolic.numeric.simulation import simulate
+    from dsm_symbolic.analysis.orbits.fixedstep import held_step_matrices, run_held
+    from dsm_symbolic.analysis.orbits.orbit import limit_cycle
+    from dsm_symbolic.analysis.orbits.simulation import simulate
     from proofs import client
 
     (cells, scenarios, space), = client().explain()  # Table I's Sim cells, from the claims file
@@ -118,7 +118,7 @@ def main():
           f"kernel {k2.cpu:.4f} s CPU: {vec.cpu / max(k2.cpu, 1e-9):.0f}x CPU, {vec.wall / max(k2.wall, 1e-9):.0f}x wall")
 
     # 3. the whole Table I search
-    from dsm_symbolic.numeric.explain import _explain_cell, evaluate_all
+    from dsm_symbolic.analysis.orbits.explain import _explain_cell, evaluate_all
     six = ["table1:ssm-0.01:sigma-sim", "table1:ssm-0.01:x-sim", "table1:ssm-0.1:sigma-sim",
            "table1:ssm-0.1:x-sim", "table1:dsm-0.01:sigma-sim", "table1:dsm-0.1:x-sim"]
     with _Clock() as whole:

@@ -2,7 +2,7 @@
 of the first paper's run against `python -c "import sympy"`.
 
 Shares.  For each example paper (``proofs/paper/paper.tex`` and ``examples/papers/*/paper.tex``,
-found by glob) the steps lint reads are split by their role (:mod:`dsm_symbolic.lint.roles`):
+found by glob) the steps lint reads are split by their role (:mod:`dsm_symbolic.verdicts.lint.roles`):
 definitions and stated assumptions, which the paper states by fiat, and the other steps, which
 it claims.  The share is the part of the claimed steps that lint decides (VERIFIED or
 REFUTED).  A REFUTED step is false unless ``bench/lint_errata.toml`` lists it: the example
@@ -51,7 +51,7 @@ def _known_wrong(step, wrong):
 def shares():
     """One row per paper: (name, steps, by fiat, claimed, decided, refuted, false refuted)."""
     sys.path.insert(0, str(ROOT))
-    from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, lint_file
+    from dsm_symbolic.verdicts.lint import NOT_CHECKABLE, REFUTED, lint_file
 
     rows = []
     for p in papers():

@@ -3,7 +3,7 @@
 The loop of ``examples/super_twisting.toml`` (``k1 = 1.5``, ``k2 = 1.1`` through
 ``1/(s (0.01 s + 1)^2)``).  The reference is the shooting solver with 6400 steps.
 
-1. :func:`dsm_symbolic.numeric.shooting.shooting_cycle` with the fewest steps whose frequency
+1. :func:`dsm_symbolic.analysis.orbits.shooting.shooting_cycle` with the fewest steps whose frequency
    and amplitude are within 1e-6 (relative) of the reference.
 2. The same shooting problem (Newton by ``scipy.optimize.fsolve`` on the state on the section)
    with ``scipy.integrate.solve_ivp`` (DOP853, a terminal event at ``sigma = 0``, dense output
@@ -32,8 +32,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np  # noqa: E402
 
-from dsm_symbolic import modelfile as MF  # noqa: E402
-from dsm_symbolic.numeric.shooting import shooting_cycle  # noqa: E402
+from dsm_symbolic.reading.modelfile import read as MF  # noqa: E402
+from dsm_symbolic.analysis.orbits.shooting import shooting_cycle  # noqa: E402
 
 K1, K2 = 1.5, 1.1
 TARGET = 1e-6

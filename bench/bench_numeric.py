@@ -29,9 +29,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-from dsm_symbolic.numeric import limit_cycle, simulate  # noqa: E402
+from dsm_symbolic.analysis.orbits.orbit import limit_cycle
+from dsm_symbolic.analysis.orbits.simulation import simulate  # noqa: E402
 from proofs.numeric import paper_initial_state, paper_loop  # noqa: E402
-from dsm_symbolic.numeric._linear import as_loop, expm_small  # noqa: E402
+from dsm_symbolic.analysis.orbits._linear import as_loop, expm_small  # noqa: E402
 
 
 def _best(fn, repeat=5, number=20):

@@ -20,7 +20,7 @@ import sympy as sp
 from sympy.core.cache import clear_cache
 
 from proofs import symbols as S
-from dsm_symbolic.prover import prove
+from dsm_symbolic.decision.prover.core import prove
 
 ft, K, tau = S.ftilde, S.K, S.tau
 P = 2 * ft**2 - 5 * ft + 2

@@ -18,10 +18,10 @@ import time
 
 import sympy as sp
 
-from dsm_symbolic.latex import parse_math
-from dsm_symbolic.prover import prove
-from dsm_symbolic.prover.core import qe_methods
-from dsm_symbolic.prover.replay import paper_prover_calls
+from dsm_symbolic.reading.latex.convert import parse_math
+from dsm_symbolic.decision.prover.core import prove
+from dsm_symbolic.decision.prover.core import qe_methods
+from dsm_symbolic.decision.prover.replay import paper_prover_calls
 
 FLOOR = 1.0
 

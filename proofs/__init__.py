@@ -19,12 +19,12 @@ derived quantities (:mod:`.context`), the anchors of its unlabeled claims in the
 (:mod:`.anchors`), its example as NumPy loops (:mod:`.numeric`), Table I (:mod:`.table`), the
 spot checks (:mod:`.spot`), the data of its figures (:mod:`.figdata`), Remark 2's region map
 (:mod:`.remark2`) and its Coq statements (:mod:`.coq`).  :func:`client` hands those pieces to
-the library's commands (:mod:`dsm_symbolic.client`).
+the library's commands (:mod:`dsm_symbolic.verdicts.client`).
 """
 
 from pathlib import Path
 
-from dsm_symbolic.claims import Registry
+from dsm_symbolic.verdicts.registry import Registry
 
 REGISTRY = Registry()
 
@@ -57,8 +57,8 @@ def claims_file(paper=None, claims=None):
     user's copy of it) is compiled eagerly, every error before any decision."""
     key = _key(paper, claims)
     if key not in _COMPILED:
-        from dsm_symbolic.claimsfile import compile_file
-        from dsm_symbolic.claimsfile.schema import Refusals
+        from dsm_symbolic.reading.claimsfile.build import compile_file
+        from dsm_symbolic.reading.claimsfile.schema import Refusals
         from dsm_symbolic.errors import LabelNotFound
 
         _python()
@@ -96,7 +96,7 @@ def _unread(paper, exc):
     :class:`~dsm_symbolic.errors.LabelNotFound` with the reason when decided."""
     import dataclasses
 
-    from dsm_symbolic.claims import Registry as _R
+    from dsm_symbolic.verdicts.registry import Registry as _R
     from dsm_symbolic.errors import LabelNotFound
 
     reason = f"the claims file does not compile against {paper}: {str(exc).splitlines()[0]}"
@@ -157,7 +157,7 @@ def load(paper=None, claims=None):
     Python claim of its id."""
     key = _key(paper, claims)
     if key not in _MERGED:
-        from dsm_symbolic.claims import Registry as _R
+        from dsm_symbolic.verdicts.registry import Registry as _R
 
         from .order import ORDER
 
@@ -245,7 +245,7 @@ def _coq_coverage(results):
 def _explain(paper=None):
     """The forensics setups of the claims file's tables (Table I's Sim cells: ``table1-sim``),
     read from ``paper`` (default :data:`PAPER_TEX`)."""
-    from dsm_symbolic.claimsfile.forensics import setups
+    from dsm_symbolic.reading.claimsfile.forensics import setups
 
     return setups(claims_file(paper)[1])
 
@@ -269,8 +269,8 @@ class _Lazy:
 
 
 def client():
-    """The first paper as a :class:`dsm_symbolic.client.Client`."""
-    from dsm_symbolic.client import Client
+    """The first paper as a :class:`dsm_symbolic.verdicts.client.Client`."""
+    from dsm_symbolic.verdicts.client import Client
 
     from .notation import LATEX_NAMES
 

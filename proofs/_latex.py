@@ -5,6 +5,6 @@ from .notation import NOTATION, canon
 
 def latex(text):
     """Parse a LaTeX expression written in this package (never Python text)."""
-    from dsm_symbolic.latex import parse_math
+    from dsm_symbolic.reading.latex.convert import parse_math
 
     return canon(parse_math(text, source="proofs/", symbols=NOTATION))

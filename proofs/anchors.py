@@ -1,13 +1,13 @@
 """Where the first paper's unlabeled claims sit in its full LaTeX (``proofs/paper/paper.tex``).
 
 The paper has no markers: each unlabeled claim the Python claims read has an anchor here (see
-:mod:`dsm_symbolic.latex.anchors` for the kinds) that finds its math in the original text.
+:mod:`dsm_symbolic.reading.latex.anchors` for the kinds) that finds its math in the original text.
 """
 
-from dsm_symbolic.latex.anchors import after as _after
-from dsm_symbolic.latex.anchors import before as _before
-from dsm_symbolic.latex.anchors import containing as _containing
-from dsm_symbolic.latex.anchors import inline as _inline
+from dsm_symbolic.reading.latex.anchors import after as _after
+from dsm_symbolic.reading.latex.anchors import before as _before
+from dsm_symbolic.reading.latex.anchors import containing as _containing
+from dsm_symbolic.reading.latex.anchors import inline as _inline
 
 #: marker id -> anchor in the full paper
 PAPER_ANCHORS = {

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import sympy as sp
 
-from dsm_symbolic import hb
-from dsm_symbolic.context import Context, PaperSource
-from dsm_symbolic.ratfunc import cancel, factor, numer_denom
+from dsm_symbolic.analysis.hb import derive as hb
+from dsm_symbolic.verdicts.context import Context, PaperSource
+from dsm_symbolic.decision.exact.ratfunc import cancel, factor, numer_denom
 
 from . import symbols as S
 from .anchors import PAPER_ANCHORS

@@ -2,8 +2,8 @@
 
 :func:`paper_items` is the single place that states them; until the claims registry exists,
 ``dsm coq`` exports exactly this list.  Every statement is written from the paper's displays in
-SymPy with the canonical symbols of :mod:`dsm_symbolic.symbols`.  The state-space matrices come from
-the composed models (:mod:`dsm_symbolic.models`) and the printed transfer functions and the
+SymPy with the canonical symbols of :mod:`dsm_symbolic.loops.symbols`.  The state-space matrices come from
+the composed models (:mod:`dsm_symbolic.loops.models`) and the printed transfer functions and the
 Re/Im displays from the paper through the LaTeX reader, so neither side of those lemmas is
 typed in.
 
@@ -28,8 +28,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from dsm_symbolic.coq.algebra import half_pow
-from dsm_symbolic.coq.items import CoqCounterexample, CoqItem
+from dsm_symbolic.outputs.coq.algebra import half_pow
+from dsm_symbolic.outputs.coq.items import CoqCounterexample, CoqItem
 
 from . import symbols as S
 

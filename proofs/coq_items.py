@@ -1,7 +1,7 @@
 """The first paper's claims as Coq export items (``dsm coq``).
 
 :func:`coq_items` decides every claim (the same decisions as ``make proofs``) and turns each into
-an export item through the generic bridge (:func:`dsm_symbolic.coq.bridge.item_from_outcome`):
+an export item through the generic bridge (:func:`dsm_symbolic.outputs.coq.bridge.item_from_outcome`):
 the paper's side (read by the LaTeX reader), the derived side and the assumptions of each
 decision become the Coq statement and its hypotheses.  Three groups need more than the bridge:
 
@@ -15,7 +15,7 @@ decision become the Coq statement and its hypotheses.  Three groups need more th
   Remark 2 (``interval``).
 
 Limits g~ -> -f~ are Coquelicot ``is_lim`` lemmas (``<id>#limit``, :func:`limit_items`).
-A claim that gets no lemma is a :class:`~dsm_symbolic.coq.items.NoLemma` with the reason.
+A claim that gets no lemma is a :class:`~dsm_symbolic.outputs.coq.items.NoLemma` with the reason.
 The items of :mod:`proofs.coq` (transfer functions by the resolvent, Re/Im split,
 reduction chains) come first; a claim they cover is not exported twice.
 """
@@ -25,12 +25,12 @@ from __future__ import annotations
 import sympy as sp
 
 from proofs import symbols as S
-from dsm_symbolic.coq.bridge import item_from_outcome, item_from_record
-from dsm_symbolic.coq.digest import digests
-from dsm_symbolic.coq.items import CoqCounterexample, CoqItem, NoLemma
-from dsm_symbolic.coq.limits import CoqLimit, limit_hypotheses
-from dsm_symbolic.coq.numbers import CoqNumeric
-from dsm_symbolic.coq.printer import NotExportable
+from dsm_symbolic.outputs.coq.bridge import item_from_outcome, item_from_record
+from dsm_symbolic.outputs.coq.digest import digests
+from dsm_symbolic.outputs.coq.items import CoqCounterexample, CoqItem, NoLemma
+from dsm_symbolic.outputs.coq.limits import CoqLimit, limit_hypotheses
+from dsm_symbolic.outputs.coq.numbers import CoqNumeric
+from dsm_symbolic.outputs.coq.printer import NotExportable
 
 #: separator of the parts of an ERRATUM claim (``<id>#corrected``, ``<id>#printed``)
 PART = "#"
@@ -53,8 +53,8 @@ def _hurwitz3(coeffs):
 
 def _amplitudes_S(ctx):
     """The SSM HB amplitude in both conventions, from the derived Re G_S(i w_pS)."""
-    from dsm_symbolic import hb
-    from dsm_symbolic.ratfunc import cancel
+    from dsm_symbolic.analysis.hb import derive as hb
+    from dsm_symbolic.decision.exact.ratfunc import cancel
 
     re_wp = cancel(ctx.G_S_iw[0].subs(S.omega, ctx.omega_pS[0]))
     return (hb.hb_amplitude(re_wp, "positive", ctx.N_relay),
@@ -181,7 +181,7 @@ def limit_items(ctx):
 
 #: verdict and method of every claim decided by the last :func:`coq_items` call
 DECIDED = {}
-#: claim id -> digest of its decision in the last :func:`coq_items` (see dsm_symbolic.coq.digest)
+#: claim id -> digest of its decision in the last :func:`coq_items` (see dsm_symbolic.outputs.coq.digest)
 DIGESTS = {}
 
 
@@ -189,7 +189,7 @@ def coq_items(ids=None):
     """Every claim as an export item (or a NoLemma with the reason), in registry order.
 
     ``ids`` restricts the export to these claims (and their parts); only they are decided."""
-    from dsm_symbolic import claims as C
+    from dsm_symbolic.verdicts import registry as C
     from .context import PaperContext
     from .coq import paper_items
 

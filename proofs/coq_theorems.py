@@ -13,7 +13,7 @@ K, tau > 0 and f~ < 0 (the paper's assumptions):
 Re, Im and |.|^2 are the derived frequency responses (``ctx.G_S_iw``, ``ctx.G_D_lim_iw``, the
 split of ``ctx.G_Dx_lim``); N is the describing function derived from its Fourier integral
 (``ctx.N_relay``).  The steps are the chain transfer function -> Re/Im -> frequency -> amplitude
--> inequality (:func:`dsm_symbolic.coq.hbchain.hb_steps` and one inequality step), each its own
+-> inequality (:func:`dsm_symbolic.outputs.coq.hbchain.hb_steps` and one inequality step), each its own
 lemma in the theorem's file.
 """
 
@@ -22,9 +22,9 @@ from __future__ import annotations
 import sympy as sp
 
 from proofs import symbols as S
-from dsm_symbolic.coq.hbchain import hb_steps
-from dsm_symbolic.coq.items import CoqItem
-from dsm_symbolic.coq.theorems import CoqTheorem
+from dsm_symbolic.outputs.coq.hbchain import hb_steps
+from dsm_symbolic.outputs.coq.items import CoqItem
+from dsm_symbolic.outputs.coq.theorems import CoqTheorem
 
 aD = sp.Symbol("sigmahat_D", positive=True)
 aS = sp.Symbol("sigmahat_S", positive=True)

@@ -46,8 +46,8 @@ COARSE_DEPTH = 10
 
 def _numeric(name):
     """A function of the numeric layer, wherever it lives (package or submodule), else None."""
-    for modname in ("dsm_symbolic.numeric", "dsm_symbolic.numeric.hb", "dsm_symbolic.numeric.orbit",
-                    "dsm_symbolic.numeric.simulate", "proofs.numeric", "proofs.table"):
+    for modname in ("dsm_symbolic.analysis.orbits", "dsm_symbolic.analysis.hb.numeric", "dsm_symbolic.analysis.orbits.orbit",
+                    "dsm_symbolic.analysis.orbits.simulate", "proofs.numeric", "proofs.table"):
         try:
             mod = importlib.import_module(modname)
         except Exception:  # noqa: BLE001 - a module in progress may fail to import

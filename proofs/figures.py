@@ -12,7 +12,7 @@ fig:remark2_region_map     Remark 2: boxes proved true / proved false / undecide
 fig:amplitude_vs_tau       sigma_hat and x_hat against tau (closed forms, finite-g HB, orbits)
 =========================  =================================================================
 
-The builders are the library's (:mod:`dsm_symbolic.export.figures`).
+The builders are the library's (:mod:`dsm_symbolic.outputs.figures`).
 """
 
 from __future__ import annotations
@@ -83,7 +83,7 @@ def amplitudes_vs_tau(*args):
 
 def figures():
     """``{id: (data(), figure(data), numbers(data), title)}`` in the paper's order."""
-    from dsm_symbolic.export import figures as F
+    from dsm_symbolic.outputs import figures as F
 
     return {
         "fig:harmonic_balance": (nyquist, F.harmonic_balance_figure, F.harmonic_balance_numbers,

@@ -5,9 +5,9 @@
 ``sigma = h z + l x``.
 """
 
-from dsm_symbolic import symbols as S
-from dsm_symbolic.models import (DynamicManifold, ReachingLaw, StaticManifold, compose, integrator_plant,
-                                 second_order_actuator)
+from dsm_symbolic.loops import symbols as S
+from dsm_symbolic.loops.models import (DynamicManifold, ReachingLaw, StaticManifold, compose, integrator_plant,
+                                       second_order_actuator)
 
 
 def paper_static_loop(tau=S.tau, K=S.K):

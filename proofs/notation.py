@@ -1,6 +1,6 @@
 """The first paper's notation: how its LaTeX names map onto the canonical symbols.
 
-The library's reader knows the library's symbols (:data:`dsm_symbolic.latex.names.DEFAULT`); this
+The library's reader knows the library's symbols (:data:`dsm_symbolic.reading.latex.names.DEFAULT`); this
 paper adds its scaled parameters (``\\tilde f``, ``\\tilde g``), Remark 2's ``\\alpha``, the
 coefficients ``a_1, a_2``, the subscripts S and D of its two loops (``\\hat\\sigma_\\mathrm{D}``,
 ``G_{\\mathrm{D},\\sigma}``) and the aliases of its oscillation frequency (every
@@ -10,7 +10,7 @@ states for sigma-hat ("the amplitude sigma-hat > 0").
 
 import sympy as sp
 
-from dsm_symbolic.latex.names import DEFAULT
+from dsm_symbolic.reading.latex.names import DEFAULT
 
 from . import symbols as S
 
@@ -30,7 +30,7 @@ NOTATION = DEFAULT.extend(
 )
 
 
-#: how the paper prints its own names (beside the library's, dsm_symbolic.notation.SYMBOL_LATEX):
+#: how the paper prints its own names (beside the library's, dsm_symbolic.outputs.notation.SYMBOL_LATEX):
 #: symbol or undefined-function name (as the reader builds it) -> LaTeX
 LATEX_NAMES = {
     "omega_pS": r"\omega_{\mathrm{p,S}}",

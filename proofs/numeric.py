@@ -76,7 +76,7 @@ def paper_loop(manifold="dynamic", **params):
 def paper_initial_state(manifold="dynamic", x0=0.1):
     """The paper's initial state: ``z0 = x0`` (on ``sigma_D = 0`` for ``h = -l``), actuator at
     rest.  The positions come from the loop's state tuple, not from a typed-in layout."""
-    from dsm_symbolic import symbols as S
+    from dsm_symbolic.loops import symbols as S
 
     loop = symbolic_loop(manifold)
     return np.array([float(x0) if st in (S.x, S.z) else 0.0 for st in loop.states])

@@ -2,7 +2,7 @@
 
 The claims come from two registries (the claims file ``paper/claims.toml`` and the Python
 sections); merged, they keep the paper's order, the one they had when all were Python.
-:meth:`dsm_symbolic.claims.Registry.merged` fails if an id here is in neither.
+:meth:`dsm_symbolic.verdicts.registry.Registry.merged` fails if an id here is in neither.
 """
 
 ORDER = (

@@ -13,7 +13,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import symbols as S
-from dsm_symbolic.ratfunc import cancel
+from dsm_symbolic.decision.exact.ratfunc import cancel
 
 #: the plane of Remark 2 as the issue states it
 DOMAIN = {S.ftilde: (sp.Integer(-50), sp.Integer(0)), S.alpha: (sp.Integer(0), sp.Integer(1))}
@@ -52,8 +52,8 @@ def ratio_functions(ctx):
 
 def region_document(depth=None, *, progress=None, report=None):
     """Remark 2's region map on the client's box (:data:`DOMAIN`), as ``dsm region`` writes it;
-    see :func:`dsm_symbolic.prover.region.region_document`."""
-    from dsm_symbolic.prover.region import region_document as document
+    see :func:`dsm_symbolic.decision.prover.region.region_document`."""
+    from dsm_symbolic.decision.prover.region import region_document as document
 
     from .context import PaperContext
 

@@ -7,10 +7,10 @@ reproduces the printed display.
 import sympy as sp
 
 from . import symbols as S
-from dsm_symbolic.claims import VERIFIED
-from dsm_symbolic.decide import equal
-from dsm_symbolic.models import ReachingLaw, integrator_plant, second_order_actuator
-from dsm_symbolic.ratfunc import factor
+from dsm_symbolic.verdicts.registry import VERIFIED
+from dsm_symbolic.decision.exact.decide import equal
+from dsm_symbolic.loops.models import ReachingLaw, integrator_plant, second_order_actuator
+from dsm_symbolic.decision.exact.ratfunc import factor
 
 from . import REGISTRY as R
 

@@ -2,12 +2,12 @@
 
 import sympy as sp
 
-from dsm_symbolic import hb
+from dsm_symbolic.analysis.hb import derive as hb
 from . import symbols as S
-from dsm_symbolic.claims import VERIFIED, Outcome, REFUTED
-from dsm_symbolic.decide import equal, holds
-from dsm_symbolic.models import integrator_plant, second_order_actuator
-from dsm_symbolic.ratfunc import cancel
+from dsm_symbolic.verdicts.registry import VERIFIED, Outcome, REFUTED
+from dsm_symbolic.decision.exact.decide import equal, holds
+from dsm_symbolic.loops.models import integrator_plant, second_order_actuator
+from dsm_symbolic.decision.exact.ratfunc import cancel
 
 from . import REGISTRY as R
 

@@ -2,12 +2,12 @@
 
 import sympy as sp
 
-from dsm_symbolic import hb
+from dsm_symbolic.analysis.hb import derive as hb
 from . import symbols as S
-from dsm_symbolic.claims import VERIFIED
-from dsm_symbolic.decide import equal, holds
-from dsm_symbolic.ratfunc import cancel, factor
-from dsm_symbolic.routh import hurwitz_conditions
+from dsm_symbolic.verdicts.registry import VERIFIED
+from dsm_symbolic.decision.exact.decide import equal, holds
+from dsm_symbolic.decision.exact.ratfunc import cancel, factor
+from dsm_symbolic.analysis.stability.routh import hurwitz_conditions
 
 from . import REGISTRY as R
 

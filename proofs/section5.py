@@ -2,12 +2,12 @@
 
 import sympy as sp
 
-from dsm_symbolic import hb
+from dsm_symbolic.analysis.hb import derive as hb
 from . import symbols as S
-from dsm_symbolic.claims import REFUTED, VERIFIED, Outcome
-from dsm_symbolic.decide import equal, holds
-from dsm_symbolic.ratfunc import factor
-from dsm_symbolic.routh import is_hurwitz_exact
+from dsm_symbolic.verdicts.registry import REFUTED, VERIFIED, Outcome
+from dsm_symbolic.decision.exact.decide import equal, holds
+from dsm_symbolic.decision.exact.ratfunc import factor
+from dsm_symbolic.analysis.stability.routh import is_hurwitz_exact
 
 from . import REGISTRY as R
 from .section4 import _cubic, _sigma_D_lim

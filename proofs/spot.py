@@ -26,9 +26,9 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from dsm_symbolic.numeric.hb import harmonic_balance, principal_solution
-from dsm_symbolic.numeric.orbit import limit_cycle
-from dsm_symbolic.numeric.simulation import simulate
+from dsm_symbolic.analysis.hb.numeric import harmonic_balance, principal_solution
+from dsm_symbolic.analysis.orbits.orbit import limit_cycle
+from dsm_symbolic.analysis.orbits.simulation import simulate
 
 from .formulas import dsm_limit
 from .numeric import EXAMPLE, paper_initial_state, paper_loop, symbolic_loop
@@ -70,7 +70,7 @@ def _symbolic_hb(manifold, params):
     Picks the lowest positive crossing with ``Re G > 0`` and ``d Im G/dw < 0`` (the same rule
     as :func:`principal_solution`, decided here on the SymPy expressions).
     """
-    from dsm_symbolic import symbols as S
+    from dsm_symbolic.loops import symbols as S
 
     loop = symbolic_loop(manifold)
     subs = {p: _rational(params[p.name]) for p in loop.parameters()}

@@ -4,7 +4,7 @@ Per scenario (SSM and DSM, ``tau in {0.01, 0.1}``, ``K = 1``, ``f = -40``, ``h =
 the table holds
 
 * the paper's printed HB and Sim values (exact decimals, read from ``paper/paper.tex`` by
-  :mod:`dsm_symbolic.latex`),
+  :mod:`dsm_symbolic.reading.latex`),
 * the paper's formulas: the closed forms for the SSM and the limit ``g -> -f`` for the DSM,
 * the harmonic balance at the example's finite ``g`` (:func:`harmonic_balance`),
 * the exact symmetric orbit (:func:`limit_cycle`),
@@ -31,13 +31,14 @@ from pathlib import Path
 import numpy as np
 
 from dsm_symbolic.errors import NumericError
-from dsm_symbolic.export.report_sides import _e
-from dsm_symbolic.export.report_table import _fmt
-from dsm_symbolic.numeric._json import clean
-from dsm_symbolic.numeric._linear import segment_extrema
-from dsm_symbolic.numeric.hb import harmonic_balance, principal_solution
-from dsm_symbolic.numeric.orbit import limit_cycle
-from dsm_symbolic.numeric.simulation import fundamental, simulate
+from dsm_symbolic.outputs.report_sides import _e
+from dsm_symbolic.outputs.report_table import _fmt
+from dsm_symbolic.analysis.orbits._json import clean
+from dsm_symbolic.analysis.orbits._linear import segment_extrema
+from dsm_symbolic.analysis.hb.numeric import harmonic_balance, principal_solution
+from dsm_symbolic.analysis.orbits.orbit import limit_cycle
+from dsm_symbolic.analysis.orbits.sim_measure import fundamental
+from dsm_symbolic.analysis.orbits.simulation import simulate
 
 from .formulas import dsm_limit, ssm_formulas
 from .numeric import EXAMPLE, paper_initial_state, paper_loop
@@ -78,14 +79,14 @@ _TAU = re.compile(r"\\SI\{([0-9.]+)\}")
 
 
 def read_paper_table(path=PAPER_TEX):
-    """Table I read from the paper's LaTeX with :class:`dsm_symbolic.latex.LatexDocument`.
+    """Table I read from the paper's LaTeX with :class:`dsm_symbolic.reading.latex.LatexDocument`.
 
     Rows are matched to scenario ids by ``SSM``/``DSM`` and the ``\\SI{tau}`` of the first
     cell, columns by the header (``sigma``/``x`` and ``HB``/``Sim``); cells must be plain
     decimals (regular expression, nothing is evaluated).  Returns ``{scenario: {cell: str}}``.
     """
     from dsm_symbolic.errors import ParseError
-    from dsm_symbolic.latex import LatexDocument
+    from dsm_symbolic.reading.latex.document import LatexDocument
 
     rows = LatexDocument.from_file(path).table(TABLE_LABEL)
     header, body = rows[0], rows[1:]
@@ -120,7 +121,7 @@ def paper_values():
         from dsm_symbolic.errors import ParseError
 
         raise ParseError(f"Table I lacks the scenarios {sorted(missing)}", file=str(PAPER_TEX), label=TABLE_LABEL)
-    return vals, f"paper/paper.tex ({TABLE_LABEL}, dsm_symbolic.latex)"
+    return vals, f"paper/paper.tex ({TABLE_LABEL}, dsm_symbolic.reading.latex)"
 
 
 def half_unit(printed: str) -> Fraction:
@@ -563,7 +564,7 @@ def table_sim_claims(table: Table | None = None):
 
 def report_layout():
     """Where Table I is among the claims (``table1:<scenario>:<column>``), for ``dsm report``."""
-    from dsm_symbolic.export.report import TableLayout
+    from dsm_symbolic.outputs.report_table import TableLayout
 
     return TableLayout(
         prefix="table1", title="Table I",

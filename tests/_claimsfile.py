@@ -2,8 +2,8 @@
 
 import textwrap
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.reading.claimsfile.build import compile_file
 
 
 def compile_paper(tmp_path, paper, head, claims):

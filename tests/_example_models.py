@@ -8,14 +8,14 @@ is computed on first use and then read, never changed, by every test that asks f
 import functools
 from pathlib import Path
 
-from dsm_symbolic import modelfile as MF
+from dsm_symbolic.reading.modelfile import read as MF
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
 
 @functools.cache
 def analysis(name, overrides=()):
-    """``(model, report)`` of ``examples/<name>``: :func:`dsm_symbolic.modelfile.analyze` of the
+    """``(model, report)`` of ``examples/<name>``: :func:`dsm_symbolic.reading.modelfile.read.analyze` of the
     file loaded with ``overrides`` (sorted ``(key, value)`` pairs), once per arguments."""
     m = MF.load_model(EXAMPLES / name, overrides=dict(overrides) or None)
     return m, MF.analyze(m)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dsm_symbolic.lint import REFUTED, VERIFIED, lint_file
+from dsm_symbolic.verdicts.lint import REFUTED, VERIFIED, lint_file
 
 
 def lint_text(tmp_path, body):

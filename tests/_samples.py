@@ -2,7 +2,7 @@
 
 It is built from the first paper's models (the static loop), so its expressions look like the
 paper's, but it needs neither the paper's LaTeX nor the prover: every decision is an exact
-rational identity (:func:`dsm_symbolic.decide.equal`) or a fixed outcome.  :func:`client` makes
+rational identity (:func:`dsm_symbolic.decision.exact.decide.equal`) or a fixed outcome.  :func:`client` makes
 it a client of its own (``DSM_CLIENT=_samples``): the claims with ``sample:extra`` and a context
 without a paper.
 """
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from dsm_symbolic.claims import ERRATUM, NOT_CHECKABLE, REFUTED, UNDECIDED, VERIFIED, Outcome, Registry
+from dsm_symbolic.verdicts.registry import ERRATUM, NOT_CHECKABLE, REFUTED, UNDECIDED, VERIFIED, Outcome, Registry
 from proofs import symbols as S
 
 
@@ -41,7 +41,7 @@ def sample_registry(extra=False):
     extra : bool
         Add the claim ``sample:extra`` (a test that a new claim reaches every export).
     """
-    from dsm_symbolic.decide import equal
+    from dsm_symbolic.decision.exact.decide import equal
     from proofs.models import paper_static_loop
 
     R = Registry()
@@ -113,14 +113,14 @@ def sample_registry(extra=False):
 
 def sample_results(extra=False):
     """The sample registry decided (no paper, no prover)."""
-    from dsm_symbolic.claims import run
+    from dsm_symbolic.verdicts.registry import run
 
     return run(sample_registry(extra), SampleContext())
 
 
 def client():
     """The sample claims (``sample:extra`` included) as a client of the library."""
-    from dsm_symbolic.client import Client
+    from dsm_symbolic.verdicts.client import Client
 
     return Client(name="samples", registry=lambda: sample_registry(extra=True),
                   context=lambda paths=None: SampleContext(), source="samples/")

@@ -100,7 +100,7 @@ def paper_results(paper_context):
     """Every claim of the paper decided as ``make proofs`` does (one process): ``{id: Result}``."""
     from proofs import load
 
-    from dsm_symbolic import claims as C
+    from dsm_symbolic.verdicts import registry as C
 
     return {r.claim.id: r for r in C.run(load(), paper_context)}
 
@@ -108,7 +108,7 @@ def paper_results(paper_context):
 @pytest.fixture
 def qepcad_runs(monkeypatch):
     """Every QEPCAD process the test starts, as ``(input text, cells)``, in order."""
-    from dsm_symbolic.prover import qepcad
+    from dsm_symbolic.decision.prover import qepcad
 
     runs = []
     real = qepcad._run_qepcad_once

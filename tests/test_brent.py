@@ -8,7 +8,7 @@ import pytest
 
 scipy_optimize = pytest.importorskip("scipy.optimize")
 
-from dsm_symbolic.numeric.brent import brentq  # noqa: E402
+from dsm_symbolic.analysis.orbits.brent import brentq  # noqa: E402
 
 
 def _outcome(solver, f, a, b, **kw):

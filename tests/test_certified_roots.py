@@ -9,9 +9,9 @@ import mpmath
 import pytest
 import sympy as sp
 
-from dsm_symbolic import hb
-from dsm_symbolic.certroot import CertifiedRoot, real_roots
-from dsm_symbolic.intervals import enclose
+from dsm_symbolic.analysis.hb import derive as hb
+from dsm_symbolic.decision.exact.certroot import CertifiedRoot, real_roots
+from dsm_symbolic.decision.exact.intervals import enclose
 
 W = sp.Dummy("w", positive=True)
 # Im G(i w) = -pi b/(4M) for G = 1/(s(s+1)(s+2)), b = 1/10, M = 1, cleared of denominators
@@ -93,8 +93,8 @@ values = { b = "1/10", M = "1" }
 def _check(tmp_path, freq, amp):
     (tmp_path / "p.tex").write_text(PAPER.replace("FREQ", freq).replace("AMP", amp))
     (tmp_path / "p.claims.toml").write_text(CLAIMS.replace("FREQ", freq).replace("AMP", amp))
-    from dsm_symbolic import claims as C
-    from dsm_symbolic.claimsfile import compile_file
+    from dsm_symbolic.verdicts import registry as C
+    from dsm_symbolic.reading.claimsfile.build import compile_file
 
     reg, ctx = compile_file(tmp_path / "p.tex", tmp_path / "p.claims.toml")
     return {r.claim.id: r for r in C.run(reg, ctx)}

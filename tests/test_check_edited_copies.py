@@ -225,7 +225,7 @@ def test_a_copied_claims_file_names_a_claim_the_copy_does_not_hold(capsys, tmp_p
 def test_a_claim_of_a_copy_refuses_the_context_of_another_paper(tmp_path):
     """The claims compiled against a copy decide only in that copy's context: run with the
     shipped paper's context, a claim is UNDECIDED naming both files, never decided there."""
-    from dsm_symbolic import claims as C
+    from dsm_symbolic.verdicts import registry as C
     from proofs import _context, load
 
     tex = _copy(tmp_path, FIRST, *FALSE["first/hb frequency"][2:], claims_beside=False)

@@ -6,9 +6,9 @@ import time
 
 import pytest
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.budget import claim_budget
-from dsm_symbolic.claims import UNDECIDED, VERIFIED, Claim, Outcome, Registry
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.verdicts.budget import claim_budget
+from dsm_symbolic.verdicts.registry import UNDECIDED, VERIFIED, Claim, Outcome, Registry
 
 
 def _spin(ctx):

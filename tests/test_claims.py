@@ -5,10 +5,10 @@ import json
 import pytest
 import sympy as sp
 
-from dsm_symbolic import claims as C
-from dsm_symbolic import symbols as S
-from dsm_symbolic.claims import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome, Registry
-from dsm_symbolic.decide import equal
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.loops import symbols as S
+from dsm_symbolic.verdicts.registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome, Registry
+from dsm_symbolic.decision.exact.decide import equal
 
 
 class _Ctx:
@@ -249,7 +249,7 @@ def test_a_dummy_prints_the_same_index_in_every_run():
 def test_progress_is_told_as_each_claim_is_decided_in_whichever_process_decides_it(tmp_path):
     from types import SimpleNamespace
 
-    from dsm_symbolic.export import progress
+    from dsm_symbolic.outputs import progress
 
     n = 12
     log = tmp_path / "progress.log"

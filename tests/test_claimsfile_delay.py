@@ -126,7 +126,7 @@ def test_the_frequency_response_holds_the_delay(tmp_path):
 def test_the_frequency_response_at_a_point_where_only_the_delay_differs(tmp_path):
     """Forms with cos/sin decided by the exponentials, not by treating cos(2u) and cos(u) as
     unrelated: a double-angle rewriting is VERIFIED, a wrong one REFUTED at a point."""
-    from dsm_symbolic.decide import equal
+    from dsm_symbolic.decision.exact.decide import equal
 
     w, th = sp.symbols("w theta", positive=True)
     assert str(equal(sp.cos(2 * w * th), 2 * sp.cos(w * th)**2 - 1).verdict) == "VERIFIED"
@@ -185,7 +185,7 @@ def test_the_hb_equation_of_a_delayed_loop(tmp_path, printed, defined, verdict):
 def test_a_table_row_reads_the_delay_at_its_values(tmp_path):
     """The numeric HB of a row uses the row's delay, not the example's."""
     from _claimsfile import compile_paper
-    from dsm_symbolic.claimsfile import loops as L
+    from dsm_symbolic.reading.claimsfile import loops as L
 
     _, ctx = compile_paper(tmp_path, PAPER, HEAD, _claim("tf", "transfer_function", "eq:G", input='"feedback"'))
     row = ctx.model_at("lag", {"theta": "1/5"}, "claims.t")
@@ -201,7 +201,7 @@ def test_a_table_row_reads_the_delay_at_its_values(tmp_path):
 def test_a_defined_delayed_function_in_later_claims(tmp_path):
     """define = "G" on the delayed transfer function: Re{G(i w)} in an identity holds the delay,
     and a transfer function claim at G(i w) is refused (it is a frequency response)."""
-    from dsm_symbolic.claimsfile.schema import ClaimsFileError
+    from dsm_symbolic.reading.claimsfile.schema import ClaimsFileError
 
     paper = PAPER.replace(r"\end{document}", r"""
 \begin{equation}

@@ -93,8 +93,8 @@ def test_the_claims_file_beside_the_paper_is_found(tmp_path, capsys):
 
 
 def test_gamma_is_the_gamma_function_not_a_product(tmp_path):
-    from dsm_symbolic.claimsfile.mathtext import Notation
-    from dsm_symbolic.claimsfile.schema import loads
+    from dsm_symbolic.reading.claimsfile.mathtext import Notation
+    from dsm_symbolic.reading.claimsfile.schema import loads
 
     import sympy as sp
 
@@ -118,8 +118,9 @@ where = "eq. (1)"
 
 
 def test_a_lazily_compiled_claim_fails_the_run_with_its_error_and_never_gets_a_verdict(tmp_path):
-    from dsm_symbolic import claims as C
-    from dsm_symbolic.claimsfile import ClaimsFileError, compile_file
+    from dsm_symbolic.verdicts import registry as C
+    from dsm_symbolic.reading.claimsfile.schema import ClaimsFileError
+    from dsm_symbolic.reading.claimsfile.build import compile_file
     from dsm_symbolic.errors import ParseError
 
     shutil.copy(PAPER, tmp_path / "paper.tex")
@@ -138,8 +139,9 @@ def test_a_lazily_compiled_claim_fails_the_run_with_its_error_and_never_gets_a_v
 
 
 def test_a_lazily_compiled_file_checks_a_forensics_declaration_when_the_search_is_set_up(tmp_path):
-    from dsm_symbolic.claimsfile import ClaimsFileError, compile_file
-    from dsm_symbolic.claimsfile.forensics import setups
+    from dsm_symbolic.reading.claimsfile.schema import ClaimsFileError
+    from dsm_symbolic.reading.claimsfile.build import compile_file
+    from dsm_symbolic.reading.claimsfile.forensics import setups
 
     src = Path(__file__).resolve().parent / "data" / "papers" / "sim_forensics"
     shutil.copy(src / "paper.tex", tmp_path / "paper.tex")

@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 from _claimsfile import run_paper
-from dsm_symbolic import hb
+from dsm_symbolic.analysis.hb import derive as hb
 
 PAPER = r"""
 \documentclass{article}
@@ -143,7 +143,7 @@ def test_an_amplitude_printed_under_a_function_is_compared_as_printed(tmp_path):
 
 
 def test_an_amplitude_equation_in_two_symbols_needs_define(tmp_path):
-    from dsm_symbolic.claimsfile.schema import ClaimsFileError
+    from dsm_symbolic.reading.claimsfile.schema import ClaimsFileError
 
     with pytest.raises(ClaimsFileError, match="claim two.*define = the symbol"):
         _amp(tmp_path, _claim("two", "hb_amplitude", "eq:two", "smc"))
@@ -163,7 +163,7 @@ def test_a_frequency_printed_as_a_power_is_its_positive_root(tmp_path):
 
 
 def test_another_equation_for_the_frequency_is_refused(tmp_path):
-    from dsm_symbolic.claimsfile.schema import ClaimsFileError
+    from dsm_symbolic.reading.claimsfile.schema import ClaimsFileError
 
     with pytest.raises(ClaimsFileError, match="wimplicit.*variable ="):
         _amp(tmp_path, _claim("wimplicit", "hb_frequency", "eq:wimplicit", "smc"))

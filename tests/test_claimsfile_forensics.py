@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from dsm_symbolic.cli import main
-from dsm_symbolic.numeric.explain import explain, half_unit
+from dsm_symbolic.analysis.orbits.explain import explain, half_unit
 
 PAPER = Path(__file__).parent / "data" / "papers" / "sim_forensics"
 TEX, TOML = PAPER / "paper.tex", PAPER / "claims.toml"
@@ -80,8 +80,8 @@ def _rounds(value, printed):
 
 
 def _setups(tex=TEX, toml=TOML):
-    from dsm_symbolic.claimsfile import compile_file
-    from dsm_symbolic.claimsfile.forensics import setups
+    from dsm_symbolic.reading.claimsfile.build import compile_file
+    from dsm_symbolic.reading.claimsfile.forensics import setups
 
     return setups(compile_file(tex, toml)[1])
 

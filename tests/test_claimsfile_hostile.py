@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from dsm_symbolic.claimsfile import compile_file
+from dsm_symbolic.reading.claimsfile.build import compile_file
 from dsm_symbolic.errors import DsmError
 
 PAPER = Path(__file__).resolve().parent.parent / "examples" / "papers" / "smc_third_order" / "paper.tex"

@@ -411,8 +411,8 @@ def test_a_defined_transfer_function_in_later_identities(tmp_path):
 
 
 def test_a_subscripted_omega_is_not_silently_omega(tmp_path):
-    from dsm_symbolic.claimsfile.mathtext import Notation
-    from dsm_symbolic.claimsfile.schema import loads
+    from dsm_symbolic.reading.claimsfile.mathtext import Notation
+    from dsm_symbolic.reading.claimsfile.schema import loads
 
     n = Notation(loads('[symbols]\nomega = "positive"\nomegap = { assume = "positive", latex = \'\\omega_p\' }\n'
                        '[[claims]]\nid = "c"\nkind = "identity"\nat = "e"\n'))

@@ -4,8 +4,8 @@ h``; below it ``N = 0``), as for the kinds with a threshold attribute."""
 
 import pytest
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.reading.claimsfile.build import compile_file
 
 PAPER = r"""\documentclass{article}
 \begin{document}

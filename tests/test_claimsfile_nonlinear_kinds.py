@@ -6,8 +6,8 @@ with mpmath, independently of the library."""
 import mpmath
 import pytest
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.reading.claimsfile.build import compile_file
 
 PAPER = r"""\documentclass{article}
 \begin{document}

@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.reading.claimsfile.build import compile_file
 
 PAPERS = Path(__file__).resolve().parent.parent / "examples" / "papers"
 
@@ -84,7 +84,7 @@ def _third_order_orbit(tau, K=1.0):
 
 @pytest.mark.parametrize("tau,row", [(0.01, 1), (0.1, 2)])
 def test_the_third_order_table_against_independent_numbers(tau, row):
-    from dsm_symbolic.latex import LatexDocument
+    from dsm_symbolic.reading.latex.document import LatexDocument
 
     cells = LatexDocument.from_file(PAPERS / "smc_third_order" / "paper.tex").table("tab:values")[row]
     w, a = _third_order_hb(tau)
@@ -110,7 +110,7 @@ def test_every_claim_of_the_hysteresis_paper_gets_its_expected_verdict(hysteresi
 
 @pytest.mark.parametrize("tau,row", [(0.01, 1), (0.05, 2)])
 def test_the_hysteresis_table_hb_cells_against_numpy_roots(tau, row):
-    from dsm_symbolic.latex import LatexDocument
+    from dsm_symbolic.reading.latex.document import LatexDocument
 
     cells = LatexDocument.from_file(PAPERS / "hysteresis_first_order" / "paper.tex").table("tab:values")[row]
     K, b = 1.0, 0.001
@@ -201,7 +201,7 @@ def _cell(text):
 
 @pytest.mark.parametrize("mu,row", [(0.01, 1), (0.001, 2)])
 def test_the_servo_table_against_independent_numbers(mu, row):
-    from dsm_symbolic.latex import LatexDocument
+    from dsm_symbolic.reading.latex.document import LatexDocument
 
     cells = [c.strip() for c in LatexDocument.from_file(PAPERS / "servo_relay" / "paper.tex").table("tab:values")[row]]
     k, T, M, b = 1.0, 0.5, 1.0, 0.001

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from dsm_symbolic import client as CL
-from dsm_symbolic.claimsfile import schema
+from dsm_symbolic.verdicts import client as CL
+from dsm_symbolic.reading.claimsfile import schema
 from dsm_symbolic.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -70,7 +70,7 @@ def test_only_shipped_modules_run_by_default():
 def test_a_directory_named_like_a_shipped_package_does_not_count(tmp_path):
     (tmp_path / "proofs").mkdir()
     (tmp_path / "proofs" / "__init__.py").write_text(HOSTILE)
-    code = "from dsm_symbolic.client import python_allowed; print(python_allowed('proofs', False))"
+    code = "from dsm_symbolic.verdicts.client import python_allowed; print(python_allowed('proofs', False))"
     env = {"PYTHONPATH": str(tmp_path), "PATH": "/usr/bin:/bin"}
     p = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True)
     assert p.stdout.strip() == "False", p.stderr

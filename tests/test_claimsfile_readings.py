@@ -7,7 +7,7 @@ VERIFIED."""
 import pytest
 
 from _claimsfile import run_paper
-from dsm_symbolic.claimsfile.readings import applications, imaginary_letters
+from dsm_symbolic.reading.claimsfile.readings import applications, imaginary_letters
 
 PAPER = r"""
 \documentclass{article}

@@ -4,8 +4,8 @@ reported together, one line each, exit code 2."""
 
 import pytest
 
-from dsm_symbolic.claimsfile import compile_file
-from dsm_symbolic.claimsfile.schema import Refusals
+from dsm_symbolic.reading.claimsfile.build import compile_file
+from dsm_symbolic.reading.claimsfile.schema import Refusals
 from dsm_symbolic.cli import main
 
 PAPER = r"""

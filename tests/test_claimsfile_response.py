@@ -162,10 +162,10 @@ def test_the_amplitudes_of_the_switch_output_and_of_x_on_a_continuation_row(tmp_
 
 
 def test_a_label_on_a_continuation_row_reads_the_rows_it_continues(tmp_path):
-    from dsm_symbolic.claimsfile import schema
-    from dsm_symbolic.claimsfile.locate import locate
-    from dsm_symbolic.claimsfile.mathtext import Notation
-    from dsm_symbolic.latex import LatexDocument
+    from dsm_symbolic.reading.claimsfile import schema
+    from dsm_symbolic.reading.claimsfile.locate import locate
+    from dsm_symbolic.reading.claimsfile.mathtext import Notation
+    from dsm_symbolic.reading.latex.document import LatexDocument
 
     (tmp_path / "p.tex").write_text(PAPER)
     spec = schema.loads(HEAD + _claim("x", "hb_amplitude", '"eq:x"'))

@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claimsfile import compile_file
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.reading.claimsfile.build import compile_file
 
 PAPER = Path(__file__).resolve().parent.parent / "examples" / "papers" / "super_twisting"
 K1, K2, M = 1.5, 1.1, 1.0
@@ -157,7 +157,7 @@ def test_the_wrong_orbit_cell_is_far_from_the_simulated_frequency():
 
 
 def test_a_false_amplitude_floor_with_a_gamma_constant_is_refuted():
-    from dsm_symbolic.prover import prove
+    from dsm_symbolic.decision.prover.core import prove
 
     mu, k1, k2 = sp.symbols("mu k1 k2", positive=True)
     g = 2 * sp.gamma(sp.Rational(5, 4)) / (sp.sqrt(sp.pi) * sp.gamma(sp.Rational(7, 4)))
@@ -172,8 +172,8 @@ def test_a_false_amplitude_floor_with_a_gamma_constant_is_refuted():
     ("1e-7", "57.20", "REFUTED"),       # the enclosure lies outside
 ])
 def test_a_shooting_cell_uses_the_whole_error_interval(monkeypatch, err, printed, verdict):
-    from dsm_symbolic.claimsfile import loops as L
-    from dsm_symbolic.claimsfile import tables as T
+    from dsm_symbolic.reading.claimsfile import loops as L
+    from dsm_symbolic.reading.claimsfile import tables as T
 
     cyc = {"frequency": 57.1017568, "frequency_error": float(err), "amplitude": 6.394e-4,
            "amplitude_error": 1e-12, "stable": True}

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from dsm_symbolic import client as CL
+from dsm_symbolic.verdicts import client as CL
 from dsm_symbolic.cli import main
 
 LIBRARY = Path(__file__).resolve().parents[1] / "dsm_symbolic"

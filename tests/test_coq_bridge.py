@@ -3,11 +3,13 @@
 import pytest
 import sympy as sp
 
-from dsm_symbolic.claims import REFUTED, VERIFIED, Outcome
-from dsm_symbolic.coq import CoqCounterexample, CoqItem, CoqRounding, NoLemma, export
-from dsm_symbolic.coq.bridge import item_from_outcome, item_from_record, pole_hypotheses
-from dsm_symbolic.coq.printer import NotExportable
-from dsm_symbolic.symbols import K, f, g, h, l, tau
+from dsm_symbolic.verdicts.registry import REFUTED, VERIFIED, Outcome
+from dsm_symbolic.outputs.coq.items import CoqCounterexample, CoqItem, NoLemma
+from dsm_symbolic.outputs.coq.numbers import CoqRounding
+from dsm_symbolic.outputs.coq.runner import export
+from dsm_symbolic.outputs.coq.bridge import item_from_outcome, item_from_record, pole_hypotheses
+from dsm_symbolic.outputs.coq.printer import NotExportable
+from dsm_symbolic.loops.symbols import K, f, g, h, l, tau
 
 
 def test_an_exact_identity_becomes_an_equation_with_its_poles_excluded():

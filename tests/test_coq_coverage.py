@@ -3,7 +3,7 @@
 import pytest
 
 from dsm_symbolic.commands.proofs import kernel_entry
-from dsm_symbolic.coq import CoqCounterexample, NoLemma
+from dsm_symbolic.outputs.coq.items import CoqCounterexample, NoLemma
 
 
 @pytest.fixture(scope="module")
@@ -15,7 +15,7 @@ def exported(paper_context, paper_results):
     import proofs.context
     from proofs import coq_items as M
 
-    from dsm_symbolic import claims as C
+    from dsm_symbolic.verdicts import registry as C
 
     def decided(registry, ctx, ids=None, progress=None):
         assert ctx is paper_context

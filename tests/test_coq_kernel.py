@@ -12,7 +12,8 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.cli import main
-from dsm_symbolic.coq import CoqCounterexample, CoqItem, check, export, find_coqc
+from dsm_symbolic.outputs.coq.items import CoqCounterexample, CoqItem
+from dsm_symbolic.outputs.coq.runner import check, export, find_coqc
 from proofs.coq import paper_items
 from proofs.symbols import K, f, ftilde, g, h, l, s, tau
 

@@ -3,9 +3,9 @@
 import pytest
 import sympy as sp
 
-from dsm_symbolic.coq import check, export
-from dsm_symbolic.coq.limits import CoqLimit, limit_hypotheses, limit_text
-from dsm_symbolic.coq.printer import NotExportable
+from dsm_symbolic.outputs.coq.runner import check, export
+from dsm_symbolic.outputs.coq.limits import CoqLimit, limit_hypotheses, limit_text
+from dsm_symbolic.outputs.coq.printer import NotExportable
 
 x = sp.Symbol("x", real=True)
 a = sp.Symbol("a", real=True)

@@ -3,9 +3,10 @@
 import pytest
 import sympy as sp
 
-from dsm_symbolic.coq import CoqRounding, check, export
-from dsm_symbolic.coq.numbers import CoqNumeric, accepted_interval, interval_axiom
-from dsm_symbolic.coq.printer import NotExportable
+from dsm_symbolic.outputs.coq.numbers import CoqRounding
+from dsm_symbolic.outputs.coq.runner import check, export
+from dsm_symbolic.outputs.coq.numbers import CoqNumeric, accepted_interval, interval_axiom
+from dsm_symbolic.outputs.coq.printer import NotExportable
 
 
 def _verify(items, out):

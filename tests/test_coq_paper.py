@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from dsm_symbolic.coq import find_coqc
+from dsm_symbolic.outputs.coq.runner import find_coqc
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "examples" / "papers" / "smc_third_order"
@@ -116,8 +116,8 @@ def test_editing_the_paper_after_dsm_coq_shows_stale(tmp_path):
 
 
 def test_the_report_shows_the_kernel_column():
-    from dsm_symbolic.export import report as R
-    from dsm_symbolic.export.source import entries_from_json
+    from dsm_symbolic.outputs import report as R
+    from dsm_symbolic.outputs.source import entries_from_json
 
     def claim(cid, kernel):
         return {"id": cid, "verdict": "VERIFIED", "expected": "VERIFIED", "method": "exact",
@@ -138,7 +138,7 @@ def test_the_report_shows_the_kernel_column():
 def _decided(verdict, method, **kw):
     import sympy as sp
 
-    from dsm_symbolic.claims import Claim, Outcome, Result, Verdict
+    from dsm_symbolic.verdicts.registry import Claim, Outcome, Result, Verdict
 
     v = Verdict(verdict)
     claim = Claim(id="c", section="1", where="eq. (1)", statement="x", expected=v, reason="a test",
@@ -149,8 +149,8 @@ def _decided(verdict, method, **kw):
 def test_each_verdict_gets_its_own_kind_of_lemma():
     import sympy as sp
 
-    from dsm_symbolic.coq import CoqCounterexample, CoqItem, NoLemma
-    from dsm_symbolic.coq.paper import result_items
+    from dsm_symbolic.outputs.coq.items import CoqCounterexample, CoqItem, NoLemma
+    from dsm_symbolic.outputs.coq.paper import result_items
 
     x = sp.Symbol("x", positive=True)
     ok, _ = _decided("VERIFIED", "exact: cancel(paper - derived) = 0", paper=2 / (2 * x), derived=1 / x)
@@ -169,7 +169,7 @@ def test_each_verdict_gets_its_own_kind_of_lemma():
 
 
 def test_coverage_counts_accepted_lemmas_and_leaves_orbits_out():
-    from dsm_symbolic.coq.paper import coverage
+    from dsm_symbolic.outputs.coq.paper import coverage
 
     decided = {"a": ("VERIFIED", "exact: x"), "b": ("VERIFIED", "prover: exact"),
                "c": ("VERIFIED", "shooting orbit +- its error"), "d": ("ERRATUM", "exact"),

@@ -3,8 +3,10 @@
 import pytest
 import sympy as sp
 
-from dsm_symbolic.coq import CoqItem, CoqPrinter, NotExportable, coq_ident, coq_names, exportable, lemma_ident
-from dsm_symbolic.coq.emit import ItemWriter
+from dsm_symbolic.outputs.coq.items import CoqItem
+from dsm_symbolic.outputs.coq.printer import (CoqPrinter, NotExportable, coq_ident, coq_names, exportable,
+                                              lemma_ident)
+from dsm_symbolic.outputs.coq.emit import ItemWriter
 from proofs.symbols import K, ftilde, s, tau
 
 ft = ftilde
@@ -146,7 +148,7 @@ def test_the_state_space_rows_reach_coq_unsimplified():
 
 
 def test_export_is_deterministic(tmp_path):
-    from dsm_symbolic.coq import export
+    from dsm_symbolic.outputs.coq.runner import export
     from proofs.coq import paper_items
     items = [i for i in paper_items() if i.id in ("thm2:inequality", "dsm:hurwitz-sufficient")]
     a, b = tmp_path / "a", tmp_path / "b"

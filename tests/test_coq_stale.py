@@ -7,9 +7,9 @@ import json
 import pytest
 import sympy as sp
 
-from dsm_symbolic.claims import ERRATUM, REFUTED, VERIFIED, Claim, Outcome, Result
+from dsm_symbolic.verdicts.registry import ERRATUM, REFUTED, VERIFIED, Claim, Outcome, Result
 from dsm_symbolic.commands.proofs import attach_kernel, render_table
-from dsm_symbolic.coq.digest import claim_digest, digests
+from dsm_symbolic.outputs.coq.digest import claim_digest, digests
 
 
 def _record(tmp_path, results, recorded):

@@ -3,9 +3,10 @@
 import pytest
 import sympy as sp
 
-from dsm_symbolic.coq import CoqItem, check, export
-from dsm_symbolic.coq.theorems import CoqTheorem, theorem_text
-from dsm_symbolic.coq.printer import NotExportable
+from dsm_symbolic.outputs.coq.items import CoqItem
+from dsm_symbolic.outputs.coq.runner import check, export
+from dsm_symbolic.outputs.coq.theorems import CoqTheorem, theorem_text
+from dsm_symbolic.outputs.coq.printer import NotExportable
 
 x = sp.Symbol("x", positive=True)
 y = sp.Symbol("y", positive=True)

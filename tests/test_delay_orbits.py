@@ -20,7 +20,7 @@ import math
 import mpmath
 import pytest
 
-from dsm_symbolic import modelfile as MF
+from dsm_symbolic.reading.modelfile import read as MF
 
 FIRST_ORDER = """
 [model]
@@ -132,10 +132,10 @@ def test_a_perturbed_fast_orbit_leaves_for_the_slow_one_which_attracts(K, T, the
 
 def test_the_map_on_pending_crossings_reduces_to_the_generic_saltation_map_without_them():
     """On the slow branch (no pending crossing) the multipliers equal those of the generic
-    switching solver with a fixed time event (:mod:`dsm_symbolic.numeric.switching`)."""
+    switching solver with a fixed time event (:mod:`dsm_symbolic.analysis.orbits.switching`)."""
     from pathlib import Path
 
-    from dsm_symbolic.numeric.switching import Segment, _loop, symmetric_orbit
+    from dsm_symbolic.analysis.orbits.switching import Segment, _loop, symmetric_orbit
 
     m = MF.load_model(Path(__file__).resolve().parent.parent / "examples" / "relay_delay.toml")
     r = MF.analyze(m)
@@ -231,8 +231,8 @@ columns = [
 def test_table_cells_of_a_delayed_relay_take_the_one_stable_branch(tmp_path):
     """Three HB branches and three orbits; the cells are decided on the stable one (the
     numbers of examples/relay_delay.toml, the same loop)."""
-    from dsm_symbolic import claims as C
-    from dsm_symbolic.claimsfile import compile_file
+    from dsm_symbolic.verdicts import registry as C
+    from dsm_symbolic.reading.claimsfile.build import compile_file
 
     (tmp_path / "paper.tex").write_text(CLAIMS_PAPER)
     (tmp_path / "claims.toml").write_text(CLAIMS_FILE)

@@ -198,5 +198,5 @@ def test_a_page_that_names_a_missing_file_or_a_broken_link_is_caught(tmp_path):
     assert [n for s in spans(prose) for n in path_names(s)] == ["examples/no_such.toml"] and not glob.glob(str(ROOT / "examples/no_such.toml"))
     assert links(prose) == ["no_such.md"] and not (tmp_path / "no_such.md").exists()
     assert dotted_names("`dsm_symbolic.no_such`") == ["dsm_symbolic.no_such"] and not _resolves("dsm_symbolic.no_such")
-    assert _resolves("dsm_symbolic.claims.Registry") and not _resolves("dsm_symbolic.claims.NoSuchName")
+    assert _resolves("dsm_symbolic.verdicts.registry.Registry") and not _resolves("dsm_symbolic.verdicts.registry.NoSuchName")
     assert Path(ROOT / "docs").is_dir()

@@ -1,4 +1,4 @@
-"""The hypothesis search of dsm_symbolic.numeric.explain on loops where the answer is known.
+"""The hypothesis search of dsm_symbolic.analysis.orbits.explain on loops where the answer is known.
 
 Each "printed" value is made here by an independent route (the project's block-power
 fixed-step simulation, the exact orbit sampled densely) under one chosen change of the stated
@@ -9,12 +9,13 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from dsm_symbolic.models import (DynamicManifold, ReachingLaw, StaticManifold, actuator_from_tf, compose,
-                                 integrator_plant)
+from dsm_symbolic.loops.models import (DynamicManifold, ReachingLaw, StaticManifold, actuator_from_tf, compose,
+                                       integrator_plant)
 from dsm_symbolic.errors import DsmError
-from dsm_symbolic.numeric.explain import Cell, Scenario, Space, explain, loop_variants, rounds_to
-from dsm_symbolic.numeric.orbit import limit_cycle
-from dsm_symbolic.numeric.simulation import fundamental, simulate
+from dsm_symbolic.analysis.orbits.explain import Cell, Scenario, Space, explain, loop_variants, rounds_to
+from dsm_symbolic.analysis.orbits.orbit import limit_cycle
+from dsm_symbolic.analysis.orbits.sim_measure import fundamental
+from dsm_symbolic.analysis.orbits.simulation import simulate
 
 T, K, G = sp.symbols("T K G", positive=True)
 s = sp.Symbol("s")

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from dsm_symbolic.numeric.adaptive import run_adaptive
-from dsm_symbolic.numeric.fixedstep import held_step_matrices, run_held
-from dsm_symbolic.numeric.orbit import limit_cycle
-from dsm_symbolic.numeric.simulation import simulate
+from dsm_symbolic.analysis.orbits.adaptive import run_adaptive
+from dsm_symbolic.analysis.orbits.fixedstep import held_step_matrices, run_held
+from dsm_symbolic.analysis.orbits.orbit import limit_cycle
+from dsm_symbolic.analysis.orbits.simulation import simulate
 
 from _loops import companion
 

@@ -2,9 +2,9 @@
 
 import pytest
 
-from dsm_symbolic.export import report as R
+from dsm_symbolic.outputs import report as R
 from _samples import sample_results
-from dsm_symbolic.export.source import entries_from_results
+from dsm_symbolic.outputs.source import entries_from_results
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,7 @@ from fractions import Fraction
 import pytest
 
 from dsm_symbolic.cli import main
-from dsm_symbolic.numeric.explain import explain, half_unit
+from dsm_symbolic.analysis.orbits.explain import explain, half_unit
 
 REFUTED = ("table1:ssm-0.01:sigma-sim", "table1:ssm-0.01:x-sim", "table1:ssm-0.1:sigma-sim",
            "table1:ssm-0.1:x-sim", "table1:dsm-0.01:sigma-sim", "table1:dsm-0.1:x-sim")

@@ -7,8 +7,8 @@ import json
 import pytest
 
 from dsm_symbolic import cli
-from dsm_symbolic.claims import to_json
-from dsm_symbolic.export import progress
+from dsm_symbolic.verdicts.registry import to_json
+from dsm_symbolic.outputs import progress
 from _samples import sample_results
 
 
@@ -37,7 +37,7 @@ def test_quiet_commands_print_nothing(tmp_path, results_file, capsys):
 
 
 def test_dsm_latex_check_reads_every_display_back(tmp_path, results_file, capsys):
-    pytest.importorskip("dsm_symbolic.latex", reason="the LaTeX reader is not available")
+    pytest.importorskip("dsm_symbolic.reading.latex", reason="the LaTeX reader is not available")
     code = cli.main(["latex", "--results", str(results_file), "--out", str(tmp_path / "d.tex"), "--check", "--json"])
     doc = json.loads(capsys.readouterr().out)
     assert code == 0, doc["roundtrip"]["failed"]
@@ -74,11 +74,11 @@ def test_dsm_figures_makes_the_chosen_figure(tmp_path, capsys, monkeypatch):
 
 
 def test_a_claim_added_to_proofs_appears_in_the_json_the_export_and_the_report(tmp_path, monkeypatch, capsys):
-    import dsm_symbolic.client
+    import dsm_symbolic.verdicts.client
 
     # a client of its own: the sample claims (with the extra one) and a context without a paper
     monkeypatch.setenv("DSM_CLIENT", "_samples")
-    monkeypatch.setattr(dsm_symbolic.client, "_LOADED", {})
+    monkeypatch.setattr(dsm_symbolic.verdicts.client, "_LOADED", {})
     res = tmp_path / "proofs.json"
     assert cli.main(["proofs", "--out", str(res), "--quiet"]) == 0
     ids = [c["id"] for c in json.loads(res.read_text())["claims"]]

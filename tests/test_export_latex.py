@@ -9,10 +9,10 @@ import pytest
 import sympy as sp
 
 from proofs import symbols as S
-from dsm_symbolic.export import latex as L
-from dsm_symbolic.export.printing import escape_text, paper_latex
+from dsm_symbolic.outputs import latex as L
+from dsm_symbolic.outputs.printing import escape_text, paper_latex
 from _samples import sample_results
-from dsm_symbolic.export.source import entries_from_results
+from dsm_symbolic.outputs.source import entries_from_results
 
 
 @pytest.fixture(scope="module")
@@ -112,7 +112,7 @@ def test_the_body_compiles_when_input_into_a_document_that_defines_the_macros_it
 
 def _reader():
     try:
-        from dsm_symbolic.latex import parse_math
+        from dsm_symbolic.reading.latex.convert import parse_math
     except ImportError as exc:
         msg = f"SKIPPED LOUDLY: the LaTeX reader is not available: {exc}"
         sys.stderr.write(msg + "\n")

@@ -9,10 +9,10 @@ import sys
 
 import pytest
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.export import latex as L
-from dsm_symbolic.export import report as R
-from dsm_symbolic.export.source import entries_from_json, entries_from_results
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.outputs import latex as L
+from dsm_symbolic.outputs import report as R
+from dsm_symbolic.outputs.source import entries_from_json, entries_from_results
 
 IDS = ("eq:SMC_control_law", "eq:SMC_SOL_partially_closed_loop", "eq:SMC_SOL_transfer_function",
        "eq:HB_intersection", "ssm:imag", "eq:DSM_control_law", "dsm:hurwitz-polynomial",
@@ -47,7 +47,7 @@ def test_the_real_claims_decide_and_export(entries):
 
 
 def test_every_exported_expression_of_the_real_claims_reads_back_equal(entries):
-    from dsm_symbolic.latex import parse_math
+    from dsm_symbolic.reading.latex.convert import parse_math
 
     es, _ = entries
     trips = L.roundtrip(L.exported_expressions(es), parse_math)

@@ -6,9 +6,9 @@ import pytest
 import sympy as sp
 
 from proofs import symbols as S
-from dsm_symbolic.claims import to_json
+from dsm_symbolic.verdicts.registry import to_json
 from _samples import sample_results
-from dsm_symbolic.export.source import SreprError, entries_from_json, entries_from_results, from_srepr
+from dsm_symbolic.outputs.source import SreprError, entries_from_json, entries_from_results, from_srepr
 
 OBJECTS = [
     -S.K / (S.s * (S.s**2 * S.tau**2 + 2 * S.s * S.tau + 1)),
@@ -78,7 +78,7 @@ def test_a_results_file_without_claims_is_a_one_line_error():
 
 
 def test_a_certified_root_is_rebuilt_and_a_malformed_one_refused():
-    from dsm_symbolic.certroot import real_roots
+    from dsm_symbolic.decision.exact.certroot import real_roots
 
     w = sp.Dummy("w", real=True)
     (r,) = [x for x in real_roots(w**5 * sp.pi + 5 * w**3 * sp.pi + 40 * w**2 + 4 * w * sp.pi - 80, w)]

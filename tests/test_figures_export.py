@@ -7,7 +7,7 @@ import matplotlib
 import pytest
 from matplotlib.colors import to_rgba
 
-from dsm_symbolic.export import figures as F
+from dsm_symbolic.outputs import figures as F
 from proofs import figdata
 from proofs import figures as PF
 
@@ -40,7 +40,7 @@ def test_the_intersections_lie_on_the_locus_of_the_loop_convention(nyquist):
 def test_the_curves_come_from_the_composed_loops_not_from_retyped_formulas():
     import sympy as sp
 
-    from dsm_symbolic import symbols as S
+    from dsm_symbolic.loops import symbols as S
     from proofs.models import paper_static_loop
 
     G = figdata.transfer_function("static", sp.Rational(1, 100))

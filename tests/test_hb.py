@@ -4,7 +4,7 @@ import mpmath
 import pytest
 import sympy as sp
 
-from dsm_symbolic import hb
+from dsm_symbolic.analysis.hb import derive as hb
 from proofs import symbols as S
 
 

@@ -28,7 +28,7 @@ from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 import _examples as EX
-from dsm_symbolic import modelfile as MF
+from dsm_symbolic.reading.modelfile import read as MF
 from dsm_symbolic.errors import DsmError
 
 #: per-input CPU-time bound (generous) and per-test totals below, in units of the reference
@@ -92,8 +92,9 @@ def _measure_reference():
     every skeleton parsed by latex2sympy (ANTLR), as all of them were before the converter read
     its skeletons itself: that reader made the reference about 5x cheaper, and the bounds are
     meant in units of the same workload as before, not tightened 5x with it."""
-    from dsm_symbolic.latex import LatexDocument, parse_chain
-    import dsm_symbolic.latex.convert as convert
+    from dsm_symbolic.reading.latex.document import LatexDocument
+    from dsm_symbolic.reading.latex.convert import parse_chain
+    import dsm_symbolic.reading.latex.convert as convert
 
     paper = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
     rows = [r for d in LatexDocument.from_file(paper).displays() for r in d.environment.rows]
@@ -120,7 +121,7 @@ _reference = functools.cache(_measure_reference)
 
 def _timed_outcome(fn, arg, cold=False):
     if cold:  # as the first time this input was seen: nothing of it in the skeleton cache
-        import dsm_symbolic.latex.convert as convert
+        import dsm_symbolic.reading.latex.convert as convert
 
         convert._skeleton.cache_clear()
     t0 = time.process_time()
@@ -191,7 +192,7 @@ def _run(examples, strategy, fn):
 
 
 def _parse(text):
-    from dsm_symbolic.latex import parse_math
+    from dsm_symbolic.reading.latex.convert import parse_math
 
     out = _check_outcome(lambda t: parse_math(t, source="hostile"), text)
     assert out is None or isinstance(out, (sp.Basic, sp.MatrixBase))

@@ -8,9 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from dsm_symbolic.claimsfile import compile_file, schema
+from dsm_symbolic.reading.claimsfile.build import compile_file
+from dsm_symbolic.reading.claimsfile import schema
 from dsm_symbolic.cli import main
-from dsm_symbolic.draft import draft_file
+from dsm_symbolic.reading.draft import draft_file
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).parent / "data" / "init"

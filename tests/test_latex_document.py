@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.errors import LabelNotFound, ParseError
-from dsm_symbolic.latex import LatexDocument, read_rational
+from dsm_symbolic.reading.latex.document import LatexDocument, read_rational
 from proofs.anchors import PAPER_ANCHORS
 from proofs.notation import NOTATION
 

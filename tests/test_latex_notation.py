@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.errors import ParseError
-from dsm_symbolic.latex import parse_chain, parse_math
+from dsm_symbolic.reading.latex.convert import parse_chain, parse_math
 
 EULER = {"e": sp.E}
 

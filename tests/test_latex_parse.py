@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from dsm_symbolic import latex as L
+from dsm_symbolic.reading import latex as L
 from dsm_symbolic.errors import LabelNotFound, ParseError
 from proofs import symbols as S
 from proofs.anchors import PAPER_ANCHORS
@@ -287,7 +287,7 @@ def test_parse_errors_name_the_source_and_the_position():
 
 
 def test_the_mapping_table_is_produced_by_the_reader_itself():
-    from dsm_symbolic.latex.convert import mapping_table
+    from dsm_symbolic.reading.latex.convert import mapping_table
     from proofs.notation import EXAMPLES
 
     rows = {tex: (name, flags) for tex, name, flags in mapping_table(EXAMPLES, NOTATION)}

@@ -11,10 +11,11 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import _examples as EX
-import dsm_symbolic.latex.convert as convert
-from dsm_symbolic.latex import l2s, skeleton
+import dsm_symbolic.reading.latex.convert as convert
+from dsm_symbolic.reading.latex import l2s, skeleton
 from dsm_symbolic.errors import ParseError
-from dsm_symbolic.latex import LatexDocument, parse_chain, parse_math
+from dsm_symbolic.reading.latex.document import LatexDocument
+from dsm_symbolic.reading.latex.convert import parse_chain, parse_math
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -9,7 +9,7 @@ import sympy as sp
 
 import _examples as EX
 from dsm_symbolic.errors import ParseError
-from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
+from dsm_symbolic.verdicts.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
 
 DATA = Path(__file__).parent / "data" / "lint"
 PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"

@@ -14,8 +14,8 @@ import time
 
 import pytest
 
-from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
-from dsm_symbolic.lint import judge as J
+from dsm_symbolic.verdicts.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
+from dsm_symbolic.verdicts.lint import judge as J
 
 
 def lint_text(tmp_path, body, preamble=""):

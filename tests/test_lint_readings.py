@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
+from dsm_symbolic.verdicts.lint import NOT_CHECKABLE, REFUTED, VERIFIED, lint_file
 
 
 def lint_text(tmp_path, body, preamble=""):

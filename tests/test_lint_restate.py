@@ -1,5 +1,5 @@
 """dsm lint: an equation that restates an earlier one of its section, or its real or imaginary
-part (:mod:`dsm_symbolic.lint.premises`).
+part (:mod:`dsm_symbolic.verdicts.lint.premises`).
 
 A true restatement is VERIFIED and names the earlier equation, a false edit of it is never
 VERIFIED and never REFUTED (it may be a new condition), an equivalent rewrite keeps the verdict,
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from dsm_symbolic.lint import REFUTED, VERIFIED
+from dsm_symbolic.verdicts.lint import REFUTED, VERIFIED
 
 from _lint import decided_as, last, lint_text, show
 

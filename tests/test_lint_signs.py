@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED, VERIFIED
+from dsm_symbolic.verdicts.lint import NOT_CHECKABLE, REFUTED, VERIFIED
 
 from _lint import decided_as, last, lint_text, show
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from dsm_symbolic import modelfile as MF
+from dsm_symbolic.reading.modelfile import read as MF
 from dsm_symbolic.errors import DsmError, ModelError, ParseError
 
 SSM = r"""
@@ -230,7 +230,7 @@ def test_cli_rejects_a_bad_set_option(capsys):
 
 
 def test_an_unknown_kind_given_as_a_huge_array_is_named_by_its_first_characters_as_str_writes_them():
-    from dsm_symbolic.modelgrammar import _prefix
+    from dsm_symbolic.reading.modelfile.grammar import _prefix
 
     row = ["1"] * 500
     huge = [row] * 500

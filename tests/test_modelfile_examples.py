@@ -13,8 +13,8 @@ import pytest
 import sympy as sp
 from _example_models import analysis
 
-from dsm_symbolic import modelfile as MF
-from dsm_symbolic import symbols as S
+from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.loops import symbols as S
 from proofs.models import paper_dynamic_loop, paper_static_loop
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
@@ -53,8 +53,8 @@ def test_paper_dsm_file_composes_the_same_loop_as_the_proofs():
 
 @pytest.mark.parametrize("manifold,name", [("static", "paper_ssm.toml"), ("dynamic", "paper_dsm.toml")])
 def test_paper_files_give_the_numbers_of_the_numeric_layer(manifold, name):
-    from dsm_symbolic.numeric.hb import harmonic_balance
-    from dsm_symbolic.numeric.orbit import limit_cycle
+    from dsm_symbolic.analysis.hb.numeric import harmonic_balance
+    from dsm_symbolic.analysis.orbits.orbit import limit_cycle
     from proofs.numeric import paper_loop
 
     r = analyzed(name)
@@ -207,7 +207,7 @@ def test_relay_with_hysteresis_exact_orbit_matches_tsypkin_with_thresholds():
 
 
 def test_hysteresis_orbit_with_a_tiny_threshold_is_the_relay_orbit():
-    from dsm_symbolic.numeric.orbit import limit_cycle
+    from dsm_symbolic.analysis.orbits.orbit import limit_cycle
 
     m = MF.load_model(EXAMPLES / "textbook_relay.toml")
     A, B, C, Cx = MF.numeric_matrices(m)

@@ -5,10 +5,10 @@ import random
 import pytest
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from dsm_symbolic.loops import symbols as S
 from dsm_symbolic.errors import ModelError
-from dsm_symbolic.models import (DynamicManifold, ReachingLaw, StaticManifold, actuator_from_tf,
-                                 compose, integrator_plant, plant, second_order_actuator)
+from dsm_symbolic.loops.models import (DynamicManifold, ReachingLaw, StaticManifold, actuator_from_tf,
+                                       compose, integrator_plant, plant, second_order_actuator)
 from proofs.models import paper_dynamic_loop, paper_static_loop
 
 
@@ -107,7 +107,7 @@ def test_dimension_mismatch_names_the_matrix_and_both_shapes():
 
 
 def test_two_realisations_have_the_same_transfer_function_exactly_when_the_resolvents_agree():
-    from dsm_symbolic.models import same_transfer_function
+    from dsm_symbolic.loops.models import same_transfer_function
 
     tau, K, a = sp.symbols("tau K a", positive=True)
     A = sp.Matrix([[0, 1, 0], [0, 0, 1], [-1 / tau**3, -3 / tau**2, -3 / tau]])

@@ -2,7 +2,7 @@
 
 import sympy as sp
 
-from dsm_symbolic import mutants as MU
+from dsm_symbolic.verdicts.mutants import run as MU
 from proofs import symbols as S
 
 K, tau, s, w, ft = S.K, S.tau, S.s, S.omega, S.ftilde

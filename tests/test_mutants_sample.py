@@ -8,7 +8,7 @@ import os
 
 import pytest
 
-from dsm_symbolic import mutants as MU
+from dsm_symbolic.verdicts.mutants import run as MU
 
 #: survivors the checker is known to leave, matched on its method text, with the reason.
 #: (Empty: the one gap, differences holding sign(sigma), is closed in decide._equal_with_opaque_sign.)

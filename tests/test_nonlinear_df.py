@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from dsm_symbolic.nonlinear import Nonlinearity, kinds
+from dsm_symbolic.analysis.describing.base import Nonlinearity, kinds
 
 R = sp.Rational
 
@@ -100,7 +100,7 @@ def test_power_relay_df_matches_its_fourier_integral(rho):
 
 
 def test_power_relay_constant_at_one_half_is_the_known_1_1128():
-    from dsm_symbolic.nonlinear.power import power_gain
+    from dsm_symbolic.analysis.describing.power import power_gain
 
     assert float(power_gain(R(1, 2))) == pytest.approx(1.11284, abs=1e-5)
 

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from dsm_symbolic.loops import symbols as S
 from dsm_symbolic.errors import DomainError, DsmError, ModelError
-from dsm_symbolic.nonlinear import Nonlinearity
-from dsm_symbolic.nonlinear import balance as BAL
+from dsm_symbolic.analysis.describing.base import Nonlinearity
+from dsm_symbolic.analysis.hb import balance as BAL
 
 R = sp.Rational
 EPS = R(1, 10**6)

@@ -7,10 +7,10 @@ import mpmath
 import pytest
 import sympy as sp
 
-from dsm_symbolic import modelfile as MF
-from dsm_symbolic import symbols as S
-from dsm_symbolic.nonlinear import Nonlinearity
-from dsm_symbolic.nonlinear import balance as BAL
+from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.loops import symbols as S
+from dsm_symbolic.analysis.describing.base import Nonlinearity
+from dsm_symbolic.analysis.hb import balance as BAL
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 R = sp.Rational
@@ -218,7 +218,7 @@ def test_delay_roots_are_every_sign_change_of_an_independent_scan(theta):
     the sign of ``Im L`` in mpmath (each root simple: one sign change each)."""
     import numpy as np
 
-    from dsm_symbolic.nonlinear.delay import delay_roots
+    from dsm_symbolic.analysis.hb.delay import delay_roots
 
     brackets, (_, hi), lo = delay_roots(-1 / (s * (s + 1) * (s + 2)), 1, theta)
     im, _ = textbook_im_re(mpmath.mpf(theta.p) / theta.q)

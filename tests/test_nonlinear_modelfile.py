@@ -9,7 +9,7 @@ import mpmath
 import pytest
 from _example_models import analysis
 
-from dsm_symbolic import modelfile as MF
+from dsm_symbolic.reading.modelfile import read as MF
 from dsm_symbolic.errors import DsmError, ModelError
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"

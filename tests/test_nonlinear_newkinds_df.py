@@ -12,9 +12,9 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.errors import DomainError, ModelError
-from dsm_symbolic.nonlinear import Nonlinearity
-from dsm_symbolic.nonlinear import fourier
-from dsm_symbolic.nonlinear.piecewise_kinds import pieces_of
+from dsm_symbolic.analysis.describing.base import Nonlinearity
+from dsm_symbolic.analysis.describing import fourier
+from dsm_symbolic.analysis.describing.piecewise_kinds import pieces_of
 
 R = sp.Rational
 X = fourier.X
@@ -253,7 +253,7 @@ def test_asymmetric_saturation_against_quadrature_and_python_control(k, lo, up):
 
 
 def test_asymmetric_saturation_bias_and_bad_parameters():
-    from dsm_symbolic.nonlinear import piecewise_kinds as P
+    from dsm_symbolic.analysis.describing import piecewise_kinds as P
 
     nl = Nonlinearity("asymmetric_saturation", slope=R(1), lower=R(-1), upper=R(1, 2))
     assert not P.is_odd(nl)

@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from dsm_symbolic import modelfile as MF
+from dsm_symbolic.reading.modelfile import read as MF
 from dsm_symbolic.errors import DsmError, ModelError, ParseError
-from dsm_symbolic.nonlinear import fourier
+from dsm_symbolic.analysis.describing import fourier
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 R = sp.Rational

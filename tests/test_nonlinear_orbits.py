@@ -16,7 +16,7 @@ import pytest
 from _example_models import analysis
 from scipy.linalg import expm
 
-from dsm_symbolic import modelfile as MF
+from dsm_symbolic.reading.modelfile import read as MF
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
@@ -80,8 +80,8 @@ def check(orbit, runs, rel):
 
 
 def test_generic_switching_solver_reproduces_the_relay_orbit_and_its_multipliers():
-    from dsm_symbolic.numeric.orbit import limit_cycle
-    from dsm_symbolic.numeric.switching import relay_cycle
+    from dsm_symbolic.analysis.orbits.orbit import limit_cycle
+    from dsm_symbolic.analysis.orbits.switching import relay_cycle
 
     m = MF.load_model(EXAMPLES / "textbook_relay.toml")
     A, B, C, Cx = MF.numeric_matrices(m)

@@ -53,7 +53,7 @@ def test_table_text_and_json(capsys, monkeypatch):
     import dataclasses
     import functools
 
-    from dsm_symbolic import client as CL
+    from dsm_symbolic.verdicts import client as CL
 
     once = dataclasses.replace(CL.default_client(), table=functools.cache(CL.default_client().table))
     monkeypatch.setattr(CL, "default_client", lambda: once)

@@ -8,7 +8,7 @@ import pytest
 from _loops import companion as _companion
 
 from dsm_symbolic.errors import NumericError
-from dsm_symbolic.numeric import (
+from dsm_symbolic.analysis.hb.numeric import (
     CONVENTION, frequency_response, harmonic_balance, imag_numerator, principal_solution,
 )
 from proofs.formulas import dsm_limit, ssm_formulas

@@ -9,7 +9,8 @@ from _loops import companion as _companion
 from scipy.integrate import solve_ivp
 
 from dsm_symbolic.errors import NumericError
-from dsm_symbolic.numeric import NoPeriodicOrbit, limit_cycle, simulate, switching_function
+from dsm_symbolic.analysis.orbits.orbit import NoPeriodicOrbit, limit_cycle, switching_function
+from dsm_symbolic.analysis.orbits.simulation import simulate
 from proofs.numeric import paper_initial_state, paper_loop
 
 
@@ -229,7 +230,7 @@ def test_a_half_period_bound_below_the_orbit_gives_no_periodic_orbit():
 @pytest.mark.parametrize("manifold,tau,t", [("static", 0.1, 1e-6), ("static", 0.01, 0.03), ("dynamic", 0.01, 0.024),
                                             ("dynamic", 0.1, 0.5), ("dynamic", 0.01, 2.0)])
 def test_the_augmented_exponential_matches_mpmath(manifold, tau, t):
-    from dsm_symbolic.numeric._linear import as_loop
+    from dsm_symbolic.analysis.orbits._linear import as_loop
 
     loop = as_loop(*paper_loop(manifold, tau=tau)[:3])
     M = loop.augmented(1.0) * t

@@ -9,7 +9,9 @@ from _loops import companion as _companion
 from scipy.integrate import solve_ivp
 
 from dsm_symbolic.errors import NumericError
-from dsm_symbolic.numeric import fundamental, limit_cycle, simulate
+from dsm_symbolic.analysis.orbits.sim_measure import fundamental
+from dsm_symbolic.analysis.orbits.orbit import limit_cycle
+from dsm_symbolic.analysis.orbits.simulation import simulate
 from proofs.numeric import paper_initial_state, paper_loop
 
 

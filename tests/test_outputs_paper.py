@@ -35,7 +35,7 @@ def test_latex_of_a_claims_file_paper_is_in_its_notation_reads_back_and_compiles
     rc, doc = _json(capsys, ["latex", str(HYST), "--out", str(out), "--check"])
     assert rc == 0 and doc["roundtrip"]["failed"] == [] and doc["displays"] >= doc["claims"] - 1
     text = out.read_text()
-    from dsm_symbolic.export.latex import displays_in
+    from dsm_symbolic.outputs.latex import displays_in
 
     labels = [lab for lab, _ in displays_in(text)]
     assert "tf" in labels and "amplitude" in labels and len(labels) == len(set(labels))
@@ -186,8 +186,8 @@ def test_the_hb_residual_is_that_of_the_loop_not_of_its_own_numbers():
 def test_a_power_of_gamma_prints_as_the_reader_reads_it_back():
     import sympy as sp
 
-    from dsm_symbolic.export.paper import Paper
-    from dsm_symbolic.export.printing import paper_latex
+    from dsm_symbolic.outputs.paper import Paper
+    from dsm_symbolic.outputs.printing import paper_latex
 
     st = ROOT / "examples/papers/super_twisting"
     notation = Paper(st / "paper.tex", st / "claims.toml").compiled()[1].notation
@@ -198,8 +198,8 @@ def test_a_power_of_gamma_prints_as_the_reader_reads_it_back():
 
 
 def test_a_paper_in_the_switch_form_gets_g_sw_against_1_over_n(tmp_path):
-    from dsm_symbolic.export import paper_figures as PF
-    from dsm_symbolic.export.paper import Paper
+    from dsm_symbolic.outputs import paper_figures as PF
+    from dsm_symbolic.outputs.paper import Paper
 
     shutil.copy(THIRD, tmp_path / "paper.tex")
     text = (THIRD.parent / "claims.toml").read_text()

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from dsm_symbolic import claims as C
-from dsm_symbolic.claims import REFUTED, UNDECIDED, VERIFIED
+from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.verdicts.registry import REFUTED, UNDECIDED, VERIFIED
 from proofs.context import PaperContext as Context
 from proofs import load
 
@@ -69,7 +69,7 @@ def test_a_transfer_function_with_one_changed_coefficient_sign_or_exponent_is_re
 def _run_mutated_claims_file(tmp_path, old, new, cid):
     """A claim of the claims file, compiled against a copy of the full paper with ``old`` (its
     first occurrence) replaced by ``new``."""
-    from dsm_symbolic.claimsfile import compile_file
+    from dsm_symbolic.reading.claimsfile.build import compile_file
     from proofs import CLAIMS_TOML
 
     text = SHARED_PAPER.read_text()
@@ -149,7 +149,7 @@ def test_two_processes_give_the_same_verdicts_as_one(results):
 
 
 def test_claims_read_lazily_by_two_processes_show_the_latex_one_process_shows(results):
-    from dsm_symbolic.claimsfile import compile_file
+    from dsm_symbolic.reading.claimsfile.build import compile_file
     from proofs import CLAIMS_TOML, PAPER_TEX
 
     ids = ["eq:DF_sign", "eq:DSM_SOL_transfer function", "eq:DSM_SOL_transferfunction_x", "thm1:imag-limit"]

@@ -5,7 +5,7 @@ from fractions import Fraction
 import sympy as sp
 
 from proofs import symbols as S
-from dsm_symbolic.prover import prove
+from dsm_symbolic.decision.prover.core import prove
 
 ft = S.ftilde
 x = sp.Symbol("x", real=True)

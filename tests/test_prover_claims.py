@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 from proofs import symbols as S
-from dsm_symbolic.prover import prove
+from dsm_symbolic.decision.prover.core import prove
 
 ft, K, tau = S.ftilde, S.K, S.tau
 x = sp.Symbol("x", real=True)

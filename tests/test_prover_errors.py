@@ -3,9 +3,10 @@
 import pytest
 import sympy as sp
 
-from dsm_symbolic import symbols as S
+from dsm_symbolic.loops import symbols as S
 from dsm_symbolic.errors import DsmError, ProverError
-from dsm_symbolic.prover import classify_region, prove
+from dsm_symbolic.decision.prover.region import classify_region
+from dsm_symbolic.decision.prover.core import prove
 
 x, y, z = sp.symbols("x y z", real=True)
 

@@ -6,8 +6,8 @@ import time
 
 import pytest
 
-from dsm_symbolic.budget import OutOfTime, claim_budget
-from dsm_symbolic.prover.isolated import HardLimit, call
+from dsm_symbolic.verdicts.budget import OutOfTime, claim_budget
+from dsm_symbolic.decision.prover.isolated import HardLimit, call
 
 
 def _stuck():

@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import _examples as EX
-from dsm_symbolic.prover import prove
+from dsm_symbolic.decision.prover.core import prove
 
 x, y = sp.symbols("x y", real=True)
 OPS = {">": sp.StrictGreaterThan, ">=": sp.GreaterThan, "<": sp.StrictLessThan,

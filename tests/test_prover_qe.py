@@ -10,9 +10,9 @@ import sympy as sp
 
 from dsm_symbolic.cli import main
 from dsm_symbolic.errors import ProverError
-from dsm_symbolic.latex import parse_math
-from dsm_symbolic.prover import prove
-from dsm_symbolic.prover.core import qe_methods
+from dsm_symbolic.reading.latex.convert import parse_math
+from dsm_symbolic.decision.prover.core import prove
+from dsm_symbolic.decision.prover.core import qe_methods
 
 QE = ("qepcad", "z3", "cvc5")
 x, y, z, w = sp.symbols("x y z w", real=True)
@@ -123,8 +123,9 @@ def test_a_verdict_finer_than_every_enclosure_is_undecided():
 
 
 def test_methods_that_disagree_give_undecided(monkeypatch):
-    from dsm_symbolic.prover import core
-    from dsm_symbolic.prover.result import VERIFIED, MethodResult
+    from dsm_symbolic.decision.prover import core
+    from dsm_symbolic.verdicts.registry import VERIFIED
+    from dsm_symbolic.decision.prover.result import MethodResult
 
     monkeypatch.setitem(core.METHODS, "z3", lambda p, **kw: MethodResult("z3", VERIFIED, {}))
     res = prove(x**2 + y**2 + z**2 > 0, methods=QE)
@@ -133,7 +134,7 @@ def test_methods_that_disagree_give_undecided(monkeypatch):
 
 
 def test_a_qepcad_time_out_gives_undecided(monkeypatch):
-    from dsm_symbolic.prover import qepcad
+    from dsm_symbolic.decision.prover import qepcad
 
     monkeypatch.setattr(qepcad, "run_qepcad", lambda text, timeout=None, cells=0: ("timeout", None, ""))
     res = prove(x**2 + y**2 + z**2 >= x * y + y * z + z * x, methods=QE)
@@ -167,7 +168,7 @@ def test_dsm_prove_region_prints_the_exact_discriminant_region(capsys):
     code = main(["prove", r"x^2 + p x + q > 0", "--region", "p,q", "--json"])
     out = json.loads(capsys.readouterr().out)
     assert code == 0
-    from dsm_symbolic.prover.qepcad import parse_formula
+    from dsm_symbolic.decision.prover.qepcad import parse_formula
 
     p, q = sp.symbols("p q")
     region = parse_formula(out["qepcad_formula"], {"p": p, "q": q})
@@ -188,14 +189,14 @@ def test_dsm_prove_region_prints_the_amplitude_region_in_words(capsys):
 
 def test_a_region_parameter_that_is_not_a_variable_is_named():
     with pytest.raises(ProverError, match="--region parameter w"):
-        from dsm_symbolic.prover.frontend import build_problem
-        from dsm_symbolic.prover.qe import region
+        from dsm_symbolic.decision.prover.frontend import build_problem
+        from dsm_symbolic.decision.prover.qe import region
 
         region(build_problem(x**2 + y**2 + z**2 >= 0, (), max_variables=None), [w])
 
 
 def test_the_paper_prover_calls_get_the_same_verdicts_through_qepcad_and_z3():
-    from dsm_symbolic.prover.replay import paper_prover_calls
+    from dsm_symbolic.decision.prover.replay import paper_prover_calls
 
     calls = paper_prover_calls()
     assert len(calls) >= 25
@@ -241,7 +242,7 @@ def test_abs_max_min_radicals_and_denominators_in_three_variables(statement, ass
 
 
 def test_dsm_proofs_can_run_every_prover_claim_through_all_five_methods(tmp_path, capsys):
-    from dsm_symbolic.prover import core
+    from dsm_symbolic.decision.prover import core
 
     out = tmp_path / "proofs.json"
     try:
@@ -261,7 +262,7 @@ def test_dsm_proofs_can_run_every_prover_claim_through_all_five_methods(tmp_path
 
 
 def test_an_unknown_prover_method_for_dsm_proofs_is_named():
-    from dsm_symbolic.prover import core
+    from dsm_symbolic.decision.prover import core
 
     with pytest.raises(ProverError, match="unknown method 'cad'"):
         core.set_default_methods(["exact", "cad"])

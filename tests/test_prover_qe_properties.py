@@ -17,7 +17,7 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from dsm_symbolic.prover import prove
+from dsm_symbolic.decision.prover.core import prove
 
 x, y, z = sp.symbols("x y z", real=True)
 QE = ("qepcad", "z3", "cvc5")

@@ -7,7 +7,7 @@ import sympy as sp
 
 from dsm_symbolic.cli import main
 from dsm_symbolic.errors import ProverError
-from dsm_symbolic.prover import prove
+from dsm_symbolic.decision.prover.core import prove
 
 x, y, z = sp.symbols("x y z", real=True)
 STATEMENT = x**2 + y**2 + z**2 >= x * y + y * z + z * x
@@ -53,7 +53,7 @@ def test_the_two_variable_methods_need_neither_tool(monkeypatch, tmp_path):
 
 
 def test_a_qepcad_run_out_of_cells_is_repeated_with_more(monkeypatch, qepcad_runs):
-    from dsm_symbolic.prover import qepcad
+    from dsm_symbolic.decision.prover import qepcad
 
     text = ("[ t ]\n(x,y,z)\n0\n(A x)(A y)(A z)[ x^4 y^2 + z^3 x - 3 x y z + 1 > 0 \\/ "
             "x^2 + y^2 + z^2 - 1 < 0 ].\nfinish\n")
@@ -71,7 +71,7 @@ def test_a_qepcad_run_out_of_cells_is_repeated_with_more(monkeypatch, qepcad_run
 def qe_install(tmp_path, monkeypatch):
     """A QEPCAD installation directory (``$qe``) with its help text and Debian's rc file naming
     Singular, the user's cache under ``tmp_path``, Singular not asked for, no cached home."""
-    from dsm_symbolic.prover import qepcad
+    from dsm_symbolic.decision.prover import qepcad
 
     qe = tmp_path / "qe"
     (qe / "bin").mkdir(parents=True)
@@ -85,7 +85,7 @@ def qe_install(tmp_path, monkeypatch):
 
 
 def test_qepcad_runs_without_singular_unless_asked(tmp_path, monkeypatch, qe_install):
-    from dsm_symbolic.prover import qepcad
+    from dsm_symbolic.decision.prover import qepcad
 
     home = qepcad.qepcad_env()["qe"]
     assert home.startswith(str(tmp_path / "cache"))
@@ -96,14 +96,14 @@ def test_qepcad_runs_without_singular_unless_asked(tmp_path, monkeypatch, qe_ins
 
 
 def test_qepcad_without_its_help_text_is_left_as_installed(tmp_path, monkeypatch, qe_install):
-    from dsm_symbolic.prover import qepcad
+    from dsm_symbolic.decision.prover import qepcad
 
     monkeypatch.setenv("qe", str(tmp_path / "nowhere"))
     assert qepcad.qepcad_env()["qe"] == str(tmp_path / "nowhere")
 
 
 def test_a_qepcad_home_open_to_others_is_not_used(tmp_path, monkeypatch, qe_install):
-    from dsm_symbolic.prover import qepcad
+    from dsm_symbolic.decision.prover import qepcad
 
     home = qepcad.qepcad_env()["qe"]
     (tmp_path / home).chmod(0o777)  # another user could replace its rc file
@@ -112,7 +112,7 @@ def test_a_qepcad_home_open_to_others_is_not_used(tmp_path, monkeypatch, qe_inst
 
 
 def test_without_a_home_directory_qepcad_runs_as_installed(tmp_path, monkeypatch, qe_install):
-    from dsm_symbolic.prover import qepcad
+    from dsm_symbolic.decision.prover import qepcad
 
     monkeypatch.setenv("XDG_CACHE_HOME", "relative/cache")
     monkeypatch.chdir(tmp_path)

@@ -6,7 +6,7 @@ from fractions import Fraction
 import pytest
 import sympy as sp
 
-from dsm_symbolic.prover import classify_region
+from dsm_symbolic.decision.prover.region import classify_region
 
 x, y = sp.symbols("x y", real=True)
 DISC = {x: (-2, 2), y: (-2, 2)}

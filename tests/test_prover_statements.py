@@ -6,8 +6,9 @@ import pytest
 import sympy as sp
 
 from proofs import symbols as S
-from dsm_symbolic.prover import core, prove
-from dsm_symbolic.prover.result import MethodResult
+from dsm_symbolic.decision.prover import core
+from dsm_symbolic.decision.prover.core import prove
+from dsm_symbolic.decision.prover.result import MethodResult
 
 ft, gt, al, K, tau, h, l = S.ftilde, S.gtilde, S.alpha, S.K, S.tau, S.h, S.l
 x, y = sp.symbols("x y", real=True)
@@ -278,7 +279,7 @@ def test_a_statement_false_by_signs_under_a_hypothesis_is_refuted_not_an_error()
 def test_a_statement_on_an_empty_domain_is_not_verified():
     # vacuous truth says nothing about the paper: the claim's assumptions and the symbols'
     # declarations leave no point, so the statement is UNDECIDED with the reason, never VERIFIED
-    from dsm_symbolic.decide import holds
+    from dsm_symbolic.decision.exact.decide import holds
 
     t = sp.Symbol("tau", positive=True)
     a, b = sp.symbols("a b", positive=True)

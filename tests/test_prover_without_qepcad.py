@@ -16,8 +16,8 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.errors import ProverError
-from dsm_symbolic.prover import prove
-from dsm_symbolic.prover.core import qe_methods
+from dsm_symbolic.decision.prover.core import prove
+from dsm_symbolic.decision.prover.core import qe_methods
 
 ROOT = Path(__file__).resolve().parents[1]
 x, y, z = sp.symbols("x y z", real=True)
@@ -72,7 +72,7 @@ def test_cvc5_alone_decides_as_the_statement_says(no_tools, statement, assumptio
 
 
 def test_the_paper_prover_calls_get_the_same_verdicts_through_z3_and_cvc5(no_tools):
-    from dsm_symbolic.prover.replay import paper_prover_calls
+    from dsm_symbolic.decision.prover.replay import paper_prover_calls
 
     calls = paper_prover_calls()
     assert len(calls) >= 25
@@ -82,8 +82,9 @@ def test_the_paper_prover_calls_get_the_same_verdicts_through_z3_and_cvc5(no_too
 
 
 def test_methods_that_disagree_give_undecided_without_qepcad(no_tools, monkeypatch):
-    from dsm_symbolic.prover import core
-    from dsm_symbolic.prover.result import VERIFIED, MethodResult
+    from dsm_symbolic.decision.prover import core
+    from dsm_symbolic.verdicts.registry import VERIFIED
+    from dsm_symbolic.decision.prover.result import MethodResult
 
     # false at the origin: cvc5 refutes it, a z3 that says VERIFIED must not carry the verdict
     monkeypatch.setitem(core.METHODS, "z3", lambda p, **kw: MethodResult("z3", VERIFIED, {}))
@@ -92,7 +93,7 @@ def test_methods_that_disagree_give_undecided_without_qepcad(no_tools, monkeypat
 
 
 def test_a_cvc5_unknown_gives_undecided(no_tools, monkeypatch):
-    from dsm_symbolic.prover import cvc5nra
+    from dsm_symbolic.decision.prover import cvc5nra
 
     monkeypatch.setattr(cvc5nra.Cvc5Session, "check", lambda self: "unknown")
     res = prove(x**2 + y**2 + z**2 >= x * y + y * z + z * x)
@@ -109,9 +110,9 @@ def test_cvc5_missing_is_one_line_naming_the_pip_package(monkeypatch):
 
 
 def test_an_algebraic_model_value_is_narrowed_to_the_root_it_isolates():
-    from dsm_symbolic.prover import cvc5nra, logic as L
-    from dsm_symbolic.prover.frontend import build_problem
-    from dsm_symbolic.prover.polyform import polynomial_form
+    from dsm_symbolic.decision.prover import cvc5nra, logic as L
+    from dsm_symbolic.decision.prover.frontend import build_problem
+    from dsm_symbolic.decision.prover.polyform import polynomial_form
 
     # x^3 = 2 has the one real root 2^(1/3), irrational: cvc5 gives it as an algebraic number
     pf = polynomial_form(build_problem(sp.Ne(x**3, 2), (), max_variables=None), 6)

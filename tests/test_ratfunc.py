@@ -5,9 +5,10 @@ import random
 import pytest
 import sympy as sp
 
-from dsm_symbolic import models, ratfunc
+from dsm_symbolic.loops import models
+from dsm_symbolic.decision.exact import ratfunc
 from proofs import models as paper_models
-from dsm_symbolic import symbols as S
+from dsm_symbolic.loops import symbols as S
 
 x, y, z = sp.symbols("x y z")
 p = sp.Symbol("p", positive=True)
@@ -167,7 +168,7 @@ def test_the_field_paths_refuse_what_is_not_rational_and_the_callers_fall_back()
     assert ratfunc.imaginary_axis_parts(G, s, w) is None
     assert ratfunc.imaginary_axis_parts(1 / (s + w), s, w) is None  # already holds w
     assert ratfunc.imaginary_axis_parts(x / (x + 1), s, w) is None  # no s
-    from dsm_symbolic import hb
+    from dsm_symbolic.analysis.hb import derive as hb
 
     re, im = hb.frequency_response(G, s, w)
     z = G.subs({s: sp.I * 3, x: 2})

@@ -7,11 +7,11 @@ import sys
 import pytest
 
 from proofs import figdata
-from dsm_symbolic.export import report as R
-from dsm_symbolic.export.browser import find_chromium, load_page
-from dsm_symbolic.export.figures import write_all
+from dsm_symbolic.outputs import report as R
+from dsm_symbolic.outputs.browser import find_chromium, load_page
+from dsm_symbolic.outputs.figures import write_all
 from _samples import sample_results
-from dsm_symbolic.export.source import entries_from_results
+from dsm_symbolic.outputs.source import entries_from_results
 
 
 def _chromium():

@@ -6,11 +6,11 @@ import re
 import pytest
 import sympy as sp
 
-from dsm_symbolic.claims import to_json
-from dsm_symbolic.export import report as R
-from dsm_symbolic.export.mathml import normalize_tex, tex_to_mathml
+from dsm_symbolic.verdicts.registry import to_json
+from dsm_symbolic.outputs import report as R
+from dsm_symbolic.outputs.mathml import normalize_tex, tex_to_mathml
 from _samples import sample_results
-from dsm_symbolic.export.source import entries_from_json, entries_from_results
+from dsm_symbolic.outputs.source import entries_from_json, entries_from_results
 
 
 @pytest.fixture(scope="module")
@@ -67,7 +67,7 @@ def test_methods_certificates_and_dependencies_are_shown(entries, page):
 
 
 def test_table_one_has_every_column_from_the_table_claims():
-    from dsm_symbolic.claims import VERIFIED, Outcome, Registry, run
+    from dsm_symbolic.verdicts.registry import VERIFIED, Outcome, Registry, run
 
     reg = Registry()
     for sc in ("ssm-0.01", "dsm-0.1"):

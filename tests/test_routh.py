@@ -4,7 +4,7 @@ import random
 
 import sympy as sp
 
-from dsm_symbolic import routh
+from dsm_symbolic.analysis.stability import routh
 
 a, b, c, x = sp.symbols("a b c x")
 

@@ -9,9 +9,9 @@ import pytest
 import sympy as sp
 
 from _claimsfile import run_paper
-from dsm_symbolic.claimsfile import mathtext
-from dsm_symbolic.claimsfile.second import CONFIRMED
-from dsm_symbolic.latex import second_reader as R
+from dsm_symbolic.reading.claimsfile import mathtext
+from dsm_symbolic.reading.claimsfile.second import CONFIRMED
+from dsm_symbolic.reading.latex import second_reader as R
 
 PAPER = r"""
 \documentclass{article}
@@ -163,7 +163,7 @@ LINT_PAPER = r"""
 
 
 def test_a_refuted_lint_step_is_confirmed_by_the_second_reading(tmp_path):
-    from dsm_symbolic.lint import REFUTED, lint_file
+    from dsm_symbolic.verdicts.lint import REFUTED, lint_file
 
     (tmp_path / "p.tex").write_text(LINT_PAPER)
     steps = lint_file(tmp_path / "p.tex").steps
@@ -172,9 +172,9 @@ def test_a_refuted_lint_step_is_confirmed_by_the_second_reading(tmp_path):
 
 
 def test_a_lint_step_the_readers_read_differently_is_not_checkable():
-    from dsm_symbolic.lint import NOT_CHECKABLE, REFUTED
-    from dsm_symbolic.lint.judge import Verdict
-    from dsm_symbolic.lint.second import checked
+    from dsm_symbolic.verdicts.lint import NOT_CHECKABLE, REFUTED
+    from dsm_symbolic.verdicts.lint.judge import Verdict
+    from dsm_symbolic.verdicts.lint.second import checked
 
     a = sp.Symbol("a")
     # lint's reader made to read "a + 2a" as 2a: refuted at a = 2; the second reading, 3a, is
@@ -215,7 +215,7 @@ def test_digits_apart_are_not_read():
 
 
 def test_a_refuted_comparison_of_numbers_is_re_read_in_lint(tmp_path):
-    from dsm_symbolic.lint import REFUTED, lint_file
+    from dsm_symbolic.verdicts.lint import REFUTED, lint_file
 
     (tmp_path / "p.tex").write_text("\\documentclass{article}\\begin{document}\n"
                                     "\\begin{equation} \\frac{1}{3} + \\frac{1}{6} = \\frac{2}{3} \\end{equation}\n"
@@ -233,7 +233,7 @@ def test_products_read_alike_without_loading_sympy_physics_quantum():
     code = r"""
 import sys
 import sympy as sp
-from dsm_symbolic.latex import second_reader as R
+from dsm_symbolic.reading.latex import second_reader as R
 K, x = sp.symbols("K x")
 cases = [r"K(x + 1) + 2x", r"\frac{K x^2 (x + 1)}{2 K}", r"x^2 K \sqrt{2} x"]
 def readings():
@@ -257,7 +257,7 @@ def test_the_transformer_loaded_from_its_file_reads_as_the_one_from_its_package(
     code = r"""
 import sys
 import sympy as sp
-from dsm_symbolic.latex import second_reader as R
+from dsm_symbolic.reading.latex import second_reader as R
 K, x = sp.symbols("K x")
 W = sp.Function("W")
 cases = [r"K(x + 1) + W(x)", r"\frac{K x^2 (x + 1)}{2 K} - 0.25", r"\sqrt{x} K^{2} |x|", r"\frac{1}{K}(\frac{1}{9} - 1)"]

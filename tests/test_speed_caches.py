@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from dsm_symbolic.intervals import certainly_nonreal
-from dsm_symbolic.latex import second_reader as R
+from dsm_symbolic.decision.exact.intervals import certainly_nonreal
+from dsm_symbolic.reading.latex import second_reader as R
 
 ROOT = Path(__file__).resolve().parents[1]
 X = sp.Symbol("x")

@@ -52,11 +52,11 @@ def run(args):
 
 
 def _report(args):
-    """The report of the run just written to ``args.out`` (:mod:`dsm_symbolic.export.check_report`)."""
+    """The report of the run just written to ``args.out`` (:mod:`dsm_symbolic.outputs.check_report`)."""
     import sys
 
-    from ..claimsfile.paper import for_paper
-    from ..export.check_report import table_layout, write_check_report
+    from ..reading.claimsfile.paper import for_paper
+    from ..outputs.check_report import table_layout, write_check_report
     from .explain import paper_setups
 
     pc = for_paper(args.file, args.claims, allow_python=getattr(args, "allow_python", False))
@@ -74,15 +74,15 @@ def _report(args):
 
 
 def _run(args):
-    from ..claimsfile import run_check
-    from ..claimsfile.paper import for_paper
+    from ..reading.claimsfile.build import run_check
+    from ..reading.claimsfile.paper import for_paper
     from ..errors import DsmError
 
     path = Path(args.file)
     if not path.is_file():
         raise DsmError(f"{path}: no such file")
     if getattr(args, "init", False):
-        from ..draft import write_draft
+        from ..reading.draft import write_draft
 
         args.claims = str(write_draft(path, args.claims, force=getattr(args, "force", False), quiet=args.quiet or args.json)[0])
     pc = for_paper(path, args.claims, allow_python=getattr(args, "allow_python", False))
@@ -139,7 +139,7 @@ def _absent_not_located(registry, src, path):
     (never decided from another file)."""
     import dataclasses
 
-    from ..claims import Registry, not_located
+    from ..verdicts.registry import Registry, not_located
 
     out = Registry()
     for c in registry:

@@ -2,17 +2,17 @@
 
 The paper's claims file is found as ``dsm check`` finds it (``--claims FILE``, else
 ``<stem>.claims.toml`` or ``claims.toml`` beside the paper); its claims are decided as ``dsm
-check`` decides them and every decision becomes Coq lemmas (:mod:`dsm_symbolic.coq.paper`): a
+check`` decides them and every decision becomes Coq lemmas (:mod:`dsm_symbolic.outputs.coq.paper`): a
 VERIFIED claim its statement, a REFUTED one its counterexample, an ERRATUM its corrected and its
-printed part.  A paper whose claims are a client's (:mod:`dsm_symbolic.client`: the first
+printed part.  A paper whose claims are a client's (:mod:`dsm_symbolic.verdicts.client`: the first
 paper's Python claims) gets the client's items.
 
 Writes one ``.v`` file per claim into ``--out`` (default ``build/coq/<name>``, see
-:func:`dsm_symbolic.coq.paper.default_out`), runs coqc on each, and prints one line per claim:
+:func:`dsm_symbolic.outputs.coq.paper.default_out`), runs coqc on each, and prints one line per claim:
 ``ACCEPTED``/``REJECTED``/``NO LEMMA``, the file, the seconds and the method that closed each leaf.  ``results.json`` next
 to the files holds the same per id (``{"kernel": "coq", "accepted": bool, "file", "lemma", ...}``),
 the paper and claims file it is about, the digest of every decision exported
-(:mod:`dsm_symbolic.coq.digest`) and the kernel coverage; ``dsm check PAPER`` reads it for its
+(:mod:`dsm_symbolic.outputs.coq.digest`) and the kernel coverage; ``dsm check PAPER`` reads it for its
 ``coq`` column.
 
 Exit codes: 0 every exported claim accepted, 1 some rejected, 2 bad input or no coqc.
@@ -59,7 +59,7 @@ class _Source:
     """Where a paper's items come from: the client's (its Python claims) or the generic export."""
 
     def __init__(self, paper, claims, allow_python=False):
-        from ..claimsfile.paper import for_paper
+        from ..reading.claimsfile.paper import for_paper
         from ..errors import DsmError
 
         pc = for_paper(paper, claims, allow_python=allow_python)
@@ -86,10 +86,10 @@ class _Source:
         return self._generic(only)
 
     def _generic(self, only):
-        from .. import claims as C
-        from ..claimsfile import compile_file
-        from ..coq.digest import digests
-        from ..coq.paper import claim_items
+        from ..verdicts import registry as C
+        from ..reading.claimsfile.build import compile_file
+        from ..outputs.coq.digest import digests
+        from ..outputs.coq.paper import claim_items
         from ..errors import DsmError
 
         # a claims file's Python claims that may not run are left out (no lemma), as dsm check
@@ -107,7 +107,7 @@ class _Source:
     def coverage(self, results):
         if self.client is not None:
             return self.client.coq_coverage(results) if self.client.coq_coverage else None
-        from ..coq.paper import coverage
+        from ..outputs.coq.paper import coverage
 
         return coverage(self.decided, results)
 
@@ -163,7 +163,7 @@ def _check_paper(args):
 def run(args) -> int:
     import time
 
-    from ..coq import check, export, require_coqc
+    from ..outputs.coq.runner import check, export, require_coqc
     from ..errors import ModelError
 
     if args.timeout <= 0:
@@ -173,7 +173,7 @@ def run(args) -> int:
     _check_paper(args)
     if not args.export_only:
         require_coqc()
-    from ..coq.paper import default_out
+    from ..outputs.coq.paper import default_out
 
     source = _Source(args.paper, args.claims, allow_python=args.allow_python)
     out = Path(args.out) if args.out else default_out(source.paper)
@@ -199,7 +199,7 @@ def run(args) -> int:
 def _print(args, results, cov, t_export, t_check):
     import json
 
-    from ..coq import coq_version
+    from ..outputs.coq.runner import coq_version
 
     if args.json:
         print(json.dumps({"kernel": "coq", "coq_version": coq_version(), "export_seconds":

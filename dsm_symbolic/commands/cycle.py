@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..numeric._cli import add_loop_arguments, describe, emit, loop_arrays, parameters
+from ._numeric import add_loop_arguments, describe, emit, loop_arrays, parameters
 
 
 def register(subparsers):
@@ -19,7 +19,7 @@ def register(subparsers):
 
 
 def run(args) -> int:
-    from ..numeric.orbit import limit_cycle
+    from ..analysis.orbits.orbit import limit_cycle
 
     A, B, C, Cx = loop_arrays(args)
     lc = limit_cycle(A, B, C, Cx)  # NoPeriodicOrbit (a NumericError) -> exit 2

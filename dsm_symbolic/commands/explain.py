@@ -3,8 +3,8 @@
 The cells, their stated setups and the hypothesis space come from the default client's
 ``explain()`` setups (``[(cells, scenarios, space)]``), or with ``--paper PAPER.tex`` from the
 simulated table cells of the paper's claims file (``--claims FILE``, else the file beside the
-paper as ``dsm check`` finds it; :mod:`dsm_symbolic.claimsfile.forensics`); the search is
-:func:`dsm_symbolic.numeric.explain.explain`.
+paper as ``dsm check`` finds it; :mod:`dsm_symbolic.reading.claimsfile.forensics`); the search is
+:func:`dsm_symbolic.analysis.orbits.explain.explain`.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ def register(sub):
 
 def client_setups():
     """``[(cells, scenarios, space)]`` of the default client (``[]`` if it declares none)."""
-    from ..client import default_client
+    from ..verdicts.client import default_client
 
     setups = default_client().explain
     return setups() if setups else []
@@ -41,10 +41,10 @@ def client_setups():
 
 def paper_setups(pc):
     """``[(cells, scenarios, space)]`` of the tables of a paper's claims file
-    (:class:`~dsm_symbolic.client.PaperClaims`): the client's own setups when the file is its
+    (:class:`~dsm_symbolic.verdicts.client.PaperClaims`): the client's own setups when the file is its
     client's own claims file, else the file's, compiled against the paper."""
-    from ..claimsfile import compile_file
-    from ..claimsfile.forensics import setups
+    from ..reading.claimsfile.build import compile_file
+    from ..reading.claimsfile.forensics import setups
 
     if pc.own:  # the client's own claims file, read from the paper given
         return pc.client.explain(paper=pc.tex) if pc.client.explain else []
@@ -59,7 +59,7 @@ def setups_for(args):
     from ..errors import DsmError
 
     if getattr(args, "paper", None):
-        from ..claimsfile.paper import for_paper
+        from ..reading.claimsfile.paper import for_paper
 
         return paper_setups(for_paper(args.paper, args.claims,
                                       allow_python=getattr(args, "allow_python", False)))
@@ -73,8 +73,8 @@ def run(args) -> int:
     from pathlib import Path
 
     from ..errors import DsmError
-    from ..numeric._json import dumps
-    from ..numeric.explain import explain
+    from ..analysis.orbits._json import dumps
+    from ..analysis.orbits.explain import explain
 
     if args.limit < 1:
         raise DsmError(f"--limit={args.limit!r} must be at least 1")

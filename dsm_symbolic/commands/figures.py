@@ -14,7 +14,7 @@ def register(sub):
                                    "solutions marked, the HB frequency and amplitude against each parameter "
                                    "the claims file varies (or --sweep), and the periodic orbit's time series "
                                    "and phase portrait; figures.json holds the plotted numbers.")
-    from ..export.paper import add_paper_arguments
+    from ..outputs.paper import add_paper_arguments
 
     add_paper_arguments(p, required=False)
     p.add_argument("--out", default="build/figures", help="output directory (default %(default)s)")
@@ -45,7 +45,7 @@ def _registry(args, paper):
             raise DsmError(f"--sweep and --no-orbits are for a claims file's models: {paper.tex} has the "
                            "default client's figures (give --model NAME for the figures of one of its models)")
         return None  # the client's own figures
-    from ..export import paper_figures as PF
+    from ..outputs import paper_figures as PF
 
     if args.points < 2:
         raise DsmError(f"--points {args.points}: a sweep needs at least 2 points")
@@ -58,9 +58,9 @@ def _registry(args, paper):
 
 
 def run(args):
-    from ..export.figures import write_all
-    from ..export.paper import resolve
-    from ..export.progress import bar
+    from ..outputs.figures import write_all
+    from ..outputs.paper import resolve
+    from ..outputs.progress import bar
 
     paper = resolve(args, "figures")
     formats = tuple(args.format) if args.format else ("png", "svg")

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..numeric._cli import add_loop_arguments, describe, emit, fmt, loop_arrays, loops, parameters
+from ._numeric import add_loop_arguments, describe, emit, fmt, loop_arrays, loops, parameters
 
 
 def register(subparsers):
@@ -17,7 +17,7 @@ def register(subparsers):
 
 def run(args) -> int:
     from ..errors import NumericError
-    from ..numeric.hb import CONVENTION, STABILITY_CRITERION, harmonic_balance, principal_solution
+    from ..analysis.hb.numeric import CONVENTION, STABILITY_CRITERION, harmonic_balance, principal_solution
 
     A, B, C, Cx = loop_arrays(args)
     sols = harmonic_balance(A, B, C, Cx)

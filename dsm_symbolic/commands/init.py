@@ -17,7 +17,7 @@ def register(sub):
 
 
 def run(args):
-    from ..draft import write_draft
+    from ..reading.draft import write_draft
 
     out, d = write_draft(args.file, args.out, force=args.force, quiet=args.quiet or args.json)
     if args.json and not args.check:

@@ -15,7 +15,7 @@ def register(sub):
                                    "write every derived expression as one labelled equation per claim, in "
                                    "the paper's notation (the claims file's latex spellings of its symbols). "
                                    "Without PAPER, --results FILE exports a JSON of dsm check or dsm proofs.")
-    from ..export.paper import add_paper_arguments
+    from ..outputs.paper import add_paper_arguments
 
     add_paper_arguments(p, required=False)
     p.add_argument("--out", default="build/derived.tex", help="body file (default %(default)s)")
@@ -35,9 +35,9 @@ def _load(args):
     or the JSON of ``--results``; ``names`` the claims file's spellings (``None``: the default
     client's paper, named by the client), ``parse`` the reader of ``--check``."""
     from ..errors import DsmError
-    from ..export.paper import resolve
-    from ..export.progress import bar
-    from ..export.source import entries_from_json, entries_from_results
+    from ..outputs.paper import resolve
+    from ..outputs.progress import bar
+    from ..outputs.source import entries_from_json, entries_from_results
 
     if not args.paper:
         if not args.results:
@@ -73,7 +73,7 @@ def _from_json(path, reader):
 
 def run(args):
     from ..errors import DsmError
-    from ..export import latex as L
+    from ..outputs import latex as L
 
     entries, source, names, parse, title = _load(args)
     out, standalone = L.write(entries, args.out, standalone_path=args.standalone, source=source, names=names,

@@ -2,7 +2,7 @@
 
 Each step of each relation chain in the paper's displays and inline math is VERIFIED,
 REFUTED (with the step and an exact counterexample) or NOT-CHECKABLE (with the reason); see
-:mod:`dsm_symbolic.lint`.  Exit codes: 0 nothing REFUTED, 1 a step is REFUTED, 2 bad input (a
+:mod:`dsm_symbolic.verdicts.lint`.  Exit codes: 0 nothing REFUTED, 1 a step is REFUTED, 2 bad input (a
 missing or malformed file: one line on stderr).
 """
 
@@ -53,7 +53,7 @@ def table(report, only=None) -> str:
 def run(args) -> int:
     import json
 
-    from ..lint import lint_file
+    from ..verdicts.lint import lint_file
 
     report = lint_file(args.paper)
     if args.json:

@@ -32,7 +32,7 @@ def run(args):
     import os
     from pathlib import Path
 
-    from .. import mutants as MU
+    from ..verdicts.mutants import run as MU
     from ..errors import DsmError
 
     if args.sample is not None and args.sample < 1:

@@ -7,7 +7,7 @@ import os
 import sys
 from pathlib import Path
 
-from ..budget import DEFAULT_SECONDS
+from ..verdicts.budget import DEFAULT_SECONDS
 
 
 def register(sub):
@@ -26,7 +26,7 @@ def register(sub):
 
 
 def add_budget(p):
-    """``--claim-timeout``: the time budget of one claim (:mod:`dsm_symbolic.budget`); and
+    """``--claim-timeout``: the time budget of one claim (:mod:`dsm_symbolic.verdicts.budget`); and
     ``--progress``, a line per claim decided on standard error (:mod:`..export.progress`)."""
     p.add_argument("--progress", action="store_true",
                    help="print a line per claim decided (its id and time) on standard error, even "
@@ -37,7 +37,7 @@ def add_budget(p):
 
 
 def run(args):
-    from ..client import default_client
+    from ..verdicts.client import default_client
 
     client = default_client()
     return run_with_context(client.context, args, source=client.source, client=client)
@@ -48,11 +48,11 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None,
     and print the table / JSON; ``ctx`` is a context or a callable making one (then run in
     parallel).  ``paper``: the LaTeX file checked, whose ``dsm coq`` results give the kernel
     column (:func:`kernel_results`)."""
-    from .. import claims as C
-    from ..client import default_client
+    from ..verdicts import registry as C
+    from ..verdicts.client import default_client
 
     if getattr(args, "prover_methods", None):
-        from ..prover import core
+        from ..decision.prover import core
 
         core.set_default_methods(args.prover_methods.split(","))
 
@@ -99,13 +99,13 @@ COQ_RESULTS = Path("build/coq/results.json")
 
 def kernel_results(paper=None):
     """The ``results.json`` of ``dsm coq`` for ``paper``: the first of ``build/coq/<name>/``
-    (:func:`~dsm_symbolic.coq.paper.default_out`) and ``build/coq/`` that records this paper,
+    (:func:`~dsm_symbolic.outputs.coq.paper.default_out`) and ``build/coq/`` that records this paper,
     else None.  Without ``paper`` (``dsm proofs``): ``build/coq/results.json``."""
     import json
 
     if paper is None:
         return COQ_RESULTS
-    from ..coq.paper import default_out
+    from ..outputs.coq.paper import default_out
 
     want = str(Path(paper).resolve())
     for cand in (default_out(paper) / "results.json", COQ_RESULTS):
@@ -124,7 +124,7 @@ def attach_kernel(results, path=COQ_RESULTS):
     re-running it; a claim's entry says which file and lemma, and whether coqc accepted it.  A
     kernel result counts only for a claim whose computed verdict is VERIFIED or REFUTED (a
     counterexample lemma); others say why they have none.  It counts only for the statement
-    coqc checked: a claim whose decision's digest (:mod:`dsm_symbolic.coq.digest`) differs from
+    coqc checked: a claim whose decision's digest (:mod:`dsm_symbolic.outputs.coq.digest`) differs from
     the one ``make coq`` recorded is ``stale``.
     """
     import json
@@ -140,7 +140,7 @@ def attach_kernel(results, path=COQ_RESULTS):
         r.kernel = kernel_entry(r.claim.id, data)
         if r.kernel.get("kernel") != "coq":
             continue
-        from ..coq.digest import claim_digest  # the Coq package loads only where coqc checked a claim
+        from ..outputs.coq.digest import claim_digest  # the Coq package loads only where coqc checked a claim
 
         if recorded.get(r.claim.id) != claim_digest(r):
             # coqc checked the statement of another decision (the paper, the derivation or the
@@ -177,13 +177,13 @@ def kernel_entry(cid, data):
 
 
 def _progress(args):
-    from ..export.progress import claims
+    from ..outputs.progress import claims
 
     return claims(args)
 
 
 def render_table(results, *, source="", timings=True):
-    from ..claims import totals
+    from ..verdicts.registry import totals
 
     rows = [("id", "where", "verdict", "coq", "method", "s" if timings else "")]
     for r in results:

@@ -1,7 +1,7 @@
 """``dsm prove STATEMENT [--assume CONDITION]... [--region PARAMS]``: decide a statement.
 
 STATEMENT and each CONDITION are LaTeX math (``2\\tilde{f}^2 - 5\\tilde{f} > 0``,
-``\\tilde{f} < 0``), read by :mod:`dsm_symbolic.latex`.  By default the exact and interval
+``\\tilde{f} < 0``), read by :mod:`dsm_symbolic.reading.latex`.  By default the exact and interval
 methods decide statements in at most two variables (after the reductions), QEPCAD B and Z3 nlsat
 those in more; ``--method`` names the methods (repeatable; all must agree).  ``--region a,b``
 prints the exact quantifier-free region in the parameters ``a, b`` where the statement holds for
@@ -48,7 +48,7 @@ def _read(text, what):
     from ..errors import DsmError, ProverError
 
     try:
-        from ..latex import parse_math
+        from ..reading.latex.convert import parse_math
     except ImportError as exc:  # pragma: no cover - the reader ships with the package
         raise DsmError(f"the LaTeX reader is not available ({exc})") from None
     value = parse_math(text, source=what)
@@ -91,9 +91,9 @@ def _run_region(args, statement, assumptions) -> int:
     import sympy as sp
 
     from ..errors import ProverError
-    from ..latex import parse_math
-    from ..prover.frontend import build_problem
-    from ..prover.qe import region
+    from ..reading.latex.convert import parse_math
+    from ..decision.prover.frontend import build_problem
+    from ..decision.prover.qe import region
 
     params = []
     for part in args.region.split(","):
@@ -122,8 +122,8 @@ def _run_region(args, statement, assumptions) -> int:
 def run(args) -> int:
     import json
 
-    from ..prover import prove
-    from ..prover.core import prove_exists
+    from ..decision.prover.core import prove
+    from ..decision.prover.core import prove_exists
 
     statement = _read(args.statement, "STATEMENT")
     assumptions = [_read(a, "--assume") for a in args.assume]

@@ -1,6 +1,6 @@
 """``dsm region``: the rigorous region map of a two-parameter family (the paper's, by default).
 
-The predicates and the box come from the client (``region()``, :mod:`dsm_symbolic.client`).
+The predicates and the box come from the client (``region()``, :mod:`dsm_symbolic.verdicts.client`).
 ``--domain NAME=LO:HI`` replaces the range of one parameter of the box (exact numbers).
 """
 
@@ -55,9 +55,9 @@ def _domain(box, specs):
 
 
 def run(args):
-    from ..client import default_client
+    from ..verdicts.client import default_client
     from ..errors import DsmError
-    from ..prover.region import region_document
+    from ..decision.prover.region import region_document
 
     if args.depth is not None and not 1 <= args.depth <= 30:
         raise DsmError(f"--depth={args.depth} must be between 1 and 30")

@@ -11,7 +11,7 @@ def register(sub):
     p = sub.add_parser("report", help="static HTML report with verdicts, math, the paper's table and figures (make report)")
     p.add_argument("--out", default="build/report.html", help="HTML file (default %(default)s)")
     p.add_argument("--md", default=None, metavar="FILE", help="Markdown file (default: beside --out, .md)")
-    from ..export.options import add_source_arguments
+    from ..outputs.options import add_source_arguments
 
     add_source_arguments(p)
     p.add_argument("--figures", default=None, metavar="DIR",
@@ -30,11 +30,11 @@ def register(sub):
 
 def run(args):
     from ..errors import DsmError
-    from ..client import default_client
-    from ..export import report
-    from ..export.figures import read_manifest, write_all
-    from ..export.progress import bar
-    from ..export.source import load_for_command
+    from ..verdicts.client import default_client
+    from ..outputs import report
+    from ..outputs.figures import read_manifest, write_all
+    from ..outputs.progress import bar
+    from ..outputs.source import load_for_command
 
     loaded = load_for_command(args, what="report")
     client = default_client()

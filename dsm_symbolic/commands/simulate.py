@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..numeric._cli import add_loop_arguments, describe, emit, fmt, loop_arrays, parameters
+from ._numeric import add_loop_arguments, describe, emit, fmt, loop_arrays, parameters
 
 
 def register(subparsers):
@@ -26,8 +26,8 @@ def run(args) -> int:
     import math
 
     from ..errors import NumericError
-    from ..numeric._cli import loops
-    from ..numeric.simulation import simulate
+    from ._numeric import loops
+    from ..analysis.orbits.simulation import simulate
 
     if args.x0 is None:
         args.x0 = float(loops().X0)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..numeric._cli import emit
+from ._numeric import emit
 
 
 def register(subparsers):
@@ -13,7 +13,7 @@ def register(subparsers):
                     "method.  The default client's paper keeps its own table (HB, exact orbit, "
                     "event-driven simulation and what explains each value the orbit does not "
                     "reproduce; --x0 and --no-search are for it).")
-    from ..export.paper import add_paper_arguments
+    from ..outputs.paper import add_paper_arguments
 
     add_paper_arguments(p, required=False)
     p.add_argument("--out", default=None, metavar="FILE.json", help="also write the JSON here")
@@ -29,7 +29,7 @@ def run(args) -> int:
     import math
 
     from ..errors import DsmError, NumericError
-    from ..export.paper import resolve
+    from ..outputs.paper import resolve
 
     paper = resolve(args, "table")
     if paper.via_client:
@@ -41,15 +41,15 @@ def run(args) -> int:
         if args.x0 is not None or args.no_search:
             raise DsmError("--x0 and --no-search are options of the default client's table; "
                            f"{paper.tex} has its tables in {paper.claims}")
-        from ..export import paper_table
-        from ..export.progress import bar
+        from ..outputs import paper_table
+        from ..outputs.progress import bar
 
         payload = paper_table.compute(paper, progress=bar(args, label="table "))
         text = paper_table.render_text(payload)
     if args.out:
         from pathlib import Path
 
-        from ..numeric._json import dumps
+        from ..analysis.orbits._json import dumps
 
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
         Path(args.out).write_text(dumps(payload) + "\n")

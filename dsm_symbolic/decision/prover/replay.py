@@ -1,0 +1,61 @@
+"""The prover calls a client's claims make, recorded, to replay them through other methods.
+
+:func:`paper_prover_calls` decides the paper's claims in this process (as ``dsm proofs
+--workers 1`` does) with :func:`dsm_symbolic.decision.prover.prove` wrapped, and returns every call with
+the claim that made it and its verdict.  The test suite and ``bench/bench_prover_qe.py`` replay
+them through QEPCAD B and Z3 nlsat and compare verdicts and times with the methods that decided
+them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass
+class ProverCall:
+    claim: str
+    statement: object
+    assumptions: tuple
+    kwargs: dict
+    verdict: str
+    method: str
+    seconds: float
+    method_seconds: dict = field(default_factory=dict)
+    nvars: int = 0
+
+
+def paper_prover_calls(ids=None) -> list[ProverCall]:
+    """Decide the default client's claims (optionally only ``ids``) and record each prover call."""
+    import dsm_symbolic.decision.prover as P
+
+    from ...verdicts import registry as C
+    from ...verdicts.client import default_client
+    from .core import prove as real_prove
+
+    client = default_client()
+
+    calls: list[ProverCall] = []
+
+    def recording(statement, assumptions=(), **kw):
+        res = real_prove(statement, assumptions, **kw)
+        calls.append(ProverCall(None, statement, tuple(assumptions), dict(kw), str(res.verdict),
+                                res.method, res.seconds,
+                                {n: m["seconds"] for n, m in res.methods.items()}, len(res.variables)))
+        return res
+
+    def progress(i, n, cid):  # called once a claim is decided: its calls are the unnamed ones
+        for c in calls:
+            if c.claim is None:
+                c.claim = cid
+
+    old = P.__dict__.get("prove")
+    P.prove = recording
+    try:
+        C.run(client.registry(), client.context(), ids=ids, progress=progress)
+    finally:
+        if old is None:
+            del P.prove
+        else:
+            P.prove = old
+    return calls

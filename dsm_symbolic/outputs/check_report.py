@@ -1,0 +1,64 @@
+"""``dsm check PAPER --report FILE``: the report page of one check run, with the forensics
+hypotheses (``dsm explain``) of every refuted simulated table cell beside the paper's table.
+
+The run's JSON (the one ``--out`` writes) gives the entries; the cells searched are those of
+the setups (:mod:`dsm_symbolic.reading.claimsfile.forensics`, or the default client's) whose claim the
+run refuted; the table's layout is the client's for its own paper, else read from the claims
+file's table claims (:func:`table_layout`).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+
+def table_layout(spec):
+    """A :class:`~dsm_symbolic.outputs.report_table.TableLayout` of the first table of a claims
+    file: the rows and columns of every table claim with the same cell prefix, in file order
+    (``None`` without a table claim)."""
+    from .report_table import TableLayout
+
+    tables = [c for c in spec.claims if c["kind"] == "table"]
+    if not tables:
+        return None
+    prefix = tables[0].get("prefix", tables[0]["id"])
+    rows, cols = {}, {}
+    for c in tables:
+        if c.get("prefix", c["id"]) != prefix:
+            continue
+        for r in c["rows"]:
+            name = r.get("name", f"r{r['row']}")
+            rows.setdefault(name, (r["row"], name))
+        for col in c["columns"]:
+            name = col.get("name", f"c{col['column']}")
+            cols.setdefault(name, (col["column"], name))
+    order = lambda d: tuple((k, k) for k, _ in sorted(d.items(), key=lambda kv: kv[1][0]))  # noqa: E731
+    return TableLayout(prefix=prefix, title=f"Table {tables[0]['table']}", rows=order(rows), columns=order(cols))
+
+
+def write_check_report(report, results_json, setups, *, source, layout=None, table_html=None, progress=None):
+    """Search every refuted cell of ``setups`` and write the report; returns the HTML path.
+
+    Parameters
+    ----------
+    report : path of the HTML page (the Markdown twin beside it)
+    results_json : path of the run's JSON
+    setups : ``[(cells, scenarios, space)]`` of :func:`dsm_symbolic.analysis.orbits.explain.explain`
+    """
+    from ..analysis.orbits.explain import explain
+    from .report import write
+    from .source import entries_from_json
+
+    entries = entries_from_json(json.loads(Path(results_json).read_text()))
+    refuted = {e.id for e in entries if str(e.verdict) == "REFUTED"}
+    found = {}
+    for cells, scenarios, space in setups:
+        mine = [c.claim_id for c in cells if c.claim_id in refuted]
+        if mine:
+            if progress:
+                progress(f"dsm explain: {len(mine)} refuted simulated cell(s)")
+            found.update(explain(cells, scenarios, space, claim_ids=mine, limit=10))
+    html_path, _ = write(entries, Path(report), source=source, layout=layout, table_html=table_html,
+                         explain=found or None)
+    return html_path, found

@@ -1,0 +1,42 @@
+"""Export verified claims to Coq and check them with coqc (issue 7).
+
+SymPy and interval arithmetic are not trusted kernels; Coq is.  For every claim that is an
+algebraic identity or a polynomial/rational inequality over the reals, :func:`export` writes a
+Coq file with a lemma of the same id, its hypotheses and a proof (``field`` for identities,
+``lra``/``nra``/positivity or a Positivstellensatz certificate for inequalities), plus one lemma
+per reduction step of the chain from the paper's statement to the checked fact.  :func:`check`
+runs ``coqc`` on the files.
+
+Beyond identities and inequalities (:class:`CoqItem`, :class:`CoqCounterexample`):
+
+* :mod:`.bridge` -- items from a claim's decision or a ``(id, statement, hypotheses, kind)``
+  record (a claims file), so no Coq text is written per claim;
+* :mod:`.numbers` -- :class:`CoqRounding` (a printed decimal against an exact value) and
+  :class:`~.numbers.CoqNumeric`, proved by the Interval library;
+* :mod:`.limits` -- :class:`~.limits.CoqLimit`, ``is_lim`` through Coquelicot;
+* :mod:`.theorems`, :mod:`.hbchain` -- :class:`~.theorems.CoqTheorem`, a theorem composed from
+  step lemmas in one file (``Print Assumptions`` recorded), and the harmonic-balance steps;
+* :class:`NoLemma` -- a claim without a lemma, with the reason.
+
+>>> from dsm_symbolic.outputs.coq import CoqItem, export, check           # doctest: +SKIP
+>>> item = CoqItem(id="thm:step", statement=2*q**2 - 5*q > 0, hypotheses=[q < 0])
+>>> export([item], "build/coq"); check("build/coq")["thm:step"]["accepted"]
+True
+"""
+
+from .items import REDUCTION_KINDS, CoqCounterexample, CoqItem, NoLemma
+from .numbers import CoqRounding
+from .printer import CoqPrinter, NotExportable, coq_ident, coq_names, exportable, lemma_ident
+from .runner import check, coq_version, export, find_coqc, require_coqc
+
+__all__ = [
+    "CoqItem", "CoqCounterexample", "CoqRounding", "NoLemma", "REDUCTION_KINDS", "export", "check", "exportable",
+    "CoqPrinter", "NotExportable", "coq_ident", "coq_names", "lemma_ident", "coq_version",
+    "find_coqc", "require_coqc", "verify",
+]
+
+
+def verify(items, outdir, timeout=60, jobs=None):
+    """``export`` then ``check``: ``{id: result}`` for every item (see :func:`check`)."""
+    export(items, outdir)
+    return check(outdir, timeout=timeout, jobs=jobs)

@@ -1,0 +1,136 @@
+"""Export forms for decisions the bridge (:mod:`.bridge`) has no direct statement for.
+
+:func:`extended_item` is tried after :func:`.bridge.item_from_outcome` refused a VERIFIED
+decision; it returns an item or None (the bridge's reason then stands):
+
+* an exact identity with complex content (a describing function with a phase, a frequency
+  response): over real symbols ``P = Q`` holds iff ``re P = re Q`` and ``im P = im Q``, so the
+  two real identities are exported (SymPy's ``as_real_imag``, which needs every symbol real);
+* a chain of relations the prover decided step by step in the paper's own variables: the
+  conjunction of its steps;
+* a decision on a Gamma value (:mod:`.constants`): the same item with the constant a variable
+  bounded by its enclosure.
+
+Nothing here knows a paper; every statement is built from the decision's own expressions.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .bridge import item_from_record
+from .printer import NotExportable, exportable
+
+
+def extended_item(cid, outcome):
+    """An export item for a VERIFIED ``outcome`` the bridge refused, or None."""
+    from .constants import has_abstractable
+
+    meth = outcome.method or ""
+    if has_abstractable([outcome.paper, outcome.derived, *(outcome.assumptions or ())]):
+        return enclosed_item(cid, outcome)
+    if meth.startswith("exact:") and outcome.paper is not None and outcome.derived is not None:
+        return complex_identity(cid, outcome)
+    if meth.startswith("every step: prover:"):
+        return relation_chain(cid, outcome)
+    return None
+
+
+def relation_chain(cid, outcome):
+    """A chain of relations each decided by the prover in the paper's own variables: the
+    conjunction of its steps (``paper``), or None when a step is an equation (an identity step
+    may rest on the chain's definitions, which the decision does not carry)."""
+    steps = outcome.paper
+    if steps is None or not isinstance(steps, sp.logic.boolalg.Boolean):
+        return None
+    parts = sp.And.make_args(steps) if isinstance(steps, sp.And) else (steps,)
+    if any(isinstance(p, sp.Equality) or p.atoms(sp.Equality) for p in parts):
+        return None
+    ok, _ = exportable(steps)
+    if not ok:
+        return None
+    return item_from_record({"id": cid, "kind": "statement", "statement": steps,
+                             "hypotheses": list(outcome.assumptions or ()),
+                             "note": "every step of the chain, as the prover decided it"})
+
+
+def enclosed_item(cid, outcome):
+    """The bridge's item for the decision with its certified roots and Gamma values replaced by
+    enclosed variables (:mod:`.constants`), or None."""
+    import dataclasses
+
+    from ...verdicts.registry import Outcome
+    from .bridge import item_from_outcome
+    from .constants import abstract
+
+    a = abstract([outcome.paper, outcome.derived, *(outcome.assumptions or ())])
+
+    def sub(e):
+        return e.xreplace(a.subs) if isinstance(e, sp.Basic) else e
+
+    o = Outcome(outcome.verdict, outcome.method, paper=sub(outcome.paper), derived=sub(outcome.derived),
+                assumptions=tuple(sub(h) for h in outcome.assumptions or ()) + tuple(a.hypotheses))
+    try:
+        item = item_from_outcome(cid, o)
+    except NotExportable:
+        item = extended_item(cid, o)
+    if item is None or a.sign_changes:
+        return None  # a root of a polynomial in a symbolic statement: not exported
+    note = "; ".join(["constants as enclosed variables", *a.trusted])
+    return dataclasses.replace(item, note=(item.note + "; " if item.note else "") + note)
+
+
+def _real_symbols(exprs):
+    syms = set()
+    for e in exprs:
+        syms |= getattr(e, "free_symbols", set())
+    return all(s.is_real for s in syms)
+
+
+def real_imag(e):
+    """``(re, im)`` of an expression over real symbols, as written (never simplified: the lemma
+    must compare the paper's form, not SymPy's canonical one); NotExportable if ``e`` is not
+    ``p + I q`` with ``p``, ``q`` free of ``I`` once its products are distributed (outermost
+    level only).  A square root of a real radicand stays in ``p`` or ``q``, which is right where
+    the radicand is not negative: coqc proves the radicand's sign where the proof needs it."""
+    ex = sp.expand(sp.sympify(e, strict=True), deep=False)
+    terms = sp.Add.make_args(ex)
+    re_t, im_t = [], []
+    for t in terms:
+        c, rest = t.as_independent(sp.I, as_Add=False)
+        if rest == 1:
+            re_t.append(t)
+        elif rest == sp.I:
+            im_t.append(c)
+        else:
+            raise NotExportable("the real and imaginary parts are not separable")
+    out = (sp.Add(*re_t), sp.Add(*im_t))
+    if any(part.has(sp.I, sp.re, sp.im) for part in out):
+        raise NotExportable("the real and imaginary parts are not separable")
+    return out
+
+
+def complex_identity(cid, outcome):
+    """``re P = re Q`` and ``im P = im Q`` for an identity ``P = Q`` with ``I`` in it (every
+    symbol real), or None when it has no complex content or a symbol is not real."""
+    P, Q = outcome.paper, outcome.derived
+    if isinstance(P, sp.MatrixBase) or isinstance(Q, sp.MatrixBase):
+        return None
+    if not (getattr(P, "has", None) and (P.has(sp.I) or Q.has(sp.I))):
+        return None
+    if not _real_symbols([P, Q]):
+        return None
+    try:
+        (rp, ip), (rq, iq) = real_imag(P), real_imag(Q)
+    except NotExportable:
+        return None
+    stmt = sp.And(sp.Eq(rp, rq, evaluate=False), sp.Eq(ip, iq, evaluate=False), evaluate=False)
+    ok, _ = exportable(stmt)
+    if not ok:
+        return None
+    item = item_from_record({"id": cid, "kind": "statement", "statement": stmt,
+                             "hypotheses": list(outcome.assumptions or ()), "off_poles": True,
+                             "proof_kind": "identity",
+                             "note": "over real symbols an identity holds iff its real and "
+                                     "imaginary parts do: both are checked"})
+    return item

@@ -1,0 +1,111 @@
+"""The paper an output command is about: ``dsm latex|figures|table PAPER [--claims FILE]``.
+
+:func:`resolve` finds the claims file as ``dsm check`` does (``--claims FILE``, else
+``<stem>.claims.toml`` or ``claims.toml`` beside the paper) and says who decides its claims: a
+paper whose claims file names a client (``[paper] python``, :mod:`dsm_symbolic.reading.claimsfile.paper`)
+keeps the client's outputs (its figures, its table); any other paper is compiled from its
+claims file (:func:`dsm_symbolic.reading.claimsfile.compile_file`) and its outputs are built from the
+claims file alone (:mod:`.paper_table`, :mod:`.paper_figures`).  Every bad input (no such
+paper, no claims file, a claims file without models, an unknown model) is a one-line
+:class:`~dsm_symbolic.errors.DsmError`, exit code 2.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import DsmError
+
+
+@dataclass
+class Paper:
+    """A paper and its claims file; ``client`` is set when the client its claims file names
+    decides them."""
+
+    tex: Path
+    claims: Path
+    client: object = None
+    _compiled: list = field(default_factory=list, repr=False)
+
+    @property
+    def via_client(self):
+        return self.client is not None
+
+    def compiled(self):
+        """``(registry, context)`` of the claims file read from the paper (compiled once; the
+        default client's claims file lazily, as the client compiles it, its claims read when
+        decided: only its models are used here)."""
+        if not self._compiled:
+            from ..reading.claimsfile.build import compile_file
+
+            # the client's claims file may rest on its Python claims (decided by the client)
+            external = self.client.need("python_ids")() if self.via_client else ()
+            try:
+                self._compiled.append(compile_file(self.tex, self.claims, external=external,
+                                                   lazy=self.via_client))
+            except RecursionError:
+                raise DsmError(f"{self.claims}: nested too deeply") from None
+        return self._compiled[0]
+
+    @property
+    def spec(self):
+        return self.compiled()[1].spec
+
+    def models(self, wanted=None):
+        """``{name: PaperModel}`` of the claims file, or those named in ``wanted``."""
+        ctx = self.compiled()[1]
+        if not ctx.models:
+            raise DsmError(f"{self.claims}: the claims file declares no [models.NAME]")
+        if not wanted:
+            return dict(ctx.models)
+        unknown = [m for m in wanted if m not in ctx.models]
+        if unknown:
+            raise DsmError(f"--model {unknown[0]!r}: no such model in {self.claims} "
+                           f"(models: {', '.join(ctx.models)})")
+        return {m: ctx.models[m] for m in wanted}
+
+    def latex_names(self):
+        """``{symbol name: LaTeX}``: the first ``latex`` spelling of each declared symbol."""
+        return {name: sy.latex[0] for name, sy in self.spec.symbols.items() if sy.latex}
+
+    def decide(self, ids=None, progress=None, workers=2):
+        """The runner's results for the paper's claims (``ids``: only those), every claim read
+        from the paper's file, as ``dsm check PAPER`` decides them; with the client, its
+        registry read from the paper (its Python claims too)."""
+        from ..verdicts import registry as C
+
+        if self.via_client:
+            reg = self.client.registry(paper=self.tex, claims=self.claims)
+            ctx = self.client.context([self.tex], claims=self.claims)
+        else:
+            reg, ctx = self.compiled()
+        ctx.allow_absent = True
+        return C.run_parallel(reg, lambda: ctx, ids=ids, progress=progress, keep_expressions=True,
+                              workers=workers)
+
+
+def add_paper_arguments(p, *, required=True):
+    """The ``PAPER`` argument and ``--claims`` of the output commands."""
+    p.add_argument("paper", nargs=None if required else "?", default=None, metavar="PAPER",
+                   help="the paper's LaTeX file (its claims file beside it, as dsm check finds it)")
+    p.add_argument("--claims", default=None, metavar="FILE.toml",
+                   help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
+    p.add_argument("--allow-python", action="store_true",
+                   help="run the Python code the claims file names ([paper] python; see dsm check)")
+
+
+def resolve(args, what):
+    """The :class:`Paper` of ``args.paper`` and ``args.claims`` (one-line errors, exit 2), found
+    as ``dsm check`` finds it (:func:`dsm_symbolic.reading.claimsfile.paper.for_paper`): the Python
+    code its claims file names runs only with ``--allow-python`` or when shipped."""
+    from ..reading.claimsfile.paper import for_paper
+
+    if not getattr(args, "paper", None):
+        raise DsmError(f"give the paper: dsm {what} PAPER.tex [--claims FILE.toml]")
+    if args.claims and not Path(args.claims).is_file():
+        raise DsmError(f"--claims {args.claims}: no such file")
+    pc = for_paper(args.paper, args.claims, allow_python=getattr(args, "allow_python", False))
+    if pc.client is not None:
+        return Paper(pc.tex, pc.claims, pc.client)
+    return Paper(pc.tex, pc.claims)

@@ -1,0 +1,56 @@
+"""What every claim kind compiles to (:class:`Compiled`) and the small checks they share: no
+undefined function left in a side, a refutation's one line, UNDECIDED where no closed form
+exists, a declared symbol by name.  The kinds' modules (:mod:`.kinds`, :mod:`.loopkinds`,
+:mod:`.hurwitz`, :mod:`.monotone`, ...) import this one; it imports none of them."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...verdicts.registry import UNDECIDED, Outcome
+from .loops import NoClosedForm
+from .schema import ClaimsFileError, show
+
+
+class Compiled:
+    """What a kind compiles to: the decision and the claim's one-line statement."""
+
+    def __init__(self, decide, statement, derived=None, variable=None):
+        self.decide = decide
+        self.statement = statement
+        self.derived = derived    # thunk of the derived quantity (for ``define``), or None
+        self.variable = variable  # the variable of a derived function (a describing function's a)
+
+
+def no_undefined(e, where, defined=()):
+    """``e`` holds no undefined function but those ``defined`` (a claim's ``define``)."""
+    fs = sorted({str(f.func) for f in e.atoms(sp.core.function.AppliedUndef)} - set(defined)) \
+        if hasattr(e, "atoms") else []
+    if fs:
+        raise ClaimsFileError(f"{where}: {show(fs[0])}(...) is not defined here; pick the side without "
+                              "it (side = ...), or use a kind that derives it (transfer_function, "
+                              "describing_function, hb_equation)")
+    return e
+
+
+def explain(out, what):
+    """A refutation's one line: the printed and the derived expression."""
+    if str(out.verdict) == "REFUTED" and out.paper is not None and out.derived is not None:
+        out.why = (f"{what}: printed {sp.sstr(out.paper)[:70]}, derived {sp.sstr(out.derived)[:70]}")
+    return out
+
+
+def undecided_on_no_closed_form(fn):
+    def decide(ctx):
+        try:
+            return fn(ctx)
+        except NoClosedForm as exc:
+            return Outcome(UNDECIDED, "no closed form", why=str(exc).splitlines()[0])
+    return decide
+
+
+def declared_symbol(ctx, name, where):
+    sym = ctx.notation.symbols.get(name)
+    if sym is None:
+        raise ClaimsFileError(f"{where}: {show(name)} is not declared in [symbols]")
+    return sym

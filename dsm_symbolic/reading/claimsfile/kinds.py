@@ -1,0 +1,497 @@
+"""Claim kinds: each compiles a claim of the file into a decision ``decide(ctx) -> Outcome``.
+
+Compilation reads the paper's side (every location, every LaTeX string) at once, so a label not
+in the paper or malformed LaTeX is an error before anything runs; the decision derives the other
+side and decides with :mod:`dsm_symbolic.decision.exact.decide` (``equal``, ``holds``, ``prove``,
+``rounds_to``).  The kinds of the loops (transfer function, describing function, HB) go through
+the dispatch functions of :mod:`.loops`; tables are in :mod:`.tables`.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
+from .locate import side
+from .monotone import monotone
+from .compiled import Compiled, declared_symbol, explain, no_undefined, undecided_on_no_closed_form
+from .schema import ClaimsFileError, show
+
+
+# ------------------------------------------------------------------ algebra
+
+
+def identity(c, ctx, loc, where, assume):
+    from ...decision.exact.decide import equal
+
+    N = ctx.notation
+    if "equals" in c:
+        paper = no_undefined(side(loc, c, where), where, N.functions)
+        derived = no_undefined(N.expr(c["equals"], f"{where}.equals"), where, N.functions)
+    else:
+        if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
+            raise ClaimsFileError(f"{where}: an identity is one equation a = b (use kind chain for "
+                                  "a = b = c, or equals = ...)")
+        paper, derived = (no_undefined(p, where, N.functions) for p in loc.chains[0].parts)
+
+    def decide(ctx):
+        return explain(equal(N.expand(paper, where), N.expand(derived, where), assume(ctx),
+                             why="both sides equal, given the paper's definitions"), "the sides differ")
+
+    return Compiled(decide, f"identity: {loc.latex[:120]}")
+
+
+def _steps(chain):
+    """The steps of a chain: (text, SymPy relation or connective step)."""
+    from ..latex.tables import CONNECTIVES
+
+    rels = chain.relations
+    if "\\approx" in rels:
+        # an approximate value ends the chain: x = \frac{2}{\pi} \approx 0.637
+        if rels.index("\\approx") != len(rels) - 1 or any(r in CONNECTIVES for r in rels):
+            raise ClaimsFileError("\\approx stands only as the last relation of a chain of equations "
+                                  "(x = ... \\approx 0.637): its number is checked to its printed digits")
+        if not chain.parts[-1].is_Rational:
+            raise ClaimsFileError(f"the right side of \\approx, {show(chain.parts[-1])}, is not a printed number")
+        return [(f"{r}", chain.relation(k) if r != "\\approx" else
+                 sp.Eq(chain.parts[k], chain.parts[k + 1], evaluate=False), k) for k, r in enumerate(rels)]
+    if not any(r in CONNECTIVES for r in rels):
+        return [(f"{r}", chain.relation(k), k) for k, r in enumerate(rels)]
+    groups, ops, start = [], [], 0
+    for k, r in enumerate(rels + [None]):
+        if r is None or r in CONNECTIVES:
+            groups.append(sp.And(*[chain.relation(j) for j in range(start, k)]))
+            if r is not None:
+                ops.append((r, k))
+            start = k + 1
+    out = []
+    for (op, k), a, b in zip(ops, groups, groups[1:]):
+        step = sp.Implies(a, b) if op == "\\Rightarrow" else sp.Equivalent(a, b)
+        out.append((op, step, k))
+    return out
+
+
+def _in_scaled_variables(N, st, A, undecided, one, where):
+    """A step the prover leaves open in the original parameters, decided in the paper's scaled
+    variables instead (``\\tilde\\omega := \\omega\\tau`` kept as one variable).
+
+    Sound for VERIFIED only: if the step holds for every value of the scaled variable allowed by
+    its declaration, and the definition always lands in that set (checked by the prover), then it
+    holds for every value of the original parameters.  A refutation in the scaled variable is not
+    carried over (the definition may not reach that value): the step stays UNDECIDED."""
+    from ...decision.exact.decide import holds
+
+    from ...errors import ProverError
+
+    keep = N.scaled(st)
+    if not keep:
+        return None
+    try:
+        out = one(st, tuple(A) + tuple(_declaration(k) for k in keep), keep)
+    except ProverError:
+        return None
+    if out.verdict is not VERIFIED:
+        return None
+    for k in keep:
+        rel = _declaration(k, N.expand(N.definitions[k], where))
+        if rel.func(*rel.args) is sp.true:  # SymPy's assumptions: a product of positive symbols
+            continue
+        try:
+            dom = holds(rel, A)
+        except ProverError:
+            return None
+        if dom.verdict is not VERIFIED:
+            return None
+    out.method = (f"{out.method}; in the scaled variable(s) {', '.join(sorted(x.name for x in keep))}, "
+                  "whose definitions stay in their declared domain")[:200]
+    return out
+
+
+def _declaration(sym, value=None):
+    """The declared sign of ``sym`` as a relation (of ``value``, default ``sym``)."""
+    v = sym if value is None else value
+    if sym.is_positive:
+        return sp.StrictGreaterThan(v, 0, evaluate=False)
+    if sym.is_negative:
+        return sp.StrictLessThan(v, 0, evaluate=False)
+    if sym.is_nonnegative:
+        return sp.GreaterThan(v, 0, evaluate=False)
+    if sym.is_nonpositive:
+        return sp.LessThan(v, 0, evaluate=False)
+    return sp.Ne(v, 0, evaluate=False)
+
+
+def chain(c, ctx, loc, where, assume):
+    from ...decision.exact.decide import equal, holds
+    from .charts import conclusion_step, decide as in_chart, limits
+    from .quantities import compile_derive
+
+    N = ctx.notation
+    if len(loc.chains) != 1:
+        raise ClaimsFileError(f"{where}: the location holds {len(loc.chains)} equations; pick one with at.row")
+    ch = loc.chains[0]
+    if not ch.relations:
+        raise ClaimsFileError(f"{where}: no relation in {show(loc.latex)}")
+    for p in ch.parts:
+        no_undefined(p, where, N.functions)
+    try:
+        steps = _steps(ch) + conclusion_step(c, ch, where)
+    except ClaimsFileError as exc:
+        raise ClaimsFileError(f"{where}: {exc}") from None
+    local = compile_derive(c, ctx, where)
+    approx = printed_decimal(loc.latex, ch.parts[-1], where) if ch.relations[-1] == "\\approx" else None
+
+    def one(st, A, keep=()):
+        st = N.expand(limits(N, st, where), where, keep=keep)
+        if isinstance(st, sp.Equality):
+            # the later side is the claim, the earlier one what the chain has so far
+            return equal(st.rhs, st.lhs, A)
+        return holds(st, A)
+
+    def decide(ctx):
+        A = assume(ctx)
+        done = []
+        from ...errors import ProverError
+
+        for n, (rel, printed, k) in enumerate(steps, 1):
+            st = local(printed)
+            if rel == "\\approx":
+                out = _approx_step(N, st.lhs, approx, where)
+                done.append(out)
+                if out.verdict is not VERIFIED:
+                    out.why = f"step {n} of {len(steps)} (\\approx {approx}) is {out.verdict}: {out.why}"
+                    out.extra = {"step": n, "steps": len(steps)}
+                    return out
+                continue
+            try:
+                out = (None if isinstance(st, sp.Equality) else
+                       in_chart(N, N.expand(limits(N, st, where), where), A, printed, holds)) or one(st, A)
+            except ProverError as exc:  # e.g. three parameters: the scaled variables may do
+                out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
+            if out.verdict is UNDECIDED:
+                out = _in_scaled_variables(N, st, A, out, one, where) or out
+            done.append(out)
+            if out.verdict is not VERIFIED:
+                a, b = sp.sstr(ch.parts[k])[:60], sp.sstr(ch.parts[k + 1])[:60]
+                out.why = (f"step {n} of {len(steps)} ({a} {rel} {b}) is {out.verdict}: "
+                           + (out.why or "")).strip()
+                out.extra = {"step": n, "steps": len(steps)}
+                return out
+        return Outcome(VERIFIED, "every step: " + "; ".join(sorted({o.method for o in done}))[:200],
+                       sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1], None,
+                       tuple(A), why=f"all {len(steps)} steps hold")
+
+    return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
+
+
+def _approx_step(N, e, digits, where):
+    """``e \\approx digits``: the exact value of ``e`` rounds to the printed digits (arb)."""
+    from fractions import Fraction
+
+    from ...decision.exact.decide import rounds_to
+
+    e = N.expand(e, where)
+    if getattr(e, "free_symbols", None):
+        return Outcome(UNDECIDED, "approximate value of an expression", why=(
+            f"the value before \\approx still holds {', '.join(sorted(x.name for x in e.free_symbols))}; "
+            "check it at values with a value claim (values = {...})"))
+    verdict, cert = rounds_to(e, digits)
+    return Outcome(verdict, "arb enclosure vs printed digits", sp.Rational(Fraction(str(digits))), e,
+                   certificate=cert, why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
+
+
+def statement(c, ctx, loc, where, assume):
+    from ...decision.exact.decide import holds, prove
+    from .charts import decide as in_chart, limits
+    from .quantities import compile_derive, compile_hurwitz
+    from ..modelfile.grammar import exact_number
+
+    N = ctx.notation
+    if len(loc.chains) == 1:
+        st = loc.chains[0].statement()
+    else:
+        st = sp.And(*[ch.statement() for ch in loc.chains])
+    no_undefined(st, where, N.functions)
+    local = compile_derive(c, ctx, where)
+    stable = compile_hurwitz(c, ctx, where)
+    # the variables the claim is written in: the statement's and its assumptions' (as printed)
+    written = sp.And(st, *[N.expr(t, f"{where}.assume") for t in c.get("assume", [])])
+    if "hurwitz" in c and "witness" not in c:
+        raise ClaimsFileError(f"{where}.hurwitz: the conditions are checked at a witness (give witness)")
+    q = c.get("quantifier", "forall")
+    if q not in ("forall", "exists"):
+        raise ClaimsFileError(f"{where}.quantifier: {show(q)} is not forall or exists")
+    wit = c.get("witness")
+    point = {}
+    if wit is not None:
+        if q != "exists" or not isinstance(wit, dict):
+            raise ClaimsFileError(f"{where}.witness: a table of values, for quantifier = exists")
+        for name, v in wit.items():
+            point[declared_symbol(ctx, name, f"{where}.witness")] = exact_number(v, f"{where}.witness.{name}")
+
+    def one(stmt, A_, keep=()):
+        return holds(N.expand(stmt, where, keep=keep), A_)
+
+    def decide(ctx):
+        from ...errors import ProverError
+
+        A = assume(ctx)
+        if point:
+            # a witness: the statement and the assumptions at the point, decided exactly
+            S = N.expand(limits(N, local(st, point), where), where)
+            at = sp.And(*(list(A) + [S] + stable(point))).xreplace(point)
+            out = holds(at, ())
+            out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
+            out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
+            return out
+        st_ = limits(N, local(st), where)
+        S = N.expand(st_, where)
+        if q == "forall":
+            try:
+                out = in_chart(N, S, A, written, holds) or holds(S, A)
+            except ProverError as exc:
+                out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
+            if out.verdict is UNDECIDED:
+                out = _in_scaled_variables(N, st_, A, out, one, where) or out
+            return out
+        neg = prove(sp.Not(S), A)
+        if neg.verdict is REFUTED:
+            return Outcome(VERIFIED, "prover: witness (the negation is refuted)", None, S, tuple(A),
+                           why=f"witness {neg.counterexample} (re-checked exactly)",
+                           extra={"witness": neg.counterexample}, certificate=neg.certificate)
+        if neg.verdict is VERIFIED:
+            return Outcome(REFUTED, "prover: the negation holds everywhere", None, S, tuple(A),
+                           why="no point of the domain satisfies the statement",
+                           certificate=neg.certificate)
+        return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
+
+    return Compiled(undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
+
+
+def extremum(c, ctx, loc, where, assume):
+    N = ctx.notation
+    of = no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
+    x = declared_symbol(ctx, c["over"], f"{where}.over")
+    find = c.get("find", "argmin")
+    if find not in ("argmin", "argmax", "min", "max"):
+        raise ClaimsFileError(f"{where}.find: {show(find)} is not argmin, argmax, min or max")
+    printed = no_undefined(side(loc, c, where), where, N.functions)
+
+    def decide(ctx):
+        over = _over(N, x, of, printed, assume(ctx), where)
+        if over is None:
+            return Outcome(UNDECIDED, "not decided", None, None, (),
+                           why=f"{x} is defined ({x} := {sp.sstr(N.expand(x, where))[:60]}) and no "
+                               f"change of variables to it was found: over {x} the other symbols "
+                               f"of its definition would have to vary with it")
+        f, p, x_, A, chart = over
+        out = _extremum_of(f, p, x_, A, find)
+        if chart:
+            out.method = f"{out.method}; in the paper's variable {x}"[:200]
+            out.why = f"decided in {x} (a bijective change of variables): " + (out.why or "")
+        return out
+
+    return Compiled(decide, f"{find} over {c['over']}: {loc.latex[:100]}")
+
+
+def _over(N, x, of, printed, A, where):
+    """``(f, p, x, A, chart)``: the function, the printed side, the variable and the assumptions
+    of an extremum over ``x``, expanded.  A defined ``x`` (``\\rho := \\mu/T``) is substituted
+    by the expansion, so the claim is decided in its chart instead (``x`` a variable, a symbol of
+    its definition eliminated: ``\\mu = \\rho T``, the others fixed); None when it has none."""
+    from .charts import Chart
+
+    f, p = N.expand(of, where), N.expand(printed, where)
+    if N.expand(x, where) == x:
+        return f, p, x, A, False
+    chart = Chart(N, x, extra=(of, printed)) if x in N.definitions else None
+    xc = next((k for k in chart.back if k.name == x.name), None) if chart else None
+    if xc is None:
+        return None
+    A = [chart.forward(a) for a in A] + list(chart.conditions)
+    return chart.forward(f), chart.forward(p), xc, A, True
+
+
+def _extremum_of(f, p, x, A, find):
+    """The extremum claim ``find`` of ``f`` over ``x`` with the printed ``p``, decided under ``A``."""
+    from ...decision.exact.decide import holds
+
+    sgn = 1 if find in ("argmin", "min") else -1
+    if find.startswith("arg"):
+        # x0 is an extremum point: x0 in the domain, and f(x) - f(x0) has one sign on it
+        # the point must satisfy the symbol's declaration too (x0 = 0 for a positive x is out)
+        decl = [c for c in (sp.Gt(p, 0) if x.is_positive else None, sp.Lt(p, 0) if x.is_negative else None,
+                            sp.Ge(p, 0) if x.is_nonnegative else None, sp.Le(p, 0) if x.is_nonpositive else None)
+                if c is not None]
+        dom = [a.xreplace({x: p}) for a in A] + decl
+        if any(d is sp.false for d in dom):
+            return Outcome(REFUTED, "exact: the point is outside the domain", p, None, tuple(A),
+                           why=f"{x} = {p} violates the declaration or assumptions of {x}: the "
+                               f"{find} is not attained in the domain")
+        # for every parameter value the assumptions allow (those not about x are hypotheses)
+        params = [a for a in A if x not in a.free_symbols]
+        inside = holds(sp.And(*dom), params) if dom else None
+        if inside is not None and inside.verdict is not VERIFIED:
+            inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
+            return inside
+        out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
+        out.why = f"{find} of {sp.sstr(f)[:60]} over {x}: " + (out.why or "")
+        return out
+    # a value m: f >= m on the domain, and m attained at a point of the domain
+    out = holds(sgn * (f - p) >= 0, A)
+    if out.verdict is not VERIFIED:
+        return out
+    for r in sp.solve(sp.Eq(f, p), x):
+        if r.is_real is False:
+            continue
+        inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ()) if A else None
+        if inside is None or inside.verdict is VERIFIED:
+            return Outcome(VERIFIED, out.method + "; attained (exact root)", p, f, tuple(A),
+                           why=f"{find} {p} attained at {x} = {r}", certificate=out.certificate)
+    true = _true_extremum(f, x, A, sgn, holds)
+    if true is not None:
+        m, r, cert = true
+        gap = holds(sgn * (m - p) > 0, A)
+        if gap.verdict is VERIFIED:
+            return Outcome(REFUTED, out.method + "; the true " + find + " attained (exact root)",
+                           p, m, tuple(A), why=f"{p} is a bound but not the {find}: the {find} is"
+                           f" {m}, attained at {x} = {r} (and {sgn * (m - p)} > 0 on the domain)",
+                           certificate=cert, corrected=m,
+                           extra={"true_value": sp.sstr(m), "argument": {x.name: sp.sstr(r)}})
+    return Outcome(UNDECIDED, out.method, p, f, tuple(A),
+                   why=f"bound {p} holds but no point of the domain attaining it was found")
+
+
+def _true_extremum(f, x, A, sgn, holds):
+    """``(m, x0, certificate)``: the minimum (``sgn = 1``) or maximum of ``f`` over ``x`` in the
+    domain, attained at a closed-form critical point ``x0`` of the domain where ``sgn (f - m) >= 0``
+    is proved on the whole domain; or None (no critical point in closed form, none proved)."""
+    try:
+        roots = sp.solve(sp.Eq(sp.diff(f, x), 0), x)
+    except (NotImplementedError, ValueError, TypeError):
+        return None
+    for r in roots[:8]:
+        if r.is_real is False or r.has(sp.I):
+            continue
+        if A:
+            inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ())
+            if inside.verdict is not VERIFIED:
+                continue
+        if (x.is_positive and r.is_positive is not True) or (x.is_negative and r.is_negative is not True):
+            continue
+        m = sp.simplify(f.xreplace({x: r}))
+        bound = holds(sgn * (f - m) >= 0, A)
+        if bound.verdict is VERIFIED:
+            return m, r, bound.certificate
+    return None
+
+
+def limit(c, ctx, loc, where, assume):
+    from ...analysis.hb import derive as hb
+    from ...decision.exact.decide import equal
+
+    N = ctx.notation
+    if "of" in c:
+        for k in ("var", "to"):
+            if k not in c:
+                raise ClaimsFileError(f"{where}: of needs var and to")
+        expr = no_undefined(N.expr(c["of"], f"{where}.of"), where, N.functions)
+        var = declared_symbol(ctx, c["var"], f"{where}.var")
+        to = N.expr(c["to"], f"{where}.to")
+        printed = no_undefined(side(loc, c, where), where, N.functions)
+    else:
+        if len(loc.chains) != 1:
+            raise ClaimsFileError(f"{where}: pick one equation with at.row")
+        ch = loc.chains[0]
+        lims = [k for k in range(len(ch.parts)) if k in ch.part_limits]
+        if len(lims) != 1 or len(ch.parts) != 2 or len(ch.part_limits[lims[0]]) != 1:
+            raise ClaimsFileError(f"{where}: expected \\lim_{{v \\to t}} X = value (or give of, var, to)")
+        k = lims[0]
+        expr = no_undefined(ch.parts[k], where, N.functions)
+        var, to = ch.part_limits[k][0]
+        printed = no_undefined(ch.parts[1 - k], where, N.functions)
+
+    def decide(ctx):
+        e = N.expand(expr, where)
+        held = N.implicit_in(e) + N.implicit_in(N.expand(printed, where))
+        if held:  # a root of an HB equation is a function of the parameters, not a constant
+            return Outcome(UNDECIDED, "implicitly defined quantity", why=(
+                f"the limit holds {held[0]}: a quantity defined implicitly, not a free symbol "
+                "(give it a closed form with define, or state the limit of its equation)"))
+        if isinstance(e, sp.Expr) and e.is_rational_function(var):
+            val, how = hb.limit_rational(e, var, to)
+        else:
+            val, how = sp.limit(e, var, to), "sympy.limit"
+        out = equal(N.expand(printed, where), val, assume(ctx))
+        out.method = f"limit by {how}; {out.method}"
+        return out
+
+    return Compiled(undecided_on_no_closed_form(decide), f"limit as {var} -> {to}: {loc.latex[:100]}")
+
+
+_DECIMAL = re.compile(r"(?<![\w.])[-+]?\d+(?:\.\d+)?(?![\w.])")
+
+
+def _dec(text):
+    """A rational enclosure end (``p/q``) as a short decimal for a message."""
+    from fractions import Fraction
+
+    return f"{float(Fraction(text)):.10g}"
+
+
+def printed_decimal(text, value, where, last=True):
+    """The printed digits of the number ``value`` in ``text`` (trailing zeros matter)."""
+    from fractions import Fraction
+
+    from ..latex.printed import printed_numbers
+
+    nums = [n for n in printed_numbers(text) if Fraction(n) == Fraction(int(value.p), int(value.q))]
+    if not nums:
+        raise ClaimsFileError(f"{where}: the printed number {value} is not a printed number in the LaTeX "
+                              "(write a decimal such as 57.7, 6.31\\cdot10^{-4} or \\num{6.31e-4})")
+    return nums[-1] if last else nums[0]
+
+
+def value(c, ctx, loc, where, assume):
+    from ...decision.exact.decide import rounds_to
+    from ..modelfile.grammar import exact_number
+
+    N = ctx.notation
+    printed = side(loc, c, where)
+    if not (isinstance(printed, sp.Rational) or (printed.is_number and printed.is_Rational)):
+        raise ClaimsFileError(f"{where}: the printed side {show(printed)} is not a number")
+    digits = printed_decimal(loc.latex, printed, where, last=c.get("side", "rhs") != "lhs")
+    if "exact" in c:
+        exact = no_undefined(N.expr(c["exact"], f"{where}.exact"), where, N.functions)
+    else:  # a printed chain "k = 0.5 m = 2.5": the number is the value of the part before it
+        parts = loc.chains[0].parts
+        if c.get("side", "rhs") != "rhs" or len(parts) < 2:
+            raise ClaimsFileError(f"{where}: without exact, the number must end a chain (x = ... = 1.5)")
+        exact = no_undefined(parts[-2], where, N.functions)
+    vals = {}
+    for name, v in (c.get("values") or {}).items():
+        vals[declared_symbol(ctx, name, f"{where}.values")] = exact_number(v, f"{where}.values.{name}")
+    from .quantities import compile_derive
+
+    # derived quantities at the values: the loop at numbers, an HB frequency without a closed
+    # form in the parameters then a positive root in radicals or an exact algebraic number
+    local = compile_derive(c, ctx, where)
+
+    def decide(ctx):
+        e = N.expand(local(N.expand(exact, where), point=vals or None), where).xreplace(vals)
+        e = N.expand(e, where).xreplace(vals)
+        if e.free_symbols:
+            raise ClaimsFileError(f"{where}: the exact value still holds "
+                                  f"{', '.join(sorted(s.name for s in e.free_symbols))} (give values)")
+        verdict, cert = rounds_to(e, digits)
+        return Outcome(verdict, "arb enclosure vs printed digits", printed, e, certificate=cert,
+                       why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
+
+    return Compiled(undecided_on_no_closed_form(decide),
+                    f"printed {digits} = {c.get('exact', sp.sstr(exact))[:80]}")
+
+
+ALGEBRA = {"identity": identity, "chain": chain, "statement": statement, "extremum": extremum,
+           "limit": limit, "value": value, "monotone": monotone}

@@ -1,0 +1,104 @@
+"""The equations of a sliding-mode design as a paper prints them (kind ``model_equation``): the
+sliding variable, the control law and a state's derivative of an ``[smc]`` model, against the loop
+:func:`dsm_symbolic.loops.models.compose` builds from the model's plant, actuator, manifold and reaching
+law (the one whose transfer functions and harmonic balance the other kinds derive).
+
+The printed states are the model's by name (``x`` the plant's, ``z`` a dynamic manifold's, as
+``dsm analyze`` names them); ``sliding`` names the declared symbol the paper writes for the sliding
+variable inside the control law (``\\sigma_{\\mathrm{D}}`` in ``\\sign(\\sigma_{\\mathrm{D}})``).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...errors import DsmError
+from .compiled import Compiled, declared_symbol, explain, no_undefined
+from .locate import side
+from .schema import ClaimsFileError, show
+
+#: quantity -> what it is
+QUANTITIES = {"sliding_variable": "the sliding variable",
+              "control_law": "the control law (reaching law solved for u, with the equivalent control)",
+              "derivative": "the derivative of a state",
+              "equation": "an equation of the model's signals in the paper's names (signals)"}
+
+
+def _quantities(c, where):
+    q = c.get("quantity")
+    qs = [q] if isinstance(q, str) else q
+    if not isinstance(qs, list) or not qs or not all(isinstance(x, str) for x in qs):
+        raise ClaimsFileError(f"{where}.quantity: expected a string or an array of strings")
+    for x in qs:
+        if x not in QUANTITIES:
+            raise ClaimsFileError(f"{where}.quantity: {show(x)} is not one of {', '.join(QUANTITIES)}")
+    if "equation" in qs and len(qs) > 1:
+        raise ClaimsFileError(f"{where}.quantity: equation stands alone (it decides every equation of the location)")
+    if "derivative" in qs and "state" not in c:
+        raise ClaimsFileError(f"{where}: quantity derivative needs state = the state's name")
+    return qs
+
+
+def _derived(loop, q, c, where):
+    """The composed loop's quantity ``q`` in its states (and sliding variable)."""
+    if q == "sliding_variable":
+        return loop.sigma
+    if q == "control_law":
+        return loop.control_law
+    names = [x.name for x in loop.states]
+    if c["state"] not in names:
+        raise ClaimsFileError(f"{where}.state: {show(c['state'])} is not a state of the model "
+                              f"({', '.join(names)})")
+    i = names.index(c["state"])
+    if loop.B[i] != 0:
+        raise ClaimsFileError(f"{where}.state: the derivative of {c['state']} holds the switching input")
+    # row i of w' = A w + B n1 with B_i = 0
+    return sp.expand((loop.A[i, :] * sp.Matrix(loop.states))[0])
+
+
+def model_equation(c, ctx, loc, where, assume):
+    """The printed right side against the composed loop's sliding variable or control law."""
+    from ...decision.exact.decide import equal
+
+    if c.get("quantity") == "equation":
+        from .signals import signal_equation
+
+        return signal_equation(c, ctx, loc, where, assume)
+    N = ctx.notation
+    pm = ctx.models[c["model"]]
+    qs = _quantities(c, where)
+    try:
+        loop = pm.model.composed()
+    except DsmError as exc:
+        raise ClaimsFileError(f"{where}.model: {str(exc).splitlines()[0]}") from None
+    if len(qs) == 1:
+        printed = [no_undefined(side(loc, c, where), where, N.functions)]
+    elif len(loc.chains) != len(qs):
+        raise ClaimsFileError(f"{where}.quantity: {len(qs)} quantities for the {len(loc.chains)} "
+                              "equations of the location")
+    else:
+        printed = [no_undefined(ch.parts[-1], where, N.functions) for ch in loc.chains]
+    sliding = declared_symbol(ctx, c["sliding"], f"{where}.sliding") if "sliding" in c else None
+    what = " and ".join(QUANTITIES[q] for q in qs)
+    derived = [_derived(loop, q, c, where) for q in qs]
+
+    def decide(ctx):
+        # the printed states and sliding variable are the loop's symbols (by name: the loop's
+        # states carry the model file's assumptions, the declared ones the paper's)
+        names = {x.name: x for x in loop.states}
+        ps = []
+        for e in printed:
+            p = N.expand(e, where)
+            reps = {x: names[x.name] for x in p.free_symbols if x.name in names}
+            if sliding is not None:
+                reps[sliding] = loop.sliding_variable
+            ps.append(p.xreplace(reps))
+        # several equations: entrywise, as one column (the first differing entry named)
+        p, d = (ps[0], derived[0]) if len(ps) == 1 else (sp.Matrix(ps), sp.Matrix(derived))
+        return explain(equal(p, d, assume(ctx), why=f"{what} of model {pm.name}"),
+                       f"not {what} of model {pm.name}")
+
+    return Compiled(decide, f"{what} of {pm.name}")
+
+
+LAW_KINDS = {"model_equation": model_equation}

@@ -1,0 +1,119 @@
+"""The ``monotone`` kind: "the amplitude increases with tau", "... is lower for larger tau".
+
+```toml
+[[claims]]
+id = "grows"
+kind = "monotone"
+at = { sentence = "The amplitude increases with", latex = '\\hat{\\sigma}' }   # the quantity, as printed
+over = "tau"                        # the variable it changes with
+direction = "increasing"            # or "decreasing", or "independent" ("does not depend on")
+derive = { sigmahat = { model = "smc", quantity = "hb_amplitude" } }
+values = { K = "1" }                # optional: the other parameters fixed at exact values
+between = ["1/100", "1/10"]         # optional: only the comparison of these two points
+```
+
+Decided from the quantity ``q(x)`` (the printed expression with the claim's ``derive`` and the
+file's definitions substituted, then ``values``):
+
+* over the domain (the variable's declaration and the claim's assumptions): ``dq/dx > 0``
+  (increasing) or ``< 0`` (decreasing) for every point, by the prover.  A positive derivative on
+  an interval makes ``q`` strictly increasing there; a counterexample is a point where the
+  derivative has the wrong sign (or vanishes), so ``q`` is not strictly monotone near it in the
+  stated direction (REFUTED with that point; the derivative is exact and its sign re-checked at
+  the point by the prover);
+* ``direction = "independent"`` ("the frequency does not depend on M"): ``q(x) = q(x')`` for
+  every two points ``x, x'`` of the domain, decided as an identity in ``x`` and a fresh ``x'``
+  with the same declaration and assumptions; a counterexample is a pair of points where the two
+  values differ (exact);
+* with ``between = [a, b]`` (``a < b``, both in the domain): ``q(b) > q(a)`` (increasing) or
+  ``q(b) < q(a)``, decided exactly at the two points.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .schema import ClaimsFileError, expect, show
+
+DIRECTIONS = ("increasing", "decreasing", "independent")
+
+
+def monotone(c, ctx, loc, where, assume):
+    from ...decision.exact import ratfunc
+    from ...decision.exact.decide import holds
+    from ..modelfile.grammar import exact_number
+    from .compiled import Compiled, declared_symbol, no_undefined, undecided_on_no_closed_form
+    from .quantities import compile_derive
+
+    N = ctx.notation
+    if len(loc.chains) != 1 or loc.chains[0].relations:
+        raise ClaimsFileError(f"{where}: the location {show(loc.latex[:60])} is not one quantity; point "
+                              "it at the quantity that changes (latex = ...)")
+    printed = no_undefined(loc.chains[0].parts[0], where, N.functions)
+    x = declared_symbol(ctx, c["over"], f"{where}.over")
+    direction = c.get("direction", "increasing")
+    if direction not in DIRECTIONS:
+        raise ClaimsFileError(f"{where}.direction: {show(direction)} is not increasing, decreasing or "
+                              "independent")
+    vals = {}
+    values = c.get("values") or {}
+    expect(values, (dict,), f"{where}.values")
+    for name, v in values.items():
+        sym = declared_symbol(ctx, name, f"{where}.values")
+        if sym == x:
+            raise ClaimsFileError(f"{where}.values: {name} is the variable over which it changes")
+        vals[sym] = exact_number(v, f"{where}.values.{name}")
+    pair = None
+    if "between" in c:
+        b = c["between"]
+        expect(b, (list,), f"{where}.between")
+        if len(b) != 2:
+            raise ClaimsFileError(f"{where}.between: two values [a, b], got {len(b)}")
+        pair = [exact_number(v, f"{where}.between[{k}]") for k, v in enumerate(b)]
+        if not pair[0] < pair[1]:
+            raise ClaimsFileError(f"{where}.between: {pair[0]} is not below {pair[1]}")
+    if pair is not None and direction == "independent":
+        raise ClaimsFileError(f"{where}.between: not with direction = 'independent' (it compares every "
+                              "two points)")
+    local = compile_derive(c, ctx, where)
+    sign = 1 if direction == "increasing" else -1
+
+    def decide(ctx):
+        q = N.expand(local(printed), where).xreplace(vals)
+        A = tuple(a.xreplace(vals) for a in assume(ctx))
+        if direction == "independent":
+            return _independent(q, x, A)
+        if pair is not None:
+            lo, hi = (q.xreplace({x: p}) for p in pair)
+            rel = sp.StrictGreaterThan(sign * (hi - lo), 0)
+            dom = [a.xreplace({x: p}) for a in A for p in pair]
+            out = holds(sp.And(rel, *dom) if dom else rel, ())
+            out.derived = sp.Gt(hi, lo) if sign > 0 else sp.Lt(hi, lo)
+            out.why = f"{x} = {pair[0]}: {sp.sstr(lo)[:50]}, {x} = {pair[1]}: {sp.sstr(hi)[:50]}; " + (out.why or "")
+            return out
+        d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
+        rel = sp.StrictGreaterThan(d, 0) if sign > 0 else sp.StrictLessThan(d, 0)
+        out = holds(rel, A)
+        out.derived = rel
+        out.why = f"d/d{x} = {sp.sstr(d)[:80]}: " + (out.why or "")
+        return out
+
+    return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
+
+
+def _independent(q, x, A):
+    """``q`` takes one value over the domain of ``x``: ``q(x) = q(x')`` identically."""
+    from ...verdicts.registry import VERIFIED, Outcome
+    from ...decision.exact.decide import equal
+
+    if x not in q.free_symbols:
+        return Outcome(VERIFIED, "exact: no occurrence", q, q, A,
+                       why=f"{sp.sstr(q)[:80]} holds no {x} once the definitions are substituted")
+    x2 = sp.Dummy(f"{x.name}_2", **x.assumptions0)
+    other = q.xreplace({x: x2})
+    out = equal(q, other, tuple(A) + tuple(a.xreplace({x: x2}) for a in A),
+                why=f"{sp.sstr(q)[:60]} changes with {x}")
+    if out.counterexample:
+        out.counterexample = {(x.name + "'" if k == x2.name else k): v for k, v in out.counterexample.items()}
+    out.why = f"q = {sp.sstr(q)[:70]} at {x} and at another {x}': " + (out.why or "")
+    return out

@@ -1,0 +1,286 @@
+"""A claim's own names for derived quantities: ``derive = { xhat = { model = "m", quantity =
+"hb_amplitude", output = "x" } }``.
+
+A theorem compares quantities the paper derived elsewhere (``\\hat x_D < \\hat x_S``).  ``define`` on
+the claim that derives one names it for the whole file; ``derive`` names it for one claim only,
+straight from a model, so that the claim does not rest on how (or whether) another claim of the
+file states it.  Within the claim, the declared symbol stands for the quantity; everywhere else it
+stays a symbol.
+
+Quantities (of the model's loop, in its parameters, exact):
+
+* ``hb_frequency``: the unique closed-form positive HB frequency (:func:`.loops.frequencies`);
+* ``hb_amplitude``: the HB amplitude of ``output`` (``sigma`` default, or ``x``) at that
+  frequency (:func:`.loops.amplitude`).
+
+A loop with no or several closed-form frequencies raises :class:`.loops.NoClosedForm` when the
+claim is decided (the claim is UNDECIDED).
+
+At a point (an existential statement's ``witness``) the quantities are derived at the point's
+exact values: the loop's transfer function there (rational coefficients), its frequency response,
+the positive zeros of the frequency equation (in radicals, else exact algebraic numbers, else --
+``pi`` in the coefficients -- certified numbers, :mod:`dsm_symbolic.decision.exact.certroot`), kept where every
+balance condition holds (decided by the prover at the number; a condition left open leaves the
+count open); exactly one must remain.  ``hurwitz =
+[models]`` adds, at the point, the Routh-Hurwitz conditions of the loop's characteristic
+polynomial ``det(sI - A)`` with its roots at ``s = 0`` divided out
+(:func:`.hurwitz.loop_polynomial`, the ``hurwitz`` kind's ``loop``: a mode the transfer function
+cancels is still a mode), so that a witness is also an admissible design.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...errors import DsmError
+from .schema import ClaimsFileError, expect, show
+
+QUANTITIES = ("hb_frequency", "hb_amplitude")
+KEYS = {"model", "quantity", "output", "branch", "values"}
+
+
+def compile_derive(c, ctx, where):
+    """``substitute(e)``: ``e`` with the claim's derived quantities in place of their symbols."""
+    spec = c.get("derive")
+    if spec is None:
+        return lambda e, point=None: e
+    expect(spec, (dict,), f"{where}.derive")
+    thunks = {}
+    for name, q in spec.items():
+        w = f"{where}.derive.{name}"
+        sym = ctx.notation.symbols.get(name)
+        if sym is None:
+            raise ClaimsFileError(f"{w}: {show(name)} is not declared in [symbols]")
+        expect(q, (dict,), w)
+        extra = sorted(set(q) - KEYS)
+        if extra:
+            raise ClaimsFileError(f"{w}: unknown key {show(extra[0])} (keys: {', '.join(sorted(KEYS))})")
+        for k in ("model", "quantity"):
+            if k not in q:
+                raise ClaimsFileError(f"{w}: missing key {k}")
+            expect(q[k], (str,), f"{w}.{k}")
+        if q["model"] not in ctx.models:
+            raise ClaimsFileError(f"{w}.model: no model named {show(q['model'])} (models: "
+                                  f"{', '.join(sorted(ctx.models)) or 'none'})")
+        if q["quantity"] not in QUANTITIES:
+            raise ClaimsFileError(f"{w}.quantity: {show(q['quantity'])} is not one of {', '.join(QUANTITIES)}")
+        output = q.get("output", "sigma")
+        expect(output, (str,), f"{w}.output")
+        from . import loops as L
+
+        L.check_output(ctx.models[q["model"]], output, f"{w}.output")
+        pm = ctx.models[q["model"]]
+        if "branch" in q or "values" in q:
+            thunks[sym] = _branch_thunk(pm, q, output, ctx, w)
+        else:
+            thunks[sym] = _thunk(pm, q["quantity"], output, lambda: context)
+    context = _context(c, ctx, where)
+    values = {}
+
+    def substitute(e, point=None):
+        if not hasattr(e, "free_symbols"):
+            return e
+        need = e.free_symbols & set(thunks)
+        key = tuple(sorted((k.name, str(v)) for k, v in (point or {}).items()))
+        fixed = {}
+        for sym in need:
+            if (sym, key) not in values:
+                values[(sym, key)] = thunks[sym](point)
+            if getattr(thunks[sym], "fixed", None) is not None and not point:
+                fixed.update(thunks[sym].fixed)  # a number at fixed values: the claim is there too
+        return e.xreplace({s: values[(s, key)] for s in need}).xreplace(fixed) if need else e
+
+    return substitute
+
+
+def _context(c, ctx, where):
+    """The claim's assumptions (``assume``) and its ``values`` as equations: the relations under
+    which the sign of a derived frequency is decided (a root's sign the declarations alone may
+    not settle, ``1 - 2 f tau`` for ``f < 0``)."""
+    from ..modelfile.grammar import exact_number
+
+    N = ctx.notation
+    out = [N.expand(N.expr(t, f"{where}.assume[{k}]"), where) for k, t in enumerate(c.get("assume", []))]
+    vals = c.get("values")
+    if isinstance(vals, dict):
+        for name, v in vals.items():
+            sym = N.symbols.get(name)
+            if sym is not None:
+                out.append(sp.Eq(sym, exact_number(v, f"{where}.values.{name}")))
+    return tuple(out)
+
+
+def compile_hurwitz(c, ctx, where):
+    """``conditions(point)``: the Routh-Hurwitz conditions of the models named in ``hurwitz``
+    at the point (a list of exact relations, see the module docstring)."""
+    names = c.get("hurwitz")
+    if names is None:
+        return lambda point: []
+    expect(names, (list,), f"{where}.hurwitz")
+    pms = []
+    for k, name in enumerate(names):
+        expect(name, (str,), f"{where}.hurwitz[{k}]")
+        if name not in ctx.models:
+            raise ClaimsFileError(f"{where}.hurwitz[{k}]: no model named {show(name)} (models: "
+                                  f"{', '.join(sorted(ctx.models)) or 'none'})")
+        pms.append(ctx.models[name])
+
+    def conditions(point):
+        from ...analysis.stability.routh import hurwitz_conditions
+        from . import loops as L
+        from .hurwitz import loop_polynomial
+
+        out = []
+        for pm in pms:
+            s = L._laplace(pm)
+            P = sp.Poly(loop_polynomial(pm.linear_part()[0].xreplace(point), s), s)
+            if P.free_symbols - {s}:
+                raise ClaimsFileError(f"{where}.hurwitz: model {pm.name} still holds "
+                                      f"{', '.join(sorted(x.name for x in P.free_symbols - {s}))} "
+                                      "at the witness (give it a value)")
+            if P.degree() > 0:
+                out += hurwitz_conditions(P.as_expr(), s)
+        return out
+
+    return conditions
+
+
+def _branch_thunk(pm, q, output, ctx, where):
+    """``at(point)``: the quantity of the named branch (:mod:`.branches`) at ``point``, or, for a
+    claim without one, at the entry's ``values`` over the model's example values; ``at.fixed``
+    is that point, which :func:`compile_derive` puts into the rest of the claim too (a number
+    derived at values is compared with the claim at the same values, never with its symbols)."""
+    from ..modelfile.grammar import exact_number
+    from .branches import BRANCHES, amplitude_at, frequency_at
+
+    branch = q.get("branch")  # none: the one root that balances, as without values
+    if branch is not None and (expect(branch, (str,), f"{where}.branch") not in BRANCHES):
+        raise ClaimsFileError(f"{where}.branch: {show(branch)} is not one of {', '.join(BRANCHES)}")
+    vals = expect(q.get("values", {}), (dict,), f"{where}.values")
+    fixed = dict(pm.model.values)
+    for name, v in vals.items():
+        sym = ctx.notation.symbols.get(name)
+        if sym is None:
+            raise ClaimsFileError(f"{where}.values: {show(name)} is not declared in [symbols]")
+        fixed[sym] = exact_number(v, f"{where}.values.{name}")
+
+    def at(point):
+        p = {**fixed, **point} if point else fixed
+        if branch is None:
+            return hb_at_point(pm, q["quantity"], output, p)
+        if q["quantity"] == "hb_frequency":
+            return frequency_at(pm, p, branch)
+        return amplitude_at(pm, p, branch, output)
+
+    at.fixed = fixed
+    return at
+
+
+def _thunk(pm, quantity, output, context):
+    """``at(point)``: the quantity, symbolic (``point`` None, derived once per model and
+    ``context()``, the relations a root's sign is decided under) or at the point's values."""
+    from . import loops as L
+
+    def frequency():
+        w = sp.Dummy("w", positive=True)
+        roots = L.frequencies(pm, w, context())
+        if len(roots) != 1:
+            raise L.NoClosedForm(f"model {pm.name} has {len(roots)} closed-form HB frequencies")
+        return roots[0]
+
+    def at(point):
+        if point:
+            return hb_at_point(pm, quantity, output, point)
+        got = pm.store.get("hb_values")
+        if isinstance(got, tuple):  # the closed forms a table cell of this model derived already
+            w0, a, ax = got
+            return w0 if quantity == "hb_frequency" else a if output == "sigma" else ax
+        # only what is asked (the amplitude of x costs more than the rest), once per model
+        key = tuple(sorted(map(str, context())))
+        w0 = pm.memo(("derive", "hb_frequency", key), frequency)
+        if quantity == "hb_frequency":
+            return w0
+        return pm.memo(("derive", quantity, output, key), lambda: L.amplitude(pm, w0, output))
+
+    return at
+
+
+def hb_at_point(pm, quantity, output, point):
+    """The quantity of the loop at the exact values ``point`` (module docstring); the frequency
+    and the amplitude of sigma are derived once per model and point; so is a failure (no exact
+    value there: the same error again for the next cell, as :func:`.loops.hb_values` does)."""
+    key = ("point", tuple(sorted((k.name, str(v)) for k, v in point.items())))
+
+    def derive():
+        try:
+            return _hb_at_point(pm, point)
+        except (DsmError, ArithmeticError, TypeError, ValueError) as exc:  # never OutOfTime
+            return exc
+
+    got = pm.memo(key, derive)
+    if isinstance(got, Exception):
+        raise got
+    w0, a, ratio = got
+    if quantity == "hb_frequency":
+        return w0
+    if output == "sigma":
+        return a
+    return a * pm.memo(key + ("x",), ratio)
+
+
+def _hb_at_point(pm, point):
+    """``(w0, amplitude of sigma, thunk of |G_x/G_sw|(i w0))`` of the loop at ``point``."""
+    import dataclasses
+
+    from ...analysis.hb import derive as hb
+    from ...verdicts.registry import REFUTED, VERIFIED
+    from ...decision.exact.decide import holds
+    from ...decision.exact.intervals import certainly_nonreal
+    from ...analysis.hb import forms as hbforms
+    from ...decision.exact.ratfunc import cancel
+    from . import loops as L
+
+    s, w = L._laplace(pm), sp.Dummy("w", positive=True)
+    nl = pm.nonlinearity
+    nl = dataclasses.replace(nl, **{f.name: getattr(nl, f.name).xreplace(point)
+                                    for f in dataclasses.fields(nl)
+                                    if isinstance(getattr(nl, f.name), sp.Expr)})
+    G = L.tf_at(pm, point)
+    if G.free_symbols - {s}:
+        raise ClaimsFileError(f"model {pm.name} still holds "
+                              f"{', '.join(sorted(x.name for x in G.free_symbols - {s}))} at the witness "
+                              "(give it a value)")
+    X, Y = hb.frequency_response(G, s, w)
+    m = cancel(X**2 + Y**2)
+    try:
+        E = hbforms.frequency_equation(nl, X, Y, m, w)
+        conds = hbforms.balance_conditions(nl, X, Y, m, w)
+        roots, _ = hb.positive_roots(E, w)
+    except (KeyError, ValueError) as exc:
+        raise L.NoClosedForm(f"model {pm.name} at the witness: {str(exc).splitlines()[0]}") from None
+    # a root in radicals that a ball proves non-real (a cubic's complex pair, Cardano's form) is
+    # no frequency: dropped before its conditions, whose evaluation SymPy cannot finish
+    roots = [r for r in roots if not (r.has(sp.I) and certainly_nonreal(r))]
+    keep = []
+    for r in roots:
+        # each balance condition decided at the root (a number): a root is kept when every one
+        # holds, dropped when one fails; one left open leaves the count open
+        verdicts = [holds(cd.xreplace({w: r}), ()).verdict for cd in conds]
+        if all(v is VERIFIED for v in verdicts):
+            keep.append(r)
+        elif REFUTED not in verdicts:
+            raise L.NoClosedForm(f"model {pm.name} at the witness: a balance condition at the root "
+                                 f"{sp.N(r, 12)} is not decided")
+    if len(keep) != 1:
+        raise L.NoClosedForm(f"model {pm.name} has {len(keep)} HB frequencies at the witness")
+    w0 = keep[0]
+    a = hbforms.amplitude(nl, X, Y, m, w)
+    if a is None:
+        raise L.NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
+
+    def ratio():
+        # the same fundamental drives x: |G_x(i w0)| / |G_sw(i w0)|
+        Gx = L.tf_at(pm, point, "x")
+        return sp.sqrt(cancel(hb.magnitude_squared(Gx, s, w) / m).xreplace({w: w0}))
+
+    return w0, a.xreplace({w: w0}), ratio

@@ -1,0 +1,50 @@
+"""Anchors: where a claim's math sits in a paper that has no ``% dsm:claim`` markers.
+
+A file of displays may carry a marker before every unlabeled claim-bearing display; a paper as
+submitted does not.  An :class:`Anchor` finds the same math in the original text, by one of
+
+- ``before_label``: the display environment immediately before the one carrying ``label``;
+- ``containing_label``: the whole display environment carrying ``label`` (all rows);
+- ``after_text``: the first display environment after the prose ``text``;
+- ``inline``: each LaTeX snippet in ``math``, searched (whitespace-insensitively) inside math
+  after the prose ``text``; several snippets give a display with one row each.
+
+Prose and snippets are matched with every run of whitespace optional, so line breaks and
+indentation in the source do not matter; the prose must occur exactly once.  A paper's table of
+anchors (marker id -> :class:`Anchor`) lives with the paper and is passed to
+:class:`~dsm_symbolic.reading.latex.LatexDocument` as ``anchors=``; :class:`LatexDocument` resolves them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+KINDS = ("before_label", "containing_label", "after_text", "inline")
+
+
+@dataclass(frozen=True)
+class Anchor:
+    kind: str
+    label: str | None = None
+    text: str | None = None
+    math: tuple[str, ...] = ()
+
+
+def before(label):
+    """The display environment immediately before the one carrying ``label``."""
+    return Anchor("before_label", label=label)
+
+
+def containing(label):
+    """The whole display environment carrying ``label``."""
+    return Anchor("containing_label", label=label)
+
+
+def after(text):
+    """The first display environment after the prose ``text``."""
+    return Anchor("after_text", text=text)
+
+
+def inline(*math, after=None):
+    """Each LaTeX snippet of ``math`` inside math after the prose ``after``."""
+    return Anchor("inline", text=after, math=tuple(math))

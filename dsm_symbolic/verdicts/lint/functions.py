@@ -1,0 +1,184 @@
+"""The paper's own functions and its imaginary unit, and complex expressions decided exactly.
+
+* **Function names.**  An atom printed as ``F(a, b)`` at the start of an equation's left side,
+  with plain names as arguments (``W(s) = ...``, ``N_1(A) = ...``, ``N(A, \\omega) = ...``), is a
+  function of the paper: the reader reads ``F(...)`` as an application wherever it is printed.
+* **Function definitions.**  The first such equation defines ``F``: its body (with the
+  definitions in force substituted) replaces every later application, ``F(j\\omega)`` being
+  the body at ``s = j\\omega``.  A function definition holds to the end of the paper.
+* **The imaginary unit.**  ``i`` (or ``j``) is the imaginary unit when the paper applies a
+  function to ``i\\omega`` or writes ``s = i\\omega`` (``\\mathrm{j}`` too), and never uses the
+  letter otherwise: as an index (``x_i``, ``\\sum_{i}``), a name with a value (``i = 1``,
+  ``i \\in``), or both letters as units.  ``\\DeclareMathOperator{\\imag}{i}`` is read as before.
+* **Complex expressions.**  An equality of rational functions with ``i`` in them is decided in
+  Q(i)(names) (numerators expanded with i^2 = -1); ``\\Re``/``\\Im`` of such an expression is
+  evaluated with the paper's names read as real (a frequency response: real parameters and a
+  real frequency), which the reason says.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+from sympy.core.function import AppliedUndef
+
+#: ``F(`` at the start of a left side: a base letter (or Greek), an optional subscript
+_LEFT_CALL = re.compile(
+    r"^\s*(?P<base>[A-Za-z]|\\(?:[A-Za-z]+))\s*(?P<sub>_\s*(?:\{(?:[^{}]|\{[^{}]*\})*\}|[A-Za-z0-9]))?"
+    r"\s*(?:\(|\\left\s*\()(?P<args>[^()=]*?)(?:\)|\\right\s*\))\s*(?:=|:=|\\coloneqq)")
+_ARG = re.compile(r"^\s*(?:[A-Za-z]|\\[A-Za-z]+)(?:\s*_\s*(?:\{[^{}]*\}|[A-Za-z0-9]))?\s*$")
+_NOT_FUNCTIONS = frozenset({"sin", "cos", "tan", "exp", "log", "ln", "sign", "sgn", "lim", "max", "min",
+                            "left", "frac", "sqrt", "dot", "ddot", "hat", "tilde", "bar", "Im", "Re",
+                            "arctan", "cot", "Gamma"})
+_UNIT_USE = r"(?:\(\s*|=\s*|\\left\s*\(\s*){L}\s*\\omega"
+_INDEX_USE = r"_\s*\{?\s*{L}(?![A-Za-z])|\\(?:sum|prod)_\s*\{?\s*{L}(?![A-Za-z])|(?<![A-Za-z\\]){L}\s*(?:=|\\in(?![A-Za-z]))"
+
+
+def names(texts):
+    """The base names of the paper's functions (``{"W", "N"}``): atoms printed as ``F(x, y)``
+    before ``=`` at the start of an equation, with plain names as arguments."""
+    out = set()
+    for text in texts:
+        m = _LEFT_CALL.match(text)
+        args = [re.sub(r"[\s{}]", "", a) for a in m.group("args").split(",")] if m else []
+        if not m or not all(_ARG.match(a) for a in m.group("args").split(",")):
+            continue
+        if all(a in ("t", "t_0", "k") for a in args):
+            continue  # x(t) = ..., x(t_0) = x_0: a signal and its value, not a function
+        base = m.group("base").lstrip("\\")
+        if base in _NOT_FUNCTIONS or (m.group("base").startswith("\\") and not _greek(base)):
+            continue
+        out.add(base)
+    return out
+
+
+def _greek(word):
+    from ...reading.latex.names import GREEK
+
+    return word in GREEK
+
+
+def imaginary_unit(texts):
+    """``"i"``, ``"j"`` or ``None``: the letter the paper uses as the imaginary unit."""
+    found = []
+    for letter in ("i", "j"):
+        pat = letter + r"(?![A-Za-z])"
+        unit = re.compile(_UNIT_USE.replace("{L}", r"(?:\\mathrm\s*\{\s*" + letter + r"\s*\}|" + pat + ")"))
+        index = re.compile(_INDEX_USE.replace("{L}", letter))
+        if any(unit.search(t) for t in texts) and not any(index.search(t) for t in texts):
+            found.append(letter)
+    return found[0] if len(found) == 1 else None
+
+
+def unit_map(letter):
+    """The reader's symbols that stand for the imaginary unit ``letter``."""
+    return {sp.Symbol(letter): sp.I} if letter else {}
+
+
+def definition(part, value):
+    """``(name, (parameters, body))`` if ``part = value`` defines a function, else None."""
+    if not isinstance(part, AppliedUndef) or not part.args:
+        return None
+    args = part.args
+    if not all(isinstance(a, sp.Symbol) for a in args) or len(set(args)) != len(args):
+        return None
+    if not isinstance(value, sp.Expr) or value.has(part.func):
+        return None
+    return part.func.__name__, (args, value)
+
+
+def apply(expr, functions):
+    """``expr`` with every application of a defined function replaced by its body."""
+    if not functions or not isinstance(expr, sp.Basic):
+        return expr
+
+    def known(x):
+        return isinstance(x, AppliedUndef) and x.func.__name__ in functions \
+            and len(x.args) == len(functions[x.func.__name__][0])
+
+    def body(x):
+        params, value = functions[x.func.__name__]
+        return value.xreplace(dict(zip(params, x.args)))
+
+    for _ in range(4):  # a body may apply another function
+        apps = [x for x in expr.atoms(AppliedUndef) if known(x)]
+        if not apps:
+            break
+        expr = expr.xreplace({x: body(x) for x in apps})
+    return expr
+
+
+#: largest argument of Re/Im (SymPy nodes) that is split into its parts
+MAX_PART_OPS = 300
+
+
+def parts_evaluated(expr, functions=None):
+    """``expr`` with each ``re(X)``/``im(X)`` evaluated, the names read as real; None if some
+    part cannot be evaluated (X not rational in the names and i, or X without i: ``\\Im\\{z\\}``
+    of a name z may be of a complex z)."""
+    if not isinstance(expr, sp.Expr) or not expr.has(sp.re, sp.im):
+        return expr
+    bad = []
+
+    def part(x):
+        inner = apply(x.args[0], functions)  # (before SymPy's re/im see it: they split names)
+        if not inner.has(sp.I) or not _rational_in_i(inner) or not small(inner, MAX_PART_OPS):
+            # (no i in it: nothing says its names are real parameters of a frequency response)
+            bad.append(inner)
+            return x
+        return _part(inner, isinstance(x, sp.re))
+
+    out = expr.replace(lambda x: isinstance(x, (sp.re, sp.im)), part)
+    if bad or out.has(sp.re, sp.im, sp.I):
+        return None
+    return out
+
+
+def small(e, most):
+    """Has ``e`` at most ``most`` nodes?  (Counted up to ``most + 1`` only.)"""
+    for n, _ in enumerate(sp.preorder_traversal(e)):
+        if n >= most:
+            return False
+    return True
+
+
+def _part(z, real):
+    """Re z or Im z of a rational function z of real names and i: with the conjugate denominator,
+    (num conj(den) +- conj(num) den) / (2 |den|^2), i^2 = -1 expanded away."""
+    num, den = sp.fraction(sp.together(z))
+
+    def conj(e):
+        return e.xreplace({sp.I: -sp.I})
+
+    mod = sp.expand(den * conj(den))
+    top = sp.expand(num * conj(den) + conj(num) * den) / 2 if real \
+        else sp.expand((num * conj(den) - conj(num) * den) / (2 * sp.I))
+    return sp.cancel(top / mod)
+
+
+def _rational_in_i(e):
+    """Is ``e`` built from names, rationals, pi and i by + * and integer powers only?"""
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        if x.is_Symbol or x.is_Rational or x is sp.I or x is sp.pi:
+            continue
+        if x.is_Add or x.is_Mul:
+            stack.extend(x.args)
+        elif x.is_Pow and x.exp.is_Integer:
+            stack.append(x.base)
+        else:
+            return False
+    return True
+
+
+def complex_zero(d):
+    """True if the rational function ``d`` (with i) is 0 in Q(i)(names), False if it is
+    not, None if ``d`` is not such a rational function."""
+    if not _rational_in_i(d):
+        return None
+    num, den = sp.fraction(sp.together(d))
+    if sp.expand(den) == 0:
+        return None
+    return sp.expand(num) == 0

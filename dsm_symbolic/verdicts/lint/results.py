@@ -1,0 +1,187 @@
+r"""Steps that follow from a result the paper stated before them, or from a constant it defines
+in closed form (``\gamma = 2\Gamma(5/4)/(\sqrt{\pi}\,\Gamma(7/4))``, wherever it is used).
+
+A result is a claimed equation ``X = e`` of a plain name (``\omega^\star = 1/\sqrt{T\mu}``,
+``\hat\sigma = 9K\tau/\pi``), not refuted by lint; a later step in ``X`` that lint cannot
+decide as printed (``A^\star = 1.248\cdot10^{-2}`` for the example's values) is decided again
+with the latest earlier result for each such name substituted, and then the definitions in force:
+
+* VERIFIED when it holds so: a derivation step from the result, which the reason names (the
+  result itself is judged where it is printed; a wrong result does not make a step that follows
+  from it wrong as a step);
+* never REFUTED: a step that does not follow may be right where the result is wrong, so it is
+  NOT-CHECKABLE with the result named ("does not follow from ... (line N): one of the two is
+  wrong").
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+#: largest expression (SymPy nodes) whose limit is taken by substitution
+MAX_LIMIT_OPS = 120
+#: substitution rounds (a result may be in other results' names: V = omega A)
+_ROUNDS = 3
+
+
+def record(results, step, item, refuted=False):
+    """Note ``item``'s first step as a result if it is a claimed ``X = e`` that lint did not
+    refute (``e`` not a number: a number is a value to check, not a formula).  A chain of
+    equalities ``X = e_1 = ... = e_n`` none of whose steps is refuted (``refuted``: some is)
+    gives ``X = e_n``, its last form.  The first equation of a name, which :mod:`.roles` counts
+    as a definition (``\\omega_{p} = 1/\\tau`` with no prose announcing a result), is a result
+    too where no part of it may be misread."""
+    ch = item.chain
+    if ch is not None and step.method == "definition" and ch.relations[0] == "=":
+        value = ch.parts[1]
+        if isinstance(value, sp.Expr) and value.is_number and not value.is_Rational:
+            # a constant in closed form (gamma = 2 Gamma(5/4)/...): the same in the whole paper
+            results.setdefault(ch.parts[0], []).append((value, item.line, step.latex))
+        return
+    if step.role == "definition" and step.sides is None:
+        return  # (the first equation of a name is a result only where it cannot be misread)
+    if ch is None or step.role == "assumption" or step.relation != "=" or step.verdict == "REFUTED" or refuted \
+            or any(r != "=" for r in ch.relations) or ch.part_limits:
+        return
+    name, value = ch.parts[0], ch.parts[-1]
+    if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
+            and name not in value.free_symbols:
+        results.setdefault(name, []).append((value, item.line, step.latex))
+
+
+def substituted(exprs, results, subs, which=-1):
+    """``(exprs with the results and then the definitions substituted, [results used])``;
+    ``which``: the latest (-1) or the first (0) result stated for each name."""
+    used = {}
+    out = list(exprs)
+    for _ in range(_ROUNDS):
+        names = set().union(*[e.free_symbols for e in out if isinstance(e, sp.Basic)])
+        hits = {s: results[s][which] for s in names if s in results}
+        if not hits:
+            break
+        used.update(hits)
+        out = [e.xreplace({s: v for s, (v, _, _) in hits.items()}) if isinstance(e, sp.Basic) else e
+               for e in out]
+    return [subs(e) for e in out], [f"{t} (line {line})" for _, (_, line, t) in sorted(
+        used.items(), key=lambda kv: kv[0].name)]
+
+
+def retry(v, decide, a, b, results, subs, refute=True):
+    """The verdict ``v`` of ``a = b`` or ``a < b`` (NOT-CHECKABLE), decided again through the
+    results (``refute``: say that a refuted equality does not follow; an inequality lint only
+    verifies)."""
+    from .judge import NOT_CHECKABLE, REFUTED, VERIFIED, Verdict
+
+    if v.verdict != NOT_CHECKABLE or not results:
+        return v
+    (a2, b2), used = substituted([a, b], results, subs)
+    if not used:
+        return v
+    w = decide(a2, b2)
+    if w.verdict != VERIFIED:  # a result restated later (A = (4M/pi)|W(j w)|): the first form too
+        (a3, b3), used3 = substituted([a, b], results, subs, which=0)
+        if used3 != used:
+            w3 = decide(a3, b3)
+            if w3.verdict == VERIFIED:
+                w, used = w3, used3
+    if w.verdict == VERIFIED:
+        return Verdict(VERIFIED, f"{w.reason}, following from the paper's {'; '.join(used)}",
+                       f"{w.method}; from a stated result", w.counterexample)
+    if w.verdict == REFUTED and refute:
+        return Verdict(NOT_CHECKABLE, f"does not follow from the paper's {'; '.join(used)}: one of "
+                       f"the two is wrong ({w.reason})")
+    return v
+
+
+def limit_value(expr, limits, signs=None):
+    """``expr`` at the limit point(s) ``limits`` ((var, target), innermost last) when it is a
+    rational function whose reduced denominator does not vanish identically there (then the
+    limit is the value, for generic values of the other names); None otherwise.
+
+    ``signs`` ({name: +1 or -1}, the names the paper states positive or negative): an
+    expression with radicals of those names is read with each written ``s * y**2`` (``y > 0``),
+    which makes ``sqrt`` exact; a limit ``x -> c`` of such a name is then ``y -> sqrt(s c)``
+    (a limit inside the stated sign, from that side), and the value is written back in ``x``."""
+    if signs and not _rational(expr):
+        return _limit_under_signs(expr, limits, signs)
+    return _rational_limit(expr, limits)
+
+
+def _rational(e):
+    from ...decision.exact import ratfunc
+
+    try:
+        ratfunc._symbols(e.xreplace({sp.pi: sp.Dummy("pi")}))
+        return True
+    except ratfunc._NotRational:
+        return False
+
+
+def _limit_under_signs(expr, limits, signs):
+    """:func:`limit_value` through the substitution ``x = s * y**2`` of the signed names."""
+    if not isinstance(expr, sp.Expr):
+        return None
+    signs = {x: s for x, s in signs.items() if x in expr.free_symbols}
+    ys = {x: sp.Symbol(f"{x.name}_sq", positive=True) for x in signs}
+    new = []
+    for var, target in limits:
+        if var in signs:
+            if not (isinstance(target, sp.Expr) and target.is_Rational and signs[var] * target >= 0):
+                return None
+            root = sp.sqrt(signs[var] * target)
+            if not root.is_Rational:
+                return None
+            var, target = ys[var], root
+        elif isinstance(target, sp.Basic) and target.free_symbols & set(signs):
+            return None
+        new.append((var, target))
+    val = _rational_limit(expr.xreplace({x: signs[x] * y ** 2 for x, y in ys.items()}), new)
+    if val is None:
+        return None
+    return val.xreplace({y: sp.sqrt(signs[x] * x) for x, y in ys.items()})
+
+
+def _rational_limit(expr, limits):
+    from ...decision.exact import ratfunc
+    from .functions import small
+
+    e = expr
+    for var, target in reversed(tuple(limits)):
+        if not isinstance(e, sp.Expr) or not isinstance(target, sp.Expr):
+            return None
+        try:
+            ratfunc._symbols(e.xreplace({sp.pi: sp.Dummy("pi")}))
+            ratfunc._symbols(target.xreplace({sp.pi: sp.Dummy("pi")}))
+        except ratfunc._NotRational:
+            return None
+        if not small(e, MAX_LIMIT_OPS):
+            return None
+        num, den = sp.fraction(sp.cancel(sp.together(e)))
+        if sp.expand(den.xreplace({var: target})) == 0:
+            return None
+        e = sp.cancel(num.xreplace({var: target}) / den.xreplace({var: target}))
+    return e
+
+
+def limit_step(a, b, ch, k, decide, results, subs, signs=None):
+    """The verdict of ``a = b`` (sides ``k``, ``k + 1`` of ``ch``) with its limits evaluated,
+    after the results and definitions: VERIFIED or NOT-CHECKABLE, never REFUTED (``signs``: the
+    paper's sign facts, for :func:`limit_value`)."""
+    from .judge import NOT_CHECKABLE, VERIFIED, Verdict, nc
+
+    (a2, b2), used = substituted([a, b], results, subs)
+    sides = []
+    for side, j in ((a2, k), (b2, k + 1)):
+        lims = ch.part_limits.get(j, ())
+        val = limit_value(side, lims, signs) if lims else side
+        if val is None:
+            return nc("a limit lint does not evaluate (not a rational function continuous at the point)")
+        sides.append(val)
+    w = decide(*sides)
+    given = f", following from the paper's {'; '.join(used)}" if used else ""
+    if w.verdict == VERIFIED:
+        return Verdict(VERIFIED, f"the limit of a rational function where it is continuous: {w.reason}{given}",
+                       f"{w.method}; limit by substitution")
+    why = "; one of them is wrong" if used else ""
+    return Verdict(NOT_CHECKABLE, f"a limit: the sides differ at the limit point{given}{why} ({w.reason})"
+                   if w.verdict != NOT_CHECKABLE else f"a limit: {w.reason}")

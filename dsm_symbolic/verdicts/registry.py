@@ -1,0 +1,600 @@
+"""Claims, verdicts and the runner behind ``make proofs``.
+
+A claim is one statement of a paper: a stable id (the paper's ``\\label`` or an id for an
+unlabeled display or a prose claim), where it stands, what it says, its expected verdict with a
+one-line reason (the specification), and a ``decide`` function that *computes* the verdict from
+the derivation.  The expected verdict is never consulted while deciding; the runner compares the
+two afterwards and names every difference.
+
+Verdicts (see DESIGN.md):
+
+VERIFIED       decided true under the stated assumptions by a method that cannot pass a false claim
+REFUTED        decided false; carries an exact counterexample or the differing term
+ERRATUM        the printed text is wrong; carries the corrected form and why
+UNDECIDED      no method decided it (never a pass)
+NOT-CHECKABLE  no mathematical content (reason required)
+
+A theorem lists the claims it rests on (``depends_on``); it is VERIFIED only if its own
+decision is VERIFIED *and* every claim it rests on is VERIFIED.
+"""
+
+from __future__ import annotations
+
+import enum
+import gc
+import json
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Iterable
+
+from .budget import DEFAULT_SECONDS, OutOfTime, claim_budget
+
+
+class Verdict(str, enum.Enum):
+    VERIFIED = "VERIFIED"
+    REFUTED = "REFUTED"
+    ERRATUM = "ERRATUM"
+    UNDECIDED = "UNDECIDED"
+    NOT_CHECKABLE = "NOT-CHECKABLE"
+
+    def __str__(self):
+        return self.value
+
+
+VERIFIED = Verdict.VERIFIED
+REFUTED = Verdict.REFUTED
+ERRATUM = Verdict.ERRATUM
+UNDECIDED = Verdict.UNDECIDED
+NOT_CHECKABLE = Verdict.NOT_CHECKABLE
+
+
+@dataclass
+class Outcome:
+    """What a decision produced.  Only ``verdict`` and ``method`` are required."""
+
+    verdict: Verdict
+    method: str
+    paper: object = None          # the paper's side (SymPy), parsed from LaTeX
+    derived: object = None        # the derived side (SymPy)
+    assumptions: tuple = ()       # SymPy relations used
+    counterexample: dict | None = None   # name -> exact rational string
+    differing_term: object = None  # SymPy expression (paper - derived, simplified)
+    corrected: object = None      # corrected form for an ERRATUM (SymPy or str)
+    why: str = ""                 # one line: what was shown
+    certificate: dict | None = None
+    extra: dict = field(default_factory=dict)
+    rendered: dict | None = field(default=None, repr=False, compare=False)  # see render()
+
+    def __post_init__(self):
+        self.verdict = Verdict(self.verdict)
+        if self.verdict is NOT_CHECKABLE and not self.why:
+            raise ValueError("NOT-CHECKABLE needs a reason")
+
+    def _repr_latex_(self):
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.outputs.printing.outcome_latex`)."""
+        from ..outputs.printing import outcome_latex
+
+        return outcome_latex(self)
+
+    def render(self):
+        """The JSON fields printed from SymPy objects (LaTeX, srepr), computed once."""
+        if self.rendered is None:
+            from ..outputs.printing import latex_or_text as tex, portable_srepr as srepr
+
+            self.rendered = {
+                "paper_expr": srepr(self.paper),
+                "derived_latex": tex(self.derived),
+                "derived_expr": srepr(self.derived),
+                "assumptions": [tex(a) for a in self.assumptions],
+                "differing_term": tex(self.differing_term),
+                "corrected": tex(self.corrected),
+            }
+        return self.rendered
+
+
+@dataclass
+class Claim:
+    """One claim of the paper: a stable ``id`` (the paper's label ``eq:...`` or an id such as
+    ``thm:bound``), its ``section`` (``"II"``), ``where`` it stands for a reader (``"eq. (8)"``),
+    its ``statement`` in one line, the ``expected`` verdict (the specification) with a one-line
+    ``reason``, ``decide(ctx) -> Outcome``, the ``label`` whose LaTeX holds the paper's side (or
+    None), and the claims it rests on (``depends_on``)."""
+
+    id: str
+    section: str
+    where: str
+    statement: str
+    expected: Verdict
+    reason: str
+    decide: Callable
+    label: str | None = None
+    depends_on: tuple = ()
+    kind: str = "equation"
+    uses: tuple = ()  # claims whose derived quantities it uses: REFUTED only if they are VERIFIED
+
+    def _repr_latex_(self):
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.outputs.printing.claim_latex`)."""
+        from ..outputs.printing import claim_latex
+
+        return claim_latex(self)
+
+
+@dataclass
+class Result:
+    claim: Claim
+    outcome: Outcome
+    verdict: Verdict            # after dependencies
+    seconds: float
+    paper_latex: str | None
+    note: str = ""
+    kernel: dict | None = None
+    source_file: str | None = None  # the LaTeX file the claim was read from
+
+    @property
+    def ok(self):
+        return self.verdict is self.claim.expected
+
+    def _repr_latex_(self):
+        """LaTeX for Jupyter (see :func:`dsm_symbolic.outputs.printing.result_latex`)."""
+        from ..outputs.printing import result_latex
+
+        return result_latex(self)
+
+    def _latex(self, e):
+        from ..outputs.printing import latex_or_text
+
+        return latex_or_text(e)
+
+    def to_json(self):
+        o = self.outcome
+        rend = o.render()
+        return {
+            "id": self.claim.id,
+            "label": self.claim.label,
+            "section": self.claim.section,
+            "where": self.claim.where,
+            "kind": self.claim.kind,
+            "statement": self.claim.statement,
+            "paper_latex": self.paper_latex,
+            "source_file": self.source_file,
+            "paper_expr": rend["paper_expr"],
+            "derived_latex": rend["derived_latex"],
+            "derived_expr": rend["derived_expr"],
+            "verdict": str(self.verdict),
+            "decision": str(o.verdict),
+            "expected": str(self.claim.expected),
+            "expected_reason": self.claim.reason,
+            "method": o.method,
+            "why": o.why,
+            "assumptions": rend["assumptions"],
+            "counterexample": o.counterexample,
+            "differing_term": rend["differing_term"],
+            "corrected": rend["corrected"],
+            "certificate": o.certificate,
+            "depends_on": list(self.claim.depends_on),
+            "note": self.note,
+            "kernel": self.kernel,
+            "seconds": round(self.seconds, 4),
+            **({"extra": o.extra} if o.extra else {}),
+        }
+
+
+class Registry:
+    """Ordered collection of claims; ids are unique."""
+
+    def __init__(self):
+        self._claims: dict[str, Claim] = {}
+
+    def add(self, claim: Claim):
+        if claim.id in self._claims:
+            raise ValueError(f"duplicate claim id {claim.id!r}")
+        self._claims[claim.id] = claim
+        return claim
+
+    def claim(self, id, *, section, where, statement, expected, reason, label=None,
+              depends_on=(), kind="equation"):
+        """Decorator: register ``decide`` as the decision of a claim."""
+
+        def deco(fn):
+            self.add(Claim(id, section, where, statement, Verdict(expected), reason, fn,
+                           label, tuple(depends_on), kind))
+            return fn
+
+        return deco
+
+    def __iter__(self):
+        return iter(self._claims.values())
+
+    def __len__(self):
+        return len(self._claims)
+
+    def __getitem__(self, id):
+        return self._claims[id]
+
+    def __contains__(self, id):
+        return id in self._claims
+
+    def merged(self, other, order=()):
+        """A new registry with the claims of both (ids must stay unique).
+
+        Claims whose ids are in ``order`` come first, in that order; the others follow, this
+        registry's before ``other``'s, each in its own order.  An id of ``order`` in neither
+        registry is an error (a claim was lost)."""
+        both = {**self._claims}
+        for c in other:
+            if c.id in both:
+                raise ValueError(f"duplicate claim id {c.id!r}")
+            both[c.id] = c
+        missing = [i for i in order if i not in both]
+        if missing:
+            raise ValueError(f"claim {missing[0]!r} is in the order but in neither registry")
+        out = Registry()
+        for i in order:
+            out.add(both.pop(i))
+        for c in both.values():
+            out.add(c)
+        return out
+
+
+def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
+    """Decide one claim; an exception is returned (re-raised later in the parent, in claim
+    order) rather than raised.  The outcome's LaTeX/srepr rendering is done here, in the worker,
+    and unless ``keep_expressions`` its SymPy objects are then dropped (see :func:`run_parallel`).
+
+    Returns ``(id, outcome or exception, seconds, latex)``: ``latex`` is the paper's LaTeX of the
+    claim's label as the deciding context read it (a context may locate a claim only when it
+    decides it, so the parent, which did not, takes it from here)."""
+    t0 = time.perf_counter()
+    claim = registry[cid]
+    latex = None
+    try:
+        try:
+            with claim_budget(budget):
+                o = claim.decide(ctx)
+        except OutOfTime as exc:
+            o = out_of_time(exc)
+        if isinstance(o, Outcome):
+            o.render()
+            if not keep_expressions:
+                o.paper = o.derived = o.differing_term = o.corrected = None
+                o.assumptions = ()
+    except Exception as exc:  # noqa: BLE001 - re-raised by run() in the parent
+        o = exc
+    dt = time.perf_counter() - t0
+    if claim.label:
+        try:
+            latex = ctx.paper_latex(claim.label)
+        except Exception:  # noqa: BLE001 - the parent's run reports the claim's own error
+            latex = None
+    return cid, o, dt, latex
+
+
+class _TwoEnded:
+    """A queue of indices ``0..n-1`` (of claims, or of a table row's cells, :func:`_units`)
+    shared by forked processes: the forked workers take
+    from the front, the parent from the back.  Neighbouring claims share derivations (a
+    section's loop, a cached limit), so each process works through a contiguous run of claims,
+    and the runs meet wherever the work balances, whatever the claims cost.  A lock and two
+    counters in shared memory (inherited through ``fork``): ``[lo, hi)`` is what is left."""
+
+    def __init__(self, n, claims=None):
+        import multiprocessing as mp
+
+        fork = mp.get_context("fork")
+        self._ends = fork.RawArray("q", [0, n, 0])  # lo, hi, claims decided
+        self._lock = fork.Lock()
+        self.n = n if claims is None else claims  # claims, for the progress count
+
+    def done(self):
+        """Count one more claim decided (by any process); the count so far."""
+        with self._lock:
+            self._ends[2] += 1
+            return self._ends[2]
+
+    def take(self, front):
+        """The next index from the front (or the back), or None when the queue is empty."""
+        with self._lock:
+            lo, hi = self._ends[0], self._ends[1]
+            if lo >= hi:
+                return None
+            if front:
+                self._ends[0] = lo + 1
+                return lo
+            self._ends[1] = hi - 1
+            return hi - 1
+
+
+def _drain(queue, front, units, registry, ctx, keep, budget=None, progress=None):
+    out = []
+    while (i := queue.take(front)) is not None:
+        for cid in units[i]:
+            out.append(_decide_one(registry, ctx, cid, keep, budget))
+            if progress:  # in whichever process decided it, as it is decided
+                report(progress, queue.done(), queue.n, cid, out[-1][2])
+    return out
+
+
+def _units(registry, claims):
+    """``claims`` in the queue's units: each claim alone, but the neighbouring cells of one
+    table row (ids ``<table>:<row>:<column>``) together, since they share the row's orbit or
+    HB solution: a row split between the processes would derive it in both."""
+    units = []
+    for cid in claims:
+        row = cid.rsplit(":", 1)[0] if registry[cid].kind == "table" else None
+        if row is not None and units and units[-1][0] == row:
+            units[-1][1].append(cid)
+        else:
+            units.append((row, [cid]))
+    return [ids for _, ids in units]
+
+
+def report(progress, i, n, cid, seconds):
+    """Tell ``progress`` that claim ``cid`` (the ``i``-th of ``n``) took ``seconds``: as
+    ``progress(i, n, cid, seconds)`` when it says it takes the time (``takes_seconds``), else
+    as ``progress(i, n, cid)``."""
+    if getattr(progress, "takes_seconds", False):
+        progress(i, n, cid, seconds)
+    else:
+        progress(i, n, cid)
+
+
+def _portable(part):
+    """``part`` as bytes for the pipe; an outcome or exception that cannot be pickled becomes
+    an error naming the claim (so the parent reports it, never hangs)."""
+    import pickle
+
+    try:
+        return pickle.dumps(part, protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception:  # noqa: BLE001 - decided per item below
+        safe = []
+        for cid, o, dt, latex in part:
+            try:
+                pickle.dumps(o, protocol=pickle.HIGHEST_PROTOCOL)
+            except Exception as exc:  # noqa: BLE001
+                o = RuntimeError(f"result of {cid} could not be sent back from the worker: {exc}")
+            safe.append((cid, o, dt, latex))
+        return pickle.dumps(safe, protocol=pickle.HIGHEST_PROTOCOL)
+
+
+def _fork_worker(queue, units, registry, ctx, keep, budget=None, progress=None):
+    """Fork a process that drains ``queue`` from the front and sends its results through a
+    pipe; returns ``(pid, read_fd)``."""
+    import os
+
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # child: never returns
+        code = 0
+        try:
+            os.close(r)
+            data = _portable(_drain(queue, True, units, registry, ctx, keep, budget, progress))
+            with os.fdopen(w, "wb") as fh:
+                fh.write(data)
+        except BaseException:  # noqa: BLE001 - reported by the parent as a failed worker
+            code = 1
+        finally:
+            os._exit(code)  # no atexit handlers, no flushing of the parent's inherited buffers
+    os.close(w)
+    return pid, r
+
+
+def _collect(pid, fd):
+    import os
+    import pickle
+
+    with os.fdopen(fd, "rb") as fh:
+        data = fh.read()
+    _, status = os.waitpid(pid, 0)
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0 or not data:
+        raise RuntimeError(f"a worker process failed (exit code {code}); run with --workers 1 to see why")
+    return pickle.loads(data)
+
+
+def _stop(pid, fd):
+    import os
+    import signal
+
+    try:
+        os.kill(pid, signal.SIGTERM)
+    except ProcessLookupError:
+        pass
+    os.close(fd)
+    os.waitpid(pid, 0)
+
+
+def run_parallel(registry: Registry, make_ctx, ids=None, workers=2, progress=None,
+                 keep_expressions=False, budget=DEFAULT_SECONDS):
+    """Decide the claims in ``workers`` processes, then apply the dependency rule exactly as
+    :func:`run` does.  Falls back to :func:`run` where ``fork`` is unavailable.
+
+    Each outcome comes back rendered (``Outcome.rendered``: the LaTeX and srepr strings the
+    JSON holds).  Its SymPy objects (``paper``, ``derived``, ``assumptions``,
+    ``differing_term``, ``corrected``) are dropped unless ``keep_expressions``: rebuilding them
+    from a pickle in the parent costs more than deciding a dozen claims, and the proofs table
+    and JSON need only the strings.  :func:`run` keeps everything.
+
+    The parent derives the quantities most claims share (``ctx.warm()``) and forks; the workers
+    inherit them.  The parent is itself a worker: it takes claims from the back of a shared
+    queue while the forked workers take them from the front (:class:`_TwoEnded`), so the load
+    balances itself.  The decisions are the same functions on the same inputs, so the verdicts
+    cannot depend on the split (a test checks this).
+    """
+    import multiprocessing as mp
+
+    closure = with_dependencies(registry, ids)
+    claims = [c.id for c in registry if closure is None or c.id in closure]
+    if workers < 2 or len(claims) < 2 or "fork" not in mp.get_all_start_methods():
+        return run(registry, make_ctx(), ids=ids, progress=progress, budget=budget)
+    ctx = make_ctx()
+    if hasattr(ctx, "warm"):
+        # derive what most claims share once, before the fork; within one claim's budget (past
+        # it the workers derive what they need, each under its own budget: nothing is unbounded)
+        try:
+            with claim_budget(budget):
+                ctx.warm()
+        except OutOfTime:
+            pass
+    # What exists now is shared with the workers copy-on-write; frozen, the cyclic garbage
+    # collector never walks it, so a worker's collections do not touch (and copy) those pages.
+    gc.freeze()
+    units = _units(registry, claims)
+    queue = _TwoEnded(len(units), len(claims))
+    keep = keep_expressions
+    n_children = min(workers, len(units)) - 1
+    children = [_fork_worker(queue, units, registry, ctx, keep, budget, progress) for _ in range(n_children)]
+    try:
+        mine = _drain(queue, False, units, registry, ctx, keep, budget, progress)
+    except BaseException:  # interrupted: stop the workers, then let the interruption through
+        for pid, fd in children:
+            _stop(pid, fd)
+        raise
+    finally:
+        gc.unfreeze()
+    parts = [_collect(pid, fd) for pid, fd in children]
+    decided = {cid: (o, dt, latex) for part in parts + [mine] for cid, o, dt, latex in part}
+    done = run(registry, _Replay(decided, lambda: ctx), ids=claims)  # progress: told above
+    return [r for r in done if ids is None or r.claim.id in set(ids)]
+
+
+class _Replay:
+    """A context whose claims have already been decided (by workers): ``run`` reads each
+    outcome, its time and the LaTeX the worker read from ``_decided``."""
+
+    def __init__(self, decided, make_ctx):
+        self._decided = decided
+        self._make_ctx = make_ctx
+        self._ctx = None
+
+    def _real(self):
+        if self._ctx is None:
+            self._ctx = self._make_ctx()
+        return self._ctx
+
+    def __getattr__(self, name):
+        return getattr(self._real(), name)
+
+
+def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None,
+        budget=DEFAULT_SECONDS):
+    """Decide every claim (in registry order; ``ids``: those and what they rest on) and apply
+    the dependency rule.  Each decision runs within ``budget`` seconds (:mod:`.budget`; ``None``
+    or ``0``: none): a claim out of time is UNDECIDED, naming the budget.  A decision that raises
+    is UNDECIDED with the error, except user errors (:class:`~dsm_symbolic.errors.DsmError`: a
+    printed expression that does not parse), which fail the run; a claim whose LaTeX is not in
+    the paper (:class:`~dsm_symbolic.errors.LabelNotFound`) fails it too, unless
+    ``ctx.allow_absent``: then UNDECIDED, ``not located``.  Each result names the file it was
+    read from (``source_file``) when the context says (``ctx.source_file(claim)``)."""
+    from ..errors import LabelNotFound, ParseError
+
+    asked = set(ids) if ids is not None else None
+    wanted = with_dependencies(registry, ids)
+    results: dict[str, Result] = {}
+    claims = [c for c in registry if wanted is None or c.id in wanted]
+    for i, c in enumerate(claims):
+        t0 = time.perf_counter()
+        dt = None
+        try:
+            if isinstance(ctx, _Replay):  # decided by a worker: its outcome and its time
+                out, dt, latex = ctx._decided[c.id]
+                if isinstance(out, BaseException):
+                    raise out
+            else:
+                try:
+                    with claim_budget(budget):
+                        out = c.decide(ctx)
+                except OutOfTime as exc:
+                    out = out_of_time(exc)
+        except LabelNotFound as exc:
+            if not getattr(ctx, "allow_absent", False):
+                raise
+            out = not_located(exc)
+        except ParseError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - a failed derivation is UNDECIDED, loudly
+            out = Outcome(UNDECIDED, "error", why=f"{type(exc).__name__}: {exc}".splitlines()[0])
+        if dt is None:
+            dt = time.perf_counter() - t0
+        if not isinstance(ctx, _Replay):
+            latex = ctx.paper_latex(c.label) if c.label else None
+        source = ctx.source_file(c) if hasattr(ctx, "source_file") else None
+        results[c.id] = Result(c, out, out.verdict, dt, latex, source_file=source)
+        if progress:
+            report(progress, i + 1, len(claims), c.id, dt)
+    # Dependency rule, in order (dependencies are declared on earlier or later claims alike).
+    changed = True
+    while changed:
+        changed = False
+        for r in results.values():
+            if r.verdict is REFUTED and r.claim.uses:
+                _quantity_rule(r, results)
+            if r.verdict is not VERIFIED:
+                continue
+            bad = [d for d in r.claim.depends_on
+                   if d not in results or results[d].verdict is not VERIFIED]
+            if bad:
+                r.verdict = UNDECIDED
+                r.note = "rests on claims that are not VERIFIED: " + ", ".join(
+                    f"{d} ({results[d].verdict if d in results else 'missing'})" for d in bad)
+                changed = True
+    return [r for r in results.values() if asked is None or r.claim.id in asked]
+
+
+def _quantity_rule(r, results):
+    """A REFUTED claim using a quantity derived by a claim not VERIFIED is UNDECIDED."""
+    bad = [d for d in r.claim.uses if d in results and results[d].verdict is not VERIFIED]
+    if bad:
+        r.verdict, r.note = UNDECIDED, "REFUTED as read, but it uses the quantity of claims that are not " \
+            "VERIFIED: " + ", ".join(f"{d} ({results[d].verdict})" for d in bad)
+
+
+def with_dependencies(registry, ids):
+    """``ids`` and the claims they rest on, transitively (None: all): a claim chosen alone
+    (``--label``) is decided with them, so the dependency rule sees verdicts, not absences."""
+    if ids is None:
+        return None
+    seen, todo = set(), list(ids)
+    while todo:
+        cid = todo.pop()
+        if cid in seen or cid not in registry:
+            continue
+        seen.add(cid)
+        todo.extend(registry[cid].depends_on + registry[cid].uses)
+    return seen | set(ids)
+
+
+def out_of_time(exc):
+    """The outcome of a claim whose time budget ran out (:mod:`.budget`): UNDECIDED, with it."""
+    return Outcome(UNDECIDED, "out of time",
+                   why=f"{exc}: nothing was shown (raise it with --claim-timeout, 0 for none)")
+
+
+def not_located(reason):
+    """The outcome of a claim whose LaTeX the paper does not hold: UNDECIDED, with the reason."""
+    return Outcome(UNDECIDED, "not located", why=f"not located in the paper: {str(reason).splitlines()[0]}")
+
+
+def totals(results):
+    out = {"claims": len(results), "as_expected": sum(r.ok for r in results)}
+    for v in Verdict:
+        out[v.value] = sum(r.verdict is v for r in results)
+    out["mismatches"] = [r.claim.id for r in results if not r.ok]
+    return out
+
+
+def to_json(results, *, timings=True):
+    doc = {"claims": [r.to_json() for r in results], "totals": totals(results)}
+    if not timings:
+        doc = _without_timings(doc)
+    return json.dumps(doc, indent=2, sort_keys=True, default=str)
+
+
+def _without_timings(x):
+    """``x`` without its timings (``seconds``, ``*_seconds``, at any depth: the prover's methods
+    and certificates time themselves too), so that the same decisions give the same bytes."""
+    if isinstance(x, dict):
+        return {k: _without_timings(v) for k, v in x.items()
+                if not (isinstance(k, str) and (k == "seconds" or k.endswith("_seconds")))}
+    if isinstance(x, list):
+        return [_without_timings(v) for v in x]
+    return x
