@@ -138,3 +138,133 @@ def test_no_function_is_over_the_size_limit():
     assert NOT_YET_SPLIT <= names, f"no such function (split? remove it here): {sorted(NOT_YET_SPLIT - names)}"
     long = sorted((n, name) for name, n in lengths if n > MAX_FUNCTION_LINES and name not in NOT_YET_SPLIT)
     assert long == []
+
+
+# -- where modules live, and where names live ---------------------------------------------------
+
+#: the only modules at the root of the package: the command line, the version, the exceptions
+ROOT_MODULES = {"__init__.py", "cli.py", "errors.py"}
+#: what else imports the package's names (a name imported through a re-export is one there too)
+CALLERS = ("tests", "proofs", "bench", "examples")
+
+
+def _absolute(mod, is_pkg, node):
+    """The module an ``ImportFrom`` names, absolute."""
+    if not node.level:
+        return node.module or ""
+    base = mod.split(".") if is_pkg else mod.split(".")[:-1]
+    head = base[:len(base) - node.level + 1]
+    return ".".join(head + ([node.module] if node.module else []))
+
+
+def _defined(tree):
+    """Names a module binds at its top level other than by an import."""
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            out.add(node.name)
+        elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+            out.add(node.id)
+    return out
+
+
+def _used(tree):
+    """Names a module reads (``__all__`` strings are not a use: listing a name is re-exporting it)."""
+    return {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)}
+
+
+def _package_imports(mods, mod, is_pkg, tree):
+    """``(node, module, name, bound_as)`` of every name imported from the package (no submodules)."""
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            src = _absolute(mod, is_pkg, node)
+            if not src.startswith(PKG):
+                continue
+            for a in node.names:
+                if a.name != "*" and f"{src}.{a.name}" not in mods:
+                    yield node, src, a.name, a.asname or a.name
+
+
+def _module_aliases(mods, mod, is_pkg, tree):
+    """``{local name: module}`` for modules of the package bound to a name."""
+    out = {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                if a.asname and a.name in mods:
+                    out[a.asname] = a.name
+        elif isinstance(node, ast.ImportFrom):
+            src = _absolute(mod, is_pkg, node)
+            for a in node.names:
+                if f"{src}.{a.name}" in mods:
+                    out[a.asname or a.name] = f"{src}.{a.name}"
+    return out
+
+
+def _re_exports():
+    """Every way a name is passed on by a module that does not define it: imported and left unused
+    (kept for others to import), served by a module ``__getattr__``, imported by a caller from a
+    module that only imports it, or read as an attribute of a module that imports it unused."""
+    mods = _modules()
+    trees = {m: ast.parse(p.read_text()) for m, (p, _) in mods.items()}
+    only_imported = {m: set() for m in mods}
+    unused = {m: set() for m in mods}  # imported, not used: kept for others only
+    found = []
+    for m, (p, is_pkg) in mods.items():
+        tree, used, defined = trees[m], _used(trees[m]), _defined(trees[m])
+        if any(isinstance(n, ast.FunctionDef) and n.name == "__getattr__" for n in tree.body):
+            found.append(f"{m}: a module __getattr__ serves names of other modules")
+        for node, src, name, bound in _package_imports(mods, m, is_pkg, tree):
+            if bound not in defined:
+                only_imported[m].add(bound)
+            if bound not in used:
+                unused[m].add(bound)
+                found.append(f"{m}:{node.lineno}: imports {name} from {src} and does not use it")
+    callers = dict((m, (p, pkg, trees[m])) for m, (p, pkg) in mods.items())
+    for d in CALLERS:
+        for p in sorted((ROOT / d).rglob("*.py")):
+            if "__pycache__" not in p.parts:
+                callers[".".join(p.relative_to(ROOT).with_suffix("").parts)] = (p, False, ast.parse(p.read_text()))
+    for m, (p, is_pkg, tree) in callers.items():
+        for node, src, name, _ in _package_imports(mods, m, is_pkg, tree):
+            if name in only_imported.get(src, ()):
+                found.append(f"{m}:{node.lineno}: imports {name} through {src}, which only imports it")
+        aliases = _module_aliases(mods, m, is_pkg, tree)
+        for n in ast.walk(tree):
+            if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name) and n.value.id in aliases:
+                src = aliases[n.value.id]
+                # a dependency read (or patched) where the module looks it up is no re-export
+                if n.attr in unused[src] and f"{src}.{n.attr}" not in mods:
+                    found.append(f"{m}:{n.lineno}: reads {n.attr} from {src}, which only imports it")
+    return found
+
+
+def test_the_root_holds_only_the_command_line():
+    assert sorted(p.name for p in (ROOT / PKG).glob("*.py")) == sorted(ROOT_MODULES)
+
+
+def test_every_package_says_what_it_owns():
+    quiet = []
+    for m, (p, is_pkg) in _modules().items():
+        doc = ast.get_docstring(ast.parse(p.read_text())) if is_pkg else None
+        if is_pkg and len((doc or "").split()) < 25:  # a paragraph, not a title
+            quiet.append(m)
+    assert quiet == []
+
+
+def test_the_re_export_check_finds_one(tmp_path, monkeypatch):
+    pkg = tmp_path / PKG
+    (pkg / "a").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "a" / "__init__.py").write_text('"""A."""\n')
+    (pkg / "a" / "home.py").write_text("def f():\n    return 1\n")
+    (pkg / "a" / "facade.py").write_text("from .home import f\n")
+    (pkg / "user.py").write_text("from .a.facade import f\n\nprint(f())\n")
+    monkeypatch.setattr(__import__(__name__), "ROOT", tmp_path)
+    found = _re_exports()
+    assert any("a.facade:1: imports f from dsm_symbolic.a.home and does not use it" in x for x in found)
+    assert any("user:1: imports f through dsm_symbolic.a.facade" in x for x in found)
+
+
+def test_no_module_re_exports_a_name():
+    assert _re_exports() == []
