@@ -33,6 +33,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 
 from dsm_symbolic.reading.modelfile import read as MF  # noqa: E402
+from dsm_symbolic.analysis import analyze as AZ
 from dsm_symbolic.analysis.orbits.shooting import shooting_cycle  # noqa: E402
 
 K1, K2 = 1.5, 1.1
@@ -107,9 +108,9 @@ def scipy_orbit(A, B, C, hb, rtol):
 
 def main():
     m = MF.load_model(Path(__file__).resolve().parents[1] / "examples" / "super_twisting.toml")
-    A, B, C, Cx = (np.asarray(M, float) for M in MF.numeric_matrices(m))
+    A, B, C, Cx = (np.asarray(M, float) for M in AZ.numeric_matrices(m))
     B, C, Cx = B.ravel(), C.ravel(), Cx.ravel()
-    hb = MF.analyze(m, orbit=False)["hb"]
+    hb = AZ.analyze(m, orbit=False)["hb"]
     ref = shooting_cycle(A, B, C, Cx, kind="super_twisting", k1=K1, k2=K2, hb=hb, steps=3200)
     print(f"reference (shooting, 6400 steps): w = {ref['frequency']:.12g} rad/s, "
           f"a = {ref['amplitude']:.12g}  (error estimate {ref['frequency_error']:.1e}, "

@@ -9,6 +9,7 @@ import functools
 from pathlib import Path
 
 from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.analysis import analyze as AZ
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
@@ -18,4 +19,4 @@ def analysis(name, overrides=()):
     """``(model, report)`` of ``examples/<name>``: :func:`dsm_symbolic.reading.modelfile.read.analyze` of the
     file loaded with ``overrides`` (sorted ``(key, value)`` pairs), once per arguments."""
     m = MF.load_model(EXAMPLES / name, overrides=dict(overrides) or None)
-    return m, MF.analyze(m)
+    return m, AZ.analyze(m)

@@ -29,7 +29,7 @@ def test_no_library_module_imports_the_first_paper_and_only_the_loader_imports_a
                 offenders.append(str(path.relative_to(LIBRARY)))
     assert offenders == []
     loaders = [str(p.relative_to(LIBRARY)) for p in _sources() if "import_module(module" in p.read_text()]
-    assert loaders == ["client.py"]
+    assert loaders == ["verdicts/client.py"]
 
 
 def test_no_label_claim_id_or_anchor_of_the_first_paper_occurs_in_the_library():

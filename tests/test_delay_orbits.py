@@ -21,6 +21,7 @@ import mpmath
 import pytest
 
 from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.analysis import analyze as AZ
 
 FIRST_ORDER = """
 [model]
@@ -49,7 +50,7 @@ def closed_form(K, T, theta, d, m):
 
 def analysed(K, T, theta, d):
     text = FIRST_ORDER.format(K=K, T=T, theta=theta, d=d)
-    return MF.analyze(MF.loads_model(text))
+    return AZ.analyze(MF.loads_model(text))
 
 
 CASES = [("2", "0.5", "0.3", "1.5"), ("1", "1", "0.05", "1"), ("5", "0.1", "1", "0.4"),
@@ -72,7 +73,7 @@ def test_first_order_orbits_are_the_closed_forms_and_only_the_slow_one_is_stable
         assert bal["loeb"] > 0
     assert cycles[0]["multipliers_abs"] == []  # one state on the section: nothing to perturb
     assert all(max(c["multipliers_abs"]) > 1 for c in cycles[1:])
-    text = MF.render(r)
+    text = AZ.render(r)
     assert "stable (exact orbit multipliers)" in text and "unstable (exact orbit multipliers)" in text
 
 
@@ -138,9 +139,9 @@ def test_the_map_on_pending_crossings_reduces_to_the_generic_saltation_map_witho
     from dsm_symbolic.analysis.orbits.switching import Segment, _loop, symmetric_orbit
 
     m = MF.load_model(Path(__file__).resolve().parent.parent / "examples" / "relay_delay.toml")
-    r = MF.analyze(m)
+    r = AZ.analyze(m)
     (slow,) = [c for c in r["cycle"] if c["pending_crossings"] == 0]
-    A, B, C, Cx = MF.numeric_matrices(m)
+    A, B, C, Cx = AZ.numeric_matrices(m)
     loop = _loop(A, B, C, Cx, 1.0)
     th = 0.002
     segs = [Segment(-1.0, ("time", th), [(loop.C, 0.0, 1)]),
@@ -164,7 +165,7 @@ kind = "relay"
 
 @pytest.mark.parametrize("theta", ["1/2000", "1/1000000000"])
 def test_small_delays_label_the_slow_balance_stable_and_no_tiny_fast_one_stable(theta):
-    r = MF.analyze(MF.loads_model(TEXTBOOK.format(theta=theta)))
+    r = AZ.analyze(MF.loads_model(TEXTBOOK.format(theta=theta)))
     slow, fast = r["hb"][0], r["hb"][1:]
     assert slow["frequency"] == pytest.approx(2**0.5, rel=2e-3)
     assert slow["stable"] is True and slow["criterion"].startswith("exact orbit")
@@ -246,10 +247,10 @@ def test_other_kinds_with_a_delay_are_undecided_and_say_why():
     from pathlib import Path
 
     text = (Path(__file__).resolve().parent.parent / "examples" / "relay_hysteresis.toml").read_text()
-    r = MF.analyze(MF.loads_model(text.replace("[loop]", '[loop]\ndelay = "0.05"')))
+    r = AZ.analyze(MF.loads_model(text.replace("[loop]", '[loop]\ndelay = "0.05"')))
     assert r["hb"] and all(h["stable"] is None and "Loeb's test is not a criterion" in h["criterion"]
                            for h in r["hb"])
-    assert "stability undecided" in MF.render(r) and "(Loeb)" not in MF.render(r)
+    assert "stability undecided" in AZ.render(r) and "(Loeb)" not in AZ.render(r)
 
 
 @pytest.mark.parametrize("value, message", [("-0.001", "values.theta: theta=-1/1000 must be positive"),
@@ -269,7 +270,7 @@ def test_a_tiny_fast_orbit_agrees_with_a_60_digit_computation():
     """theta = 1e-9 on 1/(s (s+1) (s+2)): the first fast orbit (one pending crossing, sigma of
     order 1e-29) in floats against the same switching condition in mpmath at 60 digits
     (mpmath's expm of the augmented matrix, its LU solve and findroot)."""
-    r = MF.analyze(MF.loads_model(TEXTBOOK.format(theta="1/1000000000")))
+    r = AZ.analyze(MF.loads_model(TEXTBOOK.format(theta="1/1000000000")))
     fast = r["cycle"][1]
     assert fast["pending_crossings"] == 1 and fast["stable"] is False
     assert r["hb"][1]["stable"] is False

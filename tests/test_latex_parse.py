@@ -5,7 +5,8 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from dsm_symbolic.reading import latex as L
+from dsm_symbolic.reading.latex import document as LD
+from dsm_symbolic.reading.latex import convert as LC
 from dsm_symbolic.errors import LabelNotFound, ParseError
 from proofs import symbols as S
 from proofs.anchors import PAPER_ANCHORS
@@ -14,11 +15,11 @@ from proofs.notation import NOTATION
 
 # the paper's displays are read with the paper's notation (the library's reader, the paper's table)
 def parse_math(text, **kw):
-    return L.parse_math(text, symbols=NOTATION, **kw)
+    return LC.parse_math(text, symbols=NOTATION, **kw)
 
 
 def parse_chain(text, **kw):
-    return L.parse_chain(text, symbols=NOTATION, **kw)
+    return LC.parse_chain(text, symbols=NOTATION, **kw)
 
 
 def symbol_for(name):
@@ -26,7 +27,7 @@ def symbol_for(name):
 
 
 def _doc(path):
-    return L.LatexDocument.from_file(path, anchors=PAPER_ANCHORS, notation=NOTATION)
+    return LD.LatexDocument.from_file(path, anchors=PAPER_ANCHORS, notation=NOTATION)
 
 
 ROOT = Path(__file__).resolve().parents[1]

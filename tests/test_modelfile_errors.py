@@ -3,6 +3,8 @@
 import pytest
 
 from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.reading.modelfile import grammar as MG
+from dsm_symbolic.analysis import analyze as AZ
 from dsm_symbolic.errors import DsmError, ModelError, ParseError
 
 SSM = r"""
@@ -47,7 +49,7 @@ def load(text, **kw):
 
 
 def analyze(text, **kw):
-    return MF.analyze(load(text, **kw), orbit=False)
+    return AZ.analyze(load(text, **kw), orbit=False)
 
 
 def one_line(exc):
@@ -160,11 +162,11 @@ def test_bad_values_are_errors(value, msg):
 def test_exact_number_reads_decimals_and_rationals_exactly():
     import sympy as sp
 
-    assert MF.exact_number("0.01") == sp.Rational(1, 100)
-    assert MF.exact_number("-1/100") == sp.Rational(-1, 100)
-    assert MF.exact_number("2e-3") == sp.Rational(1, 500)
-    assert MF.exact_number(0.1) == sp.Rational(1, 10)
-    assert MF.exact_number(3) == 3
+    assert MG.exact_number("0.01") == sp.Rational(1, 100)
+    assert MG.exact_number("-1/100") == sp.Rational(-1, 100)
+    assert MG.exact_number("2e-3") == sp.Rational(1, 500)
+    assert MG.exact_number(0.1) == sp.Rational(1, 10)
+    assert MG.exact_number(3) == 3
 
 
 @pytest.mark.parametrize("tf,msg", [

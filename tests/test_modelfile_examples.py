@@ -14,6 +14,9 @@ import sympy as sp
 from _example_models import analysis
 
 from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic import errors as ERR
+from dsm_symbolic.analysis.orbits import pwl as PWL
+from dsm_symbolic.analysis import analyze as AZ
 from dsm_symbolic.loops import symbols as S
 from proofs.models import paper_dynamic_loop, paper_static_loop
 
@@ -181,7 +184,7 @@ def test_double_integrator_hb_and_stability_conditions():
 
 @pytest.mark.parametrize("c1,which", [("-1", "sliding dynamics"), ("30", "linear part")])
 def test_double_integrator_outside_its_stable_region_is_an_error_naming_the_polynomial(c1, which):
-    with pytest.raises(MF.ModelError, match=f"{which} not Hurwitz"):
+    with pytest.raises(ERR.ModelError, match=f"{which} not Hurwitz"):
         analyzed("double_integrator.toml", c1=c1)
 
 
@@ -210,9 +213,9 @@ def test_hysteresis_orbit_with_a_tiny_threshold_is_the_relay_orbit():
     from dsm_symbolic.analysis.orbits.orbit import limit_cycle
 
     m = MF.load_model(EXAMPLES / "textbook_relay.toml")
-    A, B, C, Cx = MF.numeric_matrices(m)
+    A, B, C, Cx = AZ.numeric_matrices(m)
     lc = limit_cycle(A, B, C, Cx)
-    hy = MF.hysteresis_cycle(A, B, C, Cx, hysteresis=1e-12)
+    hy = PWL.hysteresis_cycle(A, B, C, Cx, hysteresis=1e-12)
     assert hy["half_period"] == pytest.approx(lc.half_period, rel=1e-9)
     assert hy["amplitude"] == pytest.approx(lc.amplitude_sigma, rel=1e-9)
 
@@ -277,7 +280,7 @@ def test_a_new_loop_is_one_toml_file(tmp_path):
     p = tmp_path / "lag.toml"
     p.write_text("[loop]\ntransfer_function = '\\frac{2}{s(s+3)^2}'\n")
     # P(i w) = 2/(i w (3 + i w)^2): -180 deg at w = 3, P(3i) = -1/27, a = 4/(27 pi)
-    (h,) = MF.analyze(MF.load_model(p))["hb"]
+    (h,) = AZ.analyze(MF.load_model(p))["hb"]
     assert h["frequency"] == pytest.approx(3.0, rel=1e-15)
     assert h["amplitude"] == pytest.approx(4 / (27 * float(mpmath.pi)), rel=1e-14)
 

@@ -3,6 +3,9 @@
 import sympy as sp
 
 from dsm_symbolic.verdicts.mutants import run as MU
+from dsm_symbolic.verdicts.mutants import ops as OPS
+from dsm_symbolic.verdicts.mutants import oracle as ORC
+from dsm_symbolic.verdicts.mutants import targets as TGT
 from proofs import symbols as S
 
 K, tau, s, w, ft = S.K, S.tau, S.s, S.omega, S.ftilde
@@ -10,7 +13,7 @@ G_S = -K / (s * (tau * s + 1) ** 2)
 
 
 def ops_of(expr):
-    return {op for op, _, _ in MU.expression_mutants(expr)}
+    return {op for op, _, _ in OPS.expression_mutants(expr)}
 
 
 def test_every_operator_applies_to_the_ssm_transfer_function():
@@ -18,75 +21,75 @@ def test_every_operator_applies_to_the_ssm_transfer_function():
 
 
 def test_no_mutant_equals_the_original_and_none_repeats():
-    muts = [m for _, _, m in MU.expression_mutants(G_S)]
+    muts = [m for _, _, m in OPS.expression_mutants(G_S)]
     assert G_S not in muts
     assert len(muts) == len(set(muts))
 
 
 def test_an_absolute_value_is_dropped():
     e = sp.Abs(S.g - 2 * K) / sp.pi
-    muts = {m for op, _, m in MU.expression_mutants(e) if op == "abs"}
+    muts = {m for op, _, m in OPS.expression_mutants(e) if op == "abs"}
     assert muts == {sp.Abs(S.g - 2 * K).args[0] / sp.pi}  # SymPy writes the argument as 2K - g
 
 
 def test_relation_mutants_swap_the_direction_and_the_strictness():
     rel = 2 * ft**2 - 5 * ft + 2 > 2 * (1 - ft)
-    muts = {m for op, _, m in MU.relation_mutants(rel) if op == "relation"}
+    muts = {m for op, _, m in OPS.relation_mutants(rel) if op == "relation"}
     assert sp.Lt(rel.lhs, rel.rhs, evaluate=False) in muts
     assert sp.Ge(rel.lhs, rel.rhs, evaluate=False) in muts
 
 
 def test_matrix_targets_mutate_entries_and_swap_rows():
-    t = MU.Target("m", None, "equal", sp.Matrix([[0, 1], [-1 / tau**2, -2 / tau]]),
+    t = TGT.Target("m", None, "equal", sp.Matrix([[0, 1], [-1 / tau**2, -2 / tau]]),
                   sp.Matrix([[0, 1], [-1 / tau**2, -2 / tau]]), ())
-    ops = {m.operator for m in MU.mutants_of(t)}
+    ops = {m.operator for m in OPS.mutants_of(t)}
     assert "swap" in ops and "coefficient" in ops
 
 
 def test_oracle_finds_a_changed_coefficient_false_at_an_exact_point():
-    truth, why = MU.oracle_equal(-2 * K / (s * (tau * s + 1) ** 2), G_S, (K > 0, tau > 0))
+    truth, why = ORC.oracle_equal(-2 * K / (s * (tau * s + 1) ** 2), G_S, (K > 0, tau > 0))
     assert truth is False and "differs at" in why
 
 
 def test_oracle_accepts_an_even_power_with_a_negated_base():
     e = -K / (s * (-tau * s - 1) ** 2)
-    truth, _ = MU.oracle_equal(e, G_S, (K > 0, tau > 0))
+    truth, _ = ORC.oracle_equal(e, G_S, (K > 0, tau > 0))
     assert truth is True
 
 
 def test_oracle_tells_radical_expressions_apart_rigorously():
-    truth, _ = MU.oracle_equal(sp.sqrt(1 - 3 * ft), sp.sqrt(1 - 2 * ft), (ft < 0,))
+    truth, _ = ORC.oracle_equal(sp.sqrt(1 - 3 * ft), sp.sqrt(1 - 2 * ft), (ft < 0,))
     assert truth is False
-    truth, _ = MU.oracle_equal(sp.sqrt(4 - 8 * ft) / 2, sp.sqrt(1 - 2 * ft), (ft < 0,))
+    truth, _ = ORC.oracle_equal(sp.sqrt(4 - 8 * ft) / 2, sp.sqrt(1 - 2 * ft), (ft < 0,))
     assert truth is True
 
 
 def test_oracle_for_inequalities_uses_a_counterexample_or_sympys_solver():
-    truth, why = MU.oracle_holds(sp.sqrt(1 - 2 * ft) > 2, (ft < 0,))
+    truth, why = ORC.oracle_holds(sp.sqrt(1 - 2 * ft) > 2, (ft < 0,))
     assert truth is False and why.startswith("counterexample")
-    truth, why = MU.oracle_holds(2 * ft**2 - 5 * ft + 2 >= 2 * (1 - ft), (ft < 0,))
+    truth, why = ORC.oracle_holds(2 * ft**2 - 5 * ft + 2 >= 2 * (1 - ft), (ft < 0,))
     assert truth is True and "solve_univariate_inequality" in why
 
 
 def test_a_sign_flipped_transfer_function_is_killed_by_the_checker():
-    t = MU.Target("eq:SMC_SOL_transfer_function", None, "equal", G_S, G_S, (K > 0, tau > 0))
-    m = MU.Mutant(t, -G_S, "sign", "negate the whole side")
+    t = TGT.Target("eq:SMC_SOL_transfer_function", None, "equal", G_S, G_S, (K > 0, tau > 0))
+    m = OPS.Mutant(t, -G_S, "sign", "negate the whole side")
     MU.decide_truth(m)
     MU.check(m)
     assert m.truth is False and m.verdict == "REFUTED" and MU.classify(m) == "killed"
 
 
 def test_an_equivalent_mutant_is_accepted_by_the_checker():
-    t = MU.Target("eq:SMC_SOL_transfer_function", None, "equal", G_S, G_S, (K > 0, tau > 0))
-    m = MU.Mutant(t, -K / (s * (-tau * s - 1) ** 2), "sign", "base negated")
+    t = TGT.Target("eq:SMC_SOL_transfer_function", None, "equal", G_S, G_S, (K > 0, tau > 0))
+    m = OPS.Mutant(t, -K / (s * (-tau * s - 1) ** 2), "sign", "base negated")
     MU.decide_truth(m)
     MU.check(m)
     assert m.truth is True and MU.classify(m) == "accepted"
 
 
 def test_classification_separates_false_verified_from_survivors():
-    t = MU.Target("x", None, "equal", K, K, ())
-    m = MU.Mutant(t, 2 * K, "coefficient", "")
+    t = TGT.Target("x", None, "equal", K, K, ())
+    m = OPS.Mutant(t, 2 * K, "coefficient", "")
     m.truth, m.verdict = False, "VERIFIED"
     assert MU.classify(m) == "false-verified"
     m.verdict = "UNDECIDED"
@@ -96,9 +99,9 @@ def test_classification_separates_false_verified_from_survivors():
 
 
 def test_the_report_is_ok_only_without_survivors_and_false_verified():
-    t = MU.Target("x", None, "equal", K, K, ())
-    good = MU.Mutant(t, 2 * K, "coefficient", "", truth=False, verdict="REFUTED")
-    bad = MU.Mutant(t, 3 * K, "coefficient", "", truth=False, verdict="VERIFIED")
+    t = TGT.Target("x", None, "equal", K, K, ())
+    good = OPS.Mutant(t, 2 * K, "coefficient", "", truth=False, verdict="REFUTED")
+    bad = OPS.Mutant(t, 3 * K, "coefficient", "", truth=False, verdict="VERIFIED")
     assert MU.report([good], total=1, seconds=0, targets=[t])["ok"] is True
     rep = MU.report([good, bad], total=2, seconds=0, targets=[t])
     assert rep["ok"] is False and rep["counts"]["false-verified"] == 1 and rep["kill_rate"] == 0.5

@@ -9,6 +9,8 @@ import os
 import pytest
 
 from dsm_symbolic.verdicts.mutants import run as MU
+from dsm_symbolic.verdicts.mutants import ops as OPS
+from dsm_symbolic.verdicts.mutants import targets as TGT
 
 #: survivors the checker is known to leave, matched on its method text, with the reason.
 #: (Empty: the one gap, differences holding sign(sigma), is closed in decide._equal_with_opaque_sign.)
@@ -17,12 +19,12 @@ KNOWN_GAPS = {}
 
 @pytest.fixture(scope="module")
 def targets(paper_context, paper_results):
-    return MU.paper_targets(paper_context, results=list(paper_results.values()))
+    return TGT.paper_targets(paper_context, results=list(paper_results.values()))
 
 
 def test_the_paper_yields_at_least_200_mutants_of_its_printed_claims(targets):
     assert len(targets) >= 20
-    assert sum(len(MU.mutants_of(t)) for t in targets) >= 200
+    assert sum(len(OPS.mutants_of(t)) for t in targets) >= 200
     assert {t.kind for t in targets} == {"equal", "holds"}
 
 

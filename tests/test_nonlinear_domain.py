@@ -13,6 +13,7 @@ from dsm_symbolic.loops import symbols as S
 from dsm_symbolic.errors import DomainError, DsmError, ModelError
 from dsm_symbolic.analysis.describing.base import Nonlinearity
 from dsm_symbolic.analysis.hb import balance as BAL
+from dsm_symbolic.analysis.hb import core as HBC
 
 R = sp.Rational
 EPS = R(1, 10**6)
@@ -284,7 +285,7 @@ def test_the_dead_zone_has_no_balance_when_the_loop_gain_is_too_small():
 def test_no_solution_outside_the_domain_survives_the_check():
     nl = Nonlinearity("dead_zone_relay", dead_zone=R(1, 2))
     fake = [{"amplitude": 0.25}, {"amplitude": 0.5}, {"amplitude": 0.75}]
-    assert [e for e in fake if BAL._in_domain(nl, e)] == [{"amplitude": 0.75}]
+    assert [e for e in fake if HBC._in_domain(nl, e)] == [{"amplitude": 0.75}]
 
 
 @pytest.mark.parametrize("kind,params,lo", [

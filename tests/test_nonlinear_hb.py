@@ -8,6 +8,7 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.analysis import analyze as AZ
 from dsm_symbolic.loops import symbols as S
 from dsm_symbolic.analysis.describing.base import Nonlinearity
 from dsm_symbolic.analysis.hb import balance as BAL
@@ -124,7 +125,7 @@ def test_power_relay_amplitude_is_the_closed_form_with_gamma_functions():
 
 def test_relay_with_delay_balances_where_the_delayed_phase_is_minus_pi():
     m = MF.load_model(EXAMPLES / "relay_delay.toml")
-    r = MF.analyze(m, orbit=False)
+    r = AZ.analyze(m, orbit=False)
     h = r["hb"][0]
     th, T = 0.002, 0.01
 
@@ -144,10 +145,10 @@ def test_relay_with_delay_balances_where_the_delayed_phase_is_minus_pi():
 
 
 def test_hysteresis_with_delay_lowers_the_frequency():
-    base = MF.analyze(MF.load_model(EXAMPLES / "relay_hysteresis.toml"), orbit=False)["hb"][0]
+    base = AZ.analyze(MF.load_model(EXAMPLES / "relay_hysteresis.toml"), orbit=False)["hb"][0]
     text = (EXAMPLES / "relay_hysteresis.toml").read_text()
     text = text.replace("[loop]", "[loop]\ndelay = \"0.05\"")
-    delayed = MF.analyze(MF.loads_model(text), orbit=False)["hb"][0]
+    delayed = AZ.analyze(MF.loads_model(text), orbit=False)["hb"][0]
     assert delayed["frequency"] < base["frequency"]
 
 
@@ -180,7 +181,7 @@ def test_small_delay_finds_the_slow_balance_near_the_delay_free_one():
     # delay-free: Im P(i w) = 0 at w = sqrt 2, P(i sqrt 2) = -1/6, so a = 4 (1/6)/pi = 2/(3 pi);
     # theta = 5e-4 puts the slow root at w theta = 7e-4, below the old search start of 1e-3
     m = MF.loads_model(TEXTBOOK_DELAYED)
-    hb = MF.analyze(m, orbit=False)["hb"]
+    hb = AZ.analyze(m, orbit=False)["hb"]
     im, re = textbook_im_re(mpmath.mpf(1) / 2000)
     with mpmath.workdps(40):
         w = mpmath.findroot(im, mpmath.sqrt(2))
@@ -199,7 +200,7 @@ def test_small_delay_finds_the_slow_balance_near_the_delay_free_one():
 @pytest.mark.parametrize("theta", [R(1, 10**6), R(1, 10**9)])
 def test_tiny_delays_converge_to_the_delay_free_balance_and_label_no_fast_branch_stable(theta):
     text = TEXTBOOK_DELAYED.replace('theta = "1/2000"', f'theta = "{theta}"')
-    hb = MF.analyze(MF.loads_model(text), orbit=False)["hb"]
+    hb = AZ.analyze(MF.loads_model(text), orbit=False)["hb"]
     slow, fast = hb[0], hb[1:]
     # the slow root moves by O(theta) from the delay-free w = sqrt 2, a = 2/(3 pi)
     assert slow["frequency"] == pytest.approx(2**0.5, rel=10 * float(theta))

@@ -10,6 +10,7 @@ import pytest
 from _example_models import analysis
 
 from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.analysis import analyze as AZ
 from dsm_symbolic.errors import DsmError, ModelError
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
@@ -79,11 +80,20 @@ def test_cli_exits_2_on_a_bad_kind_key(tmp_path, capsys):
     assert "twisting needs c1 > c2" in err and len(err.strip().splitlines()) == 1
 
 
-def test_public_names_stay_importable_from_modelfile():
-    for name in ("model_from_dict", "load_model", "loads_model", "Model", "analyze", "render",
-                 "parse_expression", "exact_number", "Nonlinearity", "hysteresis_cycle",
-                 "saturation_cycle", "numeric_matrices", "hb_solutions", "stability"):
-        assert hasattr(MF, name), name
+def test_public_names_are_importable_from_the_module_where_they_live():
+    import importlib
+
+    homes = {"dsm_symbolic.reading.modelfile.read": ("model_from_dict", "load_model", "loads_model", "Model"),
+             "dsm_symbolic.reading.modelfile.grammar": ("parse_expression", "exact_number"),
+             "dsm_symbolic.analysis.analyze": ("analyze", "render", "numeric_matrices"),
+             "dsm_symbolic.analysis.describing.base": ("Nonlinearity",),
+             "dsm_symbolic.analysis.orbits.pwl": ("hysteresis_cycle", "saturation_cycle"),
+             "dsm_symbolic.analysis.hb.balance": ("hb_solutions",),
+             "dsm_symbolic.analysis.stability.loop": ("stability",)}
+    for mod, names in homes.items():
+        m = importlib.import_module(mod)
+        for name in names:
+            assert getattr(m, name).__module__ == mod, (mod, name)
     nl = MF.load_model(EXAMPLES / "super_twisting.toml").nonlinearity
     N = complex(nl.describing_function(a=1, omega=2))
     assert N.imag == pytest.approx(-4 * 1.1 / (float(mpmath.pi) * 2), rel=1e-15)
@@ -143,7 +153,7 @@ def test_every_new_example_analyses_with_a_balance_and_an_orbit(name):
     _, r = analysis(name)  # analysed once per test process (tests/_example_models.py)
     assert r["hb"] and r["cycle"] and not r["cycle_note"]
     assert any(h["stable"] for h in r["hb"])
-    text = MF.render(r)
+    text = AZ.render(r)
     assert "HB: w =" in text and "orbit" in text
 
 

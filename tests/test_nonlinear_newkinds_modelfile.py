@@ -12,6 +12,7 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.analysis import analyze as AZ
 from dsm_symbolic.errors import DsmError, ModelError, ParseError
 from dsm_symbolic.analysis.describing import fourier
 
@@ -134,7 +135,7 @@ def residual(P, N, w, a):
 
 def test_backlash_example_balances_match_python_control():
     m = MF.load_model(EXAMPLES / "backlash.toml")
-    res = MF.analyze(m)
+    res = AZ.analyze(m)
     sols = res["hb"]
     assert len(sols) == 2 and [s["stable"] for s in sols] == [False, True]
     P = P_of(m)
@@ -150,7 +151,7 @@ def test_backlash_example_balances_match_python_control():
 
 def test_static_example_balance_matches_python_control():
     m = MF.load_model(EXAMPLES / "static_piecewise.toml")
-    sols = MF.analyze(m, orbit=False)["hb"]
+    sols = AZ.analyze(m, orbit=False)["hb"]
     assert len(sols) == 1 and sols[0]["frequency_exact"] == "sqrt(2)" and sols[0]["stable"]
 
     def F(x):
@@ -173,14 +174,14 @@ def test_single_valued_balances_match_python_control(nl, pc):
     # a third-order loop (a crossing of the real axis): 12/(s (s + 1)(s + 2)), or an unstable one
     m = MF.loads_model(LOOP.format(extra="", nl=nl)
                        .replace("\\\\frac{K}{s (s + 1)}", "\\\\frac{12}{s (s + 1)(s + 2)}"))
-    res = MF.analyze(m)
+    res = AZ.analyze(m)
     sols = res["hb"]
     assert len(sols) == 1 and sols[0]["frequency_exact"] == "sqrt(2)"
     N = lambda a: complex(np.asarray(ct.describing_function(pc, a, num_points=20000)).ravel()[0])  # noqa: E731
     assert residual(P_of(m), N, sols[0]["frequency"], sols[0]["amplitude"]) < 1e-4
     if "asymmetric" in nl:
         assert "not odd" in sols[0]["note"] and "bias" in res["nonlinearity"]
-        assert "note: the element is not odd" in MF.render(res)
+        assert "note: the element is not odd" in AZ.render(res)
 
 
 def test_three_level_balance_matches_python_control():
@@ -189,7 +190,7 @@ def test_three_level_balance_matches_python_control():
     m = MF.loads_model(LOOP.format(extra="", nl='kind = "three_level_relay"\ndead_zone = "0.1"\n'
                                                 'hysteresis = "0.05"')
                        .replace("\\\\frac{K}{s (s + 1)}", "\\\\frac{12}{s (s + 1)(s + 2)}"))
-    sols = MF.analyze(m, orbit=False)["hb"]
+    sols = AZ.analyze(m, orbit=False)["hb"]
     assert len(sols) == 1 and sols[0]["stable"]
 
     def N(a):

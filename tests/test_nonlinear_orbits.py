@@ -17,6 +17,7 @@ from _example_models import analysis
 from scipy.linalg import expm
 
 from dsm_symbolic.reading.modelfile import read as MF
+from dsm_symbolic.analysis import analyze as AZ
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
@@ -27,7 +28,7 @@ def analyzed(name):
 
 
 def matrices(m):
-    A, B, C, Cx = MF.numeric_matrices(m)
+    A, B, C, Cx = AZ.numeric_matrices(m)
     return np.asarray(A, float), np.ravel(B), np.ravel(C), np.ravel(Cx)
 
 
@@ -84,7 +85,7 @@ def test_generic_switching_solver_reproduces_the_relay_orbit_and_its_multipliers
     from dsm_symbolic.analysis.orbits.switching import relay_cycle
 
     m = MF.load_model(EXAMPLES / "textbook_relay.toml")
-    A, B, C, Cx = MF.numeric_matrices(m)
+    A, B, C, Cx = AZ.numeric_matrices(m)
     lc = limit_cycle(A, B, C, Cx)
     got = relay_cycle(A, B, C, Cx, guesses=[lc.half_period * 1.05])
     assert got["half_period"] == pytest.approx(lc.half_period, rel=1e-12)

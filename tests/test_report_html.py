@@ -8,6 +8,8 @@ import sympy as sp
 
 from dsm_symbolic.verdicts.registry import to_json
 from dsm_symbolic.outputs import report as R
+from dsm_symbolic.outputs import report_sides as RS
+from dsm_symbolic.outputs import report_table as RT
 from dsm_symbolic.outputs.mathml import normalize_tex, tex_to_mathml
 from _samples import sample_results
 from dsm_symbolic.outputs.source import entries_from_json, entries_from_results
@@ -62,7 +64,7 @@ def test_errata_list_the_printed_and_the_corrected_form(page):
 
 def test_methods_certificates_and_dependencies_are_shown(entries, page):
     for e in entries:
-        assert R._e(e.method) in page
+        assert RS._e(e.method) in page
     assert "Rests on" not in page or "href='#claim-" in page
 
 
@@ -85,7 +87,7 @@ def test_table_one_has_every_column_from_the_table_claims():
     from proofs.table import report_layout
 
     layout = report_layout()
-    rows = R.table_one(es, layout)
+    rows = RT.table_one(es, layout)
     assert [t for t, _ in rows] == ["SSM, τ = 0.01 s", "DSM, τ = 0.1 s"]
     for _, cells in rows:
         assert set(cells) == {"sigma-hb", "sigma-sim", "x-hb", "x-sim"}

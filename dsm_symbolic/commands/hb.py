@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ._numeric import add_loop_arguments, describe, emit, fmt, loop_arrays, loops, parameters
+from ._numeric import add_loop_arguments, describe, emit, loop_arrays, loops, parameters
 
 
 def register(subparsers):

@@ -33,11 +33,12 @@ def run(args):
     from pathlib import Path
 
     from ..verdicts.mutants import run as MU
+    from ..verdicts.mutants.targets import paper_targets
     from ..errors import DsmError
 
     if args.sample is not None and args.sample < 1:
         raise DsmError(f"--sample={args.sample} must be positive")
-    targets = MU.paper_targets()
+    targets = paper_targets()
     if args.claim:
         known = {t.claim_id for t in targets}
         unknown = [c for c in args.claim if c not in known]

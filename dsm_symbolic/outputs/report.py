@@ -28,8 +28,7 @@ from .printing import paper_latex
 from .report_assets import _CSS, _FILTER_JS, _SELFCHECK_JS
 from .report_sides import (_badge, _corrected_side, _derived_side, _e, _inline_math,  # noqa: F401
                            _json_block, _math_or_source, _paper_side)
-from .report_table import (TableLayout, _computed_table_html, _decimal, _explain_html,  # noqa: F401
-                           _flat, _fmt, _number, _table_one_html, _table_rows, table_one)
+from .report_table import _explain_html, _flat, _table_one_html, _table_rows, table_one
 from .source import totals_of
 
 VERDICTS = ("VERIFIED", "REFUTED", "ERRATUM", "UNDECIDED", "NOT-CHECKABLE")

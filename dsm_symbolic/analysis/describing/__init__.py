@@ -1,12 +1,9 @@
-"""Nonlinearities of sliding-mode loops as objects: definition, describing function, analysis.
+"""Describing functions: the switching element of a loop as one object, with its definition,
+its describing function over its whole domain and its exact first harmonic.
 
-:mod:`.base` holds :class:`Nonlinearity`, :mod:`.family` the registry of kinds; one module per family
-(:mod:`.relays`, :mod:`.saturation`, :mod:`.power`, :mod:`.twisting`) derives its describing
-function; :mod:`.balance` solves the harmonic-balance equation for every kind (with Loeb's
-test), :mod:`.delay` with an input delay, and :mod:`.analysis` assembles ``dsm analyze``.
+:mod:`.base` holds :class:`~.base.Nonlinearity`, :mod:`.family` the registry of kinds; one module
+per family (:mod:`.relays`, :mod:`.saturation`, :mod:`.power`, :mod:`.twisting`,
+:mod:`.piecewise_kinds`, :mod:`.hysteretic`) derives its describing function; :mod:`.fourier`
+computes the first harmonic of a piecewise-polynomial element and :mod:`.domain` where each
+formula holds.  Harmonic balance with these elements is :mod:`dsm_symbolic.analysis.hb`.
 """
-
-from .base import Nonlinearity, kinds
-from .family import FAMILIES, Family
-
-__all__ = ["FAMILIES", "Family", "Nonlinearity", "kinds"]

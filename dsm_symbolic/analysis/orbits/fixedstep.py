@@ -35,7 +35,7 @@ import math
 import numpy as np
 
 from ...errors import NumericError
-from .searchspace import MEASURES, METHODS  # noqa: F401 - re-exported
+from .searchspace import METHODS
 
 try:  # a compiled kernel when Numba is there; the same code in Python otherwise (slow)
     from numba import njit, prange

@@ -47,10 +47,9 @@ import numpy as np
 
 from ...errors import NumericError
 from ._linear import RelayLoop, as_loop
-from .sim_event import _event, _hermite_root, _initial_input  # noqa: F401  (re-exported)
-from .sim_fixed import _fixed, _step_matrices  # noqa: F401
-from .sim_measure import (_antisymmetric, _event_measure, _fixed_measure, _fundamentals,  # noqa: F401
-                          _steady_index, _window, fundamental)
+from .sim_event import _event
+from .sim_fixed import _fixed
+from .sim_measure import _event_measure, _fixed_measure
 from .sim_result import SimulationResult
 
 METHODS = ("event", "euler", "rk4")

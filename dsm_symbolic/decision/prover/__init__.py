@@ -13,37 +13,10 @@ In any number of variables (the default beyond two), two decision procedures on 
 form (:mod:`.polyform`), which must agree as well: ``qepcad`` (QEPCAD B, :mod:`.qepcad`) and
 ``z3`` (nlsat, :mod:`.z3nlsat`); :mod:`.qe` runs them as methods and computes regions.
 
-Public API::
+Entry points, each imported from its module::
 
-    from dsm_symbolic.decision.prover import prove, ProofResult, classify_region, RegionMap
+    from dsm_symbolic.decision.prover.core import prove
+    from dsm_symbolic.decision.prover.result import ProofResult, MethodResult
+    from dsm_symbolic.decision.prover.region import classify_region, RegionMap
     res = prove(statement, assumptions=(), methods=None, max_depth=None, timeout=None)
-
-The submodules are imported on first use, so ``import dsm_symbolic.decision.prover`` stays light.
 """
-
-from __future__ import annotations
-
-__all__ = ["prove", "ProofResult", "MethodResult", "classify_region", "RegionMap"]
-
-_WHERE = {
-    "prove": ("core", "prove"),
-    "ProofResult": ("result", "ProofResult"),
-    "MethodResult": ("result", "MethodResult"),
-    "classify_region": ("region", "classify_region"),
-    "RegionMap": ("region", "RegionMap"),
-}
-
-
-def __getattr__(name):
-    if name in _WHERE:
-        import importlib
-
-        mod, attr = _WHERE[name]
-        value = getattr(importlib.import_module(f"{__name__}.{mod}"), attr)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(list(globals()) + __all__)

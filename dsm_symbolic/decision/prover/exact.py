@@ -22,13 +22,10 @@ import sympy as sp
 from flint import fmpq, fmpq_poly
 
 from . import logic as L
-from .exact_signs import (  # noqa: F401  (re-exported: the original names of this module)
-    NEG, POS, ZERO, PolyRegistry, SignFormulas, _innermost_piecewise, _RadRing, _rewrite_radicands, _Timeout,
-    _Unsupported,
-)
+from .exact_signs import PolyRegistry, SignFormulas, _Timeout
 from .numberfield import NumberField, fiber_cells
 from .numbers import estr, qstr
-from .result import NOT_APPLICABLE, MethodResult
+from .result import MethodResult
 from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED
 from .univariate import ExactFailure, LineDecomposition, sgn
 
@@ -418,4 +415,4 @@ def _ycell_dict(yc, sig, status):
     return d
 
 
-__all__ = ["ExactMethod", "NOT_APPLICABLE"]
+__all__ = ["ExactMethod"]

@@ -42,9 +42,9 @@ from .exprs import (
     collect_generators,
     rationalize_floats,
 )
-from .facts import Facts, _bmax  # noqa: F401  (re-exported: the original names of this module)
+from .facts import Facts
 from .numbers import INF, Bound, Undefined, constant_sign, to_fraction
-from .problem import _REL_CLASS, Atom, Factor, Problem, Reduction, _pick, make_relation  # noqa: F401
+from .problem import Atom, Factor, Problem, Reduction, make_relation
 
 MAX_VARIABLES = 2
 

@@ -37,10 +37,9 @@ from flint import arb, ctx, fmpq, fmpq_poly
 
 from . import logic as L
 from .exprs import exact_value
-from .interval_boxes import (VarMap, _Box, _frac, _horner_bound, _identically_zero,  # noqa: F401
-                             _innermost, _normalize_at_infinity)
+from .interval_boxes import VarMap, _Box, _frac
 from .interval_enclosure import _Enclosures
-from .interval_factors import MAX_ORDER, _FactorSigns  # noqa: F401
+from .interval_factors import _FactorSigns
 from .numbers import Undefined, constant_sign, qstr, simplest_between, to_fmpq
 from .result import NOT_APPLICABLE, MethodResult
 from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED

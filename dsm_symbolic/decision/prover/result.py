@@ -5,11 +5,10 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 
-from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED
 
 NOT_APPLICABLE = "NOT-APPLICABLE"
 
-__all__ = ["MethodResult", "ProofResult", "VERIFIED", "REFUTED", "UNDECIDED", "NOT_APPLICABLE"]
+__all__ = ["MethodResult", "ProofResult", "NOT_APPLICABLE"]
 
 
 @dataclass

@@ -24,16 +24,9 @@ Beyond identities and inequalities (:class:`CoqItem`, :class:`CoqCounterexample`
 True
 """
 
-from .items import REDUCTION_KINDS, CoqCounterexample, CoqItem, NoLemma
-from .numbers import CoqRounding
-from .printer import CoqPrinter, NotExportable, coq_ident, coq_names, exportable, lemma_ident
-from .runner import check, coq_version, export, find_coqc, require_coqc
+from .runner import check, export
 
-__all__ = [
-    "CoqItem", "CoqCounterexample", "CoqRounding", "NoLemma", "REDUCTION_KINDS", "export", "check", "exportable",
-    "CoqPrinter", "NotExportable", "coq_ident", "coq_names", "lemma_ident", "coq_version",
-    "find_coqc", "require_coqc", "verify",
-]
+__all__ = ["verify"]
 
 
 def verify(items, outdir, timeout=60, jobs=None):

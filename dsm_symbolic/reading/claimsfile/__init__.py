@@ -5,11 +5,6 @@ compiled into the claim machinery of ``make proofs`` (:mod:`dsm_symbolic.verdict
 its runner, so verdicts, certificates, the table, JSON, report and LaTeX export are the same.
 Schema: :mod:`.schema` and ``docs/CLAIMS_FILE.md``.
 
-Public API: :func:`compile_file` (``(registry, context)``), :func:`find_claims_file`,
-:func:`run_check` (the ``dsm check`` command), :class:`ClaimsFileError`.
+Entry points: :func:`.build.compile_file` (``(registry, context)``), :func:`.build.find_claims_file`,
+:func:`.build.run_check` (the ``dsm check`` command), :class:`.schema.ClaimsFileError`.
 """
-
-from .build import ClaimsContext, compile_file, find_claims_file, run_check
-from .schema import ClaimsFileError
-
-__all__ = ["ClaimsContext", "ClaimsFileError", "compile_file", "find_claims_file", "run_check"]

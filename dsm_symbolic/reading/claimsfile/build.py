@@ -11,7 +11,7 @@ from ...verdicts.registry import Claim, Registry, Verdict
 from ...errors import DsmError, LabelNotFound
 from . import readings, schema
 from .kinds import ALGEBRA
-from .locate import AnchorSpec, anchor_for, locate, row_pieces
+from .locate import anchor_for, locate, row_pieces
 from .loopkinds import LOOP_KINDS
 from .errata import with_correction
 from .hurwitz import hurwitz, sliding_dynamics

@@ -55,10 +55,7 @@ from .chain import Chain, _ChainSplit
 from .constructs import _Constructs
 from .names import Notation
 from .scan import _Scan
-from .tables import (_CALL_FUNCS, _CLOSERS, _DELIMS, _FRACS, _FUNCS, _MATRIX_ENVS,  # noqa: F401
-                     _NOISE, _OPENERS, _REL_BUILD, _RIGHT_DELIMS, _TOP, CONNECTIVES,
-                     MAX_MATRIX_POWER, MAX_NUMBER_BITS, MAX_POWER_BITS, MAX_TERMS,
-                     MAX_TOTAL_BITS, RELATIONS, SPLITTERS)
+from .tables import _NOISE, _TOP, MAX_MATRIX_POWER, MAX_NUMBER_BITS, MAX_POWER_BITS, MAX_TOTAL_BITS
 from . import l2s
 from .skeleton import read as read_skeleton
 from .tokens import Where, tokenize

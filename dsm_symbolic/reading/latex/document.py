@@ -9,7 +9,7 @@ import sympy as sp
 
 from ...errors import LabelNotFound, ParseError
 from .anchors import Anchor
-from .display import StateSpace, Display, _blank, _split_commas  # noqa: F401  (re-exported)
+from .display import Display, _blank, _split_commas
 from .source import MATH_ENVS, NESTED_ENVS, scan, split_rows
 from .tokens import Where
 

@@ -103,13 +103,8 @@ import sympy as sp
 
 from ...loops import symbols as S
 from ...errors import ModelError, ParseError
-from .grammar import (MAX_BITS, MAX_DEGREE, MAX_DIGITS, MAX_EXPONENT,  # noqa: F401
-                      MAX_FILE_BYTES, MAX_ORDER, MAX_SYMBOLS, MAX_TEXT, _NUMBER,
-                      _check_keys, _fail, _latex, _prefix, _shape_error, _show,
-                      _type_name, _walk_check, degree_bound, exact_number, parse_expression,
-                      read_matrix, read_transfer_function)
-from .nonlinearity import NONLIN_KINDS  # noqa: F401  (re-exported)
-from .nonlinearity import positive_parameter as _positive_parameter  # noqa: F401
+from .grammar import (MAX_FILE_BYTES, MAX_ORDER, MAX_SYMBOLS, _check_keys, _fail, _prefix, _shape_error,
+                      _show, _type_name, exact_number, parse_expression, read_matrix, read_transfer_function)
 from .nonlinearity import read_nonlinearity as _read_nonlinearity
 from ...analysis.describing.base import Nonlinearity  # noqa: F401
 
@@ -527,14 +522,3 @@ def _read_loop(table, m):
     if m.loop_tf == 0:
         _fail(where, "the transfer function C (sI - A)^{-1} B is zero: the switching element "
                      "does not see its own output")
-
-
-# --------------------------------------------------------------------------- analysis (moved)
-# Re-exported so that ``modelfile.analyze`` and friends keep working; the analysis lives in
-# the modules named in the module docstring.
-from ...analysis.hb.core import CONVENTION
-from ...analysis.analyze import analyze, numeric_matrices, render  # noqa: E402,F401
-from ...analysis.hb.balance import hb_solutions  # noqa: E402,F401
-from ...analysis.orbits.pwl import hysteresis_cycle, saturation_cycle  # noqa: E402,F401
-from ...analysis.stability.loop import (hurwitz_expressions, sliding_dynamics_polynomial,  # noqa: E402,F401
-                                        stability)

@@ -35,13 +35,8 @@ import random
 import time
 
 from ..registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED
-from .ops import (_RELFLIP, _WEAK, Mutant, _positions, _replace, _short, expression_mutants,  # noqa: F401
-                  mutants_of, relation_mutants)
-from .oracle import (BY_PROVER, UNDEFINED, _bad, _certainly_nonzero, _domain_of, _domain_ok,  # noqa: F401
-                     _interval_domain, _near_roots, _real_at, _relation_at, _sample_value, _value,
-                     oracle_equal, oracle_holds, sample_points)
-from .targets import (_OPS, Target, _is_plain, _norm, _printed, paper_targets,  # noqa: F401
-                      targets_from_results)
+from .ops import mutants_of
+from .oracle import BY_PROVER, UNDEFINED, oracle_equal, oracle_holds
 
 # --------------------------------------------------------------------------- the checker
 
