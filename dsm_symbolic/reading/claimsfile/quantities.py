@@ -24,7 +24,7 @@ balance condition holds (decided by the prover at the number; a condition left o
 count open); exactly one must remain.  ``hurwitz =
 [models]`` adds, at the point, the Routh-Hurwitz conditions of the loop's characteristic
 polynomial ``det(sI - A)`` with its roots at ``s = 0`` divided out
-(:func:`.hurwitz.loop_polynomial`, the ``hurwitz`` kind's ``loop``: a mode the transfer function
+(:func:`dsm_symbolic.analysis.stability.polynomials.loop_polynomial`, the ``hurwitz`` kind's ``loop``: a mode the transfer function
 cancels is still a mode), so that a witness is also an admissible design.
 """
 
@@ -128,7 +128,7 @@ def compile_hurwitz(c, ctx, where):
     def conditions(point):
         from ...analysis.stability.routh import hurwitz_conditions
         from . import loops as L
-        from .hurwitz import loop_polynomial
+        from ...analysis.stability.polynomials import loop_polynomial
 
         out = []
         for pm in pms:
