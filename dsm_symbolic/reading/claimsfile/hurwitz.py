@@ -45,6 +45,14 @@ from ...analysis.stability.polynomials import POLYNOMIALS, hurwitz_condition, mo
 CONDITIONS = ("iff", "sufficient", "necessary")
 
 
+def _hurwitz_condition(poly, s, where):
+    """:func:`hurwitz_condition`, its error a claims-file error naming the claim."""
+    try:
+        return hurwitz_condition(poly, s)
+    except DsmError as exc:
+        raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
+
+
 def without_sign(statement):
     """``statement`` with every ``sign(x)`` removed by an exact case split.
 
@@ -152,7 +160,7 @@ class _HurwitzClaim:
         N, pm, s, name, mode = self.N, self.pm, self.s, self.name, self.mode
         A = self.assume(ctx_)
         d = self.derived()
-        conds, H = hurwitz_condition(d, s)
+        conds, H = _hurwitz_condition(d, s, self.where)
         P = N.expand(self.printed, self.where)
         stmt = {"iff": lambda: sp.Equivalent(H, P), "sufficient": lambda: sp.Implies(P, H),
                 "necessary": lambda: sp.Implies(H, P)}[mode]()
