@@ -172,7 +172,9 @@ def python_allowed(module: str, allow: bool) -> bool:
     if top not in SHIPPED:
         return False
     spec = importlib.util.find_spec(top)
-    home = Path(__file__).resolve().parents[1]
+    import dsm_symbolic
+
+    home = Path(dsm_symbolic.__file__).resolve().parents[1]  # where the toolkit is installed
     origin = getattr(spec, "origin", None) if spec is not None else None
     return origin is not None and Path(origin).resolve().parent.parent == home
 

@@ -1,7 +1,7 @@
 """The prover calls a client's claims make, recorded, to replay them through other methods.
 
 :func:`paper_prover_calls` decides the paper's claims in this process (as ``dsm proofs
---workers 1`` does) with :func:`dsm_symbolic.decision.prover.prove` wrapped, and returns every call with
+--workers 1`` does) with :func:`dsm_symbolic.decision.prover.core.prove` wrapped, and returns every call with
 the claim that made it and its verdict.  The test suite and ``bench/bench_prover_qe.py`` replay
 them through QEPCAD B and Z3 nlsat and compare verdicts and times with the methods that decided
 them.
@@ -27,8 +27,7 @@ class ProverCall:
 
 def paper_prover_calls(ids=None) -> list[ProverCall]:
     """Decide the default client's claims (optionally only ``ids``) and record each prover call."""
-    import dsm_symbolic.decision.prover as P
-
+    from . import core as P  # the module the decisions import prove from, at each call
     from ...verdicts import registry as C
     from ...verdicts.client import default_client
     from .core import prove as real_prove
@@ -49,13 +48,9 @@ def paper_prover_calls(ids=None) -> list[ProverCall]:
             if c.claim is None:
                 c.claim = cid
 
-    old = P.__dict__.get("prove")
     P.prove = recording
     try:
         C.run(client.registry(), client.context(), ids=ids, progress=progress)
     finally:
-        if old is None:
-            del P.prove
-        else:
-            P.prove = old
+        P.prove = real_prove
     return calls
