@@ -149,7 +149,7 @@ def test_without_a_declaration_the_runs_start_on_the_exact_orbit_and_search_no_w
 
 def test_check_with_report_shows_the_hypotheses_beside_the_refuted_cells(tmp_path, capsys):
     out = tmp_path / "report.html"
-    assert main(["check", str(TEX), "--report", str(out), "--quiet"]) == 0
+    assert main(["check", str(TEX), "--report", str(out), "--report-no-figures", "--quiet"]) == 0
     html = out.read_text()
     assert "href='#explain-sim:tau=0.1:sim'" in html and "id='explain-sim:tau=0.1:sim'" in html
     assert "euler, dt = 0.001, relay held over the step" in html

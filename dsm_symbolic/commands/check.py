@@ -27,6 +27,11 @@ def register(sub):
     p.add_argument("--report", default=None, metavar="FILE.html",
                    help="also write the HTML report (and its Markdown twin), with the setups that reproduce "
                         "each refuted simulated table cell (dsm explain) beside the table")
+    p.add_argument("--report-no-figures", action="store_true",
+                   help="a claims-file paper's report without the figures of dsm figures (drawing them "
+                        "takes seconds); its recomputed tables stay")
+    p.add_argument("--report-points", type=int, default=25, metavar="N",
+                   help="points of each sweep in the report's figures (default %(default)s, as dsm figures)")
     p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores))")
     p.add_argument("--no-timings", action="store_true",
                    help="omit timings from the JSON and the table (the output is then the same bytes "
@@ -41,6 +46,10 @@ def register(sub):
 def run(args):
     if not getattr(args, "report", None):
         return _run(args)
+    if args.report_points < 2:
+        from ..errors import DsmError
+
+        raise DsmError(f"--report-points {args.report_points}: a sweep needs at least 2 points")
     import tempfile
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -60,14 +69,20 @@ def _report(args):
     from .explain import paper_setups
 
     pc = for_paper(args.file, args.claims, allow_python=getattr(args, "allow_python", False))
+    paper = None
     if pc.own:
         layout = pc.client.table_layout() if pc.client.table_layout else None
     else:
         layout = table_layout(pc.spec)
+        if pc.client is None:  # a claims-file paper: its figures and recomputed tables too
+            from ..outputs.paper import Paper
+
+            paper = Paper(pc.tex, pc.claims)
     setups = paper_setups(pc)
     say = None if (args.quiet or args.json) else (lambda m: sys.stderr.write(m + "\n"))
     html, found = write_check_report(args.report, args.out, setups, source=str(args.file), layout=layout,
-                                     progress=say)
+                                     progress=say, paper=paper, figures=not args.report_no_figures,
+                                     points=args.report_points)
     if say:
         say(f"wrote {html} ({len(found)} refuted simulated cell(s) searched)")
 

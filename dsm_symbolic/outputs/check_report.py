@@ -37,7 +37,8 @@ def table_layout(spec):
     return TableLayout(prefix=prefix, title=f"Table {tables[0]['table']}", rows=order(rows), columns=order(cols))
 
 
-def write_check_report(report, results_json, setups, *, source, layout=None, table_html=None, progress=None):
+def write_check_report(report, results_json, setups, *, source, layout=None, table_html=None, progress=None,
+                       paper=None, figures=True, points=25):
     """Search every refuted cell of ``setups`` and write the report; returns the HTML path.
 
     Parameters
@@ -45,6 +46,9 @@ def write_check_report(report, results_json, setups, *, source, layout=None, tab
     report : path of the HTML page (the Markdown twin beside it)
     results_json : path of the run's JSON
     setups : ``[(cells, scenarios, space)]`` of :func:`dsm_symbolic.analysis.orbits.explain.explain`
+    paper : the :class:`~dsm_symbolic.outputs.paper.Paper` of a claims-file paper without a
+        client: the report then holds its recomputed tables and (``figures``) the figures of
+        ``dsm figures`` (sweeps of ``points`` points), drawn into ``<report stem>-figures/``
     """
     from ..analysis.orbits.explain import explain
     from .report import write
@@ -59,6 +63,23 @@ def write_check_report(report, results_json, setups, *, source, layout=None, tab
             if progress:
                 progress(f"dsm explain: {len(mine)} refuted simulated cell(s)")
             found.update(explain(cells, scenarios, space, claim_ids=mine, limit=10))
+    extra = {} if paper is None else _paper_parts(paper, entries, Path(report), figures, points, progress)
     html_path, _ = write(entries, Path(report), source=source, layout=layout, table_html=table_html,
-                         explain=found or None)
+                         explain=found or None, **extra)
     return html_path, found
+
+
+def _paper_parts(paper, entries, report, figures, points, progress):
+    """The keyword arguments of :func:`.report.write` that bring a claims-file paper's
+    recomputed tables and figures (:mod:`.report_paper`) into its report."""
+    from .paper_table import from_entries
+    from .report_paper import report_figures, tables_html, tables_markdown
+
+    doc = from_entries(paper.tex, paper.claims, paper.spec, entries)
+    sections = [] if doc is None else [(tables_html(doc), tables_markdown(doc))]
+    if not figures:
+        return {"sections": sections, "notes": ["Figures left out (--report-no-figures)."]}
+    if progress:
+        progress(f"dsm figures: drawing the figures of {paper.tex}")
+    manifest, notes = report_figures(paper, report.parent / f"{report.stem}-figures", points=points)
+    return {"sections": sections, "figures": manifest, "notes": notes, "numbers": True}

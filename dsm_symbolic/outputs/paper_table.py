@@ -76,24 +76,57 @@ def compute(paper, progress=None):
     from ..errors import DsmError
 
     spec = paper.spec
-    tables = table_claims(spec)
-    if not tables:
+    if not table_claims(spec):
         raise DsmError(f"{paper.claims}: the claims file has no table claim (kind = \"table\")")
-    cell_ids = [cid for c in tables for _, cells in _layout(c) for _, cid in cells]
-    results = {r.claim.id: r for r in paper.decide(ids=_needed(spec, cell_ids), progress=progress)}
+    results = {r.claim.id: r for r in paper.decide(ids=_needed(spec, _cell_ids(spec)), progress=progress)}
+    return _tables(paper.tex, paper.claims, spec, lambda col, cid: _cell(col, results[cid]),
+                   lambda cid: results[cid].ok)
+
+
+def from_entries(tex, claims, spec, entries):
+    """The tables of a claims file from a run already decided (the
+    :class:`~dsm_symbolic.outputs.source.Entry` records of its JSON), as :func:`compute` gives
+    them, without deciding anything again; ``None`` without a table claim.  A cell the run did
+    not decide (``dsm check --label``) has no value and the verdict ``NOT-RUN``."""
+    if not table_claims(spec):
+        return None
+    by_id = {e.id: e for e in entries}
+
+    def cell(col, cid):
+        e = by_id.get(cid)
+        if e is None:
+            return {"id": cid, "quantity": col.get("quantity"), "output": col.get("output", "sigma"),
+                    "printed": None, "value": None, "exact": None, "enclosure": None, "verdict": "NOT-RUN",
+                    "expected": "NOT-RUN", "method": "", "why": "not decided in this run"}
+        value, exact = _number(e.derived)
+        cert = e.certificate or {}
+        return {"id": cid, "quantity": col.get("quantity"), "output": col.get("output", "sigma"),
+                "printed": cert.get("printed"), "value": value, "exact": exact,
+                "enclosure": cert.get("enclosure"), "verdict": str(e.verdict), "expected": str(e.expected),
+                "method": e.method, "why": e.why or e.note}
+
+    return _tables(tex, claims, spec, cell, lambda cid: cid in by_id and by_id[cid].ok)
+
+
+def _cell_ids(spec):
+    return [cid for c in table_claims(spec) for _, cells in _layout(c) for _, cid in cells]
+
+
+def _tables(tex, claims, spec, cell, ok):
+    """The JSON of :func:`compute`: ``cell(column, cell id)`` gives a cell, ``ok(cell id)``
+    whether its verdict is the expected one."""
     out = []
-    for c in tables:
+    for c in table_claims(spec):
         rows = []
         for r, cells in _layout(c):
             rows.append({"name": r.get("name", f"r{r['row']}"), "model": r.get("model", c.get("model")),
                          "values": dict(r.get("values", {})),
-                         "cells": {col.get("name", f"c{col['column']}"): _cell(col, results[cid])
-                                   for col, cid in cells}})
+                         "cells": {col.get("name", f"c{col['column']}"): cell(col, cid) for col, cid in cells}})
         out.append({"claim": c["id"], "table": c["table"],
                     "columns": [col.get("name", f"c{col['column']}") for col in c["columns"]], "rows": rows})
-    return {"paper": str(paper.tex), "claims_file": str(paper.claims), "tables": out,
-            "cells": len(cell_ids),
-            "as_expected": sum(results[i].ok for i in cell_ids)}
+    ids = _cell_ids(spec)
+    return {"paper": str(tex), "claims_file": str(claims), "tables": out, "cells": len(ids),
+            "as_expected": sum(bool(ok(i)) for i in ids)}
 
 
 def _show(cell):

@@ -37,10 +37,13 @@ VERDICTS = ("VERIFIED", "REFUTED", "ERRATUM", "UNDECIDED", "NOT-CHECKABLE")
 # --------------------------------------------------------------------------- figures
 
 
-def _figures_html(figures):
+def _figures_html(figures, notes=(), numbers=False):
+    """The figures embedded as ``data:`` URIs with their captions; ``notes``: what the paper's
+    models have not (a paragraph each); ``numbers``: each figure's plotted numbers below it."""
+    said = "".join(f"<p class='meta figure-note'>{_e(n)}</p>" for n in notes)
     if not figures:
-        return "<h2 id='figures'>Figures</h2><p class='meta'>No figures were found.</p>"
-    out = ["<h2 id='figures'>Figures</h2>"]
+        return f"<h2 id='figures'>Figures</h2>{said}<p class='meta'>No figures were found.</p>"
+    out = ["<h2 id='figures'>Figures</h2>" + said]
     for f in figures:
         png = Path(f["png"])
         data = base64.b64encode(png.read_bytes()).decode("ascii")
@@ -49,6 +52,11 @@ def _figures_html(figures):
             links = f" <a href='{_e(f['svg_rel'])}'>SVG</a>"
         out.append(f"<figure id='{_e(f['id'])}'><img alt='{_e(f['title'])}' src='data:image/png;base64,{data}'>"
                    f"<figcaption><strong>{_e(f['id'])}</strong>: {_e(f['caption'])}{links}</figcaption></figure>")
+        if numbers and f.get("numbers") is not None:
+            from .report_paper import numbers_html
+
+            out.append(f"<details class='figure-numbers'><summary>Numbers of {_e(f['id'])}</summary>"
+                       f"{numbers_html(f['numbers'])}</details>")
     return "\n".join(out)
 
 
@@ -154,10 +162,11 @@ def _errata_html(entries):
 
 
 def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbolic report", layout=None,
-                table_html=None, explain=None):
+                table_html=None, explain=None, notes=(), numbers=False, sections=()):
     """The report page as one string (``layout``, ``table_html``: the paper's table, see
     :class:`TableLayout` and :func:`_computed_table_html`; ``explain``: the hypotheses of
-    ``dsm explain`` for refuted numeric cells)."""
+    ``dsm explain`` for refuted numeric cells; ``notes``, ``numbers``: see :func:`_figures_html`;
+    ``sections``: ``(html, markdown)`` pairs placed before the figures)."""
     t = totals_of(entries)
     by_id = {e.id: e for e in entries}
     summary = ", ".join(f"{t[v]} {v}" for v in VERDICTS if t[v])
@@ -176,7 +185,8 @@ def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbol
         *(_claim_html(e, by_id) for e in entries),
         _table_one_html(entries, table, layout, table_html, explain),
         _explain_html(entries, explain) if explain else "",
-        _figures_html(list(figures)),
+        *(h for h, _ in sections),
+        _figures_html(list(figures), notes, numbers),
         "<footer><p id='dsm-selfcheck' class='meta' data-status=''>Self-check did not run.</p></footer>",
     ]
     return ("<!DOCTYPE html>\n<html lang='en'>\n<head>\n<meta charset='utf-8'>\n"
@@ -214,7 +224,7 @@ def _md_math(tex):
 
 
 def render_markdown(entries, *, source="", figures=(), table=None, base=None, title="dsm-symbolic report",
-                    layout=None):
+                    layout=None, notes=(), numbers=False, sections=()):
     """The report as Markdown (math as ``$$ ... $$`` LaTeX; figures as relative links)."""
     t = totals_of(entries)
     lines = [f"# {title}", ""]
@@ -281,16 +291,24 @@ def render_markdown(entries, *, source="", figures=(), table=None, base=None, ti
         for r in crow:
             lines.append("| " + " | ".join(_md_cell(f"{r.get(c, ''):.6g}" if isinstance(r.get(c), float)
                                                     else r.get(c, "")) for c in cols) + " |")
+    for _, md in sections:
+        lines += ["", md]
     lines += ["", "## Figures", ""]
+    lines += [n for note in notes for n in (note, "")]
     for f in figures:
         rel = f.get("png_rel") or f["png"]
         lines += [f"![{f['title']}]({rel})", "", f"*{f['id']}*: {f['caption']}", ""]
+        if numbers and f.get("numbers") is not None:
+            from .report_paper import numbers_markdown
+
+            lines += [f"Numbers of {f['id']}:", ""] + numbers_markdown(f["numbers"]) + [""]
     return "\n".join(lines) + "\n"
 
 
 def write(entries, out_html, *, out_md=None, source="", figures=(), table=None, layout=None, table_html=None,
-          explain=None):
-    """Write the HTML page and its Markdown twin; returns both paths."""
+          explain=None, notes=(), numbers=False, sections=()):
+    """Write the HTML page and its Markdown twin; returns both paths (``notes``, ``numbers``,
+    ``sections``: as :func:`render_html` takes them)."""
     out_html = Path(out_html)
     out_html.parent.mkdir(parents=True, exist_ok=True)
     figs = []
@@ -304,7 +322,9 @@ def write(entries, out_html, *, out_md=None, source="", figures=(), table=None, 
                     g[key + "_rel"] = str(Path(g[key]).resolve())
         figs.append(g)
     out_html.write_text(render_html(entries, source=source, figures=figs, table=table, layout=layout,
-                                    table_html=table_html, explain=explain))
+                                    table_html=table_html, explain=explain, notes=notes, numbers=numbers,
+                                    sections=sections))
     out_md = Path(out_md) if out_md else out_html.with_suffix(".md")
-    out_md.write_text(render_markdown(entries, source=source, figures=figs, table=table, layout=layout))
+    out_md.write_text(render_markdown(entries, source=source, figures=figs, table=table, layout=layout,
+                                      notes=notes, numbers=numbers, sections=sections))
     return out_html, out_md
