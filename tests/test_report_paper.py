@@ -113,3 +113,22 @@ def test_too_few_report_points_is_a_one_line_error(capsys, tmp_path):
     rc = cli.main(["check", str(HYST), "--report", str(tmp_path / "r.html"), "--report-points", "1"])
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 2 and err == ["dsm check: error: --report-points 1: a sweep needs at least 2 points"]
+
+
+def test_a_claims_file_whose_python_is_not_run_still_gets_its_tables(tmp_path, capsys):
+    # a claim resting on a Python claim that does not run: the tables and figures are built
+    # from the claims file compiled as dsm check compiles it (the Python ids known, not run)
+    (tmp_path / "paper.tex").write_text(HYST.read_text())
+    text = (HYST.parent / "claims.toml").read_text()
+    text = text.replace("[paper]\n", '[paper]\npython = "not_imported_here"\npython_claims = ["thm:x"]\n', 1)
+    text = text.replace('id = "tf"\nkind = "transfer_function"\n',
+                        'id = "tf"\nkind = "transfer_function"\ndepends_on = ["thm:x"]\n', 1)
+    (tmp_path / "claims.toml").write_text(text)
+    out = tmp_path / "r.html"
+    rc = cli.main(["check", str(tmp_path / "paper.tex"), "--report", str(out), "--report-no-figures", "--quiet"])
+    assert rc == 1  # tf is UNDECIDED (it rests on a claim that did not run), not as expected
+    html = out.read_text()
+    assert "<h2 id='tables'>" in html and "10 cells, 10 as expected" in html
+    import sys
+
+    assert "not_imported_here" not in sys.modules

@@ -46,10 +46,11 @@ def register(sub):
 def run(args):
     if not getattr(args, "report", None):
         return _run(args)
-    if args.report_points < 2:
+    points = getattr(args, "report_points", 25)
+    if points < 2:
         from ..errors import DsmError
 
-        raise DsmError(f"--report-points {args.report_points}: a sweep needs at least 2 points")
+        raise DsmError(f"--report-points {points}: a sweep needs at least 2 points")
     import tempfile
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -75,14 +76,15 @@ def _report(args):
     else:
         layout = table_layout(pc.spec)
         if pc.client is None:  # a claims-file paper: its figures and recomputed tables too
-            from ..outputs.paper import Paper
+            from ..outputs.paper import of_claims
 
-            paper = Paper(pc.tex, pc.claims)
+            paper = of_claims(pc)
     setups = paper_setups(pc)
     say = None if (args.quiet or args.json) else (lambda m: sys.stderr.write(m + "\n"))
+    figures = not getattr(args, "report_no_figures", False)
     html, found = write_check_report(args.report, args.out, setups, source=str(args.file), layout=layout,
-                                     progress=say, paper=paper, figures=not args.report_no_figures,
-                                     points=args.report_points)
+                                     progress=say, paper=paper, figures=figures,
+                                     points=getattr(args, "report_points", 25))
     if say:
         say(f"wrote {html} ({len(found)} refuted simulated cell(s) searched)")
 

@@ -26,6 +26,8 @@ class Paper:
     tex: Path
     claims: Path
     client: object = None
+    #: the ids of Python claims that did not run (``[paper] python`` without ``--allow-python``)
+    external: tuple = ()
     _compiled: list = field(default_factory=list, repr=False)
 
     @property
@@ -40,7 +42,7 @@ class Paper:
             from ..reading.claimsfile.build import compile_file
 
             # the client's claims file may rest on its Python claims (decided by the client)
-            external = self.client.need("python_ids")() if self.via_client else ()
+            external = self.client.need("python_ids")() if self.via_client else tuple(self.external)
             try:
                 self._compiled.append(compile_file(self.tex, self.claims, external=external,
                                                    lazy=self.via_client))
@@ -105,7 +107,13 @@ def resolve(args, what):
         raise DsmError(f"give the paper: dsm {what} PAPER.tex [--claims FILE.toml]")
     if args.claims and not Path(args.claims).is_file():
         raise DsmError(f"--claims {args.claims}: no such file")
-    pc = for_paper(args.paper, args.claims, allow_python=getattr(args, "allow_python", False))
+    return of_claims(for_paper(args.paper, args.claims, allow_python=getattr(args, "allow_python", False)))
+
+
+def of_claims(pc):
+    """The :class:`Paper` of a :class:`~dsm_symbolic.reading.claimsfile.paper.PaperClaims`: with
+    its client, or compiled from its claims file with the ids of the Python claims that do not
+    run (a claim may rest on them)."""
     if pc.client is not None:
         return Paper(pc.tex, pc.claims, pc.client)
-    return Paper(pc.tex, pc.claims)
+    return Paper(pc.tex, pc.claims, external=tuple(pc.spec.python_claims) if pc.refused_python else ())
