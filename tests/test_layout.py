@@ -12,7 +12,7 @@ MAX_LINES = 600
 MAX_FUNCTION_LINES = 80
 #: functions still over the limit whose split is under way separately; an entry leaves this set
 #: when its function is split (the test below fails on a name that no longer exists)
-NOT_YET_SPLIT = {"dsm_symbolic.reading.latex.scan._Scan.seq", "dsm_symbolic.reading.latex.second_reader.normalise"}
+NOT_YET_SPLIT: set = set()  # functions allowed over the limit for now: none
 
 
 def _modules():
