@@ -12,6 +12,9 @@ def register(subparsers):
                     "peak amplitudes on the exact solution; multipliers of the half-period map with "
                     "the saltation matrix.")
     add_loop_arguments(p)
+    from ._model import add_model_argument
+
+    add_model_argument(p, "periodic orbit")
     p.add_argument("--waveform", type=int, metavar="N", default=0,
                    help="include N samples of one period (times, sigma, x) in the JSON output")
     p.set_defaults(func=run)
@@ -19,6 +22,10 @@ def register(subparsers):
 
 
 def run(args) -> int:
+    if getattr(args, "model", None):
+        from ._model import run_model
+
+        return run_model(args, "cycle")
     from ..analysis.orbits.orbit import limit_cycle
 
     A, B, C, Cx = loop_arrays(args)

@@ -11,11 +11,18 @@ def register(subparsers):
         description="Every positive root of Im G(iw) = 0 with Re G > 0, the amplitudes of sigma and "
                     "x, Loeb's stability indication, and the paper's closed forms beside them.")
     add_loop_arguments(p)
+    from ._model import add_model_argument
+
+    add_model_argument(p, "harmonic balance")
     p.set_defaults(func=run)
     return p
 
 
 def run(args) -> int:
+    if getattr(args, "model", None):
+        from ._model import run_model
+
+        return run_model(args, "hb")
     from ..errors import NumericError
     from ..analysis.hb.numeric import CONVENTION, STABILITY_CRITERION, harmonic_balance, principal_solution
 
