@@ -2,7 +2,8 @@
 part (:mod:`dsm_symbolic.verdicts.lint.premises`).
 
 A true restatement is VERIFIED and names the earlier equation, a false edit of it is never
-VERIFIED and never REFUTED (it may be a new condition), an equivalent rewrite keeps the verdict,
+VERIFIED and never REFUTED (it may be a new condition) unless no values satisfy it with the earlier
+equation (:mod:`dsm_symbolic.verdicts.lint.contradicts`), an equivalent rewrite keeps the verdict,
 and a factor that may vanish (a name with no stated sign) keeps it undecided.
 """
 
@@ -55,13 +56,22 @@ def test_a_factor_that_may_vanish_keeps_it_undecided(tmp_path):
 @pytest.mark.parametrize("step,verdict", [
     (r"x^2 + 2x - 3 = 0", VERIFIED),
     (r"(x + 1)^2 = 4", VERIFIED),
-    (r"x^2 + 2x - 4 = 0", None),
     (r"x + 3 = 0", None),                      # one of its roots: a consequence, not a restatement
 ])
 def test_a_real_equation_written_again(tmp_path, step, verdict):
-    body = ("\\section{A}\nThe state satisfies\n\\begin{equation}\n  x^2 + 2x = 3 ,\n\\end{equation}\n"
-            "which gives\n\\begin{equation}\n  " + step + " .\n\\end{equation}\n")
-    decided_as(lint_text(tmp_path, body), verdict)
+    decided_as(lint_text(tmp_path, _AGAIN % step), verdict)
+
+
+_AGAIN = ("\\section{A}\nThe state satisfies\n\\begin{equation}\n  x^2 + 2x = 3 ,\n\\end{equation}\n"
+          "which gives\n\\begin{equation}\n  %s .\n\\end{equation}\n")
+
+
+@pytest.mark.parametrize("step", [r"x^2 + 2x - 4 = 0", r"(x + 1)^2 = 5"])
+def test_a_real_equation_written_again_wrongly_is_refuted(tmp_path, step):
+    # x^2 + 2x = 3 and x^2 + 2x = 4 together give 3 = 4: no x satisfies both, so the step that
+    # "gives" the second from the first is false (once never REFUTED, see lint/contradicts.py)
+    got = last(lint_text(tmp_path, _AGAIN % step))
+    assert got.verdict == REFUTED and "cannot hold with" in got.reason, got.reason
 
 
 def test_an_equation_of_another_section_is_not_used(tmp_path):

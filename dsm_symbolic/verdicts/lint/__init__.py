@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ...reading.latex.tables import CONNECTIVES
+from . import contradicts as CT
 from . import functions as F
 from . import judge as J
 from . import premises as PR
@@ -154,11 +155,30 @@ def _restatements(item, got, store, signs, functions):
                 s.verdict, s.method = VERIFIED, "exact: the same equation as an earlier one"
                 s.reason = (f"restates {what}the paper's equation {latex} (line {line}{renamed}): the numerators "
                             f"differ by a factor that does not vanish (before: {s.reason})")
+    _contradictions(item, got, store)
     eqs = [s for s in got if s.sides is not None]
     ch = item.chain
     if eqs and ch is not None and all(r == "=" for r in ch.relations) and not ch.part_limits \
             and not any(s.verdict == REFUTED for s in got) and len(eqs) == len(ch.relations):
         PR.note(store, item.line, item.latex.strip(), eqs[0].sides[0], eqs[-1].sides[1], functions)
+
+
+def _contradictions(item, got, store):
+    """REFUTE a derived equality of ``item`` that cannot hold with an established earlier
+    equation of its section (:mod:`.contradicts`); remember the item's own established ones."""
+    for s in got:
+        if s.verdict == NOT_CHECKABLE and not s.role and s.relation == "=" and s.sides is not None \
+                and item.derived and not item.no_refute:
+            hit = CT.contradicted(PR.difference(*s.sides), store)
+            if hit is not None:
+                s.verdict, s.method = REFUTED, "exact: no values satisfy it with an earlier equation"
+                s.reason = (f"cannot hold with the paper's equation {hit[1]} (line {hit[0]}): no values of the "
+                            f"names satisfy both where both are defined (before: {s.reason})")
+    for s in got:
+        if s.sides is not None and s.relation == "=" and (
+                s.verdict == VERIFIED and s.method.startswith(("exact: the same equation", "exact: the results"))
+                or s.role == RL.ASSUMPTION):
+            CT.note(store, item.line, item.latex.strip(), PR.difference(*s.sides))
 
 
 def _scope(item, defs, where):
@@ -288,7 +308,7 @@ def _item_steps(item, paper, defs, results, made, where):
     ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
-           "defs": defs, "stated": where["stated"], "all_facts": where["facts"]}
+           "defs": defs, "stated": where["stated"], "all_facts": where["facts"], "imag": paper.imag}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         try:

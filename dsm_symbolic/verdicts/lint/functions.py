@@ -6,10 +6,13 @@
 * **Function definitions.**  The first such equation defines ``F``: its body (with the
   definitions in force substituted) replaces every later application, ``F(j\\omega)`` being
   the body at ``s = j\\omega``.  A function definition holds to the end of the paper.
-* **The imaginary unit.**  ``i`` (or ``j``) is the imaginary unit when the paper applies a
-  function to ``i\\omega`` or writes ``s = i\\omega`` (``\\mathrm{j}`` too), and never uses the
-  letter otherwise: as an index (``x_i``, ``\\sum_{i}``), a name with a value (``i = 1``,
-  ``i \\in``), or both letters as units.  ``\\DeclareMathOperator{\\imag}{i}`` is read as before.
+* **The imaginary unit.**  ``i`` (or ``j``, either upright: ``\\mathrm{j}``) is the imaginary
+  unit when the paper's own use says so, whatever its frequency is named: it writes
+  ``s = j\\nu`` (the letter times a name, any name), applies a function it defines of ``s``
+  to ``j\\nu`` (``L(s) = ...`` then ``L(\\mathrm{j}\\nu)``), or writes ``j^2 = -1`` or
+  ``j = \\sqrt{-1}``; and it never uses the letter otherwise: as an index (``x_j``,
+  ``\\sum_{j}``), a name with a value (``j = 1``, ``j \\in``), or both letters as units.
+  ``\\DeclareMathOperator{\\imag}{i}`` is read as before.
 * **Complex expressions.**  An equality of rational functions with ``i`` in them is decided in
   Q(i)(names) (numerators expanded with i^2 = -1); ``\\Re``/``\\Im`` of such an expression is
   evaluated with the paper's names read as real (a frequency response: real parameters and a
@@ -31,8 +34,17 @@ _ARG = re.compile(r"^\s*(?:[A-Za-z]|\\[A-Za-z]+)(?:\s*_\s*(?:\{[^{}]*\}|[A-Za-z0
 _NOT_FUNCTIONS = frozenset({"sin", "cos", "tan", "exp", "log", "ln", "sign", "sgn", "lim", "max", "min",
                             "left", "frac", "sqrt", "dot", "ddot", "hat", "tilde", "bar", "Im", "Re",
                             "arctan", "cot", "Gamma"})
-_UNIT_USE = r"(?:\(\s*|=\s*|\\left\s*\(\s*){L}\s*\\omega"
-_INDEX_USE = r"_\s*\{?\s*{L}(?![A-Za-z])|\\(?:sum|prod)_\s*\{?\s*{L}(?![A-Za-z])|(?<![A-Za-z\\]){L}\s*(?:=|\\in(?![A-Za-z]))"
+#: a name the unit multiplies: a Greek letter or one Latin letter (subscript and star may follow)
+_NAME = r"\s*(?:\\[,;!]\s*)?(?:\\(?:{G})|[A-Za-z])(?![A-Za-z])"
+#: ``s = j\nu``; ``j^2 = -1``; ``j = \sqrt{-1}``
+_UNIT_SAYS = (r"(?<![A-Za-z\\])s\s*(?:=|:=|\\coloneqq)\s*{L}" + _NAME,
+              r"(?<![A-Za-z\\_]){L}\s*\^\s*\{?\s*2\s*\}?\s*=\s*-\s*1(?![0-9.])",
+              r"(?<![A-Za-z\\_]){L}\s*=\s*\\sqrt\s*\{\s*-\s*1\s*\}")
+#: ``F(j\nu`` (``\left(`` too), F a function the paper defines of s
+_UNIT_ARG = r"(?<![A-Za-z\\]){F}\s*(?:\(|\\left\s*\()\s*{L}" + _NAME
+#: ``x_j``, ``\sum_j``, ``j = 1``, ``j \in`` (not ``j = \sqrt{-1}``)
+_INDEX_USE = (r"_\s*\{?\s*{L}(?![A-Za-z])|\\(?:sum|prod)_\s*\{?\s*{L}(?![A-Za-z])"
+              r"|(?<![A-Za-z\\]){L}\s*(?:=(?!\s*\\sqrt\s*\{\s*-\s*1\s*\})|\\in(?![A-Za-z]))")
 
 
 def names(texts):
@@ -53,6 +65,12 @@ def names(texts):
     return out
 
 
+def _greek_names():
+    from ...reading.latex.names import GREEK
+
+    return "|".join(sorted(GREEK, key=len, reverse=True))
+
+
 def _greek(word):
     from ...reading.latex.names import GREEK
 
@@ -60,15 +78,37 @@ def _greek(word):
 
 
 def imaginary_unit(texts):
-    """``"i"``, ``"j"`` or ``None``: the letter the paper uses as the imaginary unit."""
+    """``"i"``, ``"j"`` or ``None``: the letter the paper uses as the imaginary unit (its own
+    use says so, see the module's docstring; the name of the frequency plays no part)."""
+    of_s = _functions_of_s(texts)
     found = []
     for letter in ("i", "j"):
-        pat = letter + r"(?![A-Za-z])"
-        unit = re.compile(_UNIT_USE.replace("{L}", r"(?:\\mathrm\s*\{\s*" + letter + r"\s*\}|" + pat + ")"))
+        spell = r"(?:\\mathrm\s*(?:\{\s*" + letter + r"\s*\}|\s" + letter + r"(?![A-Za-z]))|" + letter \
+            + r"(?![A-Za-z]))"
+        pats = [p.replace("{L}", spell).replace("{G}", _greek_names()) for p in _UNIT_SAYS]
+        if of_s:
+            called = "(?:" + "|".join(of_s) + ")"
+            pats.append(_UNIT_ARG.replace("{F}", called).replace("{L}", spell).replace("{G}", _greek_names()))
+        unit = re.compile("|".join(f"(?:{p})" for p in pats))
         index = re.compile(_INDEX_USE.replace("{L}", letter))
         if any(unit.search(t) for t in texts) and not any(index.search(t) for t in texts):
             found.append(letter)
     return found[0] if len(found) == 1 else None
+
+
+def _functions_of_s(texts):
+    """Regex spellings of the functions the paper defines of ``s`` alone (``L(s) = ...``,
+    ``G_{p}(s) = ...``): the base and the subscript as printed."""
+    out = []
+    for text in texts:
+        m = _LEFT_CALL.match(text)
+        if not m or re.sub(r"\s", "", m.group("args")) != "s":
+            continue
+        base = re.escape(m.group("base"))
+        sub = m.group("sub")
+        out.append(base + (r"\s*" + re.escape(re.sub(r"\s", "", sub)).replace(r"\{", r"\{\s*")
+                           .replace(r"\}", r"\s*\}") if sub else "(?![A-Za-z_])"))
+    return sorted(set(out))
 
 
 def unit_map(letter):

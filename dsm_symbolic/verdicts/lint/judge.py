@@ -136,8 +136,9 @@ def paren_problem(latex, functions, applied=frozenset(), scalars=frozenset()):
 
 
 def _scalars(ctx):
-    """Names of the symbols the paper states real or gives a sign condition."""
-    return {s.name for s in ctx.get("real", ())}
+    """Names of the symbols the paper states real or gives a sign condition, and its imaginary
+    unit (a number: ``\\mathrm{j}(1 - x)`` is a product)."""
+    return {s.name for s in ctx.get("real", ())} | ({ctx["imag"]} if ctx.get("imag") else set())
 
 
 _TRANSPOSE = re.compile(r"\^\s*\{?\s*(?:\\top|T|\\mathsf\s*\{?\s*T|\\intercal)(?![A-Za-z])")

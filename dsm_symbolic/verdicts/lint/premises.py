@@ -13,8 +13,9 @@ equations printed before it in the same section (the last :data:`WINDOW`):
   at the same points (where both are defined), so the step restates the earlier one; the reason
   names it.  Like a step that follows from a result (:mod:`.results`), the earlier equation is
   judged where it is printed.
-* never REFUTED: a step that is no such restatement may be a new condition, a result fixed by
-  other equations, or the earlier equation evaluated at other values.
+* never REFUTED here: a step that is no such restatement may be a new condition, a result fixed
+  by other equations, or the earlier equation evaluated at other values (a derived step that no
+  values can satisfy with an established earlier equation is refuted by :mod:`.contradicts`).
 
 A result ``X = e`` of a decorated name (``\\omega^\\star = 1/\\sqrt{T\\mu}``, ``A_h = ...``) is
 the value of the unknown it is named after (``\\omega``, ``A``; an accent, ``\\tilde\\omega``,
