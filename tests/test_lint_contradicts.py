@@ -57,6 +57,17 @@ def test_a_step_that_may_hold_is_never_refuted(tmp_path, prose, step):
     assert last(rep).verdict != REFUTED, last(rep).reason
 
 
+def test_a_case_value_is_no_premise_for_a_refutation(tmp_path):
+    # (posed, so an assumption; a value of one name, so not a premise that a later case contradicts)
+    body = r"A periodic motion requires $\omega = 1$. The next crossing then gives $\omega = 3$."
+    rep = lint_text(tmp_path, body)
+    assert all(s.verdict != REFUTED for s in rep.steps), [(s.latex, s.verdict, s.role) for s in rep.steps]
+    x = sp.Symbol("x")
+    store = {}
+    CT.note(store, 1, "x = 1", x - 1)
+    assert CT.contradicted(x - 3, store) is None
+
+
 def test_the_ideal_test_itself():
     x, y = sp.symbols("x y")
     store = {}

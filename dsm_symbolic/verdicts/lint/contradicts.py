@@ -8,9 +8,10 @@ The two cannot hold at once: with the numerators ``n1``, ``n2`` and the denomina
 the names, whatever the parameters, satisfy both.  Such a step is REFUTED when:
 
 * its prose says it follows (``gives``, ``hence``, ``which fixes`` ...: :data:`.roles.DERIVED`);
-* the earlier equation is in the same section (the last :data:`.premises.WINDOW`), was itself
-  decided VERIFIED or stated by the paper as a definition or assumption, and has every name of
-  the step (so the step speaks of the same quantities: no new unknown, no other branch);
+* the earlier equation is one of the last four of the section, was itself decided VERIFIED (as a
+  restatement or a solved result) or posed by the paper as an assumption, is no value of one
+  name (``\\omega = 1``: a case, which a later case may change), and has every name of the step
+  (so the step speaks of the same quantities: no new unknown, no other branch);
 * both are rational in their names, without the imaginary unit, small (:data:`MAX_OPS`,
   at most :data:`MAX_DEGREE` in total degree and :data:`MAX_NAMES` names).
 
@@ -53,11 +54,18 @@ def _parts(diff):
 
 
 def note(store, line, latex, diff):
-    """Remember the established equation ``diff = 0`` printed at ``line``."""
+    """Remember the established equation ``diff = 0`` printed at ``line``; not a value of one
+    name (``\\omega = 1``: a case the paper looks at, which a later case may change)."""
     got = _parts(diff)
-    if got is not None:
+    if got is not None and not _a_value(*got):
         store.setdefault("established", []).append((line, latex, got))
         del store["established"][:-4]
+
+
+def _a_value(num, den):
+    """Does ``num/den = 0`` fix one name to a number (degree 1 in its only name)?"""
+    names = num.free_symbols | den.free_symbols
+    return len(names) == 1 and not den.free_symbols and sp.degree(num, *names) == 1
 
 
 def contradicted(diff, store):
