@@ -159,3 +159,15 @@ def test_export_is_deterministic(tmp_path):
     assert "thm2_inequality.v" in files and "manifest.json" in files
     for name in files:
         assert (a / name).read_text() == (b / name).read_text()
+
+
+def test_a_cube_root_of_a_positive_constant_is_rpower_and_of_a_symbol_or_negative_is_refused():
+    # SymPy's principal root is Coq's Rpower only at a positive base (Rpower 0 y = 1)
+    pos = (sp.pi + sp.sqrt(3)) ** sp.Rational(1, 3)
+    assert exportable(pos < ft) == (True, "")
+    assert "Rpower" in CoqPrinter({}).expr(pos) and "(1 / 3)" in CoqPrinter({}).expr(pos)
+    neg = sp.Pow(1 - sp.pi, sp.Rational(1, 3), evaluate=False)
+    ok, why = exportable(sp.Eq(neg, ft, evaluate=False))
+    assert ok is False and "rational power 1/3" in why
+    with pytest.raises(NotExportable):
+        CoqPrinter({}).expr(neg)

@@ -233,7 +233,10 @@ class CoqPrinter:
         if ex.q == 2:
             root = f"(sqrt {self.expr(base)})"
             return root if ex.p == 1 else f"({root} ^ {ex.p})"
-        raise NotExportable(f"rational power {ex} (only integer and half-integer powers are exported)")
+        if positive_constant(base):
+            return f"(Rpower {self.expr(base)} ({ex.p} / {ex.q}))"
+        raise NotExportable(f"rational power {ex} of {base} (only integer and half-integer powers, "
+                            "and other powers of a positive constant, are exported)")
 
     # -- statements --------------------------------------------------------------------------
     def rel(self, r) -> str:
@@ -290,6 +293,15 @@ def _split_sign(t):
     return False, t
 
 
+def positive_constant(base) -> bool:
+    """Is ``base`` a constant (no symbol) that SymPy knows to be positive?
+
+    Only there is SymPy's principal root ``base**(p/q)`` the real number Coq's
+    ``Rpower base (p/q) = exp (p/q * ln base)``; at a base that is zero, negative or of unknown
+    sign the two differ (``Rpower 0 y = 1``), so such a power is not exported."""
+    return not base.free_symbols and base.is_positive is True
+
+
 def factored_mul(*factors):
     """A ``Mul`` kept as written (``evaluate=False``): printed factor by factor, in this order."""
     factors = [f for f in factors if f != 1]
@@ -316,8 +328,10 @@ def _walk_exportable(e):
         raise NotExportable("transcendental content (E)")
     if isinstance(e, sp.Pow) and not e.exp.is_Rational:
         raise NotExportable(f"symbolic exponent ({e.exp})")
-    if isinstance(e, sp.Pow) and e.exp.is_Rational and not e.exp.is_Integer and e.exp.q != 2:
-        raise NotExportable(f"rational power {e.exp} (only integer and half-integer powers are exported)")
+    if (isinstance(e, sp.Pow) and e.exp.is_Rational and not e.exp.is_Integer and e.exp.q != 2
+            and not positive_constant(e.base)):
+        raise NotExportable(f"rational power {e.exp} of {e.base} (only integer and half-integer "
+                            "powers, and other powers of a positive constant, are exported)")
     if isinstance(e, (sp.Limit, sp.Integral, sp.Derivative, sp.Sum, sp.Product)):
         raise NotExportable(f"unevaluated {type(e).__name__.lower()}")
     if isinstance(e, sp.Piecewise):
