@@ -54,12 +54,16 @@ def pi_bounded_text(b: CoqPiBounded, name: str):
     bound = [sp.StrictLessThan(PI_LO, sp.pi, evaluate=False), sp.StrictLessThan(sp.pi, PI_HI, evaluate=False)]
     inner = dataclasses.replace(b.item, hypotheses=tuple(b.item.hypotheses) + tuple(bound))
     text, main, lemmas = ItemWriter(inner, name).text()
-    _order, _names, P, _hyps, goal = quantified(b.item.statement, b.item.hypotheses, b.item.variables)
+    order, names, P, _hyps, goal = quantified(b.item.statement, b.item.hypotheses, b.item.variables)
+    # every variable named: one that only a hypothesis mentions (``0 < rho T``) is not found by
+    # unifying the conclusion
+    vs = " ".join(names[v] for v in order)
+    intro_vs = f"intros {vs}. " if vs else ""
     lines = text.splitlines()
     at = next(k for k, ln in enumerate(lines) if ln.startswith("Require"))
     lines.insert(at + 1, INTERVAL_REQUIRE)
     lines += ["", f"Lemma {main}_pi : {P.expr(PI_LO)} < PI < {P.expr(PI_HI)}.",
               "Proof. split; interval. Qed.", "",
               f"Lemma {main}_closed : {goal}.",
-              f"Proof. intros. destruct {main}_pi as [Hlo Hhi]. apply {main}; assumption. Qed.", ""]
+              f"Proof. {intro_vs}intros. destruct {main}_pi as [Hlo Hhi]. apply ({main} {vs}); assumption. Qed.", ""]
     return "\n".join(lines), f"{main}_closed", list(lemmas) + [f"{main}_pi", f"{main}_closed"]

@@ -90,7 +90,26 @@ class LeafTactics:
         nz = self.nz_lines([a, b], ctx, fresh, work_extra=[den] if not den.is_Number else [])
         lemma = "dsm_lt_of_pos" if op == "<" else "dsm_le_of_nonneg"
         tac_sign = "dsm_pos" if op == "<" else "dsm_nonneg"
-        return _seq(nz + [f"apply ({lemma} _ _ ({self.pa(form)})); [field; dsm_nz | {tac_sign}]"])
+        hints = [f"pose proof (pow2_ge_0 ({self.pa(f)})) as {fresh('Hsqf')}" for f in self.square_factors(form)]
+        return _seq(nz + hints + [f"apply ({lemma} _ _ ({self.pa(form)})); [field; dsm_nz | {tac_sign}]"])
+
+    def square_factors(self, form):
+        """The factors ``F`` that divide the numerator of ``form`` to an even power once each
+        square root of a symbol ``sqrt(x)`` is a variable ``u`` with ``x = u^2``
+        (``x + 1 - 2 sqrt(x)`` is ``(u - 1)^2``). ``0 <= F^2`` is a theorem, given to the sign
+        tactic as a fact: with ``sqrt(x)^2 = x`` in the context it closes such a leaf by ``lra``."""
+        num = sp.fraction(sp.together(form))[0]
+        out = []
+        for u in self.abst.sqrt_atoms():
+            x = self.abst.atom_of[u].base
+            if u not in num.free_symbols or not isinstance(x, sp.Symbol):
+                continue
+            try:
+                _c, facs = sp.factor_list(sp.expand(num.subs(x, u ** 2)))
+            except sp.PolynomialError:
+                continue
+            out += [f for f, k in facs if k % 2 == 0 and u in f.free_symbols and f not in out]
+        return out
 
     def certificate_tactic(self, aw, bw, op, ctx, fresh):
         """Positivstellensatz certificate found by LP (see :func:`algebra.find_certificate`).
