@@ -194,3 +194,15 @@ def test_without_coqc_the_check_is_a_one_line_error_and_the_export_still_works(t
                        timeout=600)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "build" / "coq" / "smc_third_order" / "tf.v").is_file()
+
+
+@coqc
+def test_the_hysteresis_paper_has_an_accepted_lemma_for_at_least_90_percent_of_its_claims(tmp_path):
+    # its HB table cells are exact values with cube roots (Rpower of a positive constant)
+    d = tmp_path / "hysteresis_first_order"
+    shutil.copytree(PAPER.parent / "hysteresis_first_order", d)
+    r = _dsm(tmp_path, "coq", str(d / "paper.tex"), "--jobs", "1", "--out", str(tmp_path / "out"))
+    assert r.returncode == 0, r.stdout + r.stderr
+    cov = json.loads((tmp_path / "out" / "results.json").read_text())["coverage"]
+    assert cov["verified"] and len(cov["verified_accepted"]) >= 0.9 * len(cov["verified"]), cov
+    assert "table:tau=0.01:omega-hb" in cov["verified_accepted"]
