@@ -18,7 +18,7 @@ import sympy as sp
 
 from .emit_common import AUDIT_NOTE, quantified
 from .prelude import PRELUDE
-from .printer import NotExportable, exportable
+from .printer import NotExportable, exportable, norm_rel
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,58 @@ def _radicands(exprs):
     return out
 
 
+def _cancel_kept_roots(e):
+    """``cancel(e)`` with every square root a placeholder, restored after (SymPy would take
+    ``omega`` out of ``sqrt(omega^2 R)``, which ``field`` then cannot match)."""
+    roots = {p: sp.Dummy() for p in sp.preorder_traversal(e)
+             if isinstance(p, sp.Pow) and p.exp.is_Rational and p.exp.q == 2}
+    back = {u: p for p, u in roots.items()}
+    return sp.cancel(sp.together(e.xreplace(roots))).xreplace(back)
+
+
+def _denominators_nonzero(exprs, P):
+    """``D <> 0`` for each sum ``D`` in a denominator, through its factored form
+    (``4 T k mu w^2 - 4 k`` as ``4 k (T mu w^2 - 1)``, whose factors ``dsm_nz`` finds among the
+    hypotheses): the side conditions ``field`` states are such sums as written."""
+    dens = []
+    for e in exprs:
+        for p in sp.preorder_traversal(e):
+            if (isinstance(p, sp.Pow) and p.exp.is_negative and isinstance(p.base, sp.Add)
+                    and p.base not in dens):
+                dens.append(p.base)
+    lines = []
+    for d in dens:
+        f = sp.factor(d)
+        if f != d:
+            lines.append(f"  try (assert ({P.expr(d)} <> 0) by (replace ({P.expr(d)}) with"
+                         f" ({P.expr(f)}) by ring; dsm_nz)).")
+    return lines
+
+
+def _sides_by_hypothesis(exprs, hypotheses, P):
+    """``0 <= S`` for a side ``S`` whose sign comes from a hypothesis ``0 < q`` with ``q`` a
+    quotient (``4 k X / (pi D sqrt R)`` with ``0 < X / D``): ``S = (S / q) q``, by ``field``, and
+    ``0 <= S / q`` by the sign tactic. Each a ``try``: a fact in the context for the
+    ``dsm_nonneg`` of the squaring step, which ends in ``assumption``."""
+    quots = []
+    for h in hypotheses:
+        if not isinstance(h, (sp.StrictLessThan, sp.LessThan, sp.StrictGreaterThan, sp.GreaterThan)):
+            continue
+        a, op, q = norm_rel(h)
+        if a == 0 and not sp.fraction(sp.together(q))[1].is_Number:
+            quots.append((q, "apply Rlt_le; assumption" if op == "<" else "assumption"))
+    lines = [] if not quots else _denominators_nonzero(list(exprs) + [q for q, _ in quots], P)
+    for x in exprs:
+        xn = sp.fraction(sp.together(x))[0]
+        for q, use in quots:
+            if sp.gcd(xn, sp.fraction(sp.together(q))[0]).free_symbols:
+                r = _cancel_kept_roots(x / q)
+                lines.append(f"  try (assert (0 <= {P.expr(x)}) by (replace ({P.expr(x)}) with"
+                             f" (({P.expr(r)}) * ({P.expr(q)})) by (field; dsm_nz);"
+                             f" apply Rmult_le_pos; [dsm_nonneg | {use}])).")
+    return lines
+
+
 SQUARE = ("apply Rsqr_inj; [dsm_nonneg | dsm_nonneg |];"
           " repeat first [rewrite Rsqr_div' | rewrite Rsqr_mult];"
           " rewrite ?Rsqr_sqrt by (first [assumption | dsm_nonneg | timeout 10 nra]);"
@@ -82,6 +134,7 @@ def squared_text(item: CoqSquared, name: str):
         rt, alt = P.expr(r), f"(({P.expr(n)}) / ({P.expr(d)}))"
         body.append(f"  try (assert (Hr{k} : 0 <= {rt}) by (first [dsm_nonneg | timeout 10 nra"
                     f" | (replace ({rt}) with {alt} by (field; dsm_nz); dsm_nonneg)])).")
+    body += _sides_by_hypothesis(exprs, item.hypotheses, P)
     if len(item.equations) > 1:
         body.append("  repeat split.")
     body.append(f"  all: first [ (field; dsm_nz) | ({SQUARE}) ].")
