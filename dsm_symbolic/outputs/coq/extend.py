@@ -7,7 +7,8 @@ decision; it returns an item or None (the bridge's reason then stands):
   response): over real symbols ``P = Q`` holds iff ``re P = re Q`` and ``im P = im Q``, so the
   two real identities are exported (SymPy's ``as_real_imag``, which needs every symbol real);
 * a chain of relations the prover decided step by step in the paper's own variables: the
-  conjunction of its steps;
+  conjunction of its steps; a chain with identity steps: the conjunction of what each step
+  decided (the decision's ``derived``, the definitions expanded);
 * a decision on a Gamma value (:mod:`.constants`): the same item with the constant a variable
   bounded by its enclosure.
 
@@ -31,7 +32,7 @@ def extended_item(cid, outcome):
         return enclosed_item(cid, outcome)
     if meth.startswith("exact:") and outcome.paper is not None and outcome.derived is not None:
         return complex_identity(cid, outcome)
-    if meth.startswith("every step: prover:"):
+    if meth.startswith("every step:"):
         return relation_chain(cid, outcome)
     return None
 
@@ -40,6 +41,8 @@ def relation_chain(cid, outcome):
     """A chain of relations each decided by the prover in the paper's own variables: the
     conjunction of its steps (``paper``), or None when a step is an equation (an identity step
     may rest on the chain's definitions, which the decision does not carry)."""
+    if isinstance(outcome.derived, sp.logic.boolalg.Boolean):
+        return decided_chain(cid, outcome)
     steps = outcome.paper
     if steps is None or not isinstance(steps, sp.logic.boolalg.Boolean):
         return None
@@ -52,6 +55,19 @@ def relation_chain(cid, outcome):
     return item_from_record({"id": cid, "kind": "statement", "statement": steps,
                              "hypotheses": list(outcome.assumptions or ()),
                              "note": "every step of the chain, as the prover decided it"})
+
+
+def decided_chain(cid, outcome):
+    """A chain whose decision carries what each step decided (``derived``: the steps with the
+    chain's definitions expanded, an identity step as ``printed = derived``): their
+    conjunction, off the poles of the identity steps, or None."""
+    ok, _ = exportable(outcome.derived)
+    if not ok:
+        return None
+    return item_from_record({"id": cid, "kind": "statement", "statement": outcome.derived,
+                             "hypotheses": list(outcome.assumptions or ()), "off_poles": True,
+                             "note": "every step of the chain as it was decided, the chain's"
+                                     " definitions expanded"})
 
 
 def enclosed_item(cid, outcome):

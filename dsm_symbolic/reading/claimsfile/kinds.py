@@ -180,10 +180,31 @@ def chain(c, ctx, loc, where, assume):
                 out.extra = {"step": n, "steps": len(steps)}
                 return out
         return Outcome(VERIFIED, "every step: " + "; ".join(sorted({o.method for o in done}))[:200],
-                       sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1], None,
-                       tuple(A), why=f"all {len(steps)} steps hold")
+                       sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1],
+                       _decided_steps(done), tuple(A), why=f"all {len(steps)} steps hold")
 
     return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
+
+
+def _decided_steps(done):
+    """The conjunction of what each step decided, in the paper's variables with the chain's
+    definitions expanded (``printed = derived`` for an identity step, the statement for a
+    prover step; a step SymPy reduced to True is left out), or None when a step decided
+    something else (a printed decimal)."""
+    from sympy.core.relational import Relational
+
+    out = []
+    for o in done:
+        if (o.method or "").startswith("exact:") and isinstance(o.paper, sp.Expr) \
+                and isinstance(o.derived, sp.Expr):
+            out.append(sp.Eq(o.paper, o.derived, evaluate=False))
+        elif (o.method or "").startswith("prover:") and isinstance(o.derived, Relational):
+            out.append(o.derived)
+        elif o.derived is not sp.true:  # a step SymPy reduced to True states nothing
+            return None
+    if not out:
+        return None
+    return out[0] if len(out) == 1 else sp.And(*out, evaluate=False)
 
 
 def _approx_step(N, e, digits, where):
