@@ -37,6 +37,8 @@ class LeafTactics:
                 pos = self.positivity_tactic(rel, aw, bw, op, ctx, fresh)
                 if pos:
                     branches.append(f"({mark('positivity')}; {pos})")
+            for hyp in self.scaled_hypothesis_tactics(aw, bw, op, ctx):
+                branches.append(f"({mark('scaled hypothesis')}; {hyp})")
             if self.item.proof != "tactic":
                 cert = self.certificate_tactic(aw, bw, op, ctx, fresh)
                 if cert:
@@ -109,6 +111,36 @@ class LeafTactics:
             except sp.PolynomialError:
                 continue
             out += [f for f, k in facs if k % 2 == 0 and u in f.free_symbols and f not in out]
+        return out
+
+    def scaled_hypothesis_tactics(self, aw, bw, op, ctx):
+        """The goal ``a < b`` as a hypothesis ``c < d`` times a factor ``m`` (``a - b = m (c - d)``,
+        an identity of rational functions): ``dsm_iff_lt`` with ``0 < m`` by ``dsm_pos`` and the
+        identity by ``field``. Tried for each hypothesis of the same strictness (a strict one
+        also for ``<=``) where ``m`` is a product of powers, positive at the sample point."""
+        point = self.apoint()
+        out = []
+        for rel, h in ctx:
+            if not isinstance(rel, (sp.StrictLessThan, sp.LessThan, sp.StrictGreaterThan, sp.GreaterThan)):
+                continue
+            x, o, y = norm_rel(rel)
+            if op == "<" and o != "<":
+                continue
+            xw, yw = self.W(x), self.W(y)
+            if not (xw - yw).free_symbols & (aw - bw).free_symbols:
+                continue
+            m = sp.cancel(sp.together((aw - bw) / (xw - yw)))
+            if any(isinstance(t, sp.Add) for t in sp.fraction(m)) or m.is_Number and m <= 0:
+                continue  # a sum: not a factor dsm_pos can show positive
+            try:
+                if not point or not sp.N(m.xreplace(point)) > 0:
+                    continue
+            except TypeError:
+                continue
+            lem = "dsm_iff_lt" if o == "<" else "dsm_iff_le"
+            sides = " ".join(f"({self.pa(e)})" for e in (xw, yw, aw, bw))
+            use = f"(proj1 ({lem} {sides} ({self.pa(m)}) 0 ltac:(dsm_pos) ltac:(field; dsm_nz) eq_refl) {h})"
+            out.append(f"exact {use}" if o == op else f"apply Rlt_le; exact {use}")
         return out
 
     def certificate_tactic(self, aw, bw, op, ctx, fresh):
