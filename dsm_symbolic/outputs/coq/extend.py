@@ -9,6 +9,8 @@ decision; it returns an item or None (the bridge's reason then stands):
 * a chain of relations the prover decided step by step in the paper's own variables: the
   conjunction of its steps; a chain with identity steps: the conjunction of what each step
   decided (the decision's ``derived``, the definitions expanded);
+* a limit decided by continuity: ``is_lim`` of the function the decision carries
+  (:mod:`.limits`);
 * a decision on a Gamma value (:mod:`.constants`): the same item with the constant a variable
   bounded by its enclosure.
 
@@ -34,7 +36,30 @@ def extended_item(cid, outcome):
         return complex_identity(cid, outcome)
     if meth.startswith("every step:"):
         return relation_chain(cid, outcome)
+    if meth.startswith("limit by continuity") and "limit" in (outcome.certificate or {}):
+        return limit_item(cid, outcome)
     return None
+
+
+def limit_item(cid, outcome):
+    """``lim_{x -> c} F = printed`` for a limit decided by continuity (a rational ``F`` whose
+    denominator does not vanish at ``c``), the function carried by the decision's certificate;
+    the assumptions on the other symbols (one on ``x`` is dropped: the lemma holds without it),
+    or None."""
+    from .limits import CoqLimit, limit_hypotheses
+
+    lim = outcome.certificate["limit"]
+    F, x, c = lim["of"], lim["var"], lim["to"]
+    if not isinstance(outcome.paper, sp.Expr):
+        return None
+    try:
+        hyps = [h for h in outcome.assumptions or () if x not in h.free_symbols]
+        hyps += [h for h in limit_hypotheses(F, x, c) if h not in hyps]
+    except NotExportable:
+        return None
+    return CoqLimit(cid, F, x, c, outcome.paper, tuple(hyps),
+                    note="the limit by continuity: the function is rational and its denominator"
+                         " does not vanish at the point")
 
 
 def relation_chain(cid, outcome):

@@ -79,6 +79,12 @@ def limit_hypotheses(F, var, point):
     return out
 
 
+#: a side condition ``q <> 0``: a hypothesis, ``dsm_nz``, or the product split first (``PI``
+#: is tried before the split: ``apply`` would unfold its definition into a product)
+_NZ = ("first [assumption | exact PI_neq0 | (repeat apply Rmult_integral_contrapositive_currified;"
+       " first [assumption | dsm_nz])]")
+
+
 def limit_text(item: CoqLimit, name: str):
     """``(text, main_lemma, lemmas)`` of a limit item; raises NotExportable."""
     F, x, c, v = (sp.sympify(e, strict=True) for e in (item.function, item.var, item.point, item.value))
@@ -117,11 +123,13 @@ def limit_text(item: CoqLimit, name: str):
              + "\n".join(nz) + ("\n" if nz else "")
              + f"  pose (dsm_F := {fun}).\n"
              + f"  change (is_lim dsm_F ({P.expr(c)}) ({P.expr(v)})).\n"
-             + f"  replace ({P.expr(v)}) with (dsm_F ({P.expr(c)})) by (unfold dsm_F; field;"
-             + " repeat split; repeat apply Rmult_integral_contrapositive_currified;"
-             + " first [assumption | dsm_nz]).\n"
-             + "  apply is_lim_continuity. unfold dsm_F.\n"
-             + "  reg; repeat apply Rmult_integral_contrapositive_currified; first [assumption | dsm_nz].\n"
+             + f"  assert (Hv : dsm_F ({P.expr(c)}) = {P.expr(v)}) by (unfold dsm_F; cbv beta; field;"
+             + f" repeat split; {_NZ}).\n"
+             # the value rewritten in the conclusion only (not the point, which may equal it)
+             + f"  assert (Hl : is_lim dsm_F ({P.expr(c)}) (dsm_F ({P.expr(c)}))).\n"
+             + "  { apply is_lim_continuity. unfold dsm_F.\n"
+             + f"    reg; {_NZ}. }}\n"
+             + "  rewrite Hv in Hl. exact Hl.\n"
              + "Qed.")
     header = [f"(* dsm-symbolic: Coq export of claim {item.id} (limit) *)",
               f"(* lim_{{{x} -> {c}}} of the rational function is its value there: continuity *)"]

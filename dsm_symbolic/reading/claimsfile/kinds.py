@@ -447,6 +447,9 @@ def limit(c, ctx, loc, where, assume):
             val, how = sp.limit(e, var, to), "sympy.limit"
         out = equal(N.expand(printed, where), val, assume(ctx))
         out.method = f"limit by {how}; {out.method}"
+        if how.startswith("continuity") and out.verdict is VERIFIED and to.is_finite:
+            # what the limit was taken of, for a kernel check (dsm coq: continuity at the point)
+            out.certificate = dict(out.certificate or {}, limit={"of": e, "var": var, "to": to})
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"limit as {var} -> {to}: {loc.latex[:100]}")
