@@ -206,3 +206,38 @@ def test_the_hysteresis_paper_has_an_accepted_lemma_for_at_least_90_percent_of_i
     cov = json.loads((tmp_path / "out" / "results.json").read_text())["coverage"]
     assert cov["verified"] and len(cov["verified_accepted"]) >= 0.9 * len(cov["verified"]), cov
     assert "table:tau=0.01:omega-hb" in cov["verified_accepted"]
+
+
+def test_a_chain_through_definitions_and_a_limit_by_continuity_are_exported(tmp_path):
+    # the chain's decision carries each step with the definitions expanded, the limit its
+    # function: both get a lemma of what was decided, not of the printed names
+    paper = _copy(tmp_path)
+    r = _dsm(tmp_path, "coq", str(paper), "--export-only", "--out", "out",
+             "--only", "imag-part", "--only", "amplitude-limit")
+    assert r.returncode == 0, r.stderr
+    manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())["items"]
+    assert manifest["amplitude-limit"]["kind"] == "limit"
+    limit = (tmp_path / "out" / manifest["amplitude-limit"]["file"]).read_text()
+    assert "is_lim (fun tau : R =>" in limit
+    chain = (tmp_path / "out" / manifest["imag-part"]["file"]).read_text()
+    lemma = next(ln for ln in chain.splitlines() if ln.startswith("Lemma imag_part"))
+    assert "tilde" not in lemma and "omega" in lemma and "tau" in lemma
+
+
+def test_a_chain_outcome_without_decided_steps_and_a_limit_without_its_function_get_no_lemma():
+    from dsm_symbolic.outputs.coq.extend import extended_item
+    from dsm_symbolic.verdicts.registry import VERIFIED, Outcome
+    import sympy as sp
+
+    x, y = sp.symbols("x y", positive=True)
+    eq = sp.Eq(x * (x + y), x ** 2 + x * y, evaluate=False)
+    chain = Outcome(VERIFIED, "every step: exact: cancel(paper - derived) = 0", eq, eq, ())
+    assert extended_item("c", chain).statement == eq
+    bare = Outcome(VERIFIED, "every step: exact: cancel(paper - derived) = 0", eq, None, ())
+    assert extended_item("c", bare) is None  # an identity step may rest on definitions
+    lim = Outcome(VERIFIED, "limit by continuity; exact: cancel(paper - derived) = 0", sp.Integer(0),
+                  sp.Integer(0), ())
+    assert extended_item("l", lim) is None
+    lim.certificate = {"limit": {"of": x * y / (y + 1), "var": x, "to": sp.Integer(0)}}
+    item = extended_item("l", lim)
+    assert item.function == x * y / (y + 1) and item.value == 0
