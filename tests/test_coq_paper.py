@@ -241,3 +241,32 @@ def test_a_chain_outcome_without_decided_steps_and_a_limit_without_its_function_
     lim.certificate = {"limit": {"of": x * y / (y + 1), "var": x, "to": sp.Integer(0)}}
     item = extended_item("l", lim)
     assert item.function == x * y / (y + 1) and item.value == 0
+
+
+@coqc
+def test_the_sign_hints_prove_a_square_in_a_root_and_a_scaled_hypothesis_and_nothing_false(tmp_path):
+    import sympy as sp
+
+    from dsm_symbolic.outputs.coq.items import CoqItem
+    from dsm_symbolic.outputs.coq.runner import check, export
+
+    x, y, z, p = sp.symbols("x y z p", real=True)
+    pos = [sp.StrictGreaterThan(v, 0) for v in (x, y, z, p)]
+    hyp = sp.StrictLessThan(p * (x + y) ** 3 / z, 5 * x / (y * z), evaluate=False)
+
+    def le(a, b):
+        return sp.LessThan(a, b, evaluate=False)
+
+    items = [
+        CoqItem("square", le(0, x + 1 - 2 * sp.sqrt(x)), pos[:1]),           # (sqrt x - 1)^2
+        CoqItem("square-false", le(0, x + 1 - 3 * sp.sqrt(x)), pos[:1]),     # x = 1: -1
+        # the hypothesis times y z^2 / (7 x): no sum in the factor
+        CoqItem("scaled", sp.StrictLessThan(p * y * z * (x + y) ** 3 / (7 * x), 5 * z / 7,
+                                            evaluate=False), pos + [hyp]),
+        CoqItem("scaled-false", sp.StrictLessThan(p * y * z * (x + y) ** 3 / (7 * x), 4 * z / 7,
+                                                  evaluate=False), pos + [hyp]),
+    ]
+    export(items, tmp_path)
+    r = check(tmp_path, timeout=120)
+    assert r["square"]["accepted"] and r["scaled"]["accepted"], r
+    assert not r["square-false"]["accepted"] and not r["scaled-false"]["accepted"]

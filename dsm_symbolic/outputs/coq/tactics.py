@@ -83,7 +83,7 @@ class LeafTactics:
         if den.is_Number:
             num = sp.expand(num)
             deg = sp.Poly(num, *sorted(num.free_symbols, key=str)).total_degree() if num.free_symbols else 0
-            if deg <= 1:
+            if deg <= 1 and not self.square_factors(diff):
                 return None  # linear: lra already decided it
         form = A.positive_form(diff, self.apoint())
         if form is None:
