@@ -270,3 +270,22 @@ def test_the_sign_hints_prove_a_square_in_a_root_and_a_scaled_hypothesis_and_not
     r = check(tmp_path, timeout=120)
     assert r["square"]["accepted"] and r["scaled"]["accepted"], r
     assert not r["square-false"]["accepted"] and not r["scaled-false"]["accepted"]
+
+
+def test_a_limit_digest_follows_the_function_it_was_taken_of():
+    import sympy as sp
+
+    from dsm_symbolic.outputs.coq.digest import claim_digest
+    from dsm_symbolic.verdicts.registry import VERIFIED, Outcome
+
+    x, y = sp.symbols("x y", positive=True)
+
+    def result(f):
+        o = Outcome(VERIFIED, "limit by continuity; exact", sp.Integer(0), sp.Integer(0), (),
+                    certificate={"limit": {"of": f, "var": x, "to": sp.Integer(0)}})
+        claim = type("C", (), {"id": "l"})()
+        return type("R", (), {"outcome": o, "claim": claim, "verdict": VERIFIED, "source_file": None,
+                              "paper_latex": r"\lim_{x \to 0} F = 0"})()
+
+    assert claim_digest(result(x * y)) != claim_digest(result(2 * x * y))
+    assert claim_digest(result(x * y)) == claim_digest(result(x * y))

@@ -6,7 +6,8 @@ the two runs the paper can change: an edited display gives another printed form,
 derived side or another verdict, and coqc's old result is about a statement that is no longer
 the claim's.  :func:`claim_digest` is a SHA-256 over exactly what the exported lemma is built
 from -- the claim's id, its verdict, the LaTeX it was read from and the file, the printed side,
-the derived side, the assumptions, the counterexample and the correction (SymPy objects by
+the derived side, the assumptions, the counterexample and the correction, and for a limit the
+function it was taken of (SymPy objects by
 ``srepr``, which is independent of hash order) -- so a kernel result is shown only for a claim
 whose digest is the one ``dsm coq`` recorded, and ``stale`` otherwise.
 """
@@ -56,6 +57,9 @@ def claim_digest(result) -> str:
            "printed": result.paper_latex, "paper": shown.get("paper_expr"),
            "derived": shown.get("derived_expr"), "assumptions": shown.get("assumptions"),
            "counterexample": _form(o.counterexample), "corrected": shown.get("corrected")}
+    limit = (o.certificate or {}).get("limit") if isinstance(o.certificate, dict) else None
+    if limit is not None:  # a limit's lemma is of the function it was taken of
+        doc["limit"] = _form(limit)
     text = _dummies(json.dumps(doc, sort_keys=True, ensure_ascii=True))
     return hashlib.sha256(text.encode()).hexdigest()
 

@@ -50,7 +50,7 @@ def limit_item(cid, outcome):
 
     lim = outcome.certificate["limit"]
     F, x, c = lim["of"], lim["var"], lim["to"]
-    if not isinstance(outcome.paper, sp.Expr):
+    if not all(isinstance(e, sp.Expr) for e in (outcome.paper, F, x, c)):
         return None
     try:
         hyps = [h for h in outcome.assumptions or () if x not in h.free_symbols]
