@@ -194,3 +194,98 @@ def test_without_coqc_the_check_is_a_one_line_error_and_the_export_still_works(t
                        timeout=600)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "build" / "coq" / "smc_third_order" / "tf.v").is_file()
+
+
+@coqc
+def test_the_hysteresis_paper_has_an_accepted_lemma_for_at_least_90_percent_of_its_claims(tmp_path):
+    # its HB table cells are exact values with cube roots (Rpower of a positive constant)
+    d = tmp_path / "hysteresis_first_order"
+    shutil.copytree(PAPER.parent / "hysteresis_first_order", d)
+    r = _dsm(tmp_path, "coq", str(d / "paper.tex"), "--jobs", "1", "--out", str(tmp_path / "out"))
+    assert r.returncode == 0, r.stdout + r.stderr
+    cov = json.loads((tmp_path / "out" / "results.json").read_text())["coverage"]
+    assert cov["verified"] and len(cov["verified_accepted"]) >= 0.9 * len(cov["verified"]), cov
+    assert "table:tau=0.01:omega-hb" in cov["verified_accepted"]
+
+
+def test_a_chain_through_definitions_and_a_limit_by_continuity_are_exported(tmp_path):
+    # the chain's decision carries each step with the definitions expanded, the limit its
+    # function: both get a lemma of what was decided, not of the printed names
+    paper = _copy(tmp_path)
+    r = _dsm(tmp_path, "coq", str(paper), "--export-only", "--out", "out",
+             "--only", "imag-part", "--only", "amplitude-limit")
+    assert r.returncode == 0, r.stderr
+    manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())["items"]
+    assert manifest["amplitude-limit"]["kind"] == "limit"
+    limit = (tmp_path / "out" / manifest["amplitude-limit"]["file"]).read_text()
+    assert "is_lim (fun tau : R =>" in limit
+    chain = (tmp_path / "out" / manifest["imag-part"]["file"]).read_text()
+    lemma = next(ln for ln in chain.splitlines() if ln.startswith("Lemma imag_part"))
+    assert "tilde" not in lemma and "omega" in lemma and "tau" in lemma
+
+
+def test_a_chain_outcome_without_decided_steps_and_a_limit_without_its_function_get_no_lemma():
+    from dsm_symbolic.outputs.coq.extend import extended_item
+    from dsm_symbolic.verdicts.registry import VERIFIED, Outcome
+    import sympy as sp
+
+    x, y = sp.symbols("x y", positive=True)
+    eq = sp.Eq(x * (x + y), x ** 2 + x * y, evaluate=False)
+    chain = Outcome(VERIFIED, "every step: exact: cancel(paper - derived) = 0", eq, eq, ())
+    assert extended_item("c", chain).statement == eq
+    bare = Outcome(VERIFIED, "every step: exact: cancel(paper - derived) = 0", eq, None, ())
+    assert extended_item("c", bare) is None  # an identity step may rest on definitions
+    lim = Outcome(VERIFIED, "limit by continuity; exact: cancel(paper - derived) = 0", sp.Integer(0),
+                  sp.Integer(0), ())
+    assert extended_item("l", lim) is None
+    lim.certificate = {"limit": {"of": x * y / (y + 1), "var": x, "to": sp.Integer(0)}}
+    item = extended_item("l", lim)
+    assert item.function == x * y / (y + 1) and item.value == 0
+
+
+@coqc
+def test_the_sign_hints_prove_a_square_in_a_root_and_a_scaled_hypothesis_and_nothing_false(tmp_path):
+    import sympy as sp
+
+    from dsm_symbolic.outputs.coq.items import CoqItem
+    from dsm_symbolic.outputs.coq.runner import check, export
+
+    x, y, z, p = sp.symbols("x y z p", real=True)
+    pos = [sp.StrictGreaterThan(v, 0) for v in (x, y, z, p)]
+    hyp = sp.StrictLessThan(p * (x + y) ** 3 / z, 5 * x / (y * z), evaluate=False)
+
+    def le(a, b):
+        return sp.LessThan(a, b, evaluate=False)
+
+    items = [
+        CoqItem("square", le(0, x + 1 - 2 * sp.sqrt(x)), pos[:1]),           # (sqrt x - 1)^2
+        CoqItem("square-false", le(0, x + 1 - 3 * sp.sqrt(x)), pos[:1]),     # x = 1: -1
+        # the hypothesis times y z^2 / (7 x): no sum in the factor
+        CoqItem("scaled", sp.StrictLessThan(p * y * z * (x + y) ** 3 / (7 * x), 5 * z / 7,
+                                            evaluate=False), pos + [hyp]),
+        CoqItem("scaled-false", sp.StrictLessThan(p * y * z * (x + y) ** 3 / (7 * x), 4 * z / 7,
+                                                  evaluate=False), pos + [hyp]),
+    ]
+    export(items, tmp_path)
+    r = check(tmp_path, timeout=120)
+    assert r["square"]["accepted"] and r["scaled"]["accepted"], r
+    assert not r["square-false"]["accepted"] and not r["scaled-false"]["accepted"]
+
+
+def test_a_limit_digest_follows_the_function_it_was_taken_of():
+    import sympy as sp
+
+    from dsm_symbolic.outputs.coq.digest import claim_digest
+    from dsm_symbolic.verdicts.registry import VERIFIED, Outcome
+
+    x, y = sp.symbols("x y", positive=True)
+
+    def result(f):
+        o = Outcome(VERIFIED, "limit by continuity; exact", sp.Integer(0), sp.Integer(0), (),
+                    certificate={"limit": {"of": f, "var": x, "to": sp.Integer(0)}})
+        claim = type("C", (), {"id": "l"})()
+        return type("R", (), {"outcome": o, "claim": claim, "verdict": VERIFIED, "source_file": None,
+                              "paper_latex": r"\lim_{x \to 0} F = 0"})()
+
+    assert claim_digest(result(x * y)) != claim_digest(result(2 * x * y))
+    assert claim_digest(result(x * y)) == claim_digest(result(x * y))

@@ -7,7 +7,10 @@ decision; it returns an item or None (the bridge's reason then stands):
   response): over real symbols ``P = Q`` holds iff ``re P = re Q`` and ``im P = im Q``, so the
   two real identities are exported (SymPy's ``as_real_imag``, which needs every symbol real);
 * a chain of relations the prover decided step by step in the paper's own variables: the
-  conjunction of its steps;
+  conjunction of its steps; a chain with identity steps: the conjunction of what each step
+  decided (the decision's ``derived``, the definitions expanded);
+* a limit decided by continuity: ``is_lim`` of the function the decision carries
+  (:mod:`.limits`);
 * a decision on a Gamma value (:mod:`.constants`): the same item with the constant a variable
   bounded by its enclosure.
 
@@ -31,15 +34,40 @@ def extended_item(cid, outcome):
         return enclosed_item(cid, outcome)
     if meth.startswith("exact:") and outcome.paper is not None and outcome.derived is not None:
         return complex_identity(cid, outcome)
-    if meth.startswith("every step: prover:"):
+    if meth.startswith("every step:"):
         return relation_chain(cid, outcome)
+    if meth.startswith("limit by continuity") and "limit" in (outcome.certificate or {}):
+        return limit_item(cid, outcome)
     return None
+
+
+def limit_item(cid, outcome):
+    """``lim_{x -> c} F = printed`` for a limit decided by continuity (a rational ``F`` whose
+    denominator does not vanish at ``c``), the function carried by the decision's certificate;
+    the assumptions on the other symbols (one on ``x`` is dropped: the lemma holds without it),
+    or None."""
+    from .limits import CoqLimit, limit_hypotheses
+
+    lim = outcome.certificate["limit"]
+    F, x, c = lim["of"], lim["var"], lim["to"]
+    if not all(isinstance(e, sp.Expr) for e in (outcome.paper, F, x, c)):
+        return None
+    try:
+        hyps = [h for h in outcome.assumptions or () if x not in h.free_symbols]
+        hyps += [h for h in limit_hypotheses(F, x, c) if h not in hyps]
+    except NotExportable:
+        return None
+    return CoqLimit(cid, F, x, c, outcome.paper, tuple(hyps),
+                    note="the limit by continuity: the function is rational and its denominator"
+                         " does not vanish at the point")
 
 
 def relation_chain(cid, outcome):
     """A chain of relations each decided by the prover in the paper's own variables: the
     conjunction of its steps (``paper``), or None when a step is an equation (an identity step
     may rest on the chain's definitions, which the decision does not carry)."""
+    if isinstance(outcome.derived, sp.logic.boolalg.Boolean):
+        return decided_chain(cid, outcome)
     steps = outcome.paper
     if steps is None or not isinstance(steps, sp.logic.boolalg.Boolean):
         return None
@@ -52,6 +80,19 @@ def relation_chain(cid, outcome):
     return item_from_record({"id": cid, "kind": "statement", "statement": steps,
                              "hypotheses": list(outcome.assumptions or ()),
                              "note": "every step of the chain, as the prover decided it"})
+
+
+def decided_chain(cid, outcome):
+    """A chain whose decision carries what each step decided (``derived``: the steps with the
+    chain's definitions expanded, an identity step as ``printed = derived``): their
+    conjunction, off the poles of the identity steps, or None."""
+    ok, _ = exportable(outcome.derived)
+    if not ok:
+        return None
+    return item_from_record({"id": cid, "kind": "statement", "statement": outcome.derived,
+                             "hypotheses": list(outcome.assumptions or ()), "off_poles": True,
+                             "note": "every step of the chain as it was decided, the chain's"
+                                     " definitions expanded"})
 
 
 def enclosed_item(cid, outcome):
