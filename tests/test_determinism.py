@@ -3,7 +3,7 @@
 ``dsm analyze`` runs (a subprocess each, ``python -m dsm_symbolic.cli``) on example model files
 and on bad model files whose error names one of several candidates (unknown symbols and keys,
 where an unordered set would pick a different one per seed), and ``dsm check`` on every example
-paper (its table and its JSON, without timings) and on bad claims files, under several hash
+paper (its table and, from the same run, its JSON, without timings) and on bad claims files, under several hash
 seeds; the bytes of stdout and stderr and the exit code must be the same for every seed.
 """
 
@@ -60,14 +60,16 @@ RUNS = ([("examples/double_integrator.toml", "--json"), ("examples/dead_zone_rel
         + [(name, "check bad") for name in BAD_CLAIMS])
 
 
-def run_cli(path, flag, seed):
+def run_cli(path, flag, seed, json_out=None):
+    """``(exit code, stdout, stderr)``; a paper's check writes its JSON to ``json_out`` too (one
+    run gives the table and the JSON, as ``--json`` would print it)."""
     env = dict(os.environ, PYTHONHASHSEED=seed)
     if flag.startswith("check"):
         args = [sys.executable, "-m", "dsm_symbolic.cli", "check", "--no-timings", "--workers", "1"]
         if flag == "check bad":
             args += [str(path.with_name("bad.tex")), "--claims", str(path)]
         else:
-            args += [str(path)] + (["--json"] if flag.endswith("--json") else [])
+            args += [str(path), "--out", str(json_out)]
     else:
         args = [sys.executable, "-m", "dsm_symbolic.cli", "analyze", str(path)] + ([flag] if flag else [])
     p = subprocess.run(args, cwd=ROOT, env=env, capture_output=True, timeout=300)
@@ -80,13 +82,17 @@ def outputs(tmp_path_factory):
     for name, text in {**BAD, **GOOD, **BAD_CLAIMS}.items():
         (d / name).write_text(text)
     (d / "bad.tex").write_text(BAD_PAPER)
-    jobs = [((ROOT / f) if f.startswith("examples/") else d / f, flag, seed)
-            for f, flag in RUNS for seed in SEEDS]
+    jobs = [((ROOT / f) if f.startswith("examples/") else d / f, flag, seed,
+             d / f"{seed}-{k}.json" if flag == "check" else None)
+            for k, (f, flag) in enumerate(RUNS) if flag != "check --json" for seed in SEEDS]
     with ThreadPoolExecutor(max_workers=2) as pool:  # the subprocesses run two at a time
         results = list(pool.map(lambda j: run_cli(*j), jobs))
     out = {}
-    for (path, flag, seed), res in zip(jobs, results):
+    for (path, flag, seed, json_out), res in zip(jobs, results):
         out.setdefault((_name(path), flag), {})[seed] = res
+        if json_out is not None:  # the same run's JSON, as --json prints it
+            text = json_out.read_bytes() if json_out.exists() else b""
+            out.setdefault((_name(path), "check --json"), {})[seed] = (res[0], text, b"")
     return out
 
 
