@@ -354,6 +354,23 @@ def test_an_hb_frequency_needs_a_positive_amplitude_too(tmp_path):
     assert str(out["flipped"].verdict) == "REFUTED" and "positive amplitude" in out["flipped"].outcome.why
 
 
+def test_a_drafted_claims_model_is_a_guess_another_model_may_settle(tmp_path):
+    # the same printed frequency as above, given to model flipped: written by hand the model is
+    # what the claim is about (REFUTED above); as dsm init drafts it (where = 'draft, ...') it is
+    # a guess, and the printed form is lag3's, so UNDECIDED naming lag3
+    out = _run(tmp_path, '''
+        [[claims]]
+        id = "drafted"
+        kind = "hb_frequency"
+        at = "eq:wp"
+        where = "draft, eq:wp"
+        model = "flipped"
+    ''')
+    r = out["drafted"]
+    assert str(r.verdict) == "UNDECIDED" and "model lag3's (VERIFIED there)" in r.outcome.why
+    assert r.outcome.extra["as_read"] == "REFUTED" and r.outcome.extra["other_model"] == "lag3"
+
+
 def test_only_one_positive_hb_frequency_is_refuted_when_there_are_two(tmp_path):
     # (s^2 + 1)/(s (s+1)^3) is lag3 times the factor 1 - w^2, real on s = i w: Im = 0 at
     # w = 1/sqrt(3) (where the real part is 2/3 of lag3's, the same sign) and at w = 1

@@ -83,3 +83,20 @@ def test_an_amplitude_refuted_at_the_loops_frequency_too_stays_refuted(tmp_path,
 def test_a_value_of_a_quantity_an_undecided_claim_derives_is_not_refuted(shipped):
     c = shipped["value-2"]  # A_eps at the example, from the amplitude claim above
     assert c["verdict"] == "UNDECIDED" and "amplitude-A_varepsilon" in c["note"]
+
+
+def test_the_papers_value_rewritten_equivalently_is_the_same_reading(tmp_path, capsys):
+    got = _check(tmp_path, capsys, (r"\nu^\star = \frac{1}{T} ,", r"\nu^\star = T^{-1} ,"))
+    c = got["identity-3"]
+    assert c["verdict"] == "UNDECIDED" and "holds with nustar = 1/T" in c["why"]
+
+
+def test_a_statement_false_under_the_declarations_alone_says_so():
+    import sympy as sp
+
+    from dsm_symbolic.decision.exact.decide import holds
+
+    T = sp.Symbol("T", positive=True)
+    out = holds(-1 / T**2 > 0, ())  # SymPy already knows it is False: no point to choose
+    assert str(out.verdict) == "REFUTED" and "false at every point of the domain" in out.why
+    assert str(holds(1 / T**2 > 0, ()).verdict) == "VERIFIED"
