@@ -271,20 +271,17 @@ def test_a_nul_byte_in_a_string_is_a_parse_error():
         LatexDocument.from_string("$x$\x00", name="t.tex")
 
 
-def test_a_marker_must_be_followed_by_math():
+def test_a_comment_is_never_read_as_a_location():
+    # a comment naming an id (the old "% dsm:claim ID" syntax) locates nothing: a claim sits in
+    # the paper as written, by its label or an anchor
     doc = LatexDocument.from_string("% dsm:claim a:b\nSome words $x = 1$\n", name="t.tex")
-    with pytest.raises(ParseError, match=r"label 'a:b': marker is not followed by math"):
+    with pytest.raises(LabelNotFound, match="no \\\\label or anchor with id 'a:b'"):
         doc.display("a:b")
-
-
-def test_a_marker_with_a_malformed_id_is_rejected():
-    with pytest.raises(ParseError, match="marker must read"):
-        LatexDocument.from_string("% dsm:claim two words\n$x$\n", name="t.tex")
+    assert doc.ids() == []
 
 
 def test_comments_are_stripped_but_escaped_percent_signs_are_not_comments():
-    doc = LatexDocument.from_string("% \\begin{align}\n50\\% of $x$ % $y$\n% dsm:claim c:x\n$x = 2$\n")
-    assert doc.display("c:x").parts().parts[1] == 2
+    doc = LatexDocument.from_string("% \\begin{align}\n50\\% of $x$ % $y$\n$x = 2$\n")
     assert [m[0] for m in doc.inline_math()] == ["x", "x = 2"]
 
 
@@ -307,5 +304,5 @@ def test_a_label_after_a_split_block_gives_the_whole_equation():
 
 def test_verbatim_text_does_not_count_for_brace_balance():
     doc = LatexDocument.from_string("\\verb|{| and \\begin{verbatim}}}\\end{verbatim}\n"
-                                    "% dsm:claim v:x\n$x = 1$\n")
+                                    "\\begin{equation} x = 1 \\label{v:x} \\end{equation}\n")
     assert doc.display("v:x").parts().relations == ["="]

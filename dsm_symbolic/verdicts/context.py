@@ -35,7 +35,7 @@ class PaperSource:
     notation : dsm_symbolic.reading.latex.names.Notation, optional
         The paper's notation (default: the library's).
     anchors : dict, optional
-        Marker id -> :class:`~dsm_symbolic.reading.latex.anchors.Anchor` for files without markers.
+        Id -> :class:`~dsm_symbolic.reading.latex.anchors.Anchor`: where the unlabelled claims sit.
     """
 
     def __init__(self, paths, *, notation=None, anchors=None):

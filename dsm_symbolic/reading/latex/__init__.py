@@ -9,8 +9,8 @@ Where the entry points live
 ---------------------------
 :class:`.document.LatexDocument`
     ``from_file(path)`` / ``from_string(text, name=...)``; ``display(id)`` finds a labeled row,
-    a ``subequations`` group, the math after a ``% dsm:claim <id>`` marker, or an anchored display
-    of a paper without markers (``anchors=``, :mod:`dsm_symbolic.reading.latex.anchors`); ``table(label)`` reads a ``tabular``.
+    a ``subequations`` group, or an anchored display of the paper as written (``anchors=``,
+    :mod:`dsm_symbolic.reading.latex.anchors`); ``table(label)`` reads a ``tabular``.
 :class:`.display.Display`
     ``id file line column kind rows latex``; ``parts()`` (one chain), ``chains()`` (one per
     equation), ``row_chains()`` (one per row), ``statement()``, ``state_space()``.

@@ -1,7 +1,7 @@
-"""Anchors: where a claim's math sits in a paper that has no ``% dsm:claim`` markers.
+"""Anchors: where an unlabelled claim's math sits in a paper as written.
 
-A file of displays may carry a marker before every unlabeled claim-bearing display; a paper as
-submitted does not.  An :class:`Anchor` finds the same math in the original text, by one of
+A paper is never annotated for the checker; an :class:`Anchor` finds a claim's math in the
+original text, by one of
 
 - ``before_label``: the display environment immediately before the one carrying ``label``;
 - ``containing_label``: the whole display environment carrying ``label`` (all rows);
@@ -11,7 +11,7 @@ submitted does not.  An :class:`Anchor` finds the same math in the original text
 
 Prose and snippets are matched with every run of whitespace optional, so line breaks and
 indentation in the source do not matter; the prose must occur exactly once.  A paper's table of
-anchors (marker id -> :class:`Anchor`) lives with the paper and is passed to
+anchors (id -> :class:`Anchor`) lives with the paper and is passed to
 :class:`~dsm_symbolic.reading.latex.LatexDocument` as ``anchors=``; :class:`LatexDocument` resolves them.
 """
 

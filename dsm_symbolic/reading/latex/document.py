@@ -1,4 +1,4 @@
-"""A LaTeX file as a set of displays addressable by ``\\label``, marker or anchor."""
+"""A LaTeX file as a set of displays addressable by ``\\label`` or anchor."""
 
 from __future__ import annotations
 
@@ -49,9 +49,8 @@ class LatexDocument:
     """A LaTeX file read for its math.
 
     Use :meth:`from_file` or :meth:`from_string`; then :meth:`display` finds a labeled row, a
-    ``subequations`` group, the math after a ``% dsm:claim <id>`` marker, or (for a file without
-    markers, such as a paper as submitted) the math an :class:`~dsm_symbolic.reading.latex.anchors.Anchor`
-    of ``anchors`` (marker id -> anchor) points to.  ``notation`` (a
+    ``subequations`` group, or the math an :class:`~dsm_symbolic.reading.latex.anchors.Anchor` of
+    ``anchors`` (id -> anchor) points to, in the paper as written.  ``notation`` (a
     :class:`~dsm_symbolic.reading.latex.names.Notation`) is the paper's; default the library's.
     """
 
@@ -72,7 +71,6 @@ class LatexDocument:
         self._inlines = sc.inlines
         self.labels = {k: v[0] for k, v in sc.labels.items()}
         self._label_env = {k: v[1] for k, v in sc.labels.items()}
-        self.markers = {k: [m.after for m in v] for k, v in sc.markers.items()}
         self._cache = {}
 
     # ---------------------------------------------------------------- construction
@@ -120,8 +118,8 @@ class LatexDocument:
 
     # ---------------------------------------------------------------- queries
     def ids(self) -> list[str]:
-        """Every label and marker id of the file, sorted."""
-        return sorted(set(self.labels) | set(self.markers))
+        """Every label of the file, sorted."""
+        return sorted(self.labels)
 
     def has(self, id: str) -> bool:
         try:
@@ -131,12 +129,12 @@ class LatexDocument:
             return False
 
     def display(self, id: str) -> Display:
-        """The math addressed by ``id`` (label, marker id, or anchor id).
+        """The math addressed by ``id`` (a label, or an anchor's id).
 
         Raises
         ------
         LabelNotFound
-            If ``id`` is neither a label nor a marker of this file and no anchor finds it.
+            If ``id`` is no label of this file and no anchor finds it.
         ParseError
             If ``id`` labels something that is not math (a table, a figure, a section).
         """
@@ -149,7 +147,7 @@ class LatexDocument:
 
     def displays(self) -> list[Display]:
         """Every top-level display environment of the file, in order (ids ``display@LINE``
-        unless a marker or a single label names it)."""
+        unless a single label names it)."""
         out = []
         for env in self._top_math_envs():
             line, _ = self.where.line_col(env.begin)
@@ -168,12 +166,10 @@ class LatexDocument:
     def _resolve(self, id):
         if id in self.labels:
             return self._label_display(id)
-        if id in self.markers:
-            return self._marker_display(id)
         anchor = self.anchors.get(id)
         if anchor is not None:
             return self._anchor_display(id, anchor)
-        raise LabelNotFound(f"no \\label, '% dsm:claim' marker or anchor with id {id!r}",
+        raise LabelNotFound(f"no \\label or anchor with id {id!r}",
                             file=self.name, label=id)
 
     def _env_of(self, pos):
@@ -294,31 +290,6 @@ class LatexDocument:
             if r.begin >= pos and (best is None or r.begin < best[0]):
                 best = (r.begin, "inline", r)
         return best
-
-    def _marker_display(self, id):
-        spans = []
-        kinds = []
-        envname = system = None
-        for after in self.markers[id]:
-            region = self._next_region(after)
-            if region is None or self.clean[after:region[0]].strip():
-                raise ParseError("marker is not followed by math", file=self.name, label=id,
-                                 **self._lc(after - 1))
-            _, kind, r = region
-            if kind == "inline":
-                spans += [(a, b, ("inline", r.begin)) for a, b in
-                          _split_commas(self.clean, r.start, r.stop)]
-                kinds.append("inline")
-            elif r.name == "subequations":
-                spans += self._group_display(id, r)._spans
-                kinds.append("group")
-            else:
-                d = self._env_display(id, r)
-                spans += d._spans
-                kinds.append("system" if d.system is not None else "display")
-                envname, system = r.name, system or d.system
-        kind = kinds[0] if len(set(kinds)) == 1 else "group"
-        return Display(self, id, kind, spans, env=envname, system=system)
 
     # ---------------------------------------------------------------- anchors
     def _prose(self, id, text):

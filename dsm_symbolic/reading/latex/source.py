@@ -1,9 +1,10 @@
-"""Scanning a LaTeX file: comments, markers, braces, environments, math regions, labels.
+"""Scanning a LaTeX file: comments, braces, environments, math regions, labels.
 
 The scanner never interprets the prose.  It removes comments (replacing them by spaces, so every
-offset stays the offset of the original file), remembers ``% dsm:claim <id>`` markers, checks that
-braces and environments balance, and records every environment, inline math region and
-``\\label`` with its offsets.
+offset stays the offset of the original file), checks that braces and environments balance, and
+records every environment, inline math region and ``\\label`` with its offsets.  A comment is
+never read: a claim is located in the paper as written (labels, or the anchors of
+:mod:`.anchors` that a claims file's ``at`` builds).
 """
 
 from __future__ import annotations
@@ -22,9 +23,6 @@ MATH_ENVS = frozenset({
 NESTED_ENVS = frozenset({"aligned", "gathered", "split", "alignedat", "cases"})
 #: environments whose content is not LaTeX
 RAW_ENVS = frozenset({"verbatim", "verbatim*", "comment", "lstlisting", "minted", "Verbatim"})
-
-MARKER = re.compile(r"^%+\s*dsm:claim\b(.*)$")
-_MARKER_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9:_.\-]*$")
 
 _SCAN = re.compile(r"""
   (?P<verb>\\verb\*?(?P<vdelim>[^A-Za-z\s*]).*?(?P=vdelim))
@@ -69,13 +67,6 @@ class Inline:
 
 
 @dataclass
-class Marker:
-    id: str
-    pos: int        # offset of the '%'
-    after: int      # offset just after the comment line
-
-
-@dataclass
 class Scan:
     """Everything the scanner found in one file."""
 
@@ -85,14 +76,11 @@ class Scan:
     envs: list = field(default_factory=list)
     inlines: list = field(default_factory=list)
     labels: dict = field(default_factory=dict)      # name -> (offset, env index or None)
-    markers: dict = field(default_factory=dict)     # id -> list[Marker]
 
 
-def strip_comments(text: str, where: Where):
-    """(text with comments blanked, markers).  Offsets and line breaks are preserved."""
+def strip_comments(text: str) -> str:
+    """``text`` with comments blanked; offsets and line breaks are preserved."""
     out = []
-    markers: dict[str, list[Marker]] = {}
-    pos = 0
     for line in text.splitlines(keepends=True):
         cut = _comment_start(line)
         if cut is None:
@@ -100,16 +88,8 @@ def strip_comments(text: str, where: Where):
         else:
             body = line[cut:]
             stripped = body.rstrip("\r\n")
-            m = MARKER.match(stripped)
-            if m:
-                rest = m.group(1).split()
-                if len(rest) != 1 or not _MARKER_ID.match(rest[0]):
-                    raise where.error("marker must read '% dsm:claim <id>' with one id of letters, "
-                                      "digits and ':_.-'", pos + cut)
-                markers.setdefault(rest[0], []).append(Marker(rest[0], pos + cut, pos + len(line)))
             out.append(line[:cut] + " " * len(stripped) + body[len(stripped):])
-        pos += len(line)
-    return "".join(out), markers
+    return "".join(out)
 
 
 def _comment_start(line):
@@ -129,8 +109,8 @@ def _comment_start(line):
 
 def scan(text: str, where: Where) -> Scan:
     """Scan a whole file; raises :class:`ParseError` (file:line:column) when it does not balance."""
-    clean, markers = strip_comments(text, where)
-    sc = Scan(text, clean, where, markers=markers)
+    clean = strip_comments(text)
+    sc = Scan(text, clean, where)
     stack: list[tuple] = []  # ("brace", pos) | ("env", index) | ("inline", pos, delim)
     pos, n = 0, len(clean)
     search = _SCAN.search
