@@ -13,6 +13,11 @@
   ``j = \\sqrt{-1}``; and it never uses the letter otherwise: as an index (``x_j``,
   ``\\sum_{j}``), a name with a value (``j = 1``, ``j \\in``), or both letters as units.
   ``\\DeclareMathOperator{\\imag}{i}`` is read as before.
+* **Signals of time.**  A name applied to the time ``t`` alone (``x(t)``, ``\\dot z(t)``,
+  ``\\sigma_{\\mathrm{D}}(t)``) is the signal's value at time t, read as the name (never ``x t``):
+  the relation holds at every time, which is what the paper states.  A name the paper defines as
+  a function (``F(t) = ...`` with F among its function names, and the library's ``G``, ``N``) is
+  left as printed; so is any other argument (``x(t_0)``: a value at one instant).
 * **Complex expressions.**  An equality of rational functions with ``i`` in them is decided in
   Q(i)(names) (numerators expanded with i^2 = -1); ``\\Re``/``\\Im`` of such an expression is
   evaluated with the paper's names read as real (a frequency response: real parameters and a
@@ -63,6 +68,34 @@ def names(texts):
             continue
         out.add(base)
     return out
+
+
+#: ``NAME(t)`` with NAME a letter or a Greek name, decorated (``\dot``, ``\hat``) and
+#: subscripted (``_1``, ``_{\mathrm{D}}``), applied to ``t`` alone
+_TIME_CALL = re.compile(
+    r"(?<![A-Za-z\\])(?P<name>(?:\\(?:dot|ddot|hat|tilde|bar)\s*\{?\s*)*"
+    r"(?P<base>[A-Za-z]|\\[A-Za-z]+)(?:\s*\})?"
+    r"(?:\s*_\s*(?:\{(?:[^{}]|\{[^{}]*\})*\}|\\mathrm\s*\{[^{}]*\}|[A-Za-z0-9]))?)"
+    r"\s*(?:\(|\\left\s*\()\s*t\s*(?:\)|\\right\s*\))")
+
+
+def time_signals(latex, functions=frozenset()):
+    """``latex`` with every signal of time ``NAME(t)`` read as ``NAME`` (see the module's
+    docstring): the names in ``functions`` (the paper's, plus ``G`` and ``N``), commands that are
+    no Greek letter (``\\sin(t)``) and any other argument stay as printed."""
+    greek = _greek_names()
+    keep = set(functions) | {"G", "N"}
+
+    def one(m):
+        base = m.group("base")
+        if base.startswith("\\") and base[1:] not in greek.split("|"):
+            return m.group(0)
+        key = re.sub(r"\\mathrm|\\rm|[{}\s]", "", m.group("name"))
+        if base in keep or base.lstrip("\\") in keep or key in keep:
+            return m.group(0)
+        return m.group("name") + " "
+
+    return _TIME_CALL.sub(one, latex)
 
 
 def _greek_names():

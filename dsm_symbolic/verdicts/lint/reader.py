@@ -313,7 +313,8 @@ def read_paper(path) -> Paper:
         latex, problem = N.rewrite(latex)
         problem = where.arithmetic.find(off) or problem or (
             where.pi if where.pi and S.BARE_PI.search(latex) else "")
-        chain, problem = (None, problem) if problem else _read(latex, line, notation)
+        chain, problem = (None, problem) if problem else _read(
+            F.time_signals(latex, paper.function_names), line, notation)
         if chain is not None and paper.imag:
             chain.parts = [p.xreplace(F.unit_map(paper.imag)) if isinstance(p, sp.Basic) else p
                            for p in chain.parts]
