@@ -250,12 +250,15 @@ def _reader():
 
 
 def roundtrip(exports, parse=None):
-    """Parse each exported LaTeX back and compare with its object; one :class:`RoundTrip` each."""
+    """Parse each exported LaTeX back and compare with its object; one :class:`RoundTrip` each.
+
+    An object holding certified roots (:class:`~dsm_symbolic.decision.exact.certroot.CertifiedRoot`,
+    printed ``\\operatorname{root}_{k}\\left(P\\right)``) is read back by :func:`_read_roots`."""
     parse = parse or _reader()
     out = []
     for x in exports:
         try:
-            back = parse(x.latex)
+            back = _read_roots(x, parse)
         except Exception as exc:  # noqa: BLE001 - a failure to read back is a failed round trip
             out.append(RoundTrip(x, False, None, f"reader failed: {type(exc).__name__}: {exc}".splitlines()[0]))
             continue
@@ -265,6 +268,62 @@ def roundtrip(exports, parse=None):
             ok, why = False, f"comparison failed: {type(exc).__name__}: {exc}".splitlines()[0]
         out.append(RoundTrip(x, ok, back, why))
     return out
+
+
+_ROOT_HEAD = re.compile(r"\\operatorname\{root\}_\{(\d+)\}\\left\(")
+_LEFT_RIGHT = re.compile(r"\\left(?![A-Za-z])|\\right(?![A-Za-z])")
+
+
+def _root_spans(text):
+    """``(start, stop, index, polynomial text)`` of every ``\\operatorname{root}_{k}\\left(P\\right)``
+    (``\\left``/``\\right`` pairs inside ``P`` balanced)."""
+    spans, pos = [], 0
+    while (m := _ROOT_HEAD.search(text, pos)) is not None:
+        depth, k = 1, m.end()
+        for tok in _LEFT_RIGHT.finditer(text, m.end()):
+            depth += 1 if tok.group(0) == "\\left" else -1
+            if depth == 0:
+                k = tok.start()
+                break
+        else:
+            raise ValueError("unbalanced \\left/\\right after \\operatorname{root}")
+        stop = text.index(")", k) + 1
+        spans.append((m.start(), stop, int(m.group(1)), text[m.end():k]))
+        pos = stop
+    return spans
+
+
+def _read_roots(x, parse):
+    """The exported LaTeX of ``x`` read back.  Without certified roots, by ``parse``.  With
+    them (a value at the paper's numbers, no other free symbol), each printed root is read as
+    itself: its polynomial ``P`` read back by the library's reader must be the root's polynomial
+    (:func:`same`) and its index the root's, and the text around the roots, read with a
+    placeholder in their place, must then be the object."""
+    from ..decision.exact.certroot import CertifiedRoot
+
+    obj = x.obj
+    roots = list(dict.fromkeys(a for a in sp.preorder_traversal(obj) if isinstance(a, CertifiedRoot))) \
+        if isinstance(obj, sp.Basic) else []
+    if not roots:
+        return parse(x.latex)
+    if obj.free_symbols - set().union(*(r.free_symbols for r in roots)):
+        raise ValueError("certified roots inside an expression of the parameters are not read back")
+    plain = _reader()
+    text, found = x.latex, {}
+    for start, stop, index, inner in reversed(_root_spans(x.latex)):
+        poly = plain(inner)
+        hit = [r for r in roots if r.index == index and same(poly, r.poly)[0]]
+        if not hit:
+            raise ValueError(f"root {index} of {inner[:40]!r} is no root of the object")
+        name = f"\\vartheta_{{{len(found)}}}"
+        found[len(found)] = hit[0]
+        text = text[:start] + "{" + name + "}" + text[stop:]
+    back = plain(text)
+    rep = {s: found[int(s.name[len("vartheta"):].lstrip("_"))] for s in back.free_symbols
+           if re.fullmatch(r"vartheta_?\d+", s.name)}
+    if len(rep) != len(found) or back.free_symbols - set(rep):
+        raise ValueError("the text around the certified roots holds other names")
+    return back.xreplace(rep)
 
 
 # Comparison.  The reader builds symbols from names, so both sides are first brought to the
