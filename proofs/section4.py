@@ -5,7 +5,7 @@ import sympy as sp
 from dsm_symbolic.analysis.hb import derive as hb
 from . import symbols as S
 from dsm_symbolic.verdicts.registry import VERIFIED
-from dsm_symbolic.decision.exact.decide import equal, holds
+from dsm_symbolic.decision.exact.decide import equal
 from dsm_symbolic.decision.exact.ratfunc import cancel, factor
 from dsm_symbolic.analysis.stability.routh import hurwitz_conditions
 
@@ -104,23 +104,7 @@ def _scaled_cubic_conditions_uncached(ctx):
 # ------------------------------------------------------------------ Theorem 1
 
 
-@R.claim("thm1:limit-unreachable", section="IV-B", where="proof of Thm 1, after eq. (20)", kind="prose",
-         statement="g~ = -f~ violates (16), yet every g~ = -f~ - eps (0 < eps < 1) meets (16) and "
-                   "the Hurwitz conditions, so the limit is approached from inside the stable set",
-         expected=VERIFIED, reason="(16) is f~ + g~ < 0: equality at g~ = -f~; Routh-Hurwitz holds near it",
-         depends_on=("dsm:routh-hurwitz", "eq:DSM_stability_reduced"))
-def _(ctx):
-    eps = sp.Symbol("epsilon", positive=True)
-    scaled, conds = _scaled_cubic_conditions(ctx)
-    g_eps = -ft - eps
-    conds_e = [c.xreplace({qt: -g_eps}) for c in conds]
-    at_limit = holds(sp.Not(ft + (-ft) < 0), FNEG)
-    near = holds(sp.And(ft + g_eps < 0, *conds_e), FNEG + (eps < 1,))
-    if at_limit.verdict is not VERIFIED:
-        return at_limit
-    near.derived = sp.And(ft + g_eps < 0, *conds_e)
-    near.why = "at g~ = -f~ (16) reads 0 < 0 (false); for g~ = -f~ - eps it and Routh-Hurwitz hold"
-    return near
+# thm1:limit-unreachable is a claims-file claim (kind hurwitz on the model dsm_near).
 
 
 def _sigma_D_lim(ctx):
@@ -188,35 +172,13 @@ def _even_in_w(poly_expr, W):
     return sp.Add(*[c * W ** (k // 2) for (k,), c in P.terms()])
 
 
-@R.claim("remark1:unscaled-limit", section="IV-B", where="Remark 1", kind="prose",
-         statement="g~ -> -f~ is the limit g -> -f, and f~ < 0 iff f < 0 (tau > 0)",
-         expected=VERIFIED, reason="g~ + f~ = tau (g + f) and f~ = f tau with tau > 0")
-def _(ctx):
-    ident = equal((gt + ft).xreplace({gt: S.g * S.tau, ft: S.f * S.tau}), S.tau * (S.g + S.f))
-    if ident.verdict is not VERIFIED:
-        return ident
-    out = holds(sp.Equivalent(S.f * S.tau < 0, S.f < 0), (S.tau > 0,))
-    out.why = "g~ + f~ = tau (g + f) (exact), so |g~ + f~| -> 0 iff |g + f| -> 0; f tau < 0 <=> f < 0"
-    return out
+# remark1:unscaled-limit is a claims-file claim (kind statement).
 
 
 # ------------------------------------------------------------------ Remark 2: finite alpha
 
 
-@R.claim("remark2:hb-polynomial", section="IV-B", where="Remark 2", kind="derived",
-         statement="with g~ = -alpha f~, h = -1, l = 1 the HB frequency solves a quadratic P(W) = 0 in "
-                   "W = w~^2 with exactly one positive root for f~ < 0, 0 < alpha < 1",
-         expected=VERIFIED, reason="P is monic in W and P(0) = -(1 - alpha)^2 f~^2 < 0",
-         depends_on=("eq:DSM_transfer_function_scaled_subs",))
-def _(ctx):
-    d = ctx.finite_alpha
-    P = sp.Poly(d["P"], d["W"])
-    lead, const = P.LC(), P.eval(0)
-    out = holds(sp.And(sp.Gt(lead, 0), sp.Lt(const, 0)), (ft < 0, al > 0, al < 1))
-    out.derived = sp.Eq(d["P"], 0)
-    out.extra = {"P(W)": str(d["P"]), "positive_root": str(d["roots"][0])}
-    out.why = f"P(W) = {d['P']}: monic, P(0) = {factor(const)} < 0, so one root of each sign"
-    return out
+# remark2:hb-polynomial is a claims-file claim (kind hb_polynomial on the model dsm_alpha).
 
 
 # ------------------------------------------------------------------ Theorem 2

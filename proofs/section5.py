@@ -5,12 +5,11 @@ import sympy as sp
 from dsm_symbolic.analysis.hb import derive as hb
 from . import symbols as S
 from dsm_symbolic.verdicts.registry import REFUTED, VERIFIED, Outcome
-from dsm_symbolic.decision.exact.decide import equal, holds
+from dsm_symbolic.decision.exact.decide import equal
 from dsm_symbolic.decision.exact.ratfunc import factor
-from dsm_symbolic.analysis.stability.routh import is_hurwitz_exact
 
 from . import REGISTRY as R
-from .section4 import _cubic, _sigma_D_lim
+from .section4 import _sigma_D_lim
 
 ft = S.ftilde
 
@@ -46,12 +45,7 @@ def g_readings(ctx):
             "g = 39.6 (printed value)": ch.parts[-1]}
 
 
-@R.claim("example:f", section="V", where="Sec. V", label="example:f", kind="definition",
-         statement="f = -40, h = -1, l = 1, K = 1, tau in {0.01, 0.1}",
-         expected=VERIFIED, reason="the example's parameters as printed satisfy f < 0 and l != 0")
-def _(ctx):
-    f0 = ctx.paper.chain("example:f").parts[-1]
-    return holds(sp.And(sp.Lt(f0, 0), sp.Ne(example(ctx)["l"], 0)))
+# example:f is a claims-file claim (kind assignment, proofs/paper/claims.toml).
 
 
 @R.claim("example:z0", section="V", where="Sec. V", label="example:z0",
@@ -68,25 +62,8 @@ def _(ctx):
     return equal(paper[-1], sol[0]) if len(sol) == 1 else Outcome(REFUTED, "exact", why=str(sol))
 
 
-@R.claim("example:stability", section="V", where="Sec. V", kind="numeric",
-         statement="the example's parameters meet every stability condition (f < 0, (16), Hurwitz cubic), "
-                   "for tau = 0.01 and 0.1 and every reading of g",
-         expected=VERIFIED, reason="exact evaluation of the derived conditions at rational parameters",
-         depends_on=("dsm:routh-hurwitz", "eq:DSM_stability_reduced", "dsm:manifold-stable"))
-def _(ctx):
-    f0 = ctx.paper.chain("example:f").parts[-1]
-    rows = {}
-    for name, g0 in g_readings(ctx).items():
-        ex = example(ctx)
-        for tau0 in ex["taus"]:
-            pt = {S.f: f0, S.g: g0, S.h: ex["h"], S.l: ex["l"], S.tau: tau0}
-            c16 = bool(f0 - g0 * ex["h"] / ex["l"] < 0)
-            hur = is_hurwitz_exact(sp.expand(_cubic(ctx).subs(pt)), S.s)
-            rows[f"{name}, tau={tau0}"] = {"f<0": bool(f0 < 0), "(16)": c16, "hurwitz": hur}
-    ok = all(all(v.values()) for v in rows.values())
-    return Outcome(VERIFIED if ok else REFUTED, "exact rational evaluation", None, None,
-                   why="; ".join(f"{k}: {'ok' if all(v.values()) else v}" for k, v in rows.items()),
-                   extra={"cases": rows})
+# example:stability is a claims-file claim (kind assignment): every printed value and reading
+# of g against f < 0, (16) and the Hurwitz cubic.
 
 
 # Table I (tab:compare_magnitudes): its 16 cells are claims of the claims file

@@ -14,6 +14,8 @@ from .kinds import ALGEBRA
 from .locate import anchor_for, locate, row_pieces
 from .loopkinds import LOOP_KINDS
 from .errata import with_correction
+from .assignment import assignment
+from .hbpoly import hb_polynomial
 from .hurwitz import hurwitz, sliding_dynamics
 from .mathtext import Notation
 from .schema import ClaimsFileError, expect, show
@@ -349,7 +351,8 @@ def _compile_claim(c, ctx, reg):
 
         compile_table(c, ctx, where, add)
         return
-    fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or {"hurwitz": hurwitz, "sliding_dynamics": sliding_dynamics}[kind]
+    fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or {"hurwitz": hurwitz, "sliding_dynamics": sliding_dynamics,
+                                                         "assignment": assignment, "hb_polynomial": hb_polynomial}[kind]
 
     def make():
         assume = _assumptions(c, ctx, where)

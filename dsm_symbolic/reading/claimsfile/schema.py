@@ -57,6 +57,8 @@ KINDS = {
     "table": ({"table", "rows", "columns"}, {"model", "cells", "prefix", "forensics"}),
     "hurwitz": ({"at", "model"}, {"polynomial", "condition", "side"}),
     "sliding_dynamics": ({"at", "model", "state"}, {"side"}),
+    "assignment": ({"at"}, {"given", "conditions", "hurwitz", "readings"}),
+    "hb_polynomial": ({"at", "model", "degree"}, {"positive_roots", "variable"}),
 }
 #: kinds that take ``corrected`` (an erratum's corrected LaTeX, :mod:`.errata`)
 CORRECTABLE = set(KINDS) - {"table"}
