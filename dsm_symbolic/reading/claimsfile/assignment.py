@@ -1,8 +1,8 @@
 """Printed parameter values checked against the conditions the paper states (kind ``assignment``).
 
-An example section prints the values of its design ("we set ``f = -40``", ``\\tau \\in \\{0.01,
-0.1\\}``, ``g = 0.98 f = 39.6``) and the paper has stated, elsewhere, the conditions a design must
-meet (``f < 0``, a stability condition in a labelled display, ``l \\neq 0``) and that a model's
+An example section prints the values of its design ("we set ``k = -20``", ``T \\in \\{0.05,
+0.5\\}``, ``c = 0.9 k = 18``) and the paper has stated, elsewhere, the conditions a design must
+meet (``k < 0``, a stability condition in a labelled display, ``d \\neq 0``) and that a model's
 polynomial must be Hurwitz.  The claim: every point the printed values give meets every
 condition.
 
@@ -21,8 +21,9 @@ condition.
 Every value is an exact rational, so each condition at each point is decided by exact
 evaluation: VERIFIED when all hold at every point, REFUTED naming the first point and the
 condition that fails there, UNDECIDED when a condition keeps a symbol no assignment fixes (naming
-it).  A value outside a symbol's declared sign, or outside the paper's standing assumptions,
-leaves the claim UNDECIDED: the conditions are then asked at a point the paper excludes.
+it).  The symbols' declared signs and the paper's standing assumptions (``[paper] assume``) are
+conditions too: a printed value outside them (``d = 0`` for a ``d`` declared nonzero) refutes
+the claim, naming the declaration.
 """
 
 from __future__ import annotations
@@ -128,7 +129,7 @@ class _Assignment:
             out.append((loc.latex.split("\\label")[0].strip(), rel))
         for text, rel in out:
             no_undefined(rel, self.where, self.N.functions)
-            if not isinstance(rel, sp.logic.boolalg.Boolean):
+            if not isinstance(rel, (sp.core.relational.Relational, sp.logic.boolalg.BooleanFunction)):
                 raise ClaimsFileError(f"{self.where}.conditions: {show(text)} is not a condition (a relation)")
         return out
 
@@ -161,10 +162,8 @@ class _Assignment:
     def decide(self, ctx_):
         rows, failed = {}, None
         for name, point in self.points():
-            bad = self._outside(point)
-            if bad:
-                return Outcome(UNDECIDED, "exact rational evaluation", why=f"at {name}: {bad}")
-            checks = [(text, self.N.expand(rel, self.where).xreplace(point)) for text, rel in self.conditions]
+            checks = self._declared(point)
+            checks += [(text, self.N.expand(rel, self.where).xreplace(point)) for text, rel in self.conditions]
             checks += self._hurwitz_at(point)
             row = {}
             for text, val in checks:
@@ -191,16 +190,12 @@ class _Assignment:
             f"{len(rows)} point(s), each meeting {len(self.conditions) + len(self.polys)} condition(s)"),
             extra=extra)
 
-    def _outside(self, point):
-        """Why the point lies outside the declarations or the paper's assumptions, or ''."""
-        for x, v in point.items():
-            for word, test in _SIGNS.items():
-                if getattr(x, f"is_{word}") and test(v) is sp.false:
-                    return f"{x} = {sp.sstr(v)} is not {word}, as {x} is declared"
-        for a in self.paper_assume:
-            if self.N.expand(a, self.where).xreplace(point) is sp.false:
-                return f"the paper's assumption {sp.sstr(a)} does not hold"
-        return ""
+    def _declared(self, point):
+        """The declared signs of the assigned symbols and the paper's assumptions, at the point."""
+        out = [(f"{x} {word}, as declared", test(v)) for x, v in point.items()
+               for word, test in _SIGNS.items() if getattr(x, f"is_{word}")]
+        return out + [(f"the paper's assumption {sp.sstr(a)}", self.N.expand(a, self.where).xreplace(point))
+                      for a in self.paper_assume]
 
     def _hurwitz_at(self, point):
         from ...analysis.stability.polynomials import model_polynomial

@@ -5,7 +5,7 @@ Papers say "the frequency solves a quadratic in ``W = \\omega^2`` with exactly o
 root" without printing the polynomial.  The claim names the model, ``degree`` and
 ``positive_roots`` (default 1), and ``variable = "square"`` (in ``W = w^2``, the numerator even
 in ``w``) or ``"frequency"`` (in ``w``, the default); the location's math (a prose ``latex``,
-e.g. ``\\tilde f < 0 \\land 0 < \\alpha < 1``) states where it holds and is taken, with the
+e.g. ``a < 0 \\land 0 < b < 1``) states where it holds and is taken, with the
 claim's ``assume``, as the assumptions.
 
 The polynomial is the numerator of the model's frequency equation
