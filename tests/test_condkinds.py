@@ -153,3 +153,59 @@ def test_bad_assignment_input_is_one_line(capsys, tmp_path, bad, message):
     _, err = capsys.readouterr()
     assert code == 2
     assert message in err and len(err.strip().splitlines()) <= 2, err
+
+
+# ------------------------------------------------------------------ another paper: the kinds are generic
+
+THIRD = ROOT / "examples" / "papers" / "smc_third_order"
+EXTRA = '''
+[[claims]]
+id = "example-values"
+kind = "assignment"
+at = { after = "section{Example}", math = 'K = 1' }
+given = [ { after = "section{Example}", math = '\\tau = 0.01' } ]
+conditions = [ { after = "with gain", math = 'K > 0' } ]
+hurwitz = [ { model = "smc", polynomial = "loop" } ]
+
+[[claims]]
+id = "frequency-polynomial"
+kind = "hb_polynomial"
+at = { sentence = "which vanishes at", latex = '\\tau > 0' }
+model = "smc"
+variable = "square"
+degree = 1
+'''
+
+
+def _third(capsys, tmp_path, cid, paper=(), claims=()):
+    for name, edits in (("paper.tex", paper), ("claims.toml", claims)):
+        text = (THIRD / name).read_text() + (EXTRA if name == "claims.toml" else "")
+        for old, new in edits:
+            assert old in text, old
+            text = text.replace(old, new)
+        (tmp_path / name).write_text(text)
+    code = main(["check", str(tmp_path / "paper.tex"), "--json", "--workers", "1", "--label", cid])
+    out, err = capsys.readouterr()
+    assert code in (0, 1), err
+    return [c for c in json.loads(out)["claims"] if c["id"] == cid][0]
+
+
+@pytest.mark.parametrize("cid, paper, claims, verdict", [
+    ("example-values", [], [], "VERIFIED"),
+    # the paper states a condition the printed value misses: K > 2 at K = 1
+    ("example-values", [("with gain $K > 0$", "with gain $K > 2$")],
+     [("math = 'K > 0'", "math = 'K > 2'")], "REFUTED"),
+    # the value printed as a fraction: the same point
+    ("example-values", [(r"$\tau = 0.01$ the oscillation", r"$\tau = \frac{1}{100}$ the oscillation")],
+     [("math = '\\tau = 0.01'", "math = '\\tau = \\frac{1}{100}'")], "VERIFIED"),
+    # Im G_sw = 0 is 3 tau^2 w^2 = 1: degree 1 in w^2, degree 2 in w, one positive root either way
+    ("frequency-polynomial", [], [], "VERIFIED"),
+    ("frequency-polynomial", [], [('variable = "square"\ndegree = 1', 'variable = "frequency"\ndegree = 2')],
+     "VERIFIED"),
+    ("frequency-polynomial", [], [('variable = "square"\ndegree = 1', 'variable = "square"\ndegree = 2')],
+     "REFUTED"),
+    ("frequency-polynomial", [], [("degree = 1\n", "degree = 1\npositive_roots = 0\n")], "REFUTED"),
+])
+def test_the_kinds_on_another_paper(capsys, tmp_path, cid, paper, claims, verdict):
+    row = _third(capsys, tmp_path, cid, paper, claims)
+    assert row["decision"] == verdict, row["why"]
