@@ -74,9 +74,11 @@ def hb_polynomial(c, ctx, loc, where, assume):
         Q = sp.Poly(P, x)
         name = "W = w^2" if var == "square" else "w"
         got = {"polynomial": str(P).replace(str(x), "W" if var == "square" else "w"), "degree": Q.degree()}
+        # the derived side is the polynomial equation (no printed side: a count is no formula)
+        poly = sp.Eq(P.xreplace({x: sp.Symbol("W" if var == "square" else "omega")}), 0, evaluate=False)
         if Q.degree() != degree:
-            return Outcome(REFUTED, "exact: the degree of the frequency equation", sp.Integer(degree),
-                           sp.Integer(Q.degree()), A, why=f"the frequency equation of model {pm.name} is of "
+            return Outcome(REFUTED, "exact: the degree of the frequency equation", None, poly, A,
+                           why=f"the frequency equation of model {pm.name} is of "
                            f"degree {Q.degree()} in {name}, not {degree}", extra=got)
         try:
             lc = holds(sp.Ne(Q.LC(), 0), A)
@@ -88,8 +90,7 @@ def hb_polynomial(c, ctx, loc, where, assume):
                            "under the assumptions", extra=got)
         got["positive_roots"] = n
         verdict = VERIFIED if n == count else REFUTED
-        return Outcome(verdict, "exact: degree and Descartes' rule / closed-form roots", sp.Integer(count),
-                       sp.Integer(n), A, why=f"the frequency equation of model {pm.name} is of degree "
+        return Outcome(verdict, "exact: degree and Descartes' rule / closed-form roots", None, poly, A, why=f"the frequency equation of model {pm.name} is of degree "
                        f"{degree} in {name} with {n} positive root(s) under the assumptions", extra=got)
 
     return Compiled(decide, f"HB frequency polynomial of {pm.name}: degree {degree} in "
