@@ -137,8 +137,10 @@ def _special(ctx, cid, outcome):
     if cid == "remark2:hb-polynomial":
         d = ctx.finite_alpha
         P = sp.Poly(d["P"], d["W"])
+        # the remark's conditions in its own variables (the claims-file claim decides them in the
+        # unscaled f, tau, alpha)
         return [CoqItem(id=cid, statement=_and(_lt(0, P.LC()), _lt(P.eval(0), 0)), kind="inequality",
-                        hypotheses=list(outcome.assumptions),
+                        hypotheses=[S.ftilde < 0, S.alpha > 0, S.alpha < 1],
                         note=f"P(W) = {d['P']} is monic with P(0) < 0: one root of each sign")]
     if cid in ("remark2:alpha", "thm2:sigma-vs-x"):
         pt = (sp.Integer(-4), sp.Rational(49, 50)) if cid == "remark2:alpha" else \
