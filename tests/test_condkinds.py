@@ -67,6 +67,9 @@ def test_the_moved_claims_are_verified_and_are_no_python(capsys, tmp_path):
     # tau in {0.01, 0.1} times the three readings of g (0.98 f, 39.6, -0.98 f)
     assert len(row["extra"]["cases"]) == 6
     assert all(all(v.values()) for v in row["extra"]["cases"].values())
+    # the derived side: every condition at every point with its sides evaluated, e.g. the Routh
+    # determinant a2 a1 - a0 of s^3 + 60 s^2 + 900 s + 7920 (tau = 0.1, g = 0.98 f): 46080 > 0
+    assert "StrictGreaterThan(Integer(46080), Integer(0))" in row["derived_expr"]
 
 
 #: (claim id, paper edits, claims-file edits): each edit makes the claim false

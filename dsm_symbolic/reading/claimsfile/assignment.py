@@ -28,6 +28,7 @@ the claim, naming the declaration.
 
 from __future__ import annotations
 
+import functools
 import itertools
 
 import sympy as sp
@@ -73,6 +74,27 @@ def _assignments(chains, where, out):
             if v.has(lhs):
                 raise ClaimsFileError(f"{where}: a reading of {lhs} holds {lhs} itself")
     return out
+
+
+def _frozen(rel, point):
+    """``rel`` at the point with its sides evaluated and the relation not (``-396/5 < 0``), for
+    the derived statement a kernel can check; None for a formula other than relations joined by
+    ``and``."""
+    if isinstance(rel, sp.core.relational.Relational):
+        return rel.func(rel.lhs.xreplace(point), rel.rhs.xreplace(point), evaluate=False)
+    if isinstance(rel, sp.And):
+        parts = [_frozen(a, point) for a in rel.args]
+        return None if None in parts else sp.And(*parts, evaluate=False)
+    return None
+
+
+@functools.lru_cache(maxsize=None)
+def _generic_hurwitz(n):
+    """The Routh-Hurwitz conditions of ``c_n s^n + ... + c_0`` as ``(coefficients, [e > 0])``."""
+    from ...analysis.stability.routh import hurwitz_conditions
+
+    s, cs = sp.Dummy("s"), sp.symbols(f"c0:{n + 1}", cls=sp.Dummy)
+    return cs, hurwitz_conditions(sum(c * s**k for k, c in enumerate(cs)), s)
 
 
 def _resolve(point, where):
@@ -160,11 +182,12 @@ class _Assignment:
             yield ", ".join(lab for lab, _ in combo), point
 
     def decide(self, ctx_):
-        rows, failed = {}, None
+        rows, failed, frozen = {}, None, []
         for name, point in self.points():
             checks = self._declared(point)
-            checks += [(text, self.N.expand(rel, self.where).xreplace(point)) for text, rel in self.conditions]
-            checks += self._hurwitz_at(point)
+            conds = [(text, self.N.expand(rel, self.where)) for text, rel in self.conditions]
+            frozen += [_frozen(rel, point) for _, rel in conds]
+            checks += [(text, rel.xreplace(point)) for text, rel in conds] + self._hurwitz_at(point, frozen)
             row = {}
             for text, val in checks:
                 if val is not None and not isinstance(val, sp.logic.boolalg.BooleanAtom):
@@ -186,7 +209,9 @@ class _Assignment:
             return Outcome(REFUTED, "exact rational evaluation", None, None,
                            counterexample={x.name: str(v) for x, v in point.items()},
                            why=f"at {name}: {text} fails", extra=extra)
-        return Outcome(VERIFIED, "exact rational evaluation", why=(
+        # every condition at every point, each side evaluated: what the evaluation decided
+        derived = None if None in frozen else sp.And(*frozen, evaluate=False)
+        return Outcome(VERIFIED, "exact rational evaluation", None, derived, why=(
             f"{len(rows)} point(s), each meeting {len(self.conditions) + len(self.polys)} condition(s)"),
             extra=extra)
 
@@ -197,9 +222,10 @@ class _Assignment:
         return out + [(f"the paper's assumption {sp.sstr(a)}", self.N.expand(a, self.where).xreplace(point))
                       for a in self.paper_assume]
 
-    def _hurwitz_at(self, point):
+    def _hurwitz_at(self, point, frozen):
+        """``(text, holds)`` per model polynomial at the point; its conditions, each side
+        evaluated, into ``frozen`` (None where there are none)."""
         from ...analysis.stability.polynomials import model_polynomial
-        from ...analysis.stability.routh import hurwitz_conditions
 
         out = []
         for pm, which in self.polys:
@@ -210,12 +236,18 @@ class _Assignment:
             if P.free_symbols - {s}:
                 left = ", ".join(sorted(x.name for x in P.free_symbols - {s}))
                 out.append((f"{text}: the polynomial keeps {left}, which no assignment fixes", None))
+                frozen.append(None)
                 continue
             if P.degree() != sp.Poly(sym, s).degree():
                 out.append((f"{text}: its leading coefficient vanishes at the point", None))
+                frozen.append(None)
                 continue
-            conds = hurwitz_conditions(P.as_expr(), s) if P.degree() > 0 else []
-            out.append((f"{text} ({sp.sstr(P.as_expr())})", sp.And(*conds)))
+            cs, generic = _generic_hurwitz(P.degree()) if P.degree() > 0 else ((), [])
+            at = dict(zip(cs, reversed(P.all_coeffs())))
+            conds = [sp.StrictGreaterThan(sp.cancel((g.lhs - g.rhs).xreplace(at)), 0, evaluate=False)
+                     for g in generic]
+            frozen += conds
+            out.append((f"{text} ({sp.sstr(P.as_expr())})", sp.And(*[c.func(*c.args) for c in conds])))
         return out
 
 
