@@ -111,6 +111,11 @@ SAME = {
                               r"math = '\tau \in \lbrace \frac{1}{100}\, , \frac{1}{10} \rbrace'")]),
     "condition as LaTeX": ("example:stability", [], [('{ label = "eq:DSM_stability_reduced" } ]',
                                                       "'f - \\frac{g h}{l} < 0' ]")]),
+    "hb equation with its sides swapped": ("hb:convention", [],
+                                           [("latex = 'G_{\\mathrm{S}}(\\imag \\omega_{\\mathrm{p}}) = \\frac{1}{N(\\hat{\\sigma})}'",
+                                             "latex = '\\frac{1}{N(\\hat{\\sigma})} = G_{\\mathrm{S}}(\\imag \\omega_{\\mathrm{p}})'")]),
+    "near the limit, written 0 < epsilon": ("thm1:limit-unreachable", [],
+                                            [("latex = '\\epsilon > 0' }", "latex = '0 < \\epsilon' }")]),
     "scaling identity rewritten": ("remark1:unscaled-limit", [],
                                    [("latex = '\\tilde{g} + \\tilde{f} = \\tau (g + f)",
                                      "latex = '\\tilde{g} + \\tilde{f} = g \\tau + f \\tau")]),
@@ -212,3 +217,16 @@ def _third(capsys, tmp_path, cid, paper=(), claims=()):
 def test_the_kinds_on_another_paper(capsys, tmp_path, cid, paper, claims, verdict):
     row = _third(capsys, tmp_path, cid, paper, claims)
     assert row["decision"] == verdict, row["why"]
+
+
+@pytest.mark.parametrize("bad, message", [
+    ('degree = "two"', "degree"),
+    ('variable = "cube"', "is not one of frequency, square"),
+])
+def test_bad_hb_polynomial_input_is_one_line(capsys, tmp_path, bad, message):
+    key = bad.split(" =")[0]
+    old = {"degree": "degree = 2\n", "variable": 'variable = "square"\n'}[key]
+    tex = _copy(tmp_path, claims=[(old, bad + "\n")])
+    code = main(["check", str(tex), "--json", "--workers", "1", "--label", "remark2:hb-polynomial"])
+    _, err = capsys.readouterr()
+    assert code == 2 and message in err and len(err.strip().splitlines()) <= 2, err
