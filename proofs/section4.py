@@ -53,19 +53,6 @@ def _sub_coefficients(ctx, expr):
 # ------------------------------------------------------------------ the loop and its transfer functions
 
 
-@R.claim("eq:DSM_SOL_partially_closed_loop", section="IV-B", where="eq. (17)",
-         label="eq:DSM_SOL_partially_closed_loop",
-         statement="Sigma_D: (z, x, xi1, xi2)' = A_D w + B_D u_HB, sigma_D = C_D w",
-         expected=VERIFIED, reason="composing plant, actuator, DSM and eq. (14) gives the printed matrices",
-         depends_on=("eq:DSM_control_law", "eq:actuator_SOL"))
-def _(ctx):
-    A, B, C = ctx.paper.display("eq:DSM_SOL_partially_closed_loop").state_space()
-    L = ctx.dynamic
-    return equal(sp.Matrix.vstack(sp.Matrix.hstack(A, B), sp.Matrix.hstack(C, sp.zeros(1, 1))),
-                 sp.Matrix.vstack(sp.Matrix.hstack(L.A, L.B), sp.Matrix.hstack(L.C, sp.zeros(1, 1))),
-                 (sp.Ne(S.l, 0),))
-
-
 def _cubic(ctx):
     """The cubic factor of the denominator of G_D,sigma (the denominator is s * cubic)."""
     return ctx.memo("cubic", lambda: _cubic_uncached(ctx))

@@ -2,11 +2,9 @@
 
 import sympy as sp
 
-from dsm_symbolic.analysis.hb import derive as hb
 from . import symbols as S
 from dsm_symbolic.verdicts.registry import REFUTED, VERIFIED, Outcome
-from dsm_symbolic.decision.exact.decide import equal, holds
-from dsm_symbolic.decision.exact.ratfunc import factor
+from dsm_symbolic.decision.exact.decide import holds
 from dsm_symbolic.analysis.stability.routh import is_hurwitz_exact
 
 from . import REGISTRY as R
@@ -52,20 +50,6 @@ def g_readings(ctx):
 def _(ctx):
     f0 = ctx.paper.chain("example:f").parts[-1]
     return holds(sp.And(sp.Lt(f0, 0), sp.Ne(example(ctx)["l"], 0)))
-
-
-@R.claim("example:z0", section="V", where="Sec. V", label="example:z0",
-         statement="sigma_D(t0) = 0 with h = -1, l = 1 means z0 = x0",
-         expected=VERIFIED, reason="h z0 + l x0 = -z0 + x0 = 0 <=> z0 = x0")
-def _(ctx):
-    ch = ctx.paper.chain("example:z0")
-    z0, x0 = sp.symbols("z0 x0", real=True)  # the reader's names for z_0, x_0
-    ex = example(ctx)
-    sigma0 = ctx.dynamic.sigma.subs({S.z: z0, S.x: x0, S.h: ex["h"], S.l: ex["l"]})
-    sol = [hb.solve_linear(sigma0, z0)]
-    by_name = {s.name: s for s in (z0, x0)}
-    paper = [p.xreplace({s: by_name.get(s.name, s) for s in p.free_symbols}) for p in ch.parts]
-    return equal(paper[-1], sol[0]) if len(sol) == 1 else Outcome(REFUTED, "exact", why=str(sol))
 
 
 @R.claim("example:stability", section="V", where="Sec. V", kind="numeric",

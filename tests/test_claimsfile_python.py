@@ -78,14 +78,21 @@ def test_a_directory_named_like_a_shipped_package_does_not_count(tmp_path):
 
 
 def test_the_listed_python_claims_must_be_the_modules(tmp_path, capsys):
+    import re
+    import tomllib
+
     text = (ROOT / "proofs" / "paper" / "claims.toml").read_text()
-    edited = text.replace('"example:z0", ', "", 1)
-    assert edited != text
+    listed = tomllib.loads(text)["paper"]["python_claims"]
+    if len(listed) < 2:
+        pytest.skip("the first paper lists fewer than two Python claims")
+    # the last listed id taken out of the list (the module still decides it)
+    edited = re.sub(r',\s*"%s"' % re.escape(listed[-1]), "", text, count=1)
+    assert tomllib.loads(edited)["paper"]["python_claims"] == listed[:-1]
     (tmp_path / "claims.toml").write_text(edited)
     code = main(["check", str(ROOT / "proofs" / "paper" / "paper.tex"), "--claims", str(tmp_path / "claims.toml"),
                  "--label", "eq:system"])
     err = capsys.readouterr().err
-    assert code == 2 and "'example:z0'" in err and "python_claims does not list" in err
+    assert code == 2 and f"'{listed[-1]}'" in err and "python_claims does not list" in err
 
 
 @pytest.mark.parametrize("paper, message", [

@@ -13,6 +13,7 @@ from . import readings, schema
 from .kinds import ALGEBRA
 from .locate import anchor_for, locate, row_pieces
 from .loopkinds import LOOP_KINDS
+from .loops import strings_in
 from .errata import with_correction
 from .hurwitz import hurwitz, sliding_dynamics
 from .mathtext import Notation
@@ -447,16 +448,6 @@ def _for_other_models(c, ctx, loc, where, assume, fn):
     return out
 
 
-def _strings(v):
-    if isinstance(v, str):
-        yield v
-    elif isinstance(v, dict):
-        for x in v.values():
-            yield from _strings(x)
-    elif isinstance(v, (list, tuple)):
-        for x in v:
-            yield from _strings(x)
-
 
 def _uses(c, ctx, cid):
     """The claims whose ``define``d quantities claim ``c`` names (its LaTeX strings read by the
@@ -466,7 +457,7 @@ def _uses(c, ctx, cid):
 
     if not ctx.definers:
         return ()
-    text = list(_strings({k: v for k, v in c.items() if k not in ("id", "reason", "where", "define")}))
+    text = list(strings_in({k: v for k, v in c.items() if k not in ("id", "reason", "where", "define")}))
     named = set()
     for t in text:
         for piece in re.split(r"=|<|>|\\le|\\ge", t):

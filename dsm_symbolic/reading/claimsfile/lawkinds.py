@@ -21,7 +21,12 @@ from .schema import ClaimsFileError, show
 QUANTITIES = {"sliding_variable": "the sliding variable",
               "control_law": "the control law (reaching law solved for u, with the equivalent control)",
               "derivative": "the derivative of a state",
-              "equation": "an equation of the model's signals in the paper's names (signals)"}
+              "reaching_law": "the reaching law (the sliding variable's derivative in the ideal loop)",
+              "equivalent_control": "the equivalent control (the control law without its switching term)",
+              "equation": "an equation of the model's signals in the paper's names (signals)",
+              "manifold": "the sliding manifold sigma = 0 as an equation of the states (signals)"}
+#: quantities that stand alone (each decides the whole location in the paper's names)
+ALONE = ("equation", "manifold")
 
 
 def _quantities(c, where):
@@ -32,11 +37,29 @@ def _quantities(c, where):
     for x in qs:
         if x not in QUANTITIES:
             raise ClaimsFileError(f"{where}.quantity: {show(x)} is not one of {', '.join(QUANTITIES)}")
-    if "equation" in qs and len(qs) > 1:
-        raise ClaimsFileError(f"{where}.quantity: equation stands alone (it decides every equation of the location)")
+    for alone in ALONE:
+        if alone in qs and len(qs) > 1:
+            raise ClaimsFileError(f"{where}.quantity: {alone} stands alone (it decides every equation "
+                                  "of the location)")
     if "derivative" in qs and "state" not in c:
         raise ClaimsFileError(f"{where}: quantity derivative needs state = the state's name")
+    if "reaching_law" in qs and "sliding" not in c:
+        raise ClaimsFileError(f"{where}: quantity reaching_law needs sliding = the declared symbol of "
+                              "the sliding variable")
     return qs
+
+
+def _reaching_law(pm, loop, c, loc, where):
+    """``-K sign(sigma)`` of an ``[smc]`` model with a relay; the printed left side must be the
+    derivative of the ``sliding`` symbol (``\\dot\\sigma``, the symbol ``sigmadot``)."""
+    if pm.nonlinearity.kind != "relay":
+        raise ClaimsFileError(f"{where}.quantity: reaching_law is -K sign(sigma), the reaching law of a "
+                              f"relay; model {pm.name} switches with {pm.nonlinearity.kind}")
+    lhs = loc.chains[0].parts[0] if len(loc.chains) == 1 else None
+    if not (isinstance(lhs, sp.Symbol) and lhs.name == f"{c['sliding']}dot"):
+        raise ClaimsFileError(f"{where}: the reaching law's left side must be the derivative of "
+                              f"{c['sliding']} ({c['sliding']}dot), not {show(sp.sstr(lhs)[:40])}")
+    return -loop.reaching_law.K * sp.sign(loop.sliding_variable)
 
 
 def _derived(loop, q, c, where):
@@ -45,6 +68,8 @@ def _derived(loop, q, c, where):
         return loop.sigma
     if q == "control_law":
         return loop.control_law
+    if q == "equivalent_control":
+        return loop.equivalent_control
     names = [x.name for x in loop.states]
     if c["state"] not in names:
         raise ClaimsFileError(f"{where}.state: {show(c['state'])} is not a state of the model "
@@ -60,10 +85,11 @@ def model_equation(c, ctx, loc, where, assume):
     """The printed right side against the composed loop's sliding variable or control law."""
     from ...decision.exact.decide import equal
 
-    if c.get("quantity") == "equation":
-        from .signals import signal_equation
+    if c.get("quantity") in ALONE:
+        from .signals import manifold_equation, signal_equation
 
-        return signal_equation(c, ctx, loc, where, assume)
+        fn = signal_equation if c["quantity"] == "equation" else manifold_equation
+        return fn(c, ctx, loc, where, assume)
     N = ctx.notation
     pm = ctx.models[c["model"]]
     qs = _quantities(c, where)
@@ -80,7 +106,8 @@ def model_equation(c, ctx, loc, where, assume):
         printed = [no_undefined(ch.parts[-1], where, N.functions) for ch in loc.chains]
     sliding = declared_symbol(ctx, c["sliding"], f"{where}.sliding") if "sliding" in c else None
     what = " and ".join(QUANTITIES[q] for q in qs)
-    derived = [_derived(loop, q, c, where) for q in qs]
+    derived = [_reaching_law(pm, loop, c, loc, where) if q == "reaching_law" else _derived(loop, q, c, where)
+               for q in qs]
 
     def decide(ctx):
         # the printed states and sliding variable are the loop's symbols (by name: the loop's

@@ -160,8 +160,17 @@ def read_rows(notation, rows, where):
             prev.parts = list(prev.parts) + list(ch.parts)
             prev.relations = list(prev.relations) + [ch.leading] + list(ch.relations)
             continue
+        if not ch.relations and chains and chains[-1].relations and _CONTINUED_SUM.match(text):
+            # a row ``&\quad + B u`` continues the sum that ends the row before
+            prev = chains[-1]
+            prev.parts = list(prev.parts[:-1]) + [prev.parts[-1] + ch.parts[0]]
+            continue
         chains.append(ch)
     return chains
+
+
+#: a row that starts with ``+`` or ``-`` (after ``&`` and spacing): the continuation of a sum
+_CONTINUED_SUM = re.compile(r"[\s&]*(?:\\(?:q?quad|[,;:! ])\s*)*[+-]")
 
 
 def _with_continued(notation, env, k, where):

@@ -14,6 +14,7 @@ from .locate import side
 from .printed import amplitude_sides, frequency_value, solved_for
 from .lawkinds import LAW_KINDS
 from .orbitvalue import ORBIT_KINDS
+from .statekinds import STATE_KINDS
 from .responsekinds import RESPONSE_KINDS, frequency_scale
 from .schema import ClaimsFileError, show
 
@@ -503,4 +504,4 @@ def _on_frequency_variety(pm, wsym, p, d, A, where):
 
 LOOP_KINDS = {"transfer_function": transfer_function, "describing_function": describing_function,
               "hb_equation": hb_equation, "hb_frequency": hb_frequency, "hb_amplitude": hb_amplitude,
-              **RESPONSE_KINDS, **LAW_KINDS, **ORBIT_KINDS}
+              **RESPONSE_KINDS, **LAW_KINDS, **ORBIT_KINDS, **STATE_KINDS}

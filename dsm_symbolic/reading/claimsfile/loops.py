@@ -71,6 +71,37 @@ def _spellings(notation):
             if isinstance(v, sp.Symbol) and v in declared and k != declared[v]}
 
 
+def strings_in(v):
+    """Every string of a TOML value (tables and arrays walked)."""
+    if isinstance(v, str):
+        yield v
+    elif isinstance(v, dict):
+        for x in v.values():
+            yield from strings_in(x)
+    elif isinstance(v, (list, tuple)):
+        for x in v:
+            yield from strings_in(x)
+
+
+def _used_symbols(table, notation, names):
+    """The declared names a model's table may use: each whose name, ``latex`` spelling or
+    reader's name stands in one of its strings as a name of its own (``tau`` in ``\\tau``, not
+    ``f`` in ``\\frac``).  A model gets only these as its symbols: a paper declares its states,
+    signals and printed quantities too, more than a model file takes, none of them a parameter
+    of this model (a name left out is an undeclared symbol of the model, a one-line error)."""
+    import re
+
+    text = "\n".join(strings_in(table))
+    spelled = {}
+    for key, name in _spellings(notation).items():
+        spelled.setdefault(name, []).append(key)
+    for name in names:
+        spelled.setdefault(name, []).extend(getattr(notation, "latex_spellings", {}).get(name, ()))
+    return {n for n in names
+            if any(re.search(r"(?<![A-Za-z])" + re.escape(tok) + r"(?![A-Za-z])", text)
+                   for tok in [n, *spelled.get(n, ())])}
+
+
 def build_model(name, table, notation, examples):
     """Read ``[models.NAME]`` through :func:`dsm_symbolic.reading.modelfile.read.model_from_dict`.
 
@@ -84,11 +115,12 @@ def build_model(name, table, notation, examples):
     data = {k: v for k, v in table.items() if k not in ("values", "signals")}
     data.setdefault("model", {})
     data["model"] = {"name": name, **data["model"]} if isinstance(data["model"], dict) else data["model"]
-    data["symbols"] = {n: a for n, a in examples["assume"].items()}
-    vals = dict(examples["values"])
     over = table.get("values", {})
     if not isinstance(over, dict):
         raise ClaimsFileError(f"{where}.values: expected a table")
+    used = _used_symbols(table, notation, examples["assume"]) | set(over)
+    data["symbols"] = {n: a for n, a in examples["assume"].items() if n in used}
+    vals = {n: v for n, v in examples["values"].items() if n in used}
     vals.update(over)
     data["values"] = vals
     try:

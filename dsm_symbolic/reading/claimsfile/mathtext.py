@@ -100,6 +100,7 @@ class Notation:
             if alias not in self.table:
                 self.table[alias] = sp.Symbol(alias)
         # the paper's spellings: the name the reader builds for each (before any alias)
+        self.latex_spellings = {name: tuple(sy.latex) for name, sy in spec.symbols.items()}
         for name, sy in spec.symbols.items():
             for k, tex in enumerate(sy.latex):
                 spelled = self._single_name(tex, f"symbols.{name}.latex[{k}]", "a single symbol")

@@ -48,6 +48,7 @@ KINDS = {
     "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
     "frequency_response": ({"at", "model"}, {"input", "output", "scale"}),
     "model_equation": ({"at", "model", "quantity"}, {"sliding", "side", "state"}),
+    "state_space": ({"at", "model"}, {"part", "output"}),
     "statement": ({"at"}, {"quantifier", "witness", "derive", "hurwitz"}),
     "extremum": ({"at", "of", "over"}, {"find", "side"}),
     "limit": ({"at"}, {"of", "var", "to", "side"}),
@@ -382,7 +383,7 @@ def validate_claim(c, k, spec, seen):
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
                 "of", "over", "find", "var", "to", "exact", "table", "prefix", "scale", "sliding",
-                "state", "direction", "polynomial", "condition", "corrected"):
+                "state", "direction", "polynomial", "condition", "corrected", "part"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):

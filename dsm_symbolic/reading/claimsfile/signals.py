@@ -52,7 +52,7 @@ class Signals:
     relay: object    # the relay's amplitude M, or None (the switch is no relay)
 
 
-def _states(pm, table):
+def state_names(pm, table):
     """``(names, realized)``: the model's state names and those of a transfer function's
     realization (no meaning in the paper)."""
     model = pm.model
@@ -110,7 +110,7 @@ def read_signals(pm, table, notation):
     where = f"models.{pm.name}.signals"
     expect(raw, (dict,), where)
     try:
-        names, realized = _states(pm, table)
+        names, realized = state_names(pm, table)
     except DsmError as exc:
         raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
     W = tuple(sp.Dummy(f"w_{x}", real=True) for x in names)
@@ -157,6 +157,15 @@ def _switches(e, sig):
     return e, None
 
 
+def signals_of(ctx, c, where):
+    """``(model, its Signals)`` of a claim that writes the model's signals in the paper's names."""
+    pm = ctx.models[c["model"]]
+    if pm.signals is None:
+        raise ClaimsFileError(f"{where}: model {pm.name} declares no signals (give [models.{pm.name}] "
+                              "signals = {{ paper name = \"model signal\" }})")
+    return pm, pm.signals
+
+
 def signal_equation(c, ctx, loc, where, assume):
     """``model_equation`` with ``quantity = "equation"`` (module docstring)."""
     from ...verdicts.registry import UNDECIDED, Outcome
@@ -165,11 +174,7 @@ def signal_equation(c, ctx, loc, where, assume):
     from .compiled import Compiled, explain, no_undefined
 
     N = ctx.notation
-    pm = ctx.models[c["model"]]
-    sig = pm.signals
-    if sig is None:
-        raise ClaimsFileError(f"{where}: model {pm.name} declares no signals (give [models.{pm.name}] "
-                              "signals = {{ paper name = \"model signal\" }})")
+    pm, sig = signals_of(ctx, c, where)
     pairs = []
     for ch in loc.chains:
         if not ch.relations or any(r != "=" for r in ch.relations):
@@ -196,3 +201,54 @@ def signal_equation(c, ctx, loc, where, assume):
                        f"not an equation of model {pm.name}")
 
     return Compiled(decide, f"equation of the signals of model {pm.name}: {loc.latex[:80]}")
+
+
+def _on_manifold(f, sig, assume):
+    """Outcome of "``f = 0`` is the manifold ``sigma = 0``": ``f`` a nonzero constant multiple of
+    ``sigma`` (a linear form's zero set is a hyperplane through 0, the same as ``sigma``'s only
+    for a multiple of it)."""
+    from ...verdicts.registry import REFUTED, UNDECIDED, Outcome
+    from ...decision.exact.decide import holds
+
+    W = set(sig.w)
+    poly = sp.Poly(f, *sig.w) if f.free_symbols & W else None
+    if poly is not None and poly.total_degree() > 1:
+        return Outcome(UNDECIDED, "signals of the model",
+                       why=f"{sp.sstr(f)[:60]} = 0 is not linear in the states")
+    r = sp.cancel(f / sig.sigma)
+    if r.free_symbols & W:
+        return Outcome(REFUTED, "exact", f, sig.sigma,
+                       why=f"{sp.sstr(f)[:60]} = 0 is not sigma = {sp.sstr(sig.sigma)[:60]} = 0: "
+                           "no constant multiple of it, so some state lies on one and not the other")
+    out = holds(sp.Ne(r, 0), assume)
+    out.paper, out.derived = f, sig.sigma
+    out.why = f"the printed equation is ({sp.sstr(r)[:40]}) sigma = 0; " + (out.why or "")
+    return out
+
+
+def manifold_equation(c, ctx, loc, where, assume):
+    """``model_equation`` with ``quantity = "manifold"``: the printed equation of the model's
+    states (in the paper's names, ``signals``: ``z_0 = x_0`` with ``z0 = "z"``, ``x0 = "x"``) says
+    that they lie on the sliding manifold ``sigma = 0``, for all parameters of the model (a model
+    with the paper's values fixed for a statement at them)."""
+    from ...verdicts.registry import UNDECIDED, Outcome
+    from . import loops as L
+    from .compiled import Compiled, no_undefined
+
+    N = ctx.notation
+    pm, sig = signals_of(ctx, c, where)
+    if len(loc.chains) != 1 or loc.chains[0].relations != ["="]:
+        raise ClaimsFileError(f"{where}: one equation a = b of the model's states, not {show(loc.latex[:60])}")
+    a, b = (no_undefined(N.expand(e, where), where, N.functions) for e in loc.chains[0].parts)
+    extra = sorted(x.name for x in (a.free_symbols | b.free_symbols) - set(sig.forms) - set(L.parameters(pm)))
+    if extra:
+        raise ClaimsFileError(f"{where}: {extra[0]} is neither a signal in [models.{pm.name}] signals "
+                              f"nor a parameter of model {pm.name} (map it, or write the model's parameter)")
+
+    def decide(ctx):
+        f = sp.expand((a - b).xreplace(sig.forms))
+        if f.has(sig.n):
+            return Outcome(UNDECIDED, "signals of the model", why="the equation holds the switch's output")
+        return _on_manifold(f, sig, assume(ctx))
+
+    return Compiled(decide, f"the sliding manifold of model {pm.name}: {loc.latex[:80]}")
