@@ -85,7 +85,7 @@ def _equations(loc, where, N):
     return eqs
 
 
-def _classify(eqs, states, where):
+def _classify(eqs, states, names, part, where):
     """``(rows, output)``: ``[(state index, printed side)]`` in printed order, and the output
     equation's printed side (or None)."""
     by_name = {s.name: k for s, k in states.items()}
@@ -96,6 +96,9 @@ def _classify(eqs, states, where):
                                   "derivative nor an output")
         if lhs.name.endswith("dot") and lhs.name[:-3] in by_name:
             rows.append((by_name[lhs.name[:-3]], rhs))
+        elif lhs.name.endswith("dot") and len(lhs.name) > 3:
+            raise ClaimsFileError(f"{where}: {lhs.name[:-3]} is not a state of the {part} "
+                                  f"({', '.join(names)}; map the paper's name in signals)")
         elif output is None:
             output = rhs
         else:
@@ -147,7 +150,7 @@ def state_space(c, ctx, loc, where, assume):
                               "file's realization of a transfer function, not the paper's: give the "
                               "block as A, B, C")
     states = _state_symbols(ctx, pm, names, where)
-    rows, out_side = _classify(_equations(loc, where, ctx.notation), states, where)
+    rows, out_side = _classify(_equations(loc, where, ctx.notation), states, names, part, where)
     _check_rows(rows, names, where)
     u = _input(rows, out_side, states, L.parameters(pm), where)
     W = [sp.Dummy(f"w_{n}", real=True) for n in names]
