@@ -196,8 +196,6 @@ sliding = "x"
     code, _, err = _own(capsys, tmp_path, paper=paper, claims=bad)
     assert code == 2 and "derivative of v" in err, err
 
-
-
 MANIFOLD = """
 [[claims]]
 id = "start"

@@ -207,7 +207,7 @@ def _on_manifold(f, sig, assume):
     """Outcome of "``f = 0`` is the manifold ``sigma = 0``": ``f`` a nonzero constant multiple of
     ``sigma`` (a linear form's zero set is a hyperplane through 0, the same as ``sigma``'s only
     for a multiple of it)."""
-    from ...verdicts.registry import REFUTED, UNDECIDED, Outcome
+    from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
     from ...decision.exact.decide import holds
 
     W = set(sig.w)
@@ -217,12 +217,16 @@ def _on_manifold(f, sig, assume):
                        why=f"{sp.sstr(f)[:60]} = 0 is not linear in the states")
     r = sp.cancel(f / sig.sigma)
     if r.free_symbols & W:
-        return Outcome(REFUTED, "exact", f, sig.sigma,
+        return Outcome(REFUTED, "exact", f, None,
                        why=f"{sp.sstr(f)[:60]} = 0 is not sigma = {sp.sstr(sig.sigma)[:60]} = 0: "
                            "no constant multiple of it, so some state lies on one and not the other")
-    out = holds(sp.Ne(r, 0), assume)
-    out.paper, out.derived = f, sig.sigma
-    out.why = f"the printed equation is ({sp.sstr(r)[:40]}) sigma = 0; " + (out.why or "")
+    if r.is_number:  # a number: nonzero or not, exactly
+        out = Outcome(VERIFIED if r != 0 else REFUTED, "exact: a constant multiple of sigma", f, sig.sigma, why="")
+    else:
+        out = holds(sp.Ne(r, 0), assume)
+    # the identity it rests on: the printed form is r times sigma
+    out.paper, out.derived = f, sp.Mul(r, sig.sigma, evaluate=False)
+    out.why = f"the printed equation is ({sp.sstr(r)[:40]}) sigma = 0" + (f"; {out.why}" if out.why else "")
     return out
 
 

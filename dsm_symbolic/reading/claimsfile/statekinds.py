@@ -167,8 +167,10 @@ def state_space(c, ctx, loc, where, assume):
     what = f"the {part} of model {pm.name}" if part != "loop" else f"the partially closed loop of model {pm.name}"
 
     def decide(ctx):
-        out = explain(equal(sp.Matrix(printed), sp.Matrix(derived), assume(ctx),
-                            why=f"row by row {what}"), f"not {what}")
+        # one equation (x' = u) as the scalar it is, several as one column (the first differing
+        # entry named)
+        p, d = (printed[0], derived[0]) if len(printed) == 1 else (sp.Matrix(printed), sp.Matrix(derived))
+        out = explain(equal(p, d, assume(ctx), why=f"row by row {what}"), f"not {what}")
         if part != "loop" and str(out.verdict) == "VERIFIED":
             s = ctx.notation.laplace
             tf = sp.factor(sp.cancel((C * (s * sp.eye(A.rows) - A).inv() * B)[0]))
