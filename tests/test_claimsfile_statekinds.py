@@ -218,3 +218,14 @@ def test_an_initial_state_on_the_manifold(printed, decision, capsys, tmp_path):
     _, out, err = _own(capsys, tmp_path, paper=paper, claims=claims)
     (claim,) = [c for c in out if c["id"] == "start"]
     assert claim["decision"] == decision, (printed, claim["why"])
+
+
+def test_a_paper_may_declare_more_symbols_than_a_model_file_takes(capsys, tmp_path):
+    # a model gets the symbols its table uses (mu in \mu, K), not the paper's forty others
+    extra = "".join(f"q{k} = \"real\"\n" for k in range(40))
+    code, claims, err = _own(capsys, tmp_path, claims=CLAIMS.replace("[models.dyn]", extra + "\n[models.dyn]"))
+    assert code == 0 and claims[0]["decision"] == "VERIFIED", err
+    # a symbol the model writes without a declaration is still refused, naming it
+    bad = CLAIMS.replace(r"['-2/\mu^2', '-3/\mu']", r"['-2/\mu^2', '-3/\nu']")
+    code, _, err = _own(capsys, tmp_path, claims=bad)
+    assert code == 2 and "nu" in err, err

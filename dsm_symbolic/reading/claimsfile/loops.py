@@ -84,22 +84,24 @@ def strings_in(v):
 
 
 def _used_symbols(table, notation, names):
-    """The declared names a model's table may use: each whose name, ``latex`` spelling or
-    reader's name stands in one of its strings as a name of its own (``tau`` in ``\\tau``, not
-    ``f`` in ``\\frac``).  A model gets only these as its symbols: a paper declares its states,
-    signals and printed quantities too, more than a model file takes, none of them a parameter
-    of this model (a name left out is an undeclared symbol of the model, a one-line error)."""
+    """The declared names a model's table may use: each whose ``latex`` spelling stands in one of
+    its strings, or whose name or reader's name stands in a run of letters once every LaTeX
+    command but a declared name's (``\\tau``) is taken out (``T`` in ``Ts + 1``, not ``f`` in
+    ``\\frac``).  A model gets only these as its symbols: a paper declares its states, signals
+    and printed quantities too, more than a model file takes, none of them a parameter of this
+    model (a name left out is an undeclared symbol of the model, a one-line error)."""
     import re
 
     text = "\n".join(strings_in(table))
     spelled = {}
     for key, name in _spellings(notation).items():
         spelled.setdefault(name, []).append(key)
-    for name in names:
-        spelled.setdefault(name, []).extend(getattr(notation, "latex_spellings", {}).get(name, ()))
+    words = set(names) | {k for ks in spelled.values() for k in ks}
+    plain = re.sub(r"\\([A-Za-z]+)", lambda m: f" {m.group(1)} " if m.group(1) in words else " ", text)
+    latex = getattr(notation, "latex_spellings", {})
     return {n for n in names
-            if any(re.search(r"(?<![A-Za-z])" + re.escape(tok) + r"(?![A-Za-z])", text)
-                   for tok in [n, *spelled.get(n, ())])}
+            if any(tok in plain for tok in [n, *spelled.get(n, ())])
+            or any(tex in text for tex in latex.get(n, ()))}
 
 
 def build_model(name, table, notation, examples):
