@@ -229,3 +229,23 @@ def test_a_paper_may_declare_more_symbols_than_a_model_file_takes(capsys, tmp_pa
     bad = CLAIMS.replace(r"['-2/\mu^2', '-3/\mu']", r"['-2/\mu^2', '-3/\nu']")
     code, _, err = _own(capsys, tmp_path, claims=bad)
     assert code == 2 and "nu" in err, err
+
+
+def test_a_plant_with_the_actuator_output_as_its_input(capsys, tmp_path):
+    paper = PAPER.replace(r"drives the plant $\dot x = \xi_1$.",
+                          r"drives the plant \begin{equation} \dot x = \xi_1 \label{eq:plant} \end{equation}")
+    claims = CLAIMS.replace('v = "real"', 'v = "real"\nx = "real"\nxdot = "real"') + """
+[[claims]]
+id = "plant"
+kind = "state_space"
+at = "eq:plant"
+model = "m"
+part = "plant"
+"""
+    code, out, err = _own(capsys, tmp_path, paper=paper, claims=claims)
+    assert code == 0 and {c["id"]: c["decision"] for c in out}["plant"] == "VERIFIED", err
+    assert "its transfer function 1/s" in [c for c in out if c["id"] == "plant"][0]["why"]
+    # an output equation that sets a state is no output equation
+    paper2 = paper.replace(r"\dot x = \xi_1 \label", r"\dot x = \xi_1 , \quad x = 2 x \label")
+    code, _, err = _own(capsys, tmp_path, paper=paper2, claims=claims)
+    assert code == 2 and "sets a state" in err, err

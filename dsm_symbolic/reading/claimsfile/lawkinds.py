@@ -52,9 +52,10 @@ def _quantities(c, where):
 def _reaching_law(pm, loop, c, loc, where):
     """``-K sign(sigma)`` of an ``[smc]`` model with a relay; the printed left side must be the
     derivative of the ``sliding`` symbol (``\\dot\\sigma``, the symbol ``sigmadot``)."""
-    if pm.nonlinearity.kind != "relay":
+    if pm.nonlinearity.kind != "relay" or pm.nonlinearity.amplitude != 1:
         raise ClaimsFileError(f"{where}.quantity: reaching_law is -K sign(sigma), the reaching law of a "
-                              f"relay; model {pm.name} switches with {pm.nonlinearity.kind}")
+                              f"unit relay; model {pm.name} switches with {pm.nonlinearity.kind}"
+                              + (f" of amplitude {pm.nonlinearity.amplitude}" if pm.nonlinearity.kind == "relay" else ""))
     lhs = loc.chains[0].parts[0] if len(loc.chains) == 1 else None
     if not (isinstance(lhs, sp.Symbol) and lhs.name == f"{c['sliding']}dot"):
         raise ClaimsFileError(f"{where}: the reaching law's left side must be the derivative of "

@@ -99,6 +99,9 @@ def _classify(eqs, states, names, part, where):
         elif lhs.name.endswith("dot") and len(lhs.name) > 3:
             raise ClaimsFileError(f"{where}: {lhs.name[:-3]} is not a state of the {part} "
                                   f"({', '.join(names)}; map the paper's name in signals)")
+        elif lhs in states:
+            raise ClaimsFileError(f"{where}: {lhs.name} = ... sets a state; the output equation's left "
+                                  "side is the paper's name for the output (output = sigma or x)")
         elif output is None:
             output = rhs
         else:
@@ -153,17 +156,19 @@ def state_space(c, ctx, loc, where, assume):
     rows, out_side = _classify(_equations(loc, where, ctx.notation), states, names, part, where)
     _check_rows(rows, names, where)
     u = _input(rows, out_side, states, L.parameters(pm), where)
-    W = [sp.Dummy(f"w_{n}", real=True) for n in names]
-    n = sp.Dummy("u", real=True)
-    to_w = {s: W[k] for s, k in states.items()}
-    if u is not None:
-        to_w[u] = n
+    # the model's rows in the paper's own names: each state the symbol printed for it (the first,
+    # if two names map onto one), the input the printed one
+    W = [None] * len(names)
+    for s, k in states.items():
+        W[k] = W[k] or s
+    one = {s: W[k] for s, k in states.items()}
+    n = u if u is not None else sp.Dummy("u", real=True)
     wv = sp.Matrix(W)
     derived = [sp.expand((A[k, :] * wv)[0] + B[k, 0] * n) for k, _ in rows]
-    printed = [r.xreplace(to_w) for _, r in rows]
+    printed = [r.xreplace(one) for _, r in rows]
     if out_side is not None:
         derived.append(sp.expand((C * wv)[0]))
-        printed.append(out_side.xreplace(to_w))
+        printed.append(out_side.xreplace(one))
     what = f"the {part} of model {pm.name}" if part != "loop" else f"the partially closed loop of model {pm.name}"
 
     def decide(ctx):
