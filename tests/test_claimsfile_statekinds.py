@@ -249,3 +249,47 @@ part = "plant"
     paper2 = paper.replace(r"\dot x = \xi_1 \label", r"\dot x = \xi_1 , \quad x = 2 x \label")
     code, _, err = _own(capsys, tmp_path, paper=paper2, claims=claims)
     assert code == 2 and "sets a state" in err, err
+
+
+SERVO = r"""\documentclass{article}
+\begin{document}
+The motor
+\begin{equation}
+  \begin{pmatrix} \dot x_1 \\ \dot x_2 \end{pmatrix} = \begin{pmatrix} 0 & 1 \\ 0 & -1/T \end{pmatrix}
+  \begin{pmatrix} x_1 \\ x_2 \end{pmatrix} + \begin{pmatrix} 0 \\ k/T \end{pmatrix} u \label{eq:motor}
+\end{equation}
+is switched by $u = -M\sign(y)$.
+\end{document}
+"""
+
+SERVO_CLAIMS = r"""[symbols]
+T = { assume = "positive", example = "1/2" }
+k = { assume = "positive", example = "1" }
+M = { assume = "positive", example = "1" }
+x1 = { assume = "real", latex = ['x_1'] }
+x2 = { assume = "real", latex = ['x_2'] }
+x1dot = "real"
+x2dot = "real"
+u = "real"
+y = "real"
+
+[models.servo]
+loop = { A = [['0', '1'], ['0', '-1/T']], B = [['0'], ['k/T']], C = [['1', '0']] }
+nonlinearity = { kind = "relay", amplitude = "M" }
+signals = { x1 = "w1", x2 = "w2" }
+
+[[claims]]
+id = "motor"
+kind = "state_space"
+at = "eq:motor"
+model = "servo"
+"""
+
+
+@pytest.mark.parametrize("printed, decision", [(r"k/T \end{pmatrix} u", "VERIFIED"),
+                                               (r"-k/T \end{pmatrix} u", "REFUTED")])
+def test_a_loop_model_is_compared_with_its_own_input(printed, decision, capsys, tmp_path):
+    # a [loop] model's w' = A w + B u, u = -n(sigma): its B as the file gives it, not B_eff = -B
+    paper = SERVO.replace(r"k/T \end{pmatrix} u", printed)
+    _, out, err = _own(capsys, tmp_path, paper=paper, claims=SERVO_CLAIMS)
+    assert out is not None and out[0]["decision"] == decision, (err, out)

@@ -6,7 +6,8 @@ against the model's plant, actuator or partially closed loop.
 input), ``actuator`` (``\\dot\\xi = A_a \\xi + B_a u_a``, ``u = C_a \\xi``) of an ``[smc]`` model, or
 ``loop`` (default): the partially closed loop ``dsm analyze`` composes, ``\\dot w = A w + B_eff
 u_HB``, ``sigma = C w`` (``output = "x"``: ``x = C_x w``), the switch's output ``u_HB`` in place of
-``sign(sigma)`` (for ``[smc]`` the gain ``-K`` is inside ``B_eff``).
+``sign(sigma)`` (for ``[smc]`` the gain ``-K`` is inside ``B_eff``); a ``[loop]`` model's own
+``w' = A w + B u`` (its input ``u = -n(sigma)``).
 
 The printed states are declared symbols named as the model's states (``x``, ``xi1``, ``z``,
 ``w1``), or mapped onto them by the model's ``signals``; ``\\dot x`` is the symbol ``xdot`` (the
@@ -41,6 +42,8 @@ def _part(pm, part, output, where):
                               "is a [loop] (part = \"loop\")")
     if part == "loop":
         A, B, C, Cx = pm.linear_part()
+        if model.form != "smc":  # a [loop] as its file gives it: w' = A w + B u, u = -n(sigma)
+            A, B = model.loop_A, model.loop_B
         if output not in ("sigma", "x"):
             raise ClaimsFileError(f"{where}.output: {show(output)} is not sigma or x")
         if output == "x" and not getattr(model, "x_defined", True):
