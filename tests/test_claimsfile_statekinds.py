@@ -293,3 +293,16 @@ def test_a_loop_model_is_compared_with_its_own_input(printed, decision, capsys, 
     paper = SERVO.replace(r"k/T \end{pmatrix} u", printed)
     _, out, err = _own(capsys, tmp_path, paper=paper, claims=SERVO_CLAIMS)
     assert out is not None and out[0]["decision"] == decision, (err, out)
+
+
+@pytest.mark.parametrize("printed, decision", [(r"k/T \end{pmatrix} u", "VERIFIED"),
+                                               (r"2k/T \end{pmatrix} u", "REFUTED")])
+def test_a_matrix_equation_of_signals_is_read_row_by_row(printed, decision, capsys, tmp_path):
+    # model_equation with quantity = "equation": the same display, each row an equation of the
+    # model's signals (x1 = w1, x2 = w2, the input u = -n, the derivatives w1', w2')
+    paper = SERVO.replace(r"k/T \end{pmatrix} u", printed)
+    claims = SERVO_CLAIMS.replace('signals = { x1 = "w1", x2 = "w2" }',
+                                  '''signals = { x1 = "w1", x2 = "w2", x1dot = "w1'", x2dot = "w2'", u = "u" }''')
+    claims = claims.replace('kind = "state_space"', 'kind = "model_equation"\nquantity = "equation"')
+    _, out, err = _own(capsys, tmp_path, paper=paper, claims=claims)
+    assert out is not None and out[0]["decision"] == decision, (err, out)

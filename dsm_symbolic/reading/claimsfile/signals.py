@@ -179,8 +179,14 @@ def signal_equation(c, ctx, loc, where, assume):
     for ch in loc.chains:
         if not ch.relations or any(r != "=" for r in ch.relations):
             raise ClaimsFileError(f"{where}: an equation a = b of the model's signals, not {show(ch.latex)}")
-        pairs += [(no_undefined(a, where, N.functions), no_undefined(b, where, N.functions))
-                  for a, b in zip(ch.parts, ch.parts[1:])]
+        for a, b in zip(ch.parts, ch.parts[1:]):
+            a, b = no_undefined(a, where, N.functions), no_undefined(b, where, N.functions)
+            if isinstance(a, sp.MatrixBase) or isinstance(b, sp.MatrixBase):  # row by row
+                if not (isinstance(a, sp.MatrixBase) and isinstance(b, sp.MatrixBase) and a.shape == b.shape):
+                    raise ClaimsFileError(f"{where}: the two sides of {show(ch.latex[:60])} differ in shape")
+                pairs += list(zip(a, b))
+            else:
+                pairs.append((a, b))
     allowed = set(sig.forms) | set(L.parameters(pm))
     for a, b in pairs:
         extra = sorted(x.name for x in (N.expand(a, where).free_symbols | N.expand(b, where).free_symbols) - allowed)
