@@ -87,9 +87,14 @@ def _used_symbols(table, notation, names):
     """The declared names a model's table may use: each whose ``latex`` spelling stands in one of
     its strings, or whose name or reader's name stands in a run of letters once every LaTeX
     command but a declared name's (``\\tau``) is taken out (``T`` in ``Ts + 1``, not ``f`` in
-    ``\\frac``).  A model gets only these as its symbols: a paper declares its states, signals
-    and printed quantities too, more than a model file takes, none of them a parameter of this
-    model (a name left out is an undeclared symbol of the model, a one-line error)."""
+    ``\\frac``), or once braces, ``_`` and ``^`` are too (``k1`` in ``k_{1}``).  A paper that
+    declares more names than a model file takes (its states, signals and printed quantities
+    beside the parameters) gives each model only these (a name left out is an undeclared symbol
+    of the model, a one-line error); one within the limit gives every model all of them."""
+    from ..modelfile.grammar import MAX_SYMBOLS
+
+    if len(names) <= MAX_SYMBOLS:
+        return set(names)
     import re
 
     text = "\n".join(strings_in(table))
@@ -98,9 +103,10 @@ def _used_symbols(table, notation, names):
         spelled.setdefault(name, []).append(key)
     words = set(names) | {k for ks in spelled.values() for k in ks}
     plain = re.sub(r"\\([A-Za-z]+)", lambda m: f" {m.group(1)} " if m.group(1) in words else " ", text)
+    joined = re.sub(r"[\s{}_^]", "", plain)  # k_{1} is the name k1
     latex = getattr(notation, "latex_spellings", {})
     return {n for n in names
-            if any(tok in plain for tok in [n, *spelled.get(n, ())])
+            if any(tok in plain or tok in joined for tok in [n, *spelled.get(n, ())])
             or any(tex in text for tex in latex.get(n, ()))}
 
 
