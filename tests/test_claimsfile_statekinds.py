@@ -222,9 +222,14 @@ def test_an_initial_state_on_the_manifold(printed, decision, capsys, tmp_path):
 
 def test_a_paper_may_declare_more_symbols_than_a_model_file_takes(capsys, tmp_path):
     # a model gets the symbols its table uses (mu in \mu, K), not the paper's forty others
-    extra = "".join(f"q{k} = \"real\"\n" for k in range(40))
-    code, claims, err = _own(capsys, tmp_path, claims=CLAIMS.replace("[models.dyn]", extra + "\n[models.dyn]"))
-    assert code == 0 and claims[0]["decision"] == "VERIFIED", err
+    extra = "".join(f"q{k} = \"real\"\n" for k in range(40)) + 'k1 = { assume = "positive", example = "1" }\nk2 = { assume = "positive", example = "1" }\nT = { assume = "positive", example = "1" }\n'
+    st = """
+[models.st]
+loop = { transfer_function = '\\frac{1}{s(Ts + 1)}' }
+nonlinearity = { kind = "super_twisting", k1 = 'k_{1}', k2 = 'k_{2}' }
+"""
+    code, claims, err = _own(capsys, tmp_path, claims=CLAIMS.replace("[models.dyn]", extra + st + "\n[models.dyn]"))
+    assert code == 0 and claims[0]["decision"] == "VERIFIED", err  # T in Ts, k1 in k_{1} found
     # a symbol the model writes without a declaration is still refused, naming it
     bad = CLAIMS.replace(r"['-2/\mu^2', '-3/\mu']", r"['-2/\mu^2', '-3/\nu']")
     code, _, err = _own(capsys, tmp_path, claims=bad)
