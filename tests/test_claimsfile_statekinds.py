@@ -311,3 +311,11 @@ def test_a_matrix_equation_of_signals_is_read_row_by_row(printed, decision, caps
     claims = claims.replace('kind = "state_space"', 'kind = "model_equation"\nquantity = "equation"')
     _, out, err = _own(capsys, tmp_path, paper=paper, claims=claims)
     assert out is not None and out[0]["decision"] == decision, (err, out)
+
+
+@pytest.mark.parametrize("output, decision", [("y = x_1", "VERIFIED"), ("y = x_2", "REFUTED")])
+def test_an_output_equation_in_the_same_row(output, decision, capsys, tmp_path):
+    # two equations of one row, the first with matrices (their row breaks kept when the row is cut)
+    paper = SERVO.replace(r"\end{pmatrix} u \label", r"\end{pmatrix} u ,\quad " + output + r" \label")
+    _, out, err = _own(capsys, tmp_path, paper=paper, claims=SERVO_CLAIMS)
+    assert out is not None and out[0]["decision"] == decision, (err, out)

@@ -109,7 +109,7 @@ def row_pieces(text):
         i += 1
     pieces, a = [], 0
     for s0, e0 in cuts + [(len(text), len(text))]:
-        piece = re.sub(r"\\[,;!: ]", " ", text[a:s0]).strip(_CLOSING)
+        piece = re.sub(r"(?<!\\)\\[,;!: ]", " ", text[a:s0]).strip(_CLOSING)  # not the row break \\
         a = e0
         if not piece:
             continue
