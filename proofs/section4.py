@@ -4,12 +4,9 @@ import sympy as sp
 
 from dsm_symbolic.analysis.hb import derive as hb
 from . import symbols as S
-from dsm_symbolic.verdicts.registry import VERIFIED
-from dsm_symbolic.decision.exact.decide import equal
 from dsm_symbolic.decision.exact.ratfunc import cancel, factor
 from dsm_symbolic.analysis.stability.routh import hurwitz_conditions
 
-from . import REGISTRY as R
 
 ft, gt, al = S.ftilde, S.gtilde, S.alpha
 FNEG = (ft < 0,)
@@ -51,19 +48,6 @@ def _sub_coefficients(ctx, expr):
 
 
 # ------------------------------------------------------------------ the loop and its transfer functions
-
-
-@R.claim("eq:DSM_SOL_partially_closed_loop", section="IV-B", where="eq. (17)",
-         label="eq:DSM_SOL_partially_closed_loop",
-         statement="Sigma_D: (z, x, xi1, xi2)' = A_D w + B_D u_HB, sigma_D = C_D w",
-         expected=VERIFIED, reason="composing plant, actuator, DSM and eq. (14) gives the printed matrices",
-         depends_on=("eq:DSM_control_law", "eq:actuator_SOL"))
-def _(ctx):
-    A, B, C = ctx.paper.display("eq:DSM_SOL_partially_closed_loop").state_space()
-    L = ctx.dynamic
-    return equal(sp.Matrix.vstack(sp.Matrix.hstack(A, B), sp.Matrix.hstack(C, sp.zeros(1, 1))),
-                 sp.Matrix.vstack(sp.Matrix.hstack(L.A, L.B), sp.Matrix.hstack(L.C, sp.zeros(1, 1))),
-                 (sp.Ne(S.l, 0),))
 
 
 def _cubic(ctx):

@@ -2,13 +2,8 @@
 
 import sympy as sp
 
-from dsm_symbolic.analysis.hb import derive as hb
 from . import symbols as S
-from dsm_symbolic.verdicts.registry import REFUTED, VERIFIED, Outcome
-from dsm_symbolic.decision.exact.decide import equal
-from dsm_symbolic.decision.exact.ratfunc import factor
 
-from . import REGISTRY as R
 from .section4 import _sigma_D_lim
 
 ft = S.ftilde
@@ -48,22 +43,9 @@ def g_readings(ctx):
 # example:f is a claims-file claim (kind assignment, proofs/paper/claims.toml).
 
 
-@R.claim("example:z0", section="V", where="Sec. V", label="example:z0",
-         statement="sigma_D(t0) = 0 with h = -1, l = 1 means z0 = x0",
-         expected=VERIFIED, reason="h z0 + l x0 = -z0 + x0 = 0 <=> z0 = x0")
-def _(ctx):
-    ch = ctx.paper.chain("example:z0")
-    z0, x0 = sp.symbols("z0 x0", real=True)  # the reader's names for z_0, x_0
-    ex = example(ctx)
-    sigma0 = ctx.dynamic.sigma.subs({S.z: z0, S.x: x0, S.h: ex["h"], S.l: ex["l"]})
-    sol = [hb.solve_linear(sigma0, z0)]
-    by_name = {s.name: s for s in (z0, x0)}
-    paper = [p.xreplace({s: by_name.get(s.name, s) for s in p.free_symbols}) for p in ch.parts]
-    return equal(paper[-1], sol[0]) if len(sol) == 1 else Outcome(REFUTED, "exact", why=str(sol))
-
-
-# example:stability is a claims-file claim (kind assignment): every printed value and reading
-# of g against f < 0, (16) and the Hurwitz cubic.
+# example:z0 is a claims-file claim (kind model_equation, quantity manifold) and example:stability
+# one of kind assignment: every printed value and reading of g against f < 0, (16) and the
+# Hurwitz cubic.
 
 
 # Table I (tab:compare_magnitudes): its 16 cells are claims of the claims file

@@ -71,6 +71,45 @@ def _spellings(notation):
             if isinstance(v, sp.Symbol) and v in declared and k != declared[v]}
 
 
+def strings_in(v):
+    """Every string of a TOML value (tables and arrays walked)."""
+    if isinstance(v, str):
+        yield v
+    elif isinstance(v, dict):
+        for x in v.values():
+            yield from strings_in(x)
+    elif isinstance(v, (list, tuple)):
+        for x in v:
+            yield from strings_in(x)
+
+
+def _used_symbols(table, notation, names):
+    """The declared names a model's table may use: each whose ``latex`` spelling stands in one of
+    its strings, or whose name or reader's name stands in a run of letters once every LaTeX
+    command but a declared name's (``\\tau``) is taken out (``T`` in ``Ts + 1``, not ``f`` in
+    ``\\frac``), or once braces, ``_`` and ``^`` are too (``k1`` in ``k_{1}``).  A paper that
+    declares more names than a model file takes (its states, signals and printed quantities
+    beside the parameters) gives each model only these (a name left out is an undeclared symbol
+    of the model, a one-line error); one within the limit gives every model all of them."""
+    from ..modelfile.grammar import MAX_SYMBOLS
+
+    if len(names) <= MAX_SYMBOLS:
+        return set(names)
+    import re
+
+    text = "\n".join(strings_in(table))
+    spelled = {}
+    for key, name in _spellings(notation).items():
+        spelled.setdefault(name, []).append(key)
+    words = set(names) | {k for ks in spelled.values() for k in ks}
+    plain = re.sub(r"\\([A-Za-z]+)", lambda m: f" {m.group(1)} " if m.group(1) in words else " ", text)
+    joined = re.sub(r"[\s{}_^]", "", plain)  # k_{1} is the name k1
+    latex = getattr(notation, "latex_spellings", {})
+    return {n for n in names
+            if any(tok in plain or tok in joined for tok in [n, *spelled.get(n, ())])
+            or any(tex in text for tex in latex.get(n, ()))}
+
+
 def build_model(name, table, notation, examples):
     """Read ``[models.NAME]`` through :func:`dsm_symbolic.reading.modelfile.read.model_from_dict`.
 
@@ -84,11 +123,12 @@ def build_model(name, table, notation, examples):
     data = {k: v for k, v in table.items() if k not in ("values", "signals")}
     data.setdefault("model", {})
     data["model"] = {"name": name, **data["model"]} if isinstance(data["model"], dict) else data["model"]
-    data["symbols"] = {n: a for n, a in examples["assume"].items()}
-    vals = dict(examples["values"])
     over = table.get("values", {})
     if not isinstance(over, dict):
         raise ClaimsFileError(f"{where}.values: expected a table")
+    used = _used_symbols(table, notation, examples["assume"]) | set(over)
+    data["symbols"] = {n: a for n, a in examples["assume"].items() if n in used}
+    vals = {n: v for n, v in examples["values"].items() if n in used}
     vals.update(over)
     data["values"] = vals
     try:
