@@ -42,7 +42,7 @@ report: $(STAMP)        ## static HTML report; build/report.html
 	$(DSM) check $(PAPER) --out results/proofs.json --report build/report.html --quiet
 
 explain: $(STAMP)       ## setups that reproduce the refuted printed numbers; results/explain.json
-	$(DSM) explain --all --out results/explain.json
+	$(DSM) explain $(PAPER) --all --out results/explain.json
 
 coq: $(STAMP)           ## kernel-checked lemmas; build/coq/
 	$(DSM) coq proofs/paper/paper.tex --out build/coq

@@ -63,9 +63,11 @@ def main():
     from dsm_symbolic.analysis.orbits.fixedstep import held_step_matrices, run_held
     from dsm_symbolic.analysis.orbits.orbit import limit_cycle
     from dsm_symbolic.analysis.orbits.simulation import simulate
-    from proofs import client
+    from dsm_symbolic.commands.explain import paper_setups
+    from dsm_symbolic.reading.claimsfile.paper import for_paper
 
-    (cells, scenarios, space), = client().explain()  # Table I's Sim cells, from the claims file
+    first = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "proofs", "paper", "paper.tex")
+    (cells, scenarios, space), = paper_setups(for_paper(first))  # Table I's Sim cells, from the claims file
     sc = scenarios["dsm-0.01"]
     A, B, C, Cx = sc.loop.numeric(**{k: float(Fraction(v)) for k, v in sc.parameters.items()})
     B, C, Cx = B.reshape(-1), C.reshape(-1), Cx.reshape(-1)

@@ -157,18 +157,20 @@ def test_check_with_report_shows_the_hypotheses_beside_the_refuted_cells(tmp_pat
     assert "id='explain-sim:tau=0.1:orbit'" not in html  # a verified cell needs no explanation
 
 
-def test_explain_with_paper_reads_the_cells_from_the_claims_file_beside_it(capsys):
-    assert main(["explain", "--paper", str(TEX), "sim:tau=0.1:sim", "--json", "--limit", "2"]) == 0
+def test_explain_reads_the_cells_from_the_claims_file_beside_it(capsys):
+    assert main(["explain", str(TEX), "sim:tau=0.1:sim", "--json", "--limit", "2"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["explain"]["sim:tau=0.1:sim"]["hypotheses"][0]["changes"] == [EULER_1E3]
 
 
 def test_explain_names_a_cell_the_claims_file_does_not_hold(capsys):
-    assert main(["explain", "--paper", str(TEX), "sim:tau=0.2:sim"]) == 2
+    assert main(["explain", str(TEX), "sim:tau=0.2:sim"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "sim:tau=0.2:sim" in err[0]
-    assert main(["explain", "--claims", str(TOML), "sim:tau=0.1:sim"]) == 2
-    assert "needs --paper" in capsys.readouterr().err
+    # the claims file named explicitly gives the same cells; a paper that is not there is one line
+    assert main(["explain", str(TEX), "sim:tau=0.1:sim", "--claims", str(TOML), "--quiet"]) == 0
+    assert main(["explain", str(TEX.with_name("absent.tex")), "sim:tau=0.1:sim"]) == 2
+    assert "absent.tex: no such file" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("decl, words", [

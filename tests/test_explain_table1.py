@@ -1,6 +1,7 @@
 """`dsm explain` on the six Table I Sim cells that the exact relay orbits refute."""
 
 from fractions import Fraction
+from pathlib import Path
 
 import pytest
 
@@ -13,11 +14,15 @@ SSM = REFUTED[:4]
 EULER_1E4 = "integrator: euler, dt = 0.0001, relay held over the step"
 
 
+PAPER = str(Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex")
+
+
 @pytest.fixture(scope="module")
 def results():
-    from proofs import client
+    from dsm_symbolic.commands.explain import paper_setups
+    from dsm_symbolic.reading.claimsfile.paper import for_paper
 
-    (cells, scenarios, space), = client().explain()  # the claims file's table1-sim declaration
+    (cells, scenarios, space), = paper_setups(for_paper(PAPER))  # the claims file's table1-sim declaration
     return explain(cells, scenarios, space, claim_ids=list(REFUTED), limit=1000)
 
 
@@ -51,12 +56,12 @@ def test_the_dsm_tau_0_1_x_cell_is_measured_against_the_exact_orbit_0_00431(resu
 
 
 def test_explain_names_an_unknown_claim_in_one_line_and_exits_2(capsys):
-    assert main(["explain", "table1:nope:x-sim"]) == 2
+    assert main(["explain", PAPER, "table1:nope:x-sim"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "table1:nope:x-sim" in err[0]
 
 
 def test_explain_refuses_a_claim_that_is_not_a_simulated_cell(capsys):
-    assert main(["explain", "table1:ssm-0.01:sigma-hb"]) == 2
-    assert "not a numeric cell" in capsys.readouterr().err
-    assert main(["explain", "eq:system"]) == 2
+    assert main(["explain", PAPER, "table1:ssm-0.01:sigma-hb"]) == 2
+    assert "not a simulated table cell" in capsys.readouterr().err
+    assert main(["explain", PAPER, "eq:system"]) == 2

@@ -3,9 +3,13 @@
 import json
 import math
 
+from pathlib import Path
+
 import pytest
 
 from dsm_symbolic.cli import main
+
+SSM = str(Path(__file__).resolve().parents[1] / "examples" / "paper_ssm.toml")
 
 
 def _json(capsys, argv):
@@ -39,11 +43,11 @@ def test_cycle_json_has_stability_and_multipliers(capsys):
 
 
 def test_simulate_json_has_the_measured_amplitudes(capsys):
-    rc, d = _json(capsys, ["simulate", "--manifold", "static", "--t-end", "2"])
+    rc, d = _json(capsys, ["simulate", SSM, "--t-end", "2"])
     assert rc == 0
     for key in ("frequency", "period", "amplitude_sigma", "amplitude_x", "fundamental_sigma", "status"):
         assert key in d
-    rc, e = _json(capsys, ["simulate", "--manifold", "static", "--t-end", "2", "--method", "euler", "--dt", "1e-4"])
+    rc, e = _json(capsys, ["simulate", SSM, "--t-end", "2", "--method", "euler", "--dt", "1e-4"])
     assert rc == 0 and e["amplitude_sigma"] > d["amplitude_sigma"]
 
 
@@ -69,9 +73,9 @@ def test_table_text_and_json(capsys, monkeypatch):
     (["cycle", "--tau", "-0.01"], "tau"),
     (["hb", "--K", "0"], "K"),
     (["cycle", "--l", "0"], "l=0"),
-    (["simulate", "--method", "euler"], "dt"),
+    (["simulate", SSM, "--method", "euler"], "dt"),
     (["hb", "--g", "nan"], "g=nan"),
-    (["simulate", "--t-end", "-1"], "t_end"),
+    (["simulate", SSM, "--t-end", "-1"], "t_end"),
 ])
 def test_bad_input_exits_2_with_one_line(capsys, argv, match):
     assert main(argv) == 2

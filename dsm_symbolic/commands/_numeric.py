@@ -1,4 +1,4 @@
-"""Shared command-line pieces of ``dsm hb|cycle|simulate`` (cheap to import).
+"""Shared command-line pieces of ``dsm hb|cycle`` on the first paper's loop, and of ``dsm simulate`` (cheap to import).
 
 The loop and its default parameters are the paper's: the ``loops`` piece of the client
 (:mod:`dsm_symbolic.verdicts.client`), asked for only when a command runs, so ``dsm --help`` stays fast.

@@ -1,9 +1,10 @@
-"""``dsm explain CLAIM_ID``: which small change of the stated setup reproduces a printed number.
+"""``dsm explain PAPER.tex CLAIM_ID``: which small change of the stated setup reproduces a printed
+number.
 
-The cells, their stated setups and the hypothesis space come from the default client's
-``explain()`` setups (``[(cells, scenarios, space)]``), or with ``--paper PAPER.tex`` from the
-simulated table cells of the paper's claims file (``--claims FILE``, else the file beside the
-paper as ``dsm check`` finds it; :mod:`dsm_symbolic.reading.claimsfile.forensics`); the search is
+The cells, their stated setups and the hypothesis space (``[(cells, scenarios, space)]``) come
+from the simulated table cells of the paper's claims file (``--claims FILE``, else the file
+beside the paper as ``dsm check`` finds it) and its ``forensics`` declarations
+(:mod:`dsm_symbolic.reading.claimsfile.forensics`); the search is
 :func:`dsm_symbolic.analysis.orbits.explain.explain`.
 """
 
@@ -17,55 +18,36 @@ def register(sub):
                        description="Ranks the hypotheses (parameter readings, integrators and steps, "
                                    "amplitude measures, windows, signals, model variants) whose value "
                                    "rounds to the printed digits, fewest changes first.")
+    p.add_argument("paper", metavar="PAPER.tex", help="a paper with a claims file whose tables hold simulated cells")
     p.add_argument("claim_ids", nargs="*", metavar="CLAIM_ID", help="a numeric table cell, e.g. a Sim cell")
-    p.add_argument("--all", action="store_true", help="every numeric cell the client declares")
+    p.add_argument("--all", action="store_true", help="every simulated cell the claims file declares")
     p.add_argument("--limit", type=int, default=10, help="hypotheses listed per cell (default 10)")
     p.add_argument("--out", default=None, metavar="FILE", help="also write the JSON here (the report reads it)")
-    p.add_argument("--paper", default=None, metavar="PAPER.tex",
-                   help="the simulated table cells of this paper's claims file (default: the client's cells)")
     p.add_argument("--claims", default=None, metavar="FILE.toml",
-                   help="with --paper: its claims file (default: <stem>.claims.toml or claims.toml beside it)")
+                   help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
     p.add_argument("--allow-python", action="store_true",
-                   help="with --paper: run the Python code its claims file names (see dsm check)")
+                   help="run the Python code its claims file names (see dsm check)")
     p.set_defaults(func=run)
     return p
 
 
-def client_setups():
-    """``[(cells, scenarios, space)]`` of the default client (``[]`` if it declares none)."""
-    from ..verdicts.client import default_client
-
-    setups = default_client().explain
-    return setups() if setups else []
-
-
 def paper_setups(pc):
     """``[(cells, scenarios, space)]`` of the tables of a paper's claims file
-    (:class:`~dsm_symbolic.verdicts.client.PaperClaims`): the client's own setups when the file is its
-    client's own claims file, else the file's, compiled against the paper."""
+    (:class:`~dsm_symbolic.reading.claimsfile.paper.PaperClaims`), compiled against the paper; a
+    claim stated in Python is external here (a forensics setup rests on table cells only)."""
     from ..reading.claimsfile.build import compile_file
     from ..reading.claimsfile.forensics import setups
 
-    if pc.own:  # the client's own claims file, read from the paper given
-        return pc.client.explain(paper=pc.tex) if pc.client.explain else []
-    # a copy of a client's claims file rests on the client's Python claims
     external = pc.spec.python_claims if pc.spec.python else ()
     _, ctx = compile_file(pc.tex, pc.claims, external=external)
     return setups(ctx)
 
 
 def setups_for(args):
-    """The setups ``args`` names: ``--paper`` (and ``--claims``), else the client's."""
-    from ..errors import DsmError
+    """The setups of ``args.paper`` (and ``--claims``)."""
+    from ..reading.claimsfile.paper import for_paper
 
-    if getattr(args, "paper", None):
-        from ..reading.claimsfile.paper import for_paper
-
-        return paper_setups(for_paper(args.paper, args.claims,
-                                      allow_python=getattr(args, "allow_python", False)))
-    if getattr(args, "claims", None):
-        raise DsmError(f"--claims={args.claims!r} needs --paper PAPER.tex")
-    return client_setups()
+    return paper_setups(for_paper(args.paper, args.claims, allow_python=getattr(args, "allow_python", False)))
 
 
 def run(args) -> int:
@@ -85,7 +67,8 @@ def run(args) -> int:
         raise DsmError("give a CLAIM_ID or --all")
     for cid in ids:
         if cid not in known:
-            raise DsmError(f"claim {cid!r} is not a numeric cell any client declares (known: {len(known)} cells)")
+            raise DsmError(f"claim {cid!r} is not a simulated table cell of {args.paper}'s claims file "
+                           f"(known: {len(known)} cells)")
     results = {}
     for k, (cells, scenarios, space) in enumerate(setups):
         mine = [c for c in ids if known[c] == k]
