@@ -29,8 +29,8 @@ PAPER  ?= proofs/paper/paper.tex
 table: $(STAMP)         ## the paper's tables recomputed (PAPER=..., default the first paper)
 	$(DSM) table $(PAPER)
 
-region: $(STAMP)        ## Remark 2 region map (rigorous boxes); results/region_map.json
-	$(DSM) region
+region: $(STAMP)        ## the region map of the claims file's [[regions]] (first paper: Remark 2); results/region_map.json
+	$(DSM) region $(PAPER)
 
 latex: $(STAMP)         ## derived expressions as LaTeX; build/derived.tex
 	$(DSM) latex $(PAPER) --out build/derived.tex

@@ -1,6 +1,8 @@
-"""``dsm region``: the rigorous region map of a two-parameter family (the paper's, by default).
+"""``dsm region PAPER.tex``: the rigorous region map of a two-parameter family of the paper.
 
-The predicates and the box come from the client (``region()``, :mod:`dsm_symbolic.verdicts.client`).
+The predicates and the box come from the ``[[regions]]`` section of the paper's claims file
+(``--claims FILE``, else the file beside the paper as ``dsm check`` finds it;
+:mod:`dsm_symbolic.reading.claimsfile.regions`), ``--region ID`` naming one of several.
 ``--domain NAME=LO:HI`` replaces the range of one parameter of the box (exact numbers).
 """
 
@@ -14,6 +16,10 @@ from pathlib import Path
 
 def register(sub):
     p = sub.add_parser("region", help="classify a two-parameter plane of the paper into proved boxes")
+    p.add_argument("paper", metavar="PAPER.tex", help="a paper whose claims file has a [[regions]] table")
+    p.add_argument("--claims", default=None, metavar="FILE.toml",
+                   help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
+    p.add_argument("--region", default=None, metavar="ID", help="the region's id (default: the file's only one)")
     p.add_argument("--depth", type=int, default=None, help="bisection depth (default: the classifier's)")
     p.add_argument("--out", default="results/region_map.json", help="output JSON (default %(default)s)")
     p.add_argument("--domain", action="append", default=None, metavar="NAME=LO:HI",
@@ -34,7 +40,7 @@ def _number(text, what):
 
 
 def _domain(box, specs):
-    """The client's box with the ``--domain`` ranges applied (each parameter of the box only)."""
+    """The region's box with the ``--domain`` ranges applied (each parameter of the box only)."""
     from ..errors import DsmError
 
     by_name = {s.name: s for s in box}
@@ -54,15 +60,25 @@ def _domain(box, specs):
     return box
 
 
+def paper_region(paper, claims=None, name=None):
+    """The :class:`~dsm_symbolic.reading.claimsfile.regions.Region` ``name`` of ``paper``'s
+    claims file (found as ``dsm check`` finds it)."""
+    from ..reading.claimsfile import schema
+    from ..reading.claimsfile.paper import claims_path
+    from ..reading.claimsfile.regions import region_named
+
+    _, path = claims_path(paper, claims)
+    return region_named(schema.load(path), name)
+
+
 def run(args):
-    from ..verdicts.client import default_client
     from ..errors import DsmError
     from ..decision.prover.region import region_document
 
     if args.depth is not None and not 1 <= args.depth <= 30:
         raise DsmError(f"--depth={args.depth} must be between 1 and 30")
-    predicates, box = default_client().need("region")()
-    box = _domain(box, args.domain)
+    region = paper_region(args.paper, args.claims, args.region)
+    predicates, box = region.predicates, _domain(region.box, args.domain)
     show = not (args.quiet or args.json or os.environ.get("CI")) and sys.stderr.isatty()
 
     def report(name, j):

@@ -37,6 +37,18 @@ def for_paper(paper, claims=None, *, allow_python=False) -> PaperClaims:
     (``<stem>.claims.toml``, then ``claims.toml``), and the client of the Python code it names
     (:func:`claims_client`).  Every paper is found by these rules, the first paper too."""
     from . import schema
+
+    tex, path = claims_path(paper, claims)
+    spec = schema.load(path)
+    client = claims_client(spec, allow_python)
+    own = (client is not None and client.claims_file is not None
+           and path.resolve() == Path(client.claims_file).resolve())
+    return PaperClaims(tex, path, spec, client, own)
+
+
+def claims_path(paper, claims=None):
+    """``(paper, claims file)`` as paths: ``claims`` if given, else the file beside the paper
+    (``<stem>.claims.toml``, then ``claims.toml``); a one-line error for a missing paper or file."""
     from .build import find_claims_file
 
     tex = Path(paper)
@@ -46,8 +58,4 @@ def for_paper(paper, claims=None, *, allow_python=False) -> PaperClaims:
     if path is None:
         raise DsmError(f"{tex}: no claims file beside it (claims.toml or {tex.stem}.claims.toml): "
                        f"draft one with `dsm init {tex}`, or give --claims FILE.toml")
-    spec = schema.load(path)
-    client = claims_client(spec, allow_python)
-    own = (client is not None and client.claims_file is not None
-           and path.resolve() == Path(client.claims_file).resolve())
-    return PaperClaims(tex, path, spec, client, own)
+    return tex, path

@@ -187,6 +187,8 @@ class Spec:
     #: the ids of those claims, listed so that a reader sees them without importing anything
     python: str | None = None
     python_claims: list = field(default_factory=list)
+    #: ``[[regions]]``: two-parameter region maps (``dsm region``), raw tables, validated
+    regions: list = field(default_factory=list)
 
 
 def load(path):
@@ -214,7 +216,7 @@ def loads(text, *, source="<claims>"):
 
 
 def validate(data, source):
-    check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
+    check_keys(data, {"paper", "symbols", "definitions", "models", "claims", "regions"}, "")
     spec = Spec(source)
     paper = data.get("paper", {})
     check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims", "assume"},
@@ -243,10 +245,44 @@ def validate(data, source):
     for k, c in enumerate(claims):
         with refusals.part():
             spec.claims.append(validate_claim(c, k, spec, seen))
+    for k, r in enumerate(expect(data.get("regions", []), (list,), "regions")):
+        with refusals.part():
+            spec.regions.append(_region(r, k, {x["id"] for x in spec.regions}))
     refusals.done()
     if not spec.claims:
         fail(source, "no [[claims]]")
     return spec
+
+
+#: the keys of a ``[[regions]]`` table (:mod:`.regions` reads its math)
+REGION_KEYS = {"id", "where", "statement", "box", "let", "values", "predicates"}
+
+
+def _region(r, k, seen):
+    """One ``[[regions]]`` table: its keys and their types (the math is read by :mod:`.regions`)."""
+    where = f"regions[{k}]"
+    check_keys(r, REGION_KEYS, where)
+    for key in ("id", "box", "predicates"):
+        if key not in r:
+            fail(where, f"missing key {key!r}")
+    rid = expect(r["id"], (str,), f"{where}.id")
+    if not ID_RE.match(rid) or rid in seen:
+        fail(f"{where}.id", f"{show(rid)} is {'used twice' if rid in seen else 'not a valid id'}")
+    for key in ("where", "statement"):
+        expect(r.get(key, ""), (str,), f"{where}.{key}")
+    box = expect(r["box"], (dict,), f"{where}.box")
+    if len(box) != 2:
+        fail(f"{where}.box", f"a region map is over two parameters, got {len(box)}")
+    for name, rng in box.items():
+        expect(rng, (list,), f"{where}.box.{name}")
+        if len(rng) != 2:
+            fail(f"{where}.box.{name}", "expected [LO, HI]")
+    for key in ("let", "values", "predicates"):
+        for name, text in expect(r.get(key, {}), (dict,), f"{where}.{key}").items():
+            expect(text, (str,), f"{where}.{key}.{name}")
+    if not r["predicates"]:
+        fail(f"{where}.predicates", "names no predicate")
+    return r
 
 
 #: a dotted module name (``proofs``, ``mypaper.claims``), nothing else
