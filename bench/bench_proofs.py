@@ -31,7 +31,7 @@ def main(runs=7):
     base_cmd = [py, "-c", "import sympy"]
     make = shutil.which("make")
     proofs_cmd = ([make, "--no-print-directory", "-s", "proofs"] if make else
-                  [py, "-m", "dsm_symbolic.cli", "proofs"])
+                  [py, "-m", "dsm_symbolic.cli", "check", "proofs/paper/paper.tex"])
     _once(proofs_cmd)  # settles the venv stamp and the file cache; not counted
     base, proofs = [], []
     for _ in range(runs):
@@ -42,7 +42,7 @@ def main(runs=7):
     cpu_b, cpu_p = statistics.median(c for _, c in base), statistics.median(c for _, c in proofs)
     ratio = p / b
     print(f"import sympy   median {b:.3f} s  ({', '.join(f'{t:.2f}' for t, _ in base)})")
-    print(f"{'make proofs' if make else 'dsm proofs':<14} median {p:.3f} s  "
+    print(f"{'make proofs' if make else 'dsm check':<14} median {p:.3f} s  "
           f"({', '.join(f'{t:.2f}' for t, _ in proofs)})")
     print(f"CPU (user + system, all processes): import sympy {cpu_b:.2f} s, proofs {cpu_p:.2f} s "
           f"(ratio {cpu_p / cpu_b:.2f}; the proofs run on two processes)")

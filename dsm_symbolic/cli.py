@@ -18,7 +18,6 @@ from .errors import DsmError
 
 #: sub-command name -> module; the order is the order of ``dsm --help``.
 COMMANDS = {
-    "proofs": "dsm_symbolic.commands.proofs",
     "check": "dsm_symbolic.commands.check",
     "init": "dsm_symbolic.commands.init",
     "prove": "dsm_symbolic.commands.prove",
@@ -84,7 +83,7 @@ def main(argv=None) -> int:
         sys.stderr.write("dsm: interrupted\n")
         return 130
     except BrokenPipeError:
-        # the reader stopped early (``dsm proofs --json | head``): no traceback, and the exit
+        # the reader stopped early (``dsm check PAPER --json | head``): no traceback, and the exit
         # status of a process ended by SIGPIPE; what is left unwritten goes to /dev/null
         import os
 
@@ -102,7 +101,7 @@ def entry():
 
     One BLAS thread unless the environment says otherwise: the matrices here are a loop's
     state matrices (a few rows), where OpenBLAS's threads only compete for the cores with the
-    processes that decide the claims (``dsm proofs`` on two cores: a tenth of a second of CPU).
+    processes that decide the claims (``dsm check`` on two cores: a tenth of a second of CPU).
     SymPy's cache is made 10x its default size (``SYMPY_CACHE_SIZE``), unless set.
     """
     import os

@@ -3,12 +3,15 @@
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
 from dsm_symbolic.verdicts import registry as C
 from dsm_symbolic.verdicts.budget import claim_budget
 from dsm_symbolic.verdicts.registry import UNDECIDED, VERIFIED, Claim, Outcome, Registry
+
+FIRST_PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
 
 
 def _spin(ctx):
@@ -72,7 +75,7 @@ def test_no_budget_and_a_block_within_it_change_nothing():
 
 
 def test_a_negative_budget_is_refused_in_one_line(tmp_path):
-    p = subprocess.run([sys.executable, "-m", "dsm_symbolic.cli", "proofs", "--claim-timeout", "-1"],
+    p = subprocess.run([sys.executable, "-m", "dsm_symbolic.cli", "check", str(FIRST_PAPER), "--claim-timeout", "-1"],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 2
     assert p.stderr.strip().splitlines() == [p.stderr.strip()]

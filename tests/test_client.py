@@ -61,8 +61,8 @@ def test_the_default_client_is_the_first_paper_with_every_piece():
 def test_a_missing_client_module_is_an_error_naming_it(monkeypatch, capsys):
     monkeypatch.setenv("DSM_CLIENT", "no_such_client_module")
     monkeypatch.setattr(CL, "_LOADED", {})
-    assert main(["proofs", "--quiet", "--out", ""]) == 2
-    assert "client module 'no_such_client_module' is not installed" in capsys.readouterr().err
+    with pytest.raises(CL.ClientError, match="client module 'no_such_client_module' is not installed"):
+        CL.default_client()
 
 
 def test_a_module_without_a_client_function_is_rejected(monkeypatch):
@@ -80,13 +80,18 @@ def test_dsm_table_without_a_paper_is_a_one_line_usage_error(monkeypatch, capsys
     assert err.strip() == "dsm table: error: give the paper: dsm table PAPER.tex [--claims FILE.toml]"
 
 
-def test_another_client_runs_its_own_claims(monkeypatch, tmp_path, capsys):
+def test_another_client_runs_its_own_claims(monkeypatch, tmp_path):
+    import argparse
     import json
+
+    from dsm_symbolic.commands.proofs import run_with_context
 
     monkeypatch.setenv("DSM_CLIENT", "_samples")
     monkeypatch.setattr(CL, "_LOADED", {})
     out = tmp_path / "r.json"
-    assert main(["proofs", "--quiet", "--workers", "1", "--out", str(out)]) == 0
+    client = CL.default_client()
+    args = argparse.Namespace(json=False, quiet=True, out=str(out), workers=1)
+    assert run_with_context(client.context, args, source=client.source, client=client) == 0
     from _samples import sample_registry
 
     ids = [c["id"] for c in json.loads(out.read_text())["claims"]]

@@ -74,13 +74,18 @@ def test_dsm_figures_makes_the_chosen_figure(tmp_path, capsys, monkeypatch):
 
 
 def test_a_claim_added_to_proofs_appears_in_the_json_the_export_and_the_report(tmp_path, monkeypatch, capsys):
+    import argparse
+
     import dsm_symbolic.verdicts.client
+    from dsm_symbolic.commands.proofs import run_with_context
 
     # a client of its own: the sample claims (with the extra one) and a context without a paper
     monkeypatch.setenv("DSM_CLIENT", "_samples")
     monkeypatch.setattr(dsm_symbolic.verdicts.client, "_LOADED", {})
     res = tmp_path / "proofs.json"
-    assert cli.main(["proofs", "--out", str(res), "--quiet"]) == 0
+    client = dsm_symbolic.verdicts.client.default_client()
+    args = argparse.Namespace(json=False, quiet=True, out=str(res))
+    assert run_with_context(client.context, args, source=client.source, client=client) == 0
     ids = [c["id"] for c in json.loads(res.read_text())["claims"]]
     assert "sample:extra" in ids
     for args in (["latex", "--results", str(res), "--out", str(tmp_path / "d.tex")],

@@ -4,6 +4,7 @@ This file runs QEPCAD B (CI installs it); tests/test_prover_without_qepcad.py ru
 statement with QEPCAD hidden from PATH."""
 
 import json
+from pathlib import Path
 
 import pytest
 import sympy as sp
@@ -13,6 +14,8 @@ from dsm_symbolic.errors import ProverError
 from dsm_symbolic.reading.latex.convert import parse_math
 from dsm_symbolic.decision.prover.core import prove
 from dsm_symbolic.decision.prover.core import qe_methods
+
+FIRST_PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
 
 QE = ("qepcad", "z3", "cvc5")
 x, y, z, w = sp.symbols("x y z w", real=True)
@@ -241,12 +244,12 @@ def test_abs_max_min_radicals_and_denominators_in_three_variables(statement, ass
         assert statement.xreplace(pt) == sp.false
 
 
-def test_dsm_proofs_can_run_every_prover_claim_through_all_five_methods(tmp_path, capsys):
+def test_dsm_check_can_run_every_prover_claim_through_all_five_methods(tmp_path, capsys):
     from dsm_symbolic.decision.prover import core
 
     out = tmp_path / "proofs.json"
     try:
-        code = main(["proofs", "--only", "dsm:routh-hurwitz", "--only", "thm1:g-bound", "--workers", "1",
+        code = main(["check", str(FIRST_PAPER), "--label", "dsm:routh-hurwitz", "--label", "thm1:g-bound", "--workers", "1",
                      "--prover-methods", "exact,interval,qepcad,z3,cvc5", "--out", str(out)])
     finally:
         core.set_default_methods(None)

@@ -129,7 +129,7 @@ def test_make_proofs_decides_every_claim_with_no_debian_tool_on_path(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "PATH"}
     env["PATH"] = str(empty)
     out = tmp_path / "proofs.json"
-    run = subprocess.run([sys.executable, "-m", "dsm_symbolic.cli", "proofs", "--out", str(out), "--no-timings"],
+    run = subprocess.run([sys.executable, "-m", "dsm_symbolic.cli", "check", "proofs/paper/paper.tex", "--out", str(out), "--no-timings"],
                          cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
     assert "75/75 as expected" in run.stdout

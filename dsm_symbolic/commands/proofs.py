@@ -1,5 +1,9 @@
-"""``dsm proofs``: re-derive every claim of the paper (the default client) and compare with the
-expected verdicts."""
+"""The runner and the terminal table of ``dsm check`` (``make proofs``): decide a paper's
+registry, print the table or the JSON, attach the kernel results of ``dsm coq``, compare every
+verdict with its expectation.
+
+There is no ``dsm proofs`` command: ``make proofs`` is ``dsm check proofs/paper/paper.tex``, the
+first paper found by the rules of every paper, so one command decides every paper."""
 
 from __future__ import annotations
 
@@ -10,46 +14,27 @@ from pathlib import Path
 from ..verdicts.budget import DEFAULT_SECONDS
 
 
-def register(sub):
-    p = sub.add_parser("proofs", help="re-derive and decide every claim of the paper (make proofs)")
-    p.add_argument("--out", default="results/proofs.json", help="where to write the JSON (default %(default)s)")
-    p.add_argument("--only", action="append", default=None, metavar="ID", help="decide only these claim ids")
-    p.add_argument("--no-timings", action="store_true", help="omit timings from the JSON and the table")
-    p.add_argument("--workers", type=int, default=None, help="processes (default: min(2, cores)); the verdicts do not depend on it")
-    p.add_argument("--prover-methods", default=None, metavar="M,M",
-                   help="the prover's methods for every claim that does not name its own, e.g. "
-                        "'exact,interval,z3,cvc5' (default: exact,interval in <= 2 variables, "
-                        "z3,cvc5 beyond, and qepcad where it is on PATH)")
-    add_budget(p)
-    p.set_defaults(func=run)
-    return p
-
-
 def add_budget(p):
-    """``--claim-timeout``: the time budget of one claim (:mod:`dsm_symbolic.verdicts.budget`); and
-    ``--progress``, a line per claim decided on standard error (:mod:`..export.progress`)."""
+    """The options of a run: ``--claim-timeout``, the time budget of one claim
+    (:mod:`dsm_symbolic.verdicts.budget`); ``--progress``, a line per claim decided on standard
+    error (:mod:`..outputs.progress`); ``--prover-methods``, the prover's default methods."""
     p.add_argument("--progress", action="store_true",
                    help="print a line per claim decided (its id and time) on standard error, even "
                         "when it is not a terminal (on a terminal a one-line counter is shown anyway)")
     p.add_argument("--claim-timeout", type=float, default=None, metavar="SECONDS",
                    help=f"time budget of one claim; a claim out of time is UNDECIDED with the reason "
                         f"(default: {DEFAULT_SECONDS:g}; 0: none)")
-
-
-def run(args):
-    from ..verdicts.client import default_client
-
-    client = default_client()
-    return run_with_context(client.context, args, source=client.source, client=client)
+    p.add_argument("--prover-methods", default=None, metavar="M,M",
+                   help="the prover's methods for every claim that does not name its own, e.g. "
+                        "'exact,interval,z3,cvc5' (default: exact,interval in <= 2 variables, "
+                        "z3,cvc5 beyond, and qepcad where it is on PATH)")
 
 
 def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None, paper=None):
-    """Decide ``registry`` (default: the client's, by default the default client's) in ``ctx``
-    and print the table / JSON; ``ctx`` is a context or a callable making one (then run in
-    parallel).  ``paper``: the LaTeX file checked, whose ``dsm coq`` results give the kernel
-    column (:func:`kernel_results`)."""
+    """Decide ``registry`` (default: ``client``'s) in ``ctx`` and print the table / JSON; ``ctx``
+    is a context or a callable making one (then run in parallel).  ``paper``: the LaTeX file
+    checked, whose ``dsm coq`` results give the kernel column (:func:`kernel_results`)."""
     from ..verdicts import registry as C
-    from ..verdicts.client import default_client
 
     if getattr(args, "prover_methods", None):
         from ..decision.prover import core
@@ -57,7 +42,7 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None,
         core.set_default_methods(args.prover_methods.split(","))
 
     if registry is None:
-        registry = (client or default_client()).registry()
+        registry = client.registry()
     only = getattr(args, "only", None)
     if only:
         unknown = [i for i in only if i not in registry]
@@ -100,7 +85,7 @@ COQ_RESULTS = Path("build/coq/results.json")
 def kernel_results(paper=None):
     """The ``results.json`` of ``dsm coq`` for ``paper``: the first of ``build/coq/<name>/``
     (:func:`~dsm_symbolic.outputs.coq.paper.default_out`) and ``build/coq/`` that records this paper,
-    else None.  Without ``paper`` (``dsm proofs``): ``build/coq/results.json``."""
+    else None.  Without ``paper``: ``build/coq/results.json``."""
     import json
 
     if paper is None:
