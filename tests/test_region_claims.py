@@ -131,3 +131,17 @@ def test_the_first_papers_remark2_map_is_declared_in_its_claims_file():
     assert set(r.predicates) == set(derived)
     for name, p in derived.items():
         assert r.predicates[name] == p, name
+
+
+def test_region_and_explain_import_no_python_the_claims_file_names(tmp_path, monkeypatch, capsys):
+    # a reviewer's region map or forensics search of a stranger's paper runs no code of theirs:
+    # the module the claims file names is importable here, and is never imported
+    monkeypatch.syspath_prepend(str(tmp_path))
+    (tmp_path / "hostile_claims.py").write_text(
+        'from pathlib import Path\nPath(__file__).with_name("IMPORTED").write_text("ran")\n')
+    claims = CLAIMS.replace("[symbols]", '[paper]\npython = "hostile_claims"\npython_claims = ["py"]\n\n[symbols]', 1)
+    paper = _paper(tmp_path, claims)
+    assert main(["region", str(paper), "--depth", "4", "--out", str(tmp_path / "m.json"), "--quiet"]) == 0
+    assert main(["explain", str(paper), "--all"]) == 2  # no simulated cell here: one line, no import
+    assert "has no simulated table cell" in capsys.readouterr().err
+    assert not (tmp_path / "IMPORTED").exists()

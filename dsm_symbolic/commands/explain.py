@@ -25,8 +25,6 @@ def register(sub):
     p.add_argument("--out", default=None, metavar="FILE", help="also write the JSON here (the report reads it)")
     p.add_argument("--claims", default=None, metavar="FILE.toml",
                    help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
-    p.add_argument("--allow-python", action="store_true",
-                   help="run the Python code its claims file names (see dsm check)")
     p.set_defaults(func=run)
     return p
 
@@ -44,14 +42,16 @@ def paper_setups(pc):
 
 
 def setups_for(args):
-    """The setups of ``args.paper`` (and ``--claims``)."""
-    from ..reading.claimsfile.paper import for_paper
+    """The setups of ``args.paper`` (and ``--claims``): no Python code a claims file names is
+    imported (a forensics setup rests on table cells only)."""
+    from ..reading.claimsfile import schema
+    from ..reading.claimsfile.paper import PaperClaims, claims_path
 
-    return paper_setups(for_paper(args.paper, args.claims, allow_python=getattr(args, "allow_python", False)))
+    tex, path = claims_path(args.paper, args.claims)
+    return paper_setups(PaperClaims(tex, path, schema.load(path)))
 
 
 def run(args) -> int:
-    import json
     from pathlib import Path
 
     from ..errors import DsmError
@@ -63,6 +63,9 @@ def run(args) -> int:
     setups = setups_for(args)
     known = {c.claim_id: k for k, (cells, _, _) in enumerate(setups) for c in cells}
     ids = sorted(known) if args.all else list(args.claim_ids)
+    if args.all and not ids:
+        raise DsmError(f"{args.paper}: its claims file has no simulated table cell (a table column "
+                       f"of quantity orbit_amplitude) to explain")
     if not ids:
         raise DsmError("give a CLAIM_ID or --all")
     for cid in ids:
