@@ -27,6 +27,9 @@ a = "real"
 b = "real"
 c = "real"
 
+[[definitions]]
+latex = 'q := a b'
+
 [[claims]]
 id = "c"
 kind = "identity"
@@ -41,7 +44,7 @@ let = { S = 'a + b' }
 values = VALUES
 [regions.predicates]
 sum = 'S < 1'
-both = 'S < 1 \\land a b < \\frac{1}{8}'
+both = 'S < 1 \\land q < \\frac{1}{8}'  # q: the paper's definition
 """
 
 
@@ -145,3 +148,24 @@ def test_region_and_explain_import_no_python_the_claims_file_names(tmp_path, mon
     assert main(["explain", str(paper), "--all"]) == 2  # no simulated cell here: one line, no import
     assert "has no simulated table cell" in capsys.readouterr().err
     assert not (tmp_path / "IMPORTED").exists()
+
+
+def test_predicates_in_derived_quantities_and_definitions_of_an_example_paper(tmp_path):
+    # the super-twisting paper: sigmaST and sigmaS are the HB amplitudes its claims define,
+    # gamma its definition; the paper's sufficient condition is in fact equivalent to the
+    # comparison (sigma_ST = mu^2 (gamma^2 k1^2 + 16 k2/pi)^2/(4 gamma^2 k1^2), sigma_S = 2 M mu/pi)
+    paper = ROOT / "examples" / "papers" / "super_twisting" / "paper.tex"
+    maps = _map(tmp_path, paper)
+    smaller, condition = maps["smaller"], maps["condition"]
+    assert Fraction(smaller["areas_exact"]["true"]) > Fraction(9, 10)
+    assert Fraction(smaller["areas_exact"]["false"]) > 0
+    # sound both ways: no box proved true in one map is proved false in the other
+    for one, other in ((smaller, condition), (condition, smaller)):
+        for box in one["true_boxes"]:
+            centre = {n: (Fraction(lo) + Fraction(hi)) / 2 for n, (lo, hi) in zip(one["variables"], box)}
+            assert not any(all(Fraction(lo) <= centre[n] <= Fraction(hi)
+                               for n, (lo, hi) in zip(other["variables"], fb))
+                           for fb in other["false_boxes"])
+    # at the example gains k1 = 3/2, k2 = 11/10 the amplitude is the smaller one
+    assert any(Fraction(a) <= Fraction(3, 2) <= Fraction(b) and Fraction(c) <= Fraction(11, 10) <= Fraction(d)
+               for (a, b), (c, d) in smaller["true_boxes"])

@@ -62,13 +62,17 @@ def _domain(box, specs):
 
 def paper_region(paper, claims=None, name=None):
     """The :class:`~dsm_symbolic.reading.claimsfile.regions.Region` ``name`` of ``paper``'s
-    claims file (found as ``dsm check`` finds it)."""
+    claims file (found as ``dsm check`` finds it), read in the compiled paper's notation."""
     from ..reading.claimsfile import schema
+    from ..reading.claimsfile.build import compile_file
     from ..reading.claimsfile.paper import claims_path
     from ..reading.claimsfile.regions import region_named
 
-    _, path = claims_path(paper, claims)
-    return region_named(schema.load(path), name)
+    tex, path = claims_path(paper, claims)
+    spec = schema.load(path)
+    # the paper compiled (no Python it names is imported): its definitions and defined quantities
+    _, ctx = compile_file(tex, path, external=spec.python_claims if spec.python else ())
+    return region_named(spec, name, ctx.notation)
 
 
 def run(args):

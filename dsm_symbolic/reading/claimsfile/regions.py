@@ -4,9 +4,11 @@ A region is a two-parameter plane of the paper (a box, its two ranges exact numb
 predicates in those two parameters, each LaTeX (relations, joined by ``\\land``, ``\\lor``):
 "where is the loop Hurwitz", "where is the new design's amplitude below the old one's".  ``let``
 names sub-expressions (a root, a ratio), each LaTeX that may use the earlier ones; ``values``
-fixes other declared symbols at exact numbers.  Nothing else of the file enters a predicate: the
-paper's ``[[definitions]]`` are not substituted, so a defined name (``\\tilde f``) may be a
-parameter of the box.  The classifier is :func:`dsm_symbolic.decision.prover.region.region_document`.
+fixes other declared symbols at exact numbers.  Read with the notation of the compiled paper
+(:func:`regions` with ``notation``), the paper's definitions and the quantities its claims
+``define`` (an HB amplitude, a frequency) are substituted too, except where a parameter of the
+box is itself a defined name (``\\tilde f := f\\tau``: then the box's parameter is that name).
+The classifier is :func:`dsm_symbolic.decision.prover.region.region_document`.
 """
 
 from __future__ import annotations
@@ -29,15 +31,16 @@ class Region:
     predicates: dict
 
 
-def regions(spec):
+def regions(spec, notation=None):
     """Every ``[[regions]]`` table of the validated claims file ``spec``, read (one-line
-    :class:`ClaimsFileError` naming the key on bad math)."""
-    return [read_region(spec, r, k) for k, r in enumerate(spec.regions)]
+    :class:`ClaimsFileError` naming the key on bad math) with ``notation`` (the compiled paper's
+    :class:`~.mathtext.Notation`; default: the declared symbols alone)."""
+    return [read_region(spec, r, k, notation) for k, r in enumerate(spec.regions)]
 
 
-def region_named(spec, name=None):
+def region_named(spec, name=None, notation=None):
     """The region ``name`` (default: the file's only one)."""
-    found = regions(spec)
+    found = regions(spec, notation)
     if not found:
         raise ClaimsFileError(f"{spec.source}: no [[regions]] table (a region map names a box and "
                               f"its predicates, see docs/CLAIMS_FILE.md)")
@@ -53,16 +56,24 @@ def region_named(spec, name=None):
                           f"({', '.join(r.id for r in found)})")
 
 
-def read_region(spec, raw, k):
+def read_region(spec, raw, k, notation=None):
     """The :class:`Region` of the ``k``-th ``[[regions]]`` table ``raw``."""
-    from ..modelfile.grammar import exact_number
     from .mathtext import Notation
 
-    where = f"regions[{k}] ({raw['id']})"
-    N = Notation(spec)
+    N = notation or Notation(spec)
+    table, allowed = dict(N.table), set(N.allowed)
+    try:
+        return _read_region(N, raw, f"regions[{k}] ({raw['id']})")
+    finally:  # the box's and the let's names are this region's alone
+        N.table, N.allowed = table, allowed
+
+
+def _read_region(N, raw, where):
+    from ..modelfile.grammar import exact_number
+
     box = {}
     for name, (lo, hi) in raw["box"].items():
-        var = sp.Symbol(name, real=True)
+        var = N.symbols.get(name) or sp.Symbol(name, real=True)
         lo_v = exact_number(lo, f"{where}.box.{name}[0]")
         hi_v = exact_number(hi, f"{where}.box.{name}[1]")
         if not lo_v < hi_v:
@@ -80,11 +91,11 @@ def read_region(spec, raw, k):
         sym = sp.Symbol(name)
         if name in N.symbols or sym in lets or any(v.name == name for v in box):
             raise ClaimsFileError(f"{where}.let.{name}: the name is declared or used already")
-        lets[sym] = _read(N, text, f"{where}.let.{name}", lets, fixed)
+        lets[sym] = _read(N, text, f"{where}.let.{name}", lets, fixed, box)
         _name(N, name, sym)
     preds = {}
     for name, text in raw["predicates"].items():
-        p = _read(N, text, f"{where}.predicates.{name}", lets, fixed)
+        p = _read(N, text, f"{where}.predicates.{name}", lets, fixed, box)
         if not isinstance(p, sp.logic.boolalg.Boolean) or p in (sp.true, sp.false):
             raise ClaimsFileError(f"{where}.predicates.{name}: {show(text)} is not a relation in "
                                   f"{', '.join(v.name for v in box)}")
@@ -102,9 +113,10 @@ def _name(N, name, sym):
     N.allowed.add(sym)
 
 
-def _read(N, text, where, lets, fixed):
-    """``text`` read by ``N``, the ``let`` names (each already free of earlier ones) and the
-    fixed ``values`` substituted."""
+def _read(N, text, where, lets, fixed, box):
+    """``text`` read by ``N``, the ``let`` names (each already free of earlier ones), the
+    paper's definitions and defined quantities (but those of the box's names) and the fixed
+    ``values`` substituted."""
     from ...errors import DsmError
 
     try:
@@ -113,4 +125,5 @@ def _read(N, text, where, lets, fixed):
         raise
     except DsmError as exc:
         raise ClaimsFileError(f"{where}: {str(exc).splitlines()[0]}") from None
-    return e.xreplace(lets).xreplace(fixed)
+    keep = {d for d in N.definitions if d.name in {v.name for v in box}}
+    return N.expand(e.xreplace(lets), where, keep=keep).xreplace(fixed)
