@@ -34,9 +34,12 @@ def test_set_changes_the_loop_and_the_initial_state_follows_the_rule(capsys):
     # the SSM's orbit frequency scales as 1/tau: ten times slower, ten times the amplitude
     assert slow["frequency"] == pytest.approx(base["frequency"] / 10, rel=1e-6)
     assert slow["amplitude_sigma"] == pytest.approx(10 * base["amplitude_sigma"], rel=1e-6)
-    # plant and manifold states at x0, the actuator at rest (the dynamic manifold's z too)
+    # the plant's output and the dynamic manifold's z at x0, the actuator at rest
     dyn = _json(capsys, ["simulate", DSM, "--t-end", "0.5", "--x0", "0.25"])
     assert sorted(dyn["initial_state"]) == [0.0, 0.0, 0.25, 0.25]
+    # a plant of two states starts at position x0, at rest (the least-norm state with x = x0)
+    double = _json(capsys, ["simulate", str(EXAMPLES / "double_integrator.toml"), "--t-end", "0.5", "--x0", "0.3"])
+    assert double["initial_state"] == [0.3, 0.0, 0.0, 0.0]
     given = _json(capsys, ["simulate", SSM, "--t-end", "0.5", "--state", "0.2,0,0"])
     assert given["initial_state"] == [0.2, 0.0, 0.0]
 

@@ -2,9 +2,9 @@
 model file describes, at the file's ``[values]`` (``--set NAME=VALUE`` overrides one).
 
 The initial state: ``--state w1,w2,...`` (the loop's whole state, in the order ``dsm analyze``
-prints its matrices), else ``--x0``: for an ``[smc]`` model every state of the plant and of a
-dynamic manifold at ``x0``, the actuator at rest; for a ``[loop]`` model the least-norm state
-with ``C_x w = x0``."""
+prints its matrices), else ``--x0``: the least-norm state with plant output ``C_x w = x0``, for
+an ``[smc]`` model over the plant's states alone (the actuator at rest) and with a dynamic
+manifold's state ``z`` at ``x0`` too (so ``sigma = h z + l x`` starts at ``(h + l) x0``)."""
 
 from __future__ import annotations
 
@@ -26,7 +26,7 @@ def register(subparsers):
     p.add_argument("--dt", type=float, default=None,
                    help="step of euler/rk4 (required there); event: spacing of the samples")
     p.add_argument("--x0", type=float, default=0.1,
-                   help="initial plant output x (default 0.1): plant and manifold states at x0, actuator at rest")
+                   help="initial plant output x (default 0.1); a dynamic manifold's z starts there too, the actuator at rest")
     p.add_argument("--state", default=None, metavar="W1,W2,...",
                    help="the whole initial state instead of --x0 (one number per state of the loop)")
     p.add_argument("--samples", action="store_true", help="include the samples in the JSON output")
@@ -74,15 +74,18 @@ def initial_state(model, x0, state=None):
         return np.array(w0)
     if not math.isfinite(x0):
         raise ModelError(f"--x0={x0!r} must be finite")
-    if model.form == "smc":
-        states = model.composed().states
-        own = set(model.plant.states) | {S.z}
-        return np.array([float(x0) if st in own else 0.0 for st in states])
     cx = np.asarray(Cx, dtype=float).reshape(-1)
+    if model.form == "smc":  # the plant's part of C_x alone, and a dynamic manifold's z = x0
+        states = model.composed().states
+        plant = set(model.plant.states)
+        cx = np.array([c if st in plant else 0.0 for st, c in zip(states, cx)])
     norm = float(cx @ cx)
     if norm == 0:
         raise ModelError(f"{model.source}: C_x is zero: give the initial state with --state")
-    return cx * (float(x0) / norm)
+    w0 = cx * (float(x0) / norm)
+    if model.form == "smc":
+        w0[[k for k, st in enumerate(states) if st == S.z]] = float(x0)
+    return w0
 
 
 def _arrays(model):
