@@ -102,6 +102,9 @@ def test_domain_narrows_the_box_and_values_fix_a_symbol(tmp_path):
     (lambda t: t.replace("let = { S = 'a + b' }", "let = { c = 'a + b' }"), ["let.c", "declared"]),
     (lambda t: t.replace('where = "Sec. 1"', 'colour = "red"'), ["regions[0]", "colour"]),
     (lambda t: t.split("[[regions]]")[0], ["no [[regions]]"]),
+    # a declared parameter stays in its declaration (c positive: read as such, e.g. sqrt(c^2) = c)
+    (lambda t: t.replace('c = "real"', 'c = "positive"').replace('b = ["0", "1"] }', 'c = ["-1", "1"] }')
+     .replace("S = 'a + b'", "S = 'a + c'").replace("a b <", "a c <"), ["box.c", "declared domain", "positive"]),
 ])
 def test_bad_regions_are_one_line_naming_the_key(tmp_path, capsys, edit, words):
     paper = _paper(tmp_path, edit(CLAIMS))

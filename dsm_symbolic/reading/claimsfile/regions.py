@@ -79,6 +79,7 @@ def _read_region(N, raw, where):
         if not lo_v < hi_v:
             raise ClaimsFileError(f"{where}.box.{name}: [{lo}, {hi}] is empty (LO must be below HI)")
         box[var] = (sp.Rational(lo_v), sp.Rational(hi_v))
+        _within_declaration(var, box[var], f"{where}.box.{name}")
         _name(N, name, var)
     fixed = {}
     for name, v in raw.get("values", {}).items():
@@ -105,6 +106,18 @@ def _read_region(N, raw, where):
                                   f"parameter of the box nor fixed by values")
         preds[name] = p
     return Region(raw["id"], raw.get("where", ""), raw.get("statement", ""), box, preds)
+
+
+def _within_declaration(var, rng, where):
+    """A declared parameter's range stays in its declared domain: SymPy simplified what was read
+    with the declaration (``\\sqrt{k^2}`` is ``k`` for a positive ``k``), so the predicate is
+    the paper's only there."""
+    lo, hi = rng
+    if (var.is_nonnegative and lo < 0) or (var.is_nonpositive and hi > 0) or \
+            (var.is_nonzero and lo < 0 < hi):
+        sign = next(k for k in ("positive", "nonnegative", "negative", "nonpositive", "nonzero")
+                    if getattr(var, f"is_{k}"))
+        raise ClaimsFileError(f"{where}: [{lo}, {hi}] leaves the declared domain ({var.name} is {sign})")
 
 
 def _name(N, name, sym):
