@@ -85,6 +85,14 @@ def test_an_equivalent_rewrite_gives_the_same_map(tmp_path):
     assert _map(tmp_path, paper)["sum"]["true_boxes"] == m["true_boxes"]
 
 
+def test_a_value_outside_its_declaration_is_refused(tmp_path, capsys):
+    claims = CLAIMS.replace('c = "real"', 'c = "positive"').replace("sum = 'S < 1'", "sum = 'S < c'")
+    paper = _paper(tmp_path, claims, '{ c = "-2" }')
+    assert main(["region", str(paper)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "values.c: -2 is not positive" in err
+
+
 def test_domain_narrows_the_box_and_values_fix_a_symbol(tmp_path):
     claims = CLAIMS.replace("sum = 'S < 1'", "sum = 'S < c'")
     paper = _paper(tmp_path, claims, '{ c = "2" }')

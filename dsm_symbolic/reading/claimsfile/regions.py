@@ -87,6 +87,9 @@ def _read_region(N, raw, where):
         if sym is None or sym in box:
             raise ClaimsFileError(f"{where}.values.{name}: not a declared symbol outside the box")
         fixed[sym] = exact_number(v, f"{where}.values.{name}")
+        broken = [k for k, ok in _SIGNS.items() if getattr(sym, f"is_{k}") and not ok(fixed[sym])]
+        if broken:
+            raise ClaimsFileError(f"{where}.values.{name}: {v} is not {broken[0]}, as {name} is declared")
     lets = {}
     for name, text in raw.get("let", {}).items():
         sym = sp.Symbol(name)
@@ -106,6 +109,11 @@ def _read_region(N, raw, where):
                                   f"parameter of the box nor fixed by values")
         preds[name] = p
     return Region(raw["id"], raw.get("where", ""), raw.get("statement", ""), box, preds)
+
+
+#: the declarations of a symbol and the test of a value against each
+_SIGNS = {"positive": lambda v: v > 0, "negative": lambda v: v < 0, "nonnegative": lambda v: v >= 0,
+          "nonpositive": lambda v: v <= 0, "nonzero": lambda v: v != 0}
 
 
 def _within_declaration(var, rng, where):
