@@ -110,6 +110,9 @@ def test_domain_narrows_the_box_and_values_fix_a_symbol(tmp_path):
     (lambda t: t.replace("let = { S = 'a + b' }", "let = { c = 'a + b' }"), ["let.c", "declared"]),
     (lambda t: t.replace('where = "Sec. 1"', 'colour = "red"'), ["regions[0]", "colour"]),
     (lambda t: t.split("[[regions]]")[0], ["no [[regions]]"]),
+    (lambda t: t.replace("sum = 'S < 1'", 'sum = { claim = "nope" }'), ["predicates.sum", "claim nope is not in the file"]),
+    (lambda t: t.replace("sum = 'S < 1'", 'sum = { claim = "c" }'), ["predicates.sum", "writes no LaTeX of its own"]),
+    (lambda t: t.replace("sum = 'S < 1'", 'sum = { id = "c" }'), ["predicates.sum", "unknown key id (allowed: claim)"]),
     # a declared parameter stays in its declaration (c positive: read as such, e.g. sqrt(c^2) = c)
     (lambda t: t.replace('c = "real"', 'c = "positive"').replace('b = ["0", "1"] }', 'c = ["-1", "1"] }')
      .replace("S = 'a + b'", "S = 'a + c'").replace("a b <", "a c <"), ["box.c", "declared domain", "positive"]),
@@ -162,8 +165,8 @@ def test_region_and_explain_import_no_python_the_claims_file_names(tmp_path, mon
 
 
 def test_predicates_in_derived_quantities_and_definitions_of_an_example_paper(tmp_path):
-    # the super-twisting paper: sigmaST and sigmaS are the HB amplitudes its claims define,
-    # gamma its definition; the paper's sufficient condition is in fact equivalent to the
+    # the super-twisting paper: sigmaST and sigmaS are the HB amplitudes its claims define, the
+    # comparison the statement of its claim smaller-amplitude, gamma its definition; the paper's sufficient condition is in fact equivalent to the
     # comparison (sigma_ST = mu^2 (gamma^2 k1^2 + 16 k2/pi)^2/(4 gamma^2 k1^2), sigma_S = 2 M mu/pi)
     paper = ROOT / "examples" / "papers" / "super_twisting" / "paper.tex"
     maps = _map(tmp_path, paper)

@@ -1,7 +1,8 @@
 """The ``[[regions]]`` section of a claims file: the region maps of ``dsm region``.
 
 A region is a two-parameter plane of the paper (a box, its two ranges exact numbers) and named
-predicates in those two parameters, each LaTeX (relations, joined by ``\\land``, ``\\lor``):
+predicates in those two parameters, each LaTeX (relations, joined by ``\\land``, ``\\lor``) or
+a claim's statement (``{ claim = "ID" }``, its ``at.latex`` or ``at.math``):
 "where is the loop Hurwitz", "where is the new design's amplitude below the old one's".  ``let``
 names sub-expressions (a root, a ratio), each LaTeX that may use the earlier ones; ``values``
 fixes other declared symbols at exact numbers.  Read with the notation of the compiled paper
@@ -63,12 +64,12 @@ def read_region(spec, raw, k, notation=None):
     N = notation or Notation(spec)
     table, allowed = dict(N.table), set(N.allowed)
     try:
-        return _read_region(N, raw, f"regions[{k}] ({raw['id']})")
+        return _read_region(spec, N, raw, f"regions[{k}] ({raw['id']})")
     finally:  # the box's and the let's names are this region's alone
         N.table, N.allowed = table, allowed
 
 
-def _read_region(N, raw, where):
+def _read_region(spec, N, raw, where):
     from ..modelfile.grammar import exact_number
 
     box = {}
@@ -99,6 +100,7 @@ def _read_region(N, raw, where):
         _name(N, name, sym)
     preds = {}
     for name, text in raw["predicates"].items():
+        text = _claim_latex(spec, text, f"{where}.predicates.{name}") if isinstance(text, dict) else text
         p = _read(N, text, f"{where}.predicates.{name}", lets, fixed, box)
         if not isinstance(p, sp.logic.boolalg.Boolean) or p in (sp.true, sp.false):
             raise ClaimsFileError(f"{where}.predicates.{name}: {show(text)} is not a relation in "
@@ -109,6 +111,21 @@ def _read_region(N, raw, where):
                                   f"parameter of the box nor fixed by values")
         preds[name] = p
     return Region(raw["id"], raw.get("where", ""), raw.get("statement", ""), box, preds)
+
+
+def _claim_latex(spec, ref, where):
+    """The LaTeX of the claim ``ref["claim"]`` names: its statement as the file writes it
+    (``at.latex`` of a prose claim, else ``at.math``)."""
+    cid = ref["claim"]
+    claim = next((c for c in spec.claims if c["id"] == cid), None)
+    if claim is None:
+        raise ClaimsFileError(f"{where}: claim {show(cid)} is not in the file")
+    at = claim.get("at")
+    text = (at.get("latex") or at.get("math")) if isinstance(at, dict) else None
+    if not text:
+        raise ClaimsFileError(f"{where}: claim {show(cid)} writes no LaTeX of its own (at.latex or "
+                              f"at.math): give the predicate as LaTeX")
+    return text
 
 
 #: the declarations of a symbol and the test of a value against each

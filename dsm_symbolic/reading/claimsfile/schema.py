@@ -279,6 +279,9 @@ def _region(r, k, seen):
             fail(f"{where}.box.{name}", "expected [LO, HI]")
     for key in ("let", "values", "predicates"):
         for name, text in expect(r.get(key, {}), (dict,), f"{where}.{key}").items():
+            if key == "predicates" and isinstance(text, dict):  # { claim = "ID" }
+                check_keys(text, {"claim"}, f"{where}.predicates.{name}")
+                text = text.get("claim")
             expect(text, (str,), f"{where}.{key}.{name}")
     if not r["predicates"]:
         fail(f"{where}.predicates", "names no predicate")
