@@ -101,6 +101,13 @@ def test_domain_narrows_the_box_and_values_fix_a_symbol(tmp_path):
     assert Fraction(m["areas_exact"]["true"]) == 1  # a + b <= 3/2 < 2 on the whole box
 
 
+def test_domain_stays_inside_a_declared_parameter(tmp_path, capsys):
+    paper = ROOT / "examples" / "papers" / "super_twisting" / "paper.tex"
+    assert main(["region", str(paper), "--domain", "k1=-1:1", "--out", str(tmp_path / "m.json")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "k1=-1:1" in err and "k1 is positive" in err
+
+
 @pytest.mark.parametrize("edit, words", [
     (lambda t: t.replace('box = { a = ["0", "1"], b = ["0", "1"] }', 'box = { a = ["0", "1"] }'), ["regions[0].box", "two parameters"]),
     (lambda t: t.replace('a = ["0", "1"], b', 'a = ["1", "0"], b'), ["box.a", "empty"]),

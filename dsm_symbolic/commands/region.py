@@ -42,6 +42,7 @@ def _number(text, what):
 def _domain(box, specs):
     """The region's box with the ``--domain`` ranges applied (each parameter of the box only)."""
     from ..errors import DsmError
+    from ..reading.claimsfile.regions import within_declaration
 
     by_name = {s.name: s for s in box}
     box = dict(box)
@@ -56,6 +57,7 @@ def _domain(box, specs):
         lo_v, hi_v = _number(lo, spec), _number(hi, spec)
         if not lo_v < hi_v:
             raise DsmError(f"--domain={spec!r}: the range is empty (LO must be below HI)")
+        within_declaration(by_name[name], (lo_v, hi_v), f"--domain={spec!r}")
         box[by_name[name]] = (lo_v, hi_v)
     return box
 

@@ -80,7 +80,7 @@ def _read_region(spec, N, raw, where):
         if not lo_v < hi_v:
             raise ClaimsFileError(f"{where}.box.{name}: [{lo}, {hi}] is empty (LO must be below HI)")
         box[var] = (sp.Rational(lo_v), sp.Rational(hi_v))
-        _within_declaration(var, box[var], f"{where}.box.{name}")
+        within_declaration(var, box[var], f"{where}.box.{name}")
         _name(N, name, var)
     fixed = {}
     for name, v in raw.get("values", {}).items():
@@ -133,7 +133,7 @@ _SIGNS = {"positive": lambda v: v > 0, "negative": lambda v: v < 0, "nonnegative
           "nonpositive": lambda v: v <= 0, "nonzero": lambda v: v != 0}
 
 
-def _within_declaration(var, rng, where):
+def within_declaration(var, rng, where):
     """A declared parameter's range stays in its declared domain: SymPy simplified what was read
     with the declaration (``\\sqrt{k^2}`` is ``k`` for a positive ``k``), so the predicate is
     the paper's only there."""
