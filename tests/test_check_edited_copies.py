@@ -187,19 +187,24 @@ def test_an_edit_that_unlocates_a_claim_is_named_never_read_elsewhere(capsys, tm
     # example:g is found by its own printed text ('g = 0.98 f = 39.6'): edited, it is not in the copy
     tex = _copy(tmp_path, FIRST, r"g = 0.98 f = 39.6", r"g = 0.98 f = 38.6", claims_beside=True)
     code, doc, err = _check(capsys, tex, "--label", "example:g")
-    assert code == 2 and doc is None
-    assert "example:g" in err and str(tex) in err and len(err.strip().splitlines()) == 1
+    # the claims file is compiled against the copy as any paper's: each claim that reads the
+    # edited text (example:g, and example:stability through its readings of g) is one line
+    # naming the copy, then their count; nothing is decided
+    lines = err.strip().splitlines()
+    assert code == 2 and doc is None and "Traceback" not in err
+    assert any("example:g" in l for l in lines) and all(str(tex) in l for l in lines[:-1])
+    assert lines[-1] == f"dsm check: {len(lines) - 1} refusals"
 
 
 def test_every_claim_of_a_copy_is_read_from_the_copy(capsys, tmp_path):
-    """The whole first paper, on a copy with a false frequency and a phrase edited away: every
-    result names the copy, the frequency is refuted, and the claim found after the phrase is
-    UNDECIDED, not located (it is never decided from the shipped paper)."""
+    """The whole first paper, on a copy with a false frequency: every result names the copy and
+    the frequency is refuted; with a phrase a claim is found after edited away as well, the
+    claims file (the shipped one, compiled as any paper's) names that claim and the phrase in
+    one line, exit code 2, and nothing is decided from the shipped paper."""
     text = (FIRST / "paper.tex").read_text()
     old, new = FALSE["first/hb frequency"][2:]
-    text = text.replace(old, new).replace("into the real part of the limit", "into the limit's real part")
     tex = tmp_path / "paper.tex"
-    tex.write_text(text)
+    tex.write_text(text.replace(old, new))
     code, doc, _ = _check(capsys, tex, "--claims", str(FIRST / "claims.toml"))
     assert code == 1
     by_id = {c["id"]: c for c in doc["claims"]}
@@ -207,9 +212,10 @@ def test_every_claim_of_a_copy_is_read_from_the_copy(capsys, tmp_path):
     assert len(by_id) == 75
     assert by_id["eq:SMC_periodic_frequency"]["decision"] == "REFUTED"
     assert r"\frac{2}{\tau}" in by_id["eq:SMC_periodic_frequency"]["paper_latex"]
-    lost = by_id["thm1:real-limit"]
-    assert lost["verdict"] == "UNDECIDED" and lost["method"] == "not located"
-    assert "thm1:real-limit" in lost["why"] and str(tex) in lost["why"]
+    tex.write_text(text.replace(old, new).replace("into the real part of the limit", "into the limit's real part"))
+    code, doc, err = _check(capsys, tex, "--claims", str(FIRST / "claims.toml"))
+    assert code == 2 and doc is None and len(err.strip().splitlines()) == 1
+    assert "thm1:real-limit" in err and "into the real part of the limit" in err and str(tex) in err
 
 
 def test_a_copied_claims_file_names_a_claim_the_copy_does_not_hold(capsys, tmp_path):

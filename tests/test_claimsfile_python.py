@@ -77,22 +77,34 @@ def test_a_directory_named_like_a_shipped_package_does_not_count(tmp_path):
     assert not (tmp_path / "proofs" / "IMPORTED").exists()
 
 
-def test_the_listed_python_claims_must_be_the_modules(tmp_path, capsys):
-    import re
-    import tomllib
+LISTED = '''
+from dsm_symbolic.verdicts.client import Client
+from dsm_symbolic.verdicts.registry import VERIFIED, Outcome, Registry
 
-    text = (ROOT / "proofs" / "paper" / "claims.toml").read_text()
-    listed = tomllib.loads(text)["paper"]["python_claims"]
-    if len(listed) < 2:
-        pytest.skip("the first paper lists fewer than two Python claims")
-    # the last listed id taken out of the list (the module still decides it)
-    edited = re.sub(r',\s*"%s"' % re.escape(listed[-1]), "", text, count=1)
-    assert tomllib.loads(edited)["paper"]["python_claims"] == listed[:-1]
-    (tmp_path / "claims.toml").write_text(edited)
-    code = main(["check", str(ROOT / "proofs" / "paper" / "paper.tex"), "--claims", str(tmp_path / "claims.toml"),
-                 "--label", "eq:system"])
+R = Registry()
+for cid in ("extra:one", "extra:two"):
+    R.claim(cid, section="I", where="prose", statement="a fixed claim",
+            expected=VERIFIED, reason="fixed")(lambda ctx: Outcome(VERIFIED, "exact", why="fixed"))
+
+
+def client():
+    return Client(name="listed", registry=lambda *a, **k: R, context=lambda *a, **k: None,
+                  python_ids=lambda: [c.id for c in R])
+'''
+
+
+@pytest.mark.parametrize("listed, missing", [
+    (("extra:one",), "module 'listed_claims' decides claim 'extra:two', which paper.python_claims does not list"),
+    (("extra:one", "extra:two", "extra:three"), "paper.python_claims lists 'extra:three', which module"),
+])
+def test_the_listed_python_claims_must_be_the_modules(tmp_path, capsys, monkeypatch, listed, missing):
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.setattr(CL, "_LOADED", {})
+    (tmp_path / "listed_claims.py").write_text(LISTED)
+    tex = _paper(tmp_path, module="listed_claims", ids=listed)
+    code = main(["check", str(tex), "--allow-python", "--label", "tf"])
     err = capsys.readouterr().err
-    assert code == 2 and f"'{listed[-1]}'" in err and "python_claims does not list" in err
+    assert code == 2 and missing in err and len(err.strip().splitlines()) == 1
 
 
 @pytest.mark.parametrize("paper, message", [

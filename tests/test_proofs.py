@@ -112,8 +112,12 @@ def test_dsm_check_on_a_missing_label_names_file_and_label(tmp_path, capsys):
     f = tmp_path / "one.tex"
     f.write_text("\\begin{align} x &= 1 \\label{eq:other} \\end{align}\n")
     code, err = _check(capsys, str(f), "--label", "eq:system", "--claims", str(CLAIMS))
-    assert code == 2 and "eq:system" in err and "one.tex" in err
-    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    # the claims file is compiled against the file as a whole, as any paper's: every claim it
+    # does not hold is refused in one line each (a compiler's report), then their count
+    lines = err.strip().splitlines()
+    assert code == 2 and "Traceback" not in err
+    assert any("eq:system" in l and "one.tex" in l for l in lines)
+    assert all(l.startswith("dsm check: ") for l in lines) and lines[-1].endswith(f"{len(lines) - 1} refusals")
 
 
 def test_dsm_check_on_latex_that_does_not_parse_names_the_position(tmp_path, capsys):
