@@ -64,6 +64,9 @@ class Outcome:
     certificate: dict | None = None
     extra: dict = field(default_factory=dict)
     rendered: dict | None = field(default=None, repr=False, compare=False)  # see render()
+    # an ERRATUM's corrected form as decided (its own Outcome, VERIFIED): what the Coq export
+    # states for ``<id>#corrected``; dropped with the SymPy objects by a worker process
+    corrected_outcome: object = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -256,7 +259,7 @@ def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
         if isinstance(o, Outcome):
             o.render()
             if not keep_expressions:
-                o.paper = o.derived = o.differing_term = o.corrected = None
+                o.paper = o.derived = o.differing_term = o.corrected = o.corrected_outcome = None
                 o.assumptions = ()
     except Exception as exc:  # noqa: BLE001 - re-raised by run() in the parent
         o = exc

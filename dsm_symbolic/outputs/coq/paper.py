@@ -21,6 +21,8 @@ every lemma accepted, and the REFUTED/ERRATUM claims with their counterexample a
 
 from __future__ import annotations
 
+import dataclasses
+
 import sympy as sp
 
 from .bridge import identity_statement, item_from_outcome, item_from_record
@@ -67,7 +69,23 @@ def claim_items(results):
 
 
 def result_items(r):
-    """The export items of one decided claim (a list; a :class:`NoLemma` when there is none)."""
+    """The export items of one decided claim (a list; a :class:`NoLemma` when there is none).
+
+    Never raises: a decision the export has no statement for, or one whose statement the
+    exporter fails on (an error of its own), is a :class:`NoLemma` naming why."""
+    try:
+        return _result_items(r)
+    except Exception as exc:  # noqa: BLE001 - no lemma, never a traceback (reported per claim)
+        return [NoLemma(r.claim.id, exporter_error(exc))]
+
+
+def exporter_error(exc):
+    """The reason recorded for a claim whose export failed with ``exc`` (one line)."""
+    msg = " ".join(str(exc).split())[:160]
+    return f"the exporter cannot state this decision ({type(exc).__name__}: {msg})"
+
+
+def _result_items(r):
     from ...verdicts.registry import ERRATUM, REFUTED, VERIFIED
 
     cid, o = r.claim.id, r.outcome
@@ -97,17 +115,55 @@ def _verified(cid, o):
     rounding = _enclosed_rounding(cid, o)
     if rounding is not None:
         return rounding
+    forms = (o.certificate or {}).get("forms") if isinstance(o.certificate, dict) else None
+    if forms and (o.method or "").startswith("exact:"):
+        # a printed chain of forms, each decided as an identity: all of them, not the last alone
+        o = dataclasses.replace(o, paper=sp.Matrix([p for p, _ in forms]),
+                                derived=sp.Matrix([d for _, d in forms]), certificate=None)
     try:
         item = item_from_outcome(cid, o)
     except NotExportable as first:
         item = extended_item(cid, o)
         if item is None:
             raise first
+    if _vacuous(getattr(item, "statement", None)):
+        raise NotExportable(f"the decision compares {sp.sstr(item.statement)[:60]}: the same form on"
+                            " both sides, nothing for the kernel to check")
+    constant = _numeric(item)
+    if constant is not None:
+        return constant
     if (o.method or "").startswith("prover:"):
         from .pibound import pi_bounded
 
         return pi_bounded(item)
     return _squared(item)
+
+
+def _vacuous(st):
+    """Is every relation of ``st`` one form compared with itself (``1 = 1``, ``0 = 0``)?"""
+    from sympy.core.relational import Relational
+
+    rels = list(st.atoms(Relational)) if isinstance(st, sp.Basic) else []
+    if isinstance(st, Relational):
+        rels = [st]
+    return bool(rels) and all(isinstance(r, sp.Equality) and r.lhs == r.rhs for r in rels)
+
+
+def _numeric(item):
+    """A statement about numbers alone (a witness, two values compared: no variable and no
+    hypothesis left) as a :class:`~.numbers.CoqNumeric`, proved by ``lra`` or the Interval
+    library; else None."""
+    from .items import CoqItem
+    from .numbers import CoqNumeric
+
+    if not isinstance(item, CoqItem) or item.reductions or item.facts:
+        return None
+    if item.statement.free_symbols or any(getattr(h, "free_symbols", None) for h in item.hypotheses):
+        return None
+    if any(h is sp.false for h in item.hypotheses):
+        return None
+    return CoqNumeric(item.id, item.statement,
+                      note=(item.note + "; " if item.note else "") + "a relation of exact numbers")
 
 
 def _squared(item):
@@ -120,11 +176,11 @@ def _squared(item):
     return squared_item(item.id, item.statement, list(item.hypotheses), item.note) or item
 
 
-def _refuted(cid, o):
+def _refuted(cid, o, note=""):
     cert = o.certificate or {}
     if "printed" in cert and "accepted_interval" in cert:
         return _enclosed_rounding(cid, o)  # the printed decimal does not round from the value
-    return counterexample_item(cid, o, o.paper, o.derived)
+    return counterexample_item(cid, o, o.paper, o.derived, note=note)
 
 
 def _enclosed_rounding(cid, o):
@@ -190,23 +246,39 @@ def _rational(v):
 
 
 def _erratum(cid, o):
-    out = []
-    if o.corrected is not None and o.derived is not None and isinstance(o.corrected, sp.Basic):
-        try:
-            out.append(item_from_record({"id": cid + PART + "corrected", "kind": "identity",
-                                         "paper": o.corrected, "derived": o.derived,
-                                         "hypotheses": list(o.assumptions or ()),
-                                         "note": "the corrected form equals the derived one"}))
-        except NotExportable as exc:
-            out.append(NoLemma(cid + PART + "corrected", str(exc)))
-    else:
-        out.append(NoLemma(cid + PART + "corrected", "no corrected expression to export"))
+    """``<id>#corrected`` and ``<id>#printed`` (see the module doc)."""
+    out = [_corrected(cid + PART + "corrected", o)]
     try:
-        out.append(counterexample_item(cid + PART + "printed", o, o.paper, o.derived,
-                                       note="the printed form differs from the derived one here"))
+        out.append(_refuted(cid + PART + "printed", o,
+                            note="the printed form differs from the derived one here"))
     except NotExportable as exc:
         out.append(NoLemma(cid + PART + "printed", str(exc)))
     return out
+
+
+def _corrected(pid, o):
+    """The corrected form's lemma: the lemma of the corrected decision itself (the same kind
+    decided on the corrected math, ``Outcome.corrected_outcome``), else ``corrected = derived``
+    for a corrected expression; a :class:`NoLemma` with the reason when neither is stated."""
+    from ...verdicts.registry import VERIFIED
+
+    fix = getattr(o, "corrected_outcome", None)
+    why = "no corrected expression to export"
+    if fix is not None and fix.verdict is VERIFIED and numeric_reason(fix) is None:
+        try:
+            return _verified(pid, fix)
+        except NotExportable as exc:
+            why = str(exc)
+    if isinstance(o.corrected, sp.Expr) and o.derived is not None:
+        try:
+            return item_from_record({"id": pid, "kind": "identity", "paper": o.corrected,
+                                     "derived": o.derived, "hypotheses": list(o.assumptions or ()),
+                                     "note": "the corrected form equals the derived one"})
+        except NotExportable as exc:
+            why = str(exc)
+    elif o.corrected is not None and fix is None:
+        why = "the corrected form is a statement whose decision is not carried to the export"
+    return NoLemma(pid, why)
 
 
 def _entry(cid, results):

@@ -139,6 +139,12 @@ def export(items, outdir):
             entry.update(exportable=False, reason=str(exc))
             manifest["items"][item.id] = entry
             continue
+        except Exception as exc:  # noqa: BLE001 - a writer's own failure: no lemma, with why
+            from .paper import exporter_error
+
+            entry.update(exportable=False, reason=exporter_error(exc))
+            manifest["items"][item.id] = entry
+            continue
         path = outdir / f"{name}.v"
         path.write_text(text)
         paths.append(path)

@@ -48,6 +48,7 @@ def with_correction(c, ctx, loc, where, assume, kind_fn, compiled):
         if statement is not None and (shown is None or getattr(shown, "is_number", False)):
             shown = statement
         out.corrected = shown
+        out.corrected_outcome = fix  # the corrected decision itself, for the Coq export
         out.why = (f"{out.why}; the corrected form {text[:60]} is VERIFIED ({fix.method})").strip("; ")
         return out
 
