@@ -60,6 +60,9 @@ def claim_digest(result) -> str:
     limit = (o.certificate or {}).get("limit") if isinstance(o.certificate, dict) else None
     if limit is not None:  # a limit's lemma is of the function it was taken of
         doc["limit"] = _form(limit)
+    forms = (o.certificate or {}).get("forms") if isinstance(o.certificate, dict) else None
+    if forms is not None:  # a chain of printed forms: its lemma states every one
+        doc["forms"] = _form(forms)
     text = _dummies(json.dumps(doc, sort_keys=True, ensure_ascii=True))
     return hashlib.sha256(text.encode()).hexdigest()
 

@@ -181,27 +181,36 @@ def chain(c, ctx, loc, where, assume):
                 return out
         return Outcome(VERIFIED, "every step: " + "; ".join(sorted({o.method for o in done}))[:200],
                        sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1],
-                       _decided_steps(done), tuple(A), why=f"all {len(steps)} steps hold")
+                       _decided_steps(done, A), tuple(A), why=f"all {len(steps)} steps hold")
 
     return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 
 
-def _decided_steps(done):
+def _decided_steps(done, A=()):
     """The conjunction of what each step decided, in the paper's variables with the chain's
     definitions expanded (``printed = derived`` for an identity step, the statement for a
-    prover step; a step SymPy reduced to True is left out), or None when a step decided
-    something else (a printed decimal)."""
+    prover step, a relation or a connective of relations; a step SymPy reduced to True is left
+    out), or None when a step decided something else (a printed decimal).  A step decided
+    under assumptions other than the chain's ``A`` (in the paper's scaled variables) is
+    ``assumptions -> step``: what the prover established for every value of its variables."""
     from sympy.core.relational import Relational
+    from sympy.logic.boolalg import BooleanFunction
 
     out = []
     for o in done:
         if (o.method or "").startswith("exact:") and isinstance(o.paper, sp.Expr) \
                 and isinstance(o.derived, sp.Expr):
-            out.append(sp.Eq(o.paper, o.derived, evaluate=False))
-        elif (o.method or "").startswith("prover:") and isinstance(o.derived, Relational):
-            out.append(o.derived)
+            st = sp.Eq(o.paper, o.derived, evaluate=False)
+        elif (o.method or "").startswith("prover:") and isinstance(o.derived, (Relational,
+                                                                          BooleanFunction)):
+            st = o.derived
         elif o.derived is not sp.true:  # a step SymPy reduced to True states nothing
             return None
+        else:
+            continue
+        own = tuple(a for a in o.assumptions or () if a not in tuple(A))
+        out.append(sp.Implies(sp.And(*own, evaluate=False) if len(own) > 1 else own[0], st,
+                              evaluate=False) if own else st)
     if not out:
         return None
     return out[0] if len(out) == 1 else sp.And(*out, evaluate=False)
@@ -264,6 +273,10 @@ def statement(c, ctx, loc, where, assume):
             S = N.expand(limits(N, local(st, point), where), where)
             at = sp.And(*(list(A) + [S] + stable(point))).xreplace(point)
             out = holds(at, ())
+            # what was decided, each relation's sides at the point, unevaluated (SymPy reduced
+            # the relations of numbers to True): the Coq export re-checks that arithmetic
+            out.derived = at_point(sp.And(*A, st, evaluate=False), point,
+                                   lambda e: N.expand(limits(N, local(e, point), where), where))
             out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
             out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
             return out
@@ -289,6 +302,18 @@ def statement(c, ctx, loc, where, assume):
         return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
 
     return Compiled(undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
+
+
+def at_point(b, point, value):
+    """The statement ``b`` at ``point``: each relation ``x R y`` as ``value(x) R value(y)`` at the
+    point, its connectives kept, nothing evaluated (a relation of numbers stays a relation)."""
+    from sympy.core.relational import Relational
+
+    if isinstance(b, Relational):
+        return b.func(*(sp.sympify(value(x)).xreplace(point) for x in b.args), evaluate=False)
+    if isinstance(b, (sp.And, sp.Or, sp.Not, sp.Implies, sp.Equivalent)):
+        return b.func(*(at_point(a, point, value) for a in b.args), evaluate=False)
+    return b
 
 
 def extremum(c, ctx, loc, where, assume):

@@ -88,13 +88,15 @@ def monotone(c, ctx, loc, where, assume):
             rel = sp.StrictGreaterThan(sign * (hi - lo), 0)
             dom = [a.xreplace({x: p}) for a in A for p in pair]
             out = holds(sp.And(rel, *dom) if dom else rel, ())
-            out.derived = sp.Gt(hi, lo) if sign > 0 else sp.Lt(hi, lo)
+            # unevaluated: a relation of two numbers is what the Coq export re-checks
+            out.derived = sp.Gt(hi, lo, evaluate=False) if sign > 0 else sp.Lt(hi, lo, evaluate=False)
             out.why = f"{x} = {pair[0]}: {sp.sstr(lo)[:50]}, {x} = {pair[1]}: {sp.sstr(hi)[:50]}; " + (out.why or "")
             return out
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
         rel = sp.StrictGreaterThan(d, 0) if sign > 0 else sp.StrictLessThan(d, 0)
         out = holds(rel, A)
-        out.derived = rel
+        # the relation as decided, even where SymPy's assumptions reduced it to True
+        out.derived = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(d, 0, evaluate=False)
         out.why = f"d/d{x} = {sp.sstr(d)[:80]}: " + (out.why or "")
         return out
 

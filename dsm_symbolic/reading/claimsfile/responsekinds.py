@@ -99,7 +99,7 @@ def frequency_response(c, ctx, loc, where, assume):
     def decide(ctx):
         A = assume(ctx)
         n = len(forms)
-        last = None
+        last, decided = None, []
         for m, (j, F) in enumerate(forms, 1):
             if F.has(v):
                 # an identity in the printed frequency: v replaced by a free variable before the
@@ -118,7 +118,10 @@ def frequency_response(c, ctx, loc, where, assume):
                     last.why = f"form {m} of {n} ({how}): " + (last.why or "")
                 last.extra = dict(last.extra or {}, form=m, forms=n)
                 return last
-        return Outcome(VERIFIED, last.method, last.paper, last.derived, tuple(A),
+            decided.append((p, d))
+        # every form as decided (printed, derived): the Coq export states them all, not the last
+        cert = dict(last.certificate or {}, forms=decided) if n > 1 else last.certificate
+        return Outcome(VERIFIED, last.method, last.paper, last.derived, tuple(A), certificate=cert,
                        why=f"all {n} printed forms are {part} of model {pm.name}'s G(i w) ({inp} -> {out})")
 
     return Compiled(decide, f"{part} G(i {v.name}) of {pm.name} ({inp} -> {out})")
