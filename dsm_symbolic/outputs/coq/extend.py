@@ -89,10 +89,23 @@ def decided_chain(cid, outcome):
     ok, _ = exportable(outcome.derived)
     if not ok:
         return None
-    return item_from_record({"id": cid, "kind": "statement", "statement": outcome.derived,
-                             "hypotheses": list(outcome.assumptions or ()), "off_poles": True,
+    steps, shared = _hoisted(outcome.derived)
+    return item_from_record({"id": cid, "kind": "statement", "statement": steps,
+                             "hypotheses": list(outcome.assumptions or ()) + shared, "off_poles": True,
                              "note": "every step of the chain as it was decided, the chain's"
                                      " definitions expanded"})
+
+
+def _hoisted(st):
+    """``(steps, hypotheses)``: a conjunction whose every step is ``P -> S_k`` with one ``P``
+    as ``S_1 /\ ... /\ S_n`` under the hypotheses ``P`` (the same statement), else ``(st, [])``."""
+    parts = st.args if isinstance(st, sp.And) else (st,)
+    if not all(isinstance(p, sp.Implies) for p in parts) or len({p.args[0] for p in parts}) != 1:
+        return st, []
+    premise = parts[0].args[0]
+    body = [p.args[1] for p in parts]
+    hyps = list(premise.args) if isinstance(premise, sp.And) else [premise]
+    return (body[0] if len(body) == 1 else sp.And(*body, evaluate=False)), hyps
 
 
 def enclosed_item(cid, outcome):

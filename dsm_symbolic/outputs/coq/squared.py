@@ -3,8 +3,8 @@
 ``field`` cannot prove ``b sqrt(x) = sqrt(b^2 x)`` or ``sqrt(1 - b^2/a^2)/a = sqrt(a^2 - b^2)/a^2``:
 it treats each ``sqrt`` as an opaque atom.  When both sides are non-negative, ``L = R`` follows
 from ``L^2 = R^2`` (``Rsqr_inj``), and the squares distribute over products and quotients
-(``Rsqr_mult``, ``Rsqr_div'``) down to ``sqrt(r)^2 = r`` (``Rsqr_sqrt``, given ``0 <= r``), after
-which ``field`` closes the goal.  :class:`CoqSquared` is such an identity (or a conjunction of
+(``Rsqr_mult``, ``Rsqr_div'``) down to ``sqrt(r)^2 = r`` (``Rsqr_sqrt``, given ``0 <= r``) and
+``|x|^2 = x^2`` (``Rsqr_abs``), after which ``field`` closes the goal.  :class:`CoqSquared` is such an identity (or a conjunction of
 them, the real and imaginary parts of a complex one); each equation is tried by ``field`` first,
 then by squaring.  Each radicand's sign is proved first (``dsm_nonneg`` on the radicand or on
 its form as one fraction), so no hypothesis is added that the claim does not state.
@@ -42,10 +42,13 @@ def has_sqrt(e):
 
 
 def squared_item(cid, statement, hypotheses, note=""):
-    """A :class:`CoqSquared` for an equation or a conjunction of equations with square roots,
-    or None (no root, a definition among the hypotheses, or another connective)."""
+    """A :class:`CoqSquared` for an equation or a conjunction of equations with square roots or
+    absolute values (``|x|^2 = x^2``), or None (neither, a definition among the hypotheses, or
+    another connective)."""
     eqs = sp.And.make_args(statement) if isinstance(statement, sp.And) else (statement,)
-    if not all(isinstance(e, sp.Equality) for e in eqs) or not has_sqrt(statement):
+    if not all(isinstance(e, sp.Equality) for e in eqs):
+        return None
+    if not (has_sqrt(statement) or statement.has(sp.Abs)):
         return None
     if any(isinstance(h, sp.Equality) for h in hypotheses):
         return None
@@ -113,8 +116,38 @@ def _sides_by_hypothesis(exprs, hypotheses, P):
     return lines
 
 
+def _sides_by_form(exprs, hypotheses, P):
+    """``0 <= S`` for a side ``S`` written in a form whose every factor is positive at a sample
+    point of the hypotheses (:func:`.algebra.positive_form`: ``K tau (2 - f tau)`` for
+    ``2 K tau - f K tau^2``), which ``dsm_nonneg`` follows factor by factor; ``S`` equals the
+    form by ``field``.  Each a ``try``, a fact for the squaring step (which ends in
+    ``assumption``)."""
+    from . import algebra as A
+
+    rels = [h for h in hypotheses if isinstance(h, sp.core.relational.Relational)]
+    syms = set().union(*(getattr(x, "free_symbols", set()) for x in exprs))
+    try:
+        point = A.find_sample(sorted(syms, key=lambda s: s.name), rels)
+    except (TypeError, ValueError, sp.PolynomialError):
+        point = None
+    if point is None:
+        return []
+    lines = []
+    for x in exprs:
+        if x.has(sp.Abs) or has_sqrt(x) or not x.free_symbols:
+            continue
+        try:
+            form = A.positive_form(x, point)
+        except (TypeError, ValueError, sp.PolynomialError):
+            form = None
+        if form is not None and form != x:
+            lines.append(f"  try (assert (0 <= {P.expr(x)}) by (replace ({P.expr(x)}) with"
+                         f" ({P.expr(form)}) by (field; dsm_nz); dsm_nonneg)).")
+    return lines
+
+
 SQUARE = ("apply Rsqr_inj; [dsm_nonneg | dsm_nonneg |];"
-          " repeat first [rewrite Rsqr_div' | rewrite Rsqr_mult];"
+          " repeat first [rewrite Rsqr_div' | rewrite Rsqr_mult]; rewrite <- ?Rsqr_abs;"
           " rewrite ?Rsqr_sqrt by (first [assumption | dsm_nonneg | timeout 10 nra]);"
           " unfold Rsqr; field; dsm_nz")
 
@@ -135,6 +168,7 @@ def squared_text(item: CoqSquared, name: str):
         body.append(f"  try (assert (Hr{k} : 0 <= {rt}) by (first [dsm_nonneg | timeout 10 nra"
                     f" | (replace ({rt}) with {alt} by (field; dsm_nz); dsm_nonneg)])).")
     body += _sides_by_hypothesis(exprs, item.hypotheses, P)
+    body += _sides_by_form(exprs, item.hypotheses, P)
     if len(item.equations) > 1:
         body.append("  repeat split.")
     body.append(f"  all: first [ (field; dsm_nz) | ({SQUARE}) ].")
