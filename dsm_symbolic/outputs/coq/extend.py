@@ -98,7 +98,7 @@ def decided_chain(cid, outcome):
 
 def _hoisted(st):
     """``(steps, hypotheses)``: a conjunction whose every step is ``P -> S_k`` with one ``P``
-    as ``S_1 /\ ... /\ S_n`` under the hypotheses ``P`` (the same statement), else ``(st, [])``."""
+    as the conjunction ``S_1, ..., S_n`` under the hypotheses ``P`` (the same statement), else ``(st, [])``."""
     parts = st.args if isinstance(st, sp.And) else (st,)
     if not all(isinstance(p, sp.Implies) for p in parts) or len({p.args[0] for p in parts}) != 1:
         return st, []

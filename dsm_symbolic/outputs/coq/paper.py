@@ -126,9 +126,6 @@ def _verified(cid, o):
         item = extended_item(cid, o)
         if item is None:
             raise first
-    if _vacuous(getattr(item, "statement", None)):
-        raise NotExportable(f"the decision compares {sp.sstr(item.statement)[:60]}: the same form on"
-                            " both sides, nothing for the kernel to check")
     constant = _numeric(item)
     if constant is not None:
         return constant
@@ -137,16 +134,6 @@ def _verified(cid, o):
 
         return pi_bounded(item)
     return _squared(item)
-
-
-def _vacuous(st):
-    """Is every relation of ``st`` one form compared with itself (``1 = 1``, ``0 = 0``)?"""
-    from sympy.core.relational import Relational
-
-    rels = list(st.atoms(Relational)) if isinstance(st, sp.Basic) else []
-    if isinstance(st, Relational):
-        rels = [st]
-    return bool(rels) and all(isinstance(r, sp.Equality) and r.lhs == r.rhs for r in rels)
 
 
 def _numeric(item):
@@ -177,9 +164,16 @@ def _squared(item):
 
 
 def _refuted(cid, o, note=""):
+    from .numbers import CoqNumeric
+
     cert = o.certificate or {}
     if "printed" in cert and "accepted_interval" in cert:
         return _enclosed_rounding(cid, o)  # the printed decimal does not round from the value
+    if (not o.counterexample and isinstance(o.paper, sp.Expr) and isinstance(o.derived, sp.Expr)
+            and not o.paper.free_symbols and not o.derived.free_symbols):
+        # two constants: the printed one is not the derived one (no point to give)
+        return CoqNumeric(cid, sp.Ne(o.paper, o.derived, evaluate=False),
+                          note=note or "the printed constant is not the derived one")
     return counterexample_item(cid, o, o.paper, o.derived, note=note)
 
 
@@ -198,11 +192,17 @@ def _enclosed_rounding(cid, o):
 
 def counterexample_item(cid, o, paper, derived, note=""):
     """``paper = derived`` refuted at the decision's exact counterexample point."""
+    from sympy.core.relational import Relational
+    from sympy.logic.boolalg import BooleanFunction
+
     if not o.counterexample:
         raise NotExportable("REFUTED without an exact counterexample point")
-    if paper is None or derived is None:
+    if paper is None and isinstance(derived, (Relational, BooleanFunction)):
+        stmt = derived  # a statement the prover refuted: it fails at the point
+    elif paper is None or derived is None:
         raise NotExportable("REFUTED without the printed and the derived side")
-    stmt = _real_statement(identity_statement(paper, derived))
+    else:
+        stmt = _real_statement(identity_statement(paper, derived))
     syms = {s.name: s for s in stmt.free_symbols}
     for h in o.assumptions or ():
         syms.update({s.name: s for s in getattr(h, "free_symbols", ())})

@@ -116,31 +116,42 @@ def _sides_by_hypothesis(exprs, hypotheses, P):
     return lines
 
 
-def _sides_by_form(exprs, hypotheses, P):
-    """``0 <= S`` for a side ``S`` written in a form whose every factor is positive at a sample
-    point of the hypotheses (:func:`.algebra.positive_form`: ``K tau (2 - f tau)`` for
-    ``2 K tau - f K tau^2``), which ``dsm_nonneg`` follows factor by factor; ``S`` equals the
-    form by ``field``.  Each a ``try``, a fact for the squaring step (which ends in
-    ``assumption``)."""
+def _sample(exprs, hypotheses):
+    """A rational point of the hypotheses (:func:`.algebra.find_sample`), or None: it orients
+    the factors of a positive form, nothing more (coqc checks what is built from it)."""
     from . import algebra as A
 
     rels = [h for h in hypotheses if isinstance(h, sp.core.relational.Relational)]
     syms = set().union(*(getattr(x, "free_symbols", set()) for x in exprs))
     try:
-        point = A.find_sample(sorted(syms, key=lambda s: s.name), rels)
+        return A.find_sample(sorted(syms, key=lambda s: s.name), rels)
     except (TypeError, ValueError, sp.PolynomialError):
-        point = None
-    if point is None:
-        return []
+        return None
+
+
+def _positive_form(x, point):
+    """``x`` (rational, no root or ``|.|``) as a product of factors positive at ``point``
+    (:func:`.algebra.positive_form`: ``K tau (2 - f tau)`` for ``2 K tau - f K tau^2``), which
+    ``dsm_nonneg`` follows factor by factor; or None."""
+    from . import algebra as A
+
+    if point is None or x.has(sp.Abs) or has_sqrt(x) or not x.free_symbols:
+        return None
+    try:
+        form = A.positive_form(x, point)
+    except (TypeError, ValueError, sp.PolynomialError):
+        return None
+    return None if form is None or form == x else form
+
+
+def _sides_by_form(exprs, point, P):
+    """``0 <= S`` for a side ``S`` through its positive form (:func:`_positive_form`), equal to
+    it by ``field``.  Each a ``try``, a fact for the squaring step (which ends in
+    ``assumption``)."""
     lines = []
     for x in exprs:
-        if x.has(sp.Abs) or has_sqrt(x) or not x.free_symbols:
-            continue
-        try:
-            form = A.positive_form(x, point)
-        except (TypeError, ValueError, sp.PolynomialError):
-            form = None
-        if form is not None and form != x:
+        form = _positive_form(x, point)
+        if form is not None:
             lines.append(f"  try (assert (0 <= {P.expr(x)}) by (replace ({P.expr(x)}) with"
                          f" ({P.expr(form)}) by (field; dsm_nz); dsm_nonneg)).")
     return lines
@@ -162,16 +173,21 @@ def squared_text(item: CoqSquared, name: str):
             + " ".join(f"H{k}" for k in range(len(hyps))) + "." if order or hyps else "  idtac.",
             "  pose proof PI_RGT_0 as Hpi."]
     exprs = [x for pair in item.equations for x in pair]
+    point = _sample(exprs, item.hypotheses)
     for k, r in enumerate(_radicands(exprs)):
         n, d = sp.fraction(sp.together(r))
         rt, alt = P.expr(r), f"(({P.expr(n)}) / ({P.expr(d)}))"
+        form = _positive_form(r, point)
+        by_form = "" if form is None else f" | (replace ({rt}) with ({P.expr(form)}) by (field; dsm_nz); dsm_nonneg)"
         body.append(f"  try (assert (Hr{k} : 0 <= {rt}) by (first [dsm_nonneg | timeout 10 nra"
-                    f" | (replace ({rt}) with {alt} by (field; dsm_nz); dsm_nonneg)])).")
+                    f" | (replace ({rt}) with {alt} by (field; dsm_nz); dsm_nonneg){by_form}])).")
     body += _sides_by_hypothesis(exprs, item.hypotheses, P)
-    body += _sides_by_form(exprs, item.hypotheses, P)
+    body += _sides_by_form(exprs, point, P)
     if len(item.equations) > 1:
         body.append("  repeat split.")
-    body.append(f"  all: first [ (field; dsm_nz) | ({SQUARE}) ].")
+    # ``ring`` with each quotient's inverse an atom: an identity whose difference has a zero
+    # numerator holds even where its denominator vanishes (``0 / d = 0`` in Coq)
+    body.append(f"  all: first [ (field; dsm_nz) | (unfold Rdiv; ring) | ({SQUARE}) ].")
     lines = [f"(* dsm-symbolic: Coq export of claim {item.id} (identity, squared) *)"]
     lines += [f"(* {ln} *)" for ln in item.note.replace("*)", "* )").splitlines()]
     lines += ["", PRELUDE, f"Lemma {name} : {goal}.", "Proof."] + body + ["Qed.", "", AUDIT_NOTE.rstrip()]
