@@ -36,60 +36,34 @@ tau = { assume = "positive", example = "1" }
 K = { assume = "positive", example = "3" }
 """
 
-CLAIMS = '''
-[[claims]]
-id = "w"
-kind = "statement"
-at = { sentence = 'Some $\\tau$ has', latex = '\\tau^2 = 2\\tau' }
-quantifier = "exists"
-witness = { tau = "2" }
-[[claims]]
-id = "w-rewritten"
-kind = "statement"
-at = { sentence = 'Some $\\tau$ has', latex = '\\tau \\cdot \\tau = \\tau + \\tau' }
-quantifier = "exists"
-witness = { tau = "2" }
-[[claims]]
-id = "grows"
-kind = "monotone"
-at = { sentence = "The amplitude", latex = 'K\\tau^2' }
-over = "tau"
-direction = "increasing"
-[[claims]]
-id = "grows-pair"
-kind = "monotone"
-at = { sentence = "The amplitude", latex = 'K\\tau^2' }
-over = "tau"
-direction = "increasing"
-values = { K = "3" }
-between = ["1", "2"]
-[[claims]]
-id = "kt"
-kind = "statement"
-at = { sentence = "For every gain", latex = 'K \\tau < 1' }
-expected = "REFUTED"
-reason = "K tau can be large"
-'''
+WITNESS = """{ sentence = 'Some $\\tau$ has', latex = '%s' }"""
+AMPLITUDE = """{ sentence = "The amplitude", latex = 'K\\tau^2' }"""
 
+
+def _claim(cid, kind, at, **keys):
+    """One ``[[claims]]`` entry (values already in TOML)."""
+    lines = ["[[claims]]", f'id = "{cid}"', f'kind = "{kind}"', f"at = {at}"]
+    return "\n".join(lines + [f"{k} = {v}" for k, v in keys.items()]) + "\n"
+
+
+EXISTS = {"quantifier": '"exists"'}
+CLAIMS = "".join([
+    _claim("w", "statement", WITNESS % "\\tau^2 = 2\\tau", **EXISTS, witness='{ tau = "2" }'),
+    _claim("w-rewritten", "statement", WITNESS % "\\tau \\cdot \\tau = \\tau + \\tau", **EXISTS,
+           witness='{ tau = "2" }'),
+    _claim("grows", "monotone", AMPLITUDE, over='"tau"', direction='"increasing"'),
+    _claim("grows-pair", "monotone", AMPLITUDE, over='"tau"', direction='"increasing"',
+           values='{ K = "3" }', between='["1", "2"]'),
+    _claim("kt", "statement", """{ sentence = "For every gain", latex = 'K \\tau < 1' }""",
+           expected='"REFUTED"', reason='"K tau can be large"'),
+])
 #: false edits of the claims above: each must be REFUTED and get no VERIFIED lemma
-FALSE = '''
-[[claims]]
-id = "w-false"
-kind = "statement"
-at = { sentence = 'Some $\\tau$ has', latex = '\\tau^2 = 2\\tau' }
-quantifier = "exists"
-witness = { tau = "3" }
-expected = "REFUTED"
-reason = "9 is not 6"
-[[claims]]
-id = "shrinks"
-kind = "monotone"
-at = { sentence = "The amplitude", latex = 'K\\tau^2' }
-over = "tau"
-direction = "decreasing"
-expected = "REFUTED"
-reason = "its derivative 2 K tau is positive"
-'''
+FALSE = "".join([
+    _claim("w-false", "statement", WITNESS % "\\tau^2 = 2\\tau", **EXISTS, witness='{ tau = "3" }',
+           expected='"REFUTED"', reason='"9 is not 6"'),
+    _claim("shrinks", "monotone", AMPLITUDE, over='"tau"', direction='"decreasing"',
+           expected='"REFUTED"', reason='"its derivative 2 K tau is positive"'),
+])
 
 
 @pytest.fixture(scope="module")
