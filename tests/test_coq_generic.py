@@ -218,3 +218,23 @@ def test_an_identity_with_an_absolute_value_is_squared_and_a_false_one_rejected(
     assert isinstance(item, CoqSquared)
     export([item], tmp_path)
     assert check(tmp_path, timeout=60, jobs=1)["abs"]["accepted"] is accepted
+
+
+def test_the_digest_covers_every_printed_form_the_lemma_states():
+    from dsm_symbolic.outputs.coq.digest import claim_digest
+
+    w = sp.Symbol("w", positive=True)
+
+    def result(second):
+        forms = [(1 / (w ** 2 + 1), 1 / (w ** 2 + 1)), (sp.Integer(0), second)]
+        o = Outcome(VERIFIED, "exact: cancel(paper - derived) = 0", sp.Integer(0), second,
+                    certificate={"forms": forms})
+        return SimpleNamespace(claim=SimpleNamespace(id="im"), outcome=o, verdict=o.verdict,
+                               source_file=None, paper_latex="x")
+
+    same, other = claim_digest(result(sp.Integer(0))), claim_digest(result(sp.Integer(0)))
+    assert same == other
+    # the last form unchanged, an earlier one edited: the lemma is another one, so is the digest
+    edited = result(sp.Integer(0))
+    edited.outcome.certificate["forms"][0] = (2 / (w ** 2 + 1), 2 / (w ** 2 + 1))
+    assert claim_digest(edited) != same

@@ -64,9 +64,7 @@ class Outcome:
     certificate: dict | None = None
     extra: dict = field(default_factory=dict)
     rendered: dict | None = field(default=None, repr=False, compare=False)  # see render()
-    # an ERRATUM's corrected form as decided (its own Outcome, VERIFIED): what the Coq export
-    # states for ``<id>#corrected``; dropped with the SymPy objects by a worker process
-    corrected_outcome: object = field(default=None, repr=False, compare=False)
+    corrected_outcome: object = field(default=None, repr=False, compare=False)  # the fix, decided (Coq)
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -152,8 +150,7 @@ class Result:
         o = self.outcome
         rend = o.render()
         return {
-            "id": self.claim.id,
-            "label": self.claim.label,
+            "id": self.claim.id, "label": self.claim.label,
             "section": self.claim.section,
             "where": self.claim.where,
             "kind": self.claim.kind,
