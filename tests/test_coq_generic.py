@@ -238,3 +238,44 @@ def test_the_digest_covers_every_printed_form_the_lemma_states():
     edited = result(sp.Integer(0))
     edited.outcome.certificate["forms"][0] = (2 / (w ** 2 + 1), 2 / (w ** 2 + 1))
     assert claim_digest(edited) != same
+
+
+def _claims_file_alone(tmp_path):
+    """The first paper with its claims file alone: the ``[paper] python`` claims (if any are
+    left) and the dependencies on them taken out, so ``dsm coq`` takes the generic export."""
+    import re
+    import shutil
+    from pathlib import Path
+
+    src = Path(__file__).resolve().parent.parent / "proofs" / "paper"
+    shutil.copy(src / "paper.tex", tmp_path / "paper.tex")
+    text = (src / "claims.toml").read_text()
+    listed = re.search(r"python_claims = \[(.*?)\]\n", text, flags=re.S)
+    for cid in re.findall(r'"([^"]+)"', listed.group(1)) if listed else []:
+        text = re.sub(r'(?<=[\[ ])"%s",? ?' % re.escape(cid), "", text)
+    text = re.sub(r'python = "[^"]*"\npython_claims = \[.*?\]\n', "", text, flags=re.S)
+    text = re.sub(r"depends_on = \[[\s,]*\]\n", "", text)
+    (tmp_path / "claims.toml").write_text(text)
+    return tmp_path / "paper.tex"
+
+
+def test_the_first_papers_claims_file_alone_exports_without_a_traceback(tmp_path):
+    import json
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    paper = _claims_file_alone(tmp_path)
+    root = Path(__file__).resolve().parent.parent
+    r = subprocess.run([sys.executable, "-m", "dsm_symbolic.cli", "coq", str(paper), "--export-only",
+                        "--out", str(tmp_path / "out")], cwd=tmp_path, capture_output=True, text=True,
+                       env={**os.environ, "PYTHONPATH": str(root)}, timeout=900)
+    assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr[-2000:]
+    items = json.loads((tmp_path / "out" / "manifest.json").read_text())["items"]
+    assert all(e["file"] or e["reason"] for e in items.values())
+    # a witness, a chain in scaled variables, a monotone claim, an erratum's corrected value and
+    # a refuted necessary condition: each a lemma of its own
+    for cid in ("lemma:mag_sigma", "thm1:inequality", "example:ssm-amplitude-grows-with-tau",
+                "example:g#corrected", "thm1:g-bound"):
+        assert items[cid]["file"], (cid, items[cid]["reason"])
