@@ -279,3 +279,16 @@ def test_the_first_papers_claims_file_alone_exports_without_a_traceback(tmp_path
     for cid in ("lemma:mag_sigma", "thm1:inequality", "example:ssm-amplitude-grows-with-tau",
                 "example:g#corrected", "thm1:g-bound"):
         assert items[cid]["file"], (cid, items[cid]["reason"])
+
+
+def test_a_statement_of_numbers_is_a_lemma_whatever_decided_it():
+    lt = lambda a, b: sp.StrictLessThan(a, b, evaluate=False)  # noqa: E731
+    numbers = sp.And(lt(-3, 0), lt(0, sp.Rational(7, 2)), evaluate=False)
+    o = Outcome(VERIFIED, "exact rational evaluation", None, numbers)
+    (item,) = CP.result_items(_result("n", o))
+    assert isinstance(item, CoqNumeric) and item.statement == numbers
+    # with a variable left it is not a statement of numbers: the method has no form for it
+    W = sp.Symbol("W", positive=True)
+    o = Outcome(VERIFIED, "exact: degree and Descartes' rule", None, sp.Eq(W ** 2 - 1, 0))
+    (item,) = CP.result_items(_result("p", o))
+    assert isinstance(item, NoLemma)

@@ -54,7 +54,7 @@ def _clean_hyps(hyps):
     return out
 
 
-def _is_statement(e):
+def is_statement(e):
     """A relation or a connective of relations (a SymPy ``Symbol`` is a Boolean too: not this)."""
     return isinstance(e, (Relational, sp.logic.boolalg.BooleanFunction))
 
@@ -165,7 +165,7 @@ def item_from_outcome(cid, outcome, note=""):
     if v is not VERIFIED:
         raise NotExportable(f"decision {v} by {meth!r} has no exported form here")
     if meth.startswith("exact:") and outcome.paper is not None and outcome.derived is not None:
-        if _is_statement(outcome.paper):
+        if is_statement(outcome.paper):
             P, Q = outcome.paper, outcome.derived
             if isinstance(P, Relational) and type(P) is type(Q):
                 # the same relation with identical differences of sides: p - q = p' - q'
@@ -179,7 +179,7 @@ def item_from_outcome(cid, outcome, note=""):
                                      "hypotheses": hyps, "note": note, "off_poles": True})
         return item_from_record({"id": cid, "kind": "identity", "paper": outcome.paper,
                                  "derived": outcome.derived, "hypotheses": hyps, "note": note})
-    if meth.startswith("prover:") and _is_statement(outcome.derived):
+    if meth.startswith("prover:") and is_statement(outcome.derived):
         return item_from_record({"id": cid, "kind": "statement", "statement": outcome.derived,
                                  "hypotheses": hyps, "note": note})
     raise NotExportable(f"decided by {meth!r}: no statement to export")

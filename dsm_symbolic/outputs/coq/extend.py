@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .bridge import item_from_record
+from .bridge import is_statement, item_from_record
 from .printer import NotExportable, exportable
 
 
@@ -32,6 +32,11 @@ def extended_item(cid, outcome):
     meth = outcome.method or ""
     if has_abstractable([outcome.paper, outcome.derived, *(outcome.assumptions or ())]):
         return enclosed_item(cid, outcome)
+    if is_statement(outcome.derived) and not outcome.derived.free_symbols:
+        # a statement of exact numbers, whatever decided it: the kernel redoes the arithmetic
+        return item_from_record({"id": cid, "kind": "statement", "statement": outcome.derived,
+                                 "hypotheses": list(outcome.assumptions or ()),
+                                 "note": "a statement of exact numbers, as it was decided"})
     if meth.startswith("exact:") and outcome.paper is not None and outcome.derived is not None:
         return complex_identity(cid, outcome)
     if meth.startswith("every step:"):

@@ -25,7 +25,7 @@ import dataclasses
 
 import sympy as sp
 
-from .bridge import identity_statement, item_from_outcome, item_from_record
+from .bridge import identity_statement, is_statement, item_from_outcome, item_from_record
 from .items import CoqCounterexample, NoLemma
 from .printer import NotExportable
 
@@ -192,12 +192,9 @@ def _enclosed_rounding(cid, o):
 
 def counterexample_item(cid, o, paper, derived, note=""):
     """``paper = derived`` refuted at the decision's exact counterexample point."""
-    from sympy.core.relational import Relational
-    from sympy.logic.boolalg import BooleanFunction
-
     if not o.counterexample:
         raise NotExportable("REFUTED without an exact counterexample point")
-    if paper is None and isinstance(derived, (Relational, BooleanFunction)):
+    if paper is None and is_statement(derived):
         stmt = derived  # a statement the prover refuted: it fails at the point
     elif paper is None or derived is None:
         raise NotExportable("REFUTED without the printed and the derived side")
