@@ -64,6 +64,7 @@ class Outcome:
     certificate: dict | None = None
     extra: dict = field(default_factory=dict)
     rendered: dict | None = field(default=None, repr=False, compare=False)  # see render()
+    corrected_outcome: object = field(default=None, repr=False, compare=False)  # the fix, decided (Coq)
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -149,8 +150,7 @@ class Result:
         o = self.outcome
         rend = o.render()
         return {
-            "id": self.claim.id,
-            "label": self.claim.label,
+            "id": self.claim.id, "label": self.claim.label,
             "section": self.claim.section,
             "where": self.claim.where,
             "kind": self.claim.kind,
@@ -256,7 +256,7 @@ def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
         if isinstance(o, Outcome):
             o.render()
             if not keep_expressions:
-                o.paper = o.derived = o.differing_term = o.corrected = None
+                o.paper = o.derived = o.differing_term = o.corrected = o.corrected_outcome = None
                 o.assumptions = ()
     except Exception as exc:  # noqa: BLE001 - re-raised by run() in the parent
         o = exc
