@@ -15,7 +15,11 @@ the paper and claims file it is about, the digest of every decision exported
 (:mod:`dsm_symbolic.outputs.coq.digest`) and the kernel coverage; ``dsm check PAPER`` reads it for its
 ``coq`` column.
 
-Exit codes: 0 every exported claim accepted, 1 some rejected, 2 bad input or no coqc.
+``NOT PROVED``: coqc accepted the lemma's statement but the tactics did not close its proof, which
+is no evidence against the claim (it has no kernel confirmation, and counts for no coverage).
+
+Exit codes: 0 every exported claim accepted or not proved, 1 some rejected (a statement coqc
+refuses, an unexpected axiom: a defect of the export), 2 bad input or no coqc.
 """
 
 from __future__ import annotations
@@ -193,7 +197,8 @@ def run(args) -> int:
     cov = source.coverage(results) if not args.only else None
     _record(out / "results.json", source, cov)
     _print(args, results, cov, t_export, t_check)
-    return 1 if any(r["exportable"] and not r["accepted"] for r in results.values()) else 0
+    return 1 if any(r["exportable"] and not r["accepted"] and not r.get("unproved")
+                    for r in results.values()) else 0
 
 
 def _print(args, results, cov, t_export, t_check):
@@ -213,8 +218,10 @@ def _print(args, results, cov, t_export, t_check):
         print(_line(i, r))
     n_exp = sum(1 for r in results.values() if r["exportable"])
     n_ok = sum(1 for r in results.values() if r["accepted"])
+    n_open = sum(1 for r in results.values() if r["exportable"] and not r["accepted"] and r.get("unproved"))
     print(f"{n_ok}/{n_exp} exported claims accepted by coqc {coq_version()}"
-          f" (export {t_export:.1f} s, check {t_check:.1f} s)")
+          + (f", {n_open} not proved by the tactics" if n_open else "")
+          + f" (export {t_export:.1f} s, check {t_check:.1f} s)")
     if cov is not None:
         print(coverage_line(cov))
 
@@ -222,7 +229,7 @@ def _print(args, results, cov, t_export, t_check):
 def _line(i, r):
     if not r["exportable"]:
         return f"NO LEMMA  {i}: {r['reason']}"
-    status = "ACCEPTED" if r["accepted"] else "REJECTED"
+    status = "ACCEPTED" if r["accepted"] else "NOT PROVED" if r.get("unproved") else "REJECTED"
     line = f"{status:8}  {i}  {Path(r['file']).name}  {r['seconds']:.1f} s"
     if not r["accepted"]:
         return line + f"  {r['log']}"

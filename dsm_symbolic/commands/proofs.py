@@ -153,6 +153,8 @@ def kernel_entry(cid, data):
     out = {"kernel": "coq", "accepted": all(bool(v.get("accepted")) for v in parts.values()),
            "file": first.get("file"), "lemma": first.get("lemma"),
            "coq_version": first.get("coq_version")}
+    if not out["accepted"] and all(v.get("accepted") or v.get("unproved") for v in parts.values()):
+        out["unproved"] = True  # the statements accepted, a proof not closed by the tactics
     if len(parts) > 1 or cid not in parts:
         out["parts"] = {k: {"accepted": bool(v.get("accepted")), "file": v.get("file"),
                             "lemma": v.get("lemma")} for k, v in sorted(parts.items())}
@@ -175,7 +177,7 @@ def render_table(results, *, source="", timings=True):
         mark = "" if r.ok else "  <-- expected " + str(r.claim.expected)
         k = r.kernel or {}
         coq = ("-" if k.get("kernel") != "coq" else "stale" if k.get("stale")
-               else "accepted" if k.get("accepted") else "REJECTED")
+               else "accepted" if k.get("accepted") else "not proved" if k.get("unproved") else "REJECTED")
         rows.append((r.claim.id, r.claim.where, str(r.verdict) + mark, coq,
                      _short(r.outcome.method, 38), f"{r.seconds:.3f}" if timings else ""))
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]

@@ -197,7 +197,8 @@ class Entry:
         k = self.kernel or {}
         if k.get("kernel") != "coq":
             return "none"
-        return "stale" if k.get("stale") else "accepted" if k.get("accepted") else "rejected"
+        return ("stale" if k.get("stale") else "accepted" if k.get("accepted")
+                else "not proved" if k.get("unproved") else "rejected")
 
     @property
     def ok(self):

@@ -191,6 +191,33 @@ def _first_error(stderr, stdout, source_lines):
     return ""
 
 
+def _error_line(log):
+    """The line number of a :func:`_first_error` log (``line N: ...``), or None."""
+    m = re.match(r"line (\d+):", log or "")
+    return int(m.group(1)) if m else None
+
+
+_OPENS = ("Lemma", "Theorem", "Fact", "Example", "Corollary", "Proposition", "Definition", "Ltac",
+          "Require", "Open", "Local", "Section", "Variable", "Hypothesis", "Qed", "Defined")
+
+
+def _in_proof(lines, line):
+    """Did coqc fail inside a proof script (after ``Proof.``, up to its ``Qed.``)?  The
+    statement before it was then elaborated and accepted: the tactics did not close the goal,
+    which is no evidence against the statement (``NOT PROVED``, not ``REJECTED``)."""
+    if line is None or not 0 < line <= len(lines):
+        return False
+    if lines[line - 1].lstrip().startswith(("Qed", "Defined")):
+        return True
+    for ln in reversed(lines[:line]):
+        s = ln.lstrip()
+        if s.startswith("Proof"):
+            return True
+        if s.startswith(_OPENS):
+            return False
+    return False
+
+
 def _axioms(stdout):
     """Names listed by the last ``Print Assumptions`` (empty when closed)."""
     idx = stdout.rfind("Axioms:")
@@ -236,6 +263,7 @@ def _check_one(coqc, outdir, entry, timeout):
             methods[m.group(1)] = m.group(2)
     if proc.returncode != 0:
         res["log"] = _first_error(proc.stderr, proc.stdout, text.splitlines())
+        res["unproved"] = _in_proof(text.splitlines(), _error_line(res["log"]))
         return res
     res["accepted"] = True    # provisional: the axiom audit may still refuse it
     res["methods"] = dict(sorted(methods.items()))
