@@ -17,6 +17,7 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 NUMPY_BEFORE_CONFTEST = "numpy" in sys.modules  # tests/test_ci_skips.py checks it stays False
 
 import pytest  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 #: tools CI cannot have; a skip whose reason names one of them is allowed under CI.  Every tool
 #: the suite uses today (pdflatex, Chromium, coqc) is installed by ``.ci/run``, so none is listed.
@@ -69,7 +70,7 @@ def pytest_sessionfinish(session, exitstatus):
 # --------------------------------------------------------------------------- one worker per file
 #: files that read the same session-scoped derivations (below) run in one worker, so each is
 #: derived once per run rather than once per worker that runs one of them
-SHARED_SESSION = {"paper": ("test_proofs.py", "test_coq_kernel.py", "test_coq_coverage.py",
+SHARED_SESSION = {"paper": ("test_proofs.py", "test_coq_stale.py", "test_proofs_table.py",
                             "test_mutants_sample.py", "test_docs_proofs.py")}
 _GROUP_OF = {name: group for group, names in SHARED_SESSION.items() for name in names}
 
@@ -88,21 +89,28 @@ def pytest_collection_modifyitems(config, items):
 
 
 @pytest.fixture(scope="session")
-def paper_context():
-    """The first paper's context (its displays parsed, the loops' derived quantities cached)."""
-    from proofs.context import PaperContext
+def paper_compiled():
+    """The first paper compiled as ``dsm check proofs/paper/paper.tex`` compiles it (its claims
+    file against its LaTeX): ``(registry, context)``."""
+    from dsm_symbolic.reading.claimsfile.build import compile_file
 
-    return PaperContext()
+    root = Path(__file__).resolve().parents[1] / "proofs" / "paper"
+    return compile_file(root / "paper.tex", root / "claims.toml")
 
 
 @pytest.fixture(scope="session")
-def paper_results(paper_context):
-    """Every claim of the paper decided as ``make proofs`` does (one process): ``{id: Result}``."""
-    from proofs import load
+def paper_context(paper_compiled):
+    """The first paper's context (its claims file's, with the loops' derived quantities cached)."""
+    return paper_compiled[1]
 
+
+@pytest.fixture(scope="session")
+def paper_results(paper_compiled):
+    """Every claim of the paper decided as ``make proofs`` does (one process): ``{id: Result}``."""
     from dsm_symbolic.verdicts import registry as C
 
-    return {r.claim.id: r for r in C.run(load(), paper_context)}
+    registry, ctx = paper_compiled
+    return {r.claim.id: r for r in C.run(registry, ctx)}
 
 
 @pytest.fixture

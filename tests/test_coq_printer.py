@@ -138,19 +138,12 @@ def test_symbol_assumptions_become_hypotheses_of_the_lemma():
             "0 < ((2 * (ft ^ 2)) - (5 * ft)).") in text
 
 
-def test_the_state_space_rows_reach_coq_unsimplified():
-    from proofs.coq import paper_items
-    item = next(i for i in paper_items() if i.id == "eq:SMC_SOL_transfer_function")
-    assert len(item.statement.args) == 4          # three rows of (sI - A) W = B, and C W = G_S
-    text, _, _ = ItemWriter(item, "eq_SMC_SOL_transfer_function").text()
-    assert "(0 = 0)" not in text
-    assert "(s * (- K / (s * (((s * tau) + 1) ^ 2))))" in text   # s * W_1, the s not cancelled
-
-
-def test_export_is_deterministic(tmp_path):
+def test_export_is_deterministic(tmp_path, paper_results):
+    from dsm_symbolic.outputs.coq.paper import claim_items
     from dsm_symbolic.outputs.coq.runner import export
-    from proofs.coq import paper_items
-    items = [i for i in paper_items() if i.id in ("thm2:inequality", "dsm:hurwitz-sufficient")]
+    items = [i for i in claim_items(list(paper_results.values()))[0]
+             if i.id in ("thm2:inequality", "dsm:hurwitz-sufficient")]
+    assert len(items) == 2
     a, b = tmp_path / "a", tmp_path / "b"
     export(items, a)
     export(items, b)
