@@ -72,10 +72,10 @@ def write_check_report(report, results_json, setups, *, source, layout=None, tab
 def _paper_parts(paper, entries, report, figures, points, progress):
     """The keyword arguments of :func:`.report.write` that bring a claims-file paper's
     recomputed tables and figures (:mod:`.report_paper`) into its report."""
-    from .paper_table import from_entries
+    from .paper_table import from_entries, with_numbers
     from .report_paper import report_figures, tables_html, tables_markdown
 
-    doc = from_entries(paper.tex, paper.claims, paper.spec, entries)
+    doc = with_numbers(from_entries(paper.tex, paper.claims, paper.spec, entries), paper.compiled()[1], paper.spec)
     sections = [] if doc is None else [(tables_html(doc), tables_markdown(doc))]
     if not figures:
         return {"sections": sections, "notes": ["Figures left out (--report-no-figures)."]}

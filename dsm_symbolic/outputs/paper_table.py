@@ -79,8 +79,9 @@ def compute(paper, progress=None):
     if not table_claims(spec):
         raise DsmError(f"{paper.claims}: the claims file has no table claim (kind = \"table\")")
     results = {r.claim.id: r for r in paper.decide(ids=_needed(spec, _cell_ids(spec)), progress=progress)}
-    return _tables(paper.tex, paper.claims, spec, lambda col, cid: _cell(col, results[cid]),
-                   lambda cid: results[cid].ok)
+    doc = _tables(paper.tex, paper.claims, spec, lambda col, cid: _cell(col, results[cid]),
+                  lambda cid: results[cid].ok)
+    return with_numbers(doc, paper.compiled()[1], spec)
 
 
 def from_entries(tex, claims, spec, entries):
@@ -114,19 +115,62 @@ def _cell_ids(spec):
 
 def _tables(tex, claims, spec, cell, ok):
     """The JSON of :func:`compute`: ``cell(column, cell id)`` gives a cell, ``ok(cell id)``
-    whether its verdict is the expected one."""
-    out = []
+    whether its verdict is the expected one.  The table claims of one LaTeX table (the same
+    ``table``) are one table, its rows and columns in the paper's order (the printed row and
+    column numbers); each row lists in ``sources`` the model and values each claim computes
+    its cells on."""
+    out, groups = [], {}
     for c in table_claims(spec):
-        rows = []
-        for r, cells in _layout(c):
-            rows.append({"name": r.get("name", f"r{r['row']}"), "model": r.get("model", c.get("model")),
-                         "values": dict(r.get("values", {})),
-                         "cells": {col.get("name", f"c{col['column']}"): cell(col, cid) for col, cid in cells}})
-        out.append({"claim": c["id"], "table": c["table"],
-                    "columns": [col.get("name", f"c{col['column']}") for col in c["columns"]], "rows": rows})
+        groups.setdefault(c["table"], []).append(c)
+    for label, group in groups.items():
+        rows, cols = {}, {}
+        for c in group:
+            for col in c["columns"]:
+                cols.setdefault(col.get("name", f"c{col['column']}"), col["column"])
+            for r, cells in _layout(c):
+                name = r.get("name", f"r{r['row']}")
+                row = rows.setdefault(name, {"name": name, "row": r["row"], "model": r.get("model", c.get("model")),
+                                             "values": dict(r.get("values", {})), "sources": [], "cells": {}})
+                row["sources"].append({"claim": c["id"], "model": r.get("model", c.get("model")),
+                                       "values": dict(r.get("values", {}))})
+                for col, cid in cells:
+                    row["cells"][col.get("name", f"c{col['column']}")] = _deviation(cell(col, cid))
+        ordered = sorted(rows.values(), key=lambda r: r["row"])
+        for r in ordered:
+            del r["row"]
+        out.append({"claim": group[0]["id"], "claims": [c["id"] for c in group], "table": label,
+                    "columns": sorted(cols, key=cols.get), "rows": ordered})
     ids = _cell_ids(spec)
     return {"paper": str(tex), "claims_file": str(claims), "tables": out, "cells": len(ids),
             "as_expected": sum(bool(ok(i)) for i in ids)}
+
+
+def _deviation(cell):
+    """The cell with ``deviation_percent``: ``100 (printed - value)/value`` (``None`` without
+    both)."""
+    from fractions import Fraction
+
+    p, v = cell.get("printed"), cell.get("value")
+    dev = None
+    if p is not None and v:
+        try:
+            dev = float(100 * (Fraction(str(p)) - Fraction(v)) / Fraction(v))
+        except (ValueError, ZeroDivisionError):
+            dev = None
+    return {**cell, "deviation_percent": dev}
+
+
+def with_numbers(doc, ctx, spec):
+    """``doc`` (the JSON of :func:`compute` or :func:`from_entries`) with what each row's loops
+    do beside the cells (:mod:`.table_numbers`: the numeric HB, the exact orbit, the
+    simulation from the paper's initial state) and the readings of an ambiguous parameter."""
+    from . import table_numbers as TN
+
+    if doc is None:
+        return None
+    TN.row_numbers(ctx, spec, doc["tables"])
+    doc["readings"] = TN.readings(ctx, spec, doc["tables"])
+    return doc
 
 
 def _show(cell):
@@ -136,22 +180,70 @@ def _show(cell):
     return f"{cell['printed'] or '?'} / {got}{mark}"
 
 
+def _claims_text(t):
+    ids = t.get("claims") or [t["claim"]]
+    return f"claim {ids[0]}" if len(ids) == 1 else "claims " + ", ".join(ids)
+
+
+def _mark(cell):
+    return "" if cell is None else _show(cell) + ("" if cell["verdict"] == cell["expected"] else " !")
+
+
 def render_text(doc):
     """The tables as text: per cell ``printed / recomputed`` and the verdict where it is not
-    VERIFIED; a cell whose verdict is not its expectation is marked ``!``."""
+    VERIFIED; a cell whose verdict is not its expectation is marked ``!``; below each table
+    what its rows' loops do (:func:`with_numbers`), when the document holds it."""
     lines = [f"{doc['paper']}: {len(doc['tables'])} table(s), {doc['cells']} cells, "
              f"{doc['as_expected']} as expected (printed / recomputed)"]
     for t in doc["tables"]:
-        lines += ["", f"{t['table']} (claim {t['claim']})"]
+        lines += ["", f"{t['table']} ({_claims_text(t)})"]
         head = ["row"] + t["columns"]
-        body = [[r["name"]] + [_show(r["cells"][k]) + ("" if r["cells"][k]["verdict"] == r["cells"][k]["expected"]
-                                                      else " !") for k in t["columns"]] for r in t["rows"]]
+        body = [[r["name"]] + [_mark(r["cells"].get(k)) for k in t["columns"]] for r in t["rows"]]
         widths = [max(len(x[i]) for x in [head] + body) for i in range(len(head))]
         for row in [head] + body:
             lines.append("  ".join(x.ljust(w) for x, w in zip(row, widths)).rstrip())
         for r in t["rows"]:
             for k in t["columns"]:
-                cell = r["cells"][k]
-                if cell["verdict"] != "VERIFIED":
+                cell = r["cells"].get(k)
+                if cell is not None and cell["verdict"] != "VERIFIED":
                     lines.append(f"  {cell['id']}: {cell['verdict']} ({cell['why']})")
-    return "\n".join(lines)
+        lines += _numbers_text(t)
+    return "\n".join(lines + _readings_text(doc.get("readings")))
+
+
+def _g(v, digits=6):
+    return "-" if v is None else f"{v:.{digits}g}"
+
+
+def _loop_text(name, d):
+    """``HB w .., sigma .., x ..`` of one loop's numbers (``d``: ``hb``, ``orbit`` or ``simulation``)."""
+    if not d or d.get("frequency") is None:
+        return f"{name} -"
+    return (f"{name} w {_g(d['frequency'])}, sigma {_g(d.get('amplitude_sigma'))}, "
+            f"x {_g(d.get('amplitude_x'))}")
+
+
+def _numbers_text(t):
+    rows = [(r["name"], n) for r in t["rows"] for n in r.get("numbers", ())]
+    if not rows:
+        return []
+    out = ["  each row's loops (HB at the row's values; exact orbit; event-driven simulation from the "
+           "paper's initial state):"]
+    for name, n in rows:
+        vals = ", ".join(f"{k}={v}" for k, v in n["values"].items())
+        line = f"    {name} {n['model']} ({vals}): {_loop_text('HB', n['hb'])}; {_loop_text('orbit', n['orbit'])}"
+        if "simulation" in n:
+            line += f"; {_loop_text('sim', n['simulation'])} (vs orbit {_g(n.get('orbit_vs_simulation'), 2)})"
+        out.append(line)
+    return out
+
+
+def _readings_text(readings):
+    out = []
+    for param, rows in (readings or {}).items():
+        out += ["", f"readings of {param} (printed simulated cells against the exact orbit at each):"]
+        for d in rows:
+            mark = "  <- supported" if d["supported"] else ""
+            out.append(f"  {d['label']}: {param} = {d['value']}, rms deviation {d['rms_percent']:.2f} %, "
+                       f"cells reproduced {d['reproduced']}/{d['cells']}{mark}")
+    return out
