@@ -33,9 +33,10 @@ def register(sub):
 
 
 def _registry(args, paper):
-    """The figures of ``paper``: the default client's (``None``), or those of the claims file's
-    models (every model, or those of ``--model``; for the client's paper, ``--model`` chooses
-    its claims file's models instead of the client's figures)."""
+    """The figures of ``paper``: the default client's (``None``), or those its claims file
+    declares (``[[figures]]``), or those of the claims file's models (every model, or those of
+    ``--model`` or ``--sweep``; for the client's paper, ``--model`` chooses its claims file's
+    models instead of the client's figures)."""
     import sys
 
     from ..errors import DsmError
@@ -46,11 +47,12 @@ def _registry(args, paper):
                            "default client's figures (give --model NAME for the figures of one of its models)")
         return None  # the client's own figures
     from ..outputs import paper_figures as PF
+    from ..outputs.declared_figures import figures_of
 
     if args.points < 2:
         raise DsmError(f"--points {args.points}: a sweep needs at least 2 points")
-    declared = dict(PF.parse_sweep(t) for t in args.sweep or ())
-    reg, notes = PF.figures(paper, args.model, declared, points=args.points, orbits=not args.no_orbits)
+    sweeps = dict(PF.parse_sweep(t) for t in args.sweep or ())
+    reg, notes = figures_of(paper, args.model, sweeps, points=args.points, orbits=not args.no_orbits)
     if not (args.quiet or args.json):
         for n in notes:
             sys.stderr.write(f"dsm figures: {n}\n")

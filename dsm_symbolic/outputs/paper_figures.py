@@ -211,24 +211,28 @@ def _orbit_values(pm):
         o = L.orbit(pm)
     except (NumericError, L.NoClosedForm, DsmError):
         return None
-    return {"frequency": float(o["frequency"]), "amplitude": float(o["amplitude"])}
+    return {"frequency": float(o["frequency"]), "amplitude": float(o["amplitude"]),
+            "amplitude_x": None if o.get("amplitude_x") is None else float(o["amplitude_x"])}
 
 
-def sweep(ctx, name, param, lo, hi, points, orbits=True):
-    """HB (and orbit) frequency and amplitude of model ``name`` against ``param``."""
+def sweep(ctx, name, param, lo, hi, points, orbits=True, base=None):
+    """HB (and orbit) frequency and amplitude of model ``name`` against ``param`` (the other
+    parameters at their example values, or at ``base``, ``{name: exact text}``); the
+    amplitudes of ``x`` beside those of ``sigma`` where the model defines ``x``."""
     closed = _closed(ctx.models[name])
     rows, skipped = [], []
     for v in grid(lo, hi, points):
         text = f"{v.numerator}/{v.denominator}"
         try:
-            pmv = ctx.model_at(name, {param: text}, f"sweep {param}")
+            pmv = ctx.model_at(name, {**(base or {}), param: text}, f"sweep {param}")
         except DsmError as exc:
             skipped.append({"value": float(v), "why": str(exc).splitlines()[0]})
             continue
         sol = principal(L.hb_numeric(pmv))
         row = {"value": float(v), "hb_frequency": None, "hb_amplitude": None}
         if sol is not None:
-            row.update(hb_frequency=sol["frequency"], hb_amplitude=sol["amplitude"])
+            row.update(hb_frequency=sol["frequency"], hb_amplitude=sol["amplitude"],
+                       hb_amplitude_x=sol.get("amplitude_x"))
         if closed is not None:
             row["closed_frequency"] = _float(pmv.at_values(closed[0]))
             row["closed_amplitude"] = _float(pmv.at_values(closed[1]))
@@ -236,6 +240,7 @@ def sweep(ctx, name, param, lo, hi, points, orbits=True):
             o = _orbit_values(pmv)
             row["orbit_frequency"] = o and o["frequency"]
             row["orbit_amplitude"] = o and o["amplitude"]
+            row["orbit_amplitude_x"] = o and o.get("amplitude_x")
         rows.append(row)
     return {"model": name, "parameter": param, "range": [float(lo), float(hi)], "rows": rows,
             "skipped": skipped, "closed_form": None if closed is None else [str(closed[0]), str(closed[1])],
@@ -253,9 +258,10 @@ def _float(e):
 # --------------------------------------------------------------------------- the orbit
 
 
-def orbit(pm, periods=2):
+def orbit(pm, periods=2, outputs=("sigma",)):
     """The periodic orbit of model ``pm`` at its values over ``periods`` periods (module
-    docstring); ``orbit`` is ``None`` where the kind has no orbit or none is found (``why``)."""
+    docstring); ``orbit`` is ``None`` where the kind has no orbit or none is found (``why``).
+    With ``"x"`` in ``outputs`` a relay's orbit also gives ``x(t)`` (``"x"``)."""
     from ..errors import NumericError
 
     try:
@@ -263,10 +269,11 @@ def orbit(pm, periods=2):
     except (NumericError, L.NoClosedForm, DsmError) as exc:
         return {"model": pm.name, "orbit": None, "why": str(exc).splitlines()[0]}
     head = {"frequency": float(o["frequency"]), "period": float(o["period"]),
-            "amplitude": float(o["amplitude"]), "stable": bool(o.get("stable")), "method": o.get("method", "")}
+            "amplitude": float(o["amplitude"]), "stable": bool(o.get("stable")), "method": o.get("method", ""),
+            "amplitude_x": None if o.get("amplitude_x") is None else float(o["amplitude_x"])}
     kind = pm.model.nonlinearity.kind
     if kind in ("relay", "relay_hysteresis") and pm.model.delay is None:
-        data = _switching_orbit(pm, float(o["half_period"]), periods)
+        data = _switching_orbit(pm, float(o["half_period"]), periods, x="x" in outputs)
     else:
         data = _from_waveform(o, periods)
     if data is None:
@@ -291,7 +298,7 @@ def _from_waveform(o, periods):
     return {"t": ts.tolist(), "sigma": ss.tolist(), "dsigma": np.gradient(ss, ts).tolist(), "check": None}
 
 
-def _switching_orbit(pm, half, periods, samples=256):
+def _switching_orbit(pm, half, periods, samples=256, x=False):
     """A relay's (with or without hysteresis) symmetric orbit of half period ``half``: the state
     from its switch ``w0 = -(I + e^{A T/2})^{-1} Gamma`` stepped by exact matrix exponentials,
     ``dsigma/dt = C (A w + B M)`` exactly; ``check`` holds how far the stepped state at ``T/2``
@@ -322,6 +329,10 @@ def _switching_orbit(pm, half, periods, samples=256):
     ss = np.concatenate([sig * (-1) ** k for k in range(2 * periods)])
     ds = np.concatenate([dsig * (-1) ** k for k in range(2 * periods)])
     check = {"symmetry_residual": closure}
+    extra = {}
+    if x:
+        xs = W[:-1] @ loop.C_x
+        extra["x"] = np.concatenate([xs * (-1) ** k for k in range(2 * periods)]).tolist()
     if pm.model.nonlinearity.kind == "relay":
         from ..analysis.orbits.simulation import simulate
 
@@ -329,7 +340,7 @@ def _switching_orbit(pm, half, periods, samples=256):
                        fundamentals=False)
         check.update(simulated_frequency=sim.frequency, simulated_amplitude=sim.amplitude_sigma,
                      simulated_periods=12)
-    return {"t": ts.tolist(), "sigma": ss.tolist(), "dsigma": ds.tolist(), "check": check}
+    return {"t": ts.tolist(), "sigma": ss.tolist(), "dsigma": ds.tolist(), "check": check, **extra}
 
 
 # --------------------------------------------------------------------------- the registry
@@ -338,7 +349,8 @@ def _switching_orbit(pm, half, periods, samples=256):
 def figures(paper, models=None, declared=None, points=25, orbits=True):
     """``({id: (data(), figure(data), numbers(data), title)}, notes)`` for the claims file's
     models (``models``: only those), as :func:`.figures.write_all` takes them; ``notes`` says
-    which figure a model has not and why (no periodic orbit, no parameter to sweep)."""
+    which figure a model has not and why (no periodic orbit, no parameter to sweep).  These are
+    the figures of a claims file that declares none (:func:`.declared_figures.figures_of`)."""
     from . import loop_figures as LF
 
     from .printing import paper_latex

@@ -21,11 +21,11 @@ def report_figures(paper, out_dir, *, points=25, progress=None):
     without a client) drawn into ``out_dir`` as :func:`.figures.write_all` writes them, and what
     a model has not.  A claims file without models gives no figure and says so."""
     from ..errors import DsmError
-    from . import paper_figures as PF
+    from .declared_figures import figures_of
     from .figures import write_all
 
     try:
-        reg, notes = PF.figures(paper, points=points)
+        reg, notes = figures_of(paper, points=points)
     except DsmError as exc:
         return [], [f"no figures: {str(exc).splitlines()[0]}"]
     manifest = write_all(out_dir, figures=reg, formats=("png", "svg"), progress=progress) if reg else []
@@ -123,27 +123,83 @@ def _show(cell):
     return "-" if v is None else f"{v:.6g}"
 
 
+def _claims_words(t):
+    ids = t.get("claims") or [t["claim"]]
+    return ("claim " if len(ids) == 1 else "claims ") + ", ".join(f"<code>{_e(i)}</code>" for i in ids)
+
+
+def _cell_html(c):
+    if c is None:
+        return "<td></td>"
+    dev = "" if c.get("deviation_percent") is None else f" ({c['deviation_percent']:+.2f} %)"
+    return (f"<td class='num' title='{_e(c['exact'] or '')}'>{_e(c['printed'] or '?')} / "
+            f"{_e(_show(c))}{_e(dev)} {_badge(c['verdict'])}<br><span class='meta'>{_e(c['method'])}</span></td>")
+
+
 def tables_html(doc):
     """The recomputed tables (the JSON of :func:`.paper_table.from_entries`) as HTML: per cell
-    the printed number, the recomputed value (its exact form as the title), the verdict and
-    the method."""
+    the printed number, the recomputed value (its exact form as the title), the deviation, the
+    verdict and the method; below each table what its rows' loops do and the readings of an
+    ambiguous parameter (:func:`.paper_table.with_numbers`), when the document holds them."""
     out = ["<h2 id='tables'>Tables, recomputed</h2>",
            f"<p class='meta'>{len(doc['tables'])} table(s), {doc['cells']} cells, {doc['as_expected']} as "
-           "expected (as <code>dsm table</code> gives them). Each cell: printed / recomputed, the verdict "
-           "and the method.</p>"]
+           "expected (as <code>dsm table</code> gives them). Each cell: printed / recomputed (the deviation "
+           "of the printed value), the verdict and the method.</p>"]
     for t in doc["tables"]:
         head = "".join(f"<th>{_e(c)}</th>" for c in t["columns"])
-        out.append(f"<h3 id='table-{_e(t['claim'])}'>{_e(t['table'])} (claim <code>{_e(t['claim'])}</code>)</h3>"
+        out.append(f"<h3 id='table-{_e(t['claim'])}'>{_e(t['table'])} ({_claims_words(t)})</h3>"
                    f"<div class='wide'><table class='recomputed'><thead><tr><th>row</th>{head}</tr></thead><tbody>")
         for r in t["rows"]:
-            tds = []
-            for k in t["columns"]:
-                c = r["cells"][k]
-                tds.append(f"<td class='num' title='{_e(c['exact'] or '')}'>{_e(c['printed'] or '?')} / "
-                           f"{_e(_show(c))} {_badge(c['verdict'])}<br><span class='meta'>{_e(c['method'])}"
-                           "</span></td>")
-            out.append(f"<tr><th>{_e(r['name'])}</th>{''.join(tds)}</tr>")
+            tds = "".join(_cell_html(r["cells"].get(k)) for k in t["columns"])
+            out.append(f"<tr><th>{_e(r['name'])}</th>{tds}</tr>")
         out.append("</tbody></table></div>")
+        out.append(_numbers_html(t))
+    out.append(_readings_html(doc.get("readings")))
+    return "\n".join(x for x in out if x)
+
+
+_LOOPS = (("hb", "HB"), ("orbit", "exact orbit"), ("simulation", "simulation"))
+
+
+def _loop_rows(t):
+    return [(r["name"], n) for r in t["rows"] for n in r.get("numbers", ())]
+
+
+def _numbers_html(t):
+    rows = _loop_rows(t)
+    if not rows:
+        return ""
+    head = "".join(f"<th>{w} ω</th><th>{w} σ̂</th><th>{w} x̂</th>" for _, w in _LOOPS)
+    body = []
+    for name, n in rows:
+        vals = ", ".join(f"{k} = {v}" for k, v in n["values"].items())
+        tds = "".join(f"<td class='num'>{_e(_show_value((n.get(k) or {}).get(q)))}</td>"
+                      for k, _ in _LOOPS for q in ("frequency", "amplitude_sigma", "amplitude_x"))
+        diff = n.get("orbit_vs_simulation")
+        body.append(f"<tr><th>{_e(name)}</th><td>{_e(n['model'])} ({_e(vals)})</td>{tds}"
+                    f"<td class='num'>{_e('' if diff is None else f'{diff:.1e}')}</td></tr>")
+    return ("<p class='meta'>Each row's loops: the harmonic balance at the row's values (numeric), the exact "
+            "periodic orbit, and an event-driven simulation from the paper's initial state (where the claims "
+            "file gives one) with its largest relative difference from the orbit.</p>"
+            f"<div class='wide'><table class='table-loops'><thead><tr><th>row</th><th>model</th>{head}"
+            f"<th>sim vs orbit</th></tr></thead><tbody>{''.join(body)}</tbody></table></div>")
+
+
+def _show_value(v):
+    return "" if v is None else f"{v:.6g}"
+
+
+def _readings_html(readings):
+    out = []
+    for param, rows in (readings or {}).items():
+        body = "".join(f"<tr><td>{_e(d['label'])}{' (supported)' if d['supported'] else ''}</td>"
+                       f"<td class='num'>{_e(d['value'])}</td><td class='num'>{d['rms_percent']:.2f}</td>"
+                       f"<td class='num'>{d['max_abs_percent']:.2f}</td>"
+                       f"<td class='num'>{d['reproduced']}/{d['cells']}</td></tr>" for d in rows)
+        out.append(f"<h4>Readings of {_e(param)}</h4><p class='meta'>The printed simulated cells against the "
+                   f"exact orbit at each reading of {_e(param)} the claims file gives.</p>"
+                   "<table class='readings'><thead><tr><th>reading</th><th>value</th><th>rms deviation %</th>"
+                   f"<th>max deviation %</th><th>cells reproduced</th></tr></thead><tbody>{body}</tbody></table>")
     return "\n".join(out)
 
 
@@ -153,11 +209,21 @@ def tables_markdown(doc):
              f"{len(doc['tables'])} table(s), {doc['cells']} cells, {doc['as_expected']} as expected "
              "(printed / recomputed, verdict).", ""]
     for t in doc["tables"]:
-        lines += [f"### {t['table']} (claim `{t['claim']}`)", "", "| row | " + " | ".join(t["columns"]) + " |",
-                  "|---" * (1 + len(t["columns"])) + "|"]
+        ids = ", ".join(f"`{i}`" for i in t.get("claims") or [t["claim"]])
+        lines += [f"### {t['table']} (claim{'s' if len(t.get('claims') or ()) > 1 else ''} {ids})", "",
+                  "| row | " + " | ".join(t["columns"]) + " |", "|---" * (1 + len(t["columns"])) + "|"]
         for r in t["rows"]:
-            cells = [r["cells"][k] for k in t["columns"]]
+            cells = [r["cells"].get(k) for k in t["columns"]]
             lines.append(f"| {r['name']} | " + " | ".join(
-                f"{c['printed'] or '?'} / {_show(c)} {c['verdict']}" for c in cells) + " |")
+                "" if c is None else f"{c['printed'] or '?'} / {_show(c)} {c['verdict']}" for c in cells) + " |")
         lines.append("")
+        for name, n in _loop_rows(t):
+            parts = [f"{w} ω {_show_value((n.get(k) or {}).get('frequency'))}, σ̂ "
+                     f"{_show_value((n.get(k) or {}).get('amplitude_sigma'))}" for k, w in _LOOPS if n.get(k)]
+            lines.append(f"- {name}, {n['model']}: " + "; ".join(parts))
+        lines.append("")
+    for param, rows in (doc.get("readings") or {}).items():
+        lines += [f"Readings of {param}: " + "; ".join(
+            f"{d['label']} ({d['value']}): rms {d['rms_percent']:.2f} %, {d['reproduced']}/{d['cells']}"
+            + (" (supported)" if d["supported"] else "") for d in rows), ""]
     return "\n".join(lines)

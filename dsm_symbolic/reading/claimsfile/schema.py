@@ -187,6 +187,9 @@ class Spec:
     #: the ids of those claims, listed so that a reader sees them without importing anything
     python: str | None = None
     python_claims: list = field(default_factory=list)
+    #: the figures the paper declares (``[[figures]]``, raw tables; validated by
+    #: :mod:`dsm_symbolic.outputs.declared_figures` when they are drawn)
+    figures: list = field(default_factory=list)
 
 
 def load(path):
@@ -214,7 +217,7 @@ def loads(text, *, source="<claims>"):
 
 
 def validate(data, source):
-    check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
+    check_keys(data, {"paper", "symbols", "definitions", "models", "claims", "figures"}, "")
     spec = Spec(source)
     paper = data.get("paper", {})
     check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims", "assume"},
@@ -225,6 +228,7 @@ def validate(data, source):
     for k, f in enumerate(spec.functions):
         expect(f, (str,), f"paper.functions[{k}]")
     spec.title = expect(paper.get("title", ""), (str,), "paper.title")
+    spec.figures = expect(data.get("figures", []), (list,), "figures")
     spec.imaginary_unit = expect(paper.get("imaginary_unit", "i"), (str,), "paper.imaginary_unit")
     if spec.imaginary_unit not in ("i", "j", "none"):
         fail("paper.imaginary_unit", f"{show(spec.imaginary_unit)} is not one of i, j, none")
