@@ -231,3 +231,21 @@ def test_a_bad_declaration_is_one_line_naming_it(tmp_path, capsys, decl, match):
     assert cli.main(["figures", str(tex), "--out", str(tmp_path / "fig")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and match in err, err
+
+
+# --------------------------------------------------------------------------- dsm report PAPER
+
+
+def test_dsm_report_of_a_paper_is_its_checks_report(tmp_path, capsys):
+    hyst = ROOT / "examples/papers/hysteresis_first_order/paper.tex"
+    out = tmp_path / "r.html"
+    rc = cli.main(["report", str(hyst), "--out", str(out), "--no-figures", "--quiet"])
+    assert rc == 0
+    html = out.read_text()
+    # the recomputed tables of dsm table and the kernel column, the figures left out as asked
+    assert "<h2 id='tables'>" in html and "--report-no-figures" in html and "<img" not in html
+    assert out.with_suffix(".md").exists()
+    capsys.readouterr()
+    assert cli.main(["report", str(hyst), "--out", str(out), "--no-table"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--no-table is an option of the default client's report" in err

@@ -8,7 +8,14 @@ from pathlib import Path
 
 
 def register(sub):
-    p = sub.add_parser("report", help="static HTML report with verdicts, math, the paper's table and figures (make report)")
+    p = sub.add_parser("report", help="static HTML report with verdicts, math, the paper's table and figures (make report)",
+                       description="dsm report PAPER.tex [--claims FILE.toml]: decide the paper's claims and write "
+                                   "its report, as dsm check PAPER --report FILE does (the recomputed tables, the "
+                                   "figures the claims file declares or of each model, the setups that reproduce "
+                                   "each refuted simulated cell).  Without PAPER: the default client's report.")
+    from ..outputs.paper import add_paper_arguments
+
+    add_paper_arguments(p, required=False)
     p.add_argument("--out", default="build/report.html", help="HTML file (default %(default)s)")
     p.add_argument("--md", default=None, metavar="FILE", help="Markdown file (default: beside --out, .md)")
     from ..outputs.options import add_source_arguments
@@ -17,6 +24,8 @@ def register(sub):
     p.add_argument("--figures", default=None, metavar="DIR",
                    help="figures directory (default: figures/ beside --out; made there if it has none)")
     p.add_argument("--no-figures", action="store_true", help="leave the figures out")
+    p.add_argument("--points", type=int, default=25, metavar="N",
+                   help="with PAPER: points of each sweep in the figures (default %(default)s)")
     p.add_argument("--table", default=None, metavar="FILE",
                    help="the table as computed by `dsm table --json` (default: results/table.json if it exists, "
                         "else the client's table when available)")
@@ -28,7 +37,38 @@ def register(sub):
     return p
 
 
+#: the options of the default client's report, which a paper's report (dsm check PAPER --report) has not
+CLIENT_ONLY = ("md", "results", "run", "figures", "table", "no_table")
+
+
+def _of_paper(args):
+    """``dsm report PAPER``: ``dsm check PAPER --report OUT`` (its exit code: 1 when a verdict
+    differs from its expectation), the claims-file path every paper takes."""
+    import argparse
+
+    from ..errors import DsmError
+    from . import check
+
+    given = [k for k in CLIENT_ONLY if getattr(args, k)]
+    if given:
+        raise DsmError(f"--{given[0].replace('_', '-')} is an option of the default client's report; "
+                       f"dsm report {args.paper} writes the report as dsm check PAPER --report does")
+    argv = [args.paper, "--report", args.out, "--report-points", str(args.points)]
+    for flag, on in (("--claims", args.claims), ("--allow-python", args.allow_python),
+                     ("--report-no-figures", args.no_figures), ("--quiet", args.quiet or args.json)):
+        if on:
+            argv += [flag] + ([on] if isinstance(on, str) else [])
+    parser = argparse.ArgumentParser(prog="dsm report")
+    p = check.register(parser.add_subparsers())
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--quiet", action="store_true")
+    inner = parser.parse_args(["check"] + argv)
+    return check.run(inner)
+
+
 def run(args):
+    if getattr(args, "paper", None):
+        return _of_paper(args)
     from ..errors import DsmError
     from ..verdicts.client import default_client
     from ..outputs import report
