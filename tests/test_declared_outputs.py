@@ -249,3 +249,19 @@ def test_dsm_report_of_a_paper_is_its_checks_report(tmp_path, capsys):
     assert cli.main(["report", str(hyst), "--out", str(out), "--no-table"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "--no-table is an option of the default client's report" in err
+
+
+# --------------------------------------------------------------------------- latex names
+
+
+def test_a_defined_functions_latex_is_the_papers_own_spelling(table_one):
+    from dsm_symbolic.outputs.paper import function_spellings
+
+    paper, _ = table_one
+    # the claims file defines G_S (define = "G_S"); the paper writes G_{\mathrm{S}}
+    assert paper.latex_names()["G_S"] == r"G_{\mathrm{S}}"
+    notation = paper.compiled()[1].notation
+    text = r"with $G_x$ and $G_{\mathrm{D},\sigma}(s)$, then $W_{\mathrm{ol}}(j\omega)$ and $W_o$"
+    got = function_spellings(text, ["G_Dsigma", "W_ol", "G_q"], notation)
+    # each the first spelling that reads back as the name; a name never spelled keeps the default
+    assert got == {"G_Dsigma": r"G_{\mathrm{D},\sigma}", "W_ol": r"W_{\mathrm{ol}}"}

@@ -68,8 +68,17 @@ class Paper:
         return {m: ctx.models[m] for m in wanted}
 
     def latex_names(self):
-        """``{symbol name: LaTeX}``: the first ``latex`` spelling of each declared symbol."""
-        return {name: sy.latex[0] for name, sy in self.spec.symbols.items() if sy.latex}
+        """``{symbol or function name: LaTeX}``: the first ``latex`` spelling of each declared
+        symbol, the ``[paper] functions`` as the file writes them, and each function a claim
+        ``define``s with a subscript (``G_S``) as the paper spells it (:func:`function_spellings`)."""
+        names = {name: sy.latex[0] for name, sy in self.spec.symbols.items() if sy.latex}
+        ctx = self.compiled()[1]
+        for k, tex in enumerate(self.spec.functions):
+            names.setdefault(ctx.notation._function_name(tex, f"paper.functions[{k}]"), tex)
+        wanted = [n for n in ctx.notation.function_names if "_" in n and n not in names]
+        if wanted:
+            names.update(function_spellings(self.tex.read_text(errors="replace"), wanted, ctx.notation))
+        return names
 
     def decide(self, ids=None, progress=None, workers=2):
         """The runner's results for the paper's claims (``ids``: only those), every claim read
@@ -85,6 +94,31 @@ class Paper:
         ctx.allow_absent = True
         return C.run_parallel(reg, lambda: ctx, ids=ids, progress=progress, keep_expressions=True,
                               workers=workers)
+
+
+def function_spellings(text, names, notation):
+    r"""``{name: LaTeX}``: for each function name with a subscript (``G_S``, ``G_Dsigma``), the
+    first subscripted spelling in the paper's ``text`` of its head letter that the paper's reader
+    reads as that name (``G_{\mathrm{S}}``, ``G_{\mathrm{D},\sigma}``); a name the paper never
+    spells so keeps the default printing."""
+    import re
+
+    from ..errors import DsmError
+
+    out = {}
+    for name in names:
+        head = name.split("_", 1)[0]
+        if not re.fullmatch(r"[A-Za-z]", head):
+            continue
+        pat = re.compile(r"(?<![A-Za-z\\])" + head + r"_(\{(?:[^{}]|\{[^{}]*\})*\}|\\mathrm\{[^{}]*\}|[A-Za-z0-9])")
+        for m in dict.fromkeys(m.group(0) for m in pat.finditer(text)):
+            try:
+                if notation._single_name(m, "a function's spelling", "one name") == name:
+                    out[name] = m
+                    break
+            except DsmError:
+                continue
+    return out
 
 
 def add_paper_arguments(p, *, required=True):
