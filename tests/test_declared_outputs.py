@@ -265,3 +265,50 @@ def test_a_defined_functions_latex_is_the_papers_own_spelling(table_one):
     got = function_spellings(text, ["G_Dsigma", "W_ol", "G_q"], notation)
     # each the first spelling that reads back as the name; a name never spelled keeps the default
     assert got == {"G_Dsigma": r"G_{\mathrm{D},\sigma}", "W_ol": r"W_{\mathrm{ol}}"}
+
+
+# --------------------------------------------------------------------------- the first paper's figures
+
+
+@pytest.fixture(scope="module")
+def first_figures(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("firstfig")
+    tex = _without_python(tmp)
+    assert cli.main(["figures", str(tex), "--out", str(tmp / "fig"), "--only", "fig:harmonic_balance",
+                     "--only", "fig:Simulation_tau_010", "--format", "png", "--quiet"]) == 0
+    return tex, {m["id"]: m for m in json.loads((tmp / "fig" / "figures.json").read_text())}
+
+
+def test_the_first_paper_declares_a_figure_for_every_figure_it_plots(first_figures):
+    from dsm_symbolic.outputs.paper import Paper
+
+    tex, _ = first_figures
+    declared = {d["id"] for d in Paper(tex, tex.parent / "claims.toml").spec.figures}
+    labels = set(re.findall(r"\\label\{(fig:[^}]*)\}", tex.read_text()))
+    # every figure of the paper but its block diagram of the loop
+    assert labels - declared == {"fig:partially_closed_loop"}
+
+
+def test_the_first_papers_nyquist_panels_hold_both_loops_hb(first_figures):
+    _, man = first_figures
+    panels = man["fig:harmonic_balance"]["numbers"]
+    assert [p["panel"] for p in panels] == ["tau = 1/100", "tau = 1/10"]
+    for p, tau in zip(panels, (0.01, 0.1)):
+        ssm, dsm = p["models"]
+        (s,), (d,) = ssm["intersections"], dsm["intersections"]
+        # the static manifold's HB in closed form: omega = 1/tau, sigma_hat = 2 K tau/pi (K = 1)
+        assert s["frequency"] == pytest.approx(1 / tau, rel=1e-9)
+        assert s["amplitude"] == pytest.approx(2 * tau / math.pi, rel=1e-9)
+        assert d["hb_residual"] < 1e-9 and d["amplitude"] < s["amplitude"] and d["frequency"] > s["frequency"]
+        assert dsm["values"].find("g = 198/5") >= 0
+
+
+def test_the_first_papers_orbit_figure_shows_both_loops_sigma_and_x(first_figures):
+    _, man = first_figures
+    (panel,) = man["fig:Simulation_tau_010"]["numbers"]
+    ssm, dsm = panel["models"]
+    for m in (ssm, dsm):
+        assert m["check"]["symmetry_residual"] < 1e-9 and m["orbit"]["amplitude_x"] > 0
+    # the static manifold's sigma is x
+    assert ssm["orbit"]["amplitude_x"] == pytest.approx(ssm["orbit"]["amplitude"], rel=1e-12)
+    assert dsm["orbit"]["amplitude"] < ssm["orbit"]["amplitude"]
