@@ -169,9 +169,9 @@ def test_declared_figures_replace_the_per_model_ones(declared):
 
 def test_a_compared_nyquist_marks_each_models_own_solution(declared):
     _, man = declared
-    ((panel,),) = [man["fig:two-taus"]["numbers"]]
-    for m, tau in zip(panel["models"], (0.01, 0.1)):
-        (p,) = m["intersections"]
+    rows = man["fig:two-taus"]["numbers"]["intersections"]
+    assert [r["label"] for r in rows] == ["smc", "tau = 0.1"]
+    for p, tau in zip(rows, (0.01, 0.1)):
         w, a = _hb(tau)
         assert p["frequency"] == pytest.approx(w, rel=1e-9) and p["amplitude"] == pytest.approx(a, rel=1e-9)
         assert p["hb_residual"] < 1e-9
@@ -179,9 +179,10 @@ def test_a_compared_nyquist_marks_each_models_own_solution(declared):
 
 def test_a_compared_sweep_holds_each_models_own_values(declared):
     _, man = declared
-    a, b = man["fig:sweep-smc-smc"]["numbers"]["models"]
-    assert [r["value"] for r in a["rows"]] == pytest.approx([0.001, 0.01, 0.1])
-    for ra, rb in zip(a["rows"], b["rows"]):
+    rows = man["fig:sweep-smc-smc"]["numbers"]["rows"]
+    a, b = [r for r in rows if r["label"] == "smc"], [r for r in rows if r["label"] == "K = 2"]
+    assert [r["value"] for r in a] == pytest.approx([0.001, 0.01, 0.1]) and len(b) == 3
+    for ra, rb in zip(a, b):
         assert ra["hb_amplitude"] == pytest.approx(_hb(ra["value"])[1], rel=1e-9)
         assert rb["hb_amplitude"] == pytest.approx(_hb(rb["value"], K=2.0)[1], rel=1e-9)
         assert rb["hb_frequency"] == pytest.approx(ra["hb_frequency"], rel=1e-9)  # K scales a alone
@@ -189,14 +190,13 @@ def test_a_compared_sweep_holds_each_models_own_values(declared):
 
 def test_orbit_panels_give_sigma_and_x_over_two_periods(declared, tmp_path):
     _, man = declared
-    panels = man["fig:orbits"]["numbers"]
-    assert [p["panel"] for p in panels] == ["tau = 1/100", "tau = 1/10"]
-    for p, tau in zip(panels, (0.01, 0.1)):
-        (m,) = p["models"]
-        assert m["check"]["symmetry_residual"] < 1e-9
+    rows = man["fig:orbits"]["numbers"]["orbits"]
+    assert [r["panel"] for r in rows] == ["tau = 1/100", "tau = 1/10"]
+    for m, tau in zip(rows, (0.01, 0.1)):
+        assert m["symmetry_residual"] < 1e-9
         # the orbit is slower than the HB's frequency and larger than its amplitude, as in dsm table
         w, a = _hb(tau)
-        assert m["orbit"]["frequency"] < w and m["orbit"]["amplitude"] > a
+        assert m["frequency"] < w and m["amplitude"] > a
     from dsm_symbolic.outputs.declared_figures import orbit_data, check
     from dsm_symbolic.outputs.paper import Paper
 
@@ -291,24 +291,21 @@ def test_the_first_paper_declares_a_figure_for_every_figure_it_plots(first_figur
 
 def test_the_first_papers_nyquist_panels_hold_both_loops_hb(first_figures):
     _, man = first_figures
-    panels = man["fig:harmonic_balance"]["numbers"]
-    assert [p["panel"] for p in panels] == ["tau = 1/100", "tau = 1/10"]
-    for p, tau in zip(panels, (0.01, 0.1)):
-        ssm, dsm = p["models"]
-        (s,), (d,) = ssm["intersections"], dsm["intersections"]
+    rows = man["fig:harmonic_balance"]["numbers"]["intersections"]
+    assert [r["panel"] for r in rows] == ["tau = 1/100"] * 2 + ["tau = 1/10"] * 2
+    for (s, d), tau in zip((rows[:2], rows[2:]), (0.01, 0.1)):
         # the static manifold's HB in closed form: omega = 1/tau, sigma_hat = 2 K tau/pi (K = 1)
         assert s["frequency"] == pytest.approx(1 / tau, rel=1e-9)
         assert s["amplitude"] == pytest.approx(2 * tau / math.pi, rel=1e-9)
         assert d["hb_residual"] < 1e-9 and d["amplitude"] < s["amplitude"] and d["frequency"] > s["frequency"]
-        assert dsm["values"].find("g = 198/5") >= 0
+        assert "g = 198/5" in d["values"] and "g" not in s["values"]  # each model's own parameters
 
 
 def test_the_first_papers_orbit_figure_shows_both_loops_sigma_and_x(first_figures):
     _, man = first_figures
-    (panel,) = man["fig:Simulation_tau_010"]["numbers"]
-    ssm, dsm = panel["models"]
+    ssm, dsm = man["fig:Simulation_tau_010"]["numbers"]["orbits"]
     for m in (ssm, dsm):
-        assert m["check"]["symmetry_residual"] < 1e-9 and m["orbit"]["amplitude_x"] > 0
+        assert m["symmetry_residual"] < 1e-9 and m["amplitude_x"] > 0
     # the static manifold's sigma is x
-    assert ssm["orbit"]["amplitude_x"] == pytest.approx(ssm["orbit"]["amplitude"], rel=1e-12)
-    assert dsm["orbit"]["amplitude"] < ssm["orbit"]["amplitude"]
+    assert ssm["amplitude_x"] == pytest.approx(ssm["amplitude"], rel=1e-12)
+    assert dsm["amplitude"] < ssm["amplitude"]

@@ -69,9 +69,12 @@ def nyquist_figure(data):
 
 
 def nyquist_numbers(data):
-    return [{"panel": p["label"], "models": [{"label": c["label"], "model": c["model"], "values": c["values"],
-                                             "intersections": c["intersections"]} for c in p["curves"]]}
-            for p in data["panels"]]
+    """``{"intersections": rows}``: one row per panel, model and HB solution (the curves are
+    the data's)."""
+    keys = ("frequency", "amplitude", "stable", "re", "im", "hb_residual")
+    return {"intersections": [{"panel": p["label"], "label": c["label"], "model": c["model"], "values": c["values"],
+                               **{k: it.get(k) for k in keys}}
+                              for p in data["panels"] for c in p["curves"] for it in c["intersections"]]}
 
 
 def _series(rows, key):
@@ -111,9 +114,11 @@ def sweep_figure(data):
 
 
 def sweep_numbers(data):
+    """``{"parameter", "closed_forms", "rows", "skipped"}``: one row per model and point."""
     return {"parameter": data["parameter"],
-            "models": [{"label": c["label"], "model": c["model"], "closed_form": c["closed_form"], "rows": c["rows"],
-                        "skipped": c["skipped"]} for c in data["curves"]]}
+            "closed_forms": {c["label"]: c["closed_form"] for c in data["curves"]},
+            "rows": [{"label": c["label"], "model": c["model"], **r} for c in data["curves"] for r in c["rows"]],
+            "skipped": [{"label": c["label"], **r} for c in data["curves"] for r in c["skipped"]]}
 
 
 def orbit_figure(data):
@@ -143,8 +148,13 @@ def orbit_figure(data):
 
 
 def orbit_numbers(data):
-    return [{"panel": p["label"], "models": [{"label": r["label"], "orbit": r.get("orbit"), "check": r.get("check"),
-                                             "why": r.get("why")} for r in p["runs"]]} for p in data["panels"]]
+    """``{"orbits": rows}``: one row per panel and model (the orbit, its checks, or why none)."""
+    rows = []
+    for p in data["panels"]:
+        for r in p["runs"]:
+            rows.append({"panel": p["label"], "label": r["label"], "model": r["model"], **(r.get("orbit") or {}),
+                         **(r.get("check") or {}), "why": r.get("why")})
+    return {"orbits": rows}
 
 
 FIGURE = {"nyquist": nyquist_figure, "sweep": sweep_figure, "orbit": orbit_figure}

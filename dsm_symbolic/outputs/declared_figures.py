@@ -120,6 +120,15 @@ def _panels(decl):
     return [(f"{name} = {v}", {name: str(v)}) for v in vals]
 
 
+def _values(pm, vals):
+    """The model's parameters at their values, as text (``K = 1, tau = 1/100``)."""
+    from ..reading.claimsfile.loops import parameters
+
+    names = {p.name for p in parameters(pm)} | set(vals)
+    return ", ".join(f"{k.name} = {v}" for k, v in sorted(pm.model.values.items(), key=lambda kv: kv[0].name)
+                     if k.name in names)
+
+
 def nyquist_data(decl, ctx, spec, models, where):
     from .paper_figures import nyquist
 
@@ -128,7 +137,7 @@ def nyquist_data(decl, ctx, spec, models, where):
         curves = []
         for name, own, legend in models:
             pm, vals = _at(ctx, name, {**decl.get("values", {}), **pv}, own, where)
-            curves.append({**nyquist(pm, spec), "label": legend})
+            curves.append({**nyquist(pm, spec), "label": legend, "values": _values(pm, vals)})
         out.append({"label": label, "curves": curves})
     return {"kind": "nyquist", "panels": out}
 
