@@ -309,3 +309,18 @@ def test_the_first_papers_orbit_figure_shows_both_loops_sigma_and_x(first_figure
     # the static manifold's sigma is x
     assert ssm["amplitude_x"] == pytest.approx(ssm["amplitude"], rel=1e-12)
     assert dsm["amplitude"] < ssm["amplitude"]
+
+
+def test_table_explain_gives_the_setups_of_each_refuted_simulated_cell(capsys):
+    from dsm_symbolic.analysis.orbits.explain import rounds_to
+
+    paper = ROOT / "tests/data/papers/sim_forensics/paper.tex"
+    assert cli.main(["table", str(paper), "--explain", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    refuted = {c["id"]: c for t in doc["tables"] for r in t["rows"] for c in r["cells"].values()
+               if c["verdict"] == "REFUTED"}
+    assert refuted and set(doc["explain"]) == set(refuted)
+    for cid, found in doc["explain"].items():
+        assert found["hypotheses"], cid
+        # every hypothesis listed reproduces the printed digits of its cell
+        assert all(rounds_to(h["value"], refuted[cid]["printed"]) for h in found["hypotheses"])

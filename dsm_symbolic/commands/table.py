@@ -21,6 +21,9 @@ def register(subparsers):
                    help="the default client's paper: initial x = z of the simulation column")
     p.add_argument("--no-search", action="store_true",
                    help="the default client's paper: skip the search for explanations")
+    p.add_argument("--explain", action="store_true",
+                   help="a claims-file paper: also the setups that reproduce each refuted simulated cell "
+                        "(the search of dsm explain; seconds per cell)")
     p.set_defaults(func=run)
     return p
 
@@ -33,6 +36,9 @@ def run(args) -> int:
 
     paper = resolve(args, "table")
     if paper.via_client:
+        if args.explain:
+            raise DsmError("--explain is for a claims file's tables: the default client's table searches "
+                           "its explanations itself (--no-search skips it)")
         if args.x0 is not None and not (math.isfinite(args.x0) and args.x0 != 0):
             raise NumericError(f"x0={args.x0!r} must be finite and non-zero")
         table = paper.client.need("table")(args.x0, search=not args.no_search)
@@ -44,7 +50,7 @@ def run(args) -> int:
         from ..outputs import paper_table
         from ..outputs.progress import bar
 
-        payload = paper_table.compute(paper, progress=bar(args, label="table "))
+        payload = paper_table.compute(paper, progress=bar(args, label="table "), explain=args.explain)
         text = paper_table.render_text(payload)
     if args.out:
         from pathlib import Path

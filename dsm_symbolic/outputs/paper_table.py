@@ -71,8 +71,9 @@ def _cell(col, result):
             "expected": str(result.claim.expected), "method": o.method, "why": o.why or result.note}
 
 
-def compute(paper, progress=None):
-    """The tables of ``paper`` (an :class:`~dsm_symbolic.outputs.paper.Paper`) as JSON-ready dicts."""
+def compute(paper, progress=None, explain=False):
+    """The tables of ``paper`` (an :class:`~dsm_symbolic.outputs.paper.Paper`) as JSON-ready dicts;
+    ``explain``: with the setups that reproduce each refuted simulated cell (``explain``)."""
     from ..errors import DsmError
 
     spec = paper.spec
@@ -81,7 +82,12 @@ def compute(paper, progress=None):
     results = {r.claim.id: r for r in paper.decide(ids=_needed(spec, _cell_ids(spec)), progress=progress)}
     doc = _tables(paper.tex, paper.claims, spec, lambda col, cid: _cell(col, results[cid]),
                   lambda cid: results[cid].ok)
-    return with_numbers(doc, paper.compiled()[1], spec)
+    doc = with_numbers(doc, paper.compiled()[1], spec)
+    if explain:
+        from .table_numbers import explanations
+
+        doc["explain"] = explanations(paper.compiled()[1], doc["tables"])
+    return doc
 
 
 def from_entries(tex, claims, spec, entries):
@@ -208,7 +214,7 @@ def render_text(doc):
                 if cell is not None and cell["verdict"] != "VERIFIED":
                     lines.append(f"  {cell['id']}: {cell['verdict']} ({cell['why']})")
         lines += _numbers_text(t)
-    return "\n".join(lines + _readings_text(doc.get("readings")))
+    return "\n".join(lines + _readings_text(doc.get("readings")) + _explain_text(doc.get("explain")))
 
 
 def _g(v, digits=6):
@@ -235,6 +241,15 @@ def _numbers_text(t):
         if "simulation" in n:
             line += f"; {_loop_text('sim', n['simulation'])} (vs orbit {_g(n.get('orbit_vs_simulation'), 2)})"
         out.append(line)
+    return out
+
+
+def _explain_text(found):
+    out = []
+    if found:
+        out += ["", "setups that reproduce the refuted simulated cells (dsm explain, simplest first):"]
+    for cid, r in (found or {}).items():
+        out.append(f"  {cid}: {r['verdict']}")
     return out
 
 

@@ -197,3 +197,20 @@ def readings(ctx, spec, tables):
                 d["supported"] = d is best
             out[param] = rows
     return out
+
+
+def explanations(ctx, tables, limit=3):
+    """``{cell id: result}`` of the forensics search (``dsm explain``) for every simulated cell
+    of ``tables`` whose verdict is REFUTED: the setups (integrator and step, amplitude measure,
+    signal, a reading of a parameter) that reproduce its printed digits, the simplest first
+    (:func:`dsm_symbolic.analysis.orbits.explain.explain`, ``limit`` hypotheses kept)."""
+    from ..analysis.orbits.explain import explain
+    from ..reading.claimsfile.forensics import setups
+
+    refuted = {c["id"] for t in tables for r in t["rows"] for c in r["cells"].values() if c["verdict"] == "REFUTED"}
+    found = {}
+    for cells, scenarios, space in setups(ctx):
+        mine = [c.claim_id for c in cells if c.claim_id in refuted]
+        if mine:
+            found.update(explain(cells, scenarios, space, claim_ids=mine, limit=limit))
+    return found
