@@ -155,7 +155,7 @@ def orbit_data(decl, ctx, models, where):
     return {"kind": "orbit", "panels": out, "outputs": list(decl.get("outputs", ["sigma"]))}
 
 
-def sweep_data(decl, ctx, models, where, points, orbits=True):
+def sweep_data(decl, ctx, models, where, points, orbits=True, names=None):
     from ..reading.modelfile.grammar import exact_number
     from .paper_figures import sweep
 
@@ -170,7 +170,12 @@ def sweep_data(decl, ctx, models, where, points, orbits=True):
         base = {k: v for k, v in {**decl.get("values", {}), **own}.items() if _has(ctx, name, k) and k != param}
         curves.append({**sweep(ctx, name, param, lo, hi, int(decl.get("points", points)), orbits, base=base),
                        "label": legend})
-    return {"kind": "sweep", "parameter": param, "curves": curves,
+    import sympy as sp
+
+    from .printing import paper_latex
+
+    spelled = paper_latex(ctx.notation.symbols.get(param, sp.Symbol(param)), names or {})
+    return {"kind": "sweep", "parameter": param, "parameter_latex": f"${spelled}$", "curves": curves,
             "outputs": list(decl.get("outputs", ["sigma"])), "log": bool(decl.get("log", lo > 0))}
 
 
@@ -195,7 +200,8 @@ def declared(paper, points=25, orbits=True):
         elif kind == "orbit":
             fn = lambda d=d, m=models, w=where: orbit_data(d, ctx, m, w)  # noqa: E731
         else:
-            fn = lambda d=d, m=models, w=where: sweep_data(d, ctx, m, w, points, orbits)  # noqa: E731
+            fn = lambda d=d, m=models, w=where: sweep_data(d, ctx, m, w, points, orbits,  # noqa: E731
+                                                           paper.latex_names())
         reg[fid] = (fn, CF.FIGURE[kind], CF.NUMBERS[kind], title)
     return reg
 
