@@ -11,8 +11,9 @@ key            meaning
 ``kind``       ``nyquist`` (each model's frequency response, the describing function's
                locus and the HB solutions), ``sweep`` (HB and orbit against ``over``),
                ``orbit`` (the periodic orbit's signals over two periods)
-``models``     the models compared: a name, or ``{ model, values, label }`` (values of
-               that model alone, the legend's label)
+``models``     the models compared: a name, or ``{ model, values, label, closed_form }``
+               (values of that model alone, the legend's label; ``closed_form = false``:
+               a sweep draws its numeric HB without deriving a closed form)
 ``values``     values for every model that has the parameter
 ``panels``     ``{ name = [v1, v2, ...] }``: one panel per value (nyquist, orbit)
 ``over``,      the swept parameter and its range (sweep; ``points``, default the
@@ -52,8 +53,10 @@ def _models(decl, ctx, where):
     for k, m in enumerate(got):
         if isinstance(m, str):
             m = {"model": m}
-        if not isinstance(m, dict) or not isinstance(m.get("model"), str) or set(m) - {"model", "values", "label"}:
+        if not isinstance(m, dict) or not isinstance(m.get("model"), str) or set(m) - {"model", "values", "label", "closed_form"}:
             _fail(f"{where}.models[{k}]", f"{m!r} is not a model name or a {{ model, values, label }} table")
+        if not isinstance(m.get("closed_form", True), bool):
+            _fail(f"{where}.models[{k}].closed_form", f"{m['closed_form']!r} is not true or false")
         if m["model"] not in ctx.models:
             _fail(f"{where}.models[{k}]", f"no model {m['model']!r} (models: {', '.join(ctx.models)})")
         vals = m.get("values", {})
@@ -164,11 +167,14 @@ def sweep_data(decl, ctx, models, where, points, orbits=True, names=None):
     if not lo < hi:
         _fail(f"{where}.range", "LO must be below HI")
     curves = []
-    for name, own, legend in models:
+    for k, (name, own, legend) in enumerate(models):
+        raw = decl["models"][k]
+        closed_form = raw.get("closed_form", True) if isinstance(raw, dict) else True
         if not _has(ctx, name, param):
             _fail(f"{where}.over", f"{param!r} is no parameter of model {name}")
         base = {k: v for k, v in {**decl.get("values", {}), **own}.items() if _has(ctx, name, k) and k != param}
-        curves.append({**sweep(ctx, name, param, lo, hi, int(decl.get("points", points)), orbits, base=base),
+        curves.append({**sweep(ctx, name, param, lo, hi, int(decl.get("points", points)), orbits, base=base,
+                               closed_form=closed_form),
                        "label": legend})
     import sympy as sp
 

@@ -215,11 +215,13 @@ def _orbit_values(pm):
             "amplitude_x": None if o.get("amplitude_x") is None else float(o["amplitude_x"])}
 
 
-def sweep(ctx, name, param, lo, hi, points, orbits=True, base=None):
+def sweep(ctx, name, param, lo, hi, points, orbits=True, base=None, closed_form=True):
     """HB (and orbit) frequency and amplitude of model ``name`` against ``param`` (the other
     parameters at their example values, or at ``base``, ``{name: exact text}``); the
-    amplitudes of ``x`` beside those of ``sigma`` where the model defines ``x``."""
-    closed = _closed(ctx.models[name])
+    amplitudes of ``x`` beside those of ``sigma`` where the model defines ``x``;
+    ``closed_form=False``: without the closed form (its derivation can take long where there
+    is none, a frequency equation of high degree in many parameters)."""
+    closed = _closed(ctx.models[name]) if closed_form else None
     rows, skipped = [], []
     for v in grid(lo, hi, points):
         text = f"{v.numerator}/{v.denominator}"
