@@ -233,8 +233,9 @@ def _numbers_text(t):
     rows = [(r["name"], n) for r in t["rows"] for n in r.get("numbers", ())]
     if not rows:
         return []
-    out = ["  each row's loops (HB at the row's values; exact orbit; event-driven simulation from the "
-           "paper's initial state):"]
+    sim = any("simulation" in n for _, n in rows)
+    out = ["  each row's loops (HB at the row's values; exact orbit"
+           + ("; event-driven simulation from the paper's initial state" if sim else "") + "):"]
     for name, n in rows:
         vals = ", ".join(f"{k}={v}" for k, v in n["values"].items())
         line = f"    {name} {n['model']} ({vals}): {_loop_text('HB', n['hb'])}; {_loop_text('orbit', n['orbit'])}"
