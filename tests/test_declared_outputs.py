@@ -287,6 +287,7 @@ def test_the_first_paper_declares_a_figure_for_every_figure_it_plots(first_figur
     labels = set(re.findall(r"\\label\{(fig:[^}]*)\}", tex.read_text()))
     # every figure of the paper but its block diagram of the loop
     assert labels - declared == {"fig:partially_closed_loop"}
+    assert "fig:remark2_region_map" in declared  # Remark 2's map, from its [[regions]] table
 
 
 def test_the_first_papers_nyquist_panels_hold_both_loops_hb(first_figures):
@@ -324,3 +325,45 @@ def test_table_explain_gives_the_setups_of_each_refuted_simulated_cell(capsys):
         assert found["hypotheses"], cid
         # every hypothesis listed reproduces the printed digits of its cell
         assert all(rounds_to(h["value"], refuted[cid]["printed"]) for h in found["hypotheses"])
+
+
+# --------------------------------------------------------------------------- a region figure
+
+
+def test_a_region_figure_draws_the_declared_map_and_every_proved_box_holds(tmp_path):
+    import sympy as sp
+
+    from dsm_symbolic.outputs.declared_figures import check, region_data
+    from dsm_symbolic.outputs.paper import Paper
+    from dsm_symbolic.reading.claimsfile.regions import region_named
+
+    st = ROOT / "examples/papers/super_twisting"
+    shutil.copytree(st, tmp_path, dirs_exist_ok=True)
+    decl = ('\n[[figures]]\nkind = "region"\nregion = "gains"\ndepth = 4\n'
+            'markers = [{ k1 = "2", k2 = "1", label = "a gain pair" }]\n')
+    (tmp_path / "claims.toml").write_text((tmp_path / "claims.toml").read_text() + decl)
+    paper = Paper(tmp_path / "paper.tex", tmp_path / "claims.toml")
+    ctx = paper.compiled()[1]
+    fid, kind, _, _ = check(paper.spec.figures[-1], ctx, 0)
+    assert (fid, kind) == ("fig:region-gains", "region")
+    data = region_data(paper.spec.figures[-1], ctx)
+    region = region_named(paper.spec, "gains", ctx.notation)
+    (k1, (x0, x1)), (k2, (y0, y1)) = region.box.items()
+    assert set(data["maps"]) == set(region.predicates) and data["markers"] == [(2.0, 1.0, "a gain pair")]
+    assert any(b[4] in ("true", "false") for m in data["maps"].values() for b in m["boxes"])
+    for name, m in data["maps"].items():
+        area = sum((b[1] - b[0]) * (b[3] - b[2]) for b in m["boxes"])
+        assert area == pytest.approx(float((x1 - x0) * (y1 - y0)), rel=1e-12)  # the boxes tile the box
+        for b in m["boxes"]:
+            if b[4] in ("true", "false"):  # a proved box: the predicate has that value at its centre
+                at = {k1: sp.Rational((b[0] + b[1]) / 2), k2: sp.Rational((b[2] + b[3]) / 2)}
+                assert bool(region.predicates[name].subs(at)) == (b[4] == "true"), (name, b)
+    assert cli.main(["figures", str(tmp_path / "paper.tex"), "--out", str(tmp_path / "fig"), "--only", fid,
+                     "--format", "png", "--quiet"]) == 0
+
+
+def test_a_region_figure_names_a_missing_region(tmp_path, capsys):
+    tex = _third_copy(tmp_path, '\n[[figures]]\nkind = "region"\nregion = "nope"\n')
+    assert cli.main(["figures", str(tex), "--out", str(tmp_path / "fig")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "region" in err, err

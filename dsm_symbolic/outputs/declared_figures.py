@@ -35,8 +35,11 @@ from fractions import Fraction
 
 from ..errors import DsmError
 
-KINDS = ("nyquist", "sweep", "orbit")
-KEYS = {"id", "kind", "models", "values", "panels", "over", "range", "points", "log", "outputs", "title"}
+KINDS = ("nyquist", "sweep", "orbit", "region")
+KEYS = {"id", "kind", "models", "values", "panels", "over", "range", "points", "log", "outputs", "title",
+        "region", "depth", "markers"}
+#: bisection depth of a region figure's map (sides of 2^-5 of the box: seconds, every box proved)
+REGION_DEPTH = 10
 OUTPUTS = ("sigma", "x")
 
 
@@ -92,6 +95,8 @@ def check(decl, ctx, k):
     kind = decl.get("kind")
     if kind not in KINDS:
         _fail(f"{where}.kind", f"{kind!r} is not one of {', '.join(KINDS)}")
+    if kind == "region":
+        return _check_region(decl, ctx, where), kind, [], where
     models = _models(decl, ctx, where)
     for key in ("values", "panels"):
         if not isinstance(decl.get(key, {}), dict):
@@ -112,6 +117,52 @@ def check(decl, ctx, k):
             _fail(f"{where}.range", "must be [LO, HI]")
     fid = decl.get("id") or f"fig:{kind}-{'-'.join(m for m, _, _ in models)}"
     return str(fid), kind, models, where
+
+
+def _check_region(decl, ctx, where):
+    """The id of a ``region`` figure: ``region`` names a ``[[regions]]`` table (read now, so a
+    bad one is an error before anything is drawn); ``depth`` 1..20; ``markers`` points of it."""
+    from ..reading.claimsfile.regions import region_named
+
+    if not isinstance(decl.get("region"), str):
+        _fail(f"{where}.region", "must name a [[regions]] table by its id")
+    region = region_named(ctx.spec, decl["region"], ctx.notation)
+    depth = decl.get("depth", REGION_DEPTH)
+    if isinstance(depth, bool) or not isinstance(depth, int) or not 1 <= depth <= 20:
+        _fail(f"{where}.depth", f"{depth!r} is not a depth from 1 to 20")
+    names = [s.name for s in region.box]
+    for k, m in enumerate(decl.get("markers", [])):
+        if not isinstance(m, dict) or set(m) - set(names) - {"label"} or set(names) - set(m):
+            _fail(f"{where}.markers[{k}]", f"{m!r} must give {' and '.join(names)} (and a label)")
+    return str(decl.get("id") or f"fig:region-{decl['region']}")
+
+
+def region_data(decl, ctx):
+    """The data of :func:`.figures.region_map_figure`: each predicate's map of the region's box
+    at ``depth``, boxes ``(x_lo, x_hi, y_lo, y_hi, status)`` in the box's order of parameters."""
+    from ..decision.prover.region import classify_region
+    from ..reading.claimsfile.regions import region_named
+    from ..reading.modelfile.grammar import exact_number
+    from .printing import paper_latex
+
+    region = region_named(ctx.spec, decl["region"], ctx.notation)
+    depth = decl.get("depth", REGION_DEPTH)
+    xs, ys = list(region.box)
+    maps = {}
+    for name, pred in region.predicates.items():
+        rm = classify_region(pred, region.box, depth=depth)
+        order = list(rm.variables)
+        ix, iy = (order.index(xs.name), order.index(ys.name)) if len(order) == 2 else (0, 1)
+        boxes = [(float(b[ix][0]), float(b[ix][1]), float(b[iy][0]), float(b[iy][1]), kind)
+                 for kind in ("true", "false", "undecided", "undefined") for b in getattr(rm, f"{kind}_boxes")]
+        maps[name] = {"boxes": boxes, "areas": {f"{k}_area": float(getattr(rm, f"{k}_area"))
+                                                for k in ("true", "false", "undecided", "undefined")}}
+    markers = [(float(exact_number(str(m[xs.name]), "marker")), float(exact_number(str(m[ys.name]), "marker")),
+                str(m.get("label", ""))) for m in decl.get("markers", [])]
+    names = {n: sy.latex[0] for n, sy in ctx.spec.symbols.items() if sy.latex}
+    return {"maps": maps, "markers": markers, "xlabel": f"${paper_latex(xs, names)}$",
+            "ylabel": f"${paper_latex(ys, names)}$", "what": region.statement or f"Region {decl['region']}",
+            "source": f"[[regions]] {decl['region']} of the claims file, classified at depth {depth}"}
 
 
 def _panels(decl):
@@ -201,6 +252,12 @@ def declared(paper, points=25, orbits=True):
         if fid in reg:
             _fail(f"{where}.id", f"{fid!r} is declared twice")
         title = str(d.get("title", f"{kind}: {', '.join(m for _, _, m in models)}"))
+        if kind == "region":
+            from .figures import region_map_figure, region_map_numbers
+
+            reg[fid] = (lambda d=d: region_data(d, ctx), region_map_figure, region_map_numbers,
+                        str(d.get("title", f"Region {d['region']}")))
+            continue
         if kind == "nyquist":
             fn = lambda d=d, m=models, w=where: nyquist_data(d, ctx, spec, m, w)  # noqa: E731
         elif kind == "orbit":
