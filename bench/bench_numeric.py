@@ -144,14 +144,16 @@ def bench_simulation(t_end=10.0):
 
 
 def bench_table():
-    from proofs.table import compute_table
+    from dsm_symbolic.outputs.paper import of_claims
+    from dsm_symbolic.outputs.paper_table import compute
+    from dsm_symbolic.reading.claimsfile.paper import for_paper
 
     with _Clock() as c:
-        compute_table()
+        compute(of_claims(for_paper(Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex")), explain=True)
     A, B, C, Cx = paper_loop("dynamic", tau=0.01)
     with _Clock() as c0:
         simulate(A, B, C, Cx, w0=paper_initial_state("dynamic", 0.1), t_end=10.0)
-    print(f"compute_table (Table I with the explanation search): {c.cpu:.2f} s CPU (wall {c.wall:.2f} s) "
+    print(f"dsm table --explain (Table I with the explanation search): {c.cpu:.2f} s CPU (wall {c.wall:.2f} s) "
           f"= {c.cpu / c0.cpu:.1f}x a 10 s event-driven run of the tau=0.01 DSM loop")
 
 

@@ -226,17 +226,3 @@ def test_a_copied_claims_file_names_a_claim_the_copy_does_not_hold(capsys, tmp_p
     code, doc, err = _check(capsys, tex, "--label", "eq:SMC_periodic_frequency")
     assert code == 2 and doc is None and len(err.strip().splitlines()) == 1
     assert "thm1:real-limit" in err and "into the real part of the limit" in err
-
-
-def test_a_claim_of_a_copy_refuses_the_context_of_another_paper(tmp_path):
-    """The claims compiled against a copy decide only in that copy's context: run with the
-    shipped paper's context, a claim is UNDECIDED naming both files, never decided there."""
-    from dsm_symbolic.verdicts import registry as C
-    from proofs import _context, load
-
-    tex = _copy(tmp_path, FIRST, *FALSE["first/hb frequency"][2:], claims_beside=False)
-    cid = "eq:SMC_periodic_frequency"
-    (mixed,) = C.run(load(tex), _context(), ids=[cid])
-    assert mixed.verdict.value == "UNDECIDED" and str(tex) in mixed.outcome.why
-    (own,) = C.run(load(tex), _context([tex]), ids=[cid])
-    assert own.outcome.verdict.value == "REFUTED" and own.source_file == str(tex)

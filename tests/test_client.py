@@ -34,7 +34,7 @@ def test_no_library_module_imports_the_first_paper_and_only_the_loader_imports_a
 
 def test_no_label_claim_id_or_anchor_of_the_first_paper_occurs_in_the_library():
     from proofs import load
-    from proofs.anchors import PAPER_ANCHORS
+    from _anchors import PAPER_ANCHORS
 
     reg = load()
     names = {c.id for c in reg} | {c.label for c in reg if c.label} | set(PAPER_ANCHORS)
@@ -47,15 +47,17 @@ def test_no_label_claim_id_or_anchor_of_the_first_paper_occurs_in_the_library():
     assert found == []
 
 
-def test_the_default_client_is_the_first_paper_with_every_piece():
+def test_the_default_client_is_the_first_paper_through_its_claims_file():
     cl = CL.default_client()
     assert cl.name == "proofs" and cl.source == "proofs/paper/paper.tex"
-    for piece in ("registry", "context", "loops", "table", "table_data", "table_layout", "table_html",
-                  "region", "figures", "coq_items"):
-        assert callable(cl.need(piece)) or piece == "loops", piece
+    for piece in ("registry", "context", "loops", "latex_names"):
+        assert cl.need(piece) is not None, piece
+    # nothing else: its table, figures, region map and Coq lemmas are the claims file's, made
+    # by the generic commands from the paper (dsm table|figures|region|coq PAPER)
+    for piece in ("table", "table_data", "table_layout", "table_html", "region", "figures",
+                  "coq_items", "explain", "python_ids"):
+        assert getattr(cl, piece) is None, piece
     assert len(cl.registry()) == 75
-    preds, box = cl.region()
-    assert set(preds) == {"hurwitz", "sigma_lower", "x_lower"} and len(box) == 2
 
 
 def test_a_missing_client_module_is_an_error_naming_it(monkeypatch, capsys):

@@ -60,17 +60,12 @@ def test_dsm_report_writes_html_and_markdown(tmp_path, results_file, capsys):
 
 
 def test_dsm_figures_makes_the_chosen_figure(tmp_path, capsys, monkeypatch):
-    from proofs import figdata
-
-    # without results/region_map.json the map is computed; coarser here than dsm figures' default
-    monkeypatch.setattr(figdata, "REGION_MAP", tmp_path / "absent.json")
-    monkeypatch.setattr(figdata, "COARSE_DEPTH", 6)
+    # a figure the first paper's claims file declares ([[figures]]: its Remark 2 region map)
     assert cli.main(["figures", "proofs/paper/paper.tex", "--out", str(tmp_path), "--only", "fig:remark2_region_map",
                      "--json"]) == 0
     man = json.loads(capsys.readouterr().out)
     assert [m["id"] for m in man] == ["fig:remark2_region_map"]
     assert (tmp_path / "remark2_region_map.png").exists() and (tmp_path / "remark2_region_map.svg").exists()
-    assert "computed for this figure" in man[0]["caption"] and man[0]["numbers"]["hurwitz"]["boxes"]["true"] > 0
 
 
 def test_a_claim_added_to_proofs_appears_in_the_json_the_export_and_the_report(tmp_path, monkeypatch, capsys):

@@ -21,13 +21,12 @@ IDS = ("eq:SMC_control_law", "eq:SMC_SOL_partially_closed_loop", "eq:SMC_SOL_tra
 
 @pytest.fixture(scope="module")
 def entries():
-    from proofs import load
+    from proofs import _context, load
 
-    from proofs.context import PaperContext as Context
     from dsm_symbolic.errors import DsmError
 
     try:
-        ctx = Context()
+        ctx = _context()
     except (DsmError, ImportError) as exc:
         msg = f"SKIPPED LOUDLY: the paper's displays are not readable here: {exc}"
         sys.stderr.write(msg + "\n")

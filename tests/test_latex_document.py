@@ -8,7 +8,7 @@ import sympy as sp
 
 from dsm_symbolic.errors import LabelNotFound, ParseError
 from dsm_symbolic.reading.latex.document import LatexDocument, read_rational
-from proofs.anchors import PAPER_ANCHORS
+from _anchors import PAPER_ANCHORS
 from proofs.notation import NOTATION
 
 ROOT = Path(__file__).resolve().parents[1]

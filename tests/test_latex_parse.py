@@ -9,7 +9,7 @@ from dsm_symbolic.reading.latex import document as LD
 from dsm_symbolic.reading.latex import convert as LC
 from dsm_symbolic.errors import LabelNotFound, ParseError
 from proofs import symbols as S
-from proofs.anchors import PAPER_ANCHORS
+from _anchors import PAPER_ANCHORS
 from proofs.notation import NOTATION
 
 

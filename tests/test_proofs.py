@@ -9,8 +9,7 @@ import pytest
 
 from dsm_symbolic.verdicts import registry as C
 from dsm_symbolic.verdicts.registry import REFUTED, UNDECIDED, VERIFIED
-from proofs.context import PaperContext as Context
-from proofs import load
+from proofs import _context, load
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED_PAPER = ROOT / "proofs" / "paper" / "paper.tex"
@@ -77,7 +76,7 @@ def _run_mutated_claims_file(tmp_path, old, new, cid):
     tex = tmp_path / "paper.tex"
     tex.write_text(text.replace(old, new, 1))
     # lazily: only the claim under test is read from the mutated paper
-    reg, ctx = compile_file(tex, CLAIMS_TOML, external=[c.id for c in load()], lazy=True)
+    reg, ctx = compile_file(tex, CLAIMS_TOML, lazy=True)
     return C.run(reg, ctx, ids=[cid])
 
 
@@ -148,7 +147,7 @@ def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path, capsys):
 
 
 def test_two_processes_give_the_same_verdicts_as_one(results):
-    par = {r.claim.id: r for r in C.run_parallel(load(), Context, workers=2)}
+    par = {r.claim.id: r for r in C.run_parallel(load(), _context, workers=2)}
     assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in results.items()}
 
 
@@ -157,9 +156,8 @@ def test_claims_read_lazily_by_two_processes_show_the_latex_one_process_shows(re
     from proofs import CLAIMS_TOML, PAPER_TEX
 
     ids = ["eq:DF_sign", "eq:DSM_SOL_transfer function", "eq:DSM_SOL_transferfunction_x", "thm1:imag-limit"]
-    external = [c.id for c in load()]
     one = {i: results[i] for i in ids}  # every claim read and decided in this process
-    reg2, ctx2 = compile_file(PAPER_TEX, CLAIMS_TOML, external=external, lazy=True)
+    reg2, ctx2 = compile_file(PAPER_TEX, CLAIMS_TOML, lazy=True)
     assert not set(ids) & set(ctx2.latex)  # nothing read yet
     par = {r.claim.id: r for r in C.run_parallel(reg2, lambda: ctx2, ids=ids, workers=2)}
     assert set(ids) - set(ctx2.latex), "the forked process read none of the claims"
@@ -185,20 +183,21 @@ def test_merging_registries_keeps_the_given_order_and_refuses_duplicate_or_lost_
         a.merged(a)
 
 
-def test_the_papers_registry_holds_its_claims_file_and_its_python_claims_once_in_paper_order():
-    from proofs import claims_file
-    from proofs.order import ORDER
+def test_the_papers_registry_is_its_claims_file_in_the_files_order():
+    import tomllib
+
+    from proofs import CLAIMS_TOML
 
     reg = load()
-    from_file = {c.id for c in claims_file()[0]}
-    assert [c.id for c in reg] == list(ORDER) and len(reg) == 75
-    assert {"eq:SMC_SOL_transfer_function", "eq:DF_sign", "table1:ssm-0.01:sigma-hb", "table1:dsm-0.1:x-sim"} <= from_file
+    spec = tomllib.loads(CLAIMS_TOML.read_text())
+    assert "python" not in spec["paper"] and "python_claims" not in spec["paper"]
+    assert len(reg) == 75
+    assert {"eq:SMC_SOL_transfer_function", "eq:DF_sign", "table1:ssm-0.01:sigma-hb", "table1:dsm-0.1:x-sim",
+            "eq:system", "example:stability", "remark2:hb-polynomial"} <= {c.id for c in reg}
     # three table claims share the prefix table1, each cell with its own dependencies and reason
     assert reg["table1:dsm-0.1:x-hb"].depends_on == ("eq:DSM_magnitude_sigma", "eq:DSM_magnitude_x")
     assert reg["table1:ssm-0.1:x-sim"].depends_on == ()
     assert reg["table1:ssm-0.1:sigma-hb"].reason.startswith("limit/SSM formula")
-    python = {c.id for c in __import__("proofs").REGISTRY}
-    assert python.isdisjoint(from_file) and python | from_file == set(ORDER)
 
 
 def test_a_wrong_sign_in_the_final_row_of_theorem_1s_chain_is_refuted_at_that_step(tmp_path):

@@ -6,6 +6,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
+import sympy as sp
 
 from dsm_symbolic.cli import main
 
@@ -143,18 +144,14 @@ def test_a_paper_without_claims_file_or_an_unknown_region_is_one_line(tmp_path, 
 
 
 def test_the_first_papers_remark2_map_is_declared_in_its_claims_file():
-    # the predicates and the box read from proofs/paper/claims.toml are, expression for
-    # expression, the ones proofs/remark2.py derives from the loop (so the map is the same)
+    # its predicates and box, read from proofs/paper/claims.toml: the Hurwitz conditions and the
+    # two amplitude comparisons over (f~, alpha)
     from dsm_symbolic.commands.region import paper_region
-    from proofs.context import PaperContext
-    from proofs.remark2 import DOMAIN, predicates
 
     r = paper_region(FIRST)
-    assert r.id == "remark2" and r.box == dict(DOMAIN)
-    derived = predicates(PaperContext.__new__(PaperContext))
-    assert set(r.predicates) == set(derived)
-    for name, p in derived.items():
-        assert r.predicates[name] == p, name
+    assert r.id == "remark2" and [s.name for s in r.box] == ["ftilde", "alpha"]
+    assert set(r.predicates) == {"hurwitz", "sigma_lower", "x_lower"}
+    assert all(isinstance(p, sp.Basic) and p.free_symbols <= set(r.box) for p in r.predicates.values())
 
 
 def test_region_and_explain_import_no_python_the_claims_file_names(tmp_path, monkeypatch, capsys):

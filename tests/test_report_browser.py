@@ -6,7 +6,6 @@ import sys
 
 import pytest
 
-from proofs import figdata
 from dsm_symbolic.outputs import report as R
 from dsm_symbolic.outputs.browser import find_chromium, load_page
 from dsm_symbolic.outputs.figures import write_all
@@ -33,10 +32,8 @@ def _region_map():
 def loaded(tmp_path_factory):
     exe = _chromium()
     d = tmp_path_factory.mktemp("report")
-    figs = write_all(d / "figures", only=["fig:remark2_region_map", "fig:amplitude_vs_tau"],
-                     sources={"fig:remark2_region_map": _region_map,
-                              "fig:amplitude_vs_tau": lambda: figdata.amplitudes_vs_tau([0.003, 0.03, 0.3])},
-                     formats=("png", "svg"))
+    figs = write_all(d / "figures", only=["fig:remark2_region_map"],
+                     sources={"fig:remark2_region_map": _region_map}, formats=("png", "svg"))
     entries = entries_from_results(sample_results(extra=True))
     html_path, _ = R.write(entries, d / "report.html", figures=figs, source="sample")
     return load_page(html_path, exe=exe), entries, figs

@@ -9,7 +9,6 @@ import sympy as sp
 from dsm_symbolic.verdicts.registry import to_json
 from dsm_symbolic.outputs import report as R
 from dsm_symbolic.outputs import report_sides as RS
-from dsm_symbolic.outputs import report_table as RT
 from dsm_symbolic.outputs.mathml import normalize_tex, tex_to_mathml
 from _samples import sample_results
 from dsm_symbolic.outputs.source import entries_from_json, entries_from_results
@@ -66,37 +65,6 @@ def test_methods_certificates_and_dependencies_are_shown(entries, page):
     for e in entries:
         assert RS._e(e.method) in page
     assert "Rests on" not in page or "href='#claim-" in page
-
-
-def test_table_one_has_every_column_from_the_table_claims():
-    from dsm_symbolic.verdicts.registry import VERIFIED, Outcome, Registry, run
-
-    reg = Registry()
-    for sc in ("ssm-0.01", "dsm-0.1"):
-        for col in ("sigma-hb", "sigma-sim", "x-hb", "x-sim"):
-            @reg.claim(f"table1:{sc}:{col}", section="V", where="Table I", kind="numeric",
-                       statement="cell", expected=VERIFIED, reason="r")
-            def _(ctx, sc=sc):
-                return Outcome(VERIFIED, "arb enclosure", sp.Rational("0.0064"), 2 / (100 * sp.pi))
-
-    class Ctx:
-        def paper_latex(self, label):
-            return None
-
-    es = entries_from_results(run(reg, Ctx()))
-    from proofs.table import report_layout
-
-    layout = report_layout()
-    rows = RT.table_one(es, layout)
-    assert [t for t, _ in rows] == ["SSM, τ = 0.01 s", "DSM, τ = 0.1 s"]
-    for _, cells in rows:
-        assert set(cells) == {"sigma-hb", "sigma-sim", "x-hb", "x-sim"}
-        assert cells["sigma-hb"]["printed"] == "0.0064"
-        assert cells["sigma-hb"]["value"] == "0.0063662"  # 2/(100 pi), 6 digits
-    html_ = R.render_html(es, layout=layout)
-    head = html_[html_.index("id='table-one'"):html_.index("</thead>", html_.index("id='table-one'"))]
-    for title in ("σ̂ HB", "σ̂ Sim.", "x̂ HB", "x̂ Sim."):
-        assert f"{title} printed" in head and f"{title} derived" in head
 
 
 def test_a_computed_table_is_shown_with_all_its_columns(entries):

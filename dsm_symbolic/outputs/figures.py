@@ -241,7 +241,7 @@ def region_map_figure(data):
              "undefined": {"facecolor": "white", "hatch": "....", "edgecolor": "0.6"}}
     if data is None or not data.get("maps"):
         # a figure is drawn from a computed map, never a placeholder: the client's data
-        # function computes one when no file holds it (e.g. proofs.figdata.region_map)
+        # function computes one when no file holds it (a declared region figure)
         raise ValueError("region_map_figure: no region map given (compute one with dsm region)")
     names = data.get("names", {})
     maps = data["maps"]

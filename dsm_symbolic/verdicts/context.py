@@ -3,7 +3,7 @@
 :class:`PaperSource` reads one or more LaTeX files of a paper (with its notation and its anchors);
 :class:`Context` holds the source and memoises derived quantities.  A paper subclasses
 :class:`Context` with its own derived quantities, computed lazily from its composed models, never
-typed in (the first paper's is ``proofs.context.PaperContext``).
+typed in (a claims file's is built by ``dsm_symbolic.reading.claimsfile.build.compile_file``).
 """
 
 from __future__ import annotations

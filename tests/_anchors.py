@@ -1,7 +1,8 @@
-"""Where the first paper's unlabeled claims sit in its full LaTeX (``proofs/paper/paper.tex``).
+"""Anchors into the first paper's full LaTeX (``proofs/paper/paper.tex``), for the tests of the anchor
+mechanism and of the reader on its displays.
 
-The paper has no markers: each unlabeled claim the Python claims read has an anchor here (see
-:mod:`dsm_symbolic.reading.latex.anchors` for the kinds) that finds its math in the original text.
+Each finds an unlabelled display or inline math of the paper as written (see
+:mod:`dsm_symbolic.reading.latex.anchors` for the kinds).
 """
 
 from dsm_symbolic.reading.latex.anchors import after as _after
