@@ -57,7 +57,8 @@ def _decide(capsys, tmp_path, cid, paper=(), claims=()):
 
 def test_the_moved_claims_are_verified_and_are_no_python(capsys, tmp_path):
     text = (FIRST / "claims.toml").read_text()
-    python = text.split("python_claims = [", 1)[1].split("]", 1)[0]
+    assert "python_claims" not in text and "python =" not in text  # the file names no Python
+    python = ""
     for cid in ("example:f", "example:stability", "thm1:limit-unreachable", "remark1:unscaled-limit",
                 "remark2:hb-polynomial", "hb:convention"):
         assert f'"{cid}"' not in python

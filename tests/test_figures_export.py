@@ -30,6 +30,10 @@ def _boxes():
             "source": "test"}
 
 
+#: a registry of one figure: the region map drawn from the boxes above
+REGION = {"fig:remark2_region_map": (_boxes, F.region_map_figure, lambda data: {}, "Region map")}
+
+
 def test_the_region_map_shows_proved_true_false_and_undecided_boxes_apart():
     fig, caption = F.region_map_figure(_boxes())
     ax = fig.axes[0]
@@ -49,7 +53,7 @@ def test_an_unknown_figure_id_is_a_one_line_error(tmp_path):
 
 def test_the_figure_files_are_byte_for_byte_reproducible(tmp_path):
     for d in (tmp_path / "a", tmp_path / "b"):
-        F.write_all(d, only=["fig:remark2_region_map"], sources={"fig:remark2_region_map": _boxes})
+        F.write_all(d, figures=REGION)
     for ext in ("svg", "png"):
         a = (tmp_path / "a" / f"remark2_region_map.{ext}").read_bytes()
         b = (tmp_path / "b" / f"remark2_region_map.{ext}").read_bytes()

@@ -51,21 +51,16 @@ def test_simulate_json_has_the_measured_amplitudes(capsys):
     assert rc == 0 and e["amplitude_sigma"] > d["amplitude_sigma"]
 
 
-def test_table_text_and_json(capsys, monkeypatch):
-    # both outputs are written from one computation of the table (the second command would
-    # recompute the same deterministic table): the text and the JSON paths of `dsm table` run
-    import dataclasses
-    import functools
-
-    from dsm_symbolic.verdicts import client as CL
-
-    once = dataclasses.replace(CL.default_client(), table=functools.cache(CL.default_client().table))
-    monkeypatch.setattr(CL, "default_client", lambda: once)
+def test_table_text_and_json(capsys):
+    # the first paper's Table I from its claims file, as text and as JSON: the printed cells
+    # against the recomputed ones, and the reading of g the simulated cells support
     assert main(["table", "proofs/paper/paper.tex"]) == 0
     text = capsys.readouterr().out
-    assert "supported" in text and "ssm-0.01" in text
+    assert "supported" in text and "ssm-0.01" in text and "16 cells, 16 as expected" in text
     rc, d = _json(capsys, ["table", "proofs/paper/paper.tex"])
-    assert rc == 0 and d["supported_reading"] == "g=39.6"
+    assert rc == 0 and d["cells"] == d["as_expected"] == 16
+    (supported,) = [r for r in d["readings"]["g"] if r["supported"]]
+    assert supported["value"] == "39.6"
 
 
 @pytest.mark.parametrize("argv,match", [

@@ -8,7 +8,7 @@ import pytest
 
 from dsm_symbolic.outputs import report as R
 from dsm_symbolic.outputs.browser import find_chromium, load_page
-from dsm_symbolic.outputs.figures import write_all
+from dsm_symbolic.outputs.figures import region_map_figure, write_all
 from _samples import sample_results
 from dsm_symbolic.outputs.source import entries_from_results
 
@@ -32,8 +32,9 @@ def _region_map():
 def loaded(tmp_path_factory):
     exe = _chromium()
     d = tmp_path_factory.mktemp("report")
-    figs = write_all(d / "figures", only=["fig:remark2_region_map"],
-                     sources={"fig:remark2_region_map": _region_map}, formats=("png", "svg"))
+    figs = write_all(d / "figures", formats=("png", "svg"),
+                     figures={"fig:remark2_region_map": (_region_map, region_map_figure, lambda data: {},
+                                                         "Region map")})
     entries = entries_from_results(sample_results(extra=True))
     html_path, _ = R.write(entries, d / "report.html", figures=figs, source="sample")
     return load_page(html_path, exe=exe), entries, figs

@@ -347,10 +347,12 @@ def _save(fig, out_dir, stem, formats):
 
 
 def default_figures():
-    """The default client's figures: ``{id: (data(), figure(data), numbers(data), title)}``."""
+    """The default client's figures, ``{id: (data(), figure(data), numbers(data), title)}``;
+    none when it has none (a paper's figures are its claims file's: ``dsm figures PAPER``)."""
     from ..verdicts.client import default_client
 
-    return default_client().need("figures")()
+    figures = default_client().figures
+    return figures() if figures is not None else {}
 
 
 def write_all(out_dir, *, only=None, formats=("png", "svg"), progress=None, sources=None, figures=None):

@@ -93,11 +93,19 @@ def _printed(ctx, label, rel):
     """Is ``rel`` one of the order relations printed in the display ``label``?"""
     from ..context import canon as _canon
 
-    def canon(e):
-        return _canon(e, getattr(ctx.paper, "notation", None))
+    if getattr(ctx, "paper", None) is not None:  # a client's context: its paper's notation
+        doc = ctx.paper
+
+        def canon(e):
+            return _canon(e, getattr(ctx.paper, "notation", None))
+    else:  # a claims file's: its document, the names compared without their assumptions
+        doc = getattr(ctx, "doc", None)
+
+        def canon(e):
+            return e.xreplace({s: sp.Symbol(s.name) for s in e.free_symbols}) if isinstance(e, sp.Basic) else e
 
     try:
-        disp = ctx.paper.display(label)
+        disp = doc.display(label)
         chains = list(disp.row_chains()) + list(disp.chains())
     except Exception:  # noqa: BLE001 - a display we cannot read holds no printed relation
         return False
