@@ -225,7 +225,7 @@ def _results(paper):
         ch = item.chain
         if ch is None:
             continue
-        skip_first = _defines(item, ch)
+        skip_first = _defines(item, ch) or item.extremum  # (a condition of an extremum fixes nothing)
         for k, rel in enumerate(ch.relations):
             if rel not in ("=", ":=") or (k == 0 and skip_first):
                 continue
@@ -280,7 +280,7 @@ def _item_steps(item, paper, defs, results, made, where):
                         reason=f"definition of the function {name}({', '.join(p.name for p in params)}) "
                         f"= {sp.sstr(body)}, applied in the rest of the paper", method="function definition"))
         first = 1
-    elif _defines(item, ch, defs):
+    elif _defines(item, ch, defs) and not _checkable_value(ch, defs, where["stated"]):
         sym, value_raw = ch.parts[0], ch.parts[1]
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
@@ -308,7 +308,7 @@ def _item_steps(item, paper, defs, results, made, where):
     ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
-           "defs": defs, "stated": where["stated"], "all_facts": where["facts"], "imag": paper.imag}
+           "defs": defs, "stated": RS.in_force(where["stated"], defs), "all_facts": where["facts"], "imag": paper.imag}
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         try:
@@ -375,7 +375,7 @@ def _applied_keys(funcs):
 def _defines(item, ch, defs=()):
     """Is the chain's first step a definition of a plain name (or a new value for a name that
     has one: "now take $n = 3$")?"""
-    if not ch.relations or ch.relations[0] not in (":=", "=") or 0 in ch.part_limits:
+    if not ch.relations or ch.relations[0] not in (":=", "=") or 0 in ch.part_limits or item.extremum:
         return False
     if not isinstance(ch.parts[0], sp.Symbol) or "(" in R.part_latex(ch, 0):
         return False
@@ -383,6 +383,15 @@ def _defines(item, ch, defs=()):
         return False  # a = b between two names says nothing definite
     return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining) \
         or (ch.parts[0] in defs and not item.restated)
+
+
+def _checkable_value(ch, defs, stated):
+    """Is the chain's first step a number for a name the paper derived before, which the values
+    in force determine (``A_0 = 4\\alpha k/\\pi`` earlier, then "with the amplitude $A_0 =
+    0.0347$")?  Then it is a value to check, not a definition."""
+    value = ch.parts[1] if len(ch.parts) > 1 else None
+    return isinstance(value, sp.Expr) and value.is_number and RS.derived_number(
+        ch.parts[0], RS.in_force(stated, defs), lambda e: _subs(e, defs))
 
 
 def _subs(e, defs):
@@ -437,6 +446,10 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     lim = k in ch.part_limits or k + 1 in ch.part_limits
     if rel in _NOT_READ:
         v = J.nc(_NOT_READ[rel])
+    elif k == 0 and rel == "=" and ctx["item"].extremum:
+        return Step(**step, verdict=NOT_CHECKABLE, method="extremum condition",
+                    reason="where the prose says an extremum is attained: a condition of the extremum "
+                    "(lint does not decide extrema), neither a definition nor a value of the name")
     elif lim:
         lctx = dict(ctx, derivation=False, known={}, constant_side=False)
         v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \

@@ -111,6 +111,7 @@ class Item:
     posed: bool = False       # the prose poses it as an equation to solve ("requires")
     restated: bool = False    # the prose states a value as a result ("numerically", "is", "gives")
     posing: bool = False      # right after a defining word ("with $a > b$"): a condition posed
+    extremum: bool = False    # where the prose says an extremum is attained ("is largest when")
 
 
 @dataclass
@@ -296,7 +297,7 @@ def read_paper(path) -> Paper:
                      no_refute=where.contradiction.find(off), solving=S.solving(prose),
                      derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
                      posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
-                     posing=_posing(prose),
+                     posing=_posing(prose), extremum=bool(RL.EXTREMUM.search(prose)),
                      table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)

@@ -32,6 +32,8 @@ def record(results, step, item, refuted=False):
     as a definition (``\\omega_{p} = 1/\\tau`` with no prose announcing a result), is a result
     too where no part of it may be misread."""
     ch = item.chain
+    if step.method == "extremum condition":
+        return  # ("largest when $x = y$": where an extremum is, not a value of x)
     if ch is not None and step.method == "definition" and ch.relations[0] == "=":
         value = ch.parts[1]
         if isinstance(value, sp.Expr) and value.is_number and not value.is_Rational:
@@ -47,6 +49,31 @@ def record(results, step, item, refuted=False):
     if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
             and name not in value.free_symbols:
         results.setdefault(name, []).append((value, item.line, step.latex))
+
+
+def in_force(results, defs):
+    """``results`` without those a later definition replaces: a name given a value (``we now
+    take $\\varepsilon = 0.005$``) after a result for it was stated has that value from there on
+    (``defs``: Symbol -> Definition in force, with its line)."""
+    if not defs:
+        return results
+    out = {}
+    for name, got in results.items():
+        d = defs.get(name)
+        kept = got if d is None else [r for r in got if r[1] > d.line]
+        if kept:
+            out[name] = kept
+    return out
+
+
+def derived_number(name, results, subs):
+    """Does a result the paper stated for ``name`` give it a number where the definitions in
+    force (``subs``) are substituted?  Then a number printed for it ("with the amplitude $A_0 =
+    0.0347$") is a value to check, not one chosen."""
+    if name not in results:
+        return False
+    (value,), _ = substituted([name], results, subs)
+    return isinstance(value, sp.Expr) and not value.free_symbols
 
 
 def substituted(exprs, results, subs, which=-1):

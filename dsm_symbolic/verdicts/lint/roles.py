@@ -40,6 +40,16 @@ _NAME = r"\s*(?:\\(?:hat|tilde|bar|dot)\s*)?\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?
 _NAME_EQ = re.compile("^" + _NAME + r"\s*=")
 _CONTROL_LAW = re.compile("^" + _NAME + r"\s*(?:\(\s*t\s*\))?\s*&?=.*\\(?:sign|sgn|operatorname\s*\{\s*(?:sign|sgn)\s*\})"
                           r"(?![A-Za-z])", re.S)
+#: prose that says where an extremum is attained ("is largest when", "is attained at", "has its
+#: minimum for"): the equation after it is a condition of the extremum, neither a definition
+#: nor a value of the name
+EXTREMUM = re.compile(
+    r"\b(?:(?:is|are|becomes?|gets?)\s+(?:the\s+|at\s+its\s+)?(?:largest|smallest|greatest|least|highest|lowest|"
+    r"maximal|minimal|maximum|minimum|optimal|extremal|maximi[sz]ed|minimi[sz]ed|stationary)|"
+    r"(?:attains?|reach(?:es)?|has|takes?|assumes?)\s+(?:its|a|the)\s+(?:\w+\s+)?"
+    r"(?:maximum|minimum|peak|extremum|optimum|largest|smallest|greatest|least)|"
+    r"(?:attained|achieved|maximi[sz]ed|minimi[sz]ed|maximi[sz]ing|minimi[sz]ing))\b"
+    r"[^.;]*?\b(?:when|at|for|where|if|with|by)\b[^.;]*$", re.I)
 #: prose that poses an equation to be solved for the quantities in it
 POSED = re.compile(r"\b(?:requires?|required|must satisfy|satisf(?:y|ies)|solves?)\b[\s,:$\\(]*$", re.I)
 _DERIVATIVE = re.compile(r"\\d?dot(?![A-Za-z])")
@@ -52,6 +62,8 @@ def role(step, item, first, seen):
     """The role of ``step`` (``first``: is it the chain's first relation?); ``seen`` collects
     the names that already had an equation, in file order."""
     reason = step.reason
+    if step.method == "extremum condition":
+        return ""  # where an extremum is attained: a claim lint does not decide
     if step.method == "definition" or reason.startswith("definition of"):
         return DEFINITION
     if item.fact or reason.startswith(("a condition on one name", "a sign condition")):

@@ -1,0 +1,124 @@
+"""dsm lint and the prose around an equation: where an extremum is attained ("is largest when
+$a = b$") is a condition, neither a definition nor a result; a definition made after a result
+for the same name replaces it; a number printed for a name the paper derived, which the values
+in force determine, is a value to check ("with the amplitude $A_0 = 0.0347$")."""
+
+from __future__ import annotations
+
+import pytest
+
+from dsm_symbolic.verdicts.lint import NOT_CHECKABLE, REFUTED, VERIFIED
+
+from _lint import lint_text, show
+
+
+def step(rep, piece):
+    got = [s for s in rep.steps if piece in s.latex]
+    assert got, show(rep)
+    return got[-1]
+
+
+_GAIN = r"""\section{Analysis}
+Throughout, $a, b > 0$. At the crossing
+\begin{equation}
+  (1 + a/b)(1 + b/a) = \frac{a + b}{b}\cdot\frac{a + b}{a} = \frac{%s}{a b} .
+\end{equation}
+The gain $g = \frac{2ab}{a^2 + b^2}$ is largest when the two are equal, $a = b$.
+
+\section{Example}
+Take $a = 0.5$ and $b = 2$. The gain is then $g = %s$.
+"""
+
+
+@pytest.mark.parametrize("num", ["(a + b)^2", "a^2 + 2ab + b^2", "b^2 + 2 a b + a^2"])
+def test_an_extremum_condition_neither_fixes_a_name_nor_crosses_into_the_next_section(tmp_path, num):
+    rep = lint_text(tmp_path, _GAIN % (num, "0.4706"))
+    cond = step(rep, "a = b")
+    assert cond.verdict == NOT_CHECKABLE and cond.method == "extremum condition", show(rep)
+    assert cond.role != "definition"
+    assert step(rep, "\\cdot").verdict == VERIFIED, show(rep)
+    # 2ab/(a^2 + b^2) at a = 1/2, b = 2 is 8/17 = 0.470588..., not the 1 of a = b
+    value = step(rep, "g = 0.4706")
+    assert value.verdict == VERIFIED and "rounds to" in value.reason, show(rep)
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+
+
+@pytest.mark.parametrize("num", ["a^2 + b^2", "(a + b)^2 - ab"])
+def test_a_wrong_step_beside_an_extremum_condition_is_refuted(tmp_path, num):
+    # (a + b)/b * (a + b)/a = (a + b)^2/(ab): the cross term dropped is wrong for every a, b > 0;
+    # before, "a = b" was read as an equation fixing b, which left the step unchecked
+    rep = lint_text(tmp_path, _GAIN % (num, "0.4706"))
+    bad = [s for s in rep.steps if s.verdict == REFUTED]
+    assert len(bad) == 1 and "\\cdot" in bad[0].latex, show(rep)
+
+
+@pytest.mark.parametrize("value", ["0.48", "1"])
+def test_a_wrong_value_after_an_extremum_condition_is_not_verified(tmp_path, value):
+    rep = lint_text(tmp_path, _GAIN % ("(a + b)^2", value))
+    got = step(rep, f"g = {value}")
+    assert got.verdict == NOT_CHECKABLE and "does not follow" in got.reason, show(rep)
+
+
+@pytest.mark.parametrize("prose", [r"its maximum is attained at", r"it attains its maximum for",
+                                   r"is maximised by"])
+def test_other_wordings_of_an_extremum_are_conditions(tmp_path, prose):
+    body = (r"Let $a > 0$. The function $h = a x - x^2$ is concave in $x$ and " + prose
+            + r" $x = a/2$. Hence $h = a^2/4 + 1$ there.")
+    rep = lint_text(tmp_path, body)
+    cond = step(rep, "x = a/2")
+    assert cond.method == "extremum condition" and cond.role != "definition", show(rep)
+
+
+def test_a_defining_sentence_without_an_extremum_still_defines(tmp_path):
+    rep = lint_text(tmp_path, r"For $K = 1$ and $\tau = 0.02$ the product is $K\tau = 0.02$.")
+    assert step(rep, "K = 1").method == "definition"
+    assert step(rep, "K\\tau = 0.02").verdict == VERIFIED, show(rep)
+
+
+_NEWER = r"""\section{Model}
+Let $c > 0$. The balance gives $x = c^2$ and the output $y = \frac{x}{1 + x}$.
+
+\section{Example}
+Take $x = 3$. The output is $y = %s$.
+"""
+
+
+@pytest.mark.parametrize("value,verdict", [("0.75", VERIFIED), ("3/4", VERIFIED), ("0.71", NOT_CHECKABLE)])
+def test_a_definition_after_a_result_for_the_same_name_replaces_it(tmp_path, value, verdict):
+    # y = x/(1 + x) at the x = 3 given in the example, not at the earlier x = c^2
+    rep = lint_text(tmp_path, _NEWER % value)
+    assert step(rep, "x = 3").method == "definition", show(rep)
+    got = step(rep, f"y = {value}")
+    assert got.verdict == verdict, show(rep)
+
+
+_DERIVED = r"""\section{Relay}
+Let $k, T > 0$. The balance gives the amplitude
+\begin{equation}
+  A_0 = \frac{4 k T}{\pi} .
+\end{equation}
+
+\section{Example}
+Take $k = 4$ and $T = 0.05$. The relay chatters with the amplitude $A_0 = %s$ and with the gain $g = 2$;
+then $A_0 g = %s$.
+"""
+
+
+@pytest.mark.parametrize("value", ["0.2546", r"\num{2.546e-1}", r"2.546\cdot10^{-1}"])
+def test_a_number_for_a_derived_name_after_with_is_a_value_to_check(tmp_path, value):
+    # 4 * 4 * 0.05 / pi = 0.8/pi = 0.254647...
+    rep = lint_text(tmp_path, _DERIVED % (value, "0.5093"))
+    got = step(rep, "A_0 = ")
+    assert got.verdict == VERIFIED and got.method != "definition", show(rep)
+    assert got.role == "", show(rep)
+    assert step(rep, "g = 2").method == "definition", show(rep)  # g was never derived: chosen
+
+
+@pytest.mark.parametrize("value", ["0.2564", "0.35"])
+def test_a_wrong_number_for_a_derived_name_is_not_verified_nor_used(tmp_path, value):
+    rep = lint_text(tmp_path, _DERIVED % (value, "0.5093"))
+    got = step(rep, "A_0 = ")
+    assert got.verdict == NOT_CHECKABLE and "does not follow" in got.reason, show(rep)
+    # the later step uses the derived A_0 (0.8/pi times 2), never the printed wrong value
+    assert step(rep, "A_0 g").verdict == VERIFIED, show(rep)
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
