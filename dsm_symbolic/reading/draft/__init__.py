@@ -63,9 +63,11 @@ def draft_file(path, *, prune=True) -> Draft:
         models, notes = [], [f"the loop's equations could not be read ({type(exc).__name__})"]
     found = C.match(sc, models)
     T.match_tables(sc, models, found)
+    loop_notes = [n if isinstance(n, tuple) else (0, "loop", n) for n in notes]
+    said = {(n[0], n[1]) for n in loop_notes}  # (a law the loop reader names is not listed twice)
     d = Draft(file=str(path), title=_title(sc.doc.clean) or p.stem, definitions=found.definitions,
               models=models, claims=found.claims,
-              notes=[(0, "loop", n) for n in notes] + found.notes, imaginary_unit=sc.imaginary_unit)
+              notes=loop_notes + [n for n in found.notes if (n[0], n[1]) not in said], imaginary_unit=sc.imaginary_unit)
     d.symbols = _symbols(sc, d, found)
     if prune:
         from .prune import prune as _prune
@@ -102,6 +104,7 @@ def _symbols(sc, d, found):
     for _, n, v in d.definitions:
         used |= {str(x) for x in v.free_symbols}
     out = {}
+    derived = {n: line for n, line in SC.derived(sc).items() if n not in params}  # (a loop's parameter is given)
     every = (sc.names | {n for n in found.names if SC._NAME_OK.match(n)}) - W._RESERVED - set(found.functions)
     for name in sorted(every & used):
         spec = {"assume": sc.assume.get(name, "real")}
@@ -115,8 +118,11 @@ def _symbols(sc, d, found):
         elif name not in sc.assume and name in lag and sc.stated(name) and all(v.value > 0 for v in sc.stated(name)):
             spec["assume"] = "positive"
             why = "a parameter of the actuator, positive in every value the paper gives it (no condition stated: check)"
-        v = sc.example(name) if name not in claimed else None
-        row = _table_value(d, name) if v is None and name not in claimed else None
+        v = sc.example(name) if name not in claimed and name not in derived else None
+        row = _table_value(d, name) if v is None and name not in claimed and name not in derived else None
+        if name in derived and sc.example(name) is not None:
+            why = (why + "; " if why else "") + (f"no example: the paper derives it at line {derived[name]}, "
+                                                 f"so its number at line {sc.example(name).line} is a result")
         if v is not None:
             spec["example"] = CM._exact(v.value)
             why = (why + "; " if why else "") + f"example from line {v.line}"

@@ -63,6 +63,7 @@ class Loop:
     flows: dict = field(default_factory=dict)         # zdot = f z + g x: state -> (item, rhs)
     sources: list = field(default_factory=list)
     notes: list = field(default_factory=list)         # what could not be placed
+    unread_laws: list = field(default_factory=list)   # control laws printed but not read (twisting, ...)
 
 
 def _sym(name):
@@ -182,6 +183,9 @@ def _law(lp, sc, it, lhs, rhs):
     if lhs != _sym("u"):
         return
     signs = rhs.atoms(sp.sign)
+    if len(signs) > 1:
+        _unread_law(lp, it, signs)
+        return
     sig = next(iter(signs)).args[0] if len(signs) == 1 else _sym("sigma")
     if not (isinstance(sig, sp.Symbol) and (str(sig).startswith("sigma") or str(sig) == lp.plant_state)):
         return  # the switch acts on a sliding variable, or on the plant's state itself
@@ -205,6 +209,16 @@ def _law(lp, sc, it, lhs, rhs):
     if m and re.search(r"hyster", sc.doc.clean, re.I):
         lp.laws.append(("relay_hysteresis", {"hysteresis": _sym(m.group(2))}, _sym(m.group(1)),
                         f"control law, line {it.line}: ${it.latex}$ (a switch with hysteresis {m.group(2)})"))
+
+
+def _unread_law(lp, it, signs):
+    """A control law switching on several signals (``u = -\\alpha\\sign(y) - \\beta\\sign(\\dot
+    y)``, the twisting law): no switch the draft knows, so no model is built from it; it is
+    listed, and every model built from another law of the paper says so."""
+    on = ", ".join(sorted(f"sign({sp.sstr(x.args[0])})" for x in signs))
+    lp.unread_laws.append(f"line {it.line}")
+    lp.notes.append((it.line, it.latex, f"a control law switching on several signals ({on}), which the draft "
+                     "does not read (the twisting law, for one): no model is built from it"))
 
 
 def _printed_hysteresis(lp, sc):
@@ -421,7 +435,10 @@ def _models(lp):
         for suffix, table, msource in per:
             name = kind if len(per) == 1 else f"{kind}_{table['kind']}"
             m = Model(name=name, kind=kind, form=form if kind != "super_twisting" else "loop", loop_tf=loop,
-                      nonlin={"kind": kind, **keys}, sources=lp.sources + [source] + ([msource] if msource else []),
+                      nonlin={"kind": kind, **keys}, sources=lp.sources + [source] + ([msource] if msource else [])
+                      + [f"NOT READ: the control law at {w}, which switches on several signals; this model is "
+                         f"built from the {source.split(':')[0].replace(', line', ' at line')} instead, which may not be the paper's loop"
+                         for w in lp.unread_laws],
                       gain=gain, keywords=_KEYWORDS.get(kind, ()) + (_MANIFOLD_WORDS[table["kind"]] if len(per) > 1 else ()),
                       manifold=table, suffix=suffix, reaching=reaching)
             if table["kind"] == "dynamic":

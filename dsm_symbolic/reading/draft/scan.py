@@ -145,9 +145,12 @@ _J_UNIT = re.compile(r"\$\s*(?:\\mathrm\s*\{\s*j\s*\}|j)\s*\$,?\s*(?:is\s+|denot
 
 
 def _imaginary_unit(sc):
-    """``with $j$ the imaginary unit``: ``j`` is read as ``i`` (the unit the draft's matchers know),
-    and the draft declares ``imaginary_unit = "j"`` so that ``dsm check`` reads it so too."""
-    if not _J_UNIT.search(sc.doc.text):
+    """``with $j$ the imaginary unit``, or the paper's own use of ``j`` as ``dsm lint`` reads it
+    (``W(j\\Omega)`` of a ``W(s)`` it defines, ``\\alpha + j\\beta`` beside it, ``s = j\\omega``,
+    never ``x_j``: :func:`dsm_symbolic.verdicts.lint.functions.imaginary_unit`): ``j`` is read as
+    ``i`` (the unit the draft's matchers know), and the draft declares ``imaginary_unit = "j"``
+    so that ``dsm check`` reads it so too."""
+    if not (_J_UNIT.search(sc.doc.text) or sc.paper.imag == "j"):
         return
     sc.imaginary_unit = "j"
     j, i = sp.Symbol("j"), sp.Symbol("i")
@@ -227,6 +230,26 @@ def _values(sc):
 
 
 _SET = re.compile(r"^\s*(?P<name>\\?[A-Za-z]+(?:_\{?[A-Za-z0-9]+\}?)?)\s*\\in\s*\\(?:lbrace|\{)(?P<items>[^{}]*?)\\(?:rbrace|\})\s*$")
+
+
+def derived(sc):
+    """{name: line} of the names the paper derives: an equation ``X = e`` (``\\Omega_0 =
+    1/\\sqrt{T\\varepsilon}``) whose right side is in other names, each of which the paper gives
+    a number (not where the prose says an extremum is attained: "is largest when $x = y$").  A
+    number printed for such a name is a result to check, not an example value."""
+    given = {v.name for v in sc.values}
+    out = {}
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or it.table or it.extremum or not ch.relations or ch.relations[0] not in ("=", ":=") or ch.part_limits:
+            continue
+        head, value = ch.parts[0], ch.parts[1]
+        if not isinstance(head, sp.Symbol) or not isinstance(value, sp.Expr) or value.is_number:
+            continue
+        names = {str(x) for x in value.free_symbols}
+        if str(head) not in names and names <= given - {str(head)}:
+            out.setdefault(str(head), it.line)
+    return out
 
 
 def _set_values(sc, it):
