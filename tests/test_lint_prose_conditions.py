@@ -122,3 +122,11 @@ def test_a_wrong_number_for_a_derived_name_is_not_verified_nor_used(tmp_path, va
     # the later step uses the derived A_0 (0.8/pi times 2), never the printed wrong value
     assert step(rep, "A_0 g").verdict == VERIFIED, show(rep)
     assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+
+
+def test_the_extreme_value_after_the_condition_is_not_a_condition(tmp_path):
+    body = (r"Let $k > 0$. Over $\rho > 0$ the velocity $V = \frac{4k}{\pi}\frac{\sqrt{\rho}}{1 + \rho}$ "
+            r"is largest when the two lags are equal, at $\rho = 1$, where it reaches $V^{\max} = \frac{2k}{\pi}$.")
+    rep = lint_text(tmp_path, body)
+    assert step(rep, "\\rho = 1").method == "extremum condition", show(rep)
+    assert step(rep, "V^{\\max}").method != "extremum condition", show(rep)

@@ -280,7 +280,8 @@ def _item_steps(item, paper, defs, results, made, where):
                         reason=f"definition of the function {name}({', '.join(p.name for p in params)}) "
                         f"= {sp.sstr(body)}, applied in the rest of the paper", method="function definition"))
         first = 1
-    elif _defines(item, ch, defs) and not _checkable_value(ch, defs, where["stated"]):
+    elif _defines(item, ch, defs) and not RS.derived_number(ch, RS.in_force(where["stated"], defs),
+                                                             lambda e: _subs(e, defs)):
         sym, value_raw = ch.parts[0], ch.parts[1]
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
@@ -383,15 +384,6 @@ def _defines(item, ch, defs=()):
         return False  # a = b between two names says nothing definite
     return ch.relations[0] == ":=" or (item.kind == "inline" and item.defining) \
         or (ch.parts[0] in defs and not item.restated)
-
-
-def _checkable_value(ch, defs, stated):
-    """Is the chain's first step a number for a name the paper derived before, which the values
-    in force determine (``A_0 = 4\\alpha k/\\pi`` earlier, then "with the amplitude $A_0 =
-    0.0347$")?  Then it is a value to check, not a definition."""
-    value = ch.parts[1] if len(ch.parts) > 1 else None
-    return isinstance(value, sp.Expr) and value.is_number and RS.derived_number(
-        ch.parts[0], RS.in_force(stated, defs), lambda e: _subs(e, defs))
 
 
 def _subs(e, defs):

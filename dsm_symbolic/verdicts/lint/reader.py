@@ -14,7 +14,9 @@ Definitions are what the paper defines, in force from where it defines them:
   ``substituting``, ``inserting``, ``assume`` or ``given`` (``we set $f = -40$``), and the left
   side is a plain name (no argument: ``x(t) = ...`` is an equation, not a definition).  A
   condition read as a definition is harmless for refutation: a step true for all values of a
-  name is true for the one given.
+  name is true for the one given.  Not a definition: the equation where the prose says an
+  extremum is attained ("is largest when $x = y$", :func:`.roles.extremum`), and a number for
+  a name the paper derived before, which the values in force determine (a value to check).
 
 A definition with a symbolic value (``\tilde f := f\tau``) holds from where it is made to
 the end of its section; one that gives a name a number holds in its paragraph only.  Macros
@@ -297,7 +299,7 @@ def read_paper(path) -> Paper:
                      no_refute=where.contradiction.find(off), solving=S.solving(prose),
                      derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
                      posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
-                     posing=_posing(prose), extremum=bool(RL.EXTREMUM.search(prose)),
+                     posing=_posing(prose), extremum=RL.extremum(prose),
                      table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)

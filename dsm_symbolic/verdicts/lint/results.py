@@ -66,11 +66,13 @@ def in_force(results, defs):
     return out
 
 
-def derived_number(name, results, subs):
-    """Does a result the paper stated for ``name`` give it a number where the definitions in
-    force (``subs``) are substituted?  Then a number printed for it ("with the amplitude $A_0 =
-    0.0347$") is a value to check, not one chosen."""
-    if name not in results:
+def derived_number(ch, results, subs):
+    """Is the chain's first step a number for a name the paper derived before, which the values
+    in force determine (``A_0 = 4\\alpha k/\\pi`` earlier, then "with the amplitude $A_0 =
+    0.0347$")?  Then it is a value to check, not one chosen (``subs``: the definitions in force
+    substituted)."""
+    name, printed = ch.parts[0], ch.parts[1] if len(ch.parts) > 1 else None
+    if name not in results or not (isinstance(printed, sp.Expr) and printed.is_number):
         return False
     (value,), _ = substituted([name], results, subs)
     return isinstance(value, sp.Expr) and not value.free_symbols

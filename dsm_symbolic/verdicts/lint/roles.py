@@ -15,7 +15,8 @@ verdict; it says which steps the paper states by fiat:
   poses to be solved ("a periodic motion requires $G(i\\omega) = -1/N(a)$"), a limit process
   (``g \\to -f``);
 * ``""``: a relation the paper claims, derived or stated as a result ("which gives",
-  "eliminating $a$", "then") -- these are what lint is to decide.
+  "eliminating $a$", "then") -- these are what lint is to decide; so is the point where the
+  prose says an extremum is attained ("is largest when $x = y$"), which lint leaves undecided.
 """
 
 from __future__ import annotations
@@ -50,12 +51,22 @@ EXTREMUM = re.compile(
     r"(?:maximum|minimum|peak|extremum|optimum|largest|smallest|greatest|least)|"
     r"(?:attained|achieved|maximi[sz]ed|minimi[sz]ed|maximi[sz]ing|minimi[sz]ing))\b"
     r"[^.;]*?\b(?:when|at|for|where|if|with|by)\b[^.;]*$", re.I)
+#: prose after the extremum's point that announces its extreme value ("at $\rho = 1$, where it
+#: reaches $V^{\max} = c$"): the math after it is a value claimed, not the condition
+EXTREME_VALUE = re.compile(r"\b(?:where|at\s+which|whence)\s+(?:it|they|its\s+\w+|the\s+\w+)?\s*"
+                           r"(?:reach(?:es)?|is|are|equals?|takes?|attains?|becomes?|has)\b[^.;]*$|"
+                           r"\b(?:reaching|attaining|with\s+(?:the\s+)?(?:maximum|minimum|extreme|peak)\s+value)\b[^.;]*$", re.I)
 #: prose that poses an equation to be solved for the quantities in it
 POSED = re.compile(r"\b(?:requires?|required|must satisfy|satisf(?:y|ies)|solves?)\b[\s,:$\\(]*$", re.I)
 _DERIVATIVE = re.compile(r"\\d?dot(?![A-Za-z])")
 _STATED_KIND = re.compile(r"\\in\s*\\mathbb(?![A-Za-z])")
 _CALL_LEFT = re.compile(r"^\s*(?:\\[A-Za-z]+\s*)*\{?[A-Za-z\\]+\}?(?:_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\?[A-Za-z0-9]+))?"
                         r"\s*(?:\(|\\left\s*\()")
+
+
+def extremum(prose):
+    """Does the sentence before an equation say that it is where an extremum is attained?"""
+    return bool(EXTREMUM.search(prose)) and not EXTREME_VALUE.search(prose)
 
 
 def role(step, item, first, seen):
