@@ -120,7 +120,7 @@ def _symbols(sc, d, found):
             why = "a parameter of the actuator, positive in every value the paper gives it (no condition stated: check)"
         v = sc.example(name) if name not in claimed and name not in derived else None
         row = _table_value(d, name) if v is None and name not in claimed and name not in derived else None
-        if name in derived and sc.example(name) is not None:
+        if name in derived and name not in claimed and sc.example(name) is not None:
             why = (why + "; " if why else "") + (f"no example: the paper derives it at line {derived[name]}, "
                                                  f"so its number at line {sc.example(name).line} is a result")
         if v is not None:
