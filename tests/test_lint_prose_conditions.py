@@ -130,3 +130,51 @@ def test_the_extreme_value_after_the_condition_is_not_a_condition(tmp_path):
     rep = lint_text(tmp_path, body)
     assert step(rep, "\\rho = 1").method == "extremum condition", show(rep)
     assert step(rep, "V^{\\max}").method != "extremum condition", show(rep)
+
+
+_EXPANDED = r"""Throughout, $k, T, \mu > 0$. The linear part is
+\begin{equation}
+  W(s) = \frac{k}{s(T s + 1)(\mu s + 1)} ,
+\end{equation}
+%s
+\begin{equation}
+  W(s) = \frac{k}{%s} .
+\end{equation}
+Its real part is
+\begin{equation}
+  \Re\{W(j\omega)\} = -\frac{k (T + \mu)}{(1 + \omega^2 T^2)(1 + \omega^2\mu^2)} .
+\end{equation}
+"""
+
+
+@pytest.mark.parametrize("den", [r"T\mu s^3 + (T + \mu) s^2 + s", r"s + (\mu + T) s^2 + \mu T s^3",
+                                 r"s(T\mu s^2 + (T + \mu) s + 1)"])
+@pytest.mark.parametrize("prose", ["which, expanded, reads", "or, multiplied out,", "equivalently,"])
+def test_a_function_restated_in_expanded_form_is_verified(tmp_path, den, prose):
+    rep = lint_text(tmp_path, _EXPANDED % (prose, den))
+    assert step(rep, "W(s) = \\frac{k}{" + den[:4]).verdict == VERIFIED, show(rep)
+    assert step(rep, "\\Re").verdict == VERIFIED, show(rep)
+
+
+@pytest.mark.parametrize("den", [r"T\mu s^3 + (T - \mu) s^2 + s", r"T\mu s^3 + T s^2 + s"])
+def test_a_wrong_expansion_is_refuted_and_the_definition_stays(tmp_path, den):
+    rep = lint_text(tmp_path, _EXPANDED % ("which, expanded, reads", den))
+    bad = [s for s in rep.steps if s.verdict == REFUTED]
+    assert len(bad) == 1 and den[:12] in bad[0].latex, show(rep)
+    # the real part after it is of the W the paper defined, not of the wrong expansion
+    assert step(rep, "\\Re").verdict == VERIFIED, show(rep)
+
+
+@pytest.mark.parametrize("prose", ["For the second loop the linear part is", "that is,"])
+def test_a_new_definition_of_the_function_is_not_refuted(tmp_path, prose):
+    rep = lint_text(tmp_path, _EXPANDED % (prose, r"T\mu s^3 + (T - \mu) s^2 + s"))
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+
+
+@pytest.mark.parametrize("prose", ["which simplifies to", "which, expanded, reads"])
+def test_a_function_of_another_argument_is_no_restatement(tmp_path, prose):
+    # W(\tilde s) in a scaled variable is another function of another argument: never refuted
+    body = (_EXPANDED % (prose, r"T\mu s^3 + (T - \mu) s^2 + s")).replace(
+        r"W(s) = \frac{k}{T", r"W(\tilde s) = \frac{k}{T")
+    rep = lint_text(tmp_path, body.replace(r"{T\mu s^3", r"{T\mu \tilde s^3"))
+    assert all(s.verdict != REFUTED for s in rep.steps), show(rep)

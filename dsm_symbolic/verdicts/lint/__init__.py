@@ -309,7 +309,8 @@ def _item_steps(item, paper, defs, results, made, where):
     ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
-           "defs": defs, "stated": RS.in_force(where["stated"], defs), "all_facts": where["facts"], "imag": paper.imag}
+           "defs": defs, "stated": RS.in_force(where["stated"], defs), "all_facts": where["facts"], "imag": paper.imag,
+           "restating": redef is not None and item.restating and redef[1][0] == funcs[redef[0]][0]}  # (same argument)
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         try:
@@ -322,7 +323,7 @@ def _item_steps(item, paper, defs, results, made, where):
             out.append(Step(**base, latex=f"{R.part_latex(ch, k)} {rel} {R.part_latex(ch, k + 1)}",
                             relation=rel, verdict=NOT_CHECKABLE,
                             reason=f"not decided: {type(exc).__name__} while computing"))
-    if redef is not None:  # a new definition of the function holds from here on
+    if redef is not None and not any(s.verdict == REFUTED for s in out):  # a new definition holds from here on
         funcs[redef[0]] = redef[1]
         if out and out[-1].verdict != VERIFIED:
             out[-1].reason += f"; {redef[0]} is this expression from here on"
@@ -451,7 +452,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
         s0, s1 = _segment_of(segs, k)
         parts = ch.parts[s0:s1 + 1]
         syms = set().union(*[p.free_symbols for p in (a_raw, b_raw, a, b) if isinstance(p, sp.Basic)])
-        sctx = dict(ctx, derivation=len(parts) >= 3, known=_known(ctx["results"], syms, ctx["item"]),
+        sctx = dict(ctx, derivation=len(parts) >= 3 or (k == 0 and ctx.get("restating")), known=_known(ctx["results"], syms, ctx["item"]),
                     constant_side=any(isinstance(p, sp.Expr) and p.is_number for p in parts)
                     and any(isinstance(p, sp.Basic) and p.free_symbols for p in parts))
         v = None

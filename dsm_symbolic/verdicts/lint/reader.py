@@ -114,6 +114,7 @@ class Item:
     restated: bool = False    # the prose states a value as a result ("numerically", "is", "gives")
     posing: bool = False      # right after a defining word ("with $a > b$"): a condition posed
     extremum: bool = False    # where the prose says an extremum is attained ("is largest when")
+    restating: bool = False   # the prose announces another form of the same ("which, expanded, reads")
 
 
 @dataclass
@@ -299,7 +300,7 @@ def read_paper(path) -> Paper:
                      no_refute=where.contradiction.find(off), solving=S.solving(prose),
                      derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
                      posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
-                     posing=_posing(prose), extremum=RL.extremum(prose),
+                     posing=_posing(prose), extremum=RL.extremum(prose), restating=bool(RL.RESTATING.search(prose)),
                      table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)

@@ -56,6 +56,12 @@ EXTREMUM = re.compile(
 EXTREME_VALUE = re.compile(r"\b(?:where|at\s+which|whence)\s+(?:it|they|its\s+\w+|the\s+\w+)?\s*"
                            r"(?:reach(?:es)?|is|are|equals?|takes?|attains?|becomes?|has)\b[^.;]*$|"
                            r"\b(?:reaching|attaining|with\s+(?:the\s+)?(?:maximum|minimum|extreme|peak)\s+value)\b[^.;]*$", re.I)
+#: prose that announces the same function in another form ("which, expanded, reads",
+#: "equivalently", "rewritten"): a new equation ``W(s) = ...`` after it is a restatement of ``W``, an identity in
+#: its argument, not a new definition
+RESTATING = re.compile(r"\b(?:expanded|expanding|multiplied\s+out|equivalently|"
+                       r"in\s+(?:expanded|polynomial)\s+form|rewritten)\b[\s,]*"
+                       r"(?:(?:it\s+|this\s+)?(?:reads?|is|becomes|gives|as|to))?[\s,:]*$", re.I)
 #: prose that poses an equation to be solved for the quantities in it
 POSED = re.compile(r"\b(?:requires?|required|must satisfy|satisf(?:y|ies)|solves?)\b[\s,:$\\(]*$", re.I)
 _DERIVATIVE = re.compile(r"\\d?dot(?![A-Za-z])")
