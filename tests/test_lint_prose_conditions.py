@@ -178,3 +178,33 @@ def test_a_function_of_another_argument_is_no_restatement(tmp_path, prose):
         r"W(s) = \frac{k}{T", r"W(\tilde s) = \frac{k}{T")
     rep = lint_text(tmp_path, body.replace(r"{T\mu s^3", r"{T\mu \tilde s^3"))
     assert all(s.verdict != REFUTED for s in rep.steps), show(rep)
+
+
+_SCALARS = r"""Let $a, b, k > 0$. The balance gives
+\begin{equation}
+  \Omega = \frac{1}{\sqrt{a b}} , \qquad A = \frac{4 k a}{\pi} ,
+\end{equation}
+so that the velocity amplitude is
+\begin{equation}
+  V = \Omega A = %s .
+\end{equation}
+"""
+
+
+@pytest.mark.parametrize("rhs", [r"\frac{4 k a}{\pi\sqrt{a b}}", r"\frac{4 k}{\pi}\sqrt{\frac{a}{b}}"])
+def test_capital_names_with_scalar_results_are_scalars(tmp_path, rhs):
+    rep = lint_text(tmp_path, _SCALARS % rhs)
+    got = step(rep, "\\Omega A = ")
+    assert got.verdict == VERIFIED, show(rep)
+
+
+@pytest.mark.parametrize("rhs", [r"\frac{4 k}{\pi\sqrt{a b}}", r"\frac{2 k a}{\pi\sqrt{a b}}"])
+def test_a_wrong_product_of_scalar_results_is_not_verified(tmp_path, rhs):
+    rep = lint_text(tmp_path, _SCALARS % rhs)
+    assert step(rep, "\\Omega A = ").verdict != VERIFIED, show(rep)
+
+
+def test_capital_names_whose_results_hold_capitals_stay_possible_matrices(tmp_path):
+    body = (r"The gains are $P = B C$ and $Q = C B$, so that $P Q = B C C B$ and $P + Q = B C + B C$.")
+    rep = lint_text(tmp_path, body)
+    assert all(s.verdict != VERIFIED for s in rep.steps if "P + Q" in s.latex), show(rep)

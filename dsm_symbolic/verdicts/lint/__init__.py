@@ -308,7 +308,7 @@ def _item_steps(item, paper, defs, results, made, where):
                                for f in where["facts"].get(s, ())))
     ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
-           "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
+           "results": results, "item": item, "real": paper.real, "scalars": RS.scalars(where["stated"], paper.real), "vectors": paper.vectors,
            "defs": defs, "stated": RS.in_force(where["stated"], defs), "all_facts": where["facts"], "imag": paper.imag,
            "restating": redef is not None and item.restating and redef[1][0] == funcs[redef[0]][0]}  # (same argument)
     for k in range(first, len(ch.relations)):

@@ -9,7 +9,8 @@ name's meaning -- only on reading the structure, and a step whose structure may 
 no verdict at all: an atom printed before ``(`` or ``[`` that does not also stand alone in the
 step, or that the paper uses as a function (``\\Gamma(2)``, ``x[i]``); a slash before a product
 (``1/2\\pi``); a mixed number; upright text outside subscripts (units); a transpose, a name
-stated in ``R^n``, or two capital-letter names (matrices need not commute).
+stated in ``R^n``, or two capital-letter names (matrices need not commute) that the paper
+neither states real nor gives a scalar result (:func:`.results.scalars`).
 
 REFUTED is sound only where a misreading cannot produce it.  A step is refuted only if
 
@@ -193,7 +194,7 @@ def structure_problem(latex, objs, ctx):
     vec = sorted(s.name for s in syms & ctx.get("vectors", set()))
     if vec:
         return f"{vec[0]} is a vector or matrix (the paper says so)"
-    caps = sorted(s.name for s in syms - ctx.get("real", set()) if _UPPER.match(s.name))
+    caps = sorted(s.name for s in syms - ctx.get("real", set()) - ctx.get("scalars", set()) if _UPPER.match(s.name))
     if len(caps) >= 2:
         return (f"several capital-letter names ({', '.join(caps)}): matrices need not commute, "
                 "and the paper does not state them real")

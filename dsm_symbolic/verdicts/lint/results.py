@@ -51,6 +51,23 @@ def record(results, step, item, refuted=False):
         results.setdefault(name, []).append((value, item.line, step.latex))
 
 
+def scalars(results, real):
+    """``real`` with the names a result makes scalars: a result in lowercase names (read as
+    commuting scalars), real names and such names (``\\Omega^\\star = \\beta/(2\\alpha\\mu)``,
+    then ``A^\\star = 2\\alpha k/(\\pi(\\Omega^\\star)^2)``): a capital letter alone does not
+    make those matrices."""
+    from .judge import _UPPER
+
+    out = set(real)
+    for _ in range(_ROUNDS):
+        new = {name for name, got in results.items() if name not in out and isinstance(name, sp.Symbol)
+               and any(all(x in out or not _UPPER.match(x.name) for x in v.free_symbols) for v, _, _ in got)}
+        if not new:
+            break
+        out |= new
+    return out
+
+
 def in_force(results, defs):
     """``results`` without those a later definition replaces: a name given a value (``we now
     take $\\varepsilon = 0.005$``) after a result for it was stated has that value from there on
