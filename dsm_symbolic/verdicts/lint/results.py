@@ -32,6 +32,8 @@ def record(results, step, item, refuted=False):
     as a definition (``\\omega_{p} = 1/\\tau`` with no prose announcing a result), is a result
     too where no part of it may be misread."""
     ch = item.chain
+    if step.method == "extremum condition":
+        return  # ("largest when $x = y$": where an extremum is, not a value of x)
     if ch is not None and step.method == "definition" and ch.relations[0] == "=":
         value = ch.parts[1]
         if isinstance(value, sp.Expr) and value.is_number and not value.is_Rational:
@@ -47,6 +49,50 @@ def record(results, step, item, refuted=False):
     if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
             and name not in value.free_symbols:
         results.setdefault(name, []).append((value, item.line, step.latex))
+
+
+def scalars(results, real):
+    """``real`` with the names a result makes scalars: a result in lowercase names (read as
+    commuting scalars), real names and such names (``\\Omega^\\star = \\beta/(2\\alpha\\mu)``,
+    then ``A^\\star = 2\\alpha k/(\\pi(\\Omega^\\star)^2)``): a capital letter alone does not
+    make those matrices."""
+    from .judge import _UPPER
+
+    out = set(real)
+    for _ in range(_ROUNDS):
+        new = {name for name, got in results.items() if name not in out and isinstance(name, sp.Symbol)
+               and any(all(x in out or not _UPPER.match(x.name) for x in v.free_symbols) for v, _, _ in got)}
+        if not new:
+            break
+        out |= new
+    return out
+
+
+def in_force(results, defs):
+    """``results`` without those a later definition replaces: a name given a value (``we now
+    take $\\varepsilon = 0.005$``) after a result for it was stated has that value from there on
+    (``defs``: Symbol -> Definition in force, with its line)."""
+    if not defs:
+        return results
+    out = {}
+    for name, got in results.items():
+        d = defs.get(name)
+        kept = got if d is None else [r for r in got if r[1] > d.line]
+        if kept:
+            out[name] = kept
+    return out
+
+
+def derived_number(ch, results, subs):
+    """Is the chain's first step a number for a name the paper derived before, which the values
+    in force determine (``A_0 = 4\\alpha k/\\pi`` earlier, then "with the amplitude $A_0 =
+    0.0347$")?  Then it is a value to check, not one chosen (``subs``: the definitions in force
+    substituted)."""
+    name, printed = ch.parts[0], ch.parts[1] if len(ch.parts) > 1 else None
+    if name not in results or not (isinstance(printed, sp.Expr) and printed.is_number):
+        return False
+    (value,), _ = substituted([name], results, subs)
+    return isinstance(value, sp.Expr) and not value.free_symbols
 
 
 def substituted(exprs, results, subs, which=-1):

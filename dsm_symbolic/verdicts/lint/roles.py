@@ -15,7 +15,8 @@ verdict; it says which steps the paper states by fiat:
   poses to be solved ("a periodic motion requires $G(i\\omega) = -1/N(a)$"), a limit process
   (``g \\to -f``);
 * ``""``: a relation the paper claims, derived or stated as a result ("which gives",
-  "eliminating $a$", "then") -- these are what lint is to decide.
+  "eliminating $a$", "then") -- these are what lint is to decide; so is the point where the
+  prose says an extremum is attained ("is largest when $x = y$"), which lint leaves undecided.
 """
 
 from __future__ import annotations
@@ -40,6 +41,27 @@ _NAME = r"\s*(?:\\(?:hat|tilde|bar|dot)\s*)?\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?
 _NAME_EQ = re.compile("^" + _NAME + r"\s*=")
 _CONTROL_LAW = re.compile("^" + _NAME + r"\s*(?:\(\s*t\s*\))?\s*&?=.*\\(?:sign|sgn|operatorname\s*\{\s*(?:sign|sgn)\s*\})"
                           r"(?![A-Za-z])", re.S)
+#: prose that says where an extremum is attained ("is largest when", "is attained at", "has its
+#: minimum for"): the equation after it is a condition of the extremum, neither a definition
+#: nor a value of the name
+EXTREMUM = re.compile(
+    r"\b(?:(?:is|are|becomes?|gets?)\s+(?:the\s+|at\s+its\s+)?(?:largest|smallest|greatest|least|highest|lowest|"
+    r"maximal|minimal|maximum|minimum|optimal|extremal|maximi[sz]ed|minimi[sz]ed|stationary)|"
+    r"(?:attains?|reach(?:es)?|has|takes?|assumes?)\s+(?:its|a|the)\s+(?:\w+\s+)?"
+    r"(?:maximum|minimum|peak|extremum|optimum|largest|smallest|greatest|least)|"
+    r"(?:attained|achieved|maximi[sz]ed|minimi[sz]ed|maximi[sz]ing|minimi[sz]ing))\b"
+    r"[^.;]*?\b(?:when|at|for|where|if|with|by)\b[^.;]*$", re.I)
+#: prose after the extremum's point that announces its extreme value ("at $\rho = 1$, where it
+#: reaches $V^{\max} = c$"): the math after it is a value claimed, not the condition
+EXTREME_VALUE = re.compile(r"\b(?:where|at\s+which|whence)\s+(?:it|they|its\s+\w+|the\s+\w+)?\s*"
+                           r"(?:reach(?:es)?|is|are|equals?|takes?|attains?|becomes?|has)\b[^.;]*$|"
+                           r"\b(?:reaching|attaining|with\s+(?:the\s+)?(?:maximum|minimum|extreme|peak)\s+value)\b[^.;]*$", re.I)
+#: prose that announces the same function in another form ("which, expanded, reads",
+#: "equivalently", "rewritten"): a new equation ``W(s) = ...`` after it is a restatement of ``W``, an identity in
+#: its argument, not a new definition
+RESTATING = re.compile(r"\b(?:expanded|expanding|multiplied\s+out|equivalently|"
+                       r"in\s+(?:expanded|polynomial)\s+form|rewritten)\b[\s,]*"
+                       r"(?:(?:it\s+|this\s+)?(?:reads?|is|becomes|gives|as|to))?[\s,:]*$", re.I)
 #: prose that poses an equation to be solved for the quantities in it
 POSED = re.compile(r"\b(?:requires?|required|must satisfy|satisf(?:y|ies)|solves?)\b[\s,:$\\(]*$", re.I)
 _DERIVATIVE = re.compile(r"\\d?dot(?![A-Za-z])")
@@ -48,10 +70,17 @@ _CALL_LEFT = re.compile(r"^\s*(?:\\[A-Za-z]+\s*)*\{?[A-Za-z\\]+\}?(?:_\s*(?:\{[^
                         r"\s*(?:\(|\\left\s*\()")
 
 
+def extremum(prose):
+    """Does the sentence before an equation say that it is where an extremum is attained?"""
+    return bool(EXTREMUM.search(prose)) and not EXTREME_VALUE.search(prose)
+
+
 def role(step, item, first, seen):
     """The role of ``step`` (``first``: is it the chain's first relation?); ``seen`` collects
     the names that already had an equation, in file order."""
     reason = step.reason
+    if step.method == "extremum condition":
+        return ""  # where an extremum is attained: a claim lint does not decide
     if step.method == "definition" or reason.startswith("definition of"):
         return DEFINITION
     if item.fact or reason.startswith(("a condition on one name", "a sign condition")):
