@@ -42,9 +42,10 @@ _MACRO = re.compile(r"^\s*\\(?P<cmd>num|SI|qty)\s*\{(?P<num>[^{}]*(?:\{[^{}]*\}[
                     r"(?:\s*\{(?P<unit>[^{}]*)\})?\s*$")
 _UNIT_WORD = re.compile(r"\\([A-Za-z]+)|([A-Za-z]+)|(\S)")
 #: a number as it may stand inside math, for finding the printed digits of a value
+#: (a full stop ends a number when no digit or letter follows it: ``the amplitude is 0.012.``)
 NUMBER_IN_TEXT = re.compile(r"(?<![\w.])(?:\\num\s*\{[^{}]*\}|\\(?:SI|qty)\s*\{[^{}]*\}\s*\{[^{}]*\}|" + r"[-+]?[0-9]+(?:(?:\.|\{,\})[0-9]+)?"
-                            r"(?:\s*(?:[eE][-+]?[0-9]+(?![\w.])|(?:\\cdot|\\times)\s*10\s*\^\s*"
-                            r"(?:\{\s*[-+]?\s*[0-9]+\s*\}|[0-9])))?(?:\s*\\%)?)(?![\w.])")
+                            r"(?:\s*(?:[eE][-+]?[0-9]+(?!\w|\.\w)|(?:\\cdot|\\times)\s*10\s*\^\s*"
+                            r"(?:\{\s*[-+]?\s*[0-9]+\s*\}|[0-9])))?(?:\s*\\%)?)(?!\w|\.\w)")
 
 
 class PrintedNumber(str):
