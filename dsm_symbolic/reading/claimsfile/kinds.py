@@ -14,6 +14,7 @@ import re
 import sympy as sp
 
 from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
+from . import readings
 from .locate import side
 from .monotone import monotone
 from .compiled import Compiled, declared_symbol, explain, no_undefined, undecided_on_no_closed_form
@@ -150,12 +151,13 @@ def chain(c, ctx, loc, where, assume):
             return equal(st.rhs, st.lhs, A)
         return holds(st, A)
 
-    def decide(ctx):
-        A = assume(ctx)
-        done = []
+    def run(todo, A):
+        """``(failed, done)``: the first step of ``todo`` that is not VERIFIED (None if all are)
+        and the outcomes of those decided before it."""
         from ...errors import ProverError
 
-        for n, (rel, printed, k) in enumerate(steps, 1):
+        done = []
+        for n, (rel, printed, k) in todo:
             st = local(printed)
             if rel == "\\approx":
                 out = _approx_step(N, st.lhs, approx, where)
@@ -163,7 +165,7 @@ def chain(c, ctx, loc, where, assume):
                 if out.verdict is not VERIFIED:
                     out.why = f"step {n} of {len(steps)} (\\approx {approx}) is {out.verdict}: {out.why}"
                     out.extra = {"step": n, "steps": len(steps)}
-                    return out
+                    return out, done
                 continue
             try:
                 out = (None if isinstance(st, sp.Equality) else
@@ -178,10 +180,24 @@ def chain(c, ctx, loc, where, assume):
                 out.why = (f"step {n} of {len(steps)} ({a} {rel} {b}) is {out.verdict}: "
                            + (out.why or "")).strip()
                 out.extra = {"step": n, "steps": len(steps)}
-                return out
+                return out, done
+        return None, done
+
+    def verified(todo, done, A, why):
+        st = [s for _, (_, s, _) in todo]
         return Outcome(VERIFIED, "every step: " + "; ".join(sorted({o.method for o in done}))[:200],
-                       sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1],
-                       _decided_steps(done), tuple(A), why=f"all {len(steps)} steps hold")
+                       sp.And(*st) if len(st) > 1 else st[0], _decided_steps(done), tuple(A), why=why)
+
+    def decide(ctx):
+        A = assume(ctx)
+        todo = list(enumerate(steps, 1))
+        failed, done = run(todo, A)
+        if failed is None:
+            return verified(todo, done, A, f"all {len(steps)} steps hold")
+        name = readings.defining_name(ch, c, ctx, loc.line)
+        if name is None:
+            return failed
+        return readings.as_definition(name, ch.parts[1], failed, todo, A, run, verified)
 
     return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 

@@ -350,3 +350,91 @@ def _holds_with(p, d, sym, value, assumptions):
         return equal(p.xreplace({sym: value}), d.xreplace({sym: value}), tuple(assumptions)).verdict is VERIFIED
     except (ArithmeticError, ValueError, TypeError, NotImplementedError):
         return None
+
+
+def defining_name(ch, c, ctx, own_line):
+    """The name a chain's first ``=`` may introduce (``V_0 = \\Omega_0 A_0 = ...``), or None.
+
+    It is a declared symbol alone on the left of the first relation, that no later part of the
+    chain holds, and that the file leaves free: no definition (``[[definitions]]``, a claim's
+    ``define`` or ``derive``), no ``example``, no value in a claim's ``values``, no parameter of a
+    model, not in the claim's assumptions, and no value the paper states elsewhere
+    (:func:`paper_values`).  Such a first relation reads as the definition of the name as well
+    as a claim about a free name (see :func:`as_definition`)."""
+    import sympy as sp
+
+    from ..latex.tables import CONNECTIVES
+
+    N = ctx.notation
+    if not ch.relations or ch.relations[0] != "=" or any(r in CONNECTIVES for r in ch.relations):
+        return None
+    sym = ch.parts[0]
+    if not isinstance(sym, sp.Symbol) or N.symbols.get(sym.name) is not sym:
+        return None
+    if any(sym in getattr(p, "free_symbols", ()) for p in ch.parts[1:]):
+        return None
+    if sym in N.definitions or sym in N.derived or sym in N.lazy or sym in N.implicit \
+            or sym.name in ctx.definers or sym.name in (c.get("derive") or {}):
+        return None
+    spec = ctx.spec
+    if getattr(spec.symbols.get(sym.name), "example", None) is not None:
+        return None
+    if any(sym.name in (d.get("values") or {}) for d in spec.claims if isinstance(d.get("values"), dict)):
+        return None
+    for pm in ctx.models.values():
+        try:
+            if sym in set(pm.model.parameters()):
+                return None
+        except (AttributeError, TypeError, ValueError):
+            return None
+    if any(line != own_line for _, line in paper_values(ctx).get(sym, ())):
+        return None
+    return sym
+
+
+def as_definition(sym, value, failed, todo, assumptions, run, verified):
+    """A chain whose first step ``sym = value`` failed (``failed``, REFUTED or UNDECIDED) with
+    ``sym`` free, decided again with that step read as the definition of ``sym``: VERIFIED if
+    every later step holds (saying so), REFUTED only if a later step is refuted too (then the
+    chain fails under both readings), else UNDECIDED naming both readings.
+
+    ``todo`` is the chain's numbered steps, ``run(todo, A)`` decides steps in order
+    (``(first failure or None, outcomes)``) and ``verified(todo, done, A, why)`` builds the
+    VERIFIED outcome."""
+    import sympy as sp
+
+    name = sym.name
+    head = f"{name} = {sp.sstr(value)[:60]}"
+    as_free = f"read as a claim about a free {name}, {failed.why}"
+    rest = todo[1:]
+    if any(sym in getattr(a, "free_symbols", ()) for a in assumptions):
+        return failed
+    if not rest:
+        return _both(failed, f"the chain's only step, {head}, may be the definition of {name} (which "
+                             "claims nothing)", as_free, name)
+    later, done = run(rest, assumptions)
+    if later is None:
+        out = verified(rest, done, assumptions,
+                       f"{'every step' if len(rest) > 1 else 'the step'} after the first holds, the first "
+                       f"({head}) read as the definition of {name}, which the file leaves free ({as_free})")
+        out.extra = dict(out.extra or {}, reading=f"step 1 defines {name}", as_read=str(failed.verdict))
+        return out
+    if later.verdict is REFUTED and failed.verdict is REFUTED:
+        later.why = (f"{later.why}, with step 1 ({head}) read as the definition of {name}; "
+                     f"{as_free}")
+        later.extra = dict(later.extra or {}, reading=f"step 1 defines {name}; {name} free")
+        return later
+    return _both(later, f"with step 1 ({head}) read as the definition of {name}, {later.why}", as_free, name)
+
+
+def _both(out, first, second, name):
+    """``out`` made UNDECIDED with the two readings of a chain's first step."""
+    was = str(out.verdict)
+    out.extra = dict(out.extra or {}, readings=[first, second], as_read=was,
+                     **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
+    out.verdict = UNDECIDED
+    out.why = (f"{first}; {second}: not decided under both readings (declare {name} in "
+               "[[definitions]] if the paper defines it there, or give it a value)")
+    out.counterexample = None
+    out.corrected = None
+    return out
