@@ -36,8 +36,50 @@ def no_undefined(e, where, defined=()):
 def explain(out, what):
     """A refutation's one line: the printed and the derived expression."""
     if str(out.verdict) == "REFUTED" and out.paper is not None and out.derived is not None:
-        out.why = (f"{what}: printed {sp.sstr(out.paper)[:70]}, derived {sp.sstr(out.derived)[:70]}")
+        out.why = (f"{what}: printed {brief(out.paper, 70)}, derived {brief(out.derived, 70)}")
     return out
+
+
+#: what stands for a subexpression :func:`brief` leaves out
+ELIDED = sp.Symbol("...")
+
+
+def brief(e, limit=80):
+    """``e`` as one whole formula of about ``limit`` characters at most: subexpressions
+    replaced by ``...`` (every occurrence at once, the smallest that brings the text within the
+    limit, else the one that saves the most), the rest as printed, nothing re-evaluated:
+    balanced, never a string cut mid-formula."""
+    text = sp.sstr(e)
+    if not isinstance(e, sp.Basic):
+        return text
+    for _ in range(40):
+        excess = len(text) - limit
+        if excess <= 0:
+            return text
+        counts = {}
+        for x in sp.preorder_traversal(e):
+            if x is not e and x.args and x != ELIDED and not isinstance(x, (sp.Number, sp.NumberSymbol)):
+                counts[x] = counts.get(x, 0) + 1
+        if not counts:
+            return text
+        saved = {x: n * (len(sp.sstr(x)) - 3) for x, n in counts.items()}
+        enough = [x for x in saved if saved[x] >= excess]
+        pick = min(enough, key=lambda x: len(sp.sstr(x))) if enough else max(saved, key=saved.get)
+        e = _elide(e, pick)
+        text = sp.sstr(e)
+    return text
+
+
+def _elide(e, part):
+    """``e`` with every occurrence of ``part`` made :data:`ELIDED`, rebuilt unevaluated."""
+    if e == part:
+        return ELIDED
+    if not e.args or isinstance(e, (sp.Number, sp.NumberSymbol)):
+        return e
+    try:
+        return e.func(*[_elide(a, part) for a in e.args], evaluate=False)
+    except (TypeError, ValueError):
+        return ELIDED
 
 
 def undecided_on_no_closed_form(fn):

@@ -17,7 +17,7 @@ from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
 from . import readings
 from .locate import side
 from .monotone import monotone
-from .compiled import Compiled, declared_symbol, explain, no_undefined, undecided_on_no_closed_form
+from .compiled import Compiled, brief, declared_symbol, explain, no_undefined, undecided_on_no_closed_form
 from .schema import ClaimsFileError, show
 
 
@@ -176,7 +176,7 @@ def chain(c, ctx, loc, where, assume):
                 out = _in_scaled_variables(N, st, A, out, one, where) or out
             done.append(out)
             if out.verdict is not VERIFIED:
-                a, b = sp.sstr(ch.parts[k])[:60], sp.sstr(ch.parts[k + 1])[:60]
+                a, b = brief(ch.parts[k], 60), brief(ch.parts[k + 1], 60)
                 out.why = (f"step {n} of {len(steps)} ({a} {rel} {b}) is {out.verdict}: "
                            + (out.why or "")).strip()
                 out.extra = {"step": n, "steps": len(steps)}

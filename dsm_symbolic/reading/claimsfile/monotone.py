@@ -42,7 +42,7 @@ def monotone(c, ctx, loc, where, assume):
     from ...decision.exact import ratfunc
     from ...decision.exact.decide import holds
     from ..modelfile.grammar import exact_number
-    from .compiled import Compiled, declared_symbol, no_undefined, undecided_on_no_closed_form
+    from .compiled import Compiled, brief, declared_symbol, no_undefined, undecided_on_no_closed_form
     from .quantities import compile_derive
 
     N = ctx.notation
@@ -85,17 +85,19 @@ def monotone(c, ctx, loc, where, assume):
             return _independent(q, x, A)
         if pair is not None:
             lo, hi = (q.xreplace({x: p}) for p in pair)
-            rel = sp.StrictGreaterThan(sign * (hi - lo), 0)
+            rel = sp.StrictGreaterThan(sign * (hi - lo), 0, evaluate=False)
             dom = [a.xreplace({x: p}) for a in A for p in pair]
             out = holds(sp.And(rel, *dom) if dom else rel, ())
             out.derived = sp.Gt(hi, lo) if sign > 0 else sp.Lt(hi, lo)
-            out.why = f"{x} = {pair[0]}: {sp.sstr(lo)[:50]}, {x} = {pair[1]}: {sp.sstr(hi)[:50]}; " + (out.why or "")
+            out.why = f"{x} = {pair[0]}: {brief(lo, 50)}, {x} = {pair[1]}: {brief(hi, 50)}; " + (out.why or "")
             return out
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
-        rel = sp.StrictGreaterThan(d, 0) if sign > 0 else sp.StrictLessThan(d, 0)
+        # unevaluated: a sign SymPy settles from the declarations still reaches the prover with
+        # every parameter, so that a counterexample is a point of all of them, re-checked exactly
+        rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(d, 0, evaluate=False)
         out = holds(rel, A)
         out.derived = rel
-        out.why = f"d/d{x} = {sp.sstr(d)[:80]}: " + (out.why or "")
+        out.why = f"d/d{x} = {brief(d, 120)}: " + (out.why or "")
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")

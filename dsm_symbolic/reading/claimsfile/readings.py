@@ -404,7 +404,9 @@ def as_definition(sym, value, failed, todo, assumptions, run, verified):
     import sympy as sp
 
     name = sym.name
-    head = f"{name} = {sp.sstr(value)[:60]}"
+    from .compiled import brief
+
+    head = f"{name} = {brief(value, 60)}"
     as_free = f"read as a claim about a free {name}, {failed.why}"
     rest = todo[1:]
     if any(sym in getattr(a, "free_symbols", ()) for a in assumptions):
