@@ -242,6 +242,10 @@ def _combine(results, full_points):
         verdict = UNDECIDED
         method = "+".join(results)
         reason = "; ".join(_summary(r) for r in results.values() if r.verdict != VERIFIED) or "undecided"
+        agreed = [n for n, v in verdicts.items() if v == VERIFIED]
+        if agreed:
+            reason += (f"; {' and '.join(agreed)} VERIFIED it, and a VERIFIED needs every method "
+                       "run to agree")
     return verdict, method, reason, counterexample
 
 

@@ -216,6 +216,17 @@ def sentence_text(qi: QepcadInput, body_formula, quant="A", prefix=()):
     return qi.text(quantifiers, qi.formula(body_formula))
 
 
+def _no_answer(pf, status, out, seconds):
+    """Why QEPCAD B gave no answer, in one line: what ran out (or failed) on what."""
+    names = list(pf.names)
+    radicals = sum(1 for n in names if pf.kinds.get(n) == "radical")
+    size = (f"a sentence in {len(names)} variables ({', '.join(names)[:80]}"
+            + (f"; {radicals} of them radicals" if radicals else "") + ")")
+    if status == "timeout":
+        return f"QEPCAD B reached its timeout after {seconds:.0f} s on {size}"
+    return f"QEPCAD B failed ({status}) on {size}: {(out or '').strip()[:160] or 'no output'}"
+
+
 def decide(pf, timeout=None):
     """Decide the universal statement of ``pf`` by QEPCAD B.
 
@@ -265,7 +276,7 @@ def decide(pf, timeout=None):
     # false where defined (as Z3's first query), then undefined somewhere
     status, out = ask(L.IMPLIES(L.AND(hyp, pf.defined), pf.statement))
     if status != "ok":
-        return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
+        return done("UNKNOWN", reason=_no_answer(pf, status, out, time.perf_counter() - t0))
     if out not in ("TRUE", "FALSE"):
         return done("UNKNOWN", reason=f"qepcad answered {out[:200]!r} for a sentence")
     if out == "TRUE":
@@ -274,7 +285,7 @@ def decide(pf, timeout=None):
         if pf.defined != L.TRUE:
             status, out = ask(L.IMPLIES(hyp, pf.defined))
             if status != "ok":
-                return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
+                return done("UNKNOWN", reason=_no_answer(pf, status, out, time.perf_counter() - t0))
             if out != "TRUE":
                 return done("UNDEFINED" if out == "FALSE" else "UNKNOWN")
         return done("VERIFIED")
@@ -286,7 +297,7 @@ def decide(pf, timeout=None):
                      L.AND(pf.graphs, pf.domain, pf.defined, L.NOT(pf.statement)))
     status, out = ask(body, "E", prefix=[(c, "A") for c in consts])
     if status != "ok":
-        return done("UNKNOWN", reason=f"qepcad: {status}: {out}"[:300])
+        return done("UNKNOWN", reason=_no_answer(pf, status, out, time.perf_counter() - t0))
     if out == "TRUE":
         return done("REFUTED")
     return done("DEPENDS", reason="false for some values of the constants in their enclosures, "

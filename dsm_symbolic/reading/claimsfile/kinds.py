@@ -110,6 +110,43 @@ def _in_scaled_variables(N, st, A, undecided, one, where):
     return out
 
 
+def _squared_sides(st, A, printed=None):
+    """An inequality between two sides with radicals that the prover leaves open, decided as
+    the same inequality between their squares, or None.
+
+    Sound both ways: when SymPy's assumptions make both sides positive for every value the
+    declarations allow, ``a > b`` and ``a^2 > b^2`` hold at the same points (so do ``>=``,
+    ``<``, ``<=``); squaring clears the radicals a side shares with its own square
+    (``\\sqrt{T\\varepsilon}``), so fewer variables reach the decision procedures."""
+    from ...decision.exact.decide import holds
+    from ...errors import ProverError
+
+    rels = (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan)
+    if not isinstance(st, rels) or not st.has(sp.Pow):
+        return None
+    if type(printed) is not type(st):
+        printed = None
+    a, b = st.lhs, st.rhs
+    if a.is_positive is not True or b.is_positive is not True:
+        return None
+    if not any(p.exp.is_Rational and not p.exp.is_Integer for p in st.atoms(sp.Pow)):
+        return None
+    sq = type(st)(sp.expand(a ** 2 - b ** 2), 0, evaluate=False)
+    try:
+        out = holds(sq, A)
+    except ProverError:
+        return None
+    if out.verdict is UNDECIDED:
+        return None
+    out.method = f"{out.method}; as the squares of its sides, both positive by the declarations"[:200]
+    shown = st if printed is None else printed
+    op = {sp.StrictGreaterThan: ">", sp.GreaterThan: ">=", sp.StrictLessThan: "<", sp.LessThan: "<="}[type(st)]
+    out.why = (f"both sides are positive by the declarations, so it holds where "
+               f"({brief(shown.lhs, 50)})**2 {op} ({brief(shown.rhs, 50)})**2 does: " + (out.why or ""))
+    out.derived = st  # what holds: the statement itself (its certificate is the squares')
+    return out
+
+
 def _declaration(sym, value=None):
     """The declared sign of ``sym`` as a relation (of ``value``, default ``sym``)."""
     v = sym if value is None else value
@@ -173,7 +210,8 @@ def chain(c, ctx, loc, where, assume):
             except ProverError as exc:  # e.g. three parameters: the scaled variables may do
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st, A, out, one, where) or out
+                out = (_in_scaled_variables(N, st, A, out, one, where)
+                       or _squared_sides(N.expand(limits(N, st, where), where), A, st) or out)
             done.append(out)
             if out.verdict is not VERIFIED:
                 a, b = brief(ch.parts[k], 60), brief(ch.parts[k + 1], 60)
@@ -291,7 +329,7 @@ def statement(c, ctx, loc, where, assume):
             except ProverError as exc:
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st_, A, out, one, where) or out
+                out = _in_scaled_variables(N, st_, A, out, one, where) or _squared_sides(S, A, st_) or out
             return out
         neg = prove(sp.Not(S), A)
         if neg.verdict is REFUTED:

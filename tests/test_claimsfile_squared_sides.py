@@ -1,0 +1,62 @@
+"""An inequality between two positive sides with radicals, left open by the prover, is decided
+between their squares (``\\Omega^\\star > \\Omega_0`` with ``\\Omega_0 = 1/\\sqrt{T\\varepsilon}``);
+a method that gives no answer says what ran out on what, and which methods did agree."""
+
+from types import SimpleNamespace
+
+import pytest
+import sympy as sp
+
+from dsm_symbolic.decision.prover.core import _combine
+from dsm_symbolic.decision.prover.qepcad import _no_answer
+from dsm_symbolic.decision.prover.result import MethodResult
+from dsm_symbolic.reading.claimsfile.kinds import _squared_sides
+from dsm_symbolic.verdicts.registry import UNDECIDED, VERIFIED
+
+T, e, a, b = sp.symbols("T e a b", positive=True)
+#: the larger root of a T e w^2 - b (T + e) w - a = 0, and the root of b = 0
+BIG = (b * (T + e) + sp.sqrt(b**2 * (T + e)**2 + 4 * a**2 * T * e)) / (2 * a * T * e)
+SMALL = 1 / sp.sqrt(T * e)
+
+
+@pytest.mark.parametrize("st, verdict", [
+    (sp.StrictGreaterThan(BIG, SMALL), "VERIFIED"),
+    (sp.StrictLessThan(SMALL, BIG), "VERIFIED"),              # the same, written the other way
+    (sp.StrictGreaterThan(BIG, 2 * SMALL), "REFUTED"),        # a false edit
+    (sp.GreaterThan(SMALL, BIG), "REFUTED"),
+])
+def test_squares_decide_the_inequality(st, verdict):
+    out = _squared_sides(st, ())
+    assert out is not None and out.verdict.value == verdict
+    assert "squares of its sides" in out.method
+    assert out.derived == st  # the statement decided is the printed one
+    if verdict == "REFUTED":
+        point = {s: sp.Rational(out.counterexample[s.name]) for s in (T, e, a, b)}
+        assert st.xreplace(point) == sp.false  # the point refutes the statement itself
+
+
+@pytest.mark.parametrize("st", [
+    sp.StrictGreaterThan(BIG - 2 * SMALL, 0),   # a side of unknown sign: squaring would not be sound
+    sp.StrictGreaterThan(a + b, a),             # no radical: nothing to gain
+    sp.Eq(BIG, SMALL),
+])
+def test_squares_only_where_they_keep_the_truth(st):
+    assert _squared_sides(st, ()) is None
+
+
+def test_a_timeout_says_what_ran_out_on_what():
+    pf = SimpleNamespace(names=["Tm", "alpha", "r1"], kinds={"Tm": "variable", "alpha": "variable",
+                                                             "r1": "radical"})
+    why = _no_answer(pf, "timeout", "", 60.2)
+    assert why == "QEPCAD B reached its timeout after 60 s on a sentence in 3 variables (Tm, alpha, r1; 1 of them radicals)"
+    assert "no output" in _no_answer(pf, "error", " ", 1.0)
+
+
+def test_undecided_names_the_methods_that_agreed():
+    results = {"qepcad": MethodResult("qepcad", UNDECIDED, reason="QEPCAD B reached its timeout"),
+               "z3": MethodResult("z3", VERIFIED, reason="unsat"),
+               "cvc5": MethodResult("cvc5", VERIFIED, reason="unsat")}
+    verdict, _, reason, _ = _combine(results, {})
+    assert verdict == UNDECIDED
+    assert reason.startswith("qepcad: QEPCAD B reached its timeout")
+    assert "z3 and cvc5 VERIFIED it" in reason
