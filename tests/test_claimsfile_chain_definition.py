@@ -83,3 +83,13 @@ def test_a_name_that_stays_in_the_chain_is_no_new_name(tmp_path):
     verdict, out = _run(tmp_path, r"V = a b = V + 1")
     assert verdict == "REFUTED"
     assert "read as the definition" not in (out.outcome.why or "")
+
+
+def test_a_later_step_left_open_leaves_the_chain_undecided_naming_both_readings(tmp_path):
+    # the value before \approx still holds a and b: open under the definition reading, while the
+    # free reading refutes step 1; refuted under one reading only, the chain is UNDECIDED
+    verdict, out = _run(tmp_path, r"V = a b \approx 0.5")
+    assert verdict == "UNDECIDED"
+    assert "read as the definition of V" in out.outcome.why and "free V" in out.outcome.why
+    assert out.outcome.extra["as_read"] == "REFUTED" and len(out.outcome.extra["readings"]) == 2
+    assert out.outcome.counterexample is None

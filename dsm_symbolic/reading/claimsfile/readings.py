@@ -413,7 +413,7 @@ def as_definition(sym, value, failed, todo, assumptions, run, verified):
         return failed
     if not rest:
         return _both(failed, f"the chain's only step, {head}, may be the definition of {name} (which "
-                             "claims nothing)", as_free, name)
+                             "claims nothing)", as_free, name, failed)
     later, done = run(rest, assumptions)
     if later is None:
         out = verified(rest, done, assumptions,
@@ -426,14 +426,15 @@ def as_definition(sym, value, failed, todo, assumptions, run, verified):
                      f"{as_free}")
         later.extra = dict(later.extra or {}, reading=f"step 1 defines {name}; {name} free")
         return later
-    return _both(later, f"with step 1 ({head}) read as the definition of {name}, {later.why}", as_free, name)
+    return _both(later, f"with step 1 ({head}) read as the definition of {name}, {later.why}", as_free, name,
+                 failed)
 
 
-def _both(out, first, second, name):
-    """``out`` made UNDECIDED with the two readings of a chain's first step."""
-    was = str(out.verdict)
-    out.extra = dict(out.extra or {}, readings=[first, second], as_read=was,
-                     **({"counterexample_as_read": out.counterexample} if out.counterexample else {}))
+def _both(out, first, second, name, as_read):
+    """``out`` made UNDECIDED with the two readings of a chain's first step (``as_read``: the
+    outcome with the name free, as the chain is written)."""
+    out.extra = dict(out.extra or {}, readings=[first, second], as_read=str(as_read.verdict),
+                     **({"counterexample_as_read": as_read.counterexample} if as_read.counterexample else {}))
     out.verdict = UNDECIDED
     out.why = (f"{first}; {second}: not decided under both readings (declare {name} in "
                "[[definitions]] if the paper defines it there, or give it a value)")
