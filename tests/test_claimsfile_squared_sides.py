@@ -10,7 +10,7 @@ import sympy as sp
 from dsm_symbolic.decision.prover.core import _combine
 from dsm_symbolic.decision.prover.qepcad import _no_answer
 from dsm_symbolic.decision.prover.result import MethodResult
-from dsm_symbolic.reading.claimsfile.kinds import _squared_sides
+from dsm_symbolic.reading.claimsfile.compiled import squared_sides
 from dsm_symbolic.verdicts.registry import UNDECIDED, VERIFIED
 
 T, e, a, b = sp.symbols("T e a b", positive=True)
@@ -26,7 +26,7 @@ SMALL = 1 / sp.sqrt(T * e)
     (sp.GreaterThan(SMALL, BIG), "REFUTED"),
 ])
 def test_squares_decide_the_inequality(st, verdict):
-    out = _squared_sides(st, ())
+    out = squared_sides(st, ())
     assert out is not None and out.verdict.value == verdict
     assert "squares of its sides" in out.method
     assert out.derived == st  # the statement decided is the printed one
@@ -41,7 +41,7 @@ def test_squares_decide_the_inequality(st, verdict):
     sp.Eq(BIG, SMALL),
 ])
 def test_squares_only_where_they_keep_the_truth(st):
-    assert _squared_sides(st, ()) is None
+    assert squared_sides(st, ()) is None
 
 
 def test_a_timeout_says_what_ran_out_on_what():

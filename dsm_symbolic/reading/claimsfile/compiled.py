@@ -1,6 +1,7 @@
 """What every claim kind compiles to (:class:`Compiled`) and the small checks they share: no
 undefined function left in a side, a refutation's one line, UNDECIDED where no closed form
-exists, a declared symbol by name.  The kinds' modules (:mod:`.kinds`, :mod:`.loopkinds`,
+exists, a declared symbol by name, a long formula shortened whole, an inequality of positive
+sides decided between their squares.  The kinds' modules (:mod:`.kinds`, :mod:`.loopkinds`,
 :mod:`.hurwitz`, :mod:`.monotone`, ...) import this one; it imports none of them."""
 
 from __future__ import annotations
@@ -96,3 +97,40 @@ def declared_symbol(ctx, name, where):
     if sym is None:
         raise ClaimsFileError(f"{where}: {show(name)} is not declared in [symbols]")
     return sym
+
+
+def squared_sides(st, A, printed=None):
+    """An inequality between two sides with radicals that the prover leaves open, decided as
+    the same inequality between their squares, or None.
+
+    Sound both ways: when SymPy's assumptions make both sides positive for every value the
+    declarations allow, ``a > b`` and ``a^2 > b^2`` hold at the same points (so do ``>=``,
+    ``<``, ``<=``); squaring clears the radicals a side shares with its own square
+    (``\\sqrt{T\\varepsilon}``), so fewer variables reach the decision procedures."""
+    from ...decision.exact.decide import holds
+    from ...errors import ProverError
+
+    rels = (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan)
+    if not isinstance(st, rels) or not st.has(sp.Pow):
+        return None
+    if type(printed) is not type(st):
+        printed = None
+    a, b = st.lhs, st.rhs
+    if a.is_positive is not True or b.is_positive is not True:
+        return None
+    if not any(p.exp.is_Rational and not p.exp.is_Integer for p in st.atoms(sp.Pow)):
+        return None
+    sq = type(st)(sp.expand(a ** 2 - b ** 2), 0, evaluate=False)
+    try:
+        out = holds(sq, A)
+    except ProverError:
+        return None
+    if out.verdict is UNDECIDED:
+        return None
+    out.method = f"{out.method}; as the squares of its sides, both positive by the declarations"[:200]
+    shown = st if printed is None else printed
+    op = {sp.StrictGreaterThan: ">", sp.GreaterThan: ">=", sp.StrictLessThan: "<", sp.LessThan: "<="}[type(st)]
+    out.why = (f"both sides are positive by the declarations, so it holds where "
+               f"({brief(shown.lhs, 50)})**2 {op} ({brief(shown.rhs, 50)})**2 does: " + (out.why or ""))
+    out.derived = st  # what holds: the statement itself (its certificate is the squares')
+    return out

@@ -17,7 +17,8 @@ from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
 from . import readings
 from .locate import side
 from .monotone import monotone
-from .compiled import Compiled, brief, declared_symbol, explain, no_undefined, undecided_on_no_closed_form
+from .compiled import (Compiled, brief, declared_symbol, explain, no_undefined, squared_sides,
+                       undecided_on_no_closed_form)
 from .schema import ClaimsFileError, show
 
 
@@ -110,43 +111,6 @@ def _in_scaled_variables(N, st, A, undecided, one, where):
     return out
 
 
-def _squared_sides(st, A, printed=None):
-    """An inequality between two sides with radicals that the prover leaves open, decided as
-    the same inequality between their squares, or None.
-
-    Sound both ways: when SymPy's assumptions make both sides positive for every value the
-    declarations allow, ``a > b`` and ``a^2 > b^2`` hold at the same points (so do ``>=``,
-    ``<``, ``<=``); squaring clears the radicals a side shares with its own square
-    (``\\sqrt{T\\varepsilon}``), so fewer variables reach the decision procedures."""
-    from ...decision.exact.decide import holds
-    from ...errors import ProverError
-
-    rels = (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan)
-    if not isinstance(st, rels) or not st.has(sp.Pow):
-        return None
-    if type(printed) is not type(st):
-        printed = None
-    a, b = st.lhs, st.rhs
-    if a.is_positive is not True or b.is_positive is not True:
-        return None
-    if not any(p.exp.is_Rational and not p.exp.is_Integer for p in st.atoms(sp.Pow)):
-        return None
-    sq = type(st)(sp.expand(a ** 2 - b ** 2), 0, evaluate=False)
-    try:
-        out = holds(sq, A)
-    except ProverError:
-        return None
-    if out.verdict is UNDECIDED:
-        return None
-    out.method = f"{out.method}; as the squares of its sides, both positive by the declarations"[:200]
-    shown = st if printed is None else printed
-    op = {sp.StrictGreaterThan: ">", sp.GreaterThan: ">=", sp.StrictLessThan: "<", sp.LessThan: "<="}[type(st)]
-    out.why = (f"both sides are positive by the declarations, so it holds where "
-               f"({brief(shown.lhs, 50)})**2 {op} ({brief(shown.rhs, 50)})**2 does: " + (out.why or ""))
-    out.derived = st  # what holds: the statement itself (its certificate is the squares')
-    return out
-
-
 def _declaration(sym, value=None):
     """The declared sign of ``sym`` as a relation (of ``value``, default ``sym``)."""
     v = sym if value is None else value
@@ -211,7 +175,7 @@ def chain(c, ctx, loc, where, assume):
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
                 out = (_in_scaled_variables(N, st, A, out, one, where)
-                       or _squared_sides(N.expand(limits(N, st, where), where), A, st) or out)
+                       or squared_sides(N.expand(limits(N, st, where), where), A, st) or out)
             done.append(out)
             if out.verdict is not VERIFIED:
                 a, b = brief(ch.parts[k], 60), brief(ch.parts[k + 1], 60)
@@ -224,7 +188,7 @@ def chain(c, ctx, loc, where, assume):
     def verified(todo, done, A, why):
         st = [s for _, (_, s, _) in todo]
         return Outcome(VERIFIED, "every step: " + "; ".join(sorted({o.method for o in done}))[:200],
-                       sp.And(*st) if len(st) > 1 else st[0], _decided_steps(done), tuple(A), why=why)
+                       sp.And(*st) if len(st) > 1 else st[0], _decided_steps(done, A), tuple(A), why=why)
 
     def decide(ctx):
         A = assume(ctx)
@@ -240,22 +204,31 @@ def chain(c, ctx, loc, where, assume):
     return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 
 
-def _decided_steps(done):
+def _decided_steps(done, A=()):
     """The conjunction of what each step decided, in the paper's variables with the chain's
     definitions expanded (``printed = derived`` for an identity step, the statement for a
-    prover step; a step SymPy reduced to True is left out), or None when a step decided
-    something else (a printed decimal)."""
+    prover step, a relation or a connective of relations; a step SymPy reduced to True is left
+    out), or None when a step decided something else (a printed decimal).  A step decided
+    under assumptions other than the chain's ``A`` (in the paper's scaled variables) is
+    ``assumptions -> step``: what the prover established for every value of its variables."""
     from sympy.core.relational import Relational
+    from sympy.logic.boolalg import BooleanFunction
 
     out = []
     for o in done:
         if (o.method or "").startswith("exact:") and isinstance(o.paper, sp.Expr) \
                 and isinstance(o.derived, sp.Expr):
-            out.append(sp.Eq(o.paper, o.derived, evaluate=False))
-        elif (o.method or "").startswith("prover:") and isinstance(o.derived, Relational):
-            out.append(o.derived)
+            st = sp.Eq(o.paper, o.derived, evaluate=False)
+        elif (o.method or "").startswith("prover:") and isinstance(o.derived, (Relational,
+                                                                          BooleanFunction)):
+            st = o.derived
         elif o.derived is not sp.true:  # a step SymPy reduced to True states nothing
             return None
+        else:
+            continue
+        own = tuple(a for a in o.assumptions or () if a not in tuple(A))
+        out.append(sp.Implies(sp.And(*own, evaluate=False) if len(own) > 1 else own[0], st,
+                              evaluate=False) if own else st)
     if not out:
         return None
     return out[0] if len(out) == 1 else sp.And(*out, evaluate=False)
@@ -318,6 +291,10 @@ def statement(c, ctx, loc, where, assume):
             S = N.expand(limits(N, local(st, point), where), where)
             at = sp.And(*(list(A) + [S] + stable(point))).xreplace(point)
             out = holds(at, ())
+            # what was decided, each relation's sides at the point, unevaluated (SymPy reduced
+            # the relations of numbers to True): the Coq export re-checks that arithmetic
+            out.derived = at_point(sp.And(*A, st, evaluate=False), point,
+                                   lambda e: N.expand(limits(N, local(e, point), where), where))
             out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
             out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
             return out
@@ -329,7 +306,7 @@ def statement(c, ctx, loc, where, assume):
             except ProverError as exc:
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st_, A, out, one, where) or _squared_sides(S, A, st_) or out
+                out = _in_scaled_variables(N, st_, A, out, one, where) or squared_sides(S, A, st_) or out
             return out
         neg = prove(sp.Not(S), A)
         if neg.verdict is REFUTED:
@@ -343,6 +320,18 @@ def statement(c, ctx, loc, where, assume):
         return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
 
     return Compiled(undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
+
+
+def at_point(b, point, value):
+    """The statement ``b`` at ``point``: each relation ``x R y`` as ``value(x) R value(y)`` at the
+    point, its connectives kept, nothing evaluated (a relation of numbers stays a relation)."""
+    from sympy.core.relational import Relational
+
+    if isinstance(b, Relational):
+        return b.func(*(sp.sympify(value(x)).xreplace(point) for x in b.args), evaluate=False)
+    if isinstance(b, (sp.And, sp.Or, sp.Not, sp.Implies, sp.Equivalent)):
+        return b.func(*(at_point(a, point, value) for a in b.args), evaluate=False)
+    return b
 
 
 def extremum(c, ctx, loc, where, assume):

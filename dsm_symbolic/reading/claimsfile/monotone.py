@@ -88,7 +88,8 @@ def monotone(c, ctx, loc, where, assume):
             rel = sp.StrictGreaterThan(sign * (hi - lo), 0, evaluate=False)
             dom = [a.xreplace({x: p}) for a in A for p in pair]
             out = holds(sp.And(rel, *dom) if dom else rel, ())
-            out.derived = sp.Gt(hi, lo) if sign > 0 else sp.Lt(hi, lo)
+            # unevaluated: a relation of two numbers is what the Coq export re-checks
+            out.derived = sp.Gt(hi, lo, evaluate=False) if sign > 0 else sp.Lt(hi, lo, evaluate=False)
             out.why = f"{x} = {pair[0]}: {brief(lo, 50)}, {x} = {pair[1]}: {brief(hi, 50)}; " + (out.why or "")
             return out
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
@@ -96,6 +97,7 @@ def monotone(c, ctx, loc, where, assume):
         # every parameter, so that a counterexample is a point of all of them, re-checked exactly
         rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(d, 0, evaluate=False)
         out = holds(rel, A)
+        # the relation as decided, even where SymPy's assumptions would reduce it to True
         out.derived = rel
         out.why = f"d/d{x} = {brief(d, 120)}: " + (out.why or "")
         return out
