@@ -152,6 +152,8 @@ def chain(c, ctx, loc, where, assume):
             return equal(st.rhs, st.lhs, A)
         return holds(st, A)
 
+    paper = ctx  # the compiled file (decide's argument is the run's context)
+
     def run(todo, A):
         """``(failed, done)``: the first step of ``todo`` that is not VERIFIED (None if all are)
         and the outcomes of those decided before it."""
@@ -196,7 +198,7 @@ def chain(c, ctx, loc, where, assume):
         failed, done = run(todo, A)
         if failed is None:
             return verified(todo, done, A, f"all {len(steps)} steps hold")
-        name = readings.defining_name(ch, c, ctx, loc.line)
+        name = readings.defining_name(ch, c, paper, loc.line)
         if name is None:
             return failed
         return readings.as_definition(name, ch.parts[1], failed, todo, A, run, verified)
