@@ -195,13 +195,11 @@ def chain(c, ctx, loc, where, assume):
     def decide(ctx):
         A = assume(ctx)
         todo = list(enumerate(steps, 1))
+        name = readings.defining_name(ch, c, paper, loc.line, A)
+        if name is not None:  # its first step may define a new name
+            return readings.as_definition(name, ch.parts[1], todo, A, run, verified)
         failed, done = run(todo, A)
-        if failed is None:
-            return verified(todo, done, A, f"all {len(steps)} steps hold")
-        name = readings.defining_name(ch, c, paper, loc.line)
-        if name is None:
-            return failed
-        return readings.as_definition(name, ch.parts[1], failed, todo, A, run, verified)
+        return failed or verified(todo, done, A, f"all {len(steps)} steps hold")
 
     return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 

@@ -352,13 +352,13 @@ def _holds_with(p, d, sym, value, assumptions):
         return None
 
 
-def defining_name(ch, c, ctx, own_line):
+def defining_name(ch, c, ctx, own_line, assumptions=()):
     """The name a chain's first ``=`` may introduce (``V_0 = \\Omega_0 A_0 = ...``), or None.
 
     It is a declared symbol alone on the left of the first relation, that no later part of the
     chain holds, and that the file leaves free: no definition (``[[definitions]]``, a claim's
     ``define`` or ``derive``), no ``example``, no value in a claim's ``values``, no parameter of a
-    model, not in the claim's assumptions, and no value the paper states elsewhere
+    model, not in the claim's ``assumptions``, and no value the paper states elsewhere
     (:func:`paper_values`).  Such a first relation reads as the definition of the name as well
     as a claim about a free name (see :func:`as_definition`)."""
     import sympy as sp
@@ -389,38 +389,41 @@ def defining_name(ch, c, ctx, own_line):
             return None
     if any(line != own_line for _, line in paper_values(ctx).get(sym, ())):
         return None
+    if any(sym in getattr(a, "free_symbols", ()) for a in assumptions):
+        return None
     return sym
 
 
-def as_definition(sym, value, failed, todo, assumptions, run, verified):
-    """A chain whose first step ``sym = value`` failed (``failed``, REFUTED or UNDECIDED) with
-    ``sym`` free, decided again with that step read as the definition of ``sym``: VERIFIED if
-    every later step holds (saying so), REFUTED only if a later step is refuted too (then the
-    chain fails under both readings), else UNDECIDED naming both readings.
+def as_definition(sym, value, todo, assumptions, run, verified):
+    """A chain whose first step ``sym = value`` introduces ``sym``, a name the file leaves free,
+    decided with that step read as the definition of ``sym`` and as a claim about a free
+    ``sym``: VERIFIED if every later step holds (saying how step 1 was read: as a claim it
+    cannot hold, ``sym`` varies and ``value`` does not), REFUTED only if a later step and step 1
+    as written are both refuted, else UNDECIDED naming both readings.
 
     ``todo`` is the chain's numbered steps, ``run(todo, A)`` decides steps in order
     (``(first failure or None, outcomes)``) and ``verified(todo, done, A, why)`` builds the
     VERIFIED outcome."""
-    import sympy as sp
-
-    name = sym.name
     from .compiled import brief
 
+    name = sym.name
     head = f"{name} = {brief(value, 60)}"
-    as_free = f"read as a claim about a free {name}, {failed.why}"
     rest = todo[1:]
-    if any(sym in getattr(a, "free_symbols", ()) for a in assumptions):
-        return failed
+    later, done = run(rest, assumptions) if rest else (None, [])
+    if rest and later is None:
+        out = verified(rest, done, assumptions,
+                       f"{'every step' if len(rest) > 1 else 'the step'} after the first holds, the first "
+                       f"({head}) read as the definition of {name}, which the file leaves free (as a claim "
+                       f"about a free {name} it cannot hold: {name} varies, the right side does not)")
+        out.extra = dict(out.extra or {}, reading=f"step 1 defines {name}")
+        return out
+    failed, first = run(todo[:1], assumptions)  # step 1 as written, the name free
+    if failed is None:  # it holds as written (an empty domain, say): the chain is read as written
+        return later or verified(todo, first, assumptions, f"all {len(todo)} steps hold")
+    as_free = f"read as a claim about a free {name}, {failed.why}"
     if not rest:
         return _both(failed, f"the chain's only step, {head}, may be the definition of {name} (which "
                              "claims nothing)", as_free, name, failed)
-    later, done = run(rest, assumptions)
-    if later is None:
-        out = verified(rest, done, assumptions,
-                       f"{'every step' if len(rest) > 1 else 'the step'} after the first holds, the first "
-                       f"({head}) read as the definition of {name}, which the file leaves free ({as_free})")
-        out.extra = dict(out.extra or {}, reading=f"step 1 defines {name}", as_read=str(failed.verdict))
-        return out
     if later.verdict is REFUTED and failed.verdict is REFUTED:
         later.why = (f"{later.why}, with step 1 ({head}) read as the definition of {name}; "
                      f"{as_free}")
