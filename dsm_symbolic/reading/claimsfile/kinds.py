@@ -14,9 +14,11 @@ import re
 import sympy as sp
 
 from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
+from . import readings
 from .locate import side
 from .monotone import monotone
-from .compiled import Compiled, declared_symbol, explain, no_undefined, undecided_on_no_closed_form
+from .compiled import (Compiled, brief, declared_symbol, explain, no_undefined, squared_sides,
+                       undecided_on_no_closed_form)
 from .schema import ClaimsFileError, show
 
 
@@ -150,12 +152,15 @@ def chain(c, ctx, loc, where, assume):
             return equal(st.rhs, st.lhs, A)
         return holds(st, A)
 
-    def decide(ctx):
-        A = assume(ctx)
-        done = []
+    paper = ctx  # the compiled file (decide's argument is the run's context)
+
+    def run(todo, A):
+        """``(failed, done)``: the first step of ``todo`` that is not VERIFIED (None if all are)
+        and the outcomes of those decided before it."""
         from ...errors import ProverError
 
-        for n, (rel, printed, k) in enumerate(steps, 1):
+        done = []
+        for n, (rel, printed, k) in todo:
             st = local(printed)
             if rel == "\\approx":
                 out = _approx_step(N, st.lhs, approx, where)
@@ -163,7 +168,7 @@ def chain(c, ctx, loc, where, assume):
                 if out.verdict is not VERIFIED:
                     out.why = f"step {n} of {len(steps)} (\\approx {approx}) is {out.verdict}: {out.why}"
                     out.extra = {"step": n, "steps": len(steps)}
-                    return out
+                    return out, done
                 continue
             try:
                 out = (None if isinstance(st, sp.Equality) else
@@ -171,17 +176,30 @@ def chain(c, ctx, loc, where, assume):
             except ProverError as exc:  # e.g. three parameters: the scaled variables may do
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st, A, out, one, where) or out
+                out = (_in_scaled_variables(N, st, A, out, one, where)
+                       or squared_sides(N.expand(limits(N, st, where), where), A, st) or out)
             done.append(out)
             if out.verdict is not VERIFIED:
-                a, b = sp.sstr(ch.parts[k])[:60], sp.sstr(ch.parts[k + 1])[:60]
+                a, b = brief(ch.parts[k], 60), brief(ch.parts[k + 1], 60)
                 out.why = (f"step {n} of {len(steps)} ({a} {rel} {b}) is {out.verdict}: "
                            + (out.why or "")).strip()
                 out.extra = {"step": n, "steps": len(steps)}
-                return out
+                return out, done
+        return None, done
+
+    def verified(todo, done, A, why):
+        st = [s for _, (_, s, _) in todo]
         return Outcome(VERIFIED, "every step: " + "; ".join(sorted({o.method for o in done}))[:200],
-                       sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1],
-                       _decided_steps(done, A), tuple(A), why=f"all {len(steps)} steps hold")
+                       sp.And(*st) if len(st) > 1 else st[0], _decided_steps(done, A), tuple(A), why=why)
+
+    def decide(ctx):
+        A = assume(ctx)
+        todo = list(enumerate(steps, 1))
+        name = readings.defining_name(ch, c, paper, loc.line, A)
+        if name is not None:  # its first step may define a new name
+            return readings.as_definition(name, ch.parts[1], todo, A, run, verified)
+        failed, done = run(todo, A)
+        return failed or verified(todo, done, A, f"all {len(steps)} steps hold")
 
     return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 
@@ -288,7 +306,7 @@ def statement(c, ctx, loc, where, assume):
             except ProverError as exc:
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st_, A, out, one, where) or out
+                out = _in_scaled_variables(N, st_, A, out, one, where) or squared_sides(S, A, st_) or out
             return out
         neg = prove(sp.Not(S), A)
         if neg.verdict is REFUTED:

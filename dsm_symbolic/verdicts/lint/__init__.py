@@ -225,7 +225,7 @@ def _results(paper):
         ch = item.chain
         if ch is None:
             continue
-        skip_first = _defines(item, ch)
+        skip_first = _defines(item, ch) or item.extremum  # (a condition of an extremum fixes nothing)
         for k, rel in enumerate(ch.relations):
             if rel not in ("=", ":=") or (k == 0 and skip_first):
                 continue
@@ -280,7 +280,8 @@ def _item_steps(item, paper, defs, results, made, where):
                         reason=f"definition of the function {name}({', '.join(p.name for p in params)}) "
                         f"= {sp.sstr(body)}, applied in the rest of the paper", method="function definition"))
         first = 1
-    elif _defines(item, ch, defs):
+    elif _defines(item, ch, defs) and not RS.derived_number(ch, RS.in_force(where["stated"], defs),
+                                                             lambda e: _subs(e, defs)):
         sym, value_raw = ch.parts[0], ch.parts[1]
         value = _subs(value_raw, defs)
         text = f"{R.part_latex(ch, 0)} {ch.relations[0]} {R.part_latex(ch, 1)}"
@@ -307,8 +308,9 @@ def _item_steps(item, paper, defs, results, made, where):
                                for f in where["facts"].get(s, ())))
     ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
-           "results": results, "item": item, "real": paper.real, "vectors": paper.vectors,
-           "defs": defs, "stated": where["stated"], "all_facts": where["facts"], "imag": paper.imag}
+           "results": results, "item": item, "real": paper.real, "scalars": RS.scalars(where["stated"], paper.real), "vectors": paper.vectors,
+           "defs": defs, "stated": RS.in_force(where["stated"], defs), "all_facts": where["facts"], "imag": paper.imag,
+           "restating": redef is not None and item.restating and redef[1][0] == funcs[redef[0]][0]}  # (same argument)
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]
         try:
@@ -321,7 +323,7 @@ def _item_steps(item, paper, defs, results, made, where):
             out.append(Step(**base, latex=f"{R.part_latex(ch, k)} {rel} {R.part_latex(ch, k + 1)}",
                             relation=rel, verdict=NOT_CHECKABLE,
                             reason=f"not decided: {type(exc).__name__} while computing"))
-    if redef is not None:  # a new definition of the function holds from here on
+    if redef is not None and not any(s.verdict == REFUTED for s in out):  # a new definition holds from here on
         funcs[redef[0]] = redef[1]
         if out and out[-1].verdict != VERIFIED:
             out[-1].reason += f"; {redef[0]} is this expression from here on"
@@ -375,7 +377,7 @@ def _applied_keys(funcs):
 def _defines(item, ch, defs=()):
     """Is the chain's first step a definition of a plain name (or a new value for a name that
     has one: "now take $n = 3$")?"""
-    if not ch.relations or ch.relations[0] not in (":=", "=") or 0 in ch.part_limits:
+    if not ch.relations or ch.relations[0] not in (":=", "=") or 0 in ch.part_limits or item.extremum:
         return False
     if not isinstance(ch.parts[0], sp.Symbol) or "(" in R.part_latex(ch, 0):
         return False
@@ -437,6 +439,10 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     lim = k in ch.part_limits or k + 1 in ch.part_limits
     if rel in _NOT_READ:
         v = J.nc(_NOT_READ[rel])
+    elif k == 0 and rel == "=" and ctx["item"].extremum:
+        return Step(**step, verdict=NOT_CHECKABLE, method="extremum condition",
+                    reason="where the prose says an extremum is attained: a condition of the extremum "
+                    "(lint does not decide extrema), neither a definition nor a value of the name")
     elif lim:
         lctx = dict(ctx, derivation=False, known={}, constant_side=False)
         v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \
@@ -446,7 +452,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
         s0, s1 = _segment_of(segs, k)
         parts = ch.parts[s0:s1 + 1]
         syms = set().union(*[p.free_symbols for p in (a_raw, b_raw, a, b) if isinstance(p, sp.Basic)])
-        sctx = dict(ctx, derivation=len(parts) >= 3, known=_known(ctx["results"], syms, ctx["item"]),
+        sctx = dict(ctx, derivation=len(parts) >= 3 or (k == 0 and ctx.get("restating")), known=_known(ctx["results"], syms, ctx["item"]),
                     constant_side=any(isinstance(p, sp.Expr) and p.is_number for p in parts)
                     and any(isinstance(p, sp.Basic) and p.free_symbols for p in parts))
         v = None
