@@ -23,27 +23,14 @@ import sympy as sp
 
 from ...verdicts.registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from .exponentials import has_transcendental
+from .points import certified_difference_point, domain_ok, rational_points
+from .radicals import equal_modulo_radicals
 from .ratfunc import cancel, factor, numer_denom
 
 
 def _has_radicals(e):
     return bool(e.atoms(sp.Abs)) or any(
         isinstance(p, sp.Pow) and not p.exp.is_Integer for p in e.atoms(sp.Pow)) or e.has(sp.sign)
-
-
-def _domain_ok(point, assumptions):
-    for a in assumptions:
-        v = a.subs(point)
-        if v is not sp.true:
-            return False
-    for sym, val in point.items():
-        if sym.is_positive and not val > 0:
-            return False
-        if sym.is_negative and not val < 0:
-            return False
-        if sym.is_nonzero and val == 0:
-            return False
-    return True
 
 
 def find_difference_point(a, b, assumptions=(), symbols=None, tries=400):
@@ -54,22 +41,9 @@ def find_difference_point(a, b, assumptions=(), symbols=None, tries=400):
     negative symbols get values of their sign.  Exact evaluation, so a returned point proves
     that ``a`` and ``b`` differ.  Returns ``None`` if none was found.
     """
-    import random
-
     syms = sorted(symbols or (a.free_symbols | b.free_symbols), key=lambda s: s.name)
-    rng = random.Random(20261212)
-    for k in range(tries):
-        point = {}
-        for sym in syms:
-            v = sp.Rational(rng.randint(1, 60), rng.choice((1, 2, 3, 5, 7, 11, 13)))
-            if sym.is_positive:
-                pass
-            elif sym.is_negative:
-                v = -v
-            elif rng.random() < 0.5:
-                v = -v
-            point[sym] = v
-        if not _domain_ok(point, assumptions):
+    for point in rational_points(syms, tries):
+        if not domain_ok(point, assumptions):
             continue
         va, vb = a.subs(point), b.subs(point)
         if va.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or vb.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
@@ -257,6 +231,7 @@ def _complex_moduli(e, assumptions):
 
 
 def _equal_core(paper, derived, assumptions, why):
+    original = (paper, derived)
     paper, derived = _min_max_as_abs(paper), _min_max_as_abs(derived)
     paper, derived = _complex_moduli(paper, assumptions), _complex_moduli(derived, assumptions)
     raw = paper - derived
@@ -275,6 +250,17 @@ def _equal_core(paper, derived, assumptions, why):
         if _zero_with_opaque_radicals(raw):
             return Outcome(VERIFIED, "exact: cancel(paper - derived) = 0", paper, derived,
                            tuple(assumptions), why=why or "identical expressions")
+        # a false identity differs at almost any point, and one certified point settles it,
+        # where squaring the sides may take minutes (:mod:`.points`)
+        point = certified_difference_point(paper, derived, assumptions, recheck=original)
+        if point is not None:
+            return Outcome(REFUTED, "exact: differ at a rational point (radicals enclosed by arb)",
+                           paper, derived, tuple(assumptions), counterexample=point,
+                           differing_term=raw,
+                           why=why or "the printed expression differs from the derived one")
+        if equal_modulo_radicals(paper, derived):
+            return Outcome(VERIFIED, "exact: paper - derived = 0 modulo y^2 = radicand", paper, derived,
+                           tuple(assumptions), why=why or "equal with each square root's square its radicand")
         squared = _equal_by_squares(paper, derived, assumptions, why)
         if squared is not None:
             return squared
