@@ -5,7 +5,7 @@ before it squares the sides, while identities written differently stay VERIFIED.
 import mpmath
 import sympy as sp
 
-from dsm_symbolic.decision.exact.decide import equal
+from dsm_symbolic.decision.exact.decide import equal, find_difference_point
 from dsm_symbolic.decision.exact.points import certified_difference_point, real_ball
 from dsm_symbolic.verdicts.registry import REFUTED, VERIFIED
 
@@ -24,6 +24,9 @@ def test_real_ball_takes_only_real_defined_numbers():
     root2 = real_ball(sp.sqrt(2))
     assert root2 > sp.Rational(14142, 10000) and root2 < sp.Rational(14143, 10000)
     assert real_ball(sp.Abs(3 + 4 * sp.I)).contains(5)
+    z = sp.Abs(-sp.sqrt(805) * sp.I / 6 + 29 * sp.I / 6)  # a modulus SymPy leaves as it is
+    assert isinstance(z, sp.Abs)
+    assert real_ball(z) > sp.Rational(1045, 10000) and real_ball(z) < sp.Rational(1046, 10000)
     for bad in (sp.sqrt(-2), sp.Integer(-8) ** sp.Rational(1, 3), sp.sqrt(1 - sp.sqrt(5)),
                 1 / (sp.sqrt(2) - sp.sqrt(2)), sp.I, sp.log(1 - sp.sqrt(3)), sp.zoo):
         assert real_ball(bad) is None, bad
@@ -88,3 +91,14 @@ def test_zero_modulo_the_radicands_needs_no_squares_and_no_signs():
     assert not equal_modulo_radicals(sp.cbrt(a) ** 3, a + 0 * sp.sqrt(a))
     out = equal(closed, 4 / (sp.pi * (a + c) * w**2))
     assert out.verdict is VERIFIED and "modulo y^2 = radicand" in out.method
+
+
+def test_a_point_gives_a_declared_integer_an_integer_and_a_nonpositive_symbol_no_positive_value():
+    n = sp.Symbol("n", integer=True, positive=True)
+    # sin(pi n) = 0 for every integer n; a fraction n would make the sides differ
+    assert certified_difference_point(sp.sin(sp.pi * n, evaluate=False), sp.Integer(0)) is None
+    assert find_difference_point(sp.sin(sp.pi * n, evaluate=False), sp.Integer(0)) is None
+    m = sp.Symbol("m", nonpositive=True)
+    assert certified_difference_point(sp.sqrt(-m) ** 2, -m + 0 * sp.sqrt(1 - m)) is None
+    pt = certified_difference_point(sp.sqrt(1 - m), sp.sqrt(1 + m))
+    assert pt is not None and sp.Rational(pt["m"]) < 0

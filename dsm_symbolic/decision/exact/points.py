@@ -9,8 +9,8 @@ costs a few evaluations before its proof).
 
 A point is a witness only when all of this holds, each step exact or rigorous:
 
-* it is an exact rational point in the domain: every symbol's declared sign, and every
-  assumption, substituted, simplifies to ``True``;
+* it is an exact rational point in the domain: each value has its symbol's declared sign
+  (and integrality), and every assumption holds there, exactly or by a ball;
 * each side, with the point substituted exactly, is evaluated by :func:`real_ball`, which
   accepts only a real constant that is defined there: no imaginary unit but inside a modulus
   ``|u + i v|`` (an acb ball, principal branches), a nonzero ball under
@@ -36,20 +36,20 @@ from .intervals import _to_acb, to_arb
 _ENTIRE = {sp.exp: "exp", sp.sin: "sin", sp.cos: "cos", sp.atan: "atan"}
 
 
+_FACTS = ("positive", "negative", "nonzero", "nonnegative", "nonpositive", "zero", "integer",
+          "even", "odd")
+
+
+def _fits(point):
+    """Has every value each sign and integrality its symbol declares?"""
+    return not any(getattr(sym, "is_" + f) is True and getattr(val, "is_" + f) is not True
+                   for sym, val in point.items() for f in _FACTS)
+
+
 def domain_ok(point, assumptions):
     """Does the exact ``point`` (symbol -> rational) satisfy the assumptions (each ``True``
-    once substituted) and every symbol's declared sign?"""
-    for a in assumptions:
-        if a.subs(point) is not sp.true:
-            return False
-    for sym, val in point.items():
-        if sym.is_positive and not val > 0:
-            return False
-        if sym.is_negative and not val < 0:
-            return False
-        if sym.is_nonzero and val == 0:
-            return False
-    return True
+    once substituted) and every symbol's declared sign and integrality?"""
+    return all(a.subs(point) is sp.true for a in assumptions) and _fits(point)
 
 
 def _certainly_holds(relation, point):
@@ -73,7 +73,7 @@ def _in_domain(point, assumptions):
     """:func:`domain_ok`, each assumption certified by :func:`_certainly_holds` (an arb ball
     where SymPy's substitution asks its assumptions system, which takes a tenth of a second on
     a relation with radicals or ``pi``)."""
-    return domain_ok(point, ()) and all(_certainly_holds(a, point) for a in assumptions)
+    return _fits(point) and all(_certainly_holds(a, point) for a in assumptions)
 
 
 def rational_points(syms, tries, seed=20261212):
@@ -120,7 +120,7 @@ def _ball(e):
         return acc
     if isinstance(e, sp.Abs):
         if e.args[0].has(sp.I):  # the modulus of a complex constant, principal branches
-            return _to_acb(e.args[0]).abs()
+            return abs(_to_acb(e.args[0]))
         b = _ball(e.args[0])
         return None if b is None else abs(b)
     if isinstance(e, sp.Pow):
