@@ -1,6 +1,7 @@
 """What every claim kind compiles to (:class:`Compiled`) and the small checks they share: no
 undefined function left in a side, a refutation's one line, UNDECIDED where no closed form
-exists, a declared symbol by name.  The kinds' modules (:mod:`.kinds`, :mod:`.loopkinds`,
+exists, a declared symbol by name, a long formula shortened whole, an inequality of positive
+sides decided between their squares.  The kinds' modules (:mod:`.kinds`, :mod:`.loopkinds`,
 :mod:`.hurwitz`, :mod:`.monotone`, ...) import this one; it imports none of them."""
 
 from __future__ import annotations
@@ -36,8 +37,50 @@ def no_undefined(e, where, defined=()):
 def explain(out, what):
     """A refutation's one line: the printed and the derived expression."""
     if str(out.verdict) == "REFUTED" and out.paper is not None and out.derived is not None:
-        out.why = (f"{what}: printed {sp.sstr(out.paper)[:70]}, derived {sp.sstr(out.derived)[:70]}")
+        out.why = (f"{what}: printed {brief(out.paper, 70)}, derived {brief(out.derived, 70)}")
     return out
+
+
+#: what stands for a subexpression :func:`brief` leaves out
+ELIDED = sp.Symbol("...")
+
+
+def brief(e, limit=80):
+    """``e`` as one whole formula of about ``limit`` characters at most: subexpressions
+    replaced by ``...`` (every occurrence at once, the smallest that brings the text within the
+    limit, else the one that saves the most), the rest as printed, nothing re-evaluated:
+    balanced, never a string cut mid-formula."""
+    text = sp.sstr(e)
+    if not isinstance(e, sp.Basic):
+        return text
+    for _ in range(40):
+        excess = len(text) - limit
+        if excess <= 0:
+            return text
+        counts = {}
+        for x in sp.preorder_traversal(e):
+            if x is not e and x.args and x != ELIDED and not isinstance(x, (sp.Number, sp.NumberSymbol)):
+                counts[x] = counts.get(x, 0) + 1
+        if not counts:
+            return text
+        saved = {x: n * (len(sp.sstr(x)) - 3) for x, n in counts.items()}
+        enough = [x for x in saved if saved[x] >= excess]
+        pick = min(enough, key=lambda x: len(sp.sstr(x))) if enough else max(saved, key=saved.get)
+        e = _elide(e, pick)
+        text = sp.sstr(e)
+    return text
+
+
+def _elide(e, part):
+    """``e`` with every occurrence of ``part`` made :data:`ELIDED`, rebuilt unevaluated."""
+    if e == part:
+        return ELIDED
+    if not e.args or isinstance(e, (sp.Number, sp.NumberSymbol)):
+        return e
+    try:
+        return e.func(*[_elide(a, part) for a in e.args], evaluate=False)
+    except (TypeError, ValueError):
+        return ELIDED
 
 
 def undecided_on_no_closed_form(fn):
@@ -54,3 +97,40 @@ def declared_symbol(ctx, name, where):
     if sym is None:
         raise ClaimsFileError(f"{where}: {show(name)} is not declared in [symbols]")
     return sym
+
+
+def squared_sides(st, A, printed=None):
+    """An inequality between two sides with radicals that the prover leaves open, decided as
+    the same inequality between their squares, or None.
+
+    Sound both ways: when SymPy's assumptions make both sides positive for every value the
+    declarations allow, ``a > b`` and ``a^2 > b^2`` hold at the same points (so do ``>=``,
+    ``<``, ``<=``); squaring clears the radicals a side shares with its own square
+    (``\\sqrt{T\\varepsilon}``), so fewer variables reach the decision procedures."""
+    from ...decision.exact.decide import holds
+    from ...errors import ProverError
+
+    rels = (sp.StrictGreaterThan, sp.GreaterThan, sp.StrictLessThan, sp.LessThan)
+    if not isinstance(st, rels) or not st.has(sp.Pow):
+        return None
+    if type(printed) is not type(st):
+        printed = None
+    a, b = st.lhs, st.rhs
+    if a.is_positive is not True or b.is_positive is not True:
+        return None
+    if not any(p.exp.is_Rational and not p.exp.is_Integer for p in st.atoms(sp.Pow)):
+        return None
+    sq = type(st)(sp.expand(a ** 2 - b ** 2), 0, evaluate=False)
+    try:
+        out = holds(sq, A)
+    except ProverError:
+        return None
+    if out.verdict is UNDECIDED:
+        return None
+    out.method = f"{out.method}; as the squares of its sides, both positive by the declarations"[:200]
+    shown = st if printed is None else printed
+    op = {sp.StrictGreaterThan: ">", sp.GreaterThan: ">=", sp.StrictLessThan: "<", sp.LessThan: "<="}[type(st)]
+    out.why = (f"both sides are positive by the declarations, so it holds where "
+               f"({brief(shown.lhs, 50)})**2 {op} ({brief(shown.rhs, 50)})**2 does: " + (out.why or ""))
+    out.derived = st  # what holds: the statement itself (its certificate is the squares')
+    return out

@@ -14,9 +14,11 @@ import re
 import sympy as sp
 
 from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
+from . import readings
 from .locate import side
 from .monotone import monotone
-from .compiled import Compiled, declared_symbol, explain, no_undefined, undecided_on_no_closed_form
+from .compiled import (Compiled, brief, declared_symbol, explain, no_undefined, squared_sides,
+                       undecided_on_no_closed_form)
 from .schema import ClaimsFileError, show
 
 
@@ -150,12 +152,15 @@ def chain(c, ctx, loc, where, assume):
             return equal(st.rhs, st.lhs, A)
         return holds(st, A)
 
-    def decide(ctx):
-        A = assume(ctx)
-        done = []
+    paper = ctx  # the compiled file (decide's argument is the run's context)
+
+    def run(todo, A):
+        """``(failed, done)``: the first step of ``todo`` that is not VERIFIED (None if all are)
+        and the outcomes of those decided before it."""
         from ...errors import ProverError
 
-        for n, (rel, printed, k) in enumerate(steps, 1):
+        done = []
+        for n, (rel, printed, k) in todo:
             st = local(printed)
             if rel == "\\approx":
                 out = _approx_step(N, st.lhs, approx, where)
@@ -163,7 +168,7 @@ def chain(c, ctx, loc, where, assume):
                 if out.verdict is not VERIFIED:
                     out.why = f"step {n} of {len(steps)} (\\approx {approx}) is {out.verdict}: {out.why}"
                     out.extra = {"step": n, "steps": len(steps)}
-                    return out
+                    return out, done
                 continue
             try:
                 out = (None if isinstance(st, sp.Equality) else
@@ -171,37 +176,59 @@ def chain(c, ctx, loc, where, assume):
             except ProverError as exc:  # e.g. three parameters: the scaled variables may do
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st, A, out, one, where) or out
+                out = (_in_scaled_variables(N, st, A, out, one, where)
+                       or squared_sides(N.expand(limits(N, st, where), where), A, st) or out)
             done.append(out)
             if out.verdict is not VERIFIED:
-                a, b = sp.sstr(ch.parts[k])[:60], sp.sstr(ch.parts[k + 1])[:60]
+                a, b = brief(ch.parts[k], 60), brief(ch.parts[k + 1], 60)
                 out.why = (f"step {n} of {len(steps)} ({a} {rel} {b}) is {out.verdict}: "
                            + (out.why or "")).strip()
                 out.extra = {"step": n, "steps": len(steps)}
-                return out
+                return out, done
+        return None, done
+
+    def verified(todo, done, A, why):
+        st = [s for _, (_, s, _) in todo]
         return Outcome(VERIFIED, "every step: " + "; ".join(sorted({o.method for o in done}))[:200],
-                       sp.And(*[s for _, s, _ in steps]) if len(steps) > 1 else steps[0][1],
-                       _decided_steps(done), tuple(A), why=f"all {len(steps)} steps hold")
+                       sp.And(*st) if len(st) > 1 else st[0], _decided_steps(done, A), tuple(A), why=why)
+
+    def decide(ctx):
+        A = assume(ctx)
+        todo = list(enumerate(steps, 1))
+        name = readings.defining_name(ch, c, paper, loc.line, A)
+        if name is not None:  # its first step may define a new name
+            return readings.as_definition(name, ch.parts[1], todo, A, run, verified)
+        failed, done = run(todo, A)
+        return failed or verified(todo, done, A, f"all {len(steps)} steps hold")
 
     return Compiled(undecided_on_no_closed_form(decide), f"chain of {len(steps)} steps: {loc.latex[:100]}")
 
 
-def _decided_steps(done):
+def _decided_steps(done, A=()):
     """The conjunction of what each step decided, in the paper's variables with the chain's
     definitions expanded (``printed = derived`` for an identity step, the statement for a
-    prover step; a step SymPy reduced to True is left out), or None when a step decided
-    something else (a printed decimal)."""
+    prover step, a relation or a connective of relations; a step SymPy reduced to True is left
+    out), or None when a step decided something else (a printed decimal).  A step decided
+    under assumptions other than the chain's ``A`` (in the paper's scaled variables) is
+    ``assumptions -> step``: what the prover established for every value of its variables."""
     from sympy.core.relational import Relational
+    from sympy.logic.boolalg import BooleanFunction
 
     out = []
     for o in done:
         if (o.method or "").startswith("exact:") and isinstance(o.paper, sp.Expr) \
                 and isinstance(o.derived, sp.Expr):
-            out.append(sp.Eq(o.paper, o.derived, evaluate=False))
-        elif (o.method or "").startswith("prover:") and isinstance(o.derived, Relational):
-            out.append(o.derived)
+            st = sp.Eq(o.paper, o.derived, evaluate=False)
+        elif (o.method or "").startswith("prover:") and isinstance(o.derived, (Relational,
+                                                                          BooleanFunction)):
+            st = o.derived
         elif o.derived is not sp.true:  # a step SymPy reduced to True states nothing
             return None
+        else:
+            continue
+        own = tuple(a for a in o.assumptions or () if a not in tuple(A))
+        out.append(sp.Implies(sp.And(*own, evaluate=False) if len(own) > 1 else own[0], st,
+                              evaluate=False) if own else st)
     if not out:
         return None
     return out[0] if len(out) == 1 else sp.And(*out, evaluate=False)
@@ -264,6 +291,10 @@ def statement(c, ctx, loc, where, assume):
             S = N.expand(limits(N, local(st, point), where), where)
             at = sp.And(*(list(A) + [S] + stable(point))).xreplace(point)
             out = holds(at, ())
+            # what was decided, each relation's sides at the point, unevaluated (SymPy reduced
+            # the relations of numbers to True): the Coq export re-checks that arithmetic
+            out.derived = at_point(sp.And(*A, st, evaluate=False), point,
+                                   lambda e: N.expand(limits(N, local(e, point), where), where))
             out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
             out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
             return out
@@ -275,7 +306,7 @@ def statement(c, ctx, loc, where, assume):
             except ProverError as exc:
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st_, A, out, one, where) or out
+                out = _in_scaled_variables(N, st_, A, out, one, where) or squared_sides(S, A, st_) or out
             return out
         neg = prove(sp.Not(S), A)
         if neg.verdict is REFUTED:
@@ -289,6 +320,18 @@ def statement(c, ctx, loc, where, assume):
         return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
 
     return Compiled(undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
+
+
+def at_point(b, point, value):
+    """The statement ``b`` at ``point``: each relation ``x R y`` as ``value(x) R value(y)`` at the
+    point, its connectives kept, nothing evaluated (a relation of numbers stays a relation)."""
+    from sympy.core.relational import Relational
+
+    if isinstance(b, Relational):
+        return b.func(*(sp.sympify(value(x)).xreplace(point) for x in b.args), evaluate=False)
+    if isinstance(b, (sp.And, sp.Or, sp.Not, sp.Implies, sp.Equivalent)):
+        return b.func(*(at_point(a, point, value) for a in b.args), evaluate=False)
+    return b
 
 
 def extremum(c, ctx, loc, where, assume):

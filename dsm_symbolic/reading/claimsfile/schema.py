@@ -189,6 +189,11 @@ class Spec:
     #: the ids of those claims, listed so that a reader sees them without importing anything
     python: str | None = None
     python_claims: list = field(default_factory=list)
+    #: ``[[regions]]``: two-parameter region maps (``dsm region``), raw tables, validated
+    regions: list = field(default_factory=list)
+    #: the figures the paper declares (``[[figures]]``, raw tables; validated by
+    #: :mod:`dsm_symbolic.outputs.declared_figures` when they are drawn)
+    figures: list = field(default_factory=list)
 
 
 def load(path):
@@ -216,7 +221,7 @@ def loads(text, *, source="<claims>"):
 
 
 def validate(data, source):
-    check_keys(data, {"paper", "symbols", "definitions", "models", "claims"}, "")
+    check_keys(data, {"paper", "symbols", "definitions", "models", "claims", "regions", "figures"}, "")
     spec = Spec(source)
     paper = data.get("paper", {})
     check_keys(paper, {"title", "imaginary_unit", "functions", "python", "python_claims", "assume"},
@@ -227,6 +232,7 @@ def validate(data, source):
     for k, f in enumerate(spec.functions):
         expect(f, (str,), f"paper.functions[{k}]")
     spec.title = expect(paper.get("title", ""), (str,), "paper.title")
+    spec.figures = expect(data.get("figures", []), (list,), "figures")
     spec.imaginary_unit = expect(paper.get("imaginary_unit", "i"), (str,), "paper.imaginary_unit")
     if spec.imaginary_unit not in ("i", "j", "none"):
         fail("paper.imaginary_unit", f"{show(spec.imaginary_unit)} is not one of i, j, none")
@@ -245,10 +251,47 @@ def validate(data, source):
     for k, c in enumerate(claims):
         with refusals.part():
             spec.claims.append(validate_claim(c, k, spec, seen))
+    for k, r in enumerate(expect(data.get("regions", []), (list,), "regions")):
+        with refusals.part():
+            spec.regions.append(_region(r, k, {x["id"] for x in spec.regions}))
     refusals.done()
     if not spec.claims:
         fail(source, "no [[claims]]")
     return spec
+
+
+#: the keys of a ``[[regions]]`` table (:mod:`.regions` reads its math)
+REGION_KEYS = {"id", "where", "statement", "box", "let", "values", "predicates"}
+
+
+def _region(r, k, seen):
+    """One ``[[regions]]`` table: its keys and their types (the math is read by :mod:`.regions`)."""
+    where = f"regions[{k}]"
+    check_keys(r, REGION_KEYS, where)
+    for key in ("id", "box", "predicates"):
+        if key not in r:
+            fail(where, f"missing key {key!r}")
+    rid = expect(r["id"], (str,), f"{where}.id")
+    if not ID_RE.match(rid) or rid in seen:
+        fail(f"{where}.id", f"{show(rid)} is {'used twice' if rid in seen else 'not a valid id'}")
+    for key in ("where", "statement"):
+        expect(r.get(key, ""), (str,), f"{where}.{key}")
+    box = expect(r["box"], (dict,), f"{where}.box")
+    if len(box) != 2:
+        fail(f"{where}.box", f"a region map is over two parameters, got {len(box)}")
+    for name, rng in box.items():
+        expect(rng, (list,), f"{where}.box.{name}")
+        if len(rng) != 2:
+            fail(f"{where}.box.{name}", "expected [LO, HI]")
+    for key in ("let", "values", "predicates"):
+        for name, text in expect(r.get(key, {}), (dict,), f"{where}.{key}").items():
+            if key == "predicates" and isinstance(text, dict):  # { claim = "ID" }
+                check_keys(text, {"claim"}, f"{where}.predicates.{name}")
+                text = text.get("claim")
+            expect(text, (str,), f"{where}.{key}.{name}")
+    if not r["predicates"]:
+        fail(f"{where}.predicates", "names no predicate")
+    return r
 
 
 #: a dotted module name (``proofs``, ``mypaper.claims``), nothing else
