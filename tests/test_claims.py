@@ -176,7 +176,9 @@ def test_an_interrupted_parent_stops_its_worker_and_lets_the_interruption_throug
     @R.claim("long", section="I", where="x", statement="s", expected=VERIFIED, reason="r")
     def _(ctx):
         import time
-        pidfile.write_text(str(os.getpid()))
+        part = pidfile.with_suffix(".part")  # written whole, then renamed: never read half-written
+        part.write_text(str(os.getpid()))
+        part.rename(pidfile)
         time.sleep(120)  # the worker's claim: it is stopped, not waited for
         return Outcome(VERIFIED, "test")
 

@@ -31,7 +31,7 @@ def test_the_tutorial_notebook_executes_and_reaches_every_result(tmp_path):
     assert "VERIFIED | exact" in text and "REFUTED | differs at" in text
     assert "VERIFIED | prover" in text
     assert "2*K*tau/pi" in text.replace(" ", ""), "the HB amplitude of eq. (12)"
-    assert "Nyquist curves" in text, "the HB figure's caption"
+    assert "Nyquist plots" in text, "the HB figure's caption"
     # the notebook is stored without outputs (the test's execution does not write it back)
     stored = nbformat.read(NOTEBOOK, as_version=4)
     assert all(not c.get("outputs") for c in stored.cells if c.cell_type == "code")
