@@ -54,8 +54,8 @@ def test_the_default_client_is_the_first_paper_through_its_claims_file():
         assert cl.need(piece) is not None, piece
     # nothing else: its table, figures, region map and Coq lemmas are the claims file's, made
     # by the generic commands from the paper (dsm table|figures|region|coq PAPER)
-    for piece in ("table", "table_data", "table_layout", "table_html", "region", "figures",
-                  "coq_items", "explain", "python_ids"):
+    for piece in ("table", "table_data", "table_layout", "table_html", "figures", "coq_items",
+                  "python_ids"):
         assert getattr(cl, piece) is None, piece
     assert len(cl.registry()) == 75
 

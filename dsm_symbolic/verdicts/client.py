@@ -1,12 +1,15 @@
 """A paper, as the library sees it: the client interface.
 
-The library knows no paper.  A paper that the ``dsm`` commands check (its claims, its LaTeX,
-its notation, its example and the tables and figures it prints) is a *client*: a package that
-exposes ``client() -> Client``.  The commands that run a paper's claims or re-make its table,
-figures, region map or Coq lemmas ask :func:`default_client` for it; every piece but the claims
-and the context is optional, and a command whose piece is missing says so (:class:`ClientError`).
+The library knows no paper.  A paper is checked through its claims file; Python code a claims
+file names (``[paper] python``, run only with ``--allow-python``) is a *client*: a package that
+exposes ``client() -> Client``, whose pieces (its claims, and optionally its table, figures and
+Coq lemmas) the commands take for that paper; every piece but the claims and the context is
+optional, and a command whose piece is missing says so (:class:`ClientError`).  The paper-less
+commands (``dsm hb``/``dsm cycle`` without a model file, ``dsm mutants``, ``dsm report
+--results``) ask :func:`default_client`.
 
-The first paper is the default client, the package ``proofs`` (``proofs/__init__.py``).
+The default client is the package ``proofs`` (``proofs/__init__.py``): the first paper through
+its claims file, with its example loops and notation.
 Another client is chosen with the environment variable ``DSM_CLIENT`` (a module name).  This
 module is the only place in the library that imports a client.
 
@@ -41,9 +44,6 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     :class:`~dsm_symbolic.outputs.report.TableLayout`.
 ``table_html(doc)``
     For ``dsm report``: the paper's own HTML of its computed table (``""`` if it has none).
-``region()``
-    For ``dsm region``: ``(predicates, domain)``, ``{name: SymPy Boolean}`` in two parameters and
-    ``{symbol: (lo, hi)}`` (exact), the box the region classifier covers.
 ``figures()``
     For ``dsm figures``/``dsm report``: ``{figure id: (data(), figure(data), numbers(data), title)}``
     in the order the figures are made; the figure builders are generic
@@ -60,11 +60,6 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     The separator of a claim id and the name of one of its lemmas (default ``"#"``).
 ``coq_coverage(results)``
     For ``dsm coq``: the kernel coverage of coqc's results ``{id: result}`` as a dict, or None.
-``explain()``
-    For ``dsm explain``/``dsm report``: a list of ``(cells, scenarios, space)`` setups
-    (:mod:`dsm_symbolic.analysis.orbits.explain`), the printed numeric cells the forensics search covers;
-    a client with a ``claims_file`` takes ``explain(paper=None)``, the cells as ``paper`` prints
-    them.
 ``latex_names``
     A dict symbol or function name -> LaTeX, the paper's way of printing its own names
     (:func:`dsm_symbolic.outputs.notation.symbol_latex`).
@@ -108,13 +103,11 @@ class Client:
     table_data: Callable | None = None
     table_layout: Callable | None = None
     table_html: Callable | None = None
-    region: Callable | None = None
     figures: Callable | None = None
     coq_items: Callable | None = None
     coq_digests: Callable | None = None
     coq_part: str = "#"
     coq_coverage: Callable | None = None
-    explain: Callable | None = None
     latex_names: dict | None = None
     claims_file: object = None
     python_ids: Callable | None = None

@@ -328,10 +328,20 @@ def at_point(b, point, value):
     from sympy.core.relational import Relational
 
     if isinstance(b, Relational):
-        return b.func(*(sp.sympify(value(x)).xreplace(point) for x in b.args), evaluate=False)
+        return b.func(*(_expr(value(x)).xreplace(point) for x in b.args), evaluate=False)
     if isinstance(b, (sp.And, sp.Or, sp.Not, sp.Implies, sp.Equivalent)):
         return b.func(*(at_point(a, point, value) for a in b.args), evaluate=False)
     return b
+
+
+def _expr(v):
+    """``v`` as a SymPy object: the readings give SymPy objects or Python numbers, never text
+    (a string here would be a defect, and is refused rather than parsed)."""
+    if isinstance(v, sp.Basic):
+        return v
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return sp.Number(v)
+    raise TypeError(f"at_point: a value {type(v).__name__}, not a SymPy expression")
 
 
 def extremum(c, ctx, loc, where, assume):
