@@ -6,6 +6,7 @@ import pytest
 import sympy as sp
 
 from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.verdicts.parallel import run_parallel
 from dsm_symbolic.loops import symbols as S
 from dsm_symbolic.verdicts.registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome, Registry
 from dsm_symbolic.decision.exact.decide import equal
@@ -115,7 +116,7 @@ def test_the_two_ended_queue_gives_each_process_a_contiguous_run_and_every_claim
     import os
 
     n = 30
-    res = C.run_parallel(_timed_registry(n, 0.02), _Ctx, workers=2)
+    res = run_parallel(_timed_registry(n, 0.02), _Ctx, workers=2)
     assert [r.claim.id for r in res] == [f"c{i:02d}" for i in range(n)]
     pids = [r.outcome.extra["pid"] for r in res]
     parent = os.getpid()
@@ -129,7 +130,7 @@ def test_an_outcome_that_cannot_be_sent_back_is_undecided_and_named():
     # claim 0 goes to the forked worker (front of the queue) while the parent sleeps on claim 1
     R = _timed_registry(2, lambda i: 0.0 if i == 0 else 0.5,
                         extra=lambda i: {"f": (lambda: None)} if i == 0 else {})
-    res = {r.claim.id: r for r in C.run_parallel(R, _Ctx, workers=2)}
+    res = {r.claim.id: r for r in run_parallel(R, _Ctx, workers=2)}
     assert res["c00"].verdict is UNDECIDED and "could not be sent back" in res["c00"].outcome.why
     assert res["c01"].verdict is VERIFIED
 
@@ -153,13 +154,13 @@ def test_a_worker_that_dies_fails_the_run_with_a_message():
         return Outcome(VERIFIED, "test")
 
     with pytest.raises(RuntimeError, match="worker process failed .exit code 7"):
-        C.run_parallel(R, _Ctx, workers=2)
+        run_parallel(R, _Ctx, workers=2)
 
 
 def test_parallel_outcomes_come_back_rendered_and_keep_expressions_on_request():
     seq = {r.claim.id: r for r in C.run(_registry(), _Ctx())}
-    lean = {r.claim.id: r for r in C.run_parallel(_registry(), _Ctx, workers=2)}
-    full = {r.claim.id: r for r in C.run_parallel(_registry(), _Ctx, workers=2, keep_expressions=True)}
+    lean = {r.claim.id: r for r in run_parallel(_registry(), _Ctx, workers=2)}
+    full = {r.claim.id: r for r in run_parallel(_registry(), _Ctx, workers=2, keep_expressions=True)}
     assert lean["b"].outcome.derived is None and full["b"].outcome.derived is not None
     # the JSON is the same either way: it is written from the rendered strings
     assert C.to_json(list(lean.values()), timings=False) == C.to_json(list(seq.values()), timings=False)
@@ -196,7 +197,7 @@ def test_an_interrupted_parent_stops_its_worker_and_lets_the_interruption_throug
     import time
     t0 = time.perf_counter()
     with pytest.raises(KeyboardInterrupt):
-        C.run_parallel(R, _Ctx, workers=2)
+        run_parallel(R, _Ctx, workers=2)
     elapsed = time.perf_counter() - t0
     # waiting for the worker would take its whole 120 s sleep; the bound is far from both ends
     assert elapsed < 90, f"{elapsed:.1f} s: the parent waited for its worker's 120 s claim"
@@ -257,7 +258,7 @@ def test_progress_is_told_as_each_claim_is_decided_in_whichever_process_decides_
     log = tmp_path / "progress.log"
     with open(log, "a") as stream:  # appended to by the parent and the forked worker alike
         show = progress.claims(SimpleNamespace(progress=True, quiet=True, json=True), stream=stream)
-        res = C.run_parallel(_timed_registry(n, 0.02), _Ctx, workers=2, progress=show)
+        res = run_parallel(_timed_registry(n, 0.02), _Ctx, workers=2, progress=show)
     lines = log.read_text().splitlines()
     assert len(lines) == n and len(res) == n
     counts = sorted(int(line[1:line.index("/")]) for line in lines)
@@ -285,10 +286,48 @@ def test_the_cells_of_one_table_row_are_decided_in_one_process():
         def _(ctx):
             time.sleep(0.01)
             return Outcome(VERIFIED, "test", extra={"pid": os.getpid()})
-    res = C.run_parallel(R, _Ctx, workers=2)
+    res = run_parallel(R, _Ctx, workers=2)
     assert [r.claim.id for r in res] == ids
     by_row = {}
     for r in res:
         by_row.setdefault(r.claim.id.rsplit(":", 1)[0], set()).add(r.outcome.extra["pid"])
     assert all(len(p) == 1 for p in by_row.values())
     assert len(set().union(*by_row.values())) == 2  # both processes took rows
+
+
+def _quantity_registry(calls):
+    """``q`` derives a quantity that ``use`` names; ``q``'s own verdict is ``q_verdict``."""
+    def build(q_verdict, use_verdict):
+        R = Registry()
+        R.add(C.Claim("q", "I", "x", "q", q_verdict, "r", lambda ctx: Outcome(q_verdict, "by hand")))
+
+        def uses():
+            calls.append("use")
+            return ("q",)
+
+        R.add(C.Claim("use", "I", "x", "u", use_verdict, "r", lambda ctx: Outcome(use_verdict, "by hand"),
+                      uses_lazy=uses))
+        R.add(C.Claim("other", "I", "x", "o", VERIFIED, "r", lambda ctx: Outcome(VERIFIED, "by hand"),
+                      uses_lazy=uses))
+        return R
+    return build
+
+
+@pytest.mark.parametrize("parallel", [False, True])
+def test_a_refutation_resting_on_a_quantity_not_verified_is_undecided(parallel):
+    calls = []
+    build = _quantity_registry(calls)
+    go = (lambda R: run_parallel(R, _Ctx, workers=2)) if parallel else (lambda R: C.run(R, _Ctx()))
+    res = {r.claim.id: r for r in go(build(REFUTED, REFUTED))}
+    assert res["use"].verdict is UNDECIDED and "q (REFUTED)" in res["use"].note
+    res = {r.claim.id: r for r in go(build(VERIFIED, REFUTED))}
+    assert res["use"].verdict is REFUTED  # the quantity holds: the refutation stands
+    # the claims a claim uses are found only for a REFUTED claim (never for "other")
+    assert calls == ["use", "use"]
+
+
+def test_a_claim_chosen_alone_is_decided_with_the_quantities_it_uses():
+    calls = []
+    R = _quantity_registry(calls)(REFUTED, REFUTED)
+    res = {r.claim.id: r for r in C.run(R, _Ctx(), ids=["use"])}
+    assert set(res) == {"use"} and res["use"].verdict is UNDECIDED

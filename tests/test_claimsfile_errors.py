@@ -119,6 +119,7 @@ where = "eq. (1)"
 
 def test_a_lazily_compiled_claim_fails_the_run_with_its_error_and_never_gets_a_verdict(tmp_path):
     from dsm_symbolic.verdicts import registry as C
+    from dsm_symbolic.verdicts.parallel import run_parallel
     from dsm_symbolic.reading.claimsfile.schema import ClaimsFileError
     from dsm_symbolic.reading.claimsfile.build import compile_file
     from dsm_symbolic.errors import ParseError
@@ -135,7 +136,7 @@ def test_a_lazily_compiled_claim_fails_the_run_with_its_error_and_never_gets_a_v
     (tmp_path / "claims.toml").write_text(HEAD + LAZY + LAZY.replace('id = "x"', 'id = "y"'))
     reg2, ctx2 = compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml", lazy=True)
     with pytest.raises(ParseError, match="claim x.at.row: 9 is not a row"):
-        C.run_parallel(reg2, lambda: ctx2, workers=2)
+        run_parallel(reg2, lambda: ctx2, workers=2)
 
 
 def test_a_lazily_compiled_file_checks_a_forensics_declaration_when_the_search_is_set_up(tmp_path):

@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.verdicts.parallel import run_parallel
 from dsm_symbolic.verdicts.registry import REFUTED, UNDECIDED, VERIFIED
 from proofs import _context, load
 
@@ -147,7 +148,7 @@ def test_dsm_check_on_the_full_paper_agrees_with_make_proofs(tmp_path, capsys):
 
 
 def test_two_processes_give_the_same_verdicts_as_one(results):
-    par = {r.claim.id: r for r in C.run_parallel(load(), _context, workers=2)}
+    par = {r.claim.id: r for r in run_parallel(load(), _context, workers=2)}
     assert {i: str(r.verdict) for i, r in par.items()} == {i: str(r.verdict) for i, r in results.items()}
 
 
@@ -159,7 +160,7 @@ def test_claims_read_lazily_by_two_processes_show_the_latex_one_process_shows(re
     one = {i: results[i] for i in ids}  # every claim read and decided in this process
     reg2, ctx2 = compile_file(PAPER_TEX, CLAIMS_TOML, lazy=True)
     assert not set(ids) & set(ctx2.latex)  # nothing read yet
-    par = {r.claim.id: r for r in C.run_parallel(reg2, lambda: ctx2, ids=ids, workers=2)}
+    par = {r.claim.id: r for r in run_parallel(reg2, lambda: ctx2, ids=ids, workers=2)}
     assert set(ids) - set(ctx2.latex), "the forked process read none of the claims"
     # (the decisions' own verdicts: the dependency rule sees only ``ids`` in the second run)
     assert {i: str(r.outcome.verdict) for i, r in par.items()} == {i: str(r.outcome.verdict) for i, r in one.items()}

@@ -57,8 +57,10 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None,
         from ..errors import DsmError
         raise DsmError(f"claim-timeout={budget!r} must be positive (or 0 for no budget)")
     if callable(ctx):
-        results = C.run_parallel(registry, ctx, ids=ids, workers=workers, progress=_progress(args),
-                                 budget=budget)
+        from ..verdicts.parallel import run_parallel
+
+        results = run_parallel(registry, ctx, ids=ids, workers=workers, progress=_progress(args),
+                               budget=budget)
     else:
         results = C.run(registry, ctx, ids=ids, progress=_progress(args), budget=budget)
     attach_kernel(results, kernel_results(paper))

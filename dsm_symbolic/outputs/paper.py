@@ -84,7 +84,7 @@ class Paper:
         """The runner's results for the paper's claims (``ids``: only those), every claim read
         from the paper's file, as ``dsm check PAPER`` decides them; with the client, its
         registry read from the paper (its Python claims too)."""
-        from ..verdicts import registry as C
+        from ..verdicts.parallel import run_parallel
 
         if self.via_client:
             reg = self.client.registry(paper=self.tex, claims=self.claims)
@@ -92,8 +92,8 @@ class Paper:
         else:
             reg, ctx = self.compiled()
         ctx.allow_absent = True
-        return C.run_parallel(reg, lambda: ctx, ids=ids, progress=progress, keep_expressions=True,
-                              workers=workers)
+        return run_parallel(reg, lambda: ctx, ids=ids, progress=progress, keep_expressions=True,
+                            workers=workers)
 
 
 def function_spellings(text, names, notation):

@@ -345,7 +345,7 @@ def _compile_claim(c, ctx, reg):
             raise ClaimsFileError(f"{where}: claim id {show(id_)} is given twice")
         reg.add(Claim(id_, c.get("section", ""), place, c.get("statement", statement), Verdict(expected),
                       reason or "as printed", decide, label, tuple(c["depends_on"]), kind,
-                      uses=_uses(c, ctx, id_)))
+                      uses_lazy=lambda: _uses(c, ctx, id_)))
 
     if kind == "table":
         from .tables import compile_table
@@ -455,7 +455,8 @@ def _for_other_models(c, ctx, loc, where, assume, fn):
 def _uses(c, ctx, cid):
     """The claims whose ``define``d quantities claim ``c`` names (its LaTeX strings read by the
     file's notation, or a spelling of the name): its refutation means nothing unless they are
-    VERIFIED (the runner's dependency rule)."""
+    VERIFIED (the runner's dependency rule).  Asked after the whole file is compiled (every
+    definer known, wherever it stands in the file), and only of a claim that needs it."""
     import re
 
     if not ctx.definers:

@@ -17,8 +17,9 @@ The text is normalised only so far that the second parser reads names as the pro
   symbol for a function, are dropped;
 * sizing (``\\left``, ``\\bigl`` ...), spacing, ``\\label``, ``&``, row breaks dropped; a grouping bracket a parenthesis.
 
-SymPy's grammar is used with one rule widened (:data:`_ADJACENT`): a product by juxtaposition
-may start with a power, a group, ``|...|`` or a root (``x^2 y``), which the grammar refuses.
+SymPy's grammar is used with one rule widened: a product by juxtaposition may start with a power,
+a group, ``|...|`` or a root (``x^2 y``), which the grammar refuses; and cut to the control words
+a normalised text can hold (:mod:`~dsm_symbolic.reading.latex.second_grammar`).
 
 Any other command (a paper's macro, ``\\text``, an accent outside a declared name) and any letter no
 declaration spells stops the reading ("unavailable", with the reason, never a guess).
@@ -385,30 +386,16 @@ def _parser():
     return _PARSER[0]
 
 
-#: SymPy's rule for a product written by juxtaposition, and the factors it is widened to: the
-#: grammar takes ``x y`` and ``2(x+1)`` but not ``x^2 y``, ``(a+b)^2 c``, ``\sqrt{2} x`` or
-#: ``|x| y``, which every paper writes (a product, as SymPy's own transformer builds it)
-_ADJACENT = "adjacent_expressions: (_one_letter_symbol | number) _expression_mul"
-_WIDER = (_ADJACENT + "\n    | (superscript | group_round_parentheses | group_curly_parentheses"
-          " | abs | square_root | function_applied) _expression_mul")
+#: the control words a normalised text may hold (what :func:`_command` hands on)
+EMITTED = frozenset("\\" + c for c in _KEEP | _REL_COMMANDS)
 
 
 def _widened():
-    """SymPy's Lark parser with :data:`_ADJACENT` widened (the options of its constructor)."""
-    import os
-    from pathlib import Path
+    """SymPy's Lark parser, widened and cut to :data:`EMITTED`
+    (:mod:`~dsm_symbolic.reading.latex.second_grammar`)."""
+    from .second_grammar import parser
 
-    import lark
-
-    grammar_dir = os.path.join(os.path.dirname(sp.__file__), "parsing", "latex", "lark", "grammar/")
-    text = Path(os.path.join(grammar_dir, "latex.lark")).read_text(encoding="utf-8")
-    if _ADJACENT not in text:  # another SymPy's grammar: as it is
-        from sympy.parsing.latex.lark import LarkLaTeXParser
-
-        return LarkLaTeXParser(transform=False).parser
-    return lark.Lark(text.replace(_ADJACENT, _WIDER), source_path=grammar_dir, parser="earley",
-                     start="latex_string", lexer="auto", ambiguity="explicit",
-                     propagate_positions=False, maybe_placeholders=False, keep_all_tokens=True)
+    return parser(EMITTED)
 
 
 def _misapplied(v, calls):

@@ -1,0 +1,169 @@
+"""The grammar of the second reader: SymPy's Lark LaTeX grammar, widened in one rule and cut to
+what a normalised text can hold.
+
+:mod:`~dsm_symbolic.reading.latex.second_reader` hands SymPy's grammar a normalised text: fresh
+names ``Q_{a}``/``F_{a}``, digits, operators, brackets and the control words it keeps (``\\frac``,
+``\\sqrt``, ``\\le`` ...); every other command stops the normalisation.  So an alternative of the
+grammar that needs a control word the text never holds (``\\int``, ``\\lim``, ``\\begin``, a
+Greek letter, ``\\binom``) can take part in no parse of such a text, and :func:`cut` removes it,
+with every rule left without an alternative and every alternative that needs such a rule (to a
+fixed point).  The parse forest of every normalised text is the same with and without the cut
+(``tests/test_second_grammar.py`` compares them); the Earley parser predicts far fewer items at
+each token (the cut grammar has about half the rules, and reads a chain about four times as
+fast).
+
+The widening (:data:`ADJACENT` to :data:`WIDER`): a product by juxtaposition may start with a
+power, a group, ``|...|`` or a root (``x^2 y``), which SymPy's rule refuses."""
+
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+
+import sympy as sp
+
+#: SymPy's rule for a product written by juxtaposition, and the factors it is widened to: the
+#: grammar takes ``x y`` and ``2(x+1)`` but not ``x^2 y``, ``(a+b)^2 c``, ``\\sqrt{2} x`` or
+#: ``|x| y``, which every paper writes (a product, as SymPy's own transformer builds it)
+ADJACENT = "adjacent_expressions: (_one_letter_symbol | number) _expression_mul"
+WIDER = (ADJACENT + "\n    | (superscript | group_round_parentheses | group_curly_parentheses"
+         " | abs | square_root | function_applied) _expression_mul")
+
+_OPTIONS = dict(parser="earley", start="latex_string", lexer="auto", ambiguity="explicit",
+                propagate_positions=False, maybe_placeholders=False, keep_all_tokens=True)
+_WORD = re.compile(r"\\(?:[A-Za-z]+|.)")
+
+
+def grammar_dir():
+    return os.path.join(os.path.dirname(sp.__file__), "parsing", "latex", "lark", "grammar/")
+
+
+def parser(emitted, cut_grammar=True):
+    """SymPy's Lark parser with :data:`ADJACENT` widened and, with ``cut_grammar``, the
+    alternatives cut that need a control word outside ``emitted`` (the control words, with their
+    backslash, that a normalised text may hold).  Another SymPy's grammar (no :data:`ADJACENT`):
+    SymPy's own parser, as it is."""
+    import lark
+
+    gdir = grammar_dir()
+    text = Path(os.path.join(gdir, "latex.lark")).read_text(encoding="utf-8")
+    if ADJACENT not in text:
+        from sympy.parsing.latex.lark import LarkLaTeXParser
+
+        return LarkLaTeXParser(transform=False).parser
+    text = text.replace(ADJACENT, WIDER)
+    if cut_grammar:
+        try:
+            from lark.load_grammar import load_grammar
+
+            grammar, _ = load_grammar(text, gdir, [], True)
+            return lark.Lark(cut(grammar, emitted), source_path=gdir, **_OPTIONS)
+        except Exception:  # noqa: BLE001 - another lark's grammar objects: the whole grammar
+            pass
+    return lark.Lark(text, source_path=gdir, **_OPTIONS)
+
+
+# ------------------------------------------------------------------ the cut
+
+
+_NONE = object()   # an element that can match no normalised text
+_EMPTY = object()  # an optional element that can match nothing, so matches the empty string
+
+
+def _literal_usable(token, emitted):
+    """Can the literal ``token`` (a lark STRING or REGEXP token) match inside a normalised text?
+    Only a string that starts with a control word is ever ruled out: one whose control word is
+    emitted, or that is itself a prefix of an emitted word (``\\le`` of ``\\leq``), is kept."""
+    if token.type != "STRING":
+        return True
+    body = token.value
+    body = body[1:body.rindex('"')] if body.startswith('"') and '"' in body[1:] else body
+    body = body.replace("\\\\", "\\")
+    m = _WORD.match(body)
+    if not m:
+        return True
+    word = m.group(0)
+    return word in emitted or (body == word and any(e.startswith(word) for e in emitted))
+
+
+def _prune(node, bad_terms, bad_rules, emitted):
+    """``node`` (a lark grammar tree) with what cannot match removed; :data:`_NONE` if it cannot
+    match at all, :data:`_EMPTY` if only its empty match is left."""
+    from lark import Tree
+    from lark.grammar import NonTerminal, Terminal
+
+    if isinstance(node, Terminal):
+        return _NONE if node.name in bad_terms else node
+    if isinstance(node, NonTerminal):
+        return _NONE if node.name in bad_rules else node
+    if not isinstance(node, Tree):
+        return node
+    kind = node.data
+    if kind == "literal":
+        return node if _literal_usable(node.children[0], emitted) else _NONE
+    if kind == "expansions":
+        kids = [_prune(c, bad_terms, bad_rules, emitted) for c in node.children]
+        kids = [k for k in kids if k is not _NONE]
+        if not kids:
+            return _NONE
+        return Tree(kind, [Tree("expansion", []) if k is _EMPTY else k for k in kids])
+    if kind == "expr":  # an atom with an operator: ?, *, +, or a ~ range
+        atom = _prune(node.children[0], bad_terms, bad_rules, emitted)
+        op = str(node.children[1]) if len(node.children) > 1 else ""
+        if atom is _NONE or atom is _EMPTY:
+            return _EMPTY if op in ("?", "*") else _NONE
+        return Tree(kind, [atom] + node.children[1:])
+    if kind == "maybe":
+        atom = _prune(node.children[0], bad_terms, bad_rules, emitted)
+        return _EMPTY if atom in (_NONE, _EMPTY) else Tree(kind, [atom])
+    if kind in ("expansion", "value", "alias"):
+        kids = []
+        for j, c in enumerate(node.children):
+            if kind == "alias" and j > 0:  # the alias's name
+                kids.append(c)
+                continue
+            k = _prune(c, bad_terms, bad_rules, emitted)
+            if k is _NONE:
+                return _NONE
+            if k is not _EMPTY:
+                kids.append(k)
+        if kind != "expansion" and not kids:
+            return _EMPTY
+        return Tree(kind, kids)
+    return node  # a construct the cut does not know: kept as it is
+
+
+def cut(grammar, emitted):
+    """``grammar`` (a lark ``Grammar``) without the alternatives a normalised text cannot
+    match (module docstring).  ``emitted``: the control words a normalised text may hold."""
+    from lark.load_grammar import Grammar
+
+    emitted = frozenset(emitted)
+    bad_terms, bad_rules = set(), set()
+    changed = True
+    while changed:  # terminals built of other terminals (CMD_MATRIX_BEGIN of CMD_BEGIN ...)
+        changed = False
+        for name, (tree, _prio) in grammar.term_defs:
+            if name not in bad_terms and tree is not None and \
+                    _prune(tree, bad_terms, set(), emitted) in (_NONE, _EMPTY):
+                bad_terms.add(name)
+                changed = True
+    rules = {name: tree for name, _params, tree, _opts in grammar.rule_defs}
+    changed = True
+    while changed:
+        changed = False
+        for name, tree in list(rules.items()):
+            if name in bad_rules:
+                continue
+            pruned = _prune(tree, bad_terms, bad_rules, emitted)
+            if pruned is _NONE or pruned is _EMPTY:
+                bad_rules.add(name)
+                changed = True
+            else:
+                rules[name] = pruned
+    if "latex_string" in bad_rules:
+        raise ValueError("the cut leaves no start rule")
+    defs = [(name, params, rules[name], opts) for name, params, _tree, opts in grammar.rule_defs
+            if name not in bad_rules]
+    return Grammar(defs, grammar.term_defs, grammar.ignore)
