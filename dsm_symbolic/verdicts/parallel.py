@@ -12,7 +12,7 @@ import gc
 import time
 
 from .budget import DEFAULT_SECONDS, OutOfTime, claim_budget
-from .registry import Outcome, Registry, out_of_time, report, run, with_dependencies
+from .registry import Outcome, Registry, decide_within, report, run, with_dependencies
 
 
 def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
@@ -27,11 +27,7 @@ def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
     claim = registry[cid]
     latex = None
     try:
-        try:
-            with claim_budget(budget):
-                o = claim.decide(ctx)
-        except OutOfTime as exc:
-            o = out_of_time(exc)
+        o = decide_within(claim, ctx, budget)
         if isinstance(o, Outcome):
             o.render()
             if not keep_expressions:

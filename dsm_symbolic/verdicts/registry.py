@@ -283,11 +283,7 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
                 if isinstance(out, BaseException):
                     raise out
             else:
-                try:
-                    with claim_budget(budget):
-                        out = c.decide(ctx)
-                except OutOfTime as exc:
-                    out = out_of_time(exc)
+                out = decide_within(c, ctx, budget)
         except LabelNotFound as exc:
             if not getattr(ctx, "allow_absent", False):
                 raise
@@ -344,6 +340,15 @@ def with_dependencies(registry, ids):
         seen.add(cid)
         todo.extend(registry[cid].depends_on + registry[cid].used())
     return seen | set(ids)
+
+
+def decide_within(claim, ctx, budget):
+    """``claim.decide(ctx)`` within ``budget`` seconds: past it, UNDECIDED, naming the budget."""
+    try:
+        with claim_budget(budget):
+            return claim.decide(ctx)
+    except OutOfTime as exc:
+        return out_of_time(exc)
 
 
 def out_of_time(exc):

@@ -321,7 +321,6 @@ def _sympy_transformer():
     ``errors`` (an exception class), is loaded from its file for the while and then removed
     from ``sys.modules`` again, so that a later import of ``sympy.parsing.latex`` is as usual.
     Any failure: the package's own import."""
-    import importlib.util
     import os
 
     if "sympy.parsing.latex.lark" not in sys.modules and "sympy.parsing.latex.errors" not in sys.modules:

@@ -446,7 +446,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     elif lim:
         lctx = dict(ctx, derivation=False, known={}, constant_side=False)
         v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \
-            _limit(a_raw, b_raw, ch, k, la, lb, defs, dict(ctx, derivation=False, known={}, constant_side=False))
+            _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx)
     else:
         a, b = _subs(a_raw, defs), _subs(b_raw, defs)
         s0, s1 = _segment_of(segs, k)
