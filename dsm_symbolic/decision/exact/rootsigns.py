@@ -80,13 +80,49 @@ def _sign(c, assumptions):
         return 1
     if c.is_negative:
         return -1
+    seen = _signs_seen(c, assumptions)
     for st, sgn in ((c > 0, 1), (c < 0, -1)):
+        if -sgn in seen or 0 in seen:  # a point of the domain where the sign is not sgn
+            continue
         try:
             if holds(st, assumptions).verdict.name == "VERIFIED":
                 return sgn
         except ProverError:
             return None
     return None
+
+
+#: the magnitudes of the points :func:`_signs_seen` tries: small and large, below and above 1
+_MAGNITUDES = tuple(sp.Rational(n, d) for n, d in ((1, 10), (1, 3), (1, 2), (2, 3), (1, 1), (3, 2),
+                                                   (2, 1), (3, 1), (7, 2), (10, 1), (40, 1), (100, 1)))
+
+
+def _signs_seen(c, assumptions, tries=64):
+    """The signs (``1``, ``-1``, ``0``) that ``c`` takes, exactly, at a few rational points of its
+    domain (each value of its symbol's declared sign, every assumption holding there): a sign
+    seen at such a point shows that the opposite strict sign does not hold everywhere, so the
+    prover need not be asked it.  The points are a fixed pseudo-random sequence (runs repeat)."""
+    import random
+
+    from .points import _in_domain
+
+    parts = [p for a in assumptions for p in (a.args if isinstance(a, sp.And) else (a,))]
+    syms = sorted(c.free_symbols.union(*(p.free_symbols for p in parts)), key=sp.default_sort_key)
+    rng = random.Random(20261225)
+    seen = set()
+    for _ in range(tries):
+        point = {}
+        for sym in syms:
+            v = rng.choice(_MAGNITUDES)
+            point[sym] = -v if sym.is_negative or (not sym.is_positive and rng.random() < 0.5) else v
+        if not _in_domain(point, parts):
+            continue
+        v = c.xreplace(point)
+        if v.is_Rational:
+            seen.add(1 if v > 0 else -1 if v < 0 else 0)
+        if {1, -1} <= seen:
+            break
+    return seen
 
 
 def _descartes(signs):
