@@ -195,7 +195,7 @@ def solve_linear(expr, var):
     return cancel(-e.subs(var, 0) / a)
 
 
-def positive_roots(expr, w=S.omega, *, exact=False, assumptions=()):
+def positive_roots(expr, w=S.omega, *, exact=False, assumptions=(), numeric=False):
     """All positive solutions of ``expr(w) = 0`` for a rational function with parameters.
 
     The numerator is factored; factors that cannot vanish for ``w > 0`` under the symbols'
@@ -210,6 +210,9 @@ def positive_roots(expr, w=S.omega, *, exact=False, assumptions=()):
     positive under assumptions the caller states.  A factor with constant coefficients and no
     solution in radicals gives its positive real roots as exact algebraic or certified numbers
     (:func:`_positive_numeric_roots`).
+    With ``numeric`` (the loop at numbers), every factor with constant coefficients is solved
+    so from the start, rather than in radicals whose signs SymPy decides by evaluating Cardano's
+    and Ferrari's forms (seconds for a quartic).
     Returns ``(roots, dropped_factors)``.
     """
     fast = _positive_roots_rational(expr, w)
@@ -221,6 +224,9 @@ def positive_roots(expr, w=S.omega, *, exact=False, assumptions=()):
     for fac, _mult in factors:
         if not fac.has(w):
             dropped.append(fac)
+            continue
+        if numeric and fac.free_symbols == {w} and fac != w:
+            roots += _positive_numeric_roots(fac, w)
             continue
         if fac.is_positive or (-fac).is_positive or fac == w:
             dropped.append(fac)

@@ -162,7 +162,7 @@ def _frequency_at(pm, point, branch):
     else:
         Xd, Yd = X, Y
         try:
-            roots, _ = hb.positive_roots(hbforms.frequency_equation(nl, X, Y, m, w), w)
+            roots, _ = hb.positive_roots(hbforms.frequency_equation(nl, X, Y, m, w), w, numeric=True)
         except (KeyError, ValueError) as exc:
             raise L.NoClosedForm(f"{what}: {str(exc).splitlines()[0]}") from None
         roots = sorted(roots, key=lambda r: sp.N(r, 30))

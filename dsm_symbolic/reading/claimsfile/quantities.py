@@ -255,7 +255,7 @@ def _hb_at_point(pm, point):
     try:
         E = hbforms.frequency_equation(nl, X, Y, m, w)
         conds = hbforms.balance_conditions(nl, X, Y, m, w)
-        roots, _ = hb.positive_roots(E, w)
+        roots, _ = hb.positive_roots(E, w, numeric=True)
     except (KeyError, ValueError) as exc:
         raise L.NoClosedForm(f"model {pm.name} at the witness: {str(exc).splitlines()[0]}") from None
     # a root in radicals that a ball proves non-real (a cubic's complex pair, Cardano's form) is
