@@ -4,6 +4,7 @@ import re
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import sympy as sp
@@ -20,18 +21,39 @@ def entries():
     return entries_from_results(sample_results(extra=True))
 
 
+#: a paper's own spellings of its names (as its claims file's ``latex`` gives them to the printer)
+NAMES = {"G_S": r"G_{\mathrm{S}}", "sigmahat_S": r"\hat{\sigma}_{\mathrm{S}}", "omega_pS": r"\omega_{\mathrm{p,S}}"}
+
+
 def test_the_paper_macros_print_re_im_sign_and_the_imaginary_unit():
     w = S.omega
-    assert paper_latex(sp.re(sp.Function("G_S")(sp.I * w))) == r"\Real\lbrace G_{\mathrm{S}}\left(\imag \omega\right) \rbrace"
+    assert paper_latex(sp.re(sp.Function("G_S")(sp.I * w)), NAMES) == r"\Real\lbrace G_{\mathrm{S}}\left(\imag \omega\right) \rbrace"
     assert paper_latex(sp.im(S.s)) == r"\Imag\lbrace s \rbrace"
     assert paper_latex(S.K * sp.sign(S.x)) == r"K \sign\left(x\right)"
 
 
 def test_symbols_print_in_the_paper_notation():
     assert paper_latex(S.ftilde + S.gtilde) == r"\tilde{f} + \tilde{g}"
-    assert paper_latex(sp.Symbol("sigmahat_S")) == r"\hat{\sigma}_{\mathrm{S}}"
-    assert paper_latex(sp.Symbol("omega_pS")) == r"\omega_{\mathrm{p,S}}"
+    assert paper_latex(sp.Symbol("sigmahat_S"), NAMES) == r"\hat{\sigma}_{\mathrm{S}}"
+    assert paper_latex(sp.Symbol("omega_pS"), NAMES) == r"\omega_{\mathrm{p,S}}"
     assert paper_latex(sp.Matrix([[1, S.tau]])) == r"\begin{pmatrix}1 & \tau\end{pmatrix}"
+
+
+def test_without_a_paper_the_printer_knows_the_library_names_alone():
+    # no paper's spellings are looked up anywhere: a name the library does not know prints as
+    # SymPy prints it, and the library's own (u_HB) as the library spells it
+    assert paper_latex(sp.Symbol("omega_pS")) == r"\omega_{pS}"
+    assert paper_latex(sp.Symbol("u_HB")) == r"u_{\mathrm{HB}}"
+
+
+def test_the_first_paper_spells_its_names_through_its_claims_file():
+    from dsm_symbolic.outputs.paper import of_claims
+    from dsm_symbolic.reading.claimsfile.paper import for_paper
+
+    root = Path(__file__).resolve().parents[1] / "proofs" / "paper"
+    names = of_claims(for_paper(root / "paper.tex")).latex_names()
+    assert paper_latex(sp.Symbol("omegapS"), names) == r"\omega_{\mathrm{p,S}}"
+    assert paper_latex(sp.Symbol("omegapS")) != r"\omega_{\mathrm{p,S}}"
 
 
 def test_text_is_escaped_for_latex():

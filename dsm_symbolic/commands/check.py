@@ -67,24 +67,24 @@ def _report(args):
 
     from ..reading.claimsfile.paper import for_paper
     from ..outputs.check_report import table_layout, write_check_report
+    from ..outputs.paper import of_claims
     from .explain import paper_setups
 
     pc = for_paper(args.file, args.claims, allow_python=getattr(args, "allow_python", False))
+    whole = of_claims(pc)
     paper = None
     if pc.own:
         layout = pc.client.table_layout() if pc.client.table_layout else None
     else:
         layout = table_layout(pc.spec)
         if pc.client is None:  # a claims-file paper: its figures and recomputed tables too
-            from ..outputs.paper import of_claims
-
-            paper = of_claims(pc)
+            paper = whole
     setups = paper_setups(pc)
     say = None if (args.quiet or args.json) else (lambda m: sys.stderr.write(m + "\n"))
     figures = not getattr(args, "report_no_figures", False)
     html, found = write_check_report(args.report, args.out, setups, source=str(args.file), layout=layout,
                                      progress=say, paper=paper, figures=figures,
-                                     points=getattr(args, "report_points", 25))
+                                     points=getattr(args, "report_points", 25), names=whole.latex_names())
     if say:
         say(f"wrote {html} ({len(found)} refuted simulated cell(s) searched)")
 

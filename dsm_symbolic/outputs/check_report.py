@@ -2,9 +2,9 @@
 hypotheses (``dsm explain``) of every refuted simulated table cell beside the paper's table.
 
 The run's JSON (the one ``--out`` writes) gives the entries; the cells searched are those of
-the setups (:mod:`dsm_symbolic.reading.claimsfile.forensics`, or the default client's) whose claim the
+the setups (:mod:`dsm_symbolic.reading.claimsfile.forensics`, or a client's) whose claim the
 run refuted; the table's layout is the client's for its own paper, else read from the claims
-file's table claims (:func:`table_layout`).
+file's table claims (:func:`table_layout`); the math is printed in the paper's notation.
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ def table_layout(spec):
 
 
 def write_check_report(report, results_json, setups, *, source, layout=None, table_html=None, progress=None,
-                       paper=None, figures=True, points=25):
+                       paper=None, figures=True, points=25, names=None):
     """Search every refuted cell of ``setups`` and write the report; returns the HTML path.
 
     Parameters
@@ -49,6 +49,7 @@ def write_check_report(report, results_json, setups, *, source, layout=None, tab
     paper : the :class:`~dsm_symbolic.outputs.paper.Paper` of a claims-file paper without a
         client: the report then holds its recomputed tables and (``figures``) the figures of
         ``dsm figures`` (sweeps of ``points`` points), drawn into ``<report stem>-figures/``
+    names : the paper's LaTeX spellings of its symbols (:meth:`~dsm_symbolic.outputs.paper.Paper.latex_names`)
     """
     from ..analysis.orbits.explain import explain
     from .report import write
@@ -65,7 +66,7 @@ def write_check_report(report, results_json, setups, *, source, layout=None, tab
             found.update(explain(cells, scenarios, space, claim_ids=mine, limit=10))
     extra = {} if paper is None else _paper_parts(paper, entries, Path(report), figures, points, progress)
     html_path, _ = write(entries, Path(report), source=source, layout=layout, table_html=table_html,
-                         explain=found or None, **extra)
+                         explain=found or None, names=names, **extra)
     return html_path, found
 
 

@@ -106,14 +106,15 @@ def sympy_mathml(obj, *, display="block"):
     return f'<math xmlns="http://www.w3.org/1998/Math/MathML" display="{display}">{body}</math>'
 
 
-def expr_to_mathml(obj, *, display="block"):
-    """MathML of a SymPy object in the paper's notation (SymPy's own printer as fallback)."""
+def expr_to_mathml(obj, *, display="block", names=None):
+    """MathML of a SymPy object in the paper's notation (``names``: its spellings; SymPy's own
+    printer as fallback)."""
     if obj is None:
         return None
     if isinstance(obj, str):
         return f'<math xmlns="http://www.w3.org/1998/Math/MathML" display="{display}"><mtext>{html.escape(obj)}</mtext></math>'
     try:
-        tex = paper_latex(obj)
+        tex = paper_latex(obj, names)
     except Exception:  # noqa: BLE001
         tex = None
     out = tex_to_mathml(tex, display=display) if tex else None

@@ -1,9 +1,9 @@
 """LaTeX in a paper's notation, printed from the same expression trees the claims use.
 
 :data:`SYMBOL_LATEX` names the library's symbols where SymPy's own modifier rules
-(``omegatilde`` -> ``\\tilde{\\omega}``) are not enough; a paper adds its own names (its client's
-``latex_names``, :mod:`dsm_symbolic.verdicts.client`), read once from the default client by
-:func:`symbol_latex`.
+(``omegatilde`` -> ``\\tilde{\\omega}``) are not enough; a paper adds its own names (the
+``latex`` spellings of its claims file, :meth:`dsm_symbolic.outputs.paper.Paper.latex_names`),
+which the caller passes in: :func:`symbol_latex` knows no paper.
 """
 
 import sympy as sp
@@ -18,28 +18,16 @@ SYMBOL_LATEX = {
     "u_a": r"u_{\mathrm{a}}",
 }
 
-_NAMES = []
+def symbol_latex(names=None):
+    """:data:`SYMBOL_LATEX` with a paper's own ``names`` (symbol or function name -> LaTeX) over it."""
+    return {**SYMBOL_LATEX, **(names or {})}
 
 
-def symbol_latex():
-    """:data:`SYMBOL_LATEX` with the default client's ``latex_names`` (looked up once)."""
-    if not _NAMES:
-        names = dict(SYMBOL_LATEX)
-        try:
-            from ..verdicts.client import default_client
-
-            names.update(default_client().latex_names or {})
-        except ImportError:  # no client installed: the library's names alone
-            pass
-        _NAMES.append(names)
-    return _NAMES[0]
-
-
-def to_latex(expr, **kw):
-    """LaTeX of a SymPy object in the paper's notation."""
-    table = symbol_latex()
-    names = {}
+def to_latex(expr, names=None, **kw):
+    """LaTeX of a SymPy object in the notation of the paper whose spellings are ``names``."""
+    table = symbol_latex(names)
+    spelled = {}
     for sym in getattr(expr, "free_symbols", ()):
         if sym.name in table:
-            names[sym] = table[sym.name]
-    return sp.latex(expr, symbol_names=names, **kw)
+            spelled[sym] = table[sym.name]
+    return sp.latex(expr, symbol_names=spelled, **kw)

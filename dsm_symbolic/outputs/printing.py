@@ -8,8 +8,9 @@ the paper's macros, which the exported files define in their preamble (:data:`MA
 * ``sign(X)`` -> ``\\sign\\left(X\\right)``;
 * the imaginary unit -> ``\\imag``;
 * matrices as ``pmatrix``;
-* undefined functions with a name in :func:`dsm_symbolic.outputs.notation.symbol_latex`
-  (a paper's ``G_c`` -> ``G_{\\mathrm{c}}``) under that name.
+* undefined functions with a name among the paper's spellings (``names``, over
+  :data:`dsm_symbolic.outputs.notation.SYMBOL_LATEX`; a paper's ``G_c`` -> ``G_{\\mathrm{c}}``)
+  under that name.
 
 The printer is a :class:`sympy.printing.latex.LatexPrinter`, so every other node prints as
 SymPy prints it.
@@ -20,7 +21,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-from .notation import SYMBOL_LATEX, symbol_latex
+from .notation import symbol_latex
 
 #: the paper's macros (its preamble uses ``\DeclareMathOperator``); ``\providecommand`` keeps a
 #: host document's own definitions.  Needs amsmath.
@@ -39,9 +40,9 @@ class PaperLatexPrinter(LatexPrinter):
         base = {"mat_str": "pmatrix", "mat_delim": ""}
         base.update(settings or {})
         super().__init__(base)
-        # a claims file's paper: its spellings (the ``latex`` of each symbol) over the library's
-        # own names; otherwise the library's with the default client's (symbol_latex)
-        self._names = symbol_latex() if names is None else {**SYMBOL_LATEX, **names}
+        # the paper's spellings (the ``latex`` of each symbol of its claims file) over the
+        # library's own names; without them the library's alone
+        self._names = symbol_latex(names)
         # ImaginaryUnit prints through its own _latex hook, which reads this setting
         self._settings["imaginary_unit_latex"] = r"\imag"
 

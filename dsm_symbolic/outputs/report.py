@@ -63,7 +63,7 @@ def _figures_html(figures, notes=(), numbers=False):
 # --------------------------------------------------------------------------- the page
 
 
-def _claim_html(e, by_id):
+def _claim_html(e, by_id, names=None):
     mm = "0" if e.ok else "1"
     parts = [f"<section class='claim{' mismatch' if not e.ok else ''}' id='{_e(e.anchor)}' "
              f"data-claim-verdict='{_e(e.verdict)}' data-mismatch='{mm}'>"]
@@ -71,12 +71,12 @@ def _claim_html(e, by_id):
     parts.append(f"<h3>{_badge(e.verdict)} <code>{_e(e.id)}</code>{label}</h3>")
     parts.append(f"<div class='meta'>Section {_e(e.section)}, {_e(e.where)} · {_e(e.kind)}</div>")
     parts.append(f"<p>{_e(e.statement)}</p>")
-    pm, ptex = _paper_side(e)
+    pm, ptex = _paper_side(e, names)
     if isinstance(e.derived, sp.logic.boolalg.BooleanAtom):
         derived_html = (f"<span class='meta'>the derived statement evaluates to "
                         f"<strong>{str(e.derived).lower()}</strong></span>")
     else:
-        dm, dtex = _derived_side(e)
+        dm, dtex = _derived_side(e, names)
         derived_html = _math_or_source(dm, dtex)
     parts.append("<div class='sides'>"
                  f"<div class='side paper'><h4>Paper</h4>{_math_or_source(pm, ptex)}</div>"
@@ -93,15 +93,15 @@ def _claim_html(e, by_id):
     if shown:
         parts.append("<p><strong>Assumptions</strong>: " + ", ".join(_inline_math(a) for a in shown) + "</p>")
     if e.counterexample:
-        rows = "".join(f"<tr><td>{_inline_math(paper_latex(sp.Symbol(k)))}</td><td class='num'>{_e(v)}</td></tr>"
+        rows = "".join(f"<tr><td>{_inline_math(paper_latex(sp.Symbol(k), names))}</td><td class='num'>{_e(v)}</td></tr>"
                        for k, v in sorted(e.counterexample.items()))
         parts.append(f"<p><strong>Counterexample</strong> (exact):</p><table class='cx'>"
                      f"<thead><tr><th>variable</th><th>value</th></tr></thead><tbody>{rows}</tbody></table>")
     if e.verdict in ("ERRATUM", "REFUTED") and (e.differing_term is not None or e.differing_term_latex):
-        m = expr_to_mathml(e.differing_term) if e.differing_term is not None else tex_to_mathml(e.differing_term_latex)
+        m = expr_to_mathml(e.differing_term, names=names) if e.differing_term is not None else tex_to_mathml(e.differing_term_latex)
         parts.append(f"<p><strong>Paper − derived</strong>:</p>{_math_or_source(m, e.differing_term_latex)}")
     if e.verdict == "ERRATUM":
-        cm, ctex = _corrected_side(e)
+        cm, ctex = _corrected_side(e, names)
         if cm or ctex:
             parts.append(f"<p><strong>Corrected form</strong>:</p>{_math_or_source(cm, ctex)}")
     if e.depends_on:
@@ -140,7 +140,7 @@ def _verdict_table(entries):
             + "".join(rows) + "</tbody></table>")
 
 
-def _errata_html(entries):
+def _errata_html(entries, names=None):
     errata = [e for e in entries if e.verdict == "ERRATUM"]
     out = ["<h2 id='errata'>Errata</h2>"]
     if not errata:
@@ -149,10 +149,10 @@ def _errata_html(entries):
     out.append("<table id='errata-table'><thead><tr><th>claim</th><th>printed</th><th>corrected</th><th>why</th>"
                "</tr></thead><tbody>")
     for e in errata:
-        pm, ptex = _paper_side(e)
-        cm, ctex = _corrected_side(e)
+        pm, ptex = _paper_side(e, names)
+        cm, ctex = _corrected_side(e, names)
         if not (cm or ctex):
-            cm, ctex = _derived_side(e)
+            cm, ctex = _derived_side(e, names)
         out.append(f"<tr><td><a href='#{_e(e.anchor)}'><code>{_e(e.id)}</code></a><br>"
                    f"<span class='meta'>{_e(e.where)}</span></td>"
                    f"<td>{_math_or_source(pm, ptex)}</td><td>{_math_or_source(cm, ctex)}</td>"
@@ -162,8 +162,9 @@ def _errata_html(entries):
 
 
 def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbolic report", layout=None,
-                table_html=None, explain=None, notes=(), numbers=False, sections=()):
-    """The report page as one string (``layout``, ``table_html``: the paper's table, see
+                table_html=None, explain=None, notes=(), numbers=False, sections=(), names=None):
+    """The report page as one string (``names``: the paper's LaTeX spellings of its symbols,
+    :meth:`~dsm_symbolic.outputs.paper.Paper.latex_names`; ``layout``, ``table_html``: the paper's table, see
     :class:`TableLayout` and :func:`_computed_table_html`; ``explain``: the hypotheses of
     ``dsm explain`` for refuted numeric cells; ``notes``, ``numbers``: see :func:`_figures_html`;
     ``sections``: ``(html, markdown)`` pairs placed before the figures)."""
@@ -180,10 +181,10 @@ def render_html(entries, *, source="", figures=(), table=None, title="dsm-symbol
         f"<a href='#claims'>Claims</a> · <a href='#table-1'>{_e(layout.title if layout else 'Table')}</a> · "
         "<a href='#figures'>Figures</a></nav>",
         _verdict_table(entries),
-        _errata_html(entries),
+        _errata_html(entries, names),
         "<h2 id='claims'>Claims</h2>",
-        *(_claim_html(e, by_id) for e in entries),
-        _table_one_html(entries, table, layout, table_html, explain),
+        *(_claim_html(e, by_id, names) for e in entries),
+        _table_one_html(entries, table, layout, table_html, explain, names),
         _explain_html(entries, explain) if explain else "",
         *(h for h, _ in sections),
         _figures_html(list(figures), notes, numbers),
@@ -224,8 +225,8 @@ def _md_math(tex):
 
 
 def render_markdown(entries, *, source="", figures=(), table=None, base=None, title="dsm-symbolic report",
-                    layout=None, notes=(), numbers=False, sections=()):
-    """The report as Markdown (math as ``$$ ... $$`` LaTeX; figures as relative links)."""
+                    layout=None, notes=(), numbers=False, sections=(), names=None):
+    """The report as Markdown (math as ``$$ ... $$`` LaTeX in ``names``; figures as links)."""
     t = totals_of(entries)
     lines = [f"# {title}", ""]
     summary = ", ".join(f"{t[v]} {v}" for v in VERDICTS if t[v])
@@ -243,14 +244,14 @@ def render_markdown(entries, *, source="", figures=(), table=None, base=None, ti
     if not errata:
         lines.append("No claim is an erratum.")
     for e in errata:
-        corr = paper_latex(e.corrected) if e.corrected is not None else (e.corrected_latex or e.derived_latex)
+        corr = paper_latex(e.corrected, names) if e.corrected is not None else (e.corrected_latex or e.derived_latex)
         lines += [f"### `{e.id}` ({e.where})", "", "Printed:", "", _md_math(e.paper_latex), "",
                   "Corrected:", "", _md_math(corr), "", e.why, ""]
     lines += ["", "## Claims", ""]
     for e in entries:
-        derived = paper_latex(e.derived) if e.derived is not None and not isinstance(e.derived, str) \
+        derived = paper_latex(e.derived, names) if e.derived is not None and not isinstance(e.derived, str) \
             else (e.derived_latex or (e.derived if isinstance(e.derived, str) else None))
-        paper = e.paper_latex or (paper_latex(e.paper) if e.paper is not None and not isinstance(e.paper, str) else None)
+        paper = e.paper_latex or (paper_latex(e.paper, names) if e.paper is not None and not isinstance(e.paper, str) else None)
         lines += [f"### `{e.id}`: {e.verdict}", "", f"{e.where}, section {e.section}. {e.statement}", "",
                   "Paper:", "", _md_math(paper), "", "Derived:", "", _md_math(derived), "",
                   f"- verdict **{e.verdict}**, expected {e.expected} ({e.expected_reason})",
@@ -269,7 +270,7 @@ def render_markdown(entries, *, source="", figures=(), table=None, base=None, ti
         lines.append("")
     name = layout.title if layout else "Table"
     lines += [f"## {name}", ""]
-    rows = table_one(entries, layout)
+    rows = table_one(entries, layout, names)
     if rows:
         columns = layout.columns
         head = " | ".join(f"{t_} printed | {t_} derived | verdict" for _, t_ in columns)
@@ -306,9 +307,9 @@ def render_markdown(entries, *, source="", figures=(), table=None, base=None, ti
 
 
 def write(entries, out_html, *, out_md=None, source="", figures=(), table=None, layout=None, table_html=None,
-          explain=None, notes=(), numbers=False, sections=()):
+          explain=None, notes=(), numbers=False, sections=(), names=None):
     """Write the HTML page and its Markdown twin; returns both paths (``notes``, ``numbers``,
-    ``sections``: as :func:`render_html` takes them)."""
+    ``sections``, ``names``: as :func:`render_html` takes them)."""
     out_html = Path(out_html)
     out_html.parent.mkdir(parents=True, exist_ok=True)
     figs = []
@@ -323,8 +324,8 @@ def write(entries, out_html, *, out_md=None, source="", figures=(), table=None, 
         figs.append(g)
     out_html.write_text(render_html(entries, source=source, figures=figs, table=table, layout=layout,
                                     table_html=table_html, explain=explain, notes=notes, numbers=numbers,
-                                    sections=sections))
+                                    sections=sections, names=names))
     out_md = Path(out_md) if out_md else out_html.with_suffix(".md")
     out_md.write_text(render_markdown(entries, source=source, figures=figs, table=table, layout=layout,
-                                      notes=notes, numbers=numbers, sections=sections))
+                                      notes=notes, numbers=numbers, sections=sections, names=names))
     return out_html, out_md

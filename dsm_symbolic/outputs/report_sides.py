@@ -25,22 +25,22 @@ def _math_or_source(mathml, tex):
     return '<span class="meta">no display (a prose or derived claim)</span>'
 
 
-def _paper_side(e):
+def _paper_side(e, names=None):
     """MathML of the paper's side: its own LaTeX as printed, else the parsed SymPy object."""
     if e.paper_latex:
         m = tex_to_mathml(e.paper_latex)
         if m:
             return m, e.paper_latex
     if e.paper is not None:
-        m = expr_to_mathml(e.paper)
+        m = expr_to_mathml(e.paper, names=names)
         if m:
             return m, None
     return None, e.paper_latex
 
 
-def _derived_side(e):
+def _derived_side(e, names=None):
     if e.derived is not None and not isinstance(e.derived, str):
-        m = expr_to_mathml(e.derived)
+        m = expr_to_mathml(e.derived, names=names)
         if m:
             return m, None
     if e.derived_latex:
@@ -50,9 +50,9 @@ def _derived_side(e):
     return None, None
 
 
-def _corrected_side(e):
+def _corrected_side(e, names=None):
     if e.corrected is not None:
-        return expr_to_mathml(e.corrected), None
+        return expr_to_mathml(e.corrected, names=names), None
     if e.corrected_latex:
         return tex_to_mathml(e.corrected_latex), e.corrected_latex
     return None, None

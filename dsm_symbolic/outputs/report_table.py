@@ -54,7 +54,7 @@ def _number(value):
         return str(value)
 
 
-def table_one(entries, layout=None):
+def table_one(entries, layout=None, names=None):
     """The paper's table from its cell claims (``layout``): ``[(row title, {column: cell})]``.
 
     A cell is ``{"printed", "value", "exact", "verdict", "id"}``; columns without a claim are
@@ -72,15 +72,15 @@ def table_one(entries, layout=None):
                 continue
             exact = e.derived if e.derived is not None and not isinstance(e.derived, str) else None
             cells[col] = {"printed": _decimal(e.paper), "value": _number(exact),
-                          "exact": paper_latex(exact) if exact is not None else (e.derived_latex or ""),
+                          "exact": paper_latex(exact, names) if exact is not None else (e.derived_latex or ""),
                           "verdict": e.verdict, "id": e.id, "anchor": e.anchor}
         if cells:
             rows.append((title, cells))
     return rows
 
 
-def _table_one_html(entries, computed=None, layout=None, table_html=None, explain=None):
-    rows = table_one(entries, layout)
+def _table_one_html(entries, computed=None, layout=None, table_html=None, explain=None, names=None):
+    rows = table_one(entries, layout, names)
     name = layout.title if layout else "Table"
     columns = layout.columns if layout else ()
     out = [f"<h2 id='table-1'>{_e(name)}</h2>"]
