@@ -1,8 +1,10 @@
 """The export commands: ``dsm latex``, ``dsm report``, ``dsm figures`` from the command line;
-``--json``/``--quiet``; progress bars; a claim added to ``proofs/`` reaches every output."""
+``--json``/``--quiet``; progress bars; a claim added to a run reaches every output; the report
+of an earlier run is in the notation of the paper its JSON names."""
 
 import io
 import json
+from pathlib import Path
 
 import pytest
 
@@ -12,11 +14,22 @@ from dsm_symbolic.outputs import progress
 from _samples import sample_results
 
 
+#: the first paper, whose claims file gives the notation of the sample run's report
+FIRST_PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
+
+
+def _run_json(path, results, paper=FIRST_PAPER):
+    """The JSON of a run of ``results``, naming ``paper`` (None: naming none)."""
+    doc = json.loads(to_json(results))
+    if paper is not None:
+        doc["paper"] = str(paper)
+    path.write_text(json.dumps(doc) + "\n")
+    return path
+
+
 @pytest.fixture
 def results_file(tmp_path):
-    p = tmp_path / "proofs.json"
-    p.write_text(to_json(sample_results()) + "\n")
-    return p
+    return _run_json(tmp_path / "proofs.json", sample_results())
 
 
 def test_dsm_latex_writes_both_files_and_reports_them_as_json(tmp_path, results_file, capsys):
@@ -68,31 +81,59 @@ def test_dsm_figures_makes_the_chosen_figure(tmp_path, capsys, monkeypatch):
     assert (tmp_path / "remark2_region_map.png").exists() and (tmp_path / "remark2_region_map.svg").exists()
 
 
-def test_a_claim_added_to_proofs_appears_in_the_json_the_export_and_the_report(tmp_path, monkeypatch, capsys):
-    import argparse
-
-    import dsm_symbolic.verdicts.client
-    from dsm_symbolic.commands.proofs import run_with_context
-
-    # a client of its own: the sample claims (with the extra one) and a context without a paper
-    monkeypatch.setenv("DSM_CLIENT", "_samples")
-    monkeypatch.setattr(dsm_symbolic.verdicts.client, "_LOADED", {})
-    res = tmp_path / "proofs.json"
-    client = dsm_symbolic.verdicts.client.default_client()
-    args = argparse.Namespace(json=False, quiet=True, out=str(res))
-    assert run_with_context(client.context, args, source=client.source, client=client) == 0
-    ids = [c["id"] for c in json.loads(res.read_text())["claims"]]
-    assert "sample:extra" in ids
+def test_a_claim_added_to_a_run_appears_in_the_export_and_the_report(tmp_path, capsys):
+    res = _run_json(tmp_path / "proofs.json", sample_results(extra=True))
     for args in (["latex", "--results", str(res), "--out", str(tmp_path / "d.tex")],
-                 ["report", "--run", "--out", str(tmp_path / "r.html"), "--no-figures", "--no-table"]):
+                 ["report", "--results", str(res), "--out", str(tmp_path / "r.html"), "--no-figures", "--no-table"]):
         assert cli.main(args + ["--quiet"]) == 0
     assert r"\label{sample:extra}" in (tmp_path / "d.tex").read_text()
     page = (tmp_path / "r.html").read_text()
     assert "id='claim-sample:extra'" in page and "<code>sample:extra</code>" in page
     assert "`sample:extra`" in (tmp_path / "r.md").read_text()
-    # and from the JSON as well
-    assert cli.main(["report", "--results", str(res), "--out", str(tmp_path / "r2.html"), "--no-figures", "--no-table", "--quiet"]) == 0
-    assert "id='claim-sample:extra'" in (tmp_path / "r2.html").read_text()
+
+
+def test_the_report_of_a_run_prints_in_the_notation_of_the_paper_the_json_names(tmp_path, capsys):
+    import sympy as sp
+
+    doc = json.loads(to_json(sample_results()))
+    # a derived side in a name the first paper's claims file spells (omegapS: \omega_{\mathrm{p,S}})
+    doc["claims"][0]["derived_expr"] = sp.srepr(sp.Symbol("omegapS", positive=True) + 1)
+    doc["claims"][0]["derived_latex"] = None
+    for k, paper in enumerate((FIRST_PAPER, None)):
+        if paper is None:
+            doc.pop("paper")
+        else:
+            doc["paper"] = str(paper)
+        res = tmp_path / f"run{k}.json"
+        res.write_text(json.dumps(doc))
+        code = cli.main(["report", "--results", str(res), "--out", str(tmp_path / f"r{k}.html"), "--no-figures",
+                         "--no-table", "--quiet"])
+        if paper is not None:
+            assert code == 0
+            assert r"\omega_{\mathrm{p,S}}" in (tmp_path / f"r{k}.md").read_text()
+        else:  # a run that names no paper has no notation to print in: the paper is asked for
+            err = capsys.readouterr().err
+            assert code == 2 and err.count("\n") == 1 and "give the paper: dsm report PAPER.tex" in err
+
+
+def test_dsm_report_without_the_paper_or_a_run_asks_for_the_paper(capsys):
+    assert cli.main(["report"]) == 2
+    err = capsys.readouterr().err
+    assert err == "dsm report: error: give the paper: dsm report PAPER.tex\n"
+
+
+def test_the_report_of_a_run_takes_the_source_file_its_claims_were_read_from(tmp_path, capsys):
+    doc = json.loads(to_json(sample_results()))
+    for c in doc["claims"]:
+        c["source_file"] = str(FIRST_PAPER)
+    res = tmp_path / "run.json"
+    res.write_text(json.dumps(doc))
+    assert cli.main(["report", "--results", str(res), "--out", str(tmp_path / "r.html"), "--no-figures",
+                     "--no-table", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["source"] == str(FIRST_PAPER)
+    doc["claims"][0]["source_file"] = str(tmp_path / "gone.tex")
+    res.write_text(json.dumps(doc))
+    assert cli.main(["report", "--results", str(res), "--out", str(tmp_path / "r.html")]) == 2
 
 
 class _Tty(io.StringIO):

@@ -48,7 +48,7 @@ def test_an_unknown_figure_id_is_a_one_line_error(tmp_path):
     from dsm_symbolic.errors import DsmError
 
     with pytest.raises(DsmError, match="unknown figure id 'fig:nope'"):
-        F.write_all(tmp_path, only=["fig:nope"])
+        F.write_all(tmp_path, figures=REGION, only=["fig:nope"])
 
 
 def test_the_figure_files_are_byte_for_byte_reproducible(tmp_path):

@@ -1,6 +1,7 @@
 """``dsm figures PAPER``: per model of a paper's claims file, the Nyquist plot with the HB
 solutions, the HB against each swept parameter and the periodic orbit (PNG, SVG and the
-plotted numbers in figures.json); the default client's paper keeps its own figures."""
+plotted numbers in figures.json); a paper whose claims file names a client with figures
+keeps the client's."""
 
 from __future__ import annotations
 
@@ -33,19 +34,19 @@ def register(sub):
 
 
 def _registry(args, paper):
-    """The figures of ``paper``: the default client's (``None``), or those its claims file
-    declares (``[[figures]]``), or those of the claims file's models (every model, or those of
-    ``--model`` or ``--sweep``; for the client's paper, ``--model`` chooses its claims file's
-    models instead of the client's figures)."""
+    """The figures of ``paper``: those of the client its claims file names, when it has
+    figures, or those its claims file declares (``[[figures]]``), or those of the claims file's
+    models (every model, or those of ``--model`` or ``--sweep``; for a client's paper,
+    ``--model`` chooses its claims file's models instead of the client's figures)."""
     import sys
 
     from ..errors import DsmError
 
-    if paper.via_client and not args.model:
+    if paper.via_client and paper.client.figures is not None and not args.model:
         if args.sweep or args.no_orbits:
-            raise DsmError(f"--sweep and --no-orbits are for a claims file's models: {paper.tex} has the "
-                           "default client's figures (give --model NAME for the figures of one of its models)")
-        return None  # the client's own figures
+            raise DsmError(f"--sweep and --no-orbits are for a claims file's models: {paper.tex} has its "
+                           "client's figures (give --model NAME for the figures of one of its models)")
+        return paper.client.figures()
     from ..outputs import paper_figures as PF
     from ..outputs.declared_figures import figures_of
 

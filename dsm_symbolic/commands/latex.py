@@ -32,43 +32,47 @@ def register(sub):
 
 def _load(args):
     """``(entries, source, names, parse, title)`` of the export: the paper's claims decided now,
-    or the JSON of ``--results``; ``names`` the claims file's spellings (``None``: the default
-    client's paper, named by the client), ``parse`` the reader of ``--check``."""
+    or the JSON of ``--results``; ``names`` the paper's spellings (without PAPER, those of the
+    paper the JSON names when its claims file is found, else the library's alone), ``parse``
+    the reader of ``--check``."""
     from ..errors import DsmError
     from ..outputs.paper import resolve
     from ..outputs.progress import bar
-    from ..outputs.source import entries_from_json, entries_from_results
+    from ..outputs.source import entries_from_json, entries_from_results, read_results
 
     if not args.paper:
         if not args.results:
             raise DsmError("give the paper: dsm latex PAPER.tex [--claims FILE.toml] "
                            "(or --results FILE.json to export a saved run)")
-        entries = _from_json(args.results, entries_from_json)
-        return entries, str(args.results), None, None, "Derived expressions"
+        doc = read_results(args.results)
+        return entries_from_json(doc), str(args.results), _named_paper_names(doc), None, "Derived expressions"
     paper = resolve(args, "latex")
-    names = parse = None
+    names = paper.latex_names()
+    parse = None
     title = "Derived expressions"
     if not paper.via_client:
-        names = paper.latex_names()
         notation = paper.compiled()[1].notation
         parse = lambda text: notation.expr(text, "round trip")  # noqa: E731 - the paper's reader
         title = paper.spec.title or f"Derived expressions of {paper.tex.name}"
     if args.results:
-        entries = _from_json(args.results, entries_from_json)
+        entries = entries_from_json(read_results(args.results))
     else:
         entries = entries_from_results(paper.decide(progress=bar(args, label="deciding ")))
     return entries, str(paper.tex), names, parse, title
 
 
-def _from_json(path, reader):
-    from pathlib import Path as _P
+def _named_paper_names(doc):
+    """The LaTeX spellings of the paper a run's JSON names, when it is a file with a claims
+    file beside it (``None`` otherwise: the library's names alone)."""
+    from ..outputs.paper import of_claims
+    from ..outputs.source import paper_of_results
+    from ..reading.claimsfile.build import find_claims_file
+    from ..reading.claimsfile.paper import for_paper
 
-    from ..errors import DsmError
-
-    p = _P(path)
-    if not p.is_file():
-        raise DsmError(f"--results {p}: no such file (write one with dsm check PAPER --out FILE)")
-    return reader(p.read_text())
+    tex = paper_of_results(doc)
+    if tex is None or not tex.is_file() or find_claims_file(tex) is None:
+        return None
+    return of_claims(for_paper(tex)).latex_names()
 
 
 def run(args):

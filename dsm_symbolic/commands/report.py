@@ -12,24 +12,26 @@ def register(sub):
                        description="dsm report PAPER.tex [--claims FILE.toml]: decide the paper's claims and write "
                                    "its report, as dsm check PAPER --report FILE does (the recomputed tables, the "
                                    "figures the claims file declares or of each model, the setups that reproduce "
-                                   "each refuted simulated cell).  Without PAPER: the default client's report.")
+                                   "each refuted simulated cell).  dsm report --results FILE.json: the report of "
+                                   "an earlier run (dsm check PAPER --out FILE.json) of the paper that JSON names.")
     from ..outputs.paper import add_paper_arguments
 
     add_paper_arguments(p, required=False)
     p.add_argument("--out", default="build/report.html", help="HTML file (default %(default)s)")
     p.add_argument("--md", default=None, metavar="FILE", help="Markdown file (default: beside --out, .md)")
-    from ..outputs.options import add_source_arguments
-
-    add_source_arguments(p)
+    p.add_argument("--results", default=None, metavar="FILE",
+                   help="the JSON of an earlier run (dsm check PAPER --out FILE) to report, without deciding "
+                        "again; its paper is the one the JSON names (its claims' source_file)")
     p.add_argument("--figures", default=None, metavar="DIR",
-                   help="figures directory (default: figures/ beside --out; made there if it has none)")
+                   help="with --results: figures directory (default: figures/ beside --out; the paper's "
+                        "figures are drawn there if it has none)")
     p.add_argument("--no-figures", action="store_true", help="leave the figures out")
     p.add_argument("--points", type=int, default=25, metavar="N",
-                   help="with PAPER: points of each sweep in the figures (default %(default)s)")
+                   help="points of each sweep in the figures (default %(default)s)")
     p.add_argument("--table", default=None, metavar="FILE",
-                   help="the table as computed by `dsm table --json` (default: results/table.json if it exists, "
-                        "else the client's table when available)")
-    p.add_argument("--no-table", action="store_true", help="the table from the claims only (no numeric table)")
+                   help="with --results: the table as computed by `dsm table PAPER --json` (default: the "
+                        "paper's tables recomputed from the run)")
+    p.add_argument("--no-table", action="store_true", help="with --results: the table from the claims only")
     p.add_argument("--explain", default="results/explain.json", metavar="FILE",
                    help="hypotheses for the refuted numeric cells, from `dsm explain --all --out FILE` "
                         "(default %(default)s, used if it exists)")
@@ -37,8 +39,9 @@ def register(sub):
     return p
 
 
-#: the options of the default client's report, which a paper's report (dsm check PAPER --report) has not
-CLIENT_ONLY = ("md", "results", "run", "figures", "table", "no_table")
+#: the options of the report of an earlier run (``--results``), which a paper's report (dsm
+#: check PAPER --report) has not
+RESULTS_ONLY = ("md", "results", "figures", "table", "no_table")
 
 
 def _of_paper(args):
@@ -49,9 +52,9 @@ def _of_paper(args):
     from ..errors import DsmError
     from . import check
 
-    given = [k for k in CLIENT_ONLY if getattr(args, k)]
+    given = [k for k in RESULTS_ONLY if getattr(args, k)]
     if given:
-        raise DsmError(f"--{given[0].replace('_', '-')} is an option of the default client's report; "
+        raise DsmError(f"--{given[0].replace('_', '-')} is an option of dsm report --results FILE; "
                        f"dsm report {args.paper} writes the report as dsm check PAPER --report does")
     argv = [args.paper, "--report", args.out, "--report-points", str(args.points)]
     for flag, on in (("--claims", args.claims), ("--allow-python", args.allow_python),
@@ -66,62 +69,129 @@ def _of_paper(args):
     return check.run(inner)
 
 
+def _results_paper(args, doc):
+    """The :class:`~dsm_symbolic.outputs.paper.Paper` the run's JSON names (found as dsm check
+    finds it, ``--claims`` too); a one-line error when it names none or the file is gone."""
+    from ..errors import DsmError
+    from ..outputs.paper import of_claims
+    from ..outputs.source import paper_of_results
+    from ..reading.claimsfile.paper import for_paper
+
+    tex = paper_of_results(doc)
+    if tex is None:
+        raise DsmError(f"--results {args.results}: the JSON names no paper (no source_file of its claims); "
+                       "give the paper: dsm report PAPER.tex")
+    if not tex.is_file():
+        raise DsmError(f"--results {args.results}: its paper {tex} is no file here; give the paper: dsm report PAPER.tex")
+    if args.claims and not Path(args.claims).is_file():
+        raise DsmError(f"--claims {args.claims}: no such file")
+    return of_claims(for_paper(tex, args.claims, allow_python=args.allow_python))
+
+
+def _figures(args, paper, out):
+    """``(manifest, notes)`` of the report's figures: those already in ``--figures DIR`` (or
+    figures/ beside ``out``), else the paper's, drawn there."""
+    from ..outputs.figures import read_manifest, write_all
+    from ..outputs.progress import bar
+    from ..outputs.report_paper import report_figures
+
+    if args.no_figures:
+        return [], ["Figures left out (--no-figures)."]
+    fig_dir = Path(args.figures) if args.figures else out.parent / "figures"
+    figures = read_manifest(fig_dir)
+    if figures is not None:
+        return figures, []
+    if not (args.quiet or args.json):
+        sys.stderr.write(f"dsm report: no figures in {fig_dir}; drawing those of {paper.tex}\n")
+    progress = bar(args, label="figures ")
+    if paper.via_client and paper.client.figures is not None:
+        return write_all(fig_dir, figures=paper.client.figures(), progress=progress), []
+    return report_figures(paper, fig_dir, points=args.points, progress=progress)
+
+
+def _json_file(path, what):
+    """The JSON of ``path`` (``what`` names the option), or a one-line error."""
+    from ..errors import DsmError
+
+    p = Path(path)
+    if not p.exists():
+        raise DsmError(f"{p}: no such {what} file")
+    try:
+        return json.loads(p.read_text())
+    except json.JSONDecodeError as exc:
+        raise DsmError(f"{p}: not JSON ({exc.msg} at line {exc.lineno})") from None
+
+
+def _explain(args):
+    """The hypotheses of ``--explain FILE`` (``None`` when the file is absent)."""
+    from ..errors import DsmError
+
+    if not (args.explain and Path(args.explain).exists()):
+        return None
+    try:
+        explain = json.loads(Path(args.explain).read_text()).get("explain")
+    except (json.JSONDecodeError, AttributeError) as exc:
+        raise DsmError(f"{args.explain}: not the JSON of dsm explain ({exc})") from None
+    if not (isinstance(explain, dict) and all(isinstance(v, dict) and isinstance(v.get("hypotheses"), list)
+                                              for v in explain.values())):
+        raise DsmError(f"{args.explain}: not the JSON of dsm explain (no 'explain' map of cells)")
+    return explain
+
+
+def _tables(args, paper, entries):
+    """``(table, layout, table_html, sections)`` of the report: ``--table FILE`` or the
+    client's computed table, and the paper's tables recomputed from the run's entries."""
+    from ..outputs.check_report import table_layout
+
+    client = paper.client
+    if paper.via_client:
+        layout = client.table_layout() if client.table_layout else None
+        table = None if args.no_table else (_json_file(args.table, "table") if args.table else
+                                            client.table_data() if client.table_data else None)
+        return table, layout, client.table_html, []
+    from ..outputs.paper_table import from_entries, with_numbers
+    from ..outputs.report_paper import tables_html, tables_markdown
+
+    table = _json_file(args.table, "table") if args.table and not args.no_table else None
+    doc = None if args.no_table else with_numbers(from_entries(paper.tex, paper.claims, paper.spec, entries),
+                                                  paper.compiled()[1], paper.spec)
+    sections = [] if doc is None else [(tables_html(doc), tables_markdown(doc))]
+    return table, table_layout(paper.spec), None, sections
+
+
+def _of_results(args):
+    """``dsm report --results FILE``: the report of an earlier run, in the notation of the
+    paper its JSON names, with that paper's tables and figures; nothing is decided again."""
+    from ..errors import DsmError
+    from ..outputs import report
+    from ..outputs.source import entries_from_json, read_results
+
+    if args.points < 2:
+        raise DsmError(f"--points {args.points}: a sweep needs at least 2 points")
+    doc = read_results(args.results)
+    paper = _results_paper(args, doc)
+    entries = entries_from_json(doc)
+    out = Path(args.out)
+    table, layout, table_html, sections = _tables(args, paper, entries)
+    figures, notes = _figures(args, paper, out)
+    html_path, md_path = report.write(entries, out, out_md=args.md, source=str(paper.tex), figures=figures,
+                                      table=table, layout=layout, table_html=table_html, explain=_explain(args),
+                                      notes=notes, numbers=True, sections=sections, names=paper.latex_names())
+    return html_path, md_path, paper, entries, figures, table
+
+
 def run(args):
     if getattr(args, "paper", None):
         return _of_paper(args)
     from ..errors import DsmError
-    from ..verdicts.client import default_client
-    from ..outputs import report
-    from ..outputs.figures import read_manifest, write_all
-    from ..outputs.progress import bar
-    from ..outputs.source import load_for_command
 
-    loaded = load_for_command(args, what="report")
-    client = default_client()
-    out = Path(args.out)
-    figures = []
-    if not args.no_figures:
-        fig_dir = Path(args.figures) if args.figures else out.parent / "figures"
-        figures = read_manifest(fig_dir)
-        if figures is None:
-            if not (args.quiet or args.json):
-                sys.stderr.write(f"dsm report: no figures in {fig_dir}; making them\n")
-            figures = write_all(fig_dir, progress=bar(args, label="figures "))
-    if args.no_table:
-        table = None
-    elif args.table:
-        p = Path(args.table)
-        if not p.exists():
-            raise DsmError(f"{p}: no such table file")
-        try:
-            table = json.loads(p.read_text())
-        except json.JSONDecodeError as exc:
-            raise DsmError(f"{p}: not JSON ({exc.msg} at line {exc.lineno})") from None
-    else:
-        try:
-            table = client.need("table_data")()
-        except Exception as exc:  # noqa: BLE001 - the numeric table is optional in the report
-            table = None
-            if not (args.quiet or args.json):
-                sys.stderr.write(f"dsm report: numeric table not available ({type(exc).__name__}: {exc})\n")
-    explain = None
-    if args.explain and Path(args.explain).exists():
-        try:
-            explain = json.loads(Path(args.explain).read_text()).get("explain")
-        except (json.JSONDecodeError, AttributeError) as exc:
-            raise DsmError(f"{args.explain}: not the JSON of dsm explain ({exc})") from None
-        if not (isinstance(explain, dict) and all(isinstance(v, dict) and isinstance(v.get("hypotheses"), list)
-                                                  for v in explain.values())):
-            raise DsmError(f"{args.explain}: not the JSON of dsm explain (no 'explain' map of cells)")
-    layout = client.table_layout() if client.table_layout else None
-    html_path, md_path = report.write(loaded.entries, out, out_md=args.md, source=loaded.source,
-                                      figures=figures, table=table, layout=layout, table_html=client.table_html,
-                                      explain=explain)
-    doc = {"html": str(html_path), "md": str(md_path), "source": loaded.source, "claims": len(loaded.entries),
-           "figures": [f["id"] for f in figures], "table": table is not None}
+    if not args.results:
+        raise DsmError("give the paper: dsm report PAPER.tex")
+    html_path, md_path, paper, entries, figures, table = _of_results(args)
+    doc = {"html": str(html_path), "md": str(md_path), "source": str(paper.tex), "results": str(args.results),
+           "claims": len(entries), "figures": [f["id"] for f in figures], "table": table is not None}
     if args.json:
         print(json.dumps(doc, indent=2, sort_keys=True))
     elif not args.quiet:
-        print(f"wrote {html_path} and {md_path}: {len(loaded.entries)} claims, {len(figures)} figures"
-              + ("" if table is not None else ", the table from the claims only"))
+        print(f"wrote {html_path} and {md_path}: {len(entries)} claims of {paper.tex}, {len(figures)} figures")
     return 0

@@ -1,7 +1,8 @@
 """``dsm figures``: a paper's figures, re-made from the derivations and the numeric layer.
 
 The builders here are generic; which figures a paper has, their data and the words of their
-captions are the paper's (its client's ``figures()``, :mod:`dsm_symbolic.verdicts.client`):
+captions are the paper's (its claims file's ``[[figures]]``, or a client's ``figures()``), given
+to :func:`write_all` by the caller:
 
 ==========================  ================================================================
 builder                     content
@@ -346,31 +347,21 @@ def _save(fig, out_dir, stem, formats):
     return paths
 
 
-def default_figures():
-    """The default client's figures, ``{id: (data(), figure(data), numbers(data), title)}``;
-    none when it has none (a paper's figures are its claims file's: ``dsm figures PAPER``)."""
-    from ..verdicts.client import default_client
-
-    figures = default_client().figures
-    return figures() if figures is not None else {}
-
-
-def write_all(out_dir, *, only=None, formats=("png", "svg"), progress=None, sources=None, figures=None):
-    """Make the figures; returns the manifest (also written to ``out_dir/figures.json``).
+def write_all(out_dir, *, figures, only=None, formats=("png", "svg"), progress=None):
+    """Make the figures of a paper; returns the manifest (also written to ``out_dir/figures.json``).
 
     Parameters
     ----------
+    figures : dict
+        ``{id: (data function, figure function, numbers function, title)}`` in order: the
+        paper's, as its caller found them (its claims file's declared figures or those of its
+        models, :func:`dsm_symbolic.outputs.declared_figures.figures_of`, or its client's).
     only : iterable of str, optional
         Figure ids to make (default: all of ``figures``).
-    sources : dict, optional
-        Figure id -> data function, replacing the default source (tests use small data).
-    figures : dict, optional
-        ``{id: (data function, figure function, numbers function, title)}`` in order (default:
-        :func:`default_figures`, the paper's).
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    reg = default_figures() if figures is None else figures
+    reg = figures
     order = list(reg)
     ids = list(only) if only else order
     unknown = [i for i in ids if i not in reg]
@@ -381,8 +372,6 @@ def write_all(out_dir, *, only=None, formats=("png", "svg"), progress=None, sour
     manifest = []
     for k, fid in enumerate(ids):
         data_fn, fig_fn, num_fn, title = reg[fid]
-        if sources and fid in sources:
-            data_fn = sources[fid]
         data = data_fn()
         fig, caption = fig_fn(data)
         paths = _save(fig, out_dir, file_stem(fid), formats)

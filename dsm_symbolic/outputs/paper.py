@@ -69,8 +69,9 @@ class Paper:
 
     def latex_names(self):
         """``{symbol or function name: LaTeX}``: the first ``latex`` spelling of each declared
-        symbol, the ``[paper] functions`` as the file writes them, and each function a claim
-        ``define``s with a subscript (``G_S``) as the paper spells it (:func:`function_spellings`)."""
+        symbol, the ``[paper] functions`` as the file writes them, each function a claim
+        ``define``s with a subscript (``G_S``) as the paper spells it (:func:`function_spellings`),
+        and, with a client, the client's own ``latex_names`` over them."""
         names = {name: sy.latex[0] for name, sy in self.spec.symbols.items() if sy.latex}
         ctx = self.compiled()[1]
         for k, tex in enumerate(self.spec.functions):
@@ -78,19 +79,25 @@ class Paper:
         wanted = [n for n in ctx.notation.function_names if "_" in n and n not in names]
         if wanted:
             names.update(function_spellings(self.tex.read_text(errors="replace"), wanted, ctx.notation))
+        if self.via_client:
+            names.update(self.client.latex_names or {})
         return names
+
+    def registry_context(self):
+        """``(registry, context)`` of every claim of the paper, read from the paper's file, as
+        ``dsm check PAPER`` decides them: the compiled claims file, or with the client its
+        registry read from the paper (its Python claims too)."""
+        if self.via_client:
+            return (self.client.registry(paper=self.tex, claims=self.claims),
+                    self.client.context([self.tex], claims=self.claims))
+        return self.compiled()
 
     def decide(self, ids=None, progress=None, workers=2):
         """The runner's results for the paper's claims (``ids``: only those), every claim read
-        from the paper's file, as ``dsm check PAPER`` decides them; with the client, its
-        registry read from the paper (its Python claims too)."""
+        from the paper's file, as ``dsm check PAPER`` decides them (:meth:`registry_context`)."""
         from ..verdicts.parallel import run_parallel
 
-        if self.via_client:
-            reg = self.client.registry(paper=self.tex, claims=self.claims)
-            ctx = self.client.context([self.tex], claims=self.claims)
-        else:
-            reg, ctx = self.compiled()
+        reg, ctx = self.registry_context()
         ctx.allow_absent = True
         return run_parallel(reg, lambda: ctx, ids=ids, progress=progress, keep_expressions=True,
                             workers=workers)

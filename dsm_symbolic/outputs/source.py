@@ -11,8 +11,8 @@ Two sources give the same records:
   The JSON holds the corrected form only as LaTeX, so ``Entry.corrected`` is ``None`` there and
   ``Entry.corrected_latex`` carries it.
 
-:func:`load_entries` picks the source for the commands: a JSON file if one is given or present,
-otherwise a fresh run of the default client's claims (:mod:`dsm_symbolic.verdicts.client`).
+:func:`read_results` reads such a JSON for a command and :func:`paper_of_results` finds the
+paper it names, whose claims file gives the notation the exports print in.
 """
 
 from __future__ import annotations
@@ -25,9 +25,6 @@ from pathlib import Path
 import sympy as sp
 
 from ..errors import DsmError
-
-#: the default place of the JSON written by ``dsm proofs``
-DEFAULT_RESULTS = Path("results/proofs.json")
 
 # --------------------------------------------------------------------------- srepr reader
 
@@ -276,56 +273,33 @@ def entries_from_json(doc):
     return out
 
 
-@dataclass
-class Loaded:
-    """What :func:`load_entries` found: the entries, where they came from, the raw results."""
-
-    entries: list
-    source: str
-    results: list | None = None
-    totals: dict | None = None
-
-
-def run_pipeline(progress=None, registry=None, ctx=None):
-    """Decide every claim in process; returns the runner's results."""
-    from ..verdicts import registry as C
-
-    if registry is None or ctx is None:
-        from ..verdicts.client import default_client
-
-        client = default_client()
-        registry = client.registry() if registry is None else registry
-        ctx = client.context() if ctx is None else ctx
-    return C.run(registry, ctx, progress=progress)
+def read_results(path):
+    """The JSON of a run (``dsm check PAPER --out FILE``) as a dict; a one-line error for a
+    missing file or one that is not such JSON."""
+    p = Path(path)
+    if not p.is_file():
+        raise DsmError(f"--results {p}: no such results file (write one with dsm check PAPER --out FILE)")
+    try:
+        doc = json.loads(p.read_text())
+    except json.JSONDecodeError as exc:
+        raise DsmError(f"--results {p}: not JSON ({exc.msg} at line {exc.lineno})") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
+        raise DsmError(f"--results {p}: no 'claims' list (not the JSON of dsm check)")
+    return doc
 
 
-def load_entries(results_path=None, *, run=False, progress=None):
-    """The entries for an export command.
-
-    Parameters
-    ----------
-    results_path : str or Path, optional
-        A JSON file of ``dsm proofs``.  Default: ``results/proofs.json`` if it exists.
-    run : bool
-        Decide the claims in process instead of reading a file.
-    progress : callable, optional
-        Passed to the runner (see :mod:`dsm_symbolic.outputs.progress`).
-    """
-    from ..verdicts.registry import totals
-
-    if not run:
-        path = Path(results_path) if results_path is not None else DEFAULT_RESULTS
-        if path.exists():
-            text = path.read_text()
-            entries = entries_from_json(text)
-            return Loaded(entries, str(path), None, json.loads(text).get("totals"))
-        if results_path is not None:
-            raise DsmError(f"{path}: no such results file (run `dsm proofs` first, or pass --run)")
-    results = run_pipeline(progress)
-    from ..verdicts.client import default_client
-
-    return Loaded(entries_from_results(results), f"in-process run of {default_client().name}/", results,
-                  totals(results))
+def paper_of_results(doc):
+    """The LaTeX file a run's JSON names: its top-level ``paper``, else the one ``source_file``
+    all its claims were read from; ``None`` when it names none, or more than one file."""
+    top = doc.get("paper")
+    if isinstance(top, str) and top:
+        return Path(top)
+    files = {c.get("source_file") for c in doc.get("claims", []) if isinstance(c, dict)}
+    if len(files) == 1:
+        (only,) = files
+        if isinstance(only, str) and only:
+            return Path(only)
+    return None
 
 
 def totals_of(entries):
@@ -337,16 +311,3 @@ def totals_of(entries):
         out[v.value] = sum(e.verdict == v.value for e in entries)
     out["mismatches"] = [e.id for e in entries if not e.ok]
     return out
-
-
-def load_for_command(args, *, what="export"):
-    """:func:`load_entries` for a command's ``args``, with a progress bar on a terminal."""
-    import sys
-
-    from .progress import bar
-
-    loaded = load_entries(getattr(args, "results", None), run=getattr(args, "run", False),
-                          progress=bar(args, label="deciding "))
-    if not (getattr(args, "quiet", False) or getattr(args, "json", False)):
-        sys.stderr.write(f"dsm {what}: {len(loaded.entries)} claims from {loaded.source}\n")
-    return loaded
