@@ -48,7 +48,7 @@ coq: $(STAMP)           ## kernel-checked lemmas; build/coq/
 	$(DSM) coq proofs/paper/paper.tex --out build/coq
 
 mutants: $(STAMP)       ## mutation testing of the checker
-	$(DSM) mutants
+	$(DSM) mutants $(PAPER)
 
 bench: $(STAMP)         ## benchmarks (ratios against baselines measured in the same run)
 	$(PY) bench/run_all.py

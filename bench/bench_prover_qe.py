@@ -1,9 +1,9 @@
 """The decision procedures (Z3 nlsat, cvc5, and QEPCAD B where it is on PATH) on the paper's
 prover claims, beside the methods that decide them today.
 
-Every prover call the paper's claims make (recorded while ``dsm proofs`` decides them in this
-process) is replayed through each decision procedure; the table prints, per call, the verdict and
-the time of the current methods (exact + interval) and of each procedure, and the ratio of each
+Every prover call the paper's claims make (recorded while ``dsm check proofs/paper/paper.tex``
+decides them in this process) is replayed through each decision procedure; the table prints,
+per call, the verdict and the time of the current methods (exact + interval) and of each procedure, and the ratio of each
 procedure's time to the current methods' (the baseline, measured here, now).  Then the statements
 in three and four variables of the prover's tests, where only the procedures apply.  The floor:
 every verdict equal to the current one, and each procedure <= 1 s per claim.  Exits 1 otherwise.
@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import sys
 import time
+from pathlib import Path
 
 import sympy as sp
 
@@ -22,6 +23,9 @@ from dsm_symbolic.reading.latex.convert import parse_math
 from dsm_symbolic.decision.prover.core import prove
 from dsm_symbolic.decision.prover.core import qe_methods
 from dsm_symbolic.decision.prover.replay import paper_prover_calls
+
+#: the paper whose prover calls are replayed (its claims file beside it)
+PAPER = Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex"
 
 FLOOR = 1.0
 
@@ -50,7 +54,7 @@ def main() -> int:
     prove(sp.Symbol("x") ** 2 >= 0, methods=qe)  # import the solvers (and start qepcad) once, not counted
     status = 0
     t0 = time.perf_counter()
-    calls = paper_prover_calls()
+    calls = paper_prover_calls(PAPER)
     print(f"{len(calls)} prover calls recorded from the paper's claims in {time.perf_counter() - t0:.2f} s; "
           f"procedures: {', '.join(qe)}")
     cols = "".join(f" {m + ' ms':>10s}" for m in qe) + "".join(f" {m + '/cur':>10s}" for m in qe)

@@ -18,8 +18,8 @@ KNOWN_GAPS = {}
 
 
 @pytest.fixture(scope="module")
-def targets(paper_context, paper_results):
-    return TGT.paper_targets(paper_context, results=list(paper_results.values()))
+def targets(paper_compiled, paper_results):
+    return TGT.paper_targets(*paper_compiled, results=list(paper_results.values()))
 
 
 def test_the_paper_yields_at_least_200_mutants_of_its_printed_claims(targets):

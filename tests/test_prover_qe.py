@@ -201,7 +201,7 @@ def test_a_region_parameter_that_is_not_a_variable_is_named():
 def test_the_paper_prover_calls_get_the_same_verdicts_through_qepcad_and_z3():
     from dsm_symbolic.decision.prover.replay import paper_prover_calls
 
-    calls = paper_prover_calls()
+    calls = paper_prover_calls(FIRST_PAPER)
     assert len(calls) >= 25
     for call in calls:
         res = prove(call.statement, call.assumptions, methods=QE)

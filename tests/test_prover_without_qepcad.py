@@ -74,7 +74,7 @@ def test_cvc5_alone_decides_as_the_statement_says(no_tools, statement, assumptio
 def test_the_paper_prover_calls_get_the_same_verdicts_through_z3_and_cvc5(no_tools):
     from dsm_symbolic.decision.prover.replay import paper_prover_calls
 
-    calls = paper_prover_calls()
+    calls = paper_prover_calls(ROOT / "proofs" / "paper" / "paper.tex")
     assert len(calls) >= 25
     for call in calls:
         res = prove(call.statement, call.assumptions, methods=("z3", "cvc5"))

@@ -1,8 +1,9 @@
-"""``dsm mutants``: mutation testing of the checker on a paper's printed claims (make mutants).
+"""``dsm mutants PAPER``: mutation testing of the checker on a paper's printed claims (make mutants).
 
 Generates mutants of every printed side the claims compare with a derived side, decides each
 mutant's truth independently (exact evaluation at rational points; SymPy's inequality solver),
-runs the claims' own decision code on it and reports the kill rate and the survivors.  Exit 0
+runs the claims' own decision code on it and reports the kill rate and the survivors.  The
+claims are those of the paper's claims file, compiled as ``dsm check PAPER`` compiles it.  Exit 0
 when every false mutant is refuted and every true one accepted, 1 otherwise.
 """
 
@@ -14,6 +15,9 @@ import sys
 def register(sub):
     p = sub.add_parser("mutants", help="mutation testing of the checker (make mutants)",
                        description=__doc__.splitlines()[0])
+    from ..outputs.paper import add_paper_arguments
+
+    add_paper_arguments(p, required=False)
     p.add_argument("--sample", type=int, default=None, metavar="N",
                    help="check a deterministic random sample of N mutants (default: all)")
     p.add_argument("--seed", type=int, default=0, help="seed of the sample (default %(default)s)")
@@ -32,13 +36,14 @@ def run(args):
     import os
     from pathlib import Path
 
+    from ..errors import DsmError
+    from ..outputs.paper import resolve
     from ..verdicts.mutants import run as MU
     from ..verdicts.mutants.targets import paper_targets
-    from ..errors import DsmError
 
     if args.sample is not None and args.sample < 1:
         raise DsmError(f"--sample={args.sample} must be positive")
-    targets = paper_targets()
+    targets = paper_targets(*resolve(args, "mutants").registry_context())
     if args.claim:
         known = {t.claim_id for t in targets}
         unknown = [c for c in args.claim if c not in known]

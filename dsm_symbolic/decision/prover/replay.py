@@ -1,8 +1,9 @@
-"""The prover calls a client's claims make, recorded, to replay them through other methods.
+"""The prover calls a paper's claims make, recorded, to replay them through other methods.
 
-:func:`paper_prover_calls` decides the paper's claims in this process (as ``dsm proofs
---workers 1`` does) with :func:`dsm_symbolic.decision.prover.core.prove` wrapped, and returns every call with
-the claim that made it and its verdict.  The test suite and ``bench/bench_prover_qe.py`` replay
+:func:`paper_prover_calls` decides the claims of a paper (its claims file, found as ``dsm check
+PAPER`` finds it) in this process (as ``dsm check PAPER --workers 1`` does) with
+:func:`dsm_symbolic.decision.prover.core.prove` wrapped, and returns every call with the claim
+that made it and its verdict.  The test suite and ``bench/bench_prover_qe.py`` replay
 them through QEPCAD B and Z3 nlsat and compare verdicts and times with the methods that decided
 them.
 """
@@ -25,14 +26,22 @@ class ProverCall:
     nvars: int = 0
 
 
-def paper_prover_calls(ids=None) -> list[ProverCall]:
-    """Decide the default client's claims (optionally only ``ids``) and record each prover call."""
+def paper_prover_calls(paper, claims=None, ids=None) -> list[ProverCall]:
+    """Decide the claims of the LaTeX file ``paper`` (with its claims file, found as ``dsm check
+    PAPER`` finds it, or ``claims``; optionally only the claims ``ids``) and record each prover
+    call."""
+    from ...outputs.paper import of_claims
+    from ...reading.claimsfile.paper import for_paper
+
+    return prover_calls(*of_claims(for_paper(paper, claims)).registry_context(), ids=ids)
+
+
+def prover_calls(registry, ctx, ids=None) -> list[ProverCall]:
+    """Decide the claims of ``registry`` in ``ctx`` in this process (optionally only ``ids``)
+    and record each prover call, with the claim that made it and its verdict."""
     from . import core as P  # the module the decisions import prove from, at each call
     from ...verdicts import registry as C
-    from ...verdicts.client import default_client
     from .core import prove as real_prove
-
-    client = default_client()
 
     calls: list[ProverCall] = []
 
@@ -50,7 +59,7 @@ def paper_prover_calls(ids=None) -> list[ProverCall]:
 
     P.prove = recording
     try:
-        C.run(client.registry(), client.context(), ids=ids, progress=progress)
+        C.run(registry, ctx, ids=ids, progress=progress)
     finally:
         P.prove = real_prove
     return calls

@@ -131,18 +131,15 @@ def _norm(v):
 NOT_TARGET_KINDS = ("prose", "theorem", "derived", "table")
 
 
-def paper_targets(ctx=None, client=None, *, results=None):
-    """The targets of a paper's claims (decides the claims with a label once).
+def paper_targets(registry, ctx, *, results=None):
+    """The targets of a paper's claims: ``registry`` and ``ctx`` are its claims file compiled
+    against its LaTeX (:meth:`dsm_symbolic.outputs.paper.Paper.registry_context`, as ``dsm check
+    PAPER`` compiles it); the claims with a label are decided once.
 
     ``results`` (of :func:`dsm_symbolic.verdicts.registry.run` on the whole registry, with ``ctx``) are
-    used instead of deciding the claims again.
-    The claims and the context are the client's (default: :func:`dsm_symbolic.verdicts.client.default_client`)."""
+    used instead of deciding the claims again."""
     from .. import registry as C
-    from ..client import default_client
 
-    client = client or default_client()
-    ctx = ctx or client.context()
-    registry = client.registry()
     wanted = [c.id for c in registry if c.label and c.kind not in NOT_TARGET_KINDS]
     ids, todo = set(), list(wanted)
     while todo:  # the claims they rest on, so the dependency rule sees every verdict
