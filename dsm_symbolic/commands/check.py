@@ -1,6 +1,6 @@
 """``dsm check FILE.tex``: check a paper against its claims file (``--claims FILE.toml``, or
-``<stem>.claims.toml`` / ``claims.toml`` beside the paper); without one, the default client's
-claims.  Every claim is read from FILE (the JSON's ``source_file``), never from another copy of
+``<stem>.claims.toml`` / ``claims.toml`` beside the paper); without one, a one-line error saying
+how to draft one.  Every claim is read from FILE (the JSON's ``source_file``), never from another copy of
 the paper; a claim FILE does not hold is UNDECIDED, not located."""
 
 from __future__ import annotations

@@ -10,17 +10,17 @@ def register(subparsers):
         "table", help="every table of a paper's claims file recomputed cell by cell",
         description="Recompute every table claim of PAPER's claims file (beside it, or --claims): per "
                     "cell the printed number, the exact HB value or the orbit, the verdict and the "
-                    "method.  The default client's paper keeps its own table (HB, exact orbit, "
-                    "event-driven simulation and what explains each value the orbit does not "
+                    "method.  A paper whose claims file names a client keeps the client's table "
+                    "(HB, exact orbit, event-driven simulation and what explains each value the orbit does not "
                     "reproduce; --x0 and --no-search are for it).")
     from ..outputs.paper import add_paper_arguments
 
     add_paper_arguments(p, required=False)
     p.add_argument("--out", default=None, metavar="FILE.json", help="also write the JSON here")
     p.add_argument("--x0", type=float, default=None,
-                   help="the default client's paper: initial x = z of the simulation column")
+                   help="a client's paper: initial x = z of the simulation column")
     p.add_argument("--no-search", action="store_true",
-                   help="the default client's paper: skip the search for explanations")
+                   help="a client's paper: skip the search for explanations")
     p.add_argument("--explain", action="store_true",
                    help="a claims-file paper: also the setups that reproduce each refuted simulated cell "
                         "(the search of dsm explain; seconds per cell)")
@@ -37,7 +37,7 @@ def run(args) -> int:
     paper = resolve(args, "table")
     if paper.via_client:
         if args.explain:
-            raise DsmError("--explain is for a claims file's tables: the default client's table searches "
+            raise DsmError("--explain is for a claims file's tables: a client's table searches "
                            "its explanations itself (--no-search skips it)")
         if args.x0 is not None and not (math.isfinite(args.x0) and args.x0 != 0):
             raise NumericError(f"x0={args.x0!r} must be finite and non-zero")
@@ -45,7 +45,7 @@ def run(args) -> int:
         payload, text = table.to_json(), table.render_text()
     else:
         if args.x0 is not None or args.no_search:
-            raise DsmError("--x0 and --no-search are options of the default client's table; "
+            raise DsmError("--x0 and --no-search are options of a client's table; "
                            f"{paper.tex} has its tables in {paper.claims}")
         from ..outputs import paper_table
         from ..outputs.progress import bar

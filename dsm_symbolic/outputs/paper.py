@@ -35,9 +35,9 @@ class Paper:
         return self.client is not None
 
     def compiled(self):
-        """``(registry, context)`` of the claims file read from the paper (compiled once; the
-        default client's claims file lazily, as the client compiles it, its claims read when
-        decided: only its models are used here)."""
+        """``(registry, context)`` of the claims file read from the paper (compiled once; a
+        client's claims file lazily, as the client compiles it, its claims read when decided:
+        only its models are used here)."""
         if not self._compiled:
             from ..reading.claimsfile.build import compile_file
 
