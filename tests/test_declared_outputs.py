@@ -248,7 +248,7 @@ def test_dsm_report_of_a_paper_is_its_checks_report(tmp_path, capsys):
     capsys.readouterr()
     assert cli.main(["report", str(hyst), "--out", str(out), "--no-table"]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "--no-table is an option of dsm report --results FILE" in err
+    assert err.count("\n") == 1 and "--no-table is an option of the report of an earlier run" in err
 
 
 # --------------------------------------------------------------------------- latex names

@@ -54,8 +54,9 @@ def _of_paper(args):
 
     given = [k for k in RESULTS_ONLY if getattr(args, k)]
     if given:
-        raise DsmError(f"--{given[0].replace('_', '-')} is an option of dsm report --results FILE; "
-                       f"dsm report {args.paper} writes the report as dsm check PAPER --report does")
+        raise DsmError(f"--{given[0].replace('_', '-')} is an option of the report of an earlier run "
+                       f"(dsm report --results FILE, without PAPER); dsm report {args.paper} writes the "
+                       "report as dsm check PAPER --report does")
     argv = [args.paper, "--report", args.out, "--report-points", str(args.points)]
     for flag, on in (("--claims", args.claims), ("--allow-python", args.allow_python),
                      ("--report-no-figures", args.no_figures), ("--quiet", args.quiet or args.json)):
