@@ -328,9 +328,41 @@ def _factored(p):
 def factor(expr):
     """Irreducible factorisation over Q of a rational function: numerator and denominator
     factored in the field's polynomial ring, which skips the expression-level preprocessing
-    that makes ``sympy.factor`` slow on large polynomials.  Anything that is not a rational
-    function of its symbols (or a plain number) goes to ``sympy.factor``."""
+    that makes ``sympy.factor`` slow on large polynomials.  A rational function of its symbols
+    and the imaginary unit is given as ``re + I*im``, each part so factored (:func:`_parts`;
+    ``sympy.factor`` over Q(i) takes seconds on a transfer function at ``i w``).  Anything else
+    (or a plain number) goes to ``sympy.factor``."""
+    if isinstance(expr, sp.Expr) and expr.has(sp.I):
+        parts = _parts(expr)
+        if parts is not None:
+            re, im = parts
+            return factor(re) + sp.I * factor(im)
     el = fraction_field_element(expr)
     if el is None:
         return sp.factor(expr)
     return _factored(el.numer) / _factored(el.denom)
+
+
+def _parts(expr):
+    """``(re, im)``, rational functions of the real symbols, with ``expr = re + I*im`` (every
+    symbol of ``expr`` taken as real), or None where ``expr`` is no rational function of its
+    symbols and ``I``: the unit is a fresh indeterminate ``j``, numerator and denominator are
+    reduced modulo ``j**2 + 1`` to ``a + b j`` and ``c + d j``, and the quotient is multiplied
+    out by the conjugate, exactly."""
+    if any(not x.is_real for x in expr.free_symbols):
+        return None
+    j = sp.Dummy("j")
+    el = fraction_field_element(expr.xreplace({sp.I: j}))
+    if el is None:
+        return None
+    gj = el.field.ring(j)
+    unit = gj**2 + 1
+
+    def linear(p):
+        e = sp.expand(p.rem(unit).as_expr())
+        return e.coeff(j, 0), e.coeff(j, 1)
+
+    a, b = linear(el.numer)
+    c, d = linear(el.denom)
+    den = c**2 + d**2
+    return cancel((a * c + b * d) / den), cancel((b * c - a * d) / den)
