@@ -50,6 +50,7 @@ class Signals:
     n: sp.Dummy
     sigma: sp.Expr
     relay: object    # the relay's amplitude M, or None (the switch is no relay)
+    kind: str = "relay"  # the switching element's kind (the model's nonlinearity)
 
 
 def state_names(pm, table):
@@ -137,7 +138,7 @@ def read_signals(pm, table, notation):
         forms[sym] = f
     nl = pm.nonlinearity
     relay = nl.amplitude if nl.kind == "relay" else None
-    return Signals(forms, W, n, base["sigma"], relay)
+    return Signals(forms, W, n, base["sigma"], relay, nl.kind)
 
 
 def _switches(e, sig):
@@ -150,7 +151,10 @@ def _switches(e, sig):
         if r.free_symbols & (set(sig.w) | {sig.n}):
             return None, f"{sp.sstr(atom)[:40]} switches on another signal than the model's sigma"
         if sig.relay is None:
-            return None, "the model's switch is no relay: map the paper's name for its output to \"switch\""
+            return None, (f"the model's switch is a {sig.kind} element, not a relay: an equation with "
+                          "a sign of the model's signals is decided only for a relay (n = M sign(sigma)); the "
+                          "element's law is the model's [nonlinearity], and an equation in its output "
+                          "(the paper's name mapped to \"switch\") is decided as written")
         if r.is_positive is not True and r.is_negative is not True:
             return None, f"the sign of {sp.sstr(r)[:40]} in {sp.sstr(atom)[:40]} is not settled by the declarations"
         e = e.xreplace({atom: (1 if r.is_positive else -1) * sig.n / sig.relay})
