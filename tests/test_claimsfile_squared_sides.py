@@ -60,3 +60,44 @@ def test_undecided_names_the_methods_that_agreed():
     assert verdict == UNDECIDED
     assert reason.startswith("qepcad: QEPCAD B reached its timeout")
     assert "z3 and cvc5 VERIFIED it" in reason
+
+
+SQ_PAPER = r"""
+\documentclass{article}
+\begin{document}
+The larger root exceeds the other one:
+\begin{equation}
+  \frac{b(T + e) + \sqrt{b^2 (T + e)^2 + 4 a^2 T e}}{2 a T e} > \frac{1}{\sqrt{T e}} \label{eq:big}
+\end{equation}
+\end{document}
+"""
+SQ_HEAD = """
+[symbols]
+T = "positive"
+e = "positive"
+a = "positive"
+b = "positive"
+"""
+
+
+@pytest.mark.parametrize("printed, verdict", [(r"\frac{1}{\sqrt{T e}}", "VERIFIED"),
+                                              (r"\frac{2}{\sqrt{T e}}", "REFUTED")])
+def test_a_statement_with_radicals_goes_to_the_prover_squared_first(tmp_path, monkeypatch, printed, verdict):
+    """The squares first: the decision procedures never see the radical the squares clear (QEPCAD
+    B can spend its whole time limit on it), and the verdict is the statement's."""
+    from dsm_symbolic.decision.prover import core
+    from tests._claimsfile import run_paper
+
+    asked = []
+    real = core.prove
+
+    def prove(statement, *args, **kw):
+        asked.append(statement)
+        return real(statement, *args, **kw)
+
+    monkeypatch.setattr(core, "prove", prove)
+    claims = '[[claims]]\nid = "big"\nkind = "statement"\nat = "eq:big"\nexpected = "%s"\nreason = "r"\n' % verdict
+    out = run_paper(tmp_path, SQ_PAPER.replace(r"\frac{1}{\sqrt{T e}}", printed), SQ_HEAD, claims)["big"]
+    assert str(out.verdict) == verdict and "squares of its sides" in out.outcome.method
+    # what reached the prover is the squares' inequality: the radical sqrt(T e) is gone
+    assert asked and not any(p.base == T * e and not p.exp.is_Integer for st in asked for p in st.atoms(sp.Pow))

@@ -170,14 +170,17 @@ def chain(c, ctx, loc, where, assume):
                     out.extra = {"step": n, "steps": len(steps)}
                     return out, done
                 continue
-            try:
-                out = (None if isinstance(st, sp.Equality) else
-                       in_chart(N, N.expand(limits(N, st, where), where), A, printed, holds)) or one(st, A)
-            except ProverError as exc:  # e.g. three parameters: the scaled variables may do
-                out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
-            if out.verdict is UNDECIDED:
-                out = (_in_scaled_variables(N, st, A, out, one, where)
-                       or squared_sides(N.expand(limits(N, st, where), where), A, st) or out)
+            # sides with radicals, both positive: their squares first (fewer variables reach the
+            # decision procedures, which can spend their whole time limit on the radicals)
+            out = squared_sides(N.expand(limits(N, st, where), where), A, st)
+            if out is None:
+                try:
+                    out = (None if isinstance(st, sp.Equality) else
+                           in_chart(N, N.expand(limits(N, st, where), where), A, printed, holds)) or one(st, A)
+                except ProverError as exc:  # e.g. three parameters: the scaled variables may do
+                    out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
+                if out.verdict is UNDECIDED:
+                    out = _in_scaled_variables(N, st, A, out, one, where) or out
             done.append(out)
             if out.verdict is not VERIFIED:
                 a, b = brief(ch.parts[k], 60), brief(ch.parts[k + 1], 60)
@@ -301,12 +304,15 @@ def statement(c, ctx, loc, where, assume):
         st_ = limits(N, local(st), where)
         S = N.expand(st_, where)
         if q == "forall":
+            out = squared_sides(S, A, st_)  # radicals on both positive sides: the squares first
+            if out is not None:
+                return out
             try:
                 out = in_chart(N, S, A, written, holds) or holds(S, A)
             except ProverError as exc:
                 out = Outcome(UNDECIDED, "prover", why=str(exc).splitlines()[0])
             if out.verdict is UNDECIDED:
-                out = _in_scaled_variables(N, st_, A, out, one, where) or squared_sides(S, A, st_) or out
+                out = _in_scaled_variables(N, st_, A, out, one, where) or out
             return out
         neg = prove(sp.Not(S), A)
         if neg.verdict is REFUTED:
