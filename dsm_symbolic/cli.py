@@ -38,10 +38,23 @@ COMMANDS = {
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse that reports usage errors as one line with exit code 2."""
+    """argparse that reports usage errors as one line with exit code 2.  A command's parser
+    made with ``example="dsm hb FILE ..."`` ends that line with the example, and refuses an
+    argument it does not know itself (so that the line is the command's, with the example)."""
+
+    def __init__(self, *args, example=None, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.example = example
+
+    def parse_known_args(self, args=None, namespace=None):
+        namespace, extras = super().parse_known_args(args, namespace)
+        if self.example and extras:
+            self.error(f"unrecognized arguments: {' '.join(extras)}")
+        return namespace, extras
 
     def error(self, message):  # pragma: no cover - exercised through the CLI tests
-        sys.stderr.write(f"{self.prog}: error: {message}\n")
+        tail = f" (e.g. {self.example})" if self.example else ""
+        sys.stderr.write(f"{self.prog}: error: {message}{tail}\n")
         raise SystemExit(2)
 
 

@@ -35,7 +35,9 @@ def test_set_overrides_a_value_of_the_model(capsys):
     assert json.loads(capsys.readouterr().out)["hb"][0]["amplitude"] != base
 
 
-def test_the_paper_loops_options_are_refused_with_a_model_file(capsys):
-    assert main(["cycle", str(EXAMPLES / "relay_hysteresis.toml"), "--tau", "0.1"]) == 2
+def test_an_option_of_no_model_is_a_usage_error_that_names_it_and_shows_set(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["cycle", str(EXAMPLES / "relay_hysteresis.toml"), "--tau", "0.1"])
     err = capsys.readouterr().err
-    assert len(err.strip().splitlines()) == 1 and "--tau" in err and "--set" in err
+    assert exc.value.code == 2 and len(err.strip().splitlines()) == 1
+    assert err.startswith("dsm cycle: error: unrecognized arguments: --tau 0.1") and "--set" in err

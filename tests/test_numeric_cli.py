@@ -1,4 +1,4 @@
-"""``dsm hb|cycle|simulate|table`` through the command-line entry point."""
+"""``dsm hb|cycle|simulate MODEL.toml`` and ``dsm table PAPER`` through the command-line entry point."""
 
 import json
 import math
@@ -9,7 +9,9 @@ import pytest
 
 from dsm_symbolic.cli import main
 
-SSM = str(Path(__file__).resolve().parents[1] / "examples" / "paper_ssm.toml")
+ROOT = Path(__file__).resolve().parents[1]
+#: the first paper's two loops, as model files
+SSM, DSM = str(ROOT / "examples" / "paper_ssm.toml"), str(ROOT / "examples" / "paper_dsm.toml")
 
 
 def _json(capsys, argv):
@@ -19,27 +21,37 @@ def _json(capsys, argv):
     return rc, data
 
 
-def test_hb_json_reports_the_paper_example_and_the_limit(capsys):
-    rc, d = _json(capsys, ["hb"])
-    assert rc == 0
-    assert d["parameters"] == {"K": 1.0, "f": -40.0, "g": 39.6, "h": -1.0, "l": 1.0, "tau": 0.01}
-    for key in ("frequency", "period", "amplitude_sigma", "amplitude_x", "limit", "convention"):
-        assert key in d
-    assert d["period"] == pytest.approx(2 * math.pi / d["frequency"])
-    assert d["limit"]["amplitude_sigma"] == pytest.approx(4 * 0.01 / (math.pi * 4.32), rel=1e-12)
+def test_hb_of_the_dsm_model_file_is_the_numeric_layers_harmonic_balance(capsys):
+    from _example_models import paper_arrays
+
+    from dsm_symbolic.analysis.hb.numeric import harmonic_balance
+
+    rc, d = _json(capsys, ["hb", DSM])
+    assert rc == 0 and d["command"] == "hb" and d["model"]["source"] == DSM
+    assert d["model"]["values"] == {"K": "1", "f": "-40", "g": "198/5", "h": "-1", "l": "1", "tau": "1/100"}
+    (h,) = d["hb"]
+    (sol,) = harmonic_balance(*paper_arrays("dynamic"))  # the same loop by the float route
+    assert h["frequency"] == pytest.approx(sol.frequency, rel=1e-10)
+    assert h["amplitude"] == pytest.approx(sol.amplitude_sigma, rel=1e-10)
+    assert h["amplitude_x"] == pytest.approx(sol.amplitude_x, rel=1e-10)
+    assert h["stable"] is sol.stable is True
 
 
-def test_hb_static_has_the_closed_form_and_no_limit(capsys):
-    rc, d = _json(capsys, ["hb", "--manifold", "static", "--tau", "0.1"])
-    assert rc == 0 and "limit" not in d
-    assert d["amplitude_sigma"] == pytest.approx(0.2 / math.pi, rel=1e-12)
+def test_hb_of_the_ssm_model_file_with_set_has_the_closed_form(capsys):
+    # the static manifold's closed forms (the test's oracle): w = 1/tau, sigma_hat = 2 K tau/pi
+    rc, d = _json(capsys, ["hb", SSM, "--set", "tau=1/10", "--set", "K=3"])
+    assert rc == 0 and d["model"]["values"] == {"K": "3", "tau": "1/10"}
+    (h,) = d["hb"]
+    assert h["frequency"] == pytest.approx(10, rel=1e-12)
+    assert h["amplitude"] == pytest.approx(2 * 3 * 0.1 / math.pi, rel=1e-12)
 
 
 def test_cycle_json_has_stability_and_multipliers(capsys):
-    rc, d = _json(capsys, ["cycle", "--tau", "0.1"])
+    rc, d = _json(capsys, ["cycle", DSM, "--set", "tau=0.1"])
     assert rc == 0
-    assert d["stable"] is True and len(d["multipliers"]) == 3
-    assert d["frequency"] == pytest.approx(28.9327354270793, rel=1e-9)
+    (c,) = d["cycle"]
+    assert c["stable"] is True and len(c["multipliers_abs"]) == 3
+    assert c["frequency"] == pytest.approx(28.9327354270793, rel=1e-9)
 
 
 def test_simulate_json_has_the_measured_amplitudes(capsys):
@@ -64,12 +76,12 @@ def test_table_text_and_json(capsys):
 
 
 @pytest.mark.parametrize("argv,match", [
-    (["hb", "--tau", "0"], "tau"),
-    (["cycle", "--tau", "-0.01"], "tau"),
-    (["hb", "--K", "0"], "K"),
-    (["cycle", "--l", "0"], "l=0"),
+    (["hb", SSM, "--set", "tau=0"], "tau=0"),
+    (["cycle", SSM, "--set", "tau=-1/100"], "tau=-1/100"),
+    (["hb", DSM, "--set", "K=0"], "K=0"),
+    (["cycle", DSM, "--set", "l=0"], "l=0"),
     (["simulate", SSM, "--method", "euler"], "dt"),
-    (["hb", "--g", "nan"], "g=nan"),
+    (["hb", DSM, "--set", "g=nan"], "'nan'"),
     (["simulate", SSM, "--t-end", "-1"], "t_end"),
 ])
 def test_bad_input_exits_2_with_one_line(capsys, argv, match):
@@ -78,34 +90,44 @@ def test_bad_input_exits_2_with_one_line(capsys, argv, match):
     assert err.count("\n") == 1 and match in err and err.startswith(f"dsm {argv[0]}: error:")
 
 
-def test_limit_formulas_outside_their_domain_are_marked_not_applicable(capsys):
-    # f tau = 2 >= 1/2: sqrt(1 - 2 f tau) is not real; the finite-parameter HB still stands
-    rc, d = _json(capsys, ["hb", "--f", "200", "--g", "0"])
-    assert rc == 0 and d["limit"]["applicable"] is False and "f*tau" in d["limit"]["reason"]
-    assert d["frequency"] > 0
-
-
-def test_a_loop_without_oscillation_is_an_error_not_nan(capsys, monkeypatch):
-    # the dynamic loop with h = 0, l = 1 is the static one; make it a first-order loop instead by
-    # asking the command for a loop without any crossing: K > 0 but sigma = x with a pure
-    # integrator and no actuator cannot be built from the CLI, so patch the loop builder.
-    import numpy as np
-
-    from dsm_symbolic.commands import cycle, hb
-
-    loop = (np.array([[-1.0]]), np.array([[-1.0]]), np.array([[1.0]]), np.array([[1.0]]))
-    monkeypatch.setattr(hb, "loop_arrays", lambda args: loop)
-    monkeypatch.setattr(cycle, "loop_arrays", lambda args: loop)
-    assert main(["hb"]) == 2
+@pytest.mark.parametrize("command", ["hb", "cycle"])
+def test_without_a_model_file_the_usage_error_asks_for_one(capsys, command):
+    with pytest.raises(SystemExit) as exc:
+        main([command])
     err = capsys.readouterr().err
-    assert "no harmonic-balance solution" in err and "nan" not in err.lower()
-    assert main(["cycle"]) == 2
-    err = capsys.readouterr().err
-    assert "no periodic orbit" in err
+    assert exc.value.code == 2 and err.count("\n") == 1
+    assert err.startswith(f"dsm {command}: error: the following arguments are required: MODEL.toml")
+    assert f"dsm {command} examples/paper_dsm.toml" in err and (ROOT / "examples" / "paper_dsm.toml").is_file()
+
+
+@pytest.mark.parametrize("option", ["--manifold=static", "--tau=0.1", "--K=2", "--f=-10", "--g=9", "--h=-1",
+                                    "--l=1", "--waveform=8"])
+@pytest.mark.parametrize("command", ["hb", "cycle"])
+def test_an_option_of_the_old_paper_loop_is_a_usage_error_that_names_it(capsys, command, option):
+    # with the model file and without it (then argparse takes the option's value for no file)
+    for argv in ([command, DSM, option], [command, *option.split("=")]):
+        with pytest.raises(SystemExit) as exc:
+            main(argv)
+        err = capsys.readouterr().err
+        assert exc.value.code == 2 and err.count("\n") == 1, argv
+        assert f"unrecognized arguments: {option.split('=')[0]}" in err and "--set" in err, argv
+
+
+def test_a_loop_without_oscillation_has_no_balance_and_no_orbit(capsys, tmp_path):
+    # a first-order loop under the relay: Im G(iw) = 0 nowhere for w > 0, and no switching orbit
+    model = tmp_path / "lag.toml"
+    model.write_text('[model]\nname = "lag"\n\n[loop]\ntransfer_function = \'\\frac{1}{s + 1}\'\n\n'
+                     '[nonlinearity]\nkind = "relay"\namplitude = "1"\n')
+    rc, d = _json(capsys, ["hb", str(model)])
+    assert rc == 1 and d["hb"] == []
+    assert main(["hb", str(model)]) == 1
+    assert "harmonic balance: no solution" in capsys.readouterr().out
+    rc, d = _json(capsys, ["cycle", str(model)])
+    assert rc == 0 and d["cycle"] == [] and "no periodic orbit" in d["cycle_note"]
 
 
 def test_quiet_prints_nothing(capsys):
-    assert main(["cycle", "--quiet"]) == 0
+    assert main(["cycle", DSM, "--quiet"]) == 0
     assert capsys.readouterr().out == ""
 
 

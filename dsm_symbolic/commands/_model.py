@@ -1,35 +1,39 @@
 """``dsm hb MODEL.toml`` and ``dsm cycle MODEL.toml``: the harmonic balance or the periodic orbit
 of any loop a model file describes (the same analysis as ``dsm analyze``, its one part).
 
-Without a model file these commands analyse the first paper's loop, chosen with ``--manifold``
-and its parameters; with one, those options are refused (they name the paper's parameters, not
-the model's: use ``--set NAME=VALUE``)."""
+The model file is required; a parameter changes with ``--set NAME=VALUE`` (an exact value
+replacing one of the file's ``[values]``).  The first paper's two loops are model files like
+any other (``examples/paper_ssm.toml``, ``examples/paper_dsm.toml``)."""
 
 from __future__ import annotations
 
-PAPER_OPTIONS = ("tau", "K", "f", "g", "h", "l")
+#: the model file a usage error of ``dsm hb``/``dsm cycle`` names as an example
+EXAMPLE_FILE = "examples/paper_dsm.toml"
 
 
-def add_model_argument(p, what):
-    p.add_argument("model", nargs="?", default=None, metavar="MODEL.toml",
-                   help=f"a model file: the {what} of its loop (default: the first paper's loop, "
-                        "chosen with --manifold and the parameters below)")
+def add_model_parser(subparsers, part, **kwargs):
+    """The parser of ``dsm hb`` or ``dsm cycle`` (``part``), with its model file and ``--set``.
+
+    Long options are not abbreviated (``--h`` is no ``--help``), so that an option these
+    commands do not have is a usage error that names it."""
+    p = subparsers.add_parser(part, allow_abbrev=False,
+                              example=f"dsm {part} {EXAMPLE_FILE} --set K=2", **kwargs)
+    what = "harmonic balance" if part == "hb" else "periodic orbit"
+    p.add_argument("model", metavar="MODEL.toml",
+                   help=f"a model file (see examples/*.toml): the {what} of its loop at its [values]")
     p.add_argument("--set", action="append", default=None, metavar="NAME=VALUE",
-                   help="with MODEL.toml: override a parameter value of its [values] (exact); repeatable")
+                   help="override a parameter value of its [values] (exact); repeatable")
+    return p
 
 
 def run_model(args, part):
-    """The ``part`` (``"hb"`` or ``"cycle"``) of ``dsm analyze`` on ``args.model``, printed."""
+    """The ``part`` (``"hb"`` or ``"cycle"``) of ``dsm analyze`` on ``args.model``, printed;
+    exit code 1 when ``hb`` finds no solution."""
     import json
 
     from ..analysis.analyze import analyze, render
-    from ..errors import DsmError
     from ..reading.modelfile.read import load_model, parse_overrides
 
-    given = [f"--{o}" for o in PAPER_OPTIONS if getattr(args, o, None) is not None]
-    if given or args.manifold != "dynamic":
-        raise DsmError(f"{given[0] if given else '--manifold'}: an option of the first paper's loop; "
-                       f"with {args.model} give the model's values with --set NAME=VALUE")
     model = load_model(args.model, overrides=parse_overrides(args.set))
     result = analyze(model, orbit=part == "cycle")
     doc = {"command": part, "model": result["model"], "convention": result["convention"],

@@ -8,7 +8,7 @@ manifold's state ``z`` at ``x0`` too (so ``sigma = h z + l x`` starts at ``(h + 
 
 from __future__ import annotations
 
-from ._numeric import emit, fmt
+from ._output import emit, fmt
 
 
 def register(subparsers):

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ._numeric import emit
+from ._output import emit
 
 
 def register(subparsers):
