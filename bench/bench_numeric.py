@@ -1,7 +1,10 @@
 """Benchmark of the numeric layer (prints ratios against baselines measured in the same run).
 
-1. ``limit_cycle`` over 200 points of the paper's DSM family (tau from 0.005 to 0.2, K = 1,
-   f = -40, g = 39.6, h = -1, l = 1): time per point after the first, against one 5x5 matrix
+The loop is the first paper's dynamic-manifold loop, read from its model file
+``examples/paper_dsm.toml`` (``--set tau=...`` for the family).
+
+1. ``limit_cycle`` over 200 points of the paper's DSM family (tau from 0.005 to 0.2, the other
+   values the file's): time per point after the first, against one 5x5 matrix
    exponential (the unit of work of the numeric layer).
 2. ``simulate`` (event-driven, exact between switches) over 10 s of the tau = 0.01 DSM loop,
    against ``scipy.integrate.solve_ivp`` (DOP853, rtol 1e-10, atol 1e-14, a terminal event per
@@ -19,7 +22,6 @@ from __future__ import annotations
 
 import math
 import os
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -31,8 +33,25 @@ from scipy.integrate import solve_ivp  # noqa: E402
 
 from dsm_symbolic.analysis.orbits.orbit import limit_cycle
 from dsm_symbolic.analysis.orbits.simulation import simulate  # noqa: E402
-from proofs.numeric import paper_initial_state, paper_loop  # noqa: E402
+from dsm_symbolic.analysis.analyze import numeric_matrices  # noqa: E402
+from dsm_symbolic.commands.simulate import initial_state  # noqa: E402
+from dsm_symbolic.reading.modelfile.read import load_model  # noqa: E402
 from dsm_symbolic.analysis.orbits._linear import as_loop, expm_small  # noqa: E402
+
+
+#: the first paper's dynamic-manifold loop, as a model file
+DSM_FILE = Path(__file__).resolve().parents[1] / "examples" / "paper_dsm.toml"
+
+
+def paper_loop(**values):
+    """``(A, B, C, C_x)`` of ``examples/paper_dsm.toml`` at its values, ``values`` (decimal text)
+    replacing some, as ``dsm cycle examples/paper_dsm.toml --set NAME=VALUE`` reads it."""
+    return numeric_matrices(load_model(DSM_FILE, overrides={k: str(v) for k, v in values.items()} or None))
+
+
+def paper_initial_state(x0):
+    """``dsm simulate``'s start ``--x0 x0`` of that loop (``z0 = x0``, actuator at rest)."""
+    return initial_state(load_model(DSM_FILE), x0)
 
 
 def _best(fn, repeat=5, number=20):
@@ -59,7 +78,7 @@ class _Clock:
 
 def bench_limit_cycle(points=200):
     taus = np.linspace(0.005, 0.2, points)
-    loops = [paper_loop("dynamic", tau=float(t)) for t in taus]
+    loops = [paper_loop(tau=float(t)) for t in taus]
     M = as_loop(*loops[0][:3]).augmented(1.0) * 0.02
     t_expm = _best(lambda: expm_small(M))
     limit_cycle(*loops[0])  # first call (imports, caches)
@@ -99,7 +118,7 @@ def _solve_ivp_relay(A, B, C, w0, t_end):
 
 
 def bench_simulation(t_end=10.0):
-    A, B, C, Cx = paper_loop("dynamic", tau=0.01)
+    A, B, C, Cx = paper_loop(tau=0.01)
     lc = limit_cycle(A, B, C, Cx)
     w0 = lc.initial_state
     # warm-up
@@ -125,7 +144,7 @@ def bench_simulation(t_end=10.0):
           f"solve_ivp / event = {t_ivp / t_event:.1f}; target < 1 s: {'met' if t_event < 1 else 'NOT met'}")
     print(f"  error against the exact orbit (switch times / half period, switch states / |w0|): "
           f"event {e_ev[0]:.1e} / {e_ev[1]:.1e}; solve_ivp {e_iv[0]:.1e} / {e_iv[1]:.1e}")
-    w_paper = paper_initial_state("dynamic", 0.1)
+    w_paper = paper_initial_state(0.1)
     with _Clock() as c3:
         sim2 = simulate(A, B, C, Cx, w0=w_paper, t_end=t_end)
     t_p = c3.cpu
@@ -150,9 +169,9 @@ def bench_table():
 
     with _Clock() as c:
         compute(of_claims(for_paper(Path(__file__).resolve().parents[1] / "proofs" / "paper" / "paper.tex")), explain=True)
-    A, B, C, Cx = paper_loop("dynamic", tau=0.01)
+    A, B, C, Cx = paper_loop(tau=0.01)
     with _Clock() as c0:
-        simulate(A, B, C, Cx, w0=paper_initial_state("dynamic", 0.1), t_end=10.0)
+        simulate(A, B, C, Cx, w0=paper_initial_state(0.1), t_end=10.0)
     print(f"dsm table --explain (Table I with the explanation search): {c.cpu:.2f} s CPU (wall {c.wall:.2f} s) "
           f"= {c.cpu / c0.cpu:.1f}x a 10 s event-driven run of the tau=0.01 DSM loop")
 

@@ -1,7 +1,7 @@
 """A small registry with one claim of each verdict and shape, for the exports' tests.
 
-It is built from the first paper's models (the static loop), so its expressions look like the
-paper's, but it needs neither the paper's LaTeX nor the prover: every decision is an exact
+It is built from the first paper's static loop (its model file ``examples/paper_ssm.toml``), so
+its expressions look like the paper's, but it needs neither the paper's LaTeX nor the prover: every decision is an exact
 rational identity (:func:`dsm_symbolic.decision.exact.decide.equal`) or a fixed outcome.  :func:`client` makes
 it a client of its own (``DSM_CLIENT=_samples``): the claims with ``sample:extra`` and a context
 without a paper.
@@ -42,7 +42,7 @@ def sample_registry(extra=False):
         Add the claim ``sample:extra`` (a test that a new claim reaches every export).
     """
     from dsm_symbolic.decision.exact.decide import equal
-    from proofs.models import paper_static_loop
+    from _example_models import paper_loop  # the first paper's loops, from their model files
 
     R = Registry()
     G = -S.K / (S.s * (S.s**2 * S.tau**2 + 2 * S.s * S.tau + 1))
@@ -52,14 +52,14 @@ def sample_registry(extra=False):
              statement="G_S(s) = -K / (s (s^2 tau^2 + 2 s tau + 1))",
              expected=VERIFIED, reason="C_S (sI - A_S)^{-1} B_S of the composed loop")
     def _(ctx):
-        return equal(G, paper_static_loop().transfer_function)
+        return equal(G, paper_loop("static").transfer_function)
 
     @R.claim("eq:SMC_SOL_partially_closed_loop", section="III", where="eq. (6)",
              label="eq:SMC_SOL_partially_closed_loop",
              statement="Sigma_S: (x, xi1, xi2)' = A_S w + B_S u_HB",
              expected=VERIFIED, reason="composition of the parts")
     def _(ctx):
-        L = paper_static_loop()
+        L = paper_loop("static")
         M = sp.Matrix.hstack(L.A, L.B)
         return equal(M, M)
 

@@ -62,7 +62,7 @@ def test_allow_python_imports_it(tmp_path, capsys, monkeypatch):
 
 
 def test_only_shipped_modules_run_by_default():
-    assert CL.python_allowed("proofs", False) and CL.python_allowed("proofs.numeric", False)
+    assert CL.python_allowed("proofs", False) and CL.python_allowed("proofs.notation", False)
     assert not CL.python_allowed("os", False) and not CL.python_allowed("hostile_claims", False)
     assert CL.python_allowed("hostile_claims", True)
 

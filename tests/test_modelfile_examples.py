@@ -18,7 +18,8 @@ from dsm_symbolic import errors as ERR
 from dsm_symbolic.analysis.orbits import pwl as PWL
 from dsm_symbolic.analysis import analyze as AZ
 from dsm_symbolic.loops import symbols as S
-from proofs.models import paper_dynamic_loop, paper_static_loop
+from dsm_symbolic.loops.models import (DynamicManifold, ReachingLaw, StaticManifold, compose, integrator_plant,
+                                       second_order_actuator)
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
@@ -36,7 +37,20 @@ def _zero_matrix(M):
 # --------------------------------------------------------------------------- the paper's loops
 
 
-def test_paper_ssm_file_composes_the_same_loop_as_the_proofs():
+def paper_static_loop():
+    """The first paper's Sigma_S as its text describes it, composed here from the library's
+    parts: integrator plant, second-order actuator, static manifold sigma = x, reaching law."""
+    return compose(integrator_plant(), second_order_actuator(S.tau), StaticManifold(), ReachingLaw(S.K))
+
+
+def paper_dynamic_loop():
+    """The first paper's Sigma_D likewise, with the dynamic manifold z' = f z + g x,
+    sigma = h z + l x."""
+    return compose(integrator_plant(), second_order_actuator(S.tau), DynamicManifold(S.f, S.g, S.h, S.l),
+                   ReachingLaw(S.K))
+
+
+def test_paper_ssm_file_composes_the_loop_of_the_papers_parts():
     m = MF.load_model(EXAMPLES / "paper_ssm.toml")
     L, P = m.composed(), paper_static_loop()
     for a, b in ((L.A, P.A), (L.B, P.B), (L.C, P.C), (L.C_x, P.C_x)):
@@ -45,7 +59,7 @@ def test_paper_ssm_file_composes_the_same_loop_as_the_proofs():
     assert sp.cancel(L.transfer_function + S.K / (S.s * (S.tau * S.s + 1) ** 2)) == 0
 
 
-def test_paper_dsm_file_composes_the_same_loop_as_the_proofs():
+def test_paper_dsm_file_composes_the_loop_of_the_papers_parts():
     m = MF.load_model(EXAMPLES / "paper_dsm.toml")
     L, P = m.composed(), paper_dynamic_loop()
     for a, b in ((L.A, P.A), (L.B, P.B), (L.C, P.C), (L.C_x, P.C_x)):
@@ -58,10 +72,11 @@ def test_paper_dsm_file_composes_the_same_loop_as_the_proofs():
 def test_paper_files_give_the_numbers_of_the_numeric_layer(manifold, name):
     from dsm_symbolic.analysis.hb.numeric import harmonic_balance
     from dsm_symbolic.analysis.orbits.orbit import limit_cycle
-    from proofs.numeric import paper_loop
 
     r = analyzed(name)
-    mats = paper_loop(manifold, tau=0.01, K=1.0, f=-40.0, g=39.6, h=-1.0, l=1.0)
+    loop = paper_static_loop() if manifold == "static" else paper_dynamic_loop()
+    values = dict(tau=0.01, K=1.0, f=-40.0, g=39.6, h=-1.0, l=1.0)
+    mats = loop.numeric(**{p.name: values[p.name] for p in loop.parameters()})
     lc = limit_cycle(*mats)
     (c,) = r["cycle"]
     assert c["frequency"] == pytest.approx(lc.frequency, rel=1e-12)

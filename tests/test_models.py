@@ -4,12 +4,22 @@ import random
 
 import pytest
 import sympy as sp
+from _example_models import paper_loop
 
 from dsm_symbolic.loops import symbols as S
 from dsm_symbolic.errors import ModelError
 from dsm_symbolic.loops.models import (DynamicManifold, ReachingLaw, StaticManifold, actuator_from_tf,
                                        compose, integrator_plant, plant, second_order_actuator)
-from proofs.models import paper_dynamic_loop, paper_static_loop
+
+
+def paper_static_loop():
+    """The first paper's static-manifold loop, from its model file ``examples/paper_ssm.toml``."""
+    return paper_loop("static")
+
+
+def paper_dynamic_loop():
+    """The first paper's dynamic-manifold loop, from its model file ``examples/paper_dsm.toml``."""
+    return paper_loop("dynamic")
 
 
 def laplace_tf_by_elimination(A, B, C):

@@ -1,29 +1,49 @@
-"""Harmonic balance of the numeric layer against closed forms and hand-written transfer functions."""
+"""Harmonic balance of the numeric layer against closed forms and hand-written transfer functions.
+
+The first paper's loops are read from their model files (``examples/paper_ssm.toml``,
+``examples/paper_dsm.toml``); its closed forms are stated here, as the tests' oracle."""
 
 import math
 
 import mpmath as mp
-import numpy as np
 import pytest
+from _example_models import paper_arrays
 from _loops import companion as _companion
 
 from dsm_symbolic.errors import NumericError
 from dsm_symbolic.analysis.hb.numeric import (
     CONVENTION, frequency_response, harmonic_balance, imag_numerator, principal_solution,
 )
-from proofs.formulas import dsm_limit, ssm_formulas
-from proofs.numeric import paper_loop
 
 
+def ssm_closed_form(tau, K):
+    """The first paper's closed forms for the static manifold (its eqs. for the SSM's HB
+    frequency and amplitudes), stated here as the oracle: ``w_p = 1/tau``,
+    ``sigma_hat = x_hat = 2 K tau/pi``."""
+    a = 2 * K * tau / math.pi
+    return {"frequency": 1 / tau, "amplitude_sigma": a, "amplitude_x": a}
+
+
+def dsm_limit(tau, K, f):
+    """The first paper's limit formulas of the dynamic manifold for ``g -> -f`` with ``h = -1``,
+    ``l = 1`` (``ft = f tau < 1/2``), stated here as the oracle: ``w = sqrt(1 - 2 ft)/tau``,
+    ``sigma_hat = 4 K tau / (pi (2 ft^2 - 5 ft + 2))``, ``x_hat = 4 K tau (1 - ft) / (pi
+    (1 - 2 ft)^{3/2} (2 - ft))`` (the printed ``|4 K tau (ft - 1) / (pi (1 - 2 ft)^{1/2}
+    (2 ft^2 - 5 ft + 2))|`` with ``2 ft^2 - 5 ft + 2 = (1 - 2 ft)(2 - ft)``)."""
+    ft = f * tau
+    assert ft < 0.5, "the limit formulas need 1 - 2 f tau > 0"
+    return {"frequency": math.sqrt(1 - 2 * ft) / tau,
+            "amplitude_sigma": 4 * K * tau / (math.pi * (2 * ft * ft - 5 * ft + 2)),
+            "amplitude_x": 4 * K * tau * (1 - ft) / (math.pi * (1 - 2 * ft) ** 1.5 * (2 - ft))}
 
 
 @pytest.mark.parametrize("tau,K", [(0.01, 1.0), (0.1, 1.0), (0.05, 2.5), (1.0, 0.3)])
 def test_static_loop_hb_matches_the_papers_closed_form(tau, K):
-    A, B, C, Cx = paper_loop("static", tau=tau, K=K)
+    A, B, C, Cx = paper_arrays("static", tau=tau, K=K)
     (sol,) = harmonic_balance(A, B, C, Cx)
-    cf = ssm_formulas(tau, K)
-    assert sol.frequency == pytest.approx(1 / tau, rel=1e-12)
-    assert sol.amplitude_sigma == pytest.approx(2 * K * tau / math.pi, rel=1e-12)
+    cf = ssm_closed_form(tau, K)
+    assert sol.frequency == pytest.approx(cf["frequency"], rel=1e-12)
+    assert sol.amplitude_sigma == pytest.approx(cf["amplitude_sigma"], rel=1e-12)
     assert sol.amplitude_x == pytest.approx(cf["amplitude_x"], rel=1e-12)
     assert sol.re_G == pytest.approx(K * tau / 2, rel=1e-12)
     assert sol.stable
@@ -46,7 +66,7 @@ def _paper_G_Dx(s, tau, K, f, g, h, l):
 @pytest.mark.parametrize("tau,g", [(0.01, 39.6), (0.1, 39.6), (0.01, 39.2), (0.05, 30.0)])
 def test_dynamic_loop_hb_solves_the_papers_transfer_function(tau, g):
     p = dict(tau=tau, K=1.0, f=-40.0, g=g, h=-1.0, l=1.0)
-    A, B, C, Cx = paper_loop("dynamic", **p)
+    A, B, C, Cx = paper_arrays("dynamic", **p)
     sols = harmonic_balance(A, B, C, Cx)
     assert sols, "the DSM loop has a harmonic-balance solution"
     mp.mp.dps = 40
@@ -64,7 +84,7 @@ def test_dynamic_loop_hb_solves_the_papers_transfer_function(tau, g):
 
 @pytest.mark.parametrize("tau,f", [(0.01, -40.0), (0.1, -40.0), (0.02, -5.0), (0.3, -1.0)])
 def test_limit_formulas_equal_the_hb_of_the_loop_at_g_equal_minus_f(tau, f):
-    A, B, C, Cx = paper_loop("dynamic", tau=tau, K=1.0, f=f, g=-f, h=-1.0, l=1.0)
+    A, B, C, Cx = paper_arrays("dynamic", tau=tau, K=1.0, f=f, g=-f, h=-1.0, l=1.0)
     sol = principal_solution(harmonic_balance(A, B, C, Cx))
     lim = dsm_limit(tau, 1.0, f)
     assert sol.frequency == pytest.approx(lim["frequency"], rel=1e-10)
@@ -73,7 +93,7 @@ def test_limit_formulas_equal_the_hb_of_the_loop_at_g_equal_minus_f(tau, f):
 
 
 def test_hb_frequencies_are_the_roots_of_the_imaginary_part_numerator():
-    A, B, C, _ = paper_loop("dynamic", tau=0.01)
+    A, B, C, _ = paper_arrays("dynamic", tau=0.01)
     P = imag_numerator(A, B, C)
     (sol,) = harmonic_balance(A, B, C)
     coeffs = [float(c) for c in P.coeffs()]
@@ -112,7 +132,7 @@ def test_loops_without_a_crossing_have_no_hb_solution(den, num):
 
 
 def test_hb_output_states_the_sign_convention():
-    A, B, C, Cx = paper_loop("static", tau=0.01)
+    A, B, C, Cx = paper_arrays("static", tau=0.01)
     (sol,) = harmonic_balance(A, B, C, Cx)
     d = sol.to_json()
     assert d["convention"] == CONVENTION and "+1/N(a)" in CONVENTION and "-1/N(a)" in CONVENTION
@@ -129,8 +149,3 @@ def test_malformed_loops_raise_a_numeric_error(bad):
     with pytest.raises(NumericError):
         harmonic_balance(bad["A"], bad["B"], bad["C"])
 
-
-@pytest.mark.parametrize("tau,K,f", [(0.0, 1.0, -40.0), (0.01, -1.0, -40.0), (0.01, 1.0, 50.0)])
-def test_limit_formulas_reject_impossible_parameters(tau, K, f):
-    with pytest.raises(NumericError):
-        dsm_limit(tau, K, f)

@@ -5,15 +5,13 @@ import math
 import mpmath as mp
 import numpy as np
 import pytest
+from _example_models import paper_arrays
 from _loops import companion as _companion
 from scipy.integrate import solve_ivp
 
 from dsm_symbolic.errors import NumericError
 from dsm_symbolic.analysis.orbits.orbit import NoPeriodicOrbit, limit_cycle, switching_function
 from dsm_symbolic.analysis.orbits.simulation import simulate
-from proofs.numeric import paper_initial_state, paper_loop
-
-
 
 
 def _modal_orbit(poles, residues):
@@ -76,7 +74,7 @@ def test_relay_loop_with_three_real_poles_and_no_integrator_matches_the_modal_cl
 
 
 def test_switching_function_vanishes_at_the_half_period_and_the_state_is_antisymmetric():
-    A, B, C, Cx = paper_loop("dynamic", tau=0.01)
+    A, B, C, Cx = paper_arrays("dynamic", tau=0.01)
     lc = limit_cycle(A, B, C, Cx)
     assert abs(switching_function(A, B, C, lc.half_period)) <= 1e-12 * lc.amplitude_sigma
     wT = lc.state(lc.half_period - 1e-15)
@@ -99,7 +97,7 @@ LOOPS = [
 
 @pytest.mark.parametrize("manifold,params", LOOPS)
 def test_exact_orbit_agrees_with_the_event_driven_simulation(manifold, params):
-    A, B, C, Cx = paper_loop(manifold, **params)
+    A, B, C, Cx = paper_arrays(manifold, **params)
     lc = limit_cycle(A, B, C, Cx)
     # start 2 % off the orbit; run until the slowest multiplier has damped the error by 1e-13
     w0 = lc.initial_state * 1.02
@@ -135,7 +133,7 @@ def _half_map(A, B, C, w):
 
 @pytest.mark.parametrize("manifold,params", [("static", dict(tau=0.1)), ("dynamic", dict(tau=0.1))])
 def test_multipliers_equal_the_eigenvalues_of_a_finite_difference_poincare_map(manifold, params):
-    A, B, C, Cx = paper_loop(manifold, **params)
+    A, B, C, Cx = paper_arrays(manifold, **params)
     lc = limit_cycle(A, B, C, Cx)
     w0 = lc.initial_state
     n = len(w0)
@@ -153,7 +151,7 @@ def test_multipliers_equal_the_eigenvalues_of_a_finite_difference_poincare_map(m
 
 def test_the_paper_loops_orbits_are_stable_and_the_dsm_has_a_slow_multiplier():
     for tau in (0.01, 0.1):
-        lc = limit_cycle(*paper_loop("dynamic", tau=tau))
+        lc = limit_cycle(*paper_arrays("dynamic", tau=tau))
         assert lc.stable
         # the slowest multiplier is the reduced dynamics z' = (f + g) z: |mu|^(1/T) = e^{f+g}
         slow = abs(lc.multipliers[0]) ** (1 / lc.half_period)
@@ -184,7 +182,7 @@ def test_no_periodic_orbit_is_a_numeric_error_with_one_line():
 def test_limit_cycle_json_has_the_documented_keys_and_no_nan():
     import json
 
-    lc = limit_cycle(*paper_loop("dynamic", tau=0.01))
+    lc = limit_cycle(*paper_arrays("dynamic", tau=0.01))
     d = lc.to_json()
     for key in ("frequency", "period", "amplitude_sigma", "amplitude_x", "stable", "multipliers", "initial_state"):
         assert key in d
@@ -192,7 +190,7 @@ def test_limit_cycle_json_has_the_documented_keys_and_no_nan():
 
 
 def test_relay_amplitude_scales_the_orbit_linearly():
-    A, B, C, Cx = paper_loop("static", tau=0.01)
+    A, B, C, Cx = paper_arrays("static", tau=0.01)
     a1 = limit_cycle(A, B, C, Cx).amplitude_sigma
     a3 = limit_cycle(A, B, C, Cx, relay_amplitude=3.0).amplitude_sigma
     assert a3 == pytest.approx(3 * a1, rel=1e-12)
@@ -232,7 +230,7 @@ def test_a_half_period_bound_below_the_orbit_gives_no_periodic_orbit():
 def test_the_augmented_exponential_matches_mpmath(manifold, tau, t):
     from dsm_symbolic.analysis.orbits._linear import as_loop
 
-    loop = as_loop(*paper_loop(manifold, tau=tau)[:3])
+    loop = as_loop(*paper_arrays(manifold, tau=tau)[:3])
     M = loop.augmented(1.0) * t
     mp.mp.dps = 50
     ref = np.array(mp.expm(mp.matrix(M.tolist())).tolist(), dtype=float)

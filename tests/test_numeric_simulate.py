@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from _example_models import paper_arrays, paper_initial_state
 from _loops import companion as _companion
 from scipy.integrate import solve_ivp
 
@@ -12,14 +13,11 @@ from dsm_symbolic.errors import NumericError
 from dsm_symbolic.analysis.orbits.sim_measure import fundamental
 from dsm_symbolic.analysis.orbits.orbit import limit_cycle
 from dsm_symbolic.analysis.orbits.simulation import simulate
-from proofs.numeric import paper_initial_state, paper_loop
-
-
 
 
 @pytest.fixture(scope="module")
 def dsm():
-    A, B, C, Cx = paper_loop("dynamic", tau=0.01)
+    A, B, C, Cx = paper_arrays("dynamic", tau=0.01)
     return A, B, C, Cx, limit_cycle(A, B, C, Cx)
 
 
@@ -82,7 +80,7 @@ def test_event_simulation_agrees_with_solve_ivp_with_events():
 
 
 def test_fixed_step_blocks_equal_the_step_by_step_recurrence():
-    A, B, C, Cx = paper_loop("static", tau=0.01)
+    A, B, C, Cx = paper_arrays("static", tau=0.01)
     w0 = paper_initial_state("static", 0.1)
     dt = 2e-4
     for method in ("euler", "rk4"):
@@ -103,7 +101,7 @@ def test_fixed_step_blocks_equal_the_step_by_step_recurrence():
 
 
 def test_a_fixed_step_inflates_the_amplitude_and_converges_as_the_step_shrinks():
-    A, B, C, Cx = paper_loop("static", tau=0.01)
+    A, B, C, Cx = paper_arrays("static", tau=0.01)
     exact = limit_cycle(A, B, C, Cx).amplitude_sigma
     w0 = paper_initial_state("static", 0.1)
     amps = [simulate(A, B, C, Cx, w0=w0, t_end=5, method="euler", dt=dt).amplitude_sigma
@@ -130,7 +128,7 @@ def test_accumulating_switches_stop_with_a_zeno_status():
 
 
 def test_initial_state_on_the_switching_surface_is_resolved_by_the_derivatives():
-    A, B, C, Cx = paper_loop("dynamic", tau=0.01)
+    A, B, C, Cx = paper_arrays("dynamic", tau=0.01)
     w0 = paper_initial_state("dynamic", 1.0)
     assert C.reshape(-1) @ w0 == 0
     sim = simulate(A, B, C, Cx, w0=w0, t_end=0.5)
@@ -160,18 +158,18 @@ def test_fundamental_of_a_sampled_sine_is_its_amplitude():
     (dict(t_end=float("nan")), "t_end"),
 ])
 def test_bad_simulation_arguments_raise_a_numeric_error(kwargs, match):
-    A, B, C, Cx = paper_loop("static", tau=0.01)
+    A, B, C, Cx = paper_arrays("static", tau=0.01)
     with pytest.raises(NumericError, match=match):
         simulate(A, B, C, Cx, w0=[0.1, 0, 0], **kwargs)
 
 
 def test_wrong_initial_state_size_is_rejected():
-    A, B, C, Cx = paper_loop("static", tau=0.01)
+    A, B, C, Cx = paper_arrays("static", tau=0.01)
     with pytest.raises(NumericError, match="w0"):
         simulate(A, B, C, Cx, w0=[0.1, 0], t_end=1)
 
 
 def test_a_too_large_euler_step_diverges_with_a_clear_error():
-    A, B, C, Cx = paper_loop("dynamic", tau=0.01)
+    A, B, C, Cx = paper_arrays("dynamic", tau=0.01)
     with pytest.raises(NumericError, match="diverged"):
         simulate(A, B, C, Cx, w0=paper_initial_state("dynamic", 0.1), t_end=50, method="euler", dt=0.05)

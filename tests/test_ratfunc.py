@@ -4,10 +4,10 @@ import random
 
 import pytest
 import sympy as sp
+from _example_models import paper_loop
 
 from dsm_symbolic.loops import models
 from dsm_symbolic.decision.exact import ratfunc
-from proofs import models as paper_models
 from dsm_symbolic.loops import symbols as S
 
 x, y, z = sp.symbols("x y z")
@@ -96,7 +96,7 @@ def _monic_factors(v):
 
 
 def test_resolvent_in_the_field_equals_cramers_rule():
-    for L in (paper_models.paper_static_loop(), paper_models.paper_dynamic_loop()):
+    for L in (paper_loop("static"), paper_loop("dynamic")):  # the first paper's model files
         for C in (L.C, L.C_x):
             fast = models.resolvent_tf(L.A, L.B, C)
             n = L.A.rows

@@ -3,8 +3,9 @@ orbital stability, simulation of the full nonlinear loop (event-driven, fixed-st
 and the forensics that find which setup reproduces a printed simulated value.
 
 Every routine takes the loop ``w' = A w + B sign(C w)`` as NumPy arrays ``(A, B, C[, C_x])``;
-for a paper they come from its composed loops, ``Loop.numeric(...)`` (the first paper's:
-``proofs.numeric``), so the symbolic and the numeric layer describe one system.
+for a paper or a model file they come from its composed loops, ``Loop.numeric(...)`` (a model
+file's: :func:`dsm_symbolic.analysis.analyze.numeric_matrices`), so the symbolic and the
+numeric layer describe one system.
 
 Where the entry points live (each imported from its module):
 

@@ -69,8 +69,8 @@ def simulate(A, B, C, C_x=None, w0=None, t_end=None, method="event", dt=None, *,
     A, B, C, C_x : array_like
         The loop; ``C_x`` the plant-output row (default ``C``).
     w0 : array_like
-        Initial state (the paper: ``z0 = x0``, actuator at rest; see
-        a client's initial state, e.g. :func:`proofs.numeric.paper_initial_state`).
+        Initial state (``dsm simulate`` builds one from a model file:
+        :func:`dsm_symbolic.commands.simulate.initial_state`).
     t_end : float
         Final time (> 0).
     method : {"event", "euler", "rk4"}
