@@ -2,11 +2,10 @@
 entry of its claims file (``paper/claims.toml``), decided against its full, unmarked LaTeX
 (``paper/paper.tex``) exactly as ``dsm check`` decides any paper's; nothing here states a claim.
 
-What stays Python is what a paper-less command takes by default: the paper's canonical symbols
-(:mod:`.symbols`), its notation for the LaTeX export (:mod:`.notation`), its two loops composed
-from the library's parts (:mod:`.models`) and as NumPy arrays (:mod:`.numeric`, with the closed
-forms of :mod:`.formulas`) for ``dsm hb`` and ``dsm cycle`` without a model file.  :func:`client`
-hands those pieces to the library (:mod:`dsm_symbolic.verdicts.client`).
+What stays Python is the paper's canonical symbols (:mod:`.symbols`) and its notation for the
+LaTeX export (:mod:`.notation`); its two loops are model files like any loop's
+(``examples/paper_ssm.toml``, ``examples/paper_dsm.toml``).  :func:`client` hands those pieces
+to the library (:mod:`dsm_symbolic.verdicts.client`).
 """
 
 from pathlib import Path
@@ -42,19 +41,6 @@ def _context(paths=None, claims=None):
     return claims_file(paths[0] if paths else None, claims)[1]
 
 
-def _loops():
-    from . import numeric
-
-    return numeric
-
-
-class _Lazy:
-    """The numeric loops module, imported on first attribute access (``dsm --help`` stays fast)."""
-
-    def __getattr__(self, name):
-        return getattr(_loops(), name)
-
-
 def client():
     """The first paper as a :class:`dsm_symbolic.verdicts.client.Client`."""
     from dsm_symbolic.verdicts.client import Client
@@ -62,4 +48,4 @@ def client():
     from .notation import LATEX_NAMES
 
     return Client(name="proofs", registry=load, context=_context, source="proofs/paper/paper.tex",
-                  loops=_Lazy(), latex_names=LATEX_NAMES, claims_file=CLAIMS_TOML)
+                  latex_names=LATEX_NAMES, claims_file=CLAIMS_TOML)

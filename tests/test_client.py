@@ -50,7 +50,7 @@ def test_no_label_claim_id_or_anchor_of_the_first_paper_occurs_in_the_library():
 def test_the_default_client_is_the_first_paper_through_its_claims_file():
     cl = CL.default_client()
     assert cl.name == "proofs" and cl.source == "proofs/paper/paper.tex"
-    for piece in ("registry", "context", "loops", "latex_names"):
+    for piece in ("registry", "context", "latex_names"):
         assert cl.need(piece) is not None, piece
     # nothing else: its table, figures, region map and Coq lemmas are the claims file's, made
     # by the generic commands from the paper (dsm table|figures|region|coq PAPER)

@@ -5,11 +5,10 @@ file names (``[paper] python``, run only with ``--allow-python``) is a *client*:
 exposes ``client() -> Client``, whose pieces (its claims, and optionally its table, figures and
 Coq lemmas) the commands take for that paper; every piece but the claims and the context is
 optional, and a command whose piece is missing says so (:class:`ClientError`).  The paper-less
-commands (``dsm hb``/``dsm cycle`` without a model file, ``dsm mutants``, ``dsm report
---results``) ask :func:`default_client`.
+commands left (``dsm mutants``, ``dsm report --results``) ask :func:`default_client`.
 
 The default client is the package ``proofs`` (``proofs/__init__.py``): the first paper through
-its claims file, with its example loops and notation.
+its claims file, with its notation.
 Another client is chosen with the environment variable ``DSM_CLIENT`` (a module name).  This
 module is the only place in the library that imports a client.
 
@@ -29,11 +28,6 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
     file each claim was read from (the JSON's ``source_file``).
 ``source``
     How the proofs table names the default source (``"proofs/paper/paper.tex"``).
-``loops``
-    For ``dsm hb|cycle|simulate``: an object with ``MANIFOLDS``, ``EXAMPLE`` (parameter ->
-    float), ``X0`` (the initial x = z), ``paper_loop(manifold, **params) -> (A, B, C, C_x)``,
-    ``paper_initial_state(manifold, x0)`` and ``reference(manifold, params) -> (dict, [lines])``
-    (the paper's closed forms beside the numeric HB; may return ``({}, [])``).
 ``table(x0, search)``
     For ``dsm table``: an object with ``to_json()`` and ``render_text()`` (``x0=None``: the
     paper's initial state).
@@ -98,7 +92,6 @@ class Client:
     registry: Callable
     context: Callable
     source: str = ""
-    loops: object = None
     table: Callable | None = None
     table_data: Callable | None = None
     table_layout: Callable | None = None
