@@ -381,7 +381,6 @@ def compose(plant_block, actuator, manifold, reaching_law):
     # Insert the law as actuator input, sign(sigma) -> u_HB.
     law_hb = law.subs(sgn, S.u_HB)
     if actuator is None:
-        Aa = sp.zeros(0, 0)
         states = tuple(wm)
         rhs = F * wm + G * law_hb
     else:

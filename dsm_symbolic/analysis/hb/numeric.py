@@ -82,8 +82,6 @@ def transfer_polynomials(A, B, C):
 
 
 def _polys(A, B, C):
-    import flint
-
     Aq = _fmpq_mat(A)
     Bq = _fmpq_mat(B.reshape(-1, 1))
     Cq = _fmpq_mat(C.reshape(1, -1))

@@ -132,7 +132,6 @@ def symmetric_orbit(loop: RelayLoop, segments, guesses, *, what="orbit"):
 def _check(loop, segments, w0, taus):
     from scipy.optimize import brentq
 
-    n = loop.n
     w = w0
     peak_s = peak_x = 0.0
     wave_t, wave_s, t0 = [], [], 0.0

@@ -16,9 +16,6 @@ Every route here is exact or rigorous:
 
 from __future__ import annotations
 
-import itertools
-from fractions import Fraction
-
 import sympy as sp
 
 from ...verdicts.registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome

@@ -215,7 +215,7 @@ def setups(ctx):
 def _setup(c, ctx):
     import numpy as np
 
-    from ...analysis.orbits.explain import Cell, Scenario, Space, _numeric
+    from ...analysis.orbits.explain import Cell, Scenario, _numeric
     from ..latex.printed import read_printed
 
     where = f"claim {c['id']}"

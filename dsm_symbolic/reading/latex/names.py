@@ -52,14 +52,6 @@ def _positive(name):
     return sp.Symbol(name, positive=True)
 
 
-def _real(name):
-    return sp.Symbol(name, real=True)
-
-
-def _positive(name):
-    return sp.Symbol(name, positive=True)
-
-
 @dataclass(frozen=True)
 class Notation:
     """A paper's notation: canonical name -> SymPy object, aliases, parameters, functions.

@@ -112,7 +112,7 @@ def scan(text: str, where: Where) -> Scan:
     clean = strip_comments(text)
     sc = Scan(text, clean, where)
     stack: list[tuple] = []  # ("brace", pos) | ("env", index) | ("inline", pos, delim)
-    pos, n = 0, len(clean)
+    pos = 0
     search = _SCAN.search
     while True:
         m = search(clean, pos)
