@@ -105,3 +105,23 @@ def test_the_report_is_ok_only_without_survivors_and_false_verified():
     assert MU.report([good], total=1, seconds=0, targets=[t])["ok"] is True
     rep = MU.report([good, bad], total=2, seconds=0, targets=[t])
     assert rep["ok"] is False and rep["counts"]["false-verified"] == 1 and rep["kill_rate"] == 0.5
+
+
+def test_dsm_mutants_takes_a_paper_and_asks_for_one_without_it(tmp_path, capsys):
+    import json
+    from pathlib import Path
+
+    from dsm_symbolic import cli
+
+    assert cli.main(["mutants"]) == 2
+    assert capsys.readouterr().err == "dsm mutants: error: give the paper: dsm mutants PAPER.tex [--claims FILE.toml]\n"
+    paper = Path(__file__).resolve().parents[1] / "examples" / "papers" / "smc_third_order" / "paper.tex"
+    out = tmp_path / "mutants.json"
+    assert cli.main(["mutants", str(paper), "--sample", "5", "--out", str(out), "--quiet"]) == 0
+    rep = json.loads(out.read_text())
+    # the targets are that paper's printed claims (ids of its claims file), not the first paper's
+    from dsm_symbolic.reading.claimsfile.paper import for_paper
+
+    assert rep["checked"] == 5 and rep["counts"]["false-verified"] == 0
+    ids = {t["claim"] for t in rep["targets"]}
+    assert ids and ids <= {c["id"] for c in for_paper(paper).spec.claims}, ids
