@@ -1,11 +1,11 @@
-"""The first paper (arXiv 2603.14990) as the library's default client: every claim of it is an
-entry of its claims file (``paper/claims.toml``), decided against its full, unmarked LaTeX
-(``paper/paper.tex``) exactly as ``dsm check`` decides any paper's; nothing here states a claim.
+"""The first paper (arXiv 2603.14990): its full, unmarked LaTeX (``paper/paper.tex``) and its
+claims file (``paper/claims.toml``), decided by ``dsm check proofs/paper/paper.tex`` exactly as any
+paper is; nothing here states a claim, and the library imports nothing from here.
 
-What stays Python is the paper's canonical symbols (:mod:`.symbols`) and its notation for the
-LaTeX export (:mod:`.notation`); its two loops are model files like any loop's
-(``examples/paper_ssm.toml``, ``examples/paper_dsm.toml``).  :func:`client` hands those pieces
-to the library (:mod:`dsm_symbolic.verdicts.client`).
+What stays Python is the paper's canonical symbols (:mod:`.symbols`) and notation
+(:mod:`.notation`), which the tests use, and :func:`load`, the claims file compiled once per
+process for them; its two loops are model files like any loop's (``examples/paper_ssm.toml``,
+``examples/paper_dsm.toml``).
 """
 
 from pathlib import Path
@@ -39,13 +39,3 @@ def _context(paths=None, claims=None):
     """The context the claims of :func:`load` decide in (one LaTeX file of ``paths``)."""
     paths = None if paths is None else list(paths)
     return claims_file(paths[0] if paths else None, claims)[1]
-
-
-def client():
-    """The first paper as a :class:`dsm_symbolic.verdicts.client.Client`."""
-    from dsm_symbolic.verdicts.client import Client
-
-    from .notation import LATEX_NAMES
-
-    return Client(name="proofs", registry=load, context=_context, source="proofs/paper/paper.tex",
-                  latex_names=LATEX_NAMES, claims_file=CLAIMS_TOML)

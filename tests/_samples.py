@@ -3,7 +3,7 @@
 It is built from the first paper's static loop (its model file ``examples/paper_ssm.toml``), so
 its expressions look like the paper's, but it needs neither the paper's LaTeX nor the prover: every decision is an exact
 rational identity (:func:`dsm_symbolic.decision.exact.decide.equal`) or a fixed outcome.  :func:`client` makes
-it a client of its own (``DSM_CLIENT=_samples``): the claims with ``sample:extra`` and a context
+it a client of its own (``load_client("_samples")``): the claims with ``sample:extra`` and a context
 without a paper.
 """
 

@@ -47,24 +47,15 @@ def test_no_label_claim_id_or_anchor_of_the_first_paper_occurs_in_the_library():
     assert found == []
 
 
-def test_the_default_client_is_the_first_paper_through_its_claims_file():
-    cl = CL.default_client()
-    assert cl.name == "proofs" and cl.source == "proofs/paper/paper.tex"
-    for piece in ("registry", "context", "latex_names"):
-        assert cl.need(piece) is not None, piece
-    # nothing else: its table, figures, region map and Coq lemmas are the claims file's, made
-    # by the generic commands from the paper (dsm table|figures|region|coq PAPER)
-    for piece in ("table", "table_data", "table_layout", "table_html", "figures", "coq_items",
-                  "python_ids"):
-        assert getattr(cl, piece) is None, piece
-    assert len(cl.registry()) == 75
+def test_no_command_asks_for_a_default_client():
+    assert not hasattr(CL, "default_client") and not hasattr(CL, "DEFAULT_CLIENT")
+    assert [str(p.relative_to(LIBRARY)) for p in _sources() if "DSM_CLIENT" in p.read_text()] == []
 
 
-def test_a_missing_client_module_is_an_error_naming_it(monkeypatch, capsys):
-    monkeypatch.setenv("DSM_CLIENT", "no_such_client_module")
+def test_a_missing_client_module_is_an_error_naming_it(monkeypatch):
     monkeypatch.setattr(CL, "_LOADED", {})
     with pytest.raises(CL.ClientError, match="client module 'no_such_client_module' is not installed"):
-        CL.default_client()
+        CL.load_client("no_such_client_module")
 
 
 def test_a_module_without_a_client_function_is_rejected(monkeypatch):
@@ -73,10 +64,8 @@ def test_a_module_without_a_client_function_is_rejected(monkeypatch):
         CL.load_client("json")
 
 
-def test_dsm_table_without_a_paper_is_a_one_line_usage_error(monkeypatch, capsys):
-    # the table is a paper's (its claims file's table claims), never the default client's
-    monkeypatch.setenv("DSM_CLIENT", "_samples")
-    monkeypatch.setattr(CL, "_LOADED", {})
+def test_dsm_table_without_a_paper_is_a_one_line_usage_error(capsys):
+    # the table is a paper's (its claims file's table claims)
     assert main(["table"]) == 2
     err = capsys.readouterr().err
     assert err.strip() == "dsm table: error: give the paper: dsm table PAPER.tex [--claims FILE.toml]"
@@ -88,10 +77,9 @@ def test_another_client_runs_its_own_claims(monkeypatch, tmp_path):
 
     from dsm_symbolic.commands.proofs import run_with_context
 
-    monkeypatch.setenv("DSM_CLIENT", "_samples")
     monkeypatch.setattr(CL, "_LOADED", {})
     out = tmp_path / "r.json"
-    client = CL.default_client()
+    client = CL.load_client("_samples")
     args = argparse.Namespace(json=False, quiet=True, out=str(out), workers=1)
     assert run_with_context(client.context, args, source=client.source, client=client) == 0
     from _samples import sample_registry

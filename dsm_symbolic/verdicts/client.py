@@ -4,12 +4,8 @@ The library knows no paper.  A paper is checked through its claims file; Python 
 file names (``[paper] python``, run only with ``--allow-python``) is a *client*: a package that
 exposes ``client() -> Client``, whose pieces (its claims, and optionally its table, figures and
 Coq lemmas) the commands take for that paper; every piece but the claims and the context is
-optional, and a command whose piece is missing says so (:class:`ClientError`).  The paper-less
-commands left (``dsm mutants``, ``dsm report --results``) ask :func:`default_client`.
-
-The default client is the package ``proofs`` (``proofs/__init__.py``): the first paper through
-its claims file, with its notation.
-Another client is chosen with the environment variable ``DSM_CLIENT`` (a module name).  This
+optional, and a command whose piece is missing says so (:class:`ClientError`).  No command
+asks for a client by default: the first paper is a claims-file paper like any other.  This
 module is the only place in the library that imports a client.
 
 Pieces (all callables, so that nothing heavy is imported before a command needs it):
@@ -69,16 +65,11 @@ Pieces (all callables, so that nothing heavy is imported before a command needs 
 from __future__ import annotations
 
 import importlib
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
 from ..errors import DsmError
-
-#: the module imported when ``DSM_CLIENT`` is not set
-DEFAULT_CLIENT = "proofs"
-
 
 class ClientError(DsmError):
     """The client is missing, or lacks the piece a command needs."""
@@ -133,11 +124,6 @@ def load_client(module: str) -> Client:
             raise ClientError(f"client module {module!r}: client() returned {type(cl).__name__}, not a Client")
         _LOADED[module] = cl
     return _LOADED[module]
-
-
-def default_client() -> Client:
-    """The client named by ``DSM_CLIENT``, default :data:`DEFAULT_CLIENT` (the first paper)."""
-    return load_client(os.environ.get("DSM_CLIENT") or DEFAULT_CLIENT)
 
 
 #: top-level packages shipped with dsm-symbolic: a claims file may name their code without
