@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from dsm_symbolic.verdicts import registry as C
+from dsm_symbolic.verdicts.parallel import run_parallel
 from dsm_symbolic.verdicts.budget import claim_budget
 from dsm_symbolic.verdicts.registry import UNDECIDED, VERIFIED, Claim, Outcome, Registry
 
@@ -58,7 +59,7 @@ def test_a_claim_out_of_time_is_undecided_and_the_run_goes_on(slow):
 
 
 def test_the_budget_holds_in_the_worker_processes():
-    results = {r.claim.id: r for r in C.run_parallel(_registry(_spin), lambda: object(),
+    results = {r.claim.id: r for r in run_parallel(_registry(_spin), lambda: object(),
                                                       workers=2, budget=0.5)}
     assert results["slow"].verdict is UNDECIDED and "ran out" in results["slow"].outcome.why
     assert results["quick-1"].verdict is VERIFIED and results["quick-2"].verdict is VERIFIED
@@ -92,6 +93,6 @@ class _SlowWarm:
 
 def test_the_shared_derivations_before_the_fork_are_bounded_too():
     t0 = time.perf_counter()
-    results = {r.claim.id: r for r in C.run_parallel(_registry(_quick), _SlowWarm, workers=2, budget=0.5)}
+    results = {r.claim.id: r for r in run_parallel(_registry(_quick), _SlowWarm, workers=2, budget=0.5)}
     assert time.perf_counter() - t0 < 20
     assert all(r.verdict is VERIFIED for r in results.values())

@@ -39,6 +39,9 @@ def register(subparsers):
     p.add_argument("--out", default=None,
                    help="output directory (default: build/coq/<name>, name the paper's stem, or its"
                         " directory's name for a paper.tex)")
+    from ..verdicts.budget import add_claim_timeout
+
+    add_claim_timeout(p)
     p.add_argument("--timeout", type=float, default=60.0,
                    help="seconds allowed for one file (default: 60)")
     p.add_argument("--jobs", type=int, default=None, help="coqc processes in parallel (default: CPUs)")
@@ -62,10 +65,11 @@ def _own_papers(client):
 class _Source:
     """Where a paper's items come from: the client's (its Python claims) or the generic export."""
 
-    def __init__(self, paper, claims, allow_python=False):
+    def __init__(self, paper, claims, allow_python=False, budget=None):
         from ..reading.claimsfile.paper import for_paper
         from ..errors import DsmError
 
+        self.budget = budget
         pc = for_paper(paper, claims, allow_python=allow_python)
         self.paper, self.claims = pc.tex, pc.claims
         self.external = tuple(pc.spec.python_claims) if pc.refused_python else ()
@@ -103,7 +107,7 @@ class _Source:
         if unknown:
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = sorted({o.split(self.part)[0] for o in only}) if only else None
-        results = C.run(reg, ctx, ids=ids)
+        results = C.run(reg, ctx, ids=ids, budget=self.budget)
         self.digests = digests(results)
         items, self.decided = claim_items(results)
         return items
@@ -175,11 +179,14 @@ def run(args) -> int:
     if args.jobs is not None and args.jobs < 1:
         raise ModelError(f"jobs={args.jobs!r} must be at least 1")
     _check_paper(args)
+    from ..verdicts.budget import seconds_of
+
+    budget = seconds_of(args)
     if not args.export_only:
         require_coqc()
     from ..outputs.coq.paper import default_out
 
-    source = _Source(args.paper, args.claims, allow_python=args.allow_python)
+    source = _Source(args.paper, args.claims, allow_python=args.allow_python, budget=budget)
     out = Path(args.out) if args.out else default_out(source.paper)
     t0 = time.perf_counter()
     items = _items(source, args.only)

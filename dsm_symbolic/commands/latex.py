@@ -17,7 +17,7 @@ def register(sub):
                                    "Without PAPER, --results FILE exports a JSON of dsm check or dsm proofs.")
     from ..outputs.paper import add_paper_arguments
 
-    add_paper_arguments(p, required=False)
+    add_paper_arguments(p, required=False, decides=True)
     p.add_argument("--out", default="build/derived.tex", help="body file (default %(default)s)")
     p.add_argument("--standalone", default=None, metavar="FILE",
                    help="standalone document (default: <out>-standalone.tex beside --out)")

@@ -11,7 +11,7 @@ import os
 import sys
 from pathlib import Path
 
-from ..verdicts.budget import DEFAULT_SECONDS
+from ..verdicts.budget import add_claim_timeout, seconds_of
 
 
 def add_budget(p):
@@ -21,9 +21,7 @@ def add_budget(p):
     p.add_argument("--progress", action="store_true",
                    help="print a line per claim decided (its id and time) on standard error, even "
                         "when it is not a terminal (on a terminal a one-line counter is shown anyway)")
-    p.add_argument("--claim-timeout", type=float, default=None, metavar="SECONDS",
-                   help=f"time budget of one claim; a claim out of time is UNDECIDED with the reason "
-                        f"(default: {DEFAULT_SECONDS:g}; 0: none)")
+    add_claim_timeout(p)
     p.add_argument("--prover-methods", default=None, metavar="M,M",
                    help="the prover's methods for every claim that does not name its own, e.g. "
                         "'exact,interval,z3,cvc5' (default: exact,interval in <= 2 variables, "
@@ -51,11 +49,7 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None,
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = only
     workers = getattr(args, "workers", None) or min(2, os.cpu_count() or 1)
-    budget = getattr(args, "claim_timeout", None)
-    budget = DEFAULT_SECONDS if budget is None else budget
-    if budget < 0:
-        from ..errors import DsmError
-        raise DsmError(f"claim-timeout={budget!r} must be positive (or 0 for no budget)")
+    budget = seconds_of(args)
     if callable(ctx):
         from ..verdicts.parallel import run_parallel
 

@@ -15,7 +15,7 @@ def register(subparsers):
                     "reproduce; --x0 and --no-search are for it).")
     from ..outputs.paper import add_paper_arguments
 
-    add_paper_arguments(p, required=False)
+    add_paper_arguments(p, required=False, decides=True)
     p.add_argument("--out", default=None, metavar="FILE.json", help="also write the JSON here")
     p.add_argument("--x0", type=float, default=None,
                    help="a client's paper: initial x = z of the simulation column")

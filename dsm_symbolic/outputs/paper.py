@@ -28,6 +28,8 @@ class Paper:
     client: object = None
     #: the ids of Python claims that did not run (``[paper] python`` without ``--allow-python``)
     external: tuple = ()
+    #: the time budget of one claim's decision (``--claim-timeout``; None: the default)
+    budget: float | None = None
     _compiled: list = field(default_factory=list, repr=False)
 
     @property
@@ -97,10 +99,12 @@ class Paper:
         from the paper's file, as ``dsm check PAPER`` decides them (:meth:`registry_context`)."""
         from ..verdicts.parallel import run_parallel
 
+        from ..verdicts.budget import DEFAULT_SECONDS
+
         reg, ctx = self.registry_context()
         ctx.allow_absent = True
         return run_parallel(reg, lambda: ctx, ids=ids, progress=progress, keep_expressions=True,
-                            workers=workers)
+                            workers=workers, budget=DEFAULT_SECONDS if self.budget is None else self.budget)
 
 
 def function_spellings(text, names, notation):
@@ -128,14 +132,19 @@ def function_spellings(text, names, notation):
     return out
 
 
-def add_paper_arguments(p, *, required=True):
-    """The ``PAPER`` argument and ``--claims`` of the output commands."""
+def add_paper_arguments(p, *, required=True, decides=False):
+    """The ``PAPER`` argument and ``--claims`` of the output commands; ``decides``: the command
+    decides the paper's claims, and takes ``--claim-timeout`` as ``dsm check`` does."""
     p.add_argument("paper", nargs=None if required else "?", default=None, metavar="PAPER",
                    help="the paper's LaTeX file (its claims file beside it, as dsm check finds it)")
     p.add_argument("--claims", default=None, metavar="FILE.toml",
                    help="the paper's claims file (default: <stem>.claims.toml or claims.toml beside it)")
     p.add_argument("--allow-python", action="store_true",
                    help="run the Python code the claims file names ([paper] python; see dsm check)")
+    if decides:
+        from ..verdicts.budget import add_claim_timeout
+
+        add_claim_timeout(p)
 
 
 def resolve(args, what):
@@ -148,7 +157,11 @@ def resolve(args, what):
         raise DsmError(f"give the paper: dsm {what} PAPER.tex [--claims FILE.toml]")
     if args.claims and not Path(args.claims).is_file():
         raise DsmError(f"--claims {args.claims}: no such file")
-    return of_claims(for_paper(args.paper, args.claims, allow_python=getattr(args, "allow_python", False)))
+    from ..verdicts.budget import seconds_of
+
+    paper = of_claims(for_paper(args.paper, args.claims, allow_python=getattr(args, "allow_python", False)))
+    paper.budget = seconds_of(args)
+    return paper
 
 
 def of_claims(pc):

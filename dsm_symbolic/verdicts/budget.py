@@ -29,6 +29,28 @@ import threading
 DEFAULT_SECONDS = 300.0
 
 
+def add_claim_timeout(p):
+    """The ``--claim-timeout SECONDS`` option of a command that decides claims."""
+    p.add_argument("--claim-timeout", type=float, default=None, metavar="SECONDS",
+                   help=f"time budget of one claim; a claim out of time is UNDECIDED with the reason "
+                        f"(default: {DEFAULT_SECONDS:g}; 0: none)")
+
+
+def seconds_of(args):
+    """The budget ``args.claim_timeout`` asks for (default :data:`DEFAULT_SECONDS`; ``0``: none),
+    or a one-line error for a negative or non-finite one."""
+    import math
+
+    from ..errors import DsmError
+
+    value = getattr(args, "claim_timeout", None)
+    if value is None:
+        return DEFAULT_SECONDS
+    if not math.isfinite(value) or value < 0:
+        raise DsmError(f"claim-timeout={value!r} must be positive (or 0 for no budget)")
+    return value
+
+
 class OutOfTime(BaseException):
     """The claim's time budget ran out."""
 
