@@ -17,6 +17,7 @@ from .loops import strings_in
 from .errata import with_correction
 from .assignment import assignment
 from .hbpoly import hb_polynomial
+from .hberror import HB_ERROR_KINDS
 from .hurwitz import hurwitz, sliding_dynamics
 from .mathtext import Notation
 from .schema import ClaimsFileError, expect, show
@@ -62,18 +63,18 @@ class ClaimsContext:
         # prover for statements and printed values)
         for mod in ("flint", "dsm_symbolic.decision.prover.core", "dsm_symbolic.decision.exact.intervals"):
             importlib.import_module(mod)
-        if any(c["kind"] == "table" for c in self.spec.claims):
+        if any(c["kind"] in ("table", "hb_error") for c in self.spec.claims):
             for mod in ("numpy", "dsm_symbolic.analysis.orbits.orbit"):
                 importlib.import_module(mod)
         for name, pm in self.models.items():
             used = {c["kind"] for c in self.spec.claims if c.get("model") == name}
             L.transfer_function(pm)
             try:
-                if used & {"describing_function", "hb_amplitude", "table"}:
+                if used & {"describing_function", "hb_amplitude", "table", "hb_error"}:
                     L.describing_function(pm, L._A)
-                if used & {"hb_frequency", "hb_amplitude", "table"}:
+                if used & {"hb_frequency", "hb_amplitude", "table", "hb_error"}:
                     L.frequency_equation(pm, L._W)
-                if "table" in used:
+                if used & {"table", "hb_error"}:
                     L.hb_values(pm)
             except (L.NoClosedForm, ValueError):
                 pass  # decided (UNDECIDED, or an error) by the claims that need it
@@ -352,7 +353,7 @@ def _compile_claim(c, ctx, reg):
 
         compile_table(c, ctx, where, add)
         return
-    fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or {"hurwitz": hurwitz, "sliding_dynamics": sliding_dynamics,
+    fn = ALGEBRA.get(kind) or LOOP_KINDS.get(kind) or HB_ERROR_KINDS.get(kind) or {"hurwitz": hurwitz, "sliding_dynamics": sliding_dynamics,
                                                          "assignment": assignment, "hb_polynomial": hb_polynomial}[kind]
 
     def make():

@@ -247,6 +247,17 @@ def _number_after(doc, notation, at, where):
     """``{sentence = "...", number = k}``: the k-th printed number after the sentence, in its
     paragraph (prose or math: ``0.012``, ``$1.2\\cdot10^{-2}$``, ``\\num{1.2e-2}``), read from
     the paper itself, so that an edit of the printed digits is seen."""
+    hit, end, _ = number_after(doc, at, where)
+    text = hit.group()
+    line = doc.where.line_col(end + hit.start())[0]
+    return Located([notation.chain(text, f"{where}.at.number")], text, f"prose, line {line}", line)
+
+
+def number_after(doc, at, where, what=""):
+    """``(match, offset, tail)``: the ``at["number"]``-th printed number after the sentence
+    ``at["sentence"]`` in its paragraph (``tail``, the paragraph's text after the sentence in
+    the unmarked LaTeX, which starts at ``offset``); a one-line error (ending in ``what``) when
+    the paragraph prints fewer numbers."""
     from ..latex.printed import NUMBER_IN_TEXT
 
     sentence_line(doc, at["sentence"], where)  # there, once
@@ -257,10 +268,8 @@ def _number_after(doc, notation, at, where):
     k = at["number"]
     if len(hits) < k:
         raise ClaimsFileError(f"{where}.at.number: {len(hits)} printed number(s) after the sentence "
-                              f"{show(at['sentence'])} in its paragraph, not {k}")
-    text = hits[k - 1].group()
-    line = doc.where.line_col(end + hits[k - 1].start())[0]
-    return Located([notation.chain(text, f"{where}.at.number")], text, f"prose, line {line}", line)
+                              f"{show(at['sentence'])} in its paragraph, not {k}{what}")
+    return hits[k - 1], end, tail
 
 
 def side(located, spec, where, default="rhs"):

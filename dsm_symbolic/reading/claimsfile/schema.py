@@ -60,9 +60,10 @@ KINDS = {
     "sliding_dynamics": ({"at", "model", "state"}, {"side"}),
     "assignment": ({"at"}, {"given", "conditions", "hurwitz", "readings"}),
     "hb_polynomial": ({"at", "model", "degree"}, {"positive_roots", "variable"}),
+    "hb_error": ({"at", "model", "quantity", "table"}, {"output", "rows", "relation"}),
 }
 #: kinds that take ``corrected`` (an erratum's corrected LaTeX, :mod:`.errata`)
-CORRECTABLE = set(KINDS) - {"table"}
+CORRECTABLE = set(KINDS) - {"table", "hb_error"}
 #: location keys (one of the first group, the rest refine it)
 AT_MAIN = ("label", "after", "before", "sentence")
 AT_KEYS = set(AT_MAIN) | {"row", "equation", "math", "latex", "number"}
@@ -428,7 +429,7 @@ def validate_claim(c, k, spec, seen):
     for key in ("where", "statement", "reason", "section", "model", "side", "input", "output",
                 "amplitude", "transfer", "define", "frequency", "variable", "quantifier", "latex",
                 "of", "over", "find", "var", "to", "exact", "table", "prefix", "scale", "sliding",
-                "state", "direction", "polynomial", "condition", "corrected", "part"):
+                "state", "direction", "polynomial", "condition", "corrected", "part", "relation"):
         if key in c:
             expect(c[key], (str,), f"{where}.{key}")
     if "prefix" in c and not ID_RE.match(c["prefix"]):

@@ -219,17 +219,26 @@ def _hb_cell(pm, quantity, output, digits):
         verdict, cert = rounds_to(e, digits)
         return Outcome(verdict, "exact HB value enclosed by arb vs printed digits", sp.Rational(Fraction(digits)),
                        e, certificate=cert, why=f"exact HB value {_dec(cert['enclosure'][0])}, printed {digits}")
+    v = numeric_hb_value(pm, quantity, output)
+    if isinstance(v, Outcome):
+        return v
+    verdict, cert = enclosure_verdict(v * (1 - HB_RTOL), v * (1 + HB_RTOL), digits)
+    return Outcome(verdict, "HB solution (mpmath, 30 digits) +-1e-12 rel. vs printed digits",
+                   sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
+                   why=f"HB value {float(v):.10g}, printed {digits}")
+
+
+def numeric_hb_value(pm, quantity, output):
+    """The HB quantity of the one stable numeric HB solution at the model's values (a Fraction
+    of the double :func:`.loops.hb_numeric` reports, good to :data:`HB_RTOL` relative), or an
+    UNDECIDED :class:`Outcome` when the solutions do not single one out."""
     sols = L.hb_numeric(pm)
     stable = [x for x in sols if x.get("stable")] or sols
     if len(stable) != 1:
         return Outcome(UNDECIDED, "modelfile.hb_solutions", why=f"{len(sols)} HB solutions "
                        f"({len(stable)} stable): the cell does not say which")
     key = {"hb_frequency": "frequency", "hb_amplitude": "amplitude" if output == "sigma" else "amplitude_x"}[quantity]
-    v = Fraction(stable[0][key])
-    verdict, cert = enclosure_verdict(v * (1 - HB_RTOL), v * (1 + HB_RTOL), digits)
-    return Outcome(verdict, "HB solution (mpmath, 30 digits) +-1e-12 rel. vs printed digits",
-                   sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
-                   why=f"HB value {float(v):.10g}, printed {digits}")
+    return Fraction(stable[0][key])
 
 
 def orbit_enclosure(pm, quantity, output):
