@@ -119,7 +119,7 @@ def test_a_false_edit_of_the_printed_bound_is_refuted_naming_the_point(tmp_path)
 def test_equivalent_rewrites_of_the_bound_keep_the_verdict(tmp_path, bound, verdict):
     value = Fraction(bound) / 100
     forms = [f"{bound}\\%", f"{bound} \\%", f"{bound}\\,\\%", f"{bound}~\\%", f"\\SI{{{bound}}}{{\\percent}}",
-             f"\\num{{{bound}}}\\%", f"{bound} percent", f"{float(value):g}", f"{bound} % as typed"]
+             f"\\num{{{bound}}}\\%", f"{bound} percent", f"{float(value):g}"]
     sentences = [f"In form {k} the amplitude errs by less than {f} of the orbit's" for k, f in enumerate(forms)]
     claims = "".join(_claim(f"f{k}", f"In form {k} the amplitude errs by less than", "amplitude")
                      for k in range(len(forms)))
@@ -128,7 +128,22 @@ def test_equivalent_rewrites_of_the_bound_keep_the_verdict(tmp_path, bound, verd
                               **{f"f{k}": verdict for k in range(len(forms))}}
     for k in range(len(forms)):
         assert res[f"f{k}"].outcome.certificate["bound"] == str(value), forms[k]
-    assert "bare %" in res[f"f{len(forms) - 1}"].outcome.why  # read as the percent, and said so
+
+
+def test_a_bare_percent_sign_is_read_both_ways(tmp_path):
+    # ``5 %``: LaTeX takes the % for a comment, so the typeset bound is 5; the author meant 5 %
+    paper = _paper("Here the amplitude errs by less than 5 % as typed",
+                   "There the amplitude errs by less than 0.5 % as typed")
+    claims = (_claim("five", "Here the amplitude errs by less than", "amplitude")
+              + _claim("half", "There the amplitude errs by less than", "amplitude"))
+    res = run_paper(tmp_path, paper, HEAD, claims)
+    five, half = res["five"], res["half"]
+    assert str(five.verdict) == "VERIFIED" and five.outcome.certificate["bound"] == "1/20"
+    assert "the same under the reading 5 (as typeset" in five.outcome.why
+    # 0.5 % fails (3.7 %), 0.5 holds: the readings disagree
+    assert str(half.verdict) == "UNDECIDED"
+    assert half.outcome.extra["readings"] == {"0.5 %": "REFUTED",
+                                              "0.5 (as typeset: the bare % starts a LaTeX comment)": "VERIFIED"}
 
 
 def test_a_bound_at_the_error_is_undecided_naming_the_row(tmp_path):

@@ -16,9 +16,11 @@ are computed as a table cell takes them (:mod:`.tables`):
 The relative error ``|HB - orbit| / |orbit|`` is then an interval with rational ends.  The bound
 is read from the paper (``at = { sentence = "...", number = k }``: the k-th printed number after
 the sentence, in its paragraph), never from the claims file: ``5\\%``, ``5 \\%``, ``5\\,\\%``,
-``\\SI{5}{\\percent}``, ``\\num{5}\\%``, ``5 percent`` are 1/20, as is ``0.05``; a bare ``5 %``
-(which LaTeX takes for the start of a comment) is read as the percent the author meant, and the
-outcome says so.  The printed bound is exact (a threshold, not a rounded value).
+``\\SI{5}{\\percent}``, ``\\num{5}\\%``, ``5 percent`` are 1/20, as is ``0.05``.  A bare ``5 %``
+has two readings: the percent the author meant, and the number as typeset (LaTeX takes the
+``%`` for the start of a comment, and a line may end in one to join it to the next): the claim
+is decided under both, and UNDECIDED, naming both, when they disagree.  The printed bound is
+exact (a threshold, not a rounded value).
 
 "Less than" is strict: VERIFIED when every point's interval lies below the bound, REFUTED when
 some point's interval lies at or above it (naming the point, both values and the error),
@@ -62,24 +64,25 @@ def hb_error(c, ctx, loc, where, assume):
     if relation not in RELATIONS:
         raise ClaimsFileError(f"{where}.relation: {show(relation)} is not one of {', '.join(RELATIONS)}")
     output = c.get("output", "sigma")
-    bound, shown, note = printed_bound(ctx.doc, c["at"], where)
+    readings = printed_bound(ctx.doc, c["at"], where)
     points = _points(c, ctx, where)
     for name, _, pm in points:
         L.check_output(pm, output, f"{where}.output")
     label = c["table"]
 
     def decide(ctx_):
-        return _decide(points, q, output, bound, shown, relation, note, label)
+        return _decide(points, q, output, readings, relation, label)
 
-    statement = (f"the HB {q} of {output} errs by {RELATIONS[relation]} {shown} relative to the exact "
+    statement = (f"the HB {q} of {output} errs by {RELATIONS[relation]} {readings[0][1]} relative to the exact "
                  f"orbit at every row of table {label} ({', '.join(n for n, _, _ in points)})")
     return Compiled(decide, statement)
 
 
 def printed_bound(doc, at, where):
-    """``(value, shown, note)``: the k-th printed number after the location's sentence as an
-    exact Fraction (a percentage divided by 100), how it was printed, and a note when a bare
-    ``%`` was read as the percent sign (else ``""``)."""
+    """``[(value, shown)]``: the k-th printed number after the location's sentence as an exact
+    Fraction (a percentage divided by 100) and how it was printed; two readings when a bare
+    ``%`` follows the number (the percent the author meant, and the number as typeset, where
+    LaTeX takes the ``%`` for a comment)."""
     from ..latex.printed import read_printed
     from .locate import number_after
 
@@ -93,17 +96,17 @@ def printed_bound(doc, at, where):
     except ParseError:
         raise ClaimsFileError(f"{where}.at.number: {show(text)} after the sentence is not a printed "
                               "bound (write 5\\%, 0.05 or \\SI{5}{\\percent})") from None
-    value, note = Fraction(str(canonical)), ""
+    value = Fraction(str(canonical))
     if not _is_percentage(text):
         after = _PERCENT_AFTER.match(tail, m.end())
         raw = _RAW_PERCENT.match(doc.text, end + m.end())
         if after is not None:
             value, text = value / 100, text + tail[m.end():after.end()]
         elif raw is not None:
-            value, text = value / 100, text + doc.text[end + m.end():raw.end()]
-            note = (f"the bare % after {m.group()} (a LaTeX comment: the printed text stops there) "
-                    "is read as the percent sign")
-    return value, " ".join(text.split()), note
+            bare = doc.text[end + m.end():raw.end()]
+            return [(value / 100, " ".join((text + bare).split())),
+                    (value, f"{text} (as typeset: the bare % starts a LaTeX comment)")]
+    return [(value, " ".join(text.split()))]
 
 
 def _is_percentage(text):
@@ -230,11 +233,30 @@ def _shown(p, q):
             f"{mid(p['orbit']):.8g}, relative error in [{_pct(p['error'][0])}, {_pct(p['error'][1])}]")
 
 
-def _decide(points, q, output, bound, shown, relation, note, label):
+def _decide(points, q, output, readings, relation, label):
+    """The verdict at every point; with two readings of the bound, theirs if they agree, else
+    UNDECIDED naming both."""
     found, open_ = [], []
     for name, values, pm in points:
         got = _point(name, values, pm, q, output)
         (found if isinstance(got, dict) else open_).append(got)
+    outs = [_verdict(found, open_, len(points), bound, shown, relation, q, label) for bound, shown in readings]
+    if len(outs) == 1:
+        return outs[0]
+    out = outs[0]
+    if out.verdict is outs[1].verdict:
+        out.why = f"{out.why}; the same under the reading {readings[1][1]}"
+        return out
+    out.extra = dict(out.extra, readings={shown: str(o.verdict) for (_, shown), o in zip(readings, outs)})
+    out.why = (f"{out.verdict} with the bound read as {readings[0][1]}, {outs[1].verdict} with "
+               f"{readings[1][1]}: print \\% [as read: {out.why}]")
+    out.verdict = UNDECIDED
+    return out
+
+
+def _verdict(found, open_, n, bound, shown, relation, q, label):
+    """The outcome of the points known (``found``) and not (``open_``, reasons) against one
+    reading of the bound."""
     sides = [(p, _side(p, bound, relation)) for p in found]
     above = [p for p, s in sides if s == "above"]
     straddle = [p for p, s in sides if s == "straddles"]
@@ -247,21 +269,17 @@ def _decide(points, q, output, bound, shown, relation, note, label):
     method = f"relative error |HB - orbit|/|orbit| as an interval vs the printed bound ({word})"
     worst = max(found, key=lambda p: p["error"][1], default=None)
     derived = None if worst is None else sp.Float(float(worst["error"][1]), 15)
-    extra = {"note": note} if note else {}
     if above:
         p = max(above, key=lambda p: p["error"][0])
-        why = (f"{_shown(p, q)}: not {word} {shown}" + (f" ({len(above)} of {len(points)} rows fail)"
-                                                      if len(above) > 1 else "") + (f"; {note}" if note else ""))
+        why = f"{_shown(p, q)}: not {word} {shown}" + (f" ({len(above)} of {n} rows fail)" if len(above) > 1 else "")
         return Outcome(REFUTED, method, sp.Rational(bound), sp.Float(float(p["error"][0]), 15),
-                       certificate=cert, why=why, extra=extra)
+                       certificate=cert, why=why)
     if straddle or open_:
-        why = "; ".join([f"{_shown(p, q)} straddles the bound {shown}" for p in straddle] + open_
-                        + ([note] if note else []))
-        return Outcome(UNDECIDED, method, sp.Rational(bound), derived, certificate=cert, why=why,
-                       extra=extra)
+        why = "; ".join([f"{_shown(p, q)} straddles the bound {shown}" for p in straddle] + open_)
+        return Outcome(UNDECIDED, method, sp.Rational(bound), derived, certificate=cert, why=why)
     why = (f"the relative error is {word} {shown} (bound {float(bound):.6g}) at every row of table "
-           f"{label}; the largest: {_shown(worst, q)}" + (f"; {note}" if note else ""))
-    return Outcome(VERIFIED, method, sp.Rational(bound), derived, certificate=cert, why=why, extra=extra)
+           f"{label}; the largest: {_shown(worst, q)}")
+    return Outcome(VERIFIED, method, sp.Rational(bound), derived, certificate=cert, why=why)
 
 
 HB_ERROR_KINDS = {"hb_error": hb_error}
