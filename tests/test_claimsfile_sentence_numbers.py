@@ -43,3 +43,26 @@ def test_a_number_ending_its_sentence_is_read(tmp_path, text, verdict):
 ])
 def test_numbers_in_text(text, numbers):
     assert [m.group() for m in NUMBER_IN_TEXT.finditer(text)] == numbers
+
+
+PERCENT_CLAIMS = r"""
+[[claims]]
+id = "r"
+kind = "value"
+at = { sentence = "The ratio of the two gains is", number = 1 }
+exact = '\frac{1}{20}'
+"""
+
+
+@pytest.mark.parametrize("text, verdict", [
+    (r"5\%.", "VERIFIED"),
+    (r"5\,\%.", "VERIFIED"),     # a thin space before the sign: still a percentage, not the bare 5
+    (r"5~\%.", "VERIFIED"),
+    (r"5\;\%.", "VERIFIED"),
+    (r"0.05.", "VERIFIED"),      # an equivalent spelling
+    (r"\SI{5}{\percent}.", "VERIFIED"),
+    (r"6\,\%.", "REFUTED"),      # a false edit
+])
+def test_a_percentage_is_read_with_its_sign_whatever_the_space_before_it(tmp_path, text, verdict):
+    out = run_paper(tmp_path, PAPER % text, HEAD, PERCENT_CLAIMS)
+    assert out["r"].verdict.value == verdict, out["r"].outcome.why

@@ -250,7 +250,10 @@ def _number_after(doc, notation, at, where):
     hit, end, _ = number_after(doc, at, where)
     text = hit.group()
     line = doc.where.line_col(end + hit.start())[0]
-    return Located([notation.chain(text, f"{where}.at.number")], text, f"prose, line {line}", line)
+    from ..latex.printed import PERCENT_SPACE
+
+    read = PERCENT_SPACE.sub("", text)  # 5\,\% is read as 5\%: the space is typesetting
+    return Located([notation.chain(read, f"{where}.at.number")], text, f"prose, line {line}", line)
 
 
 def number_after(doc, at, where, what=""):

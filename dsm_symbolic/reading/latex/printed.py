@@ -42,10 +42,15 @@ _MACRO = re.compile(r"^\s*\\(?P<cmd>num|SI|qty)\s*\{(?P<num>[^{}]*(?:\{[^{}]*\}[
                     r"(?:\s*\{(?P<unit>[^{}]*)\})?\s*$")
 _UNIT_WORD = re.compile(r"\\([A-Za-z]+)|([A-Za-z]+)|(\S)")
 #: a number as it may stand inside math, for finding the printed digits of a value
-#: (a full stop ends a number when no digit or letter follows it: ``the amplitude is 0.012.``)
+#: (a full stop ends a number when no digit or letter follows it: ``the amplitude is 0.012.``),
+#: with its percent sign, also after a space (``5\,\%``, ``5~\%``): a percentage is never its bare number
 NUMBER_IN_TEXT = re.compile(r"(?<![\w.])(?:\\num\s*\{[^{}]*\}|\\(?:SI|qty)\s*\{[^{}]*\}\s*\{[^{}]*\}|" + r"[-+]?[0-9]+(?:(?:\.|\{,\})[0-9]+)?"
                             r"(?:\s*(?:[eE][-+]?[0-9]+(?!\w|\.\w)|(?:\\cdot|\\times)\s*10\s*\^\s*"
-                            r"(?:\{\s*[-+]?\s*[0-9]+\s*\}|[0-9])))?(?:\s*\\%)?)(?!\w|\.\w)")
+                            r"(?:\{\s*[-+]?\s*[0-9]+\s*\}|[0-9])))?(?:(?:\s|~|\\[,;:! ]|\\thinspace\b)*\\%)?)(?!\w|\.\w)")
+
+
+#: the space a paper sets before a percent sign (``5\,\%``, ``5~\%``): typesetting, dropped
+PERCENT_SPACE = re.compile(r"(?:\s|~|\\[,;:! ]|\\thinspace\b)+(?=\\%)")
 
 
 class PrintedNumber(str):
@@ -72,7 +77,7 @@ def read_printed(cell: str, *, source=None, label=None) -> PrintedNumber:
     """
     if not isinstance(cell, str):
         raise ParseError(f"table cell {cell!r} is not text", file=source, label=label)
-    text = cell.strip()
+    text = PERCENT_SPACE.sub("", cell.strip())
     if text.startswith("$") and text.endswith("$") and len(text) > 1:
         text = text[1:-1].strip()
     scale = 0
