@@ -99,12 +99,26 @@ def declared_symbol(ctx, name, where):
     return sym
 
 
+def _plainly_positive(e):
+    """Is ``e`` positive by its form alone: positive symbols and numbers, ``pi`` and ``E``, under
+    sums, products and powers (any exponent of a positive base)?  Sound and immediate, where
+    SymPy's ``is_positive`` may evaluate nested radicals numerically for minutes; ``False``
+    means only "not by its form"."""
+    if e.is_Symbol or e.is_Number or e in (sp.pi, sp.E):
+        return e.is_positive is True
+    if e.is_Add or e.is_Mul:
+        return all(_plainly_positive(x) for x in e.args)
+    if e.is_Pow:
+        return _plainly_positive(e.base) and e.exp.is_real is True
+    return False
+
+
 def squared_sides(st, A, printed=None):
     """An inequality between two sides with radicals that the prover leaves open, decided as
     the same inequality between their squares, or None.
 
-    Sound both ways: when SymPy's assumptions make both sides positive for every value the
-    declarations allow, ``a > b`` and ``a^2 > b^2`` hold at the same points (so do ``>=``,
+    Sound both ways: when both sides are positive by their form for every value the
+    declarations allow (:func:`_plainly_positive`), ``a > b`` and ``a^2 > b^2`` hold at the same points (so do ``>=``,
     ``<``, ``<=``); squaring clears the radicals a side shares with its own square
     (``\\sqrt{T\\varepsilon}``), so fewer variables reach the decision procedures."""
     from ...decision.exact.decide import holds
@@ -116,11 +130,11 @@ def squared_sides(st, A, printed=None):
     if type(printed) is not type(st):
         printed = None
     a, b = st.lhs, st.rhs
-    if a.is_positive is not True or b.is_positive is not True:
+    if not (_plainly_positive(a) and _plainly_positive(b)):
         return None
     if not any(p.exp.is_Rational and not p.exp.is_Integer for p in st.atoms(sp.Pow)):
         return None
-    sq = type(st)(sp.expand(a ** 2 - b ** 2), 0, evaluate=False)
+    sq = type(st)(a ** 2 - b ** 2, 0, evaluate=False)
     try:
         out = holds(sq, A)
     except ProverError:
