@@ -101,3 +101,13 @@ def test_a_statement_with_radicals_goes_to_the_prover_squared_first(tmp_path, mo
     assert str(out.verdict) == verdict and "squares of its sides" in out.outcome.method
     # what reached the prover is the squares' inequality: the radical sqrt(T e) is gone
     assert asked and not any(p.base == T * e and not p.exp.is_Integer for st in asked for p in st.atoms(sp.Pow))
+
+
+def test_positive_by_form_alone():
+    from dsm_symbolic.reading.claimsfile.compiled import _plainly_positive
+
+    x = sp.Symbol("x", real=True)
+    assert _plainly_positive(BIG) and _plainly_positive(SMALL) and _plainly_positive(sp.pi * a / 3)
+    assert not _plainly_positive(BIG - SMALL)       # positive or not, its form does not say
+    assert not _plainly_positive(x**2 + 1)          # x of either sign: not by form
+    assert not _plainly_positive(-a) and not _plainly_positive(sp.Integer(0))
