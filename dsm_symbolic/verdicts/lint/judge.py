@@ -475,6 +475,17 @@ def statement(stmt, parts, la_lb, ctx):
     if hard:
         return nc(hard)
     syms = stmt.free_symbols
+    facts = [f for f in ctx["facts"] if f.free_symbols <= syms]
+    if facts:
+        # under the paper's sign facts first: what they do not show, no wider domain shows
+        v2, method2, cex2 = _prove(stmt, facts)
+        if v2 == VERIFIED:
+            return Verdict(VERIFIED, "holds under the paper's sign facts "
+                           + ", ".join(sp.sstr(f) for f in facts), f"prover: {method2}")
+        if v2 == REFUTED:
+            at = ", ".join(f"{k} = {val}" for k, val in sorted((cex2 or {}).items()))
+            return nc(f"false for some real values within the paper's sign facts ({at}): it may hold "
+                      "under conditions lint cannot read")
     v, method, cex = _prove(stmt, [])
     if v == VERIFIED:
         return Verdict(VERIFIED, "holds for all real values" if syms else "true", f"prover: {method}")
@@ -482,12 +493,6 @@ def statement(stmt, parts, la_lb, ctx):
         if v == REFUTED and not soft:
             return Verdict(REFUTED, "false", f"prover: {method}")
         return nc(soft or f"the prover does not decide it ({method})")
-    facts = [f for f in ctx["facts"] if f.free_symbols <= syms]
-    if facts:
-        v2, method2, _ = _prove(stmt, facts)
-        if v2 == VERIFIED:
-            return Verdict(VERIFIED, "holds under the paper's sign facts "
-                           + ", ".join(sp.sstr(f) for f in facts), f"prover: {method2}")
     if v == REFUTED:
         at = ", ".join(f"{k} = {val}" for k, val in sorted((cex or {}).items()))
         return nc(f"false for some real values ({at}): it may hold under conditions lint cannot read")
