@@ -169,3 +169,32 @@ def test_a_wrong_step_after_a_defined_function_is_refuted(tmp_path):
     r = run_paper(tmp_path, wrong, FUNCTION_HEAD, claims)["wjw"]
     # the complex rational functions differ exactly (cancel of the difference is not 0), at step 2
     assert str(r.verdict) == "REFUTED" and r.outcome.extra["step"] == 2
+
+
+POWER_PAPER = r"""
+\documentclass{article}
+\begin{document}
+%s
+\begin{equation}
+  \frac{1}{1 + T^2(\omega\mu)^2} = \frac{1}{1 + T^2\omega^2\mu} \label{eq:pow}
+\end{equation}
+\end{document}
+"""
+POWER_HEAD = """
+[symbols]
+T = "positive"
+omega = "positive"
+mu = "positive"
+"""
+POWER_CLAIM = '[[claims]]\nid = "p"\nkind = "identity"\nat = "eq:pow"\nexpected = "%s"\nreason = "r"\n'
+
+
+@pytest.mark.parametrize("prose, verdict", [
+    ("The actuator's time constant is $T$.", "REFUTED"),      # T is a value: T^2 times (omega mu)^2
+    ("The filter $T(s) = 1/(s + 1)$ is applied.", "UNDECIDED"),  # the paper applies T: T^2(.) may be T(.)^2
+])
+def test_a_power_of_a_value_before_a_parenthesis_is_a_product(tmp_path, prose, verdict):
+    out = run_paper(tmp_path, POWER_PAPER % prose, POWER_HEAD, POWER_CLAIM % verdict)["p"]
+    assert str(out.verdict) == verdict, out.outcome.why
+    if verdict == "UNDECIDED":
+        assert "T^2(\\omega\\mu) is read as a product" in out.outcome.why

@@ -177,18 +177,37 @@ def both_ways(latex):
     return []
 
 
+_POWER = re.compile(r"^(?P<base>.*?)\s*\^\s*(?:\{\s*[1-9][0-9]*\s*\}|[1-9])\s*\($")
+
+
+def _power_of_a_value(app, paper):
+    """Is ``app`` (``name(content)``) a positive integer power of a name, ``T^2(...)``, that
+    the paper never applies to anything (no ``T(`` anywhere in it)?  Then it is the power of a
+    value times a parenthesis: a function's power applied (``f^2(x)``) needs a function the
+    paper writes as one."""
+    head = app[:app.index("(") + 1]
+    m = _POWER.match(head)
+    if m is None:
+        return False
+    base = m.group("base").strip()
+    return not re.search(r"(?<![\\A-Za-z])" + re.escape(base) + r"\s*(?:\\left\s*|\\bigl\s*|\\Bigl\s*)?\(",
+                         paper)
+
+
 def doubts(latex, ctx):
     """One line per unsettled reading of ``latex`` (the claim's printed LaTeX), or []."""
     if not latex:
         return []
     notes = []
     defined = frozenset(ctx.notation.functions) | ctx.notation.function_names
-    for app in applications(latex, defined=defined):
-        notes.append(f"{app} is read as a product; it may be a function applied to its argument "
-                     "(declare the function: define it by a transfer_function or describing_function "
-                     "claim with define = \"NAME\")")
-    notes += both_ways(latex)
     paper = getattr(ctx.doc, "clean", "") or ""
+    for app in applications(latex, defined=defined):
+        if _power_of_a_value(app, paper):
+            continue
+        notes.append(f"{app} is read as a product; it may be a function applied to its argument "
+                     "(a function: define it by a transfer_function or describing_function claim with "
+                     "define = \"NAME\"; a value: write the product with \\cdot)")
+    notes += both_ways(latex)
     for u in imaginary_letters(latex, paper, set(ctx.notation.symbols), ctx.spec.imaginary_unit):
         notes.append(f"{u} is read as the declared real symbol {u}, and the paper uses {u} as the "
                      f"imaginary unit (set [paper] imaginary_unit = \"{u}\" if it is)")
