@@ -330,9 +330,23 @@ class Notation:
             free = getattr(e, "free_symbols", set())
             for sym in free & set(self.lazy):
                 if sym not in self.derived:
-                    self.derived[sym] = self.lazy[sym]()
+                    self.derived[sym] = _lowest_terms(self.lazy[sym]())
             reps = {k: v for k, v in {**defs, **self.derived}.items() if k in free}
             if not reps:
                 return e
             e = e.xreplace(reps)
         raise ClaimsFileError(f"{where}: the definitions refer to each other in a cycle")
+
+
+def _lowest_terms(e):
+    """A derived quantity in lowest terms when it is a rational function of its symbols (a
+    claim that names it, an extremum or a monotone statement, then hands the prover the
+    rational function, not the unreduced form a derivation left); anything else as it is."""
+    from ...decision.exact import ratfunc
+
+    if not isinstance(e, sp.Expr) or e.is_number:
+        return e
+    try:
+        return ratfunc.cancel(e) if ratfunc.fraction_field_element(e) is not None else e
+    except (ZeroDivisionError, TypeError, ValueError):
+        return e
