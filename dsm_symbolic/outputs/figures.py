@@ -51,10 +51,20 @@ LOOK = {
 }
 MARK = {"static": "o", "dynamic": "s"}
 
-def pyplot():
+def quiet_agg():
+    """Matplotlib's Agg backend, without its font manager's warnings: a font family of the style
+    missing on this machine (STIX, Computer Modern) falls back to DejaVu, the figure is made all
+    the same, and a line per glyph family on standard error says nothing to the reader."""
+    import logging
+
     import matplotlib
 
     matplotlib.use("Agg", force=True)
+    logging.getLogger("matplotlib.font_manager").setLevel(logging.ERROR)
+
+
+def pyplot():
+    quiet_agg()
     import matplotlib.pyplot as plt
     from cycler import cycler
 

@@ -18,9 +18,9 @@ from ..loops import symbols as S
 
 def write_figure(model, result, path):
     """Write the figure of :func:`.analysis.analyze`'s ``result`` for ``model`` to ``path``."""
-    import matplotlib
+    from .figures import quiet_agg
 
-    matplotlib.use("Agg", force=True)
+    quiet_agg()
     import matplotlib.pyplot as plt
 
     from ..analysis.hb.core import _A, _W
