@@ -118,3 +118,22 @@ def test_the_unread_law_is_listed_once(tmp_path, second):
     law = _line((tmp_path / "paper.tex").read_text(), r"\label{eq:law}")
     listed = [line for line in text.splitlines() if line.startswith(f"#   {law}:")]
     assert len(listed) == 1, text
+
+
+_SECOND_ORDER = r"""\documentclass{article}
+\DeclareMathOperator{\sign}{sign}
+\begin{document}
+The mass $m\ddot x + c\dot x + k x = u_a$ is driven through the lag $T\dot u_a + u_a = u$ by the
+relay $u = -M\sign(x)$, with $m, c, k, T, M > 0$.
+\end{document}
+"""
+
+
+def test_a_relay_on_the_output_of_a_second_order_plant_is_drafted_as_a_loop(tmp_path):
+    # sigma = x of a plant with two states: a manifold c of one entry would not match the
+    # plant's realization (the model was taken out); the loop's transfer function with the relay is
+    tex = tmp_path / "paper.tex"
+    tex.write_text(_SECOND_ORDER)
+    doc = tomllib.loads(draft_file(tex).toml())
+    (model,) = doc["models"].values()
+    assert model["nonlinearity"]["kind"] == "relay" and "transfer_function" in model["loop"]

@@ -443,6 +443,11 @@ def _models(lp):
                       manifold=table, suffix=suffix, reaching=reaching)
             if table["kind"] == "dynamic":
                 m.form = "smc"
+            elif m.form == "smc" and _order(plant) > 1:
+                # sigma = x of a plant with more states than x: the manifold's c is over the
+                # model file's realization, which the draft cannot name; the relay on x through
+                # the loop's transfer function is the same loop
+                m.form = "loop"
             if m.form == "smc":
                 man = {k: v for k, v in table.items() if k != "state"}
                 m.smc = {"plant": _latex(plant) if lp.plant is not None else "\\frac{1}{s}", "actuator": lp.actuator_latex, "manifold": man, "K": gain}
@@ -475,6 +480,12 @@ def _laws(lp):
             continue
         laws.append(law)
     return laws
+
+
+def _order(tf):
+    """The number of states of a transfer function's realization (its denominator's degree)."""
+    den = sp.fraction(sp.cancel(tf))[1]
+    return sp.degree(den, S) if den.has(S) else 0
 
 
 def _form(lp, loop):
