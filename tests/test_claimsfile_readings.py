@@ -198,3 +198,11 @@ def test_a_power_of_a_value_before_a_parenthesis_is_a_product(tmp_path, prose, v
     assert str(out.verdict) == verdict, out.outcome.why
     if verdict == "UNDECIDED":
         assert "T^2(\\omega\\mu) is read as a product" in out.outcome.why
+
+
+def test_a_claim_without_a_section_takes_the_number_of_the_papers_section(tmp_path):
+    paper = POWER_PAPER.replace(r"\begin{document}", "\\begin{document}\n\\section{One}\ntext\n\\section{Two}")
+    out = run_paper(tmp_path, paper % "The time constant is $T$.", POWER_HEAD, POWER_CLAIM % "REFUTED")["p"]
+    assert out.claim.section == "2"
+    named = POWER_CLAIM % "REFUTED" + 'section = "II"\n'
+    assert run_paper(tmp_path, paper % "The time constant is $T$.", POWER_HEAD, named)["p"].claim.section == "II"

@@ -341,10 +341,11 @@ def _compile_claim(c, ctx, reg):
     cid, kind = c["id"], c["kind"]
     where = f"claim {cid}"
 
-    def add(id_, decide, statement, place, expected, reason, label=None):
+    def add(id_, decide, statement, place, expected, reason, label=None, line=None):
         if id_ in reg:
             raise ClaimsFileError(f"{where}: claim id {show(id_)} is given twice")
-        reg.add(Claim(id_, c.get("section", ""), place, c.get("statement", statement), Verdict(expected),
+        section = c.get("section") or _section_number(ctx.doc, line)
+        reg.add(Claim(id_, section, place, c.get("statement", statement), Verdict(expected),
                       reason or "as printed", decide, label, tuple(c["depends_on"]), kind,
                       uses_lazy=lambda: _uses(c, ctx, id_)))
 
@@ -388,7 +389,7 @@ def _compile_claim(c, ctx, reg):
             raise ClaimsFileError(f"{where}.define: {show(name)} is not declared in [symbols] "
                                   "(a function name, such as G, is for transfer and describing functions)")
     add(cid, compiled.decide, compiled.statement, c.get("where", loc.where), c["expected"],
-        c.get("reason", ""), label=cid)
+        c.get("reason", ""), label=cid, line=getattr(loc, "line", None))
 
 
 def run_check(tex, claims_path, args, refused_python=None):
@@ -414,6 +415,18 @@ def run_check(tex, claims_path, args, refused_python=None):
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = list(only)
     return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg, paper=tex)
+
+
+def _section_number(doc, line):
+    """The number of the ``\\section`` the paper's ``line`` stands in (``"2"``), or ``""``
+    before the first section or without a line (the claims file may name it: ``section``)."""
+    import re
+
+    if not line or doc is None:
+        return ""
+    text = "\n".join(doc.clean.split("\n")[:line])
+    n = len(re.findall(r"\\section\s*\{", text))
+    return str(n) if n else ""
 
 
 def _not_run(why, ctx):
