@@ -189,12 +189,14 @@ mu = "positive"
 POWER_CLAIM = '[[claims]]\nid = "p"\nkind = "identity"\nat = "eq:pow"\nexpected = "%s"\nreason = "r"\n'
 
 
-@pytest.mark.parametrize("prose, verdict", [
-    ("The actuator's time constant is $T$.", "REFUTED"),      # T is a value: T^2 times (omega mu)^2
-    ("The filter $T(s) = 1/(s + 1)$ is applied.", "UNDECIDED"),  # the paper applies T: T^2(.) may be T(.)^2
+@pytest.mark.parametrize("prose, right, verdict", [
+    ("The actuator's time constant is $T$.", r"\omega^2\mu", "REFUTED"),  # T^2 times (omega mu)^2
+    ("The actuator's time constant is $T$.", r"\omega^2\mu^2", "VERIFIED"),  # the true right side
+    ("The filter $T(s) = 1/(s + 1)$ is applied.", r"\omega^2\mu", "UNDECIDED"),  # T^2(.) may be T(.)^2
 ])
-def test_a_power_of_a_value_before_a_parenthesis_is_a_product(tmp_path, prose, verdict):
-    out = run_paper(tmp_path, POWER_PAPER % prose, POWER_HEAD, POWER_CLAIM % verdict)["p"]
+def test_a_power_of_a_value_before_a_parenthesis_is_a_product(tmp_path, prose, right, verdict):
+    paper = (POWER_PAPER % prose).replace(r"T^2\omega^2\mu}", "T^2" + right + "}")
+    out = run_paper(tmp_path, paper, POWER_HEAD, POWER_CLAIM % verdict)["p"]
     assert str(out.verdict) == verdict, out.outcome.why
     if verdict == "UNDECIDED":
         assert "T^2(\\omega\\mu) is read as a product" in out.outcome.why

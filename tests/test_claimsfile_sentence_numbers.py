@@ -45,13 +45,7 @@ def test_numbers_in_text(text, numbers):
     assert [m.group() for m in NUMBER_IN_TEXT.finditer(text)] == numbers
 
 
-PERCENT_CLAIMS = r"""
-[[claims]]
-id = "r"
-kind = "value"
-at = { sentence = "The ratio of the two gains is", number = 1 }
-exact = '\frac{1}{20}'
-"""
+PERCENT_CLAIMS = CLAIMS.replace(r"\frac{1}{3}", r"\frac{1}{20}")
 
 
 @pytest.mark.parametrize("text, verdict", [
@@ -61,6 +55,8 @@ exact = '\frac{1}{20}'
     (r"5\;\%.", "VERIFIED"),
     (r"0.05.", "VERIFIED"),      # an equivalent spelling
     (r"\SI{5}{\percent}.", "VERIFIED"),
+    (r"\num{5}\%.", "VERIFIED"),   # siunitx's number with the sign after it: a percentage too
+    (r"\num{5}\,\%.", "VERIFIED"),
     (r"6\,\%.", "REFUTED"),      # a false edit
 ])
 def test_a_percentage_is_read_with_its_sign_whatever_the_space_before_it(tmp_path, text, verdict):

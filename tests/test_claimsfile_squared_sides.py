@@ -81,6 +81,7 @@ b = "positive"
 
 
 @pytest.mark.parametrize("printed, verdict", [(r"\frac{1}{\sqrt{T e}}", "VERIFIED"),
+                                              (r"\frac{1}{\sqrt{e}\sqrt{T}}", "VERIFIED"),  # the same side
                                               (r"\frac{2}{\sqrt{T e}}", "REFUTED")])
 def test_a_statement_with_radicals_goes_to_the_prover_squared_first(tmp_path, monkeypatch, printed, verdict):
     """The squares first: the decision procedures never see the radical the squares clear (QEPCAD

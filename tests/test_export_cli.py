@@ -64,6 +64,21 @@ def test_a_missing_results_file_is_a_one_line_error_with_exit_code_2(tmp_path, c
     assert err.startswith("dsm report: error: ") and "nope.json" in err and err.count("\n") == 1
 
 
+@pytest.mark.parametrize("option, content", [("--table", "{not json"), ("--explain", "[1, 2"),
+                                             ("--results", "{\"claims\": ")])
+def test_a_json_option_whose_file_is_not_json_is_a_one_line_error(tmp_path, results_file, capsys,
+                                                                  option, content):
+    bad = tmp_path / "bad.json"
+    bad.write_text(content)
+    args = {"--results": str(results_file), option: str(bad)}
+    argv = ["report", "--out", str(tmp_path / "r.html"), "--no-figures"]
+    for k, v in args.items():
+        argv += [k, v]
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"dsm report: error: {option} {bad}: not JSON (") and err.count("\n") == 1
+
+
 def test_dsm_report_writes_html_and_markdown(tmp_path, results_file, capsys):
     out = tmp_path / "r" / "report.html"
     assert cli.main(["report", "--results", str(results_file), "--out", str(out), "--no-figures", "--no-table", "--json"]) == 0

@@ -110,29 +110,16 @@ def _figures(args, paper, out):
     return report_figures(paper, fig_dir, points=args.points, progress=progress)
 
 
-def _json_file(path, what):
-    """The JSON of ``path`` (``what`` names the option), or a one-line error."""
-    from ..errors import DsmError
-
-    p = Path(path)
-    if not p.exists():
-        raise DsmError(f"{p}: no such {what} file")
-    try:
-        return json.loads(p.read_text())
-    except json.JSONDecodeError as exc:
-        raise DsmError(f"{p}: not JSON ({exc.msg} at line {exc.lineno})") from None
-
-
 def _explain(args):
     """The hypotheses of ``--explain FILE`` (``None`` when the file is absent)."""
     from ..errors import DsmError
 
+    from ..outputs.source import read_json
+
     if not (args.explain and Path(args.explain).exists()):
         return None
-    try:
-        explain = json.loads(Path(args.explain).read_text()).get("explain")
-    except (json.JSONDecodeError, AttributeError) as exc:
-        raise DsmError(f"{args.explain}: not the JSON of dsm explain ({exc})") from None
+    doc = read_json(args.explain, "--explain")
+    explain = doc.get("explain") if isinstance(doc, dict) else None
     if not (isinstance(explain, dict) and all(isinstance(v, dict) and isinstance(v.get("hypotheses"), list)
                                               for v in explain.values())):
         raise DsmError(f"{args.explain}: not the JSON of dsm explain (no 'explain' map of cells)")
@@ -143,17 +130,18 @@ def _tables(args, paper, entries):
     """``(table, layout, table_html, sections)`` of the report: ``--table FILE`` or the
     client's computed table, and the paper's tables recomputed from the run's entries."""
     from ..outputs.check_report import table_layout
+    from ..outputs.source import read_json
 
     client = paper.client
     if paper.via_client:
         layout = client.table_layout() if client.table_layout else None
-        table = None if args.no_table else (_json_file(args.table, "table") if args.table else
+        table = None if args.no_table else (read_json(args.table, "--table") if args.table else
                                             client.table_data() if client.table_data else None)
         return table, layout, client.table_html, []
     from ..outputs.paper_table import from_entries, with_numbers
     from ..outputs.report_paper import tables_html, tables_markdown
 
-    table = _json_file(args.table, "table") if args.table and not args.no_table else None
+    table = read_json(args.table, "--table") if args.table and not args.no_table else None
     doc = None if args.no_table else with_numbers(from_entries(paper.tex, paper.claims, paper.spec, entries),
                                                   paper.compiled()[1], paper.spec)
     sections = [] if doc is None else [(tables_html(doc), tables_markdown(doc))]

@@ -273,16 +273,23 @@ def entries_from_json(doc):
     return out
 
 
+def read_json(path, option, hint=""):
+    """The JSON of the file ``path`` that ``option`` names, or a one-line error naming both for
+    a missing file or one that is not JSON (``hint``: how to make one)."""
+    p = Path(path)
+    if not p.is_file():
+        raise DsmError(f"{option} {p}: no such file{hint}")
+    try:
+        return json.loads(p.read_text())
+    except json.JSONDecodeError as exc:
+        raise DsmError(f"{option} {p}: not JSON ({exc.msg} at line {exc.lineno})") from None
+
+
 def read_results(path):
     """The JSON of a run (``dsm check PAPER --out FILE``) as a dict; a one-line error for a
     missing file or one that is not such JSON."""
     p = Path(path)
-    if not p.is_file():
-        raise DsmError(f"--results {p}: no such results file (write one with dsm check PAPER --out FILE)")
-    try:
-        doc = json.loads(p.read_text())
-    except json.JSONDecodeError as exc:
-        raise DsmError(f"--results {p}: not JSON ({exc.msg} at line {exc.lineno})") from None
+    doc = read_json(p, "--results", " (write one with dsm check PAPER --out FILE)")
     if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
         raise DsmError(f"--results {p}: no 'claims' list (not the JSON of dsm check)")
     return doc

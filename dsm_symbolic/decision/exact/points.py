@@ -76,15 +76,17 @@ def _in_domain(point, assumptions):
     return _fits(point) and all(_certainly_holds(a, point) for a in assumptions)
 
 
-def rational_points(syms, tries, seed=20261212):
+def rational_points(syms, tries, seed=20261212, magnitudes=None):
     """``tries`` points ``{symbol: rational}`` of a fixed pseudo-random sequence (seeded, so
     runs repeat): small rationals, distinct per variable so that swapped variables are told
-    apart, of the declared sign (a symbol of unknown sign gets either)."""
+    apart, of the declared sign (a symbol of unknown sign gets either); ``magnitudes``: the
+    absolute values to draw from instead."""
     rng = random.Random(seed)
     for _ in range(tries):
         point = {}
         for sym in syms:
-            v = sp.Rational(rng.randint(1, 60), rng.choice((1, 2, 3, 5, 7, 11, 13)))
+            v = (rng.choice(magnitudes) if magnitudes else
+                 sp.Rational(rng.randint(1, 60), rng.choice((1, 2, 3, 5, 7, 11, 13))))
             if sym.is_negative or (not sym.is_positive and rng.random() < 0.5):
                 v = -v
             point[sym] = v

@@ -102,19 +102,12 @@ def _signs_seen(c, assumptions, tries=64):
     domain (each value of its symbol's declared sign, every assumption holding there): a sign
     seen at such a point shows that the opposite strict sign does not hold everywhere, so the
     prover need not be asked it.  The points are a fixed pseudo-random sequence (runs repeat)."""
-    import random
-
-    from .points import _in_domain
+    from .points import _in_domain, rational_points
 
     parts = [p for a in assumptions for p in (a.args if isinstance(a, sp.And) else (a,))]
     syms = sorted(c.free_symbols.union(*(p.free_symbols for p in parts)), key=sp.default_sort_key)
-    rng = random.Random(20261225)
     seen = set()
-    for _ in range(tries):
-        point = {}
-        for sym in syms:
-            v = rng.choice(_MAGNITUDES)
-            point[sym] = -v if sym.is_negative or (not sym.is_positive and rng.random() < 0.5) else v
+    for point in rational_points(syms, tries, seed=20261225, magnitudes=_MAGNITUDES):
         if not _in_domain(point, parts):
             continue
         v = c.xreplace(point)

@@ -47,6 +47,22 @@ class ClaimsContext:
     def paper_latex(self, label):
         return self.latex.get(label)
 
+    def section_at(self, line):
+        """The number of the ``\\section`` the paper's ``line`` stands in (``"2"``), or ``""``
+        before the first section or without a line (the claims file may name it: ``section``);
+        the sections' lines are found once."""
+        import bisect
+        import re
+
+        if not line or self.doc is None:
+            return ""
+        if not hasattr(self, "_section_lines"):
+            clean = self.doc.clean
+            self._section_lines = [clean.count("\n", 0, m.start()) + 1
+                                   for m in re.finditer(r"\\section\s*\{", clean)]
+        n = bisect.bisect_right(self._section_lines, line)
+        return str(n) if n else ""
+
     def source_file(self, claim=None):
         """The LaTeX file every claim of the file is read from."""
         return None if self.tex is None else str(self.tex)
@@ -344,7 +360,7 @@ def _compile_claim(c, ctx, reg):
     def add(id_, decide, statement, place, expected, reason, label=None, line=None):
         if id_ in reg:
             raise ClaimsFileError(f"{where}: claim id {show(id_)} is given twice")
-        section = c.get("section") or _section_number(ctx.doc, line)
+        section = c.get("section") or ctx.section_at(line)
         reg.add(Claim(id_, section, place, c.get("statement", statement), Verdict(expected),
                       reason or "as printed", decide, label, tuple(c["depends_on"]), kind,
                       uses_lazy=lambda: _uses(c, ctx, id_)))
@@ -415,18 +431,6 @@ def run_check(tex, claims_path, args, refused_python=None):
             raise DsmError(f"unknown claim id {unknown[0]!r}")
         ids = list(only)
     return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg, paper=tex)
-
-
-def _section_number(doc, line):
-    """The number of the ``\\section`` the paper's ``line`` stands in (``"2"``), or ``""``
-    before the first section or without a line (the claims file may name it: ``section``)."""
-    import re
-
-    if not line or doc is None:
-        return ""
-    text = "\n".join(doc.clean.split("\n")[:line])
-    n = len(re.findall(r"\\section\s*\{", text))
-    return str(n) if n else ""
 
 
 def _not_run(why, ctx):

@@ -37,6 +37,7 @@ from fractions import Fraction
 import sympy as sp
 
 from ...errors import ParseError
+from ..latex.printed import PERCENT_GAP
 from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
 from . import loops as L
 from .compiled import Compiled
@@ -47,9 +48,9 @@ RELATIONS = {"less": "less than", "at_most": "at most"}
 #: how many times the stated error bound of a floating-point value is taken
 MARGIN = 10
 
-#: what may stand between a printed number and the percent sign that makes it a percentage
-_PERCENT_AFTER = re.compile(r"(?:\s|~|\\[,;: ]|\\thinspace(?![A-Za-z]))*"
-                            r"(?:\\%|\\(?:text)?percent(?![A-Za-z])|per\s?cent(?![A-Za-z]))")
+#: what may follow a printed number and make it a percentage: ``\%`` (after ``\num{5}``, whose
+#: match stops at the brace), ``\percent`` or the word
+_PERCENT_AFTER = re.compile(PERCENT_GAP + r"*(?:\\%|\\(?:text)?percent(?![A-Za-z])|per\s?cent(?![A-Za-z]))")
 #: a bare ``%`` after the number in the file as written (a comment to LaTeX)
 _RAW_PERCENT = re.compile(r"[ \t~]*(?<!\\)%")
 

@@ -250,9 +250,12 @@ def _number_after(doc, notation, at, where):
     hit, end, _ = number_after(doc, at, where)
     text = hit.group()
     line = doc.where.line_col(end + hit.start())[0]
-    from ..latex.printed import PERCENT_SPACE
+    from ..latex.printed import read_printed
 
-    read = PERCENT_SPACE.sub("", text)  # 5\,\% is read as 5\%: the space is typesetting
+    try:  # the number as printed, read once: 5\,\%, \num{5}\%, \SI{5}{\percent} are 5e-2
+        read = str(read_printed(text))
+    except ParseError:
+        read = text
     return Located([notation.chain(read, f"{where}.at.number")], text, f"prose, line {line}", line)
 
 

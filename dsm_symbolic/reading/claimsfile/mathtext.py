@@ -347,6 +347,7 @@ def _lowest_terms(e):
     if not isinstance(e, sp.Expr) or e.is_number:
         return e
     try:
-        return ratfunc.cancel(e) if ratfunc.fraction_field_element(e) is not None else e
+        el = ratfunc.fraction_field_element(e)
     except (ZeroDivisionError, TypeError, ValueError):
         return e
+    return e if el is None else ratfunc.to_expr(el)

@@ -41,16 +41,18 @@ _NUMBER = re.compile(r"^\s*" + _MANTISSA + _EXPONENT + r"\s*(?P<pct>\\%)?\s*$")
 _MACRO = re.compile(r"^\s*\\(?P<cmd>num|SI|qty)\s*\{(?P<num>[^{}]*(?:\{[^{}]*\}[^{}]*)*)\}"
                     r"(?:\s*\{(?P<unit>[^{}]*)\})?\s*$")
 _UNIT_WORD = re.compile(r"\\([A-Za-z]+)|([A-Za-z]+)|(\S)")
+#: the space a paper may set between a number and its percent sign (``5\,\%``, ``5~\%``)
+PERCENT_GAP = r"(?:\s|~|\\[,;:! ]|\\thinspace(?![A-Za-z]))"
 #: a number as it may stand inside math, for finding the printed digits of a value
 #: (a full stop ends a number when no digit or letter follows it: ``the amplitude is 0.012.``),
 #: with its percent sign, also after a space (``5\,\%``, ``5~\%``): a percentage is never its bare number
-NUMBER_IN_TEXT = re.compile(r"(?<![\w.])(?:\\num\s*\{[^{}]*\}|\\(?:SI|qty)\s*\{[^{}]*\}\s*\{[^{}]*\}|" + r"[-+]?[0-9]+(?:(?:\.|\{,\})[0-9]+)?"
+NUMBER_IN_TEXT = re.compile(r"(?<![\w.])(?:\\num\s*\{[^{}]*\}(?:" + PERCENT_GAP + r"*\\%)?|\\(?:SI|qty)\s*\{[^{}]*\}\s*\{[^{}]*\}|" + r"[-+]?[0-9]+(?:(?:\.|\{,\})[0-9]+)?"
                             r"(?:\s*(?:[eE][-+]?[0-9]+(?!\w|\.\w)|(?:\\cdot|\\times)\s*10\s*\^\s*"
-                            r"(?:\{\s*[-+]?\s*[0-9]+\s*\}|[0-9])))?(?:(?:\s|~|\\[,;:! ]|\\thinspace\b)*\\%)?)(?!\w|\.\w)")
+                            r"(?:\{\s*[-+]?\s*[0-9]+\s*\}|[0-9])))?(?:" + PERCENT_GAP + r"*\\%)?)(?!\w|\.\w)")
 
 
-#: the space a paper sets before a percent sign (``5\,\%``, ``5~\%``): typesetting, dropped
-PERCENT_SPACE = re.compile(r"(?:\s|~|\\[,;:! ]|\\thinspace\b)+(?=\\%)")
+#: that space before ``\%``: typesetting, dropped where a number is read
+PERCENT_SPACE = re.compile(PERCENT_GAP + r"+(?=\\%)")
 
 
 class PrintedNumber(str):
@@ -82,6 +84,12 @@ def read_printed(cell: str, *, source=None, label=None) -> PrintedNumber:
         text = text[1:-1].strip()
     scale = 0
     m = _MACRO.match(text)
+    if m is None and text.endswith("\\%"):  # \num{5}\%: a percentage
+        m = _MACRO.match(text[:-2])
+        if m is not None and m.group("cmd") == "num" and m.group("unit") is None:
+            scale = -2
+        else:
+            m = None
     if m is not None:
         if m.group("unit") is not None and m.group("cmd") == "num":
             raise _refuse(cell, "\\num takes one argument", source, label)
