@@ -223,3 +223,24 @@ def test_the_first_paper_keeps_its_figures_and_its_models_get_the_generic_ones(t
     (p,) = num["intersections"]
     assert num["convention"] == "switch" and p["re"] > 0 and p["hb_residual"] < 1e-9
     assert p["locus_re"] == pytest.approx(math.pi * p["amplitude"] / 4, rel=1e-9)
+
+
+def test_the_nyquist_curve_is_named_as_the_paper_names_the_loop():
+    """The servo paper calls its loop W (a transfer_function claim on the model defines it from
+    the feedback input): the legend says W(j omega); a model no claim names keeps P(j omega)."""
+    from dsm_symbolic.outputs import loop_figures as LF
+    from dsm_symbolic.outputs import paper_figures as PF
+    from dsm_symbolic.outputs.paper import Paper
+
+    root = THIRD.parent.parent / "servo_relay"
+    paper = Paper(root / "paper.tex", root / "claims.toml")
+    assert PF.loop_function(paper.spec, "relay", "feedback") == "W"
+    assert PF.loop_function(paper.spec, "relay", "switch") is None  # W is the feedback form
+    reg, _ = PF.figures(paper, models=["relay"], orbits=False)
+    data = reg["fig:nyquist-relay"][0]()
+    assert data["head"] == "W"
+    fig, _ = LF.nyquist_figure(data)
+    labels = fig.axes[0].get_legend_handles_labels()[1]
+    assert labels[0] == r"$W(j\omega)$"
+    fig, _ = LF.nyquist_figure({**data, "head": None})
+    assert fig.axes[0].get_legend_handles_labels()[1][0] == r"$P(j\omega)$"

@@ -40,7 +40,7 @@ def nyquist_figure(data):
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(WIDTH, 2.8))
     feedback = data["convention"] == "feedback"
-    head = "P" if feedback else "G_{sw}"
+    head = data.get("head") or ("P" if feedback else "G_{sw}")  # the paper's name, if it gives one
     ax.axhline(0, color="0.6", lw=0.5)
     ax.axvline(0, color="0.6", lw=0.5)
     c = data["curve"]

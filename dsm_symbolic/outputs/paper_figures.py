@@ -47,6 +47,17 @@ def convention(spec, name):
     return "feedback"
 
 
+def loop_function(spec, name, conv):
+    """The name the paper gives the curve a Nyquist plot of model ``name`` draws in convention
+    ``conv``: the function a ``transfer_function`` claim on the model ``define``s from the same
+    input (``feedback``: ``P = -G_sw``; ``switch``: ``G_sw``) to ``sigma``; None if none does."""
+    for c in spec.claims:
+        if (c.get("kind") == "transfer_function" and c.get("model") == name and c.get("define")
+                and c.get("input", "switch") == conv and c.get("output", "sigma") == "sigma"):
+            return c["define"]
+    return None
+
+
 def principal(sols):
     """The HB solution a figure follows: the one stable solution, else the only one."""
     stable = [s for s in sols if s.get("stable")]
@@ -365,7 +376,10 @@ def figures(paper, models=None, declared=None, points=25, orbits=True):
         return paper_latex(ctx.notation.symbols.get(param, sp.Symbol(param)), names)
 
     for name, pm in paper.models(models).items():
-        reg[f"fig:nyquist-{name}"] = (lambda pm=pm: nyquist(pm, paper.spec), LF.nyquist_figure,
+        head = loop_function(paper.spec, name, convention(paper.spec, name))
+        head = names.get(head, head) if head else None
+        reg[f"fig:nyquist-{name}"] = (lambda pm=pm, head=head: {**nyquist(pm, paper.spec), "head": head},
+                                      LF.nyquist_figure,
                                       LF.nyquist_numbers, f"Nyquist plot and HB, model {name}")
         ranges = swept_parameters(paper.spec, ctx, name, declared)
         if ranges and not L.hb_numeric(pm) and not declared:

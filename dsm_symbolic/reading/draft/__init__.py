@@ -117,7 +117,7 @@ def _symbols(sc, d, found):
             why = f"a parameter of the switch ({switch[name]}), positive by its kind"
         elif name not in sc.assume and name in lag and sc.stated(name) and all(v.value > 0 for v in sc.stated(name)):
             spec["assume"] = "positive"
-            why = "a parameter of the actuator, positive in every value the paper gives it (no condition stated: check)"
+            why = "a parameter of the loop (plant or actuator), positive in every value the paper gives it (no condition stated: check)"
         v = sc.example(name) if name not in claimed and name not in derived else None
         row = _table_value(d, name) if v is None and name not in claimed and name not in derived else None
         if name in derived and name not in claimed and sc.example(name) is not None:
