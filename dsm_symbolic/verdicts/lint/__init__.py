@@ -31,6 +31,7 @@ from ...reading.latex.tables import CONNECTIVES
 from . import contradicts as CT
 from . import functions as F
 from . import judge as J
+from . import limits as LM
 from . import premises as PR
 from . import reader as R
 from . import results as RS
@@ -130,7 +131,8 @@ def lint_file(path) -> LintReport:
     return LintReport(
         file=paper.file, steps=steps,
         definitions=[d.describe() for d in made],
-        facts=[sp.sstr(f) for f in paper.facts], macros=paper.macros.describe())
+        facts=[sp.sstr(f) + (f" ({paper.fact_notes[f]})" if f in paper.fact_notes else "") for f in paper.facts],
+        macros=paper.macros.describe())
 
 
 def _restatements(item, got, store, signs, functions):
@@ -446,7 +448,8 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
     elif lim:
         lctx = dict(ctx, derivation=False, known={}, constant_side=False)
         v = J.nc(J.paren_problem(la + " ; " + lb, ctx["functions"], ctx["applied"])[0]) if ctx["blocked"] else \
-            _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx)
+            LM.limit_relation(a_raw, b_raw, ch, k, la, lb, lctx, _BUILD,
+                                 (lambda e: _subs(e, defs)) if defs else None)
     else:
         a, b = _subs(a_raw, defs), _subs(b_raw, defs)
         s0, s1 = _segment_of(segs, k)
@@ -474,7 +477,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
 
                 v = checked(v, la, lb, a_raw, b_raw, lambda e: _subs(e, defs))
             v = RS.retry(v, lambda x, y: J.equality(a_raw, b_raw, x, y, la, lb, dict(sctx, known={})),
-                         a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs))
+                         a_raw, b_raw, RS.under_limit(ctx["stated"], ch), lambda e: _subs(e, defs))
         else:
             build = _BUILD[rel]
             v = _decide_statement(lambda ps: build(ps[0], ps[1], evaluate=False), (a_raw, b_raw),
@@ -482,7 +485,7 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
             used = [] if v.method.endswith(":raw") else used
             v.method = v.method.removesuffix(":raw")
             v = RS.retry(v, lambda x, y: J.statement(build(x, y, evaluate=False), (x, y), la + " ; " + lb,
-                                                     dict(sctx, facts=_facts_on(ctx["all_facts"], (x, y)))),
+                                                     dict(sctx, facts=LM.facts_on(ctx["all_facts"], (x, y)))),
                          a_raw, b_raw, ctx["stated"], lambda e: _subs(e, defs), refute=False)
     v = _parts_read_real(v, la + " " + lb)
     sides = (_subs(a_raw, defs), _subs(b_raw, defs)) if rel == "=" and not lim else None
@@ -518,29 +521,6 @@ def _parts_read_real(v, latex):
     return v
 
 
-def _limit(a_raw, b_raw, ch, k, la, lb, defs, lctx):
-    """A step with a limit: evaluated in the printed names (the limit variable may be a defined
-    name), then with the definitions substituted."""
-    rel = ch.relations[k]
-
-    def decide(x, y):
-        return J.equality(x, y, x, y, la, lb, lctx) if rel == "=" else J.nc("an inequality of limits")
-
-    signs = J.signed_names(None, lctx)
-    v = RS.limit_step(a_raw, b_raw, ch, k, decide, lctx["stated"], lambda e: e, signs)
-    if v.verdict != VERIFIED and defs:
-        w = RS.limit_step(_subs(a_raw, defs), _subs(b_raw, defs), ch, k, decide, lctx["stated"],
-                          lambda e: _subs(e, defs), signs)
-        v = w if w.verdict == VERIFIED else v
-    return v
-
-
-def _facts_on(by_name, exprs):
-    """The paper's sign facts on the names of ``exprs`` (after a result brought new names in)."""
-    names = set().union(*[e.free_symbols for e in exprs if isinstance(e, sp.Basic)])
-    return list(dict.fromkeys(f for n in sorted(names, key=lambda s: s.name) for f in by_name.get(n, ())))
-
-
 def _formula(ch, seg):
     """(relations, LaTeX, parts, problem) of the formula on parts seg[0]..seg[1]."""
     a, b = seg
@@ -554,7 +534,7 @@ def _formula(ch, seg):
     if not rels:
         return rels, text, parts, "a side of the connective has no relation"
     if any(j in ch.part_limits for j in range(a, b + 1)):
-        return rels, text, parts, "a limit (lint does not evaluate limits)"
+        return rels, text, parts, LM.LIMIT_PROBLEM
     bad = [r for r in rels if r not in _BUILD]
     if bad:
         return rels, text, parts, _NOT_READ.get(bad[0], f"the relation {bad[0]}")
@@ -573,6 +553,12 @@ def _connective(ch, k, segs, defs, ctx, base):
     rr, tr, pr, wr = _formula(ch, right)
     step = dict(base, latex=f"{tl} {rel} {tr}", relation=rel)
     used = _used(pl + pr, defs)
+    limited = None
+    if (wl or wr) in (LM.LIMIT_PROBLEM,) and not (wl and wl != LM.LIMIT_PROBLEM) and not (wr and wr != LM.LIMIT_PROBLEM):
+        limited = LM.limit_parts(ch, left[0], right[1], ctx)
+        if limited is not None:
+            wl = wr = ""
+            (pl, pr), lim_used = (limited[0][:len(pl)], limited[0][len(pl):]), limited[1]
     if rel in _NOT_READ:
         v = J.nc(_NOT_READ[rel])
     elif wl or wr:
@@ -587,9 +573,18 @@ def _connective(ch, k, segs, defs, ctx, base):
             return join(_conj(rl, list(ps[:n])), _conj(rr, list(ps[n:])))
 
         raw = pl + pr
+        if limited is not None:  # the results brought names in: their sign facts too
+            ctx = dict(ctx, facts=list(dict.fromkeys(list(ctx["facts"]) + LM.facts_on(ctx["all_facts"], raw))))
         v = _decide_statement(make, raw, [_subs(p, defs) for p in raw], tl + " ; " + tr, ctx)
         if v.method.endswith(":raw"):
             used = []
             v.method = v.method.removesuffix(":raw")
+        if limited is not None:  # the limits taken by substitution: verified, never refuted
+            if v.verdict != VERIFIED:
+                v = J.nc(f"a limit: at the limit values, {v.reason}")
+            else:
+                v.reason += "; the limits at their values" + (
+                    f", following from the paper's {'; '.join(lim_used)}" if lim_used else "")
+                v.method += "; limit by substitution"
     return Step(**step, verdict=v.verdict, reason=v.reason, method=v.method,
                 counterexample=v.counterexample, definitions=used)

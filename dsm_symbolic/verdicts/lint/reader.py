@@ -115,6 +115,7 @@ class Item:
     posing: bool = False      # right after a defining word ("with $a > b$"): a condition posed
     extremum: bool = False    # where the prose says an extremum is attained ("is largest when")
     restating: bool = False   # the prose announces another form of the same ("which, expanded, reads")
+    stance: str = ""          # assumed, required, zeroed or chosen by the sentence before it (:func:`.roles.stance`)
 
 
 @dataclass
@@ -143,6 +144,7 @@ class Paper:
     vectors: set = field(default_factory=set)         # names stated in R^n, R^{n x m}, C^n
     function_names: set = field(default_factory=set)  # bases read as functions (``W`` of ``W(s) = ...``)
     imag: str | None = None                           # the letter the paper uses as the imaginary unit
+    fact_notes: dict = field(default_factory=dict)    # a fact read from words -> where ("a time constant, line 9")
 
 
 def _strip_error(exc):
@@ -301,7 +303,7 @@ def read_paper(path) -> Paper:
                      derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
                      posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
                      posing=_posing(prose), extremum=RL.extremum(prose), restating=bool(RL.RESTATING.search(prose)),
-                     table=any(a <= off < b for a, b in tables))
+                     stance=RL.stance(prose), table=any(a <= off < b for a, b in tables))
         try:
             latex = M.expand(text, state)
         except M.NotationError as exc:
@@ -343,6 +345,7 @@ def read_paper(path) -> Paper:
             facts = _sign_facts(chain) if kind == "inline" else []
             paper.facts.extend(facts)
             item.fact = bool(facts)
+    paper.facts.extend(_named_facts(paper, clean, doc, notation))
     paper.facts = _consistent(paper.facts)
     paper.real |= {s for f in paper.facts if not isinstance(f, sp.Ne) for s in f.free_symbols}
     return paper
@@ -454,6 +457,24 @@ def _sign_facts(chain):
         return []
     build = {"<": sp.Lt, ">": sp.Gt, "\\le": sp.Le, "\\ge": sp.Ge, "\\neq": sp.Ne}
     return [build[r](a, b) for r, a, b in zip(chain.relations, parts, parts[1:])]
+
+
+def _named_facts(paper, clean, doc, notation):
+    """``name > 0`` for each name the prose calls a time constant, a delay, a mass ...
+    (:func:`~dsm_symbolic.verdicts.lint.scope.positive_by_name`), noted in ``paper.fact_notes``."""
+    out = []
+    for math, noun, off in S.positive_by_name(clean):
+        try:
+            ch = parse_chain(math, symbols=notation)
+        except ParseError:
+            continue
+        if ch.relations or len(ch.parts) != 1 or not isinstance(ch.parts[0], sp.Symbol):
+            continue
+        fact = sp.Gt(ch.parts[0], 0)
+        if fact not in paper.fact_notes:
+            paper.fact_notes[fact] = f"a {noun}, line {doc.where.line_col(off)[0]}"
+            out.append(fact)
+    return out
 
 
 def _consistent(facts):

@@ -34,6 +34,8 @@ def record(results, step, item, refuted=False):
     ch = item.chain
     if step.method == "extremum condition":
         return  # ("largest when $x = y$": where an extremum is, not a value of x)
+    if ch is not None and not refuted and step.role != "assumption":
+        _record_solved_limits(results, ch, item)
     if ch is not None and step.method == "definition" and ch.relations[0] == "=":
         value = ch.parts[1]
         if isinstance(value, sp.Expr) and value.is_number and not value.is_Rational:
@@ -42,6 +44,15 @@ def record(results, step, item, refuted=False):
         return
     if step.role == "definition" and step.sides is None:
         return  # (the first equation of a name is a result only where it cannot be misread)
+    if ch is not None and ch.part_limits and set(ch.part_limits) == {0} and step.relation == "=" \
+            and step.role != "assumption" and step.verdict != "REFUTED" and not refuted \
+            and all(r == "=" for r in ch.relations):
+        # lim_{P} X = e_1 = ... = e_n: the limit of X in the process P is e_n (a later lim_{P} X)
+        name, value = ch.parts[0], ch.parts[-1]
+        if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
+                and name not in value.free_symbols:
+            results.setdefault(limit_key(name, ch.part_limits[0]), []).append((value, item.line, step.latex))
+        return
     if ch is None or step.role == "assumption" or step.relation != "=" or step.verdict == "REFUTED" or refuted \
             or any(r != "=" for r in ch.relations) or ch.part_limits:
         return
@@ -49,6 +60,49 @@ def record(results, step, item, refuted=False):
     if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
             and name not in value.free_symbols:
         results.setdefault(name, []).append((value, item.line, step.latex))
+
+
+def _record_solved_limits(results, ch, item):
+    r"""``... \Rightarrow \lim_P X = e_1 = ... = e_n``: a limit the chain solves for after an
+    implication or equivalence (none of its steps refuted) is a result ``lim_P X = e_n``."""
+    from ...reading.latex.tables import CONNECTIVES
+
+    cuts = [k for k, r in enumerate(ch.relations) if r in CONNECTIVES]
+    for c, k in enumerate(cuts):
+        first, last = k + 1, (cuts[c + 1] if c + 1 < len(cuts) else len(ch.relations))
+        rels = ch.relations[first:last]
+        lims = ch.part_limits.get(first)
+        if not rels or any(r != "=" for r in rels) or not lims \
+                or any(j in ch.part_limits for j in range(first + 1, last + 1)):
+            continue
+        name, value = ch.parts[first], ch.parts[last]
+        if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
+                and name not in value.free_symbols:
+            from .reader import part_latex
+
+            tex = " ".join(f"{part_latex(ch, first)} = {part_latex(ch, last)}".split())
+            results.setdefault(limit_key(name, lims), []).append((value, item.line, tex))
+
+
+def limit_key(name, limits):
+    """The key of a limit result ``lim_{limits} name = e`` among the results (no Symbol: the
+    value of ``name`` itself is not what it gives)."""
+    return ("lim", name, tuple(limits))
+
+
+def under_limit(results, ch):
+    r"""``results`` for the later forms of a chain that opens with a limit (``\lim_P F =
+    e_1 = e_2``: each ``e`` is the value at the limit): with every name ``X`` of which the paper
+    stated ``\lim_P X = v`` before taken as ``v`` ("inserting (12) into the real part of the
+    limit gives")."""
+    lims = ch.part_limits.get(0) if ch.part_limits and set(ch.part_limits) == {0} else None
+    if not lims:
+        return results
+    out = dict(results)
+    for key, got in results.items():
+        if isinstance(key, tuple) and key[0] == "lim" and key[2] == tuple(lims):
+            out[key[1]] = got
+    return out
 
 
 def scalars(results, real):
@@ -215,10 +269,18 @@ def limit_step(a, b, ch, k, decide, results, subs, signs=None):
     paper's sign facts, for :func:`limit_value`)."""
     from .judge import NOT_CHECKABLE, VERIFIED, Verdict, nc
 
-    (a2, b2), used = substituted([a, b], results, subs)
+    raw, known, lim_used = [a, b], set(), []
+    for i, j in enumerate((k, k + 1)):  # lim_{P} X where the paper stated lim_{P} X = e before
+        key = limit_key(raw[i], ch.part_limits.get(j, ())) if isinstance(raw[i], sp.Symbol) else None
+        if key is not None and key in results:
+            raw[i], line, tex = results[key][-1]
+            known.add(j)
+            lim_used.append(f"{tex} (line {line})")
+    (a2, b2), used = substituted(raw, results, subs)
+    used = lim_used + used
     sides = []
     for side, j in ((a2, k), (b2, k + 1)):
-        lims = ch.part_limits.get(j, ())
+        lims = ch.part_limits.get(j, ()) if j not in known else ()
         val = limit_value(side, lims, signs) if lims else side
         if val is None:
             return nc("a limit lint does not evaluate (not a rational function continuous at the point)")

@@ -34,7 +34,35 @@ DERIVED = re.compile(r"\b(?:gives?|giving|yields?|hence|thus|therefore|then|so|o
 #: a heading is not part of the sentence that follows it
 HEADING = re.compile(r"\\(?:sub)*section\*?\s*\{[^{}]*\}|\\paragraph\s*\{[^{}]*\}")
 #: prose that poses a condition (the relation after it is a hypothesis, not a claim)
-CONDITION = re.compile(r"\b(?:whenever|provided(?: that)?|unless|if|as long as)[\s$\\(]*$", re.I)
+CONDITION = re.compile(r"\b(?:whenever|provided(?: that)?|unless|if|as long as)(?:[\s$\\(,~]|\band\b|\bor\b)*$", re.I)
+#: the sentence assumes what follows ("Assume that ... and that"), with no result announced after
+ASSUMED = re.compile(r"\b(?:assume|assumes|assuming|suppose|supposing)\b(?![^.;]*\b(?:then|hence|thus|therefore|"
+                     r"gives?|yields?|obtains?|leads?|find|get)\b)[^.;]*$", re.I)
+#: the relation right after is named a requirement ("Condition $a < b$ must hold", "we need $f<0$")
+REQUIRED = re.compile(r"\b(?:conditions?|constraints?|requirements?|need(?:s|ed)?|must\s+(?:have|satisfy)|"
+                      r"ha(?:s|ve)\s+to\s+(?:satisfy|fulfil+))(?:\s+that)?[\s$\\(:~]*$", re.I)
+#: the sentence sets something to zero ("we set the imaginary part of (7) to zero"): an equation
+#: with a zero side after it is posed to be solved
+ZEROED = re.compile(r"\b(?:set(?:s|ting)?|equat(?:e|es|ing))\b[^.;]*\b(?:to|with)\s+zero\b[^.;]*$", re.I)
+#: the sentence chooses what follows ("the same selection $h = -l = -1$", "we initialize ... $z(0) = 0$")
+CHOSEN = re.compile(r"\b(?:choose|chooses|chose|chosen|choosing|select(?:s|ed|ing)?|selection|choice|"
+                    r"initiali[sz](?:e|es|ed|ing)|pick(?:s|ed)?)\b(?![^.;]*\b(?:is|are|gives?|yields?|hence|"
+                    r"thus|then|so|obtain|find|get)\b)[^.;]*$", re.I)
+_IN_SET = re.compile(r"\\in\s*(?:\\left\s*)?(?:\\lbrace|\\\{)")
+
+
+def stance(prose):
+    """What the sentence before a piece of math makes of it, for :func:`role`:
+    ``"assumed"``, ``"required"``, ``"zeroed"``, ``"chosen"`` or ``""``."""
+    if ASSUMED.search(prose):
+        return "assumed"
+    if REQUIRED.search(prose):
+        return "required"
+    if ZEROED.search(prose):
+        return "zeroed"
+    if CHOSEN.search(prose):
+        return "chosen"
+    return ""
 _ARROW = re.compile(r"\\(?:to|rightarrow|longrightarrow)(?![A-Za-z])")
 _LIM = re.compile(r"\\lim(?:its)?\s*(?:\\limits\s*)?_\s*\{(?:[^{}]|\{[^{}]*\})*\}")
 _NAME = r"\s*(?:\\(?:hat|tilde|bar|dot)\s*)?\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?(?:_\s*(?:\{[^{}]*\}|[A-Za-z0-9]))?"
@@ -63,7 +91,7 @@ RESTATING = re.compile(r"\b(?:expanded|expanding|multiplied\s+out|equivalently|"
                        r"in\s+(?:expanded|polynomial)\s+form|rewritten)\b[\s,]*"
                        r"(?:(?:it\s+|this\s+)?(?:reads?|is|becomes|gives|as|to))?[\s,:]*$", re.I)
 #: prose that poses an equation to be solved for the quantities in it
-POSED = re.compile(r"\b(?:requires?|required|must satisfy|satisf(?:y|ies)|solves?)\b[\s,:$\\(]*$", re.I)
+POSED = re.compile(r"\b(?:requires?|required|must satisfy|satisf(?:y|ies)|solves?|such\s+that)\b[\s,:$\\(]*$", re.I)
 _DERIVATIVE = re.compile(r"\\d?dot(?![A-Za-z])")
 _STATED_KIND = re.compile(r"\\in\s*\\mathbb(?![A-Za-z])")
 _CALL_LEFT = re.compile(r"^\s*(?:\\[A-Za-z]+\s*)*\{?[A-Za-z\\]+\}?(?:_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\?[A-Za-z0-9]+))?"
@@ -85,10 +113,16 @@ def role(step, item, first, seen):
         return DEFINITION
     if item.fact or reason.startswith(("a condition on one name", "a sign condition")):
         return ASSUMPTION
-    if _STATED_KIND.search(step.latex) or step.relation == "\\in":
+    if _STATED_KIND.search(step.latex) or step.relation == "\\in" or _IN_SET.search(step.latex):
         return ASSUMPTION  # what a name is, or the values it takes
     if first and item.condition:
         return ASSUMPTION
+    if item.stance == "assumed" or (first and item.kind == "inline" and item.stance == "required"):
+        return ASSUMPTION  # "Assume that ... $x = a\sin\omega t$", "Condition $a < b$ must hold"
+    if item.stance == "zeroed" and step.relation == "=" and _zero_side(step):
+        return ASSUMPTION  # "we set the imaginary part to zero": ... = 0 is posed
+    if item.stance == "chosen" and item.kind == "inline" and step.relation == "=" and _choice(step, item, first):
+        return DEFINITION  # "the same selection $h = -l = -1$": each value chosen
     if item.kind == "inline" and item.posing and step.relation in ("<", ">", "\\le", "\\ge", "\\neq"):
         return ASSUMPTION  # "for $\sigma = a\sin\omega t$ with $a > b$": a condition posed
     if _ARROW.search(_LIM.sub(" ", step.latex)):
@@ -114,10 +148,28 @@ def role(step, item, first, seen):
     if item.derived:
         return ""
     right = ch.parts[1]
-    if isinstance(left, sp.Symbol) and len(ch.relations) == 1 and left not in seen \
+    if isinstance(left, sp.Symbol) and len(ch.relations) == 1 and left not in seen and 0 not in ch.part_limits \
             and not (isinstance(right, sp.Expr) and right.is_number):
         return DEFINITION  # (a number outside a defining sentence is a value claimed)
     return ""
+
+
+def _zero_side(step):
+    """Is one side of the step the number zero?"""
+    if step.sides is None:
+        return bool(re.search(r"(?:^|=)\s*0\s*[.,]?\s*(?:$|=)", step.latex))
+    return any(isinstance(p, sp.Expr) and p.is_zero for p in step.sides)
+
+
+def _choice(step, item, first):
+    """A step of a chosen inline relation that fixes values: each side a name, minus a name or
+    a number (``h = -l = -1``); unread, the first step of a single equation (``z(t_0) = 0``)."""
+    if item.chain is None or step.sides is None:
+        return first and item.latex.count("=") == 1
+    def plain(p):
+        return isinstance(p, sp.Expr) and (p.is_number or isinstance(p, sp.Symbol)
+                                           or (isinstance(-p, sp.Symbol)))
+    return step.sides is not None and all(plain(p) for p in step.sides)
 
 
 def _function_left(left, latex):

@@ -10,7 +10,11 @@
 * ``\\pi`` as a name ("let $\\pi$ denote the policy", ``\\pi := ...``) makes every step that
   prints a bare ``\\pi`` not checkable;
 * a paper about non-commuting quantities (Pauli matrices, quaternions, commutators, quantum
-  operators) gets no verdict on a step that multiplies two names.
+  operators) gets no verdict on a step that multiplies two names;
+* a name the prose calls what is positive by its nature -- a time constant, a delay, a mass, an
+  inertia, a sampling time, a period, a natural or cut-off frequency, a bandwidth ("the time
+  constant $\\tau$", "$m$ is the mass") -- is positive (:func:`positive_by_name`), as if the
+  paper had written ``\\tau > 0``; the fact's reason names the word and its line.
 
 Each finder is one pass of a regular expression over the text; lookups are by bisection, so a
 paper's items are classified in time linear in its length (up to a logarithm).
@@ -193,3 +197,26 @@ def noncommuting_near(prose):
 def solving(prose):
     """Does the sentence before a relation say it is an equation to solve?"""
     return bool(_WORDS_SOLVING.search(prose))
+
+
+#: what a paper calls a quantity that is positive by what it is
+_POSITIVE_NOUN = (r"(?:time[- ]constants?|(?:time|transport|dead|sensor|input|output|measurement)[- ]delays?|"
+                  r"delays?|masse?s?|moments?\s+of\s+inertia|inertias?|sampling\s+(?:times?|periods?|intervals?)|"
+                  r"periods?|natural\s+frequenc(?:y|ies)|(?:cut-?off|corner|break)\s+frequenc(?:y|ies)|bandwidths?)")
+#: "the time constant $\tau$" (the noun right before the math)
+_INLINE = r"(?:\$(?P<math>[^$]{1,40})\$|\\\((?P<math2>.{1,40}?)\\\))"
+_NOUN_MATH = re.compile(r"\b(?P<noun>" + _POSITIVE_NOUN + r")[\s~]*(?:\\,)?[\s~]*" + _INLINE, re.I)
+#: "$\tau$ is the (actuator's) time constant", "$m$ denotes the mass"
+_MATH_NOUN = re.compile(_INLINE + r"[\s~]*(?:is|denotes|being|stands\s+for)\s+(?:the|a|an)\s+"
+                        r"(?:[A-Za-z'-]+\s+){0,2}?(?P<noun>" + _POSITIVE_NOUN + r")\b", re.I)
+
+
+def positive_by_name(clean):
+    """``[(math, noun, offset)]``: each single inline math the prose calls by a noun of
+    :data:`_POSITIVE_NOUN` (module docstring); the caller reads ``math`` as one name or drops it."""
+    out = []
+    for rx in (_NOUN_MATH, _MATH_NOUN):
+        for m in rx.finditer(clean):
+            key = "math" if m.group("math") is not None else "math2"
+            out.append((m.group(key), " ".join(m.group("noun").lower().split()), m.start(key)))
+    return out
