@@ -167,3 +167,12 @@ def test_a_wrong_form_after_the_inserted_limit_is_not_verified(tmp_path):
     got = step(rep, "= \\frac{1}{(1 - 2 f)(3 - f)}")
     assert got.verdict != VERIFIED, show(rep)
     assert all(s.verdict != REFUTED for s in rep.steps if "w_{p}" in s.latex), show(rep)
+
+
+def test_the_values_a_caption_names_are_the_figure_s_parameters(tmp_path):
+    rep = lint_text(tmp_path, r"""Take $K = 0.5$ and $T = 4$.
+\begin{figure}\caption{The orbit ($K = 0.5$, $T = 4$); the HB gives $A = 0.51$.}\end{figure}
+""")
+    caption = [s for s in rep.steps if s.line == 4]
+    assert [s.role for s in caption if s.latex.startswith(("K", "T"))] == ["definition"] * 2, show(rep)
+    assert [s.role for s in caption if s.latex.startswith("A")] == [""], show(rep)  # a result

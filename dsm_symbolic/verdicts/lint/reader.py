@@ -64,6 +64,19 @@ _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SENTENCE_END = re.compile(r"[.!?](?=\s)|\n\s*\n")
 _BEFORE_PAREN = re.compile(r"[A-Za-z}]\s*(?:[(\[]|\\left\s*[(\[])")
 _TABULAR = re.compile(r"\\begin\s*\{(tabular\*?|tabularx|longtable)\}.*?\\end\s*\{\1\}", re.S)
+_CAPTION = re.compile(r"\\caption\s*(?:\[[^\]]*\])?\s*\{")
+
+
+def _captions(clean):
+    """The spans of the ``\\caption{...}`` arguments (braces matched)."""
+    out = []
+    for m in _CAPTION.finditer(clean):
+        depth, k = 1, m.end()
+        while k < len(clean) and depth:
+            depth += {"{": 1, "}": -1}.get(clean[k], 0) if clean[k - 1] != "\\" else 0
+            k += 1
+        out.append((m.end(), k))
+    return out
 _PARAGRAPH = re.compile(r"\n[ \t]*\n")
 _DIFFERENTIAL = re.compile(r"\\[dt]?frac\s*\{\s*(?:\\mathrm\s*\{\s*)?d(?![A-Za-z])|\\mathrm\s*\{\s*d\s*\}")
 _REL_TOKEN = r"(?:[=<>]|\\[A-Za-z]+)"
@@ -116,6 +129,7 @@ class Item:
     extremum: bool = False    # where the prose says an extremum is attained ("is largest when")
     restating: bool = False   # the prose announces another form of the same ("which, expanded, reads")
     stance: str = ""          # assumed, required, zeroed or chosen by the sentence before it (:func:`.roles.stance`)
+    caption: bool = False     # inside a figure's or table's caption
 
 
 @dataclass
@@ -269,6 +283,18 @@ def _raw_items(doc, hidden):
             for piece in row_relations(text)]
 
 
+def _place(prose, off, where, breaks, spans):
+    """What the prose and the place of the math at ``off`` say of it (the :class:`Item`
+    fields after its text); ``spans``: (tabular environments, captions)."""
+    return dict(paragraph=bisect.bisect_left(breaks, off), section=S.section_of(where.sections, off),
+                no_refute=where.contradiction.find(off), solving=S.solving(prose),
+                derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
+                posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
+                posing=_posing(prose), extremum=RL.extremum(prose), restating=bool(RL.RESTATING.search(prose)),
+                stance=RL.stance(prose), table=any(a <= off < b for a, b in spans[0]),
+                caption=any(a <= off < b for a, b in spans[1]))
+
+
 def read_paper(path) -> Paper:
     """Read ``path``: its items in file order, macros, sign facts and function names.
 
@@ -286,7 +312,7 @@ def read_paper(path) -> Paper:
     inlines = sorted(doc._inlines, key=lambda r: r.start)
     starts = [r.start for r in inlines]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
-    tables = [m.span() for m in _TABULAR.finditer(doc.clean)]
+    spans = ([m.span() for m in _TABULAR.finditer(doc.clean)], _captions(doc.clean))
     texts = [t[3] for t in raw]
     paper.function_names = F.names(texts)
     paper.imag = F.imaginary_unit(texts)
@@ -298,12 +324,7 @@ def read_paper(path) -> Paper:
         prose = RL.HEADING.sub(" ", _prose_before(clean, inlines, starts, off))
         prose = re.sub(r"\\begin\s*\{[^{}]*\}\s*$", " ", prose.rstrip())
         defining = kind == "inline" and _defining(prose)
-        place = dict(paragraph=bisect.bisect_left(breaks, off), section=S.section_of(where.sections, off),
-                     no_refute=where.contradiction.find(off), solving=S.solving(prose),
-                     derived=bool(RL.DERIVED.search(prose)), condition=bool(RL.CONDITION.search(prose)),
-                     posed=bool(RL.POSED.search(prose)), restated=_restated(prose),
-                     posing=_posing(prose), extremum=RL.extremum(prose), restating=bool(RL.RESTATING.search(prose)),
-                     stance=RL.stance(prose), table=any(a <= off < b for a, b in tables))
+        place = _place(prose, off, where, breaks, spans)
         try:
             latex = M.expand(text, state)
         except M.NotationError as exc:

@@ -8,7 +8,7 @@ verdict; it says which steps the paper states by fiat:
   function definition ``F(s) = ...`` (the first equation with ``F(...)`` on its left); a model
   equation (a side with a time derivative ``\\dot x``, ``\\ddot v``); the first equation of a
   name (``\\sigma = x``, ``u = -K \\sign\\sigma``) when the prose before it announces no result;
-  a parameter value in a table row (``SMC, $\\mu = 0.01$``);
+  a parameter value in a table row (``SMC, $\\mu = 0.01$``) or a caption (``($K = 0.5$)``);
 * ``assumption``: a sign condition the paper states (``$K > 0$``, ``$K, \\tau > 0$``), a
   condition on one name, a statement of what a name is (``$x \\in \\mathbb{R}$``), a condition
   the prose poses ("whenever ...", "if ...", "provided ...", "with $a > b$"), an equation it
@@ -142,6 +142,9 @@ def role(step, item, first, seen):
     left = ch.parts[0]
     if item.table and isinstance(left, sp.Symbol) and len(ch.relations) == 1:
         return DEFINITION
+    if item.caption and not (item.derived or item.restated) and isinstance(left, sp.Symbol) and len(ch.relations) == 1 \
+            and isinstance(ch.parts[1], sp.Expr) and ch.parts[1].is_number:
+        return DEFINITION  # "(K = 0.5, T_1 = 4)" in a caption: the values it is drawn at
     if step.method == "function definition" or (_function_left(left, step.latex)
                                                  and left.func.__name__ not in seen):
         return DEFINITION
