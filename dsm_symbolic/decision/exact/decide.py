@@ -455,8 +455,13 @@ def _equal_matrix(paper, derived, assumptions, *, why):
 
 
 def prove(statement, assumptions=(), **kw):
-    """Run the prover and wrap its result in an Outcome (certificate kept)."""
+    """Run the prover and wrap its result in an Outcome (certificate kept); a statement of
+    constants holding certified numbers by their enclosures instead (:mod:`.constants`)."""
     from ..prover.core import prove as _prove
+    from . import constants
+
+    if constants.applies(statement, assumptions):
+        return constants.decide(statement, assumptions)
 
     r = _prove(statement, assumptions=tuple(assumptions), **kw)
     out = Outcome(r.verdict, f"prover: {r.method}", None, statement, tuple(assumptions),

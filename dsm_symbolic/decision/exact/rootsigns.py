@@ -158,9 +158,28 @@ def _not_positive(r):
 def _each_root(P, w, assumptions):
     found = sp.roots(P)
     if sum(found.values()) != P.degree():
-        raise ValueError(f"cannot solve {sp.sstr(P.as_expr())[:80]} = 0 for {w} in closed form")
+        raise ValueError(f"cannot solve {polynomial_text(P, w)} = 0 for {w.name} in closed form")
     return [r for r in sorted(found, key=sp.default_sort_key)
             if not _not_positive(r) and (r.is_positive or _positive(r, assumptions))]
+
+
+def polynomial_text(P, w, limit=100):
+    """``P`` (a polynomial in ``w``) for a message: whole when short, else its leading terms, whole,
+    then ``...``, the degree and the count of terms (``h*w**5 + ... (degree 5 in w, 6 terms)``);
+    never a term cut in the middle.  The variable prints as its name (``w``, not the dummy's ``_w``)."""
+    P = sp.Poly(P, w)
+    x = sp.Symbol(w.name)
+    terms = [sp.sstr(c * x**k[0]) for k, c in P.terms()]
+    whole = " + ".join(terms).replace("+ -", "- ")
+    if len(whole) <= limit:
+        return whole
+    shown = []
+    for t in terms:
+        if shown and len(" + ".join(shown + [t])) > limit:
+            break
+        shown.append(t)
+    head = " + ".join(shown).replace("+ -", "- ")
+    return f"{head} + ... (degree {P.degree()} in {x}, {len(terms)} terms)"
 
 
 def _positive(r, assumptions):

@@ -79,19 +79,18 @@ def monotone(c, ctx, loc, where, assume):
     sign = 1 if direction == "increasing" else -1
 
     def decide(ctx):
-        q = N.expand(local(printed), where).xreplace(vals)
         A = tuple(a.xreplace(vals) for a in assume(ctx))
+        if pair is not None:
+            return _between(N, local, printed, x, pair, vals, A, sign, where)
+        held = local.fixed_in(printed)
+        if x in held:
+            from .loops import NoClosedForm
+
+            raise NoClosedForm(f"the derived quantity is a number at {x} = {held[x]} (its entry's "
+                               f"values), not a function of {x}: give between = [a, b] to compare two values")
+        q = N.expand(local(printed), where).xreplace(vals)
         if direction == "independent":
             return _independent(q, x, A)
-        if pair is not None:
-            lo, hi = (q.xreplace({x: p}) for p in pair)
-            rel = sp.StrictGreaterThan(sign * (hi - lo), 0, evaluate=False)
-            dom = [a.xreplace({x: p}) for a in A for p in pair]
-            out = holds(sp.And(rel, *dom) if dom else rel, ())
-            # unevaluated: a relation of two numbers is what the Coq export re-checks
-            out.derived = sp.Gt(hi, lo, evaluate=False) if sign > 0 else sp.Lt(hi, lo, evaluate=False)
-            out.why = f"{x} = {pair[0]}: {brief(lo, 50)}, {x} = {pair[1]}: {brief(hi, 50)}; " + (out.why or "")
-            return out
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
         # unevaluated: a sign SymPy settles from the declarations still reaches the prover with
         # every parameter, so that a counterexample is a point of all of them, re-checked exactly
@@ -103,6 +102,31 @@ def monotone(c, ctx, loc, where, assume):
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
+
+
+def _between(N, local, printed, x, pair, vals, A, sign, where):
+    """``q(b) > q(a)`` (``sign`` 1) or ``q(b) < q(a)``: the quantity at each end, a derived
+    quantity derived there (at the claim's values with ``x`` at the end), decided exactly."""
+    from ...decision.exact.constants import certified_decimal
+    from ...decision.exact.decide import holds
+    from .compiled import brief
+
+    ends = []
+    for p in pair:
+        at = {**vals, x: p}
+        ends.append(N.expand(local(printed, point=at, closed_first=True), where).xreplace(at))
+    lo, hi = ends
+    # unevaluated: a relation of two numbers is what the Coq export re-checks
+    rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(hi, lo, evaluate=False)
+    dom = [a.xreplace({x: p}) for a in A for p in pair]
+    out = holds(sp.And(rel, *dom) if dom else rel, ())
+    out.derived = rel
+
+    def shown(v):
+        return certified_decimal(v) if v.is_number and not v.free_symbols else brief(v, 50)
+
+    out.why = f"{x} = {pair[0]}: {shown(lo)}, {x} = {pair[1]}: {shown(hi)}; " + (out.why or "")
+    return out
 
 
 def _independent(q, x, A):

@@ -43,54 +43,102 @@ def compile_derive(c, ctx, where):
     """``substitute(e)``: ``e`` with the claim's derived quantities in place of their symbols."""
     spec = c.get("derive")
     if spec is None:
-        return lambda e, point=None: e
+        def unchanged(e, point=None, closed_first=False):
+            return e
+
+        unchanged.fixed_in = lambda e: {}
+        return unchanged
     expect(spec, (dict,), f"{where}.derive")
     thunks = {}
     for name, q in spec.items():
-        w = f"{where}.derive.{name}"
-        sym = ctx.notation.symbols.get(name)
-        if sym is None:
-            raise ClaimsFileError(f"{w}: {show(name)} is not declared in [symbols]")
-        expect(q, (dict,), w)
-        extra = sorted(set(q) - KEYS)
-        if extra:
-            raise ClaimsFileError(f"{w}: unknown key {show(extra[0])} (keys: {', '.join(sorted(KEYS))})")
-        for k in ("model", "quantity"):
-            if k not in q:
-                raise ClaimsFileError(f"{w}: missing key {k}")
-            expect(q[k], (str,), f"{w}.{k}")
-        if q["model"] not in ctx.models:
-            raise ClaimsFileError(f"{w}.model: no model named {show(q['model'])} (models: "
-                                  f"{', '.join(sorted(ctx.models)) or 'none'})")
-        if q["quantity"] not in QUANTITIES:
-            raise ClaimsFileError(f"{w}.quantity: {show(q['quantity'])} is not one of {', '.join(QUANTITIES)}")
-        output = q.get("output", "sigma")
-        expect(output, (str,), f"{w}.output")
-        from . import loops as L
-
-        L.check_output(ctx.models[q["model"]], output, f"{w}.output")
-        pm = ctx.models[q["model"]]
-        if "branch" in q or "values" in q:
-            thunks[sym] = _branch_thunk(pm, q, output, ctx, w)
-        else:
-            thunks[sym] = _thunk(pm, q["quantity"], output, lambda: context)
+        sym, thunk = _entry(ctx, name, q, f"{where}.derive.{name}", lambda: context)
+        thunks[sym] = thunk
     context = _context(c, ctx, where)
     values = {}
+    N = ctx.notation
 
-    def substitute(e, point=None):
+    def substitute(e, point=None, closed_first=False):
+        """``e`` with each derived quantity in place of its symbol: a closed form (``point`` None),
+        or the quantity derived at the exact values ``point``.  A quantity derived at values (a
+        ``branch`` or ``values`` entry: a number, at its own values with ``point`` over them) puts
+        the same values into the rest of ``e``, the paper's definitions expanded first (a number
+        derived at values is compared with the claim at the same values, never with its symbols).
+        ``closed_first``: a closed-form entry is derived in closed form, at ``point`` only where
+        it has none (``between``: the quantity at each end; the caller puts the point in)."""
         if not hasattr(e, "free_symbols"):
             return e
         need = e.free_symbols & set(thunks)
+        if not need:
+            return e
         key = tuple(sorted((k.name, str(v)) for k, v in (point or {}).items()))
         fixed = {}
         for sym in need:
+            own = getattr(thunks[sym], "fixed", None)
+            if own is not None:
+                fixed.update(own)
             if (sym, key) not in values:
-                values[(sym, key)] = thunks[sym](point)
-            if getattr(thunks[sym], "fixed", None) is not None and not point:
-                fixed.update(thunks[sym].fixed)  # a number at fixed values: the claim is there too
-        return e.xreplace({s: values[(s, key)] for s in need}).xreplace(fixed) if need else e
+                values[(sym, key)] = _derived(thunks[sym], point, closed_first)
+        out = e.xreplace({s: values[(s, key)] for s in need})
+        if fixed:
+            out = N.expand(out, where).xreplace({**fixed, **(point or {})})
+        return out
 
+    def fixed_in(e):
+        """The values at which the quantities ``e`` holds are derived as numbers (``branch`` or
+        ``values`` entries; empty for closed forms)."""
+        out = {}
+        for sym in getattr(e, "free_symbols", set()) & set(thunks):
+            out.update(getattr(thunks[sym], "fixed", None) or {})
+        return out
+
+    substitute.fixed_in = fixed_in
     return substitute
+
+
+def _entry(ctx, name, q, w, context):
+    """``(symbol, thunk)`` of one ``derive`` entry, its keys checked (one-line errors)."""
+    from . import loops as L
+
+    sym = ctx.notation.symbols.get(name)
+    if sym is None:
+        raise ClaimsFileError(f"{w}: {show(name)} is not declared in [symbols]")
+    expect(q, (dict,), w)
+    extra = sorted(set(q) - KEYS)
+    if extra:
+        raise ClaimsFileError(f"{w}: unknown key {show(extra[0])} (keys: {', '.join(sorted(KEYS))})")
+    for k in ("model", "quantity"):
+        if k not in q:
+            raise ClaimsFileError(f"{w}: missing key {k}")
+        expect(q[k], (str,), f"{w}.{k}")
+    if q["model"] not in ctx.models:
+        raise ClaimsFileError(f"{w}.model: no model named {show(q['model'])} (models: "
+                              f"{', '.join(sorted(ctx.models)) or 'none'})")
+    if q["quantity"] not in QUANTITIES:
+        raise ClaimsFileError(f"{w}.quantity: {show(q['quantity'])} is not one of {', '.join(QUANTITIES)}")
+    output = q.get("output", "sigma")
+    expect(output, (str,), f"{w}.output")
+    pm = ctx.models[q["model"]]
+    L.check_output(pm, output, f"{w}.output")
+    if "branch" in q or "values" in q:
+        return sym, _branch_thunk(pm, q, output, ctx, w)
+    return sym, _thunk(pm, q["quantity"], output, context)
+
+
+def _derived(at, point, closed_first):
+    """``at(point)``, or for ``closed_first`` and a closed-form entry the closed form, and the
+    quantity at ``point`` where it has none and ``point`` gives every parameter of the model."""
+    from . import loops as L
+
+    if not closed_first or getattr(at, "fixed", None) is not None or not point:
+        return at(point)
+    try:
+        return at(None)
+    except L.NoClosedForm as exc:
+        left = sorted(x.name for x in L.parameters(at.model) - set(point))
+        if left:
+            raise L.NoClosedForm(f"{str(exc).splitlines()[0]} (and {', '.join(left)} without a value "
+                                 "to derive it at)") from None
+        return at(point)
 
 
 def _context(c, ctx, where):
@@ -202,6 +250,7 @@ def _thunk(pm, quantity, output, context):
             return w0
         return pm.memo(("derive", quantity, output, key), lambda: L.amplitude(pm, w0, output))
 
+    at.model = pm
     return at
 
 
