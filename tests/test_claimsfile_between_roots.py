@@ -252,3 +252,51 @@ columns = [ { column = 2, name = "w", quantity = "hb_frequency", branch = "only"
     assert (got["tab:small:w"][0], got["tab:large:w"][0]) == ("VERIFIED", "VERIFIED"), got
     got = _run(tmp_path, claims, PAPER.replace("0.2 & 0.3751", "0.2 & 0.4780"))
     assert got["tab:large:w"][0] == "REFUTED", got
+
+
+IMPLICIT = r"""
+[[claims]]
+id = "eq"
+kind = "hb_frequency"
+at = "eq:freq"
+model = "hyst"
+variable = "Omegah"
+"""
+EQUATION = r"""
+\begin{equation}
+  4MK\left(1 - \Omega_h^2T_1T_2\right) = \pi h\,\Omega_h\left(1+\Omega_h^2T_1^2\right)\left(1+\Omega_h^2T_2^2\right) \label{eq:freq}
+\end{equation}
+"""
+
+
+@pytest.mark.parametrize("claim", [
+    # a root of the HB equation held as a free symbol would be constant in h: d/dh = 0 (REFUTED)
+    _monotone("m", r"\Omega_h", "decreasing", "{}", extra="", between=None, expected="UNDECIDED"),
+    # ... "does not depend on h" (VERIFIED), one value at both ends of a between
+    _monotone("m", r"\Omega_h", "independent", "{}", extra="", between=None, expected="UNDECIDED"),
+    _monotone("m", r"\Omega_h", "decreasing", "{}", extra=""),
+    # a counterexample Omega_h = 1 is no point where Omega_h is the root (the claim is true)
+    _statement("m", r"\Omega_h < \Omega_0", "{}", "UNDECIDED"),
+    """
+[[claims]]
+id = "m"
+kind = "extremum"
+at = { sentence = "decreases as the hysteresis", latex = '\\Omega_h' }
+of = '\\Omega_h'
+over = "h"
+find = "min"
+""",
+])
+def test_a_root_named_by_an_equation_claim_is_no_free_symbol(tmp_path, claim):
+    claim = claim.replace("derive = {}\n", "")
+    got = _run(tmp_path, IMPLICIT + claim, PAPER + EQUATION)
+    assert got["eq"][0] == "VERIFIED", got
+    verdict, why = got["m"]
+    assert verdict == "UNDECIDED", got
+    assert "Omegah" in why and "root of model hyst's HB frequency equation" in why
+
+
+def test_a_statement_true_for_every_value_of_the_root_symbol_stays_verified(tmp_path):
+    got = _run(tmp_path, IMPLICIT + _statement("m", r"\Omega_h + 1 > \Omega_h", "{}", "VERIFIED")
+               .replace("derive = {}\n", ""), PAPER + EQUATION)
+    assert got["m"][0] == "VERIFIED", got

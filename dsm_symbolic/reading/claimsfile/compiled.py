@@ -92,6 +92,25 @@ def undecided_on_no_closed_form(fn):
     return decide
 
 
+def not_on_a_free_root(N, out):
+    """``out`` UNDECIDED where it rests on a value of a symbol standing for a root of an HB
+    equation (:meth:`.mathtext.Notation.implicit_in`): a counterexample (REFUTED) or a witness
+    (VERIFIED) that sets it is a point where it is a free number, not the root; what holds
+    for every value of the symbol (VERIFIED for all) holds for the root too, and is kept."""
+    from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED
+
+    point = out.counterexample if out.verdict is REFUTED else (out.extra or {}).get("witness") \
+        if out.verdict is VERIFIED else None
+    held = sorted(k.name for k in N.implicit if k.name in (point or {}))
+    if not held:
+        return out
+    k = next(s for s in N.implicit if s.name == held[0])
+    what = "counterexample" if out.verdict is REFUTED else "witness"
+    return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
+        f"the {what} sets {k.name} = {point[k.name]}, but {k.name} stands for {N.implicit[k]}, not a "
+        f"free symbol (give it with derive): {out.verdict.value} only there [{out.why}]"[:400]))
+
+
 def declared_symbol(ctx, name, where):
     sym = ctx.notation.symbols.get(name)
     if sym is None:

@@ -256,6 +256,7 @@ def _approx_step(N, e, digits, where):
 def statement(c, ctx, loc, where, assume):
     from ...decision.exact.decide import holds, prove
     from .charts import decide as in_chart, limits
+    from .compiled import not_on_a_free_root
     from .quantities import compile_derive, compile_hurwitz
     from ..modelfile.grammar import exact_number
 
@@ -325,7 +326,8 @@ def statement(c, ctx, loc, where, assume):
                            certificate=neg.certificate)
         return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
 
-    return Compiled(undecided_on_no_closed_form(decide), f"{q}: {loc.latex[:110]}")
+    return Compiled(undecided_on_no_closed_form(lambda ctx: not_on_a_free_root(N, decide(ctx))),
+                    f"{q}: {loc.latex[:110]}")
 
 
 def at_point(b, point, value):
@@ -367,7 +369,9 @@ def extremum(c, ctx, loc, where, assume):
                                f"change of variables to it was found: over {x} the other symbols "
                                f"of its definition would have to vary with it")
         f, p, x_, A, chart = over
-        out = _extremum_of(f, p, x_, A, find)
+        held = sorted((k for k in N.implicit if k != x_ and k in f.free_symbols), key=str)
+        held = held and f"{held[0]} stands for {N.implicit[held[0]]}: it changes with {x}, not a free symbol"
+        out = _extremum_of(f, p, x_, A, find, held)
         if chart:
             out.method = f"{out.method}; in the paper's variable {x}"[:200]
             out.why = f"decided in {x} (a bijective change of variables): " + (out.why or "")
@@ -394,9 +398,14 @@ def _over(N, x, of, printed, A, where):
     return chart.forward(f), chart.forward(p), xc, A, True
 
 
-def _extremum_of(f, p, x, A, find):
-    """The extremum claim ``find`` of ``f`` over ``x`` with the printed ``p``, decided under ``A``."""
+def _extremum_of(f, p, x, A, find, held=""):
+    """The extremum claim ``find`` of ``f`` over ``x`` with the printed ``p``, decided under ``A``;
+    ``held``: why ``f``'s values are not decided (a root of an HB equation in it), after the
+    domain of an argmin or argmax point."""
     from ...decision.exact.decide import holds
+
+    def undecided():
+        return Outcome(UNDECIDED, "implicitly defined quantity", p, f, tuple(A), why=held)
 
     sgn = 1 if find in ("argmin", "min") else -1
     if find.startswith("arg"):
@@ -416,10 +425,14 @@ def _extremum_of(f, p, x, A, find):
         if inside is not None and inside.verdict is not VERIFIED:
             inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
             return inside
+        if held:
+            return undecided()
         out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
         out.why = f"{find} of {sp.sstr(f)[:60]} over {x}: " + (out.why or "")
         return out
     # a value m: f >= m on the domain, and m attained at a point of the domain
+    if held:
+        return undecided()
     out = holds(sgn * (f - p) >= 0, A)
     if out.verdict is not VERIFIED:
         return out

@@ -89,6 +89,7 @@ def monotone(c, ctx, loc, where, assume):
             raise NoClosedForm(f"the derived quantity is a number at {x} = {held[x]} (its entry's "
                                f"values), not a function of {x}: give between = [a, b] to compare two values")
         q = N.expand(local(printed), where).xreplace(vals)
+        no_implicit(N, q, x)
         if direction == "independent":
             return _independent(q, x, A)
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
@@ -115,6 +116,7 @@ def _between(N, local, printed, x, pair, vals, A, sign, where):
     for p in pair:
         at = {**vals, x: p}
         ends.append(N.expand(local(printed, point=at, closed_first=True), where).xreplace(at))
+        no_implicit(N, ends[-1], x)
     lo, hi = ends
     # unevaluated: a relation of two numbers is what the Coq export re-checks
     rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(hi, lo, evaluate=False)
@@ -127,6 +129,19 @@ def _between(N, local, printed, x, pair, vals, A, sign, where):
 
     out.why = f"{x} = {pair[0]}: {shown(lo)}, {x} = {pair[1]}: {shown(hi)}; " + (out.why or "")
     return out
+
+
+def no_implicit(N, q, x):
+    """Refuse (UNDECIDED) a quantity that still holds a symbol standing for a root of an HB
+    equation (:meth:`.mathtext.Notation.implicit_in`) other than ``x``: the root changes with the
+    parameters, so as a free symbol it would be held fixed while ``x`` varies (a derivative of 0,
+    "does not depend on", one value at two ends)."""
+    from .loops import NoClosedForm
+
+    held = sorted((k for k in N.implicit if k != x and k in getattr(q, "free_symbols", ())), key=str)
+    if held:
+        raise NoClosedForm(f"the quantity holds {held[0]}, {N.implicit[held[0]]}: it changes with the "
+                           f"parameters, not a symbol free of {x} (give it with derive, at values)")
 
 
 def _independent(q, x, A):
