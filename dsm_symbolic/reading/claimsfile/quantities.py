@@ -70,7 +70,7 @@ def compile_derive(c, ctx, where):
         need = e.free_symbols & set(thunks)
         if not need:
             return e
-        key = tuple(sorted((k.name, str(v)) for k, v in (point or {}).items()))
+        key = (tuple(sorted((k.name, str(v)) for k, v in (point or {}).items())), closed_first)
         fixed = {}
         for sym in need:
             own = getattr(thunks[sym], "fixed", None)
