@@ -43,7 +43,7 @@ def test_one_root_of_two_polynomials_is_equal_exactly():
 def test_statements_of_certified_numbers(rel, verdict):
     out = holds(rel, ())
     assert out.verdict.value == verdict, out.why
-    assert out.method == "interval comparison of certified numbers"
+    assert out.method == "arb enclosures of certified numbers"
 
 
 def test_the_reason_prints_the_numbers_and_an_open_equality_stays_undecided():

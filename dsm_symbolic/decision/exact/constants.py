@@ -213,7 +213,7 @@ def decide(statement, assumptions=()):
     val, why = truth(statement)
     shown = "; ".join(_reason(r, s, how) for r, s, how in why)
     cert = {"relations": [{"relation": sp.sstr(r)[:200], "sign": s, "how": how} for r, s, how in why + why_a]}
-    method = "interval comparison of certified numbers"
+    method = "arb enclosures of certified numbers"
     if cond is not True:
         return Outcome(UNDECIDED, method, None, statement, tuple(assumptions), certificate=cert,
                        why="the assumptions at these values are " + ("false: the statement holds only vacuously"
