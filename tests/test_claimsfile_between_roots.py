@@ -300,3 +300,22 @@ def test_a_statement_true_for_every_value_of_the_root_symbol_stays_verified(tmp_
     got = _run(tmp_path, IMPLICIT + _statement("m", r"\Omega_h + 1 > \Omega_h", "{}", "VERIFIED")
                .replace("derive = {}\n", ""), PAPER + EQUATION)
     assert got["m"][0] == "VERIFIED", got
+
+
+@pytest.mark.parametrize("assume, expected", [("T_1 > T_2", "VERIFIED"), ("T_1 < T_2", "UNDECIDED")])
+def test_the_assumptions_are_taken_at_the_same_values(tmp_path, assume, expected):
+    # T1 = 4 > T2 = 1 at the values: the assumption holds there, or leaves the claim vacuous
+    extra = f"assume = ['{assume}']"
+    got = _run(tmp_path, _statement("s", r"\Omega_h < \Omega_0", "{ Omegah = %s }" % AT_EXAMPLE, expected, extra)
+               + _monotone("m", r"\Omega_h", "decreasing", "{ Omegah = %s }" % FREQ, extra=extra + "\n" + VALUES,
+                           expected=expected))
+    assert (got["s"][0], got["m"][0]) == (expected, expected), got
+
+
+def test_an_assumption_free_of_the_variable_is_a_hypothesis_of_a_closed_form_between(tmp_path):
+    # Omega_0 = 1/sqrt(T1 T2) decreases from T2 = 1 to T2 = 2 for every T1, so for T1 < 1 too:
+    # the assumption restricts the parameters, it is no part of what is claimed (conjoined with
+    # the comparison it was refuted at T1 = 2)
+    claim = _monotone("dec", r"\Omega_h", "decreasing", '{ Omegah = { model = "ideal", quantity = "hb_frequency" } }',
+                      extra="assume = ['T_1 < 1']", between='["1", "2"]').replace('over = "h"', 'over = "T2"')
+    assert _run(tmp_path, claim)["dec"][0] == "VERIFIED"

@@ -289,7 +289,8 @@ def statement(c, ctx, loc, where, assume):
     def decide(ctx):
         from ...errors import ProverError
 
-        A = assume(ctx)
+        fixed = {} if point else local.fixed_in(st)  # a number at values: the assumptions there too
+        A = tuple(a.xreplace(fixed) for a in assume(ctx)) if fixed else assume(ctx)
         if point:
             # a witness: the statement and the assumptions at the point, decided exactly
             S = N.expand(limits(N, local(st, point), where), where)

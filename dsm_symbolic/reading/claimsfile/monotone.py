@@ -120,8 +120,12 @@ def _between(N, local, printed, x, pair, vals, A, sign, where):
     lo, hi = ends
     # unevaluated: a relation of two numbers is what the Coq export re-checks
     rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(hi, lo, evaluate=False)
-    dom = [a.xreplace({x: p}) for a in A for p in pair]
-    out = holds(sp.And(rel, *dom) if dom else rel, ())
+    # the assumptions in x: both ends in the domain (part of the claim); the others hypotheses,
+    # at the values of a quantity derived at values (false there: the claim is vacuous)
+    fixed = {**local.fixed_in(printed), **vals}
+    dom = [a.xreplace({**fixed, x: p}) for a in A if x in a.free_symbols for p in pair]
+    hyp = [a.xreplace(fixed) for a in A if x not in a.free_symbols]
+    out = holds(sp.And(rel, *dom) if dom else rel, hyp)
     out.derived = rel
 
     def shown(v):
