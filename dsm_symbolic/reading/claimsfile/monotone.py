@@ -26,7 +26,14 @@ file's definitions substituted, then ``values``):
   with the same declaration and assumptions; a counterexample is a pair of points where the two
   values differ (exact);
 * with ``between = [a, b]`` (``a < b``, both in the domain): ``q(b) > q(a)`` (increasing) or
-  ``q(b) < q(a)``, decided exactly at the two points.
+  ``q(b) < q(a)``, decided exactly at the two points; a derived quantity is derived at each
+  (the claim's ``values`` with ``x`` at the end: a certified root there, never the entry's
+  example point twice), and the reason gives both values; the assumptions free of ``x`` are
+  hypotheses, not part of the comparison.
+
+A quantity derived at values (a ``branch`` or ``values`` entry) is a number: without
+``between`` a claim over a variable it fixes is UNDECIDED, as is a quantity that holds a symbol
+standing for a root of an HB equation (it changes with the parameters, a free symbol would not).
 """
 
 from __future__ import annotations
