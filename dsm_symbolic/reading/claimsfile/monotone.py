@@ -26,7 +26,14 @@ file's definitions substituted, then ``values``):
   with the same declaration and assumptions; a counterexample is a pair of points where the two
   values differ (exact);
 * with ``between = [a, b]`` (``a < b``, both in the domain): ``q(b) > q(a)`` (increasing) or
-  ``q(b) < q(a)``, decided exactly at the two points.
+  ``q(b) < q(a)``, decided exactly at the two points; a derived quantity is derived at each
+  (the claim's ``values`` with ``x`` at the end: a certified root there, never the entry's
+  example point twice), and the reason gives both values; the assumptions free of ``x`` are
+  hypotheses, not part of the comparison.
+
+A quantity derived at values (a ``branch`` or ``values`` entry) is a number: without
+``between`` a claim over a variable it fixes is UNDECIDED, as is a quantity that holds a symbol
+standing for a root of an HB equation (it changes with the parameters, a free symbol would not).
 """
 
 from __future__ import annotations
@@ -79,19 +86,19 @@ def monotone(c, ctx, loc, where, assume):
     sign = 1 if direction == "increasing" else -1
 
     def decide(ctx):
-        q = N.expand(local(printed), where).xreplace(vals)
         A = tuple(a.xreplace(vals) for a in assume(ctx))
+        if pair is not None:
+            return _between(N, local, printed, x, pair, vals, A, sign, where)
+        held = local.fixed_in(printed)
+        if x in held:
+            from .loops import NoClosedForm
+
+            raise NoClosedForm(f"the derived quantity is a number at {x} = {held[x]} (its entry's "
+                               f"values), not a function of {x}: give between = [a, b] to compare two values")
+        q = N.expand(local(printed), where).xreplace(vals)
+        no_implicit(N, q, x)
         if direction == "independent":
             return _independent(q, x, A)
-        if pair is not None:
-            lo, hi = (q.xreplace({x: p}) for p in pair)
-            rel = sp.StrictGreaterThan(sign * (hi - lo), 0, evaluate=False)
-            dom = [a.xreplace({x: p}) for a in A for p in pair]
-            out = holds(sp.And(rel, *dom) if dom else rel, ())
-            # unevaluated: a relation of two numbers is what the Coq export re-checks
-            out.derived = sp.Gt(hi, lo, evaluate=False) if sign > 0 else sp.Lt(hi, lo, evaluate=False)
-            out.why = f"{x} = {pair[0]}: {brief(lo, 50)}, {x} = {pair[1]}: {brief(hi, 50)}; " + (out.why or "")
-            return out
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
         # unevaluated: a sign SymPy settles from the declarations still reaches the prover with
         # every parameter, so that a counterexample is a point of all of them, re-checked exactly
@@ -103,6 +110,49 @@ def monotone(c, ctx, loc, where, assume):
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
+
+
+def _between(N, local, printed, x, pair, vals, A, sign, where):
+    """``q(b) > q(a)`` (``sign`` 1) or ``q(b) < q(a)``: the quantity at each end, a derived
+    quantity derived there (at the claim's values with ``x`` at the end), decided exactly."""
+    from ...decision.exact.constants import certified_decimal
+    from ...decision.exact.decide import holds
+    from .compiled import brief
+
+    ends = []
+    for p in pair:
+        at = {**vals, x: p}
+        ends.append(N.expand(local(printed, point=at, closed_first=True), where).xreplace(at))
+        no_implicit(N, ends[-1], x)
+    lo, hi = ends
+    # unevaluated: a relation of two numbers is what the Coq export re-checks
+    rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(hi, lo, evaluate=False)
+    # the assumptions in x: both ends in the domain (part of the claim); the others hypotheses,
+    # at the values of a quantity derived at values (false there: the claim is vacuous)
+    fixed = {**local.fixed_in(printed), **vals}
+    dom = [a.xreplace({**fixed, x: p}) for a in A if x in a.free_symbols for p in pair]
+    hyp = [a.xreplace(fixed) for a in A if x not in a.free_symbols]
+    out = holds(sp.And(rel, *dom) if dom else rel, hyp)
+    out.derived = rel
+
+    def shown(v):
+        return certified_decimal(v) if v.is_number and not v.free_symbols else brief(v, 50)
+
+    out.why = f"{x} = {pair[0]}: {shown(lo)}, {x} = {pair[1]}: {shown(hi)}; " + (out.why or "")
+    return out
+
+
+def no_implicit(N, q, x):
+    """Refuse (UNDECIDED) a quantity that still holds a symbol standing for a root of an HB
+    equation (:meth:`.mathtext.Notation.implicit_in`) other than ``x``: the root changes with the
+    parameters, so as a free symbol it would be held fixed while ``x`` varies (a derivative of 0,
+    "does not depend on", one value at two ends)."""
+    from .loops import NoClosedForm
+
+    held = sorted((k for k in N.implicit if k != x and k in getattr(q, "free_symbols", ())), key=str)
+    if held:
+        raise NoClosedForm(f"the quantity holds {held[0]}, {N.implicit[held[0]]}: it changes with the "
+                           f"parameters, not a symbol free of {x} (give it with derive, at values)")
 
 
 def _independent(q, x, A):
