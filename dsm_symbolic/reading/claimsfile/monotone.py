@@ -38,6 +38,8 @@ standing for a root of an HB equation (it changes with the parameters, a free sy
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
 from .schema import ClaimsFileError, expect, show
@@ -88,7 +90,7 @@ def monotone(c, ctx, loc, where, assume):
     def decide(ctx):
         A = tuple(a.xreplace(vals) for a in assume(ctx))
         if pair is not None:
-            return _between(N, local, printed, x, pair, vals, A, sign, where)
+            return _between(N, local, printed, x, pair, vals, A, sign, where, loc.latex)
         held = local.fixed_in(printed)
         if x in held:
             from .loops import NoClosedForm
@@ -97,6 +99,7 @@ def monotone(c, ctx, loc, where, assume):
                                f"values), not a function of {x}: give between = [a, b] to compare two values")
         q = N.expand(local(printed), where).xreplace(vals)
         no_implicit(N, q, x)
+        undefined_quantity(printed, q, x, loc.latex)
         if direction == "independent":
             return _independent(q, x, A)
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
@@ -112,7 +115,7 @@ def monotone(c, ctx, loc, where, assume):
     return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
 
 
-def _between(N, local, printed, x, pair, vals, A, sign, where):
+def _between(N, local, printed, x, pair, vals, A, sign, where, text):
     """``q(b) > q(a)`` (``sign`` 1) or ``q(b) < q(a)``: the quantity at each end, a derived
     quantity derived there (at the claim's values with ``x`` at the end), decided exactly."""
     from ...decision.exact.constants import certified_decimal
@@ -124,6 +127,7 @@ def _between(N, local, printed, x, pair, vals, A, sign, where):
         at = {**vals, x: p}
         ends.append(N.expand(local(printed, point=at, closed_first=True), where).xreplace(at))
         no_implicit(N, ends[-1], x)
+        undefined_quantity(printed, ends[-1], x, text)
     lo, hi = ends
     # unevaluated: a relation of two numbers is what the Coq export re-checks
     rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(hi, lo, evaluate=False)
@@ -153,6 +157,23 @@ def no_implicit(N, q, x):
     if held:
         raise NoClosedForm(f"the quantity holds {held[0]}, {N.implicit[held[0]]}: it changes with the "
                            f"parameters, not a symbol free of {x} (give it with derive, at values)")
+
+
+_OPERATION = re.compile(r"\\(?:d|t)?frac|\\cdot|\\times|\\sqrt|[-+*/()]|\\left")
+
+
+def undefined_quantity(printed, q, x, text):
+    """Refuse (UNDECIDED) a printed quantity that is a declared symbol other than ``x`` which
+    nothing defines (``q``, the quantity as derived, is that symbol still): read so, it is a free
+    parameter, which depends on nothing, and "decreases with h" would be refuted (``d/dh = 0``)
+    or "does not depend on h" verified for want of a definition, not by the paper.  (A printed
+    expression that reduces to a parameter, ``\frac{K\tau}{K}`` in ``text``, is decided.)"""
+    from .loops import NoClosedForm
+
+    if isinstance(printed, sp.Symbol) and printed != x and q == printed and not _OPERATION.search(text):
+        raise NoClosedForm(f"the quantity is the declared symbol {q} itself, which nothing defines: as a "
+                           f"free parameter it does not change with {x}; give it with derive (or define it "
+                           f"by an earlier claim)")
 
 
 def _independent(q, x, A):
