@@ -25,6 +25,9 @@ def register(sub):
                    help="only the figures of this model of the claims file (repeatable)")
     p.add_argument("--sweep", action="append", default=None, metavar="NAME=LO:HI",
                    help="also sweep this parameter over [LO, HI] (exact numbers; repeatable)")
+    p.add_argument("--set", action="append", default=None, metavar="NAME=VALUE",
+                   help="a parameter's value for the claims file's models (exact number; repeatable): "
+                        "for a parameter without an example, or to draw at other values")
     p.add_argument("--points", type=int, default=25, help="points of each sweep (default %(default)s)")
     p.add_argument("--no-orbits", action="store_true", help="sweeps: the HB alone, no orbit per point")
     p.add_argument("--format", action="append", default=None, choices=("png", "svg", "pdf"),
@@ -43,18 +46,20 @@ def _registry(args, paper):
     from ..errors import DsmError
 
     if paper.via_client and paper.client.figures is not None and not args.model:
-        if args.sweep or args.no_orbits:
-            raise DsmError(f"--sweep and --no-orbits are for a claims file's models: {paper.tex} has its "
+        if args.sweep or args.no_orbits or args.set:
+            raise DsmError(f"--sweep, --set and --no-orbits are for a claims file's models: {paper.tex} has its "
                            "client's figures (give --model NAME for the figures of one of its models)")
         return paper.client.figures()
     from ..outputs import paper_figures as PF
     from ..outputs.declared_figures import figures_of
+    from ..outputs.unvalued import parse_set
 
     if args.points < 2:
         raise DsmError(f"--points {args.points}: a sweep needs at least 2 points")
     sweeps = dict(PF.parse_sweep(t) for t in args.sweep or ())
-    reg, notes = figures_of(paper, args.model, sweeps, points=args.points, orbits=not args.no_orbits)
-    if not (args.quiet or args.json):
+    reg, notes = figures_of(paper, args.model, sweeps, points=args.points, orbits=not args.no_orbits,
+                            values=parse_set(args.set))
+    if not (args.quiet or args.json) or not reg:
         for n in notes:
             sys.stderr.write(f"dsm figures: {n}\n")
     return reg
@@ -69,8 +74,11 @@ def run(args):
     formats = tuple(args.format) if args.format else ("png", "svg")
     if "png" not in formats:
         formats = ("png",) + formats  # the report embeds the PNGs
+    reg = _registry(args, paper)
+    if not reg:  # every figure left out; the notes above say why
+        return 2
     manifest = write_all(args.out, only=args.only, formats=formats, progress=bar(args, label="figures "),
-                         figures=_registry(args, paper))
+                         figures=reg)
     if args.json:
         print(json.dumps(manifest, indent=2, sort_keys=True, default=str))
     elif not args.quiet:

@@ -70,8 +70,12 @@ def _models(decl, ctx, where):
 
 
 def _has(ctx, model, param):
+    """Whether ``param`` is a parameter of ``model`` (with an example value or without one)."""
+    from ..reading.claimsfile.loops import parameters
+
     sym = ctx.notation.symbols.get(param)
-    return sym is not None and sym in ctx.models[model].model.values
+    pm = ctx.models[model]
+    return sym is not None and (sym in pm.model.values or sym in parameters(pm))
 
 
 def _at(ctx, model, shared, own, where):
@@ -109,6 +113,9 @@ def check(decl, ctx, k):
     outs = decl.get("outputs", ["sigma"])
     if not isinstance(outs, list) or not outs or any(o not in OUTPUTS for o in outs):
         _fail(f"{where}.outputs", f"{outs!r}: a list of {', '.join(OUTPUTS)}")
+    no_x = [m for m, _, _ in models if not getattr(ctx.models[m].model, "x_defined", True)]
+    if "x" in outs and no_x:
+        _fail(f"{where}.outputs", f"model {no_x[0]} defines no output x (its [loop] gives no C_x)")
     if kind == "sweep":
         if not isinstance(decl.get("over"), str) or not any(_has(ctx, m, decl["over"]) for m, _, _ in models):
             _fail(f"{where}.over", f"{decl.get('over')!r} is no parameter of the models")
@@ -236,9 +243,25 @@ def sweep_data(decl, ctx, models, where, points, orbits=True, names=None):
             "outputs": list(decl.get("outputs", ["sigma"])), "log": bool(decl.get("log", lo > 0))}
 
 
+def _unvalued_note(decl, ctx, fid, kind, models):
+    """The note of a declared figure one of whose models, at the values the figure gives it,
+    has a parameter without a value (the swept one aside), or ``None``."""
+    from .unvalued import note, unvalued
+
+    over = decl.get("over") if kind == "sweep" else None
+    for _, pv in _panels(decl):
+        for name, own, _ in models:
+            given = {**decl.get("values", {}), **pv, **own}
+            missing = [m for m in unvalued(ctx.models[name]) if m != over and m not in given]
+            if missing:
+                return note(name, missing, f"no figure {fid}", hint=False)
+    return None
+
+
 def declared(paper, points=25, orbits=True):
-    """``{id: (data(), figure(data), numbers(data), title)}`` of the claims file's
-    ``[[figures]]`` (every declaration validated first), or ``None`` when it declares none."""
+    """``({id: (data(), figure(data), numbers(data), title)}, notes)`` of the claims file's
+    ``[[figures]]`` (every declaration validated first; a figure whose model lacks a
+    parameter's value is left out with a note), or ``None`` when it declares none."""
     from . import compare_figures as CF
 
     decls = getattr(paper.spec, "figures", None) or []
@@ -246,11 +269,15 @@ def declared(paper, points=25, orbits=True):
         return None
     _, ctx = paper.compiled()
     spec = paper.spec
-    reg = {}
+    reg, notes = {}, []
     for k, d in enumerate(decls):
         fid, kind, models, where = check(d, ctx, k)
         if fid in reg:
             _fail(f"{where}.id", f"{fid!r} is declared twice")
+        why = None if kind == "region" else _unvalued_note(d, ctx, fid, kind, models)
+        if why:
+            notes.append(why)
+            continue
         title = str(d.get("title", f"{kind}: {', '.join(m for _, _, m in models)}"))
         if kind == "region":
             from .figures import region_map_figure, region_map_numbers
@@ -266,17 +293,17 @@ def declared(paper, points=25, orbits=True):
             fn = lambda d=d, m=models, w=where: sweep_data(d, ctx, m, w, points, orbits,  # noqa: E731
                                                            paper.latex_names())
         reg[fid] = (fn, CF.FIGURE[kind], CF.NUMBERS[kind], title)
-    return reg
+    return reg, notes
 
 
-def figures_of(paper, models=None, sweeps=None, points=25, orbits=True):
+def figures_of(paper, models=None, sweeps=None, points=25, orbits=True, values=None):
     """``(registry, notes)`` of ``dsm figures PAPER``: the claims file's declared figures
-    (:func:`declared`), else, or when the command line chooses ``models`` or ``sweeps``, the
-    per-model figures of :func:`.paper_figures.figures`."""
+    (:func:`declared`), else, or when the command line chooses ``models``, ``sweeps`` or
+    ``values`` (``--set``), the per-model figures of :func:`.paper_figures.figures`."""
     from .paper_figures import figures
 
-    if not (models or sweeps):
-        reg = declared(paper, points=points, orbits=orbits)
-        if reg is not None:
-            return reg, []
-    return figures(paper, models, sweeps, points=points, orbits=orbits)
+    if not (models or sweeps or values):
+        got = declared(paper, points=points, orbits=orbits)
+        if got is not None:
+            return got
+    return figures(paper, models, sweeps, points=points, orbits=orbits, values=values)

@@ -156,12 +156,13 @@ def _exact(text, where):
     return Fraction(str(exact_number(text, where)))
 
 
-def swept_parameters(spec, ctx, name, declared=None):
+def swept_parameters(spec, ctx, name, declared=None, pm=None):
     """``{symbol name: (lo, hi)}`` the figures sweep for model ``name``: the values a table's
     rows of the model give (widened by 2 on each side, or 4 where the rows agree), the ``over``
     of every ``monotone`` and ``extremum`` claim that is a parameter of the model (around its
-    example value), and the ranges of ``declared`` (``{name: (lo, hi)}``, the command line's)."""
-    pm = ctx.models[name]
+    value in ``pm``, default the model at its example values), and the ranges of ``declared``
+    (``{name: (lo, hi)}``, the command line's)."""
+    pm = pm or ctx.models[name]
     params = {p.name for p in L.parameters(pm)}
     seen = {}
     for c in spec.claims:
@@ -215,6 +216,12 @@ def _closed(pm):
         return None
 
 
+def _amplitude_x(pm, value):
+    """``value`` as a float, or ``None`` where there is none or the model names no output ``x``
+    (a ``[loop]`` model without ``C_x``: the number would be ``sigma``'s)."""
+    return None if value is None or not getattr(pm.model, "x_defined", True) else float(value)
+
+
 def _orbit_values(pm):
     from ..errors import NumericError
 
@@ -223,7 +230,7 @@ def _orbit_values(pm):
     except (NumericError, L.NoClosedForm, DsmError):
         return None
     return {"frequency": float(o["frequency"]), "amplitude": float(o["amplitude"]),
-            "amplitude_x": None if o.get("amplitude_x") is None else float(o["amplitude_x"])}
+            "amplitude_x": _amplitude_x(pm, o.get("amplitude_x"))}
 
 
 def sweep(ctx, name, param, lo, hi, points, orbits=True, base=None, closed_form=True):
@@ -245,7 +252,7 @@ def sweep(ctx, name, param, lo, hi, points, orbits=True, base=None, closed_form=
         row = {"value": float(v), "hb_frequency": None, "hb_amplitude": None}
         if sol is not None:
             row.update(hb_frequency=sol["frequency"], hb_amplitude=sol["amplitude"],
-                       hb_amplitude_x=sol.get("amplitude_x"))
+                       hb_amplitude_x=_amplitude_x(pmv, sol.get("amplitude_x")))
         if closed is not None:
             row["closed_frequency"] = _float(pmv.at_values(closed[0]))
             row["closed_amplitude"] = _float(pmv.at_values(closed[1]))
@@ -274,7 +281,8 @@ def _float(e):
 def orbit(pm, periods=2, outputs=("sigma",)):
     """The periodic orbit of model ``pm`` at its values over ``periods`` periods (module
     docstring); ``orbit`` is ``None`` where the kind has no orbit or none is found (``why``).
-    With ``"x"`` in ``outputs`` a relay's orbit also gives ``x(t)`` (``"x"``)."""
+    With ``"x"`` in ``outputs`` a relay's orbit also gives ``x(t)`` (``"x"``) where the model
+    names an output ``x``."""
     from ..errors import NumericError
 
     try:
@@ -283,10 +291,11 @@ def orbit(pm, periods=2, outputs=("sigma",)):
         return {"model": pm.name, "orbit": None, "why": str(exc).splitlines()[0]}
     head = {"frequency": float(o["frequency"]), "period": float(o["period"]),
             "amplitude": float(o["amplitude"]), "stable": bool(o.get("stable")), "method": o.get("method", ""),
-            "amplitude_x": None if o.get("amplitude_x") is None else float(o["amplitude_x"])}
+            "amplitude_x": _amplitude_x(pm, o.get("amplitude_x"))}
     kind = pm.model.nonlinearity.kind
     if kind in ("relay", "relay_hysteresis") and pm.model.delay is None:
-        data = _switching_orbit(pm, float(o["half_period"]), periods, x="x" in outputs)
+        data = _switching_orbit(pm, float(o["half_period"]), periods,
+                                x="x" in outputs and getattr(pm.model, "x_defined", True))
     else:
         data = _from_waveform(o, periods)
     if data is None:
@@ -359,14 +368,15 @@ def _switching_orbit(pm, half, periods, samples=256, x=False):
 # --------------------------------------------------------------------------- the registry
 
 
-def figures(paper, models=None, declared=None, points=25, orbits=True):
+def figures(paper, models=None, declared=None, points=25, orbits=True, values=None):
     """``({id: (data(), figure(data), numbers(data), title)}, notes)`` for the claims file's
-    models (``models``: only those), as :func:`.figures.write_all` takes them; ``notes`` says
-    which figure a model has not and why (no periodic orbit, no parameter to sweep).  These are
-    the figures of a claims file that declares none (:func:`.declared_figures.figures_of`)."""
-    from . import loop_figures as LF
-
+    models (``models``: only those) at their example values and ``values`` (``--set``,
+    ``{name: exact text}``, each given to the models it is a parameter of), as
+    :func:`.figures.write_all` takes them; ``notes`` says which figure a model has not and why
+    (a parameter without a value, no periodic orbit, no parameter to sweep).  These are the
+    figures of a claims file that declares none (:func:`.declared_figures.figures_of`)."""
     from .printing import paper_latex
+    from .unvalued import note, unvalued
 
     reg, notes = {}, []
     _, ctx = paper.compiled()
@@ -375,32 +385,67 @@ def figures(paper, models=None, declared=None, points=25, orbits=True):
     def spell(param):  # the paper's LaTeX of a parameter, for an axis label
         return paper_latex(ctx.notation.symbols.get(param, sp.Symbol(param)), names)
 
-    for name, pm in paper.models(models).items():
-        head = loop_function(paper.spec, name, convention(paper.spec, name))
-        head = names.get(head, head) if head else None
-        reg[f"fig:nyquist-{name}"] = (lambda pm=pm, head=head: {**nyquist(pm, paper.spec), "head": head},
-                                      LF.nyquist_figure,
-                                      LF.nyquist_numbers, f"Nyquist plot and HB, model {name}")
-        ranges = swept_parameters(paper.spec, ctx, name, declared)
-        if ranges and not L.hb_numeric(pm) and not declared:
-            notes.append(f"model {name}: no sweep (no harmonic-balance solution at its example values; "
-                         "give --sweep NAME=LO:HI to sweep it anyway)")
-            ranges = {}
-        elif not ranges:
-            notes.append(f"model {name}: no parameter to sweep (no table row, monotone or extremum "
-                         "claim varies one; give --sweep NAME=LO:HI)")
-        for param, (lo, hi) in ranges.items():
-            reg[f"fig:sweep-{name}-{param}"] = (
-                lambda name=name, param=param, lo=lo, hi=hi: {
-                    **sweep(ctx, name, param, lo, hi, points, orbits), "parameter_latex": spell(param)},
-                LF.sweep_figure, LF.sweep_numbers, f"HB against {param}, model {name}")
-        o = orbit(pm)
-        if o["orbit"] is None:
-            notes.append(f"model {name}: no orbit figure ({o['why']})")
-        else:
-            reg[f"fig:orbit-{name}"] = (lambda o=o: o, LF.orbit_figure, LF.orbit_numbers,
-                                        f"Periodic orbit, model {name}")
+    chosen = paper.models(models)
+    own = _set_values(ctx, chosen, values or {})
+    for name, pm in chosen.items():
+        if own[name]:
+            pm = ctx.model_at(name, own[name], "--set")
+        missing = unvalued(pm)
+        if missing:
+            notes.append(note(name, missing, "no figures"))
+            continue
+        _model_figures(reg, notes, (paper, ctx, name, pm, own[name]), declared, (points, orbits), spell)
     return reg, notes
+
+
+def _set_values(ctx, chosen, values):
+    """``{model: {name: text}}``: each ``--set`` value for the models it is a parameter of (a
+    name no chosen model has is a one-line error)."""
+    out = {name: {} for name in chosen}
+    for k, v in values.items():
+        sym = ctx.notation.symbols.get(k)
+        for name, pm in chosen.items():
+            if sym is not None and (sym in L.parameters(pm) or sym in pm.model.values):
+                out[name][k] = v
+        if not any(k in o for o in out.values()):
+            raise DsmError(f"--set {k}={v}: no parameter {k!r} of the models {', '.join(chosen)}")
+    return out
+
+
+def _model_figures(reg, notes, where, declared, run, spell):
+    """The Nyquist plot, the sweeps and the orbit of one model into ``reg`` (what it has not
+    into ``notes``); ``where`` is ``(paper, ctx, name, pm, base values)``, ``run`` is
+    ``(points, orbits)``."""
+    from . import loop_figures as LF
+
+    paper, ctx, name, pm, base = where
+    points, orbits = run
+    names = paper.latex_names()
+    head = loop_function(paper.spec, name, convention(paper.spec, name))
+    head = names.get(head, head) if head else None
+    reg[f"fig:nyquist-{name}"] = (lambda pm=pm, head=head: {**nyquist(pm, paper.spec), "head": head},
+                                  LF.nyquist_figure,
+                                  LF.nyquist_numbers, f"Nyquist plot and HB, model {name}")
+    ranges = swept_parameters(paper.spec, ctx, name, declared, pm=pm)
+    if ranges and not L.hb_numeric(pm) and not declared:
+        notes.append(f"model {name}: no sweep (no harmonic-balance solution at its example values; "
+                     "give --sweep NAME=LO:HI to sweep it anyway)")
+        ranges = {}
+    elif not ranges:
+        notes.append(f"model {name}: no parameter to sweep (no table row, monotone or extremum "
+                     "claim varies one; give --sweep NAME=LO:HI)")
+    for param, (lo, hi) in ranges.items():
+        keep = {k: v for k, v in base.items() if k != param}
+        reg[f"fig:sweep-{name}-{param}"] = (
+            lambda name=name, param=param, lo=lo, hi=hi, keep=keep: {
+                **sweep(ctx, name, param, lo, hi, points, orbits, base=keep), "parameter_latex": spell(param)},
+            LF.sweep_figure, LF.sweep_numbers, f"HB against {param}, model {name}")
+    o = orbit(pm)
+    if o["orbit"] is None:
+        notes.append(f"model {name}: no orbit figure ({o['why']})")
+    else:
+        reg[f"fig:orbit-{name}"] = (lambda o=o: o, LF.orbit_figure, LF.orbit_numbers,
+                                    f"Periodic orbit, model {name}")
 
 
 def parse_sweep(text):

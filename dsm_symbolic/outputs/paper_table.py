@@ -221,12 +221,13 @@ def _g(v, digits=6):
     return "-" if v is None else f"{v:.{digits}g}"
 
 
-def _loop_text(name, d):
-    """``HB w .., sigma .., x ..`` of one loop's numbers (``d``: ``hb``, ``orbit`` or ``simulation``)."""
+def _loop_text(name, d, has_x=True):
+    """``HB w .., sigma .., x ..`` of one loop's numbers (``d``: ``hb``, ``orbit`` or
+    ``simulation``); without ``x`` for a model that names no output ``x``."""
     if not d or d.get("frequency") is None:
         return f"{name} -"
-    return (f"{name} w {_g(d['frequency'])}, sigma {_g(d.get('amplitude_sigma'))}, "
-            f"x {_g(d.get('amplitude_x'))}")
+    x = f", x {_g(d.get('amplitude_x'))}" if has_x else ""
+    return f"{name} w {_g(d['frequency'])}, sigma {_g(d.get('amplitude_sigma'))}{x}"
 
 
 def _numbers_text(t):
@@ -238,9 +239,12 @@ def _numbers_text(t):
            + ("; event-driven simulation from the paper's initial state" if sim else "") + "):"]
     for name, n in rows:
         vals = ", ".join(f"{k}={v}" for k, v in n["values"].items())
-        line = f"    {name} {n['model']} ({vals}): {_loop_text('HB', n['hb'])}; {_loop_text('orbit', n['orbit'])}"
+        has_x = n.get("defines_x", True)
+        line = (f"    {name} {n['model']} ({vals}): {_loop_text('HB', n['hb'], has_x)}; "
+                f"{_loop_text('orbit', n['orbit'], has_x)}")
         if "simulation" in n:
-            line += f"; {_loop_text('sim', n['simulation'])} (vs orbit {_g(n.get('orbit_vs_simulation'), 2)})"
+            line += (f"; {_loop_text('sim', n['simulation'], has_x)} "
+                     f"(vs orbit {_g(n.get('orbit_vs_simulation'), 2)})")
         out.append(line)
     return out
 

@@ -38,18 +38,20 @@ def _loop_numbers(ctx, model, values):
     from .paper_figures import principal
 
     pm = ctx.model_at(model, dict(values), f"table row, model {model}")
-    out = {"model": model, "values": dict(values), "hb": None, "orbit": None}
+    # a [loop] model without C_x has no output x: its amplitude_x would be sigma's, so none is given
+    has_x = getattr(pm.model, "x_defined", True)
+    out = {"model": model, "values": dict(values), "hb": None, "orbit": None, "defines_x": has_x}
     try:
         sol = principal(L.hb_numeric(pm))
     except (DsmError, NumericError, ValueError) as exc:
         sol, out["hb_why"] = None, str(exc).splitlines()[0]
     if sol is not None:
         out["hb"] = {"frequency": sol["frequency"], "amplitude_sigma": sol["amplitude"],
-                     "amplitude_x": sol.get("amplitude_x"), "stable": sol.get("stable")}
+                     "amplitude_x": sol.get("amplitude_x") if has_x else None, "stable": sol.get("stable")}
     try:
         o = L.orbit(pm)
         out["orbit"] = {"frequency": float(o["frequency"]), "amplitude_sigma": float(o["amplitude"]),
-                        "amplitude_x": None if o.get("amplitude_x") is None else float(o["amplitude_x"]),
+                        "amplitude_x": None if o.get("amplitude_x") is None or not has_x else float(o["amplitude_x"]),
                         "stable": bool(o.get("stable")), "method": o.get("method", "")}
     except (DsmError, NumericError, L.NoClosedForm) as exc:
         out["orbit_why"] = str(exc).splitlines()[0]
@@ -134,6 +136,8 @@ def _simulated(entry, sc):
         entry["simulation"] = _simulation(sc)
     except (DsmError, NumericError) as exc:
         entry["simulation"] = {"why": str(exc).splitlines()[0]}
+    if not entry.get("defines_x", True) and "amplitude_x" in entry["simulation"]:
+        entry["simulation"]["amplitude_x"] = None  # the model names no x (see _loop_numbers)
     o, s = entry.get("orbit") or {}, entry["simulation"]
     diffs = [_rel(s.get(k), o.get(k)) for k in ("frequency", "amplitude_sigma", "amplitude_x")]
     entry["orbit_vs_simulation"] = max((d for d in diffs if d is not None), default=None)
