@@ -83,18 +83,34 @@ def test_a_derived_quantity_gets_no_example_value_but_the_parameters_do(tmp_path
     text, data = _draft(tmp_path)
     sym = data["symbols"]
     assert "Omega0" in sym and "example" not in sym["Omega0"], text
-    assert "derives it at line" in text and "is a result" in text
     assert sym["T"]["example"] == "1/20" and sym["mu"]["example"] == "1/200", text
+    # Omega_0 = 1/sqrt(T mu) is the relay's HB frequency: a claim derives it, and its number is checked
+    by_kind = {c["kind"]: c for c in data["claims"]}
+    assert by_kind["hb_frequency"]["define"] == "Omega0" and by_kind["value"]["exact"] == r"\Omega_0", text
+    # a derived quantity no claim derives: its printed number is a result, said so
+    paper = (_PAPER % dict(second=r" - b\,\mathrm{sign}(\dot y)", unit="j", extra="")).replace(r"\Omega_0", r"\kappa_0")
+    tex = tmp_path / "kappa.tex"
+    tex.write_text(paper)
+    text = draft_file(tex).toml()
+    sym = tomllib.loads(text)["symbols"]
+    assert "kappa0" in sym and "example" not in sym["kappa0"], text
+    assert "derives it at line" in text and "is a result" in text
 
 
 def test_a_quantity_given_only_a_number_keeps_its_example(tmp_path):
-    # no equation derives Omega_0 here: its number is the only value the paper gives it
+    # no equation derives Omega_0 here: its number is the only value the paper gives it, and a
+    # formula at it is not drafted
     paper = _PAPER.replace(r"\Omega_0 = \frac{1}{\sqrt{T\mu}}", r"\Omega_0 > 0")
     tex = tmp_path / "paper.tex"
     tex.write_text(paper % dict(second=r" - b\,\mathrm{sign}(\dot y)", unit="j", extra=""))
     text = draft_file(tex).toml()
     assert "derives it at line" not in text, text
-    assert tomllib.loads(text)["symbols"]["Omega0"]["example"] == "253/4", text
+    # |W(j Omega_0)| = k T mu/(T + mu) holds at the HB frequency only, which nothing derives now: it
+    # is no identity in a free Omega_0 (that claim was REFUTED), so no claim uses Omega_0
+    assert "an equation at a frequency the draft has not derived: it may hold there only" in text, text
+    assert "Omega0" not in tomllib.loads(text)["symbols"], text
+    # a parameter given only a number keeps it
+    assert tomllib.loads(text)["symbols"]["mu"]["example"] == "1/200", text
 
 
 def test_an_unread_control_law_is_named_and_so_is_the_law_the_model_uses(tmp_path):

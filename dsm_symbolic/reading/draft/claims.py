@@ -21,9 +21,9 @@ from ..latex.tables import CONNECTIVES
 from ...verdicts.lint import reader as R
 from . import models as M
 from . import scan as SC
-from .common import (_FIXED_FREQ, _FREQ, Claim, Matched, S, _balance_form, _def_names, _expanded, _functions_ok,
-                     _inline_at, _is_amplitude_name, _latex_of, _lhs_rhs, _names_by_first_step, _names_of, _plain,
-                     _sym)
+from .common import (_FIXED_FREQ, _FREQ, _FREQ_VARIABLE, Claim, Matched, S, _balance_form, _def_names, _expanded,
+                     _functions_ok, _hysteresis_missing, _inline_at, _is_amplitude_name, _latex_of, _lhs_rhs,
+                     _names_by_first_step, _names_of, _plain, _stated_before, _sym)
 from .inline import _inline, approximate_value
 from .prose import comparisons
 from .stability import hurwitz_claim, hurwitz_polynomials, sliding_claim
@@ -221,8 +221,11 @@ def _tf(sc, models, it, ch, at, out):
             if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
                 keys["define"] = name
                 out.functions[name] = None
-            c = out.add(Claim("tf", "transfer_function", at, f"{name}(s) is a rational function of s; "
-                              f"the loop of model {m.name} ({'; '.join(m.sources)})", keys, it.line))
+            why = (f"the loop of model {m.name} is read from this display ({'; '.join(m.sources)}), so the "
+                   f"claim restates it and defines {name} for the claims on it"
+                   if m.printed_at == it.line else f"the loop of model {m.name} ({'; '.join(m.sources)})")
+            c = out.add(Claim("tf", "transfer_function", at, f"{name}(s) is a rational function of s; {why}",
+                              keys, it.line))
             out.functions[name] = c.id
             return True
     return (f"{name}(s) is a transfer function, but equals no loop read from the paper's equations "
@@ -307,15 +310,6 @@ def _df(sc, models, it, ch, at, out):
     return True
 
 
-def _stated_before(sc, it, a, b):
-    for other in sc.paper.items:
-        if other.kind != "inline" or other.chain is None or not (it.offset - 400 < other.offset < it.offset):
-            continue
-        if other.chain.relations == [">"] and [str(p) for p in other.chain.parts] == [a, b]:
-            return other.latex
-    return None
-
-
 def _hb_equation(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
     if lhs is None or not isinstance(lhs, sp.Expr) or not isinstance(rhs, sp.Expr):
@@ -384,7 +378,7 @@ def _in_hb_context(sc, it, out):
 
 def _frequency(sc, models, it, ch, at, out):
     lhs, rhs = _lhs_rhs(ch)
-    if not isinstance(lhs, sp.Symbol) or not _FREQ.match(str(lhs)) or str(lhs) == "omega":
+    if not isinstance(lhs, sp.Symbol) or not _FREQ.match(str(lhs)) or str(lhs) in _FREQ_VARIABLE:
         return None
     if not isinstance(rhs, sp.Expr) or rhs.has(S) or rhs.atoms(sp.Function) - rhs.atoms(sp.gamma):
         return None
@@ -396,6 +390,8 @@ def _frequency(sc, models, it, ch, at, out):
     m = _pick(models, names, quantity=str(lhs))
     if m is None:
         return "a frequency, but no model (or several) fits it"
+    if _hysteresis_missing(m, names | _def_names(out)):
+        return _hysteresis_missing(m, names | _def_names(out))
     if not _quantity_ok(m, names | _def_names(out), frequency=True):
         bare = _without_actuator(sc, models, m, it)
         if bare is None:
@@ -431,6 +427,8 @@ def _amplitude(sc, models, it, ch, at, out):
         return "an amplitude in a frequency the draft has not placed"
     if not _quantity_ok(m, names | _def_names(out)):
         return f"an amplitude without the parameters of model {m.name}'s actuator: about another loop?"
+    if not freq and _hysteresis_missing(m, names | _def_names(out)):
+        return _hysteresis_missing(m, names | _def_names(out))
     keys = {"model": m.name}
     if str(lhs).startswith("xhat"):
         keys["output"] = "x"
@@ -478,22 +476,24 @@ def _frequency_equation(sc, models, it, ch, at, out):
     e = lhs - rhs
     if e.atoms(sp.Function) or e.has(S):
         return None
-    ws = [x for x in e.free_symbols if _FREQ.match(str(x)) and str(x) != "omega"]
+    ws = [x for x in e.free_symbols if _FREQ.match(str(x)) and str(x) not in _FREQ_VARIABLE]
     if len(ws) != 1 or str(ws[0]) in out.defined or str(ws[0]) in _def_names(out):
         return None
     w = ws[0]
-    if lhs.has(w) == rhs.has(w):
+    both = lhs.has(w) and rhs.has(w)  # 4MK(1 - w^2 T_1 T_2) = pi h w (1 + w^2 T_1^2)(1 + w^2 T_2^2)
+    if both and not (_in_hb_context(sc, it, out) and sp.cancel(e) != 0):
         return None
     names = {str(x) for x in e.free_symbols} - {str(w)}
     m = _pick(models, names)
     if m is None or m.kind == "relay":
         return None
-    if not _quantity_ok(m, names):
-        return None
+    if not _quantity_ok(m, names) or names - m.params - _def_names(out):
+        return None  # a name beyond the loop's parameters (A_h = F(w), an amplitude): not w's equation
     out.variables.add(str(w))
     out.positive[str(w)] = "an HB frequency"
-    out.add(Claim(f"frequency-equation-{w}", "hb_frequency", at, f"an equation in {w} alone on one side, the "
-                  f"switch's parameters of model {m.name} on the other: its frequency equation",
+    shape = (f"in {w} and the switch's parameters of model {m.name}" if both else
+             f"in {w} alone on one side, the switch's parameters of model {m.name} on the other")
+    out.add(Claim(f"frequency-equation-{w}", "hb_frequency", at, f"an equation {shape}: its frequency equation",
                   {"model": m.name, "variable": str(w)}, it.line))
     return True
 

@@ -13,9 +13,12 @@ from . import scan as SC
 S = sp.Symbol("s")
 
 
-_FREQ = re.compile(r"^omega")
+#: a frequency: ``\\omega`` or ``\\Omega`` (the reader's ``omega``, ``Omega``), with or without a mark
+_FREQ = re.compile(r"^[oO]mega")
+#: the frequency variable itself
+_FREQ_VARIABLE = ("omega", "Omega")
 #: a frequency at one point, not the variable: subscripted (``\\omega_p``) or marked (``\\omega^\\star``)
-_FIXED_FREQ = re.compile(r"^omega(?:_|star\Z|0\Z)")
+_FIXED_FREQ = re.compile(r"^[oO]mega(?:_|star\Z|0\Z)")
 
 
 #: a printed number: ``0.1432``, ``1.248\\cdot10^{-2}``, ``1.8408 \\times 10^{-2}`` (``\\num{1.8408e-2}`` as read)
@@ -131,10 +134,16 @@ def _latex_of(sc, name):
 
 def _amplitude_bases(sc):
     """``\\sigma = A\\sin(\\omega t)``: the names the paper gives the amplitude of the sliding
-    variable or of the state (``A``, so that ``A^\\star``, ``A_{\\mathrm{h}}`` are amplitudes too)."""
+    variable or of the state (``A``, so that ``A^\\star``, ``A_{\\mathrm{h}}`` are amplitudes too),
+    and the argument of a describing function it prints (``N(A) = ...``: the amplitude at the
+    switch's input, whatever the paper calls that signal)."""
     out = set()
     for it in sc.paper.items:
         ch = it.chain
+        if ch is not None and ch.relations == ["="] and isinstance(ch.parts[0], sp.Function) \
+                and type(ch.parts[0]).__name__.startswith("N") and len(ch.parts[0].args) == 1 \
+                and isinstance(ch.parts[0].args[0], sp.Symbol):
+            out.add(str(ch.parts[0].args[0]))
         if ch is None or ch.relations != ["="] or len(ch.parts) != 2 or not isinstance(ch.parts[0], sp.Symbol):
             continue
         lhs, rhs = ch.parts
@@ -182,3 +191,26 @@ def _names_by_first_step(sc, it, ch, out):
             *(p.free_symbols for p in o.chain.parts if isinstance(p, sp.Basic))) for o in sc.paper.items):
         return ""  # the name is used before: it is no new name
     return str(head)
+
+
+def _stated_before(sc, it, a, b):
+    """``a > b`` stated inline just before the display ``it``, or beside the formula in the same
+    display (``N(A) = ..., \\qquad A \\ge h``); its LaTeX, or None."""
+    for other in sc.paper.items:
+        if other.chain is None or [str(p) for p in other.chain.parts] != [a, b]:
+            continue
+        if other.kind == "inline" and it.offset - 400 < other.offset < it.offset and other.chain.relations == [">"]:
+            return other.latex
+        if other.kind == "display" and other.line == it.line and other.chain.relations in ([">"], ["\\ge"], ["\\geq"]):
+            return other.latex
+    return None
+
+
+def _hysteresis_missing(m, names):
+    """A frequency or amplitude of a relay with hysteresis that does not name the hysteresis: the
+    HB of that switch depends on it, so the formula is another switch's (the ideal relay's, at
+    zero hysteresis); the reason, or None."""
+    b = str(m.nonlin.get("hysteresis", ""))
+    if m.kind != "relay_hysteresis" or b in names:
+        return None
+    return f"a formula without the hysteresis {b} of model {m.name}: the ideal relay's (at {b} = 0)?"

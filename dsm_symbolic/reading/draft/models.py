@@ -21,9 +21,9 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ...analysis.hb import derive as hb
 from ...errors import ParseError
 from ..latex.convert import parse_chain
+from . import printed as P
 from ...verdicts.lint import reader as R
 
 S = sp.Symbol("s")
@@ -45,6 +45,7 @@ class Model:
     manifold: dict = None     # the [smc] manifold table ({"kind": "static", ...} or dynamic f, g, h, l)
     suffix: str = ""          # the manifold's subscript (sigma_S: "S"), "" for sigma itself
     reaching: bool = False    # the switch came from a reaching law (the control law is derived)
+    printed_at: int = 0       # the line of the printed transfer function the loop is read from (0: equations)
 
 
 @dataclass
@@ -64,6 +65,7 @@ class Loop:
     sources: list = field(default_factory=list)
     notes: list = field(default_factory=list)         # what could not be placed
     unread_laws: list = field(default_factory=list)   # control laws printed but not read (twisting, ...)
+    printed_loop: tuple = None                        # (item, name, loop, HB item): :func:`.printed.printed_loop`
 
 
 def _sym(name):
@@ -96,9 +98,11 @@ def recognise(sc) -> tuple[list, list]:
             _actuator_ode(lp, it, *ch.parts)
             _actuator_state_space(lp, it, *ch.parts)
     _manifolds(lp, sc)
-    _printed_hysteresis(lp, sc)
+    lp.laws += P.describing_function_laws(sc, lp.laws, own=not lp.plant_state)
     if lp.actuator is None:
         _actuator_inline(lp, sc)
+    if not lp.plant_state:
+        lp.printed_loop = P.printed_loop(sc, lp.printed_tf)
     return _models(lp), lp.notes
 
 
@@ -219,47 +223,6 @@ def _unread_law(lp, it, signs):
     lp.unread_laws.append(f"line {it.line}")
     lp.notes.append((it.line, it.latex, f"a control law switching on several signals ({on}), which the draft "
                      "does not read (the twisting law, for one): no model is built from it"))
-
-
-def _printed_hysteresis(lp, sc):
-    """``N_h(A) = \\frac{4M}{\\pi A}(\\sqrt{1 - b^2/A^2} - i b/A)``: a describing function the paper
-    prints that is the relay-with-hysteresis one of a relay law's amplitude ``M`` and one more
-    name ``b`` (the switch stated in words, its law in the describing function)."""
-    gains = [g for k, _, g, _ in lp.laws if k == "relay" and g is not None]
-    for it in sc.paper.items:
-        ch = it.chain
-        if not gains or ch is None or ch.relations != ["="] or len(ch.parts) != 2:
-            continue
-        lhs, rhs = ch.parts
-        if not isinstance(lhs, sp.Function) or not type(lhs).__name__.startswith("N") or len(lhs.args) != 1 \
-                or not isinstance(lhs.args[0], sp.Symbol) or not isinstance(rhs, sp.Expr):
-            continue
-        a = lhs.args[0]
-        rhs = rhs.subs(_sym("i"), sp.I)
-        for g in gains:
-            for b in sorted(rhs.free_symbols - g.free_symbols - {a}, key=str):
-                if any(k == "relay_hysteresis" and v.get("hysteresis") == b for k, v, _, _ in lp.laws):
-                    continue
-                if _same_function(rhs, hb.hysteresis_relay_describing_function(a, g, b), a, b):
-                    lp.laws.append(("relay_hysteresis", {"hysteresis": b}, g,
-                                    f"describing function, line {it.line}: ${it.latex}$ (a relay of amplitude {g} "
-                                    f"with hysteresis {b})"))
-
-
-def _same_function(e1, e2, a, b):
-    """Are two expressions in the amplitude ``a > b > 0`` (and positive parameters) equal?  Read
-    at three points, to 30 digits."""
-    names = sorted((e1.free_symbols | e2.free_symbols) - {a, b}, key=str)
-    for k, (av, bv) in enumerate([(sp.Rational(7, 3), sp.Rational(1, 2)), (sp.Rational(11, 5), sp.Rational(3, 2)),
-                                  (sp.Rational(13, 4), sp.Rational(2, 7))]):
-        point = {a: av, b: bv, **{x: sp.Rational(3 + 2 * j + k, 5 + j) for j, x in enumerate(names)}}
-        try:
-            d = sp.N(e1.subs(point) - e2.subs(point), 30)
-        except (TypeError, ValueError, ArithmeticError):
-            return False
-        if not d.is_number or abs(complex(d)) > 1e-20:
-            return False
-    return True
 
 
 def _integral_gain(sc, w):
@@ -501,10 +464,36 @@ def _form(lp, loop):
 
 
 def _printed_only(lp):
-    """Without the loop's equations: no model (a model built from the printed transfer function
-    would make its own claim circular)."""
-    if lp.printed_tf:
+    """Without the loop's equations: a model only where an HB equation closes a printed transfer
+    function through a switch the paper gives (:func:`_printed_models`); its transfer-function
+    claim then restates the model, and says so."""
+    models = _printed_models(lp) if lp.printed_loop is not None else []
+    if not models and lp.printed_tf:
         it = lp.printed_tf[0][0]
         lp.notes.append(f"line {it.line}: ${it.latex}$ is a transfer function, but the loop's equations "
-                        "(plant, actuator) were not read, so no model is proposed")
-    return []
+                        "(plant, actuator) were not read and no HB equation closes it through a switch the "
+                        "paper gives, so no model is proposed")
+    return models
+
+
+def _printed_models(lp):
+    """One ``[loop]`` model per switch law, its linear part the printed transfer function the HB
+    equation closes (:func:`.printed.printed_loop`)."""
+    it, name, loop, hb_it = lp.printed_loop
+    printed = R.part_latex(it.chain, 1)
+    back = _read(printed)
+    same = back is not None and not back.relations and sp.cancel(back.parts[0] - loop) == 0
+    tf_latex = printed if same else _latex(loop)  # as the paper prints it, where that is the loop
+    out = []
+    for kind, keys, gain, source in _laws(lp):
+        keys = {k: v for k, v in keys.items() if k != "reaching"}
+        m = Model(name=kind, kind=kind, form="loop", loop_tf=loop, nonlin={"kind": kind, **keys},
+                  tf_latex=tf_latex, gain=gain, keywords=_KEYWORDS.get(kind, ()), printed_at=it.line,
+                  sources=[f"loop, line {it.line}: ${it.latex}$, the linear part the HB equation at line "
+                           f"{hb_it.line} closes through the switch (no plant equations were read)", source])
+        if gain is not None:
+            m.nonlin["amplitude"] = gain
+        m.params = {str(x) for x in loop.free_symbols} | _names_in(keys.values()) | _names_in([gain])
+        if m.tf_latex:
+            out.append(m)
+    return out
