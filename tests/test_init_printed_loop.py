@@ -81,7 +81,8 @@ def test_the_printed_transfer_function_and_the_hysteresis_df_make_the_model(hyst
     assert model["nonlinearity"] == {"kind": "relay_hysteresis", "hysteresis": "h", "amplitude": "M"}
     by_id = {c["id"]: c for c in data["claims"]}
     assert by_id["tf"]["define"] == "P" and by_id["tf"]["input"] == "feedback"
-    assert by_id["df"]["assume"] == [r"A \ge h"]  # the condition printed beside the formula
+    assert by_id["df"]["assume"] == [r"A \ge h"]  # the condition printed beside the formula,
+    assert "A \\ge h -- " not in d.toml()          # which is then no claim left unplaced
     assert by_id["hb-equation"]["transfer"] == "feedback"
     assert by_id["frequency-equation-Omega_h"]["variable"] == "Omega_h"
     assert by_id["amplitude-A_h"]["frequency"] == r"\Omega_h"

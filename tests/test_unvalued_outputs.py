@@ -77,7 +77,8 @@ def test_set_gives_the_missing_value_and_the_figures_are_drawn_at_it(servo, tmp_
 
 @pytest.mark.parametrize("value, match", [
     ("q=1", "--set q=1: no parameter 'q' of the models relay"),
-    ("mu=-1", "mu=-1 must be positive"),
+    ("mu=-1", "--set mu=-1: mu=-1 must be positive"),
+    ("mu=abc", "--set mu=abc: 'abc' is not an exact decimal or rational"),
     ("mu", "--set 'mu': write NAME=VALUE"),
 ])
 def test_a_bad_set_is_one_line_exit_2(servo, tmp_path, capsys, value, match):

@@ -389,7 +389,12 @@ def figures(paper, models=None, declared=None, points=25, orbits=True, values=No
     own = _set_values(ctx, chosen, values or {})
     for name, pm in chosen.items():
         if own[name]:
-            pm = ctx.model_at(name, own[name], "--set")
+            try:
+                pm = ctx.model_at(name, own[name], "--set")
+            except DsmError as exc:  # "--set.values.k: ..." as "--set k=VALUE: ..."
+                where, _, why = str(exc).splitlines()[0].partition(": ")
+                key = where.rpartition(".")[2]
+                raise DsmError(f"--set {key}={own[name].get(key, '')}: {why}") from None
         missing = unvalued(pm)
         if missing:
             notes.append(note(name, missing, "no figures"))

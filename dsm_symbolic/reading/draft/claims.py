@@ -38,6 +38,9 @@ def match(sc, models) -> Matched:
             # SymPy on math no paper of the examples prints: the item is left to the reader
             out.notes.append((it.line, it.latex, f"the draft could not read it ({type(exc).__name__})"))
     _settle_pending(out)
+    # the condition a describing function is printed with is the claim's assume, not a claim
+    assumed = {(c.line, a) for c in out.claims if c.kind == "describing_function" for a in c.keys.get("assume", ())}
+    out.notes = [n for n in out.notes if (n[0], n[1]) not in assumed]
     try:
         comparisons(sc, models, out)
     except (ArithmeticError, TypeError, ValueError, AttributeError) as exc:
