@@ -131,3 +131,16 @@ def test_the_note_names_every_missing_parameter():
 
     assert note("lin", ["k", "T"], "no figures", hint=False) == (
         "model lin: no figures: parameters k, T have no example value; give example = ... in [symbols]")
+
+
+def test_check_with_its_report_exits_as_the_check_and_writes_the_other_figures(servo, tmp_path, capsys):
+    plain = cli.main(["check", str(servo), "--out", str(tmp_path / "plain.json"), "--quiet"])
+    html = tmp_path / "r.html"
+    rc = cli.main(["check", str(servo), "--out", str(tmp_path / "run.json"), "--report", str(html),
+                   "--report-points", "3", "--quiet"])
+    assert "Traceback" not in capsys.readouterr().err
+    assert rc == plain
+    page = html.read_text()
+    assert _note("relay", "mu") in page and _note("hyst", "mu") in page
+    made = [m["id"] for m in json.loads((tmp_path / "r-figures" / "figures.json").read_text())]
+    assert made == ["fig:nyquist-plant"] and "<figure id='fig:nyquist-plant'>" in page
