@@ -4,8 +4,8 @@ equations, no control law): the draft's model is that transfer function in the `
 its sign fixed by the paper's HB equation (``1 + N P = 0``: ``P``; ``G = 1/N``: ``-G``), its switch
 the one the describing function is (the relay with hysteresis of two names, the ideal relay of
 one).  A paper without an HB equation gets no such model.  ``printed_loop_paper.tex``: a two-lag
-process with an integrating valve and a hysteretic relay, with one planted sign error in the
-real part of ``P(j Omega)``."""
+process with an integrating valve and a hysteretic relay, with a planted sign error in the real
+part of ``P(j Omega)`` and a misprinted HB amplitude in its table."""
 
 from __future__ import annotations
 
@@ -98,14 +98,28 @@ def test_a_formula_without_the_hysteresis_is_not_put_on_the_hysteresis_model(hys
     assert "the ideal relay's (at h = 0)?" in out.read_text()
 
 
-def test_the_draft_is_decided_and_refutes_only_the_planted_sign(hysteresis):
+def test_the_draft_is_decided_and_refutes_only_the_planted_errors(hysteresis):
     (tex, out, data, _), tmp = hysteresis
     verdicts = _verdicts(tex, out, tmp)
-    assert len(verdicts) == len(data["claims"]) >= 9
-    # Re P(j Omega) is -K(T_1 + T_2)/((1 + Omega^2 T_1^2)(1 + Omega^2 T_2^2)); the paper prints +
-    assert {i for i, v in verdicts.items() if v != "VERIFIED"} == {"identity"}
-    assert verdicts["identity"] == "REFUTED"
+    tables = [c for c in data["claims"] if c["kind"] == "table"]
+    assert len(verdicts) == len(data["claims"]) - len(tables) + 16 == 25  # a table claim: one per cell
+    # Re P(j Omega) is -K(T_1 + T_2)/((1 + Omega^2 T_1^2)(1 + Omega^2 T_2^2)): the paper prints +;
+    # the HB amplitude at h = 0.05 is 0.62103: the table prints 0.6120
+    wrong = {"identity", "table-tab-hb:h=1/20:sigma-hb"}
+    assert {i for i, v in verdicts.items() if v != "VERIFIED"} == wrong
+    assert {verdicts[i] for i in wrong} == {"REFUTED"}
     assert next(c for c in data["claims"] if c["id"] == "identity")["at"] == "eq:re"
+    assert sum(i.startswith("table-tab-hb:") for i in verdicts) == 16  # four rows of four cells
+
+
+def test_the_table_row_the_paper_s_conditions_exclude_is_left_out(hysteresis):
+    (_, out, data, _), _ = hysteresis
+    (table,) = [c for c in data["claims"] if c["kind"] == "table"]
+    assert [r["values"]["h"] for r in table["rows"]] == ["1/50", "1/20", "1/10", "1/5"]
+    assert [c["quantity"] for c in table["columns"]] == ["hb_frequency", "hb_amplitude", "orbit_frequency",
+                                                          "orbit_amplitude"]
+    # h = 0 is the ideal relay's row; h > 0 is stated, so it is no row of the hysteresis model
+    assert "row 2: 0 -- h = 0, which the paper's condition on h (positive) excludes" in out.read_text()
 
 
 def test_the_switch_form_of_the_hb_equation_negates_the_printed_loop(tmp_path):

@@ -59,11 +59,15 @@ class Scan:
     notation: object = None                            # the reader's notation, when it knows more functions
     imaginary_unit: str = "i"                          # "j" when the paper says j is the imaginary unit
 
-    def example(self, name):
-        """The value a name is given in the example section (else the first one), or None."""
+    def admits(self, name, q):
+        """Does the sign condition the paper states for ``name`` admit the number ``q``?"""
         sign = {"positive": lambda q: q > 0, "negative": lambda q: q < 0, "nonnegative": lambda q: q >= 0,
                 "nonpositive": lambda q: q <= 0, "nonzero": lambda q: q != 0}.get(self.assume.get(name), lambda q: True)
-        vals = [v for v in self.values if v.name == name and sign(v.value)]
+        return sign(q)
+
+    def example(self, name):
+        """The value a name is given in the example section (else the first one), or None."""
+        vals = [v for v in self.values if v.name == name and self.admits(name, v.value)]
         if not vals:
             return None
         later = [v for v in vals if self.example_start >= 0 and v.offset >= self.example_start]

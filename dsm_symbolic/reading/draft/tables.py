@@ -15,7 +15,7 @@ import sympy as sp
 
 from ..latex.convert import parse_chain
 from ...verdicts.lint import reader as R
-from .common import Claim, _is_amplitude_name
+from .common import Claim, _amplitude_bases, _is_amplitude_name
 
 _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SI = re.compile(r"\\(?:SI|qty)\s*\{([^{}]*)\}\s*\{\s*(?:s|\\second)\s*\}")
@@ -49,7 +49,7 @@ def _table(sc, models, out, label):
         return
     if by_model and all(c["column"] in by_model for c in cols):
         models = [m for m in models if m.name in set(by_model.values())][:1]  # the columns name the models
-    table_rows, why_rows = _rows(rows, models, out, line)
+    table_rows, why_rows = _rows(sc, rows, models, out, line)
     stated = _caption_values(sc, label)
     for r in table_rows:
         for n, v in stated.items():
@@ -131,8 +131,8 @@ def _columns(sc, header, out):
     for j, h in enumerate(header[1:], 2):
         text = h.replace("\\textbf", "")
         sym = _header_symbol(text)
-        amp = "\\hat" in text or bool(sym and _is_amplitude_name(sc, sym))
-        freq = "\\omega" in text
+        amp = "\\hat" in text or bool(sym and (_is_amplitude_name(sc, sym) or sym in _amplitude_bases(sc)))
+        freq = bool(re.search(r"\\[oO]mega(?![A-Za-z])", text))
         x = bool(re.search(r"\\hat\s*\{?\s*x", text))
         where = "hb" if re.search(r"\bHB\b", text) else (
             "orbit" if re.search(r"orbit|Sim|simulation|exact", text, re.I) else None)
@@ -199,7 +199,7 @@ def _symbol_in(text):
     return str(p) if not ch.relations and isinstance(p, sp.Symbol) else None
 
 
-def _rows(rows, models, out, line):
+def _rows(sc, rows, models, out, line):
     head = _symbol_in(rows[0][0]) if rows[0] else None
     table_rows, why = [], []
     for k, cells in enumerate(rows[1:], 2):
@@ -207,6 +207,12 @@ def _rows(rows, models, out, line):
         values = _row_values(head, first)
         if values is None:
             out.notes.append((line, f"row {k}: {first}", "its parameter values are not read"))
+            continue
+        excluded = [n for n, v in values.items() if not sc.admits(n, sp.Rational(v))]
+        if excluded:  # h = 0 where the paper states h > 0: the row of another switch (the ideal relay)
+            n = excluded[0]
+            out.notes.append((line, f"row {k}: {first}", f"{n} = {values[n]}, which the paper's condition on {n} "
+                              f"({sc.assume[n]}) excludes: a row of another loop?"))
             continue
         row = {"row": k, "name": "r%d" % k, "values": values}
         if len(models) > 1:
