@@ -75,6 +75,20 @@ def test_set_gives_the_missing_value_and_the_figures_are_drawn_at_it(servo, tmp_
     assert hb["frequency"] == pytest.approx((1 / (0.5 * 0.01)) ** 0.5, rel=1e-9)
 
 
+def test_a_sweep_of_the_missing_parameter_is_drawn_and_the_rest_is_said(servo, tmp_path, capsys):
+    rc, out, err = _figures(capsys, [str(servo), "--model", "relay", "--sweep", "mu=1/1000:1/100", "--out",
+                                     str(tmp_path)])
+    assert rc == 0
+    (fig,) = json.loads((tmp_path / "figures.json").read_text())
+    assert fig["id"] == "fig:sweep-relay-mu"
+    rows = fig["numbers"]["rows"]
+    # k/(s(Ts+1)(mu s+1)) with the relay: HB frequency 1/sqrt(T mu) along the sweep (T = 1/2)
+    assert [r["value"] for r in rows] == pytest.approx([0.001, (0.001 * 0.01) ** 0.5, 0.01], rel=1e-6)
+    assert [r["hb_frequency"] for r in rows] == pytest.approx([(1 / (0.5 * r["value"])) ** 0.5 for r in rows])
+    assert err == ("dsm figures: model relay: no Nyquist or orbit figure: parameter mu has no example value; "
+                   "give example = ... in [symbols] or --set mu=... (dsm figures)\n")
+
+
 @pytest.mark.parametrize("value, match", [
     ("q=1", "--set q=1: no parameter 'q' of the models relay"),
     ("mu=-1", "--set mu=-1: mu=-1 must be positive"),

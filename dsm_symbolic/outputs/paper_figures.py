@@ -396,11 +396,27 @@ def figures(paper, models=None, declared=None, points=25, orbits=True, values=No
                 key = where.rpartition(".")[2]
                 raise DsmError(f"--set {key}={own[name].get(key, '')}: {why}") from None
         missing = unvalued(pm)
+        swept = [p for p in (declared or {}) if [p] == missing]  # --sweep k=LO:HI gives k its values
         if missing:
-            notes.append(note(name, missing, "no figures"))
+            notes.append(note(name, missing, "no Nyquist or orbit figure" if swept else "no figures"))
+            for param in swept:
+                _sweep_figure(reg, (ctx, name, param, declared[param], own[name]), (points, orbits), spell)
             continue
         _model_figures(reg, notes, (paper, ctx, name, pm, own[name]), declared, (points, orbits), spell)
     return reg, notes
+
+
+def _sweep_figure(reg, what, run, spell):
+    """``fig:sweep-M-P`` into ``reg``: ``what`` is ``(ctx, model, parameter, (lo, hi), base
+    values)``, ``run`` is ``(points, orbits)``."""
+    from . import loop_figures as LF
+
+    ctx, name, param, (lo, hi), base = what
+    points, orbits = run
+    keep = {k: v for k, v in base.items() if k != param}
+    reg[f"fig:sweep-{name}-{param}"] = (
+        lambda: {**sweep(ctx, name, param, lo, hi, points, orbits, base=keep), "parameter_latex": spell(param)},
+        LF.sweep_figure, LF.sweep_numbers, f"HB against {param}, model {name}")
 
 
 def _set_values(ctx, chosen, values):
@@ -439,12 +455,8 @@ def _model_figures(reg, notes, where, declared, run, spell):
     elif not ranges:
         notes.append(f"model {name}: no parameter to sweep (no table row, monotone or extremum "
                      "claim varies one; give --sweep NAME=LO:HI)")
-    for param, (lo, hi) in ranges.items():
-        keep = {k: v for k, v in base.items() if k != param}
-        reg[f"fig:sweep-{name}-{param}"] = (
-            lambda name=name, param=param, lo=lo, hi=hi, keep=keep: {
-                **sweep(ctx, name, param, lo, hi, points, orbits, base=keep), "parameter_latex": spell(param)},
-            LF.sweep_figure, LF.sweep_numbers, f"HB against {param}, model {name}")
+    for param, rng in ranges.items():
+        _sweep_figure(reg, (ctx, name, param, rng, base), run, spell)
     o = orbit(pm)
     if o["orbit"] is None:
         notes.append(f"model {name}: no orbit figure ({o['why']})")
