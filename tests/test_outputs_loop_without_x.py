@@ -60,3 +60,18 @@ def test_a_declared_figure_of_x_on_a_transfer_function_loop_is_one_line(capsys, 
     assert cli.main(["figures", str(tmp_path / "paper.tex"), "--out", str(tmp_path / "fig")]) == 2
     err = capsys.readouterr().err
     assert err == "dsm figures: error: figures[0].outputs: model relay defines no output x (its [loop] gives no C_x)\n"
+
+
+def test_dsm_analyze_gives_no_x_for_a_loop_without_c_x(capsys):
+    """The textbook relay loop gives no C_x: analyze prints no a_x nor max|x| (they were sigma's
+    numbers again) and says why; a model with a plant output keeps them."""
+    from dsm_symbolic import cli
+
+    root = Path(__file__).resolve().parents[1] / "examples"
+    assert cli.main(["analyze", str(root / "textbook_relay.toml")]) in (0, None)
+    out = capsys.readouterr().out
+    assert "a_x =" not in out and "max|x|" not in out
+    assert "no plant output x" in out
+    assert cli.main(["analyze", str(root / "paper_ssm.toml")]) in (0, None)
+    out = capsys.readouterr().out
+    assert "a_x =" in out and "no plant output x" not in out

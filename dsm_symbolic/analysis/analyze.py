@@ -71,7 +71,8 @@ def analyze(model, *, orbit=True):
                   "description": model.description,
                   "symbols": dict(sorted(model.assumptions.items())),
                   "values": {k.name: str(v) for k, v in sorted(model.values.items(), key=lambda kv: kv[0].name)},
-                  "order": A.rows, "delay": str(model.delay) if model.delay is not None else None},
+                  "order": A.rows, "delay": str(model.delay) if model.delay is not None else None,
+                  "x_defined": getattr(model, "x_defined", True)},
         "convention": CONVENTION[model.form],
         "transfer_function": {"expr": str(sp.factor(G)), "latex": to_latex(sp.factor(G)),
                               "at_values": str(sp.factor(Gv))},
@@ -201,6 +202,7 @@ def render(result):
     """Human-readable report of :func:`analyze`."""
     lines = []
     m = result["model"]
+    has_x = m.get("x_defined", True)
     lines.append(f"{m['name']} ({m['form']}, {m['order']} states) from {m['source']}")
     if m["values"]:
         lines.append("  values: " + ", ".join(f"{k} = {v}" for k, v in m["values"].items()))
@@ -239,7 +241,8 @@ def render(result):
         ex = f" = {s['frequency_exact']}" if s.get("frequency_exact") else ""
         ax = f" = {s['amplitude_exact']}" if s.get("amplitude_exact") else ""
         lines.append(f"  HB: w = {s['frequency']:.10g}{ex} rad/s, a = {s['amplitude']:.10g}{ax}, "
-                     f"a_x = {s['amplitude_x']:.10g}, {_stability_label(s)}")
+                     + (f"a_x = {s['amplitude_x']:.10g}, " if has_x else "")
+                     + _stability_label(s))
         if s.get("note"):
             lines.append(f"    note: {s['note']}")
         if s.get("closed_form"):
@@ -253,8 +256,11 @@ def render(result):
             err = (f" [error estimate: w +- {c['frequency_error']:.2g}, "
                    f"a +- {c['amplitude_error']:.2g}]")
         lines.append(f"  {kind}: w = {c['frequency']:.10g} rad/s (T = {c['period']:.10g} s), "
-                     f"max|sigma| = {c['amplitude']:.10g}, max|x| = {c['amplitude_x']:.10g}, "
-                     f"{'stable' if c['stable'] else 'unstable'}{err}")
+                     f"max|sigma| = {c['amplitude']:.10g}, "
+                     + (f"max|x| = {c['amplitude_x']:.10g}, " if has_x else "")
+                     + f"{'stable' if c['stable'] else 'unstable'}{err}")
+    if not has_x:  # a [loop] model without C_x: its "x" would be sigma's amplitude again
+        lines.append("  x: the model file gives no C_x, so there is no plant output x to report")
     if result.get("cycle_note"):
         lines.append(f"  orbit: {result['cycle_note']}")
     return "\n".join(lines)

@@ -37,8 +37,20 @@ def no_undefined(e, where, defined=()):
 def explain(out, what):
     """A refutation's one line: the printed and the derived expression."""
     if str(out.verdict) == "REFUTED" and out.paper is not None and out.derived is not None:
-        out.why = (f"{what}: printed {brief(out.paper, 70)}, derived {brief(out.derived, 70)}")
+        out.why = (f"{what}: printed {brief(out.paper, 70)}, derived {brief(_tidy(out.derived), 70)}")
     return out
+
+
+def _tidy(e):
+    """The derived side as a reader writes it: a small rational expression factored
+    (``4M(KT_1 + KT_2)/(\pi(T_1/T_2 + 2 + T_2/T_1))`` as ``4KMT_1T_2/(\pi(T_1 + T_2))``); for the
+    message only, the decision is made on ``e`` as it is."""
+    if not isinstance(e, sp.Expr) or sp.count_ops(e) > 60 or e.atoms(sp.Function):
+        return e
+    try:
+        return sp.factor(sp.cancel(e))
+    except Exception:  # noqa: BLE001 - a form SymPy cannot factor: printed as derived
+        return e
 
 
 #: what stands for a subexpression :func:`brief` leaves out
@@ -49,17 +61,22 @@ def brief(e, limit=80):
     """``e`` as one whole formula of about ``limit`` characters at most: subexpressions
     replaced by ``...`` (every occurrence at once, the smallest that brings the text within the
     limit, else the one that saves the most), the rest as printed, nothing re-evaluated:
-    balanced, never a string cut mid-formula."""
-    text = sp.sstr(e)
+    balanced, never a string cut mid-formula.  A power of one name (``w**2``) is never left out
+    alone (``...*T1**2`` says nothing), and a dummy variable prints as its name where no other
+    name is spelled so (``Omega``, not ``_Omega``)."""
     if not isinstance(e, sp.Basic):
-        return text
+        return sp.sstr(e)
+    names = {x.name for x in e.free_symbols if not isinstance(x, sp.Dummy)}
+    e = e.xreplace({d: sp.Symbol(d.name) for d in e.atoms(sp.Dummy) if d.name not in names})
+    text = sp.sstr(e)
     for _ in range(40):
         excess = len(text) - limit
         if excess <= 0:
             return text
         counts = {}
         for x in sp.preorder_traversal(e):
-            if x is not e and x.args and x != ELIDED and not isinstance(x, (sp.Number, sp.NumberSymbol)):
+            if x is not e and x.args and x != ELIDED and not isinstance(x, (sp.Number, sp.NumberSymbol)) \
+                    and not (x.is_Pow and x.base.is_Symbol and x.exp.is_Number):
                 counts[x] = counts.get(x, 0) + 1
         if not counts:
             return text
