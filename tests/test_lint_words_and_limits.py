@@ -176,3 +176,13 @@ def test_the_values_a_caption_names_are_the_figure_s_parameters(tmp_path):
     caption = [s for s in rep.steps if s.line == 4]
     assert [s.role for s in caption if s.latex.startswith(("K", "T"))] == ["definition"] * 2, show(rep)
     assert [s.role for s in caption if s.latex.startswith("A")] == [""], show(rep)  # a result
+
+
+def test_setting_to_zero_then_obtaining_is_a_result(tmp_path):
+    rep = lint_text(tmp_path, r"""Setting the input to zero, we obtain
+\begin{equation}
+  \frac{a^2 - a^2}{a} = 0 .
+\end{equation}
+""")
+    got = step(rep, "= 0")
+    assert got.role == "" and got.verdict == VERIFIED, show(rep)

@@ -43,7 +43,8 @@ REQUIRED = re.compile(r"\b(?:conditions?|constraints?|requirements?|need(?:s|ed)
                       r"ha(?:s|ve)\s+to\s+(?:satisfy|fulfil+))(?:\s+that)?[\s$\\(:~]*$", re.I)
 #: the sentence sets something to zero ("we set the imaginary part of (7) to zero"): an equation
 #: with a zero side after it is posed to be solved
-ZEROED = re.compile(r"\b(?:set(?:s|ting)?|equat(?:e|es|ing))\b[^.;]*\b(?:to|with)\s+zero\b[^.;]*$", re.I)
+ZEROED = re.compile(r"\b(?:set(?:s|ting)?|equat(?:e|es|ing))\b[^.;]*\b(?:to|with)\s+zero\b"
+                    r"(?![^.;]*\b(?:gives?|yields?|obtains?|get|gets|find|finds|hence|thus|then|leads?)\b)[^.;]*$", re.I)
 #: the sentence chooses what follows ("the same selection $h = -l = -1$", "we initialize ... $z(0) = 0$")
 CHOSEN = re.compile(r"\b(?:choose|chooses|chose|chosen|choosing|select(?:s|ed|ing)?|selection|choice|"
                     r"initiali[sz](?:e|es|ed|ing)|pick(?:s|ed)?)\b(?![^.;]*\b(?:is|are|gives?|yields?|hence|"
