@@ -123,8 +123,10 @@ class _Constructs:
             raise self.err(f"not a symbol: {tx!r}", i)
         deco, i = self.decorations(i, j)
         parts[2] += deco
+        sign, i = self.sign_subscript(i, j)
+        parts[2] += sign
         if i < j and t[i].text == "_":
-            if parts[1] or parts[3]:
+            if parts[1] or parts[3] or sign:
                 raise self.err("double subscript", i)
             sub, i = self.subscript(i + 1, j)
             if sub.isdigit():
@@ -191,6 +193,23 @@ class _Constructs:
                     and text not in ("i", "j", "e"):
                 return text
         return None
+
+    #: a sign as the whole subscript names a branch: ``A_+`` is ``Aplus``, ``\\omega_{\\pm}`` is
+    #: ``omegapm`` (one symbol, as a decoration)
+    _SIGN_SUBSCRIPTS = {"+": "plus", "-": "minus", "\\pm": "pm", "\\mp": "mp"}
+
+    def sign_subscript(self, i, j):
+        """``_+``, ``_-``, ``_\\pm``, ``_\\mp`` (braced or not) at token i: (suffix, next index);
+        ("", i) for any other subscript or none."""
+        t = self.t
+        if i + 1 >= j or t[i].text != "_":
+            return "", i
+        if t[i + 1].text in self._SIGN_SUBSCRIPTS:
+            return self._SIGN_SUBSCRIPTS[t[i + 1].text], i + 2
+        if t[i + 1].text == "{" and i + 3 < j and t[i + 2].text in self._SIGN_SUBSCRIPTS \
+                and t[i + 3].text == "}":
+            return self._SIGN_SUBSCRIPTS[t[i + 2].text], i + 4
+        return "", i
 
     def subscript(self, i, j):
         """Text of a subscript: letters, digits and Greek names, ``\\mathrm`` and commas dropped."""

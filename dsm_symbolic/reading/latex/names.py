@@ -36,11 +36,14 @@ ACCENTS = {
     "check": "check", "vec": "vec",
 }
 
-#: Greek letters that are symbols (``\pi`` is the constant and not listed)
+
+#: every Greek letter LaTeX (with amsmath and amssymb) writes, variants and capitals included,
+#: each read as a symbol of its own name (``\\varpi`` is ``varpi``); ``\\pi`` is the constant
 GREEK = frozenset("""
-alpha beta gamma delta epsilon varepsilon zeta eta theta vartheta iota kappa lambda mu nu xi rho
-varrho sigma varsigma tau upsilon phi varphi chi psi omega Gamma Delta Theta Lambda Xi Sigma
-Upsilon Phi Psi Omega
+alpha beta gamma digamma delta epsilon varepsilon zeta eta theta vartheta iota kappa varkappa
+lambda mu nu xi varpi rho varrho sigma varsigma tau upsilon phi varphi chi psi omega
+Gamma Delta Theta Lambda Xi Pi Sigma Upsilon Phi Psi Omega
+varGamma varDelta varTheta varLambda varXi varPi varSigma varUpsilon varPhi varPsi varOmega
 """.split())
 
 

@@ -335,6 +335,9 @@ class _Scan:
         if tx in (",", ".", ";"):
             return (f"unexpected '{tx}' (several equations in one row are read when each piece "
                     "between the separators is a relation; a list of values is no expression)")
+        if tx in ("\\pm", "\\mp"):
+            return (f"{tx} stands for two cases: write each case (with + and with -) as its own "
+                    "relation (a sign as a whole subscript, A_\\pm, is a name)")
         if tx == "\\top":
             return "\\top outside a superscript"
         return f"unexpected {tx!r}"

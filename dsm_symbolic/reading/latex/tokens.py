@@ -15,6 +15,7 @@ import re
 from dataclasses import dataclass
 
 from ...errors import ParseError
+from .names import GREEK
 
 #: longest math text accepted by one call
 MAX_LENGTH = 20_000
@@ -25,10 +26,8 @@ MAX_DIGITS = 40
 MAX_EXPONENT_DIGITS = 6
 
 #: control words the reader understands; anything else is rejected
-KNOWN_COMMANDS = frozenset("""
-alpha beta gamma delta epsilon varepsilon zeta eta theta vartheta iota kappa lambda mu nu xi rho
-varrho sigma varsigma tau upsilon phi varphi chi psi omega Gamma Delta Theta Lambda Xi Sigma
-Upsilon Phi Psi Omega pi infty
+KNOWN_COMMANDS = GREEK | frozenset("""
+pi infty pm mp
 tilde widetilde hat widehat dot ddot bar overline check vec
 frac dfrac tfrac sqrt left right begin end mathrm mathit rm text
 lbrace rbrace lvert rvert vert lbrack rbrack
