@@ -63,10 +63,40 @@ _ITERATE = re.compile(r"\^\s*(?:\{\s*(?:[(\[]|\\left|\\circ|\\prime|\\langle)|[(
 _TIMES = re.compile(r"\\times(?![A-Za-z])")
 _NUM_BEFORE = re.compile(r"(?:(?<![A-Za-z_^\\{])\d+(?:\.\d+)?|\d+\s*\^\s*(?:\{\s*[-+]?\s*\d+\s*\}|\d))\s*$")
 _NUM_AFTER = re.compile(r"^\s*-?\s*\d")
-_DIFFERENCE = re.compile(
-    r"\\(?:Delta|nabla)\s*(?:[A-Za-z(\[{^]|\\left|\\(?!(?:right|cdot|times|quad|qquad|le|leq|ge|geq|ne|neq|"
-    r"lt|gt|to|in|iff|implies|Rightarrow|Leftrightarrow|Longrightarrow|Longleftrightarrow|coloneqq|"
-    r"equiv|approx|sim|simeq|end|label|nonumber|notag)(?![A-Za-z]))[A-Za-z])|\\delta\s*(?:\(|\\left)")
+#: what may follow an operator letter it applies to: a name, a group, a command that opens one
+_OPERAND = (r"(?:[A-Za-z(\[{]|\\left|\\(?!(?:right|cdot|times|quad|qquad|le|leq|ge|geq|ne|neq|"
+            r"lt|gt|to|in|iff|implies|Rightarrow|Leftrightarrow|Longrightarrow|Longleftrightarrow|coloneqq|"
+            r"equiv|approx|sim|simeq|end|label|nonumber|notag)(?![A-Za-z]))[A-Za-z])")
+#: a script on the letter (``\\Delta^2``, ``\\Delta_k``): a power or an index, then the operand
+_SCRIPT = r"(?:\s*[\^_]\s*(?:\{(?:[^{}]|\{[^{}]*\})*\}|\\[A-Za-z]+|[A-Za-z0-9]))*"
+_DIFFERENCE = re.compile(r"\\nabla\s*(?:" + _OPERAND + r"|\^)|\\delta\s*(?:\(|\\left)")
+#: ``\\Delta``, its scripts and the operand after them (if any, spaces skipped)
+_DELTA = re.compile(r"\\Delta(?![A-Za-z])(?P<script>" + _SCRIPT + r")(?:\s|\\[,;:! ])*(?P<operand>"
+                    + _OPERAND + r")?")
+_IN_SUBSCRIPT = re.compile(r"_\s*\{?\s*$")
+
+
+def _deltas(latex):
+    """The matches of ``\\Delta`` outside subscripts: each with its operand, or none."""
+    return [m for m in _DELTA.finditer(latex) if not _IN_SUBSCRIPT.search(latex[:m.start()])]
+
+
+def delta_is_a_quantity(texts):
+    """Does the paper use ``\\Delta`` alone as a quantity anywhere (``half-width $\\Delta$``,
+    ``A > \\Delta``, ``2\\Delta^2 < 1``): before no name it applies to?  Then ``\\Delta x``
+    is a product everywhere in it, never an increment."""
+    return any(m.group("operand") is None for text in texts for m in _deltas(text))
+
+
+def _difference(latex, delta_quantity):
+    """The text of a difference operator or an increment ``latex`` holds, or ''."""
+    m = _DIFFERENCE.search(latex)
+    if m:
+        return m.group(0).strip()
+    if delta_quantity:
+        return ""
+    found = next((d for d in _deltas(latex) if d.group("operand") is not None), None)
+    return found.group(0).strip() if found else ""
 
 
 def _number(text):
@@ -168,8 +198,13 @@ def _cross(latex):
     return False
 
 
-def operators(latex):
-    """Why ``latex`` uses an operator that plain algebra misreads, or ''."""
+def operators(latex, delta_quantity=False):
+    """Why ``latex`` uses an operator that plain algebra misreads, or ''.
+
+    ``\\Delta`` is a difference operator or an increment only before a name it may apply to
+    (``\\Delta x``, ``\\Delta(x y)``, ``\\Delta^2 x``), and never where ``delta_quantity`` (the
+    paper uses it alone, :func:`delta_is_a_quantity`); ``\\Delta^2``, ``2\\Delta``, ``N_\\Delta``
+    are names."""
     if _INVERSE_TRIG.search(latex):
         return f"an inverse function ({_INVERSE_TRIG.search(latex).group(0)}), not a reciprocal"
     if _INVERSE_CALL.search(latex):
@@ -179,9 +214,9 @@ def operators(latex):
     if _ITERATE.search(latex):
         return "a superscript in parentheses, brackets or a prime (x^{(k)}, f'): an iterate, " \
                "derivative or index, not a power"
-    if _DIFFERENCE.search(latex):
-        return f"{_DIFFERENCE.search(latex).group(0).strip()}: a difference operator or an " \
-               "increment, not a product"
+    difference = _difference(latex, delta_quantity)
+    if difference:
+        return f"{difference}: a difference operator or an increment, not a product"
     if _cross(latex):
         return "\\times between two non-numbers: a cross product need not commute"
     return ""

@@ -159,6 +159,7 @@ class Paper:
     function_names: set = field(default_factory=set)  # bases read as functions (``W`` of ``W(s) = ...``)
     imag: str | None = None                           # the letter the paper uses as the imaginary unit
     fact_notes: dict = field(default_factory=dict)    # a fact read from words -> where ("a time constant, line 9")
+    delta_quantity: bool = False                      # \Delta stands alone somewhere: a name, no increment
 
 
 def _strip_error(exc):
@@ -316,6 +317,7 @@ def read_paper(path) -> Paper:
     texts = [t[3] for t in raw]
     paper.function_names = F.names(texts)
     paper.imag = F.imaginary_unit(texts)
+    paper.delta_quantity = N.delta_is_a_quantity(texts)
     notation = _notation(paper.function_names)
     where = _Where(clean)
     macros = M.Timeline(clean)  # \renewcommand holds from where it stands, in its group
@@ -345,8 +347,8 @@ def read_paper(path) -> Paper:
         if chain is not None and paper.imag:
             chain.parts = [p.xreplace(F.unit_map(paper.imag)) if isinstance(p, sp.Basic) else p
                            for p in chain.parts]
-        if chain is not None and N.operators(latex):
-            chain, problem = None, N.operators(latex)
+        if chain is not None and N.operators(latex, paper.delta_quantity):
+            chain, problem = None, N.operators(latex, paper.delta_quantity)
         near = where.noncommuting or S.noncommuting_near(prose)
         if chain is not None and near and _name_products(chain.parts):
             chain, problem = None, near
@@ -369,7 +371,34 @@ def read_paper(path) -> Paper:
     paper.facts.extend(_named_facts(paper, clean, doc, notation))
     paper.facts = _consistent(paper.facts)
     paper.real |= {s for f in paper.facts if not isinstance(f, sp.Ne) for s in f.free_symbols}
+    paper.real |= _scalars_by_use(paper.items, paper.real)
     return paper
+
+
+_ORDER = frozenset({"<", ">", "\\le", "\\ge", "\\leq", "\\geq"})
+
+
+def _scalars_by_use(items, real):
+    """Names the paper's relations make real numbers: a name given a number (``\\Delta =
+    0.02``), and a name ordered against real ones (``A > \\sqrt{2}\\Delta`` once ``\\Delta`` is
+    real), as a sign condition (``A > 0``) makes it real."""
+    chains = [it.chain for it in items if it.chain is not None and it.chain.parts
+              and all(isinstance(p, sp.Basic) for p in it.chain.parts)]
+    out = set(real)
+    for ch in chains:
+        if ch.relations == ["="] and isinstance(ch.parts[0], sp.Symbol) and ch.parts[1].is_number \
+                and ch.parts[1].is_real:
+            out.add(ch.parts[0])
+    for _ in range(8):
+        new = set()
+        for ch in (c for c in chains if c.relations and set(c.relations) <= _ORDER):
+            free = set().union(*[p.free_symbols for p in ch.parts]) - out
+            if len(free) == 1 and any(p in free for p in ch.parts):
+                new |= free
+        if not new:
+            break
+        out |= new
+    return out - set(real)
 
 
 class _Where:
