@@ -428,7 +428,8 @@ def run_check(tex, claims_path, args, refused_python=None):
     if only:
         unknown = [i for i in only if i not in reg]
         if unknown:
-            raise DsmError(f"unknown claim id {unknown[0]!r}")
+            raise DsmError(f"--label {unknown[0]!r}: unknown claim id (the file's ids: "
+                           f"{', '.join(c.id for c in list(reg)[:12])}{', ...' if len(reg) > 12 else ''})")
         ids = list(only)
     return run_with_context(lambda: ctx, args, source=str(tex), ids=ids, registry=reg, paper=tex)
 
