@@ -313,17 +313,23 @@ def hb_frequency(c, ctx, loc, where, assume):
             out.why = f"the only positive zero of the frequency equation ({roots[0]}); " + out.why
         return out
 
+    return Compiled(undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}",
+                    _defined_frequency(derived, decide, ctx, lambda: N.expand(printed, where) * k, where))
+
+
+def _defined_frequency(derived, decide, ctx, printed, where):
+    """What an hb_frequency claim's ``define`` names: the closed form, or (a delay: none) the
+    printed zero once the claim verifies it; unverified, no value (saying so)."""
     def named():
-        # what define names: the closed form, or (a delay: none) the printed zero once verified
         try:
             return derived()
         except L.NoClosedForm as exc:
             if decide(ctx).verdict is not VERIFIED:
                 raise L.NoClosedForm(f"{exc}; {where}'s printed frequency is not verified, so "
                                      "its define has no value") from None
-            return N.expand(printed, where) * k
+            return printed()
 
-    return Compiled(undecided_on_no_closed_form(decide), f"HB frequency of {pm.name}", named)
+    return named
 
 
 def hb_amplitude(c, ctx, loc, where, assume):
