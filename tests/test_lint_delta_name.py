@@ -3,18 +3,13 @@
 paper uses ``\\Delta`` alone as a quantity.  A name given a number, or ordered against real
 names, is a real scalar (not a matrix)."""
 
+from _dead_zone import SECTION as DEAD_ZONE
 from _lint import lint_text, show
 from dsm_symbolic.verdicts.lint import REFUTED, VERIFIED
 from dsm_symbolic.verdicts.lint import notation as N
 
 #: the dead-zone section of a relay paper, as printed, and a derivation step after it
-SECTION = r"""
-\section{A relay with a dead zone}
-A three-level valve driver, $u = 0$ for $|y| \le \Delta$ and $u = -c\,\mathrm{sign}(y)$
-otherwise, has the describing function
-\begin{equation}
-  N_\Delta(A) = \frac{4c}{\pi A}\sqrt{1 - \frac{\Delta^2}{A^2}} , \qquad A > \Delta . \label{eq:NDelta}
-\end{equation}
+SECTION = DEAD_ZONE + r"""
 It is largest at $A = \sqrt{2}\,\Delta$, where its maximum is
 $N_\Delta^{\max} = \frac{4c}{\pi\sqrt{2}\,\Delta}\sqrt{1 - \frac{1}{2}} = \frac{2c}{\pi\Delta}$, and for
 $A > \sqrt{2}\,\Delta$ it decreases with $A$.  The balance reads

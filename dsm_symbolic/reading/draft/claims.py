@@ -301,11 +301,12 @@ def _df(sc, models, it, ch, at, out):
     keys = {"model": m.name}
     amp = str(lhs.args[0])
     out.positive.setdefault(amp, "the describing function's amplitude")
-    if m.kind == "relay_hysteresis":
-        b = str(m.nonlin["hysteresis"])
+    if m.kind in ("relay_hysteresis", "dead_zone_relay"):
+        b = str(m.nonlin["hysteresis" if m.kind == "relay_hysteresis" else "dead_zone"])
         cond = _stated_before(sc, it, amp, b)
         if cond is None:
-            return f"the describing function of the hysteresis switch holds for {amp} > {b}, which the text before it does not state"
+            return (f"the describing function of the {m.kind.replace('_', ' ')} holds for {amp} > {b}, which the "
+                    "text before it does not state")
         keys["assume"] = [cond]
     out.switches[type(lhs).__name__] = m.name
     out.add(Claim("df", "describing_function", at, f"N of the argument(s) {', '.join(map(str, lhs.args))}; "
@@ -332,6 +333,9 @@ def _hb_equation(sc, models, it, ch, at, out):
     if m is None:
         return "a harmonic-balance equation, but no model (or several) fits it"
     form = out.forms.get(g, "feedback")
+    w = sp.cancel(lhs.args[0].subs(_sym("i"), sp.I) / sp.I)
+    if isinstance(w, sp.Symbol):
+        out.positive.setdefault(str(w), "the HB equation's frequency")
     out.add(Claim("hb-equation", "hb_equation", at, f"{g}(i w) against 1/{type(ns[0]).__name__}: the HB equation "
                   f"of model {m.name}, {g} in the {form} form" + (" (claim " + out.functions[g] + ")" if g in out.functions else ""),
                   {"model": m.name, "transfer": form}, it.line))

@@ -46,6 +46,7 @@ class Model:
     suffix: str = ""          # the manifold's subscript (sigma_S: "S"), "" for sigma itself
     reaching: bool = False    # the switch came from a reaching law (the control law is derived)
     printed_at: int = 0       # the line of the printed transfer function the loop is read from (0: equations)
+    delay: str = ""           # the input delay's symbol (``e^{-\\theta s}`` of the printed loop), "" for none
 
 
 @dataclass
@@ -481,14 +482,20 @@ def _printed_models(lp):
     equation closes (:func:`.printed.printed_loop`)."""
     it, name, loop, hb_it = lp.printed_loop
     printed = R.part_latex(it.chain, 1)
+    rational, delay = split_delay(loop)
+    if rational is None:
+        lp.notes.append((it.line, it.latex, "a delay the model files do not take (e^(-theta s) of one "
+                         "declared symbol theta is their [loop] delay): no model is proposed"))
+        return []
     back = _read(printed)
     same = back is not None and not back.relations and sp.cancel(back.parts[0] - loop) == 0
-    tf_latex = printed if same else _latex(loop)  # as the paper prints it, where that is the loop
+    # as the paper prints it, where that is the loop (a delay is the model's key, not its tf)
+    tf_latex = printed if same and not delay else _latex(rational)
     out = []
     for kind, keys, gain, source in _laws(lp):
         keys = {k: v for k, v in keys.items() if k != "reaching"}
         m = Model(name=kind, kind=kind, form="loop", loop_tf=loop, nonlin={"kind": kind, **keys},
-                  tf_latex=tf_latex, gain=gain, keywords=_KEYWORDS.get(kind, ()), printed_at=it.line,
+                  tf_latex=tf_latex, gain=gain, keywords=_KEYWORDS.get(kind, ()), printed_at=it.line, delay=delay,
                   sources=[f"loop, line {it.line}: ${it.latex}$, the linear part the HB equation at line "
                            f"{hb_it.line} closes through the switch (no plant equations were read)", source])
         if gain is not None:
@@ -497,3 +504,20 @@ def _printed_models(lp):
         if m.tf_latex:
             out.append(m)
     return out
+
+
+def split_delay(loop):
+    """``(rational part, delay name)`` of a loop ``R(s) e^{-theta s}`` (``""``: no delay), or
+    ``(None, "")`` when its exponentials are not one input delay by a symbol.  A power of the
+    name ``e`` in ``s`` (lint's reader keeps ``e`` a name) is the exponential."""
+    e = sp.Symbol("e")
+    loop = loop.replace(lambda x: isinstance(x, sp.Pow) and x.base == e and x.exp.has(S),
+                        lambda x: sp.exp(x.exp))
+    if not loop.has(sp.exp):
+        return loop, ""
+    exps = [f for f in sp.Mul.make_args(sp.powsimp(sp.factor(loop))) if isinstance(f, sp.exp)]
+    theta = sp.cancel(-exps[0].args[0] / S) if len(exps) == 1 else None
+    if not isinstance(theta, sp.Symbol):
+        return None, ""
+    rational = sp.cancel(loop / exps[0])
+    return (rational, str(theta)) if not rational.has(sp.exp) else (None, "")

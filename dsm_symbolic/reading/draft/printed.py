@@ -18,6 +18,7 @@ Each is drafted only from what the paper prints, and says where it came from.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from itertools import permutations
 
 import sympy as sp
@@ -54,9 +55,32 @@ def describing_function_laws(sc, laws, own=False):
                     continue
                 if _same_function(rhs, hb.hysteresis_relay_describing_function(a, g, b), a, b):
                     out.append(_hysteresis_law(it, g, b))
+                elif not any(k == "dead_zone_relay" and v.get("dead_zone") == b for k, v, _, _ in laws + out) \
+                        and _same_function(rhs, g * _dead_zone(a, b), a, b):
+                    out.append(_dead_zone_law(it, g, b))
         if own and not laws:
             out += _own_switch(it, a, rhs)
     return out
+
+
+@lru_cache(maxsize=1)
+def _unit_dead_zone():
+    from ...analysis.describing.relays import dead_zone_describing_function
+
+    a, d = sp.Symbol("a", positive=True), sp.Symbol("d", positive=True)
+    return a, d, dead_zone_describing_function(a, d)
+
+
+def _dead_zone(a, b):
+    """The describing function of the unit relay with dead zone ``b`` at the amplitude ``a``
+    (the library's derivation, :mod:`dsm_symbolic.analysis.describing.relays`)."""
+    ua, ud, n = _unit_dead_zone()
+    return n.xreplace({ua: a, ud: b})
+
+
+def _dead_zone_law(it, g, b):
+    return ("dead_zone_relay", {"dead_zone": b}, g,
+            f"describing function, line {it.line}: ${it.latex}$ (a relay of amplitude {g} with the dead zone {b})")
 
 
 def _hysteresis_law(it, g, b):
@@ -71,7 +95,8 @@ def _own_switch(it, a, rhs):
     found = []
     if len(names) == 2:
         found = [_hysteresis_law(it, g, b) for g, b in permutations(names)
-                 if _same_function(rhs, hb.hysteresis_relay_describing_function(a, g, b), a, b)]
+                 if _same_function(rhs, hb.hysteresis_relay_describing_function(a, g, b), a, b)] + \
+            [_dead_zone_law(it, g, b) for g, b in permutations(names) if _same_function(rhs, g * _dead_zone(a, b), a, b)]
     elif len(names) == 1 and _same_function(rhs, hb.relay_describing_function(a, names[0]), a, sp.Dummy()):
         found = [("relay", {}, names[0], f"describing function, line {it.line}: ${it.latex}$ (the ideal relay "
                                          f"of amplitude {names[0]})")]

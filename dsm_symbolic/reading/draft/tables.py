@@ -216,7 +216,7 @@ def _rows(sc, rows, models, out, line):
             continue
         row = {"row": k, "name": "r%d" % k, "values": values}
         if len(models) > 1:
-            m = _row_model(first, models)
+            m = _row_model(first, models, _names_in_cells(rows))
             if m is None:
                 out.notes.append((line, f"row {k}: {first}", "no model's name matches the row"))
                 continue
@@ -250,14 +250,37 @@ def _row_values(head, cell):
     return out or None
 
 
-def _row_model(cell, models):
+def _row_model(cell, models, named=frozenset()):
     """The model a row names by a word (``SMC``, ``DSM``); without one, the paper's one loop
-    (a loop the draft derived, such as the switch without actuator, does not count)."""
+    (a loop the draft derived, such as the switch without actuator, does not count), and of
+    several the one whose switch has no parameter beyond its amplitude that the table leaves
+    unnamed (``named``: the names in its cells; a dead zone it never names is not its switch)."""
     words = {w.lower() for w in re.findall(r"[A-Za-z][A-Za-z-]*", re.sub(r"\$[^$]*\$", " ", cell))}
     hits = [m for m in models if words & set(m.keywords)]
     if not hits and not words:
         hits = [m for m in models if not m.name.endswith("_no_actuator")]
+        told = [m for m in hits if _switch_names(m) <= named]
+        hits = told if told else hits
     return hits[0] if len(hits) == 1 else None
+
+
+def _switch_names(m):
+    """The names of a model's switch parameters but its amplitude."""
+    return {str(x) for k, v in m.nonlin.items() if k not in ("kind", "amplitude")
+            for x in getattr(v, "free_symbols", ()) or ([sp.Symbol(v)] if isinstance(v, str) else ())}
+
+
+def _names_in_cells(rows):
+    """The names of the math in a table's cells."""
+    out = set()
+    for cell in (c for r in rows for c in r):
+        for m in re.finditer(r"\$([^$]*)\$", cell):
+            try:
+                ch = parse_chain(m.group(1), symbols=R._PlainNames())
+            except Exception:
+                continue
+            out |= {str(x) for p in ch.parts if isinstance(p, sp.Basic) for x in p.free_symbols}
+    return out
 
 
 def _exact(q):

@@ -59,7 +59,8 @@ def write(d) -> str:
         if m.form == "smc":
             out.append(f"smc = {_value(m.smc)}")
         else:
-            out.append(f"loop = {_value({'transfer_function': m.tf_latex})}")
+            loop = {"transfer_function": m.tf_latex, **({"delay": m.delay} if getattr(m, "delay", "") else {})}
+            out.append(f"loop = {_value(loop)}")
         out += [f"nonlinearity = {_value(m.nonlin)}", ""]
     for c in d.claims:
         out.append(f"# line {c.line}: {c.why}")
