@@ -120,3 +120,10 @@ def test_lint_reads_the_letters_and_the_signed_names(tmp_path):
     reasons = [s.reason for s in rep.steps]
     assert reasons and not any("cannot read" in r for r in reasons), reasons
     assert sum(s.verdict == "VERIFIED" for s in rep.steps) >= 2, reasons
+
+
+def test_lint_takes_the_italic_capitals_for_capital_letter_names(tmp_path):
+    # varOmega and A may be matrices: their product need not commute, so no verdict
+    rep = lint_text(tmp_path, r"Here $\varOmega A = A \varOmega$ and $\varPi B = B \varPi$.")
+    assert rep.steps and all(s.verdict != "VERIFIED" for s in rep.steps), [s.reason for s in rep.steps]
+    assert all("capital-letter" in s.reason for s in rep.steps), [s.reason for s in rep.steps]

@@ -143,7 +143,7 @@ def _scalars(ctx):
 
 
 _TRANSPOSE = re.compile(r"\^\s*\{?\s*(?:\\top|T|\\mathsf\s*\{?\s*T|\\intercal)(?![A-Za-z])")
-_UPPER = re.compile(r"^(?:[A-Z]|Gamma|Delta|Theta|Lambda|Xi|Pi|Sigma|Upsilon|Phi|Psi|Omega)")
+_UPPER = re.compile(r"^(?:[A-Z]|(?:var)?(?:Gamma|Delta|Theta|Lambda|Xi|Pi|Sigma|Upsilon|Phi|Psi|Omega))")
 
 
 #: ``a / b c``: is it ``(a/b) c`` or ``a/(b c)``?  (``1/2\\pi`` is often meant as 1/(2 pi))
