@@ -92,3 +92,13 @@ def test_a_misprinted_dead_zone_formula_is_no_switch(tmp_path):
     assert "dead_zone_relay" not in data["models"]
     assert not any("NDelta" in str(c.get("at")) for c in data["claims"])
     assert "N_\\Delta(A)" in out.read_text()  # listed among what is not placed
+
+
+def test_the_paper_written_with_varpi_is_drafted_as_with_omega(tmp_path):
+    (tmp_path / "o").mkdir()
+    (tmp_path / "v").mkdir()
+    _, _, omega = _draft(tmp_path / "o", PAPER)
+    _, _, varpi = _draft(tmp_path / "v", PAPER.replace(r"\Omega", r"\varpi"))
+    assert varpi["models"] == omega["models"]
+    assert [(c["id"], c["kind"]) for c in varpi["claims"]] == [(c["id"], c["kind"]) for c in omega["claims"]]
+    assert varpi["symbols"]["varpi"] == omega["symbols"]["Omega"] and "Omega" not in varpi["symbols"]

@@ -13,12 +13,13 @@ from . import scan as SC
 S = sp.Symbol("s")
 
 
-#: a frequency: ``\\omega`` or ``\\Omega`` (the reader's ``omega``, ``Omega``), with or without a mark
-_FREQ = re.compile(r"^[oO]mega")
+#: a frequency: ``\\omega``, ``\\Omega`` or ``\\varpi`` (the reader's ``omega``, ``Omega``,
+#: ``varpi``), with or without a mark
+_FREQ = re.compile(r"^(?:[oO]mega|varpi)")
 #: the frequency variable itself
-_FREQ_VARIABLE = ("omega", "Omega")
+_FREQ_VARIABLE = ("omega", "Omega", "varpi")
 #: a frequency at one point, not the variable: subscripted (``\\omega_p``) or marked (``\\omega^\\star``)
-_FIXED_FREQ = re.compile(r"^[oO]mega(?:_|star\Z|0\Z)")
+_FIXED_FREQ = re.compile(r"^(?:[oO]mega|varpi)(?:_|star\Z|0\Z)")
 
 
 #: a printed number: ``0.1432``, ``1.248\\cdot10^{-2}``, ``1.8408 \\times 10^{-2}`` (``\\num{1.8408e-2}`` as read)

@@ -132,7 +132,7 @@ def _columns(sc, header, out):
         text = h.replace("\\textbf", "")
         sym = _header_symbol(text)
         amp = "\\hat" in text or bool(sym and (_is_amplitude_name(sc, sym) or sym in _amplitude_bases(sc)))
-        freq = bool(re.search(r"\\[oO]mega(?![A-Za-z])", text))
+        freq = bool(re.search(r"\\(?:[oO]mega|varpi)(?![A-Za-z])", text))
         x = bool(re.search(r"\\hat\s*\{?\s*x", text))
         where = "hb" if re.search(r"\bHB\b", text) else (
             "orbit" if re.search(r"orbit|Sim|simulation|exact", text, re.I) else None)
