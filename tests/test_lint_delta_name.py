@@ -56,3 +56,8 @@ def test_an_increment_paper_keeps_delta_x_named(tmp_path):
     rep = lint_text(tmp_path, r"The step $\Delta x = x_1 - x_0$ gives $\Delta x \cdot 2 = 2 x_1 - 2 x_0$.")
     assert not any(s.verdict == VERIFIED for s in rep.steps), show(rep)
     assert any("difference operator" in s.reason for s in rep.steps), show(rep)
+
+
+def test_a_name_given_zero_or_one_may_still_be_a_matrix(tmp_path):
+    rep = lint_text(tmp_path, r"Let $P = 0$ and $Q = 1$, so that $P Q + A = A + Q P$.")
+    assert not any(s.verdict == VERIFIED for s in rep.steps if "A" in s.latex), show(rep)

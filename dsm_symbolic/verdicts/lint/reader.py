@@ -379,16 +379,16 @@ _ORDER = frozenset({"<", ">", "\\le", "\\ge", "\\leq", "\\geq"})
 
 
 def _scalars_by_use(items, real):
-    """Names the paper's relations make real numbers: a name given a number (``\\Delta =
-    0.02``), and a name ordered against real ones (``A > \\sqrt{2}\\Delta`` once ``\\Delta`` is
+    """Names the paper's relations make real numbers: a name given a number other than 0 and 1
+    (``\\Delta = 0.02``), and a name ordered against real ones (``A > \\sqrt{2}\\Delta`` once ``\\Delta`` is
     real), as a sign condition (``A > 0``) makes it real."""
     chains = [it.chain for it in items if it.chain is not None and it.chain.parts
               and all(isinstance(p, sp.Basic) for p in it.chain.parts)]
     out = set(real)
     for ch in chains:
-        if ch.relations == ["="] and isinstance(ch.parts[0], sp.Symbol) and ch.parts[1].is_number \
-                and ch.parts[1].is_real:
-            out.add(ch.parts[0])
+        if ch.relations == ["="] and isinstance(ch.parts[0], sp.Symbol) and isinstance(ch.parts[1], sp.Expr) \
+                and ch.parts[1].is_number and ch.parts[1].is_real and ch.parts[1] not in (0, 1):
+            out.add(ch.parts[0])  # (0 and 1 may be a zero or identity matrix)
     for _ in range(8):
         new = set()
         for ch in (c for c in chains if c.relations and set(c.relations) <= _ORDER):
