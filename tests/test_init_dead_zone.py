@@ -73,6 +73,7 @@ def test_the_delay_and_the_dead_zone_make_models_and_the_section_gets_its_claim(
     models = data["models"]
     assert models["relay"]["loop"]["delay"] == "theta"
     assert "e^" not in models["relay"]["loop"]["transfer_function"]
+    assert "W(s) is a rational function of s times the delay e^(-theta s)" in out.read_text()
     assert models["dead_zone_relay"]["nonlinearity"] == {"kind": "dead_zone_relay", "dead_zone": "\\Delta",
                                                           "amplitude": "c"}
     (dz,) = [c for c in data["claims"] if c.get("model") == "dead_zone_relay"]

@@ -227,7 +227,8 @@ def _tf(sc, models, it, ch, at, out):
             why = (f"the loop of model {m.name} is read from this display ({'; '.join(m.sources)}), so the "
                    f"claim restates it and defines {name} for the claims on it"
                    if m.printed_at == it.line else f"the loop of model {m.name} ({'; '.join(m.sources)})")
-            c = out.add(Claim("tf", "transfer_function", at, f"{name}(s) is a rational function of s; {why}",
+            what = f"a rational function of s times the delay e^(-{m.delay} s)" if m.delay else "a rational function of s"
+            c = out.add(Claim("tf", "transfer_function", at, f"{name}(s) is {what}; {why}",
                               keys, it.line))
             out.functions[name] = c.id
             return True
