@@ -322,8 +322,13 @@ def test_a_refutation_resting_on_a_quantity_not_verified_is_undecided(parallel):
     assert res["use"].verdict is UNDECIDED and "q (REFUTED)" in res["use"].note
     res = {r.claim.id: r for r in go(build(VERIFIED, REFUTED))}
     assert res["use"].verdict is REFUTED  # the quantity holds: the refutation stands
+    # an erratum's corrected form was decided equal to the quantity: the refutation stands too
+    res = {r.claim.id: r for r in go(build(ERRATUM, REFUTED))}
+    assert res["use"].verdict is REFUTED
+    res = {r.claim.id: r for r in go(build(UNDECIDED, REFUTED))}
+    assert res["use"].verdict is UNDECIDED and "q (UNDECIDED)" in res["use"].note
     # the claims a claim uses are found only for a REFUTED claim (never for "other")
-    assert calls == ["use", "use"]
+    assert calls == ["use"] * 4
 
 
 def test_a_claim_chosen_alone_is_decided_with_the_quantities_it_uses():
@@ -331,3 +336,36 @@ def test_a_claim_chosen_alone_is_decided_with_the_quantities_it_uses():
     R = _quantity_registry(calls)(REFUTED, REFUTED)
     res = {r.claim.id: r for r in C.run(R, _Ctx(), ids=["use"])}
     assert set(res) == {"use"} and res["use"].verdict is UNDECIDED
+
+
+def test_a_claim_that_derives_a_quantity_itself_uses_no_other_claims_quantity(tmp_path):
+    """The quantity rule asks which claims' define-d quantities a claim uses; a name the claim's
+    own derive gives comes from the model, not from the claim that defines it."""
+    import shutil
+    from pathlib import Path
+
+    from dsm_symbolic.reading.claimsfile.build import compile_file
+
+    root = Path(__file__).resolve().parents[1] / "examples" / "papers" / "servo_relay"
+    shutil.copy(root / "paper.tex", tmp_path / "paper.tex")
+    extra = """
+[[claims]]
+id = "mine"
+kind = "monotone"
+at = { sentence = "which scales", latex = 'A^\\star' }
+over = "M"
+direction = "increasing"
+derive = { Astar = { model = "relay", quantity = "hb_amplitude" } }
+
+[[claims]]
+id = "theirs"
+kind = "monotone"
+at = { sentence = "which scales", latex = 'A^\\star' }
+over = "M"
+direction = "increasing"
+"""
+    (tmp_path / "claims.toml").write_text((root / "claims.toml").read_text() + extra)
+    reg, _ = compile_file(tmp_path / "paper.tex", tmp_path / "claims.toml")
+    claims = {c.id: c for c in reg}
+    assert "relay-amplitude" in claims["theirs"].used()
+    assert "relay-amplitude" not in claims["mine"].used()

@@ -320,8 +320,11 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
 
 
 def _quantity_rule(r, results):
-    """A REFUTED claim using a quantity derived by a claim not VERIFIED is UNDECIDED."""
-    bad = [d for d in r.claim.used() if d in results and results[d].verdict is not VERIFIED]
+    """A REFUTED claim using a quantity derived by a claim not VERIFIED is UNDECIDED.  An
+    ERRATUM confirms its quantity as a VERIFIED claim does: its corrected form was decided equal
+    to the derived quantity by the same kind (:mod:`~dsm_symbolic.reading.claimsfile.errata`),
+    so what the later claim uses agrees with the paper as corrected."""
+    bad = [d for d in r.claim.used() if d in results and results[d].verdict not in (VERIFIED, ERRATUM)]
     if bad:
         r.verdict, r.note = UNDECIDED, "REFUTED as read, but it uses the quantity of claims that are not " \
             "VERIFIED: " + ", ".join(f"{d} ({results[d].verdict})" for d in bad)

@@ -474,8 +474,9 @@ def _for_other_models(c, ctx, loc, where, assume, fn):
 def _uses(c, ctx, cid):
     """The claims whose ``define``d quantities claim ``c`` names (its LaTeX strings read by the
     file's notation, or a spelling of the name): its refutation means nothing unless they are
-    VERIFIED (the runner's dependency rule).  Asked after the whole file is compiled (every
-    definer known, wherever it stands in the file), and only of a claim that needs it."""
+    VERIFIED (the runner's dependency rule); a name the claim's own ``derive`` gives is not one.
+    Asked after the whole file is compiled (every definer known, wherever it stands in the
+    file), and only of a claim that needs it."""
     import re
 
     if not ctx.definers:
@@ -488,8 +489,11 @@ def _uses(c, ctx, cid):
                 named |= {x.name for x in ctx.notation.expr(piece, "uses", check=False).free_symbols}
             except (DsmError, RecursionError, ValueError, TypeError, AttributeError):
                 continue
+    own = set(c.get("derive") or ()) if isinstance(c.get("derive"), dict) else set()
     out = []
     for name, definer in ctx.definers.items():
+        if name in own:
+            continue  # the claim derives it itself, from the model: no other claim's quantity
         sy = ctx.spec.symbols.get(name)
         spelled = [re.compile(r"(?<![A-Za-z\\])" + re.escape(x) + r"(?![A-Za-z])") for x in (sy.latex if sy else ())]
         if definer != cid and (name in named or any(p.search(t) for p in spelled for t in text)):

@@ -42,7 +42,7 @@ def explain(out, what):
 
 
 def _tidy(e):
-    """The derived side as a reader writes it: a small rational expression factored
+    r"""The derived side as a reader writes it: a small rational expression factored
     (``4M(KT_1 + KT_2)/(\pi(T_1/T_2 + 2 + T_2/T_1))`` as ``4KMT_1T_2/(\pi(T_1 + T_2))``); for the
     message only, the decision is made on ``e`` as it is."""
     if not isinstance(e, sp.Expr) or sp.count_ops(e) > 60 or e.atoms(sp.Function):
