@@ -64,6 +64,8 @@ _LABEL = re.compile(r"\\label\s*\{([^{}]*)\}")
 _SENTENCE_END = re.compile(r"[.!?](?=\s)|\n\s*\n")
 _BEFORE_PAREN = re.compile(r"[A-Za-z}]\s*(?:[(\[]|\\left\s*[(\[])")
 _TABULAR = re.compile(r"\\begin\s*\{(tabular\*?|tabularx|longtable)\}.*?\\end\s*\{\1\}", re.S)
+#: markup between a display and the prose after it, which says nothing ("\end{equation}")
+_MARKUP = re.compile(r"\\(?:begin|end|label|nonumber|notag)\s*(?:\{[^{}]*\})?")
 _CAPTION = re.compile(r"\\caption\s*(?:\[[^\]]*\])?\s*\{")
 
 
@@ -325,6 +327,7 @@ def read_paper(path) -> Paper:
         state = macros.at(off)
         prose = RL.HEADING.sub(" ", _prose_before(clean, inlines, starts, off))
         prose = re.sub(r"\\begin\s*\{[^{}]*\}\s*$", " ", prose.rstrip())
+        prose = _MARKUP.sub(" ", prose)  # (\end{equation} is no prose that speaks of an equation)
         defining = kind == "inline" and _defining(prose)
         place = _place(prose, off, where, breaks, spans)
         try:
@@ -380,8 +383,9 @@ _ORDER = frozenset({"<", ">", "\\le", "\\ge", "\\leq", "\\geq"})
 
 def _scalars_by_use(items, real):
     """Names the paper's relations make real numbers: a name given a number other than 0 and 1
-    (``\\Delta = 0.02``), and a name ordered against real ones (``A > \\sqrt{2}\\Delta`` once ``\\Delta`` is
-    real), as a sign condition (``A > 0``) makes it real."""
+    (``\\Delta = 0.02``), a name ordered against real ones (``A > \\sqrt{2}\\Delta`` once ``\\Delta`` is
+    real), as a sign condition (``A > 0``) makes it real, and the names of a quotient ordered
+    against a number (``b = V_{in}/L > 0``: matrices are not divided so)."""
     chains = [it.chain for it in items if it.chain is not None and it.chain.parts
               and all(isinstance(p, sp.Basic) for p in it.chain.parts)]
     out = set(real)
@@ -389,6 +393,12 @@ def _scalars_by_use(items, real):
         if ch.relations == ["="] and isinstance(ch.parts[0], sp.Symbol) and isinstance(ch.parts[1], sp.Expr) \
                 and ch.parts[1].is_number and ch.parts[1].is_real and ch.parts[1] not in (0, 1):
             out.add(ch.parts[0])  # (0 and 1 may be a zero or identity matrix)
+    for ch in chains:  # a quotient of names ordered against a number (b = V/L > 0): numbers
+        for rel, a, b in zip(ch.relations, ch.parts, ch.parts[1:]):
+            if rel in _ORDER and (a.is_number or b.is_number):
+                q = b if a.is_number else a
+                if any(x.is_Pow and x.base.is_Symbol and x.exp.is_negative for x in sp.Mul.make_args(q)):
+                    out |= q.free_symbols
     for _ in range(8):
         new = set()
         for ch in (c for c in chains if c.relations and set(c.relations) <= _ORDER):
