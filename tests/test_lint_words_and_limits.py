@@ -188,31 +188,23 @@ def test_setting_to_zero_then_obtaining_is_a_result(tmp_path):
     assert got.role == "" and got.verdict == VERIFIED, show(rep)
 
 
-def test_the_markup_of_the_display_before_is_no_prose_about_an_equation(tmp_path):
+_RESPONSE = r"""The plant obeys $\dot\sigma = b u$ with $b = V_{\mathrm{in}}/L > 0$ and
+the lag $\mu > 0$. The loop is
+\begin{equation}
+  P(s) = \frac{b}{s(\mu s + 1)} \label{eq:P}
+\end{equation}
+Its frequency response is
+\begin{equation}
+  P(\mathrm{j}\omega) = \frac{b}{\mathrm{j}\omega(1 + \mathrm{j}\mu\omega)} = \frac{b}{\mathrm{j}\omega %s} .
+\end{equation}
+"""
+
+
+@pytest.mark.parametrize("last, verdict", [(r"+ \mu\omega^2", REFUTED), (r"- \mu\omega^2", VERIFIED)])
+def test_the_markup_of_the_display_before_is_no_prose_about_an_equation(tmp_path, last, verdict):
     """``\\end{equation}`` before "Its frequency response is" says nothing of solving: a wrong
     step after it (jw(1 + j mu w) = jw + mu w^2) is refuted, with b a quotient ordered against 0
-    (b = V/L > 0: numbers, not matrices)."""
-    rep = lint_text(tmp_path, r"""The plant obeys $\dot\sigma = b u$ with $b = V_{\mathrm{in}}/L > 0$ and
-the lag $\mu > 0$. The loop is
-\begin{equation}
-  P(s) = \frac{b}{s(\mu s + 1)} \label{eq:P}
-\end{equation}
-Its frequency response is
-\begin{equation}
-  P(\mathrm{j}\omega) = \frac{b}{\mathrm{j}\omega(1 + \mathrm{j}\mu\omega)} = \frac{b}{\mathrm{j}\omega + %s} .
-\end{equation}
-""" % r"\mu\omega^2")
+    (b = V/L > 0: numbers, not matrices); the right one verified."""
+    rep = lint_text(tmp_path, _RESPONSE % last)
     steps = [s for s in rep.steps if s.line == 10]
-    assert [s.verdict for s in steps] == [VERIFIED, REFUTED], show(rep)
-    rep = lint_text(tmp_path, (r"""The plant obeys $\dot\sigma = b u$ with $b = V_{\mathrm{in}}/L > 0$ and
-the lag $\mu > 0$. The loop is
-\begin{equation}
-  P(s) = \frac{b}{s(\mu s + 1)} \label{eq:P}
-\end{equation}
-Its frequency response is
-\begin{equation}
-  P(\mathrm{j}\omega) = \frac{b}{\mathrm{j}\omega(1 + \mathrm{j}\mu\omega)} = \frac{b}{\mathrm{j}\omega - %s} .
-\end{equation}
-""" % r"\mu\omega^2"))
-    steps = [s for s in rep.steps if s.line == 10]
-    assert [s.verdict for s in steps] == [VERIFIED, VERIFIED], show(rep)
+    assert [s.verdict for s in steps] == [VERIFIED, verdict], show(rep)
