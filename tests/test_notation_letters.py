@@ -127,3 +127,12 @@ def test_lint_takes_the_italic_capitals_for_capital_letter_names(tmp_path):
     rep = lint_text(tmp_path, r"Here $\varOmega A = A \varOmega$ and $\varPi B = B \varPi$.")
     assert rep.steps and all(s.verdict != "VERIFIED" for s in rep.steps), [s.reason for s in rep.steps]
     assert all("capital-letter" in s.reason for s in rep.steps), [s.reason for s in rep.steps]
+
+
+def test_ast_as_a_superscript_names_as_star_does_and_is_refused_between_names():
+    from dsm_symbolic.reading.latex.convert import parse_chain
+
+    assert parse_chain(r"\hat A^{\ast} = 2").parts == parse_chain(r"\hat A^{*} = 2").parts
+    assert parse_chain(r"k^\ast").parts == parse_chain(r"k^\star").parts
+    with pytest.raises(ParseError):
+        parse_chain(r"f \ast g")  # a convolution is no product

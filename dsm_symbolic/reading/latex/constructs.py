@@ -175,7 +175,7 @@ class _Constructs:
             i = b + 1 if t[i + 1].text == "{" else b
         return out, i
 
-    _DECORATIONS = {"\\star": "star", "*": "star", "\\prime": "prime", "\\min": "min",
+    _DECORATIONS = {"\\star": "star", "*": "star", "\\ast": "star", "\\prime": "prime", "\\min": "min",
                     "\\max": "max"}
 
     def _decoration(self, a, b):

@@ -37,7 +37,7 @@ cdot times
 le leq ge geq neq ne lt gt Leftrightarrow Rightarrow Longleftrightarrow Longrightarrow iff implies
 land wedge lor vee neg lnot in equiv
 quad qquad displaystyle textstyle nonumber notag label SI top
-arctan arcsin arccos cot arg sat min max star prime operatorname num approx triangleq coloneqq
+arctan arcsin arccos cot arg sat min max star ast prime operatorname num approx triangleq coloneqq
 eqqcolon
 """.split())
 
