@@ -12,6 +12,7 @@ from . import loops as L
 from .compiled import Compiled, explain, no_undefined, undecided_on_no_closed_form
 from .locate import side
 from .printed import amplitude_sides, frequency_value, solved_for
+from .hbvariety import Branch, conditions_at, equal_on_branch, linear_parameters, nonnegative_on_branch, on_variety
 from .lawkinds import LAW_KINDS
 from .orbitvalue import ORBIT_KINDS
 from .statekinds import STATE_KINDS
@@ -349,22 +350,33 @@ def hb_amplitude(c, ctx, loc, where, assume):
         A = assume(ctx)
         a = N.expand(derived(), where)
         p, d = (N.expand(e, where) for e in amplitude_sides(printed, other, sym, a))
-        wsym = N.expand(freq, where) if freq is not None else None
-        if isinstance(wsym, sp.Symbol):
-            # the frequency is a symbol standing for a zero of the frequency equation E(w) = 0:
-            # solve E's numerator for a parameter it holds linearly (exactly), substitute, and
-            # decide the identity on that variety (the parameter's sign kept as an assumption)
-            p, d, A = _on_frequency_variety(pm, wsym, p, d, A, where)
+        wsym = N.expand(freq, where) if freq is not None else w0()
+        # decided where the HB solution exists (:mod:`.hbvariety`): a symbol stands for a zero of
+        # the frequency equation, a parameter it holds linearly is eliminated; the balance
+        # conditions there (a positive amplitude) join the assumptions
+        if isinstance(wsym, sp.Symbol) and freq is not None:
+            branch = on_variety(pm, wsym, where)
+        else:
+            conds = conditions_at(pm, wsym)
+            if conds is None:
+                return Outcome(UNDECIDED, "balance conditions", p, d, tuple(A), why=(
+                    f"at the frequency {sp.sstr(wsym)[:50]} a balance condition of model {pm.name} fails: "
+                    "there is no HB solution, so no HB amplitude"))
+            branch = Branch(None, None, (), conds)
+        nonneg = nonnegative_on_branch(d, pm, wsym)
+        if branch.par is not None:
+            p = sp.cancel(branch.at(p)) if not p.has(sp.Pow) else branch.at(p)
+            d, A = branch.at(d), tuple(branch.at(x) for x in A)
         bare = other is None or other == sym
         what = f"the HB amplitude of {output} of model {pm.name}" + (
             "" if bare else f", in the printed {sp.sstr(other)[:40]} = ...")
-        out = explain(equal(p, d, A, why=what), "not " + what)
+        out = equal_on_branch(p, d, A, branch, what, nonneg, lambda o: explain(o, "not " + what))
         if out.verdict is REFUTED and bare:
-            flip = equal(p, -d, A)
+            flip = equal(p, -d, tuple(A) + branch.extra)
             if flip.verdict is VERIFIED:
                 out.why = "the printed amplitude is the negative of the loop's: the opposite HB sign convention"
         if out.verdict is REFUTED and freq is None:
-            out = _at_a_named_frequency(out, p, d, A, pm, sym, w0)
+            out = _at_a_named_frequency(out, p, d, tuple(A) + branch.extra, pm, sym, w0)
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",
@@ -427,46 +439,22 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
         for par, qd, extra in linear_parameters(derived, wsym):
             if par in mine:
                 qp = mine[par]
-                out = equal(qp, qd, tuple(A) + extra,
-                            why=f"the printed and the derived frequency equations give the same {par}")
-                if out.verdict is REFUTED:
+                # compared where the HB solution exists: a point where they differ refutes only
+                # if the loop balances there with par = qd (:mod:`.hbvariety`)
+                conds = conditions_at(pm, wsym, par, qd)  # None: no HB solution (only an identity holds)
+
+                def refuted(out, qp=qp, qd=qd, par=par):
                     out.why = (f"the printed frequency equation differs from the loop's "
                                f"({sp.sstr(derived)[:80]} = 0): solved for {par}, {sp.sstr(qp)[:50]} "
                                f"!= {sp.sstr(qd)[:50]}")
+                    return out
+
+                out = equal_on_branch(qp, qd, A, Branch(par, qd, extra, conds), f"the printed and the "
+                                      f"derived frequency equations give the same {par}", False, refuted)
                 return _only_root(out, derived, wsym, A) if c.get("only") else out
         raise L.NoClosedForm(f"{where}: no parameter occurs linearly in both frequency equations")
 
     return Compiled(undecided_on_no_closed_form(decide), f"HB frequency equation of {pm.name}")
-
-
-def _essential(num, wsym):
-    """``num`` without its factors that hold no ``wsym`` and are nonzero by the declarations
-    (a gain ``K > 0`` multiplying the frequency equation): solving ``num = 0`` for a parameter
-    must not pick such a factor (``K = 0`` is no loop)."""
-    c, factors = sp.factor_list(num)
-    keep = [f**k for f, k in factors if f.has(wsym) or f.is_nonzero is not True]
-    return sp.expand(sp.Mul(*keep)) if keep else c  # c: factor_list's SymPy number
-
-
-def linear_parameters(num, wsym):
-    """``(par, value)`` for each parameter the frequency equation ``num = 0`` holds linearly
-    (by name): ``num = c1 par + c0``, ``value = -c0/c1``; a parameter inside a function (the
-    delay in ``cos(w theta)``) is not linear, and a value that contradicts the parameter's
-    declared sign identically is skipped."""
-    num = _essential(sp.expand(num), wsym)
-    inside = set()
-    for f in num.atoms(sp.Function):
-        inside |= f.free_symbols
-    for par in sorted(num.free_symbols - {wsym} - inside, key=lambda x: x.name):
-        P = sp.Poly(num, par)
-        if P.degree() != 1:
-            continue
-        c1, c0 = P.all_coeffs()
-        val = sp.cancel(-c0 / c1)
-        extra = (val > 0,) if par.is_positive else (val < 0,) if par.is_negative else ()
-        if any(x is sp.false for x in extra) or (par.is_nonzero and val == 0):
-            continue
-        yield par, val, tuple(x for x in extra if x is not sp.true)
 
 
 def _only_root(out, num, wsym, A):
@@ -490,16 +478,6 @@ def _only_root(out, num, wsym, A):
     out.method += "; exactly one positive root (Descartes / exact roots)"
     out.why = f"the only positive root in {wsym}; " + (out.why or "")
     return out
-
-
-def _on_frequency_variety(pm, wsym, p, d, A, where):
-    num = numer_denom(L.frequency_equation(pm, wsym))[0]
-    for par, val, extra in linear_parameters(num, wsym):
-        sub = {par: val}
-        return (sp.cancel(p.xreplace(sub)) if not p.has(sp.Pow) else p.xreplace(sub),
-                d.xreplace(sub), tuple(a.xreplace(sub) for a in A) + extra)
-    raise L.NoClosedForm(f"{where}: the frequency equation holds no parameter linearly; give the "
-                         "frequency as an expression")
 
 
 LOOP_KINDS = {"transfer_function": transfer_function, "describing_function": describing_function,
