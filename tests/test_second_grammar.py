@@ -33,6 +33,10 @@ TEXTS = [
     "\\frac {2 Q_{b} }{ Q_{c} } | F_{d} ( Q_{e}  Q_{f} ) |",
     "| - \\frac {3  Q_{b}   Q_{c} } { Q_{d} } |",
     "Q_{a}   Q_{b} ^2   Q_{c} ^3 + Q_{d}    Q_{c} ^2  Q_{b}  + Q_{e}   Q_{c}  +  Q_{f}   Q_{g}",
+    # a function applied to a parenthesis: its forest holds the grammar's cos((x) - sin(x)),
+    # which the reader drops (second_grammar.argument_alternatives), and, with the widened
+    # product's function_parenthesised, cos(x) y beside cos((x) y)
+    "\\cos ( Q_{a} ) - \\sin ( Q_{a} )", "\\cos ( Q_{a} )  Q_{b}", "\\cos ^2 ( Q_{a} ) + 1",
     # every kept control word, once
     "\\sqrt [3]{ Q_{a} }", "\\dfrac {1}{ Q_{a} }", "\\tfrac {1}{2}", "\\exp ( Q_{a} )",
     "\\ln  Q_{a} ", "\\log ( Q_{a} )", "\\sin ( Q_{a} )", "\\tan  Q_{a} ", "\\sinh  Q_{a} ",

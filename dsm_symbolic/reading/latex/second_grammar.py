@@ -13,7 +13,16 @@ each token (the cut grammar has about half the rules, and reads a chain about fo
 fast).
 
 The widening (:data:`ADJACENT` to :data:`WIDER`): a product by juxtaposition may start with a
-power, a group, ``|...|`` or a root (``x^2 y``), which SymPy's rule refuses."""
+power, a group, ``|...|``, a root (``x^2 y``) or a function applied to a parenthesis
+(``\\cos(x) y``, :data:`PARENTHESISED`), which SymPy's rule refuses.
+
+A function's parenthesised argument is that parenthesis (:func:`argument_alternatives`).
+SymPy's rules apply a function to a whole expression (``cos: FUNC_COS _expression``), so
+``\\cos(x) - \\sin(x)`` is also ``cos((x) - sin(x))`` and ``\\cos(x) y`` only ``cos((x) y)``.  A
+reading in which an argument that starts with ``(`` is more than that parenthesis is dropped
+(the grammar cannot say "an expression that does not start with a parenthesis" without a copy
+of every rule of an expression); without parentheses (``\\cos x y``) the readings are the
+grammar's, as they were."""
 
 from __future__ import annotations
 
@@ -28,7 +37,23 @@ import sympy as sp
 #: ``|x| y``, which every paper writes (a product, as SymPy's own transformer builds it)
 ADJACENT = "adjacent_expressions: (_one_letter_symbol | number) _expression_mul"
 WIDER = (ADJACENT + "\n    | (superscript | group_round_parentheses | group_curly_parentheses"
-         " | abs | square_root | function_applied) _expression_mul")
+         " | abs | square_root | function_applied | function_parenthesised) _expression_mul")
+
+#: SymPy's rules that apply a function to their last child, an expression, by their terminal
+#: (``sin: FUNC_SIN _expression``; ``sin_power: FUNC_SIN CARET _expression_core _expression``)
+_APPLIED = {"sin": "SIN", "cos": "COS", "tan": "TAN", "csc": "CSC", "sec": "SEC", "cot": "COT",
+            "sinh": "SINH", "cosh": "COSH", "tanh": "TANH", "arcsin": "ARCSIN", "arccos": "ARCCOS",
+            "arctan": "ARCTAN", "arccsc": "ARCCSC", "arcsec": "ARCSEC", "arccot": "ARCCOT",
+            "asinh": "ARSINH", "acosh": "ARCOSH", "atanh": "ARTANH", "exponential": "EXP", "log": "LOG"}
+_POWERS = ("sin", "cos", "tan", "csc", "sec", "cot")
+APPLIED = frozenset(_APPLIED) | {"log"} | {f + "_power" for f in _POWERS}
+
+#: the same applications to a parenthesis, under the same rule names (so SymPy's transformer
+#: builds them), for the widened product ``\\cos(x) y``
+PARENTHESISED = "function_parenthesised: " + "\n    | ".join(
+    [f"FUNC_{t} group_round_parentheses -> {r}" for r, t in _APPLIED.items()]
+    + ["FUNC_LN group_round_parentheses -> log"]
+    + [f"FUNC_{f.upper()} CARET _expression_core group_round_parentheses -> {f}_power" for f in _POWERS]) + "\n"
 
 _OPTIONS = dict(parser="earley", start="latex_string", lexer="auto", ambiguity="explicit",
                 propagate_positions=False, maybe_placeholders=False, keep_all_tokens=True)
@@ -52,7 +77,7 @@ def parser(emitted, cut_grammar=True):
         from sympy.parsing.latex.lark import LarkLaTeXParser
 
         return LarkLaTeXParser(transform=False).parser
-    text = text.replace(ADJACENT, WIDER)
+    text = text.replace(ADJACENT, WIDER) + "\n" + PARENTHESISED
     if cut_grammar:
         try:
             from lark.load_grammar import load_grammar
@@ -167,3 +192,32 @@ def cut(grammar, emitted):
     defs = [(name, params, rules[name], opts) for name, params, _tree, opts in grammar.rule_defs
             if name not in bad_rules]
     return Grammar(defs, grammar.term_defs, grammar.ignore)
+
+
+# ------------------------------------------------------------------ a function's argument
+
+
+def _first_token(node):
+    from lark import Token
+
+    while not isinstance(node, Token):
+        if not node.children:
+            return None
+        node = node.children[0]
+    return node
+
+
+def argument_alternatives(node):
+    """For each child of the parse tree ``node``, the parses of it a reading may take: itself,
+    except for the argument (last child) of a function of :data:`APPLIED` that starts with
+    ``(``: only its parses that are exactly that parenthesis (none: no reading)."""
+    kids = [[c] for c in node.children]
+    if str(node.data) not in APPLIED or not kids:
+        return kids
+    arg = node.children[-1]
+    first = _first_token(arg)
+    if first is None or first.type != "L_PAREN":
+        return kids
+    alts = arg.children if str(getattr(arg, "data", "")) == "_ambig" else [arg]
+    kids[-1] = [a for a in alts if str(getattr(a, "data", "")) == "group_round_parentheses"]
+    return kids

@@ -412,6 +412,8 @@ def _values(node, tr, memo, calls):
     would cancel the function away)."""
     from lark import Token, Tree
 
+    from .second_grammar import argument_alternatives
+
     key = id(node)
     if key in memo:
         return memo[key]
@@ -425,7 +427,8 @@ def _values(node, tr, memo, calls):
                 if not any(_same(v, w) for w in out):
                     out.append(v)
     else:
-        kids = [_values(c, tr, memo, calls) for c in node.children]
+        # a function's parenthesised argument is that parenthesis (second_grammar)
+        kids = [[v for a in alts for v in _values(a, tr, memo, calls)] for alts in argument_alternatives(node)]
         total = 1
         for k in kids:
             total *= len(k)
