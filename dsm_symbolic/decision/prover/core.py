@@ -7,7 +7,13 @@ Soundness rules:
 * REFUTED only with a counterexample that re-checks exactly in the *original* statement and
   assumptions (symbol declarations included); a counterexample that fails the re-check demotes
   its method to UNDECIDED;
-* a method verifying what another refutes gives UNDECIDED, "methods disagree: ...".
+* a method verifying what another refutes gives UNDECIDED, "methods disagree: ...";
+* with the default methods, a method that is inconclusive (UNDECIDED: its box budget
+  exhausted, its timeout reached, a form it does not take) while another verified does not
+  block a VERIFIED: the independent decision procedures not yet run (Z3, then cvc5) are run
+  until two methods verify (:func:`_confirm`); VERIFIED then needs those two and no method
+  that refutes, and ``method`` names the one that was inconclusive.  Methods the caller names
+  (``methods``, or ``dsm check --prover-methods``) must all verify, as before.
 """
 
 from __future__ import annotations
@@ -125,7 +131,8 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
     methods : tuple of str, optional
         Any of ``"exact"``, ``"interval"`` (at most two variables after the reductions),
         ``"qepcad"``, ``"z3"``, ``"cvc5"`` (any number); every requested method must verify.  Default:
-        :func:`default_methods` of the number of variables.
+        :func:`default_methods` of the number of variables, where an inconclusive method does not
+        block two others that verify (:func:`_confirm`).
     max_depth : int, optional
         Bisection depth per variable of the interval method.
     timeout : float, optional
@@ -146,6 +153,7 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
         methods = _checked_methods(methods)
     limited = methods is not None and any(m in TWO_VARIABLE_METHODS for m in methods)
     problem = build_problem(statement, assumptions, max_variables=MAX_VARIABLES if limited else None)
+    chosen = methods is None and _DEFAULT_OVERRIDE is None  # named methods must all verify
     if methods is None:
         methods = _chosen_methods(problem)
     deadline = None if timeout is None else t0 + float(timeout)
@@ -153,7 +161,10 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
     for m in methods:
         results[m] = METHODS[m](problem, max_depth=max_depth, deadline=deadline)
     full_points = _recheck_counterexamples(problem, results)
-    verdict, method, reason, counterexample = _combine(results, full_points)
+    confirmed = chosen and _confirm(problem, results, deadline)
+    if confirmed:
+        full_points = _recheck_counterexamples(problem, results, full_points)
+    verdict, method, reason, counterexample = _combine(results, full_points, tolerate=confirmed)
     return ProofResult(
         verdict=verdict,
         method=method,
@@ -190,11 +201,39 @@ def _chosen_methods(problem) -> tuple:
     return methods
 
 
-def _recheck_counterexamples(problem, results) -> dict:
+def _confirm(problem, results, deadline) -> bool:
+    """Some method verified, none refuted, and another was inconclusive: run the independent
+    decision procedures not yet run (:data:`PIP_QE_METHODS`) until two methods verify or one
+    refutes.  True if the combination may tolerate the inconclusive method: one of them was run
+    or two methods had verified already (Z3 and cvc5 where QEPCAD B timed out)."""
+    verdicts = [r.verdict for r in results.values()]
+    if REFUTED in verdicts or VERIFIED not in verdicts or UNDECIDED not in verdicts:
+        return False
+    enough = verdicts.count(VERIFIED) >= 2
+    for m in PIP_QE_METHODS:
+        if enough:
+            break
+        if m in results:
+            continue
+        try:
+            results[m] = METHODS[m](problem, deadline=deadline)
+        except ProverError as exc:  # not installed, or a form it does not take
+            results[m] = MethodResult(m, UNDECIDED, reason=str(exc).splitlines()[0])
+        got = [r.verdict for r in results.values()]
+        if REFUTED in got:
+            return True
+        enough = got.count(VERIFIED) >= 2
+    return enough
+
+
+def _recheck_counterexamples(problem, results, done=None) -> dict:
     """Each refuting method's point re-checked exactly in the original statement: ``{method:
-    full point}`` of those that re-check; a method whose point fails is demoted to UNDECIDED."""
-    full_points = {}
+    full point}`` of those that re-check; a method whose point fails is demoted to UNDECIDED.
+    ``done``: the points of methods already re-checked (kept, not re-checked again)."""
+    full_points = dict(done or {})
     for name, r in results.items():
+        if name in full_points:
+            continue
         if r.verdict == REFUTED and r.point is None and r.certificate.get("counterexample_exists"):
             continue  # a decision without a point (QEPCAD): it needs another method's witness
         if r.verdict == REFUTED:
@@ -207,9 +246,17 @@ def _recheck_counterexamples(problem, results) -> dict:
     return full_points
 
 
-def _combine(results, full_points):
-    """The combined ``(verdict, method, reason, counterexample)`` of the methods' results."""
+def _combine(results, full_points, tolerate=False):
+    """The combined ``(verdict, method, reason, counterexample)`` of the methods' results.
+    ``tolerate``: an inconclusive method does not block two that verified (:func:`_confirm`)."""
     verdicts = {n: r.verdict for n, r in results.items()}
+    if tolerate and REFUTED not in verdicts.values() and list(verdicts.values()).count(VERIFIED) >= 2:
+        ver = [n for n, v in verdicts.items() if v == VERIFIED]
+        left = [n for n, v in verdicts.items() if v != VERIFIED]
+        return (VERIFIED, "+".join(ver) + f" ({', '.join(left)} inconclusive)",
+                "; ".join(_summary(results[n]) for n in ver)
+                + f"; two independent methods verified it and none refuted it ("
+                + "; ".join(_summary(results[n]) for n in left) + ")", None)
     counterexample = None
     if VERIFIED in verdicts.values() and REFUTED in verdicts.values():
         verdict = UNDECIDED

@@ -436,6 +436,10 @@ def _extremum_of(f, p, x, A, find, held=""):
         return undecided()
     out = holds(sgn * (f - p) >= 0, A)
     if out.verdict is not VERIFIED:
+        # what was decided is the bound, not yet the value: say so (a method that verified it
+        # verified the bound only)
+        out.why = (f"the bound {sp.sstr(f)[:50]} {'>=' if sgn > 0 else '<='} {sp.sstr(p)[:40]} (the first "
+                   f"half of '{find} = {sp.sstr(p)[:40]}', attainment not yet tried): " + (out.why or ""))
         return out
     for r in sp.solve(sp.Eq(f, p), x):
         if r.is_real is False:
