@@ -82,6 +82,10 @@ def _summary(res: MethodResult) -> str:
     return f"{res.name}: {res.reason}" if res.reason else f"{res.name}: {res.verdict}"
 
 
+#: seconds each confirming decision procedure of :func:`_confirm` may take when the caller set no
+#: timeout (it runs only where another method was inconclusive: a bounded extra cost)
+CONFIRM_SECONDS = 30.0
+
 #: methods set by :func:`set_default_methods` (``dsm proofs --prover-methods``), else None
 _DEFAULT_OVERRIDE = None
 
@@ -204,8 +208,9 @@ def _chosen_methods(problem) -> tuple:
 def _confirm(problem, results, deadline) -> bool:
     """Some method verified, none refuted, and another was inconclusive: run the independent
     decision procedures not yet run (:data:`PIP_QE_METHODS`) until two methods verify or one
-    refutes.  True if the combination may tolerate the inconclusive method: one of them was run
-    or two methods had verified already (Z3 and cvc5 where QEPCAD B timed out)."""
+    refutes (each within :data:`CONFIRM_SECONDS` unless the caller set a timeout).  True if the
+    combination may tolerate the inconclusive method: two methods verify (perhaps already: Z3 and
+    cvc5 where QEPCAD B timed out), or one that ran refutes (a disagreement, UNDECIDED)."""
     verdicts = [r.verdict for r in results.values()]
     if REFUTED in verdicts or VERIFIED not in verdicts or UNDECIDED not in verdicts:
         return False
@@ -215,8 +220,9 @@ def _confirm(problem, results, deadline) -> bool:
             break
         if m in results:
             continue
+        end = deadline if deadline is not None else time.perf_counter() + CONFIRM_SECONDS
         try:
-            results[m] = METHODS[m](problem, deadline=deadline)
+            results[m] = METHODS[m](problem, deadline=end)
         except ProverError as exc:  # not installed, or a form it does not take
             results[m] = MethodResult(m, UNDECIDED, reason=str(exc).splitlines()[0])
         got = [r.verdict for r in results.values()]
