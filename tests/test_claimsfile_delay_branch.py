@@ -144,3 +144,24 @@ def test_a_wrong_sign_in_the_real_part_is_refuted_and_confirmed_by_the_second_re
     r = out["re"]
     assert str(r.verdict) == "REFUTED", r.outcome.why
     assert r.outcome.extra["second_reading"] == CONFIRMED
+
+
+def test_the_numeric_hb_and_the_first_branch_of_a_delayed_loop_take_only_balancing_roots(tmp_path):
+    """Table cells and ``branch = "first"`` of a delayed loop: with theta Omega past pi the
+    frequency equation has zeros with W(j Omega) positive real; none of them is an HB solution."""
+    from _claimsfile import compile_paper
+    from dsm_symbolic.reading.claimsfile import loops as L
+    from dsm_symbolic.reading.claimsfile.branches import frequency_at
+
+    _, ctx = compile_paper(tmp_path, PAPER, HEAD, _claim("amp", "hb_amplitude", "eq:amp", **AMP))
+    pm = ctx.model_at("hyd", {"theta": "1/2"}, "test")
+    sols = L.hb_numeric(pm)
+    assert len(sols) >= 2  # the slow crossing and faster ones within the search bound
+    v = {s.name: float(x) for s, x in pm.model.values.items()}
+    for s in sols:
+        om = s["frequency"]
+        W = v["k"] * cmath.exp(-1j * v["theta"] * om) / (1j * om * (1j * v["T"] * om + 1))
+        assert W.real < 0 and abs(W.imag) < 1e-9 * abs(W) and s["amplitude"] > 0, s
+        assert math.sin(v["theta"] * om) > 0  # never the third quadrant
+    w1 = float(frequency_at(pm, dict(pm.model.values), "first"))
+    assert w1 == pytest.approx(min(s["frequency"] for s in sols))
