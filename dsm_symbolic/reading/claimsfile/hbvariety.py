@@ -172,11 +172,14 @@ def _shown(e, point):
 
 
 def _symbols_of(point, exprs):
-    names = {}
+    """``point`` (name -> rational string) as a substitution of every symbol of ``exprs`` of
+    that name (a side's symbol and the model's may differ in their assumptions only)."""
+    out = {}
     for e in exprs:
         for x in getattr(e, "free_symbols", ()):
-            names[x.name] = x
-    return {names[k]: sp.Rational(v) for k, v in point.items() if k in names}
+            if x.name in point:
+                out[x] = sp.Rational(point[x.name])
+    return out
 
 
 def certify_point(out, branch, A, p, d):
