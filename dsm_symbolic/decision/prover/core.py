@@ -79,6 +79,8 @@ def qe_methods() -> tuple:
 
 
 def _summary(res: MethodResult) -> str:
+    if res.reason.startswith(f"{res.name}: "):  # a reason that names its method already
+        return res.reason
     return f"{res.name}: {res.reason}" if res.reason else f"{res.name}: {res.verdict}"
 
 
