@@ -48,7 +48,7 @@ def test_a_timeout_says_what_ran_out_on_what():
     pf = SimpleNamespace(names=["Tm", "alpha", "r1"], kinds={"Tm": "variable", "alpha": "variable",
                                                              "r1": "radical"})
     why = _no_answer(pf, "timeout", "", 60.2)
-    assert why == "QEPCAD B reached its timeout after 60 s on a sentence in 3 variables (Tm, alpha, r1; 1 of them radicals)"
+    assert why.startswith("QEPCAD B reached its timeout after 60 s on a sentence in 3 variables (Tm, alpha, r1; 1 of them radicals) (each decision procedure has its own limit")
     assert "no output" in _no_answer(pf, "error", " ", 1.0)
 
 

@@ -235,7 +235,11 @@ def _numbers_text(t):
     if not rows:
         return []
     sim = any("simulation" in n for _, n in rows)
-    out = ["  each row's loops (HB at the row's values; exact orbit"
+    shot = any("shooting" in ((n.get("orbit") or {}).get("method") or "") for _, n in rows)
+    exact = any("shooting" not in ((n.get("orbit") or {}).get("method") or "shooting") for _, n in rows)
+    # an orbit found by shooting (super-twisting, twisting) is no exact orbit: say which it is
+    kind = " and ".join(k for k, on in (("exact orbit", exact), ("periodic orbit by shooting", shot)) if on) or "orbit"
+    out = [f"  each row's loops (HB at the row's values; {kind}"
            + ("; event-driven simulation from the paper's initial state" if sim else "") + "):"]
     for name, n in rows:
         vals = ", ".join(f"{k}={v}" for k, v in n["values"].items())

@@ -223,7 +223,9 @@ def _no_answer(pf, status, out, seconds):
     size = (f"a sentence in {len(names)} variables ({', '.join(names)[:80]}"
             + (f"; {radicals} of them radicals" if radicals else "") + ")")
     if status == "timeout":
-        return f"QEPCAD B reached its timeout after {seconds:.0f} s on {size}"
+        return (f"QEPCAD B reached its timeout after {seconds:.0f} s on {size} (each decision "
+                f"procedure has its own limit per statement; --claim-timeout bounds the whole claim, "
+                f"not this)")
     return f"QEPCAD B failed ({status}) on {size}: {(out or '').strip()[:160] or 'no output'}"
 
 

@@ -234,6 +234,9 @@ def numeric_hb_value(pm, quantity, output):
     UNDECIDED :class:`Outcome` when the solutions do not single one out."""
     sols = L.hb_numeric(pm)
     stable = [x for x in sols if x.get("stable")] or sols
+    if not sols:
+        return Outcome(UNDECIDED, "modelfile.hb_solutions", why="no HB solution at the row's values "
+                       "(the loop's response meets no -1/N there): no value for the cell to agree with")
     if len(stable) != 1:
         return Outcome(UNDECIDED, "modelfile.hb_solutions", why=f"{len(sols)} HB solutions "
                        f"({len(stable)} stable): the cell does not say which")
