@@ -153,3 +153,18 @@ def test_a_relay_on_the_output_of_a_second_order_plant_is_drafted_as_a_loop(tmp_
     doc = tomllib.loads(draft_file(tex).toml())
     (model,) = doc["models"].values()
     assert model["nonlinearity"]["kind"] == "relay" and "transfer_function" in model["loop"]
+
+
+def test_a_quantity_derived_in_a_constant_the_paper_defines_in_closed_form_gets_no_example(tmp_path):
+    """kappa_0 = gamma/sqrt(T mu) with gamma := 2 Gamma(5/4)/(sqrt(pi) Gamma(7/4)): gamma is no
+    printed number but a constant, so kappa_0 is still derived and its number a result."""
+    paper = (_PAPER % dict(second=r" - b\,\mathrm{sign}(\dot y)", unit="j", extra="")).replace(
+        r"\Omega_0 = \frac{1}{\sqrt{T\mu}}", r"\kappa_0 = \frac{\gamma}{\sqrt{T\mu}}").replace(r"\Omega_0", r"\kappa_0")
+    paper = paper.replace(r"\begin{document}", "\\begin{document}\nLet $\\gamma := \\frac{2\\Gamma(5/4)}"
+                                               "{\\sqrt{\\pi}\\,\\Gamma(7/4)}$.\n", 1)
+    tex = tmp_path / "gamma.tex"
+    tex.write_text(paper)
+    text = draft_file(tex).toml()
+    sym = tomllib.loads(text)["symbols"]
+    assert "kappa0" in sym and "example" not in sym["kappa0"], text
+    assert "derives it at line" in text

@@ -242,6 +242,11 @@ def derived(sc):
     a number (not where the prose says an extremum is attained: "is largest when $x = y$").  A
     number printed for such a name is a result to check, not an example value."""
     given = {v.name for v in sc.values}
+    for it in sc.paper.items:  # a constant in closed form (\\gamma := 2\\Gamma(5/4)/...) is given too
+        ch = it.chain
+        if ch is not None and ch.relations and ch.relations[0] in ("=", ":=") and not ch.part_limits \
+                and isinstance(ch.parts[0], sp.Symbol) and isinstance(ch.parts[1], sp.Expr) and ch.parts[1].is_number:
+            given.add(str(ch.parts[0]))
     out = {}
     for it in sc.paper.items:
         ch = it.chain
