@@ -45,8 +45,13 @@ def _tidy(e):
     r"""The derived side as a reader writes it: a small rational expression factored
     (``4M(KT_1 + KT_2)/(\pi(T_1/T_2 + 2 + T_2/T_1))`` as ``4KMT_1T_2/(\pi(T_1 + T_2))``); for the
     message only, the decision is made on ``e`` as it is."""
-    if not isinstance(e, sp.Expr) or sp.count_ops(e) > 60 or e.atoms(sp.Function):
+    if not isinstance(e, sp.Expr):
         return e
+    if e.atoms(sp.Function) or sp.count_ops(e) > 60:
+        from .mathtext import _lowest_with_radicals
+
+        low = _lowest_with_radicals(e)
+        return low if sp.count_ops(low) < sp.count_ops(e) else e
     try:
         return sp.factor(sp.cancel(e))
     except Exception:  # noqa: BLE001 - a form SymPy cannot factor: printed as derived

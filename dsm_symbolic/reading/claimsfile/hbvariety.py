@@ -167,8 +167,13 @@ def _certified(rel, point):
 
 
 def _shown(e, point):
+    """The value at ``point`` for a reader (6 digits): from a ball, else (a function arb does not
+    take, such as gamma) SymPy's evaluation; a message only, no verdict rests on it."""
     b = _ball(e, point)
-    return "?" if b is None else f"{float(b.mid()):.6g}"
+    if b is not None:
+        return f"{float(b.mid()):.6g}"
+    v = sp.sympify(e).xreplace(point)
+    return f"{float(sp.N(v, 15)):.6g}" if getattr(v, "is_number", False) and v.is_real else "?"
 
 
 def _symbols_of(point, exprs):

@@ -350,4 +350,37 @@ def _lowest_terms(e):
         el = ratfunc.fraction_field_element(e)
     except (ZeroDivisionError, TypeError, ValueError):
         return e
-    return e if el is None else ratfunc.to_expr(el)
+    return _lowest_with_radicals(e) if el is None else ratfunc.to_expr(el)
+
+
+def _lowest_with_radicals(e):
+    """``e`` in lowest terms through ``x = y^d`` (``y > 0``) for each positive symbol under a
+    root of order ``d``, and ``\\pi``, ``\\Gamma(q)``, ``e^q`` as indeterminates: an identity of
+    rational functions there holds at their values wherever ``e`` is defined (a super-twisting
+    amplitude ``4W^{3/2}\\sqrt{b}\\mu(...)/(\\pi\\lambda(...))`` is ``4W^2\\mu^2\\Gamma(7/4)^2/
+    (\\pi\\lambda^2\\Gamma(5/4)^2)``); ``e`` itself where that is no rational function."""
+    from ...decision.exact import ratfunc
+
+    if sp.count_ops(e) > 400:
+        return e
+    roots = {}
+    for p in e.atoms(sp.Pow):
+        if p.base.is_Symbol and p.base.is_positive and p.exp.is_Rational and p.exp.q > 1:
+            roots[p.base] = sp.ilcm(roots.get(p.base, 1), p.exp.q)
+    consts = {c: sp.Dummy(f"c{k}", positive=True) for k, c in enumerate(sorted(
+        (c for c in e.atoms(sp.gamma, sp.exp) if c.is_number), key=sp.default_sort_key))}
+    if e.has(sp.pi):
+        consts[sp.pi] = sp.Dummy("pi", positive=True)
+    if not roots and not consts:
+        return e
+    ys = {x: sp.Dummy(x.name, positive=True) for x in roots}
+    try:
+        e2 = sp.powdenest(e.xreplace(consts).xreplace({x: ys[x] ** roots[x] for x in roots}), force=True)
+        el = ratfunc.fraction_field_element(e2)
+    except (ZeroDivisionError, TypeError, ValueError):
+        return e
+    if el is None:
+        return e
+    back = {ys[x]: x ** sp.Rational(1, roots[x]) for x in roots}
+    back.update({v: c for c, v in consts.items()})
+    return ratfunc.to_expr(el).xreplace(back)
