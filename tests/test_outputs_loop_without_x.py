@@ -75,3 +75,7 @@ def test_dsm_analyze_gives_no_x_for_a_loop_without_c_x(capsys):
     assert cli.main(["analyze", str(root / "paper_ssm.toml")]) in (0, None)
     out = capsys.readouterr().out
     assert "a_x =" in out and "no plant output x" not in out
+    # and the JSON holds no number for it either
+    assert cli.main(["hb", str(root / "textbook_relay.toml"), "--json"]) in (0, None)
+    (hb,) = json.loads(capsys.readouterr().out)["hb"]
+    assert hb["amplitude_x"] is None and hb["amplitude_x_exact"] is None and hb["amplitude"] > 0

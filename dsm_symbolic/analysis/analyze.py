@@ -92,6 +92,12 @@ def analyze(model, *, orbit=True):
     out["cycle_note"] = ""
     if orbit:
         out["cycle"], out["cycle_note"] = periodic_orbits(model, sols)
+    if not getattr(model, "x_defined", True):
+        # a [loop] model without C_x: the "x" computed is sigma again, not a plant output
+        for entry in list(out["hb"]) + list(out["cycle"]):
+            for key in ("amplitude_x", "amplitude_x_exact"):
+                if isinstance(entry, dict) and key in entry:
+                    entry[key] = None
     return out
 
 
