@@ -3,6 +3,8 @@ unknown or empty label is a one-line error naming it (exit code 2)."""
 
 import json
 
+import pytest
+
 from dsm_symbolic.cli import main
 
 PAPER = r"""
@@ -56,3 +58,16 @@ def test_an_empty_label_is_an_error(capsys, tmp_path):
     except SystemExit as exc:
         code = exc.code
     assert code == 2 and "empty label" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv", [["coq", "--only"], ["figures", "--only"], ["mutants", "--claim"]])
+def test_the_other_id_options_take_lists_and_refuse_an_empty_id(argv, capsys):
+    from dsm_symbolic.cli import build_parser
+
+    p = build_parser()
+    cmd, opt = argv
+    ns = p.parse_args([cmd, "proofs/paper/paper.tex", opt, "a,b", opt, "c"])
+    assert getattr(ns, opt.lstrip("-")) == ["a", "b", "c"]
+    with pytest.raises(SystemExit) as e:
+        p.parse_args([cmd, "proofs/paper/paper.tex", opt, "a,,b"])
+    assert e.value.code == 2 and f"argument {opt}: an empty id in 'a,,b'" in capsys.readouterr().err

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import sys
 
 
@@ -20,3 +21,15 @@ def emit(args, payload, text):
 def fmt(v, spec=".6g"):
     """``v`` formatted with ``spec``, ``"n/a"`` for ``None``."""
     return "n/a" if v is None else format(v, spec)
+
+
+class IdList(argparse.Action):
+    """``--opt a,b --opt c``: the ids ``[a, b, c]``, each stripped; an empty one is an error
+    naming the option (``--label``, ``--only``, ``--claim``)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        got = [v.strip() for v in values.split(",")]
+        if not all(got):
+            what = "label" if option_string == "--label" else "id"
+            parser.error(f"argument {option_string}: an empty {what} in {values!r}")
+        setattr(namespace, self.dest, (getattr(namespace, self.dest) or []) + got)

@@ -8,21 +8,13 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-
-class _Labels(argparse.Action):
-    """``--label a,b --label c``: the labels ``[a, b, c]``, each stripped; an empty one is an error."""
-
-    def __call__(self, parser, namespace, values, option_string=None):
-        got = [v.strip() for v in values.split(",")]
-        if not all(got):
-            parser.error(f"argument --label: an empty label in {values!r}")
-        setattr(namespace, self.dest, (getattr(namespace, self.dest) or []) + got)
+from ._output import IdList
 
 
 def register(sub):
     p = sub.add_parser("check", help="check the claims whose labels a LaTeX file holds")
     p.add_argument("file", help="a .tex file (the full paper, or one holding some of its labels)")
-    p.add_argument("--label", action=_Labels, default=None, metavar="LABEL[,LABEL...]",
+    p.add_argument("--label", action=IdList, default=None, metavar="LABEL[,LABEL...]",
                    help="check only these labels (each must be in the file); with a claims file, these claim "
                         "ids; a comma-separated list, or the option repeated")
     p.add_argument("--claims", default=None, metavar="FILE.toml",

@@ -40,13 +40,14 @@ def register(subparsers):
                    help="output directory (default: build/coq/<name>, name the paper's stem, or its"
                         " directory's name for a paper.tex)")
     from ..verdicts.budget import add_claim_timeout
+    from ._output import IdList
 
     add_claim_timeout(p)
     p.add_argument("--timeout", type=float, default=60.0,
                    help="seconds allowed for one file (default: 60)")
     p.add_argument("--jobs", type=int, default=None, help="coqc processes in parallel (default: CPUs)")
-    p.add_argument("--only", action="append", default=[], metavar="ID",
-                   help="export only this claim id (repeatable)")
+    p.add_argument("--only", action=IdList, default=[], metavar="ID[,ID...]",
+                   help="export only these claim ids (a comma-separated list, or the option repeated)")
     p.add_argument("--export-only", action="store_true", help="write the files, do not run coqc")
     p.set_defaults(func=run)
     return p

@@ -16,11 +16,13 @@ def register(sub):
                                    "the claims file varies (or --sweep), and the periodic orbit's time series "
                                    "and phase portrait; figures.json holds the plotted numbers.")
     from ..outputs.paper import add_paper_arguments
+    from ._output import IdList
 
     add_paper_arguments(p, required=False)
     p.add_argument("--out", default="build/figures", help="output directory (default %(default)s)")
-    p.add_argument("--only", action="append", default=None, metavar="ID",
-                   help="make only this figure id (repeatable; an unknown id is an error naming the known ones)")
+    p.add_argument("--only", action=IdList, default=None, metavar="ID[,ID...]",
+                   help="make only these figure ids (a comma-separated list, or the option repeated; an "
+                        "unknown id is an error naming the known ones)")
     p.add_argument("--model", action="append", default=None, metavar="NAME",
                    help="only the figures of this model of the claims file (repeatable)")
     p.add_argument("--sweep", action="append", default=None, metavar="NAME=LO:HI",

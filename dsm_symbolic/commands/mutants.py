@@ -16,6 +16,7 @@ def register(sub):
     p = sub.add_parser("mutants", help="mutation testing of the checker (make mutants)",
                        description=__doc__.splitlines()[0])
     from ..outputs.paper import add_paper_arguments
+    from ._output import IdList
 
     add_paper_arguments(p, required=False)
     p.add_argument("--sample", type=int, default=None, metavar="N",
@@ -23,8 +24,8 @@ def register(sub):
     p.add_argument("--seed", type=int, default=0, help="seed of the sample (default %(default)s)")
     p.add_argument("--max-per-claim", type=int, default=None, metavar="N",
                    help="at most N mutants per printed claim")
-    p.add_argument("--claim", action="append", default=None, metavar="ID",
-                   help="only the mutants of these claim ids")
+    p.add_argument("--claim", action=IdList, default=None, metavar="ID[,ID...]",
+                   help="only the mutants of these claim ids (a comma-separated list, or the option repeated)")
     p.add_argument("--out", default="results/mutants.json",
                    help="where to write the JSON (default %(default)s)")
     p.set_defaults(func=run)
