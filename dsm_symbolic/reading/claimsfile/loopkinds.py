@@ -49,11 +49,36 @@ def transfer_function(c, ctx, loc, where, assume):
         return L.loop_transfer_function(pm, inp, out)
 
     def decide(ctx):
-        return explain(equal(N.expand(printed, where), N.expand(derived(), where), assume(ctx),
+        p, d = N.expand(printed, where), N.expand(derived(), where)
+        p, unread = _in_laplace_variable(p, d, head)
+        if unread:
+            return Outcome(UNDECIDED, "not decided", p, d, tuple(assume(ctx)), why=unread)
+        return explain(equal(p, d, assume(ctx),
                              why=f"the transfer function of model {pm.name} from the switching element "
                                  f"({inp} form) to {out}"), f"not the {inp}-form transfer function of {pm.name}")
 
     return Compiled(decide, f"transfer function of {pm.name} ({inp} -> {out})", derived)
+
+
+def _in_laplace_variable(p, d, head):
+    """``(printed, why not decided)``: the printed function in the model's ``s``.  A paper that
+    writes the Laplace variable as another letter prints it as the function's argument (``W(p) =
+    ...``, ``W(\\lambda) = ...``, where ``s`` may be its sliding variable): that letter is ``s``.
+    A printed side with no ``s`` and no such argument is not decided (read with ``p`` an
+    independent parameter, it would be refuted for the notation alone)."""
+    from sympy.core.function import AppliedUndef
+
+    s = next((x for x in d.free_symbols if x.name == "s"), None)
+    if s is None or not isinstance(p, sp.Expr):
+        return p, ""
+    arg = head.args[0] if isinstance(head, AppliedUndef) and len(head.args) == 1 else None
+    if isinstance(arg, sp.Symbol) and arg.name != "s":
+        return p.xreplace({arg: s}), ""
+    if not any(x.name == "s" for x in p.free_symbols):
+        return p, ("the printed function holds no s, the model's Laplace variable: where the paper "
+                   "writes it as another letter, locate the whole equation W(p) = ... (its argument "
+                   "is then read as s)")
+    return p, ""
 
 
 def describing_function(c, ctx, loc, where, assume):
