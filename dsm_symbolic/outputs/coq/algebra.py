@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import functools
 import itertools
+import math
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -350,7 +351,10 @@ def find_certificate(generators, relations, max_degree=3, max_products=400):
     mults = []
     for k, r in enumerate(relations):
         rp = sp.Poly(sp.expand(r), *syms)
-        for m in _monomials(syms, max(0, maxdeg - rp.total_degree())):
+        degree = max(0, maxdeg - rp.total_degree())
+        if math.comb(len(syms) + degree, degree) > MAX_MULTIPLIERS:
+            return None  # the multipliers alone would be a linear program no certificate search needs
+        for m in _monomials(syms, degree):
             mults.append((k, m, sp.Poly(m, *syms) * rp))
     x = _certificate_lp(syms, polys, strict, mults)
     if x is None:
@@ -373,6 +377,14 @@ def find_certificate(generators, relations, max_degree=3, max_products=400):
     return cert
 
 
+#: the highest power of one generator a certificate weighs, and the largest linear program
+#: (rows times columns, dense) solved for its weights
+MAX_POWER = 8
+MAX_LP_ENTRIES = 4_000_000
+#: the most monomial multipliers of one relation (the monomials of the degree left to it)
+MAX_MULTIPLIERS = 3000
+
+
 def _certificate_products(generators, syms, max_degree, max_products):
     """The non-negative products a certificate may weigh: ``(prods, polys, strict)``, or
     ``None`` past ``max_products``."""
@@ -386,6 +398,9 @@ def _certificate_products(generators, syms, max_degree, max_products):
     # (Handelman-style: 20 t + 69 t^2 + 86 t^3 + 44 t^4 + 8 t^5 with t = -ft > 0)
     top = max([sp.Poly(g, *sorted(g.free_symbols, key=lambda x: x.name)).total_degree()
                for g, _ in generators if g.free_symbols] + [1])
+    # bounded: a generator of high degree would ask for its powers up to that degree, products
+    # of hundreds of thousands of terms and a linear program of terabytes
+    top = min(top, MAX_POWER)
     for i in range(len(generators)):
         for d in range(max_degree + 1, top + 1):
             prods.append((i,) * d)
@@ -426,6 +441,8 @@ def _certificate_lp(syms, polys, strict, mults):
     monos = sorted(monos)
     index = {m: i for i, m in enumerate(monos)}
     ncols = len(polys) + 1 + len(mults)   # lambdas, lam0, t's
+    if len(monos) * ncols > MAX_LP_ENTRIES:
+        return None  # no certificate of this size is looked for (the lemma tries the tactics alone)
     A = np.zeros((len(monos), ncols))
     for j, p in enumerate(polys):
         for m, c in p.terms():
