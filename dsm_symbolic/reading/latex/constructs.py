@@ -353,6 +353,17 @@ class _Constructs:
             return sp.S.EmptySet
         return sp.FiniteSet(*self.arguments(a, b, "set"))
 
+    def frac_operand(self, i, j):
+        """``\\frac{a}{b}`` at ``i`` as an operand: (value, next index)."""
+        tx = self.t[i].text
+        a, i2 = self.arg(i + 1, j, tx)
+        b, i3 = self.arg(i2, j, tx)
+        if not (isinstance(a, sp.Expr) and isinstance(b, sp.Expr)):
+            raise self.err(f"{tx} of something that is not an expression", i)
+        if b == 0:
+            raise self.err("a fraction over 0", i)
+        return a / b, i3
+
     def function(self, i, j):
         t = self.t
         tx = t[i].text
@@ -380,6 +391,8 @@ class _Constructs:
                 if len(arg) != 1:
                     raise self.err(f"{tx} takes one argument", i)
                 arg = next(iter(arg))
+        elif a in ("\\frac", "\\dfrac", "\\tfrac"):
+            arg, i = self.frac_operand(i, j)  # \sin\frac{a}{b} is sin(a/b)
         elif t[i].kind in ("letter", "num") or a[1:] in N.GREEK or a[1:] in N.ACCENTS:
             if t[i].kind == "num":
                 arg = self.number(i)
