@@ -322,14 +322,14 @@ def test_an_assumption_free_of_the_variable_is_a_hypothesis_of_a_closed_form_bet
 
 
 
-@pytest.mark.parametrize("between", [None, '["1/50", "1/5"]'])
-@pytest.mark.parametrize("direction", ["decreasing", "increasing", "independent"])
+@pytest.mark.parametrize("direction, between", [
+    ("decreasing", None), ("increasing", None), ("independent", None),
+    ("decreasing", '["1/50", "1/5"]'), ("increasing", '["1/50", "1/5"]'),  # (no independent between)
+])
 def test_a_declared_symbol_nothing_defines_is_no_constant_of_the_claim(tmp_path, direction, between):
     """A monotone claim on a declared symbol with no define or derive: as a free parameter it
     depends on nothing, which is no reading of the paper: UNDECIDED naming it, never REFUTED
     (d/dh = 0) nor VERIFIED ('does not depend on h')."""
-    if between and direction == "independent":
-        pytest.skip("between takes no independent direction")
     claim = _monotone("u", r"\Omega_h", direction, "{}", extra="", between=between, expected="UNDECIDED")
     claim = claim.replace("derive = {}\n", "")
     verdict, why = _run(tmp_path, claim)["u"]
