@@ -48,9 +48,9 @@ def _tidy(e):
     if not isinstance(e, sp.Expr):
         return e
     if e.atoms(sp.Function) or sp.count_ops(e) > 60:
-        from .mathtext import _lowest_with_radicals
+        from .mathtext import lowest_with_radicals
 
-        low = _lowest_with_radicals(e)
+        low = lowest_with_radicals(e)
         return low if sp.count_ops(low) < sp.count_ops(e) else e
     try:
         return sp.factor(sp.cancel(e))

@@ -151,7 +151,9 @@ def nonnegative_on_branch(d, pm, w):
 def _ball(e, point):
     from ...decision.exact.points import real_ball
 
-    return real_ball(sp.sympify(e).xreplace(point))
+    if not isinstance(e, sp.Basic):  # (a SymPy expression of the decision; never text)
+        return None
+    return real_ball(e.xreplace(point))
 
 
 def _certified(rel, point):
@@ -172,7 +174,9 @@ def _shown(e, point):
     b = _ball(e, point)
     if b is not None:
         return f"{float(b.mid()):.6g}"
-    v = sp.sympify(e).xreplace(point)
+    if not isinstance(e, sp.Basic):
+        return "?"
+    v = e.xreplace(point)
     return f"{float(sp.N(v, 15)):.6g}" if getattr(v, "is_number", False) and v.is_real else "?"
 
 

@@ -350,10 +350,10 @@ def _lowest_terms(e):
         el = ratfunc.fraction_field_element(e)
     except (ZeroDivisionError, TypeError, ValueError):
         return e
-    return _lowest_with_radicals(e) if el is None else ratfunc.to_expr(el)
+    return lowest_with_radicals(e) if el is None else ratfunc.to_expr(el)
 
 
-def _lowest_with_radicals(e):
+def lowest_with_radicals(e):
     """``e`` in lowest terms through ``x = y^d`` (``y > 0``) for each positive symbol under a
     root of order ``d``, and ``\\pi``, ``\\Gamma(q)``, ``e^q`` as indeterminates: an identity of
     rational functions there holds at their values wherever ``e`` is defined (a super-twisting

@@ -51,10 +51,10 @@ def limit_parts(ch, a, b, ctx):
     for j in range(a, b + 1):
         part, lims = ch.parts[j], ch.part_limits.get(j, ())
         if lims:
-            key = RS.limit_key(part, lims) if isinstance(part, sp.Symbol) else None
-            if key is not None and key in ctx["stated"]:
-                part, line, tex = ctx["stated"][key][-1]
-                used.append(f"{tex} (line {line})")
+            got = RS.stated_limit(part, lims, ctx["stated"])
+            if got is not None:
+                part, note = got
+                used.append(note)
             else:
                 part = RS.limit_value(part, lims, signs)
                 if part is None:

@@ -90,6 +90,18 @@ def limit_key(name, limits):
     return ("lim", name, tuple(limits))
 
 
+def stated_limit(part, limits, results):
+    """``(e, "its latex (line N)")`` where the paper stated ``lim_{limits} part = e`` before
+    (``part`` a name), else None."""
+    if not limits or not isinstance(part, sp.Symbol):
+        return None
+    got = results.get(limit_key(part, limits))
+    if not got:
+        return None
+    value, line, tex = got[-1]
+    return value, f"{tex} (line {line})"
+
+
 def under_limit(results, ch):
     r"""``results`` for the later forms of a chain that opens with a limit (``\lim_P F =
     e_1 = e_2``: each ``e`` is the value at the limit): with every name ``X`` of which the paper
@@ -271,11 +283,11 @@ def limit_step(a, b, ch, k, decide, results, subs, signs=None):
 
     raw, known, lim_used = [a, b], set(), []
     for i, j in enumerate((k, k + 1)):  # lim_{P} X where the paper stated lim_{P} X = e before
-        key = limit_key(raw[i], ch.part_limits.get(j, ())) if isinstance(raw[i], sp.Symbol) else None
-        if key is not None and key in results:
-            raw[i], line, tex = results[key][-1]
+        got = stated_limit(raw[i], ch.part_limits.get(j, ()), results)
+        if got is not None:
+            raw[i], note = got
             known.add(j)
-            lim_used.append(f"{tex} (line {line})")
+            lim_used.append(note)
     (a2, b2), used = substituted(raw, results, subs)
     used = lim_used + used
     sides = []
