@@ -398,9 +398,10 @@ def _compile_claim(c, ctx, reg):
         if name in ctx.notation.symbols:
             ctx.notation.define_lazy(name, compiled.derived, where)
             ctx.definers[name] = cid
-        elif kind in ("transfer_function", "describing_function") and schema.NAME_RE.match(name):
+        elif kind in ("transfer_function", "describing_function") and \
+                schema.NAME_RE.match(fname := ctx.notation.function_define_name(name)):
             var = ctx.notation.laplace if kind == "transfer_function" else compiled.variable
-            ctx.notation.define_function(name, compiled.derived, var, where)
+            ctx.notation.define_function(fname, compiled.derived, var, where)
         else:
             raise ClaimsFileError(f"{where}.define: {show(name)} is not declared in [symbols] "
                                   "(a function name, such as G, is for transfer and describing functions)")

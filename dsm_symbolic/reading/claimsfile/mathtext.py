@@ -118,10 +118,13 @@ class Notation:
         self.functions = {}     # name -> (thunk, variable): a claim's derived function, G(s)
         # names that a transfer or describing function claim defines (define = "W"): the reader
         # takes them as functions from the start, the defining display included
-        self.function_names = frozenset(
-            c["define"] for c in spec.claims
-            if c.get("kind") in ("transfer_function", "describing_function")
-            and isinstance(c.get("define"), str) and c["define"] not in spec.symbols) \
+        defines = [c["define"] for c in spec.claims
+                   if c.get("kind") in ("transfer_function", "describing_function")
+                   and isinstance(c.get("define"), str) and c["define"] not in spec.symbols]
+        # the function names as the file writes them (N_0, N_{0}, \hat G), braces and spaces out
+        self.function_texts = frozenset(re.sub(r"[\s{}]", "", t)
+                                        for t in (*defines, *getattr(spec, "functions", ())))
+        self.function_names = frozenset(self.function_define_name(d) for d in defines) \
             | frozenset(self._function_name(tex, f"paper.functions[{k}]")
                         for k, tex in enumerate(getattr(spec, "functions", ())))
         # declared names of several plain letters (eps): printed as adjacent letters they are
@@ -129,6 +132,16 @@ class Notation:
         self.words = frozenset(n for n in spec.symbols if len(n) > 1 and n.isascii() and n.isalpha())
         self.implicit = {}      # Symbol -> what it stands for: a root of an HB equation
         self._function_values = {}
+
+    @staticmethod
+    def function_define_name(name):
+        """The reader's name of a function a claim ``define``-s: the name as given (``W``,
+        ``G_S``), or, written as LaTeX (``N_0``, ``N_{1}``), the name the reader gives it
+        (``N0``), so that the defining display's ``N_0(A)`` is that function applied."""
+        try:
+            return Notation._function_name(name, "define")
+        except DsmError:
+            return name
 
     @staticmethod
     def _function_name(tex, where):

@@ -199,10 +199,11 @@ def doubts(latex, ctx):
     if not latex:
         return []
     notes = []
-    defined = frozenset(ctx.notation.functions) | ctx.notation.function_names
+    N = ctx.notation
+    defined = frozenset(N.functions) | N.function_names | getattr(N, "function_texts", frozenset())
     paper = getattr(ctx.doc, "clean", "") or ""
     for app in applications(latex, defined=defined):
-        if _power_of_a_value(app, paper):
+        if _power_of_a_value(app, paper) or N.function_define_name(app[:app.index("(")]) in N.function_names:
             continue
         notes.append(f"{app} is read as a product; it may be a function applied to its argument "
                      "(a function: define it by a transfer_function or describing_function claim with "
