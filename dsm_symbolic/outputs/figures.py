@@ -74,6 +74,16 @@ def pyplot():
     return plt
 
 
+def log_y_if_wide(ax, ys):
+    """A logarithmic y axis for positive data spanning a decade or more; a linear one otherwise.
+    Within one decade a log axis has no labelled power of ten, and matplotlib labels its minor
+    ticks ``4.75\times10^{-1}``, one under another; a linear axis shows the same curve with
+    plain numbers."""
+    ys = [float(y) for y in ys if y is not None and math.isfinite(float(y))]
+    if ys and min(ys) > 0 and max(ys) >= 10 * min(ys):
+        ax.set_yscale("log")
+
+
 def file_stem(fig_id):
     """``fig:name`` -> ``name`` (file names without the colon)."""
     return fig_id.split(":", 1)[-1]
@@ -373,7 +383,9 @@ def write_all(out_dir, *, figures, only=None, formats=("png", "svg"), progress=N
     out_dir.mkdir(parents=True, exist_ok=True)
     reg = figures
     order = list(reg)
-    ids = list(only) if only else order
+    # an id as its files are named (sweep-hyst-h for fig:sweep-hyst-h) is that figure
+    stems = {file_stem(f): f for f in order}
+    ids = [i if i in reg else stems.get(i, i) for i in only] if only else order
     unknown = [i for i in ids if i not in reg]
     if unknown:
         from ..errors import DsmError

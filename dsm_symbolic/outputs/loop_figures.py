@@ -15,7 +15,7 @@ for ``figures.json``.  Style: :mod:`.figures` (Agg, one IEEE column, greys and l
 
 from __future__ import annotations
 
-from .figures import WIDTH, pyplot
+from .figures import WIDTH, log_y_if_wide, pyplot
 
 
 def _window(points, curve):
@@ -93,10 +93,7 @@ def sweep_figure(data):
                     marker="s", ms=2.5, mfc="white", label="periodic orbit")
         if data["log"]:
             ax.set_xscale("log")
-            ys = [r[f"{src}_{key}"] for r in data["rows"] for src in ("hb", "closed", "orbit")
-                  if r.get(f"{src}_{key}") is not None]
-            if ys and min(ys) > 0:
-                ax.set_yscale("log")
+            log_y_if_wide(ax, [r.get(f"{src}_{key}") for r in data["rows"] for src in ("hb", "closed", "orbit")])
         ax.set_ylabel(ylabel)
         ax.grid(True)
     axes[0].legend(loc="best", fontsize=5.8)
