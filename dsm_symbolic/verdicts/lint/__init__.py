@@ -231,7 +231,12 @@ def _results(paper):
         for k, rel in enumerate(ch.relations):
             if rel not in ("=", ":=") or (k == 0 and skip_first):
                 continue
-            for name, value in ((ch.parts[k], ch.parts[k + 1]), (ch.parts[k + 1], ch.parts[k])):
+            pairs = [(ch.parts[k], ch.parts[k + 1]), (ch.parts[k + 1], ch.parts[k])]
+            if isinstance(ch.parts[k + 1], sp.Symbol):
+                # X = Y between two names gives X (\Omega = \omega_n: the frequency is the
+                # natural one); a step in Y alone cannot use it, and Y keeps no other value
+                pairs = pairs[:1]
+            for name, value in pairs:
                 if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) \
                         and name not in value.free_symbols:
                     key = "symbolic" if value.free_symbols else item.paragraph

@@ -45,7 +45,7 @@ _NAME = r"\s*(?:\\[,;!]\s*)?(?:\\(?:{G})|[A-Za-z])(?![A-Za-z])"
 _UNIT_SAYS = (r"(?<![A-Za-z\\])s\s*(?:=|:=|\\coloneqq)\s*{L}" + _NAME,
               r"(?<![A-Za-z\\_]){L}\s*\^\s*\{?\s*2\s*\}?\s*=\s*-\s*1(?![0-9.])",
               r"(?<![A-Za-z\\_]){L}\s*=\s*\\sqrt\s*\{\s*-\s*1\s*\}")
-#: ``F(j\nu`` (``\left(`` too), F a function the paper defines of s
+#: ``F(j\nu`` (``\left(`` too), F a function the paper defines of one variable (s, p, ...)
 _UNIT_ARG = r"(?<![A-Za-z\\]){F}\s*(?:\(|\\left\s*\()\s*{L}" + _NAME
 #: ``x_j``, ``\sum_j``, ``j = 1``, ``j \in`` (not ``j = \sqrt{-1}``)
 _INDEX_USE = (r"_\s*\{?\s*{L}(?![A-Za-z])|\\(?:sum|prod)_\s*\{?\s*{L}(?![A-Za-z])"
@@ -129,13 +129,22 @@ def imaginary_unit(texts):
     return found[0] if len(found) == 1 else None
 
 
+#: the letters of a paper's Laplace variable: ``s``, or ``p`` or ``\lambda`` where ``s`` is its
+#: sliding variable
+_LAPLACE_LETTERS = frozenset({"s", "p", "\\lambda"})
+
+
 def _functions_of_s(texts):
-    """Regex spellings of the functions the paper defines of ``s`` alone (``L(s) = ...``,
-    ``G_{p}(s) = ...``): the base and the subscript as printed."""
+    r"""Regex spellings of the functions the paper defines of its Laplace variable alone
+    (``L(s) = ...``, ``G_{p}(s) = ...``, or in another letter, ``W(p) = ...``, ``H(\lambda) =
+    ...``, where ``s`` is the paper's sliding variable): the base and the subscript as printed.
+    The letters papers write the Laplace variable in (:data:`_LAPLACE_LETTERS`); a function of
+    another letter (``W(a) = 1/a``) applied to ``j k`` says nothing of ``j``."""
     out = []
     for text in texts:
         m = _LEFT_CALL.match(text)
-        if not m or re.sub(r"\s", "", m.group("args")) != "s":
+        arg = re.sub(r"\s", "", m.group("args")) if m else ""
+        if not m or arg not in _LAPLACE_LETTERS:
             continue
         base = re.escape(m.group("base"))
         sub = m.group("sub")
