@@ -136,3 +136,16 @@ def test_ast_as_a_superscript_names_as_star_does_and_is_refused_between_names():
     assert parse_chain(r"k^\ast").parts == parse_chain(r"k^\star").parts
     with pytest.raises(ParseError):
         parse_chain(r"f \ast g")  # a convolution is no product
+
+
+@pytest.mark.parametrize("mark", ["dagger", "ddagger", "sharp", "flat"])
+def test_a_dagger_or_sharp_superscript_names_and_is_refused_between_names(mark):
+    from dsm_symbolic.reading.latex.convert import parse_chain
+
+    braced, bare = parse_chain(rf"\omega^{{\{mark}}} = 2"), parse_chain(rf"\omega^\{mark} = 2")
+    assert braced.parts == bare.parts
+    name = braced.parts[0]
+    assert name.is_Symbol and name.name == f"omega{mark}"
+    assert parse_chain(rf"2\omega^{{\{mark}}}").parts[0] == 2 * name   # a name, not a power
+    with pytest.raises(ParseError):
+        parse_chain(rf"f \{mark} g")

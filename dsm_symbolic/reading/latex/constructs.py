@@ -176,7 +176,8 @@ class _Constructs:
         return out, i
 
     _DECORATIONS = {"\\star": "star", "*": "star", "\\ast": "star", "\\prime": "prime", "\\min": "min",
-                    "\\max": "max"}
+                    "\\max": "max", "\\dagger": "dagger", "\\ddagger": "ddagger", "\\sharp": "sharp",
+                    "\\flat": "flat"}
 
     def _decoration(self, a, b):
         """The name of the decoration in tokens [a, b) or None (a power)."""

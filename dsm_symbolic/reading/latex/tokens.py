@@ -38,7 +38,7 @@ le leq ge geq neq ne lt gt Leftrightarrow Rightarrow Longleftrightarrow Longrigh
 land wedge lor vee neg lnot in equiv
 quad qquad displaystyle textstyle nonumber notag label SI top
 arctan arcsin arccos cot arg sat min max star ast prime operatorname num approx triangleq coloneqq
-eqqcolon
+eqqcolon dagger ddagger sharp flat
 """.split())
 
 #: delimiter sizes (``\\bigl(`` ... ``\\Biggr]``), dropped: the delimiter they size is read
