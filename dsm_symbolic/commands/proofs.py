@@ -71,8 +71,19 @@ def run_with_context(ctx, args, *, source, ids=None, client=None, registry=None,
     if mism and not args.json:
         for r in mism:
             sys.stderr.write(f"MISMATCH {r.claim.id}: computed {r.verdict}, expected {r.claim.expected}"
-                             f" ({r.outcome.why or r.note})\n")
+                             f" ({mismatch_reason(r)})\n")
     return 0 if not mism else 1
+
+
+def mismatch_reason(r):
+    """Why a claim's verdict is what it is: the dependency rule's note first (a claim decided
+    VERIFIED or REFUTED and then set UNDECIDED by the claims it rests on says so, and what its
+    own decision showed), else the decision's reason."""
+    why = r.outcome.why or ""
+    if r.note:
+        own = r.outcome.verdict
+        return f"{r.note}; decided on its own: {own}" + (f", {why}" if why else "")
+    return why
 
 
 COQ_RESULTS = Path("build/coq/results.json")

@@ -1,0 +1,51 @@
+"""A claim the dependency rule sets UNDECIDED says so on its MISMATCH line, with what its own
+decision showed: before, the line gave only the decision's reason ("holds on all cells ..."),
+which reads as a VERIFIED."""
+
+from _claimsfile import run_paper
+
+from dsm_symbolic.commands.proofs import mismatch_reason
+
+HEAD = r"""
+[symbols]
+a = "positive"
+b = "positive"
+"""
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+First, $a + b = 2a$ for all values. Hence $(a + b)^2 = a^2 + 2ab + b^2$.
+\end{document}
+"""
+
+CLAIMS = """
+[[claims]]
+id = "wrong"
+kind = "statement"
+at = { after = "First,", math = 'a + b = 2a' }
+expected = "REFUTED"
+reason = "only where a = b"
+
+[[claims]]
+id = "square"
+kind = "statement"
+at = { after = "Hence", math = '(a + b)^2 = a^2 + 2ab + b^2' }
+depends_on = ["wrong"]
+"""
+
+
+def test_a_claim_set_undecided_by_its_dependencies_says_so(tmp_path):
+    got = run_paper(tmp_path, PAPER, HEAD, CLAIMS)
+    r = got["square"]
+    assert got["wrong"].verdict.value == "REFUTED"
+    assert r.verdict.value == "UNDECIDED" and not r.ok
+    line = mismatch_reason(r)
+    assert line.startswith("rests on claims that are not VERIFIED: wrong (REFUTED); decided on its own: VERIFIED"), line
+
+
+def test_a_claim_decided_on_its_own_gives_its_reason(tmp_path):
+    got = run_paper(tmp_path, PAPER, HEAD, CLAIMS.replace('depends_on = ["wrong"]', 'expected = "REFUTED"\nreason = "stated wrongly"'))
+    r = got["square"]
+    assert r.verdict.value == "VERIFIED" and not r.ok
+    assert mismatch_reason(r) == (r.outcome.why or "") and "rests on" not in mismatch_reason(r)
