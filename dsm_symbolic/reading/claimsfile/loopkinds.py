@@ -474,7 +474,8 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
 
     def decide(ctx):
         A = assume(ctx)
-        printed = sp.expand(numer_denom(N.expand(lhs - rhs, where))[0])
+        # the variable is the equation's unknown, even where a claim names its root (define)
+        printed = sp.expand(numer_denom(N.expand(lhs - rhs, where, keep=(wsym,), keep_derived=(wsym,)))[0])
         derived = sp.expand(numer_denom(L.frequency_equation(pm, wsym))[0])
         mine = {par: val for par, val, _ in linear_parameters(printed, wsym)}
         for par, qd, extra in linear_parameters(derived, wsym):

@@ -331,9 +331,11 @@ class Notation:
         self.define(ch.parts[0], ch.parts[1], where)
         self.expand(ch.parts[1], where)  # a cycle is an error now, not at decision time
 
-    def expand(self, e, where="expression", *, keep=()):
+    def expand(self, e, where="expression", *, keep=(), keep_derived=()):
         """``e`` with every defined symbol replaced by its definition (to a fixed point); the
-        paper's definitions of the symbols in ``keep`` are left in place."""
+        paper's definitions of the symbols in ``keep`` are left in place, and so are the
+        quantities claims derive (``define``) for the symbols in ``keep_derived`` (the variable of
+        a frequency equation stays its variable, whatever claim names its root)."""
         if not hasattr(e, "xreplace"):
             return e
         if self.functions or e.has(sp.re, sp.im):
@@ -341,10 +343,10 @@ class Notation:
         defs = {k: v for k, v in self.definitions.items() if k not in keep}
         for _ in range(len(self.definitions) + len(self.lazy) + 1):
             free = getattr(e, "free_symbols", set())
-            for sym in free & set(self.lazy):
+            for sym in (free & set(self.lazy)) - set(keep_derived):
                 if sym not in self.derived:
                     self.derived[sym] = _lowest_terms(self.lazy[sym]())
-            reps = {k: v for k, v in {**defs, **self.derived}.items() if k in free}
+            reps = {k: v for k, v in {**defs, **self.derived}.items() if k in free and k not in keep_derived}
             if not reps:
                 return e
             e = e.xreplace(reps)
