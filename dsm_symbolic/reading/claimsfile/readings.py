@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import re
 
+from ...errors import DsmError
 from ...verdicts.registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED
 from ..latex.names import GREEK
 
@@ -194,6 +195,19 @@ def _power_of_a_value(app, paper):
                          paper)
 
 
+def _valued_parameter(N, spec, head):
+    """Is the LaTeX ``head`` a symbol declared in ``[symbols]`` with an ``example`` value?"""
+    valued = {N.symbols[k] for k, sy in spec.symbols.items()
+              if getattr(sy, "example", None) is not None and k in N.symbols}
+    if not valued:
+        return False
+    try:
+        sym = N.expr(head, "a name before a parenthesis", check=False)
+    except DsmError:
+        return False
+    return sym in valued
+
+
 def doubts(latex, ctx):
     """One line per unsettled reading of ``latex`` (the claim's printed LaTeX), or []."""
     if not latex:
@@ -205,6 +219,8 @@ def doubts(latex, ctx):
     for app in applications(latex, defined=defined):
         if _power_of_a_value(app, paper) or N.function_define_name(app[:app.index("(")]) in N.function_names:
             continue
+        if _valued_parameter(N, ctx.spec, app[:app.index("(")]):
+            continue  # a parameter the file gives a value is a number, never a function (T_a(\omega^\star)^2)
         notes.append(f"{app} is read as a product; it may be a function applied to its argument "
                      "(a function: define it by a transfer_function or describing_function claim with "
                      "define = \"NAME\"; a value: write the product with \\cdot)")
