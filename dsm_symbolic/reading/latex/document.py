@@ -295,12 +295,13 @@ class LatexDocument:
     def _prose(self, id, text):
         """Offset just after the unique occurrence of ``text``."""
         hits = list(_flex(text).finditer(self.clean))
+        # ``id`` is what the anchor locates (a claim id, a definition), not a \label
         if not hits:
-            raise LabelNotFound(f"anchor text {text!r} not found", file=self.name, label=id)
+            raise LabelNotFound(f"{id}: anchor text {text!r} not found", file=self.name)
         if len(hits) > 1:
             line, _ = self.where.line_col(hits[1].start())
-            raise ParseError(f"anchor text {text!r} is not unique (also at line {line})",
-                             file=self.name, label=id)
+            raise ParseError(f"{id}: anchor text {text!r} is not unique (also at line {line}): "
+                             "give more of the sentence", file=self.name)
         return hits[0].end()
 
     def _top_env_of_label(self, id, label):

@@ -1,6 +1,7 @@
-"""A claim the dependency rule sets UNDECIDED says so on its MISMATCH line, with what its own
-decision showed: before, the line gave only the decision's reason ("holds on all cells ..."),
-which reads as a VERIFIED."""
+"""Messages of dsm check.  A claim the dependency rule sets UNDECIDED says so on its MISMATCH
+line, with what its own decision showed: before, the line gave only the decision's reason
+("holds on all cells ..."), which reads as a VERIFIED.  An anchor that is not unique names the
+claim it locates (it said "label 'max'" of a claim id)."""
 
 from _claimsfile import run_paper
 
@@ -49,3 +50,16 @@ def test_a_claim_decided_on_its_own_gives_its_reason(tmp_path):
     r = got["square"]
     assert r.verdict.value == "VERIFIED" and not r.ok
     assert mismatch_reason(r) == (r.outcome.why or "") and "rests on" not in mismatch_reason(r)
+
+
+def test_an_anchor_that_is_not_unique_names_the_claim_not_a_label(tmp_path):
+    import pytest
+
+    from dsm_symbolic.reading.claimsfile.schema import Refusals
+    from _claimsfile import compile_paper
+
+    claims = CLAIMS.replace('after = "First,"', 'after = "a"')
+    with pytest.raises((Refusals, Exception)) as got:
+        compile_paper(tmp_path, PAPER.replace("for all values", "for all values, a"), HEAD, claims)
+    msg = str(got.value)
+    assert "wrong: anchor text 'a' is not unique" in msg and "label 'wrong'" not in msg, msg
