@@ -25,7 +25,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from .printing import MACROS, escape_text, paper_latex
+from .printing import MACROS, escape_text, paper_latex, statement_latex
 
 #: extra macros of the exported files
 EXPORT_MACROS = (
@@ -132,7 +132,7 @@ def _claim_block(e, exports, labels, names=None):
     if e.verdict != "VERIFIED":
         head += f" \\dsmverdict{{{escape_text(e.verdict)}}}"
     lines.append(head)
-    lines.append(escape_text(e.statement) + ".")
+    lines.append(statement_latex(e.statement) + ".")
     mine = [x for x in exports if x.claim_id == e.id]
     derived = [x for x in mine if x.role == "derived"]
     if derived:

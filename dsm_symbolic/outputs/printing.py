@@ -18,6 +18,8 @@ SymPy prints it.
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
@@ -157,6 +159,45 @@ def escape_text(text):
         else:
             out.append("?")
     return "".join(out)
+
+
+#: control words of LaTeX and amsmath that a paper's printed math may hold and a document of the
+#: export compiles without the paper's preamble (no \sign, \sat, \num: macros of the paper)
+_SAFE_COMMANDS = frozenset("""
+alpha beta gamma delta epsilon varepsilon zeta eta theta vartheta iota kappa lambda mu nu xi pi
+varpi rho varrho sigma varsigma tau upsilon phi varphi chi psi omega Gamma Delta Theta Lambda Xi
+Pi Sigma Upsilon Phi Psi Omega infty pm mp tilde widetilde hat widehat dot ddot bar overline
+check vec frac dfrac tfrac sqrt left right mathrm mathit text lvert rvert vert sin cos tan exp
+log ln Im Re lim to rightarrow cdot times le leq ge geq neq ne Leftrightarrow Rightarrow iff
+implies quad qquad displaystyle arctan arcsin arccos cot arg min max star ast prime operatorname
+approx triangleq dagger ddagger big Big bigl bigr Bigl Bigr partial in
+""".split())
+_COMMAND = re.compile(r"\\([A-Za-z]+)")
+_LABEL = re.compile(r"\\label\s*\{[^{}]*\}")
+
+
+def statement_latex(text):
+    r"""A claim's statement for a LaTeX document: ``"what: printed math"`` with the math in math
+    mode when it is whole and holds only LaTeX's and amsmath's own commands (balanced braces, no
+    ``$``, no macro of the paper's preamble, ``\label`` dropped); else all of it as text."""
+    what, sep, math = str(text).partition(": ")
+    math = _LABEL.sub("", math).strip().rstrip(",.;").strip()
+    if not sep or not math or "$" in math or "%" in math or not _balanced(math) \
+            or not all(w in _SAFE_COMMANDS for w in _COMMAND.findall(math)) \
+            or re.search(r"\\[^A-Za-z,;:! {}|]", math) or not math.isascii():
+        return escape_text(text)
+    return f"{escape_text(what)}: ${math}$"
+
+
+def _balanced(math):
+    depth = 0
+    for k, ch in enumerate(math):
+        if ch in "{}" and k and math[k - 1] == "\\":
+            continue
+        depth += {"{": 1, "}": -1}.get(ch, 0)
+        if depth < 0:
+            return False
+    return depth == 0
 
 
 # --------------------------------------------------------------------------- notebooks
