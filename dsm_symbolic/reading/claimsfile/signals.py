@@ -24,7 +24,9 @@ with the mapped names replaced by their forms, and, for a relay, ``sign(r sigma)
 form in ``w`` and ``n`` for all parameters (VERIFIED), else REFUTED with a point: the forms then
 differ at some state (any initial state is allowed) with ``sigma > 0``.  Every other symbol must
 be a parameter of the model (a one-line error otherwise); a sign of anything but a multiple of
-``sigma``, or a sign with a switch that is no relay, leaves the claim UNDECIDED.
+``sigma``, or a sign with a switch that is no relay, leaves the claim UNDECIDED.  A twisting
+element (``n = c1 sign(sigma) + c2 sign(sigma')``) is the exception: its two signs are
+variables of their own (:func:`_twisting_switches`).
 """
 
 from __future__ import annotations
@@ -51,6 +53,7 @@ class Signals:
     sigma: sp.Expr
     relay: object    # the relay's amplitude M, or None (the switch is no relay)
     kind: str = "relay"  # the switching element's kind (the model's nonlinearity)
+    twisting: tuple = None  # (c1, c2, sigma', n1, n2) of a twisting element, n = c1 n1 + c2 n2
 
 
 def state_names(pm, table):
@@ -138,11 +141,27 @@ def read_signals(pm, table, notation):
         forms[sym] = f
     nl = pm.nonlinearity
     relay = nl.amplitude if nl.kind == "relay" else None
-    return Signals(forms, W, n, base["sigma"], relay, nl.kind)
+    return Signals(forms, W, n, base["sigma"], relay, nl.kind, _twisting(nl, base["sigma"], W, n, AB))
+
+
+def _twisting(nl, sigma, W, n, AB):
+    """``(c1, c2, sigma', n1, n2)`` of a twisting element (``n = c1 sign(sigma) + c2
+    sign(sigma')``, ``n1``, ``n2`` the two signs), or None: another element, or a loop whose
+    ``sigma'`` holds the switch (relative degree 1: no twisting law to compare with)."""
+    if nl.kind != "twisting" or nl.c1 is None or nl.c2 is None:
+        return None
+    A, B = AB
+    grad = sp.Matrix([[sp.diff(sigma, w) for w in W]])
+    if any(sp.simplify(x) != 0 for x in grad * B):
+        return None
+    dsigma = sp.expand((grad * A * sp.Matrix(W))[0])
+    return nl.c1, nl.c2, dsigma, sp.Dummy("n1", real=True), sp.Dummy("n2", real=True)
 
 
 def _switches(e, sig):
     """``e`` with ``sign(r sigma)`` replaced by ``sign(r) n/M``, or a reason it cannot be."""
+    if sig.twisting is not None:
+        return _twisting_switches(e, sig)
     for atom in sorted(e.atoms(sp.sign), key=sp.default_sort_key):
         arg = atom.args[0]
         if not (arg.free_symbols & set(sig.w)):
@@ -161,6 +180,38 @@ def _switches(e, sig):
     return e, None
 
 
+def _twisting_switches(e, sig):
+    """``e`` of a twisting model with ``sign(r sigma)`` replaced by ``sign(r) n1``, ``sign(r
+    sigma')`` by ``sign(r) n2`` and the switch's output ``n`` by ``c1 n1 + c2 n2``: a linear form in
+    the states and the two signs.  Two such forms that differ differ at some state: ``sigma`` and
+    ``sigma'`` are independent forms (checked where a refutation is made,
+    :func:`independent_switches`), so every pair of signs holds on an open cone of states, and
+    scaling a state keeps its signs."""
+    c1, c2, dsigma, n1, n2 = sig.twisting
+    for atom in sorted(e.atoms(sp.sign), key=sp.default_sort_key):
+        arg = atom.args[0]
+        if not (arg.free_symbols & set(sig.w)):
+            continue
+        for form, nk in ((sig.sigma, n1), (dsigma, n2)):
+            r = sp.cancel(arg / form)
+            if not (r.free_symbols & (set(sig.w) | {sig.n})):
+                break
+        else:
+            return None, f"{sp.sstr(atom)[:40]} switches on another signal than the model's sigma and sigma'"
+        if r.is_positive is not True and r.is_negative is not True:
+            return None, f"the sign of {sp.sstr(r)[:40]} in {sp.sstr(atom)[:40]} is not settled by the declarations"
+        e = e.xreplace({atom: (1 if r.is_positive else -1) * nk})
+    return sp.expand(e.xreplace({sig.n: c1 * n1 + c2 * n2})), None
+
+
+def independent_switches(sig, point):
+    """Are ``sigma`` and ``sigma'`` of a twisting model independent linear forms at ``point``
+    (the parameters' values), exactly?"""
+    _c1, _c2, dsigma, _n1, _n2 = sig.twisting
+    rows = [[sp.diff(f, w).xreplace(point) for w in sig.w] for f in (sig.sigma, dsigma)]
+    return sp.Matrix(rows).rank(simplify=True) == 2
+
+
 def signals_of(ctx, c, where):
     """``(model, its Signals)`` of a claim that writes the model's signals in the paper's names."""
     pm = ctx.models[c["model"]]
@@ -172,7 +223,7 @@ def signals_of(ctx, c, where):
 
 def signal_equation(c, ctx, loc, where, assume):
     """``model_equation`` with ``quantity = "equation"`` (module docstring)."""
-    from ...verdicts.registry import UNDECIDED, Outcome
+    from ...verdicts.registry import REFUTED, UNDECIDED, Outcome
     from ...decision.exact.decide import equal
     from . import loops as L
     from .compiled import Compiled, explain, no_undefined
@@ -207,8 +258,23 @@ def signal_equation(c, ctx, loc, where, assume):
             sides.append(got)
         P, D = sides[0::2], sides[1::2]
         p, d = (P[0], D[0]) if len(P) == 1 else (sp.Matrix(P), sp.Matrix(D))
-        return explain(equal(p, d, assume(ctx), why=f"the same linear form in the states of model {pm.name}"),
-                       f"not an equation of model {pm.name}")
+        out = explain(equal(p, d, assume(ctx), why=f"the same linear form in the states of model {pm.name}"),
+                      f"not an equation of model {pm.name}")
+        if out.verdict is REFUTED and sig.twisting is not None:
+            point = {x: v for x, v in (out.counterexample or {}).items()} if isinstance(out.counterexample, dict) else None
+            syms = {x.name: x for x in L.parameters(pm)}
+            at = {syms[k]: sp.Rational(v) if isinstance(v, (int, str)) else v for k, v in (point or {}).items()
+                  if k in syms}
+            if point is None or not independent_switches(sig, at):
+                return Outcome(UNDECIDED, "signals of the model", p, d, why=(
+                    "the printed law differs from the twisting element's as a form in the states and the "
+                    "two signs, but sigma and sigma' are not shown independent at the point, so the "
+                    f"difference may never show [as read: {out.why}]"))
+            out.why = (f"not an equation of model {pm.name}: as forms in its states and the twisting "
+                       f"element's signs (n1 = sign(sigma), n2 = sign(sigma')) the left side is "
+                       f"{sp.sstr(p)[:60]} and the right side {sp.sstr(d)[:60]}; sigma and sigma' are "
+                       "independent there, so every pair of signs occurs")
+        return out
 
     return Compiled(decide, f"equation of the signals of model {pm.name}: {loc.latex[:80]}")
 
