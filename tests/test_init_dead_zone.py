@@ -1,8 +1,9 @@
 """dsm init on a relay paper with a transport delay and a dead-zone section (a copy of a trial
 paper's sections): the printed loop ``k e^{-\\theta s}/(s(Ts+1))`` is a ``[loop]`` model with
 ``delay = "theta"``; the dead-zone describing function printed in the relay's amplitude and one
-more name is a ``dead_zone_relay`` model's, its claim placed with the condition printed beside it;
-a table that never names the dead zone is the ideal relay's.  The draft is decided, all VERIFIED;
+more name is a ``dead_zone_relay`` model's, its claim drafted (not checked: the switch is read from
+it) with the condition printed beside it; a table that never names the dead zone is the ideal
+relay's.  The draft is decided, all VERIFIED;
 a misprinted dead-zone formula is no switch, so nothing is placed on it."""
 
 from __future__ import annotations
@@ -54,12 +55,13 @@ $2\times10^{-2}$ & $32.66$ \\
 """.replace("%(dead_zone)s", DEAD_ZONE)
 
 
-def _draft(tmp_path, text):
+def _draft(tmp_path, text, whole=False):
     tex = tmp_path / "paper.tex"
     tex.write_text(text)
     out = tex.with_suffix(".claims.toml")
-    out.write_text(draft_file(tex).toml())
-    return tex, out, tomllib.loads(out.read_text())
+    d = draft_file(tex)
+    out.write_text(d.toml())
+    return (tex, out, tomllib.loads(out.read_text())) + ((d,) if whole else ())
 
 
 def _verdicts(tex, claims, tmp_path):
@@ -69,21 +71,25 @@ def _verdicts(tex, claims, tmp_path):
 
 
 def test_the_delay_and_the_dead_zone_make_models_and_the_section_gets_its_claim(tmp_path):
-    tex, out, data = _draft(tmp_path, PAPER)
+    tex, out, data, d = _draft(tmp_path, PAPER, whole=True)
     models = data["models"]
     assert models["relay"]["loop"]["delay"] == "theta"
     assert "e^" not in models["relay"]["loop"]["transfer_function"]
-    assert "W(s) is a rational function of s times the delay e^(-theta s)" in out.read_text()
     assert models["dead_zone_relay"]["nonlinearity"] == {"kind": "dead_zone_relay", "dead_zone": "\\Delta",
                                                           "amplitude": "c"}
-    (dz,) = [c for c in data["claims"] if c.get("model") == "dead_zone_relay"]
-    assert dz["kind"] == "describing_function" and dz["at"]["label"] == "eq:NDelta"
-    assert dz["assume"] == ["A > \\Delta"]
+    # no plant equation and no control law the draft reads: both loops are read from W(s), from the
+    # HB equation's sign and from the two describing functions, which are then their definition,
+    # drafted as not checked (each would be VERIFIED whatever it printed)
+    unchecked = {(c.kind, c.keys["model"]): c for c in d.unchecked}
+    assert set(unchecked) == {("transfer_function", "relay"), ("hb_equation", "relay"),
+                              ("describing_function", "relay"), ("describing_function", "dead_zone_relay")}
+    assert "line 8: NOT CHECKED: model relay was read from this display" in out.read_text()
+    dz = unchecked["describing_function", "dead_zone_relay"]
+    assert dz.at["label"] == "eq:NDelta" and dz.keys["assume"] == ["A > \\Delta"]
     (table,) = [c for c in data["claims"] if c["kind"] == "table"]
     assert {r["model"] for r in table["rows"]} == {"relay"}
-    assert data["symbols"]["Omega"]["assume"] == "positive"
     verdicts = _verdicts(tex, out, tmp_path)
-    assert len(verdicts) >= 7 and set(verdicts.values()) == {"VERIFIED"}, verdicts
+    assert len(verdicts) == 3 and set(verdicts.values()) == {"VERIFIED"}, verdicts  # the table's three cells
 
 
 def test_a_misprinted_dead_zone_formula_is_no_switch(tmp_path):
@@ -98,8 +104,9 @@ def test_a_misprinted_dead_zone_formula_is_no_switch(tmp_path):
 def test_the_paper_written_with_varpi_is_drafted_as_with_omega(tmp_path):
     (tmp_path / "o").mkdir()
     (tmp_path / "v").mkdir()
-    _, _, omega = _draft(tmp_path / "o", PAPER)
-    _, _, varpi = _draft(tmp_path / "v", PAPER.replace(r"\Omega", r"\varpi"))
+    _, _, omega, od = _draft(tmp_path / "o", PAPER, whole=True)
+    _, _, varpi, vd = _draft(tmp_path / "v", PAPER.replace(r"\Omega", r"\varpi"), whole=True)
     assert varpi["models"] == omega["models"]
     assert [(c["id"], c["kind"]) for c in varpi["claims"]] == [(c["id"], c["kind"]) for c in omega["claims"]]
-    assert varpi["symbols"]["varpi"] == omega["symbols"]["Omega"] and "Omega" not in varpi["symbols"]
+    assert [(c.id, c.keys) for c in vd.unchecked] == [(c.id, c.keys) for c in od.unchecked]
+    assert varpi["symbols"] == omega["symbols"] and "Omega" not in varpi["symbols"]

@@ -80,14 +80,17 @@ def test_the_printed_transfer_function_and_the_hysteresis_df_make_the_model(hyst
     assert model["loop"] == {"transfer_function": r"\frac{K}{s(T_1 s + 1)(T_2 s + 1)}"}
     assert model["nonlinearity"] == {"kind": "relay_hysteresis", "hysteresis": "h", "amplitude": "M"}
     by_id = {c["id"]: c for c in data["claims"]}
-    assert by_id["tf"]["define"] == "P" and by_id["tf"]["input"] == "feedback"
-    assert by_id["df"]["assume"] == [r"A \ge h"]  # the condition printed beside the formula,
-    assert "A \\ge h -- " not in d.toml()          # which is then no claim left unplaced
-    assert by_id["hb-equation"]["transfer"] == "feedback"
+    # the model is read from the printed P(s), from the describing function (its switch) and from
+    # the HB equation (the loop's sign): those three are its definition, drafted as not checked
+    unchecked = {c.id: c for c in d.unchecked}
+    assert set(unchecked) == {"tf", "df", "hb-equation"} and not set(unchecked) & set(by_id)
+    assert unchecked["tf"].keys == {"model": "relay_hysteresis", "input": "feedback", "define": "P"}
+    assert unchecked["df"].keys["assume"] == [r"A \ge h"]  # the condition printed beside the formula,
+    assert "A \\ge h -- " not in d.toml()                   # which is then no claim left unplaced
+    assert unchecked["hb-equation"].keys["transfer"] == "feedback"
     assert by_id["frequency-equation-Omega_h"]["variable"] == "Omega_h"
     assert by_id["amplitude-A_h"]["frequency"] == r"\Omega_h"
-    tf = next(c for c in d.claims if c.id == "tf")
-    assert "is read from this display" in tf.why and "restates it" in tf.why
+    assert "was read from this display" in unchecked["tf"].why and "not checked" in unchecked["tf"].why
 
 
 def test_a_formula_without_the_hysteresis_is_not_put_on_the_hysteresis_model(hysteresis):
@@ -102,13 +105,15 @@ def test_the_draft_is_decided_and_refutes_only_the_planted_errors(hysteresis):
     (tex, out, data, _), tmp = hysteresis
     verdicts = _verdicts(tex, out, tmp)
     tables = [c for c in data["claims"] if c["kind"] == "table"]
-    assert len(verdicts) == len(data["claims"]) - len(tables) + 16 == 25  # a table claim: one per cell
+    # a table claim: one per cell; the model's definition (P(s), N(A), the HB equation's sign) is not
+    # checked, nor the chain P(j Omega) = ..., which needs the formula only the unchecked P(s) gives
+    assert len(verdicts) == len(data["claims"]) - len(tables) + 16 == 21
     # Re P(j Omega) is -K(T_1 + T_2)/((1 + Omega^2 T_1^2)(1 + Omega^2 T_2^2)): the paper prints +;
     # the HB amplitude at h = 0.05 is 0.62103: the table prints 0.6120
-    wrong = {"identity", "table-tab-hb:h=1/20:sigma-hb"}
+    wrong = {"frequency-response", "table-tab-hb:h=1/20:sigma-hb"}
     assert {i for i, v in verdicts.items() if v != "VERIFIED"} == wrong
     assert {verdicts[i] for i in wrong} == {"REFUTED"}
-    assert next(c for c in data["claims"] if c["id"] == "identity")["at"] == "eq:re"
+    assert next(c for c in data["claims"] if c["id"] == "frequency-response")["at"] == "eq:re"
     assert sum(i.startswith("table-tab-hb:") for i in verdicts) == 16  # four rows of four cells
 
 
@@ -123,7 +128,7 @@ def test_the_table_row_the_paper_s_conditions_exclude_is_left_out(hysteresis):
 
 
 def test_the_switch_form_of_the_hb_equation_negates_the_printed_loop(tmp_path):
-    tex, out, data, _ = _draft(tmp_path, RELAY % dict(sign="-", hb=HB_SWITCH, amp="2"))
+    tex, out, data, d = _draft(tmp_path, RELAY % dict(sign="-", hb=HB_SWITCH, amp="2"))
     (name, model), = data["models"].items()
     assert name == "relay" and model["nonlinearity"] == {"kind": "relay", "amplitude": "M"}
     from dsm_symbolic.reading.modelfile.grammar import read_transfer_function
@@ -134,10 +139,11 @@ def test_the_switch_form_of_the_hb_equation_negates_the_printed_loop(tmp_path):
         n: sp.Symbol(n, positive=True) for n in ("k", "T")})
     s, k, T = sp.Symbol("s"), sp.Symbol("k", positive=True), sp.Symbol("T", positive=True)
     assert sp.cancel(num / den - k / (s * (T * s + 1) ** 2)) == 0  # P = -G
-    by_kind = {c["kind"]: c for c in data["claims"]}
-    assert by_kind["transfer_function"]["input"] == "switch" and by_kind["hb_equation"]["transfer"] == "switch"
+    # G(s), N(a) and the HB equation are the model's definition: drafted, with G's form, as not checked
+    by_kind = {c.kind: c for c in d.unchecked}
+    assert by_kind["transfer_function"].keys["input"] == "switch" and by_kind["hb_equation"].keys["transfer"] == "switch"
     verdicts = _verdicts(tex, out, tmp_path)
-    assert len(verdicts) == 5 and set(verdicts.values()) == {"VERIFIED"}, verdicts
+    assert len(verdicts) == 2 and set(verdicts.values()) == {"VERIFIED"}, verdicts
 
 
 def test_a_wrong_amplitude_on_the_printed_loop_is_refuted(tmp_path):

@@ -25,7 +25,10 @@ def run(args):
 
         print(json.dumps({"draft": str(out), "symbols": sorted(d.symbols), "models": [m.name for m in d.models],
                           "claims": [{"id": c.id, "kind": c.kind, "line": c.line, "why": c.why} for c in d.claims],
-                          "not_placed": [{"line": n, "math": str(t), "why": w} for n, t, w in d.notes]},
+                          "not_placed": [{"line": n, "math": str(t), "why": w} for n, t, w in d.notes],
+                          "model_sources": {m.name: list(m.sources) for m in d.models},
+                          "not_checked": [{"id": c.id, "kind": c.kind, "line": c.line, "why": c.why}
+                                          for c in d.unchecked]},
                          indent=1, sort_keys=True))
     if not args.check:
         return 0

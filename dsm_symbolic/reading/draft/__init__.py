@@ -20,6 +20,7 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from . import circular as CI
 from . import claims as C
 from . import common as CM
 from . import models as M
@@ -43,6 +44,8 @@ class Draft:
     claims: list = field(default_factory=list)
     notes: list = field(default_factory=list)
     imaginary_unit: str = "i"
+    unchecked: list = field(default_factory=list)   # claims on a model's own definition (:mod:`.circular`)
+    functions: list = field(default_factory=list)   # [paper] functions: applied, defined by no claim
 
     def toml(self) -> str:
         return W.write(self)
@@ -67,7 +70,8 @@ def draft_file(path, *, prune=True) -> Draft:
     said = {(n[0], n[1]) for n in loop_notes}  # (a law the loop reader names is not listed twice)
     d = Draft(file=str(path), title=_title(sc.doc.clean) or p.stem, definitions=found.definitions,
               models=models, claims=found.claims,
-              notes=loop_notes + [n for n in found.notes if (n[0], n[1]) not in said], imaginary_unit=sc.imaginary_unit)
+              notes=loop_notes + [n for n in found.notes if (n[0], n[1]) not in said], imaginary_unit=sc.imaginary_unit,
+              unchecked=found.unchecked, functions=CI.functions(found))
     d.symbols = _symbols(sc, d, found)
     if prune:
         from .prune import prune as _prune
@@ -105,7 +109,7 @@ def _symbols(sc, d, found):
         used |= {str(x) for x in v.free_symbols}
     out = {}
     derived = {n: line for n, line in SC.derived(sc).items() if n not in params}  # (a loop's parameter is given)
-    every = (sc.names | {n for n in found.names if SC._NAME_OK.match(n)}) - W._RESERVED - set(found.functions)
+    every = (sc.names | {n for n in found.names if SC._NAME_OK.match(n)}) - W._RESERVED - set(found.functions) - set(found.restated)
     for name in sorted(every & used):
         spec = {"assume": sc.assume.get(name, "real")}
         why = sc.why.get(name, "")
@@ -152,5 +156,7 @@ def write_draft(tex, out, *, force=False, quiet=False):
     out.write_text(d.toml())
     if not quiet:
         sys.stderr.write(f"wrote {out}: {len(d.symbols)} symbols, {len(d.models)} models, "
-                         f"{len(d.claims)} claims, {len(d.notes)} not placed\n")
+                         f"{len(d.claims)} claims, {len(d.notes)} not placed"
+                         + (f", {len(d.unchecked)} not checked" if d.unchecked else "") + "\n")
+        sys.stderr.write("".join(f"  {line}\n" for line in CI.summary(d)))
     return out, d

@@ -21,11 +21,13 @@ from ..latex.tables import CONNECTIVES
 from ...verdicts.lint import reader as R
 from . import models as M
 from . import scan as SC
-from .common import (_FIXED_FREQ, _FREQ, _FREQ_VARIABLE, Claim, Matched, S, _balance_form, _def_names, _expanded,
+from . import circular as CI
+from .common import (_FIXED_FREQ, _FREQ, _FREQ_VARIABLE, UNCHECKED, Claim, Matched, S, _balance_form, _def_names, _expanded,
                      _functions_ok, _hysteresis_missing, _inline_at, _is_amplitude_name, _latex_of, _lhs_rhs,
                      _names_by_first_step, _names_of, _plain, _stated_before, _sym)
 from .inline import _inline, approximate_value
 from .prose import comparisons
+from .responses import frequency_response as _frequency_response, settle_pending as _settle_pending
 from .stability import hurwitz_claim, hurwitz_polynomials, sliding_claim
 
 def match(sc, models) -> Matched:
@@ -39,7 +41,8 @@ def match(sc, models) -> Matched:
             out.notes.append((it.line, it.latex, f"the draft could not read it ({type(exc).__name__})"))
     _settle_pending(out)
     # the condition a describing function is printed with is the claim's assume, not a claim
-    assumed = {(c.line, a) for c in out.claims if c.kind == "describing_function" for a in c.keys.get("assume", ())}
+    assumed = {(c.line, a) for c in out.claims + out.unchecked if c.kind == "describing_function"
+               for a in c.keys.get("assume", ())}
     out.notes = [n for n in out.notes if (n[0], n[1]) not in assumed]
     try:
         comparisons(sc, models, out)
@@ -69,7 +72,10 @@ def _inline_switch(sc, models, it, out):
     """A describing function or an HB equation printed inline (``$N(a) = 4/(\\pi a)$``)."""
     for fn in (_df, _hb_equation):
         n = len(out.claims)
-        if fn(sc, models, it, it.chain, _inline_at(sc, it) or None, out) is True:
+        got = fn(sc, models, it, it.chain, _inline_at(sc, it) or None, out)
+        if got == UNCHECKED:
+            return True
+        if got is True:
             if out.claims[n:] and out.claims[-1].at is None:
                 out.claims.pop()
                 return False
@@ -193,8 +199,10 @@ def _equation(sc, models, it, ch, out, equation=None, latex=""):
         return
     reason = None
     for fn in (hurwitz_claim, sliding_claim, _tf, _df, _hb_equation, _frequency, _amplitude, _amplitude_chain,
-               _frequency_equation, _frequency_response, _chain, _identity):
+               _frequency_equation, _frequency_response, CI.restated_part, _chain, _identity):
         reason = fn(sc, models, it, ch, at, out)
+        if reason == UNCHECKED:
+            return
         if reason is True:
             out.claims[-1].names |= _names_of(ch)
             return
@@ -210,7 +218,7 @@ def _tf(sc, models, it, ch, at, out):
     if not rhs.has(S) or rhs.atoms(sp.Function):
         return None
     name = type(lhs).__name__
-    rhs = _expanded(rhs, out)
+    printed, rhs = rhs, _expanded(rhs, out)
     for m, output in [(m, o) for m in _by_suffix(models, name) for o in ("sigma", "x")]:
         want = M.feedback_tf(m, output)
         if want is None:
@@ -221,17 +229,19 @@ def _tf(sc, models, it, ch, at, out):
             keys = {"model": m.name, "input": form}
             if output == "x":
                 keys["output"] = "x"
+            if m.printed_at == it.line:
+                return CI.restated_tf(m, it, name, it.latex.split("(")[0].strip(), keys, at, out)
             if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
                 keys["define"] = name
                 out.functions[name] = None
-            why = (f"the loop of model {m.name} is read from this display ({'; '.join(m.sources)}), so the "
-                   f"claim restates it and defines {name} for the claims on it"
-                   if m.printed_at == it.line else f"the loop of model {m.name} ({'; '.join(m.sources)})")
+            why = f"the loop of model {m.name} ({'; '.join(m.sources)})"
             what = f"a rational function of s times the delay e^(-{m.delay} s)" if m.delay else "a rational function of s"
             c = out.add(Claim("tf", "transfer_function", at, f"{name}(s) is {what}; {why}",
                               keys, it.line))
             out.functions[name] = c.id
             return True
+    if CI.closed_tf(sc, _by_suffix(models, name), it, name, printed, at, out):
+        return True
     return (f"{name}(s) is a transfer function, but equals no loop read from the paper's equations "
             "(the draft may misread them): check it by hand")
 
@@ -310,6 +320,8 @@ def _df(sc, models, it, ch, at, out):
                     "text before it does not state")
         keys["assume"] = [cond]
     out.switches[type(lhs).__name__] = m.name
+    if m.switch_at == it.line:
+        return CI.unchecked_df(m, it, keys, at, out)
     out.add(Claim("df", "describing_function", at, f"N of the argument(s) {', '.join(map(str, lhs.args))}; "
                   f"the switch of model {m.name} ({m.kind})", keys, it.line))
     return True
@@ -337,6 +349,8 @@ def _hb_equation(sc, models, it, ch, at, out):
     w = sp.cancel(lhs.args[0].subs(_sym("i"), sp.I) / sp.I)
     if isinstance(w, sp.Symbol):
         out.positive.setdefault(str(w), "the HB equation's frequency")
+    if CI.hb_sign_read(m, it):
+        return CI.unchecked_hb(m, it, g, form, at, out)
     out.add(Claim("hb-equation", "hb_equation", at, f"{g}(i w) against 1/{type(ns[0]).__name__}: the HB equation "
                   f"of model {m.name}, {g} in the {form} form" + (" (claim " + out.functions[g] + ")" if g in out.functions else ""),
                   {"model": m.name, "transfer": form}, it.line))
@@ -504,41 +518,6 @@ def _frequency_equation(sc, models, it, ch, at, out):
     out.add(Claim(f"frequency-equation-{w}", "hb_frequency", at, f"an equation {shape}: its frequency equation",
                   {"model": m.name, "variable": str(w)}, it.line))
     return True
-
-
-def _frequency_response(sc, models, it, ch, at, out):
-    """``\\Im\\{G(i\\omega_p)\\} = F(\\omega_p) = 0``: a part of a drafted transfer function, as a
-    formula and then as its value at a frequency a claim derives (checked when every claim is
-    matched: the frequency may be derived further on)."""
-    if len(ch.parts) < 3 or ch.relations != ["="] * (len(ch.parts) - 1) or not _plain(ch.parts):
-        return None
-    head = ch.parts[0]
-    if not isinstance(head, (sp.re, sp.im, sp.Abs)) or not isinstance(head.args[0], sp.Function):
-        return None
-    g = head.args[0]
-    name = type(g).__name__
-    if name not in out.functions or len(g.args) != 1 or any(p.atoms(sp.Function) for p in ch.parts[1:]):
-        return None
-    w = g.args[0] / (sp.I if g.args[0].has(sp.I) else _sym("i"))
-    if not isinstance(w, sp.Symbol):
-        return None
-    tf = next(c for c in out.claims if c.id == out.functions[name])
-    keys = {"model": tf.keys["model"], "input": tf.keys["input"]}
-    if "output" in tf.keys:
-        keys["output"] = tf.keys["output"]
-    c = out.add(Claim("frequency-response", "frequency_response", at, f"a part of {name} (claim {tf.id}) as a "
-                      f"formula in {w}, then its value there", keys, it.line))
-    if _FIXED_FREQ.match(str(w)) or "_" in str(w):
-        c.pending = str(w)
-    return True
-
-
-def _settle_pending(out):
-    """Take out the frequency responses at a frequency no claim derives."""
-    for c in [c for c in out.claims if c.pending]:
-        if c.pending not in out.defined:
-            out.claims.remove(c)
-            out.notes.append((c.line, c.id, f"a frequency response at {c.pending}, which no claim derives"))
 
 
 def _chain(sc, models, it, ch, at, out):

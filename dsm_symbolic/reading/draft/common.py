@@ -52,6 +52,8 @@ class Matched:
     forms: dict = field(default_factory=dict)        # function name -> "feedback" | "switch"
     spellings: dict = field(default_factory=dict)    # symbol name -> its printed LaTeX
     switches: dict = field(default_factory=dict)     # describing function's name -> its model's name
+    unchecked: list = field(default_factory=list)    # claims a model was read from: its definition, not checked
+    restated: dict = field(default_factory=dict)     # function name -> (model, input form, its printed name)
 
     def add(self, c):
         base, k = c.id, 2
@@ -61,6 +63,11 @@ class Matched:
         self.ids.add(c.id)
         self.claims.append(c)
         return c
+
+
+#: what a matcher returns for an equation a model was read from: drafted as not checked
+#: (:mod:`.circular`), neither a claim nor a note
+UNCHECKED = "unchecked: the model's definition"
 
 
 def _sym(n):

@@ -47,6 +47,8 @@ class Model:
     reaching: bool = False    # the switch came from a reaching law (the control law is derived)
     printed_at: int = 0       # the line of the printed transfer function the loop is read from (0: equations)
     delay: str = ""           # the input delay's symbol (``e^{-\\theta s}`` of the printed loop), "" for none
+    hb_at: int = 0            # the line of the HB equation that fixed the printed loop's sign (0: none)
+    switch_at: int = 0        # the line of the printed describing function the switch was read from (0: a law)
 
 
 @dataclass
@@ -93,6 +95,10 @@ def recognise(sc) -> tuple[list, list]:
         _law(lp, sc, it, lhs, rhs)
         _printed_tf(lp, it, ch, lhs, rhs)
         _notes_of_states(lp, it, lhs, rhs)
+    for it in sc.paper.items if not lp.plant_state else ():
+        ch = it.chain
+        if ch is not None and ch.relations == ["="] and len(ch.parts) == 2:
+            _plant_ode(lp, sc, it, *ch.parts, sliding=True)
     for it in sc.paper.items:
         ch = it.chain
         if ch is not None and ch.relations == ["="] and len(ch.parts) == 2 and lp.actuator_out:
@@ -140,9 +146,11 @@ def _transfer(e, y, u):
     return tf if tf.has(S) and tf.is_rational_function(S) else None
 
 
-def _plant_ode(lp, sc, it, lhs, rhs):
+def _plant_ode(lp, sc, it, lhs, rhs, sliding=False):
     """``T\\ddot x + \\dot x = k u_a``: a linear equation of the state ``x`` driven by the output of
-    another linear equation that the control ``u`` drives (the actuator's)."""
+    another linear equation that the control ``u`` drives (the actuator's).  With ``sliding``
+    (a second pass, when no other plant was read) the state may be the sliding variable itself,
+    ``\\dot\\sigma = b u_a``: a loop that switches on the plant's output."""
     if lp.plant_state or not isinstance(lhs, sp.Expr) or not isinstance(rhs, sp.Expr):
         return
     e = lhs - rhs
@@ -151,7 +159,7 @@ def _plant_ode(lp, sc, it, lhs, rhs):
     if len(states) != 1 or "u" in names:
         return
     (x,) = states
-    if x.startswith(("sigma", "z")):
+    if x.startswith(("sigma", "z")) and not (sliding and x == "sigma"):
         return
     for y in sorted(names - {x, x + "dot", x + "ddot"}):
         if not _drives(sc, y):
@@ -404,13 +412,13 @@ def _models(lp):
                          f"built from the {source.split(':')[0].replace(', line', ' at line')} instead, which may not be the paper's loop"
                          for w in lp.unread_laws],
                       gain=gain, keywords=_KEYWORDS.get(kind, ()) + (_MANIFOLD_WORDS[table["kind"]] if len(per) > 1 else ()),
-                      manifold=table, suffix=suffix, reaching=reaching)
+                      manifold=table, suffix=suffix, reaching=reaching, switch_at=_switch_line(source))
             if table["kind"] == "dynamic":
                 m.form = "smc"
-            elif m.form == "smc" and _order(plant) > 1:
-                # sigma = x of a plant with more states than x: the manifold's c is over the
-                # model file's realization, which the draft cannot name; the relay on x through
-                # the loop's transfer function is the same loop
+            elif m.form == "smc" and (_order(plant) > 1 or sp.cancel(plant * S - 1) != 0):
+                # sigma = x of a plant with more states than x, or with a gain (b/s): the
+                # manifold's c is over the model file's realization, which the draft cannot name;
+                # the relay on x through the loop's transfer function is the same loop
                 m.form = "loop"
             if m.form == "smc":
                 man = {k: v for k, v in table.items() if k != "state"}
@@ -425,6 +433,13 @@ def _models(lp):
                 | _names_in(v for k, v in table.items() if k in "fghl")
             out.append(m)
     return out
+
+
+def _switch_line(source):
+    """The line of the printed describing function a switch law was read from (0: a law the
+    paper prints as a law): :func:`.printed.describing_function_laws` names it in the source."""
+    m = re.match(r"describing function, line (\d+):", source)
+    return int(m.group(1)) if m else 0
 
 
 def _names_in(values):
@@ -496,6 +511,7 @@ def _printed_models(lp):
         keys = {k: v for k, v in keys.items() if k != "reaching"}
         m = Model(name=kind, kind=kind, form="loop", loop_tf=loop, nonlin={"kind": kind, **keys},
                   tf_latex=tf_latex, gain=gain, keywords=_KEYWORDS.get(kind, ()), printed_at=it.line, delay=delay,
+                  hb_at=hb_it.line, switch_at=_switch_line(source),
                   sources=[f"loop, line {it.line}: ${it.latex}$, the linear part the HB equation at line "
                            f"{hb_it.line} closes through the switch (no plant equations were read)", source])
         if gain is not None:

@@ -45,6 +45,7 @@ def _drop(d, message):
         for c in [c for c in d.claims if _uses(c, name)]:
             d.claims.remove(c)
             d.notes.append((c.line, c.id, f"taken out with model {name}"))
+        d.unchecked = [c for c in d.unchecked if not _uses(c, name)]
         return True
     m = _DEF.search(message)
     if m and int(m.group(1)) < len(d.definitions):

@@ -40,7 +40,9 @@ def write(d) -> str:
     out = [f"# Claims-file draft of {d.file} (dsm init): read it, edit it, then `dsm check`.",
            "# Every entry says where it comes from; what the draft could not place is listed at the end.", "",
            "[paper]", f"title = {lit(d.title)}"] + \
-        ([f"imaginary_unit = {lit(d.imaginary_unit)}   # the paper says so"] if d.imaginary_unit != "i" else []) + [""]
+        ([f"imaginary_unit = {lit(d.imaginary_unit)}   # the paper says so"] if d.imaginary_unit != "i" else []) + \
+        ([f"functions = {_value(list(d.functions))}   # applied by the paper, given a formula by no claim below"]
+         if d.functions else []) + [""]
     out += ["[symbols]"]
     for name in sorted(d.symbols):
         spec = d.symbols[name]
@@ -55,7 +57,11 @@ def write(d) -> str:
         else:
             out += ["[[definitions]]", f"at = {_value(at)}   # {name}", ""]
     for m in d.models:
-        out += [f"# model {m.name}: " + "; ".join(m.sources), f"[models.{m.name}]"]
+        out += [f"# model {m.name}: " + "; ".join(m.sources)]
+        if m.printed_at:
+            out.append(f"# (its loop is the transfer function printed at line {m.printed_at}, taken as the paper's "
+                       "definition: the claims on this model are decided on it, and it is not checked itself)")
+        out.append(f"[models.{m.name}]")
         if m.form == "smc":
             out.append(f"smc = {_value(m.smc)}")
         else:
@@ -64,16 +70,33 @@ def write(d) -> str:
         out += [f"nonlinearity = {_value(m.nonlin)}", ""]
     for c in d.claims:
         out.append(f"# line {c.line}: {c.why}")
-        out += ["[[claims]]", f"id = {_value(c.id)}", f"kind = {_value(c.kind)}"]
-        if c.at is not None:
-            out.append(f"at = {_value(c.at)}")
-            place = c.at if isinstance(c.at, str) else c.at.get("label", f"line {c.line}")
-            out.append(f"where = {_value('draft, ' + place)}")
-        for k, v in c.keys.items():
-            out.append(f"{k} = {_value(v)}")
-        out.append("")
+        out += _claim(c) + [""]
+    out += _unchecked(d)
     if d.notes:
         out.append("# Not placed (line: math -- why):")
         for line, latex, why in d.notes:
             out.append(f"#   {line}: {' '.join(str(latex).split())[:110]} -- {why}")
     return "\n".join(out) + "\n"
+
+
+def _claim(c):
+    """The ``[[claims]]`` entry of a drafted claim, line by line."""
+    out = ["[[claims]]", f"id = {_value(c.id)}", f"kind = {_value(c.kind)}"]
+    if c.at is not None:
+        out.append(f"at = {_value(c.at)}")
+        place = c.at if isinstance(c.at, str) else c.at.get("label", f"line {c.line}")
+        out.append(f"where = {_value('draft, ' + place)}")
+    return out + [f"{k} = {_value(v)}" for k, v in c.keys.items()]
+
+
+def _unchecked(d):
+    """The claims on a model's own definition, commented out with the reason (:mod:`.circular`)."""
+    if not d.unchecked:
+        return []
+    out = ["# Not checked: each entry below compares an equation with a model the draft read from that very",
+           "# equation (its definition), so it would be VERIFIED whatever the paper prints there.  Give the",
+           "# model another source (each entry says which), then uncomment the entry to check the equation.", ""]
+    for c in d.unchecked:
+        out.append(f"# line {c.line}: NOT CHECKED: {c.why}")
+        out += ["#   " + line for line in _claim(c)] + [""]
+    return out
