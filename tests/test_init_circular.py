@@ -11,7 +11,10 @@ HB equation closes is a claim against the loop they give, so a planted error in 
 from __future__ import annotations
 
 import json
+import re
+import shutil
 import tomllib
+from pathlib import Path
 
 import pytest
 
@@ -106,9 +109,12 @@ def test_the_summary_names_the_equations_each_model_comes_from(tmp_path, capsys)
     write_draft(tex, None)
     err = capsys.readouterr().err
     assert "not checked" in err.splitlines()[0]
-    assert "model relay: from loop at line 7, describing function at line 11 (no plant equations: the printed " \
-           "transfer function at line 7 is its definition)" in err
+    assert "model relay: from the printed loop at line 7 (its sign from the HB equation at line 15), describing " \
+           "function at line 11; no plant equations were read, so these are its definition" in err
     assert "not checked, each the definition of the model read from it: tf (line 7)" in err
+    tex.with_name("other.tex").write_text(WITH_PLANT % dict(sign="+"))
+    write_draft(tex.with_name("other.tex"), None)  # every model from the loop's equations: one line, as before
+    assert capsys.readouterr().err.count("\n") == 1
     assert cli.main(["init", str(tex), "--force", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert {c["id"] for c in report["not_checked"]} >= {"tf", "hb-equation"}
@@ -134,3 +140,14 @@ def test_with_the_plant_equations_a_right_printed_transfer_function_is_verified(
     verdicts = _verdicts(tex, out, tmp_path)
     assert verdicts[tf["id"]][0] == "VERIFIED"
     assert verdicts["hb-equation"][0] == "VERIFIED"  # a check here: the loop's sign comes from the equations
+
+
+def test_the_summary_sample_of_the_init_page_is_what_dsm_init_prints(tmp_path, monkeypatch, capsys):
+    root = Path(__file__).resolve().parents[1]
+    text = (root / "docs" / "INIT.md").read_text()
+    (block,) = re.findall(r"```\n(\$ dsm init printed_loop_paper\.tex\n.*?)```", text, re.S)
+    command, *sample = block.strip("\n").split("\n")
+    shutil.copy(root / "tests" / "data" / "init" / "printed_loop_paper.tex", tmp_path / "printed_loop_paper.tex")
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(command.split()[2:]) == 0
+    assert capsys.readouterr().err.rstrip("\n").split("\n") == sample

@@ -6,8 +6,9 @@
 The draft is read by the project's readers (:mod:`.scan`: ``dsm lint``'s reader and the
 document reader), its loops recognised from the paper's equations (:mod:`.models`), its claims
 matched to kinds (:mod:`.claims` for displays, :mod:`.inline`, :mod:`.stability`,
-:mod:`.prose` for comparisons in words, :mod:`.tables`; shared pieces in :mod:`.common`) and
-written as TOML (:mod:`.writer`).  The
+:mod:`.prose` for comparisons in words, :mod:`.responses`, :mod:`.tables`; shared pieces in
+:mod:`.common`) and written as TOML (:mod:`.writer`).  An equation a model was read from is that
+model's definition, so a claim on it is drafted as not checked (:mod:`.circular`).  The
 draft is then compiled as ``dsm check`` compiles a claims file, and an entry the compiler
 refuses is taken out and listed with the refusal (:mod:`.prune`), so the file it writes always
 compiles.  A drafted claim expects VERIFIED: a REFUTED claim of the draft is a finding to read.

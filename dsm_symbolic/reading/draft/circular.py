@@ -139,16 +139,16 @@ def functions(out):
 
 
 def summary(d):
-    """Lines of ``dsm init``'s summary: where each model was read from, and what is not checked."""
+    """Lines of ``dsm init``'s summary where some claim is not checked: where each model was read
+    from, and those claims (a draft whose models all come from the loop's equations has none)."""
+    if not d.unchecked:
+        return []
     lines = []
     for m in d.models:
-        whence = [f"{w.strip()} at line {n}" for w, n in (re.match(r"([^,:$]+), line (\d+)", s).groups()
-                                                          for s in m.sources if re.match(r"[^,:$]+, line \d+", s))]
+        found = [re.match(r"([^,:$]+), line (\d+)", s) for s in m.sources]
+        whence = [f"the printed loop at line {g[2]} (its sign from the HB equation at line {m.hb_at})"
+                  if g[1] == "loop" else f"{g[1].strip()} at line {g[2]}" for g in found if g]
         lines.append(f"model {m.name}: from " + (", ".join(whence) or "the paper's equations")
-                     + (f" (no plant equations: the printed transfer function at line {m.printed_at} is its "
-                        "definition)" if m.printed_at else ""))
-    if d.unchecked:
-        lines.append("not checked, each the definition of the model read from it: "
-                     + ", ".join(f"{c.id} (line {c.line})" for c in d.unchecked)
-                     + "; see the draft's 'Not checked' entries")
-    return lines
+                     + ("; no plant equations were read, so these are its definition" if m.printed_at else ""))
+    return lines + ["not checked, each the definition of the model read from it: "
+                    + ", ".join(f"{c.id} (line {c.line})" for c in d.unchecked) + "; see the draft's 'Not checked' entries"]
