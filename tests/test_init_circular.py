@@ -151,3 +151,16 @@ def test_the_summary_sample_of_the_init_page_is_what_dsm_init_prints(tmp_path, m
     monkeypatch.chdir(tmp_path)
     assert cli.main(command.split()[2:]) == 0
     assert capsys.readouterr().err.rstrip("\n").split("\n") == sample
+
+
+def test_with_two_closed_transfer_functions_neither_is_put_on_the_one_loop_read(tmp_path):
+    # a second loop Q(s), closed by its own HB equation, may be the one the equations give: P is
+    # then no claim on it (left to the reader), rather than refuted for being another loop
+    second = WITH_PLANT.replace(r"Take $b", r"""A slower loop is
+\begin{equation}
+  Q(s) = \frac{b}{s(2\mu s + 1)} , \qquad 1 + N(a)\,Q(i\omega) = 0 . \label{eq:Q}
+\end{equation}
+Take $b""")
+    _, out, data, _ = _draft(tmp_path, second % dict(sign="-"))
+    assert not any(c["kind"] == "transfer_function" for c in data["claims"])
+    assert "P(s) is a transfer function, but equals no loop read from the paper's equations" in out.read_text()

@@ -81,11 +81,12 @@ def unchecked_df(m, it, keys, at, out):
 
 def closed_tf(sc, candidates, it, name, rhs, at, out):
     """A printed ``name(s) = rhs`` equal to no reading of the one loop read from the paper's
-    equations (``candidates``), which an HB equation closes through the switch: the claim that it
-    is the loop (REFUTED unless the loop was misread), or None."""
-    found = printed_loop(sc, [(it, name, rhs)])
+    equations (``candidates``), which an HB equation closes through the switch (the only printed
+    transfer function one closes: with two, the other may be the loop the equations give): the
+    claim that it is the loop (REFUTED unless the loop was misread), or None."""
+    found = printed_loop(sc, M.printed_tfs(sc))
     models = [m for m in candidates if not m.printed_at]
-    if found is None or len(models) != 1:
+    if found is None or found[0] is not it or found[1] != name or len(models) != 1:
         return None
     m, loop, hb_it = models[0], found[2], found[3]
     readings = [m.loop_tf, M.feedback_tf(m, "sigma"), M.feedback_tf(m, "x")] + \

@@ -333,6 +333,16 @@ def _printed_tf(lp, it, ch, lhs, rhs):
     lp.printed_tf.append((it, type(lhs).__name__, rhs))
 
 
+def printed_tfs(sc):
+    """``[(item, name, expr)]``: every transfer function the paper prints in a display."""
+    lp = Loop()
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is not None and ch.relations == ["="] and len(ch.parts) == 2:
+            _printed_tf(lp, it, ch, *ch.parts)
+    return lp.printed_tf
+
+
 def _actuator_ode(lp, it, lhs, rhs):
     if lp.actuator is not None or not isinstance(lhs, sp.Expr) or not isinstance(rhs, sp.Expr):
         return
