@@ -164,3 +164,14 @@ Take $b""")
     _, out, data, _ = _draft(tmp_path, second % dict(sign="-"))
     assert not any(c["kind"] == "transfer_function" for c in data["claims"])
     assert "P(s) is a transfer function, but equals no loop read from the paper's equations" in out.read_text()
+
+
+def test_a_draft_with_only_unchecked_claims_says_so_instead_of_checking(tmp_path, capsys):
+    text = PRINTED_ONLY % dict(sign="+")
+    cut = text.index("whose solution")
+    tex = tmp_path / "paper.tex"
+    tex.write_text(text[:cut] + text[text.index("Take $k"):])
+    assert cli.main(["init", str(tex), "--check"]) == 2
+    assert capsys.readouterr().err.rstrip("\n").split("\n")[-1].endswith(
+        "no claim to check: the 3 drafted are on the equations the models were read from (see its 'Not checked' "
+        "entries)")

@@ -32,6 +32,11 @@ def run(args):
                          indent=1, sort_keys=True))
     if not args.check:
         return 0
+    if not d.claims and d.unchecked:
+        from ..errors import DsmError
+
+        raise DsmError(f"{out}: no claim to check: the {len(d.unchecked)} drafted are on the equations the models "
+                       "were read from (see its 'Not checked' entries)")
     from .check import run as check_run
 
     args.claims, args.init, args.out = str(out), False, None
