@@ -180,8 +180,12 @@ def amplitude_at(pm, point, branch, output="sigma"):
 
     w0 = frequency_at(pm, point, branch)
     a = L._forms(pm, hbforms.amplitude, L._W)
-    if a is None:
-        raise L.NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {pm.nonlinearity.kind!r}")
+    if a is None:  # the root of the amplitude equation at w0, certified (:mod:`.hbamplitude`)
+        from .hbamplitude import certified_amplitude
+
+        at = {**point, L._W: w0}
+        a = certified_amplitude(_nonlinearity_at(pm, point), L._response(pm, L._W)[0].xreplace(at),
+                                L._magnitude2(pm).xreplace(at), f"model {pm.name} at the values")
     if output != "sigma":
         m2 = L._magnitude2(pm)
         a = sp.sqrt(a**2 / m2) if output == "switch" else sp.sqrt(a**2 * L._magnitude2(pm, "x") / m2)

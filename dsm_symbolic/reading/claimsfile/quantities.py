@@ -324,8 +324,10 @@ def _hb_at_point(pm, point):
         raise L.NoClosedForm(f"model {pm.name} has {len(keep)} HB frequencies at the witness")
     w0 = keep[0]
     a = hbforms.amplitude(nl, X, Y, m, w)
-    if a is None:
-        raise L.NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
+    if a is None:  # the root of the amplitude equation at w0, certified (:mod:`.hbamplitude`)
+        from .hbamplitude import certified_amplitude
+
+        a = certified_amplitude(nl, X.xreplace({w: w0}), m.xreplace({w: w0}), f"model {pm.name} at the witness")
 
     def ratio():
         # the same fundamental drives x: |G_x(i w0)| / |G_sw(i w0)|
