@@ -21,7 +21,9 @@ exact values: the loop's transfer function there (rational coefficients), its fr
 the positive zeros of the frequency equation (in radicals, else exact algebraic numbers, else --
 ``pi`` in the coefficients -- certified numbers, :mod:`dsm_symbolic.decision.exact.certroot`), kept where every
 balance condition holds (decided by the prover at the number; a condition left open leaves the
-count open); exactly one must remain.  ``hurwitz =
+count open); exactly one must remain.  The amplitude there is the kind's closed form at that
+frequency, or, for a kind without one (saturation), the certified root of its amplitude equation
+(:mod:`.hbamplitude`).  ``hurwitz =
 [models]`` adds, at the point, the Routh-Hurwitz conditions of the loop's characteristic
 polynomial ``det(sI - A)`` with its roots at ``s = 0`` divided out
 (:func:`dsm_symbolic.analysis.stability.polynomials.loop_polynomial`, the ``hurwitz`` kind's ``loop``: a mode the transfer function
