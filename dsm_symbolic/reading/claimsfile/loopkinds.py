@@ -493,6 +493,11 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
                 out = equal_on_branch(qp, qd, A, Branch(par, qd, extra, conds), f"the printed and the "
                                       f"derived frequency equations give the same {par}", False, refuted)
                 return _only_root(out, derived, wsym, A) if c.get("only") else out
+        from .freqbranch import decide_inverted  # an arc tangent: a branch of the equation
+
+        out = decide_inverted(N.expand(lhs - rhs, where), derived, pm, wsym, A, where)
+        if out is not None:
+            return out
         raise L.NoClosedForm(f"{where}: no parameter occurs linearly in both frequency equations")
 
     return Compiled(undecided_on_no_closed_form(decide), f"HB frequency equation of {pm.name}")
