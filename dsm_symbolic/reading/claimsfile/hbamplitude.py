@@ -100,8 +100,9 @@ def signer(F, a):
 
 
 def amplitude_equation(nl, X, m):
-    """``(N, F, a, a0, closed)``: ``N1(a)`` and (A) of the module docstring in the variable ``a``, for ``nl`` with
-    numbers for its parameters; ``closed``: the formula holds at ``a = a0`` too.  Raises
+    """``(N, dN, F, a, a0, closed)``: ``N1(a)``, ``dN1/da`` and (A) of the module docstring in the
+    variable ``a``, for ``nl`` with numbers for its parameters; ``closed``: the formula holds at
+    ``a = a0`` too.  Raises
     :class:`.loops.NoClosedForm` for a kind it does not describe (a complex or
     frequency-dependent ``N1``)."""
     from ...analysis.describing.domain import threshold
@@ -111,7 +112,7 @@ def amplitude_equation(nl, X, m):
     if fam.depends_on_frequency or not fam.depends_on_amplitude:
         raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r} "
                            "(its describing function depends on the frequency)")
-    N = _formula(nl)
+    N, dN = _formula(nl)
     if N.has(sp.I):
         raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r} "
                            "(its describing function is complex)")
@@ -119,39 +120,42 @@ def amplitude_equation(nl, X, m):
     if not (a0.is_Rational and a0 >= 0) or N.free_symbols - {_A}:
         raise NoClosedForm(f"no HB amplitude for the kind {nl.kind!r}: its parameters are not all "
                            "numbers at the point")
-    return N, N - X / (nl.amplitude * m), _A, a0, fam.threshold_closed
+    return N, dN, N - X / (nl.amplitude * m), _A, a0, fam.threshold_closed
 
 
 def _formula(nl):
-    """``N1(a)`` of ``nl`` at its numbers: the family's formula derived once per kind at positive
-    symbols for its (positive) parameters, the numbers put in after (a Fourier integral and a
-    simplification per point would cost more than the root); directly otherwise."""
+    """``(N1(a), dN1/da)`` of ``nl`` at its numbers: the family's formula and its derivative
+    (simplified: an equal expression, asin's derivative cancels) derived once per kind at
+    positive symbols for its (positive) parameters, the numbers put in after (a Fourier integral
+    and a simplification per point would cost more than the root); directly otherwise."""
     import dataclasses
 
     vals = {f.name: getattr(nl, f.name) for f in dataclasses.fields(nl)
             if isinstance(getattr(nl, f.name), sp.Expr)}
     if not all(v.is_Rational and v > 0 for v in vals.values()):
-        return nl.formula(_A)
+        N = nl.formula(_A)
+        return N, sp.simplify(sp.diff(N, _A))
     key = (nl.kind, tuple(sorted(vals)))
     if key not in _GENERIC:
         syms = {k: sp.Dummy(k, positive=True) for k in vals}
-        _GENERIC[key] = (syms, dataclasses.replace(nl, **syms).formula(_A))
-    syms, N = _GENERIC[key]
-    return N.xreplace({syms[k]: v for k, v in vals.items()})
+        N = dataclasses.replace(nl, **syms).formula(_A)
+        _GENERIC[key] = (syms, N, sp.simplify(sp.diff(N, _A)))
+    syms, N, dN = _GENERIC[key]
+    at = {syms[k]: v for k, v in vals.items()}
+    return N.xreplace(at), dN.xreplace(at)
 
 
 _GENERIC: dict = {}
 
 
-def monotone_sign(N, a, a0, closed):
-    """+1 or -1: the sign of ``dN/da`` on ``a > a0`` (``a >= a0`` when ``closed``), proved; 0 when
-    the prover shows neither (remembered per ``N``)."""
+def monotone_sign(d, a, a0, closed):
+    """+1 or -1: the sign of the derivative ``d`` on ``a > a0`` (``a >= a0`` when ``closed``),
+    proved; 0 when the prover shows neither (remembered per ``d``)."""
     from ...decision.exact.decide import holds
     from ...verdicts.registry import VERIFIED
 
-    key = (N, a0, closed)
+    key = (d, a0, closed)
     if key not in _PROVED:
-        d = sp.simplify(sp.diff(N, a))  # an equal expression; asin's derivative cancels
         dom = (sp.GreaterThan if closed else sp.StrictGreaterThan)(a, a0)
         _PROVED[key] = 0
         for s, rel in ((-1, sp.StrictLessThan), (1, sp.StrictGreaterThan)):
@@ -190,8 +194,8 @@ def certified_amplitude(nl, X, m, what):
     for its parameters; ``X`` and ``m`` are ``Re G_sw(i w0)`` and ``|G_sw(i w0)|^2``, numbers."""
     from .loops import NoClosedForm
 
-    N, F, a, a0, closed = amplitude_equation(nl, X, m)
-    if not monotone_sign(N, a, a0, closed):
+    N, dN, F, a, a0, closed = amplitude_equation(nl, X, m)
+    if not monotone_sign(dN, a, a0, closed):
         raise NoClosedForm(f"{what}: the describing function of {nl.kind!r} is not shown monotone "
                            f"on a > {a0} (the amplitude equation may have several roots)")
     fam = nl.family

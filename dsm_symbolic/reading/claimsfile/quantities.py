@@ -274,6 +274,8 @@ def hb_at_point(pm, quantity, output, point):
     w0, a, ratio = got
     if quantity == "hb_frequency":
         return w0
+    if callable(a):  # a certified root, found only when asked (a frequency cell needs none)
+        a = pm.memo(key + ("a",), a)
     if output == "sigma":
         return a
     return a * pm.memo(key + ("x",), ratio)
@@ -325,15 +327,19 @@ def _hb_at_point(pm, point):
     if len(keep) != 1:
         raise L.NoClosedForm(f"model {pm.name} has {len(keep)} HB frequencies at the witness")
     w0 = keep[0]
-    a = hbforms.amplitude(nl, X, Y, m, w)
-    if a is None:  # the root of the amplitude equation at w0, certified (:mod:`.hbamplitude`)
-        from .hbamplitude import certified_amplitude
-
-        a = certified_amplitude(nl, X.xreplace({w: w0}), m.xreplace({w: w0}), f"model {pm.name} at the witness")
 
     def ratio():
         # the same fundamental drives x: |G_x(i w0)| / |G_sw(i w0)|
         Gx = L.tf_at(pm, point, "x")
         return sp.sqrt(cancel(hb.magnitude_squared(Gx, s, w) / m).xreplace({w: w0}))
 
+    a = hbforms.amplitude(nl, X, Y, m, w)
+    if a is None:  # the root of the amplitude equation at w0, certified (:mod:`.hbamplitude`)
+        from .hbamplitude import certified_amplitude
+
+        def root():
+            return certified_amplitude(nl, X.xreplace({w: w0}), m.xreplace({w: w0}),
+                                       f"model {pm.name} at the witness")
+
+        return w0, root, ratio
     return w0, a.xreplace({w: w0}), ratio
