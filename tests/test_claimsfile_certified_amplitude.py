@@ -194,3 +194,37 @@ def test_no_sign_change_and_a_non_monotone_describing_function_are_undecided():
     with pytest.raises(NoClosedForm, match="not shown monotone"):
         certified_amplitude(_nl("dead_zone_relay", amplitude=1, dead_zone="1/10"), sp.Integer(1), sp.Integer(1),
                             "test")
+
+
+@pytest.mark.parametrize("printed, expected", [("4.510", "VERIFIED"), ("4.51", "VERIFIED"), ("4.520", "REFUTED")])
+def test_a_printed_value_of_the_amplitude(tmp_path, printed, expected):
+    claims = f"""
+[[claims]]
+id = "v"
+kind = "value"
+at = {{ sentence = "The boundary-layer amplitude", latex = '\\bar a = {printed}\\times10^{{-2}}' }}
+exact = '\\bar a'
+values = {{ zeta = "7/10", omega_n = "40", k = "2", varepsilon = "1/100" }}
+derive = {DERIVE}
+"""
+    paper = PAPER.replace("changes with the width", f"is $\\bar a = {printed}\\times10^{{-2}}$ at the smaller width")
+    r = run_paper(tmp_path, paper, HEAD, claims)["v"]
+    assert r.verdict.value == expected, r.outcome.why
+
+
+@pytest.mark.parametrize("branch", ["only", "smallest", "first"])
+def test_a_named_branch_takes_the_certified_amplitude_too(tmp_path, branch):
+    derive = ('{ abar = { model = "bl", quantity = "hb_amplitude", branch = "%s", '
+              'values = { zeta = "7/10", omega_n = "40", k = "2", varepsilon = "3/100" } } }' % branch)
+    claims = f"""
+[[claims]]
+id = "s"
+kind = "statement"
+at = {{ sentence = "with the largest width", latex = '\\bar a < 0.0411' }}
+derive = {derive}
+"""
+    r = run_paper(tmp_path, PAPER.replace("ten percent.", "ten percent, $\\bar a < 0.0411$."), HEAD, claims)["s"]
+    assert r.verdict.value == "VERIFIED", r.outcome.why
+    r = run_paper(tmp_path, PAPER.replace("ten percent.", "ten percent, $\\bar a < 0.0410$."), HEAD,
+                  claims.replace("0.0411", "0.0410"))["s"]
+    assert r.verdict.value == "REFUTED", r.outcome.why   # 0.0410041 > 0.0410

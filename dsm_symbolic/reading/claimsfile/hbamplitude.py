@@ -36,6 +36,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ...decision.exact.certroot import CertifiedZero
+from ...errors import DsmError
 
 _A = sp.Dummy("a", positive=True)
 
@@ -132,14 +133,17 @@ def _formula(nl):
 
     vals = {f.name: getattr(nl, f.name) for f in dataclasses.fields(nl)
             if isinstance(getattr(nl, f.name), sp.Expr)}
-    if not all(v.is_Rational and v > 0 for v in vals.values()):
-        N = nl.formula(_A)
-        return N, sp.simplify(sp.diff(N, _A))
     key = (nl.kind, tuple(sorted(vals)))
     if key not in _GENERIC:
         syms = {k: sp.Dummy(k, positive=True) for k in vals}
-        N = dataclasses.replace(nl, **syms).formula(_A)
-        _GENERIC[key] = (syms, N, sp.simplify(sp.diff(N, _A)))
+        try:
+            N = dataclasses.replace(nl, **syms).formula(_A)
+            _GENERIC[key] = (syms, N, sp.simplify(sp.diff(N, _A)))
+        except (DsmError, ValueError, TypeError):  # a kind that takes numbers only
+            _GENERIC[key] = None
+    if _GENERIC[key] is None or not all(v.is_Rational and v > 0 for v in vals.values()):
+        N = nl.formula(_A)
+        return N, sp.simplify(sp.diff(N, _A))
     syms, N, dN = _GENERIC[key]
     at = {syms[k]: v for k, v in vals.items()}
     return N.xreplace(at), dN.xreplace(at)
