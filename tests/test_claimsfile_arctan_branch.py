@@ -80,3 +80,25 @@ def test_the_branch_outside_the_balance_is_refuted(tmp_path):
     r = run_paper(tmp_path, _paper(r"\theta\Omega + \arctan(T\Omega) = \frac{3\pi}{2}"), HEAD, CLAIM)["f"]
     assert r.verdict.value == "REFUTED", r.outcome.why
     assert "the loop does not balance there" in r.outcome.why
+
+
+def test_the_sign_of_a_sine_on_the_range_is_exact():
+    import sympy as sp
+
+    from dsm_symbolic.reading.claimsfile.freqbranch import _trig_sign, invert_arctan, positive_on_region
+
+    w, th, k = (sp.Symbol(n, positive=True) for n in ("w", "theta", "k"))
+    g = sp.pi / 2 - th * w                                   # theta w in (0, pi)
+    assert _trig_sign(sp.sin(th * w), g, w) == 1
+    assert _trig_sign(sp.cos(th * w), g, w) == 0             # changes sign at pi/2
+    assert _trig_sign(sp.sin(th * w + 1), g, w) == 0         # ends 1/pi off a multiple of pi: not rounded
+    assert _trig_sign(sp.cos(th * w / 2), g, w) == 1            # theta w/2 in (0, pi/2)
+    assert _trig_sign(sp.sin(th * w), 3 * sp.pi / 2 - th * w, w) == -1  # theta w in (pi, 2 pi)
+    assert _trig_sign(sp.sin(th * w), sp.pi - th * w, w) == 0        # (pi/2, 3 pi/2): both signs
+    assert positive_on_region(sp.StrictGreaterThan(k * sp.sin(th * w) / w, 0), g, w)
+    assert not positive_on_region(sp.StrictGreaterThan(-k * sp.sin(th * w) / w, 0), g, w)
+    # one arc tangent with a number for its coefficient, else not this form
+    T = sp.Symbol("T", positive=True)
+    assert invert_arctan(th * w + sp.atan(T * w) - sp.pi / 2) == (T * w, sp.pi / 2 - th * w)
+    assert invert_arctan(sp.atan(w) + sp.atan(T * w)) is None
+    assert invert_arctan(k * sp.atan(T * w) - 1) is None

@@ -73,9 +73,10 @@ def _trig_sign(f, g, w):
     beta = sp.expand(arg - alpha * g)
     if not (alpha.is_number and beta.is_number and alpha != 0):
         return 0
-    ends = sorted((sp.nsimplify((alpha * e + beta) / sp.pi) for e in (-sp.pi / 2, sp.pi / 2)), key=float)
+    ends = [sp.expand((alpha * e + beta) / sp.pi) for e in (-sp.pi / 2, sp.pi / 2)]  # exact, never rounded
     if not all(e.is_Rational for e in ends):
         return 0
+    ends.sort()
     k = sp.floor(ends[0])
     return (1 if k % 2 == 0 else -1) if ends[1] <= k + 1 else 0
 
