@@ -75,13 +75,13 @@ def test_the_independent_numbers_of_the_docstring():
     assert f"{float(a3 / A0):.5f}" == "0.90173"
 
 
-def _monotone(cid, direction, expected, between='["1/100", "3/100"]'):
+def _monotone(cid, direction, expected, between='["1/100", "3/100"]', latex="\\bar a"):
     span = f"between = {between}\n" if between else ""
     return f"""
 [[claims]]
 id = "{cid}"
 kind = "monotone"
-at = {{ sentence = "The boundary-layer amplitude", latex = '\\bar a' }}
+at = {{ sentence = "The boundary-layer amplitude", latex = '{latex}' }}
 over = "varepsilon"
 direction = "{direction}"
 {span}{VALUES}
@@ -117,6 +117,17 @@ def test_a_false_monotone_statement_is_refuted_by_two_certified_values(tmp_path)
                                     "0.0410041 < 0.0450974"), got
     # the true direction is never refuted (between: the comparison of the two ends)
     assert got["dec"][0] == "VERIFIED", got
+
+
+@pytest.mark.parametrize("latex, direction, expected", [
+    (r"2\bar a", "increasing", "REFUTED"),      # the same quantity, doubled
+    (r"-\bar a", "increasing", "VERIFIED"),     # its negative grows: the amplitude decreases
+    (r"\bar a^2", "decreasing", "VERIFIED"),
+])
+def test_an_equivalent_rewrite_of_the_quantity_keeps_its_verdict(tmp_path, latex, direction, expected):
+    paper = PAPER.replace("$\\bar a$ changes", f"${latex}$ changes")
+    r = run_paper(tmp_path, paper, HEAD, _monotone("m", direction, expected, latex=latex))["m"]
+    assert r.verdict.value == expected, r.outcome.why
 
 
 def test_over_the_whole_domain_a_number_proves_no_monotonicity(tmp_path):
