@@ -136,7 +136,7 @@ def test_over_the_whole_domain_a_number_proves_no_monotonicity(tmp_path):
     got = _run(tmp_path, _monotone("inc", "increasing", "UNDECIDED", between=None)
                + _monotone("dec", "decreasing", "UNDECIDED", between=None))
     assert (got["inc"][0], got["dec"][0]) == ("UNDECIDED", "UNDECIDED"), got
-    assert "saturation" in got["dec"][1], got
+    assert "saturation" in got["dec"][1] and "between = [a, b]" in got["dec"][1], got
 
 
 @pytest.mark.parametrize("latex, expected", [

@@ -385,7 +385,9 @@ def amplitude(pm, w0, output="sigma"):
     else:
         a = _forms(pm, hbforms.amplitude, _W)
         if a is None:
-            raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
+            raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r} "
+                               "(with a number for every parameter it is sought as a certified root: a witness, "
+                               "values, or between = [a, b])")
         a = a.xreplace({_W: w0})
         a = _cancel(a) if not a.has(sp.Pow) else a
     if output == "sigma":
