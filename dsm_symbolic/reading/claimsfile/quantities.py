@@ -21,7 +21,9 @@ exact values: the loop's transfer function there (rational coefficients), its fr
 the positive zeros of the frequency equation (in radicals, else exact algebraic numbers, else --
 ``pi`` in the coefficients -- certified numbers, :mod:`dsm_symbolic.decision.exact.certroot`), kept where every
 balance condition holds (decided by the prover at the number; a condition left open leaves the
-count open); exactly one must remain.  ``hurwitz =
+count open); exactly one must remain.  The amplitude there is the kind's closed form at that
+frequency, or, for a kind without one (saturation), the certified root of its amplitude equation
+(:mod:`.hbamplitude`).  ``hurwitz =
 [models]`` adds, at the point, the Routh-Hurwitz conditions of the loop's characteristic
 polynomial ``det(sI - A)`` with its roots at ``s = 0`` divided out
 (:func:`dsm_symbolic.analysis.stability.polynomials.loop_polynomial`, the ``hurwitz`` kind's ``loop``: a mode the transfer function
@@ -272,6 +274,8 @@ def hb_at_point(pm, quantity, output, point):
     w0, a, ratio = got
     if quantity == "hb_frequency":
         return w0
+    if callable(a):  # a certified root, found only when asked (a frequency cell needs none)
+        a = pm.memo(key + ("a",), a)
     if output == "sigma":
         return a
     return a * pm.memo(key + ("x",), ratio)
@@ -323,13 +327,19 @@ def _hb_at_point(pm, point):
     if len(keep) != 1:
         raise L.NoClosedForm(f"model {pm.name} has {len(keep)} HB frequencies at the witness")
     w0 = keep[0]
-    a = hbforms.amplitude(nl, X, Y, m, w)
-    if a is None:
-        raise L.NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r}")
 
     def ratio():
         # the same fundamental drives x: |G_x(i w0)| / |G_sw(i w0)|
         Gx = L.tf_at(pm, point, "x")
         return sp.sqrt(cancel(hb.magnitude_squared(Gx, s, w) / m).xreplace({w: w0}))
 
+    a = hbforms.amplitude(nl, X, Y, m, w)
+    if a is None:  # the root of the amplitude equation at w0, certified (:mod:`.hbamplitude`)
+        from .hbamplitude import certified_amplitude
+
+        def root():
+            return certified_amplitude(nl, X.xreplace({w: w0}), m.xreplace({w: w0}),
+                                       f"model {pm.name} at the witness")
+
+        return w0, root, ratio
     return w0, a.xreplace({w: w0}), ratio
