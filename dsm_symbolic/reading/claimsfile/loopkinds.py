@@ -264,6 +264,23 @@ def _delay_read(ctx, pm, g, printed_c, where):
                        f"{name}(i w) is not the part of e^(-i w {pm.delay}) that {name} lacks")
 
 
+def _example_point_of_number(ctx, wp, E, w):
+    """``(point, note)``: ``({}, "")`` unless the printed frequency ``wp`` is a number and the
+    frequency equation ``E`` holds parameters; then the paper's example values of those
+    parameters and a note for the reason, or ``(None, why)`` when one has no example."""
+    from .readings import example_point
+
+    params = E.free_symbols - {w}
+    if not wp.is_number or not params:
+        return {}, ""
+    point, missing = example_point(ctx, params)
+    if missing:
+        return None, (f"the printed frequency is a number, so a frequency at some parameters, not for all of "
+                      f"them; {', '.join(missing)} {'has' if len(missing) == 1 else 'have'} no example value "
+                      "to decide it at (give example = ... in [symbols])")
+    return point, " at the paper's example values " + ", ".join(f"{x.name} = {sp.sstr(v)}" for x, v in point.items())
+
+
 def hb_frequency(c, ctx, loc, where, assume):
     from ...decision.exact.decide import equal, holds
 
@@ -293,17 +310,25 @@ def hb_frequency(c, ctx, loc, where, assume):
         wp = N.expand(printed, where)
         w = sp.Dummy("w", positive=True)
         E = L.frequency_equation(pm, w)
+        # a printed number is a frequency at some parameters, not one for all of them: it is
+        # decided at the paper's example values (readings.example_point)
+        point, note = _example_point_of_number(ctx, wp, E, w)
+        if point is None:
+            return Outcome(UNDECIDED, "no example values", wp * k, None, tuple(A), why=note)
+        E, A = E.xreplace(point), tuple(a.xreplace(point) for a in A)
         num, den = numer_denom(E)
         out = equal(sp.expand(num.subs(w, wp)), sp.Integer(0), A,
-                    why=f"the printed frequency is a zero of model {pm.name}'s HB frequency equation")
+                    why=f"the printed frequency is a zero of model {pm.name}'s HB frequency equation{note}")
         out.paper, out.derived = wp * k, None  # both in the printed (scaled) variable
         try:
-            out.derived = derived()
+            out.derived = derived().xreplace(point)
         except L.NoClosedForm:
             pass
         if out.verdict is not VERIFIED:
-            out.why = f"the printed frequency is not a zero of the HB frequency equation ({sp.sstr(E)[:80]} = 0)"
+            out.why = f"the printed frequency is not a zero of the HB frequency equation ({sp.sstr(E)[:80]} = 0){note}"
             out.corrected = out.derived
+            if point and out.verdict is REFUTED:
+                out.counterexample = {x.name: str(v) for x, v in point.items()}
             return out
         pos = holds(_positive_parts(wp), A)  # sufficient: the factors and radicands > 0
         if pos.verdict is not VERIFIED:
@@ -314,6 +339,13 @@ def hb_frequency(c, ctx, loc, where, assume):
         # a zero of the frequency equation is an HB frequency only if the real part balances
         # with a positive amplitude
         for cond in L.balance_conditions(pm, w):
+            cond = cond.xreplace(point)
+            if cond is sp.true:
+                continue
+            if cond is sp.false:
+                return Outcome(REFUTED, "exact", wp * k, out.derived, A, why=(
+                    f"at the printed frequency the HB equation has no positive amplitude{note}"),
+                    counterexample={x.name: str(v) for x, v in point.items()} or None)
             lhs = cond.lhs.subs(w, wp)
             try:
                 bal = holds(cond.func(sp.cancel(lhs) if not lhs.has(sp.Pow) else lhs, 0), A)
@@ -329,6 +361,9 @@ def hb_frequency(c, ctx, loc, where, assume):
                            "(the opposite sign convention?): " + (bal.why or ""))
                 return bal
             out.method += "; positive amplitude: " + bal.method
+        if c.get("only") and point:
+            # at the example values: the positive zeros of the numeric equation, counted exactly
+            return _only_root(out, num, w, A)
         if c.get("only"):
             # "the only positive root": every positive zero in closed form (a factor without
             # one is NoClosedForm, so UNDECIDED), and exactly one of them

@@ -362,6 +362,8 @@ def with_paper_values(compiled_decide, ctx, own_line):
         p, d = out.paper, out.derived
         if not (isinstance(p, sp.Expr) and isinstance(d, sp.Expr)):
             return out
+        if p.is_number and not d.is_number:
+            return at_examples(out, ctx, p, d)
         own = own_line()
         for sym, values in paper_values(ctx).items():
             if sym not in (p - d).free_symbols:
@@ -376,6 +378,52 @@ def with_paper_values(compiled_decide, ctx, own_line):
         return out
 
     return decide
+
+
+def example_point(ctx, symbols):
+    """``({symbol: its example value}, [names without one])`` for ``symbols``."""
+    from ..modelfile.grammar import exact_number
+
+    point, missing = {}, []
+    for x in sorted(symbols, key=lambda x: x.name):
+        key = next((k for k, v in ctx.notation.symbols.items() if v == x), None)
+        sy = ctx.spec.symbols.get(key) if key is not None else None
+        if sy is None or sy.example is None:
+            missing.append(x.name)
+            continue
+        point[x] = exact_number(sy.example, f"symbols.{key}.example")
+    return point, missing
+
+
+def at_examples(out, ctx, p, d):
+    r"""A REFUTED identity whose printed side is a number (``\omega_p^2 = 820 + 60\sqrt{359}``)
+    against a derived side in parameters: a number is a value at some parameters, not an
+    identity in them, so it is decided at the paper's example values (the ``example`` of each
+    symbol the derived side holds): VERIFIED or REFUTED there exactly, with the point; UNDECIDED
+    when a parameter has no example."""
+    import sympy as sp
+
+    from ...decision.exact.decide import equal
+
+    point, missing = example_point(ctx, d.free_symbols)
+    if missing:
+        return _undecided(out, f"the printed side is a number, so a value at some parameters, not an identity "
+                               f"in them; {', '.join(missing)} {'has' if len(missing) == 1 else 'have'} no example "
+                               "value to decide it at (give example = ... in [symbols])")
+    at = d.xreplace(point)
+    got = equal(p, at, ())
+    where = ", ".join(f"{x.name} = {sp.sstr(v)}" for x, v in point.items())
+    if got.verdict is VERIFIED:
+        return type(out)(VERIFIED, f"exact at the example values ({got.method})", p, at, (),
+                         why=f"the printed side is a number: it equals the derived {sp.sstr(d)[:60]} at the "
+                             f"paper's example values {where}")
+    if got.verdict is REFUTED:
+        out.derived, out.counterexample = at, {x.name: str(v) for x, v in point.items()}
+        out.why = (f"the printed side is a number, and it is not the derived value at the paper's example "
+                   f"values {where}: {sp.sstr(p)[:40]} != {sp.sstr(at)[:60]}")
+        return out
+    return _undecided(out, f"the printed side is a number; at the example values {where} its equality with "
+                           f"{sp.sstr(at)[:60]} is not decided ({got.why})")
 
 
 def _holds_with(p, d, sym, value, assumptions):
