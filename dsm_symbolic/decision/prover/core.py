@@ -26,6 +26,7 @@ from ...errors import ProverError
 from .witness import recheck
 from .frontend import MAX_VARIABLES, build_problem
 from .result import NOT_APPLICABLE, MethodResult, ProofResult
+from .transcendental import has_transcendental, prove_transcendental
 from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED
 
 
@@ -157,6 +158,10 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
     t0 = time.perf_counter()
     if methods is not None:
         methods = _checked_methods(methods)
+    if has_transcendental(statement, assumptions):  # asin, tan, exp ...: reduced to algebraic leaves
+        got = prove_transcendental(statement, assumptions, prove=prove, methods=methods, timeout=timeout)
+        if got is not None:
+            return got
     limited = methods is not None and any(m in TWO_VARIABLE_METHODS for m in methods)
     problem = build_problem(statement, assumptions, max_variables=MAX_VARIABLES if limited else None)
     chosen = methods is None and _DEFAULT_OVERRIDE is None  # named methods must all verify

@@ -1,0 +1,391 @@
+"""Statements with ``asin``, ``acos``, ``atan``, ``tan``, ``sin``, ``cos``, ``exp``, ``log``:
+reduced to algebraic statements the prover's methods decide, and refuted only at certified
+points.
+
+The reductions, each recorded as a :class:`~.problem.Reduction`:
+
+1. ``eliminate-linear``: an equality assumption ``a v + b = 0`` linear in a symbol ``v`` that no
+   function's argument holds, with ``b`` a nonzero number (so ``a != 0`` wherever it holds), is
+   solved, ``v = -b/a`` substituted everywhere (``v``'s declaration becomes an assumption on
+   ``-b/a``);
+2. ``relax``: a relation of the statement with no transcendental function is decided under the
+   assumptions that hold none (dropping assumptions only enlarges the domain);
+3. ``change-of-variable``: where the relation's functions share one argument ``u``, linear in a
+   variable ``w`` with a coefficient of fixed sign, ``w`` is replaced by ``u`` (a bijection);
+   the relation must then depend on ``u`` alone, over an interval that holds every value ``u``
+   takes on the domain (its one-variable bounds and the exact bounds of ``u`` from the
+   variables' bounds; the other assumptions are dropped);
+4. the one-variable rules of :class:`~.transcendental_sign.SignProver` (inverse function,
+   factors, monotonicity), down to algebraic leaves.
+
+Independent confirmation: every leaf is a statement decided by the prover itself, so VERIFIED
+there needs its two independent methods (exact and interval, or the decision procedures).  The
+reductions above are shared by both, as the frontend's reductions are; no second method proves
+the transcendental statement itself.  As a spot check the original statement is evaluated at up
+to :data:`MAX_POINTS` rational points of the domain in arb balls: a point where every assumption
+is certified true and the statement certified false is a counterexample (REFUTED, whatever the
+reductions say: a VERIFIED meeting one is UNDECIDED, "methods disagree"); sampling never
+proves anything.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+
+import sympy as sp
+
+from ...errors import ProverError
+from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED
+from .exprs import RELATIONS, rationalize_floats
+from .facts import Facts
+from .frontend import _flatten_assumptions, _split_bounds, _symbol_assumptions
+from .problem import Reduction
+from .result import ProofResult
+from .transcendental_sign import (
+    Interval,
+    SignProver,
+    constant_sign,
+    domain_conditions,
+    less_equal,
+    transcendental_atoms,
+)
+
+#: rational points of the spot check, at most
+MAX_POINTS = 160
+METHOD = "transcendental"
+
+
+def has_transcendental(statement, assumptions=()) -> bool:
+    """Does the statement or an assumption hold one of the functions this method takes?"""
+    parts = [statement] + list(assumptions if not isinstance(assumptions, sp.Basic) else (assumptions,))
+    return any(isinstance(p, sp.Basic) and transcendental_atoms(p) for p in parts)
+
+
+def _relations_of(b):
+    """The relations of a conjunction, or None for another connective."""
+    if type(b) in RELATIONS:
+        return [b]
+    if isinstance(b, sp.And):
+        out = []
+        for a in b.args:
+            got = _relations_of(a)
+            if got is None:
+                return None
+            out += got
+        return out
+    return None
+
+
+def prove_transcendental(statement, assumptions=(), *, prove, methods=None, timeout=None):
+    """Decide ``for all points of D: statement`` (as :func:`.core.prove`) for a conjunction of
+    relations under a conjunction of relations; ``prove`` decides the algebraic leaves.  None
+    where the form is not one this method takes (another connective, a function outside
+    :data:`~.transcendental_sign.FUNCTIONS` or one with an argument that is not real)."""
+    t0 = time.perf_counter()
+    if isinstance(assumptions, sp.Basic):
+        assumptions = (assumptions,)
+    original = (statement, tuple(assumptions))
+    statement = rationalize_floats(statement)
+    hyps = [rationalize_floats(h) for h in _flatten_assumptions(list(assumptions))]
+    rels = _relations_of(statement)
+    if rels is None or any(_relations_of(h) is None for h in hyps) or not _supported(statement, hyps):
+        return None
+    symbols = set(statement.free_symbols).union(*[h.free_symbols for h in hyps])
+    try:
+        hyps = _symbol_assumptions(symbols) + hyps
+    except ProverError:
+        return None
+    deadline = None if timeout is None else t0 + float(timeout)
+    run = _Run(prove, methods, deadline)
+    hyps, eliminated = _eliminate(hyps, run.steps)
+    rels = [r.xreplace(eliminated) for r in rels]
+    domain = [(r.xreplace(eliminated), op) for r0 in _relations_of(statement)
+              for r, op in domain_conditions(r0.lhs - r0.rhs)]
+    point = _counterexample(rels, hyps, eliminated)
+    proved, why = run.all_hold(rels, domain, hyps)
+    return _result(original, run, proved, why, point, eliminated, time.perf_counter() - t0)
+
+
+def _supported(statement, hyps) -> bool:
+    for b in [statement] + hyps:
+        for r in _relations_of(b):
+            for e in (r.lhs, r.rhs):
+                for f in e.atoms(sp.Function):
+                    if not isinstance(f, (sp.Abs, sp.Max, sp.Min)) and f not in transcendental_atoms(e):
+                        return False
+                if e.has(sp.I, sp.zoo, sp.nan, sp.oo):
+                    return False
+    return True
+
+
+class _Run:
+    """The leaves decided by the prover, the reduction steps, the deadline."""
+
+    def __init__(self, prove, methods, deadline):
+        self.prove, self.methods, self.deadline = prove, methods, deadline
+        self.steps: list[Reduction] = []
+        self.leaves: list[dict] = []
+        self.notes: list[str] = []
+
+    def decide(self, relation, hyps) -> bool:
+        left = None if self.deadline is None else max(0.05, self.deadline - time.perf_counter())
+        try:
+            res = self.prove(relation, tuple(hyps), methods=self.methods, timeout=left)
+        except ProverError as exc:
+            self.notes.append(f"{relation}: {str(exc).splitlines()[0]}")
+            return False
+        if res.verdict == VERIFIED:
+            self.leaves.append({"statement": str(relation), "assumptions": [str(h) for h in hyps],
+                                "method": res.method})
+        return res.verdict == VERIFIED
+
+    def all_hold(self, rels, domain, hyps):
+        """(True, "") if every relation and every domain condition is proved, else (False, why)."""
+        for g, op in domain:
+            rel = _as_relation(g, op)
+            if not self.relation_holds(rel, hyps):
+                return False, f"not shown defined on the domain: {rel}"
+        for r in rels:
+            if not self.relation_holds(r, hyps):
+                return False, f"no reduction proved {r}"
+        return True, ""
+
+    def relation_holds(self, rel, hyps) -> bool:
+        if rel is sp.true:
+            return True
+        if type(rel) not in RELATIONS:
+            return False
+        op = RELATIONS[type(rel)]
+        if op == "==":
+            return False
+        f = rel.lhs - rel.rhs
+        plain = [h for h in hyps if not transcendental_atoms(h)]
+        if not transcendental_atoms(f):
+            self.steps.append(Reduction("relax", sp.And(*hyps), sp.And(*plain)))
+            return self.decide(rel, plain)
+        reduced = _one_variable(f, hyps, self.steps)
+        if reduced is None:
+            self.notes.append(f"{rel}: its functions have no common argument linear in a variable, "
+                              "or it depends on more than that argument")
+            return False
+        g, x, interval = reduced
+        sp_ = SignProver(x, interval, self.decide, self.deadline)
+        ok = sp_.defined(g, 0) and sp_.holds(g, op)
+        self.notes.extend(sp_.steps)
+        return ok
+
+
+def _as_relation(g, op):
+    return {">": sp.StrictGreaterThan, ">=": sp.GreaterThan, "!=": sp.Unequality}[op](g, 0, evaluate=False)
+
+
+def _eliminate(hyps, steps):
+    """Step 1: the equalities linear in a symbol outside every function, solved and substituted."""
+    subs: dict = {}
+    changed = True
+    while changed:
+        changed = False
+        for h in hyps:
+            if not isinstance(h, sp.Equality):
+                continue
+            got = _linear_solution(h)
+            if got is None:
+                continue
+            v, value, a = got
+            rep = {v: value}
+            hyps = [x.xreplace(rep) for x in hyps if x is not h]
+            hyps = [x for x in hyps if x is not sp.true]
+            subs = {k: e.xreplace(rep) for k, e in subs.items()}
+            subs[v] = value
+            steps.append(Reduction("eliminate-linear", h, sp.Eq(v, value), (sp.Ne(a, 0),)))
+            changed = True
+            break
+    return hyps, subs
+
+
+def _linear_solution(h):
+    """``(v, -b/a, a)`` for ``h: a v + b = 0`` with ``b`` a nonzero number, else None."""
+    e = sp.expand(h.lhs - h.rhs)
+    inside = set().union(*[f.free_symbols for f in transcendental_atoms(e)]) if transcendental_atoms(e) else set()
+    for v in sorted(e.free_symbols - inside, key=lambda s: s.name):
+        a = sp.expand(e.diff(v))
+        if a == 0 or v in a.free_symbols:
+            continue
+        b = sp.expand(e - a * v)
+        if v in b.free_symbols or not (b.is_Rational and b != 0):
+            continue
+        return v, -b / a, a
+    return None
+
+
+def _one_variable(f, hyps, steps):
+    """Step 3: ``(g, x, interval)``: ``f`` as ``g(x)`` of one variable over an interval holding
+    every value of ``x`` on the domain, or None."""
+    args = {a.args[0] for a in transcendental_atoms(f)}
+    if len(args) != 1:
+        return None
+    (u,) = args
+    bounds, nonzero, _rels, _other = _split_bounds([h for h in hyps if not transcendental_atoms(h)])
+    facts = Facts(bounds, nonzero)
+    if u.is_Symbol:
+        x, g, u_hyps = u, f, hyps
+    else:
+        changed = _change_variable(u, f, hyps, facts)
+        if changed is None:
+            return None
+        x, g, u_hyps, step = changed
+        steps.append(step)
+    if g.free_symbols - {x}:
+        return None
+    interval = _interval(x, [h for h in u_hyps if h.free_symbols <= {x}], facts.of(u))
+    if interval is None:
+        return None
+    return g, x, interval
+
+
+def _change_variable(u, f, hyps, facts):
+    """``(x, f(x), hypotheses in x, step)`` with ``w`` replaced by ``(x - d)/c`` where
+    ``u = c w + d`` and the sign of ``c`` is fixed by the bounds, or None."""
+    x = sp.Dummy("u", real=True)
+    for w in sorted(u.free_symbols, key=lambda s: s.name):
+        c = sp.cancel(u.diff(w))
+        if w in c.free_symbols:
+            continue
+        s = constant_sign(c) if c.is_number else facts.sign(c)
+        if not s:
+            continue
+        d = sp.expand(u - c * w)
+        rep = {w: (x - d) / c}
+        g = f.xreplace(rep)
+        if g.free_symbols - {x}:
+            g = sp.cancel(sp.together(g))
+        if g.free_symbols - {x}:
+            continue
+        return x, g, [h.xreplace(rep) for h in hyps], Reduction(
+            "change-of-variable", sp.Eq(x, u), f, (sp.Ne(c, 0),))
+    return None
+
+
+def _interval(x, rels, bound) -> Interval | None:
+    """The interval of ``x`` from its linear bounds among ``rels`` and the exact ``bound``."""
+    lo, hi, lo_open, hi_open = _end(bound.lo, True), _end(bound.hi, False), bound.lo_open, bound.hi_open
+    for r in rels:
+        got = _linear_bound(x, r)
+        if got is None:
+            continue
+        side, c, is_open = got
+        if side == "lo" and (less_equal(lo, c, strict=True) or (c == lo and is_open)):
+            lo, lo_open = c, is_open
+        if side == "hi" and (less_equal(c, hi, strict=True) or (c == hi and is_open)):
+            hi, hi_open = c, is_open
+    if not less_equal(lo, hi, strict=True):
+        return None
+    return Interval(lo, hi, lo_open or lo == -sp.oo, hi_open or hi == sp.oo)
+
+
+def _end(v, low):
+    if v in (float("inf"), float("-inf")):
+        return -sp.oo if low else sp.oo
+    return sp.Rational(v.numerator, v.denominator)
+
+
+def _linear_bound(x, r):
+    """``("lo" | "hi", c, open)`` for ``x op c`` (any constant ``c``, pi included), else None."""
+    if type(r) not in RELATIONS or RELATIONS[type(r)] in ("==", "!="):
+        return None
+    e = sp.expand(r.lhs - r.rhs)
+    a = e.diff(x)
+    if not a.is_number or a == 0 or transcendental_atoms(e) or not (e - a * x).is_number:
+        return None
+    s = constant_sign(a)
+    if not s:
+        return None
+    c = -(e - a * x) / a
+    op = RELATIONS[type(r)]
+    if s < 0:
+        op = {"<": ">", "<=": ">=", ">": "<", ">=": "<="}[op]
+    return ("hi" if op in ("<", "<=") else "lo"), c, op in ("<", ">")
+
+
+# ----------------------------------------------------------------------------- certified points
+
+
+def _truth(rel, point):
+    """True / False where the relation's truth at ``point`` is certified, None otherwise."""
+    d = (rel.lhs - rel.rhs).xreplace(point)
+    s = constant_sign(d)
+    if s is None:
+        return None
+    return s in {"<": (-1,), "<=": (-1, 0), ">": (1,), ">=": (0, 1), "==": (0,), "!=": (-1, 1)}[RELATIONS[type(rel)]]
+
+
+def _counterexample(rels, hyps, eliminated):
+    """A rational point where every assumption is certified true and a relation certified false
+    (the eliminated symbols given by their formulas, which must be finite there), or None."""
+    names = sorted(set().union(*[r.free_symbols for r in rels + hyps]), key=lambda s: s.name)
+    if not names:
+        return None
+    bounds, *_ = _split_bounds([h for h in hyps if not transcendental_atoms(h)])
+    per = max(2, int(MAX_POINTS ** (1.0 / len(names))))
+    grids = [_grid(bounds.get(v), per) for v in names]
+    for values in itertools.islice(itertools.product(*grids), MAX_POINTS):
+        point = dict(zip(names, values))
+        if not all(constant_sign(e.xreplace(point)) is not None for e in eliminated.values()):
+            continue
+        if all(_truth(h, point) is True for h in hyps) and any(_truth(r, point) is False for r in rels):
+            return point
+    return None
+
+
+def _grid(bound, n):
+    """``n`` rational values inside ``bound`` (the whole line where there is none)."""
+    lo = None if bound is None or bound.lo == float("-inf") else sp.Rational(bound.lo.numerator, bound.lo.denominator)
+    hi = None if bound is None or bound.hi == float("inf") else sp.Rational(bound.hi.numerator, bound.hi.denominator)
+    if lo is not None and hi is not None:
+        return [lo + (hi - lo) * sp.Rational(k, n + 1) for k in range(1, n + 1)]
+    steps = [sp.Rational(2) ** k for k in range(-(n // 2), n - n // 2)]
+    if lo is not None:
+        return [lo + s for s in steps]
+    if hi is not None:
+        return [hi - s for s in steps]
+    return [sp.S.Zero] + [s * (1 if k % 2 else -1) for k, s in enumerate(steps)][: n - 1]
+
+
+# ----------------------------------------------------------------------------- the result
+
+
+def _result(original, run, proved, why, point, eliminated, seconds):
+    statement, assumptions = original
+    rule = ("every leaf an algebraic statement VERIFIED by the prover's own methods; the reductions "
+            "(elimination, change of variable, inverse function, factors, mean value theorem) are "
+            "not confirmed by a second method")
+    counterexample = None
+    if point is not None:
+        shown = ", ".join(f"{k}={v}" for k, v in point.items())
+        extra = "".join(f", {k} = {e} there" for k, e in eliminated.items())
+        if proved:
+            verdict = UNDECIDED
+            reason = (f"methods disagree: {METHOD}=VERIFIED, certified point {shown} (arb) makes the "
+                      f"statement false{extra}")
+        else:
+            verdict = REFUTED
+            counterexample = {k.name: str(v) for k, v in point.items()}
+            reason = (f"counterexample {shown}{extra}: every assumption certified true and the "
+                      "statement certified false in arb balls")
+    elif proved:
+        verdict = VERIFIED
+        reason = "; ".join(run.notes) + f"; {rule}; no certified counterexample at the sampled points"
+    else:
+        verdict = UNDECIDED
+        tail = "; ".join(run.notes[-3:])
+        reason = f"{METHOD}: {why}" + (f" ({tail})" if tail else "")
+    leaves = sorted({leaf["method"] for leaf in run.leaves})
+    method = METHOD + (f" (leaves: {', '.join(leaves)})" if leaves and verdict == VERIFIED else "")
+    return ProofResult(
+        verdict=verdict, method=method,
+        methods={METHOD: {"verdict": str(verdict), "certificate": {"leaves": run.leaves}, "reason": reason,
+                          "seconds": round(seconds, 6)}},
+        certificate={METHOD: {"leaves": run.leaves, "steps": run.notes}},
+        counterexample=counterexample, steps=list(run.steps), reason=reason, seconds=seconds,
+        problem=None, variables=sorted({s.name for s in statement.free_symbols}))
