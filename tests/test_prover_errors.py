@@ -12,9 +12,9 @@ x, y, z = sp.symbols("x y z", real=True)
 
 
 @pytest.mark.parametrize("statement, name", [
-    (sp.sin(x) < 1, "sin"),
-    (sp.exp(x) > 1, "exp"),
-    (sp.log(x + 2) > 0, "log"),
+    (sp.sinh(x) > 0, "sinh"),  # sin, exp, log ... are decided: tests/test_prover_transcendental.py
+    (sp.sin(x) * sp.sinh(x) < 1, "sin"),
+    (sp.exp(sp.I * x) > 1, "exp"),
     (x ** y > 0, "exponent"),
     (sp.floor(x) < x, "floor"),
 ])
@@ -58,9 +58,9 @@ def test_a_boolean_symbol_is_refused():
 
 def test_prover_errors_are_value_errors_and_dsm_errors():
     with pytest.raises(ValueError):
-        prove(sp.sin(x) > 2)
+        prove(sp.sinh(x) > 2)
     with pytest.raises(DsmError):
-        prove(sp.sin(x) > 2)
+        prove(sp.sinh(x) > 2)
 
 
 @pytest.mark.parametrize("box, match", [

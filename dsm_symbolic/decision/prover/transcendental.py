@@ -162,7 +162,8 @@ class _Run:
         f = rel.lhs - rel.rhs
         plain = [h for h in hyps if not transcendental_atoms(h)]
         if not transcendental_atoms(f):
-            self.steps.append(Reduction("relax", sp.And(*hyps), sp.And(*plain)))
+            if len(plain) < len(hyps):
+                self.steps.append(Reduction("relax", sp.And(*hyps), sp.And(*plain)))
             return self.decide(rel, plain)
         reduced = _one_variable(f, hyps, self.steps)
         if reduced is None:
@@ -326,30 +327,52 @@ def _counterexample(rels, hyps, eliminated):
     names = sorted(set().union(*[r.free_symbols for r in rels + hyps]), key=lambda s: s.name)
     if not names:
         return None
-    bounds, *_ = _split_bounds([h for h in hyps if not transcendental_atoms(h)])
-    per = max(2, int(MAX_POINTS ** (1.0 / len(names))))
-    grids = [_grid(bounds.get(v), per) for v in names]
+    per = max(3, int(MAX_POINTS ** (1.0 / len(names))))
+    grids = []
+    for v in names:
+        own = [h for h in hyps if h.free_symbols == {v} and not transcendental_atoms(h)]
+        interval = _interval(v, own, Facts({}, frozenset()).of(v))
+        grids.append(_grid(interval, per) if interval is not None else [])
     for values in itertools.islice(itertools.product(*grids), MAX_POINTS):
         point = dict(zip(names, values))
-        if not all(constant_sign(e.xreplace(point)) is not None for e in eliminated.values()):
+        if not all(constant_sign(e.xreplace(point)) for e in eliminated.values()):
             continue
         if all(_truth(h, point) is True for h in hyps) and any(_truth(r, point) is False for r in rels):
             return point
     return None
 
 
-def _grid(bound, n):
-    """``n`` rational values inside ``bound`` (the whole line where there is none)."""
-    lo = None if bound is None or bound.lo == float("-inf") else sp.Rational(bound.lo.numerator, bound.lo.denominator)
-    hi = None if bound is None or bound.hi == float("inf") else sp.Rational(bound.hi.numerator, bound.hi.denominator)
+def _grid(interval: Interval, n):
+    """About ``n`` rational values in ``interval``: its closed ends, evenly spaced points, and
+    points approaching each end (where the counterexamples of a tight bound are)."""
+    lo, hi = (_rational_near(e) for e in (interval.lo, interval.hi))
+    ends = ([lo] if not interval.lo_open else []) + ([hi] if not interval.hi_open else [])
+    k = max(1, (n - len(ends)) // 3)
     if lo is not None and hi is not None:
-        return [lo + (hi - lo) * sp.Rational(k, n + 1) for k in range(1, n + 1)]
-    steps = [sp.Rational(2) ** k for k in range(-(n // 2), n - n // 2)]
-    if lo is not None:
-        return [lo + s for s in steps]
-    if hi is not None:
-        return [hi - s for s in steps]
-    return [sp.S.Zero] + [s * (1 if k % 2 else -1) for k, s in enumerate(steps)][: n - 1]
+        w = hi - lo
+        inner = [lo + w * sp.Rational(j, k + 1) for j in range(1, k + 1)]
+        near = [p for j in range(1, k + 1) for p in (lo + w / 2 ** (j + 1), hi - w / 2 ** (j + 1))]
+    else:
+        steps = [sp.Rational(2) ** (j - k // 2) for j in range(2 * k)]
+        if lo is not None:
+            inner, near = [lo + s for s in steps], []
+        elif hi is not None:
+            inner, near = [hi - s for s in steps], []
+        else:
+            inner, near = [sp.S.Zero], [p for s in steps for p in (s, -s)]
+    return list(dict.fromkeys(ends + inner + near))
+
+
+def _rational_near(e):
+    """A rational at (or within 10^-8 of) a finite end; None for an infinite one."""
+    from ..exact.intervals import enclose
+
+    if e in (sp.oo, -sp.oo):
+        return None
+    if e.is_Rational:
+        return e
+    lo, _hi = enclose(e, prec=64)
+    return sp.Rational(lo.numerator, lo.denominator).limit_denominator(10 ** 4)
 
 
 # ----------------------------------------------------------------------------- the result

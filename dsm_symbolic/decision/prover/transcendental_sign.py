@@ -150,25 +150,44 @@ class SignProver:
         return SignProver(self.x, interval, self.decide, self.deadline, self.steps, self.memo)
 
     def holds(self, f, op, depth=0) -> bool:
+        """Is ``f op 0`` proved on the interval?  On success the lines of its proof (those of
+        the sub-goals it used, then its own) are added to ``steps``; a rule that failed adds
+        none."""
         key = (f, op, self.interval)
         if key not in self.memo:
-            self.memo[key] = False  # a goal that recurs into itself is not proved by itself
-            self.memo[key] = self._holds(f, op, depth)
-        return self.memo[key]
+            self.memo[key] = (False, ())  # a goal that recurs into itself is not proved by itself
+            mark = len(self.steps)
+            ok = self._holds(f, op, depth)
+            lines = tuple(self.steps[mark:])
+            del self.steps[mark:]
+            self.memo[key] = (ok, lines)
+        ok, lines = self.memo[key]
+        if ok:
+            self.steps.extend(line for line in lines if line not in self.steps)
+        return ok
 
     def _holds(self, f, op, depth) -> bool:
         if depth > MAX_DEPTH or (self.deadline is not None and time.perf_counter() > self.deadline):
             return False
         if op == "!=":
-            return self.holds(f, ">", depth) or self.holds(f, "<", depth)
+            return self._first((self.holds, f, ">", depth), (self.holds, f, "<", depth))
         if f.is_number:
             s = constant_sign(f)
             return s is not None and s in {">": (1,), ">=": (0, 1), "<": (-1,), "<=": (-1, 0)}[op]
         if not transcendental_atoms(f):
             return self._leaf(f, op, self.x, self.interval, "algebraic")
-        if self._by_inverse(f, op):
-            return True
-        return self._by_factors(f, op, depth) or self._by_monotonicity(f, op, depth)
+        return self._first((self._by_inverse, f, op), (self._by_factors, f, op, depth),
+                           (self._by_monotonicity, f, op, depth))
+
+    def _first(self, *attempts) -> bool:
+        """The first attempt ``(rule, *args)`` that proves its goal; the lines of those that
+        failed are taken back."""
+        for rule, *args in attempts:
+            mark = len(self.steps)
+            if rule(*args):
+                return True
+            del self.steps[mark:]
+        return False
 
     def _leaf(self, g, op, var, interval, rule) -> bool:
         rel = _REL[op](g, 0, evaluate=False)
@@ -217,7 +236,10 @@ class SignProver:
         if len(unknown) > 1:
             return False
         if not unknown:
-            return {">": sign > 0, ">=": sign > 0, "<": sign < 0, "<=": sign < 0}[op]
+            ok = {">": sign > 0, ">=": sign > 0, "<": sign < 0, "<=": sign < 0}[op]
+            if ok:
+                self.steps.append(f"factors: every factor of {f} has a proved sign, the product's {sign:+d}")
+            return ok
         ok = self.holds(unknown[0], op if sign > 0 else _NEG[op], depth + 1)
         if ok:
             self.steps.append(f"factors: the sign of {f} is {'' if sign > 0 else 'minus '}that of {unknown[0]}")
@@ -289,8 +311,8 @@ def _end_image(F, end, low):
         end_value = F(end)
     if end_value.has(sp.zoo, sp.oo, -sp.oo, sp.nan):
         return (-sp.oo if low else sp.oo), True
-    if end_value.is_Rational:
-        return end_value, True
+    if end_value.is_Rational or not end_value.atoms(sp.Function):
+        return end_value, True  # exact: rationals, pi, radicals (the prover takes them)
     try:
         lo, hi = enclose(end_value.xreplace({a: sp.pi / 2 - sp.asin(a.args[0]) for a in end_value.atoms(sp.acos)}))
     except (ValueError, TypeError):
