@@ -17,37 +17,32 @@ frequency never exceeds the small-delay estimate: $FREQ$.
 \end{document}
 """
 
-CLAIMS = r"""[symbols]
+SYMBOLS = r"""[symbols]
 T = "positive"
 theta = "positive"
 Omega = { assume = "positive", latex = '\Omega' }
 r = "positive"
-
-[[claims]]
-id = "arcsin-bound"
-kind = "statement"
-at = { sentence = "the balance reads as before, and since", latex = 'ASIN' }
-quantifier = "forall"
-assume = ['r < 1']
-expected = "EXPECT"
-reason = "REASON"
-
-[[claims]]
-id = "freq-bound"
-kind = "statement"
-at = { sentence = "so the frequency never exceeds the small-delay estimate", latex = 'FREQ' }
-quantifier = "forall"
-assume = ['T\Omega\tan(\theta\Omega) = 1', '\theta\Omega < \frac{\pi}{2}']
-expected = "EXPECT"
-reason = "REASON"
 """
+
+#: (id, the words before the math, the assumptions)
+CLAIMS = [("arcsin-bound", "the balance reads as before, and since", "['r < 1']", "ASIN"),
+          ("freq-bound", "so the frequency never exceeds the small-delay estimate",
+           r"['T\Omega\tan(\theta\Omega) = 1', '\theta\Omega < \frac{\pi}{2}']", "FREQ")]
+
+
+def _claims_file(expect):
+    blocks = [SYMBOLS]
+    for cid, sentence, assume, latex in CLAIMS:
+        blocks.append(f"[[claims]]\nid = \"{cid}\"\nkind = \"statement\"\n"
+                      f"at = {{ sentence = \"{sentence}\", latex = '{latex}' }}\n"
+                      f"quantifier = \"forall\"\nassume = {assume}\nexpected = \"{expect}\"\n"
+                      "reason = \"an edit: x cot x < 1 and arcsin r > r sqrt(1 - r^2) on (0, 1)\"\n")
+    return "\n".join(blocks)
 
 
 def _check(capsys, tmp_path, asin, freq, expect):
-    fill = {"ASIN": asin, "FREQ": freq, "EXPECT": expect,
-            "REASON": "an edit: x cot x < 1 and arcsin r > r sqrt(1 - r^2) on (0, 1)"}
-    paper, claims = PAPER, CLAIMS
-    for k, v in fill.items():
+    paper, claims = PAPER, _claims_file(expect)
+    for k, v in {"ASIN": asin, "FREQ": freq}.items():
         paper, claims = paper.replace(k, v), claims.replace(k, v)
     (tmp_path / "p.tex").write_text(paper)
     (tmp_path / "p.claims.toml").write_text(claims)
