@@ -163,3 +163,19 @@ def test_the_image_of_an_interval_holds_every_value():
     assert (img.lo, img.hi) == (0, sp.oo)
     img = TS._image(sp.cos, TS.Interval(sp.S.Zero, sp.Rational(1), False, False), False)
     assert img.lo <= sp.cos(1) and img.hi == 1 and not img.hi_open
+
+
+def test_an_eliminated_equality_keeps_where_it_is_defined():
+    # T/y = 1 holds only where y != 0: T = y, and y = 0 is no point of the domain
+    y, S = sp.symbols("y S", real=True)
+    res = prove(sp.exp(S) * y > 0, [sp.Eq(S / y, 1), y >= 0, y < 1])
+    assert res.verdict == "VERIFIED", res.reason
+    res = prove(sp.exp(S) * y < 0, [sp.Eq(S / y, 1), y >= 0, y < 1])
+    assert res.verdict == "REFUTED"
+    assert sp.Rational(res.counterexample["y"]) != 0
+
+
+def test_a_cusp_inside_the_interval_is_no_point_of_a_monotone_argument():
+    # ((x - 1/2)^2)^(1/3) is not differentiable at 1/2, where the statement fails
+    res = prove(sp.atan(((x - sp.Rational(1, 2)) ** 2) ** sp.Rational(1, 3)) > 0, [x > 0, x < 1])
+    assert res.verdict == "REFUTED" and res.counterexample == {"x": "1/2"}

@@ -53,6 +53,8 @@ from .transcendental_sign import (
 
 #: rational points of the spot check, at most
 MAX_POINTS = 160
+#: algebraic leaves one statement may ask the prover for, at most (the rules branch)
+MAX_LEAVES = 80
 METHOD = "transcendental"
 
 
@@ -98,11 +100,11 @@ def prove_transcendental(statement, assumptions=(), *, prove, methods=None, time
         return None
     deadline = None if timeout is None else t0 + float(timeout)
     run = _Run(prove, methods, deadline)
-    hyps, eliminated = _eliminate(hyps, run.steps)
+    original_hyps, original_rels = list(hyps), rels
+    hyps, eliminated, solved = _eliminate(hyps, run.steps)
     rels = [r.xreplace(eliminated) for r in rels]
-    domain = [(r.xreplace(eliminated), op) for r0 in _relations_of(statement)
-              for r, op in domain_conditions(r0.lhs - r0.rhs)]
-    point = _counterexample(rels, hyps, eliminated)
+    domain = [(g.xreplace(eliminated), op) for r in original_rels for g, op in domain_conditions(r.lhs - r.rhs)]
+    point = _counterexample(original_rels, original_hyps, solved, rels + hyps, eliminated)
     proved, why = run.all_hold(rels, domain, hyps)
     return _result(original, run, proved, why, point, eliminated, time.perf_counter() - t0)
 
@@ -127,8 +129,14 @@ class _Run:
         self.steps: list[Reduction] = []
         self.leaves: list[dict] = []
         self.notes: list[str] = []
+        self.calls = 0
 
     def decide(self, relation, hyps) -> bool:
+        self.calls += 1
+        if self.calls > MAX_LEAVES:
+            if self.calls == MAX_LEAVES + 1:
+                self.notes.append(f"stopped after {MAX_LEAVES} algebraic leaves")
+            return False
         left = None if self.deadline is None else max(0.05, self.deadline - time.perf_counter())
         try:
             res = self.prove(relation, tuple(hyps), methods=self.methods, timeout=left)
@@ -182,27 +190,31 @@ def _as_relation(g, op):
 
 
 def _eliminate(hyps, steps):
-    """Step 1: the equalities linear in a symbol outside every function, solved and substituted."""
+    """Step 1: the equalities linear in a symbol outside every function, solved and substituted:
+    ``(assumptions left, {symbol: value}, the original equalities solved)``."""
     subs: dict = {}
+    pairs = [(h, h) for h in hyps]  # (as given, as substituted so far)
+    solved = []
     changed = True
     while changed:
         changed = False
-        for h in hyps:
-            if not isinstance(h, sp.Equality):
-                continue
-            got = _linear_solution(h)
+        for given, h in pairs:
+            got = _linear_solution(h) if isinstance(h, sp.Equality) else None
             if got is None:
                 continue
             v, value, a = got
             rep = {v: value}
-            hyps = [x.xreplace(rep) for x in hyps if x is not h]
-            hyps = [x for x in hyps if x is not sp.true]
+            # where the equality is defined, as an assumption (T/x = 1 holds only where x != 0)
+            kept = [(given, _as_relation(g, op)) for g, op in domain_conditions(h.lhs - h.rhs)]
+            pairs = [(g, x.xreplace(rep)) for g, x in pairs + kept if g is not given or x is not h]
+            pairs = [(g, x) for g, x in pairs if x is not sp.true]
             subs = {k: e.xreplace(rep) for k, e in subs.items()}
             subs[v] = value
+            solved.append(given)
             steps.append(Reduction("eliminate-linear", h, sp.Eq(v, value), (sp.Ne(a, 0),)))
             changed = True
             break
-    return hyps, subs
+    return [x for _g, x in pairs], subs, solved
 
 
 def _linear_solution(h):
@@ -276,6 +288,9 @@ def _interval(x, rels, bound) -> Interval | None:
         if got is None:
             continue
         side, c, is_open = got
+        if side == "ne":  # x != c at a closed end opens it
+            lo_open, hi_open = lo_open or c == lo, hi_open or c == hi
+            continue
         if side == "lo" and (less_equal(lo, c, strict=True) or (c == lo and is_open)):
             lo, lo_open = c, is_open
         if side == "hi" and (less_equal(c, hi, strict=True) or (c == hi and is_open)):
@@ -292,8 +307,9 @@ def _end(v, low):
 
 
 def _linear_bound(x, r):
-    """``("lo" | "hi", c, open)`` for ``x op c`` (any constant ``c``, pi included), else None."""
-    if type(r) not in RELATIONS or RELATIONS[type(r)] in ("==", "!="):
+    """``("lo" | "hi" | "ne", c, open)`` for ``x op c`` (any constant ``c``, pi included), else
+    None."""
+    if type(r) not in RELATIONS or RELATIONS[type(r)] == "==":
         return None
     e = sp.expand(r.lhs - r.rhs)
     a = e.diff(x)
@@ -304,6 +320,8 @@ def _linear_bound(x, r):
         return None
     c = -(e - a * x) / a
     op = RELATIONS[type(r)]
+    if op == "!=":
+        return "ne", c, True
     if s < 0:
         op = {"<": ">", "<=": ">=", ">": "<", ">=": "<="}[op]
     return ("hi" if op in ("<", "<=") else "lo"), c, op in ("<", ">")
@@ -321,23 +339,28 @@ def _truth(rel, point):
     return s in {"<": (-1,), "<=": (-1, 0), ">": (1,), ">=": (0, 1), "==": (0,), "!=": (-1, 1)}[RELATIONS[type(rel)]]
 
 
-def _counterexample(rels, hyps, eliminated):
-    """A rational point where every assumption is certified true and a relation certified false
-    (the eliminated symbols given by their formulas, which must be finite there), or None."""
-    names = sorted(set().union(*[r.free_symbols for r in rels + hyps]), key=lambda s: s.name)
+def _counterexample(rels, hyps, solved, reduced, eliminated):
+    """A rational point where every assumption ``hyps`` (as given) is certified true and a
+    relation ``rels`` certified false, or None.  The points range over the variables left in
+    ``reduced``; each eliminated symbol takes its value from its formula (finite there), so the
+    equalities ``solved`` hold wherever their domain conditions are certified."""
+    names = sorted(set().union(*[r.free_symbols for r in reduced]), key=lambda s: s.name)
     if not names:
         return None
     per = max(3, int(MAX_POINTS ** (1.0 / len(names))))
     grids = []
     for v in names:
-        own = [h for h in hyps if h.free_symbols == {v} and not transcendental_atoms(h)]
+        own = [h for h in reduced if h.free_symbols == {v} and not transcendental_atoms(h)]
         interval = _interval(v, own, Facts({}, frozenset()).of(v))
         grids.append(_grid(interval, per) if interval is not None else [])
+    checks = [_as_relation(g, op) for h in solved for g, op in domain_conditions(h.lhs - h.rhs)]
+    given = [h for h in hyps if not any(h is e for e in solved)] + checks
     for values in itertools.islice(itertools.product(*grids), MAX_POINTS):
         point = dict(zip(names, values))
-        if not all(constant_sign(e.xreplace(point)) for e in eliminated.values()):
+        full = {**point, **{k: e.xreplace(point) for k, e in eliminated.items()}}
+        if any(constant_sign(e) is None for k, e in full.items() if k in eliminated):
             continue
-        if all(_truth(h, point) is True for h in hyps) and any(_truth(r, point) is False for r in rels):
+        if all(_truth(h, full) is True for h in given) and any(_truth(r, full) is False for r in rels):
             return point
     return None
 

@@ -119,17 +119,20 @@ def less_equal(p, q, strict=False):
     return s is not None and (s > 0 or (s == 0 and not strict))
 
 
-def domain_conditions(e) -> list:
-    """``(g, op)`` pairs, ``g op 0`` where ``e`` is defined (``op`` may be ``!=``)."""
+def domain_conditions(e, smooth=False) -> list:
+    """``(g, op)`` pairs, ``g op 0`` where ``e`` is defined (``op`` may be ``!=``); ``smooth``:
+    where it is differentiable as well (radicands > 0, ``asin``/``acos`` arguments inside
+    ``(-1, 1)``)."""
     out = []
     for p in e.atoms(sp.Pow):
         b, k = p.args
         if k.is_Rational and not k.is_Integer:
-            out.append((b, ">" if k < 0 else ">="))
+            out.append((b, ">" if k < 0 or smooth else ">="))
         elif k.is_negative:
             out.append((b, "!="))
     for a in e.atoms(sp.asin, sp.acos):
-        out += [(1 - a.args[0], ">="), (a.args[0] + 1, ">=")]
+        op = ">" if smooth else ">="
+        out += [(1 - a.args[0], op), (a.args[0] + 1, op)]
     for a in e.atoms(sp.log):
         out.append((a.args[0], ">"))
     for a in e.atoms(sp.tan):
@@ -196,9 +199,10 @@ class SignProver:
             self.steps.append(f"{rule}: {rel} on {var} in {interval}")
         return ok
 
-    def defined(self, f, depth) -> bool:
-        """Every domain condition of ``f`` proved on the interval."""
-        return all(self.holds(g, op, depth + 1) for g, op in domain_conditions(f))
+    def defined(self, f, depth, smooth=False) -> bool:
+        """Every domain condition of ``f`` proved on the interval (``smooth``: those of its
+        derivative's existence too)."""
+        return all(self.holds(g, op, depth + 1) for g, op in domain_conditions(f, smooth))
 
     def _by_inverse(self, f, op) -> bool:
         atoms = transcendental_atoms(f)
@@ -253,12 +257,17 @@ class SignProver:
         return None
 
     def _by_monotonicity(self, f, op, depth) -> bool:
-        if f.has(sp.Abs, sp.Max, sp.Min) or not self.defined(f, depth):
+        """The mean value theorem on ``[a, x]`` for an end ``a``: ``f`` differentiable inside
+        (its smooth domain conditions proved there), continuous at each closed end (a finite
+        real value there)."""
+        I = self.interval
+        inner = self._child(I.interior())
+        closed = [e for e, is_closed in ((I.lo, not I.lo_open), (I.hi, not I.hi_open)) if is_closed]
+        if (f.has(sp.Abs, sp.Max, sp.Min) or any(constant_sign(f.xreplace({self.x: e})) is None for e in closed)
+                or not inner.defined(f, depth, smooth=True)):
             return False
         positive = op in (">", ">=")
         df = sp.diff(f, self.x)
-        inner = self._child(self.interval.interior())
-        I = self.interval
         for end, closed, rising in ((I.lo, not I.lo_open, positive), (I.hi, not I.hi_open, not positive)):
             if end in (sp.oo, -sp.oo):
                 continue
