@@ -94,6 +94,9 @@ def test_false_frequency_bounds_are_refuted_with_T_from_the_equation(statement):
     (sp.log(1 + x) < x, [x > 0]),
     (sp.asin(x) < sp.pi / 2, [x > -1, x < 1]),
     (sp.asin(x) > x * sp.sqrt(1 - x**2), [x > 0, x <= 1]),  # a closed end where asin is defined
+    (sp.sin(x) > 0, [x > 0, x < sp.pi]),  # halved at pi/2: inverse sin, then monotone
+    (sp.exp(x) >= 1 + x, []),  # halved at 0, the minimum
+    (sp.log(x) <= x - 1, [x > 0]),
 ])
 def test_true_statements_are_verified(statement, hyps):
     res = prove(statement, hyps)
@@ -105,6 +108,7 @@ def test_true_statements_are_verified(statement, hyps):
     (sp.tan(x) > x, [x > 0, x < 2]),  # past pi/2, where tan is negative
     (sp.tan(x) < 0, [x > sp.pi, x < 3 * sp.pi / 2]),  # a branch of tan beyond its principal one
     (sp.cos(x) > 0, [x > 0, x < 2]),
+    (sp.sin(x) > 0, [x > 0, x < 4]),
     (sp.exp(x) > 1, []),
 ])
 def test_false_statements_are_refuted_at_certified_points(statement, hyps):

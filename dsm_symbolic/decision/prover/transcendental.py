@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import itertools
 import time
+from types import SimpleNamespace
 
 import sympy as sp
 
@@ -434,4 +435,5 @@ def _result(original, run, proved, why, point, eliminated, seconds):
                           "seconds": round(seconds, 6)}},
         certificate={METHOD: {"leaves": run.leaves, "steps": run.notes}},
         counterexample=counterexample, steps=list(run.steps), reason=reason, seconds=seconds,
-        problem=None, variables=sorted({s.name for s in statement.free_symbols}))
+        problem=SimpleNamespace(original_statement=statement, original_assumptions=tuple(assumptions)),
+        variables=sorted({s.name for s in statement.free_symbols}))

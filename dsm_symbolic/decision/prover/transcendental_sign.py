@@ -30,6 +30,8 @@ FUNCTIONS = (sp.asin, sp.acos, sp.atan, sp.tan, sp.sin, sp.cos, sp.exp, sp.log)
 
 #: how deep the rules may nest (a factor of a derivative of a factor ...)
 MAX_DEPTH = 5
+#: how often an interval may be halved, nested
+MAX_SPLITS = 2
 
 _REL = {">": sp.StrictGreaterThan, ">=": sp.GreaterThan, "<": sp.StrictLessThan, "<=": sp.LessThan}
 _NEG = {">": "<", ">=": "<=", "<": ">", "<=": ">="}
@@ -144,13 +146,15 @@ class SignProver:
     """Proves ``f op 0`` on ``interval`` of ``x``; ``decide(relation, hypotheses)`` decides an
     algebraic leaf (True only for a VERIFIED).  ``steps`` records each rule that applied."""
 
-    def __init__(self, x, interval: Interval, decide, deadline=None, steps=None, memo=None):
+    def __init__(self, x, interval: Interval, decide, deadline=None, steps=None, memo=None, splits=0):
         self.x, self.interval, self.decide, self.deadline = x, interval, decide, deadline
         self.steps = [] if steps is None else steps
         self.memo = {} if memo is None else memo
+        self.splits = splits
 
-    def _child(self, interval):
-        return SignProver(self.x, interval, self.decide, self.deadline, self.steps, self.memo)
+    def _child(self, interval, splits=None):
+        return SignProver(self.x, interval, self.decide, self.deadline, self.steps, self.memo,
+                          self.splits if splits is None else splits)
 
     def holds(self, f, op, depth=0) -> bool:
         """Is ``f op 0`` proved on the interval?  On success the lines of its proof (those of
@@ -180,7 +184,27 @@ class SignProver:
         if not transcendental_atoms(f):
             return self._leaf(f, op, self.x, self.interval, "algebraic")
         return self._first((self._by_inverse, f, op), (self._by_factors, f, op, depth),
-                           (self._by_monotonicity, f, op, depth))
+                           (self._by_monotonicity, f, op, depth), (self._by_splitting, f, op, depth))
+
+    def _by_splitting(self, f, op, depth) -> bool:
+        """``I = (a, m] u [m, b)`` at the midpoint (0 on the whole line, an end +- 1 on a
+        half-line), each half proved on its own (at most :data:`MAX_SPLITS` times nested)."""
+        I = self.interval
+        if self.splits >= MAX_SPLITS:
+            return False
+        if I.lo == -sp.oo and I.hi == sp.oo:
+            m = sp.S.Zero
+        elif I.hi == sp.oo:
+            m = I.lo + 1
+        elif I.lo == -sp.oo:
+            m = I.hi - 1
+        else:
+            m = (I.lo + I.hi) / 2
+        halves = (Interval(I.lo, m, I.lo_open, False), Interval(m, I.hi, False, I.hi_open))
+        if all(self._child(h, self.splits + 1).holds(f, op, depth + 1) for h in halves):
+            self.steps.append(f"split: {f} {op} 0 on {halves[0]} and on {halves[1]}")
+            return True
+        return False
 
     def _first(self, *attempts) -> bool:
         """The first attempt ``(rule, *args)`` that proves its goal; the lines of those that
