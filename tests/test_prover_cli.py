@@ -65,7 +65,7 @@ def test_one_method_can_be_chosen(capsys):
 
 @pytest.mark.parametrize("argv, needle", [
     ([r"x <"], "without a right-hand side"),
-    ([r"\sin(x) < 1"], "sin"),
+    ([r"x > 2 \Rightarrow \sin(x) < 1"], "sin"),  # an implication: outside the transcendental method
     ([r"x + y + z < 1", "--method", "exact"], "x, y, z"),
     ([r"x + 1"], "not a relation"),
     ([r"x > 0", "--assume", r"\frac{1}{"], "--assume"),
@@ -79,3 +79,10 @@ def test_bad_input_exits_2_with_one_line_naming_the_problem(capsys, argv, needle
     assert lines[0].startswith("dsm prove: error:")
     assert needle in lines[0]
     assert "Traceback" not in err
+
+
+def test_a_transcendental_statement_is_decided_from_latex(capsys):
+    code, out, _ = _run(capsys, r"\arcsin r > r\sqrt{1 - r^2}", "--assume", "0 < r", "--assume", "r < 1")
+    assert code == 0 and out.startswith("VERIFIED") and "transcendental" in out
+    code, out, _ = _run(capsys, r"\arcsin r < r\sqrt{1 - r^2}", "--assume", "0 < r", "--assume", "r < 1")
+    assert code == 1 and out.startswith("REFUTED")
