@@ -183,3 +183,13 @@ def test_a_cusp_inside_the_interval_is_no_point_of_a_monotone_argument():
     # ((x - 1/2)^2)^(1/3) is not differentiable at 1/2, where the statement fails
     res = prove(sp.atan(((x - sp.Rational(1, 2)) ** 2) ** sp.Rational(1, 3)) > 0, [x > 0, x < 1])
     assert res.verdict == "REFUTED" and res.counterexample == {"x": "1/2"}
+
+
+def test_exists_gets_a_certified_witness_or_a_proof_that_none_is():
+    from dsm_symbolic.decision.prover.core import prove_exists
+
+    res = prove_exists(sp.tan(x) > 2 * x, [x > 0, x < sp.pi / 2])
+    assert res.verdict == "VERIFIED"
+    w = {x: sp.Rational(res.witness["x"])}
+    assert _holds_at(sp.tan(x) > 2 * x, w) and 0 < w[x] < mpmath.pi / 2
+    assert prove_exists(sp.tan(x) < x, [x > 0, x < sp.pi / 2]).verdict == "REFUTED"

@@ -66,9 +66,12 @@ def has_transcendental(statement, assumptions=()) -> bool:
 
 
 def _relations_of(b):
-    """The relations of a conjunction, or None for another connective."""
+    """The relations of a conjunction (``Not`` of a relation as its negation: proved where
+    defined, refuted where the relation is certified true), or None for another connective."""
     if type(b) in RELATIONS:
         return [b]
+    if isinstance(b, sp.Not) and type(b.args[0]) in RELATIONS:
+        return [b.args[0].negated]
     if isinstance(b, sp.And):
         out = []
         for a in b.args:
@@ -422,7 +425,7 @@ def _result(original, run, proved, why, point, eliminated, seconds):
                       "statement certified false in arb balls")
     elif proved:
         verdict = VERIFIED
-        reason = "; ".join(run.notes) + f"; {rule}; no certified counterexample at the sampled points"
+        reason = "; ".join(dict.fromkeys(run.notes)) + f"; {rule}; no certified counterexample at the sampled points"
     else:
         verdict = UNDECIDED
         tail = "; ".join(run.notes[-3:])
