@@ -97,6 +97,8 @@ def test_false_frequency_bounds_are_refuted_with_T_from_the_equation(statement):
     (sp.sin(x) > 0, [x > 0, x < sp.pi]),  # halved at pi/2: inverse sin, then monotone
     (sp.exp(x) >= 1 + x, []),  # halved at 0, the minimum
     (sp.log(x) <= x - 1, [x > 0]),
+    (sp.tan(x) > 0, [x > sp.pi, x < 3 * sp.pi / 2]),  # shifted by pi into the branch of atan
+    (sp.cos(x) < 0, [x > sp.pi / 2, x < 3 * sp.pi / 2]),
 ])
 def test_true_statements_are_verified(statement, hyps):
     res = prove(statement, hyps)
@@ -120,8 +122,8 @@ def test_false_statements_are_refuted_at_certified_points(statement, hyps):
 
 
 @pytest.mark.parametrize("statement, hyps, why", [
-    # true, but tan on (pi, 3 pi/2) is outside the branch (-pi/2, pi/2) of its inverse atan
-    (sp.tan(x) > 0, [x > sp.pi, x < 3 * sp.pi / 2], "not shown defined"),
+    # true, but sin(x) - x has the derivative cos(x) - 1, which is 0 at every 2 k pi
+    (sp.sin(x) < x, [x > 0], "no reduction proved sin(x) < x"),
     # asin(2 r) is undefined for r > 1/2: never VERIFIED, and no point refutes it
     (sp.asin(2 * x) > 0, [x > 0, x < 1], "1 - 2*x >= 0"),
     (sp.sin(x) < 1, [], "no reduction proved"),  # false at pi/2 alone: no rational point shows it

@@ -71,6 +71,16 @@ class Interval:
             out.append((sp.StrictLessThan if self.hi_open else sp.LessThan)(x, self.hi, evaluate=False))
         return out
 
+    def middle(self):
+        """A point inside: the midpoint, an end +- 1 on a half-line, 0 on the line."""
+        if self.lo == -sp.oo and self.hi == sp.oo:
+            return sp.S.Zero
+        if self.hi == sp.oo:
+            return self.lo + 1
+        if self.lo == -sp.oo:
+            return self.hi - 1
+        return (self.lo + self.hi) / 2
+
     def interior(self) -> "Interval":
         return Interval(self.lo, self.hi, True, True)
 
@@ -183,8 +193,35 @@ class SignProver:
             return s is not None and s in {">": (1,), ">=": (0, 1), "<": (-1,), "<=": (-1, 0)}[op]
         if not transcendental_atoms(f):
             return self._leaf(f, op, self.x, self.interval, "algebraic")
-        return self._first((self._by_inverse, f, op), (self._by_factors, f, op, depth),
-                           (self._by_monotonicity, f, op, depth), (self._by_splitting, f, op, depth))
+        if self._fails_inside(f, op):
+            return False
+        return self._first((self._by_inverse, f, op), (self._by_shift, f, op, depth),
+                           (self._by_factors, f, op, depth), (self._by_monotonicity, f, op, depth),
+                           (self._by_splitting, f, op, depth))
+
+    def _by_shift(self, f, op, depth) -> bool:
+        """``x = y + k pi`` for the integer ``k`` nearest the interval's midpoint over ``pi``,
+        where every function of ``f`` is a ``sin``, ``cos`` or ``tan`` of ``x`` (SymPy's
+        ``tan(y + pi) = tan(y)``, ``sin(y + pi) = -sin(y)``): the same goal on the shifted
+        interval, a bijection."""
+        I = self.interval
+        atoms = transcendental_atoms(f)
+        if (I.lo in (sp.oo, -sp.oo) or I.hi in (sp.oo, -sp.oo)
+                or any(not isinstance(a, (sp.sin, sp.cos, sp.tan)) or a.args[0] != self.x for a in atoms)):
+            return False
+        k = _nearest_multiple_of_pi((I.lo + I.hi) / 2)
+        if not k:
+            return False
+        y = sp.Dummy(f"y{len(self.memo)}", real=True)  # a name per shift, for the proof's lines
+        g = f.xreplace({self.x: y + k * sp.pi})
+        if any(a.args[0] != y for a in transcendental_atoms(g)):
+            return False
+        shifted = Interval(I.lo - k * sp.pi, I.hi - k * sp.pi, I.lo_open, I.hi_open)
+        child = SignProver(y, shifted, self.decide, self.deadline, self.steps, self.memo, self.splits)
+        if child.holds(g, op, depth + 1):
+            self.steps.append(f"shift: {self.x} = {y} + {k} pi, {f} = {g}, on {shifted}")
+            return True
+        return False
 
     def _by_splitting(self, f, op, depth) -> bool:
         """``I = (a, m] u [m, b)`` at the midpoint (0 on the whole line, an end +- 1 on a
@@ -192,19 +229,18 @@ class SignProver:
         I = self.interval
         if self.splits >= MAX_SPLITS:
             return False
-        if I.lo == -sp.oo and I.hi == sp.oo:
-            m = sp.S.Zero
-        elif I.hi == sp.oo:
-            m = I.lo + 1
-        elif I.lo == -sp.oo:
-            m = I.hi - 1
-        else:
-            m = (I.lo + I.hi) / 2
+        m = I.middle()
         halves = (Interval(I.lo, m, I.lo_open, False), Interval(m, I.hi, False, I.hi_open))
         if all(self._child(h, self.splits + 1).holds(f, op, depth + 1) for h in halves):
             self.steps.append(f"split: {f} {op} 0 on {halves[0]} and on {halves[1]}")
             return True
         return False
+
+    def _fails_inside(self, f, op) -> bool:
+        """Is ``f op 0`` certified false at a point inside the interval (its midpoint, an end
+        +- 1 on a half-line, 0 on the line)?  Then no rule is tried (a goal that is false)."""
+        s = constant_sign(f.xreplace({self.x: self.interval.middle()}))
+        return s is not None and s not in {">": (1,), ">=": (0, 1), "<": (-1,), "<=": (-1, 0)}[op]
 
     def _first(self, *attempts) -> bool:
         """The first attempt ``(rule, *args)`` that proves its goal; the lines of those that
@@ -308,6 +344,18 @@ class SignProver:
                                   f"{df} {dop} 0 on {I.interior()}")
                 return True
         return False
+
+
+def _nearest_multiple_of_pi(c):
+    """The integer nearest ``c/pi`` (0 where the enclosure does not tell)."""
+    from ..exact.intervals import enclose
+
+    try:
+        lo, hi = enclose(c / sp.pi, prec=64)
+    except (ValueError, TypeError):
+        return 0
+    k_lo, k_hi = round(lo), round(hi)
+    return int(k_lo) if k_lo == k_hi else 0
 
 
 def _base_power(m, s):
