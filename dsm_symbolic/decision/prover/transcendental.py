@@ -408,8 +408,8 @@ def _rational_near(e):
 def _result(original, run, proved, why, point, eliminated, seconds):
     statement, assumptions = original
     rule = ("every leaf an algebraic statement VERIFIED by the prover's own methods; the reductions "
-            "(elimination, change of variable, inverse function, factors, mean value theorem) are "
-            "not confirmed by a second method")
+            "(elimination, change of variable, inverse function, shift by k pi, factors, mean value "
+            "theorem, halving) are not confirmed by a second method")
     counterexample = None
     if point is not None:
         shown = ", ".join(f"{k}={v}" for k, v in point.items())
