@@ -9,7 +9,6 @@ the dispatch functions of :mod:`.loops`; tables are in :mod:`.tables`.
 
 from __future__ import annotations
 
-import re
 
 import sympy as sp
 
@@ -17,6 +16,7 @@ from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
 from . import readings
 from .locate import side
 from .monotone import monotone
+from .valuekind import printed_decimal, short_decimal, value
 from .compiled import (Compiled, brief, declared_symbol, explain, no_undefined, squared_sides,
                        undecided_on_no_closed_form)
 from .schema import ClaimsFileError, show
@@ -250,7 +250,7 @@ def _approx_step(N, e, digits, where):
             "check it at values with a value claim (values = {...})"))
     verdict, cert = rounds_to(e, digits)
     return Outcome(verdict, "arb enclosure vs printed digits", sp.Rational(Fraction(str(digits))), e,
-                   certificate=cert, why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
+                   certificate=cert, why=f"exact value {short_decimal(cert['enclosure'][0])}, printed {digits}")
 
 
 def statement(c, ctx, loc, where, assume):
@@ -530,68 +530,6 @@ def limit(c, ctx, loc, where, assume):
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"limit as {var} -> {to}: {loc.latex[:100]}")
-
-
-_DECIMAL = re.compile(r"(?<![\w.])[-+]?\d+(?:\.\d+)?(?![\w.])")
-
-
-def _dec(text):
-    """A rational enclosure end (``p/q``) as a short decimal for a message."""
-    from fractions import Fraction
-
-    return f"{float(Fraction(text)):.10g}"
-
-
-def printed_decimal(text, value, where, last=True):
-    """The printed digits of the number ``value`` in ``text`` (trailing zeros matter)."""
-    from fractions import Fraction
-
-    from ..latex.printed import printed_numbers
-
-    nums = [n for n in printed_numbers(text) if Fraction(n) == Fraction(int(value.p), int(value.q))]
-    if not nums:
-        raise ClaimsFileError(f"{where}: the printed number {value} is not a printed number in the LaTeX "
-                              "(write a decimal such as 57.7, 6.31\\cdot10^{-4} or \\num{6.31e-4})")
-    return nums[-1] if last else nums[0]
-
-
-def value(c, ctx, loc, where, assume):
-    from ...decision.exact.decide import rounds_to
-    from ..modelfile.grammar import exact_number
-
-    N = ctx.notation
-    printed = side(loc, c, where)
-    if not (isinstance(printed, sp.Rational) or (printed.is_number and printed.is_Rational)):
-        raise ClaimsFileError(f"{where}: the printed side {show(printed)} is not a number")
-    digits = printed_decimal(loc.latex, printed, where, last=c.get("side", "rhs") != "lhs")
-    if "exact" in c:
-        exact = no_undefined(N.expr(c["exact"], f"{where}.exact"), where, N.functions)
-    else:  # a printed chain "k = 0.5 m = 2.5": the number is the value of the part before it
-        parts = loc.chains[0].parts
-        if c.get("side", "rhs") != "rhs" or len(parts) < 2:
-            raise ClaimsFileError(f"{where}: without exact, the number must end a chain (x = ... = 1.5)")
-        exact = no_undefined(parts[-2], where, N.functions)
-    vals = {}
-    for name, v in (c.get("values") or {}).items():
-        vals[declared_symbol(ctx, name, f"{where}.values")] = exact_number(v, f"{where}.values.{name}")
-    from .quantities import compile_derive
-
-    # derived quantities at the values: the loop at numbers, an HB frequency without a closed
-    # form in the parameters then a positive root in radicals or an exact algebraic number
-    local = compile_derive(c, ctx, where)
-
-    def decide(ctx):
-        e = N.expand(local(N.expand(exact, where), point=vals or None), where).xreplace(vals)
-        e = N.expand(e, where).xreplace(vals)
-        if e.free_symbols:
-            raise ClaimsFileError(f"{where}: the exact value still holds "
-                                  f"{', '.join(sorted(s.name for s in e.free_symbols))} (give values)")
-        verdict, cert = rounds_to(e, digits)
-        return Outcome(verdict, "arb enclosure vs printed digits", printed, e, certificate=cert,
-                       why=f"exact value {_dec(cert['enclosure'][0])}, printed {digits}")
-
-    return Compiled(undecided_on_no_closed_form(decide),
-                    f"printed {digits} = {c.get('exact', sp.sstr(exact))[:80]}")
 
 
 ALGEBRA = {"identity": identity, "chain": chain, "statement": statement, "extremum": extremum,

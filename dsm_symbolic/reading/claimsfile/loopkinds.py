@@ -264,6 +264,37 @@ def _delay_read(ctx, pm, g, printed_c, where):
                        f"{name}(i w) is not the part of e^(-i w {pm.delay}) that {name} lacks")
 
 
+def _balances_at(out, pm, w, wp, k, A, point, note):
+    """None when every balance condition of model ``pm`` holds at the printed frequency ``wp``
+    (``out.method`` then names how), else the outcome that says which fails."""
+    from ...decision.exact.decide import holds
+
+    for cond in L.balance_conditions(pm, w):
+        cond = cond.xreplace(point)
+        if cond is sp.true:
+            continue
+        if cond is sp.false:
+            return Outcome(REFUTED, "exact", wp * k, out.derived, A, why=(
+                f"at the printed frequency the HB equation has no positive amplitude{note}"),
+                counterexample={x.name: str(v) for x, v in point.items()} or None)
+        lhs = cond.lhs.subs(w, wp)
+        try:
+            bal = holds(cond.func(sp.cancel(lhs) if not lhs.has(sp.Pow) else lhs, 0), A)
+            if bal.verdict is UNDECIDED and lhs.has(sp.Pow):
+                # the same sign, factored (an identity): radicals in a product the prover
+                # splits, where the expanded form leaves boxes open near the origin
+                bal = holds(cond.func(sp.factor(lhs), 0), A)
+        except ProverError as exc:  # cos(w theta) of a delay: no polynomial statement
+            bal = Outcome(UNDECIDED, "prover", why=f"the balance condition {sp.sstr(cond)[:60]} at "
+                          f"the printed frequency is beyond the prover ({str(exc).splitlines()[0]})")
+        if bal.verdict is not VERIFIED:
+            bal.why = ("at the printed frequency the HB equation has no positive amplitude "
+                       "(the opposite sign convention?): " + (bal.why or ""))
+            return bal
+        out.method += "; positive amplitude: " + bal.method
+    return None
+
+
 def _example_point_of_number(ctx, wp, E, w):
     """``(point, note)``: ``({}, "")`` unless the printed frequency ``wp`` is a number and the
     frequency equation ``E`` holds parameters; then the paper's example values of those
@@ -338,29 +369,9 @@ def hb_frequency(c, ctx, loc, where, assume):
             return pos
         # a zero of the frequency equation is an HB frequency only if the real part balances
         # with a positive amplitude
-        for cond in L.balance_conditions(pm, w):
-            cond = cond.xreplace(point)
-            if cond is sp.true:
-                continue
-            if cond is sp.false:
-                return Outcome(REFUTED, "exact", wp * k, out.derived, A, why=(
-                    f"at the printed frequency the HB equation has no positive amplitude{note}"),
-                    counterexample={x.name: str(v) for x, v in point.items()} or None)
-            lhs = cond.lhs.subs(w, wp)
-            try:
-                bal = holds(cond.func(sp.cancel(lhs) if not lhs.has(sp.Pow) else lhs, 0), A)
-                if bal.verdict is UNDECIDED and lhs.has(sp.Pow):
-                    # the same sign, factored (an identity): radicals in a product the prover
-                    # splits, where the expanded form leaves boxes open near the origin
-                    bal = holds(cond.func(sp.factor(lhs), 0), A)
-            except ProverError as exc:  # cos(w theta) of a delay: no polynomial statement
-                bal = Outcome(UNDECIDED, "prover", why=f"the balance condition {sp.sstr(cond)[:60]} at "
-                              f"the printed frequency is beyond the prover ({str(exc).splitlines()[0]})")
-            if bal.verdict is not VERIFIED:
-                bal.why = ("at the printed frequency the HB equation has no positive amplitude "
-                           "(the opposite sign convention?): " + (bal.why or ""))
-                return bal
-            out.method += "; positive amplitude: " + bal.method
+        failed = _balances_at(out, pm, w, wp, k, A, point, note)
+        if failed is not None:
+            return failed
         if c.get("only") and point:
             # at the example values: the positive zeros of the numeric equation, counted exactly
             return _only_root(out, num, w, A)
@@ -497,8 +508,6 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
     point where they differ with ``q_d`` admissible, ``w`` is an HB frequency of the loop with
     ``q = q_d`` that the printed equation misses (REFUTED, the point is the counterexample).
     """
-    from ...decision.exact.decide import equal
-
     N = ctx.notation
     wsym = N.symbols.get(c["variable"])
     if wsym is None:

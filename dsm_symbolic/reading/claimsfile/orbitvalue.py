@@ -30,7 +30,7 @@ MARGIN = 10
 
 def orbit_value(c, ctx, loc, where, assume):
     """The printed number against the model's periodic orbit at ``values``."""
-    from .kinds import printed_decimal
+    from .valuekind import printed_decimal
     from .tables import enclosure_verdict, orbit_enclosure
 
     printed = side(loc, c, where)

@@ -395,6 +395,23 @@ def example_point(ctx, symbols):
     return point, missing
 
 
+def example_values(ctx, c, given=None):
+    """``({symbol: value}, note)``: the ``example`` of every declared symbol that nothing defines
+    (no definition, ``define``, the claim ``c``'s own ``derive``), the values ``given`` (the
+    claim's ``values``) in their place, and the reason's note naming the examples taken."""
+    import sympy as sp
+
+    N = ctx.notation
+    given = dict(given or {})
+    own = set(c.get("derive") or {})
+    free = {x for k, x in N.symbols.items() if k not in own and x not in N.definitions and x not in N.derived
+            and x not in N.lazy and x not in N.implicit and x not in given}
+    point, _missing = example_point(ctx, free)
+    note = ("" if not point else " at the paper's example values "
+            + ", ".join(f"{x.name} = {sp.sstr(v)}" for x, v in point.items()))
+    return {**point, **given}, note
+
+
 def at_examples(out, ctx, p, d):
     r"""A REFUTED identity whose printed side is a number (``\omega_p^2 = 820 + 60\sqrt{359}``)
     against a derived side in parameters: a number is a value at some parameters, not an

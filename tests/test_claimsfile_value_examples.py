@@ -1,0 +1,70 @@
+r"""A ``value`` claim without ``values`` is the printed number at the paper's example values (the
+``example`` of each declared symbol): it was an error, "the exact value still holds ... (give
+values)", shown as a verdict of method "error"."""
+
+import pytest
+
+from _claimsfile import run_paper
+
+HEAD = r"""
+[symbols]
+K = { assume = "positive", example = "2" }
+T_1 = { assume = "positive", latex = 'T_1', example = "1" }
+T_2 = { assume = "positive", latex = 'T_2'%s }
+M = { assume = "positive", example = "1" }
+omega_h = { assume = "positive", latex = '\omega_h' }
+a_h = { assume = "positive", latex = 'a_h' }
+
+[models.m]
+loop = { transfer_function = '\frac{K}{s(T_1 s + 1)(T_2 s + 1)}' }
+nonlinearity = { kind = "relay", amplitude = "M" }
+"""
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+The example oscillates at $\omega_h = %s$ with the amplitude $a_h = %s$.
+\end{document}
+"""
+
+CLAIMS = """
+[[claims]]
+id = "w"
+kind = "value"
+at = { after = "oscillates at", math = '\\omega_h = %s' }
+exact = '\\omega_h'
+derive = { omega_h = { model = "m", quantity = "hb_frequency" } }
+
+[[claims]]
+id = "a"
+kind = "value"
+at = { after = "amplitude", math = 'a_h = %s' }
+exact = 'a_h'
+derive = { a_h = { model = "m", quantity = "hb_amplitude" } }
+"""
+
+# T_2 = 1/10: omega = sqrt(10) = 3.162..., a = 8/(11 pi) = 0.23149...
+
+
+@pytest.mark.parametrize("w, a, verdicts", [
+    ("3.162", "0.2315", ("VERIFIED", "VERIFIED")),
+    ("3.16", "0.232", ("VERIFIED", "REFUTED")),       # 0.23149 is not 0.232
+    ("3.17", "0.2415", ("REFUTED", "REFUTED")),
+])
+def test_a_value_is_at_the_example_values(tmp_path, w, a, verdicts):
+    got = run_paper(tmp_path, PAPER % (w, a), HEAD % ', example = "1/10"', CLAIMS % (w, a))
+    assert (got["w"].verdict.value, got["a"].verdict.value) == verdicts, (got["w"].outcome.why, got["a"].outcome.why)
+    assert "example values" in got["w"].outcome.why
+
+
+def test_explicit_values_override_the_examples(tmp_path):
+    claims = (CLAIMS % ("2", "0.2")).replace('exact = \'\\omega_h\'', 'exact = \'\\omega_h\'\nvalues = { T_2 = "1/4" }')
+    got = run_paper(tmp_path, PAPER % ("2", "0.2"), HEAD % ', example = "1/10"', claims)
+    assert got["w"].verdict.value == "VERIFIED", got["w"].outcome.why   # 1/sqrt(T_1 T_2) = 2
+
+
+def test_a_parameter_without_an_example_leaves_it_undecided(tmp_path):
+    got = run_paper(tmp_path, PAPER % ("3.162", "0.2315"), HEAD % "", CLAIMS % ("3.162", "0.2315"))
+    for cid in ("w", "a"):
+        assert got[cid].verdict.value == "UNDECIDED", got[cid].outcome.why
+        assert got[cid].outcome.method != "error"
