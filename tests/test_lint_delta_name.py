@@ -61,3 +61,22 @@ def test_an_increment_paper_keeps_delta_x_named(tmp_path):
 def test_a_name_given_zero_or_one_may_still_be_a_matrix(tmp_path):
     rep = lint_text(tmp_path, r"Let $P = 0$ and $Q = 1$, so that $P Q + A = A + Q P$.")
     assert not any(s.verdict == VERIFIED for s in rep.steps if "A" in s.latex), show(rep)
+
+
+_CHAR = r"""The characteristic polynomial is
+\begin{equation}
+  \Delta(s) = (s + 1)(s^2 + s + 2) = %s .
+\end{equation}
+At the point $s = 1$ we get $\Delta(1) = %s$.
+"""
+
+
+def test_a_function_the_paper_defines_as_delta_is_a_name_not_an_operator(tmp_path):
+    rep = lint_text(tmp_path, _CHAR % ("s^3 + 2s^2 + 3s + 2", "8"))
+    got = {s.latex.strip(): s.verdict for s in rep.steps}
+    assert got["(s + 1)(s^2 + s + 2) = s^3 + 2s^2 + 3s + 2"] == VERIFIED, show(rep)
+    assert got[r"\Delta(1) = 8"] == VERIFIED, show(rep)
+    rep = lint_text(tmp_path, _CHAR % ("s^3 + 2s^2 + 3s + 3", "9"))
+    got = {s.latex.strip(): s.verdict for s in rep.steps}
+    assert got["(s + 1)(s^2 + s + 2) = s^3 + 2s^2 + 3s + 3"] == REFUTED, show(rep)
+    assert got[r"\Delta(1) = 9"] != VERIFIED, show(rep)

@@ -319,7 +319,9 @@ def read_paper(path) -> Paper:
     texts = [t[3] for t in raw]
     paper.function_names = F.names(texts)
     paper.imag = F.imaginary_unit(texts)
-    paper.delta_quantity = N.delta_is_a_quantity(texts)
+    # \Delta is a name where the paper uses it alone, or defines a function of it (\Delta(s) = ...:
+    # a characteristic polynomial), never then a difference operator
+    paper.delta_quantity = N.delta_is_a_quantity(texts) or "Delta" in paper.function_names
     notation = _notation(paper.function_names)
     where = _Where(clean)
     macros = M.Timeline(clean)  # \renewcommand holds from where it stands, in its group
