@@ -17,6 +17,7 @@ from .lawkinds import LAW_KINDS
 from .orbitvalue import ORBIT_KINDS
 from .statekinds import STATE_KINDS
 from .responsekinds import RESPONSE_KINDS, frequency_scale
+from .tfkind import transfer_function
 from .schema import ClaimsFileError, show
 
 
@@ -26,59 +27,6 @@ def _model(ctx, c, where):
 
 def _printed(ctx, loc, c, where):
     return no_undefined(side(loc, c, where), where, ctx.notation.functions)
-
-
-def transfer_function(c, ctx, loc, where, assume):
-    from ...decision.exact.decide import equal
-
-    N = ctx.notation
-    printed = _printed(ctx, loc, c, where)
-    inp, out = c.get("input", "switch"), c.get("output", "sigma")
-    if inp not in L.INPUTS or out not in L.OUTPUTS:
-        raise ClaimsFileError(f"{where}: input must be one of {', '.join(L.INPUTS)} and output one of "
-                              f"{', '.join(L.OUTPUTS)}, got {show(inp)}, {show(out)}")
-    pm = _model(ctx, c, where)
-    L.check_output(pm, out, f"{where}.output")
-    head = loc.chains[0].parts[0]
-    if printed.has(sp.I) or (head is not printed and head.has(sp.I)):
-        # G(i w) = ...: a frequency response, not a function of s
-        raise ClaimsFileError(f"{where}: the display {show(loc.latex[:60])} is at s = i omega, not a "
-                              "transfer function of s; use kind frequency_response")
-
-    def derived():  # the whole loop: its input delay's e^{-theta s} included
-        return L.loop_transfer_function(pm, inp, out)
-
-    def decide(ctx):
-        p, d = N.expand(printed, where), N.expand(derived(), where)
-        p, unread = _in_laplace_variable(p, d, head)
-        if unread:
-            return Outcome(UNDECIDED, "not decided", p, d, tuple(assume(ctx)), why=unread)
-        return explain(equal(p, d, assume(ctx),
-                             why=f"the transfer function of model {pm.name} from the switching element "
-                                 f"({inp} form) to {out}"), f"not the {inp}-form transfer function of {pm.name}")
-
-    return Compiled(decide, f"transfer function of {pm.name} ({inp} -> {out})", derived)
-
-
-def _in_laplace_variable(p, d, head):
-    """``(printed, why not decided)``: the printed function in the model's ``s``.  A paper that
-    writes the Laplace variable as another letter prints it as the function's argument (``W(p) =
-    ...``, ``W(\\lambda) = ...``, where ``s`` may be its sliding variable): that letter is ``s``.
-    A printed side with no ``s`` and no such argument is not decided (read with ``p`` an
-    independent parameter, it would be refuted for the notation alone)."""
-    from sympy.core.function import AppliedUndef
-
-    s = next((x for x in d.free_symbols if x.name == "s"), None)
-    if s is None or not isinstance(p, sp.Expr):
-        return p, ""
-    arg = head.args[0] if isinstance(head, AppliedUndef) and len(head.args) == 1 else None
-    if isinstance(arg, sp.Symbol) and arg.name != "s":
-        return p.xreplace({arg: s}), ""
-    if not any(x.name == "s" for x in p.free_symbols):
-        return p, ("the printed function holds no s, the model's Laplace variable: where the paper "
-                   "writes it as another letter, locate the whole equation W(p) = ... (its argument "
-                   "is then read as s)")
-    return p, ""
 
 
 def describing_function(c, ctx, loc, where, assume):

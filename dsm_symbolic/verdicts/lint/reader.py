@@ -370,9 +370,7 @@ def read_paper(path) -> Paper:
         paper.items.append(item)
         if chain is not None:
             _note_function(paper, chain)
-            after = doc.clean[off + len(text):off + len(text) + 60].lstrip("$")
-            # ("$c_2 > 0$ is sufficient for ...": a condition weighed, not a fact of the paper)
-            facts = _sign_facts(chain) if kind == "inline" and not _WEIGHED.match(after) else []
+            facts = _sign_facts(chain) if kind == "inline" and not _weighed(doc.clean, off + len(text)) else []
             paper.facts.extend(facts)
             item.fact = bool(facts)
     paper.facts.extend(_named_facts(paper, clean, doc, notation))
@@ -385,6 +383,11 @@ def read_paper(path) -> Paper:
 _ORDER = frozenset({"<", ">", "\\le", "\\ge", "\\leq", "\\geq"})
 #: prose right after a sign condition that weighs it rather than states it ("is sufficient",
 #: "would", "suffices", "is necessary", "guarantees"): the condition is no fact of the paper
+def _weighed(clean, end):
+    """Does the prose after inline math ending at ``end`` weigh it (``$c_2 > 0$ is sufficient``)?"""
+    return bool(_WEIGHED.match(clean[end:end + 60].lstrip("$")))
+
+
 _WEIGHED = re.compile(r"\s*(?:(?:is|are|would\s+be|alone\s+is)\s+)?(?:(?:also|not|then)\s+)?"
                       r"(?:sufficient|necessary|enough|suffices?|guarantees?|ensures?|implies|would|"
                       r"could|may|might)\b", re.I)
