@@ -13,7 +13,12 @@ Soundness rules:
   block a VERIFIED: the independent decision procedures not yet run (Z3, then cvc5) are run
   until two methods verify (:func:`_confirm`); VERIFIED then needs those two and no method
   that refutes, and ``method`` names the one that was inconclusive.  Methods the caller names
-  (``methods``, or ``dsm check --prover-methods``) must all verify, as before.
+  (``methods``, or ``dsm check --prover-methods``) must all verify, as before;
+* with the default methods beyond two variables, Z3 and cvc5 run first and QEPCAD B after them
+  (:func:`_run_methods`), and QEPCAD B only where its answer can change the verdict: its full
+  limit where one of them verified and the other was inconclusive, a short budget where they
+  decided (a quick disagreement still makes the verdict UNDECIDED), not at all where they
+  disagree or were both inconclusive.
 """
 
 from __future__ import annotations
@@ -163,9 +168,7 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
     if methods is None:
         methods = _chosen_methods(problem)
     deadline = None if timeout is None else t0 + float(timeout)
-    results: dict[str, MethodResult] = {}
-    for m in methods:
-        results[m] = METHODS[m](problem, max_depth=max_depth, deadline=deadline)
+    results = _run_methods(problem, methods, chosen, max_depth, deadline)
     full_points = _recheck_counterexamples(problem, results)
     confirmed = chosen and _confirm(problem, results, deadline)
     if confirmed:
@@ -183,6 +186,50 @@ def prove(statement, assumptions=(), *, methods=None, max_depth=None,
         problem=problem,
         variables=[v.name for v in problem.variables],
     )
+
+
+#: seconds QEPCAD B is given, by default, where Z3 and cvc5 have decided a statement: a third
+#: opinion where it comes quickly (most of its runs take milliseconds), so that a disagreement
+#: still shows; a slower run is stopped, inconclusive, and does not block the two
+AGREED_QEPCAD_SECONDS = 2.0
+
+
+def _qepcad_role(got) -> str:
+    """What QEPCAD B can still change, given Z3's and cvc5's results ``got``: ``"decide"`` (one
+    verified, the other was inconclusive: QEPCAD B verifying makes two), ``"check"`` (both
+    verified, or one refuted with an exact counterexample and the other did not verify: it can
+    only disagree, so it gets :data:`AGREED_QEPCAD_SECONDS`), or ``"none"``: they disagree
+    (UNDECIDED whatever it says) or neither decided (a VERIFIED needs two methods, a REFUTED a
+    point, which QEPCAD B does not give)."""
+    v = sorted(str(got[m].verdict) for m in PIP_QE_METHODS)
+    if v == sorted([str(VERIFIED), str(UNDECIDED)]):
+        return "decide"
+    if str(VERIFIED) in v and str(REFUTED) in v:
+        return "none"
+    if v == [str(VERIFIED)] * 2 or str(REFUTED) in v:
+        return "check"
+    return "none"
+
+
+def _run_methods(problem, methods, chosen, max_depth, deadline) -> dict:
+    """Each method's result on ``problem``, keyed in the order of ``methods``.
+
+    With the default methods (``chosen``), Z3 and cvc5 run before QEPCAD B, which is run only
+    where its answer can change the verdict, and for as long as :func:`_qepcad_role` says;
+    every method named by a caller runs to its full time limit."""
+    if not chosen or "qepcad" not in methods or any(m not in methods for m in PIP_QE_METHODS):
+        return {m: METHODS[m](problem, max_depth=max_depth, deadline=deadline) for m in methods}
+    got = {m: METHODS[m](problem, max_depth=max_depth, deadline=deadline) for m in methods if m != "qepcad"}
+    role = _qepcad_role(got)
+    if role == "check":
+        end = time.perf_counter() + AGREED_QEPCAD_SECONDS
+        q = METHODS["qepcad"](problem, max_depth=max_depth, deadline=end if deadline is None else min(deadline, end))
+        if q.verdict == UNDECIDED:
+            q.reason = f"given {AGREED_QEPCAD_SECONDS:g} s once z3 and cvc5 had decided: " + q.reason
+        got["qepcad"] = q
+    elif role == "decide":
+        got["qepcad"] = METHODS["qepcad"](problem, max_depth=max_depth, deadline=deadline)
+    return {m: got[m] for m in methods if m in got}
 
 
 def _checked_methods(methods) -> tuple:
