@@ -163,6 +163,16 @@ class Cvc5Session:
         return self.leaf(f[1])
 
     # -- the session ------------------------------------------------------------------------
+    @staticmethod
+    def warm_up():
+        """cvc5's start-up on a one-line query, in this process (as ``Z3Session.warm_up``)."""
+        cvc5 = load_cvc5()
+        s = cvc5.Solver()
+        s.setLogic("QF_NRA")
+        x = s.mkConst(s.getRealSort(), "dsm_warm_up")
+        s.assertFormula(s.mkTerm(cvc5.Kind.GT, s.mkTerm(cvc5.Kind.MULT, x, x), s.mkReal(2)))
+        s.checkSat()
+
     def check(self) -> str:
         r = self.solver.checkSat()
         self._result = r

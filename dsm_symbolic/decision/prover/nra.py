@@ -18,6 +18,7 @@ own, so the two methods stay independent where it matters: in the solver.
 from __future__ import annotations
 
 import math
+import os
 import time
 from fractions import Fraction
 
@@ -92,6 +93,20 @@ def _rational_model(session, pf, deadline):
 HARD_FACTOR, HARD_MARGIN, DEFAULT_HARD = 2.0, 5.0, 120.0
 
 
+_WARM: set = set()  # (process id, session class) whose solver has started in that process
+
+
+def _warm(open_session) -> None:
+    """The solver's start-up (``open_session.warm_up``) paid once per process, before the first
+    child of :func:`check` is forked: each child would otherwise start the solver afresh."""
+    key = (os.getpid(), open_session)
+    if key not in _WARM:
+        _WARM.add(key)
+        warm = getattr(open_session, "warm_up", None)
+        if warm is not None:
+            warm()
+
+
 def check(open_session, pf, formula, timeout=None, rational=False):
     """``("sat", model)``, ``("unsat", None)`` or ``("unknown", reason)`` for ``formula`` (a
     polyform formula) together with the graphs and enclosures of ``pf``.
@@ -105,6 +120,7 @@ def check(open_session, pf, formula, timeout=None, rational=False):
     from .isolated import HardLimit, call
 
     limit = DEFAULT_HARD if timeout is None else HARD_FACTOR * timeout + HARD_MARGIN
+    _warm(open_session)
     try:
         return call(lambda: _check(open_session, pf, formula, timeout, rational), limit)
     except HardLimit as exc:

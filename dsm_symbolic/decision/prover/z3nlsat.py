@@ -98,6 +98,17 @@ class Z3Session:
         self.solver.add(self.enc.formula(formula))
         self._model = None
 
+    @staticmethod
+    def warm_up():
+        """Z3's start-up (its main context, the tactics' tables) on a one-line query, in this
+        process, so that the children of :func:`~dsm_symbolic.decision.prover.nra.check` inherit it
+        instead of each paying it again (a third to a half of a small query's time)."""
+        z3 = load_z3()
+        x = z3.Real("dsm_warm_up")
+        solver = z3.Then("simplify", "qfnra-nlsat").solver()
+        solver.add(x * x > 2)
+        solver.check()
+
     def check(self) -> str:
         r = self.solver.check()
         self._model = self.solver.model() if r == self.z3.sat else None
