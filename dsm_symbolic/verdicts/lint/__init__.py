@@ -113,7 +113,7 @@ def lint_file(path) -> LintReport:
         for s in f.free_symbols:
             by_name.setdefault(s, []).append(f)
     where = {"paragraph": None, "section": None, "facts": by_name, "functions": {}, "stated": {},
-             "premises": {}}
+             "premises": {}, "proved": {}}
     signs = J.signed_names(None, {"all_facts": by_name})
     seen: set = set()        # names that already had an equation (for the roles)
     for item in paper.items:
@@ -311,7 +311,7 @@ def _item_steps(item, paper, defs, results, made, where):
     ctx = {"functions": paper.functions, "applied": applied, "blocked": blocked, "facts": facts,
            "point_facts": [_subs(f, defs) for f in facts], "paragraph": item.paragraph,
            "results": results, "item": item, "real": paper.real, "scalars": RS.scalars(where["stated"], paper.real), "vectors": paper.vectors,
-           "defs": defs, "stated": RS.in_force(where["stated"], defs), "all_facts": where["facts"], "imag": paper.imag,
+           "defs": defs, "stated": RS.in_force(where["stated"], defs), "all_facts": where["facts"], "imag": paper.imag, "proved": where["proved"],
            "restating": redef is not None and item.restating and redef[1][0] == funcs[redef[0]][0]}  # (same argument)
     for k in range(first, len(ch.relations)):
         rel = ch.relations[k]

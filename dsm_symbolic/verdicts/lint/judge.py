@@ -233,17 +233,27 @@ def _zero(e):
     return ratfunc.cancel(e.xreplace({sp.pi: sp.Dummy("pi")})) == 0
 
 
-def _prove(statement, facts):
-    """The prover's verdict on ``statement`` over the reals and under ``facts``."""
+def _prove(statement, facts, ctx):
+    """The prover's verdict on ``statement`` over the reals and under ``facts``: ``(verdict,
+    method, counterexample)``.  Within one lint run a statement under the same facts goes to
+    the prover once (``ctx["proved"]``, made afresh by each run): two steps of a paper often
+    reduce to the same relation."""
     from ...errors import DsmError
     from ...decision.prover.core import prove
 
     exprs, _ = _real([statement, *facts])
+    memo = ctx.get("proved")
+    key = (exprs[0], tuple(exprs[1:]))
+    if memo is not None and key in memo:
+        return memo[key]
     try:
         res = prove(exprs[0], tuple(exprs[1:]), timeout=PROVER_TIMEOUT)
+        got = str(res.verdict), res.method, res.counterexample
     except (DsmError, ValueError, TypeError, NotImplementedError, RecursionError) as exc:
-        return "ERROR", str(exc).splitlines()[0] if str(exc) else type(exc).__name__, None
-    return str(res.verdict), res.method, res.counterexample
+        got = "ERROR", str(exc).splitlines()[0] if str(exc) else type(exc).__name__, None
+    if memo is not None:
+        memo[key] = got
+    return got
 
 
 def _point(a, b, facts):
@@ -328,7 +338,7 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
                   f"whether {', '.join(unreal)} {'is' if len(unreal) == 1 else 'are'} real, which "
                   "the paper does not state")
     if len(syms) <= 2:
-        v, method, _ = _prove(sp.Eq(ra, rb), [])
+        v, method, _ = _prove(sp.Eq(ra, rb), [], ctx)
         if v == VERIFIED:
             return Verdict(VERIFIED, "equal for all real values where defined", f"prover: {method}")
     why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
@@ -419,7 +429,7 @@ def _numbers(a, b, la, lb, soft):
             if r != REFUTED:
                 return nc(f"cannot decide whether {sp.sstr(other)} rounds to {printed.strip()}")
     if not _differs(d):
-        v, method, _ = _prove(sp.Eq(a, b), [])
+        v, method, _ = _prove(sp.Eq(a, b), [], {})
         if v == VERIFIED:
             return Verdict(VERIFIED, "equal numbers", f"prover: {method}")
         return nc("cannot decide whether these numbers are equal")
@@ -478,7 +488,7 @@ def statement(stmt, parts, la_lb, ctx):
     facts = [f for f in ctx["facts"] if f.free_symbols <= syms]
     if facts:
         # under the paper's sign facts first: what they do not show, no wider domain shows
-        v2, method2, cex2 = _prove(stmt, facts)
+        v2, method2, cex2 = _prove(stmt, facts, ctx)
         if v2 == VERIFIED:
             return Verdict(VERIFIED, "holds under the paper's sign facts "
                            + ", ".join(sp.sstr(f) for f in facts), f"prover: {method2}")
@@ -486,7 +496,7 @@ def statement(stmt, parts, la_lb, ctx):
             at = ", ".join(f"{k} = {val}" for k, val in sorted((cex2 or {}).items()))
             return nc(f"false for some real values within the paper's sign facts ({at}): it may hold "
                       "under conditions lint cannot read")
-    v, method, cex = _prove(stmt, [])
+    v, method, cex = _prove(stmt, [], ctx)
     if v == VERIFIED:
         return Verdict(VERIFIED, "holds for all real values" if syms else "true", f"prover: {method}")
     if not syms:
