@@ -257,22 +257,27 @@ def _rational_limit(expr, limits):
     from ...decision.exact import ratfunc
     from .functions import small
 
-    e = expr
+    # in the rational-function field, pi an indeterminate (as sympy.cancel takes it), not
+    # through sympy.cancel: a tenth of a second per limit of the first paper
+    pi = sp.Dummy("pi")
+    e = expr.xreplace({sp.pi: pi}) if isinstance(expr, sp.Expr) else expr
     for var, target in reversed(tuple(limits)):
         if not isinstance(e, sp.Expr) or not isinstance(target, sp.Expr):
             return None
+        target = target.xreplace({sp.pi: pi})
         try:
-            ratfunc._symbols(e.xreplace({sp.pi: sp.Dummy("pi")}))
-            ratfunc._symbols(target.xreplace({sp.pi: sp.Dummy("pi")}))
+            ratfunc._symbols(e)
+            ratfunc._symbols(target)
         except ratfunc._NotRational:
             return None
         if not small(e, MAX_LIMIT_OPS):
             return None
-        num, den = sp.fraction(sp.cancel(sp.together(e)))
-        if sp.expand(den.xreplace({var: target})) == 0:
+        num, den = ratfunc.numer_denom(e)
+        at = den.xreplace({var: target})
+        if ratfunc.is_zero(at) is not False:  # 0 there (None: cannot happen, screened above)
             return None
-        e = sp.cancel(num.xreplace({var: target}) / den.xreplace({var: target}))
-    return e
+        e = ratfunc.cancel(num.xreplace({var: target}) / at)
+    return e.xreplace({pi: sp.pi})
 
 
 def limit_step(a, b, ch, k, decide, results, subs, signs=None):
