@@ -84,7 +84,7 @@ def print_shares(rows):
 
 
 def _once(cmd, ok=(0,)):
-    return once(cmd, ok)[0]
+    return once(cmd, ok)[:2]
 
 
 def timing(runs=5):
@@ -97,10 +97,13 @@ def timing(runs=5):
         base.append(_once(base_cmd))
         lint.append(_once(lint_cmd, ok=(0, 1)))
     base.append(_once(base_cmd))
-    b, t = statistics.median(base), statistics.median(lint)
+    b, t = statistics.median(w for w, _ in base), statistics.median(w for w, _ in lint)
+    cpu_b, cpu_t = statistics.median(c for _, c in base), statistics.median(c for _, c in lint)
     ratio = t / b
-    print(f"import sympy   median {b:.3f} s  ({', '.join(f'{x:.2f}' for x in base)})")
-    print(f"dsm lint       median {t:.3f} s  ({', '.join(f'{x:.2f}' for x in lint)})")
+    print(f"import sympy   median {b:.3f} s  ({', '.join(f'{w:.2f}' for w, _ in base)})")
+    print(f"dsm lint       median {t:.3f} s  ({', '.join(f'{w:.2f}' for w, _ in lint)})")
+    print(f"CPU (user + system, all processes): import sympy {cpu_b:.2f} s, lint {cpu_t:.2f} s "
+          f"(ratio {cpu_t / cpu_b:.2f}; the steadier measure on a shared machine)")
     print(f"ratio lint / import sympy = {ratio:.2f}  (floor: <= {FLOOR:g})")
     return ratio
 
