@@ -149,6 +149,10 @@ def _check(open_session, pf, formula, timeout, rational):
 def decide(open_session, pf, timeout=None, solver="z3"):
     """Decide the universal statement of ``pf`` with the solver behind ``open_session``.
 
+    The queries of one decision run in one child process (:mod:`.isolated`), stopped at the
+    hard limit of :func:`check` for the whole ``timeout``: a fork per decision rather than per
+    query (a statement with definedness conditions asks two or three).
+
     Returns
     -------
     dict
@@ -156,10 +160,24 @@ def decide(open_session, pf, timeout=None, solver="z3"):
         "queries": [...], "seconds": s}``; ``REFUTED`` carries a model of
         ``G /\\ Dom /\\ DefSt /\\ ~St``.
     """
-    t0 = time.perf_counter()
-    queries = []
+    from .isolated import HardLimit, call
+
     if pf.vacuous:
         return {"verdict": "VERIFIED", "model": None, "queries": ["domain empty"], "seconds": 0.0}
+    t0 = time.perf_counter()
+    limit = DEFAULT_HARD if timeout is None else HARD_FACTOR * timeout + HARD_MARGIN
+    _warm(open_session)
+    try:
+        return call(lambda: _decide(open_session, pf, timeout, solver), limit)
+    except HardLimit as exc:
+        return {"verdict": "UNKNOWN", "model": None, "queries": [{"query": "the decision", "answer": "unknown"}],
+                "seconds": time.perf_counter() - t0, "reason": f"{solver}: {exc}"}
+
+
+def _decide(open_session, pf, timeout, solver):
+    """:func:`decide` in this process: each query by :func:`_check`."""
+    t0 = time.perf_counter()
+    queries = []
 
     def left():
         return None if timeout is None else max(0.001, timeout - (time.perf_counter() - t0))
@@ -170,18 +188,18 @@ def decide(open_session, pf, timeout=None, solver="z3"):
 
     if pf.defined != L.TRUE:
         # defined and true everywhere in one query: unsat iff both queries below are
-        r, _ = check(open_session, pf, L.AND(pf.domain, L.NOT(L.AND(pf.defined, pf.statement))), left())
+        r, _ = _check(open_session, pf, L.AND(pf.domain, L.NOT(L.AND(pf.defined, pf.statement))), left(), False)
         queries.append({"query": "domain /\\ ~(defined /\\ statement)", "answer": r})
         if r == "unsat":
             return out("VERIFIED")
-    r, m = check(open_session, pf, L.AND(pf.domain, pf.defined, L.NOT(pf.statement)), left(), rational=True)
+    r, m = _check(open_session, pf, L.AND(pf.domain, pf.defined, L.NOT(pf.statement)), left(), True)
     queries.append({"query": "domain /\\ defined /\\ ~statement", "answer": r})
     if r == "sat":
         return out("REFUTED", m)
     if r == "unknown":
         return out("UNKNOWN", reason=f"{solver}: {m}")
     if pf.defined != L.TRUE:
-        r2, m2 = check(open_session, pf, L.AND(pf.domain, L.NOT(pf.defined)), left())
+        r2, m2 = _check(open_session, pf, L.AND(pf.domain, L.NOT(pf.defined)), left(), False)
         queries.append({"query": "domain /\\ ~defined", "answer": r2})
         if r2 == "sat":
             return out("UNDEFINED", m2)
