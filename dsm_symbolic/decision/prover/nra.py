@@ -18,6 +18,7 @@ own, so the two methods stay independent where it matters: in the solver.
 from __future__ import annotations
 
 import math
+import os
 import time
 from fractions import Fraction
 
@@ -92,6 +93,20 @@ def _rational_model(session, pf, deadline):
 HARD_FACTOR, HARD_MARGIN, DEFAULT_HARD = 2.0, 5.0, 120.0
 
 
+_WARM: set = set()  # (process id, session class) whose solver has started in that process
+
+
+def _warm(open_session) -> None:
+    """The solver's start-up (``open_session.warm_up``) paid once per process, before the first
+    child of :func:`check` is forked: each child would otherwise start the solver afresh."""
+    key = (os.getpid(), open_session)
+    if key not in _WARM:
+        _WARM.add(key)
+        warm = getattr(open_session, "warm_up", None)
+        if warm is not None:
+            warm()
+
+
 def check(open_session, pf, formula, timeout=None, rational=False):
     """``("sat", model)``, ``("unsat", None)`` or ``("unknown", reason)`` for ``formula`` (a
     polyform formula) together with the graphs and enclosures of ``pf``.
@@ -105,6 +120,7 @@ def check(open_session, pf, formula, timeout=None, rational=False):
     from .isolated import HardLimit, call
 
     limit = DEFAULT_HARD if timeout is None else HARD_FACTOR * timeout + HARD_MARGIN
+    _warm(open_session)
     try:
         return call(lambda: _check(open_session, pf, formula, timeout, rational), limit)
     except HardLimit as exc:
@@ -133,6 +149,10 @@ def _check(open_session, pf, formula, timeout, rational):
 def decide(open_session, pf, timeout=None, solver="z3"):
     """Decide the universal statement of ``pf`` with the solver behind ``open_session``.
 
+    The queries of one decision run in one child process (:mod:`.isolated`), stopped at the
+    hard limit of :func:`check` for the whole ``timeout``: a fork per decision rather than per
+    query (a statement with definedness conditions asks two or three).
+
     Returns
     -------
     dict
@@ -140,10 +160,24 @@ def decide(open_session, pf, timeout=None, solver="z3"):
         "queries": [...], "seconds": s}``; ``REFUTED`` carries a model of
         ``G /\\ Dom /\\ DefSt /\\ ~St``.
     """
-    t0 = time.perf_counter()
-    queries = []
+    from .isolated import HardLimit, call
+
     if pf.vacuous:
         return {"verdict": "VERIFIED", "model": None, "queries": ["domain empty"], "seconds": 0.0}
+    t0 = time.perf_counter()
+    limit = DEFAULT_HARD if timeout is None else HARD_FACTOR * timeout + HARD_MARGIN
+    _warm(open_session)
+    try:
+        return call(lambda: _decide(open_session, pf, timeout, solver), limit)
+    except HardLimit as exc:
+        return {"verdict": "UNKNOWN", "model": None, "queries": [{"query": "the decision", "answer": "unknown"}],
+                "seconds": time.perf_counter() - t0, "reason": f"{solver}: {exc}"}
+
+
+def _decide(open_session, pf, timeout, solver):
+    """:func:`decide` in this process: each query by :func:`_check`."""
+    t0 = time.perf_counter()
+    queries = []
 
     def left():
         return None if timeout is None else max(0.001, timeout - (time.perf_counter() - t0))
@@ -154,18 +188,18 @@ def decide(open_session, pf, timeout=None, solver="z3"):
 
     if pf.defined != L.TRUE:
         # defined and true everywhere in one query: unsat iff both queries below are
-        r, _ = check(open_session, pf, L.AND(pf.domain, L.NOT(L.AND(pf.defined, pf.statement))), left())
+        r, _ = _check(open_session, pf, L.AND(pf.domain, L.NOT(L.AND(pf.defined, pf.statement))), left(), False)
         queries.append({"query": "domain /\\ ~(defined /\\ statement)", "answer": r})
         if r == "unsat":
             return out("VERIFIED")
-    r, m = check(open_session, pf, L.AND(pf.domain, pf.defined, L.NOT(pf.statement)), left(), rational=True)
+    r, m = _check(open_session, pf, L.AND(pf.domain, pf.defined, L.NOT(pf.statement)), left(), True)
     queries.append({"query": "domain /\\ defined /\\ ~statement", "answer": r})
     if r == "sat":
         return out("REFUTED", m)
     if r == "unknown":
         return out("UNKNOWN", reason=f"{solver}: {m}")
     if pf.defined != L.TRUE:
-        r2, m2 = check(open_session, pf, L.AND(pf.domain, L.NOT(pf.defined)), left())
+        r2, m2 = _check(open_session, pf, L.AND(pf.domain, L.NOT(pf.defined)), left(), False)
         queries.append({"query": "domain /\\ ~defined", "answer": r2})
         if r2 == "sat":
             return out("UNDEFINED", m2)
