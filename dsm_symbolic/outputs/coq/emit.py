@@ -29,6 +29,10 @@ from .prelude import PRELUDE
 from .printer import CoqPrinter, NotExportable, coq_names, factored_mul, norm_rel
 from .tactics import LeafTactics
 
+#: the sign of a radicand: ``lra``, the structural sign tactic (a sum of non-negative terms of
+#: high degree, where ``nra`` finds no product), then ``nra``; each bounded
+RADICAND_SIGN = "first [lra | timeout 10 dsm_nonneg | timeout 10 nra]"
+
 
 class ItemWriter(LeafTactics):
     """Emit the lemmas of one :class:`CoqItem` (see the module docstring)."""
@@ -183,7 +187,7 @@ class ItemWriter(LeafTactics):
         for b in sqrt_bases:
             lines.append(f"pose proof (sqrt_pos {b}) as {fresh('Hsq')}.")
             hr = fresh("Hrad")
-            lines.append(f"try (assert ({hr} : 0 <= {b}) by (first [lra | timeout 10 nra]);"
+            lines.append(f"try (assert ({hr} : 0 <= {b}) by ({RADICAND_SIGN});"
                          f" pose proof (pow2_sqrt {b} {hr}) as {fresh('Hsq2_')};"
                          f" try (assert ({fresh('Hsqp')} : 0 < sqrt {b}) by"
                          f" (apply sqrt_lt_R0; first [lra | timeout 10 nra]))).")
@@ -208,7 +212,7 @@ class ItemWriter(LeafTactics):
             text = f"({self.pa(u)} ^ 2 - {self.PS.expr(orig_base)})"
             hn = fresh("Hrel")
             rels.append(A.Relation.of(u ** 2 - base, text, hn))
-            lines.append(f"assert ({hn} : {text} = 0) by (rewrite pow2_sqrt; [first [ring | field] | first [lra | timeout 10 nra]])")
+            lines.append(f"assert ({hn} : {text} = 0) by (rewrite pow2_sqrt; [first [ring | field] | {RADICAND_SIGN}])")
         for rel, hname in ctx:
             if isinstance(rel, sp.Equality) and hname not in self.def_hyps:
                 lw, rw = self.W(rel.lhs), self.W(rel.rhs)

@@ -15,6 +15,9 @@ The lemmas
     defining equations) that the rearrangement needs.
 ``dsm_sq_lt_iff/le``
     for ``0 <= a, b``: ``a < b <-> a^2 < b^2`` (the squared form is equivalent to the original).
+``dsm_lt_of_sq`` / ``dsm_le_of_sq``
+    for ``0 <= a, b``: ``a^2 = c``, ``b^2 = d`` and ``c < d`` give ``a < b`` (``<=`` likewise):
+    an inequality with roots and absolute values through its squared, rational form.
 ``dsm_lt_of_pos`` / ``dsm_le_of_nonneg``
     ``b - a = p`` and ``0 < p`` give ``a < b``.
 ``dsm_eq_by_num``
@@ -62,6 +65,14 @@ Proof. intros a b Ha Hb. split; intro H; nra. Qed.
 
 Lemma dsm_sq_le_iff : forall a b : R, 0 <= a -> 0 <= b -> (a <= b <-> a ^ 2 <= b ^ 2).
 Proof. intros a b Ha Hb. split; intro H; nra. Qed.
+
+Lemma dsm_lt_of_sq : forall a b c d : R,
+  0 <= a -> 0 <= b -> Rsqr a = c -> Rsqr b = d -> c < d -> a < b.
+Proof. intros a b c d Ha Hb Hc Hd H. subst. apply Rsqr_incrst_0; assumption. Qed.
+
+Lemma dsm_le_of_sq : forall a b c d : R,
+  0 <= a -> 0 <= b -> Rsqr a = c -> Rsqr b = d -> c <= d -> a <= b.
+Proof. intros a b c d Ha Hb Hc Hd H. subst. apply Rsqr_incr_0; assumption. Qed.
 
 Lemma dsm_lt_of_pos : forall a b p : R, b - a = p -> 0 < p -> a < b.
 Proof. intros. lra. Qed.

@@ -8,9 +8,10 @@ import sympy as sp
 from . import algebra as A
 from .emit_common import NRA_TIMEOUT, _seq, ctx_has_inequalities
 from .printer import factored_mul, norm_rel
+from .sqineq import SquaredLeaf
 
 
-class LeafTactics:
+class LeafTactics(SquaredLeaf):
     """The leaf tactics of :class:`dsm_symbolic.outputs.coq.emit.ItemWriter` (methods on the writer's state)."""
 
     # -- leaf tactics -------------------------------------------------------------------------------
@@ -43,6 +44,9 @@ class LeafTactics:
                 cert = self.certificate_tactic(aw, bw, op, ctx, fresh)
                 if cert:
                     branches.append(f"({mark('certificate')}; {cert})")
+            sq = self.squared_tactic(lemma, a, op, b, ctx, fresh)
+            if sq:
+                branches.append(f"({mark('squared')}; {sq})")
         else:  # <>
             branches.append(f"({mark('lra')}; lra)")
             branches.append(f"({mark('nra')}; timeout {NRA_TIMEOUT} nra)")
@@ -97,20 +101,25 @@ class LeafTactics:
 
     def square_factors(self, form):
         """The factors ``F`` that divide the numerator of ``form`` to an even power once each
-        square root of a symbol ``sqrt(x)`` is a variable ``u`` with ``x = u^2``
-        (``x + 1 - 2 sqrt(x)`` is ``(u - 1)^2``). ``0 <= F^2`` is a theorem, given to the sign
-        tactic as a fact: with ``sqrt(x)^2 = x`` in the context it closes such a leaf by ``lra``."""
+        square root of a symbol ``sqrt(x)`` is a variable ``u`` with ``x = u^2``, every such
+        root at once (``x + 1 - 2 sqrt(x)`` is ``(u - 1)^2``, ``x + y - 2 sqrt(x) sqrt(y)`` is
+        ``(u - v)^2``). ``0 <= F^2`` is a theorem, given to the sign tactic as a fact: with
+        ``sqrt(x)^2 = x`` in the context it closes such a leaf by ``lra``."""
         num = sp.fraction(sp.together(form))[0]
-        out = []
+        roots = {}
         for u in self.abst.sqrt_atoms():
             x = self.abst.atom_of[u].base
-            if u not in num.free_symbols or not isinstance(x, sp.Symbol):
-                continue
+            if u in num.free_symbols and isinstance(x, sp.Symbol) and x not in roots:
+                roots[x] = u
+        out = []
+        for subs in [{x: u ** 2} for x, u in roots.items()] + ([{x: u ** 2 for x, u in roots.items()}]
+                                                              if len(roots) > 1 else []):
             try:
-                _c, facs = sp.factor_list(sp.expand(num.subs(x, u ** 2)))
+                _c, facs = sp.factor_list(sp.expand(num.xreplace(subs)))
             except sp.PolynomialError:
                 continue
-            out += [f for f, k in facs if k % 2 == 0 and u in f.free_symbols and f not in out]
+            us = {subs[x].base for x in subs}
+            out += [f for f, k in facs if k % 2 == 0 and us & f.free_symbols and f not in out]
         return out
 
     def scaled_hypothesis_tactics(self, aw, bw, op, ctx):
