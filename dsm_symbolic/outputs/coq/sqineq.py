@@ -21,6 +21,7 @@ import sympy as sp
 
 from . import algebra as A
 from .emit_common import _seq
+from .squared import square_roots
 
 #: the rewrites turning ``Rsqr S`` into a rational function once every root and ``|.|`` of ``S``
 #: sits in a product, a quotient or an inverse; each radicand's sign by the sign tactics
@@ -54,15 +55,6 @@ def square_form(e):
     if has_radical(e):
         return None
     return e ** 2
-
-
-def _radicands(exprs):
-    out = []
-    for e in exprs:
-        for p in sp.preorder_traversal(e):
-            if isinstance(p, sp.Pow) and p.exp == sp.S.Half and p.base not in out:
-                out.append(p.base)
-    return out
 
 
 class SquaredLeaf:
@@ -108,7 +100,7 @@ class SquaredLeaf:
         """``0 <= r`` for each radicand through its positive form (:func:`.algebra.positive_form`,
         equal to it by ``field``): a fact the ``Rsqr_sqrt`` rewrite finds by ``assumption``."""
         lines = []
-        for r in _radicands(exprs):
+        for r in dict.fromkeys(p.base for p in square_roots(exprs)):
             try:
                 form = A.positive_form(r, self.point) if self.point else None
             except (TypeError, ValueError, sp.PolynomialError):

@@ -8,6 +8,12 @@ from ``L^2 = R^2`` (``Rsqr_inj``), and the squares distribute over products and 
 them, the real and imaginary parts of a complex one); each equation is tried by ``field`` first,
 then by squaring.  Each radicand's sign is proved first (``dsm_nonneg`` on the radicand or on
 its form as one fraction), so no hypothesis is added that the claim does not state.
+
+Two more ways are tried after squaring: a radicand written two ways (``r (a + b)`` and
+``a r + b r``) is made one by ``replace ... by ring``, so ``field`` meets one atom; and an
+identity with a root inside a sum (``(a + sqrt(r))^2 = a^2 + 2 a sqrt(r) + r``) holds modulo
+``sqrt(r)^2 = r``: its difference is ``N / D`` by ``field``, ``N`` a combination of
+``sqrt(r_k)^2 - r_k`` by ``ring`` (``dsm_eq_by_num``).
 """
 
 from __future__ import annotations
@@ -90,6 +96,62 @@ def _denominators_nonzero(exprs, P):
             lines.append(f"  try (assert ({P.expr(d)} <> 0) by (replace ({P.expr(d)}) with"
                          f" ({P.expr(f)}) by ring; dsm_nz)).")
     return lines
+
+
+def _same_radicands(exprs, P):
+    """``replace`` each radicand by the first one equal to it as a polynomial
+    (``r2 (a + b)`` under one root, ``a r2 + b r2`` under the other), by ``ring``: ``field``
+    sees one atom where the two sides wrote one root two ways."""
+    firsts, lines = [], []
+    for r in _radicands(exprs):
+        same = next((f for f in firsts if sp.expand(f - r) == 0), None)
+        if same is None:
+            firsts.append(r)
+        elif P.expr(same) != P.expr(r):
+            lines.append(f"  try (replace ({P.expr(r)}) with ({P.expr(same)}) by ring).")
+    return lines
+
+
+#: the largest numerator (in terms) reduced modulo ``sqrt(r)^2 = r``: a bound on the division
+MAX_MOD_TERMS = 400
+
+
+def _modulo_roots(lhs, rhs, P):
+    """A tactic for ``lhs = rhs`` where, each root ``sqrt(r)`` an atom ``u``, the numerator of
+    ``lhs - rhs`` is ``sum_k Q_k (u_k^2 - r_k)`` (``(a + sqrt(r))^2 = a^2 + 2 a sqrt(r) + r``):
+    ``dsm_eq_by_num`` with the difference by ``field``, that numerator written as the
+    combination by ``ring`` and each ``sqrt(r)^2`` rewritten to ``r``; or None."""
+    from . import algebra as A
+
+    roots = square_roots([lhs, rhs])
+    if not roots:
+        return None
+    us = {p: sp.Dummy(f"u{k}", real=True) for k, p in enumerate(roots)}
+    diff = sp.cancel(sp.together((lhs - rhs).xreplace(us)))
+    num, den = sp.fraction(diff)
+    num = sp.expand(num)
+    if num == 0 or len(sp.Add.make_args(num)) > MAX_MOD_TERMS:
+        return None
+    rels = [us[p] ** 2 - p.base for p in roots]
+    Q, rem = A.reduce_mod(num, rels, list(us.values()))
+    if Q is None or rem != 0:
+        return None
+    PA = P.with_atoms({u: p for p, u in us.items()})
+    combo = " + ".join(f"({PA.expr(q)}) * ({PA.expr(us[p])} ^ 2 - {P.expr(p.base)})"
+                       for q, p in zip(Q, roots) if q != 0)
+    return (f"apply (dsm_eq_by_num _ _ ({PA.expr(num)}) ({PA.expr(den)}));"
+            f" [dsm_nz | field; dsm_nz | replace ({PA.expr(num)}) with ({combo}) by ring;"
+            " rewrite ?pow2_sqrt by (first [assumption | dsm_nonneg | timeout 10 nra]); ring]")
+
+
+def square_roots(exprs):
+    """The distinct ``sqrt(r)`` of ``exprs`` (the powers of exponent ``1/2``), in order."""
+    out = []
+    for e in exprs:
+        for p in sp.preorder_traversal(e):
+            if isinstance(p, sp.Pow) and p.exp == sp.S.Half and p not in out:
+                out.append(p)
+    return out
 
 
 def _sides_by_hypothesis(exprs, hypotheses, P):
@@ -181,13 +243,16 @@ def squared_text(item: CoqSquared, name: str):
         by_form = "" if form is None else f" | (replace ({rt}) with ({P.expr(form)}) by (field; dsm_nz); dsm_nonneg)"
         body.append(f"  try (assert (Hr{k} : 0 <= {rt}) by (first [dsm_nonneg | timeout 10 nra"
                     f" | (replace ({rt}) with {alt} by (field; dsm_nz); dsm_nonneg){by_form}])).")
+    body += _same_radicands(exprs, P)
     body += _sides_by_hypothesis(exprs, item.hypotheses, P)
     body += _sides_by_form(exprs, point, P)
     if len(item.equations) > 1:
         body.append("  repeat split.")
     # ``ring`` with each quotient's inverse an atom: an identity whose difference has a zero
     # numerator holds even where its denominator vanishes (``0 / d = 0`` in Coq)
-    body.append(f"  all: first [ (field; dsm_nz) | (unfold Rdiv; ring) | ({SQUARE}) ].")
+    mod = _modulo_roots(*item.equations[0], P) if len(item.equations) == 1 else None
+    body.append(f"  all: first [ (field; dsm_nz) | (unfold Rdiv; ring) | ({SQUARE})"
+                + (f" | ({mod})" if mod else "") + " ].")
     lines = [f"(* dsm-symbolic: Coq export of claim {item.id} (identity, squared) *)"]
     lines += [f"(* {ln} *)" for ln in item.note.replace("*)", "* )").splitlines()]
     lines += ["", PRELUDE, f"Lemma {name} : {goal}.", "Proof."] + body + ["Qed.", "", AUDIT_NOTE.rstrip()]
