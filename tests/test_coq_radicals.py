@@ -73,3 +73,14 @@ def test_two_roots_of_symbols_give_the_square_of_their_difference(tmp_path, coef
     st = sp.LessThan(0, (x + y - coef * sp.sqrt(x) * sp.sqrt(y)) / (x + y), evaluate=False)
     item = CoqItem(id="amgm", statement=st, kind="inequality")
     assert _kernel(tmp_path, item)["accepted"] is accepted
+
+
+@coqc
+@pytest.mark.parametrize("coef, accepted", [(1, True), (4, False)])
+def test_a_non_negative_part_of_the_larger_side_is_dropped_before_squaring(tmp_path, coef, accepted):
+    larger = (x + y + sp.sqrt(4 * x * y + 1)) / (2 * x * y)
+    st = sp.StrictLessThan(coef / (sp.sqrt(x) * sp.sqrt(y)), larger, evaluate=False)
+    res = _kernel(tmp_path, CoqItem(id="part", statement=st, kind="inequality"))
+    assert res["accepted"] is accepted
+    if accepted:
+        assert res["methods"]["part"] == "squared"

@@ -18,6 +18,9 @@ The lemmas
 ``dsm_lt_of_sq`` / ``dsm_le_of_sq``
     for ``0 <= a, b``: ``a^2 = c``, ``b^2 = d`` and ``c < d`` give ``a < b`` (``<=`` likewise):
     an inequality with roots and absolute values through its squared, rational form.
+``dsm_part_lt`` / ``dsm_part_le``
+    ``a < c``, ``0 <= d`` and ``b = c + d`` give ``a < b``: a non-negative part of the larger
+    side dropped.
 ``dsm_lt_of_pos`` / ``dsm_le_of_nonneg``
     ``b - a = p`` and ``0 < p`` give ``a < b``.
 ``dsm_eq_by_num``
@@ -73,6 +76,12 @@ Proof. intros a b c d Ha Hb Hc Hd H. subst. apply Rsqr_incrst_0; assumption. Qed
 Lemma dsm_le_of_sq : forall a b c d : R,
   0 <= a -> 0 <= b -> Rsqr a = c -> Rsqr b = d -> c <= d -> a <= b.
 Proof. intros a b c d Ha Hb Hc Hd H. subst. apply Rsqr_incr_0; assumption. Qed.
+
+Lemma dsm_part_lt : forall a b c d : R, a < c -> 0 <= d -> b = c + d -> a < b.
+Proof. intros. lra. Qed.
+
+Lemma dsm_part_le : forall a b c d : R, a <= c -> 0 <= d -> b = c + d -> a <= b.
+Proof. intros. lra. Qed.
 
 Lemma dsm_lt_of_pos : forall a b p : R, b - a = p -> 0 < p -> a < b.
 Proof. intros. lra. Qed.

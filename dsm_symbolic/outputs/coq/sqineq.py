@@ -8,6 +8,11 @@ sides are non-negative, ``a < b`` follows from ``a^2 < b^2`` (``Rsqr_incrst_0``;
 rational functions, for the leaf tactics of :mod:`.tactics` (``lra``, ``nra``, a positive form,
 a scaled hypothesis, a certificate).
 
+A larger side ``(R + Q) / d`` whose roots sit in ``R`` alone, with ``0 <= Q / d``, is first
+weakened to ``R / d`` (``dsm_part_lt``: ``a < R / d`` and ``0 <= Q / d`` give ``a < b``), which
+is then squared: ``1 / (sqrt(x) sqrt(y)) < (x + y + sqrt(S)) / (2 x y)`` through
+``1 / (x y) < S / (4 x^2 y^2)``.
+
 The statement is never changed: the lemma ``dsm_lt_of_sq`` (``dsm_le_of_sq``) takes the squared
 forms as SymPy computes them (:func:`square_form`) and asks coqc to prove, for each side, that
 its square equals that form (the rewrites above, then ``field``), that each side is non-negative
@@ -46,8 +51,8 @@ def square_form(e):
         parts = [square_form(a) for a in e.args]
         return None if any(p is None for p in parts) else sp.Mul(*parts)
     if isinstance(e, sp.Pow):
-        if e.exp == sp.S.Half:
-            return None if has_radical(e.base) else e.base
+        if e.exp in (sp.S.Half, -sp.S.Half):
+            return None if has_radical(e.base) else e.base ** (2 * e.exp)
         if e.exp.is_Integer:
             base = square_form(e.base)
             return None if base is None else base ** e.exp
@@ -67,6 +72,8 @@ class SquaredLeaf:
         if getattr(self, "_squaring", False) or not (has_radical(a) or has_radical(b)):
             return None
         a2, b2 = square_form(sp.sympify(a)), square_form(sp.sympify(b))
+        if a2 is not None and b2 is None:
+            return self._part_tactic(lemma, a, op, b, ctx, fresh)
         if a2 is None or b2 is None or not self._sides_nonneg_at_point(a, b):
             return None
         rel2 = sp.StrictLessThan(a2, b2, evaluate=False) if op == "<" \
@@ -87,12 +94,33 @@ class SquaredLeaf:
                      f" [dsm_nonneg | dsm_nonneg | {SQ_REWRITE} | {SQ_REWRITE} | {inner}]")
         return _seq(lines)
 
+    def _part_tactic(self, lemma, a, op, b, ctx, fresh):
+        """``a op b`` for a larger side ``b = (R + Q) / d`` whose roots sit in ``R`` alone: from
+        ``a op R / d`` (squared) and ``0 <= Q / d`` (``dsm_part_lt``, ``dsm_part_le``); None
+        where ``Q / d`` is negative at the sample point or the part has no squared proof."""
+        num, den = sp.fraction(sp.together(b))
+        terms = sp.Add.make_args(sp.expand(num))
+        rad = [x for x in terms if has_radical(x)]
+        rest = [x for x in terms if not has_radical(x)]
+        if not rad or not rest:
+            return None
+        part, drop = sp.Add(*rad) / den, sp.Add(*rest) / den
+        if not self._sides_nonneg_at_point(drop, 0):
+            return None
+        tac = self.squared_tactic(lemma, a, op, part, ctx, fresh)
+        if tac is None:
+            return None
+        lem = "dsm_part_lt" if op == "<" else "dsm_part_le"
+        nz = self.nz_lines([b, part, drop], ctx, fresh)
+        return _seq(nz + [f"apply ({lem} _ _ ({self.pa(self.W(part))}) ({self.pa(self.W(drop))}));"
+                          f" [{tac} | dsm_nonneg | field; dsm_nz]"])
+
     def _sides_nonneg_at_point(self, a, b):
         point = self.point
         if not point:
             return False
         try:
-            return all(bool(sp.N(x.xreplace(point)) >= 0) for x in (a, b))
+            return all(bool(sp.N(sp.sympify(x).xreplace(point)) >= 0) for x in (a, b))
         except TypeError:
             return False
 
