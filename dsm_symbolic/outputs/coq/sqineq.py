@@ -1,7 +1,7 @@
 """Inequalities with square roots and absolute values, proved by squaring both sides.
 
 ``lra``, ``nra`` and a certificate treat ``sqrt(x)`` and ``|x|`` as opaque atoms, so
-``|(2 t - 2)/(2 t^2 - 5 t + 2)| / |sqrt(1 - 2 t)| < 1`` for ``t < 0`` is beyond them.  Where both
+``|(x - 1)/(x - 2)| / |sqrt(1 - x)| < 1`` for ``x < 0`` is beyond them.  Where both
 sides are non-negative, ``a < b`` follows from ``a^2 < b^2`` (``Rsqr_incrst_0``; ``<=`` likewise,
 ``Rsqr_incr_0``), and the squares distribute over products, quotients and inverses down to
 ``sqrt(r)^2 = r`` (given ``0 <= r``) and ``|x|^2 = x^2``: what is left is an inequality of
