@@ -71,7 +71,7 @@ class SquaredLeaf:
         sample point, or no leaf tactic for the squared inequality)."""
         if getattr(self, "_squaring", False) or not (has_radical(a) or has_radical(b)):
             return None
-        a2, b2 = square_form(sp.sympify(a)), square_form(sp.sympify(b))
+        a2, b2 = square_form(sp.sympify(a, strict=True)), square_form(sp.sympify(b, strict=True))
         if a2 is not None and b2 is None:
             return self._part_tactic(lemma, a, op, b, ctx, fresh)
         if a2 is None or b2 is None or not self._sides_nonneg_at_point(a, b):
@@ -120,7 +120,7 @@ class SquaredLeaf:
         if not point:
             return False
         try:
-            return all(bool(sp.N(sp.sympify(x).xreplace(point)) >= 0) for x in (a, b))
+            return all(bool(sp.N(sp.sympify(x, strict=True).xreplace(point)) >= 0) for x in (a, b))
         except TypeError:
             return False
 
