@@ -315,7 +315,7 @@ def _combine(results, full_points, tolerate=False):
         left = [n for n, v in verdicts.items() if v != VERIFIED]
         return (VERIFIED, "+".join(ver) + f" ({', '.join(left)} inconclusive)",
                 "; ".join(_summary(results[n]) for n in ver)
-                + f"; two independent methods verified it and none refuted it ("
+                + "; two independent methods verified it and none refuted it ("
                 + "; ".join(_summary(results[n]) for n in left) + ")", None)
     counterexample = None
     if VERIFIED in verdicts.values() and REFUTED in verdicts.values():
