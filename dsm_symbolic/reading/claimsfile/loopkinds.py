@@ -487,8 +487,10 @@ def _frequency_equation_claim(c, ctx, loc, where, assume, pm):
                                       f"derived frequency equations give the same {par}", False, refuted)
                 return _only_root(out, derived, wsym, A) if c.get("only") else out
         from .freqbranch import decide_inverted  # an arc tangent: a branch of the equation
+        from .freqnumeric import decide_at_numbers  # numbers for the parameters
 
-        out = decide_inverted(N.expand(lhs - rhs, where), derived, pm, wsym, A, where)
+        out = decide_inverted(N.expand(lhs - rhs, where), derived, pm, wsym, A, where) or \
+            decide_at_numbers(printed, derived, wsym, A, ctx, loc.latex)
         if out is not None:
             return out
         raise L.NoClosedForm(f"{where}: no parameter occurs linearly in both frequency equations")
