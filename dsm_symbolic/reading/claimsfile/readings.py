@@ -395,10 +395,11 @@ def example_point(ctx, symbols):
     return point, missing
 
 
-def example_values(ctx, c, given=None):
+def example_values(ctx, c, given=None, relevant=None):
     """``({symbol: value}, note)``: the ``example`` of every declared symbol that nothing defines
     (no definition, ``define``, the claim ``c``'s own ``derive``), the values ``given`` (the
-    claim's ``values``) in their place, and the reason's note naming the examples taken."""
+    claim's ``values``) in their place, and the reason's note naming the examples taken of the
+    ``relevant`` symbols (all, if None)."""
     import sympy as sp
 
     N = ctx.notation
@@ -407,8 +408,9 @@ def example_values(ctx, c, given=None):
     free = {x for k, x in N.symbols.items() if k not in own and x not in N.definitions and x not in N.derived
             and x not in N.lazy and x not in N.implicit and x not in given}
     point, _missing = example_point(ctx, free)
-    note = ("" if not point else " at the paper's example values "
-            + ", ".join(f"{x.name} = {sp.sstr(v)}" for x, v in point.items()))
+    shown = [(x, v) for x, v in point.items() if relevant is None or x in relevant]
+    note = ("" if not shown else " at the paper's example values "
+            + ", ".join(f"{x.name} = {sp.sstr(v)}" for x, v in shown))
     return {**point, **given}, note
 
 

@@ -62,7 +62,7 @@ def value(c, ctx, loc, where, assume):
 
     def decide(ctx):
         # the printed number is at the paper's example values, those the claim gives overriding
-        point, note = readings.example_values(ctx, c, vals)
+        point, note = readings.example_values(ctx, c, vals, _relevant(ctx, c, N.expand(exact, where)))
         try:
             e = N.expand(local(N.expand(exact, where), point=point or None), where).xreplace(point)
         except ClaimsFileError as exc:  # a quantity derived at a point that leaves a parameter free
@@ -77,3 +77,16 @@ def value(c, ctx, loc, where, assume):
 
     return Compiled(undecided_on_no_closed_form(decide),
                     f"printed {digits} = {c.get('exact', sp.sstr(exact))[:80]}")
+
+
+def _relevant(ctx, c, exact):
+    """The symbols a value claim's number depends on: those of its exact quantity and the
+    parameters of the models its ``derive`` entries name."""
+    from . import loops as L
+
+    out = set(exact.free_symbols)
+    for q in (c.get("derive") or {}).values():
+        pm = ctx.models.get(q.get("model")) if isinstance(q, dict) else None
+        if pm is not None:
+            out |= set(L.parameters(pm))
+    return out
