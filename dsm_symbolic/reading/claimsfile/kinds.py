@@ -372,7 +372,7 @@ def extremum(c, ctx, loc, where, assume):
         f, p, x_, A, chart = over
         held = sorted((k for k in N.implicit if k != x_ and k in f.free_symbols), key=str)
         held = held and f"{held[0]} stands for {N.implicit[held[0]]}: it changes with {x}, not a free symbol"
-        out = _extremum_of(f, p, x_, A, find, held)
+        out = _extremum_of(f, p, x_, A, find, held, None if chart else printed)
         if chart:
             out.method = f"{out.method}; in the paper's variable {x}"[:200]
             out.why = f"decided in {x} (a bijective change of variables): " + (out.why or "")
@@ -399,11 +399,12 @@ def _over(N, x, of, printed, A, where):
     return chart.forward(f), chart.forward(p), xc, A, True
 
 
-def _extremum_of(f, p, x, A, find, held=""):
+def _extremum_of(f, p, x, A, find, held="", printed=None):
     """The extremum claim ``find`` of ``f`` over ``x`` with the printed ``p``, decided under ``A``;
     ``held``: why ``f``'s values are not decided (a root of an HB equation in it), after the
-    domain of an argmin or argmax point."""
+    domain of an argmin or argmax point; ``printed``: ``p`` as the paper writes it."""
     from ...decision.exact.decide import holds
+    from .extremal import attained_value, domain_at, parameters
 
     def undecided():
         return Outcome(UNDECIDED, "implicitly defined quantity", p, f, tuple(A), why=held)
@@ -412,17 +413,13 @@ def _extremum_of(f, p, x, A, find, held=""):
     if find.startswith("arg"):
         # x0 is an extremum point: x0 in the domain, and f(x) - f(x0) has one sign on it
         # the point must satisfy the symbol's declaration too (x0 = 0 for a positive x is out)
-        decl = [c for c in (sp.Gt(p, 0) if x.is_positive else None, sp.Lt(p, 0) if x.is_negative else None,
-                            sp.Ge(p, 0) if x.is_nonnegative else None, sp.Le(p, 0) if x.is_nonpositive else None)
-                if c is not None]
-        dom = [a.xreplace({x: p}) for a in A] + decl
+        dom = domain_at(x, p, A)
         if any(d is sp.false for d in dom):
             return Outcome(REFUTED, "exact: the point is outside the domain", p, None, tuple(A),
                            why=f"{x} = {p} violates the declaration or assumptions of {x}: the "
                                f"{find} is not attained in the domain")
         # for every parameter value the assumptions allow (those not about x are hypotheses)
-        params = [a for a in A if x not in a.free_symbols]
-        inside = holds(sp.And(*dom), params) if dom else None
+        inside = holds(sp.And(*dom), parameters(x, A)) if dom else None
         if inside is not None and inside.verdict is not VERIFIED:
             inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
             return inside
@@ -441,49 +438,7 @@ def _extremum_of(f, p, x, A, find, held=""):
         out.why = (f"the bound {sp.sstr(f)[:50]} {'>=' if sgn > 0 else '<='} {sp.sstr(p)[:40]} (the first "
                    f"half of '{find} = {sp.sstr(p)[:40]}', attainment not yet tried): " + (out.why or ""))
         return out
-    for r in sp.solve(sp.Eq(f, p), x):
-        if r.is_real is False:
-            continue
-        inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ()) if A else None
-        if inside is None or inside.verdict is VERIFIED:
-            return Outcome(VERIFIED, out.method + "; attained (exact root)", p, f, tuple(A),
-                           why=f"{find} {p} attained at {x} = {r}", certificate=out.certificate)
-    true = _true_extremum(f, x, A, sgn, holds)
-    if true is not None:
-        m, r, cert = true
-        gap = holds(sgn * (m - p) > 0, A)
-        if gap.verdict is VERIFIED:
-            return Outcome(REFUTED, out.method + "; the true " + find + " attained (exact root)",
-                           p, m, tuple(A), why=f"{p} is a bound but not the {find}: the {find} is"
-                           f" {m}, attained at {x} = {r} (and {sgn * (m - p)} > 0 on the domain)",
-                           certificate=cert, corrected=m,
-                           extra={"true_value": sp.sstr(m), "argument": {x.name: sp.sstr(r)}})
-    return Outcome(UNDECIDED, out.method, p, f, tuple(A),
-                   why=f"bound {p} holds but no point of the domain attaining it was found")
-
-
-def _true_extremum(f, x, A, sgn, holds):
-    """``(m, x0, certificate)``: the minimum (``sgn = 1``) or maximum of ``f`` over ``x`` in the
-    domain, attained at a closed-form critical point ``x0`` of the domain where ``sgn (f - m) >= 0``
-    is proved on the whole domain; or None (no critical point in closed form, none proved)."""
-    try:
-        roots = sp.solve(sp.Eq(sp.diff(f, x), 0), x)
-    except (NotImplementedError, ValueError, TypeError):
-        return None
-    for r in roots[:8]:
-        if r.is_real is False or r.has(sp.I):
-            continue
-        if A:
-            inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ())
-            if inside.verdict is not VERIFIED:
-                continue
-        if (x.is_positive and r.is_positive is not True) or (x.is_negative and r.is_negative is not True):
-            continue
-        m = sp.simplify(f.xreplace({x: r}))
-        bound = holds(sgn * (f - m) >= 0, A)
-        if bound.verdict is VERIFIED:
-            return m, r, bound.certificate
-    return None
+    return attained_value(f, p, x, A, find, out, printed)
 
 
 def limit(c, ctx, loc, where, assume):

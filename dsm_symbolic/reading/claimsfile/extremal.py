@@ -1,0 +1,245 @@
+"""The printed value of a minimum or a maximum over one variable, once the bound is shown.
+
+``min f = p`` over ``x`` says two things: ``f >= p`` on the domain (the bound, decided by the
+caller) and some point of the domain attains ``p``.  When the bound holds, this module decides
+the second half.  A point where ``f = p`` in closed form makes the claim VERIFIED; otherwise the
+true extremum is derived where it can be shown: the stationary points of ``f`` (the roots of the
+numerator of ``f'``, exact), kept only when certified real and inside the domain for every value
+of the parameters the assumptions allow, and a proof that one of them is the global extremum
+(``f - f(x0)`` a product of real squares and factors of one sign, or ``f - f(x0) >= 0`` proved by
+the prover).  The printed value is then compared with the true one as a function of the
+parameters: equal identically, VERIFIED; a certified point of the parameters where they differ
+(or a strict gap everywhere), REFUTED, naming the true value and its argument.  A bound that no
+point attains (``f > p`` on the whole domain, as ``1/x > 0`` on ``x > 0``) is REFUTED too: the
+kind's ``min`` and ``max`` are attained values, not an infimum or a supremum.  Anything else
+stays UNDECIDED with the reason.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...verdicts.registry import REFUTED, UNDECIDED, VERIFIED, Outcome
+
+MAX_POINTS = 8
+
+
+def domain_at(x, r, A):
+    """The conditions ``x = r`` must meet: the assumptions at ``r`` and the declaration of ``x``
+    (``r > 0`` for a positive ``x``)."""
+    decl = [c for c in (sp.Gt(r, 0) if x.is_positive else None, sp.Lt(r, 0) if x.is_negative else None,
+                        sp.Ge(r, 0) if x.is_nonnegative else None, sp.Le(r, 0) if x.is_nonpositive else None)
+            if c is not None]
+    return [a.xreplace({x: r}) for a in A] + decl
+
+
+def parameters(x, A):
+    """The assumptions not about ``x``: hypotheses on the parameters."""
+    return [a for a in A if x not in a.free_symbols]
+
+
+def real(e, params):
+    """True if ``e`` is real for every value of the parameters the assumptions allow: real
+    symbols, real numbers and functions of them SymPy knows real (``\\Gamma(5/4)``), sums,
+    products, integer powers, and roots whose base is shown ``>= 0`` (by its sign, or by the
+    prover under ``params``).  False means only "not shown"."""
+    from ...decision.exact.decide import holds
+
+    if not isinstance(e, sp.Expr) or e.has(sp.I, sp.zoo, sp.nan, sp.oo):
+        return False
+    if any(s.is_real is not True for s in e.free_symbols):
+        return False
+    for fn in e.atoms(sp.Function):
+        if fn.is_real is not True:
+            return False
+    for pw in e.atoms(sp.Pow):
+        if not pw.exp.is_Rational:
+            return False
+        if pw.exp.is_Integer or pw.base.is_nonnegative:
+            continue
+        if holds(pw.base >= 0, params).verdict is not VERIFIED:
+            return False
+    return True
+
+
+def inside(x, r, A):
+    """Is ``x = r`` a real point of the domain for every allowed value of the parameters?"""
+    from ...decision.exact.decide import holds
+
+    params = parameters(x, A)
+    if not real(r, params):
+        return False
+    dom = domain_at(x, r, A)
+    if any(d is sp.false for d in dom):
+        return False
+    dom = [d for d in dom if d is not sp.true]
+    return not dom or holds(sp.And(*dom), params).verdict is VERIFIED
+
+
+def stationary_points(f, x):
+    """The real closed-form roots of the numerator of ``f'`` (at most :data:`MAX_POINTS`)."""
+    num = sp.fraction(sp.together(sp.diff(f, x)))[0]
+    try:
+        poly = sp.Poly(num, x)
+        found = list(sp.roots(poly)) if poly.degree() > 0 else None
+    except (sp.PolynomialError, NotImplementedError, ValueError, TypeError):
+        found = None
+    if found is None:
+        try:
+            found = sp.solve(sp.Eq(num, 0), x)
+        except (NotImplementedError, ValueError, TypeError):
+            return []
+    return [r for r in found if not r.has(sp.I) and r.is_real is not False][:MAX_POINTS]
+
+
+def _indeterminate_roots(e, x):
+    """``e`` with each positive base under a root (a positive symbol other than ``x``, ``\\pi``,
+    a positive constant) written ``y^d`` for a new positive ``y`` (``d`` the roots' common
+    order), and the map back ``y -> base^(1/d)``.  An identity there holds at the true values."""
+    orders = {}
+    for pw in e.atoms(sp.Pow):
+        b = pw.base
+        if pw.exp.is_Rational and not pw.exp.is_Integer and x not in b.free_symbols \
+                and (b.is_Symbol or b.is_number) and b.is_positive:
+            orders[b] = sp.ilcm(orders.get(b, 1), pw.exp.q)
+    ys = {b: sp.Dummy(f"r{k}", positive=True) for k, b in enumerate(orders)}
+    return e.xreplace({b: ys[b] ** d for b, d in orders.items()}), \
+        {y: b ** sp.Rational(1, orders[b]) for b, y in ys.items()}
+
+
+def _nonnegative_by_squares(g, x, A):
+    """Is ``g >= 0`` wherever defined on the domain, shown exactly: ``g`` factored (roots of
+    the parameters as indeterminates) is a constant times real squares times factors whose
+    product is shown ``>= 0`` (by its sign, or by the prover under ``A``)?"""
+    from ...decision.exact.decide import holds
+
+    params = parameters(x, A)
+    h, back = _indeterminate_roots(g, x)
+    num, den = sp.fraction(sp.together(h))
+    try:
+        (cn, fn), (cd, fd) = sp.factor_list(num), sp.factor_list(den)
+    except (sp.PolynomialError, NotImplementedError, ValueError, TypeError):
+        return False
+    rest = [cn / cd]
+    for q, e in fn + fd:
+        if e % 2:
+            rest.append(q ** e)
+        elif not real(q, params):
+            return False
+    odd = sp.Mul(*rest)
+    if odd.is_nonnegative:
+        return True
+    odd = odd.xreplace(back)
+    return real(odd, params) and holds(odd >= 0, A).verdict is VERIFIED
+
+
+def global_extremum(f, x, A, sgn):
+    """``(m, x0, how, certificate)``: the minimum (``sgn = 1``) or maximum of ``f`` over ``x``,
+    ``m = f(x0)`` at a stationary point ``x0`` certified inside the domain, with
+    ``sgn (f - m) >= 0`` shown on the whole domain; or None."""
+    from ...decision.exact.decide import holds
+
+    for r in stationary_points(f, x):
+        if not inside(x, r, A):
+            continue
+        m = f.xreplace({x: r})
+        if m.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+            continue
+        if _nonnegative_by_squares(sgn * (f - m), x, A):
+            return m, r, "exact: f - f(x0) factors into real squares", None
+        bound = holds(sgn * (f - m) >= 0, A)
+        if bound.verdict is VERIFIED:
+            return m, r, bound.method, bound.certificate
+    return None
+
+
+def readable(m, p, printed):
+    """The true value ``m`` as it is best read: ``k`` times the paper's printed form when
+    ``m = k p`` with ``k`` a rational number (in the paper's own symbols), else ``m`` simplified."""
+    from .mathtext import lowest_with_radicals
+
+    try:
+        k = lowest_with_radicals(sp.powsimp(m / p)) if p != 0 else None
+    except (ValueError, TypeError, ZeroDivisionError):
+        k = None
+    if k is not None and k.is_Rational and k != 0:
+        return k * printed
+    return min((sp.simplify(m), sp.factor(m), m), key=sp.count_ops)
+
+
+def attained_value(f, p, x, A, find, bound, printed=None):
+    """The claim ``find = p`` (``min`` or ``max``) of ``f`` over ``x`` once ``bound`` (the
+    VERIFIED outcome of ``f >= p``, or ``<=``) holds: VERIFIED when a point of the domain attains
+    ``p``, REFUTED with the true value and its argument, or when no point attains ``p``;
+    UNDECIDED otherwise.  ``printed``: ``p`` as the paper writes it (for the reason)."""
+    sgn = 1 if find == "min" else -1
+    for r in _solutions(f, p, x):
+        if inside(x, r, A):
+            return Outcome(VERIFIED, bound.method + "; attained (exact root)", p, f, tuple(A),
+                           why=f"{find} {p} attained at {x} = {r}", certificate=bound.certificate)
+    true = global_extremum(f, x, A, sgn)
+    if true is not None:
+        return _against_true(f, p, x, A, find, bound, true, printed if printed is not None else p)
+    return _never_attained(f, p, x, A, find, bound)
+
+
+def _solutions(f, p, x):
+    try:
+        return [r for r in sp.solve(sp.Eq(f, p), x) if r.is_real is not False][:MAX_POINTS]
+    except (NotImplementedError, ValueError, TypeError):
+        return []
+
+
+def _against_true(f, p, x, A, find, bound, true, printed):
+    """The printed ``p`` against the true extremum ``m = f(r)``, shown global by ``how``."""
+    from ...decision.exact.decide import equal, holds
+
+    m, r, how, cert = true
+    shown = readable(m, p, printed)
+    where = f"attained at {x} = {r} (a stationary point in the domain; global: {how})"
+    same = equal(p, m, parameters(x, A))
+    if same.verdict is VERIFIED:
+        return Outcome(VERIFIED, f"{bound.method}; attained at the stationary point", p, f, tuple(A),
+                       why=f"{find} {p} {where}", certificate=cert or bound.certificate)
+    extra = {"true_value": sp.sstr(shown), "argument": {x.name: sp.sstr(r)}}
+    if same.verdict is REFUTED and same.counterexample:
+        return Outcome(REFUTED, f"{bound.method}; the true {find} differs ({how})", p, m, tuple(A),
+                       counterexample=same.counterexample, corrected=m, certificate=cert, extra=extra,
+                       why=f"{p} is a bound but not the {find}: the {find} is {shown}, {where}; "
+                           f"they differ at {_point(same.counterexample)}")
+    gap = holds(sgn_gap(find, m, p) > 0, A)
+    if gap.verdict is VERIFIED:
+        return Outcome(REFUTED, f"{bound.method}; the true {find} differs ({how})", p, m, tuple(A),
+                       corrected=m, certificate=cert, extra=extra,
+                       why=f"{p} is a bound but not the {find}: the {find} is {shown}, {where} "
+                           f"(and {sgn_gap(find, m, p)} > 0 on the domain)")
+    return Outcome(UNDECIDED, bound.method, p, f, tuple(A), extra=extra,
+                   why=f"bound {p} holds; the {find} is {shown}, {where}, and whether it differs "
+                       f"from {p} was not decided: " + (same.why or gap.why or ""))
+
+
+def sgn_gap(find, m, p):
+    """How far the true extremum ``m`` is from the printed bound ``p``, positive when apart."""
+    return m - p if find == "min" else p - m
+
+
+def _point(point):
+    return ", ".join(f"{k} = {v}" for k, v in sorted(point.items()))
+
+
+def _never_attained(f, p, x, A, find, bound):
+    """REFUTED when ``f`` is strictly beyond ``p`` on the whole domain (no point attains it);
+    else UNDECIDED: the bound holds, the value is not shown."""
+    from ...decision.exact.decide import holds
+
+    sgn = 1 if find == "min" else -1
+    strict = holds(sgn * (f - p) > 0, A)
+    if strict.verdict is VERIFIED:
+        return Outcome(REFUTED, f"{bound.method}; never attained ({strict.method})", p, f, tuple(A),
+                       certificate=strict.certificate,
+                       why=f"{p} is a strict bound: {sp.sstr(f)[:50]} {'>' if sgn > 0 else '<'} {p} at "
+                           f"every point of the domain, so no point attains it (a {find} is attained; "
+                           f"{p} may be the {'infimum' if sgn > 0 else 'supremum'})")
+    return Outcome(UNDECIDED, bound.method, p, f, tuple(A),
+                   why=f"bound {p} holds but no point of the domain attaining it was found, and no "
+                       f"stationary point in the domain was shown to be the global {find}")
