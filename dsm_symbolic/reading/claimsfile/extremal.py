@@ -1,18 +1,20 @@
-"""The printed value of a minimum or a maximum over one variable, once the bound is shown.
+"""The printed value of a minimum or a maximum over one variable: its attainment and its true value.
 
 ``min f = p`` over ``x`` says two things: ``f >= p`` on the domain (the bound, decided by the
-caller) and some point of the domain attains ``p``.  When the bound holds, this module decides
-the second half.  A point where ``f = p`` in closed form makes the claim VERIFIED; otherwise the
-true extremum is derived where it can be shown: the stationary points of ``f`` (the roots of the
-numerator of ``f'``, exact), kept only when certified real and inside the domain for every value
-of the parameters the assumptions allow, and a proof that one of them is the global extremum
-(``f - f(x0)`` a product of real squares and factors of one sign, or ``f - f(x0) >= 0`` proved by
-the prover).  The printed value is then compared with the true one as a function of the
-parameters: equal identically, VERIFIED; a certified point of the parameters where they differ
-(or a strict gap everywhere), REFUTED, naming the true value and its argument.  A bound that no
-point attains (``f > p`` on the whole domain, as ``1/x > 0`` on ``x > 0``) is REFUTED too: the
-kind's ``min`` and ``max`` are attained values, not an infimum or a supremum.  Anything else
-stays UNDECIDED with the reason.
+caller) and some point of the domain attains ``p``.  This module decides the second half, and
+the claim whole where the true extremum is shown.  A point where ``f = p`` in closed form, real
+and inside the domain, makes the claim VERIFIED once the bound holds; otherwise the true
+extremum is derived where it can be shown: the stationary points of ``f`` (the roots of the
+numerator of ``f'``, exact), kept only when certified real and inside the domain for every
+value of the parameters the assumptions allow, and a proof that one of them is the global
+extremum (``f - f(x0)`` a product of real squares and factors of one sign, or
+``f - f(x0) >= 0`` proved by the prover).  The printed value is then compared with the true one
+as a function of the parameters: equal identically, VERIFIED; a certified point of the
+parameters where they differ (or a strict gap everywhere), REFUTED, naming the true value and
+its argument.  Shown by squares, this needs no bound and runs before it.  A bound that no point
+attains (``f > p`` on the whole domain, as ``1/x > 0`` on ``x > 0``) is REFUTED too: the kind's
+``min`` and ``max`` are attained values, not an infimum or a supremum.  Anything else stays
+UNDECIDED with the reason.
 """
 
 from __future__ import annotations
@@ -107,7 +109,7 @@ def _indeterminate_roots(e, x):
         {y: b ** sp.Rational(1, orders[b]) for b, y in ys.items()}
 
 
-def _nonnegative_by_squares(g, x, A):
+def nonnegative_by_squares(g, x, A):
     """Is ``g >= 0`` wherever defined on the domain, shown exactly: ``g`` factored (roots of
     the parameters as indeterminates) is a constant times real squares times factors whose
     product is shown ``>= 0`` (by its sign, or by the prover under ``A``)?"""
@@ -133,10 +135,11 @@ def _nonnegative_by_squares(g, x, A):
     return real(odd, params) and holds(odd >= 0, A).verdict is VERIFIED
 
 
-def global_extremum(f, x, A, sgn):
+def global_extremum(f, x, A, sgn, prover=True):
     """``(m, x0, how, certificate)``: the minimum (``sgn = 1``) or maximum of ``f`` over ``x``,
     ``m = f(x0)`` at a stationary point ``x0`` certified inside the domain, with
-    ``sgn (f - m) >= 0`` shown on the whole domain; or None."""
+    ``sgn (f - m) >= 0`` shown on the whole domain (by squares; by the prover too when
+    ``prover``); or None."""
     from ...decision.exact.decide import holds
 
     for r in stationary_points(f, x):
@@ -145,10 +148,10 @@ def global_extremum(f, x, A, sgn):
         m = f.xreplace({x: r})
         if m.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
             continue
-        if _nonnegative_by_squares(sgn * (f - m), x, A):
+        if nonnegative_by_squares(sgn * (f - m), x, A):
             return m, r, "exact: f - f(x0) factors into real squares", None
-        bound = holds(sgn * (f - m) >= 0, A)
-        if bound.verdict is VERIFIED:
+        bound = holds(sgn * (f - m) >= 0, A) if prover else None
+        if bound is not None and bound.verdict is VERIFIED:
             return m, r, bound.method, bound.certificate
     return None
 
@@ -179,8 +182,19 @@ def attained_value(f, p, x, A, find, bound, printed=None):
                            why=f"{find} {p} attained at {x} = {r}", certificate=bound.certificate)
     true = global_extremum(f, x, A, sgn)
     if true is not None:
-        return _against_true(f, p, x, A, find, bound, true, printed if printed is not None else p)
+        return _against_true(f, p, x, A, find, true, printed if printed is not None else p, bound)
     return _never_attained(f, p, x, A, find, bound)
+
+
+def by_stationary_point(f, p, x, A, find, printed=None):
+    """The claim ``find = p`` decided before its bound when the true extremum is shown exactly
+    (a stationary point in the domain, ``f - f(x0)`` real squares): VERIFIED or REFUTED, or None
+    (not shown, or the comparison with ``p`` open: the bound decides then)."""
+    true = global_extremum(f, x, A, 1 if find == "min" else -1, prover=False)
+    if true is None:
+        return None
+    out = _against_true(f, p, x, A, find, true, printed if printed is not None else p)
+    return None if out.verdict is UNDECIDED else out
 
 
 def _solutions(f, p, x):
@@ -190,31 +204,35 @@ def _solutions(f, p, x):
         return []
 
 
-def _against_true(f, p, x, A, find, bound, true, printed):
-    """The printed ``p`` against the true extremum ``m = f(r)``, shown global by ``how``."""
+def _against_true(f, p, x, A, find, true, printed, bound=None):
+    """The printed ``p`` against the true extremum ``m = f(r)``, shown global by ``how``
+    (``bound``: the outcome of the bound, when it was decided first)."""
     from ...decision.exact.decide import equal, holds
 
     m, r, how, cert = true
+    method = bound.method + "; " if bound is not None else ""
+    lead = f"{p} is a bound but not the {find}" if bound is not None else f"{p} is not the {find}"
+    cert = cert or (bound.certificate if bound is not None else None)
     shown = readable(m, p, printed)
     where = f"attained at {x} = {r} (a stationary point in the domain; global: {how})"
     same = equal(p, m, parameters(x, A))
     if same.verdict is VERIFIED:
-        return Outcome(VERIFIED, f"{bound.method}; attained at the stationary point", p, f, tuple(A),
-                       why=f"{find} {p} {where}", certificate=cert or bound.certificate)
+        return Outcome(VERIFIED, f"{method}attained at the stationary point ({how})", p, f, tuple(A),
+                       why=f"{find} {p} {where}", certificate=cert)
     extra = {"true_value": sp.sstr(shown), "argument": {x.name: sp.sstr(r)}}
     if same.verdict is REFUTED and same.counterexample:
-        return Outcome(REFUTED, f"{bound.method}; the true {find} differs ({how})", p, m, tuple(A),
+        return Outcome(REFUTED, f"{method}the true {find} differs ({how})", p, m, tuple(A),
                        counterexample=same.counterexample, corrected=m, certificate=cert, extra=extra,
-                       why=f"{p} is a bound but not the {find}: the {find} is {shown}, {where}; "
+                       why=f"{lead}: the {find} is {shown}, {where}; "
                            f"they differ at {_point(same.counterexample)}")
     gap = holds(sgn_gap(find, m, p) > 0, A)
     if gap.verdict is VERIFIED:
-        return Outcome(REFUTED, f"{bound.method}; the true {find} differs ({how})", p, m, tuple(A),
+        return Outcome(REFUTED, f"{method}the true {find} differs ({how})", p, m, tuple(A),
                        corrected=m, certificate=cert, extra=extra,
-                       why=f"{p} is a bound but not the {find}: the {find} is {shown}, {where} "
+                       why=f"{lead}: the {find} is {shown}, {where} "
                            f"(and {sgn_gap(find, m, p)} > 0 on the domain)")
-    return Outcome(UNDECIDED, bound.method, p, f, tuple(A), extra=extra,
-                   why=f"bound {p} holds; the {find} is {shown}, {where}, and whether it differs "
+    return Outcome(UNDECIDED, method + how, p, f, tuple(A), extra=extra,
+                   why=f"the {find} is {shown}, {where}, and whether it differs "
                        f"from {p} was not decided: " + (same.why or gap.why or ""))
 
 

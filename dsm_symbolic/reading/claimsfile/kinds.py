@@ -404,7 +404,8 @@ def _extremum_of(f, p, x, A, find, held="", printed=None):
     ``held``: why ``f``'s values are not decided (a root of an HB equation in it), after the
     domain of an argmin or argmax point; ``printed``: ``p`` as the paper writes it."""
     from ...decision.exact.decide import holds
-    from .extremal import attained_value, domain_at, parameters
+    from .extremal import (attained_value, by_stationary_point, domain_at, nonnegative_by_squares,
+                           parameters, real)
 
     def undecided():
         return Outcome(UNDECIDED, "implicitly defined quantity", p, f, tuple(A), why=held)
@@ -419,18 +420,29 @@ def _extremum_of(f, p, x, A, find, held="", printed=None):
                            why=f"{x} = {p} violates the declaration or assumptions of {x}: the "
                                f"{find} is not attained in the domain")
         # for every parameter value the assumptions allow (those not about x are hypotheses)
+        if not real(p, parameters(x, A)):
+            return Outcome(UNDECIDED, "not decided", p, None, tuple(A),
+                           why=f"{x} = {p} is not shown real for every value of the parameters the "
+                               f"assumptions allow (a root of a quantity of unknown sign)")
         inside = holds(sp.And(*dom), parameters(x, A)) if dom else None
         if inside is not None and inside.verdict is not VERIFIED:
             inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
             return inside
         if held:
             return undecided()
+        if nonnegative_by_squares(sgn * (f - f.xreplace({x: p})), x, A):
+            return Outcome(VERIFIED, "exact: f - f(x0) factors into real squares", p, f, tuple(A),
+                           why=f"{find} of {sp.sstr(f)[:60]} over {x}: f - f({p}) has one sign, a product of "
+                               f"real squares and factors of that sign")
         out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
         out.why = f"{find} of {sp.sstr(f)[:60]} over {x}: " + (out.why or "")
         return out
     # a value m: f >= m on the domain, and m attained at a point of the domain
     if held:
         return undecided()
+    early = by_stationary_point(f, p, x, A, find, printed)
+    if early is not None:
+        return early
     out = holds(sgn * (f - p) >= 0, A)
     if out.verdict is not VERIFIED:
         # what was decided is the bound, not yet the value: say so (a method that verified it
