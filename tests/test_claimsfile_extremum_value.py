@@ -21,6 +21,10 @@ The decay has the least value $0$ over the positive axis.
 The shifted square has the smallest value $2 a b - a^2$.
 Correctly the shifted square has $b^2$.
 The quartic has the floor $0$ there.
+The quartic is least at $y = \sqrt{c}$ on the axis.
+The shifted square exceeds the value $a^2 + b^2$.
+The cost is smallest at $\lambda = \frac{2\sqrt{W\mu}}{\sqrt{\pi\gamma}\,\varepsilon^{1/4}}$.
+Wrongly the cost is smallest at $\lambda = \frac{\sqrt{W\mu}}{\sqrt{\pi\gamma}\,\varepsilon^{1/4}}$.
 \end{document}
 """
 
@@ -73,6 +77,13 @@ def out(tmp_path_factory):
         claim("shift-right", "Correctly the shifted square has", "b^2", "(y - a)^2 + b^2", "y", "min"),
         claim("quartic", "the floor", "0", "(x^2 - c)^2", "x", "min"),
         claim("quartic-c", "the floor", "0", "(x^2 - c)^2", "x", "min", ["c > 0"]),
+        claim("quartic-at", "is least at", r"y = \sqrt{c}", "(y^2 - c)^2", "y", "argmin"),
+        claim("quartic-at-c", "is least at", r"y = \sqrt{c}", "(y^2 - c)^2", "y", "argmin", ["c > 0"]),
+        claim("shift-above", "exceeds the value", "a^2 + b^2", "(y - a)^2 + b^2", "y", "min"),
+        claim("cost-at", "The cost is smallest at",
+              r"\lambda = \frac{2\sqrt{W\mu}}{\sqrt{\pi\gamma}\,\varepsilon^{1/4}}", COST, "lambda", "argmin"),
+        claim("cost-at-wrong", "Wrongly the cost is smallest at",
+              r"\lambda = \frac{\sqrt{W\mu}}{\sqrt{\pi\gamma}\,\varepsilon^{1/4}}", COST, "lambda", "argmin"),
     ))
     return run_paper(tmp_path_factory.mktemp("ext"), PAPER, HEAD, claims)
 
@@ -133,3 +144,23 @@ def test_a_root_real_for_some_parameters_only_does_not_attain(out):
     # infimum c^2 is not attained.  Without the assumption the value is not VERIFIED
     assert verdict(out, "quartic") == "UNDECIDED", out["quartic"].outcome.why
     assert verdict(out, "quartic-c") == "VERIFIED", out["quartic-c"].outcome.why
+
+
+def test_a_printed_argument_real_for_some_parameters_only_is_not_verified(out):
+    # y = sqrt(c) is a point of the real axis only where c >= 0 (for c < 0 the argmin is 0)
+    assert verdict(out, "quartic-at") == "UNDECIDED", out["quartic-at"].outcome.why
+    assert "not shown real" in out["quartic-at"].outcome.why
+    assert verdict(out, "quartic-at-c") == "VERIFIED", out["quartic-at-c"].outcome.why
+
+
+def test_a_printed_value_above_the_true_minimum_is_refuted_with_it(out):
+    r = out["shift-above"]
+    assert verdict(out, "shift-above") == "REFUTED", r.outcome.why
+    assert r.outcome.extra["true_value"] == "b**2" and "is not the min" in r.outcome.why
+
+
+def test_an_argmin_shown_by_squares_and_a_wrong_one(out):
+    r = out["cost-at"]
+    assert verdict(out, "cost-at") == "VERIFIED", r.outcome.why
+    assert r.outcome.method == "exact: f - f(x0) factors into real squares"
+    assert verdict(out, "cost-at-wrong") == "REFUTED", out["cost-at-wrong"].outcome.why

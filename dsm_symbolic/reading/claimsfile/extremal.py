@@ -96,13 +96,14 @@ def stationary_points(f, x):
 
 def _indeterminate_roots(e, x):
     """``e`` with each positive base under a root (a positive symbol other than ``x``, ``\\pi``,
-    a positive constant) written ``y^d`` for a new positive ``y`` (``d`` the roots' common
+    a positive constant other than a rational number, whose every occurrence, in exponents
+    too, would be replaced) written ``y^d`` for a new positive ``y`` (``d`` the roots' common
     order), and the map back ``y -> base^(1/d)``.  An identity there holds at the true values."""
     orders = {}
     for pw in e.atoms(sp.Pow):
         b = pw.base
         if pw.exp.is_Rational and not pw.exp.is_Integer and x not in b.free_symbols \
-                and (b.is_Symbol or b.is_number) and b.is_positive:
+                and (b.is_Symbol or (b.is_number and not b.is_Rational)) and b.is_positive:
             orders[b] = sp.ilcm(orders.get(b, 1), pw.exp.q)
     ys = {b: sp.Dummy(f"r{k}", positive=True) for k, b in enumerate(orders)}
     return e.xreplace({b: ys[b] ** d for b, d in orders.items()}), \
