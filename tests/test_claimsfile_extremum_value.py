@@ -59,10 +59,10 @@ def claim(cid, after, math, of, over, find, assume=()):
             f"over = \"{over}\"\nfind = \"{find}\"\n{extra}")
 
 
-@pytest.fixture(scope="module")
-def out(tmp_path_factory):
+def claims():
+    """The claims file's claims, one per sentence of the paper."""
     below = [r"\zeta < \frac{1}{\sqrt{2}}"]
-    claims = "".join((
+    return "".join((
         claim("cost-wrong", "The cost reaches", r"J^{\min} = \frac{4\mu W\sqrt{\varepsilon}}{\pi\gamma}", COST, "lambda", "min"),
         claim("cost-right", "Correctly it reaches", r"J^{\min} = \frac{8\mu W\sqrt{\varepsilon}}{\pi\gamma}", COST, "lambda", "min"),
         claim("cost-rewritten", "Rewritten it reaches", r"J^{\min} = \frac{8\mu W\varepsilon}{\pi\gamma\sqrt{\varepsilon}}", COST,
@@ -85,7 +85,11 @@ def out(tmp_path_factory):
         claim("cost-at-wrong", "Wrongly the cost is smallest at",
               r"\lambda = \frac{\sqrt{W\mu}}{\sqrt{\pi\gamma}\,\varepsilon^{1/4}}", COST, "lambda", "argmin"),
     ))
-    return run_paper(tmp_path_factory.mktemp("ext"), PAPER, HEAD, claims)
+
+
+@pytest.fixture(scope="module")
+def out(tmp_path_factory):
+    return run_paper(tmp_path_factory.mktemp("ext"), PAPER, HEAD, claims())
 
 
 def verdict(out, cid):

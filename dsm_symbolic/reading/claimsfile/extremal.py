@@ -221,11 +221,10 @@ def _against_true(f, p, x, A, find, true, printed, bound=None):
         return Outcome(VERIFIED, f"{method}attained at the stationary point ({how})", p, f, tuple(A),
                        why=f"{find} {p} {where}", certificate=cert)
     extra = {"true_value": sp.sstr(shown), "argument": {x.name: sp.sstr(r)}}
-    if same.verdict is REFUTED and same.counterexample:
+    if same.verdict is REFUTED:
         return Outcome(REFUTED, f"{method}the true {find} differs ({how})", p, m, tuple(A),
                        counterexample=same.counterexample, corrected=m, certificate=cert, extra=extra,
-                       why=f"{lead}: the {find} is {shown}, {where}; "
-                           f"they differ at {_point(same.counterexample)}")
+                       why=f"{lead}: the {find} is {shown}, {where}; they differ {_where(same)}")
     gap = holds(sgn_gap(find, m, p) > 0, A)
     if gap.verdict is VERIFIED:
         return Outcome(REFUTED, f"{method}the true {find} differs ({how})", p, m, tuple(A),
@@ -242,8 +241,11 @@ def sgn_gap(find, m, p):
     return m - p if find == "min" else p - m
 
 
-def _point(point):
-    return ", ".join(f"{k} = {v}" for k, v in sorted(point.items()))
+def _where(refuted):
+    """Where the REFUTED outcome of an identity shows its sides apart."""
+    if refuted.counterexample:
+        return "at " + ", ".join(f"{k} = {v}" for k, v in sorted(refuted.counterexample.items()))
+    return f"({(refuted.why or refuted.method)[:80]})"
 
 
 def _never_attained(f, p, x, A, find, bound):
@@ -262,3 +264,26 @@ def _never_attained(f, p, x, A, find, bound):
     return Outcome(UNDECIDED, bound.method, p, f, tuple(A),
                    why=f"bound {p} holds but no point of the domain attaining it was found, and no "
                        f"stationary point in the domain was shown to be the global {find}")
+
+
+def point_against_true(f, p, x, A, find):
+    """The claim that ``x = p`` is an ``argmin`` (``argmax``) of ``f``, decided against the true
+    extremum when it is shown exactly: REFUTED where ``f(p)`` differs from it at a certified
+    point of the parameters (``p`` then misses the extremum there); None otherwise."""
+    from ...decision.exact.decide import equal
+
+    true = global_extremum(f, x, A, 1 if find == "argmin" else -1, prover=False)
+    if true is None:
+        return None
+    m, r, how, _ = true
+    at_p = f.xreplace({x: p})
+    same = equal(at_p, m, parameters(x, A))
+    if same.verdict is not REFUTED:
+        return None
+    what = find[3:]
+    return Outcome(REFUTED, f"the true {what} differs ({how})", p, r, tuple(A),
+                   counterexample=same.counterexample, corrected=r,
+                   extra={"true_value": sp.sstr(readable(m, m, m)), "argument": {x.name: sp.sstr(r)}},
+                   why=f"{x} = {p} is not the {find}: the {what} is {readable(m, m, m)}, attained at "
+                       f"{x} = {r} (global: {how}), and f({p}) = {sp.sstr(at_p)[:60]} differs from it "
+                       f"{_where(same)}")

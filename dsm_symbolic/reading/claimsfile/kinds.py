@@ -405,7 +405,7 @@ def _extremum_of(f, p, x, A, find, held="", printed=None):
     domain of an argmin or argmax point; ``printed``: ``p`` as the paper writes it."""
     from ...decision.exact.decide import holds
     from .extremal import (attained_value, by_stationary_point, domain_at, nonnegative_by_squares,
-                           parameters, real)
+                           parameters, point_against_true, real)
 
     def undecided():
         return Outcome(UNDECIDED, "implicitly defined quantity", p, f, tuple(A), why=held)
@@ -434,6 +434,9 @@ def _extremum_of(f, p, x, A, find, held="", printed=None):
             return Outcome(VERIFIED, "exact: f - f(x0) factors into real squares", p, f, tuple(A),
                            why=f"{find} of {sp.sstr(f)[:60]} over {x}: f - f({p}) has one sign, a product of "
                                f"real squares and factors of that sign")
+        missed = point_against_true(f, p, x, A, find)
+        if missed is not None:
+            return missed
         out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
         out.why = f"{find} of {sp.sstr(f)[:60]} over {x}: " + (out.why or "")
         return out
