@@ -167,4 +167,22 @@ def test_an_argmin_shown_by_squares_and_a_wrong_one(out):
     r = out["cost-at"]
     assert verdict(out, "cost-at") == "VERIFIED", r.outcome.why
     assert r.outcome.method == "exact: f - f(x0) factors into real squares"
-    assert verdict(out, "cost-at-wrong") == "REFUTED", out["cost-at-wrong"].outcome.why
+    wrong = out["cost-at-wrong"].outcome
+    assert verdict(out, "cost-at-wrong") == "REFUTED", wrong.why
+    # refuted against the true minimum (no prover run on f - f(x0))
+    assert wrong.method == "the true min differs (exact: f - f(x0) factors into real squares)"
+    assert set(wrong.extra["argument"]) == {"lambda"}
+
+
+def test_reality_and_squares_are_shown_or_not_claimed():
+    import sympy as sp
+    from dsm_symbolic.reading.claimsfile.extremal import nonnegative_by_squares, real
+
+    x = sp.Symbol("x", positive=True)
+    c, t = sp.Symbol("c", real=True), sp.Symbol("t")
+    assert real(sp.sqrt(1 - c**2), [sp.Lt(c, 1), sp.Gt(c, -1)])
+    assert not real(sp.sqrt(1 - c**2), [])      # imaginary for |c| > 1
+    assert not real(t, [])                      # a symbol of no declared kind
+    assert nonnegative_by_squares((x - c)**2 / x, x, [])
+    assert not nonnegative_by_squares((x - c)**2 * (x - 2), x, [])
+    assert not nonnegative_by_squares((x**2 + sp.I * c)**2, x, [])  # a square of a non-real
