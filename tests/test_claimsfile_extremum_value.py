@@ -102,7 +102,9 @@ def test_a_wrong_minimum_is_refuted_with_the_true_value_and_its_argument(out):
     # the true value in the paper's own symbols: twice the printed one
     assert r.outcome.extra["true_value"] == "8*W*sqrt(epsilon)*mu/(pi*gamma)"
     assert "the min is 8*W*sqrt(epsilon)*mu/(pi*gamma), attained at lambda = " in r.outcome.why
-    assert set(r.outcome.extra["argument"]) == {"lambda"}
+    # its argument in the paper's constant gamma, and a point of the parameters where they differ
+    assert r.outcome.extra["argument"] == {"lambda": "2*sqrt(W)*sqrt(mu)/(sqrt(pi)*epsilon**(1/4)*sqrt(gamma))"}
+    assert set(r.outcome.counterexample) == {"W", "epsilon", "mu"}
 
 
 def test_the_true_minimum_and_a_rewrite_of_it_are_verified(out):

@@ -157,25 +157,51 @@ def global_extremum(f, x, A, sgn, prover=True):
     return None
 
 
-def readable(m, p, printed):
-    """The true value ``m`` as it is best read: ``k`` times the paper's printed form when
-    ``m = k p`` with ``k`` a rational number (in the paper's own symbols), else ``m`` simplified."""
-    from .mathtext import lowest_with_radicals
+class Spelling:
+    """How the paper writes what a decision names: ``printed``, the claim's value as printed
+    (in the paper's symbols), and ``constants``, the paper's named positive constants
+    (``{\\gamma: 2\\Gamma(5/4)/(\\sqrt\\pi\\Gamma(7/4))}``)."""
 
-    try:
-        k = lowest_with_radicals(sp.powsimp(m / p)) if p != 0 else None
-    except (ValueError, TypeError, ZeroDivisionError):
-        k = None
-    if k is not None and k.is_Rational and k != 0:
-        return k * printed
-    return min((sp.simplify(m), sp.factor(m), m), key=sp.count_ops)
+    POWERS = (1, -1, sp.Rational(1, 2), -sp.Rational(1, 2), 2, -2)
+
+    def __init__(self, printed=None, constants=None):
+        self.printed = printed
+        self.constants = {k: v for k, v in (constants or {}).items() if v.is_positive}
+
+    def value(self, m, p):
+        """The true value ``m`` as it is best read: ``k`` times the printed form when ``m = k p``
+        with ``k`` a rational number, else ``m`` simplified, in the paper's constants."""
+        from .mathtext import lowest_with_radicals
+
+        try:
+            k = lowest_with_radicals(sp.powsimp(m / p)) if p != 0 else None
+        except (ValueError, TypeError, ZeroDivisionError):
+            k = None
+        if k is not None and k.is_Rational and k != 0 and self.printed is not None:
+            return k * self.printed
+        return self.point(min((sp.simplify(m), sp.factor(m), m), key=sp.count_ops))
+
+    def point(self, e):
+        """``e`` with a power of one of the paper's constants taken out, when what is left
+        holds none of its numbers (``\\Gamma(5/4)``, ``\\pi``): ``2\\sqrt{W}/\\sqrt{\\pi\\gamma}``.  Only
+        for ``e`` of positive symbols, where splitting and joining powers is an identity."""
+        if not all(s.is_positive for s in e.free_symbols):
+            return e
+        for k, v in self.constants.items():
+            atoms = v.atoms(sp.Function) or v.atoms(sp.NumberSymbol)
+            for n in self.POWERS:
+                q = sp.expand_power_base(sp.powsimp(sp.expand_power_base(e / v**n, force=True),
+                                                    force=True), force=True)
+                if not (q.atoms(sp.Function, sp.NumberSymbol) & atoms) and e.has(*atoms):
+                    return q * k**n
+        return e
 
 
-def attained_value(f, p, x, A, find, bound, printed=None):
+def attained_value(f, p, x, A, find, bound, spelling=None):
     """The claim ``find = p`` (``min`` or ``max``) of ``f`` over ``x`` once ``bound`` (the
     VERIFIED outcome of ``f >= p``, or ``<=``) holds: VERIFIED when a point of the domain attains
     ``p``, REFUTED with the true value and its argument, or when no point attains ``p``;
-    UNDECIDED otherwise.  ``printed``: ``p`` as the paper writes it (for the reason)."""
+    UNDECIDED otherwise.  ``spelling``: how the paper writes the values (:class:`Spelling`)."""
     sgn = 1 if find == "min" else -1
     for r in _solutions(f, p, x):
         if inside(x, r, A):
@@ -183,18 +209,18 @@ def attained_value(f, p, x, A, find, bound, printed=None):
                            why=f"{find} {p} attained at {x} = {r}", certificate=bound.certificate)
     true = global_extremum(f, x, A, sgn)
     if true is not None:
-        return _against_true(f, p, x, A, find, true, printed if printed is not None else p, bound)
+        return _against_true(f, p, x, A, find, true, spelling or Spelling(p), bound)
     return _never_attained(f, p, x, A, find, bound)
 
 
-def by_stationary_point(f, p, x, A, find, printed=None):
+def by_stationary_point(f, p, x, A, find, spelling=None):
     """The claim ``find = p`` decided before its bound when the true extremum is shown exactly
     (a stationary point in the domain, ``f - f(x0)`` real squares): VERIFIED or REFUTED, or None
     (not shown, or the comparison with ``p`` open: the bound decides then)."""
     true = global_extremum(f, x, A, 1 if find == "min" else -1, prover=False)
     if true is None:
         return None
-    out = _against_true(f, p, x, A, find, true, printed if printed is not None else p)
+    out = _against_true(f, p, x, A, find, true, spelling or Spelling(p))
     return None if out.verdict is UNDECIDED else out
 
 
@@ -205,22 +231,22 @@ def _solutions(f, p, x):
         return []
 
 
-def _against_true(f, p, x, A, find, true, printed, bound=None):
+def _against_true(f, p, x, A, find, true, spelling, bound=None):
     """The printed ``p`` against the true extremum ``m = f(r)``, shown global by ``how``
     (``bound``: the outcome of the bound, when it was decided first)."""
-    from ...decision.exact.decide import equal, holds
+    from ...decision.exact.decide import holds
 
     m, r, how, cert = true
     method = bound.method + "; " if bound is not None else ""
     lead = f"{p} is a bound but not the {find}" if bound is not None else f"{p} is not the {find}"
     cert = cert or (bound.certificate if bound is not None else None)
-    shown = readable(m, p, printed)
-    where = f"attained at {x} = {r} (a stationary point in the domain; global: {how})"
-    same = equal(p, m, parameters(x, A))
+    shown, at = spelling.value(m, p), spelling.point(r)
+    where = f"attained at {x} = {at} (a stationary point in the domain; global: {how})"
+    same = _compare(p, m, parameters(x, A))
     if same.verdict is VERIFIED:
         return Outcome(VERIFIED, f"{method}attained at the stationary point ({how})", p, f, tuple(A),
                        why=f"{find} {p} {where}", certificate=cert)
-    extra = {"true_value": sp.sstr(shown), "argument": {x.name: sp.sstr(r)}}
+    extra = {"true_value": sp.sstr(shown), "argument": {x.name: sp.sstr(at)}}
     if same.verdict is REFUTED:
         return Outcome(REFUTED, f"{method}the true {find} differs ({how})", p, m, tuple(A),
                        counterexample=same.counterexample, corrected=m, certificate=cert, extra=extra,
@@ -239,6 +265,17 @@ def _against_true(f, p, x, A, find, true, printed, bound=None):
 def sgn_gap(find, m, p):
     """How far the true extremum ``m`` is from the printed bound ``p``, positive when apart."""
     return m - p if find == "min" else p - m
+
+
+def _compare(a, b, params):
+    """``a == b`` decided as an identity of the parameters, a REFUTED one with a point where
+    they differ whenever one is found (the point is checked by a second reading)."""
+    from ...decision.exact.decide import equal, find_difference_point
+
+    out = equal(a, b, params)
+    if out.verdict is REFUTED and not out.counterexample:
+        out.counterexample = find_difference_point(a, b, params)
+    return out
 
 
 def _where(refuted):
@@ -266,24 +303,23 @@ def _never_attained(f, p, x, A, find, bound):
                        f"stationary point in the domain was shown to be the global {find}")
 
 
-def point_against_true(f, p, x, A, find):
+def point_against_true(f, p, x, A, find, spelling=None):
     """The claim that ``x = p`` is an ``argmin`` (``argmax``) of ``f``, decided against the true
     extremum when it is shown exactly: REFUTED where ``f(p)`` differs from it at a certified
     point of the parameters (``p`` then misses the extremum there); None otherwise."""
-    from ...decision.exact.decide import equal
-
     true = global_extremum(f, x, A, 1 if find == "argmin" else -1, prover=False)
     if true is None:
         return None
     m, r, how, _ = true
     at_p = f.xreplace({x: p})
-    same = equal(at_p, m, parameters(x, A))
+    same = _compare(at_p, m, parameters(x, A))
     if same.verdict is not REFUTED:
         return None
-    what = find[3:]
+    what, spelling = find[3:], spelling or Spelling()
+    shown, at = spelling.value(m, m), spelling.point(r)
     return Outcome(REFUTED, f"the true {what} differs ({how})", p, r, tuple(A),
                    counterexample=same.counterexample, corrected=r,
-                   extra={"true_value": sp.sstr(readable(m, m, m)), "argument": {x.name: sp.sstr(r)}},
-                   why=f"{x} = {p} is not the {find}: the {what} is {readable(m, m, m)}, attained at "
-                       f"{x} = {r} (global: {how}), and f({p}) = {sp.sstr(at_p)[:60]} differs from it "
+                   extra={"true_value": sp.sstr(shown), "argument": {x.name: sp.sstr(at)}},
+                   why=f"{x} = {p} is not the {find}: the {what} is {shown}, attained at "
+                       f"{x} = {at} (global: {how}), and f({p}) = {sp.sstr(at_p)[:60]} differs from it "
                        f"{_where(same)}")

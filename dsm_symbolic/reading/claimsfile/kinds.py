@@ -372,13 +372,21 @@ def extremum(c, ctx, loc, where, assume):
         f, p, x_, A, chart = over
         held = sorted((k for k in N.implicit if k != x_ and k in f.free_symbols), key=str)
         held = held and f"{held[0]} stands for {N.implicit[held[0]]}: it changes with {x}, not a free symbol"
-        out = _extremum_of(f, p, x_, A, find, held, None if chart else printed)
+        out = _extremum_of(f, p, x_, A, find, held, _spelling(N, None if chart else printed, where))
         if chart:
             out.method = f"{out.method}; in the paper's variable {x}"[:200]
             out.why = f"decided in {x} (a bijective change of variables): " + (out.why or "")
         return out
 
     return Compiled(decide, f"{find} over {c['over']}: {loc.latex[:100]}")
+
+
+def _spelling(N, printed, where):
+    """How the paper writes an extremum's values: its printed side and its named constants."""
+    from .extremal import Spelling
+
+    values = {k: N.expand(k, where) for k in N.definitions}
+    return Spelling(printed, {k: v for k, v in values.items() if isinstance(v, sp.Expr) and v.is_number})
 
 
 def _over(N, x, of, printed, A, where):
@@ -399,10 +407,10 @@ def _over(N, x, of, printed, A, where):
     return chart.forward(f), chart.forward(p), xc, A, True
 
 
-def _extremum_of(f, p, x, A, find, held="", printed=None):
+def _extremum_of(f, p, x, A, find, held="", spelling=None):
     """The extremum claim ``find`` of ``f`` over ``x`` with the printed ``p``, decided under ``A``;
     ``held``: why ``f``'s values are not decided (a root of an HB equation in it), after the
-    domain of an argmin or argmax point; ``printed``: ``p`` as the paper writes it."""
+    domain of an argmin or argmax point; ``spelling``: how the paper writes the values."""
     from ...decision.exact.decide import holds
     from .extremal import (attained_value, by_stationary_point, domain_at, nonnegative_by_squares,
                            parameters, point_against_true, real)
@@ -434,7 +442,7 @@ def _extremum_of(f, p, x, A, find, held="", printed=None):
             return Outcome(VERIFIED, "exact: f - f(x0) factors into real squares", p, f, tuple(A),
                            why=f"{find} of {sp.sstr(f)[:60]} over {x}: f - f({p}) has one sign, a product of "
                                f"real squares and factors of that sign")
-        missed = point_against_true(f, p, x, A, find)
+        missed = point_against_true(f, p, x, A, find, spelling)
         if missed is not None:
             return missed
         out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
@@ -443,7 +451,7 @@ def _extremum_of(f, p, x, A, find, held="", printed=None):
     # a value m: f >= m on the domain, and m attained at a point of the domain
     if held:
         return undecided()
-    early = by_stationary_point(f, p, x, A, find, printed)
+    early = by_stationary_point(f, p, x, A, find, spelling)
     if early is not None:
         return early
     out = holds(sgn * (f - p) >= 0, A)
@@ -453,7 +461,7 @@ def _extremum_of(f, p, x, A, find, held="", printed=None):
         out.why = (f"the bound {sp.sstr(f)[:50]} {'>=' if sgn > 0 else '<='} {sp.sstr(p)[:40]} (the first "
                    f"half of '{find} = {sp.sstr(p)[:40]}', attainment not yet tried): " + (out.why or ""))
         return out
-    return attained_value(f, p, x, A, find, out, printed)
+    return attained_value(f, p, x, A, find, out, spelling)
 
 
 def limit(c, ctx, loc, where, assume):
