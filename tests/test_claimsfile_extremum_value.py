@@ -173,7 +173,8 @@ def test_an_argmin_shown_by_squares_and_a_wrong_one(out):
     assert verdict(out, "cost-at-wrong") == "REFUTED", wrong.why
     # refuted against the true minimum (no prover run on f - f(x0))
     assert wrong.method == "the true min differs (exact: f - f(x0) factors into real squares)"
-    assert set(wrong.extra["argument"]) == {"lambda"}
+    assert wrong.extra["argument"] == {"lambda": "2*sqrt(W)*sqrt(mu)/(sqrt(pi)*epsilon**(1/4)*sqrt(gamma))"}
+    assert wrong.extra["true_value"] == "8*W*sqrt(epsilon)*mu/(pi*gamma)"
 
 
 def test_reality_and_squares_are_shown_or_not_claimed():
@@ -188,3 +189,15 @@ def test_reality_and_squares_are_shown_or_not_claimed():
     assert nonnegative_by_squares((x - c)**2 / x, x, [])
     assert not nonnegative_by_squares((x - c)**2 * (x - 2), x, [])
     assert not nonnegative_by_squares((x**2 + sp.I * c)**2, x, [])  # a square of a non-real
+
+
+def test_a_constant_is_taken_out_only_where_powers_split_exactly():
+    import sympy as sp
+    from dsm_symbolic.reading.claimsfile.extremal import Spelling
+
+    w, z, g = sp.symbols("w zeta g", positive=True)
+    v = sp.gamma(sp.Rational(5, 4)) / sp.pi
+    spell = Spelling(None, {g: v})
+    assert spell.point(w / sp.sqrt(v)) == w / sp.sqrt(g)
+    # sqrt(1 - 2 zeta^2) may be imaginary: no splitting of its powers
+    assert spell.point(sp.sqrt((1 - 2 * z**2) / v)) == sp.sqrt((1 - 2 * z**2) / v)

@@ -179,13 +179,19 @@ class Spelling:
             k = None
         if k is not None and k.is_Rational and k != 0 and self.printed is not None:
             return k * self.printed
-        return self.point(min((sp.simplify(m), sp.factor(m), m), key=sp.count_ops))
+        return self.plain(m)
+
+    def plain(self, m):
+        """``m`` simplified, in the paper's constants."""
+        return min((self.point(c) for c in (sp.simplify(m), sp.factor(m), m)), key=sp.count_ops)
 
     def point(self, e):
         """``e`` with a power of one of the paper's constants taken out, when what is left
         holds none of its numbers (``\\Gamma(5/4)``, ``\\pi``): ``2\\sqrt{W}/\\sqrt{\\pi\\gamma}``.  Only
-        for ``e`` of positive symbols, where splitting and joining powers is an identity."""
-        if not all(s.is_positive for s in e.free_symbols):
+        for ``e`` of positive symbols and roots of positive bases, where splitting and joining
+        powers is an identity."""
+        if not all(s.is_positive for s in e.free_symbols) or any(
+                pw.base.is_positive is not True for pw in e.atoms(sp.Pow) if not pw.exp.is_Integer):
             return e
         for k, v in self.constants.items():
             atoms = v.atoms(sp.Function) or v.atoms(sp.NumberSymbol)
@@ -316,7 +322,7 @@ def point_against_true(f, p, x, A, find, spelling=None):
     if same.verdict is not REFUTED:
         return None
     what, spelling = find[3:], spelling or Spelling()
-    shown, at = spelling.value(m, m), spelling.point(r)
+    shown, at = spelling.plain(m), spelling.point(r)
     return Outcome(REFUTED, f"the true {what} differs ({how})", p, r, tuple(A),
                    counterexample=same.counterexample, corrected=r,
                    extra={"true_value": sp.sstr(shown), "argument": {x.name: sp.sstr(at)}},
