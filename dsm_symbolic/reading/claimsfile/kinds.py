@@ -372,13 +372,21 @@ def extremum(c, ctx, loc, where, assume):
         f, p, x_, A, chart = over
         held = sorted((k for k in N.implicit if k != x_ and k in f.free_symbols), key=str)
         held = held and f"{held[0]} stands for {N.implicit[held[0]]}: it changes with {x}, not a free symbol"
-        out = _extremum_of(f, p, x_, A, find, held)
+        out = _extremum_of(f, p, x_, A, find, held, _spelling(N, None if chart else printed, where))
         if chart:
             out.method = f"{out.method}; in the paper's variable {x}"[:200]
             out.why = f"decided in {x} (a bijective change of variables): " + (out.why or "")
         return out
 
     return Compiled(decide, f"{find} over {c['over']}: {loc.latex[:100]}")
+
+
+def _spelling(N, printed, where):
+    """How the paper writes an extremum's values: its printed side and its named constants."""
+    from .extremal import Spelling
+
+    values = {k: N.expand(k, where) for k in N.definitions}
+    return Spelling(printed, {k: v for k, v in values.items() if isinstance(v, sp.Expr) and v.is_number})
 
 
 def _over(N, x, of, printed, A, where):
@@ -399,11 +407,13 @@ def _over(N, x, of, printed, A, where):
     return chart.forward(f), chart.forward(p), xc, A, True
 
 
-def _extremum_of(f, p, x, A, find, held=""):
+def _extremum_of(f, p, x, A, find, held="", spelling=None):
     """The extremum claim ``find`` of ``f`` over ``x`` with the printed ``p``, decided under ``A``;
     ``held``: why ``f``'s values are not decided (a root of an HB equation in it), after the
-    domain of an argmin or argmax point."""
+    domain of an argmin or argmax point; ``spelling``: how the paper writes the values."""
     from ...decision.exact.decide import holds
+    from .extremal import (attained_value, by_stationary_point, domain_at, nonnegative_by_squares,
+                           parameters, point_against_true, real)
 
     def undecided():
         return Outcome(UNDECIDED, "implicitly defined quantity", p, f, tuple(A), why=held)
@@ -412,28 +422,38 @@ def _extremum_of(f, p, x, A, find, held=""):
     if find.startswith("arg"):
         # x0 is an extremum point: x0 in the domain, and f(x) - f(x0) has one sign on it
         # the point must satisfy the symbol's declaration too (x0 = 0 for a positive x is out)
-        decl = [c for c in (sp.Gt(p, 0) if x.is_positive else None, sp.Lt(p, 0) if x.is_negative else None,
-                            sp.Ge(p, 0) if x.is_nonnegative else None, sp.Le(p, 0) if x.is_nonpositive else None)
-                if c is not None]
-        dom = [a.xreplace({x: p}) for a in A] + decl
+        dom = domain_at(x, p, A)
         if any(d is sp.false for d in dom):
             return Outcome(REFUTED, "exact: the point is outside the domain", p, None, tuple(A),
                            why=f"{x} = {p} violates the declaration or assumptions of {x}: the "
                                f"{find} is not attained in the domain")
         # for every parameter value the assumptions allow (those not about x are hypotheses)
-        params = [a for a in A if x not in a.free_symbols]
-        inside = holds(sp.And(*dom), params) if dom else None
+        if not real(p, parameters(x, A)):
+            return Outcome(UNDECIDED, "not decided", p, None, tuple(A),
+                           why=f"{x} = {p} is not shown real for every value of the parameters the "
+                               f"assumptions allow (a root of a quantity of unknown sign)")
+        inside = holds(sp.And(*dom), parameters(x, A)) if dom else None
         if inside is not None and inside.verdict is not VERIFIED:
             inside.why = f"{x} = {p} is not in the domain: " + (inside.why or "")
             return inside
         if held:
             return undecided()
+        if nonnegative_by_squares(sgn * (f - f.xreplace({x: p})), x, A):
+            return Outcome(VERIFIED, "exact: f - f(x0) factors into real squares", p, f, tuple(A),
+                           why=f"{find} of {sp.sstr(f)[:60]} over {x}: f - f({p}) has one sign, a product of "
+                               f"real squares and factors of that sign")
+        missed = point_against_true(f, p, x, A, find, spelling)
+        if missed is not None:
+            return missed
         out = holds(sgn * (f - f.xreplace({x: p})) >= 0, A)
         out.why = f"{find} of {sp.sstr(f)[:60]} over {x}: " + (out.why or "")
         return out
     # a value m: f >= m on the domain, and m attained at a point of the domain
     if held:
         return undecided()
+    early = by_stationary_point(f, p, x, A, find, spelling)
+    if early is not None:
+        return early
     out = holds(sgn * (f - p) >= 0, A)
     if out.verdict is not VERIFIED:
         # what was decided is the bound, not yet the value: say so (a method that verified it
@@ -441,49 +461,7 @@ def _extremum_of(f, p, x, A, find, held=""):
         out.why = (f"the bound {sp.sstr(f)[:50]} {'>=' if sgn > 0 else '<='} {sp.sstr(p)[:40]} (the first "
                    f"half of '{find} = {sp.sstr(p)[:40]}', attainment not yet tried): " + (out.why or ""))
         return out
-    for r in sp.solve(sp.Eq(f, p), x):
-        if r.is_real is False:
-            continue
-        inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ()) if A else None
-        if inside is None or inside.verdict is VERIFIED:
-            return Outcome(VERIFIED, out.method + "; attained (exact root)", p, f, tuple(A),
-                           why=f"{find} {p} attained at {x} = {r}", certificate=out.certificate)
-    true = _true_extremum(f, x, A, sgn, holds)
-    if true is not None:
-        m, r, cert = true
-        gap = holds(sgn * (m - p) > 0, A)
-        if gap.verdict is VERIFIED:
-            return Outcome(REFUTED, out.method + "; the true " + find + " attained (exact root)",
-                           p, m, tuple(A), why=f"{p} is a bound but not the {find}: the {find} is"
-                           f" {m}, attained at {x} = {r} (and {sgn * (m - p)} > 0 on the domain)",
-                           certificate=cert, corrected=m,
-                           extra={"true_value": sp.sstr(m), "argument": {x.name: sp.sstr(r)}})
-    return Outcome(UNDECIDED, out.method, p, f, tuple(A),
-                   why=f"bound {p} holds but no point of the domain attaining it was found")
-
-
-def _true_extremum(f, x, A, sgn, holds):
-    """``(m, x0, certificate)``: the minimum (``sgn = 1``) or maximum of ``f`` over ``x`` in the
-    domain, attained at a closed-form critical point ``x0`` of the domain where ``sgn (f - m) >= 0``
-    is proved on the whole domain; or None (no critical point in closed form, none proved)."""
-    try:
-        roots = sp.solve(sp.Eq(sp.diff(f, x), 0), x)
-    except (NotImplementedError, ValueError, TypeError):
-        return None
-    for r in roots[:8]:
-        if r.is_real is False or r.has(sp.I):
-            continue
-        if A:
-            inside = holds(sp.And(*[a.xreplace({x: r}) for a in A]), ())
-            if inside.verdict is not VERIFIED:
-                continue
-        if (x.is_positive and r.is_positive is not True) or (x.is_negative and r.is_negative is not True):
-            continue
-        m = sp.simplify(f.xreplace({x: r}))
-        bound = holds(sgn * (f - m) >= 0, A)
-        if bound.verdict is VERIFIED:
-            return m, r, bound.certificate
-    return None
+    return attained_value(f, p, x, A, find, out, spelling)
 
 
 def limit(c, ctx, loc, where, assume):
