@@ -349,7 +349,12 @@ def paper_values(ctx):
     return found
 
 
-def with_paper_values(compiled_decide, ctx, own_line):
+#: kinds whose printed side, a number, is a value at the example values (an HB quantity of the
+#: parameters), not a bound over a variable (an extremum) or another comparison
+AT_EXAMPLES = frozenset({"hb_amplitude"})
+
+
+def with_paper_values(compiled_decide, ctx, own_line, kind=None):
     """``compiled_decide`` whose REFUTED identity (paper and derived sides expressions) becomes
     UNDECIDED when a value the paper states elsewhere (not on the claim's own line,
     ``own_line()``) for one of its free names makes it hold."""
@@ -362,7 +367,7 @@ def with_paper_values(compiled_decide, ctx, own_line):
         p, d = out.paper, out.derived
         if not (isinstance(p, sp.Expr) and isinstance(d, sp.Expr)):
             return out
-        if p.is_number and not d.is_number:
+        if kind in AT_EXAMPLES and p.is_number and not d.is_number:
             return at_examples(out, ctx, p, d)
         own = own_line()
         for sym, values in paper_values(ctx).items():
