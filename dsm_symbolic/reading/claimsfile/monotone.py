@@ -86,6 +86,8 @@ def monotone(c, ctx, loc, where, assume):
                               "two points)")
     local = compile_derive(c, ctx, where)
     sign = 1 if direction == "increasing" else -1
+    from .implicit import monotone_root, root_entry
+    from .loops import NoClosedForm
 
     def decide(ctx):
         A = tuple(a.xreplace(vals) for a in assume(ctx))
@@ -93,11 +95,16 @@ def monotone(c, ctx, loc, where, assume):
             return _between(N, local, printed, x, pair, vals, A, sign, where, loc.latex)
         held = local.fixed_in(printed)
         if x in held:
-            from .loops import NoClosedForm
-
             raise NoClosedForm(f"the derived quantity is a number at {x} = {held[x]} (its entry's "
                                f"values), not a function of {x}: give between = [a, b] to compare two values")
-        q = N.expand(local(printed), where).xreplace(vals)
+        try:
+            q = N.expand(local(printed), where).xreplace(vals)
+        except NoClosedForm as exc:
+            # the HB frequency itself, a zero of a polynomial: by the implicit function theorem
+            pm = root_entry(c, ctx, printed)
+            if pm is None or direction == "independent" or vals:
+                raise
+            return monotone_root(pm, x, sign, A, str(exc).splitlines()[0])
         no_implicit(N, q, x)
         undefined_quantity(printed, q, x, loc.latex)
         if direction == "independent":

@@ -1,0 +1,60 @@
+r"""Monotonicity of an HB frequency without a closed form, by the implicit function theorem.
+
+The frequency is a positive zero ``w`` of the loop's frequency equation ``F(w, p) = 0`` (its
+numerator) at which the balance conditions hold.  Where ``F_w != 0`` the zero is a smooth
+function of a parameter ``x`` with ``dw/dx = -F_x/F_w``, so "``w`` decreases with ``x``" holds
+on every branch if ``F_x F_w > 0`` at every such zero (increasing: ``< 0``), a polynomial
+statement the prover decides under ``F = 0``, ``w > 0``, the balance conditions and the claim's
+assumptions.  VERIFIED when it is proved; otherwise UNDECIDED, never REFUTED: a counterexample
+of the prover need not lie on the zero set (a point where the stated direction fails is found
+with ``between = [a, b]`` instead).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...verdicts.registry import UNDECIDED, VERIFIED, Outcome
+
+
+def root_entry(c, ctx, printed):
+    """The model of the claim's one ``derive`` entry that is an HB frequency, when the printed
+    quantity is that entry's symbol alone (the frequency itself), else None."""
+    spec = c.get("derive") or {}
+    if len(spec) != 1:
+        return None
+    (name, q), = spec.items()
+    sym = ctx.notation.symbols.get(name)
+    if not isinstance(q, dict) or q.get("quantity") != "hb_frequency" or "branch" in q or "values" in q:
+        return None
+    if printed != sym or q.get("model") not in ctx.models:
+        return None
+    return ctx.models[q["model"]]
+
+
+def monotone_root(pm, x, sign, A, why_closed):
+    """The outcome of "the HB frequency of model ``pm`` increases (``sign`` 1) or decreases in
+    ``x``" by the implicit function theorem (module docstring)."""
+    from ...decision.exact.decide import holds
+    from ...decision.exact.ratfunc import numer_denom
+    from . import loops as L
+
+    w = sp.Dummy("w", positive=True)
+    F = sp.expand(numer_denom(L.frequency_equation(pm, w))[0])
+    if x not in F.free_symbols:
+        return Outcome(UNDECIDED, "implicit function", why=f"the frequency equation of model {pm.name} holds no "
+                       f"{x}: its zeros do not change with {x} ({why_closed})")
+    Fx, Fw = sp.expand(sp.diff(F, x)), sp.expand(sp.diff(F, w))
+    prod = sp.expand(Fx * Fw)
+    rel = (sp.StrictLessThan if sign > 0 else sp.StrictGreaterThan)(prod, 0, evaluate=False)
+    conds = [sp.Eq(F, 0), w > 0] + [c for c in L.balance_conditions(pm, w)] + list(A)
+    out = holds(rel, conds)
+    what = "increases" if sign > 0 else "decreases"
+    if out.verdict is VERIFIED:
+        return Outcome(VERIFIED, f"implicit function theorem; {out.method}", None, rel, tuple(A), why=(
+            f"at every zero w > 0 of the frequency equation F = {sp.sstr(F)[:80]} = 0 where the loop balances, "
+            f"F_{x} F_w {'<' if sign > 0 else '>'} 0, so dw/d{x} = -F_{x}/F_w has the sign of "
+            f"'{what}' on every branch ({why_closed})"))
+    return Outcome(UNDECIDED, "implicit function", None, rel, tuple(A), why=(
+        f"no closed form ({why_closed}), and the sign of dw/d{x} = -F_{x}/F_w at the zeros of the frequency "
+        f"equation is not shown ({out.verdict}: {(out.why or '')[:120]}); give between = [a, b] to compare two values"))

@@ -1,0 +1,52 @@
+r"""Monotonicity of an HB frequency without a closed form (a quintic's zero, with hysteresis) by
+the implicit function theorem: ``dw/dx = -F_x/F_w`` at the zeros of the frequency equation.
+It was UNDECIDED ("cannot solve ... in closed form"); a false direction stays UNDECIDED, never
+VERIFIED (and never REFUTED from this route: the prover's point need not lie on the zeros)."""
+
+import pytest
+
+from _claimsfile import run_paper
+
+HEAD = r"""
+[symbols]
+K = { assume = "positive", example = "1/2" }
+M = { assume = "positive", example = "1" }
+T1 = { assume = "positive", example = "4", latex = 'T_1' }
+T2 = { assume = "positive", example = "1", latex = 'T_2' }
+h = { assume = "positive", example = "1/50" }
+Omegah = { assume = "positive", latex = '\Omega_h' }
+
+[models.hyst]
+loop = { transfer_function = '\frac{K}{s(T_1 s + 1)(T_2 s + 1)}' }
+nonlinearity = { kind = "relay_hysteresis", amplitude = "M", hysteresis = "h" }
+"""
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+The frequency $\Omega_h$ changes with the hysteresis.
+\end{document}
+"""
+
+CLAIM = """
+[[claims]]
+id = "mono"
+kind = "monotone"
+at = { sentence = "changes with the hysteresis", latex = '\\Omega_h' }
+over = "%s"
+direction = "%s"
+derive = { Omegah = { model = "hyst", quantity = "hb_frequency" } }
+"""
+
+
+@pytest.mark.parametrize("over, direction, verdict", [
+    ("h", "decreasing", "VERIFIED"),      # F_h > 0 and F_w > 0 at every positive zero
+    ("h", "increasing", "UNDECIDED"),     # false: never VERIFIED
+    ("M", "increasing", "VERIFIED"),      # F_M = 4K(T1T2 w^2 - 1) < 0 at a zero (F = 0 gives T1T2 w^2 < 1)
+    ("M", "decreasing", "UNDECIDED"),
+])
+def test_the_hb_frequency_by_the_implicit_function_theorem(tmp_path, over, direction, verdict):
+    got = run_paper(tmp_path, PAPER, HEAD, CLAIM % (over, direction))["mono"]
+    assert got.verdict.value == verdict, got.outcome.why
+    if verdict == "VERIFIED":
+        assert "implicit function theorem" in got.outcome.method
