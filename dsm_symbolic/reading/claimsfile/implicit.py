@@ -58,3 +58,62 @@ def monotone_root(pm, x, sign, A, why_closed):
     return Outcome(UNDECIDED, "implicit function", None, rel, tuple(A), why=(
         f"no closed form ({why_closed}), and the sign of dw/d{x} = -F_{x}/F_w at the zeros of the frequency "
         f"equation is not shown ({out.verdict}: {(out.why or '')[:120]}); give between = [a, b] to compare two values"))
+
+
+def frequency_roots(c, ctx):
+    """``{symbol: model}`` of the claim's ``derive`` entries that are HB frequencies of a model
+    (no ``branch`` or ``values``): each may stand for every balancing zero of its equation."""
+    out = {}
+    for name, q in (c.get("derive") or {}).items():
+        sym = ctx.notation.symbols.get(name)
+        if isinstance(q, dict) and q.get("quantity") == "hb_frequency" and "branch" not in q \
+                and "values" not in q and q.get("model") in ctx.models and sym is not None:
+            out[sym] = ctx.models[q["model"]]
+    return out
+
+
+def forall_at_roots(S_of, roots, A, why_closed):
+    """A ``forall`` statement on HB frequencies without a closed form: each frequency symbol of
+    ``roots`` is a variable ``w`` ranging over the positive zeros of its model's frequency
+    equation where the loop balances (``F(w) = 0``, ``w > 0``, the balance conditions), and
+    the statement ``S_of(substitution)`` is decided under them.  VERIFIED holds at every HB
+    frequency; a counterexample is kept only where it lies on the zeros (``F = 0`` exactly, the
+    balance conditions true), else UNDECIDED."""
+    from ...decision.exact.decide import holds
+    from ...decision.exact.ratfunc import numer_denom
+    from . import loops as L
+
+    subs, conds, eqs = {}, [], []
+    for k, (sym, pm) in enumerate(roots.items()):
+        w = sp.Dummy(f"{sym.name}", positive=True)
+        F = sp.expand(numer_denom(L.frequency_equation(pm, w))[0])
+        subs[sym] = w
+        eqs.append((w, F, L.balance_conditions(pm, w)))
+        conds += [sp.Eq(F, 0), w > 0, *L.balance_conditions(pm, w)]
+    S = S_of(subs)
+    out = holds(S, tuple(A) + tuple(conds))
+    names = ", ".join(s.name for s in roots)
+    if out.verdict is VERIFIED:
+        out.method = f"at every HB frequency; {out.method}"
+        out.why = (f"{names} ranging over every positive zero of the frequency equation where the loop "
+                   f"balances ({why_closed}): " + (out.why or ""))
+        return out
+    if out.verdict is not UNDECIDED and out.counterexample and _on_zeros(out.counterexample, eqs):
+        return out
+    return Outcome(UNDECIDED, "HB frequency without a closed form", None, S, tuple(A), why=(
+        f"{names} without a closed form ({why_closed}); over the zeros of the frequency equation the "
+        f"statement is not shown ({out.verdict.value}: {(out.why or '')[:120]})"))
+
+
+def _on_zeros(point, eqs):
+    """Does the exact ``point`` (names to rational strings) put each frequency on a balancing zero?"""
+    try:
+        at = {}
+        for w, F, _b in eqs:
+            for f in F.free_symbols | {w}:
+                if f.name not in point:
+                    return False
+                at[f] = sp.Rational(point[f.name])
+        return all(F.xreplace(at) == 0 and all(bool(b.xreplace(at)) for b in bal) for w, F, bal in eqs)
+    except (TypeError, ValueError):
+        return False

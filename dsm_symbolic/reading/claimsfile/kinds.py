@@ -253,12 +253,30 @@ def _approx_step(N, e, digits, where):
                    certificate=cert, why=f"exact value {short_decimal(cert['enclosure'][0])}, printed {digits}")
 
 
+def _exists(S, A):
+    """``exists``: VERIFIED with a witness where the negation is refuted, REFUTED where it holds."""
+    from ...decision.exact.decide import prove
+
+    neg = prove(sp.Not(S), A)
+    if neg.verdict is REFUTED:
+        return Outcome(VERIFIED, "prover: witness (the negation is refuted)", None, S, tuple(A),
+                       why=f"witness {neg.counterexample} (re-checked exactly)",
+                       extra={"witness": neg.counterexample}, certificate=neg.certificate)
+    if neg.verdict is VERIFIED:
+        return Outcome(REFUTED, "prover: the negation holds everywhere", None, S, tuple(A),
+                       why="no point of the domain satisfies the statement",
+                       certificate=neg.certificate)
+    return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
+
+
 def statement(c, ctx, loc, where, assume):
-    from ...decision.exact.decide import holds, prove
+    from ...decision.exact.decide import holds
     from .charts import decide as in_chart, limits
     from .compiled import not_on_a_free_root
     from .quantities import compile_derive, compile_hurwitz
     from ..modelfile.grammar import exact_number
+    from . import loops as L
+    from .implicit import forall_at_roots, frequency_roots
 
     N = ctx.notation
     if len(loc.chains) == 1:
@@ -303,7 +321,14 @@ def statement(c, ctx, loc, where, assume):
             out.extra = {"witness": {k.name: str(v) for k, v in point.items()}}
             out.why = f"at the witness {out.extra['witness']}: " + (out.why or "")
             return out
-        st_ = limits(N, local(st), where)
+        try:
+            st_ = limits(N, local(st), where)
+        except L.NoClosedForm as exc:  # an HB frequency as every balancing zero of its equation
+            roots = frequency_roots(c, ctx)
+            if q != "forall" or not roots:
+                raise
+            return forall_at_roots(lambda w: N.expand(limits(N, local(st.xreplace(w)), where), where), roots, A,
+                                   str(exc).splitlines()[0])
         S = N.expand(st_, where)
         if q == "forall":
             out = squared_sides(S, A, st_)  # radicals on both positive sides: the squares first
@@ -316,16 +341,7 @@ def statement(c, ctx, loc, where, assume):
             if out.verdict is UNDECIDED:
                 out = _in_scaled_variables(N, st_, A, out, one, where) or out
             return out
-        neg = prove(sp.Not(S), A)
-        if neg.verdict is REFUTED:
-            return Outcome(VERIFIED, "prover: witness (the negation is refuted)", None, S, tuple(A),
-                           why=f"witness {neg.counterexample} (re-checked exactly)",
-                           extra={"witness": neg.counterexample}, certificate=neg.certificate)
-        if neg.verdict is VERIFIED:
-            return Outcome(REFUTED, "prover: the negation holds everywhere", None, S, tuple(A),
-                           why="no point of the domain satisfies the statement",
-                           certificate=neg.certificate)
-        return Outcome(UNDECIDED, neg.method, None, S, tuple(A), why=neg.why)
+        return _exists(S, A)
 
     return Compiled(undecided_on_no_closed_form(lambda ctx: not_on_a_free_root(N, decide(ctx))),
                     f"{q}: {loc.latex[:110]}")

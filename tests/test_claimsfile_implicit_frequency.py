@@ -50,3 +50,38 @@ def test_the_hb_frequency_by_the_implicit_function_theorem(tmp_path, over, direc
     assert got.verdict.value == verdict, got.outcome.why
     if verdict == "VERIFIED":
         assert "implicit function theorem" in got.outcome.method
+
+
+STATEMENT = r"""
+[[claims]]
+id = "slower"
+kind = "statement"
+at = { sentence = "changes with the hysteresis", latex = '\\Omega_h' }
+statement = "the hysteresis frequency against the ideal relay's"
+where = "test"
+derive = { Omegah = { model = "hyst", quantity = "hb_frequency" } }
+"""
+
+PAPER_ST = r"""
+\documentclass{article}
+\begin{document}
+The hysteresis always slows the oscillation down: $%s$.
+\end{document}
+"""
+
+
+@pytest.mark.parametrize("printed, verdict", [
+    (r"\Omega_h < \frac{1}{\sqrt{T_1 T_2}}", "VERIFIED"),        # F = 0 gives T1 T2 w^2 < 1
+    (r"\Omega_h^2 T_1 T_2 < 1", "VERIFIED"),                     # a rewrite
+    (r"\Omega_h > \frac{1}{\sqrt{T_1 T_2}}", "not VERIFIED"),    # false edits
+    (r"\Omega_h < \frac{1}{2\sqrt{T_1 T_2}}", "not VERIFIED"),
+])
+def test_a_statement_holds_at_every_hb_frequency(tmp_path, printed, verdict):
+    claim = STATEMENT.replace("changes with the hysteresis", "slows the oscillation down").replace(
+        "latex = '\\\\Omega_h'", f"latex = '{printed}'")
+    got = run_paper(tmp_path, PAPER_ST % printed, HEAD, claim)["slower"]
+    if verdict == "VERIFIED":
+        assert got.verdict.value == "VERIFIED", got.outcome.why
+        assert "every HB frequency" in got.outcome.method
+    else:
+        assert got.verdict.value != "VERIFIED", got.outcome.why
