@@ -364,12 +364,22 @@ def scale(expr, tau=S.tau, params=None):
 def limit_rational(expr, var, target):
     """Limit of a rational function as ``var -> target``.
 
-    If the cancelled denominator does not vanish identically at ``target`` the function is
-    continuous there and the limit is the value (method "continuity"); otherwise SymPy's
-    ``limit`` is used.  Returns ``(value, method)``.
+    If the cancelled denominator does not vanish identically at a finite ``target`` the function
+    is continuous there and the limit is the value (method "continuity").  At ``+-oo`` the
+    degrees in ``var`` decide: a numerator of lower degree gives 0, one of the same degree the
+    quotient of the leading coefficients (method "leading terms"); a higher one, and a
+    denominator that vanishes at a finite target, SymPy's ``limit``.  Returns
+    ``(value, method)``.
     """
     e = cancel(expr)
     num, den = sp.fraction(e)
+    if getattr(target, "is_infinite", False):
+        P, Q = sp.Poly(num, var), sp.Poly(den, var)
+        if P.degree() < Q.degree():
+            return sp.Integer(0), "leading terms (the numerator of lower degree)"
+        if P.degree() == Q.degree():
+            return cancel(P.LC() / Q.LC()), "leading terms (numerator and denominator of one degree)"
+        return sp.limit(e, var, target), "sympy.limit"
     d0 = sp.expand(den.subs(var, target))
     if d0 != 0:
         return cancel(num.subs(var, target) / d0), "continuity (denominator nonzero at the limit point)"

@@ -262,8 +262,8 @@ def _rational_limit(expr, limits):
     pi = sp.Dummy("pi")
     e = expr.xreplace({sp.pi: pi}) if isinstance(expr, sp.Expr) else expr
     for var, target in reversed(tuple(limits)):
-        if not isinstance(e, sp.Expr) or not isinstance(target, sp.Expr):
-            return None
+        if not isinstance(e, sp.Expr) or not isinstance(target, sp.Expr) or target.is_infinite:
+            return None  # (at infinity no value by substitution: oo/oo is nan)
         target = target.xreplace({sp.pi: pi})
         try:
             ratfunc._symbols(e)
