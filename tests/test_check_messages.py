@@ -63,3 +63,55 @@ def test_an_anchor_that_is_not_unique_names_the_claim_not_a_label(tmp_path):
         compile_paper(tmp_path, PAPER.replace("for all values", "for all values, a"), HEAD, claims)
     msg = str(got.value)
     assert "wrong: anchor text 'a' is not unique" in msg and "label 'wrong'" not in msg, msg
+
+
+TABLE_PAPER = r"""
+\documentclass{article}
+\begin{document}
+\begin{table}
+\begin{tabular}{cc}
+$K$ & $a$ \\
+$1$ & $0.5$ \\
+\end{tabular}
+\caption{Amplitudes.}\label{tab:a}
+\end{table}
+\end{document}
+"""
+
+TABLE_HEAD = r"""
+[symbols]
+K = { assume = "positive", example = "1" }
+
+[models.m]
+loop = { transfer_function = '\frac{K}{s(s + 1)^2}' }
+nonlinearity = { kind = "relay", amplitude = "1" }
+"""
+
+TABLE = """
+[[claims]]
+id = "t"
+kind = "table"
+table = "tab:a"
+rows = [{ row = 2, name = "r", values = { K = "1" } }]
+columns = [{ column = 2, name = "a", quantity = "hb_amplitude" }]
+"""
+
+
+def test_a_table_row_without_a_model_says_where_to_give_one(tmp_path):
+    import pytest
+
+    from _claimsfile import compile_paper
+
+    with pytest.raises(Exception) as got:
+        compile_paper(tmp_path, TABLE_PAPER, TABLE_HEAD, TABLE)
+    msg = str(got.value)
+    assert "rows[0]: no model (give model = ... on the table claim or on the row)" in msg, msg
+    assert "None" not in msg
+
+
+def test_init_says_why_a_table_of_a_paper_without_models_is_not_drafted(tmp_path):
+    from dsm_symbolic.reading.draft import draft_file
+
+    (tmp_path / "p.tex").write_text(TABLE_PAPER)
+    text = draft_file(tmp_path / "p.tex").toml()
+    assert "no model was drafted for the paper" in text and "None" not in text, text

@@ -90,6 +90,8 @@ def compile_table(c, ctx, where, add):
             raise ClaimsFileError(f"{rw}.row: {k} is not a row of table {label} ({len(rows_tex)} rows)")
         rname = expect(r.get("name", f"r{k}"), (str,), f"{rw}.name")
         mname = r.get("model", c.get("model"))
+        if mname is None:
+            raise ClaimsFileError(f"{rw}: no model (give model = ... on the table claim or on the row)")
         if mname not in ctx.spec.models:
             raise ClaimsFileError(f"{rw}.model: no model named {show(mname)}")
         vals = expect(r.get("values", {}), (dict,), f"{rw}.values")

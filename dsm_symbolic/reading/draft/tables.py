@@ -41,6 +41,10 @@ def _table(sc, models, out, label):
     if len(rows) < 2:
         return
     line = sc.line_of(sc.doc.labels[label])
+    if not models:
+        out.notes.append((line, f"table {label}", "no model was drafted for the paper, so no row can be given "
+                          "one (write the models in [models], then the table claim)"))
+        return
     cols, skipped = _columns(sc, rows[0], out)
     by_model = _column_models(sc, cols, out) if len(models) > 1 else None
     _same_quantity(cols, skipped, rows[0], by_model or {})
