@@ -68,3 +68,23 @@ def test_a_parameter_without_an_example_leaves_it_undecided(tmp_path):
     for cid in ("w", "a"):
         assert got[cid].verdict.value == "UNDECIDED", got[cid].outcome.why
         assert got[cid].outcome.method != "error"
+
+
+def test_the_claims_own_derive_wins_over_another_claims_define(tmp_path):
+    paper = (PAPER % ("3.162", "0.2315")).replace(r"\end{document}",
+                                                   "The frequency is\n\\begin{equation}\n  \\omega_h = "
+                                                   "\\frac{2}{\\sqrt{T_1 T_2}} \\label{eq:w}\n\\end{equation}\n"
+                                                   "\\end{document}")
+    claims = CLAIMS % ("3.162", "0.2315") + """
+[[claims]]
+id = "wdef"
+kind = "hb_frequency"
+at = "eq:w"
+model = "m"
+define = "omega_h"
+expected = "REFUTED"
+reason = "the factor 2"
+"""
+    got = run_paper(tmp_path, paper, HEAD % ', example = "1/10"', claims)
+    assert got["wdef"].verdict.value == "REFUTED", got["wdef"].outcome.why
+    assert got["w"].verdict.value == "VERIFIED", got["w"].outcome.why

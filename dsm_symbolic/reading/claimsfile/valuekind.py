@@ -62,9 +62,12 @@ def value(c, ctx, loc, where, assume):
 
     def decide(ctx):
         # the printed number is at the paper's example values, those the claim gives overriding
-        point, note = readings.example_values(ctx, c, vals, _relevant(ctx, c, N.expand(exact, where)))
+        # the claim's own derive names its quantities, whatever other claim defines them
+        own = tuple(N.symbols[n] for n in (c.get("derive") or {}) if n in N.symbols)
+        ex = N.expand(exact, where, keep_derived=own)
+        point, note = readings.example_values(ctx, c, vals, _relevant(ctx, c, ex))
         try:
-            e = N.expand(local(N.expand(exact, where), point=point or None), where).xreplace(point)
+            e = N.expand(local(ex, point=point or None), where).xreplace(point)
         except ClaimsFileError as exc:  # a quantity derived at a point that leaves a parameter free
             return Outcome(UNDECIDED, "no values", printed, None, why=str(exc).splitlines()[0])
         e = N.expand(e, where).xreplace(point)
