@@ -88,3 +88,55 @@ reason = "the factor 2"
     got = run_paper(tmp_path, paper, HEAD % ', example = "1/10"', claims)
     assert got["wdef"].verdict.value == "REFUTED", got["wdef"].outcome.why
     assert got["w"].verdict.value == "VERIFIED", got["w"].outcome.why
+
+
+FILTER_HEAD = r"""
+[symbols]
+m = { assume = "positive", example = "1" }
+d = { assume = "positive", example = "2" }
+lambda = { assume = "positive", example = "40" }
+k = { assume = "positive", example = "5" }
+tau_f = { assume = "positive", example = "3/40", latex = '\tau_f' }
+omegap = { assume = "positive", latex = '\omega_p' }
+
+[models.filt]
+loop = { transfer_function = '\frac{s+\lambda}{s(m s+d)(\tau_f s+1)}' }
+nonlinearity = { kind = "relay", amplitude = "k" }
+"""
+
+FILTER_PAPER = r"""
+\documentclass{article}
+\begin{document}
+The frequency is
+\begin{equation}
+  \omega_p^2 = \frac{\lambda d}{\tau_f(\lambda m - d) - m} , \label{eq:wp}
+\end{equation}
+and at the example the loop oscillates at $\omega_p = 6.576$.
+\end{document}
+"""
+
+FILTER_CLAIMS = r"""
+[[claims]]
+id = "wp"
+kind = "hb_frequency"
+at = "eq:wp"
+model = "filt"
+define = "omegap"
+expected = "UNDECIDED"
+reason = "the sign of the root needs the existence condition"
+
+[[claims]]
+id = "val"
+kind = "value"
+at = { after = "oscillates at", math = '\omega_p = 6.576' }
+exact = '\omega_p'
+derive = { omegap = { model = "filt", quantity = "hb_frequency" } }
+"""
+
+
+def test_a_value_with_its_own_derive_does_not_wait_for_another_claims_define(tmp_path):
+    # the claim wp (no existence condition) leaves its define without a value; the value claim
+    # derives omega_p itself at the example values: sqrt(80/(3/40*38 - 1)) = 6.5759...
+    got = run_paper(tmp_path, FILTER_PAPER, FILTER_HEAD, FILTER_CLAIMS)
+    assert got["wp"].verdict.value == "UNDECIDED", got["wp"].outcome.why
+    assert got["val"].verdict.value == "VERIFIED", got["val"].outcome.why
