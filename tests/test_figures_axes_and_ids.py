@@ -4,7 +4,7 @@ axis shows the same curve with plain numbers."""
 
 import pytest
 
-from dsm_symbolic.outputs.figures import log_y_if_wide, pyplot
+from dsm_symbolic.outputs.figures import log_scale_if_wide, pyplot
 
 
 @pytest.mark.parametrize("ys, scale", [
@@ -18,7 +18,7 @@ from dsm_symbolic.outputs.figures import log_y_if_wide, pyplot
 def test_log_only_across_a_decade(ys, scale):
     plt = pyplot()
     fig, ax = plt.subplots()
-    log_y_if_wide(ax, ys)
+    log_scale_if_wide(ax, ys)
     assert ax.get_yscale() == scale
     plt.close(fig)
 
@@ -52,3 +52,12 @@ def test_an_unknown_figure_names_the_known_ids(tmp_path):
 
     with pytest.raises(DsmError, match=r"unknown figure id 'sweep-m-x' \(known: fig:sweep-m-h, fig:nyquist-m\)"):
         write_all(tmp_path, figures=_registry(), only=["sweep-m-x"], formats=("svg",))
+
+
+@pytest.mark.parametrize("xs, scale", [([0.03, 0.05], "linear"), ([1e-3, 1e-1], "log")])
+def test_a_log_x_axis_only_across_a_decade(xs, scale):
+    plt = pyplot()
+    fig, ax = plt.subplots()
+    log_scale_if_wide(ax, xs, axis="x")
+    assert ax.get_xscale() == scale and ax.get_yscale() == "linear"
+    plt.close(fig)

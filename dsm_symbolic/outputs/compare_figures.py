@@ -17,7 +17,7 @@ Each builder returns ``(figure, caption)`` and has a numbers twin (:data:`NUMBER
 
 from __future__ import annotations
 
-from .figures import WIDTH, log_y_if_wide, pyplot
+from .figures import WIDTH, log_scale_if_wide, pyplot
 
 #: one look per compared model, in declaration order
 LOOKS = ({"color": "0.0", "ls": "-", "marker": "o"}, {"color": "0.35", "ls": (0, (4, 1.5)), "marker": "s"},
@@ -99,8 +99,8 @@ def sweep_figure(data):
                 ax.plot([r["value"] for r in orb], [r[f"orbit_{key}"] for r in orb], marker=lk["marker"], ms=2.5,
                         ls="none", mfc="white", mec=lk["color"], mew=0.6, label=f"{c['label']}, orbit")
         if data["log"]:
-            ax.set_xscale("log")
-            log_y_if_wide(ax, [y for ln in ax.get_lines() for y in ln.get_ydata()])
+            log_scale_if_wide(ax, [v for ln in ax.get_lines() for v in ln.get_xdata()], axis="x")
+            log_scale_if_wide(ax, [y for ln in ax.get_lines() for y in ln.get_ydata()])
         ax.set_ylabel(ylabel)
         ax.grid(True)
     axes[0, 0].legend(loc="best", fontsize=5.2, handlelength=2.4)

@@ -74,14 +74,14 @@ def pyplot():
     return plt
 
 
-def log_y_if_wide(ax, ys):
-    """A logarithmic y axis for positive data spanning a decade or more; a linear one otherwise.
-    Within one decade a log axis has no labelled power of ten, and matplotlib labels its minor
-    ticks ``4.75\times10^{-1}``, one under another; a linear axis shows the same curve with
-    plain numbers."""
-    ys = [float(y) for y in ys if y is not None and math.isfinite(float(y))]
-    if ys and min(ys) > 0 and max(ys) >= 10 * min(ys):
-        ax.set_yscale("log")
+def log_scale_if_wide(ax, values, axis="y"):
+    """A logarithmic ``axis`` (``"y"`` or ``"x"``) for positive data spanning a decade or more; a
+    linear one otherwise.  Within one decade a log axis has no labelled power of ten, and
+    matplotlib labels its minor ticks ``4.75\times10^{-1}``, one under another (or run together,
+    ``3\times10^{-2}4\times10^{-2}``, along x); a linear axis shows the same curve with plain numbers."""
+    vs = [float(v) for v in values if v is not None and math.isfinite(float(v))]
+    if vs and min(vs) > 0 and max(vs) >= 10 * min(vs):
+        (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
 
 
 def file_stem(fig_id):

@@ -15,7 +15,7 @@ for ``figures.json``.  Style: :mod:`.figures` (Agg, one IEEE column, greys and l
 
 from __future__ import annotations
 
-from .figures import WIDTH, log_y_if_wide, pyplot
+from .figures import WIDTH, log_scale_if_wide, pyplot
 
 
 def _window(points, curve):
@@ -92,8 +92,8 @@ def sweep_figure(data):
             ax.plot(x, [r.get(f"orbit_{key}") for r in data["rows"]], color="0.35", ls=(0, (4, 1.5)),
                     marker="s", ms=2.5, mfc="white", label="periodic orbit")
         if data["log"]:
-            ax.set_xscale("log")
-            log_y_if_wide(ax, [r.get(f"{src}_{key}") for r in data["rows"] for src in ("hb", "closed", "orbit")])
+            log_scale_if_wide(ax, x, axis="x")
+            log_scale_if_wide(ax, [r.get(f"{src}_{key}") for r in data["rows"] for src in ("hb", "closed", "orbit")])
         ax.set_ylabel(ylabel)
         ax.grid(True)
     axes[0].legend(loc="best", fontsize=5.8)
