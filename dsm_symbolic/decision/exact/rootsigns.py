@@ -207,10 +207,15 @@ def _positive(r, assumptions):
         if proved(rad < 0):
             return False  # an even root of a negative number: not real, so not a real root
         raise ValueError(f"{what}: the radicand {sp.sstr(rad)[:60]} is not shown of one sign under "
-                         "the declarations")
+                         f"the declarations{_ASK}")
     if proved(r > 0):
         return True
     if proved(r <= 0):
         return False
     raise ValueError(f"{what}: the declarations of its symbols (and the claim's assumptions) do not "
-                     "settle it")
+                     f"settle it{_ASK}")
+
+
+#: what settles the sign of a root: the condition under which the loop has that solution
+_ASK = (" (state the condition under which the HB solution exists, assume = ['...'] on the claim "
+        "or in [paper] assume)")
