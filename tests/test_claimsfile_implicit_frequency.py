@@ -1,7 +1,9 @@
 r"""Monotonicity of an HB frequency without a closed form (a quintic's zero, with hysteresis) by
 the implicit function theorem: ``dw/dx = -F_x/F_w`` at the zeros of the frequency equation.
-It was UNDECIDED ("cannot solve ... in closed form"); a false direction stays UNDECIDED, never
-VERIFIED (and never REFUTED from this route: the prover's point need not lie on the zeros)."""
+It was UNDECIDED ("cannot solve ... in closed form").  A false direction is never VERIFIED: it
+is REFUTED at a counterexample exactly on the zeros (an HB frequency where the derivative has
+the wrong sign), else UNDECIDED (the prover's point need not lie on the zeros).  A ``forall``
+statement on such a frequency holds at every balancing zero of its equation."""
 
 import pytest
 
@@ -85,3 +87,46 @@ def test_a_statement_holds_at_every_hb_frequency(tmp_path, printed, verdict):
         assert "every HB frequency" in got.outcome.method
     else:
         assert got.verdict.value != "VERIFIED", got.outcome.why
+
+
+FILTER_HEAD = r"""
+[symbols]
+m = { assume = "positive", example = "1" }
+d = { assume = "positive", example = "2" }
+lambda = { assume = "positive", example = "40" }
+tau_f = { assume = "positive", example = "3/40", latex = '\tau_f' }
+omegap = { assume = "positive", latex = '\omega_p' }
+
+[models.filt]
+loop = { transfer_function = '\frac{s+\lambda}{s(m s+d)(\tau_f s+1)}' }
+nonlinearity = { kind = "relay", amplitude = "1" }
+"""
+
+FILTER_PAPER = r"""
+\documentclass{article}
+\begin{document}
+The frequency $\omega_p$ changes with the filter.
+\end{document}
+"""
+
+FILTER_CLAIM = """
+[[claims]]
+id = "mono"
+kind = "monotone"
+at = { sentence = "changes with the filter", latex = '\\omega_p' }
+over = "tau_f"
+direction = "%s"
+derive = { omegap = { model = "filt", quantity = "hb_frequency" } }
+"""
+
+
+@pytest.mark.parametrize("direction, verdict", [("decreasing", "VERIFIED"), ("increasing", "REFUTED")])
+def test_a_counterexample_on_the_zeros_refutes(tmp_path, direction, verdict):
+    # omega_p^2 = lambda d/(tau_f(lambda m - d) - m), whose sign the declarations leave open (no
+    # closed form without the existence condition): decided at the zeros of F
+    got = run_paper(tmp_path, FILTER_PAPER, FILTER_HEAD, FILTER_CLAIM % direction)["mono"]
+    assert got.verdict.value == verdict, got.outcome.why
+    if verdict == "REFUTED":
+        cx = {k: __import__("sympy").Rational(v) for k, v in got.outcome.counterexample.items()}
+        F = cx["w"] ** 2 * (cx["d"] * cx["tau_f"] - cx["lambda"] * cx["m"] * cx["tau_f"] + cx["m"]) + cx["d"] * cx["lambda"]
+        assert F == 0 and cx["w"] > 0   # an HB frequency of the loop, exactly

@@ -5,9 +5,10 @@ numerator) at which the balance conditions hold.  Where ``F_w != 0`` the zero is
 function of a parameter ``x`` with ``dw/dx = -F_x/F_w``, so "``w`` decreases with ``x``" holds
 on every branch if ``F_x F_w > 0`` at every such zero (increasing: ``< 0``), a polynomial
 statement the prover decides under ``F = 0``, ``w > 0``, the balance conditions and the claim's
-assumptions.  VERIFIED when it is proved; otherwise UNDECIDED, never REFUTED: a counterexample
-of the prover need not lie on the zero set (a point where the stated direction fails is found
-with ``between = [a, b]`` instead).
+assumptions.  VERIFIED when it is proved; REFUTED only at a counterexample that lies exactly on
+the zero set (``F = 0`` at its rational point, the balance conditions true: an HB frequency
+where ``dw/dx`` has the wrong sign); otherwise UNDECIDED (``between = [a, b]`` compares two
+values instead).
 """
 
 from __future__ import annotations
@@ -55,6 +56,13 @@ def monotone_root(pm, x, sign, A, why_closed):
             f"at every zero w > 0 of the frequency equation F = {sp.sstr(F)[:80]} = 0 where the loop balances, "
             f"F_{x} F_w {'<' if sign > 0 else '>'} 0, so dw/d{x} = -F_{x}/F_w has the sign of "
             f"'{what}' on every branch ({why_closed})"))
+    if out.verdict.value == "REFUTED" and out.counterexample and \
+            _on_zeros(out.counterexample, [(w, F, L.balance_conditions(pm, w))]):
+        # an HB frequency (F = 0 exactly, balancing) where dw/dx has the wrong sign
+        out.method = f"implicit function theorem; {out.method}"
+        out.why = (f"at the HB frequency w = {out.counterexample.get(w.name)} (a balancing zero of F = "
+                   f"{sp.sstr(F)[:60]} = 0, exactly) dw/d{x} = -F_{x}/F_w has the wrong sign: " + (out.why or ""))
+        return out
     return Outcome(UNDECIDED, "implicit function", None, rel, tuple(A), why=(
         f"no closed form ({why_closed}), and the sign of dw/d{x} = -F_{x}/F_w at the zeros of the frequency "
         f"equation is not shown ({out.verdict}: {(out.why or '')[:120]}); give between = [a, b] to compare two values"))
