@@ -231,6 +231,9 @@ def _results(paper):
         for k, rel in enumerate(ch.relations):
             if rel not in ("=", ":=") or (k == 0 and skip_first):
                 continue
+            limits = getattr(ch, "part_limits", None) or {}
+            if limits.get(k) or limits.get(k + 1):
+                continue  # \lim_{x \to a} w = 0 gives w no value: it states a limit
             pairs = [(ch.parts[k], ch.parts[k + 1]), (ch.parts[k + 1], ch.parts[k])]
             if isinstance(ch.parts[k + 1], sp.Symbol):
                 # X = Y between two names gives X (\Omega = \omega_n: the frequency is the
