@@ -5,20 +5,9 @@ random point of the parameters although true at the paper's values."""
 import pytest
 
 from _claimsfile import run_paper
+from _relay_lags import head
 
-HEAD = r"""
-[symbols]
-K = { assume = "positive", example = "2" }
-T_1 = { assume = "positive", latex = 'T_1', example = "1" }
-T_2 = { assume = "positive", latex = 'T_2'%s }
-M = { assume = "positive", example = "1" }
-omega_p = { assume = "positive", latex = '\omega_p' }
-a_p = { assume = "positive", latex = 'a_p' }
-
-[models.m]
-loop = { transfer_function = '\frac{K}{s(T_1 s + 1)(T_2 s + 1)}' }
-nonlinearity = { kind = "relay", amplitude = "M" }
-"""
+HEAD = head(("omega_p", r"\omega_p"), ("a_p", "a_p"))
 
 PAPER = r"""
 \documentclass{article}

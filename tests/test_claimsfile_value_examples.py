@@ -5,20 +5,9 @@ values)", shown as a verdict of method "error"."""
 import pytest
 
 from _claimsfile import run_paper
+from _relay_lags import head
 
-HEAD = r"""
-[symbols]
-K = { assume = "positive", example = "2" }
-T_1 = { assume = "positive", latex = 'T_1', example = "1" }
-T_2 = { assume = "positive", latex = 'T_2'%s }
-M = { assume = "positive", example = "1" }
-omega_h = { assume = "positive", latex = '\omega_h' }
-a_h = { assume = "positive", latex = 'a_h' }
-
-[models.m]
-loop = { transfer_function = '\frac{K}{s(T_1 s + 1)(T_2 s + 1)}' }
-nonlinearity = { kind = "relay", amplitude = "M" }
-"""
+HEAD = head(("omega_h", r"\omega_h"), ("a_h", "a_h"))
 
 PAPER = r"""
 \documentclass{article}

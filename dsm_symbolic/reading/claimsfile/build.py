@@ -383,7 +383,7 @@ def _compile_claim(c, ctx, reg):
                                                                                        assume, fn))
         compiled = with_correction(c, ctx, loc, where, assume, fn, base)
         compiled.decide = readings.guard(compiled.decide, lambda: loc.latex, ctx, lambda: loc.chains)
-        compiled.decide = readings.with_paper_values(compiled.decide, ctx, lambda: loc.line, kind)
+        compiled.decide = readings.with_paper_values(compiled.decide, ctx, lambda: loc.line)
         return loc, compiled
 
     if ctx.lazy and "define" not in c and "statement" in c and "where" in c:

@@ -106,7 +106,7 @@ def amplitude_equation(nl, X, m):
     ``a = a0`` too.  Raises
     :class:`.loops.NoClosedForm` for a kind it does not describe (a complex or
     frequency-dependent ``N1``)."""
-    from ...analysis.describing.domain import threshold
+    from ...analysis.describing.domain import as_number, threshold
     from .loops import NoClosedForm
 
     fam = nl.family
@@ -117,7 +117,7 @@ def amplitude_equation(nl, X, m):
     if N.has(sp.I):
         raise NoClosedForm(f"no closed-form HB amplitude for the nonlinearity kind {nl.kind!r} "
                            "(its describing function is complex)")
-    a0 = sp.sympify(threshold(nl))
+    a0 = as_number(threshold(nl), f"the threshold of {nl.kind}")  # a SymPy number, never text
     if not (a0.is_Rational and a0 >= 0) or N.free_symbols - {_A}:
         raise NoClosedForm(f"no HB amplitude for the kind {nl.kind!r}: its parameters are not all "
                            "numbers at the point")

@@ -412,6 +412,12 @@ def hb_amplitude(c, ctx, loc, where, assume):
                 out.why = "the printed amplitude is the negative of the loop's: the opposite HB sign convention"
         if out.verdict is REFUTED and freq is None:
             out = _at_a_named_frequency(out, p, d, tuple(A) + branch.extra, pm, sym, w0)
+        if out.verdict is REFUTED and out.paper is not None and out.paper.is_number \
+                and out.derived is not None and not out.derived.is_number:
+            # a printed number is an amplitude at some parameters: at the example values
+            from .readings import at_examples
+
+            out = at_examples(out, ctx, out.paper, out.derived)
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",

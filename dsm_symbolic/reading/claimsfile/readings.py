@@ -349,12 +349,7 @@ def paper_values(ctx):
     return found
 
 
-#: kinds whose printed side, a number, is a value at the example values (an HB quantity of the
-#: parameters), not a bound over a variable (an extremum) or another comparison
-AT_EXAMPLES = frozenset({"hb_amplitude"})
-
-
-def with_paper_values(compiled_decide, ctx, own_line, kind=None):
+def with_paper_values(compiled_decide, ctx, own_line):
     """``compiled_decide`` whose REFUTED identity (paper and derived sides expressions) becomes
     UNDECIDED when a value the paper states elsewhere (not on the claim's own line,
     ``own_line()``) for one of its free names makes it hold."""
@@ -367,8 +362,6 @@ def with_paper_values(compiled_decide, ctx, own_line, kind=None):
         p, d = out.paper, out.derived
         if not (isinstance(p, sp.Expr) and isinstance(d, sp.Expr)):
             return out
-        if kind in AT_EXAMPLES and p.is_number and not d.is_number:
-            return at_examples(out, ctx, p, d)
         own = own_line()
         for sym, values in paper_values(ctx).items():
             if sym not in (p - d).free_symbols:
