@@ -114,3 +114,24 @@ Y: "\\le" | "y"
         p.parse("\\foo x")
     with pytest.raises(lark.exceptions.LarkError):
         p.parse("x \\baz x y")
+
+
+@pytest.mark.parametrize("text", TEXTS)
+def test_the_cut_to_a_texts_own_words_reads_it_as_the_wider_cut(parsers, text):
+    """Each text is read by the grammar cut to the control words it holds (the reader's
+    parsers, one per set of words): the same forest as the cut to every emitted word."""
+    _, cut = parsers
+    own = sg.parser(sg.words_of(text))
+    assert _reading(own, text) == _reading(cut, text)
+    if sg.words_of(text) != sr.EMITTED:
+        assert len(own.rules) < len(cut.rules)
+
+
+def test_the_reader_keeps_one_parser_per_set_of_words():
+    parsers = sr._Parsers()
+    for text in ("Q_{a} + 1", "Q_{b} ^2", "\\frac {1}{ Q_{a} }", "\\frac { Q_{b} }{2}", "\\binom{4}{2}"):
+        try:
+            parsers.parse(text)
+        except lark.exceptions.LarkError:
+            assert text.startswith("\\binom")  # a word never emitted: the cut to EMITTED refuses it
+    assert set(parsers._by_words) == {frozenset(), frozenset({"\\frac"}), sr.EMITTED}

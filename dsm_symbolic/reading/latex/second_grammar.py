@@ -72,21 +72,47 @@ def parser(emitted, cut_grammar=True):
     import lark
 
     gdir = grammar_dir()
-    text = Path(os.path.join(gdir, "latex.lark")).read_text(encoding="utf-8")
-    if ADJACENT not in text:
+    text = _widened_text(gdir)
+    if text is None:
         from sympy.parsing.latex.lark import LarkLaTeXParser
 
         return LarkLaTeXParser(transform=False).parser
-    text = text.replace(ADJACENT, WIDER) + "\n" + PARENTHESISED
     if cut_grammar:
         try:
-            from lark.load_grammar import load_grammar
-
-            grammar, _ = load_grammar(text, gdir, [], True)
-            return lark.Lark(cut(grammar, emitted), source_path=gdir, **_OPTIONS)
+            return lark.Lark(cut(_loaded(gdir, text), emitted), source_path=gdir, **_OPTIONS)
         except Exception:  # noqa: BLE001 - another lark's grammar objects: the whole grammar
             pass
     return lark.Lark(text, source_path=gdir, **_OPTIONS)
+
+
+def words_of(text):
+    """The control words ``text`` holds, with their backslash (``\\frac``, ``\\le``): the
+    ``emitted`` of :func:`parser` for that text alone.  A literal of the grammar that starts with
+    a control word can match in ``text`` only where that word stands in it whole, or is a prefix
+    of a word that does (``\\le`` of ``\\leq``), which :func:`_literal_usable` keeps; so the
+    grammar cut to these words gives ``text`` the same parse forest as any wider cut, with far
+    fewer rules to predict (a polynomial in fresh names: a third of the time)."""
+    return frozenset(_WORD.findall(text))
+
+
+_CACHE: dict = {}  # the widened grammar's text and its loaded form, once per process
+
+
+def _widened_text(gdir):
+    if "text" not in _CACHE:
+        text = Path(os.path.join(gdir, "latex.lark")).read_text(encoding="utf-8")
+        _CACHE["text"] = None if ADJACENT not in text else text.replace(ADJACENT, WIDER) + "\n" + PARENTHESISED
+    return _CACHE["text"]
+
+
+def _loaded(gdir, text):
+    """The widened grammar loaded by lark (a tenth of a second); :func:`cut` builds a new
+    grammar from it and lark compiles a deep copy, so one load serves every cut."""
+    if "grammar" not in _CACHE:
+        from lark.load_grammar import load_grammar
+
+        _CACHE["grammar"], _ = load_grammar(text, gdir, [], True)
+    return _CACHE["grammar"]
 
 
 # ------------------------------------------------------------------ the cut

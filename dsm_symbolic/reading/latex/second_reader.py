@@ -378,11 +378,33 @@ def _parser():
                 return sp.Mul(tokens[0], tokens[1])
 
         try:
-            parser = _widened()
+            parser = _Parsers()
         except Exception as exc:  # noqa: BLE001 - no lark installed, or another grammar
             raise Unavailable(f"SymPy's Lark LaTeX parser cannot be built ({exc})") from None
         _PARSER.append((parser, _Exact()))
     return _PARSER[0]
+
+
+class _Parsers:
+    """SymPy's widened grammar, cut for each text to the control words it holds
+    (:func:`~.second_grammar.words_of`: the same parse forest as the cut to :data:`EMITTED`,
+    read faster), one parser per set of words; a text with a word outside :data:`EMITTED`
+    (never handed on by the normalisation) is read by the cut to :data:`EMITTED`."""
+
+    def __init__(self):
+        import lark  # noqa: F401 - a missing lark is told when the reader is first asked
+
+        self._by_words = {}
+
+    def parse(self, text):
+        from .second_grammar import parser, words_of
+
+        words = words_of(text)
+        if not words <= EMITTED:
+            words = EMITTED
+        if words not in self._by_words:
+            self._by_words[words] = _widened() if words == EMITTED else parser(words)
+        return self._by_words[words].parse(text)
 
 
 #: the control words a normalised text may hold (what :func:`_command` hands on)
