@@ -18,18 +18,20 @@ Beyond identities and inequalities (:class:`CoqItem`, :class:`CoqCounterexample`
   step lemmas in one file (``Print Assumptions`` recorded), and the harmonic-balance steps;
 * :class:`NoLemma` -- a claim without a lemma, with the reason.
 
->>> from dsm_symbolic.outputs.coq import CoqItem, export, check           # doctest: +SKIP
+>>> from dsm_symbolic.outputs.coq.items import CoqItem                    # doctest: +SKIP
+>>> from dsm_symbolic.outputs.coq.runner import export, check
 >>> item = CoqItem(id="thm:step", statement=2*q**2 - 5*q > 0, hypotheses=[q < 0])
 >>> export([item], "build/coq"); check("build/coq")["thm:step"]["accepted"]
 True
+
+The package itself imports nothing: a claim's kernel digest (:mod:`.digest`, read by every
+``dsm check`` where ``make coq`` ran) loads without the exporters.
 """
-
-from .runner import check, export
-
-__all__ = ["verify"]
 
 
 def verify(items, outdir, timeout=60, jobs=None):
     """``export`` then ``check``: ``{id: result}`` for every item (see :func:`check`)."""
+    from .runner import check, export
+
     export(items, outdir)
     return check(outdir, timeout=timeout, jobs=jobs)

@@ -75,13 +75,12 @@ class ClaimsContext:
         from . import loops as L
 
         # modules most decisions import: once here, shared by the forked worker, rather than
-        # imported again in each process (numpy and the orbit code for the tables, flint and the
-        # prover for statements and printed values)
+        # imported again in each process (flint and the prover for statements and printed
+        # values).  NumPy and the orbit code are not: only a table's or an HB error's cells use
+        # them, which sit together in a claims file (a row is one unit of the queue), so the one
+        # process that decides them imports them while the other goes on deciding
         for mod in ("flint", "dsm_symbolic.decision.prover.core", "dsm_symbolic.decision.exact.intervals"):
             importlib.import_module(mod)
-        if any(c["kind"] in ("table", "hb_error") for c in self.spec.claims):
-            for mod in ("numpy", "dsm_symbolic.analysis.orbits.orbit"):
-                importlib.import_module(mod)
         for name, pm in self.models.items():
             used = {c["kind"] for c in self.spec.claims if c.get("model") == name}
             L.transfer_function(pm)
