@@ -128,7 +128,7 @@ def test_the_cut_to_a_texts_own_words_reads_it_as_the_wider_cut(parsers, text):
 
 
 def test_the_reader_keeps_one_parser_per_set_of_words():
-    parsers = sr._Parsers()
+    parsers = sg.Parsers(sr.EMITTED)
     for text in ("Q_{a} + 1", "Q_{b} ^2", "\\frac {1}{ Q_{a} }", "\\frac { Q_{b} }{2}", "\\binom{4}{2}"):
         try:
             parsers.parse(text)

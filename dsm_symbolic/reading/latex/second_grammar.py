@@ -95,6 +95,27 @@ def words_of(text):
     return frozenset(_WORD.findall(text))
 
 
+class Parsers:
+    """The widened grammar cut for each text to the control words it holds (:func:`words_of`:
+    the same parse forest as the cut to all of ``emitted``, read faster), one parser per set of
+    words; a text with a word outside ``emitted`` (the normalisation never hands one on) is read
+    by the cut to ``emitted``."""
+
+    def __init__(self, emitted):
+        import lark  # noqa: F401 - a missing lark is told when the reader is first built
+
+        self.emitted = frozenset(emitted)
+        self._by_words = {}
+
+    def parse(self, text):
+        words = words_of(text)
+        if not words <= self.emitted:
+            words = self.emitted
+        if words not in self._by_words:
+            self._by_words[words] = parser(words)
+        return self._by_words[words].parse(text)
+
+
 _CACHE: dict = {}  # the widened grammar's text and its loaded form, once per process
 
 

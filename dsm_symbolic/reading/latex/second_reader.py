@@ -316,7 +316,7 @@ def _sympy_transformer():
 
     Importing it through its package builds SymPy's own Lark parser (``latex_parser`` makes one
     when it is imported: 0.15 s), which is never used: the reader builds the widened grammar
-    (:func:`_widened`).  So unless that package is loaded already, the module is executed from
+    (:class:`~.second_grammar.Parsers`).  So unless that package is loaded already, the module is executed from
     its file under a private name, the same code; the one module it imports from its package,
     ``errors`` (an exception class), is loaded from its file for the while and then removed
     from ``sys.modules`` again, so that a later import of ``sympy.parsing.latex`` is as usual.
@@ -378,45 +378,17 @@ def _parser():
                 return sp.Mul(tokens[0], tokens[1])
 
         try:
-            parser = _Parsers()
+            from .second_grammar import Parsers
+
+            parser = Parsers(EMITTED)
         except Exception as exc:  # noqa: BLE001 - no lark installed, or another grammar
             raise Unavailable(f"SymPy's Lark LaTeX parser cannot be built ({exc})") from None
         _PARSER.append((parser, _Exact()))
     return _PARSER[0]
 
 
-class _Parsers:
-    """SymPy's widened grammar, cut for each text to the control words it holds
-    (:func:`~.second_grammar.words_of`: the same parse forest as the cut to :data:`EMITTED`,
-    read faster), one parser per set of words; a text with a word outside :data:`EMITTED`
-    (never handed on by the normalisation) is read by the cut to :data:`EMITTED`."""
-
-    def __init__(self):
-        import lark  # noqa: F401 - a missing lark is told when the reader is first asked
-
-        self._by_words = {}
-
-    def parse(self, text):
-        from .second_grammar import parser, words_of
-
-        words = words_of(text)
-        if not words <= EMITTED:
-            words = EMITTED
-        if words not in self._by_words:
-            self._by_words[words] = _widened() if words == EMITTED else parser(words)
-        return self._by_words[words].parse(text)
-
-
 #: the control words a normalised text may hold (what :func:`_command` hands on)
 EMITTED = frozenset("\\" + c for c in _KEEP | _REL_COMMANDS)
-
-
-def _widened():
-    """SymPy's Lark parser, widened and cut to :data:`EMITTED`
-    (:mod:`~dsm_symbolic.reading.latex.second_grammar`)."""
-    from .second_grammar import parser
-
-    return parser(EMITTED)
 
 
 def _misapplied(v, calls):
