@@ -374,7 +374,7 @@ def _compile_claim(c, ctx, reg):
 
     def make():
         assume = _assumptions(c, ctx, where)
-        loc = locate(ctx.doc, ctx.notation, cid, c["at"])
+        loc = locate(ctx.doc, ctx.notation, cid, c["at"], kind)
         ctx.latex[cid] = loc.latex
         base = fn(c, ctx, loc, where, assume)
         if kind in readings.MODEL_KINDS and len(ctx.models) > 1 and readings.drafted(c):

@@ -120,13 +120,45 @@ def row_pieces(text):
     return pieces
 
 
+#: a piece that states where the equation before it holds: ``(a > \\Delta)``, ``\\text{for } a > 0``
+_CONDITION = re.compile(r"^(?:\\left)?\((?P<inner>.*)(?:\\right)?\)$|^\\(?:text|textrm|mbox)\s*\{\s*(?:for|if|when|where)\b",
+                        re.S)
+_RELATION_IN = re.compile(r"[<>]|\\(?:le|leq|ge|geq|lt|gt|ne|neq|leqslant|geqslant|in)(?![A-Za-z])")
+
+
+def _condition(piece):
+    """Is ``piece`` a side condition of the equation before it (``(a > \\Delta)``,
+    ``\\text{for } a > 0``), not an equation of its own?  A parenthesis around the whole piece
+    that holds an inequality, or a piece that starts with "for", "if", "when" or "where"."""
+    m = _CONDITION.match(piece.strip())
+    if m is None:
+        return False
+    inner = m.group("inner")
+    if inner is None:
+        return True
+    depth = 0
+    for ch in inner:  # the parenthesis opened first must close last
+        depth += ch == "("
+        depth -= ch == ")"
+        if depth < 0:
+            return False
+    return bool(_RELATION_IN.search(inner)) and "=" not in inner
+
+
 def _row_chains(notation, text, where):
     """The equations of one row: its pieces between top-level separators when each is a
     relation (``a = b ,\\qquad c = d.``, ``a = b \\quad\\text{and}\\quad c = d``), else the row
-    itself read as one chain."""
+    itself read as one chain.  A piece that is a side condition of the equation before it
+    (``N(a) = \\frac{4M}{\\pi a} \\quad (a > \\Delta)``, :func:`_condition`) is no equation: it is
+    left out (state it as the claim's ``assume``)."""
     from ...errors import ParseError
 
     pieces = row_pieces(text)
+    if len(pieces) > 1:
+        kept = [pieces[0]] + [p for p in pieces[1:] if not _condition(p)]
+        if len(kept) < len(pieces):
+            pieces = kept
+            text = " ,\\qquad ".join(pieces)
     first = None
     if len(pieces) > 1:
         try:
@@ -201,8 +233,11 @@ def _not_found(where, at):
     return LabelNotFound(f"{where}: {what}{show(at['after'])} is not in the paper")
 
 
-def locate(doc, notation, cid, at):
-    """Resolve a claim's location into :class:`Located` (errors name the claim and location)."""
+def locate(doc, notation, cid, at, kind=None):
+    """Resolve a claim's location into :class:`Located` (errors name the claim and location).
+    For an ``extremum`` claim a printed head ``\\min_{x} f =`` (``\\max``, ``\\inf``, ``\\sup``,
+    with ``\\limits``) is the claim's ``of`` and ``over``, not an expression: the value after it
+    is what the location holds (:func:`_without_extremum_head`)."""
     where = f"claim {cid}"
     if "number" in at:
         return _number_after(doc, notation, at, where)
@@ -221,6 +256,8 @@ def locate(doc, notation, cid, at):
         raise
     rows = list(disp.rows)
     env = list(disp.environment.rows)
+    if kind == "extremum":
+        rows, env = [_without_extremum_head(r) for r in rows], [_without_extremum_head(r) for r in env]
     if "row" in at:
         k = at["row"]
         if not (1 <= k <= len(env) or -len(env) <= k <= -1):
@@ -241,6 +278,23 @@ def locate(doc, notation, cid, at):
     else:
         pos = f"line {disp.line}"
     return Located(chains, " \\\\\n".join(rows), pos, disp.line)
+
+
+_EXTREMUM_HEAD = re.compile(r"^\s*(?:&\s*)?\\(?:min|max|inf|sup)(?![A-Za-z])(?:\s*\\limits)?\s*_")
+
+
+def _without_extremum_head(row):
+    """``row`` without a leading ``\\min_{x} f =`` (its first top-level ``=`` and what stands
+    before it), or ``row`` itself."""
+    if not _EXTREMUM_HEAD.match(row):
+        return row
+    depth = 0
+    for i, ch in enumerate(row):
+        depth += ch in "{(["
+        depth -= ch in "})]"
+        if ch == "=" and depth == 0:
+            return row[i + 1:]
+    return row
 
 
 def _number_after(doc, notation, at, where):
