@@ -236,6 +236,14 @@ def test_the_nyquist_curve_is_named_as_the_paper_names_the_loop():
     paper = Paper(root / "paper.tex", root / "claims.toml")
     assert PF.loop_function(paper.spec, "relay", "feedback") == "W"
     assert PF.loop_function(paper.spec, "relay", "switch") is None  # W is the feedback form
+    # another model of the same linear part (a dead zone around the same loop) is W too; a model
+    # of another loop is not
+    spec = paper.spec
+    spec.models["dz"] = {**spec.models["relay"], "nonlinearity": {"kind": "dead_zone_relay"}}
+    spec.models["other"] = {**spec.models["relay"], "loop": {"A": [["-1"]], "B": [["1"]], "C": [["1"]]}}
+    assert PF.loop_function(spec, "dz", "feedback") == "W"
+    assert PF.loop_function(spec, "other", "feedback") is None
+    del spec.models["dz"], spec.models["other"]
     reg, _ = PF.figures(paper, models=["relay"], orbits=False)
     data = reg["fig:nyquist-relay"][0]()
     assert data["head"] == "W"

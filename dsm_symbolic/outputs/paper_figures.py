@@ -50,12 +50,29 @@ def convention(spec, name):
 def loop_function(spec, name, conv):
     """The name the paper gives the curve a Nyquist plot of model ``name`` draws in convention
     ``conv``: the function a ``transfer_function`` claim on the model ``define``s from the same
-    input (``feedback``: ``P = -G_sw``; ``switch``: ``G_sw``) to ``sigma``; None if none does."""
-    for c in spec.claims:
-        if (c.get("kind") == "transfer_function" and c.get("model") == name and c.get("define")
-                and c.get("input", "switch") == conv and c.get("output", "sigma") == "sigma"):
-            return c["define"]
-    return None
+    input (``feedback``: ``P = -G_sw``; ``switch``: ``G_sw``) to ``sigma``, else the one such
+    claim on a model of the same linear part (the same ``loop`` or ``smc`` table: an ideal relay
+    and a dead zone around one loop); None if none does."""
+    def named(models):
+        return [c["define"] for c in spec.claims
+                if c.get("kind") == "transfer_function" and c.get("model") in models and c.get("define")
+                and c.get("input", "switch") == conv and c.get("output", "sigma") == "sigma"]
+
+    own = named({name})
+    if own:
+        return own[0]
+    linear = _linear_part(spec.models.get(name))
+    same = {m for m, t in spec.models.items() if m != name and linear is not None and _linear_part(t) == linear}
+    other = set(named(same))
+    return other.pop() if len(other) == 1 else None
+
+
+def _linear_part(table):
+    """A model table's linear part (its ``loop`` or ``smc`` entry, with the delay), or None."""
+    if not isinstance(table, dict):
+        return None
+    part = {k: table[k] for k in ("loop", "smc", "delay") if k in table}
+    return repr(sorted(part.items())) if part.keys() & {"loop", "smc"} else None
 
 
 def principal(sols):
