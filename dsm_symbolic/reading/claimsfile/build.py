@@ -81,6 +81,13 @@ class ClaimsContext:
         # process that decides them imports them while the other goes on deciding
         for mod in ("flint", "dsm_symbolic.decision.prover.core", "dsm_symbolic.decision.exact.intervals"):
             importlib.import_module(mod)
+        if sum(c["expected"] in ("REFUTED", "ERRATUM") for c in self.spec.claims) >= 2:
+            # the file expects refutations, and each is read a second time (SymPy's grammar,
+            # loaded by lark in a tenth of a second): loaded once here for every process.  Only
+            # the schedule follows the expectation; what is decided does not
+            from ..latex.second_grammar import preload
+
+            preload()
         for name, pm in self.models.items():
             used = {c["kind"] for c in self.spec.claims if c.get("model") == name}
             L.transfer_function(pm)

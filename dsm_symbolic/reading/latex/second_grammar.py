@@ -119,6 +119,18 @@ class Parsers:
 _CACHE: dict = {}  # the widened grammar's text and its loaded form, once per process
 
 
+def preload():
+    """Load the widened grammar now (before a fork: every process then cuts from this load);
+    nothing if it cannot be loaded (the reader says so when it is asked)."""
+    try:
+        gdir = grammar_dir()
+        text = _widened_text(gdir)
+        if text is not None:
+            _loaded(gdir, text)
+    except Exception:  # noqa: BLE001 - no lark, another grammar: told when a text is read
+        pass
+
+
 def _widened_text(gdir):
     if "text" not in _CACHE:
         text = Path(os.path.join(gdir, "latex.lark")).read_text(encoding="utf-8")
