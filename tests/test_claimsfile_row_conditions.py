@@ -20,6 +20,7 @@ PAPER = r"""
 \begin{equation}
   \min_{\zeta} \Big(\zeta + \frac{c^2}{\zeta}\Big) = 2c . \label{eq:min}
 \end{equation}
+It is least at $\zeta = c$.
 \end{document}
 """
 
@@ -82,3 +83,20 @@ def test_an_extremum_printed_with_its_head(tmp_path):
     got = run_paper(tmp_path, wrong, HEAD, claims)
     assert str(got["min"].verdict) == "REFUTED"
     assert str(got["max"].verdict) == "REFUTED"
+
+
+def test_a_verified_extremum_exports_no_identity_of_its_point_and_function(tmp_path):
+    """The outcome of an extremum pairs the printed value (or point) with the function; the
+    Coq export must not state them equal (a false lemma), but say that nothing is exported."""
+    from dsm_symbolic.outputs.coq.items import NoLemma
+    from dsm_symbolic.outputs.coq.paper import result_items
+
+    claims = extremum("min", "eq:min", r"\zeta + \frac{c^2}{\zeta}", "zeta", "min") + (
+        '\n[[claims]]\nid = "argmin"\nkind = "extremum"\nat = { after = "It is least at", math = \'\\zeta = c\' }\n'
+        "of = '\\zeta + \\frac{c^2}{\\zeta}'\nover = \"zeta\"\nfind = \"argmin\"\n")
+    got = run_paper(tmp_path, PAPER, HEAD, claims)
+    for cid in ("argmin", "min"):
+        r = got[cid]
+        assert str(r.verdict) == "VERIFIED", (cid, r.outcome.why)
+        items = result_items(r)
+        assert len(items) == 1 and isinstance(items[0], NoLemma) and "no identity" in items[0].reason, items

@@ -97,6 +97,12 @@ def _result_items(r):
                              " no exact one to state (counted as without a lemma)")]
     if r.verdict is not o.verdict:
         return [NoLemma(cid, f"verdict {r.verdict} after the dependency rule ({r.note})")]
+    if getattr(r.claim, "kind", None) == "extremum" and o.verdict is VERIFIED and not is_statement(o.derived):
+        # its outcome pairs the printed point or value with the function (what the table shows),
+        # which are no identity: the decided facts (f - f(x0) of one sign, the attainment) are
+        # not in it, so there is nothing sound to state
+        return [NoLemma(cid, "an extremum decided by " + (o.method or "")[:60] + ": the printed point or value "
+                             "and the function are no identity, and its one-sign and attainment facts are not exported")]
     try:
         if o.verdict is VERIFIED:
             return [_verified(cid, o)]
