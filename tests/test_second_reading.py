@@ -72,13 +72,20 @@ def test_a_misreading_of_the_project_alone_cannot_refute(tmp_path, monkeypatch):
 
 
 
-def test_a_function_of_a_product_read_as_a_factor_is_not_refuted(tmp_path):
-    # the issue's \cos\theta\omega: the project takes cos(theta) omega, SymPy's grammar
-    # cos(theta omega), under which the identity holds at the counterexample
+def test_a_function_of_a_product_is_read_as_papers_write_it(tmp_path):
+    # the issue's \cos\theta\omega: a bare argument runs over the names juxtaposed after it
+    # (\sin\omega t is sin(omega t)), as SymPy's grammar reads it too, so the printed
+    # \cos\mu K = \cos(\mu K) holds (it was read cos(mu) K, and UNDECIDED by the disagreement);
+    # a space ends the argument: \cos\mu\,K = K\cos\mu is cos(mu) K on both sides
     paper = PAPER.replace(r"K(\mu + 1) = K\mu + K \label{eq:true}", r"\cos\mu K = \cos(\mu K) \label{eq:true}")
-    r = run_paper(tmp_path, paper, HEAD, _claim("c", "eq:true", "UNDECIDED"))["c"]
-    assert str(r.verdict) == "UNDECIDED", r.outcome.why
-    assert "cos(K*mu)" in r.outcome.extra["second_reading"]
+    r = run_paper(tmp_path, paper, HEAD, _claim("c", "eq:true", "VERIFIED"))["c"]
+    assert str(r.verdict) == "VERIFIED", r.outcome.why
+    paper = PAPER.replace(r"K(\mu + 1) = K\mu + K \label{eq:true}", r"\cos\mu\,K = K\cos\mu \label{eq:true}")
+    r = run_paper(tmp_path, paper, HEAD, _claim("c", "eq:true", "VERIFIED"))["c"]
+    assert str(r.verdict) == "VERIFIED", r.outcome.why
+    paper = PAPER.replace(r"K(\mu + 1) = K\mu + K \label{eq:true}", r"\cos\mu K = K\cos(\mu) \label{eq:true}")
+    r = run_paper(tmp_path, paper, HEAD, _claim("c", "eq:true", "REFUTED"))["c"]
+    assert str(r.verdict) == "REFUTED", r.outcome.why
 
 def test_text_the_second_parser_cannot_read_keeps_the_verdict_with_the_reason(tmp_path):
     r = run_paper(tmp_path, PAPER, HEAD, _claim("b", "eq:bars", "REFUTED"))["b"]

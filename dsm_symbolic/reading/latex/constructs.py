@@ -394,14 +394,8 @@ class _Constructs:
                 arg = next(iter(arg))
         elif a in ("\\frac", "\\dfrac", "\\tfrac"):
             arg, i = self.frac_operand(i, j)  # \sin\frac{a}{b} is sin(a/b)
-        elif t[i].kind in ("letter", "num") or a[1:] in N.GREEK or a[1:] in N.ACCENTS:
-            if t[i].kind == "num":
-                arg = self.number(i)
-                i += 1
-            else:
-                arg, i = self.atom_operand(i, j)
-            if i < j and t[i].text == "^":
-                raise self.err(f"ambiguous: write {tx}(x^n) or {tx}^n x", i)
+        elif t[i].kind in ("letter", "num") or a == "\\pi" or a[1:] in N.GREEK or a[1:] in N.ACCENTS:
+            arg, i = self.bare_argument(i, j, tx)
         else:
             raise self.err(f"{tx} is missing its argument", i)
         if isinstance(arg, sp.MatrixBase):
@@ -412,6 +406,37 @@ class _Constructs:
         if power is not None:
             obj = self.power(obj, power, i - 1)
         return obj, i
+
+    def _name_start(self, i):
+        t = self.t
+        return t[i].kind == "letter" or t[i].text == "\\pi" or t[i].text[1:] in N.GREEK or t[i].text[1:] in N.ACCENTS
+
+    def bare_argument(self, i, j, tx):
+        """The argument of ``tx`` written without parentheses, from token i: a number or a name
+        and the names juxtaposed after it, as papers write them (``\\sin\\omega t`` is
+        ``sin(omega t)``, ``\\sin 2x`` is ``sin(2 x)``, ``\\ln 2\\pi f`` is ``ln(2 pi f)``).  It ends
+        at an operator, a relation, a space (``\\,``), a group, another function, or a name
+        applied to a parenthesis (``\\sin x\\,W(s)``, ``\\cos\\theta\\,x(t)``: ``W(s)``, ``x(t)`` are
+        factors of their own); a power inside it is ambiguous."""
+        t = self.t
+        factors = []
+        while True:
+            if not factors and t[i].kind == "num":
+                f, k = self.number(i), i + 1
+            elif t[i].text == "\\pi":
+                f, k = sp.pi, i + 1
+            else:
+                f, k = self.atom_operand(i, j)
+                if factors and (not isinstance(f, sp.Symbol) or any(t[m].text in ("(", "\\left") for m in range(i, k))
+                                or (k < j and self._is_open_paren(k))):
+                    break  # a function value or a signal of time: a factor after the argument
+            if k < j and t[k].text == "^":
+                raise self.err(f"ambiguous: write {tx}(x^n) or {tx}^n x", k)
+            factors.append(f)
+            i = k
+            if not (i < j and self._name_start(i)):
+                break
+        return sp.Mul(*factors), i
 
     def multi_function(self, i, j):
         """``\\max(a, b)``, ``\\min\\{a, b\\}``, ``\\max\\left(a, b\\right)``: SymPy's Min/Max."""
