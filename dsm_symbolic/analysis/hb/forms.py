@@ -12,7 +12,10 @@ symbols or expressions, so the parameters may stay symbolic):
   eliminated from the real and imaginary parts of (HB));
 * :func:`balance_conditions`: the relations (``expr > 0`` or ``expr >= 0``) under which a zero
   of ``E`` has a positive amplitude;
-* :func:`amplitude`: the HB amplitude at a zero of ``E``, or ``None`` without a closed form;
+* :func:`amplitude`: the HB amplitude at a zero of ``E``, or ``None`` without a single closed
+  form;
+* :func:`amplitude_branches`: the closed-form amplitudes of a kind that balances at two
+  (``largest`` and ``smallest``), or ``None``;
 * :func:`closed_form`: frequency and amplitude through ``kappa/(s^r (mu s + 1)^2)`` from
   :func:`.hbcore.sta_closed_form` and :func:`.hbcore.twisting_closed_form`.
 
@@ -26,8 +29,9 @@ Derivations (one per kind; ``N1`` from its family module):
   ``M (X + i Y) = (pi/4)(sqrt(a^2 - b^2) + i b)``, so ``E = Y - pi b/(4 M)``,
   ``a = sqrt((4 M X/pi)^2 + b^2)`` with ``X >= 0``;
 * dead-zone relay, ``N1 = 4/(pi a) sqrt(1 - delta^2/a^2)`` real: ``Y = 0``;
-  ``N1(a) = 1/(M X)`` is quadratic in ``1/a^2`` with real roots iff ``4 M X/pi >= 2 delta``:
-  two amplitudes (no single closed form);
+  ``N1(a) = 1/(M X)`` with ``r = 4 M X/pi`` (the ideal relay's amplitude) is, squared (both
+  sides positive), ``r^2 (a^2 - delta^2) = a^4``: the quadratic ``u^2 - r^2 u + r^2 delta^2 = 0``
+  in ``u = a^2`` (:func:`amplitude_branches`), real roots iff ``r >= 2 delta``, two amplitudes;
 * power relay, ``N1 = kappa(rho) a^(rho - 1)`` real: ``Y = 0``, ``a = (kappa M X)^(1/(1-rho))``,
   ``X > 0``;
 * twisting, ``N1 = 4 (c1 + i c2)/(pi a)`` (``M = 1``): equal phases ``c2/c1 = -Y/X`` give
@@ -101,6 +105,50 @@ def amplitude(nl, X, Y, m, w):
     if kind in ("saturation", "dead_zone_relay"):
         return None
     raise KeyError(kind)
+
+
+#: the names of the two amplitudes of a kind whose balance is a quadratic in ``a^2``
+AMPLITUDE_BRANCHES = ("largest", "smallest")
+
+
+def square_roots_of_quadratic(p, q):
+    """``{"largest": sqrt(u+), "smallest": sqrt(u-)}``: the roots ``a = sqrt(u)`` of the balance
+    ``u^2 - p u + q = 0`` in ``u = a^2`` with sign-definite parts ``p > 0``, ``q > 0``.
+
+    Derivation: ``u+- = (p/2)(1 +- sqrt(1 - 4 q/p^2))``, real iff ``p^2 >= 4 q``; then
+    ``0 < u- <= u+`` (``u+ u- = q > 0`` and ``u+ + u- = p > 0``), so both square roots are
+    positive amplitudes, equal where ``p^2 = 4 q``.  The radicand is written as printed in
+    papers (``1 - 4 q/p^2``), so a printed root compares as its own spelling."""
+    root = sp.sqrt(1 - 4 * q / p**2)
+    return {"largest": sp.sqrt(p / 2 * (1 + root)), "smallest": sp.sqrt(p / 2 * (1 - root))}
+
+
+def amplitude_branches(nl, X, Y, m, w):
+    """The HB amplitudes of ``sigma`` at a zero of the frequency equation of a kind that
+    balances at two amplitudes, ``{branch: amplitude}`` over :data:`AMPLITUDE_BRANCHES`, or
+    ``None`` for every other kind.  They are real where the balance conditions hold
+    (:func:`balance_conditions`: for the dead-zone relay ``4 M X/pi >= 2 delta``).
+
+    The dead-zone relay (module docstring): ``u^2 - r^2 u + r^2 delta^2 = 0``, ``r = 4 M X/pi``,
+    :func:`square_roots_of_quadratic` with ``p = r^2``, ``q = r^2 delta^2``: ``a+-^2 =
+    (r^2/2)(1 +- sqrt(1 - 4 delta^2/r^2))``.  Both exceed ``delta`` (where the formula of ``N1``
+    holds): ``a-^2/delta^2 = 2/(1 + sqrt(1 - t^2))`` with ``t = 2 delta/r`` in ``(0, 1]``.  The
+    largest is where ``N1`` falls with ``a`` (``a+^2 >= 2 delta^2``, ``N1``'s maximum), the
+    stable balance by Loeb's criterion; the smallest is where it rises, the unstable one."""
+    if nl.kind != "dead_zone_relay":
+        return None
+    r = 4 * nl.amplitude * X / sp.pi
+    return square_roots_of_quadratic(r**2, r**2 * nl.dead_zone**2)
+
+
+def amplitude_existence(nl, X, Y, m, w):
+    """``(lhs, rhs)`` of the condition ``lhs >= rhs`` under which the two amplitudes of
+    :func:`amplitude_branches` are real (one of :func:`balance_conditions`, in the form papers
+    print it), or ``None``: for the dead-zone relay the ideal relay's amplitude ``4 M X/pi`` at
+    least ``2 delta``."""
+    if nl.kind != "dead_zone_relay":
+        return None
+    return 4 * nl.amplitude * X / sp.pi, 2 * nl.dead_zone
 
 
 def closed_form(nl, G, s):

@@ -14,7 +14,14 @@ roots are found with a certificate:
   Cauchy's estimate, every root on ``[eps, w_hi]`` isolated by ball arithmetic), each root a
   :class:`~dsm_symbolic.decision.exact.certroot.CertifiedZero` (its isolating interval, narrowed on demand).
 
-Branches, on the ascending positive roots: ``only``: there is exactly one (with a delay there
+Of a kind that balances at two amplitudes (the dead-zone relay), ``largest`` and ``smallest``
+name the amplitude (:func:`dsm_symbolic.analysis.hb.forms.amplitude_branches`, its closed form at
+the values) at the one frequency that balances there (:func:`balancing_frequency`: the
+existence condition of the amplitudes is a balance condition, so where it fails no frequency
+balances and the claim is UNDECIDED); ``only`` and ``first`` there name no amplitude (UNDECIDED,
+asking for one of the two).
+
+Branches of a frequency, on the ascending positive roots: ``only``: there is exactly one (with a delay there
 are roots on every turn of ``e^{-i w theta}``, so never), else the claim is UNDECIDED with the
 count and the roots; ``smallest``: the first root; ``first``: the first root at which every
 balance condition holds (``Re G_sw > 0`` for the relay: the first crossing of the critical
@@ -27,7 +34,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-BRANCHES = ("only", "smallest", "first")
+BRANCHES = ("only", "smallest", "first", "largest")
 
 
 def _n(r):
@@ -137,12 +144,24 @@ def frequency_at(pm, point, branch):
 
 
 def _frequency_at(pm, point, branch):
+    from . import loops as L
+
+    what = f"model {pm.name} at the values"
+    if branch == "largest":
+        raise L.NoClosedForm(f"{what}: branch largest names the larger of two HB amplitudes, not a "
+                             "frequency (only, smallest, first)")
+    roots, conds, w = _roots_and_conditions(pm, point, branch, what)
+    return select(roots, conds, w, branch, what)
+
+
+def _roots_and_conditions(pm, point, branch, what):
+    """``(roots, conds, w)``: the ascending positive roots of the frequency equation at
+    ``point`` and the balance conditions in ``w``."""
     from ...analysis.hb import derive as hb
     from ...analysis.hb import forms as hbforms
     from ...decision.exact.ratfunc import cancel
     from . import loops as L
 
-    what = f"model {pm.name} at the values"
     if branch == "only" and pm.delay is not None:
         raise L.NoClosedForm(f"{what}: 'the only positive root' of a delayed HB equation: it has "
                              "roots on every turn of e^{-i w theta}, name the branch (first, smallest)")
@@ -170,7 +189,31 @@ def _frequency_at(pm, point, branch):
         conds = hbforms.balance_conditions(nl, Xd, Yd, m, w)
     except KeyError:
         raise L.NoClosedForm(f"{what}: no HB equation for the kind {nl.kind}") from None
-    return select(roots, conds, w, branch, what)
+    return roots, conds, w
+
+
+def balancing_frequency(pm, point):
+    """The one positive root of the frequency equation at ``point`` at which every balance
+    condition holds (the frequency of a kind whose ``branch`` names an amplitude), or
+    :class:`.loops.NoClosedForm` naming how many balance."""
+    from . import loops as L
+
+    def derive():
+        what = f"model {pm.name} at the values"
+        roots, conds, w = _roots_and_conditions(pm, point, None, what)
+        keep = []
+        for r in roots:
+            held = [_holds(cd.xreplace({w: r})) for cd in conds]
+            if None in held:
+                raise L.NoClosedForm(f"{what}: a balance condition at the root {_n(r)} is not settled")
+            if all(held):
+                keep.append(r)
+        if len(keep) != 1:
+            raise L.NoClosedForm(f"{what}: {len(keep)} of the {len(roots)} positive roots of the "
+                                 "frequency equation balance (the HB amplitudes exist at one only)")
+        return keep[0]
+
+    return pm.memo(("balancing", tuple(sorted((k.name, str(v)) for k, v in point.items()))), derive)
 
 
 def amplitude_at(pm, point, branch, output="sigma"):
@@ -178,8 +221,15 @@ def amplitude_at(pm, point, branch, output="sigma"):
     from ...analysis.hb import forms as hbforms
     from . import loops as L
 
-    w0 = frequency_at(pm, point, branch)
-    a = L._forms(pm, hbforms.amplitude, L._W)
+    if L.amplitude_branches(pm, L._W) is not None:  # the branch names one of two amplitudes
+        w0 = balancing_frequency(pm, point)
+        a = L.amplitude(pm, L._W, "sigma", branch)
+    else:
+        if branch == "largest":
+            raise L.NoClosedForm(f"model {pm.name}: branch largest names the larger of two HB "
+                                 f"amplitudes; the {pm.nonlinearity.kind} balances at one")
+        w0 = frequency_at(pm, point, branch)
+        a = L._forms(pm, hbforms.amplitude, L._W)
     if a is None:  # the root of the amplitude equation at w0, certified (:mod:`.hbamplitude`)
         from .hbamplitude import certified_amplitude
 

@@ -19,6 +19,7 @@ from .statekinds import STATE_KINDS
 from .responsekinds import RESPONSE_KINDS, frequency_scale
 from .tfkind import transfer_function
 from .schema import ClaimsFileError, show
+from .twobranch import amplitude_branch, decide_branches, defined_branch
 
 
 def _model(ctx, c, where):
@@ -378,12 +379,16 @@ def hb_amplitude(c, ctx, loc, where, assume):
                                  "(give frequency = ...)")
         return roots[0]
 
-    def derived():
-        return L.amplitude(pm, w0(), output)
+    branch = amplitude_branch(c, where)
 
-    def decide(ctx):
+    def derived():
+        return L.amplitude(pm, w0(), output, branch)
+
+    derived.at_branch = lambda b: L.amplitude(pm, w0(), output, b)
+
+    def decide_one(ctx, a):
         A = assume(ctx)
-        a = N.expand(derived(), where)
+        a = N.expand(a, where)
         p, d = (N.expand(e, where) for e in amplitude_sides(printed, other, sym, a))
         wsym = N.expand(freq, where) if freq is not None else w0()
         # decided where the HB solution exists (:mod:`.hbvariety`): a symbol stands for a zero of
@@ -420,8 +425,15 @@ def hb_amplitude(c, ctx, loc, where, assume):
             out = at_examples(out, ctx, out.paper, out.derived)
         return out
 
+    def decide(ctx):
+        two = L.amplitude_branches(pm, w0())
+        if two is None:
+            return decide_one(ctx, derived())
+        return decide_branches(lambda b: decide_one(ctx, derived.at_branch(b)), branch,
+                               conditions_at(pm, w0()), pm, L.existence_text(pm, w0()))
+
     return Compiled(undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",
-                    derived)
+                    defined_branch(derived, decide, ctx, branch))
 
 
 def _at_a_named_frequency(out, p, d, A, pm, sym, w0):

@@ -366,11 +366,13 @@ def frequencies(pm, w, assumptions=()):
     return _at_frequency(list(got), w)
 
 
-def amplitude(pm, w0, output="sigma"):
+def amplitude(pm, w0, output="sigma", branch=None):
     """The HB amplitude of ``sigma`` (or ``x``) at the HB frequency ``w0``, symbolic:
     :func:`dsm_symbolic.analysis.hb.forms.amplitude` at ``w0`` (the closed form of
     :mod:`dsm_symbolic.analysis.hb.balance` at its own frequency); :class:`NoClosedForm` for
-    saturation and the dead-zone relay.
+    saturation.  A kind that balances at two amplitudes (the dead-zone relay,
+    :func:`amplitude_branches`) gives the one ``branch`` names (``largest``, ``smallest``), and
+    :class:`NoClosedForm` naming both without one.
 
     The amplitude of ``x`` is ``a |G_x(i w0)| / |G_sw(i w0)|`` (the same fundamental drives both);
     ``output = "switch"``: that fundamental itself, the input of ``G_sw`` (``n1 = n/M``), of
@@ -380,8 +382,11 @@ def amplitude(pm, w0, output="sigma"):
 
     nl = pm.nonlinearity
     cf = _closed_form(pm)
+    two = amplitude_branches(pm, w0)
     if cf is not None and w0 == cf[0]:
         a = cf[1]
+    elif two is not None:
+        a = _cancel_inside(two[pick_branch(pm, branch)])
     else:
         a = _forms(pm, hbforms.amplitude, _W)
         if a is None:
@@ -400,6 +405,47 @@ def amplitude(pm, w0, output="sigma"):
         return sp.sqrt(_cancel(a**2 / m2))
     m2x = _magnitude2(pm, "x").xreplace({_W: w0})
     return sp.sqrt(_cancel(a**2 * m2x / m2))
+
+
+def amplitude_branches(pm, w0):
+    """``{branch: amplitude of sigma}`` at ``w0`` of a kind that balances at two amplitudes
+    (:func:`dsm_symbolic.analysis.hb.forms.amplitude_branches`), or ``None``: real where the
+    balance conditions at ``w0`` hold (:func:`balance_conditions`, the existence condition)."""
+    from ...analysis.hb import forms as hbforms
+
+    two = _forms(pm, hbforms.amplitude_branches, _W)
+    return None if two is None else {k: v.xreplace({_W: w0}) for k, v in two.items()}
+
+
+def existence_text(pm, w0):
+    """The existence condition of the two amplitudes at ``w0`` as a reason prints it
+    (``4 M X/pi >= 2 delta`` with ``X = Re G_sw(i w0)``), or ``""``."""
+    from ...analysis.hb import forms as hbforms
+
+    got = _forms(pm, hbforms.amplitude_existence, _W)
+    if got is None:
+        return ""
+    lhs, rhs = (sp.factor(_cancel(e.xreplace({_W: w0}))) for e in got)
+    return f"4 M Re G_sw/pi >= 2 delta: {sp.sstr(lhs)[:90]} >= {sp.sstr(rhs)[:30]}"
+
+
+def pick_branch(pm, branch):
+    """``branch`` when it names one of the two amplitudes, else :class:`NoClosedForm` naming
+    both (the claim is UNDECIDED: it does not say which amplitude it means)."""
+    from ...analysis.hb.forms import AMPLITUDE_BRANCHES
+
+    if branch in AMPLITUDE_BRANCHES:
+        return branch
+    said = "names no branch" if branch is None else f"names the branch {branch!r}"
+    raise NoClosedForm(f"the {pm.nonlinearity.kind} of model {pm.name} balances at two HB amplitudes "
+                       f"(largest, the stable one, and smallest, the unstable one) and the claim {said}: "
+                       'give branch = "largest" or "smallest"')
+
+
+def _cancel_inside(e):
+    """``e`` with each radicand's base in lowest terms (the radicals kept as written)."""
+    return e.replace(lambda x: isinstance(x, sp.Pow) and not x.exp.is_Integer,
+                     lambda x: sp.Pow(_cancel(x.base), x.exp))
 
 
 def _cancel(e):

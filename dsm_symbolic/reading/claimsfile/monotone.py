@@ -107,16 +107,27 @@ def monotone(c, ctx, loc, where, assume):
             return monotone_root(pm, x, sign, A, str(exc).splitlines()[0])
         no_implicit(N, q, x)
         undefined_quantity(printed, q, x, loc.latex)
+        # where two amplitudes exist, the interior: continuous on the closure, a derivative of
+        # one sign inside makes it monotone there too (the mean value theorem)
+        inside = tuple(r.xreplace(vals) for r in local.conditions(printed, strict=True))
+        A += inside
         if direction == "independent":
             return _independent(q, x, A)
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
+        whole, gone = d, []
+        if inside:  # an amplitude's radicals, positive inside (twobranch.without_positive_radicals)
+            from .twobranch import without_positive_radicals
+
+            d, gone = without_positive_radicals(d, A)
         # unevaluated: a sign SymPy settles from the declarations still reaches the prover with
         # every parameter, so that a counterexample is a point of all of them, re-checked exactly
         rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(d, 0, evaluate=False)
         out = holds(rel, A)
         # the relation as decided, even where SymPy's assumptions would reduce it to True
         out.derived = rel
-        out.why = f"d/d{x} = {brief(d, 120)}: " + (out.why or "")
+        out.why = f"d/d{x} = {brief(whole, 120)}" + (
+            f" (its {len(gone)} radical factors, > 0 where the HB amplitudes exist, divided out)"
+            if gone else "") + ": " + (out.why or "")
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")

@@ -49,6 +49,7 @@ def compile_derive(c, ctx, where):
             return e
 
         unchanged.fixed_in = lambda e: {}
+        unchanged.conditions = lambda e: ()
         return unchanged
     expect(spec, (dict,), f"{where}.derive")
     thunks = {}
@@ -93,7 +94,21 @@ def compile_derive(c, ctx, where):
             out.update(getattr(thunks[sym], "fixed", None) or {})
         return out
 
+    def conditions(e, strict=False):
+        """Where the closed-form amplitudes ``e`` holds exist: the balance conditions of each
+        model whose ``branch`` names one of two amplitudes (the dead-zone relay's ``4 M X/pi >=
+        2 delta``), as relations in the parameters (empty for every other quantity); ``strict``:
+        their interior (``>`` for ``>=``: where a derivative of the amplitudes is defined)."""
+        out = []
+        for sym in sorted(getattr(e, "free_symbols", set()) & set(thunks), key=str):
+            out += list(getattr(thunks[sym], "conditions", lambda: ())())
+        if strict:
+            out = [sp.StrictGreaterThan(r.lhs, r.rhs, evaluate=False) if isinstance(r, sp.GreaterThan)
+                   else r for r in out]
+        return tuple(N.expand(r, where) for r in out)
+
     substitute.fixed_in = fixed_in
+    substitute.conditions = conditions
     return substitute
 
 
@@ -121,9 +136,21 @@ def _entry(ctx, name, q, w, context):
     expect(output, (str,), f"{w}.output")
     pm = ctx.models[q["model"]]
     L.check_output(pm, output, f"{w}.output")
+    if _names_an_amplitude(pm, q):  # one of two closed-form amplitudes: symbolic, as without branch
+        return sym, _thunk(pm, q["quantity"], output, context, q["branch"])
     if "branch" in q or "values" in q:
         return sym, _branch_thunk(pm, q, output, ctx, w)
     return sym, _thunk(pm, q["quantity"], output, context)
+
+
+def _names_an_amplitude(pm, q):
+    """An ``hb_amplitude`` entry without ``values`` whose ``branch`` names one of the two
+    closed-form amplitudes of its model's kind (:func:`.loops.amplitude_branches`)."""
+    from ...analysis.hb.forms import AMPLITUDE_BRANCHES
+    from . import loops as L
+
+    return (q["quantity"] == "hb_amplitude" and "values" not in q and q.get("branch") in AMPLITUDE_BRANCHES
+            and L.amplitude_branches(pm, L._W) is not None)
 
 
 def _derived(at, point, closed_first):
@@ -226,9 +253,10 @@ def _branch_thunk(pm, q, output, ctx, where):
     return at
 
 
-def _thunk(pm, quantity, output, context):
+def _thunk(pm, quantity, output, context, branch=None):
     """``at(point)``: the quantity, symbolic (``point`` None, derived once per model and
-    ``context()``, the relations a root's sign is decided under) or at the point's values."""
+    ``context()``, the relations a root's sign is decided under) or at the point's values;
+    ``branch``: which of two amplitudes (:func:`.loops.amplitude`)."""
     from . import loops as L
 
     def frequency():
@@ -239,10 +267,14 @@ def _thunk(pm, quantity, output, context):
         return roots[0]
 
     def at(point):
+        if point and branch is not None:
+            from .branches import amplitude_at
+
+            return amplitude_at(pm, point, branch, output)
         if point:
             return hb_at_point(pm, quantity, output, point)
         got = pm.store.get("hb_values")
-        if isinstance(got, tuple):  # the closed forms a table cell of this model derived already
+        if isinstance(got, tuple) and branch is None:  # the closed forms a table cell derived already
             w0, a, ax = got
             return w0 if quantity == "hb_frequency" else a if output == "sigma" else ax
         # only what is asked (the amplitude of x costs more than the rest), once per model
@@ -250,10 +282,23 @@ def _thunk(pm, quantity, output, context):
         w0 = pm.memo(("derive", "hb_frequency", key), frequency)
         if quantity == "hb_frequency":
             return w0
-        return pm.memo(("derive", quantity, output, key), lambda: L.amplitude(pm, w0, output))
+        return pm.memo(("derive", quantity, output, key, branch), lambda: L.amplitude(pm, w0, output, branch))
 
     at.model = pm
+    if branch is not None:  # where the two amplitudes exist (the balance conditions at w0)
+        at.conditions = lambda: _existence(pm, pm.memo(("derive", "hb_frequency", tuple(sorted(
+            map(str, context())))), frequency))
     return at
+
+
+def _existence(pm, w0):
+    from . import loops as L
+    from .hbvariety import conditions_at
+
+    conds = conditions_at(pm, w0)
+    if conds is None:
+        raise L.NoClosedForm(f"model {pm.name}: a balance condition fails at the HB frequency: no HB amplitude")
+    return conds
 
 
 def hb_at_point(pm, quantity, output, point):
@@ -334,6 +379,11 @@ def _hb_at_point(pm, point):
         return sp.sqrt(cancel(hb.magnitude_squared(Gx, s, w) / m).xreplace({w: w0}))
 
     a = hbforms.amplitude(nl, X, Y, m, w)
+    if a is None and hbforms.amplitude_branches(nl, X, Y, m, w) is not None:
+        def unnamed():  # two amplitudes: the claim must say which (branch)
+            return L.pick_branch(pm, None)
+
+        return w0, unnamed, ratio
     if a is None:  # the root of the amplitude equation at w0, certified (:mod:`.hbamplitude`)
         from .hbamplitude import certified_amplitude
 

@@ -45,7 +45,7 @@ KINDS = {
     "describing_function": ({"at", "model"}, {"amplitude", "frequency", "side", "define"}),
     "hb_equation": ({"at", "model"}, {"transfer"}),
     "hb_frequency": ({"at", "model"}, {"side", "define", "variable", "only", "scale"}),
-    "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency"}),
+    "hb_amplitude": ({"at", "model"}, {"side", "define", "output", "frequency", "branch"}),
     "frequency_response": ({"at", "model"}, {"input", "output", "scale"}),
     "model_equation": ({"at", "model", "quantity"}, {"sliding", "side", "state"}),
     "state_space": ({"at", "model"}, {"part", "output"}),
