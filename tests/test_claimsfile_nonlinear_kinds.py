@@ -120,8 +120,8 @@ id = "dz-a"
 kind = "hb_amplitude"
 at = { label = "eq:hbdz", equation = 2 }
 model = "dz"
-expected = "UNDECIDED"
-reason = "the dead zone balances at two amplitudes: no single closed form"
+expected = "REFUTED"
+reason = "2 M mu/pi is the ideal relay's amplitude r = 4 M Re G_sw/pi (Re G_sw = mu/2 at w = 1/mu); the dead zone balances at a+-^2 = (r^2/2)(1 +- sqrt(1 - 4 delta^2/r^2)), both below r for delta > 0"
 
 [[claims]]
 id = "t"

@@ -330,6 +330,7 @@ def statement(c, ctx, loc, where, assume):
             return forall_at_roots(lambda w: N.expand(limits(N, local(st.xreplace(w)), where), where), roots, A,
                                    str(exc).splitlines()[0])
         S = N.expand(st_, where)
+        A = tuple(A) + local.conditions(st)  # where a derived pair of HB amplitudes exists
         if q == "forall":
             out = squared_sides(S, A, st_)  # radicals on both positive sides: the squares first
             if out is not None:
