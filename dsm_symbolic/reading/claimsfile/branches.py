@@ -35,6 +35,13 @@ from __future__ import annotations
 import sympy as sp
 
 BRANCHES = ("only", "smallest", "first", "largest")
+#: what a refusal of ``largest`` for a frequency adds
+AMPLITUDE_ONLY = " (largest names one of two HB amplitudes: quantity hb_amplitude)"
+
+
+def frequency_branches(quantity):
+    """The branches a quantity takes: ``largest`` only for an amplitude."""
+    return BRANCHES if quantity == "hb_amplitude" else BRANCHES[:3]
 
 
 def _n(r):

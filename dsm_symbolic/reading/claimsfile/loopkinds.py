@@ -19,7 +19,7 @@ from .statekinds import STATE_KINDS
 from .responsekinds import RESPONSE_KINDS, frequency_scale
 from .tfkind import transfer_function
 from .schema import ClaimsFileError, show
-from .twobranch import amplitude_branch, decide_branches, defined_branch
+from .twobranch import amplitude_branch, decide_amplitude, defined_branch
 
 
 def _model(ctx, c, where):
@@ -381,10 +381,8 @@ def hb_amplitude(c, ctx, loc, where, assume):
 
     branch = amplitude_branch(c, where)
 
-    def derived():
-        return L.amplitude(pm, w0(), output, branch)
-
-    derived.at_branch = lambda b: L.amplitude(pm, w0(), output, b)
+    def derived(b=branch):  # b: one of two amplitudes (:mod:`.twobranch`)
+        return L.amplitude(pm, w0(), output, b)
 
     def decide_one(ctx, a):
         A = assume(ctx)
@@ -426,11 +424,7 @@ def hb_amplitude(c, ctx, loc, where, assume):
         return out
 
     def decide(ctx):
-        two = L.amplitude_branches(pm, w0())
-        if two is None:
-            return decide_one(ctx, derived())
-        return decide_branches(lambda b: decide_one(ctx, derived.at_branch(b)), branch,
-                               conditions_at(pm, w0()), pm, L.existence_text(pm, w0()))
+        return decide_amplitude(pm, w0(), branch, lambda b: decide_one(ctx, derived(b)))
 
     return Compiled(undecided_on_no_closed_form(decide), f"HB amplitude of {output}, model {pm.name}",
                     defined_branch(derived, decide, ctx, branch))

@@ -88,6 +88,7 @@ def monotone(c, ctx, loc, where, assume):
     sign = 1 if direction == "increasing" else -1
     from .implicit import monotone_root, root_entry
     from .loops import NoClosedForm
+    from .twobranch import divided_out, without_positive_radicals
 
     def decide(ctx):
         A = tuple(a.xreplace(vals) for a in assume(ctx))
@@ -114,20 +115,14 @@ def monotone(c, ctx, loc, where, assume):
         if direction == "independent":
             return _independent(q, x, A)
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
-        whole, gone = d, []
-        if inside:  # an amplitude's radicals, positive inside (twobranch.without_positive_radicals)
-            from .twobranch import without_positive_radicals
-
-            d, gone = without_positive_radicals(d, A)
+        whole, (d, gone) = d, without_positive_radicals(d, A) if inside else (d, [])
         # unevaluated: a sign SymPy settles from the declarations still reaches the prover with
         # every parameter, so that a counterexample is a point of all of them, re-checked exactly
         rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(d, 0, evaluate=False)
         out = holds(rel, A)
         # the relation as decided, even where SymPy's assumptions would reduce it to True
         out.derived = rel
-        out.why = f"d/d{x} = {brief(whole, 120)}" + (
-            f" (its {len(gone)} radical factors, > 0 where the HB amplitudes exist, divided out)"
-            if gone else "") + ": " + (out.why or "")
+        out.why = f"d/d{x} = {brief(whole, 120)}{divided_out(gone)}: " + (out.why or "")
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")

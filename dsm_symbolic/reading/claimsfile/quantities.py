@@ -228,11 +228,12 @@ def _branch_thunk(pm, q, output, ctx, where):
     is that point, which :func:`compile_derive` puts into the rest of the claim too (a number
     derived at values is compared with the claim at the same values, never with its symbols)."""
     from ..modelfile.grammar import exact_number
-    from .branches import BRANCHES, amplitude_at, frequency_at
+    from .branches import AMPLITUDE_ONLY, amplitude_at, frequency_at, frequency_branches
 
     branch = q.get("branch")  # none: the one root that balances, as without values
-    if branch is not None and (expect(branch, (str,), f"{where}.branch") not in BRANCHES):
-        raise ClaimsFileError(f"{where}.branch: {show(branch)} is not one of {', '.join(BRANCHES)}")
+    if branch is not None and (expect(branch, (str,), f"{where}.branch") not in frequency_branches(q["quantity"])):
+        raise ClaimsFileError(f"{where}.branch: {show(branch)} is not one of "
+                              f"{', '.join(frequency_branches(q['quantity']))}{AMPLITUDE_ONLY}")
     vals = expect(q.get("values", {}), (dict,), f"{where}.values")
     fixed = dict(pm.model.values)
     for name, v in vals.items():

@@ -139,14 +139,15 @@ def compile_table(c, ctx, where, add):
 
 def _branch(col, q, where):
     """A column's ``branch`` (:mod:`.branches`), for the HB quantities only."""
-    from .branches import BRANCHES
+    from .branches import AMPLITUDE_ONLY, frequency_branches
 
     if "branch" not in col:
         return None
     b = expect(col["branch"], (str,), f"{where}.branch")
-    if b not in BRANCHES or not q.startswith("hb_"):
+    if b not in frequency_branches(q) or not q.startswith("hb_"):
         raise ClaimsFileError(f"{where}.branch: {show(b)} needs quantity hb_frequency or hb_amplitude "
-                              f"and one of {', '.join(BRANCHES)}")
+                              f"and one of {', '.join(frequency_branches(q))}"
+                              + (AMPLITUDE_ONLY if b == "largest" else ""))
     return b
 
 

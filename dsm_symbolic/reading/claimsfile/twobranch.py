@@ -41,6 +41,17 @@ def _named(out, what):
     return out
 
 
+def decide_amplitude(pm, w0, branch, decide_one):
+    """An amplitude claim at the HB frequency ``w0``: ``decide_one(branch)`` for a kind with
+    one amplitude, :func:`decide_branches` for a kind with two."""
+    from . import loops as L
+    from .hbvariety import conditions_at
+
+    if L.amplitude_branches(pm, w0) is None:
+        return decide_one(branch)
+    return decide_branches(decide_one, branch, conditions_at(pm, w0), pm, L.existence_text(pm, w0))
+
+
 def decide_branches(decide_one, branch, conds, pm, exists):
     """The outcome of an amplitude claim on a two-amplitude kind (module docstring);
     ``decide_one(b)`` decides the claim against branch ``b``, ``conds`` the balance conditions
@@ -115,7 +126,7 @@ def defined_branch(derived, decide, ctx, branch):
             if seen["out"].verdict is not VERIFIED or b is None:
                 raise L.NoClosedForm(f"{str(exc).splitlines()[0]}; the claim's printed amplitude is not "
                                      "verified to be one of them, so its define has no value") from None
-            return derived.at_branch(b)
+            return derived(b)
 
     return named
 
@@ -161,3 +172,8 @@ def _positive(g):
         if c.is_Number and c > 0 and isinstance(root, sp.Pow) and root.exp == sp.Rational(1, 2):
             return sp.StrictLessThan(root.base, c**2, evaluate=False)
     return sp.StrictGreaterThan(g, 0, evaluate=False)
+
+
+def divided_out(gone):
+    """What a reason says of the factors :func:`without_positive_radicals` divided out."""
+    return f" (its {len(gone)} radical factors, > 0 where the HB amplitudes exist, divided out)" if gone else ""
