@@ -23,7 +23,8 @@ The relay with a dead zone balances at
   a_{-}^2 = \frac{2M^2\mu^2}{\pi^2}\left(1 - \sqrt{1 - \frac{\pi^2\delta^2}{M^2\mu^2}}\right) . \label{eq:apm}
 \end{equation}
 Without the dead zone, $\lim_{\delta \to 0} a_{+} = \frac{2M\mu}{\pi}$, and the stable amplitude
-$a_{+}$ decreases with $\delta$. The unstable balance lies at $a_{-} = 0.01013$.
+$a_{+}$ decreases with $\delta$. The unstable balance lies at $a_{-} = 0.01013$. The ideal relay's amplitude
+$\frac{2M\mu}{\pi}$ grows with $\mu$.
 \begin{table}\begin{tabular}{ccc}
 $\delta$ & $a_+$ & $a_-$ \\
 0.01 & 0.06285 & 0.01013 \\
@@ -206,3 +207,16 @@ cells = { "d2:minus" = { expected = "REFUTED", reason = "a- at delta = 1/50 is 0
         ["VERIFIED", "VERIFIED", "VERIFIED", "REFUTED"], got
     assert "largest root" in got["t:d1:plus"][1], got
     assert f"{float(_roots('0.02')[0]):.7f}" == "0.0212121"
+
+
+def test_a_monotone_claim_deriving_nothing_is_decided_as_before(tmp_path):
+    claims = """
+[[claims]]
+id = "m"
+kind = "monotone"
+at = { sentence = "The ideal relay's amplitude", latex = '\\frac{2M\\mu}{\\pi}' }
+over = "mu"
+direction = "increasing"
+"""
+    got = _run(tmp_path, claims)
+    assert got["m"][0] == "VERIFIED" and "radical factors" not in got["m"][1], got

@@ -49,7 +49,7 @@ def compile_derive(c, ctx, where):
             return e
 
         unchanged.fixed_in = lambda e: {}
-        unchanged.conditions = lambda e: ()
+        unchanged.conditions = lambda e, strict=False: ()
         return unchanged
     expect(spec, (dict,), f"{where}.derive")
     thunks = {}
