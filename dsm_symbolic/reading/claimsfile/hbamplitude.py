@@ -16,8 +16,9 @@ certificate, for every kind of that description, not for one:
 * uniqueness: ``dN1/da`` (exact, simplified) has one strict sign on the whole domain
   ``a > a0``, proved by the prover (:func:`dsm_symbolic.decision.exact.decide.holds`); then
   ``F`` is strictly monotone there and has at most one root.  A describing function that is
-  not shown monotone (the dead-zone relay's rises and falls: two amplitudes) leaves the
-  amplitude undecided;
+  not shown monotone leaves the amplitude undecided (the dead-zone relay's rises and falls:
+  its two amplitudes are closed forms, :func:`dsm_symbolic.analysis.hb.forms.amplitude_branches`,
+  and do not come here);
 * existence: a certified sign change of ``F`` (arb balls, :func:`.intervals.to_arb`) at two
   rational points ``a0 < lo < hi`` of the domain, searched geometrically towards ``a0`` and
   towards infinity;

@@ -11,7 +11,9 @@ Quantities (of the model's loop, in its parameters, exact):
 
 * ``hb_frequency``: the unique closed-form positive HB frequency (:func:`.loops.frequencies`);
 * ``hb_amplitude``: the HB amplitude of ``output`` (``sigma`` default, or ``x``) at that
-  frequency (:func:`.loops.amplitude`).
+  frequency (:func:`.loops.amplitude`); of a kind that balances at two (the dead-zone relay),
+  the one ``branch`` names (``largest``, ``smallest``), in closed form, the claim's decisions
+  taken where the two exist (:func:`compile_derive`'s ``conditions``, :mod:`.twobranch`).
 
 A loop with no or several closed-form frequencies raises :class:`.loops.NoClosedForm` when the
 claim is decided (the claim is UNDECIDED).
