@@ -24,7 +24,7 @@ The relay with a dead zone balances at
 \end{equation}
 Without the dead zone, $\lim_{\delta \to 0} a_{+} = \frac{2M\mu}{\pi}$, and the stable amplitude
 $a_{+}$ decreases with $\delta$. The unstable balance lies at $a_{-} = 0.01013$. The ideal relay's amplitude
-$\frac{2M\mu}{\pi}$ grows with $\mu$.
+$\frac{2M\mu}{\pi}$ grows with $\mu$. Above the maximum of $N$, $a_{+} \ge \sqrt{2}\,\delta$.
 \begin{table}\begin{tabular}{ccc}
 $\delta$ & $a_+$ & $a_-$ \\
 0.01 & 0.06285 & 0.01013 \\
@@ -220,3 +220,11 @@ direction = "increasing"
 """
     got = _run(tmp_path, claims)
     assert got["m"][0] == "VERIFIED" and "radical factors" not in got["m"][1], got
+
+
+@pytest.mark.parametrize("branch, expected", [("largest", "VERIFIED"), ("smallest", "REFUTED")])
+def test_a_statement_over_an_amplitude_holds_where_the_two_exist(tmp_path, branch, expected):
+    # a+^2 >= 2 delta^2 >= a-^2 wherever M mu >= pi delta (the maximum of N at sqrt(2) delta)
+    rest = "at = { after = \"Above the maximum of\", math = 'a_{+} \\ge \\sqrt{2}\\,\\delta' }"
+    got = _run(tmp_path, _derived("s", "statement", expected, rest, branch=f', branch = "{branch}"'))
+    assert got["s"][0] == expected, got
