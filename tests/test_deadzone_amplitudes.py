@@ -206,6 +206,10 @@ cells = { "d2:minus" = { expected = "REFUTED", reason = "a- at delta = 1/50 is 0
     assert [got[f"t:{k}"][0] for k in ("d1:plus", "d1:minus", "d2:plus", "d2:minus")] == \
         ["VERIFIED", "VERIFIED", "VERIFIED", "REFUTED"], got
     assert "largest root" in got["t:d1:plus"][1], got
+    # a column naming no branch: the one stable numeric HB solution, saying so
+    got = _run(tmp_path, claims.replace(', branch = "largest"', "").replace("cells = {", 'cells = { "d1:minus" = '
+               '{ expected = "REFUTED", reason = "0.0101290: not the stable one" }, '))
+    assert got["t:d1:plus"][0] == "VERIFIED" and "the column names no branch" in got["t:d1:plus"][1], got
     assert f"{float(_roots('0.02')[0]):.7f}" == "0.0212121"
 
 

@@ -226,9 +226,12 @@ def _hb_cell(pm, quantity, output, digits):
     if isinstance(v, Outcome):
         return v
     verdict, cert = enclosure_verdict(v * (1 - HB_RTOL), v * (1 + HB_RTOL), digits)
+    two = quantity == "hb_amplitude" and L.amplitude_branches(pm, L._W) is not None
     return Outcome(verdict, "HB solution (mpmath, 30 digits) +-1e-12 rel. vs printed digits",
                    sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
-                   why=f"HB value {float(v):.10g}, printed {digits}")
+                   why=f"HB value {float(v):.10g}, printed {digits}" + (
+                       " (the one stable of the two HB amplitudes: the column names no branch; "
+                       'branch = "largest" takes the closed form)' if two else ""))
 
 
 def numeric_hb_value(pm, quantity, output):
