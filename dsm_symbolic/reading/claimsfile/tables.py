@@ -139,14 +139,15 @@ def compile_table(c, ctx, where, add):
 
 def _branch(col, q, where):
     """A column's ``branch`` (:mod:`.branches`), for the HB quantities only."""
-    from .branches import BRANCHES
+    from .branches import AMPLITUDE_ONLY, frequency_branches
 
     if "branch" not in col:
         return None
     b = expect(col["branch"], (str,), f"{where}.branch")
-    if b not in BRANCHES or not q.startswith("hb_"):
+    if b not in frequency_branches(q) or not q.startswith("hb_"):
         raise ClaimsFileError(f"{where}.branch: {show(b)} needs quantity hb_frequency or hb_amplitude "
-                              f"and one of {', '.join(BRANCHES)}")
+                              f"and one of {', '.join(frequency_branches(q))}"
+                              + (AMPLITUDE_ONLY if b == "largest" else ""))
     return b
 
 
@@ -225,9 +226,12 @@ def _hb_cell(pm, quantity, output, digits):
     if isinstance(v, Outcome):
         return v
     verdict, cert = enclosure_verdict(v * (1 - HB_RTOL), v * (1 + HB_RTOL), digits)
+    two = quantity == "hb_amplitude" and L.amplitude_branches(pm, L._W) is not None
     return Outcome(verdict, "HB solution (mpmath, 30 digits) +-1e-12 rel. vs printed digits",
                    sp.Rational(Fraction(digits)), sp.Float(float(v), 15), certificate=cert,
-                   why=f"HB value {float(v):.10g}, printed {digits}")
+                   why=f"HB value {float(v):.10g}, printed {digits}" + (
+                       " (the one stable of the two HB amplitudes: the column names no branch; "
+                       'branch = "largest" takes the closed form)' if two else ""))
 
 
 def numeric_hb_value(pm, quantity, output):
