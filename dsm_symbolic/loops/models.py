@@ -274,8 +274,11 @@ class Loop:
         return sp.expand((S.s * sp.eye(self.A.rows) - self.A).det(method="berkowitz"))
 
     def parameters(self):
+        """The symbols of ``A, B, C`` and of ``C_x``: a plant given as a transfer function has
+        its gain in ``C_x`` alone (``b/s^2`` is realized with ``C_p = (b, 0)``), and the numeric
+        matrices need its value too."""
         syms = set()
-        for M in (self.A, self.B, self.C):
+        for M in (self.A, self.B, self.C, self.C_x):
             syms |= M.free_symbols
         return sorted(syms, key=lambda x: x.name)
 

@@ -12,7 +12,8 @@ import gc
 import time
 
 from .budget import DEFAULT_SECONDS, OutOfTime, claim_budget
-from .registry import Outcome, Registry, decide_within, report, run, with_dependencies
+from .registry import (DecisionFailed, Outcome, Registry, decide_within, failure_reason, report, run,
+                       with_dependencies)
 
 
 def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
@@ -34,7 +35,10 @@ def _decide_one(registry, ctx, cid, keep_expressions, budget=None):
                 o.paper = o.derived = o.differing_term = o.corrected = o.corrected_outcome = None
                 o.assumptions = ()
     except Exception as exc:  # noqa: BLE001 - re-raised by run() in the parent
-        o = exc
+        from ..errors import DsmError
+
+        # the traceback does not cross the pipe: a checker's failure is put in words here
+        o = exc if isinstance(exc, DsmError) else DecisionFailed(failure_reason(exc))
     dt = time.perf_counter() - t0
     if claim.label:
         try:

@@ -291,7 +291,7 @@ def run(registry: Registry, ctx, ids: Iterable[str] | None = None, progress=None
         except ParseError:
             raise
         except Exception as exc:  # noqa: BLE001 - a failed derivation is UNDECIDED, loudly
-            out = Outcome(UNDECIDED, "error", why=f"{type(exc).__name__}: {exc}".splitlines()[0])
+            out = Outcome(UNDECIDED, "error", why=failure_reason(exc))
         if dt is None:
             dt = time.perf_counter() - t0
         if decided is None:
@@ -352,6 +352,42 @@ def decide_within(claim, ctx, budget):
             return claim.decide(ctx)
     except OutOfTime as exc:
         return out_of_time(exc)
+
+
+class DecisionFailed(Exception):
+    """A decision that failed inside the checker, its reason already said in words
+    (:func:`failure_reason`); raised in a forked worker, where the traceback is still there,
+    and sent to the parent in place of the exception."""
+
+
+def failure_reason(exc):
+    """The reason of a claim whose decision raised ``exc``, in words: an error raised on
+    purpose (:class:`~dsm_symbolic.errors.DsmError`) says what is wrong already; any other
+    exception is a failure of the checker, named with the function it arose in, never shown as
+    a bare Python exception (``NameError: name 'b' is not defined``)."""
+    from ..errors import DsmError
+
+    text = str(exc).splitlines()[0] if str(exc) else ""
+    if isinstance(exc, DecisionFailed):
+        return text
+    if isinstance(exc, DsmError):
+        return text or f"the decision was refused ({type(exc).__name__}, no message)"
+    where = _raised_in(exc.__traceback__)
+    detail = f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+    return (f"the checker failed while deciding this claim{where}, a defect of the checker and "
+            f"not a finding about the paper ({detail})")
+
+
+def _raised_in(tb):
+    """`` in module.function``: the innermost frame of the package in a traceback, or ``""``."""
+    where = ""
+    while tb is not None:
+        name = tb.tb_frame.f_globals.get("__name__", "")
+        if name.startswith("dsm_symbolic."):
+            code = tb.tb_frame.f_code
+            where = f" in {name.removeprefix('dsm_symbolic.')}.{getattr(code, 'co_qualname', code.co_name)}"
+        tb = tb.tb_next
+    return where
 
 
 def out_of_time(exc):

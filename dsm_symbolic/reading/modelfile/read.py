@@ -390,6 +390,8 @@ def _read_block(value, where, symbols, role):
         num, den = read_transfer_function(value["transfer_function"], f"{where}.transfer_function",
                                           symbols)
         blk = actuator_from_tf(num, den, S.s, name=role)
+        if role == "plant":
+            blk = _output_coordinates(blk)
         return _rename(blk, role)
     missing = [k for k in ("A", "B") if k not in value]
     if missing:
@@ -410,6 +412,35 @@ def _read_block(value, where, symbols, role):
     else:
         C = sp.Matrix([[1] + [0] * (n - 1)])
     return _rename(StateSpace(A, B, C, (), role), role)
+
+
+def _output_coordinates(blk):
+    """A plant ``b/(s^n + ...)`` without zeros in the coordinates ``x1 = y, x2 = y', ..,
+    xn = y^(n-1)`` (``x = y`` for one state) (``B = b e_n``, ``C = e_1``), the ones a manifold ``c = [c1, .., 1]`` is
+    written in and the same realization as the plant given by those matrices; the controllable
+    canonical form's states would be ``y/b, y'/b, ..``.  A plant with zeros keeps that form
+    (its states are no derivatives of ``y``, :func:`_check_manifold_states`)."""
+    from ...loops.models import StateSpace
+
+    b = blk.C[0, 0]
+    if any(e != 0 for e in blk.C[0, 1:]):
+        return blk
+    e1 = sp.zeros(1, blk.order)
+    e1[0, 0] = 1
+    return StateSpace(blk.A, blk.B * b, e1, blk.states, blk.name)
+
+
+def _check_manifold_states(table, plant, n):
+    """A static manifold of several entries on a plant with zeros given as a transfer function
+    weighs states that are not the output and its derivatives (the realization's): no
+    manifold the user can have meant, a one-line error."""
+    given = table["plant"]
+    if n == 1 or not (isinstance(given, str) or "transfer_function" in given):
+        return
+    if any(e != 0 for e in plant.C[0, 1:]):
+        _fail("smc.manifold.c", f"the plant {_show(given if isinstance(given, str) else given['transfer_function'])} "
+              "has zeros, so its states are not the output and its derivatives and sigma = c x "
+              "would weigh the realization's states: give the plant as A, B, C")
 
 
 def _rename(blk, role):
@@ -447,6 +478,7 @@ def _read_smc(table, m):
         n = m.plant.order
         if c.shape != (1, n):
             _shape_error("smc.manifold.c", c.shape, f"(1, {n})", f"smc.plant.A ({n}, {n})")
+        _check_manifold_states(table, m.plant, n)
         m.manifold = StaticManifold(c)
     elif kind == "dynamic":
         _check_keys(man, DYNAMIC_KEYS, "smc.manifold")
