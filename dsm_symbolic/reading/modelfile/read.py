@@ -35,8 +35,10 @@ Reference (keys marked * are required)::
     [values]        NAME = "0.01" | "1/100" | 3              (exact; every symbol needs one)
     [smc]
       plant*        "\\frac{1}{s}"  or  {A, B, C}  or  {transfer_function}
+                    (states x1 .. xn: the rows of A; of b/(s^n + ..) y, y', ..; x the output)
       actuator      same forms (omitted: no actuator)
       manifold*     {kind = "static", c = [...]}  or  {kind = "dynamic", f, g, h, l}
+                    (c: one entry per plant state, in their order)
       K*            reaching-law gain (expression)
     [loop]          transfer_function = "..."  or  A, B, C (and optionally C_x, the output x);
                     delay (theta >= 0: the input delay e^{-theta s}; "theta" or "\\theta")
