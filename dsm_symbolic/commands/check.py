@@ -72,7 +72,7 @@ def _report(args):
     from ..reading.claimsfile.paper import for_paper
     from ..outputs.check_report import table_layout, write_check_report
     from ..outputs.paper import of_claims
-    from .explain import paper_setups
+    from .explain import paper_search, unsearched_note
 
     pc = for_paper(args.file, args.claims, allow_python=getattr(args, "allow_python", False))
     whole = of_claims(pc)
@@ -83,15 +83,23 @@ def _report(args):
         layout = table_layout(pc.spec)
         if pc.client is None:  # a claims-file paper: its figures and recomputed tables too
             paper = whole
-    setups = paper_setups(pc)
+    setups, left = paper_search(pc)
     say = None if (args.quiet or args.json) else (lambda m: sys.stderr.write(m + "\n"))
     figures = not getattr(args, "report_no_figures", False)
     html, found = write_check_report(args.report, args.out, setups, source=str(args.file), layout=layout,
                                      progress=say, paper=paper, figures=figures,
                                      points=getattr(args, "report_points", 25), names=whole.latex_names())
     if say:
-        say(f"wrote {html} ({len(found)} refuted simulated cell(s) searched)")
+        say(f"wrote {html} ({len(found)} refuted simulated cell(s) searched"
+            f"{unsearched_note(left, _refuted(args.out))})")
 
+
+
+def _refuted(results_json):
+    """The ids of the REFUTED claims of a run's JSON."""
+    import json
+
+    return {c["id"] for c in json.loads(Path(results_json).read_text())["claims"] if c.get("verdict") == "REFUTED"}
 
 
 def _run(args):
