@@ -15,7 +15,7 @@ The double integrator $\ddot\theta = b u_a$ through a second-order actuator, swi
 \begin{table}[h]
 \begin{tabular}{ccc}
 case & $\nu$ orbit & $a$ orbit \\
-one & 18.82 & 0.1432 \\
+one & %s \\
 \end{tabular}
 \label{tab:orbit}
 \end{table}
@@ -58,8 +58,8 @@ cells = %s
 """
 
 
-def _paper(tmp_path, model, cells):
-    (tmp_path / "paper.tex").write_text(PAPER)
+def _paper(tmp_path, model, cells, row="18.82 & 0.1432"):
+    (tmp_path / "paper.tex").write_text(PAPER % row)
     (tmp_path / "paper.claims.toml").write_text(SYMBOLS + model + TABLE % cells)
     return str(tmp_path / "paper.tex")
 
@@ -95,3 +95,13 @@ def test_explain_says_a_frequency_cell_is_not_searched(tmp_path, capsys):
     paper = _paper(tmp_path, SMC, cells)
     assert cli.main(["explain", paper, "tab:one:nu"]) == 2
     assert "is not searched: an orbit_frequency cell" in capsys.readouterr().err
+
+
+def test_the_orbit_cells_of_a_transfer_function_plant_are_decided(tmp_path, capsys):
+    # a plant b/s^2 given as a transfer function: its orbit is computed (it was UNDECIDED with a
+    # NameError), w = 18.96685562, max|sigma| = 0.07927853359; the printed 0.07929 is refuted
+    cells = '{ "one:a" = { expected = "REFUTED", reason = "max|sigma| is 0.0792785..., 0.07928" } }'
+    for row, cells in (("18.97 & 0.07928", "{}"), ("18.97 & 0.07929", cells)):
+        rc = cli.main(["check", _paper(tmp_path, SMC, cells, row), "--workers", "1"])
+        out = capsys.readouterr().out
+        assert "2/2 as expected" in out and rc == 0, out

@@ -2,7 +2,7 @@
 
 A plant ``b/s^2`` is realized in the coordinates ``x1 = y, x2 = y'`` (``B = (0, b)``, ``C = (1,
 0)``), so ``manifold.c = ["c", "1"]`` is ``sigma = y' + c y`` either way, and the orbit cells of a
-table are computed from it (once a lambdified ``C_x`` missed the gain ``b``, which only it held,
+table are computed from it (tests/test_smc_plant_explain.py; once a lambdified ``C_x`` missed the gain ``b``, which only it held,
 and every orbit cell was UNDECIDED with ``NameError: name 'b' is not defined`` as its reason).
 A decision that fails inside the checker says so in words, never as a bare Python exception.
 """
@@ -116,50 +116,3 @@ def test_a_failed_decision_says_in_words_what_failed(decide, words):
         # the innermost frame of the package: the test's own function is outside it
         assert "in verdicts.registry.decide_within" in why and "name 'undefined_name' is not defined" in why
 
-
-PAPER = r"""\documentclass{article}
-\begin{document}
-The plant $b/s^2$ is driven through a second-order actuator by first-order sliding mode with
-its equivalent control.
-\begin{table}[h]
-\begin{tabular}{ccc}
-case & $\nu$ orbit & $a$ orbit \\
-smc & 18.97 & 0.07928 \\
-wrong & 18.97 & 0.07929 \\
-\end{tabular}
-\label{tab:orbit}
-\end{table}
-\end{document}
-"""
-
-CLAIMS = """
-[symbols]
-b = { assume = 'positive', example = '2' }
-c = { assume = 'positive', example = '2' }
-zeta = { assume = 'positive', example = '1/2' }
-varpi_n = { assume = 'positive', example = '20' }
-
-[models.tf]
-smc = { plant = '\\frac{b}{s^2}', actuator = '\\frac{\\varpi_n^2}{s^2 + 2\\zeta\\varpi_n s + \\varpi_n^2}', manifold = { kind = "static", c = ["c", "1"] }, K = "1" }
-nonlinearity = { kind = "relay" }
-
-[[claims]]
-id = "tab"
-kind = "table"
-table = "tab:orbit"
-model = "tf"
-rows = [ { row = 2, name = "smc" }, { row = 3, name = "wrong" } ]
-columns = [ { column = 2, name = "nu", quantity = "orbit_frequency" },
-            { column = 3, name = "a", quantity = "orbit_amplitude" } ]
-cells = { "wrong:a" = { expected = "REFUTED", reason = "max|sigma| of the exact orbit is 0.0792785..., which rounds to 0.07928" } }
-"""
-
-
-def test_the_orbit_cells_of_a_transfer_function_plant_are_decided(tmp_path, capsys):
-    # exact orbit of the loop with its equivalent control: w = 18.96685562, max|sigma| = 0.07927853359
-    (tmp_path / "paper.tex").write_text(PAPER)
-    (tmp_path / "paper.claims.toml").write_text(CLAIMS)
-    rc = cli.main(["check", str(tmp_path / "paper.tex"), "--workers", "1"])
-    out = capsys.readouterr().out
-    assert "4/4 as expected" in out, out
-    assert rc == 0
