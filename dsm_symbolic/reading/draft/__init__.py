@@ -25,6 +25,7 @@ from . import circular as CI
 from . import claims as C
 from . import common as CM
 from . import models as M
+from . import odes as OD
 from . import scan as SC
 from . import tables as T
 from . import writer as W
@@ -63,6 +64,7 @@ def draft_file(path, *, prune=True) -> Draft:
     sc = SC.read(p)
     try:
         models, notes = M.recognise(sc)
+        models = OD.ode_models(sc, models)
     except _UNREAD as exc:
         models, notes = [], [f"the loop's equations could not be read ({type(exc).__name__})"]
     found = C.match(sc, models)

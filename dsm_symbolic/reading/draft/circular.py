@@ -79,6 +79,27 @@ def unchecked_df(m, it, keys, at, out):
     return unchecked(out, Claim("df", "describing_function", at, "", keys, it.line), reason)
 
 
+def defining_equation(models, it, at, out):
+    """A plant, actuator, sliding-variable or control-law equation a model's matrices were read
+    from (:mod:`.odes`): a ``model_equation`` claim on it restates the model, so it is drafted
+    as not checked, with the ``signals`` that would name the paper's states (UNCHECKED), else
+    None."""
+    key = (it.line, it.latex)
+    hits = [m for m in models if key in m.defines]
+    if not hits or at is None:
+        return None
+    m = hits[0]
+    role = m.defines[key]
+    signals = ", ".join(f'{k} = "{v}"' for k, v in (m.signals or {}).items())
+    reason = (f"the {role} of model {m.name} was read from this equation (its matrices are these equations), "
+              "so it is the model's definition and is not checked (compared with the model it defines, "
+              "VERIFIED whatever it prints); give the model from another source (its matrices as the paper "
+              f"prints them elsewhere), name the paper's signals (signals = {{ {signals} }}, each name declared "
+              "with its latex), and this is a check")
+    keys = {"model": m.name, "quantity": "equation"}
+    return unchecked(out, Claim(role.replace(" ", "-"), "model_equation", at, "", keys, it.line), reason)
+
+
 def closed_tf(sc, candidates, it, name, rhs, at, out):
     """A printed ``name(s) = rhs`` equal to no reading of the one loop read from the paper's
     equations (``candidates``), which an HB equation closes through the switch (the only printed
@@ -86,6 +107,9 @@ def closed_tf(sc, candidates, it, name, rhs, at, out):
     claim that it is the loop (REFUTED unless the loop was misread), or None."""
     found = printed_loop(sc, M.printed_tfs(sc))
     models = [m for m in candidates if not m.printed_at]
+    # switches of one linear part (a relay and the dead zone its describing function gives) are one loop
+    models = [m for k, m in enumerate(models) if not any(sp.cancel(m.loop_tf - p.loop_tf) == 0
+                                                         for p in models[:k])]
     if found is None or found[0] is not it or found[1] != name or len(models) != 1:
         return None
     m, loop, hb_it = models[0], found[2], found[3]
@@ -96,8 +120,9 @@ def closed_tf(sc, candidates, it, name, rhs, at, out):
     form = "feedback" if sp.cancel(loop - rhs) == 0 else "switch"
     keys = {"model": m.name, "input": form}
     out.forms[name] = form
-    if m.gain is None and re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
-        # no gain outside the switch: the loop's own formula is what the paper's name stands for
+    if (m.gain is None or m.matrices) and re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
+        # no gain outside the switch (none, or the amplitude of a [loop]'s switch): the loop's
+        # own formula is what the paper's name stands for
         keys["define"] = name
     why = (f"{name}(s) equals no reading of the loop of model {m.name} ({'; '.join(m.sources)}), but the HB "
            f"equation at line {hb_it.line} closes {name} through the switch, so {name} is that loop ({form} form): "

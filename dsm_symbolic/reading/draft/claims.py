@@ -197,6 +197,8 @@ def _equation(sc, models, it, ch, out, equation=None, latex=""):
         return
     if SC.label_of(it) and equation is None and _control_law(sc, models, it, out):
         return
+    if CI.defining_equation(models, it, at, out) == UNCHECKED:
+        return
     reason = None
     for fn in (hurwitz_claim, sliding_claim, _tf, _df, _hb_equation, _frequency, _amplitude, _amplitude_chain,
                _frequency_equation, _frequency_response, CI.restated_part, _chain, _identity):

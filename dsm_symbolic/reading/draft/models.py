@@ -49,6 +49,9 @@ class Model:
     delay: str = ""           # the input delay's symbol (``e^{-\\theta s}`` of the printed loop), "" for none
     hb_at: int = 0            # the line of the HB equation that fixed the printed loop's sign (0: none)
     switch_at: int = 0        # the line of the printed describing function the switch was read from (0: a law)
+    matrices: dict = None     # a [loop] given by A, B, C, C_x (:mod:`.odes`), else None
+    signals: dict = None      # the paper's names of its states and signals (a hint; :mod:`.odes`)
+    defines: dict = field(default_factory=dict)   # (line, latex) -> role of each equation it was read from
 
 
 @dataclass

@@ -64,6 +64,8 @@ def write(d) -> str:
         out.append(f"[models.{m.name}]")
         if m.form == "smc":
             out.append(f"smc = {_value(m.smc)}")
+        elif m.matrices:
+            out.append(f"loop = {_value(m.matrices)}")
         else:
             loop = {"transfer_function": m.tf_latex, **({"delay": m.delay} if getattr(m, "delay", "") else {})}
             out.append(f"loop = {_value(loop)}")
