@@ -122,7 +122,7 @@ def _plant(eqs, y, sig, act_it):
         if it is act_it or sp.Symbol(y) not in e.free_symbols:
             continue
         bases = {n.replace("ddot", "").replace("dot", "") for n in map(str, e.free_symbols) if "dot" in n}
-        for x in sorted(bases - {y.replace("_", "")}):
+        for x in sorted(bases - {y}):
             tf = _transfer(e, x, y)
             if tf is None:
                 continue
