@@ -116,3 +116,28 @@ def test_a_failed_decision_says_in_words_what_failed(decide, words):
         # the innermost frame of the package: the test's own function is outside it
         assert "in verdicts.registry.decide_within" in why and "name 'undefined_name' is not defined" in why
 
+
+
+def test_a_failure_in_a_forked_worker_is_said_in_words_too():
+    # the traceback does not cross the pipe: the worker puts the failure in words before sending it
+    from dsm_symbolic.verdicts.parallel import run_parallel
+
+    import os
+    import time
+
+    parent = os.getpid()
+
+    def slow_failure(ctx):
+        time.sleep(0.3)  # long enough for the forked worker to take some of the claims
+        return undefined_name if os.getpid() != parent else undefined_here  # noqa: F821
+
+    reg = Registry()
+    for cid in ("c1", "c2", "c3", "c4"):
+        reg.claim(cid, section="", where="", statement="", expected="VERIFIED", reason="")(slow_failure)
+    results = run_parallel(reg, lambda: None, workers=2)
+    # some claim failed in the worker (its name), some in the parent
+    assert any("'undefined_name'" in r.outcome.why for r in results), [r.outcome.why for r in results]
+    assert len(results) == 4
+    for res in results:
+        assert res.outcome.why.startswith("the checker failed while deciding this claim in "), res.outcome.why
+        assert "verdicts.registry.decide_within" in res.outcome.why
