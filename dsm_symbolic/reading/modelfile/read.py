@@ -440,9 +440,10 @@ def _check_manifold_states(table, plant, n):
     if n == 1 or not (isinstance(given, str) or "transfer_function" in given):
         return
     if any(e != 0 for e in plant.C[0, 1:]):
-        _fail("smc.manifold.c", f"the plant {_show(given if isinstance(given, str) else given['transfer_function'])} "
-              "has zeros, so its states are not the output and its derivatives and sigma = c x "
-              "would weigh the realization's states: give the plant as A, B, C")
+        num = sp.Poly(sp.Matrix(plant.C).dot(sp.Matrix([S.s**k for k in range(n)])), S.s).as_expr()
+        _fail("smc.manifold.c", f"the plant's transfer function has zeros (numerator {num}), so its "
+              "states are not the output and its derivatives and sigma = c x would weigh the "
+              "realization's states: give the plant as A, B, C")
 
 
 def _rename(blk, role):
