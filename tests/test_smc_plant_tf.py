@@ -85,7 +85,7 @@ def test_a_manifold_of_the_wrong_length_is_a_one_line_error(tmp_path, capsys):
 
 
 def test_a_manifold_on_the_states_of_a_plant_with_zeros_is_refused():
-    with pytest.raises(ModelError, match="smc.manifold.c: the plant .* has zeros"):
+    with pytest.raises(ModelError, match=r"smc.manifold.c: the plant.s transfer function has zeros \(numerator b\*s \+ b\)"):
         loads_model(AS_TF.replace("\\frac{b}{s^2}", "\\frac{b(s + 1)}{s^2}"))
     # with one state the manifold is a multiple of the output whatever the realization
     one = AS_TF.replace("\\frac{b}{s^2}", "\\frac{b}{s}").replace('["c", "1"]', '["1"]')
