@@ -91,3 +91,18 @@ def test_the_printed_transfer_function_is_checked_against_the_loop(tmp_path, cap
     out = capsys.readouterr().out
     row = [x for x in out.splitlines() if x.startswith("tf ")]
     assert row and row[0].split()[3] == verdict, out
+
+
+def test_a_manifold_on_the_state_is_read_when_the_control_is_named_u(tmp_path, capsys):
+    # spelled u and \sigma, the plant and actuator were read before, but the relay was put on
+    # sigma = theta (the manifold's equation unread): the correct W was then REFUTED
+    text = (PAPER % "+").replace(r"\varsigma", r"\sigma").replace(" v .", " u .").replace("v = -M", "u = -M")
+    paper = tmp_path / "paper.tex"
+    paper.write_text(text)
+    d = draft_file(paper)
+    (m,) = d.models
+    assert m.matrices["C"] == [["c", "1", "0", "0"]] and m.signals["u"] == "u" and m.signals["sigma"] == "sigma"
+    assert cli.main(["init", str(paper)]) == 0
+    (tmp_path / "paper.claims.toml").write_text((tmp_path / "paper.claims.draft.toml").read_text())
+    assert cli.main(["check", str(paper), "--workers", "1"]) == 0
+    assert "3/3 as expected" in capsys.readouterr().out

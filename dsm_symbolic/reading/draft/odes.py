@@ -184,18 +184,29 @@ def signals(loop, order):
     return out
 
 
+def _on_the_state(m):
+    """A relay model :mod:`.models` read with the default manifold ``sigma = x`` (no manifold
+    equation of the paper read), not from a reaching law."""
+    return m.kind == "relay" and not m.reaching and m.manifold in (None, {"kind": "static", "c": ["1"]})
+
+
 def ode_models(sc, models):
     """The models of the loop the equations give (:func:`read_loop`), one per switch (the law's
     relay, and those its printed describing functions give), in place of ``models`` when these
-    were read from printed transfer functions only (or none were read); else ``models``."""
+    were read from printed transfer functions only (or none were read), or are relays on the
+    plant's state where the paper switches on another linear form of it (``\\sigma = \\dot\\theta
+    + c\\theta``, which :mod:`.models` does not read); else ``models``."""
     from ...loops.models import resolvent_tf
     from . import printed as P
     from .models import _KEYWORDS, Model, _latex, _names_in, _switch_line
 
-    if any(not m.printed_at for m in models):
+    from_equations = [m for m in models if not m.printed_at]
+    if not all(_on_the_state(m) for m in from_equations):
         return models
     loop = read_loop(sc)
-    mats = matrices(loop) if loop is not None else None
+    if loop is None or (from_equations and loop.row[0] == 1 and not any(loop.row[1:])):
+        return models  # no such loop, or the one read already (the relay on the state itself)
+    mats = matrices(loop)
     if mats is None:
         return models
     text = {k: [[_latex(e) for e in M.row(i)] for i in range(M.rows)] for k, M in mats.items()}
