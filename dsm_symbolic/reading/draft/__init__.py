@@ -64,9 +64,12 @@ def draft_file(path, *, prune=True) -> Draft:
     sc = SC.read(p)
     try:
         models, notes = M.recognise(sc)
-        models = OD.ode_models(sc, models)
     except _UNREAD as exc:
         models, notes = [], [f"the loop's equations could not be read ({type(exc).__name__})"]
+    try:
+        models = OD.ode_models(sc, models)
+    except _UNREAD as exc:
+        notes = notes + [f"the loop's differential equations could not be read ({type(exc).__name__})"]
     found = C.match(sc, models)
     T.match_tables(sc, models, found)
     loop_notes = [n if isinstance(n, tuple) else (0, "loop", n) for n in notes]
