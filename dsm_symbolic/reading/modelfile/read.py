@@ -35,8 +35,10 @@ Reference (keys marked * are required)::
     [values]        NAME = "0.01" | "1/100" | 3              (exact; every symbol needs one)
     [smc]
       plant*        "\\frac{1}{s}"  or  {A, B, C}  or  {transfer_function}
+                    (states x1 .. xn: the rows of A; of b/(s^n + ..) y, y', ..; x the output)
       actuator      same forms (omitted: no actuator)
       manifold*     {kind = "static", c = [...]}  or  {kind = "dynamic", f, g, h, l}
+                    (c: one entry per plant state, in their order)
       K*            reaching-law gain (expression)
     [loop]          transfer_function = "..."  or  A, B, C (and optionally C_x, the output x);
                     delay (theta >= 0: the input delay e^{-theta s}; "theta" or "\\theta")
@@ -390,6 +392,8 @@ def _read_block(value, where, symbols, role):
         num, den = read_transfer_function(value["transfer_function"], f"{where}.transfer_function",
                                           symbols)
         blk = actuator_from_tf(num, den, S.s, name=role)
+        if role == "plant":
+            blk = _output_coordinates(blk)
         return _rename(blk, role)
     missing = [k for k in ("A", "B") if k not in value]
     if missing:
@@ -410,6 +414,36 @@ def _read_block(value, where, symbols, role):
     else:
         C = sp.Matrix([[1] + [0] * (n - 1)])
     return _rename(StateSpace(A, B, C, (), role), role)
+
+
+def _output_coordinates(blk):
+    """A plant ``b/(s^n + ...)`` without zeros in the coordinates ``x1 = y, x2 = y', ..,
+    xn = y^(n-1)`` (``x = y`` for one state) (``B = b e_n``, ``C = e_1``), the ones a manifold ``c = [c1, .., 1]`` is
+    written in and the same realization as the plant given by those matrices; the controllable
+    canonical form's states would be ``y/b, y'/b, ..``.  A plant with zeros keeps that form
+    (its states are no derivatives of ``y``, :func:`_check_manifold_states`)."""
+    from ...loops.models import StateSpace
+
+    b = blk.C[0, 0]
+    if any(e != 0 for e in blk.C[0, 1:]):
+        return blk
+    e1 = sp.zeros(1, blk.order)
+    e1[0, 0] = 1
+    return StateSpace(blk.A, blk.B * b, e1, blk.states, blk.name)
+
+
+def _check_manifold_states(table, plant, n):
+    """A static manifold of several entries on a plant with zeros given as a transfer function
+    weighs states that are not the output and its derivatives (the realization's): no
+    manifold the user can have meant, a one-line error."""
+    given = table["plant"]
+    if n == 1 or not (isinstance(given, str) or "transfer_function" in given):
+        return
+    if any(e != 0 for e in plant.C[0, 1:]):
+        num = sp.Poly(sp.Matrix(plant.C).dot(sp.Matrix([S.s**k for k in range(n)])), S.s).as_expr()
+        _fail("smc.manifold.c", f"the plant's transfer function has zeros (numerator {num}), so its "
+              "states are not the output and its derivatives and sigma = c x would weigh the "
+              "realization's states: give the plant as A, B, C")
 
 
 def _rename(blk, role):
@@ -447,6 +481,7 @@ def _read_smc(table, m):
         n = m.plant.order
         if c.shape != (1, n):
             _shape_error("smc.manifold.c", c.shape, f"(1, {n})", f"smc.plant.A ({n}, {n})")
+        _check_manifold_states(table, m.plant, n)
         m.manifold = StaticManifold(c)
     elif kind == "dynamic":
         _check_keys(man, DYNAMIC_KEYS, "smc.manifold")
