@@ -135,7 +135,7 @@ def _statement(sc, it, ch, out):
     return True
 
 
-def _limit_readable(ch, out):
+def _limit_readable(sc, ch, out):
     """Does the expression under the limit depend on its variable, through what it prints or a
     name an earlier claim or definition gives a value?  ``\\lim_{\\mu \\to 0} V^\\star = 0`` with
     ``V^\\star`` given no value would be decided as the limit of a constant."""
@@ -145,7 +145,36 @@ def _limit_readable(ch, out):
         return False
     names = {str(x) for x in head.free_symbols}
     given = set(out.defined) | {n for _, n, _ in out.definitions}
+    if _held(sc, ch, out):
+        # a name the paper equates to an expression (nu_HB = sqrt(...)) that no claim gives its
+        # value: the limit would be taken with it constant, and a true limit refuted
+        return False
     return all(str(v) in names or names & given for v, _ in lims)
+
+
+def _held(sc, ch, out):
+    """The names under a limit that the paper equates to an expression in the limit's variable
+    (``\\nu_{HB} = \\sqrt{\\varpi_n(...)}`` under ``\\varpi_n \\to \\infty``) and no claim defines."""
+    names = {str(x) for x in ch.parts[0].free_symbols} if isinstance(ch.parts[0], sp.Basic) else set()
+    given = set(out.defined) | {n for _, n, _ in out.definitions}
+    var = {str(v) for v, _ in ch.part_limits.get(0, ())}
+    eq = _equated(sc)
+    return {n for n in names - given - var if eq.get(n, set()) & var}
+
+
+def _equated(sc):
+    """``{name: the names of its expression}`` for every equation ``X = e`` of the paper (``e``
+    not a number and free of ``X``): quantities that change with those names."""
+    out = {}
+    for it in sc.paper.items:
+        ch = it.chain
+        if ch is None or it.table or not ch.relations or ch.relations[0] not in ("=", ":=") or ch.part_limits:
+            continue
+        head, value = ch.parts[0], ch.parts[1]
+        if isinstance(head, sp.Symbol) and isinstance(value, sp.Expr) and not value.is_number \
+                and head not in value.free_symbols:
+            out.setdefault(str(head), set()).update(str(x) for x in value.free_symbols)
+    return out
 
 
 def _inline_claim(sc, models, it, out):
@@ -156,9 +185,13 @@ def _inline_claim(sc, models, it, out):
         return
     if ch.part_limits or "\\lim" in it.latex:
         at = _inline_at(sc, it)
-        if at is not None and it.latex.lstrip().startswith("\\lim") and ch.relations == ["="] \
-                and _limit_readable(ch, out):
-            out.add(Claim("limit", "limit", at, "a limit, printed with its value", {}, it.line))
+        if at is not None and it.latex.lstrip().startswith("\\lim") and ch.relations == ["="]:
+            if _limit_readable(sc, ch, out):
+                out.add(Claim("limit", "limit", at, "a limit, printed with its value", {}, it.line))
+            elif held := sorted(_held(sc, ch, out)):
+                out.notes.append((it.line, it.latex, f"a limit of {', '.join(held)}, which the paper equates to an "
+                                  "expression that no drafted claim defines: taken as a constant the limit would "
+                                  "be wrong; give it a define (e.g. its hb_frequency claim) and add the limit claim"))
         return
     if ch.relations and all(r == "=" for r in ch.relations) and isinstance(ch.parts[-1], sp.Expr) \
             and ch.parts[-1].is_Rational and len(ch.parts) >= 2:
