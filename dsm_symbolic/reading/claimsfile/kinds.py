@@ -519,6 +519,15 @@ def limit(c, ctx, loc, where, assume):
             val, how = sp.limit(e, var, to), "sympy.limit"
         out = equal(N.expand(printed, where), val, assume(ctx))
         out.method = f"limit by {how}; {out.method}"
+        if out.verdict is REFUTED:
+            from .equated import varies_with
+
+            moving = varies_with(ctx, e, var)
+            if moving:
+                return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
+                    f"taken with {moving[0]} constant, the limit is {sp.sstr(val)[:60]}, not the printed one; "
+                    f"but the paper equates {moving[0]} to an expression in {var} ({moving[1]}): define it "
+                    f"(a claim's define, or [[definitions]]) and the limit is decided with it"))
         if how.startswith("continuity") and out.verdict is VERIFIED and to.is_finite:
             # what the limit was taken of, for a kernel check (dsm coq: continuity at the point)
             out.certificate = dict(out.certificate or {}, limit={"of": e, "var": var, "to": to})

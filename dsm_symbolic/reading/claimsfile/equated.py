@@ -1,0 +1,46 @@
+r"""What the paper equates a declared symbol to: a symbol that a claim takes for a constant but that
+the paper writes as an expression in a claim's variable (``\nu_{\mathrm{HB}} = \sqrt{\varpi_n(\varpi_n -
+2\zeta c)}`` under ``\lim_{\varpi_n \to \infty}``).
+
+A claims file's symbols are independent unless a claim ``define``s them or ``[[definitions]]``
+give them an expression, so such a limit is taken with the symbol constant; where that makes the
+printed limit false, the paper did not claim what was refuted, and the claim is UNDECIDED with the
+reason (:func:`varies_with`), never REFUTED."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...errors import DsmError
+
+
+def varies_with(ctx, expr, var):
+    """``(name, equation)`` of the first symbol of ``expr`` (other than ``var``, and not defined
+    by the claims file) that the paper equates, in a display row or inline math, to an
+    expression holding ``var``; None if there is none.  Rows the claims file's reader cannot
+    read are skipped."""
+    N = ctx.notation
+    free = {x for x in getattr(expr, "free_symbols", ()) if x != var}
+    held = {x for x in free if x not in N.definitions and x not in N.derived and x not in N.lazy}
+    if not held:
+        return None
+    for text in _math_texts(ctx.doc):
+        if "=" not in text:
+            continue
+        try:
+            ch = N.chain(text, "the paper", check=False)
+        except (DsmError, RecursionError, ValueError, TypeError):
+            continue
+        if not ch.relations or ch.relations[0] not in ("=", ":=") or len(ch.parts) < 2:
+            continue
+        head, value = ch.parts[0], ch.parts[1]
+        if head in held and isinstance(value, sp.Expr) and var in value.free_symbols:
+            return str(head), " ".join(text.split())[:80]
+    return None
+
+
+def _math_texts(doc):
+    for d in doc.displays():
+        yield from d.rows
+    for text, _line, _col in doc.inline_math():
+        yield text

@@ -1,0 +1,59 @@
+r"""A limit is not REFUTED for a symbol held constant that the paper writes as an expression in
+the limit's variable (claimsfile/equated.py): with ``\nu_{HB}`` a plain declared symbol,
+``\lim_{\varpi_n\to\infty} \nu_{HB}/\varpi_n = 1`` is taken as ``0 = 1``; the paper equates
+``\nu_{HB} = \sqrt{\varpi_n(\varpi_n - 2\zeta c)}``, so the claim is UNDECIDED with the reason, and
+decided once the file defines the symbol."""
+
+from _claimsfile import run_paper
+
+PAPER = r"""
+\documentclass{article}
+\begin{document}
+\begin{equation}
+  \nu_{\mathrm{HB}} = \sqrt{\varpi_n(\varpi_n - 2\zeta c)} . \label{eq:nu}
+\end{equation}
+It grows like the actuator's, $\lim_{\varpi_n \to \infty} \nu_{\mathrm{HB}}/\varpi_n = 1$.
+Wrongly, $\lim_{\varpi_n \to \infty} \nu_{\mathrm{HB}}/\varpi_n = 2$.
+A constant, $\lim_{\varpi_n \to \infty} \mu/\varpi_n = 1$.
+\end{document}
+"""
+
+HEAD = r"""
+[symbols]
+zeta = { assume = "positive", latex = '\zeta' }
+c = "positive"
+varpi_n = { assume = "positive", latex = '\varpi_n' }
+mu = { assume = "positive", latex = '\mu' }
+nu_HB = { assume = "positive", latex = '\nu_{\mathrm{HB}}' }
+"""
+
+DEFINED = HEAD + r"""
+[[definitions]]
+at = "eq:nu"
+"""
+
+
+def limit(cid, after, math, expected="VERIFIED"):
+    reason = '\nreason = "as the test says"' if expected != "VERIFIED" else ""
+    return (f'\n[[claims]]\nid = "{cid}"\nkind = "limit"\nat = {{ after = "{after}", math = \'{math}\' }}\n'
+            f'expected = "{expected}"{reason}\n')
+
+
+TRUE = limit("true", "the actuator's,", r"\lim_{\varpi_n \to \infty} \nu_{\mathrm{HB}}/\varpi_n = 1")
+WRONG = limit("wrong", "Wrongly,", r"\lim_{\varpi_n \to \infty} \nu_{\mathrm{HB}}/\varpi_n = 2")
+CONST = limit("const", "A constant,", r"\lim_{\varpi_n \to \infty} \mu/\varpi_n = 1")
+
+
+def test_a_symbol_the_paper_equates_is_no_constant_of_a_refutation(tmp_path):
+    got = run_paper(tmp_path, PAPER, HEAD, TRUE + WRONG + CONST)
+    for cid in ("true", "wrong"):
+        assert str(got[cid].verdict) == "UNDECIDED", got[cid].outcome.why
+        assert "equates nu_HB" in got[cid].outcome.why and "define" in got[cid].outcome.why
+    # a symbol the paper never equates to an expression in the variable stays a constant
+    assert str(got["const"].verdict) == "REFUTED"
+
+
+def test_defined_the_limit_is_decided(tmp_path):
+    got = run_paper(tmp_path, PAPER, DEFINED, TRUE + WRONG)
+    assert str(got["true"].verdict) == "VERIFIED", got["true"].outcome.why
+    assert str(got["wrong"].verdict) == "REFUTED", got["wrong"].outcome.why
