@@ -57,3 +57,25 @@ def test_defined_the_limit_is_decided(tmp_path):
     got = run_paper(tmp_path, PAPER, DEFINED, TRUE + WRONG)
     assert str(got["true"].verdict) == "VERIFIED", got["true"].outcome.why
     assert str(got["wrong"].verdict) == "REFUTED", got["wrong"].outcome.why
+
+
+MONO_PAPER = PAPER.replace(r"\end{document}", r"""The ratio $\nu_{\mathrm{HB}}/\zeta$ falls as $\varpi_n$ grows.
+The ratio $\nu_{\mathrm{HB}}/\zeta$ does not depend on $\varpi_n$.
+\end{document}""")
+
+
+def monotone(cid, sentence, direction):
+    return (f'\n[[claims]]\nid = "{cid}"\nkind = "monotone"\n'
+            f'at = {{ sentence = "{sentence}", latex = \'\\nu_{{\\mathrm{{HB}}}}/\\zeta\' }}\n'
+            f'over = "varpi_n"\ndirection = "{direction}"\n')
+
+
+def test_a_monotone_claim_rests_on_no_equated_symbol_held_constant(tmp_path):
+    claims = monotone("falls", "falls as", "decreasing") + monotone("indep", "does not depend", "independent")
+    got = run_paper(tmp_path, MONO_PAPER, HEAD, claims)
+    for cid in ("falls", "indep"):  # d/dvarpi_n = 0 with nu_HB constant: refuted, and verified
+        assert str(got[cid].verdict) == "UNDECIDED", (cid, got[cid].outcome.why)
+        assert "equates nu_HB" in got[cid].outcome.why
+    got = run_paper(tmp_path, MONO_PAPER, DEFINED, claims)
+    assert str(got["falls"].verdict) == "REFUTED", got["falls"].outcome.why   # it grows
+    assert str(got["indep"].verdict) == "REFUTED", got["indep"].outcome.why
