@@ -44,13 +44,15 @@ import re
 
 from ...errors import DsmError
 from ...verdicts.registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED
-from ..latex.names import GREEK
+from ..latex.names import FONTS, GREEK
 
 _GREEK = "|".join(sorted(GREEK, key=len, reverse=True))
-#: a name: a letter or Greek letter, with accents, sub- and superscripts and primes
+#: an accent or a math alphabet (``\\hat``, ``\\mathcal``): part of the name it is applied to
+_MARK = r"\\(?:hat|tilde|bar|dot|ddot|check|vec|widehat|widetilde|overline|" + "|".join(FONTS) + r")(?![A-Za-z])"
+#: a name: a letter or Greek letter, with accents or an alphabet, sub- and superscripts and primes
 _NAME = re.compile(
-    r"(?P<name>(?:\\(?:hat|tilde|bar|dot|ddot|check|vec|widehat|widetilde|overline)\s*"
-    r"(?:\{\s*)?)?(?:(?<![\\A-Za-z])[A-Za-z]|\\(?:" + _GREEK + r")(?![A-Za-z]))\s*\}?"
+    r"(?P<name>(?:" + _MARK + r"\s*(?:\{\s*)?){0,2}"
+    r"(?:(?<![\\A-Za-z])[A-Za-z]|\\(?:" + _GREEK + r")(?![A-Za-z]))(?:\s*\}){0,2}"
     r"(?:\s*(?:_|\^)\s*(?:\{[^{}]*\}|\\?[A-Za-z0-9]+))*'*)"
     r"\s*(?P<open>\\(?:left|bigl|Bigl|biggl|Biggl|big|Big)\s*)?\(")
 _SIZES = re.compile(r"\\(?:right|bigr|Bigr|biggr|Biggr|big|Big)\s*\)")
@@ -86,7 +88,7 @@ def _top_level(content, chars):
 def _base(name):
     """The reader's function test: the base letter, and whether a numeric subscript or an
     accent keeps it from being a function (``N_1``, ``\\hat G``)."""
-    accent = name.lstrip().startswith("\\") and re.match(r"\\(hat|tilde|bar|dot|ddot|check|vec|wide|over)", name)
+    accent = name.lstrip().startswith("\\") and re.match(_MARK, name.lstrip())
     letter = re.search(r"(?<![\\A-Za-z])[A-Za-z]|\\[A-Za-z]+", re.sub(r"^\\[A-Za-z]+\s*\{?", "", name)
                        if accent else name)
     numeric = re.search(r"_\s*\{?\s*\d", name) is not None

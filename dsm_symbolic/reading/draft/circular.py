@@ -24,7 +24,7 @@ import re
 import sympy as sp
 
 from . import models as M
-from .common import UNCHECKED, Claim, _plain
+from .common import UNCHECKED, Claim, _plain, define_name
 from .printed import printed_loop
 from .responses import add_response, part_head
 
@@ -52,7 +52,7 @@ def restated_tf(m, it, name, spelling, keys, at, out):
     """The transfer function ``name`` at the display model ``m``'s loop was read from."""
     out.forms[name] = keys["input"]
     out.restated[name] = (m.name, keys["input"], spelling, it.line)
-    keys = dict(keys, define=name) if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name) else keys
+    keys = dict(keys, define=define_name(name, it)) if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name) else keys
     reason = (f"{_origin(m)}, so this display is the model's definition and is not checked (compared with the "
               f"model it restates itself, VERIFIED whatever it prints); {_ASK}")
     return unchecked(out, Claim("tf", "transfer_function", at, "", keys, it.line), reason)
@@ -98,7 +98,7 @@ def closed_tf(sc, candidates, it, name, rhs, at, out):
     out.forms[name] = form
     if m.gain is None and re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
         # no gain outside the switch: the loop's own formula is what the paper's name stands for
-        keys["define"] = name
+        keys["define"] = define_name(name, it)
     why = (f"{name}(s) equals no reading of the loop of model {m.name} ({'; '.join(m.sources)}), but the HB "
            f"equation at line {hb_it.line} closes {name} through the switch, so {name} is that loop ({form} form): "
            "a difference is an error of the paper, or a misreading of those equations (check them)")

@@ -24,7 +24,7 @@ from . import scan as SC
 from . import circular as CI
 from .common import (_FIXED_FREQ, _FREQ, _FREQ_VARIABLE, UNCHECKED, Claim, Matched, S, _balance_form, _def_names, _expanded,
                      _functions_ok, _hysteresis_missing, _inline_at, _is_amplitude_name, _latex_of, _lhs_rhs,
-                     _names_by_first_step, _names_of, _plain, _stated_before, _sym)
+                     _names_by_first_step, _names_of, _plain, _stated_before, _sym, define_name)
 from .inline import _inline, approximate_value
 from .prose import comparisons
 from .responses import frequency_response as _frequency_response, settle_pending as _settle_pending
@@ -232,7 +232,7 @@ def _tf(sc, models, it, ch, at, out):
             if m.printed_at == it.line:
                 return CI.restated_tf(m, it, name, it.latex.split("(")[0].strip(), keys, at, out)
             if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
-                keys["define"] = name
+                keys["define"] = define_name(name, it)
                 out.functions[name] = None
             why = f"the loop of model {m.name} ({'; '.join(m.sources)})"
             what = f"a rational function of s times the delay e^(-{m.delay} s)" if m.delay else "a rational function of s"

@@ -222,3 +222,13 @@ def _hysteresis_missing(m, names):
     if m.kind != "relay_hysteresis" or b in names:
         return None
     return f"a formula without the hysteresis {b} of model {m.name}: the ideal relay's (at {b} = 0)?"
+
+
+def define_name(name, it):
+    """What a drafted claim's ``define`` calls the function ``name`` printed at ``it``: the
+    printed spelling of a letter in a math alphabet (``\\mathcal{W}``, the reader's ``Wcal``),
+    else the reader's name (``W``)."""
+    from ...verdicts.lint.functions import font_name
+
+    spelling = it.latex.split("(")[0].strip()
+    return spelling if font_name(spelling) == name else name

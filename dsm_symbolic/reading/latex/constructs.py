@@ -21,13 +21,10 @@ class _Constructs:
     def postfix(self, i, j, out):
         t = self.t
         if i < j and t[i].text == "^":
-            if i + 1 < j and t[i + 1].text == "\\top":
+            end = self._transpose(i + 1, j)
+            if end:
                 out.append(("^{" + self.placeholder(_TOP) + "}", i))
-                i += 2
-            elif i + 2 < j and t[i + 1].text == "{" and t[i + 2].text == "\\top" \
-                    and self.close_of(i + 1) == i + 3:
-                out.append(("^{" + self.placeholder(_TOP) + "}", i))
-                i += 4
+                i = end
             else:
                 self.sup += 1
                 try:
@@ -40,6 +37,22 @@ class _Constructs:
         if i < j and t[i].text == "_":
             raise self.err("subscript on something that is not a symbol", i)
         return i
+
+    def _transpose(self, i, j):
+        """The end of a transpose sign at token i, a superscript's contents (``\\top``,
+        ``\\mathsf{T}``, ``\\mathsf T``, either braced), else 0."""
+        t = self.t
+        if i < j and t[i].text == "{":
+            k = self.close_of(i)
+            return k + 1 if self._transpose(i + 1, k) == k else 0
+        if i < j and t[i].text == "\\top":
+            return i + 1
+        if i + 1 < j and t[i].text == "\\mathsf":
+            if t[i + 1].text == "T":
+                return i + 2
+            if t[i + 1].text == "{" and i + 3 < j and t[i + 2].text == "T" and t[i + 3].text == "}":
+                return i + 4
+        return 0
 
     def arg(self, i, j, what):
         """A macro argument: a braced group or a single token (TeX rules)."""
@@ -97,6 +110,8 @@ class _Constructs:
                 raise self.err(f"{tx}{{...}} must contain a name", i)
             parts = ["".join(letters), "", "", ""]
             i = k + 1
+        elif tx[1:] in N.FONTS:
+            parts, i = self.font_letter(i, j)
         elif tx[1:] in N.ACCENTS:
             acc = N.ACCENTS[tx[1:]]
             i += 1
@@ -112,8 +127,10 @@ class _Constructs:
                 if end != k:
                     raise self.err(f"{tx}{{...}} must contain a single symbol", end)
                 i = k + 1
-            elif t[i].kind == "letter" or t[i].text[1:] in N.GREEK or t[i].text[1:] in N.ACCENTS:
+            elif t[i].kind == "letter" or t[i].text[1:] in N.GREEK or t[i].text[1:] in N.ACCENTS \
+                    or t[i].text[1:] in N.FONTS:
                 parts, i = self.atom(i, j) if t[i].text[1:] in N.ACCENTS else \
+                    self.font_letter(i, j) if t[i].text[1:] in N.FONTS else \
                     ([self.base_name(i), "", "", ""], i + 1)
             else:
                 raise self.err(f"{tx} must be applied to a symbol", i)
@@ -138,6 +155,28 @@ class _Constructs:
         deco, i = self.decorations(i, j)
         parts[2] += deco
         return parts, i
+
+    def font_letter(self, i, j):
+        """A letter in a math alphabet at token i (``\\mathcal{W}``, ``\\mathbf x``,
+        ``\\boldsymbol{\\sigma}``): ([base, "", alphabet suffix, ""], next index).  The letter
+        is a name of its own (:data:`~.names.FONTS`), never the plain letter."""
+        t = self.t
+        tx = t[i].text
+        k = self.past_noise(i + 1, j)
+        if k < j and t[k].text == "{":
+            inner, after = [x for x in t[k + 1:self.close_of(k)] if x.text not in _NOISE], self.close_of(k) + 1
+        else:
+            inner, after = t[k:k + 1] if k < j else [], k + 1
+        if len(inner) != 1 or not (inner[0].kind == "letter" or inner[0].text[1:] in N.GREEK):
+            raise self.err(f"{tx} must be applied to one letter, such as {tx}{{W}}", i)
+        base = inner[0].text if inner[0].kind == "letter" else inner[0].text[1:]
+        return [base, "", N.FONTS[tx[1:]], ""], after
+
+    def past_noise(self, k, j):
+        """The first token at or after ``k`` (before ``j``) that is no spacing."""
+        while k < j and self.t[k].text in _NOISE:
+            k += 1
+        return k
 
     def word(self, i, j):
         """The base name at letter or Greek token i: a multi-letter name of the notation's
@@ -394,7 +433,7 @@ class _Constructs:
                 arg = next(iter(arg))
         elif a in ("\\frac", "\\dfrac", "\\tfrac"):
             arg, i = self.frac_operand(i, j)  # \sin\frac{a}{b} is sin(a/b)
-        elif t[i].kind in ("letter", "num") or a[1:] in N.GREEK or a[1:] in N.ACCENTS:
+        elif t[i].kind in ("letter", "num") or a[1:] in N.GREEK or a[1:] in N.ACCENTS or a[1:] in N.FONTS:
             if t[i].kind == "num":
                 arg = self.number(i)
                 i += 1
@@ -417,9 +456,7 @@ class _Constructs:
         """``\\max(a, b)``, ``\\min\\{a, b\\}``, ``\\max\\left(a, b\\right)``: SymPy's Min/Max."""
         t = self.t
         tx = t[i].text
-        k = i + 1
-        while k < j and t[k].text in _NOISE:
-            k += 1
+        k = self.past_noise(i + 1, j)
         if k < j and t[k].text == "_":
             raise self.err(f"{tx} with a subscript (an extremum over a set) is no expression; "
                            "state it as a claim of kind extremum", k)

@@ -3,14 +3,15 @@
 The LaTeX reader builds a *name* for every atom it reads and looks the name up here.  A name is
 built from the atom's parts, in this order::
 
-    base + numeric subscript + accents + "_" + text subscript
+    base + numeric subscript + alphabet and accents + "_" + text subscript
 
 so ``\\dot \\xi_1`` is ``xi1dot``, ``\\hat{\\sigma}_{\\mathrm{m}}`` is ``sigmahat_m``,
-``\\tilde{\\omega}_{\\mathrm{p,c}}`` is ``omegatilde_pc`` and ``G_{\\mathrm{c},\\sigma}`` is
-``G_csigma``.  A :class:`Notation` then folds names a paper uses for one quantity onto one
-canonical name (its ``aliases``) and gives the SymPy object with its assumptions (its
-``symbols``).  A name that is in neither table becomes ``sympy.Symbol(name)`` without
-assumptions, so an unknown symbol can never make a false claim provable.
+``\\tilde{\\omega}_{\\mathrm{p,c}}`` is ``omegatilde_pc``, ``G_{\\mathrm{c},\\sigma}`` is
+``G_csigma`` and ``\\hat{\\mathcal{W}}`` is ``Wcalhat`` (:data:`FONTS`).  A :class:`Notation`
+then folds names a paper uses for one quantity onto one canonical name (its ``aliases``) and
+gives the SymPy object with its assumptions (its ``symbols``).  A name that is in neither
+table becomes ``sympy.Symbol(name)`` without assumptions, so an unknown symbol can never make a
+false claim provable.
 
 :data:`DEFAULT` holds the library's symbols (:mod:`dsm_symbolic.loops.symbols`) and signal names every
 sliding-mode paper uses; a paper extends it (:meth:`Notation.extend`) with its own letters and
@@ -36,6 +37,14 @@ ACCENTS = {
     "check": "check", "vec": "vec",
 }
 
+#: math alphabet control word -> the suffix it appends to the name: a letter in an alphabet is a
+#: name of its own (``\\mathcal{W}`` is ``Wcal``, never ``W``; ``\\mathbf{x}`` is ``xbold``, never
+#: a product), spelled as SymPy's printer spells the suffix (``Wcal`` prints ``\\mathcal{W}``,
+#: ``xbold`` ``\\boldsymbol{x}``); the three bold commands print one letter alike
+FONTS = {
+    "mathcal": "cal", "mathscr": "scr", "mathfrak": "frak", "mathbb": "bb", "mathsf": "sf",
+    "mathbf": "bold", "boldsymbol": "bold", "bm": "bold",
+}
 
 #: every Greek letter LaTeX (with amsmath and amssymb) writes, variants and capitals included,
 #: each read as a symbol of its own name (``\\varpi`` is ``varpi``); ``\\pi`` is the constant

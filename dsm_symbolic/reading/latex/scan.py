@@ -229,7 +229,7 @@ class _Scan:
         if tx in _CALL_FUNCS and i + 1 < j and t[i + 1].text in ("(", "\\left"):
             return self.function(i, j)
         if kind in ("letter",) or tx in ("\\mathrm", "\\mathit", "\\rm") or tx[1:] in N.GREEK \
-                or tx[1:] in N.ACCENTS:
+                or tx[1:] in N.ACCENTS or tx[1:] in N.FONTS:
             return self.atom_operand(i, j)
         if kind == "num":
             obj, i = self.printed_number(i, j)

@@ -8,10 +8,12 @@ from which a transformer builds SymPy objects; no text is evaluated as Python).
 
 The text is normalised only so far that the second parser reads names as the project declares them:
 
-* every declared spelling (``\\tilde\\omega``, ``k_1``, ``\\omega_{\\mathrm{p}}``; braces and
-  spaces as the paper writes them) becomes a fresh identifier ``Q_{a}`` that stands for the
+* every declared spelling (``\\tilde\\omega``, ``k_1``, ``\\omega_{\\mathrm{p}}``, a letter in a
+  math alphabet ``\\mathcal{W}``, ``\\mathbf{x}`` (``\\bm``, ``\\boldsymbol``: one bold letter); braces
+  and spaces as the paper writes them) becomes a fresh identifier ``Q_{a}`` that stands for the
   declared SymPy symbol (fresh: every letter of the text is replaced so, or the text is
-  refused); the Laplace variable, Euler's ``e``, ``\\pi`` and the imaginary unit likewise;
+  refused: ``\\mathcal{W}`` is never the plain ``W``); the Laplace variable, Euler's ``e``,
+  ``\\pi`` and the imaginary unit likewise;
 * a function the file defines (``W``, ``G``) and ``\\Gamma``, ``\\operatorname{sign}`` become
   fresh function names; the second parser's readings that take a function for a factor, or a
   symbol for a function, are dropped;
@@ -59,6 +61,9 @@ _FONTS = {"mathrm", "text", "textrm", "mathit", "rm", "operatorname"}
 _DELIMS = {"\\{": "(", "\\}": ")", "\\lbrace": "(", "\\rbrace": ")", "\\lvert": "|",
            "\\rvert": "|", "\\vert": "|"}
 _TOKEN = re.compile(r"\\[A-Za-z]+|\\.|\s+|.", re.S)
+#: the spellings of the sign function the project reads (``\\mathrm{sgn}`` applied as ``\\sgn``)
+SIGN_SPELLINGS = ("\\sign", "\\sgn", "\\operatorname{sign}", "\\operatorname{sgn}", "\\mathrm{sign}",
+                  "\\mathrm{sgn}")
 MAX_READINGS = 16
 #: the longest normalised side handed to the second parser (its Earley parse takes about 4 s
 #: per 1000 characters)
@@ -72,8 +77,13 @@ class Unavailable(Exception):
 # ------------------------------------------------------------------ tokens and spellings
 
 
+#: the bold commands print a letter alike (the project reads them as one name): a spelling in
+#: one matches the text in another
+_BOLD = {"\\mathbf": "\\boldsymbol", "\\bm": "\\boldsymbol"}
+
+
 def _tokens(text):
-    return [t for t in _TOKEN.findall(text)]
+    return [_BOLD.get(t, t) for t in _TOKEN.findall(text)]
 
 
 def _significant(toks):

@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass
 
 from ...errors import ParseError
-from .names import GREEK
+from .names import ACCENTS, FONTS, GREEK
 
 #: longest math text accepted by one call
 MAX_LENGTH = 20_000
@@ -26,7 +26,7 @@ MAX_DIGITS = 40
 MAX_EXPONENT_DIGITS = 6
 
 #: control words the reader understands; anything else is rejected
-KNOWN_COMMANDS = GREEK | frozenset("""
+KNOWN_COMMANDS = GREEK | frozenset(FONTS) | frozenset("""
 pi infty pm mp
 tilde widetilde hat widehat dot ddot bar overline check vec
 frac dfrac tfrac sqrt left right begin end mathrm mathit rm text
@@ -110,8 +110,7 @@ class Where:
 #: what to write instead of a control sequence the reader does not take
 _UNKNOWN = "not in the reader's notation, see docs/CLAIMS_FILE.md, 'The notation the reader takes'"
 _UNKNOWN_HINTS = {
-    **{w: "bold or a font is not read: write the name without it" for w in
-       ("mathbf", "boldsymbol", "bm", "mathcal", "mathbb", "mathsf", "mathtt")},
+    "mathtt": "typewriter letters are not read: write the name without \\mathtt",
     **{w: "a quantifier: state it as a claim of kind statement (quantifier = \"forall\" or \"exists\")"
        for w in ("forall", "exists")},
     **{w: "a list or a series is no expression: state each term" for w in ("dots", "ldots", "cdots")},
@@ -249,14 +248,28 @@ def _operator_names(toks, where):
     return out
 
 
+#: what may stand between an upright sign and the single name it is applied to
+_THIN = frozenset({"\\,", "\\;", "\\:", "\\!", "\\ ", "~"})
+
+
 def _upright_function(toks, i):
     """The end (past ``}``) of ``\\mathrm{sign}`` (or ``sgn``) at ``i`` followed by its argument,
-    the sign function as many papers print it, else 0 (``x_{\\mathrm{sign}}`` is a label)."""
+    a parenthesis or a single name (``\\mathrm{sgn}\\,\\sigma``, as ``\\sgn\\sigma`` is read), the
+    sign function as many papers print it, else 0 (``x_{\\mathrm{sign}}`` is a label)."""
     k = i + 2
     while k < len(toks) and toks[k].kind == "letter":
         k += 1
     name = "".join(t.text for t in toks[i + 2:k])
-    ok = (i + 1 < len(toks) and toks[i + 1].text == "{" and name in ("sign", "sgn")
-          and k + 1 < len(toks) and toks[k].text == "}"
-          and toks[k + 1].text in ("(", "\\left", "\\bigl", "\\Bigl"))
-    return k + 1 if ok else 0
+    if not (i + 1 < len(toks) and toks[i + 1].text == "{" and name in ("sign", "sgn")
+            and k + 1 < len(toks) and toks[k].text == "}"):
+        return 0
+    if toks[k + 1].text in ("(", "\\left", "\\bigl", "\\Bigl"):
+        return k + 1
+    if i and toks[i - 1].text in ("_", "^"):
+        return 0
+    a = k + 1
+    while a < len(toks) and toks[a].text in _THIN:
+        a += 1
+    word = toks[a].text[1:] if a < len(toks) else ""
+    named = a < len(toks) and (toks[a].kind == "letter" or word in GREEK or word in ACCENTS or word in FONTS)
+    return k + 1 if named else 0

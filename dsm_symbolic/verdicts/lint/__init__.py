@@ -485,7 +485,8 @@ def _relation(ch, k, segs, defs, ctx, base, item_fact=False):
 
                 v = checked(v, la, lb, a_raw, b_raw, lambda e: _subs(e, defs))
             v = RS.retry(v, lambda x, y: J.equality(a_raw, b_raw, x, y, la, lb, dict(sctx, known={})),
-                         a_raw, b_raw, RS.under_limit(ctx["stated"], ch), lambda e: _subs(e, defs))
+                         a_raw, b_raw, RS.under_limit(ctx["stated"], ch), lambda e: _subs(e, defs),
+                         signs=J.signed_names(None, ctx))
         else:
             build = _BUILD[rel]
             v = _decide_statement(lambda ps: build(ps[0], ps[1], evaluate=False), (a_raw, b_raw),

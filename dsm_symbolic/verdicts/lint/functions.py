@@ -31,9 +31,34 @@ import re
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-#: ``F(`` at the start of a left side: a base letter (or Greek), an optional subscript
+
+
+def _font_letter():
+    from ...reading.latex.names import FONTS
+
+    return (r"\\(?:" + "|".join(sorted(FONTS, key=len, reverse=True)) + r")(?![A-Za-z])\s*"
+            r"(?:\{\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}|[A-Za-z]|\\[A-Za-z]+)")
+
+
+#: a letter in a math alphabet as printed (``\mathcal{W}``, ``\mathbf x``, ``\boldsymbol\sigma``)
+FONT_LETTER = _font_letter()
+
+
+def font_name(text):
+    """The reader's name of a letter in a math alphabet (``\\mathcal{W}`` -> ``Wcal``,
+    :data:`~dsm_symbolic.reading.latex.names.FONTS`), or None for any other text."""
+    from ...reading.latex.names import FONTS
+
+    m = re.fullmatch(r"\s*\\([A-Za-z]+)\s*\{?\s*\\?([A-Za-z]+)\s*\}?\s*", text)
+    if not m or m.group(1) not in FONTS or not re.fullmatch(FONT_LETTER, text.strip()):
+        return None
+    return m.group(2) + FONTS[m.group(1)]
+
+
+#: ``F(`` at the start of a left side: a base letter (or Greek, or a letter in an alphabet), an
+#: optional subscript
 _LEFT_CALL = re.compile(
-    r"^\s*(?P<base>[A-Za-z]|\\(?:[A-Za-z]+))\s*(?P<sub>_\s*(?:\{(?:[^{}]|\{[^{}]*\})*\}|[A-Za-z0-9]))?"
+    r"^\s*(?P<base>" + FONT_LETTER + r"|[A-Za-z]|\\(?:[A-Za-z]+))\s*(?P<sub>_\s*(?:\{(?:[^{}]|\{[^{}]*\})*\}|[A-Za-z0-9]))?"
     r"\s*(?:\(|\\left\s*\()(?P<args>[^()=]*?)(?:\)|\\right\s*\))\s*(?:=|:=|\\coloneqq)")
 _ARG = re.compile(r"^\s*(?:[A-Za-z]|\\[A-Za-z]+)(?:\s*_\s*(?:\{[^{}]*\}|[A-Za-z0-9]))?\s*$")
 _NOT_FUNCTIONS = frozenset({"sin", "cos", "tan", "exp", "log", "ln", "sign", "sgn", "lim", "max", "min",
@@ -63,6 +88,10 @@ def names(texts):
             continue
         if all(a in ("t", "t_0", "k") for a in args):
             continue  # x(t) = ..., x(t_0) = x_0: a signal and its value, not a function
+        font = font_name(m.group("base"))
+        if font:
+            out.add(font)  # \mathcal{W}(s) = ...: the function Wcal, never W
+            continue
         base = m.group("base").lstrip("\\")
         if base in _NOT_FUNCTIONS or (m.group("base").startswith("\\") and not _greek(base)):
             continue
@@ -146,7 +175,7 @@ def _functions_of_s(texts):
         arg = re.sub(r"\s", "", m.group("args")) if m else ""
         if not m or arg not in _LAPLACE_LETTERS:
             continue
-        base = re.escape(m.group("base"))
+        base = re.escape(re.sub(r"\s", "", m.group("base"))).replace(r"\{", r"\s*\{\s*").replace(r"\}", r"\s*\}")
         sub = m.group("sub")
         out.append(base + (r"\s*" + re.escape(re.sub(r"\s", "", sub)).replace(r"\{", r"\{\s*")
                            .replace(r"\}", r"\s*\}") if sub else "(?![A-Za-z_])"))

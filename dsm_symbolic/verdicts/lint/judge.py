@@ -41,7 +41,7 @@ from sympy.core.function import AppliedUndef
 from ...decision.exact import ratfunc
 from ...decision.exact.decide import _differs, rounds_to
 from . import notation as N
-from .functions import small
+from .functions import FONT_LETTER, small
 from . import reader as R
 from . import rounding as RD
 
@@ -53,7 +53,7 @@ PROVER_TIMEOUT = 2.0
 _IMAG_NAMES = frozenset({"i", "j"})
 _CALL = re.compile(
     r"(?<![A-Za-z\\])((?:\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)\s*\{?\s*)*"
-    r"(?:[A-Za-z]|\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]+\}|\\[A-Za-z]+)(?:\s*\})?"
+    r"(?:" + FONT_LETTER + r"|[A-Za-z]|\\(?:mathrm|mathit|rm)\s*\{[A-Za-z0-9]+\}|\\[A-Za-z]+)(?:\s*\})?"
     r"(?:\s*_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\mathrm\s*\{[^{}]*\}|[A-Za-z0-9]))?)"
     r"\s*(?=[(\[]|\\left\s*[(\[])")
 
@@ -102,9 +102,12 @@ def calls(latex):
     out = []
     for m in _CALL.finditer(latex):
         text = m.group(1)
+        if _UPRIGHT_SIGN.fullmatch(text.strip()):
+            continue  # \mathrm{sgn}(x): the sign function, as the reader reads it
         base = re.sub(r"\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)|[{}\s]", "",
                       text)
-        if base.startswith("\\") and not re.match(r"\\(?:mathrm|mathit|rm)", base):
+        if base.startswith("\\") and not re.match(r"\\(?:mathrm|mathit|rm)", base) \
+                and not re.match(FONT_LETTER, text.strip()):
             name = re.match(r"\\([A-Za-z]+)", base).group(1)
             from ...reading.latex.names import GREEK
             if name not in GREEK:
@@ -153,6 +156,19 @@ _SLASH = re.compile(
     r"\s*(?=[A-Za-z0-9({]|\\left|\\(?!right|cdot|times|le|ge|leq|geq|neq|lt|gt|quad|qquad)[A-Za-z])")
 
 
+def _applied_sign():
+    from ...reading.latex.names import ACCENTS, FONTS, GREEK
+
+    name = "|".join(sorted(GREEK | set(ACCENTS) | set(FONTS), key=len, reverse=True))
+    # as the reader reads it (reading.latex.tokens): applied to a parenthesis or a single name
+    return re.compile(r"(?<![_^])\\mathrm\s*\{\s*(?:sgn|sign)\s*\}(?=\s*(?:\(|\\left|\\[bB]igl|"
+                      r"(?:(?:\\[,;:! ]|~)\s*)*(?:[A-Za-z]|\\(?:" + name + r")(?![A-Za-z]))))")
+
+
+#: ``\mathrm{sgn}`` (or ``sign``) applied: the sign function; a call's atom printed so
+_APPLIED_SIGN = _applied_sign()
+_UPRIGHT_SIGN = re.compile(r"\\mathrm\s*\{\s*(?:sgn|sign)\s*\}")
+
 _SUBSCRIPT = re.compile(r"_\s*(?:\{(?:[^{}]|\{[^{}]*\})*\}|\\mathrm\s*\{[^{}]*\}|\\?[A-Za-z0-9])")
 _UPRIGHT = re.compile(r"\\(?:mathrm|rm|text|textrm|operatorname)(?![A-Za-z])")
 _MIXED = re.compile(r"[0-9]\s*\\[dt]?frac\s*\{\s*[0-9]+\s*\}\s*\{\s*[0-9]+\s*\}")
@@ -163,8 +179,9 @@ def _known_upright():
 
     ops = "|".join(sorted(OPERATOR_NAMES))
     # \operatorname{Re}, \operatorname{sign}: operators the reader knows; \mathrm{j}: the
-    # imaginary unit (no unit is spelled i or j)
-    return re.compile(r"\\operatorname\s*\{\s*(?:" + ops + r")\s*\}|\\mathrm\s*\{\s*[ij]\s*\}")
+    # imaginary unit (no unit is spelled i or j); \mathrm{sgn} applied: the sign function
+    return re.compile(r"\\operatorname\s*\{\s*(?:" + ops + r")\s*\}|\\mathrm\s*\{\s*[ij]\s*\}|"
+                      + _APPLIED_SIGN.pattern)
 
 
 _KNOWN_UPRIGHT = _known_upright()
@@ -194,11 +211,30 @@ def structure_problem(latex, objs, ctx):
     vec = sorted(s.name for s in syms & ctx.get("vectors", set()))
     if vec:
         return f"{vec[0]} is a vector or matrix (the paper says so)"
+    bold = {s for s in syms - ctx.get("real", set()) if "bold" in s.name.split("_")[0]}
+    if bold and _bold_product(objs, bold):
+        return (f"{sorted(s.name for s in bold)[0]} is printed bold (a vector or a matrix): its "
+                "products and powers need not be those of numbers")
     caps = sorted(s.name for s in syms - ctx.get("real", set()) - ctx.get("scalars", set()) if _UPPER.match(s.name))
     if len(caps) >= 2:
         return (f"several capital-letter names ({', '.join(caps)}): matrices need not commute, "
                 "and the paper does not state them real")
     return ""
+
+
+def _bold_product(objs, bold):
+    """Does a bold name (``\\mathbf{x}``, :data:`~dsm_symbolic.reading.latex.names.FONTS`) stand in a
+    product with another name, or under a power?"""
+    for o in objs:
+        if not isinstance(o, sp.Basic):
+            continue
+        for m in o.atoms(sp.Mul):
+            named = [a for a in m.args if a.free_symbols]
+            if len(named) >= 2 and any(a.free_symbols & bold for a in named):
+                return True
+        if any(p.base.free_symbols & bold for p in o.atoms(sp.Pow)):
+            return True
+    return False
 
 
 def reading_problem(la, lb, objs, ctx):

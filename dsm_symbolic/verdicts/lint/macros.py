@@ -6,9 +6,10 @@ anything the reader would refuse.  ``\\DeclareMathOperator{\\X}{name}`` is under
 ``name`` is an operator the reader knows (``sign``, ``Im``, ``Re``, the imaginary unit ``i``);
 any other declared operator, and any macro with arguments, stays unknown notation.
 
-Commands the reader knows but LaTeX does not define (``\\imag``, ``\\Imag``, ``\\Real``,
-``\\sign``, ``\\sgn``) mean something only where the paper declares them; used without a
-declaration they are unknown notation too.
+Commands the reader knows but LaTeX does not define (``\\imag``, ``\\Imag``, ``\\Real``) mean
+something only where the paper declares them; used without a declaration they are unknown
+notation too.  ``\\sign`` and ``\\sgn`` are the sign function, as ``dsm check`` reads them, unless
+the paper defines them otherwise (a macro of the paper is expanded first).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import re
 from dataclasses import dataclass, field
 
 #: commands the reader knows that LaTeX itself does not define: they need the paper's declaration
-NONSTANDARD = frozenset({"imag", "Imag", "Real", "sign", "sgn"})
+NONSTANDARD = frozenset({"imag", "Imag", "Real"})
 
 #: operator text of ``\DeclareMathOperator`` -> the reader's command for that operator
 OPERATORS = {"sign": "\\sign", "sgn": "\\sign", "Im": "\\Imag", "Re": "\\Real",

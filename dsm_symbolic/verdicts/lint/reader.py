@@ -255,7 +255,7 @@ def _read(latex, where_line, notation=None):
 
 _ATOM_CALL = re.compile(
     r"^\s*((?:\\(?:hat|tilde|bar|dot|ddot|vec|check|widehat|widetilde|overline)\s*)*"
-    r"(?:\{\s*)?(?:[A-Za-z]|\\[A-Za-z]+)(?:\s*\})?"
+    r"(?:\{\s*)?(?:" + F.FONT_LETTER + r"|[A-Za-z]|\\[A-Za-z]+)(?:\s*\})?"
     r"(?:\s*_\s*(?:\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}|\\mathrm\s*\{[^{}]*\}|[A-Za-z0-9]))?)"
     r"\s*(?:\(|\\left\s*\()")
 

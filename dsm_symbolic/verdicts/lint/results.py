@@ -60,6 +60,38 @@ def record(results, step, item, refuted=False):
     if isinstance(name, sp.Symbol) and isinstance(value, sp.Expr) and value.free_symbols \
             and name not in value.free_symbols:
         results.setdefault(name, []).append((value, item.line, step.latex))
+    elif _power_of_name(name) and isinstance(value, sp.Expr) and value.free_symbols \
+            and name.base not in value.free_symbols:
+        # X^2 = e (the roots of a balance, a_-^2 = ...): X is determined, up to its sign
+        results.setdefault(power_key(*_power_of_name(name)), []).append((value, item.line, step.latex))
+
+
+def power_key(name, n):
+    """The key of a result ``name^n = e`` among the results (``n`` a whole number, 2 or more)."""
+    return ("power", name, n)
+
+
+def _power_of_name(e):
+    """``(X, n)`` for ``X^n`` (a name to a whole power of 2 or more), else None."""
+    if isinstance(e, sp.Pow) and isinstance(e.base, sp.Symbol) and e.exp.is_Integer and e.exp >= 2:
+        return e.base, int(e.exp)
+    return None
+
+
+def _root(name, results, subs):
+    """``(n, |X| or X, [results used])``: the value of ``name`` that the latest result ``X^n =
+    e`` determines at the values in force (the real n-th root, of e >= 0 for an even n), or None."""
+    got = [(k[2], rs[-1]) for k, rs in results.items() if isinstance(k, tuple) and k[0] == "power"
+           and k[1] == name]
+    if not got:
+        return None
+    n, (e, line, tex) = max(got, key=lambda g: g[1][1])
+    (value,), used = substituted([e], results, subs)
+    if not (isinstance(value, sp.Expr) and value.is_number and value.is_real):
+        return None
+    if n % 2 == 0 and not value.is_nonnegative:
+        return None
+    return n, sp.real_root(value, n), [f"{tex} (line {line})"] + used
 
 
 def _record_solved_limits(results, ch, item):
@@ -155,8 +187,10 @@ def derived_number(ch, results, subs):
     0.0347$")?  Then it is a value to check, not one chosen (``subs``: the definitions in force
     substituted)."""
     name, printed = ch.parts[0], ch.parts[1] if len(ch.parts) > 1 else None
-    if name not in results or not (isinstance(printed, sp.Expr) and printed.is_number):
+    if not (isinstance(printed, sp.Expr) and printed.is_number):
         return False
+    if name not in results:  # a_- = 0.0202 after a_-^2 = ... (a balance's root): also a result
+        return isinstance(name, sp.Symbol) and _root(name, results, subs) is not None
     (value,), _ = substituted([name], results, subs)
     return isinstance(value, sp.Expr) and not value.free_symbols
 
@@ -178,17 +212,18 @@ def substituted(exprs, results, subs, which=-1):
         used.items(), key=lambda kv: kv[0].name)]
 
 
-def retry(v, decide, a, b, results, subs, refute=True):
+def retry(v, decide, a, b, results, subs, refute=True, signs=None):
     """The verdict ``v`` of ``a = b`` or ``a < b`` (NOT-CHECKABLE), decided again through the
     results (``refute``: say that a refuted equality does not follow; an inequality lint only
-    verifies)."""
+    verifies; ``signs``: the names the paper states positive or negative, for a value of a
+    name given by a result ``X^n = e``, :func:`from_root`)."""
     from .judge import NOT_CHECKABLE, REFUTED, VERIFIED, Verdict
 
     if v.verdict != NOT_CHECKABLE or not results:
         return v
     (a2, b2), used = substituted([a, b], results, subs)
     if not used:
-        return v
+        return from_root(v, decide, a, b, results, subs, signs or {}) if refute else v
     w = decide(a2, b2)
     if w.verdict != VERIFIED:  # a result restated later (A = (4M/pi)|W(j w)|): the first form too
         (a3, b3), used3 = substituted([a, b], results, subs, which=0)
@@ -202,6 +237,37 @@ def retry(v, decide, a, b, results, subs, refute=True):
     if w.verdict == REFUTED and refute:
         return Verdict(NOT_CHECKABLE, f"does not follow from the paper's {'; '.join(used)}: one of "
                        f"the two is wrong ({w.reason})")
+    return v
+
+
+def from_root(v, decide, a, b, results, subs, signs):
+    """``X = c`` (``c`` a number) where the paper stated ``X^n = e`` before: decided with ``X``
+    the real root of ``e`` at the values in force; for an even ``n`` the root of the sign the
+    paper states for ``X`` (``X > 0``), else of the printed sign, and then a match is only
+    NOT-CHECKABLE (the paper does not say which root ``X`` is).  Never REFUTED: the value may
+    be right where the result is wrong."""
+    from .judge import REFUTED, VERIFIED, Verdict, nc
+
+    name, printed = (a, b) if isinstance(a, sp.Symbol) else (b, a)
+    if not (isinstance(name, sp.Symbol) and isinstance(printed, sp.Expr) and printed.is_number
+            and printed.is_real):
+        return v
+    got = _root(name, results, subs)
+    if got is None:
+        return v
+    n, root, used = got
+    sign = signs.get(name) if n % 2 == 0 else 1
+    value = root * (sign or (-1 if printed.is_negative else 1))
+    w = decide(value, b) if name is a else decide(a, value)
+    src = f"the paper's {'; '.join(used)}"
+    if w.verdict == VERIFIED and sign:
+        return Verdict(VERIFIED, f"{w.reason}, following from {src}", f"{w.method}; from a stated result",
+                       w.counterexample)
+    if w.verdict == VERIFIED:
+        which = "negative" if printed.is_negative else "positive"
+        return nc(f"the {which} root of {src} ({w.reason}); the paper does not state the sign of {name.name}")
+    if w.verdict == REFUTED:
+        return nc(f"does not follow from {src}: one of the two is wrong ({w.reason})")
     return v
 
 

@@ -40,7 +40,7 @@ def reread(la, lb, a_raw, b_raw, point, subs):
     """``("confirmed" | "disagree" | "unavailable", note)`` for the step ``la = lb`` refuted at
     ``point``; ``subs`` substitutes the paper's definitions into an expression."""
     spell = _spellings((a_raw, b_raw))
-    functions = {"\\Gamma": sp.gamma}
+    functions = {"\\Gamma": sp.gamma, **{tex: sp.sign for tex in R.SIGN_SPELLINGS}}
     try:
         second = []
         for text in (la, lb):
