@@ -312,7 +312,9 @@ class _Constructs:
         name = base + num + acc + (("_" + text) if text else "")
         if i < j and self._is_open_paren(i):
             fb = self.notation.function_bases
-            if (base in fb and not acc and not num) or name in fb:
+            # G_c(s) is G's; \mathcal{W}_a(s) is Wcal's (a letter in an alphabet is a base)
+            plain = not acc or acc in N.FONTS.values()
+            if (plain and base + acc in fb and not num) or name in fb:
                 k, inner = self._paren_range(i)
                 args = self.arguments(inner[0], inner[1], name)
                 return N.function_for(name)(*args), k + 1
