@@ -116,3 +116,13 @@ def test_a_font_spelling_that_is_no_letter_is_one_line_naming_it(tmp_path, head,
         run_paper(tmp_path, PAPER % "W = W", head,
                   '[[claims]]\nid = "a"\nkind = "identity"\nat = "eq:a"\n')
     assert "\n" not in str(exc.value)
+
+
+def test_an_application_is_found_whole_in_a_font_letter_and_nowhere_inside_a_subscript():
+    from dsm_symbolic.reading.claimsfile.readings import applications
+
+    assert applications(r"\Re\{\mathcal{W}(\mathrm{i}\nu)\}") == [r"\mathcal{W}(\mathrm{i}\nu)"]
+    assert applications(r"\hat{\mathcal{W}}(s)") == [r"\hat{\mathcal{W}}(s)"]
+    assert applications(r"\Re\{\mathcal{W}(\mathrm{i}\nu)\}", defined=frozenset({r"\mathcalW"})) == []
+    # (the letter of a braced subscript is no name before a parenthesis: G_{\mathrm{S}}(...) is G's)
+    assert applications(r"\frac{1}{N(a)} = G_{\mathrm{S}}(\imag \omega)") == []

@@ -117,3 +117,12 @@ def test_a_bold_name_and_the_plain_letter_are_two_names_for_lint(tmp_path):
     got = _steps(rep, "eq:v")
     assert got[0].verdict == VERIFIED and got[1].verdict != VERIFIED, show(rep)
     assert "x, xbold" in got[1].reason
+
+
+def test_a_font_letter_in_a_list_of_names_shares_the_condition(tmp_path):
+    rep = lint_text(tmp_path, r"Let $\mathcal{K}, \tau > 0$. Then $|\mathcal{K}| = \mathcal{K}$.")
+    assert [s.latex for s in rep.steps if s.role == "assumption"] == [r"\mathcal{K} > 0", r"\tau > 0"], show(rep)
+    assert rep.steps[-1].verdict == VERIFIED and "Kcal > 0" in rep.steps[-1].reason, show(rep)
+    # without the condition the step depends on a sign lint does not know
+    rep = lint_text(tmp_path, r"Let $\tau > 0$. Then $|\mathcal{K}| = \mathcal{K}$.")
+    assert rep.steps[-1].verdict == NOT_CHECKABLE, show(rep)

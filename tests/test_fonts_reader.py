@@ -128,3 +128,10 @@ def test_a_font_function_is_applied_by_the_second_reader():
     F = sp.Function("Wcal")
     got = _second(r"\mathcal{W}(\nu) + 1", {r"\nu": sp.Symbol("nu")}, {r"\mathcal{W}": F})
     assert got == [F(sp.Symbol("nu")) + 1]
+
+
+def test_membership_in_a_blackboard_letter_is_refused_in_one_line():
+    # \mathbb{R} is a name, no set: x \in \mathbb{R} says what no relation of the reader says
+    with pytest.raises(ParseError, match=r"\\in needs a set of numbers on its right, not Rbb"):
+        parse_math(r"x \in \mathbb{R}")
+    assert str(parse_math(r"x \in \{1, 2\}")) == "Contains(x, {1, 2})"

@@ -50,9 +50,11 @@ _GREEK = "|".join(sorted(GREEK, key=len, reverse=True))
 #: an accent or a math alphabet (``\\hat``, ``\\mathcal``): part of the name it is applied to
 _MARK = r"\\(?:hat|tilde|bar|dot|ddot|check|vec|widehat|widetilde|overline|" + "|".join(FONTS) + r")(?![A-Za-z])"
 #: a name: a letter or Greek letter, with accents or an alphabet, sub- and superscripts and primes
+_LETTER = r"(?:(?<![\\A-Za-z])[A-Za-z]|\\(?:" + _GREEK + r")(?![A-Za-z]))"
 _NAME = re.compile(
-    r"(?P<name>(?:" + _MARK + r"\s*(?:\{\s*)?){0,2}"
-    r"(?:(?<![\\A-Za-z])[A-Za-z]|\\(?:" + _GREEK + r")(?![A-Za-z]))(?:\s*\}){0,2}"
+    r"(?P<name>(?:\\(?:hat|tilde|bar|dot|ddot|check|vec|widehat|widetilde|overline)\s*(?:\{\s*)?)?"
+    r"(?:\\(?:" + "|".join(FONTS) + r")(?![A-Za-z])\s*(?:\{\s*" + _LETTER + r"\s*\}|" + _LETTER + r")|"
+    + _LETTER + r")\s*\}?"
     r"(?:\s*(?:_|\^)\s*(?:\{[^{}]*\}|\\?[A-Za-z0-9]+))*'*)"
     r"\s*(?P<open>\\(?:left|bigl|Bigl|biggl|Biggl|big|Big)\s*)?\(")
 _SIZES = re.compile(r"\\(?:right|bigr|Bigr|biggr|Biggr|big|Big)\s*\)")

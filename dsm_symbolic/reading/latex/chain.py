@@ -64,6 +64,9 @@ class Chain:
         if rel == "\\approx":
             raise self._error("\\approx states an approximate value, not an equation: check it "
                               "as a value claim (kind = \"value\", to its printed digits)", k)
+        if rel == "\\in" and not isinstance(b, sp.Set):
+            raise self._error(f"\\in needs a set of numbers on its right, not {sp.sstr(b)[:40]} (the "
+                              "reader reads \\mathbb{R} as a name, no set: state the sign as a claim)", k)
         return _REL_BUILD[rel](a, b)
 
     def statement(self):

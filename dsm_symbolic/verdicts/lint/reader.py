@@ -192,7 +192,7 @@ def _defining(prose):
     return bool(found) and not RESULT.search(prose[found[-1].end():])
 
 
-_NAME = re.compile(r"^\s*(?:\\(?:hat|tilde|bar)\s*)?\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?"
+_NAME = re.compile(r"^\s*(?:\\(?:hat|tilde|bar)\s*)?\{?\s*(?:" + F.FONT_LETTER + r"|[A-Za-z]|\\[A-Za-z]+)\s*\}?"
                    r"(?:\s*_\s*(?:\{[^{}]*\}|[A-Za-z0-9]))?\s*$")
 _LIST_TAIL = re.compile(r"^\s*(?P<name>.*?)\s*(?P<rel>[<>]|\\(?:le|leq|ge|geq|neq|ne|in)(?![A-Za-z]))(?P<rest>.*)$", re.S)
 
