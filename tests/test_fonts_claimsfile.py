@@ -126,3 +126,12 @@ def test_an_application_is_found_whole_in_a_font_letter_and_nowhere_inside_a_sub
     assert applications(r"\Re\{\mathcal{W}(\mathrm{i}\nu)\}", defined=frozenset({r"\mathcalW"})) == []
     # (the letter of a braced subscript is no name before a parenthesis: G_{\mathrm{S}}(...) is G's)
     assert applications(r"\frac{1}{N(a)} = G_{\mathrm{S}}(\imag \omega)") == []
+
+
+def test_an_undeclared_font_letter_is_named_as_the_paper_prints_it(tmp_path):
+    claim = '[[claims]]\nid = "a"\nkind = "identity"\nat = "eq:a"\n'
+    with pytest.raises(ClaimsFileError) as exc:
+        run_paper(tmp_path, PAPER % r"\mathcal{G}(W) = \mathcal{G} W", HEAD, claim)
+    msg = str(exc.value)
+    assert r"symbol Gcal (\mathcal{G}) is not declared in [symbols]" in msg
+    assert r"list '\mathcal{G}' in [paper] functions" in msg and "\n" not in msg

@@ -126,3 +126,11 @@ def test_a_font_letter_in_a_list_of_names_shares_the_condition(tmp_path):
     # without the condition the step depends on a sign lint does not know
     rep = lint_text(tmp_path, r"Let $\tau > 0$. Then $|\mathcal{K}| = \mathcal{K}$.")
     assert rep.steps[-1].verdict == NOT_CHECKABLE, show(rep)
+
+
+def test_a_font_function_of_s_applied_to_j_makes_j_the_imaginary_unit(tmp_path):
+    body = (r"\begin{equation} \mathcal{W}(s) = \frac{1}{s + 1} . \label{eq:W} \end{equation}"
+            r"\begin{equation} \mathcal{W}(j\nu) = \frac{1}{1 + j\nu} = \frac{1 - j\nu}{1 + \nu^2} . \label{eq:v} \end{equation}")
+    assert [s.verdict for s in _steps(lint_text(tmp_path, body), "eq:v")] == [VERIFIED, VERIFIED]
+    wrong = body.replace(r"\frac{1 - j\nu}{1 + \nu^2}", r"\frac{1 + j\nu}{1 + \nu^2}")
+    assert REFUTED in [s.verdict for s in _steps(lint_text(tmp_path, wrong), "eq:v")]

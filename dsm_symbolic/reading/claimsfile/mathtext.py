@@ -230,9 +230,11 @@ class Notation:
                       if x not in self.allowed and not x.name.startswith(f"Gamma_{_PLACEHOLDER}")),
                      key=str)
         if bad:
-            hint = (f" (or, if the paper applies {bad[0]} as a function, {bad[0]}(j\\omega), list "
-                    "it in [paper] functions)") if bad[0][:1].isupper() else ""
-            raise ClaimsFileError(f"{where}: symbol {show(bad[0])} is not declared in [symbols]{hint}")
+            tex = _printed(bad[0])
+            listed, spelled = (f"'{tex}'", f" ({tex})") if tex != bad[0] else ("it", "")
+            hint = (f" (or, if the paper applies {tex} as a function, {tex}(j\\omega), list {listed} in "
+                    "[paper] functions)") if bad[0][:1].isupper() else ""
+            raise ClaimsFileError(f"{where}: symbol {show(bad[0])}{spelled} is not declared in [symbols]{hint}")
         return e
 
     # ------------------------------------------------------------------ definitions
@@ -351,6 +353,17 @@ class Notation:
                 return e
             e = e.xreplace(reps)
         raise ClaimsFileError(f"{where}: the definitions refer to each other in a cycle")
+
+
+def _printed(name):
+    """How the paper prints a reader's name of a letter in a math alphabet (``Wcal`` is
+    ``\\mathcal{W}``, as SymPy spells the suffix), else the name."""
+    from ..latex.names import FONTS
+
+    if not any(name.split("_")[0].endswith(suffix) for suffix in set(FONTS.values())):
+        return name
+    tex = sp.latex(sp.Symbol(name))
+    return tex if tex.startswith("\\math") or tex.startswith("\\bold") else name
 
 
 def _lowest_terms(e):
