@@ -134,3 +134,12 @@ def test_a_font_function_of_s_applied_to_j_makes_j_the_imaginary_unit(tmp_path):
     assert [s.verdict for s in _steps(lint_text(tmp_path, body), "eq:v")] == [VERIFIED, VERIFIED]
     wrong = body.replace(r"\frac{1 - j\nu}{1 + \nu^2}", r"\frac{1 + j\nu}{1 + \nu^2}")
     assert REFUTED in [s.verdict for s in _steps(lint_text(tmp_path, wrong), "eq:v")]
+
+
+@pytest.mark.parametrize("letter", [r"\mathsf{x}", r"\mathbb{A}", r"\mathcal{W}", r"\mathbf{x}"])
+def test_a_refuted_step_in_a_font_name_is_confirmed_by_the_second_reading(tmp_path, letter):
+    rep = lint_text(tmp_path, r"\begin{equation} %s + %s = 2%s = 3%s \label{eq:v} \end{equation}"
+                    % ((letter,) * 4))
+    got = _steps(rep, "eq:v")
+    assert [s.verdict for s in got] == [VERIFIED, REFUTED], show(rep)
+    assert "confirmed by a second reading" in got[1].method, got[1].method

@@ -56,6 +56,16 @@ varGamma varDelta varTheta varLambda varXi varPi varSigma varUpsilon varPhi varP
 """.split())
 
 
+def font_spelling(name):
+    """The LaTeX of a reader's name of a letter in an alphabet whose suffix SymPy's printer does
+    not spell (``Rbb`` is ``\\mathbb{R}``, ``xsf`` is ``\\mathsf{x}``), else None."""
+    for cmd, suffix in (("mathbb", "bb"), ("mathsf", "sf")):
+        base = name[:-len(suffix)] if name.endswith(suffix) else ""
+        if (len(base) == 1 and base.isascii() and base.isalpha()) or base in GREEK:
+            return f"\\{cmd}{{{base if len(base) == 1 else chr(92) + base}}}"
+    return None
+
+
 def _real(name):
     return sp.Symbol(name, real=True)
 

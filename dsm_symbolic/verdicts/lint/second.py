@@ -25,9 +25,12 @@ from . import judge as J
 
 
 def _spellings(exprs):
+    from ...reading.latex.names import font_spelling
+
     syms = sorted({x for e in exprs for x in getattr(e, "free_symbols", ())}, key=lambda x: x.name)
-    pairs = [(sp.latex(x), x) for x in syms
-             if not re.fullmatch(r"[A-Za-z]{2,}", sp.latex(x))]  # a word is no spelling of a name
+    spelled = [(font_spelling(x.name) or sp.latex(x), x) for x in syms]
+    pairs = [(tex, x) for tex, x in spelled
+             if not re.fullmatch(r"[A-Za-z]{2,}", tex)]  # a word is no spelling of a name
     names = {x.name for x in syms}
     if "pi" not in names:
         pairs.append(("\\pi", sp.pi))
