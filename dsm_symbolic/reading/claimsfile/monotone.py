@@ -88,6 +88,7 @@ def monotone(c, ctx, loc, where, assume):
     sign = 1 if direction == "increasing" else -1
     from .implicit import monotone_root, root_entry
     from .loops import NoClosedForm
+    from .twobranch import divided_out, without_positive_radicals
 
     def decide(ctx):
         A = tuple(a.xreplace(vals) for a in assume(ctx))
@@ -107,16 +108,21 @@ def monotone(c, ctx, loc, where, assume):
             return monotone_root(pm, x, sign, A, str(exc).splitlines()[0])
         no_implicit(N, q, x)
         undefined_quantity(printed, q, x, loc.latex)
+        # where two amplitudes exist, the interior: continuous on the closure, a derivative of
+        # one sign inside makes it monotone there too (the mean value theorem)
+        inside = tuple(r.xreplace(vals) for r in local.conditions(printed, strict=True))
+        A += inside
         if direction == "independent":
             return _independent(q, x, A)
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
+        whole, (d, gone) = d, without_positive_radicals(d, A) if inside else (d, [])
         # unevaluated: a sign SymPy settles from the declarations still reaches the prover with
         # every parameter, so that a counterexample is a point of all of them, re-checked exactly
         rel = (sp.StrictGreaterThan if sign > 0 else sp.StrictLessThan)(d, 0, evaluate=False)
         out = holds(rel, A)
         # the relation as decided, even where SymPy's assumptions would reduce it to True
         out.derived = rel
-        out.why = f"d/d{x} = {brief(d, 120)}: " + (out.why or "")
+        out.why = f"d/d{x} = {brief(whole, 120)}{divided_out(gone)}: " + (out.why or "")
         return out
 
     return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")

@@ -25,6 +25,7 @@ from . import circular as CI
 from . import claims as C
 from . import common as CM
 from . import models as M
+from . import odes as OD
 from . import scan as SC
 from . import tables as T
 from . import writer as W
@@ -65,6 +66,10 @@ def draft_file(path, *, prune=True) -> Draft:
         models, notes = M.recognise(sc)
     except _UNREAD as exc:
         models, notes = [], [f"the loop's equations could not be read ({type(exc).__name__})"]
+    try:
+        models = OD.ode_models(sc, models)
+    except _UNREAD as exc:
+        notes = notes + [f"the loop's differential equations could not be read ({type(exc).__name__})"]
     found = C.match(sc, models)
     T.match_tables(sc, models, found)
     loop_notes = [n if isinstance(n, tuple) else (0, "loop", n) for n in notes]
