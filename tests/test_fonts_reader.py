@@ -135,3 +135,9 @@ def test_membership_in_a_blackboard_letter_is_refused_in_one_line():
     with pytest.raises(ParseError, match=r"\\in needs a set of numbers on its right, not Rbb"):
         parse_math(r"x \in \mathbb{R}")
     assert str(parse_math(r"x \in \{1, 2\}")) == "Contains(x, {1, 2})"
+
+
+def test_a_font_letter_is_a_bare_argument_and_runs_on_with_the_names_after_it():
+    assert str(parse_math(r"\sin\mathbf{x}")) == "sin(xbold)"
+    assert str(parse_math(r"\sin\omega\mathcal{T}")) == "sin(Tcal*omega)"
+    assert str(parse_math(r"\sin\omega\,\mathcal{T}")) == "Tcal*sin(omega)"    # a space ends it
