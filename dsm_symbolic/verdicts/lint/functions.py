@@ -32,7 +32,6 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 
-
 def _font_letter():
     from ...reading.latex.names import FONTS
 
