@@ -25,9 +25,12 @@ from . import judge as J
 
 
 def _spellings(exprs):
+    from ...reading.latex.names import font_spelling
+
     syms = sorted({x for e in exprs for x in getattr(e, "free_symbols", ())}, key=lambda x: x.name)
-    pairs = [(sp.latex(x), x) for x in syms
-             if not re.fullmatch(r"[A-Za-z]{2,}", sp.latex(x))]  # a word is no spelling of a name
+    spelled = [(font_spelling(x.name) or sp.latex(x), x) for x in syms]
+    pairs = [(tex, x) for tex, x in spelled
+             if not re.fullmatch(r"[A-Za-z]{2,}", tex)]  # a word is no spelling of a name
     names = {x.name for x in syms}
     if "pi" not in names:
         pairs.append(("\\pi", sp.pi))
@@ -40,7 +43,7 @@ def reread(la, lb, a_raw, b_raw, point, subs):
     """``("confirmed" | "disagree" | "unavailable", note)`` for the step ``la = lb`` refuted at
     ``point``; ``subs`` substitutes the paper's definitions into an expression."""
     spell = _spellings((a_raw, b_raw))
-    functions = {"\\Gamma": sp.gamma}
+    functions = {"\\Gamma": sp.gamma, **{tex: sp.sign for tex in R.SIGN_SPELLINGS}}
     try:
         second = []
         for text in (la, lb):
