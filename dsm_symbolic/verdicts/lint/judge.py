@@ -179,8 +179,10 @@ def _known_upright():
 
     ops = "|".join(sorted(OPERATOR_NAMES))
     # \operatorname{Re}, \operatorname{sign}: operators the reader knows; \mathrm{j}: the
-    # imaginary unit (no unit is spelled i or j); \mathrm{sgn} applied: the sign function
+    # imaginary unit (no unit is spelled i or j); \mathrm{e}^{...}: Euler's number's power;
+    # \mathrm{sgn} applied: the sign function
     return re.compile(r"\\operatorname\s*\{\s*(?:" + ops + r")\s*\}|\\mathrm\s*\{\s*[ij]\s*\}|"
+                      r"\\mathrm\s*\{\s*e\s*\}(?=\s*\^)|"
                       + _APPLIED_SIGN.pattern)
 
 
@@ -335,6 +337,17 @@ def _rounds(printed, value):
 
 def equality(a_raw, b_raw, a, b, la, lb, ctx):
     """Decide ``a = b`` (sides after the paper's definitions; ``la lb`` their LaTeX)."""
+    parts = [_real_parts(x, ctx.get("real", set())) for x in (a, b)]
+    if parts == [a, b]:
+        return _equality(a_raw, b_raw, a, b, la, lb, ctx)
+    names = sorted({s.name for x in (a, b) if isinstance(x, sp.Expr) for r in x.atoms(sp.re, sp.im)
+                    for s in r.free_symbols})
+    v = _equality(a_raw, b_raw, *parts, la, lb, ctx)
+    v.reason += f" (|.|, real and imaginary parts taken with {', '.join(names)} real: the paper's sign facts and values)"
+    return v
+
+
+def _equality(a_raw, b_raw, a, b, la, lb, ctx):
     for obj in (a, b):
         why = kind_problem(obj)
         if why:
@@ -380,6 +393,20 @@ def equality(a_raw, b_raw, a, b, la, lb, ctx):
     why = _why_not_refutable(a_raw, b_raw, a, b, ctx, soft)
     return nc((f"{why}; " if why else "") + "with |.|, sign or radicals its truth may depend on "
               "signs lint does not know")
+
+
+def _real_parts(obj, real):
+    """``obj`` with the real and imaginary parts SymPy leaves unevaluated for want of assumptions
+    (``|e^{-i x}|`` is ``exp(im(x))``) evaluated, when every name inside them is one the paper
+    states real (``real``); ``obj`` as it is otherwise."""
+    if not isinstance(obj, sp.Expr) or not obj.has(sp.re, sp.im):
+        return obj
+    inner = {s for x in obj.atoms(sp.re, sp.im) for s in x.free_symbols}
+    if not inner <= set(real):
+        return obj
+    reps = {s: sp.Symbol(s.name, real=True) for s in inner}
+    out = obj.xreplace(reps)
+    return obj if out.has(sp.re, sp.im) else out.xreplace({v: k for k, v in reps.items()})
 
 
 def signed_names(syms, ctx):

@@ -76,6 +76,40 @@ _DELTA = re.compile(r"\\Delta(?![A-Za-z])(?P<script>" + _SCRIPT + r")(?:\s|\\[,;
 _IN_SUBSCRIPT = re.compile(r"_\s*\{?\s*$")
 
 
+#: the start of a subscript, with an upright or text font command that takes its group
+_SUBSCRIPT = re.compile(r"(?<!\\)_\s*(?:\\(?:mathrm|text|textrm|rm|mathit|mathsf|operatorname)(?![A-Za-z])\s*)?")
+_COMMAND = re.compile(r"\\[A-Za-z]+|.", re.S)
+
+
+def outside_subscripts(latex):
+    """``latex`` with every subscript blanked (``\\Omega_{\\mathrm{d}}``, ``X_{0,\\mathrm{d}}``,
+    ``\\tau_\\mathrm{d}``, ``x_d``): what a subscript holds is part of a name, never an operator
+    such as the differential ``\\mathrm{d}``."""
+    out, k = [], 0
+    for m in _SUBSCRIPT.finditer(latex):
+        if m.start() < k:
+            continue  # inside a subscript blanked already
+        out.append(latex[k:m.start()] + " ")
+        k = m.end()
+        if k < len(latex):
+            k = _group_end(latex, k) if latex[k] == "{" else _COMMAND.match(latex, k).end()
+    out.append(latex[k:])
+    return "".join(out)
+
+
+def _group_end(latex, k):
+    """The index after the brace group opening at ``latex[k]``."""
+    depth = 0
+    for j in range(k, len(latex)):
+        if latex[j] == "{" and latex[j - 1:j] != "\\":
+            depth += 1
+        elif latex[j] == "}" and latex[j - 1:j] != "\\":
+            depth -= 1
+            if not depth:
+                return j + 1
+    return len(latex)
+
+
 def _deltas(latex):
     """The matches of ``\\Delta`` outside subscripts: each with its operand, or none."""
     return [m for m in _DELTA.finditer(latex) if not _IN_SUBSCRIPT.search(latex[:m.start()])]
@@ -111,25 +145,31 @@ def _number(text):
     return mant, int(m.group("exp") or 0)
 
 
+#: units whose SI base unit is a multiple of them: the gram (the kilogram is the base), the litre
+_BASE_POWER = {"g": -3, "L": -3}
+#: siunitx units with a scale or an offset that is no power of ten: never read as plain numbers
+_NOT_PLAIN = frozenset({"percent", "degree", "arcminute", "arcsecond", "minute", "hour", "day",
+                        "degreeCelsius", "celsius", "electronvolt", "tonne", "bar", "decibel",
+                        "bel", "neper", "hectare", "astronomicalunit", "dalton", "bohr", "hartree"})
+
+
 def _unit(text):
-    """(power of ten, base symbol) of a unit that is one prefix and one unit, or None."""
+    """(power of ten to the SI base unit, base symbol) of a unit that is one prefix and one unit,
+    or of one command lint does not know (``\\rpm``: the number as printed); None for anything
+    else, and for a prefix on a unit lint does not know (``\\milli\\foo``)."""
     t = text.strip()
     cmds = re.findall(r"\\([A-Za-z]+)", t)
     if cmds and not re.sub(r"\\[A-Za-z]+|\s", "", t):
-        if len(cmds) == 1 and cmds[0] in UNITS:
-            return 0, UNITS[cmds[0]]
-        if len(cmds) == 2 and cmds[0] in PREFIXES and cmds[1] in UNITS:
-            return PREFIXES[cmds[0]], UNITS[cmds[1]]
-        if len(cmds) == 2 and cmds[0] == "micro" and cmds[1] in UNITS:
-            return -6, UNITS[cmds[1]]
-        return None
+        power, unit = {1: (0, cmds[0]), 2: (PREFIXES.get(cmds[0]), cmds[-1])}.get(len(cmds), (None, ""))
+        if power is None or unit in _NOT_PLAIN or (len(cmds) == 2 and unit not in UNITS):
+            return None
+        base = UNITS.get(unit, "\\" + unit)
+        return power + _BASE_POWER.get(base, 0), base
     literal = set(UNITS.values())
     t = re.sub(r"\s", "", t)
-    if t in literal:
-        return 0, t
-    for p in sorted(_PREFIX_LETTERS, key=len, reverse=True):
+    for p in [""] + sorted(_PREFIX_LETTERS, key=len, reverse=True):
         if t.startswith(p) and t[len(p):] in literal:
-            return _PREFIX_LETTERS[p], t[len(p):]
+            return _PREFIX_LETTERS.get(p, 0) + _BASE_POWER.get(t[len(p):], 0), t[len(p):]
     return None
 
 
@@ -158,7 +198,8 @@ def _siunitx(latex):
             return latex, f"\\{cmd} without a unit"
         unit = _unit(m.group(4))
         if unit is None:
-            return latex, f"the unit {m.group(4).strip()}: lint reads one prefix and one unit only"
+            return latex, (f"the unit {m.group(4).strip()}: lint reads one prefix and one unit it knows, or "
+                           "one unit it does not know without a prefix; the number is not read")
         found.append((m, _scaled(num[0], num[1] + unit[0]), unit[1]))
     units = {u for _, _, u in found if u is not None}
     if units:
@@ -168,13 +209,18 @@ def _siunitx(latex):
         bare = re.sub(_REL + r"|\bQ\b|[\s.,;&]|\\\\|\\(?:quad|qquad)(?![A-Za-z])", "", rest)
         if len(units) > 1:
             return latex, f"quantities in different units ({', '.join(sorted(units))})"
-        if bare:
-            return latex, ("a quantity with a unit beside a name or inside an expression: lint compares only "
-                           "relations between single quantities")
+        if bare and not (len(found) == 1 and _NAMED.fullmatch(outside_subscripts(rest))):
+            return latex, ("a quantity with a unit inside an expression: lint compares only relations "
+                           "between single quantities, and takes a name's value in its SI base unit")
     out = latex
     for m, text, _ in reversed(found):
         out = out[:m.start()] + " " + text + " " + out[m.end():]
     return out, ""
+
+
+#: ``name = Q``: one name (accents, scripts) given one quantity
+_NAMED = re.compile(r"\s*(?:\\(?:hat|tilde|bar|dot|ddot|check|vec)\s*)*\{?\s*(?:[A-Za-z]|\\[A-Za-z]+)\s*\}?\s*"
+                    r"(?:\^\s*(?:\{\s*\\?[A-Za-z*]+\s*\}|\\[A-Za-z]+|[*A-Za-z]))?\s*=\s*Q\s*[.,;]?\s*")
 
 
 def _digits(latex):

@@ -40,6 +40,7 @@ from ...errors import ParseError
 from ...reading.latex.document import LatexDocument
 from ...reading.latex.convert import parse_chain
 from ...reading.latex.tables import CONNECTIVES
+from . import euler as EU
 from . import functions as F
 from . import macros as M
 from . import notation as N
@@ -162,6 +163,7 @@ class Paper:
     imag: str | None = None                           # the letter the paper uses as the imaginary unit
     fact_notes: dict = field(default_factory=dict)    # a fact read from words -> where ("a time constant, line 9")
     delta_quantity: bool = False                      # \Delta stands alone somewhere: a name, no increment
+    euler: bool = False                               # e is Euler's number throughout (:mod:`.euler`)
 
 
 def _strip_error(exc):
@@ -214,14 +216,16 @@ def row_relations(text):
     return [text]
 
 
-def _notation(function_names):
+def _notation(function_names, euler=False):
     """The reader's notation for a paper: every name its own symbol, without assumptions, and
-    the paper's function names (with the library's ``G``, ``N``) read as functions."""
+    the paper's function names (with the library's ``G``, ``N``) read as functions; with
+    ``euler``, ``e`` is Euler's number (:mod:`.euler`)."""
     from ...reading.latex.names import DEFAULT, Notation
 
+    names = _PlainNames({"e": sp.E}) if euler else _PlainNames()
     if not function_names:
-        return _PlainNames()
-    return Notation(_PlainNames(), {}, DEFAULT.parameters, DEFAULT.function_bases | frozenset(function_names))
+        return names
+    return Notation(names, {}, DEFAULT.parameters, DEFAULT.function_bases | frozenset(function_names))
 
 
 _NEAR = re.compile(r"^[\s,~$]*(?:(?:and|the|a|an|all|some|gains?|constants?|parameters?|values?|"
@@ -322,7 +326,9 @@ def read_paper(path) -> Paper:
     # \Delta is a name where the paper uses it alone, or defines a function of it (\Delta(s) = ...:
     # a characteristic polynomial), never then a difference operator
     paper.delta_quantity = N.delta_is_a_quantity(texts) or "Delta" in paper.function_names
-    notation = _notation(paper.function_names)
+    paper.euler = EU.is_euler(texts)
+    notation = _notation(paper.function_names, paper.euler)
+    euler_notation = notation if paper.euler else _notation(paper.function_names, True)
     where = _Where(clean)
     macros = M.Timeline(clean)  # \renewcommand holds from where it stands, in its group
     for off, kind, line, text, labels, defining in raw:
@@ -348,7 +354,8 @@ def read_paper(path) -> Paper:
         problem = where.arithmetic.find(off) or problem or (
             where.pi if where.pi and S.BARE_PI.search(latex) else "")
         chain, problem = (None, problem) if problem else _read(
-            F.time_signals(latex, paper.function_names), line, notation)
+            F.time_signals(latex, paper.function_names), line,
+            euler_notation if EU.is_euler_in(latex, paper.imag) else notation)
         if chain is not None and paper.imag:
             chain.parts = [p.xreplace(F.unit_map(paper.imag)) if isinstance(p, sp.Basic) else p
                            for p in chain.parts]
@@ -359,7 +366,7 @@ def read_paper(path) -> Paper:
             chain, problem = None, near
         if chain is not None and kind == "inline" and _ELSEWHERE.match(doc.clean[off + len(text):off + len(text) + 40].lstrip("$")):
             chain, problem = None, "the prose after it puts the relation in another structure (in ..., modulo ...)"
-        if chain is not None and _DIFFERENTIAL.search(re.sub(r"_\s*\\mathrm\s*\{[^{}]*\}", " ", latex)):
+        if chain is not None and _DIFFERENTIAL.search(N.outside_subscripts(latex)):
             chain, problem = None, "derivative notation (d/dt): lint reads d as a name"
         if chain is not None and kind == "display" and _columns(latex):
             chain, problem = None, "several alignment columns: the row may hold several equations"
