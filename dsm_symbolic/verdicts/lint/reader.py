@@ -67,19 +67,6 @@ _BEFORE_PAREN = re.compile(r"[A-Za-z}]\s*(?:[(\[]|\\left\s*[(\[])")
 _TABULAR = re.compile(r"\\begin\s*\{(tabular\*?|tabularx|longtable)\}.*?\\end\s*\{\1\}", re.S)
 #: markup between a display and the prose after it, which says nothing ("\end{equation}")
 _MARKUP = re.compile(r"\\(?:begin|end|label|nonumber|notag)\s*(?:\{[^{}]*\})?")
-_CAPTION = re.compile(r"\\caption\s*(?:\[[^\]]*\])?\s*\{")
-
-
-def _captions(clean):
-    """The spans of the ``\\caption{...}`` arguments (braces matched)."""
-    out = []
-    for m in _CAPTION.finditer(clean):
-        depth, k = 1, m.end()
-        while k < len(clean) and depth:
-            depth += {"{": 1, "}": -1}.get(clean[k], 0) if clean[k - 1] != "\\" else 0
-            k += 1
-        out.append((m.end(), k))
-    return out
 _PARAGRAPH = re.compile(r"\n[ \t]*\n")
 _DIFFERENTIAL = re.compile(r"\\[dt]?frac\s*\{\s*(?:\\mathrm\s*\{\s*)?d(?![A-Za-z])|\\mathrm\s*\{\s*d\s*\}")
 _REL_TOKEN = r"(?:[=<>]|\\[A-Za-z]+)"
@@ -319,7 +306,7 @@ def read_paper(path) -> Paper:
     inlines = sorted(doc._inlines, key=lambda r: r.start)
     starts = [r.start for r in inlines]
     breaks = [m.start() for m in _PARAGRAPH.finditer(doc.clean)]
-    spans = ([m.span() for m in _TABULAR.finditer(doc.clean)], _captions(doc.clean))
+    spans = ([m.span() for m in _TABULAR.finditer(doc.clean)], S.captions(doc.clean))
     texts = [t[3] for t in raw]
     paper.function_names = F.names(texts)
     paper.imag = F.imaginary_unit(texts)
@@ -345,11 +332,7 @@ def read_paper(path) -> Paper:
                                     None, f"unknown notation: {exc}", **place))
             continue
         if kind == "inline":
-            what, names = _stated_kind(latex)
-            if what == "real":
-                paper.real |= names
-            elif what == "vector":
-                paper.vectors |= names
+            _note_stated(paper, latex)
         latex, problem = N.rewrite(latex)
         problem = where.arithmetic.find(off) or problem or (
             where.pi if where.pi and S.BARE_PI.search(latex) else "")
@@ -398,6 +381,15 @@ def _weighed(clean, end):
 _WEIGHED = re.compile(r"\s*(?:(?:is|are|would\s+be|alone\s+is)\s+)?(?:(?:also|not|then)\s+)?"
                       r"(?:sufficient|necessary|enough|suffices?|guarantees?|ensures?|implies|would|"
                       r"could|may|might)\b", re.I)
+
+
+def _note_stated(paper, latex):
+    """Remember the names inline math states real or vectors (``x \\in \\mathbb{R}^n``)."""
+    what, names = _stated_kind(latex)
+    if what == "real":
+        paper.real |= names
+    elif what == "vector":
+        paper.vectors |= names
 
 
 def _scalars_by_use(items, real):

@@ -220,3 +220,18 @@ def positive_by_name(clean):
             key = "math" if m.group("math") is not None else "math2"
             out.append((m.group(key), " ".join(m.group("noun").lower().split()), m.start(key)))
     return out
+
+
+_CAPTION = re.compile(r"\\caption\s*(?:\[[^\]]*\])?\s*\{")
+
+
+def captions(clean):
+    """The spans of the ``\\caption{...}`` arguments (braces matched)."""
+    out = []
+    for m in _CAPTION.finditer(clean):
+        depth, k = 1, m.end()
+        while k < len(clean) and depth:
+            depth += {"{": 1, "}": -1}.get(clean[k], 0) if clean[k - 1] != "\\" else 0
+            k += 1
+        out.append((m.end(), k))
+    return out
