@@ -114,7 +114,10 @@ def _symbols(sc, d, found):
     for _, n, v in d.definitions:
         used |= {str(x) for x in v.free_symbols}
     out = {}
-    derived = {n: line for n, line in SC.derived(sc).items() if n not in params}  # (a loop's parameter is given)
+    # (a loop's parameter is given); the frequency and amplitude of harmonic balance are derived by it
+    derived = {n: f"the paper derives it at line {line}" for n, line in SC.derived(sc).items() if n not in params}
+    derived.update({n: f"{why}, which harmonic balance derives" for n, why in found.positive.items()
+                    if n not in params and n not in derived})
     every = (sc.names | {n for n in found.names if SC._NAME_OK.match(n)}) - W._RESERVED - set(found.functions) - set(found.restated)
     for name in sorted(every & used):
         spec = {"assume": sc.assume.get(name, "real")}
@@ -131,7 +134,7 @@ def _symbols(sc, d, found):
         v = sc.example(name) if name not in claimed and name not in derived else None
         row = _table_value(d, name) if v is None and name not in claimed and name not in derived else None
         if name in derived and name not in claimed and sc.example(name) is not None:
-            why = (why + "; " if why else "") + (f"no example: the paper derives it at line {derived[name]}, "
+            why = (why + "; " if why else "") + (f"no example: {derived[name]}, "
                                                  f"so its number at line {sc.example(name).line} is a result")
         if v is not None:
             spec["example"] = CM._exact(v.value)
@@ -143,6 +146,10 @@ def _symbols(sc, d, found):
             why = (why + "; " if why else "") + "no example value found"
         spec["why"] = why
         out[name] = spec
+    if sc.laplace != "s":  # the paper's Laplace letter, read as s: a located G(p) = ... prints it
+        out[sc.laplace.lstrip("\\")] = {"assume": "real", "why": (
+            f"the paper's Laplace variable, printed {sc.laplace} (read as s: a transfer_function claim reads the "
+            f"argument of a located G({sc.laplace}) = ... as s); declared so that those equations read")}
     return out
 
 

@@ -19,6 +19,7 @@ from ...errors import ParseError
 from ..latex.document import LatexDocument
 from ..latex.convert import parse_chain
 from ..latex import names as N
+from ...verdicts.lint import functions as F
 from ...verdicts.lint import reader as R
 
 #: the assumption a stated condition gives a name
@@ -58,6 +59,7 @@ class Scan:
     example_start: int = -1                            # offset of the example section, if any
     notation: object = None                            # the reader's notation, when it knows more functions
     imaginary_unit: str = "i"                          # "j" when the paper says j is the imaginary unit
+    laplace: str = "s"                                 # the paper's Laplace letter as printed ("p": read as s)
 
     def admits(self, name, q):
         """Does the sign condition the paper states for ``name`` admit the number ``q``?"""
@@ -96,8 +98,10 @@ def read(path) -> Scan:
     if "\\begin" not in doc.clean and "$" not in doc.text:
         raise ParseError(f"{path}: no LaTeX math in the file")
     sc = Scan(file=str(path), doc=doc, paper=paper)
+    _laplace_letter(sc)
     _reread_with_functions(sc)
     _imaginary_unit(sc)
+    _in_s(sc, (it.chain for it in paper.items))
     m = _EXAMPLE_SECTION.search(doc.clean)
     sc.example_start = m.start() if m else -1
     for it in paper.items:
@@ -121,15 +125,41 @@ def read(path) -> Scan:
 
 
 #: a display's left side ``P(s) =``, ``W_{\mathrm{a}}(s) =``: a function of the Laplace variable
-_TF_HEAD = re.compile(r"^\s*([A-Z])(?:\s*_\s*\{?\s*(?:\\mathrm\s*\{)?[A-Za-z0-9]+\}?\}?)?\s*\(\s*s\s*\)\s*=")
+#: (``{L}`` its letter: ``s``, or the paper's, :func:`_laplace_letter`)
+_TF_HEAD = r"^\s*([A-Z])(?:\s*_\s*\{?\s*(?:\\mathrm\s*\{)?[A-Za-z0-9]+\}?\}?)?\s*\(\s*{L}\s*\)\s*="
+
+
+def _laplace_letter(sc):
+    """A paper that writes its Laplace variable as another letter (``G_{\\mathrm{o}}(p) =
+    ...``, ``H(\\lambda) = ...``: the letter ``dsm lint`` reads,
+    :func:`dsm_symbolic.verdicts.lint.functions.laplace_letter`) and uses no name ``s``: the
+    draft reads that letter as ``s`` (:func:`_in_s`), the variable its matchers and the claims
+    file's models know, and declares the letter (a ``transfer_function`` claim reads the
+    function's argument as ``s``)."""
+    letter = F.laplace_letter([it.latex for it in sc.paper.items if it.kind == "display"])
+    uses_s = any(sp.Symbol("s") in p.free_symbols for it in sc.paper.items if it.chain is not None
+                 for p in it.chain.parts if isinstance(p, sp.Basic))
+    if letter in ("p", "\\lambda") and not uses_s:
+        sc.laplace = letter
+
+
+def _in_s(sc, chains):
+    """The chains with the paper's Laplace letter (``p``) read as ``s``."""
+    if sc.laplace == "s":
+        return
+    rep = {sp.Symbol(sc.laplace.lstrip("\\")): sp.Symbol("s")}
+    for ch in chains:
+        if ch is not None:
+            ch.parts = [p.xreplace(rep) if isinstance(p, sp.Basic) else p for p in ch.parts]
 
 
 def _reread_with_functions(sc):
     """Read again, as function calls, the names the paper defines as transfer functions
     (``P(s) = ...``): the library's notation knows only ``G`` and ``N`` as functions, so
     ``P(s)`` would read as the product ``P s``, and ``W(j\\omega)`` as ``W j omega``."""
+    head = re.compile(_TF_HEAD.replace("{L}", re.escape(sc.laplace)))
     bases = {m.group(1) for it in sc.paper.items if it.kind == "display"
-             for m in [_TF_HEAD.match(it.latex)] if m} - N.DEFAULT.function_bases
+             for m in [head.match(it.latex)] if m} - N.DEFAULT.function_bases
     if not bases:
         return
     notation = N.Notation({}, {}, N.DEFAULT.parameters, N.DEFAULT.function_bases | frozenset(bases))
@@ -292,6 +322,7 @@ def _inline_expressions(sc):
             continue
         if ch.relations or not isinstance(ch.parts[0], sp.Expr):
             continue
+        _in_s(sc, [ch])
         sc.inline_exprs.append((r.start, text, ch.parts[0]))
 
 

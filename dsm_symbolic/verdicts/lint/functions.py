@@ -162,6 +162,20 @@ def imaginary_unit(texts):
 _LAPLACE_LETTERS = frozenset({"s", "p", "\\lambda"})
 
 
+def laplace_letter(texts):
+    r"""The letter the paper writes its Laplace variable in, as printed (``"s"``, ``"p"``,
+    ``"\\lambda"``): the one argument of the functions it defines of one of
+    :data:`_LAPLACE_LETTERS` (``G_{\mathrm{o}}(p) = ...``); None when there are none or they
+    disagree."""
+    found = set()
+    for text in texts:
+        m = _LEFT_CALL.match(text)
+        arg = re.sub(r"\s", "", m.group("args")) if m else ""
+        if arg in _LAPLACE_LETTERS:
+            found.add(arg)
+    return found.pop() if len(found) == 1 else None
+
+
 def _functions_of_s(texts):
     r"""Regex spellings of the functions the paper defines of its Laplace variable alone
     (``L(s) = ...``, ``G_{p}(s) = ...``, or in another letter, ``W(p) = ...``, ``H(\lambda) =
