@@ -19,6 +19,7 @@ from ..claimsfile.locate import row_pieces
 from ..latex.convert import parse_chain
 from ..latex.tables import CONNECTIVES
 from ...verdicts.lint import reader as R
+from ...verdicts.lint.notation import UNIT_NOT_READ
 from . import models as M
 from . import scan as SC
 from . import circular as CI
@@ -65,6 +66,8 @@ def _item(sc, models, it, out):
             return
         _inline(sc, models, it, out)
     elif it.chain is None:
+        if it.kind == "inline" and it.problem.endswith(UNIT_NOT_READ):  # (so it gives no example value)
+            out.notes.append((it.line, it.latex, it.problem))
         approximate_value(sc, it, out)
 
 

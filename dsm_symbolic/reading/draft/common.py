@@ -201,15 +201,25 @@ def _names_by_first_step(sc, it, ch, out):
     return str(head)
 
 
+#: a sentence's end: a stop before a space, or a blank line
+_SENTENCE_END = re.compile(r"[.!?](?=\s)|\n\s*\n")
+_AT_LEAST = (">", "\\ge", "\\geq")
+
+
 def _stated_before(sc, it, a, b):
-    """``a > b`` stated inline just before the display ``it``, or beside the formula in the same
-    display (``N(A) = ..., \\qquad A \\ge h``); its LaTeX, or None."""
+    """``a > b`` (or ``a \\ge b``) stated inline just before the display ``it``, or after it in
+    the display's sentence or the next (``N(A) = ... , for $A \\ge h$``), or beside the formula
+    in the same display (``N(A) = ..., \\qquad A \\ge h``); its LaTeX, or None."""
     for other in sc.paper.items:
-        if other.chain is None or [str(p) for p in other.chain.parts] != [a, b]:
+        if other.chain is None or [str(p) for p in other.chain.parts] != [a, b] \
+                or other.chain.relations not in [[r] for r in _AT_LEAST]:
             continue
-        if other.kind == "inline" and it.offset - 400 < other.offset < it.offset and other.chain.relations == [">"]:
+        if other.kind == "inline" and it.offset - 400 < other.offset < it.offset:
             return other.latex
-        if other.kind == "display" and other.line == it.line and other.chain.relations in ([">"], ["\\ge"], ["\\geq"]):
+        if other.kind == "inline" and it.offset < other.offset < it.offset + len(it.latex) + 600 \
+                and len(_SENTENCE_END.findall(sc.doc.clean[it.offset:other.offset])) <= 1:
+            return other.latex
+        if other.kind == "display" and other.line == it.line:
             return other.latex
     return None
 

@@ -145,6 +145,8 @@ def _number(text):
     return mant, int(m.group("exp") or 0)
 
 
+#: the end of the reason a quantity's unit is not read (``dsm init`` lists the item)
+UNIT_NOT_READ = "the number is not read"
 #: units whose SI base unit is a multiple of them: the gram (the kilogram is the base), the litre
 _BASE_POWER = {"g": -3, "L": -3}
 #: siunitx units with a scale or an offset that is no power of ten: never read as plain numbers
@@ -199,7 +201,7 @@ def _siunitx(latex):
         unit = _unit(m.group(4))
         if unit is None:
             return latex, (f"the unit {m.group(4).strip()}: lint reads one prefix and one unit it knows, or "
-                           "one unit it does not know without a prefix; the number is not read")
+                           f"one unit it does not know without a prefix; {UNIT_NOT_READ}")
         found.append((m, _scaled(num[0], num[1] + unit[0]), unit[1]))
     units = {u for _, _, u in found if u is not None}
     if units:
