@@ -7,15 +7,15 @@ its sentence, counts as stated."""
 
 from __future__ import annotations
 
-import json
 import tomllib
 
 import pytest
 import sympy as sp
 
-from dsm_symbolic import cli
 from dsm_symbolic.reading.draft import draft_file
 from dsm_symbolic.reading.latex.convert import parse_chain
+
+from test_init_printed_loop import _verdicts
 
 PAPER = r"""\documentclass{article}
 \begin{document}
@@ -53,12 +53,6 @@ def _draft(tmp_path, letter="p", cond="for $X_0 \\ge h$,"):
     out = tmp_path / "paper.claims.draft.toml"
     out.write_text(d.toml())
     return tex, out, tomllib.loads(out.read_text()), d
-
-
-def _verdicts(tex, claims, tmp_path):
-    run = tmp_path / "run.json"
-    cli.main(["check", str(tex), "--claims", str(claims), "--out", str(run), "--quiet"])
-    return {c["id"]: c["verdict"] for c in json.loads(run.read_text())["claims"]}
 
 
 def _tf(model):

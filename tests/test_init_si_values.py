@@ -4,15 +4,14 @@ with a prefix the reader does not know is left unread, with the reason listed.""
 
 from __future__ import annotations
 
-import json
 import tomllib
 
 import pytest
 
-from dsm_symbolic import cli
 from dsm_symbolic.reading.draft import draft_file
 
 from test_init_laplace_letter import PAPER
+from test_init_printed_loop import _verdicts
 
 PLAIN = "Take $k_m = 5$, $T_1 = 0.1$, $T_2 = 0.02$, $U = 1$ and $h = 0.01$."
 TABLE = r"""
@@ -48,9 +47,7 @@ def test_a_quantity_is_the_example_value_in_the_base_unit(tmp_path, t1, t2, u):
     assert (sym["T1"]["example"], sym["T2"]["example"], sym["U"]["example"]) == ("1/10", "1/50", "1"), sym
     assert list(data["models"]) == ["relay_hysteresis"], data
     assert any(c["kind"] == "table" for c in data["claims"]), data["claims"]
-    run = tmp_path / "run.json"
-    cli.main(["check", str(tex), "--claims", str(out), "--out", str(run), "--quiet"])
-    verdicts = {c["id"]: c["verdict"] for c in json.loads(run.read_text())["claims"]}
+    verdicts = _verdicts(tex, out, tmp_path)
     assert verdicts and set(verdicts.values()) == {"VERIFIED"}, verdicts
 
 
