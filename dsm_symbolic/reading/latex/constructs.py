@@ -371,6 +371,8 @@ class _Constructs:
         k = self.close_of(i)
         open_d, close_d = t[i + 1].text, t[k + 1].text
         inside = (i + 2, k)
+        if open_d == "." and close_d in ("|", "\\vert"):
+            return self.evaluated(i, k)
         if open_d == ".":
             raise self.err("\\left. is only allowed around a system of equations", i)
         if _DELIMS[open_d] != close_d and not (open_d == "|" and close_d in ("|", "\\vert")):
@@ -382,6 +384,25 @@ class _Constructs:
         else:
             obj = self.set_literal(*inside)
         return obj, k + 2
+
+    def evaluated(self, i, k):
+        """``\\left. X \\right|_{x = a}`` at i (``\\right`` at k): ``X`` with ``x`` replaced by ``a``
+        (the evaluation bar), and the index after the subscript."""
+        t = self.t
+        if not (k + 3 < len(t) and t[k + 2].text == "_" and t[k + 3].text == "{"):
+            raise self.err("an evaluation bar \\left. ... \\right| needs its point: \\right|_{x = a}", k)
+        end = self.close_of(k + 3)
+        eqs = [m for m in range(k + 4, end) if t[m].text == "="]
+        if len(eqs) != 1:
+            raise self.err("an evaluation bar's point is one equation: \\right|_{x = a}", k + 3)
+        var = self.sub(k + 4, eqs[0], "variable of the evaluation bar")
+        at = self.sub(eqs[0] + 1, end, "point of the evaluation bar")
+        if not isinstance(var, sp.Symbol) or not isinstance(at, sp.Expr):
+            raise self.err("an evaluation bar's point is a name set to an expression: \\right|_{x = a}", k + 3)
+        inner = self.sub(i + 2, k, "evaluated expression")
+        if not isinstance(inner, (sp.Expr, sp.MatrixBase)):
+            raise self.err("an evaluation bar around something that is not an expression", i)
+        return inner.xreplace({var: at}), end + 1
 
     def abs_(self, inner, i):
         if isinstance(inner, sp.MatrixBase):

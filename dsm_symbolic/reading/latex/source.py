@@ -107,9 +107,19 @@ def _comment_start(line):
     return None
 
 
+#: the dotless letters, read as the letters: ``\\jmath\\Omega`` is ``j\\Omega`` (the imaginary unit
+#: where the paper uses ``j`` so); blanked to the same length, so offsets stay the file's
+_DOTLESS = re.compile(r"\\([ij])math(?![A-Za-z])")
+
+
+def dotless(text):
+    """``text`` with ``\\imath``/``\\jmath`` as ``i``/``j`` padded with spaces (offsets kept)."""
+    return _DOTLESS.sub(lambda m: m.group(1) + " " * 5, text) if "math" in text else text
+
+
 def scan(text: str, where: Where) -> Scan:
     """Scan a whole file; raises :class:`ParseError` (file:line:column) when it does not balance."""
-    clean = strip_comments(text)
+    clean = dotless(strip_comments(text))
     sc = Scan(text, clean, where)
     stack: list[tuple] = []  # ("brace", pos) | ("env", index) | ("inline", pos, delim)
     pos = 0

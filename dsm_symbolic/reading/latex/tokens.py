@@ -154,6 +154,10 @@ def tokenize(text: str, where: Where) -> list[Tok]:
                 toks.extend(_si_tokens(unit, where))
                 pos = unit.end()
                 continue
+        if kind == "cmd" and tx in ("\\imath", "\\jmath"):
+            toks.append(Tok("letter", tx[1], pos))  # a dotless letter is the letter
+            pos = m.end()
+            continue
         if kind == "cmd":
             if tx[1:] not in KNOWN_COMMANDS:
                 raise where.error(f"unknown control sequence {tx} ({_UNKNOWN_HINTS.get(tx[1:], _UNKNOWN)})", pos)
