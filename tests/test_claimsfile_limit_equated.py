@@ -79,3 +79,17 @@ def test_a_monotone_claim_rests_on_no_equated_symbol_held_constant(tmp_path):
     got = run_paper(tmp_path, MONO_PAPER, DEFINED, claims)
     assert str(got["falls"].verdict) == "REFUTED", got["falls"].outcome.why   # it grows
     assert str(got["indep"].verdict) == "REFUTED", got["indep"].outcome.why
+
+
+def test_a_parameter_with_an_example_is_held_fixed_whatever_the_paper_equates_it_to(tmp_path):
+    # "smallest at zeta = varpi_n/(4c)" equates zeta to an expression in varpi_n, but zeta is a
+    # parameter of the paper (it has an example value): the wrong direction stays REFUTED
+    extra = "It is smallest at $\\zeta = \\frac{\\varpi_n}{4c}$.\nThe ratio $\\mu/\\zeta$ falls as $\\varpi_n$ grows too.\n"
+    paper = MONO_PAPER.replace("\\end{document}", extra + "\\end{document}")
+    head = HEAD.replace("latex = '\\zeta' }", "latex = '\\zeta', example = '1/2' }")
+    assert "example = '1/2'" in head and "smallest at" in paper
+    claim = ('\n[[claims]]\nid = "mu"\nkind = "monotone"\n'
+             'at = { sentence = "falls as $\\\\varpi_n$ grows too", latex = \'\\mu/\\zeta\' }\n'
+             'over = "varpi_n"\ndirection = "decreasing"\n')
+    got = run_paper(tmp_path, paper, head, claim)
+    assert str(got["mu"].verdict) == "REFUTED", got["mu"].outcome.why

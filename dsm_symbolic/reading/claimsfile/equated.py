@@ -17,11 +17,17 @@ from ...errors import DsmError
 def varies_with(ctx, expr, var):
     """``(name, equation)`` of the first symbol of ``expr`` (other than ``var``, and not defined
     by the claims file) that the paper equates, in a display row or inline math, to an
-    expression holding ``var``; None if there is none.  Rows the claims file's reader cannot
+    expression holding ``var``; None if there is none.  A symbol with an ``example`` value in the
+    file is a parameter, never such a quantity.  Rows the claims file's reader cannot
     read are skipped."""
+    from .readings import example_point
+
     N = ctx.notation
     free = {x for x in getattr(expr, "free_symbols", ()) if x != var}
     held = {x for x in free if x not in N.definitions and x not in N.derived and x not in N.lazy}
+    # a symbol the file gives an example value is a parameter of the paper, held fixed as the
+    # file says (``\zeta = \frac{\varpi_n}{4c}`` is then where an extremum lies, not what zeta is)
+    held -= set(example_point(ctx, held)[0])
     if not held:
         return None
     for text in _math_texts(ctx.doc):
