@@ -93,3 +93,18 @@ def test_a_parameter_with_an_example_is_held_fixed_whatever_the_paper_equates_it
              'over = "varpi_n"\ndirection = "decreasing"\n')
     got = run_paper(tmp_path, paper, head, claim)
     assert str(got["mu"].verdict) == "REFUTED", got["mu"].outcome.why
+
+
+def test_a_statement_is_not_refuted_for_an_equated_symbol_left_free(tmp_path):
+    paper = PAPER.replace(r"\end{document}", "The frequency stays below, $\\nu_{\\mathrm{HB}} < \\varpi_n$.\n\\end{document}")
+    claim = ('\n[[claims]]\nid = "below"\nkind = "statement"\n'
+             'at = { after = "stays below,", math = \'\\nu_{\\mathrm{HB}} < \\varpi_n\' }\n'
+             "assume = ['\\varpi_n > 2\\zeta c']\n")
+    got = run_paper(tmp_path, paper, HEAD, claim)
+    assert str(got["below"].verdict) == "UNDECIDED" and "equates it" in got["below"].outcome.why
+    wrong = claim.replace("<", ">").replace('"below"\nkind', '"below"\nexpected = "REFUTED"\nreason = "it is below"\nkind')
+    got = run_paper(tmp_path, paper.replace(r"\nu_{\mathrm{HB}} < \varpi_n", r"\nu_{\mathrm{HB}} > \varpi_n"),
+                    DEFINED, wrong)
+    assert str(got["below"].verdict) == "REFUTED", got["below"].outcome.why
+    got = run_paper(tmp_path, paper, DEFINED, claim)
+    assert str(got["below"].verdict) == "VERIFIED", got["below"].outcome.why

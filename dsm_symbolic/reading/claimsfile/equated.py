@@ -15,15 +15,19 @@ from ...errors import DsmError
 
 
 def varies_with(ctx, expr, var):
-    """``(name, equation)`` of the first symbol of ``expr`` (other than ``var``, and not defined
+    """``(name, equation)`` of the first symbol of ``expr`` (other than ``var``, a symbol or a set
+    of them, and not defined
     by the claims file) that the paper equates, in a display row or inline math, to an
-    expression holding ``var``; None if there is none.  A symbol with an ``example`` value in the
+    expression holding ``var`` (one of them); None if there is none.  A symbol with an ``example`` value in the
     file is a parameter, never such a quantity.  Rows the claims file's reader cannot
     read are skipped."""
     from .readings import example_point
 
     N = ctx.notation
-    free = {x for x in getattr(expr, "free_symbols", ()) if x != var}
+    several = isinstance(var, (set, frozenset, tuple, list))
+    over = set(var) if several else {var}
+    # one variable: every other symbol may be held; several (a statement's symbols): each of them
+    free = {x for x in getattr(expr, "free_symbols", ()) if several or x not in over}
     held = {x for x in free if x not in N.definitions and x not in N.derived and x not in N.lazy}
     # a symbol the file gives an example value is a parameter of the paper, held fixed as the
     # file says (``\zeta = \frac{\varpi_n}{4c}`` is then where an extremum lies, not what zeta is)
@@ -40,7 +44,7 @@ def varies_with(ctx, expr, var):
         if not ch.relations or ch.relations[0] not in ("=", ":=") or len(ch.parts) < 2:
             continue
         head, value = ch.parts[0], ch.parts[1]
-        if head in held and isinstance(value, sp.Expr) and var in value.free_symbols:
+        if head in held and isinstance(value, sp.Expr) and value.free_symbols & (over - {head}):
             return str(head), " ".join(text.split())[:80]
     return None
 

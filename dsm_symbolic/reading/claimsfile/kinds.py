@@ -344,8 +344,22 @@ def statement(c, ctx, loc, where, assume):
             return out
         return _exists(S, A)
 
-    return Compiled(undecided_on_no_closed_form(lambda ctx: not_on_a_free_root(N, decide(ctx))),
-                    f"{q}: {loc.latex[:110]}")
+    def decided(ctx):
+        out = not_on_a_free_root(N, decide(ctx))
+        if out.verdict is REFUTED and not point:
+            from .equated import varies_with
+
+            e = N.expand(st, where)
+            symbols = getattr(e, "free_symbols", set())
+            moving = varies_with(ctx, e, symbols)
+            if moving:
+                return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
+                    f"refuted with {moving[0]} a free symbol, but the paper equates it to an expression in "
+                    f"the statement's other symbols ({moving[1]}): define it (a claim's define, or "
+                    f"[[definitions]]) and the statement is decided with it"))
+        return out
+
+    return Compiled(undecided_on_no_closed_form(decided), f"{q}: {loc.latex[:110]}")
 
 
 def at_point(b, point, value):
