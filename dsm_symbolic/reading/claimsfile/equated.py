@@ -16,11 +16,10 @@ from ...errors import DsmError
 
 def varies_with(ctx, expr, var):
     """``(name, equation)`` of the first symbol of ``expr`` (other than ``var``, a symbol or a set
-    of them, and not defined
-    by the claims file) that the paper equates, in a display row or inline math, to an
-    expression holding ``var`` (one of them); None if there is none.  A symbol with an ``example`` value in the
-    file is a parameter, never such a quantity.  Rows the claims file's reader cannot
-    read are skipped."""
+    of them, and not defined by the claims file) that the paper equates, in a display row or
+    inline math, to an expression holding ``var`` (one of them); None if there is none.  A symbol
+    with an ``example`` value in the file is a parameter, never such a quantity.  Rows the claims
+    file's reader cannot read are skipped."""
     from .readings import example_point
 
     N = ctx.notation
@@ -34,6 +33,19 @@ def varies_with(ctx, expr, var):
     held -= set(example_point(ctx, held)[0])
     if not held:
         return None
+    for head, value, text in _equations(ctx):
+        if head in held and value.free_symbols & (over - {head}):
+            return str(head), text
+    return None
+
+
+def _equations(ctx):
+    """``(head, value, text)`` of every equation ``head = value`` of the paper that the claims
+    file's reader reads (a display row or inline math), found once per context."""
+    got = getattr(ctx, "_equated", None)
+    if got is not None:
+        return got
+    N, got = ctx.notation, []
     for text in _math_texts(ctx.doc):
         if "=" not in text:
             continue
@@ -44,9 +56,10 @@ def varies_with(ctx, expr, var):
         if not ch.relations or ch.relations[0] not in ("=", ":=") or len(ch.parts) < 2:
             continue
         head, value = ch.parts[0], ch.parts[1]
-        if head in held and isinstance(value, sp.Expr) and value.free_symbols & (over - {head}):
-            return str(head), " ".join(text.split())[:80]
-    return None
+        if isinstance(head, sp.Symbol) and isinstance(value, sp.Expr):
+            got.append((head, value, " ".join(text.split())[:80]))
+    ctx._equated = got
+    return got
 
 
 def _math_texts(doc):
