@@ -69,6 +69,7 @@ def test_the_loop_is_drafted_whichever_letter_the_paper_writes(tmp_path, letter)
     got = _tf(model).xreplace({x: sp.Symbol(x.name) for x in _tf(model).free_symbols})
     assert sp.cancel(got - k / (s * (T1 * s + 1) * (T2 * s + 1))) == 0, model
     assert ("p" in data["symbols"]) == (letter == "p"), data["symbols"]
+    assert model["loop"]["transfer_function"] == r"\dfrac{k_m}{s(T_1 s + 1)(T_2 s + 1)}"  # as printed, in s
     verdicts = _verdicts(tex, out, tmp_path)
     assert verdicts, data
     assert set(verdicts.values()) == {"VERIFIED"}, verdicts

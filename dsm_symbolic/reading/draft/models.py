@@ -68,6 +68,7 @@ class Loop:
     outputs: dict = field(default_factory=dict)       # y -> state: the actuator's output equation u = xi_1
     manifolds: list = field(default_factory=list)     # (suffix, table, source)
     flows: dict = field(default_factory=dict)         # zdot = f z + g x: state -> (item, rhs)
+    laplace: str = "s"                                # the paper's Laplace letter (read as s, :mod:`.scan`)
     sources: list = field(default_factory=list)
     notes: list = field(default_factory=list)         # what could not be placed
     unread_laws: list = field(default_factory=list)   # control laws printed but not read (twisting, ...)
@@ -87,7 +88,7 @@ def _read(text):
 
 def recognise(sc) -> tuple[list, list]:
     """``(models, notes)`` for a scanned paper (:mod:`.scan`)."""
-    lp = Loop()
+    lp = Loop(laplace=sc.laplace)
     for it in sc.paper.items:
         ch = it.chain
         if ch is None or ch.relations != ["="] or len(ch.parts) != 2:
@@ -509,7 +510,8 @@ def _printed_models(lp):
     """One ``[loop]`` model per switch law, its linear part the printed transfer function the HB
     equation closes (:func:`.printed.printed_loop`)."""
     it, name, loop, hb_it = lp.printed_loop
-    printed = R.part_latex(it.chain, 1)
+    # (in the paper's Laplace letter respelled s, which the model file reads)
+    printed = re.sub(r"(?<![A-Za-z\\])" + re.escape(lp.laplace) + r"(?![A-Za-z])", "s", R.part_latex(it.chain, 1))
     rational, delay = split_delay(loop)
     if rational is None:
         lp.notes.append((it.line, it.latex, "a delay the model files do not take (e^(-theta s) of one "
