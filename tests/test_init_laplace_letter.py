@@ -60,7 +60,7 @@ def _tf(model):
     return parse_chain(text, symbols={}).parts[0]
 
 
-@pytest.mark.parametrize("letter", ["p", "s"])
+@pytest.mark.parametrize("letter", ["p", "s", "\\lambda"])
 def test_the_loop_is_drafted_whichever_letter_the_paper_writes(tmp_path, letter):
     tex, out, data, _ = _draft(tmp_path, letter)
     (name, model), = data["models"].items()
@@ -68,7 +68,7 @@ def test_the_loop_is_drafted_whichever_letter_the_paper_writes(tmp_path, letter)
     s, k, T1, T2 = (sp.Symbol(n) for n in ("s", "k_m", "T1", "T2"))
     got = _tf(model).xreplace({x: sp.Symbol(x.name) for x in _tf(model).free_symbols})
     assert sp.cancel(got - k / (s * (T1 * s + 1) * (T2 * s + 1))) == 0, model
-    assert ("p" in data["symbols"]) == (letter == "p"), data["symbols"]
+    assert (letter.lstrip("\\") in data["symbols"]) == (letter != "s"), data["symbols"]
     assert model["loop"]["transfer_function"] == r"\dfrac{k_m}{s(T_1 s + 1)(T_2 s + 1)}"  # as printed, in s
     verdicts = _verdicts(tex, out, tmp_path)
     assert verdicts, data
