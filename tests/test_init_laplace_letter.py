@@ -114,3 +114,27 @@ def test_a_condition_after_the_describing_function(tmp_path, cond, stated):
     _, out, _, d = _draft(tmp_path, cond=cond)
     text = out.read_text()
     assert ("which the text before it does not state" not in text) == stated, text
+
+
+FREQ = r"""The frequency with hysteresis solves
+\begin{equation}
+  \pi h\,\Omega_{\mathrm{h}}(1 + \Omega_{\mathrm{h}}^2 T_1^2)(1 + \Omega_{\mathrm{h}}^2 T_2^2) = 4 U k_m (1 - \Omega_{\mathrm{h}}^2 T_1 T_2) , \label{eq:freqh}
+\end{equation}
+and without it $\Omega^{\ast} = 1/\sqrt{T_1 T_2}$.
+\section{Numeric example}
+Take $k_m = 5$, $T_1 = 0.1$, $T_2 = 0.02$, $U = 1$. The ideal relay gives $\Omega^{\ast} = 22.36$.
+With $h = 0.01$ the quintic gives $\Omega_{\mathrm{h}} = %s$."""
+
+
+@pytest.mark.parametrize("printed,verdict", [("20.17", "VERIFIED"), ("20.71", "REFUTED")])
+def test_a_result_printed_before_a_value_is_not_among_its_values(tmp_path, printed, verdict):
+    tex = tmp_path / "paper.tex"
+    body = PAPER.replace("(L", "(p").replace("L(", "p(").replace("L + 1", "p + 1").replace("COND", "for $X_0 \\ge h$,")
+    head, _, _ = body.partition(r"\section{Numeric example}")
+    tex.write_text(head + FREQ % printed + "\n\\end{document}\n")
+    out = tmp_path / "paper.claims.draft.toml"
+    out.write_text(draft_file(tex).toml())
+    data = tomllib.loads(out.read_text())
+    (value,) = [c for c in data["claims"] if c["kind"] == "value"]
+    assert "Omegastar" not in value.get("values", {}) and value["values"]["h"] == "1/100", value
+    assert _verdicts(tex, out, tmp_path)[value["id"]] == verdict

@@ -68,7 +68,7 @@ def _item(sc, models, it, out):
     elif it.chain is None:
         if it.kind == "inline" and it.problem.endswith(UNIT_NOT_READ):  # (so it gives no example value)
             out.notes.append((it.line, it.latex, it.problem))
-        approximate_value(sc, it, out)
+        approximate_value(sc, it, out, models)
 
 
 def _inline_switch(sc, models, it, out):

@@ -24,7 +24,7 @@ def _inline(sc, models, it, out):
 _APPROX_VALUE = re.compile(r"^\s*([^=<>]+?)\s*\\approx\s*(-?\d+(?:\.\d+)?)\s*$")
 
 
-def approximate_value(sc, it, out):
+def approximate_value(sc, it, out, models=()):
     """``$\\omega^\\star \\approx 14.142$``: a number printed for a derived quantity, to its digits
     (the reader keeps no chain of an approximation; a value claim compares digits anyway)."""
     m = _APPROX_VALUE.match(it.latex)
@@ -37,7 +37,7 @@ def approximate_value(sc, it, out):
     if ch.relations != ["="] or not isinstance(ch.parts[0], sp.Symbol) or not ch.parts[1].is_Rational:
         return
     n = len(out.claims)
-    _value(sc, it, ch, out)
+    _value(sc, it, ch, out, models)
     for c in out.claims[n:]:
         c.names |= _names_of(ch)
 
@@ -195,7 +195,7 @@ def _inline_claim(sc, models, it, out):
         return
     if ch.relations and all(r == "=" for r in ch.relations) and isinstance(ch.parts[-1], sp.Expr) \
             and ch.parts[-1].is_Rational and len(ch.parts) >= 2:
-        _value(sc, it, ch, out)
+        _value(sc, it, ch, out, models)
         return
     if any(r in CONNECTIVES for r in ch.relations) and _plain(ch.parts) and not ch.part_limits:
         at = _inline_at(sc, it)
@@ -215,7 +215,7 @@ def _solved(out):
     return got
 
 
-def _value(sc, it, ch, out):
+def _value(sc, it, ch, out, models=()):
     lhs = ch.parts[0]
     if not isinstance(lhs, sp.Expr):
         return
@@ -224,8 +224,11 @@ def _value(sc, it, ch, out):
     if not _DECIMAL.match(printed.strip()):
         return
     derived = set(out.defined) | _def_names(out)
+    # a number printed before it for a result (an HB frequency or amplitude, a name the paper
+    # derives: "the ideal relay gives $\Omega^\ast = ...$") is no value the claim is taken at
+    results = (set(out.positive) | set(SC.derived(sc))) - {n for m in models for n in m.params}
     near = {n: v for n, v in sc.values_near(it.offset, it.paragraph).items()
-            if n not in names and n not in derived and n not in out.variables}
+            if n not in names and n not in derived and n not in out.variables and n not in results}
     at = _inline_at(sc, it)
     if at is None:
         return
