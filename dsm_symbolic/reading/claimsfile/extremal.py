@@ -136,6 +136,35 @@ def nonnegative_by_squares(g, x, A):
     return real(odd, params) and holds(odd >= 0, A).verdict is VERIFIED
 
 
+def nonnegative_through_radical(g, x, A):
+    """Is ``g >= 0`` on the domain shown by squares in its one radical ``r = sqrt(a x^k + b)``
+    (``k`` 1 or 2, ``a != 0`` and ``b`` free of ``x``)?  Where ``g`` holds ``x`` only through ``r`` and
+    ``x^k = (r^2 - b)/a``, ``g(x) = G(r)`` at the real ``r >= 0`` of each point, so ``G >= 0``
+    wherever defined for every ``r >= 0`` (:func:`nonnegative_by_squares`) gives ``g >= 0``:
+    ``2/h - 4 sqrt(x^2 - h^2)/x^2`` is ``2 (r - h)^2/(h (r^2 + h^2))``."""
+    rads = [pw for pw in g.atoms(sp.Pow) if pw.exp == sp.Rational(1, 2) and pw.base.has(x)]
+    if len(rads) != 1 or any(pw.base.has(x) and pw.exp.is_Integer is False and pw != rads[0]
+                             for pw in g.atoms(sp.Pow)):
+        return False
+    q = sp.Poly(rads[0].base, x) if rads[0].base.is_polynomial(x) else None
+    if q is None or q.degree() not in (1, 2) or any(m[0] not in (0, q.degree()) for m in q.monoms()):
+        return False
+    k, a, b = q.degree(), q.coeff_monomial(x ** q.degree()), q.coeff_monomial(1)
+    r = sp.Dummy("r", nonnegative=True)
+    num, den = sp.fraction(sp.together(g.xreplace({rads[0]: r})))
+    parts = []
+    for e in (num, den):
+        try:
+            poly = sp.Poly(e, x)
+        except sp.PolynomialError:  # x inside a function
+            return False
+        if any(m[0] % k for m in poly.monoms()):
+            return False
+        parts.append(sum(c * ((r ** 2 - b) / a) ** (m[0] // k) for m, c in poly.terms()))
+    G = sp.cancel(parts[0] / parts[1])
+    return not G.has(x) and nonnegative_by_squares(G, r, parameters(x, A))
+
+
 def global_extremum(f, x, A, sgn, prover=True):
     """``(m, x0, how, certificate)``: the minimum (``sgn = 1``) or maximum of ``f`` over ``x``,
     ``m = f(x0)`` at a stationary point ``x0`` certified inside the domain, with
@@ -151,6 +180,8 @@ def global_extremum(f, x, A, sgn, prover=True):
             continue
         if nonnegative_by_squares(sgn * (f - m), x, A):
             return m, r, "exact: f - f(x0) factors into real squares", None
+        if nonnegative_through_radical(sgn * (f - m), x, A):
+            return m, r, "exact: f - f(x0) in its radical r factors into real squares", None
         bound = holds(sgn * (f - m) >= 0, A) if prover else None
         if bound is not None and bound.verdict is VERIFIED:
             return m, r, bound.method, bound.certificate

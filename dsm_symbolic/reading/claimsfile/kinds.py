@@ -430,7 +430,7 @@ def _extremum_of(f, p, x, A, find, held="", spelling=None):
     domain of an argmin or argmax point; ``spelling``: how the paper writes the values."""
     from ...decision.exact.decide import holds
     from .extremal import (attained_value, by_stationary_point, domain_at, nonnegative_by_squares,
-                           parameters, point_against_true, real)
+                           nonnegative_through_radical, parameters, point_against_true, real)
 
     def undecided():
         return Outcome(UNDECIDED, "implicitly defined quantity", p, f, tuple(A), why=held)
@@ -455,7 +455,8 @@ def _extremum_of(f, p, x, A, find, held="", spelling=None):
             return inside
         if held:
             return undecided()
-        if nonnegative_by_squares(sgn * (f - f.xreplace({x: p})), x, A):
+        gap = sgn * (f - f.xreplace({x: p}))
+        if nonnegative_by_squares(gap, x, A) or nonnegative_through_radical(gap, x, A):
             return Outcome(VERIFIED, "exact: f - f(x0) factors into real squares", p, f, tuple(A),
                            why=f"{find} of {sp.sstr(f)[:60]} over {x}: f - f({p}) has one sign, a product of "
                                f"real squares and factors of that sign")
