@@ -20,7 +20,7 @@ import sympy as sp
 
 from ...verdicts.registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from .exponentials import has_transcendental
-from .points import certified_difference_point, domain_ok, rational_points
+from .points import _in_domain, certified_difference_point, rational_points
 from .radicals import equal_modulo_radicals
 from .ratfunc import cancel, factor, numer_denom
 
@@ -40,9 +40,11 @@ def find_difference_point(a, b, assumptions=(), symbols=None, tries=400):
     """
     syms = sorted(symbols or (a.free_symbols | b.free_symbols), key=lambda s: s.name)
     for point in rational_points(syms, tries):
-        if not domain_ok(point, assumptions):
+        # each assumption certified at the point (exactly, or an arb ball): SymPy's ``subs`` of
+        # a relation asks its assumptions system, seconds per point on a delay's conditions
+        if not _in_domain(point, assumptions):
             continue
-        va, vb = a.subs(point), b.subs(point)
+        va, vb = a.xreplace(point), b.xreplace(point)
         if va.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or vb.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
             continue
         if _differs(va - vb):

@@ -96,6 +96,9 @@ def zero_in_exponentials(e):
     """True if ``e`` is identically 0 as a rational function of the exponentials (module
     docstring), radicals and other functions (``|.|``, ``gamma``) as new symbols too; False
     means only "not shown"."""
+    fast = _zero_by_half_angle(e)
+    if fast is not None:
+        return fast
     r = in_exponentials(e)
     if r is None:
         return False
@@ -105,6 +108,47 @@ def zero_in_exponentials(e):
     r = r.xreplace(opaque)
     num, _ = sp.fraction(sp.together(r))
     return sp.expand(num) == 0
+
+
+def _zero_by_half_angle(e):
+    """:func:`zero_in_exponentials` where the only sines and cosines are of one argument ``u``
+    and no exponential is: ``cos u = (1 - t^2)/(1 + t^2)``, ``sin u = 2t/(1 + t^2)`` (every point
+    of the circle but ``(-1, 0)``, where a rational function defined there is continuous), each
+    other function, radical and constant (``pi``) a new symbol, and the sum built in a sparse
+    fraction field, reduced at each step: the squared amplitude of a delayed loop with two lags,
+    a lag eliminated through the frequency equation, is shown 0 in a tenth of a second where
+    ``together`` and ``expand`` take tens of seconds.  None when ``e`` is not of that form."""
+    from sympy.polys.fields import field
+
+    trig = e.atoms(sp.sin, sp.cos)
+    if len({a.args[0] for a in trig}) != 1 or e.atoms(sp.exp, sp.tan, sp.cot) or e.has(sp.I, sp.Float):
+        return None
+    u, t = next(iter(trig)).args[0], sp.Dummy("t")
+    r = e.xreplace({sp.cos(u): (1 - t**2) / (1 + t**2), sp.sin(u): 2 * t / (1 + t**2)})
+    opaque = {a: sp.Dummy("r") for a in r.atoms(sp.Function, sp.NumberSymbol)}
+    opaque.update({p: sp.Dummy("r") for p in r.atoms(sp.Pow) if not p.exp.is_Integer})
+    r = r.xreplace(opaque)
+    syms = sorted(r.free_symbols, key=sp.default_sort_key)
+    K, *gens = field(syms, sp.QQ)
+    names = dict(zip(syms, gens))
+
+    def element(x):
+        if x.is_Rational or x in names:
+            return K(x) if x.is_Rational else names[x]
+        if isinstance(x, (sp.Add, sp.Mul)):
+            parts = [element(a) for a in x.args]
+            acc = parts[0]
+            for q in parts[1:]:
+                acc = acc + q if isinstance(x, sp.Add) else acc * q
+            return acc
+        if isinstance(x, sp.Pow) and x.exp.is_Integer:
+            return element(x.base) ** int(x.exp)
+        raise ValueError(x)
+
+    try:
+        return not element(r)
+    except (ValueError, ZeroDivisionError):
+        return None
 
 
 # ------------------------------------------------------------------ delays

@@ -239,7 +239,7 @@ def equal_on_branch(p, d, A, branch, why, d_nonneg, refuted=lambda out: out):
         return certify_point(refuted(out), branch, A, p, d)
     if out.verdict is VERIFIED:
         return out
-    if d_nonneg and _nonnegative_by_construction(p) and zero_in_exponentials(sp.expand(p**2 - d**2)):
+    if d_nonneg and _nonnegative_by_construction(p) and zero_in_exponentials(p**2 - d**2):
         return Outcome(VERIFIED, "exact: printed^2 - derived^2 = 0 in the exponentials; printed >= 0 by "
                        "construction, derived >= 0 on the HB branch", p, d, A + branch.conditions,
                        why=f"{why}: equal squares, both sides >= 0 where the HB solution exists "
