@@ -101,3 +101,13 @@ def test_a_hysteresis_relay_is_not_compared_by_phase(tmp_path):
     r = run_paper(tmp_path, _paper(LHS + r" = \frac{\pi}{2}"), HEAD, _claim("dh"))["f"]
     assert r.verdict.value == "REFUTED", r.outcome.why
     assert "frequency equation is certified nonzero on that interval" in r.outcome.why
+
+
+def test_without_a_root_to_refute_at_it_says_what_was_tried(tmp_path):
+    # the left side is positive for Omega > 0: the printed equation has no positive root, so no
+    # root refutes it, and no branch of the phase makes it the loop's
+    r = run_paper(tmp_path, _paper(LHS + r" = -\frac{\pi}{2}"), HEAD, _claim())["f"]
+    assert r.verdict.value == "UNDECIDED", r.outcome.why
+    assert "no root of the printed equation was found" in r.outcome.why
+    assert "one arctan per first-order lag" in r.outcome.why
+    assert "no parameter occurs linearly" not in r.outcome.why

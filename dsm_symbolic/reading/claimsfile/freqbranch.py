@@ -249,7 +249,7 @@ def phase_multiple(P, phase):
     if not c.is_number or c.is_zero is not False:
         return None
     D = sp.expand(P - c * phase)
-    m = sp.nsimplify(sp.expand(-D / (2 * sp.pi * c)), rational=False) if D.is_number else None
+    m = sp.expand(-D / (2 * sp.pi * c)) if D.is_number else None
     return (c, m) if m is not None and m.is_Rational else None
 
 
@@ -332,9 +332,7 @@ def _printed_root(P, derived, w, A, loop_checked):
             if found is None:
                 continue
             ball = to_arb(found[0]).union(to_arb(found[1]))
-            at_w = [_interval_ball((r.lhs - r.rhs).xreplace(point), w, ball) for r in rels if r.has(w)]
-            if not all(b is not None and (b > 0 if isinstance(r, (sp.StrictGreaterThan, sp.GreaterThan))
-                                          else b < 0) for r, b in zip([r for r in rels if r.has(w)], at_w)):
+            if not all(_holds_on(r.xreplace(point), w, ball) for r in rels if r.has(w)):
                 continue
             e = None if loop_checked else _interval_ball(derived.xreplace(point), w, ball)
             if loop_checked or (e is not None and not e.contains(0)):
@@ -342,6 +340,13 @@ def _printed_root(P, derived, w, A, loop_checked):
     finally:
         flint.ctx.prec = old
     return None
+
+
+def _holds_on(rel, w, ball):
+    """Is the inequality ``rel`` (in ``w``) certified at every ``w`` of the arb ``ball``?"""
+    sign = _OK.get(type(rel))
+    b = _interval_ball(rel.lhs - rel.rhs, w, ball) if sign else None
+    return b is not None and bool(b > 0 if sign == (1,) else b < 0)
 
 
 def decide_phase_sum(P, derived, pm, w, A):
