@@ -346,20 +346,25 @@ def statement(c, ctx, loc, where, assume):
 
     def decided(ctx):
         out = not_on_a_free_root(N, decide(ctx))
-        if out.verdict is REFUTED and not point:
-            from .equated import varies_with
-
-            e = N.expand(st, where)
-            symbols = getattr(e, "free_symbols", set())
-            moving = varies_with(ctx, e, symbols)
-            if moving:
-                return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
-                    f"refuted with {moving[0]} a free symbol, but the paper equates it to an expression in "
-                    f"the statement's other symbols ({moving[1]}): define it (a claim's define, or "
-                    f"[[definitions]]) and the statement is decided with it"))
-        return out
+        return out if point else _not_on_an_equated_symbol(ctx, N.expand(st, where), out)
 
     return Compiled(undecided_on_no_closed_form(decided), f"{q}: {loc.latex[:110]}")
+
+
+def _not_on_an_equated_symbol(ctx, e, out):
+    """A REFUTED statement ``e`` is UNDECIDED where a symbol left free is one the paper equates to
+    an expression in the statement's other symbols (:mod:`.equated`)."""
+    if out.verdict is not REFUTED:
+        return out
+    from .equated import varies_with
+
+    moving = varies_with(ctx, e, getattr(e, "free_symbols", set()))
+    if not moving:
+        return out
+    return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
+        f"refuted with {moving[0]} a free symbol, but the paper equates it to an expression in the "
+        f"statement's other symbols ({moving[1]}): define it (a claim's define, or [[definitions]]) "
+        f"and the statement is decided with it"))
 
 
 def at_point(b, point, value):
