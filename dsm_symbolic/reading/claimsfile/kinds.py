@@ -346,20 +346,25 @@ def statement(c, ctx, loc, where, assume):
 
     def decided(ctx):
         out = not_on_a_free_root(N, decide(ctx))
-        if out.verdict is REFUTED and not point:
-            from .equated import varies_with
-
-            e = N.expand(st, where)
-            symbols = getattr(e, "free_symbols", set())
-            moving = varies_with(ctx, e, symbols)
-            if moving:
-                return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
-                    f"refuted with {moving[0]} a free symbol, but the paper equates it to an expression in "
-                    f"the statement's other symbols ({moving[1]}): define it (a claim's define, or "
-                    f"[[definitions]]) and the statement is decided with it"))
-        return out
+        return out if point else _not_on_an_equated_symbol(ctx, N.expand(st, where), out)
 
     return Compiled(undecided_on_no_closed_form(decided), f"{q}: {loc.latex[:110]}")
+
+
+def _not_on_an_equated_symbol(ctx, e, out):
+    """A REFUTED statement ``e`` is UNDECIDED where a symbol left free is one the paper equates to
+    an expression in the statement's other symbols (:mod:`.equated`)."""
+    if out.verdict is not REFUTED:
+        return out
+    from .equated import varies_with
+
+    moving = varies_with(ctx, e, getattr(e, "free_symbols", set()))
+    if not moving:
+        return out
+    return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
+        f"refuted with {moving[0]} a free symbol, but the paper equates it to an expression in the "
+        f"statement's other symbols ({moving[1]}): define it (a claim's define, or [[definitions]]) "
+        f"and the statement is decided with it"))
 
 
 def at_point(b, point, value):
@@ -444,7 +449,7 @@ def _extremum_of(f, p, x, A, find, held="", spelling=None):
     domain of an argmin or argmax point; ``spelling``: how the paper writes the values."""
     from ...decision.exact.decide import holds
     from .extremal import (attained_value, by_stationary_point, domain_at, nonnegative_by_squares,
-                           parameters, point_against_true, real)
+                           nonnegative_through_radical, parameters, point_against_true, real)
 
     def undecided():
         return Outcome(UNDECIDED, "implicitly defined quantity", p, f, tuple(A), why=held)
@@ -469,7 +474,8 @@ def _extremum_of(f, p, x, A, find, held="", spelling=None):
             return inside
         if held:
             return undecided()
-        if nonnegative_by_squares(sgn * (f - f.xreplace({x: p})), x, A):
+        gap = sgn * (f - f.xreplace({x: p}))
+        if nonnegative_by_squares(gap, x, A) or nonnegative_through_radical(gap, x, A):
             return Outcome(VERIFIED, "exact: f - f(x0) factors into real squares", p, f, tuple(A),
                            why=f"{find} of {sp.sstr(f)[:60]} over {x}: f - f({p}) has one sign, a product of "
                                f"real squares and factors of that sign")
