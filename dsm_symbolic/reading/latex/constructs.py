@@ -479,8 +479,8 @@ class _Constructs:
         """The argument of ``tx`` written without parentheses, from token i: a number or a name
         and the names juxtaposed after it, as papers write them (``\\sin\\omega t`` is
         ``sin(omega t)``, ``\\sin 2x`` is ``sin(2 x)``, ``\\ln 2\\pi f`` is ``ln(2 pi f)``).  It ends
-        at an operator, a relation, a space (``\\,``), a group, another function, or a name
-        applied to a parenthesis (``\\sin x\\,W(s)``, ``\\cos\\theta\\,x(t)``: ``W(s)``, ``x(t)`` are
+        at an operator, a relation, a space (``\\,``), a group, another function, a decorated name
+        (``\\cos\\theta\\dot\\theta`` is ``cos(theta) thetadot``), or a name applied to a parenthesis (``\\sin x\\,W(s)``, ``\\cos\\theta\\,x(t)``: ``W(s)``, ``x(t)`` are
         factors of their own); a power inside it is ambiguous."""
         t = self.t
         factors = []
@@ -498,7 +498,9 @@ class _Constructs:
                 raise self.err(f"ambiguous: write {tx}(x^n) or {tx}^n x", k)
             factors.append(f)
             i = k
-            if not (i < j and self._name_start(i)):
+            if not (i < j and self._name_start(i)) or t[i].text[1:] in N.ACCENTS:
+                # a decorated name after the argument (\cos\theta\dot\theta) is a factor of its own
+                # as papers mean it, a derivative or an estimate beside the function: the argument ends
                 break
         return sp.Mul(*factors), i
 
