@@ -101,7 +101,7 @@ def test_a_statement_is_not_refuted_for_an_equated_symbol_left_free(tmp_path):
              'at = { after = "stays below,", math = \'\\nu_{\\mathrm{HB}} < \\varpi_n\' }\n'
              "assume = ['\\varpi_n > 2\\zeta c']\n")
     got = run_paper(tmp_path, paper, HEAD, claim)
-    assert str(got["below"].verdict) == "UNDECIDED" and "equates it" in got["below"].outcome.why
+    assert str(got["below"].verdict) == "UNDECIDED" and "equates nu_HB" in got["below"].outcome.why
     wrong = claim.replace("<", ">").replace('"below"\nkind', '"below"\nexpected = "REFUTED"\nreason = "it is below"\nkind')
     got = run_paper(tmp_path, paper.replace(r"\nu_{\mathrm{HB}} < \varpi_n", r"\nu_{\mathrm{HB}} > \varpi_n"),
                     DEFINED, wrong)

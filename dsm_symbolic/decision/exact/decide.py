@@ -20,7 +20,7 @@ import sympy as sp
 
 from ...verdicts.registry import ERRATUM, REFUTED, UNDECIDED, VERIFIED, Outcome
 from .exponentials import has_transcendental
-from .points import _in_domain, certified_difference_point, rational_points
+from .points import certified_in_domain, certified_difference_point, rational_points
 from .radicals import equal_modulo_radicals
 from .ratfunc import cancel, factor, numer_denom
 
@@ -42,7 +42,7 @@ def find_difference_point(a, b, assumptions=(), symbols=None, tries=400):
     for point in rational_points(syms, tries):
         # each assumption certified at the point (exactly, or an arb ball): SymPy's ``subs`` of
         # a relation asks its assumptions system, seconds per point on a delay's conditions
-        if not _in_domain(point, assumptions):
+        if not certified_in_domain(point, assumptions):
             continue
         va, vb = a.xreplace(point), b.xreplace(point)
         if va.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or vb.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
@@ -349,7 +349,7 @@ def _equal_with_opaque_sign(paper, derived, diff, assumptions, why):
                    why=why or "the printed expression differs from the derived one")
 
 
-def _nonnegative_by_construction(e):
+def nonnegative_by_construction(e):
     """True if ``e`` is a product of factors each >= 0 wherever defined: positive numbers and
     symbols, ``pi``, ``|.|``, principal square roots, even integer powers, and their powers.
     A structural rule, so it is sound; it answers False when it cannot tell."""
@@ -367,10 +367,10 @@ def _nonnegative_by_construction(e):
         if e.exp.is_Integer and e.exp % 2 == 0:
             return True
         if e.exp.is_Integer:
-            return _nonnegative_by_construction(e.base)
+            return nonnegative_by_construction(e.base)
         return False
     if isinstance(e, sp.Mul):
-        return all(_nonnegative_by_construction(f) for f in e.args)
+        return all(nonnegative_by_construction(f) for f in e.args)
     return False
 
 
@@ -421,7 +421,7 @@ def _equal_by_squares(a, b, assumptions, why):
         num = sp.expand(sum(c * r ** (k // 2) * y ** (k % 2) for (k,), c in P.terms()))
     if cancel(num) != 0:
         return None
-    by_construction = [_nonnegative_by_construction(e) for e in (a, b)]
+    by_construction = [nonnegative_by_construction(e) for e in (a, b)]
     if all(by_construction):
         return Outcome(VERIFIED, "exact: a^2 - b^2 = 0 modulo y^2 = radicand; both sides products of "
                        "nonnegative factors", a, b, tuple(assumptions),

@@ -69,7 +69,7 @@ def _certainly_holds(relation, point):
     return ball is not None and bool(test(ball))
 
 
-def _in_domain(point, assumptions):
+def certified_in_domain(point, assumptions):
     """:func:`domain_ok`, each assumption certified by :func:`_certainly_holds` (an arb ball
     where SymPy's substitution asks its assumptions system, which takes a tenth of a second on
     a relation with radicals or ``pi``)."""
@@ -181,7 +181,7 @@ def certified_difference_point(a, b, assumptions=(), *, evaluations=8, tries=64,
     for point in rational_points(syms, tries):
         if done >= evaluations:
             break
-        if not _in_domain(point, assumptions):
+        if not certified_in_domain(point, assumptions):
             continue
         done += 1
         if _differ_at(a, b, point) and (recheck is None or _differ_at(*recheck, point)):

@@ -102,13 +102,13 @@ def _signs_seen(c, assumptions, tries=64):
     domain (each value of its symbol's declared sign, every assumption holding there): a sign
     seen at such a point shows that the opposite strict sign does not hold everywhere, so the
     prover need not be asked it.  The points are a fixed pseudo-random sequence (runs repeat)."""
-    from .points import _in_domain, rational_points
+    from .points import certified_in_domain, rational_points
 
     parts = [p for a in assumptions for p in (a.args if isinstance(a, sp.And) else (a,))]
     syms = sorted(c.free_symbols.union(*(p.free_symbols for p in parts)), key=sp.default_sort_key)
     seen = set()
     for point in rational_points(syms, tries, seed=20261225, magnitudes=_MAGNITUDES):
-        if not _in_domain(point, parts):
+        if not certified_in_domain(point, parts):
             continue
         v = c.xreplace(point)
         if v.is_Rational:

@@ -5,7 +5,7 @@ the paper writes as an expression in a claim's variable (``\nu_{\mathrm{HB}} = \
 A claims file's symbols are independent unless a claim ``define``s them or ``[[definitions]]``
 give them an expression, so such a limit is taken with the symbol constant; where that makes the
 printed limit false, the paper did not claim what was refuted, and the claim is UNDECIDED with the
-reason (:func:`varies_with`), never REFUTED."""
+reason (:func:`unless_held`, for limits, monotone claims and statements), never REFUTED."""
 
 from __future__ import annotations
 
@@ -14,17 +14,36 @@ import sympy as sp
 from ...errors import DsmError
 
 
+def unless_held(ctx, expr, var, out, verdict="REFUTED", what=""):
+    """``out``, unless its ``verdict`` (``"REFUTED"``, or ``"VERIFIED"`` for "does not depend
+    on") rests on a symbol of ``expr`` held constant that the paper equates to an expression in
+    ``var`` (:func:`varies_with`): then UNDECIDED, naming that equation.  ``what``: what the
+    decision found, said first (``the limit is 0``)."""
+    from ...verdicts.registry import UNDECIDED, Outcome
+
+    if str(out.verdict) != verdict:
+        return out
+    moving = varies_with(ctx, expr, var)
+    if not moving:
+        return out
+    name, equation = moving
+    return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
+        f"{what + ', ' if what else ''}{out.verdict} with {name} held constant, but the paper equates "
+        f"{name} to an expression in the claim's variables ({equation}): define it (a claim's define, "
+        f"or [[definitions]]) and the claim is decided with it"))
+
+
 def varies_with(ctx, expr, var):
     """``(name, equation)`` of the first symbol of ``expr`` (other than ``var``, a symbol or a set
-    of them, and not defined by the claims file) that the paper equates, in a display row or
+    of them, None for every symbol of ``expr``, and not defined by the claims file) that the paper equates, in a display row or
     inline math, to an expression holding ``var`` (one of them); None if there is none.  A symbol
     with an ``example`` value in the file is a parameter, never such a quantity.  Rows the claims
     file's reader cannot read are skipped."""
     from .readings import example_point
 
     N = ctx.notation
-    several = isinstance(var, (set, frozenset, tuple, list))
-    over = set(var) if several else {var}
+    several = var is None or isinstance(var, (set, frozenset, tuple, list))
+    over = set(getattr(expr, "free_symbols", ())) if var is None else set(var) if several else {var}
     # one variable: every other symbol may be held; several (a statement's symbols): each of them
     free = {x for x in getattr(expr, "free_symbols", ()) if several or x not in over}
     held = {x for x in free if x not in N.definitions and x not in N.derived and x not in N.lazy}

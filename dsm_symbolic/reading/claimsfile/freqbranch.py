@@ -317,7 +317,7 @@ def _printed_root(P, derived, w, A, loop_checked):
     import flint
 
     from ...decision.exact.intervals import to_arb
-    from ...decision.exact.points import _certainly_holds, _fits, rational_points
+    from ...decision.exact.points import certified_in_domain, rational_points
 
     if not _polynomial_parts(P, w):
         return None
@@ -326,7 +326,7 @@ def _printed_root(P, derived, w, A, loop_checked):
     old, flint.ctx.prec = flint.ctx.prec, 128
     try:
         for point in rational_points(syms, 48, magnitudes=_VALUES):
-            if not _fits(point) or not all(_certainly_holds(r, point) for r in rels if not r.has(w)):
+            if not certified_in_domain(point, [r for r in rels if not r.has(w)]):
                 continue
             found = _bracket(P.xreplace(point), w)
             if found is None:

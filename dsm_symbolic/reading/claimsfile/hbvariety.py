@@ -138,7 +138,7 @@ def nonnegative_on_branch(d, pm, w):
     """Is ``d`` (a function of ``w`` and the parameters, before elimination) >= 0 wherever the
     balance conditions of ``pm`` at ``w`` hold?  By construction, or as a nonnegative multiple
     (by construction) of a condition's left side.  False means "not shown"."""
-    from ...decision.exact.decide import _nonnegative_by_construction as nonneg
+    from ...decision.exact.decide import nonnegative_by_construction as nonneg
 
     if nonneg(d):
         return True
@@ -223,7 +223,7 @@ def equal_on_branch(p, d, A, branch, why, d_nonneg, refuted=lambda out: out):
     The identity is decided first on the whole variety (``q`` in its declared domain): a
     VERIFIED there holds on the branch, and a counterexample that happens to satisfy the balance
     conditions refutes; only otherwise is it decided again with the conditions as assumptions."""
-    from ...decision.exact.decide import _nonnegative_by_construction, equal
+    from ...decision.exact.decide import nonnegative_by_construction, equal
     from ...decision.exact.exponentials import zero_in_exponentials
 
     A = tuple(A) + branch.extra
@@ -239,7 +239,7 @@ def equal_on_branch(p, d, A, branch, why, d_nonneg, refuted=lambda out: out):
         return certify_point(refuted(out), branch, A, p, d)
     if out.verdict is VERIFIED:
         return out
-    if d_nonneg and _nonnegative_by_construction(p) and zero_in_exponentials(p**2 - d**2):
+    if d_nonneg and nonnegative_by_construction(p) and zero_in_exponentials(p**2 - d**2):
         return Outcome(VERIFIED, "exact: printed^2 - derived^2 = 0 in the exponentials; printed >= 0 by "
                        "construction, derived >= 0 on the HB branch", p, d, A + branch.conditions,
                        why=f"{why}: equal squares, both sides >= 0 where the HB solution exists "

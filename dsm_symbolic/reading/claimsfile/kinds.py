@@ -19,6 +19,7 @@ from .monotone import monotone
 from .valuekind import printed_decimal, short_decimal, value
 from .compiled import (Compiled, brief, declared_symbol, explain, no_undefined, squared_sides,
                        undecided_on_no_closed_form)
+from .equated import unless_held
 from .schema import ClaimsFileError, show
 
 
@@ -346,25 +347,9 @@ def statement(c, ctx, loc, where, assume):
 
     def decided(ctx):
         out = not_on_a_free_root(N, decide(ctx))
-        return out if point else _not_on_an_equated_symbol(ctx, N.expand(st, where), out)
+        return out if point else unless_held(ctx, N.expand(st, where), None, out)  # a witness: its point
 
     return Compiled(undecided_on_no_closed_form(decided), f"{q}: {loc.latex[:110]}")
-
-
-def _not_on_an_equated_symbol(ctx, e, out):
-    """A REFUTED statement ``e`` is UNDECIDED where a symbol left free is one the paper equates to
-    an expression in the statement's other symbols (:mod:`.equated`)."""
-    if out.verdict is not REFUTED:
-        return out
-    from .equated import varies_with
-
-    moving = varies_with(ctx, e, getattr(e, "free_symbols", set()))
-    if not moving:
-        return out
-    return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
-        f"refuted with {moving[0]} a free symbol, but the paper equates it to an expression in the "
-        f"statement's other symbols ({moving[1]}): define it (a claim's define, or [[definitions]]) "
-        f"and the statement is decided with it"))
 
 
 def at_point(b, point, value):
@@ -539,15 +524,7 @@ def limit(c, ctx, loc, where, assume):
             val, how = sp.limit(e, var, to), "sympy.limit"
         out = equal(N.expand(printed, where), val, assume(ctx))
         out.method = f"limit by {how}; {out.method}"
-        if out.verdict is REFUTED:
-            from .equated import varies_with
-
-            moving = varies_with(ctx, e, var)
-            if moving:
-                return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
-                    f"taken with {moving[0]} constant, the limit is {sp.sstr(val)[:60]}, not the printed one; "
-                    f"but the paper equates {moving[0]} to an expression in {var} ({moving[1]}): define it "
-                    f"(a claim's define, or [[definitions]]) and the limit is decided with it"))
+        out = unless_held(ctx, e, var, out, what=f"the limit is {sp.sstr(val)[:60]}")
         if how.startswith("continuity") and out.verdict is VERIFIED and to.is_finite:
             # what the limit was taken of, for a kernel check (dsm coq: continuity at the point)
             out.certificate = dict(out.certificate or {}, limit={"of": e, "var": var, "to": to})

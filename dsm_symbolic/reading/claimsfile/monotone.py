@@ -52,6 +52,7 @@ def monotone(c, ctx, loc, where, assume):
     from ...decision.exact.decide import holds
     from ..modelfile.grammar import exact_number
     from .compiled import Compiled, brief, declared_symbol, no_undefined, undecided_on_no_closed_form
+    from .equated import unless_held
     from .quantities import compile_derive
 
     N = ctx.notation
@@ -113,7 +114,7 @@ def monotone(c, ctx, loc, where, assume):
         inside = tuple(r.xreplace(vals) for r in local.conditions(printed, strict=True))
         A += inside
         if direction == "independent":
-            return _held_constant(ctx, q, x, _independent(q, x, A), "VERIFIED")
+            return unless_held(ctx, q, x, _independent(q, x, A), "VERIFIED")
         d = ratfunc.factor(ratfunc.diff(q, x))  # exact; in the field when q is rational
         whole, (d, gone) = d, without_positive_radicals(d, A) if inside else (d, [])
         # unevaluated: a sign SymPy settles from the declarations still reaches the prover with
@@ -123,27 +124,9 @@ def monotone(c, ctx, loc, where, assume):
         # the relation as decided, even where SymPy's assumptions would reduce it to True
         out.derived = rel
         out.why = f"d/d{x} = {brief(whole, 120)}{divided_out(gone)}: " + (out.why or "")
-        return _held_constant(ctx, q, x, out, "REFUTED")
+        return unless_held(ctx, q, x, out)
 
     return Compiled(undecided_on_no_closed_form(decide), f"{direction} in {x.name}: {loc.latex[:100]}")
-
-
-def _held_constant(ctx, q, x, out, verdict):
-    """``out``, unless its ``verdict`` (REFUTED, or VERIFIED for "does not depend on") rests on
-    a symbol of ``q`` held constant that the paper equates to an expression in ``x``
-    (:mod:`.equated`): then UNDECIDED, naming that equation."""
-    from ...verdicts.registry import UNDECIDED, Outcome
-    from .equated import varies_with
-
-    if str(out.verdict) != verdict:
-        return out
-    moving = varies_with(ctx, q, x)
-    if not moving:
-        return out
-    return Outcome(UNDECIDED, out.method, out.paper, out.derived, out.assumptions, why=(
-        f"decided with {moving[0]} constant ({out.verdict}), but the paper equates {moving[0]} to an "
-        f"expression in {x} ({moving[1]}): define it (a claim's define, or [[definitions]]) and the claim "
-        f"is decided with it"))
 
 
 def _between(N, local, printed, x, pair, vals, A, sign, where, text):

@@ -155,7 +155,7 @@ def without_positive_radicals(d, A):
 def _positive_by_construction(e):
     """A sum of terms each ``>= 0`` wherever real by their form, one a positive number
     (``sqrt(4 - x^2) + 2``): ``> 0`` wherever real (a structural rule, False when not seen)."""
-    from ...decision.exact.decide import _nonnegative_by_construction as nonneg
+    from ...decision.exact.decide import nonnegative_by_construction as nonneg
 
     terms = e.args if e.is_Add else (e,)
     return all(nonneg(t) for t in terms) and any(t.is_Number and t > 0 for t in terms)
